@@ -1,0 +1,165 @@
+"""Input checking shared by every numeric module.
+
+Each helper turns user input into a float64 array of a known shape or raises a
+ValueError/TypeError whose message names the offending argument.
+"""
+
+from __future__ import annotations
+
+import numbers
+
+import numpy as np
+
+
+def as_points(value, name: str = "points", *, min_points: int = 1, dim: int | None = None):
+    """Return ``value`` as a new float64 array of shape (n_points, dim).
+
+    A 1-D input of length n is read as n points in 1-D. Ragged, non-numeric,
+    empty, NaN or infinite input raises ValueError/TypeError naming ``name``.
+    """
+    if isinstance(value, (str, bytes)):
+        raise TypeError(f"{name} must be an array of numbers, got {type(value).__name__}")
+    try:
+        arr = np.array(value, dtype=float)  # always a copy: inputs are never aliased
+    except (TypeError, ValueError) as exc:
+        raise _ragged_or_type(value, name) from exc
+    if arr.ndim == 1:
+        arr = arr[:, None]
+    if arr.ndim != 2:
+        raise ValueError(f"{name} must have shape (n_points, dim), got shape {arr.shape}")
+    if arr.shape[1] < 1:
+        raise ValueError(f"{name} must have at least one coordinate, got shape {arr.shape}")
+    if arr.shape[0] < min_points:
+        raise ValueError(f"{name} needs at least {min_points} point(s), got {arr.shape[0]}")
+    if dim is not None and arr.shape[1] != dim:
+        raise ValueError(f"{name} must have dimension {dim}, got {arr.shape[1]}")
+    if not np.all(np.isfinite(arr)):
+        raise ValueError(f"{name} contains NaN or infinite values")
+    arr.setflags(write=False)
+    return arr
+
+
+def as_point(value, name: str, *, dim: int | None = None):
+    """Return a single point (or vector) as a float64 array of shape (dim,)."""
+    if isinstance(value, (str, bytes)):
+        raise TypeError(f"{name} must be a point (array of numbers), got {type(value).__name__}")
+    try:
+        arr = np.array(value, dtype=float)
+    except (TypeError, ValueError) as exc:
+        raise _ragged_or_type(value, name) from exc
+    if arr.ndim == 0:
+        arr = arr[None]
+    if arr.ndim != 1 or arr.size == 0:
+        raise ValueError(f"{name} must be a 1-D point of shape (dim,), got shape {arr.shape}")
+    if dim is not None and arr.shape[0] != dim:
+        raise ValueError(f"{name} must have dimension {dim}, got {arr.shape[0]}")
+    if not np.all(np.isfinite(arr)):
+        raise ValueError(f"{name} contains NaN or infinite values")
+    arr.setflags(write=False)
+    return arr
+
+
+def as_real(value, name: str, *, positive: bool = False, nonnegative: bool = False) -> float:
+    """Return a finite real scalar; bool and non-numbers raise TypeError."""
+    if isinstance(value, bool) or not isinstance(value, (numbers.Real, np.floating, np.integer)):
+        if isinstance(value, np.ndarray) and value.ndim == 0:
+            return as_real(value.item(), name, positive=positive, nonnegative=nonnegative)
+        raise TypeError(f"{name} must be a real number, got {type(value).__name__}")
+    x = float(value)
+    if not np.isfinite(x):
+        raise ValueError(f"{name} must be finite, got {x}")
+    if positive and x <= 0:
+        raise ValueError(f"{name} must be positive, got {x}")
+    if nonnegative and x < 0:
+        raise ValueError(f"{name} must be nonnegative, got {x}")
+    return x
+
+
+def as_int(value, name: str, *, minimum: int | None = None) -> int:
+    """Return an integer (bool and floats raise TypeError)."""
+    if isinstance(value, bool) or not isinstance(value, (numbers.Integral, np.integer)):
+        raise TypeError(f"{name} must be an integer, got {type(value).__name__}")
+    n = int(value)
+    if minimum is not None and n < minimum:
+        raise ValueError(f"{name} must be at least {minimum}, got {n}")
+    return n
+
+
+def as_parameters(t, name: str = "t"):
+    """Return (array_1d, was_scalar) for a scalar or 1-D parameter input."""
+    if isinstance(t, (str, bytes)) or isinstance(t, bool):
+        raise TypeError(f"{name} must be a number or a 1-D array of numbers")
+    try:
+        arr = np.asarray(t, dtype=float)
+    except (TypeError, ValueError) as exc:
+        raise TypeError(f"{name} must be a number or a 1-D array of numbers") from exc
+    scalar = arr.ndim == 0
+    if arr.ndim > 1:
+        raise ValueError(f"{name} must be a scalar or a 1-D array, got shape {arr.shape}")
+    arr = np.atleast_1d(arr)
+    if np.isnan(arr).any():
+        raise ValueError(f"{name} contains NaN")
+    return arr, scalar
+
+
+def check_in_domain(t, domain, name: str = "t", *, extrapolate: bool = False, rtol=1e-12):
+    """Raise ValueError if any parameter lies outside ``domain`` (unless extrapolating)."""
+    if extrapolate or t.size == 0:
+        return
+    lo, hi = domain
+    slack = rtol * max(1.0, abs(lo), abs(hi))
+    if not np.isfinite(t).all():
+        raise ValueError(f"{name} must be finite, got an infinite value")
+    if t.min() < lo - slack or t.max() > hi + slack:
+        bad = t[(t < lo - slack) | (t > hi + slack)][0]
+        raise ValueError(
+            f"{name}={bad!r} is outside the domain [{lo}, {hi}]; "
+            "build the curve with extrapolate=True to evaluate outside it"
+        )
+
+
+def _ragged_or_type(value, name):
+    try:
+        np.array(value, dtype=object)
+    except ValueError:
+        return ValueError(f"{name} is ragged: every point must have the same number of coordinates")
+    flat = value
+    try:
+        np.array(value)
+    except ValueError:
+        return ValueError(f"{name} is ragged: every point must have the same number of coordinates")
+    del flat
+    return TypeError(f"{name} must contain only numbers")
+
+
+def as_knots(knots, degree: int, name: str = "knots"):
+    """Return a read-only float64 knot vector; checks order, finiteness and length.
+
+    A full knot vector has n_ctrl + degree + 1 entries, so it needs at least
+    2·(degree + 1) of them, and a nonempty domain [knots[degree], knots[n_ctrl]].
+    """
+    if isinstance(knots, (str, bytes)):
+        raise TypeError(f"{name} must be a 1-D array of numbers")
+    try:
+        kv = np.array(knots, dtype=float)
+    except (TypeError, ValueError) as exc:
+        raise TypeError(f"{name} must be a 1-D array of numbers") from exc
+    if kv.ndim != 1:
+        raise ValueError(f"{name} must be 1-D, got shape {kv.shape}")
+    if not np.all(np.isfinite(kv)):
+        raise ValueError(f"{name} contains NaN or infinite values")
+    if kv.size < 2 * (degree + 1):
+        raise ValueError(
+            f"{name} has {kv.size} entries; degree {degree} needs at least {2 * (degree + 1)} "
+            "(n_ctrl + degree + 1 with n_ctrl >= degree + 1)"
+        )
+    if np.any(np.diff(kv) < 0):
+        i = int(np.argmax(np.diff(kv) < 0))
+        raise ValueError(f"{name} must be nondecreasing: {name}[{i}]={kv[i]} > {name}[{i+1}]={kv[i+1]}")
+    n_ctrl = kv.size - degree - 1
+    if not kv[degree] < kv[n_ctrl]:
+        raise ValueError(
+            f"{name} gives an empty domain [{kv[degree]}, {kv[n_ctrl]}] for degree {degree}"
+        )
+    kv.setflags(write=False)
+    return kv

@@ -1,0 +1,288 @@
+"""Numeric basis matrices and basis functions (the float mirror of `splinelab.symbolic`).
+
+Matrix convention (the notes'): Q(t) = T·M·G with T = [t^n, ..., t, 1], so row r of M
+holds the coefficients of t^(n-r) and column j belongs to geometry row j. Every matrix
+here is computed from its definition in exact integer/rational arithmetic and then
+converted to float64; tests check each one against the SymPy derivation.
+"""
+
+from __future__ import annotations
+
+from fractions import Fraction
+from math import comb, factorial
+
+import numpy as np
+
+from ._validate import as_int, as_knots, as_parameters, as_real
+
+__all__ = [
+    "HERMITE", "HERMITE_DERIVATIVE", "BEZIER", "BSPLINE", "CATMULL_ROM", "LINE",
+    "line_matrix", "hermite_matrix", "hermite_derivative_matrix", "bezier_matrix",
+    "bspline_matrix", "cardinal_matrix", "derivative_matrix", "power_basis", "blending",
+    "conversion", "bernstein", "bspline_basis", "find_span",
+]
+
+
+def _to_float(rows) -> np.ndarray:
+    m = np.array([[float(x) for x in row] for row in rows], dtype=float)
+    m.setflags(write=False)
+    return m
+
+
+def _inverse(a: list[list[Fraction]]) -> list[list[Fraction]]:
+    """Exact Gauss–Jordan inverse of a small square rational matrix."""
+    n = len(a)
+    aug = [[Fraction(x) for x in row] + [Fraction(int(i == j)) for j in range(n)]
+           for i, row in enumerate(a)]
+    for col in range(n):
+        pivot = next(r for r in range(col, n) if aug[r][col] != 0)
+        aug[col], aug[pivot] = aug[pivot], aug[col]
+        p = aug[col][col]
+        aug[col] = [x / p for x in aug[col]]
+        for r in range(n):
+            if r != col and aug[r][col] != 0:
+                f = aug[r][col]
+                aug[r] = [x - f * y for x, y in zip(aug[r], aug[col])]
+    return [row[n:] for row in aug]
+
+
+def _power_row(degree: int, t: Fraction, derivative: int = 0) -> list[Fraction]:
+    """d^k/dt^k of T = [t^n, ..., t, 1] at t, exactly."""
+    row = []
+    for p in range(degree, -1, -1):
+        if p < derivative:
+            row.append(Fraction(0))
+        else:
+            row.append(Fraction(factorial(p), factorial(p - derivative)) * Fraction(t) ** (p - derivative))
+    return row
+
+
+def _exact_line() -> list[list[Fraction]]:
+    # constraints P(0), P(1) on T = [t, 1]
+    return _inverse([_power_row(1, Fraction(0)), _power_row(1, Fraction(1))])
+
+
+def _exact_hermite() -> list[list[Fraction]]:
+    # constraints P(0), P(1), P'(0), P'(1) on T = [t^3, t^2, t, 1]; M is their inverse
+    a = [_power_row(3, Fraction(0)), _power_row(3, Fraction(1)),
+         _power_row(3, Fraction(0), 1), _power_row(3, Fraction(1), 1)]
+    return _inverse(a)
+
+
+def _exact_bezier(degree: int) -> list[list[Fraction]]:
+    # B_j(t) = C(n,j) t^j (1-t)^(n-j) = sum_p C(n,j) C(n-j,p-j) (-1)^(p-j) t^p
+    n = degree
+    m = [[Fraction(0)] * (n + 1) for _ in range(n + 1)]
+    for j in range(n + 1):
+        for p in range(j, n + 1):
+            m[n - p][j] = Fraction(comb(n, j) * comb(n - j, p - j) * (-1) ** (p - j))
+    return m
+
+
+def _exact_bspline(degree: int) -> list[list[Fraction]]:
+    # uniform B-spline N(x) = 1/d! sum_l (-1)^l C(d+1,l) (x-l)_+^d; control j's blend on
+    # the unit segment is N(t + d - j), in which only the terms l <= d - j are active
+    d = degree
+    m = [[Fraction(0)] * (d + 1) for _ in range(d + 1)]
+    for j in range(d + 1):
+        for l in range(d - j + 1):
+            a = d - j - l  # (t + a)^d = sum_p C(d,p) t^p a^(d-p)
+            for p in range(d + 1):
+                m[d - p][j] += Fraction((-1) ** l * comb(d + 1, l) * comb(d, p) * a ** (d - p),
+                                        factorial(d))
+    return m
+
+
+def _exact_derivative_operator(degree: int) -> list[list[Fraction]]:
+    # T' = T·D for T = [t^n, ..., 1]: d/dt t^p = p t^(p-1)
+    n = degree
+    d = [[Fraction(0)] * (n + 1) for _ in range(n + 1)]
+    for p in range(1, n + 1):
+        d[n - p + 1][n - p] = Fraction(p)
+    return d
+
+
+def _matmul(a, b):
+    return [[sum(a[i][k] * b[k][j] for k in range(len(b))) for j in range(len(b[0]))]
+            for i in range(len(a))]
+
+
+def line_matrix() -> np.ndarray:
+    """Line basis: P(t) = [t, 1]·M·[P0; P1], from inverting the constraints P(0), P(1)."""
+    return _to_float(_exact_line())
+
+
+def hermite_matrix() -> np.ndarray:
+    """Hermite M_H = A^-1 with A the rows of T, T at t=0,1 and T' at t=0,1; G = [P0, P1, R0, R1]."""
+    return _to_float(_exact_hermite())
+
+
+def derivative_matrix(matrix) -> np.ndarray:
+    """M' with Q'(t) = T·M'·G for T = [t^n, ..., 1] (top row zero): M' = D·M, T' = T·D."""
+    m = np.asarray(matrix, dtype=float)
+    if m.ndim != 2 or m.shape[0] != m.shape[1]:
+        raise ValueError(f"matrix must be square, got shape {m.shape}")
+    d = _to_float(_exact_derivative_operator(m.shape[0] - 1))
+    return d @ m
+
+
+def hermite_derivative_matrix() -> np.ndarray:
+    """Hermite derivative matrix M'_H: Q'(t) = T·M'_H·G (first row zero)."""
+    return _to_float(_matmul(_exact_derivative_operator(3), _exact_hermite()))
+
+
+def bezier_matrix(degree: int = 3) -> np.ndarray:
+    """Bézier basis of any degree: column j holds the power coefficients of B_{j,n}(t)."""
+    degree = as_int(degree, "degree", minimum=1)
+    return _to_float(_exact_bezier(degree))
+
+
+def bspline_matrix(degree: int = 3) -> np.ndarray:
+    """Uniform B-spline segment matrix of any degree (unit knot spacing)."""
+    degree = as_int(degree, "degree", minimum=1)
+    return _to_float(_exact_bspline(degree))
+
+
+def cardinal_matrix(tension: float = 0.5) -> np.ndarray:
+    """Cardinal spline matrix: Hermite with R_i = tension·(P[i+1] - P[i-1]).
+
+    G = [P[i-1], P[i], P[i+1], P[i+2]]; tension 1/2 gives Catmull–Rom.
+    """
+    return _to_float(_exact_cardinal(Fraction(as_real(tension, "tension"))))
+
+
+def power_basis(degree: int, t) -> np.ndarray:
+    """The rows T(t) = [t^n, ..., t, 1], shape (m, degree + 1)."""
+    degree = as_int(degree, "degree", minimum=0)
+    arr, _ = as_parameters(t)
+    return arr[:, None] ** np.arange(degree, -1, -1, dtype=float)
+
+
+def blending(matrix, t) -> np.ndarray:
+    """Blending functions T(t)·M evaluated at t, shape (m, n + 1): column j weights G row j."""
+    m = np.asarray(matrix, dtype=float)
+    if m.ndim != 2 or m.shape[0] != m.shape[1]:
+        raise ValueError(f"matrix must be square, got shape {m.shape}")
+    return power_basis(m.shape[0] - 1, t) @ m
+
+
+def _exact_cardinal(tension: Fraction) -> list[list[Fraction]]:
+    s = tension
+    z = Fraction(0)
+    select = [[z, 1, z, z], [z, z, 1, z], [-s, z, s, z], [z, -s, z, s]]
+    return _matmul(_exact_hermite(), select)
+
+
+def _exact_named(name: str, tension) -> list[list[Fraction]]:
+    table = {
+        "power": lambda: [[Fraction(int(i == j)) for j in range(4)] for i in range(4)],
+        "hermite": _exact_hermite,
+        "bezier": lambda: _exact_bezier(3),
+        "bspline": lambda: _exact_bspline(3),
+        "catmull_rom": lambda: _exact_cardinal(Fraction(1, 2)),
+        "cardinal": lambda: _exact_cardinal(Fraction(as_real(tension, "tension"))),
+    }
+    if not isinstance(name, str) or name not in table:
+        raise ValueError(f"basis must be one of {sorted(table)}, got {name!r}")
+    return table[name]()
+
+
+def conversion(source: str, target: str, tension: float = 0.5) -> np.ndarray:
+    """Change of basis C with G_target = C·G_source for the same cubic: C = M_target^-1·M_source.
+
+    ``source``/``target`` name a cubic basis: power, hermite, bezier, bspline,
+    catmull_rom or cardinal (with ``tension``; tension 0 is singular as a target).
+    """
+    m_src = _exact_named(source, tension)
+    m_tgt = _exact_named(target, tension)
+    if target == "cardinal" and as_real(tension, "tension") == 0:
+        raise ValueError("tension=0 makes the cardinal matrix singular, so it cannot be a target")
+    return _to_float(_matmul(_inverse(m_tgt), m_src))
+
+
+# -- basis functions --------------------------------------------------------------
+
+def bernstein(degree: int, t) -> np.ndarray:
+    """Bernstein polynomials B_{j,n}(t) = C(n,j) t^j (1-t)^(n-j), shape (m, degree + 1).
+
+    Computed from powers of t and 1 - t (no power-basis cancellation), so they stay
+    accurate at high degree. Defined for every real t.
+    """
+    degree = as_int(degree, "degree", minimum=0)
+    arr, _ = as_parameters(t)
+    if not np.all(np.isfinite(arr)):
+        raise ValueError("t must be finite")
+    j = np.arange(degree + 1)
+    binom = np.array([comb(degree, int(k)) for k in j], dtype=float)
+    tp = arr[:, None] ** j
+    sp = (1.0 - arr)[:, None] ** (degree - j)
+    return binom * tp * sp
+
+
+def find_span(knots: np.ndarray, degree: int, t: np.ndarray) -> np.ndarray:
+    """Index i with knots[i] <= t < knots[i+1], clipped to [degree, n_ctrl - 1] (The NURBS Book A2.1).
+
+    The right end of the domain belongs to the last nonempty span.
+    """
+    n_ctrl = knots.size - degree - 1
+    idx = np.searchsorted(knots, t, side="right") - 1
+    idx = np.clip(idx, degree, n_ctrl - 1)
+    # at t == knots[n_ctrl] with repeated end knots, step back to a nonempty span
+    last = n_ctrl - 1
+    while knots[last] == knots[last + 1] and last > degree:
+        last -= 1
+    return np.minimum(idx, np.where(t >= knots[last + 1], last, idx))
+
+
+def _nonzero_basis(knots: np.ndarray, degree: int, t: np.ndarray, span: np.ndarray) -> np.ndarray:
+    """The degree + 1 nonzero basis values N_{span-degree..span}(t), shape (m, degree + 1).
+
+    Triangular Cox–de Boor (The NURBS Book A2.2); denominators that vanish give 0 (0/0 := 0).
+    """
+    m = t.size
+    values = np.zeros((m, degree + 1))
+    values[:, 0] = 1.0
+    left = np.empty((m, degree + 1))
+    right = np.empty((m, degree + 1))
+    for j in range(1, degree + 1):
+        left[:, j] = t - knots[span + 1 - j]
+        right[:, j] = knots[span + j] - t
+        saved = np.zeros(m)
+        for r in range(j):
+            denom = right[:, r + 1] + left[:, j - r]
+            with np.errstate(divide="ignore", invalid="ignore"):
+                temp = np.where(denom != 0, values[:, r] / denom, 0.0)
+            values[:, r] = saved + right[:, r + 1] * temp
+            saved = left[:, j - r] * temp
+        values[:, j] = saved
+    return values
+
+
+def bspline_basis(knots, degree: int, t, *, extrapolate: bool = False) -> np.ndarray:
+    """All B-spline basis values N_{i,degree}(t) on a full knot vector, shape (m, n_ctrl).
+
+    Cox–de Boor: N_{i,0} = 1 on [u_i, u_{i+1}), N_{i,p} = (t-u_i)/(u_{i+p}-u_i) N_{i,p-1}
+    + (u_{i+p+1}-t)/(u_{i+p+1}-u_{i+1}) N_{i+1,p-1}, with 0/0 := 0. The domain is
+    [knots[degree], knots[n_ctrl]]; its right end belongs to the last nonempty span.
+    """
+    from ._validate import check_in_domain
+
+    degree = as_int(degree, "degree", minimum=0)
+    kv = as_knots(knots, degree)
+    arr, _ = as_parameters(t)
+    n_ctrl = kv.size - degree - 1
+    check_in_domain(arr, (kv[degree], kv[n_ctrl]), extrapolate=extrapolate)
+    span = find_span(kv, degree, arr)
+    local = _nonzero_basis(kv, degree, arr, span)
+    out = np.zeros((arr.size, n_ctrl))
+    cols = span[:, None] - degree + np.arange(degree + 1)
+    np.put_along_axis(out, cols, local, axis=1)
+    return out
+
+
+LINE = line_matrix()
+HERMITE = hermite_matrix()
+HERMITE_DERIVATIVE = hermite_derivative_matrix()
+BEZIER = bezier_matrix(3)
+BSPLINE = bspline_matrix(3)
+CATMULL_ROM = cardinal_matrix(0.5)

@@ -1,0 +1,97 @@
+"""The `Curve` base class: evaluation contract, domain checks and differential geometry.
+
+A subclass implements ``_evaluate(t)`` for a validated 1-D float array ``t`` (returning
+shape (m, dim)), ``_derivative()`` returning the first-derivative curve, and sets
+``self._domain`` and ``self._dim``. Everything else (scalar/array handling, domain
+checks, tangents, curvature, sampling) is shared here.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .._validate import as_int, as_parameters, check_in_domain
+
+
+class Curve:
+    """A parametric curve Q(t) in R^dim over a closed parameter domain [a, b].
+
+    ``curve(t)`` takes a scalar (returns shape (dim,)) or a 1-D array of m values
+    (returns (m, dim)). Parameters outside the domain raise ValueError unless the
+    curve was built with ``extrapolate=True``; NaN parameters always raise.
+    """
+
+    _domain: tuple[float, float] = (0.0, 1.0)
+    _dim: int = 1
+    extrapolate: bool = False
+
+    # -- contract for subclasses -------------------------------------------------
+    def _evaluate(self, t: np.ndarray) -> np.ndarray:  # pragma: no cover - abstract
+        raise NotImplementedError
+
+    def _derivative(self) -> Curve:  # pragma: no cover - abstract
+        raise NotImplementedError(f"{type(self).__name__} does not provide derivatives")
+
+    # -- public API ---------------------------------------------------------------
+    @property
+    def domain(self) -> tuple[float, float]:
+        """The parameter interval (a, b) on which the curve is defined."""
+        return self._domain
+
+    @property
+    def dim(self) -> int:
+        """Number of coordinates of each point."""
+        return self._dim
+
+    def __call__(self, t):
+        arr, scalar = as_parameters(t)
+        check_in_domain(arr, self._domain, extrapolate=self.extrapolate)
+        out = self._evaluate(arr)
+        return out[0] if scalar else out
+
+    def derivative(self, nu: int = 1) -> Curve:
+        """The curve of the ``nu``-th derivative d^nu Q / dt^nu (nu = 0 returns self)."""
+        nu = as_int(nu, "nu", minimum=0)
+        curve = self
+        for _ in range(nu):
+            curve = curve._derivative()
+        return curve
+
+    def speed(self, t):
+        """|Q'(t)|, the length of the tangent vector."""
+        return np.linalg.norm(self.derivative(1)(t), axis=-1)
+
+    def tangent(self, t):
+        """Unit tangent Q'(t) / |Q'(t)|; raises ValueError where Q'(t) = 0."""
+        d = np.asarray(self.derivative(1)(t))
+        norm = np.linalg.norm(d, axis=-1, keepdims=True)
+        if np.any(norm == 0):
+            raise ValueError("t: the tangent vector vanishes there, so the unit tangent is undefined")
+        return d / norm
+
+    def curvature(self, t):
+        """Curvature kappa = sqrt(|Q'|^2 |Q''|^2 - (Q'.Q'')^2) / |Q'|^3, in any dimension.
+
+        In 2D and 3D this equals |Q' x Q''| / |Q'|^3. Raises ValueError where Q' = 0.
+        """
+        d1 = np.asarray(self.derivative(1)(t))
+        d2 = np.asarray(self.derivative(2)(t))
+        s2 = np.sum(d1 * d1, axis=-1)
+        if np.any(s2 == 0):
+            raise ValueError("t: the tangent vector vanishes there, so curvature is undefined")
+        cross2 = np.maximum(s2 * np.sum(d2 * d2, axis=-1) - np.sum(d1 * d2, axis=-1) ** 2, 0.0)
+        return np.sqrt(cross2) / s2**1.5
+
+    def parameters(self, n: int = 200) -> np.ndarray:
+        """``n`` evenly spaced parameters covering the domain, ends included."""
+        n = as_int(n, "n", minimum=2)
+        lo, hi = self._domain
+        return np.linspace(lo, hi, n)
+
+    def sample(self, n: int = 200) -> np.ndarray:
+        """Points at ``n`` evenly spaced parameters over the domain, shape (n, dim)."""
+        return self(self.parameters(n))
+
+    def __repr__(self) -> str:
+        lo, hi = self._domain
+        return f"<{type(self).__name__} dim={self._dim} domain=[{lo:g}, {hi:g}]>"

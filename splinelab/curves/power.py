@@ -1,0 +1,121 @@
+"""Polynomial curves in power (monomial) form, single and piecewise.
+
+Q(t) = T·C with T = [t^n, ..., t, 1] and C one row per power (highest first), one
+column per coordinate: the notes' matrix form with the basis matrix folded into C.
+`PolynomialSpline` stores one such C per segment on local parameter t - t_i; every
+matrix-form spline family (Hermite, cardinal, uniform B-spline) builds one from
+C_i = M·G_i, so evaluation and differentiation are written once, here.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .._validate import as_points
+from .base import Curve
+
+
+def _horner(coefficients: np.ndarray, s: np.ndarray) -> np.ndarray:
+    """Evaluate sum_j C[..., j, :] s^(n-j) for stacked coefficient rows (highest power first)."""
+    out = np.array(coefficients[..., 0, :], dtype=float, copy=True)
+    for j in range(1, coefficients.shape[-2]):
+        out *= s[:, None]
+        out += coefficients[..., j, :]
+    return out
+
+
+def _differentiate(coefficients: np.ndarray) -> np.ndarray:
+    """Coefficients of d/dt of a power-form polynomial (highest power first)."""
+    n = coefficients.shape[-2] - 1
+    if n == 0:
+        return np.zeros_like(coefficients)
+    powers = np.arange(n, 0, -1, dtype=float)
+    return coefficients[..., :-1, :] * powers[:, None]
+
+
+class PolynomialSpline(Curve):
+    """Piecewise polynomial: segment i covers [breaks[i], breaks[i+1]] with
+    Q(t) = sum_j C_i[j] (t - breaks[i])^(n-j).
+
+    ``coefficients`` has shape (n_segments, degree + 1, dim), highest power first.
+    """
+
+    def __init__(self, coefficients, breaks=None, *, extrapolate: bool = False):
+        coeffs = np.array(coefficients, dtype=float)
+        if coeffs.ndim != 3 or coeffs.shape[0] < 1 or coeffs.shape[1] < 1 or coeffs.shape[2] < 1:
+            raise ValueError(
+                "coefficients must have shape (n_segments, degree + 1, dim), "
+                f"got shape {coeffs.shape}"
+            )
+        if not np.all(np.isfinite(coeffs)):
+            raise ValueError("coefficients contain NaN or infinite values")
+        n_seg = coeffs.shape[0]
+        if breaks is None:
+            brk = np.arange(n_seg + 1, dtype=float)
+        else:
+            brk = np.array(breaks, dtype=float)
+            if brk.shape != (n_seg + 1,):
+                raise ValueError(f"breaks must have length n_segments + 1 = {n_seg + 1}")
+            if not np.all(np.isfinite(brk)) or np.any(np.diff(brk) <= 0):
+                raise ValueError("breaks must be finite and strictly increasing")
+        coeffs.setflags(write=False)
+        brk.setflags(write=False)
+        self._coefficients = coeffs
+        self._breaks = brk
+        self._domain = (float(brk[0]), float(brk[-1]))
+        self._dim = coeffs.shape[2]
+        self.extrapolate = bool(extrapolate)
+
+    @property
+    def coefficients(self) -> np.ndarray:
+        return self._coefficients
+
+    @property
+    def breaks(self) -> np.ndarray:
+        return self._breaks
+
+    @property
+    def degree(self) -> int:
+        return self._coefficients.shape[1] - 1
+
+    @property
+    def n_segments(self) -> int:
+        return self._coefficients.shape[0]
+
+    def segment_index(self, t: np.ndarray) -> np.ndarray:
+        """Index of the segment holding each parameter (right end belongs to the last one)."""
+        idx = np.searchsorted(self._breaks, t, side="right") - 1
+        return np.clip(idx, 0, self.n_segments - 1)
+
+    def _evaluate(self, t):
+        if self.n_segments == 1:
+            return _horner(self._coefficients[0], t - self._breaks[0])
+        idx = self.segment_index(t)
+        return _horner(self._coefficients[idx], t - self._breaks[idx])
+
+    def _derivative(self):
+        return PolynomialSpline(
+            _differentiate(self._coefficients), self._breaks, extrapolate=self.extrapolate
+        )
+
+
+class PowerCurve(PolynomialSpline):
+    """Q(t) = T·C on [0, 1], T = [t^n, ..., t, 1]; ``coefficients`` has shape (n + 1, dim).
+
+    The power basis is easy to evaluate but its coefficients have no geometric meaning
+    and it is ill-conditioned at high degree (use `Bezier` there).
+    """
+
+    def __init__(self, coefficients, *, extrapolate: bool = False):
+        c = as_points(coefficients, "coefficients")
+        super().__init__(c[None], extrapolate=extrapolate)
+
+    @property
+    def coefficients(self) -> np.ndarray:
+        return self._coefficients[0]
+
+    def _derivative(self):
+        d = _differentiate(self._coefficients[0])
+        if d.shape[0] == 0:
+            d = np.zeros((1, self._dim))
+        return PowerCurve(d, extrapolate=self.extrapolate)
