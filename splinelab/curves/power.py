@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from .._spans import SpanLocator
 from .._validate import as_points
 from .base import Curve
 
@@ -22,6 +23,23 @@ def _horner(coefficients: np.ndarray, s: np.ndarray) -> np.ndarray:
         out *= s[:, None]
         out += coefficients[..., j, :]
     return out
+
+
+def _horner_gather(rows: np.ndarray, idx: np.ndarray, s: np.ndarray) -> np.ndarray:
+    """Horner per coordinate with segment coefficients gathered by ``idx``.
+
+    ``rows`` is the coefficient array laid out (dim, degree + 1, n_segments), so each
+    gather is contiguous and no (m, degree + 1, dim) temporary is formed.
+    """
+    dim, n_coef, _ = rows.shape
+    out = np.empty((dim, s.size))
+    for k in range(dim):
+        acc = np.take(rows[k, 0], idx)
+        for j in range(1, n_coef):
+            acc *= s
+            acc += np.take(rows[k, j], idx)
+        out[k] = acc
+    return out.T
 
 
 def _differentiate(coefficients: np.ndarray) -> np.ndarray:
@@ -62,6 +80,8 @@ class PolynomialSpline(Curve):
         brk.setflags(write=False)
         self._coefficients = coeffs
         self._breaks = brk
+        self._locator = SpanLocator(brk)
+        self._rows = np.ascontiguousarray(coeffs.transpose(2, 1, 0))
         self._domain = (float(brk[0]), float(brk[-1]))
         self._dim = coeffs.shape[2]
         self.extrapolate = bool(extrapolate)
@@ -84,14 +104,13 @@ class PolynomialSpline(Curve):
 
     def segment_index(self, t: np.ndarray) -> np.ndarray:
         """Index of the segment holding each parameter (right end belongs to the last one)."""
-        idx = np.searchsorted(self._breaks, t, side="right") - 1
-        return np.clip(idx, 0, self.n_segments - 1)
+        return self._locator.locate(np.asarray(t, dtype=float))
 
     def _evaluate(self, t):
         if self.n_segments == 1:
             return _horner(self._coefficients[0], t - self._breaks[0])
-        idx = self.segment_index(t)
-        return _horner(self._coefficients[idx], t - self._breaks[idx])
+        idx = self._locator.locate(t)
+        return _horner_gather(self._rows, idx, t - self._breaks[idx])
 
     def _derivative(self):
         return PolynomialSpline(
