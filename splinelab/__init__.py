@@ -6,7 +6,9 @@
 
 from . import basis
 from .curves import Curve, PolynomialSpline, PowerCurve
+from .curves.bspline import BSpline
 
 __version__ = "0.1.0"
 
 __all__ = ["basis", "Curve", "PolynomialSpline", "PowerCurve"]
+__all__ += ["BSpline"]

@@ -1,0 +1,237 @@
+"""B-spline curves on a full knot vector (scipy's convention).
+
+Q(t) = sum_i N_{i,p}(t) P_i on [u_p, u_n] with n = n_ctrl and knots u_0 <= ... <= u_{n+p}.
+Evaluation converts each nonempty span to power form once (Taylor coefficients from the
+derivative splines), so a call is one span lookup plus a Horner step; `de_boor` is the
+classical corner-cutting evaluation (The NURBS Book A3.1 / de Boor 1972) kept as the
+independent method.
+"""
+
+from __future__ import annotations
+
+from math import factorial
+
+import numpy as np
+
+from .._validate import as_int, as_knots, as_parameters, as_points, as_real, check_in_domain
+from ..basis import bspline_basis, find_span
+from .base import Curve
+from .power import PolynomialSpline
+
+
+def de_boor(knots, control_points, degree, t, span=None):
+    """de Boor's algorithm, vectorized over t: repeated affine corner cutting in each span.
+
+    d_j^r = (1 - a) d_{j-1}^{r-1} + a d_j^{r-1}, a = (t - u_{j+k-p}) / (u_{j+1+k-r} - u_{j+k-p});
+    ``span`` forces the span index (right limits at a knot). 0/0 is taken as 0.
+    """
+    p = degree
+    t = np.asarray(t, dtype=float)
+    k = find_span(knots, p, t) if span is None else np.broadcast_to(span, t.shape)
+    j = np.arange(p + 1)
+    d = control_points[k[:, None] - p + j]  # (m, p+1, dim)
+    for r in range(1, p + 1):
+        jj = j[r:]
+        lo = knots[jj + k[:, None] - p]
+        hi = knots[jj + 1 + k[:, None] - r]
+        denom = hi - lo
+        with np.errstate(divide="ignore", invalid="ignore"):
+            a = np.where(denom != 0, (t[:, None] - lo) / denom, 0.0)[..., None]
+        d[:, r:] = (1.0 - a) * d[:, r - 1:-1] + a * d[:, r:]
+    return d[:, p]
+
+
+class BSpline(Curve):
+    """Q(t) = sum_i N_{i,degree}(t) P_i with a full knot vector of n_ctrl + degree + 1 knots.
+
+    The domain is [knots[degree], knots[n_ctrl]]; knot multiplicity m at an interior knot
+    leaves the curve C^(degree - m) there.
+    """
+
+    def __init__(self, knots, control_points, degree, *, extrapolate: bool = False):
+        p = as_int(degree, "degree", minimum=0)
+        cp = as_points(control_points, "control_points")
+        if cp.shape[0] < p + 1:
+            raise ValueError(
+                f"degree {p} needs at least {p + 1} control points, got {cp.shape[0]}; "
+                "lower the degree or add control points"
+            )
+        kv = as_knots(knots, p)
+        if kv.size != cp.shape[0] + p + 1:
+            raise ValueError(
+                f"knots must have n_ctrl + degree + 1 = {cp.shape[0] + p + 1} entries, "
+                f"got {kv.size}"
+            )
+        self._knots = kv
+        self._control_points = cp
+        self._degree = p
+        self._domain = (float(kv[p]), float(kv[cp.shape[0]]))
+        self._dim = cp.shape[1]
+        self.extrapolate = bool(extrapolate)
+        self._power = None
+
+    # -- defining data ------------------------------------------------------------
+    @property
+    def knots(self) -> np.ndarray:
+        return self._knots
+
+    @property
+    def control_points(self) -> np.ndarray:
+        return self._control_points
+
+    @property
+    def degree(self) -> int:
+        return self._degree
+
+    @property
+    def n_ctrl(self) -> int:
+        return self._control_points.shape[0]
+
+    # -- constructors -------------------------------------------------------------
+    @classmethod
+    def uniform(cls, points, degree=3, *, extrapolate: bool = False):
+        """Uniform knots 0, 1, ..., n_ctrl + degree; domain [degree, n_ctrl]."""
+        p = as_int(degree, "degree", minimum=0)
+        cp = as_points(points, "points")
+        return cls(np.arange(cp.shape[0] + p + 1, dtype=float), cp, p, extrapolate=extrapolate)
+
+    @classmethod
+    def clamped(cls, points, degree=3, *, extrapolate: bool = False):
+        """Open uniform knots on [0, 1]: degree + 1 equal end knots, equally spaced interior."""
+        p = as_int(degree, "degree", minimum=0)
+        cp = as_points(points, "points")
+        n = cp.shape[0]
+        if n < p + 1:
+            raise ValueError(f"degree {p} needs at least {p + 1} points, got {n}")
+        inner = np.linspace(0.0, 1.0, n - p + 1)
+        knots = np.concatenate([np.zeros(p), inner, np.ones(p)])
+        return cls(knots, cp, p, extrapolate=extrapolate)
+
+    @classmethod
+    def periodic(cls, points, degree=3):
+        """Closed uniform B-spline: the first ``degree`` points are repeated at the end.
+
+        Domain [degree, degree + n_points]; the curve is C^(degree-1) everywhere, also
+        where it closes.
+        """
+        p = as_int(degree, "degree", minimum=1)
+        cp = as_points(points, "points")
+        if cp.shape[0] < p + 1:
+            raise ValueError(f"a closed degree-{p} curve needs at least {p + 1} points")
+        wrapped = np.concatenate([cp, cp[:p]])
+        return cls(np.arange(wrapped.shape[0] + p + 1, dtype=float), wrapped, p)
+
+    # -- evaluation ---------------------------------------------------------------
+    def basis(self, t) -> np.ndarray:
+        """Basis values N_{i,degree}(t), shape (m, n_ctrl) (Cox–de Boor)."""
+        return bspline_basis(self._knots, self._degree, t, extrapolate=self.extrapolate)
+
+    def de_boor(self, t):
+        """Evaluate by de Boor's algorithm (independent of the power-form fast path)."""
+        arr, scalar = as_parameters(t)
+        check_in_domain(arr, self._domain, extrapolate=self.extrapolate)
+        out = de_boor(self._knots, self._control_points, self._degree, arr)
+        return out[0] if scalar else out
+
+    def to_power(self) -> PolynomialSpline:
+        """The same curve as a PolynomialSpline, one segment per nonempty knot span."""
+        if self._power is None:
+            self._power = self._build_power()
+        return self._power
+
+    def _build_power(self) -> PolynomialSpline:
+        p, kv = self._degree, self._knots
+        spans = np.array([i for i in range(p, self.n_ctrl) if kv[i] < kv[i + 1]])
+        starts = kv[spans]
+        coeffs = np.empty((spans.size, p + 1, self._dim))
+        curve = self
+        for j in range(p + 1):  # coefficient of s^j is Q^(j)(u_span+) / j!
+            # the derivative spline keeps the span numbering shifted by j
+            values = de_boor(curve._knots, curve._control_points, curve._degree, starts,
+                             span=spans - j)
+            coeffs[:, p - j] = values / factorial(j)
+            if j < p:
+                curve = curve._derivative()
+        breaks = np.append(starts, kv[self.n_ctrl])
+        return PolynomialSpline(coeffs, breaks, extrapolate=self.extrapolate)
+
+    def _evaluate(self, t):
+        return self.to_power()._evaluate(t)
+
+    def _derivative(self):
+        """Q' is a B-spline of degree p - 1 on knots[1:-1] with control points
+        p (P_{i+1} - P_i) / (u_{i+p+1} - u_{i+1}) (The NURBS Book eq. 3.8); 0/0 := 0."""
+        p, kv, cp = self._degree, self._knots, self._control_points
+        if p == 0:
+            return BSpline(kv, np.zeros_like(cp), 0, extrapolate=self.extrapolate)
+        denom = kv[p + 1:-1] - kv[1:-p - 1]
+        with np.errstate(divide="ignore", invalid="ignore"):
+            scale = np.where(denom != 0, p / denom, 0.0)
+        d = (cp[1:] - cp[:-1]) * scale[:, None]
+        return BSpline(kv[1:-1], d, p - 1, extrapolate=self.extrapolate)
+
+    # -- knots ----------------------------------------------------------------------
+    def multiplicity(self, t) -> int:
+        """How many times the value t occurs in the knot vector."""
+        x = as_real(t, "t")
+        return int(np.count_nonzero(self._knots == x))
+
+    def continuity_at(self, t) -> float:
+        """Parametric continuity at t: C^(degree - m) at a knot of multiplicity m, infinite
+        between knots (a negative value means the curve may break there)."""
+        m = self.multiplicity(t)
+        return float(self._degree - m) if m else np.inf
+
+    def insert_knot(self, t, times: int = 1) -> BSpline:
+        """Boehm's knot insertion: the same curve with t added ``times`` times.
+
+        Q_i = (1 - a_i) P_{i-1} + a_i P_i with a_i = (t - u_i) / (u_{i+p} - u_i) for
+        k - p + 1 <= i <= k (The NURBS Book A5.1 for one insertion, repeated).
+        """
+        x = as_real(t, "t")
+        times = as_int(times, "times", minimum=0)
+        lo, hi = self._domain
+        if not lo <= x <= hi:
+            raise ValueError(f"t={x} is outside the domain [{lo}, {hi}]")
+        p = self._degree
+        if self.multiplicity(x) + times > p + (0 if lo < x < hi else 1):
+            raise ValueError(
+                f"times={times}: the knot {x} would exceed multiplicity {p} "
+                f"(it already occurs {self.multiplicity(x)} times)"
+            )
+        kv, cp = self._knots, np.array(self._control_points)
+        for _ in range(times):
+            k = int(np.searchsorted(kv, x, side="right") - 1)
+            k = min(k, kv.size - p - 2) if x == hi else k
+            i = np.arange(k - p + 1, k + 1)
+            denom = kv[i + p] - kv[i]
+            with np.errstate(divide="ignore", invalid="ignore"):
+                a = np.where(denom != 0, (x - kv[i]) / denom, 0.0)[:, None]
+            new = np.empty((cp.shape[0] + 1, cp.shape[1]))
+            new[: k - p + 1] = cp[: k - p + 1]
+            new[k - p + 1: k + 1] = (1 - a) * cp[k - p: k] + a * cp[k - p + 1: k + 1]
+            new[k + 1:] = cp[k:]
+            kv = np.insert(kv, k + 1, x)
+            cp = new
+        return BSpline(kv, cp, p, extrapolate=self.extrapolate)
+
+    def to_bezier(self) -> list:
+        """One `Bezier` on [0, 1] per nonempty span (every breakpoint raised to multiplicity p)."""
+        from .bezier import Bezier
+
+        p = self._degree
+        if p == 0:
+            return [Bezier(self._control_points[i:i + 1]) for i in range(self.n_ctrl)
+                    if self._knots[i] < self._knots[i + 1]]
+        curve = self
+        lo, hi = self._domain
+        for x in np.unique(self._knots[(self._knots >= lo) & (self._knots <= hi)]):
+            need = p - curve.multiplicity(x)
+            if need > 0:
+                curve = curve.insert_knot(x, need)
+        kv, cp = curve._knots, curve._control_points
+        return [Bezier(cp[k - p: k + 1]) for k in range(p, curve.n_ctrl) if kv[k] < kv[k + 1]]
+
+    def __repr__(self) -> str:
+        return (f"<BSpline degree={self._degree} n_ctrl={self.n_ctrl} dim={self._dim} "
+                f"domain=[{self._domain[0]:g}, {self._domain[1]:g}]>")
