@@ -1,0 +1,508 @@
+"""`Explorer`: the one base every interactive figure of the course extends.
+
+An explorer owns a matplotlib figure (ipympl in JupyterLab, any canvas in tests), named
+sets of draggable handles on ``self.ax`` (plain points, or tangent handles drawn at
+P + s·R so that dragging the handle changes R), ipywidgets controls and a readout.
+
+Interaction is split so tests need no browser:
+
+* ``on_press`` / ``on_motion`` / ``on_release`` take matplotlib mouse events (or any
+  object with ``.x .y .xdata .ydata .inaxes .button``); ``hit_test(x, y)`` picks the
+  nearest visible handle within ``pick_radius`` CSS pixels of the display position.
+* ``drag(name, index, xy)`` moves one handle in data coordinates and calls ``update``.
+* ``update()`` calls the subclass hook ``recompute()`` (recompute samples, then
+  ``set_line_data``), moves the handle artists, rewrites the readout and asks for
+  ``canvas.draw_idle()``. Nothing on the drag path calls ``canvas.draw()``.
+
+Subclasses: build artists in ``__init__`` (after ``super().__init__``), register handles
+with ``add_points`` / ``add_tangents``, controls with ``add_slider`` / ``add_dropdown`` /
+``add_checkbox``, implement ``recompute()`` (and optionally ``state_lines()``), and end
+with ``self.finish()``.
+"""
+
+from __future__ import annotations
+
+import html
+import json
+from contextlib import contextmanager
+
+import numpy as np
+
+from ..plot import segments_to_polyline, set_line_data
+
+__all__ = ["Explorer", "fmt_point"]
+
+LEFT_BUTTON = 1
+
+
+def fmt_point(label: str, xy) -> str:
+    """The readout's stable text for a point: ``"P1 = (1.250, 0.500)"``."""
+    coords = ", ".join(f"{float(v) + 0.0:.3f}" for v in np.asarray(xy, dtype=float))
+    return f"{label} = ({coords})"
+
+
+class _HandleSet:
+    """Draggable points stored as their own positions."""
+
+    def __init__(self, name, values, labels, artist, texts):
+        self.name = name
+        self.values = values
+        self.labels = labels
+        self.artist = artist
+        self.texts = texts
+        self.visible = True
+
+    def positions(self, explorer) -> np.ndarray:
+        return self.values
+
+    def set_position(self, explorer, index: int, xy: np.ndarray) -> None:
+        self.values[index] = xy
+
+    def refresh(self, explorer) -> None:
+        pos = self.positions(explorer)
+        set_line_data(self.artist, pos)
+        for text, p in zip(self.texts, pos, strict=False):
+            text.set_position(p)
+
+
+class _TangentSet(_HandleSet):
+    """Tangent vectors R_j anchored at points P[anchor][indices[j]]; handle at P + scale·R."""
+
+    def __init__(self, name, values, labels, artist, texts, anchor, indices, scale, stems):
+        super().__init__(name, values, labels, artist, texts)
+        self.anchor = anchor
+        self.indices = indices
+        self.scale = scale
+        self.stems = stems
+
+    def bases(self, explorer) -> np.ndarray:
+        return explorer._sets[self.anchor].values[self.indices]
+
+    def positions(self, explorer) -> np.ndarray:
+        return self.bases(explorer) + self.scale * self.values
+
+    def set_position(self, explorer, index, xy):
+        self.values[index] = (xy - self.bases(explorer)[index]) / self.scale
+
+    def refresh(self, explorer):
+        super().refresh(explorer)
+        set_line_data(self.stems, segments_to_polyline(self.bases(explorer),
+                                                       self.positions(explorer)))
+
+
+class Explorer:
+    """Base of the course's interactive explorers (see the module docstring)."""
+
+    pick_radius = 10.0  # CSS pixels around a handle that still grab it
+
+    def __init__(self, *, figsize=(6.0, 4.5), title: str | None = None, n_samples: int = 400):
+        import ipywidgets as w
+        import matplotlib.pyplot as plt
+
+        self.n_samples = int(n_samples)
+        with plt.ioff():  # shown only through `display()`, never twice
+            self.fig = plt.figure(figsize=figsize)
+        self.canvas = self.fig.canvas
+        self._hide_toolbar()
+        self.ax = self.make_axes()
+        if title:
+            self.ax.set_title(title)
+        self._sets: dict[str, _HandleSet] = {}
+        self.controls: dict[str, object] = {}
+        self.active: tuple[str, int] | None = None  # last grabbed or dragged handle
+        self._dragging: tuple[str, int] | None = None
+        self._syncing_depth = 0
+        self.readout = w.HTML(value="")
+        self.readout.add_class("splinelab-readout")
+        self._widget = None
+        self._cids: list[int] = []
+
+    # -- figure ----------------------------------------------------------------------
+    def make_axes(self):
+        """Create and return the axes that holds the draggable handles (override for layouts)."""
+        return self.fig.add_subplot()
+
+    def _hide_toolbar(self):
+        c = self.canvas
+        for attr, value in (("toolbar_visible", False), ("header_visible", False),
+                            ("footer_visible", False), ("resizable", False)):
+            if c.has_trait(attr) if hasattr(c, "has_trait") else False:
+                setattr(c, attr, value)
+
+    def finish(self, margin: float = 0.15):
+        """Fit the view, draw every handle, connect the mouse and fill the readout."""
+        self.fit_view(margin)
+        self.recompute()
+        for s in self._sets.values():
+            s.refresh(self)
+        connect = self.canvas.mpl_connect
+        self._cids = [connect("button_press_event", self.on_press),
+                      connect("motion_notify_event", self.on_motion),
+                      connect("button_release_event", self.on_release),
+                      connect("draw_event", self._on_draw)]
+        self.refresh_readout()
+
+    def fit_view(self, margin: float = 0.15, points=None):
+        """Fix equal-scale limits around ``points`` (default: all visible handles) plus a margin.
+
+        Autoscaling is switched off so the view does not jump while dragging.
+        """
+        if points is None:
+            visible = [s.positions(self) for s in self._sets.values() if s.visible]
+            points = np.vstack(visible) if visible else np.zeros((1, 2))
+        pts = np.asarray(points, dtype=float)
+        lo, hi = pts.min(axis=0), pts.max(axis=0)
+        span = np.maximum(hi - lo, 1e-9) + 2 * margin * max(float(np.max(hi - lo)), 1e-9)
+        # equal scale on both axes, computed here (not at draw time) so pixel positions
+        # are final before the figure is ever drawn
+        box = self.ax.get_position()
+        w_px = box.width * self.fig.get_figwidth()
+        h_px = box.height * self.fig.get_figheight()
+        per_px = max(span[0] / w_px, span[1] / h_px)
+        half = 0.5 * per_px * np.array([w_px, h_px])
+        mid = 0.5 * (lo + hi)
+        self.ax.set_aspect("auto")
+        self.ax.set_xlim(mid[0] - half[0], mid[0] + half[0])
+        self.ax.set_ylim(mid[1] - half[1], mid[1] + half[1])
+        self.ax.set_autoscale_on(False)
+
+    # -- handles ---------------------------------------------------------------------
+    def add_points(self, name: str, points, labels=None, *, label_text: bool = True, **style):
+        """Register draggable points (n, 2) under ``name``; returns their marker artist."""
+        values = self._as_xy(points, name)
+        labels = self._labels(labels, "P", len(values))
+        style = {"marker": "o", "ms": 9, "ls": "none", "color": "C3", "zorder": 5, **style}
+        (artist,) = self.ax.plot(values[:, 0], values[:, 1], **style)
+        texts = self._texts(values, labels, label_text)
+        self._sets[name] = _HandleSet(name, values, labels, artist, texts)
+        return artist
+
+    def add_tangents(self, name: str, anchor: str, indices, vectors, labels=None, *,
+                     scale: float = 1.0 / 3.0, label_text: bool = True, **style):
+        """Register tangent handles: vector R_j at point ``anchor``[indices[j]], handle at
+        P + scale·R. Dragging the handle to H sets R = (H - P) / scale."""
+        if anchor not in self._sets:
+            raise ValueError(f"anchor must name a registered point set, got {anchor!r}")
+        idx = np.asarray(indices, dtype=int).reshape(-1)
+        values = self._as_xy(vectors, name)
+        if len(values) != len(idx):
+            raise ValueError(f"{name} needs one vector per index ({len(idx)}), got {len(values)}")
+        scale = float(scale)
+        if not scale > 0:
+            raise ValueError(f"scale must be positive, got {scale}")
+        labels = self._labels(labels, "R", len(values))
+        color = style.pop("color", "C2")
+        (stems,) = self.ax.plot([], [], color=color, lw=1.5, zorder=4)
+        style = {"marker": "D", "ms": 7, "ls": "none", "color": color, "zorder": 6, **style}
+        base = self._sets[anchor].values[idx]
+        pos = base + scale * values
+        (artist,) = self.ax.plot(pos[:, 0], pos[:, 1], **style)
+        texts = self._texts(pos, labels, label_text)
+        self._sets[name] = _TangentSet(name, values, labels, artist, texts, anchor, idx,
+                                       scale, stems)
+        return artist
+
+    @staticmethod
+    def _as_xy(points, name):
+        arr = np.array(points, dtype=float)
+        if arr.ndim != 2 or arr.shape[1] != 2 or len(arr) == 0:
+            raise ValueError(f"{name} must have shape (n, 2), got {arr.shape}")
+        if not np.all(np.isfinite(arr)):
+            raise ValueError(f"{name} contains NaN or infinite values")
+        return arr
+
+    @staticmethod
+    def _labels(labels, prefix, n):
+        labels = [f"{prefix}{i}" for i in range(n)] if labels is None else list(labels)
+        if len(labels) != n:
+            raise ValueError(f"labels must have {n} entries, got {len(labels)}")
+        return labels
+
+    def _texts(self, pos, labels, show):
+        if not show:
+            return []
+        return [self.ax.text(p[0], p[1], f"  {lab}", fontsize=9, zorder=7)
+                for p, lab in zip(pos, labels, strict=True)]
+
+    def handle_set(self, name: str) -> _HandleSet:
+        try:
+            return self._sets[name]
+        except KeyError:
+            raise ValueError(f"name must be one of {sorted(self._sets)}, got {name!r}") from None
+
+    def values(self, name: str) -> np.ndarray:
+        """A copy of the model values of a set: points, or the tangent vectors R."""
+        return self.handle_set(name).values.copy()
+
+    def position(self, name: str, index: int) -> np.ndarray:
+        """Where handle ``index`` of set ``name`` is drawn, in data coordinates."""
+        s = self.handle_set(name)
+        return s.positions(self)[self._index(s, index)].copy()
+
+    def locate(self, label: str) -> tuple[str, int]:
+        """(set name, index) of the handle labelled ``label`` (e.g. "P1", "R0")."""
+        for name, s in self._sets.items():
+            if label in s.labels:
+                return name, s.labels.index(label)
+        raise ValueError(f"label {label!r} is not a handle of this explorer")
+
+    def set_visible(self, name: str, visible: bool) -> None:
+        """Show or hide a set; hidden handles cannot be grabbed."""
+        s = self.handle_set(name)
+        s.visible = bool(visible)
+        for artist in [s.artist, *s.texts, getattr(s, "stems", None)]:
+            if artist is not None:
+                artist.set_visible(s.visible)
+
+    @staticmethod
+    def _index(s: _HandleSet, index) -> int:
+        i = int(index)
+        if not 0 <= i < len(s.values):
+            raise ValueError(
+                f"index must be in [0, {len(s.values) - 1}] for {s.name!r}, got {index}")
+        return i
+
+    # -- tangents in polar form --------------------------------------------------------
+    def tangent_polar(self, name: str, index: int) -> tuple[float, float]:
+        """(length |R|, direction in degrees) of tangent ``index`` of set ``name``."""
+        r = self.handle_set(name).values[self._index(self.handle_set(name), index)]
+        return float(np.hypot(r[0], r[1])), float(np.degrees(np.arctan2(r[1], r[0])))
+
+    def set_tangent(self, name: str, index: int, *, length=None, angle=None) -> None:
+        """Change a tangent's length and/or direction (degrees) separately, then update."""
+        s = self.handle_set(name)
+        if not isinstance(s, _TangentSet):
+            raise ValueError(f"name must name a tangent set, got {name!r}")
+        i = self._index(s, index)
+        old_len, old_ang = self.tangent_polar(name, i)
+        length = old_len if length is None else float(length)
+        angle = old_ang if angle is None else float(angle)
+        if not (np.isfinite(length) and length >= 0 and np.isfinite(angle)):
+            raise ValueError(
+                f"length must be finite and >= 0 and angle finite, got {length}, {angle}")
+        a = np.radians(angle)
+        s.values[i] = length * np.array([np.cos(a), np.sin(a)])
+        self.active = (name, i)
+        self.update()
+
+    # -- dragging ----------------------------------------------------------------------
+    def _dpr(self) -> float:
+        return float(getattr(self.canvas, "device_pixel_ratio", 1.0) or 1.0)
+
+    def hit_test(self, x: float, y: float) -> tuple[str, int] | None:
+        """The visible handle nearest to display pixel (x, y) within ``pick_radius``, or None."""
+        best, best_d = None, self.pick_radius * self._dpr()
+        for name, s in self._sets.items():
+            if not s.visible:
+                continue
+            px = self.ax.transData.transform(s.positions(self))
+            d = np.hypot(px[:, 0] - x, px[:, 1] - y)
+            j = int(np.argmin(d))
+            if d[j] <= best_d:
+                best, best_d = (name, j), d[j]
+        return best
+
+    def _event_xy(self, event):
+        if event.inaxes is self.ax and event.xdata is not None and event.ydata is not None:
+            return np.array([event.xdata, event.ydata], dtype=float)
+        if getattr(event, "x", None) is None or getattr(event, "y", None) is None:
+            return None
+        return self.ax.transData.inverted().transform((event.x, event.y))
+
+    def on_press(self, event) -> None:
+        """Grab the handle under a left-button press inside the axes."""
+        if event.inaxes is not self.ax or event.button != LEFT_BUTTON:
+            return
+        hit = self.hit_test(event.x, event.y)
+        self._dragging = hit
+        if hit is not None:
+            self.active = hit
+            self.refresh_readout()
+
+    def on_motion(self, event) -> None:
+        """While a handle is grabbed, move it to the pointer."""
+        if self._dragging is None:
+            return
+        xy = self._event_xy(event)
+        if xy is not None:
+            self.drag(*self._dragging, xy)
+
+    def on_release(self, event) -> None:
+        self._dragging = None
+
+    def drag(self, name: str, index: int, xy) -> None:
+        """Move handle ``index`` of set ``name`` to data point ``xy`` and update."""
+        s = self.handle_set(name)
+        i = self._index(s, index)
+        xy = np.asarray(xy, dtype=float).reshape(-1)
+        if xy.shape != (2,) or not np.all(np.isfinite(xy)):
+            raise ValueError(f"xy must be a finite 2-D point, got {xy}")
+        s.set_position(self, i, xy)
+        self.active = (name, i)
+        self.update()
+
+    # -- update path -------------------------------------------------------------------
+    def recompute(self) -> None:
+        """Subclass hook: rebuild the model from the handles and move the curve artists."""
+
+    def state_lines(self) -> list[str]:
+        """Subclass hook: extra readout lines (stable ``name = value`` text)."""
+        return []
+
+    def update(self) -> None:
+        """Recompute, move handle artists, rewrite the readout, request a redraw (draw_idle)."""
+        self.recompute()
+        for s in self._sets.values():
+            s.refresh(self)
+        self.sync_controls()
+        self.refresh_readout()
+        self.canvas.draw_idle()
+
+    def sync_controls(self) -> None:
+        """Subclass hook: set control values from the model (inside ``self.syncing()``)."""
+
+    @contextmanager
+    def syncing(self):
+        """Set control values without their callbacks firing back into the model."""
+        self._syncing_depth += 1
+        try:
+            yield
+        finally:
+            self._syncing_depth -= 1
+
+    # -- readout -----------------------------------------------------------------------
+    def _active_label(self) -> tuple[str, int]:
+        if self.active is not None:
+            return self.active
+        first = next(iter(self._sets))
+        return first, 0
+
+    @property
+    def readout_text(self) -> str:
+        """Plain-text readout: the active handle first, then every handle, then state lines."""
+        name, i = self._active_label()
+        s = self._sets[name]
+        lines = [fmt_point(s.labels[i], s.values[i])]  # a point, or a tangent vector R
+        every = []
+        for t in self._sets.values():
+            if t.visible:
+                every += [fmt_point(lab, v) for lab, v in zip(t.labels, t.values, strict=True)]
+        lines.append("; ".join(every))
+        lines += self.state_lines()
+        return "\n".join(lines)
+
+    def pixel_position(self, name: str, index: int) -> tuple[float, float]:
+        """Canvas-relative CSS pixel position (x right, y down from the canvas top-left) of a
+        handle: ax.transData gives figure pixels at the figure dpi (which ipympl scales by
+        the device pixel ratio), the y axis is flipped with the figure height."""
+        xd, yd = self.ax.transData.transform(self.position(name, index))
+        dpr = self._dpr()
+        return float(xd / dpr), float((self.fig.bbox.height - yd) / dpr)
+
+    def pixel_positions(self) -> dict[str, tuple[float, float]]:
+        """{label: pixel_position} for every visible handle."""
+        out = {}
+        for name, s in self._sets.items():
+            if s.visible:
+                for i, lab in enumerate(s.labels):
+                    out[lab] = self.pixel_position(name, i)
+        return out
+
+    def refresh_readout(self) -> None:
+        """Rewrite the readout widget: the text, plus pixel positions in ``data-pixels``."""
+        lines = self.readout_text.split("\n")
+        pixels = {k: [round(x, 1), round(y, 1)] for k, (x, y) in self.pixel_positions().items()}
+        body = "<br>".join(
+            f'<span class="splinelab-{"active" if j == 0 else "state"}">{html.escape(t)}</span>'
+            for j, t in enumerate(lines))
+        value = (f"<div class=\"splinelab-readout-text\" data-pixels='"
+                 f"{html.escape(json.dumps(pixels), quote=True)}' "
+                 f"style=\"font-family: monospace\">{body}</div>")
+        if self.readout.value != value:
+            self.readout.value = value
+
+    def _on_draw(self, event) -> None:
+        # the browser may change the dpi (device pixel ratio) after display: keep pixels current
+        self.refresh_readout()
+
+    # -- controls ----------------------------------------------------------------------
+    def _register(self, name, widget, callback):
+        def on_change(change):
+            if self._syncing_depth:
+                return
+            if callback is None:
+                self.update()
+            else:
+                callback(change["new"])
+
+        widget.observe(on_change, names="value")
+        self.controls[name] = widget
+        return widget
+
+    def add_slider(self, name: str, description: str, min, max, value, step=None, *,
+                   integer: bool = False, callback=None, readout_format=None):
+        """A FloatSlider (IntSlider when ``integer``) whose changes call ``callback(new)``
+        (default: ``update()``); stored in ``self.controls[name]``."""
+        import ipywidgets as w
+
+        kw = {"description": description, "min": min, "max": max, "value": value,
+              "continuous_update": True, "style": {"description_width": "initial"}}
+        if step is not None:
+            kw["step"] = step
+        if readout_format is not None:
+            kw["readout_format"] = readout_format
+        slider = w.IntSlider(**kw) if integer else w.FloatSlider(**kw)
+        return self._register(name, slider, callback)
+
+    def add_dropdown(self, name: str, description: str, options, value, *, callback=None):
+        import ipywidgets as w
+
+        dd = w.Dropdown(description=description, options=list(options), value=value)
+        return self._register(name, dd, callback)
+
+    def add_checkbox(self, name: str, description: str, value: bool, *, callback=None):
+        import ipywidgets as w
+
+        cb = w.Checkbox(description=description, value=bool(value), indent=False)
+        return self._register(name, cb, callback)
+
+    # -- display -----------------------------------------------------------------------
+    @property
+    def widget(self):
+        """The whole explorer as one ipywidgets VBox: canvas, controls, readout."""
+        if self._widget is None:
+            import ipywidgets as w
+
+            canvas = self.canvas if isinstance(self.canvas, w.DOMWidget) else self._static()
+            controls = list(self.controls.values())
+            rows = [w.HBox(controls[i:i + 2]) for i in range(0, len(controls), 2)]
+            self._widget = w.VBox([canvas, *rows, self.readout])
+        return self._widget
+
+    def _static(self):
+        import ipywidgets as w
+
+        out = w.Output()
+        with out:
+            from IPython.display import display
+
+            display(self.fig)
+        return out
+
+    def display(self):
+        """Show the explorer in the notebook (also what the notebook does for ``explorer``)."""
+        from IPython.display import display
+
+        display(self.widget)
+
+    def _ipython_display_(self):
+        self.display()
+
+    def close(self) -> None:
+        """Disconnect the mouse and close the figure."""
+        import matplotlib.pyplot as plt
+
+        for cid in self._cids:
+            self.canvas.mpl_disconnect(cid)
+        self._cids = []
+        plt.close(self.fig)
