@@ -4,11 +4,19 @@
 ``splinelab.plot`` and ``splinelab.widgets`` load matplotlib and ipywidgets.
 """
 
-from . import basis
+from . import basis, continuity, geometry
 from .curves import Curve, PolynomialSpline, PowerCurve
 from .curves.bspline import BSpline
+from .curves.bezier import Bezier
+from .curves.rational import RationalBezier
+from .curves import analytic
+from .curves.hermite import CubicSpline, Hermite, HermiteSpline
+from .curves.piecewise import PiecewiseCurve
 
 __version__ = "0.1.0"
 
 __all__ = ["basis", "Curve", "PolynomialSpline", "PowerCurve"]
+__all__ += ["continuity", "geometry"]
 __all__ += ["BSpline"]
+__all__ += ["Bezier", "RationalBezier"]
+__all__ += ["analytic", "Hermite", "HermiteSpline", "CubicSpline", "PiecewiseCurve"]

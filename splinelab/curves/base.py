@@ -82,6 +82,24 @@ class Curve:
         cross2 = np.maximum(s2 * np.sum(d2 * d2, axis=-1) - np.sum(d1 * d2, axis=-1) ** 2, 0.0)
         return np.sqrt(cross2) / s2**1.5
 
+    def signed_curvature(self, t):
+        """2D signed curvature (x'y'' - y'x'') / |Q'|^3; see `splinelab.geometry`."""
+        from ..geometry import signed_curvature
+
+        return signed_curvature(self, t)
+
+    def frenet(self, t):
+        """Frenet frame (T, N) in 2D or (T, N, B) in 3D; see `splinelab.geometry.frenet`."""
+        from ..geometry import frenet
+
+        return frenet(self, t)
+
+    def torsion(self, t):
+        """3D torsion (Q' x Q'')·Q''' / |Q' x Q''|^2; see `splinelab.geometry`."""
+        from ..geometry import torsion
+
+        return torsion(self, t)
+
     def parameters(self, n: int = 200) -> np.ndarray:
         """``n`` evenly spaced parameters covering the domain, ends included."""
         n = as_int(n, "n", minimum=2)

@@ -1,0 +1,130 @@
+"""Differential geometry of parametric curves: Frenet frame, curvature vector, torsion.
+
+For a regular curve r(t) (r' != 0), with unit tangent T = r'/|r'| and arc length s:
+
+* curvature vector  κN = dT/ds = (r'' - (r''·T)T) / |r'|^2      (any dimension)
+* curvature         κ  = |κN| = |r' x r''| / |r'|^3              (2D and 3D)
+* signed curvature  κ_s = (x'y'' - y'x'') / |r'|^3               (2D; > 0 turning left)
+* binormal          B = r' x r'' / |r' x r''|, N = B x T        (3D)
+* torsion           τ = (r' x r'')·r''' / |r' x r''|^2           (3D)
+
+These are the standard formulas of the Frenet–Serret apparatus (e.g. do Carmo, *Differential
+Geometry of Curves and Surfaces*, §1-5); the notes (CAD chapter, Eqs. 2.61-2.62) give
+B = T x N and κB = r' x r'' / |r'|^3. Every function takes a `Curve` and a scalar or 1-D
+parameter array, like ``curve(t)``, and raises ValueError where the quantity is undefined
+(vanishing tangent, or zero curvature for N, B and τ) instead of returning NaN.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+__all__ = [
+    "derivatives",
+    "curvature_vector",
+    "signed_curvature",
+    "curvature_binormal",
+    "frenet",
+    "torsion",
+]
+
+_TINY = 1e-14  # relative size below which |r' x r''| counts as zero (straight point)
+
+
+def derivatives(curve, t, order: int):
+    """[r(t), r'(t), ..., r^(order)(t)], each shaped like ``curve(t)``."""
+    return [np.asarray(curve.derivative(j)(t), dtype=float) for j in range(order + 1)]
+
+
+def _dot(u, v):
+    return np.sum(u * v, axis=-1)
+
+
+def _cross2(u, v):
+    return u[..., 0] * v[..., 1] - u[..., 1] * v[..., 0]
+
+
+def _require_dim(curve, dims, what):
+    if curve.dim not in dims:
+        allowed = " or ".join(f"{d}D" for d in dims)
+        raise ValueError(f"curve: {what} is defined for {allowed} curves, got dim={curve.dim}")
+
+
+def _speed2(d1):
+    s2 = _dot(d1, d1)
+    if np.any(s2 == 0):
+        raise ValueError("t: the tangent vector vanishes there, so the quantity is undefined")
+    return s2
+
+
+def curvature_vector_from(d1, d2):
+    """κN = (r'' - (r''·r')/(r'·r') r') / (r'·r') from derivative values (rows), any dim."""
+    s2 = _speed2(d1)
+    normal = d2 - (_dot(d2, d1) / s2)[..., None] * d1
+    return normal / s2[..., None]
+
+
+def curvature_vector(curve, t):
+    """The curvature vector κN = dT/ds: points to the centre of curvature, length κ."""
+    _, d1, d2 = derivatives(curve, t, 2)
+    return curvature_vector_from(d1, d2)
+
+
+def signed_curvature(curve, t):
+    """2D signed curvature κ_s = (x'y'' - y'x'') / |r'|^3 (positive where the curve turns left)."""
+    _require_dim(curve, (2,), "signed curvature")
+    _, d1, d2 = derivatives(curve, t, 2)
+    s2 = _speed2(d1)
+    return _cross2(d1, d2) / s2**1.5
+
+
+def curvature_binormal(curve, t):
+    """κB = r' x r'' / |r'|^3 (notes Eq. 2.62); in 2D the scalar κ_s (the z-component)."""
+    _require_dim(curve, (2, 3), "the curvature binormal")
+    _, d1, d2 = derivatives(curve, t, 2)
+    s2 = _speed2(d1)
+    if curve.dim == 2:
+        return _cross2(d1, d2) / s2**1.5
+    return np.cross(d1, d2) / (s2**1.5)[..., None]
+
+
+def _unit(v, what):
+    n = np.linalg.norm(v, axis=-1, keepdims=True)
+    if np.any(n == 0):
+        raise ValueError(f"t: {what}")
+    return v / n
+
+
+def frenet(curve, t):
+    """Frenet frame: (T, N) in 2D, (T, N, B) in 3D, each shaped like ``curve(t)``.
+
+    2D: N is T turned +90°, so dT/ds = κ_s·N with the signed curvature (defined at
+    inflections too). 3D: B = r' x r'' / |r' x r''| and N = B x T, so dT/ds = κN with κ >= 0;
+    raises ValueError where the curvature vanishes (N is undefined there).
+    """
+    _require_dim(curve, (2, 3), "the Frenet frame")
+    _, d1, d2 = derivatives(curve, t, 2)
+    _speed2(d1)
+    tan = _unit(d1, "the tangent vector vanishes there")
+    if curve.dim == 2:
+        nor = np.stack([-tan[..., 1], tan[..., 0]], axis=-1)
+        return tan, nor
+    c = np.cross(d1, d2)
+    scale = np.linalg.norm(d1, axis=-1) * np.linalg.norm(d2, axis=-1)
+    if np.any(np.linalg.norm(c, axis=-1) <= _TINY * scale):
+        raise ValueError("t: the curvature vanishes there, so N and B are undefined")
+    bin_ = _unit(c, "the curvature vanishes there")
+    nor = np.cross(bin_, tan)
+    return tan, nor, bin_
+
+
+def torsion(curve, t):
+    """3D torsion τ = (r' x r'')·r''' / |r' x r''|^2; ValueError where the curvature is 0."""
+    _require_dim(curve, (3,), "torsion")
+    _, d1, d2, d3 = derivatives(curve, t, 3)
+    c = np.cross(d1, d2)
+    c2 = _dot(c, c)
+    scale = np.linalg.norm(d1, axis=-1) * np.linalg.norm(d2, axis=-1)
+    if np.any(np.sqrt(c2) <= _TINY * scale):
+        raise ValueError("t: the curvature vanishes there (r' x r'' = 0), so torsion is undefined")
+    return _dot(c, d3) / c2
