@@ -1,0 +1,286 @@
+"""Build offline reveal.js decks from the lessons: ``python scripts/build_slides.py``.
+
+Every ``lessons/NN_topic.ipynb`` becomes ``build/slides/NN_topic.slides.html``. The decks load
+reveal.js 4, require.js 2, MathJax 2 and jQuery 2 from ``build/slides/vendor/`` (copied from
+the npm packages pinned in ``package.json``), never from a CDN, so ``build/slides/`` works from
+disk (``file://``) and can be zipped and carried to a lecture room. This is nbconvert's
+SlidesExporter with the options::
+
+    --SlidesExporter.reveal_url_prefix=vendor/reveal.js
+    --HTMLExporter.require_js_url=vendor/requirejs/require.js
+    --HTMLExporter.mathjax_url=vendor/mathjax/MathJax.js?config=TeX-AMS_CHTML-full,Safe
+    --SlidesExporter.jquery_url=vendor/jquery/dist/jquery.min.js
+
+Each lesson is executed first (so the deck shows its figures and printed results), with a
+per-cell timeout. ipympl figures are live widgets that cannot run in a static page, so during
+execution every figure a cell creates is also captured as a PNG, and widget outputs (which
+would need the widget manager from a CDN) are dropped in favour of that picture. A lesson that
+raises or times out fails the build loudly (exit status 1) and leaves no deck behind; one that
+runs longer than the 20 s lesson budget is reported. ``--no-execute`` exports the sources only.
+
+Usage: ``python scripts/build_slides.py [--no-execute] [--out DIR] [--timeout S] [LESSON ...]``
+"""
+
+from __future__ import annotations
+
+import argparse
+import copy
+import html
+import json
+import os
+import re
+import shutil
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+LESSONS = ROOT / "lessons"
+DEFAULT_OUT = ROOT / "build" / "slides"
+LESSON_NAME = re.compile(r"^\d\d_\w+\.ipynb$")
+BUDGET_S = 20.0  # lessons must run top to bottom in under 20 s (DESIGN.md, Lessons)
+
+# npm package -> (major version required, files/dirs copied into vendor/<package>/)
+NPM_ASSETS = {
+    "reveal.js": (4, ["dist", "plugin"]),
+    "requirejs": (2, ["require.js"]),
+    "jquery": (2, ["dist/jquery.min.js"]),
+    # MathJax 2 with the TeX-AMS_CHTML-full,Safe configuration nbconvert uses by default.
+    "mathjax": (2, ["MathJax.js", "config/TeX-AMS_CHTML-full.js", "config/Safe.js",
+                    "config/local", "extensions", "jax/input/TeX", "jax/element",
+                    "jax/output/CommonHTML", "fonts/HTML-CSS/TeX/woff", "localization/en"]),
+}
+URLS = {
+    "reveal_url_prefix": "vendor/reveal.js",
+    "require_js_url": "vendor/requirejs/require.js",
+    "mathjax_url": "vendor/mathjax/MathJax.js?config=TeX-AMS_CHTML-full,Safe",
+    "jquery_url": "vendor/jquery/dist/jquery.min.js",
+}
+
+# Deck template: nbconvert's reveal template minus the mermaid.js import (a CDN ES module).
+TEMPLATE = """{%- extends 'index.html.j2' -%}
+{% block html_head_js_mermaidjs %}{% endblock html_head_js_mermaidjs %}
+"""
+
+# Run before the lesson (and removed afterwards): after each cell, show every figure the cell
+# created as a PNG, the static stand-in for the ipympl widget.
+CAPTURE = """\
+def _slides_capture_figures():
+    import io
+    from IPython import get_ipython
+    from IPython.display import Image, display
+    seen = set()
+    def capture(*_):
+        import sys
+        if "matplotlib.pyplot" not in sys.modules:
+            return
+        import matplotlib.pyplot as plt
+        for num in plt.get_fignums():
+            if num not in seen:
+                seen.add(num)
+                buf = io.BytesIO()
+                plt.figure(num).savefig(buf, format="png", dpi=100)
+                display(Image(data=buf.getvalue(), format="png"))
+    get_ipython().events.register("post_execute", capture)
+_slides_capture_figures()
+del _slides_capture_figures
+"""
+WIDGET_VIEW = "application/vnd.jupyter.widget-view+json"
+
+
+class BuildError(RuntimeError):
+    pass
+
+
+def ensure_npm_packages() -> Path:
+    """Install the pinned npm packages into ROOT/node_modules (npm ci) if any is missing."""
+    modules = ROOT / "node_modules"
+
+    def installed() -> dict[str, str | None]:
+        out = {}
+        for name in NPM_ASSETS:
+            meta = modules / name / "package.json"
+            out[name] = json.loads(meta.read_text())["version"] if meta.exists() else None
+        return out
+
+    if any(v is None for v in installed().values()):
+        npm = shutil.which("npm")
+        if npm is None:
+            raise BuildError(
+                "npm was not found on PATH. The offline decks need reveal.js, require.js, "
+                "MathJax 2 and jQuery from the npm registry: install Node.js and npm "
+                "(Debian: apt-get install -y npm), then rerun `make slides`.")
+        cmd = [npm, "ci" if (ROOT / "package-lock.json").exists() else "install",
+               "--no-audit", "--no-fund", "--loglevel=error"]
+        print("build_slides:", " ".join(cmd[1:2]), "(npm packages for the decks)", flush=True)
+        proc = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True)
+        if proc.returncode != 0:
+            raise BuildError(f"`{' '.join(cmd)}` failed:\n{proc.stdout}{proc.stderr}")
+    for name, version in installed().items():
+        major = NPM_ASSETS[name][0]
+        if version is None or int(version.split(".")[0]) != major:
+            raise BuildError(f"npm package {name} is {version}, expected major version {major}; "
+                             "delete node_modules/ and rerun")
+    return modules
+
+
+def vendor(out: Path) -> None:
+    """Copy the deck assets into out/vendor/ (skipped when the same versions are there)."""
+    modules = ensure_npm_packages()
+    dest = out / "vendor"
+    stamp = dest / "versions.json"
+    versions = {n: json.loads((modules / n / "package.json").read_text())["version"]
+                for n in NPM_ASSETS}
+    if stamp.exists() and json.loads(stamp.read_text()) == versions:
+        return
+    shutil.rmtree(dest, ignore_errors=True)
+    for name, (_, parts) in NPM_ASSETS.items():
+        for part in parts:
+            src, dst = modules / name / part, dest / name / part
+            if src.is_dir():
+                shutil.copytree(src, dst)
+            elif src.is_file():
+                dst.parent.mkdir(parents=True, exist_ok=True)
+                shutil.copy2(src, dst)
+            else:
+                raise BuildError(f"npm package {name} has no {part}")
+    stamp.write_text(json.dumps(versions, indent=1) + "\n")
+
+
+def execute(nb, path: Path, timeout: float):
+    """Run a copy of nb in a fresh kernel (cwd = the lesson's folder); returns (nb, seconds)."""
+    import nbformat
+    from nbclient import NotebookClient
+    from nbclient.exceptions import CellExecutionError, CellTimeoutError
+
+    nb = copy.deepcopy(nb)
+    nb.cells.insert(0, nbformat.v4.new_code_cell(CAPTURE))
+    client = NotebookClient(nb, timeout=timeout, kernel_name="python3", allow_errors=False,
+                            resources={"metadata": {"path": str(path.parent)}})
+    start = time.perf_counter()
+    try:
+        client.execute()
+    except CellTimeoutError as exc:
+        raise BuildError(f"{path.name}: a cell ran longer than {timeout:g} s\n{exc}") from None
+    except CellExecutionError as exc:
+        raise BuildError(f"{path.name}: a cell raised while executing\n{exc}") from None
+    seconds = time.perf_counter() - start
+    del nb.cells[0]
+    for cell in nb.cells:  # number the lesson's cells from 1, as if the capture cell never ran
+        if cell.cell_type == "code" and cell.execution_count:
+            cell.execution_count -= 1
+    return nb, seconds
+
+
+def staticize(nb) -> None:
+    """Drop live-widget outputs and widget state (they need a CDN widget manager)."""
+    nb.metadata.pop("widgets", None)
+    for cell in nb.cells:
+        if cell.cell_type == "code":
+            cell.outputs = [o for o in cell.get("outputs", [])
+                            if WIDGET_VIEW not in o.get("data", {})]
+
+
+def exporter():
+    from jinja2 import DictLoader
+    from nbconvert import SlidesExporter
+    from traitlets.config import Config
+
+    c = Config()
+    c.SlidesExporter.reveal_url_prefix = URLS["reveal_url_prefix"]
+    c.SlidesExporter.jquery_url = URLS["jquery_url"]
+    c.HTMLExporter.require_js_url = URLS["require_js_url"]
+    c.HTMLExporter.mathjax_url = URLS["mathjax_url"]
+    c.SlidesExporter.reveal_scroll = True      # long code slides scroll instead of overflowing
+    c.SlidesExporter.reveal_number = "c/t"     # slide numbers, handy for questions
+    c.SlidesExporter.reveal_transition = "none"
+    c.SlidesExporter.reveal_theme = "white"    # bundled fonts ("simple" imports Google Fonts)
+    c.SlidesExporter.template_file = "splinelab_offline.html.j2"
+    return SlidesExporter(config=c,
+                          extra_loaders=[DictLoader({"splinelab_offline.html.j2": TEMPLATE})])
+
+
+def build_one(path: Path, out: Path, run: bool, timeout: float) -> tuple[Path, float | None]:
+    import nbformat
+
+    nb = nbformat.read(path, as_version=4)
+    seconds = None
+    if run:
+        nb, seconds = execute(nb, path, timeout)
+    staticize(nb)
+    body, _ = exporter().from_notebook_node(nb, resources={"metadata": {"name": path.stem}})
+    target = out / f"{path.stem}.slides.html"
+    target.write_text(body, encoding="utf-8")
+    return target, seconds
+
+
+def write_index(out: Path, decks: list[Path]) -> None:
+    items = "\n".join(f'<li><a href="{html.escape(d.name)}">{html.escape(d.stem[:-7])}</a></li>'
+                      for d in sorted(decks))
+    (out / "index.html").write_text(
+        "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">"
+        "<title>splinelab slides</title></head>\n<body><h1>splinelab slides</h1>\n"
+        f"<ul>\n{items}\n</ul>\n<p>Press <kbd>s</kbd> in a deck for the speaker notes.</p>"
+        "</body></html>\n", encoding="utf-8")
+
+
+def lessons(names: list[str]) -> list[Path]:
+    if names:
+        paths = [Path(n) if Path(n).exists() else LESSONS / n for n in names]
+        missing = [str(p) for p in paths if not p.exists()]
+        if missing:
+            raise BuildError(f"no such lesson: {', '.join(missing)}")
+        return [p.resolve() for p in paths]
+    found = sorted(p for p in LESSONS.glob("*.ipynb") if LESSON_NAME.match(p.name))
+    if not found:
+        raise BuildError(f"no lessons/NN_topic.ipynb found in {LESSONS}")
+    return found
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("lessons", nargs="*", help="lesson notebooks (default: lessons/NN_*.ipynb)")
+    ap.add_argument("--out", type=Path, default=DEFAULT_OUT, help="output folder")
+    ap.add_argument("--no-execute", dest="run", action="store_false",
+                    help="export the notebooks without running them (no figures)")
+    ap.add_argument("--timeout", type=float, default=60.0, help="per-cell timeout in seconds")
+    args = ap.parse_args(argv)
+    os.environ.setdefault("MPLBACKEND", "Agg")
+    try:
+        paths = lessons(args.lessons)
+        out = args.out.resolve()
+        out.mkdir(parents=True, exist_ok=True)
+        vendor(out)
+    except BuildError as exc:
+        print(f"build_slides: error: {exc}", file=sys.stderr)
+        return 1
+    failed, slow = [], []
+    for path in paths:
+        target = out / f"{path.stem}.slides.html"
+        try:
+            _, seconds = build_one(path, out, args.run, args.timeout)
+        except BuildError as exc:
+            target.unlink(missing_ok=True)  # never leave a stale or half-built deck
+            print(f"build_slides: FAILED {exc}", file=sys.stderr, flush=True)
+            failed.append(path.name)
+            continue
+        note = "" if seconds is None else f" (ran in {seconds:.1f} s)"
+        if seconds is not None and seconds > BUDGET_S:
+            slow.append(path.name)
+            note += f"  WARNING: over the {BUDGET_S:g} s lesson budget"
+        print(f"build_slides: {target.relative_to(out.parent)}{note}", flush=True)
+    write_index(out, [p for p in out.glob("*.slides.html")])
+    if slow:
+        print(f"build_slides: slow lessons (> {BUDGET_S:g} s): {', '.join(slow)}",
+              file=sys.stderr)
+    if failed:
+        print(f"build_slides: {len(failed)} lesson(s) failed, no deck written: "
+              f"{', '.join(failed)}", file=sys.stderr)
+        return 1
+    print(f"build_slides: open {out / 'index.html'} (works offline, file://)")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
