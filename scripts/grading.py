@@ -1,0 +1,205 @@
+"""The nbgrader course in exercises/: build, release and autograde the assignments.
+
+    python scripts/grading.py build [--check]   src/<a>.pct -> source/<a>/<a>.ipynb
+    python scripts/grading.py release           source/ -> release/ (student versions)
+    python scripts/grading.py autograde         submitted/<student>/<a>/<a>.ipynb -> grades.csv
+
+``--course DIR`` works on another course directory (tests grade a temporary copy);
+``--timeout S`` overrides the per-cell timeout of nbgrader_config.py.
+
+Source format: a lesson-style percent file (see scripts/pct2nb.py, which parses it) whose
+cell headers may end in `` :: ROLE GRADE_ID [POINTS]``::
+
+    # %% [markdown] slide :: readonly intro      locked instructions
+    # %% - :: solution hermite_matrix            code the student writes (### BEGIN/END SOLUTION)
+    # %% - :: tests test_inverse 2               locked autograded test cell worth 2 points
+
+nbgrader runs every notebook through a kernel with a per-cell timeout; a cell that raises or
+times out earns 0 for that cell only. A submission nbgrader cannot process at all (invalid
+JSON, unresponsive kernel) is recorded with score 0 and status "error", and the batch goes on.
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import os
+import re
+import subprocess
+import sys
+from pathlib import Path
+
+import nbformat
+
+ROOT = Path(__file__).resolve().parents[1]
+COURSE = ROOT / "exercises"
+sys.path.insert(0, str(ROOT / "scripts"))
+from pct2nb import parse as parse_pct  # noqa: E402
+
+ROLE = re.compile(r"^(?P<head># %%.*?)\s+::\s+(?P<role>\S+)\s+(?P<id>\S+)"
+                  r"(?:\s+(?P<points>\S+))?\s*$")
+CSV_FIELDS = ["student", "assignment", "score", "max_score", "status"]
+
+
+# --------------------------------------------------------------------------- build
+def nbgrader_metadata(role: str, grade_id: str, points: str | None) -> dict:
+    """nbgrader schema-3 cell metadata for one role."""
+    if role not in {"readonly", "solution", "tests"}:
+        raise ValueError(f"role must be readonly, solution or tests, got {role!r}")
+    if (points is not None) != (role == "tests"):
+        raise ValueError(f"points are given exactly for 'tests' cells ({grade_id})")
+    meta = {"grade": role == "tests", "solution": role == "solution",
+            "locked": role != "solution", "grade_id": grade_id, "schema_version": 3}
+    if role == "tests":
+        meta["points"] = float(points) if "." in points else int(points)
+    return meta
+
+
+def parse_source(text: str, name: str = "<source>") -> nbformat.NotebookNode:
+    """Percent source with `` :: role id [points]`` headers -> notebook with nbgrader metadata."""
+    plain, roles = [], []
+    for line in text.splitlines():
+        if line.startswith("# %%"):
+            m = ROLE.match(line)
+            roles.append(m.group("role", "id", "points") if m else None)
+            line = m.group("head") if m else line
+        plain.append(line)
+    nb = parse_pct("\n".join(plain), name)
+    ids = set()
+    for cell, role in zip(nb.cells, roles, strict=True):
+        if role is None:
+            continue
+        if role[1] in ids:
+            raise ValueError(f"{name}: duplicate grade_id {role[1]!r}")
+        ids.add(role[1])
+        cell.metadata["nbgrader"] = nbgrader_metadata(*role)
+        if role[0] == "solution" and "### BEGIN SOLUTION" not in cell.source:
+            raise ValueError(f"{name}: solution cell {role[1]!r} lacks ### BEGIN SOLUTION")
+    return nb
+
+
+def assignments(course: Path = COURSE) -> list[str]:
+    return sorted(p.stem for p in (course / "src").glob("*.pct"))
+
+
+def source_notebook(course: Path, assignment: str) -> Path:
+    return course / "source" / assignment / f"{assignment}.ipynb"
+
+
+def build(course: Path = COURSE, check: bool = False) -> list[str]:
+    """Write source/<a>/<a>.ipynb from src/<a>.pct; with check, only list stale ones."""
+    stale = []
+    for a in assignments(course):
+        src = course / "src" / f"{a}.pct"
+        text = nbformat.writes(parse_source(src.read_text(), str(src))) + "\n"
+        out = source_notebook(course, a)
+        if not out.exists() or out.read_text() != text:
+            stale.append(a)
+            if not check:
+                out.parent.mkdir(parents=True, exist_ok=True)
+                out.write_text(text)
+    return stale
+
+
+# --------------------------------------------------------------------------- nbgrader
+def nbgrader(course: Path, *args: str, timeout: float | None = None) -> subprocess.CompletedProcess:
+    """Run the nbgrader CLI in the course directory with the venv's bin/ on PATH (alembic)."""
+    env = dict(os.environ)
+    env["PATH"] = os.pathsep.join([str(Path(sys.executable).parent), env.get("PATH", "")])
+    cmd = [sys.executable, "-m", "nbgrader", *args]
+    if timeout is not None:
+        cmd.append(f"--Execute.timeout={int(timeout)}")
+    return subprocess.run(cmd, cwd=course, env=env, capture_output=True, text=True)
+
+
+def release(course: Path = COURSE) -> list[Path]:
+    """Generate every student version into release/<a>/<a>.ipynb (records it in the gradebook)."""
+    out = []
+    for a in assignments(course):
+        proc = nbgrader(course, "generate_assignment", a, "--force", "--create")
+        target = course / "release" / a / f"{a}.ipynb"
+        if proc.returncode != 0 or not target.exists():
+            raise RuntimeError(f"nbgrader generate_assignment {a} failed:\n"
+                               f"{proc.stdout}{proc.stderr}")
+        out.append(target)
+    return out
+
+
+def submissions(course: Path = COURSE) -> list[tuple[str, str]]:
+    """(student, assignment) for every submitted/<student>/<a>/ of a known assignment."""
+    known = set(assignments(course))
+    root = course / "submitted"
+    return sorted((d.parent.name, d.name) for d in root.glob("*/*")
+                  if d.is_dir() and d.name in known)
+
+
+def results(course: Path = COURSE) -> dict[tuple[str, str], dict]:
+    """Per (student, assignment): score, max_score, status and the score of every test cell."""
+    from nbgrader.api import Gradebook, MissingEntry
+
+    out = {}
+    with Gradebook(f"sqlite:///{course / 'gradebook.db'}") as gb:
+        for student, a in submissions(course):
+            max_score = gb.find_assignment(a).max_score
+            graded = course / "autograded" / student / a / f"{a}.ipynb"
+            row = {"score": 0.0, "max_score": max_score, "status": "error", "cells": {}}
+            if graded.exists():
+                try:
+                    sub = gb.find_submission(a, student)
+                except MissingEntry:
+                    sub = None
+                if sub is not None:
+                    row["score"] = sub.score
+                    row["status"] = "ok"
+                    row["cells"] = {g.name: g.score for nb in sub.notebooks for g in nb.grades}
+            out[(student, a)] = row
+    return out
+
+
+def autograde(course: Path = COURSE, timeout: float | None = None) -> dict[tuple[str, str], dict]:
+    """Grade every submission (one nbgrader batch per assignment) and write grades.csv."""
+    release(course)  # refresh the gradebook's copy of the source (and its hidden tests)
+    logs = []
+    for a in sorted({a for _, a in submissions(course)}):
+        proc = nbgrader(course, "autograde", a, "--force", "--create", timeout=timeout)
+        logs.append(proc.stdout + proc.stderr)
+    log = course / "autograded" / "autograde.log"
+    log.parent.mkdir(exist_ok=True)
+    log.write_text("\n".join(logs))
+    res = results(course)
+    with open(course / "grades.csv", "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(CSV_FIELDS)
+        for (student, a), r in sorted(res.items()):
+            w.writerow([student, a, f"{r['score']:g}", f"{r['max_score']:g}", r["status"]])
+    return res
+
+
+def main(argv: list[str]) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("command", choices=["build", "release", "autograde"])
+    ap.add_argument("--course", type=Path, default=COURSE)
+    ap.add_argument("--timeout", type=float, default=None)
+    ap.add_argument("--check", action="store_true", help="build: fail if a source is stale")
+    args = ap.parse_args(argv)
+    course = args.course.resolve()
+    if args.command == "build":
+        stale = build(course, check=args.check)
+        if args.check and stale:
+            print("out of date (run python scripts/grading.py build):", ", ".join(stale))
+            return 1
+        return 0
+    if args.command == "release":
+        build(course)
+        for p in release(course):
+            print(p.relative_to(course))
+        return 0
+    res = autograde(course, timeout=args.timeout)
+    for (student, a), r in sorted(res.items()):
+        print(f"{student:20s} {a:20s} {r['score']:g}/{r['max_score']:g} {r['status']}")
+    print(f"wrote {course / 'grades.csv'}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
