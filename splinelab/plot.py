@@ -44,9 +44,14 @@ def axes(ax=None, dim: int = 2, figsize=(5.0, 4.0)):
     return ax
 
 
-def _coords(points, ax, name: str = "points") -> np.ndarray:
-    """Points as (n, 2) for a 2-D axes or (n, 3) for a 3-D one (2-D data gets z = 0)."""
-    pts = as_points(points, name)
+def _coords(points, ax, name: str = "points", allow_nan: bool = False) -> np.ndarray:
+    """Points as (n, 2) for a 2-D axes or (n, 3) for a 3-D one (2-D data gets z = 0).
+
+    ``allow_nan`` admits the NaN separators of `segments_to_polyline`.
+    """
+    pts = np.array(points, dtype=float) if allow_nan else as_points(points, name)
+    if pts.ndim != 2:
+        raise ValueError(f"{name} must have shape (n, dim), got {pts.shape}")
     d = pts.shape[1]
     if is_3d(ax):
         if d == 2:
@@ -296,7 +301,7 @@ def plot_curvature_comb(curve, ax=None, n: int = 100, scale: float = 1.0, **kw):
     ax = axes(ax, curve.dim)
     kw.setdefault("color", "C4")
     kw.setdefault("lw", 0.8)
-    teeth = _line(ax, _coords(segments_to_polyline(base, tips), ax, "comb"), **kw)
+    teeth = _line(ax, _coords(segments_to_polyline(base, tips), ax, "comb", allow_nan=True), **kw)
     env = _line(ax, _coords(tips, ax, "comb"), color=kw["color"], lw=1.2)
     return teeth, env
 
