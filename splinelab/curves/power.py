@@ -18,7 +18,9 @@ from .base import Curve
 
 def _horner(coefficients: np.ndarray, s: np.ndarray) -> np.ndarray:
     """Evaluate sum_j C[..., j, :] s^(n-j) for stacked coefficient rows (highest power first)."""
-    out = np.array(coefficients[..., 0, :], dtype=float, copy=True)
+    # broadcast the leading row to (m, dim): a single segment's rows have shape (dim,)
+    out = np.array(np.broadcast_to(coefficients[..., 0, :], s.shape + coefficients.shape[-1:]),
+                   dtype=float)
     for j in range(1, coefficients.shape[-2]):
         out *= s[:, None]
         out += coefficients[..., j, :]

@@ -1,0 +1,243 @@
+"""Hermite cubics: one segment, a spline with given tangents, and the C2 interpolating spline.
+
+Every segment is the notes' matrix form Q(t) = T·M_H·G (Eqs. 2.39-2.41) with
+G = [P_i, P_{i+1}, R_i, R_{i+1}] and M_H = `splinelab.basis.HERMITE`. The power-form
+coefficients C_i = M_H·G_i of all segments are computed at once and handed to
+`PolynomialSpline`, which does all evaluation and differentiation.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .. import basis
+from .._validate import as_point, as_points
+from .power import PolynomialSpline
+
+__all__ = ["Hermite", "HermiteSpline", "CubicSpline", "solve_tridiagonal", "solve_cyclic"]
+
+
+def _hermite_coefficients(points: np.ndarray, tangents: np.ndarray) -> np.ndarray:
+    """Coefficients C_i = M_H·[P_i, P_i+1, R_i, R_i+1] of every segment, shape (n-1, 4, dim)."""
+    geometry = np.stack([points[:-1], points[1:], tangents[:-1], tangents[1:]], axis=1)
+    return basis.HERMITE @ geometry  # (4, 4) @ (n_seg, 4, dim) broadcasts over segments
+
+
+class HermiteSpline(PolynomialSpline):
+    """Piecewise cubic Hermite curve: segment i runs from ``points[i]`` to ``points[i+1]``
+    on the parameter interval [i, i+1] with end tangents ``tangents[i]``, ``tangents[i+1]``.
+
+    Q_i(t) = T·M_H·[P_i, P_{i+1}, R_i, R_{i+1}] with T = [s^3, s^2, s, 1], s = t - i
+    (notes 001, Eqs. 2.37-2.41). The curve is C1 by construction; tangents are dQ/dt.
+    """
+
+    def __init__(self, points, tangents, *, extrapolate: bool = False):
+        pts = as_points(points, "points", min_points=2)
+        tan = as_points(tangents, "tangents", dim=pts.shape[1])
+        if tan.shape != pts.shape:
+            raise ValueError(
+                f"tangents must have the same shape as points {pts.shape}, got {tan.shape}"
+            )
+        self._init_from(pts, tan, extrapolate)
+
+    def _init_from(self, points, tangents, extrapolate, closed=False):
+        self._points = points
+        self._tangents = tangents
+        nodes, slopes = points, tangents
+        if closed:  # closed curve: one more segment back to the start
+            nodes = np.vstack([points, points[:1]])
+            slopes = np.vstack([tangents, tangents[:1]])
+        super().__init__(_hermite_coefficients(nodes, slopes), extrapolate=extrapolate)
+
+    @property
+    def points(self) -> np.ndarray:
+        """The interpolated points, read-only, shape (n, dim)."""
+        return self._points
+
+    @property
+    def tangents(self) -> np.ndarray:
+        """The tangent vectors dQ/dt at the points, read-only, shape (n, dim)."""
+        return self._tangents
+
+
+class Hermite(HermiteSpline):
+    """One cubic Hermite segment on [0, 1]: Q(0) = p0, Q(1) = p1, Q'(0) = v0, Q'(1) = v1.
+
+    Q(t) = T·M_H·G with G = [p0, p1, v0, v1] (notes 001, Eq. 2.39).
+    """
+
+    def __init__(self, p0, p1, v0, v1, *, extrapolate: bool = False):
+        a = as_point(p0, "p0")
+        dim = a.shape[0]
+        named = ((p1, "p1"), (v0, "v0"), (v1, "v1"))
+        rows = [a] + [as_point(v, name, dim=dim) for v, name in named]
+        self._init_from(np.stack(rows[:2]), np.stack(rows[2:]), extrapolate)
+        self._points.setflags(write=False)
+        self._tangents.setflags(write=False)
+        geometry = np.stack(rows)
+        geometry.setflags(write=False)
+        self._geometry = geometry
+
+    p0 = property(lambda self: self._geometry[0], doc="Start point Q(0).")
+    p1 = property(lambda self: self._geometry[1], doc="End point Q(1).")
+    v0 = property(lambda self: self._geometry[2], doc="Start tangent Q'(0).")
+    v1 = property(lambda self: self._geometry[3], doc="End tangent Q'(1).")
+
+    @property
+    def geometry(self) -> np.ndarray:
+        """The notes' geometry matrix G = [P0, P1, R0, R1], shape (4, dim)."""
+        return self._geometry
+
+
+# -- tridiagonal solvers -----------------------------------------------------------
+
+def solve_tridiagonal(lower, diag, upper, rhs) -> np.ndarray:
+    """Solve a tridiagonal system in O(n) (Thomas algorithm), vectorized over rhs columns.
+
+    Row i reads lower[i]·x[i-1] + diag[i]·x[i] + upper[i]·x[i+1] = rhs[i] (lower[0] and
+    upper[-1] are ignored). ``rhs`` has shape (n,) or (n, k). No pivoting: meant for
+    diagonally dominant systems such as the spline systems here.
+    """
+    a = np.asarray(lower, dtype=float)
+    b = np.asarray(diag, dtype=float)
+    c = np.asarray(upper, dtype=float)
+    d = np.array(rhs, dtype=float)  # copy: solved in place
+    n = b.shape[0]
+    cp = np.empty(n)
+    cp[0] = c[0] / b[0] if n > 1 else 0.0
+    d[0] = d[0] / b[0]
+    for i in range(1, n):  # forward sweep: eliminate the sub-diagonal
+        denom = b[i] - a[i] * cp[i - 1]
+        cp[i] = c[i] / denom if i < n - 1 else 0.0
+        d[i] = (d[i] - a[i] * d[i - 1]) / denom
+    for i in range(n - 2, -1, -1):  # back substitution
+        d[i] -= cp[i] * d[i + 1]
+    return d
+
+
+def solve_cyclic(lower, diag, upper, rhs) -> np.ndarray:
+    """Solve a cyclic tridiagonal system (corners A[0, n-1] = lower[0], A[n-1, 0] = upper[-1]).
+
+    Sherman–Morrison: A = A' + u·vᵀ with A' tridiagonal, u = (γ, 0, ..., 0, α),
+    v = (1, 0, ..., 0, β/γ); solve A'x = rhs and A'z = u in one Thomas sweep, then
+    x - z·(vᵀx)/(1 + vᵀz). (Numerical Recipes, 3rd ed., §2.7.2.) Needs n >= 3.
+    """
+    b = np.array(diag, dtype=float)
+    lo = np.asarray(lower, dtype=float)
+    up = np.asarray(upper, dtype=float)
+    r = np.asarray(rhs, dtype=float)
+    n = b.shape[0]
+    beta, alpha = lo[0], up[-1]  # A[0, n-1], A[n-1, 0]
+    gamma = -b[0]
+    b[0] -= gamma
+    b[-1] -= alpha * beta / gamma
+    u = np.zeros(n)
+    u[0], u[-1] = gamma, alpha
+    r2 = r.reshape(n, -1)
+    sol = solve_tridiagonal(lo, b, up, np.column_stack([r2, u]))
+    x, z = sol[:, :-1], sol[:, -1]
+    factor = (x[0] + beta * x[-1] / gamma) / (1.0 + z[0] + beta * z[-1] / gamma)
+    x = x - np.outer(z, factor)
+    return x.reshape(r.shape)
+
+
+_BC = ("natural", "clamped", "closed")
+
+
+class CubicSpline(HermiteSpline):
+    """The C2 cubic spline through ``points``, segment i on [i, i+1] (unit parameter spacing).
+
+    The tangents R_i solve, at every interior point, the C2 condition Q_{i-1}''(1) = Q_i''(0):
+
+        R_{i-1} + 4 R_i + R_{i+1} = 3 (P_{i+1} - P_{i-1}),
+
+    which is the notes' Eq. 2.45, R_1 = (3(P_2 - P_0) - R_0 - R_2)/4, written for every i
+    (their statement is correct for unit spacing; see `_c2_rows` for the derivation).
+    End conditions:
+
+    - ``"natural"``: Q'' = 0 at both ends, giving 2R_0 + R_1 = 3(P_1 - P_0) and
+      R_{n-2} + 2R_{n-1} = 3(P_{n-1} - P_{n-2}); needs >= 2 points.
+    - ``"clamped"``: R_0, R_{n-1} = ``end_tangents`` (shape (2, dim)); needs >= 2 points.
+    - ``"closed"``: a periodic curve with one extra segment P_{n-1} -> P_0 on [n-1, n];
+      the system is cyclic (solved by Sherman–Morrison); needs >= 3 points. Do not
+      repeat the first point at the end.
+
+    The system is solved in O(n) by the Thomas algorithm, all coordinates at once.
+    """
+
+    def __init__(self, points, bc: str = "natural", end_tangents=None, *,
+                 extrapolate: bool = False):
+        if not isinstance(bc, str) or bc not in _BC:
+            raise ValueError(f"bc must be one of {_BC}, got {bc!r}")
+        pts = as_points(points, "points", min_points=3 if bc == "closed" else 2)
+        dim = pts.shape[1]
+        ends = None
+        if bc == "clamped":
+            if end_tangents is None:
+                raise ValueError(
+                    "end_tangents is required with bc='clamped': give [R_start, R_end]"
+                )
+            ends = as_points(end_tangents, "end_tangents", dim=dim)
+            if ends.shape[0] != 2:
+                raise ValueError(
+                    f"end_tangents must have shape (2, {dim}) (start and end tangent), "
+                    f"got {ends.shape}"
+                )
+        elif end_tangents is not None:
+            raise ValueError(f"end_tangents is only used with bc='clamped', not bc={bc!r}")
+        if bc == "closed" and np.array_equal(pts[0], pts[-1]):
+            raise ValueError(
+                "points: with bc='closed' the closing segment is added automatically; "
+                "do not repeat the first point at the end"
+            )
+        self._bc = bc
+        self._end_tangents = ends
+        tangents = _solve_tangents(pts, bc, ends)
+        tangents.setflags(write=False)
+        self._init_from(pts, tangents, extrapolate, closed=bc == "closed")
+
+    @property
+    def bc(self) -> str:
+        """The end condition: "natural", "clamped" or "closed"."""
+        return self._bc
+
+    @property
+    def end_tangents(self):
+        """The given end tangents (2, dim) for bc="clamped", else None."""
+        return self._end_tangents
+
+    @property
+    def closed(self) -> bool:
+        return self._bc == "closed"
+
+
+def _c2_rows(n: int):
+    """Interior rows of the C2 system.
+
+    Derivation: with Q_i(s) = T·M_H·[P_i, P_i+1, R_i, R_i+1], differentiating twice gives
+    Q_i''(0) = -6P_i + 6P_{i+1} - 4R_i - 2R_{i+1} and
+    Q_i''(1) =  6P_i - 6P_{i+1} + 2R_i + 4R_{i+1}.
+    Setting Q_{i-1}''(1) = Q_i''(0) and collecting terms:
+    R_{i-1} + 4R_i + R_{i+1} = 3(P_{i+1} - P_{i-1})  (notes 001, Eq. 2.45 for i = 1).
+    """
+    return np.ones(n), np.full(n, 4.0), np.ones(n)
+
+
+def _solve_tangents(pts: np.ndarray, bc: str, ends) -> np.ndarray:
+    n = pts.shape[0]
+    lower, diag, upper = _c2_rows(n)
+    if bc == "closed":
+        rhs = 3.0 * (np.roll(pts, -1, axis=0) - np.roll(pts, 1, axis=0))
+        return solve_cyclic(lower, diag, upper, rhs)
+    rhs = np.empty_like(pts)
+    rhs[1:-1] = 3.0 * (pts[2:] - pts[:-2])
+    if bc == "natural":
+        # Q_0''(0) = 0 -> 2R_0 + R_1 = 3(P_1 - P_0); Q_last''(1) = 0 -> R_{n-2} + 2R_{n-1} = ...
+        diag[0] = diag[-1] = 2.0
+        rhs[0] = 3.0 * (pts[1] - pts[0])
+        rhs[-1] = 3.0 * (pts[-1] - pts[-2])
+    else:  # clamped: the end rows are the identity
+        diag[0] = diag[-1] = 1.0
+        upper[0] = lower[-1] = 0.0
+        rhs[0], rhs[-1] = ends[0], ends[1]
+    return solve_tridiagonal(lower, diag, upper, rhs)

@@ -1,0 +1,100 @@
+"""Curves joined end to end in parameter: the global parameter concatenates the segments'.
+
+Segment i with local domain [a_i, b_i] occupies the global interval [s_i, s_i + (b_i - a_i)],
+s_0 = a_0 and s_{i+1} = s_i + (b_i - a_i); a global t maps to the local a_i + (t - s_i).
+Each segment keeps its own parametrization (no rescaling), so derivatives carry over
+unchanged: the derivative of the joined curve is the joined derivatives.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .base import Curve
+
+__all__ = ["PiecewiseCurve"]
+
+
+class PiecewiseCurve(Curve):
+    """A sequence of `Curve` segments traversed one after the other.
+
+    ``segments`` is a non-empty sequence of curves of one dimension. Parameters on a
+    junction belong to the later segment (the right end to the last one). With
+    ``extrapolate=True`` the first and last segments' own formulas are continued.
+    """
+
+    def __init__(self, segments, *, extrapolate: bool = False):
+        if isinstance(segments, Curve) or isinstance(segments, (str, bytes)):
+            raise TypeError("segments must be a sequence of Curve objects, not a single curve")
+        try:
+            segs = tuple(segments)
+        except TypeError as exc:
+            raise TypeError("segments must be a sequence of Curve objects") from exc
+        if not segs:
+            raise ValueError("segments must contain at least one curve")
+        for i, s in enumerate(segs):
+            if not isinstance(s, Curve):
+                raise TypeError(f"segments[{i}] must be a Curve, got {type(s).__name__}")
+        dim = segs[0].dim
+        for i, s in enumerate(segs):
+            if s.dim != dim:
+                raise ValueError(f"segments[{i}] has dimension {s.dim}, expected {dim}")
+        starts = np.array([s.domain[0] for s in segs], dtype=float)
+        lengths = np.array([s.domain[1] - s.domain[0] for s in segs], dtype=float)
+        if np.any(lengths <= 0):
+            i = int(np.argmax(lengths <= 0))
+            raise ValueError(f"segments[{i}] has an empty parameter domain {segs[i].domain}")
+        breaks = starts[0] + np.concatenate([[0.0], np.cumsum(lengths)])
+        breaks.setflags(write=False)
+        self._segments = segs
+        self._starts = starts
+        self._breaks = breaks
+        self._domain = (float(breaks[0]), float(breaks[-1]))
+        self._dim = dim
+        self.extrapolate = bool(extrapolate)
+
+    @property
+    def segments(self) -> tuple:
+        """The joined curves, in order."""
+        return self._segments
+
+    @property
+    def breaks(self) -> np.ndarray:
+        """Global parameters of the junctions, ends included (length n_segments + 1)."""
+        return self._breaks
+
+    @property
+    def n_segments(self) -> int:
+        return len(self._segments)
+
+    def segment_index(self, t) -> np.ndarray:
+        """Index of the segment holding each global parameter (junctions go to the later one)."""
+        idx = np.searchsorted(self._breaks, np.asarray(t, dtype=float), side="right") - 1
+        return np.clip(idx, 0, len(self._segments) - 1)
+
+    def local_parameter(self, t):
+        """(segment index, local parameter) for each global parameter."""
+        t = np.asarray(t, dtype=float)
+        idx = self.segment_index(t)
+        return idx, self._starts[idx] + (t - self._breaks[idx])
+
+    def _evaluate(self, t):
+        idx, local = self.local_parameter(t)
+        out = np.empty((t.size, self._dim))
+        order = np.argsort(idx, kind="stable")  # group the parameters by segment
+        bounds = np.searchsorted(idx[order], np.arange(len(self._segments) + 1))
+        for i, seg in enumerate(self._segments):
+            sel = order[bounds[i]:bounds[i + 1]]
+            if sel.size:
+                lo, hi = seg.domain
+                # clip rounding from the global-to-local shift into the segment's domain,
+                # except where this curve extrapolates past its first or last segment
+                u = local[sel]
+                if not (self.extrapolate and i in (0, len(self._segments) - 1)):
+                    u = np.clip(u, lo, hi)
+                out[sel] = seg._evaluate(u)
+        return out
+
+    def _derivative(self):
+        return PiecewiseCurve([s.derivative() for s in self._segments],
+                              extrapolate=self.extrapolate)
