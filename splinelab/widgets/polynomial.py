@@ -31,7 +31,8 @@ class PowerBasisExplorer(Explorer):
     """
 
     def __init__(self, control_points=((0.0, 0.0), (1.0, 2.0), (3.0, 2.0), (4.0, 0.0)), *,
-                 n_samples: int = 200, figsize=(6.0, 4.0), title="power coefficients vs control points"):
+                 n_samples: int = 200, figsize=(6.0, 4.0),
+                 title="power coefficients vs control points"):
         super().__init__(figsize=figsize, title=title, n_samples=n_samples)
         self.samples_t = np.linspace(0.0, 1.0, self.n_samples)
         self._m = np.asarray(basis.BEZIER, dtype=float)
