@@ -37,7 +37,7 @@ LEFT_BUTTON = 1
 
 def fmt_point(label: str, xy) -> str:
     """The readout's stable text for a point: ``"P1 = (1.250, 0.500)"``."""
-    coords = ", ".join(f"{float(v) + 0.0:.3f}" for v in np.asarray(xy, dtype=float))
+    coords = ", ".join(f"{round(float(v), 3) + 0.0:.3f}" for v in np.asarray(xy, dtype=float))
     return f"{label} = ({coords})"
 
 
