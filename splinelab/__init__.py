@@ -7,6 +7,9 @@
 from . import basis, continuity, geometry
 from .curves import Curve, PolynomialSpline, PowerCurve
 from .curves.bspline import BSpline
+from .curves.cardinal import CatmullRom
+from .curves.chaikin import chaikin
+from .curves.nurbs import NURBS
 from .curves.bezier import Bezier
 from .curves.rational import RationalBezier
 from .curves import analytic
@@ -20,3 +23,4 @@ __all__ += ["continuity", "geometry"]
 __all__ += ["BSpline"]
 __all__ += ["Bezier", "RationalBezier"]
 __all__ += ["analytic", "Hermite", "HermiteSpline", "CubicSpline", "PiecewiseCurve"]
+__all__ += ["CatmullRom", "NURBS", "chaikin"]

@@ -1,0 +1,83 @@
+"""Cardinal and Catmull–Rom splines through points, uniform or chord-length parametrized.
+
+Segment i (on [i, i+1]) runs from P[i+1] to P[i+2] as a Hermite cubic with tangents
+R = 2·tension·m, where m is the Barry–Goldman/Catmull–Rom tangent for knots
+t_{j+1} = t_j + |P_{j+1} - P_j|^alpha (alpha = 0 uniform, 1/2 centripetal, 1 chordal),
+rescaled to the unit segment. For alpha = 0 this is R_i = tension·(P[i+1] - P[i-1]),
+i.e. the geometry-matrix form T·M_card·[P[i-1], P[i], P[i+1], P[i+2]] of the notes.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .._validate import as_points, as_real
+from ..basis import HERMITE, conversion
+from .power import PolynomialSpline
+
+ALPHAS = {"uniform": 0.0, "centripetal": 0.5, "chordal": 1.0}
+
+
+def catmull_rom_tangents(points: np.ndarray, alpha: float):
+    """Per-segment end tangents (start, end) on a unit local parameter, shape (n-3, dim) each.
+
+    With knot gaps d_j = |P_{j+1} - P_j|^alpha the tangent at P1 of the segment P1 -> P2 is
+    d_1·((P1 - P0)/d_0 - (P2 - P0)/(d_0 + d_1) + (P2 - P1)/d_1), and symmetrically at P2.
+    """
+    chords = np.linalg.norm(np.diff(points, axis=0), axis=1)
+    if alpha and np.any(chords == 0):
+        raise ValueError("points: consecutive duplicates make the chordal/centripetal "
+                         "parametrization undefined")
+    gaps = chords**alpha if alpha else np.ones_like(chords)
+    d0, d1, d2 = gaps[:-2], gaps[1:-1], gaps[2:]
+    p0, p1, p2, p3 = points[:-3], points[1:-2], points[2:-1], points[3:]
+    c = lambda x: x[:, None]  # noqa: E731
+    m1 = c(d1) * ((p1 - p0) / c(d0) - (p2 - p0) / c(d0 + d1)) + (p2 - p1)
+    m2 = (p2 - p1) + c(d1) * ((p3 - p2) / c(d2) - (p3 - p1) / c(d1 + d2))
+    return m1, m2
+
+
+class CatmullRom(PolynomialSpline):
+    """Cardinal spline through points[1:-1]; points[0] and points[-1] only shape the ends.
+
+    ``tension`` 1/2 is Catmull–Rom; ``parametrization`` 'uniform' (the notes' matrix
+    form), 'centripetal' (no cusps or self-intersections within a segment) or 'chordal'.
+    n points give n - 3 segments of unit parameter length, domain [0, n - 3].
+    """
+
+    def __init__(self, points, tension=0.5, *, parametrization="uniform",
+                 extrapolate: bool = False):
+        pts = as_points(points, "points", min_points=4)
+        s = as_real(tension, "tension")
+        if parametrization not in ALPHAS:
+            raise ValueError(f"parametrization must be one of {sorted(ALPHAS)}, "
+                             f"got {parametrization!r}")
+        m1, m2 = catmull_rom_tangents(pts, ALPHAS[parametrization])
+        r1, r2 = 2 * s * m1, 2 * s * m2
+        geometry = np.stack([pts[1:-2], pts[2:-1], r1, r2], axis=1)  # (n-3, 4, dim)
+        super().__init__(HERMITE @ geometry, extrapolate=extrapolate)
+        self._points, self._tension = pts, s
+        self._parametrization = parametrization
+        self._hermite_geometry = geometry
+
+    @property
+    def points(self) -> np.ndarray:
+        return self._points
+
+    @property
+    def tension(self) -> float:
+        return self._tension
+
+    @property
+    def parametrization(self) -> str:
+        return self._parametrization
+
+    def bezier_control_points(self) -> np.ndarray:
+        """Cubic Bézier control points of every segment, shape (n - 3, 4, dim):
+        P1, P1 + R1/3, P2 - R2/3, P2 (the Hermite-to-Bézier change of basis)."""
+        return conversion("hermite", "bezier") @ self._hermite_geometry
+
+    def to_bezier(self) -> list:
+        from .bezier import Bezier
+
+        return [Bezier(g) for g in self.bezier_control_points()]

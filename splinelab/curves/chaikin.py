@@ -1,0 +1,28 @@
+"""Chaikin's corner cutting: replace each edge P_i P_{i+1} by the points at 1/4 and 3/4.
+
+Each step is one knot-insertion round of the uniform quadratic B-spline with the polygon
+as control points, so the polygons converge to that B-spline (Riesenfeld 1975).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .._validate import as_int, as_points
+
+
+def chaikin(points, iterations: int = 1, *, closed: bool = False) -> np.ndarray:
+    """Corner-cut a polyline ``iterations`` times: Q_2i = 3/4 P_i + 1/4 P_{i+1},
+    Q_2i+1 = 1/4 P_i + 3/4 P_{i+1}. Open polylines keep no end points (the quadratic
+    B-spline's domain ends at the first and last edge midpoints)."""
+    pts = np.array(as_points(points, "points", min_points=2 if not closed else 3))
+    n = as_int(iterations, "iterations", minimum=0)
+    for _ in range(n):
+        a = pts
+        b = np.roll(pts, -1, axis=0) if closed else pts[1:]
+        a = a if closed else pts[:-1]
+        out = np.empty((2 * a.shape[0], pts.shape[1]))
+        out[0::2] = 0.75 * a + 0.25 * b
+        out[1::2] = 0.25 * a + 0.75 * b
+        pts = out
+    return pts

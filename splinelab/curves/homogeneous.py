@@ -1,0 +1,102 @@
+"""Rational curves as projections of polynomial curves in homogeneous coordinates.
+
+A rational curve C(t) = A(t) / w(t) is stored as the polynomial curve H(t) = (A(t), w(t))
+in one dimension more (any `Curve`: Bézier, B-spline, ...). Its derivatives follow from
+differentiating A = w·C with Leibniz's rule (The NURBS Book eq. 4.8):
+C^(k) = (A^(k) - sum_{i=1..k} binom(k, i) w^(i) C^(k-i)) / w.
+"""
+
+from __future__ import annotations
+
+from math import comb
+
+import numpy as np
+
+from .._validate import as_points
+from .base import Curve
+
+
+def lift(points, weights, name: str = "weights"):
+    """Homogeneous control points (w_i P_i, w_i); weights must be finite and positive."""
+    w = np.array(weights, dtype=float)
+    if w.ndim != 1 or w.shape[0] != points.shape[0]:
+        raise ValueError(
+            f"{name} must be a 1-D array with one weight per control point "
+            f"({points.shape[0]}), got shape {w.shape}"
+        )
+    if not np.all(np.isfinite(w)):
+        raise ValueError(f"{name} contains NaN or infinite values")
+    if np.any(w <= 0):
+        raise ValueError(f"{name} must all be positive, got {w[w <= 0][0]!r}")
+    w.setflags(write=False)
+    return np.column_stack([points * w[:, None], w]), w
+
+
+def project(homogeneous: np.ndarray) -> np.ndarray:
+    """Divide by the last coordinate: (x_1, ..., x_d, w) -> (x_1/w, ..., x_d/w)."""
+    return homogeneous[..., :-1] / homogeneous[..., -1:]
+
+
+def projective_map(points: np.ndarray, matrix) -> np.ndarray:
+    """Apply a (dim+1)x(dim+1) projective matrix to points (homogenize, multiply, divide)."""
+    m = np.asarray(matrix, dtype=float)
+    dim = points.shape[-1]
+    if m.shape != (dim + 1, dim + 1):
+        raise ValueError(f"matrix must have shape {(dim + 1, dim + 1)}, got {m.shape}")
+    h = np.concatenate([points, np.ones(points.shape[:-1] + (1,))], axis=-1) @ m.T
+    return project(h)
+
+
+class RationalCurve(Curve):
+    """C(t) = A(t) / w(t) for a polynomial curve H = (A, w) of dimension dim + 1.
+
+    ``order`` > 0 makes this the ``order``-th derivative of that rational curve.
+    """
+
+    def __init__(self, homogeneous: Curve, order: int = 0):
+        if homogeneous.dim < 2:
+            raise ValueError("homogeneous curve must have at least 2 coordinates (point and weight)")
+        self._h = homogeneous
+        self._order = order
+        self._domain = homogeneous.domain
+        self._dim = homogeneous.dim - 1
+        self.extrapolate = homogeneous.extrapolate
+
+    @property
+    def homogeneous(self) -> Curve:
+        """The polynomial curve (w·C, w) one dimension up."""
+        return self._h
+
+    def _derivatives(self, t: np.ndarray, k: int) -> list[np.ndarray]:
+        hs = [self._h._evaluate(t)]
+        d = self._h
+        for _ in range(k):
+            d = d._derivative()
+            hs.append(d._evaluate(t))
+        w = [h[:, -1:] for h in hs]
+        out = []
+        for j in range(k + 1):
+            acc = hs[j][:, :-1].copy()
+            for i in range(1, j + 1):
+                acc -= comb(j, i) * w[i] * out[j - i]
+            out.append(acc / w[0])
+        return out
+
+    def _evaluate(self, t):
+        if self._order == 0:
+            return project(self._h._evaluate(t))
+        return self._derivatives(t, self._order)[-1]
+
+    def _derivative(self):
+        return RationalCurve(self._h, self._order + 1)
+
+    def weight(self, t) -> np.ndarray:
+        """The weight function w(t)."""
+        return self._h(t)[..., -1]
+
+
+def as_homogeneous_points(control_points, weights):
+    """Validated (points, weights, homogeneous points) for a rational curve constructor."""
+    cp = as_points(control_points, "control_points")
+    hp, w = lift(cp, weights)
+    return cp, w, hp

@@ -1,0 +1,132 @@
+"""NURBS curves: B-splines in homogeneous coordinates, projected.
+
+C(t) = sum_i N_{i,p}(t) w_i P_i / sum_i N_{i,p}(t) w_i. Conic arcs are exact: an arc of
+angle theta <= 90 degrees is a rational quadratic with middle weight cos(theta / 2) and
+middle control point where the end tangents meet (The NURBS Book, section 7.5).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .._validate import as_int, as_point, as_real
+from .bspline import BSpline
+from .homogeneous import RationalCurve, as_homogeneous_points, project
+
+
+class NURBS(RationalCurve):
+    """Non-uniform rational B-spline with positive ``weights`` (one per control point)."""
+
+    def __init__(self, knots, control_points, weights, degree, *, extrapolate: bool = False):
+        p = as_int(degree, "degree", minimum=0)
+        cp, w, hp = as_homogeneous_points(control_points, weights)
+        super().__init__(BSpline(knots, hp, p, extrapolate=extrapolate))
+        self._control_points = cp
+        self._weights = w
+
+    @property
+    def knots(self) -> np.ndarray:
+        return self._h.knots
+
+    @property
+    def control_points(self) -> np.ndarray:
+        return self._control_points
+
+    @property
+    def weights(self) -> np.ndarray:
+        return self._weights
+
+    @property
+    def degree(self) -> int:
+        return self._h.degree
+
+    def basis(self, t) -> np.ndarray:
+        """Rational basis R_i(t) = N_i(t) w_i / sum_j N_j(t) w_j, shape (m, n_ctrl)."""
+        n = self._h.basis(t) * self._weights
+        return n / n.sum(axis=1, keepdims=True)
+
+    def insert_knot(self, t, times: int = 1) -> NURBS:
+        """Knot insertion on the homogeneous control points (the curve is unchanged)."""
+        h = self._h.insert_knot(t, times)
+        return NURBS(h.knots, project(h.control_points), h.control_points[:, -1], h.degree,
+                     extrapolate=self.extrapolate)
+
+    def transform(self, matrix) -> NURBS:
+        """Apply a projective (dim+1)x(dim+1) matrix to the homogeneous control points.
+
+        Rational curves are projectively invariant: the result equals mapping every
+        point of the curve. New weights are the last homogeneous coordinates.
+        """
+        m = np.asarray(matrix, dtype=float)
+        d = self._dim
+        if m.shape != (d + 1, d + 1):
+            raise ValueError(f"matrix must have shape {(d + 1, d + 1)}, got {m.shape}")
+        hp = self._h.control_points @ m.T
+        if np.any(hp[:, -1] <= 0):
+            raise ValueError("matrix sends a control point to or behind the projection plane "
+                             "(a weight would become nonpositive)")
+        return NURBS(self.knots, project(hp), hp[:, -1], self.degree,
+                     extrapolate=self.extrapolate)
+
+    # -- exact conics ---------------------------------------------------------------
+    @classmethod
+    def arc(cls, center, radius, start=0.0, end=2 * np.pi):
+        """Exact circular arc from angle ``start`` to ``end`` (radians), in 2D.
+
+        Split into n <= 90-degree pieces, each a rational quadratic with middle weight
+        cos(delta / 2); the parameter runs over [0, 1] with double interior knots.
+        """
+        c = as_point(center, "center", dim=2)
+        r = as_real(radius, "radius", positive=True)
+        a0, a1 = as_real(start, "start"), as_real(end, "end")
+        sweep = a1 - a0
+        if sweep == 0 or abs(sweep) > 2 * np.pi + 1e-12:
+            raise ValueError(f"end - start must be nonzero and at most 2*pi, got {sweep}")
+        n = int(np.ceil(abs(sweep) / (np.pi / 2) - 1e-12))
+        delta = sweep / n
+        angles = a0 + delta * np.arange(n + 1)
+        ends = c + r * np.column_stack([np.cos(angles), np.sin(angles)])
+        mids_angle = angles[:-1] + delta / 2
+        wm = np.cos(delta / 2)
+        mids = c + (r / wm) * np.column_stack([np.cos(mids_angle), np.sin(mids_angle)])
+        pts = np.empty((2 * n + 1, 2))
+        pts[0::2], pts[1::2] = ends, mids
+        weights = np.ones(2 * n + 1)
+        weights[1::2] = wm
+        inner = np.repeat(np.arange(1, n) / n, 2)
+        knots = np.concatenate([[0, 0, 0], inner, [1, 1, 1]])
+        return cls(knots, pts, weights, 2)
+
+    @classmethod
+    def circle(cls, center, radius):
+        """The exact full circle: four quarter arcs, nine control points, weights 1, sqrt(2)/2."""
+        return cls.arc(center, radius, 0.0, 2 * np.pi)
+
+    @classmethod
+    def conic_arc(cls, p0, p1, p2, weight):
+        """One rational quadratic: an ellipse arc (w < 1), parabola (w = 1) or hyperbola (w > 1).
+
+        p0 and p2 are the ends, p1 the intersection of the end tangents.
+        """
+        w = as_real(weight, "weight", positive=True)
+        a, b, c = (as_point(p, name) for p, name in ((p0, "p0"), (p1, "p1"), (p2, "p2")))
+        if not a.shape == b.shape == c.shape:
+            raise ValueError("p0, p1 and p2 must have the same dimension")
+        return cls([0, 0, 0, 1, 1, 1], np.stack([a, b, c]), [1.0, w, 1.0], 2)
+
+    @classmethod
+    def ellipse(cls, center, a, b, rotation=0.0):
+        """Exact ellipse with semi-axes a, b: the circle's control net scaled and rotated
+        (affine maps keep weights)."""
+        ra, rb = as_real(a, "a", positive=True), as_real(b, "b", positive=True)
+        c = as_point(center, "center", dim=2)
+        th = as_real(rotation, "rotation")
+        unit = cls.circle([0.0, 0.0], 1.0)
+        rot = np.array([[np.cos(th), -np.sin(th)], [np.sin(th), np.cos(th)]])
+        pts = unit.control_points @ np.diag([ra, rb]) @ rot.T + c
+        return cls(unit.knots, pts, unit.weights, 2)
+
+    def __repr__(self) -> str:
+        lo, hi = self._domain
+        return (f"<NURBS degree={self.degree} n_ctrl={self._control_points.shape[0]} "
+                f"dim={self._dim} domain=[{lo:g}, {hi:g}]>")

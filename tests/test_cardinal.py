@@ -1,0 +1,103 @@
+"""Catmull–Rom/cardinal splines and Chaikin corner cutting."""
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+import splinelab as sl
+
+
+@settings(max_examples=80, deadline=None)
+@given(seed=st.integers(0, 2**32 - 1), n=st.integers(4, 12), tension=st.floats(-1, 2))
+def test_uniform_matches_the_cardinal_matrix_and_interpolates(seed, n, tension):
+    rng = np.random.default_rng(seed)
+    pts = rng.normal(size=(n, 3))
+    curve = sl.CatmullRom(pts, tension)
+    assert curve.domain == (0.0, n - 3.0)
+    np.testing.assert_allclose(curve(np.arange(n - 2.0)), pts[1:-1], atol=1e-13)
+    s = np.linspace(0, 1, 7)
+    m = sl.basis.cardinal_matrix(tension)
+    for i in range(n - 3):
+        np.testing.assert_allclose(curve(i + s), sl.basis.blending(m, s) @ pts[i:i + 4],
+                                   atol=1e-12)
+    # C1 at every interior joint, tangent tension * (P[i+1] - P[i-1])
+    d = curve.derivative()
+    joints = np.arange(1.0, n - 3)
+    np.testing.assert_allclose(d(joints - 1e-12), d(joints + 1e-12), atol=1e-9)
+    np.testing.assert_allclose(d(joints), tension * (pts[3:-1] - pts[1:-3]), atol=1e-12)
+
+
+def test_bezier_control_points_reproduce_each_segment():
+    rng = np.random.default_rng(2)
+    pts = rng.normal(size=(6, 2))
+    for param in ("uniform", "centripetal", "chordal"):
+        curve = sl.CatmullRom(pts, parametrization=param)
+        nets = curve.bezier_control_points()
+        s = np.linspace(0, 1, 9)
+        for i, net in enumerate(nets):
+            np.testing.assert_allclose(sl.basis.bernstein(3, s) @ net, curve(i + s), atol=1e-13)
+    uniform = sl.CatmullRom(pts).bezier_control_points()
+    # the notes' conversion: inner Bézier points P_i + (P_{i+1} - P_{i-1}) / 6
+    np.testing.assert_allclose(uniform[:, 1], pts[1:-2] + (pts[2:-1] - pts[:-3]) / 6)
+    np.testing.assert_allclose(uniform[:, 2], pts[2:-1] - (pts[3:] - pts[1:-2]) / 6)
+
+
+def test_no_convex_hull_property():
+    # a sharp turn makes the uniform Catmull–Rom curve overshoot its four points' hull
+    pts = np.array([[0.0, 0.0], [1.0, 0.0], [1.1, 0.0], [1.1, 1.0]])
+    x = sl.CatmullRom(pts).sample(200)[:, 0]
+    assert x.max() > pts[:, 0].max() + 1e-3
+
+
+def test_centripetal_avoids_the_cusp_of_uniform():
+    # three nearly coincident middle points: the uniform curve loops, centripetal does not
+    pts = np.array([[0.0, 0.0], [1.0, 1.0], [1.05, 1.0], [2.0, 0.0]])
+    def has_loop(curve):
+        d = curve.derivative()(np.linspace(0, 1, 2001))
+        return np.any(d[:, 0] < 0)  # x runs backwards somewhere
+    assert has_loop(sl.CatmullRom(np.array([[0, 0], [1, 1], [1.05, 1], [0, 0]], float)))
+    assert not has_loop(sl.CatmullRom(pts, parametrization="centripetal"))
+
+
+def test_bad_input():
+    with pytest.raises(ValueError, match="points"):
+        sl.CatmullRom([[0, 0], [1, 1], [2, 0]])
+    with pytest.raises(ValueError, match="parametrization"):
+        sl.CatmullRom(np.eye(4), parametrization="arc")
+    with pytest.raises(TypeError, match="tension"):
+        sl.CatmullRom(np.eye(4), tension="high")
+    with pytest.raises(ValueError, match="duplicates"):
+        sl.CatmullRom([[0, 0], [1, 1], [1, 1], [2, 0]], parametrization="chordal")
+
+
+def nearest_distance(curve, points, n=400001):
+    from scipy.spatial import cKDTree
+
+    return cKDTree(curve.sample(n)).query(points)[0]
+
+
+def test_chaikin_converges_to_the_quadratic_bspline():
+    rng = np.random.default_rng(9)
+    pts = rng.normal(size=(6, 2))
+    target = sl.BSpline.uniform(pts, 2)
+    # interior vertices approach the curve about 4x closer per step
+    errors = [nearest_distance(target, sl.chaikin(pts, k)[1:-1]).max() for k in range(1, 6)]
+    assert all(b < a / 3 for a, b in zip(errors, errors[1:]))
+    assert errors[-1] < 1e-3
+    # the end vertices slide to the end edges' midpoints (the curve's ends), halving the gap
+    gaps = [np.linalg.norm(sl.chaikin(pts, k)[0] - (pts[0] + pts[1]) / 2) for k in range(1, 6)]
+    np.testing.assert_allclose(np.array(gaps[1:]) / gaps[:-1], 0.5)
+    # the quadratic B-spline passes through the midpoints of the inner control-polygon edges
+    mids = (pts[1:-2] + pts[2:-1]) / 2
+    np.testing.assert_allclose(target(np.arange(3.0, 6.0)), mids, atol=1e-14)
+
+
+def test_chaikin_closed_and_counts():
+    square = np.array([[0.0, 0], [1, 0], [1, 1], [0, 1]])
+    once = sl.chaikin(square, 1, closed=True)
+    assert once.shape == (8, 2)
+    np.testing.assert_allclose(once[:2], [[0.25, 0], [0.75, 0]])
+    assert sl.chaikin(square, 3).shape == (2 * (2 * (2 * 3 - 1) - 1), 2)
+    with pytest.raises(ValueError, match="iterations"):
+        sl.chaikin(square, -1)
