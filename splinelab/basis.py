@@ -42,7 +42,7 @@ def _inverse(a: list[list[Fraction]]) -> list[list[Fraction]]:
         for r in range(n):
             if r != col and aug[r][col] != 0:
                 f = aug[r][col]
-                aug[r] = [x - f * y for x, y in zip(aug[r], aug[col])]
+                aug[r] = [x - f * y for x, y in zip(aug[r], aug[col], strict=True)]
     return [row[n:] for row in aug]
 
 
@@ -53,7 +53,8 @@ def _power_row(degree: int, t: Fraction, derivative: int = 0) -> list[Fraction]:
         if p < derivative:
             row.append(Fraction(0))
         else:
-            row.append(Fraction(factorial(p), factorial(p - derivative)) * Fraction(t) ** (p - derivative))
+            falling = Fraction(factorial(p), factorial(p - derivative))
+            row.append(falling * Fraction(t) ** (p - derivative))
     return row
 
 
@@ -220,9 +221,9 @@ def bernstein(degree: int, t) -> np.ndarray:
 
 
 def find_span(knots: np.ndarray, degree: int, t: np.ndarray) -> np.ndarray:
-    """Index i with knots[i] <= t < knots[i+1], clipped to [degree, n_ctrl - 1] (The NURBS Book A2.1).
+    """Index i with knots[i] <= t < knots[i+1], clipped to [degree, n_ctrl - 1].
 
-    The right end of the domain belongs to the last nonempty span.
+    The NURBS Book A2.1. The right end of the domain belongs to the last nonempty span.
     """
     n_ctrl = knots.size - degree - 1
     idx = np.searchsorted(knots, t, side="right") - 1
@@ -271,6 +272,8 @@ def bspline_basis(knots, degree: int, t, *, extrapolate: bool = False) -> np.nda
     kv = as_knots(knots, degree)
     arr, _ = as_parameters(t)
     n_ctrl = kv.size - degree - 1
+    if not np.all(np.isfinite(arr)):  # also when extrapolating: never a silent NaN
+        raise ValueError("t must be finite")
     check_in_domain(arr, (kv[degree], kv[n_ctrl]), extrapolate=extrapolate)
     span = find_span(kv, degree, arr)
     local = _nonzero_basis(kv, degree, arr, span)

@@ -190,6 +190,10 @@ def test_bspline_basis_extrapolate():
     knots = np.arange(8, dtype=float)
     b = nb.bspline_basis(knots, 3, [2.5, 5.5], extrapolate=True)
     np.testing.assert_allclose(b.sum(axis=1), 1.0)
+    # extrapolation extends the end polynomials, it does not accept infinities (no silent NaN)
+    for bad in (np.inf, -np.inf):
+        with pytest.raises(ValueError, match="t must be finite"):
+            nb.bspline_basis(knots, 3, [4.0, bad], extrapolate=True)
 
 
 @pytest.mark.parametrize(
