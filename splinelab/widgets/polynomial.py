@@ -67,6 +67,16 @@ class PowerBasisExplorer(Explorer):
         c[int(row), int(axis)] = float(value)
         self.handle_set("points").values[:] = self._m_inv @ c
         self.update()
+        self._keep_in_view()
+
+    def _keep_in_view(self):
+        """Refit the view (slider changes only) when the curve or a point leaves it."""
+        pts = np.vstack([self.values("points"), self.curve(self.samples_t)])
+        (x0, x1), (y0, y1) = self.ax.get_xlim(), self.ax.get_ylim()
+        inside = (pts[:, 0] >= x0) & (pts[:, 0] <= x1) & (pts[:, 1] >= y0) & (pts[:, 1] <= y1)
+        if not inside.all():
+            self.fit_view(0.3, pts)
+            self.refresh_readout()
 
     def recompute(self):
         self._previous = self.curve
