@@ -299,6 +299,14 @@ def test_junction_c_capped_and_no_meet_and_reversed_tangent():
     assert j.meets and j.ratio == -1 and j.G == 0
 
 
+def test_junction_zero_velocity_is_c1_but_not_reported_g1():
+    # p(t) = (t^3, t^2) has p'(0) = 0: C^1 with its own copy, but no unit tangent there
+    p = (t**3, t**2)
+    j = S.junction(p, p, t, at=(0, 0))
+    assert j.C == 4 and j.G == 0 and j.ratio is None and j.curvature_p is None
+    assert "no unit tangent" in j.explanation
+
+
 def test_junction_3d_and_space_curvature():
     p = (sp.cos(t), sp.sin(t), t)            # helix: κ = 1/2 everywhere
     j = S.junction(p, p, t, at=(0, 2 * sp.pi))

@@ -138,8 +138,11 @@ def junction(p, q, t, at=(1, 0), max_order: int = 4) -> Junction:
         lines.append(f"p({a}) = q({b}) = {list(dps[0])}: they meet (C0, G0).")
         lines.append(f"p'({a}) = {list(dps[1])}, q'({b}) = {list(dqs[1])}.")
         g1 = ratio is not None and _positive(ratio)
-        if ratio is None:
-            lines.append("The first derivatives are not parallel (or q' = 0): no G1.")
+        if _is_zero(dps[1]) or _is_zero(dqs[1]):
+            lines.append("A first derivative vanishes, so that side has no unit tangent: "
+                         "G1 cannot be decided from p', q' (reported as G0), even if C >= 1.")
+        elif ratio is None:
+            lines.append("The first derivatives are not parallel: no G1.")
         elif not g1:
             lines.append(f"p' = {ratio}·q': parallel, but the ratio is not positive, so the "
                          "unit tangents differ: no G1.")
