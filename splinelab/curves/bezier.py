@@ -1,0 +1,196 @@
+"""Bézier curves of any degree and dimension on [0, 1].
+
+Q(t) = sum_j P_j B_{j,n}(t), B_{j,n}(t) = C(n,j) t^j (1-t)^(n-j) (the notes' Eq. 2.46-2.48,
+where the garbled sum starts at i = 1: it runs over j = 0..n, n + 1 points).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .._validate import as_int, as_point, as_points, as_real, check_in_domain
+from . import _bernstein as bern
+from .base import Curve
+from .power import PowerCurve
+
+
+class Bezier(Curve):
+    """Q(t) = sum_j P_j B_{j,n}(t) on [0, 1]; ``control_points`` has shape (n + 1, dim).
+
+    Evaluation builds the Bernstein basis from products of t and 1 - t and sums it
+    against the control points (stable at high degree, unlike the power form).
+    """
+
+    def __init__(self, control_points, *, extrapolate: bool = False):
+        self._points = as_points(control_points, "control_points")
+        self._domain = (0.0, 1.0)
+        self._dim = self._points.shape[1]
+        self.extrapolate = bool(extrapolate)
+
+    @property
+    def control_points(self) -> np.ndarray:
+        return self._points
+
+    @property
+    def degree(self) -> int:
+        return self._points.shape[0] - 1
+
+    def _like(self, points) -> Bezier:
+        return type(self)(points, extrapolate=self.extrapolate)
+
+    # -- evaluation ------------------------------------------------------------------
+    def _evaluate(self, t):
+        return bern.evaluate(self._points, t)
+
+    def _derivative(self):
+        """The hodograph: n (P_{j+1} - P_j), a Bézier curve of degree n - 1."""
+        return self._like(bern.hodograph(self._points))
+
+    def _scalar_t(self, t, name="t") -> float:
+        t = as_real(t, name)
+        check_in_domain(np.array([t]), self._domain, name, extrapolate=self.extrapolate)
+        return t
+
+    def de_casteljau(self, t) -> list[np.ndarray]:
+        """Every level of de Casteljau's construction at t: [P (n+1, dim), ..., (1, dim)];
+        the last level is the point Q(t)."""
+        return bern.de_casteljau_levels(self._points, self._scalar_t(t))
+
+    # -- shape operations ----------------------------------------------------------
+    def split(self, t=0.5) -> tuple[Bezier, Bezier]:
+        """The pieces on [0, t] and [t, 1], each reparametrized to [0, 1]."""
+        left, right = bern.split(self._points, self._scalar_t(t))
+        return self._like(left), self._like(right)
+
+    def elevate(self, times: int = 1) -> Bezier:
+        """The same curve at degree n + times (Q_i = i/(n+1) P_{i-1} + (1 - i/(n+1)) P_i)."""
+        times = as_int(times, "times", minimum=0)
+        p = self._points
+        for _ in range(times):
+            p = bern.elevate(p)
+        return self._like(p)
+
+    def reverse(self) -> Bezier:
+        """Q(1 - t): the same points in reverse order (B_{j,n}(1-t) = B_{n-j,n}(t))."""
+        return self._like(self._points[::-1])
+
+    def flatten(self, tol=1e-3, *, max_depth: int = 24) -> np.ndarray:
+        """Polyline within ``tol`` of the curve by recursive subdivision (COS 426 notes).
+
+        A piece is flat when every control point lies within tol of its chord P0-Pn; by
+        the convex hull property the piece then lies within tol of the chord, and the
+        chord within tol of the piece. Returns the (k, dim) vertices in order.
+        """
+        return flatten_by_subdivision(self._points, bern.split, lambda p: p, tol, max_depth)
+
+    def bounding_box(self) -> np.ndarray:
+        """Exact axis-aligned box [[min...], [max...]]: endpoints and roots of Q'_k(t)."""
+        d = bern.hodograph(self._points)
+        ts = [np.array([0.0, 1.0])] + [bern.roots(d[:, k]) for k in range(self._dim)]
+        pts = self._evaluate(np.concatenate(ts))
+        return np.array([pts.min(axis=0), pts.max(axis=0)])
+
+    def arc_length(self, t0=0.0, t1=1.0, *, tol=1e-12) -> float:
+        """Length of Q over [t0, t1] (adaptive Gauss–Legendre on |Q'|, see `splinelab.ops`)."""
+        from .. import ops
+
+        return ops.arc_length(self, t0, t1, tol=tol)
+
+    def nearest(self, point):
+        """(t, Q(t), distance) of the point on the curve nearest to ``point``."""
+        from .. import ops
+
+        return ops.nearest(self, point)
+
+    # -- planar queries --------------------------------------------------------------
+    def _require_2d(self, what):
+        if self._dim != 2:
+            raise ValueError(f"{what} needs a planar curve (dim 2), this one has dim {self._dim}")
+
+    def inflections(self) -> np.ndarray:
+        """Parameters in (0, 1) where x'y'' - y'x'' changes sign (a degree 2n-3 polynomial)."""
+        self._require_2d("inflections")
+        if self.degree < 3:
+            return np.empty(0)
+        d1 = bern.hodograph(self._points)
+        d2 = bern.hodograph(d1)
+        cross = bern.product(d1[:, 0], d2[:, 1]) - bern.product(d1[:, 1], d2[:, 0])
+        r = bern.roots(cross)
+        r = r[(r > 1e-12) & (r < 1 - 1e-12)]
+        # keep sign changes only (a double root of the cross product is no inflection)
+        keep = [_changes_sign(cross, x) for x in r]
+        return r[np.array(keep, dtype=bool)] if r.size else r
+
+    def intersect_line(self, p, d) -> np.ndarray:
+        """Sorted parameters t in [0, 1] where Q(t) lies on the line p + u·d.
+
+        d × (Q(t) - p) = 0 is a scalar Bernstein polynomial whose coefficients are
+        d × (P_j - p); its roots are isolated by subdivision (tangencies included).
+        """
+        self._require_2d("intersect_line")
+        p = as_point(p, "p", dim=2)
+        d = as_point(d, "d", dim=2)
+        if not np.any(d):
+            raise ValueError("d must be a nonzero direction vector")
+        q = self._points - p
+        return bern.roots(d[0] * q[:, 1] - d[1] * q[:, 0])
+
+    # -- conversions ----------------------------------------------------------------
+    def to_power(self) -> PowerCurve:
+        """The same polynomial in power form T·C, C = M_n·P (M_n the degree-n Bézier matrix)."""
+        return PowerCurve(bern.to_power(self._points), extrapolate=self.extrapolate)
+
+    @classmethod
+    def from_power(cls, curve, *, extrapolate: bool = False) -> Bezier:
+        """Bézier form of a `PowerCurve` on [0, 1]: P_j = sum_(i<=j) C(j,i)/C(n,i) a_i."""
+        if not isinstance(curve, PowerCurve):
+            raise TypeError(f"curve must be a PowerCurve, got {type(curve).__name__}")
+        return cls(bern.from_power(curve.coefficients), extrapolate=extrapolate)
+
+    @classmethod
+    def from_hermite(cls, p0, p1, v0, v1, *, extrapolate: bool = False) -> Bezier:
+        """The cubic with Q(0)=p0, Q(1)=p1, Q'(0)=v0, Q'(1)=v1: P = C·[p0, p1, v0, v1],
+        C = M_B^-1 M_H (`splinelab.basis.conversion`), i.e. P1 = p0 + v0/3, P2 = p1 - v1/3."""
+        from ..basis import conversion
+
+        g = np.array([as_point(p0, "p0"), as_point(p1, "p1"), as_point(v0, "v0"),
+                      as_point(v1, "v1")])
+        return cls(conversion("hermite", "bezier") @ g, extrapolate=extrapolate)
+
+    def __repr__(self) -> str:
+        return f"<Bezier degree={self.degree} dim={self._dim}>"
+
+
+def flatten_by_subdivision(root, split, hull, tol, max_depth: int = 24) -> np.ndarray:
+    """Shared adaptive subdivision: ``hull(piece)`` gives points whose convex hull holds the
+    piece (control points, or projected homogeneous ones for rational curves); a piece is
+    flat when they all lie within ``tol`` of its chord. Returns the polyline vertices."""
+    tol = as_real(tol, "tol", positive=True)
+    max_depth = as_int(max_depth, "max_depth", minimum=0)
+    out = [hull(root)[0]]
+    stack = [(root, 0)]
+    while stack:
+        piece, depth = stack.pop()
+        pts = hull(piece)
+        if depth >= max_depth or _chord_distance(pts) <= tol:
+            out.append(pts[-1])
+            continue
+        left, right = split(piece, 0.5)
+        stack.append((right, depth + 1))
+        stack.append((left, depth + 1))
+    return np.array(out)
+
+
+def _chord_distance(p: np.ndarray) -> float:
+    """Largest distance of the control points from the segment p[0]-p[-1]."""
+    a, b = p[0], p[-1]
+    ab = b - a
+    den = float(ab @ ab)
+    u = np.zeros(p.shape[0]) if den == 0 else np.clip((p - a) @ ab / den, 0.0, 1.0)
+    return float(np.max(np.linalg.norm(p - (a + u[:, None] * ab), axis=1)))
+
+
+def _changes_sign(c: np.ndarray, t: float, h: float = 1e-7) -> bool:
+    lo, hi = max(t - h, 0.0), min(t + h, 1.0)
+    v = bern.evaluate(c[:, None], np.array([lo, hi]))[:, 0]
+    return bool(v[0] * v[1] < 0)

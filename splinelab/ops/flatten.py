@@ -1,0 +1,52 @@
+"""Polyline approximation of any curve within a tolerance."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .._validate import as_int, as_real
+from ..curves.base import Curve
+from ..curves.bezier import Bezier
+from ..curves.rational import RationalBezier
+
+
+def _segment_distance(pts: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    ab = b - a
+    den = float(ab @ ab)
+    u = np.zeros(len(pts)) if den == 0 else np.clip((pts - a) @ ab / den, 0.0, 1.0)
+    return np.linalg.norm(pts - (a + u[:, None] * ab), axis=1)
+
+
+def flatten(curve: Curve, tol=1e-3, *, min_depth: int = 3, max_depth: int = 24) -> np.ndarray:
+    """Polyline vertices (k, dim) following ``curve`` within ``tol``.
+
+    Bézier and rational Bézier curves use exact subdivision with the convex-hull flatness
+    test; curves with ``to_bezier()`` flatten each Bézier piece. Any other curve is cut
+    adaptively by parameter: an interval is accepted (after ``min_depth`` halvings) when
+    five interior samples lie within tol of its chord; this is a sampled test, not a bound.
+    """
+    if not isinstance(curve, Curve):
+        raise TypeError(f"curve must be a splinelab Curve, got {type(curve).__name__}")
+    tol = as_real(tol, "tol", positive=True)
+    min_depth = as_int(min_depth, "min_depth", minimum=0)
+    max_depth = as_int(max_depth, "max_depth", minimum=min_depth)
+    if isinstance(curve, (Bezier, RationalBezier)):
+        return curve.flatten(tol, max_depth=max_depth)
+    if hasattr(curve, "to_bezier"):
+        parts = [b.flatten(tol, max_depth=max_depth) for b in curve.to_bezier()]
+        return np.vstack([parts[0]] + [p[1:] for p in parts[1:]])
+    lo, hi = curve.domain
+    probe = np.linspace(0, 1, 7)[1:-1]
+    out = [curve._evaluate(np.array([lo]))[0]]
+    stack = [(lo, hi, 0)]
+    while stack:
+        a, b, depth = stack.pop()
+        pts = curve._evaluate(np.concatenate([[a, b], a + (b - a) * probe]))
+        if depth >= max_depth or (depth >= min_depth
+                                  and _segment_distance(pts[2:], pts[0], pts[1]).max() <= tol):
+            out.append(pts[1])
+            continue
+        m = 0.5 * (a + b)
+        stack.append((m, b, depth + 1))
+        stack.append((a, m, depth + 1))
+    return np.array(out)

@@ -1,0 +1,149 @@
+"""Curve–curve intersection: subdivision of bounding boxes, then Newton–Raphson.
+
+The notes (2.5.6) solve a(s) - b(t) = 0 by Newton–Raphson from an initial guess. Guesses
+come from recursive subdivision: pieces whose boxes do not overlap cannot meet; pairs of
+overlapping pieces are halved (the larger first) until both are nearly straight, and the
+closest points of their chords seed Gauss–Newton on r(s, t) = a(s) - b(t) (least squares
+steps, so the same code works in 3D and at tangencies where the Jacobian is singular).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .._validate import as_real
+from ..curves import _bernstein as bern
+from ..curves.base import Curve
+from ..curves.bezier import Bezier
+from ..curves.rational import RationalBezier, project
+
+
+class _Piece:
+    """A parameter interval [lo, hi] of a curve with points whose hull (approximately) holds it."""
+
+    def __init__(self, source, lo, hi, data=None):
+        self.source, self.lo, self.hi = source, lo, hi
+        kind, curve = source
+        if kind == "bezier":
+            self.data = data
+            self.hull = data
+        elif kind == "rational":
+            self.data = data
+            self.hull = project(data)
+        else:  # generic: samples, box inflated by their deviation from the chord
+            self.data = None
+            self.hull = curve._evaluate(np.linspace(lo, hi, 9))
+        chord = self.hull[-1] - self.hull[0]
+        den = float(chord @ chord)
+        rel = self.hull - self.hull[0]
+        u = np.zeros(len(rel)) if den == 0 else np.clip(rel @ chord / den, 0, 1)
+        self.flatness = float(np.max(np.linalg.norm(rel - u[:, None] * chord, axis=1)))
+        pad = self.flatness if kind == "generic" else 0.0
+        self.box = np.array([self.hull.min(axis=0) - pad, self.hull.max(axis=0) + pad])
+        self.size = float(np.linalg.norm(self.box[1] - self.box[0]))
+
+    def split(self):
+        mid = 0.5 * (self.lo + self.hi)
+        if self.data is None:
+            return _Piece(self.source, self.lo, mid), _Piece(self.source, mid, self.hi)
+        left, right = bern.split(self.data, 0.5)
+        return (_Piece(self.source, self.lo, mid, left), _Piece(self.source, mid, self.hi, right))
+
+
+def _root_piece(curve: Curve) -> _Piece:
+    lo, hi = curve.domain
+    if type(curve) is Bezier:
+        return _Piece(("bezier", curve), lo, hi, np.array(curve.control_points))
+    if type(curve) is RationalBezier:
+        return _Piece(("rational", curve), lo, hi, np.array(curve.homogeneous.control_points))
+    return _Piece(("generic", curve), lo, hi)
+
+
+def _chord_params(p: _Piece, q: _Piece):
+    """Parameters of the closest points of the two chords (clamped to the chords)."""
+    a0, a1, b0, b1 = p.hull[0], p.hull[-1], q.hull[0], q.hull[-1]
+    u, v = a1 - a0, b1 - b0
+    w = a0 - b0
+    mat = np.array([[u @ u, -(u @ v)], [-(u @ v), v @ v]])
+    rhs = np.array([-(u @ w), v @ w])
+    try:
+        x, y = np.linalg.solve(mat, rhs)
+    except np.linalg.LinAlgError:
+        x, y = 0.5, 0.5
+    x, y = np.clip([x, y], 0, 1)
+    return p.lo + x * (p.hi - p.lo), q.lo + y * (q.hi - q.lo)
+
+
+def _newton(a: Curve, b: Curve, s, t, iters: int = 80):
+    da, db = a.derivative(), b.derivative()
+    (alo, ahi), (blo, bhi) = a.domain, b.domain
+    for _ in range(iters):
+        r = a._evaluate(s) - b._evaluate(t)  # (k, dim)
+        jac = np.stack([da._evaluate(s), -db._evaluate(t)], axis=2)  # (k, dim, 2)
+        jt = np.swapaxes(jac, 1, 2)
+        normal = jt @ jac
+        g = (jt @ r[:, :, None])[:, :, 0]
+        # Levenberg-damped normal equations: tiny damping keeps singular (tangent) cases solvable
+        damp = 1e-14 * np.trace(normal, axis1=1, axis2=2)[:, None, None] * np.eye(2) + 1e-300
+        step = np.linalg.solve(normal + damp, g[:, :, None])[:, :, 0]
+        s_new = np.clip(s - step[:, 0], alo, ahi)
+        t_new = np.clip(t - step[:, 1], blo, bhi)
+        if np.all(np.abs(s_new - s) + np.abs(t_new - t) <= 1e-16):
+            s, t = s_new, t_new
+            break
+        s, t = s_new, t_new
+    res = np.linalg.norm(a._evaluate(s) - b._evaluate(t), axis=1)
+    return s, t, res
+
+
+def intersect(a: Curve, b: Curve, *, tol: float = 1e-9, flat: float = 1e-3,
+              max_depth: int = 40) -> np.ndarray:
+    """Parameter pairs (s, t) with a(s) = b(t), shape (k, 2), sorted by s.
+
+    A pair is accepted when |a(s) - b(t)| <= ``tol``·(size of the two curves' box);
+    near-duplicates (same point within 1e-7 of that size) are merged, which is how
+    tangential contacts found from several candidate pairs come out once. Curves that
+    do not meet give an empty (0, 2) array. For Bézier and rational Bézier curves the
+    boxes are exact (convex hull); for other curves they come from samples.
+    """
+    for name, c in (("a", a), ("b", b)):
+        if not isinstance(c, Curve):
+            raise TypeError(f"{name} must be a splinelab Curve, got {type(c).__name__}")
+    if a.dim != b.dim:
+        raise ValueError(f"a and b must have the same dimension, got {a.dim} and {b.dim}")
+    tol = as_real(tol, "tol", positive=True)
+    pa, pb = _root_piece(a), _root_piece(b)
+    lo = np.minimum(pa.box[0], pb.box[0])
+    hi = np.maximum(pa.box[1], pb.box[1])
+    scale = max(float(np.linalg.norm(hi - lo)), 1e-300)
+    margin = 1e-9 * scale
+    seeds = []
+    stack = [(pa, pb, 0)]
+    while stack:
+        p, q, depth = stack.pop()
+        if np.any(p.box[0] > q.box[1] + margin) or np.any(q.box[0] > p.box[1] + margin):
+            continue
+        flat_enough = max(p.flatness, q.flatness) <= flat * scale
+        if depth >= max_depth or (flat_enough and depth >= 4):
+            seeds.append(_chord_params(p, q))
+            continue
+        if p.size >= q.size:
+            left, right = p.split()
+            stack += [(left, q, depth + 1), (right, q, depth + 1)]
+        else:
+            left, right = q.split()
+            stack += [(p, left, depth + 1), (p, right, depth + 1)]
+    if not seeds:
+        return np.empty((0, 2))
+    s0, t0 = np.array(seeds).T
+    s, t, res = _newton(a, b, s0, t0)
+    good = res <= tol * scale
+    s, t, res = s[good], t[good], res[good]
+    order = np.argsort(res, kind="stable")
+    kept: list[int] = []
+    pts = a._evaluate(s) if s.size else np.empty((0, a.dim))
+    for i in order:
+        if all(np.linalg.norm(pts[i] - pts[j]) > 1e-7 * scale for j in kept):
+            kept.append(i)
+    out = np.array([[s[i], t[i]] for i in kept]).reshape(-1, 2)
+    return out[np.argsort(out[:, 0])]
