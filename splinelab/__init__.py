@@ -12,6 +12,7 @@ from .curves.chaikin import chaikin
 from .curves.nurbs import NURBS
 from .curves.bezier import Bezier
 from .curves.rational import RationalBezier
+from . import ops
 from .curves import analytic
 from .curves.hermite import CubicSpline, Hermite, HermiteSpline
 from .curves.piecewise import PiecewiseCurve
@@ -24,3 +25,4 @@ __all__ += ["BSpline"]
 __all__ += ["Bezier", "RationalBezier"]
 __all__ += ["analytic", "Hermite", "HermiteSpline", "CubicSpline", "PiecewiseCurve"]
 __all__ += ["CatmullRom", "NURBS", "chaikin"]
+__all__ += ["ops"]
