@@ -16,8 +16,9 @@ import numpy as np
 from .._validate import as_parameters, as_points
 from ..curves.base import Curve
 from ..curves.bezier import Bezier
+from ..curves.homogeneous import RationalCurve, project
 from ..curves.power import PolynomialSpline, PowerCurve
-from ..curves.rational import RationalBezier, RationalDerivative, project
+from ..curves.rational import RationalBezier
 
 
 def _parse(matrix, translation, dim: int):
@@ -78,19 +79,10 @@ class _Homogeneous(Curve):
         return _Homogeneous(self._curve.derivative(), self._h, 0.0)
 
 
-class Transformed(Curve):
-    """Generic image of any curve under an affine or projective map (maps its samples);
-    derivatives by the quotient rule on the homogeneous image."""
-
-    def __init__(self, curve: Curve, h: np.ndarray):
-        self._hom = _Homogeneous(curve, h)
-        self._domain, self._dim, self.extrapolate = curve.domain, curve.dim, curve.extrapolate
-
-    def _evaluate(self, t):
-        return project(self._hom._evaluate(t))
-
-    def _derivative(self):
-        return RationalDerivative(self._hom, 1)
+def transformed(curve: Curve, h: np.ndarray) -> Curve:
+    """Generic image of any curve under an affine or projective map: the projection of
+    its homogeneous image M [Q; 1] (derivatives by the quotient rule)."""
+    return RationalCurve(_Homogeneous(curve, h))
 
 
 def transform(curve: Curve, matrix, translation=None) -> Curve:
@@ -101,7 +93,7 @@ def transform(curve: Curve, matrix, translation=None) -> Curve:
     mapped samples; that mismatch is the point of `transform_samples`). RationalBezier:
     maps homogeneous control points (exact for projective maps too). PowerCurve /
     PolynomialSpline (affine only): A on all coefficients, b on the constant term. Any
-    other curve: a `Transformed` wrapper that maps samples.
+    other curve: a rational wrapper of its homogeneous image (maps samples exactly).
     """
     if not isinstance(curve, Curve):
         raise TypeError(f"curve must be a splinelab Curve, got {type(curve).__name__}")
@@ -127,4 +119,4 @@ def transform(curve: Curve, matrix, translation=None) -> Curve:
         c = np.array(curve._coefficients @ a.T)
         c[:, -1] += b
         return PolynomialSpline(c, curve.breaks, extrapolate=ex)
-    return Transformed(curve, h)
+    return transformed(curve, h)
