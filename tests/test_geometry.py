@@ -1,4 +1,4 @@
-"""Frenet frame, signed curvature, torsion: closed forms, SymPy, and Frenet–Serret by differences."""
+"""Frenet frame, signed curvature, torsion: closed forms, SymPy, Frenet–Serret by differences."""
 
 import numpy as np
 import pytest
