@@ -26,3 +26,7 @@ __all__ += ["Bezier", "RationalBezier"]
 __all__ += ["analytic", "Hermite", "HermiteSpline", "CubicSpline", "PiecewiseCurve"]
 __all__ += ["CatmullRom", "NURBS", "chaikin"]
 __all__ += ["ops"]
+
+from . import surfaces  # noqa: E402
+
+__all__ += ["surfaces"]

@@ -1,0 +1,133 @@
+"""The `Surface` base: grid/pointwise evaluation, domain checks, partials and normals.
+
+A subclass implements ``_evaluate_grid(u, v)`` -> (len(u), len(v), dim) and
+``_derivative(du, dv)`` -> Surface, and sets ``_domain`` = ((u0, u1), (v0, v1)) and
+``_dim``. ``_evaluate_points(u, v)`` (pointwise, equal lengths) defaults to the diagonal
+of small grids and should be overridden where a direct formula is cheaper.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .._validate import as_int, as_parameters, check_in_domain
+
+
+class Surface:
+    """A parametric surface Q(u, v) in R^dim over [u0, u1] x [v0, v1].
+
+    ``surface(u, v)``: scalars give (dim,); 1-D arrays give the grid (len(u), len(v), dim)
+    (as scipy's ``grid=True``; a scalar u or v drops its axis), or with ``grid=False``
+    the points (m, dim) at the pairs (u_i, v_i).
+    """
+
+    _domain = ((0.0, 1.0), (0.0, 1.0))
+    _dim = 3
+    extrapolate = False
+
+    def _evaluate_grid(self, u, v):  # pragma: no cover - abstract
+        raise NotImplementedError
+
+    def _derivative(self, du: int, dv: int) -> Surface:  # pragma: no cover - abstract
+        raise NotImplementedError(f"{type(self).__name__} does not provide derivatives")
+
+    def _evaluate_points(self, u, v):
+        out = np.empty((u.size, self._dim))
+        for i in range(u.size):
+            out[i] = self._evaluate_grid(u[i:i + 1], v[i:i + 1])[0, 0]
+        return out
+
+    @property
+    def domain(self):
+        """((u0, u1), (v0, v1))."""
+        return self._domain
+
+    @property
+    def dim(self) -> int:
+        return self._dim
+
+    def _params(self, u, v):
+        uu, su = as_parameters(u, "u")
+        vv, sv = as_parameters(v, "v")
+        check_in_domain(uu, self._domain[0], "u", extrapolate=self.extrapolate)
+        check_in_domain(vv, self._domain[1], "v", extrapolate=self.extrapolate)
+        return uu, su, vv, sv
+
+    def __call__(self, u, v, *, grid: bool = True):
+        uu, su, vv, sv = self._params(u, v)
+        if su and sv:
+            return self._evaluate_grid(uu, vv)[0, 0]
+        if grid:
+            out = self._evaluate_grid(uu, vv)
+            return out[0] if su else out[:, 0] if sv else out
+        if uu.size != vv.size:
+            uu, vv = np.broadcast_arrays(uu, vv) if 1 in (uu.size, vv.size) else (uu, vv)
+            if uu.size != vv.size:
+                raise ValueError(f"u and v must have equal lengths with grid=False, "
+                                 f"got {uu.size} and {vv.size}")
+        return self._evaluate_points(np.ascontiguousarray(uu), np.ascontiguousarray(vv))
+
+    def derivative(self, du: int = 1, dv: int = 0) -> Surface:
+        """The surface of the mixed partial d^(du+dv) Q / du^du dv^dv."""
+        du = as_int(du, "du", minimum=0)
+        dv = as_int(dv, "dv", minimum=0)
+        if du == dv == 0:
+            return self
+        return self._derivative(du, dv)
+
+    def normal(self, u, v, *, grid: bool = True):
+        """Unit normal (Q_u x Q_v) / |Q_u x Q_v| (3D only).
+
+        Where one partial vanishes (a degenerate corner or a pole) the normal is the limit
+        along the surface: Q_u x Q_v is replaced by its first nonvanishing expansion
+        term, Q_uv x Q_v + Q_u x Q_vv evaluated by the mixed partials.
+        """
+        if self._dim != 3:
+            raise ValueError(f"normal needs a surface in 3D, this one has dim={self._dim}")
+        qu = self.derivative(1, 0)(u, v, grid=grid)
+        qv = self.derivative(0, 1)(u, v, grid=grid)
+        n = np.cross(qu, qv)
+        length = np.linalg.norm(n, axis=-1, keepdims=True)
+        scale = max(1.0, float(np.abs(qu).max(initial=0)), float(np.abs(qv).max(initial=0)))
+        bad = length[..., 0] <= 1e-12 * scale**2
+        if np.any(bad):
+            quv = self.derivative(1, 1)(u, v, grid=grid)
+            quu = self.derivative(2, 0)(u, v, grid=grid)
+            qvv = self.derivative(0, 2)(u, v, grid=grid)
+            # step into the domain: d/du (Q_u x Q_v) = Q_uu x Q_v + Q_u x Q_uv and
+            # d/dv (Q_u x Q_v) = Q_uv x Q_v + Q_u x Q_vv, signed toward the interior
+            su, sv = self._inward(u, v, grid)
+            alt = (su * (np.cross(quu, qv) + np.cross(qu, quv))
+                   + sv * (np.cross(quv, qv) + np.cross(qu, qvv)))
+            n = np.where(bad[..., None], alt, n)
+            length = np.linalg.norm(n, axis=-1, keepdims=True)
+            if np.any(length <= 1e-12 * scale**2):
+                raise ValueError("u, v: the surface is singular there (no tangent plane)")
+        return n / length
+
+    def _inward(self, u, v, grid):
+        (u0, u1), (v0, v1) = self._domain
+        uu = np.asarray(u, dtype=float)
+        vv = np.asarray(v, dtype=float)
+        su = np.where(uu < (u0 + u1) / 2, 1.0, -1.0)
+        sv = np.where(vv < (v0 + v1) / 2, 1.0, -1.0)
+        if grid and (uu.ndim or vv.ndim):
+            su, sv = np.meshgrid(np.atleast_1d(su), np.atleast_1d(sv), indexing="ij")
+        return su[..., None], sv[..., None]
+
+    def grid_parameters(self, nu: int = 20, nv: int = 20):
+        """Evenly spaced parameter vectors covering the domain."""
+        nu = as_int(nu, "nu", minimum=2)
+        nv = as_int(nv, "nv", minimum=2)
+        (u0, u1), (v0, v1) = self._domain
+        return np.linspace(u0, u1, nu), np.linspace(v0, v1, nv)
+
+    def sample(self, nu: int = 20, nv: int = 20) -> np.ndarray:
+        """Points on an nu x nv parameter grid, shape (nu, nv, dim)."""
+        u, v = self.grid_parameters(nu, nv)
+        return self(u, v)
+
+    def __repr__(self) -> str:
+        (u0, u1), (v0, v1) = self._domain
+        return (f"<{type(self).__name__} dim={self._dim} "
+                f"domain=[{u0:g}, {u1:g}]x[{v0:g}, {v1:g}]>")
