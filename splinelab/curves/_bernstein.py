@@ -11,7 +11,7 @@ from math import comb
 import numpy as np
 
 # parameters per block in `evaluate`: keeps the (n+1, block) basis table in cache
-_BLOCK_ELEMENTS = 1 << 18
+_BLOCK_ELEMENTS = 1 << 17  # larger blocks let OpenBLAS go multithreaded, slower here
 _MAX_BERNSTEIN_DEGREE = 200  # above this the binomials get huge; use de Casteljau
 
 
