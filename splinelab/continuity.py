@@ -29,6 +29,7 @@ import numpy as np
 
 from ._validate import as_int, as_point, as_real
 from .curves.base import Curve
+from .curves.power import PolynomialSpline
 from .geometry import _cross2, curvature_vector_from
 
 __all__ = [
@@ -235,13 +236,23 @@ def junction(a, b, tol: float = 1e-9, max_order: int = 3) -> Junction:
                     explanation="\n".join(lines))
 
 
+def _segments_of(curve):
+    segments = getattr(curve, "segments", None)
+    if segments is not None:
+        return list(segments)
+    if isinstance(curve, PolynomialSpline):  # HermiteSpline, CubicSpline, ...: one piece each
+        c, brk = curve.coefficients, curve.breaks
+        if c.ndim == 2:  # PowerCurve exposes its single segment as (degree + 1, dim)
+            return [curve]
+        return [PolynomialSpline(c[i:i + 1], brk[i:i + 2]) for i in range(c.shape[0])]
+    raise TypeError("piecewise must be a PiecewiseCurve (with .segments) or a "
+                    f"PolynomialSpline, got {type(curve).__name__}")
+
+
 def junctions(piecewise, tol: float = 1e-9, max_order: int = 3) -> list[Junction]:
-    """`junction` of every consecutive pair in ``piecewise.segments`` (a PiecewiseCurve)."""
-    segments = getattr(piecewise, "segments", None)
-    if segments is None:
-        raise TypeError("piecewise must have a .segments sequence of Curves "
-                        f"(a PiecewiseCurve), got {type(piecewise).__name__}")
-    segments = list(segments)
+    """`junction` at every interior joint of a PiecewiseCurve (consecutive ``segments``) or
+    of a PolynomialSpline (HermiteSpline, CubicSpline, ...: consecutive polynomial pieces)."""
+    segments = _segments_of(piecewise)
     return [junction(segments[i], segments[i + 1], tol=tol, max_order=max_order)
             for i in range(len(segments) - 1)]
 

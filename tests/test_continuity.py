@@ -10,21 +10,10 @@ from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
 import splinelab as sl
+import splinelab.symbolic as symbolic
 from splinelab import continuity as cn
 
-if hasattr(sl, "Bezier"):
-    Bezier = sl.Bezier
-else:  # stand-in until splinelab.curves.bezier lands: Bernstein form via the power basis
-
-    class Bezier(sl.PowerCurve):
-        def __init__(self, control_points):
-            p = np.array(control_points, dtype=float)
-            self.control_points = p
-            super().__init__(sl.basis.bezier_matrix(p.shape[0] - 1) @ p)
-
-        @property
-        def degree(self):
-            return self.control_points.shape[0] - 1
+Bezier = sl.Bezier
 
 
 def power(rows):
@@ -351,9 +340,47 @@ def test_cross_condition_zero_tangent_raises():
         cn.cross_curvature_condition(a, power([[1, 0], [1, 0]]))
 
 
+# -- piecewise curves and Hermite joins ---------------------------------------------------------
+
+def test_junctions_of_a_piecewise_curve_classify_each_joint():
+    rng = np.random.default_rng(11)
+    s0 = Bezier(rng.normal(size=(4, 2)))
+    s1 = cn.join_g1(s0, Bezier(rng.normal(size=(4, 2))), 3.0)  # G1, ratio 3
+    s2 = cn.join_c1(s1, Bezier(rng.normal(size=(4, 2))))  # C1
+    s3 = cn.join_c2(s2, Bezier(rng.normal(size=(3, 2))))  # C2 into a quadratic
+    s4 = cn.join_c0(s3, Bezier(rng.normal(size=(4, 2))))  # C0 only (a corner)
+    js = cn.junctions(sl.PiecewiseCurve([s0, s1, s2, s3, s4]))
+    assert [(j.C, j.G) for j in js] == [(0, 1), (1, 1), (2, 2), (0, 0)]
+    assert js[0].ratio == pytest.approx(3.0)
+
+
+def test_junctions_of_splines_cubic_spline_is_c2_hermite_spline_c1():
+    rng = np.random.default_rng(5)
+    pts = rng.normal(size=(6, 3))
+    js = cn.junctions(sl.CubicSpline(pts))
+    assert len(js) == 4 and all(j.C == 2 and j.G == 2 for j in js)
+    hs = cn.junctions(sl.HermiteSpline(pts, rng.normal(size=(6, 3))))
+    assert all(j.C == 1 for j in hs)
+    with pytest.raises(TypeError, match="piecewise"):
+        cn.junctions(pts)
+
+
+@pytest.mark.parametrize("k", [0.5, 1.0, 3.0])
+def test_hermite_join_is_g1_with_ratio_k(k):
+    h1 = sl.Hermite([0, 0], [1, 1], [1, 0], [0, 2])
+    h2 = cn.hermite_join(h1, [3, 0], [1, -1], k)
+    assert isinstance(h2, sl.Hermite)
+    assert np.allclose(h2.p0, h1.p1) and np.allclose(h2.v0, np.array([0, 2]) / k)
+    j = cn.junction(h1, h2)
+    assert j.G >= 1 and j.ratio == pytest.approx(k) and (j.C >= 1) == (k == 1.0)
+    with pytest.raises(ValueError, match="p1"):
+        cn.hermite_join(h1, [1, 2, 3], [1, 1], k)
+    with pytest.raises(ValueError, match="k"):
+        cn.hermite_join(h1, [1, 2], [1, 1], 0.0)
+
+
 # -- numeric vs symbolic classification ---------------------------------------------------------
 
-symbolic = pytest.importorskip("splinelab.symbolic")
 small = st.integers(-4, 4)
 
 
