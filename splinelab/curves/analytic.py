@@ -12,6 +12,13 @@ so the derivative is again such a curve, Q' = (A·D)·φ, exactly. The same ODE 
 incremental point generator of the notes (Eqs. 2.17-2.23): φ(t + δ) = E(δ)·φ(t) with
 E = exp(δD), a rotation [[cos δ, -sin δ], [sin δ, cos δ]] for trig (one sine and one cosine
 for the whole curve), a hyperbolic rotation for cosh/sinh, and the binomial matrix for powers.
+
+Corrections to the notes (as extracted): Eqs. 2.18 and 2.21 print the x- and y-updates with
+the same sign before the sin δ term (and, for the ellipse, the same ratio a/b). A rotation
+needs opposite signs; in the ellipse's axes, with X = x - x_c and Y = y - y_c,
+X' = X cos δ - (a/b) Y sin δ and Y' = Y cos δ + (b/a) X sin δ, which is A·R(δ)·A⁻¹ for
+A = diag(a, b). Eqs. 2.22 and 2.24 restrict t to [0, ∞), which traces only half of the
+parabola and half of one hyperbola branch. Eq. 2.23 (parabola) is right.
 """
 
 from __future__ import annotations

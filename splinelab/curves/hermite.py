@@ -98,21 +98,26 @@ def solve_tridiagonal(lower, diag, upper, rhs) -> np.ndarray:
     upper[-1] are ignored). ``rhs`` has shape (n,) or (n, k). No pivoting: meant for
     diagonally dominant systems such as the spline systems here.
     """
-    a = np.asarray(lower, dtype=float)
-    b = np.asarray(diag, dtype=float)
-    c = np.asarray(upper, dtype=float)
-    d = np.array(rhs, dtype=float)  # copy: solved in place
-    n = b.shape[0]
-    cp = np.empty(n)
-    cp[0] = c[0] / b[0] if n > 1 else 0.0
-    d[0] = d[0] / b[0]
+    rhs = np.asarray(rhs, dtype=float)
+    n = rhs.shape[0]
+    # the sweeps are inherently sequential; plain Python floats beat numpy scalars here
+    a = np.asarray(lower, dtype=float).tolist()
+    b = np.asarray(diag, dtype=float).tolist()
+    c = np.asarray(upper, dtype=float).tolist()
+    d = rhs.reshape(n, -1).tolist()
+    cp = [0.0] * n
+    inv = 1.0 / b[0]
+    cp[0] = c[0] * inv if n > 1 else 0.0
+    d[0] = [x * inv for x in d[0]]
     for i in range(1, n):  # forward sweep: eliminate the sub-diagonal
-        denom = b[i] - a[i] * cp[i - 1]
-        cp[i] = c[i] / denom if i < n - 1 else 0.0
-        d[i] = (d[i] - a[i] * d[i - 1]) / denom
+        ai = a[i]
+        inv = 1.0 / (b[i] - ai * cp[i - 1])
+        cp[i] = c[i] * inv if i < n - 1 else 0.0
+        d[i] = [(x - ai * y) * inv for x, y in zip(d[i], d[i - 1], strict=True)]
     for i in range(n - 2, -1, -1):  # back substitution
-        d[i] -= cp[i] * d[i + 1]
-    return d
+        ci = cp[i]
+        d[i] = [x - ci * y for x, y in zip(d[i], d[i + 1], strict=True)]
+    return np.array(d, dtype=float).reshape(rhs.shape)
 
 
 def solve_cyclic(lower, diag, upper, rhs) -> np.ndarray:
