@@ -34,7 +34,7 @@ import nbformat
 ROOT = Path(__file__).resolve().parents[1]
 COURSE = ROOT / "exercises"
 sys.path.insert(0, str(ROOT / "scripts"))
-from pct2nb import parse as parse_pct  # noqa: E402
+import pct2nb  # noqa: E402  (the lessons' percent-format parser)
 
 ROLE = re.compile(r"^(?P<head># %%.*?)\s+::\s+(?P<role>\S+)\s+(?P<id>\S+)"
                   r"(?:\s+(?P<points>\S+))?\s*$")
@@ -64,7 +64,7 @@ def parse_source(text: str, name: str = "<source>") -> nbformat.NotebookNode:
             roles.append(m.group("role", "id", "points") if m else None)
             line = m.group("head") if m else line
         plain.append(line)
-    nb = parse_pct("\n".join(plain), name)
+    nb = pct2nb.parse("\n".join(plain), name)
     ids = set()
     for cell, role in zip(nb.cells, roles, strict=True):
         if role is None:
@@ -112,12 +112,16 @@ def nbgrader(course: Path, *args: str, timeout: float | None = None) -> subproce
     return subprocess.run(cmd, cwd=course, env=env, capture_output=True, text=True)
 
 
-def release(course: Path = COURSE) -> list[Path]:
-    """Generate every student version into release/<a>/<a>.ipynb (records it in the gradebook)."""
+def released_notebook(course: Path, assignment: str) -> Path:
+    return course / "release" / assignment / f"{assignment}.ipynb"
+
+
+def release(course: Path = COURSE, names: list[str] | None = None) -> list[Path]:
+    """Generate the student versions release/<a>/<a>.ipynb (and record them in the gradebook)."""
     out = []
-    for a in assignments(course):
+    for a in names or assignments(course):
         proc = nbgrader(course, "generate_assignment", a, "--force", "--create")
-        target = course / "release" / a / f"{a}.ipynb"
+        target = released_notebook(course, a)
         if proc.returncode != 0 or not target.exists():
             raise RuntimeError(f"nbgrader generate_assignment {a} failed:\n"
                                f"{proc.stdout}{proc.stderr}")
@@ -158,9 +162,15 @@ def results(course: Path = COURSE) -> dict[tuple[str, str], dict]:
 
 def autograde(course: Path = COURSE, timeout: float | None = None) -> dict[tuple[str, str], dict]:
     """Grade every submission (one nbgrader batch per assignment) and write grades.csv."""
-    release(course)  # refresh the gradebook's copy of the source (and its hidden tests)
+    todo = sorted({a for _, a in submissions(course)})
+    # the gradebook keeps the source's test cells (hidden tests included): refresh stale ones
+    stale = [a for a in todo if not released_notebook(course, a).exists()
+             or released_notebook(course, a).stat().st_mtime
+             < source_notebook(course, a).stat().st_mtime]
+    if stale or not (course / "gradebook.db").exists():
+        release(course, stale or todo)
     logs = []
-    for a in sorted({a for _, a in submissions(course)}):
+    for a in todo:
         proc = nbgrader(course, "autograde", a, "--force", "--create", timeout=timeout)
         logs.append(proc.stdout + proc.stderr)
     log = course / "autograded" / "autograde.log"

@@ -1,0 +1,6 @@
+# ruff: noqa
+# Inverts correctly but returns the transpose (rows and columns of M swapped).
+# expect-fail: test_hermite_matrix_inverse test_hermite_matrix_curve test_hermite_derivative_matrix test_blending_functions
+# %% hermite_matrix
+def hermite_matrix():
+    return constraint_matrix().inv().T

@@ -1,0 +1,275 @@
+"""The nbgrader course grades both ways (scripts/grading.py, exercises/).
+
+A module-scoped run releases each assignment into its own temporary copy of the course, builds
+a batch of simulated students (the reference solution, the untouched stub, the wrong and
+partial solutions kept under tests/grading/, a raising, a looping and an unreadable submission)
+and autogrades each batch once, the two batches side by side. The tests then read the grades.
+The repository's exercises/ is never written to.
+"""
+
+from __future__ import annotations
+
+import csv
+import importlib.util
+import re
+import shutil
+from concurrent.futures import ThreadPoolExecutor
+from pathlib import Path
+
+import nbformat
+import pytest
+
+pytest.importorskip("nbgrader")
+
+ROOT = Path(__file__).resolve().parents[1]
+FIXTURES = Path(__file__).parent / "grading"
+TIMEOUT = 5  # per-cell seconds in the test batch (the course's own setting is 20)
+
+_spec = importlib.util.spec_from_file_location("grading", ROOT / "scripts" / "grading.py")
+grading = importlib.util.module_from_spec(_spec)
+_spec.loader.exec_module(grading)
+
+ASSIGNMENTS = grading.assignments()
+CELL = re.compile(r"^# %% (?P<id>\w+)(?P<stub>: stub)?\s*$", re.M)
+
+
+def nbgrader_cells(nb, **flags):
+    return [c for c in nb.cells
+            if all(c.metadata.get("nbgrader", {}).get(k) == v for k, v in flags.items())]
+
+
+def load_fixture(path: Path):
+    """(replacements {grade_id: source or None for stub}, expected failing test ids)."""
+    text = path.read_text()
+    expect = re.search(r"^# expect-fail:(.*)$", text, re.M)
+    assert expect, f"{path.name} lacks an '# expect-fail:' line"
+    parts = CELL.split(text)
+    repl = {}
+    for gid, stub, body in zip(parts[1::3], parts[2::3], parts[3::3], strict=True):
+        repl[gid] = None if stub else body.strip("\n")
+    return repl, set(expect.group(1).split())
+
+
+def fixtures(assignment):
+    return sorted((FIXTURES / assignment).glob("*.py"))
+
+
+def make_submission(released: Path, source: Path, replacements: dict) -> nbformat.NotebookNode:
+    """The released notebook with reference solutions, then the given cells swapped in."""
+    nb = nbformat.read(released, as_version=4)
+    ref = {c.metadata.nbgrader["grade_id"]: c.source
+           for c in nbgrader_cells(nbformat.read(source, as_version=4), solution=True)}
+    solutions = {c.metadata.nbgrader["grade_id"]: c for c in nbgrader_cells(nb, solution=True)}
+    unknown = set(replacements) - set(solutions)
+    assert not unknown, f"no solution cells {unknown}"
+    for gid, cell in solutions.items():
+        if gid not in replacements:
+            cell.source = ref[gid]
+        elif replacements[gid] is not None:
+            cell.source = replacements[gid]
+    return nb
+
+
+def submit(course: Path, student: str, assignment: str, nb=None, text: str | None = None):
+    target = course / "submitted" / student / assignment / f"{assignment}.ipynb"
+    target.parent.mkdir(parents=True, exist_ok=True)
+    if text is None:
+        text = nbformat.writes(nb)
+    target.write_text(text)
+
+
+def _copy_course(dest: Path) -> Path:
+    for name in ("nbgrader_config.py", "src", "source"):
+        src = grading.COURSE / name
+        (shutil.copytree if src.is_dir() else shutil.copy)(src, dest / name)
+    return dest
+
+
+def _grade_one(course: Path, assignment: str, broken: dict[str, str]):
+    """Release one assignment in its own course copy, submit the whole batch, autograde it."""
+    grading.release(course, [assignment])
+    source = grading.source_notebook(course, assignment)
+    released = grading.released_notebook(course, assignment)
+    submit(course, "reference", assignment, text=source.read_text())
+    submit(course, "stub", assignment, text=released.read_text())
+    expected = {}
+    for path in fixtures(assignment):
+        repl, fails = load_fixture(path)
+        submit(course, path.stem, assignment, make_submission(released, source, repl))
+        expected[(path.stem, assignment)] = fails
+    for student, text in broken.items():
+        submit(course, student, assignment, text=text)
+    return grading.autograde(course, timeout=TIMEOUT), expected
+
+
+BROKEN = {  # not notebooks at all: nbgrader cannot read them
+    "hermite_basis": {"empty_file": ""},
+    "hermite_spline": {"unreadable": '{"cells": [{"cell_type": "code", '},
+}
+
+
+@pytest.fixture(scope="module")
+def courses(tmp_path_factory):
+    """One course copy per assignment (own gradebook), so the batches can run side by side."""
+    return {a: _copy_course(tmp_path_factory.mktemp(a)) for a in ASSIGNMENTS}
+
+
+@pytest.fixture(scope="module")
+def graded(courses):
+    with ThreadPoolExecutor(len(ASSIGNMENTS)) as pool:
+        runs = list(pool.map(lambda a: _grade_one(courses[a], a, BROKEN.get(a, {})),
+                             ASSIGNMENTS))
+    results, expected = {}, {}
+    for res, exp in runs:
+        results.update(res)
+        expected.update(exp)
+    return results, expected
+
+
+def max_points(assignment):
+    nb = nbformat.read(grading.source_notebook(grading.COURSE, assignment), as_version=4)
+    return {c.metadata.nbgrader["grade_id"]: c.metadata.nbgrader["points"]
+            for c in nbgrader_cells(nb, grade=True)}
+
+
+# ----------------------------------------------------------------------------- sources
+@pytest.mark.parametrize("assignment", ASSIGNMENTS)
+def test_source_notebook_is_built_stripped_and_well_formed(assignment):
+    assert grading.build(check=True) == [], "run python scripts/grading.py build"
+    nb = nbformat.read(grading.source_notebook(grading.COURSE, assignment), as_version=4)
+    nbformat.validate(nb)
+    ids = []
+    for cell in nb.cells:
+        assert cell.metadata["slideshow"]["slide_type"] in grading.pct2nb.SLIDE_TYPES
+        meta = cell.metadata.get("nbgrader")
+        assert meta is not None, f"every cell is an nbgrader cell: {cell.source[:40]!r}"
+        assert meta["schema_version"] == 3
+        ids.append(meta["grade_id"])
+        if cell.cell_type == "code":
+            assert cell.outputs == [] and cell.execution_count is None
+        if meta["solution"]:
+            assert "### BEGIN SOLUTION" in cell.source and not meta["locked"]
+        if meta["grade"]:
+            assert meta["points"] > 0 and meta["locked"] and cell.cell_type == "code"
+        if cell.cell_type == "markdown":
+            assert meta["locked"] and not meta["grade"]
+    assert len(ids) == len(set(ids))
+    # several graded cells per task, so partial work can earn partial credit
+    assert len(nbgrader_cells(nb, grade=True)) >= 4
+    assert any("### BEGIN HIDDEN TESTS" in c.source for c in nbgrader_cells(nb, grade=True))
+
+
+def test_parse_source_rejects_bad_roles():
+    with pytest.raises(ValueError, match="role"):
+        grading.parse_source("# %% - :: answer x\npass\n")
+    with pytest.raises(ValueError, match="points"):
+        grading.parse_source("# %% - :: tests check\nassert True\n")
+    with pytest.raises(ValueError, match="BEGIN SOLUTION"):
+        grading.parse_source("# %% - :: solution f\ndef f(): pass\n")
+    with pytest.raises(ValueError, match="duplicate"):
+        grading.parse_source("# %% - :: readonly a\nx\n# %% - :: readonly a\ny\n")
+
+
+@pytest.mark.parametrize("assignment", ASSIGNMENTS)
+def test_release_strips_solutions_and_hidden_tests(graded, courses, assignment):
+    course = courses[assignment]
+    source = nbformat.read(grading.source_notebook(course, assignment), as_version=4)
+    released = nbformat.read(grading.released_notebook(course, assignment), as_version=4)
+    assert [c.metadata.nbgrader["grade_id"] for c in released.cells] == \
+        [c.metadata.nbgrader["grade_id"] for c in source.cells]
+    text = nbformat.writes(released)
+    for marker in ("BEGIN SOLUTION", "END SOLUTION", "BEGIN HIDDEN TESTS", "END HIDDEN TESTS"):
+        assert marker not in text
+    for src, rel in zip(source.cells, released.cells, strict=True):
+        assert rel.metadata["slideshow"] == src.metadata["slideshow"]
+        if src.metadata.nbgrader["solution"]:
+            assert "raise NotImplementedError()" in rel.source
+            body = src.source.split("### BEGIN SOLUTION")[1].split("### END SOLUTION")[0]
+            for line in filter(None, (x.strip() for x in body.splitlines())):
+                assert line not in rel.source, f"solution line leaked: {line}"
+        elif "### BEGIN HIDDEN TESTS" in src.source:
+            hidden = src.source.split("### BEGIN HIDDEN TESTS")[1].split("### END HIDDEN")[0]
+            for line in filter(None, (x.strip() for x in hidden.splitlines())):
+                if line not in src.source.split("### BEGIN HIDDEN TESTS")[0]:
+                    assert line not in rel.source, f"hidden test leaked: {line}"
+        else:
+            assert rel.source == src.source
+
+
+# ----------------------------------------------------------------------------- grading
+@pytest.mark.parametrize("assignment", ASSIGNMENTS)
+def test_reference_solution_earns_full_marks(graded, assignment):
+    results, _ = graded
+    r = results[("reference", assignment)]
+    assert r["status"] == "ok"
+    assert r["max_score"] == sum(max_points(assignment).values())
+    assert r["score"] == r["max_score"], r["cells"]
+
+
+@pytest.mark.parametrize("assignment", ASSIGNMENTS)
+def test_released_stub_earns_zero(graded, assignment):
+    r = graded[0][("stub", assignment)]
+    assert r["status"] == "ok" and r["score"] == 0, r["cells"]
+    assert r["cells"] and all(v == 0 for v in r["cells"].values())
+
+
+@pytest.mark.parametrize("assignment", ASSIGNMENTS)
+def test_at_least_three_wrong_solutions_per_assignment(assignment):
+    wrong = [p for p in fixtures(assignment) if load_fixture(p)[1]]
+    assert len(wrong) >= 3
+
+
+@pytest.mark.parametrize(
+    ("assignment", "name"),
+    [(a, p.stem) for a in ASSIGNMENTS for p in fixtures(a)])
+def test_wrong_and_partial_solutions_lose_exactly_the_expected_marks(graded, assignment, name):
+    results, expected = graded
+    r = results[(name, assignment)]
+    points = max_points(assignment)
+    fails = expected[(name, assignment)]
+    assert fails <= set(points), f"unknown test cells in expect-fail: {fails - set(points)}"
+    assert r["status"] == "ok"
+    want = {gid: (0 if gid in fails else p) for gid, p in points.items()}
+    assert r["cells"] == want
+    assert r["score"] < r["max_score"]
+
+
+def test_partial_work_earns_partial_credit(graded):
+    results, _ = graded
+    for student, a in [("partial_constraint_only", "hermite_basis"),
+                       ("partial_segment_only", "hermite_spline"),
+                       ("raising", "hermite_basis"),
+                       ("infinite_loop", "hermite_spline")]:
+        r = results[(student, a)]
+        assert 0 < r["score"] < r["max_score"], (student, a, r)
+
+
+def test_infinite_loop_is_stopped_by_the_cell_timeout(graded, courses):
+    nb = nbformat.read(courses["hermite_spline"] / "autograded" / "infinite_loop" / "hermite_spline"
+                       / "hermite_spline.ipynb", as_version=4)
+    enames = {o.get("ename") for c in nb.cells if c.cell_type == "code" for o in c.outputs
+              if o.output_type == "error"}
+    assert "CellTimeoutError" in enames or "KeyboardInterrupt" in enames, enames
+
+
+def test_unreadable_submissions_fail_and_the_batch_goes_on(graded):
+    results, _ = graded
+    for student, a in [("unreadable", "hermite_spline"), ("empty_file", "hermite_basis")]:
+        r = results[(student, a)]
+        assert r["status"] == "error" and r["score"] == 0
+    # students graded after the broken ones (alphabetically and in the same batch) still count
+    assert results[("wrong_T_order", "hermite_spline")]["status"] == "ok"
+    assert results[("wrong_T_order", "hermite_basis")]["status"] == "ok"
+
+
+@pytest.mark.parametrize("assignment", ASSIGNMENTS)
+def test_grades_csv_lists_every_submission(graded, courses, assignment):
+    results, _ = graded
+    with open(courses[assignment] / "grades.csv", newline="") as f:
+        rows = list(csv.DictReader(f))
+    results = {k: v for k, v in results.items() if k[1] == assignment}
+    assert list(rows[0]) == grading.CSV_FIELDS
+    assert {(r["student"], r["assignment"]) for r in rows} == set(results)
+    for r in rows:
+        res = results[(r["student"], r["assignment"])]
+        assert float(r["score"]) == res["score"] and float(r["max_score"]) == res["max_score"]
