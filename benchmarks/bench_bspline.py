@@ -53,7 +53,7 @@ def main():
         ours = sl.BSpline(knots, pts, p)
         peer = ScipyBSpline(knots, pts, p)
         for label, t in (("sorted", sorted_t), ("unsorted", unsorted_t)):
-            r = ratio(lambda: ours(t), lambda: peer(t))
+            r = ratio(lambda o=ours, x=t: o(x), lambda q=peer, x=t: q(x))
             err = np.abs(ours(t[:20000]) - peer(t[:20000])).max()
             print(f"cubic 3D, 100 ctrl, {name}, {label:8s} {r:15.2f} {err:12.1e}")
     circle = sl.NURBS.circle([0.0, 0.0], 1.0)

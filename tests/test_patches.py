@@ -36,7 +36,8 @@ def test_bezier_patch_is_the_tensor_product_of_bezier_curves(seed, nu, nv):
     np.testing.assert_allclose(patch(U, V[:7], grid=False), np.diagonal(patch(U, V[:7])).T,
                                atol=1e-13)
     # corners interpolate; boundary and isoparametric curves are Bézier curves
-    for (i, j), (u, v) in {(0, 0): (0, 0), (-1, 0): (1, 0), (0, -1): (0, 1), (-1, -1): (1, 1)}.items():
+    corners = {(0, 0): (0, 0), (-1, 0): (1, 0), (0, -1): (0, 1), (-1, -1): (1, 1)}
+    for (i, j), (u, v) in corners.items():
         np.testing.assert_allclose(patch(u, v), net[i, j], atol=1e-14)
     np.testing.assert_allclose(patch.iso_u(0.3)(V), patch(0.3, V), atol=1e-13)
     np.testing.assert_allclose(patch.iso_v(0.6)(U), patch(U, 0.6), atol=1e-13)

@@ -55,7 +55,8 @@ class RationalCurve(Curve):
 
     def __init__(self, homogeneous: Curve, order: int = 0):
         if homogeneous.dim < 2:
-            raise ValueError("homogeneous curve must have at least 2 coordinates (point and weight)")
+            raise ValueError("homogeneous curve must have at least 2 coordinates "
+                             "(point and weight)")
         self._h = homogeneous
         self._order = order
         self._domain = homogeneous.domain
