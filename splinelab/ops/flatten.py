@@ -23,7 +23,8 @@ def flatten(curve: Curve, tol=1e-3, *, min_depth: int = 3, max_depth: int = 24) 
     Bézier and rational Bézier curves use exact subdivision with the convex-hull flatness
     test; curves with ``to_bezier()`` flatten each Bézier piece. Any other curve is cut
     adaptively by parameter: an interval is accepted (after ``min_depth`` halvings) when
-    five interior samples lie within tol of its chord; this is a sampled test, not a bound.
+    five interior samples lie within 3/4·tol of its chord (a margin for what
+    the samples miss); this is a sampled test, not a bound.
     """
     if not isinstance(curve, Curve):
         raise TypeError(f"curve must be a splinelab Curve, got {type(curve).__name__}")
@@ -42,8 +43,8 @@ def flatten(curve: Curve, tol=1e-3, *, min_depth: int = 3, max_depth: int = 24) 
     while stack:
         a, b, depth = stack.pop()
         pts = curve._evaluate(np.concatenate([[a, b], a + (b - a) * probe]))
-        if depth >= max_depth or (depth >= min_depth
-                                  and _segment_distance(pts[2:], pts[0], pts[1]).max() <= tol):
+        flat = _segment_distance(pts[2:], pts[0], pts[1]).max() <= 0.75 * tol
+        if depth >= max_depth or (depth >= min_depth and flat):
             out.append(pts[1])
             continue
         m = 0.5 * (a + b)
