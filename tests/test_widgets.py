@@ -129,6 +129,19 @@ def test_length_and_direction_change_separately():
         ex.set_tangent("tangents", 0, length=-1)
 
 
+def test_slider_snapping_echo_does_not_move_the_tangent():
+    """The browser rounds a slider to its step and sends that back: R must not change."""
+    ex = HermiteExplorer(v0=(3.0, 3.0))
+    r0 = ex.values("tangents")[0]
+    snapped = round(np.hypot(3, 3) / ex.LENGTH_STEP) * ex.LENGTH_STEP   # 4.24 for 4.2426...
+    ex.controls["length0"].value = snapped
+    np.testing.assert_array_equal(ex.values("tangents")[0], r0)
+    ex.controls["angle0"].value = 45.0 + 0.4 * ex.ANGLE_STEP
+    np.testing.assert_array_equal(ex.values("tangents")[0], r0)
+    ex.controls["length0"].value = snapped + 3 * ex.LENGTH_STEP          # a real move does
+    assert ex.tangent_polar("tangents", 0)[0] == pytest.approx(snapped + 3 * ex.LENGTH_STEP)
+
+
 def test_t_slider_moves_marker_and_blending_cursor():
     ex = HermiteExplorer(show_blending=True)
     ex.controls["t"].value = 0.25

@@ -40,10 +40,10 @@ class HermiteExplorer(Explorer):
         self.add_slider("t", "t", 0.0, 1.0, 0.5, 0.01)
         for j in (0, 1):
             length, angle = self.tangent_polar("tangents", j)
-            self.add_slider(f"length{j}", f"|R{j}|", 0.0, max(3.0 * length, 10.0), length, 0.05,
-                            callback=lambda v, j=j: self.set_tangent("tangents", j, length=v))
-            self.add_slider(f"angle{j}", f"angle R{j} (°)", -180.0, 180.0, angle, 1.0,
-                            callback=lambda v, j=j: self.set_tangent("tangents", j, angle=v))
+            self.add_slider(f"length{j}", f"|R{j}|", 0.0, max(3.0 * length, 10.0), length,
+                            self.LENGTH_STEP, callback=lambda v, j=j: self._slide(j, length=v))
+            self.add_slider(f"angle{j}", f"angle R{j} (°)", -180.0, 180.0, angle,
+                            self.ANGLE_STEP, callback=lambda v, j=j: self._slide(j, angle=v))
         if self.show_blending:
             self._setup_blending()
         self.finish()
@@ -63,6 +63,19 @@ class HermiteExplorer(Explorer):
                                          t=self._t)
         self.blend_cursor = self.blend_ax.axvline(0.5, color="k", lw=0.8)
         self.blend_ax.set_title("blending functions T(t)·M_H")
+
+    LENGTH_STEP = 0.01
+    ANGLE_STEP = 0.5
+
+    def _slide(self, j, *, length=None, angle=None):
+        # the browser snaps a slider to its step and echoes the snapped value back; a change
+        # smaller than half a step is that echo, not the student, and must not move R_j
+        old_len, old_ang = self.tangent_polar("tangents", j)
+        if length is not None and abs(length - old_len) <= 0.5 * self.LENGTH_STEP:
+            return
+        if angle is not None and abs(angle - old_ang) <= 0.5 * self.ANGLE_STEP:
+            return
+        self.set_tangent("tangents", j, length=length, angle=angle)
 
     # -- model -------------------------------------------------------------------------
     @property
