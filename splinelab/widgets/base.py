@@ -221,7 +221,7 @@ class Explorer:
     def _texts(self, pos, labels, show):
         if not show:
             return []
-        return [self.ax.text(p[0], p[1], f"  {lab}", fontsize=9, zorder=7)
+        return [self.ax.text(p[0], p[1], f"  {lab}", fontsize=9, zorder=7, clip_on=True)
                 for p, lab in zip(pos, labels, strict=True)]
 
     def handle_set(self, name: str) -> _HandleSet:
