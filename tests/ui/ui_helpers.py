@@ -1,0 +1,298 @@
+"""Driving JupyterLab with Playwright: start a server, open a notebook, run it, read outputs.
+
+Used by tests/ui (``make test-ui``). Selectors are JupyterLab 4 / ipywidgets 8 / ipympl 0.10:
+the kernel status is ``.jp-Notebook-ExecutionIndicator[data-status]``, a code cell's prompt
+is ``.jp-InputArea-prompt`` ("[3]:", "[*]:", "[ ]:"), an error output is the output node with
+``data-mime-type="application/vnd.jupyter.error"``, and the ipympl canvas that receives mouse
+events is the last ``canvas`` inside ``.jupyter-matplotlib-canvas-div``.
+"""
+
+from __future__ import annotations
+
+import io
+import json
+import os
+import re
+import shutil
+import socket
+import subprocess
+import sys
+import time
+import urllib.error
+import urllib.request
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[2]
+# the lessons under test; SPLINELAB_UI_LESSONS=DIR points the tests at another folder
+LESSONS = Path(os.environ.get("SPLINELAB_UI_LESSONS", ROOT / "lessons"))
+ARTIFACTS = ROOT / "build" / "ui"
+CHROMIUM = "/usr/bin/chromium"
+CHROMIUM_ARGS = ["--no-sandbox", "--disable-gpu", "--disable-background-networking",
+                 "--disable-component-update", "--disable-sync", "--no-first-run"]
+ERROR_MIME = "application/vnd.jupyter.error"
+ERROR_SELECTOR = f'.jp-OutputArea-output[data-mime-type="{ERROR_MIME}"]'
+STDERR_SELECTOR = '.jp-OutputArea-output[data-mime-type="application/vnd.jupyter.stderr"]'
+
+# JupyterLab user settings for the test server: render every cell (no windowing, so all
+# outputs are in the DOM), and never ask about or fetch news (no network, no pop-up).
+LAB_SETTINGS = {
+    "@jupyterlab/notebook-extension/tracker.jupyterlab-settings": {"windowingMode": "none"},
+    "@jupyterlab/apputils-extension/notification.jupyterlab-settings":
+        {"fetchNews": "false", "checkForUpdates": False},
+}
+
+
+def free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+class JupyterLab:
+    """``jupyter lab --allow-root --no-browser`` on 127.0.0.1 with a token, in a temp root."""
+
+    def __init__(self, root_dir: Path, work: Path, token: str, *, start_timeout: float = 90.0):
+        self.root_dir, self.token = Path(root_dir), token
+        self.port = free_port()
+        self.base = f"http://127.0.0.1:{self.port}"
+        settings = work / "lab-settings"
+        for rel, value in LAB_SETTINGS.items():
+            f = settings / rel
+            f.parent.mkdir(parents=True, exist_ok=True)
+            f.write_text(json.dumps(value))
+        env = {**os.environ,
+               "JUPYTERLAB_SETTINGS_DIR": str(settings),
+               "JUPYTERLAB_WORKSPACES_DIR": str(work / "lab-workspaces"),
+               "JUPYTER_RUNTIME_DIR": str(work / "runtime"),
+               "PYTHONUNBUFFERED": "1"}
+        env.pop("MPLBACKEND", None)  # the lessons choose ipympl with %matplotlib widget
+        bin_dir = str(Path(sys.executable).parent)
+        env["PATH"] = bin_dir + os.pathsep + env.get("PATH", "")
+        self.log_path = work / "jupyter-lab.log"
+        self._log = open(self.log_path, "w")  # noqa: SIM115 - closed in stop()
+        cmd = [sys.executable, "-m", "jupyterlab", "--allow-root", "--no-browser",
+               "--ip=127.0.0.1", f"--port={self.port}", "--ServerApp.port_retries=0",
+               f"--IdentityProvider.token={token}", f"--ServerApp.root_dir={self.root_dir}"]
+        self.proc = subprocess.Popen(cmd, stdout=self._log, stderr=subprocess.STDOUT, env=env,
+                                     cwd=str(self.root_dir), start_new_session=True)
+        try:
+            self._wait_ready(start_timeout)
+        except Exception:
+            self.stop()
+            raise
+
+    def log_tail(self, n: int = 40) -> str:
+        try:
+            return "\n".join(self.log_path.read_text(errors="replace").splitlines()[-n:])
+        except OSError:
+            return "<no log>"
+
+    def api(self, path: str, method: str = "GET"):
+        req = urllib.request.Request(f"{self.base}{path}", method=method,
+                                     headers={"Authorization": f"token {self.token}"})
+        with urllib.request.urlopen(req, timeout=10) as r:
+            body = r.read()
+        return json.loads(body) if body else None
+
+    def _wait_ready(self, timeout: float) -> None:
+        deadline = time.monotonic() + timeout
+        while time.monotonic() < deadline:
+            if self.proc.poll() is not None:
+                raise RuntimeError(f"jupyter lab exited with {self.proc.returncode}:\n"
+                                   f"{self.log_tail()}")
+            try:
+                self.api("/api/status")
+                # the lab page itself (extensions, static assets) answers too
+                urllib.request.urlopen(f"{self.base}/lab?token={self.token}", timeout=10).read()
+                return
+            except (urllib.error.URLError, ConnectionError, OSError):
+                time.sleep(0.5)
+        raise TimeoutError(f"jupyter lab did not answer on {self.base} within {timeout:g} s:\n"
+                           f"{self.log_tail()}")
+
+    def url(self, notebook: str) -> str:
+        return f"{self.base}/lab/tree/{notebook}?token={self.token}&reset"
+
+    def shutdown_kernels(self) -> None:
+        """Delete every session (stops its kernel) so lessons do not pile up kernels."""
+        try:
+            for s in self.api("/api/sessions") or []:
+                self.api(f"/api/sessions/{s['id']}", method="DELETE")
+        except (urllib.error.URLError, OSError):
+            pass
+
+    def stop(self) -> None:
+        if self.proc.poll() is None:
+            self.shutdown_kernels()
+            self.proc.terminate()  # only the server we started (and its own kernels)
+            try:
+                self.proc.wait(timeout=20)
+            except subprocess.TimeoutExpired:
+                self.proc.kill()
+                self.proc.wait(timeout=10)
+        self._log.close()
+
+
+def copy_lessons(src: Path, dst: Path) -> list[str]:
+    """Copy the lesson notebooks (NN_*.ipynb) into dst; returns their names."""
+    dst.mkdir(parents=True, exist_ok=True)
+    names = []
+    for nb in sorted(src.glob("[0-9][0-9]_*.ipynb")):
+        shutil.copy2(nb, dst / nb.name)
+        names.append(nb.name)
+    return names
+
+
+# --------------------------------------------------------------------------------- page
+PROGRESS_JS = """
+() => {
+  const panel = document.querySelector('.jp-NotebookPanel:not(.lm-mod-hidden)');
+  if (!panel) return null;
+  const ind = panel.querySelector('.jp-Notebook-ExecutionIndicator');
+  const prompts = [...panel.querySelectorAll('.jp-Notebook .jp-CodeCell')].map(c => {
+      const p = c.querySelector('.jp-InputArea-prompt');
+      return p ? p.textContent.trim() : '';
+  });
+  return {
+    status: ind ? ind.getAttribute('data-status') : null,
+    total: prompts.length,
+    done: prompts.filter(t => /^\\[\\d+\\]:?$/.test(t)).length,
+    running: prompts.filter(t => t.includes('*')).length,
+    errors: panel.querySelectorAll('%s').length,
+  };
+}
+""" % ERROR_SELECTOR.replace("'", "\\'")
+
+OUTPUT_TEXT_JS = """
+(sel) => {
+  const panel = document.querySelector('.jp-NotebookPanel:not(.lm-mod-hidden)');
+  return [...panel.querySelectorAll(sel)].map(n => {
+      const cell = n.closest('.jp-Cell');
+      const cells = [...panel.querySelectorAll('.jp-Notebook .jp-Cell')];
+      return {cell: cells.indexOf(cell), text: n.innerText.slice(0, 3000)};
+  });
+}
+"""
+
+
+def open_notebook(page, lab: JupyterLab, name: str, timeout_ms: float = 120_000) -> None:
+    """Open ``name`` and wait until its kernel is up and idle."""
+    page.goto(lab.url(name), wait_until="domcontentloaded", timeout=timeout_ms)
+    page.wait_for_selector(".jp-NotebookPanel .jp-Notebook .jp-Cell", timeout=timeout_ms)
+    accept_kernel_dialog(page)
+    page.wait_for_selector(".jp-NotebookPanel .jp-Notebook-ExecutionIndicator"
+                           "[data-status='idle']", timeout=timeout_ms)
+
+
+def accept_kernel_dialog(page) -> None:
+    """If JupyterLab asks which kernel to use, take its default (python3)."""
+    dialog = page.locator(".jp-Dialog")
+    try:
+        dialog.wait_for(timeout=1500)
+    except Exception:
+        return
+    button = dialog.locator(".jp-Dialog-button.jp-mod-accept")
+    if button.count():
+        button.first.click()
+
+
+def run_all(page) -> None:
+    """Menu Run -> Run All Cells."""
+    page.locator(".lm-MenuBar-item", has_text=re.compile(r"^Run$")).first.click()
+    page.get_by_role("menuitem", name=re.compile(r"^Run All Cells")).first.click()
+
+
+def wait_until_done(page, timeout_s: float = 240.0, stall_s: float = 6.0) -> dict:
+    """Wait until Run All has finished: the kernel is idle, no cell is queued ("[*]"), and
+    either every code cell has a number or nothing has changed for ``stall_s`` (an error
+    stops Run All, leaving the later cells "[ ]"). Returns the last progress record; raises
+    TimeoutError with the progress so far.
+    """
+    deadline = time.monotonic() + timeout_s
+    started, last, quiet_since = False, None, None
+    while time.monotonic() < deadline:
+        now = page.evaluate(PROGRESS_JS)
+        if now:
+            started = started or now["status"] != "idle" or now["done"] > 0
+            idle = started and now["status"] == "idle" and now["running"] == 0
+            if idle and now != last:
+                quiet_since = time.monotonic()
+            elif not idle:
+                quiet_since = None
+            if idle and quiet_since is not None:
+                quiet = time.monotonic() - quiet_since
+                if (now["done"] == now["total"] and quiet >= 1.5) or quiet >= stall_s:
+                    return now
+        last = now
+        page.wait_for_timeout(500)
+    raise TimeoutError(f"the notebook did not finish within {timeout_s:g} s: {last}")
+
+
+ANSI = re.compile(r"\x1b\[[0-9;]*m")
+
+
+def save_and_read(page, path: Path, timeout_s: float = 30.0) -> dict:
+    """File -> Save Notebook, then the saved JSON (the notebook model as the browser holds it,
+    with outputs in their real types, e.g. output_type "error")."""
+    before = path.stat().st_mtime_ns if path.exists() else 0
+    page.locator(".lm-MenuBar-item", has_text=re.compile(r"^File$")).first.click()
+    page.get_by_role("menuitem", name=re.compile(r"^Save( Notebook)?\b")).first.click()
+    deadline = time.monotonic() + timeout_s
+    while time.monotonic() < deadline:
+        if path.exists() and path.stat().st_mtime_ns != before:
+            try:
+                return json.loads(path.read_text(encoding="utf-8"))
+            except json.JSONDecodeError:
+                pass  # caught mid-write
+        page.wait_for_timeout(250)
+    raise TimeoutError(f"saving {path.name} from the browser did not update the file")
+
+
+def saved_errors(nb: dict) -> list[str]:
+    """Every error output of a saved notebook, as 'cell i: Ename: value' plus the traceback."""
+    found = []
+    for i, cell in enumerate(nb.get("cells", [])):
+        for out in cell.get("outputs", []):
+            if out.get("output_type") == "error":
+                tb = ANSI.sub("", "\n".join(out.get("traceback", [])))
+                found.append(f"cell {i}: {out.get('ename')}: {out.get('evalue')}\n{tb[-2000:]}")
+    return found
+
+
+def outputs(page, selector: str) -> list[dict]:
+    return page.evaluate(OUTPUT_TEXT_JS, selector)
+
+
+def widget_errors(page) -> list[dict]:
+    """ipywidgets' placeholder when a widget view cannot be created."""
+    return [o for o in outputs(page, ".jp-OutputArea-output")
+            if "Error displaying widget" in o["text"]]
+
+
+def _rgb(png: bytes):
+    import numpy as np
+    from PIL import Image
+
+    return np.asarray(Image.open(io.BytesIO(png)).convert("RGB"), dtype=np.int16)
+
+
+def is_blank(png: bytes, *, min_colours: int = 16, min_ink: float = 0.005) -> tuple[bool, str]:
+    """A screenshot is blank if it has few distinct colours or almost no non-white pixels."""
+    import numpy as np
+
+    img = _rgb(png)
+    h, w, _ = img.shape
+    colours = len(np.unique(img.reshape(-1, 3), axis=0))
+    ink = float(np.mean(img.min(axis=2) < 250))
+    why = f"{w}x{h}px, {colours} colours, {ink:.1%} non-white"
+    return (colours < min_colours or ink < min_ink), why
+
+
+def pixel_difference(a: bytes, b: bytes) -> float:
+    """Fraction of pixels that differ (by more than 16 in some channel) between screenshots."""
+    import numpy as np
+
+    ia, ib = _rgb(a), _rgb(b)
+    if ia.shape != ib.shape:
+        return 1.0
+    return float(np.mean(np.abs(ia - ib).max(axis=2) > 16))
