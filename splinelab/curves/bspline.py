@@ -134,8 +134,11 @@ class BSpline(Curve):
         return out[0] if scalar else out
 
     def to_power(self) -> PolynomialSpline:
-        """The same curve as a PolynomialSpline, one segment per nonempty knot span."""
-        if self._power is None:
+        """The same curve as a PolynomialSpline, one segment per nonempty knot span.
+
+        Raises OverflowError if a span is too short for power-form coefficients.
+        """
+        if not self._power:
             self._power = self._build_power()
         return self._power
 
@@ -156,7 +159,15 @@ class BSpline(Curve):
         return PolynomialSpline(coeffs, breaks, extrapolate=self.extrapolate)
 
     def _evaluate(self, t):
-        return self.to_power()._evaluate(t)
+        if self._power is None:
+            try:
+                self._power = self._build_power()
+            except OverflowError:
+                # spans so short that the Taylor coefficients overflow: use de Boor
+                self._power = False
+        if self._power is False:
+            return de_boor(self._knots, self._control_points, self._degree, t)
+        return self._power._evaluate(t)
 
     def _derivative(self):
         """Q' is a B-spline of degree p - 1 on knots[1:-1] with control points
@@ -165,9 +176,11 @@ class BSpline(Curve):
         if p == 0:
             return BSpline(kv, np.zeros_like(cp), 0, extrapolate=self.extrapolate)
         denom = kv[p + 1:-1] - kv[1:-p - 1]
-        with np.errstate(divide="ignore", invalid="ignore"):
-            scale = np.where(denom != 0, p / denom, 0.0)
-        d = (cp[1:] - cp[:-1]) * scale[:, None]
+        with np.errstate(divide="ignore", over="ignore", invalid="ignore"):
+            scale = np.divide(p, denom, out=np.zeros_like(denom), where=denom != 0)
+            d = (cp[1:] - cp[:-1]) * scale[:, None]
+        if not np.all(np.isfinite(d)):
+            raise OverflowError("knots: a span is so short that the derivative overflows")
         return BSpline(kv[1:-1], d, p - 1, extrapolate=self.extrapolate)
 
     # -- knots ----------------------------------------------------------------------
