@@ -203,3 +203,15 @@ def test_power_explorer_drag_syncs_sliders_and_ghost():
     y0, y1 = e.ax.get_ylim()
     assert y1 >= e.curve(ts)[:, 1].max()                          # the view followed
     e.close()
+
+
+def test_power_explorer_ignores_slider_echo_within_half_a_step():
+    e = PowerBasisExplorer()
+    e.drag("points", 1, (1.2345, 2.0))                          # coefficients off the step grid
+    pts = e.values("points")
+    s = e.controls["c_x"]
+    s.value = round(s.value / e.STEP) * e.STEP                    # what the browser sends back
+    assert np.allclose(e.values("points"), pts)                   # the drag result stands
+    s.value = s.value + 1.0                                       # a real change still applies
+    assert np.isclose(e.coefficients[2, 0], s.value)
+    e.close()

@@ -74,8 +74,10 @@ class AnalyticExplorer(Explorer):
         self.add_slider("b", "b", 0.2, 5.0, b, 0.05, callback=self._on_shape)
         self.add_slider("rotation", "rotation (°)", -180.0, 180.0, 0.0, 1.0,
                         callback=self._on_shape)
-        self.add_slider("start", "start", -6.3, 6.3, lo, 0.05, callback=self._on_shape)
-        self.add_slider("end", "end", -6.3, 6.3, hi, 0.05, callback=self._on_shape)
+        # step 0.001 so that 2π and ±1.5 survive the browser's snapping to the step grid
+        for name, value in (("start", lo), ("end", hi)):
+            self.add_slider(name, name, -6.3, 6.3, value, 0.001, readout_format=".3f",
+                            callback=self._on_shape)
         self.add_slider("n", "points", 3, 80, n_points, integer=True)
         self.add_slider("t", "t (fraction)", 0.0, 1.0, 0.125, 0.005)
         self.curve = None

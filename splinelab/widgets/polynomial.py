@@ -30,6 +30,8 @@ class PowerBasisExplorer(Explorer):
     change (``previous``).
     """
 
+    STEP = 0.01  # slider resolution of the coefficients
+
     def __init__(self, control_points=((0.0, 0.0), (1.0, 2.0), (3.0, 2.0), (4.0, 0.0)), *,
                  n_samples: int = 200, figsize=(6.0, 4.0),
                  title="power coefficients vs control points"):
@@ -46,7 +48,7 @@ class PowerBasisExplorer(Explorer):
             for k, axis in enumerate(AXES):
                 bound = max(10.0, 2.0 * abs(c[r, k]))
                 self.add_slider(f"{row}_{axis}", f"{row} ({axis})", -bound, bound, float(c[r, k]),
-                                0.05, callback=lambda v, r=r, k=k: self.set_coefficient(r, k, v))
+                                self.STEP, callback=lambda v, r=r, k=k: self._on_slider(r, k, v))
         self.curve = PowerCurve(c)
         self._previous = self.curve
         self.finish(margin=0.3)
@@ -60,6 +62,13 @@ class PowerBasisExplorer(Explorer):
     def previous(self, t):
         """The curve as it was before the last change, evaluated at ``t``."""
         return self._previous(t)
+
+    def _on_slider(self, row: int, axis: int, value: float) -> None:
+        # the browser snaps a kernel-set value to the slider's step grid and sends it back;
+        # such an echo (within half a step of the model) must not move the control points
+        if abs(float(value) - self.coefficients[row, axis]) <= 0.5 * self.STEP + 1e-12:
+            return
+        self.set_coefficient(row, axis, value)
 
     def set_coefficient(self, row: int, axis: int, value: float) -> None:
         """Set C[row, axis] (as the slider does) and move the control points to M_B⁻¹·C."""
@@ -79,8 +88,11 @@ class PowerBasisExplorer(Explorer):
             self.refresh_readout()
 
     def recompute(self):
-        self._previous = self.curve
-        self.curve = PowerCurve(self.coefficients)
+        c = self.coefficients
+        if not np.allclose(c, self.curve.coefficients, rtol=0, atol=1e-9):
+            # a no-op update (e.g. a slider echoing its value back) keeps the ghost
+            self._previous = self.curve
+        self.curve = PowerCurve(c)
         set_line_data(self.ghost_line, self._previous(self.samples_t))
         set_line_data(self.curve_line, self.curve(self.samples_t))
         set_line_data(self.polygon_line, self.values("points"))
