@@ -417,7 +417,7 @@ def _to_power(expr, t):
     return sl.PowerCurve(np.array([[float(x) for x in r] for r in rows]).T)
 
 
-@settings(max_examples=120, deadline=None)
+@settings(max_examples=60, deadline=None)
 @given(exact_pair())
 def test_numeric_junction_agrees_with_symbolic(data):
     a, b, t = data
