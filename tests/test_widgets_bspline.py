@@ -200,3 +200,31 @@ def test_dragging_selects_the_point_and_weights_must_be_positive():
     assert ex.controls["point"].value == "P2" and "selected P2: w = 3.000" in ex.readout_text
     with pytest.raises(TypeError, match="curve"):
         WeightsExplorer(sl.BSpline.uniform([[0, 0], [1, 1], [2, 0]], 2))
+
+
+# -- cardinal spline ----------------------------------------------------------------------
+
+def test_cardinal_explorer_tension_and_bezier_points_follow_the_hand_formulas(no_full_draw):  # noqa: F811
+    from splinelab.widgets.cardinal import CardinalExplorer
+
+    ex = CardinalExplorer()
+    calls = no_full_draw(ex)
+    for tau in (0.0, 0.25, 0.5, 1.0):
+        ex.controls["tension"].value = tau
+        P = ex.values("points")
+        knots_t = np.arange(len(P) - 2, dtype=float)
+        np.testing.assert_allclose(ex.curve(knots_t), P[1:-1], atol=1e-12)  # interpolates
+        R = tau * (P[2:] - P[:-2])                                           # R_i by hand
+        np.testing.assert_allclose(ex.curve.derivative()(knots_t), R, atol=1e-12)
+        bez = ex.bezier_line.get_xydata().reshape(-1, 5, 2)[:, :4]
+        np.testing.assert_allclose(bez[:, 1], P[1:-2] + R[:-1] / 3, atol=1e-12)
+        np.testing.assert_allclose(bez[:, 2], P[2:-1] - R[1:] / 3, atol=1e-12)
+        assert f"tension = {tau:.2f}" in ex.readout_text
+    mouse_drag(ex, "points", 2, (3.0, 4.0))
+    np.testing.assert_allclose(ex.curve(1.0), (3.0, 4.0), atol=1e-12)
+    ex.controls["parametrization"].value = "centripetal"
+    assert ex.curve.parametrization == "centripetal"
+    np.testing.assert_allclose(ex.curve(np.arange(4.0)), ex.values("points")[1:-1], atol=1e-12)
+    ex.controls["bezier"].value = False
+    assert not ex.bezier_line.get_visible()
+    assert calls["idle"] >= 6
