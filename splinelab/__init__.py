@@ -30,3 +30,6 @@ __all__ += ["ops"]
 from . import surfaces  # noqa: E402
 
 __all__ += ["surfaces"]
+from . import mesh  # noqa: E402
+
+__all__ += ["mesh"]
