@@ -1,7 +1,8 @@
 """Fixtures for the real-browser tests (``make test-ui``; ``make test`` ignores tests/ui).
 
 One JupyterLab server per session on a free 127.0.0.1 port with a random token, rooted at a
-temporary copy of lessons/ (so the checkout stays clean); one headless Debian chromium driven
+temporary copy of lessons/ (exercises/ copied beside it as in the checkout, so the repo
+stays clean); one headless Debian chromium driven
 by the Playwright PyPI package (no ``playwright install``). Screenshots go to build/ui/.
 ``SPLINELAB_UI_LESSONS=DIR`` points the tests at another folder of NN_*.ipynb notebooks.
 """
@@ -13,7 +14,7 @@ import shutil
 from pathlib import Path
 
 import pytest
-from ui_helpers import ARTIFACTS, CHROMIUM, CHROMIUM_ARGS, LESSONS, JupyterLab, copy_lessons
+from ui_helpers import ARTIFACTS, CHROMIUM, CHROMIUM_ARGS, LESSONS, JupyterLab, copy_checkout
 
 
 def pytest_collection_modifyitems(items):
@@ -35,9 +36,9 @@ def lesson_names() -> list[str]:
 @pytest.fixture(scope="session")
 def lab(tmp_path_factory):
     work = tmp_path_factory.mktemp("jupyterlab")
-    root = work / "lessons"
-    if not copy_lessons(LESSONS, root):
+    if not list(LESSONS.glob("[0-9][0-9]_*.ipynb")):
         pytest.fail(f"no NN_*.ipynb lessons in {LESSONS}")
+    root = copy_checkout(LESSONS, work / "checkout")
     server = JupyterLab(root, work, secrets.token_hex(16))
     yield server
     server.stop()

@@ -133,14 +133,18 @@ class JupyterLab:
         self._log.close()
 
 
-def copy_lessons(src: Path, dst: Path) -> list[str]:
-    """Copy the lesson notebooks (NN_*.ipynb) into dst; returns their names."""
-    dst.mkdir(parents=True, exist_ok=True)
-    names = []
-    for nb in sorted(src.glob("[0-9][0-9]_*.ipynb")):
-        shutil.copy2(nb, dst / nb.name)
-        names.append(nb.name)
-    return names
+def copy_checkout(lessons: Path, dst: Path) -> Path:
+    """Copy the lessons (and exercises/, which lesson 00 reads as ../exercises) into
+    dst/lessons and dst/exercises, the layout of the checkout; returns dst/lessons."""
+    generated = shutil.ignore_patterns("release", "autograded", "feedback", "submitted",
+                                       "gradebook.db", ".nbgrader.log", "*.csv",
+                                       ".ipynb_checkpoints", "__pycache__")
+    shutil.copytree(lessons, dst / "lessons",
+                    ignore=shutil.ignore_patterns("src", ".ipynb_checkpoints", "__pycache__"))
+    exercises = lessons.parent / "exercises"
+    if exercises.is_dir():
+        shutil.copytree(exercises, dst / "exercises", ignore=generated)
+    return dst / "lessons"
 
 
 # --------------------------------------------------------------------------------- page
