@@ -66,21 +66,25 @@ class Curve:
         d = np.asarray(self.derivative(1)(t))
         norm = np.linalg.norm(d, axis=-1, keepdims=True)
         if np.any(norm == 0):
-            raise ValueError("t: the tangent vector vanishes there, so the unit tangent is undefined")
+            raise ValueError(
+                "t: the tangent vector vanishes there, so the unit tangent is undefined"
+            )
         return d / norm
 
     def curvature(self, t):
-        """Curvature kappa = sqrt(|Q'|^2 |Q''|^2 - (Q'.Q'')^2) / |Q'|^3, in any dimension.
+        """Curvature kappa = |Q'' - (Q''·T)T| / |Q'|^2, the length of the curvature vector
+        dT/ds, in any dimension (equal to |Q' x Q''| / |Q'|^3 in 2D and 3D, but without the
+        cancellation of that formula when Q'' is nearly parallel to Q').
 
-        In 2D and 3D this equals |Q' x Q''| / |Q'|^3. Raises ValueError where Q' = 0.
+        Raises ValueError where Q' = 0.
         """
+        from ..geometry import curvature_vector_from
+
         d1 = np.asarray(self.derivative(1)(t))
         d2 = np.asarray(self.derivative(2)(t))
-        s2 = np.sum(d1 * d1, axis=-1)
-        if np.any(s2 == 0):
+        if np.any(np.sum(d1 * d1, axis=-1) == 0):
             raise ValueError("t: the tangent vector vanishes there, so curvature is undefined")
-        cross2 = np.maximum(s2 * np.sum(d2 * d2, axis=-1) - np.sum(d1 * d2, axis=-1) ** 2, 0.0)
-        return np.sqrt(cross2) / s2**1.5
+        return np.linalg.norm(curvature_vector_from(d1, d2), axis=-1)
 
     def signed_curvature(self, t):
         """2D signed curvature (x'y'' - y'x'') / |Q'|^3; see `splinelab.geometry`."""

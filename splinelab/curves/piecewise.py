@@ -95,6 +95,12 @@ class PiecewiseCurve(Curve):
                 out[sel] = seg._evaluate(u)
         return out
 
+    def junctions(self, tol: float = 1e-9, max_order: int = 3):
+        """Classify every interior joint (C^k, G^k, ratio); see `splinelab.continuity.junction`."""
+        from ..continuity import junctions
+
+        return junctions(self, tol=tol, max_order=max_order)
+
     def _derivative(self):
         return PiecewiseCurve([s.derivative() for s in self._segments],
                               extrapolate=self.extrapolate)
