@@ -2,21 +2,13 @@
 
 import numpy as np
 import pytest
+from numeric_checks import finite_partial
 
 import splinelab as sl
 from splinelab.surfaces.parametric import ellipsoid, revolution, sphere, sweep, torus
 
 U = np.linspace(0, 2 * np.pi, 13)
 V = np.linspace(-1.5, 1.5, 7)
-
-
-def finite_partial(surface, u, v, du, dv, h=1e-4):
-    stencil = {0: [(0, 1.0)], 1: [(-1, -0.5), (1, 0.5)], 2: [(-1, 1.0), (0, -2.0), (1, 1.0)]}
-    out = 0
-    for a, wa in stencil[du]:
-        for b, wb in stencil[dv]:
-            out = out + wa * wb * surface(u + a * h, v + b * h)
-    return out / h ** (du + dv)
 
 
 @pytest.mark.parametrize("surface", [ellipsoid((1, 2, 3), 3, 2, 1), torus((0, 0, 1), 2, 0.5),

@@ -4,22 +4,13 @@ import numpy as np
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
+from numeric_checks import finite_partial
 
 import splinelab as sl
 from splinelab.surfaces import BezierPatch, BicubicPatch, BSplinePatch, NURBSPatch
 
 U = np.linspace(0, 1, 7)
 V = np.linspace(0, 1, 9)
-
-
-def finite_partial(surface, u, v, du, dv, h=1e-4):
-    """Central-difference mixed partial of order (du, dv) <= (2, 2)."""
-    stencil = {0: [(0, 1.0)], 1: [(-1, -0.5), (1, 0.5)], 2: [(-1, 1.0), (0, -2.0), (1, 1.0)]}
-    out = 0
-    for a, wa in stencil[du]:
-        for b, wb in stencil[dv]:
-            out = out + wa * wb * surface(u + a * h, v + b * h)
-    return out / h ** (du + dv)
 
 
 @settings(max_examples=40, deadline=None)
