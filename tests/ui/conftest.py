@@ -16,10 +16,13 @@ from pathlib import Path
 import pytest
 from ui_helpers import ARTIFACTS, CHROMIUM, CHROMIUM_ARGS, LESSONS, JupyterLab, copy_checkout
 
+HERE = Path(__file__).resolve().parent
+
 
 def pytest_collection_modifyitems(items):
     for item in items:
-        item.add_marker(pytest.mark.ui)
+        if HERE in Path(str(item.fspath)).resolve().parents:
+            item.add_marker(pytest.mark.ui)
 
 
 @pytest.fixture(scope="session")
