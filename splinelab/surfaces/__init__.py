@@ -15,3 +15,16 @@ from .parametric import (  # noqa: E402
 )
 
 __all__ += ["FormulaSurface", "SweptSurface", "ellipsoid", "revolution", "sphere", "sweep", "torus"]
+from . import tessellate  # noqa: E402
+from .constructions import (  # noqa: E402
+    cylinder_bezier,
+    cylinder_nurbs,
+    cylinder_radial_error,
+    sphere_patches,
+)
+from .continuity import PatchJunction, patch_junction  # noqa: E402
+from .tessellate import AdaptiveTessellation, grid_mesh, operation_counts, write_obj  # noqa: E402
+
+__all__ += ["tessellate", "cylinder_bezier", "cylinder_nurbs", "cylinder_radial_error",
+            "sphere_patches", "PatchJunction", "patch_junction", "AdaptiveTessellation",
+            "grid_mesh", "operation_counts", "write_obj"]
