@@ -3,3 +3,34 @@
 from .core import Mesh, edge_key, face_edges
 
 __all__ = ["Mesh", "edge_key", "face_edges"]
+
+from .modeling import (  # noqa: E402
+                       collapse_edge,
+                       extrude,
+                       extrude_outline,
+                       face_area_vectors,
+                       face_normals,
+                       mirror,
+                       signed_volume,
+                       split_edge,
+                       split_triangles,
+                       subdivide,
+)
+from .primitives import cube, cylinder, disk, grid, icosphere, pyramid, square, triangle, uv_sphere  # noqa: E402
+from .subdivision import (  # noqa: E402
+                       catmull_clark,
+                       doo_sabin,
+                       extraordinary_faces,
+                       extraordinary_vertices,
+                       greville_knots,
+                       subdivide_net,
+                       valences,
+)
+
+__all__ += ["triangle", "square", "disk", "cube", "pyramid", "cylinder", "uv_sphere",
+            "icosphere", "grid"]
+__all__ += ["subdivide", "extrude", "extrude_outline", "mirror", "split_edge",
+            "collapse_edge", "split_triangles", "face_area_vectors", "face_normals",
+            "signed_volume"]
+__all__ += ["doo_sabin", "catmull_clark", "valences", "extraordinary_vertices",
+            "extraordinary_faces", "subdivide_net", "greville_knots"]

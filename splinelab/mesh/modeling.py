@@ -1,0 +1,343 @@
+"""Modeling tools on the face-vertex `Mesh` (the notes' "elements of mesh modeling").
+
+* Box modeling: `subdivide` (a face into one quad per corner through its centre and edge
+  midpoints: a square into four squares) and `extrude` (a face or a face group moved along
+  its normal, joined to the rest by side quads).
+* Extrusion modeling: `extrude_outline` turns a 2-D outline, a polyline or a sampled
+  `Curve` into a prism (walls plus two caps).
+* Mirror modeling: `mirror` reflects a half model across a plane, reverses the mirrored
+  faces (a reflection flips orientation) and welds the seam on the plane.
+* Split and merge: `split_edge`, `collapse_edge`.
+
+All work on the face-vertex `Mesh` directly and return new meshes; orientation (faces
+counter-clockwise seen from outside) is preserved. `face_areas_vectors`, `signed_volume`
+and `split_triangles` are the small geometric helpers they share with the primitives.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .._validate import as_int, as_point, as_points, as_real
+from ._adjacency import Adjacency, face_centroids
+from .core import Mesh, edge_key, face_edges
+
+__all__ = ["face_area_vectors", "face_normals", "signed_volume", "split_triangles",
+           "subdivide", "extrude", "extrude_outline", "mirror", "split_edge", "collapse_edge"]
+
+
+# --------------------------------------------------------------------------- geometry
+def _require_3d(mesh: Mesh, name: str = "mesh"):
+    if not isinstance(mesh, Mesh):
+        raise TypeError(f"{name} must be a splinelab.mesh.Mesh, got {type(mesh).__name__}")
+    if mesh.vertices.shape[1] != 3:
+        raise ValueError(f"{name} must be 3-D, got vertices of dimension {mesh.vertices.shape[1]}")
+
+
+def _as_mesh(mesh, name: str = "mesh") -> Mesh:
+    if not isinstance(mesh, Mesh):
+        raise TypeError(f"{name} must be a splinelab.mesh.Mesh, got {type(mesh).__name__}")
+    return mesh
+
+
+def face_area_vectors(mesh: Mesh) -> np.ndarray:
+    """(F, 3) vector areas A_f = 1/2 sum_i p_i x p_{i+1} (Newell's method): the normal
+    direction times the area, exact for planar faces and a least-squares normal otherwise."""
+    _require_3d(mesh)
+    out = np.zeros((mesh.n_faces, 3))
+    p = mesh.vertices
+    for k, f in enumerate(mesh.faces):
+        q = p[list(f)]
+        out[k] = 0.5 * np.cross(q, np.roll(q, -1, axis=0)).sum(axis=0)
+    return out
+
+
+def face_normals(mesh: Mesh) -> np.ndarray:
+    """(F, 3) unit normals (Newell); a face of zero area raises ValueError."""
+    a = face_area_vectors(mesh)
+    norm = np.linalg.norm(a, axis=1)
+    if np.any(norm == 0):
+        raise ValueError(f"mesh has a face of zero area (face {int(np.argmin(norm))})")
+    return a / norm[:, None]
+
+
+def signed_volume(mesh: Mesh) -> float:
+    """Enclosed volume by the divergence theorem, V = 1/6 sum det(a, b, c) over the fan
+    triangles: positive for a closed mesh whose faces are counter-clockwise seen from outside."""
+    _require_3d(mesh)
+    t = mesh.triangles()
+    p = mesh.vertices
+    return float(np.einsum("ij,ij->i", p[t[:, 0]], np.cross(p[t[:, 1]], p[t[:, 2]])).sum() / 6)
+
+
+# --------------------------------------------------------------------------- refinement
+def _face_selection(mesh: Mesh, faces, name: str = "faces") -> list[int]:
+    if faces is None:
+        return list(range(mesh.n_faces))
+    items = [faces] if np.ndim(faces) == 0 else list(np.asarray(faces).reshape(-1))
+    out = []
+    for f in items:
+        k = as_int(f.item() if hasattr(f, "item") else f, name)
+        if not 0 <= k < mesh.n_faces:
+            raise ValueError(f"{name} refers to face {k}, but the mesh has {mesh.n_faces} faces")
+        out.append(k)
+    if not out:
+        raise ValueError(f"{name} must select at least one face")
+    return sorted(set(out))
+
+
+def _insert_on_edges(face, new_vertex: dict) -> tuple[int, ...]:
+    """The face with ``new_vertex[edge_key(a, b)]`` inserted between a and b where present."""
+    out = []
+    for a, b in face_edges(face):
+        out.append(a)
+        m = new_vertex.get(edge_key(a, b))
+        if m is not None:
+            out.append(m)
+    return tuple(out)
+
+
+def _edge_midpoints(mesh: Mesh, keys) -> tuple[np.ndarray, dict]:
+    """Midpoints of the edges ``keys`` (list of (a, b)) and {key: new index} after the old
+    vertices."""
+    keys = list(keys)
+    e = np.array(keys, dtype=np.int64).reshape(-1, 2)
+    mid = 0.5 * (mesh.vertices[e[:, 0]] + mesh.vertices[e[:, 1]])
+    return mid, {k: mesh.n_vertices + i for i, k in enumerate(keys)}
+
+
+def split_triangles(mesh: Mesh) -> Mesh:
+    """Split every triangle into four through its edge midpoints (shared by neighbours).
+
+    New vertices: the old ones, then one midpoint per edge in ``mesh.edges`` order. Face
+    (a, b, c) becomes (a, m_ab, m_ca), (b, m_bc, m_ab), (c, m_ca, m_bc), (m_ab, m_bc, m_ca).
+    """
+    _as_mesh(mesh)
+    if any(len(f) != 3 for f in mesh.faces):
+        raise ValueError("mesh must be a triangle mesh")
+    mid, idx = _edge_midpoints(mesh, map(tuple, mesh.edges.tolist()))
+    faces = []
+    for a, b, c in mesh.faces:
+        ab, bc, ca = idx[edge_key(a, b)], idx[edge_key(b, c)], idx[edge_key(c, a)]
+        faces += [(a, ab, ca), (b, bc, ab), (c, ca, bc), (ab, bc, ca)]
+    return Mesh(np.vstack([mesh.vertices, mid]), faces)
+
+
+def subdivide(mesh: Mesh, faces=None) -> Mesh:
+    """Box-modeling subdivide: each selected face (default: all) with corners v_0..v_{n-1}
+    gets a centre c (average of its corners) and the midpoints m_i of its edges v_i v_{i+1},
+    and becomes the n quads (v_i, m_i, c, m_{i-1}); a square becomes four squares.
+
+    A midpoint is shared by both faces of its edge; an unselected neighbour gets it inserted
+    into its boundary (one more corner, no T-junction). New vertices: the old ones, the
+    midpoints in ``mesh.edges`` order, then the centres in face order.
+    """
+    _as_mesh(mesh)
+    chosen = _face_selection(mesh, faces)
+    split = {edge_key(a, b) for k in chosen for a, b in face_edges(mesh.faces[k])}
+    keys = [k for k in map(tuple, mesh.edges.tolist()) if k in split]
+    mid, idx = _edge_midpoints(mesh, keys)
+    centres = face_centroids(mesh)[chosen]
+    c0 = mesh.n_vertices + len(keys)
+    centre = {k: c0 + i for i, k in enumerate(chosen)}
+    out = []
+    for k, f in enumerate(mesh.faces):
+        if k not in centre:
+            out.append(_insert_on_edges(f, idx))
+            continue
+        n = len(f)
+        m = [idx[edge_key(f[i], f[(i + 1) % n])] for i in range(n)]
+        out += [(f[i], m[i], centre[k], m[i - 1]) for i in range(n)]
+    return Mesh(np.vstack([mesh.vertices, mid, centres]), out)
+
+
+# --------------------------------------------------------------------------- extrusion
+def _walls(bottom_top: dict, directed_edges) -> list[tuple[int, int, int, int]]:
+    """Side quads (a, b, b', a') over directed boundary edges a -> b (outward for a face
+    whose interior lies left of a -> b seen from outside)."""
+    return [(a, b, bottom_top[b], bottom_top[a]) for a, b in directed_edges]
+
+
+def extrude(mesh: Mesh, faces, distance: float = 1.0, *, keep_base: bool = False) -> Mesh:
+    """Extrude a face or a face group along its normal.
+
+    The group's vertices are copied (appended in increasing index order) and moved by
+    ``distance`` along the unit of the summed vector areas of the group, the group's faces
+    move with them (the cap), and every boundary edge a -> b of the group gets the side quad
+    (a, b, b', a'). With ``keep_base`` the original faces stay, reversed, as a bottom: an
+    isolated square then becomes a closed box (only meaningful when the group has no
+    neighbours).
+    """
+    _require_3d(mesh)
+    chosen = _face_selection(mesh, faces)
+    d = as_real(distance, "distance")
+    area = face_area_vectors(mesh)[chosen].sum(axis=0)
+    norm = np.linalg.norm(area)
+    if norm == 0:
+        raise ValueError("faces have zero total vector area: no normal to extrude along")
+    direction = area / norm
+    verts = sorted({v for k in chosen for v in mesh.faces[k]})
+    top = {v: mesh.n_vertices + i for i, v in enumerate(verts)}
+    new_pts = mesh.vertices[verts] + d * direction
+    directed = [e for k in chosen for e in face_edges(mesh.faces[k])]
+    inside = set(directed)
+    boundary = [(a, b) for a, b in directed if (b, a) not in inside]
+    chosen_set = set(chosen)
+    out = [f for k, f in enumerate(mesh.faces) if k not in chosen_set]
+    if keep_base:
+        out += [tuple(reversed(mesh.faces[k])) for k in chosen]
+    out += _walls(top, boundary)
+    out += [tuple(top[v] for v in mesh.faces[k]) for k in chosen]
+    return Mesh(np.vstack([mesh.vertices, new_pts]), out)
+
+
+def _outline_points(outline, samples: int) -> np.ndarray:
+    from ..curves.base import Curve
+
+    if isinstance(outline, Curve):
+        pts = outline.sample(as_int(samples, "samples", minimum=3))
+        if np.allclose(pts[0], pts[-1]):
+            pts = pts[:-1]
+    else:
+        pts = np.asarray(as_points(outline, "outline", min_points=2))
+    if pts.shape[1] == 2:
+        pts = np.column_stack([pts, np.zeros(len(pts))])
+    if pts.shape[1] != 3:
+        raise ValueError(f"outline must be 2-D or 3-D, got dimension {pts.shape[1]}")
+    return pts
+
+
+def extrude_outline(outline, height: float = 1.0, *, direction=(0.0, 0.0, 1.0),
+                    closed: bool = True, capped: bool = True, samples: int = 64) -> Mesh:
+    """Extrusion modeling: sweep an outline (points (n, 2) in z = 0 or (n, 3), or a `Curve`
+    sampled at ``samples`` parameters) by ``height`` along ``direction``.
+
+    Vertices: the outline (0..n-1), then its translate (n..2n-1). A closed outline gives the
+    walls (i, i+1, n+i+1, n+i) and, when ``capped``, the bottom (reversed) and top caps:
+    a closed prism. The outline is reversed first if it turns clockwise about ``direction``
+    (its Newell normal points against it), so the result faces outward either way. An open
+    polyline (``closed=False``) gives a ribbon of walls only.
+    """
+    pts = _outline_points(outline, samples)
+    h = as_real(height, "height", positive=True)
+    u = as_point(direction, "direction", dim=3)
+    if np.linalg.norm(u) == 0:
+        raise ValueError("direction must be a nonzero vector")
+    u = u / np.linalg.norm(u)
+    n = len(pts)
+    if closed:
+        if n < 3:
+            raise ValueError(f"outline needs at least 3 points to be closed, got {n}")
+        if np.dot(0.5 * np.cross(pts, np.roll(pts, -1, axis=0)).sum(axis=0), u) < 0:
+            pts = pts[::-1]
+    top = {i: n + i for i in range(n)}
+    edges = [(i, (i + 1) % n) for i in range(n if closed else n - 1)]
+    faces = _walls(top, edges)
+    if closed and capped:
+        faces += [tuple(range(n - 1, -1, -1)), tuple(range(n, 2 * n))]
+    return Mesh(np.vstack([pts, pts + h * u]), faces)
+
+
+# --------------------------------------------------------------------------- mirroring
+def mirror(mesh: Mesh, normal=(1.0, 0.0, 0.0), point=(0.0, 0.0, 0.0), *, weld: bool = True,
+           tol: float = 1e-9) -> Mesh:
+    """Mirror modeling: the mesh plus its reflection p' = p - 2((p - o)·n) n across the plane
+    through ``point`` with normal ``normal``.
+
+    A reflection reverses orientation, so each mirrored face lists its corners backwards to
+    stay counter-clockwise from outside. With ``weld``, vertices within ``tol`` of the plane
+    are snapped onto it and shared by both halves (the seam closes; faces lying in the plane
+    would be doubled and are dropped). Mirrored vertices follow the originals, skipping the
+    welded ones.
+    """
+    _require_3d(mesh)
+    o = as_point(point, "point", dim=3)
+    n = as_point(normal, "normal", dim=3)
+    if np.linalg.norm(n) == 0:
+        raise ValueError("normal must be a nonzero vector")
+    n = n / np.linalg.norm(n)
+    tol = as_real(tol, "tol", nonnegative=True)
+    p = np.array(mesh.vertices)
+    dist = (p - o) @ n
+    on = np.abs(dist) <= tol if weld else np.zeros(len(p), dtype=bool)
+    p[on] -= np.outer(dist[on], n)
+    image = np.arange(len(p))
+    moved = np.flatnonzero(~on)
+    image[moved] = len(p) + np.arange(len(moved))
+    reflected = p[moved] - 2 * np.outer(dist[moved], n)
+    keep = [f for f in mesh.faces if not all(on[list(f)])]
+    faces = keep + [tuple(int(image[v]) for v in reversed(f)) for f in keep]
+    return Mesh(np.vstack([p, reflected]), faces)
+
+
+# --------------------------------------------------------------------------- split / merge
+def _check_edge(mesh: Mesh, a, b) -> tuple[int, int]:
+    a, b = as_int(a, "a"), as_int(b, "b")
+    key = edge_key(a, b)
+    if not any(tuple(e) == key for e in mesh.edges.tolist()):
+        raise ValueError(f"(a, b) = ({a}, {b}) is not an edge of the mesh")
+    return a, b
+
+
+def split_edge(mesh: Mesh, a: int, b: int, t: float = 0.5, *, triangles: bool = False) -> Mesh:
+    """Insert the vertex (1 - t) p_a + t p_b (index V) into edge ab of every face on it.
+
+    V, E and F change by +1, +1, 0 (V - E + F is kept). With ``triangles`` a triangle on the
+    edge is also cut from the new vertex to its opposite corner, so a triangle mesh stays a
+    triangle mesh (then F and E grow by the number of those triangles too).
+    """
+    _as_mesh(mesh)
+    a, b = _check_edge(mesh, a, b)
+    t = as_real(t, "t")
+    if not 0 < t < 1:
+        raise ValueError(f"t must lie strictly between 0 and 1, got {t}")
+    m = mesh.n_vertices
+    new = (1 - t) * mesh.vertices[a] + t * mesh.vertices[b]
+    key = edge_key(a, b)
+    out = []
+    for f in mesh.faces:
+        g = _insert_on_edges(f, {key: m})
+        if triangles and len(f) == 3 and len(g) == 4:
+            i = g.index(m)
+            x, y, z = g[i - 1], g[(i + 1) % 4], g[(i + 2) % 4]
+            out += [(x, m, z), (m, y, z)]
+        else:
+            out.append(g)
+    return Mesh(np.vstack([mesh.vertices, new]), out)
+
+
+def collapse_edge(mesh: Mesh, a: int, b: int, t: float = 0.5) -> Mesh:
+    """Merge vertex b into vertex a, placed at (1 - t) p_a + t p_b; b is removed and the
+    higher indices shift down by one. Triangles on the edge vanish; larger faces lose a corner.
+
+    Raises ValueError when the result would not be a manifold mesh: a face holding a and b
+    as non-neighbours, or a and b sharing a neighbour that is not the opposite corner of a
+    triangle on the edge (the link condition), or two faces becoming the same.
+    """
+    _as_mesh(mesh)
+    a, b = _check_edge(mesh, a, b)
+    t = as_real(t, "t")
+    adj = Adjacency(mesh)
+    on_edge = adj.edge_faces[adj.edge_id[edge_key(a, b)]]
+    allowed = set()
+    for k in on_edge:
+        f = mesh.faces[k]
+        if len(f) == 3:
+            allowed |= set(f) - {a, b}
+    common = (set(adj.neighbours(a)) & set(adj.neighbours(b))) - allowed
+    if common:
+        raise ValueError(f"collapsing ({a}, {b}) would pinch the mesh at vertex "
+                         f"{min(common)} (link condition)")
+    faces = []
+    for k, f in enumerate(mesh.faces):
+        if a in f and b in f and k not in on_edge:
+            raise ValueError(f"collapsing ({a}, {b}) would pinch face {k}")
+        g = [a if v == b else v for v in f]
+        g = [v for i, v in enumerate(g) if v != g[i - 1]]  # drop the doubled corner
+        if len(g) >= 3:
+            faces.append(tuple(v - (v > b) for v in g))
+    if len({frozenset(f) for f in faces}) != len(faces):
+        raise ValueError(f"collapsing ({a}, {b}) would make two faces coincide")
+    p = np.array(mesh.vertices)
+    p[a] = (1 - t) * p[a] + t * p[b]
+    return Mesh(np.delete(p, b, axis=0), faces)

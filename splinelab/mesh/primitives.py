@@ -1,0 +1,151 @@
+"""Mesh primitives: the predefined meshes a modeling environment starts from.
+
+The notes list cubes, pyramids, cylinders, spheres and 2D primitives (squares, triangles,
+disks). Every primitive here is a 3-D `Mesh` whose faces run counter-clockwise seen from
+outside (the flat ones face +z); the solids are closed, so V - E + F = 2.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .._validate import as_int, as_point, as_real
+from .core import Mesh
+
+__all__ = ["triangle", "square", "disk", "cube", "pyramid", "cylinder", "uv_sphere",
+           "icosphere", "grid"]
+
+
+def _placed(vertices, center, scale=1.0):
+    c = as_point(center, "center", dim=3)
+    return np.asarray(vertices, dtype=float) * scale + c
+
+
+def _ring(n: int, radius: float, z: float = 0.0) -> np.ndarray:
+    a = 2 * np.pi * np.arange(n) / n
+    return np.column_stack([radius * np.cos(a), radius * np.sin(a), np.full(n, z)])
+
+
+def triangle(size: float = 1.0, *, center=(0.0, 0.0, 0.0)) -> Mesh:
+    """The equilateral triangle of side ``size`` in the plane z = 0, centred, facing +z."""
+    s = as_real(size, "size", positive=True)
+    return Mesh(_placed(_ring(3, s / np.sqrt(3)), center), [(0, 1, 2)])
+
+
+def square(size: float = 1.0, *, center=(0.0, 0.0, 0.0)) -> Mesh:
+    """The axis-aligned square of side ``size`` in z = 0, one quad facing +z."""
+    s = as_real(size, "size", positive=True)
+    v = np.array([[-1, -1, 0], [1, -1, 0], [1, 1, 0], [-1, 1, 0]]) * 0.5
+    return Mesh(_placed(v, center, s), [(0, 1, 2, 3)])
+
+
+def disk(n: int = 16, radius: float = 1.0, *, center=(0.0, 0.0, 0.0)) -> Mesh:
+    """A disk in z = 0: a centre vertex (index 0) and ``n`` rim vertices, ``n`` triangles."""
+    n = as_int(n, "n", minimum=3)
+    r = as_real(radius, "radius", positive=True)
+    v = np.vstack([np.zeros((1, 3)), _ring(n, r)])
+    faces = [(0, 1 + i, 1 + (i + 1) % n) for i in range(n)]
+    return Mesh(_placed(v, center), faces)
+
+
+def cube(size: float = 2.0, *, center=(0.0, 0.0, 0.0)) -> Mesh:
+    """The axis-aligned cube of edge ``size`` (default [-1, 1]^3): 8 vertices, 6 quads.
+
+    Vertex i has coordinates (±, ±, ±) from the bits of i: x from bit 0, y bit 1, z bit 2.
+    """
+    s = as_real(size, "size", positive=True)
+    bits = np.arange(8)
+    v = np.column_stack([bits & 1, (bits >> 1) & 1, (bits >> 2) & 1]) - 0.5
+    faces = [(0, 2, 3, 1), (4, 5, 7, 6),   # z = -, z = +
+             (0, 1, 5, 4), (2, 6, 7, 3),   # y = -, y = +
+             (0, 4, 6, 2), (1, 3, 7, 5)]   # x = -, x = +
+    return Mesh(_placed(v, center, s), faces)
+
+
+def pyramid(size: float = 2.0, height: float = 1.0, *, center=(0.0, 0.0, 0.0)) -> Mesh:
+    """A square pyramid: base of edge ``size`` in z = 0 (facing -z), apex at height ``height``."""
+    s = as_real(size, "size", positive=True)
+    h = as_real(height, "height", positive=True)
+    base = np.array([[-1, -1, 0], [1, -1, 0], [1, 1, 0], [-1, 1, 0]]) * 0.5 * s
+    v = np.vstack([base, [[0.0, 0.0, h]]])
+    faces = [(0, 3, 2, 1)] + [(i, (i + 1) % 4, 4) for i in range(4)]
+    return Mesh(_placed(v, center), faces)
+
+
+def cylinder(n: int = 16, capped: bool = True, *, radius: float = 1.0, height: float = 2.0,
+             center=(0.0, 0.0, 0.0)) -> Mesh:
+    """A prism around the z axis: ``n`` rim vertices at z = ±height/2 (bottom first), ``n``
+    side quads and, when ``capped``, an n-gon at each end. Uncapped it is an open tube."""
+    n = as_int(n, "n", minimum=3)
+    r = as_real(radius, "radius", positive=True)
+    h = as_real(height, "height", positive=True)
+    v = np.vstack([_ring(n, r, -h / 2), _ring(n, r, h / 2)])
+    faces = [(i, (i + 1) % n, n + (i + 1) % n, n + i) for i in range(n)]
+    if capped:
+        faces += [tuple(range(n - 1, -1, -1)), tuple(range(n, 2 * n))]
+    return Mesh(_placed(v, center), faces)
+
+
+def uv_sphere(n_u: int = 16, n_v: int = 8, radius: float = 1.0, *,
+              center=(0.0, 0.0, 0.0)) -> Mesh:
+    """Sphere from ``n_u`` meridians and ``n_v`` latitude bands: poles (index 0 south, 1
+    north), ``n_v - 1`` rings of ``n_u`` vertices, triangle fans at the poles, quads between."""
+    n_u = as_int(n_u, "n_u", minimum=3)
+    n_v = as_int(n_v, "n_v", minimum=2)
+    r = as_real(radius, "radius", positive=True)
+    phi = np.pi * np.arange(1, n_v) / n_v - np.pi / 2           # latitudes, south to north
+    th = 2 * np.pi * np.arange(n_u) / n_u
+    ring = np.stack([np.outer(np.cos(phi), np.cos(th)), np.outer(np.cos(phi), np.sin(th)),
+                     np.repeat(np.sin(phi)[:, None], n_u, axis=1)], axis=-1).reshape(-1, 3)
+    v = np.vstack([[[0, 0, -1.0], [0, 0, 1.0]], ring]) * r
+
+    def idx(j, i):
+        return 2 + j * n_u + i % n_u
+
+    faces = [(0, idx(0, i + 1), idx(0, i)) for i in range(n_u)]
+    faces += [(idx(j, i), idx(j, i + 1), idx(j + 1, i + 1), idx(j + 1, i))
+              for j in range(n_v - 2) for i in range(n_u)]
+    faces += [(1, idx(n_v - 2, i), idx(n_v - 2, i + 1)) for i in range(n_u)]
+    return Mesh(_placed(v, center), faces)
+
+
+def _icosahedron() -> tuple[np.ndarray, list[tuple[int, int, int]]]:
+    g = (1 + np.sqrt(5)) / 2
+    v = np.array([[-1, g, 0], [1, g, 0], [-1, -g, 0], [1, -g, 0],
+                  [0, -1, g], [0, 1, g], [0, -1, -g], [0, 1, -g],
+                  [g, 0, -1], [g, 0, 1], [-g, 0, -1], [-g, 0, 1]], dtype=float)
+    f = [(0, 11, 5), (0, 5, 1), (0, 1, 7), (0, 7, 10), (0, 10, 11), (1, 5, 9), (5, 11, 4),
+         (11, 10, 2), (10, 7, 6), (7, 1, 8), (3, 9, 4), (3, 4, 2), (3, 2, 6), (3, 6, 8),
+         (3, 8, 9), (4, 9, 5), (2, 4, 11), (6, 2, 10), (8, 6, 7), (9, 8, 1)]
+    return v / np.linalg.norm(v, axis=1, keepdims=True), f
+
+
+def icosphere(level: int = 1, radius: float = 1.0, *, center=(0.0, 0.0, 0.0)) -> Mesh:
+    """Icosahedron refined ``level`` times: each triangle into four through its (shared)
+    edge midpoints, pushed out to the sphere. 10·4^level + 2 vertices, 20·4^level faces."""
+    level = as_int(level, "level", minimum=0)
+    r = as_real(radius, "radius", positive=True)
+    from .modeling import split_triangles
+
+    v, f = _icosahedron()
+    mesh = Mesh(v, f)
+    for _ in range(level):
+        mesh = split_triangles(mesh)
+        mesh = Mesh(mesh.vertices / np.linalg.norm(mesh.vertices, axis=1, keepdims=True),
+                    mesh.faces)
+    return Mesh(_placed(mesh.vertices, center, r), mesh.faces)
+
+
+def grid(points) -> Mesh:
+    """The quad mesh of a control net (n_u, n_v, dim): vertex (i, j) has index i·n_v + j, and
+    face (i, j) is (i,j), (i+1,j), (i+1,j+1), (i,j+1): counter-clockwise when u runs along x
+    and v along y. For the nets of `splinelab.surfaces.BSplinePatch`."""
+    net = np.asarray(points, dtype=float)
+    if net.ndim != 3 or net.shape[0] < 2 or net.shape[1] < 2:
+        raise ValueError(f"points must have shape (n_u, n_v, dim) with n_u, n_v >= 2, "
+                         f"got shape {net.shape}")
+    n_u, n_v, _ = net.shape
+    i, j = np.meshgrid(np.arange(n_u - 1), np.arange(n_v - 1), indexing="ij")
+    k = (i * n_v + j).reshape(-1)
+    faces = np.column_stack([k, k + n_v, k + n_v + 1, k + 1])
+    return Mesh(net.reshape(n_u * n_v, -1), faces.tolist())

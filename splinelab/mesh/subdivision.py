@@ -1,0 +1,260 @@
+"""Subdivision surfaces: Doo–Sabin and Catmull–Clark on any manifold polygon mesh.
+
+Both refine a control mesh by local averaging; on a regular region (quads, valence 4) each
+step is exactly one uniform knot-insertion round of a tensor-product B-spline surface, so
+the meshes converge to that surface: biquadratic for Doo–Sabin (the surface analogue of
+Chaikin's corner cutting), bicubic for Catmull–Clark. Elsewhere (an n-gon, a vertex of
+valence n != 4) the limit is still smooth but special: an *extraordinary* point.
+
+* `doo_sabin`: one new point per face corner; F-faces (one per old face), E-faces (one
+  quad per interior edge), V-faces (one per interior vertex). Doo & Sabin (1978).
+* `catmull_clark`: face points, edge points, moved vertices (Q + 2R + (n - 3) S) / n;
+  every face becomes quads. Catmull & Clark (1978); boundaries with the crease rules of
+  Hoppe et al. (1994): boundary edges follow the cubic B-spline curve rules, a vertex on a
+  single face is a corner and stays put.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .._validate import as_int
+from ._adjacency import Adjacency, corners, face_centroids
+from .core import Mesh
+from .primitives import grid
+
+__all__ = ["doo_sabin", "catmull_clark", "valences", "extraordinary_vertices",
+           "extraordinary_faces", "DOO_SABIN_RULES", "subdivide_net", "greville_knots"]
+
+DOO_SABIN_RULES = ("average", "doo-sabin", "notes")
+
+
+def _check(mesh, levels):
+    if not isinstance(mesh, Mesh):
+        raise TypeError(f"mesh must be a splinelab.mesh.Mesh, got {type(mesh).__name__}")
+    return as_int(levels, "levels", minimum=0)
+
+
+# --------------------------------------------------------------------------- Catmull–Clark
+def _catmull_clark_step(mesh: Mesh) -> Mesh:
+    adj = Adjacency(mesh)
+    p = mesh.vertices
+    n_v, dim = p.shape
+    e = mesh.edges
+    n_e = len(e)
+    fp = face_centroids(mesh)                                     # face points
+    mid = 0.5 * (p[e[:, 0]] + p[e[:, 1]])
+    inner = ~adj.boundary_edge
+    ef = np.array([(fs[0], fs[-1]) for fs in adj.edge_faces], dtype=np.int64).reshape(n_e, 2)
+    ep = mid.copy()                                               # boundary: the midpoint
+    ep[inner] = 0.5 * mid[inner] + 0.25 * (fp[ef[inner, 0]] + fp[ef[inner, 1]])
+
+    cv, cf, _, _ = corners(mesh)
+    n_faces = np.bincount(cv, minlength=n_v)
+    q = np.zeros((n_v, dim))
+    np.add.at(q, cv, fp[cf])
+    r = np.zeros((n_v, dim))
+    np.add.at(r, e.reshape(-1), np.repeat(mid, 2, axis=0))
+    n = adj.valence.astype(float)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        q /= np.maximum(n_faces, 1)[:, None]
+        r /= np.maximum(n, 1)[:, None]
+        vp = (q + 2 * r + (n - 3)[:, None] * p) / n[:, None]     # interior rule
+
+    be = e[adj.boundary_edge]
+    if len(be):
+        nb = np.zeros((n_v, dim))
+        np.add.at(nb, be[:, 0], p[be[:, 1]])
+        np.add.at(nb, be[:, 1], p[be[:, 0]])
+        count = np.bincount(be.reshape(-1), minlength=n_v)
+        bad = np.flatnonzero(adj.boundary_vertex & (count != 2))
+        if len(bad):
+            raise ValueError(f"mesh is not manifold at boundary vertex {bad[0]} "
+                             f"({count[bad[0]]} boundary edges)")
+        bv = adj.boundary_vertex
+        vp[bv] = (nb[bv] + 6 * p[bv]) / 8                          # crease: (a + 6S + b)/8
+        corner = bv & (n_faces == 1)
+        vp[corner] = p[corner]
+
+    faces = []
+    for k, f in enumerate(mesh.faces):
+        ids = adj.face_edge_ids[k]
+        c = n_v + n_e + k
+        faces += [(f[i], n_v + ids[i], c, n_v + ids[i - 1]) for i in range(len(f))]
+    return Mesh(np.vstack([vp, ep, fp]), faces)
+
+
+def catmull_clark(mesh: Mesh, levels: int = 1) -> Mesh:
+    """``levels`` Catmull–Clark steps. Per step, with V, E, F the old counts:
+
+    * face point  f = centroid of the face;
+    * edge point  e = (a + b + f_1 + f_2) / 4 for an interior edge ab between faces 1, 2,
+      the midpoint (a + b) / 2 on the boundary;
+    * vertex      S' = (Q + 2R + (n - 3) S) / n for an interior vertex of valence n, with Q
+      the average of its face points and R of its edge midpoints; (a + 6S + b) / 8 on the
+      boundary (a, b its boundary neighbours); unchanged on a corner (a single face).
+
+    New vertices: V moved old ones, E edge points (``mesh.edges`` order), F face points.
+    Face (v_0..v_{k-1}) becomes the quads (v_i, e_i, f, e_{i-1}), e_i on edge v_i v_{i+1}.
+    A closed mesh goes from (V, E, F) to (V + E + F, 2E + sum|f|, sum|f|).
+    """
+    for _ in range(_check(mesh, levels)):
+        mesh = _catmull_clark_step(mesh)
+    return mesh
+
+
+# --------------------------------------------------------------------------- Doo–Sabin
+def _doo_sabin_weights(n: int) -> np.ndarray:
+    """Doo & Sabin's (1978) corner weights for an n-gon: a_0 = 1/4 + 5/(4n),
+    a_k = (3 + 2 cos(2 pi k / n)) / (4n); on a quad (9, 3, 1, 3)/16 = Chaikin ⊗ Chaikin."""
+    k = np.arange(n)
+    w = (3 + 2 * np.cos(2 * np.pi * k / n)) / (4 * n)
+    w[0] = 0.25 + 5 / (4 * n)
+    return w
+
+
+def _doo_sabin_points(mesh: Mesh, rule: str) -> np.ndarray:
+    p = mesh.vertices
+    cv, cf, cprev, cnext = corners(mesh)
+    fc = face_centroids(mesh)
+    if rule == "notes":            # midpoint of the vertex and its face's centroid
+        return 0.5 * (p[cv] + fc[cf])
+    if rule == "average":          # centroid of vertex, both edge midpoints, face centroid
+        return 0.5 * p[cv] + 0.125 * (p[cprev] + p[cnext]) + 0.25 * fc[cf]
+    out, start = np.empty((len(cv), p.shape[1])), 0
+    for f in mesh.faces:
+        n = len(f)
+        w = _doo_sabin_weights(n)
+        idx = np.arange(n)
+        mat = w[(idx[None, :] - idx[:, None]) % n]               # row i: weights around corner i
+        out[start:start + n] = mat @ p[list(f)]
+        start += n
+    return out
+
+
+def _doo_sabin_step(mesh: Mesh, rule: str) -> Mesh:
+    adj = Adjacency(mesh)
+    corner_id, c = {}, 0
+    f_faces = []
+    for k, f in enumerate(mesh.faces):
+        f_faces.append(tuple(range(c, c + len(f))))
+        for v in f:
+            corner_id[(k, v)] = c
+            c += 1
+    e_faces = []
+    for i, (a, b) in enumerate(mesh.edges.tolist()):
+        fs = adj.edge_faces[i]
+        if len(fs) != 2:
+            continue
+        f, g = fs
+        fa = mesh.faces[f]
+        if fa[(fa.index(a) + 1) % len(fa)] != b:                  # make f the face with a -> b
+            f, g = g, f
+        e_faces.append((corner_id[(g, a)], corner_id[(g, b)],
+                        corner_id[(f, b)], corner_id[(f, a)]))
+    v_faces = []
+    for v in range(mesh.n_vertices):
+        ring = adj.faces_around(v)
+        if ring is not None:
+            v_faces.append(tuple(corner_id[(f, v)] for f in ring))
+    return Mesh(_doo_sabin_points(mesh, rule), f_faces + e_faces + v_faces)
+
+
+def doo_sabin(mesh: Mesh, levels: int = 1, *, rule: str = "average") -> Mesh:
+    """``levels`` Doo–Sabin steps. Per step, one new point per face corner (face by face,
+    corner by corner), then the faces: F-faces (the new points of each old face), E-faces
+    (the quad of the four points at an interior edge's ends) and V-faces (the points around
+    an interior vertex, counter-clockwise). Boundary edges and vertices get no E-/V-face.
+
+    ``rule`` says where the new point of vertex v in face f goes:
+
+    * ``"average"``: the average of v, the midpoints of f's two edges at v, and f's centroid.
+      On a quad this is (9 v + 3 a + 3 b + d) / 16, the tensor product of Chaikin's
+      (3/4, 1/4): the biquadratic B-spline refinement.
+    * ``"doo-sabin"``: Doo & Sabin's eigen-analysed weights (the same on quads).
+    * ``"notes"``: the midpoint of v and the centroid, as the notes word it. On a quad that
+      is (5 v + a + b + d) / 8, not a tensor-product rule: it does *not* converge to the
+      quadratic B-spline surface (lesson 19 measures the gap).
+
+    A closed mesh goes from (V, E, F) to (sum|f|, 2 sum|f|, F + E + V) = (2E, 4E, F + E + V).
+    """
+    if rule not in DOO_SABIN_RULES:
+        raise ValueError(f"rule must be one of {DOO_SABIN_RULES}, got {rule!r}")
+    for _ in range(_check(mesh, levels)):
+        mesh = _doo_sabin_step(mesh, rule)
+    return mesh
+
+
+# --------------------------------------------------------------------------- irregularity
+def valences(mesh: Mesh) -> np.ndarray:
+    """(V,) number of edges at each vertex."""
+    _check(mesh, 0)
+    return np.bincount(mesh.edges.reshape(-1), minlength=mesh.n_vertices)
+
+
+def extraordinary_vertices(mesh: Mesh) -> np.ndarray:
+    """Indices of the extraordinary vertices of a quad-mesh scheme: interior vertices whose
+    valence is not 4, boundary vertices whose valence is not 3 (corners, on a single face,
+    count as regular)."""
+    adj = Adjacency(_as_checked(mesh))
+    n_faces = np.bincount(corners(mesh)[0], minlength=mesh.n_vertices)
+    interior = ~adj.boundary_vertex & (adj.valence != 4)
+    boundary = adj.boundary_vertex & (adj.valence != 3) & (n_faces != 1)
+    return np.flatnonzero(interior | boundary)
+
+
+def extraordinary_faces(mesh: Mesh) -> np.ndarray:
+    """Indices of faces that are not quads (Doo–Sabin keeps them as extraordinary faces)."""
+    _check(mesh, 0)
+    return np.array([k for k, f in enumerate(mesh.faces) if len(f) != 4], dtype=np.int64)
+
+
+def _as_checked(mesh):
+    _check(mesh, 0)
+    return mesh
+
+
+# --------------------------------------------------------------------------- regular grids
+def subdivide_net(net, levels: int = 1, scheme: str = "catmull-clark", *,
+                  rule: str = "average"):
+    """Subdivide the quad grid of a control net (n_u, n_v, dim) and read the result back as
+    a net: returns (refined net, u, v), u and v the grid parameters the refined rows and
+    columns stand for, with the original net's point (i, j) at (u, v) = (i, j).
+
+    The parameters are tracked by subdividing two extra coordinates (i, j) along with the
+    points: both schemes reproduce linear functions on a regular grid, so those coordinates
+    stay a uniform grid (Catmull–Clark: spacing 2^-k from 0; Doo–Sabin: spacing 2^-k from
+    2^-k / 2 - 1/2 + ... , i.e. the corner points at v ± 1/4 after one step).
+    """
+    arr = np.asarray(net, dtype=float)
+    if arr.ndim != 3:
+        raise ValueError(f"net must have shape (n_u, n_v, dim), got shape {arr.shape}")
+    n_u, n_v, dim = arr.shape
+    i, j = np.meshgrid(np.arange(n_u, dtype=float), np.arange(n_v, dtype=float), indexing="ij")
+    mesh = grid(np.concatenate([arr, i[..., None], j[..., None]], axis=-1))
+    if scheme == "catmull-clark":
+        out = catmull_clark(mesh, levels)
+    elif scheme == "doo-sabin":
+        out = doo_sabin(mesh, levels, rule=rule)
+    else:
+        raise ValueError(f"scheme must be 'catmull-clark' or 'doo-sabin', got {scheme!r}")
+    h = 0.5 ** as_int(levels, "levels", minimum=0)
+    uv = out.vertices[:, dim:]
+    lo = uv.min(axis=0)
+    k = np.rint((uv - lo) / h).astype(np.int64)
+    shape = tuple(k.max(axis=0) + 1)
+    if shape[0] * shape[1] != out.n_vertices:
+        raise ValueError("the subdivided grid is not a regular grid")  # pragma: no cover
+    refined = np.empty(shape + (dim,))
+    refined[k[:, 0], k[:, 1]] = out.vertices[:, :dim]
+    return refined, lo[0] + h * np.arange(shape[0]), lo[1] + h * np.arange(shape[1])
+
+
+def greville_knots(params, degree: int) -> np.ndarray:
+    """Uniform knots t_j = p_0 + (j - (degree + 1)/2) h (j = 0..n + degree) whose Greville
+    abscissae (t_{i+1} + ... + t_{i+degree}) / degree are the uniform parameters p_i =
+    p_0 + i h: the knot vector under which a subdivided net is a B-spline control net."""
+    p = np.asarray(params, dtype=float)
+    d = as_int(degree, "degree", minimum=1)
+    h = p[1] - p[0]
+    return p[0] + (np.arange(len(p) + d + 1) - (d + 1) / 2) * h
