@@ -34,3 +34,18 @@ __all__ += ["subdivide", "extrude", "extrude_outline", "mirror", "split_edge",
             "signed_volume"]
 __all__ += ["doo_sabin", "catmull_clark", "valences", "extraordinary_vertices",
             "extraordinary_faces", "subdivide_net", "greville_knots"]
+
+from . import representations  # noqa: E402
+from .examples import box_cylinder, torus_grid  # noqa: E402
+from .measure import comparison_table, growth, measure_queries, storage  # noqa: E402
+from .obj import dumps_obj, loads_obj, read_obj, write_obj  # noqa: E402
+from .representations import (EdgeList, FaceVertex, HalfEdge, PolygonList,  # noqa: E402
+                              RenderDynamic, Representation, VertexVertex, WingedEdge,
+                              convert)
+from .validate import MeshReport, Problem, validate  # noqa: E402
+
+__all__ += ["representations", "Representation", "convert", "PolygonList", "FaceVertex",
+            "EdgeList", "VertexVertex", "WingedEdge", "RenderDynamic", "HalfEdge",
+            "validate", "MeshReport", "Problem", "read_obj", "write_obj", "loads_obj",
+            "dumps_obj", "box_cylinder", "torus_grid", "comparison_table", "measure_queries",
+            "storage", "growth"]

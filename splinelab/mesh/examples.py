@@ -1,0 +1,56 @@
+"""Example meshes: the notes' box-cylinder, and torus grids for measuring large meshes.
+
+The box-cylinder (DTU slides, figures of the vertex-vertex and winged-edge meshes) is a
+four-sided box whose caps are fans: vertices 0-3 are the top square, 4-7 the bottom square,
+8 and 9 the top and bottom centres. The notes say 8 and 9 "have four connected vertices
+rather than five": so every other vertex has five neighbours, which happens exactly when
+each side square is cut into two triangles by a diagonal and all four diagonals turn the
+same way (top vertex i joins bottom vertex i-1). Hence V = 10, E = 24, F = 16 triangles,
+V - E + F = 2 (a sphere).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .._validate import as_int
+from .core import Mesh
+
+__all__ = ["box_cylinder", "torus_grid"]
+
+
+def box_cylinder() -> Mesh:
+    """The notes' box-cylinder: 10 vertices, 24 edges, 16 outward-oriented triangles."""
+    square = np.array([[0, 0], [1, 0], [1, 1], [0, 1]], dtype=float)
+    top = np.column_stack([square, np.ones(4)])
+    bottom = np.column_stack([square, np.zeros(4)])
+    verts = np.vstack([top, bottom, [[0.5, 0.5, 1.0], [0.5, 0.5, 0.0]]])
+    faces = []
+    for i in range(4):
+        j = (i + 1) % 4
+        faces += [(4 + i, 4 + j, j), (4 + i, j, i)]       # side i, cut by diagonal 4+i .. j
+    faces += [(8, i, (i + 1) % 4) for i in range(4)]        # top fan, normal +z
+    faces += [(9, 4 + (i + 1) % 4, 4 + i) for i in range(4)]  # bottom fan, normal -z
+    return Mesh(verts, faces)
+
+
+def torus_grid(n_u: int = 8, n_v: int = 6, *, triangles: bool = False, radii=(2.0, 0.75)):
+    """A closed torus (genus 1) as an n_u x n_v grid of quads (or 2 triangles each):
+    V = n_u n_v, E = 2V (quads) or 3V (triangles), F = V or 2V, so V - E + F = 0."""
+    n_u, n_v = as_int(n_u, "n_u", minimum=3), as_int(n_v, "n_v", minimum=3)
+    big, small = (float(r) for r in radii)
+    u = 2 * np.pi * np.arange(n_u) / n_u
+    v = 2 * np.pi * np.arange(n_v) / n_v
+    uu, vv = np.meshgrid(u, v, indexing="ij")
+    ring = big + small * np.cos(vv)
+    verts = np.stack([ring * np.cos(uu), ring * np.sin(uu), small * np.sin(vv)], -1)
+
+    def idx(i, j):
+        return (i % n_u) * n_v + (j % n_v)
+
+    faces = []
+    for i in range(n_u):
+        for j in range(n_v):
+            q = (idx(i, j), idx(i + 1, j), idx(i + 1, j + 1), idx(i, j + 1))
+            faces += [(q[0], q[1], q[2]), (q[0], q[2], q[3])] if triangles else [q]
+    return Mesh(verts.reshape(-1, 3), faces)

@@ -1,0 +1,107 @@
+"""Measure what the notes claim: the work each query costs and the storage of each scheme.
+
+Work is the number of stored array elements a query reads (each representation's
+``touched`` counter); time is wall-clock per call. Both are averaged over the same random
+sample of vertices, edges and faces for every scheme. ``comparison_table`` returns plain
+rows (list of dicts) so a lesson builds its table from measurements, and ``growth`` tells
+which queries cost a constant amount and which grow with the mesh (the notes' "easy" and
+"hard" operations).
+"""
+
+from __future__ import annotations
+
+import time
+
+import numpy as np
+
+from .._validate import as_int
+from .core import Mesh
+from .representations import QUERIES, REPRESENTATIONS, Representation
+
+__all__ = ["measure_queries", "storage", "comparison_table", "growth"]
+
+_ARG = {"vertex_edges": "v", "vertex_faces": "v", "move_vertex": "v", "edge_faces": "e",
+        "edge_vertices": "e", "face_edges": "f", "face_vertices": "f"}
+
+
+def _sample(n: int, k: int, rng) -> np.ndarray:
+    return rng.choice(n, size=min(k, n), replace=False) if n else np.zeros(0, dtype=int)
+
+
+def measure_queries(rep: Representation, n_samples: int = 20, seed: int = 0) -> list[dict]:
+    """One row per query: mean elements touched and mean seconds per call on ``n_samples``
+    random elements (``move_vertex`` moves each sampled vertex to where it already is)."""
+    if not isinstance(rep, Representation):
+        raise TypeError(f"rep must be a Representation, got {type(rep).__name__}")
+    n_samples = as_int(n_samples, "n_samples", minimum=1)
+    rng = np.random.default_rng(seed)
+    ids = {"v": _sample(rep.n_vertices, n_samples, rng),
+           "e": _sample(rep.n_edges, n_samples, rng),
+           "f": _sample(rep.n_faces, n_samples, rng)}
+    rows = []
+    for q in QUERIES:
+        elems = [int(i) for i in ids[_ARG[q]]]
+        args = [(i, rep.position(i)) if q == "move_vertex" else (i,) for i in elems]
+        before = rep.touched
+        start = time.perf_counter()
+        for a in args:
+            getattr(rep, q)(*a)
+        seconds = time.perf_counter() - start
+        work = rep.touched - before
+        rep.touched = before
+        n = max(len(args), 1)
+        rows.append({"representation": rep.name, "query": q, "touched": work / n,
+                     "seconds": seconds / n, "samples": len(args)})
+    return rows
+
+
+def storage(mesh: Mesh, classes=REPRESENTATIONS) -> list[dict]:
+    """Bytes of each scheme's arrays for ``mesh`` (schemes that cannot hold it are skipped)."""
+    rows = []
+    for cls in classes:
+        try:
+            rep = cls.from_mesh(mesh)
+        except ValueError:
+            continue
+        rows.append({"representation": rep.name, "nbytes": rep.nbytes,
+                     "arrays": {k: int(a.nbytes) for k, a in rep.arrays().items()}})
+    return rows
+
+
+def comparison_table(mesh: Mesh, classes=REPRESENTATIONS, n_samples: int = 20,
+                     seed: int = 0) -> list[dict]:
+    """One row per scheme: ``representation``, ``nbytes``, and for every query q its mean
+    elements touched ``q`` and mean microseconds ``q + "_us"``."""
+    if not isinstance(mesh, Mesh):
+        raise TypeError(f"mesh must be a splinelab.mesh.Mesh, got {type(mesh).__name__}")
+    table = []
+    for cls in classes:
+        rep = cls.from_mesh(mesh)
+        row = {"representation": rep.name, "nbytes": rep.nbytes}
+        for r in measure_queries(rep, n_samples, seed):
+            row[r["query"]] = r["touched"]
+            row[r["query"] + "_us"] = r["seconds"] * 1e6
+        table.append(row)
+    return table
+
+
+def growth(small: list[dict], large: list[dict], size_ratio: float,
+           tol: float = 0.1) -> dict[tuple[str, str], str]:
+    """Classify each (scheme, query) from two comparison tables of meshes whose sizes differ
+    by ``size_ratio``: "constant" if the work changed by less than ``tol`` (relative),
+    "grows" if it grew at least half as fast as the mesh (log ratio), else "slow growth"."""
+    out = {}
+    big = {r["representation"]: r for r in large}
+    for row in small:
+        other = big[row["representation"]]
+        for q in QUERIES:
+            a, b = row[q], other[q]
+            ratio = b / a if a else float("inf")
+            if abs(ratio - 1) <= tol:
+                kind = "constant"
+            elif np.log(ratio) >= 0.5 * np.log(size_ratio):
+                kind = "grows"
+            else:
+                kind = "slow growth"
+            out[(row["representation"], q)] = kind
+    return out

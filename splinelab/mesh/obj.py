@@ -1,0 +1,151 @@
+"""Wavefront OBJ polygon meshes: read and write.
+
+Read: ``v x y z [w]`` vertices (w, the weight of rational free-form geometry, is ignored
+for polygons; 6 numbers ``x y z r g b`` are taken as coordinates plus a colour and the
+colour is ignored), ``f a b c ...`` faces whose references are ``v``, ``v/vt``, ``v//vn`` or
+``v/vt/vn``, 1-based, negative meaning relative to the vertices defined so far; ``#``
+comments and a trailing ``\\`` continuation as in the OBJ specification. Texture
+coordinates, normals, groups, objects, materials, smoothing groups, lines and points are
+accepted and not stored. A malformed file raises ValueError naming the line and the reason.
+
+Write: ``v`` lines with every float in its shortest round-trip form (``repr``), then ``f``
+lines, so ``read_obj(write_obj(mesh))`` equals ``mesh`` exactly for 3-D meshes (2-D
+meshes are written with z = 0 and come back 3-D).
+"""
+
+from __future__ import annotations
+
+import io
+import math
+import os
+
+import numpy as np
+
+from .core import Mesh
+
+__all__ = ["read_obj", "write_obj", "loads_obj", "dumps_obj"]
+
+_IGNORED = {"vt", "vn", "vp", "o", "g", "s", "usemtl", "mtllib", "l", "p", "mg", "lod",
+            "bevel", "c_interp", "d_interp", "shadow_obj", "trace_obj", "maplib", "usemap",
+            "cstype", "deg", "bmat", "step", "curv", "curv2", "surf", "parm", "trim", "hole",
+            "scrv", "sp", "end", "con", "ctech", "stech"}
+
+
+def _logical_lines(text: str):
+    """(line number, content) with comments stripped and '\\' continuations joined."""
+    pending, start = "", None
+    for number, raw in enumerate(text.splitlines(), 1):
+        line = raw.split("#", 1)[0].rstrip()
+        if start is None:
+            start = number
+        if line.endswith("\\"):
+            pending += line[:-1] + " "
+            continue
+        yield start, pending + line
+        pending, start = "", None
+    if pending.strip():
+        yield start, pending
+
+
+def _number(token: str, lineno: int) -> float:
+    try:
+        x = float(token)
+    except ValueError:
+        raise ValueError(f"line {lineno}: {token!r} is not a number") from None
+    if not math.isfinite(x):
+        raise ValueError(f"line {lineno}: coordinate {token!r} is not finite")
+    return x
+
+
+def _reference(token: str, count: int, lineno: int) -> int:
+    head = token.split("/", 1)[0]
+    try:
+        i = int(head)
+    except ValueError:
+        raise ValueError(f"line {lineno}: face vertex {token!r} is not an integer index") \
+            from None
+    if i == 0:
+        raise ValueError(f"line {lineno}: vertex index 0 is invalid (OBJ counts from 1)")
+    if i < 0:
+        if -i > count:
+            raise ValueError(f"line {lineno}: relative vertex index {i} reaches before the "
+                             f"first vertex ({count} defined so far)")
+        return count + i
+    return i - 1
+
+
+def loads_obj(text: str) -> Mesh:
+    """Parse OBJ text into a `Mesh` (see the module docstring)."""
+    if not isinstance(text, str):
+        raise TypeError(f"text must be a str, got {type(text).__name__}")
+    verts, faces = [], []
+    for lineno, line in _logical_lines(text):
+        parts = line.split()
+        if not parts:
+            continue
+        key, args = parts[0], parts[1:]
+        if key == "v":
+            if len(args) not in (3, 4, 6):
+                raise ValueError(f"line {lineno}: a vertex needs 3 coordinates (optionally a "
+                                 f"weight, or a colour), got {len(args)} numbers")
+            verts.append([_number(a, lineno) for a in args[:3]])
+        elif key == "f":
+            if len(args) < 3:
+                raise ValueError(f"line {lineno}: a face needs at least 3 vertices, got "
+                                 f"{len(args)}")
+            face = tuple(_reference(a, len(verts), lineno) for a in args)
+            if len(set(face)) != len(face):
+                raise ValueError(f"line {lineno}: the face repeats a vertex "
+                                 f"{tuple(i + 1 for i in face)}")
+            faces.append((lineno, face))
+        elif key not in _IGNORED:
+            raise ValueError(f"line {lineno}: unknown statement {key!r}")
+    for lineno, face in faces:
+        bad = [i + 1 for i in face if i >= len(verts)]
+        if bad:
+            raise ValueError(f"line {lineno}: face refers to vertex {bad[0]}, but the file "
+                             f"defines only {len(verts)} vertices")
+    if not verts:
+        raise ValueError("line 1: the file defines no vertices")
+    return Mesh(np.array(verts, dtype=float), [f for _, f in faces])
+
+
+def dumps_obj(mesh: Mesh, comment: str | None = "written by splinelab") -> str:
+    """OBJ text of ``mesh``: exact (repr) coordinates, 1-based faces."""
+    if not isinstance(mesh, Mesh):
+        raise TypeError(f"mesh must be a splinelab.mesh.Mesh, got {type(mesh).__name__}")
+    v = mesh.vertices
+    if v.shape[1] > 3:
+        raise ValueError(f"mesh must have 2-D or 3-D vertices for OBJ, got {v.shape[1]}-D")
+    v = np.hstack([v, np.zeros((len(v), 3 - v.shape[1]))])
+    out = io.StringIO()
+    if comment:
+        for line in str(comment).splitlines():
+            out.write(f"# {line}\n")
+    for x, y, z in v.tolist():
+        out.write(f"v {x!r} {y!r} {z!r}\n")
+    for face in mesh.faces:
+        out.write("f " + " ".join(str(i + 1) for i in face) + "\n")
+    return out.getvalue()
+
+
+def read_obj(path) -> Mesh:
+    """Read an OBJ file (a path or an open text file)."""
+    if hasattr(path, "read"):
+        return loads_obj(path.read())
+    if not isinstance(path, (str, os.PathLike)):
+        raise TypeError(f"path must be a file path or a text file, got {type(path).__name__}")
+    with open(path, encoding="utf-8") as f:
+        return loads_obj(f.read())
+
+
+def write_obj(mesh: Mesh, path, comment: str | None = "written by splinelab") -> None:
+    """Write ``mesh`` as OBJ to ``path`` (a path or an open text file)."""
+    text = dumps_obj(mesh, comment)
+    if hasattr(path, "write"):
+        path.write(text)
+        return
+    if not isinstance(path, (str, os.PathLike)):
+        raise TypeError(f"path must be a file path or a text file, got {type(path).__name__}")
+    with open(path, "w", encoding="utf-8") as f:
+        f.write(text)

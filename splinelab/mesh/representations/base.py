@@ -1,0 +1,221 @@
+"""`Representation`: the one query interface every mesh storage scheme implements.
+
+Every scheme stores a mesh in numpy arrays (``arrays()``; ``nbytes`` is their total size,
+float64 coordinates and int32 indices) and answers the notes' queries (Skidmore CS325,
+"Polygonal meshes: some operations that are common"):
+
+================  ==========================================================
+vertex_edges(v)   the edges containing vertex v
+edge_faces(e)     the faces sharing edge e (one on a boundary, two inside)
+vertex_faces(v)   the faces around vertex v
+edge_vertices(e)  the two vertices of edge e, as (smaller, larger)
+face_edges(f)     the edges of face f, in order around it
+face_vertices(f)  the vertices of face f, in order (counter-clockwise from outside)
+move_vertex(v, p) give vertex v the position p (everywhere it is stored)
+================  ==========================================================
+
+Elements are integers in the representation's *own* numbering. Vertices keep the mesh's
+numbers (a polygon list numbers them by first appearance); edges and faces are numbered as
+the scheme stores them, and schemes that do not store them (edges of face-vertex, faces of
+vertex-vertex) number them by enumerating them, which is part of the cost. ``edge_key`` and
+``face_key`` translate an element to numbering-free terms (a vertex pair, a rotated vertex
+cycle), ``find_edge`` / ``find_face`` go back.
+
+Work is measured, not asserted: every query adds to ``touched`` the number of stored array
+elements it reads (or writes, for ``move_vertex``). Answers are tuples of ints; the order of
+``vertex_edges`` / ``vertex_faces`` / ``edge_faces`` is whatever the scheme gives naturally
+(rotation order for the pointer schemes), so compare them as sets.
+"""
+
+from __future__ import annotations
+
+from abc import ABC, abstractmethod
+
+import numpy as np
+
+from ..._validate import as_point
+from ..core import Mesh
+
+__all__ = ["Representation", "convert", "IDX", "QUERIES", "csr"]
+
+IDX = np.int32  # index arrays: 4 bytes per pointer
+QUERIES = ("vertex_edges", "edge_faces", "vertex_faces", "edge_vertices", "face_edges",
+           "face_vertices", "move_vertex")
+
+
+def csr(lists) -> tuple[np.ndarray, np.ndarray]:
+    """Ragged lists as (offsets (n+1,), flat): row i is flat[offsets[i]:offsets[i+1]]."""
+    lengths = np.fromiter((len(x) for x in lists), dtype=np.int64, count=len(lists))
+    offsets = np.zeros(len(lists) + 1, dtype=IDX)
+    np.cumsum(lengths, out=offsets[1:])
+    flat = np.fromiter((i for x in lists for i in x), dtype=IDX, count=int(offsets[-1]))
+    return offsets, flat
+
+
+def cyclic_min_rotation(face) -> tuple[int, ...]:
+    """The vertex cycle rotated to start at its smallest vertex (orientation kept)."""
+    face = tuple(int(i) for i in face)
+    k = face.index(min(face))
+    return face[k:] + face[:k]
+
+
+class Representation(ABC):
+    """Abstract mesh storage with the common queries and a work counter (module docstring)."""
+
+    name = "representation"
+
+    def __init__(self):
+        self.touched = 0
+
+    # -- construction ------------------------------------------------------------------
+    @classmethod
+    @abstractmethod
+    def from_mesh(cls, mesh: Mesh) -> Representation:
+        """Store ``mesh`` in this scheme (ValueError if the scheme cannot hold it)."""
+
+    @abstractmethod
+    def to_mesh(self) -> Mesh:
+        """The face-vertex `Mesh` this representation stores (see each class for what is
+        kept exactly and what only up to renumbering)."""
+
+    @staticmethod
+    def _as_mesh(mesh) -> Mesh:
+        if not isinstance(mesh, Mesh):
+            raise TypeError(f"mesh must be a splinelab.mesh.Mesh, got {type(mesh).__name__}")
+        return mesh
+
+    # -- sizes and storage -------------------------------------------------------------
+    @property
+    @abstractmethod
+    def n_vertices(self) -> int: ...
+
+    @property
+    @abstractmethod
+    def n_edges(self) -> int: ...
+
+    @property
+    @abstractmethod
+    def n_faces(self) -> int: ...
+
+    @abstractmethod
+    def arrays(self) -> dict[str, np.ndarray]:
+        """Every array the scheme stores, by name."""
+
+    @property
+    def nbytes(self) -> int:
+        """Storage in bytes: the total size of ``arrays()``."""
+        return int(sum(a.nbytes for a in self.arrays().values()))
+
+    # -- work accounting ---------------------------------------------------------------
+    def _read(self, arr):
+        """Return ``arr`` (a stored array or a slice of one), counting its elements."""
+        self.touched += int(np.size(arr))
+        return arr
+
+    def _row(self, offsets, flat, i):
+        """Row i of a CSR pair, counting the two offsets and the row."""
+        lo, hi = (int(x) for x in self._read(offsets[i:i + 2]))
+        return self._read(flat[lo:hi])
+
+    def reset(self) -> None:
+        """Set the work counter to zero."""
+        self.touched = 0
+
+    def measure(self, query: str, *args):
+        """(answer, elements touched) of one query, leaving the counter as it was."""
+        if query not in QUERIES + ("face_key", "edge_key"):
+            raise ValueError(f"query must be one of {QUERIES}, got {query!r}")
+        before = self.touched
+        answer = getattr(self, query)(*args)
+        work = self.touched - before
+        self.touched = before
+        return answer, work
+
+    # -- argument checks ---------------------------------------------------------------
+    def _check(self, i, count: int, name: str) -> int:
+        if isinstance(i, (bool, np.bool_)) or not isinstance(i, (int, np.integer)):
+            raise TypeError(f"{name} must be an integer index, got {type(i).__name__}")
+        if not 0 <= int(i) < count:
+            raise ValueError(f"{name} must be in [0, {count - 1}], got {i}")
+        return int(i)
+
+    def _v(self, v):
+        return self._check(v, self.n_vertices, "v")
+
+    def _e(self, e):
+        return self._check(e, self.n_edges, "e")
+
+    def _f(self, f):
+        return self._check(f, self.n_faces, "f")
+
+    def _point(self, xyz, dim):
+        return as_point(xyz, "xyz", dim=dim)
+
+    # -- the queries -------------------------------------------------------------------
+    @abstractmethod
+    def vertex_edges(self, v: int) -> tuple[int, ...]: ...
+
+    @abstractmethod
+    def edge_faces(self, e: int) -> tuple[int, ...]: ...
+
+    @abstractmethod
+    def vertex_faces(self, v: int) -> tuple[int, ...]: ...
+
+    @abstractmethod
+    def edge_vertices(self, e: int) -> tuple[int, int]: ...
+
+    @abstractmethod
+    def face_edges(self, f: int) -> tuple[int, ...]: ...
+
+    @abstractmethod
+    def face_vertices(self, f: int) -> tuple[int, ...]: ...
+
+    @abstractmethod
+    def move_vertex(self, v: int, xyz) -> None: ...
+
+    @abstractmethod
+    def position(self, v: int) -> np.ndarray:
+        """A copy of the coordinates of vertex v (not counted as work)."""
+
+    # -- numbering-free keys -------------------------------------------------------------
+    def edge_key(self, e: int) -> tuple[int, int]:
+        """Edge e as its vertex pair (a, b), a < b."""
+        a, b = self.edge_vertices(e)
+        return (a, b) if a < b else (b, a)
+
+    def face_key(self, f: int) -> tuple[int, ...]:
+        """Face f as its vertex cycle rotated to start at the smallest vertex."""
+        return cyclic_min_rotation(self.face_vertices(f))
+
+    def find_edge(self, a: int, b: int) -> int:
+        """The id of the edge joining vertices a and b (ValueError if there is none)."""
+        key = (min(a, b), max(a, b))
+        for e in self.vertex_edges(self._v(a)):
+            if self.edge_key(e) == key:
+                return e
+        raise ValueError(f"there is no edge between vertices {a} and {b}")
+
+    def find_face(self, vertices) -> int:
+        """The id of the face with this vertex cycle (any rotation; ValueError if none)."""
+        key = cyclic_min_rotation(vertices)
+        for f in self.vertex_faces(self._v(key[0])):
+            if self.face_key(f) == key:
+                return f
+        raise ValueError(f"there is no face {tuple(vertices)}")
+
+    def __repr__(self) -> str:
+        return (f"<{type(self).__name__} V={self.n_vertices} E={self.n_edges} "
+                f"F={self.n_faces} {self.nbytes} bytes>")
+
+
+def convert(rep: Representation, target_cls: type[Representation]) -> Representation:
+    """Store the mesh of ``rep`` in scheme ``target_cls``: target_cls.from_mesh(rep.to_mesh()).
+
+    Every scheme converts to and from the face-vertex `Mesh` losslessly in the sense its
+    class docstring states, so any two convert into each other through it.
+    """
+    if not isinstance(rep, Representation):
+        raise TypeError(f"rep must be a Representation, got {type(rep).__name__}")
+    if not (isinstance(target_cls, type) and issubclass(target_cls, Representation)):
+        raise TypeError(f"target_cls must be a Representation subclass, got {target_cls!r}")
+    return target_cls.from_mesh(rep.to_mesh())

@@ -1,0 +1,119 @@
+"""Face-vertex: a shared vertex list, faces as index lists, and each vertex's face list.
+
+The notes' second scheme (Skidmore CS325; "face-vertex meshes", the input graphics hardware
+takes): ``vertices`` (V, dim), faces as ordered index lists (``face_offsets``,
+``face_vertex``) and, as the DTU slides add, "the vertex list contains a list of faces
+connected to each vertex" (``vf_offsets``, ``vf_faces``). Vertex -> faces and face ->
+vertices are direct; edges are not stored, so any question about an edge first enumerates
+the edges by walking every face ("still hard to find all polygons that share an edge").
+
+Edges are numbered by first appearance (as `Mesh.edges`). Lossless: ``to_mesh()`` equals the
+mesh exactly (vertices, faces, face order, starting corners). Any `Mesh` can be stored.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..core import Mesh
+from . import _build
+from .base import Representation
+
+__all__ = ["FaceVertex", "enumerate_edges"]
+
+
+def enumerate_edges(offsets, flat):
+    """(E, 2) undirected edges a < b in first-appearance order and, per corner, its edge id:
+    vectorized over the face lists (offsets, flat)."""
+    if len(flat) == 0:
+        return np.zeros((0, 2), dtype=np.int64), np.zeros(0, dtype=np.int64)
+    nxt = np.arange(len(flat)) + 1
+    last = offsets[1:] - 1
+    nxt[last] = offsets[:-1]
+    a, b = flat.astype(np.int64), flat[nxt].astype(np.int64)
+    lo, hi = np.minimum(a, b), np.maximum(a, b)
+    keys = np.stack([lo, hi], axis=1)
+    uniq, first, inverse = np.unique(keys, axis=0, return_index=True, return_inverse=True)
+    order = np.argsort(first, kind="stable")
+    rank = np.empty(len(order), dtype=np.int64)
+    rank[order] = np.arange(len(order))
+    return uniq[order], rank[inverse.ravel()]
+
+
+class FaceVertex(Representation):
+    """Shared vertices + face index lists + vertex->face lists (module docstring)."""
+
+    name = "face-vertex"
+
+    def __init__(self, vertices, face_offsets, face_vertex, vf_offsets, vf_faces):
+        super().__init__()
+        self.vertices = np.array(vertices, dtype=float)
+        self.face_offsets, self.face_vertex = face_offsets, face_vertex
+        self.vf_offsets, self.vf_faces = vf_offsets, vf_faces
+
+    @classmethod
+    def from_mesh(cls, mesh):
+        mesh = cls._as_mesh(mesh)
+        return cls(mesh.vertices, *_build.face_csr(mesh), *_build.vertex_faces(mesh))
+
+    def to_mesh(self):
+        off, flat = self.face_offsets, self.face_vertex
+        return Mesh(self.vertices, [tuple(flat[off[f]:off[f + 1]].tolist())
+                                    for f in range(self.n_faces)])
+
+    @property
+    def n_vertices(self):
+        return len(self.vertices)
+
+    @property
+    def n_faces(self):
+        return len(self.face_offsets) - 1
+
+    @property
+    def n_edges(self):
+        return len(enumerate_edges(self.face_offsets, self.face_vertex)[0])
+
+    def arrays(self):
+        return {"vertices": self.vertices, "face_offsets": self.face_offsets,
+                "face_vertex": self.face_vertex, "vf_offsets": self.vf_offsets,
+                "vf_faces": self.vf_faces}
+
+    def position(self, v):
+        return self.vertices[self._v(v)].copy()
+
+    def _edges(self):
+        """Enumerate the edges: reads every face list."""
+        return enumerate_edges(self._read(self.face_offsets), self._read(self.face_vertex))
+
+    # -- direct queries ----------------------------------------------------------------
+    def vertex_faces(self, v):
+        return tuple(self._row(self.vf_offsets, self.vf_faces, self._v(v)).tolist())
+
+    def face_vertices(self, f):
+        return tuple(self._row(self.face_offsets, self.face_vertex, self._f(f)).tolist())
+
+    def move_vertex(self, v, xyz):
+        v = self._v(v)
+        self.vertices[v] = self._point(xyz, self.vertices.shape[1])
+        self.touched += self.vertices.shape[1]
+
+    # -- edge queries: enumerate the edges first ----------------------------------------
+    def vertex_edges(self, v):
+        v = self._v(v)
+        edges, _ = self._edges()
+        return tuple(np.flatnonzero((edges == v).any(axis=1)).tolist())
+
+    def edge_vertices(self, e):
+        edges, _ = self._edges()
+        return tuple(int(i) for i in edges[self._e(e)])
+
+    def edge_faces(self, e):
+        edges, corner_edge = self._edges()
+        e = self._e(e)
+        corners = np.flatnonzero(corner_edge == e)
+        return tuple((np.searchsorted(self.face_offsets, corners, side="right") - 1).tolist())
+
+    def face_edges(self, f):
+        f = self._f(f)
+        _, corner_edge = self._edges()
+        return tuple(corner_edge[self.face_offsets[f]:self.face_offsets[f + 1]].tolist())

@@ -1,0 +1,139 @@
+"""Half-edge: every edge split into two directed halves; the modern standard.
+
+Each half-edge h stores the vertex it starts at (``origin``), the face on its left
+(``face``, -1 on a boundary) and the next half-edge around that face (``next``); its
+opposite half is ``h ^ 1`` (halves 2e and 2e+1 form edge e, 2e starting at the smaller
+vertex), so no twin array is stored. ``vertex_half`` holds one outgoing half-edge per
+vertex (the boundary one on a boundary, -1 if isolated), ``face_half`` the half-edge from
+each face's first corner. Boundary halves are linked around each hole by ``next`` too, so
+circulating around any vertex, ``h -> next[h ^ 1]``, visits all its edges (clockwise seen
+from outside) in as many steps as the vertex has edges. (OpenMesh and CGAL store the same.)
+
+Edges are numbered by first appearance (`Mesh.edges`). Lossless: ``to_mesh()`` equals the
+mesh exactly. Only consistently oriented manifolds can be stored (ValueError).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..core import Mesh, edge_key
+from . import _build
+from .base import IDX, Representation
+
+__all__ = ["HalfEdge"]
+
+
+class HalfEdge(Representation):
+    """origin / face / next per half-edge, twin = h ^ 1 (module docstring)."""
+
+    name = "half-edge"
+
+    def __init__(self, vertices, origin, face, next_, vertex_half, face_half):
+        super().__init__()
+        self.vertices = np.array(vertices, dtype=float)
+        self.origin, self.face, self.next = origin, face, next_
+        self.vertex_half, self.face_half = vertex_half, face_half
+
+    @classmethod
+    def from_mesh(cls, mesh):
+        mesh = cls._as_mesh(mesh)
+        _build.require_oriented_manifold(mesh, "half-edge")
+        index = _build.edge_index(mesh)
+        n_half = 2 * len(index)
+        origin = mesh.edges.astype(IDX).reshape(-1)      # 2e: a -> b, 2e+1: b -> a
+        face = np.full(n_half, -1, dtype=IDX)
+        nxt = np.full(n_half, -1, dtype=IDX)
+        face_half = np.zeros(mesh.n_faces, dtype=IDX)
+
+        def half(a, b):
+            e = index[edge_key(a, b)]
+            return 2 * e + (0 if a < b else 1)
+
+        for f, fc in enumerate(mesh.faces):
+            n = len(fc)
+            hs = [half(fc[i], fc[(i + 1) % n]) for i in range(n)]
+            face[hs] = f
+            nxt[hs] = hs[1:] + hs[:1]
+            face_half[f] = hs[0]
+        vertex_half = np.full(mesh.n_vertices, n_half, dtype=IDX)
+        np.minimum.at(vertex_half, origin, np.arange(n_half, dtype=IDX))  # first outgoing
+        vertex_half[vertex_half == n_half] = -1                              # isolated
+        boundary = np.flatnonzero(face < 0)
+        vertex_half[origin[boundary]] = boundary                  # the boundary one
+        # a boundary half a -> b continues with the boundary half leaving b
+        nxt[boundary] = vertex_half[origin[boundary ^ 1]]
+        return cls(mesh.vertices, origin, face, nxt, vertex_half, face_half)
+
+    def to_mesh(self):
+        before = self.touched
+        faces = [self.face_vertices(f) for f in range(self.n_faces)]
+        self.touched = before
+        return Mesh(self.vertices, faces)
+
+    @property
+    def n_vertices(self):
+        return len(self.vertices)
+
+    @property
+    def n_edges(self):
+        return len(self.origin) // 2
+
+    @property
+    def n_faces(self):
+        return len(self.face_half)
+
+    def arrays(self):
+        return {"vertices": self.vertices, "origin": self.origin, "face": self.face,
+                "next": self.next, "vertex_half": self.vertex_half,
+                "face_half": self.face_half}
+
+    def position(self, v):
+        return self.vertices[self._v(v)].copy()
+
+    def _around_vertex(self, v):
+        """Outgoing half-edges of v: h, next[h ^ 1], ... (one read of next per step)."""
+        h0 = int(self._read(self.vertex_half[v]))
+        if h0 < 0:
+            return []
+        out, h = [], h0
+        while True:
+            out.append(h)
+            h = int(self._read(self.next[h ^ 1]))
+            if h == h0:
+                return out
+
+    def _around_face(self, f):
+        h0 = int(self._read(self.face_half[f]))
+        out, h = [], h0
+        while True:
+            out.append(h)
+            h = int(self._read(self.next[h]))
+            if h == h0:
+                return out
+
+    def vertex_edges(self, v):
+        return tuple(h >> 1 for h in self._around_vertex(self._v(v)))
+
+    def vertex_faces(self, v):
+        faces = (int(self._read(self.face[h])) for h in self._around_vertex(self._v(v)))
+        return tuple(f for f in faces if f >= 0)
+
+    def edge_faces(self, e):
+        e = self._e(e)
+        return tuple(int(f) for f in self._read(self.face[2 * e:2 * e + 2]) if f >= 0)
+
+    def edge_vertices(self, e):
+        e = self._e(e)
+        return tuple(int(v) for v in self._read(self.origin[2 * e:2 * e + 2]))
+
+    def face_edges(self, f):
+        return tuple(h >> 1 for h in self._around_face(self._f(f)))
+
+    def face_vertices(self, f):
+        return tuple(int(self._read(self.origin[h])) for h in self._around_face(self._f(f)))
+
+    def move_vertex(self, v, xyz):
+        v = self._v(v)
+        self.vertices[v] = self._point(xyz, self.vertices.shape[1])
+        self.touched += self.vertices.shape[1]

@@ -1,0 +1,125 @@
+"""Winged-edge: per edge its 2 vertices, 2 faces and the 4 "wing" edges next to it.
+
+The DTU slides (after Baumgart's winged-edge polyhedra): "the total data for an edge
+consists of 2 vertices (endpoints), 2 faces (on each side), and 4 edges (winged-edge)";
+vertices and faces are explicit as well, each listing its edges as in the notes' figure of
+the box-cylinder. Arrays: ``vertices`` (V, dim); ``edge_vertex`` (E, 2) = (a, b) with
+a < b; ``edge_face`` (E, 2) = (left, right): the face walking a -> b and the one walking
+b -> a (-1 on a boundary); ``wings`` (E, 4) = (left_prev, left_next, right_prev,
+right_next): the edges before and after e in its left and right face; ``ve_offsets``,
+``vertex_edge`` (each vertex's edges, counter-clockwise from outside); ``fe_offsets``,
+``face_edge`` (each face's edges in order from its first corner). The wings make local
+edits (split, collapse, flip) cheap: every neighbour of an edge is one pointer away.
+
+Edges are numbered by first appearance (`Mesh.edges`). Lossless: ``to_mesh()`` equals the
+mesh exactly. Only consistently oriented manifolds can be stored (ValueError).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..core import Mesh, edge_key
+from . import _build
+from .base import IDX, Representation, csr
+
+__all__ = ["WingedEdge"]
+
+
+class WingedEdge(Representation):
+    """Edges with vertices, faces and wings; vertex and face edge lists (module docstring)."""
+
+    name = "winged-edge"
+
+    def __init__(self, vertices, edge_vertex, edge_face, wings, ve_offsets, vertex_edge,
+                 fe_offsets, face_edge):
+        super().__init__()
+        self.vertices = np.array(vertices, dtype=float)
+        self.edge_vertex, self.edge_face, self.wings = edge_vertex, edge_face, wings
+        self.ve_offsets, self.vertex_edge = ve_offsets, vertex_edge
+        self.fe_offsets, self.face_edge = fe_offsets, face_edge
+
+    @classmethod
+    def from_mesh(cls, mesh):
+        mesh = cls._as_mesh(mesh)
+        _build.require_oriented_manifold(mesh, "winged-edge")
+        index = _build.edge_index(mesh)
+        ef = _build.edge_faces(mesh, oriented=True, index=index)
+        wings = np.full((len(index), 4), -1, dtype=IDX)
+        for face in mesh.faces:
+            n = len(face)
+            ids = [index[edge_key(face[i], face[(i + 1) % n])] for i in range(n)]
+            for i, e in enumerate(ids):
+                side = 0 if face[i] < face[(i + 1) % n] else 2
+                wings[e, side] = ids[i - 1]
+                wings[e, side + 1] = ids[(i + 1) % n]
+        lists, _ = _build.rotations(mesh)
+        ve = [[index[edge_key(v, w)] for w in lst] for v, lst in enumerate(lists)]
+        fe_off, _ = _build.face_csr(mesh)
+        return cls(mesh.vertices, mesh.edges.astype(IDX), ef, wings, *csr(ve), fe_off,
+                   _build.corner_edges(mesh, index))
+
+    def to_mesh(self):
+        faces = []
+        for f in range(self.n_faces):
+            es = self.face_edge[self.fe_offsets[f]:self.fe_offsets[f + 1]]
+            left = self.edge_face[es, 0] == f
+            faces.append(tuple(np.where(left, self.edge_vertex[es, 0],
+                                        self.edge_vertex[es, 1]).tolist()))
+        return Mesh(self.vertices, faces)
+
+    @property
+    def n_vertices(self):
+        return len(self.vertices)
+
+    @property
+    def n_edges(self):
+        return len(self.edge_vertex)
+
+    @property
+    def n_faces(self):
+        return len(self.fe_offsets) - 1
+
+    def arrays(self):
+        return {"vertices": self.vertices, "edge_vertex": self.edge_vertex,
+                "edge_face": self.edge_face, "wings": self.wings,
+                "ve_offsets": self.ve_offsets, "vertex_edge": self.vertex_edge,
+                "fe_offsets": self.fe_offsets, "face_edge": self.face_edge}
+
+    def position(self, v):
+        return self.vertices[self._v(v)].copy()
+
+    def vertex_edges(self, v):
+        return tuple(self._row(self.ve_offsets, self.vertex_edge, self._v(v)).tolist())
+
+    def edge_faces(self, e):
+        return tuple(int(f) for f in self._read(self.edge_face[self._e(e)]) if f >= 0)
+
+    def vertex_faces(self, v):
+        v = self._v(v)
+        out = []
+        for e in self.vertex_edges(v):  # the face on the left of v -> w, counter-clockwise
+            a = int(self._read(self.edge_vertex[e, 0]))
+            f = int(self._read(self.edge_face[e, 0 if a == v else 1]))
+            if f >= 0:
+                out.append(f)
+        return tuple(out)
+
+    def edge_vertices(self, e):
+        return tuple(int(i) for i in self._read(self.edge_vertex[self._e(e)]))
+
+    def face_edges(self, f):
+        return tuple(self._row(self.fe_offsets, self.face_edge, self._f(f)).tolist())
+
+    def face_vertices(self, f):
+        f = self._f(f)
+        out = []
+        for e in self.face_edges(f):
+            side = 0 if int(self._read(self.edge_face[e, 0])) == f else 1
+            out.append(int(self._read(self.edge_vertex[e, side])))
+        return tuple(out)
+
+    def move_vertex(self, v, xyz):
+        v = self._v(v)
+        self.vertices[v] = self._point(xyz, self.vertices.shape[1])
+        self.touched += self.vertices.shape[1]
