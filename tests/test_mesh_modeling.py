@@ -73,10 +73,13 @@ def test_extruding_a_face_group_makes_walls_only_on_its_boundary():
     group = [k for k, f in enumerate(top.faces) if np.allclose(top.vertices[list(f), 2], 1)]
     assert len(group) == 4
     e = M.extrude(top, group, 1.0)
-    # 9 vertices copied; the group's 8 boundary edges get walls, its 4 inner edges none
-    assert e.n_vertices == top.n_vertices + 9 and e.n_faces == top.n_faces + 8
+    # the 8 rim vertices are copied, the centre just moves; 8 boundary edges get walls
+    assert e.n_vertices == top.n_vertices + 8 and e.n_faces == top.n_faces + 8
     assert closed(e) and consistently_oriented(e)
     assert np.isclose(volume(e), 8 + 4)
+    used = {v for f in e.faces for v in f}
+    assert used == set(range(e.n_vertices))               # no vertex left behind
+    assert np.isclose(e.vertices[top.n_vertices - 1, 2], 2.0)   # the old centre moved up
 
 
 @pytest.mark.parametrize("reverse", [False, True])

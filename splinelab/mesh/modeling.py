@@ -161,10 +161,11 @@ def _walls(bottom_top: dict, directed_edges) -> list[tuple[int, int, int, int]]:
 def extrude(mesh: Mesh, faces, distance: float = 1.0, *, keep_base: bool = False) -> Mesh:
     """Extrude a face or a face group along its normal.
 
-    The group's vertices are copied (appended in increasing index order) and moved by
-    ``distance`` along the unit of the summed vector areas of the group, the group's faces
-    move with them (the cap), and every boundary edge a -> b of the group gets the side quad
-    (a, b, b', a'). With ``keep_base`` the original faces stay, reversed, as a bottom: an
+    The group moves by ``distance`` along the unit of its summed vector areas. A group vertex
+    on the group's boundary (on a boundary edge of the group, or also used by a face outside
+    it) is copied, the copies appended in increasing index order, and every boundary edge
+    a -> b of the group gets the side quad (a, b, b', a'); a vertex inside the group just
+    moves with it. With ``keep_base`` the original faces stay, reversed, as a bottom: an
     isolated square then becomes a closed box (only meaningful when the group has no
     neighbours).
     """
@@ -175,20 +176,26 @@ def extrude(mesh: Mesh, faces, distance: float = 1.0, *, keep_base: bool = False
     norm = np.linalg.norm(area)
     if norm == 0:
         raise ValueError("faces have zero total vector area: no normal to extrude along")
-    direction = area / norm
-    verts = sorted({v for k in chosen for v in mesh.faces[k]})
-    top = {v: mesh.n_vertices + i for i, v in enumerate(verts)}
-    new_pts = mesh.vertices[verts] + d * direction
+    shift = d * area / norm
+    chosen_set = set(chosen)
     directed = [e for k in chosen for e in face_edges(mesh.faces[k])]
     inside = set(directed)
     boundary = [(a, b) for a, b in directed if (b, a) not in inside]
-    chosen_set = set(chosen)
+    rim = {v for e in boundary for v in e}
+    rim |= {v for k, f in enumerate(mesh.faces) if k not in chosen_set for v in f}
+    group = {v for k in chosen for v in mesh.faces[k]}
+    copied = sorted(group & rim)
+    top = {v: v for v in group}
+    top.update({v: mesh.n_vertices + i for i, v in enumerate(copied)})
+    p = np.array(mesh.vertices)
+    moved = sorted(group - rim)
+    p[moved] += shift
     out = [f for k, f in enumerate(mesh.faces) if k not in chosen_set]
     if keep_base:
         out += [tuple(reversed(mesh.faces[k])) for k in chosen]
     out += _walls(top, boundary)
     out += [tuple(top[v] for v in mesh.faces[k]) for k in chosen]
-    return Mesh(np.vstack([mesh.vertices, new_pts]), out)
+    return Mesh(np.vstack([p, mesh.vertices[copied] + shift]), out)
 
 
 def _outline_points(outline, samples: int) -> np.ndarray:
