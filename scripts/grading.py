@@ -16,7 +16,9 @@ cell headers may end in `` :: ROLE GRADE_ID [POINTS]``::
 
 nbgrader runs every notebook through a kernel with a per-cell timeout; a cell that raises or
 times out earns 0 for that cell only. A submission nbgrader cannot process at all (invalid
-JSON, unresponsive kernel) is recorded with score 0 and status "error", and the batch goes on.
+JSON, a kernel that dies or ignores the interrupt) is recorded with score 0 and status "error",
+and the batch goes on. Should nbgrader itself stall (no output for longer than every cell's
+timeout together), it is killed and the submissions it had not reached are graded one by one.
 """
 
 from __future__ import annotations
@@ -25,8 +27,11 @@ import argparse
 import csv
 import os
 import re
+import signal
 import subprocess
 import sys
+import tempfile
+import time
 from pathlib import Path
 
 import nbformat
@@ -38,6 +43,7 @@ import pct2nb  # noqa: E402  (the lessons' percent-format parser)
 
 ROLE = re.compile(r"^(?P<head># %%.*?)\s+::\s+(?P<role>\S+)\s+(?P<id>\S+)"
                   r"(?:\s+(?P<points>\S+))?\s*$")
+MAX_CELL_TIMEOUT = 30  # seconds; nbgrader_config.py sets c.Execute.timeout at most this
 CSV_FIELDS = ["student", "assignment", "score", "max_score", "status"]
 
 
@@ -102,14 +108,38 @@ def build(course: Path = COURSE, check: bool = False) -> list[str]:
 
 
 # --------------------------------------------------------------------------- nbgrader
-def nbgrader(course: Path, *args: str, timeout: float | None = None) -> subprocess.CompletedProcess:
-    """Run the nbgrader CLI in the course directory with the venv's bin/ on PATH (alembic)."""
+def nbgrader(course: Path, *args: str, timeout: float | None = None,
+             stall: float | None = None) -> tuple[int | None, str]:
+    """Run the nbgrader CLI in the course directory with the venv's bin/ on PATH (alembic).
+
+    Returns (exit code, output). With ``stall``, a run that prints nothing for that many seconds
+    is killed (its process group) and the exit code is None.
+    """
     env = dict(os.environ)
     env["PATH"] = os.pathsep.join([str(Path(sys.executable).parent), env.get("PATH", "")])
     cmd = [sys.executable, "-m", "nbgrader", *args]
     if timeout is not None:
         cmd.append(f"--Execute.timeout={int(timeout)}")
-    return subprocess.run(cmd, cwd=course, env=env, capture_output=True, text=True)
+    return run(cmd, course, env, stall)
+
+
+def run(cmd: list[str], cwd: Path, env: dict | None = None,
+        stall: float | None = None) -> tuple[int | None, str]:
+    """Run cmd, output to a file; kill its process group after ``stall`` silent seconds."""
+    with tempfile.TemporaryFile("w+") as out:
+        proc = subprocess.Popen(cmd, cwd=cwd, env=env, stdout=out, stderr=subprocess.STDOUT,
+                                text=True, start_new_session=True)
+        size, last, code = 0, time.monotonic(), None
+        while (code := proc.poll()) is None:
+            time.sleep(0.25)
+            if (now := os.fstat(out.fileno()).st_size) != size:
+                size, last = now, time.monotonic()
+            elif stall is not None and time.monotonic() - last > stall:
+                os.killpg(proc.pid, signal.SIGKILL)
+                proc.wait()
+                break
+        out.seek(0)
+        return code, out.read()
 
 
 def released_notebook(course: Path, assignment: str) -> Path:
@@ -120,11 +150,10 @@ def release(course: Path = COURSE, names: list[str] | None = None) -> list[Path]
     """Generate the student versions release/<a>/<a>.ipynb (and record them in the gradebook)."""
     out = []
     for a in names or assignments(course):
-        proc = nbgrader(course, "generate_assignment", a, "--force", "--create")
+        code, log = nbgrader(course, "generate_assignment", a, "--force", "--create")
         target = released_notebook(course, a)
-        if proc.returncode != 0 or not target.exists():
-            raise RuntimeError(f"nbgrader generate_assignment {a} failed:\n"
-                               f"{proc.stdout}{proc.stderr}")
+        if code != 0 or not target.exists():
+            raise RuntimeError(f"nbgrader generate_assignment {a} failed:\n{log}")
         out.append(target)
     return out
 
@@ -137,6 +166,17 @@ def submissions(course: Path = COURSE) -> list[tuple[str, str]]:
                   if d.is_dir() and d.name in known)
 
 
+def graded_notebook(course: Path, student: str, assignment: str) -> Path:
+    return course / "autograded" / student / assignment / f"{assignment}.ipynb"
+
+
+def stall_seconds(course: Path, assignment: str, timeout: float | None) -> float:
+    """How long one submission may run silently: every code cell at its timeout, plus slack."""
+    nb = nbformat.read(source_notebook(course, assignment), as_version=4)
+    n_code = sum(c.cell_type == "code" for c in nb.cells)
+    return n_code * (timeout or MAX_CELL_TIMEOUT) + 60
+
+
 def results(course: Path = COURSE) -> dict[tuple[str, str], dict]:
     """Per (student, assignment): score, max_score, status and the score of every test cell."""
     from nbgrader.api import Gradebook, MissingEntry
@@ -145,7 +185,7 @@ def results(course: Path = COURSE) -> dict[tuple[str, str], dict]:
     with Gradebook(f"sqlite:///{course / 'gradebook.db'}") as gb:
         for student, a in submissions(course):
             max_score = gb.find_assignment(a).max_score
-            graded = course / "autograded" / student / a / f"{a}.ipynb"
+            graded = graded_notebook(course, student, a)
             row = {"score": 0.0, "max_score": max_score, "status": "error", "cells": {}}
             if graded.exists():
                 try:
@@ -169,13 +209,24 @@ def autograde(course: Path = COURSE, timeout: float | None = None) -> dict[tuple
              < source_notebook(course, a).stat().st_mtime]
     if stale or not (course / "gradebook.db").exists():
         release(course, stale or todo)
-    logs = []
+    logs, failed = [], []
     for a in todo:
-        proc = nbgrader(course, "autograde", a, "--force", "--create", timeout=timeout)
-        logs.append(proc.stdout + proc.stderr)
+        code, log = nbgrader(course, "autograde", a, "--force", "--create", timeout=timeout,
+                             stall=stall_seconds(course, a, timeout))
+        logs.append(log)
+        if code is None:  # stuck on one submission: grade the ones it did not reach one by one
+            for student, b in submissions(course):
+                if b == a and not graded_notebook(course, student, a).exists():
+                    logs.append(nbgrader(course, "autograde", a, f"--student={student}",
+                                         "--force", "--create", timeout=timeout,
+                                         stall=stall_seconds(course, a, timeout))[1])
+        if code != 0:
+            failed.append(a)
     log = course / "autograded" / "autograde.log"
     log.parent.mkdir(exist_ok=True)
     log.write_text("\n".join(logs))
+    if failed:  # some submission could not be processed; it is graded 0 with status "error"
+        print(f"nbgrader reported errors for {', '.join(failed)}: see {log}", file=sys.stderr)
     res = results(course)
     with open(course / "grades.csv", "w", newline="") as f:
         w = csv.writer(f)

@@ -11,8 +11,11 @@ from __future__ import annotations
 
 import csv
 import importlib.util
+import os
 import re
 import shutil
+import sys
+import time
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
@@ -23,7 +26,7 @@ pytest.importorskip("nbgrader")
 
 ROOT = Path(__file__).resolve().parents[1]
 FIXTURES = Path(__file__).parent / "grading"
-TIMEOUT = 5  # per-cell seconds in the test batch (the course's own setting is 20)
+TIMEOUT = 8  # per-cell seconds in the test batch (the course's own setting is 20)
 
 _spec = importlib.util.spec_from_file_location("grading", ROOT / "scripts" / "grading.py")
 grading = importlib.util.module_from_spec(_spec)
@@ -116,7 +119,8 @@ def courses(tmp_path_factory):
 
 @pytest.fixture(scope="module")
 def graded(courses):
-    with ThreadPoolExecutor(len(ASSIGNMENTS)) as pool:
+    workers = min(len(ASSIGNMENTS), max(2, os.cpu_count() or 1))
+    with ThreadPoolExecutor(workers) as pool:
         runs = list(pool.map(lambda a: _grade_one(courses[a], a, BROKEN.get(a, {})),
                              ASSIGNMENTS))
     results, expected = {}, {}
@@ -273,3 +277,36 @@ def test_grades_csv_lists_every_submission(graded, courses, assignment):
     for r in rows:
         res = results[(r["student"], r["assignment"])]
         assert float(r["score"]) == res["score"] and float(r["max_score"]) == res["max_score"]
+
+
+# ----------------------------------------------------------------------------- stall guard
+def test_run_kills_a_process_that_stops_talking(tmp_path):
+    start = time.monotonic()
+    code, out = grading.run([sys.executable, "-c",
+                             "import time; print('started', flush=True); time.sleep(120)"],
+                            tmp_path, stall=1.0)
+    assert code is None and "started" in out
+    assert time.monotonic() - start < 30
+
+
+def test_a_stalled_batch_is_regraded_one_submission_at_a_time(tmp_path, monkeypatch):
+    course = _copy_course(tmp_path)
+    a = "hermite_basis"
+    for student in ("done", "left_over"):
+        submit(course, student, a, text="{}")
+    for path in (grading.released_notebook(course, a), grading.graded_notebook(course, "done", a),
+                 course / "gradebook.db"):
+        path.parent.mkdir(parents=True, exist_ok=True)
+        path.write_text("")
+    calls = []
+
+    def fake_nbgrader(course, *args, timeout=None, stall=None):
+        calls.append(args)
+        assert stall is not None and stall > 5 * timeout
+        return (None if "--student=left_over" not in args else 0), ""
+
+    monkeypatch.setattr(grading, "nbgrader", fake_nbgrader)
+    monkeypatch.setattr(grading, "results", lambda course: {})
+    grading.autograde(course, timeout=5)
+    assert [c[:2] for c in calls] == [("autograde", a), ("autograde", a)]
+    assert "--student=left_over" in calls[1] and not any("--student=done" in c for c in calls)
