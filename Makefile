@@ -45,4 +45,5 @@ lint: $(VENV)/.stamp-test
 	$(BIN)/ruff check splinelab tests benchmarks scripts
 
 clean:
-	rm -rf build exercises/release exercises/autograded exercises/feedback exercises/gradebook.db
+	rm -rf build exercises/release exercises/autograded exercises/feedback exercises/gradebook.db \
+		exercises/grades.csv
