@@ -136,3 +136,22 @@ def test_control_net_drag_through_mouse_events():
 def test_bad_net():
     with pytest.raises(ValueError, match="net"):
         ControlNetExplorer(np.zeros((3, 3, 2)))
+
+
+def test_tessellation_explorer_cracks_and_stitching():
+    from splinelab.surfaces import AdaptiveTessellation
+    from splinelab.widgets.surfaces import TessellationExplorer
+
+    rng = np.random.default_rng(2)
+    a, b = rng.normal(size=(2, 4, 4, 3))
+    b[0] = a[-1]
+    ex = TessellationExplorer(BezierPatch(a), BezierPatch(b), tol_a=0.0, tol_b=-2.0)
+    ref = AdaptiveTessellation([a, b], [1.0, 0.01])
+    assert [len(x) for x in ex.tess.leaves] == [len(x) for x in ref.leaves]
+    assert ex.crack == pytest.approx(ref.cracks().max()) and ex.crack > 0
+    assert f"widest crack = {ex.crack:.4f}" in ex.readout_text
+    ex.controls["stitch"].value = True
+    v, f = ref.mesh(stitch=True)
+    assert len(ex.faces) == len(f) and "(stitched)" in ex.readout_text
+    ex.controls["tol_a"].value = -2.0                     # both fine: fewer T-junctions
+    assert len(ex.tess.leaves[0]) > len(ref.leaves[0])

@@ -20,7 +20,8 @@ import numpy as np
 from ..surfaces.patches import BezierPatch
 from .base import Explorer, fmt_point
 
-__all__ = ["SurfaceExplorer", "ControlNetExplorer", "view_axes", "wireframe_segments"]
+__all__ = ["SurfaceExplorer", "ControlNetExplorer", "TessellationExplorer", "view_axes",
+           "wireframe_segments"]
 
 
 def view_axes(elev: float, azim: float):
@@ -245,3 +246,52 @@ class ControlNetExplorer(_Surface3D):
         i, j = self.sel
         return [fmt_point(f"selected P{i}{j}", self.net[i, j]),
                 fmt_point("Q(1/2, 1/2)", self.patch(0.5, 0.5))]
+
+
+class TessellationExplorer(_Surface3D):
+    """Adaptive tessellation of two patches sharing an edge: a flatness tolerance slider per
+    patch (log10), a stitch checkbox; left: the leaves in parameter space (patch b drawn on
+    [1, 2] x [0, 1]), right: the triangle mesh. The readout counts leaves, triangles and the
+    widest crack."""
+
+    def __init__(self, patch_a, patch_b, *, tol_a=-0.5, tol_b=-2.0, stitch=False, **kw):
+        super().__init__(title="leaves in (u, v)", **kw)
+        from ..surfaces.tessellate import AdaptiveTessellation
+
+        self._make = AdaptiveTessellation
+        self.patches = [patch_a, patch_b]
+        self.add_slider("tol_a", "log10 tol a", -3.0, 0.5, float(tol_a), 0.1)
+        self.add_slider("tol_b", "log10 tol b", -3.0, 0.5, float(tol_b), 0.1)
+        self.add_checkbox("stitch", "stitch T-junctions", stitch)
+        (self.leaf_lines,) = self.ax.plot([], [], color="tab:blue", lw=0.8)
+        self.ax.set_xlim(-0.05, 2.05)
+        self.ax.set_ylim(-0.05, 1.05)
+        self.ax.set_aspect("equal")
+        self.recompute()
+        self.refresh_readout()
+        self._cids = []
+        pts = np.vstack([p.sample(9, 9).reshape(-1, 3) for p in self.patches])
+        self._fit3d(pts)
+
+    def recompute(self):
+        tol = [10 ** float(self.controls[k].value) for k in ("tol_a", "tol_b")]
+        self.tess = self._make(self.patches, tol)
+        xy = []
+        for shift, leaves in enumerate(self.tess.leaves):
+            for lf in leaves:
+                xy += [[lf.u0 + shift, lf.v0], [lf.u1 + shift, lf.v0], [lf.u1 + shift, lf.v1],
+                       [lf.u0 + shift, lf.v1], [lf.u0 + shift, lf.v0], [np.nan, np.nan]]
+        xy = np.array(xy)
+        self.leaf_lines.set_data(xy[:, 0], xy[:, 1])
+        self.vertices, self.faces = self.tess.mesh(stitch=bool(self.controls["stitch"].value))
+        tri = self.vertices[self.faces]
+        self.wire.set_segments(np.concatenate([tri, tri[:, :1]], axis=1))
+        self.crack = float(self.tess.cracks().max(initial=0.0))
+
+    @property
+    def readout_text(self) -> str:
+        n = [len(leaves) for leaves in self.tess.leaves]
+        stitched = bool(self.controls["stitch"].value)
+        gap = 0.0 if stitched else self.crack
+        return (f"leaves = {n[0]} + {n[1]}\ntriangles = {len(self.faces)}\n"
+                f"widest crack = {gap:.4f}" + (" (stitched)" if stitched else ""))
