@@ -12,9 +12,19 @@ from hypothesis import strategies as st
 
 from splinelab.mesh import Mesh
 from splinelab.mesh.examples import box_cylinder, torus_grid
-from splinelab.mesh.representations import (QUERIES, REPRESENTATIONS, EdgeList, FaceVertex,
-                                            HalfEdge, PolygonList, RenderDynamic, VertexVertex,
-                                            WingedEdge, convert, renumber_by_first_appearance)
+from splinelab.mesh.representations import (
+    QUERIES,
+    REPRESENTATIONS,
+    EdgeList,
+    FaceVertex,
+    HalfEdge,
+    PolygonList,
+    RenderDynamic,
+    VertexVertex,
+    WingedEdge,
+    convert,
+    renumber_by_first_appearance,
+)
 from splinelab.mesh.validate import validate
 
 MANIFOLD_ONLY = (VertexVertex, WingedEdge, HalfEdge)
