@@ -411,8 +411,8 @@ class MotionPlayer(JunctionExplorer):
     def _jump(self, d, mid):
         """|d(joint+) - d(joint-)|: the jump of a derivative of the motion at the joint."""
         lo, hi = self.motion.domain
-        left = d(mid - 1e-9 * (hi - lo))
-        return float(np.linalg.norm(d(mid) - left))
+        eps = 1e-9 * (hi - lo)   # one-sided limits (the arc-length inverse may land on either side)
+        return float(np.linalg.norm(d(mid + eps) - d(mid - eps)))
 
     def _place_camera(self):
         t = self.frame_parameters[self.frame]
