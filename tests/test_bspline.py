@@ -194,3 +194,30 @@ def test_domain_and_insertion_errors():
     with pytest.raises(ValueError, match="multiplicity"):
         curve.insert_knot(3.5, times=4)
     assert sl.BSpline(curve.knots, curve.control_points, 3, extrapolate=True)(2.5).shape == (4,)
+
+
+@settings(max_examples=80, deadline=None)
+@given(**spline_args)
+def test_to_bezier_reproduces_every_span(seed, degree, n_extra, repeated):
+    knots, cp, rng = random_spline(seed, degree, n_extra, repeated, dim=2)
+    curve = sl.BSpline(knots, cp, degree)
+    pieces = curve.to_bezier()
+    spans = [(a, b) for a, b in zip(knots[degree:cp.shape[0]], knots[degree + 1:cp.shape[0] + 1])
+             if a < b]
+    assert len(pieces) == len(spans)
+    s = np.linspace(0, 1, 11)[:-1]  # half-open: the curve may jump at a knot of multiplicity p+1
+    scale = max(1.0, np.abs(cp).max())
+    for piece, (a, b) in zip(pieces, spans):
+        assert isinstance(piece, sl.Bezier) and piece.degree == degree
+        assert piece.domain == (0.0, 1.0)
+        np.testing.assert_allclose(piece(s), curve(a + (b - a) * s), atol=1e-11 * scale)
+
+
+def test_bezier_is_the_single_span_case():
+    # k = n + 1: a clamped B-spline with no interior knots is the Bézier curve of its points
+    pts = np.random.default_rng(8).normal(size=(5, 3))
+    curve = sl.BSpline.clamped(pts, 4)
+    t = np.linspace(0, 1, 50)
+    np.testing.assert_allclose(curve(t), sl.Bezier(pts)(t), atol=1e-13)
+    (only,) = curve.to_bezier()
+    np.testing.assert_allclose(only.control_points, pts, atol=1e-14)
