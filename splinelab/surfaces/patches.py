@@ -65,8 +65,12 @@ class TensorPatch(Surface):
         a = self._basis_u(u, self._order[0])  # (mu, nu)
         b = self._basis_v(v, self._order[1])  # (mv, nv)
         n_u, n_v, d = self._net.shape
-        c = np.matmul(b, self._net)  # (n_u, mv, d): contract j for each i
-        out = a @ c.reshape(n_u, -1)  # (mu, mv*d), written once
+        c = np.matmul(b, self._net).reshape(n_u, -1)  # (n_u, mv*d): contract j for each i
+        out = np.empty((u.size, c.shape[1]))  # (mu, mv*d), written once
+        # row blocks of ~192 KB: BLAS is slow on one big product with a tiny inner size
+        step = max(1, 24576 // max(c.shape[1], 1))
+        for s in range(0, u.size, step):
+            np.matmul(a[s:s + step], c, out=out[s:s + step])
         return out.reshape(u.size, v.size, d)
 
     def _evaluate_points(self, u, v):
