@@ -183,7 +183,7 @@ class BezierExplorer(Explorer):
         self.basis_ax.plot(np.arange(n + 1) / n, np.diag(basis.bernstein(n, np.arange(n + 1) / n)),
                            "kv", ms=5, label="peak at j/n")
         self.basis_cursor = self.basis_ax.axvline(0.5, color="k", lw=0.8)
-        self.basis_ax.set_title("Bernstein basis B_{j,n}(t)")
+        self.basis_ax.set_title("Bernstein basis $B_{j,n}(t)$")
 
     # -- model -------------------------------------------------------------------------
     @property
