@@ -243,7 +243,8 @@ def test_partial_work_earns_partial_credit(graded):
     for student, a in [("partial_constraint_only", "hermite_basis"),
                        ("partial_segment_only", "hermite_spline"),
                        ("raising", "hermite_basis"),
-                       ("infinite_loop", "hermite_spline")]:
+                       ("infinite_loop", "hermite_spline"),
+                       ("partial_points_only", "catmull_clark_cube")]:
         r = results[(student, a)]
         assert 0 < r["score"] < r["max_score"], (student, a, r)
 
