@@ -48,9 +48,15 @@ def run(seed: int = 0) -> dict:
         np.multiply(src, 1.0, out=out)
         return out
 
+    def fill_once():  # the strictest baseline: allocate and write, nothing read
+        out = np.empty((N, N, 3))
+        out.fill(0.5)
+        return out
+
     t_write = _median(write_once)
+    t_fill = _median(fill_once)
     out = {"grid": f"{N}x{N}", "patch_s": t_patch, "write_s": t_write,
-           "memory_ratio": t_patch / t_write}
+           "memory_ratio": t_patch / t_write, "fill_s": t_fill, "fill_ratio": t_patch / t_fill}
     try:
         from geomdl import BSpline
     except ImportError:  # pragma: no cover - bench extra not installed
@@ -81,7 +87,10 @@ def main() -> None:
     r = run()
     print(f"bicubic Bézier patch, {r['grid']} grid: {r['patch_s'] * 1e3:.1f} ms; "
           f"writing the output once: {r['write_s'] * 1e3:.1f} ms")
-    print(f"  memory ratio (patch / write once) = {r['memory_ratio']:.2f}  (target <= 3)")
+    print(f"  memory ratio (patch / copy into the output once) = {r['memory_ratio']:.2f}"
+          "  (target <= 3)")
+    print(f"  strict ratio (patch / allocate and fill the output, {r['fill_s'] * 1e3:.1f} ms)"
+          f" = {r['fill_ratio']:.2f}  (target <= 3)")
     if r.get("geomdl_ratio") is None:
         print("  geomdl not installed: per-point ratio skipped")
         return
