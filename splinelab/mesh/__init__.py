@@ -49,3 +49,7 @@ __all__ += ["representations", "Representation", "convert", "PolygonList", "Face
             "validate", "MeshReport", "Problem", "read_obj", "write_obj", "loads_obj",
             "dumps_obj", "box_cylinder", "torus_grid", "comparison_table", "measure_queries",
             "storage", "growth"]
+
+from .representations import half_edge_collapse, half_edge_split  # noqa: E402
+
+__all__ += ["half_edge_split", "half_edge_collapse"]
