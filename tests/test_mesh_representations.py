@@ -114,7 +114,8 @@ def test_conversion_between_any_two(mesh, pair):
     assert isinstance(out, b)
     back = out.to_mesh()
     if PolygonList in pair:
-        assert back == renumber_by_first_appearance(back)   # numbered by first appearance
+        if VertexVertex not in pair:  # vertex-vertex then reorders the faces themselves
+            assert back == renumber_by_first_appearance(back)   # numbered by first appearance
         back = relabel_by_coordinates(back, mesh)
     if VertexVertex in pair:
         assert back.canonical() == mesh.canonical()

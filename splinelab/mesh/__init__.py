@@ -39,9 +39,17 @@ from . import representations  # noqa: E402
 from .examples import box_cylinder, torus_grid  # noqa: E402
 from .measure import comparison_table, growth, measure_queries, storage  # noqa: E402
 from .obj import dumps_obj, loads_obj, read_obj, write_obj  # noqa: E402
-from .representations import (EdgeList, FaceVertex, HalfEdge, PolygonList,  # noqa: E402
-                              RenderDynamic, Representation, VertexVertex, WingedEdge,
-                              convert)
+from .representations import (  # noqa: E402
+                       EdgeList,
+                       FaceVertex,
+                       HalfEdge,
+                       PolygonList,
+                       RenderDynamic,
+                       Representation,
+                       VertexVertex,
+                       WingedEdge,
+                       convert,
+)
 from .validate import MeshReport, Problem, validate  # noqa: E402
 
 __all__ += ["representations", "Representation", "convert", "PolygonList", "FaceVertex",
