@@ -11,18 +11,34 @@ import numbers
 import numpy as np
 
 
+def _float_array(value, name: str, what: str) -> np.ndarray:
+    """``value`` as a new float64 array (never aliased); str, bytes, None, bool and
+    non-numeric input raise TypeError, ragged input ValueError, each naming ``name``."""
+    if value is None or isinstance(value, (str, bytes, bool, np.bool_)):
+        raise TypeError(f"{name} must be {what}, got {type(value).__name__}")
+    try:
+        arr = np.array(value, dtype=float)  # always a copy: inputs are never aliased
+    except (TypeError, ValueError) as exc:
+        raise _ragged_or_type(value, name) from exc
+    if np.asarray(value).dtype == bool:
+        raise TypeError(f"{name} must contain numbers, not booleans")
+    return arr
+
+
+def _finite_readonly(arr: np.ndarray, name: str) -> np.ndarray:
+    if not np.all(np.isfinite(arr)):
+        raise ValueError(f"{name} contains NaN or infinite values")
+    arr.setflags(write=False)
+    return arr
+
+
 def as_points(value, name: str = "points", *, min_points: int = 1, dim: int | None = None):
     """Return ``value`` as a new float64 array of shape (n_points, dim).
 
     A 1-D input of length n is read as n points in 1-D. Ragged, non-numeric,
     empty, NaN or infinite input raises ValueError/TypeError naming ``name``.
     """
-    if isinstance(value, (str, bytes)):
-        raise TypeError(f"{name} must be an array of numbers, got {type(value).__name__}")
-    try:
-        arr = np.array(value, dtype=float)  # always a copy: inputs are never aliased
-    except (TypeError, ValueError) as exc:
-        raise _ragged_or_type(value, name) from exc
+    arr = _float_array(value, name, "an array of numbers")
     if arr.ndim == 1:
         arr = arr[:, None]
     if arr.ndim != 2:
@@ -33,30 +49,35 @@ def as_points(value, name: str = "points", *, min_points: int = 1, dim: int | No
         raise ValueError(f"{name} needs at least {min_points} point(s), got {arr.shape[0]}")
     if dim is not None and arr.shape[1] != dim:
         raise ValueError(f"{name} must have dimension {dim}, got {arr.shape[1]}")
-    if not np.all(np.isfinite(arr)):
-        raise ValueError(f"{name} contains NaN or infinite values")
-    arr.setflags(write=False)
-    return arr
+    return _finite_readonly(arr, name)
 
 
 def as_point(value, name: str, *, dim: int | None = None):
     """Return a single point (or vector) as a float64 array of shape (dim,)."""
-    if isinstance(value, (str, bytes)):
-        raise TypeError(f"{name} must be a point (array of numbers), got {type(value).__name__}")
-    try:
-        arr = np.array(value, dtype=float)
-    except (TypeError, ValueError) as exc:
-        raise _ragged_or_type(value, name) from exc
+    arr = _float_array(value, name, "a point (array of numbers)")
     if arr.ndim == 0:
         arr = arr[None]
     if arr.ndim != 1 or arr.size == 0:
         raise ValueError(f"{name} must be a 1-D point of shape (dim,), got shape {arr.shape}")
     if dim is not None and arr.shape[0] != dim:
         raise ValueError(f"{name} must have dimension {dim}, got {arr.shape[0]}")
-    if not np.all(np.isfinite(arr)):
-        raise ValueError(f"{name} contains NaN or infinite values")
-    arr.setflags(write=False)
-    return arr
+    return _finite_readonly(arr, name)
+
+
+def as_vector(value, name: str, *, length: int | None = None):
+    """Return a finite 1-D float64 array (weights, breaks, ...), read-only and never aliased."""
+    arr = _float_array(value, name, "a 1-D array of numbers")
+    if arr.ndim != 1 or (length is not None and arr.shape[0] != length):
+        want = f"({length},)" if length is not None else "(n,)"
+        raise ValueError(f"{name} must be a 1-D array of shape {want}, got shape {arr.shape}")
+    return _finite_readonly(arr, name)
+
+
+def as_flag(value, name: str = "extrapolate") -> bool:
+    """Return a genuine boolean flag; anything else (1, "no", None) raises TypeError."""
+    if not isinstance(value, (bool, np.bool_)):
+        raise TypeError(f"{name} must be True or False, got {type(value).__name__}")
+    return bool(value)
 
 
 def as_real(value, name: str, *, positive: bool = False, nonnegative: bool = False) -> float:
@@ -86,9 +107,14 @@ def as_int(value, name: str, *, minimum: int | None = None) -> int:
 
 
 def as_parameters(t, name: str = "t"):
-    """Return (array_1d, was_scalar) for a scalar or 1-D parameter input."""
-    if isinstance(t, (str, bytes)) or isinstance(t, bool):
-        raise TypeError(f"{name} must be a number or a 1-D array of numbers")
+    """Return (array_1d, was_scalar) for a scalar or 1-D parameter input.
+
+    NaN and infinite parameters always raise ValueError (also when a curve extrapolates:
+    no formula gives a meaningful point there, so never a silent NaN).
+    """
+    if t is None or isinstance(t, (str, bytes, bool, np.bool_)):
+        raise TypeError(f"{name} must be a number or a 1-D array of numbers, "
+                        f"got {type(t).__name__}")
     try:
         arr = np.asarray(t, dtype=float)
     except (TypeError, ValueError) as exc:
@@ -99,6 +125,8 @@ def as_parameters(t, name: str = "t"):
     arr = np.atleast_1d(arr)
     if np.isnan(arr).any():
         raise ValueError(f"{name} contains NaN")
+    if np.isinf(arr).any():
+        raise ValueError(f"{name} must be finite, got an infinite value")
     return arr, scalar
 
 
@@ -111,7 +139,7 @@ def check_in_domain(t, domain, name: str = "t", *, extrapolate: bool = False, rt
     if not np.isfinite(t).all():
         raise ValueError(f"{name} must be finite, got an infinite value")
     if t.min() < lo - slack or t.max() > hi + slack:
-        bad = t[(t < lo - slack) | (t > hi + slack)][0]
+        bad = float(t[(t < lo - slack) | (t > hi + slack)][0])
         raise ValueError(
             f"{name}={bad!r} is outside the domain [{lo}, {hi}]; "
             "build the curve with extrapolate=True to evaluate outside it"
@@ -120,16 +148,10 @@ def check_in_domain(t, domain, name: str = "t", *, extrapolate: bool = False, rt
 
 def _ragged_or_type(value, name):
     try:
-        np.array(value, dtype=object)
-    except ValueError:
-        return ValueError(f"{name} is ragged: every point must have the same number of coordinates")
-    flat = value
-    try:
         np.array(value)
     except ValueError:
         return ValueError(f"{name} is ragged: every point must have the same number of coordinates")
-    del flat
-    return TypeError(f"{name} must contain only numbers")
+    return TypeError(f"{name} must contain only real numbers")
 
 
 def as_knots(knots, degree: int, name: str = "knots"):
@@ -138,12 +160,7 @@ def as_knots(knots, degree: int, name: str = "knots"):
     A full knot vector has n_ctrl + degree + 1 entries, so it needs at least
     2·(degree + 1) of them, and a nonempty domain [knots[degree], knots[n_ctrl]].
     """
-    if isinstance(knots, (str, bytes)):
-        raise TypeError(f"{name} must be a 1-D array of numbers")
-    try:
-        kv = np.array(knots, dtype=float)
-    except (TypeError, ValueError) as exc:
-        raise TypeError(f"{name} must be a 1-D array of numbers") from exc
+    kv = _float_array(knots, name, "a 1-D array of numbers")
     if kv.ndim != 1:
         raise ValueError(f"{name} must be 1-D, got shape {kv.shape}")
     if not np.all(np.isfinite(kv)):
@@ -155,7 +172,9 @@ def as_knots(knots, degree: int, name: str = "knots"):
         )
     if np.any(np.diff(kv) < 0):
         i = int(np.argmax(np.diff(kv) < 0))
-        raise ValueError(f"{name} must be nondecreasing: {name}[{i}]={kv[i]} > {name}[{i+1}]={kv[i+1]}")
+        raise ValueError(
+            f"{name} must be nondecreasing: {name}[{i}]={kv[i]} > {name}[{i + 1}]={kv[i + 1]}"
+        )
     n_ctrl = kv.size - degree - 1
     if not kv[degree] < kv[n_ctrl]:
         raise ValueError(

@@ -118,11 +118,21 @@ def hermite_matrix() -> np.ndarray:
     return _to_float(_exact_hermite())
 
 
-def derivative_matrix(matrix) -> np.ndarray:
-    """M' with Q'(t) = T·M'·G for T = [t^n, ..., 1] (top row zero): M' = D·M, T' = T·D."""
-    m = np.asarray(matrix, dtype=float)
+def _square(matrix) -> np.ndarray:
+    if isinstance(matrix, (str, bytes)) or matrix is None:
+        raise TypeError(f"matrix must be a square array of numbers, got {type(matrix).__name__}")
+    try:
+        m = np.asarray(matrix, dtype=float)
+    except (TypeError, ValueError) as exc:
+        raise TypeError("matrix must be a square array of real numbers") from exc
     if m.ndim != 2 or m.shape[0] != m.shape[1]:
         raise ValueError(f"matrix must be square, got shape {m.shape}")
+    return m
+
+
+def derivative_matrix(matrix) -> np.ndarray:
+    """M' with Q'(t) = T·M'·G for T = [t^n, ..., 1] (top row zero): M' = D·M, T' = T·D."""
+    m = _square(matrix)
     d = _to_float(_exact_derivative_operator(m.shape[0] - 1))
     return d @ m
 
@@ -161,9 +171,7 @@ def power_basis(degree: int, t) -> np.ndarray:
 
 def blending(matrix, t) -> np.ndarray:
     """Blending functions T(t)·M evaluated at t, shape (m, n + 1): column j weights G row j."""
-    m = np.asarray(matrix, dtype=float)
-    if m.ndim != 2 or m.shape[0] != m.shape[1]:
-        raise ValueError(f"matrix must be square, got shape {m.shape}")
+    m = _square(matrix)
     return power_basis(m.shape[0] - 1, t) @ m
 
 

@@ -292,11 +292,13 @@ def cross_curvature_condition(a, b, tol: float = 1e-9) -> bool:
 # -- join builders -------------------------------------------------------------------------
 
 def _bezier_parts(b):
-    pts = getattr(b, "control_points", None)
-    if pts is None or not isinstance(b, Curve):
-        raise TypeError(f"b must be a Bézier curve (a Curve with control_points), "
-                        f"got {type(b).__name__}")
-    return np.array(pts, dtype=float)
+    from .curves.bezier import Bezier  # lazy: bezier.py is a sibling family module
+
+    # polynomial Bézier only: a rational curve's derivatives are not differences of its
+    # control points, and a B-spline's are not either (use to_bezier first)
+    if not isinstance(b, Bezier):
+        raise TypeError(f"b must be a Bézier curve (polynomial Bezier), got {type(b).__name__}")
+    return np.array(b.control_points, dtype=float)
 
 
 def _join_bezier(a, b, order: int, k: float = 1.0, beta2: float = 0.0):
@@ -327,7 +329,7 @@ def _join_bezier(a, b, order: int, k: float = 1.0, beta2: float = 0.0):
         diff = e * h**j * math.factorial(m - j) / math.factorial(m)
         rest = sum((-1) ** (j - i) * math.comb(j, i) * q[i] for i in range(j))
         q[j] = diff - rest
-    return type(b)(q)
+    return type(b)(q, extrapolate=b.extrapolate)
 
 
 def join_c0(a, b):

@@ -100,7 +100,8 @@ def samples(data, knots, degree):
     lo, hi = knots[degree], knots[n_ctrl]
     u = np.array(data.draw(st.lists(unit, min_size=1, max_size=20)))
     inner = knots[(knots >= lo) & (knots <= hi)]
-    return np.concatenate([lo + (hi - lo) * u, inner, [lo, hi]])
+    # clip: lo + (hi - lo)·1.0 can round past hi, which the local-support check would misread
+    return np.concatenate([np.clip(lo + (hi - lo) * u, lo, hi), inner, [lo, hi]])
 
 
 def reference_basis(knots, degree, t):

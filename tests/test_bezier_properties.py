@@ -183,7 +183,9 @@ def test_global_control(p, data):
     n = len(p) - 1
     expected = comb(n, j) * t**j * (1 - t) ** (n - j)  # = B_{j,n}(t) > 0
     assert np.allclose(diff, expected[:, None] * delta[j], atol=1e-9)
-    assert np.all(np.abs(diff[:, 0]) > 0)
+    # strictly nonzero wherever B_{j,n}(t) is above the rounding level of the curve values
+    visible = expected > 1e-12 * max(1.0, np.abs(p).max())
+    assert visible.any() and np.all(np.abs(diff[visible, 0]) > 0)
 
 
 @SETTINGS

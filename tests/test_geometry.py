@@ -134,11 +134,12 @@ def test_2d_frame_and_signed_curvature_consistent(vals, t):
     assert np.isclose(np.cross(np.append(T, 0), np.append(N, 0))[2], 1.0)  # N = T turned +90°
     ks = c.signed_curvature(t)
     d2 = c.derivative(2)(t)
-    assert np.isclose(abs(ks), np.linalg.norm(geo.curvature_vector(c, t)), rtol=1e-12, atol=1e-15)
-    # Curve.curvature uses sqrt(|r'|^2|r''|^2 - (r'.r'')^2): it loses half the digits when r''
-    # is nearly parallel to r' (absolute error ~ sqrt(eps)·|r''|/|r'|^2), hence the loose bound
+    # both the cross product and the projection r'' - (r''·T)T cancel when r'' is nearly
+    # parallel to r': absolute rounding ~ eps·|r''|/|r'|^2, so the bound scales with that
     scale = np.linalg.norm(d2) / np.dot(d1, d1)
-    assert np.isclose(abs(ks), c.curvature(t), rtol=1e-9, atol=1e-7 * (1 + scale))
+    kv = np.linalg.norm(geo.curvature_vector(c, t))
+    assert np.isclose(abs(ks), kv, rtol=1e-12, atol=1e-14 * scale)
+    assert np.isclose(abs(ks), c.curvature(t), rtol=1e-12, atol=1e-14 * scale)
     assert np.allclose(geo.curvature_vector(c, t), ks * N, atol=1e-9 * (1 + abs(ks)))
     assert np.isclose(geo.curvature_binormal(c, t), ks)
 

@@ -28,7 +28,7 @@ from math import comb
 
 import numpy as np
 
-from .._validate import as_int, as_point, as_points, as_real
+from .._validate import as_flag, as_int, as_point, as_points, as_real
 from .base import Curve
 
 __all__ = [
@@ -118,7 +118,10 @@ class AnalyticCurve(Curve):
 
     def __init__(self, matrix, basis: _Basis, start: float, end: float, *,
                  extrapolate: bool = False):
-        a = np.array(matrix, dtype=float)
+        a = np.array(as_points(matrix, "matrix"))
+        if a.shape[1] != basis.size:
+            raise ValueError(f"matrix must have shape (dim, {basis.size}) for this basis, "
+                             f"got {a.shape}")
         a.setflags(write=False)
         start = as_real(start, "start")
         end = as_real(end, "end")
@@ -128,7 +131,7 @@ class AnalyticCurve(Curve):
         self._basis = basis
         self._domain = (start, end)
         self._dim = a.shape[0]
-        self.extrapolate = bool(extrapolate)
+        self.extrapolate = as_flag(extrapolate)
 
     @property
     def matrix(self) -> np.ndarray:
@@ -331,7 +334,7 @@ class Hyperbola(AnalyticCurve):
         a = as_real(a, "a", positive=True)
         b = as_real(b, "b", positive=True)
         rotation = as_real(rotation, "rotation")
-        if branch not in (1, -1) or isinstance(branch, bool):
+        if isinstance(branch, (str, bytes)) or as_int(branch, "branch") not in (1, -1):
             raise ValueError(f"branch must be +1 or -1, got {branch!r}")
         u, v = _plane_frame(c, rotation, normal)
         self._center, self._a, self._b, self._rotation = c, a, b, rotation

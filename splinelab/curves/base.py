@@ -73,8 +73,9 @@ class Curve:
 
     def curvature(self, t):
         """Curvature kappa = |Q'' - (Q''·T)T| / |Q'|^2, the length of the curvature vector
-        dT/ds, in any dimension (equal to |Q' x Q''| / |Q'|^3 in 2D and 3D, but without the
-        cancellation of that formula when Q'' is nearly parallel to Q').
+        dT/ds, in any dimension (equal to |Q' x Q''| / |Q'|^3 in 2D and 3D and as accurate:
+        absolute error ~ eps·|Q''|/|Q'|^2, where the Lagrange form
+        sqrt(|Q'|^2 |Q''|^2 - (Q'·Q'')^2) / |Q'|^3 loses half the digits).
 
         Raises ValueError where Q' = 0.
         """

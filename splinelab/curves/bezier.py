@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .._validate import as_int, as_point, as_points, as_real, check_in_domain
+from .._validate import as_flag, as_int, as_point, as_points, as_real, check_in_domain
 from . import _bernstein as bern
 from .base import Curve
 from .power import PowerCurve
@@ -25,7 +25,7 @@ class Bezier(Curve):
         self._points = as_points(control_points, "control_points")
         self._domain = (0.0, 1.0)
         self._dim = self._points.shape[1]
-        self.extrapolate = bool(extrapolate)
+        self.extrapolate = as_flag(extrapolate)
 
     @property
     def control_points(self) -> np.ndarray:

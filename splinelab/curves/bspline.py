@@ -13,7 +13,15 @@ from math import factorial
 
 import numpy as np
 
-from .._validate import as_int, as_knots, as_parameters, as_points, as_real, check_in_domain
+from .._validate import (
+    as_flag,
+    as_int,
+    as_knots,
+    as_parameters,
+    as_points,
+    as_real,
+    check_in_domain,
+)
 from ..basis import bspline_basis, find_span
 from .base import Curve
 from .power import PolynomialSpline
@@ -67,7 +75,7 @@ class BSpline(Curve):
         self._degree = p
         self._domain = (float(kv[p]), float(kv[cp.shape[0]]))
         self._dim = cp.shape[1]
-        self.extrapolate = bool(extrapolate)
+        self.extrapolate = as_flag(extrapolate)
         self._power = None
 
     # -- defining data ------------------------------------------------------------
@@ -108,7 +116,7 @@ class BSpline(Curve):
         return cls(knots, cp, p, extrapolate=extrapolate)
 
     @classmethod
-    def periodic(cls, points, degree=3):
+    def periodic(cls, points, degree=3, *, extrapolate: bool = False):
         """Closed uniform B-spline: the first ``degree`` points are repeated at the end.
 
         Domain [degree, degree + n_points]; the curve is C^(degree-1) everywhere, also
@@ -119,7 +127,8 @@ class BSpline(Curve):
         if cp.shape[0] < p + 1:
             raise ValueError(f"a closed degree-{p} curve needs at least {p + 1} points")
         wrapped = np.concatenate([cp, cp[:p]])
-        return cls(np.arange(wrapped.shape[0] + p + 1, dtype=float), wrapped, p)
+        return cls(np.arange(wrapped.shape[0] + p + 1, dtype=float), wrapped, p,
+                   extrapolate=extrapolate)
 
     # -- evaluation ---------------------------------------------------------------
     def basis(self, t) -> np.ndarray:

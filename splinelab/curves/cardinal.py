@@ -49,7 +49,7 @@ class CatmullRom(PolynomialSpline):
                  extrapolate: bool = False):
         pts = as_points(points, "points", min_points=4)
         s = as_real(tension, "tension")
-        if parametrization not in ALPHAS:
+        if not isinstance(parametrization, str) or parametrization not in ALPHAS:
             raise ValueError(f"parametrization must be one of {sorted(ALPHAS)}, "
                              f"got {parametrization!r}")
         m1, m2 = catmull_rom_tangents(pts, ALPHAS[parametrization])

@@ -12,23 +12,18 @@ from math import comb
 
 import numpy as np
 
-from .._validate import as_points
+from .._validate import as_points, as_vector
 from .base import Curve
 
 
 def lift(points, weights, name: str = "weights"):
     """Homogeneous control points (w_i P_i, w_i); weights must be finite and positive."""
-    w = np.array(weights, dtype=float)
-    if w.ndim != 1 or w.shape[0] != points.shape[0]:
-        raise ValueError(
-            f"{name} must be a 1-D array with one weight per control point "
-            f"({points.shape[0]}), got shape {w.shape}"
-        )
-    if not np.all(np.isfinite(w)):
-        raise ValueError(f"{name} contains NaN or infinite values")
+    w = as_vector(weights, name)
+    if w.shape[0] != points.shape[0]:
+        raise ValueError(f"{name} must have one weight per control point "
+                         f"({points.shape[0]}), got {w.shape[0]}")
     if np.any(w <= 0):
-        raise ValueError(f"{name} must all be positive, got {w[w <= 0][0]!r}")
-    w.setflags(write=False)
+        raise ValueError(f"{name} must all be positive, got {float(w[w <= 0][0])!r}")
     return np.column_stack([points * w[:, None], w]), w
 
 

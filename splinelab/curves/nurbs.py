@@ -70,7 +70,7 @@ class NURBS(RationalCurve):
 
     # -- exact conics ---------------------------------------------------------------
     @classmethod
-    def arc(cls, center, radius, start=0.0, end=2 * np.pi):
+    def arc(cls, center, radius, start=0.0, end=2 * np.pi, *, extrapolate: bool = False):
         """Exact circular arc from angle ``start`` to ``end`` (radians), in 2D.
 
         Split into n <= 90-degree pieces, each a rational quadratic with middle weight
@@ -95,15 +95,15 @@ class NURBS(RationalCurve):
         weights[1::2] = wm
         inner = np.repeat(np.arange(1, n) / n, 2)
         knots = np.concatenate([[0, 0, 0], inner, [1, 1, 1]])
-        return cls(knots, pts, weights, 2)
+        return cls(knots, pts, weights, 2, extrapolate=extrapolate)
 
     @classmethod
-    def circle(cls, center, radius):
+    def circle(cls, center, radius, *, extrapolate: bool = False):
         """The exact full circle: four quarter arcs, nine control points, weights 1, sqrt(2)/2."""
-        return cls.arc(center, radius, 0.0, 2 * np.pi)
+        return cls.arc(center, radius, 0.0, 2 * np.pi, extrapolate=extrapolate)
 
     @classmethod
-    def conic_arc(cls, p0, p1, p2, weight):
+    def conic_arc(cls, p0, p1, p2, weight, *, extrapolate: bool = False):
         """One rational quadratic: an ellipse arc (w < 1), parabola (w = 1) or hyperbola (w > 1).
 
         p0 and p2 are the ends, p1 the intersection of the end tangents.
@@ -112,10 +112,11 @@ class NURBS(RationalCurve):
         a, b, c = (as_point(p, name) for p, name in ((p0, "p0"), (p1, "p1"), (p2, "p2")))
         if not a.shape == b.shape == c.shape:
             raise ValueError("p0, p1 and p2 must have the same dimension")
-        return cls([0, 0, 0, 1, 1, 1], np.stack([a, b, c]), [1.0, w, 1.0], 2)
+        return cls([0, 0, 0, 1, 1, 1], np.stack([a, b, c]), [1.0, w, 1.0], 2,
+                   extrapolate=extrapolate)
 
     @classmethod
-    def ellipse(cls, center, a, b, rotation=0.0):
+    def ellipse(cls, center, a, b, rotation=0.0, *, extrapolate: bool = False):
         """Exact ellipse with semi-axes a, b: the circle's control net scaled and rotated
         (affine maps keep weights)."""
         ra, rb = as_real(a, "a", positive=True), as_real(b, "b", positive=True)
@@ -124,7 +125,7 @@ class NURBS(RationalCurve):
         unit = cls.circle([0.0, 0.0], 1.0)
         rot = np.array([[np.cos(th), -np.sin(th)], [np.sin(th), np.cos(th)]])
         pts = unit.control_points @ np.diag([ra, rb]) @ rot.T + c
-        return cls(unit.knots, pts, unit.weights, 2)
+        return cls(unit.knots, pts, unit.weights, 2, extrapolate=extrapolate)
 
     def __repr__(self) -> str:
         lo, hi = self._domain

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from .._validate import as_flag
 from .base import Curve
 
 __all__ = ["PiecewiseCurve"]
@@ -51,7 +52,7 @@ class PiecewiseCurve(Curve):
         self._breaks = breaks
         self._domain = (float(breaks[0]), float(breaks[-1]))
         self._dim = dim
-        self.extrapolate = bool(extrapolate)
+        self.extrapolate = as_flag(extrapolate)
 
     @property
     def segments(self) -> tuple:

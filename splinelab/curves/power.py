@@ -12,7 +12,7 @@ from __future__ import annotations
 import numpy as np
 
 from .._spans import SpanLocator
-from .._validate import as_points
+from .._validate import as_flag, as_points, as_vector
 from .base import Curve
 
 
@@ -61,7 +61,11 @@ class PolynomialSpline(Curve):
     """
 
     def __init__(self, coefficients, breaks=None, *, extrapolate: bool = False):
-        coeffs = np.array(coefficients, dtype=float)
+        try:
+            coeffs = np.array(coefficients, dtype=float)
+        except (TypeError, ValueError) as exc:
+            raise TypeError("coefficients must be a (n_segments, degree + 1, dim) array of "
+                            "real numbers") from exc
         if coeffs.ndim != 3 or coeffs.shape[0] < 1 or coeffs.shape[1] < 1 or coeffs.shape[2] < 1:
             raise ValueError(
                 "coefficients must have shape (n_segments, degree + 1, dim), "
@@ -73,11 +77,9 @@ class PolynomialSpline(Curve):
         if breaks is None:
             brk = np.arange(n_seg + 1, dtype=float)
         else:
-            brk = np.array(breaks, dtype=float)
-            if brk.shape != (n_seg + 1,):
-                raise ValueError(f"breaks must have length n_segments + 1 = {n_seg + 1}")
-            if not np.all(np.isfinite(brk)) or np.any(np.diff(brk) <= 0):
-                raise ValueError("breaks must be finite and strictly increasing")
+            brk = np.array(as_vector(breaks, "breaks", length=n_seg + 1))
+            if np.any(np.diff(brk) <= 0):
+                raise ValueError("breaks must be strictly increasing")
         coeffs.setflags(write=False)
         brk.setflags(write=False)
         self._coefficients = coeffs
@@ -86,7 +88,7 @@ class PolynomialSpline(Curve):
         self._rows = np.ascontiguousarray(coeffs.transpose(2, 1, 0))
         self._domain = (float(brk[0]), float(brk[-1]))
         self._dim = coeffs.shape[2]
-        self.extrapolate = bool(extrapolate)
+        self.extrapolate = as_flag(extrapolate)
 
     @property
     def coefficients(self) -> np.ndarray:

@@ -99,6 +99,8 @@ def trim(curve: Curve, t0, t1) -> Curve:
 
 def segment(curve: Curve, t) -> list[Curve]:
     """Split ``curve`` at the increasing interior parameters ``t`` into trimmed pieces."""
+    if not isinstance(curve, Curve):
+        raise TypeError(f"curve must be a splinelab Curve, got {type(curve).__name__}")
     arr, _ = as_parameters(t)
     lo, hi = curve.domain
     edges = np.concatenate([[lo], arr, [hi]])
