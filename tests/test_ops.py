@@ -210,6 +210,71 @@ def test_projective_maps_polynomial_mismatch_rational_and_generic_match():
         ops.transform(poly, np.eye(4))
 
 
+def _random_bspline(rng, degree, repeated):
+    n = degree + 1 + int(rng.integers(0, 6))
+    if repeated:
+        knots = np.sort(rng.integers(0, 4, n + degree + 1).astype(float))
+    else:
+        knots = np.sort(rng.random(n + degree + 1))
+    if not knots[degree] < knots[n]:
+        knots[n:] += 1.0
+    return sl.BSpline(knots, rng.normal(size=(n, 2)), degree)
+
+
+@pytest.mark.parametrize("degree", range(6))
+@pytest.mark.parametrize("repeated", [False, True])
+def test_trim_bspline_and_nurbs_stay_in_their_family(degree, repeated):
+    rng = np.random.default_rng(100 * degree + repeated)
+    s = np.linspace(0, 1, 41)[:-1]  # half-open: a knot of multiplicity p + 1 may jump at t1
+    for _ in range(15):
+        c = _random_bspline(rng, degree, repeated)
+        lo, hi = c.domain
+        kv = c.knots
+        ends = np.concatenate([kv[(kv >= lo) & (kv <= hi)], rng.uniform(lo, hi, 3)])
+        t0, t1 = np.sort(rng.choice(ends, 2, replace=False))
+        if t0 == t1:
+            continue
+        piece = ops.trim(c, t0, t1)
+        assert type(piece) is sl.BSpline and piece.degree == degree
+        assert piece.domain == (0.0, 1.0)
+        np.testing.assert_allclose(piece(s), c(t0 + (t1 - t0) * s), atol=1e-11)
+        # clamped: the ends interpolate the curve (for degree >= 1, where it is continuous)
+        if degree and c.continuity_at(t0) >= 0 and c.continuity_at(t1) >= 0:
+            np.testing.assert_allclose(piece.control_points[[0, -1]], c([t0, t1]), atol=1e-11)
+        weights = rng.uniform(0.5, 2.0, c.n_ctrl)
+        rational = sl.NURBS(c.knots, c.control_points, weights, degree)
+        rpiece = ops.trim(rational, t0, t1)
+        assert type(rpiece) is sl.NURBS and rpiece.domain == (0.0, 1.0)
+        np.testing.assert_allclose(rpiece(s), rational(t0 + (t1 - t0) * s), atol=1e-11)
+
+
+def test_trim_nurbs_circle_is_still_exact():
+    circle = sl.NURBS.circle([1.0, 2.0], 3.0)
+    arc = ops.trim(circle, 0.1, 0.63)
+    assert isinstance(arc, sl.NURBS)
+    radius = np.linalg.norm(arc(S) - [1.0, 2.0], axis=1)
+    assert np.abs(radius - 3.0).max() <= 1e-14 * 3
+    assert np.allclose(arc(S), circle(0.1 + 0.53 * S), atol=1e-14)
+
+
+def test_bspline_and_nurbs_transforms_stay_in_the_spline_family():
+    a, b = AFFINE
+    bs = sl.BSpline.clamped(RNG.random((7, 2)), 3)
+    t = bs.parameters(57)
+    image = ops.transform(bs, a, b)
+    assert type(image) is sl.BSpline
+    assert np.allclose(image(t), ops.transform_samples(bs, a, t, b), atol=1e-13)
+    # a projective image of a B-spline is exactly the NURBS on M·(P, 1)
+    projected = ops.transform(bs, PERSPECTIVE)
+    assert type(projected) is sl.NURBS
+    assert np.allclose(projected(t), ops.transform_samples(bs, PERSPECTIVE, t), atol=1e-13)
+    circle = sl.NURBS.circle([0.0, 0.0], 1.0)
+    for m in (PERSPECTIVE, np.block([[a, b[:, None]], [np.zeros((1, 2)), np.ones((1, 1))]])):
+        mapped = ops.transform(circle, m)
+        assert type(mapped) is sl.NURBS
+        assert np.allclose(mapped(S), ops.transform_samples(circle, m, S), atol=1e-13)
+
+
 # -- arc length ---------------------------------------------------------------------
 
 def test_arc_length_of_exact_quarter_circle_and_generic_curve_vs_quad():

@@ -16,7 +16,9 @@ import numpy as np
 from .._validate import as_parameters, as_points
 from ..curves.base import Curve
 from ..curves.bezier import Bezier
+from ..curves.bspline import BSpline
 from ..curves.homogeneous import RationalCurve, project
+from ..curves.nurbs import NURBS
 from ..curves.power import PolynomialSpline, PowerCurve
 from ..curves.rational import RationalBezier
 
@@ -92,8 +94,11 @@ def transform(curve: Curve, matrix, translation=None) -> Curve:
     Bézier: maps the control points (for a projective map the result does NOT match the
     mapped samples; that mismatch is the point of `transform_samples`). RationalBezier:
     maps homogeneous control points (exact for projective maps too). PowerCurve /
-    PolynomialSpline (affine only): A on all coefficients, b on the constant term. Any
-    other curve: a rational wrapper of its homogeneous image (maps samples exactly).
+    PolynomialSpline (affine only): A on all coefficients, b on the constant term.
+    BSpline: affine maps move the control points (a BSpline); a projective map gives the
+    NURBS with homogeneous control points M·(P, 1), exact. NURBS: `NURBS.transform`
+    (homogeneous control points, exact). Any other curve: a rational wrapper of its
+    homogeneous image (maps samples exactly).
     """
     if not isinstance(curve, Curve):
         raise TypeError(f"curve must be a splinelab Curve, got {type(curve).__name__}")
@@ -108,6 +113,17 @@ def transform(curve: Curve, matrix, translation=None) -> Curve:
             raise ValueError("matrix makes a homogeneous weight zero or negative "
                              "(a control point is sent to or beyond infinity)")
         return RationalBezier.from_homogeneous(hom, extrapolate=ex)
+    if type(curve) is BSpline:
+        if affine:
+            return BSpline(curve.knots, transform_points(curve.control_points, h),
+                           curve.degree, extrapolate=ex)
+        hom = np.hstack([curve.control_points, np.ones((curve.n_ctrl, 1))]) @ h.T
+        if np.any(hom[:, -1] <= 0):
+            raise ValueError("matrix makes a homogeneous weight zero or negative "
+                             "(a control point is sent to or beyond infinity)")
+        return NURBS(curve.knots, project(hom), hom[:, -1], curve.degree, extrapolate=ex)
+    if type(curve) is NURBS:
+        return curve.transform(h)
     if isinstance(curve, PolynomialSpline):
         if not affine:
             raise ValueError("a projective matrix does not map a polynomial curve to a "

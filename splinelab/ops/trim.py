@@ -3,7 +3,10 @@
 The notes' Eq. 2.66-2.68: substitute t = t0 + Δt·s and expand. For a power-form
 polynomial the expansion is the binomial theorem, (c + Δ s)^k = sum_r C(k,r) c^(k-r) Δ^r s^r
 (the notes' garbled Eq. 2.68 is this identity for one power, with t0 in place of c); for a
-Bézier curve it is subdivision (the blossom b(t0^(n-i), t1^i) = two de Casteljau splits).
+Bézier curve it is subdivision (the blossom b(t0^(n-i), t1^i) = two de Casteljau splits);
+for a B-spline (and a NURBS, on its homogeneous control points) it is knot insertion:
+raise t0 and t1 to multiplicity p, keep the control points of the spans between them and
+map the knots by u -> (u - t0)/Δt (N_i(t0 + Δt s) is the basis on the mapped knots).
 """
 
 from __future__ import annotations
@@ -13,9 +16,13 @@ from math import comb
 import numpy as np
 
 from .._validate import as_parameters, as_real, check_in_domain
+from ..basis import find_span
 from ..curves import _bernstein as bern
 from ..curves.base import Curve
 from ..curves.bezier import Bezier
+from ..curves.bspline import BSpline
+from ..curves.homogeneous import project
+from ..curves.nurbs import NURBS
 from ..curves.power import PolynomialSpline, PowerCurve
 from ..curves.rational import RationalBezier
 
@@ -76,15 +83,44 @@ def _trim_spline(curve: PolynomialSpline, t0: float, t1: float) -> PolynomialSpl
     return PolynomialSpline(np.array(coeffs), np.array(breaks), extrapolate=curve.extrapolate)
 
 
+def _trim_bspline(curve: BSpline, t0: float, t1: float):
+    """(knots, control points) of the B-spline over [t0, t1] mapped to [0, 1], clamped.
+
+    After Boehm insertion t0 and t1 occur p times (The NURBS Book A5.1), the basis
+    functions alive on [t0, t1] are N_(first-p) .. N_last, and on those spans none of them
+    depends on its outermost knot, so the end knots can all be set to t0 and t1.
+    """
+    p = curve.degree
+    c = curve
+    for x in (t0, t1):
+        need = p - c.multiplicity(x)
+        if need > 0:
+            c = c.insert_knot(x, need)
+    kv, cp = c.knots, c.control_points
+    first = int(find_span(kv, p, np.array([t0]))[0])
+    last = int(np.searchsorted(kv, t1, side="left")) - 1
+    knots = np.array(kv[first - p: last + p + 2])
+    knots[: p + 1], knots[-(p + 1):] = t0, t1
+    return (knots - t0) / (t1 - t0), cp[first - p: last + 1]
+
+
 def trim(curve: Curve, t0, t1) -> Curve:
     """The part of ``curve`` over [t0, t1], reparametrized to s in [0, 1].
 
     Bézier and rational Bézier: a curve of the same class (blossom of the control points
     or of their homogeneous form); `PowerCurve`: a PowerCurve, any `PolynomialSpline`: a
-    PolynomialSpline (binomial re-expansion per covered segment); anything else: a
-    `Reparametrized` wrapper.
+    PolynomialSpline (binomial re-expansion per covered segment); `BSpline` and `NURBS`
+    (inside their domain): a clamped curve of the same class on [0, 1] (knot insertion);
+    anything else: a `Reparametrized` wrapper.
     """
     t0, t1 = _check_interval(curve, t0, t1)
+    inside = curve.domain[0] <= t0 and t1 <= curve.domain[1]
+    if type(curve) is BSpline and inside:
+        knots, cp = _trim_bspline(curve, t0, t1)
+        return BSpline(knots, cp, curve.degree, extrapolate=curve.extrapolate)
+    if type(curve) is NURBS and inside:
+        knots, hp = _trim_bspline(curve.homogeneous, t0, t1)
+        return NURBS(knots, project(hp), hp[:, -1], curve.degree, extrapolate=curve.extrapolate)
     if type(curve) is Bezier:
         return Bezier(bern.trim(curve.control_points, t0, t1), extrapolate=curve.extrapolate)
     if type(curve) is RationalBezier:
