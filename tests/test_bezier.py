@@ -47,6 +47,52 @@ def test_degree_20_matches_exact_rational_de_casteljau_and_power_form_does_not()
     assert np.abs(power(t) - exact).max() > 1e-11 * scale  # cancellation in the power form
 
 
+def _fraction_de_casteljau(points, t):
+    """Exact de Casteljau on Fraction control points at the exact value of float t."""
+    tt = Fraction(float(t))
+    level = [list(p) for p in points]
+    while len(level) > 1:
+        level = [[(1 - tt) * a + tt * b for a, b in zip(p, q, strict=True)]
+                 for p, q in zip(level[:-1], level[1:], strict=True)]
+    return [float(x) for x in level[0]]
+
+
+def test_degree_20_derivatives_and_split_pieces_match_exact_rational_arithmetic():
+    pts = RNG.uniform(-1, 1, (21, 3))
+    curve = sl.Bezier(pts)
+    t = np.concatenate([np.linspace(0, 1, 21), RNG.random(20)])
+    exact = [[Fraction(float(x)) for x in p] for p in pts]
+    for nu in (1, 2, 3):  # exact hodograph: n (P_{j+1} - P_j), applied nu times
+        m = len(exact) - 1
+        exact = [[m * (b - a) for a, b in zip(p, q, strict=True)]
+                 for p, q in zip(exact[:-1], exact[1:], strict=True)]
+        want = np.array([_fraction_de_casteljau(exact, x) for x in t])
+        got = curve.derivative(nu)(t)
+        assert np.abs(got - want).max() <= 1e-14 * np.abs(want).max(), nu
+    s = np.linspace(0, 1, 17)
+    frac = [[Fraction(float(x)) for x in p] for p in pts]
+    for cut in (0.3, 0.5, RNG.random()):
+        left, right = curve.split(cut)
+        assert type(left) is type(right) is sl.Bezier and left.degree == right.degree == 20
+        want_l = exact_de_casteljau(pts, cut * s)  # Q(cut·s), exact to the rounded parameter
+        want_r = exact_de_casteljau(pts, cut + (1 - cut) * s)
+        assert np.abs(left(s) - want_l).max() <= 1e-14
+        assert np.abs(right(s) - want_r).max() <= 1e-14
+        # the control points themselves: edges of the exact de Casteljau triangle
+        tt = Fraction(float(cut))
+        level, edge_l, edge_r = frac, [frac[0]], [frac[-1]]
+        while len(level) > 1:
+            level = [[(1 - tt) * a + tt * b for a, b in zip(p, q, strict=True)]
+                     for p, q in zip(level[:-1], level[1:], strict=True)]
+            edge_l.append(level[0])
+            edge_r.append(level[-1])
+        assert np.abs(left.control_points - np.array(edge_l, dtype=float)).max() <= 1e-14
+        assert np.abs(right.control_points - np.array(edge_r[::-1], dtype=float)).max() <= 1e-14
+        # and the derivative of a piece is the chain-rule-scaled derivative of the whole
+        d_exact = exact_de_casteljau(bern.hodograph(pts), cut * s) * cut
+        assert np.abs(left.derivative()(s) - d_exact).max() <= 1e-13
+
+
 def test_evaluation_agrees_with_bezier_package_and_de_casteljau():
     bezier = pytest.importorskip("bezier")
     for degree in (1, 2, 3, 5, 9, 20):

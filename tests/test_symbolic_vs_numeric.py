@@ -9,6 +9,7 @@ import numpy as np
 import pytest
 import sympy as sp
 
+import splinelab as sl
 import splinelab.basis as nb
 import splinelab.symbolic as S
 
@@ -123,3 +124,58 @@ def test_bspline_basis_values(knots, degree):
            else 0 for i in range(n_ctrl)]
     np.testing.assert_allclose(nb.bspline_basis(kf, degree, float(hi))[0],
                                np.array(end, dtype=float), rtol=0, atol=1e-13)
+
+
+# -- the curve classes use the derived conversions ------------------------------------
+
+GEOMETRY = np.random.default_rng(99).uniform(-2, 2, (9, 3))
+
+
+@pytest.mark.parametrize("tension", TENSIONS)
+def test_cardinal_segments_in_bezier_form_match_the_derived_conversion(tension):
+    curve = sl.CatmullRom(GEOMETRY, tension)
+    conv = as_float(S.conversion("cardinal", "bezier", tension))
+    want = np.stack([conv @ GEOMETRY[i:i + 4] for i in range(GEOMETRY.shape[0] - 3)])
+    assert_same_array(curve.bezier_control_points(), want)
+    if tension == 0.5:
+        conv_cr = as_float(S.catmull_rom_to_bezier())
+        assert_same_array(curve.bezier_control_points()[0], conv_cr @ GEOMETRY[:4])
+    for piece, net in zip(curve.to_bezier(), want, strict=True):
+        assert_same_array(piece.control_points, net)
+
+
+@pytest.mark.parametrize("degree", range(1, 6))
+def test_uniform_bspline_to_bezier_matches_the_derived_conversion(degree):
+    curve = sl.BSpline.uniform(GEOMETRY, degree)
+    conv = as_float(S.bspline_to_bezier(degree))
+    pieces = curve.to_bezier()
+    assert len(pieces) == GEOMETRY.shape[0] - degree
+    for i, piece in enumerate(pieces):
+        assert_same_array(piece.control_points, conv @ GEOMETRY[i:i + degree + 1], tol=1e-12)
+    # and the segment matrix: the power form of span i is M_bspline · G_i
+    m = as_float(S.bspline_matrix(degree))
+    power = curve.to_power()
+    for i in range(power.n_segments):
+        assert_same_array(power.coefficients[i], m @ GEOMETRY[i:i + degree + 1], tol=1e-12)
+
+
+@pytest.mark.parametrize("degree", range(1, 11))
+def test_bezier_power_form_is_the_derived_basis_matrix(degree):
+    pts = np.vstack([GEOMETRY, GEOMETRY[:2]])[: degree + 1]
+    assert_same_array(sl.Bezier(pts).to_power().coefficients,
+                      as_float(S.bezier_matrix(degree)) @ pts, tol=1e-12)
+
+
+def test_bezier_from_hermite_matches_the_derived_conversion():
+    p0, p1, v0, v1 = GEOMETRY[:4]
+    want = as_float(S.hermite_to_bezier()) @ GEOMETRY[:4]
+    assert_same_array(sl.Bezier.from_hermite(p0, p1, v0, v1).control_points, want)
+    hermite = sl.Hermite(p0, p1, v0, v1)
+    assert_same_array(hermite.coefficients[0], as_float(S.hermite_matrix()) @ GEOMETRY[:4])
+
+
+def assert_same_array(numeric, expected, tol=1e-13):
+    numeric, expected = np.asarray(numeric), np.asarray(expected)
+    assert numeric.shape == expected.shape
+    scale = max(1.0, np.abs(expected).max())
+    np.testing.assert_allclose(numeric, expected, rtol=0, atol=tol * scale)
