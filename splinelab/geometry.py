@@ -20,6 +20,7 @@ from __future__ import annotations
 import numpy as np
 
 __all__ = [
+    "segment_distances",
     "derivatives",
     "curvature_vector",
     "signed_curvature",
@@ -29,6 +30,15 @@ __all__ = [
 ]
 
 _TINY = 1e-14  # relative size below which |r' x r''| counts as zero (straight point)
+
+
+def segment_distances(points: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Distance of each row of ``points`` to the segment a-b: |p - (a + u(b - a))| with
+    u = clip((p - a)·(b - a) / |b - a|^2, 0, 1) (distance to a if a = b)."""
+    ab = b - a
+    den = float(ab @ ab)
+    u = np.zeros(len(points)) if den == 0 else np.clip((points - a) @ ab / den, 0.0, 1.0)
+    return np.linalg.norm(points - (a + u[:, None] * ab), axis=1)
 
 
 def derivatives(curve, t, order: int):

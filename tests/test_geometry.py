@@ -167,3 +167,11 @@ def test_bad_input_raises():
         cusp.torsion(0.5)
     with pytest.raises(ValueError, match="outside the domain"):
         c3.torsion(2.0)
+
+
+def test_segment_distances_hand_values():
+    a, b = np.array([0.0, 0.0]), np.array([2.0, 0.0])
+    pts = np.array([[1.0, 1.0], [-3.0, 4.0], [5.0, -4.0], [0.5, 0.0]])
+    # above the middle, past a (3-4-5 triangle), past b, on the segment
+    assert np.allclose(geo.segment_distances(pts, a, b), [1.0, 5.0, 5.0, 0.0])
+    assert np.allclose(geo.segment_distances(pts, a, a), np.linalg.norm(pts, axis=1))

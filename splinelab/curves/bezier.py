@@ -183,11 +183,9 @@ def flatten_by_subdivision(root, split, hull, tol, max_depth: int = 24) -> np.nd
 
 def _chord_distance(p: np.ndarray) -> float:
     """Largest distance of the control points from the segment p[0]-p[-1]."""
-    a, b = p[0], p[-1]
-    ab = b - a
-    den = float(ab @ ab)
-    u = np.zeros(p.shape[0]) if den == 0 else np.clip((p - a) @ ab / den, 0.0, 1.0)
-    return float(np.max(np.linalg.norm(p - (a + u[:, None] * ab), axis=1)))
+    from ..geometry import segment_distances
+
+    return float(segment_distances(p, p[0], p[-1]).max())
 
 
 def _changes_sign(c: np.ndarray, t: float, h: float = 1e-7) -> bool:

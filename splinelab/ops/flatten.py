@@ -8,13 +8,7 @@ from .._validate import as_int, as_real
 from ..curves.base import Curve
 from ..curves.bezier import Bezier
 from ..curves.rational import RationalBezier
-
-
-def _segment_distance(pts: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    ab = b - a
-    den = float(ab @ ab)
-    u = np.zeros(len(pts)) if den == 0 else np.clip((pts - a) @ ab / den, 0.0, 1.0)
-    return np.linalg.norm(pts - (a + u[:, None] * ab), axis=1)
+from ..geometry import segment_distances
 
 
 def flatten(curve: Curve, tol=1e-3, *, min_depth: int = 3, max_depth: int = 24) -> np.ndarray:
@@ -43,7 +37,7 @@ def flatten(curve: Curve, tol=1e-3, *, min_depth: int = 3, max_depth: int = 24) 
     while stack:
         a, b, depth = stack.pop()
         pts = curve._evaluate(np.concatenate([[a, b], a + (b - a) * probe]))
-        flat = _segment_distance(pts[2:], pts[0], pts[1]).max() <= 0.75 * tol
+        flat = segment_distances(pts[2:], pts[0], pts[1]).max() <= 0.75 * tol
         if depth >= max_depth or (depth >= min_depth and flat):
             out.append(pts[1])
             continue

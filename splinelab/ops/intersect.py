@@ -16,6 +16,7 @@ from ..curves import _bernstein as bern
 from ..curves.base import Curve
 from ..curves.bezier import Bezier
 from ..curves.rational import RationalBezier, project
+from ..geometry import segment_distances
 
 
 class _Piece:
@@ -33,11 +34,7 @@ class _Piece:
         else:  # generic: samples, box inflated by their deviation from the chord
             self.data = None
             self.hull = curve._evaluate(np.linspace(lo, hi, 9))
-        chord = self.hull[-1] - self.hull[0]
-        den = float(chord @ chord)
-        rel = self.hull - self.hull[0]
-        u = np.zeros(len(rel)) if den == 0 else np.clip(rel @ chord / den, 0, 1)
-        self.flatness = float(np.max(np.linalg.norm(rel - u[:, None] * chord, axis=1)))
+        self.flatness = float(segment_distances(self.hull, self.hull[0], self.hull[-1]).max())
         pad = self.flatness if kind == "generic" else 0.0
         self.box = np.array([self.hull.min(axis=0) - pad, self.hull.max(axis=0) + pad])
         self.size = float(np.linalg.norm(self.box[1] - self.box[0]))
