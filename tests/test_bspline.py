@@ -68,6 +68,19 @@ def test_knot_insertion_reproduces_the_curve(seed, degree, n_extra, repeated, wh
     assert curve.n_ctrl == cp.shape[0]  # the original is untouched
 
 
+def test_degree_0_knot_insertion_splits_a_constant_piece():
+    # N_{i,0} is the indicator of [u_i, u_{i+1}): a new knot inside span i repeats P_i
+    curve = sl.BSpline([0.0, 1.0, 2.0, 3.0], [[0.0], [1.0], [2.0]], 0)
+    refined = curve.insert_knot(1.5)
+    np.testing.assert_array_equal(refined.knots, [0, 1, 1.5, 2, 3])
+    np.testing.assert_array_equal(refined.control_points[:, 0], [0, 1, 1, 2])
+    t = np.linspace(0, 3, 61)
+    np.testing.assert_array_equal(refined(t), curve(t))
+    with pytest.raises(ValueError, match="multiplicity"):
+        refined.insert_knot(1.5)
+    assert len(curve.to_bezier()) == 3
+
+
 def test_knot_insertion_matches_the_hand_computed_case():
     # uniform cubic, insert t = 3.5 into span [3, 4): a_i = (3.5 - u_i) / 3 for i = 1, 2, 3
     pts = np.array([[0.0, 0], [1, 2], [3, 3], [4, 0], [6, 1]])

@@ -216,9 +216,12 @@ class BSpline(Curve):
         if not lo <= x <= hi:
             raise ValueError(f"t={x} is outside the domain [{lo}, {hi}]")
         p = self._degree
-        if self.multiplicity(x) + times > p + (0 if lo < x < hi else 1):
+        # interior knots up to multiplicity p (C^0; p = 0 splits a constant piece, so 1),
+        # the domain ends up to p + 1 (clamped)
+        limit = max(p, 1) if lo < x < hi else p + 1
+        if self.multiplicity(x) + times > limit:
             raise ValueError(
-                f"times={times}: the knot {x} would exceed multiplicity {p} "
+                f"times={times}: the knot {x} would exceed multiplicity {limit} "
                 f"(it already occurs {self.multiplicity(x)} times)"
             )
         kv, cp = self._knots, np.array(self._control_points)
