@@ -215,12 +215,24 @@ def bernstein(degree: int, t) -> np.ndarray:
     """Bernstein polynomials B_{j,n}(t) = C(n,j) t^j (1-t)^(n-j), shape (m, degree + 1).
 
     Computed from powers of t and 1 - t (no power-basis cancellation), so they stay
-    accurate at high degree. Defined for every real t.
+    accurate at high degree. Defined for every real t. Above degree 200, where C(n, j)
+    approaches the float range (it overflows past n ~ 1020), the triangle
+    B_{j,n} = (1-t) B_{j,n-1} + t B_{j-1,n-1} (de Casteljau on the basis) is used instead.
     """
     degree = as_int(degree, "degree", minimum=0)
     arr, _ = as_parameters(t)
     if not np.all(np.isfinite(arr)):
         raise ValueError("t must be finite")
+    if degree > 200:
+        s = 1.0 - arr
+        b = np.ones((arr.size, 1))
+        for _ in range(degree):
+            nxt = np.empty((arr.size, b.shape[1] + 1))
+            nxt[:, :-1] = s[:, None] * b
+            nxt[:, -1] = 0.0
+            nxt[:, 1:] += arr[:, None] * b
+            b = nxt
+        return b
     j = np.arange(degree + 1)
     binom = np.array([comb(degree, int(k)) for k in j], dtype=float)
     tp = arr[:, None] ** j

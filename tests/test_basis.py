@@ -216,3 +216,19 @@ def test_bspline_basis_extrapolate():
 def test_bspline_basis_bad_input(knots, degree, t, exc, name):
     with pytest.raises(exc, match=name):
         nb.bspline_basis(knots, degree, t)
+
+
+def test_bernstein_beyond_the_binomial_range_is_exact_not_an_overflow():
+    from fractions import Fraction
+    from math import comb
+
+    t = np.array([0.0, 0.3, 0.5, 0.875, 1.0])
+    for n in (201, 400, 1100):  # C(1100, 550) ~ 1e330 does not fit a float
+        b = nb.bernstein(n, t)
+        assert b.shape == (t.size, n + 1) and np.all(b >= 0)
+        np.testing.assert_allclose(b.sum(axis=1), 1.0, atol=1e-13)
+        for j in (0, n // 3, n // 2, n):
+            for i, x in enumerate(t):
+                fx = Fraction(float(x))
+                exact = float(comb(n, j) * fx**j * (1 - fx) ** (n - j))
+                assert abs(b[i, j] - exact) <= 1e-13 * max(exact, 1e-300) + 1e-300, (n, j, x)
