@@ -165,6 +165,13 @@ def _extrapolating_rows():
                  (f"{name} extrapolating (-inf)", lambda c=c: c([0.5, -np.inf]), ValueError,
                   "finite"),
                  (f"{name} extrapolating (NaN)", lambda c=c: c(np.nan), ValueError, "NaN")]
+    # w(t) = 1 + 2t vanishes at t = -1/2 (exactly representable): a pole, not a silent inf
+    pole_b = sl.RationalBezier([[0, 0], [1, 1]], [1, 3], extrapolate=True)
+    pole_n = sl.NURBS([0, 0, 1, 1], [[0, 0], [1, 1]], [1, 3], 1, extrapolate=True)
+    for name, c in (("RationalBezier", pole_b), ("NURBS", pole_n)):
+        rows += [(f"{name} at a pole of w", lambda c=c: c(-0.5), ValueError, "weight"),
+                 (f"{name}' at a pole of w", lambda c=c: c.derivative()([0.2, -0.5]),
+                  ValueError, "weight")]
     return rows
 
 

@@ -63,8 +63,16 @@ class RationalCurve(Curve):
         """The polynomial curve (w·C, w) one dimension up."""
         return self._h
 
+    def _weights_at(self, t: np.ndarray) -> np.ndarray:
+        h = self._h._evaluate(t)
+        if np.any(h[:, -1] == 0):  # only possible when extrapolating: w > 0 on the domain
+            bad = float(t[np.argmax(h[:, -1] == 0)])
+            raise ValueError(f"t={bad!r}: the weight function vanishes there (a pole of the "
+                             "rational curve outside its domain)")
+        return h
+
     def _derivatives(self, t: np.ndarray, k: int) -> list[np.ndarray]:
-        hs = [self._h._evaluate(t)]
+        hs = [self._weights_at(t)]
         d = self._h
         for _ in range(k):
             d = d._derivative()
@@ -80,7 +88,7 @@ class RationalCurve(Curve):
 
     def _evaluate(self, t):
         if self._order == 0:
-            return project(self._h._evaluate(t))
+            return project(self._weights_at(t))
         return self._derivatives(t, self._order)[-1]
 
     def _derivative(self):
