@@ -126,3 +126,29 @@ def test_bad_circle_input():
         sl.NURBS.circle([0, 0], -1)
     with pytest.raises(ValueError, match="center"):
         sl.NURBS.circle([0, 0, 0], 1)
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_to_bezier_gives_rational_pieces_that_reproduce_every_span(seed):
+    rng = np.random.default_rng(seed)
+    degree = int(rng.integers(1, 5))
+    n = degree + 1 + int(rng.integers(0, 5))
+    inner = np.sort(rng.random(n - degree - 1))
+    knots = np.concatenate([np.zeros(degree + 1), inner, np.ones(degree + 1)])
+    curve = sl.NURBS(knots, rng.normal(size=(n, 2)), rng.uniform(0.3, 3.0, n), degree)
+    pieces = curve.to_bezier()
+    spans = [(a, b) for a, b in zip(knots[degree:n], knots[degree + 1:n + 1]) if a < b]
+    assert len(pieces) == len(spans)
+    s = np.linspace(0, 1, 21)
+    for piece, (a, b) in zip(pieces, spans):
+        assert type(piece) is sl.RationalBezier and piece.degree == degree
+        np.testing.assert_allclose(piece(s), curve(a + (b - a) * s), atol=1e-11)
+
+
+def test_flattened_circle_stays_within_tol():
+    circle = sl.NURBS.circle([1.0, -2.0], 2.0)
+    for tol in (1e-2, 1e-4):
+        poly = sl.ops.flatten(circle, tol)
+        mids = 0.5 * (poly[1:] + poly[:-1])  # a chord is farthest from the arc at its middle
+        assert np.abs(np.linalg.norm(poly - [1.0, -2.0], axis=1) - 2.0).max() < 1e-13
+        assert (2.0 - np.linalg.norm(mids - [1.0, -2.0], axis=1)).max() <= tol

@@ -51,6 +51,13 @@ class NURBS(RationalCurve):
         return NURBS(h.knots, project(h.control_points), h.control_points[:, -1], h.degree,
                      extrapolate=self.extrapolate)
 
+    def to_bezier(self) -> list:
+        """One `RationalBezier` on [0, 1] per nonempty span: `BSpline.to_bezier` on the
+        homogeneous control points (w P, w), each piece projected back."""
+        from .rational import RationalBezier
+
+        return [RationalBezier.from_homogeneous(b.control_points) for b in self._h.to_bezier()]
+
     def transform(self, matrix) -> NURBS:
         """Apply a projective (dim+1)x(dim+1) matrix to the homogeneous control points.
 
