@@ -23,8 +23,16 @@ def _gauss(f, a: np.ndarray, b: np.ndarray) -> np.ndarray:
     return half * (f(x.ravel()).reshape(x.shape) @ _WEIGHTS)
 
 
+_MAX_ACTIVE = 1 << 16  # intervals refined at once: bounds the work for unreachable tolerances
+
+
 def integrate_intervals(f, edges: np.ndarray, tol: float = 1e-12, max_rounds: int = 50):
-    """∫ f over each [edges[i], edges[i+1]] by adaptive Gauss–Legendre (relative tol)."""
+    """∫ f over each [edges[i], edges[i+1]] by adaptive Gauss–Legendre (relative tol).
+
+    Refinement stops after ``max_rounds`` halvings or once 2^16 intervals are still
+    unresolved (a tolerance below rounding, or a singular integrand); the current
+    composite estimate is returned then.
+    """
     k = edges.size - 1
     owner = np.arange(k)
     a, b = edges[:-1].astype(float), edges[1:].astype(float)
@@ -42,6 +50,9 @@ def integrate_intervals(f, edges: np.ndarray, tol: float = 1e-12, max_rounds: in
         ok |= (b - a) <= 1e-14 * span
         np.add.at(total, owner[ok], halves[ok])
         if ok.all():
+            return total
+        if np.count_nonzero(~ok) > _MAX_ACTIVE:
+            np.add.at(total, owner[~ok], halves[~ok])
             return total
         a, b, owner, mid = a[~ok], b[~ok], owner[~ok], mid[~ok]
         a, b, owner = np.concatenate([a, mid]), np.concatenate([mid, b]), np.tile(owner, 2)
@@ -85,6 +96,7 @@ class ArcLengthCurve(Curve):
         if not isinstance(curve, Curve):
             raise TypeError(f"curve must be a splinelab Curve, got {type(curve).__name__}")
         n_table = as_int(n_table, "n_table", minimum=1)
+        tol = as_real(tol, "tol", positive=True)
         self._curve = curve
         self._d1 = curve.derivative()
         self._speed = _speed_fn(curve)
@@ -181,7 +193,10 @@ def nearest(curve: Curve, point, *, n_samples: int | None = None):
         raise TypeError(f"curve must be a splinelab Curve, got {type(curve).__name__}")
     p = as_point(point, "point", dim=curve.dim)
     deg = getattr(curve, "degree", 3)
-    n = n_samples or max(64, 16 * (int(deg) + 1))
+    if n_samples is None:
+        n = max(64, 16 * (int(deg) + 1))
+    else:
+        n = as_int(n_samples, "n_samples", minimum=3)
     lo, hi = curve.domain
     ts = np.linspace(lo, hi, n)
     dist = np.linalg.norm(curve._evaluate(ts) - p, axis=1)
