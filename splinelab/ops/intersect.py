@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .._validate import as_real
+from .._validate import as_int, as_real
 from ..curves import _bernstein as bern
 from ..curves.base import Curve
 from ..curves.bezier import Bezier
@@ -101,7 +101,9 @@ def intersect(a: Curve, b: Curve, *, tol: float = 1e-9, flat: float = 1e-3,
     near-duplicates (same point within 1e-7 of that size) are merged, which is how
     tangential contacts found from several candidate pairs come out once. Curves that
     do not meet give an empty (0, 2) array. For Bézier and rational Bézier curves the
-    boxes are exact (convex hull); for other curves they come from samples.
+    boxes are exact (convex hull); for other curves they come from samples. Curves that
+    share a whole piece (overlap) meet in infinitely many points: the result is then a
+    sample of them, about one per flat piece, and its cost grows like 1/sqrt(``flat``).
     """
     for name, c in (("a", a), ("b", b)):
         if not isinstance(c, Curve):
@@ -109,6 +111,8 @@ def intersect(a: Curve, b: Curve, *, tol: float = 1e-9, flat: float = 1e-3,
     if a.dim != b.dim:
         raise ValueError(f"a and b must have the same dimension, got {a.dim} and {b.dim}")
     tol = as_real(tol, "tol", positive=True)
+    flat = as_real(flat, "flat", positive=True)
+    max_depth = as_int(max_depth, "max_depth", minimum=0)
     pa, pb = _root_piece(a), _root_piece(b)
     lo = np.minimum(pa.box[0], pb.box[0])
     hi = np.maximum(pa.box[1], pb.box[1])
