@@ -1,35 +1,49 @@
 """splinelab: parametric curves, surfaces and polygon meshes, numerically and exactly.
 
-``import splinelab`` loads only numpy; ``import splinelab.symbolic`` loads sympy,
-``splinelab.plot`` and ``splinelab.widgets`` load matplotlib and ipywidgets.
+``import splinelab`` loads numpy and the curve classes only. The subpackages
+``continuity``, ``geometry``, ``ops``, ``surfaces`` and ``mesh`` load on first use
+(``sl.mesh.cube()`` just works); ``import splinelab.symbolic`` loads sympy, and
+``splinelab.plot`` / ``splinelab.widgets`` load matplotlib and ipywidgets.
 """
 
-from . import basis, continuity, geometry
-from .curves import Curve, PolynomialSpline, PowerCurve
-from .curves.bspline import BSpline
-from .curves.cardinal import CatmullRom
-from .curves.chaikin import chaikin
-from .curves.nurbs import NURBS
+from importlib import import_module
+
+from . import basis
+from .curves import (
+    NURBS,
+    BSpline,
+    CatmullRom,
+    CubicSpline,
+    Curve,
+    Hermite,
+    HermiteSpline,
+    PiecewiseCurve,
+    PolynomialSpline,
+    PowerCurve,
+    RationalBezier,
+    analytic,
+    chaikin,
+)
 from .curves.bezier import Bezier
-from .curves.rational import RationalBezier
-from . import ops
-from .curves import analytic
-from .curves.hermite import CubicSpline, Hermite, HermiteSpline
-from .curves.piecewise import PiecewiseCurve
 
 __version__ = "0.1.0"
 
-__all__ = ["basis", "Curve", "PolynomialSpline", "PowerCurve"]
-__all__ += ["continuity", "geometry"]
-__all__ += ["BSpline"]
-__all__ += ["Bezier", "RationalBezier"]
-__all__ += ["analytic", "Hermite", "HermiteSpline", "CubicSpline", "PiecewiseCurve"]
-__all__ += ["CatmullRom", "NURBS", "chaikin"]
-__all__ += ["ops"]
+_LAZY = ("continuity", "geometry", "ops", "surfaces", "mesh")
 
-from . import surfaces  # noqa: E402
+__all__ = [
+    "basis", "analytic", *_LAZY,
+    "Curve", "PolynomialSpline", "PowerCurve", "Hermite", "HermiteSpline", "CubicSpline",
+    "Bezier", "RationalBezier", "BSpline", "NURBS", "CatmullRom", "chaikin", "PiecewiseCurve",
+]
 
-__all__ += ["surfaces"]
-from . import mesh  # noqa: E402
 
-__all__ += ["mesh"]
+def __getattr__(name):  # PEP 562: import the heavier subpackages on first access
+    if name in _LAZY:
+        module = import_module(f".{name}", __name__)
+        globals()[name] = module
+        return module
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+
+
+def __dir__():
+    return sorted(set(globals()) | set(_LAZY))
