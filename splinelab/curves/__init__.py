@@ -1,16 +1,16 @@
 """Curve families: one module per family, all built on `Curve`."""
 
+from . import analytic
 from .base import Curve
-from .power import PolynomialSpline, PowerCurve
+from .bezier import Bezier
 from .bspline import BSpline
 from .cardinal import CatmullRom
 from .chaikin import chaikin
-from .nurbs import NURBS
-from .bezier import Bezier
-from .rational import RationalBezier
-from . import analytic
 from .hermite import CubicSpline, Hermite, HermiteSpline
+from .nurbs import NURBS
 from .piecewise import PiecewiseCurve
+from .power import PolynomialSpline, PowerCurve
+from .rational import RationalBezier
 
 __all__ = ["Curve", "PolynomialSpline", "PowerCurve"]
 __all__ += ["BSpline"]
