@@ -151,3 +151,10 @@ def test_nurbs_patch_reproduces_a_cylinder_exactly():
 def test_bad_input(make, match):
     with pytest.raises((ValueError, TypeError), match=match):
         make()
+
+
+def test_extrapolate_must_be_a_flag():
+    with pytest.raises(TypeError, match="extrapolate"):
+        BezierPatch(np.zeros((2, 2, 3)), extrapolate="no")
+    patch = BezierPatch(np.zeros((2, 2, 3)), extrapolate=True)
+    assert patch(1.5, -0.5).shape == (3,)

@@ -18,7 +18,7 @@ from __future__ import annotations
 import numpy as np
 
 from .. import basis as _basis
-from .._validate import as_int, as_knots, as_parameters
+from .._validate import as_flag, as_int, as_knots, as_parameters
 from .base import Surface
 
 
@@ -55,7 +55,7 @@ class TensorPatch(Surface):
         self._domain = domain
         self._dim = net.shape[2]
         self._order = order
-        self.extrapolate = bool(extrapolate)
+        self.extrapolate = as_flag(extrapolate)
 
     @property
     def control_points(self) -> np.ndarray:
@@ -284,7 +284,7 @@ class NURBSPatch(Surface):
         self._domain = self._h.domain
         self._dim = net.shape[2]
         self._order = (0, 0)
-        self.extrapolate = bool(extrapolate)
+        self.extrapolate = as_flag(extrapolate)
 
     @property
     def control_points(self):
