@@ -25,6 +25,11 @@ def face_csr(mesh: Mesh):
     return csr(mesh.faces)
 
 
+def faces_from_csr(offsets: np.ndarray, flat: np.ndarray) -> list[tuple[int, ...]]:
+    """The inverse of `face_csr`: face f is flat[offsets[f]:offsets[f + 1]]."""
+    return [tuple(flat[offsets[f]:offsets[f + 1]].tolist()) for f in range(len(offsets) - 1)]
+
+
 def edge_index(mesh: Mesh) -> dict[tuple[int, int], int]:
     """{(a, b) with a < b: edge id} in the mesh's first-appearance numbering."""
     return {(int(a), int(b)): e for e, (a, b) in enumerate(mesh.edges.tolist())}

@@ -86,8 +86,9 @@ class Representation(ABC):
 
     # -- sizes and storage -------------------------------------------------------------
     @property
-    @abstractmethod
-    def n_vertices(self) -> int: ...
+    def n_vertices(self) -> int:
+        """Number of vertices (schemes that keep a ``vertices`` array share this)."""
+        return len(self.vertices)
 
     @property
     @abstractmethod
@@ -173,9 +174,9 @@ class Representation(ABC):
     @abstractmethod
     def move_vertex(self, v: int, xyz) -> None: ...
 
-    @abstractmethod
     def position(self, v: int) -> np.ndarray:
         """A copy of the coordinates of vertex v (not counted as work)."""
+        return self.vertices[self._v(v)].copy()
 
     # -- numbering-free keys -------------------------------------------------------------
     def edge_key(self, e: int) -> tuple[int, int]:

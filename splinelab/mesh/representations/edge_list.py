@@ -65,10 +65,6 @@ class EdgeList(Representation):
         return Mesh(self.vertices, faces)
 
     @property
-    def n_vertices(self):
-        return len(self.vertices)
-
-    @property
     def n_edges(self):
         return len(self.edge_vertex)
 
@@ -80,9 +76,6 @@ class EdgeList(Representation):
         return {"vertices": self.vertices, "edge_vertex": self.edge_vertex,
                 "edge_face": self.edge_face, "face_offsets": self.face_offsets,
                 "face_edge": self.face_edge}
-
-    def position(self, v):
-        return self.vertices[self._v(v)].copy()
 
     def vertex_edges(self, v):
         v = self._v(v)

@@ -57,13 +57,7 @@ class FaceVertex(Representation):
         return cls(mesh.vertices, *_build.face_csr(mesh), *_build.vertex_faces(mesh))
 
     def to_mesh(self):
-        off, flat = self.face_offsets, self.face_vertex
-        return Mesh(self.vertices, [tuple(flat[off[f]:off[f + 1]].tolist())
-                                    for f in range(self.n_faces)])
-
-    @property
-    def n_vertices(self):
-        return len(self.vertices)
+        return Mesh(self.vertices, _build.faces_from_csr(self.face_offsets, self.face_vertex))
 
     @property
     def n_faces(self):
@@ -77,9 +71,6 @@ class FaceVertex(Representation):
         return {"vertices": self.vertices, "face_offsets": self.face_offsets,
                 "face_vertex": self.face_vertex, "vf_offsets": self.vf_offsets,
                 "vf_faces": self.vf_faces}
-
-    def position(self, v):
-        return self.vertices[self._v(v)].copy()
 
     def _edges(self):
         """Enumerate the edges: reads every face list."""

@@ -72,10 +72,6 @@ class HalfEdge(Representation):
         return Mesh(self.vertices, faces)
 
     @property
-    def n_vertices(self):
-        return len(self.vertices)
-
-    @property
     def n_edges(self):
         return len(self.origin) // 2
 
@@ -87,9 +83,6 @@ class HalfEdge(Representation):
         return {"vertices": self.vertices, "origin": self.origin, "face": self.face,
                 "next": self.next, "vertex_half": self.vertex_half,
                 "face_half": self.face_half}
-
-    def position(self, v):
-        return self.vertices[self._v(v)].copy()
 
     def _around_vertex(self, v):
         """Outgoing half-edges of v: h, next[h ^ 1], ... (one read of next per step)."""

@@ -52,13 +52,7 @@ class RenderDynamic(Representation):
                    sorted_edges.astype(IDX), ef)
 
     def to_mesh(self):
-        off, flat = self.face_offsets, self.face_vertex
-        return Mesh(self.vertices, [tuple(flat[off[f]:off[f + 1]].tolist())
-                                    for f in range(self.n_faces)])
-
-    @property
-    def n_vertices(self):
-        return len(self.vertices)
+        return Mesh(self.vertices, _build.faces_from_csr(self.face_offsets, self.face_vertex))
 
     @property
     def n_edges(self):
@@ -73,9 +67,6 @@ class RenderDynamic(Representation):
                 "face_vertex": self.face_vertex, "vf_offsets": self.vf_offsets,
                 "vf_faces": self.vf_faces, "edge_vertex": self.edge_vertex,
                 "edge_face": self.edge_face}
-
-    def position(self, v):
-        return self.vertices[self._v(v)].copy()
 
     def _lookup(self, a: int, b: int) -> int:
         """Binary search of the sorted edge list for (min, max): two reads per probe."""

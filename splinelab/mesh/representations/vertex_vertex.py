@@ -49,10 +49,6 @@ class VertexVertex(Representation):
         return cls(mesh.vertices, *csr(lists))
 
     @property
-    def n_vertices(self):
-        return len(self.vertices)
-
-    @property
     def n_edges(self):
         return int(np.count_nonzero(self.neighbours >= 0)) // 2
 
@@ -66,9 +62,6 @@ class VertexVertex(Representation):
     def arrays(self):
         return {"vertices": self.vertices, "offsets": self.offsets,
                 "neighbours": self.neighbours}
-
-    def position(self, v):
-        return self.vertices[self._v(v)].copy()
 
     # -- traversal ---------------------------------------------------------------------
     def _owners(self, off):

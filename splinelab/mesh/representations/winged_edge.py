@@ -69,10 +69,6 @@ class WingedEdge(Representation):
         return Mesh(self.vertices, faces)
 
     @property
-    def n_vertices(self):
-        return len(self.vertices)
-
-    @property
     def n_edges(self):
         return len(self.edge_vertex)
 
@@ -85,9 +81,6 @@ class WingedEdge(Representation):
                 "edge_face": self.edge_face, "wings": self.wings,
                 "ve_offsets": self.ve_offsets, "vertex_edge": self.vertex_edge,
                 "fe_offsets": self.fe_offsets, "face_edge": self.face_edge}
-
-    def position(self, v):
-        return self.vertices[self._v(v)].copy()
 
     def vertex_edges(self, v):
         return tuple(self._row(self.ve_offsets, self.vertex_edge, self._v(v)).tolist())
