@@ -70,6 +70,14 @@ def _check_curve(c, name):
         raise TypeError(f"{name} must be a splinelab Curve, got {type(c).__name__}")
 
 
+def summarize(meets: bool, c: int, g: int, ratio, *, capped: bool = False) -> str:
+    """One-line classification, e.g. "C0, G1, ratio k = 2" (shared by curve and patch joins)."""
+    if not meets:
+        return "no contact (C = G = -1)"
+    k = "" if ratio is None else f", ratio k = {ratio:.6g}"
+    return f"C{c}{'+' if capped else ''}, G{g}{k}"
+
+
 @dataclass(frozen=True, eq=False)
 class Junction:
     """Result of `junction`: where a ends (at[0]) and b starts (at[1]).
@@ -101,10 +109,7 @@ class Junction:
 
     @property
     def summary(self) -> str:
-        if not self.meets:
-            return "no contact (C = G = -1)"
-        k = "" if self.ratio is None else f", ratio k = {self.ratio:.6g}"
-        return f"C{self.C}{'+' if self.capped else ''}, G{self.G}{k}"
+        return summarize(self.meets, self.C, self.G, self.ratio, capped=self.capped)
 
     def __repr__(self) -> str:
         return f"Junction({self.summary})\n" + self.explanation

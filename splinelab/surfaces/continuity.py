@@ -100,10 +100,9 @@ class PatchJunction:
 
     @property
     def summary(self) -> str:
-        if not self.meets:
-            return "no contact (C = G = -1)"
-        k = "" if self.ratio is None else f", ratio k = {self.ratio:.6g}"
-        return f"C{self.C}, G{self.G}{k}"
+        from ..continuity import summarize
+
+        return summarize(self.meets, self.C, self.G, self.ratio)
 
     def __repr__(self) -> str:
         return f"PatchJunction({self.summary})\n" + self.explanation
