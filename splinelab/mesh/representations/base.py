@@ -98,9 +98,11 @@ class Representation(ABC):
     @abstractmethod
     def n_faces(self) -> int: ...
 
-    @abstractmethod
+    STORED: tuple[str, ...] = ()  # the attributes that make up the scheme's storage
+
     def arrays(self) -> dict[str, np.ndarray]:
-        """Every array the scheme stores, by name."""
+        """Every array the scheme stores, by name (the attributes listed in ``STORED``)."""
+        return {name: getattr(self, name) for name in self.STORED}
 
     @property
     def nbytes(self) -> int:

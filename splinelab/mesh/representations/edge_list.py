@@ -42,6 +42,7 @@ class EdgeList(Representation):
     """Vertex list, edge list with edge->face pointers, faces as edge lists (docstring)."""
 
     name = "edge list"
+    STORED = ("vertices", "edge_vertex", "edge_face", "face_offsets", "face_edge")
 
     def __init__(self, vertices, edge_vertex, edge_face, face_offsets, face_edge):
         super().__init__()
@@ -71,11 +72,6 @@ class EdgeList(Representation):
     @property
     def n_faces(self):
         return len(self.face_offsets) - 1
-
-    def arrays(self):
-        return {"vertices": self.vertices, "edge_vertex": self.edge_vertex,
-                "edge_face": self.edge_face, "face_offsets": self.face_offsets,
-                "face_edge": self.face_edge}
 
     def vertex_edges(self, v):
         v = self._v(v)

@@ -44,6 +44,7 @@ class FaceVertex(Representation):
     """Shared vertices + face index lists + vertex->face lists (module docstring)."""
 
     name = "face-vertex"
+    STORED = ("vertices", "face_offsets", "face_vertex", "vf_offsets", "vf_faces")
 
     def __init__(self, vertices, face_offsets, face_vertex, vf_offsets, vf_faces):
         super().__init__()
@@ -66,11 +67,6 @@ class FaceVertex(Representation):
     @property
     def n_edges(self):
         return len(enumerate_edges(self.face_offsets, self.face_vertex)[0])
-
-    def arrays(self):
-        return {"vertices": self.vertices, "face_offsets": self.face_offsets,
-                "face_vertex": self.face_vertex, "vf_offsets": self.vf_offsets,
-                "vf_faces": self.vf_faces}
 
     def _edges(self):
         """Enumerate the edges: reads every face list."""

@@ -28,6 +28,7 @@ class HalfEdge(Representation):
     """origin / face / next per half-edge, twin = h ^ 1 (module docstring)."""
 
     name = "half-edge"
+    STORED = ("vertices", "origin", "face", "next", "vertex_half", "face_half")
 
     def __init__(self, vertices, origin, face, next_, vertex_half, face_half):
         super().__init__()
@@ -78,11 +79,6 @@ class HalfEdge(Representation):
     @property
     def n_faces(self):
         return len(self.face_half)
-
-    def arrays(self):
-        return {"vertices": self.vertices, "origin": self.origin, "face": self.face,
-                "next": self.next, "vertex_half": self.vertex_half,
-                "face_half": self.face_half}
 
     def _around_vertex(self, v):
         """Outgoing half-edges of v: h, next[h ^ 1], ... (one read of next per step)."""

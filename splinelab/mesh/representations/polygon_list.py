@@ -41,6 +41,7 @@ class PolygonList(Representation):
     """Polygons as lists of corner coordinates (module docstring: storage and losslessness)."""
 
     name = "polygon list"
+    STORED = ("corners", "offsets")
 
     def __init__(self, corners, offsets):
         super().__init__()
@@ -104,9 +105,6 @@ class PolygonList(Representation):
         n = len(self._edges()[1])
         self.touched = before
         return n
-
-    def arrays(self):
-        return {"corners": self.corners, "offsets": self.offsets}
 
     def position(self, v):
         v = self._v(v)

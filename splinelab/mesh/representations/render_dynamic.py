@@ -31,6 +31,10 @@ class RenderDynamic(Representation):
     """Face->vertices, vertex->faces, edge->(vertices, faces); sorted edges (docstring)."""
 
     name = "render-dynamic"
+    STORED = (
+        "vertices", "face_offsets", "face_vertex", "vf_offsets", "vf_faces",
+        "edge_vertex", "edge_face",
+    )
 
     def __init__(self, vertices, face_offsets, face_vertex, vf_offsets, vf_faces,
                  edge_vertex, edge_face):
@@ -61,12 +65,6 @@ class RenderDynamic(Representation):
     @property
     def n_faces(self):
         return len(self.face_offsets) - 1
-
-    def arrays(self):
-        return {"vertices": self.vertices, "face_offsets": self.face_offsets,
-                "face_vertex": self.face_vertex, "vf_offsets": self.vf_offsets,
-                "vf_faces": self.vf_faces, "edge_vertex": self.edge_vertex,
-                "edge_face": self.edge_face}
 
     def _lookup(self, a: int, b: int) -> int:
         """Binary search of the sorted edge list for (min, max): two reads per probe."""

@@ -34,6 +34,7 @@ class VertexVertex(Representation):
     """Neighbour lists in rotation order; edges and faces by traversal (module docstring)."""
 
     name = "vertex-vertex"
+    STORED = ("vertices", "offsets", "neighbours")
 
     def __init__(self, vertices, offsets, neighbours):
         super().__init__()
@@ -58,10 +59,6 @@ class VertexVertex(Representation):
         n = len(self._faces())
         self.touched = before
         return n
-
-    def arrays(self):
-        return {"vertices": self.vertices, "offsets": self.offsets,
-                "neighbours": self.neighbours}
 
     # -- traversal ---------------------------------------------------------------------
     def _owners(self, off):

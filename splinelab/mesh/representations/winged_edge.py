@@ -30,6 +30,10 @@ class WingedEdge(Representation):
     """Edges with vertices, faces and wings; vertex and face edge lists (module docstring)."""
 
     name = "winged-edge"
+    STORED = (
+        "vertices", "edge_vertex", "edge_face", "wings", "ve_offsets", "vertex_edge",
+        "fe_offsets", "face_edge",
+    )
 
     def __init__(self, vertices, edge_vertex, edge_face, wings, ve_offsets, vertex_edge,
                  fe_offsets, face_edge):
@@ -75,12 +79,6 @@ class WingedEdge(Representation):
     @property
     def n_faces(self):
         return len(self.fe_offsets) - 1
-
-    def arrays(self):
-        return {"vertices": self.vertices, "edge_vertex": self.edge_vertex,
-                "edge_face": self.edge_face, "wings": self.wings,
-                "ve_offsets": self.ve_offsets, "vertex_edge": self.vertex_edge,
-                "fe_offsets": self.fe_offsets, "face_edge": self.face_edge}
 
     def vertex_edges(self, v):
         return tuple(self._row(self.ve_offsets, self.vertex_edge, self._v(v)).tolist())
