@@ -50,14 +50,30 @@ def test_no_convex_hull_property():
     assert x.max() > pts[:, 0].max() + 1e-3
 
 
-def test_centripetal_avoids_the_cusp_of_uniform():
-    # three nearly coincident middle points: the uniform curve loops, centripetal does not
-    pts = np.array([[0.0, 0.0], [1.0, 1.0], [1.05, 1.0], [2.0, 0.0]])
-    def has_loop(curve):
-        d = curve.derivative()(np.linspace(0, 1, 2001))
-        return np.any(d[:, 0] < 0)  # x runs backwards somewhere
-    assert has_loop(sl.CatmullRom(np.array([[0, 0], [1, 1], [1.05, 1], [0, 0]], float)))
-    assert not has_loop(sl.CatmullRom(pts, parametrization="centripetal"))
+def self_intersects(poly):
+    """Whether a polyline crosses itself (proper crossings of non-adjacent segments)."""
+    a, b = poly[:-1], poly[1:]
+    d = b - a
+    i, j = np.triu_indices(len(a), k=2)
+    den = d[i, 0] * d[j, 1] - d[i, 1] * d[j, 0]
+    w = a[j] - a[i]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        u = (w[:, 0] * d[j, 1] - w[:, 1] * d[j, 0]) / den
+        v = (w[:, 0] * d[i, 1] - w[:, 1] * d[i, 0]) / den
+    return bool(np.any((den != 0) & (u > 0) & (u < 1) & (v > 0) & (v < 1)))
+
+
+def test_centripetal_and_chordal_avoid_the_loop_of_uniform():
+    # the same four points: a short middle chord between long outer ones makes the uniform
+    # segment loop; chord-length knot spacing (alpha = 1/2, 1) removes the loop
+    pts = np.array([[0.1, 0.5], [1.0, 2.0], [1.2, 2.2], [4.0, 3.9]])
+    s = np.linspace(0, 1, 400)
+    found = {p: self_intersects(sl.CatmullRom(pts, parametrization=p)(s))
+             for p in ("uniform", "centripetal", "chordal")}
+    assert found == {"uniform": True, "centripetal": False, "chordal": False}
+    # the detector itself: a parabola does not cross itself, a bow tie does
+    assert not self_intersects(np.column_stack([s, s**2]))
+    assert self_intersects(np.array([[0, 0], [1, 1], [1, 0], [0, 1.0]]))
 
 
 def test_bad_input():
