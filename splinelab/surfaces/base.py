@@ -1,12 +1,15 @@
 """The `Surface` base: grid/pointwise evaluation, domain checks, partials and normals.
 
-A subclass implements ``_evaluate_grid(u, v)`` -> (len(u), len(v), dim) and
-``_derivative(du, dv)`` -> Surface, and sets ``_domain`` = ((u0, u1), (v0, v1)) and
-``_dim``. ``_evaluate_points(u, v)`` (pointwise, equal lengths) defaults to the diagonal
-of small grids and should be overridden where a direct formula is cheaper.
+A subclass implements ``_evaluate_grid(u, v)`` -> (len(u), len(v), dim) for the partial
+``self._order`` = (du, dv) (``derivative`` returns a copy with a higher order), and
+sets ``_domain`` = ((u0, u1), (v0, v1)) and ``_dim``. ``_evaluate_points(u, v)``
+(pointwise, equal lengths) defaults to the diagonal of small grids and should be
+overridden where a direct formula is cheaper.
 """
 
 from __future__ import annotations
+
+import copy
 
 import numpy as np
 
@@ -28,8 +31,14 @@ class Surface:
     def _evaluate_grid(self, u, v):  # pragma: no cover - abstract
         raise NotImplementedError
 
-    def _derivative(self, du: int, dv: int) -> Surface:  # pragma: no cover - abstract
-        raise NotImplementedError(f"{type(self).__name__} does not provide derivatives")
+    _order = (0, 0)  # which mixed partial this object evaluates
+
+    def _derivative(self, du: int, dv: int) -> Surface:
+        """The same surface evaluating the partial of order ``_order + (du, dv)``
+        (subclasses read ``self._order`` in their evaluators)."""
+        clone = copy.copy(self)
+        clone._order = (self._order[0] + du, self._order[1] + dv)
+        return clone
 
     def _evaluate_points(self, u, v):
         out = np.empty((u.size, self._dim))

@@ -27,21 +27,16 @@ class FormulaSurface(Surface):
     """Q(u, v) from a function ``partial(U, V, du, dv)`` giving the exact mixed partial on
     broadcast grids U (mu, 1), V (1, mv) as an array (mu, mv, dim)."""
 
-    def __init__(self, partial, domain, dim=3, order=(0, 0)):
+    def __init__(self, partial, domain, dim=3):
         self._partial = partial
         self._domain = tuple((float(a), float(b)) for a, b in domain)
         self._dim = dim
-        self._order = order
 
     def _evaluate_grid(self, u, v):
         return self._partial(u[:, None], v[None, :], *self._order)
 
     def _evaluate_points(self, u, v):
         return self._partial(u[:, None], v[:, None], *self._order)[:, 0]
-
-    def _derivative(self, du, dv):
-        return FormulaSurface(self._partial, self._domain, self._dim,
-                              (self._order[0] + du, self._order[1] + dv))
 
 
 def ellipsoid(center=(0.0, 0.0, 0.0), rx=1.0, ry=1.0, rz=1.0):
@@ -159,7 +154,6 @@ class SweptSurface(Surface):
         self._profile, self._path, self._frame = profile, path, frame
         self._domain = (profile.domain, path.domain)
         self._dim = 3
-        self._order = (0, 0)
         if frame == "rmf":
             ts = np.linspace(*path.domain, samples)
             pts, tan = path(ts), path.tangent(ts)
@@ -234,11 +228,6 @@ class SweptSurface(Surface):
     def _evaluate_points(self, u, v):
         return self._combine(u, v, False)
 
-    def _derivative(self, du, dv):
-        clone = object.__new__(SweptSurface)
-        clone.__dict__.update(self.__dict__)
-        clone._order = (self._order[0] + du, self._order[1] + dv)
-        return clone
 
 
 def sweep(profile, path, frame="rmf"):

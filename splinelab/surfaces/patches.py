@@ -50,11 +50,10 @@ class TensorPatch(Surface):
     """Shared tensor-product evaluation; subclasses provide ``_basis_u(u, nu)`` and
     ``_basis_v(v, nv)``: the nu-th derivative of every basis function, shape (m, n)."""
 
-    def __init__(self, net, domain, *, extrapolate: bool = False, order=(0, 0)):
+    def __init__(self, net, domain, *, extrapolate: bool = False):
         self._net = net
         self._domain = domain
         self._dim = net.shape[2]
-        self._order = order
         self.extrapolate = as_flag(extrapolate)
 
     @property
@@ -77,15 +76,6 @@ class TensorPatch(Surface):
         a = self._basis_u(u, self._order[0])
         b = self._basis_v(v, self._order[1])
         return np.einsum("mi,ijd,mj->md", a, self._net, b, optimize=True)
-
-    def _with_order(self, du, dv):
-        clone = object.__new__(type(self))
-        clone.__dict__.update(self.__dict__)
-        clone._order = (self._order[0] + du, self._order[1] + dv)
-        return clone
-
-    def _derivative(self, du, dv):
-        return self._with_order(du, dv)
 
     def _row_weights(self, u0, along_u: bool):
         x, _ = as_parameters(u0, "u0" if along_u else "v0")
@@ -283,7 +273,6 @@ class NURBSPatch(Surface):
         self._net, self._weights = net, w
         self._domain = self._h.domain
         self._dim = net.shape[2]
-        self._order = (0, 0)
         self.extrapolate = as_flag(extrapolate)
 
     @property
@@ -303,7 +292,7 @@ class NURBSPatch(Surface):
         from math import comb
 
         ev = (lambda s: s._evaluate_grid(u, v)) if grid else (lambda s: s._evaluate_points(u, v))
-        h = {(a, b): ev(self._h._with_order(a, b)) for a in range(ku + 1) for b in range(kv + 1)}
+        h = {(a, b): ev(self._h.derivative(a, b)) for a in range(ku + 1) for b in range(kv + 1)}
         w = {k: x[..., -1:] for k, x in h.items()}
         s = {}
         for a in range(ku + 1):
@@ -323,8 +312,3 @@ class NURBSPatch(Surface):
     def _evaluate_points(self, u, v):
         return self._all_partials(u, v, False, *self._order)
 
-    def _derivative(self, du, dv):
-        clone = object.__new__(NURBSPatch)
-        clone.__dict__.update(self.__dict__)
-        clone._order = (self._order[0] + du, self._order[1] + dv)
-        return clone
