@@ -13,7 +13,7 @@ from math import comb, factorial
 
 import numpy as np
 
-from ._validate import as_int, as_knots, as_parameters, as_real
+from ._validate import as_int, as_knots, as_parameters, as_real, check_in_domain
 
 __all__ = [
     "HERMITE", "HERMITE_DERIVATIVE", "BEZIER", "BSPLINE", "CATMULL_ROM", "LINE",
@@ -286,8 +286,6 @@ def bspline_basis(knots, degree: int, t, *, extrapolate: bool = False) -> np.nda
     + (u_{i+p+1}-t)/(u_{i+p+1}-u_{i+1}) N_{i+1,p-1}, with 0/0 := 0. The domain is
     [knots[degree], knots[n_ctrl]]; its right end belongs to the last nonempty span.
     """
-    from ._validate import check_in_domain
-
     degree = as_int(degree, "degree", minimum=0)
     kv = as_knots(knots, degree)
     arr, _ = as_parameters(t)

@@ -15,10 +15,12 @@ array once: C = B_v·P (contracted over j), then Q = A_u·C.
 
 from __future__ import annotations
 
+from math import comb, factorial
+
 import numpy as np
 
 from .. import basis as _basis
-from .._validate import as_flag, as_int, as_knots, as_parameters
+from .._validate import as_flag, as_int, as_knots, as_parameters, check_in_domain
 from .base import Surface
 
 
@@ -80,8 +82,6 @@ class TensorPatch(Surface):
     def _row_weights(self, u0, along_u: bool):
         x, _ = as_parameters(u0, "u0" if along_u else "v0")
         rng = self._domain[0] if along_u else self._domain[1]
-        from .._validate import check_in_domain
-
         check_in_domain(x, rng, "u0" if along_u else "v0", extrapolate=self.extrapolate)
         f = self._basis_u if along_u else self._basis_v
         return f(x[:1], 0)[0]
@@ -105,8 +105,6 @@ class BezierPatch(TensorPatch):
             return np.zeros((t.size, n + 1))
         low = _basis.bernstein(n - order, t)
         out = np.zeros((t.size, n + 1))
-        from math import comb, factorial
-
         scale = factorial(n) / factorial(n - order)
         for j in range(order + 1):
             out[:, j:j + n - order + 1] += (-1) ** (order - j) * comb(order, j) * low
@@ -289,7 +287,6 @@ class NURBSPatch(Surface):
 
     def _all_partials(self, u, v, grid, ku, kv):
         """Partials S^(a,b) for a <= ku, b <= kv by Leibniz (The NURBS Book eq. 4.20)."""
-        from math import comb
 
         ev = (lambda s: s._evaluate_grid(u, v)) if grid else (lambda s: s._evaluate_points(u, v))
         h = {(a, b): ev(self._h.derivative(a, b)) for a in range(ku + 1) for b in range(kv + 1)}
