@@ -1,18 +1,17 @@
 """The nbgrader course in exercises/: build, release and autograde the assignments.
 
-    python scripts/grading.py build [--check]   src/<a>.pct -> source/<a>/<a>.ipynb
+    python scripts/grading.py build [--check]   src/<a>.py -> source/<a>/<a>.ipynb
     python scripts/grading.py release           source/ -> release/ (student versions)
     python scripts/grading.py autograde         submitted/<student>/<a>/<a>.ipynb -> grades.csv
 
 ``--course DIR`` works on another course directory (tests grade a temporary copy);
 ``--timeout S`` overrides the per-cell timeout of nbgrader_config.py.
 
-Source format: a lesson-style percent file (see scripts/pct2nb.py, which parses it) whose
-cell headers may end in `` :: ROLE GRADE_ID [POINTS]``::
+Source format: a jupytext percent file (see scripts/notebooks.py) whose cell headers carry
+nbgrader's own cell metadata, for example::
 
-    # %% [markdown] slide :: readonly intro      locked instructions
-    # %% - :: solution hermite_matrix            code the student writes (### BEGIN/END SOLUTION)
-    # %% - :: tests test_inverse 2               locked autograded test cell worth 2 points
+    # %% slideshow={"slide_type": "-"} nbgrader={"grade": true, "grade_id": "test_inverse",
+    #    "locked": true, "points": 2, "schema_version": 3, "solution": false}
 
 nbgrader runs every notebook through a kernel with a per-cell timeout; a cell that raises or
 times out earns 0 for that cell only. A submission nbgrader cannot process at all (invalid
@@ -26,7 +25,6 @@ from __future__ import annotations
 import argparse
 import csv
 import os
-import re
 import signal
 import subprocess
 import sys
@@ -39,53 +37,39 @@ import nbformat
 ROOT = Path(__file__).resolve().parents[1]
 COURSE = ROOT / "exercises"
 sys.path.insert(0, str(ROOT / "scripts"))
-import pct2nb  # noqa: E402  (the lessons' percent-format parser)
+import notebooks  # noqa: E402  (percent sources -> notebooks)
 
-ROLE = re.compile(r"^(?P<head># %%.*?)\s+::\s+(?P<role>\S+)\s+(?P<id>\S+)"
-                  r"(?:\s+(?P<points>\S+))?\s*$")
 MAX_CELL_TIMEOUT = 30  # seconds; nbgrader_config.py sets c.Execute.timeout at most this
 CSV_FIELDS = ["student", "assignment", "score", "max_score", "status"]
 
 
 # --------------------------------------------------------------------------- build
-def nbgrader_metadata(role: str, grade_id: str, points: str | None) -> dict:
-    """nbgrader schema-3 cell metadata for one role."""
-    if role not in {"readonly", "solution", "tests"}:
-        raise ValueError(f"role must be readonly, solution or tests, got {role!r}")
-    if (points is not None) != (role == "tests"):
-        raise ValueError(f"points are given exactly for 'tests' cells ({grade_id})")
-    meta = {"grade": role == "tests", "solution": role == "solution",
-            "locked": role != "solution", "grade_id": grade_id, "schema_version": 3}
-    if role == "tests":
-        meta["points"] = float(points) if "." in points else int(points)
-    return meta
-
-
-def parse_source(text: str, name: str = "<source>") -> nbformat.NotebookNode:
-    """Percent source with `` :: role id [points]`` headers -> notebook with nbgrader metadata."""
-    plain, roles = [], []
-    for line in text.splitlines():
-        if line.startswith("# %%"):
-            m = ROLE.match(line)
-            roles.append(m.group("role", "id", "points") if m else None)
-            line = m.group("head") if m else line
-        plain.append(line)
-    nb = pct2nb.parse("\n".join(plain), name)
+def check_roles(nb: nbformat.NotebookNode, name: str = "<source>") -> nbformat.NotebookNode:
+    """Check the nbgrader metadata of a source notebook: unique ids, points on test cells only,
+    every solution cell marked with ``### BEGIN SOLUTION``."""
     ids = set()
-    for cell, role in zip(nb.cells, roles, strict=True):
-        if role is None:
+    for cell in nb.cells:
+        meta = cell.metadata.get("nbgrader")
+        if meta is None:
             continue
-        if role[1] in ids:
-            raise ValueError(f"{name}: duplicate grade_id {role[1]!r}")
-        ids.add(role[1])
-        cell.metadata["nbgrader"] = nbgrader_metadata(*role)
-        if role[0] == "solution" and "### BEGIN SOLUTION" not in cell.source:
-            raise ValueError(f"{name}: solution cell {role[1]!r} lacks ### BEGIN SOLUTION")
+        grade_id = meta.get("grade_id")
+        if grade_id in ids:
+            raise ValueError(f"{name}: duplicate grade_id {grade_id!r}")
+        ids.add(grade_id)
+        if ("points" in meta) != bool(meta.get("grade")):
+            raise ValueError(f"{name}: points are given exactly for graded cells ({grade_id})")
+        if meta.get("solution") and "### BEGIN SOLUTION" not in cell.source:
+            raise ValueError(f"{name}: solution cell {grade_id!r} lacks ### BEGIN SOLUTION")
     return nb
 
 
+def parse_source(path: Path) -> nbformat.NotebookNode:
+    """An exercise's percent source -> its instructor notebook (nbgrader metadata checked)."""
+    return check_roles(notebooks.read_source(path), str(path))
+
+
 def assignments(course: Path = COURSE) -> list[str]:
-    return sorted(p.stem for p in (course / "src").glob("*.pct"))
+    return sorted(p.stem for p in (course / "src").glob("*.py"))
 
 
 def source_notebook(course: Path, assignment: str) -> Path:
@@ -93,11 +77,11 @@ def source_notebook(course: Path, assignment: str) -> Path:
 
 
 def build(course: Path = COURSE, check: bool = False) -> list[str]:
-    """Write source/<a>/<a>.ipynb from src/<a>.pct; with check, only list stale ones."""
+    """Write source/<a>/<a>.ipynb from src/<a>.py; with check, only list stale ones."""
     stale = []
     for a in assignments(course):
-        src = course / "src" / f"{a}.pct"
-        text = nbformat.writes(parse_source(src.read_text(), str(src))) + "\n"
+        src = course / "src" / f"{a}.py"
+        text = notebooks.render(parse_source(src))
         out = source_notebook(course, a)
         if not out.exists() or out.read_text() != text:
             stale.append(a)

@@ -144,7 +144,7 @@ def test_source_notebook_is_built_stripped_and_well_formed(assignment):
     nbformat.validate(nb)
     ids = []
     for cell in nb.cells:
-        assert cell.metadata["slideshow"]["slide_type"] in grading.pct2nb.SLIDE_TYPES
+        assert cell.metadata["slideshow"]["slide_type"] in grading.notebooks.SLIDE_TYPES
         meta = cell.metadata.get("nbgrader")
         assert meta is not None, f"every cell is an nbgrader cell: {cell.source[:40]!r}"
         assert meta["schema_version"] == 3
@@ -163,15 +163,20 @@ def test_source_notebook_is_built_stripped_and_well_formed(assignment):
     assert any("### BEGIN HIDDEN TESTS" in c.source for c in nbgrader_cells(nb, grade=True))
 
 
-def test_parse_source_rejects_bad_roles():
-    with pytest.raises(ValueError, match="role"):
-        grading.parse_source("# %% - :: answer x\npass\n")
+def test_check_roles_rejects_bad_nbgrader_metadata():
+    def source(*cells):
+        return grading.notebooks.reads("".join(
+            f'# %% slideshow={{"slide_type": "-"}} nbgrader={meta}\n{body}\n\n'
+            for meta, body in cells))
     with pytest.raises(ValueError, match="points"):
-        grading.parse_source("# %% - :: tests check\nassert True\n")
+        grading.check_roles(source(('{"grade": true, "grade_id": "t", "solution": false}',
+                                    "assert True")))
     with pytest.raises(ValueError, match="BEGIN SOLUTION"):
-        grading.parse_source("# %% - :: solution f\ndef f(): pass\n")
+        grading.check_roles(source(('{"grade": false, "grade_id": "f", "solution": true}',
+                                    "def f(): pass")))
     with pytest.raises(ValueError, match="duplicate"):
-        grading.parse_source("# %% - :: readonly a\nx\n# %% - :: readonly a\ny\n")
+        grading.check_roles(source(('{"grade": false, "grade_id": "a", "solution": false}', "x"),
+                                   ('{"grade": false, "grade_id": "a", "solution": false}', "y")))
 
 
 @pytest.mark.parametrize("assignment", ASSIGNMENTS)

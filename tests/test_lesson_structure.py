@@ -13,19 +13,15 @@ from pathlib import Path
 
 import pytest
 
+import lesson_sources
+
 ROOT = Path(__file__).resolve().parents[1]
-LESSONS = sorted((ROOT / "lessons" / "src").glob("[0-9][0-9]_*.pct"))
+LESSONS = sorted((ROOT / "lessons" / "src").glob("[0-9][0-9]_*.py"))
 ASSIGNMENTS = {p.name for p in (ROOT / "exercises" / "source").iterdir() if p.is_dir()}
-HEADER = re.compile(r"^# %%(?P<md> \[markdown\])?(?: (?P<slide>\S+))?\s*$", re.M)
 
 
 def split(path: Path):
-    text = path.read_text(encoding="utf-8")
-    heads = list(HEADER.finditer(text))
-    cells = []
-    for h, nxt in zip(heads, heads[1:] + [None]):
-        cells.append((bool(h.group("md")), h.group("slide") or "-",
-                      text[h.end():nxt.start() if nxt else len(text)]))
+    cells = lesson_sources.cells(path)
     md = "\n".join(t for is_md, _, t in cells if is_md)
     code = "\n".join(t for is_md, _, t in cells if not is_md)
     return cells, md, code

@@ -19,6 +19,8 @@ matplotlib.use("Agg")
 import numpy as np  # noqa: E402
 import pytest  # noqa: E402
 
+import lesson_sources  # noqa: E402
+
 import splinelab as sl  # noqa: E402
 from splinelab.widgets.analytic import KINDS, AnalyticExplorer, make_curve  # noqa: E402
 from splinelab.widgets.polynomial import PowerBasisExplorer  # noqa: E402
@@ -27,18 +29,11 @@ ROOT = Path(__file__).resolve().parents[1]
 SRC = ROOT / "lessons" / "src"
 MINE = ["00_course", "01_representations", "02_polynomial_curves"]
 TOPIC = MINE[1:]  # lessons that derive mathematics (00 is about the course itself)
-HEADER = re.compile(r"^# %%(?P<md> \[markdown\])?(?: (?P<slide>\S+))?\s*$", re.M)
 
 
 def cells(name):
     """[(is_markdown, slide_type, text)] of a lesson source."""
-    text = (SRC / f"{name}.pct").read_text(encoding="utf-8")
-    heads = list(HEADER.finditer(text))
-    out = []
-    for h, nxt in zip(heads, heads[1:] + [None], strict=True):
-        body = text[h.end():nxt.start() if nxt else len(text)]
-        out.append((bool(h.group("md")), h.group("slide") or "-", body))
-    return out
+    return lesson_sources.cells(SRC / f"{name}.py")
 
 
 def markdown(name):

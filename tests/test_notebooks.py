@@ -1,8 +1,8 @@
 """Lesson notebooks are committed stripped, carry slide metadata and match their sources.
 
-DESIGN.md (Lessons): lessons/NN_topic.ipynb, outputs and widget state stripped, every cell
-with metadata.slideshow.slide_type; they are generated from lessons/src/NN_topic.pct by
-scripts/pct2nb.py, so the two must agree.
+lessons/NN_topic.ipynb, outputs and widget state stripped, every cell
+with metadata.slideshow.slide_type; they are generated from the jupytext percent sources
+lessons/src/NN_topic.py by scripts/lessons.py, so the two must agree.
 """
 
 from __future__ import annotations
@@ -31,8 +31,8 @@ def test_there_are_lessons():
 @pytest.mark.parametrize("path", NOTEBOOKS, ids=ids)
 def test_lesson_is_numbered_nn_topic(path):
     assert NAME.match(path.name), f"{path.name}: lessons are named NN_topic.ipynb (lower case)"
-    assert (LESSONS / "src" / f"{path.stem}.pct").is_file(), \
-        f"{path.name} has no source lessons/src/{path.stem}.pct"
+    assert (LESSONS / "src" / f"{path.stem}.py").is_file(), \
+        f"{path.name} has no source lessons/src/{path.stem}.py"
 
 
 def test_lesson_numbers_are_unique():
@@ -56,7 +56,7 @@ def test_notebook_is_stripped(path):
                 dirty.append(f"cell {i}: execution_count {cell.execution_count}")
         if "attachments" in cell and cell.attachments:
             dirty.append(f"cell {i}: attachments")
-    assert not dirty, f"{path.name} is not stripped (rebuild with scripts/pct2nb.py): {dirty}"
+    assert not dirty, f"{path.name} is not stripped (rebuild with scripts/lessons.py): {dirty}"
 
 
 @pytest.mark.parametrize("path", NOTEBOOKS, ids=ids)
@@ -71,12 +71,12 @@ def test_every_cell_has_a_slide_type(path):
 
 
 def test_notebooks_match_their_sources():
-    proc = subprocess.run([sys.executable, str(ROOT / "scripts" / "pct2nb.py"), "--check"],
+    proc = subprocess.run([sys.executable, str(ROOT / "scripts" / "lessons.py"), "--check"],
                           capture_output=True, text=True, cwd=ROOT, timeout=120)
-    assert proc.returncode == 0, f"pct2nb --check failed:\n{proc.stdout}{proc.stderr}"
+    assert proc.returncode == 0, f"lessons.py --check failed:\n{proc.stdout}{proc.stderr}"
 
 
 def test_every_source_has_its_notebook():
-    missing = [p.name for p in sorted((LESSONS / "src").glob("*.pct"))
+    missing = [p.name for p in sorted((LESSONS / "src").glob("[0-9][0-9]_*.py"))
                if not (LESSONS / f"{p.stem}.ipynb").exists()]
-    assert not missing, f"sources without a built notebook (run scripts/pct2nb.py): {missing}"
+    assert not missing, f"sources without a built notebook (run scripts/lessons.py): {missing}"

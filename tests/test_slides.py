@@ -24,36 +24,36 @@ import pytest
 ROOT = Path(__file__).resolve().parents[1]
 SCRIPT = ROOT / "scripts" / "build_slides.py"
 sys.path.insert(0, str(ROOT / "scripts"))
-import pct2nb  # noqa: E402
+import notebooks  # noqa: E402
 
 pytestmark = pytest.mark.skipif(
     shutil.which("npm") is None and not (ROOT / "node_modules" / "reveal.js").exists(),
     reason="npm is not installed: the offline decks need reveal.js/MathJax from the npm registry")
 
 PLAY = """\
-# %% [markdown] slide
+# %% [markdown] slideshow={"slide_type": "slide"}
 # # Deck under test
 # Inline $Q(t) = T\\,M\\,G$ and display math $$\\int_0^1 t^2\\,dt = \\tfrac13$$
 
-# %% skip
-%matplotlib widget
+# %% slideshow={"slide_type": "skip"}
+# %matplotlib widget
 import matplotlib.pyplot as plt
 import ipywidgets as widgets
 SKIPPED_MARKER = "skipped-cell-marker"
 
-# %% [markdown] fragment
+# %% [markdown] slideshow={"slide_type": "fragment"}
 # fragment-marker-one appears on a click
 
-# %% [markdown] notes
+# %% [markdown] slideshow={"slide_type": "notes"}
 # notes-marker for the speaker only
 
-# %% subslide
+# %% slideshow={"slide_type": "subslide"}
 fig, ax = plt.subplots(figsize=(3, 2))
 fig.canvas.toolbar_visible = False
 ax.plot([0, 1, 2], [0, 1, 0], "o-")
 widgets.VBox([fig.canvas, widgets.HTML("readout")])
 
-# %% fragment
+# %% slideshow={"slide_type": "fragment"}
 print("fragment-marker-" + "two")
 """
 
@@ -135,7 +135,7 @@ def first_lesson() -> Path | None:
 def decks(tmp_path_factory):
     work = tmp_path_factory.mktemp("slides")
     play = work / "99_deck_under_test.ipynb"
-    nbformat.write(pct2nb.parse(PLAY), play)
+    nbformat.write(notebooks.reads(PLAY), play)
     out = work / "out"
     proc = build(out, play)
     assert proc.returncode == 0, f"build_slides failed:\n{proc.stdout}\n{proc.stderr}"
@@ -240,7 +240,9 @@ def test_lesson_deck_keeps_every_fragment_and_note(decks):
 
 def test_failing_lesson_fails_the_build_and_leaves_no_deck(tmp_path):
     bad = tmp_path / "98_broken.ipynb"
-    nbformat.write(pct2nb.parse("# %% slide\nx = 1\n\n# %%\nraise ValueError('boom-marker')\n"),
+    nbformat.write(notebooks.reads('# %% slideshow={"slide_type": "slide"}\nx = 1\n\n'
+                                   '# %% slideshow={"slide_type": "-"}\n'
+                                   "raise ValueError('boom-marker')\n"),
                    bad)
     out = tmp_path / "out"
     out.mkdir()

@@ -1,0 +1,570 @@
+# ---
+# jupyter:
+#   jupytext:
+#     text_representation:
+#       extension: .py
+#       format_name: percent
+#       format_version: '1.3'
+#       jupytext_version: 1.19.8
+#   kernelspec:
+#     display_name: Python 3 (ipykernel)
+#     language: python
+#     name: python3
+# ---
+
+# %% [markdown] slideshow={"slide_type": "slide"}
+# # 01 · Curve representations and analytic curves
+#
+# **Objectives.** After this lesson you can
+#
+# 1. write one curve in explicit, implicit and parametric form, and say what each form cannot do;
+# 2. compute the tangent vector of a parametric curve, its slopes, its length and its direction cosines;
+# 3. generate points on circles, ellipses, parabolas and hyperbolas *incrementally* and count what that saves;
+# 4. find the conic through five points and classify it by its discriminant;
+# 5. spot (and fix) the wrong formulas in the lecture notes' chapter on analytic curves.
+
+# %% [markdown] slideshow={"slide_type": "notes"}
+# Speaker notes: this lesson is the vocabulary for the rest of the course. Spend most time on
+# the parametric form and the tangent vector; the analytic curves are there to show the
+# parametric form at work and to practise deriving things with SymPy instead of trusting a
+# formula sheet. Point out early that we *will* find errors in the notes.
+
+# %% slideshow={"slide_type": "skip"}
+# %matplotlib widget
+import numpy as np
+import sympy as sp
+import splinelab as sl
+
+rng = np.random.default_rng(1)  # the lesson uses no randomness, but seed it anyway
+
+# %% [markdown] slideshow={"slide_type": "slide"}
+# ## Three ways to write down a curve
+#
+# * **Explicit**: $y = f(x)$ (in 3D: $y = f(x)$, $z = g(x)$). One $y$ per $x$: a graph.
+# * **Implicit**: $F(x, y) = 0$ (in 3D: the intersection of two surfaces $F = 0$, $G = 0$).
+#   A curve is a *level set*: the points where some function vanishes.
+# * **Parametric**: $Q(t) = (x(t), y(t), z(t))$ for $t$ in an interval. A curve is a *motion*:
+#   the parameter is a clock and $Q(t)$ is where the point is at time $t$.
+#
+# Take the unit circle. Explicit: $y = \pm\sqrt{1 - x^2}$ needs *two* functions, and their
+# slope blows up at $x = \pm 1$. Implicit: $x^2 + y^2 - 1 = 0$ is one tidy equation, but to
+# *draw* it you must solve for $y$ at every $x$. Parametric: $(\cos t, \sin t)$ hands you
+# the points directly.
+
+# %% [markdown] slideshow={"slide_type": "subslide"}
+# ### What the explicit form cannot do
+#
+# A function returns one value, so $y = f(x)$ cannot close up or turn back, and a vertical
+# tangent is an infinite slope. SymPy makes both failures concrete:
+
+# %% slideshow={"slide_type": "fragment"}
+x, y, t = sp.symbols("x y t", real=True)
+upper = sp.sqrt(1 - x**2)                      # explicit: only the upper half of the circle
+slope = sp.diff(upper, x)
+print("dy/dx =", slope)
+assert sp.limit(slope, x, 1, "-") == -sp.oo    # vertical tangent at (1, 0): infinite slope
+roots = sp.solve(sp.Eq(x**2 + y**2, 1), y)     # the implicit circle has TWO y for each x
+print("y(x) =", roots)
+assert len(roots) == 2
+
+# %% [markdown] slideshow={"slide_type": "subslide"}
+# ### What the implicit form cannot do (easily)
+#
+# $F(x, y) = 0$ is excellent for *inside/outside* tests: the sign of $F$ tells the side.
+# It is poor at producing points in order: each point costs a root-finding problem, and the
+# equation may have more solutions than you want (half a circle needs extra inequalities).
+
+# %% slideshow={"slide_type": "fragment"}
+F = x**2 + y**2 - 1
+inside = F.subs({x: sp.Rational(1, 2), y: 0})
+outside = F.subs({x: 2, y: 0})
+assert inside < 0 < outside                    # the point-in-curve test is one evaluation
+grad = sp.Matrix([F.diff(x), F.diff(y)])       # the gradient is normal to the level set
+tangent_dir = sp.Matrix([-sp.sin(t), sp.cos(t)])
+assert sp.simplify(grad.subs({x: sp.cos(t), y: sp.sin(t)}).dot(tangent_dir)) == 0
+
+# %% [markdown] slideshow={"slide_type": "subslide"}
+# ### What the parametric form cannot do: be unique
+#
+# The same point set has infinitely many parametrizations. Below, the rational
+# parametrization $\big(\frac{1-u^2}{1+u^2}, \frac{2u}{1+u^2}\big)$ traces the same circle as
+# $(\cos t, \sin t)$, but at a different speed. So "the" tangent vector of a curve is
+# really the tangent vector of one parametrization: its **direction** is geometric, its
+# **length** depends on the clock.
+
+# %% slideshow={"slide_type": "fragment"}
+u = sp.symbols("u", real=True)
+rational = sp.Matrix([(1 - u**2) / (1 + u**2), 2 * u / (1 + u**2)])
+trig = sp.Matrix([sp.cos(t), sp.sin(t)])
+assert sp.simplify(rational.dot(rational) - 1) == 0           # same circle ...
+assert sp.simplify(trig.dot(trig) - 1) == 0
+speed_squared = sp.factor(sp.simplify(rational.diff(u).dot(rational.diff(u))))
+print("speed² of the rational parametrization:", speed_squared)
+assert sp.simplify(speed_squared - 4 / (1 + u**2) ** 2) == 0    # ... not constant speed,
+assert sp.simplify(sp.sqrt(trig.diff(t).dot(trig.diff(t)))) == 1  # while cos/sin has speed 1
+
+# %% [markdown] slideshow={"slide_type": "notes"}
+# Ask the room: which representation would you use to test whether a mouse click is inside
+# a shape? (implicit) Which one to draw the shape? (parametric) Which one can a spreadsheet
+# plot? (explicit). The non-uniqueness of parametrizations comes back in lesson 03 (G1 vs C1).
+
+# %% [markdown] slideshow={"slide_type": "slide"}
+# ## The tangent vector and what it tells you
+#
+# For $Q(t) = (x(t), y(t), z(t))$ the **tangent vector** is $Q'(t) = (x', y', z')$, the velocity
+# of the moving point. Everything the explicit form calls "slope" follows from it:
+#
+# * slopes: $\frac{dy}{dx} = \frac{y'}{x'}$, $\frac{dz}{dy} = \frac{z'}{y'}$, $\frac{dx}{dz} = \frac{x'}{z'}$
+#   (chain rule: $\frac{dy}{dt} = \frac{dy}{dx}\frac{dx}{dt}$), and where $x' = 0$ the tangent is simply vertical, no infinity needed;
+# * magnitude: $|Q'| = \sqrt{x'^2 + y'^2 + z'^2}$;
+# * direction cosines: $n = Q'/|Q'| = (n_x, n_y, n_z)$, the cosines of the angles between the
+#   tangent and the axes, so $n_x^2 + n_y^2 + n_z^2 = 1$.
+#
+# We derive these for a helix $Q(t) = (r\cos t, r\sin t, h t)$.
+
+# %% slideshow={"slide_type": "fragment"}
+r, h = sp.symbols("r h", positive=True)
+helix = sp.Matrix([r * sp.cos(t), r * sp.sin(t), h * t])
+d = helix.diff(t)
+magnitude = sp.simplify(sp.sqrt(d.dot(d)))
+n = d / magnitude
+slope_yx = sp.simplify(d[1] / d[0])
+print("Q'(t) =", list(d), " |Q'| =", magnitude, " dy/dx =", slope_yx)
+assert magnitude == sp.sqrt(r**2 + h**2)
+assert sp.simplify(n.dot(n)) == 1
+assert sp.simplify(slope_yx + 1 / sp.tan(t)) == 0      # dy/dx = -cot t: vertical at t = 0, pi
+
+# %% [markdown] slideshow={"slide_type": "subslide"}
+# ### The chain rule agrees with the explicit slope
+#
+# On the part of the circle where the explicit form exists, $y'/x'$ of the parametrization
+# must equal $f'(x)$:
+
+# %% slideshow={"slide_type": "fragment"}
+circle_slope = sp.diff(sp.sin(t), t) / sp.diff(sp.cos(t), t)
+explicit_slope = slope.subs(x, sp.cos(t))
+values = [sp.Rational(1, 5), sp.Rational(2, 3), 1]       # t in (0, pi): upper half
+assert all(abs(sp.N((circle_slope - explicit_slope).subs(t, v))) < 1e-12 for v in values)
+
+# %% [markdown] slideshow={"slide_type": "subslide"}
+# ### Numeric mirror
+#
+# `splinelab` curves carry the same operations numerically: `derivative()`, `speed(t)` and
+# `tangent(t)` (the unit tangent, i.e. the direction cosines). Check them on the twisted cubic
+# $Q(t) = (t, t^2, t^3)$, written in power form $Q = T\,C$ with $T = [t^3, t^2, t, 1]$:
+
+# %% slideshow={"slide_type": "fragment"}
+twisted = sl.PowerCurve([[0, 0, 1], [0, 1, 0], [1, 0, 0], [0, 0, 0]])   # rows: t^3, t^2, t, 1
+exact = sp.Matrix([t, t**2, t**3])
+ts = np.linspace(0, 1, 7)
+exact_d = sp.lambdify(t, exact.diff(t).T, "numpy")
+exact_n = sp.lambdify(t, (exact.diff(t) / sp.sqrt(exact.diff(t).dot(exact.diff(t)))).T, "numpy")
+num_d = np.vstack([exact_d(v) for v in ts])
+num_n = np.vstack([exact_n(v) for v in ts])
+assert np.allclose(twisted.derivative()(ts), num_d)
+assert np.allclose(twisted.speed(ts), np.linalg.norm(num_d, axis=1))
+assert np.allclose(twisted.tangent(ts), num_n)                       # direction cosines
+assert np.allclose(np.sum(twisted.tangent(ts) ** 2, axis=1), 1.0)
+print("direction cosines at t = 1:", np.round(twisted.tangent(1.0), 4))
+
+# %% [markdown] slideshow={"slide_type": "slide"}
+# ## Analytic curves: lines
+#
+# *Through two points:* $P(t) = P_1 + t\,(P_2 - P_1)$, $0 \le t \le 1$. The tangent is the constant
+# $P_2 - P_1$ and its direction cosines are $(P_2 - P_1)/L$ with $L = |P_2 - P_1|$.
+#
+# *Through a point along a unit direction:* $P(s) = P_1 + s\,n$, $s \in \mathbb{R}$. Now the
+# parameter *is* arc length, because $|P'| = |n| = 1$.
+
+# %% slideshow={"slide_type": "fragment"}
+p1, p2 = np.array([1.0, 2.0, 2.0]), np.array([4.0, 6.0, 14.0])
+line = sl.analytic.line(p1, p2)
+L = np.linalg.norm(p2 - p1)
+assert L == 13.0
+assert np.allclose(line(0.0), p1) and np.allclose(line(1.0), p2)
+assert np.allclose(line.tangent(0.3), (p2 - p1) / 13.0)             # (3, 4, 12) / 13
+assert np.allclose(line.derivative()(np.linspace(0, 1, 5)), p2 - p1)
+
+# %% [markdown] slideshow={"slide_type": "slide"}
+# ## Circles: direct versus incremental generation
+#
+# Direct: $x = x_c + a\cos t$, $y = y_c + a\sin t$. Every point costs one $\sin$ and one
+# $\cos$. **Incremental**: step the angle by a fixed $\Delta t$ and use the addition theorems,
+# so the next point comes from the previous one by a *rotation*. Let SymPy expand
+# $\cos(t + \Delta t)$ and $\sin(t + \Delta t)$ and rewrite them in terms of the current point:
+
+# %% slideshow={"slide_type": "fragment"}
+a, b, dt, xc, yc = sp.symbols("a b Delta_t x_c y_c", real=True)
+xn, yn = xc + a * sp.cos(t), yc + a * sp.sin(t)
+x_next = sp.expand_trig(xc + a * sp.cos(t + dt))
+y_next = sp.expand_trig(yc + a * sp.sin(t + dt))
+rx = xc + (xn - xc) * sp.cos(dt) - (yn - yc) * sp.sin(dt)      # the recurrence we claim
+ry = yc + (yn - yc) * sp.cos(dt) + (xn - xc) * sp.sin(dt)
+assert sp.simplify(x_next - rx) == 0 and sp.simplify(y_next - ry) == 0
+print("x_{n+1} = x_c + (x_n - x_c) cos Δt - (y_n - y_c) sin Δt")
+print("y_{n+1} = y_c + (y_n - y_c) cos Δt + (x_n - x_c) sin Δt")
+
+# %% [markdown] slideshow={"slide_type": "subslide"}
+# ### A sign error in the notes (Eq. 2.18)
+#
+# The notes' second line, as extracted, reads
+# $y_{n+1} = y_c + (y_n - y_c)\cos\Delta t \;\mathbf{-}\; (x_n - x_c)\sin\Delta t$.
+# The sign must be $+$ (derived above). With the minus, the step matrix
+# $\begin{pmatrix}\cos & -\sin\\ -\sin & \cos\end{pmatrix}$ is not a rotation (its determinant is
+# $\cos^2 - \sin^2 \ne 1$), so the points drift off the circle:
+
+# %% slideshow={"slide_type": "fragment"}
+c_, s_ = sp.symbols("c s", real=True)
+wrong_step = sp.Matrix([[c_, -s_], [-s_, c_]])
+right_step = sp.Matrix([[c_, -s_], [s_, c_]])
+assert sp.simplify(right_step.det().subs({c_: sp.cos(dt), s_: sp.sin(dt)})) == 1
+assert sp.simplify(wrong_step.det().subs({c_: sp.cos(dt), s_: sp.sin(dt)}) - sp.cos(2 * dt)) == 0
+
+
+def circle_incremental(center, radius, start, end, n, sign=+1.0):
+    """n points by the rotation recurrence; sign=-1 reproduces the notes' misprint."""
+    step = (end - start) / (n - 1)
+    c, s = np.cos(step), np.sin(step)            # the only two trig calls
+    out = np.empty((n, 2))
+    out[0] = center + radius * np.array([np.cos(start), np.sin(start)])
+    for i in range(1, n):
+        dx, dy = out[i - 1] - center
+        out[i] = center + (dx * c - dy * s, dy * c + sign * dx * s)
+    return out
+
+
+center = np.array([1.0, -0.5])
+good = circle_incremental(center, 2.0, 0.0, 2 * np.pi, 400)
+bad = circle_incremental(center, 2.0, 0.0, 2 * np.pi, 400, sign=-1.0)
+angles = np.linspace(0.0, 2 * np.pi, 400)
+direct = center + 2.0 * np.column_stack([np.cos(angles), np.sin(angles)])
+assert np.max(np.abs(good - direct)) < 1e-12
+radius_bad = np.linalg.norm(bad - center, axis=1)
+print(f"notes' version: radius ranges over [{radius_bad.min():.3f}, {radius_bad.max():.3f}]")
+assert radius_bad.max() > 2.5                    # nowhere near the circle of radius 2
+
+
+# %% [markdown] slideshow={"slide_type": "subslide"}
+# ### What incremental generation saves
+#
+# For $n$ points, direct evaluation calls $\sin$ and $\cos$ $n$ times each ($2n$ calls).
+# The recurrence calls each *once* and then spends 4 multiplications (and 4 additions) per
+# point. We count by running both algorithms on counting wrappers:
+
+# %% slideshow={"slide_type": "fragment"}
+class Counter:
+    """Wrap sin/cos and count calls, so the claim is measured, not asserted."""
+
+    def __init__(self):
+        self.trig = 0
+
+    def sin(self, v):
+        self.trig += 1
+        return np.sin(v)
+
+    def cos(self, v):
+        self.trig += 1
+        return np.cos(v)
+
+
+def direct_points(n, k):
+    return [(k.cos(2 * np.pi * i / (n - 1)), k.sin(2 * np.pi * i / (n - 1))) for i in range(n)]
+
+
+def incremental_points(n, k):
+    c, s = k.cos(2 * np.pi / (n - 1)), k.sin(2 * np.pi / (n - 1))
+    pts, mults = [(1.0, 0.0)], 0
+    for _ in range(n - 1):
+        px, py = pts[-1]
+        pts.append((px * c - py * s, py * c + px * s))
+        mults += 4
+    return pts, mults
+
+
+n_pts = 1000
+k_direct, k_incr = Counter(), Counter()
+p_direct = direct_points(n_pts, k_direct)
+p_incr, mults = incremental_points(n_pts, k_incr)
+print(f"direct: {k_direct.trig} trig calls; incremental: {k_incr.trig} trig calls + {mults} mults")
+assert k_direct.trig == 2 * n_pts and k_incr.trig == 2 and mults == 4 * (n_pts - 1)
+drift = np.max(np.abs(np.array(p_incr) - np.array(p_direct)))
+print(f"rounding drift after {n_pts} steps: {drift:.1e}")
+assert drift < 1e-12                             # the price: rounding accumulates, slowly
+
+# %% [markdown] slideshow={"slide_type": "notes"}
+# The drift grows roughly linearly with the number of steps (each rotation adds a rounding
+# error of order machine epsilon); for display purposes it is irrelevant. Mention that the
+# library's `incremental` generators use exactly this recurrence, vectorized where possible.
+
+# %% [markdown] slideshow={"slide_type": "subslide"}
+# ### The library mirror
+#
+# `sl.analytic.circle(center, radius, start, end)` is a `Curve` on $[t_s, t_e]$ (an arc
+# unless the angles span $2\pi$). Its `incremental(n)` returns the same points as the
+# recurrence; its tangent, speed and curvature are what the formulas say ($|Q'| = a$,
+# $\kappa = 1/a$).
+
+# %% slideshow={"slide_type": "fragment"}
+arc = sl.analytic.circle(center, 2.0, 0.25, 2.0)
+ts = np.linspace(0.25, 2.0, 50)
+assert np.allclose(arc(ts), circle_incremental(center, 2.0, 0.25, 2.0, 50))
+points, saved = arc.incremental(50, return_saved=True)
+assert np.allclose(points, arc(ts))
+assert saved == 2 * 50 - 4           # 2n direct calls minus the 4 the recurrence still makes
+assert np.allclose(arc.speed(ts), 2.0) and np.allclose(arc.curvature(ts), 0.5)
+assert np.allclose(arc.tangent(ts), np.column_stack([-np.sin(ts), np.cos(ts)]))
+
+# %% [markdown] slideshow={"slide_type": "slide"}
+# ## Ellipses
+#
+# $x = x_c + a\cos t$, $y = y_c + b\sin t$ with semi-axes $a, b$; a full ellipse needs
+# $0 \le t \le 2\pi$ (the extracted notes print $\pi$ as the upper bound, which gives only half).
+# The same expansion gives the recurrence; now the two coordinates are scaled differently, so
+# the cross terms pick up $a/b$ and $b/a$:
+
+# %% slideshow={"slide_type": "fragment"}
+xn, yn = xc + a * sp.cos(t), yc + b * sp.sin(t)
+x_next = sp.expand_trig(xc + a * sp.cos(t + dt))
+y_next = sp.expand_trig(yc + b * sp.sin(t + dt))
+ex = xc + (xn - xc) * sp.cos(dt) - (a / b) * (yn - yc) * sp.sin(dt)
+ey = yc + (yn - yc) * sp.cos(dt) + (b / a) * (xn - xc) * sp.sin(dt)
+assert sp.simplify(x_next - ex) == 0 and sp.simplify(y_next - ey) == 0
+notes_ey = yc + (yn - yc) * sp.cos(dt) - (a / b) * (xn - xc) * sp.sin(dt)   # Eq. 2.21 as printed
+assert sp.simplify(y_next - notes_ey) != 0
+
+
+# %% [markdown] slideshow={"slide_type": "subslide"}
+# ### The notes' Eq. 2.21 is wrong in its second line
+#
+# As extracted, the notes reuse $a/b$ (and a minus sign) in the $y$ update. The correct
+# factor is $+\,b/a$: the $x$ line is right, the $y$ line is not. For a circle ($a = b$) the
+# ratio error disappears but the sign error of Eq. 2.18 remains. Numerically:
+
+# %% slideshow={"slide_type": "fragment"}
+def ellipse_incremental(center, a_, b_, n, notes=False):
+    step = 2 * np.pi / (n - 1)
+    c, s = np.cos(step), np.sin(step)
+    out = np.empty((n, 2))
+    out[0] = center + (a_, 0.0)
+    for i in range(1, n):
+        dx, dy = out[i - 1] - center
+        y_term = -(a_ / b_) * dx * s if notes else (b_ / a_) * dx * s
+        out[i] = center + (dx * c - (a_ / b_) * dy * s, dy * c + y_term)
+    return out
+
+
+def ellipse_residual(points, center, a_, b_):
+    q = (points - center) / (a_, b_)
+    return np.max(np.abs(np.sum(q**2, axis=1) - 1))
+
+
+ours = ellipse_incremental(center, 3.0, 1.0, 300)
+theirs = ellipse_incremental(center, 3.0, 1.0, 300, notes=True)
+ell = sl.analytic.ellipse(center, 3.0, 1.0)
+assert ellipse_residual(ours, center, 3.0, 1.0) < 1e-12
+assert ellipse_residual(theirs, center, 3.0, 1.0) > 1.0
+assert np.allclose(ours, ell(np.linspace(*ell.domain, 300)))
+assert np.allclose(ell.incremental(300), ours)
+
+# %% [markdown] slideshow={"slide_type": "slide"}
+# ## Parabolas
+#
+# $x = x_v + a t^2$, $y = y_v + 2 a t$ has vertex $(x_v, y_v)$ and satisfies
+# $(y - y_v)^2 = 4a(x - x_v)$: focus at distance $a$ from the vertex. The notes restrict
+# $t \ge 0$, which draws only the upper half; the whole parabola needs $t \in \mathbb{R}$.
+# Polynomials need no trigonometry, but the recurrence still saves work: the next point needs
+# only additions and one multiplication by the constant $\Delta t$.
+
+# %% slideshow={"slide_type": "fragment"}
+xv, yv = sp.symbols("x_v y_v", real=True)
+px, py = xv + a * t**2, yv + 2 * a * t
+assert sp.expand((py - yv) ** 2 - 4 * a * (px - xv)) == 0
+x_next, y_next = px.subs(t, t + dt), py.subs(t, t + dt)
+assert sp.expand(x_next - (px + (py - yv) * dt + a * dt**2)) == 0    # Eq. 2.23: correct
+assert sp.expand(y_next - (py + 2 * a * dt)) == 0
+
+par = sl.analytic.parabola((0.0, 0.0), 0.5, start=-2.0, end=2.0)
+pts = par(np.linspace(-2, 2, 9))
+assert np.allclose(pts[:, 1] ** 2, 4 * 0.5 * pts[:, 0])
+assert np.allclose(par.incremental(9), pts)
+
+# %% [markdown] slideshow={"slide_type": "slide"}
+# ## Hyperbolas
+#
+# $x = x_c + a\cosh t$, $y = y_c + b\sinh t$ traces the right branch of
+# $\big(\frac{x - x_c}{a}\big)^2 - \big(\frac{y - y_c}{b}\big)^2 = 1$ (because
+# $\cosh^2 - \sinh^2 = 1$). The extracted notes write the offset in $x$ as a vertex $x_v$; it
+# must be the centre, since $t = 0$ gives the vertex $(x_c + a, y_c)$. They also restrict
+# $t \ge 0$ (half a branch) and give no recurrence. The hyperbolic addition theorems give one,
+# with the same shape as the ellipse's but **no** minus sign:
+
+# %% slideshow={"slide_type": "fragment"}
+xn, yn = xc + a * sp.cosh(t), yc + b * sp.sinh(t)
+assert sp.simplify(((xn - xc) / a) ** 2 - ((yn - yc) / b) ** 2) == 1
+x_next = sp.expand_trig(xc + a * sp.cosh(t + dt))
+y_next = sp.expand_trig(yc + b * sp.sinh(t + dt))
+hx = xc + (xn - xc) * sp.cosh(dt) + (a / b) * (yn - yc) * sp.sinh(dt)
+hy = yc + (yn - yc) * sp.cosh(dt) + (b / a) * (xn - xc) * sp.sinh(dt)
+assert sp.simplify(x_next - hx) == 0 and sp.simplify(y_next - hy) == 0
+
+hyp = sl.analytic.hyperbola((0.0, 0.0), 2.0, 1.0, start=-1.5, end=1.5)
+pts = hyp(np.linspace(-1.5, 1.5, 31))
+assert np.allclose((pts[:, 0] / 2) ** 2 - pts[:, 1] ** 2, 1.0)
+assert np.allclose(hyp.incremental(31), pts)
+
+# %% [markdown] slideshow={"slide_type": "slide"}
+# ## A conic through five points
+#
+# Every conic is a zero set $A x^2 + B xy + C y^2 + D x + E y + F = 0$. The six coefficients
+# matter only up to a common factor, so a conic has **five** degrees of freedom: five points
+# (no four on a line) fix it. Each point gives one linear equation in $(A, \dots, F)$; the
+# conic is the null space of the $5 \times 6$ system.
+
+# %% slideshow={"slide_type": "fragment"}
+A, B, C, D, E, F_ = sp.symbols("A B C D E F")
+coeffs = sp.Matrix([A, B, C, D, E, F_])
+
+
+def conic_row(p):
+    px, py = p
+    return [px**2, px * py, py**2, px, py, 1]
+
+
+def conic_through(points):
+    system = sp.Matrix([conic_row(p) for p in points])
+    null = system.nullspace()
+    assert len(null) == 1, "five points in general position give a one-dimensional null space"
+    return null[0] / sp.gcd(list(null[0]))
+
+
+def classify(c):
+    disc = c[1] ** 2 - 4 * c[0] * c[2]
+    return "ellipse" if disc < 0 else "parabola" if disc == 0 else "hyperbola"
+
+
+R = sp.Rational
+square = [(1, 1), (1, -1), (-1, 1), (-1, -1)]
+examples = {
+    "ellipse": square + [(0, R(3, 2))],
+    "hyperbola": square + [(0, R(1, 2))],
+    "parabola": [(0, 0), (1, 1), (-1, 1), (2, 4), (3, 9)],       # on y = x^2
+}
+for expected, pts5 in examples.items():
+    c = conic_through(pts5)
+    print(f"{expected:9s}: {sp.expand(coeffs.dot(c).subs({A: x**2, B: x * y, C: y**2, D: x, E: y, F_: 1}))} = 0,"
+          f"  B^2-4AC = {c[1]**2 - 4 * c[0] * c[2]}")
+    assert classify(c) == expected
+    assert all(sp.Matrix([conic_row(p)]).dot(c) == 0 for p in pts5)
+
+# %% [markdown] slideshow={"slide_type": "subslide"}
+# ### Two more corrections to the notes' conic section
+#
+# 1. **"Assume $a = 1$."** The notes fix the $x^2$ coefficient to one to get five equations in
+#    five unknowns. That fails for every conic with no $x^2$ term, e.g. the parabola
+#    $x = y^2$: no conic with $A = 1$ passes through its points. The null-space formulation
+#    above has no such blind spot.
+# 2. **"$(1-t)L_1L_2 + tL_3L_4 = 0$, $0 \le t \le 1$."** Through four points pass two line pairs
+#    $L_1L_2$ and $L_3L_4$, and every conic through the four points is a combination of them.
+#    But the sign of each $L_i$ is arbitrary, so the restriction to $[0, 1]$ means nothing,
+#    and indeed the hyperbola above needs $t = -3$. (Also: $t$ selects a *conic* of the
+#    family; it is not a parameter moving along the curve.)
+
+# %% slideshow={"slide_type": "fragment"}
+sideways = [(0, 0), (1, 1), (1, -1), (4, 2), (4, -2)]          # on x = y^2: A = 0
+c = conic_through(sideways)
+assert c[0] == 0 and classify(c) == "parabola"
+a_is_one = sp.Matrix([conic_row(p)[1:] for p in sideways])
+rhs = -sp.Matrix([p[0] ** 2 for p in sideways])
+assert sp.linsolve((a_is_one, rhs), [B, C, D, E, F_]) == sp.EmptySet   # the notes' system: no solution
+
+
+def line_through(p, q):
+    return (x - p[0]) * (q[1] - p[1]) - (y - p[1]) * (q[0] - p[0])
+
+
+P1, P2, P3, P4 = (1, 1), (-1, 1), (-1, -1), (1, -1)              # around the square
+tau = sp.Symbol("tau")
+pencil = (1 - tau) * line_through(P1, P2) * line_through(P3, P4) + tau * line_through(P2, P3) * line_through(P4, P1)
+tau5 = sp.solve(pencil.subs({x: 0, y: R(1, 2)}), tau)
+print("t for the fifth point (0, 1/2):", tau5)
+assert tau5 == [-3]                                                # outside [0, 1]
+ratio = sp.cancel(pencil.subs(tau, -3) / (3 * x**2 - 4 * y**2 + 1))
+assert ratio.is_number                                            # the same hyperbola as the null space
+
+# %% [markdown] slideshow={"slide_type": "subslide"}
+# ### The library mirror
+#
+# `sl.analytic.conic(points)` solves the same system numerically (SVD null space) and reports
+# the type; the same three examples must come out the same.
+
+# %% slideshow={"slide_type": "fragment"}
+for expected, pts5 in examples.items():
+    num = sl.analytic.conic(np.array(pts5, dtype=float))
+    exact_c = np.array([float(v) for v in conic_through(pts5)])
+    got = np.asarray(num.coefficients, dtype=float)
+    assert np.allclose(got / np.linalg.norm(got), np.sign(got @ exact_c) * exact_c / np.linalg.norm(exact_c))
+    assert num.kind == expected
+
+# %% [markdown] slideshow={"slide_type": "slide"}
+# ## Explore: direct versus incremental, and the tangent
+#
+# Pick a curve type and its parameters. Small dots are the direct points $Q(t_i)$; rings are
+# the incremental points (they should sit exactly on the dots). The arrow is the unit
+# tangent at the $t$ slider; the readout shows the slope $y'/x'$, the speed, the direction
+# cosines and the largest gap between the two point sets.
+
+# %% slideshow={"slide_type": "-"}
+from splinelab.widgets.analytic import AnalyticExplorer
+
+explorer = AnalyticExplorer()
+explorer
+
+# %% [markdown] slideshow={"slide_type": "notes"}
+# Drag the t slider across t = 0 on the circle: the slope readout goes to infinity-like values
+# while the arrow stays perfectly well behaved: that is the whole point of tangent vectors.
+# Then switch to the hyperbola and increase the step count.
+
+# %% slideshow={"slide_type": "fragment"}
+# exercising the widget from the kernel: set controls, check what is drawn and read out
+explorer.controls["kind"].value = "ellipse"
+explorer.controls["a"].value = 3.0
+explorer.controls["b"].value = 1.0
+xs, ys = explorer.curve_line.get_data()
+assert np.isclose(np.max(xs) - np.min(xs), 6.0, atol=0.05)          # width 2a
+assert np.isclose(np.max(ys) - np.min(ys), 2.0, atol=0.05)          # height 2b
+assert explorer.state["max_gap"] < 1e-9                              # incremental == direct
+explorer.controls["t"].value = 0.0                                   # tangent at (a, 0) is vertical
+assert np.allclose(explorer.state["direction"], [0.0, 1.0], atol=1e-9)
+assert "direction" in explorer.readout.value
+
+# %% [markdown] slideshow={"slide_type": "slide"}
+# ## Check yourself
+#
+# 1. Why can't $y = f(x)$ describe a circle, and what goes wrong at $(1, 0)$ even for a half circle?
+# 2. The implicit circle $x^2 + y^2 = 1$: how do you test whether $(0.6, 0.7)$ is inside?
+# 3. $Q(t) = (t^2, t^4)$ and $R(s) = (s, s^2)$, $s \ge 0$: same point set? Same tangent vectors?
+# 4. How many trigonometric calls does the incremental method need for 360 points on a circle?
+# 5. Five points give a conic with $B^2 - 4AC = 0$. What kind of conic is it?
+#
+# <details><summary>Answers</summary>
+#
+# 1. A function gives one $y$ per $x$; the circle has two. At $(1, 0)$ the tangent is vertical,
+#    so $dy/dx$ is infinite.
+# 2. Evaluate $F = 0.36 + 0.49 - 1 = -0.15 < 0$: inside.
+# 3. Same set (the parabola $y = x^2$, $x \ge 0$), different parametrization: $Q'(t) = (2t, 4t^3)$,
+#    $R'(s) = (1, 2s)$. Same direction where both are nonzero, different lengths; $Q'(0) = 0$.
+# 4. Two (one $\sin\Delta t$, one $\cos\Delta t$), plus $4 \cdot 359$ multiplications.
+# 5. A parabola (or a degenerate pair of parallel lines).
+#
+# </details>
+
+# %% [markdown] slideshow={"slide_type": "slide"}
+# ## Exercise
+#
+# The graded exercise for this lesson is forthcoming (`exercises/source/`); meanwhile, the
+# self-check above and these practice tasks:
+#
+# * derive the incremental recurrence for the spiral $r = e^{ct}$ with SymPy (hint: it is a
+#   rotation *and* a scaling);
+# * find the conic through $(0, 0), (2, 0), (0, 2), (2, 2), (3, 1)$ and classify it;
+# * the next graded exercise, `exercises/source/hermite_basis`, belongs to lesson 02.

@@ -1,0 +1,336 @@
+# ---
+# jupyter:
+#   jupytext:
+#     text_representation:
+#       extension: .py
+#       format_name: percent
+#       format_version: '1.3'
+#       jupytext_version: 1.19.8
+#   kernelspec:
+#     display_name: Python 3 (ipykernel)
+#     language: python
+#     name: python3
+# ---
+
+# %% [markdown] slideshow={"slide_type": "slide"}
+# # 02 · Polynomial curves and basis matrices
+#
+# **Objectives.** After this lesson you can
+#
+# 1. write a polynomial curve as $Q(t) = T\,C = T\,M\,G$ and say what each factor holds;
+# 2. derive a basis matrix $M$ by inverting a constraint matrix (line, quadratic through three points);
+# 3. explain why raw power coefficients are a poor handle on a shape, and see it happen;
+# 4. read blending functions $T\,M$ and test them for partition of unity;
+# 5. argue, by counting degrees of freedom, why the cubic is the workhorse;
+# 6. measure how badly the power basis behaves at high degree.
+
+# %% [markdown] slideshow={"slide_type": "notes"}
+# Speaker notes: the single idea is "same curve, different coordinates". C (power
+# coefficients), G (geometry) and M (the dictionary between them). Every later curve family
+# (Hermite, Bézier, B-spline, Catmull–Rom) is just another M. Keep the algebra on the slide
+# short; let SymPy do it.
+
+# %% slideshow={"slide_type": "skip"}
+# %matplotlib widget
+import numpy as np
+import sympy as sp
+import splinelab as sl
+import splinelab.symbolic as sls
+
+rng = np.random.default_rng(2)
+t = sp.Symbol("t")  # the same symbol splinelab.symbolic uses
+
+# %% [markdown] slideshow={"slide_type": "slide"}
+# ## A curve is a weighted sum of powers of $t$
+#
+# Each coordinate of a cubic is a cubic polynomial, $x(t) = a_x t^3 + b_x t^2 + c_x t + d_x$, and
+# likewise for $y$ and $z$. Stack the coefficients as rows of a matrix $C$ (one row per power,
+# one column per coordinate) and the powers in a row $T = [t^3, t^2, t, 1]$:
+#
+# $$Q(t) = [x(t)\; y(t)\; z(t)] = T\,C, \qquad Q'(t) = [3t^2,\ 2t,\ 1,\ 0]\,C.$$
+#
+# The coefficients $C$ say nothing geometric, except $d = Q(0)$ and $c = Q'(0)$. So we write
+# $C = M\,G$: $G$ holds things a designer understands (end points, tangents, control points),
+# and the **basis matrix** $M$ converts them to coefficients.
+
+# %% slideshow={"slide_type": "fragment"}
+coef = sp.Matrix(4, 3, sp.symbols("a_x a_y a_z b_x b_y b_z c_x c_y c_z d_x d_y d_z"))
+T = sp.Matrix([[t**3, t**2, t, 1]])
+Q = T * coef
+assert sp.expand(Q[0] - (coef[0, 0] * t**3 + coef[1, 0] * t**2 + coef[2, 0] * t + coef[3, 0])) == 0
+assert Q.diff(t) == T.diff(t) * coef                              # Q' = [3t^2, 2t, 1, 0] C
+assert Q.subs(t, 0) == coef[3, :] and Q.diff(t).subs(t, 0) == coef[2, :]
+
+# %% [markdown] slideshow={"slide_type": "slide"}
+# ## Deriving a basis matrix: the line
+#
+# Geometry of a line segment: its two end points, $G = \begin{bmatrix}P_0\\P_1\end{bmatrix}$,
+# with $T = [t, 1]$. Requiring $Q(0) = P_0$ and $Q(1) = P_1$ means
+# $$\underbrace{\begin{bmatrix}T(0)\\T(1)\end{bmatrix}}_{A} M\,G = G \quad\text{for every } G
+# \;\Longrightarrow\; A\,M = I \;\Longrightarrow\; M = A^{-1}.$$
+# The recipe is general: **write the constraints as rows of $T$ (or its derivatives) at the
+# constraint parameters, then invert.**
+
+# %% slideshow={"slide_type": "fragment"}
+T1 = sp.Matrix([[t, 1]])
+A_line = sp.Matrix.vstack(T1.subs(t, 0), T1.subs(t, 1))
+M_line = A_line.inv()
+print("A =", A_line.tolist(), "  M = A^-1 =", M_line.tolist())
+assert M_line == sp.Matrix([[-1, 1], [1, 0]])                     # as in the Skidmore notes
+assert M_line == sls.line_matrix()                                # the library derives the same
+assert np.array_equal(np.array(M_line, dtype=float), sl.basis.LINE)  # and its float mirror
+blend_line = (T1 * M_line).applyfunc(sp.expand)
+assert list(blend_line) == [1 - t, t] == sls.blending(M_line)
+
+# %% [markdown] slideshow={"slide_type": "subslide"}
+# ### The same recipe, one degree up
+#
+# A quadratic through three points $P_0, P_{1/2}, P_1$ at $t = 0, \tfrac12, 1$:
+
+# %% slideshow={"slide_type": "fragment"}
+T2 = sp.Matrix([[t**2, t, 1]])
+A_quad = sp.Matrix.vstack(*[T2.subs(t, v) for v in (0, sp.Rational(1, 2), 1)])
+M_quad = A_quad.inv()
+blend_quad = [sp.factor(b) for b in T2 * M_quad]
+print("M =", M_quad.tolist())
+print("blending functions:", blend_quad)
+assert M_quad == sp.Matrix([[2, -4, 2], [-3, 4, -1], [1, 0, 0]])
+assert sp.expand(sum(blend_quad)) == 1
+assert M_quad == sls.constraint_matrix(2, [(0, 0), (sp.Rational(1, 2), 0), (1, 0)]).inv()
+# the numeric mirror: T M G through three points hits them
+G3 = np.array([[0.0, 0.0], [1.0, 2.0], [3.0, 1.0]])
+C3 = np.array(M_quad, dtype=float) @ G3
+assert np.allclose(sl.basis.power_basis(2, [0.0, 0.5, 1.0]) @ C3, G3)
+
+# %% [markdown] slideshow={"slide_type": "notes"}
+# Ask: what goes wrong if two constraint parameters coincide (both at t = 0)? A has two
+# equal rows and is singular: you cannot ask for two different positions at one parameter.
+# Asking for a position and a derivative at the same t is fine: that is Hermite (lesson 03).
+
+# %% [markdown] slideshow={"slide_type": "slide"}
+# ## Blending functions
+#
+# $Q(t) = (T\,M)\,G = \sum_j b_j(t)\,G_j$: the row $T\,M$ holds one **blending function** per
+# geometry row, the weight with which that row enters the curve at parameter $t$.
+#
+# If every $G_j$ is a *point* and the weights sum to one (**partition of unity**), the curve
+# is an affine combination of points: moving all of them by $v$ moves the curve by $v$. The
+# power basis fails this: its "geometry" is $C$ itself ($M = I$), and adding $v$ to every row
+# of $C$ moves $Q(t)$ by $(t^3 + t^2 + t + 1)\,v$, not by $v$.
+
+# %% slideshow={"slide_type": "fragment"}
+blend_bez = sls.blending(sls.bezier_matrix(3))
+blend_power = sls.blending(sp.eye(4))
+assert sp.expand(sum(blend_bez) - 1) == 0
+assert sp.expand(sum(blend_line) - 1) == 0
+assert sp.expand(sum(blend_power)) == t**3 + t**2 + t + 1         # not 1: not translation-safe
+ts = np.linspace(0, 1, 11)
+assert np.allclose(sl.basis.blending(sl.basis.BEZIER, ts).sum(axis=1), 1.0)
+assert np.allclose(sl.basis.blending(np.eye(4), ts).sum(axis=1), ts**3 + ts**2 + ts + 1)
+
+# %% slideshow={"slide_type": "fragment"}
+import matplotlib.pyplot as plt
+from splinelab.plot import plot_blending
+
+with plt.ioff():
+    fig_b, axs = plt.subplots(1, 3, figsize=(9.5, 2.8), sharey=True)
+fig_b.canvas.toolbar_visible = False
+fig_b.canvas.header_visible = False
+plot_blending(sl.basis.LINE, axs[0], labels=["1-t (P0)", "t (P1)"])
+plot_blending(np.eye(4), axs[1], labels=["t³", "t²", "t", "1"])
+plot_blending(sl.basis.BEZIER, axs[2], labels=["P0", "P1", "P2", "P3"])
+for ax_, name in zip(axs, ["line", "power", "Bézier"]):
+    ax_.set_title(name)
+fig_b.tight_layout()
+fig_b.canvas
+
+# %% [markdown] slideshow={"slide_type": "slide"}
+# ## Why power coefficients are hard to control
+#
+# Power coefficients *are* a valid geometry matrix, but a terrible user interface:
+#
+# * changing $a$ (the $t^3$ row) by $\delta$ moves $Q(t)$ by $\delta\,t^3$: every point except
+#   $Q(0)$ moves, the far end most;
+# * the end point $Q(1) = a + b + c + d$ depends on *all four* rows;
+# * a perfectly tame curve can have large coefficients of alternating sign.
+#
+# In the explorer below, the sliders edit $C$ directly and the red dots are the same curve's
+# Bézier control points $G = M_B^{-1} C$. Move one slider and watch *all* of the control
+# points you did not touch jump; drag a control point instead and watch *every* slider
+# move. The grey curve is the shape before your last change.
+
+# %% slideshow={"slide_type": "-"}
+from splinelab.widgets.polynomial import PowerBasisExplorer
+
+power_explorer = PowerBasisExplorer()
+power_explorer
+
+# %% [markdown] slideshow={"slide_type": "notes"}
+# Good demo order: (1) nudge the t³ x-slider: the start stays, the end moves, the middle moves a
+# bit; (2) nudge the constant slider: pure translation, but that is the only intuitive one;
+# (3) drag P3 and watch three sliders move at once.
+
+# %% slideshow={"slide_type": "fragment"}
+# exercise the explorer from the kernel: one coefficient change moves the whole curve
+e = power_explorer
+before = e.curve(ts).copy()
+ctrl_before = e.values("points")
+e.controls["a_x"].value = e.controls["a_x"].value + 1.0      # the t^3 coefficient of x
+after = e.curve(ts)
+assert np.allclose(after - before, np.column_stack([ts**3, 0 * ts]))     # moved by t^3 in x
+assert np.allclose(e.ghost_line.get_xydata(), e.previous(e.samples_t))
+moved = np.linalg.norm(e.values("points") - ctrl_before, axis=1)
+assert np.isclose(moved[3], 1.0) and np.allclose(moved[:3], 0.0)   # a only moves P3 ...
+e.controls["c_x"].value = e.controls["c_x"].value + 3.0      # ... but c (the t row) moves P1, P2, P3
+moved = np.linalg.norm(e.values("points") - ctrl_before, axis=1)
+assert np.allclose(moved, [0.0, 1.0, 2.0, 4.0])
+# and the other way: dragging one control point changes several coefficients at once
+C_before = e.coefficients
+e.drag("points", 3, e.values("points")[3] + (0.0, 1.0))
+changed = ~np.isclose(e.coefficients, C_before)
+assert changed[:, 1].sum() == 1 and changed[0, 1]              # dragging P3 up only changes a_y
+e.drag("points", 1, e.values("points")[1] + (1.0, 0.0))
+changed = ~np.isclose(e.coefficients, C_before)
+assert changed[:, 0].sum() == 3                                 # dragging P1 changes a_x, b_x, c_x
+assert f"{e.controls['c_x'].value:.3f}" in e.readout_text
+
+
+# %% [markdown] slideshow={"slide_type": "slide"}
+# ## Why cubic? Count the degrees of freedom
+#
+# A designer wants to fix, for each segment, **both end points and both end tangents**:
+# four vector conditions. A degree-$n$ polynomial has $n + 1$ coefficient rows. The constraint
+# matrix $A$ (rows $T(0), T(1), T'(0), T'(1)$) has $4$ rows and $n + 1$ columns:
+#
+# * $n = 2$: rank 3 < 4 conditions: generic end data has **no** solution;
+# * $n = 3$: square and invertible: exactly one solution (this is Hermite, lesson 03);
+# * $n = 4$: rank 4 < 5 unknowns: a free coefficient left over, which a solver must pin
+#   somehow, and which shows up as extra wiggles.
+
+# %% slideshow={"slide_type": "fragment"}
+def end_constraints(n):
+    Tn = sp.Matrix([[t**p for p in range(n, -1, -1)]])
+    return sp.Matrix.vstack(Tn.subs(t, 0), Tn.subs(t, 1), Tn.diff(t).subs(t, 0), Tn.diff(t).subs(t, 1))
+
+
+for n, (rank, free) in {2: (3, 0), 3: (4, 0), 4: (4, 1)}.items():
+    A_n = end_constraints(n)
+    assert A_n.rank() == rank and len(A_n.nullspace()) == free, n
+# n = 2: P(0)=0, P(1)=1, P'(0)=0, P'(1)=0 is inconsistent
+a2, b2, c2 = sp.symbols("a2 b2 c2")
+assert sp.linsolve((end_constraints(2), sp.Matrix([0, 1, 0, 0])), [a2, b2, c2]) == sp.EmptySet
+print("quadratic: no solution; cubic:", list(end_constraints(3).solve(sp.Matrix([0, 1, 0, 0]))))
+
+# %% [markdown] slideshow={"slide_type": "subslide"}
+# ### Inflections and twisting need degree 3
+#
+# * **Inflection** (the curve changes which way it bends): the sign of $x'y'' - y'x''$
+#   changes. For a quadratic this quantity is a *constant*, so a quadratic never inflects.
+#   For a cubic it is a quadratic in $t$ and can change sign, e.g. $(t, t^3)$.
+# * **Non-planar**: a space curve leaves every plane where $\det[Q', Q'', Q'''] \ne 0$.
+#   A quadratic has $Q''' = 0$, so it is always planar; the twisted cubic $(t, t^2, t^3)$ is not.
+
+# %% slideshow={"slide_type": "fragment"}
+qx, qy = [sum(sp.Symbol(f"{k}{p}") * t**p for p in range(3)) for k in "xy"]   # generic quadratic
+bend_quadratic = sp.expand(qx.diff(t) * qy.diff(t, 2) - qy.diff(t) * qx.diff(t, 2))
+assert sp.degree(bend_quadratic, t) == 0                         # constant: no inflection
+bend_cubic = sp.expand(sp.diff(t, t) * sp.diff(t**3, t, 2) - sp.diff(t**3, t) * sp.diff(t, t, 2))
+assert bend_cubic == 6 * t                                        # changes sign at t = 0
+quad3 = sp.Matrix([sum(sp.Symbol(f"{k}{p}") * t**p for p in range(3)) for k in "xyz"])
+assert sp.Matrix.hstack(quad3.diff(t), quad3.diff(t, 2), quad3.diff(t, 3)).det() == 0
+twisted = sp.Matrix([t, t**2, t**3])
+assert sp.Matrix.hstack(twisted.diff(t), twisted.diff(t, 2), twisted.diff(t, 3)).det() == 12
+
+# %% [markdown] slideshow={"slide_type": "subslide"}
+# ### Higher degree oscillates
+#
+# Interpolating more points with *one* polynomial raises its degree, and equally spaced
+# interpolation points make the polynomial overshoot between them (Runge's phenomenon).
+# Piecewise cubics do not: that is why the course builds long curves from cubic pieces.
+
+# %% slideshow={"slide_type": "fragment"}
+from scipy.interpolate import CubicSpline as ScipyCubic
+
+runge = lambda v: 1.0 / (1.0 + 25.0 * v**2)
+fine = np.linspace(-1, 1, 801)
+errors = {}
+for n in (4, 8, 12, 16):
+    nodes = np.linspace(-1, 1, n + 1)
+    coeffs = np.polyfit(nodes, runge(nodes), n)
+    errors[n] = np.max(np.abs(np.polyval(coeffs, fine) - runge(fine)))
+nodes = np.linspace(-1, 1, 17)
+spline_error = np.max(np.abs(ScipyCubic(nodes, runge(nodes))(fine) - runge(fine)))
+print({n: round(e_, 3) for n, e_ in errors.items()}, "piecewise cubic:", round(spline_error, 4))
+assert errors[16] > errors[12] > errors[8] and errors[16] > 10        # worse with degree
+assert spline_error < 0.05                                            # same 17 points, no wiggles
+
+# %% [markdown] slideshow={"slide_type": "slide"}
+# ## The power basis at high degree: conditioning
+#
+# Even where a high degree is wanted, the power basis is numerically poor on $[0, 1]$: the
+# functions $t^{n}, t^{n-1}, \dots$ look almost alike there, so the matrix that maps
+# coefficients to values is nearly singular, and a shape with modest control points needs
+# huge, cancelling coefficients. Take a random degree-20 Bézier curve, convert it to power
+# form with the exact $M_B$, and evaluate both ways against exact rational arithmetic:
+
+# %% slideshow={"slide_type": "fragment"}
+from fractions import Fraction
+
+n = 20
+ctrl = rng.uniform(-1, 1, (n + 1, 2))
+C20 = sl.basis.bezier_matrix(n) @ ctrl
+ts = np.linspace(0, 1, 41)
+power_vals = sl.basis.power_basis(n, ts) @ C20
+bern_vals = sl.basis.bernstein(n, ts) @ ctrl
+M20 = sls.bezier_matrix(n)
+assert np.array_equal(np.array(M20, dtype=float), sl.basis.bezier_matrix(n))
+G20 = sp.Matrix([[sp.Rational(Fraction(v)) for v in row] for row in ctrl])
+C_exact = M20 * G20
+T_exact = sp.Matrix([[sp.Rational(Fraction(float(v))) ** p for p in range(n, -1, -1)] for v in ts])
+exact_vals = np.array(T_exact * C_exact, dtype=float)
+err_power = np.max(np.abs(power_vals - exact_vals))
+err_bern = np.max(np.abs(bern_vals - exact_vals))
+print(f"largest |coefficient| {np.max(np.abs(C20)):.1e} for control points in [-1, 1]")
+print(f"error: power form {err_power:.1e}, Bernstein form {err_bern:.1e}")
+assert np.max(np.abs(C20)) > 1e6
+assert err_bern < 1e-14 and err_power > 1e4 * err_bern
+
+# %% slideshow={"slide_type": "fragment"}
+conds = {d: (np.linalg.cond(sl.basis.power_basis(d, np.linspace(0, 1, d + 1))),
+             np.linalg.cond(sl.basis.bernstein(d, np.linspace(0, 1, d + 1)))) for d in (3, 6, 10, 15)}
+for d, (cp, cb) in conds.items():
+    print(f"degree {d:2d}: cond(power) = {cp:9.2e}   cond(Bernstein) = {cb:9.2e}")
+assert all(cp > cb for cp, cb in conds.values())
+assert conds[15][0] > 1e12 and conds[15][0] > 1e5 * conds[15][1]
+
+# %% [markdown] slideshow={"slide_type": "slide"}
+# ## Check yourself
+#
+# 1. In $Q(t) = T\,M\,G$, which factor changes when you switch from Hermite to Bézier, and which
+#    when you move a control point?
+# 2. Derive the line basis matrix for $T = [t, 1]$ if the two points are at $t = -1$ and $t = 1$.
+# 3. Why is a power-basis "curve translation" not the same as adding a vector to every coefficient row?
+# 4. Which geometric feature can a cubic plane curve have that a quadratic cannot?
+# 5. Your coefficients are around $10^8$ but the curve fits in a unit box. What do you expect of
+#    its float evaluation?
+#
+# <details><summary>Answers</summary>
+#
+# 1. Switching family changes $M$ (and the meaning of $G$); moving a control point changes $G$.
+# 2. $A = \begin{bmatrix}-1 & 1\\ 1 & 1\end{bmatrix}$, $M = A^{-1} = \tfrac12\begin{bmatrix}-1 & 1\\ 1 & 1\end{bmatrix}$,
+#    blending functions $\tfrac{1-t}{2}, \tfrac{1+t}{2}$.
+# 3. Translation by $v$ adds $v$ only to the constant row $d$; adding $v$ to every row adds
+#    $(t^3 + t^2 + t + 1)v$, because the power blending functions do not sum to one.
+# 4. An inflection point (and in 3D, a twist out of the plane).
+# 5. Cancellation: errors around $10^8 \cdot 10^{-16} = 10^{-8}$, far above machine precision.
+#    Evaluate in the Bernstein/de Casteljau form instead.
+#
+# </details>
+
+# %% [markdown] slideshow={"slide_type": "slide"}
+# ## Exercise
+#
+# `exercises/source/hermite_basis`: derive the Hermite basis matrix by inverting its
+# constraint matrix with SymPy, exactly as the line and the quadratic were derived here,
+# then check your blending functions. Release it with `make release`; check your work with
+# `nbgrader validate hermite_basis.ipynb`.

@@ -1,0 +1,452 @@
+# ---
+# jupyter:
+#   jupytext:
+#     text_representation:
+#       extension: .py
+#       format_name: percent
+#       format_version: '1.3'
+#       jupytext_version: 1.19.8
+#   kernelspec:
+#     display_name: Python 3 (ipykernel)
+#     language: python
+#     name: python3
+# ---
+
+# %% [markdown] slideshow={"slide_type": "slide"}
+# # 03 · Hermite curves and cubic splines
+#
+# **Objectives.** After this lesson you can
+#
+# 1. derive the Hermite basis matrix $M_H$ by inverting a constraint matrix, and its derivative
+#    matrix $M_H'$ with $Q'(t) = T\,M_H'\,G$;
+# 2. read the four Hermite blending functions and say what each one does;
+# 3. predict what the *length* and the *direction* of an end tangent each do to the shape;
+# 4. join two segments with $G^1$ or $C^1$ continuity using $k\,R$, and say why $k$ must be positive;
+# 5. derive the tridiagonal system that makes a spline through points $C^2$, with natural,
+#    clamped and closed ends, and solve it in $O(n)$.
+
+# %% [markdown] slideshow={"slide_type": "notes"}
+# Speaker notes: lesson 02 ended with "a basis matrix is the inverse of a constraint matrix".
+# Hermite is the first basis that is *useful*: the designer states where the curve starts and
+# ends and which way it leaves and arrives. The second half turns the question around: given only
+# points, choose the tangents so that the curve is as smooth as a cubic can be (C2).
+
+# %% slideshow={"slide_type": "skip"}
+# %matplotlib widget
+import matplotlib.pyplot as plt
+import numpy as np
+import sympy as sp
+
+import splinelab as sl
+import splinelab.symbolic as sls
+from splinelab import plot as slp
+from splinelab.widgets import HermiteExplorer, SplineExplorer
+
+t = sp.Symbol("t")
+T = sp.Matrix([[t**3, t**2, t, 1]])
+ts = np.linspace(0.0, 1.0, 201)
+
+
+def quiet(fig):
+    """Static figures: no ipympl toolbar/header (they are pictures, not tools)."""
+    for attr in ("toolbar_visible", "header_visible", "footer_visible", "resizable"):
+        if hasattr(fig.canvas, attr):
+            setattr(fig.canvas, attr, False)
+    return fig
+
+
+# %% [markdown] slideshow={"slide_type": "slide"}
+# ## The idea: shape a cubic by its ends
+#
+# A cubic segment has four coefficient rows, so four vector conditions fix it. Hermite picks the
+# four a designer can see at the two ends of the segment:
+#
+# * where it starts and ends, $P_0 = Q(0)$ and $P_1 = Q(1)$;
+# * with which velocity it leaves and arrives, $R_0 = Q'(0)$ and $R_1 = Q'(1)$.
+#
+# So the geometry matrix is $G = [P_0;\ P_1;\ R_0;\ R_1]$ (one row each, one column per
+# coordinate) and the curve is $Q(t) = T\,M_H\,G$ with $T = [t^3, t^2, t, 1]$. The tangent rows
+# are *vectors*, not points: their direction sets the heading, their length sets how long the
+# curve keeps that heading.
+#
+# (The Skidmore notes call the same four rows $P_1, P_4, R_1, R_4$; they are the same thing.)
+
+# %% [markdown] slideshow={"slide_type": "subslide"}
+# ## Deriving $M_H$: constraints, then invert
+#
+# Write each condition as a row of $T$ or $T' = [3t^2, 2t, 1, 0]$ at the end it applies to:
+# $$
+# \underbrace{\begin{bmatrix} T(0)\\ T(1)\\ T'(0)\\ T'(1)\end{bmatrix}}_{A} M_H\,G = G
+# \quad\text{for every } G \;\Longrightarrow\; A\,M_H = I \;\Longrightarrow\; M_H = A^{-1}.
+# $$
+
+# %% slideshow={"slide_type": "fragment"}
+dT = T.diff(t)
+A = sp.Matrix.vstack(T.subs(t, 0), T.subs(t, 1), dT.subs(t, 0), dT.subs(t, 1))
+M_H = A.inv()
+assert A == sp.Matrix([[0, 0, 0, 1], [1, 1, 1, 1], [0, 0, 1, 0], [3, 2, 1, 0]])
+assert M_H == sp.Matrix([[2, -2, 1, 1], [-3, 3, -2, -1], [0, 0, 1, 0], [1, 0, 0, 0]])
+assert A * M_H == sp.eye(4)
+# the library's exact derivation and its float mirror agree with this one
+assert sls.hermite_matrix() == M_H
+assert np.array_equal(sl.basis.HERMITE, np.array(M_H, dtype=float))
+M_H
+
+# %% [markdown] slideshow={"slide_type": "subslide"}
+# ## The derivative matrix $M_H'$
+#
+# Differentiating $Q(t) = T\,M_H\,G$ only touches $T$. Since $T' = T\,D$ with the shift matrix
+# $D$ (it maps $t^3 \to 3t^2$, $t^2 \to 2t$, $t \to 1$, $1 \to 0$),
+# $$Q'(t) = T'\,M_H\,G = T\,(D\,M_H)\,G = T\,M_H'\,G, \qquad M_H' = D\,M_H .$$
+# Its first row is zero: the tangent of a cubic is a quadratic. (The CAD notes' Eq. 2.43 arrives
+# garbled in our copy; the matrix below is the one the derivation gives.)
+
+# %% slideshow={"slide_type": "fragment"}
+D = sp.Matrix(4, 4, lambda r, c: (3 - c) if r == c + 1 else 0)
+assert T * D == dT                                       # T' = T·D
+dM_H = D * M_H
+assert dM_H == sp.Matrix([[0, 0, 0, 0], [6, -6, 3, 3], [-6, 6, -4, -2], [0, 0, 1, 0]])
+assert sp.expand(T * dM_H - (T * M_H).diff(t)) == sp.zeros(1, 4)
+assert sls.hermite_derivative_matrix() == dM_H
+assert np.array_equal(sl.basis.HERMITE_DERIVATIVE, np.array(dM_H, dtype=float))
+dM_H
+
+# %% [markdown] slideshow={"slide_type": "slide"}
+# ## Blending functions
+#
+# $T\,M_H$ is a row of four cubics; $Q(t) = H_0 P_0 + H_1 P_1 + H_2 R_0 + H_3 R_1$:
+#
+# * $H_0 = 2t^3 - 3t^2 + 1$ and $H_1 = -2t^3 + 3t^2$ carry the points; they sum to 1, so moving
+#   both points by the same offset moves the whole curve by it (tangents are vectors, they
+#   must not move);
+# * $H_2 = t^3 - 2t^2 + t$ and $H_3 = t^3 - t^2$ carry the tangents; they vanish at *both* ends
+#   (a tangent never moves an end point) and have slope 1 at their own end, 0 at the other;
+# * mirror symmetry: $H_1(t) = H_0(1-t)$ and $H_3(t) = -H_2(1-t)$.
+
+# %% slideshow={"slide_type": "fragment"}
+H = sp.expand(T * M_H)
+assert list(H) == [2*t**3 - 3*t**2 + 1, -2*t**3 + 3*t**2, t**3 - 2*t**2 + t, t**3 - t**2]
+assert list(H) == sls.blending(M_H)
+assert sp.expand(H[0] + H[1]) == 1
+for j in range(4):  # row j of A·M_H = I: H_j takes value/slope 1 at its own condition only
+    conds = [H[j].subs(t, 0), H[j].subs(t, 1), H[j].diff(t).subs(t, 0), H[j].diff(t).subs(t, 1)]
+    assert conds == [int(i == j) for i in range(4)]
+assert sp.expand(H[1] - H[0].subs(t, 1 - t)) == 0 and sp.expand(H[3] + H[2].subs(t, 1 - t)) == 0
+# numeric mirror
+H_num = sp.lambdify(t, list(H), "numpy")
+assert np.allclose(np.column_stack(H_num(ts)), sl.basis.blending(sl.basis.HERMITE, ts))
+
+# %% slideshow={"slide_type": "fragment"}
+fig, ax = plt.subplots(figsize=(6, 3))
+quiet(fig)
+lines = slp.plot_blending(sl.basis.HERMITE, ax, labels=["$H_0$ (P0)", "$H_1$ (P1)",
+                                                       "$H_2$ (R0)", "$H_3$ (R1)"], t=ts)
+ax.axhline(0, color="0.7", lw=0.8)
+ax.set_title("Hermite blending functions $T\\,M_H$")
+assert np.allclose(lines[0].get_ydata() + lines[1].get_ydata(), 1.0)
+
+# %% [markdown] slideshow={"slide_type": "slide"}
+# ## Drag it: end points and tangent handles
+#
+# Red dots are $P_0, P_1$; green diamonds are the tangent **handles**, drawn at $P_j + R_j/3$
+# (why a third? it makes the handles exactly the Bézier control points of the same curve, next
+# lesson). Dragging a handle changes $R_j$. The sliders change a tangent's **length** and its
+# **direction** separately. The `t` slider moves the black dot along the curve and the cursor
+# over the blending functions: the dot is the blend of the four rows at that $t$.
+
+# %% slideshow={"slide_type": "-"}
+explorer = HermiteExplorer(p0=(0, 0), p1=(3, 0), v0=(3, 3), v1=(3, -3), show_blending=True)
+explorer
+
+# %% [markdown] slideshow={"slide_type": "notes"}
+# Demo order: (1) drag P1 around: the curve follows, the tangent handle rides along with P1
+# (tangents are vectors anchored at their point); (2) lengthen R0 with the slider: the curve
+# hugs the R0 direction longer and can overshoot P1; at about |R0| = 15 it forms a loop;
+# (3) turn R1 by 180 degrees: a cusp or loop appears, the curve must arrive going the other way.
+# The readout under the figure is what the browser test reads after its mouse drag.
+
+# %% slideshow={"slide_type": "fragment"}
+# exercise the explorer from the kernel (the same callbacks the mouse drives)
+e = explorer
+start = e.values("points"), e.values("tangents"), e.readout_text
+e.drag("points", 1, (2.5, 1.0))
+assert e.readout_text.splitlines()[0] == "P1 = (2.500, 1.000)"
+assert np.allclose(e.curve(1.0), (2.5, 1.0)) and np.allclose(e.curve(0.0), (0, 0))
+assert np.allclose(e.curve_line.get_xydata(), e.curve(np.linspace(0, 1, e.n_samples)))
+# the handle of R1 moved with P1 (it is drawn at P1 + R1/3)
+assert np.allclose(e.position("tangents", 1), np.array([2.5, 1.0]) + np.array([3, -3]) / 3)
+# length and direction separately
+e.set_tangent("tangents", 0, length=2 * np.hypot(3, 3))        # same direction, twice as long
+assert np.allclose(e.curve.derivative()(0.0), (6, 6))
+e.controls["angle0"].value = 90.0                               # same length, straight up
+assert np.allclose(e.curve.derivative()(0.0), (0, 2 * np.hypot(3, 3)))
+assert "|R0| = 8.485; angle R0 = 90.0 deg" in e.readout_text
+# put everything back for the student
+e.drag("points", 1, start[0][1])
+e.set_tangent("tangents", 0, length=np.hypot(3, 3), angle=45.0)
+assert np.allclose(e.values("points"), start[0]) and np.allclose(e.values("tangents"), start[1])
+assert e.readout_text.splitlines()[1:] == start[2].splitlines()[1:]
+assert set(e.pixel_positions()) == {"P0", "P1", "R0", "R1"}
+
+# %% [markdown] slideshow={"slide_type": "subslide"}
+# ## Length is not direction
+#
+# Keep $R_0$ and $R_1$ pointing the same way and scale their length by $s$. The end points and
+# the headings never change, but the shape does: a short tangent makes the curve turn early
+# (nearly the chord), a long one makes it run along the tangent first, and too long a tangent
+# makes it loop. The unit tangent at the ends is the same for all of them.
+
+# %% slideshow={"slide_type": "fragment"}
+fig, ax = plt.subplots(figsize=(6, 3.5))
+quiet(fig)
+u0, u1 = np.array([1.0, 1.0]) / np.sqrt(2), np.array([1.0, -1.0]) / np.sqrt(2)
+for s in (1.0, 4.0, 10.0, 20.0):
+    c = sl.Hermite((0, 0), (3, 0), s * u0, s * u1)
+    slp.plot_curve(c, ax, label=f"|R| = {s:g}")
+    assert np.allclose(c.tangent(0.0), u0) and np.allclose(c.tangent(1.0), u1)
+    assert np.isclose(c.speed(0.0), s)
+ax.legend(fontsize="small", loc="upper left")
+ax.set_aspect("equal")
+# a long enough tangent makes the curve cross itself: x(t) is no longer monotone
+c_loop = sl.Hermite((0, 0), (3, 0), 20 * u0, 20 * u1)
+assert np.any(np.diff(c_loop(ts)[:, 0]) < 0)
+
+# %% [markdown] slideshow={"slide_type": "slide"}
+# ## Joining segments: $G^1$ versus $C^1$
+#
+# Segment 1 has $G_1 = [P_1;\ P_4;\ R_1;\ R_4]$. Start segment 2 where segment 1 ends and give it
+# a start tangent *proportional* to the end tangent of segment 1:
+# $$G_2 = [P_4;\ P_7;\ k\,R_4;\ R_7].$$
+# Then $Q_1(1) = Q_2(0) = P_4$ (C0) and $Q_2'(0) = k\,Q_1'(1)$:
+#
+# * for any $k > 0$ the two unit tangents agree: **$G^1$** (geometric continuity), the joint has no
+#   corner;
+# * for $k = 1$ the velocity itself is continuous: **$C^1$**.
+#
+# **Correction to the notes:** they allow any $k$. A negative $k$ makes the second segment leave
+# backwards along the tangent line: the unit tangent flips, the joint is a cusp, and it is *not*
+# $G^1$. ($k = 0$ is not $G^1$ either: the tangent vanishes.)
+
+# %% slideshow={"slide_type": "fragment"}
+P1, P4, P7 = (sp.Matrix([sp.symbols(f"{n}_x {n}_y")]) for n in ("P1", "P4", "P7"))
+R1, R4, R7 = (sp.Matrix([sp.symbols(f"{n}_x {n}_y")]) for n in ("R1", "R4", "R7"))
+k = sp.Symbol("k", positive=True)
+Q1 = sp.expand(T * M_H * sp.Matrix.vstack(P1, P4, R1, R4))
+Q2 = sp.expand(T * M_H * sp.Matrix.vstack(P4, P7, k * R4, R7))
+assert Q1.subs(t, 1) == P4 and Q2.subs(t, 0) == P4                        # they meet
+assert sp.expand(Q2.diff(t).subs(t, 0) - k * Q1.diff(t).subs(t, 1)) == sp.zeros(1, 2)
+
+# the exact junction analysis on a concrete pair, for several k
+geo = {"P1": (0, 0), "R1": (3, 3), "P4": (3, 1), "R4": (3, -1), "P7": (6, 0), "R7": (2, 2)}
+
+
+def pair(kval):
+    g1 = sp.Matrix([geo["P1"], geo["P4"], geo["R1"], geo["R4"]])
+    g2 = sp.Matrix([geo["P4"], geo["P7"], kval * sp.Matrix([geo["R4"]]), geo["R7"]])
+    return sp.expand(T * M_H * g1), sp.expand(T * M_H * g2)
+
+
+for kval, C, G in [(2, 0, 1), (sp.Rational(1, 2), 0, 1), (1, 1, 1), (-1, 0, 0)]:
+    j = sls.junction(*pair(kval), t)
+    assert (j.C >= 1) == (C == 1) and min(j.G, 1) == G, (kval, j.C, j.G)
+    if kval > 0:
+        assert j.ratio == 1 / sp.sympify(kval)          # junction reports p'(1) = ratio·q'(0)
+
+# %% slideshow={"slide_type": "fragment"}
+fig, ax = plt.subplots(figsize=(7, 3))
+quiet(fig)
+P1n, P4n, P7n = (np.array(geo[n], float) for n in ("P1", "P4", "P7"))
+R1n, R4n, R7n = (np.array(geo[n], float) for n in ("R1", "R4", "R7"))
+first = sl.Hermite(P1n, P4n, R1n, R4n)
+slp.plot_curve(first, ax, color="k", label="segment 1")
+for kval in (0.3, 1.0, 3.0, -1.0):
+    second = sl.Hermite(P4n, P7n, kval * R4n, R7n)
+    slp.plot_curve(second, ax, label=f"k = {kval:g}")
+    jn = sl.continuity.junction(first, second)
+    assert jn.C >= 0 and (jn.G >= 1) == (kval > 0) and (jn.C >= 1) == (kval == 1.0)
+    if kval > 0:
+        assert np.isclose(jn.ratio, 1 / kval)
+slp.plot_points([P1n, P4n, P7n], ax, color="C3")
+ax.legend(fontsize="small", loc="upper left", bbox_to_anchor=(1.0, 1.0))
+fig.subplots_adjust(right=0.75)
+ax.set_aspect("equal")
+
+# %% [markdown] slideshow={"slide_type": "notes"}
+# Point at the k = -1 curve: it leaves P4 going back towards segment 1, a visible cusp. That is
+# the counterexample to "any k gives G1". Ask the room: which k looks smoothest? Usually k = 1,
+# but G1 with k != 1 is as smooth to the eye; it matters for animation (speed jumps), not shape.
+
+# %% [markdown] slideshow={"slide_type": "slide"}
+# ## A spline through points: choose the tangents
+#
+# Now only points $P_0, \dots, P_{n-1}$ are given; segment $i$ runs from $P_i$ to $P_{i+1}$ on
+# $[i, i+1]$ with unknown tangents $R_i$. A Hermite spline is $C^1$ by construction; ask also for
+# $C^2$ at every interior point: $Q_{i-1}''(1) = Q_i''(0)$. The second-derivative matrix is
+# $M_H'' = D^2 M_H$, and SymPy does the rest.
+
+# %% slideshow={"slide_type": "fragment"}
+Pm, Pi, Pp, Rm, Ri, Rp = sp.symbols("P_{i-1} P_i P_{i+1} R_{i-1} R_i R_{i+1}")
+d2 = (T * D * D * M_H)                                   # T·M_H'' (a row of four functions)
+left = sp.expand((d2 * sp.Matrix([Pm, Pi, Rm, Ri]))[0].subs(t, 1))   # Q_{i-1}''(1)
+right = sp.expand((d2 * sp.Matrix([Pi, Pp, Ri, Rp]))[0].subs(t, 0))  # Q_i''(0)
+assert left == 6*Pm - 6*Pi + 2*Rm + 4*Ri and right == -6*Pi + 6*Pp - 4*Ri - 2*Rp
+c2 = sp.expand((left - right) / 2)
+# C2 at the joint  <=>  R_{i-1} + 4 R_i + R_{i+1} = 3 (P_{i+1} - P_{i-1})
+assert sp.expand(c2 - ((Rm + 4*Ri + Rp) - 3*(Pp - Pm))) == 0
+# the CAD notes' Eq. 2.45 is this row solved for R_1 (with i = 1): same thing
+assert sp.solve(c2, Ri)[0] == (3*(Pp - Pm) - Rm - Rp) / 4
+sp.Eq(Rm + 4*Ri + Rp, 3*(Pp - Pm))
+
+# %% [markdown] slideshow={"slide_type": "subslide"}
+# ## Closing the system at the ends
+#
+# $n$ unknown tangents, $n - 2$ interior equations: two more conditions are needed.
+#
+# * **natural**: no bending at the ends, $Q_0''(0) = 0$ and $Q_{n-2}''(1) = 0$, giving
+#   $2R_0 + R_1 = 3(P_1 - P_0)$ and $R_{n-2} + 2R_{n-1} = 3(P_{n-1} - P_{n-2})$;
+# * **clamped**: the end tangents $R_0$, $R_{n-1}$ are given (rows of the identity);
+# * **closed**: one more segment $P_{n-1} \to P_0$ and the interior rule at every point, with
+#   indices taken mod $n$ (a *cyclic* tridiagonal system).
+#
+# Each system is tridiagonal, so it is solved in $O(n)$ (Thomas algorithm; Sherman–Morrison for
+# the cyclic one). **Correction to the Skidmore notes:** they say a natural spline needs an
+# expensive $(n+1)\times(n+1)$ inversion. It needs no inversion at all: a tridiagonal solve is
+# linear in $n$. What *is* true is that every tangent depends on every point (global control).
+
+# %% slideshow={"slide_type": "fragment"}
+natural_start = sp.expand((d2 * sp.Matrix([Pi, Pp, Ri, Rp]))[0].subs(t, 0))   # Q_0''(0)
+assert sp.expand(natural_start / -2 - ((2*Ri + Rp) - 3*(Pp - Pi))) == 0
+natural_end = sp.expand((d2 * sp.Matrix([Pm, Pi, Rm, Ri]))[0].subs(t, 1))     # Q_last''(1)
+assert sp.expand(natural_end / 2 - ((Rm + 2*Ri) - 3*(Pi - Pm))) == 0
+
+
+def tangent_system(P, bc, ends=None):
+    """The dense matrix of the system above (for checking; the library solves it in O(n))."""
+    n = len(P)
+    A = np.zeros((n, n))
+    b = np.zeros_like(P)
+    for i in range(n):
+        if bc == "closed" or 0 < i < n - 1:
+            A[i, [(i - 1) % n, i, (i + 1) % n]] += [1, 4, 1]
+            b[i] = 3 * (P[(i + 1) % n] - P[(i - 1) % n])
+    if bc == "natural":
+        A[0, :2], b[0] = [2, 1], 3 * (P[1] - P[0])
+        A[-1, -2:], b[-1] = [1, 2], 3 * (P[-1] - P[-2])
+    elif bc == "clamped":
+        A[0, 0] = A[-1, -1] = 1
+        b[0], b[-1] = ends
+    return A, b
+
+
+rng = np.random.default_rng(3)
+P = np.array([(0, 0), (1, 1.5), (2.5, 2), (4, 0.8), (5, 2.2), (6.5, 1.8), (7.5, 0.2)])
+P = P + 0.05 * rng.normal(size=P.shape)          # (a little seeded noise: nothing special)
+ends = np.array([[2.0, 0.0], [0.0, -2.0]])
+splines = {}
+for bc in ("natural", "clamped", "closed"):
+    A_num, b_num = tangent_system(P, bc, ends)
+    R = np.linalg.solve(A_num, b_num)
+    s = sl.CubicSpline(P, bc=bc, end_tangents=ends if bc == "clamped" else None)
+    splines[bc] = s
+    assert np.allclose(s.tangents, R)
+    lo, hi = s.domain
+    joints = np.arange(1, len(P) if bc != "closed" else len(P))
+    d2s = s.derivative(2)
+    assert np.allclose(d2s(joints - 1e-12), d2s(joints + 1e-12), atol=1e-6)   # C2 at joints
+    assert np.allclose(s(np.arange(len(P), dtype=float)), P)                  # interpolates
+assert np.allclose(splines["natural"].derivative(2)([0.0, 6.0]), 0)          # natural ends
+assert np.allclose(splines["clamped"].derivative(1)([0.0, 6.0]), ends)        # clamped ends
+closed = splines["closed"]
+for nu in (0, 1, 2):                                                           # closed: periodic
+    assert np.allclose(closed.derivative(nu)(0.0), closed.derivative(nu)(7.0))
+
+# %% slideshow={"slide_type": "fragment"}
+fig, axs = plt.subplots(1, 3, figsize=(11, 3.2), sharex=True, sharey=True)
+quiet(fig)
+for ax, (bc, s) in zip(axs, splines.items(), strict=True):
+    slp.plot_curve(s, ax, n=400)
+    kmax = np.max(np.abs(slp.signed_curvature(s, s.parameters(400))))
+    slp.plot_curvature_comb(s, ax, n=150, scale=0.8 / kmax)     # longest tooth: 0.8
+    slp.plot_points(P, ax, color="C3")
+    if bc == "clamped":
+        slp.plot_tangents(s, [0.0, 6.0], ax, scale=0.5, color="C2")
+    ax.set_title(bc)
+    ax.set_aspect("equal")
+
+# %% [markdown] slideshow={"slide_type": "notes"}
+# Compare the ends: natural ends go straight (the comb shrinks to zero at the end points),
+# clamped ends follow the given tangents, closed has no ends at all. The comb is continuous
+# through every joint in all three: that is C2 made visible (a C1-only spline would show a jump
+# in the comb).
+
+# %% [markdown] slideshow={"slide_type": "slide"}
+# ## Drag the spline
+#
+# Drag any point; pick the end condition in the dropdown. With *clamped*, two more green handles
+# set the end tangents. The orange ticks are the solved tangents $R_i/3$ at every point. Watch
+# how far a change travels: moving one point changes *every* tangent, less and less with
+# distance. Why: away from the ends, a disturbance $x_i$ of the tangents solves
+# $x_{i-1} + 4x_i + x_{i+1} = 0$, so $x_i \propto r^i$ with $r^2 + 4r + 1 = 0$; the decaying root
+# is $r = \sqrt3 - 2 \approx -0.27$: each point further away feels about a quarter as much,
+# with alternating sign.
+
+# %% slideshow={"slide_type": "-"}
+spline_explorer = SplineExplorer(bc="natural")
+spline_explorer
+
+# %% slideshow={"slide_type": "fragment"}
+se = spline_explorer
+before = se.curve.tangents.copy()
+pts0 = se.values("points")
+se.drag("points", 1, pts0[1] + (0.0, 1.0))
+assert np.allclose(se.curve(1.0), pts0[1] + (0.0, 1.0))
+assert "P1 = (1.000, 3.000)" in se.readout_text
+change = np.linalg.norm(se.curve.tangents - before, axis=1)
+assert np.all(change > 0.1)                    # global: every tangent moves
+assert change[4] < change[2]                   # ... and less far away
+r = sp.solve(sp.Symbol("r")**2 + 4 * sp.Symbol("r") + 1)
+assert sp.sqrt(3) - 2 in r
+A_big = np.diag(np.full(41, 4.0)) + np.diag(np.ones(40), 1) + np.diag(np.ones(40), -1)
+column = np.linalg.inv(A_big)[:, 20]           # response to a unit change at the middle row
+assert np.allclose(column[21:26] / column[20:25], np.sqrt(3) - 2, rtol=1e-6)
+assert np.allclose(se.curve_line.get_xydata(), se.curve(se.curve.parameters(se.n_samples)))
+se.set_bc("clamped")
+assert se.curve.bc == "clamped" and "bc = clamped" in se.readout_text
+se.set_bc("closed")
+assert se.curve.domain == (0.0, 5.0)
+se.set_bc("natural")
+se.drag("points", 1, pts0[1])
+assert np.allclose(se.curve.tangents, before)
+
+# %% [markdown] slideshow={"slide_type": "slide"}
+# ## Check yourself
+#
+# 1. Which rows of $G$ change if you translate a Hermite segment by a vector $v$?
+# <details><summary>Answer</summary>Only $P_0$ and $P_1$ (each gains $v$). Tangents are
+# differences of points, so they do not change; this works because $H_0 + H_1 = 1$.</details>
+#
+# 2. $R_0$ keeps its direction but doubles in length. Which of these change: $Q(0)$, the unit
+# tangent at 0, the shape?
+# <details><summary>Answer</summary>Only the shape. $Q(0) = P_0$ and the unit tangent
+# $R_0/|R_0|$ stay; the curve follows the tangent direction for longer.</details>
+#
+# 3. Segment 2 starts with $-R_4$ where segment 1 ends with $R_4$. $C^1$, $G^1$, or neither?
+# <details><summary>Answer</summary>Neither: $k = -1 < 0$ reverses the unit tangent, a cusp.
+# $G^1$ needs $k > 0$; $C^1$ needs $k = 1$.</details>
+#
+# 4. Why does a natural spline through 1000 points not need a $1000 \times 1000$ inverse?
+# <details><summary>Answer</summary>Its system is tridiagonal, so one forward sweep and one back
+# substitution (Thomas algorithm) solve it in $O(n)$ operations and memory.</details>
+#
+# 5. What is $Q''$ at the end points of a natural spline, and why is it called natural?
+# <details><summary>Answer</summary>Zero: the curve leaves its end points without bending,
+# like a thin elastic strip (a draughtsman's spline) that is free at its ends.</details>
+
+# %% [markdown] slideshow={"slide_type": "fragment"}
+# ## Your turn
+#
+# Two graded exercises go with this lesson (in `exercises/source/`):
+#
+# * **`hermite_basis`**: derive $M_H$ (and $M_H'$) by inversion in SymPy;
+# * **`hermite_spline`**: evaluate a Hermite curve with numpy and solve the spline's tangent
+#   system yourself.

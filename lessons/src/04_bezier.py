@@ -1,0 +1,461 @@
+# ---
+# jupyter:
+#   jupytext:
+#     text_representation:
+#       extension: .py
+#       format_name: percent
+#       format_version: '1.3'
+#       jupytext_version: 1.19.8
+#   kernelspec:
+#     display_name: Python 3 (ipykernel)
+#     language: python
+#     name: python3
+# ---
+
+# %% [markdown] slideshow={"slide_type": "slide"}
+# # 04 · Bézier curves
+#
+# **Objectives.** After this lesson you can
+#
+# 1. derive the cubic Bézier basis matrix from the Hermite one by a change of geometry, and say
+#    why the inner control points sit a third of a tangent away from the ends;
+# 2. write the Bernstein polynomials of any degree and explain their link to Pascal's triangle;
+# 3. build the Bézier basis matrix $M_n$ of any degree, by expansion and in closed form;
+# 4. state and check every property of a Bézier curve: end points and end tangents, convex hull,
+#    variation diminishing, symmetry, affine invariance (and why a perspective map breaks it),
+#    partition of unity, where each basis function peaks, linear precision, closed curves,
+#    repeated control points, and global control.
+
+# %% [markdown] slideshow={"slide_type": "notes"}
+# Speaker notes: lesson 03 gave us a curve shaped by end points and end velocities. Its
+# handles (at P + R/3) already *were* Bézier control points; this lesson makes that exact, then
+# lets Bernstein polynomials take over for any degree. Every property slide has an assert cell:
+# they are theorems we check, not slogans.
+
+# %% slideshow={"slide_type": "skip"}
+# %matplotlib widget
+from math import comb
+
+import matplotlib.pyplot as plt
+import numpy as np
+import sympy as sp
+
+import splinelab as sl
+import splinelab.symbolic as sls
+from splinelab import plot as slp
+from splinelab.widgets.bezier import BezierExplorer
+
+t = sp.Symbol("t")
+ts = np.linspace(0.0, 1.0, 401)
+
+
+def quiet(fig):
+    """Static figures: no ipympl toolbar/header (they are pictures, not tools)."""
+    for attr in ("toolbar_visible", "header_visible", "footer_visible", "resizable"):
+        if hasattr(fig.canvas, attr):
+            setattr(fig.canvas, attr, False)
+    return fig
+
+
+def sym_points(n, name="P"):
+    """Control points P_0..P_n as symbolic 2-D rows."""
+    return [sp.Matrix([sp.symbols(f"{name}{j}x {name}{j}y")]) for j in range(n + 1)]
+
+
+# %% [markdown] slideshow={"slide_type": "slide"}
+# ## The idea: control points instead of tangents
+#
+# A Hermite segment is steered by two points and two velocity vectors. Vectors are awkward to
+# drag and they are not in the same units as points. Bézier replaces each end velocity by a
+# **point** placed along it: $P_1$ after $P_0$, $P_2$ before $P_3$. Then all four pieces of
+# geometry are points, the curve lives inside their polygon, and every operation on the curve
+# (move, rotate, cut in two) is an operation on the points.
+#
+# We do not *define* the cubic Bézier curve by a new formula here. We ask: which Hermite data
+# belongs to the curve $\sum_j P_j\,B_{j,3}(t)$, and read the change of basis off that.
+
+# %% [markdown] slideshow={"slide_type": "subslide"}
+# ## From Hermite to Bézier, derived
+#
+# The Bernstein cubic $Q(t) = (1-t)^3P_0 + 3t(1-t)^2P_1 + 3t^2(1-t)P_2 + t^3P_3$ has Hermite data
+# $Q(0), Q(1), Q'(0), Q'(1)$. SymPy gives them as a matrix $K$ acting on $G_B = [P_0; P_1; P_2; P_3]$:
+# $G_H = K\,G_B$. Since $Q = T\,M_H\,G_H = T\,(M_H K)\,G_B$, the Bézier basis matrix is
+# $M_B = M_H\,K$, and the conversion back is $K^{-1}$: $P_1 = P_0 + R_0/3$, $P_2 = P_1 - R_1/3$.
+# The factor 3 is the degree: $Q'(0) = 3(P_1 - P_0)$.
+
+# %% slideshow={"slide_type": "fragment"}
+P0, P1, P2, P3 = sp.symbols("P0:4")
+T = sp.Matrix([[t**3, t**2, t, 1]])
+Qb = (1 - t)**3 * P0 + 3 * t * (1 - t)**2 * P1 + 3 * t**2 * (1 - t) * P2 + t**3 * P3
+hermite_data = [Qb.subs(t, 0), Qb.subs(t, 1), Qb.diff(t).subs(t, 0), Qb.diff(t).subs(t, 1)]
+K = sp.Matrix([[sp.expand(h).coeff(p) for p in (P0, P1, P2, P3)] for h in hermite_data])
+assert K == sp.Matrix([[1, 0, 0, 0], [0, 0, 0, 1], [-3, 3, 0, 0], [0, 0, -3, 3]])
+M_H = sls.hermite_matrix()
+M_B = M_H * K
+assert M_B == sp.Matrix([[-1, 3, -3, 1], [3, -6, 3, 0], [-3, 3, 0, 0], [1, 0, 0, 0]])
+assert sp.expand((T * M_B * sp.Matrix([P0, P1, P2, P3]))[0] - Qb) == 0
+assert M_B == sls.bezier_matrix(3)
+assert np.array_equal(sl.basis.BEZIER, np.array(M_B, dtype=float))
+# the inverse change: Bezier points from Hermite data (the library's conversion matrix)
+assert K.inv() == sls.conversion("hermite", "bezier")
+assert np.allclose(sl.basis.conversion("hermite", "bezier"), np.array(K.inv(), dtype=float))
+K.inv()
+
+# %% slideshow={"slide_type": "fragment"}
+# numeric mirror: Bezier.from_hermite is the same curve as the Hermite segment
+h = sl.Hermite((0, 0), (3, 0), (3, 3), (3, -3))
+b = sl.Bezier.from_hermite((0, 0), (3, 0), (3, 3), (3, -3))
+assert np.allclose(b.control_points, [(0, 0), (1, 1), (2, 1), (3, 0)])
+assert np.allclose(h(ts), b(ts))
+
+# %% [markdown] slideshow={"slide_type": "slide"}
+# ## Bernstein polynomials and Pascal's triangle
+#
+# Expand $1 = \big((1-t) + t\big)^n$ with the binomial theorem: the $n+1$ terms are the
+# **Bernstein polynomials**
+# $$B_{i,n}(t) = \binom{n}{i}\,t^i (1-t)^{n-i}, \qquad i = 0, \dots, n,$$
+# and a degree-$n$ Bézier curve is $Q(t) = \sum_{i=0}^{n} P_i\,B_{i,n}(t)$ with $n+1$ points.
+# Their coefficients are the rows of Pascal's triangle, and Pascal's rule
+# $\binom{n}{i} = \binom{n-1}{i} + \binom{n-1}{i-1}$ becomes the recursion
+# $$B_{i,n}(t) = (1-t)\,B_{i,n-1}(t) + t\,B_{i-1,n-1}(t),$$
+# which is exactly one step of de Casteljau's algorithm (lesson 05).
+#
+# **Correction to the CAD notes:** their Eq. 2.46 sums from $i = 1$; with $n+1$ points
+# $P_0, \dots, P_n$ the sum runs from $i = 0$ (otherwise $P_0$ would be ignored).
+
+# %% slideshow={"slide_type": "fragment"}
+for n in range(1, 8):
+    B = [sls.bernstein(n, i, t) for i in range(n + 1)]
+    # Pascal's row: B_{i,n}(1/2) * 2^n = C(n, i)
+    assert [B[i].subs(t, sp.Rational(1, 2)) * 2**n for i in range(n + 1)] == \
+        [comb(n, i) for i in range(n + 1)]
+    assert sp.expand(sum(B)) == 1                                    # binomial theorem
+    for i in range(n + 1):                                           # the recursion
+        prev = [sls.bernstein(n - 1, j, t) if 0 <= j <= n - 1 else 0 for j in (i, i - 1)]
+        assert sp.expand(B[i] - ((1 - t) * prev[0] + t * prev[1])) == 0
+    # numeric mirror
+    B_num = sp.lambdify(t, B, "numpy")
+    assert np.allclose(np.column_stack([np.broadcast_to(v, ts.shape) for v in B_num(ts)]),
+                       sl.basis.bernstein(n, ts))
+pascal = [[comb(n, i) for i in range(n + 1)] for n in range(7)]
+print("\n".join(" ".join(f"{c:3d}" for c in row).center(40) for row in pascal))
+
+
+# %% [markdown] slideshow={"slide_type": "slide"}
+# ## The matrix form of any degree
+#
+# With $T = [t^n, \dots, t, 1]$, column $j$ of $M_n$ holds the power coefficients of
+# $B_{j,n}$. Expanding $(1-t)^{n-j}$ with the binomial theorem gives the closed form
+# $$ (M_n)_{r,j} = (-1)^{k-j}\binom{n}{k}\binom{k}{j}, \quad k = n - r \text{ (the power of the row)},
+# \qquad \text{zero when } j > k,$$
+# so $M_n$ is "upper-left triangular": the highest power $t^n$ involves every point, the constant
+# term only $P_0$. (Check: $\binom{n}{j}\binom{n-j}{k-j} = \binom{n}{k}\binom{k}{j}$.)
+
+# %% slideshow={"slide_type": "fragment"}
+def closed_form(n):
+    return sp.Matrix(n + 1, n + 1, lambda r, j: (-1)**(n - r - j) * comb(n, n - r)
+                     * comb(n - r, j) if j <= n - r else 0)
+
+
+for n in range(1, 9):
+    Tn = sp.Matrix([[t**(n - r) for r in range(n + 1)]])
+    by_expansion = sp.Matrix([[sp.Poly(sls.bernstein(n, j, t), t).coeff_monomial(t**(n - r))
+                               for j in range(n + 1)] for r in range(n + 1)])
+    assert by_expansion == closed_form(n) == sls.bezier_matrix(n)
+    assert sp.expand((Tn * by_expansion)[0, :] - sp.Matrix(
+        [[sls.bernstein(n, j, t) for j in range(n + 1)]])) == sp.zeros(1, n + 1)
+    assert np.array_equal(sl.basis.bezier_matrix(n), np.array(closed_form(n), dtype=float))
+assert sum(closed_form(3)) == 1 and closed_form(2) == sp.Matrix([[1, -2, 1], [-2, 2, 0],
+                                                                   [1, 0, 0]])
+closed_form(4)
+
+# %% [markdown] slideshow={"slide_type": "slide"}
+# ## Drag it: the properties live here
+#
+# Red dots: control points $P_0 \dots P_4$ (degree 4). Dashed grey: the control polygon; the
+# shaded region is its convex hull. The coloured polylines are de Casteljau's construction at
+# the `t` slider (lesson 05), ending in the black dot $Q(t)$. On the right: the five Bernstein
+# functions, their peaks (black triangles at $t = i/n$) and a cursor at $t$. The two triangles
+# $A$, $B$ define a line; the readout counts how often it crosses the curve and the polygon.
+
+# %% slideshow={"slide_type": "-"}
+pts = [(0.0, 0.0), (1.0, 3.0), (2.5, -1.0), (4.0, 2.5), (5.0, 0.0)]
+explorer = BezierExplorer(pts, hull=True, show_basis=True, line=[(0.0, 1.2), (5.0, 0.6)],
+                          title="Bézier curve, degree 4")
+explorer
+
+# %% [markdown] slideshow={"slide_type": "notes"}
+# Demo order: drag P1 high (the curve follows but never reaches it: it stays in the hull);
+# slide t and watch the cursor on the right; the point whose basis function is largest at that t
+# pulls hardest. Drag A and B so the line crosses the polygon often: the curve never crosses more
+# often. Then drag P4 onto P0 for a closed curve.
+
+# %% [markdown] slideshow={"slide_type": "slide"}
+# ## End points and end tangents
+#
+# At $t = 0$ every $B_{i,n}$ but $B_{0,n}$ vanishes (they contain the factor $t^i$), so
+# $Q(0) = P_0$; likewise $Q(1) = P_n$. Differentiating the Bernstein sum,
+# $$Q'(t) = n\sum_{i=0}^{n-1} (P_{i+1} - P_i)\,B_{i,n-1}(t),$$
+# so $Q'(0) = n(P_1 - P_0)$ and $Q'(1) = n(P_n - P_{n-1})$: the curve leaves along the first leg
+# of the polygon with $n$ times its length. (The notes say "tangent to $P_1 - P_0$": right in
+# direction; the factor $n$ is the length.)
+
+# %% slideshow={"slide_type": "fragment"}
+for n in (2, 3, 5):
+    P = sym_points(n)
+    Q = sum((sls.bernstein(n, i, t) * P[i] for i in range(n + 1)), sp.zeros(1, 2))
+    assert Q.subs(t, 0) == P[0] and Q.subs(t, 1) == P[n]
+    dQ = Q.diff(t)
+    assert sp.expand(dQ.subs(t, 0) - n * (P[1] - P[0])) == sp.zeros(1, 2)
+    assert sp.expand(dQ.subs(t, 1) - n * (P[n] - P[n - 1])) == sp.zeros(1, 2)
+    hodo = sum((n * (P[i + 1] - P[i]) * sls.bernstein(n - 1, i, t) for i in range(n)),
+               sp.zeros(1, 2))
+    assert sp.expand(dQ - hodo) == sp.zeros(1, 2)
+e = explorer
+c = e.curve
+assert np.allclose(c(0.0), pts[0]) and np.allclose(c(1.0), pts[-1])
+assert np.allclose(c.derivative()(0.0), 4 * (np.subtract(pts[1], pts[0])))
+assert np.allclose(c.derivative()(1.0), 4 * (np.subtract(pts[4], pts[3])))
+
+
+# %% [markdown] slideshow={"slide_type": "subslide"}
+# ## Convex hull and partition of unity
+#
+# Every $B_{i,n}(t) \ge 0$ on $[0, 1]$ and $\sum_i B_{i,n}(t) = 1$ (the binomial theorem above).
+# So each $Q(t)$ is a weighted average of the control points with nonnegative weights: a convex
+# combination, which lies in their convex hull. Drag a point outward: the hull grows first, the
+# curve follows inside it. The right panel shows the partition of unity: at every $t$ the five
+# heights add up to 1.
+
+# %% slideshow={"slide_type": "fragment"}
+def inside_hull(points, q, eps=1e-12):
+    """q (m, 2) inside the convex hull of points: left of every counter-clockwise edge."""
+    h = np.asarray(points)[slp.convex_hull_2d(points)]
+    a, b = h, np.roll(h, -1, axis=0)
+    cross = ((b - a)[None, :, 0] * (q[:, None, 1] - a[None, :, 1])
+             - (b - a)[None, :, 1] * (q[:, None, 0] - a[None, :, 0]))
+    return bool(np.all(cross >= -eps))
+
+
+e.drag("points", 1, (1.0, 4.0))
+assert "P1 = (1.000, 4.000)" in e.readout_text
+assert inside_hull(e.values("points"), e.curve(ts))
+assert inside_hull(e.values("points"), e.hull_patch.get_xy())       # the drawn hull is it
+values = np.column_stack([line.get_ydata() for line in e.basis_lines])
+assert np.allclose(values.sum(axis=1), 1.0) and values.min() >= 0
+# random control polygons (seeded): the curve never leaves the hull
+rng = np.random.default_rng(4)
+for _ in range(20):
+    p = rng.normal(size=(rng.integers(2, 9), 2))
+    if len(p) > 2:
+        assert inside_hull(p, sl.Bezier(p)(ts))
+e.drag("points", 1, pts[1])
+
+# %% [markdown] slideshow={"slide_type": "subslide"}
+# ## Variation diminishing
+#
+# In the plane, **no line crosses the curve more often than it crosses the control polygon**.
+# The curve is a smoothed version of its polygon: it cannot wiggle more. (Why: the signed distance
+# of $Q(t)$ from the line is a Bernstein polynomial whose coefficients are the signed distances
+# of the control points, and a Bernstein polynomial has no more roots in $(0,1)$ than its
+# coefficient sequence has sign changes, by Descartes' rule of signs in the variable
+# $t/(1-t)$.) Drag $A$ and $B$ to try to beat it.
+
+# %% slideshow={"slide_type": "fragment"}
+assert e.crossings[0] <= e.crossings[1]
+e.drag("line", 0, (0.0, 0.5))
+e.drag("line", 1, (5.0, 0.5))
+assert e.crossings == (2, 4)            # the polygon zigzags 4 times across y = 0.5, the curve 2
+assert "line crosses curve 2 times, polygon 4 times" in e.readout_text
+# Descartes' count on the signed distances: the same numbers
+side = np.asarray(pts)[:, 1] - 0.5
+assert np.count_nonzero(np.diff(np.sign(side))) == 4
+rng = np.random.default_rng(5)
+for _ in range(40):
+    p = rng.normal(size=(6, 2))
+    a, d = rng.normal(size=2), rng.normal(size=2)
+    q = sl.Bezier(p)(ts)
+    dist_curve = d[0] * (q[:, 1] - a[1]) - d[1] * (q[:, 0] - a[0])
+    dist_poly = d[0] * (p[:, 1] - a[1]) - d[1] * (p[:, 0] - a[0])
+    assert np.count_nonzero(np.diff(np.sign(dist_curve))) <= \
+        np.count_nonzero(np.diff(np.sign(dist_poly)))
+e.drag("line", 0, (0.0, 1.2))
+e.drag("line", 1, (5.0, 0.6))
+
+# %% [markdown] slideshow={"slide_type": "subslide"}
+# ## Symmetry: reversing the points
+#
+# $B_{i,n}(1-t) = B_{n-i,n}(t)$ (swap the roles of $t$ and $1-t$), so the points in reverse
+# order give the same curve run backwards: $\sum_i P_{n-i}B_{i,n}(t) = Q(1-t)$.
+#
+# **Correction to the CAD notes:** their property 3 says "$B_{i,n}(t)$ and $B_{i-1,n}(t)$ are
+# symmetric". The symmetric pair is $B_{i,n}$ and $B_{n-i,n}$ (for $n = 3$: $B_{0,3}$ with
+# $B_{3,3}$, $B_{1,3}$ with $B_{2,3}$), mirrored about $t = 1/2$.
+
+# %% slideshow={"slide_type": "fragment"}
+for n in range(1, 7):
+    for i in range(n + 1):
+        mirrored = sls.bernstein(n, i, t).subs(t, 1 - t)
+        assert sp.expand(mirrored - sls.bernstein(n, n - i, t)) == 0
+# the notes' pair B_{i,n}, B_{i-1,n} is not symmetric: e.g. n = 3, i = 1
+assert sp.expand(sls.bernstein(3, 1, t).subs(t, 1 - t) - sls.bernstein(3, 0, t)) != 0
+rev = e.curve.reverse()
+assert np.allclose(rev.control_points, np.asarray(pts)[::-1])
+assert np.allclose(rev(ts), e.curve(1 - ts))
+
+# %% [markdown] slideshow={"slide_type": "slide"}
+# ## Affine invariance, and its failure under perspective
+#
+# An affine map $x \mapsto A x + b$ commutes with weighted averages whose weights add to 1:
+# $A\big(\sum_i B_i P_i\big) + b = \sum_i B_i (A P_i + b)$. So to move, rotate, scale or shear a
+# Bézier curve, map its few control points, not its many samples. A **perspective** map
+# $x \mapsto (Hx)/(h\cdot x)$ divides by a denominator that differs from point to point; it does
+# not commute with averages, and the mapped control points give a *different* curve. The fix is
+# a **rational** Bézier curve: keep the homogeneous coordinate as a weight $w_i$, map the
+# homogeneous points $(w_iP_i, w_i)$ linearly, divide at the end (lesson 13).
+
+# %% slideshow={"slide_type": "fragment"}
+A, bvec = sp.Matrix([[2, 1], [-1, 3]]), sp.Matrix([[5, -2]])
+P = sym_points(3)
+Q = sum((sls.bernstein(3, i, t) * P[i] for i in range(4)), sp.zeros(1, 2))
+mapped_curve = Q * A.T + bvec
+curve_of_mapped = sum((sls.bernstein(3, i, t) * (P[i] * A.T + bvec) for i in range(4)),
+                      sp.zeros(1, 2))
+assert sp.expand(mapped_curve - curve_of_mapped) == sp.zeros(1, 2)     # affine: equal
+
+# perspective: (x, y) -> (x, y) / (1 + x/4), as a 3x3 homogeneous matrix
+Hp = np.array([[1.0, 0, 0], [0, 1.0, 0], [0.25, 0, 1.0]])
+bz = sl.Bezier(pts)
+aff = np.array([[2.0, 1.0], [-1.0, 3.0]])
+assert np.allclose(sl.ops.transform(bz, aff, (5, -2))(ts),
+                   sl.ops.transform_samples(bz, aff, ts, (5, -2)))
+wrong = sl.ops.transform(bz, Hp)                          # mapped control points, polynomial
+truth = sl.ops.transform_samples(bz, Hp, ts)              # mapped samples
+gap = np.max(np.linalg.norm(wrong(ts) - truth, axis=1))
+assert gap > 0.05
+rational = sl.ops.transform(sl.RationalBezier(pts, np.ones(len(pts))), Hp)
+assert np.allclose(rational(ts), truth, atol=1e-12)      # rational: exact
+assert np.allclose(rational.weights, 1 + np.asarray(pts)[:, 0] / 4)
+
+# %% slideshow={"slide_type": "fragment"}
+fig, ax = plt.subplots(figsize=(6.5, 3))
+quiet(fig)
+ax.plot(*truth.T, lw=4, color="0.8", label="perspective of the samples")
+slp.plot_curve(wrong, ax, lw=1.5, color="C3", label="polynomial on mapped points")
+slp.plot_curve(rational, ax, lw=1.5, ls="--", color="C0", label="rational, mapped")
+slp.plot_control_polygon(wrong.control_points, ax)
+ax.set_aspect("equal")
+ax.legend(fontsize="small", loc="upper right")
+ax.set_title(f"perspective: polynomial misses by up to {gap:.2f}")
+
+# %% [markdown] slideshow={"slide_type": "slide"}
+# ## Where each point pulls hardest: $B_{i,n}$ peaks at $t = i/n$
+#
+# $\frac{d}{dt}B_{i,n} = \binom{n}{i} t^{i-1}(1-t)^{n-i-1}\big(i(1-t) - (n-i)t\big)$ vanishes at
+# $t = i/n$: control point $P_i$ has most influence there. The notes' example, degree 5:
+# $P_0, P_3, P_5$ dominate at $t = 0, 3/5, 1$.
+
+# %% slideshow={"slide_type": "fragment"}
+for n in range(1, 8):
+    for i in range(1, n):
+        crit = sp.solve(sp.diff(sls.bernstein(n, i, t), t), t)
+        assert sp.Rational(i, n) in crit and set(crit) <= {0, 1, sp.Rational(i, n)}
+B5 = sl.basis.bernstein(5, ts)
+assert np.isclose(ts[np.argmax(B5[:, 3])], 3 / 5, atol=1 / 400)
+assert np.argmax(sl.basis.bernstein(5, np.array([0.6]))[0]) == 3
+e.controls["t"].value = 0.25                        # n = 4: B_{1,4} is the largest at t = 1/4
+assert np.argmax([line.get_ydata()[100] for line in e.basis_lines]) == 1
+assert np.isclose(e.basis_cursor.get_xdata()[0], 0.25)
+
+# %% [markdown] slideshow={"slide_type": "subslide"}
+# ## Linear precision
+#
+# Put the points on a line, evenly spaced: $P_i = P_0 + \frac{i}{n}(P_n - P_0)$. Since
+# $\sum_i \frac{i}{n}B_{i,n}(t) = t$, the curve is $Q(t) = P_0 + t\,(P_n - P_0)$: the straight
+# segment, run at constant speed. Collinear but *uneven* points still give the segment (convex
+# hull: a segment), only at varying speed. This is how a Bézier spline reproduces straight pieces.
+
+# %% slideshow={"slide_type": "fragment"}
+for n in range(1, 9):
+    assert sp.expand(sum(sp.Rational(i, n) * sls.bernstein(n, i, t) for i in range(n + 1))) == t
+line_pts = np.linspace((0.0, 1.0), (4.0, 3.0), 6)
+assert np.allclose(sl.Bezier(line_pts)(ts), (0, 1) + ts[:, None] * (4, 2))
+uneven = line_pts.copy()
+uneven[1:-1] = (0.0, 1.0) + np.array([0.05, 0.1, 0.8, 0.95])[:, None] * (4, 2)
+q = sl.Bezier(uneven)(ts)
+assert np.allclose(np.cross(q - (0, 1), (4, 2)), 0)                     # on the line
+assert not np.allclose(q, (0, 1) + ts[:, None] * (4, 2))                 # not uniform speed
+
+# %% [markdown] slideshow={"slide_type": "subslide"}
+# ## Closed curves and repeated points
+#
+# * Make $P_n = P_0$ and the curve closes: $Q(1) = Q(0)$. The ends then meet with a corner unless
+#   $P_1 - P_0$ and $P_n - P_{n-1}$ point the same way (lesson 06 asks what a *smooth* closed
+#   cubic can be).
+# * Put the same point in the list twice (or more): its weight becomes
+#   $B_{i,n} + B_{i+1,n} + \dots$, and the curve is pulled towards it; the more copies, the closer.
+
+# %% slideshow={"slide_type": "fragment"}
+e.drag("points", 4, pts[0])                                    # close it in the explorer
+assert np.allclose(e.curve(0.0), e.curve(1.0))
+e.drag("points", 4, pts[4])
+target = np.array([2.0, 3.0])
+gaps = []
+for m in range(1, 6):                                   # m copies of the target between the ends
+    p = np.vstack([[0.0, 0.0], np.repeat(target[None], m, axis=0), [4.0, 0.0]])
+    q = sl.Bezier(p)(ts)
+    gaps.append(np.min(np.linalg.norm(q - target, axis=1)))
+assert all(a > b for a, b in zip(gaps, gaps[1:]))
+# exact weight of a doubled point: B_{1,3} + B_{2,3} for P = [A, X, X, B]
+assert sp.expand(sls.bernstein(3, 1, t) + sls.bernstein(3, 2, t) - 3 * t * (1 - t)) == 0
+[f"{g:.3f}" for g in gaps]
+
+# %% [markdown] slideshow={"slide_type": "subslide"}
+# ## Global control
+#
+# Move one control point $P_j$ by $\Delta$: every point of the curve moves by $B_{j,n}(t)\,\Delta$,
+# and $B_{j,n}(t) > 0$ for every $t$ in $(0, 1)$. So there is **no local control**: the whole curve
+# (except its two ends, for inner points) moves. This is the price of one polynomial for the whole
+# curve, and the reason for splines of low-degree pieces (B-splines, lesson 11).
+
+# %% slideshow={"slide_type": "fragment"}
+before = e.curve(ts)
+delta = np.array([0.0, 1.0])
+e.drag("points", 2, np.asarray(pts[2]) + delta)
+moved = e.curve(ts) - before
+assert np.allclose(moved, sl.basis.bernstein(4, ts)[:, 2:3] * delta)
+assert np.all(np.linalg.norm(moved[1:-1], axis=1) > 0)      # everything inside moves
+assert np.allclose(moved[[0, -1]], 0)                         # the ends stay
+e.drag("points", 2, pts[2])
+e.controls["t"].value = 0.5
+assert np.allclose(e.values("points"), pts)
+assert set(e.pixel_positions()) == {"P0", "P1", "P2", "P3", "P4", "A", "B"}
+
+# %% [markdown] slideshow={"slide_type": "slide"}
+# ## Check yourself
+#
+# 1. A cubic Bézier has $P_0 = (0,0)$, $P_1 = (1,0)$. What is $Q'(0)$?
+# <details><summary>Answer</summary>$3(P_1 - P_0) = (3, 0)$.</details>
+#
+# 2. What is $B_{2,4}(1/2)$, and which row of Pascal's triangle tells you?
+# <details><summary>Answer</summary>$\binom{4}{2}/2^4 = 6/16 = 3/8$: row 4 is 1 4 6 4 1.</details>
+#
+# 3. Can a line cross a cubic Bézier curve 4 times?
+# <details><summary>Answer</summary>No: the control polygon has 3 legs, so a line crosses it at
+# most 3 times, and the curve no more often (variation diminishing).</details>
+#
+# 4. You want the perspective image of a Bézier curve. Why is mapping the control points wrong,
+# and what works?
+# <details><summary>Answer</summary>Perspective divides by a depth that varies from point to
+# point, which does not commute with the curve's weighted average. Map the homogeneous points of a
+# rational Bézier curve (weights = the denominators) and divide at the end.</details>
+#
+# 5. Which entry of $M_n$ is nonzero in the last row, and why?
+# <details><summary>Answer</summary>Only the first: the constant term of $Q$ is $Q(0) = P_0$.</details>
+
+# %% [markdown] slideshow={"slide_type": "fragment"}
+# ## Exercise
+#
+# The graded exercise **`bezier_matrix`** (in `exercises/source/bezier_matrix/`) asks you to
+# build the Bernstein polynomials and the basis matrix $M_n$ of any degree in SymPy and to check
+# the properties of this lesson on it.

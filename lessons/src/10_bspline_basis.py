@@ -1,0 +1,296 @@
+# ---
+# jupyter:
+#   jupytext:
+#     text_representation:
+#       extension: .py
+#       format_name: percent
+#       format_version: '1.3'
+#       jupytext_version: 1.19.8
+#   kernelspec:
+#     display_name: Python 3 (ipykernel)
+#     language: python
+#     name: python3
+# ---
+
+# %% [markdown] slideshow={"slide_type": "slide"}
+# # 10 · B-spline basis functions
+#
+# **Objectives.** After this lesson you can
+#
+# 1. run the Cox–de Boor recursion by hand, one degree at a time, and say what $0/0 := 0$ means;
+# 2. derive B-spline basis functions exactly with SymPy and check a numeric evaluation against them;
+# 3. state and check the three basis properties: nonnegativity, partition of unity, local support;
+# 4. predict how stacking knots (raising a multiplicity) lowers the smoothness at that knot;
+# 5. read a knot vector: how many functions it carries and where they sum to one.
+
+# %% [markdown] slideshow={"slide_type": "notes"}
+# Speaker notes: Bézier gave us one polynomial over the whole curve, so every control point
+# pulls everywhere. B-splines keep the "weighted sum of control points" idea but make each
+# weight a *piecewise* polynomial that is zero almost everywhere. Today only the weights; the
+# curves come in lesson 11. Spend the time on the recursion table: once students can fill it
+# in by hand, the rest is bookkeeping.
+
+# %% slideshow={"slide_type": "skip"}
+# %matplotlib widget
+import numpy as np
+import sympy as sp
+import splinelab as sl
+import splinelab.symbolic as sls
+
+rng = np.random.default_rng(10)
+t = sp.Symbol("t")  # the same symbol splinelab.symbolic uses
+
+
+# %% [markdown] slideshow={"slide_type": "slide"}
+# ## The idea: weights made of pieces
+#
+# A **knot vector** $u_0 \le u_1 \le \dots \le u_m$ cuts the parameter line into *spans*
+# $[u_j, u_{j+1})$. A B-spline basis function $N_{i,p}$ of degree $p$ is a polynomial of
+# degree $p$ on each span, zero outside the $p + 1$ spans from $u_i$ to $u_{i+p+1}$, and
+# glued smoothly at the knots.
+#
+# We never write those polynomials down directly. We *build* them:
+#
+# * degree 0: $N_{i,0}$ is 1 on its own span $[u_i, u_{i+1})$ and 0 elsewhere (a box);
+# * degree $p$: blend two neighbours of degree $p-1$ with linear ramps,
+#
+# $$N_{i,p}(t) = \frac{t - u_i}{u_{i+p} - u_i}\,N_{i,p-1}(t)
+#   + \frac{u_{i+p+1} - t}{u_{i+p+1} - u_{i+1}}\,N_{i+1,p-1}(t).$$
+#
+# The first ramp climbs from 0 to 1 across the support of $N_{i,p-1}$, the second falls from
+# 1 to 0 across the support of $N_{i+1,p-1}$. When two knots coincide a denominator is zero;
+# its function $N_{\cdot,p-1}$ is then zero too, and we drop the term (**$0/0 := 0$**).
+
+# %% [markdown] slideshow={"slide_type": "notes"}
+# Draw it: boxes, then hats (degree 1), then bells (degree 2). Each step widens the support
+# by one span and raises the smoothness by one. The notes call p + 1 the *order* k; we keep
+# the degree p everywhere in code.
+
+# %% [markdown] slideshow={"slide_type": "slide"}
+# ## Cox–de Boor step by step, in SymPy
+#
+# We write the recursion ourselves, span by span: on span $j$ every $N_{i,0}$ is the constant
+# 1 (if $i = j$ and the span is nonempty) or 0, so the recursion produces the polynomial
+# *piece* of $N_{i,p}$ on that span.
+
+# %% slideshow={"slide_type": "fragment"}
+def piece(knots, i, p, j):
+    """The polynomial N_{i,p} on span [knots[j], knots[j+1]) (0/0 := 0)."""
+    u = [sp.nsimplify(x) for x in knots]
+    if p == 0:
+        return sp.Integer(1 if (i == j and u[j] < u[j + 1]) else 0)
+    out = sp.Integer(0)
+    if u[i + p] != u[i]:
+        out += (t - u[i]) / (u[i + p] - u[i]) * piece(knots, i, p - 1, j)
+    if u[i + p + 1] != u[i + 1]:
+        out += (u[i + p + 1] - t) / (u[i + p + 1] - u[i + 1]) * piece(knots, i + 1, p - 1, j)
+    return sp.expand(out)
+
+uniform = [0, 1, 2, 3, 4, 5, 6]
+hat = [piece(uniform, 0, 1, j) for j in range(3)]           # degree 1 on spans 0, 1, 2
+bell = [piece(uniform, 0, 2, j) for j in range(4)]          # degree 2
+print("N_{0,1} pieces:", hat)
+print("N_{0,2} pieces:", bell)
+assert hat == [t, 2 - t, 0]
+assert bell == [t**2 / 2, sp.expand(-t**2 + 3 * t - sp.Rational(3, 2)),
+                sp.expand((3 - t)**2 / 2), 0]
+# the library runs the same recursion
+for j in range(4):
+    assert sls.cox_de_boor_piece(uniform, 0, 2, j, t) == bell[j]
+
+
+# %% [markdown] slideshow={"slide_type": "subslide"}
+# ### Gluing: how smooth are the pieces where they meet?
+#
+# At an interior knot of a uniform quadratic the two neighbouring pieces agree in value and
+# first derivative, not in the second: $C^1 = C^{p-1}$.
+
+# %% slideshow={"slide_type": "fragment"}
+def jumps(left, right, at, upto):
+    """[right - left of the k-th derivative at t = at for k = 0..upto]."""
+    return [sp.simplify((right.diff(t, k) - left.diff(t, k)).subs(t, at)) for k in range(upto + 1)]
+
+assert jumps(bell[0], bell[1], 1, 2) == [0, 0, -3]           # value, slope agree; curvature jumps
+assert jumps(bell[1], bell[2], 2, 2) == [0, 0, 3]
+cubic = [piece(uniform, 0, 3, j) for j in range(4)]
+assert jumps(cubic[1], cubic[2], 2, 3)[:3] == [0, 0, 0]      # cubic: C2 at a simple knot
+assert jumps(cubic[1], cubic[2], 2, 3)[3] != 0
+
+# %% [markdown] slideshow={"slide_type": "slide"}
+# ## The triangle of values at one parameter
+#
+# To *evaluate* at one $t$ we do not need the polynomials: only the $p + 1$ functions that are
+# nonzero on the span of $t$ survive, and the recursion becomes a small triangle. Knots
+# $0, 1, \dots, 6$, degree 2, $t = 2.5$ (span $[2, 3)$):
+#
+# | degree | nonzero values |
+# | --- | --- |
+# | 0 | $N_{2,0} = 1$ |
+# | 1 | $N_{1,1} = \tfrac{3 - 2.5}{1} = \tfrac12$, $\;N_{2,1} = \tfrac{2.5 - 2}{1} = \tfrac12$ |
+# | 2 | $N_{0,2} = \tfrac{3-2.5}{2}\cdot\tfrac12 = \tfrac18$, $\;N_{1,2} = \tfrac{1.5}{2}\cdot\tfrac12 + \tfrac{1.5}{2}\cdot\tfrac12 = \tfrac34$, $\;N_{2,2} = \tfrac{0.5}{2}\cdot\tfrac12 = \tfrac18$ |
+
+# %% slideshow={"slide_type": "fragment"}
+by_hand = [sp.Rational(1, 8), sp.Rational(3, 4), sp.Rational(1, 8), 0]
+exact_vals = [piece(uniform, i, 2, 2).subs(t, sp.Rational(5, 2)) for i in range(4)]
+assert exact_vals == by_hand
+numeric = sl.basis.bspline_basis(uniform, 2, 2.5)           # (1, n_ctrl) = (1, 4)
+print("numeric N_{i,2}(2.5) =", numeric[0])
+assert np.allclose(numeric[0], np.array(by_hand, dtype=float), atol=1e-15)
+
+# %% [markdown] slideshow={"slide_type": "subslide"}
+# ### Repeated knots and $0/0$
+#
+# With the knot vector $[0,0,0,1,1,1]$ every interior denominator that would divide by a zero
+# span is dropped, and the recursion returns the **Bernstein polynomials**: the Bézier basis is
+# the B-spline basis of a knot vector with no interior knots.
+
+# %% slideshow={"slide_type": "fragment"}
+bez_knots = [0, 0, 0, 1, 1, 1]
+for i in range(3):
+    assert sp.expand(piece(bez_knots, i, 2, 2) - sls.bernstein(2, i, t)) == 0
+ts = np.linspace(0, 1, 9)
+assert np.allclose(sl.basis.bspline_basis(bez_knots, 2, ts), sl.basis.bernstein(2, ts))
+
+# %% [markdown] slideshow={"slide_type": "slide"}
+# ## Three properties
+#
+# 1. **Nonnegativity**: $N_{i,p}(t) \ge 0$. Each step multiplies nonnegative functions by ramps
+#    that are nonnegative on the support.
+# 2. **Partition of unity**: $\sum_i N_{i,p}(t) = 1$ on the *domain* $[u_p, u_{m-p}]$ (where a
+#    full set of $p+1$ functions overlaps). Summing the recursion over $i$, the two ramps of
+#    every $N_{i,p-1}$ add up to 1, so the sum at degree $p$ equals the sum at degree $p - 1$.
+# 3. **Local support**: $N_{i,p} = 0$ outside $[u_i, u_{i+p+1})$; on each span exactly
+#    $p+1$ functions can be nonzero.
+#
+# Below: an exact check on a nonuniform knot vector with a repeated knot, then a numeric one on
+# random knot vectors.
+
+# %% slideshow={"slide_type": "fragment"}
+knots = [0, 1, 1, 3, 4, sp.Rational(9, 2), 6, 7]            # nonuniform, a double knot
+p = 2
+n_fun = len(knots) - p - 1
+for j in range(p, n_fun):                                   # spans of the domain [u_2, u_5]
+    if knots[j] == knots[j + 1]:
+        continue
+    total = sum(piece(knots, i, p, j) for i in range(n_fun))
+    assert sp.simplify(total - 1) == 0                      # partition of unity, exactly
+    nonzero = [i for i in range(n_fun) if piece(knots, i, p, j) != 0]
+    assert nonzero == list(range(j - p, j + 1))             # local support: p + 1 functions
+    for i in nonzero:                                       # nonnegative on the span
+        lo, hi = knots[j], knots[j + 1]
+        f = piece(knots, i, p, j)
+        crit = [c for c in sp.solve(f.diff(t), t) if lo <= c <= hi]
+        assert min(f.subs(t, x) for x in [lo, hi, *crit]) >= 0
+
+# %% slideshow={"slide_type": "fragment"}
+for trial in range(20):                                     # numeric mirror, random knot vectors
+    p = int(rng.integers(1, 5))
+    kv = np.sort(rng.integers(0, 8, size=int(rng.integers(2 * p + 3, 14)))).astype(float)
+    kv[: p + 1], kv[-p - 1:] = kv[0], kv[-1] + 1            # keep the domain nonempty
+    if np.any(np.bincount(kv.astype(int)) > p + 1):
+        continue
+    ts = np.linspace(kv[p], kv[kv.size - p - 1], 101)
+    N = sl.basis.bspline_basis(kv, p, ts)
+    assert np.all(N >= -1e-15) and np.allclose(N.sum(axis=1), 1.0, atol=1e-13)
+    for i in range(N.shape[1]):
+        inside = (ts >= kv[i]) & (ts <= kv[i + p + 1])
+        assert np.all(N[~inside, i] == 0)
+
+# %% [markdown] slideshow={"slide_type": "slide"}
+# ## The knot-vector editor
+#
+# Each coloured curve is one $N_{i,p}$; the dotted line is their sum, drawn only on the domain
+# (the shaded band). The triangles under the axis are the knots:
+#
+# * **drag** a knot left or right (it cannot pass its neighbours);
+# * drop it **onto a neighbour** to stack it there: the multiplicity goes up and the stack
+#   grows downwards;
+# * the **degree** slider rebuilds every function from the same knots.
+#
+# Watch what a double knot does to a quadratic: the functions get a corner there.
+
+# %% slideshow={"slide_type": "-"}
+from splinelab.widgets.bspline import KnotVectorEditor
+
+editor = KnotVectorEditor(knots=range(12), degree=2)
+editor
+
+# %% [markdown] slideshow={"slide_type": "notes"}
+# Demo: (1) drag u4 slowly towards u3: the two bells around it get narrower and taller; (2) drop
+# it on u3: a corner appears (C0 for a quadratic); (3) set degree 3: the corner smooths to C1;
+# (4) stack a third knot at degree 2: a function jumps (C^-1), the curve would break there.
+
+# %% slideshow={"slide_type": "fragment"}
+# exercise the editor from the kernel, as a student would with the mouse
+e = editor
+assert e.n_functions == 12 - 2 - 1 and e.domain == (2.0, 9.0)
+e.drag("knots", 5, (4.0 + e.snap / 2, 0.0))                 # drop u5 next to u4: it snaps
+assert e.multiplicity(4.0) == 2 and e.continuity()[4.0] == 0   # quadratic, double knot: C0
+assert "C0 at 4" in e.readout_text
+inside = (e.samples_t >= 2) & (e.samples_t <= 9)
+assert np.allclose(e.basis_values[inside].sum(axis=1), 1.0)  # still a partition of unity
+span = (e.samples_t >= 3) & (e.samples_t < 4)               # N_{3,2} on [3, 4), exactly
+exact_piece = sp.lambdify(t, piece(list(e.knots), 3, 2, 3))
+assert np.allclose(e.basis_values[span, 3], exact_piece(e.samples_t[span]))
+e.controls["degree"].value = 3                              # the same knots, one degree up
+assert e.n_functions == 8 and e.continuity()[4.0] == 1      # C1 now
+e.drag("knots", 5, (4.6, 0.0))                              # unstack
+assert e.multiplicity(4.0) == 1 and e.continuity()[4.0] == 2
+
+# %% [markdown] slideshow={"slide_type": "slide"}
+# ## Multiplicity and smoothness
+#
+# A knot of multiplicity $m$ leaves the basis functions $C^{p-m}$ there: each stacked copy
+# removes one continuous derivative. Exactly, for the cubic basis function that straddles a
+# double knot:
+
+# %% slideshow={"slide_type": "fragment"}
+double = [0, 1, 2, 2, 3, 4]                                  # N_{0,3}: support [0, 4), knot 2 twice
+left, right = piece(double, 0, 3, 1), piece(double, 0, 3, 3)
+jmp = jumps(left, right, 2, 3)
+print("jumps of value, N', N'', N''' at the double knot:", jmp)
+assert jmp[0] == 0 and jmp[1] == 0 and jmp[2] != 0          # C1 = C^(3-2)
+triple = [0, 1, 1, 1, 2]                                     # N_{0,3} with a triple knot: C0
+jt = jumps(piece(triple, 0, 3, 0), piece(triple, 0, 3, 3), 1, 1)
+assert jt[0] == 0 and jt[1] != 0
+kv_num = np.array([0, 0, 0, 0, 1, 2, 2, 3, 3, 3, 3.0])
+curve = sl.BSpline(kv_num, rng.normal(size=(7, 2)), 3)
+assert curve.multiplicity(2.0) == 2 and curve.continuity_at(2.0) == 1
+
+# %% [markdown] slideshow={"slide_type": "slide"}
+# ## Check yourself
+#
+# 1. How many basis functions does a knot vector of 12 knots carry at degree 3? On which
+#    interval do they sum to one, in terms of the knots?
+# 2. Fill in the triangle for knots $0,1,2,3,4,5$, degree 2, at $t = 2$. Which functions are nonzero?
+# 3. Why is $0/0 := 0$ not an arbitrary choice?
+# 4. A quadratic basis has a triple knot at $t = 3$. What happens to a curve built on it there?
+#
+# <details><summary>Answers</summary>
+#
+# 1. $12 - 3 - 1 = 8$ functions; they sum to one on $[u_3, u_8]$.
+# 2. $t = 2$ lies in span $[2, 3)$: $N_{2,0} = 1$; $N_{1,1}(2) = 1$, $N_{2,1}(2) = 0$;
+#    $N_{0,2}(2) = \tfrac12$, $N_{1,2}(2) = \tfrac12$, $N_{2,2}(2) = 0$.
+# 3. A zero denominator comes from an empty span, and the function it multiplies is
+#    supported on that empty span, so it is identically zero; the product is zero whatever
+#    finite value the ramp would have had.
+# 4. Multiplicity $3 = p + 1$: $C^{-1}$, the basis functions jump, the curve may break
+#    into two pieces there (it interpolates a control point on each side).
+#
+# </details>
+
+# %% slideshow={"slide_type": "fragment"}
+# the answers, checked
+assert 12 - 3 - 1 == 8
+N2 = sl.basis.bspline_basis([0, 1, 2, 3, 4, 5], 2, 2.0)[0]
+assert np.allclose(N2, [0.5, 0.5, 0.0])
+assert [piece([0, 1, 2, 3, 4, 5], i, 2, 2).subs(t, 2) for i in range(3)] == \
+    [sp.Rational(1, 2), sp.Rational(1, 2), 0]
+
+# %% [markdown] slideshow={"slide_type": "slide"}
+# ## Exercise
+#
+# `exercises/source/cox_de_boor`: implement the Cox–de Boor recursion yourself (degree 0
+# boxes, the two ramps, $0/0 := 0$), evaluate all basis functions at a parameter, and check
+# the three properties. Release it with `make release`; check your work with
+# `nbgrader validate cox_de_boor.ipynb`.

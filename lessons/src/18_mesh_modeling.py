@@ -1,0 +1,322 @@
+# ---
+# jupyter:
+#   jupytext:
+#     text_representation:
+#       extension: .py
+#       format_name: percent
+#       format_version: '1.3'
+#       jupytext_version: 1.19.8
+#   kernelspec:
+#     display_name: Python 3 (ipykernel)
+#     language: python
+#     name: python3
+# ---
+
+# %% [markdown] slideshow={"slide_type": "slide"}
+# # 18 · Mesh modeling: primitives, subdivide, extrude, mirror
+#
+# **Objectives.** After this lesson you can
+#
+# 1. build the standard primitives (triangle, square, disk, cube, pyramid, cylinder, UV sphere,
+#    icosphere) as face-vertex meshes whose faces all turn counter-clockwise seen from outside;
+# 2. predict how each modeling tool changes the counts $V, E, F$, and prove with SymPy that
+#    none of them changes $V - E + F$;
+# 3. use the box-modeling tools *subdivide* and *extrude*, turn a 2-D outline into a prism
+#    (extrusion modeling), and build a symmetric model from one half (mirror modeling);
+# 4. explain why a mirrored face has to list its corners backwards;
+# 5. split and collapse edges, and say when a collapse would tear the surface.
+
+# %% [markdown] slideshow={"slide_type": "notes"}
+# Speaker notes: the notes list three ways modelers work — box modeling (start from a cube,
+# subdivide and extrude), extrusion modeling (draw a 2-D outline and pull it up) and mirror
+# modeling (build half, reflect). All of them are small index manipulations on the face list;
+# the point of the lesson is that every tool keeps the mesh closed and consistently oriented,
+# and that V − E + F is the bookkeeping check. Lesson 17 showed how the mesh is stored; here we
+# only use the face-vertex form.
+
+# %% slideshow={"slide_type": "skip"}
+# %matplotlib widget
+import matplotlib.pyplot as plt
+import numpy as np
+import sympy as sp
+
+import splinelab as sl
+from splinelab import mesh as M
+from splinelab.widgets.mesh3d import MeshExplorer
+
+
+def directed(m):
+    """Directed edges of every face, counted."""
+    from collections import Counter
+    return Counter((f[i], f[(i + 1) % len(f)]) for f in m.faces for i in range(len(f)))
+
+
+def oriented(m):
+    return max(directed(m).values()) == 1          # no edge walked twice the same way
+
+
+def closed(m):
+    d = directed(m)
+    return all(d.get((b, a), 0) == 1 for a, b in d)  # every edge on exactly two faces
+
+
+# %% [markdown] slideshow={"slide_type": "slide"}
+# ## The idea: a model is a face list you edit
+#
+# A face-vertex mesh is a vertex array and, per face, the indices of its corners in
+# counter-clockwise order *seen from outside*. Then every edge of a closed surface is walked
+# once in each direction, by the two faces on either side: that is what "consistently
+# oriented" means, and it is what lets us compute normals that point out and volumes that
+# come out positive.
+#
+# Every modeling tool below only appends vertices and rewrites index lists. We check three
+# things after each: the counts, orientation and closedness, and the Euler characteristic
+# $\chi = V - E + F$ (2 for anything shaped like a sphere).
+
+# %% [markdown] slideshow={"slide_type": "slide"}
+# ## Primitives
+
+# %% slideshow={"slide_type": "fragment"}
+prims = {"triangle": M.triangle(), "square": M.square(), "disk(8)": M.disk(8),
+         "cube": M.cube(), "pyramid": M.pyramid(), "cylinder(8)": M.cylinder(8),
+         "uv_sphere(8, 4)": M.uv_sphere(8, 4), "icosphere(1)": M.icosphere(1)}
+print(f"{'primitive':16s} {'V':>4s} {'E':>4s} {'F':>4s}  χ  closed  volume")
+for name, m in prims.items():
+    vol = M.signed_volume(m) if closed(m) else float("nan")
+    print(f"{name:16s} {m.n_vertices:4d} {m.n_edges:4d} {m.n_faces:4d} {m.euler_characteristic():2d}"
+          f"  {str(closed(m)):6s} {vol:7.3f}")
+
+# %% slideshow={"slide_type": "fragment"}
+for name, m in prims.items():
+    assert oriented(m), name
+    flat = name in ("triangle", "square", "disk(8)")
+    assert closed(m) != flat and m.euler_characteristic() == (1 if flat else 2), name
+assert np.isclose(M.signed_volume(M.cube()), 8.0)                       # [-1, 1]^3
+assert np.isclose(M.signed_volume(M.pyramid(2.0, 1.0)), 4.0 / 3.0)      # base × height / 3
+
+# %% [markdown] slideshow={"slide_type": "subslide"}
+# ### Counting the UV sphere and the icosphere with SymPy
+#
+# A UV sphere with $n_u$ meridians and $n_v$ bands has two poles and $n_v - 1$ rings of $n_u$
+# vertices; its edges are $n_u n_v$ meridian pieces plus $n_u (n_v - 1)$ ring pieces; its faces
+# are $n_u n_v$. The icosphere splits each triangle into four: every edge gets a midpoint
+# ($V \mathrel{+}= E$), every edge becomes two and each triangle adds three inner edges
+# ($E \to 2E + 3F$), and $F \to 4F$. Solving those recurrences from the icosahedron
+# $(12, 30, 20)$:
+
+# %% slideshow={"slide_type": "fragment"}
+nu, nv, k = sp.symbols("n_u n_v k", positive=True, integer=True)
+V_uv, E_uv, F_uv = 2 + nu * (nv - 1), nu * nv + nu * (nv - 1), nu * nv
+assert sp.simplify(V_uv - E_uv + F_uv) == 2
+Fk = sp.Function("F")
+F_ico = sp.rsolve(Fk(k + 1) - 4 * Fk(k), Fk(k), {Fk(0): 20})
+E_ico = sp.rsolve(sp.Function("E")(k + 1) - 2 * sp.Function("E")(k) - 3 * F_ico,
+                  sp.Function("E")(k), {sp.Function("E")(0): 30})
+V_ico = 12 + sp.summation(E_ico.subs(k, sp.Symbol("j")), (sp.Symbol("j"), 0, k - 1))
+V_ico, E_ico, F_ico = (sp.simplify(x) for x in (V_ico, E_ico, F_ico))
+V_ico, E_ico, F_ico
+
+# %% slideshow={"slide_type": "fragment"}
+assert sp.simplify(F_ico - 20 * 4**k) == 0 and sp.simplify(E_ico - 30 * 4**k) == 0
+assert sp.simplify(V_ico - (10 * 4**k + 2)) == 0
+assert sp.simplify(V_ico - E_ico + F_ico) == 2
+for level in range(3):
+    s = M.icosphere(level)
+    assert (s.n_vertices, s.n_edges, s.n_faces) == tuple(int(x.subs(k, level))
+                                                         for x in (V_ico, E_ico, F_ico))
+u = M.uv_sphere(8, 4)
+assert (u.n_vertices, u.n_edges, u.n_faces) == tuple(int(x.subs({nu: 8, nv: 4}))
+                                                     for x in (V_uv, E_uv, F_uv))
+
+# %% [markdown] slideshow={"slide_type": "subslide"}
+# ### Outward orientation, measured
+#
+# By the divergence theorem the volume is $\frac13 \oint \mathbf{x}\cdot\mathbf{n}\,dA$; over a
+# triangle fan that is $\frac16 \sum \det(a, b, c)$. It is positive exactly when the normals
+# $\tfrac12 (b - a) \times (c - a)$ point out. For the cube of side $s$ SymPy gets $s^3$:
+
+# %% slideshow={"slide_type": "fragment"}
+s_ = sp.Symbol("s", positive=True)
+cube = M.cube()
+P = sp.Matrix(cube.vertices.tolist()) * s_ / 2
+vol = sum(sp.Matrix.hstack(P[a, :].T, P[b, :].T, P[c, :].T).det()
+          for a, b, c in cube.triangles().tolist()) / 6
+assert sp.simplify(vol - s_**3) == 0
+flipped = M.Mesh(cube.vertices, [f[::-1] for f in cube.faces])
+assert np.isclose(M.signed_volume(flipped), -8.0)     # inside-out: negative
+
+# %% [markdown] slideshow={"slide_type": "slide"}
+# ## Box modeling 1: subdivide
+#
+# The notes: a square is subdivided by one vertex in its centre and one on each edge, giving
+# four squares. For a $k$-gon: $k$ midpoints and a centre, $k$ quads $(v_i, m_i, c, m_{i-1})$.
+# A neighbour shares the midpoint of the common edge and gets it inserted into its own
+# boundary, so the surface stays watertight. Counts for one $k$-gon whose edges are all
+# interior: $V + k + 1$, $E + 2k$ (each edge splits, plus $k$ spokes), $F + k - 1$.
+
+# %% slideshow={"slide_type": "fragment"}
+kk = sp.Symbol("k", positive=True, integer=True)
+dV, dE, dF = kk + 1, 2 * kk, kk - 1
+assert sp.simplify(dV - dE + dF) == 0                 # χ unchanged
+sq = M.subdivide(M.square(2.0))
+assert (sq.n_vertices, sq.n_faces) == (9, 4)
+assert np.allclose(np.linalg.norm(M.face_area_vectors(sq), axis=1), 1.0)  # four unit squares
+c1 = M.subdivide(M.cube(), faces=[5])                 # the face x = +1
+assert (c1.n_vertices - 8, c1.n_edges - 12, c1.n_faces - 6) == tuple(int(x.subs(kk, 4))
+                                                                    for x in (dV, dE, dF))
+assert closed(c1) and oriented(c1) and sorted(map(len, c1.faces)) == [4] * 5 + [5] * 4
+
+# %% [markdown] slideshow={"slide_type": "slide"}
+# ## Box modeling 2: extrude
+#
+# Extrude copies the rim of a face group, moves the group along its normal (the unit of the
+# summed vector areas $\tfrac12 \sum p_i \times p_{i+1}$) and stitches each boundary edge
+# $a \to b$ to its copy with the wall $(a, b, b', a')$. The wall's order follows from the face
+# it borders: the face keeps its interior to the left of $a \to b$, so the wall, walked
+# $a, b, b', a'$, has its outside on the same side as the face's rim. For a group with $m$
+# rim vertices and $m$ boundary edges: $V + m$, $E + 2m$, $F + m$, so $\chi$ is unchanged again.
+
+# %% slideshow={"slide_type": "fragment"}
+grown = M.extrude(M.cube(), 5, 0.5)
+assert (grown.n_vertices, grown.n_edges, grown.n_faces) == (8 + 4, 12 + 8, 6 + 4)
+assert closed(grown) and oriented(grown) and grown.euler_characteristic() == 2
+assert np.isclose(M.signed_volume(grown), 8 + 4 * 0.5)
+box = M.extrude(M.square(), 0, 1.0, keep_base=True)    # the notes: a square becomes a cube
+assert closed(box) and np.isclose(M.signed_volume(box), 1.0)
+top4 = M.subdivide(M.cube(), faces=[1])
+group = [i for i, f in enumerate(top4.faces) if np.allclose(top4.vertices[list(f), 2], 1)]
+tower = M.extrude(top4, group, 1.0)                   # a 2 x 2 group: no walls inside it
+assert tower.n_faces == top4.n_faces + 8 and closed(tower)
+
+# %% [markdown] slideshow={"slide_type": "slide"}
+# ## Extrusion modeling: an outline becomes a prism
+#
+# Draw the profile in the plane, pull it up: walls $(i, i+1, n+i+1, n+i)$ and two caps, the
+# bottom listed backwards so it faces down. A clockwise outline is reversed first. The volume
+# is the shoelace area times the height; a NURBS circle sampled finely gives (almost) $\pi r^2 h$.
+
+# %% slideshow={"slide_type": "fragment"}
+L = np.array([[0, 0], [3, 0], [3, 1], [1, 1], [1, 2], [0, 2.0]])
+shoelace = sum(sp.Rational(1, 2) * (sp.nsimplify(a[0]) * sp.nsimplify(b[1])
+                                    - sp.nsimplify(b[0]) * sp.nsimplify(a[1]))
+               for a, b in zip(L, np.roll(L, -1, axis=0)))
+prism = M.extrude_outline(L, 2.0)
+assert shoelace == 4 and np.isclose(M.signed_volume(prism), 4 * 2.0)
+assert closed(prism) and oriented(prism)
+assert np.isclose(M.signed_volume(M.extrude_outline(L[::-1], 2.0)), 8.0)  # clockwise input
+can = M.extrude_outline(sl.NURBS.circle((0.0, 0.0), 1.0), 1.0, samples=257)
+assert abs(M.signed_volume(can) - np.pi) < 1e-3
+
+# %% [markdown] slideshow={"slide_type": "slide"}
+# ## Mirror modeling: one half, reflected and welded
+#
+# Reflect across the plane through $o$ with unit normal $n$: $p' = p - 2((p - o)\cdot n)\,n$, the
+# matrix $R = I - 2nn^\top$. Why reverse the mirrored faces? Because $R$ has determinant $-1$,
+# and for any orthogonal $R$, $(Ra)\times(Rb) = \det(R)\,R\,(a \times b)$: the mirrored corners
+# in the old order give the *reflected normal turned inward*. Listing them backwards flips it
+# out again. Vertices on the plane are shared by both halves (welded), closing the seam.
+
+# %% slideshow={"slide_type": "fragment"}
+n1, n2, n3 = sp.symbols("n1:4", real=True)
+nvec = sp.Matrix([n1, n2, n3])
+R = sp.eye(3) - 2 * nvec * nvec.T
+on_unit = {n3**2: 1 - n1**2 - n2**2}
+assert sp.simplify(sp.expand(R.det()).subs(on_unit)) == -1
+a_, b_ = sp.Matrix(sp.symbols("a1:4")), sp.Matrix(sp.symbols("b1:4"))
+gap = ((R * a_).cross(R * b_) + R * a_.cross(b_)).applyfunc(lambda e: sp.expand(e).subs(on_unit))
+assert gap.applyfunc(sp.simplify) == sp.zeros(3, 1)   # (Ra) x (Rb) = -R (a x b)
+
+# %% slideshow={"slide_type": "fragment"}
+half = M.extrude_outline([[0, 0], [1.5, 0], [1.5, 1], [0.5, 2], [0, 2]], 1.0, capped=True)
+half = M.Mesh(half.vertices, [f for f in half.faces
+                              if not np.allclose(half.vertices[list(f), 0], 0)])  # open at x = 0
+whole = M.mirror(half, normal=(1, 0, 0))
+print(half, "->", whole)
+assert not closed(half) and closed(whole) and oriented(whole)
+assert whole.n_vertices == half.n_vertices + half.n_vertices - 4          # 4 seam vertices shared
+assert np.isclose(M.signed_volume(whole), 2 * (1.5 * 2 - 0.5) * 1.0)      # twice the half
+
+# %% [markdown] slideshow={"slide_type": "slide"}
+# ## Split and merge
+#
+# *Edge split* puts a vertex on an edge ($V+1$, $E+1$; optionally cutting the triangles on it,
+# which adds one edge and one face per triangle). *Edge collapse* merges an edge's two ends:
+# $V-1$, and on a triangle mesh $E-3$, $F-2$. A collapse is safe only if the two ends share no
+# neighbour other than the tips of the triangles on the edge (the *link condition*); otherwise
+# the surface would pinch, and `collapse_edge` refuses.
+
+# %% slideshow={"slide_type": "fragment"}
+ico = M.icosphere(1)
+a0, b0 = (int(x) for x in ico.edges[0])
+sp_ = M.split_edge(ico, a0, b0, triangles=True)
+co = M.collapse_edge(ico, a0, b0)
+assert (sp_.n_vertices - ico.n_vertices, sp_.n_edges - ico.n_edges, sp_.n_faces - ico.n_faces) == (1, 3, 2)
+assert (ico.n_vertices - co.n_vertices, ico.n_edges - co.n_edges, ico.n_faces - co.n_faces) == (1, 3, 2)
+assert all(closed(m) and oriented(m) and m.euler_characteristic() == 2 for m in (sp_, co))
+
+
+# %% [markdown] slideshow={"slide_type": "slide"}
+# ## Try it: extrude, subdivide, mirror
+#
+# Sliders: how far the $x = +1$ face of a cube is pulled out, how many of the resulting faces
+# are subdivided, whether the model is mirrored across $x = 0$ (it is shifted so that one face
+# lies on the plane and welds). The readout gives $V, E, F$ and $\chi$; turn the view with the
+# elevation and azimuth sliders.
+
+# %% slideshow={"slide_type": "fragment"}
+def model(distance, subdivide, mirror):
+    m = M.extrude(M.cube(center=(1, 0, 0)), 5, distance)   # x from 0 to 2 + distance
+    if subdivide:
+        m = M.subdivide(m, faces=range(m.n_faces - subdivide, m.n_faces))
+    return M.mirror(m, normal=(1, 0, 0)) if mirror else m
+
+
+modeler = MeshExplorer(model, {"distance": (0.0, 2.0, 1.0, 0.1), "subdivide": (0, 5, 0),
+                               "mirror": False},
+                       bounds=[[-4, -1, -1], [4, 1, 1]], title="box modeling")
+modeler
+
+# %% slideshow={"slide_type": "fragment"}
+modeler.controls["distance"].value = 1.5
+assert np.isclose(modeler.mesh.vertices[:, 0].max(), 3.5)
+assert "V = 12, E = 20, F = 10, V - E + F = 2" in modeler.readout_text
+modeler.controls["subdivide"].value = 1                      # the cap: 4 midpoints + centre
+assert modeler.mesh.n_vertices == 12 + 5 and closed(modeler.mesh)
+modeler.controls["mirror"].value = True                      # x = 0 face dropped, seam welded
+assert closed(modeler.mesh) and oriented(modeler.mesh)
+assert np.isclose(M.signed_volume(modeler.mesh), 2 * 4 * 3.5)
+assert "V - E + F = 2" in modeler.readout_text
+
+# %% [markdown] slideshow={"slide_type": "slide"}
+# ## Check yourself
+#
+# 1. A pentagon in the middle of a mesh is subdivided. How do $V$, $E$, $F$ change?
+# 2. You extrude a group of 6 faces whose rim has 10 edges. How many new faces?
+# 3. Why would a mirrored half with unreversed faces have negative volume?
+# 4. On a tetrahedron, why does every edge collapse fail?
+#
+# <details><summary>Answers</summary>
+#
+# 1. $V + 6$, $E + 10$, $F + 4$ (five quads replace one face).
+# 2. Ten walls (the 6 faces move; they are not new).
+# 3. The reflection has determinant $-1$: the normals computed from the unreversed corners
+#    point inward, so the divergence-theorem volume of that half is negative.
+# 4. The two ends share both other vertices and the result would be two triangles on the same
+#    three vertices: a flat double face, not a surface enclosing volume.
+#
+# </details>
+
+# %% slideshow={"slide_type": "fragment"}
+assert (lambda m: (m.n_vertices, m.n_edges, m.n_faces))(
+    M.subdivide(M.cylinder(5), faces=[5])) == (10 + 6, 15 + 10, 7 + 4)
+R_x = np.diag([-1.0, 1.0, 1.0])                              # reflection across x = 0
+assert np.isclose(M.signed_volume(M.Mesh(M.cube().vertices @ R_x.T, M.cube().faces)), -8.0)
+assert np.isclose(M.signed_volume(M.mirror(M.cube(center=(2, 0, 0)), weld=False)), 16.0)
+
+# %% [markdown] slideshow={"slide_type": "slide"}
+# ## Exercise
+#
+# The tools of this lesson feed lesson 19: in `exercises/source/catmull_clark_cube` you
+# implement one Catmull–Clark step on the cube with the face-vertex bookkeeping used here
+# (face points, edge points, moved vertices and the new quads), graded against the counts and
+# the positions derived by hand.
