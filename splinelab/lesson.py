@@ -1,0 +1,89 @@
+"""Executable checks that read as one result line in a lesson.
+
+A lesson states a result and proves it in the same breath::
+
+    check_equal(M_H * A, sp.eye(4), "M_H is the inverse of the constraint matrix")
+    check_close(curve(1.0), P[3], "Q(1) = P₃")
+
+Each call prints ``✓ <claim>`` when the claim holds and raises ``AssertionError`` with
+``✗ <claim>`` and what differed when it does not, so executing a lesson top to bottom is a test
+of every claim it makes while a reader sees only the result lines. Only numpy is needed here;
+SymPy objects are compared with their own ``==`` (structural equality after ``simplify`` of the
+difference for matrices and expressions).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+__all__ = ["check", "check_close", "check_equal", "CheckFailed"]
+
+
+class CheckFailed(AssertionError):
+    """A lesson's claim did not hold."""
+
+
+def _passed(claim: str) -> bool:
+    print(f"✓ {claim}")
+    return True
+
+
+def _claim(claim) -> str:
+    if not isinstance(claim, str) or not claim.strip():
+        raise TypeError(f"claim must be a non-empty string, got {claim!r}")
+    return claim
+
+
+def check(condition, claim: str, detail: str = "") -> bool:
+    """Print ``✓ claim`` if ``condition`` is true, else raise :class:`CheckFailed`.
+
+    ``condition`` may be a bool, a numpy boolean (array: every element must hold) or a SymPy
+    relational that evaluates to a truth value.
+    """
+    _claim(claim)
+    ok = bool(np.all(np.asarray(condition, dtype=bool))) if not hasattr(condition, "free_symbols") \
+        else bool(condition)
+    if not ok:
+        raise CheckFailed(f"✗ {claim}" + (f": {detail}" if detail else ""))
+    return _passed(claim)
+
+
+def check_close(actual, expected, claim: str, *, atol: float = 1e-12, rtol: float = 1e-12) -> bool:
+    """``✓ claim`` if ``|actual - expected| <= atol + rtol·|expected|`` elementwise (same shape)."""
+    _claim(claim)
+    a = np.asarray(actual, dtype=float)
+    e = np.asarray(expected, dtype=float)
+    if a.shape != e.shape:
+        raise CheckFailed(f"✗ {claim}: shape {a.shape} differs from the expected {e.shape}")
+    if not np.all(np.isfinite(a)) or not np.allclose(a, e, atol=atol, rtol=rtol):
+        err = np.max(np.abs(a - e)) if a.size else 0.0
+        raise CheckFailed(f"✗ {claim}: largest difference {err:.3g} "
+                          f"(allowed {atol:g} + {rtol:g}·|expected|)")
+    return _passed(claim)
+
+
+def check_equal(actual, expected, claim: str) -> bool:
+    """``✓ claim`` if ``actual`` equals ``expected`` exactly.
+
+    numpy arrays (or lists) compare elementwise with equal shapes; SymPy matrices and
+    expressions compare after simplifying their difference to zero; anything else by ``==``.
+    """
+    _claim(claim)
+    if hasattr(actual, "free_symbols") or hasattr(expected, "free_symbols"):
+        import sympy as sp  # only reached when the lesson already uses SymPy
+
+        a, e = sp.sympify(actual), sp.sympify(expected)
+        if getattr(a, "shape", ()) != getattr(e, "shape", ()):
+            raise CheckFailed(f"✗ {claim}: shape {getattr(a, 'shape', ())} differs from the "
+                              f"expected {getattr(e, 'shape', ())}")
+        diff = sp.simplify(a - e)
+        ok = diff.is_zero_matrix if hasattr(diff, "is_zero_matrix") else diff == 0
+        ok = bool(ok)
+    elif isinstance(actual, (np.ndarray, list, tuple)) or isinstance(expected, np.ndarray):
+        a, e = np.asarray(actual), np.asarray(expected)
+        ok = a.shape == e.shape and bool(np.array_equal(a, e))
+    else:
+        ok = bool(actual == expected)
+    if not ok:
+        raise CheckFailed(f"✗ {claim}: got {actual!r}, expected {expected!r}")
+    return _passed(claim)

@@ -1,0 +1,42 @@
+"""splinelab.lesson: a check prints one result line when the claim holds and fails loudly when not."""
+
+import numpy as np
+import pytest
+import sympy as sp
+
+from splinelab.lesson import CheckFailed, check, check_close, check_equal
+
+
+def test_a_true_claim_prints_one_tick_line(capsys):
+    assert check(1 + 1 == 2, "1 + 1 = 2")
+    assert check_close([0.1 + 0.2], [0.3], "0.1 + 0.2 ≈ 0.3")
+    assert check_equal(sp.Matrix([[1, 0]]), sp.Matrix([[1, 0]]), "rows agree")
+    assert capsys.readouterr().out.splitlines() == ["✓ 1 + 1 = 2", "✓ 0.1 + 0.2 ≈ 0.3",
+                                                    "✓ rows agree"]
+
+
+@pytest.mark.parametrize("call", [
+    lambda: check(False, "false claim"),
+    lambda: check(np.array([True, False]), "false claim"),
+    lambda: check_close([1.0, 2.0], [1.0, 2.1], "false claim"),
+    lambda: check_close([1.0], [1.0, 1.0], "false claim"),
+    lambda: check_close([np.nan], [np.nan], "false claim"),
+    lambda: check_equal(np.arange(3), np.arange(1, 4), "false claim"),
+    lambda: check_equal(sp.Matrix([[1, 2]]), sp.Matrix([[1, 3]]), "false claim"),
+    lambda: check_equal(sp.Matrix([[1, 2]]), sp.Matrix([[1], [2]]), "false claim"),
+    lambda: check_equal(sp.sin(sp.Symbol("x")) ** 2, 1, "false claim"),
+])
+def test_a_false_claim_raises_and_prints_nothing(call, capsys):
+    with pytest.raises(CheckFailed, match="✗ false claim"):
+        call()
+    assert capsys.readouterr().out == ""
+
+
+def test_symbolic_equality_is_mathematical_not_textual():
+    x = sp.Symbol("x")
+    assert check_equal(sp.sin(x) ** 2 + sp.cos(x) ** 2, 1, "sin² + cos² = 1")
+
+
+def test_claim_must_be_text():
+    with pytest.raises(TypeError, match="claim"):
+        check(True, "")
