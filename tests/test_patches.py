@@ -19,7 +19,7 @@ def test_bezier_patch_is_the_tensor_product_of_bezier_curves(seed, nu, nv):
     rng = np.random.default_rng(seed)
     net = rng.normal(size=(nu + 1, nv + 1, 3))
     patch = BezierPatch(net)
-    assert patch.degree == (nu, nv)
+    assert (patch.degree_u, patch.degree_v) == (nu, nv)
     # evaluate each row as a Bézier curve in v, then the results as a curve in u
     rows = np.stack([sl.Bezier(net[i])(V) for i in range(nu + 1)])  # (nu+1, len(V), 3)
     want = np.stack([sl.Bezier(rows[:, j])(U) for j in range(V.size)], axis=1)

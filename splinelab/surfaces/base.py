@@ -1,15 +1,17 @@
 """The `Surface` base: grid/pointwise evaluation, domain checks, partials and normals.
 
-A subclass implements ``_evaluate_grid(u, v)`` -> (len(u), len(v), dim) for the partial
-``self._order`` = (du, dv) (``derivative`` returns a copy with a higher order), and
-sets ``_domain`` = ((u0, u1), (v0, v1)) and ``_dim``. ``_evaluate_points(u, v)``
-(pointwise, equal lengths) defaults to the diagonal of small grids and should be
-overridden where a direct formula is cheaper.
+A subclass implements ``_partial_grid(u, v, du, dv)`` -> (len(u), len(v), dim), the mixed
+partial d^(du+dv) Q / du^du dv^dv on the grid u x v, and sets ``_domain`` =
+((u0, u1), (v0, v1)) and ``_dim``. ``_partial_points(u, v, du, dv)`` (pointwise, equal
+lengths) defaults to the diagonal of small grids and should be overridden where a direct
+formula is cheaper.
+
+``derivative(du, dv)`` returns a surface of the same family where the family can say what
+that is (a tensor-product patch of the differenced net); otherwise a private `_Partial`
+that evaluates the parent's partials and has no control points or iso-curves of its own.
 """
 
 from __future__ import annotations
-
-import copy
 
 import numpy as np
 
@@ -26,25 +28,31 @@ class Surface:
 
     _domain = ((0.0, 1.0), (0.0, 1.0))
     _dim = 3
-    extrapolate = False
+    _extrapolate = False
 
-    def _evaluate_grid(self, u, v):  # pragma: no cover - abstract
+    def _partial_grid(self, u, v, du, dv):  # pragma: no cover - abstract
         raise NotImplementedError
 
-    _order = (0, 0)  # which mixed partial this object evaluates
-
-    def _derivative(self, du: int, dv: int) -> Surface:
-        """The same surface evaluating the partial of order ``_order + (du, dv)``
-        (subclasses read ``self._order`` in their evaluators)."""
-        clone = copy.copy(self)
-        clone._order = (self._order[0] + du, self._order[1] + dv)
-        return clone
-
-    def _evaluate_points(self, u, v):
+    def _partial_points(self, u, v, du, dv):
         out = np.empty((u.size, self._dim))
         for i in range(u.size):
-            out[i] = self._evaluate_grid(u[i:i + 1], v[i:i + 1])[0, 0]
+            out[i] = self._partial_grid(u[i:i + 1], v[i:i + 1], du, dv)[0, 0]
         return out
+
+    def _evaluate_grid(self, u, v):
+        return self._partial_grid(u, v, 0, 0)
+
+    def _evaluate_points(self, u, v):
+        return self._partial_points(u, v, 0, 0)
+
+    def _derivative(self, du: int, dv: int) -> Surface:
+        """The partial surface; families with a closed form (patches) override this."""
+        return _Partial(self, du, dv)
+
+    @property
+    def extrapolate(self) -> bool:
+        """Whether parameters outside the domain are accepted (fixed at construction)."""
+        return self._extrapolate
 
     @property
     def domain(self):
@@ -140,3 +148,25 @@ class Surface:
         (u0, u1), (v0, v1) = self._domain
         return (f"<{type(self).__name__} dim={self._dim} "
                 f"domain=[{u0:g}, {u1:g}]x[{v0:g}, {v1:g}]>")
+
+
+class _Partial(Surface):
+    """The mixed partial (du, dv) of a surface that has no closed-form derivative family:
+    it evaluates ``parent._partial_grid`` at the summed order and exposes nothing else."""
+
+    def __init__(self, parent: Surface, du: int, dv: int):
+        self._parent, self._order = parent, (du, dv)
+        self._domain, self._dim = parent._domain, parent._dim
+        self._extrapolate = parent.extrapolate
+
+    def _partial_grid(self, u, v, du, dv):
+        return self._parent._partial_grid(u, v, self._order[0] + du, self._order[1] + dv)
+
+    def _partial_points(self, u, v, du, dv):
+        return self._parent._partial_points(u, v, self._order[0] + du, self._order[1] + dv)
+
+    def _derivative(self, du, dv):
+        return _Partial(self._parent, self._order[0] + du, self._order[1] + dv)
+
+    def __repr__(self) -> str:
+        return f"<partial {self._order} of {self._parent!r}>"

@@ -32,11 +32,11 @@ class FormulaSurface(Surface):
         self._domain = tuple((float(a), float(b)) for a, b in domain)
         self._dim = dim
 
-    def _evaluate_grid(self, u, v):
-        return self._partial(u[:, None], v[None, :], *self._order)
+    def _partial_grid(self, u, v, du, dv):
+        return self._partial(u[:, None], v[None, :], du, dv)
 
-    def _evaluate_points(self, u, v):
-        return self._partial(u[:, None], v[:, None], *self._order)[:, 0]
+    def _partial_points(self, u, v, du, dv):
+        return self._partial(u[:, None], v[:, None], du, dv)[:, 0]
 
 
 def ellipsoid(center=(0.0, 0.0, 0.0), rx=1.0, ry=1.0, rz=1.0):
@@ -205,8 +205,7 @@ class SweptSurface(Surface):
         tau_speed = torsion(self._path, t)[:, None] * speed
         return -kappa_speed * tan + tau_speed * b, -tau_speed * n
 
-    def _combine(self, s, t, grid):
-        ds, dt = self._order
+    def _combine(self, s, t, grid, ds, dt):
         if dt > 1:
             raise ValueError(f"dv={dt}: a swept surface provides partials of order <= 1 "
                              "along the path")
@@ -222,11 +221,11 @@ class SweptSurface(Surface):
                 + prof[:, None, :1] * n[None] + prof[:, None, 1:] * b[None]
         return base + prof[:, :1] * n + prof[:, 1:] * b
 
-    def _evaluate_grid(self, u, v):
-        return self._combine(u, v, True)
+    def _partial_grid(self, u, v, du, dv):
+        return self._combine(u, v, True, du, dv)
 
-    def _evaluate_points(self, u, v):
-        return self._combine(u, v, False)
+    def _partial_points(self, u, v, du, dv):
+        return self._combine(u, v, False, du, dv)
 
 
 

@@ -6,8 +6,12 @@ bases given as "basis value" functions; the families differ only in those functi
 * `BezierPatch`: Bernstein in both directions, any degrees (Q = U·M_u·P·M_vᵀ·Vᵀ).
 * `BSplinePatch`: B-spline bases on two knot vectors, any degrees.
 * `NURBSPatch`: a BSplinePatch in homogeneous coordinates, projected.
-* `BicubicPatch`: the notes' matrix form U·M·P·Mᵀ·Vᵀ with any cubic basis matrix of
-  `splinelab.basis` (Hermite, Bézier, B-spline, cardinal) on [0, 1]².
+* `BicubicPatch`: the matrix form U·M·P·Mᵀ·Vᵀ (Foley–van Dam §11.3) with any cubic basis
+  matrix of `splinelab.basis` (Hermite, Bézier, B-spline, cardinal) on [0, 1]².
+
+Every patch has ``degree_u`` and ``degree_v``; ``derivative(du, dv)`` of a polynomial patch
+is the patch of the differenced net (so its control points, degrees and iso-curves are
+those of the partial), of a NURBS patch a private partial surface.
 
 A grid evaluation is two small matrix products, the last of which writes the output
 array once: C = B_v·P (contracted over j), then Q = A_u·C.
@@ -21,6 +25,8 @@ import numpy as np
 
 from .. import basis as _basis
 from .._validate import as_flag, as_int, as_knots, as_parameters, check_in_domain
+from ..curves.bezier import Bezier
+from ..curves.bspline import BSpline
 from .base import Surface
 
 
@@ -41,30 +47,46 @@ def as_net(net, name: str = "control_points", *, min_shape=(1, 1)):
     return arr
 
 
-def _power_derivative_rows(matrix: np.ndarray, order: int) -> np.ndarray:
-    m = matrix
-    for _ in range(order):
-        m = _basis.derivative_matrix(m)
-    return m
+def _differenced(net: np.ndarray, axis: int, order: int) -> np.ndarray:
+    """Bernstein coefficients of the order-th partial along ``axis`` of a Bézier net:
+    n!/(n-k)! Δ^k P (Farin, "Curves and Surfaces for CAGD", §5.3); a single zero row past
+    the degree."""
+    n = net.shape[axis] - 1
+    if order > n:
+        shape = list(net.shape)
+        shape[axis] = 1
+        return np.zeros(shape)
+    return np.diff(net, n=order, axis=axis) * (factorial(n) / factorial(n - order))
 
 
 class TensorPatch(Surface):
-    """Shared tensor-product evaluation; subclasses provide ``_basis_u(u, nu)`` and
-    ``_basis_v(v, nv)``: the nu-th derivative of every basis function, shape (m, n)."""
+    """Shared tensor-product evaluation; subclasses provide ``_basis_u(u)`` and
+    ``_basis_v(v)``, the basis values of shape (m, n), and ``_derivative(du, dv)``, the
+    patch of the partial (same family, differenced net)."""
 
     def __init__(self, net, domain, *, extrapolate: bool = False):
         self._net = net
         self._domain = domain
         self._dim = net.shape[2]
-        self.extrapolate = as_flag(extrapolate)
+        self._extrapolate = as_flag(extrapolate)
 
     @property
     def control_points(self) -> np.ndarray:
         return self._net
 
-    def _evaluate_grid(self, u, v):
-        a = self._basis_u(u, self._order[0])  # (mu, nu)
-        b = self._basis_v(v, self._order[1])  # (mv, nv)
+    @property
+    def degree_u(self) -> int:
+        return self._net.shape[0] - 1
+
+    @property
+    def degree_v(self) -> int:
+        return self._net.shape[1] - 1
+
+    def _partial_grid(self, u, v, du, dv):
+        if du or dv:
+            return self._derivative(du, dv)._partial_grid(u, v, 0, 0)
+        a = self._basis_u(u)  # (mu, nu)
+        b = self._basis_v(v)  # (mv, nv)
         n_u, n_v, d = self._net.shape
         c = np.matmul(b, self._net).reshape(n_u, -1)  # (n_u, mv*d): contract j for each i
         out = np.empty((u.size, c.shape[1]))  # (mu, mv*d), written once
@@ -74,17 +96,18 @@ class TensorPatch(Surface):
             np.matmul(a[s:s + step], c, out=out[s:s + step])
         return out.reshape(u.size, v.size, d)
 
-    def _evaluate_points(self, u, v):
-        a = self._basis_u(u, self._order[0])
-        b = self._basis_v(v, self._order[1])
-        return np.einsum("mi,ijd,mj->md", a, self._net, b, optimize=True)
+    def _partial_points(self, u, v, du, dv):
+        if du or dv:
+            return self._derivative(du, dv)._partial_points(u, v, 0, 0)
+        return np.einsum("mi,ijd,mj->md", self._basis_u(u), self._net, self._basis_v(v),
+                         optimize=True)
 
     def _row_weights(self, u0, along_u: bool):
         x, _ = as_parameters(u0, "u0" if along_u else "v0")
         rng = self._domain[0] if along_u else self._domain[1]
         check_in_domain(x, rng, "u0" if along_u else "v0", extrapolate=self.extrapolate)
         f = self._basis_u if along_u else self._basis_v
-        return f(x[:1], 0)[0]
+        return f(x[:1])[0]
 
 
 class BezierPatch(TensorPatch):
@@ -94,48 +117,43 @@ class BezierPatch(TensorPatch):
         net = as_net(control_points)
         super().__init__(net, ((0.0, 1.0), (0.0, 1.0)), extrapolate=extrapolate)
 
-    @property
-    def degree(self):
-        return (self._net.shape[0] - 1, self._net.shape[1] - 1)
+    def _basis_u(self, u):
+        return _basis.bernstein(self._net.shape[0] - 1, u)
 
-    @staticmethod
-    def _bernstein_derivative(n, t, order):
-        """d^k/dt^k B_{i,n}(t) = n!/(n-k)! sum_j (-1)^(k-j) C(k,j) B_{i-j,n-k}(t)."""
-        if order > n:
-            return np.zeros((t.size, n + 1))
-        low = _basis.bernstein(n - order, t)
-        out = np.zeros((t.size, n + 1))
-        scale = factorial(n) / factorial(n - order)
-        for j in range(order + 1):
-            out[:, j:j + n - order + 1] += (-1) ** (order - j) * comb(order, j) * low
-        return scale * out
+    def _basis_v(self, v):
+        return _basis.bernstein(self._net.shape[1] - 1, v)
 
-    def _basis_u(self, u, order):
-        return self._bernstein_derivative(self._net.shape[0] - 1, u, order)
-
-    def _basis_v(self, v, order):
-        return self._bernstein_derivative(self._net.shape[1] - 1, v, order)
+    def _derivative(self, du, dv):
+        """The Bézier patch of the partial: n!/(n-du)! m!/(m-dv)! Δ_u^du Δ_v^dv P."""
+        net = _differenced(_differenced(self._net, 0, du), 1, dv)
+        return BezierPatch(net, extrapolate=self.extrapolate)
 
     def iso_u(self, u0):
         """v -> Q(u0, v): a Bézier curve with control points sum_i B_i(u0) P_ij."""
-        from ..curves.bezier import Bezier
-
         w = self._row_weights(u0, True)
         return Bezier(np.tensordot(w, self._net, axes=(0, 0)))
 
     def iso_v(self, v0):
         """u -> Q(u, v0): a Bézier curve with control points sum_j B_j(v0) P_ij."""
-        from ..curves.bezier import Bezier
-
         w = self._row_weights(v0, False)
         return Bezier(np.tensordot(self._net, w, axes=(1, 0)))
 
     def boundary(self):
         """The four boundary curves (u=0, u=1, v=0, v=1) as Bézier curves of the edge rows."""
-        from ..curves.bezier import Bezier
-
         p = self._net
         return [Bezier(p[0]), Bezier(p[-1]), Bezier(p[:, 0]), Bezier(p[:, -1])]
+
+
+def _bspline_differenced(knots, net, degree, axis, order):
+    """(knots, net, degree) of the order-th partial along ``axis`` of a B-spline net
+    (The NURBS Book eq. 3.8 applied to every row)."""
+    if order == 0:
+        return knots, net, degree
+    moved = np.moveaxis(net, axis, 0)
+    flat = moved.reshape(moved.shape[0], -1)
+    d = BSpline(knots, flat, degree, extrapolate=True).derivative(order)
+    cp = d.control_points.reshape((-1,) + moved.shape[1:])
+    return d.knots, np.moveaxis(cp, 0, axis), d.degree
 
 
 class BSplinePatch(TensorPatch):
@@ -173,44 +191,36 @@ class BSplinePatch(TensorPatch):
     def degree_v(self):
         return self._degrees[1]
 
-    def _curve_basis(self, axis, t, order):
-        from ..curves.bspline import BSpline
+    def _basis_u(self, u):
+        return _basis.bspline_basis(self._knots[0], self._degrees[0], u, extrapolate=True)
 
-        n = self._net.shape[axis]
-        knots, deg = self._knots[axis], self._degrees[axis]
-        # basis-function derivatives: differentiate the identity-coefficient spline
-        if order == 0:
-            return _basis.bspline_basis(knots, deg, t, extrapolate=True)
-        curve = BSpline(knots, np.eye(n), deg, extrapolate=True).derivative(order)
-        return curve._evaluate(t)
+    def _basis_v(self, v):
+        return _basis.bspline_basis(self._knots[1], self._degrees[1], v, extrapolate=True)
 
-    def _basis_u(self, u, order):
-        return self._curve_basis(0, u, order)
-
-    def _basis_v(self, v, order):
-        return self._curve_basis(1, v, order)
+    def _derivative(self, du, dv):
+        """The B-spline patch of the partial: each row differenced as a B-spline curve."""
+        ku, net, p = _bspline_differenced(self._knots[0], self._net, self._degrees[0], 0, du)
+        kv, net, q = _bspline_differenced(self._knots[1], net, self._degrees[1], 1, dv)
+        return BSplinePatch(ku, kv, net, p, q, extrapolate=self.extrapolate)
 
     def iso_u(self, u0):
         """v -> Q(u0, v): a BSpline on knots_v."""
-        from ..curves.bspline import BSpline
-
         w = self._row_weights(u0, True)
         return BSpline(self._knots[1], np.tensordot(w, self._net, axes=(0, 0)), self._degrees[1])
 
     def iso_v(self, v0):
         """u -> Q(u, v0): a BSpline on knots_u."""
-        from ..curves.bspline import BSpline
-
         w = self._row_weights(v0, False)
         return BSpline(self._knots[0], np.tensordot(self._net, w, axes=(1, 0)), self._degrees[0])
 
 
 class BicubicPatch(TensorPatch):
-    """The notes' Q(u, v) = U·M·G·Mᵀ·Vᵀ, U = [u³, u², u, 1], for a 4x4 geometry net G.
+    """Q(u, v) = U·M·G·Mᵀ·Vᵀ, U = [u³, u², u, 1], for a 4x4 geometry net G (Foley–van Dam
+    §11.3).
 
     ``basis`` is a 4x4 cubic basis matrix (e.g. `splinelab.basis.HERMITE`, BEZIER,
     BSPLINE, `cardinal_matrix(τ)`) or its name. For Hermite, G holds corner points,
-    u/v tangents and twist vectors in the notes' arrangement.
+    u/v tangents and twist vectors in Foley–van Dam's arrangement.
     """
 
     def __init__(self, geometry, basis="bezier", *, extrapolate: bool = False):
@@ -239,19 +249,32 @@ class BicubicPatch(TensorPatch):
     def geometry(self):
         return self._net
 
-    def _blend(self, t, order):
-        return _basis.power_basis(3, t) @ _power_derivative_rows(self._matrix, order)
+    @property
+    def degree_u(self) -> int:
+        return 3
 
-    def _basis_u(self, u, order):
-        return self._blend(u, order)
+    @property
+    def degree_v(self) -> int:
+        return 3
 
-    def _basis_v(self, v, order):
-        return self._blend(v, order)
+    def _blend(self, t):
+        return _basis.power_basis(3, t) @ self._matrix
+
+    def _basis_u(self, u):
+        return self._blend(u)
+
+    def _basis_v(self, v):
+        return self._blend(v)
+
+    def _derivative(self, du, dv):
+        """The partial as a Bézier patch (of the Bézier form's differenced net)."""
+        return self.to_bezier()._derivative(du, dv)
 
     def to_bezier(self) -> BezierPatch:
         """The same patch as a bicubic Bézier patch: G_B = C·G·Cᵀ with C = M_B⁻¹·M."""
         c = np.linalg.solve(_basis.BEZIER, self._matrix)
-        return BezierPatch(np.einsum("ai,ijd,bj->abd", c, self._net, c))
+        return BezierPatch(np.einsum("ai,ijd,bj->abd", c, self._net, c),
+                           extrapolate=self.extrapolate)
 
 
 class NURBSPatch(Surface):
@@ -271,7 +294,7 @@ class NURBSPatch(Surface):
         self._net, self._weights = net, w
         self._domain = self._h.domain
         self._dim = net.shape[2]
-        self.extrapolate = as_flag(extrapolate)
+        self._extrapolate = as_flag(extrapolate)
 
     @property
     def control_points(self):
@@ -284,6 +307,22 @@ class NURBSPatch(Surface):
     @property
     def homogeneous(self) -> BSplinePatch:
         return self._h
+
+    @property
+    def degree_u(self) -> int:
+        return self._h.degree_u
+
+    @property
+    def degree_v(self) -> int:
+        return self._h.degree_v
+
+    @property
+    def knots_u(self):
+        return self._h.knots_u
+
+    @property
+    def knots_v(self):
+        return self._h.knots_v
 
     def _all_partials(self, u, v, grid, ku, kv):
         """Partials S^(a,b) for a <= ku, b <= kv by Leibniz (The NURBS Book eq. 4.20)."""
@@ -303,9 +342,9 @@ class NURBSPatch(Surface):
                 s[(a, b)] = acc / w[(0, 0)]
         return s[(ku, kv)]
 
-    def _evaluate_grid(self, u, v):
-        return self._all_partials(u, v, True, *self._order)
+    def _partial_grid(self, u, v, du, dv):
+        return self._all_partials(u, v, True, du, dv)
 
-    def _evaluate_points(self, u, v):
-        return self._all_partials(u, v, False, *self._order)
+    def _partial_points(self, u, v, du, dv):
+        return self._all_partials(u, v, False, du, dv)
 
