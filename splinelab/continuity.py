@@ -30,7 +30,7 @@ import numpy as np
 from ._validate import as_int, as_point, as_real
 from .curves.base import Curve
 from .curves.power import PolynomialSpline
-from .geometry import _cross2, curvature_vector_from
+from .geometry import cross, curvature_vector_from
 
 __all__ = [
     "Junction",
@@ -289,8 +289,7 @@ def cross_curvature_condition(a, b, tol: float = 1e-9) -> bool:
         s2 = float(np.dot(d[1], d[1]))
         if s2 == 0:
             raise ValueError(f"{name}: the tangent vanishes at the joint; Eq. 2.63 is undefined")
-        cross = _cross2(d[1], d[2]) if a.dim == 2 else np.cross(d[1], d[2])
-        sides.append(np.atleast_1d(cross) / s2**1.5)
+        sides.append(np.atleast_1d(cross(d[1], d[2])) / s2**1.5)  # κ_s in 2D, κB in 3D
     return _close(sides[0], sides[1], tol)
 
 

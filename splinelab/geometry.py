@@ -9,9 +9,9 @@ For a regular curve r(t) (r' != 0), with unit tangent T = r'/|r'| and arc length
 * torsion           τ = (r' x r'')·r''' / |r' x r''|^2           (3D)
 
 These are the standard formulas of the Frenet–Serret apparatus (e.g. do Carmo, *Differential
-Geometry of Curves and Surfaces*, §1-5); the notes (CAD chapter, Eqs. 2.61-2.62) give
-B = T x N and κB = r' x r'' / |r'|^3. Every function takes a `Curve` and a scalar or 1-D
-parameter array, like ``curve(t)``, and raises ValueError where the quantity is undefined
+Geometry of Curves and Surfaces*, §1-5; Farin, *Curves and Surfaces for CAGD*, ch. 11),
+with B = T x N and κB = r' x r'' / |r'|^3 (lesson 07). Every function takes a `Curve` and a
+scalar or 1-D parameter array, like ``curve(t)``, and raises ValueError where the quantity is undefined
 (vanishing tangent, or zero curvature for N, B and τ) instead of returning NaN.
 """
 
@@ -20,6 +20,8 @@ from __future__ import annotations
 import numpy as np
 
 __all__ = [
+    "cross",
+    "signed_curvature_from",
     "segment_distances",
     "derivatives",
     "curvature_vector",
@@ -50,8 +52,23 @@ def _dot(u, v):
     return np.sum(u * v, axis=-1)
 
 
-def _cross2(u, v):
-    return u[..., 0] * v[..., 1] - u[..., 1] * v[..., 0]
+def cross(u, v):
+    """u x v row by row: a vector for 3-vectors, the scalar z-component u_x v_y - u_y v_x
+    for 2-vectors (written out: NumPy 2 deprecates ``np.cross`` on 2-vectors)."""
+    u = np.asarray(u, dtype=float)
+    v = np.asarray(v, dtype=float)
+    if u.shape[-1] == 2 and v.shape[-1] == 2:
+        return u[..., 0] * v[..., 1] - u[..., 1] * v[..., 0]
+    if u.shape[-1] == 3 and v.shape[-1] == 3:
+        return np.cross(u, v)
+    raise ValueError(f"cross needs two 2-D or two 3-D vectors, got {u.shape} and {v.shape}")
+
+
+def signed_curvature_from(d1, d2):
+    """Signed curvature κ_s = (x'y'' - y'x'') / |r'|^3 from 2-D derivative values r', r''
+    (rows); ValueError where r' = 0. The one implementation every caller shares."""
+    s2 = _speed2(np.asarray(d1, dtype=float))
+    return cross(d1, d2) / s2**1.5
 
 
 def _require_dim(curve, dims, what):
@@ -84,18 +101,16 @@ def signed_curvature(curve, t):
     """2D signed curvature κ_s = (x'y'' - y'x'') / |r'|^3 (positive where the curve turns left)."""
     _require_dim(curve, (2,), "signed curvature")
     _, d1, d2 = derivatives(curve, t, 2)
-    s2 = _speed2(d1)
-    return _cross2(d1, d2) / s2**1.5
+    return signed_curvature_from(d1, d2)
 
 
 def curvature_binormal(curve, t):
-    """κB = r' x r'' / |r'|^3 (notes Eq. 2.62); in 2D the scalar κ_s (the z-component)."""
+    """κB = r' x r'' / |r'|^3; in 2D the scalar κ_s (the z-component)."""
     _require_dim(curve, (2, 3), "the curvature binormal")
     _, d1, d2 = derivatives(curve, t, 2)
-    s2 = _speed2(d1)
     if curve.dim == 2:
-        return _cross2(d1, d2) / s2**1.5
-    return np.cross(d1, d2) / (s2**1.5)[..., None]
+        return signed_curvature_from(d1, d2)
+    return cross(d1, d2) / (_speed2(d1) ** 1.5)[..., None]
 
 
 def _unit(v, what):
@@ -119,12 +134,12 @@ def frenet(curve, t):
     if curve.dim == 2:
         nor = np.stack([-tan[..., 1], tan[..., 0]], axis=-1)
         return tan, nor
-    c = np.cross(d1, d2)
+    c = cross(d1, d2)
     scale = np.linalg.norm(d1, axis=-1) * np.linalg.norm(d2, axis=-1)
     if np.any(np.linalg.norm(c, axis=-1) <= _TINY * scale):
         raise ValueError("t: the curvature vanishes there, so N and B are undefined")
     bin_ = _unit(c, "the curvature vanishes there")
-    nor = np.cross(bin_, tan)
+    nor = cross(bin_, tan)
     return tan, nor, bin_
 
 
@@ -132,7 +147,7 @@ def torsion(curve, t):
     """3D torsion τ = (r' x r'')·r''' / |r' x r''|^2; ValueError where the curvature is 0."""
     _require_dim(curve, (3,), "torsion")
     _, d1, d2, d3 = derivatives(curve, t, 3)
-    c = np.cross(d1, d2)
+    c = cross(d1, d2)
     c2 = _dot(c, c)
     scale = np.linalg.norm(d1, axis=-1) * np.linalg.norm(d2, axis=-1)
     if np.any(np.sqrt(c2) <= _TINY * scale):

@@ -175,3 +175,28 @@ def test_segment_distances_hand_values():
     # above the middle, past a (3-4-5 triangle), past b, on the segment
     assert np.allclose(geo.segment_distances(pts, a, b), [1.0, 5.0, 5.0, 0.0])
     assert np.allclose(geo.segment_distances(pts, a, a), np.linalg.norm(pts, axis=1))
+
+
+def test_cross_is_explicit_in_2d_and_numpy_in_3d():
+    u, v = np.array([[1.0, 2.0], [3.0, -1.0]]), np.array([[4.0, 5.0], [0.5, 2.0]])
+    np.testing.assert_array_equal(geo.cross(u, v), [1 * 5 - 2 * 4, 3 * 2 - (-1) * 0.5])
+    np.testing.assert_array_equal(geo.cross([1.0, 0, 0], [0, 1.0, 0]), [0, 0, 1])
+    with pytest.raises(ValueError, match="2-D or two 3-D"):
+        geo.cross([1.0, 2.0], [1.0, 2.0, 3.0])
+
+
+def test_planar_quantities_raise_no_deprecation_warning():
+    """NumPy 2 deprecates np.cross on 2-vectors; pyproject turns splinelab's
+    DeprecationWarnings into errors, and these calls take the 2-D paths."""
+    import warnings
+
+    arc = sl.Bezier([[0.0, 0.0], [1.0, 1.0], [2.0, 0.0]])
+    t = np.linspace(0, 1, 5)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", DeprecationWarning)
+        geo.signed_curvature(arc, t)
+        geo.curvature_binormal(arc, t)
+        sl.continuity.cross_curvature_condition(arc, arc.split(0.5)[0])
+        kappa = geo.signed_curvature_from(arc.derivative(1)(t), arc.derivative(2)(t))
+    # the parabola x = 2t, y = 2t(1-t) turns right: kappa_s = -4·2/|r'|^3 < 0
+    np.testing.assert_allclose(kappa, -8 / np.hypot(2, 2 - 4 * t) ** 3)

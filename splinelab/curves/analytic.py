@@ -29,6 +29,7 @@ from math import comb
 import numpy as np
 
 from .._validate import as_flag, as_int, as_point, as_points, as_real
+from ..geometry import cross
 from .base import Curve
 
 __all__ = [
@@ -212,7 +213,7 @@ def _plane_frame(center, rotation: float, normal):
     ref = np.array([1.0, 0.0, 0.0]) if abs(n[0]) < 0.9 else np.array([0.0, 1.0, 0.0])
     u0 = ref - (ref @ n) * n
     u0 /= np.linalg.norm(u0)
-    v0 = np.cross(n, u0)
+    v0 = cross(n, u0)
     return c * u0 + s * v0, -s * u0 + c * v0
 
 
@@ -270,7 +271,7 @@ class Ellipse(AnalyticCurve):
         rotation = as_real(rotation, "rotation")
         u, v = _plane_frame(c, rotation, normal)
         self._center, self._a, self._b, self._rotation = c, a, b, rotation
-        self._normal = None if c.shape[0] == 2 else _ro(np.cross(u, v))
+        self._normal = None if c.shape[0] == 2 else _ro(cross(u, v))
         super().__init__(np.column_stack([a * u, b * v, c]), _CIRCULAR, start, end,
                          extrapolate=extrapolate)
 

@@ -19,6 +19,7 @@ from __future__ import annotations
 import numpy as np
 
 from .._validate import as_int, as_point, as_points, as_real
+from ..geometry import cross
 from ._adjacency import Adjacency, face_centroids
 from .core import Mesh, edge_key, face_edges
 
@@ -48,7 +49,7 @@ def face_area_vectors(mesh: Mesh) -> np.ndarray:
     p = mesh.vertices
     for k, f in enumerate(mesh.faces):
         q = p[list(f)]
-        out[k] = 0.5 * np.cross(q, np.roll(q, -1, axis=0)).sum(axis=0)
+        out[k] = 0.5 * cross(q, np.roll(q, -1, axis=0)).sum(axis=0)
     return out
 
 
@@ -67,7 +68,7 @@ def signed_volume(mesh: Mesh) -> float:
     _require_3d(mesh)
     t = mesh.triangles()
     p = mesh.vertices
-    return float(np.einsum("ij,ij->i", p[t[:, 0]], np.cross(p[t[:, 1]], p[t[:, 2]])).sum() / 6)
+    return float(np.einsum("ij,ij->i", p[t[:, 0]], cross(p[t[:, 1]], p[t[:, 2]])).sum() / 6)
 
 
 # --------------------------------------------------------------------------- refinement
@@ -235,7 +236,7 @@ def extrude_outline(outline, height: float = 1.0, *, direction=(0.0, 0.0, 1.0),
     if closed:
         if n < 3:
             raise ValueError(f"outline needs at least 3 points to be closed, got {n}")
-        if np.dot(0.5 * np.cross(pts, np.roll(pts, -1, axis=0)).sum(axis=0), u) < 0:
+        if np.dot(0.5 * cross(pts, np.roll(pts, -1, axis=0)).sum(axis=0), u) < 0:
             pts = pts[::-1]
     top = {i: n + i for i in range(n)}
     edges = [(i, (i + 1) % n) for i in range(n if closed else n - 1)]

@@ -16,6 +16,7 @@ from __future__ import annotations
 import numpy as np
 
 from .._validate import as_int, as_parameters, check_in_domain
+from ..geometry import cross
 
 
 class Surface:
@@ -103,7 +104,7 @@ class Surface:
             raise ValueError(f"normal needs a surface in 3D, this one has dim={self._dim}")
         qu = self.derivative(1, 0)(u, v, grid=grid)
         qv = self.derivative(0, 1)(u, v, grid=grid)
-        n = np.cross(qu, qv)
+        n = cross(qu, qv)
         length = np.linalg.norm(n, axis=-1, keepdims=True)
         scale = max(1.0, float(np.abs(qu).max(initial=0)), float(np.abs(qv).max(initial=0)))
         bad = length[..., 0] <= 1e-12 * scale**2
@@ -114,8 +115,8 @@ class Surface:
             # step into the domain: d/du (Q_u x Q_v) = Q_uu x Q_v + Q_u x Q_uv and
             # d/dv (Q_u x Q_v) = Q_uv x Q_v + Q_u x Q_vv, signed toward the interior
             su, sv = self._inward(u, v, grid)
-            alt = (su * (np.cross(quu, qv) + np.cross(qu, quv))
-                   + sv * (np.cross(quv, qv) + np.cross(qu, qvv)))
+            alt = (su * (cross(quu, qv) + cross(qu, quv))
+                   + sv * (cross(quv, qv) + cross(qu, qvv)))
             n = np.where(bad[..., None], alt, n)
             length = np.linalg.norm(n, axis=-1, keepdims=True)
             if np.any(length <= 1e-12 * scale**2):

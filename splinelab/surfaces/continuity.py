@@ -27,6 +27,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .._validate import as_int, as_real
+from ..geometry import cross
 from .base import Surface
 
 __all__ = ["PatchJunction", "patch_junction", "EDGE_NAMES"]
@@ -175,8 +176,8 @@ def patch_junction(a: Surface, b: Surface, edge_a: str = "u1", edge_b: str = "u0
     db = -db                                       # b's derivative entering from its edge
     gap = float(np.linalg.norm(pa - pb, axis=-1).max())
     cross_gap = float(np.linalg.norm(da - db, axis=-1).max())
-    na, la = _unit(np.cross(ta, da))
-    nb, lb = _unit(np.cross(ta, db))
+    na, la = _unit(cross(ta, da))
+    nb, lb = _unit(cross(ta, db))
     ok = (la > tol * max(1.0, float(la.max()))) & (lb > tol * max(1.0, float(lb.max())))
     normal_gap = float(np.linalg.norm(na[ok] - nb[ok], axis=-1).max(initial=0.0))
     meets = _close(pa, pb, tol)

@@ -12,6 +12,7 @@ from __future__ import annotations
 import numpy as np
 
 from .._validate import as_int, as_point, as_real
+from ..geometry import cross
 from .base import Surface
 
 
@@ -94,9 +95,9 @@ def revolution(curve, axis_point=(0.0, 0.0, 0.0), axis=(0.0, 0.0, 1.0), angle=2 
     if sweep == 0 or abs(sweep) > 2 * np.pi + 1e-12:
         raise ValueError(f"angle must be nonzero and at most 2*pi, got {sweep}")
     if curve.dim == 2:
-        e = np.cross(k, [1.0, 0, 0])
-        e = np.cross(k, [0, 1.0, 0]) if np.linalg.norm(e) < 1e-8 else e
-        e = np.cross(e, k)
+        e = cross(k, [1.0, 0, 0])
+        e = cross(k, [0, 1.0, 0]) if np.linalg.norm(e) < 1e-8 else e
+        e = cross(e, k)
         e /= np.linalg.norm(e)
         lift = np.stack([e, k])  # (2, 3): radius along e, height along k
     elif curve.dim == 3:
@@ -109,7 +110,7 @@ def revolution(curve, axis_point=(0.0, 0.0, 0.0), axis=(0.0, 0.0, 1.0), angle=2 
         along = w @ k
         perp = w - along[:, None] * k
         c, sn = _cos(th, dth)[..., None], _sin(th, dth)[..., None]
-        out = perp[:, None] * c + np.cross(k, w)[:, None] * sn
+        out = perp[:, None] * c + cross(k, w)[:, None] * sn
         if dth == 0:
             out = out + along[:, None, None] * k
         return out + (a if dt == dth == 0 else 0.0)
@@ -160,9 +161,9 @@ class SweptSurface(Surface):
             d2 = path.derivative(2)(ts[:1])[0]
             n0 = d2 - (d2 @ tan[0]) * tan[0]
             if np.linalg.norm(n0) < 1e-12:  # straight start: any perpendicular will do
-                n0 = np.cross(tan[0], [1.0, 0, 0])
+                n0 = cross(tan[0], [1.0, 0, 0])
                 if np.linalg.norm(n0) < 1e-8:
-                    n0 = np.cross(tan[0], [0, 1.0, 0])
+                    n0 = cross(tan[0], [0, 1.0, 0])
             self._table_t = ts
             self._table_r = _double_reflection(pts, tan, n0 / np.linalg.norm(n0))
 
@@ -190,7 +191,7 @@ class SweptSurface(Surface):
             v2 * rl, axis=1, keepdims=True) * v2
         n -= np.sum(n * tan, axis=1, keepdims=True) * tan
         n /= np.linalg.norm(n, axis=1, keepdims=True)
-        return tan, n, np.cross(tan, n)
+        return tan, n, cross(tan, n)
 
     def _frame_derivative(self, t, tan, n, b):
         d1, d2 = self._path.derivative(1)(t), self._path.derivative(2)(t)
