@@ -11,8 +11,8 @@ For a regular curve r(t) (r' != 0), with unit tangent T = r'/|r'| and arc length
 These are the standard formulas of the Frenet–Serret apparatus (e.g. do Carmo, *Differential
 Geometry of Curves and Surfaces*, §1-5; Farin, *Curves and Surfaces for CAGD*, ch. 11),
 with B = T x N and κB = r' x r'' / |r'|^3 (lesson 07). Every function takes a `Curve` and a
-scalar or 1-D parameter array, like ``curve(t)``, and raises ValueError where the quantity is undefined
-(vanishing tangent, or zero curvature for N, B and τ) instead of returning NaN.
+scalar or 1-D parameter array, like ``curve(t)``, and raises ValueError where the quantity
+is undefined (vanishing tangent, or zero curvature for N, B and τ) instead of returning NaN.
 """
 
 from __future__ import annotations
