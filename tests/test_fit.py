@@ -1,0 +1,352 @@
+"""splinelab.fit: interpolation, least squares and smoothing against scipy, the normal
+equations, an independent dense solver, property tests and bad input."""
+
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+from scipy.interpolate import make_interp_spline, make_lsq_spline
+
+import splinelab as sl
+import splinelab.fit as fit
+
+T = np.linspace(0.0, 1.0, 301)
+
+
+def data(seed, n=12, dim=2):
+    """A random walk: distinct consecutive points, uneven spacing."""
+    rng = np.random.default_rng(seed)
+    return np.cumsum(rng.uniform(0.2, 1.0, size=(n, 1)) * rng.normal(size=(n, dim)), axis=0)
+
+
+# ------------------------------------------------------------------ parametrizations, knots
+def test_parameters_by_hand():
+    q = np.array([[0, 0], [3, 4], [3, 5], [3, 14.0]])  # chords 5, 1, 9
+    assert np.allclose(fit.parameters(q, "uniform"), [0, 1 / 3, 2 / 3, 1])
+    assert np.allclose(fit.parameters(q, "chordal"), [0, 5 / 15, 6 / 15, 1])
+    s = np.sqrt([5, 1, 9])
+    assert np.allclose(fit.parameters(q, "centripetal"), np.r_[0, np.cumsum(s)] / s.sum())
+
+
+def test_averaging_knots_by_hand():
+    u = np.array([0, 0.1, 0.3, 0.6, 0.8, 1.0])  # n = 5, p = 3: interior u_4, u_5
+    kv = fit.averaging_knots(u, 3)
+    assert np.allclose(kv, [0, 0, 0, 0, (0.1 + 0.3 + 0.6) / 3, (0.3 + 0.6 + 0.8) / 3, 1, 1, 1, 1])
+    assert np.array_equal(fit.averaging_knots(u, 1), np.r_[0, u, 1])  # degree 1: the params
+
+
+def test_approximation_knots_by_hand():
+    u = np.linspace(0, 1, 11)  # m = 10, n = 5, p = 2: d = 11/4, j = 1, 2, 3
+    kv = fit.approximation_knots(u, 6, 2)
+    d = 11 / 4
+    want = []
+    for j in (1, 2, 3):
+        i = int(j * d)
+        a = j * d - i
+        want.append((1 - a) * u[i - 1] + a * u[i])
+    assert np.allclose(kv, [0, 0, 0, *want, 1, 1, 1])
+    assert kv.size == 6 + 2 + 1
+
+
+@pytest.mark.parametrize("n_ctrl", [4, 5, 7, 11, 20])
+def test_every_approximation_span_holds_a_parameter(n_ctrl):
+    u = fit.parameters(data(3, n=20), "chordal")
+    kv = fit.approximation_knots(u, n_ctrl, 3)
+    for a, b in zip(kv[3:n_ctrl], kv[4:n_ctrl + 1], strict=True):
+        assert a < b and np.any((u >= a) & (u <= b))
+
+
+# ------------------------------------------------------------------ interpolation
+@pytest.mark.parametrize("parametrization", fit.PARAMETRIZATIONS)
+@pytest.mark.parametrize("degree", [1, 2, 3, 4, 5])
+def test_interpolation_matches_scipy_on_the_same_knots(parametrization, degree):
+    q = data(degree, n=14, dim=3)
+    curve = fit.interpolate(q, degree, parametrization=parametrization)
+    u = fit.parameters(q, parametrization)
+    ref = make_interp_spline(u, q, k=degree, t=curve.knots)
+    assert isinstance(curve, sl.BSpline) and curve.degree == degree
+    assert np.allclose(curve(T), ref(T), atol=1e-10, rtol=0)
+    assert np.allclose(curve.control_points, ref.c, atol=1e-10, rtol=0)
+    assert np.allclose(curve(u), q, atol=1e-12)  # passes through every point
+
+
+def test_interpolation_with_scipys_not_a_knot_knots():
+    q = data(7, n=10)
+    u = fit.parameters(q)
+    ref = make_interp_spline(u, q, k=3)  # scipy's default knots
+    curve = fit.interpolate(q, 3, params=u, knots=ref.t)
+    assert np.allclose(curve(T), ref(T), atol=1e-10, rtol=0)
+
+
+@pytest.mark.parametrize("degree", [2, 3, 4, 5])
+def test_interpolation_matrix_is_banded_with_semibandwidth_below_degree(degree):
+    q = data(11, n=25)
+    u = fit.parameters(q)
+    n_mat = fit.collocation_matrix(u, fit.averaging_knots(u, degree), degree)
+    lo, up = fit.bandwidth(n_mat, fit.BAND_RTOL)
+    assert lo <= degree - 1 and up <= degree - 1
+    # the band really carries the matrix: what lies outside it is rounding noise
+    i, j = np.indices(n_mat.shape)
+    assert np.abs(n_mat[(i - j > lo) | (j - i > up)]).max(initial=0) < 1e-13
+
+
+def test_bandwidth_counts_diagonals():
+    a = np.diag([1.0, 2, 3, 4]) + np.diag([5.0, 6], k=-2) + np.diag([1.0, 1, 1], k=1)
+    assert fit.bandwidth(a) == (2, 1)
+    assert fit.bandwidth(np.eye(3)) == (0, 0)
+
+
+@pytest.mark.parametrize("lower,upper", [(0, 0), (1, 1), (2, 1), (1, 3)])
+def test_solve_banded_matches_dense_solve(lower, upper):
+    rng = np.random.default_rng(lower * 10 + upper)
+    n = 12
+    i, j = np.indices((n, n))
+    a = np.where((i - j <= lower) & (j - i <= upper), rng.uniform(-1, 1, (n, n)), 0.0)
+    a += np.diag(np.full(n, 4.0))  # diagonally dominant: no pivoting needed
+    b = rng.normal(size=(n, 3))
+    assert np.allclose(fit.solve_banded(a, b, lower, upper), np.linalg.solve(a, b), atol=1e-12)
+    assert fit.solve_banded(a, b[:, 0], lower, upper).shape == (n,)
+
+
+def test_solve_banded_reports_a_zero_pivot():
+    with pytest.raises(ValueError, match="pivot"):
+        fit.solve_banded(np.array([[0.0, 1], [1, 0]]), np.ones(2), 1, 1)
+
+
+# ------------------------------------------------------------------ least squares
+@pytest.mark.parametrize("degree", [1, 2, 3, 4])
+@pytest.mark.parametrize("n_ctrl", [6, 9, 15])
+def test_free_end_least_squares_matches_make_lsq_spline(degree, n_ctrl):
+    q = data(n_ctrl + degree, n=30, dim=2)
+    u = fit.parameters(q)
+    curve = fit.least_squares(q, n_ctrl, degree, interpolate_ends=False)
+    ref = make_lsq_spline(u, q, fit.approximation_knots(u, n_ctrl, degree), k=degree)
+    assert np.allclose(curve(T), ref(T), atol=1e-10, rtol=0)
+
+
+@pytest.mark.parametrize("ends", [True, False])
+def test_least_squares_residual_is_orthogonal_to_the_free_basis_functions(ends):
+    q = data(5, n=40, dim=3)
+    u = fit.parameters(q, "centripetal")
+    curve = fit.least_squares(q, 10, 3, parametrization="centripetal", interpolate_ends=ends)
+    n_mat = fit.collocation_matrix(u, curve.knots, 3)
+    free = n_mat[:, 1:-1] if ends else n_mat
+    residual = q - curve(u)
+    assert np.abs(free.T @ residual).max() < 1e-10 * np.abs(q).max()  # normal equations
+    if ends:
+        assert np.allclose(curve(0.0), q[0]) and np.allclose(curve(1.0), q[-1])
+        assert np.abs(n_mat[:, [0]].T @ residual).max() > 1e-6  # the fixed ends are not free
+
+
+def test_least_squares_equals_an_independent_dense_solve_of_the_normal_equations():
+    q = data(9, n=25)
+    u = fit.parameters(q)
+    curve = fit.least_squares(q, 8, 3)
+    n_mat = fit.collocation_matrix(u, curve.knots, 3)
+    r = q - np.outer(n_mat[:, 0], q[0]) - np.outer(n_mat[:, -1], q[-1])
+    inner = n_mat[:, 1:-1]
+    p_inner = np.linalg.solve(inner.T @ inner, inner.T @ r)  # The NURBS Book eq. 9.66
+    assert np.allclose(curve.control_points[1:-1], p_inner, atol=1e-10)
+
+
+def test_error_falls_as_control_points_are_added_and_vanishes_at_interpolation():
+    q = data(2, n=60)
+    u = fit.parameters(q)
+    # nested spaces (each knot vector refines the last): the residual can only fall
+    kv = fit.approximation_knots(u, 5, 3)
+    rss = []
+    for _ in range(3):
+        c = fit.least_squares(q, kv.size - 4, 3, knots=kv, interpolate_ends=False)
+        rss.append(np.sum(fit.fit_error(c, q, u) ** 2))
+        inner = np.unique(kv)
+        kv = np.sort(np.r_[kv, (inner[:-1] + inner[1:]) / 2])
+    assert np.all(np.diff(rss) < 0) and rss[0] > 1.5 * rss[-1]
+    # as many control points as points, on the interpolation knots: least squares interpolates
+    full = fit.least_squares(q, 60, 3, knots=fit.averaging_knots(u, 3))
+    assert np.allclose(full(u), q, atol=1e-9)
+    assert np.allclose(full.control_points, fit.interpolate(q).control_points, atol=1e-9)
+
+
+# ------------------------------------------------------------------ smoothing
+def test_smoothing_with_zero_penalty_is_least_squares():
+    q = data(4, n=30)
+    a = fit.smoothing(q, 10, 0.0)
+    b = fit.least_squares(q, 10, interpolate_ends=False)
+    assert np.allclose(a.control_points, b.control_points, atol=1e-10)
+
+
+def test_smoothing_solves_the_penalized_normal_equations():
+    q = data(6, n=30)
+    u = fit.parameters(q)
+    lam = 0.7
+    curve = fit.smoothing(q, 12, lam)
+    n_mat = fit.collocation_matrix(u, curve.knots, 3)
+    d = fit.difference_matrix(12, 2)
+    lhs = (n_mat.T @ n_mat + lam * d.T @ d) @ curve.control_points
+    assert np.allclose(lhs, n_mat.T @ q, atol=1e-10)
+
+
+def test_a_large_penalty_straightens_the_control_polygon():
+    q = data(8, n=30)
+    curve = fit.smoothing(q, 10, 1e9)
+    second = np.diff(curve.control_points, n=2, axis=0)
+    assert np.abs(second).max() < 1e-5 * np.abs(curve.control_points).max()
+    rough = fit.smoothing(q, 10, 1e-3)
+    assert np.abs(np.diff(rough.control_points, n=2, axis=0)).max() > 1e-2
+
+
+def test_penalty_trades_roughness_for_residual_monotonically():
+    q = data(1, n=40)
+    u = fit.parameters(q)
+    d = fit.difference_matrix(12, 2)
+    res, rough = [], []
+    for lam in (0.0, 0.01, 0.1, 1.0, 10.0):
+        c = fit.smoothing(q, 12, lam)
+        res.append(np.sum(fit.fit_error(c, q, u) ** 2))
+        rough.append(np.sum((d @ c.control_points) ** 2))
+    assert np.all(np.diff(res) >= -1e-12) and np.all(np.diff(rough) <= 1e-12)
+
+
+def test_difference_matrix_rows():
+    assert np.array_equal(fit.difference_matrix(4, 2), [[1, -2, 1, 0], [0, 1, -2, 1]])
+    assert np.array_equal(fit.difference_matrix(3, 1), [[-1, 1, 0], [0, -1, 1]])
+
+
+# ------------------------------------------------------------------ properties
+points_st = st.integers(0, 2**32 - 1)
+
+
+def random_affine(seed):
+    rng = np.random.default_rng(seed)
+    a = rng.normal(size=(2, 2)) + 2 * np.eye(2)
+    return a, rng.normal(size=2)
+
+
+@settings(max_examples=40, deadline=None)
+@given(seed=points_st, degree=st.integers(1, 4), n_extra=st.integers(0, 10))
+def test_interpolation_reproduces_a_spline_in_its_space(seed, degree, n_extra):
+    rng = np.random.default_rng(seed)
+    n = degree + 1 + n_extra
+    u = np.r_[0, np.sort(rng.uniform(0.05, 0.95, n - 2)), 1]
+    u = np.unique(u)
+    if u.size < degree + 1:
+        return
+    kv = fit.averaging_knots(u, degree)
+    spline = sl.BSpline(kv, rng.normal(size=(u.size, 2)), degree)
+    again = fit.interpolate(spline(u), degree, params=u)
+    assert np.allclose(again.control_points, spline.control_points, atol=1e-8)
+
+
+@settings(max_examples=40, deadline=None)
+@given(seed=points_st, degree=st.integers(1, 3), n_ctrl=st.integers(4, 9))
+def test_least_squares_reproduces_a_spline_in_its_space(seed, degree, n_ctrl):
+    rng = np.random.default_rng(seed)
+    u = np.linspace(0, 1, 30)
+    kv = fit.approximation_knots(u, n_ctrl, degree)
+    spline = sl.BSpline(kv, rng.normal(size=(n_ctrl, 3)), degree)
+    for ends in (True, False):
+        again = fit.least_squares(spline(u), n_ctrl, degree, params=u, interpolate_ends=ends)
+        assert np.allclose(again.control_points, spline.control_points, atol=1e-8)
+
+
+@settings(max_examples=30, deadline=None)
+@given(seed=points_st, parametrization=st.sampled_from(["uniform", "centripetal", "chordal"]))
+def test_fits_commute_with_rigid_motions_and_scaling(seed, parametrization):
+    q = data(seed % 1000, n=15)
+    ang = (seed % 628) / 100
+    rot = np.array([[np.cos(ang), -np.sin(ang)], [np.sin(ang), np.cos(ang)]])
+    a, b = 2.5 * rot, np.array([3.0, -1.0])
+    for make in (lambda x: fit.interpolate(x, 3, parametrization=parametrization),
+                 lambda x: fit.least_squares(x, 7, 3, parametrization=parametrization),
+                 lambda x: fit.smoothing(x, 8, 0.5, parametrization=parametrization)):
+        c, moved = make(q), make(q @ a.T + b)
+        assert np.allclose(moved.control_points, c.control_points @ a.T + b, atol=1e-9)
+
+
+@settings(max_examples=30, deadline=None)
+@given(seed=points_st)
+def test_fits_with_fixed_params_are_affine_invariant(seed):
+    """Any affine map (shear too) commutes with the fit once the parameters are fixed: the
+    control points are a linear function of the data whose rows sum to one."""
+    q = data(seed % 1000, n=15)
+    u = fit.parameters(q)
+    a, b = random_affine(seed)
+    for make in (lambda x: fit.interpolate(x, 3, params=u),
+                 lambda x: fit.least_squares(x, 7, 3, params=u),
+                 lambda x: fit.least_squares(x, 7, 3, params=u, interpolate_ends=False),
+                 lambda x: fit.smoothing(x, 8, 0.5, params=u)):
+        c, moved = make(q), make(q @ a.T + b)
+        assert np.allclose(moved.control_points, c.control_points @ a.T + b, atol=1e-8)
+
+
+def test_chordal_parameters_change_under_shear_so_the_fit_is_not_affine_invariant():
+    q = data(3, n=12)
+    shear = np.array([[1.0, 3.0], [0.0, 1.0]])
+    c, moved = fit.interpolate(q), fit.interpolate(q @ shear.T)
+    assert not np.allclose(moved.control_points, c.control_points @ shear.T, atol=1e-3)
+    u = fit.parameters(q, "uniform")  # uniform parameters do not see the geometry
+    assert np.allclose(fit.interpolate(q @ shear.T, params=u).control_points,
+                       fit.interpolate(q, params=u).control_points @ shear.T)
+
+
+# ------------------------------------------------------------------ imports and bad input
+def test_fit_imports_numpy_only():
+    code = ("import sys, splinelab.fit; "
+            "print(sorted(m for m in ('scipy', 'sympy', 'matplotlib') if m in sys.modules))")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                         check=True).stdout.strip()
+    assert out == "[]"
+
+
+Q = data(0, n=10)
+U = fit.parameters(Q)
+
+
+@pytest.mark.parametrize("call,exc,match", [
+    (lambda: fit.parameters(Q, "arc"), ValueError, "parametrization"),
+    (lambda: fit.parameters(Q, 2), ValueError, "parametrization"),
+    (lambda: fit.parameters([[0, 0], [0, 0], [1, 1]], "chordal"), ValueError, "coincide"),
+    (lambda: fit.parameters([[0, 0]]), ValueError, "points"),
+    (lambda: fit.parameters("abc"), TypeError, "points"),
+    (lambda: fit.parameters([[0, np.nan], [1, 1]]), ValueError, "points"),
+    (lambda: fit.averaging_knots(U, 0), ValueError, "degree"),
+    (lambda: fit.averaging_knots(U, 2.0), TypeError, "degree"),
+    (lambda: fit.averaging_knots(U[:3], 3), ValueError, "params"),
+    (lambda: fit.approximation_knots(U, 11, 3), ValueError, "n_ctrl"),
+    (lambda: fit.approximation_knots(U, 3, 3), ValueError, "n_ctrl"),
+    (lambda: fit.interpolate(Q, 0), ValueError, "degree"),
+    (lambda: fit.interpolate(Q[:3], 3), ValueError, "points"),
+    (lambda: fit.interpolate(Q, 3, parametrization="arc"), ValueError, "parametrization"),
+    (lambda: fit.interpolate(Q, 3, params=U[::-1]), ValueError, "params"),
+    (lambda: fit.interpolate(Q, 3, params=U[:-1]), ValueError, "params"),
+    (lambda: fit.interpolate(Q, 3, params=U * 2), ValueError, "params"),
+    (lambda: fit.interpolate(Q, 3, knots=np.r_[0, 0, 0, 0, 1, 1, 1, 1]), ValueError, "knots"),
+    (lambda: fit.interpolate(Q, 3, knots=np.r_[[0] * 4, np.linspace(.1, .9, 6), [2] * 4]),
+     ValueError, "knots"),
+    (lambda: fit.interpolate(Q, 3, knots=np.r_[[0] * 4, [.01] * 6, [1] * 4]), ValueError,
+     "pivot"),
+    (lambda: fit.least_squares(Q, 11), ValueError, "n_ctrl"),
+    (lambda: fit.least_squares(Q, 3), ValueError, "n_ctrl"),
+    (lambda: fit.least_squares(Q, 5.5), TypeError, "n_ctrl"),
+    (lambda: fit.least_squares(Q, 5, interpolate_ends=1), TypeError, "interpolate_ends"),
+    (lambda: fit.least_squares(Q, 5, knots=[0, 0, 0, 0, 1, 1, 1, 1]), ValueError, "knots"),
+    (lambda: fit.least_squares(Q, 6, knots=np.r_[[0] * 4, 0.001, 0.002, [1] * 4]),
+     ValueError, "knot span"),
+    (lambda: fit.smoothing(Q, 5, -1.0), ValueError, "lam"),
+    (lambda: fit.smoothing(Q, 5, "big"), TypeError, "lam"),
+    (lambda: fit.smoothing(Q, 5, 1.0, order=5), ValueError, "order"),
+    (lambda: fit.smoothing(Q, 5, 1.0, order=-1), ValueError, "order"),
+    (lambda: fit.smoothing(Q, 50, 1.0), ValueError, "n_ctrl"),
+    (lambda: fit.difference_matrix(0), ValueError, "n_ctrl"),
+    (lambda: fit.bandwidth(np.eye(2), rtol=-1), ValueError, "rtol"),
+    (lambda: fit.solve_banded(np.ones((2, 3)), np.ones(2), 1, 1), ValueError, "square"),
+    (lambda: fit.fit_error("curve", Q, U), TypeError, "curve"),
+    (lambda: fit.fit_error(fit.interpolate(Q), Q[:, :1], U), ValueError, "points"),
+    (lambda: fit.fit_error(fit.interpolate(Q), Q, U[:-1]), ValueError, "params"),
+])
+def test_bad_input_names_the_argument(call, exc, match):
+    with pytest.raises(exc, match=match):
+        call()
