@@ -12,6 +12,7 @@ from .bezier import BezierExplorer, CircleExplorer
 from .bspline import KnotVectorEditor, LocalControlExplorer
 from .cardinal import CardinalExplorer
 from .continuity import CoefficientExplorer, JunctionExplorer, MotionPlayer
+from .fit import FitExplorer  # noqa: F401  (lesson 20)
 from .hermite import HermiteExplorer, SplineExplorer
 from .mesh import QueryExplorer
 from .mesh3d import MeshExplorer, SubdivisionExplorer
