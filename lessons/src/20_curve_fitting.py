@@ -1,0 +1,444 @@
+# ---
+# jupyter:
+#   jupytext:
+#     text_representation:
+#       extension: .py
+#       format_name: percent
+#       format_version: '1.3'
+#       jupytext_version: 1.19.8
+#   kernelspec:
+#     display_name: Python 3 (ipykernel)
+#     language: python
+#     name: python3
+# ---
+
+# %% [markdown] slideshow={"slide_type": "slide"}
+# # 20 · Curve fitting: interpolation and least squares with B-splines
+#
+# **Objectives.** After this lesson you can
+#
+# 1. give data points parameters (uniform, chordal, centripetal) and say what each does;
+# 2. place knots by averaging and set up the interpolation system, and explain why it is banded;
+# 3. derive the normal equations of a least-squares fit and solve them with the ends fixed;
+# 4. read an error-vs-control-points curve, and smooth noisy data with a penalty;
+# 5. reproduce scipy's `make_interp_spline` and `make_lsq_spline` exactly.
+
+# %% [markdown] slideshow={"slide_type": "notes"}
+# Speaker notes: every lesson so far went from control points to a curve. Designers and
+# scientists usually have the opposite problem: points measured or clicked, and a curve wanted
+# through or near them. The whole lesson is one linear system in three flavours (square,
+# overdetermined, penalized); spend the time on the choices that make it well posed
+# (parameters, knots) and on the explorer. Source for the algorithms: Piegl and Tiller,
+# The NURBS Book, chapter 9; for the smoothing penalty Eilers and Marx (1996).
+
+# %% slideshow={"slide_type": "skip"}
+# %matplotlib widget
+import matplotlib.pyplot as plt
+import numpy as np
+import sympy as sp
+from scipy.interpolate import make_interp_spline, make_lsq_spline
+
+import splinelab as sl
+import splinelab.fit as fit
+from splinelab.lesson import check, check_close, check_equal
+
+T = np.linspace(0.0, 1.0, 600)
+
+
+def small_figure(width=7.0, height=3.0):
+    fig, ax = plt.subplots(figsize=(width, height), layout="constrained")
+    fig.canvas.toolbar_visible = False
+    fig.canvas.header_visible = False
+    return fig, ax
+
+
+# %% [markdown] slideshow={"slide_type": "slide"}
+# ## The idea: run the construction backwards
+#
+# A B-spline is $C(u) = \sum_i N_{i,p}(u)\,P_i$: **linear** in its control points. Given data
+# points $Q_0, \dots, Q_m$, choose
+#
+# 1. a parameter $\bar u_k$ for each point (where on $[0, 1]$ the curve should pass it),
+# 2. a degree $p$ and a knot vector,
+#
+# and every condition "$C(\bar u_k) = Q_k$" is one row of a linear system
+# $N P = Q$ with $N_{ki} = N_{i,p}(\bar u_k)$. As many control points as data points:
+# a square system, **interpolation**. Fewer: more equations than unknowns, solved in the
+# **least-squares** sense. The art is in steps 1 and 2.
+
+# %% [markdown] slideshow={"slide_type": "slide"}
+# ## Step 1: parameters for the data
+#
+# Consecutive parameters are spaced like the chords raised to a power $\alpha$:
+#
+# $$\bar u_0 = 0,\qquad \bar u_k - \bar u_{k-1} \propto |Q_k - Q_{k-1}|^{\alpha},\qquad
+# \bar u_m = 1,$$
+#
+# **uniform** $\alpha = 0$ (ignores the geometry), **centripetal** $\alpha = \tfrac12$,
+# **chordal** $\alpha = 1$ (parameter ≈ arc length). The same three choices as for
+# Catmull–Rom in lesson 12, and with the same effect.
+
+# %% slideshow={"slide_type": "skip"}
+def show_parametrizations(points):
+    fig, axes = plt.subplots(1, 3, figsize=(7.0, 2.4), sharey=True, layout="constrained")
+    fig.canvas.toolbar_visible = False
+    fig.canvas.header_visible = False
+    for ax, par in zip(axes, fit.PARAMETRIZATIONS, strict=True):
+        ax.plot(*fit.interpolate(points, 3, parametrization=par)(T).T, lw=2)
+        ax.plot(*points.T, "o", color="C3", ms=5)
+        ax.set_title(par, fontsize=10)
+        ax.set_aspect("equal")
+    plt.show()
+
+
+Q_turn = np.array([[0, 0], [1, 2], [1.3, 2.2], [1.5, 2.1], [5, 2], [6, 0.0]])
+assert np.all(np.diff(Q_turn[:, 0]) > 0)  # distinct points: every parametrization exists
+
+# %% slideshow={"slide_type": "fragment"}
+show_parametrizations(Q_turn)
+
+# %% [markdown] slideshow={"slide_type": "fragment"}
+# Uniform parameters give the three short chords as much parameter time as the long ones: the
+# curve rushes through them and **loops**. Chordal spacing does not loop but swings wide
+# after the long chord, well below the data. Centripetal does neither here.
+
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+def self_intersects(q):
+    """Do two non-adjacent edges of the polyline q cross?"""
+    a, d = q[:-1], np.diff(q, axis=0)
+    i, j = np.triu_indices(len(a), 2)
+    den = d[i, 0] * d[j, 1] - d[i, 1] * d[j, 0]
+    w = a[j] - a[i]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        s = (w[:, 0] * d[j, 1] - w[:, 1] * d[j, 0]) / den
+        r = (w[:, 0] * d[i, 1] - w[:, 1] * d[i, 0]) / den
+    return bool(np.any((den != 0) & (s > 0) & (s < 1) & (r > 0) & (r < 1)))
+
+
+assert self_intersects(np.array([[0, 0], [1, 1], [1, 0], [0, 1.0]]))  # the detector works
+assert not self_intersects(np.column_stack([T, T**2]))
+curves = {par: fit.interpolate(Q_turn, 3, parametrization=par)(T) for par in fit.PARAMETRIZATIONS}
+check(self_intersects(curves["uniform"]), "uniform parameters: the interpolant loops")
+check(not self_intersects(curves["centripetal"]) and curves["centripetal"][:, 1].min() > -1e-9,
+      "centripetal: no loop, and it never dips below the lowest data point")
+check(curves["chordal"][:, 1].min() < -0.5, "chordal: no loop, but it swings 0.5 below the data")
+chords = np.array([[0, 0], [3, 4], [3, 5], [3, 14.0]])           # chords 5, 1, 9
+check_close(fit.parameters(chords, "chordal"), [0, 5 / 15, 6 / 15, 1],
+            "chordal parameters of chords 5, 1, 9 are 0, 5/15, 6/15, 1")
+check_close(fit.parameters(chords, "centripetal"),
+            np.r_[0, np.cumsum(np.sqrt([5, 1, 9]))] / np.sqrt([5, 1, 9]).sum(),
+            "centripetal parameters are the cumulative square roots of the chords");
+
+# %% [markdown] slideshow={"slide_type": "slide"}
+# ## Step 2: knots by averaging
+#
+# For $m + 1$ points and degree $p$ the knot vector has $m + p + 2$ knots: $p + 1$ zeros,
+# $p + 1$ ones, and in between each knot the **average of $p$ consecutive parameters**
+#
+# $$u_{j+p} = \frac1p \sum_{i=j}^{j+p-1} \bar u_i,\qquad j = 1, \dots, m - p$$
+#
+# (The NURBS Book, eq. 9.8). Then every parameter lies where its own basis function is
+# nonzero, $u_k < \bar u_k < u_{k+p+1}$ (the **Schoenberg–Whitney** condition), which is
+# exactly what makes the system solvable.
+
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+u_demo = np.array([0, 0.1, 0.3, 0.6, 0.8, 1.0])
+kv_demo = fit.averaging_knots(u_demo, 3)
+check_close(kv_demo, [0, 0, 0, 0, 1 / 3, 17 / 30, 1, 1, 1, 1],
+            "averaging knots of ū = (0, .1, .3, .6, .8, 1): 1/3 = mean(.1,.3,.6), 17/30")
+u_turn = fit.parameters(Q_turn, "centripetal")
+kv_turn = fit.averaging_knots(u_turn, 3)
+check(all(kv_turn[k] <= u_turn[k] <= kv_turn[k + 4] for k in range(len(u_turn))),
+      "Schoenberg–Whitney: u_k ≤ ū_k ≤ u_(k+p+1) for every data point");
+
+# %% [markdown] slideshow={"slide_type": "slide"}
+# ## Step 3: the interpolation system is banded
+#
+# Row $k$ of $N$ holds the $p + 1$ basis functions that are nonzero at $\bar u_k$. Averaging
+# puts $\bar u_k$ between $u_{k+1}$ and $u_{k+p}$, so the nonzeros sit within $p - 1$ places
+# of the diagonal: for a cubic, a **tridiagonal-plus** (bandwidth 2 each side) matrix.
+# Elimination inside the band costs $O(m\,p^2)$ instead of $O(m^3)$, and needs no pivoting
+# (the matrix is totally positive).
+
+# %% slideshow={"slide_type": "skip"}
+Q_walk = np.cumsum(np.random.default_rng(20).normal(size=(24, 2)), axis=0)
+u_walk = fit.parameters(Q_walk, "centripetal")
+N_walk = fit.collocation_matrix(u_walk, fit.averaging_knots(u_walk, 3), 3)
+assert N_walk.shape == (24, 24)  # square: one control point per data point
+assert np.allclose(N_walk.sum(axis=1), 1)  # each row: the basis functions sum to 1
+
+
+def show_band(matrix):
+    fig, ax = small_figure(3.2, 3.2)
+    ax.spy(np.abs(matrix) > 1e-13, markersize=4)
+    ax.set_title(f"N for {len(matrix)} points, cubic", fontsize=10)
+    plt.show()
+
+# %% slideshow={"slide_type": "fragment"}
+show_band(N_walk)
+
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+check_equal(fit.bandwidth(N_walk, fit.BAND_RTOL), (2, 2),
+            "the cubic interpolation matrix has 2 diagonals below and 2 above the main one")
+spline_walk = fit.interpolate(Q_walk, 3, parametrization="centripetal")
+check_close(spline_walk(u_walk), Q_walk, "the interpolant passes through all 24 points",
+            atol=1e-12)
+check_close(spline_walk.control_points, np.linalg.solve(N_walk, Q_walk),
+            "the banded solve equals a dense solve of N P = Q", atol=1e-10);
+
+# %% [markdown] slideshow={"slide_type": "slide"}
+# ## Fewer control points: least squares
+#
+# With $n + 1 < m + 1$ control points the system $N P = Q$ has more rows than unknowns and in
+# general no solution. Ask instead for the smallest total squared error
+#
+# $$E(P) = \sum_k \bigl|Q_k - C(\bar u_k)\bigr|^2 = \lVert Q - N P \rVert^2 .$$
+#
+# SymPy finds the minimum where the gradient vanishes, here for 4 points and 3 unknowns
+# with a general matrix:
+
+# %% slideshow={"slide_type": "fragment"}
+A = sp.Matrix(4, 3, lambda k, i: sp.Symbol(f"N_{k}{i}"))
+c = sp.Matrix(sp.symbols("c0:3"))
+y = sp.Matrix(sp.symbols("y0:4"))
+E = ((y - A * c).T * (y - A * c))[0]
+gradient = sp.Matrix([sp.diff(E, ci) for ci in c])
+normal = 2 * (A.T * A * c - A.T * y)
+sp.expand(gradient - normal)              # zero: ∇E = 2 (NᵀN c − Nᵀy)
+
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+check_equal(sp.expand(gradient), sp.expand(normal),
+            "∇E = 2 (NᵀN c − Nᵀy): the minimum solves the normal equations NᵀN c = Nᵀy")
+check_equal(sp.hessian(E, list(c)), 2 * A.T * A,
+            "the Hessian is 2 NᵀN, positive definite when N has full rank: a true minimum");
+
+# %% [markdown] slideshow={"slide_type": "subslide"}
+# ### Keeping the ends, and where the knots go
+#
+# Designers want the fitted curve to start and end at the data. Fix $P_0 = Q_0$,
+# $P_n = Q_m$, move their contribution to the right-hand side,
+# $R_k = Q_k - N_{0}(\bar u_k) Q_0 - N_{n}(\bar u_k) Q_m$, and solve the normal equations for
+# the inner points only (The NURBS Book §9.4.1).
+#
+# The knots must again give every span some data: with $d = \frac{m+1}{n-p+1}$, the knot
+# $u_{p+j}$ sits between $\bar u_{i-1}$ and $\bar u_i$, $i = \lfloor j d \rfloor$, at the
+# fraction $j d - i$ (eqs. 9.68–9.69).
+
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+s_wave = np.linspace(0, 2 * np.pi, 400)
+Q_wave = np.column_stack([np.cos(s_wave), np.sin(s_wave)]) * (1 + 0.3 * np.cos(5 * s_wave))[:, None]
+u_wave = fit.parameters(Q_wave)
+assert np.allclose(Q_wave[0], Q_wave[-1])  # a closed flower, sampled once round
+lsq = fit.least_squares(Q_wave, 14, 3)
+assert lsq.n_ctrl == 14 and lsq.knots.size == 18
+N_lsq = fit.collocation_matrix(u_wave, lsq.knots, 3)
+residual = Q_wave - lsq(u_wave)
+check_close(lsq([0.0, 1.0]), Q_wave[[0, -1]], "the least-squares curve keeps both end points")
+check(np.abs(N_lsq[:, 1:-1].T @ residual).max() < 1e-10,
+      "the residual is orthogonal to every free basis function (the normal equations)")
+kv_lsq = lsq.knots
+check(all(np.any((u_wave >= a) & (u_wave < b)) for a, b in zip(kv_lsq[3:14], kv_lsq[4:15])),
+      "every knot span of the eq. 9.68–9.69 knots holds data");
+
+# %% [markdown] slideshow={"slide_type": "slide"}
+# ## Error against the number of control points
+#
+# 400 samples of a five-lobed flower, fitted with 8 to 80 control points. The error falls
+# fast: for a smooth curve and a cubic, doubling the control points divides the error by up to
+# $2^4 = 16$ (the spans halve, and a cubic's error scales like the span to the fourth).
+
+# %% slideshow={"slide_type": "skip"}
+n_values = np.array([8, 10, 14, 20, 28, 40, 56, 80])
+max_error = np.array([fit.fit_error(fit.least_squares(Q_wave, n, 3), Q_wave, u_wave).max()
+                      for n in n_values])
+assert max_error.shape == n_values.shape and np.all(max_error > 0)
+
+
+def show_error_curve():
+    fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(7.0, 3.0), layout="constrained")
+    fig.canvas.toolbar_visible = False
+    fig.canvas.header_visible = False
+    ax1.loglog(n_values, max_error, "o-")
+    ax1.set_xlabel("control points"); ax1.set_ylabel("largest error")
+    ax2.plot(*Q_wave.T, ".", ms=2, color="C3")
+    ax2.plot(*fit.least_squares(Q_wave, 14, 3)(T).T, lw=1.5, label="14 points")
+    ax2.plot(*fit.least_squares(Q_wave, 40, 3)(T).T, lw=1.5, label="40 points")
+    ax2.set_aspect("equal"); ax2.legend(fontsize=8)
+    plt.show()
+
+# %% slideshow={"slide_type": "fragment"}
+show_error_curve()
+
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+check(np.all(np.diff(max_error[2:]) < 0), "from 14 control points on, every step lowers the error")
+check(max_error[-3] / max_error[-1] > 8, "from 40 to 80 control points the error drops more "
+      f"than 8-fold ({max_error[-3] / max_error[-1]:.1f}×)");
+
+# %% [markdown] slideshow={"slide_type": "slide"}
+# ## Noisy data: smoothing with a penalty
+#
+# Measured points carry noise, and a close fit follows it. A **P-spline** (Eilers and Marx)
+# adds a price for a bent control polygon, using second differences
+# $\Delta^2 P_i = P_i - 2P_{i+1} + P_{i+2}$:
+#
+# $$E_\lambda(P) = \lVert Q - N P\rVert^2 + \lambda\,\lVert D_2 P\rVert^2
+# \quad\Longrightarrow\quad (N^\top N + \lambda D_2^\top D_2)\,P = N^\top Q .$$
+#
+# $\lambda = 0$ is least squares; as $\lambda \to \infty$ the polygon straightens to a line.
+
+# %% slideshow={"slide_type": "fragment"}
+n = 5
+D2 = sp.Matrix(n - 2, n, lambda i, j: [1, -2, 1][j - i] if 0 <= j - i <= 2 else 0)
+D2.T * D2
+
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+lam = sp.Symbol("lambda", nonnegative=True)
+Pn = sp.Matrix(sp.symbols("p0:5"))
+penalty = (D2 * Pn).T * (D2 * Pn)
+check_equal(sp.Matrix([sp.diff(penalty[0], pi) for pi in Pn]), 2 * D2.T * D2 * Pn,
+            "the penalty's gradient is 2 D₂ᵀD₂ P, which adds λ D₂ᵀD₂ to the normal matrix")
+check_equal(D2.T * D2, sp.Matrix([[1, -2, 1, 0, 0], [-2, 5, -4, 1, 0], [1, -4, 6, -4, 1],
+                                  [0, 1, -4, 5, -2], [0, 0, 1, -2, 1]]),
+            "D₂ᵀD₂ is the banded (1, −4, 6, −4, 1) matrix, with the ends cut short")
+check_close(np.array(D2, dtype=float), fit.difference_matrix(5, 2),
+            "splinelab's difference matrix is the derived D₂")
+line = sp.Matrix([2 + 3 * i for i in range(5)])
+check_equal(D2 * line, sp.zeros(3, 1), "equally spaced points on a line cost nothing");
+
+# %% slideshow={"slide_type": "skip"}
+rng = np.random.default_rng(7)
+x_noisy = np.linspace(0, 8, 60)
+Q_noisy = np.column_stack([x_noisy, np.sin(x_noisy) + 0.15 * rng.normal(size=60)])
+assert Q_noisy.shape == (60, 2)
+
+
+def show_smoothing():
+    fig, ax = small_figure(7.0, 2.8)
+    ax.plot(*Q_noisy.T, ".", color="C3", ms=4)
+    for lam_value in (0.0, 1.0, 1e4):
+        ax.plot(*fit.smoothing(Q_noisy, 30, lam_value)(T).T, lw=1.8, label=f"λ = {lam_value:g}")
+    ax.legend(fontsize=8, ncols=3)
+    plt.show()
+
+# %% slideshow={"slide_type": "fragment"}
+show_smoothing()
+
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+u_noisy = fit.parameters(Q_noisy)
+smooth = {v: fit.smoothing(Q_noisy, 30, v) for v in (0.0, 1.0, 1e4)}
+check_close(smooth[0.0].control_points,
+            fit.least_squares(Q_noisy, 30, interpolate_ends=False).control_points,
+            "λ = 0 is the least-squares fit (all control points free)", atol=1e-9)
+rough = {v: np.abs(np.diff(s.control_points, n=2, axis=0)).max() for v, s in smooth.items()}
+check(rough[0.0] > rough[1.0] > rough[1e4], "a larger λ gives a straighter control polygon")
+truth = np.sin(smooth[1.0](u_noisy)[:, 0])
+check(np.abs(smooth[1.0](u_noisy)[:, 1] - truth).max()
+      < np.abs(smooth[0.0](u_noisy)[:, 1] - np.sin(smooth[0.0](u_noisy)[:, 0])).max(),
+      "λ = 1 lies closer to the noise-free sine than the plain fit does");
+
+# %% [markdown] slideshow={"slide_type": "slide"}
+# ## Drag the data
+#
+# Drag the red data points. The blue curve is the fit, green squares its control polygon,
+# orange segments the errors $Q_k - C(\bar u_k)$. Switch the method, the parameters, the
+# number of control points, and for smoothing the weight $\lambda$; the readout gives the
+# largest and the rms error.
+
+# %% slideshow={"slide_type": "-"}
+from splinelab.widgets import FitExplorer
+
+explorer = FitExplorer()
+explorer
+
+# %% [markdown] slideshow={"slide_type": "notes"}
+# Things to try live: interpolate, then drag one point far away: the whole curve wiggles
+# (global method), while least squares with few control points barely moves. Switch to
+# uniform parameters and bunch three points together to make the loop. In smoothing, slide
+# log λ from −4 to 4 and watch the polygon straighten.
+
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+e = explorer
+e.controls["method"].value = "interpolate"
+check(e.errors.max() < 1e-12, "interpolate: every orange error segment has length 0")
+e.drag("data", 5, e.values("data")[5] + (0.0, 1.5))
+check_close(e.curve(e.params), e.values("data"), "after a drag the interpolant still passes "
+            "through the moved point", atol=1e-12)
+e.controls["method"].value = "least squares"
+e.controls["n_ctrl"].value = 5
+assert e.curve.n_ctrl == 5
+check("5 control points" in e.readout_text and e.errors.max() > 0.1,
+      "least squares with 5 control points misses points, and the readout says by how much")
+e.controls["method"].value = "smoothing"
+e.controls["log_lam"].value = 4.0
+assert "λ = 1e+04" in e.readout_text
+check(np.abs(np.diff(e.curve.control_points, n=2, axis=0)).max() < 0.05,
+      "smoothing with λ = 10⁴: the control polygon is almost straight")
+e.controls["method"].value = "least squares"
+e.controls["n_ctrl"].value = 6
+
+# %% [markdown] slideshow={"slide_type": "slide"}
+# ## The same curves as scipy
+#
+# `scipy.interpolate.make_interp_spline(u, Q, k, t=knots)` and
+# `make_lsq_spline(u, Q, knots, k)` solve the same systems. Given the same parameters and
+# knots they return the same splines; scipy's default interpolation knots ("not-a-knot")
+# differ from averaging, so there the curves differ too.
+
+# %% slideshow={"slide_type": "fragment"}
+ours = fit.interpolate(Q_walk, 3, parametrization="centripetal")
+theirs = make_interp_spline(u_walk, Q_walk, k=3, t=ours.knots)
+free = fit.least_squares(Q_wave, 14, 3, interpolate_ends=False)
+theirs_lsq = make_lsq_spline(u_wave, Q_wave, free.knots, k=3)
+not_a_knot = make_interp_spline(u_walk, Q_walk, k=3)
+print(f"interpolation:  {np.abs(ours(T) - theirs(T)).max():.1e}")
+print(f"least squares:  {np.abs(free(T) - theirs_lsq(T)).max():.1e}")
+print(f"not-a-knot vs averaging: {np.abs(ours(T) - not_a_knot(T)).max():.2f}")
+
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+check_close(ours(T), theirs(T), "interpolation = scipy's make_interp_spline on the same knots",
+            atol=1e-10)
+check_close(free(T), theirs_lsq(T), "free-end least squares = scipy's make_lsq_spline",
+            atol=1e-10)
+check_close(fit.interpolate(Q_walk, 3, params=u_walk, knots=not_a_knot.t)(T), not_a_knot(T),
+            "with scipy's not-a-knot knots, splinelab gives scipy's default curve", atol=1e-10)
+check(np.abs(ours(T) - not_a_knot(T)).max() > 1e-3, "the two knot choices give different curves")
+check(isinstance(ours, sl.BSpline), "fits are ordinary splinelab BSpline curves");
+
+# %% [markdown] slideshow={"slide_type": "slide"}
+# ## Check yourself
+#
+# 1. 30 data points, a cubic interpolant: how many control points and how many knots?
+# 2. Why must two consecutive data points not coincide for chordal parameters?
+# 3. With 10 control points and ends fixed, how many unknown points do the normal
+#    equations have?
+# 4. Does a least-squares fit pass through any data point?
+# 5. What does the P-spline become as $\lambda \to \infty$, and why?
+#
+# <details><summary>Answers</summary>
+#
+# 1. 30 control points and $30 + 3 + 1 = 34$ knots (4 zeros, 26 averages, 4 ones).
+# 2. The chord is 0, so the two points get the same parameter; two equal rows make $N$
+#    singular (and the curve cannot be at two places at once).
+# 3. 8: $P_1, \dots, P_8$; $P_0$ and $P_9$ are the end data points.
+# 4. Through the ends when they are fixed; inside only by accident.
+# 5. The least-squares fit whose control points lie equally spaced on a line (the only
+#    polygons with zero second differences), i.e. the best straight line through the data.
+#
+# </details>
+
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+q30 = np.cumsum(np.random.default_rng(30).uniform(0.5, 1, (30, 2)), axis=0)
+c30 = fit.interpolate(q30, 3)
+check((c30.n_ctrl, c30.knots.size) == (30, 34), "answer 1: 30 control points, 34 knots")
+check(fit.least_squares(Q_wave, 10, 3).control_points[1:-1].shape[0] == 8,
+      "answer 3: 8 free control points")
+flat = fit.smoothing(Q_noisy, 30, 1e10)
+check(np.abs(np.diff(flat.control_points, n=2, axis=0)).max() < 1e-4,
+      "answer 5: at λ = 10¹⁰ the control points are (numerically) equally spaced on a line");
+
+# %% [markdown] slideshow={"slide_type": "slide"}
+# ## Exercise
+#
+# The exercise `curve_fitting` (your released copy: `exercises/curve_fitting/curve_fitting.ipynb`):
+# compute chordal and centripetal parameters, averaging knots, the interpolation system and the
+# least-squares fit with fixed ends, with numpy only.
