@@ -1,7 +1,8 @@
 """Lessons 00-02 have the sections DESIGN.md requires, and their explorers do what they show.
 
-Structure (DESIGN.md, Lessons): objectives, a SymPy derivation (topic lessons), assert
-cells, an interactive widget exercised from the kernel, a "check yourself" block with
+Structure (DESIGN.md, Lessons): objectives, a SymPy derivation (topic lessons), check
+cells (no bare asserts), an interactive widget exercised from the kernel, a "check yourself"
+block with
 answers in <details>, a pointer to the exercise, speaker notes and meaningful slide types.
 The widget tests compare against independent computations (closed-form analytic curves,
 de Casteljau via `sl.Bezier`, hand-expanded Bernstein coefficients).
@@ -31,6 +32,9 @@ MINE = ["00_course", "01_representations", "02_polynomial_curves"]
 TOPIC = MINE[1:]  # lessons that derive mathematics (00 is about the course itself)
 
 
+CHECKS = re.compile(r"\bcheck(?:_close|_equal)?\(")
+
+
 def cells(name):
     """[(is_markdown, slide_type, text)] of a lesson source."""
     return lesson_sources.cells(SRC / f"{name}.py")
@@ -51,18 +55,21 @@ def test_lesson_has_required_sections(name):
     assert re.search(r"^## Check yourself", md, re.M)
     assert "<details>" in md and "</details>" in md
     assert re.search(r"^## Exercise", md, re.M)
-    assert "exercises/source/" in md or "exercise is forthcoming" in md
+    assert re.search(r"exercises/(\w+)/\1\.ipynb", md), "points to a released exercise"
+    assert "exercises/source" not in md + src, "students get released exercises, not source/"
+    assert "forthcoming" not in md
     assert "%matplotlib widget" in src
     assert "splinelab.widgets" in src
-    assert len(re.findall(r"^\s*assert ", src, re.M)) >= 5
+    assert len(CHECKS.findall(src)) >= 5
+    assert not re.search(r"^\s*assert ", src, re.M), "claims read as check lines, not asserts"
 
 
 @pytest.mark.parametrize("name", TOPIC)
 def test_topic_lesson_derives_with_sympy_and_mirrors_numerically(name):
     src = code(name)
     assert "import sympy as sp" in src
-    assert "splinelab" in src and "np.allclose" in src
-    assert len(re.findall(r"^\s*assert ", src, re.M)) >= 30  # every derived result asserted
+    assert "splinelab" in src and "check_close(" in src
+    assert len(CHECKS.findall(src)) >= 30  # every derived result checked
 
 
 @pytest.mark.parametrize("name", MINE)

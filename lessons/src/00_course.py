@@ -19,25 +19,23 @@
 #
 # 1. open the lessons in JupyterLab and run them top to bottom;
 # 2. drive an interactive figure: drag points, move sliders, read the readout;
-# 3. turn a lesson into slides, offline (`make slides`) or live (RISE);
-# 4. fetch an exercise, work on it and check it with `nbgrader validate`;
-# 5. read an `assert` cell and a "check yourself" block for what they are: self-checks.
+# 3. present a lesson as live slides (RISE);
+# 4. open a released exercise, work on it and validate it before you hand it in;
+# 5. read the "✓" result lines and the "check yourself" blocks for what they are: self-checks.
 
 # %% [markdown] slideshow={"slide_type": "notes"}
-# Speaker notes: run this lesson live on the projector in the first session. Everything here
-# is mechanics; the mathematics starts in lesson 01. Make sure everybody gets the
-# interactive figure working before moving on; it is the one thing that depends on the
-# browser.
+# Run this lesson live on the projector in the first session. Everything here is mechanics; the
+# mathematics starts in lesson 01. Make sure everybody gets the interactive figure working before
+# moving on: it is the one thing that depends on the student's setup.
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## The course in three layers
 #
-# * **Lessons** (`lessons/NN_topic.ipynb`): explanation, a SymPy derivation of every formula,
-#   the same result computed with the numeric `splinelab` library, and an interactive figure.
-# * **Exercises** (`exercises/`): graded notebooks, one per topic, automatically marked.
-# * **The library** (`import splinelab as sl`): what the lessons and exercises call. Its
-#   exact twin `splinelab.symbolic` derives every matrix with SymPy; tests check that the two
-#   agree.
+# * **Lessons** (`NN_topic.ipynb`): explanation, a SymPy derivation of every formula, the same
+#   result computed with the numeric `splinelab` library, and an interactive figure.
+# * **Exercises** (the `exercises/` folder): graded notebooks, one per topic, marked automatically.
+# * **The library** (`import splinelab as sl`): what the lessons and exercises call. Its exact
+#   twin `splinelab.symbolic` derives every matrix with SymPy, and the two are kept in agreement.
 #
 # The lecture notes the course grew from contain some wrong formulas. The lessons derive
 # everything and say where the notes are wrong, so trust a derivation over a formula sheet.
@@ -45,8 +43,7 @@
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## JupyterLab basics
 #
-# * Start it with `make lab` (it creates the virtual environment on first use) and open
-#   `00_course.ipynb` from the file browser on the left.
+# * Open `00_course.ipynb` from the file browser on the left (you are reading it).
 # * A notebook is a list of **cells**: markdown (text) and code. **Shift+Enter** runs the
 #   current cell and moves on; the number in `[ ]` on the left records the order things ran.
 # * The kernel remembers what you ran, *in the order you ran it*. If things get confusing:
@@ -58,6 +55,7 @@
 # %matplotlib widget
 import numpy as np
 import splinelab as sl
+from splinelab.lesson import check, check_close, check_equal
 
 print("splinelab", sl.__version__)
 
@@ -66,22 +64,39 @@ print("splinelab", sl.__version__)
 # instead of static pictures. Without it nothing can be dragged.
 
 # %% [markdown] slideshow={"slide_type": "slide"}
-# ## Asserts are self-checks
+# ## Result lines are self-checks
 #
-# A cell that ends in `assert` checks a claim the lesson just made. If the claim is true the
-# cell prints nothing extra; if it is false you get an `AssertionError`, loudly. The same
-# cells run in the course's automatic tests (`make test` executes every lesson with nbval),
-# so a lesson whose claims stop being true cannot go unnoticed.
-#
-# Floating-point results are compared with a tolerance (`np.isclose`, `np.allclose`), never
-# with `==`:
+# A lesson proves what it claims. Under a derivation you will see lines like
+# "✓ the blending functions sum to one": each is a claim the cell has just computed and
+# checked. If a claim were false, the cell would stop with an error starting with "✗" and say
+# what differed. In later lessons the code of these cells is collapsed (click the cell to
+# open it); here it is shown once. Floats are compared with a tolerance, never with `==`:
 
 # %% slideshow={"slide_type": "fragment"}
-assert 0.1 + 0.2 != 0.3                         # binary floating point cannot hold 0.1 exactly
-assert np.isclose(0.1 + 0.2, 0.3)               # so compare with a tolerance
-ts = np.linspace(0.0, 1.0, 11)
-weights = sl.basis.bernstein(3, ts)             # the cubic Bézier blending functions (met later)
-assert np.allclose(weights.sum(axis=1), 1.0)    # they sum to one at every t
+check(0.1 + 0.2 != 0.3, "0.1 + 0.2 is not exactly 0.3 in binary floating point")
+check_close(0.1 + 0.2, 0.3, "0.1 + 0.2 equals 0.3 up to rounding")
+weights = sl.basis.bernstein(3, np.linspace(0.0, 1.0, 11))   # blending functions (lesson 04)
+check_close(weights.sum(axis=1), np.ones(11), "the cubic Bézier weights sum to 1 at every t")
+check(weights >= 0, "and none of them is negative on [0, 1]")
+
+# %% [markdown] slideshow={"slide_type": "subslide"}
+# ### What a failing claim looks like
+#
+# A claim that does not hold raises an error that starts with ✗ and names the difference:
+
+# %% slideshow={"slide_type": "fragment"}
+try:
+    check_close(0.1 + 0.2, 0.4, "0.1 + 0.2 = 0.4")
+except AssertionError as failure:
+    print(failure)
+
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+failed = False
+try:
+    check_equal(2 + 2, 5, "2 + 2 = 5")
+except AssertionError:
+    failed = True
+check(failed, "a false claim stops the cell instead of printing ✓")
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Interactive figures: drag and slide
@@ -104,79 +119,73 @@ demo
 # ### The same figure, driven from code
 #
 # Everything you can do with the mouse, code can do too: setting a slider's `value` runs the
-# same callback as dragging its handle. That is how the lessons test their own widgets:
+# same update as dragging its handle, and `drag` moves a point as the mouse would. A lesson uses
+# this to prove that its figure shows what the text says:
 
 # %% slideshow={"slide_type": "fragment"}
-demo.controls["t"].value = 0.75                               # move the slider from the kernel
-dot = demo.marker.get_xydata()[0]
-assert np.allclose(dot, demo.curve(0.75))                     # the dot sits on the curve at t = 0.75
-assert "t = 0.750" in demo.readout_text                        # and the readout says so
+demo.controls["t"].value = 0.75             # move the slider from the kernel
+demo.drag("points", 1, (3.0, 1.0))          # what a mouse drag of P1 does
+print(demo.readout_text)
 
-demo.drag("points", 1, (3.0, 1.0))                            # what a mouse drag of P1 does
-assert np.allclose(demo.curve(1.0), (3.0, 1.0))               # the curve follows its end point
-assert "P1 = (3.000, 1.000)" in demo.readout_text
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+check_close(demo.marker.get_xydata()[0], demo.curve(0.75), "the dot sits on the curve at t = 0.75")
+check("t = 0.750" in demo.readout_text, "the readout shows t = 0.750")
+check_close(demo.curve(1.0), [3.0, 1.0], "the curve follows its dragged end point: Q(1) = P1")
+check_close(demo.curve(0.0), [0.0, 0.0], "the other end stays put: Q(0) = P0")
+check("P1 = (3.000, 1.000)" in demo.readout_text, "the readout shows P1 = (3.000, 1.000)")
 
 # %% [markdown] slideshow={"slide_type": "notes"}
 # If the figure does not appear: the notebook must be opened in JupyterLab (not the classic
-# notebook) with ipympl installed; `make lab` takes care of both. A blank white figure usually
-# means a browser extension is blocking the widget; reload the page with the kernel running.
+# notebook) with ipympl installed; the course's lab setup takes care of both. A blank white figure
+# usually means a browser extension is blocking the widget; reload the page with the kernel
+# running.
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Slides
 #
-# Every cell of a lesson carries a slide type (look at it in the right sidebar: the gear icon,
+# Every cell of a lesson carries a slide type (open the right sidebar, the gear icon,
 # "Slide Type"): **slide** starts a new slide, **subslide** a vertical sub-slide, **fragment**
-# appears on the next key press, **notes** goes to the speaker view, **skip** is hidden.
+# appears on the next key press, **skip** is hidden.
 #
-# * **Offline decks**: `make slides` runs every lesson and writes
-#   `build/slides/NN_topic.slides.html`. The decks load reveal.js, MathJax and their helpers
-#   from `build/slides/vendor/`, so the folder works from disk with no network. Interactive
-#   figures appear as pictures. Press **S** in the deck for the speaker view with the notes.
-# * **Live presentation**: the `lab` extra installs *jupyterlab-rise*. In an open notebook click
-#   the **RISE** button in the notebook toolbar (or run "Render as slides" from the command
-#   palette, Ctrl+Shift+C). The slides are the live notebook: code runs and figures can be
-#   dragged during the lecture.
+# To present a lesson live, click the **RISE** button in the notebook toolbar (or run
+# "Render as slides" from the command palette, Ctrl+Shift+C). The slides are the live
+# notebook: code runs and figures can be dragged during the presentation.
+
+# %% [markdown] slideshow={"slide_type": "notes"}
+# Instructors: `make slides` runs every lesson and writes offline decks to
+# `build/slides/NN_topic.slides.html` (reveal.js, MathJax and their helpers are copied into
+# `build/slides/vendor/`, so the folder works from disk with no network). Interactive figures
+# appear as pictures; press **S** in a deck for the speaker view with these notes. Decks skip
+# the check cells. The instructor edition of the exercises, with solutions, is built with
+# `make release` and never goes to students.
 
 # %% [markdown] slideshow={"slide_type": "slide"}
-# ## Exercises (nbgrader)
+# ## Exercises
 #
-# The exercises are an nbgrader course in `exercises/`.
+# Your exercises are in the `exercises/` folder next to the lessons, one folder per exercise:
+# `exercises/<name>/<name>.ipynb`, e.g. `exercises/hermite_basis/hermite_basis.ipynb`.
 #
-# * Instructors write `exercises/source/<name>/<name>.ipynb` with the solutions in; `make release`
-#   writes the student version to `exercises/release/<name>/<name>.ipynb`.
-# * Students get that release version: each solution region is replaced by
-#   `raise NotImplementedError()`, the visible test cells are locked, and hidden tests are
-#   removed (they come back at grading time).
-# * Check your work at any time with `nbgrader validate <name>.ipynb`: it runs the notebook and
-#   the *visible* tests, and tells you which fail. Passing the visible tests is necessary, not
-#   sufficient.
-# * Hand in by placing the notebook in `exercises/submitted/<your-id>/<name>/`; `make autograde`
-#   grades every hand-in (each test cell is worth points, so partial work earns partial credit)
-#   and writes a CSV of grades.
-#
-# Here is what that release step does to the first exercise, run in memory:
+# * Each exercise has **solution cells** marked `# YOUR CODE HERE` with a
+#   `raise NotImplementedError()` line: delete that line and write your answer.
+# * Under each task is a **test cell** (locked). It checks your answer and is worth points;
+#   each task is graded on its own, so finished tasks count even when others are not.
+# * More tests run at grading time than you see: passing the visible tests is necessary,
+#   not sufficient.
 
-# %% slideshow={"slide_type": "fragment"}
-import nbformat
-from pathlib import Path
-from traitlets.config import Config
-from nbgrader.preprocessors import ClearHiddenTests, ClearSolutions
+# %% [markdown] slideshow={"slide_type": "subslide"}
+# ### Validate before you hand in
+#
+# 1. **Kernel → Restart Kernel and Run All Cells.** Every visible test cell runs; a failing one
+#    stops with an `AssertionError` that says what is wrong.
+# 2. Click **Validate** in the notebook toolbar (nbgrader's validate button). It runs the whole
+#    notebook in a fresh kernel and lists the test cells that fail, or says it passed.
+#    From a terminal in JupyterLab (File → New → Terminal) the same is
+#    `nbgrader validate exercises/hermite_basis/hermite_basis.ipynb`.
+# 3. Save the notebook (Ctrl+S) and hand it in the way your course tells you.
 
-course = next(p / "exercises" for p in [Path.cwd(), *Path.cwd().parents] if (p / "exercises").is_dir())
-source = nbformat.read(course / "source" / "hermite_basis" / "hermite_basis.ipynb", as_version=4)
-config = Config()
-config.ClearSolutions.code_stub = {"python": "# YOUR CODE HERE\nraise NotImplementedError()"}
-student, _ = ClearSolutions(config=config).preprocess(nbformat.from_dict(source), {})
-student, _ = ClearHiddenTests().preprocess(student, {})
-text_in = "\n".join(c.source for c in source.cells)
-text_out = "\n".join(c.source for c in student.cells)
-graded = [c.metadata["nbgrader"]["grade_id"] for c in source.cells
-          if c.metadata.get("nbgrader", {}).get("grade")]
-print("graded test cells:", graded)
-assert "### BEGIN SOLUTION" in text_in and "### BEGIN SOLUTION" not in text_out
-assert "raise NotImplementedError()" in text_out
-assert "### BEGIN HIDDEN TESTS" not in text_out
-assert len(graded) >= 2                                       # several cells: partial credit
+# %% [markdown] slideshow={"slide_type": "notes"}
+# Try step 2 on the untouched exercise in the room: validation fails on every task, which shows
+# students what a failing test looks like before they have written anything.
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Check yourself
@@ -185,24 +194,24 @@ assert len(graded) >= 2                                       # several cells: p
 # then open the answers.
 #
 # 1. You ran cell 5, edited cell 3 and ran it again. Which state does the kernel hold?
-# 2. Why does a lesson compare floats with `np.allclose` instead of `==`?
-# 3. You want the deck for a lecture room without internet. Which command, and where is the result?
-# 4. `nbgrader validate` passes. Are you guaranteed full marks?
+# 2. Why does a lesson compare floats with a tolerance instead of `==`?
+# 3. A result line starts with ✓. What does that tell you, and what would ✗ mean?
+# 4. Validation passes. Are you guaranteed full marks?
 #
 # <details><summary>Answers</summary>
 #
 # 1. Whatever ran last: cell 3's new definitions on top of cell 5's results. Restart and run
 #    all to get a state that matches the page.
 # 2. Floating-point arithmetic rounds; results that are equal mathematically differ in the last bits.
-# 3. `make slides`; open `build/slides/NN_topic.slides.html` (the folder is self-contained).
-# 4. No: it runs only the visible tests; hidden tests run at grading time.
+# 3. ✓: the claim was computed and holds for the values on the page. ✗: it does not hold; the
+#    cell stops and says what differed.
+# 4. No: validation runs only the visible tests; more tests run at grading time.
 #
 # </details>
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Exercise
 #
-# Your first graded exercise comes with lesson 02: `exercises/source/hermite_basis` (student
-# version under `exercises/release/hermite_basis/` after `make release`). For now, open it,
-# run it, and run `nbgrader validate hermite_basis.ipynb` on the untouched release version to
-# see what a failing check looks like.
+# There is no graded exercise for this lesson. Open the first one,
+# `exercises/incremental_curves/incremental_curves.ipynb` (it goes with lesson 01), run it
+# untouched and validate it, to see what failing tests look like before you start.

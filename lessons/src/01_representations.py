@@ -24,18 +24,17 @@
 # 5. spot (and fix) the wrong formulas in the lecture notes' chapter on analytic curves.
 
 # %% [markdown] slideshow={"slide_type": "notes"}
-# Speaker notes: this lesson is the vocabulary for the rest of the course. Spend most time on
-# the parametric form and the tangent vector; the analytic curves are there to show the
-# parametric form at work and to practise deriving things with SymPy instead of trusting a
-# formula sheet. Point out early that we *will* find errors in the notes.
+# This lesson is the vocabulary for the rest of the course. Spend most time on the parametric
+# form and the tangent vector; the analytic curves are there to show the parametric form at work
+# and to practise deriving things with SymPy instead of trusting a formula sheet. Point out early
+# that we *will* find errors in the notes.
 
 # %% slideshow={"slide_type": "skip"}
 # %matplotlib widget
 import numpy as np
 import sympy as sp
 import splinelab as sl
-
-rng = np.random.default_rng(1)  # the lesson uses no randomness, but seed it anyway
+from splinelab.lesson import check, check_close, check_equal
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Three ways to write down a curve
@@ -61,52 +60,54 @@ rng = np.random.default_rng(1)  # the lesson uses no randomness, but seed it any
 x, y, t = sp.symbols("x y t", real=True)
 upper = sp.sqrt(1 - x**2)                      # explicit: only the upper half of the circle
 slope = sp.diff(upper, x)
-print("dy/dx =", slope)
-assert sp.limit(slope, x, 1, "-") == -sp.oo    # vertical tangent at (1, 0): infinite slope
 roots = sp.solve(sp.Eq(x**2 + y**2, 1), y)     # the implicit circle has TWO y for each x
-print("y(x) =", roots)
-assert len(roots) == 2
+print("dy/dx =", slope, "   y(x) =", roots)
+
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+check(sp.limit(slope, x, 1, "-") == -sp.oo, "dy/dx → −∞ at (1, 0): a vertical tangent")
+check_equal(len(roots), 2, "the circle has two y for each |x| < 1: no single y = f(x)")
 
 # %% [markdown] slideshow={"slide_type": "subslide"}
 # ### What the implicit form cannot do (easily)
 #
-# $F(x, y) = 0$ is excellent for *inside/outside* tests: the sign of $F$ tells the side.
-# It is poor at producing points in order: each point costs a root-finding problem, and the
-# equation may have more solutions than you want (half a circle needs extra inequalities).
+# $F(x, y) = 0$ is excellent for *inside/outside* tests: the sign of $F$ tells the side, and its
+# gradient is normal to the curve. It is poor at producing points in order: each point costs a
+# root-finding problem, and the equation may have more solutions than you want (half a circle
+# needs extra inequalities).
 
-# %% slideshow={"slide_type": "fragment"}
+# %% slideshow={"slide_type": "skip"} tags=["check"]
 F = x**2 + y**2 - 1
-inside = F.subs({x: sp.Rational(1, 2), y: 0})
-outside = F.subs({x: 2, y: 0})
-assert inside < 0 < outside                    # the point-in-curve test is one evaluation
-grad = sp.Matrix([F.diff(x), F.diff(y)])       # the gradient is normal to the level set
-tangent_dir = sp.Matrix([-sp.sin(t), sp.cos(t)])
-assert sp.simplify(grad.subs({x: sp.cos(t), y: sp.sin(t)}).dot(tangent_dir)) == 0
+check(F.subs({x: sp.Rational(1, 2), y: 0}) < 0 < F.subs({x: 2, y: 0}),
+      "F < 0 inside, F > 0 outside: the point test is one evaluation")
+grad = sp.Matrix([F.diff(x), F.diff(y)])
+along = sp.Matrix([-sp.sin(t), sp.cos(t)])
+check_equal(grad.subs({x: sp.cos(t), y: sp.sin(t)}).dot(along), 0,
+            "∇F is perpendicular to the circle's direction (−sin t, cos t)")
 
 # %% [markdown] slideshow={"slide_type": "subslide"}
 # ### What the parametric form cannot do: be unique
 #
-# The same point set has infinitely many parametrizations. Below, the rational
-# parametrization $\big(\frac{1-u^2}{1+u^2}, \frac{2u}{1+u^2}\big)$ traces the same circle as
-# $(\cos t, \sin t)$, but at a different speed. So "the" tangent vector of a curve is
-# really the tangent vector of one parametrization: its **direction** is geometric, its
-# **length** depends on the clock.
+# The same point set has infinitely many parametrizations. The rational parametrization
+# $\big(\frac{1-u^2}{1+u^2}, \frac{2u}{1+u^2}\big)$ traces the same circle as $(\cos t, \sin t)$,
+# but at a different speed. So "the" tangent vector of a curve is really the tangent vector of
+# one parametrization: its **direction** is geometric, its **length** depends on the clock.
 
 # %% slideshow={"slide_type": "fragment"}
 u = sp.symbols("u", real=True)
 rational = sp.Matrix([(1 - u**2) / (1 + u**2), 2 * u / (1 + u**2)])
 trig = sp.Matrix([sp.cos(t), sp.sin(t)])
-assert sp.simplify(rational.dot(rational) - 1) == 0           # same circle ...
-assert sp.simplify(trig.dot(trig) - 1) == 0
 speed_squared = sp.factor(sp.simplify(rational.diff(u).dot(rational.diff(u))))
 print("speed² of the rational parametrization:", speed_squared)
-assert sp.simplify(speed_squared - 4 / (1 + u**2) ** 2) == 0    # ... not constant speed,
-assert sp.simplify(sp.sqrt(trig.diff(t).dot(trig.diff(t)))) == 1  # while cos/sin has speed 1
+
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+check_equal(rational.dot(rational), 1, "the rational parametrization lies on the unit circle")
+check_equal(speed_squared, 4 / (1 + u**2) ** 2, "its speed² is 4/(1+u²)², not constant")
+check_equal(sp.sqrt(trig.diff(t).dot(trig.diff(t))), 1, "(cos t, sin t) has constant speed 1")
 
 # %% [markdown] slideshow={"slide_type": "notes"}
 # Ask the room: which representation would you use to test whether a mouse click is inside
 # a shape? (implicit) Which one to draw the shape? (parametric) Which one can a spreadsheet
-# plot? (explicit). The non-uniqueness of parametrizations comes back in lesson 03 (G1 vs C1).
+# plot? (explicit). The non-uniqueness of parametrizations comes back in lesson 07 (G1 vs C1).
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## The tangent vector and what it tells you
@@ -114,8 +115,8 @@ assert sp.simplify(sp.sqrt(trig.diff(t).dot(trig.diff(t)))) == 1  # while cos/si
 # For $Q(t) = (x(t), y(t), z(t))$ the **tangent vector** is $Q'(t) = (x', y', z')$, the velocity
 # of the moving point. Everything the explicit form calls "slope" follows from it:
 #
-# * slopes: $\frac{dy}{dx} = \frac{y'}{x'}$, $\frac{dz}{dy} = \frac{z'}{y'}$, $\frac{dx}{dz} = \frac{x'}{z'}$
-#   (chain rule: $\frac{dy}{dt} = \frac{dy}{dx}\frac{dx}{dt}$), and where $x' = 0$ the tangent is simply vertical, no infinity needed;
+# * slopes: $\frac{dy}{dx} = \frac{y'}{x'}$, $\frac{dz}{dy} = \frac{z'}{y'}$,
+#   $\frac{dx}{dz} = \frac{x'}{z'}$ (chain rule); where $x' = 0$ the tangent is simply vertical;
 # * magnitude: $|Q'| = \sqrt{x'^2 + y'^2 + z'^2}$;
 # * direction cosines: $n = Q'/|Q'| = (n_x, n_y, n_z)$, the cosines of the angles between the
 #   tangent and the axes, so $n_x^2 + n_y^2 + n_z^2 = 1$.
@@ -130,42 +131,36 @@ magnitude = sp.simplify(sp.sqrt(d.dot(d)))
 n = d / magnitude
 slope_yx = sp.simplify(d[1] / d[0])
 print("Q'(t) =", list(d), " |Q'| =", magnitude, " dy/dx =", slope_yx)
-assert magnitude == sp.sqrt(r**2 + h**2)
-assert sp.simplify(n.dot(n)) == 1
-assert sp.simplify(slope_yx + 1 / sp.tan(t)) == 0      # dy/dx = -cot t: vertical at t = 0, pi
 
-# %% [markdown] slideshow={"slide_type": "subslide"}
-# ### The chain rule agrees with the explicit slope
-#
-# On the part of the circle where the explicit form exists, $y'/x'$ of the parametrization
-# must equal $f'(x)$:
-
-# %% slideshow={"slide_type": "fragment"}
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+check_equal(magnitude, sp.sqrt(r**2 + h**2), "the helix has constant speed √(r² + h²)")
+check_equal(n.dot(n), 1, "its direction cosines satisfy n_x² + n_y² + n_z² = 1")
+check_equal(slope_yx, -1 / sp.tan(t), "dy/dx = −cot t: vertical at t = 0 and π")
 circle_slope = sp.diff(sp.sin(t), t) / sp.diff(sp.cos(t), t)
-explicit_slope = slope.subs(x, sp.cos(t))
-values = [sp.Rational(1, 5), sp.Rational(2, 3), 1]       # t in (0, pi): upper half
-assert all(abs(sp.N((circle_slope - explicit_slope).subs(t, v))) < 1e-12 for v in values)
+gap = [abs(sp.N((circle_slope - slope.subs(x, sp.cos(t))).subs(t, v)))
+       for v in (sp.Rational(1, 5), sp.Rational(2, 3), 1)]
+check(max(gap) < 1e-12, "on the upper half circle y'/x' equals the explicit slope f'(x)")
 
 # %% [markdown] slideshow={"slide_type": "subslide"}
 # ### Numeric mirror
 #
 # `splinelab` curves carry the same operations numerically: `derivative()`, `speed(t)` and
-# `tangent(t)` (the unit tangent, i.e. the direction cosines). Check them on the twisted cubic
+# `tangent(t)` (the unit tangent, i.e. the direction cosines). On the twisted cubic
 # $Q(t) = (t, t^2, t^3)$, written in power form $Q = T\,C$ with $T = [t^3, t^2, t, 1]$:
 
 # %% slideshow={"slide_type": "fragment"}
 twisted = sl.PowerCurve([[0, 0, 1], [0, 1, 0], [1, 0, 0], [0, 0, 0]])   # rows: t^3, t^2, t, 1
+print("direction cosines at t = 1:", np.round(twisted.tangent(1.0), 4))
+
+# %% slideshow={"slide_type": "skip"} tags=["check"]
 exact = sp.Matrix([t, t**2, t**3])
 ts = np.linspace(0, 1, 7)
 exact_d = sp.lambdify(t, exact.diff(t).T, "numpy")
-exact_n = sp.lambdify(t, (exact.diff(t) / sp.sqrt(exact.diff(t).dot(exact.diff(t)))).T, "numpy")
 num_d = np.vstack([exact_d(v) for v in ts])
-num_n = np.vstack([exact_n(v) for v in ts])
-assert np.allclose(twisted.derivative()(ts), num_d)
-assert np.allclose(twisted.speed(ts), np.linalg.norm(num_d, axis=1))
-assert np.allclose(twisted.tangent(ts), num_n)                       # direction cosines
-assert np.allclose(np.sum(twisted.tangent(ts) ** 2, axis=1), 1.0)
-print("direction cosines at t = 1:", np.round(twisted.tangent(1.0), 4))
+check_close(twisted.derivative()(ts), num_d, "Q'(t) = (1, 2t, 3t²) numerically, as SymPy says")
+check_close(twisted.speed(ts), np.linalg.norm(num_d, axis=1), "speed(t) = |Q'(t)|")
+check_close(twisted.tangent(ts), num_d / np.linalg.norm(num_d, axis=1)[:, None],
+            "tangent(t) = Q'/|Q'|, the direction cosines")
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Analytic curves: lines
@@ -179,19 +174,22 @@ print("direction cosines at t = 1:", np.round(twisted.tangent(1.0), 4))
 # %% slideshow={"slide_type": "fragment"}
 p1, p2 = np.array([1.0, 2.0, 2.0]), np.array([4.0, 6.0, 14.0])
 line = sl.analytic.line(p1, p2)
-L = np.linalg.norm(p2 - p1)
-assert L == 13.0
-assert np.allclose(line(0.0), p1) and np.allclose(line(1.0), p2)
-assert np.allclose(line.tangent(0.3), (p2 - p1) / 13.0)             # (3, 4, 12) / 13
-assert np.allclose(line.derivative()(np.linspace(0, 1, 5)), p2 - p1)
+print("L =", np.linalg.norm(p2 - p1), "  direction cosines:", line.tangent(0.3))
+
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+check_equal(float(np.linalg.norm(p2 - p1)), 13.0, "L = |(3, 4, 12)| = 13")
+check_close([line(0.0), line(1.0)], [p1, p2], "P(0) = P₁ and P(1) = P₂")
+check_close(line.tangent(0.3), (p2 - p1) / 13.0, "direction cosines (3, 4, 12)/13")
+check_close(line.derivative()(np.linspace(0, 1, 5)), np.tile(p2 - p1, (5, 1)),
+            "the tangent P₂ − P₁ is the same at every t")
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Circles: direct versus incremental generation
 #
 # Direct: $x = x_c + a\cos t$, $y = y_c + a\sin t$. Every point costs one $\sin$ and one
 # $\cos$. **Incremental**: step the angle by a fixed $\Delta t$ and use the addition theorems,
-# so the next point comes from the previous one by a *rotation*. Let SymPy expand
-# $\cos(t + \Delta t)$ and $\sin(t + \Delta t)$ and rewrite them in terms of the current point:
+# so the next point comes from the previous one by a *rotation*. SymPy expands
+# $\cos(t + \Delta t)$ and $\sin(t + \Delta t)$ in terms of the current point:
 
 # %% slideshow={"slide_type": "fragment"}
 a, b, dt, xc, yc = sp.symbols("a b Delta_t x_c y_c", real=True)
@@ -200,9 +198,10 @@ x_next = sp.expand_trig(xc + a * sp.cos(t + dt))
 y_next = sp.expand_trig(yc + a * sp.sin(t + dt))
 rx = xc + (xn - xc) * sp.cos(dt) - (yn - yc) * sp.sin(dt)      # the recurrence we claim
 ry = yc + (yn - yc) * sp.cos(dt) + (xn - xc) * sp.sin(dt)
-assert sp.simplify(x_next - rx) == 0 and sp.simplify(y_next - ry) == 0
-print("x_{n+1} = x_c + (x_n - x_c) cos Δt - (y_n - y_c) sin Δt")
-print("y_{n+1} = y_c + (y_n - y_c) cos Δt + (x_n - x_c) sin Δt")
+
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+check_equal(x_next - rx, 0, "x_{n+1} = x_c + (x_n − x_c) cos Δt − (y_n − y_c) sin Δt")
+check_equal(y_next - ry, 0, "y_{n+1} = y_c + (y_n − y_c) cos Δt + (x_n − x_c) sin Δt")
 
 # %% [markdown] slideshow={"slide_type": "subslide"}
 # ### A sign error in the notes (Eq. 2.18)
@@ -211,20 +210,12 @@ print("y_{n+1} = y_c + (y_n - y_c) cos Δt + (x_n - x_c) sin Δt")
 # $y_{n+1} = y_c + (y_n - y_c)\cos\Delta t \;\mathbf{-}\; (x_n - x_c)\sin\Delta t$.
 # The sign must be $+$ (derived above). With the minus, the step matrix
 # $\begin{pmatrix}\cos & -\sin\\ -\sin & \cos\end{pmatrix}$ is not a rotation (its determinant is
-# $\cos^2 - \sin^2 \ne 1$), so the points drift off the circle:
+# $\cos^2 - \sin^2 = \cos 2\Delta t \ne 1$), so the points drift off the circle:
 
 # %% slideshow={"slide_type": "fragment"}
-c_, s_ = sp.symbols("c s", real=True)
-wrong_step = sp.Matrix([[c_, -s_], [-s_, c_]])
-right_step = sp.Matrix([[c_, -s_], [s_, c_]])
-assert sp.simplify(right_step.det().subs({c_: sp.cos(dt), s_: sp.sin(dt)})) == 1
-assert sp.simplify(wrong_step.det().subs({c_: sp.cos(dt), s_: sp.sin(dt)}) - sp.cos(2 * dt)) == 0
-
-
 def circle_incremental(center, radius, start, end, n, sign=+1.0):
     """n points by the rotation recurrence; sign=-1 reproduces the notes' misprint."""
-    step = (end - start) / (n - 1)
-    c, s = np.cos(step), np.sin(step)            # the only two trig calls
+    c, s = np.cos((end - start) / (n - 1)), np.sin((end - start) / (n - 1))   # 2 trig calls
     out = np.empty((n, 2))
     out[0] = center + radius * np.array([np.cos(start), np.sin(start)])
     for i in range(1, n):
@@ -234,67 +225,94 @@ def circle_incremental(center, radius, start, end, n, sign=+1.0):
 
 
 center = np.array([1.0, -0.5])
-good = circle_incremental(center, 2.0, 0.0, 2 * np.pi, 400)
 bad = circle_incremental(center, 2.0, 0.0, 2 * np.pi, 400, sign=-1.0)
-angles = np.linspace(0.0, 2 * np.pi, 400)
-direct = center + 2.0 * np.column_stack([np.cos(angles), np.sin(angles)])
-assert np.max(np.abs(good - direct)) < 1e-12
 radius_bad = np.linalg.norm(bad - center, axis=1)
 print(f"notes' version: radius ranges over [{radius_bad.min():.3f}, {radius_bad.max():.3f}]")
-assert radius_bad.max() > 2.5                    # nowhere near the circle of radius 2
 
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+c_, s_ = sp.cos(dt), sp.sin(dt)
+check_equal(sp.Matrix([[c_, -s_], [s_, c_]]).det(), 1, "the corrected step is a rotation (det 1)")
+check_equal(sp.Matrix([[c_, -s_], [-s_, c_]]).det(), sp.cos(2 * dt),
+            "the notes' step has det cos 2Δt ≠ 1: not a rotation")
+angles = np.linspace(0.0, 2 * np.pi, 400)
+direct = center + 2.0 * np.column_stack([np.cos(angles), np.sin(angles)])
+check_close(circle_incremental(center, 2.0, 0.0, 2 * np.pi, 400), direct,
+            "the corrected recurrence reproduces the 400 direct points", atol=1e-12)
+check(radius_bad.max() > 2.5, "the notes' version leaves the circle of radius 2 (radius > 2.5)")
 
 # %% [markdown] slideshow={"slide_type": "subslide"}
 # ### What incremental generation saves
 #
-# For $n$ points, direct evaluation calls $\sin$ and $\cos$ $n$ times each ($2n$ calls).
-# The recurrence calls each *once* and then spends 4 multiplications (and 4 additions) per
-# point. We count by running both algorithms on counting wrappers:
+# For $n$ points, direct evaluation calls $\sin$ and $\cos$ $n$ times each ($2n$ calls). The
+# recurrence calls each *once*. Each further point then costs **4 multiplications**, and
+# **2 additions** when the centre is the origin ($x c - y s$, $y c + x s$); with a centre,
+# the shift to and from it adds 4 more, **6 additions** in all. We count by running the
+# recurrence on numbers that count what is done to them:
+
+# %% slideshow={"slide_type": "skip"}
+class Counted(float):
+    """A float that counts the arithmetic done with it (class-wide tallies)."""
+
+    tally = {"mul": 0, "add": 0, "trig": 0}
+
+    def _op(kind, fn):
+        def op(self, other):
+            Counted.tally[kind] += 1
+            return Counted(fn(float(self), float(other)))
+        return op
+
+    __mul__ = __rmul__ = _op("mul", lambda p, q: p * q)
+    __add__ = __radd__ = _op("add", lambda p, q: p + q)
+    __sub__ = _op("add", lambda p, q: p - q)
+    __rsub__ = _op("add", lambda p, q: q - p)
+
+    @classmethod
+    def trig(cls, fn, v):
+        cls.tally["trig"] += 1
+        return cls(fn(v))
+
+    @classmethod
+    def reset(cls):
+        cls.tally = {"mul": 0, "add": 0, "trig": 0}
+
+
+def step(x_, y_, c, s, cx=None, cy=None):
+    """One rotation step; with a centre the point is shifted to it and back."""
+    if cx is None:
+        return x_ * c - y_ * s, y_ * c + x_ * s
+    dx, dy = x_ - cx, y_ - cy
+    return cx + (dx * c - dy * s), cy + (dy * c + dx * s)
+
+
+def count(n, centred):
+    Counted.reset()
+    c, s = Counted.trig(np.cos, 2 * np.pi / (n - 1)), Counted.trig(np.sin, 2 * np.pi / (n - 1))
+    cx, cy = (Counted(1.0), Counted(-0.5)) if centred else (None, None)
+    px, py = (Counted(3.0), Counted(-0.5)) if centred else (Counted(2.0), Counted(0.0))
+    for _ in range(n - 1):
+        px, py = step(px, py, c, s, cx, cy)
+    return dict(Counted.tally), (float(px), float(py))
 
 # %% slideshow={"slide_type": "fragment"}
-class Counter:
-    """Wrap sin/cos and count calls, so the claim is measured, not asserted."""
-
-    def __init__(self):
-        self.trig = 0
-
-    def sin(self, v):
-        self.trig += 1
-        return np.sin(v)
-
-    def cos(self, v):
-        self.trig += 1
-        return np.cos(v)
-
-
-def direct_points(n, k):
-    return [(k.cos(2 * np.pi * i / (n - 1)), k.sin(2 * np.pi * i / (n - 1))) for i in range(n)]
-
-
-def incremental_points(n, k):
-    c, s = k.cos(2 * np.pi / (n - 1)), k.sin(2 * np.pi / (n - 1))
-    pts, mults = [(1.0, 0.0)], 0
-    for _ in range(n - 1):
-        px, py = pts[-1]
-        pts.append((px * c - py * s, py * c + px * s))
-        mults += 4
-    return pts, mults
-
-
 n_pts = 1000
-k_direct, k_incr = Counter(), Counter()
-p_direct = direct_points(n_pts, k_direct)
-p_incr, mults = incremental_points(n_pts, k_incr)
-print(f"direct: {k_direct.trig} trig calls; incremental: {k_incr.trig} trig calls + {mults} mults")
-assert k_direct.trig == 2 * n_pts and k_incr.trig == 2 and mults == 4 * (n_pts - 1)
-drift = np.max(np.abs(np.array(p_incr) - np.array(p_direct)))
-print(f"rounding drift after {n_pts} steps: {drift:.1e}")
-assert drift < 1e-12                             # the price: rounding accumulates, slowly
+origin, _ = count(n_pts, centred=False)
+centred, last = count(n_pts, centred=True)
+print("about the origin:", origin, "\nabout (1, -0.5): ", centred)
+
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+steps = n_pts - 1
+check_equal(origin, {"mul": 4 * steps, "add": 2 * steps, "trig": 2},
+            "about the origin: 2 trig calls, then 4 multiplications and 2 additions per point")
+check_equal(centred, {"mul": 4 * steps, "add": 6 * steps, "trig": 2},
+            "about a centre: 4 multiplications and 6 additions per point")
+check(origin["add"] != 4 * steps, "so '4 additions per point' is right for neither version")
+check_close(last, (3.0, -0.5), "after a full turn the point is back at its start", atol=1e-12)
 
 # %% [markdown] slideshow={"slide_type": "notes"}
 # The drift grows roughly linearly with the number of steps (each rotation adds a rounding
-# error of order machine epsilon); for display purposes it is irrelevant. Mention that the
-# library's `incremental` generators use exactly this recurrence, vectorized where possible.
+# error of order machine epsilon); for display purposes it is irrelevant. The library's
+# `incremental` generators use exactly this recurrence. Direct evaluation costs 2n trig calls
+# plus 2 multiplications and 2 additions per point, so the saving is the 2n − 2 trig calls.
 
 # %% [markdown] slideshow={"slide_type": "subslide"}
 # ### The library mirror
@@ -306,13 +324,19 @@ assert drift < 1e-12                             # the price: rounding accumulat
 
 # %% slideshow={"slide_type": "fragment"}
 arc = sl.analytic.circle(center, 2.0, 0.25, 2.0)
-ts = np.linspace(0.25, 2.0, 50)
-assert np.allclose(arc(ts), circle_incremental(center, 2.0, 0.25, 2.0, 50))
 points, saved = arc.incremental(50, return_saved=True)
-assert np.allclose(points, arc(ts))
-assert saved == 2 * 50 - 4           # 2n direct calls minus the 4 the recurrence still makes
-assert np.allclose(arc.speed(ts), 2.0) and np.allclose(arc.curvature(ts), 0.5)
-assert np.allclose(arc.tangent(ts), np.column_stack([-np.sin(ts), np.cos(ts)]))
+print("trig calls saved for 50 points:", saved)
+
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+ts = np.linspace(0.25, 2.0, 50)
+check_close(arc(ts), circle_incremental(center, 2.0, 0.25, 2.0, 50),
+            "the library arc equals the recurrence", atol=1e-12)
+check_close(points, arc(ts), "arc.incremental(50) equals direct evaluation", atol=1e-12)
+check_equal(saved, 2 * 50 - 4, "it saves 2n − 4 trig calls (the recurrence keeps 4)")
+check_close([arc.speed(ts), arc.curvature(ts)], [np.full(50, 2.0), np.full(50, 0.5)],
+            "speed |Q'| = a = 2 and curvature κ = 1/a = 0.5")
+check_close(arc.tangent(ts), np.column_stack([-np.sin(ts), np.cos(ts)]),
+            "unit tangent (−sin t, cos t)")
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Ellipses
@@ -321,29 +345,32 @@ assert np.allclose(arc.tangent(ts), np.column_stack([-np.sin(ts), np.cos(ts)]))
 # $0 \le t \le 2\pi$ (the extracted notes print $\pi$ as the upper bound, which gives only half).
 # The same expansion gives the recurrence; now the two coordinates are scaled differently, so
 # the cross terms pick up $a/b$ and $b/a$:
+#
+# $$x_{n+1} = x_c + (x_n - x_c)\cos\Delta t - \tfrac{a}{b}(y_n - y_c)\sin\Delta t,\quad
+#   y_{n+1} = y_c + (y_n - y_c)\cos\Delta t + \tfrac{b}{a}(x_n - x_c)\sin\Delta t.$$
 
-# %% slideshow={"slide_type": "fragment"}
+# %% slideshow={"slide_type": "skip"} tags=["check"]
 xn, yn = xc + a * sp.cos(t), yc + b * sp.sin(t)
 x_next = sp.expand_trig(xc + a * sp.cos(t + dt))
 y_next = sp.expand_trig(yc + b * sp.sin(t + dt))
 ex = xc + (xn - xc) * sp.cos(dt) - (a / b) * (yn - yc) * sp.sin(dt)
 ey = yc + (yn - yc) * sp.cos(dt) + (b / a) * (xn - xc) * sp.sin(dt)
-assert sp.simplify(x_next - ex) == 0 and sp.simplify(y_next - ey) == 0
 notes_ey = yc + (yn - yc) * sp.cos(dt) - (a / b) * (xn - xc) * sp.sin(dt)   # Eq. 2.21 as printed
-assert sp.simplify(y_next - notes_ey) != 0
-
+check_equal(x_next - ex, 0, "the x line of the ellipse recurrence (factor a/b)")
+check_equal(y_next - ey, 0, "the y line has the factor +b/a")
+check(sp.simplify(y_next - notes_ey) != 0, "the notes' y line (−a/b) is not the ellipse")
 
 # %% [markdown] slideshow={"slide_type": "subslide"}
 # ### The notes' Eq. 2.21 is wrong in its second line
 #
 # As extracted, the notes reuse $a/b$ (and a minus sign) in the $y$ update. The correct
 # factor is $+\,b/a$: the $x$ line is right, the $y$ line is not. For a circle ($a = b$) the
-# ratio error disappears but the sign error of Eq. 2.18 remains. Numerically:
+# ratio error disappears but the sign error of Eq. 2.18 remains. Numerically, 300 steps on the
+# ellipse $a = 3$, $b = 1$:
 
 # %% slideshow={"slide_type": "fragment"}
 def ellipse_incremental(center, a_, b_, n, notes=False):
-    step = 2 * np.pi / (n - 1)
-    c, s = np.cos(step), np.sin(step)
+    c, s = np.cos(2 * np.pi / (n - 1)), np.sin(2 * np.pi / (n - 1))
     out = np.empty((n, 2))
     out[0] = center + (a_, 0.0)
     for i in range(1, n):
@@ -353,18 +380,22 @@ def ellipse_incremental(center, a_, b_, n, notes=False):
     return out
 
 
-def ellipse_residual(points, center, a_, b_):
-    q = (points - center) / (a_, b_)
-    return np.max(np.abs(np.sum(q**2, axis=1) - 1))
+def residual(points, center, a_, b_):
+    """Largest |((x-x_c)/a)² + ((y-y_c)/b)² − 1|: zero on the ellipse."""
+    return np.max(np.abs(np.sum(((points - center) / (a_, b_)) ** 2, axis=1) - 1))
 
 
 ours = ellipse_incremental(center, 3.0, 1.0, 300)
 theirs = ellipse_incremental(center, 3.0, 1.0, 300, notes=True)
+print(f"residual: ours {residual(ours, center, 3, 1):.1e}, notes' {residual(theirs, center, 3, 1):.1f}")
+
+# %% slideshow={"slide_type": "skip"} tags=["check"]
 ell = sl.analytic.ellipse(center, 3.0, 1.0)
-assert ellipse_residual(ours, center, 3.0, 1.0) < 1e-12
-assert ellipse_residual(theirs, center, 3.0, 1.0) > 1.0
-assert np.allclose(ours, ell(np.linspace(*ell.domain, 300)))
-assert np.allclose(ell.incremental(300), ours)
+check(residual(ours, center, 3.0, 1.0) < 1e-12, "the corrected recurrence stays on the ellipse")
+check(residual(theirs, center, 3.0, 1.0) > 1.0, "the notes' Eq. 2.21 leaves it (residual > 1)")
+check_close(ours, ell(np.linspace(*ell.domain, 300)), "it matches the library's ellipse",
+            atol=1e-12)
+check_close(ell.incremental(300), ours, "and the library's incremental points", atol=1e-12)
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Parabolas
@@ -372,21 +403,22 @@ assert np.allclose(ell.incremental(300), ours)
 # $x = x_v + a t^2$, $y = y_v + 2 a t$ has vertex $(x_v, y_v)$ and satisfies
 # $(y - y_v)^2 = 4a(x - x_v)$: focus at distance $a$ from the vertex. The notes restrict
 # $t \ge 0$, which draws only the upper half; the whole parabola needs $t \in \mathbb{R}$.
-# Polynomials need no trigonometry, but the recurrence still saves work: the next point needs
-# only additions and one multiplication by the constant $\Delta t$.
+# Polynomials need no trigonometry, but the recurrence still saves work (the notes' Eq. 2.23,
+# which is correct):
+#
+# $$x_{n+1} = x_n + (y_n - y_v)\,\Delta t + a\,\Delta t^2, \qquad y_{n+1} = y_n + 2a\,\Delta t.$$
 
-# %% slideshow={"slide_type": "fragment"}
+# %% slideshow={"slide_type": "skip"} tags=["check"]
 xv, yv = sp.symbols("x_v y_v", real=True)
 px, py = xv + a * t**2, yv + 2 * a * t
-assert sp.expand((py - yv) ** 2 - 4 * a * (px - xv)) == 0
-x_next, y_next = px.subs(t, t + dt), py.subs(t, t + dt)
-assert sp.expand(x_next - (px + (py - yv) * dt + a * dt**2)) == 0    # Eq. 2.23: correct
-assert sp.expand(y_next - (py + 2 * a * dt)) == 0
-
+check_equal(sp.expand((py - yv) ** 2 - 4 * a * (px - xv)), 0, "(y − y_v)² = 4a(x − x_v)")
+check_equal(sp.expand(px.subs(t, t + dt) - (px + (py - yv) * dt + a * dt**2)), 0,
+            "x_{n+1} = x_n + (y_n − y_v)Δt + aΔt² (Eq. 2.23 holds)")
+check_equal(sp.expand(py.subs(t, t + dt) - (py + 2 * a * dt)), 0, "y_{n+1} = y_n + 2aΔt")
 par = sl.analytic.parabola((0.0, 0.0), 0.5, start=-2.0, end=2.0)
 pts = par(np.linspace(-2, 2, 9))
-assert np.allclose(pts[:, 1] ** 2, 4 * 0.5 * pts[:, 0])
-assert np.allclose(par.incremental(9), pts)
+check_close(pts[:, 1] ** 2, 4 * 0.5 * pts[:, 0], "the library parabola satisfies y² = 4ax")
+check_close(par.incremental(9), pts, "its incremental points equal the direct ones")
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Hyperbolas
@@ -397,20 +429,23 @@ assert np.allclose(par.incremental(9), pts)
 # must be the centre, since $t = 0$ gives the vertex $(x_c + a, y_c)$. They also restrict
 # $t \ge 0$ (half a branch) and give no recurrence. The hyperbolic addition theorems give one,
 # with the same shape as the ellipse's but **no** minus sign:
+#
+# $$x_{n+1} = x_c + (x_n - x_c)\cosh\Delta t + \tfrac{a}{b}(y_n - y_c)\sinh\Delta t,\quad
+#   y_{n+1} = y_c + (y_n - y_c)\cosh\Delta t + \tfrac{b}{a}(x_n - x_c)\sinh\Delta t.$$
 
-# %% slideshow={"slide_type": "fragment"}
+# %% slideshow={"slide_type": "skip"} tags=["check"]
 xn, yn = xc + a * sp.cosh(t), yc + b * sp.sinh(t)
-assert sp.simplify(((xn - xc) / a) ** 2 - ((yn - yc) / b) ** 2) == 1
-x_next = sp.expand_trig(xc + a * sp.cosh(t + dt))
-y_next = sp.expand_trig(yc + b * sp.sinh(t + dt))
+check_equal(((xn - xc) / a) ** 2 - ((yn - yc) / b) ** 2, 1, "the point lies on the hyperbola")
 hx = xc + (xn - xc) * sp.cosh(dt) + (a / b) * (yn - yc) * sp.sinh(dt)
 hy = yc + (yn - yc) * sp.cosh(dt) + (b / a) * (xn - xc) * sp.sinh(dt)
-assert sp.simplify(x_next - hx) == 0 and sp.simplify(y_next - hy) == 0
-
+check_equal(sp.expand_trig(xc + a * sp.cosh(t + dt)) - hx, 0, "the x line of the recurrence")
+check_equal(sp.expand_trig(yc + b * sp.sinh(t + dt)) - hy, 0, "the y line of the recurrence")
 hyp = sl.analytic.hyperbola((0.0, 0.0), 2.0, 1.0, start=-1.5, end=1.5)
 pts = hyp(np.linspace(-1.5, 1.5, 31))
-assert np.allclose((pts[:, 0] / 2) ** 2 - pts[:, 1] ** 2, 1.0)
-assert np.allclose(hyp.incremental(31), pts)
+check_close((pts[:, 0] / 2) ** 2 - pts[:, 1] ** 2, np.ones(31),
+            "the library hyperbola satisfies (x/2)² − y² = 1")
+check_close(hyp.incremental(31), pts, "its incremental points equal the direct ones",
+            atol=1e-12)
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## A conic through five points
@@ -421,40 +456,34 @@ assert np.allclose(hyp.incremental(31), pts)
 # conic is the null space of the $5 \times 6$ system.
 
 # %% slideshow={"slide_type": "fragment"}
-A, B, C, D, E, F_ = sp.symbols("A B C D E F")
-coeffs = sp.Matrix([A, B, C, D, E, F_])
-
-
 def conic_row(p):
-    px, py = p
-    return [px**2, px * py, py**2, px, py, 1]
+    return [p[0] ** 2, p[0] * p[1], p[1] ** 2, p[0], p[1], 1]
 
 
 def conic_through(points):
-    system = sp.Matrix([conic_row(p) for p in points])
-    null = system.nullspace()
-    assert len(null) == 1, "five points in general position give a one-dimensional null space"
-    return null[0] / sp.gcd(list(null[0]))
+    (null,) = sp.Matrix([conic_row(p) for p in points]).nullspace()   # exactly one direction
+    return null / sp.gcd(list(null))
 
 
 def classify(c):
     disc = c[1] ** 2 - 4 * c[0] * c[2]
     return "ellipse" if disc < 0 else "parabola" if disc == 0 else "hyperbola"
 
-
+# %% slideshow={"slide_type": "fragment"}
 R = sp.Rational
 square = [(1, 1), (1, -1), (-1, 1), (-1, -1)]
-examples = {
-    "ellipse": square + [(0, R(3, 2))],
-    "hyperbola": square + [(0, R(1, 2))],
-    "parabola": [(0, 0), (1, 1), (-1, 1), (2, 4), (3, 9)],       # on y = x^2
-}
-for expected, pts5 in examples.items():
+examples = {"ellipse": square + [(0, R(3, 2))], "hyperbola": square + [(0, R(1, 2))],
+            "parabola": [(0, 0), (1, 1), (-1, 1), (2, 4), (3, 9)]}       # on y = x^2
+for kind, pts5 in examples.items():
     c = conic_through(pts5)
-    print(f"{expected:9s}: {sp.expand(coeffs.dot(c).subs({A: x**2, B: x * y, C: y**2, D: x, E: y, F_: 1}))} = 0,"
-          f"  B^2-4AC = {c[1]**2 - 4 * c[0] * c[2]}")
-    assert classify(c) == expected
-    assert all(sp.Matrix([conic_row(p)]).dot(c) == 0 for p in pts5)
+    print(f"{kind:9s}: {sp.expand(sp.Matrix([conic_row((x, y))]).dot(c))} = 0,"
+          f"  B²-4AC = {c[1]**2 - 4 * c[0] * c[2]}")
+
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+for kind, pts5 in examples.items():
+    c = conic_through(pts5)
+    check(classify(c) == kind and all(sp.Matrix([conic_row(p)]).dot(c) == 0 for p in pts5),
+          f"the conic through the five {kind} points passes through them and is a {kind}")
 
 # %% [markdown] slideshow={"slide_type": "subslide"}
 # ### Two more corrections to the notes' conic section
@@ -465,17 +494,19 @@ for expected, pts5 in examples.items():
 #    above has no such blind spot.
 # 2. **"$(1-t)L_1L_2 + tL_3L_4 = 0$, $0 \le t \le 1$."** Through four points pass two line pairs
 #    $L_1L_2$ and $L_3L_4$, and every conic through the four points is a combination of them.
-#    But the sign of each $L_i$ is arbitrary, so the restriction to $[0, 1]$ means nothing,
-#    and indeed the hyperbola above needs $t = -3$. (Also: $t$ selects a *conic* of the
-#    family; it is not a parameter moving along the curve.)
+#    But the sign of each $L_i$ is arbitrary, so the restriction to $[0, 1]$ means nothing:
+#    the hyperbola above needs $t = -3$. (Also: $t$ selects a *conic* of the family; it is not a
+#    parameter moving along the curve.)
 
-# %% slideshow={"slide_type": "fragment"}
+# %% slideshow={"slide_type": "skip"} tags=["check"]
 sideways = [(0, 0), (1, 1), (1, -1), (4, 2), (4, -2)]          # on x = y^2: A = 0
 c = conic_through(sideways)
-assert c[0] == 0 and classify(c) == "parabola"
+check(c[0] == 0 and classify(c) == "parabola", "the conic through points of x = y² has A = 0")
+B, C, D, E, F_ = sp.symbols("B C D E F")
 a_is_one = sp.Matrix([conic_row(p)[1:] for p in sideways])
 rhs = -sp.Matrix([p[0] ** 2 for p in sideways])
-assert sp.linsolve((a_is_one, rhs), [B, C, D, E, F_]) == sp.EmptySet   # the notes' system: no solution
+check(sp.linsolve((a_is_one, rhs), [B, C, D, E, F_]) == sp.EmptySet,
+            "with the notes' A = 1 the system has no solution")
 
 
 def line_through(p, q):
@@ -484,26 +515,31 @@ def line_through(p, q):
 
 P1, P2, P3, P4 = (1, 1), (-1, 1), (-1, -1), (1, -1)              # around the square
 tau = sp.Symbol("tau")
-pencil = (1 - tau) * line_through(P1, P2) * line_through(P3, P4) + tau * line_through(P2, P3) * line_through(P4, P1)
-tau5 = sp.solve(pencil.subs({x: 0, y: R(1, 2)}), tau)
-print("t for the fifth point (0, 1/2):", tau5)
-assert tau5 == [-3]                                                # outside [0, 1]
-ratio = sp.cancel(pencil.subs(tau, -3) / (3 * x**2 - 4 * y**2 + 1))
-assert ratio.is_number                                            # the same hyperbola as the null space
+pencil = ((1 - tau) * line_through(P1, P2) * line_through(P3, P4)
+          + tau * line_through(P2, P3) * line_through(P4, P1))
+check_equal(sp.solve(pencil.subs({x: 0, y: R(1, 2)}), tau), [-3],
+            "the pencil reaches the fifth point (0, 1/2) only at t = −3, outside [0, 1]")
+check(sp.cancel(pencil.subs(tau, -3) / (3 * x**2 - 4 * y**2 + 1)).is_number,
+      "and that member is the null-space hyperbola 3x² − 4y² + 1 = 0")
 
 # %% [markdown] slideshow={"slide_type": "subslide"}
 # ### The library mirror
 #
 # `sl.analytic.conic(points)` solves the same system numerically (SVD null space) and reports
-# the type; the same three examples must come out the same.
+# the type; the same three examples come out the same.
 
 # %% slideshow={"slide_type": "fragment"}
-for expected, pts5 in examples.items():
+for kind, pts5 in examples.items():
+    print(kind, "→", sl.analytic.conic(np.array(pts5, dtype=float)).kind)
+
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+for kind, pts5 in examples.items():
     num = sl.analytic.conic(np.array(pts5, dtype=float))
     exact_c = np.array([float(v) for v in conic_through(pts5)])
     got = np.asarray(num.coefficients, dtype=float)
-    assert np.allclose(got / np.linalg.norm(got), np.sign(got @ exact_c) * exact_c / np.linalg.norm(exact_c))
-    assert num.kind == expected
+    check(num.kind == kind and np.allclose(got / np.linalg.norm(got), np.sign(got @ exact_c)
+                                           * exact_c / np.linalg.norm(exact_c)),
+          f"the numeric {kind} has the exact coefficients (up to scale) and the same type")
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Explore: direct versus incremental, and the tangent
@@ -524,18 +560,18 @@ explorer
 # while the arrow stays perfectly well behaved: that is the whole point of tangent vectors.
 # Then switch to the hyperbola and increase the step count.
 
-# %% slideshow={"slide_type": "fragment"}
-# exercising the widget from the kernel: set controls, check what is drawn and read out
+# %% slideshow={"slide_type": "skip"} tags=["check"]
 explorer.controls["kind"].value = "ellipse"
 explorer.controls["a"].value = 3.0
 explorer.controls["b"].value = 1.0
 xs, ys = explorer.curve_line.get_data()
-assert np.isclose(np.max(xs) - np.min(xs), 6.0, atol=0.05)          # width 2a
-assert np.isclose(np.max(ys) - np.min(ys), 2.0, atol=0.05)          # height 2b
-assert explorer.state["max_gap"] < 1e-9                              # incremental == direct
-explorer.controls["t"].value = 0.0                                   # tangent at (a, 0) is vertical
-assert np.allclose(explorer.state["direction"], [0.0, 1.0], atol=1e-9)
-assert "direction" in explorer.readout.value
+check_close([np.ptp(xs), np.ptp(ys)], [6.0, 2.0], "the drawn ellipse is 2a = 6 wide, 2b = 2 high",
+            atol=0.05)
+check(explorer.state["max_gap"] < 1e-9, "its incremental points sit on the direct ones")
+explorer.controls["t"].value = 0.0
+check_close(explorer.state["direction"], [0.0, 1.0], "the tangent at (a, 0) is vertical",
+            atol=1e-9)
+check("direction" in explorer.readout.value, "the readout shows the direction cosines")
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Check yourself
@@ -543,7 +579,8 @@ assert "direction" in explorer.readout.value
 # 1. Why can't $y = f(x)$ describe a circle, and what goes wrong at $(1, 0)$ even for a half circle?
 # 2. The implicit circle $x^2 + y^2 = 1$: how do you test whether $(0.6, 0.7)$ is inside?
 # 3. $Q(t) = (t^2, t^4)$ and $R(s) = (s, s^2)$, $s \ge 0$: same point set? Same tangent vectors?
-# 4. How many trigonometric calls does the incremental method need for 360 points on a circle?
+# 4. How many trigonometric calls and multiplications does the incremental method need for
+#    360 points on a circle?
 # 5. Five points give a conic with $B^2 - 4AC = 0$. What kind of conic is it?
 #
 # <details><summary>Answers</summary>
@@ -553,7 +590,8 @@ assert "direction" in explorer.readout.value
 # 2. Evaluate $F = 0.36 + 0.49 - 1 = -0.15 < 0$: inside.
 # 3. Same set (the parabola $y = x^2$, $x \ge 0$), different parametrization: $Q'(t) = (2t, 4t^3)$,
 #    $R'(s) = (1, 2s)$. Same direction where both are nonzero, different lengths; $Q'(0) = 0$.
-# 4. Two (one $\sin\Delta t$, one $\cos\Delta t$), plus $4 \cdot 359$ multiplications.
+# 4. Two (one $\sin\Delta t$, one $\cos\Delta t$), plus $4 \cdot 359$ multiplications (and
+#    $2 \cdot 359$ additions about the origin, $6 \cdot 359$ about another centre).
 # 5. A parabola (or a degenerate pair of parallel lines).
 #
 # </details>
@@ -561,10 +599,9 @@ assert "direction" in explorer.readout.value
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Exercise
 #
-# The graded exercise for this lesson is forthcoming (`exercises/source/`); meanwhile, the
-# self-check above and these practice tasks:
+# The graded exercise for this lesson is
+# `exercises/incremental_curves/incremental_curves.ipynb`: the circle and ellipse recurrences,
+# their operation counts, and a conic through five points, in numpy.
 #
-# * derive the incremental recurrence for the spiral $r = e^{ct}$ with SymPy (hint: it is a
-#   rotation *and* a scaling);
-# * find the conic through $(0, 0), (2, 0), (0, 2), (2, 2), (3, 1)$ and classify it;
-# * the next graded exercise, `exercises/source/hermite_basis`, belongs to lesson 02.
+# For practice beyond it: derive the incremental recurrence for the spiral $r = e^{ct}$ with
+# SymPy (hint: it is a rotation *and* a scaling).
