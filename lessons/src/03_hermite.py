@@ -26,10 +26,10 @@
 #    clamped and closed ends, and solve it in $O(n)$.
 
 # %% [markdown] slideshow={"slide_type": "notes"}
-# Speaker notes: lesson 02 ended with "a basis matrix is the inverse of a constraint matrix".
-# Hermite is the first basis that is *useful*: the designer states where the curve starts and
-# ends and which way it leaves and arrives. The second half turns the question around: given only
-# points, choose the tangents so that the curve is as smooth as a cubic can be (C2).
+# Lesson 02 ended with "a basis matrix is the inverse of a constraint matrix". Hermite is the
+# first basis that is *useful*: the designer states where the curve starts and ends and which way
+# it leaves and arrives. The second half turns the question around: given only points, choose
+# the tangents so that the curve is as smooth as a cubic can be (C2).
 
 # %% slideshow={"slide_type": "skip"}
 # %matplotlib widget
@@ -40,6 +40,7 @@ import sympy as sp
 import splinelab as sl
 import splinelab.symbolic as sls
 from splinelab import plot as slp
+from splinelab.lesson import check, check_close, check_equal
 from splinelab.widgets import HermiteExplorer, SplineExplorer
 
 t = sp.Symbol("t")
@@ -53,6 +54,20 @@ def quiet(fig):
         if hasattr(fig.canvas, attr):
             setattr(fig.canvas, attr, False)
     return fig
+
+
+def crosses_itself(curve, n=300):
+    """True if the polyline through n samples has two non-adjacent segments that cross."""
+    p = curve(np.linspace(*curve.domain, n))
+    a, d = p[:-1], np.diff(p, axis=0)
+
+    def side(q):  # [i, j]: which side of segment i the point q[j] lies on
+        return d[:, None, 0] * (q[None, :, 1] - a[:, None, 1]) \
+            - d[:, None, 1] * (q[None, :, 0] - a[:, None, 0])
+
+    split = side(a) * side(p[1:]) < 0
+    i, j = np.nonzero(split & split.T)
+    return bool(np.any(np.abs(i - j) > 1))
 
 
 # %% [markdown] slideshow={"slide_type": "slide"}
@@ -84,13 +99,16 @@ def quiet(fig):
 dT = T.diff(t)
 A = sp.Matrix.vstack(T.subs(t, 0), T.subs(t, 1), dT.subs(t, 0), dT.subs(t, 1))
 M_H = A.inv()
-assert A == sp.Matrix([[0, 0, 0, 1], [1, 1, 1, 1], [0, 0, 1, 0], [3, 2, 1, 0]])
-assert M_H == sp.Matrix([[2, -2, 1, 1], [-3, 3, -2, -1], [0, 0, 1, 0], [1, 0, 0, 0]])
-assert A * M_H == sp.eye(4)
-# the library's exact derivation and its float mirror agree with this one
-assert sls.hermite_matrix() == M_H
-assert np.array_equal(sl.basis.HERMITE, np.array(M_H, dtype=float))
 M_H
+
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+check_equal(A, sp.Matrix([[0, 0, 0, 1], [1, 1, 1, 1], [0, 0, 1, 0], [3, 2, 1, 0]]),
+            "A has the rows T(0), T(1), T'(0), T'(1)")
+check_equal(M_H, sp.Matrix([[2, -2, 1, 1], [-3, 3, -2, -1], [0, 0, 1, 0], [1, 0, 0, 0]]),
+            "M_H = [[2,−2,1,1], [−3,3,−2,−1], [0,0,1,0], [1,0,0,0]]")
+check_equal(A * M_H, sp.eye(4), "A·M_H = I: M_H reproduces the four constraints")
+check_equal(sls.hermite_matrix(), M_H, "splinelab.symbolic derives the same M_H")
+check_equal(sl.basis.HERMITE, np.array(M_H, dtype=float), "sl.basis.HERMITE is its float mirror")
 
 # %% [markdown] slideshow={"slide_type": "subslide"}
 # ## The derivative matrix $M_H'$
@@ -103,13 +121,16 @@ M_H
 
 # %% slideshow={"slide_type": "fragment"}
 D = sp.Matrix(4, 4, lambda r, c: (3 - c) if r == c + 1 else 0)
-assert T * D == dT                                       # T' = T·D
 dM_H = D * M_H
-assert dM_H == sp.Matrix([[0, 0, 0, 0], [6, -6, 3, 3], [-6, 6, -4, -2], [0, 0, 1, 0]])
-assert sp.expand(T * dM_H - (T * M_H).diff(t)) == sp.zeros(1, 4)
-assert sls.hermite_derivative_matrix() == dM_H
-assert np.array_equal(sl.basis.HERMITE_DERIVATIVE, np.array(dM_H, dtype=float))
 dM_H
+
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+check_equal(T * D, dT, "T' = T·D")
+check_equal(dM_H, sp.Matrix([[0, 0, 0, 0], [6, -6, 3, 3], [-6, 6, -4, -2], [0, 0, 1, 0]]),
+            "M_H' = D·M_H = [[0,0,0,0], [6,−6,3,3], [−6,6,−4,−2], [0,0,1,0]]")
+check_equal(T * dM_H, (T * M_H).diff(t), "T·M_H' is the derivative of the blending functions")
+check_equal(sls.hermite_derivative_matrix(), dM_H, "the library derives the same M_H'")
+check_equal(sl.basis.HERMITE_DERIVATIVE, np.array(dM_H, dtype=float), "and mirrors it in floats")
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Blending functions
@@ -123,27 +144,28 @@ dM_H
 #   (a tangent never moves an end point) and have slope 1 at their own end, 0 at the other;
 # * mirror symmetry: $H_1(t) = H_0(1-t)$ and $H_3(t) = -H_2(1-t)$.
 
-# %% slideshow={"slide_type": "fragment"}
+# %% slideshow={"slide_type": "skip"} tags=["check"]
 H = sp.expand(T * M_H)
-assert list(H) == [2*t**3 - 3*t**2 + 1, -2*t**3 + 3*t**2, t**3 - 2*t**2 + t, t**3 - t**2]
-assert list(H) == sls.blending(M_H)
-assert sp.expand(H[0] + H[1]) == 1
-for j in range(4):  # row j of A·M_H = I: H_j takes value/slope 1 at its own condition only
-    conds = [H[j].subs(t, 0), H[j].subs(t, 1), H[j].diff(t).subs(t, 0), H[j].diff(t).subs(t, 1)]
-    assert conds == [int(i == j) for i in range(4)]
-assert sp.expand(H[1] - H[0].subs(t, 1 - t)) == 0 and sp.expand(H[3] + H[2].subs(t, 1 - t)) == 0
-# numeric mirror
+check_equal(list(H), [2*t**3 - 3*t**2 + 1, -2*t**3 + 3*t**2, t**3 - 2*t**2 + t, t**3 - t**2],
+            "H = [2t³−3t²+1, −2t³+3t², t³−2t²+t, t³−t²]")
+check_equal(list(H), sls.blending(M_H), "the library's blending functions are the same")
+check_equal(H[0] + H[1], 1, "H₀ + H₁ = 1")
+ok = all([H[j].subs(t, 0), H[j].subs(t, 1), H[j].diff(t).subs(t, 0), H[j].diff(t).subs(t, 1)]
+         == [int(i == j) for i in range(4)] for j in range(4))
+check(ok, "each H_j has value or slope 1 at its own condition and 0 at the other three")
+check_equal(H[1], H[0].subs(t, 1 - t), "mirror symmetry: H₁(t) = H₀(1−t)")
+check_equal(H[3], -H[2].subs(t, 1 - t), "and H₃(t) = −H₂(1−t)")
 H_num = sp.lambdify(t, list(H), "numpy")
-assert np.allclose(np.column_stack(H_num(ts)), sl.basis.blending(sl.basis.HERMITE, ts))
+check_close(np.column_stack(H_num(ts)), sl.basis.blending(sl.basis.HERMITE, ts),
+            "numeric blending functions equal SymPy's")
 
 # %% slideshow={"slide_type": "fragment"}
-fig, ax = plt.subplots(figsize=(6, 3))
+fig, ax = plt.subplots(figsize=(6, 2.8))
 quiet(fig)
-lines = slp.plot_blending(sl.basis.HERMITE, ax, labels=["$H_0$ (P0)", "$H_1$ (P1)",
-                                                       "$H_2$ (R0)", "$H_3$ (R1)"], t=ts)
+lines = slp.plot_blending(sl.basis.HERMITE, ax, t=ts, labels=["$H_0$ (P0)", "$H_1$ (P1)",
+                                                              "$H_2$ (R0)", "$H_3$ (R1)"])
 ax.axhline(0, color="0.7", lw=0.8)
-ax.set_title("Hermite blending functions $T\\,M_H$")
-assert np.allclose(lines[0].get_ydata() + lines[1].get_ydata(), 1.0)
+ax.set_title("Hermite blending functions $T\\,M_H$");
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Drag it: end points and tangent handles
@@ -155,61 +177,77 @@ assert np.allclose(lines[0].get_ydata() + lines[1].get_ydata(), 1.0)
 # over the blending functions: the dot is the blend of the four rows at that $t$.
 
 # %% slideshow={"slide_type": "-"}
-explorer = HermiteExplorer(p0=(0, 0), p1=(3, 0), v0=(3, 3), v1=(3, -3), show_blending=True)
+explorer = HermiteExplorer(p0=(0, 0), p1=(3, 0), v0=(3, 3), v1=(3, -3), show_blending=True,
+                           figsize=(7.0, 3.2))
 explorer
 
 # %% [markdown] slideshow={"slide_type": "notes"}
 # Demo order: (1) drag P1 around: the curve follows, the tangent handle rides along with P1
-# (tangents are vectors anchored at their point); (2) lengthen R0 with the slider: the curve
-# hugs the R0 direction longer and can overshoot P1; at about |R0| = 15 it forms a loop;
-# (3) turn R1 by 180 degrees: a cusp or loop appears, the curve must arrive going the other way.
-# The readout under the figure is what the browser test reads after its mouse drag.
+# (tangents are vectors anchored at their point); (2) lengthen R0 alone with its slider: the
+# curve hugs the R0 direction longer, but with R1 = (3, −3) it never loops (not for any |R0| up
+# to 200); (3) set *both* length sliders to their maximum, 12.73 = 9√2: the symmetric curve
+# gets a cusp at t = 1/2 (Q'(1/2) = 0); drag either handle further out and it loops;
+# (4) turn R1 by 180 degrees: the curve must arrive going the other way and swings round.
 
-# %% slideshow={"slide_type": "fragment"}
-# exercise the explorer from the kernel (the same callbacks the mouse drives)
+# %% slideshow={"slide_type": "skip"} tags=["check"]
 e = explorer
 start = e.values("points"), e.values("tangents"), e.readout_text
 e.drag("points", 1, (2.5, 1.0))
-assert e.readout_text.splitlines()[0] == "P1 = (2.500, 1.000)"
-assert np.allclose(e.curve(1.0), (2.5, 1.0)) and np.allclose(e.curve(0.0), (0, 0))
-assert np.allclose(e.curve_line.get_xydata(), e.curve(np.linspace(0, 1, e.n_samples)))
-# the handle of R1 moved with P1 (it is drawn at P1 + R1/3)
-assert np.allclose(e.position("tangents", 1), np.array([2.5, 1.0]) + np.array([3, -3]) / 3)
-# length and direction separately
+check_equal(e.readout_text.splitlines()[0], "P1 = (2.500, 1.000)", "dragging P1 shows in the readout")
+check_close([e.curve(1.0), e.curve(0.0)], [(2.5, 1.0), (0, 0)], "the curve follows P1; P0 stays")
+check_close(e.curve_line.get_xydata(), e.curve(np.linspace(0, 1, e.n_samples)),
+            "the drawn line is the new curve")
+check_close(e.position("tangents", 1), np.array([2.5, 1.0]) + np.array([3, -3]) / 3,
+            "the R1 handle rides along with P1 (drawn at P1 + R1/3)")
 e.set_tangent("tangents", 0, length=2 * np.hypot(3, 3))        # same direction, twice as long
-assert np.allclose(e.curve.derivative()(0.0), (6, 6))
+check_close(e.curve.derivative()(0.0), (6, 6), "doubling |R0| keeps its direction: Q'(0) = (6, 6)")
 e.controls["angle0"].value = 90.0                               # same length, straight up
-assert np.allclose(e.curve.derivative()(0.0), (0, 2 * np.hypot(3, 3)))
-assert "|R0| = 8.485; angle R0 = 90.0 deg" in e.readout_text
-# put everything back for the student
+check_close(e.curve.derivative()(0.0), (0, 2 * np.hypot(3, 3)), "turning R0 to 90° keeps its length")
+check("|R0| = 8.485; angle R0 = 90.0 deg" in e.readout_text, "the readout shows |R0| and its angle")
 e.drag("points", 1, start[0][1])
 e.set_tangent("tangents", 0, length=np.hypot(3, 3), angle=45.0)
-assert np.allclose(e.values("points"), start[0]) and np.allclose(e.values("tangents"), start[1])
-assert e.readout_text.splitlines()[1:] == start[2].splitlines()[1:]
-assert set(e.pixel_positions()) == {"P0", "P1", "R0", "R1"}
+check(np.allclose(e.values("points"), start[0]) and np.allclose(e.values("tangents"), start[1])
+      and e.readout_text.splitlines()[1:] == start[2].splitlines()[1:],
+      "the explorer is back in its starting state")
+check_equal(set(e.pixel_positions()), {"P0", "P1", "R0", "R1"}, "all four handles are on screen")
+u0, u1 = np.array([1.0, 1.0]) / np.sqrt(2), np.array([1.0, -1.0]) / np.sqrt(2)
+check_close(e.controls["length0"].max, 9 * np.sqrt(2), "the length slider stops at 9√2 ≈ 12.73",
+            atol=0.01)
+check(not any(crosses_itself(sl.Hermite((0, 0), (3, 0), L * u0, (3, -3)))
+              for L in np.linspace(0.5, 200, 60)),
+      "lengthening R0 alone (R1 = (3, −3)) never makes a loop, for |R0| up to 200")
 
 # %% [markdown] slideshow={"slide_type": "subslide"}
 # ## Length is not direction
 #
-# Keep $R_0$ and $R_1$ pointing the same way and scale their length by $s$. The end points and
-# the headings never change, but the shape does: a short tangent makes the curve turn early
-# (nearly the chord), a long one makes it run along the tangent first, and too long a tangent
-# makes it loop. The unit tangent at the ends is the same for all of them.
+# Keep $R_0$ and $R_1$ pointing the same way (at ±45°) and give both the length $s$. The end
+# points and the headings never change, but the shape does: a short tangent makes the curve turn
+# early (nearly the chord), a long one makes it run along the tangent first. At
+# $s = 9\sqrt2 \approx 12.7$ the curve stops for an instant at $t = \tfrac12$ (a cusp); any
+# longer and it loops.
 
 # %% slideshow={"slide_type": "fragment"}
-fig, ax = plt.subplots(figsize=(6, 3.5))
+fig, ax = plt.subplots(figsize=(6, 3.2))
 quiet(fig)
-u0, u1 = np.array([1.0, 1.0]) / np.sqrt(2), np.array([1.0, -1.0]) / np.sqrt(2)
-for s in (1.0, 4.0, 10.0, 20.0):
-    c = sl.Hermite((0, 0), (3, 0), s * u0, s * u1)
-    slp.plot_curve(c, ax, label=f"|R| = {s:g}")
-    assert np.allclose(c.tangent(0.0), u0) and np.allclose(c.tangent(1.0), u1)
-    assert np.isclose(c.speed(0.0), s)
+family = {s: sl.Hermite((0, 0), (3, 0), s * u0, s * u1) for s in (1.0, 4.0, 9 * np.sqrt(2), 20.0)}
+for s, c in family.items():
+    slp.plot_curve(c, ax, label=f"|R| = {s:.4g}")
 ax.legend(fontsize="small", loc="upper left")
 ax.set_aspect("equal")
-# a long enough tangent makes the curve cross itself: x(t) is no longer monotone
-c_loop = sl.Hermite((0, 0), (3, 0), 20 * u0, 20 * u1)
-assert np.any(np.diff(c_loop(ts)[:, 0]) < 0)
+
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+check(all(np.allclose([c.tangent(0.0), c.tangent(1.0)], [u0, u1]) for c in family.values()),
+      "every member leaves at +45° and arrives at −45°")
+check_close([c.speed(0.0) for c in family.values()], list(family), "|Q'(0)| = s for each member")
+s_ = sp.Symbol("s", positive=True)
+Q_s = T * M_H * sp.Matrix([[0, 0], [3, 0], [s_ / sp.sqrt(2), s_ / sp.sqrt(2)],
+                           [s_ / sp.sqrt(2), -s_ / sp.sqrt(2)]])
+check_equal(sp.solve(Q_s.diff(t).subs(t, sp.Rational(1, 2))[0], s_), [9 * sp.sqrt(2)],
+            "Q'(1/2) = 0 exactly at s = 9√2 (the cusp)")
+check(not crosses_itself(family[4.0]) and not crosses_itself(sl.Hermite((0, 0), (3, 0),
+      12.6 * u0, 12.6 * u1)), "below 9√2 the symmetric curve does not cross itself")
+check(crosses_itself(sl.Hermite((0, 0), (3, 0), 12.8 * u0, 12.8 * u1)) and
+      crosses_itself(family[20.0]), "above 9√2 it loops (|R| = 12.8 and 20)")
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Joining segments: $G^1$ versus $C^1$
@@ -227,16 +265,14 @@ assert np.any(np.diff(c_loop(ts)[:, 0]) < 0)
 # backwards along the tangent line: the unit tangent flips, the joint is a cusp, and it is *not*
 # $G^1$. ($k = 0$ is not $G^1$ either: the tangent vanishes.)
 
-# %% slideshow={"slide_type": "fragment"}
+# %% slideshow={"slide_type": "skip"} tags=["check"]
 P1, P4, P7 = (sp.Matrix([sp.symbols(f"{n}_x {n}_y")]) for n in ("P1", "P4", "P7"))
 R1, R4, R7 = (sp.Matrix([sp.symbols(f"{n}_x {n}_y")]) for n in ("R1", "R4", "R7"))
 k = sp.Symbol("k", positive=True)
 Q1 = sp.expand(T * M_H * sp.Matrix.vstack(P1, P4, R1, R4))
 Q2 = sp.expand(T * M_H * sp.Matrix.vstack(P4, P7, k * R4, R7))
-assert Q1.subs(t, 1) == P4 and Q2.subs(t, 0) == P4                        # they meet
-assert sp.expand(Q2.diff(t).subs(t, 0) - k * Q1.diff(t).subs(t, 1)) == sp.zeros(1, 2)
-
-# the exact junction analysis on a concrete pair, for several k
+check(Q1.subs(t, 1) == P4 and Q2.subs(t, 0) == P4, "Q₁(1) = Q₂(0) = P₄: the segments meet")
+check_equal(Q2.diff(t).subs(t, 0), k * Q1.diff(t).subs(t, 1), "Q₂'(0) = k·Q₁'(1)")
 geo = {"P1": (0, 0), "R1": (3, 3), "P4": (3, 1), "R4": (3, -1), "P7": (6, 0), "R7": (2, 2)}
 
 
@@ -248,28 +284,31 @@ def pair(kval):
 
 for kval, C, G in [(2, 0, 1), (sp.Rational(1, 2), 0, 1), (1, 1, 1), (-1, 0, 0)]:
     j = sls.junction(*pair(kval), t)
-    assert (j.C >= 1) == (C == 1) and min(j.G, 1) == G, (kval, j.C, j.G)
-    if kval > 0:
-        assert j.ratio == 1 / sp.sympify(kval)          # junction reports p'(1) = ratio·q'(0)
+    check((j.C >= 1) == (C == 1) and min(j.G, 1) == G
+          and (kval < 0 or j.ratio == 1 / sp.sympify(kval)),
+          f"exact junction at k = {kval}: " + ("C1" if C else "G1, not C1" if G else "not G1"))
 
 # %% slideshow={"slide_type": "fragment"}
-fig, ax = plt.subplots(figsize=(7, 3))
+fig, ax = plt.subplots(figsize=(7, 2.8))
 quiet(fig)
 P1n, P4n, P7n = (np.array(geo[n], float) for n in ("P1", "P4", "P7"))
 R1n, R4n, R7n = (np.array(geo[n], float) for n in ("R1", "R4", "R7"))
 first = sl.Hermite(P1n, P4n, R1n, R4n)
+seconds = {kval: sl.Hermite(P4n, P7n, kval * R4n, R7n) for kval in (0.3, 1.0, 3.0, -1.0)}
 slp.plot_curve(first, ax, color="k", label="segment 1")
-for kval in (0.3, 1.0, 3.0, -1.0):
-    second = sl.Hermite(P4n, P7n, kval * R4n, R7n)
+for kval, second in seconds.items():
     slp.plot_curve(second, ax, label=f"k = {kval:g}")
-    jn = sl.continuity.junction(first, second)
-    assert jn.C >= 0 and (jn.G >= 1) == (kval > 0) and (jn.C >= 1) == (kval == 1.0)
-    if kval > 0:
-        assert np.isclose(jn.ratio, 1 / kval)
 slp.plot_points([P1n, P4n, P7n], ax, color="C3")
 ax.legend(fontsize="small", loc="upper left", bbox_to_anchor=(1.0, 1.0))
-fig.subplots_adjust(right=0.75)
+fig.subplots_adjust(right=0.78)
 ax.set_aspect("equal")
+
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+for kval, second in seconds.items():
+    jn = sl.continuity.junction(first, second)
+    check(jn.C >= 0 and (jn.G >= 1) == (kval > 0) and (jn.C >= 1) == (kval == 1.0)
+          and (kval < 0 or np.isclose(jn.ratio, 1 / kval)),
+          f"numeric junction at k = {kval:g}: G1 exactly when k > 0, C1 exactly when k = 1")
 
 # %% [markdown] slideshow={"slide_type": "notes"}
 # Point at the k = -1 curve: it leaves P4 going back towards segment 1, a visible cusp. That is
@@ -289,13 +328,15 @@ Pm, Pi, Pp, Rm, Ri, Rp = sp.symbols("P_{i-1} P_i P_{i+1} R_{i-1} R_i R_{i+1}")
 d2 = (T * D * D * M_H)                                   # T·M_H'' (a row of four functions)
 left = sp.expand((d2 * sp.Matrix([Pm, Pi, Rm, Ri]))[0].subs(t, 1))   # Q_{i-1}''(1)
 right = sp.expand((d2 * sp.Matrix([Pi, Pp, Ri, Rp]))[0].subs(t, 0))  # Q_i''(0)
-assert left == 6*Pm - 6*Pi + 2*Rm + 4*Ri and right == -6*Pi + 6*Pp - 4*Ri - 2*Rp
 c2 = sp.expand((left - right) / 2)
-# C2 at the joint  <=>  R_{i-1} + 4 R_i + R_{i+1} = 3 (P_{i+1} - P_{i-1})
-assert sp.expand(c2 - ((Rm + 4*Ri + Rp) - 3*(Pp - Pm))) == 0
-# the CAD notes' Eq. 2.45 is this row solved for R_1 (with i = 1): same thing
-assert sp.solve(c2, Ri)[0] == (3*(Pp - Pm) - Rm - Rp) / 4
 sp.Eq(Rm + 4*Ri + Rp, 3*(Pp - Pm))
+
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+check_equal(left, 6*Pm - 6*Pi + 2*Rm + 4*Ri, "Q_{i−1}''(1) = 6P_{i−1} − 6P_i + 2R_{i−1} + 4R_i")
+check_equal(right, -6*Pi + 6*Pp - 4*Ri - 2*Rp, "Q_i''(0) = −6P_i + 6P_{i+1} − 4R_i − 2R_{i+1}")
+check_equal(c2, (Rm + 4*Ri + Rp) - 3*(Pp - Pm), "C2 ⇔ R_{i−1} + 4R_i + R_{i+1} = 3(P_{i+1} − P_{i−1})")
+check_equal(sp.solve(c2, Ri)[0], (3*(Pp - Pm) - Rm - Rp) / 4,
+            "the CAD notes' Eq. 2.45 is this row solved for R_i")
 
 # %% [markdown] slideshow={"slide_type": "subslide"}
 # ## Closing the system at the ends
@@ -313,13 +354,7 @@ sp.Eq(Rm + 4*Ri + Rp, 3*(Pp - Pm))
 # expensive $(n+1)\times(n+1)$ inversion. It needs no inversion at all: a tridiagonal solve is
 # linear in $n$. What *is* true is that every tangent depends on every point (global control).
 
-# %% slideshow={"slide_type": "fragment"}
-natural_start = sp.expand((d2 * sp.Matrix([Pi, Pp, Ri, Rp]))[0].subs(t, 0))   # Q_0''(0)
-assert sp.expand(natural_start / -2 - ((2*Ri + Rp) - 3*(Pp - Pi))) == 0
-natural_end = sp.expand((d2 * sp.Matrix([Pm, Pi, Rm, Ri]))[0].subs(t, 1))     # Q_last''(1)
-assert sp.expand(natural_end / 2 - ((Rm + 2*Ri) - 3*(Pi - Pm))) == 0
-
-
+# %% slideshow={"slide_type": "skip"}
 def tangent_system(P, bc, ends=None):
     """The dense matrix of the system above (for checking; the library solves it in O(n))."""
     n = len(P)
@@ -337,31 +372,35 @@ def tangent_system(P, bc, ends=None):
         b[0], b[-1] = ends
     return A, b
 
-
+# %% slideshow={"slide_type": "fragment"}
 rng = np.random.default_rng(3)
 P = np.array([(0, 0), (1, 1.5), (2.5, 2), (4, 0.8), (5, 2.2), (6.5, 1.8), (7.5, 0.2)])
 P = P + 0.05 * rng.normal(size=P.shape)          # (a little seeded noise: nothing special)
 ends = np.array([[2.0, 0.0], [0.0, -2.0]])
-splines = {}
-for bc in ("natural", "clamped", "closed"):
+splines = {bc: sl.CubicSpline(P, bc=bc, end_tangents=ends if bc == "clamped" else None)
+           for bc in ("natural", "clamped", "closed")}
+
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+natural_start = sp.expand((d2 * sp.Matrix([Pi, Pp, Ri, Rp]))[0].subs(t, 0))   # Q_0''(0)
+natural_end = sp.expand((d2 * sp.Matrix([Pm, Pi, Rm, Ri]))[0].subs(t, 1))     # Q_last''(1)
+check_equal(natural_start / -2, (2*Ri + Rp) - 3*(Pp - Pi), "natural start: 2R₀ + R₁ = 3(P₁ − P₀)")
+check_equal(natural_end / 2, (Rm + 2*Ri) - 3*(Pi - Pm), "natural end: R_{n−2} + 2R_{n−1} = 3(P_{n−1} − P_{n−2})")
+for bc, s in splines.items():
     A_num, b_num = tangent_system(P, bc, ends)
-    R = np.linalg.solve(A_num, b_num)
-    s = sl.CubicSpline(P, bc=bc, end_tangents=ends if bc == "clamped" else None)
-    splines[bc] = s
-    assert np.allclose(s.tangents, R)
-    lo, hi = s.domain
     joints = np.arange(1, len(P) if bc != "closed" else len(P))
     d2s = s.derivative(2)
-    assert np.allclose(d2s(joints - 1e-12), d2s(joints + 1e-12), atol=1e-6)   # C2 at joints
-    assert np.allclose(s(np.arange(len(P), dtype=float)), P)                  # interpolates
-assert np.allclose(splines["natural"].derivative(2)([0.0, 6.0]), 0)          # natural ends
-assert np.allclose(splines["clamped"].derivative(1)([0.0, 6.0]), ends)        # clamped ends
+    check(np.allclose(s.tangents, np.linalg.solve(A_num, b_num))
+          and np.allclose(d2s(joints - 1e-12), d2s(joints + 1e-12), atol=1e-6)
+          and np.allclose(s(np.arange(len(P), dtype=float)), P),
+          f"{bc}: the library's tangents solve the system; the spline interpolates and is C2")
+check_close(splines["natural"].derivative(2)([0.0, 6.0]), np.zeros((2, 2)), "natural: Q'' = 0 at both ends")
+check_close(splines["clamped"].derivative(1)([0.0, 6.0]), ends, "clamped: the given end tangents")
 closed = splines["closed"]
-for nu in (0, 1, 2):                                                           # closed: periodic
-    assert np.allclose(closed.derivative(nu)(0.0), closed.derivative(nu)(7.0))
+check(all(np.allclose(closed.derivative(nu)(0.0), closed.derivative(nu)(7.0)) for nu in (0, 1, 2)),
+      "closed: position, Q' and Q'' agree at t = 0 and t = 7 (periodic)")
 
 # %% slideshow={"slide_type": "fragment"}
-fig, axs = plt.subplots(1, 3, figsize=(11, 3.2), sharex=True, sharey=True)
+fig, axs = plt.subplots(1, 3, figsize=(7, 2.2), sharex=True, sharey=True)
 quiet(fig)
 for ax, (bc, s) in zip(axs, splines.items(), strict=True):
     slp.plot_curve(s, ax, n=400)
@@ -372,6 +411,7 @@ for ax, (bc, s) in zip(axs, splines.items(), strict=True):
         slp.plot_tangents(s, [0.0, 6.0], ax, scale=0.5, color="C2")
     ax.set_title(bc)
     ax.set_aspect("equal")
+fig.tight_layout()
 
 # %% [markdown] slideshow={"slide_type": "notes"}
 # Compare the ends: natural ends go straight (the comb shrinks to zero at the end points),
@@ -385,38 +425,45 @@ for ax, (bc, s) in zip(axs, splines.items(), strict=True):
 # Drag any point; pick the end condition in the dropdown. With *clamped*, two more green handles
 # set the end tangents. The orange ticks are the solved tangents $R_i/3$ at every point. Watch
 # how far a change travels: moving one point changes *every* tangent, less and less with
-# distance. Why: away from the ends, a disturbance $x_i$ of the tangents solves
-# $x_{i-1} + 4x_i + x_{i+1} = 0$, so $x_i \propto r^i$ with $r^2 + 4r + 1 = 0$; the decaying root
-# is $r = \sqrt3 - 2 \approx -0.27$: each point further away feels about a quarter as much,
-# with alternating sign.
+# distance.
 
 # %% slideshow={"slide_type": "-"}
 spline_explorer = SplineExplorer(bc="natural")
 spline_explorer
 
-# %% slideshow={"slide_type": "fragment"}
+# %% [markdown] slideshow={"slide_type": "subslide"}
+# ### Why the influence decays
+#
+# Away from the ends, a disturbance $x_i$ of the tangents solves $x_{i-1} + 4x_i + x_{i+1} = 0$,
+# so $x_i \propto r^i$ with $r^2 + 4r + 1 = 0$; the decaying root is
+# $r = \sqrt3 - 2 \approx -0.27$: each point further away feels about a quarter as much, with
+# alternating sign.
+
+# %% slideshow={"slide_type": "skip"} tags=["check"]
 se = spline_explorer
 before = se.curve.tangents.copy()
 pts0 = se.values("points")
 se.drag("points", 1, pts0[1] + (0.0, 1.0))
-assert np.allclose(se.curve(1.0), pts0[1] + (0.0, 1.0))
-assert "P1 = (1.000, 3.000)" in se.readout_text
+check_close(se.curve(1.0), pts0[1] + (0.0, 1.0), "the spline passes through the dragged point")
+check("P1 = (1.000, 3.000)" in se.readout_text, "the readout shows P1 = (1.000, 3.000)")
 change = np.linalg.norm(se.curve.tangents - before, axis=1)
-assert np.all(change > 0.1)                    # global: every tangent moves
-assert change[4] < change[2]                   # ... and less far away
-r = sp.solve(sp.Symbol("r")**2 + 4 * sp.Symbol("r") + 1)
-assert sp.sqrt(3) - 2 in r
+check(np.all(change > 0.1) and change[4] < change[2],
+      "global control: every tangent moves, the far ones less")
+r = sp.Symbol("r")
+check(sp.sqrt(3) - 2 in sp.solve(r**2 + 4 * r + 1), "r = √3 − 2 solves r² + 4r + 1 = 0")
 A_big = np.diag(np.full(41, 4.0)) + np.diag(np.ones(40), 1) + np.diag(np.ones(40), -1)
 column = np.linalg.inv(A_big)[:, 20]           # response to a unit change at the middle row
-assert np.allclose(column[21:26] / column[20:25], np.sqrt(3) - 2, rtol=1e-6)
-assert np.allclose(se.curve_line.get_xydata(), se.curve(se.curve.parameters(se.n_samples)))
+check_close(column[21:26] / column[20:25], np.full(5, np.sqrt(3) - 2),
+            "each step away multiplies the response by √3 − 2 ≈ −0.27", atol=0, rtol=1e-6)
+check_close(se.curve_line.get_xydata(), se.curve(se.curve.parameters(se.n_samples)),
+            "the drawn line is the new spline")
 se.set_bc("clamped")
-assert se.curve.bc == "clamped" and "bc = clamped" in se.readout_text
+check(se.curve.bc == "clamped" and "bc = clamped" in se.readout_text, "the end condition switches to clamped")
 se.set_bc("closed")
-assert se.curve.domain == (0.0, 5.0)
+check_equal(se.curve.domain, (0.0, 5.0), "closed: one more segment, domain [0, 5]")
 se.set_bc("natural")
 se.drag("points", 1, pts0[1])
-assert np.allclose(se.curve.tangents, before)
+check_close(se.curve.tangents, before, "back to natural with P1 restored: the same tangents")
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Check yourself
@@ -433,6 +480,9 @@ assert np.allclose(se.curve.tangents, before)
 # 3. Segment 2 starts with $-R_4$ where segment 1 ends with $R_4$. $C^1$, $G^1$, or neither?
 # <details><summary>Answer</summary>Neither: $k = -1 < 0$ reverses the unit tangent, a cusp.
 # $G^1$ needs $k > 0$; $C^1$ needs $k = 1$.</details>
+
+# %% [markdown] slideshow={"slide_type": "subslide"}
+# ## Check yourself (continued)
 #
 # 4. Why does a natural spline through 1000 points not need a $1000 \times 1000$ inverse?
 # <details><summary>Answer</summary>Its system is tridiagonal, so one forward sweep and one back
@@ -441,12 +491,14 @@ assert np.allclose(se.curve.tangents, before)
 # 5. What is $Q''$ at the end points of a natural spline, and why is it called natural?
 # <details><summary>Answer</summary>Zero: the curve leaves its end points without bending,
 # like a thin elastic strip (a draughtsman's spline) that is free at its ends.</details>
+#
+# 6. $P_0 = (0, 0)$, $P_1 = (3, 0)$, $R_0 = (a, a)$, $R_1 = (a, -a)$: for which $a$ does the
+# curve stop for an instant?
+# <details><summary>Answer</summary>$Q'(\tfrac12) = (\tfrac92 - \tfrac a2, 0)$ vanishes at
+# $a = 9$, i.e. $|R| = 9\sqrt2$: a cusp. For larger $a$ the curve loops.</details>
 
-# %% [markdown] slideshow={"slide_type": "fragment"}
-# ## Your turn
+# %% [markdown] slideshow={"slide_type": "slide"}
+# ## Exercise
 #
-# Two graded exercises go with this lesson (in `exercises/source/`):
-#
-# * **`hermite_basis`**: derive $M_H$ (and $M_H'$) by inversion in SymPy;
-# * **`hermite_spline`**: evaluate a Hermite curve with numpy and solve the spline's tangent
-#   system yourself.
+# `exercises/hermite_spline/hermite_spline.ipynb`: evaluate Hermite segments with numpy
+# (vectorized), then solve the natural spline's tangent system yourself in $O(n)$.
