@@ -23,14 +23,14 @@
 # 3. build the Bézier basis matrix $M_n$ of any degree, by expansion and in closed form;
 # 4. state and check every property of a Bézier curve: end points and end tangents, convex hull,
 #    variation diminishing, symmetry, affine invariance (and why a perspective map breaks it),
-#    partition of unity, where each basis function peaks, linear precision, closed curves,
-#    repeated control points, and global control.
+#    where each basis function peaks, linear precision, closed curves, repeated control points,
+#    and global control.
 
 # %% [markdown] slideshow={"slide_type": "notes"}
-# Speaker notes: lesson 03 gave us a curve shaped by end points and end velocities. Its
-# handles (at P + R/3) already *were* Bézier control points; this lesson makes that exact, then
-# lets Bernstein polynomials take over for any degree. Every property slide has an assert cell:
-# they are theorems we check, not slogans.
+# Lesson 03 gave us a curve shaped by end points and end velocities. Its handles (at P + R/3)
+# already *were* Bézier control points; this lesson makes that exact, then lets Bernstein
+# polynomials take over for any degree. Every property comes with a check: they are theorems
+# we verify, not slogans.
 
 # %% slideshow={"slide_type": "skip"}
 # %matplotlib widget
@@ -43,6 +43,7 @@ import sympy as sp
 import splinelab as sl
 import splinelab.symbolic as sls
 from splinelab import plot as slp
+from splinelab.lesson import check, check_close, check_equal
 from splinelab.widgets.bezier import BezierExplorer
 
 t = sp.Symbol("t")
@@ -62,6 +63,17 @@ def sym_points(n, name="P"):
     return [sp.Matrix([sp.symbols(f"{name}{j}x {name}{j}y")]) for j in range(n + 1)]
 
 
+def bezier_sym(P, n):
+    """The symbolic Bernstein sum Σ B_{i,n}(t) P_i of 2-D rows."""
+    return sum((sls.bernstein(n, i, t) * P[i] for i in range(n + 1)), sp.zeros(1, 2))
+
+
+def cross2(u, v):
+    """z-component of the 2-D cross product, row by row."""
+    u, v = np.asarray(u), np.asarray(v)
+    return u[..., 0] * v[..., 1] - u[..., 1] * v[..., 0]
+
+
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## The idea: control points instead of tangents
 #
@@ -77,79 +89,102 @@ def sym_points(n, name="P"):
 # %% [markdown] slideshow={"slide_type": "subslide"}
 # ## From Hermite to Bézier, derived
 #
-# The Bernstein cubic $Q(t) = (1-t)^3P_0 + 3t(1-t)^2P_1 + 3t^2(1-t)P_2 + t^3P_3$ has Hermite data
-# $Q(0), Q(1), Q'(0), Q'(1)$. SymPy gives them as a matrix $K$ acting on $G_B = [P_0; P_1; P_2; P_3]$:
-# $G_H = K\,G_B$. Since $Q = T\,M_H\,G_H = T\,(M_H K)\,G_B$, the Bézier basis matrix is
-# $M_B = M_H\,K$, and the conversion back is $K^{-1}$: $P_1 = P_0 + R_0/3$, $P_2 = P_1 - R_1/3$.
-# The factor 3 is the degree: $Q'(0) = 3(P_1 - P_0)$.
+# The Bernstein cubic $Q(t) = (1-t)^3P_0 + 3t(1-t)^2P_1 + 3t^2(1-t)P_2 + t^3P_3$ has Hermite
+# data $Q(0), Q(1), Q'(0), Q'(1)$: a matrix $K$ with $G_H = K\,G_B$. Since
+# $Q = T\,M_H\,G_H = T\,(M_H K)\,G_B$, the Bézier basis matrix is $M_B = M_H\,K$; back again,
+# $P_1 = P_0 + R_0/3$, $P_2 = P_3 - R_1/3$. The 3 is the degree: $Q'(0) = 3(P_1 - P_0)$.
 
 # %% slideshow={"slide_type": "fragment"}
 P0, P1, P2, P3 = sp.symbols("P0:4")
 T = sp.Matrix([[t**3, t**2, t, 1]])
-Qb = (1 - t)**3 * P0 + 3 * t * (1 - t)**2 * P1 + 3 * t**2 * (1 - t) * P2 + t**3 * P3
-hermite_data = [Qb.subs(t, 0), Qb.subs(t, 1), Qb.diff(t).subs(t, 0), Qb.diff(t).subs(t, 1)]
-K = sp.Matrix([[sp.expand(h).coeff(p) for p in (P0, P1, P2, P3)] for h in hermite_data])
-assert K == sp.Matrix([[1, 0, 0, 0], [0, 0, 0, 1], [-3, 3, 0, 0], [0, 0, -3, 3]])
-M_H = sls.hermite_matrix()
-M_B = M_H * K
-assert M_B == sp.Matrix([[-1, 3, -3, 1], [3, -6, 3, 0], [-3, 3, 0, 0], [1, 0, 0, 0]])
-assert sp.expand((T * M_B * sp.Matrix([P0, P1, P2, P3]))[0] - Qb) == 0
-assert M_B == sls.bezier_matrix(3)
-assert np.array_equal(sl.basis.BEZIER, np.array(M_B, dtype=float))
-# the inverse change: Bezier points from Hermite data (the library's conversion matrix)
-assert K.inv() == sls.conversion("hermite", "bezier")
-assert np.allclose(sl.basis.conversion("hermite", "bezier"), np.array(K.inv(), dtype=float))
-K.inv()
+Qb = (1-t)**3*P0 + 3*t*(1-t)**2*P1 + 3*t**2*(1-t)*P2 + t**3*P3
+data = [Qb.subs(t, 0), Qb.subs(t, 1), Qb.diff(t).subs(t, 0), Qb.diff(t).subs(t, 1)]
+K = sp.Matrix([[sp.expand(h).coeff(p) for p in (P0, P1, P2, P3)] for h in data])
+M_B = sls.hermite_matrix() * K
+M_B
 
-# %% slideshow={"slide_type": "fragment"}
-# numeric mirror: Bezier.from_hermite is the same curve as the Hermite segment
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+check_equal(K, sp.Matrix([[1, 0, 0, 0], [0, 0, 0, 1], [-3, 3, 0, 0], [0, 0, -3, 3]]),
+            "K: Q(0) = P₀, Q(1) = P₃, Q'(0) = 3(P₁ − P₀), Q'(1) = 3(P₃ − P₂)")
+check_equal(M_B, sp.Matrix([[-1, 3, -3, 1], [3, -6, 3, 0], [-3, 3, 0, 0], [1, 0, 0, 0]]),
+            "M_B = M_H·K = [[−1,3,−3,1], [3,−6,3,0], [−3,3,0,0], [1,0,0,0]]")
+check_equal((T * M_B * sp.Matrix([P0, P1, P2, P3]))[0], sp.expand(Qb),
+            "T·M_B·G_B is the Bernstein cubic")
+check_equal(M_B, sls.bezier_matrix(3), "splinelab.symbolic derives the same M_B")
+check_equal(sl.basis.BEZIER, np.array(M_B, dtype=float), "sl.basis.BEZIER is its float mirror")
+check_equal(K.inv(), sls.conversion("hermite", "bezier"), "K⁻¹ is the library's Hermite → Bézier map")
+check_close(sl.basis.conversion("hermite", "bezier"), np.array(K.inv(), dtype=float),
+            "and its numeric mirror")
 h = sl.Hermite((0, 0), (3, 0), (3, 3), (3, -3))
 b = sl.Bezier.from_hermite((0, 0), (3, 0), (3, 3), (3, -3))
-assert np.allclose(b.control_points, [(0, 0), (1, 1), (2, 1), (3, 0)])
-assert np.allclose(h(ts), b(ts))
+check_close(b.control_points, [(0, 0), (1, 1), (2, 1), (3, 0)],
+            "Hermite (0,0), (3,0), R = (3,3), (3,−3) has Bézier points (0,0), (1,1), (2,1), (3,0)")
+check_close(h(ts), b(ts), "and both are the same curve")
+
+# %% [markdown] slideshow={"slide_type": "subslide"}
+# ### A sign error in the Skidmore notes
+#
+# The Skidmore slides print the second row of $M_B$ as $[\,3\ \ 6\ \ 3\ \ 0\,]$ and the matching
+# blending function as $3t^3 + 6t^2 + 3t$. The derivation above gives $[\,3\ -6\ \ 3\ \ 0\,]$: the
+# $t^2$ coefficient of $B_{1,3} = 3t(1-t)^2 = 3t - 6t^2 + 3t^3$ is $-6$. With the printed row the
+# blending functions sum to $1 + 12t^2$, not 1, and at $t = 1$ the weights of the notes' $P_1,
+# P_2, P_3, P_4$ are $0, 12, 0, 1$: the curve would end at $12P_2 + P_4$ instead of $P_4$.
+
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+M_notes = M_B.copy()
+M_notes[1, 1] = 6
+blend_notes = sp.expand(T * M_notes)
+check_equal(sp.expand(3 * t * (1 - t) ** 2), 3 * t**3 - 6 * t**2 + 3 * t, "B₁,₃ = 3t³ − 6t² + 3t")
+check_equal(sum(blend_notes), 1 + 12 * t**2, "the notes' row 3 6 3 0 makes the weights sum to 1 + 12t²")
+check_equal(list(blend_notes.subs(t, 1)), [0, 12, 0, 1],
+            "so the notes' curve ends at 12P₂ + P₄ (their names), not at P₄")
+check(M_notes != sls.bezier_matrix(3), "the printed matrix is not the derived one")
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Bernstein polynomials and Pascal's triangle
 #
 # Expand $1 = \big((1-t) + t\big)^n$ with the binomial theorem: the $n+1$ terms are the
-# **Bernstein polynomials**
-# $$B_{i,n}(t) = \binom{n}{i}\,t^i (1-t)^{n-i}, \qquad i = 0, \dots, n,$$
-# and a degree-$n$ Bézier curve is $Q(t) = \sum_{i=0}^{n} P_i\,B_{i,n}(t)$ with $n+1$ points.
-# Their coefficients are the rows of Pascal's triangle, and Pascal's rule
-# $\binom{n}{i} = \binom{n-1}{i} + \binom{n-1}{i-1}$ becomes the recursion
+# **Bernstein polynomials** $B_{i,n}(t) = \binom{n}{i}\,t^i (1-t)^{n-i}$, $i = 0, \dots, n$, and a
+# degree-$n$ Bézier curve is $Q(t) = \sum_{i=0}^{n} P_i\,B_{i,n}(t)$. Their coefficients are
+# the rows of Pascal's triangle, and Pascal's rule becomes the recursion
 # $$B_{i,n}(t) = (1-t)\,B_{i,n-1}(t) + t\,B_{i-1,n-1}(t),$$
-# which is exactly one step of de Casteljau's algorithm (lesson 05).
+# one step of de Casteljau's algorithm (lesson 05).
 #
 # **Correction to the CAD notes:** their Eq. 2.46 sums from $i = 1$; with $n+1$ points
 # $P_0, \dots, P_n$ the sum runs from $i = 0$ (otherwise $P_0$ would be ignored).
 
 # %% slideshow={"slide_type": "fragment"}
-for n in range(1, 8):
-    B = [sls.bernstein(n, i, t) for i in range(n + 1)]
-    # Pascal's row: B_{i,n}(1/2) * 2^n = C(n, i)
-    assert [B[i].subs(t, sp.Rational(1, 2)) * 2**n for i in range(n + 1)] == \
-        [comb(n, i) for i in range(n + 1)]
-    assert sp.expand(sum(B)) == 1                                    # binomial theorem
-    for i in range(n + 1):                                           # the recursion
-        prev = [sls.bernstein(n - 1, j, t) if 0 <= j <= n - 1 else 0 for j in (i, i - 1)]
-        assert sp.expand(B[i] - ((1 - t) * prev[0] + t * prev[1])) == 0
-    # numeric mirror
-    B_num = sp.lambdify(t, B, "numpy")
-    assert np.allclose(np.column_stack([np.broadcast_to(v, ts.shape) for v in B_num(ts)]),
-                       sl.basis.bernstein(n, ts))
 pascal = [[comb(n, i) for i in range(n + 1)] for n in range(7)]
 print("\n".join(" ".join(f"{c:3d}" for c in row).center(40) for row in pascal))
 
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+half = sp.Rational(1, 2)
+ok_pascal = ok_sum = ok_rec = ok_num = True
+for n in range(1, 8):
+    B = [sls.bernstein(n, i, t) for i in range(n + 1)]
+    ok_pascal &= [B[i].subs(t, half) * 2**n for i in range(n + 1)] == \
+        [comb(n, i) for i in range(n + 1)]
+    ok_sum &= sp.expand(sum(B)) == 1
+    for i in range(n + 1):
+        prev = [sls.bernstein(n - 1, j, t) if 0 <= j <= n - 1 else 0 for j in (i, i - 1)]
+        ok_rec &= sp.expand(B[i] - ((1 - t) * prev[0] + t * prev[1])) == 0
+    B_num = sp.lambdify(t, B, "numpy")
+    ok_num &= np.allclose(np.column_stack([np.broadcast_to(v, ts.shape) for v in B_num(ts)]),
+                          sl.basis.bernstein(n, ts))
+check(ok_pascal, "2ⁿ·B_{i,n}(½) is row n of Pascal's triangle (n = 1 … 7)")
+check(ok_sum, "the Bernstein polynomials of each degree sum to 1")
+check(ok_rec, "B_{i,n} = (1−t)B_{i,n−1} + tB_{i−1,n−1}")
+check(ok_num, "sl.basis.bernstein matches the exact polynomials")
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## The matrix form of any degree
 #
 # With $T = [t^n, \dots, t, 1]$, column $j$ of $M_n$ holds the power coefficients of
 # $B_{j,n}$. Expanding $(1-t)^{n-j}$ with the binomial theorem gives the closed form
-# $$ (M_n)_{r,j} = (-1)^{k-j}\binom{n}{k}\binom{k}{j}, \quad k = n - r \text{ (the power of the row)},
+# $$ (M_n)_{r,j} = (-1)^{k-j}\binom{n}{k}\binom{k}{j}, \quad k = n - r,
 # \qquad \text{zero when } j > k,$$
 # so $M_n$ is "upper-left triangular": the highest power $t^n$ involves every point, the constant
-# term only $P_0$. (Check: $\binom{n}{j}\binom{n-j}{k-j} = \binom{n}{k}\binom{k}{j}$.)
+# term only $P_0$.
 
 # %% slideshow={"slide_type": "fragment"}
 def closed_form(n):
@@ -157,17 +192,22 @@ def closed_form(n):
                      * comb(n - r, j) if j <= n - r else 0)
 
 
+closed_form(4)
+
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+ok = True
 for n in range(1, 9):
     Tn = sp.Matrix([[t**(n - r) for r in range(n + 1)]])
     by_expansion = sp.Matrix([[sp.Poly(sls.bernstein(n, j, t), t).coeff_monomial(t**(n - r))
                                for j in range(n + 1)] for r in range(n + 1)])
-    assert by_expansion == closed_form(n) == sls.bezier_matrix(n)
-    assert sp.expand((Tn * by_expansion)[0, :] - sp.Matrix(
+    ok &= by_expansion == closed_form(n) == sls.bezier_matrix(n)
+    ok &= sp.expand((Tn * by_expansion)[0, :] - sp.Matrix(
         [[sls.bernstein(n, j, t) for j in range(n + 1)]])) == sp.zeros(1, n + 1)
-    assert np.array_equal(sl.basis.bezier_matrix(n), np.array(closed_form(n), dtype=float))
-assert sum(closed_form(3)) == 1 and closed_form(2) == sp.Matrix([[1, -2, 1], [-2, 2, 0],
-                                                                   [1, 0, 0]])
-closed_form(4)
+    ok &= np.array_equal(sl.basis.bezier_matrix(n), np.array(closed_form(n), dtype=float))
+check(ok, "for n = 1 … 8 the closed form equals the expansion, the library and its float mirror")
+check_equal(closed_form(2), sp.Matrix([[1, -2, 1], [-2, 2, 0], [1, 0, 0]]),
+            "M₂ = [[1,−2,1], [−2,2,0], [1,0,0]]")
+check_equal(closed_form(3), M_B, "the closed form at n = 3 is the M_B derived from Hermite")
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Drag it: the properties live here
@@ -178,10 +218,10 @@ closed_form(4)
 # functions, their peaks (black triangles at $t = i/n$) and a cursor at $t$. The two triangles
 # $A$, $B$ define a line; the readout counts how often it crosses the curve and the polygon.
 
-# %% slideshow={"slide_type": "-"}
+# %% slideshow={"slide_type": "subslide"}
 pts = [(0.0, 0.0), (1.0, 3.0), (2.5, -1.0), (4.0, 2.5), (5.0, 0.0)]
-explorer = BezierExplorer(pts, hull=True, show_basis=True, line=[(0.0, 1.2), (5.0, 0.6)],
-                          title="Bézier curve, degree 4")
+explorer = BezierExplorer(pts, hull=True, show_basis=True, figsize=(7.0, 3.2),
+                          line=[(0.0, 1.2), (5.0, 0.6)], title="Bézier curve, degree 4")
 explorer
 
 # %% [markdown] slideshow={"slide_type": "notes"}
@@ -200,23 +240,26 @@ explorer
 # of the polygon with $n$ times its length. (The notes say "tangent to $P_1 - P_0$": right in
 # direction; the factor $n$ is the length.)
 
-# %% slideshow={"slide_type": "fragment"}
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+ok_ends = ok_hodo = True
 for n in (2, 3, 5):
     P = sym_points(n)
-    Q = sum((sls.bernstein(n, i, t) * P[i] for i in range(n + 1)), sp.zeros(1, 2))
-    assert Q.subs(t, 0) == P[0] and Q.subs(t, 1) == P[n]
+    Q = bezier_sym(P, n)
     dQ = Q.diff(t)
-    assert sp.expand(dQ.subs(t, 0) - n * (P[1] - P[0])) == sp.zeros(1, 2)
-    assert sp.expand(dQ.subs(t, 1) - n * (P[n] - P[n - 1])) == sp.zeros(1, 2)
+    ok_ends &= Q.subs(t, 0) == P[0] and Q.subs(t, 1) == P[n]
+    ok_ends &= sp.expand(dQ.subs(t, 0) - n * (P[1] - P[0])) == sp.zeros(1, 2)
+    ok_ends &= sp.expand(dQ.subs(t, 1) - n * (P[n] - P[n - 1])) == sp.zeros(1, 2)
     hodo = sum((n * (P[i + 1] - P[i]) * sls.bernstein(n - 1, i, t) for i in range(n)),
                sp.zeros(1, 2))
-    assert sp.expand(dQ - hodo) == sp.zeros(1, 2)
+    ok_hodo &= sp.expand(dQ - hodo) == sp.zeros(1, 2)
+check(ok_ends, "Q(0) = P₀, Q(1) = P_n, Q'(0) = n(P₁ − P₀), Q'(1) = n(P_n − P_{n−1}) (n = 2, 3, 5)")
+check(ok_hodo, "Q'(t) = n Σ (P_{i+1} − P_i) B_{i,n−1}(t)")
 e = explorer
 c = e.curve
-assert np.allclose(c(0.0), pts[0]) and np.allclose(c(1.0), pts[-1])
-assert np.allclose(c.derivative()(0.0), 4 * (np.subtract(pts[1], pts[0])))
-assert np.allclose(c.derivative()(1.0), 4 * (np.subtract(pts[4], pts[3])))
-
+check_close([c(0.0), c(1.0)], [pts[0], pts[-1]], "the explorer's curve starts at P₀ and ends at P₄")
+check_close([c.derivative()(0.0), c.derivative()(1.0)],
+            [4 * np.subtract(pts[1], pts[0]), 4 * np.subtract(pts[4], pts[3])],
+            "its end tangents are 4(P₁ − P₀) and 4(P₄ − P₃)")
 
 # %% [markdown] slideshow={"slide_type": "subslide"}
 # ## Convex hull and partition of unity
@@ -227,7 +270,7 @@ assert np.allclose(c.derivative()(1.0), 4 * (np.subtract(pts[4], pts[3])))
 # curve follows inside it. The right panel shows the partition of unity: at every $t$ the five
 # heights add up to 1.
 
-# %% slideshow={"slide_type": "fragment"}
+# %% slideshow={"slide_type": "skip"} tags=["check"]
 def inside_hull(points, q, eps=1e-12):
     """q (m, 2) inside the convex hull of points: left of every counter-clockwise edge."""
     h = np.asarray(points)[slp.convex_hull_2d(points)]
@@ -238,17 +281,16 @@ def inside_hull(points, q, eps=1e-12):
 
 
 e.drag("points", 1, (1.0, 4.0))
-assert "P1 = (1.000, 4.000)" in e.readout_text
-assert inside_hull(e.values("points"), e.curve(ts))
-assert inside_hull(e.values("points"), e.hull_patch.get_xy())       # the drawn hull is it
+check("P1 = (1.000, 4.000)" in e.readout_text, "after dragging P1 to (1, 4) the readout shows it")
+check(inside_hull(e.values("points"), e.curve(ts)), "the curve stays inside the hull")
+check(inside_hull(e.values("points"), e.hull_patch.get_xy()), "the shaded region is that hull")
 values = np.column_stack([line.get_ydata() for line in e.basis_lines])
-assert np.allclose(values.sum(axis=1), 1.0) and values.min() >= 0
-# random control polygons (seeded): the curve never leaves the hull
+check(np.allclose(values.sum(axis=1), 1.0) and values.min() >= 0,
+      "the drawn Bernstein functions are ≥ 0 and sum to 1 at every t")
 rng = np.random.default_rng(4)
-for _ in range(20):
-    p = rng.normal(size=(rng.integers(2, 9), 2))
-    if len(p) > 2:
-        assert inside_hull(p, sl.Bezier(p)(ts))
+polys = [rng.normal(size=(rng.integers(3, 9), 2)) for _ in range(20)]
+check(all(inside_hull(p, sl.Bezier(p)(ts)) for p in polys),
+      "20 random control polygons: every curve stays in its hull")
 e.drag("points", 1, pts[1])
 
 # %% [markdown] slideshow={"slide_type": "subslide"}
@@ -258,27 +300,26 @@ e.drag("points", 1, pts[1])
 # The curve is a smoothed version of its polygon: it cannot wiggle more. (Why: the signed distance
 # of $Q(t)$ from the line is a Bernstein polynomial whose coefficients are the signed distances
 # of the control points, and a Bernstein polynomial has no more roots in $(0,1)$ than its
-# coefficient sequence has sign changes, by Descartes' rule of signs in the variable
-# $t/(1-t)$.) Drag $A$ and $B$ to try to beat it.
+# coefficient sequence has sign changes, by Descartes' rule of signs in $t/(1-t)$.) Drag $A$ and
+# $B$ to try to beat it.
 
-# %% slideshow={"slide_type": "fragment"}
-assert e.crossings[0] <= e.crossings[1]
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+check(e.crossings[0] <= e.crossings[1], "the starting line crosses the curve no more often than the polygon")
 e.drag("line", 0, (0.0, 0.5))
 e.drag("line", 1, (5.0, 0.5))
-assert e.crossings == (2, 4)            # the polygon zigzags 4 times across y = 0.5, the curve 2
-assert "line crosses curve 2 times, polygon 4 times" in e.readout_text
-# Descartes' count on the signed distances: the same numbers
+check_equal(e.crossings, (2, 4), "the line y = 0.5 crosses the curve twice, the polygon 4 times")
+check("line crosses curve 2 times, polygon 4 times" in e.readout_text, "the readout says so")
 side = np.asarray(pts)[:, 1] - 0.5
-assert np.count_nonzero(np.diff(np.sign(side))) == 4
+check_equal(int(np.count_nonzero(np.diff(np.sign(side)))), 4,
+            "the control points' signed distances change sign 4 times (Descartes' bound)")
 rng = np.random.default_rng(5)
+ok = True
 for _ in range(40):
-    p = rng.normal(size=(6, 2))
-    a, d = rng.normal(size=2), rng.normal(size=2)
+    p, a, d = rng.normal(size=(6, 2)), rng.normal(size=2), rng.normal(size=2)
     q = sl.Bezier(p)(ts)
-    dist_curve = d[0] * (q[:, 1] - a[1]) - d[1] * (q[:, 0] - a[0])
-    dist_poly = d[0] * (p[:, 1] - a[1]) - d[1] * (p[:, 0] - a[0])
-    assert np.count_nonzero(np.diff(np.sign(dist_curve))) <= \
-        np.count_nonzero(np.diff(np.sign(dist_poly)))
+    ok &= np.count_nonzero(np.diff(np.sign(cross2(d, q - a)))) <= \
+        np.count_nonzero(np.diff(np.sign(cross2(d, p - a))))
+check(ok, "40 random quintics and lines: never more curve crossings than polygon crossings")
 e.drag("line", 0, (0.0, 1.2))
 e.drag("line", 1, (5.0, 0.6))
 
@@ -292,16 +333,14 @@ e.drag("line", 1, (5.0, 0.6))
 # symmetric". The symmetric pair is $B_{i,n}$ and $B_{n-i,n}$ (for $n = 3$: $B_{0,3}$ with
 # $B_{3,3}$, $B_{1,3}$ with $B_{2,3}$), mirrored about $t = 1/2$.
 
-# %% slideshow={"slide_type": "fragment"}
-for n in range(1, 7):
-    for i in range(n + 1):
-        mirrored = sls.bernstein(n, i, t).subs(t, 1 - t)
-        assert sp.expand(mirrored - sls.bernstein(n, n - i, t)) == 0
-# the notes' pair B_{i,n}, B_{i-1,n} is not symmetric: e.g. n = 3, i = 1
-assert sp.expand(sls.bernstein(3, 1, t).subs(t, 1 - t) - sls.bernstein(3, 0, t)) != 0
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+check(all(sp.expand(sls.bernstein(n, i, t).subs(t, 1 - t) - sls.bernstein(n, n - i, t)) == 0
+          for n in range(1, 7) for i in range(n + 1)), "B_{i,n}(1−t) = B_{n−i,n}(t) for n ≤ 6")
+check(sp.expand(sls.bernstein(3, 1, t).subs(t, 1 - t) - sls.bernstein(3, 0, t)) != 0,
+      "the notes' pair is not symmetric: B₁,₃(1−t) ≠ B₀,₃(t)")
 rev = e.curve.reverse()
-assert np.allclose(rev.control_points, np.asarray(pts)[::-1])
-assert np.allclose(rev(ts), e.curve(1 - ts))
+check_close(rev.control_points, np.asarray(pts)[::-1], "reverse() reverses the control points")
+check_close(rev(ts), e.curve(1 - ts), "and runs the same curve backwards")
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Affine invariance, and its failure under perspective
@@ -309,44 +348,47 @@ assert np.allclose(rev(ts), e.curve(1 - ts))
 # An affine map $x \mapsto A x + b$ commutes with weighted averages whose weights add to 1:
 # $A\big(\sum_i B_i P_i\big) + b = \sum_i B_i (A P_i + b)$. So to move, rotate, scale or shear a
 # Bézier curve, map its few control points, not its many samples. A **perspective** map
-# $x \mapsto (Hx)/(h\cdot x)$ divides by a denominator that differs from point to point; it does
-# not commute with averages, and the mapped control points give a *different* curve. The fix is
-# a **rational** Bézier curve: keep the homogeneous coordinate as a weight $w_i$, map the
-# homogeneous points $(w_iP_i, w_i)$ linearly, divide at the end (lesson 13).
+# $x \mapsto (Hx)/(h\cdot x)$ divides by a denominator that differs from point to point; the
+# mapped control points give a *different* curve. The fix is a **rational** Bézier curve: keep
+# the homogeneous coordinate as a weight $w_i$, map $(w_iP_i, w_i)$ linearly, divide at the end
+# (lesson 13).
 
-# %% slideshow={"slide_type": "fragment"}
-A, bvec = sp.Matrix([[2, 1], [-1, 3]]), sp.Matrix([[5, -2]])
-P = sym_points(3)
-Q = sum((sls.bernstein(3, i, t) * P[i] for i in range(4)), sp.zeros(1, 2))
-mapped_curve = Q * A.T + bvec
-curve_of_mapped = sum((sls.bernstein(3, i, t) * (P[i] * A.T + bvec) for i in range(4)),
-                      sp.zeros(1, 2))
-assert sp.expand(mapped_curve - curve_of_mapped) == sp.zeros(1, 2)     # affine: equal
-
-# perspective: (x, y) -> (x, y) / (1 + x/4), as a 3x3 homogeneous matrix
-Hp = np.array([[1.0, 0, 0], [0, 1.0, 0], [0.25, 0, 1.0]])
+# %% slideshow={"slide_type": "skip"}
+Hp = np.array([[1.0, 0, 0], [0, 1.0, 0], [0.25, 0, 1.0]])   # (x, y) -> (x, y) / (1 + x/4)
 bz = sl.Bezier(pts)
-aff = np.array([[2.0, 1.0], [-1.0, 3.0]])
-assert np.allclose(sl.ops.transform(bz, aff, (5, -2))(ts),
-                   sl.ops.transform_samples(bz, aff, ts, (5, -2)))
 wrong = sl.ops.transform(bz, Hp)                          # mapped control points, polynomial
 truth = sl.ops.transform_samples(bz, Hp, ts)              # mapped samples
-gap = np.max(np.linalg.norm(wrong(ts) - truth, axis=1))
-assert gap > 0.05
 rational = sl.ops.transform(sl.RationalBezier(pts, np.ones(len(pts))), Hp)
-assert np.allclose(rational(ts), truth, atol=1e-12)      # rational: exact
-assert np.allclose(rational.weights, 1 + np.asarray(pts)[:, 0] / 4)
+gap = np.max(np.linalg.norm(wrong(ts) - truth, axis=1))
 
-# %% slideshow={"slide_type": "fragment"}
-fig, ax = plt.subplots(figsize=(6.5, 3))
-quiet(fig)
-ax.plot(*truth.T, lw=4, color="0.8", label="perspective of the samples")
-slp.plot_curve(wrong, ax, lw=1.5, color="C3", label="polynomial on mapped points")
-slp.plot_curve(rational, ax, lw=1.5, ls="--", color="C0", label="rational, mapped")
-slp.plot_control_polygon(wrong.control_points, ax)
-ax.set_aspect("equal")
-ax.legend(fontsize="small", loc="upper right")
-ax.set_title(f"perspective: polynomial misses by up to {gap:.2f}")
+
+def plot_perspective():
+    fig, ax = plt.subplots(figsize=(6.5, 2.6))
+    quiet(fig)
+    ax.plot(*truth.T, lw=4, color="0.8", label="perspective of the samples")
+    slp.plot_curve(wrong, ax, lw=1.5, color="C3", label="polynomial on mapped points")
+    slp.plot_curve(rational, ax, lw=1.5, ls="--", color="C0", label="rational, mapped")
+    slp.plot_control_polygon(wrong.control_points, ax)
+    ax.set_aspect("equal")
+    ax.legend(fontsize="small", loc="upper right")
+    ax.set_title(f"perspective: polynomial misses by up to {gap:.2f}")
+
+# %% slideshow={"slide_type": "subslide"}
+plot_perspective()
+
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+A, bvec = sp.Matrix([[2, 1], [-1, 3]]), sp.Matrix([[5, -2]])
+P = sym_points(3)
+mapped = [p * A.T + bvec for p in P]
+check_equal(bezier_sym(P, 3) * A.T + bvec, bezier_sym(mapped, 3),
+            "affine: the image of the curve is the curve of the mapped points (exact)")
+aff = np.array([[2.0, 1.0], [-1.0, 3.0]])
+check_close(sl.ops.transform(bz, aff, (5, -2))(ts), sl.ops.transform_samples(bz, aff, ts, (5, -2)),
+            "numerically, transform() of the points equals the mapped samples")
+check(gap > 0.05, f"under perspective the polynomial on mapped points misses by {gap:.2f}")
+check_close(rational(ts), truth, "the rational curve on the mapped homogeneous points is exact",
+            atol=1e-12)
+check_close(rational.weights, 1 + np.asarray(pts)[:, 0] / 4, "its weights are the denominators 1 + x/4")
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Where each point pulls hardest: $B_{i,n}$ peaks at $t = i/n$
@@ -355,36 +397,50 @@ ax.set_title(f"perspective: polynomial misses by up to {gap:.2f}")
 # $t = i/n$: control point $P_i$ has most influence there. The notes' example, degree 5:
 # $P_0, P_3, P_5$ dominate at $t = 0, 3/5, 1$.
 
-# %% slideshow={"slide_type": "fragment"}
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+ok = True
 for n in range(1, 8):
     for i in range(1, n):
         crit = sp.solve(sp.diff(sls.bernstein(n, i, t), t), t)
-        assert sp.Rational(i, n) in crit and set(crit) <= {0, 1, sp.Rational(i, n)}
+        ok &= sp.Rational(i, n) in crit and set(crit) <= {0, 1, sp.Rational(i, n)}
+check(ok, "B_{i,n} has its only interior critical point at t = i/n (n ≤ 7)")
 B5 = sl.basis.bernstein(5, ts)
-assert np.isclose(ts[np.argmax(B5[:, 3])], 3 / 5, atol=1 / 400)
-assert np.argmax(sl.basis.bernstein(5, np.array([0.6]))[0]) == 3
-e.controls["t"].value = 0.25                        # n = 4: B_{1,4} is the largest at t = 1/4
-assert np.argmax([line.get_ydata()[100] for line in e.basis_lines]) == 1
-assert np.isclose(e.basis_cursor.get_xdata()[0], 0.25)
+check_close(ts[np.argmax(B5[:, 3])], 3 / 5, "degree 5: B₃,₅ peaks at t = 3/5", atol=1 / 400)
+check_equal(int(np.argmax(sl.basis.bernstein(5, np.array([0.6]))[0])), 3,
+            "and at t = 0.6 P₃ has the largest weight")
+e.controls["t"].value = 0.25
+check_equal(int(np.argmax([line.get_ydata()[100] for line in e.basis_lines])), 1,
+            "in the explorer (n = 4) B₁,₄ is the largest at t = 1/4")
+check_close(e.basis_cursor.get_xdata()[0], 0.25, "the cursor sits at t = 1/4")
 
 # %% [markdown] slideshow={"slide_type": "subslide"}
-# ## Linear precision
+# ## Linear precision, and when collinear points give the segment
 #
-# Put the points on a line, evenly spaced: $P_i = P_0 + \frac{i}{n}(P_n - P_0)$. Since
-# $\sum_i \frac{i}{n}B_{i,n}(t) = t$, the curve is $Q(t) = P_0 + t\,(P_n - P_0)$: the straight
-# segment, run at constant speed. Collinear but *uneven* points still give the segment (convex
-# hull: a segment), only at varying speed. This is how a Bézier spline reproduces straight pieces.
+# Points on a line, evenly spaced, $P_i = P_0 + \frac{i}{n}(P_n - P_0)$: since
+# $\sum_i \frac{i}{n}B_{i,n}(t) = t$, the curve is $P_0 + t\,(P_n - P_0)$, the segment at
+# constant speed. Collinear *uneven* points give the segment at varying speed **only if the
+# inner points lie between $P_0$ and $P_n$** (the hull is then that segment). Otherwise the
+# curve leaves it: for $x$-coordinates $(0, 3, 3, 1)$ the cubic reaches $x = 2.375$ at $t = ½$,
+# beyond the end $x = 1$, and comes back.
 
-# %% slideshow={"slide_type": "fragment"}
-for n in range(1, 9):
-    assert sp.expand(sum(sp.Rational(i, n) * sls.bernstein(n, i, t) for i in range(n + 1))) == t
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+check(all(sp.expand(sum(sp.Rational(i, n) * sls.bernstein(n, i, t) for i in range(n + 1))) == t
+          for n in range(1, 9)), "Σ (i/n) B_{i,n}(t) = t for n ≤ 8")
 line_pts = np.linspace((0.0, 1.0), (4.0, 3.0), 6)
-assert np.allclose(sl.Bezier(line_pts)(ts), (0, 1) + ts[:, None] * (4, 2))
+check_close(sl.Bezier(line_pts)(ts), (0, 1) + ts[:, None] * (4, 2),
+            "evenly spaced collinear points: the segment at constant speed")
 uneven = line_pts.copy()
 uneven[1:-1] = (0.0, 1.0) + np.array([0.05, 0.1, 0.8, 0.95])[:, None] * (4, 2)
 q = sl.Bezier(uneven)(ts)
-assert np.allclose(np.cross(q - (0, 1), (4, 2)), 0)                     # on the line
-assert not np.allclose(q, (0, 1) + ts[:, None] * (4, 2))                 # not uniform speed
+check_close(cross2(q - (0, 1), (4, 2)), np.zeros(len(ts)), "uneven but between the ends: on the line",
+            atol=1e-12)
+s_par = (q - (0, 1)) @ np.array([4, 2]) / 20
+check(np.all((s_par >= -1e-12) & (s_par <= 1 + 1e-12)) and not np.allclose(q, (0, 1) + ts[:, None] * (4, 2)),
+      "… within the segment, at varying speed")
+x_out = sl.Bezier([[0.0], [3.0], [3.0], [1.0]])
+check_close(x_out(0.5), [2.375], "x = (0, 3, 3, 1): the curve is at x = 2.375 at t = ½")
+check(np.max(x_out(ts)) > 1 and np.isclose(x_out(1.0)[0], 1.0),
+      "beyond the end x = 1, then back to it: collinear points alone do not give the segment")
 
 # %% [markdown] slideshow={"slide_type": "subslide"}
 # ## Closed curves and repeated points
@@ -396,19 +452,20 @@ assert not np.allclose(q, (0, 1) + ts[:, None] * (4, 2))                 # not u
 #   $B_{i,n} + B_{i+1,n} + \dots$, and the curve is pulled towards it; the more copies, the closer.
 
 # %% slideshow={"slide_type": "fragment"}
-e.drag("points", 4, pts[0])                                    # close it in the explorer
-assert np.allclose(e.curve(0.0), e.curve(1.0))
-e.drag("points", 4, pts[4])
 target = np.array([2.0, 3.0])
 gaps = []
-for m in range(1, 6):                                   # m copies of the target between the ends
+for m in range(1, 6):              # m copies of the target between the two ends
     p = np.vstack([[0.0, 0.0], np.repeat(target[None], m, axis=0), [4.0, 0.0]])
-    q = sl.Bezier(p)(ts)
-    gaps.append(np.min(np.linalg.norm(q - target, axis=1)))
-assert all(a > b for a, b in zip(gaps, gaps[1:]))
-# exact weight of a doubled point: B_{1,3} + B_{2,3} for P = [A, X, X, B]
-assert sp.expand(sls.bernstein(3, 1, t) + sls.bernstein(3, 2, t) - 3 * t * (1 - t)) == 0
-[f"{g:.3f}" for g in gaps]
+    gaps.append(np.min(np.linalg.norm(sl.Bezier(p)(ts) - target, axis=1)))
+print("closest approach to the target:", [f"{g:.3f}" for g in gaps])
+
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+e.drag("points", 4, pts[0])
+check_close(e.curve(0.0), e.curve(1.0), "dragging P₄ onto P₀ closes the curve")
+e.drag("points", 4, pts[4])
+check(all(a > b for a, b in zip(gaps, gaps[1:])), "each extra copy pulls the curve closer")
+check_equal(sls.bernstein(3, 1, t) + sls.bernstein(3, 2, t), 3 * t * (1 - t),
+            "a doubled point in [A, X, X, B] carries the weight B₁,₃ + B₂,₃ = 3t(1−t)")
 
 # %% [markdown] slideshow={"slide_type": "subslide"}
 # ## Global control
@@ -418,18 +475,19 @@ assert sp.expand(sls.bernstein(3, 1, t) + sls.bernstein(3, 2, t) - 3 * t * (1 - 
 # (except its two ends, for inner points) moves. This is the price of one polynomial for the whole
 # curve, and the reason for splines of low-degree pieces (B-splines, lesson 11).
 
-# %% slideshow={"slide_type": "fragment"}
+# %% slideshow={"slide_type": "skip"} tags=["check"]
 before = e.curve(ts)
 delta = np.array([0.0, 1.0])
 e.drag("points", 2, np.asarray(pts[2]) + delta)
 moved = e.curve(ts) - before
-assert np.allclose(moved, sl.basis.bernstein(4, ts)[:, 2:3] * delta)
-assert np.all(np.linalg.norm(moved[1:-1], axis=1) > 0)      # everything inside moves
-assert np.allclose(moved[[0, -1]], 0)                         # the ends stay
+check_close(moved, sl.basis.bernstein(4, ts)[:, 2:3] * delta, "moving P₂ by Δ moves Q(t) by B₂,₄(t)Δ")
+check(np.all(np.linalg.norm(moved[1:-1], axis=1) > 0), "every interior point of the curve moves")
+check_close(moved[[0, -1]], np.zeros((2, 2)), "only the two ends stay")
 e.drag("points", 2, pts[2])
 e.controls["t"].value = 0.5
-assert np.allclose(e.values("points"), pts)
-assert set(e.pixel_positions()) == {"P0", "P1", "P2", "P3", "P4", "A", "B"}
+check_close(e.values("points"), pts, "the explorer is back at its starting points")
+check_equal(set(e.pixel_positions()), {"P0", "P1", "P2", "P3", "P4", "A", "B"},
+            "all seven handles are on screen")
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Check yourself
@@ -443,6 +501,9 @@ assert set(e.pixel_positions()) == {"P0", "P1", "P2", "P3", "P4", "A", "B"}
 # 3. Can a line cross a cubic Bézier curve 4 times?
 # <details><summary>Answer</summary>No: the control polygon has 3 legs, so a line crosses it at
 # most 3 times, and the curve no more often (variation diminishing).</details>
+
+# %% [markdown] slideshow={"slide_type": "subslide"}
+# ## Check yourself (continued)
 #
 # 4. You want the perspective image of a Bézier curve. Why is mapping the control points wrong,
 # and what works?
@@ -452,10 +513,13 @@ assert set(e.pixel_positions()) == {"P0", "P1", "P2", "P3", "P4", "A", "B"}
 #
 # 5. Which entry of $M_n$ is nonzero in the last row, and why?
 # <details><summary>Answer</summary>Only the first: the constant term of $Q$ is $Q(0) = P_0$.</details>
+#
+# 6. The four control points of a cubic lie on one line. Is the curve a segment?
+# <details><summary>Answer</summary>Only if the inner two lie between the outer two. Otherwise
+# it runs past an end and comes back, e.g. $x = (0, 3, 3, 1)$ reaches $2.375$.</details>
 
-# %% [markdown] slideshow={"slide_type": "fragment"}
+# %% [markdown] slideshow={"slide_type": "slide"}
 # ## Exercise
 #
-# The graded exercise **`bezier_matrix`** (in `exercises/source/bezier_matrix/`) asks you to
-# build the Bernstein polynomials and the basis matrix $M_n$ of any degree in SymPy and to check
-# the properties of this lesson on it.
+# `exercises/bezier_matrix/bezier_matrix.ipynb`: build the Bernstein polynomials and the basis
+# matrix $M_n$ of any degree in SymPy, and convert Hermite data to Bézier points.
