@@ -1,7 +1,7 @@
 """Every lesson has what DESIGN.md (Lessons) asks of it.
 
 Objectives; a SymPy derivation (topic lessons: every lesson after 00); assert cells that
-make nbval a test; an interactive widget from splinelab.widgets under %matplotlib widget;
+make nbval a test (check calls, or asserts); an interactive widget from splinelab.widgets under %matplotlib widget;
 a "check yourself" section with answers in <details>; a pointer to an exercise that
 exists in the nbgrader course; speaker notes; no network references (decks work offline).
 """
@@ -34,7 +34,8 @@ def test_lesson_has_every_required_part(path):
     assert re.search(r"^#+ .*check yourself", md, re.I | re.M), "no check-yourself section"
     assert "<details>" in md, "check-yourself answers belong in <details>"
     assert "%matplotlib widget" in code and "splinelab.widgets" in code, "no widget"
-    assert len(re.findall(r"^\s*assert\b", code, re.M)) >= 10, "too few asserts"
+    claims = re.findall(r"^\s*assert\b|\bcheck(?:_close|_equal)?\(", code, re.M)
+    assert len(claims) >= 10, "too few checks"
     if not path.stem.startswith("00_"):
         assert "sympy" in code, "topic lessons derive their results with SymPy"
     slides = [s for _, s, _ in cells]
@@ -45,6 +46,7 @@ def test_lesson_has_every_required_part(path):
 def test_exercise_pointer_names_an_existing_assignment(path):
     _, md, code = split(path)
     explicit = set(re.findall(r"exercises/source/(\w+)", md + code))
+    explicit |= set(re.findall(r"exercises/(\w+)/\1\.ipynb", md + code))
     mentioned = {a for a in ASSIGNMENTS if re.search(rf"\b{a}\b", md)}
     assert explicit | mentioned, "no pointer to an exercise"
     missing = explicit - ASSIGNMENTS

@@ -36,6 +36,7 @@ import numpy as np
 import sympy as sp
 import splinelab as sl
 import splinelab.symbolic as sls
+from splinelab.lesson import check, check_close, check_equal
 
 rng = np.random.default_rng(10)
 t = sp.Symbol("t")  # the same symbol splinelab.symbolic uses
@@ -83,20 +84,24 @@ def piece(knots, i, p, j):
     if u[i + p] != u[i]:
         out += (t - u[i]) / (u[i + p] - u[i]) * piece(knots, i, p - 1, j)
     if u[i + p + 1] != u[i + 1]:
-        out += (u[i + p + 1] - t) / (u[i + p + 1] - u[i + 1]) * piece(knots, i + 1, p - 1, j)
+        ramp = (u[i + p + 1] - t) / (u[i + p + 1] - u[i + 1])
+        out += ramp * piece(knots, i + 1, p - 1, j)
     return sp.expand(out)
 
+# %% slideshow={"slide_type": "fragment"}
 uniform = [0, 1, 2, 3, 4, 5, 6]
 hat = [piece(uniform, 0, 1, j) for j in range(3)]           # degree 1 on spans 0, 1, 2
 bell = [piece(uniform, 0, 2, j) for j in range(4)]          # degree 2
 print("N_{0,1} pieces:", hat)
 print("N_{0,2} pieces:", bell)
-assert hat == [t, 2 - t, 0]
-assert bell == [t**2 / 2, sp.expand(-t**2 + 3 * t - sp.Rational(3, 2)),
-                sp.expand((3 - t)**2 / 2), 0]
-# the library runs the same recursion
-for j in range(4):
-    assert sls.cox_de_boor_piece(uniform, 0, 2, j, t) == bell[j]
+
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+check_equal(hat, [t, 2 - t, 0], "the hat N_{0,1} is t, then 2 − t, then 0")
+check_equal(bell, [t**2 / 2, sp.expand(-t**2 + 3 * t - sp.Rational(3, 2)),
+                   sp.expand((3 - t)**2 / 2), 0],
+            "the bell N_{0,2} is t²/2, −t² + 3t − 3/2, (3 − t)²/2, then 0")
+check_equal([sls.cox_de_boor_piece(uniform, 0, 2, j, t) for j in range(4)], bell,
+            "splinelab.symbolic runs the same recursion, piece for piece");
 
 
 # %% [markdown] slideshow={"slide_type": "subslide"}
@@ -108,13 +113,18 @@ for j in range(4):
 # %% slideshow={"slide_type": "fragment"}
 def jumps(left, right, at, upto):
     """[right - left of the k-th derivative at t = at for k = 0..upto]."""
-    return [sp.simplify((right.diff(t, k) - left.diff(t, k)).subs(t, at)) for k in range(upto + 1)]
+    return [sp.simplify((right.diff(t, k) - left.diff(t, k)).subs(t, at))
+            for k in range(upto + 1)]
 
-assert jumps(bell[0], bell[1], 1, 2) == [0, 0, -3]           # value, slope agree; curvature jumps
-assert jumps(bell[1], bell[2], 2, 2) == [0, 0, 3]
+print("quadratic, jumps of N, N', N'' at t = 1:", jumps(bell[0], bell[1], 1, 2))
+
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+check_equal(jumps(bell[0], bell[1], 1, 2), [0, 0, -3],
+            "quadratic at t = 1: value and slope agree, N'' jumps by −3")
+check_equal(jumps(bell[1], bell[2], 2, 2), [0, 0, 3], "quadratic at t = 2: N'' jumps by 3")
 cubic = [piece(uniform, 0, 3, j) for j in range(4)]
-assert jumps(cubic[1], cubic[2], 2, 3)[:3] == [0, 0, 0]      # cubic: C2 at a simple knot
-assert jumps(cubic[1], cubic[2], 2, 3)[3] != 0
+jc = jumps(cubic[1], cubic[2], 2, 3)
+check(jc[:3] == [0, 0, 0] and jc[3] != 0, "cubic at a simple knot: C² and not C³");
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## The triangle of values at one parameter
@@ -131,11 +141,14 @@ assert jumps(cubic[1], cubic[2], 2, 3)[3] != 0
 
 # %% slideshow={"slide_type": "fragment"}
 by_hand = [sp.Rational(1, 8), sp.Rational(3, 4), sp.Rational(1, 8), 0]
-exact_vals = [piece(uniform, i, 2, 2).subs(t, sp.Rational(5, 2)) for i in range(4)]
-assert exact_vals == by_hand
 numeric = sl.basis.bspline_basis(uniform, 2, 2.5)           # (1, n_ctrl) = (1, 4)
 print("numeric N_{i,2}(2.5) =", numeric[0])
-assert np.allclose(numeric[0], np.array(by_hand, dtype=float), atol=1e-15)
+
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+exact_vals = [piece(uniform, i, 2, 2).subs(t, sp.Rational(5, 2)) for i in range(4)]
+check_equal(exact_vals, by_hand, "the exact pieces at t = 5/2 give the triangle's 1/8, 3/4, 1/8")
+check_close(numeric[0], np.array(by_hand, dtype=float), "bspline_basis agrees to 1e-15",
+            atol=1e-15);
 
 # %% [markdown] slideshow={"slide_type": "subslide"}
 # ### Repeated knots and $0/0$
@@ -146,10 +159,15 @@ assert np.allclose(numeric[0], np.array(by_hand, dtype=float), atol=1e-15)
 
 # %% slideshow={"slide_type": "fragment"}
 bez_knots = [0, 0, 0, 1, 1, 1]
-for i in range(3):
-    assert sp.expand(piece(bez_knots, i, 2, 2) - sls.bernstein(2, i, t)) == 0
+print([piece(bez_knots, i, 2, 2) for i in range(3)])
+
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+check_equal([piece(bez_knots, i, 2, 2) for i in range(3)],
+            [sp.expand(sls.bernstein(2, i, t)) for i in range(3)],
+            "knots [0,0,0,1,1,1] give exactly the Bernstein polynomials of degree 2")
 ts = np.linspace(0, 1, 9)
-assert np.allclose(sl.basis.bspline_basis(bez_knots, 2, ts), sl.basis.bernstein(2, ts))
+check_close(sl.basis.bspline_basis(bez_knots, 2, ts), sl.basis.bernstein(2, ts),
+            "numerically too", atol=1e-14);
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Three properties
@@ -165,24 +183,28 @@ assert np.allclose(sl.basis.bspline_basis(bez_knots, 2, ts), sl.basis.bernstein(
 # Below: an exact check on a nonuniform knot vector with a repeated knot, then a numeric one on
 # random knot vectors.
 
-# %% slideshow={"slide_type": "fragment"}
+# %% slideshow={"slide_type": "skip"} tags=["check"]
 knots = [0, 1, 1, 3, 4, sp.Rational(9, 2), 6, 7]            # nonuniform, a double knot
 p = 2
 n_fun = len(knots) - p - 1
-for j in range(p, n_fun):                                   # spans of the domain [u_2, u_5]
-    if knots[j] == knots[j + 1]:
-        continue
-    total = sum(piece(knots, i, p, j) for i in range(n_fun))
-    assert sp.simplify(total - 1) == 0                      # partition of unity, exactly
-    nonzero = [i for i in range(n_fun) if piece(knots, i, p, j) != 0]
-    assert nonzero == list(range(j - p, j + 1))             # local support: p + 1 functions
-    for i in nonzero:                                       # nonnegative on the span
-        lo, hi = knots[j], knots[j + 1]
-        f = piece(knots, i, p, j)
-        crit = [c for c in sp.solve(f.diff(t), t) if lo <= c <= hi]
-        assert min(f.subs(t, x) for x in [lo, hi, *crit]) >= 0
+spans = [j for j in range(p, n_fun) if knots[j] < knots[j + 1]]   # the domain [u_2, u_5]
 
-# %% slideshow={"slide_type": "fragment"}
+
+def smallest_on_span(f, lo, hi):
+    """Exact minimum of a polynomial piece on [lo, hi] (ends and critical points)."""
+    crit = [c for c in sp.solve(f.diff(t), t) if c.is_real and lo <= c <= hi]
+    return min(f.subs(t, x) for x in [lo, hi, *crit])
+
+
+check(all(sp.simplify(sum(piece(knots, i, p, j) for i in range(n_fun)) - 1) == 0
+          for j in spans), "exact: the quadratic basis sums to 1 on every span of the domain")
+check(all([i for i in range(n_fun) if piece(knots, i, p, j) != 0] == list(range(j - p, j + 1))
+          for j in spans), "exact: on span j exactly N_{j−2}, N_{j−1}, N_j are nonzero")
+check(all(smallest_on_span(piece(knots, i, p, j), knots[j], knots[j + 1]) >= 0
+          for j in spans for i in range(j - p, j + 1)), "exact: every piece is ≥ 0 on its span");
+
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+n_vectors, worst_sum, negative, leaks = 0, 0.0, 0.0, 0
 for trial in range(20):                                     # numeric mirror, random knot vectors
     p = int(rng.integers(1, 5))
     kv = np.sort(rng.integers(0, 8, size=int(rng.integers(2 * p + 3, 14)))).astype(float)
@@ -191,10 +213,15 @@ for trial in range(20):                                     # numeric mirror, ra
         continue
     ts = np.linspace(kv[p], kv[kv.size - p - 1], 101)
     N = sl.basis.bspline_basis(kv, p, ts)
-    assert np.all(N >= -1e-15) and np.allclose(N.sum(axis=1), 1.0, atol=1e-13)
-    for i in range(N.shape[1]):
-        inside = (ts >= kv[i]) & (ts <= kv[i + p + 1])
-        assert np.all(N[~inside, i] == 0)
+    n_vectors += 1
+    worst_sum = max(worst_sum, np.abs(N.sum(axis=1) - 1).max())
+    negative = min(negative, N.min())
+    outside = (ts[:, None] < kv[None, :-p - 1]) | (ts[:, None] > kv[None, p + 1:])
+    leaks += int(np.count_nonzero(N[outside]))
+check(n_vectors >= 10, f"{n_vectors} random knot vectors of degrees 1–4 tried")
+check(worst_sum < 1e-13 and negative >= -1e-15,
+      "numeric: each sums to 1 on its domain and no value is negative")
+check_equal(leaks, 0, "numeric: no N_{i,p} is nonzero outside [u_i, u_{i+p+1}]");
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## The knot-vector editor
@@ -220,22 +247,26 @@ editor
 # it on u3: a corner appears (C0 for a quadratic); (3) set degree 3: the corner smooths to C1;
 # (4) stack a third knot at degree 2: a function jumps (C^-1), the curve would break there.
 
-# %% slideshow={"slide_type": "fragment"}
-# exercise the editor from the kernel, as a student would with the mouse
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+# the editor driven from the kernel, as a student would with the mouse; restored afterwards
 e = editor
-assert e.n_functions == 12 - 2 - 1 and e.domain == (2.0, 9.0)
+check(e.n_functions == 9 and e.domain == (2.0, 9.0), "12 knots at degree 2: 9 functions on [2, 9]")
 e.drag("knots", 5, (4.0 + e.snap / 2, 0.0))                 # drop u5 next to u4: it snaps
-assert e.multiplicity(4.0) == 2 and e.continuity()[4.0] == 0   # quadratic, double knot: C0
-assert "C0 at 4" in e.readout_text
+check(e.multiplicity(4.0) == 2 and e.continuity()[4.0] == 0 and "C0 at 4" in e.readout_text,
+      "u5 dropped next to u4 stacks there: a double knot, C⁰ for a quadratic")
 inside = (e.samples_t >= 2) & (e.samples_t <= 9)
-assert np.allclose(e.basis_values[inside].sum(axis=1), 1.0)  # still a partition of unity
+check_close(e.basis_values[inside].sum(axis=1), np.ones(inside.sum()),
+            "still a partition of unity on the domain", atol=1e-12)
 span = (e.samples_t >= 3) & (e.samples_t < 4)               # N_{3,2} on [3, 4), exactly
 exact_piece = sp.lambdify(t, piece(list(e.knots), 3, 2, 3))
-assert np.allclose(e.basis_values[span, 3], exact_piece(e.samples_t[span]))
+check_close(e.basis_values[span, 3], exact_piece(e.samples_t[span]),
+            "the drawn N_{3,2} on [3, 4) is the exact SymPy piece", atol=1e-12)
 e.controls["degree"].value = 3                              # the same knots, one degree up
-assert e.n_functions == 8 and e.continuity()[4.0] == 1      # C1 now
-e.drag("knots", 5, (4.6, 0.0))                              # unstack
-assert e.multiplicity(4.0) == 1 and e.continuity()[4.0] == 2
+check(e.n_functions == 8 and e.continuity()[4.0] == 1, "degree 3 on the same knots: C¹ there")
+e.drag("knots", 5, (5.0, 0.0))                              # unstack, back to where it was
+e.controls["degree"].value = 2
+check(e.multiplicity(4.0) == 1 and e.continuity()[4.0] == 1 and np.allclose(e.knots, range(12)),
+      "u5 back at 5: a simple knot again, C¹ for the quadratic (editor as it was)");
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Multiplicity and smoothness
@@ -245,17 +276,20 @@ assert e.multiplicity(4.0) == 1 and e.continuity()[4.0] == 2
 # double knot:
 
 # %% slideshow={"slide_type": "fragment"}
-double = [0, 1, 2, 2, 3, 4]                                  # N_{0,3}: support [0, 4), knot 2 twice
+double = [0, 1, 2, 2, 3, 4]  # N_{0,3}: support [0, 4), knot 2 twice
 left, right = piece(double, 0, 3, 1), piece(double, 0, 3, 3)
 jmp = jumps(left, right, 2, 3)
 print("jumps of value, N', N'', N''' at the double knot:", jmp)
-assert jmp[0] == 0 and jmp[1] == 0 and jmp[2] != 0          # C1 = C^(3-2)
+
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+check(jmp[0] == 0 and jmp[1] == 0 and jmp[2] != 0, "cubic, double knot: C¹ = C^(3−2), not C²")
 triple = [0, 1, 1, 1, 2]                                     # N_{0,3} with a triple knot: C0
 jt = jumps(piece(triple, 0, 3, 0), piece(triple, 0, 3, 3), 1, 1)
-assert jt[0] == 0 and jt[1] != 0
+check(jt[0] == 0 and jt[1] != 0, "cubic, triple knot: C⁰ = C^(3−3), not C¹")
 kv_num = np.array([0, 0, 0, 0, 1, 2, 2, 3, 3, 3, 3.0])
 curve = sl.BSpline(kv_num, rng.normal(size=(7, 2)), 3)
-assert curve.multiplicity(2.0) == 2 and curve.continuity_at(2.0) == 1
+check(curve.multiplicity(2.0) == 2 and curve.continuity_at(2.0) == 1,
+      "BSpline.continuity_at reports C¹ at a double knot of a cubic");
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Check yourself
@@ -279,18 +313,22 @@ assert curve.multiplicity(2.0) == 2 and curve.continuity_at(2.0) == 1
 #
 # </details>
 
-# %% slideshow={"slide_type": "fragment"}
+# %% slideshow={"slide_type": "skip"} tags=["check"]
 # the answers, checked
-assert 12 - 3 - 1 == 8
+eight = sl.basis.bspline_basis(np.arange(12.0), 3, np.linspace(3, 8, 11))
+check(eight.shape[1] == 8 and np.allclose(eight.sum(axis=1), 1), "answer 1: 8 functions, sum 1 on [u_3, u_8]")
 N2 = sl.basis.bspline_basis([0, 1, 2, 3, 4, 5], 2, 2.0)[0]
-assert np.allclose(N2, [0.5, 0.5, 0.0])
-assert [piece([0, 1, 2, 3, 4, 5], i, 2, 2).subs(t, 2) for i in range(3)] == \
-    [sp.Rational(1, 2), sp.Rational(1, 2), 0]
+check_close(N2, [0.5, 0.5, 0.0], "answer 2: N_{0,2}(2) = N_{1,2}(2) = 1/2, N_{2,2}(2) = 0")
+check_equal([piece([0, 1, 2, 3, 4, 5], i, 2, 2).subs(t, 2) for i in range(3)],
+            [sp.Rational(1, 2), sp.Rational(1, 2), 0], "answer 2, exactly")
+kv3 = [0, 1, 2, 3, 3, 3, 4, 5, 6]
+jq = jumps(piece(kv3, 2, 2, 2), piece(kv3, 2, 2, 5), 3, 0)
+check(jq[0] != 0, "answer 4: a triple knot of a quadratic lets the basis jump (C⁻¹)");
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Exercise
 #
-# `exercises/source/cox_de_boor`: implement the Cox–de Boor recursion yourself (degree 0
-# boxes, the two ramps, $0/0 := 0$), evaluate all basis functions at a parameter, and check
-# the three properties. Release it with `make release`; check your work with
-# `nbgrader validate cox_de_boor.ipynb`.
+# `exercises/cox_de_boor/cox_de_boor.ipynb`: implement the Cox–de Boor recursion yourself
+# (degree 0 boxes, the two ramps, $0/0 := 0$), evaluate all basis functions at a parameter, and
+# confirm the three properties. Before you hand it in, run
+# `nbgrader validate cox_de_boor.ipynb` in its folder.
