@@ -37,6 +37,7 @@ import numpy as np
 import sympy as sp
 import splinelab as sl
 import splinelab.symbolic as sls
+from splinelab.lesson import check, check_close, check_equal
 
 rng = np.random.default_rng(11)
 t = sp.Symbol("t")
@@ -54,7 +55,8 @@ t = sp.Symbol("t")
 #   so $n + 1$ functions need $(n + 1) + k$ = **$n + k + 1$ knots**;
 # * the domain runs from $u_{k-1}$ to $u_{n+1}$: that is $n + 1 - (k - 1)$ = **$n - k + 2$ spans**,
 #   one polynomial segment each (when the knots there are distinct);
-# * $2 \le k \le n + 1$: at least a line, at most one segment.
+# * $2 \le k \le n + 1$: at least a line; the largest order $k = n + 1$ leaves **exactly one**
+#   segment ($n - k + 2 = 1$), the Bézier curve of the $n + 1$ points.
 
 # %% slideshow={"slide_type": "fragment"}
 def counts(n_points, k):
@@ -63,9 +65,16 @@ def counts(n_points, k):
 
 c8 = counts(8, 4)
 print(c8)
-assert c8 == {"n": 7, "degree": 3, "knots": 12, "segments": 5}
+
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+check_equal(c8, {"n": 7, "degree": 3, "knots": 12, "segments": 5},
+            "8 points, order 4: n = 7, degree 3, 12 knots, 5 segments")
 curve8 = sl.BSpline.uniform(rng.normal(size=(8, 2)), degree=3)
-assert curve8.knots.size == c8["knots"] and len(curve8.to_bezier()) == c8["segments"]
+check(curve8.knots.size == 12 and len(curve8.to_bezier()) == 5,
+      "a uniform cubic on 8 points has 12 knots and falls into 5 Bézier segments")
+one = sl.BSpline.clamped(rng.normal(size=(6, 2)), degree=5)
+check(counts(6, 6)["segments"] == 1 and len(one.to_bezier()) == 1,
+      "k = n + 1 (6 points, order 6) gives exactly one segment");
 
 
 # %% [markdown] slideshow={"slide_type": "slide"}
@@ -91,17 +100,25 @@ def segment_table(knots, degree, n_points):
                          (float(knots[span]), float(knots[span + 1]))))
     return rows
 
+# %% slideshow={"slide_type": "fragment"}
 n, k = 7, 4
-open_uniform = [0 if i < k else (i - k + 1 if i <= n else n - k + 2) for i in range(n + k + 1)]
-assert open_uniform == [0, 0, 0, 0, 1, 2, 3, 4, 5, 5, 5, 5]
+open_uniform = [0 if i < k else (i - k + 1 if i <= n else n - k + 2)
+                for i in range(n + k + 1)]
 for name, kv in [("uniform", list(range(12))), ("open uniform", open_uniform)]:
     print(name, kv)
     for row in segment_table(kv, 3, 8):
         print("   ", row)
 table = segment_table(open_uniform, 3, 8)
-assert [r[1] for r in table] == [[f"P{i}" for i in range(j, j + 4)] for j in range(5)]
-assert [r[2] for r in table] == [(j, j + 1) for j in range(5)]
-assert [r[2] for r in segment_table(list(range(12)), 3, 8)] == [(3 + j, 4 + j) for j in range(5)]
+
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+check_equal(open_uniform, [0, 0, 0, 0, 1, 2, 3, 4, 5, 5, 5, 5],
+            "the open-uniform rule gives 0,0,0,0,1,2,3,4,5,5,5,5")
+check_equal([r[1] for r in table], [[f"P{i}" for i in range(j, j + 4)] for j in range(5)],
+            "segment S_j uses P_j … P_{j+3}")
+check_equal([r[2] for r in table], [(j, j + 1) for j in range(5)],
+            "open uniform: S_j runs over [j, j + 1]")
+check_equal([r[2] for r in segment_table(list(range(12)), 3, 8)],
+            [(3 + j, 4 + j) for j in range(5)], "uniform: S_j runs over [3 + j, 4 + j]");
 
 # %% [markdown] slideshow={"slide_type": "subslide"}
 # ### The notes' table, checked
@@ -113,20 +130,23 @@ assert [r[2] for r in segment_table(list(range(12)), 3, 8)] == [(3 + j, 4 + j) f
 # Those ranges belong to a *nonuniform* knot vector, $0,0,0,0,2,3,4,5,6,6,6,6$. With the
 # notes' own open-uniform rule the correct ranges are $[0,1], [1,2], [2,3], [3,4], [4,5]$.
 
-# %% slideshow={"slide_type": "fragment"}
+# %% slideshow={"slide_type": "skip"} tags=["check"]
 notes_ranges = [(0, 2), (2, 3), (3, 4), (4, 5), (5, 6)]
-assert [r[2] for r in table] != notes_ranges                # the table does not follow its rule
+check([r[2] for r in table] != notes_ranges, "the notes' ranges are not those of their own rule")
 odd = [0, 0, 0, 0, 2, 3, 4, 5, 6, 6, 6, 6]                  # the knot vector it would need
-assert [r[2] for r in segment_table(odd, 3, 8)] == notes_ranges
+check_equal([r[2] for r in segment_table(odd, 3, 8)], notes_ranges,
+            "they are the ranges of the nonuniform knots 0,0,0,0,2,3,4,5,6,6,6,6")
 # local control: P_i enters exactly the segments whose control list names it
-P = rng.normal(size=(8, 2))
-base = sl.BSpline(open_uniform, P, 3)
+Pr = rng.normal(size=(8, 2))
+base = sl.BSpline(open_uniform, Pr, 3)
+agree = []
 for i in range(8):
-    moved = P.copy(); moved[i] += 1.0
+    moved = Pr.copy(); moved[i] += 1.0
     other = sl.BSpline(open_uniform, moved, 3)
     changed = [j for j, (_, pts, (a, b)) in enumerate(table)
                if not np.allclose(base(np.linspace(a, b, 7)), other(np.linspace(a, b, 7)))]
-    assert changed == [j for j, row in enumerate(table) if f"P{i}" in row[1]]
+    agree.append(changed == [j for j, row in enumerate(table) if f"P{i}" in row[1]])
+check(all(agree), "moving P_i changes exactly the segments whose list names P_i");
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Uniform, open uniform, nonuniform
@@ -135,19 +155,37 @@ for i in range(8):
 #   matrix, derived below); the curve does not reach the first or last point;
 # * **open uniform** (clamped): $k$ equal knots at each end make the curve start at $P_0$ and end
 #   at $P_n$, tangent to the first and last legs;
+#   **the CAD chapter of the notes is wrong here**: its property 4 has the curve end at
+#   "$P_{n+1}$", tangent to $P_{n+1} - P_n$. With $n + 1$ points $P_0 \dots P_n$ there is no
+#   $P_{n+1}$; the curve ends at $P_n$, tangent to the last leg $P_n - P_{n-1}$;
 # * **nonuniform**: any nondecreasing knots; spacing changes how long each point keeps its
 #   influence, and repeated interior knots lower the smoothness (lesson 10).
 
 # %% slideshow={"slide_type": "fragment"}
 P = np.array([[0, 0], [1, 2], [2.5, 2.5], [4, 1], [5, 2.5], [6.5, 2], [7, 0], [8, 1.0]])
 uni, clamp = sl.BSpline.uniform(P, 3), sl.BSpline.clamped(P, 3)
-assert not np.allclose(uni(uni.domain[0]), P[0])             # uniform: misses the end point
-assert np.allclose(uni(uni.domain[0]), (P[0] + 4 * P[1] + P[2]) / 6)
-assert np.allclose(clamp(0.0), P[0]) and np.allclose(clamp(1.0), P[-1])
-d0 = clamp.derivative()(0.0)
-assert np.isclose(np.cross(d0, P[1] - P[0]), 0.0) and d0 @ (P[1] - P[0]) > 0
 nonuni = sl.BSpline([0, 0, 0, 0, 0.1, 0.2, 0.6, 0.7, 1, 1, 1, 1], P, 3)
-assert np.allclose(nonuni(0.0), P[0]) and nonuni.continuity_at(0.6) == 2
+print("uniform starts at", uni(uni.domain[0]), " clamped at", clamp(0.0), "=", P[0])
+print("clamped ends at", clamp(1.0), "= P_7; there are", len(P), "points P_0 … P_7")
+
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+def cross2(a, b):
+    """z-component of the cross product of two plane vectors."""
+    return a[0] * b[1] - a[1] * b[0]
+
+
+check(not np.allclose(uni(uni.domain[0]), P[0]), "uniform knots: the curve misses P₀ …")
+check_close(uni(uni.domain[0]), (P[0] + 4 * P[1] + P[2]) / 6, "… and starts at (P₀ + 4P₁ + P₂)/6")
+check_close(clamp(0.0), P[0], "clamped: starts at P₀")
+check(len(P) == 8 and np.allclose(clamp(1.0), P[7]), "clamped: ends at P_n = P₇, the last point "
+      "(no P_{n+1} exists)")
+d0, d1 = clamp.derivative()(0.0), clamp.derivative()(1.0)
+check(abs(cross2(d0, P[1] - P[0])) < 1e-12 and d0 @ (P[1] - P[0]) > 0,
+      "clamped: tangent to the first leg P₁ − P₀")
+check(abs(cross2(d1, P[7] - P[6])) < 1e-12 and d1 @ (P[7] - P[6]) > 0,
+      "clamped: tangent to the last leg P_n − P_{n−1}")
+check(np.allclose(nonuni(0.0), P[0]) and nonuni.continuity_at(0.6) == 2,
+      "nonuniform clamped knots: starts at P₀, still C² at a simple knot");
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Local control
@@ -166,17 +204,24 @@ local
 # Contrast with Bézier (lesson on Bézier curves): there every point moves the whole curve. Drag
 # P0 with uniform knots: only segment 0 moves. Drag P3: four segments. Switch to clamped.
 
-# %% slideshow={"slide_type": "fragment"}
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+# the explorer driven from the kernel; every point is put back afterwards
 e = local
+moved_right = []
 for i in range(8):
     e.drag("points", i, P[i] + (0.0, 0.5))
     want = list(range(max(0, i - 3), min(i, 4) + 1))         # P_i enters S_{i-3} ... S_i
-    assert e.changed_segments == want == e.support_segments(i), (i, e.changed_segments)
+    moved_right.append(e.changed_segments == want == e.support_segments(i))
     e.drag("points", i, P[i])                                # put it back
-assert "changed segments = 4" in e.readout_text
+check(all(moved_right), "dragging P_i moves exactly S_{i−3} … S_i (at most 4 segments)")
+check("changed segments = 4" in e.readout_text, "the readout counts the changed segments")
 e.controls["degree"].value = 2
 e.drag("points", 0, P[0] + (0.3, 0.0))
-assert e.changed_segments == [0] and len(e.segment_parameters()) == 6
+check(e.changed_segments == [0] and len(e.segment_parameters()) == 6,
+      "degree 2: six segments, P₀ moves only the first")
+e.drag("points", 0, P[0])
+e.controls["degree"].value = 3
+check_close(e.values("points"), P, "the explorer is back as it was");
 
 
 # %% [markdown] slideshow={"slide_type": "slide"}
@@ -196,11 +241,14 @@ cols = [sp.Poly(sp.expand(N_piece(i, 3, list(range(8))).subs(t, s + 3)), s).all_
         for i in range(4)]
 M_bs = sp.Matrix(4, 4, lambda r, c: ([0] * (4 - len(cols[c])) + cols[c])[r])
 print("M_BS = 1/6 *", (6 * M_bs).tolist())
-assert 6 * M_bs == sp.Matrix([[-1, 3, -3, 1], [3, -6, 3, 0], [-3, 0, 3, 0], [1, 4, 1, 0]])
-assert M_bs == sls.bspline_matrix(3)                         # the library's derivation agrees
-assert np.allclose(np.array(M_bs, dtype=float), sl.basis.BSPLINE)
+
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+check_equal(6 * M_bs, sp.Matrix([[-1, 3, -3, 1], [3, -6, 3, 0], [-3, 0, 3, 0], [1, 4, 1, 0]]),
+            "6·M_BS = [[−1, 3, −3, 1], [3, −6, 3, 0], [−3, 0, 3, 0], [1, 4, 1, 0]]")
+check_equal(M_bs, sls.bspline_matrix(3), "splinelab.symbolic derives the same matrix")
+check_close(np.array(M_bs, dtype=float), sl.basis.BSPLINE, "the numeric sl.basis.BSPLINE mirrors it")
 S = sp.Matrix([[s**3, s**2, s, 1]])
-assert sp.expand(sum(S * M_bs) - 1) == 0                     # partition of unity
+check_equal(sum(S * M_bs), 1, "the four blending functions sum to 1");
 
 # %% [markdown] slideshow={"slide_type": "subslide"}
 # ### Proof that the uniform cubic B-spline is $C^2$
@@ -214,22 +262,25 @@ Qa = (S * M_bs * P5[0:4, :])[0]
 Qb = (S * M_bs * P5[1:5, :])[0]
 diffs = [sp.expand(Qa.diff(s, r).subs(s, 1) - Qb.diff(s, r).subs(s, 0)) for r in range(4)]
 print(diffs)
-assert diffs[:3] == [0, 0, 0]                                # C0, C1, C2 for any points
-assert diffs[3] != 0                                         # but not C3 in general
 print("Q_j(1) =", sp.factor(Qa.subs(s, 1)))
-assert sp.expand(Qa.subs(s, 1) - (P5[1] + 4 * P5[2] + P5[3]) / 6) == 0
-# numeric mirror: the library's curve has matching derivatives at an interior knot
-d1, d2 = uni.derivative(), uni.derivative(2)
-x = 5.0
-for f in (uni, d1, d2):
-    assert np.allclose(f(x - 1e-9), f(x + 1e-9), atol=1e-6)
+
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+check(diffs[:3] == [0, 0, 0] and diffs[3] != 0,
+      "for any five points: value, first and second derivatives agree, the third does not")
+check_equal(Qa.subs(s, 1), (P5[1] + 4 * P5[2] + P5[3]) / 6, "Q_j(1) = (P₁ + 4P₂ + P₃)/6")
+x = 5.0                                                       # an interior knot of `uni`
+check(all(np.allclose(f(x - 1e-9), f(x + 1e-9), atol=1e-6)
+          for f in (uni, uni.derivative(), uni.derivative(2))),
+      "numerically: the library's curve, Q′ and Q″ are continuous across a knot");
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Knot insertion (Boehm)
 #
-# Inserting a knot $\bar u$ in span $[u_r, u_{r+1})$ keeps the curve and replaces the $p$ points
-# $P_{r-p+1} \dots P_r$ by $p+1$ points on the old legs:
+# Inserting a knot $\bar u$ in span $[u_r, u_{r+1})$ keeps the curve. It keeps
+# $P_0 \dots P_{r-p}$ and $P_r \dots P_n$, and replaces the $p - 1$ points
+# $P_{r-p+1} \dots P_{r-1}$ by $p$ new points $Q_{r-p+1} \dots Q_r$ on the old legs:
 # $Q_i = (1 - a_i) P_{i-1} + a_i P_i$, $a_i = \frac{\bar u - u_i}{u_{i+p} - u_i}$.
+# One point more, one knot more.
 
 # %% slideshow={"slide_type": "fragment"}
 kv = clamp.knots
@@ -241,10 +292,16 @@ for i in range(r - p + 1, r + 1):
 Q += [P[i] for i in range(r, len(P))]
 Q = np.array(Q)
 refined = clamp.insert_knot(ubar)
-assert np.allclose(refined.control_points, Q)               # the hand formula = the library
+
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+check_close(refined.control_points, Q, "the hand formula gives the library's insert_knot")
 ts = np.linspace(0, 1, 201)
-assert np.allclose(refined(ts), clamp(ts), atol=1e-13)      # the curve did not change
-assert refined.multiplicity(ubar) == 1 and refined.control_points.shape == (9, 2)
+check_close(refined(ts), clamp(ts), "the curve did not change", atol=1e-13)
+kept = [i for i in range(len(P)) if np.any(np.all(np.isclose(refined.control_points, P[i]), 1))]
+check_equal(kept, [*range(r - p + 1), *range(r, len(P))],
+            f"kept P₀ … P_(r−p) and P_r … P_n (r = {r}): p − 1 = 2 old points replaced")
+check(refined.multiplicity(ubar) == 1 and refined.control_points.shape == (9, 2),
+      "by p = 3 new points: 8 − 2 + 3 = 9 points, one knot more");
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Conversion to Bézier
@@ -256,18 +313,22 @@ assert refined.multiplicity(ubar) == 1 and refined.control_points.shape == (9, 2
 # %% slideshow={"slide_type": "fragment"}
 C = sls.bezier_matrix(3).inv() * M_bs
 print("B-spline -> Bezier:", C.tolist())
-assert C == sp.Matrix([[1, 4, 1, 0], [0, 4, 2, 0], [0, 2, 4, 0], [0, 1, 4, 1]]) / 6
-assert C == sls.bspline_to_bezier(3)
 segs = uni.to_bezier()
-assert len(segs) == 5
-for j, seg in enumerate(segs):
-    assert np.allclose(seg.control_points, np.array(C, dtype=float) @ P[j:j + 4])
-    a, b = uni.knots[3 + j], uni.knots[4 + j]
-    assert np.allclose(seg(np.linspace(0, 1, 9)), uni(np.linspace(a, b, 9)), atol=1e-13)
-for j, seg in enumerate(nonuni.to_bezier()):                # nonuniform knots too
-    spans = [i for i in range(3, 8) if nonuni.knots[i] < nonuni.knots[i + 1]]
-    a, b = nonuni.knots[spans[j]], nonuni.knots[spans[j] + 1]
-    assert np.allclose(seg(np.linspace(0, 1, 9)), nonuni(np.linspace(a, b, 9)), atol=1e-13)
+
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+check_equal(C, sp.Matrix([[1, 4, 1, 0], [0, 4, 2, 0], [0, 2, 4, 0], [0, 1, 4, 1]]) / 6,
+            "M_B⁻¹·M_BS = [[1,4,1,0], [0,4,2,0], [0,2,4,0], [0,1,4,1]] / 6")
+check_equal(C, sls.bspline_to_bezier(3), "splinelab.symbolic agrees")
+Cf, s9 = np.array(C, dtype=float), np.linspace(0, 1, 9)
+check(len(segs) == 5 and all(np.allclose(g.control_points, Cf @ P[j:j + 4])
+                             for j, g in enumerate(segs)),
+      "to_bezier: five segments whose points are C·(P_j … P_{j+3})")
+check(all(np.allclose(g(s9), uni(np.linspace(3 + j, 4 + j, 9)), atol=1e-13)
+          for j, g in enumerate(segs)), "each Bézier segment traces its span of the B-spline")
+spans = [i for i in range(3, 8) if nonuni.knots[i] < nonuni.knots[i + 1]]
+check(all(np.allclose(g(s9), nonuni(np.linspace(nonuni.knots[i], nonuni.knots[i + 1], 9)),
+                      atol=1e-13) for g, i in zip(nonuni.to_bezier(), spans)),
+      "nonuniform knots too");
 
 # %% [markdown] slideshow={"slide_type": "subslide"}
 # ### Bézier is the B-spline with $k = n + 1$
@@ -275,14 +336,14 @@ for j, seg in enumerate(nonuni.to_bezier()):                # nonuniform knots t
 # With $n + 1$ points and order $k = n + 1$ there is one segment and the open-uniform knot vector
 # is $n+1$ zeros and $n+1$ ones: lesson 10 showed that this basis *is* Bernstein.
 
-# %% slideshow={"slide_type": "fragment"}
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+ts, same = np.linspace(0, 1, 33), []
 for deg in (2, 3, 5):
     pts = rng.normal(size=(deg + 1, 2))
     bs = sl.BSpline.clamped(pts, degree=deg)
-    assert bs.knots.tolist() == [0.0] * (deg + 1) + [1.0] * (deg + 1)
-    assert counts(deg + 1, deg + 1)["segments"] == 1
-    ts = np.linspace(0, 1, 33)
-    assert np.allclose(bs(ts), sl.Bezier(pts)(ts), atol=1e-13)
+    same.append(bs.knots.tolist() == [0.0] * (deg + 1) + [1.0] * (deg + 1)
+                and np.allclose(bs(ts), sl.Bezier(pts)(ts), atol=1e-13))
+check(all(same), "degrees 2, 3, 5: n+1 zeros and n+1 ones, and the curve is the Bézier curve");
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## The quadratic B-spline and the midpoints of the legs
@@ -296,14 +357,17 @@ M2 = sls.bspline_matrix(2)
 S2 = sp.Matrix([[s**2, s, 1]])
 G3 = sp.Matrix(sp.symbols("P0:3"))
 Q2 = (S2 * M2 * G3)[0]
-assert sp.expand(Q2.subs(s, 0) - (G3[0] + G3[1]) / 2) == 0
-assert sp.expand(Q2.subs(s, 1) - (G3[1] + G3[2]) / 2) == 0
-assert sp.expand(Q2.diff(s).subs(s, 0) - (G3[1] - G3[0])) == 0   # along the leg P0 P1
-assert sp.expand(Q2.diff(s).subs(s, 1) - (G3[2] - G3[1])) == 0
+print("Q(0) =", Q2.subs(s, 0), "  Q(1) =", Q2.subs(s, 1))
+print("Q'(0) =", Q2.diff(s).subs(s, 0), "  Q'(1) =", Q2.diff(s).subs(s, 1))
 quad = sl.BSpline.uniform(P, 2)
-mids = (P[1:-1] + P[2:]) / 2                                 # midpoints of the inner legs
-assert np.allclose(quad(np.arange(3.0, 8.0)), mids[:-1])
-assert np.allclose(quad(np.array([2.0, 8.0])), [(P[0] + P[1]) / 2, (P[-2] + P[-1]) / 2])
+
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+check_equal([Q2.subs(s, 0), Q2.subs(s, 1)], [(G3[0] + G3[1]) / 2, (G3[1] + G3[2]) / 2],
+            "a quadratic segment runs from midpoint to midpoint of its legs")
+check_equal([Q2.diff(s).subs(s, 0), Q2.diff(s).subs(s, 1)], [G3[1] - G3[0], G3[2] - G3[1]],
+            "… tangent to the legs there")
+mids = (P[:-1] + P[1:]) / 2                                  # midpoints of all legs
+check_close(quad(np.arange(2.0, 9.0)), mids, "the library's curve touches every midpoint");
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Chaikin's corner cutting converges to that curve
@@ -315,25 +379,28 @@ assert np.allclose(quad(np.array([2.0, 8.0])), [(P[0] + P[1]) / 2, (P[-2] + P[-1
 # they slide along the first and last legs towards the curve's ends).
 
 # %% slideshow={"slide_type": "fragment"}
-import matplotlib.pyplot as plt
-
-errors = []
+errors, x = [], np.linspace(*quad.domain, 51)
 for rounds in range(7):
     poly = sl.chaikin(P, rounds)
-    same = sl.BSpline.uniform(poly, 2)                       # the same curve, reparametrized
-    x = np.linspace(*quad.domain, 51)
-    assert np.allclose(same(2 + 2**rounds * (x - 2)), quad(x), atol=1e-12)
+    same = sl.BSpline.uniform(poly, 2)  # the same curve, reparametrized
     # each inner vertex against the curve point in the middle of "its" segment
     gap = poly[1:-1] - same(2.5 + np.arange(len(poly) - 2))
     errors.append(np.linalg.norm(gap, axis=1).max())
 ratios = np.array(errors[:-1]) / np.array(errors[1:])
 print("max distance of the inner vertices to the curve:", np.round(errors, 6))
 print("ratio per round:", np.round(ratios, 2))
-assert np.allclose(ratios, 4.0) and errors[-1] < 1e-3     # second differences quarter
-# the two end vertices slide along the first and last legs towards the curve's ends and
-# only halve their distance each round
+
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+check(all(np.allclose(sl.BSpline.uniform(sl.chaikin(P, r), 2)(2 + 2**r * (x - 2)), quad(x),
+                      atol=1e-12) for r in range(7)),
+      "after every round the polygon is a control polygon of the same curve")
+check(np.allclose(ratios, 4.0) and errors[-1] < 1e-3, "inner vertices: 4 times closer per round")
 ends = [np.linalg.norm(sl.chaikin(P, r)[0] - quad(2.0)) for r in range(4)]
-assert np.allclose(np.array(ends[:-1]) / np.array(ends[1:]), 2.0)
+check_close(np.array(ends[:-1]) / np.array(ends[1:]), [2.0] * 3,
+            "the end vertices only halve their distance per round");
+
+# %% slideshow={"slide_type": "subslide"}
+import matplotlib.pyplot as plt
 
 dense = quad(np.linspace(*quad.domain, 801))
 fig, ax = plt.subplots(figsize=(6, 3))
@@ -344,6 +411,115 @@ for rounds, c in [(1, "C2"), (3, "C4")]:
 ax.plot(*dense.T, color="C0", lw=2, label="uniform quadratic B-spline")
 ax.legend(fontsize="small"); ax.set_aspect("equal")
 plt.show()
+
+# %% [markdown] slideshow={"slide_type": "slide"}
+# ## Four more properties, each checked
+#
+# 1. **Strong convex hull**: on each span, $Q(t)$ is a convex combination of the $p + 1$ points
+#    that are active there, so each *segment* lies in the hull of its own $p + 1$ points, a
+#    much smaller region than the hull of the whole polygon.
+# 2. **Variation diminishing**: a straight line crosses the curve **at most** as often as it
+#    crosses the control polygon. The CAD chapter of the notes (property 7) says "equal to";
+#    that is wrong: most lines cross the polygon more often than the curve.
+# 3. **Lower degree stays closer to the polygon**: degree 1 *is* the polygon; each degree up
+#    averages over more points and pulls the curve further from the corners.
+# 4. **Repeated control points pull the curve**: stacking copies of $P_i$ pulls the curve
+#    towards it; with $p$ copies a degree-$p$ curve passes through it.
+
+# %% slideshow={"slide_type": "subslide"}
+fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(7, 2.6))
+fig.canvas.toolbar_visible = False
+for j in range(5):                                         # hull of S_j's four points
+    q = P[j:j + 4]
+    order = np.argsort(np.arctan2(*(q - q.mean(0)).T[::-1]))
+    ax1.fill(*q[order].T, f"C{j + 1}", alpha=0.25)
+ax1.plot(*P.T, "k.--", lw=0.8)
+ax1.plot(*clamp(np.linspace(0, 1, 400)).T, "C0", lw=2)
+ax1.set_title("each segment in its own hull", fontsize="small")
+for deg, c in [(1, "k"), (2, "C2"), (3, "C0"), (5, "C3")]:
+    ax2.plot(*sl.BSpline.clamped(P, deg)(np.linspace(0, 1, 400)).T, c, lw=1.5,
+             label=f"degree {deg}")
+ax2.legend(fontsize="x-small"); ax2.set_title("lower degree, closer", fontsize="small")
+for a in (ax1, ax2):
+    a.set_aspect("equal"), a.set_axis_off()
+plt.show()
+
+# %% [markdown] slideshow={"slide_type": "notes"}
+# The hulls are drawn by sorting each four-point set by angle around its centroid; for these
+# points that is the convex quadrilateral (the check below uses a proper hull). Ask students
+# to predict which hull the curve is in at a knot (both neighbouring ones: three shared points).
+
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+def in_hull(points, corners, tol=1e-12):
+    """Points (m, 2) inside the convex hull of corners (k, 2): monotone chain + half-planes."""
+    c = sorted(map(tuple, corners))
+    def chain(seq):
+        out = []
+        for q in seq:
+            while len(out) >= 2 and cross2(np.subtract(out[-1], out[-2]),
+                                           np.subtract(q, out[-2])) <= 0:
+                out.pop()
+            out.append(q)
+        return out[:-1]
+    hull = np.array(chain(c) + chain(c[::-1]))                # counter-clockwise
+    edges = np.roll(hull, -1, axis=0) - hull
+    rel = points[:, None, :] - hull[None]
+    return np.all(edges[None, :, 0] * rel[..., 1] - edges[None, :, 1] * rel[..., 0] >= -tol, axis=1)
+
+
+rough = rng.normal(size=(9, 2))
+wiggly = sl.BSpline.clamped(rough, 3)
+inside, outside_other = [], 0
+for span in range(3, 9):
+    a, b = wiggly.knots[span], wiggly.knots[span + 1]
+    pts = wiggly(np.linspace(a, b, 60))
+    inside.append(in_hull(pts, rough[span - 3:span + 1]).all())
+check(all(inside), "strong convex hull: each segment lies in the hull of its own 4 points")
+check(in_hull(clamp(np.linspace(0, 1, 300)), P).all(), "so the whole curve lies in the hull of P")
+check(not in_hull(wiggly(np.linspace(*wiggly.knots[[3, 4]], 60)), rough[4:8]).all(),
+      "and not in the hull of another four points: the property is about the own span");
+
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+def crossings(values):
+    """Sign changes along a sequence of signed distances (zeros skipped)."""
+    sgn = np.sign(values)
+    sgn = sgn[sgn != 0]
+    return int(np.count_nonzero(sgn[1:] != sgn[:-1]))
+
+
+lines = np.random.default_rng(7)
+curve_pts = clamp(np.linspace(0, 1, 4001))
+fewer, more = 0, 0
+for _ in range(300):                                          # random lines through the hull
+    normal = np.array([np.cos(a := lines.uniform(0, np.pi)), np.sin(a)])
+    offset = lines.uniform((P @ normal).min(), (P @ normal).max())
+    on_curve, on_polygon = crossings(curve_pts @ normal - offset), crossings(P @ normal - offset)
+    more += on_curve > on_polygon
+    fewer += on_curve < on_polygon
+check_equal(more, 0, "variation diminishing: no line crosses the curve more often than the polygon")
+check(fewer > 0, f"'equal to' is wrong: {fewer} of 300 lines cross the polygon more often");
+
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+from splinelab.geometry import segment_distances
+
+
+def to_polygon(pts, poly):
+    """Distance of each point to the polyline poly."""
+    return np.min([segment_distances(pts, a, b) for a, b in zip(poly[:-1], poly[1:])], axis=0)
+
+
+ts = np.linspace(0, 1, 2001)
+far = [to_polygon(sl.BSpline.clamped(P, d)(ts), P).max() for d in range(1, 8)]
+check(far[0] < 1e-12, "degree 1 is the polygon itself")
+check(np.all(np.diff(far) > 0), "the largest distance to the polygon grows with every degree "
+      f"({', '.join(f'{x:.2f}' for x in far[1:])})")
+near = []
+for copies in (1, 2, 3):
+    Pm = np.vstack([P[:3], *[P[3:4]] * copies, P[4:]])
+    cm = sl.BSpline.clamped(Pm, 3)
+    near.append(np.linalg.norm(cm(cm.knots[3:-3]) - P[3], axis=1).min())
+check(near[0] > near[1] > near[2], "each extra copy of P₃ pulls the curve closer to it")
+check(near[2] < 1e-12, "three copies (= the degree): the curve passes through P₃");
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Check yourself
@@ -366,15 +542,20 @@ plt.show()
 #
 # </details>
 
-# %% slideshow={"slide_type": "fragment"}
-assert counts(10, 4) == {"n": 9, "degree": 3, "knots": 14, "segments": 7}
-assert segment_table(list(range(14)), 3, 10)[4][1] == ["P4", "P5", "P6", "P7"]
-assert np.allclose(sl.basis.bspline_basis(list(range(8)), 3, 3.0)[0], [1 / 6, 4 / 6, 1 / 6, 0])
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+check_equal(counts(10, 4), {"n": 9, "degree": 3, "knots": 14, "segments": 7},
+            "answer 1: 14 knots, 7 segments")
+check_equal(segment_table(list(range(14)), 3, 10)[4][1], ["P4", "P5", "P6", "P7"],
+            "answer 1: segment 4 uses P₄ … P₇")
+check_close(sl.basis.bspline_basis(list(range(8)), 3, 3.0)[0], [1 / 6, 4 / 6, 1 / 6, 0],
+            "answer 2: uniform knots start with weights 1/6, 4/6, 1/6")
+check_equal(sl.BSpline.clamped(rng.normal(size=(8, 2)), 7).knots.tolist(), [0.0] * 8 + [1.0] * 8,
+            "answer 4: order 8 on eight points: eight zeros, eight ones");
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Exercise
 #
-# `exercises/source/knot_vectors`: build uniform and open-uniform knot vectors, count knots and
-# segments, list the control points and parameter range of every segment, and repair a wrong
-# segment table. Release it with `make release`; check your work with
-# `nbgrader validate knot_vectors.ipynb`.
+# `exercises/knot_vectors/knot_vectors.ipynb`: build uniform and open-uniform knot vectors,
+# count knots and segments, list the control points and parameter range of every segment, and
+# repair a wrong segment table. Before you hand it in, run `nbgrader validate knot_vectors.ipynb`
+# in its folder.
