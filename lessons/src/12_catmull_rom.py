@@ -37,6 +37,7 @@ import numpy as np
 import sympy as sp
 import splinelab as sl
 import splinelab.symbolic as sls
+from splinelab.lesson import check, check_close, check_equal
 
 t = sp.Symbol("t")
 T = sp.Matrix([[t**3, t**2, t, 1]])
@@ -66,19 +67,24 @@ tau = sp.Symbol("tau", positive=True)
 G = sp.Matrix(sp.symbols("P0:4"))                      # P_{i-1}, P_i, P_{i+1}, P_{i+2}
 c = sp.Matrix(sp.symbols("a b c d"))
 Q = (T * c)[0]
+dQ = Q.diff(t)
 eqs = [Q.subs(t, 0) - G[1], Q.subs(t, 1) - G[2],
-       Q.diff(t).subs(t, 0) - tau * (G[2] - G[0]), Q.diff(t).subs(t, 1) - tau * (G[3] - G[1])]
+       dQ.subs(t, 0) - tau * (G[2] - G[0]), dQ.subs(t, 1) - tau * (G[3] - G[1])]
 sol = sp.solve(eqs, list(c), dict=True)[0]
 M_card = sp.Matrix([[sp.expand(sol[ci]).coeff(g) for g in G] for ci in c])
 M_card
 
 # %% slideshow={"slide_type": "fragment"}
-assert M_card == sp.Matrix([[-tau, 2 - tau, tau - 2, tau],
-                            [2 * tau, tau - 3, 3 - 2 * tau, -tau],
-                            [-tau, 0, tau, 0],
-                            [0, 1, 0, 0]])
-M_cr = M_card.subs(tau, sp.Rational(1, 2))
-assert 2 * M_cr == sp.Matrix([[-1, 3, -3, 1], [2, -5, 4, -1], [-1, 0, 1, 0], [0, 2, 0, 0]])
+M_cr = M_card.subs(tau, sp.Rational(1, 2))                # Catmull–Rom
+2 * M_cr
+
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+check_equal(M_card, sp.Matrix([[-tau, 2 - tau, tau - 2, tau],
+                               [2 * tau, tau - 3, 3 - 2 * tau, -tau],
+                               [-tau, 0, tau, 0],
+                               [0, 1, 0, 0]]), "the cardinal matrix M(τ), from the constraints")
+check_equal(2 * M_cr, sp.Matrix([[-1, 3, -3, 1], [2, -5, 4, -1], [-1, 0, 1, 0], [0, 2, 0, 0]]),
+            "τ = 1/2: 2·M_CR = [[−1, 3, −3, 1], [2, −5, 4, −1], [−1, 0, 1, 0], [0, 2, 0, 0]]");
 
 # %% [markdown] slideshow={"slide_type": "subslide"}
 # ### Way 2: Hermite times a geometry map
@@ -89,13 +95,19 @@ assert 2 * M_cr == sp.Matrix([[-1, 3, -3, 1], [2, -5, 4, -1], [-1, 0, 1, 0], [0,
 
 # %% slideshow={"slide_type": "fragment"}
 S = sp.Matrix([[0, 1, 0, 0], [0, 0, 1, 0], [-tau, 0, tau, 0], [0, -tau, 0, tau]])
-assert sp.expand(S * G - sp.Matrix([G[1], G[2], tau * (G[2] - G[0]), tau * (G[3] - G[1])])) \
-    == sp.zeros(4, 1)
-assert (sls.hermite_matrix() * S).applyfunc(sp.expand) == M_card
-for v in (sp.Rational(1, 2), sp.Rational(1, 3), 1):
-    assert sls.cardinal_matrix(v) == M_card.subs(tau, v)
-    assert np.allclose(sl.basis.cardinal_matrix(float(v)), np.array(M_card.subs(tau, v), float))
-assert np.allclose(sl.basis.CATMULL_ROM, np.array(M_cr, dtype=float))
+M_way2 = (sls.hermite_matrix() * S).applyfunc(sp.expand)
+M_way2
+
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+check_equal(S * G, sp.Matrix([G[1], G[2], tau * (G[2] - G[0]), tau * (G[3] - G[1])]),
+            "S·G = [P_i, P_{i+1}, R_i, R_{i+1}]")
+check_equal(M_way2, M_card, "way 2 (M_H·S) gives the same matrix as way 1")
+vals = (sp.Rational(1, 2), sp.Rational(1, 3), 1)
+check(all(sls.cardinal_matrix(v) == M_card.subs(tau, v) for v in vals),
+      "splinelab.symbolic.cardinal_matrix agrees for τ = 1/2, 1/3, 1")
+check(all(np.allclose(sl.basis.cardinal_matrix(float(v)), np.array(M_card.subs(tau, v), float))
+          for v in vals), "and so does the numeric sl.basis.cardinal_matrix")
+check_close(sl.basis.CATMULL_ROM, np.array(M_cr, dtype=float), "sl.basis.CATMULL_ROM = M(1/2)");
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## The notes' exercise: Catmull–Rom to Bézier
@@ -110,12 +122,14 @@ assert np.allclose(sl.basis.CATMULL_ROM, np.array(M_cr, dtype=float))
 C_crb = (sls.bezier_matrix(3).inv() * M_card).applyfunc(sp.expand)
 C_crb
 
-# %% slideshow={"slide_type": "fragment"}
-assert C_crb == sp.Matrix([[0, 1, 0, 0], [-tau / 3, 1, tau / 3, 0],
-                           [0, tau / 3, 1, -tau / 3], [0, 0, 1, 0]])
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+check_equal(C_crb, sp.Matrix([[0, 1, 0, 0], [-tau / 3, 1, tau / 3, 0],
+                              [0, tau / 3, 1, -tau / 3], [0, 0, 1, 0]]),
+            "M_B⁻¹·M(τ): entries 0, 1 and ±τ/3")
 C_half = C_crb.subs(tau, sp.Rational(1, 2))
-assert 6 * C_half == sp.Matrix([[0, 6, 0, 0], [-1, 6, 1, 0], [0, 1, 6, -1], [0, 0, 6, 0]])
-assert C_half == sls.catmull_rom_to_bezier()
+check_equal(6 * C_half, sp.Matrix([[0, 6, 0, 0], [-1, 6, 1, 0], [0, 1, 6, -1], [0, 0, 6, 0]]),
+            "τ = 1/2: the notes' matrix with entries 0, 1, ±1/6")
+check_equal(C_half, sls.catmull_rom_to_bezier(), "splinelab.symbolic.catmull_rom_to_bezier agrees");
 
 # %% [markdown] slideshow={"slide_type": "subslide"}
 # ### What the hint means
@@ -133,12 +147,15 @@ rng = np.random.default_rng(12)
 pts = rng.normal(size=(7, 2))
 cr = sl.CatmullRom(pts)                                 # tension 1/2
 bez = cr.bezier_control_points()                         # (n - 3, 4, 2)
-C_num = np.array(C_half, dtype=float)
-for i, seg in enumerate(cr.to_bezier()):
-    assert np.allclose(bez[i], C_num @ pts[i:i + 4])     # the derived matrix = the library
-    s = np.linspace(0, 1, 11)
-    assert np.allclose(seg(s), cr(i + s), atol=1e-13)    # same curve
-assert np.allclose(cr(np.arange(5.0)), pts[1:-1])        # interpolates P1 ... P_{n-1}
+print("segment 0 as Bézier points:\n", bez[0].round(3))
+
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+C_num, s = np.array(C_half, dtype=float), np.linspace(0, 1, 11)
+check(all(np.allclose(bez[i], C_num @ pts[i:i + 4]) for i in range(len(bez))),
+      "the derived matrix gives the library's Bézier points of every segment")
+check(all(np.allclose(seg(s), cr(i + s), atol=1e-13) for i, seg in enumerate(cr.to_bezier())),
+      "and those Bézier segments trace the Catmull–Rom curve")
+check_close(cr(np.arange(5.0)), pts[1:-1], "the spline interpolates P₁ … P_{n−1}");
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Tension
@@ -157,19 +174,26 @@ cardinal
 # only how fast it leaves them. At τ = 0 the derivative vanishes at every point: the curve
 # looks like the polygon but is only G0 there.
 
-# %% slideshow={"slide_type": "fragment"}
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+# the explorer driven from the kernel, then put back as it was
 e = cardinal
 P = e.values("points")
+interp, tangent, handle = [], [], []
 for v in (0.0, 0.5, 1.0):
     e.controls["tension"].value = v
-    assert np.allclose(e.curve(np.arange(4.0)), P[1:-1])            # always interpolates
-    assert np.allclose(e.curve.derivative()(1.0), v * (P[3] - P[1]))  # R_2 = tau (P_3 - P_1)
-    handles = e.curve.bezier_control_points()[1]
-    assert np.allclose(handles[1], P[2] + v / 3 * (P[3] - P[1]))
-assert "tension = 1.00" in e.readout_text
+    interp.append(np.allclose(e.curve(np.arange(4.0)), P[1:-1]))
+    tangent.append(np.allclose(e.curve.derivative()(1.0), v * (P[3] - P[1])))
+    handle.append(np.allclose(e.curve.bezier_control_points()[1][1], P[2] + v / 3 * (P[3] - P[1])))
+check(all(interp), "τ = 0, 1/2, 1: the spline always passes through the inner points")
+check(all(tangent), "R₂ = τ (P₃ − P₁)")
+check(all(handle), "the Bézier handle sits τ/3 · (P₃ − P₁) from P₂")
+check("tension = 1.00" in e.readout_text, "the readout shows the tension")
+old = P[3].copy()
 e.drag("points", 3, (4.0, 2.0))
-assert np.allclose(e.curve(2.0), (4.0, 2.0))
+check_close(e.curve(2.0), [4.0, 2.0], "a dragged point is still interpolated")
+e.drag("points", 3, old)
 e.controls["tension"].value = 0.5
+check_close(e.values("points"), P, "explorer back as it was");
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## No convex hull property: a counter-example
@@ -184,12 +208,15 @@ sq = np.array([[0, 0], [0, 1], [1, 1], [1, 0.0]])
 seg = sl.CatmullRom(sq)
 y_mid = seg(0.5)[1]
 print("y(1/2) =", y_mid)
-assert np.isclose(y_mid, 1.125) and y_mid > sq[:, 1].max()             # outside the square
-y_exact = (T * M_cr * sp.Matrix(sq[:, 1].astype(int)))[0]
-assert sp.expand(y_exact - (1 + t * (1 - t) / 2)) == 0                # y = 1 + t(1-t)/2 > 1
 weights = [sp.factor(w) for w in T * M_cr]
-print("Catmull-Rom blending functions:", weights)
-assert sp.expand(weights[0].subs(t, sp.Rational(1, 2))) == sp.Rational(-1, 16)  # negative
+print("Catmull-Rom blending functions:", *weights, sep="\n  ")
+
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+check(np.isclose(y_mid, 1.125) and y_mid > sq[:, 1].max(), "y(1/2) = 1.125 > 1: outside the square")
+y_exact = (T * M_cr * sp.Matrix(sq[:, 1].astype(int)))[0]
+check_equal(y_exact, 1 + t * (1 - t) / 2, "exactly y(t) = 1 + t(1 − t)/2, above 1 inside the segment")
+check_equal(weights[0].subs(t, sp.Rational(1, 2)), sp.Rational(-1, 16),
+            "the first blending function is −1/16 at t = 1/2: a negative weight");
 
 
 # %% [markdown] slideshow={"slide_type": "slide"}
@@ -213,17 +240,22 @@ def self_intersects(q):
         v = (w[:, 0] * d[i, 1] - w[:, 1] * d[i, 0]) / den
     return bool(np.any((den != 0) & (u > 0) & (u < 1) & (v > 0) & (v < 1)))
 
+# %% slideshow={"slide_type": "fragment"}
 loop_pts = np.array([[0.1, 0.5], [1.0, 2.0], [1.2, 2.2], [4.0, 3.9]])
 s = np.linspace(0, 1, 400)
-found = {}
-for par in ("uniform", "centripetal", "chordal"):
-    curve = sl.CatmullRom(loop_pts, parametrization=par)
-    found[par] = self_intersects(curve(s))
-    assert np.allclose(curve(np.array([0.0, 1.0])), loop_pts[1:3])   # still interpolates
+curves = {par: sl.CatmullRom(loop_pts, parametrization=par)
+          for par in ("uniform", "centripetal", "chordal")}
+found = {par: self_intersects(c(s)) for par, c in curves.items()}
 print("self-intersection:", found)
-assert found == {"uniform": True, "centripetal": False, "chordal": False}
-assert not self_intersects(np.column_stack([s, s**2]))               # the test itself works
-assert self_intersects(np.array([[0, 0], [1, 1], [1, 0], [0, 1.0]]))
+
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+check_equal(found, {"uniform": True, "centripetal": False, "chordal": False},
+            "only the uniform parametrization loops on these points")
+check(all(np.allclose(c(np.array([0.0, 1.0])), loop_pts[1:3]) for c in curves.values()),
+      "all three still interpolate P₁ and P₂")
+check(not self_intersects(np.column_stack([s, s**2]))
+      and self_intersects(np.array([[0, 0], [1, 1], [1, 0], [0, 1.0]])),
+      "self_intersects: no for a parabola arc, yes for a bow tie");
 
 # %% slideshow={"slide_type": "fragment"}
 import matplotlib.pyplot as plt
@@ -255,15 +287,21 @@ plt.show()
 #
 # </details>
 
-# %% slideshow={"slide_type": "fragment"}
-assert len(sl.CatmullRom(np.random.default_rng(0).normal(size=(10, 2))).to_bezier()) == 7
-assert all(M_card[3, j].free_symbols == set() for j in range(4))
-assert C_crb.subs(tau, 1)[1, :] == sp.Matrix([[-sp.Rational(1, 3), 1, sp.Rational(1, 3), 0]])
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+ten = np.random.default_rng(0).normal(size=(10, 2))
+check(len(sl.CatmullRom(ten).to_bezier()) == 7
+      and np.allclose(sl.CatmullRom(ten)(np.arange(8.0)), ten[1:-1]),
+      "answer 1: 7 segments through P₁ … P₈")
+check(all(M_card[3, j].free_symbols == set() for j in range(4))
+      and all(M_card[r, j].has(tau) for r in range(3) for j in (0, 2)),
+      "answer 2: the rows of t³, t², t carry τ, the last row does not")
+check_equal(C_crb.subs(tau, 1)[1, :], sp.Matrix([[-sp.Rational(1, 3), 1, sp.Rational(1, 3), 0]]),
+            "answer 3: B₁ = V₁ + (V₂ − V₀)/3 at τ = 1");
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Exercise
 #
-# `exercises/source/catmull_rom_bezier`: derive the cardinal matrix, convert Catmull–Rom points
-# to Bézier control points (one segment and a whole spline), and check that the two curves
-# agree. Release it with `make release`; check your work with
-# `nbgrader validate catmull_rom_bezier.ipynb`.
+# `exercises/catmull_rom_bezier/catmull_rom_bezier.ipynb`: derive the cardinal matrix, convert
+# Catmull–Rom points to Bézier control points (one segment and a whole spline), and confirm
+# that the two curves agree. Before you hand it in, run
+# `nbgrader validate catmull_rom_bezier.ipynb` in its folder.
