@@ -39,6 +39,7 @@ import sympy as sp
 import splinelab as sl
 import splinelab.symbolic as sls
 from splinelab.curves.homogeneous import projective_map
+from splinelab.lesson import check, check_close, check_equal
 
 rng = np.random.default_rng(13)
 t = sp.Symbol("t", real=True)
@@ -61,11 +62,17 @@ curve = sl.NURBS([0, 0, 0, 0, 1, 1, 1, 1], P, w, 3)
 ts = np.linspace(0, 1, 41)
 lifted = sl.BSpline(curve.knots, np.column_stack([P * w[:, None], w]), 3)
 by_hand = lifted(ts)[:, :2] / lifted(ts)[:, 2:]                 # project the lifted curve
-assert np.allclose(curve(ts), by_hand, atol=1e-13)
+print("C(0.5) =", curve(0.5), " projected lift:", by_hand[20])
+
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+check_close(curve(ts), by_hand, "the NURBS is the projection of its lifted B-spline",
+            atol=1e-13)
 R = curve.basis(ts)                                              # rational basis functions
-assert np.allclose(R.sum(axis=1), 1.0) and np.all(R >= 0)        # still a partition of unity
+check(np.allclose(R.sum(axis=1), 1.0) and np.all(R >= 0),
+      "the rational basis is still ≥ 0 and sums to 1")
 plain = sl.NURBS(curve.knots, P, np.full(4, 2.5), 3)             # equal weights cancel
-assert np.allclose(plain(ts), sl.Bezier(P)(ts), atol=1e-13)
+check_close(plain(ts), sl.Bezier(P)(ts), "equal weights cancel: the plain Bézier curve",
+            atol=1e-13);
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## The weights explorer
@@ -85,19 +92,23 @@ weights
 # the corner; at 0.707 it is round again. Then drag P1 itself: the circle becomes an ellipse-like
 # conic arc, still exact as a conic.
 
-# %% slideshow={"slide_type": "fragment"}
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+# the explorer driven from the kernel, then put back as it was
 e = weights
-assert e.radius_error() <= 1e-14                                 # exact circle to start
+check(e.radius_error() <= 1e-14, "the explorer starts as an exact circle")
+first = e.controls["point"].value
 e.controls["point"].value = "P1"
 dist = []
 for wv in (0.3, np.sqrt(0.5), 1.5, 4.0):
     e.controls["weight"].value = wv
     dist.append(np.min(np.linalg.norm(e.curve(e.samples_t) - e.values("points")[1], axis=1)))
-assert np.all(np.diff(dist) < 0)                                  # larger weight: closer
-assert "selected P1: w = 4.000" in e.readout_text
+check(np.all(np.diff(dist) < 0), "a larger weight on P1 pulls the curve closer to P1")
+check("selected P1: w = 4.000" in e.readout_text, "the readout shows the selected weight")
 e.controls["weight"].value = float(np.sqrt(0.5))
-assert e.radius_error() <= 1e-14                                 # back to the circle
-assert np.max(np.abs(np.linalg.norm(e.polynomial(e.samples_t), axis=1) - 1)) > 0.05
+e.controls["point"].value = first
+check(e.radius_error() <= 1e-14, "w = √2/2 again: the exact circle is back")
+check(np.max(np.abs(np.linalg.norm(e.polynomial(e.samples_t), axis=1) - 1)) > 0.05,
+      "the grey polynomial B-spline (all weights 1) is off the circle by more than 0.05");
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## An exact quarter circle, derived
@@ -118,33 +129,60 @@ residual = sp.factor(sp.numer(sp.together(x**2 + y**2 - 1)))
 print("numerator of x^2 + y^2 - 1:", residual)
 sol = sp.solve(sp.Poly(sp.expand(residual), t).coeffs(), wm, dict=True)  # zero for all t
 print("w =", sol)
-assert sol == [{wm: sp.sqrt(2) / 2}]
-assert sp.simplify((x**2 + y**2).subs(wm, sp.sqrt(2) / 2)) == 1
+
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+check_equal(sol, [{wm: sp.sqrt(2) / 2}], "the only weight is w = √2/2")
+check_equal((x**2 + y**2).subs(wm, sp.sqrt(2) / 2), 1, "with it, x² + y² = 1 for every t");
 
 # %% [markdown] slideshow={"slide_type": "subslide"}
 # ### The whole circle, numerically exact
 #
 # Four such quarter arcs (nine control points on a square, weights $1, \tfrac{\sqrt2}{2}, 1,
-# \dots$, double interior knots) make the full circle. Its radius error is at rounding level;
-# the best *polynomial* cubic (the classic $0.5523$ Bézier quarter) is off by $3\times10^{-4}$.
+# \dots$, double interior knots) make the full circle. Its radius error is at rounding level.
 
 # %% slideshow={"slide_type": "fragment"}
 circ = sl.NURBS.circle((2.0, -1.0), 3.0)
 ts = np.linspace(*circ.domain, 100001)
 err = np.max(np.abs(np.linalg.norm(circ(ts) - (2.0, -1.0), axis=1) - 3.0))
 print(f"NURBS circle: max radius error = {err:.1e}")
-assert err <= 1e-14 * 3.0 and circ.control_points.shape == (9, 2)
+
+# %% [markdown] slideshow={"slide_type": "subslide"}
+# ### What a polynomial cubic gets
+#
+# A *polynomial* cubic quarter can only approximate the arc. The classic handle
+# $k = \tfrac43(\sqrt2 - 1) \approx 0.5523$ puts the midpoint on the circle and is off by
+# $2.725\times10^{-4}$ (always outside); it is **not** the best cubic: the minimax handle
+# $k \approx 0.551915$ of lesson 06 spreads the error to both sides, $\pm 1.961\times10^{-4}$.
+
+# %% slideshow={"slide_type": "fragment"}
+def cubic_quarter_error(k):
+    """Largest |r - 1| of the cubic Bézier quarter circle with handle length k."""
+    quarter = sl.Bezier([[1, 0], [1, k], [k, 1], [0, 1]])
+    return np.max(np.abs(np.linalg.norm(quarter(np.linspace(0, 1, 20001)), axis=1) - 1))
+
+
+midpoint_k = 4 * (np.sqrt(2) - 1) / 3                            # the classic 0.5523
+for k in (midpoint_k, 0.551915):
+    print(f"cubic quarter, k = {k:.6f}: max radius error = {cubic_quarter_error(k):.4g}")
+
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+check(err <= 1e-14 * 3.0 and circ.control_points.shape == (9, 2),
+      "the nine-point NURBS circle of radius 3 is exact to rounding")
 unit = sl.NURBS.circle((0.0, 0.0), 1.0)
-assert np.max(np.abs(np.linalg.norm(unit(ts), axis=1) - 1.0)) <= 1e-14
-assert np.allclose(circ.weights, [1, np.sqrt(0.5)] * 4 + [1])
-kappa = 4 * (np.sqrt(2) - 1) / 3                                 # the Bezier-circle handle
-quarter = sl.Bezier([[1, 0], [1, kappa], [kappa, 1], [0, 1]])
-poly_err = np.max(np.abs(np.linalg.norm(quarter(np.linspace(0, 1, 2001)), axis=1) - 1))
-print(f"cubic Bezier quarter: max radius error = {poly_err:.1e}")
-assert 2e-4 < poly_err < 3e-4
+check(np.max(np.abs(np.linalg.norm(unit(ts), axis=1) - 1.0)) <= 1e-14, "so is the unit circle")
+check_close(circ.weights, [1, np.sqrt(0.5)] * 4 + [1], "weights 1, √2/2, 1, …, 1")
+check_close(cubic_quarter_error(midpoint_k), 2.725e-4, "k = 0.5523 (midpoint on the circle): "
+            "error 2.725·10⁻⁴", atol=0, rtol=1e-3)
+check_close(cubic_quarter_error(0.551915), 1.961e-4, "k = 0.551915 (minimax): error 1.961·10⁻⁴",
+            atol=0, rtol=1e-3)
+ks = np.linspace(0.5515, 0.5525, 201)
+best = ks[np.argmin([cubic_quarter_error(k) for k in ks])]
+check(abs(best - 0.551915) < 1e-5 and abs(best - midpoint_k) > 3e-4,
+      f"a search over k finds the best cubic at k = {best:.6f}, not at 0.5523")
 ell = sl.NURBS.ellipse((0, 0), 3.0, 1.0, rotation=0.0)
 q = ell(np.linspace(0, 1, 2001))
-assert np.allclose((q[:, 0] / 3) ** 2 + q[:, 1] ** 2, 1.0, atol=1e-14)
+check_close((q[:, 0] / 3) ** 2 + q[:, 1] ** 2, np.ones(len(q)), "NURBS.ellipse is exact too",
+            atol=1e-14);
 
 
 # %% [markdown] slideshow={"slide_type": "slide"}
@@ -165,14 +203,18 @@ def conic_through(samples):
     coeffs = np.linalg.svd(design)[2][-1]
     return coeffs, np.max(np.abs(design @ coeffs))
 
-kinds = {}
+# %% slideshow={"slide_type": "fragment"}
+kinds, worst = {}, 0.0
 for wv, kind in [(0.5, "ellipse"), (1.0, "parabola"), (2.0, "hyperbola")]:
     arc = sl.NURBS.conic_arc((0, 0), (1, 2), (2, 0), wv)
     (A, Bc, C, *_), res = conic_through(arc(np.linspace(0, 1, 50)))
-    disc = Bc**2 - 4 * A * C
-    kinds[kind] = disc
-    assert res < 1e-12                                           # every sample on one conic
-assert kinds["ellipse"] < -1e-6 and abs(kinds["parabola"]) < 1e-9 and kinds["hyperbola"] > 1e-6
+    kinds[kind], worst = Bc**2 - 4 * A * C, max(worst, res)
+print({k: f"{v:+.3g}" for k, v in kinds.items()})
+
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+check(worst < 1e-12, "every arc's samples lie on one conic (residual < 1e-12)")
+check(kinds["ellipse"] < -1e-6 and abs(kinds["parabola"]) < 1e-9 and kinds["hyperbola"] > 1e-6,
+      "B² − 4AC < 0 for w = 1/2, = 0 for w = 1, > 0 for w = 2");
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Why no polynomial curve is a circle
@@ -190,10 +232,13 @@ b = sp.symbols("b0:3", real=True)
 xp = a[0] + a[1] * t + a[2] * t**2
 yp = b[0] + b[1] * t + b[2] * t**2
 coeffs = sp.Poly(sp.expand(xp**2 + yp**2 - 1), t).all_coeffs()
-assert coeffs[0] == a[2]**2 + b[2]**2                             # the t^4 coefficient
 solutions = sp.solve(coeffs, list(a) + list(b), dict=True)
-print(solutions)
-assert solutions and all(s[a[1]] == s[a[2]] == s[b[1]] == s[b[2]] == 0 for s in solutions)
+print(*solutions, sep="\n")
+
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+check_equal(coeffs[0], a[2]**2 + b[2]**2, "the t⁴ coefficient is a₂² + b₂²")
+check(solutions and all(s[a[1]] == s[a[2]] == s[b[1]] == s[b[2]] == 0 for s in solutions),
+      "every real solution is constant: a single point, not a circle");
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Perspective invariance
@@ -210,18 +255,22 @@ nurbs = sl.NURBS([0, 0, 0, 0, 0.5, 1, 1, 1, 1], rng.uniform(0, 2, (5, 2)),
                  [1.0, 2.0, 0.5, 1.5, 1.0], 3)
 ts = np.linspace(0, 1, 201)
 mapped_curve = nurbs.transform(Hmat)                              # control points mapped
-assert np.allclose(mapped_curve(ts), projective_map(nurbs(ts), Hmat), atol=1e-12)
-assert not np.allclose(mapped_curve.weights, nurbs.weights)       # the weights changed
 poly = sl.BSpline(nurbs.knots, nurbs.control_points, 3)
 naive = sl.BSpline(poly.knots, projective_map(poly.control_points, Hmat), 3)
 gap = np.max(np.linalg.norm(naive(ts) - projective_map(poly(ts), Hmat), axis=1))
 print(f"polynomial B-spline, control points mapped vs samples mapped: {gap:.3f}")
-assert gap > 1e-3
+
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+check_close(mapped_curve(ts), projective_map(nurbs(ts), Hmat),
+            "NURBS: mapping the lifted control points maps the curve", atol=1e-12)
+check(not np.allclose(mapped_curve.weights, nurbs.weights), "… with new weights")
+check(gap > 1e-3, "a polynomial B-spline is not perspective invariant")
 as_nurbs = sl.NURBS(poly.knots, poly.control_points, np.ones(5), 3).transform(Hmat)
-assert np.allclose(as_nurbs(ts), projective_map(poly(ts), Hmat), atol=1e-12)  # the fix: go rational
+check_close(as_nurbs(ts), projective_map(poly(ts), Hmat),
+            "written as a NURBS with weights 1, it is", atol=1e-12)
 circle_seen = sl.NURBS.circle((0, 0), 1).transform(Hmat)          # a circle in perspective
 (A, Bc, C, *_), res = conic_through(circle_seen(np.linspace(0, 1, 400)))
-assert res < 1e-12                                                # is still exactly a conic
+check(res < 1e-12, "a circle seen in perspective is still exactly a conic");
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Check yourself
@@ -243,18 +292,20 @@ assert res < 1e-12                                                # is still exa
 #
 # </details>
 
-# %% slideshow={"slide_type": "fragment"}
+# %% slideshow={"slide_type": "skip"} tags=["check"]
 P9 = rng.normal(size=(6, 2)); w9 = rng.uniform(0.5, 2, 6)
 k9 = [0, 0, 0, 1, 2, 3, 4, 4, 4]
 ts = np.linspace(0, 4, 33)
-assert np.allclose(sl.NURBS(k9, P9, w9, 2)(ts), sl.NURBS(k9, P9, 7 * w9, 2)(ts), atol=1e-13)
-assert np.allclose(sl.NURBS.conic_arc((0, 0), (1, 2), (2, 0), 1.0)(ts / 4),
-                   sl.Bezier([[0, 0], [1, 2], [2, 0]])(ts / 4), atol=1e-13)
-assert np.isclose(np.cos(np.pi / 4), np.sqrt(2) / 2)
+check_close(sl.NURBS(k9, P9, w9, 2)(ts), sl.NURBS(k9, P9, 7 * w9, 2)(ts),
+            "answer 1: weights × 7 leave the curve unchanged", atol=1e-13)
+check_close(sl.NURBS.conic_arc((0, 0), (1, 2), (2, 0), 1.0)(ts / 4),
+            sl.Bezier([[0, 0], [1, 2], [2, 0]])(ts / 4),
+            "answer 2: w = 1 is the quadratic Bézier curve (a parabola)", atol=1e-13)
+check_equal(sp.cos(sp.pi / 4), sp.sqrt(2) / 2, "answer 3: cos 45° = √2/2, the circle's weight");
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Exercise
 #
-# `exercises/source/nurbs_circle`: find the weight of the quarter-circle arc with SymPy, build
-# the nine-point NURBS circle yourself (points, weights, knots) and measure its radius error.
-# Release it with `make release`; check your work with `nbgrader validate nurbs_circle.ipynb`.
+# `exercises/nurbs_circle/nurbs_circle.ipynb`: find the weight of the quarter-circle arc with
+# SymPy, build the nine-point NURBS circle yourself (points, weights, knots) and measure its
+# radius error. Before you hand it in, run `nbgrader validate nurbs_circle.ipynb` in its folder.
