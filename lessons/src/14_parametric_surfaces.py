@@ -38,6 +38,7 @@ import numpy as np
 import sympy as sp
 import splinelab as sl
 from splinelab.surfaces import ellipsoid, revolution, sweep
+from splinelab.lesson import check, check_close, check_equal
 
 rng = np.random.default_rng(14)
 u, v = sp.symbols("u v", real=True)
@@ -64,12 +65,16 @@ u, v = sp.symbols("u v", real=True)
 # %% slideshow={"slide_type": "fragment"}
 a, b, c = sp.symbols("a b c", positive=True)
 Q = sp.Matrix([a * sp.cos(v) * sp.cos(u), b * sp.cos(v) * sp.sin(u), c * sp.sin(v)])
-# every point satisfies the implicit equation
-implicit = sp.simplify(Q[0]**2 / a**2 + Q[1]**2 / b**2 + Q[2]**2 / c**2)
-assert implicit == 1
 Qu, Qv = Q.diff(u), Q.diff(v)
 N = Qu.cross(Qv)
 N.applyfunc(sp.factor).T
+
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+check_equal(Q[0]**2 / a**2 + Q[1]**2 / b**2 + Q[2]**2 / c**2, 1,
+            "every point satisfies x²/a² + y²/b² + z²/c² = 1")
+check_equal(N, sp.cos(v) * sp.Matrix([b * c * sp.cos(v) * sp.cos(u), a * c * sp.cos(v) * sp.sin(u),
+                                      a * b * sp.sin(v)]),
+            "Q_u × Q_v = cos v · (bc cos v cos u, ac cos v sin u, ab sin v)");
 
 # %% [markdown] slideshow={"slide_type": "fragment"}
 # $Q_u \times Q_v = \cos v\,\big(bc\cos v\cos u,\; ac\cos v\sin u,\; ab\sin v\big)$. Compare with the
@@ -78,9 +83,11 @@ N.applyfunc(sp.factor).T
 
 # %% slideshow={"slide_type": "fragment"}
 grad = sp.Matrix([2 * Q[0] / a**2, 2 * Q[1] / b**2, 2 * Q[2] / c**2])
-assert sp.simplify(N - (a * b * c * sp.cos(v) / 2) * grad) == sp.zeros(3, 1)
-# at the poles (v = ±π/2) the factor cos v kills the normal: Q_u = 0 there
-assert sp.simplify(Qu.subs(v, sp.pi / 2)) == sp.zeros(3, 1)
+sp.simplify(N - (a * b * c * sp.cos(v) / 2) * grad).T
+
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+check_equal(N, (a * b * c * sp.cos(v) / 2) * grad, "Q_u × Q_v = (abc cos v / 2) · ∇F")
+check_equal(Qu.subs(v, sp.pi / 2), sp.zeros(3, 1), "at the poles Q_u = 0, so the cross product is 0");
 
 # %% [markdown] slideshow={"slide_type": "notes"}
 # The pole is a property of the parametrization, not of the surface: the ellipsoid is perfectly
@@ -103,18 +110,23 @@ def numeric(expr):
 
 uu, vv = rng.uniform(0, 2 * np.pi, 25), rng.uniform(-1.5, 1.5, 25)
 pts = E(uu, vv, grid=False)
-assert np.allclose(pts, numeric(Q)(uu, vv))
-assert np.allclose(E.derivative(1, 0)(uu, vv, grid=False), numeric(Qu)(uu, vv))
-assert np.allclose(E.derivative(0, 1)(uu, vv, grid=False), numeric(Qv)(uu, vv))
 n = E.normal(uu, vv, grid=False)
-assert np.allclose(np.linalg.norm(n, axis=1), 1.0)
-for d in (E.derivative(1, 0), E.derivative(0, 1)):
-    assert np.allclose(np.sum(n * d(uu, vv, grid=False), axis=1), 0.0, atol=1e-12)
+print("normal at the north pole:", E.normal(0.7, np.pi / 2).round(12))
+
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+check_close(pts, numeric(Q)(uu, vv), "ellipsoid points = the SymPy map", atol=1e-12)
+check_close(E.derivative(1, 0)(uu, vv, grid=False), numeric(Qu)(uu, vv), "Q_u = SymPy's", atol=1e-12)
+check_close(E.derivative(0, 1)(uu, vv, grid=False), numeric(Qv)(uu, vv), "Q_v = SymPy's", atol=1e-12)
+check_close(np.linalg.norm(n, axis=1), np.ones(25), "the normal is a unit vector")
+check(all(np.allclose(np.sum(n * d(uu, vv, grid=False), axis=1), 0.0, atol=1e-12)
+          for d in (E.derivative(1, 0), E.derivative(0, 1))), "… perpendicular to Q_u and Q_v")
 g = pts / np.array([4.0, 1.0, 0.25])                   # the gradient direction
-assert np.allclose(n, g / np.linalg.norm(g, axis=1, keepdims=True))
-# the poles: Q_u vanishes, the normal is still (0, 0, ±1)
-assert np.allclose(E.derivative(1, 0)(0.7, np.pi / 2), 0.0)
-assert np.allclose(E.normal(0.7, np.pi / 2), [0, 0, 1]) and np.allclose(E.normal(0.7, -np.pi / 2), [0, 0, -1])
+check_close(n, g / np.linalg.norm(g, axis=1, keepdims=True), "… and equal to the unit gradient",
+            atol=1e-12)
+check(np.allclose(E.derivative(1, 0)(0.7, np.pi / 2), 0.0)
+      and np.allclose(E.normal(0.7, np.pi / 2), [0, 0, 1])
+      and np.allclose(E.normal(0.7, -np.pi / 2), [0, 0, -1]),
+      "at the poles Q_u = 0, and the normal is still (0, 0, ±1)");
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Surfaces of revolution
@@ -127,14 +139,18 @@ assert np.allclose(E.normal(0.7, np.pi / 2), [0, 0, 1]) and np.allclose(E.normal
 rho, z = sp.Function("rho")(u), sp.Function("z")(u)
 R = sp.Matrix([rho * sp.cos(v), rho * sp.sin(v), z])
 NR = sp.simplify(R.diff(u).cross(R.diff(v)))
-assert sp.simplify(NR - rho * sp.Matrix([-z.diff(u) * sp.cos(v), -z.diff(u) * sp.sin(v),
-                                         rho.diff(u)])) == sp.zeros(3, 1)
 NR.T
+
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+check_equal(NR, rho * sp.Matrix([-z.diff(u) * sp.cos(v), -z.diff(u) * sp.sin(v), rho.diff(u)]),
+            "Q_t × Q_θ = ρ (−z′ cos θ, −z′ sin θ, ρ′)");
 
 # %% [markdown] slideshow={"slide_type": "fragment"}
 # $Q_t \times Q_\theta = \rho\,(-z'\cos\theta,\ -z'\sin\theta,\ \rho')$: the profile's own normal
-# $(-z', \rho')$ turned with the meridian, times $\rho$. So the normal degenerates exactly where
-# the profile touches the axis ($\rho = 0$), the same pole as before. Numerically, any `Curve`
+# $(-z', \rho')$ turned with the meridian, times $\rho$. It is zero exactly where one of the two
+# factors is: where the profile touches the axis ($\rho = 0$, the pole again), **or** where the
+# profile itself stops, $\rho' = z' = 0$ (a stationary point of the profile, for example a cubic
+# whose first two control points coincide), even far from the axis. Numerically, any `Curve`
 # works, here a cubic Bézier vase:
 
 # %% slideshow={"slide_type": "fragment"}
@@ -142,16 +158,26 @@ profile = sl.Bezier([[1.0, 0.0, 0.0], [1.8, 0.0, 0.6], [0.3, 0.0, 1.2], [0.9, 0.
 vase = revolution(profile)
 t_, th = np.linspace(0, 1, 9), np.linspace(0, 2 * np.pi, 13)
 grid = vase(t_, th)
+print("grid of points:", grid.shape)
+
+# %% slideshow={"slide_type": "skip"} tags=["check"]
 c = profile(t_)
 by_hand = np.stack([c[:, :1] * np.cos(th), c[:, :1] * np.sin(th),
                     np.repeat(c[:, 2:], th.size, 1)], axis=-1)
-assert np.allclose(grid, by_hand)
+check_close(grid, by_hand, "revolution(profile) = (ρ cos θ, ρ sin θ, z)", atol=1e-12)
 dc = profile.derivative()(t_)
 n_hand = np.stack([dc[:, 2:] * np.cos(th), dc[:, 2:] * np.sin(th),
                    -np.repeat(dc[:, :1], th.size, 1)], axis=-1)
 n_hand /= np.linalg.norm(n_hand, axis=-1, keepdims=True)
-# ρ(-z' cosθ, -z' sinθ, ρ') with ρ > 0: the library's normal is the same line
-assert np.allclose(np.abs(np.sum(vase.normal(t_, th) * n_hand, axis=-1)), 1.0)
+check_close(np.abs(np.sum(vase.normal(t_, th) * n_hand, axis=-1)), np.ones((9, 13)),
+            "the library's normal lies along (−z′ cos θ, −z′ sin θ, ρ′)")
+# a profile that stops at t = 0 (P0 = P1), one unit away from the axis
+stall = revolution(sl.Bezier([[1.0, 0, 0], [1.0, 0, 0], [2.0, 0, 1.0], [1.5, 0, 2.0]]))
+cross0 = np.cross(stall.derivative(1, 0)(0.0, th), stall.derivative(0, 1)(0.0, th))
+check(np.allclose(cross0, 0.0) and np.allclose(np.linalg.norm(stall(0.0, th)[..., :2], axis=-1), 1.0),
+      "ρ = 1 but ρ′ = z′ = 0: Q_t × Q_θ = 0 there too, so 'only where ρ = 0' is wrong")
+check_equal(NR.subs({rho.diff(u): 0, z.diff(u): 0}), sp.zeros(3, 1),
+            "exactly: ρ′ = z′ = 0 makes the normal vanish for any ρ");
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Swept surfaces and their frames
@@ -170,18 +196,25 @@ assert np.allclose(np.abs(np.sum(vase.normal(t_, th) * n_hand, axis=-1)), 1.0)
 # %% slideshow={"slide_type": "fragment"}
 path = sl.Bezier([[0, 0, 0], [2, 0, 0], [2, 2, 1], [0, 2, 3]])
 circle = sl.NURBS.circle((0.0, 0.0), 0.3)
-for frame in ("rmf", "frenet"):
-    tube = sweep(circle, path, frame=frame)
-    s_, tt = np.linspace(0, 1, 17), np.linspace(0, 1, 11)
-    off = tube(s_, tt) - path(tt)[None]
-    assert np.allclose(np.linalg.norm(off, axis=-1), 0.3)          # distance r
-    assert np.allclose(np.sum(off * path.derivative()(tt)[None], axis=-1), 0.0, atol=1e-9)
-# the RMF turns less about the tangent than the Frenet frame
+
+
 def twist(frame):
+    """Total rotation of the frame about the tangent along the path."""
     T, N, B = sweep(circle, path, frame=frame).frame(np.linspace(0, 1, 400))
-    dN = np.diff(N, axis=0)
-    return np.abs(np.sum(dN * B[:-1], axis=1)).sum()       # rotation about T, summed
-assert twist("rmf") < 0.01 < twist("frenet")
+    return np.abs(np.sum(np.diff(N, axis=0) * B[:-1], axis=1)).sum()
+
+
+print(f"twist: rmf {twist('rmf'):.4f}, frenet {twist('frenet'):.3f}")
+
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+s_, tt = np.linspace(0, 1, 17), np.linspace(0, 1, 11)
+ok = []
+for frame in ("rmf", "frenet"):
+    off = sweep(circle, path, frame=frame)(s_, tt) - path(tt)[None]
+    ok.append(np.allclose(np.linalg.norm(off, axis=-1), 0.3)
+              and np.allclose(np.sum(off * path.derivative()(tt)[None], axis=-1), 0.0, atol=1e-9))
+check(all(ok), "both tubes stay at distance r = 0.3 from the path, perpendicular to it")
+check(twist("rmf") < 0.01 < twist("frenet"), "the RMF turns less about the tangent than Frenet");
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Try it: reshape a surface of revolution
@@ -199,7 +232,8 @@ def vase_from(points, angle):
     return revolution(curve, angle=angle)
 
 
-explorer = SurfaceExplorer(vase_from, [[1.0, 0.0], [1.8, 0.6], [0.3, 1.2], [0.9, 2.0]],
+profile_points = [[1.0, 0.0], [1.8, 0.6], [0.3, 1.2], [0.9, 2.0]]
+explorer = SurfaceExplorer(vase_from, profile_points,
                            {"angle": (0.3, 2 * np.pi, 2 * np.pi, 0.01)}, curve=sl.Bezier)
 explorer
 
@@ -208,20 +242,27 @@ explorer
 # the profile meets the axis at a slant the bottom is a cone tip with no tangent plane, if it
 # leaves horizontally the bottom is smooth), then set the angle to pi to cut the vase open.
 
-# %% slideshow={"slide_type": "fragment"}
-# exercise the explorer from the kernel, as the mouse and sliders would
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+# the explorer driven from the kernel, as the mouse and sliders would; restored afterwards
+view = (explorer.ax3d.elev, explorer.ax3d.azim)
 explorer.drag("P", 0, (0.0, 0.0))                        # the profile touches the axis...
 explorer.drag("P", 1, (1.8, 0.0))                        # ...and leaves it horizontally
 explorer.set_param("angle", np.pi)
 explorer.set_view(elev=60, azim=30)
-assert explorer.ax3d.elev == 60 and explorer.ax3d.azim == 30
-bottom = explorer.surface(0.0, np.linspace(0, np.pi, 5))
-assert np.allclose(bottom, 0.0)                          # a pole at the origin
-# ρ(-z', ρ') with z' = 0: the normal there is (0, 0, 1) (this orientation points into the
-# vase), found although Q_θ = 0 at the pole
-assert np.allclose(explorer.surface.normal(0.0, np.array([0.0, 1.0, 3.0])), [0, 0, 1])
-assert np.allclose(explorer.grid[:, -1, 1], 0.0, atol=1e-12)        # cut open at θ = π
-assert "angle = 3.142" in explorer.readout_text
+check(explorer.ax3d.elev == 60 and explorer.ax3d.azim == 30, "the view sliders turn the axes")
+check(np.allclose(explorer.surface(0.0, np.linspace(0, np.pi, 5)), 0.0),
+      "P₀ on the axis: the bottom closes in a pole at the origin")
+# ρ(-z', ρ') with z' = 0: (0, 0, 1), pointing into the vase, found although Q_θ = 0 there
+check_close(explorer.surface.normal(0.0, np.array([0.0, 1.0, 3.0])), [[[0, 0, 1.0]] * 3],
+            "leaving the axis horizontally, the pole still has the normal (0, 0, 1)", atol=1e-12)
+check(np.allclose(explorer.grid[:, -1, 1], 0.0, atol=1e-12) and "angle = 3.142" in explorer.readout_text,
+      "angle π: the vase is cut open at θ = π")
+explorer.drag("P", 0, (1.0, 0.0))
+explorer.drag("P", 1, (1.8, 0.6))
+explorer.set_param("angle", 2 * np.pi)
+explorer.set_view(*view)
+check(np.allclose(explorer.surface(0.0, np.array([0.0])), [[1.0, 0, 0]]),
+      "explorer back as it was");
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Check yourself
@@ -238,27 +279,28 @@ assert "angle = 3.142" in explorer.readout_text
 # 2. The normal formula uses the partials of the map; a surface can be smooth where a map has
 #    $Q_u = 0$ (the sphere's poles). Another map (for example a patch around the pole) has no
 #    problem there.
-# 3. Of a circle that does not meet the axis ($\rho > 0$ everywhere): nowhere.
+# 3. Of a circle that does not meet the axis ($\rho > 0$ everywhere) and never stops
+#    ($\rho'^2 + z'^2 > 0$): nowhere.
 # 4. The helix has constant torsion: the Frenet square turns steadily about the path (a twisted
 #    bar; for a helix the twist is what the frame does, not the shape). An RMF keeps the square's
 #    sides as untwisted as the path allows.
 #
 # </details>
 
-# %% slideshow={"slide_type": "fragment"}
+# %% slideshow={"slide_type": "skip"} tags=["check"]
 # the answers, checked
 S = ellipsoid()
 vs = np.linspace(-1.5, 1.5, 7)
 cross = np.cross(S.derivative(1, 0)(0.3, vs), S.derivative(0, 1)(0.3, vs))
-assert np.allclose(np.linalg.norm(cross, axis=1), np.abs(np.cos(vs)))
+check_close(np.linalg.norm(cross, axis=1), np.abs(np.cos(vs)), "answer 1: |Q_u × Q_v| = |cos v|")
 T_ = sl.surfaces.torus(major=2.0, minor=0.5)
 uu, vv = np.linspace(0, 2 * np.pi, 9), np.linspace(0, 2 * np.pi, 9)
-assert np.linalg.norm(np.cross(T_.derivative(1, 0)(uu, vv), T_.derivative(0, 1)(uu, vv)),
-                      axis=-1).min() > 0.5
+check(np.linalg.norm(np.cross(T_.derivative(1, 0)(uu, vv), T_.derivative(0, 1)(uu, vv)),
+                     axis=-1).min() > 0.5, "answer 3: the torus normal never degenerates");
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Exercise
 #
-# `exercises/source/surface_patches`, task 2: compute a patch normal from its partial
-# derivatives (and handle the case where one of them vanishes). Release it with
-# `make release`; check your work with `nbgrader validate surface_patches.ipynb`.
+# `exercises/surface_patches/surface_patches.ipynb`, task 2: compute a patch normal from its
+# partial derivatives (and handle the case where one of them vanishes). Before you hand it in,
+# run `nbgrader validate surface_patches.ipynb` in its folder.
