@@ -19,6 +19,11 @@ raises or times out fails the build loudly (exit status 1) and leaves no deck be
 runs longer than the 20 s lesson budget is reported. ``--no-execute`` exports the sources only.
 
 Usage: ``python scripts/build_slides.py [--no-execute] [--out DIR] [--timeout S] [LESSON ...]``
+
+One lesson's deck, for a quick try, then measure whether its slides fit 1280x720::
+
+    python scripts/build_slides.py 03_hermite.ipynb     # or lessons/03_hermite.ipynb
+    python scripts/deck_fit.py build/slides/03_hermite.slides.html
 """
 
 from __future__ import annotations
