@@ -40,6 +40,9 @@ import sys
 import time
 from pathlib import Path
 
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+import notebooks  # noqa: E402  (cell roles shared with the lesson sources)
+
 ROOT = Path(__file__).resolve().parents[1]
 LESSONS = ROOT / "lessons"
 DEFAULT_OUT = ROOT / "build" / "slides"
@@ -63,9 +66,15 @@ URLS = {
     "jquery_url": "vendor/jquery/dist/jquery.min.js",
 }
 
-# Deck template: nbconvert's reveal template minus the mermaid.js import (a CDN ES module).
+# Deck template: nbconvert's reveal template minus the mermaid.js import (a CDN ES module),
+# without the "In [3]:" prompts (a deck has no use for them, and code gets the frame's width).
 TEMPLATE = """{%- extends 'index.html.j2' -%}
 {% block html_head_js_mermaidjs %}{% endblock html_head_js_mermaidjs %}
+{% block html_head_css %}
+<style type="text/css">
+.jp-InputPrompt, .jp-OutputPrompt { display: none; }
+</style>
+{% endblock html_head_css %}
 """
 
 # Run before the lesson (and removed afterwards): after each cell, show every figure the cell
@@ -154,14 +163,23 @@ def vendor(out: Path) -> None:
 
 
 def execute(nb, path: Path, timeout: float):
-    """Run a copy of nb in a fresh kernel (cwd = the lesson's folder); returns (nb, seconds)."""
+    """Run a copy of nb in a fresh kernel (cwd = the lesson's folder); returns (nb, seconds).
+
+    The kernel talks over local IPC sockets, not TCP (no "TCP without encryption" warning)."""
+    import tempfile
+
     import nbformat
+    from jupyter_client import KernelManager
     from nbclient import NotebookClient
     from nbclient.exceptions import CellExecutionError, CellTimeoutError
 
     nb = copy.deepcopy(nb)
     nb.cells.insert(0, nbformat.v4.new_code_cell(CAPTURE))
-    client = NotebookClient(nb, timeout=timeout, kernel_name="python3", allow_errors=False,
+    sockets = tempfile.mkdtemp(prefix="slides-kernel-")
+    km = KernelManager(kernel_name="python3", transport="ipc",
+                       connection_file=os.path.join(sockets, "kernel.json"))
+    km.ip = os.path.join(sockets, "ipc")  # the IPC socket files' prefix
+    client = NotebookClient(nb, km=km, timeout=timeout, allow_errors=False,
                             resources={"metadata": {"path": str(path.parent)}})
     start = time.perf_counter()
     try:
@@ -170,12 +188,31 @@ def execute(nb, path: Path, timeout: float):
         raise BuildError(f"{path.name}: a cell ran longer than {timeout:g} s\n{exc}") from None
     except CellExecutionError as exc:
         raise BuildError(f"{path.name}: a cell raised while executing\n{exc}") from None
+    finally:
+        shutil.rmtree(sockets, ignore_errors=True)
     seconds = time.perf_counter() - start
     del nb.cells[0]
-    for cell in nb.cells:  # number the lesson's cells from 1, as if the capture cell never ran
-        if cell.cell_type == "code" and cell.execution_count:
+    noisy = []
+    for i, cell in enumerate(nb.cells):  # number the lesson's cells from 1, as if the capture
+        if cell.cell_type == "code" and cell.execution_count:  # cell never ran
             cell.execution_count -= 1
+        for out in cell.get("outputs", []):
+            if out.get("output_type") == "stream" and out.get("name") == "stderr":
+                noisy.append(f"cell {i}: {out.get('text', '').strip()[:300]}")
+    if noisy:
+        raise BuildError(f"{path.name}: the lesson wrote warnings or other stderr output, "
+                         "which would show in the deck:\n" + "\n".join(noisy))
     return nb, seconds
+
+
+def check_roles(nb, path: Path) -> None:
+    """Decks never show checks: every cell tagged check must be slide_type skip."""
+    bad = [i for i, c in enumerate(nb.cells)
+           if notebooks.CHECK_TAG in c.metadata.get("tags", [])
+           and c.metadata.get("slideshow", {}).get("slide_type") != "skip"]
+    if bad:
+        raise BuildError(f"{path.name}: check cells {bad} are not slide_type skip "
+                         "(rebuild the notebook from its source with scripts/lessons.py)")
 
 
 def staticize(nb) -> None:
@@ -210,6 +247,7 @@ def build_one(path: Path, out: Path, run: bool, timeout: float) -> tuple[Path, f
     import nbformat
 
     nb = nbformat.read(path, as_version=4)
+    check_roles(nb, path)
     seconds = None
     if run:
         nb, seconds = execute(nb, path, timeout)
@@ -220,9 +258,15 @@ def build_one(path: Path, out: Path, run: bool, timeout: float) -> tuple[Path, f
     return target, seconds
 
 
-def write_index(out: Path, decks: list[Path]) -> None:
-    items = "\n".join(f'<li><a href="{html.escape(d.name)}">{html.escape(d.stem[:-7])}</a></li>'
-                      for d in sorted(decks))
+def write_index(out: Path, decks: list[Path], failed: list[str] = ()) -> None:
+    """index.html: a link to every deck; a lesson whose deck failed is listed as failed."""
+    rows = {d.name[:-len(".slides.html")]:
+            f'<li><a href="{html.escape(d.name)}">{html.escape(d.name[:-12])}</a></li>'
+            for d in decks}
+    for name in failed:
+        stem = Path(name).stem
+        rows[stem] = f"<li>{html.escape(stem)}: <strong>failed to build</strong></li>"
+    items = "\n".join(rows[k] for k in sorted(rows))
     (out / "index.html").write_text(
         "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">"
         "<title>splinelab slides</title></head>\n<body><h1>splinelab slides</h1>\n"
@@ -275,7 +319,7 @@ def main(argv: list[str] | None = None) -> int:
             slow.append(path.name)
             note += f"  WARNING: over the {BUDGET_S:g} s lesson budget"
         print(f"build_slides: {target.relative_to(out.parent)}{note}", flush=True)
-    write_index(out, [p for p in out.glob("*.slides.html")])
+    write_index(out, sorted(out.glob("*.slides.html")), failed)
     if slow:
         print(f"build_slides: slow lessons (> {BUDGET_S:g} s): {', '.join(slow)}",
               file=sys.stderr)
