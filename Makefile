@@ -7,8 +7,16 @@ PIP    := $(PY) -m pip --disable-pip-version-check -q
 export PATH := $(abspath $(BIN)):$(PATH)
 export MPLBACKEND ?= Agg
 PORT   ?= 8888
+# make hub: the course on a local JupyterHub (run as root; see docs/deploy.md)
+HUB_ROOT     ?= /srv/splinelab-hub
+HUB_VENV     ?= /opt/splinelab-hub/venv
+# a Python every user may run (a pyenv build under /root is not): Debian's
+HUB_PYTHON   ?= /usr/bin/python3
+HUB_STUDENTS ?= 3
+HUB_PORT     ?= 9200
+CHP          := hub/node_modules/.bin/configurable-http-proxy
 
-.PHONY: lab test test-ui slides bench release autograde lint clean
+.PHONY: lab test test-ui slides bench release autograde lint clean hub hub-env hub-down test-hub
 
 $(PY):
 	$(PYTHON) -m venv $(VENV)
@@ -28,6 +36,32 @@ test: $(VENV)/.stamp-test $(VENV)/.stamp-grading
 
 test-ui: $(VENV)/.stamp-all
 	$(PY) -m pytest tests/ui -q
+
+# the single-user environment of the hub: splinelab[lab,hub], not editable (the same install
+# as deploy/Dockerfile), outside the checkout so students need no access to it
+$(HUB_VENV)/.stamp: pyproject.toml $(shell find splinelab -name '*.py')
+	$(HUB_PYTHON) -m venv $(HUB_VENV)
+	$(HUB_VENV)/bin/python -m pip --disable-pip-version-check -q install ".[lab,hub]"
+	$(HUB_VENV)/bin/python -m pip --disable-pip-version-check -q install --no-deps --force-reinstall .
+	touch $@
+
+$(CHP): hub/package.json
+	cd hub && npm install --no-audit --no-fund --silent
+	touch $@
+
+hub-env: $(HUB_VENV)/.stamp $(CHP)
+
+hub: $(VENV)/.stamp-hub hub-env
+	$(PY) hub/slhub.py up --root $(HUB_ROOT) --venv $(abspath $(HUB_VENV)) \
+		--students $(HUB_STUDENTS) --port $(HUB_PORT) --proxy $(abspath $(CHP))
+	$(PY) hub/slhub.py serve --root $(HUB_ROOT)
+
+hub-down: $(VENV)/.stamp-hub
+	$(PY) hub/slhub.py down --root $(HUB_ROOT)
+
+test-hub: $(VENV)/.stamp-hub $(VENV)/.stamp-ui $(VENV)/.stamp-grading hub-env
+	SPLINELAB_TEST_HUB=1 SPLINELAB_HUB_VENV=$(abspath $(HUB_VENV)) SPLINELAB_HUB_PROXY=$(abspath $(CHP)) \
+		$(PY) -m pytest tests/hub -q -p no:randomly
 
 slides: $(VENV)/.stamp-test
 	$(PY) scripts/build_slides.py

@@ -1,0 +1,45 @@
+# The single-user image of the splinelab course: splinelab[lab] (JupyterLab, ipywidgets,
+# ipympl, the lessons' explorers) plus the student side of nbgrader and jupyterhub-singleuser
+# (the `hub` extra), nothing else. Build from the repository root:
+#     docker build -f deploy/Dockerfile -t splinelab-singleuser:0.1.0 .
+# Zero to JupyterHub runs it (deploy/z2jh-values.yaml); Binder/repo2docker users can use the
+# same file (repo2docker honours a Dockerfile).
+FROM python:3.11-slim-bookworm
+
+ARG NB_USER=jovyan
+ARG NB_UID=1000
+ENV PIP_NO_CACHE_DIR=1 \
+    PIP_DISABLE_PIP_VERSION_CHECK=1 \
+    PYTHONUNBUFFERED=1 \
+    JUPYTER_CONFIG_PATH=/etc/splinelab/student \
+    NB_USER=${NB_USER} \
+    HOME=/home/${NB_USER}
+
+# a non-root user; Kubernetes may run each pod under another uid (see the values file)
+RUN useradd --create-home --uid "${NB_UID}" --gid users --shell /bin/bash "${NB_USER}"
+
+# the package, not editable, from a copy of the sources that is removed again
+COPY pyproject.toml README.md /tmp/splinelab/
+COPY splinelab /tmp/splinelab/splinelab
+RUN pip install "/tmp/splinelab[lab,hub]" \
+    && rm -rf /tmp/splinelab
+
+# role configuration (exchange, which nbgrader tools appear, idle culling), written by the
+# same code as the local hub's; students get /etc/splinelab/student, the instructor's pod
+# /etc/splinelab/instructor (JUPYTER_CONFIG_PATH, set per user by the hub)
+COPY hub/slhub.py /tmp/slhub.py
+RUN python /tmp/slhub.py config --etc /etc/splinelab --exchange /srv/nbgrader/exchange \
+        --course-dir /home/${NB_USER}/splinelab \
+    && rm /tmp/slhub.py
+
+# the lessons, read-only; the entry point copies them into each new home on first start
+COPY lessons/*.ipynb /opt/splinelab/lessons/
+COPY deploy/start-singleuser.sh /usr/local/bin/start-singleuser.sh
+RUN chmod 0755 /usr/local/bin/start-singleuser.sh \
+    && chgrp users /etc/passwd && chmod g+w /etc/passwd
+
+USER ${NB_UID}
+WORKDIR /home/${NB_USER}
+EXPOSE 8888
+ENTRYPOINT ["/usr/local/bin/start-singleuser.sh"]
+CMD ["jupyterhub-singleuser"]

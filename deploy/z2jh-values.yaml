@@ -1,0 +1,122 @@
+# Zero to JupyterHub (Helm chart "jupyterhub", 4.x) values for the splinelab course.
+#
+#   kubectl apply -n splinelab -f deploy/exchange-pvc.yaml
+#   helm upgrade --install splinelab jupyterhub/jupyterhub -n splinelab \
+#        --version 4.3.5 -f deploy/z2jh-values.yaml
+#
+# docs/deploy.md explains every choice and the sizing for 1000 students. Replace the two
+# values marked CHANGE-ME (image registry, authenticator) before installing.
+
+hub:
+  # the hub and its database; its CPU is the limit on logins per second, not students
+  resources:
+    requests: {cpu: 500m, memory: 1Gi}
+    limits: {cpu: "2", memory: 2Gi}
+  db:
+    type: sqlite-pvc
+    pvc:
+      storage: 5Gi
+  config:
+    JupyterHub:
+      # CHANGE-ME: the university's login, e.g. GenericOAuthenticator or LTI13Authenticator
+      authenticator_class: nativeauthenticator.NativeAuthenticator
+    Authenticator:
+      # hubadmin approves sign-ups (NativeAuthenticator); it is not the instructor, so the
+      # instructor cannot enter students' servers
+      admin_users: [hubadmin]
+      allow_all: true
+    NativeAuthenticator:
+      open_signup: false
+  extraConfig:
+    splinelab-roles: |
+      # Every pod runs under its own uid (10000 + the hub's user id), so the nbgrader exchange's
+      # Unix permissions keep students apart on the shared volume, as on the local hub; the
+      # instructor's pod gets the instructor configuration (formgrader, create-assignment).
+      INSTRUCTORS = {"instructor"}
+
+      def splinelab_roles(spawner):
+          spawner.uid = 10000 + spawner.user.id
+          role = "instructor" if spawner.user.name in INSTRUCTORS else "student"
+          spawner.environment["JUPYTER_CONFIG_PATH"] = f"/etc/splinelab/{role}"
+
+      c.KubeSpawner.pre_spawn_hook = splinelab_roles
+
+proxy:
+  chp:
+    resources:
+      requests: {cpu: 200m, memory: 256Mi}
+      limits: {cpu: "1", memory: 1Gi}
+  https:
+    enabled: true
+    hosts: [splinelab.example.org]  # CHANGE-ME
+    letsencrypt:
+      contactEmail: admin@example.org
+
+singleuser:
+  image:
+    name: registry.example.org/splinelab-singleuser  # CHANGE-ME: built from deploy/Dockerfile
+    tag: "0.1.0"
+    pullPolicy: IfNotPresent
+  cmd: jupyterhub-singleuser
+  defaultUrl: /lab
+  uid: 1000   # the default; the pre_spawn_hook above gives each user their own
+  fsGid: 100
+  # per-user limits: measured 03_hermite at ~0.4 GB (server + kernel), see docs/deploy.md
+  memory:
+    guarantee: 512M
+    limit: 1G
+  cpu:
+    guarantee: 0.05
+    limit: 1
+  startTimeout: 300
+  storage:
+    type: dynamic
+    capacity: 1Gi
+    homeMountPath: /home/jovyan
+    extraVolumes:
+      - name: nbgrader-exchange
+        persistentVolumeClaim:
+          claimName: nbgrader-exchange
+    extraVolumeMounts:
+      - name: nbgrader-exchange
+        mountPath: /srv/nbgrader/exchange
+  initContainers:
+    # nbgrader wants its exchange root world-writable (0777); idempotent, runs as root
+    - name: exchange-permissions
+      image: busybox:1.36
+      command: ["sh", "-c", "chmod 0777 /srv/nbgrader/exchange"]
+      securityContext:
+        runAsUser: 0
+      volumeMounts:
+        - name: nbgrader-exchange
+          mountPath: /srv/nbgrader/exchange
+  networkPolicy:
+    enabled: true
+    egressAllowRules:
+      privateIPs: false
+      nonPrivateIPs: false  # lessons and grading need no network
+
+# stop servers idle for an hour (every 10 minutes), and any server after 12 hours
+cull:
+  enabled: true
+  users: false
+  timeout: 3600
+  every: 600
+  concurrency: 10
+  maxAge: 43200
+
+scheduling:
+  # pull the image on every node before a lecture, not when 200 students log in at once
+  podPriority:
+    enabled: true
+  userPlaceholder:
+    enabled: true
+    replicas: 20
+  userScheduler:
+    enabled: true
+
+prePuller:
+  continuous:
+    enabled: true
+  hook:
+    enabled: true

@@ -1,0 +1,105 @@
+"""JupyterHub configuration of the splinelab course on one machine (``make hub``).
+
+Reads the installation that ``hub/slhub.py up`` recorded in ``$SPLINELAB_HUB_ROOT/site.json``
+(default /srv/splinelab-hub): the users, the ports, the single-user environment and the
+proxy. Production settings and local-demo settings are marked; docs/deploy.md explains both.
+"""
+
+import json
+import os
+import socket
+from pathlib import Path
+
+from jupyterhub.spawner import LocalProcessSpawner
+from traitlets import Integer, Tuple
+
+c = get_config()  # noqa: F821  (provided by traitlets when JupyterHub loads this file)
+
+ROOT = Path(os.environ.get("SPLINELAB_HUB_ROOT", "/srv/splinelab-hub"))
+site = json.loads((ROOT / "site.json").read_text())
+STATE = ROOT / "state"
+VENV = Path(site["venv"])
+INSTRUCTOR = site["prefix"] + "instructor"
+
+
+class PortRangeSpawner(LocalProcessSpawner):
+    """LocalProcessSpawner that takes each server's port from a fixed range (a firewall or a
+    shared machine can then open exactly that range), skipping ports in use."""
+
+    port_range = Tuple(Integer(), Integer(), default_value=(9210, 9249)).tag(config=True)
+    _taken: dict = {}  # port -> user name, shared by every spawner of this hub
+
+    def _pick_port(self) -> int:
+        lo, hi = self.port_range
+        for port in range(lo, hi + 1):
+            if self._taken.get(port, self.user.name) != self.user.name:
+                continue
+            with socket.socket() as s:
+                try:
+                    s.bind((self.ip or "127.0.0.1", port))
+                except OSError:
+                    continue
+            self._taken[port] = self.user.name
+            return port
+        raise RuntimeError(f"no free port for a single-user server in {lo}-{hi}")
+
+    async def start(self):
+        for port, name in list(self._taken.items()):
+            if name == self.user.name:
+                del self._taken[port]
+        self.port = self._pick_port()
+        return await super().start()
+
+    async def stop(self, now=False):
+        await super().stop(now=now)
+        self._taken.pop(self.port, None)
+
+
+def role_environment(spawner):
+    """The role's Jupyter config path (nbgrader exchange and course, which nbgrader tools
+    appear) and the single-user environment's bin/ first on PATH (nbgrader, alembic)."""
+    role = "instructor" if spawner.user.name == INSTRUCTOR else "student"
+    spawner.environment.update({
+        "JUPYTER_CONFIG_PATH": str(ROOT / "etc" / role),
+        "PATH": f"{VENV / 'bin'}:/usr/local/bin:/usr/bin:/bin",
+    })
+
+
+# --- network: everything on 127.0.0.1 in the project's port range (local demo: put a TLS
+# terminating reverse proxy such as nginx or Caddy in front, or set c.JupyterHub.ssl_key /
+# ssl_cert, before students log in over a network)
+c.JupyterHub.ip = site["ip"]
+c.JupyterHub.port = site["port"]
+c.JupyterHub.hub_ip = "127.0.0.1"
+c.JupyterHub.hub_port = site["hub_port"]
+c.ConfigurableHTTPProxy.api_url = f"http://127.0.0.1:{site['proxy_api_port']}"
+c.ConfigurableHTTPProxy.command = [site["proxy"]]
+c.ConfigurableHTTPProxy.should_start = True
+
+# --- state, kept out of the checkout (root only)
+c.JupyterHub.db_url = f"sqlite:///{STATE / 'jupyterhub.sqlite'}"
+c.JupyterHub.cookie_secret_file = str(STATE / "jupyterhub_cookie_secret")
+c.JupyterHub.pid_file = str(STATE / "jupyterhub.pid")
+c.JupyterHub.cleanup_servers = True  # stopping the hub stops every single-user server
+
+# --- authentication: PAM against the real Unix accounts (production setting); the accounts
+# and their generated passwords come from hub/slhub.py up (local demo)
+c.JupyterHub.authenticator_class = "pam"
+c.PAMAuthenticator.open_sessions = False  # no systemd-logind sessions for web logins
+c.Authenticator.allowed_users = set([INSTRUCTOR, *site["students"]])
+c.Authenticator.admin_users = set()  # nobody may enter another user's server
+
+# --- single-user servers: one process per user, running as that Unix user, from the
+# single-user environment (splinelab[lab,hub], the same as deploy/Dockerfile)
+c.JupyterHub.spawner_class = PortRangeSpawner
+c.PortRangeSpawner.port_range = tuple(site["spawn_ports"])
+c.Spawner.cmd = [str(VENV / "bin" / "jupyterhub-singleuser")]
+c.Spawner.notebook_dir = "~"
+c.Spawner.default_url = "/lab"
+c.Spawner.pre_spawn_hook = role_environment
+c.Spawner.start_timeout = 120
+c.Spawner.http_timeout = 90
+# LocalProcessSpawner cannot enforce mem_limit/cpu_limit; they are advertised to the server
+# (and enforced by Kubernetes in deploy/z2jh-values.yaml)
+c.Spawner.mem_limit = "1G"
+c.Spawner.cpu_limit = 1.0

@@ -1,0 +1,299 @@
+"""The deployment files, parsed and checked without a network, Docker or Kubernetes.
+
+- deploy/Dockerfile: statically (Docker is not available on the test machine): a pinned base
+  image, one non-editable install of exactly splinelab[lab,hub], a non-root user, every COPY
+  source present and let through by deploy/Dockerfile.dockerignore.
+- deploy/z2jh-values.yaml: merged over the chart's default values and validated against the
+  chart's values schema (both vendored in tests/hub/z2jh/, see its README), plus what the course
+  needs (the exchange volume where the image's nbgrader looks, culling, per-user limits, a uid
+  per user); the hub's extraConfig runs against a stand-in spawner.
+- hub/jupyterhub_config.py: loaded by traitlets with a stand-in site.json; ports in the
+  project's range, PAM, no admins; the spawner's port picking skips a busy port.
+"""
+
+from __future__ import annotations
+
+import copy
+import fnmatch
+import json
+import os
+import re
+import shlex
+import socket
+import stat
+import sys
+from pathlib import Path
+from types import SimpleNamespace
+
+import jsonschema
+import pytest
+import yaml
+
+HERE = Path(__file__).resolve().parent
+REPO = HERE.parents[1]
+DEPLOY = REPO / "deploy"
+sys.path.insert(0, str(REPO / "hub"))
+import slhub  # noqa: E402
+
+PORT_RANGE = range(9200, 9300)
+
+
+# ------------------------------------------------------------------------------ Dockerfile
+def dockerfile_instructions(path: Path) -> list[tuple[str, str]]:
+    """(INSTRUCTION, arguments) with continuation lines joined and comments dropped."""
+    out, buf = [], ""
+    for line in path.read_text().splitlines():
+        if not buf and (not line.strip() or line.lstrip().startswith("#")):
+            continue
+        buf += line.rstrip()
+        if buf.endswith("\\"):
+            buf = buf[:-1] + " "
+            continue
+        word, _, rest = buf.strip().partition(" ")
+        out.append((word.upper(), rest.strip()))
+        buf = ""
+    return out
+
+
+def dockerignore_allows(path: str, patterns: list[str]) -> bool:
+    """Docker's rule: the last matching pattern wins; ``!`` re-includes."""
+    allowed = True
+    for pat in patterns:
+        neg = pat.startswith("!")
+        pat = pat[1:] if neg else pat
+        pat = pat.rstrip("/")
+        if (fnmatch.fnmatch(path, pat) or path.startswith(pat + "/")
+                or fnmatch.fnmatch(path, pat.replace("**/", ""))):
+            allowed = neg
+    return allowed
+
+
+@pytest.fixture(scope="module")
+def docker():
+    return dockerfile_instructions(DEPLOY / "Dockerfile")
+
+
+def test_dockerfile_base_image_is_pinned_and_slim(docker):
+    froms = [args for ins, args in docker if ins == "FROM"]
+    assert len(froms) == 1
+    image = froms[0].split()[0]
+    name, _, tag = image.partition(":")
+    assert name == "python" and re.fullmatch(r"3\.1[1-9]-slim(-\w+)?", tag), image
+
+
+def test_dockerfile_installs_exactly_lab_and_hub_extras(docker):
+    runs = " && ".join(args for ins, args in docker if ins == "RUN")
+    installs = re.findall(r"pip install ([^&;]+)", runs)
+    assert len(installs) == 1, installs
+    args = shlex.split(installs[0])
+    assert args == ["/tmp/splinelab[lab,hub]"], args  # not editable, no extra packages
+    # the hub extra is the student side only: jupyterhub-singleuser and nbgrader
+    import tomllib
+
+    extras = tomllib.loads((REPO / "pyproject.toml").read_text())["project"][
+        "optional-dependencies"]
+    names = {re.split(r"[<>=!\[ ]", req)[0] for req in extras["hub"]}
+    assert names == {"jupyterhub", "nbgrader"}, extras["hub"]
+    assert all(re.search(r">=\d", req) for req in extras["hub"]), "lower bounds"
+
+
+def test_dockerfile_copies_only_what_exists_and_is_sent(docker):
+    patterns = [ln.strip() for ln in (DEPLOY / "Dockerfile.dockerignore").read_text()
+                .splitlines() if ln.strip() and not ln.startswith("#")]
+    copies = [shlex.split(args) for ins, args in docker if ins == "COPY"]
+    assert copies
+    for words in copies:
+        sources = [w for w in words[:-1] if not w.startswith("--")]
+        for src in sources:
+            matches = list(REPO.glob(src)) if "*" in src else [REPO / src]
+            assert matches and all(m.exists() for m in matches), src
+            for m in matches:
+                files = [m] if m.is_file() else [f for f in m.rglob("*.py")]
+                for f in files:
+                    rel = str(f.relative_to(REPO))
+                    assert dockerignore_allows(rel, patterns), f"{rel} is not sent"
+    # and the context leaves out what students must not get
+    for secret in ("exercises/source/hermite_basis/hermite_basis.ipynb", "tests/conftest.py",
+                   "exercises/src/hermite_basis.py"):
+        assert not dockerignore_allows(secret, patterns), secret
+
+
+def test_dockerfile_runs_as_non_root_with_singleuser(docker):
+    users = [args for ins, args in docker if ins == "USER"]
+    assert users and users[-1] not in ("root", "0")
+    last = [ins for ins, _ in docker]
+    assert last.index("USER") > max(i for i, ins in enumerate(last) if ins == "RUN")
+    cmd = json.loads(next(args for ins, args in docker if ins == "CMD"))
+    assert cmd == ["jupyterhub-singleuser"]
+    entry = json.loads(next(args for ins, args in docker if ins == "ENTRYPOINT"))
+    script = DEPLOY / Path(entry[0]).name
+    assert script.exists() and script.stat().st_mode & stat.S_IXUSR
+    text = script.read_text()
+    assert 'exec "$@"' in text and "/etc/passwd" in text
+    for ins, args in docker:  # hadolint-like rules
+        assert ins != "ADD", "COPY, not ADD"
+        assert not (ins == "RUN" and re.search(r"\bsudo\b|pip install -e|curl .*\| *sh", args))
+
+
+def dockerfile_exchange(docker) -> str:
+    runs = " ".join(args for ins, args in docker if ins == "RUN")
+    return re.search(r"--exchange (\S+)", runs).group(1)
+
+
+# ------------------------------------------------------------------------- Helm values
+SCHEMA = json.loads((HERE / "z2jh" / "values.schema.json").read_text())
+
+
+def deep_merge(base: dict, over: dict) -> dict:
+    out = copy.deepcopy(base)
+    for k, v in over.items():
+        out[k] = deep_merge(out[k], v) if isinstance(v, dict) and isinstance(
+            out.get(k), dict) else v
+    return out
+
+
+@pytest.fixture(scope="module")
+def values():
+    return yaml.safe_load((DEPLOY / "z2jh-values.yaml").read_text())
+
+
+@pytest.fixture(scope="module")
+def merged(values):
+    defaults = yaml.safe_load((HERE / "z2jh" / "values.yaml").read_text())
+    return deep_merge(defaults, values)
+
+
+def test_values_validate_against_the_chart_schema(merged):
+    jsonschema.validate(merged, SCHEMA)
+
+
+def test_schema_rejects_a_misspelled_key(merged):
+    bad = copy.deepcopy(merged)
+    bad["singleuser"]["memroy"] = bad["singleuser"].pop("memory")
+    with pytest.raises(jsonschema.ValidationError):
+        jsonschema.validate(bad, SCHEMA)
+
+
+def to_bytes(size: str | int) -> float:
+    m = re.fullmatch(r"([\d.]+)\s*([KMGT]i?)?", str(size))
+    assert m, size
+    unit = {"K": 1e3, "M": 1e6, "G": 1e9, "T": 1e12, "Ki": 2**10, "Mi": 2**20, "Gi": 2**30,
+            "Ti": 2**40}.get(m[2], 1)
+    return float(m[1]) * unit
+
+
+def test_values_carry_the_course_needs(values, docker):
+    su = values["singleuser"]
+    assert "k8s-singleuser-sample" not in su["image"]["name"]
+    assert su["image"]["tag"] not in ("", "latest")
+    # per-user limits, guarantee below limit
+    assert 0 < to_bytes(su["memory"]["guarantee"]) <= to_bytes(su["memory"]["limit"])
+    assert 0 < float(su["cpu"]["guarantee"]) <= float(su["cpu"]["limit"])
+    # culling
+    assert values["cull"]["enabled"] and 0 < values["cull"]["timeout"] <= 4 * 3600
+    # the exchange volume, mounted where the image's nbgrader configuration looks
+    mounts = {m["name"]: m["mountPath"] for m in su["storage"]["extraVolumeMounts"]}
+    vols = {v["name"]: v for v in su["storage"]["extraVolumes"]}
+    assert mounts["nbgrader-exchange"] == dockerfile_exchange(docker)
+    claim = vols["nbgrader-exchange"]["persistentVolumeClaim"]["claimName"]
+    pvc = yaml.safe_load((DEPLOY / "exchange-pvc.yaml").read_text())
+    assert pvc["kind"] == "PersistentVolumeClaim" and pvc["metadata"]["name"] == claim
+    assert pvc["spec"]["accessModes"] == ["ReadWriteMany"]
+    # hub and proxy have resource limits
+    for part in (values["hub"], values["proxy"]["chp"]):
+        assert to_bytes(part["resources"]["limits"]["memory"]) >= to_bytes(
+            part["resources"]["requests"]["memory"])
+
+
+def test_extra_config_gives_each_user_a_uid_and_a_role(values):
+    c = SimpleNamespace(KubeSpawner=SimpleNamespace())
+    for name, code in values["hub"]["extraConfig"].items():
+        exec(compile(code, f"extraConfig.{name}", "exec"), {"c": c})
+    hook = c.KubeSpawner.pre_spawn_hook
+    spawned = {}
+    for uid, name in enumerate(["instructor", "anna", "ben"], start=1):
+        sp = SimpleNamespace(user=SimpleNamespace(id=uid, name=name), uid=1000, environment={})
+        hook(sp)
+        spawned[name] = sp
+    assert len({sp.uid for sp in spawned.values()}) == 3
+    assert all(sp.uid >= 10000 for sp in spawned.values())
+    roles = {n: sp.environment["JUPYTER_CONFIG_PATH"] for n, sp in spawned.items()}
+    assert roles == {"instructor": "/etc/splinelab/instructor", "anna": "/etc/splinelab/student",
+                     "ben": "/etc/splinelab/student"}
+
+
+# ------------------------------------------------------------------- the local hub config
+@pytest.fixture
+def hub_config(tmp_path, monkeypatch):
+    site = slhub.Site(root=str(tmp_path), prefix="slhubx-", students=["slhubx-student1"],
+                      venv="/opt/venv", proxy="/usr/bin/true")
+    site.save()
+    monkeypatch.setenv("SPLINELAB_HUB_ROOT", str(tmp_path))
+    from traitlets.config.loader import PyFileConfigLoader
+
+    loader = PyFileConfigLoader("jupyterhub_config.py", path=str(REPO / "hub"))
+    return loader.load_config(), site
+
+
+def test_hub_config_binds_localhost_in_the_port_range(hub_config):
+    c, site = hub_config
+    assert c.JupyterHub.ip == "127.0.0.1" and c.JupyterHub.hub_ip == "127.0.0.1"
+    ports = [c.JupyterHub.port, c.JupyterHub.hub_port,
+             int(c.ConfigurableHTTPProxy.api_url.rsplit(":", 1)[1])]
+    lo, hi = c.PortRangeSpawner.port_range
+    assert all(p in PORT_RANGE for p in [*ports, lo, hi]) and lo <= hi
+    assert len(set(ports)) == 3 and not any(lo <= p <= hi for p in ports)
+    assert c.JupyterHub.authenticator_class == "pam"  # real passwords, not the dummy one
+    assert c.Authenticator.admin_users == set()
+    assert c.Authenticator.allowed_users == {"slhubx-instructor", "slhubx-student1"}
+    assert c.Spawner.cmd == ["/opt/venv/bin/jupyterhub-singleuser"]
+
+
+def test_port_range_spawner_skips_a_busy_port(hub_config):
+    c, _ = hub_config
+    cls = c.JupyterHub.spawner_class
+    with socket.socket() as busy:
+        busy.bind(("127.0.0.1", 0))
+        port = busy.getsockname()[1]
+        sp = cls.__new__(cls)
+        object.__setattr__(sp, "_trait_values", {"port_range": (port, port + 1), "ip": ""})
+        sp.user = SimpleNamespace(name="u1")
+        cls._taken.clear()
+        assert sp._pick_port() == port + 1
+        other = cls.__new__(cls)
+        object.__setattr__(other, "_trait_values", {"port_range": (port, port + 1), "ip": ""})
+        other.user = SimpleNamespace(name="u2")
+        with pytest.raises(RuntimeError, match="no free port"):
+            other._pick_port()  # port + 1 is reserved for u1, port is busy
+        cls._taken.clear()
+
+
+def test_role_config_hides_grading_tools_from_students(tmp_path):
+    for role in ("student", "instructor"):
+        slhub.write_role_config(tmp_path, role, "/x/exchange", "/home/i/splinelab")
+    page = {r: json.loads((tmp_path / r / "labconfig" / "page_config.json").read_text())
+            for r in ("student", "instructor")}
+    assert set(page["student"]["disabledExtensions"]) == {
+        "@jupyter/nbgrader:formgrader", "@jupyter/nbgrader:course-list",
+        "@jupyter/nbgrader:create-assignment"}
+    assert page["instructor"]["disabledExtensions"] == {}
+    server = json.loads((tmp_path / "student" / "jupyter_server_config.d"
+                         / "zz-splinelab-role.json").read_text())
+    assert server["ServerApp"]["jpserver_extensions"][
+        "nbgrader.server_extensions.formgrader"] is False
+    for role, root in (("student", None), ("instructor", "/home/i/splinelab")):
+        from traitlets.config.loader import PyFileConfigLoader
+
+        cfg = PyFileConfigLoader("nbgrader_config.py", path=str(tmp_path / role)).load_config()
+        assert cfg.Exchange.root == "/x/exchange" and cfg.CourseDirectory.course_id == "splinelab"
+        assert cfg.CourseDirectory.get("root") == root
+
+
+def test_make_and_ci_run_the_hub_test():
+    make = (REPO / "Makefile").read_text()
+    for target in ("hub", "test-hub", "hub-env", "hub-down"):
+        assert re.search(rf"^{target}:", make, re.M), target
+    steps = [ln.strip() for ln in (REPO / ".ci" / "run").read_text().splitlines()
+             if ln.strip().startswith("make ")]
+    assert steps[-2:] == ["make test-ui", "make test-hub"]
+    assert os.access(REPO / ".ci" / "run", os.X_OK)

@@ -1,0 +1,188 @@
+"""The course on a real JupyterHub, end to end, through the hub's UI in Debian's chromium.
+
+Students work only in the browser: log in (PAM password), Nbgrader -> Assignment List, Fetch,
+open the notebook from the list, type their answers into the solution cells, save, Submit, and
+later Fetch Feedback and open it. The instructor logs in through the browser too; the
+instructor's nbgrader steps (generate and release, collect, generate and release feedback) are
+the nbgrader CLI, and grading is ``scripts/grading.py autograde --course``, all run as the
+instructor's Unix user in the course directory (what the instructor types into the terminal
+of their JupyterLab). Student A solves everything, student B only task 1.
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+import re
+import time
+
+import hub_ui
+import nbformat
+import pytest
+import slhub
+from conftest import REPO
+
+ASSIGNMENT = "hermite_basis"
+# student B answers task 1 only; the other tests call hermite_matrix() etc., which still
+# raise NotImplementedError, so exactly test_constraint_matrix passes
+PARTIAL = ["constraint_matrix"]
+PARTIAL_PASSES = ["test_constraint_matrix"]
+
+PROBE = r"""
+import json, os, sys
+out = {}
+for p in sys.argv[1:]:
+    try:
+        if os.path.isdir(p):
+            os.listdir(p)
+        else:
+            open(p, "rb").read(1)
+        out[p] = "read"
+    except OSError as e:
+        out[p] = type(e).__name__
+print(json.dumps(out))
+"""
+
+
+def probe(hub, user: str, *paths) -> dict[str, str]:
+    """Which of these paths ``user`` can read (list, for a directory): "read" or the error."""
+    res = hub.as_user(user, f"{hub.site.venv}/bin/python", "-c", PROBE, *map(str, paths))
+    return json.loads(res.stdout)
+
+
+def source_cells():
+    nb = nbformat.read(REPO / "exercises" / "source" / ASSIGNMENT / f"{ASSIGNMENT}.ipynb",
+                       as_version=4)
+    solutions = {c.metadata["nbgrader"]["grade_id"]: c.source for c in nb.cells
+                 if c.metadata.get("nbgrader", {}).get("solution")}
+    points = {c.metadata["nbgrader"]["grade_id"]: c.metadata["nbgrader"]["points"]
+              for c in nb.cells if c.metadata.get("nbgrader", {}).get("grade")}
+    return solutions, points
+
+
+def instructor(hub, *args: str, timeout: float = 600):
+    """Run a command as the instructor in the course directory; fail with its output."""
+    res = hub.as_user(hub.site.instructor, *args, cwd=str(hub.site.course_dir()), check=False,
+                      timeout=timeout)
+    assert res.returncode == 0, f"{' '.join(args)} failed:\n{res.stdout}\n{res.stderr}"
+    return res.stdout + res.stderr
+
+
+def nbgrader(hub, *args: str):
+    return instructor(hub, f"{hub.site.venv}/bin/python", "-m", "nbgrader", *args)
+
+
+def test_wrong_password_is_refused(hub, browser):
+    page = hub_ui.new_page(browser)
+    hub_ui.submit_login(page, hub.url, hub.site.students[0], "not-the-password")
+    page.get_by_text("Invalid username or password").wait_for(timeout=30_000)
+    assert "/hub/login" in page.url
+    page.context.close()
+
+
+def test_round_trip(hub, browser, artifacts):
+    t0 = time.monotonic()
+    site = hub.site
+    a, b = site.students
+    solutions, points = source_cells()
+    pages = {}
+    try:
+        # -- the instructor logs in: nbgrader's instructor tools are in their menu
+        pages["inst"] = hub_ui.login(browser, hub, site.instructor)
+        labels = hub_ui.menu(pages["inst"], "Nbgrader")
+        assert {"Assignment List", "Formgrader", "Create Assignment"} <= set(labels), labels
+
+        # -- release (instructor, in the course directory)
+        nbgrader(hub, "generate_assignment", ASSIGNMENT, "--create", "--force")
+        nbgrader(hub, "release_assignment", ASSIGNMENT, "--force")
+
+        # -- both students log in, fetch, answer in the notebook, save and submit
+        for student, answer in ((a, list(solutions)), (b, PARTIAL)):
+            page = pages[student] = hub_ui.login(browser, hub, student)
+            labels = hub_ui.menu(page, "Nbgrader")
+            assert "Assignment List" in labels and "Formgrader" not in labels, labels
+            assert "Create Assignment" not in labels, labels
+            hub_ui.open_assignment_list(page)
+            hub_ui.click_and_wait(page, "released", ASSIGNMENT, "Fetch", then="fetched")
+            hub_ui.open_fetched_notebook(page, ASSIGNMENT, ASSIGNMENT)
+            for grade_id in answer:
+                function = re.search(r"def (\w+)\(", solutions[grade_id]).group(1)
+                hub_ui.replace_cell(page, function, solutions[grade_id])
+            hub_ui.save_notebook(page)
+            saved = slhub.home(student) / ASSIGNMENT / f"{ASSIGNMENT}.ipynb"
+            deadline = time.monotonic() + 30
+            while time.monotonic() < deadline:
+                nb = nbformat.read(saved, as_version=4)
+                got = sum("### BEGIN SOLUTION" in c.source for c in nb.cells)
+                if got == len(answer):
+                    break
+                time.sleep(0.5)
+            assert got == len(answer), f"{student}'s saved notebook has {got} answers"
+            page.screenshot(path=str(artifacts / f"{student}-answered.png"))
+            page.locator(".lm-TabBar-tab", has_text="Assignments").first.click()
+            hub_ui.refresh_assignment_list(page)
+            hub_ui.click_and_wait(page, "fetched", ASSIGNMENT, "Submit", then="submitted")
+
+        # -- collect, grade, feedback (instructor)
+        nbgrader(hub, "collect", ASSIGNMENT)
+        graded = instructor(hub, f"{site.venv}/bin/python", str(REPO / "scripts" / "grading.py"),
+                            "autograde", "--course", str(site.course_dir()))
+        nbgrader(hub, "generate_feedback", ASSIGNMENT, "--force")
+        nbgrader(hub, "release_feedback", ASSIGNMENT)
+        with open(site.course_dir() / "grades.csv") as f:
+            grades = {r["student"]: r for r in csv.DictReader(f) if r["assignment"] == ASSIGNMENT}
+        full = sum(points.values())
+        partial = sum(points[g] for g in PARTIAL_PASSES)
+        assert 0 < partial < full
+        expected = {a: full, b: partial}
+        for student, score in expected.items():
+            assert float(grades[student]["score"]) == pytest.approx(score), (grades, graded)
+            assert grades[student]["status"] == "ok"
+
+        # -- each student fetches and opens their own feedback, with their own score
+        for student, score in expected.items():
+            page = pages[student]
+            page.locator(".lm-TabBar-tab", has_text="Assignments").first.click()
+            hub_ui.refresh_assignment_list(page)
+            hub_ui.click_and_wait(page, "submitted", ASSIGNMENT, "Fetch Feedback",
+                                  then="submitted")
+            page.wait_for_selector(f"{hub_ui.LIST_IDS['submitted']} a:has-text('view feedback')")
+            text = hub_ui.view_feedback(page, ASSIGNMENT, ASSIGNMENT)
+            page.screenshot(path=str(artifacts / f"{student}-feedback.png"))
+            m = re.search(rf"{ASSIGNMENT} \(Score: ([\d.]+) / ([\d.]+)\)", text)
+            assert m, text[:2000]
+            assert (float(m[1]), float(m[2])) == pytest.approx((score, full)), student
+
+        # -- nobody reads anybody else's work
+        exchange = site.exchange / slhub.COURSE_ID
+        b_work = slhub.home(b) / ASSIGNMENT / f"{ASSIGNMENT}.ipynb"
+        b_feedback = next((slhub.home(b) / ASSIGNMENT / "feedback").rglob("*.html"))
+        source = site.course_dir() / "source" / ASSIGNMENT / f"{ASSIGNMENT}.ipynb"
+        b_submitted = site.course_dir() / "submitted" / b / ASSIGNMENT / f"{ASSIGNMENT}.ipynb"
+        forbidden = [slhub.home(b), b_work, b_feedback, exchange / "inbound",
+                     exchange / "feedback", slhub.home(site.instructor), source, b_submitted,
+                     site.course_dir() / "gradebook.db", site.passwords_file, site.path("state")]
+        seen = probe(hub, a, *forbidden)
+        assert all(v == "PermissionError" for v in seen.values()), seen
+        # the same paths are readable by their owners (so the probe can tell)
+        assert set(probe(hub, b, b_work, b_feedback).values()) == {"read"}
+        assert set(probe(hub, site.instructor, exchange / "inbound", source, b_submitted,
+                         site.passwords_file).values()) == {"read"}
+        # nor through the hub: B's session cannot reach A's server
+        resp = pages[b].request.get(f"{hub.url}/user/{a}/api/contents", max_redirects=10)
+        assert resp.status in (403, 404) or "api/contents" not in resp.url, (resp.status,
+                                                                             resp.url)
+        for page in pages.values():
+            assert not page.console_errors, page.console_errors
+    finally:
+        for name, page in pages.items():
+            try:
+                page.screenshot(path=str(artifacts / f"round-trip-{name}-final.png"))
+            except Exception:  # noqa: BLE001 - a screenshot must never hide the real failure
+                pass
+            page.context.close()
+        timings = artifacts / "timings.json"
+        data = json.loads(timings.read_text()) if timings.exists() else {}
+        data.update(hub_startup_s=round(hub.startup_s, 1),
+                    round_trip_s=round(time.monotonic() - t0, 1))
+        timings.write_text(json.dumps(data, indent=1))
