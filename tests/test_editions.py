@@ -49,7 +49,7 @@ check(x == 2, "x is two")
 
 # what a student must not read: tooling, the tests behind a lesson
 TOOLING = [re.compile(r"\b(?:tests?|tested|testing|pytest|nbval|(?<!file )browsers?|chromium|playwright"
-                      r"|selenium|headless|CI)\b", re.I),
+                      r"|selenium|headless)\b", re.I),
            re.compile(r"\bCI\b")]
 INSTRUCTOR_PATHS = re.compile(r"exercises/(?:source|src)\b|\bsource/<|lessons/src")
 

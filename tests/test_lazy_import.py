@@ -3,7 +3,7 @@
 import subprocess
 import sys
 
-LAZY = ("continuity", "geometry", "ops", "surfaces", "mesh")
+LAZY = ("continuity", "ops", "surfaces", "mesh")  # geometry is numpy-only and used by the curves
 
 
 def run(code: str) -> str:
