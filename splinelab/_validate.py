@@ -96,13 +96,18 @@ def as_real(value, name: str, *, positive: bool = False, nonnegative: bool = Fal
     return x
 
 
-def as_int(value, name: str, *, minimum: int | None = None) -> int:
-    """Return an integer (bool and floats raise TypeError)."""
+def as_int(value, name: str, *, minimum: int | None = None, maximum: int | None = None,
+           why: str = "") -> int:
+    """Return an integer (bool and floats raise TypeError); ``maximum`` bounds the work an
+    argument can ask for (``why`` says what the bound protects)."""
     if isinstance(value, bool) or not isinstance(value, (numbers.Integral, np.integer)):
         raise TypeError(f"{name} must be an integer, got {type(value).__name__}")
     n = int(value)
     if minimum is not None and n < minimum:
         raise ValueError(f"{name} must be at least {minimum}, got {n}")
+    if maximum is not None and n > maximum:
+        reason = f" ({why})" if why else ""
+        raise ValueError(f"{name} must be at most {maximum}, got {n}{reason}")
     return n
 
 
@@ -182,3 +187,28 @@ def as_knots(knots, degree: int, name: str = "knots"):
         )
     kv.setflags(write=False)
     return kv
+
+
+# the most elements (points, faces, samples) one call may produce: an argument asking for
+# more would exhaust memory, so it is refused before any work starts
+MAX_OUTPUT = 1 << 26
+
+
+def check_output_size(count, name: str, what: str) -> None:
+    """ValueError naming ``name`` if a call would produce more than `MAX_OUTPUT` ``what``
+    (``count`` is the estimate from the input counts: an integer, or (factor, base,
+    exponent) for a count that grows geometrically with a number of levels)."""
+    if isinstance(count, tuple):  # (factor, base, exponent): factor·base^exponent, no big ints
+        factor, base, exponent = count
+        count = factor * base ** min(exponent, 64)
+    if count > MAX_OUTPUT:
+        shown = f"{count:,}" if count < 10**15 else f"~10^{len(str(int(count))) - 1}"
+        raise ValueError(f"{name}: the result would have {shown} {what}, more than the "
+                         f"{MAX_OUTPUT:,} that fit in memory; use a smaller {name}")
+
+
+def as_count(value, name: str, *, minimum: int = 0, what: str = "points") -> int:
+    """An integer count of output elements, at least ``minimum`` and within `MAX_OUTPUT`."""
+    n = as_int(value, name, minimum=minimum)
+    check_output_size(n, name, what)
+    return n

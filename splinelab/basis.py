@@ -13,7 +13,7 @@ from math import comb, factorial
 
 import numpy as np
 
-from ._validate import as_int, as_knots, as_parameters, as_real, check_in_domain
+from ._validate import as_int, as_knots, as_parameters, as_real, check_in_domain, check_output_size
 
 __all__ = [
     "HERMITE", "HERMITE_DERIVATIVE", "BEZIER", "BSPLINE", "CATMULL_ROM", "LINE",
@@ -23,8 +23,20 @@ __all__ = [
 ]
 
 
-def _to_float(rows) -> np.ndarray:
-    m = np.array([[float(x) for x in row] for row in rows], dtype=float)
+# power-form matrices past this degree lose every digit to cancellation (the Bézier
+# matrix's entries C(n,k)C(k,j) grow like 3^n) and their exact construction grows like n^3
+MAX_MATRIX_DEGREE = 64
+_MATRIX_WHY = ("power-form matrices of higher degree lose all precision to cancellation; "
+               "evaluate with basis.bernstein or de Casteljau instead")
+
+
+def _to_float(rows, name: str = "matrix") -> np.ndarray:
+    try:
+        m = np.array([[float(x) for x in row] for row in rows], dtype=float)
+    except OverflowError as exc:
+        raise ValueError(f"{name}: the matrix entries exceed the float range") from exc
+    if not np.all(np.isfinite(m)):
+        raise ValueError(f"{name}: the matrix entries exceed the float range")
     m.setflags(write=False)
     return m
 
@@ -84,14 +96,15 @@ def _exact_bspline(degree: int) -> list[list[Fraction]]:
     # uniform B-spline N(x) = 1/d! sum_l (-1)^l C(d+1,l) (x-l)_+^d; control j's blend on
     # the unit segment is N(t + d - j), in which only the terms l <= d - j are active
     d = degree
-    m = [[Fraction(0)] * (d + 1) for _ in range(d + 1)]
+    m = [[0] * (d + 1) for _ in range(d + 1)]  # integer numerators over d!
     for j in range(d + 1):
         for l in range(d - j + 1):
             a = d - j - l  # (t + a)^d = sum_p C(d,p) t^p a^(d-p)
+            c = (-1) ** l * comb(d + 1, l)
             for p in range(d + 1):
-                m[d - p][j] += Fraction((-1) ** l * comb(d + 1, l) * comb(d, p) * a ** (d - p),
-                                        factorial(d))
-    return m
+                m[d - p][j] += c * comb(d, p) * a ** (d - p)
+    f = factorial(d)
+    return [[Fraction(x, f) for x in row] for row in m]
 
 
 def _exact_derivative_operator(degree: int) -> list[list[Fraction]]:
@@ -144,14 +157,14 @@ def hermite_derivative_matrix() -> np.ndarray:
 
 def bezier_matrix(degree: int = 3) -> np.ndarray:
     """Bézier basis of any degree: column j holds the power coefficients of B_{j,n}(t)."""
-    degree = as_int(degree, "degree", minimum=1)
-    return _to_float(_exact_bezier(degree))
+    degree = as_int(degree, "degree", minimum=1, maximum=MAX_MATRIX_DEGREE, why=_MATRIX_WHY)
+    return _to_float(_exact_bezier(degree), "degree")
 
 
 def bspline_matrix(degree: int = 3) -> np.ndarray:
     """Uniform B-spline segment matrix of any degree (unit knot spacing)."""
-    degree = as_int(degree, "degree", minimum=1)
-    return _to_float(_exact_bspline(degree))
+    degree = as_int(degree, "degree", minimum=1, maximum=MAX_MATRIX_DEGREE, why=_MATRIX_WHY)
+    return _to_float(_exact_bspline(degree), "degree")
 
 
 def cardinal_matrix(tension: float = 0.5) -> np.ndarray:
@@ -159,14 +172,16 @@ def cardinal_matrix(tension: float = 0.5) -> np.ndarray:
 
     G = [P[i-1], P[i], P[i+1], P[i+2]]; tension 1/2 gives Catmull–Rom.
     """
-    return _to_float(_exact_cardinal(Fraction(as_real(tension, "tension"))))
+    return _to_float(_exact_cardinal(Fraction(as_real(tension, "tension"))), "tension")
 
 
 def power_basis(degree: int, t) -> np.ndarray:
     """The rows T(t) = [t^n, ..., t, 1], shape (m, degree + 1)."""
     degree = as_int(degree, "degree", minimum=0)
     arr, _ = as_parameters(t)
-    return arr[:, None] ** np.arange(degree, -1, -1, dtype=float)
+    check_output_size(arr.size * (degree + 1), "degree", "basis values")
+    with np.errstate(over="ignore", invalid="ignore"):
+        return _finite_basis(arr[:, None] ** np.arange(degree, -1, -1, dtype=float))
 
 
 def blending(matrix, t) -> np.ndarray:
@@ -221,8 +236,7 @@ def bernstein(degree: int, t) -> np.ndarray:
     """
     degree = as_int(degree, "degree", minimum=0)
     arr, _ = as_parameters(t)
-    if not np.all(np.isfinite(arr)):
-        raise ValueError("t must be finite")
+    check_output_size(arr.size * (degree + 1), "degree", "basis values")
     if degree > 200:
         s = 1.0 - arr
         b = np.ones((arr.size, 1))
@@ -235,9 +249,16 @@ def bernstein(degree: int, t) -> np.ndarray:
         return b
     j = np.arange(degree + 1)
     binom = np.array([comb(degree, int(k)) for k in j], dtype=float)
-    tp = arr[:, None] ** j
-    sp = (1.0 - arr)[:, None] ** (degree - j)
-    return binom * tp * sp
+    with np.errstate(over="ignore", invalid="ignore"):
+        out = binom * arr[:, None] ** j * (1.0 - arr)[:, None] ** (degree - j)
+    return _finite_basis(out)
+
+
+def _finite_basis(values: np.ndarray) -> np.ndarray:
+    if not np.all(np.isfinite(values)):
+        raise ValueError("t: the basis values overflow the float range at these parameters "
+                         "(far outside the domain)")
+    return values
 
 
 def find_span(knots: np.ndarray, degree: int, t: np.ndarray) -> np.ndarray:

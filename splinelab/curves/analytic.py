@@ -28,7 +28,7 @@ from math import comb
 
 import numpy as np
 
-from .._validate import as_flag, as_int, as_point, as_points, as_real
+from .._validate import as_count, as_flag, as_int, as_point, as_points, as_real
 from ..geometry import cross
 from .base import Curve
 
@@ -157,7 +157,7 @@ class AnalyticCurve(Curve):
 
     def step_matrix(self, n: int) -> np.ndarray:
         """E with φ(t_{i+1}) = E·φ(t_i) for n points evenly spaced over the domain."""
-        n = as_int(n, "n", minimum=2)
+        n = as_count(n, "n", minimum=2)
         lo, hi = self._domain
         return self._basis.step((hi - lo) / (n - 1))
 

@@ -10,7 +10,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from .._validate import as_int, as_parameters, check_in_domain
+from .._validate import as_int, as_parameters, check_in_domain, check_output_size
+
+MAX_DERIVATIVE_ORDER = 64  # beyond the degree of any polynomial curve worth differentiating
 
 
 class Curve:
@@ -50,11 +52,22 @@ class Curve:
         return out[0] if scalar else out
 
     def derivative(self, nu: int = 1) -> Curve:
-        """The curve of the ``nu``-th derivative d^nu Q / dt^nu (nu = 0 returns self)."""
+        """The curve of the ``nu``-th derivative d^nu Q / dt^nu (nu = 0 returns self).
+
+        A polynomial curve differentiated past its degree is the zero curve, which is its
+        own derivative, so any larger ``nu`` returns at once. Other curves allow orders up
+        to `MAX_DERIVATIVE_ORDER`.
+        """
         nu = as_int(nu, "nu", minimum=0)
         curve = self
-        for _ in range(nu):
-            curve = curve._derivative()
+        for k in range(nu):
+            nxt = curve._derivative()
+            if nxt is curve:  # the zero curve: every further derivative is itself
+                return curve
+            if k == MAX_DERIVATIVE_ORDER:
+                raise ValueError(f"nu must be at most {MAX_DERIVATIVE_ORDER} for a "
+                                 f"{type(self).__name__}, got {nu}")
+            curve = nxt
         return curve
 
     def speed(self, t):
@@ -108,6 +121,7 @@ class Curve:
     def parameters(self, n: int = 200) -> np.ndarray:
         """``n`` evenly spaced parameters covering the domain, ends included."""
         n = as_int(n, "n", minimum=2)
+        check_output_size(n, "n", "parameters")
         lo, hi = self._domain
         return np.linspace(lo, hi, n)
 

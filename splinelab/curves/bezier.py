@@ -8,7 +8,15 @@ from __future__ import annotations
 
 import numpy as np
 
-from .._validate import as_flag, as_int, as_point, as_points, as_real, check_in_domain
+from .._validate import (
+    as_flag,
+    as_int,
+    as_point,
+    as_points,
+    as_real,
+    check_in_domain,
+    check_output_size,
+)
 from . import _bernstein as bern
 from .base import Curve
 from .power import PowerCurve
@@ -43,7 +51,10 @@ class Bezier(Curve):
         return bern.evaluate(self._points, t)
 
     def _derivative(self):
-        """The hodograph: n (P_{j+1} - P_j), a Bézier curve of degree n - 1."""
+        """The hodograph: n (P_{j+1} - P_j), a Bézier curve of degree n - 1 (the zero
+        curve is its own derivative)."""
+        if self.degree == 0 and not np.any(self._points):
+            return self
         return self._like(bern.hodograph(self._points))
 
     def _scalar_t(self, t, name="t") -> float:
@@ -65,6 +76,7 @@ class Bezier(Curve):
     def elevate(self, times: int = 1) -> Bezier:
         """The same curve at degree n + times (Q_i = i/(n+1) P_{i-1} + (1 - i/(n+1)) P_i)."""
         times = as_int(times, "times", minimum=0)
+        check_output_size(self.degree + 1 + times, "times", "control points")
         p = self._points
         for _ in range(times):
             p = bern.elevate(p)

@@ -101,6 +101,8 @@ class BSpline(Curve):
         """Uniform knots 0, 1, ..., n_ctrl + degree; domain [degree, n_ctrl]."""
         p = as_int(degree, "degree", minimum=0)
         cp = as_points(points, "points")
+        if cp.shape[0] < p + 1:
+            raise ValueError(f"degree {p} needs at least {p + 1} points, got {cp.shape[0]}")
         return cls(np.arange(cp.shape[0] + p + 1, dtype=float), cp, p, extrapolate=extrapolate)
 
     @classmethod
@@ -183,6 +185,8 @@ class BSpline(Curve):
         p (P_{i+1} - P_i) / (u_{i+p+1} - u_{i+1}) (The NURBS Book eq. 3.8); 0/0 := 0."""
         p, kv, cp = self._degree, self._knots, self._control_points
         if p == 0:
+            if not np.any(cp):
+                return self  # the zero curve is its own derivative
             return BSpline(kv, np.zeros_like(cp), 0, extrapolate=self.extrapolate)
         denom = kv[p + 1:-1] - kv[1:-p - 1]
         with np.errstate(divide="ignore", over="ignore", invalid="ignore"):

@@ -53,9 +53,13 @@ class CatmullRom(PolynomialSpline):
             raise ValueError(f"parametrization must be one of {sorted(ALPHAS)}, "
                              f"got {parametrization!r}")
         m1, m2 = catmull_rom_tangents(pts, ALPHAS[parametrization])
-        r1, r2 = 2 * s * m1, 2 * s * m2
-        geometry = np.stack([pts[1:-2], pts[2:-1], r1, r2], axis=1)  # (n-3, 4, dim)
-        super().__init__(HERMITE @ geometry, extrapolate=extrapolate)
+        with np.errstate(over="ignore", invalid="ignore"):
+            r1, r2 = 2 * s * m1, 2 * s * m2
+            geometry = np.stack([pts[1:-2], pts[2:-1], r1, r2], axis=1)  # (n-3, 4, dim)
+            coefficients = HERMITE @ geometry
+        if not np.all(np.isfinite(coefficients)):
+            raise ValueError(f"tension={s}: the tangents overflow the float range")
+        super().__init__(coefficients, extrapolate=extrapolate)
         self._points, self._tension = pts, s
         self._parametrization = parametrization
         self._hermite_geometry = geometry

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .._validate import as_int, as_points
+from .._validate import as_int, as_points, check_output_size
 
 
 def chaikin(points, iterations: int = 1, *, closed: bool = False) -> np.ndarray:
@@ -17,6 +17,7 @@ def chaikin(points, iterations: int = 1, *, closed: bool = False) -> np.ndarray:
     B-spline's domain ends at the first and last edge midpoints)."""
     pts = np.array(as_points(points, "points", min_points=2 if not closed else 3))
     n = as_int(iterations, "iterations", minimum=0)
+    check_output_size((pts.shape[0], 2, n), "iterations", "points")
     for _ in range(n):
         a = pts
         b = np.roll(pts, -1, axis=0) if closed else pts[1:]

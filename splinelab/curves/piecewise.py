@@ -103,5 +103,7 @@ class PiecewiseCurve(Curve):
         return junctions(self, tol=tol, max_order=max_order)
 
     def _derivative(self):
-        return PiecewiseCurve([s.derivative() for s in self._segments],
-                              extrapolate=self.extrapolate)
+        segments = [s.derivative() for s in self._segments]
+        if all(d is s for d, s in zip(segments, self._segments)):
+            return self  # every segment is the zero curve
+        return PiecewiseCurve(segments, extrapolate=self.extrapolate)

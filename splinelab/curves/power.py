@@ -117,6 +117,8 @@ class PolynomialSpline(Curve):
         return _horner_gather(self._rows, idx, t - self._breaks[idx])
 
     def _derivative(self):
+        if self.degree == 0 and not np.any(self._coefficients):
+            return self  # the zero curve is its own derivative
         return PolynomialSpline(
             _differentiate(self._coefficients), self._breaks, extrapolate=self.extrapolate
         )
@@ -138,6 +140,8 @@ class PowerCurve(PolynomialSpline):
         return self._coefficients[0]
 
     def _derivative(self):
+        if self.degree == 0 and not np.any(self._coefficients):
+            return self  # the zero curve is its own derivative
         d = _differentiate(self._coefficients[0])
         if d.shape[0] == 0:
             d = np.zeros((1, self._dim))

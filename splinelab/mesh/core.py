@@ -27,7 +27,7 @@ def as_faces(faces, n_vertices: int, name: str = "faces") -> tuple[tuple[int, ..
             idx = tuple(int(i) for i in face)
             if any(float(i) != int(i) for i in face):
                 raise ValueError
-        except (TypeError, ValueError) as exc:
+        except (TypeError, ValueError, OverflowError) as exc:
             raise TypeError(f"{name}[{f}] must be a sequence of integer vertex indices") from exc
         if len(idx) < 3:
             raise ValueError(f"{name}[{f}] has {len(idx)} vertices; a face needs at least 3")

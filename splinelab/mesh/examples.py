@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .._validate import as_int
+from .._validate import as_count, check_output_size
 from .core import Mesh
 
 __all__ = ["box_cylinder", "torus_grid"]
@@ -37,7 +37,8 @@ def box_cylinder() -> Mesh:
 def torus_grid(n_u: int = 8, n_v: int = 6, *, triangles: bool = False, radii=(2.0, 0.75)):
     """A closed torus (genus 1) as an n_u x n_v grid of quads (or 2 triangles each):
     V = n_u n_v, E = 2V (quads) or 3V (triangles), F = V or 2V, so V - E + F = 0."""
-    n_u, n_v = as_int(n_u, "n_u", minimum=3), as_int(n_v, "n_v", minimum=3)
+    n_u, n_v = as_count(n_u, "n_u", minimum=3), as_count(n_v, "n_v", minimum=3)
+    check_output_size(n_u * n_v, "n_u, n_v", "vertices")
     big, small = (float(r) for r in radii)
     u = 2 * np.pi * np.arange(n_u) / n_u
     v = 2 * np.pi * np.arange(n_v) / n_v

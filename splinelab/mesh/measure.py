@@ -14,7 +14,7 @@ import time
 
 import numpy as np
 
-from .._validate import as_int
+from .._validate import as_count
 from .core import Mesh
 from .representations import QUERIES, REPRESENTATIONS, Representation
 
@@ -33,7 +33,7 @@ def measure_queries(rep: Representation, n_samples: int = 20, seed: int = 0) -> 
     random elements (``move_vertex`` moves each sampled vertex to where it already is)."""
     if not isinstance(rep, Representation):
         raise TypeError(f"rep must be a Representation, got {type(rep).__name__}")
-    n_samples = as_int(n_samples, "n_samples", minimum=1)
+    n_samples = as_count(n_samples, "n_samples", minimum=1)
     rng = np.random.default_rng(seed)
     ids = {"v": _sample(rep.n_vertices, n_samples, rng),
            "e": _sample(rep.n_edges, n_samples, rng),

@@ -18,7 +18,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .._validate import as_int, as_point, as_points, as_real
+from .._validate import as_count, as_int, as_point, as_points, as_real
 from ..geometry import cross
 from ._adjacency import Adjacency, face_centroids
 from .core import Mesh, edge_key, face_edges
@@ -203,7 +203,7 @@ def _outline_points(outline, samples: int) -> np.ndarray:
     from ..curves.base import Curve
 
     if isinstance(outline, Curve):
-        pts = outline.sample(as_int(samples, "samples", minimum=3))
+        pts = outline.sample(as_count(samples, "samples", minimum=3))
         if np.allclose(pts[0], pts[-1]):
             pts = pts[:-1]
     else:

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .._validate import as_int, as_point, as_real
+from .._validate import as_count, as_int, as_point, as_real, check_output_size
 from .core import Mesh
 
 __all__ = ["triangle", "square", "disk", "cube", "pyramid", "cylinder", "uv_sphere",
@@ -41,7 +41,7 @@ def square(size: float = 1.0, *, center=(0.0, 0.0, 0.0)) -> Mesh:
 
 def disk(n: int = 16, radius: float = 1.0, *, center=(0.0, 0.0, 0.0)) -> Mesh:
     """A disk in z = 0: a centre vertex (index 0) and ``n`` rim vertices, ``n`` triangles."""
-    n = as_int(n, "n", minimum=3)
+    n = as_count(n, "n", minimum=3)
     r = as_real(radius, "radius", positive=True)
     v = np.vstack([np.zeros((1, 3)), _ring(n, r)])
     faces = [(0, 1 + i, 1 + (i + 1) % n) for i in range(n)]
@@ -76,7 +76,7 @@ def cylinder(n: int = 16, capped: bool = True, *, radius: float = 1.0, height: f
              center=(0.0, 0.0, 0.0)) -> Mesh:
     """A prism around the z axis: ``n`` rim vertices at z = ±height/2 (bottom first), ``n``
     side quads and, when ``capped``, an n-gon at each end. Uncapped it is an open tube."""
-    n = as_int(n, "n", minimum=3)
+    n = as_count(n, "n", minimum=3)
     r = as_real(radius, "radius", positive=True)
     h = as_real(height, "height", positive=True)
     v = np.vstack([_ring(n, r, -h / 2), _ring(n, r, h / 2)])
@@ -90,8 +90,9 @@ def uv_sphere(n_u: int = 16, n_v: int = 8, radius: float = 1.0, *,
               center=(0.0, 0.0, 0.0)) -> Mesh:
     """Sphere from ``n_u`` meridians and ``n_v`` latitude bands: poles (index 0 south, 1
     north), ``n_v - 1`` rings of ``n_u`` vertices, triangle fans at the poles, quads between."""
-    n_u = as_int(n_u, "n_u", minimum=3)
-    n_v = as_int(n_v, "n_v", minimum=2)
+    n_u = as_count(n_u, "n_u", minimum=3)
+    n_v = as_count(n_v, "n_v", minimum=2)
+    check_output_size(n_u * n_v, "n_u, n_v", "vertices")
     r = as_real(radius, "radius", positive=True)
     phi = np.pi * np.arange(1, n_v) / n_v - np.pi / 2           # latitudes, south to north
     th = 2 * np.pi * np.arange(n_u) / n_u
@@ -124,6 +125,7 @@ def icosphere(level: int = 1, radius: float = 1.0, *, center=(0.0, 0.0, 0.0)) ->
     """Icosahedron refined ``level`` times: each triangle into four through its (shared)
     edge midpoints, pushed out to the sphere. 10·4^level + 2 vertices, 20·4^level faces."""
     level = as_int(level, "level", minimum=0)
+    check_output_size((20, 4, level), "level", "faces")
     r = as_real(radius, "radius", positive=True)
     from .modeling import split_triangles
 

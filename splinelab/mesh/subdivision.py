@@ -18,7 +18,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .._validate import as_int
+from .._validate import as_int, check_output_size
 from ._adjacency import Adjacency, corners, face_centroids
 from .core import Mesh
 from .primitives import grid
@@ -98,7 +98,12 @@ def catmull_clark(mesh: Mesh, levels: int = 1) -> Mesh:
     Face (v_0..v_{k-1}) becomes the quads (v_i, e_i, f, e_{i-1}), e_i on edge v_i v_{i+1}.
     A closed mesh goes from (V, E, F) to (V + E + F, 2E + sum|f|, sum|f|).
     """
-    for _ in range(_check(mesh, levels)):
+    levels = _check(mesh, levels)
+    if levels:
+        # the first step makes sum|f| quads, every later one multiplies the count by 4
+        corners_ = sum(len(f) for f in mesh.faces)
+        check_output_size((corners_, 4, levels - 1), "levels", "faces")
+    for _ in range(levels):
         mesh = _catmull_clark_step(mesh)
     return mesh
 
@@ -180,7 +185,12 @@ def doo_sabin(mesh: Mesh, levels: int = 1, *, rule: str = "average") -> Mesh:
     """
     if rule not in DOO_SABIN_RULES:
         raise ValueError(f"rule must be one of {DOO_SABIN_RULES}, got {rule!r}")
-    for _ in range(_check(mesh, levels)):
+    levels = _check(mesh, levels)
+    if levels:
+        # one point per corner, and each step about quadruples the corners
+        corners_ = sum(len(f) for f in mesh.faces)
+        check_output_size((corners_, 4, levels - 1), "levels", "vertices")
+    for _ in range(levels):
         mesh = _doo_sabin_step(mesh, rule)
     return mesh
 

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .._validate import as_int, as_parameters, as_point, as_real, check_in_domain
+from .._validate import as_count, as_parameters, as_point, as_real, check_in_domain
 from ..curves.base import Curve
 
 _GL_N = 10
@@ -95,7 +95,7 @@ class ArcLengthCurve(Curve):
     def __init__(self, curve: Curve, *, n_table: int = 32, tol: float = 1e-12):
         if not isinstance(curve, Curve):
             raise TypeError(f"curve must be a splinelab Curve, got {type(curve).__name__}")
-        n_table = as_int(n_table, "n_table", minimum=1)
+        n_table = as_count(n_table, "n_table", minimum=1)
         tol = as_real(tol, "tol", positive=True)
         self._curve = curve
         self._d1 = curve.derivative()
@@ -196,7 +196,7 @@ def nearest(curve: Curve, point, *, n_samples: int | None = None):
     if n_samples is None:
         n = max(64, 16 * (int(deg) + 1))
     else:
-        n = as_int(n_samples, "n_samples", minimum=3)
+        n = as_count(n_samples, "n_samples", minimum=3)
     lo, hi = curve.domain
     ts = np.linspace(lo, hi, n)
     dist = np.linalg.norm(curve._evaluate(ts) - p, axis=1)

@@ -15,7 +15,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .._validate import as_int, as_parameters, check_in_domain
+from .._validate import as_int, as_parameters, check_in_domain, check_output_size
 from ..geometry import cross
 
 
@@ -137,6 +137,7 @@ class Surface:
         """Evenly spaced parameter vectors covering the domain."""
         nu = as_int(nu, "nu", minimum=2)
         nv = as_int(nv, "nv", minimum=2)
+        check_output_size(nu * nv, "nu, nv", "grid points")
         (u0, u1), (v0, v1) = self._domain
         return np.linspace(u0, u1, nu), np.linspace(v0, v1, nv)
 

@@ -26,7 +26,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .._validate import as_int, as_real
+from .._validate import as_count, as_real
 from ..geometry import cross
 from .base import Surface
 
@@ -165,7 +165,7 @@ def patch_junction(a: Surface, b: Surface, edge_a: str = "u1", edge_b: str = "u0
     _check_edge(edge_a, "edge_a")
     _check_edge(edge_b, "edge_b")
     tol = as_real(tol, "tol", positive=True)
-    samples = as_int(samples, "samples", minimum=2)
+    samples = as_count(samples, "samples", minimum=2)
     s = np.linspace(0.0, 1.0, samples)
     pa, ta, da = _edge_data(a, edge_a, s)
     if reverse is None:

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .._validate import as_int, as_point, as_real
+from .._validate import as_count, as_point, as_real
 from ..geometry import cross
 from .base import Surface
 
@@ -151,7 +151,7 @@ class SweptSurface(Surface):
             raise ValueError(f"path must be a 3D curve, got dim={path.dim}")
         if frame not in ("rmf", "frenet"):
             raise ValueError(f"frame must be 'rmf' or 'frenet', got {frame!r}")
-        samples = as_int(samples, "samples", minimum=8)
+        samples = as_count(samples, "samples", minimum=8)
         self._profile, self._path, self._frame = profile, path, frame
         self._domain = (profile.domain, path.domain)
         self._dim = 3

@@ -25,7 +25,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .._validate import as_int, as_real
+from .._validate import as_int, as_real, check_output_size
 
 __all__ = [
     "Counted", "OpCounter", "grid_direct", "grid_de_casteljau", "grid_forward", "grid_central",
@@ -155,11 +155,15 @@ def _bernstein3(t):
 
 
 def _intervals(n, name="n"):
-    return as_int(n, name, minimum=1)
+    n = as_int(n, name, minimum=1)
+    check_output_size((n + 1) ** 2, name, "grid points")
+    return n
 
 
 def _levels(levels):
-    return as_int(levels, "levels", minimum=0)
+    levels = as_int(levels, "levels", minimum=0)
+    check_output_size((9, 4, levels), "levels", "grid points")
+    return levels
 
 
 # --------------------------------------------------------------------------- uniform grids
