@@ -205,13 +205,15 @@ def test_split_then_collapse_the_new_vertex_gives_the_mesh_back():
 def test_link_condition_failures_name_the_edge():
     tet = HalfEdge.from_mesh(M.Mesh(np.eye(4)[:, :3], [(0, 2, 1), (0, 1, 3), (0, 3, 2),
                                                         (1, 2, 3)]))
-    with pytest.raises(ValueError, match=r"\(0, 1\)"):
-        half_edge_collapse(tet, 0, 1)
+    for a, b in ((0, 1), (1, 0), (2, 3), (1, 3)):
+        c, d = sorted(set(range(4)) - {a, b})
+        with pytest.raises(ValueError, match=rf"\({a}, {b}\).*link condition.*edge \({c}, {d}\)"):
+            half_edge_collapse(tet, a, b)
     coned = M.Mesh([[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1.0], [0.4, 0.4, 0.4]],
                    [(0, 2, 1), (0, 1, 3), (0, 3, 2), (1, 2, 4), (2, 3, 4), (3, 1, 4)])
     with pytest.raises(ValueError, match=r"\(1, 2\).*link condition"):
         half_edge_collapse(HalfEdge.from_mesh(coned), 1, 2)
-    with pytest.raises(ValueError, match=r"\(1, 2\)"):
+    with pytest.raises(ValueError, match=r"\(1, 2\).*link condition.*edge \(0, 3\)"):
         M.collapse_edge(coned, 1, 2)
 
 

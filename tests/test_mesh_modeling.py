@@ -170,8 +170,11 @@ def test_collapse_edge_removes_a_vertex_three_edges_and_two_triangles():
 def test_collapse_refuses_to_pinch():
     tet = M.Mesh([[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1.0]],
                  [(0, 2, 1), (0, 1, 3), (1, 2, 3), (0, 3, 2)])
-    with pytest.raises(ValueError, match="coincide"):
-        M.collapse_edge(tet, 0, 1)
+    # every edge of a tetrahedron: the links of its ends share the opposite edge
+    for a, b in tet.edges.tolist():
+        c, d = sorted(set(range(4)) - {a, b})
+        with pytest.raises(ValueError, match=rf"\({a}, {b}\).*link condition.*edge \({c}, {d}\)"):
+            M.collapse_edge(tet, a, b)
     # a tetrahedron with face (1, 2, 3) coned to a new vertex 4: 1 and 2 share the neighbour
     # 3, which is not the opposite corner of either triangle on edge 12 (link condition)
     coned = M.Mesh([[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1.0], [0.4, 0.4, 0.4]],

@@ -21,6 +21,7 @@ import numpy as np
 from .._validate import as_count, as_int, as_point, as_points, as_real
 from ..geometry import cross
 from ._adjacency import Adjacency, face_centroids
+from ._link import check_link_condition
 from .core import Mesh, edge_key, face_edges
 
 __all__ = ["face_area_vectors", "face_normals", "signed_volume", "split_triangles",
@@ -314,13 +315,25 @@ def split_edge(mesh: Mesh, a: int, b: int, t: float = 0.5, *, triangles: bool = 
     return Mesh(np.vstack([mesh.vertices, new]), out)
 
 
+def _link_edges(faces, a: int, b: int) -> set:
+    """Edges of the link of a that avoid b: the opposite edge (c, d) of each triangle
+    (a, c, d) without b."""
+    out = set()
+    for f in faces:
+        if len(f) == 3 and a in f and b not in f:
+            c, d = (v for v in f if v != a)
+            out.add(edge_key(c, d))
+    return out
+
+
 def collapse_edge(mesh: Mesh, a: int, b: int, t: float = 0.5) -> Mesh:
     """Merge vertex b into vertex a, placed at (1 - t) p_a + t p_b; b is removed and the
     higher indices shift down by one. Triangles on the edge vanish; larger faces lose a corner.
 
-    Raises ValueError when the result would not be a manifold mesh: a face holding a and b
-    as non-neighbours, or a and b sharing a neighbour that is not the opposite corner of a
-    triangle on the edge (the link condition), or two faces becoming the same.
+    Raises ValueError when the result would not be a manifold mesh: where the link
+    condition Lk(a) ∩ Lk(b) = Lk(ab) fails (a and b share a neighbour that is not the tip of
+    a triangle on the edge, or their links share an edge, as on a tetrahedron), a face holds
+    a and b as non-neighbours, or two faces would become the same.
     """
     _as_mesh(mesh)
     a, b = _check_edge(mesh, a, b)
@@ -333,9 +346,8 @@ def collapse_edge(mesh: Mesh, a: int, b: int, t: float = 0.5) -> Mesh:
         if len(f) == 3:
             allowed |= set(f) - {a, b}
     common = (set(adj.neighbours(a)) & set(adj.neighbours(b))) - allowed
-    if common:
-        raise ValueError(f"collapsing ({a}, {b}) would pinch the mesh at vertex "
-                         f"{min(common)} (link condition)")
+    link_edges = _link_edges(mesh.faces, a, b) & _link_edges(mesh.faces, b, a)
+    check_link_condition(a, b, common, link_edges)
     faces = []
     for k, f in enumerate(mesh.faces):
         if a in f and b in f and k not in on_edge:

@@ -47,6 +47,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..._validate import as_int, as_real
+from .._link import check_link_condition
 from .base import IDX
 from .half_edge import HalfEdge
 
@@ -313,9 +314,18 @@ def collapse_edge(he: HalfEdge, a: int, b: int, t: float = 0.5) -> HalfEdge:
         raise ValueError(f"{edge} would flatten the two triangles on it, both with corner "
                          f"{opposite[0]}, into nothing")
     common = ({s.origin(x ^ 1) for x in out_a} & {s.origin(x ^ 1) for x in out_b}) - set(opposite)
-    if common:
-        raise ValueError(f"{edge} would pinch the mesh at vertex {min(common)} "
-                         "(link condition)")
+
+    def link_edges(out, other):
+        # the opposite edge (c, d) of every triangle around the vertex that avoids ``other``
+        edges = set()
+        for x in out:
+            if s.face(x) >= 0 and _is_triangle(s, x):
+                c, d = s.origin(s.next(x)), s.origin(s.next(s.next(x)))
+                if other not in (c, d):
+                    edges.add((min(c, d), max(c, d)))
+        return edges
+
+    check_link_condition(a, b, common, link_edges(out_a, b) & link_edges(out_b, a))
     gone = {s.face(side) for side, _, _ in sides}
     merged = {}
     for x in out_a + out_b:
