@@ -16,7 +16,7 @@ import time
 import numpy as np
 
 import splinelab as sl
-from splinelab.curves._bernstein import exact_evaluate
+from splinelab._bernstein import exact_evaluate
 
 CASES = [(3, 1_000_000), (20, 100_000)]
 ROUNDS = 15

@@ -1,14 +1,16 @@
 """splinelab: parametric curves, surfaces and polygon meshes, numerically and exactly.
 
-``import splinelab`` loads numpy and the curve classes only. The subpackages
-``continuity``, ``geometry``, ``ops``, ``surfaces`` and ``mesh`` load on first use
-(``sl.mesh.cube()`` just works); ``import splinelab.symbolic`` loads sympy, and
+``import splinelab`` loads numpy, the curve classes, ``basis``, ``geometry``, ``continuity``
+and ``ops``. ``surfaces`` and ``mesh`` (numpy only, but some 30 modules, which would take the
+import past 1.5x ``import numpy``; benchmarks/bench_import.py) load on first attribute access,
+so ``sl.mesh.cube()`` just works and no library module imports inside a function. What needs a
+heavy dependency is separate: ``import splinelab.symbolic`` loads sympy, and
 ``splinelab.plot`` / ``splinelab.widgets`` load matplotlib and ipywidgets.
 """
 
 from importlib import import_module
 
-from . import basis
+from . import basis, continuity, geometry, ops
 from .curves import (
     NURBS,
     BSpline,
@@ -28,16 +30,16 @@ from .curves.bezier import Bezier
 
 __version__ = "0.1.0"
 
-_LAZY = ("continuity", "geometry", "ops", "surfaces", "mesh")
+_LAZY = ("surfaces", "mesh")
 
 __all__ = [
-    "basis", "analytic", *_LAZY,
+    "basis", "analytic", "continuity", "geometry", "ops", *_LAZY,
     "Curve", "PolynomialSpline", "PowerCurve", "Hermite", "HermiteSpline", "CubicSpline",
     "Bezier", "RationalBezier", "BSpline", "NURBS", "CatmullRom", "chaikin", "PiecewiseCurve",
 ]
 
 
-def __getattr__(name):  # PEP 562: import the heavier subpackages on first access
+def __getattr__(name):  # PEP 562: import the surface and mesh subpackages on first access
     if name in _LAZY:
         module = import_module(f".{name}", __name__)
         globals()[name] = module

@@ -13,6 +13,7 @@ from math import comb, factorial
 
 import numpy as np
 
+from . import _bernstein
 from ._validate import as_int, as_knots, as_parameters, as_real, check_in_domain, check_output_size
 
 __all__ = [
@@ -230,28 +231,17 @@ def bernstein(degree: int, t) -> np.ndarray:
     """Bernstein polynomials B_{j,n}(t) = C(n,j) t^j (1-t)^(n-j), shape (m, degree + 1).
 
     Computed from powers of t and 1 - t (no power-basis cancellation), so they stay
-    accurate at high degree. Defined for every real t. Above degree 200, where C(n, j)
-    approaches the float range (it overflows past n ~ 1020), the triangle
-    B_{j,n} = (1-t) B_{j,n-1} + t B_{j-1,n-1} (de Casteljau on the basis) is used instead.
+    accurate at high degree. Defined for every real t. They are `Bezier` evaluation with
+    the identity as control points, so the high-degree switch to the triangle
+    B_{j,n} = (1-t) B_{j,n-1} + t B_{j-1,n-1} (where C(n, j) nears the float range) is
+    made in one place.
     """
     degree = as_int(degree, "degree", minimum=0)
     arr, _ = as_parameters(t)
     check_output_size(arr.size * (degree + 1), "degree", "basis values")
-    if degree > 200:
-        s = 1.0 - arr
-        b = np.ones((arr.size, 1))
-        for _ in range(degree):
-            nxt = np.empty((arr.size, b.shape[1] + 1))
-            nxt[:, :-1] = s[:, None] * b
-            nxt[:, -1] = 0.0
-            nxt[:, 1:] += arr[:, None] * b
-            b = nxt
-        return b
-    j = np.arange(degree + 1)
-    binom = np.array([comb(degree, int(k)) for k in j], dtype=float)
+    # the basis values are the curve with the identity as control points: one evaluator
     with np.errstate(over="ignore", invalid="ignore"):
-        out = binom * arr[:, None] ** j * (1.0 - arr)[:, None] ** (degree - j)
-    return _finite_basis(out)
+        return _finite_basis(_bernstein.evaluate(np.eye(degree + 1), arr))
 
 
 def _finite_basis(values: np.ndarray) -> np.ndarray:

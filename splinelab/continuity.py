@@ -29,6 +29,8 @@ import numpy as np
 
 from ._validate import as_int, as_point, as_real
 from .curves.base import Curve
+from .curves.bezier import Bezier
+from .curves.hermite import Hermite
 from .curves.power import PolynomialSpline
 from .geometry import cross, curvature_vector_from
 
@@ -296,8 +298,6 @@ def cross_curvature_condition(a, b, tol: float = 1e-9) -> bool:
 # -- join builders -------------------------------------------------------------------------
 
 def _bezier_parts(b):
-    from .curves.bezier import Bezier  # lazy: bezier.py is a sibling family module
-
     # polynomial Bézier only: a rational curve's derivatives are not differences of its
     # control points, and a B-spline's are not either (use to_bezier first)
     if not isinstance(b, Bezier):
@@ -385,8 +385,6 @@ def hermite_join(a, p1, v1, k=1.0):
     C1 for k = 1. The Skidmore slides write the next geometry as [P4, P7, k·R4, R7], i.e.
     b'(0) = k·R4: their k is our 1/k.
     """
-    from .curves.hermite import Hermite  # lazy: hermite.py is a sibling family module
-
     _check_curve(a, "a")
     k = as_real(k, "k", positive=True)
     p1 = as_point(p1, "p1", dim=a.dim)

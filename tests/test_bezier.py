@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 import splinelab as sl
-from splinelab.curves import _bernstein as bern
+from splinelab import _bernstein as bern
 
 RNG = np.random.default_rng(1234)
 

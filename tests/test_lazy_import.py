@@ -1,9 +1,10 @@
-"""`import splinelab` stays light: the subpackages load on first attribute access."""
+"""`import splinelab` stays light: surfaces and mesh load on first attribute access; the
+numpy-only layers the curves use (geometry, continuity, ops) load with the package."""
 
 import subprocess
 import sys
 
-LAZY = ("continuity", "geometry", "ops", "surfaces", "mesh")
+LAZY = ("surfaces", "mesh")
 
 
 def run(code: str) -> str:

@@ -10,7 +10,9 @@ from __future__ import annotations
 
 import numpy as np
 
+from .. import geometry
 from .._validate import as_int, as_parameters, check_in_domain, check_output_size
+from . import _measure
 
 MAX_DERIVATIVE_ORDER = 64  # beyond the degree of any polynomial curve worth differentiating
 
@@ -92,31 +94,32 @@ class Curve:
 
         Raises ValueError where Q' = 0.
         """
-        from ..geometry import curvature_vector_from
-
         d1 = np.asarray(self.derivative(1)(t))
         d2 = np.asarray(self.derivative(2)(t))
         if np.any(np.sum(d1 * d1, axis=-1) == 0):
             raise ValueError("t: the tangent vector vanishes there, so curvature is undefined")
-        return np.linalg.norm(curvature_vector_from(d1, d2), axis=-1)
+        return np.linalg.norm(geometry.curvature_vector_from(d1, d2), axis=-1)
 
     def signed_curvature(self, t):
         """2D signed curvature (x'y'' - y'x'') / |Q'|^3; see `splinelab.geometry`."""
-        from ..geometry import signed_curvature
-
-        return signed_curvature(self, t)
+        return geometry.signed_curvature(self, t)
 
     def frenet(self, t):
         """Frenet frame (T, N) in 2D or (T, N, B) in 3D; see `splinelab.geometry.frenet`."""
-        from ..geometry import frenet
-
-        return frenet(self, t)
+        return geometry.frenet(self, t)
 
     def torsion(self, t):
         """3D torsion (Q' x Q'')·Q''' / |Q' x Q''|^2; see `splinelab.geometry`."""
-        from ..geometry import torsion
+        return geometry.torsion(self, t)
 
-        return torsion(self, t)
+    def arc_length(self, t0=None, t1=None, *, tol: float = 1e-12) -> float:
+        """Length ∫_t0^t1 |Q'(t)| dt (default: the whole domain) by adaptive Gauss–Legendre."""
+        return _measure.arc_length(self, t0, t1, tol=tol)
+
+    def nearest(self, point, *, n_samples: int | None = None):
+        """(t, Q(t), distance) of the point of the curve nearest to ``point`` (sampling, then
+        Newton on (Q - p)·Q' = 0 from every local minimum; the ends included)."""
+        return _measure.nearest(self, point, n_samples=n_samples)
 
     def parameters(self, n: int = 200) -> np.ndarray:
         """``n`` evenly spaced parameters covering the domain, ends included."""

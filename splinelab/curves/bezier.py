@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from .. import _bernstein as bern
 from .._validate import (
     as_flag,
     as_int,
@@ -17,7 +18,8 @@ from .._validate import (
     check_in_domain,
     check_output_size,
 )
-from . import _bernstein as bern
+from ..basis import conversion
+from ..geometry import segment_distances
 from .base import Curve
 from .power import PowerCurve
 
@@ -102,18 +104,6 @@ class Bezier(Curve):
         pts = self._evaluate(np.concatenate(ts))
         return np.array([pts.min(axis=0), pts.max(axis=0)])
 
-    def arc_length(self, t0=0.0, t1=1.0, *, tol=1e-12) -> float:
-        """Length of Q over [t0, t1] (adaptive Gauss–Legendre on |Q'|, see `splinelab.ops`)."""
-        from .. import ops
-
-        return ops.arc_length(self, t0, t1, tol=tol)
-
-    def nearest(self, point):
-        """(t, Q(t), distance) of the point on the curve nearest to ``point``."""
-        from .. import ops
-
-        return ops.nearest(self, point)
-
     # -- planar queries --------------------------------------------------------------
     def _require_2d(self, what):
         if self._dim != 2:
@@ -163,8 +153,6 @@ class Bezier(Curve):
     def from_hermite(cls, p0, p1, v0, v1, *, extrapolate: bool = False) -> Bezier:
         """The cubic with Q(0)=p0, Q(1)=p1, Q'(0)=v0, Q'(1)=v1: P = C·[p0, p1, v0, v1],
         C = M_B^-1 M_H (`splinelab.basis.conversion`), i.e. P1 = p0 + v0/3, P2 = p1 - v1/3."""
-        from ..basis import conversion
-
         g = np.array([as_point(p0, "p0"), as_point(p1, "p1"), as_point(v0, "v0"),
                       as_point(v1, "v1")])
         return cls(conversion("hermite", "bezier") @ g, extrapolate=extrapolate)
@@ -195,8 +183,6 @@ def flatten_by_subdivision(root, split, hull, tol, max_depth: int = 24) -> np.nd
 
 def _chord_distance(p: np.ndarray) -> float:
     """Largest distance of the control points from the segment p[0]-p[-1]."""
-    from ..geometry import segment_distances
-
     return float(segment_distances(p, p[0], p[-1]).max())
 
 

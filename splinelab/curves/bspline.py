@@ -24,6 +24,7 @@ from .._validate import (
 )
 from ..basis import bspline_basis, find_span
 from .base import Curve
+from .bezier import Bezier
 from .power import PolynomialSpline
 
 
@@ -246,8 +247,6 @@ class BSpline(Curve):
 
     def to_bezier(self) -> list:
         """One `Bezier` on [0, 1] per nonempty span (every breakpoint raised to multiplicity p)."""
-        from .bezier import Bezier
-
         p = self._degree
         if p == 0:
             return [Bezier(self._control_points[i:i + 1]) for i in range(self.n_ctrl)

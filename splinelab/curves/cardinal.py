@@ -13,6 +13,7 @@ import numpy as np
 
 from .._validate import as_points, as_real
 from ..basis import HERMITE, conversion
+from .bezier import Bezier
 from .power import PolynomialSpline
 
 ALPHAS = {"uniform": 0.0, "centripetal": 0.5, "chordal": 1.0}
@@ -82,6 +83,4 @@ class CatmullRom(PolynomialSpline):
         return conversion("hermite", "bezier") @ self._hermite_geometry
 
     def to_bezier(self) -> list:
-        from .bezier import Bezier
-
         return [Bezier(g) for g in self.bezier_control_points()]

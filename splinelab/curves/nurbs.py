@@ -12,6 +12,7 @@ import numpy as np
 from .._validate import as_int, as_point, as_real
 from .bspline import BSpline
 from .homogeneous import RationalCurve, as_homogeneous_points, project
+from .rational import RationalBezier
 
 
 class NURBS(RationalCurve):
@@ -54,8 +55,6 @@ class NURBS(RationalCurve):
     def to_bezier(self) -> list:
         """One `RationalBezier` on [0, 1] per nonempty span: `BSpline.to_bezier` on the
         homogeneous control points (w P, w), each piece projected back."""
-        from .rational import RationalBezier
-
         return [RationalBezier.from_homogeneous(b.control_points) for b in self._h.to_bezier()]
 
     def transform(self, matrix) -> NURBS:

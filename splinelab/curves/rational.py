@@ -9,8 +9,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from .. import _bernstein as bern
 from .._validate import as_points
-from . import _bernstein as bern
 from .bezier import Bezier, flatten_by_subdivision
 from .homogeneous import RationalCurve, as_homogeneous_points, lift, project
 

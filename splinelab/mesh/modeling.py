@@ -19,6 +19,7 @@ from __future__ import annotations
 import numpy as np
 
 from .._validate import as_count, as_int, as_point, as_points, as_real
+from ..curves.base import Curve
 from ..geometry import cross
 from ._adjacency import Adjacency, face_centroids
 from ._link import check_link_condition
@@ -201,8 +202,6 @@ def extrude(mesh: Mesh, faces, distance: float = 1.0, *, keep_base: bool = False
 
 
 def _outline_points(outline, samples: int) -> np.ndarray:
-    from ..curves.base import Curve
-
     if isinstance(outline, Curve):
         pts = outline.sample(as_count(samples, "samples", minimum=3))
         if np.allclose(pts[0], pts[-1]):

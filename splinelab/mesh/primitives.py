@@ -11,6 +11,7 @@ import numpy as np
 
 from .._validate import as_count, as_int, as_point, as_real, check_output_size
 from .core import Mesh
+from .modeling import split_triangles
 
 __all__ = ["triangle", "square", "disk", "cube", "pyramid", "cylinder", "uv_sphere",
            "icosphere", "grid"]
@@ -127,8 +128,6 @@ def icosphere(level: int = 1, radius: float = 1.0, *, center=(0.0, 0.0, 0.0)) ->
     level = as_int(level, "level", minimum=0)
     check_output_size((20, 4, level), "level", "faces")
     r = as_real(radius, "radius", positive=True)
-    from .modeling import split_triangles
-
     v, f = _icosahedron()
     mesh = Mesh(v, f)
     for _ in range(level):

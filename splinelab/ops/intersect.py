@@ -11,8 +11,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from .. import _bernstein as bern
 from .._validate import as_int, as_real
-from ..curves import _bernstein as bern
 from ..curves.base import Curve
 from ..curves.bezier import Bezier
 from ..curves.rational import RationalBezier, project

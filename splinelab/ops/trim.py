@@ -15,9 +15,9 @@ from math import comb
 
 import numpy as np
 
+from .. import _bernstein as bern
 from .._validate import as_parameters, as_real, check_in_domain
 from ..basis import find_span
-from ..curves import _bernstein as bern
 from ..curves.base import Curve
 from ..curves.bezier import Bezier
 from ..curves.bspline import BSpline

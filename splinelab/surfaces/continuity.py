@@ -27,8 +27,10 @@ from dataclasses import dataclass
 import numpy as np
 
 from .._validate import as_count, as_real
+from ..continuity import summarize
 from ..geometry import cross
 from .base import Surface
+from .patches import BezierPatch
 
 __all__ = ["PatchJunction", "patch_junction", "EDGE_NAMES"]
 
@@ -101,8 +103,6 @@ class PatchJunction:
 
     @property
     def summary(self) -> str:
-        from ..continuity import summarize
-
         return summarize(self.meets, self.C, self.G, self.ratio)
 
     def __repr__(self) -> str:
@@ -185,8 +185,6 @@ def patch_junction(a: Surface, b: Surface, edge_a: str = "u1", edge_b: str = "u0
     g1 = meets and bool(ok.any()) and normal_gap <= tol * 10
     k = float(np.sum(da * db) / max(float(np.sum(db * db)), 1e-300))
     ratio = k if meets and k > 0 and _close(da, k * db, tol) else None
-
-    from .patches import BezierPatch
 
     net = None
     if isinstance(a, BezierPatch) and isinstance(b, BezierPatch):

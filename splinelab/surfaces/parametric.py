@@ -12,7 +12,7 @@ from __future__ import annotations
 import numpy as np
 
 from .._validate import as_count, as_point, as_real
-from ..geometry import cross
+from ..geometry import cross, frenet, torsion
 from .base import Surface
 
 
@@ -172,8 +172,6 @@ class SweptSurface(Surface):
         t = np.atleast_1d(np.asarray(t, dtype=float))
         tan = self._path.tangent(t)
         if self._frame == "frenet":
-            from ..geometry import frenet
-
             _, n, b = frenet(self._path, t)
             return tan, n, b
         # one more double-reflection step from the table sample just below t
@@ -200,8 +198,6 @@ class SweptSurface(Surface):
         if self._frame == "rmf":
             return (-np.sum(n * dtan, axis=1, keepdims=True) * tan,
                     -np.sum(b * dtan, axis=1, keepdims=True) * tan)
-        from ..geometry import torsion
-
         kappa_speed = np.linalg.norm(dtan, axis=1, keepdims=True)
         tau_speed = torsion(self._path, t)[:, None] * speed
         return -kappa_speed * tan + tau_speed * b, -tau_speed * n

@@ -26,6 +26,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .._validate import as_int, as_real, check_output_size
+from .patches import BezierPatch, BicubicPatch
 
 __all__ = [
     "Counted", "OpCounter", "grid_direct", "grid_de_casteljau", "grid_forward", "grid_central",
@@ -360,8 +361,6 @@ class Leaf:
 
 
 def _bezier_net(patch):
-    from .patches import BezierPatch, BicubicPatch
-
     if isinstance(patch, BicubicPatch):
         patch = patch.to_bezier()
     if isinstance(patch, BezierPatch):
