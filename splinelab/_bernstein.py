@@ -68,7 +68,7 @@ def de_casteljau_many(c: np.ndarray, t: np.ndarray) -> np.ndarray:
 
 def de_casteljau_levels(c: np.ndarray, t: float) -> list[np.ndarray]:
     """Every level of de Casteljau's construction at one t: level r has n + 1 - r rows,
-    P^r_j = (1-t) P^(r-1)_j + t P^(r-1)_(j+1) (the notes' repeated linear interpolation)."""
+    P^r_j = (1-t) P^(r-1)_j + t P^(r-1)_(j+1) (repeated linear interpolation; Farin §3.1)."""
     levels = [np.array(c, dtype=float)]
     while levels[-1].shape[0] > 1:
         p = levels[-1]

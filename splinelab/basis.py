@@ -1,6 +1,6 @@
 """Numeric basis matrices and basis functions (the float mirror of `splinelab.symbolic`).
 
-Matrix convention (the notes'): Q(t) = T·M·G with T = [t^n, ..., t, 1], so row r of M
+Matrix convention (Foley–van Dam §11.2): Q(t) = T·M·G with T = [t^n, ..., t, 1], so row r of M
 holds the coefficients of t^(n-r) and column j belongs to geometry row j. Every matrix
 here is computed from its definition in exact integer/rational arithmetic and then
 converted to float64; tests check each one against the SymPy derivation.

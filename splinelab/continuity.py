@@ -14,7 +14,7 @@ Why G2 has that form: b is G2-joined to a iff some regular reparametrization s =
 equivalently b''(start) = β1^2·a''(end) + β2·a'(end) with β1 = 1/k and β2 = -γ/k^3 (the
 form `splinelab.symbolic.junction` reports). Subtracting the tangential part of both sides
 shows this is exactly "equal curvature vectors". It is NOT "a'' proportional to b''" (the
-notes' slides state G2 that way; wrong in general, see `junction` tests and lesson 07).
+some slide decks ([UCT]) state G2 that way; wrong in general, see `junction` tests and lesson 07).
 
 Tolerances are relative to scale: two vectors u, v count as equal when
 |u - v| <= tol·max(1, |u|, |v|).
@@ -265,7 +265,7 @@ def junctions(piecewise, tol: float = 1e-9, max_order: int = 3) -> list[Junction
 
 
 def cross_curvature_condition(a, b, tol: float = 1e-9) -> bool:
-    """The notes' curvature-continuity test for blended curves (CAD chapter, Eq. 2.63).
+    """The curvature-continuity test of [CAD] for blended curves (CAD chapter, Eq. 2.63).
 
         a'(end) x a''(end) / |a'(end)|^3  =  b'(start) x b''(start) / |b'(start)|^3
 
@@ -274,7 +274,7 @@ def cross_curvature_condition(a, b, tol: float = 1e-9) -> bool:
     unit tangent T, κB = T x κN and κN ⊥ T, so equal κB <=> equal κN. Hence the test is a
     correct G2 test *only together with G1* (G2 <=> G1 and Eq. 2.63): on its own it accepts a
     corner between two arcs of equal curvature in one plane (same B, different T).
-    The notes' follow-up Eq. 2.65, b''(0) = (α2/α1)^2·a''(end), is sufficient but not
+    [CAD]'s follow-up Eq. 2.65, b''(0) = (α2/α1)^2·a''(end), is sufficient but not
     necessary: the general solution adds any multiple of the tangent (the β2·a' term of
     `junction`), because r' x r'' ignores the tangential part of r''.
     Raises ValueError if a tangent vanishes or the curves are not 2D/3D.

@@ -44,7 +44,7 @@ def test_circle_in_3d_plane():
     np.testing.assert_allclose(np.linalg.norm(p - [1, 0, -1], axis=1), 2.0)
     np.testing.assert_allclose(c.normal, n)
     np.testing.assert_allclose(c.curvature(c.parameters(9)), 0.5)
-    # default 3-D plane is the notes' xy plane at z = z_c (Eq. 2.16)
+    # default 3-D plane is the xy plane at z = z_c (Eq. 2.16)
     d = an.circle([0.0, 0.0, 5.0], 1.0)
     np.testing.assert_allclose(d(np.pi / 2), [0.0, 1.0, 5.0], atol=1e-15)
 
@@ -67,7 +67,7 @@ def test_ellipse_equation(center, a, b, rot):
 @settings(max_examples=50, deadline=None)
 @given(xy, pos, ang)
 def test_parabola_focus_directrix(vertex, a, rot):
-    """|P - F| equals the distance from P to the directrix (the notes' definition)."""
+    """|P - F| equals the distance from P to the directrix (the focus-directrix definition)."""
     par = an.parabola(vertex, a, rot, -3.0, 3.0)
     p = par.sample(31)
     focus = par.focus
@@ -144,9 +144,9 @@ def test_incremental_saved_count():
 
 
 def test_rotation_recurrence_of_the_notes_and_its_correction():
-    """The notes' Eq. 2.18/2.21 step the point itself. In the ellipse's own axes
+    """[CAD] Eqs. 2.18/2.21 step the point itself. In the ellipse's own axes
     (X, Y) = (x - x_c, y - y_c): X' = X cos δ - (a/b) Y sin δ, Y' = Y cos δ + (b/a) X sin δ.
-    As extracted, the notes print the y-update with a minus sign (and a/b) like the x-update;
+    [CAD] prints the y-update with a minus sign (and a/b) like the x-update;
     that version leaves the ellipse, the corrected one reproduces it.
     """
     a, b, n = 3.0, 1.0, 64
@@ -208,7 +208,7 @@ def test_conic_coefficients_by_hand():
     np.testing.assert_allclose(con.coefficients * np.sign(con.coefficients[0]), expected,
                                atol=1e-12)
     assert con.kind == "ellipse"
-    # x = y² has no x² term: the notes' normalisation a = 1 (Eq. 2.25) cannot express it
+    # x = y² has no x² term: [CAD]'s normalisation a = 1 (Eq. 2.25) cannot express it
     y = np.array([-2.0, -1.0, 0.5, 1.0, 3.0])
     con = an.conic(np.column_stack([y**2, y]))
     assert con.kind == "parabola"

@@ -1,4 +1,4 @@
-"""Hypothesis property tests: every Bézier property the notes list (issue 4, item 3)."""
+"""Hypothesis property tests: every Bézier property [CAD] lists (Farin ch. 4)."""
 
 from __future__ import annotations
 

@@ -38,7 +38,7 @@ def test_bezier_control_points_reproduce_each_segment():
         for i, net in enumerate(nets):
             np.testing.assert_allclose(sl.basis.bernstein(3, s) @ net, curve(i + s), atol=1e-13)
     uniform = sl.CatmullRom(pts).bezier_control_points()
-    # the notes' conversion: inner Bézier points P_i + (P_{i+1} - P_{i-1}) / 6
+    # the conversion of [COS426]: inner Bézier points P_i + (P_{i+1} - P_{i-1}) / 6
     np.testing.assert_allclose(uniform[:, 1], pts[1:-2] + (pts[2:-1] - pts[:-3]) / 6)
     np.testing.assert_allclose(uniform[:, 2], pts[2:-1] - (pts[3:] - pts[1:-2]) / 6)
 

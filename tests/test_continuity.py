@@ -20,7 +20,7 @@ def power(rows):
     return sl.PowerCurve(rows)
 
 
-# -- the notes' worked example ---------------------------------------------------------------
+# -- the worked example of [MESH] ---------------------------------------------------------------
 
 N_CURVE = [[1, 1], [2, 0], [-2, 0]]  # n(t) = (t^2 + 2t - 2, t^2)
 R_CURVE = [[1, 0], [2, 1], [1, 1]]  # r(t) = (t^2 + 2t + 1, t + 1)
@@ -301,7 +301,7 @@ def test_random_c2_joins_classified_as_built(pair):
     assert jp.C == 1
 
 
-# -- the notes' cross-product curvature condition (CAD chapter Eq. 2.63) ------------------------
+# -- the cross-product curvature condition ([CAD] Eq. 2.63) ------------------------
 
 def test_cross_condition_needs_g1_a_corner_of_equal_curvature_passes_it():
     # a(t) = (t - 1, (t - 1)^2 / 2): a'(1) = (1, 0), a''(1) = (0, 1), κ_s = 1 (by hand)

@@ -1,4 +1,4 @@
-"""DESIGN.md conventions checked on every public curve class at once.
+"""The library's conventions (docs/architecture.md) checked on every public curve class at once.
 
 curve(t): scalar -> (dim,), 1-D -> (m, dim), empty -> (0, dim); 2-D t and NaN raise;
 outside the domain raises unless extrapolate=True (which derivatives keep); defining data

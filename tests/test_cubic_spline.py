@@ -108,7 +108,7 @@ def test_interpolates_points_and_notes_system(p):
 
 
 def test_eq_2_45_by_hand():
-    """Three points, clamped: R_1 = (3(P_2 - P_0) - R_0 - R_2)/4 (the notes' Eq. 2.45)."""
+    """Three points, clamped: R_1 = (3(P_2 - P_0) - R_0 - R_2)/4 ([CAD] Eq. 2.45)."""
     p = np.array([[0.0, 0.0], [1.0, 2.0], [4.0, 1.0]])
     ends = np.array([[1.0, 0.0], [0.0, -1.0]])
     s = sl.CubicSpline(p, "clamped", ends)

@@ -99,7 +99,7 @@ def test_hermite_attributes_and_geometry():
         h.p0 = [1, 1]
     with pytest.raises(ValueError):
         h.geometry[0, 0] = 5.0  # read-only
-    # the coefficients are M_H·G: the notes' matrix form (Eq. 2.39)
+    # the coefficients are M_H·G: the matrix form ([CAD] Eq. 2.39)
     np.testing.assert_allclose(h.coefficients[0], sl.basis.HERMITE @ h.geometry)
 
 

@@ -1,5 +1,5 @@
 """Patch continuity across a shared edge: constructed C0 / C1 / G1 pairs are classified
-exactly; the verdicts agree with the surfaces' own normals; the notes' "G1 = collinear"
+exactly; the verdicts agree with the surfaces' own normals; the slides' ([UCT]) "G1 = collinear"
 is shown insufficient."""
 
 import numpy as np

@@ -242,7 +242,7 @@ def _curvature_2d(x):
     return (d1[0] * d2[1] - d1[1] * d2[0]) / (d1[0] ** 2 + d1[1] ** 2) ** sp.Rational(3, 2)
 
 
-def test_junction_worked_example_from_notes():
+def test_junction_worked_example_of_the_mesh_slides():
     n = (t**2 + 2 * t - 2, t**2)
     r = (t**2 + 2 * t + 1, t + 1)
     j = S.junction(n, r, t, at=(1, 0))
@@ -261,7 +261,7 @@ def test_junction_worked_example_from_notes():
 
 def test_junction_proportional_second_derivatives_but_not_g2():
     # same velocity (1, 1) at the joint, second derivatives (0, 1) and (0, 2): proportional
-    # with a positive factor (the notes would say G2), but the curvature doubles
+    # with a positive factor (a proportionality test would say G2), but the curvature doubles
     p = (t, t**2 / 2)
     q = (1 + t, sp.Rational(1, 2) + t + t**2)
     j = S.junction(p, q, t)
@@ -269,7 +269,7 @@ def test_junction_proportional_second_derivatives_but_not_g2():
     assert S.junction(p, q, t).derivatives_q[2] == 2 * j.derivatives_p[2]
     assert sp.simplify(_curvature_2d(p).subs(t, 1) - _curvature_2d(q).subs(t, 0)) != 0
     assert j.G == 1 and j.beta2 is None
-    assert "notes would call G2" in j.explanation
+    assert "test would call G2" in j.explanation
 
 
 def test_junction_g2_without_proportional_second_derivatives():

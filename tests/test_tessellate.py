@@ -104,11 +104,11 @@ def test_operation_counts_table_for_the_notes_grid():
     ref = reference_grid(NET, 8)
     for row in table.values():
         np.testing.assert_allclose(row["grid"], ref, atol=1e-12)
-    # the notes' claim: central differencing is far cheaper than direct evaluation
+    # the claim of [MESH]: central differencing is far cheaper than direct evaluation
     direct, central = table["direct (per point)"], table["central differencing"]
     assert central["adds"] < direct["adds"] / 3 and central["mults"] < direct["mults"] / 6
     assert ts.NOTES_COUNTS == {"direct": (3978, 8586), "central": (1506, 1488)}
-    # the notes' direct figure is 106 multiplies per grid point and 49 adds + 9
+    # the direct figure of [MESH] is 106 multiplies per grid point and 49 adds + 9
     assert 8586 == 81 * 106 and 3978 == 81 * 49 + 9
 
 
@@ -152,7 +152,7 @@ def test_adaptive_leaves_tile_the_domain_and_are_flat(tol):
         assert ts.flatness(lf.net) <= tol
         want = patch(lf.u0 + s * (lf.u1 - lf.u0), lf.v0 + s * (lf.v1 - lf.v0))
         np.testing.assert_allclose(BezierPatch(lf.net)(s, s), want, atol=1e-12)
-        # the notes: splits alternate u, v, u, ... so widths follow the depth
+        # [UCT]: splits alternate u, v, u, ... so widths follow the depth
         assert lf.u1 - lf.u0 == 0.5 ** ((lf.depth + 1) // 2)
         assert lf.v1 - lf.v0 == 0.5 ** (lf.depth // 2)
     assert len(ts.subdivide_adaptive(patch, tol / 10)) > len(leaves)

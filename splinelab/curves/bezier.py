@@ -1,7 +1,7 @@
 """Bézier curves of any degree and dimension on [0, 1].
 
-Q(t) = sum_j P_j B_{j,n}(t), B_{j,n}(t) = C(n,j) t^j (1-t)^(n-j) (the notes' Eq. 2.46-2.48,
-where the garbled sum starts at i = 1: it runs over j = 0..n, n + 1 points).
+Q(t) = sum_j P_j B_{j,n}(t), B_{j,n}(t) = C(n,j) t^j (1-t)^(n-j) (Farin §4.1; [CAD] Eqs. 2.46-2.48,
+whose sum is misprinted from i = 1: it runs over j = 0..n, n + 1 points).
 """
 
 from __future__ import annotations

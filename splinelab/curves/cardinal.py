@@ -4,7 +4,8 @@ Segment i (on [i, i+1]) runs from P[i+1] to P[i+2] as a Hermite cubic with tange
 R = 2·tension·m, where m is the Barry–Goldman/Catmull–Rom tangent for knots
 t_{j+1} = t_j + |P_{j+1} - P_j|^alpha (alpha = 0 uniform, 1/2 centripetal, 1 chordal),
 rescaled to the unit segment. For alpha = 0 this is R_i = tension·(P[i+1] - P[i-1]),
-i.e. the geometry-matrix form T·M_card·[P[i-1], P[i], P[i+1], P[i+2]] of the notes.
+i.e. the geometry-matrix form T·M_card·[P[i-1], P[i], P[i+1], P[i+2]] (Foley–van Dam
+§11.2; [COS426]).
 """
 
 from __future__ import annotations
@@ -41,7 +42,7 @@ def catmull_rom_tangents(points: np.ndarray, alpha: float):
 class CatmullRom(PolynomialSpline):
     """Cardinal spline through points[1:-1]; points[0] and points[-1] only shape the ends.
 
-    ``tension`` 1/2 is Catmull–Rom; ``parametrization`` 'uniform' (the notes' matrix
+    ``tension`` 1/2 is Catmull–Rom; ``parametrization`` 'uniform' (the matrix
     form), 'centripetal' (no cusps or self-intersections within a segment) or 'chordal'.
     n points give n - 3 segments of unit parameter length, domain [0, n - 3].
     """

@@ -1,6 +1,6 @@
 """Hermite cubics: one segment, a spline with given tangents, and the C2 interpolating spline.
 
-Every segment is the notes' matrix form Q(t) = T·M_H·G (Eqs. 2.39-2.41) with
+Every segment is the matrix form Q(t) = T·M_H·G (Foley–van Dam §11.2.1; [CAD] Eqs. 2.39-2.41) with
 G = [P_i, P_{i+1}, R_i, R_{i+1}] and M_H = `splinelab.basis.HERMITE`. The power-form
 coefficients C_i = M_H·G_i of all segments are computed at once and handed to
 `PolynomialSpline`, which does all evaluation and differentiation.
@@ -85,7 +85,7 @@ class Hermite(HermiteSpline):
 
     @property
     def geometry(self) -> np.ndarray:
-        """The notes' geometry matrix G = [P0, P1, R0, R1], shape (4, dim)."""
+        """The Hermite geometry matrix G = [P0, P1, R0, R1], shape (4, dim)."""
         return self._geometry
 
 
@@ -156,7 +156,7 @@ class CubicSpline(HermiteSpline):
 
         R_{i-1} + 4 R_i + R_{i+1} = 3 (P_{i+1} - P_{i-1}),
 
-    which is the notes' Eq. 2.45, R_1 = (3(P_2 - P_0) - R_0 - R_2)/4, written for every i
+    which is [CAD] Eq. 2.45, R_1 = (3(P_2 - P_0) - R_0 - R_2)/4, written for every i
     (their statement is correct for unit spacing; see `_c2_rows` for the derivation).
     End conditions:
 

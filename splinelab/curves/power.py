@@ -1,7 +1,7 @@
 """Polynomial curves in power (monomial) form, single and piecewise.
 
 Q(t) = T·C with T = [t^n, ..., t, 1] and C one row per power (highest first), one
-column per coordinate: the notes' matrix form with the basis matrix folded into C.
+column per coordinate: the matrix form (Foley–van Dam §11.2) with the basis matrix folded into C.
 `PolynomialSpline` stores one such C per segment on local parameter t - t_i; every
 matrix-form spline family (Hermite, cardinal, uniform B-spline) builds one from
 C_i = M·G_i, so evaluation and differentiation are written once, here.

@@ -1,6 +1,7 @@
 """Rational Bézier curves: the central projection of a polynomial Bézier curve one
 dimension up, H(t) = sum_j (w_j P_j, w_j) B_j(t) = (A(t), w(t)), Q(t) = A(t) / w(t)
-(the notes' Eq. 2.57-2.58 with h_i the weights, Bernstein in place of B-spline basis).
+(Piegl–Tiller eq. 4.1; [CAD] Eqs. 2.57-2.58 with h_i the weights, Bernstein in place of
+the B-spline basis).
 The homogeneous machinery (lift, project, quotient-rule derivatives) is shared with
 NURBS in `splinelab.curves.homogeneous`.
 """

@@ -1,4 +1,4 @@
-"""Example meshes: the notes' box-cylinder, and torus grids for measuring large meshes.
+"""Example meshes: the box-cylinder of [MESH], and torus grids for measuring large meshes.
 
 The box-cylinder (DTU slides, figures of the vertex-vertex and winged-edge meshes) is a
 four-sided box whose caps are fans: vertices 0-3 are the top square, 4-7 the bottom square,
@@ -20,7 +20,7 @@ __all__ = ["box_cylinder", "torus_grid"]
 
 
 def box_cylinder() -> Mesh:
-    """The notes' box-cylinder: 10 vertices, 24 edges, 16 outward-oriented triangles."""
+    """The box-cylinder of [MESH]: 10 vertices, 24 edges, 16 outward-oriented triangles."""
     square = np.array([[0, 0], [1, 0], [1, 1], [0, 1]], dtype=float)
     top = np.column_stack([square, np.ones(4)])
     bottom = np.column_stack([square, np.zeros(4)])

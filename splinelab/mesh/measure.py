@@ -1,10 +1,10 @@
-"""Measure what the notes claim: the work each query costs and the storage of each scheme.
+"""Measure what [CS325] claims: the work each query costs and the storage of each scheme.
 
 Work is the number of stored array elements a query reads (each representation's
 ``touched`` counter); time is wall-clock per call. Both are averaged over the same random
 sample of vertices, edges and faces for every scheme. ``comparison_table`` returns plain
 rows (list of dicts) so a lesson builds its table from measurements, and ``growth`` tells
-which queries cost a constant amount and which grow with the mesh (the notes' "easy" and
+which queries cost a constant amount and which grow with the mesh ([CS325]'s "easy" and
 "hard" operations).
 """
 

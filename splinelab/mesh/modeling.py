@@ -1,4 +1,4 @@
-"""Modeling tools on the face-vertex `Mesh` (the notes' "elements of mesh modeling").
+"""Modeling tools on the face-vertex `Mesh` (the "elements of mesh modeling" of [MESH]).
 
 * Box modeling: `subdivide` (a face into one quad per corner through its centre and edge
   midpoints: a square into four squares) and `extrude` (a face or a face group moved along

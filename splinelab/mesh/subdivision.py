@@ -177,7 +177,7 @@ def doo_sabin(mesh: Mesh, levels: int = 1, *, rule: str = "average") -> Mesh:
       On a quad this is (9 v + 3 a + 3 b + d) / 16, the tensor product of Chaikin's
       (3/4, 1/4): the biquadratic B-spline refinement.
     * ``"doo-sabin"``: Doo & Sabin's eigen-analysed weights (the same on quads).
-    * ``"notes"``: the midpoint of v and the centroid, as the notes word it. On a quad that
+    * ``"notes"``: the midpoint of v and the centroid, as [UCT] words it. On a quad that
       is (5 v + a + b + d) / 8, not a tensor-product rule: it does *not* converge to the
       quadratic B-spline surface (lesson 19 measures the gap).
 

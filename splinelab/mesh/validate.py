@@ -1,6 +1,6 @@
-"""Validate a polygon mesh: the notes' two rules, orientation, manifoldness, Euler and genus.
+"""Validate a polygon mesh: the two rules of [CS325], orientation, manifoldness, Euler and genus.
 
-The notes (Skidmore CS325, "Polygonal meshes") require of a mesh that it is connected, that
+[CS325] ("Polygonal meshes") requires of a mesh that it is connected, that
 every edge is shared by at most two polygons and that every vertex is shared by at least two
 edges. On top of those, a surface you can store in a pointer structure (winged-edge,
 half-edge, vertex-vertex) must be a *manifold*: the faces around each vertex form a single
@@ -23,13 +23,13 @@ from .core import Mesh, edge_key, face_edges
 __all__ = ["MeshReport", "Problem", "validate", "PROBLEM_KINDS"]
 
 PROBLEM_KINDS = (
-    "isolated vertex",              # on fewer than two edges (notes' rule 2)
-    "edge on more than two faces",  # notes' rule 1
+    "isolated vertex",              # on fewer than two edges ([CS325] rule 2)
+    "edge on more than two faces",  # [CS325] rule 1
     "inconsistent orientation",     # an edge walked in the same direction by two faces
     "non-manifold vertex",          # the faces around a vertex form several fans
     "non-orientable",               # no choice of face orientations is consistent (Möbius)
     "duplicate face",               # two faces with the same set of vertices
-    "disconnected",                 # more than one connected piece (the notes ask: connected)
+    "disconnected",                 # more than one connected piece ([CS325] asks: connected)
 )
 
 

@@ -1,4 +1,4 @@
-"""Curve manipulation for every family (the notes' section 2.5): segmentation and trimming,
+"""Curve manipulation for every family (the CAD chapter's §2.5 [CAD]): segmentation and trimming,
 intersection, transformation, arc length and arc-length reparametrization, flattening.
 
 Each operation re-expresses its result in the input's own family where one exists

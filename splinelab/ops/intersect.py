@@ -1,6 +1,6 @@
 """Curve–curve intersection: subdivision of bounding boxes, then Newton–Raphson.
 
-The notes (2.5.6) solve a(s) - b(t) = 0 by Newton–Raphson from an initial guess. Guesses
+[CAD] §2.5.6 solves a(s) - b(t) = 0 by Newton–Raphson from an initial guess. Guesses
 come from recursive subdivision: pieces whose boxes do not overlap cannot meet; pairs of
 overlapping pieces are halved (the larger first) until both are nearly straight, and the
 closest points of their chords seed Gauss–Newton on r(s, t) = a(s) - b(t) (least squares

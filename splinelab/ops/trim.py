@@ -1,8 +1,8 @@
 """Segmentation and trimming by reparametrization: Q(t0 + (t1 - t0) s), s in [0, 1].
 
-The notes' Eq. 2.66-2.68: substitute t = t0 + Δt·s and expand. For a power-form
+[CAD] Eqs. 2.66-2.68: substitute t = t0 + Δt·s and expand. For a power-form
 polynomial the expansion is the binomial theorem, (c + Δ s)^k = sum_r C(k,r) c^(k-r) Δ^r s^r
-(the notes' garbled Eq. 2.68 is this identity for one power, with t0 in place of c); for a
+([CAD] Eq. 2.68 states this identity for one power, with t0 misprinted in place of c); for a
 Bézier curve it is subdivision (the blossom b(t0^(n-i), t1^i) = two de Casteljau splits);
 for a B-spline (and a NURBS, on its homogeneous control points) it is knot insertion:
 raise t0 and t1 to multiplicity p, keep the control points of the spans between them and

@@ -1,4 +1,4 @@
-"""Surfaces built from patches: the notes' two-patch open cylinder and a sphere.
+"""Surfaces built from patches: the two-patch open cylinder of [UCT] and a sphere.
 
 The cylinder exercise (notes 004): an open cylinder of radius r and height h about the z
 axis from two patches. Build one half (the semicircle y >= 0 swept up by h); the other
@@ -73,7 +73,7 @@ def cylinder_nurbs(radius=1.0, height=1.0, center=(0.0, 0.0, 0.0)) -> list[NURBS
 
 
 def cylinder_bezier(radius=1.0, height=1.0, center=(0.0, 0.0, 0.0), k=4.0 / 3.0):
-    """The notes' two bicubic Bézier patches approximating the open cylinder."""
+    """The two bicubic Bézier patches of [UCT] approximating the open cylinder."""
     r, h, c = _parse(radius, height, center)
     k = as_real(k, "k", positive=True)
     ring = np.array([[r, 0.0], [r, k * r], [-r, k * r], [-r, 0.0]])

@@ -42,7 +42,7 @@ class FormulaSurface(Surface):
 
 def ellipsoid(center=(0.0, 0.0, 0.0), rx=1.0, ry=1.0, rz=1.0):
     """x = rx cos φ cos θ, y = ry cos φ sin θ, z = rz sin φ with u = θ ∈ [0, 2π],
-    v = φ ∈ [-π/2, π/2] (the notes' example, 002)."""
+    v = φ ∈ [-π/2, π/2] (the example of [COS426])."""
     c = as_point(center, "center", dim=3)
     r = np.array([as_real(rx, "rx", positive=True), as_real(ry, "ry", positive=True),
                   as_real(rz, "rz", positive=True)])

@@ -13,7 +13,7 @@ counting numbers instead of quoting formulas.
 * `grid_de_casteljau`: split the patch at u = 1/2 and v = 1/2 recursively (midpoints only);
   the corners of the 4^L sub-patches are the grid.
 * `grid_forward`: forward differences of the four control curves, then of the n+1 v-curves.
-* `grid_central`: the notes' central differencing. A cubic satisfies
+* `grid_central`: central differencing ([MESH]; Foley–van Dam §11.2.9). A cubic satisfies
   Q(u-d) + Q(u+d) = 2 Q(u) + d² Q''(u) and Q''(u) = (Q''(u-d) + Q''(u+d)) / 2 (Taylor, Q'''' = 0),
   so with E = (d²/2) Q'' every midpoint costs E_m = (E_a + E_b)/2, Q_m = (Q_a + Q_b)/2 - E_m,
   and halving d scales E by 1/4.
@@ -35,7 +35,7 @@ __all__ = [
 ]
 
 NOTES_COUNTS = {"direct": (3978, 8586), "central": (1506, 1488)}
-"""(adds, multiplies) the notes (000) quote for a 9x9 grid of a bicubic Bézier patch."""
+"""(adds, multiplies) [MESH] quotes for a 9x9 grid of a bicubic Bézier patch."""
 
 
 # --------------------------------------------------------------------------- counting
@@ -290,7 +290,7 @@ def grid_forward(net, n: int = 8, *, counter: OpCounter | None = None):
 
 
 def grid_central(net, levels: int = 3, *, counter: OpCounter | None = None):
-    """(2^L + 1)² grid by the notes' central differencing (curves, then across)."""
+    """(2^L + 1)² grid by central differencing (curves, then across)."""
     p, _ = _prepare(net, counter)
     levels = _levels(levels)
     return _finish(_curves_of_curves(p, lambda c: _central_curves(c, levels)), counter)

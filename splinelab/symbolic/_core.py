@@ -1,6 +1,6 @@
 """Shared exact machinery: the power row T(t), coefficient extraction, exact scalars.
 
-Convention (the notes'): Q(t) = T·M·G with T = [t^n, ..., t, 1]; row r of M holds the
+Convention (Foley–van Dam §11.2): Q(t) = T·M·G with T = [t^n, ..., t, 1]; row r of M holds the
 coefficient of t^(n-r), column j the blending function of geometry row j.
 """
 

@@ -1,7 +1,8 @@
 """Change of basis between cubic (or degree-n) forms: G_target = C·G_source.
 
 The same curve satisfies T·M_s·G_s = T·M_t·G_t for all t, so M_s·G_s = M_t·G_t and
-C = M_t^-1·M_s (the notes' Hermite→Bézier and Catmull–Rom→Bézier conversions are cases).
+C = M_t^-1·M_s (the Hermite→Bézier and Catmull–Rom→Bézier conversions of lessons 04 and 06
+are cases).
 """
 
 from __future__ import annotations

@@ -161,10 +161,11 @@ def junction(p, q, t, at=(1, 0), max_order: int = 4) -> Junction:
                 lines.append("The curvature vectors differ: not G2.")
             if p2_prop is not None and sp.simplify(p2_prop).is_positive and not g2:
                 lines.append(f"Note: p'' = {p2_prop}·q'' is proportional with a positive factor, "
-                             "which the notes would call G2, yet the curvature differs.")
+                             "which a proportional-second-derivative test would call G2, "
+                             "yet the curvature differs.")
             if g2 and p2_prop is None:
-                lines.append("Note: p'' and q'' are not proportional (the notes' test says no), "
-                             "yet the curvature vectors agree: G2 holds.")
+                lines.append("Note: p'' and q'' are not proportional (the proportionality test "
+                             "says no), yet the curvature vectors agree: G2 holds.")
         if c > g and not _is_zero(dps[1]):
             lines.append(f"C{c} with a nonzero velocity implies G{c}.")
             g = c

@@ -22,7 +22,7 @@ def constraint_matrix(degree: int, conditions) -> sp.Matrix:
     """Rows d^k T/dt^k at t = a for each (a, k) in ``conditions``.
 
     If the geometry rows G are the values P^(k)(a), then A·M·G = G for every G, i.e. A·M = I
-    and M = A^-1 (the notes' derivation of the line and Hermite matrices).
+    and M = A^-1 (the derivation of the line and Hermite matrices in lesson 03).
     """
     t = parameter()
     row = power_row(degree, t)

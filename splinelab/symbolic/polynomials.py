@@ -1,6 +1,6 @@
 """Exact basis functions: Bernstein polynomials and the Cox–de Boor recursion.
 
-B_{i,n}(t) = C(n,i) t^i (1-t)^(n-i)   (Bézier basis, the notes' blending functions)
+B_{i,n}(t) = C(n,i) t^i (1-t)^(n-i)   (Bézier basis, the blending functions; Farin §4.1)
 
 N_{i,0}(t) = 1 on [u_i, u_{i+1}), 0 elsewhere
 N_{i,p}(t) = (t-u_i)/(u_{i+p}-u_i) N_{i,p-1}(t) + (u_{i+p+1}-t)/(u_{i+p+1}-u_{i+1}) N_{i+1,p-1}(t)

@@ -1,7 +1,7 @@
 """`Representation`: the one query interface every mesh storage scheme implements.
 
 Every scheme stores a mesh in numpy arrays (``arrays()``; ``nbytes`` is their total size,
-float64 coordinates and int32 indices) and answers the notes' queries (Skidmore CS325,
+float64 coordinates and int32 indices) and answers the queries of [CS325] (
 "Polygonal meshes: some operations that are common"):
 
 ================  ==========================================================

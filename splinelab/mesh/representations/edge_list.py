@@ -1,12 +1,12 @@
 """Vertex and edge lists, polygons as lists of edges, each edge pointing to its faces.
 
-The notes' third scheme (Skidmore CS325): "store all the vertices in a list, and all the
+The third scheme of [CS325]: "store all the vertices in a list, and all the
 edges in an edge list and represent a polygon as an ordered list of pointers into the edge
 list; the edge list contains pointers to two vertices and pointers to one or two polygons".
 Arrays: ``vertices`` (V, dim), ``edge_vertex`` (E, 2) with a < b, ``edge_face`` (E, 2)
 (-1 where an edge has one face), ``face_offsets``, ``face_edge`` (the edges of each face in
 order). The faces of an edge are direct; the edges of a vertex still need a scan of the
-whole edge list (the notes: "still not easy to find all the edges containing a vertex").
+whole edge list ([CS325]: "still not easy to find all the edges containing a vertex").
 
 A face's vertex i is the vertex its edges i-1 and i share. Edges are numbered by first
 appearance (`Mesh.edges`). Lossless: ``to_mesh()`` equals the mesh exactly; a mesh with an

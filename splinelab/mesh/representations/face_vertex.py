@@ -1,6 +1,6 @@
 """Face-vertex: a shared vertex list, faces as index lists, and each vertex's face list.
 
-The notes' second scheme (Skidmore CS325; "face-vertex meshes", the input graphics hardware
+The second scheme of [CS325] ( "face-vertex meshes", the input graphics hardware
 takes): ``vertices`` (V, dim), faces as ordered index lists (``face_offsets``,
 ``face_vertex``) and, as the DTU slides add, "the vertex list contains a list of faces
 connected to each vertex" (``vf_offsets``, ``vf_faces``). Vertex -> faces and face ->

@@ -1,6 +1,6 @@
 """Explicit polygon lists: every polygon stores the coordinates of its own corners.
 
-The first scheme of the notes (Skidmore CS325): "represent each polygon as a list of vertices
+The first scheme of [CS325]: "represent each polygon as a list of vertices
 in order around the polygon"; edges run between successive corners and from the last back
 to the first. Arrays: ``corners`` (sum of face sizes, dim) float64 and ``offsets`` (F+1,).
 

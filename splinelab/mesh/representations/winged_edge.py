@@ -2,7 +2,7 @@
 
 The DTU slides (after Baumgart's winged-edge polyhedra): "the total data for an edge
 consists of 2 vertices (endpoints), 2 faces (on each side), and 4 edges (winged-edge)";
-vertices and faces are explicit as well, each listing its edges as in the notes' figure of
+vertices and faces are explicit as well, each listing its edges as in the figure of [MESH] of
 the box-cylinder. Arrays: ``vertices`` (V, dim); ``edge_vertex`` (E, 2) = (a, b) with
 a < b; ``edge_face`` (E, 2) = (left, right): the face walking a -> b and the one walking
 b -> a (-1 on a boundary); ``wings`` (E, 4) = (left_prev, left_next, right_prev,
