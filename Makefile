@@ -24,6 +24,7 @@ lab: $(VENV)/.stamp-lab
 
 test: $(VENV)/.stamp-test $(VENV)/.stamp-grading
 	$(PY) -m pytest tests --ignore=tests/ui -q
+	$(PY) -m pytest --doctest-modules splinelab --ignore=splinelab/widgets --ignore=splinelab/plot.py -q
 	$(PY) -m pytest --nbval-lax --nbval-current-env -p no:randomly -q lessons
 
 test-ui: $(VENV)/.stamp-all

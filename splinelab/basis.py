@@ -157,7 +157,29 @@ def hermite_derivative_matrix() -> np.ndarray:
 
 
 def bezier_matrix(degree: int = 3) -> np.ndarray:
-    """Bézier basis of any degree: column j holds the power coefficients of B_{j,n}(t)."""
+    """Bézier basis matrix M of any degree: column j holds the power coefficients of
+    B_{j,n}(t), so Q(t) = T·M·P with T = [tⁿ, …, t, 1] (Foley–van Dam §11.2.2).
+
+    Parameters
+    ----------
+    degree : int
+        1 <= degree <= `MAX_MATRIX_DEGREE` (past it the power form loses every digit).
+
+    Returns
+    -------
+    ndarray, shape (degree + 1, degree + 1), read-only
+
+    Raises
+    ------
+    ValueError
+        If the degree is below 1 or above `MAX_MATRIX_DEGREE`.
+
+    Examples
+    --------
+    >>> from splinelab import basis
+    >>> basis.bezier_matrix(3).astype(int).tolist()
+    [[-1, 3, -3, 1], [3, -6, 3, 0], [-3, 3, 0, 0], [1, 0, 0, 0]]
+    """
     degree = as_int(degree, "degree", minimum=1, maximum=MAX_MATRIX_DEGREE, why=_MATRIX_WHY)
     return _to_float(_exact_bezier(degree), "degree")
 
@@ -229,6 +251,12 @@ def conversion(source: str, target: str, tension: float = 0.5) -> np.ndarray:
 
 def bernstein(degree: int, t) -> np.ndarray:
     """Bernstein polynomials B_{j,n}(t) = C(n,j) t^j (1-t)^(n-j), shape (m, degree + 1).
+
+    Examples
+    --------
+    >>> from splinelab import basis
+    >>> basis.bernstein(2, [0.0, 0.5]).tolist()
+    [[1.0, 0.0, 0.0], [0.25, 0.5, 0.25]]
 
     Computed from powers of t and 1 - t (no power-basis cancellation), so they stay
     accurate at high degree. Defined for every real t. They are `Bezier` evaluation with

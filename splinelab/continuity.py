@@ -156,6 +156,15 @@ def junction(a, b, tol: float = 1e-9, max_order: int = 3) -> Junction:
     Derivatives are compared up to ``max_order`` (>= 2), so C is capped there. G is decided
     directly up to 2 (meet, parallel tangents with k > 0, equal κN); a C^k joint with a
     nonzero tangent is also G^k (the identity reparametrization), so G >= C then.
+
+    Examples
+    --------
+    >>> import splinelab as sl
+    >>> a = sl.Bezier([[0, 0], [1, 0], [2, 1]])
+    >>> b = sl.Bezier([[2, 1], [3, 2], [5, 2]])
+    >>> j = sl.continuity.junction(a, b)
+    >>> j.C, j.G
+    (1, 1)
     """
     _check_curve(a, "a")
     _check_curve(b, "b")

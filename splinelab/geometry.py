@@ -54,7 +54,16 @@ def _dot(u, v):
 
 def cross(u, v):
     """u x v row by row: a vector for 3-vectors, the scalar z-component u_x v_y - u_y v_x
-    for 2-vectors (written out: NumPy 2 deprecates ``np.cross`` on 2-vectors)."""
+    for 2-vectors (written out: NumPy 2 deprecates ``np.cross`` on 2-vectors).
+
+    Examples
+    --------
+    >>> from splinelab.geometry import cross
+    >>> float(cross([1.0, 0.0], [0.0, 1.0]))
+    1.0
+    >>> cross([1.0, 0.0, 0.0], [0.0, 1.0, 0.0]).tolist()
+    [0.0, 0.0, 1.0]
+    """
     u = np.asarray(u, dtype=float)
     v = np.asarray(v, dtype=float)
     if u.shape[-1] == 2 and v.shape[-1] == 2:

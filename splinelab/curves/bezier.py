@@ -25,10 +25,36 @@ from .power import PowerCurve
 
 
 class Bezier(Curve):
-    """Q(t) = sum_j P_j B_{j,n}(t) on [0, 1]; ``control_points`` has shape (n + 1, dim).
+    """Q(t) = sum_j P_j B_{j,n}(t) on [0, 1] (Farin §4.1).
 
     Evaluation builds the Bernstein basis from products of t and 1 - t and sums it
     against the control points (stable at high degree, unlike the power form).
+
+    Parameters
+    ----------
+    control_points : array_like, shape (n + 1, dim)
+        The control polygon P_0 .. P_n; the degree is n.
+    extrapolate : bool, optional
+        Accept parameters outside [0, 1] (default False: they raise ValueError).
+
+    Raises
+    ------
+    TypeError
+        If the control points are not real numbers or ``extrapolate`` is not a bool.
+    ValueError
+        If the control points are empty, ragged, not 2-D or not finite.
+
+    Examples
+    --------
+    >>> import splinelab as sl
+    >>> q = sl.Bezier([[0, 0], [1, 2], [3, 2], [4, 0]])
+    >>> q.degree, q(0.5).tolist()
+    (3, [2.0, 1.5])
+    >>> q.derivative()(0.0).tolist()   # 3 (P1 - P0)
+    [3.0, 6.0]
+    >>> left, right = q.split(0.5)
+    >>> left(1.0).tolist() == q(0.5).tolist()
+    True
     """
 
     def __init__(self, control_points, *, extrapolate: bool = False):

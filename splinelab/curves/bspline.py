@@ -51,10 +51,37 @@ def de_boor(knots, control_points, degree, t, span=None):
 
 
 class BSpline(Curve):
-    """Q(t) = sum_i N_{i,degree}(t) P_i with a full knot vector of n_ctrl + degree + 1 knots.
+    """Q(t) = sum_i N_{i,degree}(t) P_i with a full knot vector (Piegl–Tiller ch. 3).
 
     The domain is [knots[degree], knots[n_ctrl]]; knot multiplicity m at an interior knot
     leaves the curve C^(degree - m) there.
+
+    Parameters
+    ----------
+    knots : array_like, shape (n_ctrl + degree + 1,)
+        Nondecreasing knot vector (scipy's convention).
+    control_points : array_like, shape (n_ctrl, dim)
+    degree : int
+        Polynomial degree p >= 0; needs at least p + 1 control points.
+    extrapolate : bool, optional
+        Accept parameters outside the domain (default False).
+
+    Raises
+    ------
+    ValueError
+        If the knots are decreasing, of the wrong length or give an empty domain, or the
+        degree is too high for the control points.
+
+    Examples
+    --------
+    >>> import splinelab as sl
+    >>> c = sl.BSpline.clamped([[0, 0], [1, 2], [3, 2], [4, 0]], degree=2)
+    >>> c.knots.tolist()
+    [0.0, 0.0, 0.0, 0.5, 1.0, 1.0, 1.0]
+    >>> c(0.0).tolist(), c(1.0).tolist()          # clamped: ends interpolate
+    ([0.0, 0.0], [4.0, 0.0])
+    >>> len(c.to_bezier())                           # one Bézier piece per span
+    2
     """
 
     def __init__(self, knots, control_points, degree, *, extrapolate: bool = False):

@@ -16,7 +16,29 @@ from .rational import RationalBezier
 
 
 class NURBS(RationalCurve):
-    """Non-uniform rational B-spline with positive ``weights`` (one per control point)."""
+    """Non-uniform rational B-spline: Q(t) = sum_i N_i(t) w_i P_i / sum_i N_i(t) w_i
+    (Piegl–Tiller eq. 4.2), with positive ``weights`` (one per control point).
+
+    Parameters
+    ----------
+    knots, control_points, degree
+        As for `BSpline`.
+    weights : array_like, shape (n_ctrl,)
+        Positive, finite weights.
+
+    Raises
+    ------
+    ValueError
+        If a weight is zero, negative or not finite, or the B-spline data are invalid.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import splinelab as sl
+    >>> circle = sl.NURBS.circle((0.0, 0.0), 2.0)
+    >>> bool(np.allclose(np.linalg.norm(circle.sample(50), axis=1), 2.0))
+    True
+    """
 
     def __init__(self, knots, control_points, weights, degree, *, extrapolate: bool = False):
         p = as_int(degree, "degree", minimum=0)

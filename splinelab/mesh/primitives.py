@@ -124,7 +124,14 @@ def _icosahedron() -> tuple[np.ndarray, list[tuple[int, int, int]]]:
 
 def icosphere(level: int = 1, radius: float = 1.0, *, center=(0.0, 0.0, 0.0)) -> Mesh:
     """Icosahedron refined ``level`` times: each triangle into four through its (shared)
-    edge midpoints, pushed out to the sphere. 10·4^level + 2 vertices, 20·4^level faces."""
+    edge midpoints, pushed out to the sphere. 10·4^level + 2 vertices, 20·4^level faces.
+
+    Examples
+    --------
+    >>> import splinelab as sl
+    >>> sl.mesh.icosphere(2).n_faces
+    320
+    """
     level = as_int(level, "level", minimum=0)
     check_output_size((20, 4, level), "level", "faces")
     r = as_real(radius, "radius", positive=True)

@@ -97,6 +97,19 @@ def catmull_clark(mesh: Mesh, levels: int = 1) -> Mesh:
     New vertices: V moved old ones, E edge points (``mesh.edges`` order), F face points.
     Face (v_0..v_{k-1}) becomes the quads (v_i, e_i, f, e_{i-1}), e_i on edge v_i v_{i+1}.
     A closed mesh goes from (V, E, F) to (V + E + F, 2E + sum|f|, sum|f|).
+
+    Raises
+    ------
+    ValueError
+        If the mesh is not manifold at a boundary vertex, or ``levels`` would produce more
+        faces than fit in memory.
+
+    Examples
+    --------
+    >>> import splinelab as sl
+    >>> m = sl.mesh.catmull_clark(sl.mesh.cube(), 2)
+    >>> m.n_vertices, m.n_faces, m.euler_characteristic()
+    (98, 96, 2)
     """
     levels = _check(mesh, levels)
     if levels:

@@ -19,6 +19,26 @@ def flatten(curve: Curve, tol=1e-3, *, min_depth: int = 3, max_depth: int = 24) 
     adaptively by parameter: an interval is accepted (after ``min_depth`` halvings) when
     five interior samples lie within 3/4·tol of its chord (a margin for what
     the samples miss); this is a sampled test, not a bound.
+
+    Parameters
+    ----------
+    curve : Curve
+    tol : float
+        Positive distance tolerance.
+    min_depth, max_depth : int
+        Bounds on the number of halvings of a parameter interval.
+
+    Returns
+    -------
+    ndarray, shape (k, dim)
+        Polyline vertices from the start to the end of the curve.
+
+    Examples
+    --------
+    >>> import splinelab as sl
+    >>> line = sl.ops.flatten(sl.Bezier([[0, 0], [1, 1], [2, 2]]), 1e-6)
+    >>> line.tolist()                      # a straight Bézier curve is flat at once
+    [[0.0, 0.0], [2.0, 2.0]]
     """
     if not isinstance(curve, Curve):
         raise TypeError(f"curve must be a splinelab Curve, got {type(curve).__name__}")

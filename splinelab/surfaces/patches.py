@@ -111,7 +111,26 @@ class TensorPatch(Surface):
 
 
 class BezierPatch(TensorPatch):
-    """Q(u, v) = sum_ij B_i,n(u) B_j,m(v) P_ij on [0, 1]² (degrees n = n_u - 1, m = n_v - 1)."""
+    """Q(u, v) = sum_ij B_i,n(u) B_j,m(v) P_ij on [0, 1]² (degrees n = n_u - 1, m = n_v - 1;
+    Farin ch. 16).
+
+    Parameters
+    ----------
+    control_points : array_like, shape (n_u, n_v, dim)
+    extrapolate : bool, optional
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from splinelab.surfaces import BezierPatch
+    >>> u, v = np.meshgrid(np.linspace(0, 1, 3), np.linspace(0, 1, 4), indexing="ij")
+    >>> p = BezierPatch(np.stack([u, v, u * v], axis=-1))
+    >>> p.degree_u, p.degree_v, p(0.5, 0.5).tolist()
+    (2, 3, [0.5, 0.5, 0.25])
+    >>> d = p.derivative(1, 0)             # the patch of the differenced net
+    >>> d.degree_u, d(0.5, 0.5).tolist()
+    (1, [1.0, 0.0, 0.5])
+    """
 
     def __init__(self, control_points, *, extrapolate: bool = False):
         net = as_net(control_points)
