@@ -99,7 +99,7 @@ def test_interpolates_points_and_notes_system(p):
     s = sl.CubicSpline(p)
     np.testing.assert_allclose(s(np.arange(len(p), dtype=float)), p, atol=1e-12 * _scale(p))
     r = s.tangents
-    # interior rows: R_{i-1} + 4R_i + R_{i+1} = 3(P_{i+1} - P_{i-1})   (notes Eq. 2.45)
+    # interior rows: R_{i-1} + 4R_i + R_{i+1} = 3(P_{i+1} - P_{i-1})   ([CAD] Eq. 2.45)
     np.testing.assert_allclose(r[:-2] + 4 * r[1:-1] + r[2:], 3 * (p[2:] - p[:-2]),
                                atol=1e-10 * _scale(p))
     # natural ends: Q''(0) = 0 and Q''(n-1) = 0

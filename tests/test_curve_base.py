@@ -145,3 +145,20 @@ def test_derivative_order_must_be_a_nonnegative_int():
         c.derivative(-1)
     with pytest.raises(TypeError, match="nu"):
         c.derivative(1.5)
+
+
+def test_extrapolate_is_read_only_on_curves_and_surfaces():
+    """Curves and surfaces are immutable values: the flag is fixed at construction."""
+    from splinelab.surfaces import BezierPatch
+
+    objects = [sl.Bezier([[0, 0], [1, 1]], extrapolate=True),
+               sl.BSpline.clamped([[0, 0], [1, 1], [2, 0]], 2),
+               sl.CatmullRom([[0, 0], [1, 1], [2, 0], [3, 1]]),
+               sl.NURBS.circle((0.0, 0.0), 1.0),
+               BezierPatch(np.zeros((2, 2, 3)))]
+    for obj in objects:
+        before = obj.extrapolate
+        with pytest.raises(AttributeError):
+            obj.extrapolate = not before
+        assert obj.extrapolate == before
+    assert objects[0].derivative().extrapolate is True

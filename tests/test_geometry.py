@@ -17,8 +17,7 @@ class Helix(sl.Curve):
 
     def __init__(self, a, b, nu=0):
         self.a, self.b, self.nu = a, b, nu
-        self._domain = (0.0, 4 * np.pi)
-        self._dim = 3
+        super().__init__((0.0, 4 * np.pi), 3)
 
     def _evaluate(self, t):
         ph = t + self.nu * np.pi / 2
@@ -106,7 +105,7 @@ def test_signed_curvature_of_circles_both_ways():
     class Circle(sl.Curve):
         def __init__(self, R, sign, nu=0):
             self.R, self.s, self.nu = R, sign, nu
-            self._domain, self._dim = (0.0, 6.0), 2
+            super().__init__((0.0, 6.0), 2)
 
         def _evaluate(self, t):
             ph = self.s * t + self.nu * np.pi / 2

@@ -104,7 +104,7 @@ def test_hermite_attributes_and_geometry():
 
 
 def test_hermite_derivative_matrix_form():
-    """Q'(t) = T·M'·G with the basis' derivative matrix (notes Eq. 2.42)."""
+    """Q'(t) = T·M'·G with the basis' derivative matrix ([CAD] Eq. 2.42)."""
     h = sl.Hermite([1.0, -2.0, 0.5], [3.0, 1.0, 2.0], [0.0, 4.0, -1.0], [2.0, -3.0, 1.0])
     t = np.linspace(0, 1, 9)
     expected = sl.basis.power_basis(3, t) @ sl.basis.HERMITE_DERIVATIVE @ h.geometry

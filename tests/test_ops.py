@@ -16,7 +16,8 @@ class Wave(sl.Curve):
     """Q(t) = (t, sin(3 t)) on [0, 2], a non-polynomial curve for the generic code paths."""
 
     def __init__(self, order=0):
-        self._domain, self._dim, self.extrapolate, self._order = (0.0, 2.0), 2, False, order
+        super().__init__((0.0, 2.0), 2)
+        self._order = order
 
     def _evaluate(self, t):
         x = [t, np.ones_like(t), np.zeros_like(t), np.zeros_like(t)][min(self._order, 3)]

@@ -165,7 +165,7 @@ def test_cardinal_tangent_rule():
 
 def test_catmull_rom_equals_independent_bezier_construction():
     # Catmull–Rom segment as a Bézier with controls P_i, P_i + (P_{i+1}-P_{i-1})/6,
-    # P_{i+1} - (P_{i+2}-P_i)/6, P_{i+1} (COS 426 notes), written out here as a matrix
+    # P_{i+1} - (P_{i+2}-P_i)/6, P_{i+1} ([COS426]), written out here as a matrix
     sixth = sp.Rational(1, 6)
     to_bezier = sp.Matrix([[0, 1, 0, 0], [-sixth, 1, sixth, 0],
                            [0, sixth, 1, -sixth], [0, 0, 1, 0]])

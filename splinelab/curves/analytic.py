@@ -28,7 +28,7 @@ from math import comb
 
 import numpy as np
 
-from .._validate import as_count, as_flag, as_int, as_point, as_points, as_real
+from .._validate import as_count, as_int, as_point, as_points, as_real
 from ..geometry import cross
 from .base import Curve
 
@@ -130,9 +130,7 @@ class AnalyticCurve(Curve):
             raise ValueError(f"start must be less than end, got start={start}, end={end}")
         self._matrix = a
         self._basis = basis
-        self._domain = (start, end)
-        self._dim = a.shape[0]
-        self.extrapolate = as_flag(extrapolate)
+        super().__init__((start, end), a.shape[0], extrapolate=extrapolate)
 
     @property
     def matrix(self) -> np.ndarray:
@@ -224,7 +222,7 @@ def _ro(x):
 
 
 class Line(AnalyticCurve):
-    """Line through two points, Q(t) = P0 + t(P1 - P0), t in [0, 1] (notes Eq. 2.9), or
+    """Line through two points, Q(t) = P0 + t(P1 - P0), t in [0, 1] ([CAD] Eq. 2.9), or
     through ``p0`` along ``direction``, Q(t) = P0 + t·n with n the unit direction, so t is
     the signed distance from P0 ([CAD] Eq. 2.15; its infinite range needs
     ``extrapolate=True``). Any dimension.
@@ -257,7 +255,7 @@ class Line(AnalyticCurve):
 
 
 class Ellipse(AnalyticCurve):
-    """Q(t) = C + a cos t·u + b sin t·v, t in [start, end] (notes Eq. 2.20, rotated).
+    """Q(t) = C + a cos t·u + b sin t·v, t in [start, end] ([CAD] Eq. 2.20, rotated).
 
     u is the axis at angle ``rotation`` (semi-axis ``a``), v ⟂ u (semi-axis ``b``); in 3-D
     the plane has the given ``normal``. Elliptic arcs come from start/end angles.
@@ -283,7 +281,7 @@ class Ellipse(AnalyticCurve):
 
 
 class Circle(Ellipse):
-    """Q(t) = C + r(cos t·u + sin t·v), t the angle from u (notes Eq. 2.16); arcs via
+    """Q(t) = C + r(cos t·u + sin t·v), t the angle from u ([CAD] Eq. 2.16); arcs via
     start/end. 2-D, or 3-D in the plane with the given ``normal`` (default: the xy plane).
     """
 
@@ -296,7 +294,7 @@ class Circle(Ellipse):
 
 
 class Parabola(AnalyticCurve):
-    """Q(t) = V + a t²·u + 2a t·v (notes Eq. 2.22), so (y')² = 4a x' in the frame (u, v):
+    """Q(t) = V + a t²·u + 2a t·v ([CAD] Eq. 2.22), so (y')² = 4a x' in the frame (u, v):
     ``a`` is the focal length, u (at angle ``rotation``) the axis, the focus is V + a·u.
 
     The notes restrict t to [0, ∞), which traces only one half; t < 0 gives the other.
@@ -323,7 +321,7 @@ class Parabola(AnalyticCurve):
 
 
 class Hyperbola(AnalyticCurve):
-    """Q(t) = C + branch·a cosh t·u + b sinh t·v (notes Eq. 2.24), one branch of
+    """Q(t) = C + branch·a cosh t·u + b sinh t·v ([CAD] Eq. 2.24), one branch of
     (x'/a)² - (y'/b)² = 1; ``branch`` = +1 or -1 picks it.
 
     [CAD]'s range t >= 0 traces only half a branch; t < 0 gives the rest.

@@ -1,9 +1,9 @@
 """The `Curve` base class: evaluation contract, domain checks and differential geometry.
 
 A subclass implements ``_evaluate(t)`` for a validated 1-D float array ``t`` (returning
-shape (m, dim)), ``_derivative()`` returning the first-derivative curve, and sets
-``self._domain`` and ``self._dim``. Everything else (scalar/array handling, domain
-checks, tangents, curvature, sampling) is shared here.
+shape (m, dim)) and ``_derivative()`` returning the first-derivative curve, and calls
+``Curve.__init__(self, domain, dim, extrapolate=...)``. Everything else (scalar/array
+handling, domain checks, tangents, curvature, sampling) is shared here.
 """
 
 from __future__ import annotations
@@ -11,7 +11,7 @@ from __future__ import annotations
 import numpy as np
 
 from .. import geometry
-from .._validate import as_int, as_parameters, check_in_domain, check_output_size
+from .._validate import as_flag, as_int, as_parameters, check_in_domain, check_output_size
 from . import _measure
 
 MAX_DERIVATIVE_ORDER = 64  # beyond the degree of any polynomial curve worth differentiating
@@ -27,7 +27,19 @@ class Curve:
 
     _domain: tuple[float, float] = (0.0, 1.0)
     _dim: int = 1
-    extrapolate: bool = False
+    _extrapolate: bool = False
+
+    def __init__(self, domain=(0.0, 1.0), dim: int = 1, *, extrapolate: bool = False):
+        """Base setup shared by every family: the parameter ``domain`` (a, b), the number
+        of coordinates ``dim`` and the ``extrapolate`` flag (all fixed for the curve's life)."""
+        self._domain = (float(domain[0]), float(domain[1]))
+        self._dim = int(dim)
+        self._extrapolate = as_flag(extrapolate)
+
+    @property
+    def extrapolate(self) -> bool:
+        """Whether parameters outside the domain are accepted (fixed at construction)."""
+        return self._extrapolate
 
     # -- contract for subclasses -------------------------------------------------
     def _evaluate(self, t: np.ndarray) -> np.ndarray:  # pragma: no cover - abstract

@@ -10,7 +10,6 @@ import numpy as np
 
 from .. import _bernstein as bern
 from .._validate import (
-    as_flag,
     as_int,
     as_point,
     as_points,
@@ -59,9 +58,7 @@ class Bezier(Curve):
 
     def __init__(self, control_points, *, extrapolate: bool = False):
         self._points = as_points(control_points, "control_points")
-        self._domain = (0.0, 1.0)
-        self._dim = self._points.shape[1]
-        self.extrapolate = as_flag(extrapolate)
+        super().__init__((0.0, 1.0), self._points.shape[1], extrapolate=extrapolate)
 
     @property
     def control_points(self) -> np.ndarray:
@@ -115,7 +112,7 @@ class Bezier(Curve):
         return self._like(self._points[::-1])
 
     def flatten(self, tol=1e-3, *, max_depth: int = 24) -> np.ndarray:
-        """Polyline within ``tol`` of the curve by recursive subdivision (COS 426 notes).
+        """Polyline within ``tol`` of the curve by recursive subdivision ([COS426]).
 
         A piece is flat when every control point lies within tol of its chord P0-Pn; by
         the convex hull property the piece then lies within tol of the chord, and the

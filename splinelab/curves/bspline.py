@@ -14,7 +14,6 @@ from math import factorial
 import numpy as np
 
 from .._validate import (
-    as_flag,
     as_int,
     as_knots,
     as_parameters,
@@ -101,9 +100,7 @@ class BSpline(Curve):
         self._knots = kv
         self._control_points = cp
         self._degree = p
-        self._domain = (float(kv[p]), float(kv[cp.shape[0]]))
-        self._dim = cp.shape[1]
-        self.extrapolate = as_flag(extrapolate)
+        super().__init__((kv[p], kv[cp.shape[0]]), cp.shape[1], extrapolate=extrapolate)
         self._power = None
 
     # -- defining data ------------------------------------------------------------

@@ -28,7 +28,7 @@ class HermiteSpline(PolynomialSpline):
     on the parameter interval [i, i+1] with end tangents ``tangents[i]``, ``tangents[i+1]``.
 
     Q_i(t) = T·M_H·[P_i, P_{i+1}, R_i, R_{i+1}] with T = [s^3, s^2, s, 1], s = t - i
-    (notes 001, Eqs. 2.37-2.41). The curve is C1 by construction; tangents are dQ/dt.
+    ([CAD] Eqs. 2.37-2.41). The curve is C1 by construction; tangents are dQ/dt.
     """
 
     def __init__(self, points, tangents, *, extrapolate: bool = False):
@@ -63,7 +63,7 @@ class HermiteSpline(PolynomialSpline):
 class Hermite(HermiteSpline):
     """One cubic Hermite segment on [0, 1]: Q(0) = p0, Q(1) = p1, Q'(0) = v0, Q'(1) = v1.
 
-    Q(t) = T·M_H·G with G = [p0, p1, v0, v1] (notes 001, Eq. 2.39).
+    Q(t) = T·M_H·G with G = [p0, p1, v0, v1] ([CAD] Eq. 2.39).
     """
 
     def __init__(self, p0, p1, v0, v1, *, extrapolate: bool = False):
@@ -223,7 +223,7 @@ def _c2_rows(n: int):
     Q_i''(0) = -6P_i + 6P_{i+1} - 4R_i - 2R_{i+1} and
     Q_i''(1) =  6P_i - 6P_{i+1} + 2R_i + 4R_{i+1}.
     Setting Q_{i-1}''(1) = Q_i''(0) and collecting terms:
-    R_{i-1} + 4R_i + R_{i+1} = 3(P_{i+1} - P_{i-1})  (notes 001, Eq. 2.45 for i = 1).
+    R_{i-1} + 4R_i + R_{i+1} = 3(P_{i+1} - P_{i-1})  ([CAD] Eq. 2.45 for i = 1).
     """
     return np.ones(n), np.full(n, 4.0), np.ones(n)
 

@@ -54,9 +54,8 @@ class RationalCurve(Curve):
                              "(point and weight)")
         self._h = homogeneous
         self._order = order
-        self._domain = homogeneous.domain
-        self._dim = homogeneous.dim - 1
-        self.extrapolate = homogeneous.extrapolate
+        Curve.__init__(self, homogeneous.domain, homogeneous.dim - 1,
+                       extrapolate=homogeneous.extrapolate)
 
     @property
     def homogeneous(self) -> Curve:

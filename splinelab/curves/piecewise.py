@@ -10,7 +10,6 @@ from __future__ import annotations
 
 import numpy as np
 
-from .._validate import as_flag
 from .base import Curve
 
 __all__ = ["PiecewiseCurve"]
@@ -50,9 +49,7 @@ class PiecewiseCurve(Curve):
         self._segments = segs
         self._starts = starts
         self._breaks = breaks
-        self._domain = (float(breaks[0]), float(breaks[-1]))
-        self._dim = dim
-        self.extrapolate = as_flag(extrapolate)
+        super().__init__((breaks[0], breaks[-1]), dim, extrapolate=extrapolate)
 
     @property
     def segments(self) -> tuple:

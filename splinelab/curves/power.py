@@ -12,7 +12,7 @@ from __future__ import annotations
 import numpy as np
 
 from .._spans import SpanLocator
-from .._validate import as_flag, as_points, as_vector
+from .._validate import as_points, as_vector
 from .base import Curve
 
 
@@ -86,9 +86,7 @@ class PolynomialSpline(Curve):
         self._breaks = brk
         self._locator = SpanLocator(brk)
         self._rows = np.ascontiguousarray(coeffs.transpose(2, 1, 0))
-        self._domain = (float(brk[0]), float(brk[-1]))
-        self._dim = coeffs.shape[2]
-        self.extrapolate = as_flag(extrapolate)
+        Curve.__init__(self, (brk[0], brk[-1]), coeffs.shape[2], extrapolate=extrapolate)
 
     @property
     def coefficients(self) -> np.ndarray:

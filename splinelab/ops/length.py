@@ -39,9 +39,7 @@ class ArcLengthCurve(Curve):
         self.length = float(self._cum[-1])
         if self.length == 0:
             raise ValueError("curve has zero length, so it has no arc-length parametrization")
-        self._domain = (0.0, self.length)
-        self._dim = curve.dim
-        self.extrapolate = False
+        super().__init__((0.0, self.length), curve.dim)
         self._nodes, self._weights = np.polynomial.legendre.leggauss(20)
 
     def _length_from(self, lo, t):
@@ -91,7 +89,7 @@ class _ArcLengthDerivative(Curve):
 
     def __init__(self, arc: ArcLengthCurve, order: int):
         self._arc, self._order = arc, order
-        self._domain, self._dim, self.extrapolate = arc.domain, arc.dim, False
+        super().__init__(arc.domain, arc.dim)
 
     def _evaluate(self, s):
         t = self._arc._invert(s)

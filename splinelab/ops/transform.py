@@ -71,7 +71,7 @@ class _Homogeneous(Curve):
 
     def __init__(self, curve: Curve, h: np.ndarray, constant: float = 1.0):
         self._curve, self._h, self._c = curve, h, constant
-        self._domain, self._dim, self.extrapolate = curve.domain, h.shape[0], curve.extrapolate
+        super().__init__(curve.domain, h.shape[0], extrapolate=curve.extrapolate)
 
     def _evaluate(self, t):
         q = self._curve._evaluate(t)

@@ -32,9 +32,7 @@ class Reparametrized(Curve):
 
     def __init__(self, curve: Curve, t0: float, t1: float, factor: float = 1.0):
         self._curve, self._t0, self._t1, self._factor = curve, t0, t1, factor
-        self._domain = (0.0, 1.0)
-        self._dim = curve.dim
-        self.extrapolate = curve.extrapolate
+        super().__init__((0.0, 1.0), curve.dim, extrapolate=curve.extrapolate)
 
     def _evaluate(self, s):
         out = self._curve._evaluate(self._t0 + (self._t1 - self._t0) * s)

@@ -1,6 +1,6 @@
 """Surfaces built from patches: the two-patch open cylinder of [UCT] and a sphere.
 
-The cylinder exercise (notes 004): an open cylinder of radius r and height h about the z
+The cylinder exercise ([UCT]): an open cylinder of radius r and height h about the z
 axis from two patches. Build one half (the semicircle y >= 0 swept up by h); the other
 is its image under the half-turn (x, y, z) -> (-x, -y, z), which maps the half's end
 lines onto each other, so the two patches meet along both seams.

@@ -7,7 +7,7 @@ the derivative of b entering from its edge (+Q_u on "u0", -Q_u on "u1", ...):
 
 * C0: the edge points agree (for Bézier nets: the edge rows of control points match);
 * C1: additionally d_a = d_b along the edge (Bézier: each pair of control points on either
-  side of an edge point is collinear with it and equidistant, notes 004);
+  side of an edge point is collinear with it and equidistant, [UCT]);
 * G1: the tangent planes agree and the patches lie on opposite sides: the unit normals
   t x d_a and t x d_b (t the edge tangent) are equal. If d_a = k d_b with one constant k > 0
   the join is G1 ("C1 up to scale", `ratio` = k).

@@ -1,7 +1,7 @@
 """Tessellation of patches: four uniform grid methods with operation counts, adaptive
 subdivision to a flatness tolerance, cracks and their fix, triangle meshes and OBJ.
 
-Uniform methods for an (n+1) x (n+1) grid on a bicubic Bézier patch (notes 000, "Tessellation
+Uniform methods for an (n+1) x (n+1) grid on a bicubic Bézier patch ([MESH], "Tessellation
 by direct evaluation / de Casteljau / central differencing"; forward differencing as in
 Foley–van Dam §11.2.9). Every method is written once with plain numpy operators, so the same
 code runs on float arrays (fast) and on arrays of `Counted` numbers (each + or - adds one to
@@ -169,7 +169,7 @@ def _levels(levels):
 
 # --------------------------------------------------------------------------- uniform grids
 def grid_direct(net, n: int = 8, *, amortize: bool = True, counter: OpCounter | None = None):
-    """(n+1, n+1, dim) grid Q(k/n, l/n) by the double Bernstein sum (notes 000, direct).
+    """(n+1, n+1, dim) grid Q(k/n, l/n) by the double Bernstein sum ([MESH], direct).
 
     amortize=False evaluates the basis for every point; True once per parameter value,
     the row sums C_i(v_l) = sum_j B_j(v_l) P_ij once per (i, l).
@@ -373,7 +373,7 @@ def _bezier_net(patch):
 
 
 def subdivide_adaptive(patch, tol: float, *, max_depth: int = 12) -> list[Leaf]:
-    """Split a Bézier patch at parameter midpoints, alternating u and v (notes 004), until
+    """Split a Bézier patch at parameter midpoints, alternating u and v ([UCT]), until
     each piece's `flatness` is at most ``tol`` (or ``max_depth`` splits were made)."""
     net = _bezier_net(patch)
     tol = as_real(tol, "tol", positive=True)
@@ -440,7 +440,7 @@ class AdaptiveTessellation:
     of its corners: where a neighbour (in the same patch or across a shared edge) was split
     further, its extra edge vertices are T-junctions and the surface shows a crack between
     the coarse edge's chord and the finer side's points (`cracks`). `mesh(stitch=True)` is
-    the fix (notes 002): the coarse leaf takes the finer side's vertices into its boundary
+    the fix ([COS426]): the coarse leaf takes the finer side's vertices into its boundary
     and is triangulated as a fan around its centre point, so every interior edge is shared
     by exactly two triangles.
     """
