@@ -212,3 +212,31 @@ def as_count(value, name: str, *, minimum: int = 0, what: str = "points") -> int
     n = as_int(value, name, minimum=minimum)
     check_output_size(n, name, what)
     return n
+
+
+def as_homogeneous_matrix(matrix, translation, dim: int):
+    """(homogeneous (dim+1)x(dim+1) matrix, is_affine) from x -> A x + b (``matrix`` A of
+    shape (dim, dim), optional ``translation`` b) or a homogeneous ``matrix``."""
+    try:
+        m = np.array(matrix, dtype=float)
+    except (TypeError, ValueError) as exc:
+        raise TypeError("matrix must be a 2-D array of numbers") from exc
+    if m.shape == (dim, dim):
+        h = np.eye(dim + 1)
+        h[:dim, :dim] = m
+        if translation is not None:
+            tr = np.array(translation, dtype=float)
+            if tr.shape != (dim,):
+                raise ValueError(f"translation must have shape ({dim},), got {tr.shape}")
+            h[:dim, dim] = tr
+    elif m.shape == (dim + 1, dim + 1):
+        if translation is not None:
+            raise ValueError("translation must be None for a homogeneous (dim+1)x(dim+1) matrix")
+        h = m
+    else:
+        raise ValueError(f"matrix must have shape ({dim}, {dim}) or ({dim + 1}, {dim + 1}), "
+                         f"got {m.shape}")
+    if not np.all(np.isfinite(h)):
+        raise ValueError("matrix contains NaN or infinite values")
+    affine = bool(np.all(h[dim, :dim] == 0) and h[dim, dim] == 1)
+    return h, affine

@@ -229,7 +229,7 @@ OPERATIONS = [
     ("insert_knot NaN", lambda: sl.BSpline.clamped(P, 3).insert_knot(np.nan), ValueError, "t"),
     ("insert_knot too often", lambda: sl.BSpline.clamped(P, 3).insert_knot(0.5, 4), ValueError,
      "times"),
-    ("NURBS.transform shape", lambda: sl.NURBS.circle([0, 0], 1).transform(np.eye(2)),
+    ("NURBS.transform shape", lambda: sl.NURBS.circle([0, 0], 1).transform(np.eye(4)),
      ValueError, "matrix"),
     ("derivative nu float", lambda: bez().derivative(1.5), TypeError, "nu"),
     ("derivative nu < 0", lambda: bez().derivative(-1), ValueError, "nu"),

@@ -119,3 +119,15 @@ def test_hermite_spline_attributes():
     np.testing.assert_array_equal(s.tangents, tan)
     assert s.n_segments == 2 and s.degree == 3
     assert isinstance(sl.Hermite([0], [1], [0], [0]), sl.HermiteSpline)
+
+
+def test_hermite_spline_to_bezier_is_the_conversion_of_each_segment():
+    """Segment i of a Hermite spline is the cubic Bézier P_i, P_i + R_i/3, P_{i+1} -
+    R_{i+1}/3, P_{i+1} (the Hermite-to-Bézier conversion, lesson 04)."""
+    pts = np.array([[0.0, 0], [1, 1], [3, 0], [4, 2]])
+    tan = np.array([[1.0, 0], [1, 1], [0, -1], [2, 0]])
+    pieces = sl.HermiteSpline(pts, tan).to_bezier()
+    assert len(pieces) == 3 and all(type(b) is sl.Bezier for b in pieces)
+    for i, b in enumerate(pieces):
+        want = [pts[i], pts[i] + tan[i] / 3, pts[i + 1] - tan[i + 1] / 3, pts[i + 1]]
+        np.testing.assert_allclose(b.control_points, want, atol=1e-14)

@@ -339,3 +339,38 @@ def test_nearest_generic_vs_dense_sampling():
         tt, q, d = ops.nearest(w, p)
         assert abs(d - np.linalg.norm(dense - p, axis=1).min()) <= 1e-6
         assert np.allclose(q, w(tt))
+
+
+def test_operations_dispatch_to_family_methods_so_subclasses_keep_them():
+    """ops.trim / ops.transform call the family's _trim / _transform: a subclass of a
+    family (here of Bezier) gets the exact family result, not the generic wrapper."""
+
+    class Tagged(sl.Bezier):
+        pass
+
+    c = Tagged([[0, 0], [1, 2], [3, 1]])
+    piece = ops.trim(c, 0.2, 0.6)
+    assert isinstance(piece, sl.Bezier)
+    s = np.linspace(0, 1, 7)
+    np.testing.assert_allclose(piece(s), c(0.2 + 0.4 * s), atol=1e-14)
+    moved = ops.transform(c, np.eye(2), [1.0, 2.0])
+    assert isinstance(moved, sl.Bezier)
+    np.testing.assert_allclose(moved.control_points, c.control_points + [1.0, 2.0])
+
+
+def test_bspline_has_transform_and_curves_do_not_import_ops():
+    import ast
+    import pathlib
+
+    b = sl.BSpline.clamped([[0, 0], [1, 2], [3, 1], [4, 0]], 2)
+    rot = np.array([[0.0, -1.0], [1.0, 0.0]])
+    t = np.linspace(0, 1, 9)
+    np.testing.assert_allclose(b.transform(rot)(t), b(t) @ rot.T, atol=1e-14)
+    persp = np.array([[1.0, 0, 0], [0, 1, 0], [0.2, 0.1, 1]])
+    image = b.transform(persp)
+    assert isinstance(image, sl.NURBS)
+    np.testing.assert_allclose(image(t), ops.transform_points(b(t), persp), atol=1e-12)
+    for path in pathlib.Path(sl.__file__).parent.joinpath("curves").glob("*.py"):
+        for node in ast.walk(ast.parse(path.read_text())):
+            if isinstance(node, ast.ImportFrom):
+                assert "ops" not in (node.module or "").split("."), path

@@ -11,7 +11,14 @@ from __future__ import annotations
 import numpy as np
 
 from .. import geometry
-from .._validate import as_flag, as_int, as_parameters, check_in_domain, check_output_size
+from .._validate import (
+    as_flag,
+    as_homogeneous_matrix,
+    as_int,
+    as_parameters,
+    check_in_domain,
+    check_output_size,
+)
 from . import _measure
 
 MAX_DERIVATIVE_ORDER = 64  # beyond the degree of any polynomial curve worth differentiating
@@ -132,6 +139,30 @@ class Curve:
         """(t, Q(t), distance) of the point of the curve nearest to ``point`` (sampling, then
         Newton on (Q - p)·Q' = 0 from every local minimum; the ends included)."""
         return _measure.nearest(self, point, n_samples=n_samples)
+
+    # -- operations with a generic default (families override with exact forms) ----------
+    def _trim(self, t0: float, t1: float) -> Curve:
+        """The piece over [t0, t1] on [0, 1] (validated parameters): a wrapper by default."""
+        from .reparametrized import Reparametrized  # subclasses of Curve: imported on use
+
+        return Reparametrized(self, t0, t1)
+
+    def transform(self, matrix, translation=None) -> Curve:
+        """The curve mapped by x -> A x + b (``matrix`` A of shape (dim, dim), optional
+        ``translation`` b) or by a homogeneous (dim+1)x(dim+1) ``matrix``, applied to the
+        defining data. Bézier, B-spline and power forms map exactly under affine maps;
+        rational forms (and a B-spline, which becomes a NURBS) under projective maps too;
+        a polynomial spline refuses a projective map; any other curve is wrapped exactly.
+        """
+        h, affine = as_homogeneous_matrix(matrix, translation, self._dim)
+        return self._transform(h, affine)
+
+    def _transform(self, matrix: np.ndarray, affine: bool) -> Curve:
+        """The image under the homogeneous (dim+1)x(dim+1) ``matrix``: by default the
+        projection of the homogeneous image M [Q; 1], exact for any map."""
+        from .homogeneous import HomogeneousImage, RationalCurve  # subclasses of Curve
+
+        return RationalCurve(HomogeneousImage(self, matrix))
 
     def parameters(self, n: int = 200) -> np.ndarray:
         """``n`` evenly spaced parameters covering the domain, ends included."""

@@ -20,6 +20,7 @@ from .._validate import (
 from ..basis import conversion
 from ..geometry import segment_distances
 from .base import Curve
+from .homogeneous import projective_map
 from .power import PowerCurve
 
 
@@ -106,6 +107,15 @@ class Bezier(Curve):
         for _ in range(times):
             p = bern.elevate(p)
         return self._like(p)
+
+    def _trim(self, t0, t1) -> Bezier:
+        """The blossom b(t0^(n-i), t1^i): two de Casteljau splits."""
+        return self._like(bern.trim(self._points, t0, t1))
+
+    def _transform(self, matrix, affine) -> Bezier:
+        """The Bézier curve of the mapped control points (exact for affine maps only: a
+        projective map of the control points is not the map of the curve)."""
+        return self._like(projective_map(self._points, matrix))
 
     def reverse(self) -> Bezier:
         """Q(1 - t): the same points in reverse order (B_{j,n}(1-t) = B_{n-j,n}(t))."""

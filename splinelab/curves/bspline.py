@@ -24,6 +24,7 @@ from .._validate import (
 from ..basis import bspline_basis, find_span
 from .base import Curve
 from .bezier import Bezier
+from .homogeneous import map_homogeneous, project, projective_map
 from .power import PolynomialSpline
 
 
@@ -268,6 +269,47 @@ class BSpline(Curve):
             kv = np.insert(kv, k + 1, x)
             cp = new
         return BSpline(kv, cp, p, extrapolate=self.extrapolate)
+
+    def _trimmed_data(self, t0, t1):
+        """(knots, control points) of the curve over [t0, t1] mapped to [0, 1], clamped.
+
+        After Boehm insertion t0 and t1 occur p times (Piegl–Tiller A5.1), the basis
+        functions alive on [t0, t1] are N_(first-p) .. N_last, and on those spans none of
+        them depends on its outermost knot, so the end knots can all be set to t0 and t1.
+        """
+        p = self._degree
+        c = self
+        for x in (t0, t1):
+            need = p - c.multiplicity(x)
+            if need > 0:
+                c = c.insert_knot(x, need)
+        kv, cp = c._knots, c._control_points
+        first = int(find_span(kv, p, np.array([t0]))[0])
+        last = int(np.searchsorted(kv, t1, side="left")) - 1
+        knots = np.array(kv[first - p: last + p + 2])
+        knots[: p + 1], knots[-(p + 1):] = t0, t1
+        return (knots - t0) / (t1 - t0), cp[first - p: last + 1]
+
+    def _trim(self, t0, t1) -> Curve:
+        """Inside the domain a clamped BSpline on [0, 1] (knot insertion); outside it
+        (extrapolating) the generic wrapper."""
+        if not (self._domain[0] <= t0 and t1 <= self._domain[1]):
+            return super()._trim(t0, t1)
+        knots, cp = self._trimmed_data(t0, t1)
+        return BSpline(knots, cp, self._degree, extrapolate=self.extrapolate)
+
+    def _transform(self, matrix, affine) -> Curve:
+        """Affine: the BSpline of the mapped control points. Projective: the NURBS with
+        homogeneous control points M·(P, 1), exact."""
+        if affine:
+            return BSpline(self._knots, projective_map(self._control_points, matrix),
+                           self._degree, extrapolate=self.extrapolate)
+        from .nurbs import NURBS  # NURBS is built on BSpline: imported on use
+
+        hom = map_homogeneous(np.hstack([self._control_points, np.ones((self.n_ctrl, 1))]),
+                              matrix)
+        return NURBS(self._knots, project(hom), hom[:, -1], self._degree,
+                     extrapolate=self.extrapolate)
 
     def to_bezier(self) -> list:
         """One `Bezier` on [0, 1] per nonempty span (every breakpoint raised to multiplicity p)."""

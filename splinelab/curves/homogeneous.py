@@ -33,13 +33,41 @@ def project(homogeneous: np.ndarray) -> np.ndarray:
 
 
 def projective_map(points: np.ndarray, matrix) -> np.ndarray:
-    """Apply a (dim+1)x(dim+1) projective matrix to points (homogenize, multiply, divide)."""
+    """Apply a (dim+1)x(dim+1) projective matrix to points: homogenize (P, 1), multiply,
+    divide by w (Foley–van Dam §5.6). ValueError if a point is sent to infinity (w = 0)."""
     m = np.asarray(matrix, dtype=float)
     dim = points.shape[-1]
     if m.shape != (dim + 1, dim + 1):
         raise ValueError(f"matrix must have shape {(dim + 1, dim + 1)}, got {m.shape}")
     h = np.concatenate([points, np.ones(points.shape[:-1] + (1,))], axis=-1) @ m.T
+    if np.any(h[..., -1] == 0):
+        raise ValueError("matrix sends a point to infinity (homogeneous w = 0)")
     return project(h)
+
+
+def map_homogeneous(homogeneous: np.ndarray, matrix: np.ndarray) -> np.ndarray:
+    """M·(w P, w) for homogeneous control points; the weights must stay positive (else a
+    control point is sent to or beyond infinity and the curve through the plane w = 0)."""
+    out = homogeneous @ matrix.T
+    if np.any(out[:, -1] <= 0):
+        raise ValueError("matrix makes a homogeneous weight zero or negative "
+                         "(a control point is sent to or beyond infinity)")
+    return out
+
+
+class HomogeneousImage(Curve):
+    """H(t) = M [Q(t); c] (dim + 1 coordinates) of any curve Q; H' = M [Q'(t); 0]. Its
+    projection (a `RationalCurve`) is the exact image of Q under the projective map M."""
+
+    def __init__(self, curve: Curve, matrix: np.ndarray, constant: float = 1.0):
+        self._curve, self._m, self._c = curve, matrix, constant
+        super().__init__(curve.domain, matrix.shape[0], extrapolate=curve.extrapolate)
+
+    def _evaluate(self, t):
+        return self._curve._evaluate(t) @ self._m[:, :-1].T + self._c * self._m[:, -1]
+
+    def _derivative(self):
+        return HomogeneousImage(self._curve.derivative(), self._m, 0.0)
 
 
 class RationalCurve(Curve):

@@ -11,7 +11,7 @@ import numpy as np
 
 from .._validate import as_int, as_point, as_real
 from .bspline import BSpline
-from .homogeneous import RationalCurve, as_homogeneous_points, project
+from .homogeneous import RationalCurve, as_homogeneous_points, map_homogeneous, project
 from .rational import RationalBezier
 
 
@@ -79,22 +79,18 @@ class NURBS(RationalCurve):
         homogeneous control points (w P, w), each piece projected back."""
         return [RationalBezier.from_homogeneous(b.control_points) for b in self._h.to_bezier()]
 
-    def transform(self, matrix) -> NURBS:
-        """Apply a projective (dim+1)x(dim+1) matrix to the homogeneous control points.
-
-        Rational curves are projectively invariant: the result equals mapping every
-        point of the curve. New weights are the last homogeneous coordinates.
-        """
-        m = np.asarray(matrix, dtype=float)
-        d = self._dim
-        if m.shape != (d + 1, d + 1):
-            raise ValueError(f"matrix must have shape {(d + 1, d + 1)}, got {m.shape}")
-        hp = self._h.control_points @ m.T
-        if np.any(hp[:, -1] <= 0):
-            raise ValueError("matrix sends a control point to or behind the projection plane "
-                             "(a weight would become nonpositive)")
+    def _transform(self, matrix, affine) -> NURBS:
+        """Exact for projective maps: M acts on the homogeneous control points; the new
+        weights are their last coordinates (rational curves are projectively invariant)."""
+        hp = map_homogeneous(self._h.control_points, matrix)
         return NURBS(self.knots, project(hp), hp[:, -1], self.degree,
                      extrapolate=self.extrapolate)
+
+    def _trim(self, t0, t1):
+        if not (self._domain[0] <= t0 and t1 <= self._domain[1]):
+            return super()._trim(t0, t1)
+        knots, hp = self._h._trimmed_data(t0, t1)
+        return NURBS(knots, project(hp), hp[:, -1], self.degree, extrapolate=self.extrapolate)
 
     # -- exact conics ---------------------------------------------------------------
     @classmethod

@@ -11,9 +11,11 @@ from __future__ import annotations
 
 import numpy as np
 
+from .. import _bernstein as bern
 from .._spans import SpanLocator
 from .._validate import as_points, as_vector
 from .base import Curve
+from .reparametrized import reexpand
 
 
 def _horner(coefficients: np.ndarray, s: np.ndarray) -> np.ndarray:
@@ -122,6 +124,44 @@ class PolynomialSpline(Curve):
         )
 
 
+    def _trim(self, t0, t1) -> PolynomialSpline:
+        """Binomial re-expansion of every covered segment on the mapped breaks."""
+        brk = self._breaks
+        delta = t1 - t0
+        first = int(self.segment_index(np.array([t0]))[0])
+        last = int(np.searchsorted(brk, t1, side="left")) - 1
+        last = min(max(last, first), self.n_segments - 1)
+        coeffs, breaks = [], [0.0]
+        for i in range(first, last + 1):
+            start = max(brk[i], t0)
+            coeffs.append(reexpand(self._coefficients[i], start - brk[i], delta))
+            breaks.append(1.0 if i == last else (brk[i + 1] - t0) / delta)
+        return PolynomialSpline(np.array(coeffs), np.array(breaks), extrapolate=self.extrapolate)
+
+    def to_bezier(self) -> list:
+        """One `Bezier` on [0, 1] per segment: the segment re-expanded on s in [0, 1]
+        (`reexpand`), then converted from power to Bernstein form. Hermite, cubic and
+        Catmull–Rom splines inherit it."""
+        from .bezier import Bezier  # bezier.py builds on this module: imported on use
+
+        widths = np.diff(self._breaks)
+        return [Bezier(bern.from_power(reexpand(c, 0.0, h)), extrapolate=self.extrapolate)
+                for c, h in zip(self._coefficients, widths)]
+
+    def _affine_coefficients(self, matrix, affine):
+        if not affine:
+            raise ValueError("a projective matrix does not map a polynomial curve to a "
+                             "polynomial curve; use transform_samples or a rational curve")
+        c = np.array(self._coefficients @ matrix[:-1, :-1].T)
+        c[:, -1] += matrix[:-1, -1]  # b acts on the constant term only (the power basis
+        return c                     # does not sum to one)
+
+    def _transform(self, matrix, affine) -> PolynomialSpline:
+        """Affine maps only: A on every coefficient, b on the constant term."""
+        return PolynomialSpline(self._affine_coefficients(matrix, affine), self._breaks,
+                                extrapolate=self.extrapolate)
+
+
 class PowerCurve(PolynomialSpline):
     """Q(t) = T·C on [0, 1], T = [t^n, ..., t, 1]; ``coefficients`` has shape (n + 1, dim).
 
@@ -136,6 +176,14 @@ class PowerCurve(PolynomialSpline):
     @property
     def coefficients(self) -> np.ndarray:
         return self._coefficients[0]
+
+    def _trim(self, t0, t1) -> PowerCurve:
+        return PowerCurve(reexpand(self._coefficients[0], t0, t1 - t0),
+                          extrapolate=self.extrapolate)
+
+    def _transform(self, matrix, affine) -> PowerCurve:
+        return PowerCurve(self._affine_coefficients(matrix, affine)[0],
+                          extrapolate=self.extrapolate)
 
     def _derivative(self):
         if self.degree == 0 and not np.any(self._coefficients):

@@ -13,7 +13,7 @@ import numpy as np
 from .. import _bernstein as bern
 from .._validate import as_points
 from .bezier import Bezier, flatten_by_subdivision
-from .homogeneous import RationalCurve, as_homogeneous_points, lift, project
+from .homogeneous import RationalCurve, as_homogeneous_points, lift, map_homogeneous, project
 
 
 class RationalBezier(RationalCurve):
@@ -59,6 +59,15 @@ class RationalBezier(RationalCurve):
 
     def elevate(self, times: int = 1) -> RationalBezier:
         return self._from_h(self._h.elevate(times))
+
+    def _trim(self, t0, t1) -> RationalBezier:
+        return RationalBezier.from_homogeneous(bern.trim(self._h.control_points, t0, t1),
+                                               extrapolate=self.extrapolate)
+
+    def _transform(self, matrix, affine) -> RationalBezier:
+        """Exact for projective maps too: M acts on the homogeneous control points."""
+        return RationalBezier.from_homogeneous(map_homogeneous(self._h.control_points, matrix),
+                                               extrapolate=self.extrapolate)
 
     def reverse(self) -> RationalBezier:
         return self._from_h(self._h.reverse())
