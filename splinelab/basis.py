@@ -1,6 +1,6 @@
 """Numeric basis matrices and basis functions (the float mirror of `splinelab.symbolic`).
 
-Matrix convention (the notes'): Q(t) = T·M·G with T = [t^n, ..., t, 1], so row r of M
+Matrix convention (Foley–van Dam §11.2): Q(t) = T·M·G with T = [t^n, ..., t, 1], so row r of M
 holds the coefficients of t^(n-r) and column j belongs to geometry row j. Every matrix
 here is computed from its definition in exact integer/rational arithmetic and then
 converted to float64; tests check each one against the SymPy derivation.
@@ -13,7 +13,8 @@ from math import comb, factorial
 
 import numpy as np
 
-from ._validate import as_int, as_knots, as_parameters, as_real, check_in_domain
+from . import _bernstein
+from ._validate import as_int, as_knots, as_parameters, as_real, check_in_domain, check_output_size
 
 __all__ = [
     "HERMITE", "HERMITE_DERIVATIVE", "BEZIER", "BSPLINE", "CATMULL_ROM", "LINE",
@@ -23,8 +24,20 @@ __all__ = [
 ]
 
 
-def _to_float(rows) -> np.ndarray:
-    m = np.array([[float(x) for x in row] for row in rows], dtype=float)
+# power-form matrices past this degree lose every digit to cancellation (the Bézier
+# matrix's entries C(n,k)C(k,j) grow like 3^n) and their exact construction grows like n^3
+MAX_MATRIX_DEGREE = 64
+_MATRIX_WHY = ("power-form matrices of higher degree lose all precision to cancellation; "
+               "evaluate with basis.bernstein or de Casteljau instead")
+
+
+def _to_float(rows, name: str = "matrix") -> np.ndarray:
+    try:
+        m = np.array([[float(x) for x in row] for row in rows], dtype=float)
+    except OverflowError as exc:
+        raise ValueError(f"{name}: the matrix entries exceed the float range") from exc
+    if not np.all(np.isfinite(m)):
+        raise ValueError(f"{name}: the matrix entries exceed the float range")
     m.setflags(write=False)
     return m
 
@@ -84,14 +97,15 @@ def _exact_bspline(degree: int) -> list[list[Fraction]]:
     # uniform B-spline N(x) = 1/d! sum_l (-1)^l C(d+1,l) (x-l)_+^d; control j's blend on
     # the unit segment is N(t + d - j), in which only the terms l <= d - j are active
     d = degree
-    m = [[Fraction(0)] * (d + 1) for _ in range(d + 1)]
+    m = [[0] * (d + 1) for _ in range(d + 1)]  # integer numerators over d!
     for j in range(d + 1):
         for l in range(d - j + 1):
             a = d - j - l  # (t + a)^d = sum_p C(d,p) t^p a^(d-p)
+            c = (-1) ** l * comb(d + 1, l)
             for p in range(d + 1):
-                m[d - p][j] += Fraction((-1) ** l * comb(d + 1, l) * comb(d, p) * a ** (d - p),
-                                        factorial(d))
-    return m
+                m[d - p][j] += c * comb(d, p) * a ** (d - p)
+    f = factorial(d)
+    return [[Fraction(x, f) for x in row] for row in m]
 
 
 def _exact_derivative_operator(degree: int) -> list[list[Fraction]]:
@@ -143,15 +157,37 @@ def hermite_derivative_matrix() -> np.ndarray:
 
 
 def bezier_matrix(degree: int = 3) -> np.ndarray:
-    """Bézier basis of any degree: column j holds the power coefficients of B_{j,n}(t)."""
-    degree = as_int(degree, "degree", minimum=1)
-    return _to_float(_exact_bezier(degree))
+    """Bézier basis matrix M of any degree: column j holds the power coefficients of
+    B_{j,n}(t), so Q(t) = T·M·P with T = [tⁿ, …, t, 1] (Foley–van Dam §11.2.2).
+
+    Parameters
+    ----------
+    degree : int
+        1 <= degree <= `MAX_MATRIX_DEGREE` (past it the power form loses every digit).
+
+    Returns
+    -------
+    ndarray, shape (degree + 1, degree + 1), read-only
+
+    Raises
+    ------
+    ValueError
+        If the degree is below 1 or above `MAX_MATRIX_DEGREE`.
+
+    Examples
+    --------
+    >>> from splinelab import basis
+    >>> basis.bezier_matrix(3).astype(int).tolist()
+    [[-1, 3, -3, 1], [3, -6, 3, 0], [-3, 3, 0, 0], [1, 0, 0, 0]]
+    """
+    degree = as_int(degree, "degree", minimum=1, maximum=MAX_MATRIX_DEGREE, why=_MATRIX_WHY)
+    return _to_float(_exact_bezier(degree), "degree")
 
 
 def bspline_matrix(degree: int = 3) -> np.ndarray:
     """Uniform B-spline segment matrix of any degree (unit knot spacing)."""
-    degree = as_int(degree, "degree", minimum=1)
-    return _to_float(_exact_bspline(degree))
+    degree = as_int(degree, "degree", minimum=1, maximum=MAX_MATRIX_DEGREE, why=_MATRIX_WHY)
+    return _to_float(_exact_bspline(degree), "degree")
 
 
 def cardinal_matrix(tension: float = 0.5) -> np.ndarray:
@@ -159,14 +195,16 @@ def cardinal_matrix(tension: float = 0.5) -> np.ndarray:
 
     G = [P[i-1], P[i], P[i+1], P[i+2]]; tension 1/2 gives Catmull–Rom.
     """
-    return _to_float(_exact_cardinal(Fraction(as_real(tension, "tension"))))
+    return _to_float(_exact_cardinal(Fraction(as_real(tension, "tension"))), "tension")
 
 
 def power_basis(degree: int, t) -> np.ndarray:
     """The rows T(t) = [t^n, ..., t, 1], shape (m, degree + 1)."""
     degree = as_int(degree, "degree", minimum=0)
     arr, _ = as_parameters(t)
-    return arr[:, None] ** np.arange(degree, -1, -1, dtype=float)
+    check_output_size(arr.size * (degree + 1), "degree", "basis values")
+    with np.errstate(over="ignore", invalid="ignore"):
+        return _finite_basis(arr[:, None] ** np.arange(degree, -1, -1, dtype=float))
 
 
 def blending(matrix, t) -> np.ndarray:
@@ -214,30 +252,31 @@ def conversion(source: str, target: str, tension: float = 0.5) -> np.ndarray:
 def bernstein(degree: int, t) -> np.ndarray:
     """Bernstein polynomials B_{j,n}(t) = C(n,j) t^j (1-t)^(n-j), shape (m, degree + 1).
 
+    Examples
+    --------
+    >>> from splinelab import basis
+    >>> basis.bernstein(2, [0.0, 0.5]).tolist()
+    [[1.0, 0.0, 0.0], [0.25, 0.5, 0.25]]
+
     Computed from powers of t and 1 - t (no power-basis cancellation), so they stay
-    accurate at high degree. Defined for every real t. Above degree 200, where C(n, j)
-    approaches the float range (it overflows past n ~ 1020), the triangle
-    B_{j,n} = (1-t) B_{j,n-1} + t B_{j-1,n-1} (de Casteljau on the basis) is used instead.
+    accurate at high degree. Defined for every real t. They are `Bezier` evaluation with
+    the identity as control points, so the high-degree switch to the triangle
+    B_{j,n} = (1-t) B_{j,n-1} + t B_{j-1,n-1} (where C(n, j) nears the float range) is
+    made in one place.
     """
     degree = as_int(degree, "degree", minimum=0)
     arr, _ = as_parameters(t)
-    if not np.all(np.isfinite(arr)):
-        raise ValueError("t must be finite")
-    if degree > 200:
-        s = 1.0 - arr
-        b = np.ones((arr.size, 1))
-        for _ in range(degree):
-            nxt = np.empty((arr.size, b.shape[1] + 1))
-            nxt[:, :-1] = s[:, None] * b
-            nxt[:, -1] = 0.0
-            nxt[:, 1:] += arr[:, None] * b
-            b = nxt
-        return b
-    j = np.arange(degree + 1)
-    binom = np.array([comb(degree, int(k)) for k in j], dtype=float)
-    tp = arr[:, None] ** j
-    sp = (1.0 - arr)[:, None] ** (degree - j)
-    return binom * tp * sp
+    check_output_size(arr.size * (degree + 1), "degree", "basis values")
+    # the basis values are the curve with the identity as control points: one evaluator
+    with np.errstate(over="ignore", invalid="ignore"):
+        return _finite_basis(_bernstein.evaluate(np.eye(degree + 1), arr))
+
+
+def _finite_basis(values: np.ndarray) -> np.ndarray:
+    if not np.all(np.isfinite(values)):
+        raise ValueError("t: the basis values overflow the float range at these parameters "
+                         "(far outside the domain)")
+    return values
 
 
 def find_span(knots: np.ndarray, degree: int, t: np.ndarray) -> np.ndarray:

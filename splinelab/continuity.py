@@ -14,7 +14,7 @@ Why G2 has that form: b is G2-joined to a iff some regular reparametrization s =
 equivalently b''(start) = β1^2·a''(end) + β2·a'(end) with β1 = 1/k and β2 = -γ/k^3 (the
 form `splinelab.symbolic.junction` reports). Subtracting the tangential part of both sides
 shows this is exactly "equal curvature vectors". It is NOT "a'' proportional to b''" (the
-notes' slides state G2 that way; wrong in general, see `junction` tests and lesson 07).
+some slide decks ([UCT]) state G2 that way; wrong in general, see `junction` tests and lesson 07).
 
 Tolerances are relative to scale: two vectors u, v count as equal when
 |u - v| <= tol·max(1, |u|, |v|).
@@ -29,6 +29,8 @@ import numpy as np
 
 from ._validate import as_int, as_point, as_real
 from .curves.base import Curve
+from .curves.bezier import Bezier
+from .curves.hermite import Hermite
 from .curves.power import PolynomialSpline
 from .geometry import cross, curvature_vector_from
 
@@ -154,6 +156,15 @@ def junction(a, b, tol: float = 1e-9, max_order: int = 3) -> Junction:
     Derivatives are compared up to ``max_order`` (>= 2), so C is capped there. G is decided
     directly up to 2 (meet, parallel tangents with k > 0, equal κN); a C^k joint with a
     nonzero tangent is also G^k (the identity reparametrization), so G >= C then.
+
+    Examples
+    --------
+    >>> import splinelab as sl
+    >>> a = sl.Bezier([[0, 0], [1, 0], [2, 1]])
+    >>> b = sl.Bezier([[2, 1], [3, 2], [5, 2]])
+    >>> j = sl.continuity.junction(a, b)
+    >>> j.C, j.G
+    (1, 1)
     """
     _check_curve(a, "a")
     _check_curve(b, "b")
@@ -263,7 +274,7 @@ def junctions(piecewise, tol: float = 1e-9, max_order: int = 3) -> list[Junction
 
 
 def cross_curvature_condition(a, b, tol: float = 1e-9) -> bool:
-    """The notes' curvature-continuity test for blended curves (CAD chapter, Eq. 2.63).
+    """The curvature-continuity test of [CAD] for blended curves (CAD chapter, Eq. 2.63).
 
         a'(end) x a''(end) / |a'(end)|^3  =  b'(start) x b''(start) / |b'(start)|^3
 
@@ -272,7 +283,7 @@ def cross_curvature_condition(a, b, tol: float = 1e-9) -> bool:
     unit tangent T, κB = T x κN and κN ⊥ T, so equal κB <=> equal κN. Hence the test is a
     correct G2 test *only together with G1* (G2 <=> G1 and Eq. 2.63): on its own it accepts a
     corner between two arcs of equal curvature in one plane (same B, different T).
-    The notes' follow-up Eq. 2.65, b''(0) = (α2/α1)^2·a''(end), is sufficient but not
+    [CAD]'s follow-up Eq. 2.65, b''(0) = (α2/α1)^2·a''(end), is sufficient but not
     necessary: the general solution adds any multiple of the tangent (the β2·a' term of
     `junction`), because r' x r'' ignores the tangential part of r''.
     Raises ValueError if a tangent vanishes or the curves are not 2D/3D.
@@ -296,8 +307,6 @@ def cross_curvature_condition(a, b, tol: float = 1e-9) -> bool:
 # -- join builders -------------------------------------------------------------------------
 
 def _bezier_parts(b):
-    from .curves.bezier import Bezier  # lazy: bezier.py is a sibling family module
-
     # polynomial Bézier only: a rational curve's derivatives are not differences of its
     # control points, and a B-spline's are not either (use to_bezier first)
     if not isinstance(b, Bezier):
@@ -385,8 +394,6 @@ def hermite_join(a, p1, v1, k=1.0):
     C1 for k = 1. The Skidmore slides write the next geometry as [P4, P7, k·R4, R7], i.e.
     b'(0) = k·R4: their k is our 1/k.
     """
-    from .curves.hermite import Hermite  # lazy: hermite.py is a sibling family module
-
     _check_curve(a, "a")
     k = as_real(k, "k", positive=True)
     p1 = as_point(p1, "p1", dim=a.dim)

@@ -1,16 +1,27 @@
 """The `Curve` base class: evaluation contract, domain checks and differential geometry.
 
 A subclass implements ``_evaluate(t)`` for a validated 1-D float array ``t`` (returning
-shape (m, dim)), ``_derivative()`` returning the first-derivative curve, and sets
-``self._domain`` and ``self._dim``. Everything else (scalar/array handling, domain
-checks, tangents, curvature, sampling) is shared here.
+shape (m, dim)) and ``_derivative()`` returning the first-derivative curve, and calls
+``Curve.__init__(self, domain, dim, extrapolate=...)``. Everything else (scalar/array
+handling, domain checks, tangents, curvature, sampling) is shared here.
 """
 
 from __future__ import annotations
 
 import numpy as np
 
-from .._validate import as_int, as_parameters, check_in_domain
+from .. import geometry
+from .._validate import (
+    as_flag,
+    as_homogeneous_matrix,
+    as_int,
+    as_parameters,
+    check_in_domain,
+    check_output_size,
+)
+from . import _measure
+
+MAX_DERIVATIVE_ORDER = 64  # beyond the degree of any polynomial curve worth differentiating
 
 
 class Curve:
@@ -23,7 +34,19 @@ class Curve:
 
     _domain: tuple[float, float] = (0.0, 1.0)
     _dim: int = 1
-    extrapolate: bool = False
+    _extrapolate: bool = False
+
+    def __init__(self, domain=(0.0, 1.0), dim: int = 1, *, extrapolate: bool = False):
+        """Base setup shared by every family: the parameter ``domain`` (a, b), the number
+        of coordinates ``dim`` and the ``extrapolate`` flag (all fixed for the curve's life)."""
+        self._domain = (float(domain[0]), float(domain[1]))
+        self._dim = int(dim)
+        self._extrapolate = as_flag(extrapolate)
+
+    @property
+    def extrapolate(self) -> bool:
+        """Whether parameters outside the domain are accepted (fixed at construction)."""
+        return self._extrapolate
 
     # -- contract for subclasses -------------------------------------------------
     def _evaluate(self, t: np.ndarray) -> np.ndarray:  # pragma: no cover - abstract
@@ -50,11 +73,22 @@ class Curve:
         return out[0] if scalar else out
 
     def derivative(self, nu: int = 1) -> Curve:
-        """The curve of the ``nu``-th derivative d^nu Q / dt^nu (nu = 0 returns self)."""
+        """The curve of the ``nu``-th derivative d^nu Q / dt^nu (nu = 0 returns self).
+
+        A polynomial curve differentiated past its degree is the zero curve, which is its
+        own derivative, so any larger ``nu`` returns at once. Other curves allow orders up
+        to `MAX_DERIVATIVE_ORDER`.
+        """
         nu = as_int(nu, "nu", minimum=0)
         curve = self
-        for _ in range(nu):
-            curve = curve._derivative()
+        for k in range(nu):
+            nxt = curve._derivative()
+            if nxt is curve:  # the zero curve: every further derivative is itself
+                return curve
+            if k == MAX_DERIVATIVE_ORDER:
+                raise ValueError(f"nu must be at most {MAX_DERIVATIVE_ORDER} for a "
+                                 f"{type(self).__name__}, got {nu}")
+            curve = nxt
         return curve
 
     def speed(self, t):
@@ -79,35 +113,61 @@ class Curve:
 
         Raises ValueError where Q' = 0.
         """
-        from ..geometry import curvature_vector_from
-
         d1 = np.asarray(self.derivative(1)(t))
         d2 = np.asarray(self.derivative(2)(t))
         if np.any(np.sum(d1 * d1, axis=-1) == 0):
             raise ValueError("t: the tangent vector vanishes there, so curvature is undefined")
-        return np.linalg.norm(curvature_vector_from(d1, d2), axis=-1)
+        return np.linalg.norm(geometry.curvature_vector_from(d1, d2), axis=-1)
 
     def signed_curvature(self, t):
         """2D signed curvature (x'y'' - y'x'') / |Q'|^3; see `splinelab.geometry`."""
-        from ..geometry import signed_curvature
-
-        return signed_curvature(self, t)
+        return geometry.signed_curvature(self, t)
 
     def frenet(self, t):
         """Frenet frame (T, N) in 2D or (T, N, B) in 3D; see `splinelab.geometry.frenet`."""
-        from ..geometry import frenet
-
-        return frenet(self, t)
+        return geometry.frenet(self, t)
 
     def torsion(self, t):
         """3D torsion (Q' x Q'')·Q''' / |Q' x Q''|^2; see `splinelab.geometry`."""
-        from ..geometry import torsion
+        return geometry.torsion(self, t)
 
-        return torsion(self, t)
+    def arc_length(self, t0=None, t1=None, *, tol: float = 1e-12) -> float:
+        """Length ∫_t0^t1 |Q'(t)| dt (default: the whole domain) by adaptive Gauss–Legendre."""
+        return _measure.arc_length(self, t0, t1, tol=tol)
+
+    def nearest(self, point, *, n_samples: int | None = None):
+        """(t, Q(t), distance) of the point of the curve nearest to ``point`` (sampling, then
+        Newton on (Q - p)·Q' = 0 from every local minimum; the ends included)."""
+        return _measure.nearest(self, point, n_samples=n_samples)
+
+    # -- operations with a generic default (families override with exact forms) ----------
+    def _trim(self, t0: float, t1: float) -> Curve:
+        """The piece over [t0, t1] on [0, 1] (validated parameters): a wrapper by default."""
+        from .reparametrized import Reparametrized  # subclasses of Curve: imported on use
+
+        return Reparametrized(self, t0, t1)
+
+    def transform(self, matrix, translation=None) -> Curve:
+        """The curve mapped by x -> A x + b (``matrix`` A of shape (dim, dim), optional
+        ``translation`` b) or by a homogeneous (dim+1)x(dim+1) ``matrix``, applied to the
+        defining data. Bézier, B-spline and power forms map exactly under affine maps;
+        rational forms (and a B-spline, which becomes a NURBS) under projective maps too;
+        a polynomial spline refuses a projective map; any other curve is wrapped exactly.
+        """
+        h, affine = as_homogeneous_matrix(matrix, translation, self._dim)
+        return self._transform(h, affine)
+
+    def _transform(self, matrix: np.ndarray, affine: bool) -> Curve:
+        """The image under the homogeneous (dim+1)x(dim+1) ``matrix``: by default the
+        projection of the homogeneous image M [Q; 1], exact for any map."""
+        from .homogeneous import HomogeneousImage, RationalCurve  # subclasses of Curve
+
+        return RationalCurve(HomogeneousImage(self, matrix))
 
     def parameters(self, n: int = 200) -> np.ndarray:
         """``n`` evenly spaced parameters covering the domain, ends included."""
         n = as_int(n, "n", minimum=2)
+        check_output_size(n, "n", "parameters")
         lo, hi = self._domain
         return np.linspace(lo, hi, n)
 

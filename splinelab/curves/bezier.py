@@ -1,31 +1,65 @@
 """Bézier curves of any degree and dimension on [0, 1].
 
-Q(t) = sum_j P_j B_{j,n}(t), B_{j,n}(t) = C(n,j) t^j (1-t)^(n-j) (the notes' Eq. 2.46-2.48,
-where the garbled sum starts at i = 1: it runs over j = 0..n, n + 1 points).
+Q(t) = sum_j P_j B_{j,n}(t), B_{j,n}(t) = C(n,j) t^j (1-t)^(n-j) (Farin §4.1; [CAD] Eqs. 2.46-2.48,
+whose sum is misprinted from i = 1: it runs over j = 0..n, n + 1 points).
 """
 
 from __future__ import annotations
 
 import numpy as np
 
-from .._validate import as_flag, as_int, as_point, as_points, as_real, check_in_domain
-from . import _bernstein as bern
+from .. import _bernstein as bern
+from .._validate import (
+    as_int,
+    as_point,
+    as_points,
+    as_real,
+    check_in_domain,
+    check_output_size,
+)
+from ..basis import conversion
+from ..geometry import segment_distances
 from .base import Curve
+from .homogeneous import projective_map
 from .power import PowerCurve
 
 
 class Bezier(Curve):
-    """Q(t) = sum_j P_j B_{j,n}(t) on [0, 1]; ``control_points`` has shape (n + 1, dim).
+    """Q(t) = sum_j P_j B_{j,n}(t) on [0, 1] (Farin §4.1).
 
     Evaluation builds the Bernstein basis from products of t and 1 - t and sums it
     against the control points (stable at high degree, unlike the power form).
+
+    Parameters
+    ----------
+    control_points : array_like, shape (n + 1, dim)
+        The control polygon P_0 .. P_n; the degree is n.
+    extrapolate : bool, optional
+        Accept parameters outside [0, 1] (default False: they raise ValueError).
+
+    Raises
+    ------
+    TypeError
+        If the control points are not real numbers or ``extrapolate`` is not a bool.
+    ValueError
+        If the control points are empty, ragged, not 2-D or not finite.
+
+    Examples
+    --------
+    >>> import splinelab as sl
+    >>> q = sl.Bezier([[0, 0], [1, 2], [3, 2], [4, 0]])
+    >>> q.degree, q(0.5).tolist()
+    (3, [2.0, 1.5])
+    >>> q.derivative()(0.0).tolist()   # 3 (P1 - P0)
+    [3.0, 6.0]
+    >>> left, right = q.split(0.5)
+    >>> left(1.0).tolist() == q(0.5).tolist()
+    True
     """
 
     def __init__(self, control_points, *, extrapolate: bool = False):
         self._points = as_points(control_points, "control_points")
-        self._domain = (0.0, 1.0)
-        self._dim = self._points.shape[1]
-        self.extrapolate = as_flag(extrapolate)
+        super().__init__((0.0, 1.0), self._points.shape[1], extrapolate=extrapolate)
 
     @property
     def control_points(self) -> np.ndarray:
@@ -43,7 +77,10 @@ class Bezier(Curve):
         return bern.evaluate(self._points, t)
 
     def _derivative(self):
-        """The hodograph: n (P_{j+1} - P_j), a Bézier curve of degree n - 1."""
+        """The hodograph: n (P_{j+1} - P_j), a Bézier curve of degree n - 1 (the zero
+        curve is its own derivative)."""
+        if self.degree == 0 and not np.any(self._points):
+            return self
         return self._like(bern.hodograph(self._points))
 
     def _scalar_t(self, t, name="t") -> float:
@@ -65,17 +102,27 @@ class Bezier(Curve):
     def elevate(self, times: int = 1) -> Bezier:
         """The same curve at degree n + times (Q_i = i/(n+1) P_{i-1} + (1 - i/(n+1)) P_i)."""
         times = as_int(times, "times", minimum=0)
+        check_output_size(self.degree + 1 + times, "times", "control points")
         p = self._points
         for _ in range(times):
             p = bern.elevate(p)
         return self._like(p)
+
+    def _trim(self, t0, t1) -> Bezier:
+        """The blossom b(t0^(n-i), t1^i): two de Casteljau splits."""
+        return self._like(bern.trim(self._points, t0, t1))
+
+    def _transform(self, matrix, affine) -> Bezier:
+        """The Bézier curve of the mapped control points (exact for affine maps only: a
+        projective map of the control points is not the map of the curve)."""
+        return self._like(projective_map(self._points, matrix))
 
     def reverse(self) -> Bezier:
         """Q(1 - t): the same points in reverse order (B_{j,n}(1-t) = B_{n-j,n}(t))."""
         return self._like(self._points[::-1])
 
     def flatten(self, tol=1e-3, *, max_depth: int = 24) -> np.ndarray:
-        """Polyline within ``tol`` of the curve by recursive subdivision (COS 426 notes).
+        """Polyline within ``tol`` of the curve by recursive subdivision ([COS426]).
 
         A piece is flat when every control point lies within tol of its chord P0-Pn; by
         the convex hull property the piece then lies within tol of the chord, and the
@@ -89,18 +136,6 @@ class Bezier(Curve):
         ts = [np.array([0.0, 1.0])] + [bern.roots(d[:, k]) for k in range(self._dim)]
         pts = self._evaluate(np.concatenate(ts))
         return np.array([pts.min(axis=0), pts.max(axis=0)])
-
-    def arc_length(self, t0=0.0, t1=1.0, *, tol=1e-12) -> float:
-        """Length of Q over [t0, t1] (adaptive Gauss–Legendre on |Q'|, see `splinelab.ops`)."""
-        from .. import ops
-
-        return ops.arc_length(self, t0, t1, tol=tol)
-
-    def nearest(self, point):
-        """(t, Q(t), distance) of the point on the curve nearest to ``point``."""
-        from .. import ops
-
-        return ops.nearest(self, point)
 
     # -- planar queries --------------------------------------------------------------
     def _require_2d(self, what):
@@ -151,8 +186,6 @@ class Bezier(Curve):
     def from_hermite(cls, p0, p1, v0, v1, *, extrapolate: bool = False) -> Bezier:
         """The cubic with Q(0)=p0, Q(1)=p1, Q'(0)=v0, Q'(1)=v1: P = C·[p0, p1, v0, v1],
         C = M_B^-1 M_H (`splinelab.basis.conversion`), i.e. P1 = p0 + v0/3, P2 = p1 - v1/3."""
-        from ..basis import conversion
-
         g = np.array([as_point(p0, "p0"), as_point(p1, "p1"), as_point(v0, "v0"),
                       as_point(v1, "v1")])
         return cls(conversion("hermite", "bezier") @ g, extrapolate=extrapolate)
@@ -183,8 +216,6 @@ def flatten_by_subdivision(root, split, hull, tol, max_depth: int = 24) -> np.nd
 
 def _chord_distance(p: np.ndarray) -> float:
     """Largest distance of the control points from the segment p[0]-p[-1]."""
-    from ..geometry import segment_distances
-
     return float(segment_distances(p, p[0], p[-1]).max())
 
 

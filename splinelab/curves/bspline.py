@@ -14,7 +14,6 @@ from math import factorial
 import numpy as np
 
 from .._validate import (
-    as_flag,
     as_int,
     as_knots,
     as_parameters,
@@ -24,6 +23,8 @@ from .._validate import (
 )
 from ..basis import bspline_basis, find_span
 from .base import Curve
+from .bezier import Bezier
+from .homogeneous import map_homogeneous, project, projective_map
 from .power import PolynomialSpline
 
 
@@ -50,10 +51,37 @@ def de_boor(knots, control_points, degree, t, span=None):
 
 
 class BSpline(Curve):
-    """Q(t) = sum_i N_{i,degree}(t) P_i with a full knot vector of n_ctrl + degree + 1 knots.
+    """Q(t) = sum_i N_{i,degree}(t) P_i with a full knot vector (Piegl–Tiller ch. 3).
 
     The domain is [knots[degree], knots[n_ctrl]]; knot multiplicity m at an interior knot
     leaves the curve C^(degree - m) there.
+
+    Parameters
+    ----------
+    knots : array_like, shape (n_ctrl + degree + 1,)
+        Nondecreasing knot vector (scipy's convention).
+    control_points : array_like, shape (n_ctrl, dim)
+    degree : int
+        Polynomial degree p >= 0; needs at least p + 1 control points.
+    extrapolate : bool, optional
+        Accept parameters outside the domain (default False).
+
+    Raises
+    ------
+    ValueError
+        If the knots are decreasing, of the wrong length or give an empty domain, or the
+        degree is too high for the control points.
+
+    Examples
+    --------
+    >>> import splinelab as sl
+    >>> c = sl.BSpline.clamped([[0, 0], [1, 2], [3, 2], [4, 0]], degree=2)
+    >>> c.knots.tolist()
+    [0.0, 0.0, 0.0, 0.5, 1.0, 1.0, 1.0]
+    >>> c(0.0).tolist(), c(1.0).tolist()          # clamped: ends interpolate
+    ([0.0, 0.0], [4.0, 0.0])
+    >>> len(c.to_bezier())                           # one Bézier piece per span
+    2
     """
 
     def __init__(self, knots, control_points, degree, *, extrapolate: bool = False):
@@ -73,9 +101,7 @@ class BSpline(Curve):
         self._knots = kv
         self._control_points = cp
         self._degree = p
-        self._domain = (float(kv[p]), float(kv[cp.shape[0]]))
-        self._dim = cp.shape[1]
-        self.extrapolate = as_flag(extrapolate)
+        super().__init__((kv[p], kv[cp.shape[0]]), cp.shape[1], extrapolate=extrapolate)
         self._power = None
 
     # -- defining data ------------------------------------------------------------
@@ -101,6 +127,8 @@ class BSpline(Curve):
         """Uniform knots 0, 1, ..., n_ctrl + degree; domain [degree, n_ctrl]."""
         p = as_int(degree, "degree", minimum=0)
         cp = as_points(points, "points")
+        if cp.shape[0] < p + 1:
+            raise ValueError(f"degree {p} needs at least {p + 1} points, got {cp.shape[0]}")
         return cls(np.arange(cp.shape[0] + p + 1, dtype=float), cp, p, extrapolate=extrapolate)
 
     @classmethod
@@ -183,6 +211,8 @@ class BSpline(Curve):
         p (P_{i+1} - P_i) / (u_{i+p+1} - u_{i+1}) (The NURBS Book eq. 3.8); 0/0 := 0."""
         p, kv, cp = self._degree, self._knots, self._control_points
         if p == 0:
+            if not np.any(cp):
+                return self  # the zero curve is its own derivative
             return BSpline(kv, np.zeros_like(cp), 0, extrapolate=self.extrapolate)
         denom = kv[p + 1:-1] - kv[1:-p - 1]
         with np.errstate(divide="ignore", over="ignore", invalid="ignore"):
@@ -240,10 +270,49 @@ class BSpline(Curve):
             cp = new
         return BSpline(kv, cp, p, extrapolate=self.extrapolate)
 
+    def _trimmed_data(self, t0, t1):
+        """(knots, control points) of the curve over [t0, t1] mapped to [0, 1], clamped.
+
+        After Boehm insertion t0 and t1 occur p times (Piegl–Tiller A5.1), the basis
+        functions alive on [t0, t1] are N_(first-p) .. N_last, and on those spans none of
+        them depends on its outermost knot, so the end knots can all be set to t0 and t1.
+        """
+        p = self._degree
+        c = self
+        for x in (t0, t1):
+            need = p - c.multiplicity(x)
+            if need > 0:
+                c = c.insert_knot(x, need)
+        kv, cp = c._knots, c._control_points
+        first = int(find_span(kv, p, np.array([t0]))[0])
+        last = int(np.searchsorted(kv, t1, side="left")) - 1
+        knots = np.array(kv[first - p: last + p + 2])
+        knots[: p + 1], knots[-(p + 1):] = t0, t1
+        return (knots - t0) / (t1 - t0), cp[first - p: last + 1]
+
+    def _trim(self, t0, t1) -> Curve:
+        """Inside the domain a clamped BSpline on [0, 1] (knot insertion); outside it
+        (extrapolating) the generic wrapper."""
+        if not (self._domain[0] <= t0 and t1 <= self._domain[1]):
+            return super()._trim(t0, t1)
+        knots, cp = self._trimmed_data(t0, t1)
+        return BSpline(knots, cp, self._degree, extrapolate=self.extrapolate)
+
+    def _transform(self, matrix, affine) -> Curve:
+        """Affine: the BSpline of the mapped control points. Projective: the NURBS with
+        homogeneous control points M·(P, 1), exact."""
+        if affine:
+            return BSpline(self._knots, projective_map(self._control_points, matrix),
+                           self._degree, extrapolate=self.extrapolate)
+        from .nurbs import NURBS  # NURBS is built on BSpline: imported on use
+
+        hom = map_homogeneous(np.hstack([self._control_points, np.ones((self.n_ctrl, 1))]),
+                              matrix)
+        return NURBS(self._knots, project(hom), hom[:, -1], self._degree,
+                     extrapolate=self.extrapolate)
+
     def to_bezier(self) -> list:
         """One `Bezier` on [0, 1] per nonempty span (every breakpoint raised to multiplicity p)."""
-        from .bezier import Bezier
-
         p = self._degree
         if p == 0:
             return [Bezier(self._control_points[i:i + 1]) for i in range(self.n_ctrl)

@@ -4,7 +4,8 @@ Segment i (on [i, i+1]) runs from P[i+1] to P[i+2] as a Hermite cubic with tange
 R = 2·tension·m, where m is the Barry–Goldman/Catmull–Rom tangent for knots
 t_{j+1} = t_j + |P_{j+1} - P_j|^alpha (alpha = 0 uniform, 1/2 centripetal, 1 chordal),
 rescaled to the unit segment. For alpha = 0 this is R_i = tension·(P[i+1] - P[i-1]),
-i.e. the geometry-matrix form T·M_card·[P[i-1], P[i], P[i+1], P[i+2]] of the notes.
+i.e. the geometry-matrix form T·M_card·[P[i-1], P[i], P[i+1], P[i+2]] (Foley–van Dam
+§11.2; [COS426]).
 """
 
 from __future__ import annotations
@@ -13,6 +14,7 @@ import numpy as np
 
 from .._validate import as_points, as_real
 from ..basis import HERMITE, conversion
+from .bezier import Bezier
 from .power import PolynomialSpline
 
 ALPHAS = {"uniform": 0.0, "centripetal": 0.5, "chordal": 1.0}
@@ -40,7 +42,7 @@ def catmull_rom_tangents(points: np.ndarray, alpha: float):
 class CatmullRom(PolynomialSpline):
     """Cardinal spline through points[1:-1]; points[0] and points[-1] only shape the ends.
 
-    ``tension`` 1/2 is Catmull–Rom; ``parametrization`` 'uniform' (the notes' matrix
+    ``tension`` 1/2 is Catmull–Rom; ``parametrization`` 'uniform' (the matrix
     form), 'centripetal' (no cusps or self-intersections within a segment) or 'chordal'.
     n points give n - 3 segments of unit parameter length, domain [0, n - 3].
     """
@@ -53,9 +55,13 @@ class CatmullRom(PolynomialSpline):
             raise ValueError(f"parametrization must be one of {sorted(ALPHAS)}, "
                              f"got {parametrization!r}")
         m1, m2 = catmull_rom_tangents(pts, ALPHAS[parametrization])
-        r1, r2 = 2 * s * m1, 2 * s * m2
-        geometry = np.stack([pts[1:-2], pts[2:-1], r1, r2], axis=1)  # (n-3, 4, dim)
-        super().__init__(HERMITE @ geometry, extrapolate=extrapolate)
+        with np.errstate(over="ignore", invalid="ignore"):
+            r1, r2 = 2 * s * m1, 2 * s * m2
+            geometry = np.stack([pts[1:-2], pts[2:-1], r1, r2], axis=1)  # (n-3, 4, dim)
+            coefficients = HERMITE @ geometry
+        if not np.all(np.isfinite(coefficients)):
+            raise ValueError(f"tension={s}: the tangents overflow the float range")
+        super().__init__(coefficients, extrapolate=extrapolate)
         self._points, self._tension = pts, s
         self._parametrization = parametrization
         self._hermite_geometry = geometry
@@ -78,6 +84,4 @@ class CatmullRom(PolynomialSpline):
         return conversion("hermite", "bezier") @ self._hermite_geometry
 
     def to_bezier(self) -> list:
-        from .bezier import Bezier
-
         return [Bezier(g) for g in self.bezier_control_points()]

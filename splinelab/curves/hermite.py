@@ -1,6 +1,6 @@
 """Hermite cubics: one segment, a spline with given tangents, and the C2 interpolating spline.
 
-Every segment is the notes' matrix form Q(t) = T·M_H·G (Eqs. 2.39-2.41) with
+Every segment is the matrix form Q(t) = T·M_H·G (Foley–van Dam §11.2.1; [CAD] Eqs. 2.39-2.41) with
 G = [P_i, P_{i+1}, R_i, R_{i+1}] and M_H = `splinelab.basis.HERMITE`. The power-form
 coefficients C_i = M_H·G_i of all segments are computed at once and handed to
 `PolynomialSpline`, which does all evaluation and differentiation.
@@ -28,7 +28,7 @@ class HermiteSpline(PolynomialSpline):
     on the parameter interval [i, i+1] with end tangents ``tangents[i]``, ``tangents[i+1]``.
 
     Q_i(t) = T·M_H·[P_i, P_{i+1}, R_i, R_{i+1}] with T = [s^3, s^2, s, 1], s = t - i
-    (notes 001, Eqs. 2.37-2.41). The curve is C1 by construction; tangents are dQ/dt.
+    ([CAD] Eqs. 2.37-2.41). The curve is C1 by construction; tangents are dQ/dt.
     """
 
     def __init__(self, points, tangents, *, extrapolate: bool = False):
@@ -63,7 +63,7 @@ class HermiteSpline(PolynomialSpline):
 class Hermite(HermiteSpline):
     """One cubic Hermite segment on [0, 1]: Q(0) = p0, Q(1) = p1, Q'(0) = v0, Q'(1) = v1.
 
-    Q(t) = T·M_H·G with G = [p0, p1, v0, v1] (notes 001, Eq. 2.39).
+    Q(t) = T·M_H·G with G = [p0, p1, v0, v1] ([CAD] Eq. 2.39).
     """
 
     def __init__(self, p0, p1, v0, v1, *, extrapolate: bool = False):
@@ -85,7 +85,7 @@ class Hermite(HermiteSpline):
 
     @property
     def geometry(self) -> np.ndarray:
-        """The notes' geometry matrix G = [P0, P1, R0, R1], shape (4, dim)."""
+        """The Hermite geometry matrix G = [P0, P1, R0, R1], shape (4, dim)."""
         return self._geometry
 
 
@@ -156,7 +156,7 @@ class CubicSpline(HermiteSpline):
 
         R_{i-1} + 4 R_i + R_{i+1} = 3 (P_{i+1} - P_{i-1}),
 
-    which is the notes' Eq. 2.45, R_1 = (3(P_2 - P_0) - R_0 - R_2)/4, written for every i
+    which is [CAD] Eq. 2.45, R_1 = (3(P_2 - P_0) - R_0 - R_2)/4, written for every i
     (their statement is correct for unit spacing; see `_c2_rows` for the derivation).
     End conditions:
 
@@ -223,7 +223,7 @@ def _c2_rows(n: int):
     Q_i''(0) = -6P_i + 6P_{i+1} - 4R_i - 2R_{i+1} and
     Q_i''(1) =  6P_i - 6P_{i+1} + 2R_i + 4R_{i+1}.
     Setting Q_{i-1}''(1) = Q_i''(0) and collecting terms:
-    R_{i-1} + 4R_i + R_{i+1} = 3(P_{i+1} - P_{i-1})  (notes 001, Eq. 2.45 for i = 1).
+    R_{i-1} + 4R_i + R_{i+1} = 3(P_{i+1} - P_{i-1})  ([CAD] Eq. 2.45 for i = 1).
     """
     return np.ones(n), np.full(n, 4.0), np.ones(n)
 

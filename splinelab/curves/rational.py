@@ -1,6 +1,7 @@
 """Rational Bézier curves: the central projection of a polynomial Bézier curve one
 dimension up, H(t) = sum_j (w_j P_j, w_j) B_j(t) = (A(t), w(t)), Q(t) = A(t) / w(t)
-(the notes' Eq. 2.57-2.58 with h_i the weights, Bernstein in place of B-spline basis).
+(Piegl–Tiller eq. 4.1; [CAD] Eqs. 2.57-2.58 with h_i the weights, Bernstein in place of
+the B-spline basis).
 The homogeneous machinery (lift, project, quotient-rule derivatives) is shared with
 NURBS in `splinelab.curves.homogeneous`.
 """
@@ -9,10 +10,10 @@ from __future__ import annotations
 
 import numpy as np
 
+from .. import _bernstein as bern
 from .._validate import as_points
-from . import _bernstein as bern
 from .bezier import Bezier, flatten_by_subdivision
-from .homogeneous import RationalCurve, as_homogeneous_points, lift, project
+from .homogeneous import RationalCurve, as_homogeneous_points, lift, map_homogeneous, project
 
 
 class RationalBezier(RationalCurve):
@@ -58,6 +59,15 @@ class RationalBezier(RationalCurve):
 
     def elevate(self, times: int = 1) -> RationalBezier:
         return self._from_h(self._h.elevate(times))
+
+    def _trim(self, t0, t1) -> RationalBezier:
+        return RationalBezier.from_homogeneous(bern.trim(self._h.control_points, t0, t1),
+                                               extrapolate=self.extrapolate)
+
+    def _transform(self, matrix, affine) -> RationalBezier:
+        """Exact for projective maps too: M acts on the homogeneous control points."""
+        return RationalBezier.from_homogeneous(map_homogeneous(self._h.control_points, matrix),
+                                               extrapolate=self.extrapolate)
 
     def reverse(self) -> RationalBezier:
         return self._from_h(self._h.reverse())

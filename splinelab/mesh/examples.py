@@ -1,4 +1,4 @@
-"""Example meshes: the notes' box-cylinder, and torus grids for measuring large meshes.
+"""Example meshes: the box-cylinder of [MESH], and torus grids for measuring large meshes.
 
 The box-cylinder (DTU slides, figures of the vertex-vertex and winged-edge meshes) is a
 four-sided box whose caps are fans: vertices 0-3 are the top square, 4-7 the bottom square,
@@ -13,14 +13,14 @@ from __future__ import annotations
 
 import numpy as np
 
-from .._validate import as_int
+from .._validate import as_count, check_output_size
 from .core import Mesh
 
 __all__ = ["box_cylinder", "torus_grid"]
 
 
 def box_cylinder() -> Mesh:
-    """The notes' box-cylinder: 10 vertices, 24 edges, 16 outward-oriented triangles."""
+    """The box-cylinder of [MESH]: 10 vertices, 24 edges, 16 outward-oriented triangles."""
     square = np.array([[0, 0], [1, 0], [1, 1], [0, 1]], dtype=float)
     top = np.column_stack([square, np.ones(4)])
     bottom = np.column_stack([square, np.zeros(4)])
@@ -37,7 +37,8 @@ def box_cylinder() -> Mesh:
 def torus_grid(n_u: int = 8, n_v: int = 6, *, triangles: bool = False, radii=(2.0, 0.75)):
     """A closed torus (genus 1) as an n_u x n_v grid of quads (or 2 triangles each):
     V = n_u n_v, E = 2V (quads) or 3V (triangles), F = V or 2V, so V - E + F = 0."""
-    n_u, n_v = as_int(n_u, "n_u", minimum=3), as_int(n_v, "n_v", minimum=3)
+    n_u, n_v = as_count(n_u, "n_u", minimum=3), as_count(n_v, "n_v", minimum=3)
+    check_output_size(n_u * n_v, "n_u, n_v", "vertices")
     big, small = (float(r) for r in radii)
     u = 2 * np.pi * np.arange(n_u) / n_u
     v = 2 * np.pi * np.arange(n_v) / n_v

@@ -1,10 +1,10 @@
-"""Measure what the notes claim: the work each query costs and the storage of each scheme.
+"""Measure what [CS325] claims: the work each query costs and the storage of each scheme.
 
 Work is the number of stored array elements a query reads (each representation's
 ``touched`` counter); time is wall-clock per call. Both are averaged over the same random
 sample of vertices, edges and faces for every scheme. ``comparison_table`` returns plain
 rows (list of dicts) so a lesson builds its table from measurements, and ``growth`` tells
-which queries cost a constant amount and which grow with the mesh (the notes' "easy" and
+which queries cost a constant amount and which grow with the mesh ([CS325]'s "easy" and
 "hard" operations).
 """
 
@@ -14,7 +14,7 @@ import time
 
 import numpy as np
 
-from .._validate import as_int
+from .._validate import as_count
 from .core import Mesh
 from .representations import QUERIES, REPRESENTATIONS, Representation
 
@@ -33,7 +33,7 @@ def measure_queries(rep: Representation, n_samples: int = 20, seed: int = 0) -> 
     random elements (``move_vertex`` moves each sampled vertex to where it already is)."""
     if not isinstance(rep, Representation):
         raise TypeError(f"rep must be a Representation, got {type(rep).__name__}")
-    n_samples = as_int(n_samples, "n_samples", minimum=1)
+    n_samples = as_count(n_samples, "n_samples", minimum=1)
     rng = np.random.default_rng(seed)
     ids = {"v": _sample(rep.n_vertices, n_samples, rng),
            "e": _sample(rep.n_edges, n_samples, rng),

@@ -1,4 +1,4 @@
-"""Modeling tools on the face-vertex `Mesh` (the notes' "elements of mesh modeling").
+"""Modeling tools on the face-vertex `Mesh` (the "elements of mesh modeling" of [MESH]).
 
 * Box modeling: `subdivide` (a face into one quad per corner through its centre and edge
   midpoints: a square into four squares) and `extrude` (a face or a face group moved along
@@ -18,9 +18,11 @@ from __future__ import annotations
 
 import numpy as np
 
-from .._validate import as_int, as_point, as_points, as_real
+from .._validate import as_count, as_int, as_point, as_points, as_real
+from ..curves.base import Curve
 from ..geometry import cross
 from ._adjacency import Adjacency, face_centroids
+from ._link import check_link_condition
 from .core import Mesh, edge_key, face_edges
 
 __all__ = ["face_area_vectors", "face_normals", "signed_volume", "split_triangles",
@@ -200,10 +202,8 @@ def extrude(mesh: Mesh, faces, distance: float = 1.0, *, keep_base: bool = False
 
 
 def _outline_points(outline, samples: int) -> np.ndarray:
-    from ..curves.base import Curve
-
     if isinstance(outline, Curve):
-        pts = outline.sample(as_int(samples, "samples", minimum=3))
+        pts = outline.sample(as_count(samples, "samples", minimum=3))
         if np.allclose(pts[0], pts[-1]):
             pts = pts[:-1]
     else:
@@ -314,13 +314,25 @@ def split_edge(mesh: Mesh, a: int, b: int, t: float = 0.5, *, triangles: bool = 
     return Mesh(np.vstack([mesh.vertices, new]), out)
 
 
+def _link_edges(faces, a: int, b: int) -> set:
+    """Edges of the link of a that avoid b: the opposite edge (c, d) of each triangle
+    (a, c, d) without b."""
+    out = set()
+    for f in faces:
+        if len(f) == 3 and a in f and b not in f:
+            c, d = (v for v in f if v != a)
+            out.add(edge_key(c, d))
+    return out
+
+
 def collapse_edge(mesh: Mesh, a: int, b: int, t: float = 0.5) -> Mesh:
     """Merge vertex b into vertex a, placed at (1 - t) p_a + t p_b; b is removed and the
     higher indices shift down by one. Triangles on the edge vanish; larger faces lose a corner.
 
-    Raises ValueError when the result would not be a manifold mesh: a face holding a and b
-    as non-neighbours, or a and b sharing a neighbour that is not the opposite corner of a
-    triangle on the edge (the link condition), or two faces becoming the same.
+    Raises ValueError when the result would not be a manifold mesh: where the link
+    condition Lk(a) ∩ Lk(b) = Lk(ab) fails (a and b share a neighbour that is not the tip of
+    a triangle on the edge, or their links share an edge, as on a tetrahedron), a face holds
+    a and b as non-neighbours, or two faces would become the same.
     """
     _as_mesh(mesh)
     a, b = _check_edge(mesh, a, b)
@@ -333,9 +345,8 @@ def collapse_edge(mesh: Mesh, a: int, b: int, t: float = 0.5) -> Mesh:
         if len(f) == 3:
             allowed |= set(f) - {a, b}
     common = (set(adj.neighbours(a)) & set(adj.neighbours(b))) - allowed
-    if common:
-        raise ValueError(f"collapsing ({a}, {b}) would pinch the mesh at vertex "
-                         f"{min(common)} (link condition)")
+    link_edges = _link_edges(mesh.faces, a, b) & _link_edges(mesh.faces, b, a)
+    check_link_condition(a, b, common, link_edges)
     faces = []
     for k, f in enumerate(mesh.faces):
         if a in f and b in f and k not in on_edge:

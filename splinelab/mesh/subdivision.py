@@ -18,7 +18,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .._validate import as_int
+from .._validate import as_int, check_output_size
 from ._adjacency import Adjacency, corners, face_centroids
 from .core import Mesh
 from .primitives import grid
@@ -97,8 +97,26 @@ def catmull_clark(mesh: Mesh, levels: int = 1) -> Mesh:
     New vertices: V moved old ones, E edge points (``mesh.edges`` order), F face points.
     Face (v_0..v_{k-1}) becomes the quads (v_i, e_i, f, e_{i-1}), e_i on edge v_i v_{i+1}.
     A closed mesh goes from (V, E, F) to (V + E + F, 2E + sum|f|, sum|f|).
+
+    Raises
+    ------
+    ValueError
+        If the mesh is not manifold at a boundary vertex, or ``levels`` would produce more
+        faces than fit in memory.
+
+    Examples
+    --------
+    >>> import splinelab as sl
+    >>> m = sl.mesh.catmull_clark(sl.mesh.cube(), 2)
+    >>> m.n_vertices, m.n_faces, m.euler_characteristic()
+    (98, 96, 2)
     """
-    for _ in range(_check(mesh, levels)):
+    levels = _check(mesh, levels)
+    if levels:
+        # the first step makes sum|f| quads, every later one multiplies the count by 4
+        corners_ = sum(len(f) for f in mesh.faces)
+        check_output_size((corners_, 4, levels - 1), "levels", "faces")
+    for _ in range(levels):
         mesh = _catmull_clark_step(mesh)
     return mesh
 
@@ -172,7 +190,7 @@ def doo_sabin(mesh: Mesh, levels: int = 1, *, rule: str = "average") -> Mesh:
       On a quad this is (9 v + 3 a + 3 b + d) / 16, the tensor product of Chaikin's
       (3/4, 1/4): the biquadratic B-spline refinement.
     * ``"doo-sabin"``: Doo & Sabin's eigen-analysed weights (the same on quads).
-    * ``"notes"``: the midpoint of v and the centroid, as the notes word it. On a quad that
+    * ``"notes"``: the midpoint of v and the centroid, as [UCT] words it. On a quad that
       is (5 v + a + b + d) / 8, not a tensor-product rule: it does *not* converge to the
       quadratic B-spline surface (lesson 19 measures the gap).
 
@@ -180,7 +198,12 @@ def doo_sabin(mesh: Mesh, levels: int = 1, *, rule: str = "average") -> Mesh:
     """
     if rule not in DOO_SABIN_RULES:
         raise ValueError(f"rule must be one of {DOO_SABIN_RULES}, got {rule!r}")
-    for _ in range(_check(mesh, levels)):
+    levels = _check(mesh, levels)
+    if levels:
+        # one point per corner, and each step about quadruples the corners
+        corners_ = sum(len(f) for f in mesh.faces)
+        check_output_size((corners_, 4, levels - 1), "levels", "vertices")
+    for _ in range(levels):
         mesh = _doo_sabin_step(mesh, rule)
     return mesh
 

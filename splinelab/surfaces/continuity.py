@@ -7,7 +7,7 @@ the derivative of b entering from its edge (+Q_u on "u0", -Q_u on "u1", ...):
 
 * C0: the edge points agree (for Bézier nets: the edge rows of control points match);
 * C1: additionally d_a = d_b along the edge (Bézier: each pair of control points on either
-  side of an edge point is collinear with it and equidistant, notes 004);
+  side of an edge point is collinear with it and equidistant, [UCT]);
 * G1: the tangent planes agree and the patches lie on opposite sides: the unit normals
   t x d_a and t x d_b (t the edge tangent) are equal. If d_a = k d_b with one constant k > 0
   the join is G1 ("C1 up to scale", `ratio` = k).
@@ -26,9 +26,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .._validate import as_int, as_real
+from .._validate import as_count, as_real
+from ..continuity import summarize
 from ..geometry import cross
 from .base import Surface
+from .patches import BezierPatch
 
 __all__ = ["PatchJunction", "patch_junction", "EDGE_NAMES"]
 
@@ -101,8 +103,6 @@ class PatchJunction:
 
     @property
     def summary(self) -> str:
-        from ..continuity import summarize
-
         return summarize(self.meets, self.C, self.G, self.ratio)
 
     def __repr__(self) -> str:
@@ -165,7 +165,7 @@ def patch_junction(a: Surface, b: Surface, edge_a: str = "u1", edge_b: str = "u0
     _check_edge(edge_a, "edge_a")
     _check_edge(edge_b, "edge_b")
     tol = as_real(tol, "tol", positive=True)
-    samples = as_int(samples, "samples", minimum=2)
+    samples = as_count(samples, "samples", minimum=2)
     s = np.linspace(0.0, 1.0, samples)
     pa, ta, da = _edge_data(a, edge_a, s)
     if reverse is None:
@@ -185,8 +185,6 @@ def patch_junction(a: Surface, b: Surface, edge_a: str = "u1", edge_b: str = "u0
     g1 = meets and bool(ok.any()) and normal_gap <= tol * 10
     k = float(np.sum(da * db) / max(float(np.sum(db * db)), 1e-300))
     ratio = k if meets and k > 0 and _close(da, k * db, tol) else None
-
-    from .patches import BezierPatch
 
     net = None
     if isinstance(a, BezierPatch) and isinstance(b, BezierPatch):

@@ -11,8 +11,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from .._validate import as_int, as_point, as_real
-from ..geometry import cross
+from .._validate import as_count, as_point, as_real
+from ..geometry import cross, frenet, torsion
 from .base import Surface
 
 
@@ -42,7 +42,7 @@ class FormulaSurface(Surface):
 
 def ellipsoid(center=(0.0, 0.0, 0.0), rx=1.0, ry=1.0, rz=1.0):
     """x = rx cos φ cos θ, y = ry cos φ sin θ, z = rz sin φ with u = θ ∈ [0, 2π],
-    v = φ ∈ [-π/2, π/2] (the notes' example, 002)."""
+    v = φ ∈ [-π/2, π/2] (the example of [COS426])."""
     c = as_point(center, "center", dim=3)
     r = np.array([as_real(rx, "rx", positive=True), as_real(ry, "ry", positive=True),
                   as_real(rz, "rz", positive=True)])
@@ -151,7 +151,7 @@ class SweptSurface(Surface):
             raise ValueError(f"path must be a 3D curve, got dim={path.dim}")
         if frame not in ("rmf", "frenet"):
             raise ValueError(f"frame must be 'rmf' or 'frenet', got {frame!r}")
-        samples = as_int(samples, "samples", minimum=8)
+        samples = as_count(samples, "samples", minimum=8)
         self._profile, self._path, self._frame = profile, path, frame
         self._domain = (profile.domain, path.domain)
         self._dim = 3
@@ -172,8 +172,6 @@ class SweptSurface(Surface):
         t = np.atleast_1d(np.asarray(t, dtype=float))
         tan = self._path.tangent(t)
         if self._frame == "frenet":
-            from ..geometry import frenet
-
             _, n, b = frenet(self._path, t)
             return tan, n, b
         # one more double-reflection step from the table sample just below t
@@ -200,8 +198,6 @@ class SweptSurface(Surface):
         if self._frame == "rmf":
             return (-np.sum(n * dtan, axis=1, keepdims=True) * tan,
                     -np.sum(b * dtan, axis=1, keepdims=True) * tan)
-        from ..geometry import torsion
-
         kappa_speed = np.linalg.norm(dtan, axis=1, keepdims=True)
         tau_speed = torsion(self._path, t)[:, None] * speed
         return -kappa_speed * tan + tau_speed * b, -tau_speed * n

@@ -1,7 +1,7 @@
 """Tessellation of patches: four uniform grid methods with operation counts, adaptive
 subdivision to a flatness tolerance, cracks and their fix, triangle meshes and OBJ.
 
-Uniform methods for an (n+1) x (n+1) grid on a bicubic Bézier patch (notes 000, "Tessellation
+Uniform methods for an (n+1) x (n+1) grid on a bicubic Bézier patch ([MESH], "Tessellation
 by direct evaluation / de Casteljau / central differencing"; forward differencing as in
 Foley–van Dam §11.2.9). Every method is written once with plain numpy operators, so the same
 code runs on float arrays (fast) and on arrays of `Counted` numbers (each + or - adds one to
@@ -13,7 +13,7 @@ counting numbers instead of quoting formulas.
 * `grid_de_casteljau`: split the patch at u = 1/2 and v = 1/2 recursively (midpoints only);
   the corners of the 4^L sub-patches are the grid.
 * `grid_forward`: forward differences of the four control curves, then of the n+1 v-curves.
-* `grid_central`: the notes' central differencing. A cubic satisfies
+* `grid_central`: central differencing ([MESH]; Foley–van Dam §11.2.9). A cubic satisfies
   Q(u-d) + Q(u+d) = 2 Q(u) + d² Q''(u) and Q''(u) = (Q''(u-d) + Q''(u+d)) / 2 (Taylor, Q'''' = 0),
   so with E = (d²/2) Q'' every midpoint costs E_m = (E_a + E_b)/2, Q_m = (Q_a + Q_b)/2 - E_m,
   and halving d scales E by 1/4.
@@ -25,7 +25,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .._validate import as_int, as_real
+from .._validate import as_int, as_real, check_output_size
+from .patches import BezierPatch, BicubicPatch
 
 __all__ = [
     "Counted", "OpCounter", "grid_direct", "grid_de_casteljau", "grid_forward", "grid_central",
@@ -34,7 +35,7 @@ __all__ = [
 ]
 
 NOTES_COUNTS = {"direct": (3978, 8586), "central": (1506, 1488)}
-"""(adds, multiplies) the notes (000) quote for a 9x9 grid of a bicubic Bézier patch."""
+"""(adds, multiplies) [MESH] quotes for a 9x9 grid of a bicubic Bézier patch."""
 
 
 # --------------------------------------------------------------------------- counting
@@ -155,16 +156,20 @@ def _bernstein3(t):
 
 
 def _intervals(n, name="n"):
-    return as_int(n, name, minimum=1)
+    n = as_int(n, name, minimum=1)
+    check_output_size((n + 1) ** 2, name, "grid points")
+    return n
 
 
 def _levels(levels):
-    return as_int(levels, "levels", minimum=0)
+    levels = as_int(levels, "levels", minimum=0)
+    check_output_size((9, 4, levels), "levels", "grid points")
+    return levels
 
 
 # --------------------------------------------------------------------------- uniform grids
 def grid_direct(net, n: int = 8, *, amortize: bool = True, counter: OpCounter | None = None):
-    """(n+1, n+1, dim) grid Q(k/n, l/n) by the double Bernstein sum (notes 000, direct).
+    """(n+1, n+1, dim) grid Q(k/n, l/n) by the double Bernstein sum ([MESH], direct).
 
     amortize=False evaluates the basis for every point; True once per parameter value,
     the row sums C_i(v_l) = sum_j B_j(v_l) P_ij once per (i, l).
@@ -285,7 +290,7 @@ def grid_forward(net, n: int = 8, *, counter: OpCounter | None = None):
 
 
 def grid_central(net, levels: int = 3, *, counter: OpCounter | None = None):
-    """(2^L + 1)² grid by the notes' central differencing (curves, then across)."""
+    """(2^L + 1)² grid by central differencing (curves, then across)."""
     p, _ = _prepare(net, counter)
     levels = _levels(levels)
     return _finish(_curves_of_curves(p, lambda c: _central_curves(c, levels)), counter)
@@ -356,8 +361,6 @@ class Leaf:
 
 
 def _bezier_net(patch):
-    from .patches import BezierPatch, BicubicPatch
-
     if isinstance(patch, BicubicPatch):
         patch = patch.to_bezier()
     if isinstance(patch, BezierPatch):
@@ -370,7 +373,7 @@ def _bezier_net(patch):
 
 
 def subdivide_adaptive(patch, tol: float, *, max_depth: int = 12) -> list[Leaf]:
-    """Split a Bézier patch at parameter midpoints, alternating u and v (notes 004), until
+    """Split a Bézier patch at parameter midpoints, alternating u and v ([UCT]), until
     each piece's `flatness` is at most ``tol`` (or ``max_depth`` splits were made)."""
     net = _bezier_net(patch)
     tol = as_real(tol, "tol", positive=True)
@@ -437,7 +440,7 @@ class AdaptiveTessellation:
     of its corners: where a neighbour (in the same patch or across a shared edge) was split
     further, its extra edge vertices are T-junctions and the surface shows a crack between
     the coarse edge's chord and the finer side's points (`cracks`). `mesh(stitch=True)` is
-    the fix (notes 002): the coarse leaf takes the finer side's vertices into its boundary
+    the fix ([COS426]): the coarse leaf takes the finer side's vertices into its boundary
     and is triangulated as a fan around its centre point, so every interior edge is shared
     by exactly two triangles.
     """
