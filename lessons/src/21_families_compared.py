@@ -1,0 +1,467 @@
+# ---
+# jupyter:
+#   jupytext:
+#     text_representation:
+#       extension: .py
+#       format_name: percent
+#       format_version: '1.3'
+#       jupytext_version: 1.19.8
+#   kernelspec:
+#     display_name: Python 3 (ipykernel)
+#     language: python
+#     name: python3
+# ---
+
+# %% [markdown] slideshow={"slide_type": "slide"}
+# # 21 · Appendix: the curve families compared
+#
+# **Objectives.** After this lesson you can
+#
+# 1. compare power, Hermite, Bézier, B-spline, Catmull–Rom and NURBS curves on interpolation,
+#    convex hull, subdivision, continuity, degree, local control and invariance;
+# 2. back every entry of that table with a computation on real curves, not a slogan;
+# 3. pick a family for a job from what it guarantees.
+
+# %% [markdown] slideshow={"slide_type": "notes"}
+# Speaker notes: a summary session. Build the table with the class before showing it: each row
+# is a question ("does the curve go through its points?"), each entry a one-line experiment.
+# Every entry below is computed in the skipped check cells; the table itself is generated from
+# those results, so it cannot drift from what the library does. End with the errata page for
+# instructors who use the original lecture notes.
+
+# %% slideshow={"slide_type": "skip"}
+# %matplotlib widget
+import numpy as np
+import sympy as sp
+from scipy.spatial import ConvexHull
+
+import splinelab as sl
+from splinelab.lesson import check, check_equal
+
+P = np.array([[0, 0], [1, 2], [2.5, 2.5], [4, 1], [5, 2.5], [6.5, 2], [7, 0.0]])
+tangents = np.gradient(P, axis=0)
+t, s = sp.symbols("t s")
+FAMILIES = ["power", "Hermite", "Bézier", "B-spline", "Catmull–Rom", "NURBS"]
+TABLE: dict[str, dict[str, str]] = {}
+
+
+def entry(row, family, value, condition, detail=""):
+    """Record one table entry and prove it: prints ✓ row · family: value."""
+    assert family in FAMILIES, family
+    assert family not in TABLE.get(row, {}), f"{row} · {family} is recorded twice"
+    check(condition, f"{row} · {family}: {value}" + (f" ({detail})" if detail else ""))
+    TABLE.setdefault(row, {})[family] = value
+
+
+def curves(points):
+    """One curve per family from the same points (power: the points as coefficients)."""
+    q = np.asarray(points, dtype=float)
+    return {"power": sl.PowerCurve(q[:4]),
+            "Hermite": sl.HermiteSpline(q, np.gradient(q, axis=0)),
+            "Bézier": sl.Bezier(q),
+            "B-spline": sl.BSpline.clamped(q, 3),
+            "Catmull–Rom": sl.CatmullRom(q),
+            "NURBS": sl.NURBS(sl.BSpline.clamped(q, 3).knots, q,
+                              [1, 2, 0.5, 1, 3, 1, 1], 3)}
+
+
+C = curves(P)
+assert set(C) == set(FAMILIES)
+assert all(isinstance(c, sl.Curve) for c in C.values())
+
+
+def samples(curve, n=400):
+    lo, hi = curve.domain
+    return curve(np.linspace(lo, hi, n))
+
+# %% [markdown] slideshow={"slide_type": "slide"}
+# ## What a curve representation should give a designer
+#
+# The course met these goals one family at a time:
+#
+# * **predictable control**: the curve follows its points (interpolation, convex hull);
+# * **local control**: moving one point changes only a nearby piece;
+# * **smoothness for free**: continuity that the construction guarantees;
+# * **any degree, any length**: many points without high degree;
+# * **invariance**: transforming the points transforms the curve (affine; projective for
+#   perspective views);
+# * **cheap drawing**: exact subdivision into pieces of the same kind.
+#
+# No family has all of them. The table on the next slides says which has what, for the same
+# seven points.
+
+# %% [markdown] slideshow={"slide_type": "slide"}
+# ## Interpolation and the convex hull
+#
+# *Interpolation*: which defining points does the curve pass through? *Convex hull*: does the
+# curve stay in the convex hull of its points? (Power coefficients and Hermite tangents are not
+# positions, so those families have only their points to offer.)
+
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+def on_curve(curve, q, tol=1e-9):
+    """Which points lie on the curve (distance to a fine sampling)."""
+    assert q.ndim == 2 and q.shape[1] == curve.dim
+    d = np.linalg.norm(samples(curve, 4001)[:, None] - q[None], axis=2).min(axis=0)
+    return d < max(tol, 1e-3)
+
+
+row = "interpolates"
+entry(row, "power", "no (only Q(0))", list(on_curve(C["power"], P[:4])) == [False] * 3 + [True],
+      "of the coefficients only the constant one is a point of the curve")
+entry(row, "Hermite", "all points", np.allclose(C["Hermite"](np.arange(7.0)), P))
+entry(row, "Bézier", "ends", np.allclose(C["Bézier"]([0.0, 1.0]), P[[0, -1]])
+      and not on_curve(C["Bézier"], P[1:-1]).any())
+bs_ends = C["B-spline"]([0.0, 1.0])
+entry(row, "B-spline", "ends (clamped)", np.allclose(bs_ends, P[[0, -1]])
+      and not on_curve(C["B-spline"], P[1:-1]).any(), "it ends at P_n, the last point")
+entry(row, "Catmull–Rom", "inner points", np.allclose(C["Catmull–Rom"](np.arange(5.0)), P[1:-1]))
+entry(row, "NURBS", "ends (clamped)", np.allclose(C["NURBS"]([0.0, 1.0]), P[[0, -1]]));
+
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+def inside(points, q, tol=1e-9):
+    """Are all `points` in the convex hull of q? (Every facet's half-plane, with a tolerance.)"""
+    assert points.shape[1] == q.shape[1] == 2
+    facets = ConvexHull(q).equations            # rows (n, c): n·x + c <= 0 inside
+    return bool(np.all(points @ facets[:, :-1].T + facets[:, -1] <= tol))
+
+
+rng = np.random.default_rng(21)
+random_sets = [rng.normal(size=(7, 2)) for _ in range(12)]
+row = "convex hull"
+entry(row, "power", "no", not inside(samples(C["power"]), P[:4]))
+entry(row, "Hermite", "no", not inside(samples(C["Hermite"]), P),
+      "the tangents push it out of the hull of its points")
+entry(row, "Bézier", "yes", all(inside(samples(sl.Bezier(q)), q) for q in random_sets),
+      "12 random polygons")
+strong = all(inside(sl.BSpline.clamped(q, 3)(np.linspace(k / 4, (k + 1) / 4, 50)), q[k:k + 4])
+             for q in random_sets for k in range(4))
+entry(row, "B-spline", "yes, per span", strong, "each span inside the hull of its 4 points")
+square = np.array([[0, 0], [0, 1], [1, 1], [1, 0.0]])
+entry(row, "Catmull–Rom", "no", sl.CatmullRom(square)(0.5)[1] > 1,
+      "on a square it bulges to y = 1.125")
+entry(row, "NURBS", "yes (weights > 0)", all(
+    inside(samples(sl.NURBS(sl.BSpline.clamped(q, 3).knots, q, rng.uniform(0.2, 5, 7), 3)), q)
+    for q in random_sets));
+
+# %% [markdown] slideshow={"slide_type": "slide"}
+# ## Subdivision, continuity, degree
+
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+def same(a, b, ta, tb):
+    return np.allclose(a(ta), b(tb), atol=1e-11)
+
+
+u = np.linspace(0, 1, 50)
+row = "exact subdivision"
+left, right = sl.ops.trim(C["power"], 0, 0.4), sl.ops.trim(C["power"], 0.4, 1)
+entry(row, "power", "re-expansion", isinstance(left, sl.PolynomialSpline)
+      and same(left, C["power"], u, 0.4 * u) and same(right, C["power"], u, 0.4 + 0.6 * u),
+      "binomial re-expansion, not averaging")
+h = C["Hermite"]
+q_mid, v_mid = h(2.5), h.derivative()(2.5)
+piece = sl.Hermite(h(2.0), q_mid, h.derivative()(2.0) / 2, v_mid / 2)
+entry(row, "Hermite", "by evaluation", same(piece, h, u, 2 + u / 2),
+      "new end point and halved tangents")
+b_left, b_right = C["Bézier"].split(0.3)
+entry(row, "Bézier", "de Casteljau", same(b_left, C["Bézier"], u, 0.3 * u)
+      and same(b_right, C["Bézier"], u, 0.3 + 0.7 * u))
+entry(row, "B-spline", "knot insertion", same(C["B-spline"].insert_knot(0.3), C["B-spline"], u, u))
+cr_more = sl.CatmullRom(np.insert(P, 3, C["Catmull–Rom"](1.5), axis=0))
+entry(row, "Catmull–Rom", "no", not np.allclose(cr_more(np.linspace(1, 3, 50)),
+                                                C["Catmull–Rom"](np.linspace(1, 2, 50)), atol=1e-3),
+      "adding a curve point as data changes the curve")
+entry(row, "NURBS", "knot insertion", same(C["NURBS"].insert_knot(0.3), C["NURBS"], u, u));
+
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+def joints(spline):
+    """Parametric continuity order at each interior break of a unit-spaced PolynomialSpline."""
+    pieces = [sl.PowerCurve(c) for c in spline.coefficients]
+    return [sl.continuity.junction(a, b).C for a, b in zip(pieces, pieces[1:])]
+
+
+def bezier_joints(pieces):
+    return [sl.continuity.junction(a, b).C for a, b in zip(pieces, pieces[1:])]
+
+
+row = "continuity (cubic)"
+entry(row, "power", "C∞, one piece", len(C["power"].coefficients) == 4
+      and C["power"].derivative(4)(u).max() == 0, "a single polynomial: nothing to join")
+natural = sl.CubicSpline(P)
+entry(row, "Hermite", "C1; C2 if natural", min(joints(C["Hermite"])) == 1
+      and min(joints(natural)) >= 2, "the natural spline's tangents make it C2")
+two = [sl.Bezier(P[:4]), sl.Bezier(P[3:])]
+entry(row, "Bézier", "C0 unless aligned", bezier_joints(two) == [0])
+entry(row, "B-spline", "C2 automatically", min(bezier_joints(C["B-spline"].to_bezier())) >= 2)
+entry(row, "Catmull–Rom", "C1", set(joints(C["Catmull–Rom"])) == {1})
+nurbs_pieces = C["NURBS"].to_bezier()
+entry(row, "NURBS", "C2 (simple knots)", min(sl.continuity.junction(a, b).C for a, b in
+                                            zip(nurbs_pieces, nurbs_pieces[1:])) >= 2);
+
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+row = "degree"
+entry(row, "power", "any, one piece", sl.PowerCurve(P).coefficients.shape[0] - 1 == 6)
+entry(row, "Hermite", "3", C["Hermite"].coefficients.shape[1] - 1 == 3)
+entry(row, "Bézier", "points − 1", C["Bézier"].degree == len(P) - 1)
+entry(row, "B-spline", "free (≤ points − 1)",
+      [sl.BSpline.clamped(P, d).degree for d in range(1, 7)] == list(range(1, 7)))
+entry(row, "Catmull–Rom", "3", C["Catmull–Rom"].coefficients.shape[1] - 1 == 3)
+entry(row, "NURBS", "free (≤ points − 1)", C["NURBS"].degree == 3);
+
+# %% [markdown] slideshow={"slide_type": "slide"}
+# ## Local control and invariance
+#
+# *Local control*: move $P_3$ and count the pieces that change. *Affine invariance*: mapping
+# the points by $x \mapsto Ax + b$ maps the curve. *Projective invariance*: the same for a
+# perspective map.
+
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+def moved_pieces(make, bounds):
+    """How many of the parameter intervals `bounds` change when P_3 moves."""
+    assert len(bounds) >= 2
+    q = P.copy()
+    q[3] += (0.0, 1.5)
+    before, after = make(P), make(q)
+    return sum(not np.allclose(before(np.linspace(a, b, 30)), after(np.linspace(a, b, 30)))
+               for a, b in zip(bounds, bounds[1:]))
+
+
+quarters = np.linspace(0, 1, 5)
+row = "local control"
+entry(row, "power", "no", moved_pieces(lambda q: sl.PowerCurve(q[:4]), quarters) == 4,
+      "one coefficient moves every quarter")
+entry(row, "Hermite", "2 segments",
+      moved_pieces(lambda q: sl.HermiteSpline(q, tangents), np.arange(7.0)) == 2,
+      "tangents held fixed; the natural spline moves all 6")
+entry(row, "Bézier", "no", moved_pieces(sl.Bezier, np.linspace(0, 1, 7)) == 6)
+entry(row, "B-spline", "degree + 1 spans", moved_pieces(lambda q: sl.BSpline.clamped(q, 3), quarters)
+      == 4 and moved_pieces(lambda q: sl.BSpline.clamped(np.vstack([q, q[-1] + 1]), 3),
+                            np.linspace(0, 1, 6)) == 4,
+      "degree + 1 spans; with a longer polygon the rest stays put")
+entry(row, "Catmull–Rom", "4 segments",
+      moved_pieces(sl.CatmullRom, np.arange(5.0)) == 4
+      and moved_pieces(lambda q: sl.CatmullRom(np.vstack([q, q[-1] + 1])), np.arange(6.0)) == 4)
+entry(row, "NURBS", "degree + 1 spans", moved_pieces(
+    lambda q: sl.NURBS(sl.BSpline.clamped(q, 3).knots, q, [1, 2, 0.5, 1, 3, 1, 1], 3),
+    quarters) == 4);
+
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+A, b = np.array([[1.5, 0.7], [-0.3, 0.8]]), np.array([2.0, -1.0])
+Pm = P @ A.T + b
+mapped = curves(Pm)
+row = "affine invariant"
+power_as_points = sl.PowerCurve(P[:4] @ A.T + b)
+power_rule = sl.PowerCurve(np.vstack([P[:3] @ A.T, P[3] @ A.T + b]))
+entry(row, "power", "only with its own rule",
+      not np.allclose(power_as_points(u), C["power"](u) @ A.T + b)
+      and np.allclose(power_rule(u), C["power"](u) @ A.T + b),
+      "b goes to the constant coefficient only")
+entry(row, "Hermite", "yes (tangents by A)", np.allclose(
+    sl.HermiteSpline(Pm, tangents @ A.T)(np.linspace(0, 6, 60)),
+    C["Hermite"](np.linspace(0, 6, 60)) @ A.T + b))
+for fam in ("Bézier", "B-spline", "Catmull–Rom", "NURBS"):
+    lo, hi = C[fam].domain
+    tt = np.linspace(lo, hi, 60)
+    entry(row, fam, "yes", np.allclose(mapped[fam](tt), C[fam](tt) @ A.T + b))
+
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+H = np.array([[1.0, 0.2, 0.5], [0.1, 1.0, 0.0], [0.15, 0.05, 1.0]])   # a perspective map
+
+
+def perspective(q):
+    hq = np.column_stack([q, np.ones(len(q))]) @ H.T
+    assert np.all(hq[:, 2] > 0), "no point goes behind the camera"
+    return hq[:, :2] / hq[:, 2:]
+
+
+row = "projective invariant"
+for fam in ("power", "Hermite", "Bézier", "B-spline", "Catmull–Rom"):
+    made = curves(perspective(P))[fam] if fam not in ("power", "Hermite") else None
+    if fam == "power":
+        ok = not np.allclose(sl.PowerCurve(perspective(P[:4]))(u), perspective(C["power"](u)))
+    elif fam == "Hermite":
+        ok = not np.allclose(sl.HermiteSpline(perspective(P), tangents)(np.linspace(0, 6, 60)),
+                             perspective(C["Hermite"](np.linspace(0, 6, 60))), atol=1e-3)
+    else:
+        lo, hi = C[fam].domain
+        tt = np.linspace(lo, hi, 60)
+        ok = not np.allclose(made(tt), perspective(C[fam](tt)), atol=1e-3)
+    entry(row, fam, "no", ok, "mapping the points does not map the curve")
+entry(row, "NURBS", "yes", np.allclose(C["NURBS"].transform(H)(u), perspective(C["NURBS"](u))),
+      "the weights absorb the perspective division");
+
+# %% slideshow={"slide_type": "skip"}
+from IPython.display import Markdown
+
+
+def table_markdown(rows):
+    head = "| | " + " | ".join(FAMILIES) + " |\n|---|" + "---|" * len(FAMILIES) + "\n"
+    return Markdown(head + "\n".join(f"| **{r}** | " + " | ".join(TABLE[r][f] for f in FAMILIES)
+                                     + " |" for r in rows))
+
+
+assert len(TABLE) == 8 and all(len(v) == 6 for v in TABLE.values())
+
+# %% [markdown] slideshow={"slide_type": "slide"}
+# ## The table (1): following the points
+
+# %% slideshow={"slide_type": "-"}
+table_markdown(["interpolates", "convex hull", "exact subdivision", "continuity (cubic)"])
+
+# %% [markdown] slideshow={"slide_type": "slide"}
+# ## The table (2): freedom and invariance
+
+# %% slideshow={"slide_type": "-"}
+table_markdown(["degree", "local control", "affine invariant", "projective invariant"])
+
+# %% [markdown] slideshow={"slide_type": "notes"}
+# Reading the table: Bézier and B-spline share convex hull and affine invariance (their weights
+# are nonnegative and sum to one); B-splines add local control and free degree; NURBS add
+# projective invariance (exact conics). Interpolating families (Hermite, Catmull–Rom) give up the
+# hull. Power form is the evaluation workhorse and nothing more.
+
+# %% [markdown] slideshow={"slide_type": "slide"}
+# ## Why: the blending functions, derived
+#
+# Every row comes from the blending functions. SymPy gives the cubic ones; the Bézier matrix's
+# second row is $(3, -6, 3, 0)$: with a $+6$ (as one set of lecture slides prints it) the
+# functions would not sum to one and the curve would not be affine invariant.
+
+# %% slideshow={"slide_type": "fragment"}
+T = sp.Matrix([[t**3, t**2, t, 1]])
+bernstein = [sp.binomial(3, i) * t**i * (1 - t) ** (3 - i) for i in range(4)]
+M_B = sp.Matrix(4, 4, lambda r, i: sp.Poly(bernstein[i], t).coeff_monomial(t ** (3 - r)))
+M_B
+
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+check_equal(M_B[1, :], sp.Matrix([[3, -6, 3, 0]]), "the Bézier matrix's second row is (3, −6, 3, 0)")
+misprint = M_B.copy()
+misprint[1, 1] = 6
+check(sp.expand(sum(T * misprint)) != 1 and sp.expand(sum(T * M_B)) == 1,
+      "with +6 the blending functions do not sum to 1; with −6 they do")
+check_equal(sp.Matrix(sl.basis.BEZIER), M_B, "splinelab's Bézier matrix is the derived one")
+hermite = T * sp.Matrix(sl.basis.HERMITE).applyfunc(sp.nsimplify)
+check_equal(sp.expand(hermite[0] + hermite[1]), 1,
+            "Hermite: the two point weights sum to 1, so points move as points")
+power_weights = sum(T)
+check(sp.expand(power_weights - 1) != 0, "power basis: t³ + t² + t + 1 ≠ 1, so a translation "
+      "cannot be applied to every coefficient")
+cr = T * sp.Matrix(sl.basis.CATMULL_ROM).applyfunc(sp.nsimplify)
+check_equal(cr[0].subs(t, sp.Rational(1, 2)), sp.Rational(-1, 16),
+            "Catmull–Rom: a weight is −1/16 at t = 1/2, negative, so no convex hull")
+n_cubic = T * sp.Matrix(sl.basis.BSPLINE).applyfunc(sp.nsimplify)
+check(all(sp.factor(w).subs(t, x) >= 0 for w in n_cubic for x in sp.Rational(1, 10) * sp.Matrix(
+      range(11))) and sp.expand(sum(n_cubic)) == 1,
+      "B-spline: the cubic weights are ≥ 0 on [0, 1] and sum to 1 (hull, affine)");
+
+# %% [markdown] slideshow={"slide_type": "slide"}
+# ## Two properties measured: variation diminishing and lower degree
+#
+# A straight line crosses a B-spline (or Bézier) curve **at most** as often as it crosses the
+# control polygon (not "as often": a line can cut a corner of the polygon and miss the
+# curve). And a lower degree keeps the curve closer to its polygon.
+
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+def crossings(q, point, normal):
+    assert np.linalg.norm(normal) > 0
+    side = np.sign((q - point) @ normal)
+    side = side[side != 0]
+    return int(np.count_nonzero(side[1:] != side[:-1]))
+
+
+lines = [(rng.uniform(0, 7, 2) * (1, 0.4), np.array([np.cos(a), np.sin(a)]))
+         for a in rng.uniform(0, np.pi, 300)]
+curve_samples = samples(C["B-spline"], 3000)
+counts = np.array([(crossings(curve_samples, p0, nv), crossings(P, p0, nv)) for p0, nv in lines])
+check(np.all(counts[:, 0] <= counts[:, 1]), "300 random lines: never more crossings of the curve "
+      "than of the polygon")
+check(np.any(counts[:, 0] < counts[:, 1]), f"and {np.sum(counts[:, 0] < counts[:, 1])} of them "
+      "cross the curve strictly less often: 'as often' is wrong")
+mean_gap = np.array([np.linalg.norm(sl.BSpline.clamped(P, d)(np.linspace(0, 1, 2000))[:, None]
+                                     - P[None], axis=2).min(axis=0)[1:-1].mean()
+                      for d in range(1, 7)])
+check(mean_gap[0] < 1e-2 and np.all(np.diff(mean_gap) > 0), "lower degree, closer to the inner "
+      "control points: mean gap " + ", ".join(f"{g:.2f}" for g in mean_gap) + " for degree 1 … 6")
+pulled = sl.BSpline.clamped(np.insert(P, 3, P[3], axis=0), 3)
+check(np.linalg.norm(pulled(np.linspace(0, 1, 2000)) - P[3], axis=1).min()
+      < np.linalg.norm(samples(C["B-spline"], 2000) - P[3], axis=1).min(),
+      "a repeated control point pulls the curve towards it");
+
+# %% [markdown] slideshow={"slide_type": "slide"}
+# ## Same points, three families
+#
+# Drag the points: the B-spline (blue, changed spans in orange), the single Bézier curve of all
+# seven points (dashed) and the Catmull–Rom spline through the inner points (dotted). Watch
+# which curves move everywhere and which only nearby.
+
+# %% slideshow={"slide_type": "skip"}
+from splinelab.plot import set_line_data
+from splinelab.widgets import LocalControlExplorer
+
+
+class FamiliesExplorer(LocalControlExplorer):
+    """The B-spline local-control explorer with the Bézier and Catmull–Rom curves of the same
+    points drawn on top."""
+
+    def recompute(self):
+        super().recompute()
+        if not hasattr(self, "others"):
+            self.others = {"Bézier": self.ax.plot([], [], "--", color="C4", lw=1.5)[0],
+                           "Catmull–Rom": self.ax.plot([], [], ":", color="C2", lw=2)[0]}
+        pts = self.values("points")
+        self.bezier, self.catmull_rom = sl.Bezier(pts), sl.CatmullRom(pts)
+        set_line_data(self.others["Bézier"], self.bezier(np.linspace(0, 1, 300)))
+        set_line_data(self.others["Catmull–Rom"],
+                      self.catmull_rom(np.linspace(0, len(pts) - 3, 300)))
+
+# %% slideshow={"slide_type": "-"}
+families = FamiliesExplorer(P, knots="clamped", figsize=(6.5, 3.5), title="same points")
+families
+
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+f = families
+f.drag("points", 3, P[3] + (0.0, 1.0))
+q = f.values("points")
+check(np.allclose(f.others["Bézier"].get_xydata(), sl.Bezier(q)(np.linspace(0, 1, 300))),
+      "after a drag the dashed curve is the Bézier curve of the moved points")
+check(np.allclose(f.catmull_rom(np.arange(5.0)), q[1:-1]), "the dotted curve still passes "
+      "through the inner points")
+check(len(f.changed_segments) <= 4 and "P3 is in segments" in f.readout_text,
+      "the B-spline changed at most degree + 1 spans, and the readout lists them")
+f.drag("points", 3, P[3])
+
+# %% [markdown] slideshow={"slide_type": "slide"}
+# ## Check yourself
+#
+# 1. Which families keep the curve inside the convex hull of its points, and why those?
+# 2. You need a curve through 50 measured points, $C^2$, that a perspective camera maps
+#    exactly. Which family, and which construction?
+# 3. Why does moving one Bézier point move the whole curve, but one B-spline point only
+#    $p + 1$ spans?
+#
+# <details><summary>Answers</summary>
+#
+# 1. Bézier, B-spline and NURBS with positive weights: their weights are nonnegative and sum to
+#    one, so every curve point is a convex combination of control points.
+# 2. A NURBS curve (weights 1 to start): interpolate with a cubic B-spline (lesson 20's
+#    averaging knots give $C^2$), then treat it as NURBS, whose projective images are exact.
+# 3. Every Bernstein polynomial is positive on the whole open interval; a B-spline basis
+#    function is zero outside $p + 1$ spans (local support).
+#
+# </details>
+
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+check(np.all(sl.basis.bernstein(6, np.linspace(0.01, 0.99, 50)) > 0),
+      "answer 3: every Bernstein polynomial of degree 6 is positive inside (0, 1)")
+N = sl.basis.bspline_basis(C["B-spline"].knots, 3, np.linspace(0, 1, 401))
+check(all(np.count_nonzero(np.diff(np.r_[0, N[:, i] > 0, 0])) == 2 for i in range(7)),
+      "answer 3: each B-spline basis function is nonzero on one stretch only");
+
+# %% [markdown] slideshow={"slide_type": "slide"}
+# ## Practice, and a page for instructors
+#
+# Exercises that use these properties: `knot_vectors` (lesson 11), `catmull_rom_bezier`
+# (lesson 12), `nurbs_circle` (lesson 13) and `curve_fitting` (lesson 20).
+#
+# **Instructors** who hand out the original lecture notes alongside the course: every place
+# where those notes are wrong, what is right, and which lesson derives it, is listed in one
+# table in `lessons/ERRATA.md` (30 entries, with the notes as references).
