@@ -83,3 +83,10 @@ def test_coincident_points_give_a_message_not_an_exception():
 def test_bad_arguments(kwargs, match):
     with pytest.raises(ValueError, match=match):
         FitExplorer(**kwargs)
+
+
+def test_the_view_holds_the_data_and_the_first_control_polygon():
+    ex = FitExplorer()  # its first control polygon overshoots the data
+    (x0, x1), (y0, y1) = ex.ax.get_xlim(), ex.ax.get_ylim()
+    for xy in np.vstack([ex.values("data"), ex.curve.control_points]):
+        assert x0 < xy[0] < x1 and y0 < xy[1] < y1

@@ -94,13 +94,15 @@ def show_parametrizations(points):
 Q_turn = np.array([[0, 0], [1, 2], [1.3, 2.2], [1.5, 2.1], [5, 2], [6, 0.0]])
 assert np.all(np.diff(Q_turn[:, 0]) > 0)  # distinct points: every parametrization exists
 
-# %% slideshow={"slide_type": "fragment"}
-show_parametrizations(Q_turn)
-
-# %% [markdown] slideshow={"slide_type": "fragment"}
+# %% [markdown] slideshow={"slide_type": "subslide"}
+# ### Three parametrizations, the same six points
+#
 # Uniform parameters give the three short chords as much parameter time as the long ones: the
 # curve rushes through them and **loops**. Chordal spacing does not loop but swings wide
 # after the long chord, well below the data. Centripetal does neither here.
+
+# %% slideshow={"slide_type": "fragment"}
+show_parametrizations(Q_turn)
 
 # %% slideshow={"slide_type": "skip"} tags=["check"]
 def self_intersects(q):
@@ -169,7 +171,7 @@ assert np.allclose(N_walk.sum(axis=1), 1)  # each row: the basis functions sum t
 
 
 def show_band(matrix):
-    fig, ax = small_figure(3.2, 3.2)
+    fig, ax = small_figure(2.8, 2.8)
     ax.spy(np.abs(matrix) > 1e-13, markersize=4)
     ax.set_title(f"N for {len(matrix)} points, cubic", fontsize=10)
     plt.show()
@@ -277,19 +279,16 @@ check(max_error[-3] / max_error[-1] > 8, "from 40 to 80 control points the error
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Noisy data: smoothing with a penalty
 #
-# Measured points carry noise, and a close fit follows it. A **P-spline** (Eilers and Marx)
-# adds a price for a bent control polygon, using second differences
-# $\Delta^2 P_i = P_i - 2P_{i+1} + P_{i+2}$:
+# A close fit follows the noise. A **P-spline** (Eilers and Marx) charges $\lambda$ for a bent
+# polygon, via second differences $(D_2P)_i = P_i - 2P_{i+1} + P_{i+2}$ ($\lambda = 0$: least
+# squares; $\lambda \to \infty$: a straight polygon):
 #
-# $$E_\lambda(P) = \lVert Q - N P\rVert^2 + \lambda\,\lVert D_2 P\rVert^2
-# \quad\Longrightarrow\quad (N^\top N + \lambda D_2^\top D_2)\,P = N^\top Q .$$
-#
-# $\lambda = 0$ is least squares; as $\lambda \to \infty$ the polygon straightens to a line.
+# $$\lVert Q - N P\rVert^2 + \lambda\,\lVert D_2 P\rVert^2 \text{ minimal}
+# \iff (N^\top N + \lambda D_2^\top D_2)\,P = N^\top Q .$$
 
 # %% slideshow={"slide_type": "fragment"}
-n = 5
-D2 = sp.Matrix(n - 2, n, lambda i, j: [1, -2, 1][j - i] if 0 <= j - i <= 2 else 0)
-D2.T * D2
+D2 = sp.Matrix(3, 5, lambda i, j: {0: 1, 1: -2, 2: 1}.get(j - i, 0))
+D2.T * D2                                       # the penalty matrix for 5 control points
 
 # %% slideshow={"slide_type": "skip"} tags=["check"]
 lam = sp.Symbol("lambda", nonnegative=True)
@@ -320,6 +319,12 @@ def show_smoothing():
     ax.legend(fontsize=8, ncols=3)
     plt.show()
 
+# %% [markdown] slideshow={"slide_type": "subslide"}
+# ### Three weights on the same noisy samples
+#
+# 60 noisy samples of a sine, 30 control points: $\lambda = 0$ follows the noise, $\lambda = 1$
+# smooths it, $\lambda = 10^4$ is almost the least-squares straight line.
+
 # %% slideshow={"slide_type": "fragment"}
 show_smoothing()
 
@@ -339,15 +344,13 @@ check(np.abs(smooth[1.0](u_noisy)[:, 1] - truth).max()
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Drag the data
 #
-# Drag the red data points. The blue curve is the fit, green squares its control polygon,
-# orange segments the errors $Q_k - C(\bar u_k)$. Switch the method, the parameters, the
-# number of control points, and for smoothing the weight $\lambda$; the readout gives the
-# largest and the rms error.
+# Drag the red points: blue is the fit, green its control polygon, orange the errors
+# $Q_k - C(\bar u_k)$. Try each method, parametrization, number of control points and $\lambda$.
 
 # %% slideshow={"slide_type": "-"}
 from splinelab.widgets import FitExplorer
 
-explorer = FitExplorer()
+explorer = FitExplorer(figsize=(6.5, 3.2))
 explorer
 
 # %% [markdown] slideshow={"slide_type": "notes"}
@@ -407,10 +410,9 @@ check(isinstance(ours, sl.BSpline), "fits are ordinary splinelab BSpline curves"
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Check yourself
 #
-# 1. 30 data points, a cubic interpolant: how many control points and how many knots?
-# 2. Why must two consecutive data points not coincide for chordal parameters?
-# 3. With 10 control points and ends fixed, how many unknown points do the normal
-#    equations have?
+# 1. 30 points, a cubic interpolant: how many control points and knots?
+# 2. Why must consecutive points not coincide for chordal parameters?
+# 3. 10 control points, ends fixed: how many unknowns in the normal equations?
 # 4. Does a least-squares fit pass through any data point?
 # 5. What does the P-spline become as $\lambda \to \infty$, and why?
 #

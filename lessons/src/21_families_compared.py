@@ -402,6 +402,10 @@ class FamiliesExplorer(LocalControlExplorer):
     """The B-spline local-control explorer with the Bézier and Catmull–Rom curves of the same
     points drawn on top."""
 
+    def __init__(self, points):
+        super().__init__(points, knots="clamped", figsize=(6.5, 3.2),
+                         title="same points: B-spline, Bézier, Catmull–Rom")
+
     def recompute(self):
         super().recompute()
         if not hasattr(self, "others"):
@@ -414,7 +418,7 @@ class FamiliesExplorer(LocalControlExplorer):
                       self.catmull_rom(np.linspace(0, len(pts) - 3, 300)))
 
 # %% slideshow={"slide_type": "-"}
-families = FamiliesExplorer(P, knots="clamped", figsize=(6.5, 3.5), title="same points")
+families = FamiliesExplorer(P)
 families
 
 # %% slideshow={"slide_type": "skip"} tags=["check"]

@@ -60,6 +60,17 @@ class FitExplorer(Explorer):
         self.add_slider("log_lam", "log₁₀ λ", -4.0, 4.0, float(log_lam), 0.1)
         self.finish()
 
+    def fit_view(self, margin: float = 0.15, points=None):
+        """Fix the view around the data and the first fit's control polygon (which can reach
+        beyond the data), so the polygon starts inside the figure."""
+        if points is None:
+            q = self.values("data")
+            try:
+                points = np.vstack([q, self.build().control_points])
+            except ValueError:
+                points = q
+        super().fit_view(margin, points)
+
     @property
     def method(self) -> str:
         return self.controls["method"].value
