@@ -299,25 +299,47 @@ def table_markdown(rows):
                                      + " |" for r in rows))
 
 
+FOLLOWING = ["interpolates", "convex hull", "exact subdivision", "continuity (cubic)"]
+FREEDOM = ["degree", "local control", "affine invariant", "projective invariant"]
 assert len(TABLE) == 8 and all(len(v) == 6 for v in TABLE.values())
+assert set(FOLLOWING + FREEDOM) == set(TABLE)
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## The table (1): following the points
 
 # %% slideshow={"slide_type": "-"}
-table_markdown(["interpolates", "convex hull", "exact subdivision", "continuity (cubic)"])
+table_markdown(FOLLOWING)
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## The table (2): freedom and invariance
 
 # %% slideshow={"slide_type": "-"}
-table_markdown(["degree", "local control", "affine invariant", "projective invariant"])
+table_markdown(FREEDOM)
 
 # %% [markdown] slideshow={"slide_type": "notes"}
 # Reading the table: Bézier and B-spline share convex hull and affine invariance (their weights
 # are nonnegative and sum to one); B-splines add local control and free degree; NURBS add
 # projective invariance (exact conics). Interpolating families (Hermite, Catmull–Rom) give up the
 # hull. Power form is the evaluation workhorse and nothing more.
+
+# %% [markdown] slideshow={"slide_type": "slide"}
+# ## Where the lecture notes get this table wrong
+#
+# Four statements in the notes the course started from contradict the checks above:
+#
+# * "the cubic spline has first-order continuity, the B-spline second-order" (CAD chapter): the
+#   chapter's own spline imposes curvature continuity at every point, so it is **$C^2$** (row
+#   *continuity*, Hermite column: the natural spline);
+# * a clamped B-spline "passes through $P_0$ and $P_{n+1}$": it ends at **$P_n$**, the last point;
+# * a line crosses a B-spline "as often as" its polygon: **at most** as often (next slides);
+# * the Bézier matrix row "3 6 3 0" (Skidmore slides): it is **3 −6 3 0** (derived next).
+
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+check(min(joints(sl.CubicSpline(P))) >= 2 and np.allclose(
+      sl.CubicSpline(P)(np.arange(7.0)), P),
+      "a cubic spline through the points with curvature continuity is C2, not only C1")
+check(np.allclose(C["B-spline"](1.0), P[-1]) and len(P) - 1 == 6,
+      "the clamped B-spline of P_0 … P_6 ends at P_6 = P_n");
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Why: the blending functions, derived
