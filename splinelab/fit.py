@@ -254,7 +254,7 @@ def smoothing(points, n_ctrl: int, lam: float, degree: int = 3, *, order: int = 
     1996) with ``n_ctrl`` control points on `approximation_knots`.
 
     lam = 0 is `least_squares`; as lam grows the control polygon straightens (order 2:
-    collinear, equally spaced control points), so the curve tends to the least-squares line.
+    collinear, equally spaced control points), so the curve tends to a straight segment.
     """
     if params is None:
         _method(parametrization)

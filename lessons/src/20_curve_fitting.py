@@ -158,7 +158,7 @@ check(all(kv_turn[k] <= u_turn[k] <= kv_turn[k + 4] for k in range(len(u_turn)))
 #
 # Row $k$ of $N$ holds the $p + 1$ basis functions that are nonzero at $\bar u_k$. Averaging
 # puts $\bar u_k$ between $u_{k+1}$ and $u_{k+p}$, so the nonzeros sit within $p - 1$ places
-# of the diagonal: for a cubic, a **tridiagonal-plus** (bandwidth 2 each side) matrix.
+# of the diagonal: for a cubic, at most **pentadiagonal** (2 diagonals each side).
 # Elimination inside the band costs $O(m\,p^2)$ instead of $O(m^3)$, and needs no pivoting
 # (the matrix is totally positive).
 
@@ -323,7 +323,7 @@ def show_smoothing():
 # ### Three weights on the same noisy samples
 #
 # 60 noisy samples of a sine, 30 control points: $\lambda = 0$ follows the noise, $\lambda = 1$
-# smooths it, $\lambda = 10^4$ is almost the least-squares straight line.
+# smooths it, $\lambda = 10^4$ is almost a straight segment.
 
 # %% slideshow={"slide_type": "fragment"}
 show_smoothing()
@@ -424,7 +424,8 @@ check(isinstance(ours, sl.BSpline), "fits are ordinary splinelab BSpline curves"
 # 3. 8: $P_1, \dots, P_8$; $P_0$ and $P_9$ are the end data points.
 # 4. Through the ends when they are fixed; inside only by accident.
 # 5. The least-squares fit whose control points lie equally spaced on a line (the only
-#    polygons with zero second differences), i.e. the best straight line through the data.
+#    polygons with zero second differences), so the curve runs along a straight segment, placed
+#    by least squares.
 #
 # </details>
 
