@@ -18,7 +18,8 @@ from __future__ import annotations
 import numpy as np
 
 from ._validate import as_flag, as_int, as_knots, as_points, as_real, as_vector
-from .basis import bspline_basis
+from .basis import _nonzero_basis as nonzero_basis
+from .basis import bspline_basis, find_span
 from .curves.bspline import BSpline
 from .curves.cardinal import ALPHAS
 
@@ -122,34 +123,69 @@ def bandwidth(matrix, rtol: float = 0.0) -> tuple[int, int]:
 
 
 def solve_banded(matrix, rhs, lower: int, upper: int) -> np.ndarray:
-    """Solve A X = B for a banded square A by Gaussian elimination without pivoting, touching
-    only the band (entries outside it are ignored): O(n·lower·upper) work instead of O(n³).
+    """Solve A X = B for a banded square A (entries outside the band are ignored): the band is
+    copied into row-band storage and eliminated there (`_solve_row_band`), O(n·lower·upper)
+    work instead of O(n³).
 
     No pivoting is needed for B-spline collocation matrices: they are totally positive
     (de Boor, "A Practical Guide to Splines", ch. XIII; The NURBS Book §9.2.1). A zero pivot
     raises ValueError.
     """
-    a = np.array(matrix, dtype=float)
-    b = np.array(rhs, dtype=float)
+    a = np.asarray(matrix, dtype=float)
+    lo = as_int(lower, "lower", minimum=0)
+    up = as_int(upper, "upper", minimum=0)
     n = a.shape[0]
-    if a.shape != (n, n) or b.shape[0] != n:
-        raise ValueError(f"matrix must be square and match rhs, got {a.shape} and {b.shape}")
+    if a.ndim != 2 or a.shape != (n, n):
+        raise ValueError(f"matrix must be square, got shape {a.shape}")
+    i, d = np.indices((n, lo + up + 1))
+    j = i - lo + d  # column of band entry (i, d)
+    inside = (j >= 0) & (j < n)
+    band = np.zeros((n, lo + up + 1))
+    band[inside] = a[i[inside], j[inside]]
+    return _solve_row_band(band, rhs, lo, up)
+
+
+def _solve_row_band(band: np.ndarray, rhs, lower: int, upper: int) -> np.ndarray:
+    """Gaussian elimination without pivoting on row-band storage band[i, d] = A[i, i - lower + d]
+    (zero where the column falls outside the matrix)."""
+    r = np.array(band, dtype=float)
+    b = np.array(rhs, dtype=float)
+    n, lo, up = r.shape[0], lower, upper
+    if r.shape != (n, lo + up + 1) or b.shape[0] != n:
+        raise ValueError(f"rhs must have {n} rows, got shape {b.shape}")
     vec = b.ndim == 1
     b = b.reshape(n, -1)
-    for k in range(n):  # forward elimination inside the band
-        piv = a[k, k]
+    for k in range(n):  # forward elimination: row k + s loses its entry in column k
+        piv = r[k, lo]
         if piv == 0.0:
             raise ValueError(f"matrix has a zero pivot at row {k}: the system is singular "
                              "(do the knots satisfy Schoenberg-Whitney?)")
-        hi_r, hi_c = min(n, k + lower + 1), min(n, k + upper + 1)
-        f = a[k + 1:hi_r, k] / piv
-        a[k + 1:hi_r, k:hi_c] -= f[:, None] * a[k, k:hi_c]
-        b[k + 1:hi_r] -= f[:, None] * b[k]
-    x = np.empty_like(b)
-    for k in range(n - 1, -1, -1):  # back substitution inside the band
-        hi_c = min(n, k + upper + 1)
-        x[k] = (b[k] - a[k, k + 1:hi_c] @ x[k + 1:hi_c]) / a[k, k]
-    return x[:, 0] if vec else x
+        for step in range(1, min(lo, n - 1 - k) + 1):
+            f = r[k + step, lo - step] / piv
+            if f:
+                r[k + step, lo - step:lo - step + up + 1] -= f * r[k, lo:lo + up + 1]
+                b[k + step] -= f * b[k]
+    x = np.zeros((n + up, b.shape[1]))
+    for k in range(n - 1, -1, -1):  # back substitution
+        x[k] = (b[k] - r[k, lo + 1:] @ x[k + 1:k + 1 + up]) / r[k, lo]
+    return x[:n, 0] if vec else x[:n]
+
+
+def _interpolation_band(params, knots, degree):
+    """Row-band storage (lower = upper = degree) of the collocation matrix, built from the
+    degree + 1 nonzero basis values per row (The NURBS Book A2.2), never the dense matrix."""
+    n = params.size
+    span = find_span(knots, degree, params)
+    local = nonzero_basis(knots, degree, params, span)  # columns span - degree .. span
+    offset = span - degree - np.arange(n)  # first column minus the row index
+    if np.any(offset < -degree) or np.any(offset > 0):
+        k = int(np.argmax((offset < -degree) | (offset > 0)))
+        raise ValueError(f"knots: the parameter {params[k]:g} of point {k} lies outside the "
+                         "support of its basis function (Schoenberg-Whitney fails)")
+    band = np.zeros((n, 2 * degree + 1))
+    cols = offset[:, None] + degree + np.arange(degree + 1)  # d = column - row + lower
+    np.put_along_axis(band, cols, local, axis=1)
+    return band
 
 
 def _setup(points, degree, parametrization, params, min_points):
@@ -164,8 +200,8 @@ def interpolate(points, degree: int = 3, *, parametrization: str = "chordal", pa
     """The B-spline of ``degree`` through every point: C(ū_k) = Q_k (The NURBS Book A9.1).
 
     ``params`` (default: from ``parametrization``) and ``knots`` (default: `averaging_knots`)
-    may be given, e.g. to match another library. The square system N P = Q is solved inside
-    its band (`solve_banded`).
+    may be given, e.g. to match another library. The square system N P = Q is built and
+    solved in row-band storage (degree diagonals each side), O(n) memory and work.
     """
     if params is None:
         _method(parametrization)
@@ -176,9 +212,7 @@ def interpolate(points, degree: int = 3, *, parametrization: str = "chordal", pa
                          f"entries, got {kv.size}")
     if kv[p] != 0.0 or kv[q.shape[0]] != 1.0:
         raise ValueError("knots must give the domain [0, 1] of the params")
-    n_mat = collocation_matrix(u, kv, p)
-    lo, up = bandwidth(n_mat, BAND_RTOL)  # p - 1 each with averaging knots
-    ctrl = solve_banded(n_mat, q, lo, up)
+    ctrl = _solve_row_band(_interpolation_band(u, kv, p), q, p, p)
     return BSpline(kv, ctrl, p)
 
 

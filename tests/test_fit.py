@@ -111,6 +111,18 @@ def test_solve_banded_matches_dense_solve(lower, upper):
     assert fit.solve_banded(a, b[:, 0], lower, upper).shape == (n,)
 
 
+def test_interpolation_never_builds_the_dense_matrix(monkeypatch):
+    def dense(*args, **kwargs):
+        raise AssertionError("dense collocation matrix built")
+
+    monkeypatch.setattr(fit, "collocation_matrix", dense)
+    monkeypatch.setattr(fit, "bspline_basis", dense)
+    q = data(12, n=2000)
+    curve = fit.interpolate(q, 3)
+    u = fit.parameters(q)
+    assert np.allclose(curve(u[::97]), q[::97], atol=1e-9)
+
+
 def test_solve_banded_reports_a_zero_pivot():
     with pytest.raises(ValueError, match="pivot"):
         fit.solve_banded(np.array([[0.0, 1], [1, 0]]), np.ones(2), 1, 1)
@@ -327,7 +339,9 @@ U = fit.parameters(Q)
     (lambda: fit.interpolate(Q, 3, knots=np.r_[[0] * 4, np.linspace(.1, .9, 6), [2] * 4]),
      ValueError, "knots"),
     (lambda: fit.interpolate(Q, 3, knots=np.r_[[0] * 4, [.01] * 6, [1] * 4]), ValueError,
-     "pivot"),
+     "knots: .*Schoenberg-Whitney"),
+    (lambda: fit.solve_banded(np.eye(2), np.ones(3), 1, 1), ValueError, "rhs"),
+    (lambda: fit.solve_banded(np.eye(2), np.ones(2), -1, 1), ValueError, "lower"),
     (lambda: fit.least_squares(Q, 11), ValueError, "n_ctrl"),
     (lambda: fit.least_squares(Q, 3), ValueError, "n_ctrl"),
     (lambda: fit.least_squares(Q, 5.5), TypeError, "n_ctrl"),
