@@ -224,7 +224,9 @@ def least_squares(points, n_ctrl: int, degree: int = 3, *, parametrization: str 
     With ``interpolate_ends`` (the default) P_0 = Q_0 and P_n = Q_m are fixed and the inner
     control points solve the normal equations (N^T N) P = N^T R, R_k = Q_k - N_0(ū_k) Q_0 -
     N_n(ū_k) Q_m (eqs. 9.63-9.67); without it every control point is free (scipy's
-    make_lsq_spline). ``knots`` default to `approximation_knots`.
+    make_lsq_spline). ``knots`` default to `approximation_knots`. The solution is computed by
+    an orthogonal factorization of N (numpy's lstsq), which solves the same normal equations
+    without squaring N's condition number.
     """
     if params is None:
         _method(parametrization)
