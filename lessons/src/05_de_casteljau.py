@@ -26,22 +26,22 @@
 # 6. trim, intersect, transform and measure curves (`splinelab.ops`).
 
 # %% [markdown] slideshow={"slide_type": "notes"}
-# Speaker notes: one algorithm, many uses. The construction is pure geometry (points on
-# segments), so it is stable, it works in any dimension, and the same triangle of points that
-# gives Q(t) also hands us the two halves of the curve. Subdivision then gives rendering and
-# intersection almost for free.
+# One algorithm, many uses. The construction is pure geometry (points on segments), so it is
+# stable, it works in any dimension, and the same triangle of points that gives Q(t) also hands
+# us the two halves of the curve. Subdivision then gives rendering and intersection almost for
+# free.
 
 # %% slideshow={"slide_type": "skip"}
 # %matplotlib widget
 import matplotlib.pyplot as plt
 import numpy as np
 import sympy as sp
-from scipy.integrate import quad
 
 import splinelab as sl
 import splinelab.symbolic as sls
 from splinelab import plot as slp
 from splinelab.curves._bernstein import exact_evaluate
+from splinelab.lesson import check, check_close, check_equal
 from splinelab.widgets.bezier import BezierExplorer, polyline_error
 
 t, s = sp.symbols("t s")
@@ -56,18 +56,43 @@ def quiet(fig):
     return fig
 
 
-def casteljau(points, u):
-    """Every level of the construction, written out: [P, P^1, ..., P^n]."""
-    levels = [list(points)]
-    while len(levels[-1]) > 1:
-        q = levels[-1]
-        levels.append([(1 - u) * q[i] + u * q[i + 1] for i in range(len(q) - 1)])
-    return levels
-
-
 def bernstein_sum(points, u):
     n = len(points) - 1
-    return sum((sls.bernstein(n, i, t) * points[i] for i in range(n + 1)), 0 * points[0]).subs(t, u)
+    return sum((sls.bernstein(n, i, t) * points[i] for i in range(n + 1)),
+               0 * points[0]).subs(t, u)
+
+
+def sym_points(n):
+    return [sp.Matrix([sp.symbols(f"P{j}x P{j}y")]) for j in range(n + 1)]
+
+
+def zero_row(expr):
+    return sp.expand(expr) == sp.zeros(1, 2)
+
+
+def points_to_polyline(q, vertices, chunk=256):
+    """Distance of each point q to the polyline through vertices (point-to-segment)."""
+    a, ab = vertices[:-1], np.diff(vertices, axis=0)
+    den = np.maximum(np.einsum("ij,ij->i", ab, ab), 1e-300)
+    out = []
+    for block in np.array_split(q, max(1, len(q) // chunk)):
+        w = block[:, None, :] - a[None]
+        u = np.clip(np.einsum("mkj,kj->mk", w, ab) / den, 0.0, 1.0)
+        out.append(np.linalg.norm(w - u[..., None] * ab[None], axis=2).min(axis=1))
+    return np.concatenate(out)
+
+
+def polyline_to_curve(curve, poly, per_chord=5, dense=3000):
+    """Largest distance from points along each chord of poly to the curve (to a polyline of
+    `dense` curve samples; its own chord error, about 10⁻⁶ here, is the method's slack)."""
+    u = np.linspace(0, 1, per_chord)[:, None, None]
+    along = (poly[:-1][None] * (1 - u) + poly[1:][None] * u).reshape(-1, poly.shape[1])
+    return float(points_to_polyline(along, curve(np.linspace(*curve.domain, dense))).max())
+
+
+def hausdorff(curve, poly):
+    """Both directions: curve samples → polyline and polyline points → curve."""
+    return max(polyline_error(curve, poly, 2000), polyline_to_curve(curve, poly))
 
 
 # %% [markdown] slideshow={"slide_type": "slide"}
@@ -81,22 +106,35 @@ def bernstein_sum(points, u):
 # triangle, and the number of paths from $P_i$ to the apex is $\binom{n}{i}$ (Pascal again), so
 # $P_i$ arrives with weight $\binom{n}{i}t^i(1-t)^{n-i} = B_{i,n}(t)$.
 
-# %% slideshow={"slide_type": "fragment"}
-for n in range(1, 7):
-    P = [sp.Matrix([sp.symbols(f"P{j}x P{j}y")]) for j in range(n + 1)]
-    apex = casteljau(P, t)[-1][0]
-    assert sp.expand(apex - bernstein_sum(P, t)) == sp.zeros(1, 2)
-    # level r, point i is the degree-r Bezier curve of P_i .. P_{i+r}
-    lv = casteljau(P, t)
-    r, i = n // 2, 0
-    assert sp.expand(lv[r][i] - bernstein_sum(P[i:i + r + 1], t)) == sp.zeros(1, 2)
-# numeric mirror: the library's levels are the hand recursion
+# %% slideshow={"slide_type": "subslide"}
+def casteljau(points, u):
+    """Every level of the construction: [P, P^1, ..., P^n]."""
+    levels = [list(points)]
+    while len(levels[-1]) > 1:
+        q = levels[-1]
+        levels.append([(1 - u) * q[i] + u * q[i + 1] for i in range(len(q) - 1)])
+    return levels
+
+
 pts = np.array([(0.0, 0.0), (1.0, 2.5), (3.0, 3.0), (4.5, 0.5)])
+casteljau(pts, 0.5)[-1][0]
+
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+ok_apex = ok_level = True
+for n in range(1, 7):
+    P = sym_points(n)
+    lv = casteljau(P, t)
+    ok_apex &= zero_row(lv[-1][0] - bernstein_sum(P, t))
+    r = n // 2
+    ok_level &= zero_row(lv[r][0] - bernstein_sum(P[: r + 1], t))
+check(ok_apex, "the apex P₀ⁿ equals the Bernstein sum (n = 1 … 6, exact)")
+check(ok_level, "level r, point i is the degree-r Bézier curve of P_i … P_{i+r}")
+ok = True
 for u in (0.0, 0.3, 0.5, 0.9, 1.0):
-    ours = casteljau(pts, u)
     lib = sl.Bezier(pts).de_casteljau(u)
-    assert all(np.allclose(np.array(a), b) for a, b in zip(ours, lib, strict=True))
-    assert np.allclose(lib[-1][0], sl.Bezier(pts)(u))
+    ok &= all(np.allclose(np.array(a), b) for a, b in zip(casteljau(pts, u), lib, strict=True))
+    ok &= np.allclose(lib[-1][0], sl.Bezier(pts)(u))
+check(ok, "the library's de_casteljau levels are the hand recursion, and end in Q(t)")
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Drag it: the construction at $t$
@@ -106,21 +144,23 @@ for u in (0.0, 0.3, 0.5, 0.9, 1.0):
 # shows the adaptive polyline for the tolerance slider; *elevate* the raised-degree polygon.
 # The readout reports $Q(t)$, the segment count of the flattening and the elevated degree.
 
-# %% slideshow={"slide_type": "-"}
+# %% slideshow={"slide_type": "subslide"}
 explorer = BezierExplorer(pts, split=True, title="de Casteljau")
 explorer
 
-# %% slideshow={"slide_type": "fragment"}
+# %% slideshow={"slide_type": "skip"} tags=["check"]
 e = explorer
 e.controls["t"].value = 0.3
 hand = casteljau(pts, 0.3)
-for line, lv in zip(e.level_lines, hand[1:-1], strict=True):
-    assert np.allclose(line.get_xydata(), lv)
-assert np.allclose(e.marker.get_xydata(), hand[-1])
+check(all(np.allclose(line.get_xydata(), lv)
+          for line, lv in zip(e.level_lines, hand[1:-1], strict=True)),
+      "at t = 0.3 the drawn levels are P¹ and P²")
+check_close(e.marker.get_xydata(), hand[-1], "the black dot is P₀³ = Q(0.3)")
 q = hand[-1][0]
-assert f"t = 0.300; Q(t) = ({q[0]:.3f}, {q[1]:.3f})" in e.readout_text
+check(f"t = 0.300; Q(t) = ({q[0]:.3f}, {q[1]:.3f})" in e.readout_text, "the readout shows Q(0.3)")
 e.drag("points", 2, (3.0, 1.0))
-assert np.allclose(e.level_lines[-1].get_xydata(), casteljau(e.values("points"), 0.3)[2])
+check_close(e.level_lines[-1].get_xydata(), casteljau(e.values("points"), 0.3)[2],
+            "dragging P₂ redraws the construction")
 e.drag("points", 2, pts[2])
 
 # %% [markdown] slideshow={"slide_type": "notes"}
@@ -134,58 +174,72 @@ e.drag("points", 2, pts[2])
 # The left edge of the triangle, $P_0^0, P_0^1, \dots, P_0^n$, is the control polygon of the part
 # over $[0, t]$; the right edge, $P_0^n, P_1^{n-1}, \dots, P_n^0$, of the part over $[t, 1]$.
 # Each is re-parametrized to $[0, 1]$: left$(s) = Q(t\,s)$, right$(s) = Q(t + (1-t)s)$.
-# SymPy proves it for a symbolic split parameter $\tau$.
+# SymPy proves it for a symbolic split parameter $\tau$; halving also brings the polygon
+# closer to the curve, about 4 times per halving.
 
-# %% slideshow={"slide_type": "fragment"}
+# %% slideshow={"slide_type": "skip"} tags=["check"]
 tau = sp.Symbol("tau")
-P = [sp.Matrix([sp.symbols(f"P{j}x P{j}y")]) for j in range(4)]
+P = sym_points(3)
 lv = casteljau(P, tau)
 left = [lv[r][0] for r in range(4)]
 right = [lv[3 - r][r] for r in range(4)]
-assert sp.expand(bernstein_sum(left, s) - bernstein_sum(P, tau * s)) == sp.zeros(1, 2)
-assert sp.expand(bernstein_sum(right, s) - bernstein_sum(P, tau + (1 - tau) * s)) == sp.zeros(1, 2)
-# the explorer's orange/green polygons, and Bezier.split, are these edges
+check(zero_row(bernstein_sum(left, s) - bernstein_sum(P, tau * s)), "left(s) = Q(τ s), exactly")
+check(zero_row(bernstein_sum(right, s) - bernstein_sum(P, tau + (1 - tau) * s)),
+      "right(s) = Q(τ + (1 − τ) s), exactly")
 e.controls["t"].value = 0.4
 a, b = sl.Bezier(pts).split(0.4)
-assert np.allclose(e.left_line.get_xydata(), a.control_points)
-assert np.allclose(e.right_line.get_xydata(), b.control_points)
-assert np.allclose(a(ts), sl.Bezier(pts)(0.4 * ts)) and np.allclose(b(ts), sl.Bezier(pts)(0.4 + 0.6 * ts))
-# halving shrinks the polygon towards the curve: its largest distance to the curve falls ~4x
-gap = lambda c: max(np.min(np.linalg.norm(c(ts) - p, axis=1)) for p in c.control_points)  # noqa: E731
-whole = gap(sl.Bezier(pts))
-half = max(gap(c) for c in sl.Bezier(pts).split(0.5))
-assert half < whole / 3
+check(np.allclose(e.left_line.get_xydata(), a.control_points)
+      and np.allclose(e.right_line.get_xydata(), b.control_points),
+      "the explorer's orange and green polygons are Bezier.split(0.4)")
+check_close([a(ts), b(ts)], [sl.Bezier(pts)(0.4 * ts), sl.Bezier(pts)(0.4 + 0.6 * ts)],
+            "numerically the halves are the curve over [0, 0.4] and [0.4, 1]")
+
+
+def gap(c):
+    return max(np.min(np.linalg.norm(c(ts) - p, axis=1)) for p in c.control_points)
+
+
+check(max(gap(c) for c in sl.Bezier(pts).split(0.5)) < gap(sl.Bezier(pts)) / 3,
+      "after one halving the polygons are over 3 times closer to the curve")
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Drawing a curve: even sampling vs adaptive subdivision
 #
-# *Even sampling* evaluates $Q$ at $m$ equally spaced $t$ and joins the dots: simple, but the
-# same $m$ is spent on straight parts and on tight bends. *Adaptive subdivision* (the COS 426
-# notes' `Display` procedure): if the control polygon is flat within $\varepsilon$, draw the chord
+# *Even sampling* evaluates $Q$ at $m$ equally spaced $t$ and joins the dots: the same $m$ is
+# spent on straight parts and on tight bends. *Adaptive subdivision* (the COS 426 notes'
+# `Display` procedure): if the control polygon is flat within $\varepsilon$, draw the chord
 # $P_0P_n$; otherwise split at $\tfrac12$ and recurse on both halves.
+
+# %% [markdown] slideshow={"slide_type": "subslide"}
+# ### The flatness test, and what it guarantees
 #
-# The flatness test decides what "within $\varepsilon$" means. The notes compare the polygon's
-# length with the chord's, $\sum|P_{i+1} - P_i| \le (1+\varepsilon)\,|P_n - P_0|$: relative and
-# cheap, but it does not bound the distance in drawing units. We use **the largest distance of a
-# control point from the chord**: by the convex hull property the piece lies within that distance
-# of the chord, so the whole polyline is guaranteed to be within tol of the curve.
+# The notes compare the polygon's length with the chord's,
+# $\sum|P_{i+1} - P_i| \le (1+\varepsilon)\,|P_n - P_0|$: relative and cheap, but not a distance
+# in drawing units. We use **the largest distance of a control point from the chord**. By the
+# convex hull property the piece lies within that distance of its chord, so every point of the
+# *curve* is within tol of the polyline. The other direction holds too (every chord point is
+# within tol of the curve); we measure **both** below, the Hausdorff distance.
 
 # %% slideshow={"slide_type": "fragment"}
 e.toggle("split", False)
 e.toggle("flatten", True)
-counts = {}
+counts, dist = {}, {}
 for lt in (-1.0, -2.0, -3.0, -4.0):
     e.controls["log_tol"].value = lt
-    tol = 10.0**lt
     poly = e.flat_line.get_xydata()
-    assert polyline_error(e.curve, poly, 4000) <= tol                 # within tol, as promised
-    counts[tol] = len(poly) - 1
-    assert f"segments = {counts[tol]}" in e.readout_text
-assert counts[1e-1] < counts[1e-2] < counts[1e-3] < counts[1e-4]     # looser: fewer segments
-# a chord's error is about h^2 |Q''| / 8, so the count grows like tol^(-1/2)
+    counts[10.0**lt] = len(poly) - 1
+    dist[10.0**lt] = hausdorff(e.curve, poly)
+print({tol: n for tol, n in counts.items()})
+
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+check(all(len(sl.Bezier(pts).flatten(tol)) - 1 == counts[tol] for tol in counts),
+      "the drawn polylines are the library's flatten(tol)")
+check(all(dist[tol] <= tol for tol in dist),
+      "Hausdorff distance ≤ tol: curve → polyline and polyline → curve, at each tolerance")
+check(f"segments = {counts[1e-4]}" in e.readout_text, "the readout shows the segment count")
+check(counts[1e-1] < counts[1e-2] < counts[1e-3] < counts[1e-4], "a looser tolerance needs fewer segments")
 slope = np.polyfit(np.log10(list(counts)), np.log10(list(counts.values())), 1)[0]
-assert -0.65 < slope < -0.35, slope
-counts
+check(-0.65 < slope < -0.35, f"the count grows like tol^(−1/2) (fitted exponent {slope:.2f})")
 
 # %% [markdown] slideshow={"slide_type": "subslide"}
 # ## Where the segments go
@@ -194,28 +248,34 @@ counts
 # sampling misses the bend by far more than tol, while adaptive subdivision puts its vertices
 # where the curvature is: short segments in the bend, long ones on the flanks.
 
-# %% slideshow={"slide_type": "fragment"}
+# %% slideshow={"slide_type": "skip"}
 sharp = sl.Bezier([(0.0, 0.0), (2.0, 4.0), (2.2, 4.0), (4.0, 0.0)])
-tol = 1e-3
-adaptive = sharp.flatten(tol)
+adaptive = sharp.flatten(1e-3)
 m = len(adaptive) - 1
 even = sharp(np.linspace(0, 1, m + 1))
-err_adaptive, err_even = polyline_error(sharp, adaptive, 4000), polyline_error(sharp, even, 4000)
-assert err_adaptive <= tol < err_even
-# vertices cluster at the bend: the shortest adaptive segment is far shorter than the longest
-lengths = np.linalg.norm(np.diff(adaptive, axis=0), axis=1)
-assert lengths.max() > 4 * lengths.min()
-mid = np.argmin(lengths)
-assert abs(adaptive[mid, 0] - 2.05) < 0.5                    # ... and the shortest sits at the bend
+err_adaptive, err_even = hausdorff(sharp, adaptive), hausdorff(sharp, even)
 
-fig, axs = plt.subplots(1, 2, figsize=(9, 3), sharey=True)
-quiet(fig)
-for ax, poly, name, err in ((axs[0], even, "even", err_even),
-                            (axs[1], adaptive, "adaptive", err_adaptive)):
-    slp.plot_curve(sharp, ax, n=600, color="0.8", lw=4)
-    ax.plot(*poly.T, "k.-", lw=1, ms=4)
-    ax.set_title(f"{name}: {m} segments, error {err:.1e}")
-    ax.set_aspect("equal")
+
+def plot_even_vs_adaptive():
+    fig, axs = plt.subplots(1, 2, figsize=(7, 2.6), sharey=True)
+    quiet(fig)
+    for ax, poly, name, err in ((axs[0], even, "even", err_even),
+                                (axs[1], adaptive, "adaptive", err_adaptive)):
+        slp.plot_curve(sharp, ax, n=600, color="0.8", lw=4)
+        ax.plot(*poly.T, "k.-", lw=1, ms=4)
+        ax.set_title(f"{name}: {m} segments, error {err:.1e}", fontsize="medium")
+        ax.set_aspect("equal")
+    fig.tight_layout()
+
+# %% slideshow={"slide_type": "fragment"}
+plot_even_vs_adaptive()
+
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+check(err_adaptive <= 1e-3 < err_even,
+      f"same {m} segments: adaptive within 10⁻³ (both ways), even sampling off by {err_even:.1e}")
+lengths = np.linalg.norm(np.diff(adaptive, axis=0), axis=1)
+check(lengths.max() > 4 * lengths.min(), "adaptive segments vary in length by more than 4×")
+check(abs(adaptive[np.argmin(lengths), 0] - 2.05) < 0.5, "and the shortest sits at the bend")
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Degree elevation
@@ -226,41 +286,41 @@ for ax, poly, name, err in ((axs[0], even, "even", err_even),
 # It is used to join curves of different degree, or to give a designer one more point to drag.
 # Elevating again and again, the polygon converges to the curve itself.
 
-# %% slideshow={"slide_type": "fragment"}
+# %% slideshow={"slide_type": "skip"} tags=["check"]
 n = 3
-P = [sp.Matrix([sp.symbols(f"P{j}x P{j}y")]) for j in range(n + 1)]
+P = sym_points(n)
 Qe = [sp.Rational(i, n + 1) * (P[i - 1] if i > 0 else 0 * P[0])
       + (1 - sp.Rational(i, n + 1)) * (P[i] if i <= n else 0 * P[0]) for i in range(n + 2)]
-assert sp.expand(bernstein_sum(Qe, t) - bernstein_sum(P, t)) == sp.zeros(1, 2)
-# the same from (1 - t + t) * Q(t): coefficient matching, solved by SymPy
+check(zero_row(bernstein_sum(Qe, t) - bernstein_sum(P, t)), "the elevated points give the same cubic")
 unknown = [sp.Matrix([sp.symbols(f"Q{j}x Q{j}y")]) for j in range(n + 2)]
 eqs = sp.expand(bernstein_sum(unknown, t) - bernstein_sum(P, t))
-coeffs = [c for comp in eqs for c in sp.Poly(comp, t).all_coeffs()]
-sol = sp.solve(coeffs, [x for q in unknown for x in q])
-assert all(sp.simplify(sol[unknown[i][k]] - Qe[i][k]) == 0 for i in range(n + 2) for k in range(2))
+sol = sp.solve([c for comp in eqs for c in sp.Poly(comp, t).all_coeffs()],
+               [x for q in unknown for x in q])
+check(all(sp.simplify(sol[unknown[i][k]] - Qe[i][k]) == 0 for i in range(n + 2) for k in range(2)),
+      "coefficient matching gives exactly these points (the formula is the only solution)")
 e.toggle("flatten", False)
 e.controls["elevate"].value = 1
-assert np.allclose(e.elevated_line.get_xydata(), sl.Bezier(pts).elevate().control_points)
-assert np.allclose(sl.Bezier(e.elevated_line.get_xydata())(ts), sl.Bezier(pts)(ts))
-assert "elevated to degree 4" in e.readout_text
-dist = []
-for k in (1, 4, 16, 64):
-    poly = sl.Bezier(pts).elevate(k).control_points
-    dist.append(max(np.min(np.linalg.norm(sl.Bezier(pts)(ts) - p, axis=1)) for p in poly))
-assert all(a > b for a, b in zip(dist, dist[1:]))            # the polygon closes in on the curve
+check_close(e.elevated_line.get_xydata(), sl.Bezier(pts).elevate().control_points,
+            "the explorer draws Bezier.elevate()'s polygon")
+check_close(sl.Bezier(e.elevated_line.get_xydata())(ts), sl.Bezier(pts)(ts),
+            "the degree-4 polygon gives the same curve")
+check("elevated to degree 4" in e.readout_text, "the readout says degree 4")
+dist_el = [max(np.min(np.linalg.norm(sl.Bezier(pts)(ts) - p, axis=1))
+               for p in sl.Bezier(pts).elevate(k).control_points) for k in (1, 4, 16, 64)]
+check(all(a > b for a, b in zip(dist_el, dist_el[1:])),
+      "elevating 1, 4, 16, 64 times: the polygon closes in on the curve")
 e.controls["elevate"].value = 0
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Stability: power form versus de Casteljau at degree 20
 #
-# The same polynomial can be stored as power coefficients $Q(t) = \sum_k a_k t^k$ (the matrix form
-# $T\,M_n\,P$ multiplied out) and evaluated by Horner's rule. At degree 20 the coefficients reach
-# $10^8$ with alternating signs and cancel to values of size 1: every rounding error of size
-# $10^{-16}\cdot 10^8$ survives. de Casteljau only forms convex combinations of numbers of size 1,
-# so its error stays at the level of one rounding. We measure both against **exact** evaluation
-# (de Casteljau in integer arithmetic on the same floating-point inputs, rounded once).
+# The same polynomial can be stored as power coefficients $Q(t) = \sum_k a_k t^k$ and evaluated
+# by Horner's rule. At degree 20 the coefficients reach $10^8$ with alternating signs and cancel
+# to values of size 1: every rounding error of size $10^{-16}\cdot 10^8$ survives. de Casteljau
+# only forms convex combinations of numbers of size 1, so its error stays at one rounding. We
+# measure both against **exact** evaluation (rational arithmetic on the same inputs).
 
-# %% slideshow={"slide_type": "fragment"}
+# %% slideshow={"slide_type": "skip"}
 rng = np.random.default_rng(20)
 P20 = rng.uniform(-1.0, 1.0, size=(21, 2))
 b20 = sl.Bezier(P20)
@@ -269,22 +329,30 @@ tt = np.linspace(0.0, 1.0, 201)
 exact = exact_evaluate(P20, tt)
 err_bez = np.linalg.norm(b20(tt) - exact, axis=1)
 err_pow = np.linalg.norm(p20(tt) - exact, axis=1)
-assert err_bez.max() <= 1e-14                                 # the design goal
-assert err_pow.max() > 1e-10 and err_pow.max() > 1e4 * err_bez.max()
-assert np.abs(p20.coefficients).max() > 1e6
-# the power coefficients are M_20 P (the closed form of lesson 04)
-assert np.allclose(p20.coefficients, sl.basis.bezier_matrix(20) @ P20, rtol=1e-12, atol=1e-6)
 
-fig, ax = plt.subplots(figsize=(6.5, 3))
-quiet(fig)
-ax.semilogy(tt, np.maximum(err_pow, 1e-18), label="power form (Horner)")
-ax.semilogy(tt, np.maximum(err_bez, 1e-18), label="Bernstein / de Casteljau")
-ax.axhline(1e-14, color="k", lw=0.8, ls=":")
-ax.set_xlabel("t")
-ax.set_ylabel("error vs exact")
-ax.legend(fontsize="small")
-ax.set_title("degree 20: error against exact rational evaluation")
-f"largest error: power {err_pow.max():.1e}, de Casteljau {err_bez.max():.1e}"
+
+def plot_stability():
+    fig, ax = plt.subplots(figsize=(6.5, 2.6))
+    quiet(fig)
+    ax.semilogy(tt, np.maximum(err_pow, 1e-18), label="power form (Horner)")
+    ax.semilogy(tt, np.maximum(err_bez, 1e-18), label="Bernstein / de Casteljau")
+    ax.axhline(1e-14, color="k", lw=0.8, ls=":")
+    ax.set_xlabel("t")
+    ax.set_ylabel("error vs exact")
+    ax.legend(fontsize="small")
+    fig.tight_layout()
+
+# %% slideshow={"slide_type": "subslide"}
+plot_stability()
+print(f"largest error: power {err_pow.max():.1e}, de Casteljau {err_bez.max():.1e}")
+
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+check(err_bez.max() <= 1e-14, "de Casteljau at degree 20 is within 10⁻¹⁴ of exact")
+check(err_pow.max() > 1e-10 and err_pow.max() > 1e4 * err_bez.max(),
+      "the power form is off by more than 10⁻¹⁰, over 10⁴ times worse")
+check(np.abs(p20.coefficients).max() > 1e6, "its coefficients exceed 10⁶")
+check_close(p20.coefficients, sl.basis.bezier_matrix(20) @ P20,
+            "the power coefficients are M₂₀·P (the closed form of lesson 04)", rtol=1e-12, atol=1e-6)
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Curve manipulation: trimming by reparametrization
@@ -299,27 +367,27 @@ f"largest error: power {err_pow.max():.1e}, de Casteljau {err_bez.max():.1e}"
 # **Correction to the CAD notes (2.5.4):** splitting the line $P_0P_1$ at $P_2$ gives the lines
 # $P_0P_2$ and $P_2P_1$ (the notes print $P_0P_1$ for the second, which is the whole line again).
 
-# %% slideshow={"slide_type": "fragment"}
+# %% slideshow={"slide_type": "skip"} tags=["check"]
 t0, t1 = sp.Rational(1, 5), sp.Rational(7, 10)
-a = sp.symbols("a0:4")
-poly = sum(a[k] * t**k for k in range(4))
-re = sp.Poly(sp.expand(poly.subs(t, t0 + (t1 - t0) * s)), s)
+a_ = sp.symbols("a0:4")
+re = sp.Poly(sp.expand(sum(a_[k] * t**k for k in range(4)).subs(t, t0 + (t1 - t0) * s)), s)
 delta = t1 - t0
-for r in range(4):
-    formula = delta**r * sum(sp.binomial(k, r) * a[k] * t0**(k - r) for k in range(r, 4))
-    assert sp.expand(re.coeff_monomial(s**r) - formula) == 0
-# numeric mirror for every family
+check(all(sp.expand(re.coeff_monomial(s**r) - delta**r * sum(
+    sp.binomial(k, r) * a_[k] * t0**(k - r) for k in range(r, 4))) == 0 for r in range(4)),
+      "the trimmed power coefficients follow Eq. 2.68")
 bz = sl.Bezier(pts)
 tb = sl.ops.trim(bz, 0.2, 0.7)
-assert type(tb) is sl.Bezier and np.allclose(tb(ts), bz(0.2 + 0.5 * ts))
-left, _ = bz.split(0.7)
-via_splits = left.split(0.2 / 0.7)[1]
-assert np.allclose(via_splits.control_points, tb.control_points)
-pc = bz.to_power()
-tp = sl.ops.trim(pc, 0.2, 0.7)
-assert type(tp) is sl.PowerCurve and np.allclose(tp(ts), bz(0.2 + 0.5 * ts))
+check(type(tb) is sl.Bezier and np.allclose(tb(ts), bz(0.2 + 0.5 * ts)),
+      "trim(Bézier, 0.2, 0.7) is a Bézier curve over [0.2, 0.7]")
+left07, _ = bz.split(0.7)
+check_close(left07.split(0.2 / 0.7)[1].control_points, tb.control_points,
+            "it equals two splits: at 0.7, then at 0.2/0.7")
+tp = sl.ops.trim(bz.to_power(), 0.2, 0.7)
+check(type(tp) is sl.PowerCurve and np.allclose(tp(ts), bz(0.2 + 0.5 * ts)),
+      "trimming the power form gives a power curve, the same piece")
 pieces = sl.ops.segment(bz, [0.25, 0.6])
-assert np.allclose(np.vstack([p(1.0) for p in pieces]), bz([0.25, 0.6, 1.0]))
+check_close(np.vstack([p(1.0) for p in pieces]), bz([0.25, 0.6, 1.0]),
+            "segment() at 0.25 and 0.6 gives three pieces ending at those parameters")
 
 # %% [markdown] slideshow={"slide_type": "subslide"}
 # ## Intersection: subdivide, then Newton
@@ -328,22 +396,20 @@ assert np.allclose(np.vstack([p(1.0) for p in pieces]), bz([0.25, 0.6, 1.0]))
 # (the CAD notes' suggestion) converges fast but needs a starting guess near each solution. Bézier
 # curves supply the guesses: if the bounding boxes of two pieces do not overlap, they cannot meet
 # (convex hull); otherwise split the larger piece and recurse, until both pieces are flat; the
-# chords' crossing is the seed. Tangential contacts (several seeds, one answer) are merged;
-# disjoint curves give none.
+# chords' crossing is the seed. Tangential contacts are merged; disjoint curves give none.
 
 # %% slideshow={"slide_type": "fragment"}
 A = sl.Bezier([(0.0, 0.0), (1.0, 2.0), (2.0, -1.0), (3.0, 1.0)])
 B = sl.Bezier([(0.0, 1.5), (1.5, -2.0), (2.5, 2.0), (3.2, -0.5)])
 hits = sl.ops.intersect(A, B)
-assert np.allclose(A(hits[:, 0]), B(hits[:, 1]), atol=1e-12)
+hits
 
-
+# %% slideshow={"slide_type": "skip"} tags=["check"]
 def polyline_crossings(p, q):
     """Independent check: crossings of two dense polylines (segment-segment tests)."""
     out = []
     for i in range(len(p) - 1):
-        d1 = p[i + 1] - p[i]
-        d2 = q[1:] - q[:-1]
+        d1, d2 = p[i + 1] - p[i], q[1:] - q[:-1]
         den = d1[0] * d2[:, 1] - d1[1] * d2[:, 0]
         w = q[:-1] - p[i]
         with np.errstate(divide="ignore", invalid="ignore"):
@@ -354,15 +420,17 @@ def polyline_crossings(p, q):
     return np.array(out)
 
 
+check_close(A(hits[:, 0]), B(hits[:, 1]), "at each (s, t) found, A(s) = B(t)", atol=1e-12)
 dense = polyline_crossings(A(np.linspace(0, 1, 801)), B(np.linspace(0, 1, 801)))
-assert len(dense) == len(hits)
-assert np.allclose(np.sort(dense[:, 0]), np.sort(A(hits[:, 0])[:, 0]), atol=1e-3)
-# a tangential contact: the parabola y = x^2 - 1 ... and the line y = -1 it touches at x = 0
+check(len(dense) == len(hits) and np.allclose(np.sort(dense[:, 0]), np.sort(A(hits[:, 0])[:, 0]),
+                                              atol=1e-3),
+      f"dense polylines cross at the same {len(hits)} places")
 par = sl.Bezier([(-1.0, 0.0), (0.0, -2.0), (1.0, 0.0)])
 touch = sl.ops.intersect(par, sl.Bezier([(-1.0, -1.0), (1.0, -1.0)]))
-assert len(touch) == 1 and np.allclose(par(touch[0, 0]), (0.0, -1.0), atol=1e-6)
-assert sl.ops.intersect(par, sl.Bezier([(-1.0, -1.5), (1.0, -1.5)])).shape == (0, 2)
-hits
+check(len(touch) == 1 and np.allclose(par(touch[0, 0]), (0.0, -1.0), atol=1e-6),
+      "a tangential contact (parabola and y = −1) is reported once, at (0, −1)")
+check_equal(sl.ops.intersect(par, sl.Bezier([(-1.0, -1.5), (1.0, -1.5)])).shape, (0, 2),
+            "disjoint curves give no intersection")
 
 # %% [markdown] slideshow={"slide_type": "subslide"}
 # ## Transformations and arc length
@@ -377,27 +445,35 @@ hits
 #   are equal distances along the curve.
 
 # %% slideshow={"slide_type": "fragment"}
-aff, shift = np.array([[0.0, -2.0], [1.0, 0.5]]), np.array([1.0, 3.0])
-for c in (bz, bz.to_power()):
-    assert np.allclose(sl.ops.transform(c, aff, shift)(ts), sl.ops.transform_samples(c, aff, ts, shift))
-H = np.array([[1.0, 0, 0], [0, 1.0, 0], [0.3, 0.1, 1.0]])
-assert not np.allclose(sl.ops.transform(bz, H)(ts), sl.ops.transform_samples(bz, H, ts), atol=1e-3)
-rb = sl.RationalBezier(pts, np.ones(4))
-assert np.allclose(sl.ops.transform(rb, H)(ts), sl.ops.transform_samples(rb, H, ts))
-
 L = sl.ops.arc_length(bz)
-speed = lambda u: np.linalg.norm(bz.derivative()(u))  # noqa: E731
-L_quad = quad(speed, 0.0, 1.0, epsabs=1e-13, epsrel=1e-13)[0]
-assert abs(L - L_quad) < 1e-10
+unit = sl.ops.arc_length_parametrize(bz)
+print(f"L = {L:.10f}; the unit-speed curve runs over {unit.domain}")
+
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+aff, shift = np.array([[0.0, -2.0], [1.0, 0.5]]), np.array([1.0, 3.0])
+check(all(np.allclose(sl.ops.transform(c, aff, shift)(ts), sl.ops.transform_samples(c, aff, ts, shift))
+          for c in (bz, bz.to_power())), "affine: transforming the data equals transforming samples")
+H = np.array([[1.0, 0, 0], [0, 1.0, 0], [0.3, 0.1, 1.0]])
+check(not np.allclose(sl.ops.transform(bz, H)(ts), sl.ops.transform_samples(bz, H, ts), atol=1e-3),
+      "perspective: the polynomial on mapped points is a different curve")
+rb = sl.RationalBezier(pts, np.ones(4))
+check_close(sl.ops.transform(rb, H)(ts), sl.ops.transform_samples(rb, H, ts),
+            "the rational curve's homogeneous points give the exact image")
+nodes, weights = np.polynomial.legendre.leggauss(20)        # independent: 64 × 20-point Gauss
+edges = np.linspace(0, 1, 65)
+mid, half_w = (edges[1:] + edges[:-1]) / 2, np.diff(edges) / 2
+u_all = (mid[:, None] + half_w[:, None] * nodes[None]).ravel()
+L_gauss = np.sum(np.linalg.norm(bz.derivative()(u_all), axis=1) * (half_w[:, None] * weights).ravel())
+check_close(L, L_gauss, "arc_length equals a fixed 1280-point Gauss–Legendre sum", atol=1e-10)
 chords = [np.sum(np.linalg.norm(np.diff(bz.flatten(tol), axis=0), axis=1))
           for tol in (1e-1, 1e-2, 1e-3, 1e-4)]
-assert all(x <= y + 1e-12 for x, y in zip(chords, chords[1:])) and chords[-1] <= L
-assert L - chords[-1] < 1e-3
-unit = sl.ops.arc_length_parametrize(bz)
+check(all(x <= y + 1e-12 for x, y in zip(chords, chords[1:])) and chords[-1] <= L,
+      "flattened polylines grow towards L and never exceed it")
+check(L - chords[-1] < 1e-3, "at tol 10⁻⁴ the polyline is within 10⁻³ of L")
 sig = np.linspace(*unit.domain, 50)
-assert np.isclose(unit.domain[1], L) and np.allclose(np.linalg.norm(unit.derivative()(sig), axis=1), 1.0,
-                                                     atol=1e-6)
-f"L = {L:.10f}"
+check(np.isclose(unit.domain[1], L) and np.allclose(np.linalg.norm(unit.derivative()(sig), axis=1),
+                                                     1.0, atol=1e-6),
+      "the arc-length parametrization runs over [0, L] at unit speed")
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Check yourself
@@ -414,6 +490,9 @@ f"L = {L:.10f}"
 # 3. You halve the tolerance of the adaptive flattening. Roughly how many more segments?
 # <details><summary>Answer</summary>About $\sqrt2$ times as many: the chord error falls with the
 # square of the segment length.</details>
+
+# %% [markdown] slideshow={"slide_type": "subslide"}
+# ## Check yourself (continued)
 #
 # 4. Elevating a cubic once: how many control points, and does the curve change?
 # <details><summary>Answer</summary>Five; the curve is exactly the same polynomial.</details>
@@ -422,10 +501,13 @@ f"L = {L:.10f}"
 # <details><summary>Answer</summary>The coefficients are huge with alternating signs; their
 # rounding errors do not cancel while the values do. de Casteljau only averages values of the
 # size of the control points.</details>
+#
+# 6. "The polyline is within tol of the curve": which distance is that?
+# <details><summary>Answer</summary>Both ways: every curve point is within tol of the polyline
+# and every polyline point within tol of the curve (Hausdorff distance ≤ tol).</details>
 
-# %% [markdown] slideshow={"slide_type": "fragment"}
+# %% [markdown] slideshow={"slide_type": "slide"}
 # ## Exercise
 #
-# The graded exercise **`de_casteljau`** (in `exercises/source/de_casteljau/`) asks you to write
-# de Casteljau evaluation (vectorized over many $t$) and the split, and tests them against the
-# Bernstein sum.
+# `exercises/de_casteljau/de_casteljau.ipynb`: write de Casteljau evaluation (vectorized over
+# many $t$) and the split, checked against the Bernstein sum.
