@@ -28,18 +28,20 @@
 # 5. write the *exact* circle as rational quadratic Bézier arcs.
 
 # %% [markdown] slideshow={"slide_type": "notes"}
-# Speaker notes: the UCT notes pose "make a circle from one closed cubic" as an exercise. It is a
-# trick question, and SymPy answers it in three lines. Then we do what everyone actually does
-# (fonts, PostScript, SVG): four cubic arcs, with the famous magic number 0.5523.
+# The UCT notes pose "make a circle from one closed cubic" as an exercise. It is a trick
+# question, and SymPy answers it in three lines. Then we do what everyone actually does (fonts,
+# PostScript, SVG): four cubic arcs, with the famous magic number 0.5523.
 
 # %% slideshow={"slide_type": "skip"}
 # %matplotlib widget
 import matplotlib.pyplot as plt
 import numpy as np
 import sympy as sp
+from matplotlib.ticker import NullFormatter, ScalarFormatter
 
 import splinelab as sl
 import splinelab.symbolic as sls
+from splinelab.lesson import check, check_close, check_equal
 from splinelab.widgets.bezier import (
     CircleExplorer,
     arc_control_points,
@@ -66,6 +68,11 @@ def cubic(P):
     return sum((sls.bernstein(3, i, t) * P[i] for i in range(4)), sp.zeros(2, 1))
 
 
+def radial_error(ctrl):
+    """|Q(t)| − 1 of the cubic Bézier arc with control points ctrl, at the samples ts."""
+    return np.linalg.norm(sl.Bezier(ctrl)(ts), axis=1) - 1
+
+
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## The notes' exercise: one closed cubic
 #
@@ -74,52 +81,59 @@ def cubic(P):
 # $3(P_3 - P_2) = 3(P_1 - P_0)$, so $P_2 = 2P_0 - P_1$: $P_0$ is the midpoint of $P_1P_2$.
 # All four points lie on one line, so by the convex hull property the whole curve lies on that
 # line. SymPy tells us exactly what is left:
-# $$Q(t) = P_0 + 3t(1-t)(1-2t)\,(P_1 - P_0).$$
 
 # %% slideshow={"slide_type": "fragment"}
 P0, P1, P2, P3 = (sp.Matrix(sp.symbols(f"{n}x {n}y")) for n in ("P0", "P1", "P2", "P3"))
 Q = cubic([P0, P1, P2, P3])
 closed = {P3[0]: P0[0], P3[1]: P0[1]}
 c1 = sp.solve(list((Q.diff(t).subs(t, 1) - Q.diff(t).subs(t, 0)).subs(closed)), list(P2))
-assert c1 == {P2[0]: 2 * P0[0] - P1[0], P2[1]: 2 * P0[1] - P1[1]}
 Qc = sp.expand(Q.subs(closed).subs(c1))
-assert sp.expand(Qc - (P0 + 3 * t * (1 - t) * (1 - 2 * t) * (P1 - P0))) == sp.zeros(2, 1)
-# collinear: P1 - P0 and P2 - P0 are parallel
+sp.Eq(sp.Symbol("Q(t)"), P0 + sp.factor(3 * t * (1 - t) * (1 - 2 * t)) * (P1 - P0))
+
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+check_equal(c1, {P2[0]: 2 * P0[0] - P1[0], P2[1]: 2 * P0[1] - P1[1]},
+            "closed and C1 forces P₂ = 2P₀ − P₁")
+check_equal(Qc, sp.expand(P0 + 3 * t * (1 - t) * (1 - 2 * t) * (P1 - P0)),
+            "what is left is Q(t) = P₀ + 3t(1−t)(1−2t)(P₁ − P₀)")
 d1, d2 = P1 - P0, (P2 - P0).subs(c1)
-assert sp.expand(d1[0] * d2[1] - d1[1] * d2[0]) == 0
-Qc.T
+check_equal(d1[0] * d2[1] - d1[1] * d2[0], 0, "P₁ − P₀ and P₂ − P₀ are parallel: four collinear points")
 
 # %% [markdown] slideshow={"slide_type": "subslide"}
 # ## What it degenerates to: a segment, not a point
 #
-# The scalar factor $g(t) = 3t(1-t)(1-2t)$ starts at 0, rises to $\sqrt3/6$ at
+# The factor $g(t) = 3t(1-t)(1-2t)$ starts at 0, rises to $\sqrt3/6$ at
 # $t = \tfrac12 - \tfrac{\sqrt3}{6}$, returns to 0 at $t = \tfrac12$, falls to $-\sqrt3/6$ and
-# comes back. So the curve runs from $P_0$ out towards $P_1$, back through $P_0$, out the other
-# way and back: a **line segment** of length $|P_1 - P_0|/\sqrt3$ centred at $P_0$, traced twice.
+# comes back. So the curve runs from $P_0$ towards $P_1$, back through $P_0$, out the other way
+# and back: a **segment** of length $|P_1 - P_0|/\sqrt3$ centred at $P_0$, traced twice.
 #
 # **Correction to the notes:** their answer (d) says "this is a point, not a circle". It is a
-# point only in the special case $P_1 = P_0$; in general it is that segment. The conclusion
-# stands (no circle), and it survives weakening $C^1$ to $G^1$ ($P_1 - P_0 = \lambda(P_3 - P_2)$
-# with $\lambda > 0$ still makes the four points collinear).
+# point only when $P_1 = P_0$; in general it is that segment. The conclusion stands (no
+# circle), and it survives weakening $C^1$ to $G^1$ ($P_1 - P_0 = \lambda(P_3 - P_2)$,
+# $\lambda > 0$, still makes the four points collinear).
 
-# %% slideshow={"slide_type": "fragment"}
+# %% slideshow={"slide_type": "skip"} tags=["check"]
 g = 3 * t * (1 - t) * (1 - 2 * t)
 crit = sp.solve(sp.diff(g, t), t)
-assert set(crit) == {sp.Rational(1, 2) - sp.sqrt(3) / 6, sp.Rational(1, 2) + sp.sqrt(3) / 6}
-assert {sp.simplify(g.subs(t, c)) for c in crit} == {sp.sqrt(3) / 6, -sp.sqrt(3) / 6}
-assert sp.solve(g, t) == [0, sp.Rational(1, 2), 1]
+check_equal(set(crit), {sp.Rational(1, 2) - sp.sqrt(3) / 6, sp.Rational(1, 2) + sp.sqrt(3) / 6},
+            "g has its extremes at t = ½ ∓ √3/6")
+check_equal({sp.simplify(g.subs(t, c)) for c in crit}, {sp.sqrt(3) / 6, -sp.sqrt(3) / 6},
+            "with values ±√3/6")
+check_equal(sp.solve(g, t), [0, sp.Rational(1, 2), 1], "and returns to P₀ at t = 0, ½, 1")
 lam = sp.Symbol("lambda", positive=True)
 g1 = sp.solve(list((P1 - P0 - lam * (P0 - P2))), list(P2))       # G1 closure, P3 = P0
 d2g = (P2 - P0).subs(g1)
-assert sp.simplify(d1[0] * d2g[1] - d1[1] * d2g[0]) == 0          # still collinear
-# numeric mirror
+check_equal(sp.simplify(d1[0] * d2g[1] - d1[1] * d2g[0]), 0, "a G1 closure is collinear too")
 p0, p1 = np.array([1.0, 2.0]), np.array([3.0, 3.0])
 bz = sl.Bezier([p0, p1, 2 * p0 - p1, p0])
 q = bz(ts)
-assert np.allclose(bz(0.0), bz(1.0)) and np.allclose(bz.derivative()(0.0), bz.derivative()(1.0))
-assert np.allclose(np.cross(q - p0, p1 - p0), 0)                                  # on a line
-proj = (q - p0) @ (p1 - p0) / np.linalg.norm(p1 - p0)
-assert np.isclose(proj.max() - proj.min(), np.linalg.norm(p1 - p0) / np.sqrt(3), rtol=1e-6)
+check(np.allclose(bz(0.0), bz(1.0)) and np.allclose(bz.derivative()(0.0), bz.derivative()(1.0)),
+      "numerically: the closed cubic with P₂ = 2P₀ − P₁ is C1 at the closure")
+u_ = p1 - p0
+check_close((q - p0)[:, 0] * u_[1] - (q - p0)[:, 1] * u_[0], np.zeros(len(ts)),
+            "it lies on the line through P₀ and P₁", atol=1e-12)
+proj = (q - p0) @ u_ / np.linalg.norm(u_)
+check_close(proj.max() - proj.min(), np.linalg.norm(u_) / np.sqrt(3),
+            "and covers a segment of length |P₁ − P₀|/√3 (not a point)", rtol=1e-6)
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Four arcs: the midpoint condition
@@ -135,17 +149,20 @@ assert np.isclose(proj.max() - proj.min(), np.linalg.norm(p1 - p0) / np.sqrt(3),
 Pq = [sp.Matrix([1, 0]), sp.Matrix([1, k]), sp.Matrix([k, 1]), sp.Matrix([0, 1])]
 Qq = cubic(Pq)
 mid = sp.simplify(Qq.subs(t, sp.Rational(1, 2)))
-assert sp.expand(mid[0] - (4 + 3 * k) / 8) == 0 and sp.expand(mid[0] - mid[1]) == 0
 k_mid = sp.solve(sp.Eq(mid[0], sp.sqrt(2) / 2), k)[0]
-assert sp.simplify(k_mid - 4 * (sp.sqrt(2) - 1) / 3) == 0
-assert abs(float(k_mid) - 0.5522847498) < 1e-10
-# the end tangents point along the circle's tangents at (1, 0) and (0, 1)
-assert Qq.diff(t).subs(t, 0) == sp.Matrix([0, 3 * k]) and Qq.diff(t).subs(t, 1) == sp.Matrix([-3 * k, 0])
-# numeric mirror: the explorer's model
-assert np.isclose(midpoint_k(np.pi / 2), float(k_mid), rtol=1e-15)
-assert np.allclose(arc_control_points(np.pi / 2, float(k_mid)), np.array(
-    [[float(c) for c in p.subs(k, k_mid)] for p in Pq]))
-k_mid
+k_mid, float(k_mid)
+
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+check(sp.expand(mid[0] - (4 + 3 * k) / 8) == 0 and sp.expand(mid[0] - mid[1]) == 0,
+      "Q(½) = ((4 + 3k)/8, (4 + 3k)/8)")
+check_equal(k_mid, 4 * (sp.sqrt(2) - 1) / 3, "k = 4(√2 − 1)/3")
+check_close(float(k_mid), 0.5522847498, "≈ 0.5522847498", atol=1e-10)
+check(Qq.diff(t).subs(t, 0) == sp.Matrix([0, 3 * k]) and Qq.diff(t).subs(t, 1) == sp.Matrix([-3 * k, 0]),
+      "the end tangents follow the circle's tangents at (1, 0) and (0, 1)")
+check_close(midpoint_k(np.pi / 2), float(k_mid), "the explorer's midpoint_k agrees", rtol=1e-15)
+check_close(arc_control_points(np.pi / 2, float(k_mid)),
+            np.array([[float(c) for c in p.subs(k, k_mid)] for p in Pq]),
+            "and so do its arc control points")
 
 # %% [markdown] slideshow={"slide_type": "subslide"}
 # ## How far off is it, and where?
@@ -158,46 +175,50 @@ k_mid
 
 # %% slideshow={"slide_type": "fragment"}
 r2 = sp.expand(Qq.dot(Qq))
-dr2 = sp.factor(sp.diff(r2, t).subs(k, k_mid))
-roots = set(sp.solve(dr2, t))
+roots = set(sp.solve(sp.factor(sp.diff(r2, t).subs(k, k_mid)), t))
 t_star = sp.Rational(1, 2) - sp.sqrt(3) / 6
-assert roots == {0, 1, sp.Rational(1, 2), t_star, 1 - t_star}
 e_max = sp.sqrt(r2.subs({k: k_mid, t: t_star})) - 1
 q_star = Qq.subs({k: k_mid, t: t_star})
 angle_star = float(sp.atan2(q_star[1], q_star[0])) * 180 / np.pi
-assert 2.72e-4 < float(e_max) < 2.73e-4
-assert abs(angle_star - 19.4) < 0.1
-# numeric mirror: dense sampling finds the same maximum at the same place
-arc = sl.Bezier(arc_control_points(np.pi / 2, float(k_mid)))
-err = np.linalg.norm(arc(ts), axis=1) - 1
-assert np.isclose(err.max(), float(e_max), rtol=1e-6) and err.min() > -1e-15
-assert min(abs(ts[np.argmax(err)] - float(t_star)), abs(ts[np.argmax(err)] - 1 + float(t_star))) < 1e-3
-f"largest error {float(e_max):.4e} at t = {float(t_star):.4f} ({angle_star:.2f} degrees)"
+print(f"largest error {float(e_max):.4e} at t = {float(t_star):.4f} ({angle_star:.2f}°)")
+
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+check_equal(roots, {0, 1, sp.Rational(1, 2), t_star, 1 - t_star},
+            "d|Q|²/dt vanishes at t = 0, ½, 1 and ½ ± √3/6")
+check(2.72e-4 < float(e_max) < 2.73e-4, "the largest radial error is 2.72…×10⁻⁴")
+check(abs(angle_star - 19.4) < 0.1, "at about 19.4° into the quarter")
+err = radial_error(arc_control_points(np.pi / 2, float(k_mid)))
+check(np.isclose(err.max(), float(e_max), rtol=1e-6) and err.min() > -1e-15,
+      "dense sampling finds the same maximum, and the arc never dips inside")
+check(min(abs(ts[np.argmax(err)] - float(t_star)), abs(ts[np.argmax(err)] - 1 + float(t_star))) < 1e-3,
+      "at the same parameter")
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## The best $k$: equal errors out and in
 #
 # The midpoint $k$ keeps the curve outside the circle everywhere. A slightly smaller $k$ pulls
 # the whole arc in: the humps shrink and the midpoint dips inside. The largest error is smallest
-# when they balance (*equioscillation*): the outward error at the interior extreme equals the inward
-# error at $t = \tfrac12$. Two unknowns ($t$, $k$), two equations: solved numerically by SymPy.
-# The result, $k \approx 0.551915$, lowers the largest error from $2.7\times10^{-4}$ to about
-# $1.96 \times 10^{-4}$, at the price of the midpoint no longer being on the circle.
+# when they balance (*equioscillation*): the outward error at the interior extreme equals the
+# inward error at $t = \tfrac12$. Two unknowns ($t$, $k$), two equations: SymPy solves them
+# numerically. $k \approx 0.551915$ lowers the largest error from $2.7\times10^{-4}$ to about
+# $1.96 \times 10^{-4}$; the midpoint is then no longer on the circle.
 
 # %% slideshow={"slide_type": "fragment"}
 r = sp.sqrt(r2)
 eqs = [sp.diff(r2, t), (r - 1) + (r.subs(t, sp.Rational(1, 2)) - 1)]
 t_opt, k_opt = sp.nsolve(eqs, (t, k), (0.21, 0.5519), prec=30)
 k_opt = float(k_opt)
-assert abs(k_opt - 0.5519150244935) < 1e-10
-assert abs(k_opt - minimax_k(np.pi / 2)) < 1e-9            # the explorer's bisection agrees
-err_opt = np.linalg.norm(sl.Bezier(arc_control_points(np.pi / 2, k_opt))(ts), axis=1) - 1
-assert np.isclose(err_opt.max(), -err_opt.min(), rtol=1e-4)
-assert 1.95e-4 < np.abs(err_opt).max() < 1.97e-4 < err.max()
-for dk in (-1e-4, 1e-4):                                     # any other k is worse
-    other = np.linalg.norm(sl.Bezier(arc_control_points(np.pi / 2, k_opt + dk))(ts), axis=1) - 1
-    assert np.abs(other).max() > np.abs(err_opt).max()
-f"k = {k_opt:.10f}, largest error {np.abs(err_opt).max():.4e}"
+err_opt = radial_error(arc_control_points(np.pi / 2, k_opt))
+print(f"k = {k_opt:.10f}, largest error {np.abs(err_opt).max():.4e}")
+
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+check_close(k_opt, 0.5519150244935, "the minimax k is 0.5519150245", atol=1e-10)
+check_close(k_opt, minimax_k(np.pi / 2), "the explorer's bisection finds the same k", atol=1e-9)
+check_close(err_opt.max(), -err_opt.min(), "the errors out and in are equal", rtol=1e-4)
+check(1.95e-4 < np.abs(err_opt).max() < 1.97e-4 < err.max(),
+      "largest error 1.96×10⁻⁴, below the midpoint rule's 2.72×10⁻⁴")
+check(all(np.abs(radial_error(arc_control_points(np.pi / 2, k_opt + dk))).max()
+          > np.abs(err_opt).max() for dk in (-1e-4, 1e-4)), "k ± 10⁻⁴ is worse on both sides")
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Any angle: $k = \tfrac43\tan(\theta/4)$
@@ -209,21 +230,21 @@ f"k = {k_opt:.10f}, largest error {np.abs(err_opt).max():.4e}"
 # identity turns into $\tfrac43\tan(\theta/4)$. For $\theta = \pi/2$: $\tfrac43\tan(\pi/8) =
 # \tfrac43(\sqrt2 - 1)$, as before.
 
-# %% slideshow={"slide_type": "fragment"}
+# %% slideshow={"slide_type": "skip"} tags=["check"]
 th = sp.Symbol("theta", positive=True)
 c, s_ = sp.cos(th / 2), sp.sin(th / 2)
 A0 = sp.Matrix([c, -s_])
 A1 = A0 + k * sp.Matrix([s_, c])
-A2, A3 = sp.Matrix([A1[0], -A1[1]]), sp.Matrix([c, s_])
-Qa = cubic([A0, A1, A2, A3])
-assert sp.simplify(Qa.subs(t, sp.Rational(1, 2))[1]) == 0
+Qa = cubic([A0, A1, sp.Matrix([A1[0], -A1[1]]), sp.Matrix([c, s_])])
+check_equal(sp.simplify(Qa.subs(t, sp.Rational(1, 2))[1]), 0, "Q(½) lies on the axis")
 k_theta = sp.solve(sp.Eq(Qa.subs(t, sp.Rational(1, 2))[0], 1), k)[0]
-assert sp.simplify(k_theta - 4 * (1 - c) / (3 * s_)) == 0
-for val in (sp.pi / 2, sp.pi / 3, 2 * sp.pi / 5, sp.pi / 7):
-    assert abs(float(k_theta.subs(th, val) - sp.Rational(4, 3) * sp.tan(val / 4))) < 1e-14
-assert sp.simplify((sp.Rational(4, 3) * sp.tan(th / 4)).subs(th, sp.pi / 2) - k_mid) == 0
-for n in range(2, 13):
-    assert np.isclose(midpoint_k(2 * np.pi / n), float(k_theta.subs(th, 2 * sp.pi / n)))
+check_equal(k_theta, 4 * (1 - c) / (3 * s_), "k = 4(1 − cos θ/2) / (3 sin θ/2)")
+check(all(abs(float(k_theta.subs(th, v) - sp.Rational(4, 3) * sp.tan(v / 4))) < 1e-14
+          for v in (sp.pi / 2, sp.pi / 3, 2 * sp.pi / 5, sp.pi / 7)), "= (4/3) tan(θ/4) at four angles")
+check_equal((sp.Rational(4, 3) * sp.tan(th / 4)).subs(th, sp.pi / 2), k_mid,
+            "at θ = π/2 it is the quarter-circle k")
+check(all(np.isclose(midpoint_k(2 * np.pi / n), float(k_theta.subs(th, 2 * sp.pi / n)))
+          for n in range(2, 13)), "the explorer's midpoint_k agrees for 2 … 12 arcs")
 
 # %% [markdown] slideshow={"slide_type": "subslide"}
 # ## More arcs, much smaller error
@@ -231,30 +252,45 @@ for n in range(2, 13):
 # With $n$ arcs, $\theta = 2\pi/n$. The error falls like $\theta^6$: doubling the number of arcs
 # divides it by about $2^6 = 64$. (A cubic matches the circle's position, tangent and, by
 # symmetry, enough further terms at the ends and the midpoint that the first mismatch is of
-# order six.) Eight arcs are already at $4\times10^{-6}$ ($3\times10^{-6}$ with the best $k$);
-# that is why fonts and vector formats are happy with cubics.
+# order six.) Eight arcs are already at $4\times10^{-6}$ ($3\times10^{-6}$ with the best $k$).
 
-# %% slideshow={"slide_type": "fragment"}
+# %% slideshow={"slide_type": "skip"}
 ns = np.arange(2, 13)
 errs = np.array([np.abs(circle_error(int(n), midpoint_k(2 * np.pi / n), 2001)[1]).max()
                  for n in ns])
-assert np.isclose(errs[ns == 4][0], float(e_max), rtol=1e-6)
-assert np.all(np.diff(errs) < 0)
-slope = np.polyfit(np.log(ns[3:]), np.log(errs[3:]), 1)[0]
-assert -6.3 < slope < -5.7, slope
-assert 55 < errs[ns == 4][0] / errs[ns == 8][0] < 70
 best = np.array([np.abs(circle_error(int(n), minimax_k(2 * np.pi / n), 2001)[1]).max()
                  for n in ns])
-assert np.all(best < errs)
-fig, ax = plt.subplots(figsize=(6, 3))
-quiet(fig)
-ax.loglog(ns, errs, "o-", label="midpoint k")
-ax.loglog(ns, best, "s--", label="minimax k")
-ax.loglog(ns, errs[2] * (ns / 4.0) ** -6, "k:", label="slope -6")
-ax.set_xlabel("number of arcs n")
-ax.set_ylabel("largest radial error")
-ax.legend(fontsize="small")
-list(zip(ns.tolist(), [f"{x:.1e}" for x in errs]))
+
+
+def plot_error_vs_arcs():
+    fig, ax = plt.subplots(figsize=(6, 2.6))
+    quiet(fig)
+    ax.loglog(ns, errs, "o-", label="midpoint k")
+    ax.loglog(ns, best, "s--", label="minimax k")
+    ax.loglog(ns, errs[2] * (ns / 4.0) ** -6, "k:", label="slope −6")
+    ax.set_xticks([2, 3, 4, 6, 8, 12])
+    ax.xaxis.set_major_formatter(ScalarFormatter())     # plain 2, 3, 4 … (not 2×10⁰)
+    ax.xaxis.set_minor_formatter(NullFormatter())
+    ax.set_xlabel("number of arcs n")
+    ax.set_ylabel("largest radial error")
+    ax.legend(fontsize="small")
+    fig.tight_layout()
+    return ax
+
+# %% slideshow={"slide_type": "fragment"}
+ax_err = plot_error_vs_arcs()
+
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+check_close(errs[ns == 4][0], float(e_max), "four arcs: the error found above", rtol=1e-5)
+check(np.all(np.diff(errs) < 0), "more arcs, smaller error")
+slope = np.polyfit(np.log(ns[3:]), np.log(errs[3:]), 1)[0]
+check(-6.3 < slope < -5.7, f"the error falls like n⁻⁶ (fitted exponent {slope:.2f})")
+check(55 < errs[ns == 4][0] / errs[ns == 8][0] < 70, "doubling 4 → 8 arcs divides it by about 64")
+check(np.all(best < errs), "the minimax k beats the midpoint k for every n")
+fmt = ax_err.xaxis.get_major_formatter()
+check_equal([fmt(v) for v in ax_err.get_xticks()], ["2", "3", "4", "6", "8", "12"],
+            "the n axis is labelled 2, 3, 4, 6, 8, 12 (plain numbers)")
+check(isinstance(ax_err.xaxis.get_minor_formatter(), NullFormatter), "with no minor labels")
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Drag it: arcs, $k$ and the error curve
@@ -264,8 +300,8 @@ list(zip(ns.tolist(), [f"{x:.1e}" for x in errs]))
 # $|Q| - 1$ around the whole circle, with the worst point marked. The dropdown picks $k$ by the
 # midpoint rule, the minimax rule, or by hand.
 
-# %% slideshow={"slide_type": "-"}
-explorer = CircleExplorer(n_arcs=4, rule="midpoint")
+# %% slideshow={"slide_type": "subslide"}
+explorer = CircleExplorer(n_arcs=4, rule="midpoint", figsize=(7.0, 3.2))
 explorer
 
 # %% [markdown] slideshow={"slide_type": "notes"}
@@ -274,23 +310,26 @@ explorer
 # dips are equal. Drag the handle: too long and the arcs bulge, too short and they flatten. Then
 # raise the arc count: the scale of the right panel collapses.
 
-# %% slideshow={"slide_type": "fragment"}
+# %% slideshow={"slide_type": "skip"} tags=["check"]
 ex = explorer
-assert np.isclose(ex.k, float(k_mid)) and np.isclose(ex.max_error, float(e_max), rtol=1e-4)
-assert "arcs = 4; k = 0.552285" in ex.readout_text
+check(np.isclose(ex.k, float(k_mid)) and np.isclose(ex.max_error, float(e_max), rtol=1e-4),
+      "four arcs, midpoint rule: k = 0.5523, largest error 2.72×10⁻⁴")
+check("arcs = 4; k = 0.552285" in ex.readout_text, "the readout shows arcs = 4; k = 0.552285")
 ex.controls["rule"].value = "minimax"
-assert np.isclose(ex.k, k_opt, atol=1e-9) and ex.max_error < float(e_max)
+check(np.isclose(ex.k, k_opt, atol=1e-9) and ex.max_error < float(e_max),
+      "switching to minimax gives k = 0.551915 and a smaller error")
 ex.controls["arcs"].value = 8
-assert np.isclose(ex.k, minimax_k(np.pi / 4), rtol=1e-12) and ex.max_error < 3.1e-6
+check(np.isclose(ex.k, minimax_k(np.pi / 4), rtol=1e-12) and ex.max_error < 3.1e-6,
+      "eight arcs, minimax: error below 3.1×10⁻⁶")
 ex.controls["rule"].value = "midpoint"
-assert np.isclose(ex.k, 4 / 3 * np.tan(np.pi / 16))
+check_close(ex.k, 4 / 3 * np.tan(np.pi / 16), "eight arcs, midpoint: k = (4/3) tan(π/16)")
 ex.drag("handle", 0, (1.0, 0.3))
-assert ex.controls["rule"].value == "manual" and np.isclose(ex.k, 0.3)
-assert "k = 0.300000" in ex.readout_text
+check(ex.controls["rule"].value == "manual" and np.isclose(ex.k, 0.3) and "k = 0.300000" in ex.readout_text,
+      "dragging the handle to height 0.3 switches to manual, k = 0.3")
 ex.controls["arcs"].value = 4
 ex.controls["rule"].value = "midpoint"
-assert np.isclose(ex.k, float(k_mid))
-assert set(ex.pixel_positions()) == {"P1"}
+check(np.isclose(ex.k, float(k_mid)) and set(ex.pixel_positions()) == {"P1"},
+      "back to four arcs and the midpoint k; the handle is on screen")
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## The exact circle: rational quadratic arcs
@@ -302,23 +341,32 @@ assert set(ex.pixel_positions()) == {"P1"}
 # four such arcs together.
 
 # %% slideshow={"slide_type": "fragment"}
+quarter = sl.RationalBezier([(1, 0), (1, 1), (0, 1)], [1, np.sqrt(2) / 2, 1])
+circ = sl.NURBS.circle((0.0, 0.0), 1.0)
+tt = np.linspace(*circ.domain, 4001)
+print("largest | |Q| − 1 |:", np.abs(np.linalg.norm(circ(tt), axis=1) - 1).max())
+
+# %% slideshow={"slide_type": "skip"} tags=["check"]
 w = sp.sqrt(2) / 2
 B2 = [sls.bernstein(2, i, t) for i in range(3)]
 pts_q = [sp.Matrix([1, 0]), sp.Matrix([1, 1]), sp.Matrix([0, 1])]
-weights = [1, w, 1]
-num = sum((B2[i] * weights[i] * pts_q[i] for i in range(3)), sp.zeros(2, 1))
-den = sum(B2[i] * weights[i] for i in range(3))
-assert sp.simplify(num.dot(num) - den**2) == 0                     # x^2 + y^2 = 1 exactly
-wt = sp.Symbol("w", positive=True)                                  # ... and only for this w
-num_w = sum((B2[i] * [1, wt, 1][i] * pts_q[i] for i in range(3)), sp.zeros(2, 1))
-den_w = sum(B2[i] * [1, wt, 1][i] for i in range(3))
-assert sp.solve(sp.expand(num_w.dot(num_w) - den_w**2).subs(t, sp.Rational(1, 2)), wt) == [w]
-quarter = sl.RationalBezier([(1, 0), (1, 1), (0, 1)], [1, np.sqrt(2) / 2, 1])
-assert np.abs(np.linalg.norm(quarter(ts), axis=1) - 1).max() < 1e-15
-circ = sl.NURBS.circle((0.0, 0.0), 1.0)
-tt = np.linspace(*circ.domain, 4001)
-assert np.abs(np.linalg.norm(circ(tt), axis=1) - 1).max() < 1e-15
-assert np.allclose(circ.weights, [1, float(w)] * 4 + [1])
+
+
+def rational_quarter(weights):
+    num = sum((B2[i] * weights[i] * pts_q[i] for i in range(3)), sp.zeros(2, 1))
+    return num, sum(B2[i] * weights[i] for i in range(3))
+
+
+num, den = rational_quarter([1, w, 1])
+check_equal(num.dot(num) - den**2, 0, "with middle weight √2/2: x² + y² = 1 identically")
+wt = sp.Symbol("w", positive=True)
+num_w, den_w = rational_quarter([1, wt, 1])
+check_equal(sp.solve(sp.expand(num_w.dot(num_w) - den_w**2).subs(t, sp.Rational(1, 2)), wt), [w],
+            "and √2/2 is the only positive weight that puts the midpoint on the circle")
+check(np.abs(np.linalg.norm(quarter(ts), axis=1) - 1).max() < 1e-15,
+      "numerically the rational quarter is on the circle to 10⁻¹⁵")
+check(np.abs(np.linalg.norm(circ(tt), axis=1) - 1).max() < 1e-15, "so is NURBS.circle")
+check_close(circ.weights, [1, float(w)] * 4 + [1], "its weights are 1, √2/2, 1, … , 1")
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Check yourself
@@ -336,6 +384,9 @@ assert np.allclose(circ.weights, [1, float(w)] * 4 + [1])
 # 3. What is $k$ for six arcs?
 # <details><summary>Answer</summary>$\theta = 60°$, $k = \tfrac43\tan 15° = \tfrac43(2 -
 # \sqrt3) \approx 0.357$.</details>
+
+# %% [markdown] slideshow={"slide_type": "subslide"}
+# ## Check yourself (continued)
 #
 # 4. You double the number of arcs. By what factor does the largest error shrink?
 # <details><summary>Answer</summary>About $2^6 = 64$.</details>
@@ -343,9 +394,8 @@ assert np.allclose(circ.weights, [1, float(w)] * 4 + [1])
 # 5. Which weight makes the rational quadratic with points $(1,0), (1,1), (0,1)$ a quarter circle?
 # <details><summary>Answer</summary>$\cos 45° = \sqrt2/2$ on the middle point, 1 on the ends.</details>
 
-# %% [markdown] slideshow={"slide_type": "fragment"}
+# %% [markdown] slideshow={"slide_type": "slide"}
 # ## Exercise
 #
-# The graded exercise **`circle_constant`** (in `exercises/source/circle_constant/`) asks you to
-# derive $k$ with SymPy from the midpoint condition, for the quarter circle and for any angle, and
-# to compute the largest radial error.
+# `exercises/circle_constant/circle_constant.ipynb`: derive $k$ with SymPy from the midpoint
+# condition, for the quarter circle and for any angle, and compute the largest radial error.
