@@ -25,14 +25,14 @@
 #    is left of the acceleration then (the curvature vector).
 
 # %% [markdown] slideshow={"slide_type": "notes"}
-# Speaker notes: the notes say it in two sentences (a camera on a C1 path feels an abrupt
-# change of acceleration at the boundary; C2 is what animation paths need; geometric
-# continuity is enough for modelling). This lesson makes the camera real: frames at equal
-# parameter steps, the plots a physicist would draw, and the fix that animators use, constant
-# speed by arc length.
+# The notes say it in two sentences (a camera on a C1 path feels an abrupt change of
+# acceleration at the boundary; C2 is what animation paths need; geometric continuity is enough
+# for modelling). This lesson makes the camera real: frames at equal parameter steps, the plots
+# a physicist would draw, and the fix that animators use, constant speed by arc length.
 
 # %% slideshow={"slide_type": "skip"}
 # %matplotlib widget
+import ipywidgets
 import matplotlib.pyplot as plt
 import numpy as np
 import sympy as sp
@@ -41,6 +41,7 @@ import splinelab as sl
 import splinelab.symbolic as sls
 from splinelab import plot as slp
 from splinelab.continuity import join_c0, join_c1, join_c2, join_g1, junction
+from splinelab.lesson import check, check_close, check_equal
 from splinelab.widgets.continuity import MotionPlayer
 
 t, u, s = sp.symbols("t u s", real=True)
@@ -79,7 +80,7 @@ def quiet(fig):
 # zero exactly when $q_2$ is the $C^2$ point of lesson 08. With a $G^1$ join of ratio $k$, the
 # speed after the joint is $|P'(1)|/k$.
 
-# %% slideshow={"slide_type": "fragment"}
+# %% slideshow={"slide_type": "skip"} tags=["check"]
 p = sp.Matrix(sp.symbols("p0:4"))
 q = sp.Matrix(sp.symbols("q0:4"))
 k = sp.Symbol("k", positive=True)
@@ -89,62 +90,92 @@ Q = (T3 * sls.bezier_matrix(3) * q)[0]
 dv = Q.diff(t).subs(t, 0) - P.diff(t).subs(t, 1)
 da = Q.diff(t, 2).subs(t, 0) - P.diff(t, 2).subs(t, 1)
 c1 = {q[0]: p[3], q[1]: 2 * p[3] - p[2]}
-assert sp.expand(dv.subs(c1)) == 0
-assert sp.expand(da.subs(c1) - 6 * (q[2] - (p[1] - 4 * p[2] + 4 * p[3]))) == 0
+check_equal(dv.subs(c1), 0, "a C1 join has no velocity jump")
+check_equal(da.subs(c1), 6 * (q[2] - (p[1] - 4 * p[2] + 4 * p[3])),
+            "its acceleration jump is Δa = 6(q₂ − (p₁ − 4p₂ + 4p₃))")
 g1 = {q[0]: p[3], q[1]: p[3] + (p[3] - p[2]) / k}
-assert sp.simplify(Q.diff(t).subs(t, 0).subs(g1) - P.diff(t).subs(t, 1) / k) == 0
-sp.Eq(sp.Symbol("Delta a"), sp.factor(da.subs(c1)))
+check_equal(Q.diff(t).subs(t, 0).subs(g1), P.diff(t).subs(t, 1) / k,
+            "after a G1 join of ratio k the velocity is P'(1)/k")
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Four paths, one camera
 #
 # One first curve and four continuations, built by the join builders from the same second
 # curve: $C^0$ (a corner), $G^1$ with $k = 2$, $C^1$, $C^2$. The camera runs
-# `PiecewiseCurve([a, b])` on $t \in [0, 2]$ with 24 equal steps. Dots are the frames; the plots
-# show speed $|r'|$ and acceleration $|r''|$ against time.
+# `PiecewiseCurve([a, b])` on $t \in [0, 2]$ with 24 equal steps; the dots are the frames.
 
-# %% slideshow={"slide_type": "fragment"}
+# %% slideshow={"slide_type": "skip"}
 a = sl.Bezier([(0, 0), (1, 2), (2.5, 2), (3, 1)])
 b_free = sl.Bezier([(3, 1), (4, -0.5), (5.5, 0.5), (6, 2)])
 paths = {"C0": join_c0(a, b_free), "G1 (k = 2)": join_g1(a, b_free, 2.0),
          "C1": join_c1(a, b_free), "C2": join_c2(a, b_free)}
 frames = np.linspace(0.0, 2.0, 25)
 left, right = np.linspace(0, 1 - 1e-9, 150), np.linspace(1, 2, 150)
-fig, axs = plt.subplots(3, 4, figsize=(13, 7))
-quiet(fig)
-jumps = {}
-for col, (name, b) in enumerate(paths.items()):
-    path = sl.PiecewiseCurve([a, b])
-    slp.plot_curve(path, axs[0, col], n=300, color="C0")
-    slp.plot_points(path(frames), axs[0, col], color="k", ms=3)
-    axs[0, col].set_title(f"{name}: {junction(a, b).summary}", fontsize=9)
-    axs[0, col].set_aspect("equal")
-    for row, nu in ((1, 1), (2, 2)):
-        d = path.derivative(nu)
-        for piece in (left, right):
-            axs[row, col].plot(piece, np.linalg.norm(d(piece), axis=1), color="C1")
-        axs[row, col].set_ylim(bottom=0)
-    axs[1, col].set_title("speed |r'|", fontsize=8)
-    axs[2, col].set_title("acceleration |r''|", fontsize=8)
-    d1, d2 = path.derivative(1), path.derivative(2)
-    jumps[name] = (np.linalg.norm(d1(1.0) - d1(1 - 1e-12)), np.linalg.norm(d2(1.0) - d2(1 - 1e-12)),
-                   np.linalg.norm(d1(1.0)) / np.linalg.norm(d1(1 - 1e-12)))
-fig.tight_layout()
+
+
+def plot_paths():
+    fig, axs = plt.subplots(1, 4, figsize=(7, 1.9), sharex=True, sharey=True)
+    quiet(fig)
+    for ax, (name, b) in zip(axs, paths.items()):
+        path = sl.PiecewiseCurve([a, b])
+        slp.plot_curve(path, ax, n=300, color="C0")
+        slp.plot_points(path(frames), ax, color="k", ms=2)
+        ax.set_title(name, fontsize=8)
+        ax.set_aspect("equal")
+    fig.tight_layout()
+
+
+def plot_speed_and_acceleration():
+    fig, axs = plt.subplots(2, 4, figsize=(7, 3.2), sharex=True)
+    quiet(fig)
+    for col, (name, b) in enumerate(paths.items()):
+        path = sl.PiecewiseCurve([a, b])
+        for row, nu in ((0, 1), (1, 2)):
+            d = path.derivative(nu)
+            for piece in (left, right):
+                axs[row, col].plot(piece, np.linalg.norm(d(piece), axis=1), color="C1")
+            axs[row, col].set_ylim(bottom=0)
+        axs[0, col].set_title(f"{name}: speed |r'|", fontsize=8)
+        axs[1, col].set_title("acceleration |r''|", fontsize=8)
+        axs[1, col].set_xlabel("t", fontsize=8)
+    fig.tight_layout()
 
 # %% slideshow={"slide_type": "fragment"}
-# what the plots show, asserted; and checked against the control-point formulas
+plot_paths()
+
+# %% [markdown] slideshow={"slide_type": "subslide"}
+# ### Speed and acceleration against time
+#
+# The $C^0$ path jumps in both; $G^1$ halves its speed at the joint; $C^1$ keeps the speed but
+# its acceleration steps; only $C^2$ keeps both continuous.
+
+# %% slideshow={"slide_type": "fragment"}
+plot_speed_and_acceleration()
+
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+jumps = {}
+for name, b in paths.items():
+    path = sl.PiecewiseCurve([a, b])
+    d1, d2 = path.derivative(1), path.derivative(2)
+    jumps[name] = (np.linalg.norm(d1(1.0) - d1(1 - 1e-12)),
+                   np.linalg.norm(d2(1.0) - d2(1 - 1e-12)),
+                   np.linalg.norm(d1(1.0)) / np.linalg.norm(d1(1 - 1e-12)))
 pa = a.control_points
+ok = True
 for name, b in paths.items():
     qb = b.control_points
     dv_hand = 3 * (qb[1] - qb[0]) - 3 * (pa[3] - pa[2])
     da_hand = 6 * (qb[2] - 2 * qb[1] + qb[0]) - 6 * (pa[3] - 2 * pa[2] + pa[1])
-    assert np.isclose(jumps[name][0], np.linalg.norm(dv_hand), atol=1e-9)
-    assert np.isclose(jumps[name][1], np.linalg.norm(da_hand), atol=1e-6)
-assert jumps["C0"][0] > 0.5                                   # C0: the velocity jumps (a corner)
-assert jumps["G1 (k = 2)"][0] > 0.5 and np.isclose(jumps["G1 (k = 2)"][2], 0.5)   # speed halves
-assert jumps["C1"][0] < 1e-9 and jumps["C1"][1] > 1.0         # C1: smooth speed, a jolt
-assert jumps["C2"][0] < 1e-9 and jumps["C2"][1] < 1e-6        # C2: smooth ride
-assert np.allclose(paths["C2"].control_points[2], pa[1] - 4 * pa[2] + 4 * pa[3])
+    ok &= np.isclose(jumps[name][0], np.linalg.norm(dv_hand), atol=1e-9)
+    ok &= np.isclose(jumps[name][1], np.linalg.norm(da_hand), atol=1e-6)
+check(ok, "the jumps of the four paths are the control-point formulas' Δv and Δa")
+check(jumps["C0"][0] > 0.5, "C0: the velocity jumps (a corner)")
+check(jumps["G1 (k = 2)"][0] > 0.5 and np.isclose(jumps["G1 (k = 2)"][2], 0.5),
+      "G1 with k = 2: the speed halves at the joint")
+check(jumps["C1"][0] < 1e-9 and jumps["C1"][1] > 1.0, "C1: smooth speed, but the acceleration jumps")
+check(jumps["C2"][0] < 1e-9 and jumps["C2"][1] < 1e-6, "C2: neither jumps")
+check_close(paths["C2"].control_points[2], pa[1] - 4 * pa[2] + 4 * pa[3],
+            "the C2 path's q₂ is p₁ − 4p₂ + 4p₃")
 
 # %% [markdown] slideshow={"slide_type": "notes"}
 # Point at the dots first: on the G1 path they bunch up after the joint, the camera halves its
@@ -158,22 +189,22 @@ assert np.allclose(paths["C2"].control_points[2], pa[1] - 4 * pa[2] + 4 * pa[3])
 # A **model** is a set of points: the shape is all that counts, so it may be travelled at any
 # speed. A $G^1$ path and its re-timed $C^1$ version are the *same set of points*: for modeling
 # $G^1$ (no corner) and $G^2$ (no jump in bending, no crease in the reflections) are the right
-# requirements. Asking for $C^k$ there only restricts the designer's control points for nothing.
+# requirements. Asking for $C^n$ there only restricts the designer's control points for nothing.
 #
 # An **animation** uses the parameter as time, so the derivatives are physical: $C^1$ for
 # smooth speed, $C^2$ for smooth forces (camera paths, robot arms, precision machining).
 
-# %% slideshow={"slide_type": "fragment"}
-# the G1 path's second piece, re-timed to run k = 2 times as fast, is the same set of points
+# %% slideshow={"slide_type": "skip"} tags=["check"]
 bx = sls.bezier_matrix(3)
 gq = sp.Matrix(paths["G1 (k = 2)"].control_points.tolist()).applyfunc(sp.nsimplify)
 ga = sp.Matrix(a.control_points.tolist()).applyfunc(sp.nsimplify)
-A_ = T3 * bx * ga
-B_ = T3 * bx * gq
+A_, B_ = T3 * bx * ga, T3 * bx * gq
 B_fast = B_.subs(t, 2 * u)                                   # u in [0, 1/2]
-assert B_fast.diff(u).subs(u, 0) == A_.diff(t).subs(t, 1)    # C1 after re-timing
-assert sp.expand(B_fast.subs(u, t / 2) - B_) == sp.zeros(1, 2)  # the same points
-assert sls.junction(A_, B_, t).G == 1 and sls.junction(A_, B_, t).C == 0
+check_equal(B_fast.diff(u).subs(u, 0), A_.diff(t).subs(t, 1),
+            "the G1 path's second piece run twice as fast is C1 with the first")
+check_equal(B_fast.subs(u, t / 2), B_, "and is the same set of points")
+jx = sls.junction(A_, B_, t)
+check(jx.G == 1 and jx.C == 0, "while the original joint is G1, not C1")
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Constant speed: reparametrize by arc length
@@ -183,55 +214,56 @@ assert sls.junction(A_, B_, t).G == 1 and sls.junction(A_, B_, t).C == 0
 # $$\frac{d\tilde r}{ds} = \frac{r'}{|r'|} = \text{the unit tangent}, \qquad
 # \frac{d^2\tilde r}{ds^2} = \frac{1}{|r'|}\frac{d}{dt}\frac{r'}{|r'|} = \kappa N .$$
 # The camera now moves at speed 1 and what is left of its acceleration is the curvature vector:
-# purely sideways, as long as the curvature. Consequences:
-#
-# * any $G^1$ path becomes $C^1$ by arc length: the speed lurch is gone;
-# * the acceleration is continuous exactly where $\kappa N$ is: at a joint, that is **$G^2$**.
-#   A $C^1$ path that is not $G^2$ still jolts, sideways.
+# purely sideways, as long as the curvature. So any $G^1$ path becomes $C^1$ by arc length (the
+# lurch is gone), and the acceleration is continuous exactly where $\kappa N$ is: at a joint,
+# that is **$G^2$**. A $C^1$ path that is not $G^2$ still jolts, sideways.
 
 # %% slideshow={"slide_type": "fragment"}
+par = sp.Matrix([t, t**2])
+s_of_t = sp.integrate(sp.sqrt(1 + 4 * t**2), (t, 0, t))    # distance along (t, t²)
+s_of_t
+
+# %% slideshow={"slide_type": "skip"} tags=["check"]
 x, y = sp.Function("x")(t), sp.Function("y")(t)
 rr = sp.Matrix([x, y])
 speed = sp.sqrt(x.diff(t)**2 + y.diff(t)**2)
-unit = rr.diff(t) / speed                                     # d r / ds  = r' / |r'|
-assert sp.simplify((unit.T * unit)[0]) == 1
-second = unit.diff(t) / speed                                 # d² r / ds² = (d/dt unit) / |r'|
+unit = rr.diff(t) / speed
+check_equal((unit.T * unit)[0], 1, "dr/ds = r'/|r'| has length 1")
+second = unit.diff(t) / speed
 kN = (rr.diff(t, 2) - (rr.diff(t, 2).T * rr.diff(t))[0] / speed**2 * rr.diff(t)) / speed**2
-assert sp.simplify(second - kN) == sp.zeros(2, 1)
-# on a concrete curve: the parabola (t, t^2) has s(t) in closed form, and s'(t) = |r'|
-par = sp.Matrix([t, t**2])
-s_of_t = sp.integrate(sp.sqrt(1 + 4 * t**2), (t, 0, t))
-assert sp.simplify(s_of_t.diff(t) - sp.sqrt(1 + 4 * t**2)) == 0
-s_of_t
+check_equal(second - kN, sp.zeros(2, 1), "d²r/ds² is the curvature vector κN")
+check_equal(s_of_t.diff(t), sp.sqrt(1 + 4 * t**2), "for the parabola, s'(t) = |r'(t)| = √(1 + 4t²)")
 
 # %% slideshow={"slide_type": "fragment"}
-# numeric mirror: arc length on the C1 path and on the C2 path
 arc = {name: sl.ops.arc_length_parametrize(sl.PiecewiseCurve([a, paths[name]]))
        for name in ("G1 (k = 2)", "C1", "C2")}
+{name: round(c.length, 6) for name, c in arc.items()}
+
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+s_joint = a.arc_length()
 for name, c in arc.items():
     ss = np.linspace(0, c.length, 41)
-    assert np.allclose(np.linalg.norm(c.derivative(1)(ss), axis=1), 1.0)   # speed 1
     chords = np.linalg.norm(np.diff(c(ss), axis=0), axis=1)
-    step = c.length / 40                                # equal arc steps: a chord is never
-    assert np.all(chords <= step + 1e-12) and np.all(chords > 0.95 * step)  # longer, barely shorter
-    # the acceleration is the curvature vector of the original path at t(s)
+    step = c.length / 40
     orig = sl.PiecewiseCurve([a, paths[name]])
-    tt = c.parameter(ss[1:-1])
-    assert np.allclose(c.derivative(2)(ss[1:-1]), sl.geometry.curvature_vector(orig, tt),
-                       atol=1e-6)
-    s_joint = a.arc_length()
     d1, d2 = c.derivative(1), c.derivative(2)
     jump_v = np.linalg.norm(d1(s_joint + 1e-9) - d1(s_joint - 1e-9))
     jump_a = np.linalg.norm(d2(s_joint + 1e-9) - d2(s_joint - 1e-9))
-    assert jump_v < 1e-6                                # G1 is enough for a continuous velocity
+    check(np.allclose(np.linalg.norm(d1(ss), axis=1), 1.0)
+          and np.all(chords <= step + 1e-12) and np.all(chords > 0.95 * step),
+          f"{name} by arc length: speed 1, equal steps of distance")
+    check_close(d2(ss[1:-1]), sl.geometry.curvature_vector(orig, c.parameter(ss[1:-1])),
+                f"{name}: its acceleration is the original's curvature vector", atol=1e-6)
     if name == "C2":
-        assert jump_a < 1e-5                           # G2: continuous acceleration
+        check(jump_v < 1e-6 and jump_a < 1e-5, "C2 (so G2): no jump in velocity or acceleration")
     else:
         jn = junction(a, paths[name])
-        assert jn.G == 1 and np.isclose(jump_a, np.linalg.norm(jn.curvature_vector_b
-                                                                - jn.curvature_vector_a),
-                                        rtol=1e-5)
-assert np.isclose(arc["C2"].length, a.arc_length() + paths["C2"].arc_length())
+        check(jump_v < 1e-6 and jn.G == 1
+              and np.isclose(jump_a, np.linalg.norm(jn.curvature_vector_b - jn.curvature_vector_a),
+                             rtol=1e-5),
+              f"{name}: no velocity jump, but the acceleration jumps by |Δ(κN)| (G1, not G2)")
+check_close(arc["C2"].length, a.arc_length() + paths["C2"].arc_length(),
+            "the path's length is the sum of its pieces' lengths")
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Play it
@@ -241,31 +273,34 @@ assert np.isclose(arc["C2"].length, a.arc_length() + paths["C2"].arc_length())
 # of time, its heading drawn as a short bar; the cursors move along the speed and acceleration
 # plots. Tick **constant speed** to travel by arc length instead, and compare the plots.
 
-# %% slideshow={"slide_type": "-"}
-player = MotionPlayer(join="C1", k=2.0, n_frames=40)
+# %% slideshow={"slide_type": "subslide"}
+player = MotionPlayer(join="C1", k=2.0, n_frames=40, figsize=(7.0, 3.2))
 player
 
-# %% slideshow={"slide_type": "fragment"}
+# %% slideshow={"slide_type": "skip"} tags=["check"]
 m = player
-assert isinstance(m.controls["play"], __import__("ipywidgets").Play)
-m.controls["play"].value = 10                          # what pressing play does, frame by frame
-assert m.frame == 10 and "frame = 10 of 40" in m.readout_text
+check(isinstance(m.controls["play"], ipywidgets.Play), "the ▶ control is an ipywidgets Play")
+m.controls["play"].value = 10
 path = sl.PiecewiseCurve([m.a_curve, m.b_curve])
-assert np.allclose(m.camera.get_xydata()[0], path(2.0 * 10 / 40))
+check(m.frame == 10 and "frame = 10 of 40" in m.readout_text
+      and np.allclose(m.camera.get_xydata()[0], path(2.0 * 10 / 40)),
+      "frame 10 of 40 puts the camera at r(0.5)")
 for join, v_jumps, a_jumps in (("C0", True, True), ("G1", True, True), ("C1", False, True),
                                ("C2", False, False)):
     m.set_join(join)
-    assert (m.velocity_jump > 1e-3) == v_jumps and (m.acceleration_jump > 1e-3) == a_jumps, join
-    assert f"join = {join}" in m.readout_text
+    check((m.velocity_jump > 1e-3) == v_jumps and (m.acceleration_jump > 1e-3) == a_jumps
+          and f"join = {join}" in m.readout_text,
+          f"{join}: velocity {'jumps' if v_jumps else 'continuous'}, "
+          f"acceleration {'jumps' if a_jumps else 'continuous'}")
 m.set_join("G1", k=2.0)
-jn = m.junction
-assert np.isclose(jn.ratio, 2.0) and "C = 0; G = 1" in m.readout_text
-m.controls["arc"].value = True                          # constant speed
-assert m.velocity_jump < 1e-6 and "speed = 1.000" in m.readout_text
+check(np.isclose(m.junction.ratio, 2.0) and "C = 0; G = 1" in m.readout_text, "G1 with ratio 2")
+m.controls["arc"].value = True
+check(m.velocity_jump < 1e-6 and "speed = 1.000" in m.readout_text,
+      "constant speed removes the G1 velocity jump")
 m.controls["arc"].value = False
 m.set_join("C1")
 m.set_frame(0)
-assert "frame = 0 of 40" in m.readout_text and m.controls["play"].value == 0
+check("frame = 0 of 40" in m.readout_text and m.controls["play"].value == 0, "back at frame 0")
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Check yourself
@@ -282,6 +317,9 @@ assert "frame = 0 of 40" in m.readout_text and m.controls["play"].value == 0
 # <details><summary>Answer</summary>For the shape, $G^2$ is what matters (no crease in the
 # reflections); $C^2$ also fixes the parametrization and so removes design freedom (the ratio
 # $k$ and $\beta_2$) that does not change what one sees.</details>
+
+# %% [markdown] slideshow={"slide_type": "subslide"}
+# ## Check yourself (continued)
 #
 # 4. After reparametrizing by arc length, what is the acceleration of the camera?
 # <details><summary>Answer</summary>The curvature vector $\kappa N$: length $\kappa$, pointing to
@@ -292,8 +330,8 @@ assert "frame = 0 of 40" in m.readout_text and m.controls["play"].value == 0
 # $s(t)$ involves $\operatorname{asinh}$, and its inverse is not a polynomial. That is why
 # `arc_length_parametrize` tabulates $s(t)$ and inverts it numerically.</details>
 
-# %% [markdown] slideshow={"slide_type": "fragment"}
+# %% [markdown] slideshow={"slide_type": "slide"}
 # ## Exercise
 #
-# `exercises/source/g1_ratio`: find the ratio $k$ of a $G^1$ join, the re-timing factor that
-# makes it $C^1$, and translate between our $k$ and the Hermite slides' $k_S$.
+# `exercises/g1_ratio/g1_ratio.ipynb`: find the ratio $k$ of a $G^1$ join, the re-timing factor
+# that makes it $C^1$, and translate between our $k$ and the Hermite slides' $k_S$.
