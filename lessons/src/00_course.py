@@ -73,10 +73,10 @@ print("splinelab", sl.__version__)
 # open it); here it is shown once. Floats are compared with a tolerance, never with `==`:
 
 # %% slideshow={"slide_type": "fragment"}
-check(0.1 + 0.2 != 0.3, "0.1 + 0.2 is not exactly 0.3 in binary floating point")
+check(0.1 + 0.2 != 0.3, "0.1 + 0.2 is not exactly 0.3 in binary floats")
 check_close(0.1 + 0.2, 0.3, "0.1 + 0.2 equals 0.3 up to rounding")
-weights = sl.basis.bernstein(3, np.linspace(0.0, 1.0, 11))   # blending functions (lesson 04)
-check_close(weights.sum(axis=1), np.ones(11), "the cubic Bézier weights sum to 1 at every t")
+weights = sl.basis.bernstein(3, np.linspace(0.0, 1.0, 11))   # lesson 04
+check_close(weights.sum(axis=1), np.ones(11), "the Bézier weights sum to 1")
 check(weights >= 0, "and none of them is negative on [0, 1]")
 
 # %% [markdown] slideshow={"slide_type": "subslide"}
@@ -109,10 +109,11 @@ check(failed, "a false claim stops the cell instead of printing ✓")
 # * **move the `t` slider**: the black dot runs along the curve;
 # * read the **readout** under the sliders: it shows the values the kernel currently holds.
 
-# %% slideshow={"slide_type": "-"}
+# %% slideshow={"slide_type": "subslide"}
 from splinelab.widgets import HermiteExplorer
 
-demo = HermiteExplorer(p0=(0.0, 0.0), p1=(3.0, 0.0), v0=(2.0, 4.0), v1=(2.0, -4.0))
+demo = HermiteExplorer(p0=(0, 0), p1=(3, 0), v0=(2, 4), v1=(2, -4),
+                       figsize=(6.0, 3.2))
 demo
 
 # %% [markdown] slideshow={"slide_type": "subslide"}
@@ -123,8 +124,8 @@ demo
 # this to prove that its figure shows what the text says:
 
 # %% slideshow={"slide_type": "fragment"}
-demo.controls["t"].value = 0.75             # move the slider from the kernel
-demo.drag("points", 1, (3.0, 1.0))          # what a mouse drag of P1 does
+demo.controls["t"].value = 0.75      # move the slider from the kernel
+demo.drag("points", 1, (3.0, 1.0))   # what a mouse drag of P1 does
 print(demo.readout_text)
 
 # %% slideshow={"slide_type": "skip"} tags=["check"]
@@ -165,12 +166,11 @@ check("P1 = (3.000, 1.000)" in demo.readout_text, "the readout shows P1 = (3.000
 # Your exercises are in the `exercises/` folder next to the lessons, one folder per exercise:
 # `exercises/<name>/<name>.ipynb`, e.g. `exercises/hermite_basis/hermite_basis.ipynb`.
 #
-# * Each exercise has **solution cells** marked `# YOUR CODE HERE` with a
-#   `raise NotImplementedError()` line: delete that line and write your answer.
-# * Under each task is a **test cell** (locked). It checks your answer and is worth points;
-#   each task is graded on its own, so finished tasks count even when others are not.
-# * More tests run at grading time than you see: passing the visible tests is necessary,
-#   not sufficient.
+# * **Solution cells** say `# YOUR CODE HERE` above a `raise NotImplementedError()` line:
+#   delete that line and write your answer.
+# * Under each task a locked **test cell** checks it and is worth points; each task is graded
+#   on its own, so finished tasks count even when others are not.
+# * More tests run at grading time than you see.
 
 # %% [markdown] slideshow={"slide_type": "subslide"}
 # ### Validate before you hand in

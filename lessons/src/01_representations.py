@@ -58,9 +58,9 @@ from splinelab.lesson import check, check_close, check_equal
 
 # %% slideshow={"slide_type": "fragment"}
 x, y, t = sp.symbols("x y t", real=True)
-upper = sp.sqrt(1 - x**2)                      # explicit: only the upper half of the circle
+upper = sp.sqrt(1 - x**2)                   # explicit: the upper half only
 slope = sp.diff(upper, x)
-roots = sp.solve(sp.Eq(x**2 + y**2, 1), y)     # the implicit circle has TWO y for each x
+roots = sp.solve(sp.Eq(x**2 + y**2, 1), y)  # implicit: TWO y for each x
 print("dy/dx =", slope, "   y(x) =", roots)
 
 # %% slideshow={"slide_type": "skip"} tags=["check"]
@@ -123,7 +123,10 @@ check_equal(sp.sqrt(trig.diff(t).dot(trig.diff(t))), 1, "(cos t, sin t) has cons
 #
 # We derive these for a helix $Q(t) = (r\cos t, r\sin t, h t)$.
 
-# %% slideshow={"slide_type": "fragment"}
+# %% [markdown] slideshow={"slide_type": "subslide"}
+# ### The helix, derived
+
+# %% slideshow={"slide_type": "-"}
 r, h = sp.symbols("r h", positive=True)
 helix = sp.Matrix([r * sp.cos(t), r * sp.sin(t), h * t])
 d = helix.diff(t)
@@ -149,7 +152,8 @@ check(max(gap) < 1e-12, "on the upper half circle y'/x' equals the explicit slop
 # $Q(t) = (t, t^2, t^3)$, written in power form $Q = T\,C$ with $T = [t^3, t^2, t, 1]$:
 
 # %% slideshow={"slide_type": "fragment"}
-twisted = sl.PowerCurve([[0, 0, 1], [0, 1, 0], [1, 0, 0], [0, 0, 0]])   # rows: t^3, t^2, t, 1
+# rows: t^3, t^2, t, 1; columns: x, y, z
+twisted = sl.PowerCurve([[0, 0, 1], [0, 1, 0], [1, 0, 0], [0, 0, 0]])
 print("direction cosines at t = 1:", np.round(twisted.tangent(1.0), 4))
 
 # %% slideshow={"slide_type": "skip"} tags=["check"]
@@ -196,7 +200,7 @@ a, b, dt, xc, yc = sp.symbols("a b Delta_t x_c y_c", real=True)
 xn, yn = xc + a * sp.cos(t), yc + a * sp.sin(t)
 x_next = sp.expand_trig(xc + a * sp.cos(t + dt))
 y_next = sp.expand_trig(yc + a * sp.sin(t + dt))
-rx = xc + (xn - xc) * sp.cos(dt) - (yn - yc) * sp.sin(dt)      # the recurrence we claim
+rx = xc + (xn - xc) * sp.cos(dt) - (yn - yc) * sp.sin(dt)   # the claim
 ry = yc + (yn - yc) * sp.cos(dt) + (xn - xc) * sp.sin(dt)
 
 # %% slideshow={"slide_type": "skip"} tags=["check"]
@@ -212,10 +216,14 @@ check_equal(y_next - ry, 0, "y_{n+1} = y_c + (y_n − y_c) cos Δt + (x_n − x_
 # $\begin{pmatrix}\cos & -\sin\\ -\sin & \cos\end{pmatrix}$ is not a rotation (its determinant is
 # $\cos^2 - \sin^2 = \cos 2\Delta t \ne 1$), so the points drift off the circle:
 
-# %% slideshow={"slide_type": "fragment"}
+# %% [markdown] slideshow={"slide_type": "subslide"}
+# ### The recurrence, with the notes’ sign as an option
+
+# %% slideshow={"slide_type": "-"}
 def circle_incremental(center, radius, start, end, n, sign=+1.0):
-    """n points by the rotation recurrence; sign=-1 reproduces the notes' misprint."""
-    c, s = np.cos((end - start) / (n - 1)), np.sin((end - start) / (n - 1))   # 2 trig calls
+    """n points by rotation; sign=-1 reproduces the notes' misprint."""
+    step = (end - start) / (n - 1)
+    c, s = np.cos(step), np.sin(step)            # the only 2 trig calls
     out = np.empty((n, 2))
     out[0] = center + radius * np.array([np.cos(start), np.sin(start)])
     for i in range(1, n):
@@ -227,7 +235,7 @@ def circle_incremental(center, radius, start, end, n, sign=+1.0):
 center = np.array([1.0, -0.5])
 bad = circle_incremental(center, 2.0, 0.0, 2 * np.pi, 400, sign=-1.0)
 radius_bad = np.linalg.norm(bad - center, axis=1)
-print(f"notes' version: radius ranges over [{radius_bad.min():.3f}, {radius_bad.max():.3f}]")
+print(f"notes': radius in [{radius_bad.min():.3f}, {radius_bad.max():.3f}]")
 
 # %% slideshow={"slide_type": "skip"} tags=["check"]
 c_, s_ = sp.cos(dt), sp.sin(dt)
@@ -368,7 +376,10 @@ check(sp.simplify(y_next - notes_ey) != 0, "the notes' y line (−a/b) is not th
 # ratio error disappears but the sign error of Eq. 2.18 remains. Numerically, 300 steps on the
 # ellipse $a = 3$, $b = 1$:
 
-# %% slideshow={"slide_type": "fragment"}
+# %% [markdown] slideshow={"slide_type": "subslide"}
+# ### Ellipse recurrence: ours and the notes’
+
+# %% slideshow={"slide_type": "-"}
 def ellipse_incremental(center, a_, b_, n, notes=False):
     c, s = np.cos(2 * np.pi / (n - 1)), np.sin(2 * np.pi / (n - 1))
     out = np.empty((n, 2))
@@ -382,12 +393,15 @@ def ellipse_incremental(center, a_, b_, n, notes=False):
 
 def residual(points, center, a_, b_):
     """Largest |((x-x_c)/a)² + ((y-y_c)/b)² − 1|: zero on the ellipse."""
-    return np.max(np.abs(np.sum(((points - center) / (a_, b_)) ** 2, axis=1) - 1))
+    q = (points - center) / (a_, b_)
+    return np.max(np.abs(np.sum(q**2, axis=1) - 1))
 
 
 ours = ellipse_incremental(center, 3.0, 1.0, 300)
 theirs = ellipse_incremental(center, 3.0, 1.0, 300, notes=True)
-print(f"residual: ours {residual(ours, center, 3, 1):.1e}, notes' {residual(theirs, center, 3, 1):.1f}")
+res_ours = residual(ours, center, 3, 1)
+res_notes = residual(theirs, center, 3, 1)
+print(f"residual: ours {res_ours:.1e}, notes' {res_notes:.1f}")
 
 # %% slideshow={"slide_type": "skip"} tags=["check"]
 ell = sl.analytic.ellipse(center, 3.0, 1.0)
@@ -455,13 +469,16 @@ check_close(hyp.incremental(31), pts, "its incremental points equal the direct o
 # (no four on a line) fix it. Each point gives one linear equation in $(A, \dots, F)$; the
 # conic is the null space of the $5 \times 6$ system.
 
-# %% slideshow={"slide_type": "fragment"}
+# %% [markdown] slideshow={"slide_type": "subslide"}
+# ### The null space, in code
+
+# %% slideshow={"slide_type": "-"}
 def conic_row(p):
     return [p[0] ** 2, p[0] * p[1], p[1] ** 2, p[0], p[1], 1]
 
 
 def conic_through(points):
-    (null,) = sp.Matrix([conic_row(p) for p in points]).nullspace()   # exactly one direction
+    (null,) = sp.Matrix([conic_row(p) for p in points]).nullspace()  # one
     return null / sp.gcd(list(null))
 
 
@@ -469,11 +486,15 @@ def classify(c):
     disc = c[1] ** 2 - 4 * c[0] * c[2]
     return "ellipse" if disc < 0 else "parabola" if disc == 0 else "hyperbola"
 
-# %% slideshow={"slide_type": "fragment"}
+# %% [markdown] slideshow={"slide_type": "subslide"}
+# ### Three examples
+
+# %% slideshow={"slide_type": "-"}
 R = sp.Rational
 square = [(1, 1), (1, -1), (-1, 1), (-1, -1)]
-examples = {"ellipse": square + [(0, R(3, 2))], "hyperbola": square + [(0, R(1, 2))],
-            "parabola": [(0, 0), (1, 1), (-1, 1), (2, 4), (3, 9)]}       # on y = x^2
+examples = {"ellipse": square + [(0, R(3, 2))],
+            "hyperbola": square + [(0, R(1, 2))],
+            "parabola": [(0, 0), (1, 1), (-1, 1), (2, 4), (3, 9)]}   # y = x^2
 for kind, pts5 in examples.items():
     c = conic_through(pts5)
     print(f"{kind:9s}: {sp.expand(sp.Matrix([conic_row((x, y))]).dot(c))} = 0,"
@@ -549,10 +570,10 @@ for kind, pts5 in examples.items():
 # tangent at the $t$ slider; the readout shows the slope $y'/x'$, the speed, the direction
 # cosines and the largest gap between the two point sets.
 
-# %% slideshow={"slide_type": "-"}
+# %% slideshow={"slide_type": "subslide"}
 from splinelab.widgets.analytic import AnalyticExplorer
 
-explorer = AnalyticExplorer()
+explorer = AnalyticExplorer(figsize=(6.0, 3.4))
 explorer
 
 # %% [markdown] slideshow={"slide_type": "notes"}
@@ -576,12 +597,11 @@ check("direction" in explorer.readout.value, "the readout shows the direction co
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Check yourself
 #
-# 1. Why can't $y = f(x)$ describe a circle, and what goes wrong at $(1, 0)$ even for a half circle?
-# 2. The implicit circle $x^2 + y^2 = 1$: how do you test whether $(0.6, 0.7)$ is inside?
-# 3. $Q(t) = (t^2, t^4)$ and $R(s) = (s, s^2)$, $s \ge 0$: same point set? Same tangent vectors?
-# 4. How many trigonometric calls and multiplications does the incremental method need for
-#    360 points on a circle?
-# 5. Five points give a conic with $B^2 - 4AC = 0$. What kind of conic is it?
+# 1. Why can't $y = f(x)$ describe a circle? What goes wrong at $(1, 0)$?
+# 2. How do you test whether $(0.6, 0.7)$ is inside $x^2 + y^2 = 1$?
+# 3. $Q(t) = (t^2, t^4)$, $R(s) = (s, s^2)$, $s \ge 0$: same points? Same tangents?
+# 4. Trig calls and multiplications for 360 incremental points on a circle?
+# 5. Five points give a conic with $B^2 - 4AC = 0$. Which kind?
 #
 # <details><summary>Answers</summary>
 #

@@ -74,12 +74,16 @@ check(Q.subs(t, 0) == coef[3, :] and Q.diff(t).subs(t, 0) == coef[2, :], "d = Q(
 # The recipe is general: **write the constraints as rows of $T$ (or its derivatives) at the
 # constraint parameters, then invert.**
 
-# %% slideshow={"slide_type": "fragment"}
+# %% [markdown] slideshow={"slide_type": "subslide"}
+# ### The line matrix, by SymPy
+
+# %% slideshow={"slide_type": "-"}
 T1 = sp.Matrix([[t, 1]])
 A_line = sp.Matrix.vstack(T1.subs(t, 0), T1.subs(t, 1))
 M_line = A_line.inv()
 blend_line = (T1 * M_line).applyfunc(sp.expand)
-print("A =", A_line.tolist(), "  M = A^-1 =", M_line.tolist(), "  T M =", list(blend_line))
+print("A =", A_line.tolist(), "  M = A^-1 =", M_line.tolist())
+print("T M =", list(blend_line))
 
 # %% slideshow={"slide_type": "skip"} tags=["check"]
 check_equal(M_line, sp.Matrix([[-1, 1], [1, 0]]), "M_line = [[−1, 1], [1, 0]] (as in the Skidmore notes)")
@@ -137,20 +141,28 @@ check_close(sl.basis.blending(sl.basis.BEZIER, ts).sum(axis=1), np.ones(11),
 check_close(sl.basis.blending(np.eye(4), ts).sum(axis=1), ts**3 + ts**2 + ts + 1,
             "power weights sum to t³ + t² + t + 1")
 
-# %% slideshow={"slide_type": "fragment"}
+# %% slideshow={"slide_type": "skip"}
 import matplotlib.pyplot as plt
 from splinelab.plot import plot_blending
 
-with plt.ioff():
-    fig_b, axs = plt.subplots(1, 3, figsize=(7, 2.4), sharey=True)
-fig_b.canvas.toolbar_visible = fig_b.canvas.header_visible = False
-plot_blending(sl.basis.LINE, axs[0], labels=["1-t (P0)", "t (P1)"])
-plot_blending(np.eye(4), axs[1], labels=["t³", "t²", "t", "1"])
-plot_blending(sl.basis.BEZIER, axs[2], labels=["P0", "P1", "P2", "P3"])
-for ax_, name in zip(axs, ["line", "power", "Bézier"]):
-    ax_.set_title(name)
-fig_b.tight_layout()
-fig_b.canvas
+
+def plot_three_bases():
+    with plt.ioff():
+        fig, axs = plt.subplots(1, 3, figsize=(7, 2.4), sharey=True)
+    fig.canvas.toolbar_visible = fig.canvas.header_visible = False
+    plot_blending(sl.basis.LINE, axs[0], labels=["1-t (P0)", "t (P1)"])
+    plot_blending(np.eye(4), axs[1], labels=["t³", "t²", "t", "1"])
+    plot_blending(sl.basis.BEZIER, axs[2], labels=["P0", "P1", "P2", "P3"])
+    for ax_, name in zip(axs, ["line", "power", "Bézier"]):
+        ax_.set_title(name)
+    fig.tight_layout()
+    return fig.canvas
+
+# %% [markdown] slideshow={"slide_type": "subslide"}
+# ### Three sets of blending functions
+
+# %% slideshow={"slide_type": "-"}
+plot_three_bases()
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Why power coefficients are hard to control
@@ -165,15 +177,14 @@ fig_b.canvas
 # %% [markdown] slideshow={"slide_type": "subslide"}
 # ### Explore: coefficients versus control points
 #
-# The sliders edit $C$ directly; the red dots are the same curve's Bézier control points
-# $G = M_B^{-1} C$. Move one slider and watch control points you did not touch jump; drag a
-# control point and watch several sliders move. The grey curve is the shape before your last
-# change.
+# Sliders edit $C$; red dots are the same curve's Bézier points $G = M_B^{-1} C$. Move a
+# slider: points you did not touch jump. Drag a point: several sliders move. Grey: the shape
+# before your last change.
 
 # %% slideshow={"slide_type": "-"}
 from splinelab.widgets.polynomial import PowerBasisExplorer
 
-power_explorer = PowerBasisExplorer()
+power_explorer = PowerBasisExplorer(figsize=(6.0, 3.2))
 power_explorer
 
 # %% [markdown] slideshow={"slide_type": "notes"}
@@ -214,7 +225,10 @@ check(f"{e.controls['c_x'].value:.3f}" in e.readout_text, "the readout shows the
 # * $n = 4$: rank 4 < 5 unknowns: a free coefficient left over, which a solver must pin
 #   somehow, and which shows up as extra wiggles.
 
-# %% slideshow={"slide_type": "fragment"}
+# %% [markdown] slideshow={"slide_type": "subslide"}
+# ### Ranks of the end-condition matrices
+
+# %% slideshow={"slide_type": "-"}
 def end_constraints(n):
     Tn = sp.Matrix([[t**p for p in range(n, -1, -1)]])
     return sp.Matrix.vstack(Tn.subs(t, 0), Tn.subs(t, 1),
@@ -223,7 +237,7 @@ def end_constraints(n):
 
 for n in (2, 3, 4):
     A_n = end_constraints(n)
-    print(f"degree {n}: rank {A_n.rank()}, free coefficients {len(A_n.nullspace())}")
+    print(f"degree {n}: rank {A_n.rank()}, free: {len(A_n.nullspace())}")
 
 # %% slideshow={"slide_type": "skip"} tags=["check"]
 for n, (rank, free) in {2: (3, 0), 3: (4, 0), 4: (4, 1)}.items():
@@ -271,12 +285,14 @@ fine = np.linspace(-1, 1, 801)
 errors = {}
 for n in (4, 8, 12, 16):
     nodes = np.linspace(-1, 1, n + 1)
-    errors[n] = np.max(np.abs(np.polyval(np.polyfit(nodes, runge(nodes), n), fine) - runge(fine)))
+    fit = np.polyval(np.polyfit(nodes, runge(nodes), n), fine)
+    errors[n] = np.max(np.abs(fit - runge(fine)))
 nodes = np.linspace(-1, 1, 17)
-spline = sl.CubicSpline(np.column_stack([nodes, runge(nodes)]))   # 16 cubic pieces, C2
+spline = sl.CubicSpline(np.column_stack([nodes, runge(nodes)]))  # 16 pieces
 on_spline = spline(np.linspace(*spline.domain, 1601))
 spline_error = np.max(np.abs(on_spline[:, 1] - runge(on_spline[:, 0])))
-print({n: round(e_, 3) for n, e_ in errors.items()}, "piecewise cubic:", round(spline_error, 4))
+print({n: round(e_, 3) for n, e_ in errors.items()})
+print("piecewise cubic:", round(spline_error, 4))
 
 # %% slideshow={"slide_type": "skip"} tags=["check"]
 check(errors[16] > errors[12] > errors[8] and errors[16] > 10,
@@ -311,7 +327,7 @@ ts = np.linspace(0, 1, 41)
 exact_vals = exact_bezier_values(ctrl, ts)
 err_power = np.max(np.abs(sl.basis.power_basis(n, ts) @ C20 - exact_vals))
 err_bern = np.max(np.abs(sl.basis.bernstein(n, ts) @ ctrl - exact_vals))
-print(f"largest |coefficient| {np.max(np.abs(C20)):.1e} for control points in [-1, 1]")
+print(f"largest |coefficient| {np.max(np.abs(C20)):.1e}, points in [-1, 1]")
 print(f"error: power form {err_power:.1e}, Bernstein form {err_bern:.1e}")
 
 # %% slideshow={"slide_type": "skip"} tags=["check"]
@@ -321,12 +337,15 @@ check(np.max(np.abs(C20)) > 1e6, "power coefficients exceed 10⁶ for control po
 check(err_bern < 1e-14 and err_power > 1e4 * err_bern,
       "the power form loses over 4 digits against the Bernstein form")
 
-# %% slideshow={"slide_type": "fragment"}
+# %% [markdown] slideshow={"slide_type": "subslide"}
+# ### Condition numbers by degree
+
+# %% slideshow={"slide_type": "-"}
 conds = {d: (np.linalg.cond(sl.basis.power_basis(d, np.linspace(0, 1, d + 1))),
              np.linalg.cond(sl.basis.bernstein(d, np.linspace(0, 1, d + 1))))
          for d in (3, 6, 10, 15)}
 for d, (cp, cb) in conds.items():
-    print(f"degree {d:2d}: cond(power) = {cp:9.2e}   cond(Bernstein) = {cb:9.2e}")
+    print(f"degree {d:2d}: cond power {cp:9.2e}, Bernstein {cb:9.2e}")
 
 # %% slideshow={"slide_type": "skip"} tags=["check"]
 check(all(cp > cb for cp, cb in conds.values()), "the power basis is worse conditioned at every degree")
@@ -376,12 +395,8 @@ check(len(bez.flatten(1e-3)) > 4,
 #
 # 1. In $Q(t) = T\,M\,G$, which factor changes when you switch from Hermite to Bézier, and which
 #    when you move a control point?
-# 2. Derive the line basis matrix for $T = [t, 1]$ if the two points are at $t = -1$ and $t = 1$.
-# 3. Why is a power-basis "curve translation" not the same as adding a vector to every coefficient row?
-# 4. Which geometric feature can a cubic plane curve have that a quadratic cannot?
-# 5. Your coefficients are around $10^8$ but the curve fits in a unit box. What do you expect of
-#    its float evaluation?
-# 6. Which goal of the wish list does a *single* Bézier curve of high degree still miss?
+# 2. Derive the line basis matrix for $T = [t, 1]$ with the points at $t = -1$ and $t = 1$.
+# 3. Why is a power-basis "translation" not adding a vector to every coefficient row?
 #
 # <details><summary>Answers</summary>
 #
@@ -390,6 +405,19 @@ check(len(bez.flatten(1e-3)) > 4,
 #    blending functions $\tfrac{1-t}{2}, \tfrac{1+t}{2}$.
 # 3. Translation by $v$ adds $v$ only to the constant row $d$; adding $v$ to every row adds
 #    $(t^3 + t^2 + t + 1)v$, because the power blending functions do not sum to one.
+#
+# </details>
+
+# %% [markdown] slideshow={"slide_type": "subslide"}
+# ## Check yourself (continued)
+#
+# 4. Which geometric feature can a cubic plane curve have that a quadratic cannot?
+# 5. Your coefficients are around $10^8$ but the curve fits in a unit box. What do you expect of
+#    its float evaluation?
+# 6. Which goal of the wish list does a *single* Bézier curve of high degree still miss?
+#
+# <details><summary>Answers</summary>
+#
 # 4. An inflection point (and in 3D, a twist out of the plane).
 # 5. Cancellation: errors around $10^8 \cdot 10^{-16} = 10^{-8}$, far above machine precision.
 #    Evaluate in the Bernstein/de Casteljau form instead.

@@ -95,7 +95,10 @@ def crosses_itself(curve, n=300):
 # \quad\text{for every } G \;\Longrightarrow\; A\,M_H = I \;\Longrightarrow\; M_H = A^{-1}.
 # $$
 
-# %% slideshow={"slide_type": "fragment"}
+# %% [markdown] slideshow={"slide_type": "subslide"}
+# ### $M_H = A^{-1}$
+
+# %% slideshow={"slide_type": "-"}
 dT = T.diff(t)
 A = sp.Matrix.vstack(T.subs(t, 0), T.subs(t, 1), dT.subs(t, 0), dT.subs(t, 1))
 M_H = A.inv()
@@ -159,11 +162,14 @@ H_num = sp.lambdify(t, list(H), "numpy")
 check_close(np.column_stack(H_num(ts)), sl.basis.blending(sl.basis.HERMITE, ts),
             "numeric blending functions equal SymPy's")
 
-# %% slideshow={"slide_type": "fragment"}
+# %% [markdown] slideshow={"slide_type": "subslide"}
+# ### The four blending functions
+
+# %% slideshow={"slide_type": "-"}
 fig, ax = plt.subplots(figsize=(6, 2.8))
 quiet(fig)
-lines = slp.plot_blending(sl.basis.HERMITE, ax, t=ts, labels=["$H_0$ (P0)", "$H_1$ (P1)",
-                                                              "$H_2$ (R0)", "$H_3$ (R1)"])
+labels = ["$H_0$ (P0)", "$H_1$ (P1)", "$H_2$ (R0)", "$H_3$ (R1)"]
+lines = slp.plot_blending(sl.basis.HERMITE, ax, t=ts, labels=labels)
 ax.axhline(0, color="0.7", lw=0.8)
 ax.set_title("Hermite blending functions $T\\,M_H$");
 
@@ -176,9 +182,9 @@ ax.set_title("Hermite blending functions $T\\,M_H$");
 # **direction** separately. The `t` slider moves the black dot along the curve and the cursor
 # over the blending functions: the dot is the blend of the four rows at that $t$.
 
-# %% slideshow={"slide_type": "-"}
-explorer = HermiteExplorer(p0=(0, 0), p1=(3, 0), v0=(3, 3), v1=(3, -3), show_blending=True,
-                           figsize=(7.0, 3.2))
+# %% slideshow={"slide_type": "subslide"}
+explorer = HermiteExplorer(p0=(0, 0), p1=(3, 0), v0=(3, 3), v1=(3, -3),
+                           show_blending=True, figsize=(7.0, 3.2))
 explorer
 
 # %% [markdown] slideshow={"slide_type": "notes"}
@@ -226,10 +232,14 @@ check(not any(crosses_itself(sl.Hermite((0, 0), (3, 0), L * u0, (3, -3)))
 # $s = 9\sqrt2 \approx 12.7$ the curve stops for an instant at $t = \tfrac12$ (a cusp); any
 # longer and it loops.
 
-# %% slideshow={"slide_type": "fragment"}
+# %% [markdown] slideshow={"slide_type": "subslide"}
+# ### One direction, four lengths
+
+# %% slideshow={"slide_type": "-"}
 fig, ax = plt.subplots(figsize=(6, 3.2))
 quiet(fig)
-family = {s: sl.Hermite((0, 0), (3, 0), s * u0, s * u1) for s in (1.0, 4.0, 9 * np.sqrt(2), 20.0)}
+family = {s: sl.Hermite((0, 0), (3, 0), s * u0, s * u1)
+          for s in (1.0, 4.0, 9 * np.sqrt(2), 20.0)}
 for s, c in family.items():
     slp.plot_curve(c, ax, label=f"|R| = {s:.4g}")
 ax.legend(fontsize="small", loc="upper left")
@@ -288,13 +298,17 @@ for kval, C, G in [(2, 0, 1), (sp.Rational(1, 2), 0, 1), (1, 1, 1), (-1, 0, 0)]:
           and (kval < 0 or j.ratio == 1 / sp.sympify(kval)),
           f"exact junction at k = {kval}: " + ("C1" if C else "G1, not C1" if G else "not G1"))
 
-# %% slideshow={"slide_type": "fragment"}
+# %% [markdown] slideshow={"slide_type": "subslide"}
+# ### Second segments for k = 0.3, 1, 3 and −1
+
+# %% slideshow={"slide_type": "-"}
 fig, ax = plt.subplots(figsize=(7, 2.8))
 quiet(fig)
 P1n, P4n, P7n = (np.array(geo[n], float) for n in ("P1", "P4", "P7"))
 R1n, R4n, R7n = (np.array(geo[n], float) for n in ("R1", "R4", "R7"))
 first = sl.Hermite(P1n, P4n, R1n, R4n)
-seconds = {kval: sl.Hermite(P4n, P7n, kval * R4n, R7n) for kval in (0.3, 1.0, 3.0, -1.0)}
+seconds = {kv: sl.Hermite(P4n, P7n, kv * R4n, R7n)
+           for kv in (0.3, 1.0, 3.0, -1.0)}
 slp.plot_curve(first, ax, color="k", label="segment 1")
 for kval, second in seconds.items():
     slp.plot_curve(second, ax, label=f"k = {kval:g}")
@@ -325,9 +339,9 @@ for kval, second in seconds.items():
 
 # %% slideshow={"slide_type": "fragment"}
 Pm, Pi, Pp, Rm, Ri, Rp = sp.symbols("P_{i-1} P_i P_{i+1} R_{i-1} R_i R_{i+1}")
-d2 = (T * D * D * M_H)                                   # T·M_H'' (a row of four functions)
-left = sp.expand((d2 * sp.Matrix([Pm, Pi, Rm, Ri]))[0].subs(t, 1))   # Q_{i-1}''(1)
-right = sp.expand((d2 * sp.Matrix([Pi, Pp, Ri, Rp]))[0].subs(t, 0))  # Q_i''(0)
+d2 = T * D * D * M_H                             # T·M_H'': four functions
+left = sp.expand((d2 * sp.Matrix([Pm, Pi, Rm, Ri]))[0].subs(t, 1))
+right = sp.expand((d2 * sp.Matrix([Pi, Pp, Ri, Rp]))[0].subs(t, 0))
 c2 = sp.expand((left - right) / 2)
 sp.Eq(Rm + 4*Ri + Rp, 3*(Pp - Pm))
 
@@ -372,12 +386,17 @@ def tangent_system(P, bc, ends=None):
         b[0], b[-1] = ends
     return A, b
 
-# %% slideshow={"slide_type": "fragment"}
+# %% [markdown] slideshow={"slide_type": "subslide"}
+# ### Three end conditions, one set of points
+
+# %% slideshow={"slide_type": "-"}
 rng = np.random.default_rng(3)
-P = np.array([(0, 0), (1, 1.5), (2.5, 2), (4, 0.8), (5, 2.2), (6.5, 1.8), (7.5, 0.2)])
-P = P + 0.05 * rng.normal(size=P.shape)          # (a little seeded noise: nothing special)
+P = np.array([(0, 0), (1, 1.5), (2.5, 2), (4, 0.8), (5, 2.2), (6.5, 1.8),
+              (7.5, 0.2)])
+P = P + 0.05 * rng.normal(size=P.shape)          # a little seeded noise
 ends = np.array([[2.0, 0.0], [0.0, -2.0]])
-splines = {bc: sl.CubicSpline(P, bc=bc, end_tangents=ends if bc == "clamped" else None)
+splines = {bc: sl.CubicSpline(P, bc=bc,
+                              end_tangents=ends if bc == "clamped" else None)
            for bc in ("natural", "clamped", "closed")}
 
 # %% slideshow={"slide_type": "skip"} tags=["check"]
@@ -405,7 +424,7 @@ quiet(fig)
 for ax, (bc, s) in zip(axs, splines.items(), strict=True):
     slp.plot_curve(s, ax, n=400)
     kmax = np.max(np.abs(slp.signed_curvature(s, s.parameters(400))))
-    slp.plot_curvature_comb(s, ax, n=150, scale=0.8 / kmax)     # longest tooth: 0.8
+    slp.plot_curvature_comb(s, ax, n=150, scale=0.8 / kmax)  # longest: 0.8
     slp.plot_points(P, ax, color="C3")
     if bc == "clamped":
         slp.plot_tangents(s, [0.0, 6.0], ax, scale=0.5, color="C2")
@@ -427,8 +446,8 @@ fig.tight_layout()
 # how far a change travels: moving one point changes *every* tangent, less and less with
 # distance.
 
-# %% slideshow={"slide_type": "-"}
-spline_explorer = SplineExplorer(bc="natural")
+# %% slideshow={"slide_type": "subslide"}
+spline_explorer = SplineExplorer(bc="natural", figsize=(6.5, 3.2))
 spline_explorer
 
 # %% [markdown] slideshow={"slide_type": "subslide"}

@@ -94,11 +94,15 @@ def cross2(u, v):
 # $Q = T\,M_H\,G_H = T\,(M_H K)\,G_B$, the Bézier basis matrix is $M_B = M_H\,K$; back again,
 # $P_1 = P_0 + R_0/3$, $P_2 = P_3 - R_1/3$. The 3 is the degree: $Q'(0) = 3(P_1 - P_0)$.
 
-# %% slideshow={"slide_type": "fragment"}
+# %% [markdown] slideshow={"slide_type": "subslide"}
+# ### $M_B = M_H K$ by SymPy
+
+# %% slideshow={"slide_type": "-"}
 P0, P1, P2, P3 = sp.symbols("P0:4")
 T = sp.Matrix([[t**3, t**2, t, 1]])
 Qb = (1-t)**3*P0 + 3*t*(1-t)**2*P1 + 3*t**2*(1-t)*P2 + t**3*P3
-data = [Qb.subs(t, 0), Qb.subs(t, 1), Qb.diff(t).subs(t, 0), Qb.diff(t).subs(t, 1)]
+dQb = Qb.diff(t)
+data = [Qb.subs(t, 0), Qb.subs(t, 1), dQb.subs(t, 0), dQb.subs(t, 1)]
 K = sp.Matrix([[sp.expand(h).coeff(p) for p in (P0, P1, P2, P3)] for h in data])
 M_B = sls.hermite_matrix() * K
 M_B
@@ -153,7 +157,10 @@ check(M_notes != sls.bezier_matrix(3), "the printed matrix is not the derived on
 # **Correction to the CAD notes:** their Eq. 2.46 sums from $i = 1$; with $n+1$ points
 # $P_0, \dots, P_n$ the sum runs from $i = 0$ (otherwise $P_0$ would be ignored).
 
-# %% slideshow={"slide_type": "fragment"}
+# %% [markdown] slideshow={"slide_type": "subslide"}
+# ### Pascal’s triangle
+
+# %% slideshow={"slide_type": "-"}
 pascal = [[comb(n, i) for i in range(n + 1)] for n in range(7)]
 print("\n".join(" ".join(f"{c:3d}" for c in row).center(40) for row in pascal))
 
@@ -186,10 +193,15 @@ check(ok_num, "sl.basis.bernstein matches the exact polynomials")
 # so $M_n$ is "upper-left triangular": the highest power $t^n$ involves every point, the constant
 # term only $P_0$.
 
-# %% slideshow={"slide_type": "fragment"}
+# %% [markdown] slideshow={"slide_type": "subslide"}
+# ### The closed form in code
+
+# %% slideshow={"slide_type": "-"}
 def closed_form(n):
-    return sp.Matrix(n + 1, n + 1, lambda r, j: (-1)**(n - r - j) * comb(n, n - r)
-                     * comb(n - r, j) if j <= n - r else 0)
+    def entry(r, j):
+        k = n - r                          # the power of row r
+        return (-1)**(k - j) * comb(n, k) * comb(k, j) if j <= k else 0
+    return sp.Matrix(n + 1, n + 1, entry)
 
 
 closed_form(4)
@@ -221,7 +233,7 @@ check_equal(closed_form(3), M_B, "the closed form at n = 3 is the M_B derived fr
 # %% slideshow={"slide_type": "subslide"}
 pts = [(0.0, 0.0), (1.0, 3.0), (2.5, -1.0), (4.0, 2.5), (5.0, 0.0)]
 explorer = BezierExplorer(pts, hull=True, show_basis=True, figsize=(7.0, 3.2),
-                          line=[(0.0, 1.2), (5.0, 0.6)], title="Bézier curve, degree 4")
+                          line=[(0.0, 1.2), (5.0, 0.6)], title="degree 4")
 explorer
 
 # %% [markdown] slideshow={"slide_type": "notes"}

@@ -112,7 +112,7 @@ def casteljau(points, u):
     levels = [list(points)]
     while len(levels[-1]) > 1:
         q = levels[-1]
-        levels.append([(1 - u) * q[i] + u * q[i + 1] for i in range(len(q) - 1)])
+        levels.append([(1 - u) * a + u * b for a, b in zip(q[:-1], q[1:])])
     return levels
 
 
@@ -344,7 +344,8 @@ def plot_stability():
 
 # %% slideshow={"slide_type": "subslide"}
 plot_stability()
-print(f"largest error: power {err_pow.max():.1e}, de Casteljau {err_bez.max():.1e}")
+print(f"largest error: power {err_pow.max():.1e}, "
+      f"de Casteljau {err_bez.max():.1e}")
 
 # %% slideshow={"slide_type": "skip"} tags=["check"]
 check(err_bez.max() <= 1e-14, "de Casteljau at degree 20 is within 10⁻¹⁴ of exact")

@@ -83,12 +83,14 @@ def radial_error(ctrl):
 # line. SymPy tells us exactly what is left:
 
 # %% slideshow={"slide_type": "fragment"}
-P0, P1, P2, P3 = (sp.Matrix(sp.symbols(f"{n}x {n}y")) for n in ("P0", "P1", "P2", "P3"))
+P0, P1, P2, P3 = (sp.Matrix(sp.symbols(f"P{j}x P{j}y")) for j in range(4))
 Q = cubic([P0, P1, P2, P3])
 closed = {P3[0]: P0[0], P3[1]: P0[1]}
-c1 = sp.solve(list((Q.diff(t).subs(t, 1) - Q.diff(t).subs(t, 0)).subs(closed)), list(P2))
+ends_c1 = Q.diff(t).subs(t, 1) - Q.diff(t).subs(t, 0)
+c1 = sp.solve(list(ends_c1.subs(closed)), list(P2))
 Qc = sp.expand(Q.subs(closed).subs(c1))
-sp.Eq(sp.Symbol("Q(t)"), P0 + sp.factor(3 * t * (1 - t) * (1 - 2 * t)) * (P1 - P0))
+g_t = sp.factor(3 * t * (1 - t) * (1 - 2 * t))
+sp.Eq(sp.Symbol("Q(t)"), P0 + g_t * (P1 - P0))
 
 # %% slideshow={"slide_type": "skip"} tags=["check"]
 check_equal(c1, {P2[0]: 2 * P0[0] - P1[0], P2[1]: 2 * P0[1] - P1[1]},
@@ -146,7 +148,7 @@ check_close(proj.max() - proj.min(), np.linalg.norm(u_) / np.sqrt(3),
 # $(\tfrac{\sqrt2}{2}, \tfrac{\sqrt2}{2})$.
 
 # %% slideshow={"slide_type": "fragment"}
-Pq = [sp.Matrix([1, 0]), sp.Matrix([1, k]), sp.Matrix([k, 1]), sp.Matrix([0, 1])]
+Pq = [sp.Matrix(p) for p in ([1, 0], [1, k], [k, 1], [0, 1])]
 Qq = cubic(Pq)
 mid = sp.simplify(Qq.subs(t, sp.Rational(1, 2)))
 k_mid = sp.solve(sp.Eq(mid[0], sp.sqrt(2) / 2), k)[0]
@@ -180,7 +182,8 @@ t_star = sp.Rational(1, 2) - sp.sqrt(3) / 6
 e_max = sp.sqrt(r2.subs({k: k_mid, t: t_star})) - 1
 q_star = Qq.subs({k: k_mid, t: t_star})
 angle_star = float(sp.atan2(q_star[1], q_star[0])) * 180 / np.pi
-print(f"largest error {float(e_max):.4e} at t = {float(t_star):.4f} ({angle_star:.2f}°)")
+print(f"largest error {float(e_max):.4e} at t = {float(t_star):.4f}, "
+      f"{angle_star:.2f}°")
 
 # %% slideshow={"slide_type": "skip"} tags=["check"]
 check_equal(roots, {0, 1, sp.Rational(1, 2), t_star, 1 - t_star},
@@ -344,7 +347,8 @@ check(np.isclose(ex.k, float(k_mid)) and set(ex.pixel_positions()) == {"P1"},
 quarter = sl.RationalBezier([(1, 0), (1, 1), (0, 1)], [1, np.sqrt(2) / 2, 1])
 circ = sl.NURBS.circle((0.0, 0.0), 1.0)
 tt = np.linspace(*circ.domain, 4001)
-print("largest | |Q| − 1 |:", np.abs(np.linalg.norm(circ(tt), axis=1) - 1).max())
+radial = np.abs(np.linalg.norm(circ(tt), axis=1) - 1)
+print("largest | |Q| − 1 |:", radial.max())
 
 # %% slideshow={"slide_type": "skip"} tags=["check"]
 w = sp.sqrt(2) / 2

@@ -110,9 +110,8 @@ def plot_pair_with_combs(ax, pieces, title, scale=0.5, n=40):
 # | 2 | and $P''(1) = Q''(0)$ | and equal **curvature vectors** $\kappa N$ | no jump in bending |
 # | $n$ | and $P^{(j)}(1) = Q^{(j)}(0)$, $j \le n$ | a re-timing makes it $C^n$ | |
 #
-# * $k > 0$ in $G^1$: a negative factor means the curve turns back on itself (a cusp), and a
-#   zero velocity has no direction at all. `junction` reports a zero tangent instead.
-# * $G^2$ is **not** "$P'' = k\,Q''$". We derive the right condition next.
+# $k > 0$: a negative factor is a cusp, a zero velocity has no direction. And $G^2$ is
+# **not** "$P'' = k\,Q''$" (derived next).
 
 # %% [markdown] slideshow={"slide_type": "subslide"}
 # ### The student notes' $G^1$ paragraph
@@ -145,10 +144,14 @@ check(not np.allclose(da, db) and jg1.C == 0,
 # re-timing may speed up or slow down). Solved for $Q''$ (with $Q' = P'/k$):
 # $$Q''(0) = \beta_1^2\,P''(1) + \beta_2\,P'(1), \qquad \beta_1 = 1/k > 0,\ \ \beta_2 = -\gamma/k^3 \in \mathbb{R}.$$
 
-# %% slideshow={"slide_type": "fragment"}
+# %% [markdown] slideshow={"slide_type": "subslide"}
+# ### Solving for $Q$'' with SymPy
+
+# %% slideshow={"slide_type": "-"}
 k = sp.Symbol("k", positive=True)               # the G1 ratio: positive
 gamma = sp.Symbol("gamma", real=True)           # φ''(0): any sign
-P1v, P2v, Q2v = (sp.Matrix(sp.symbols(f"{n}_x {n}_y")) for n in ("P1", "P2", "Q2"))
+P1v, P2v, Q2v = (sp.Matrix(sp.symbols(f"{n}_x {n}_y"))
+                 for n in ("P1", "P2", "Q2"))
 sol = sp.solve(list(P2v - (k**2 * Q2v + gamma * P1v / k)), list(Q2v))
 beta1, beta2 = 1 / k, -gamma / k**3
 beta2
@@ -281,7 +284,6 @@ def plot_trap():
 
 # %% slideshow={"slide_type": "subslide"}
 plot_trap()
-junction(Pn, Qan)
 
 # %% slideshow={"slide_type": "skip"} tags=["check"]
 ja_n, jb_n = junction(Pn, Qan), junction(Pn, Qbn)

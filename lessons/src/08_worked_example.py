@@ -74,7 +74,8 @@ def signed_curvature(c, at):
 # %% slideshow={"slide_type": "fragment"}
 n = sp.Matrix([t**2 + 2*t - 2, t**2])
 r = sp.Matrix([t**2 + 2*t + 1, t + 1])
-n_num = sl.PowerCurve([[1, 1], [2, 0], [-2, 0]])      # highest power first, one column per axis
+# PowerCurve rows: highest power first; one column per axis
+n_num = sl.PowerCurve([[1, 1], [2, 0], [-2, 0]])
 r_num = sl.PowerCurve([[1, 0], [2, 1], [1, 1]])
 n.subs(t, 1).T, r.subs(t, 0).T
 
@@ -242,10 +243,10 @@ Q0_, Q1_, Q2_ = Q.subs(t, 0), Q.diff(t).subs(t, 0), Q.diff(t, 2).subs(t, 0)
 # %% slideshow={"slide_type": "fragment"}
 q0 = sp.solve(sp.Eq(Q0_, P.subs(t, 1)), q[0])[0]                       # C0
 q1_c1 = sp.solve(sp.Eq(Q1_, P1_).subs(q[0], q0), q[1])[0]              # C1
-q1_g1 = sp.solve(sp.Eq(k * Q1_, P1_).subs(q[0], q0), q[1])[0]          # G1: P' = k Q'
+q1_g1 = sp.solve(sp.Eq(k * Q1_, P1_).subs(q[0], q0), q[1])[0]     # P' = k Q'
 q2_c2 = sp.solve(sp.Eq(Q2_, P2_).subs({q[0]: q0, q[1]: q1_c1}), q[2])[0]
-q2_g2 = sp.solve(sp.Eq(Q2_, P2_ / k**2 + beta2 * P1_)
-                 .subs({q[0]: q0, q[1]: q1_g1}), q[2])[0]              # β1 = 1/k
+g2_eq = sp.Eq(Q2_, P2_ / k**2 + beta2 * P1_)                       # β1 = 1/k
+q2_g2 = sp.solve(g2_eq.subs({q[0]: q0, q[1]: q1_g1}), q[2])[0]
 {"q0": q0, "q1 (C1)": q1_c1, "q1 (G1)": q1_g1, "q2 (C2)": q2_c2}
 
 # %% slideshow={"slide_type": "skip"} tags=["check"]

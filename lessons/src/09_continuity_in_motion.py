@@ -218,9 +218,12 @@ check(jx.G == 1 and jx.C == 0, "while the original joint is G1, not C1")
 # lurch is gone), and the acceleration is continuous exactly where $\kappa N$ is: at a joint,
 # that is **$G^2$**. A $C^1$ path that is not $G^2$ still jolts, sideways.
 
-# %% slideshow={"slide_type": "fragment"}
+# %% [markdown] slideshow={"slide_type": "subslide"}
+# ### Arc length of the parabola, and of the paths
+
+# %% slideshow={"slide_type": "-"}
 par = sp.Matrix([t, t**2])
-s_of_t = sp.integrate(sp.sqrt(1 + 4 * t**2), (t, 0, t))    # distance along (t, t²)
+s_of_t = sp.integrate(sp.sqrt(1 + 4 * t**2), (t, 0, t))  # along (t, t²)
 s_of_t
 
 # %% slideshow={"slide_type": "skip"} tags=["check"]
