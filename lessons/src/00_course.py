@@ -195,14 +195,23 @@ check("P1 = (3.000, 1.000)" in demo.readout_text, "the readout shows P1 = (3.000
 #
 # 1. You ran cell 5, edited cell 3 and ran it again. Which state does the kernel hold?
 # 2. Why does a lesson compare floats with a tolerance instead of `==`?
-# 3. A result line starts with ✓. What does that tell you, and what would ✗ mean?
-# 4. Validation passes. Are you guaranteed full marks?
 #
 # <details><summary>Answers</summary>
 #
 # 1. Whatever ran last: cell 3's new definitions on top of cell 5's results. Restart and run
 #    all to get a state that matches the page.
 # 2. Floating-point arithmetic rounds; results that are equal mathematically differ in the last bits.
+#
+# </details>
+
+# %% [markdown] slideshow={"slide_type": "subslide"}
+# ## Check yourself (continued)
+#
+# 3. A result line starts with ✓. What does that tell you, and what would ✗ mean?
+# 4. Validation passes. Are you guaranteed full marks?
+#
+# <details><summary>Answers</summary>
+#
 # 3. ✓: the claim was computed and holds for the values on the page. ✗: it does not hold; the
 #    cell stops and says what differed.
 # 4. No: validation runs only the visible tests; more tests run at grading time.

@@ -600,8 +600,6 @@ check("direction" in explorer.readout.value, "the readout shows the direction co
 # 1. Why can't $y = f(x)$ describe a circle? What goes wrong at $(1, 0)$?
 # 2. How do you test whether $(0.6, 0.7)$ is inside $x^2 + y^2 = 1$?
 # 3. $Q(t) = (t^2, t^4)$, $R(s) = (s, s^2)$, $s \ge 0$: same points? Same tangents?
-# 4. Trig calls and multiplications for 360 incremental points on a circle?
-# 5. Five points give a conic with $B^2 - 4AC = 0$. Which kind?
 #
 # <details><summary>Answers</summary>
 #
@@ -610,6 +608,17 @@ check("direction" in explorer.readout.value, "the readout shows the direction co
 # 2. Evaluate $F = 0.36 + 0.49 - 1 = -0.15 < 0$: inside.
 # 3. Same set (the parabola $y = x^2$, $x \ge 0$), different parametrization: $Q'(t) = (2t, 4t^3)$,
 #    $R'(s) = (1, 2s)$. Same direction where both are nonzero, different lengths; $Q'(0) = 0$.
+#
+# </details>
+
+# %% [markdown] slideshow={"slide_type": "subslide"}
+# ## Check yourself (continued)
+#
+# 4. Trig calls and multiplications for 360 incremental points on a circle?
+# 5. Five points give a conic with $B^2 - 4AC = 0$. Which kind?
+#
+# <details><summary>Answers</summary>
+#
 # 4. Two (one $\sin\Delta t$, one $\cos\Delta t$), plus $4 \cdot 359$ multiplications (and
 #    $2 \cdot 359$ additions about the origin, $6 \cdot 359$ about another centre).
 # 5. A parabola (or a degenerate pair of parallel lines).

@@ -301,21 +301,27 @@ for kval, C, G in [(2, 0, 1), (sp.Rational(1, 2), 0, 1), (1, 1, 1), (-1, 0, 0)]:
 # %% [markdown] slideshow={"slide_type": "subslide"}
 # ### Second segments for k = 0.3, 1, 3 and −1
 
-# %% slideshow={"slide_type": "-"}
-fig, ax = plt.subplots(figsize=(7, 2.8))
-quiet(fig)
+# %% slideshow={"slide_type": "skip"}
 P1n, P4n, P7n = (np.array(geo[n], float) for n in ("P1", "P4", "P7"))
 R1n, R4n, R7n = (np.array(geo[n], float) for n in ("R1", "R4", "R7"))
 first = sl.Hermite(P1n, P4n, R1n, R4n)
 seconds = {kv: sl.Hermite(P4n, P7n, kv * R4n, R7n)
            for kv in (0.3, 1.0, 3.0, -1.0)}
-slp.plot_curve(first, ax, color="k", label="segment 1")
-for kval, second in seconds.items():
-    slp.plot_curve(second, ax, label=f"k = {kval:g}")
-slp.plot_points([P1n, P4n, P7n], ax, color="C3")
-ax.legend(fontsize="small", loc="upper left", bbox_to_anchor=(1.0, 1.0))
-fig.subplots_adjust(right=0.78)
-ax.set_aspect("equal")
+
+
+def plot_joins():
+    fig, ax = plt.subplots(figsize=(7, 2.8))
+    quiet(fig)
+    slp.plot_curve(first, ax, color="k", label="segment 1")
+    for kval, second in seconds.items():
+        slp.plot_curve(second, ax, label=f"k = {kval:g}")
+    slp.plot_points([P1n, P4n, P7n], ax, color="C3")
+    ax.legend(fontsize="small", loc="upper left", bbox_to_anchor=(1.0, 1.0))
+    fig.subplots_adjust(right=0.78)
+    ax.set_aspect("equal")
+
+# %% slideshow={"slide_type": "-"}
+plot_joins()
 
 # %% slideshow={"slide_type": "skip"} tags=["check"]
 for kval, second in seconds.items():
@@ -369,6 +375,21 @@ check_equal(sp.solve(c2, Ri)[0], (3*(Pp - Pm) - Rm - Rp) / 4,
 # linear in $n$. What *is* true is that every tangent depends on every point (global control).
 
 # %% slideshow={"slide_type": "skip"}
+def plot_end_conditions():
+    fig, axs = plt.subplots(1, 3, figsize=(7, 2.2), sharex=True, sharey=True)
+    quiet(fig)
+    for ax, (bc, s) in zip(axs, splines.items(), strict=True):
+        slp.plot_curve(s, ax, n=400)
+        kmax = np.max(np.abs(slp.signed_curvature(s, s.parameters(400))))
+        slp.plot_curvature_comb(s, ax, n=150, scale=0.8 / kmax)  # longest: 0.8
+        slp.plot_points(P, ax, color="C3")
+        if bc == "clamped":
+            slp.plot_tangents(s, [0.0, 6.0], ax, scale=0.5, color="C2")
+        ax.set_title(bc)
+        ax.set_aspect("equal")
+    fig.tight_layout()
+
+
 def tangent_system(P, bc, ends=None):
     """The dense matrix of the system above (for checking; the library solves it in O(n))."""
     n = len(P)
@@ -419,18 +440,7 @@ check(all(np.allclose(closed.derivative(nu)(0.0), closed.derivative(nu)(7.0)) fo
       "closed: position, Q' and Q'' agree at t = 0 and t = 7 (periodic)")
 
 # %% slideshow={"slide_type": "fragment"}
-fig, axs = plt.subplots(1, 3, figsize=(7, 2.2), sharex=True, sharey=True)
-quiet(fig)
-for ax, (bc, s) in zip(axs, splines.items(), strict=True):
-    slp.plot_curve(s, ax, n=400)
-    kmax = np.max(np.abs(slp.signed_curvature(s, s.parameters(400))))
-    slp.plot_curvature_comb(s, ax, n=150, scale=0.8 / kmax)  # longest: 0.8
-    slp.plot_points(P, ax, color="C3")
-    if bc == "clamped":
-        slp.plot_tangents(s, [0.0, 6.0], ax, scale=0.5, color="C2")
-    ax.set_title(bc)
-    ax.set_aspect("equal")
-fig.tight_layout()
+plot_end_conditions()
 
 # %% [markdown] slideshow={"slide_type": "notes"}
 # Compare the ends: natural ends go straight (the comb shrinks to zero at the end points),
