@@ -41,6 +41,7 @@ import sympy as sp
 import splinelab as sl
 from splinelab.surfaces import AdaptiveTessellation, BezierPatch, grid_mesh
 from splinelab.surfaces import tessellate as ts
+from splinelab.lesson import check, check_close, check_equal
 
 rng = np.random.default_rng(16)
 t, d, h = sp.symbols("t d h", real=True)
@@ -68,17 +69,22 @@ cubic = c3 * t**3 + c2 * t**2 + c1 * t + c0        # one coordinate of any cubic
 
 # %% slideshow={"slide_type": "fragment"}
 # forward differences of a cubic with step h at t = 0
-D1 = sp.expand(cubic.subs(t, h) - cubic.subs(t, 0))
-D2 = sp.expand(cubic.subs(t, 2 * h) - 2 * cubic.subs(t, h) + cubic.subs(t, 0))
-D3 = sp.expand(sp.expand((cubic.subs(t, 3 * h) - 3 * cubic.subs(t, 2 * h)
-                          + 3 * cubic.subs(t, h) - cubic.subs(t, 0))))
-assert D1 == sp.expand(c3 * h**3 + c2 * h**2 + c1 * h)
-assert D2 == sp.expand(6 * c3 * h**3 + 2 * c2 * h**2)
-assert D3 == 6 * c3 * h**3                        # constant: no t left
-# central differences: Q(t-d) + Q(t+d) = 2 Q(t) + d² Q''(t), and Q'' is linear
+Q = lambda x: cubic.subs(t, x)                   # noqa: E731
+D1 = sp.expand(Q(h) - Q(0))
+D2 = sp.expand(Q(2 * h) - 2 * Q(h) + Q(0))
+D3 = sp.expand(Q(3 * h) - 3 * Q(2 * h) + 3 * Q(h) - Q(0))
+# central differences: Q(t-d) + Q(t+d) - 2 Q(t), compared with d² Q''(t)
 Qpp = cubic.diff(t, 2)
-assert sp.expand(cubic.subs(t, t - d) + cubic.subs(t, t + d) - 2 * cubic - d**2 * Qpp) == 0
-assert sp.expand(Qpp.subs(t, t - d) + Qpp.subs(t, t + d) - 2 * Qpp) == 0
+central_gap = sp.expand(Q(t - d) + Q(t + d) - 2 * cubic - d**2 * Qpp)
+D1, D2, D3, central_gap
+
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+check_equal(D1, c3 * h**3 + c2 * h**2 + c1 * h, "Δ₁ = c₃h³ + c₂h² + c₁h")
+check_equal(D2, 6 * c3 * h**3 + 2 * c2 * h**2, "Δ₂ = 6c₃h³ + 2c₂h²")
+check_equal(D3, 6 * c3 * h**3, "Δ₃ = 6c₃h³: constant, no t left")
+check_equal(central_gap, 0, "Q(t − d) + Q(t + d) = 2Q(t) + d²Q″(t) for a cubic")
+check_equal(Qpp.subs(t, t - d) + Qpp.subs(t, t + d) - 2 * Qpp, 0,
+            "Q″ is linear: its midpoint is the mean of its neighbours");
 
 # %% [markdown] slideshow={"slide_type": "fragment"}
 # So with $E = \tfrac{d^2}{2}Q''$: $E_m = \tfrac12(E_a + E_b)$ and $Q_m = \tfrac12(Q_a + Q_b) - E_m$,
@@ -87,9 +93,13 @@ assert sp.expand(Qpp.subs(t, t - d) + Qpp.subs(t, t + d) - 2 * Qpp) == 0
 
 # %% slideshow={"slide_type": "fragment"}
 P0, P1, P2, P3 = sp.symbols("P0:4")
-bez = sum(sp.binomial(3, i) * t**i * (1 - t) ** (3 - i) * p for i, p in enumerate([P0, P1, P2, P3]))
-assert sp.expand(bez.diff(t, 2).subs(t, 0) - 6 * (P0 - 2 * P1 + P2)) == 0
-assert sp.expand(bez.diff(t, 2).subs(t, 1) - 6 * (P1 - 2 * P2 + P3)) == 0
+bez = sum(sp.binomial(3, i) * t**i * (1 - t) ** (3 - i) * p
+          for i, p in enumerate([P0, P1, P2, P3]))
+bez.diff(t, 2).subs(t, 0).factor(), bez.diff(t, 2).subs(t, 1).factor()
+
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+check_equal(bez.diff(t, 2).subs(t, 0), 6 * (P0 - 2 * P1 + P2), "Q″(0) = 6(P₀ − 2P₁ + P₂)")
+check_equal(bez.diff(t, 2).subs(t, 1), 6 * (P1 - 2 * P2 + P3), "Q″(1) = 6(P₁ − 2P₂ + P₃)");
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## All four give the same grid
@@ -100,12 +110,13 @@ g = np.linspace(0, 1, 9)
 reference = BezierPatch(net)(g, g)
 grids = {"direct": ts.grid_direct(net, 8), "de Casteljau": ts.grid_de_casteljau(net, 3),
          "forward": ts.grid_forward(net, 8), "central": ts.grid_central(net, 3)}
-for name, grid in grids.items():
-    assert np.allclose(grid, reference, atol=1e-12), name
-# forward differencing accumulates rounding (each point depends on all before it)
 errors = {k: float(np.abs(x - reference).max()) for k, x in grids.items()}
-assert errors["forward"] >= errors["direct"]
 errors
+
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+check(all(e < 1e-12 for e in errors.values()), "all four grids equal the patch to 1e-12")
+check(errors["forward"] >= errors["direct"],
+      "forward differencing accumulates the most rounding (each point depends on all before)");
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Counting the operations
@@ -114,36 +125,48 @@ errors
 # addition counter and every `*`/`/` one to a multiplication counter. Nothing is typed in.
 
 # %% slideshow={"slide_type": "fragment"}
-table = ts.operation_counts(net)
-rows = [f"| {name} | {r['adds']} | {r['mults']} |" for name, r in table.items()]
-notes = ts.NOTES_COUNTS
-rows += [f"| notes: direct | {notes['direct'][0]} | {notes['direct'][1]} |",
-         f"| notes: central differencing | {notes['central'][0]} | {notes['central'][1]} |"]
 from IPython.display import Markdown
-Markdown("| method (9×9 grid, 3D) | additions | multiplications |\n|---|---|---|\n" + "\n".join(rows))
 
-# %% slideshow={"slide_type": "fragment"}
-for r in table.values():
-    assert np.allclose(r["grid"], reference, atol=1e-12)
+table = ts.operation_counts(net)
+notes = {"direct (per point)": (81 * 51, 81 * 116),      # 51 / 116 per point, times 81
+         "direct (amortized)": ts.NOTES_COUNTS["direct"],  # their whole-grid figure
+         "central differencing": ts.NOTES_COUNTS["central"]}
+rows = [f"| {name} | {r['adds']} / {r['mults']} | "
+        + (" / ".join(map(str, notes[name])) if name in notes else "—") + " |"
+        for name, r in table.items()]
+Markdown("| 9×9 grid, 3-D | ours: adds / mults | notes: adds / mults |\n|---|---|---|\n"
+         + "\n".join(rows))
+
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+check(all(np.allclose(r["grid"], reference, atol=1e-12) for r in table.values()),
+      "every counted run produced the right grid")
 per_point = table["direct (per point)"]
-assert (per_point["adds"], per_point["mults"]) == (81 * 47, 81 * 76)
-central = table["central differencing"]
-assert central["adds"] < notes["central"][0] and central["mults"] < notes["central"][1]
-# the notes' direct figures factor as 81 points x 106 multiplies and 81 x 49 + 9 adds
-assert notes["direct"][1] == 81 * 106 and notes["direct"][0] == 81 * 49 + 9
-# de Casteljau: 21 patch splits x 12 curve halvings x 6 midpoints x 3 coordinates
-assert table["de Casteljau"]["adds"] == 21 * 12 * 6 * 3
+check_equal((per_point["adds"], per_point["mults"]), (81 * 47, 81 * 76),
+            "our per-point direct evaluation: 47 adds and 76 mults per point, × 81")
+check(per_point["adds"] < 81 * 51 and per_point["mults"] < 81 * 116,
+      "below the notes' per-point 51 / 116 (× 81 = 4131 / 9396)")
+check(notes["direct (amortized)"] != (81 * 51, 81 * 116)
+      and all(a < b for a, b in zip(notes["direct (amortized)"], (81 * 51, 81 * 116))),
+      "the notes' 3978 / 8586 is their amortized figure, below their own 81 × per-point")
+amort, central = table["direct (amortized)"], table["central differencing"]
+check(amort["adds"] < 3978 and amort["mults"] < 8586,
+      "amortized against amortized: ours 1062 / 1476 is below the notes' 3978 / 8586")
+check(central["adds"] < 1506 and central["mults"] < 1488,
+      "central differencing: ours is below the notes' 1506 / 1488")
+check_equal(table["de Casteljau"]["adds"], 21 * 12 * 6 * 3,
+            "de Casteljau: 21 patch splits × 12 halvings × 6 midpoints × 3 coordinates");
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Why our numbers differ from the notes'
 #
-# * **Direct.** We count 47 additions and 76 multiplications per point (8 multiplies and one
-#   addition for each set of Bernstein values, then rows first: $4\cdot 12 + 12$ multiplies).
-#   The notes say 51 and 116 per point and $3978 = 81\cdot49 + 9$, $8586 = 81\cdot106$ for the
-#   grid, which fits a per-point sum that multiplies $B_i(u)\,B_j(v)\,P_{ij}$ separately for each
-#   of the 16 terms and 3 coordinates ($96$) plus basis work; they do not show their accounting.
-#   Sharing work along the grid ("amortized") brings direct evaluation to about 1060 additions
-#   and 1480 multiplications: already below the notes' central-differencing figure.
+# * **Direct, per point.** The notes give 51 additions and 116 multiplications for one point,
+#   so $81 \cdot 51 = 4131$ and $81 \cdot 116 = 9396$ for the grid without sharing. We count 47 and
+#   76 per point (8 multiplies and one addition for each set of Bernstein values, then rows
+#   first: $4\cdot 12 + 12$ multiplies), $3807 / 6156$ for the grid.
+# * **Direct, amortized.** Their $3978 / 8586$ is the *whole grid* with work shared along rows
+#   and columns, a little below their own $4131 / 9396$. Sharing the Bernstein values and the
+#   row sums $C_i(v_l)$ brings ours to $1062 / 1476$: compare that with $3978 / 8586$. Theirs
+#   shares far less than it could; they do not show their accounting.
 # * **Central differencing.** Our version keeps $E = \tfrac{d^2}{2}Q''$ pre-scaled, so a
 #   midpoint costs 3 additions and 2 multiplications per coordinate, and we count 975 / 1014
 #   against the notes' 1506 / 1488. The notes do not give their operation-level algorithm;
@@ -160,23 +183,24 @@ assert table["de Casteljau"]["adds"] == 21 * 12 * 6 * 3
 # ## Uniform vs adaptive subdivision
 #
 # A uniform grid spends as many triangles on flat parts as on curved ones. **Adaptive**
-# subdivision splits a piece only while it is not flat: here the test is
+# subdivision splits a piece only while it is not flat: here the criterion is
 # $\max_{ij}|P_{ij} - L(i/3, j/3)|$ with $L$ the bilinear quad of the corners, a guaranteed bound
 # on the distance from the patch to that quad (linear precision + convex hull). Splits alternate
 # in $u$ and $v$ (notes 004).
 
 # %% slideshow={"slide_type": "fragment"}
 bumpy = np.zeros((4, 4, 3))
-bumpy[..., 0], bumpy[..., 1] = np.meshgrid(np.linspace(0, 3, 4), np.linspace(0, 3, 4), indexing="ij")
+side = np.linspace(0, 3, 4)
+bumpy[..., 0], bumpy[..., 1] = np.meshgrid(side, side, indexing="ij")
 bumpy[3, 3, 2] = 2.0                                       # one raised corner
 leaves = ts.subdivide_adaptive(BezierPatch(bumpy), 0.02)
-depths = sorted({lf.depth for lf in leaves})
-assert len(depths) > 1                                     # finer near the raised corner
-assert all(ts.flatness(lf.net) <= 0.02 for lf in leaves)
-# a uniform grid fine enough everywhere needs the finest leaves' size everywhere
 finest = min((lf.u1 - lf.u0) * (lf.v1 - lf.v0) for lf in leaves)
-assert len(leaves) < 1 / finest
-len(leaves), int(1 / finest)
+print(f"{len(leaves)} adaptive pieces; uniform at the finest size: {int(1 / finest)}")
+
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+check(len({lf.depth for lf in leaves}) > 1, "the pieces have different depths (finer near the corner)")
+check(all(ts.flatness(lf.net) <= 0.02 for lf in leaves), "every piece is flat to 0.02")
+check(len(leaves) < 1 / finest, "fewer pieces than a uniform grid at the finest size");
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Cracks, and the fix
@@ -193,19 +217,22 @@ b_net = rng.normal(size=(4, 4, 3))
 b_net[0] = a_net[-1]                                       # C0 neighbours
 tess = AdaptiveTessellation([a_net, b_net], [1.0, 0.01])   # a coarse, b fine
 gaps = tess.cracks()
-assert gaps.max() > 1e-3
 print(f"{gaps.size} T-junctions, widest crack {gaps.max():.3f}")
+v0, f0 = tess.mesh(stitch=False)
+v1, f1 = tess.mesh(stitch=True)
 
+# %% slideshow={"slide_type": "skip"} tags=["check"]
 def open_edges(faces):
+    """(edges on one triangle only, all edges) of a triangle list."""
     e = np.sort(np.concatenate([faces[:, [0, 1]], faces[:, [1, 2]], faces[:, [2, 0]]]), axis=1)
     _, counts = np.unique(e, axis=0, return_counts=True)
     return int((counts == 1).sum()), len(counts)
 
-v0, f0 = tess.mesh(stitch=False)
-v1, f1 = tess.mesh(stitch=True)
-assert open_edges(f0)[0] > open_edges(f1)[0]
+
+check(gaps.max() > 1e-3, "tolerances 1 and 0.01: a crack wider than 10⁻³ opens")
+check(open_edges(f0)[0] > open_edges(f1)[0], "stitching closes edges that were open")
 n_open, n_edges = open_edges(f1)
-assert len(v1) - n_edges + len(f1) == 1                   # stitched: one disc, no holes
+check_equal(len(v1) - n_edges + len(f1), 1, "stitched: V − E + F = 1, one disc without holes");
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Try it: tolerances, cracks, stitching
@@ -219,14 +246,18 @@ from splinelab.widgets.surfaces import TessellationExplorer
 tx = TessellationExplorer(BezierPatch(a_net), BezierPatch(b_net), tol_a=0.0, tol_b=-2.0)
 tx
 
-# %% slideshow={"slide_type": "fragment"}
-# exercise the explorer from the kernel
-assert tx.crack > 1e-3 and "widest crack" in tx.readout_text
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+# the explorer driven from the kernel, then restored so the crack is there to study
+start = (tx.controls["stitch"].value, tx.controls["tol_a"].value, tx.controls["tol_b"].value)
+check(tx.crack > 1e-3 and "widest crack" in tx.readout_text, "the explorer opens with a crack")
 tx.controls["stitch"].value = True
-assert "(stitched)" in tx.readout_text
-assert len(tx.faces) == len(f1)
+check("(stitched)" in tx.readout_text and len(tx.faces) == len(f1),
+      "stitch on: the explorer shows the stitched mesh")
 tx.controls["tol_a"].value = -2.0                          # refine a as much as b
-assert len(tx.tess.leaves[0]) > len(tess.leaves[0])
+check(len(tx.tess.leaves[0]) > len(tess.leaves[0]), "equal tolerances refine patch a")
+tx.controls["stitch"].value, tx.controls["tol_a"].value, tx.controls["tol_b"].value = start
+check(not tx.controls["stitch"].value and tx.crack > 1e-3,
+      "explorer back as it was: stitching off, the crack open");
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Normals for shading
@@ -238,13 +269,17 @@ assert len(tx.tess.leaves[0]) > len(tess.leaves[0])
 # %% slideshow={"slide_type": "fragment"}
 sph = sl.surfaces.sphere()
 verts, faces, normals = grid_mesh(sph, 9, 9, normals=True)
-assert np.allclose(normals, verts)                         # unit sphere: n = Q
+print(verts.shape, faces.shape, normals.shape)
+
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+check_close(normals, verts, "unit sphere: the vertex normals from Q_u × Q_v are the points")
 tri = verts[faces]
 fn = np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0])
 good = np.linalg.norm(fn, axis=1) > 1e-12                  # pole triangles collapse
 fn = fn[good] / np.linalg.norm(fn[good], axis=1, keepdims=True)
-cos = np.sum(fn * tri[good].mean(axis=1), axis=1) / np.linalg.norm(tri[good].mean(axis=1), axis=1)
-assert np.all(cos > 0.9)                                   # facets point outward, roughly
+mid = tri[good].mean(axis=1)
+cos = np.sum(fn * mid, axis=1) / np.linalg.norm(mid, axis=1)
+check(np.all(cos > 0.9), "the facet normals point outward, within 26°");
 
 
 # %% [markdown] slideshow={"slide_type": "slide"}
@@ -275,13 +310,16 @@ def gl_map1(data, stride, order):
 pts = rng.normal(size=(4, 3))
 interleaved = np.hstack([pts, rng.uniform(size=(4, 3))]).ravel()
 curve = gl_map1(interleaved, stride=6, order=4)
-assert np.allclose(curve.control_points, pts)
 u1, u2 = 2.0, 5.0
 u_gl = 3.5                                                  # glEvalCoord1f(3.5)
-assert np.allclose(curve((u_gl - u1) / (u2 - u1)), sl.Bezier(pts)(0.5))
-patch = BezierPatch(net)
-verts, faces = grid_mesh(patch, 9, 9)                       # glMapGrid2f(8, ..) + glEvalMesh2
-assert np.allclose(verts.reshape(9, 9, 3), reference)
+curve((u_gl - u1) / (u2 - u1))
+
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+check_close(curve.control_points, pts, "glMap1f with stride 6 reads the four points")
+check_close(curve((u_gl - u1) / (u2 - u1)), sl.Bezier(pts)(0.5),
+            "glEvalCoord1f(3.5) on [2, 5] is the curve at 1/2")
+verts, faces = grid_mesh(BezierPatch(net), 9, 9)            # glMapGrid2f(8, ..) + glEvalMesh2
+check_close(verts.reshape(9, 9, 3), reference, "glEvalMesh2 on an 8 × 8 grid = grid_mesh(9, 9)");
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Check yourself
@@ -302,14 +340,24 @@ assert np.allclose(verts.reshape(9, 9, 3), reference)
 #
 # </details>
 
-# %% slideshow={"slide_type": "fragment"}
-assert 2**3 - 1 - (2**1 - 1) == 6
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+coef = dict(zip((c0, c1, c2, c3), rng.normal(size=4)))
+step = 1 / 8
+q, d1, d2, d3 = (float(x.subs(coef).subs(h, step)) for x in (c0, D1, D2, D3))
+walked = [q]
+for _ in range(8):                                         # additions only
+    q, d1, d2 = q + d1, d1 + d2, d2 + d3
+    walked.append(q)
+exact = [float(cubic.subs(coef).subs(t, k * step)) for k in range(9)]
+check_close(walked, exact, "answer 1: three additions per point walk the cubic exactly",
+            atol=1e-12)
+check_equal((2**3 - 1) - (2**1 - 1), 6, "answer 3: 7 − 1 = 6 extra vertices")
 one = AdaptiveTessellation(BezierPatch(bumpy), 0.02)
-assert one.cracks().size > 0
+check(one.cracks().size > 0, "answer 2: one adaptively refined patch has cracks of its own");
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Exercise
 #
-# `exercises/source/surface_patches`: evaluate a bicubic patch in matrix form (task 1), the
-# ingredient of every tessellation above. Release it with `make release`; check your work with
-# `nbgrader validate surface_patches.ipynb`.
+# `exercises/surface_patches/surface_patches.ipynb`: evaluate a bicubic patch in matrix form
+# (task 1), the ingredient of every tessellation above. Before you hand it in, run
+# `nbgrader validate surface_patches.ipynb` in its folder.
