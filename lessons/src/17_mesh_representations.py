@@ -43,6 +43,7 @@ import numpy as np
 import sympy as sp
 
 import splinelab as sl
+from splinelab.lesson import check, check_close, check_equal
 from splinelab.mesh import Mesh, validate
 from splinelab.mesh.examples import box_cylinder, torus_grid
 from splinelab.mesh.measure import comparison_table, growth
@@ -71,10 +72,11 @@ box = box_cylinder()
 report = validate(box)
 report
 
-# %% slideshow={"slide_type": "fragment"}
-assert report.ok and report.closed and report.manifold and report.oriented
-assert (box.n_vertices, box.n_edges, box.n_faces) == (10, 24, 16)
-assert report.euler_characteristic == 10 - 24 + 16 == 2 and report.genus == 0
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+check(report.ok and report.closed and report.manifold and report.oriented,
+      "the box-cylinder is a closed, manifold, consistently oriented mesh")
+check_equal((box.n_vertices, box.n_edges, box.n_faces), (10, 24, 16), "V = 10, E = 24, F = 16")
+check(report.euler_characteristic == 2 and report.genus == 0, "χ = 2, genus 0");
 
 # %% [markdown] slideshow={"slide_type": "subslide"}
 # ### The box-cylinder, reconstructed
@@ -91,11 +93,14 @@ vv = VertexVertex.from_mesh(box)
 print("neighbours of each vertex (counter-clockwise from outside):")
 for v in range(10):
     print(f"  {v}:", [int(w) for w in vv.neighbours[vv.offsets[v]:vv.offsets[v + 1]]])
-assert [len(vv.vertex_edges(v)) for v in range(10)] == [5] * 8 + [4, 4]
+
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+check_equal([len(vv.vertex_edges(v)) for v in range(10)], [5] * 8 + [4, 4],
+            "vertices 0–7 have five neighbours, the centres 8 and 9 four (as the notes say)")
 tri = box.triangles()
 volume = np.einsum("ij,ij->i", box.vertices[tri[:, 0]],
                    np.cross(box.vertices[tri[:, 1]], box.vertices[tri[:, 2]])).sum() / 6
-assert np.isclose(volume, 1.0)   # divergence theorem: outward faces enclose the unit box
+check_close(volume, 1.0, "the outward faces enclose the unit box (divergence theorem)");
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Seven ways to store it
@@ -133,12 +138,14 @@ print("vertices", we.edge_vertex[0], "faces (left, right)", we.edge_face[0],
       "wings (left prev, left next, right prev, right next)", we.wings[0])
 print("half 0: from", he.origin[0], "face", he.face[0], "next", he.next[0],
       "| half 1: from", he.origin[1], "face", he.face[1], "next", he.next[1])
+# %% slideshow={"slide_type": "skip"} tags=["check"]
 left, right = (box.faces[f] for f in we.edge_face[0])
-assert (4, 5) in [(left[i], left[(i + 1) % 3]) for i in range(3)]      # left walks 4 -> 5
-assert (5, 4) in [(right[i], right[(i + 1) % 3]) for i in range(3)]    # right walks 5 -> 4
+check((4, 5) in [(left[i], left[(i + 1) % 3]) for i in range(3)]
+      and (5, 4) in [(right[i], right[(i + 1) % 3]) for i in range(3)],
+      "the left face walks 4 → 5, the right face 5 → 4")
 lp, ln, rp, rn = (set(box.edges[w].tolist()) for w in we.wings[0])
-assert 4 in lp and 5 in ln and 5 in rp and 4 in rn   # wings meet edge 0 at the right ends
-assert he.origin[he.next[0]] == he.origin[1]          # the next half starts where half 0 ends
+check(4 in lp and 5 in ln and 5 in rp and 4 in rn, "the four wings meet edge 0 at the right ends")
+check(he.origin[he.next[0]] == he.origin[1], "the next half starts where half 0 ends");
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Lossless, precisely
@@ -158,16 +165,20 @@ assert he.origin[he.next[0]] == he.origin[1]          # the next half starts whe
 # %% slideshow={"slide_type": "fragment"}
 shuffled = Mesh(box.vertices, [f[k:] + f[:k] for f, k in
                                zip(box.faces[::-1], rng.integers(0, 3, 16))])
-for cls in REPRESENTATIONS:
-    back = cls.from_mesh(shuffled).to_mesh()
-    if cls is PolygonList:
-        assert back == renumber_by_first_appearance(shuffled)
-    elif cls is VertexVertex:
-        assert back.canonical() == shuffled.canonical() and back != shuffled
-    else:
-        assert back == shuffled
-# and any scheme converts into any other through the face-vertex mesh
-assert convert(convert(reps["half-edge"], WingedEdge), EdgeList).to_mesh() == box
+back = {cls.name: cls.from_mesh(shuffled).to_mesh() for cls in REPRESENTATIONS}
+print({name: m == shuffled for name, m in back.items()})
+
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+exact = [c.name for c in REPRESENTATIONS if c not in (PolygonList, VertexVertex)]
+check(all(back[name] == shuffled for name in exact),
+      "face-vertex, edge list, winged-edge, render-dynamic, half-edge: the very same mesh")
+check(back["polygon list"] == renumber_by_first_appearance(shuffled),
+      "polygon list: the same mesh, renumbered by first appearance")
+check(back["vertex-vertex"].canonical() == shuffled.canonical()
+      and back["vertex-vertex"] != shuffled,
+      "vertex-vertex: the same canonical form, not the same face order")
+check(convert(convert(reps["half-edge"], WingedEdge), EdgeList).to_mesh() == box,
+      "half-edge → winged-edge → edge list gives the box-cylinder back");
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Storage, derived
@@ -191,23 +202,23 @@ formula = {
 }
 closed_tri = sp.solve([sp.Eq(3 * F, 2 * E), sp.Eq(V - E + F, chi)], [E, F], dict=True)[0]
 print(closed_tri)
-assert closed_tri == {E: 3 * V - 3 * chi, F: 2 * V - 2 * chi}
-in_V = {k: sp.expand(f.subs({C: 2 * E, B: 0}).subs(closed_tri)) for k, f in formula.items()}
+in_V = {k: sp.expand(f.subs({C: 2 * E, B: 0}).subs(closed_tri))
+        for k, f in formula.items()}
 for k, f in in_V.items():
     print(f"{k:15s} {f}")
 
-# %% slideshow={"slide_type": "fragment"}
-# the formulas are the bytes of the real arrays: box-cylinder (chi 2) and a torus (chi 0)
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+check_equal(closed_tri, {E: 3 * V - 3 * chi, F: 2 * V - 2 * chi},
+            "closed triangle mesh: E = 3(V − χ), F = 2(V − χ)")
 torus = torus_grid(10, 8, triangles=True)
-for mesh, x in [(box, 2), (torus, 0)]:
-    for cls in REPRESENTATIONS:
-        rep = cls.from_mesh(mesh)
-        assert rep.nbytes == in_V[rep.name].subs({V: mesh.n_vertices, chi: x}), rep.name
-# the general formula also holds with boundary (a torus with two faces removed)
-holed = Mesh(torus.vertices, torus.faces[2:])
+check(all(cls.from_mesh(mesh).nbytes == in_V[cls.name].subs({V: mesh.n_vertices, chi: x})
+          for mesh, x in [(box, 2), (torus, 0)] for cls in REPRESENTATIONS),
+      "each formula is the byte count of the real arrays (box-cylinder χ = 2, torus χ = 0)")
+holed = Mesh(torus.vertices, torus.faces[2:])                # a torus with two faces removed
 hv = {V: holed.n_vertices, E: holed.n_edges, F: holed.n_faces,
       C: sum(map(len, holed.faces)), B: validate(holed).boundary_edges}
-assert all(cls.from_mesh(holed).nbytes == formula[cls.name].subs(hv) for cls in REPRESENTATIONS)
+check(all(cls.from_mesh(holed).nbytes == formula[cls.name].subs(hv) for cls in REPRESENTATIONS),
+      "the general formulas hold with a boundary too");
 
 # %% [markdown] slideshow={"slide_type": "subslide"}
 # ### The notes' storage claims, checked
@@ -224,18 +235,22 @@ assert all(cls.from_mesh(holed).nbytes == formula[cls.name].subs(hv) for cls in 
 # %% slideshow={"slide_type": "fragment"}
 Vn = sp.Symbol("V", integer=True, positive=True)
 sizes = {k: f.subs({chi: 2, V: Vn}) for k, f in in_V.items()}
-for k, f in sizes.items():   # every size is linear in V; the smallest closed mesh has V = 4
-    if k != "vertex-vertex":
-        slope, _ = sp.Poly(f - sizes["vertex-vertex"], Vn).all_coeffs()
-        assert slope > 0 and (f - sizes["vertex-vertex"]).subs(Vn, 4) > 0, k
 saving = sp.expand(sizes["winged-edge"] - sizes["render-dynamic"])
-print("winged-edge minus render-dynamic:", saving, "| ratio as V grows:",
-      sp.limit(sizes["render-dynamic"] / sizes["winged-edge"], Vn, sp.oo))
-assert saving == 48 * Vn - 96
-assert sp.limit(sizes["render-dynamic"] / sizes["winged-edge"], Vn, sp.oo) == sp.Rational(11, 15)
+ratio = sp.limit(sizes["render-dynamic"] / sizes["winged-edge"], Vn, sp.oo)
+print("winged-edge minus render-dynamic:", saving, "| ratio as V grows:", ratio)
 baumgart = (coords + 4 * (8 * E + V + F)).subs(closed_tri).subs({chi: 2, V: Vn})
-print("minimal winged-edge:", sp.expand(baumgart), " render-dynamic:", sizes["render-dynamic"])
-assert sp.expand(sizes["render-dynamic"] - baumgart) == 8
+print("minimal winged-edge:", sp.expand(baumgart))
+print("render-dynamic:", sizes["render-dynamic"])
+
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+diffs = {k: sp.Poly(f - sizes["vertex-vertex"], Vn) for k, f in sizes.items()
+         if k != "vertex-vertex"}                # every size is linear in V
+check(all(d.all_coeffs()[0] > 0 and d.as_expr().subs(Vn, 4) > 0 for d in diffs.values()),
+      "vertex-vertex is the smallest scheme for every closed triangle mesh (V ≥ 4)")
+check_equal(saving, 48 * Vn - 96, "render-dynamic saves 48V − 96 bytes on the notes' winged-edge")
+check_equal(ratio, sp.Rational(11, 15), "… about 27 % for large meshes: more than 'slightly'")
+check_equal(sizes["render-dynamic"] - baumgart, 8,
+            "against the minimal winged-edge, render-dynamic is 8 bytes larger, not smaller");
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## The queries, measured
@@ -248,7 +263,8 @@ assert sp.expand(sizes["render-dynamic"] - baumgart) == 8
 # search.
 
 # %% slideshow={"slide_type": "fragment"}
-small_mesh, large_mesh = torus_grid(12, 12, triangles=True), torus_grid(24, 24, triangles=True)
+small_mesh = torus_grid(12, 12, triangles=True)
+large_mesh = torus_grid(24, 24, triangles=True)
 small = comparison_table(small_mesh, n_samples=6, seed=1)
 large = comparison_table(large_mesh, n_samples=6, seed=1)
 kind = growth(small, large, large_mesh.n_faces / small_mesh.n_faces)
@@ -264,25 +280,25 @@ for row in large:
     print(f"{row['representation']:15s} {row['nbytes']:7d} " + " ".join(cells))
 
 
-# %% slideshow={"slide_type": "fragment"}
+# %% slideshow={"slide_type": "skip"} tags=["check"]
 def cheap(scheme, query):
     return kind[(scheme, query)] != "grows"
 
-# polygon list: "move a vertex -- need to find all the polygons that contain it"
-assert not cheap("polygon list", "move_vertex") and cheap("face-vertex", "move_vertex")
-# face-vertex: faces of a vertex and vertices of a face are direct; edges are "still hard"
-assert cheap("face-vertex", "vertex_faces") and cheap("face-vertex", "face_vertices")
-assert not cheap("face-vertex", "edge_faces")
-# edge list: "can easily find all polys that share an edge now" ...
-assert cheap("edge list", "edge_faces") and cheap("edge list", "face_edges")
-# ... but in all three "still not easy to find all the edges containing a vertex"
-assert all(not cheap(s, "vertex_edges") for s in ("polygon list", "face-vertex", "edge list"))
-# vertex-vertex: moving is cheap, faces need a traversal of the whole mesh
-assert cheap("vertex-vertex", "move_vertex") and not cheap("vertex-vertex", "vertex_faces")
-assert not cheap("vertex-vertex", "face_vertices")
-# render-dynamic: vertex -> face and face -> vertex explicit; winged/half-edge: all local
-assert cheap("render-dynamic", "vertex_faces") and cheap("render-dynamic", "face_vertices")
-assert all(cheap(s, q) for s in ("winged-edge", "half-edge", "render-dynamic") for q in QUERIES)
+
+check(not cheap("polygon list", "move_vertex") and cheap("face-vertex", "move_vertex"),
+      "polygon list: moving a vertex searches all polygons; face-vertex: it does not")
+check(cheap("face-vertex", "vertex_faces") and cheap("face-vertex", "face_vertices")
+      and not cheap("face-vertex", "edge_faces"),
+      "face-vertex: v→F and f→V direct, edges 'still hard'")
+check(cheap("edge list", "edge_faces") and cheap("edge list", "face_edges"),
+      "edge list: the faces of an edge and the edges of a face are direct")
+check(all(not cheap(s, "vertex_edges") for s in ("polygon list", "face-vertex", "edge list")),
+      "in all three, the edges of a vertex still need a search")
+check(cheap("vertex-vertex", "move_vertex") and not cheap("vertex-vertex", "vertex_faces")
+      and not cheap("vertex-vertex", "face_vertices"),
+      "vertex-vertex: moving is cheap, faces need a traversal")
+check(all(cheap(s, q) for s in ("winged-edge", "half-edge", "render-dynamic") for q in QUERIES),
+      "winged-edge, half-edge, render-dynamic: every query stays local");
 
 # %% [markdown] slideshow={"slide_type": "notes"}
 # Point at the render-dynamic row: vertex_edges and face_edges read a few dozen elements and
@@ -295,8 +311,8 @@ assert all(cheap(s, q) for s in ("winged-edge", "half-edge", "render-dynamic") f
 #
 # Click a vertex (or choose an element and its index), switch the representation and compare
 # the answers and their cost. Numbers are each scheme's own: the polygon list renumbers the
-# vertices by first appearance, render-dynamic numbers edges in sorted order. Drag a vertex to move it with `move_vertex`; turn the view with
-# the sliders.
+# vertices by first appearance, render-dynamic numbers edges in sorted order. Drag a
+# vertex to move it with `move_vertex`; turn the view with the sliders.
 
 # %% slideshow={"slide_type": "-"}
 from splinelab.widgets.mesh import QueryExplorer
@@ -304,23 +320,29 @@ from splinelab.widgets.mesh import QueryExplorer
 explorer = QueryExplorer(box, "half-edge")
 explorer
 
-# %% slideshow={"slide_type": "fragment"}
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+# the explorer driven from the kernel, then put back as it was
 e = explorer
+start = {k: e.controls[k].value for k in ("kind", "index", "representation")}
 e.controls["kind"].value = "edge"
 e.controls["index"].value = 0
-assert "edge_faces(0) = " in e.readout_text and "[2 elements read]" in e.readout_text
-reads = {}
+check("edge_faces(0) = " in e.readout_text and "[2 elements read]" in e.readout_text,
+      "half-edge: the faces of edge 0 in 2 reads")
+reads, right = {}, []
 bottom = box.vertices[[4, 5]]                                    # the edge from 4 to 5
 for name in reps:
     e.controls["representation"].value = name
     a, b = (next(v for v in range(10) if np.array_equal(e.rep.position(v), p)) for p in bottom)
     e.select("edge", e.rep.find_edge(a, b))                      # each scheme's own numbers
     answer, work = e.answers()["edge_faces"]
-    assert len(answer) == 2 and all({a, b} <= set(e.rep.face_vertices(f)) for f in answer)
+    right.append(len(answer) == 2 and all({a, b} <= set(e.rep.face_vertices(f)) for f in answer))
     reads[name] = work
-print(reads)
-assert reads["edge list"] == reads["half-edge"] == 2 < reads["face-vertex"]
-e.controls["representation"].value = "half-edge"
+check(all(right), "every scheme finds the same two faces on the edge 4–5")
+check(reads["edge list"] == reads["half-edge"] == 2 < reads["face-vertex"],
+      f"edge list and half-edge read 2 elements, face-vertex {reads['face-vertex']}")
+for k, value in start.items():
+    e.controls[k].value = value
+check(e.controls["representation"].value == "half-edge", "explorer back as it was");
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Euler characteristic and genus
@@ -335,11 +357,17 @@ e.controls["representation"].value = "half-edge"
 n, m = sp.symbols("n m", integer=True, positive=True)
 chi_torus = (n * m) - (2 * n * m) + (n * m)          # quads: V = nm, E = 2nm, F = nm
 g = sp.Symbol("g")
-assert sp.solve(sp.Eq(chi_torus, 2 - 2 * g), g) == [1]
-for mesh, genus in [(box, 0), (torus_grid(7, 5), 1), (torus_grid(6, 4, triangles=True), 1)]:
-    r = validate(mesh)
-    assert r.genus == genus and r.euler_characteristic == 2 - 2 * genus
-# invariance: split an edge of the box-cylinder (one new vertex, edge; faces cut in two)
+print("torus grid: χ =", chi_torus, " genus", sp.solve(sp.Eq(chi_torus, 2 - 2 * g), g))
+
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+check_equal(sp.solve(sp.Eq(chi_torus, 2 - 2 * g), g), [1], "an n × m torus grid: χ = 0, genus 1")
+check(all(validate(mesh).genus == genus and validate(mesh).euler_characteristic == 2 - 2 * genus
+          for mesh, genus in [(box, 0), (torus_grid(7, 5), 1),
+                              (torus_grid(6, 4, triangles=True), 1)]),
+      "validate finds genus 0 for the box-cylinder and 1 for the tori");
+
+# %% slideshow={"slide_type": "fragment"}
+# split edge 4–5 of the box-cylinder: one new vertex and edge, its two faces cut in two
 a, b = 4, 5
 mid = box.vertices[[a, b]].mean(axis=0)
 faces = []
@@ -352,8 +380,12 @@ for f in box.faces:
     else:
         faces.append(f)
 split = Mesh(np.vstack([box.vertices, mid]), faces)
-assert (split.n_vertices, split.n_edges, split.n_faces) == (11, 27, 18)
-assert split.euler_characteristic() == 2 and validate(split).ok
+print(split, "χ =", split.euler_characteristic())
+
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+check_equal((split.n_vertices, split.n_edges, split.n_faces), (11, 27, 18),
+            "split: V + 1, E + 3, F + 2")
+check(split.euler_characteristic() == 2 and validate(split).ok, "χ is still 2, the mesh still valid");
 
 # %% [markdown] slideshow={"slide_type": "subslide"}
 # ### Broken meshes get a report that says where
@@ -362,16 +394,16 @@ assert split.euler_characteristic() == 2 and validate(split).ok
 bad_faces = list(box.faces)
 bad_faces[0] = bad_faces[0][::-1]                      # one face turned inside out
 bad_faces.append((0, 1, 10))                           # a third face on edge (0, 1)
-extra = [[0.5, -1.0, 1.0], [3.0, 3.0, 3.0]]             # vertex 10, and 11 used by nothing
+extra = [[0.5, -1.0, 1.0], [3.0, 3.0, 3.0]]  # vertex 10, and 11 used by nothing
 broken = validate(Mesh(np.vstack([box.vertices, extra]), bad_faces))
 broken
 
-# %% slideshow={"slide_type": "fragment"}
-assert broken.kinds() == {"inconsistent orientation", "edge on more than two faces",
-                          "isolated vertex"}
-assert any(p.where.get("edge") == (0, 1) and p.kind == "edge on more than two faces"
-           for p in broken.problems)
-assert any(p.where == {"vertex": 11} for p in broken.problems)
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+check_equal(broken.kinds(), {"inconsistent orientation", "edge on more than two faces",
+                             "isolated vertex"}, "three kinds of problem are reported")
+check(any(p.where.get("edge") == (0, 1) and p.kind == "edge on more than two faces"
+          for p in broken.problems), "… the third face on edge (0, 1), by its edge")
+check(any(p.where == {"vertex": 11} for p in broken.problems), "… and the unused vertex 11");
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Files: OBJ
@@ -385,12 +417,19 @@ assert any(p.where == {"vertex": 11} for p in broken.problems)
 buf = io.StringIO()
 sl.mesh.write_obj(box, buf)
 print(buf.getvalue()[:160], "...")
-assert sl.mesh.loads_obj(buf.getvalue()) == box
 try:
     sl.mesh.loads_obj("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4\n")
 except ValueError as err:
     print("ValueError:", err)
-    assert "line 4" in str(err)
+
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+check(sl.mesh.loads_obj(buf.getvalue()) == box, "write, read back: the same mesh bit for bit")
+try:
+    sl.mesh.loads_obj("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4\n")
+    message = ""
+except ValueError as err:
+    message = str(err)
+check("line 4" in message, "a face naming vertex 4 of 3 is rejected with its line number");
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Check yourself
@@ -416,19 +455,21 @@ except ValueError as err:
 #
 # </details>
 
-# %% slideshow={"slide_type": "fragment"}
-assert (3 * (1000 + 4), 2 * (1000 + 4)) == (3012, 2008)
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+check_equal((closed_tri[E].subs({V: 1000, chi: -4}), closed_tri[F].subs({V: 1000, chi: -4})),
+            (3012, 2008), "answer 5: E = 3012, F = 2008")
 r = validate(box)
-assert closed_tri[E].subs({V: r.n_vertices, chi: r.euler_characteristic}) == r.n_edges
+check(closed_tri[E].subs({V: r.n_vertices, chi: r.euler_characteristic}) == r.n_edges,
+      "the same formula gives the box-cylinder's 24 edges");
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Exercise
 #
 # Two exercises go with this lesson:
 #
-# * `exercises/source/mesh_edge_list`: convert a face-vertex mesh to an edge list (edges
-#   numbered by first appearance, each pointing to its one or two faces).
-# * `exercises/source/mesh_euler`: validate a mesh (the notes' two rules, orientation) and
-#   compute its Euler characteristic and genus.
+# * `exercises/mesh_edge_list/mesh_edge_list.ipynb`: convert a face-vertex mesh to an edge
+#   list (edges numbered by first appearance, each pointing to its one or two faces).
+# * `exercises/mesh_euler/mesh_euler.ipynb`: validate a mesh (the notes' two rules,
+#   orientation) and compute its Euler characteristic and genus.
 #
-# Release them with `make release`; check your work with `nbgrader validate`.
+# Before you hand one in, run `nbgrader validate` on it in its folder.
