@@ -43,6 +43,7 @@ import sympy as sp
 import splinelab as sl
 import splinelab.symbolic as sls
 from splinelab import mesh as M
+from splinelab.lesson import check, check_close, check_equal
 from splinelab.surfaces import BSplinePatch
 from splinelab.widgets.mesh3d import SubdivisionExplorer
 
@@ -71,12 +72,14 @@ M2 = sls.bspline_matrix(2)
 S2 = M2.inv() * sp.diag(sp.Rational(1, 4), sp.Rational(1, 2), 1) * M2
 S2
 
-# %% slideshow={"slide_type": "fragment"}
+# %% slideshow={"slide_type": "skip"} tags=["check"]
 T2 = sp.Matrix([[t**2, t, 1]])
 G = sp.Matrix(sp.symbols("P0:3"))
-assert sp.expand((T2.subs(t, t / 2) * M2 * G)[0] - (T2 * M2 * S2 * G)[0]) == 0
+check_equal((T2.subs(t, t / 2) * M2 * G)[0], (T2 * M2 * S2 * G)[0],
+            "Q(t/2) with G is the segment with S·G: the left half, exactly")
 q = sp.Rational(1, 4)
-assert S2 == sp.Matrix([[3 * q, q, 0], [q, 3 * q, 0], [0, 3 * q, q]])
+check_equal(S2, sp.Matrix([[3 * q, q, 0], [q, 3 * q, 0], [0, 3 * q, q]]),
+            "S = [[3/4, 1/4, 0], [1/4, 3/4, 0], [0, 3/4, 1/4]]: Chaikin's cut points");
 
 # %% [markdown] slideshow={"slide_type": "fragment"}
 # The rows are the notes' cut points at $\tfrac14$ and $\tfrac34$ of each leg: corner cutting
@@ -91,12 +94,26 @@ gaps = []
 for level in range(1, 6):
     cut = sl.chaikin(pts, level)
     h = 0.5**level
-    u = 0.5 - 0.5 * h + np.arange(len(cut)) * h      # Greville parameters of the new points
+    u = 0.5 - 0.5 * h + np.arange(len(cut)) * h  # Greville parameters of the new points
     inside = (u >= 1.5) & (u <= 5.5)
     gaps.append(np.abs(curve(u[inside]) - cut[inside]).max())
 ratios = np.array(gaps[:-1]) / np.array(gaps[1:])
-print(np.round(gaps, 5), np.round(ratios, 2))
-assert np.allclose(ratios, 4, rtol=0.1)
+print("gaps:", np.round(gaps, 5), " ratios:", np.round(ratios, 2))
+
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+check(np.allclose(ratios, 4, rtol=0.1), "Chaikin: the gap to the curve shrinks 4× per step");
+
+# %% slideshow={"slide_type": "subslide"}
+fig, ax = plt.subplots(figsize=(6.5, 3))
+fig.canvas.toolbar_visible = False
+ax.plot(*pts.T, "o--", color="0.5", lw=1, label="control polygon")
+for level, col in [(1, "C1"), (2, "C2")]:
+    ax.plot(*sl.chaikin(pts, level).T, ".-", color=col, lw=1, ms=3,
+            label=f"Chaikin ×{level}")
+dense = curve(np.linspace(*curve.domain, 400))
+ax.plot(*dense.T, color="C0", lw=2, label="quadratic B-spline")
+ax.set_aspect("equal"); ax.set_axis_off(); ax.legend(fontsize="x-small", loc="best")
+plt.show()
 
 # %% [markdown] slideshow={"slide_type": "subslide"}
 # ### The cubic rules the same way
@@ -109,8 +126,11 @@ assert np.allclose(ratios, 4, rtol=0.1)
 # %% slideshow={"slide_type": "fragment"}
 M3 = sls.bspline_matrix(3)
 S3 = M3.inv() * sp.diag(sp.Rational(1, 8), sp.Rational(1, 4), sp.Rational(1, 2), 1) * M3
-assert S3 == sp.Matrix([[4, 4, 0, 0], [1, 6, 1, 0], [0, 4, 4, 0], [0, 1, 6, 1]]) / 8
 S3
+
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+check_equal(S3, sp.Matrix([[4, 4, 0, 0], [1, 6, 1, 0], [0, 4, 4, 0], [0, 1, 6, 1]]) / 8,
+            "cubic halving: edge points (1, 1)/2 and vertex points (1, 6, 1)/8");
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Doo–Sabin, as the notes describe it
@@ -125,11 +145,16 @@ S3
 # %% slideshow={"slide_type": "fragment"}
 V, E, F = sp.symbols("V E F", integer=True)
 Vd, Ed, Fd = 2 * E, 4 * E, F + E + V
-assert sp.expand(Vd - Ed + Fd - (V - E + F)) == 0     # χ is kept
 ds = M.doo_sabin(M.cube())
-assert (ds.n_vertices, ds.n_edges, ds.n_faces) == tuple(
-    int(x.subs({V: 8, E: 12, F: 6})) for x in (Vd, Ed, Fd)) == (24, 48, 26)
-assert sorted(map(len, ds.faces)) == [3] * 8 + [4] * 18   # 8 V-faces are triangles
+print("χ changes by", sp.expand(Vd - Ed + Fd - (V - E + F)), "| cube after one step:", ds)
+
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+check_equal(Vd - Ed + Fd, V - E + F, "Doo–Sabin keeps χ: 2E − 4E + (F + E + V) = V − E + F")
+check_equal((ds.n_vertices, ds.n_edges, ds.n_faces),
+            tuple(int(x.subs({V: 8, E: 12, F: 6})) for x in (Vd, Ed, Fd)),
+            "the cube: 24 vertices, 48 edges, 26 faces, as counted")
+check_equal(sorted(map(len, ds.faces)), [3] * 8 + [4] * 18,
+            "its 8 V-faces are triangles, the other 18 quads");
 
 # %% [markdown] slideshow={"slide_type": "subslide"}
 # ### Where the new point goes: the notes' wording is wrong
@@ -147,14 +172,18 @@ v, a, b, d = sp.symbols("v a b d")
 c = (v + a + b + d) / 4
 notes_rule = sp.expand((v + c) / 2)
 average_rule = sp.expand((v + (v + a) / 2 + (v + b) / 2 + c) / 4)
-chaikin2 = sp.Matrix([[3, 1]]).T * sp.Matrix([[3, 1]]) / 16         # [[v, a], [b, d]]
-tensor = sp.expand(chaikin2[0, 0] * v + chaikin2[0, 1] * a + chaikin2[1, 0] * b + chaikin2[1, 1] * d)
+w2 = sp.Matrix([[3, 1]]).T * sp.Matrix([[3, 1]]) / 16             # [[v, a], [b, d]]
+tensor = sp.expand(w2[0, 0] * v + w2[0, 1] * a + w2[1, 0] * b + w2[1, 1] * d)
+notes_rule, average_rule, tensor
+
+# %% slideshow={"slide_type": "skip"} tags=["check"]
 alpha = [sp.Rational(1, 4) + sp.Rational(5, 16)] + [(3 + 2 * sp.cos(2 * sp.pi * k / 4)) / 16
                                                     for k in (1, 2, 3)]
-assert average_rule == tensor
-assert sp.expand(alpha[0] * v + alpha[1] * a + alpha[2] * d + alpha[3] * b) == tensor
-assert notes_rule == sp.expand((5 * v + a + b + d) / 8) and notes_rule != tensor
-notes_rule, tensor
+check_equal(average_rule, tensor, "the four-point average is the biquadratic (9, 3, 3, 1)/16")
+check_equal(alpha[0] * v + alpha[1] * a + alpha[2] * d + alpha[3] * b, tensor,
+            "Doo & Sabin's α weights give the same on a quad")
+check(notes_rule == sp.expand((5 * v + a + b + d) / 8) and notes_rule != tensor,
+      "the notes' (v + c)/2 is (5, 1, 1, 1)/8: not the B-spline rule");
 
 # %% [markdown] slideshow={"slide_type": "subslide"}
 # ### Convergence to the biquadratic B-spline, measured
@@ -182,15 +211,21 @@ def gaps_to(degree, scheme, rule="average", levels=range(1, 5)):
     return np.array(out), limit
 
 
+# %% slideshow={"slide_type": "fragment"}
 ds_gaps, quad_limit = gaps_to(2, "doo-sabin")
 notes_gaps, _ = gaps_to(2, "doo-sabin", "notes")
 print("corrected:", np.round(ds_gaps, 5), " notes:", np.round(notes_gaps, 5))
-assert np.allclose(ds_gaps[:-1] / ds_gaps[1:], 4, rtol=0.1)
-assert notes_gaps[-1] > 0.1 and notes_gaps[-2] / notes_gaps[-1] < 1.1   # stalls, no 4x
+
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+check(np.allclose(ds_gaps[:-1] / ds_gaps[1:], 4, rtol=0.1),
+      "corrected Doo–Sabin: 4× closer to the biquadratic surface per level")
+check(notes_gaps[-1] > 0.1 and notes_gaps[-2] / notes_gaps[-1] < 1.1,
+      "the notes' rule stalls above 0.1: no convergence to the B-spline surface")
 r1, pu1, pv1 = M.subdivide_net(net, 2, "doo-sabin")
 refined = BSplinePatch(M.greville_knots(pu1, 2), M.greville_knots(pv1, 2), r1, 2, 2)
 s_ = np.linspace(1, 6, 9)
-assert np.allclose(refined(s_, s_), quad_limit(s_, s_), atol=1e-12)
+check_close(refined(s_, s_), quad_limit(s_, s_), "the refined net is the knot-inserted net "
+            "(same surface to 1e-12)", atol=1e-12);
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Catmull–Clark
@@ -215,17 +250,18 @@ fps = [face(0, 0), face(0, 1), face(1, 0), face(1, 1)]
 mids = [(P[1, 1] + P[i, j]) / 2 for i, j in ((0, 1), (2, 1), (1, 0), (1, 2))]
 Qv, Rv, n_ = sum(fps) / 4, sum(mids) / 4, 4
 cc_vertex = sp.expand((Qv + 2 * Rv + (n_ - 3) * P[1, 1]) / n_)
-w_vertex, w_edge = sp.Matrix([[1, 6, 1]]) / 8, sp.Matrix([[1, 1]]) / 2
-tensor_vertex = sp.expand(sum((w_vertex.T * w_vertex)[i, j] * P[i, j]
-                              for i in range(3) for j in range(3)))
-assert cc_vertex == tensor_vertex
 cc_edge = sp.expand((P[1, 1] + P[1, 2] + face(0, 1) + face(1, 1)) / 4)   # edge P11-P12
-tensor_edge = sp.expand(sum((w_vertex.T * w_edge)[i, j] * P[i, j + 1]
-                            for i in range(3) for j in range(2)))
-assert cc_edge == tensor_edge
-assert sp.expand(face(1, 1)) == sp.expand(sum((w_edge.T * w_edge)[i, j] * P[i + 1, j + 1]
-                                              for i in range(2) for j in range(2)))
+w_vertex, w_edge = sp.Matrix([[1, 6, 1]]) / 8, sp.Matrix([[1, 1]]) / 2
 w_vertex.T * w_vertex
+
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+tensor_vertex = sum((w_vertex.T * w_vertex)[i, j] * P[i, j] for i in range(3) for j in range(3))
+check_equal(cc_vertex, tensor_vertex, "valence 4: the vertex rule is (1, 6, 1)/8 ⊗ (1, 6, 1)/8")
+tensor_edge = sum((w_vertex.T * w_edge)[i, j] * P[i, j + 1] for i in range(3) for j in range(2))
+check_equal(cc_edge, tensor_edge, "the edge rule is (1, 6, 1)/8 ⊗ (1, 1)/2")
+check_equal(face(1, 1), sum((w_edge.T * w_edge)[i, j] * P[i + 1, j + 1]
+                            for i in range(2) for j in range(2)),
+            "the face rule is (1, 1)/2 ⊗ (1, 1)/2");
 
 # %% [markdown] slideshow={"slide_type": "fragment"}
 # The valence-4 case is forced by the B-spline; for other $n$ the formula is Catmull and
@@ -247,22 +283,41 @@ corner = (Qc + 2 * Rc + (3 - 3) * one) / 3
 edge_pt = (sp.Matrix([1, 1, 1]) + sp.Matrix([1, 1, -1]) + sp.Matrix([1, 0, 0])
            + sp.Matrix([0, 1, 0])) / 4
 cc = M.catmull_clark(M.cube())
-assert (cc.n_vertices, cc.n_edges, cc.n_faces) == (26, 48, 24)
-assert corner == sp.Rational(5, 9) * one and edge_pt == sp.Matrix([sp.Rational(3, 4)] * 2 + [0])
-assert np.allclose(cc.vertices[:8], M.cube().vertices * 5 / 9)
-assert any(np.allclose(p, [0.75, 0.75, 0]) for p in cc.vertices[8:20])
-assert {tuple(np.abs(p)) for p in cc.vertices[20:]} == {(1, 0, 0), (0, 1, 0), (0, 0, 1)}
+print(cc, "| corner", list(corner), "| edge point", list(edge_pt))
+
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+check_equal((cc.n_vertices, cc.n_edges, cc.n_faces), (26, 48, 24), "the cube: 26, 48, 24")
+check(corner == sp.Rational(5, 9) * one and edge_pt == sp.Matrix([sp.Rational(3, 4)] * 2 + [0]),
+      "by hand: the corner moves to 5/9·(1, 1, 1), the edge point is (3/4, 3/4, 0)")
+check_close(cc.vertices[:8], M.cube().vertices * 5 / 9, "the library's corners agree")
+check(any(np.allclose(p, [0.75, 0.75, 0]) for p in cc.vertices[8:20]), "… and its edge points")
+check({tuple(np.abs(p)) for p in cc.vertices[20:]} == {(1, 0, 0), (0, 1, 0), (0, 0, 1)},
+      "the face points are the face centres (±1, 0, 0), …");
 
 # %% [markdown] slideshow={"slide_type": "subslide"}
 # ### Convergence to the bicubic B-spline
 
 # %% slideshow={"slide_type": "fragment"}
 cc_gaps, cubic_limit = gaps_to(3, "catmull-clark")
-print("Catmull–Clark gaps:", np.round(cc_gaps, 5), "ratios:", np.round(cc_gaps[:-1] / cc_gaps[1:], 2))
-assert np.allclose(cc_gaps[:-1] / cc_gaps[1:], 4, rtol=0.1)
+fig, ax = plt.subplots(figsize=(6, 2.8))
+fig.canvas.toolbar_visible = False
+runs = {"Doo–Sabin, corrected": ds_gaps, "Doo–Sabin, notes' rule": notes_gaps,
+        "Catmull–Clark": cc_gaps}
+for label, g_ in runs.items():
+    ax.semilogy(range(1, 5), g_, "o-", label=label)
+quarter = ds_gaps[0] / 4.0 ** np.arange(4)
+ax.semilogy(range(1, 5), quarter, "k:", lw=1, label="÷ 4 per level")
+ax.set_xlabel("level"); ax.set_ylabel("gap to the B-spline surface")
+ax.set_xticks(range(1, 5)); ax.legend(fontsize="x-small")
+plt.show()
+
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+check(np.allclose(cc_gaps[:-1] / cc_gaps[1:], 4, rtol=0.1),
+      "Catmull–Clark: 4× closer to the bicubic surface per level")
 r2, pu2, pv2 = M.subdivide_net(net, 2, "catmull-clark")
 refined3 = BSplinePatch(M.greville_knots(pu2, 3), M.greville_knots(pv2, 3), r2, 3, 3)
-assert np.allclose(refined3(s_, s_), cubic_limit(s_, s_), atol=1e-12)
+check_close(refined3(s_, s_), cubic_limit(s_, s_), "the refined net is the knot-inserted "
+            "bicubic net", atol=1e-12);
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Extraordinary vertices and the limit
@@ -277,24 +332,31 @@ assert np.allclose(refined3(s_, s_), cubic_limit(s_, s_), atol=1e-12)
 # tensor; for the cube corner it gives $\tfrac12(1,1,1)$, approached by a factor 6 per level.
 
 # %% slideshow={"slide_type": "fragment"}
-assert sp.expand((16 * sp.Symbol("v") + 4 * sp.Symbol("e") * 4 + sp.Symbol("f") * 4) / 36
-                 - (sp.Rational(16, 36) * sp.Symbol("v") + sp.Rational(16, 36) * sp.Symbol("e")
-                    + sp.Rational(4, 36) * sp.Symbol("f"))) == 0
-w6 = sp.Matrix([[1, 4, 1]]) / 6
-assert (w6.T * w6)[1, 1] == sp.Rational(16, 36) and (w6.T * w6)[0, 0] == sp.Rational(1, 36)
 ring = [tuple(e) for e in cc.edges.tolist() if 0 in e]
-e_nb = [x for e in ring for x in e if x != 0]
-f_nb = [f[(f.index(0) + 2) % 4] for f in cc.faces if 0 in f]
+e_nb = [x for e in ring for x in e if x != 0]  # edge neighbours of corner 0
+f_nb = [f[(f.index(0) + 2) % 4] for f in cc.faces if 0 in f]  # diagonal neighbours
 n0 = len(e_nb)
-v_inf = (n0**2 * cc.vertices[0] + 4 * cc.vertices[e_nb].sum(0) + cc.vertices[f_nb].sum(0)) / (n0 * (n0 + 5))
-assert n0 == 3 and np.allclose(v_inf, [-0.5, -0.5, -0.5])
+v_inf = (n0**2 * cc.vertices[0] + 4 * cc.vertices[e_nb].sum(0)
+         + cc.vertices[f_nb].sum(0)) / (n0 * (n0 + 5))
 track = np.array([M.catmull_clark(M.cube(), k).vertices[0] for k in range(1, 7)])
 steps = np.abs(track - v_inf)[:, 0]
-assert np.allclose(steps[:-1] / steps[1:], 6, rtol=0.02)
-assert list(M.extraordinary_vertices(M.catmull_clark(M.cube(), 3))) == list(range(8))
 radius = np.linalg.norm(M.catmull_clark(M.cube(), 4).vertices, axis=1)
-print(f"level-4 radius from {radius.min():.4f} to {radius.max():.4f}: smooth, but not a sphere")
-assert np.isclose(radius[0], 0.5 * np.sqrt(3), atol=1e-3) and np.ptp(radius) > 0.02
+print("limit of corner 0:", v_inf, "| ratios:", np.round(steps[:-1] / steps[1:], 2))
+print(f"level-4 radius {radius.min():.4f} to {radius.max():.4f}: smooth, not a sphere")
+
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+vs, es, fs = sp.symbols("v e f")
+w6 = sp.Matrix([[1, 4, 1]]) / 6
+check_equal((16 * vs + 4 * es * 4 + fs * 4) / 36,
+            (w6.T * w6)[1, 1] * vs + 4 * (w6.T * w6)[0, 1] * es + 4 * (w6.T * w6)[0, 0] * fs,
+            "n = 4: the limit rule (n²v + 4Σe + Σf)/(n(n + 5)) is the bicubic (1, 4, 1)/6 tensor")
+check(n0 == 3 and np.allclose(v_inf, [-0.5, -0.5, -0.5]),
+      "the cube corner (valence 3) tends to ½(−1, −1, −1)")
+check(np.allclose(steps[:-1] / steps[1:], 6, rtol=0.02), "… approached 6× closer per level")
+check_equal(list(M.extraordinary_vertices(M.catmull_clark(M.cube(), 3))), list(range(8)),
+            "after 3 steps the extraordinary vertices are still the 8 corners")
+check(np.isclose(radius[0], 0.5 * np.sqrt(3), atol=1e-3) and np.ptp(radius) > 0.02,
+      "the limit is smooth but not a sphere (radius varies by more than 0.02)");
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Try it: the level slider
@@ -307,17 +369,23 @@ assert np.isclose(radius[0], 0.5 * np.sqrt(3), atol=1e-3) and np.ptp(radius) > 0
 explorer = SubdivisionExplorer(M.cube(), max_level=4)
 explorer
 
-# %% slideshow={"slide_type": "fragment"}
-explorer.controls["level"].value = 2
-assert "V = 98, E = 192, F = 96, V - E + F = 2" in explorer.readout_text
-assert "extraordinary vertices = 8" in explorer.readout_text
-explorer.controls["scheme"].value = "Doo–Sabin"
-assert explorer.mesh == M.doo_sabin(M.cube(), 2)
-assert len(M.extraordinary_faces(explorer.mesh)) == 8          # the 8 triangles shrink but stay
-explorer.controls["level"].value = 0
-assert explorer.mesh == M.cube() and "V = 8, E = 12, F = 6" in explorer.readout_text
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+# the explorer driven from the kernel, then put back as it was
+start = (explorer.controls["scheme"].value, explorer.controls["level"].value)
 explorer.controls["scheme"].value = "Catmull–Clark"
-explorer.controls["level"].value = 1
+explorer.controls["level"].value = 2
+check("V = 98, E = 192, F = 96, V - E + F = 2" in explorer.readout_text
+      and "extraordinary vertices = 8" in explorer.readout_text,
+      "level 2: V = 98, E = 192, F = 96, 8 extraordinary vertices")
+explorer.controls["scheme"].value = "Doo–Sabin"
+check(explorer.mesh == M.doo_sabin(M.cube(), 2) and len(M.extraordinary_faces(explorer.mesh)) == 8,
+      "Doo–Sabin level 2: the 8 triangles shrink but stay")
+explorer.controls["level"].value = 0
+check(explorer.mesh == M.cube() and "V = 8, E = 12, F = 6" in explorer.readout_text,
+      "level 0 is the cube")
+explorer.controls["scheme"].value, explorer.controls["level"].value = start
+check((explorer.controls["scheme"].value, explorer.controls["level"].value) == start,
+      "explorer back as it was");
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Check yourself
@@ -338,18 +406,19 @@ explorer.controls["level"].value = 1
 #
 # </details>
 
-# %% slideshow={"slide_type": "fragment"}
+# %% slideshow={"slide_type": "skip"} tags=["check"]
 c2 = M.catmull_clark(M.cube(), 2)
-assert (c2.n_vertices, c2.n_edges, c2.n_faces) == (98, 192, 96)
-assert M.doo_sabin(M.icosphere(0)).n_vertices == 2 * 30
+check_equal((c2.n_vertices, c2.n_edges, c2.n_faces), (98, 192, 96), "answer 1: 98, 192, 96")
+check_equal(M.doo_sabin(M.icosphere(0)).n_vertices, 2 * 30, "answer 2: 2E = 60 for the icosahedron")
 tri = M.catmull_clark(M.pyramid(), 3)
-assert len(M.extraordinary_vertices(tri)) == 4 + 4          # base corners + 4 triangle centres
+check_equal(len(M.extraordinary_vertices(tri)), 4 + 4,
+            "answer 4: on a pyramid, 4 base corners + 4 triangle centres stay extraordinary");
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Exercise
 #
-# `exercises/source/catmull_clark_cube`: implement one Catmull–Clark step on the cube (face
-# points, edge points, moved vertices, the new quads). The graded tests check the counts
-# 26 / 48 / 24, the hand-derived positions above, the orientation of the new faces and a step
-# on a second mesh. Release it with `make release`; check your work with
-# `nbgrader validate catmull_clark_cube.ipynb`.
+# `exercises/catmull_clark_cube/catmull_clark_cube.ipynb`: implement one Catmull–Clark step
+# on the cube (face points, edge points, moved vertices, the new quads). Grading looks at the
+# counts 26 / 48 / 24, the hand-derived positions above, the orientation of the new faces and
+# a step on a second mesh. Before you hand it in, run `nbgrader validate catmull_clark_cube.ipynb`
+# in its folder.
