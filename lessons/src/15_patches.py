@@ -218,22 +218,28 @@ check_close(editor.net, net0, "the editor is back as it was", atol=1e-9);
 d = sp.Matrix(4, 3, lambda j, c: sp.Symbol(f"d{j}{c}"))      # D_j, symbolic
 ks = sp.symbols("k0:4", positive=True)
 E = sp.Matrix(4, 3, lambda j, c: sp.Symbol(f"e{j}{c}"))      # the edge row
+
+
 def cubic(rows):
     return sum((bern_v[j] * rows[j, :] for j in range(4)), sp.zeros(1, 3))
-da = cubic(sp.Matrix([ks[j] * d[j, :] for j in range(4)]))
-tangent, db = cubic(E).diff(v), cubic(d)
-triple = sp.expand(tangent.dot(da.cross(db)))     # 0 for all v  <=>  one tangent plane
-k_odd = dict(zip(ks, [1, 2, sp.Rational(1, 2), 3]))
+
+
+def triple_product(k, D, edge):
+    """Edge tangent · (∂_u a × ∂_u b) along the edge: 0 for all v <=> one tangent plane."""
+    da = cubic(sp.Matrix([k[j] * D[j, :] for j in range(4)]))
+    return sp.expand(cubic(edge).diff(v).dot(da.cross(cubic(D))))
+
 
 # %% slideshow={"slide_type": "skip"} tags=["check"]
-check_equal(triple.subs({ks[1]: ks[0], ks[2]: ks[0], ks[3]: ks[0]}), 0,
+check_equal(triple_product([ks[0]] * 4, d, E), 0,
             "one common k: the three vectors are coplanar for every v and every net (sufficient)")
-generic = dict(zip(list(d) + list(E), rng.integers(-3, 4, size=24).tolist()))
-check(sp.expand(triple.subs(k_odd).subs(generic)) != 0,
+k_odd = [1, 2, sp.Rational(1, 2), 3]
+general_D, general_edge = (sp.Matrix(4, 3, rng.integers(-3, 4, size=12).tolist()) for _ in "ab")
+check(triple_product(k_odd, general_D, general_edge) != 0,
       "k = (1, 2, 1/2, 3) with general D_j: not coplanar for some v (collinear pairs are not G1)")
-straight = {**{E[j, c]: [0, j, 0][c] for j in range(4) for c in range(3)},   # edge on the y axis
-            **{d[j, c]: (j + 1) * [1, 0, 2][c] for j in range(4) for c in range(3)}}  # D_j ∥ D
-check_equal(triple.subs(k_odd).subs(straight), 0,
+straight_edge = sp.Matrix([[0, j, 0] for j in range(4)])                  # on the y axis
+parallel_D = sp.Matrix([[j + 1, 0, 2 * (j + 1)] for j in range(4)])       # D_j ∥ (1, 0, 2)
+check_equal(triple_product(k_odd, parallel_D, straight_edge), 0,
             "the same k = (1, 2, 1/2, 3) on a straight edge with parallel D_j: coplanar for all v "
             "(a common k is not necessary)");
 
