@@ -1,7 +1,8 @@
 """Every lesson has what DESIGN.md (Lessons) asks of it.
 
 Objectives; a SymPy derivation (topic lessons: every lesson after 00); assert cells that
-make nbval a test (check calls, or asserts); an interactive widget from splinelab.widgets under %matplotlib widget;
+make nbval a test (check calls, or asserts); an interactive widget from splinelab.widgets
+under %matplotlib widget;
 a "check yourself" section with answers in <details>; a pointer to an exercise that
 exists in the nbgrader course; speaker notes; no network references (decks work offline).
 """
