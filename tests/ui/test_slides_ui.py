@@ -1,33 +1,74 @@
-"""Real browser: a `make slides` deck works from disk with no network.
+"""Real browser: the `make slides` decks work from disk with no network, and every slide fits.
 
-Builds lesson 03's deck (executed) with scripts/build_slides.py into a temp folder, opens it
-in headless chromium via file://, and checks that no request leaves the disk, nothing fails
-to load, reveal.js starts, MathJax typesets the math, every figure image decodes, and the
-arrow key reveals fragments. A screenshot goes to build/ui/.
+Builds every lesson's deck (executed) once with scripts/build_slides.py into a temp folder
+(``SPLINELAB_DECKS=DIR`` measures decks built before, e.g. ``build/slides``), opens them in
+headless chromium via file:// and checks:
+
+- lesson 03's deck: no request leaves the disk, nothing fails to load, reveal.js starts,
+  MathJax typesets the math, every figure image decodes, the arrow key reveals fragments;
+- every deck, at 1280x720, every slide and every fragment state (scripts/deck_fit.py): no
+  content taller than the frame, no code line cut at the right, no figure below the fold.
+  0 overflowing slides is the requirement (issue 12). Before the lesson rewrites 199 of 245
+  slides overflowed, so this test FAILS until the rewritten lessons (lessons-a: 00-09,
+  lessons-b: 10-19) are merged; the failure lists each overflowing slide.
+
+Screenshots go to build/ui/.
 """
 
 from __future__ import annotations
 
+import os
 import subprocess
 import sys
+from pathlib import Path
 
 import pytest
 from ui_helpers import LESSONS, ROOT
 
+sys.path.insert(0, str(ROOT / "scripts"))
+import deck_fit  # noqa: E402
+
+LESSON_PATHS = sorted(LESSONS.glob("[0-9][0-9]_*.ipynb"))
 DECK_LESSON = next(iter(sorted(LESSONS.glob("03_*.ipynb"))), None) or next(
-    iter(sorted(LESSONS.glob("[0-9][0-9]_*.ipynb"))), None)
+    iter(LESSON_PATHS), None)
+
+
+@pytest.fixture(scope="session")
+def decks(tmp_path_factory):
+    """The folder of every lesson's deck; a lesson whose deck failed to build has none."""
+    if os.environ.get("SPLINELAB_DECKS"):
+        return Path(os.environ["SPLINELAB_DECKS"]).resolve(), ""
+    if not LESSON_PATHS:
+        pytest.fail(f"no NN_*.ipynb lessons in {LESSONS}")
+    out = tmp_path_factory.mktemp("decks")
+    proc = subprocess.run([sys.executable, str(ROOT / "scripts" / "build_slides.py"),
+                           "--out", str(out), *map(str, LESSON_PATHS)],
+                          capture_output=True, text=True, timeout=3600, cwd=ROOT)
+    return out, proc.stdout + proc.stderr
 
 
 @pytest.fixture(scope="module")
-def deck(tmp_path_factory):
+def deck(decks):
     if DECK_LESSON is None:
         pytest.fail(f"no NN_*.ipynb lessons in {LESSONS}")
-    out = tmp_path_factory.mktemp("deck")
-    proc = subprocess.run([sys.executable, str(ROOT / "scripts" / "build_slides.py"),
-                           "--out", str(out), str(DECK_LESSON)],
-                          capture_output=True, text=True, timeout=600, cwd=ROOT)
-    assert proc.returncode == 0, f"build_slides failed:\n{proc.stdout}\n{proc.stderr}"
-    return out / f"{DECK_LESSON.stem}.slides.html"
+    out, log = decks
+    path = out / f"{DECK_LESSON.stem}.slides.html"
+    assert path.exists(), f"build_slides wrote no deck for {DECK_LESSON.name}:\n{log}"
+    return path
+
+
+@pytest.mark.parametrize("lesson", LESSON_PATHS, ids=[p.stem for p in LESSON_PATHS])
+def test_every_slide_fits_1280x720(browser, decks, lesson, artifacts):
+    out, log = decks
+    path = out / f"{lesson.stem}.slides.html"
+    assert path.exists(), f"build_slides wrote no deck for {lesson.name}:\n{log[-3000:]}"
+    fits = deck_fit.measure_deck(browser, path)
+    assert len(fits) > 1, f"{path.name}: reveal.js found {len(fits)} slide(s)"
+    bad = [f for f in fits if f.overflows]
+    (artifacts / f"deck-fit-{lesson.stem}.txt").write_text(
+        "\n".join(f.line() for f in fits) + "\n")
+    assert not bad, (f"{len(bad)} of {len(fits)} slides of {lesson.stem} overflow 1280x720:\n"
+                     + "\n".join(f.line() for f in bad))
 
 
 def test_deck_works_offline_in_the_browser(browser, deck, artifacts):
@@ -71,3 +112,50 @@ def test_deck_works_offline_in_the_browser(browser, deck, artifacts):
                 "the arrow key never revealed a fragment"
     finally:
         context.close()
+
+
+MEASURED = '''\
+# %% [markdown] slideshow={"slide_type": "slide"}
+# # A slide that fits
+
+# %% [markdown] slideshow={"slide_type": "slide"}
+# # A slide far too tall
+''' + "".join(f"#\n# line {i} of a long slide\n" for i in range(40)) + '''
+# %% [markdown] slideshow={"slide_type": "slide"}
+# # Code cut at the right
+
+# %% slideshow={"slide_type": "-"}
+x = ''' + " + ".join(f"{i}" for i in range(60)) + '''
+
+# %% [markdown] slideshow={"slide_type": "slide"}
+# # A figure below the fold
+
+# %% slideshow={"slide_type": "fragment"}
+import matplotlib
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+fig, ax = plt.subplots(figsize=(4, 9))
+ax.plot([0, 1], [0, 1])
+'''
+
+
+def test_deck_fit_sees_tall_cut_and_fold(browser, tmp_path):
+    """The measurement itself: it passes a slide that fits and catches each kind of overflow."""
+    sys.path.insert(0, str(ROOT / "scripts"))
+    import nbformat
+    import notebooks
+
+    nb = tmp_path / "96_fit_under_test.ipynb"
+    nbformat.write(notebooks.reads(MEASURED), nb)
+    proc = subprocess.run([sys.executable, str(ROOT / "scripts" / "build_slides.py"),
+                           "--out", str(tmp_path / "out"), str(nb)],
+                          capture_output=True, text=True, timeout=600, cwd=ROOT)
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+    fits = deck_fit.measure_deck(browser, tmp_path / "out" / "96_fit_under_test.slides.html")
+    kinds = [sorted({p["kind"] for p in f.problems}) for f in fits]
+    assert kinds[0] == [], fits[0].line()
+    assert "tall" in kinds[1], fits[1].line()
+    assert kinds[2] == ["cut"], fits[2].line()
+    assert "fold" in kinds[3], fits[3].line()
+    assert [p["f"] for p in fits[3].problems if p["kind"] == "fold"] == [0]  # after the click
+    assert len(fits) == 4 and fits[3].states == [-1, 0]
