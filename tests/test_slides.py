@@ -252,3 +252,40 @@ def test_failing_lesson_fails_the_build_and_leaves_no_deck(tmp_path):
     assert proc.returncode == 1
     assert "98_broken" in proc.stderr and "boom-marker" in proc.stderr
     assert not stale.exists(), "a failed lesson left a (stale) deck behind"
+
+
+def test_build_is_quiet_and_a_lesson_writing_stderr_fails_by_name(tmp_path):
+    """No "IPKernelApp ... TCP without encryption" noise; a warning in a lesson fails its deck
+    (a deck would show it as a red box), and the index lists the lesson as failed."""
+    good = tmp_path / "95_quiet.ipynb"
+    nbformat.write(notebooks.reads('# %% slideshow={"slide_type": "slide"}\nprint("hi")\n'), good)
+    noisy = tmp_path / "94_noisy.ipynb"
+    nbformat.write(notebooks.reads('# %% slideshow={"slide_type": "slide"}\nimport warnings\n'
+                                   'warnings.warn("noise-marker", DeprecationWarning)\n'), noisy)
+    out = tmp_path / "out"
+    proc = build(out, good, noisy)
+    assert proc.returncode == 1, proc.stdout + proc.stderr
+    assert "TCP without encryption" not in proc.stdout + proc.stderr
+    assert "94_noisy" in proc.stderr and "noise-marker" in proc.stderr
+    assert (out / "95_quiet.slides.html").exists()
+    assert not (out / "94_noisy.slides.html").exists()
+    index = (out / "index.html").read_text()
+    assert 'href="95_quiet.slides.html"' in index
+    assert "94_noisy: <strong>failed to build</strong>" in index
+
+
+def test_a_check_cell_shown_in_the_deck_fails_the_build(tmp_path):
+    nb = notebooks.reads('# %% slideshow={"slide_type": "slide"}\nx = 1\n\n'
+                         '# %% slideshow={"slide_type": "skip"} tags=["check"]\nassert x\n')
+    nb.cells[1].metadata.slideshow.slide_type = "fragment"  # a hand-edited notebook
+    path = tmp_path / "93_shown_check.ipynb"
+    nbformat.write(nb, path)
+    proc = build(tmp_path / "out", path, execute=False)
+    assert proc.returncode == 1
+    assert "93_shown_check" in proc.stderr and "check cells [1]" in proc.stderr
+
+
+def test_decks_hide_prompts(decks):
+    _, built = decks
+    text = built["play"][1].read_text(encoding="utf-8")
+    assert ".jp-InputPrompt, .jp-OutputPrompt { display: none; }" in text
