@@ -15,3 +15,24 @@ def cells(path: Path) -> list[tuple[bool, str, str]]:
     nb = notebooks.read_source(path)
     return [(c.cell_type == "markdown", c.metadata["slideshow"]["slide_type"], c.source)
             for c in nb.cells]
+
+
+# Lessons whose rewrite for issue 12 (student edition, checks as ✓ lines, released exercise
+# pointers) has not landed yet: tests of that rewrite mark them xfail (non-strict, so a
+# lesson that already passes shows as XPASS). Remove a lesson here once it is rewritten.
+PENDING_REWRITE = {
+    "00_course", "01_representations", "02_polynomial_curves", "03_hermite", "04_bezier",
+    "05_de_casteljau", "06_bezier_circles", "07_continuity", "08_worked_example",
+    "09_continuity_in_motion", "10_bspline_basis", "11_bspline_curves", "12_catmull_rom",
+    "13_nurbs", "14_parametric_surfaces", "15_patches", "16_tessellation",
+    "17_mesh_representations", "18_mesh_modeling", "19_subdivision",
+}
+
+
+def lesson_param(path: Path):
+    """pytest.param for a lesson source, xfail while its rewrite is pending."""
+    import pytest
+
+    marks = [pytest.mark.xfail(reason="lesson rewrite for issue 12 pending", strict=False)] \
+        if path.stem in PENDING_REWRITE else []
+    return pytest.param(path, id=path.stem, marks=marks)

@@ -25,6 +25,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "scripts"))
 import editions  # noqa: E402
 import notebooks  # noqa: E402
+from lesson_sources import lesson_param  # noqa: E402
 
 LESSON_SOURCES = editions.lesson_sources()
 
@@ -52,24 +53,6 @@ TOOLING = [re.compile(r"\b(?:tests?|tested|testing|pytest|nbval|(?<!file )browse
                       r"|selenium|headless|CI)\b", re.I),
            re.compile(r"\bCI\b")]
 INSTRUCTOR_PATHS = re.compile(r"exercises/(?:source|src)\b|\bsource/<|lessons/src")
-
-# Lessons whose rewrite (issue 12, lessons-a: 00-09, lessons-b: 10-19) has not landed yet;
-# their student edition still shows tooling talk or exercises/source. Empty this list as the
-# rewrites land (a lesson listed here that passes is reported as XPASS).
-PENDING_REWRITE = {
-    "00_course", "01_representations", "02_polynomial_curves", "03_hermite", "04_bezier",
-    "05_de_casteljau", "06_bezier_circles", "07_continuity", "08_worked_example",
-    "09_continuity_in_motion", "10_bspline_basis", "11_bspline_curves", "12_catmull_rom",
-    "13_nurbs", "14_parametric_surfaces", "15_patches", "16_tessellation",
-    "17_mesh_representations", "18_mesh_modeling", "19_subdivision",
-}
-
-
-def lesson_param(path: Path):
-    marks = [pytest.mark.xfail(reason="lesson rewrite for issue 12 pending", strict=False)] \
-        if path.stem in PENDING_REWRITE else []
-    return pytest.param(path, id=path.stem, marks=marks)
-
 
 def tags(cell) -> list[str]:
     return cell.metadata.get("tags", [])
