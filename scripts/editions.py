@@ -14,9 +14,10 @@ nbgrader's own ``generate_assignment`` preprocessors in this one process (``make
 runs the same steps per assignment through the gradebook and writes identical notebooks).
 Nothing from ``lessons/src``, ``exercises/source`` or ``exercises/src`` is copied.
 
-A rebuild never overwrites a student's work: ``.edition.json`` in the root records the
-hash of every file as written; a file is (re)written only if it is missing or still exactly
-as last written (untouched), and an edited file is kept and reported.
+A rebuild never overwrites a student's work: ``.edition.json`` in the root records a hash of
+every file's content as written (for a notebook: its cells' types and sources, so running it,
+saving outputs or JupyterLab touching its metadata does not count as editing); a file is
+(re)written only if it is missing or untouched, and an edited file is kept and reported.
 
 The instructor edition is the full notebooks in ``lessons/`` (speaker notes included) presented
 with RISE (``make lab-instructor``), and the decks of ``make slides`` (speaker view: ``s``).
@@ -92,9 +93,18 @@ def released_exercises(course: Path = EXERCISES) -> dict[str, str]:
     return out
 
 
-def _digest(text: str | bytes) -> str:
-    data = text.encode("utf-8") if isinstance(text, str) else text
-    return hashlib.sha256(data).hexdigest()
+def _digest(rel: str, data: str | bytes) -> str:
+    """Hash of what a student could have edited: a notebook's cell types, sources and tags
+    (not outputs, execution counts or other metadata); any other file's bytes."""
+    text = data.decode("utf-8", errors="replace") if isinstance(data, bytes) else data
+    if rel.endswith(".ipynb"):
+        try:
+            cells = json.loads(text)["cells"]
+            text = json.dumps([[c.get("cell_type"), "".join(c.get("source", "")),
+                                c.get("metadata", {}).get("tags", [])] for c in cells])
+        except (ValueError, KeyError, TypeError):
+            pass  # not a readable notebook: compare the bytes
+    return hashlib.sha256(text.encode("utf-8")).hexdigest()
 
 
 def install(files: dict[str, str], out: Path) -> dict[str, list[str]]:
@@ -107,9 +117,9 @@ def install(files: dict[str, str], out: Path) -> dict[str, list[str]]:
     report: dict[str, list[str]] = {"written": [], "kept": [], "unchanged": []}
     for rel, text in sorted(files.items()):
         target = out / rel
-        new = _digest(text)
+        new = _digest(rel, text)
         if target.exists():
-            current = _digest(target.read_bytes())
+            current = _digest(rel, target.read_bytes())
             if current == new:
                 manifest[rel] = new
                 report["unchanged"].append(rel)

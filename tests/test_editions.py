@@ -191,6 +191,26 @@ def test_rebuild_keeps_what_a_student_edited(tmp_path):
                                                           "exercises/c/c.ipynb"]
 
 
+def test_running_a_notebook_is_not_editing_it(tmp_path):
+    out = tmp_path / "course"
+    v1 = notebooks.reads('# %% slideshow={"slide_type": "slide"}\nx = 1\n')
+    editions.install({"l.ipynb": notebooks.render(v1)}, out)
+    ran = nbformat.read(out / "l.ipynb", 4)   # the student ran it; JupyterLab saved it
+    ran.cells[0].outputs = [nbformat.v4.new_output("stream", name="stdout", text="1\n")]
+    ran.cells[0].execution_count = 1
+    ran.cells[0].metadata["jupyter"] = {"source_hidden": True}
+    nbformat.write(ran, out / "l.ipynb")
+    v2 = notebooks.reads('# %% slideshow={"slide_type": "slide"}\nx = 2\n')
+    assert editions.install({"l.ipynb": notebooks.render(v2)}, out)["written"] == ["l.ipynb"]
+    assert nbformat.read(out / "l.ipynb", 4).cells[0].source == "x = 2"
+    edited = nbformat.read(out / "l.ipynb", 4)
+    edited.cells[0].source = "x = 2  # my note"
+    nbformat.write(edited, out / "l.ipynb")
+    v3 = notebooks.reads('# %% slideshow={"slide_type": "slide"}\nx = 3\n')
+    assert editions.install({"l.ipynb": notebooks.render(v3)}, out)["kept"] == ["l.ipynb"]
+    assert nbformat.read(out / "l.ipynb", 4).cells[0].source == "x = 2  # my note"
+
+
 def test_nbgrader_validate_works_in_the_course_root(course):
     """What a student types in the lab's terminal: the stub fails, a solution passes."""
     out, _ = course

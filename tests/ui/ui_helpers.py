@@ -43,20 +43,31 @@ LAB_SETTINGS = {
 
 
 def free_port() -> int:
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
+    """A free 127.0.0.1 port; SPLINELAB_UI_PORTS=LO-HI picks one in that range instead."""
+    span = os.environ.get("SPLINELAB_UI_PORTS")
+    candidates = range(int(span.split("-")[0]), int(span.split("-")[1]) + 1) if span else [0]
+    for port in candidates:
+        with socket.socket() as s:
+            try:
+                s.bind(("127.0.0.1", port))
+            except OSError:
+                continue
+            return s.getsockname()[1]
+    raise RuntimeError(f"no free port in SPLINELAB_UI_PORTS={span}")
 
 
 class JupyterLab:
     """``jupyter lab --allow-root --no-browser`` on 127.0.0.1 with a token, in a temp root."""
 
-    def __init__(self, root_dir: Path, work: Path, token: str, *, start_timeout: float = 90.0):
+    def __init__(self, root_dir: Path, work: Path, token: str, *, start_timeout: float = 90.0,
+                 lab_settings: dict | None = None, extra_env: dict | None = None):
+        """lab_settings replaces LAB_SETTINGS (user settings); extra_env is added to the
+        server's environment (e.g. JUPYTER_CONFIG_PATH for a shipped configuration)."""
         self.root_dir, self.token = Path(root_dir), token
         self.port = free_port()
         self.base = f"http://127.0.0.1:{self.port}"
         settings = work / "lab-settings"
-        for rel, value in LAB_SETTINGS.items():
+        for rel, value in (LAB_SETTINGS if lab_settings is None else lab_settings).items():
             f = settings / rel
             f.parent.mkdir(parents=True, exist_ok=True)
             f.write_text(json.dumps(value))
@@ -64,7 +75,7 @@ class JupyterLab:
                "JUPYTERLAB_SETTINGS_DIR": str(settings),
                "JUPYTERLAB_WORKSPACES_DIR": str(work / "lab-workspaces"),
                "JUPYTER_RUNTIME_DIR": str(work / "runtime"),
-               "PYTHONUNBUFFERED": "1"}
+               "PYTHONUNBUFFERED": "1", **(extra_env or {})}
         env.pop("MPLBACKEND", None)  # the lessons choose ipympl with %matplotlib widget
         bin_dir = str(Path(sys.executable).parent)
         env["PATH"] = bin_dir + os.pathsep + env.get("PATH", "")
