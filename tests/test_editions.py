@@ -48,10 +48,18 @@ check(x == 2, "x is two")
 # instructor-marker: ask the room first
 """
 
-# what a student must not read: tooling, the tests behind a lesson
-TOOLING = [re.compile(r"\b(?:tests?|tested|testing|pytest|nbval|(?<!file )browsers?|chromium|playwright"
-                      r"|selenium|headless|CI)\b", re.I),
-           re.compile(r"\bCI\b")]
+# What a student must not read: the project's test machinery and tooling. The mathematics'
+# own tests (the flatness test, the G2 test, inside/outside tests) and nbgrader's "test cells"
+# in an exercise are the student's vocabulary and stay allowed.
+TOOLING = [
+    re.compile(r"\b(?:pytest|nbval|playwright|chromium|headless|selenium|jupytext)\b", re.I),
+    re.compile(r"\bCI\b"),
+    re.compile(r"(?<!file )\bbrowsers?\b", re.I),
+    re.compile(r"\bmake test|\btests?/|\btest suite|\btest-ui\b", re.I),
+    re.compile(r"\btests (?:check|verify|read|prove) that\b", re.I),
+    re.compile(r"\b(?:unit|browser|ui|automatic|automated|regression|property|course's|lesson|"
+               r"notebook|these|our|the course) tests?\b", re.I),
+]
 INSTRUCTOR_PATHS = re.compile(r"exercises/(?:source|src)\b|\bsource/<|lessons/src")
 
 def tags(cell) -> list[str]:
@@ -241,3 +249,18 @@ def test_nbgrader_validate_works_in_the_course_root(course):
     finally:
         solved.unlink()
     assert "Success! Your notebook passes all the tests." in ok.stdout, ok.stdout + ok.stderr
+
+
+@pytest.mark.parametrize("line, bad", [
+    ("The readout under the figure is what the browser test reads.", True),
+    ("cells run in the course's automatic tests (`make test` runs nbval)", True),
+    ("tests check that the two agree", True),
+    ("CI runs every lesson", True),
+    ("see tests/test_bezier.py", True),
+    ("the flatness test decides when to stop subdividing", False),
+    ("Open 00_course.ipynb from the file browser on the left.", False),
+    ("Under each task is a test cell; passing the visible tests is necessary", False),
+    ("M = sp.Matrix([[sol[ci] for ci in c]])", False),
+])
+def test_tooling_patterns(line, bad):
+    assert any(p.search(line) for p in TOOLING) == bad

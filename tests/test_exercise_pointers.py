@@ -4,7 +4,8 @@ The table (columns ``assignment | lesson | tasks``; a lesson cell is a number su
 range ``14–16`` or a list ``14, 16``) pairs every assignment with its lessons. Each lesson must
 name exactly the assignments the table pairs with it, in released form as the student's course
 root holds them (``exercises/<a>/<a>.ipynb``), and never the instructor's sources. Every lesson
-from 01 on has a graded exercise, except those listed in NO_EXERCISE.
+from 01 on has a graded exercise, except those listed in NO_EXERCISE; those (the course
+introduction) may name other lessons' assignments as examples, but only ones in the table.
 """
 
 from __future__ import annotations
@@ -102,6 +103,10 @@ def test_lesson_names_exactly_its_released_exercises(path):
                           "exercises/README.md")
     names, bad = named(path)
     assert not bad, f"{path.stem} points at instructor paths: {bad}"
+    if number in NO_EXERCISE:
+        unknown = sorted(names - set(PAIRS))
+        assert not unknown, f"{path.stem} names assignments not in the table: {unknown}"
+        return
     assert names == expected, (
         f"{path.stem} names {sorted(names)} but exercises/README.md pairs it with "
         f"{sorted(expected)} (name each as exercises/<a>/<a>.ipynb)")
