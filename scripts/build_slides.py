@@ -189,6 +189,8 @@ def execute(nb, path: Path, timeout: float):
     except CellExecutionError as exc:
         raise BuildError(f"{path.name}: a cell raised while executing\n{exc}") from None
     finally:
+        if km.has_kernel:  # the client does not own a kernel manager it was given
+            km.shutdown_kernel(now=True)
         shutil.rmtree(sockets, ignore_errors=True)
     seconds = time.perf_counter() - start
     del nb.cells[0]

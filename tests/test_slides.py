@@ -265,7 +265,7 @@ def test_build_is_quiet_and_a_lesson_writing_stderr_fails_by_name(tmp_path):
     out = tmp_path / "out"
     proc = build(out, good, noisy)
     assert proc.returncode == 1, proc.stdout + proc.stderr
-    assert "TCP without encryption" not in proc.stdout + proc.stderr
+    assert "IPKernelApp" not in proc.stdout + proc.stderr  # no TCP or "parent exited" noise
     assert "94_noisy" in proc.stderr and "noise-marker" in proc.stderr
     assert (out / "95_quiet.slides.html").exists()
     assert not (out / "94_noisy.slides.html").exists()
