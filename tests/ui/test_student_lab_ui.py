@@ -6,7 +6,9 @@ configuration (JUPYTER_CONFIG_PATH) and no test-side settings, so the absence of
 pop-up is the shipped override's doing. Checks: the file browser shows the lessons and the
 exercises folder and nothing from the sources; no "Jupyter news" prompt; nbgrader's
 formgrader and create-assignment tools are off, its validate button's extension is on; a
-lesson opens with its check cells collapsed and no speaker notes. Screenshots go to build/ui/.
+lesson opens with its check cells collapsed and no speaker notes; in a lab terminal (the
+terminal websocket JupyterLab's terminal panel uses) `nbgrader validate` on a released
+exercise runs and reports the unsolved stub. Screenshots go to build/ui/.
 """
 
 from __future__ import annotations
@@ -14,7 +16,9 @@ from __future__ import annotations
 import json
 import secrets
 import sys
+import time
 import urllib.error
+import urllib.request
 
 import pytest
 from ui_helpers import ROOT, JupyterLab, accept_kernel_dialog
@@ -81,3 +85,40 @@ def test_student_lab(browser, student_lab, artifacts):
     finally:
         context.close()
         lab.shutdown_kernels()
+
+
+def terminal_run(lab: JupyterLab, command: str, timeout: float = 300.0) -> str:
+    """Type a command into a new lab terminal and return what it printed."""
+    import websocket  # websocket-client, a dependency of jupyter_server
+
+    req = urllib.request.Request(f"{lab.base}/api/terminals", method="POST",
+                                 headers={"Authorization": f"token {lab.token}"})
+    with urllib.request.urlopen(req, timeout=30) as r:
+        name = json.load(r)["name"]
+    ws = websocket.create_connection(
+        f"ws://127.0.0.1:{lab.port}/terminals/websocket/{name}?token={lab.token}", timeout=5)
+    out, deadline = "", time.monotonic() + timeout
+    try:
+        ws.send(json.dumps(["stdin", f"{command}; echo END-$((40+2))\r"]))
+        while "END-42" not in out and time.monotonic() < deadline:
+            try:
+                msg = json.loads(ws.recv())
+            except websocket.WebSocketTimeoutException:
+                continue
+            if msg[0] == "stdout":
+                out += msg[1]
+    finally:
+        ws.close()
+        lab.api(f"/api/terminals/{name}", method="DELETE")
+    return out
+
+
+def test_nbgrader_validate_in_the_lab_terminal(student_lab):
+    lab, course = student_lab
+    name = "hermite_basis" if (course / "exercises" / "hermite_basis").is_dir() else \
+        sorted(p.name for p in (course / "exercises").iterdir())[0]
+    out = terminal_run(lab, f"pwd; nbgrader validate exercises/{name}/{name}.ipynb 2>&1 | tail -5")
+    assert "END-42" in out, f"the terminal did not finish:\n{out[-2000:]}"
+    assert str(course) in out, out[-2000:]               # it starts in the course root
+    assert "command not found" not in out, out[-2000:]
+    assert "NotImplementedError" in out, out[-2000:]     # validate ran the unsolved stub
