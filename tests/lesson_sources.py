@@ -21,11 +21,9 @@ def cells(path: Path) -> list[tuple[bool, str, str]]:
 # pointers) has not landed yet: tests of that rewrite mark them xfail (non-strict, so a
 # lesson that already passes shows as XPASS). Remove a lesson here once it is rewritten.
 PENDING_REWRITE = {
-    "00_course", "01_representations", "02_polynomial_curves", "03_hermite", "04_bezier",
     "05_de_casteljau", "06_bezier_circles", "07_continuity", "08_worked_example",
-    "09_continuity_in_motion", "10_bspline_basis", "11_bspline_curves", "12_catmull_rom",
-    "13_nurbs", "14_parametric_surfaces", "15_patches", "16_tessellation",
-    "17_mesh_representations", "18_mesh_modeling", "19_subdivision",
+    "09_continuity_in_motion", "15_patches", "16_tessellation", "17_mesh_representations",
+    "18_mesh_modeling", "19_subdivision",
 }
 
 
