@@ -15,3 +15,22 @@ def cells(path: Path) -> list[tuple[bool, str, str]]:
     nb = notebooks.read_source(path)
     return [(c.cell_type == "markdown", c.metadata["slideshow"]["slide_type"], c.source)
             for c in nb.cells]
+
+
+# Lessons whose rewrite for issue 12 (student edition, checks as ✓ lines, released exercise
+# pointers) has not landed yet: tests of that rewrite mark them xfail (non-strict, so a
+# lesson that already passes shows as XPASS). Remove a lesson here once it is rewritten.
+PENDING_REWRITE = {
+    "05_de_casteljau", "06_bezier_circles", "07_continuity", "08_worked_example",
+    "09_continuity_in_motion", "15_patches", "16_tessellation", "17_mesh_representations",
+    "18_mesh_modeling", "19_subdivision",
+}
+
+
+def lesson_param(path: Path):
+    """pytest.param for a lesson source, xfail while its rewrite is pending."""
+    import pytest
+
+    marks = [pytest.mark.xfail(reason="lesson rewrite for issue 12 pending", strict=False)] \
+        if path.stem in PENDING_REWRITE else []
+    return pytest.param(path, id=path.stem, marks=marks)

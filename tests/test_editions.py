@@ -25,6 +25,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "scripts"))
 import editions  # noqa: E402
 import notebooks  # noqa: E402
+from lesson_sources import lesson_param  # noqa: E402
 
 LESSON_SOURCES = editions.lesson_sources()
 
@@ -47,27 +48,19 @@ check(x == 2, "x is two")
 # instructor-marker: ask the room first
 """
 
-# what a student must not read: tooling, the tests behind a lesson
-TOOLING = [re.compile(r"\b(?:tests?|tested|testing|pytest|nbval|(?<!file )browsers?|chromium|playwright"
-                      r"|selenium|headless)\b", re.I),
-           re.compile(r"\bCI\b")]
+# What a student must not read: the project's test machinery and tooling. The mathematics'
+# own tests (the flatness test, the G2 test, inside/outside tests) and nbgrader's "test cells"
+# in an exercise are the student's vocabulary and stay allowed.
+TOOLING = [
+    re.compile(r"\b(?:pytest|nbval|playwright|chromium|headless|selenium|jupytext)\b", re.I),
+    re.compile(r"\bCI\b"),
+    re.compile(r"(?<!file )\bbrowsers?\b", re.I),
+    re.compile(r"\bmake test|\btests?/|\btest suite|\btest-ui\b", re.I),
+    re.compile(r"\btests (?:check|verify|read|prove) that\b", re.I),
+    re.compile(r"\b(?:unit|browser|ui|automatic|automated|regression|property|course's|lesson|"
+               r"notebook|these|our|the course) tests?\b", re.I),
+]
 INSTRUCTOR_PATHS = re.compile(r"exercises/(?:source|src)\b|\bsource/<|lessons/src")
-
-# Lessons whose rewrite (issue 12, lessons-a: 00-09, lessons-b: 10-19) has not landed yet;
-# their student edition still shows tooling talk or exercises/source. Empty this list as the
-# rewrites land (a lesson listed here that passes is reported as XPASS).
-PENDING_REWRITE = {
-    "00_course", "01_representations", "02_polynomial_curves", "03_hermite", "04_bezier",
-    "05_de_casteljau", "06_bezier_circles", "07_continuity", "08_worked_example",
-    "09_continuity_in_motion",
-}
-
-
-def lesson_param(path: Path):
-    marks = [pytest.mark.xfail(reason="lesson rewrite for issue 12 pending", strict=False)] \
-        if path.stem in PENDING_REWRITE else []
-    return pytest.param(path, id=path.stem, marks=marks)
-
 
 def tags(cell) -> list[str]:
     return cell.metadata.get("tags", [])
@@ -206,6 +199,26 @@ def test_rebuild_keeps_what_a_student_edited(tmp_path):
                                                           "exercises/c/c.ipynb"]
 
 
+def test_running_a_notebook_is_not_editing_it(tmp_path):
+    out = tmp_path / "course"
+    v1 = notebooks.reads('# %% slideshow={"slide_type": "slide"}\nx = 1\n')
+    editions.install({"l.ipynb": notebooks.render(v1)}, out)
+    ran = nbformat.read(out / "l.ipynb", 4)   # the student ran it; JupyterLab saved it
+    ran.cells[0].outputs = [nbformat.v4.new_output("stream", name="stdout", text="1\n")]
+    ran.cells[0].execution_count = 1
+    ran.cells[0].metadata["jupyter"] = {"source_hidden": True}
+    nbformat.write(ran, out / "l.ipynb")
+    v2 = notebooks.reads('# %% slideshow={"slide_type": "slide"}\nx = 2\n')
+    assert editions.install({"l.ipynb": notebooks.render(v2)}, out)["written"] == ["l.ipynb"]
+    assert nbformat.read(out / "l.ipynb", 4).cells[0].source == "x = 2"
+    edited = nbformat.read(out / "l.ipynb", 4)
+    edited.cells[0].source = "x = 2  # my note"
+    nbformat.write(edited, out / "l.ipynb")
+    v3 = notebooks.reads('# %% slideshow={"slide_type": "slide"}\nx = 3\n')
+    assert editions.install({"l.ipynb": notebooks.render(v3)}, out)["kept"] == ["l.ipynb"]
+    assert nbformat.read(out / "l.ipynb", 4).cells[0].source == "x = 2  # my note"
+
+
 def test_nbgrader_validate_works_in_the_course_root(course):
     """What a student types in the lab's terminal: the stub fails, a solution passes."""
     out, _ = course
@@ -236,3 +249,18 @@ def test_nbgrader_validate_works_in_the_course_root(course):
     finally:
         solved.unlink()
     assert "Success! Your notebook passes all the tests." in ok.stdout, ok.stdout + ok.stderr
+
+
+@pytest.mark.parametrize("line, bad", [
+    ("The readout under the figure is what the browser test reads.", True),
+    ("cells run in the course's automatic tests (`make test` runs nbval)", True),
+    ("tests check that the two agree", True),
+    ("CI runs every lesson", True),
+    ("see tests/test_bezier.py", True),
+    ("the flatness test decides when to stop subdividing", False),
+    ("Open 00_course.ipynb from the file browser on the left.", False),
+    ("Under each task is a test cell; passing the visible tests is necessary", False),
+    ("M = sp.Matrix([[sol[ci] for ci in c]])", False),
+])
+def test_tooling_patterns(line, bad):
+    assert any(p.search(line) for p in TOOLING) == bad
