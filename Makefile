@@ -51,15 +51,16 @@ $(CHP): hub/package.json
 
 hub-env: $(HUB_VENV)/.stamp $(CHP)
 
-hub: $(VENV)/.stamp-hub hub-env
-	$(PY) hub/slhub.py up --root $(HUB_ROOT) --venv $(abspath $(HUB_VENV)) \
+# the hub runs from the same environment (it has jupyterhub); .venv is not needed
+hub: hub-env
+	$(HUB_VENV)/bin/python hub/slhub.py up --root $(HUB_ROOT) --venv $(abspath $(HUB_VENV)) \
 		--students $(HUB_STUDENTS) --port $(HUB_PORT) --proxy $(abspath $(CHP))
-	$(PY) hub/slhub.py serve --root $(HUB_ROOT)
+	$(HUB_VENV)/bin/python hub/slhub.py serve --root $(HUB_ROOT)
 
-hub-down: $(VENV)/.stamp-hub
-	$(PY) hub/slhub.py down --root $(HUB_ROOT)
+hub-down:
+	$(PYTHON) hub/slhub.py down --root $(HUB_ROOT)
 
-test-hub: $(VENV)/.stamp-hub $(VENV)/.stamp-ui $(VENV)/.stamp-grading hub-env
+test-hub: $(VENV)/.stamp-all hub-env
 	SPLINELAB_TEST_HUB=1 SPLINELAB_HUB_VENV=$(abspath $(HUB_VENV)) SPLINELAB_HUB_PROXY=$(abspath $(CHP)) \
 		$(PY) -m pytest tests/hub -q -p no:randomly
 

@@ -308,13 +308,15 @@ def down(site: Site) -> None:
 
 # ----------------------------------------------------------------------------------- serve
 def hub_command(site: Site) -> list[str]:
-    return [sys.executable, "-m", "jupyterhub", "-f", str(REPO / "hub" / "jupyterhub_config.py")]
+    """JupyterHub from the single-user environment (it has jupyterhub; one install for both)."""
+    return [f"{site.venv}/bin/python", "-m", "jupyterhub",
+            "-f", str(REPO / "hub" / "jupyterhub_config.py")]
 
 
 def hub_env(site: Site) -> dict[str, str]:
     env = dict(os.environ)
     env["SPLINELAB_HUB_ROOT"] = site.root
-    env["PATH"] = os.pathsep.join([str(Path(sys.executable).parent), env.get("PATH", "")])
+    env["PATH"] = os.pathsep.join([f"{site.venv}/bin", env.get("PATH", "")])
     return env
 
 

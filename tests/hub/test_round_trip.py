@@ -28,6 +28,9 @@ ASSIGNMENT = "hermite_basis"
 PARTIAL = ["constraint_matrix"]
 PARTIAL_PASSES = ["test_constraint_matrix"]
 
+# nbgrader's menu entries that only the instructor gets
+INSTRUCTOR_TOOLS = ["Formgrader", "Formgrader (local)", "Course List", "Create assignment"]
+
 PROBE = r"""
 import json, os, sys
 out = {}
@@ -90,7 +93,7 @@ def test_round_trip(hub, browser, artifacts):
         # -- the instructor logs in: nbgrader's instructor tools are in their menu
         pages["inst"] = hub_ui.login(browser, hub, site.instructor)
         labels = hub_ui.menu(pages["inst"], "Nbgrader")
-        assert {"Assignment List", "Formgrader", "Create Assignment"} <= set(labels), labels
+        assert set(INSTRUCTOR_TOOLS) | {"Assignment List"} <= set(labels), labels
 
         # -- release (instructor, in the course directory)
         nbgrader(hub, "generate_assignment", ASSIGNMENT, "--create", "--force")
@@ -100,8 +103,8 @@ def test_round_trip(hub, browser, artifacts):
         for student, answer in ((a, list(solutions)), (b, PARTIAL)):
             page = pages[student] = hub_ui.login(browser, hub, student)
             labels = hub_ui.menu(page, "Nbgrader")
-            assert "Assignment List" in labels and "Formgrader" not in labels, labels
-            assert "Create Assignment" not in labels, labels
+            assert "Assignment List" in labels, labels
+            assert not set(INSTRUCTOR_TOOLS) & set(labels), labels
             hub_ui.open_assignment_list(page)
             hub_ui.click_and_wait(page, "released", ASSIGNMENT, "Fetch", then="fetched")
             hub_ui.open_fetched_notebook(page, ASSIGNMENT, ASSIGNMENT)

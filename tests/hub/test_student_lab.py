@@ -1,0 +1,122 @@
+"""A student's JupyterLab on the hub: the explorers work, grading tools stay with the
+instructor, and what one running lesson costs in memory (for the sizing in docs/deploy.md).
+
+The lesson runs in the browser (Run All); the memory is the resident set (RSS, and PSS, which
+shares libraries fairly between processes) of the student's single-user server and kernel,
+read from /proc after the run. The per-user limit of deploy/z2jh-values.yaml must hold it.
+"""
+
+from __future__ import annotations
+
+import json
+import re
+import sys
+import time
+from pathlib import Path
+
+import hub_ui
+import slhub
+import yaml
+from conftest import REPO
+
+sys.path.insert(0, str(REPO / "tests" / "ui"))
+from ui_helpers import ERROR_SELECTOR, run_all, wait_until_done  # noqa: E402
+
+LESSON = "03_hermite.ipynb"
+
+
+def memory_kb(pid: int) -> tuple[int, int]:
+    """(RSS, PSS) of one process in kB."""
+    rss = next(int(line.split()[1]) for line in Path(f"/proc/{pid}/status").read_text()
+               .splitlines() if line.startswith("VmRSS:"))
+    pss = next(int(line.split()[1]) for line in Path(f"/proc/{pid}/smaps_rollup").read_text()
+               .splitlines() if line.startswith("Pss:"))
+    return rss, pss
+
+
+def processes_of(user: str) -> dict[str, list[int]]:
+    uid = slhub.pwd.getpwnam(user).pw_uid
+    out = {"server": [], "kernel": [], "other": []}
+    for pid in slhub.pids_of({uid}):
+        try:
+            cmd = Path(f"/proc/{pid}/cmdline").read_bytes().replace(b"\0", b" ").decode()
+        except OSError:
+            continue
+        kind = ("server" if "jupyterhub-singleuser" in cmd else
+                "kernel" if "ipykernel" in cmd else "other")
+        out[kind].append(pid)
+    return out
+
+
+def children(pid: int) -> list[int]:
+    try:
+        return [int(p) for p in Path(f"/proc/{pid}/task/{pid}/children").read_text().split()]
+    except OSError:
+        return []
+
+
+def test_grading_tools_are_the_instructors_only(hub, browser):
+    site = hub.site
+    for user, status in ((site.instructor, 200), (site.students[1], 404)):
+        page = hub_ui.login(browser, hub, user)
+        try:
+            resp = page.request.get(f"{hub.url}/user/{user}/formgrader/")
+            assert resp.status == status, (user, resp.status)
+            if status == 200:
+                assert "Manage Assignments" in resp.text()
+        finally:
+            page.context.close()
+
+
+def test_lesson_explorers_and_memory_per_user(hub, browser, artifacts):
+    site = hub.site
+    student = site.students[0]
+    page = hub_ui.login(browser, hub, student)
+    try:
+        page.goto(f"{hub.url}/user/{student}/lab/tree/lessons/{LESSON}",
+                  wait_until="domcontentloaded")
+        page.wait_for_selector(".jp-NotebookPanel .jp-Notebook .jp-Cell")
+        page.wait_for_selector(".jp-NotebookPanel .jp-Notebook-ExecutionIndicator"
+                               "[data-status='idle']", timeout=120_000)
+        t0 = time.monotonic()
+        run_all(page)
+        progress = wait_until_done(page, timeout_s=240)
+        run_s = time.monotonic() - t0
+        page.screenshot(path=str(artifacts / f"{student}-{LESSON}.png"), full_page=True)
+        assert progress["done"] == progress["total"], progress
+        assert page.locator(ERROR_SELECTOR).count() == 0
+        canvases = page.locator(".jupyter-matplotlib-canvas-div canvas")
+        assert canvases.count() > 0, "no ipympl figure in the student's JupyterLab"
+        assert not page.locator(".jp-OutputArea-output", has_text="Error displaying widget"
+                                ).count()
+        assert page.locator(".widget-slider, .jupyter-widgets").count() > 0
+
+        procs = processes_of(student)
+        assert len(procs["server"]) == 1 and len(procs["kernel"]) == 1, procs
+        mem = {kind: [memory_kb(p) for p in pids] for kind, pids in procs.items()}
+        user_rss = sum(r for kind in ("server", "kernel") for r, _ in mem[kind]) / 1024
+        user_pss = sum(p for kind in ("server", "kernel") for _, p in mem[kind]) / 1024
+        hub_rss = memory_kb(hub.proc.pid)[0] / 1024
+        proxy = [c for c in children(hub.proc.pid)
+                 if "configurable-http-proxy" in Path(f"/proc/{c}/cmdline").read_text()]
+        proxy_rss = sum(memory_kb(p)[0] for p in proxy) / 1024
+        record = {"lesson": LESSON, "run_all_s": round(run_s, 1),
+                  "server_rss_mb": round(sum(r for r, _ in mem["server"]) / 1024, 1),
+                  "kernel_rss_mb": round(sum(r for r, _ in mem["kernel"]) / 1024, 1),
+                  "user_rss_mb": round(user_rss, 1), "user_pss_mb": round(user_pss, 1),
+                  "hub_rss_mb": round(hub_rss, 1), "proxy_rss_mb": round(proxy_rss, 1)}
+        (artifacts / "memory.json").write_text(json.dumps(record, indent=1))
+        print("\nper-user memory:", record)
+
+        values = yaml.safe_load((REPO / "deploy" / "z2jh-values.yaml").read_text())
+        limit = values["singleuser"]["memory"]["limit"]
+        m = re.fullmatch(r"(\d+)([MG])", limit)
+        limit_mb = int(m[1]) * (1000 if m[2] == "G" else 1) * 1e6 / 2**20
+        assert user_rss * 1.5 < limit_mb, f"{user_rss:.0f} MB vs the limit {limit}"
+        assert 50 < user_rss, "implausibly small: the measurement missed the processes"
+    except Exception:
+        page.screenshot(path=str(artifacts / f"{student}-{LESSON}-failed.png"))
+        raise
+    finally:
+        page.context.close()
+
