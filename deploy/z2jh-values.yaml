@@ -61,7 +61,7 @@ singleuser:
   defaultUrl: /lab
   uid: 1000   # the default; the pre_spawn_hook above gives each user their own
   fsGid: 100
-  # per-user limits: measured 03_hermite at ~0.4 GB (server + kernel), see docs/deploy.md
+  # per-user limits: lesson 03 measured at 338 MB RSS (server 171 + kernel 167), docs/deploy.md
   memory:
     guarantee: 512M
     limit: 1G

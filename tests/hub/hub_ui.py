@@ -61,10 +61,16 @@ def menu(page, top: str) -> list[str]:
     return labels
 
 
+def menu_command(page, top: str, label: str) -> None:
+    """Click the menu bar's ``top`` menu, then its item labelled exactly ``label``."""
+    page.locator(".lm-MenuBar-item", has_text=re.compile(rf"^{re.escape(top)}$")).first.click()
+    page.locator(".lm-Menu-content .lm-Menu-item", has=page.locator(
+        ".lm-Menu-itemLabel", has_text=re.compile(rf"^{re.escape(label)}$"))).first.click()
+
+
 def open_assignment_list(page) -> None:
     """Nbgrader -> Assignment List, and wait until the three lists have loaded."""
-    page.locator(".lm-MenuBar-item", has_text=re.compile(r"^Nbgrader$")).first.click()
-    page.get_by_role("menuitem", name=re.compile(r"^Assignment List")).first.click()
+    menu_command(page, "Nbgrader", "Assignment List")
     page.wait_for_selector(LIST_IDS["released"])
     wait_lists_loaded(page)
 
@@ -118,13 +124,28 @@ def open_fetched_notebook(page, assignment: str, notebook: str) -> None:
     r = row(page, "fetched", assignment)
     r.locator("a.assignment-notebooks-link").click()
     r.locator(".nested_list_item a", has_text=notebook).click()
+    wait_notebook_ready(page)
+
+
+def wait_notebook_ready(page, timeout_s: float = 120.0) -> None:
+    """Wait for the notebook's cells and an idle kernel; if JupyterLab asks which kernel to
+    start (a notebook without kernel metadata), take its default (Python 3)."""
     page.wait_for_selector(".jp-NotebookPanel:not(.lm-mod-hidden) .jp-Notebook .jp-Cell")
-    dialog = page.locator(".jp-Dialog .jp-Dialog-button.jp-mod-accept")
-    try:  # a kernel choice, if JupyterLab asks: take its default
-        dialog.wait_for(timeout=1500)
-        dialog.first.click()
-    except Exception:  # noqa: BLE001 - no dialog is the usual case
-        pass
+    deadline = time.monotonic() + timeout_s
+    accept = page.locator(".jp-Dialog .jp-Dialog-button.jp-mod-accept")
+    idle = page.locator(".jp-NotebookPanel:not(.lm-mod-hidden) "
+                        ".jp-Notebook-ExecutionIndicator[data-status='idle']")
+    quiet = None
+    while time.monotonic() < deadline:
+        if accept.count():
+            accept.first.click()
+            quiet = None
+        elif idle.count():
+            quiet = quiet or time.monotonic()
+            if time.monotonic() - quiet > 3:  # idle and no dialog for 3 s
+                return
+        page.wait_for_timeout(250)
+    raise TimeoutError("the notebook's kernel did not become idle")
 
 
 def replace_cell(page, function: str, source: str) -> None:

@@ -20,7 +20,7 @@ import yaml
 from conftest import REPO
 
 sys.path.insert(0, str(REPO / "tests" / "ui"))
-from ui_helpers import ERROR_SELECTOR, run_all, wait_until_done  # noqa: E402
+from ui_helpers import ERROR_SELECTOR, wait_until_done  # noqa: E402
 
 LESSON = "03_hermite.ipynb"
 
@@ -75,11 +75,9 @@ def test_lesson_explorers_and_memory_per_user(hub, browser, artifacts):
     try:
         page.goto(f"{hub.url}/user/{student}/lab/tree/lessons/{LESSON}",
                   wait_until="domcontentloaded")
-        page.wait_for_selector(".jp-NotebookPanel .jp-Notebook .jp-Cell")
-        page.wait_for_selector(".jp-NotebookPanel .jp-Notebook-ExecutionIndicator"
-                               "[data-status='idle']", timeout=120_000)
+        hub_ui.wait_notebook_ready(page)
         t0 = time.monotonic()
-        run_all(page)
+        hub_ui.menu_command(page, "Run", "Run All Cells")
         progress = wait_until_done(page, timeout_s=240)
         run_s = time.monotonic() - t0
         page.screenshot(path=str(artifacts / f"{student}-{LESSON}.png"), full_page=True)
