@@ -3,6 +3,7 @@
     python hub/slhub.py up     [--root DIR] [--prefix P] [--students N] [--venv DIR]
     python hub/slhub.py serve  [--root DIR]           # up must have run; foreground hub
     python hub/slhub.py down   [--root DIR]           # stop everything, remove users and DIR
+    python hub/slhub.py grade  [--root DIR]           # autograde the instructor's course
     python hub/slhub.py config --etc DIR --exchange PATH --course-dir PATH   # role config only
 
 ``up`` creates real Unix users ``<prefix>instructor`` and ``<prefix>student1..N`` (home 0700,
@@ -306,6 +307,37 @@ def down(site: Site) -> None:
     shutil.rmtree(site.root, ignore_errors=True)
 
 
+# ----------------------------------------------------------------------------------- grade
+def grading_isolates(site: Site) -> bool:
+    """Whether scripts/grading.py runs each submission isolated when started as root."""
+    res = subprocess.run([f"{site.venv}/bin/python", str(REPO / "scripts" / "grading.py"),
+                          "--help"],
+                         capture_output=True, text=True)
+    return "--no-isolation" in res.stdout
+
+
+def grade(site: Site) -> subprocess.CompletedProcess:
+    """Autograde every collected submission of the instructor's course with
+    scripts/grading.py. With isolation (grading.py as root runs each submission as an
+    unprivileged grading user in its own namespaces) it runs as root and gives the results
+    back to the instructor; a grading.py without isolation runs as the instructor instead,
+    so that student code never runs as root."""
+    course = site.course_dir()
+    cmd = [f"{site.venv}/bin/python", str(REPO / "scripts" / "grading.py"), "autograde",
+           "--course", str(course)]
+    env = {"PATH": f"{site.venv}/bin:/usr/bin:/bin", "HOME": str(home(site.instructor)),
+           "JUPYTER_CONFIG_PATH": str(site.path("etc", "instructor"))}
+    if os.geteuid() == 0 and grading_isolates(site):
+        res = subprocess.run(cmd, cwd=course, env={**env, "HOME": "/root"},
+                             capture_output=True, text=True)
+        chown_tree(course, site.instructor)
+    else:
+        res = subprocess.run(["runuser", "-u", site.instructor, "--", "env",
+                              *[f"{k}={v}" for k, v in env.items()], *cmd],
+                             cwd=course, capture_output=True, text=True)
+    return res
+
+
 # ----------------------------------------------------------------------------------- serve
 def hub_command(site: Site) -> list[str]:
     """JupyterHub from the single-user environment (it has jupyterhub; one install for both)."""
@@ -333,7 +365,7 @@ def serve(site: Site) -> int:
 
 def main(argv: list[str]) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("command", choices=["up", "serve", "down", "config"])
+    ap.add_argument("command", choices=["up", "serve", "down", "config", "grade"])
     ap.add_argument("--root", default=str(DEFAULT_ROOT))
     ap.add_argument("--prefix", default="slhub-")
     ap.add_argument("--students", type=int, default=3)
@@ -365,6 +397,10 @@ def main(argv: list[str]) -> int:
     if args.command == "down":
         down(site)
         return 0
+    if args.command == "grade":
+        res = grade(site)
+        print(res.stdout, res.stderr, sep="", end="")
+        return res.returncode
     return serve(site)
 
 

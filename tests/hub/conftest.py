@@ -69,6 +69,12 @@ def port_free(port: int) -> bool:
             return False
 
 
+def grader_users() -> set[str]:
+    import pwd
+
+    return {u.pw_name for u in pwd.getpwall() if u.pw_name.startswith("splinelab-grader-")}
+
+
 def all_ports() -> list[int]:
     lo, hi = PORTS["spawn_ports"]
     return [PORTS["port"], PORTS["proxy_api_port"], PORTS["hub_port"], *range(lo, hi + 1)]
@@ -152,6 +158,7 @@ def hub(artifacts):
     site = slhub.Site(root=str(TEST_ROOT), prefix="slhubt-", venv=str(venv), proxy=str(proxy),
                       **PORTS)
     server = None
+    graders_before = grader_users()
     t0 = time.monotonic()
     try:
         slhub.up(site, n_students=2)
@@ -171,7 +178,12 @@ def hub(artifacts):
             server.stop()
             shutil.copy2(server.log_path, artifacts / "jupyterhub-final.log")
         slhub.down(site)
-        leftovers = [u for u in site.users if slhub.user_exists(u)]
+        # the grading users scripts/grading.py made for this session's isolated grading
+        graders = sorted(grader_users() - graders_before)
+        slhub.stop_processes(graders)
+        for user in graders:
+            subprocess.run(["userdel", "--remove", user], check=False, capture_output=True)
+        leftovers = [u for u in [*site.users, *graders] if slhub.user_exists(u)]
         deadline = time.monotonic() + 20
         while time.monotonic() < deadline and not all(port_free(p) for p in all_ports()):
             time.sleep(0.5)
@@ -191,3 +203,33 @@ def browser():
         b = p.chromium.launch(executable_path=CHROMIUM, args=CHROMIUM_ARGS, headless=True)
         yield b
         b.close()
+
+
+class Sessions:
+    """One logged-in browser page per user, shared by the tests of the session (a login
+    starts the user's server once; the pages are closed at the end)."""
+
+    def __init__(self, browser, hub):
+        self.browser, self.hub, self.pages = browser, hub, {}
+
+    def __call__(self, user: str):
+        import hub_ui
+
+        if user not in self.pages:
+            self.pages[user] = hub_ui.login(self.browser, self.hub, user)
+        return self.pages[user]
+
+    def close(self, artifacts: Path) -> None:
+        for user, page in self.pages.items():
+            try:
+                page.screenshot(path=str(artifacts / f"{user}-last.png"))
+            except Exception:  # noqa: BLE001 - a screenshot must never hide the real failure
+                pass
+            page.context.close()
+
+
+@pytest.fixture(scope="session")
+def sessions(browser, hub, artifacts):
+    s = Sessions(browser, hub)
+    yield s
+    s.close(artifacts)

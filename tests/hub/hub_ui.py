@@ -11,6 +11,8 @@ from __future__ import annotations
 import re
 import time
 
+# the notebook on screen (JupyterLab may hide background tabs without lm-mod-hidden)
+PANEL = ".jp-NotebookPanel:visible"
 LIST_IDS = {"released": "#released_assignments_list", "fetched": "#fetched_assignments_list",
             "submitted": "#submitted_assignments_list"}
 
@@ -51,21 +53,55 @@ def login(browser, hub, user: str):
     return page
 
 
+def open_menu(page, top: str):
+    """Open a top-level menu (clicking again if a click closed an open one); its items."""
+    items = page.locator(".lm-Menu-content .lm-Menu-itemLabel")
+    for _ in range(3):
+        page.locator(".lm-MenuBar-item",
+                     has_text=re.compile(rf"^{re.escape(top)}$")).first.click()
+        try:
+            items.first.wait_for(timeout=5_000)
+            return items
+        except Exception:  # noqa: BLE001 - the click toggled a menu closed: click again
+            continue
+    raise TimeoutError(f"the {top} menu does not open")
+
+
+def close_menus(page) -> None:
+    page.keyboard.press("Escape")
+    page.locator(".lm-Menu").first.wait_for(state="hidden", timeout=10_000)
+
+
 def menu(page, top: str) -> list[str]:
     """Open a top-level menu and return its item labels (the menu is closed again)."""
-    page.locator(".lm-MenuBar-item", has_text=re.compile(rf"^{re.escape(top)}$")).first.click()
-    items = page.locator(".lm-Menu-content .lm-Menu-itemLabel")
-    items.first.wait_for()
-    labels = [t.strip() for t in items.all_inner_texts()]
-    page.keyboard.press("Escape")
+    labels = [t.strip() for t in open_menu(page, top).all_inner_texts()]
+    close_menus(page)
     return labels
 
 
 def menu_command(page, top: str, label: str) -> None:
     """Click the menu bar's ``top`` menu, then its item labelled exactly ``label``."""
-    page.locator(".lm-MenuBar-item", has_text=re.compile(rf"^{re.escape(top)}$")).first.click()
+    open_menu(page, top)
     page.locator(".lm-Menu-content .lm-Menu-item", has=page.locator(
         ".lm-Menu-itemLabel", has_text=re.compile(rf"^{re.escape(label)}$"))).first.click()
+
+
+PROMPTS_JS = """() => [...document.querySelectorAll(
+    '.jp-NotebookPanel .jp-Notebook .jp-CodeCell .jp-InputArea-prompt')]
+    .filter(p => p.offsetParent !== null).map(p => p.textContent.trim())"""
+
+
+def run_all_cells(page, attempts: int = 3) -> None:
+    """Run -> Run All Cells, until the kernel has taken the first cell (a click while the
+    kernel is still connecting can be lost on a loaded machine)."""
+    for _ in range(attempts):
+        menu_command(page, "Run", "Run All Cells")
+        deadline = time.monotonic() + 30
+        while time.monotonic() < deadline:
+            if any(re.search(r"\*|\d", p) for p in page.evaluate(PROMPTS_JS)):
+                return
+            page.wait_for_timeout(300)
+    raise TimeoutError("Run All Cells did not start the notebook")
 
 
 def open_assignment_list(page) -> None:
@@ -130,11 +166,10 @@ def open_fetched_notebook(page, assignment: str, notebook: str) -> None:
 def wait_notebook_ready(page, timeout_s: float = 120.0) -> None:
     """Wait for the notebook's cells and an idle kernel; if JupyterLab asks which kernel to
     start (a notebook without kernel metadata), take its default (Python 3)."""
-    page.wait_for_selector(".jp-NotebookPanel:not(.lm-mod-hidden) .jp-Notebook .jp-Cell")
+    page.locator(f"{PANEL} .jp-Notebook .jp-Cell").first.wait_for()
     deadline = time.monotonic() + timeout_s
     accept = page.locator(".jp-Dialog .jp-Dialog-button.jp-mod-accept")
-    idle = page.locator(".jp-NotebookPanel:not(.lm-mod-hidden) "
-                        ".jp-Notebook-ExecutionIndicator[data-status='idle']")
+    idle = page.locator(f"{PANEL} .jp-Notebook-ExecutionIndicator[data-status='idle']")
     quiet = None
     while time.monotonic() < deadline:
         if accept.count():
@@ -151,7 +186,7 @@ def wait_notebook_ready(page, timeout_s: float = 120.0) -> None:
 def replace_cell(page, function: str, source: str) -> None:
     """Replace the solution cell that defines ``function`` by ``source``, typed into its
     editor (select all, then insert the text as one input, as a paste would)."""
-    panel = page.locator(".jp-NotebookPanel:not(.lm-mod-hidden)")
+    panel = page.locator(PANEL)
     cell = panel.locator(".jp-CodeCell", has_text=f"def {function}(")
     cell = cell.filter(has_text="NotImplementedError")
     assert cell.count() == 1, f"{cell.count()} stub cells define {function}"
@@ -163,7 +198,7 @@ def replace_cell(page, function: str, source: str) -> None:
 
 
 def save_notebook(page) -> None:
-    page.locator(".jp-NotebookPanel:not(.lm-mod-hidden) .jp-Notebook").click(
+    page.locator(f"{PANEL} .jp-Notebook").click(
         position={"x": 5, "y": 5})
     page.keyboard.press("Control+s")
     page.wait_for_timeout(500)
@@ -177,7 +212,7 @@ def view_feedback(page, assignment: str, notebook: str) -> str:
     item = page.locator(".jp-DirListing-item", has_text=f"{notebook}.html")
     item.first.wait_for(timeout=60_000)
     item.first.dblclick()
-    frame = page.frame_locator(".jp-HTMLViewer:not(.lm-mod-hidden) iframe").first
+    frame = page.frame_locator(".jp-HTMLViewer:visible iframe").first
     heading = frame.locator("h4", has_text="Score:").first
     heading.wait_for(timeout=60_000)
     return frame.locator("body").inner_text()

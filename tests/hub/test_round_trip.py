@@ -4,9 +4,10 @@ Students work only in the browser: log in (PAM password), Nbgrader -> Assignment
 open the notebook from the list, type their answers into the solution cells, save, Submit, and
 later Fetch Feedback and open it. The instructor logs in through the browser too; the
 instructor's nbgrader steps (generate and release, collect, generate and release feedback) are
-the nbgrader CLI, and grading is ``scripts/grading.py autograde --course``, all run as the
-instructor's Unix user in the course directory (what the instructor types into the terminal
-of their JupyterLab). Student A solves everything, student B only task 1.
+the nbgrader CLI run as the instructor's Unix user in the course directory (what the
+instructor types into the terminal of their JupyterLab); grading is ``hub/slhub.py grade``,
+that is ``scripts/grading.py autograde --course`` (as root with its isolation where grading.py
+has it, else as the instructor). Student A solves everything, student B only task 1.
 """
 
 from __future__ import annotations
@@ -83,16 +84,15 @@ def test_wrong_password_is_refused(hub, browser):
     page.context.close()
 
 
-def test_round_trip(hub, browser, artifacts):
+def test_round_trip(hub, sessions, artifacts):
     t0 = time.monotonic()
     site = hub.site
     a, b = site.students
     solutions, points = source_cells()
-    pages = {}
+    pages, sizes = sessions.pages, {}
     try:
         # -- the instructor logs in: nbgrader's instructor tools are in their menu
-        pages["inst"] = hub_ui.login(browser, hub, site.instructor)
-        labels = hub_ui.menu(pages["inst"], "Nbgrader")
+        labels = hub_ui.menu(sessions(site.instructor), "Nbgrader")
         assert set(INSTRUCTOR_TOOLS) | {"Assignment List"} <= set(labels), labels
 
         # -- release (instructor, in the course directory)
@@ -101,7 +101,7 @@ def test_round_trip(hub, browser, artifacts):
 
         # -- both students log in, fetch, answer in the notebook, save and submit
         for student, answer in ((a, list(solutions)), (b, PARTIAL)):
-            page = pages[student] = hub_ui.login(browser, hub, student)
+            page = sessions(student)
             labels = hub_ui.menu(page, "Nbgrader")
             assert "Assignment List" in labels, labels
             assert not set(INSTRUCTOR_TOOLS) & set(labels), labels
@@ -128,8 +128,11 @@ def test_round_trip(hub, browser, artifacts):
 
         # -- collect, grade, feedback (instructor)
         nbgrader(hub, "collect", ASSIGNMENT)
-        graded = instructor(hub, f"{site.venv}/bin/python", str(REPO / "scripts" / "grading.py"),
-                            "autograde", "--course", str(site.course_dir()))
+        t_grade = time.monotonic()
+        res = slhub.grade(site)  # scripts/grading.py autograde --course (hub/slhub.py grade)
+        graded = res.stdout + res.stderr
+        assert res.returncode == 0, graded
+        sizes["autograde_2_submissions_s"] = round(time.monotonic() - t_grade, 1)
         nbgrader(hub, "generate_feedback", ASSIGNMENT, "--force")
         nbgrader(hub, "release_feedback", ASSIGNMENT)
         with open(site.course_dir() / "grades.csv") as f:
@@ -160,6 +163,8 @@ def test_round_trip(hub, browser, artifacts):
         exchange = site.exchange / slhub.COURSE_ID
         b_work = slhub.home(b) / ASSIGNMENT / f"{ASSIGNMENT}.ipynb"
         b_feedback = next((slhub.home(b) / ASSIGNMENT / "feedback").rglob("*.html"))
+        sizes["submission_kb"] = round(b_work.stat().st_size / 1024, 1)
+        sizes["feedback_kb"] = round(b_feedback.stat().st_size / 1024, 1)
         source = site.course_dir() / "source" / ASSIGNMENT / f"{ASSIGNMENT}.ipynb"
         b_submitted = site.course_dir() / "submitted" / b / ASSIGNMENT / f"{ASSIGNMENT}.ipynb"
         forbidden = [slhub.home(b), b_work, b_feedback, exchange / "inbound",
@@ -178,14 +183,8 @@ def test_round_trip(hub, browser, artifacts):
         for page in pages.values():
             assert not page.console_errors, page.console_errors
     finally:
-        for name, page in pages.items():
-            try:
-                page.screenshot(path=str(artifacts / f"round-trip-{name}-final.png"))
-            except Exception:  # noqa: BLE001 - a screenshot must never hide the real failure
-                pass
-            page.context.close()
         timings = artifacts / "timings.json"
         data = json.loads(timings.read_text()) if timings.exists() else {}
         data.update(hub_startup_s=round(hub.startup_s, 1),
-                    round_trip_s=round(time.monotonic() - t0, 1))
+                    round_trip_s=round(time.monotonic() - t0, 1), **sizes)
         timings.write_text(json.dumps(data, indent=1))

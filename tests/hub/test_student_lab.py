@@ -55,29 +55,26 @@ def children(pid: int) -> list[int]:
         return []
 
 
-def test_grading_tools_are_the_instructors_only(hub, browser):
+def test_grading_tools_are_the_instructors_only(hub, sessions):
     site = hub.site
     for user, status in ((site.instructor, 200), (site.students[1], 404)):
-        page = hub_ui.login(browser, hub, user)
-        try:
-            resp = page.request.get(f"{hub.url}/user/{user}/formgrader/")
-            assert resp.status == status, (user, resp.status)
-            if status == 200:
-                assert "Manage Assignments" in resp.text()
-        finally:
-            page.context.close()
+        resp = sessions(user).request.get(f"{hub.url}/user/{user}/formgrader/")
+        assert resp.status == status, (user, resp.status)
+        if status == 200:
+            assert "Manage Assignments" in resp.text()
 
 
-def test_lesson_explorers_and_memory_per_user(hub, browser, artifacts):
+def test_lesson_explorers_and_memory_per_user(hub, sessions, artifacts):
     site = hub.site
     student = site.students[0]
-    page = hub_ui.login(browser, hub, student)
+    page = sessions(student)
     try:
-        page.goto(f"{hub.url}/user/{student}/lab/tree/lessons/{LESSON}",
+        # reset: only the lesson open (the round trip may have left the exercise open)
+        page.goto(f"{hub.url}/user/{student}/lab/tree/lessons/{LESSON}?reset",
                   wait_until="domcontentloaded")
         hub_ui.wait_notebook_ready(page)
         t0 = time.monotonic()
-        hub_ui.menu_command(page, "Run", "Run All Cells")
+        hub_ui.run_all_cells(page)
         progress = wait_until_done(page, timeout_s=240)
         run_s = time.monotonic() - t0
         page.screenshot(path=str(artifacts / f"{student}-{LESSON}.png"), full_page=True)
@@ -115,6 +112,4 @@ def test_lesson_explorers_and_memory_per_user(hub, browser, artifacts):
     except Exception:
         page.screenshot(path=str(artifacts / f"{student}-{LESSON}-failed.png"))
         raise
-    finally:
-        page.context.close()
 
