@@ -12,7 +12,18 @@ Interaction is split so tests need no browser:
 * ``drag(name, index, xy)`` moves one handle in data coordinates and calls ``update``.
 * ``update()`` calls the subclass hook ``recompute()`` (recompute samples, then
   ``set_line_data``), moves the handle artists, rewrites the readout and asks for
-  ``canvas.draw_idle()``. Nothing on the drag path calls ``canvas.draw()``.
+  ``canvas.draw_idle()``, which here means: send one new frame to the browser.
+  Nothing on the drag path calls ``canvas.draw()``.
+
+What the student sees is a `FigureView` (an anywidget canvas, see ``scene.py``): the static
+part of the figure (frame, ticks, titles, legend) is rendered by matplotlib once, as a
+picture, and again only when limits or titles change; the artists the explorer moves travel
+as pixel coordinates (a few kB per frame) and the browser paints them. A drag in the browser
+comes back through the same ``on_press`` / ``on_motion`` / ``on_release`` methods, with at
+most one pointer message in flight (stale positions are dropped in the browser). 3-D axes
+are projected and orbited in the browser (drag rotates, the wheel zooms) and their view is
+sent back (``on_view``). The matplotlib figure itself stays the static picture for exports
+and slide decks.
 
 Subclasses: build artists in ``__init__`` (after ``super().__init__``), register handles
 with ``add_points`` / ``add_tangents``, controls with ``add_slider`` / ``add_dropdown`` /
@@ -24,7 +35,9 @@ from __future__ import annotations
 
 import html
 import json
+import time
 from contextlib import contextmanager
+from types import SimpleNamespace
 
 import numpy as np
 
@@ -94,15 +107,40 @@ class Explorer:
     """Base of the course's interactive explorers (see the module docstring)."""
 
     pick_radius = 10.0  # CSS pixels around a handle that still grab it
+    follow_handles = False  # refit the view after a drag that left a handle outside it
+    dpi = 100.0  # figure pixels per inch = CSS pixels per inch of the browser view
 
     def __init__(self, *, figsize=(6.0, 4.5), title: str | None = None, n_samples: int = 400):
         import ipywidgets as w
         import matplotlib.pyplot as plt
+        from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+        from .figure_view import FigureView
 
         self.n_samples = int(n_samples)
-        with plt.ioff():  # shown only through `display()`, never twice
-            self.fig = plt.figure(figsize=figsize)
-        self.canvas = self.fig.canvas
+        import matplotlib
+        from matplotlib.figure import Figure
+
+        if "ipympl" in matplotlib.get_backend():
+            # pyplot keeps the figure (slide decks capture pyplot figures as pictures);
+            # under ipympl a figure made with ioff is never shown on its own
+            with plt.ioff():
+                self.fig = plt.figure(figsize=figsize, dpi=self.dpi)
+        else:  # e.g. the inline backend would show a pyplot figure a second time
+            self.fig = Figure(figsize=figsize, dpi=self.dpi)
+        # the explorer paints through its own Agg canvas, never through an ipympl canvas
+        self.canvas = FigureCanvasAgg(self.fig)
+        self.canvas.draw_idle = self.request_frame
+        self.figure_view = FigureView(size=[round(self.fig.bbox.width), round(self.fig.bbox.height)])
+        self.figure_view.on_msg(self._on_view_message)
+        self._live = False       # True once displayed: frames are sent from then on
+        self._handling = False   # inside a browser message: one frame at its end
+        self._dirty = False
+        self._seq = 0
+        self._background_key = None
+        self._views3d: dict[int, dict] = {}
+        self.kernel_ms: list[float] = []  # time per browser pointer message (frame included)
+        self._margin = 0.15
         self._hide_toolbar()
         self.ax = self.make_axes()
         if title:
@@ -131,6 +169,7 @@ class Explorer:
 
     def finish(self, margin: float = 0.15):
         """Fit the view, draw every handle, connect the mouse and fill the readout."""
+        self._margin = margin
         self.fit_view(margin)
         self.recompute()
         for s in self._sets.values():
@@ -138,8 +177,7 @@ class Explorer:
         connect = self.canvas.mpl_connect
         self._cids = [connect("button_press_event", self.on_press),
                       connect("motion_notify_event", self.on_motion),
-                      connect("button_release_event", self.on_release),
-                      connect("draw_event", self._on_draw)]
+                      connect("button_release_event", self.on_release)]
         self.refresh_readout()
 
     def fit_view(self, margin: float = 0.15, points=None):
@@ -328,7 +366,31 @@ class Explorer:
             self.drag(*self._dragging, xy)
 
     def on_release(self, event) -> None:
-        self._dragging = None
+        dragged, self._dragging = self._dragging, None
+        if dragged is not None and self.follow_handles:
+            self.keep_handles_in_view()
+
+    def keep_handles_in_view(self) -> bool:
+        """Refit the view to the handles if one of them left it (or sits on its edge);
+        returns whether the view changed."""
+        visible = [s.positions(self) for s in self._sets.values() if s.visible]
+        if not visible:
+            return False
+        pts = np.vstack(visible)
+        (x0, x1), (y0, y1) = self.ax.get_xlim(), self.ax.get_ylim()
+        mx, my = 0.02 * (x1 - x0), 0.02 * (y1 - y0)
+        inside = ((pts[:, 0] >= x0 + mx) & (pts[:, 0] <= x1 - mx)
+                  & (pts[:, 1] >= y0 + my) & (pts[:, 1] <= y1 - my))
+        if inside.all():
+            return False
+        self.fit_view(self._margin, np.vstack([pts, self.view_points()]))
+        self.refresh_readout()
+        self.request_frame()
+        return True
+
+    def view_points(self) -> np.ndarray:
+        """Extra points (n, 2) a refit keeps in view besides the handles (the curve)."""
+        return np.empty((0, 2))
 
     def drag(self, name: str, index: int, xy) -> None:
         """Move handle ``index`` of set ``name`` to data point ``xy`` and update."""
@@ -421,10 +483,6 @@ class Explorer:
         if self.readout.value != value:
             self.readout.value = value
 
-    def _on_draw(self, event) -> None:
-        # the browser may change the dpi (device pixel ratio) after display: keep pixels current
-        self.refresh_readout()
-
     # -- controls ----------------------------------------------------------------------
     def _register(self, name, widget, callback):
         def on_change(change):
@@ -466,28 +524,110 @@ class Explorer:
         cb = w.Checkbox(description=description, value=bool(value), indent=False)
         return self._register(name, cb, callback)
 
+    # -- frames for the browser ------------------------------------------------------
+    def request_frame(self, *args, **kwargs) -> None:
+        """Ask for the figure to be repainted (what ``canvas.draw_idle()`` does here): one
+        frame goes to the browser now, or at the end of the browser message being handled,
+        or never when the explorer is not displayed."""
+        self._dirty = True
+        if self._live and not self._handling:
+            self.push_frame()
+
+    def scene_frame(self) -> tuple[dict, bytes]:
+        """(scene JSON, float32 buffer) of the current figure (see ``scene.scene``)."""
+        from .scene import is_axes3d, scene
+
+        for i, ax in enumerate(self.fig.axes):
+            if is_axes3d(ax):
+                v = self._views3d.setdefault(i, {"elev": None, "azim": None, "rev": 0})
+                now = (float(ax.elev), float(ax.azim))
+                if (v["elev"], v["azim"]) != now:   # changed from the kernel: a new revision
+                    v.update(elev=now[0], azim=now[1], rev=v["rev"] + 1)
+        return scene(self.fig, {i: dict(v) for i, v in self._views3d.items()})
+
+    def push_frame(self, seq: int | None = None, started: float | None = None) -> None:
+        """Send the current frame (and a new background if its signature changed)."""
+        from .scene import background_png, background_signature
+
+        self._dirty = False
+        key = (background_signature(self.fig), self.figure_view.dpr)
+        data, buf = self.scene_frame()
+        data["seq"] = self._seq if seq is None else int(seq)
+        with self.figure_view.hold_sync():
+            if key != self._background_key:
+                self._background_key = key
+                self.figure_view.background = background_png(self.fig, self.figure_view.dpr)
+                self.figure_view.background_id += 1
+            if started is not None:
+                data["kernel_ms"] = round(1e3 * (time.perf_counter() - started), 3)
+            self.figure_view.scene = json.dumps(data, separators=(",", ":"))
+            self.figure_view.scene_data = buf
+
+    def _pointer_event(self, x: float, y: float, button: int = LEFT_BUTTON):
+        """A matplotlib-like mouse event at canvas CSS pixel (x right, y down)."""
+        d = self._dpr()
+        xd, yd = float(x) * d, float(self.fig.bbox.height - float(y) * d)
+        inaxes = None
+        for ax in [self.ax, *self.fig.axes]:
+            if ax.get_visible() and ax.bbox.contains(xd, yd):
+                inaxes = ax
+                break
+        xdata = ydata = None
+        if inaxes is not None and getattr(inaxes, "name", "") != "3d":
+            xdata, ydata = inaxes.transData.inverted().transform((xd, yd))
+        return SimpleNamespace(x=xd, y=yd, xdata=xdata, ydata=ydata, inaxes=inaxes,
+                               button=button)
+
+    def _on_view_message(self, widget, content, buffers) -> None:
+        """A message from the browser: press / move / release (2-D) or view (3-D)."""
+        started = time.perf_counter()
+        kind = content.get("type")
+        seq = content.get("seq")
+        if seq is not None:
+            self._seq = max(self._seq, int(seq))
+        self._handling = True
+        try:
+            if kind in ("press", "move", "release"):
+                event = self._pointer_event(content["x"], content["y"])
+                {"press": self.on_press, "move": self.on_motion,
+                 "release": self.on_release}[kind](event)
+            elif kind == "view":
+                self._view_from_browser(int(content["axes"]), float(content["elev"]),
+                                        float(content["azim"]))
+            elif kind == "dpr":
+                self._dirty = True
+        finally:
+            self._handling = False
+            if self._dirty and self._live:
+                self.push_frame(self._seq, started)
+                self.kernel_ms.append(1e3 * (time.perf_counter() - started))
+            elif seq is not None:
+                self.figure_view.send({"type": "ack", "seq": int(seq)})
+
+    def _view_from_browser(self, index: int, elev: float, azim: float) -> None:
+        ax = self.fig.axes[index]
+        ax.view_init(elev=elev, azim=azim)
+        v = self._views3d.setdefault(index, {"rev": 0})
+        v.update(elev=float(ax.elev), azim=float(ax.azim))   # the browser has it: no new rev
+        self.on_view(ax, float(ax.elev), float(ax.azim))
+
+    def on_view(self, ax, elev: float, azim: float) -> None:
+        """Subclass hook: the student orbited 3-D axes ``ax`` in the browser (degrees)."""
+
     # -- display -----------------------------------------------------------------------
     @property
     def widget(self):
-        """The whole explorer as one ipywidgets VBox: canvas, controls, readout."""
+        """The whole explorer as one ipywidgets VBox: figure view, controls, readout."""
         if self._widget is None:
             import ipywidgets as w
 
-            canvas = self.canvas if isinstance(self.canvas, w.DOMWidget) else self._static()
             controls = list(self.controls.values())
             rows = [w.HBox(controls[i:i + 2]) for i in range(0, len(controls), 2)]
-            self._widget = w.VBox([canvas, *rows, self.readout])
+            self._widget = w.VBox([self.figure_view, *rows, self.readout])
+            self._live = True
+            self.figure_view.observe(lambda _: self.request_frame(), names="dpr")
+            self.push_frame()
         return self._widget
-
-    def _static(self):
-        import ipywidgets as w
-
-        out = w.Output()
-        with out:
-            from IPython.display import display
-
-            display(self.fig)
-        return out
 
     def display(self):
         """Show the explorer in the notebook (also what the notebook does for ``explorer``)."""

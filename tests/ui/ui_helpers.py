@@ -43,6 +43,9 @@ LAB_SETTINGS = {
 
 
 def free_port() -> int:
+    """``SPLINELAB_UI_PORT`` if set, else a free port chosen by the OS."""
+    if os.environ.get("SPLINELAB_UI_PORT"):
+        return int(os.environ["SPLINELAB_UI_PORT"])
     with socket.socket() as s:
         s.bind(("127.0.0.1", 0))
         return s.getsockname()[1]
@@ -203,7 +206,7 @@ def accept_kernel_dialog(page) -> None:
 def run_all(page) -> None:
     """Menu Run -> Run All Cells."""
     page.locator(".lm-MenuBar-item", has_text=re.compile(r"^Run$")).first.click()
-    page.get_by_role("menuitem", name=re.compile(r"^Run All Cells")).first.click()
+    page.locator(".lm-Menu-itemLabel", has_text=re.compile(r"^Run All Cells$")).first.click()
 
 
 def wait_until_done(page, timeout_s: float = 240.0, stall_s: float = 6.0) -> dict:

@@ -1,0 +1,290 @@
+"""What a student sees: every explorer class dragged (and every 3-D view orbited) in
+JupyterLab in headless Debian chromium, measured in the page.
+
+``make bench-ui`` (or ``python benchmarks/bench_ui.py [--runs 3] [--only Hermite,...]``):
+one JupyterLab on 127.0.0.1, one generated notebook with one explorer per class at the size
+the lessons use; for each, Playwright presses the mouse on a handle and moves it along a loop
+for 4 s at 60 pointer events per second (a display-rate mouse), then releases; 3-D views are
+orbited the same way. The explorer's browser view (``figure_view.js``) records every canvas
+paint and, for every pointer event, the time until the first paint that shows it; the kernel
+reports its time per pointer message (frame included). The table (median over runs):
+
+    fps            paints showing a new state per second during the drag
+    p50 / p95 ms   pointer event -> paint latency in the page
+    kernel ms      kernel time per pointer message (median)
+
+Goal (issue 11): 2-D >= 30 fps, p50 <= 50 ms, p95 <= 100 ms; 3-D orbit >= 30 fps. Prints,
+never asserts. ``SPLINELAB_UI_PORT`` fixes the server port.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import os
+import secrets
+import statistics
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+HERE = Path(__file__).resolve().parent
+ROOT = HERE.parent
+sys.path.insert(0, str(ROOT / "tests" / "ui"))
+
+from ui_helpers import CHROMIUM, CHROMIUM_ARGS, JupyterLab, open_notebook, run_all, wait_until_done  # noqa: E402, I001
+
+SETUP = """\
+%matplotlib widget
+import numpy as np
+import splinelab as sl
+from splinelab import mesh as M
+from splinelab.surfaces import BezierPatch, revolution
+from splinelab.widgets import *
+
+def vase_from(points, angle):
+    curve = sl.Bezier(np.column_stack([points[:, 0], np.zeros(len(points)), points[:, 1]]))
+    return revolution(curve, angle=angle)
+
+def box_model(distance, subdivide):
+    m = M.extrude(M.square(), 0, distance, keep_base=True)
+    return m
+
+net0 = np.zeros((4, 4, 3))
+net0[..., 0], net0[..., 1] = np.meshgrid(np.arange(4.0), np.arange(4.0), indexing="ij")
+net0[1:3, 1:3, 2] = 1.5
+rng = np.random.default_rng(7)
+a_net = np.zeros((4, 4, 3)); a_net[..., 0], a_net[..., 1] = np.meshgrid(np.linspace(0, 1, 4), np.linspace(0, 1, 4), indexing="ij")
+a_net[..., 2] = 0.3 * rng.normal(size=(4, 4))
+b_net = a_net.copy(); b_net[..., 0] += 1; b_net[0] = a_net[-1]
+"""
+
+# (name, constructor expression, handle label to drag or None, orbit the 3-D view)
+EXPLORERS = [
+    ("AnalyticExplorer", "AnalyticExplorer()", "C", False),
+    ("PowerBasisExplorer", "PowerBasisExplorer()", "P1", False),
+    ("HermiteExplorer", "HermiteExplorer(p0=(0, 0), p1=(3, 0), v0=(3, 3), v1=(3, -3), "
+     "show_blending=True)", "P1", False),
+    ("SplineExplorer", "SplineExplorer(bc='natural')", "P2", False),
+    ("BezierExplorer", "BezierExplorer([(0, 0), (1, 2), (2, -1), (4, 2), (5, 0)], hull=True, "
+     "show_basis=True, line=[(0.0, 1.2), (5.0, 0.6)])", "P2", False),
+    ("CircleExplorer", "CircleExplorer(n_arcs=4, rule='midpoint')", "P1", False),
+    ("JunctionExplorer", "JunctionExplorer()", "Q2", False),
+    ("CoefficientExplorer", "CoefficientExplorer()", "r(0)", False),
+    ("MotionPlayer", "MotionPlayer()", "Q2", False),
+    ("KnotVectorEditor", "KnotVectorEditor()", "u4", False),
+    ("LocalControlExplorer", "LocalControlExplorer(degree=3, knots='uniform')", "P3", False),
+    ("CardinalExplorer", "CardinalExplorer()", "P2", False),
+    ("WeightsExplorer", "WeightsExplorer()", "P1", False),
+    ("SurfaceExplorer", "SurfaceExplorer(vase_from, [[1.0, 0.0], [1.8, 0.6], [0.3, 1.2], "
+     "[0.9, 2.0]], {'angle': (0.3, 2 * np.pi, 2 * np.pi, 0.01)}, curve=sl.Bezier)", "P1", True),
+    ("ControlNetExplorer", "ControlNetExplorer(net0)", "P11", True),
+    ("TessellationExplorer", "TessellationExplorer(BezierPatch(a_net), BezierPatch(b_net), "
+     "tol_a=0.0, tol_b=-2.0)", None, True),
+    ("QueryExplorer", "QueryExplorer()", "3", False),
+    ("MeshExplorer", "MeshExplorer(box_model, {'distance': (0.0, 2.0, 1.0, 0.1), "
+     "'subdivide': (0, 5, 0)}, title='box modeling')", None, True),
+    ("SubdivisionExplorer", "SubdivisionExplorer(M.cube(), max_level=4)", None, True),
+]
+
+
+def notebook(specs) -> dict:
+    import nbformat
+
+    nb = nbformat.v4.new_notebook()
+    nb.cells.append(nbformat.v4.new_code_cell(SETUP))
+    for name, expr, _, _ in specs:
+        nb.cells.append(nbformat.v4.new_code_cell(f"ex_{name} = {expr}\nex_{name}"))
+    nb.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3",
+                                 "language": "python"}
+    return nb
+
+
+FIND_JS = """
+(k) => {
+  const panel = document.querySelector('.jp-NotebookPanel:not(.lm-mod-hidden)');
+  const figs = [...panel.querySelectorAll('.splinelab-figure')];
+  const fig = figs[k];
+  if (!fig) return null;
+  const box = fig.closest('.widget-vbox');
+  const ro = box ? box.querySelector('.splinelab-readout-text') : null;
+  const c = fig.querySelector('canvas');
+  const r = c.getBoundingClientRect();
+  return {rect: [r.left, r.top, r.width, r.height],
+          pixels: ro ? JSON.parse(ro.getAttribute('data-pixels')) : {},
+          axes: fig.splinelabStats ? null : null,
+          size: [c.clientWidth, c.clientHeight]};
+}
+"""
+
+AXES_JS = """
+(k) => {
+  const panel = document.querySelector('.jp-NotebookPanel:not(.lm-mod-hidden)');
+  const fig = [...panel.querySelectorAll('.splinelab-figure')][k];
+  return fig.splinelabAxes ? fig.splinelabAxes() : null;
+}
+"""
+
+STATS_JS = """
+([k, t0, t1]) => {
+  const panel = document.querySelector('.jp-NotebookPanel:not(.lm-mod-hidden)');
+  const fig = [...panel.querySelectorAll('.splinelab-figure')][k];
+  const s = fig.splinelabStats;
+  const inside = x => x.t >= t0 && x.t <= t1 + 150;
+  return {paints: s.paints.filter(inside),
+          latencies: s.latencies.filter(inside).map(x => [x.ms, x.local]),
+          kernel_ms: s.kernel_ms.slice(), frames: s.frames, sent: s.sent};
+}
+"""
+
+
+def drag_loop(page, x0, y0, radius, seconds=4.0, rate=60.0):
+    """Press at (x0, y0) and move along a loop of the given radius (CSS px)."""
+    page.mouse.move(x0, y0)
+    page.mouse.down()
+    t_start = page.evaluate("performance.now()")
+    start = time.perf_counter()
+    k = 0
+    while True:
+        k += 1
+        due = start + k / rate
+        now = time.perf_counter()
+        if due > now:
+            time.sleep(due - now)
+        s = (time.perf_counter() - start) / seconds
+        if s >= 1.0:
+            break
+        a = 2 * math.pi * s
+        page.mouse.move(x0 + radius * math.sin(a), y0 + 0.6 * radius * (1 - math.cos(a)))
+    page.mouse.up()
+    t_end = page.evaluate("performance.now()")
+    page.wait_for_timeout(400)
+    return t_start, t_end
+
+
+def measure(page, k, label, orbit):
+    info = page.evaluate(FIND_JS, k)
+    if info is None:
+        raise RuntimeError(f"explorer view {k} not found")
+    fig = page.locator(".jp-NotebookPanel:not(.lm-mod-hidden) .splinelab-figure").nth(k)
+    fig.scroll_into_view_if_needed()
+    page.wait_for_timeout(300)
+    info = page.evaluate(FIND_JS, k)
+    left, top, width, _ = info["rect"]
+    zoom = width / info["size"][0]
+    rows = []
+    if label is not None:
+        u, v = info["pixels"][label]
+        t0, t1 = drag_loop(page, left + u * zoom, top + v * zoom, 35.0)
+        rows.append(("drag " + label, stats(page, k, t0, t1, local=False)))
+    if orbit:
+        axes = page.evaluate(AXES_JS, k)
+        a3 = [a for a in axes if a["kind"] == "3d"][0]
+        x0, y0, x1, y1 = a3["bbox"]
+        cx, cy = left + zoom * (x0 + x1) / 2, top + zoom * (y0 + y1) / 2
+        t0, t1 = drag_loop(page, cx, cy, 60.0)
+        rows.append(("orbit", stats(page, k, t0, t1, local=True)))
+    return rows
+
+
+def stats(page, k, t0, t1, *, local):
+    s = page.evaluate(STATS_JS, [k, t0, t1])
+    key = "local" if local else "kernel"
+    paints = [p for p in s["paints"] if p[key]]
+    lat = sorted(ms for ms, is_local in s["latencies"] if bool(is_local) == local)
+    dur = (t1 - t0) / 1e3
+    kernel = [m for m in s["kernel_ms"]]
+    return {"fps": len(paints) / dur if dur > 0 else 0.0,
+            "p50": _pct(lat, 50), "p95": _pct(lat, 95), "n": len(lat),
+            "kernel": statistics.median(kernel[-200:]) if (kernel and not local) else float("nan")}
+
+
+def _pct(xs, q):
+    if not xs:
+        return float("nan")
+    i = min(len(xs) - 1, max(0, math.ceil(q / 100 * len(xs)) - 1))
+    return xs[i]
+
+
+def run_once(browser, lab, name, specs):
+    context = browser.new_context(viewport={"width": 1400, "height": 1000}, device_scale_factor=1)
+    context.set_default_timeout(60_000)
+    page = context.new_page()
+    errors = []
+    page.on("pageerror", lambda e: errors.append(str(e)))
+    try:
+        open_notebook(page, lab, name)
+        page.wait_for_timeout(1500)
+        try:
+            run_all(page)
+        except Exception:
+            page.screenshot(path=str(ROOT / "build" / "bench-ui-failed.png"))
+            raise
+        wait_until_done(page, timeout_s=300)
+        page.wait_for_timeout(1000)
+        results = {}
+        for k, (cls, _, label, orbit) in enumerate(specs):
+            for what, r in measure(page, k, label, orbit):
+                results[(cls, what)] = r
+        if errors:
+            print("page errors:", errors[:5], file=sys.stderr)
+        return results
+    finally:
+        context.close()
+        lab.shutdown_kernels()
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--runs", type=int, default=3)
+    ap.add_argument("--only", default="", help="comma-separated explorer classes")
+    ap.add_argument("--json", default="", help="also write the raw results here")
+    args = ap.parse_args(argv)
+    specs = [s for s in EXPLORERS if not args.only or s[0] in args.only.split(",")]
+    import nbformat
+    from playwright.sync_api import sync_playwright
+
+    work = Path(tempfile.mkdtemp(prefix="bench-ui-"))
+    root = work / "root"
+    root.mkdir()
+    nbformat.write(nbformat.from_dict(notebook(specs)), root / "bench_explorers.ipynb")
+    lab = JupyterLab(root, work, secrets.token_hex(16))
+    runs = []
+    try:
+        with sync_playwright() as p:
+            browser = p.chromium.launch(executable_path=CHROMIUM, args=CHROMIUM_ARGS,
+                                        headless=True)
+            try:
+                for i in range(args.runs):
+                    runs.append(run_once(browser, lab, "bench_explorers.ipynb", specs))
+                    print(f"run {i + 1}/{args.runs} done", file=sys.stderr, flush=True)
+            finally:
+                browser.close()
+    finally:
+        lab.stop()
+    keys = list(runs[0])
+    print(f"\n{'explorer':22s} {'interaction':12s} {'fps':>6s} {'p50 ms':>7s} {'p95 ms':>7s} "
+          f"{'kernel ms':>9s}  goal")
+    raw = {}
+    for key in keys:
+        vals = [r[key] for r in runs if key in r]
+        med = {f: statistics.median(v[f] for v in vals) for f in ("fps", "p50", "p95", "kernel")}
+        cls, what = key
+        if what == "orbit":
+            ok = med["fps"] >= 30
+        else:
+            ok = med["fps"] >= 30 and med["p50"] <= 50 and med["p95"] <= 100
+        print(f"{cls:22s} {what:12s} {med['fps']:6.1f} {med['p50']:7.1f} {med['p95']:7.1f} "
+              f"{med['kernel']:9.2f}  {'met' if ok else 'MISSED'}")
+        raw[f"{cls} {what}"] = {"median": med, "runs": vals}
+    print(f"(median of {len(runs)} runs; 4 s drag at 60 events/s; headless chromium, "
+          f"{os.cpu_count()} cores)")
+    if args.json:
+        Path(args.json).write_text(json.dumps(raw, indent=1))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
