@@ -141,6 +141,8 @@ class Explorer:
         self._views3d: dict[int, dict] = {}
         self.kernel_ms: list[float] = []  # time per browser pointer message (frame included)
         self._margin = 0.15
+        self._readout_at = 0.0
+        self._readout_stale = False
         self._hide_toolbar()
         self.ax = self.make_axes()
         if title:
@@ -203,6 +205,23 @@ class Explorer:
         self.ax.set_xlim(mid[0] - half[0], mid[0] + half[0])
         self.ax.set_ylim(mid[1] - half[1], mid[1] + half[1])
         self.ax.set_autoscale_on(False)
+
+    @staticmethod
+    def set_ylim_sticky(ax, lo: float, hi: float, headroom: float = 0.25) -> bool:
+        """Keep ``ax``'s y range while [lo, hi] fits in it and fills more than a third of it;
+        otherwise set [lo, hi] plus ``headroom`` on each side. A limit change repaints the
+        figure's static background, so a drag should not change the limits every event.
+        Returns whether the limits changed."""
+        lo, hi = float(lo), float(hi)
+        if not (np.isfinite(lo) and np.isfinite(hi)):
+            return False
+        y0, y1 = ax.get_ylim()
+        span = max(hi - lo, 1e-300)
+        if y0 <= lo and hi <= y1 and span >= (y1 - y0) / 3:
+            return False
+        pad = headroom * span
+        ax.set_ylim(lo - pad, hi + pad)
+        return True
 
     # -- handles ---------------------------------------------------------------------
     def add_points(self, name: str, points, labels=None, *, label_text: bool = True, **style):
@@ -389,8 +408,13 @@ class Explorer:
         return True
 
     def view_points(self) -> np.ndarray:
-        """Extra points (n, 2) a refit keeps in view besides the handles (the curve)."""
-        return np.empty((0, 2))
+        """Extra points (n, 2) a refit keeps in view besides the handles: by default the
+        vertices of ``self.curve_line`` when the explorer has one."""
+        line = getattr(self, "curve_line", None)
+        if line is None or getattr(line, "axes", None) is not self.ax:
+            return np.empty((0, 2))
+        xy = np.asarray(line.get_xydata(), dtype=float).reshape(-1, 2)
+        return xy[np.all(np.isfinite(xy), axis=1)]
 
     def drag(self, name: str, index: int, xy) -> None:
         """Move handle ``index`` of set ``name`` to data point ``xy`` and update."""
@@ -470,8 +494,20 @@ class Explorer:
                     out[lab] = self.pixel_position(name, i)
         return out
 
+    READOUT_INTERVAL_S = 0.1  # while the browser drags: at most ten readout updates a second
+
     def refresh_readout(self) -> None:
-        """Rewrite the readout widget: the text, plus pixel positions in ``data-pixels``."""
+        """Rewrite the readout widget: the text, plus pixel positions in ``data-pixels``.
+
+        While a browser drag is being handled the readout is rewritten at most every
+        ``READOUT_INTERVAL_S`` (the release always writes the final state)."""
+        if self._handling:
+            now = time.perf_counter()
+            if now - self._readout_at < self.READOUT_INTERVAL_S:
+                self._readout_stale = True
+                return
+            self._readout_at = now
+        self._readout_stale = False
         lines = self.readout_text.split("\n")
         pixels = {k: [round(x, 1), round(y, 1)] for k, (x, y) in self.pixel_positions().items()}
         body = "<br>".join(
@@ -598,6 +634,8 @@ class Explorer:
                 self._dirty = True
         finally:
             self._handling = False
+            if self._readout_stale and kind != "move":
+                self.refresh_readout()
             if self._dirty and self._live:
                 self.push_frame(self._seq, started)
                 self.kernel_ms.append(1e3 * (time.perf_counter() - started))

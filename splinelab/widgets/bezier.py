@@ -8,7 +8,8 @@ Bernstein basis and a draggable line for the variation-diminishing property.
 `CircleExplorer` approximates the unit circle by n cubic arcs whose handles have length
 k·r, k = 4/3·tan(θ/4) from the midpoint condition (θ = 2π/n), and plots the radial error
 |Q| - 1 around the circle; the helpers `arc_control_points`, `circle_error` and
-`minimax_k` are the model the lesson checks against its own SymPy derivation.
+`minimax_k` (from `splinelab.circle_approx`, re-exported here) are the model the lesson
+checks against its own SymPy derivation.
 """
 
 from __future__ import annotations
@@ -16,6 +17,7 @@ from __future__ import annotations
 import numpy as np
 
 from .. import basis
+from ..circle_approx import arc_control_points, circle_error, midpoint_k, minimax_k
 from ..curves.bezier import Bezier
 from ..plot import convex_hull_2d, set_line_data
 from .base import Explorer
@@ -58,51 +60,6 @@ def line_crossings(curve: Bezier, p, d) -> tuple[int, int]:
     return sign_changes(side(curve(mids))), sign_changes(side(curve.control_points))
 
 
-def midpoint_k(theta) -> float:
-    """k = 4/3·tan(θ/4): handle length (in radii) that puts the arc's midpoint on the circle."""
-    return 4.0 / 3.0 * np.tan(theta / 4.0)
-
-
-def arc_control_points(theta, k, radius=1.0, start=0.0) -> np.ndarray:
-    """Cubic arc from angle ``start`` to ``start + θ``: ends on the circle, handles of
-    length k·radius along the end tangents. Shape (4, 2)."""
-    a0, a1 = start, start + theta
-    e0, e1 = np.array([np.cos(a0), np.sin(a0)]), np.array([np.cos(a1), np.sin(a1)])
-    t0, t1 = np.array([-e0[1], e0[0]]), np.array([-e1[1], e1[0]])
-    return radius * np.array([e0, e0 + k * t0, e1 - k * t1, e1])
-
-
-def circle_error(n_arcs: int, k, samples_per_arc: int = 400):
-    """(angles in radians, radial errors |Q| - 1) of the n-arc unit circle, sampled."""
-    theta = 2 * np.pi / n_arcs
-    t = np.linspace(0.0, 1.0, samples_per_arc)
-    arc = Bezier(arc_control_points(theta, k))(t)
-    rot = np.arange(n_arcs) * theta  # the arcs are rotated copies: same error curve
-    angles = (np.arctan2(arc[:, 1], arc[:, 0])[None, :] + rot[:, None]).ravel()
-    err = np.tile(np.linalg.norm(arc, axis=1) - 1.0, n_arcs)
-    return angles, err
-
-
-def _error_range(theta, k, t):
-    e = np.linalg.norm(Bezier(arc_control_points(theta, k))(t), axis=1) - 1.0
-    return e.max(), e.min()
-
-
-def minimax_k(theta, tol: float = 1e-13) -> float:
-    """The k minimizing max |radial error| of one arc: the error equioscillates,
-    max e = -min e (bisection on k; e grows with k)."""
-    t = np.linspace(0.0, 1.0, 4001)
-    lo, hi = 0.9 * midpoint_k(theta), midpoint_k(theta)
-    while hi - lo > tol:
-        mid = 0.5 * (lo + hi)
-        top, bottom = _error_range(theta, mid, t)
-        if top + bottom > 0:
-            hi = mid
-        else:
-            lo = mid
-    return 0.5 * (lo + hi)
-
-
 # -- Bézier explorer -----------------------------------------------------------------
 
 class BezierExplorer(Explorer):
@@ -116,6 +73,8 @@ class BezierExplorer(Explorer):
     draggable line (handle set ``"line"``) and the readout counts how often it crosses the
     curve and the control polygon. ``curve`` is the current `Bezier`.
     """
+
+    follow_handles = True  # a drag that pushes a handle out of view refits the view
 
     def __init__(self, points=None, *, t: float = 0.5, construction: bool = True,
                  split: bool = False, hull: bool = False, flatten: bool = False,
@@ -358,7 +317,7 @@ class CircleExplorer(Explorer):
         self.max_error, self.max_error_angle = float(abs(err[j])), float(ang[j])
         set_line_data(self.error_marker, np.array([[ang[j], err[j]]]))
         span = max(float(np.max(np.abs(err))), 1e-12)
-        self.err_ax.set_ylim(-1.2 * span, 1.2 * span)
+        self.set_ylim_sticky(self.err_ax, -span, span, headroom=0.2)
 
     def sync_controls(self):
         with self.syncing():

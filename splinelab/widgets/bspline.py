@@ -184,6 +184,8 @@ class LocalControlExplorer(Explorer):
     touches. Knot positions on the curve are marked with small black dots.
     """
 
+    follow_handles = True  # a drag that pushes a handle out of view refits the view
+
     KNOTS = ("uniform", "clamped")
 
     def __init__(self, points=None, degree: int = 3, knots: str = "uniform", *,

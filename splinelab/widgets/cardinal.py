@@ -20,6 +20,8 @@ class CardinalExplorer(Explorer):
     """Handle set ``"points"``; slider ``tension``; dropdown ``parametrization``; checkbox
     ``bezier`` shows every segment's Bézier control points. ``curve`` is the `CatmullRom`."""
 
+    follow_handles = True  # a drag that pushes a handle out of view refits the view
+
     def __init__(self, points=None, tension: float = 0.5, parametrization: str = "uniform", *,
                  n_samples: int = 400, figsize=(6.5, 4.5), title="cardinal spline"):
         if points is None:

@@ -110,6 +110,8 @@ class JunctionExplorer(Explorer):
     Attributes after every update: ``a_curve``, ``b_curve`` (`Bezier`) and ``junction``.
     """
 
+    follow_handles = True  # a drag that pushes a handle out of view refits the view
+
     def __init__(self, a=((0.0, 0.0), (1.0, 1.5), (2.5, 1.5), (3.0, 0.5)),
                  b=((3.0, 0.5), (4.0, -1.0), (5.0, 1.0), (6.0, 0.5)), join: str = "free",
                  k: float = 1.0, beta2: float = 0.0, *, show_combs: bool = True,
@@ -211,7 +213,11 @@ class CoefficientExplorer(Explorer):
                 raise ValueError(f"{name} must have shape (degree + 1, 2), got {c.shape}")
         self.view = _JoinArtists(self.ax, self.n_samples)
         (self.tangents,) = self.ax.plot([], [], color="k", lw=1.2, zorder=4)
-        self.add_points("ends", self._ends(), ["n(1)", "r(0)"], color="k")
+        self.add_points("ends", self._ends(), ["n(1)", "r(0)"], color="k", marker="s")
+        # the two ends coincide whenever the joint is C0: n(1) above left, r(0) below right
+        n_text, r_text = self.handle_set("ends").texts
+        n_text.set(text="n(1)  ", ha="right", va="bottom")
+        r_text.set(text="  r(0)", ha="left", va="top")
         for name, c in self.coefficients.items():
             deg = c.shape[0] - 1
             for row in range(deg + 1):
@@ -403,7 +409,8 @@ class MotionPlayer(JunctionExplorer):
             ax, line, _ = self.plots[key]
             line.set_data(tau, y)
             top = float(np.nanmax(y))
-            ax.set_ylim(0.0, 1.15 * top if top > 0 else 1.0)
+            self.set_ylim_sticky(ax, 0.0, top if top > 0 else 1.0, headroom=0.15)
+            ax.set_ylim(0.0, ax.get_ylim()[1])
         self.velocity_jump = self._jump(d1, mid)
         self.acceleration_jump = self._jump(d2, mid)
         self._place_camera()

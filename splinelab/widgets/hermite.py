@@ -24,6 +24,8 @@ class HermiteExplorer(Explorer):
     current `Hermite`.
     """
 
+    follow_handles = True  # a drag that pushes a handle out of view refits the view
+
     def __init__(self, p0=(0.0, 0.0), p1=(3.0, 0.0), v0=(3.0, 3.0), v1=(3.0, -3.0), *,
                  handle_scale: float = 1.0 / 3.0, show_blending: bool = False,
                  n_samples: int = 400, figsize=None, title="Hermite segment"):
@@ -122,6 +124,8 @@ class SplineExplorer(Explorer):
     at P + handle_scale·R). Short arrows show the solved tangents R_i at every point.
     Handle sets: ``"points"`` (P0 ... P{n-1}); ``curve`` is the current `CubicSpline`.
     """
+
+    follow_handles = True  # a drag that pushes a handle out of view refits the view
 
     BCS = ("natural", "clamped", "closed")
 

@@ -83,6 +83,9 @@ class MeshExplorer(Explorer):
         self.add_slider("azim", "azimuth", -180.0, 180.0, float(azim), 1.0,
                         callback=self._on_view)
         self.ax.view_init(elev=elev, azim=azim)
+        from .surfaces import tidy_axes3d
+
+        tidy_axes3d(self.ax)
         self._keywords = [n for n in self.controls if n not in ("elev", "azim")]
         self.finish()
 
@@ -145,6 +148,12 @@ class MeshExplorer(Explorer):
         self.ax.set_zlim(mid[2] - half, mid[2] + half)
         self.ax.set_box_aspect((1, 1, 1))
         self.ax.set_autoscale_on(False)
+
+    def on_view(self, ax, elev, azim):
+        """The student orbited the view in the browser: the sliders follow."""
+        with self.syncing():
+            self.controls["elev"].value = max(-90.0, min(90.0, float(elev)))
+            self.controls["azim"].value = (float(azim) + 180.0) % 360.0 - 180.0
 
     def _on_view(self, _):
         self.ax.view_init(elev=self.controls["elev"].value, azim=self.controls["azim"].value)

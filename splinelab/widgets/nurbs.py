@@ -25,6 +25,8 @@ class WeightsExplorer(Explorer):
     the B-spline with the same knots and control points (all weights 1).
     """
 
+    follow_handles = True  # a drag that pushes a handle out of view refits the view
+
     def __init__(self, curve: NURBS | None = None, *, n_samples: int = 400,
                  figsize=(5.5, 5.0), title="NURBS weights"):
         if curve is None:

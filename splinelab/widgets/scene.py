@@ -15,6 +15,7 @@ Numbers go as one float32 buffer (``Packer``); the JSON holds offsets and styles
 
 from __future__ import annotations
 
+import functools
 import io
 
 import numpy as np
@@ -47,6 +48,16 @@ class Packer:
 
 
 def _rgba(color, alpha=None):
+    if isinstance(color, np.ndarray):
+        color = tuple(color.tolist())
+    try:
+        return _rgba_cached(color, alpha)
+    except TypeError:  # unhashable
+        return _rgba_cached(tuple(np.asarray(color, float).ravel().tolist()), alpha)
+
+
+@functools.lru_cache(maxsize=1024)
+def _rgba_cached(color, alpha):
     from matplotlib.colors import to_rgba
 
     if color is None or (isinstance(color, str) and color.lower() == "none"):

@@ -21,7 +21,17 @@ from ..surfaces.patches import BezierPatch
 from .base import Explorer, fmt_point
 
 __all__ = ["SurfaceExplorer", "ControlNetExplorer", "TessellationExplorer", "view_axes",
-           "wireframe_segments"]
+           "wireframe_segments", "tidy_axes3d"]
+
+
+def tidy_axes3d(ax, n_ticks: int = 4, labelsize: float = 7.0) -> None:
+    """At most ``n_ticks`` ticks per axis in small type, so the labels of a 3-D axes do
+    not run into each other (matplotlib's default puts up to 9 on each)."""
+    from matplotlib.ticker import MaxNLocator
+
+    for axis in (ax.xaxis, ax.yaxis, ax.zaxis):
+        axis.set_major_locator(MaxNLocator(n_ticks))
+    ax.tick_params(labelsize=labelsize, pad=1)
 
 
 def view_axes(elev: float, azim: float):
@@ -60,8 +70,22 @@ class _Surface3D(Explorer):
         self.add_slider("azim", "azimuth", -180.0, 180.0, float(azim), 1.0,
                         callback=lambda _: self.set_view())
 
+        tidy_axes3d(self.ax3d)
+
     def make_axes(self):
         return self.fig.add_subplot(1, 2, 1)
+
+    def on_view(self, ax, elev, azim):
+        """The student orbited the 3-D view in the browser: the sliders follow."""
+        if ax is not self.ax3d:
+            return
+        with self.syncing():
+            self.controls["elev"].value = max(-90.0, min(90.0, float(elev)))
+            self.controls["azim"].value = (float(azim) + 180.0) % 360.0 - 180.0
+        self.view_changed()
+
+    def view_changed(self):
+        """Subclass hook: the 3-D view changed (default: nothing else depends on it)."""
 
     @property
     def view(self):
@@ -194,6 +218,9 @@ class ControlNetExplorer(_Surface3D):
     @property
     def patch(self) -> BezierPatch:
         return BezierPatch(self.net)
+
+    def view_changed(self):
+        self.update()      # the projected view (left) is the plane of the 3-D view
 
     def select(self, i=None, j=None):
         i = self.sel[0] if i is None else int(i)
