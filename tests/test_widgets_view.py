@@ -1,0 +1,221 @@
+"""The explorers' browser path without a browser: scenes, backgrounds, pointer messages,
+3-D views. (tests/ui drives the same path in a real browser.)"""
+
+import io
+import json
+import sys
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+import pytest  # noqa: E402
+from PIL import Image  # noqa: E402
+
+import splinelab.widgets as W  # noqa: E402
+from splinelab.widgets.scene import background_png, scene  # noqa: E402
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+import explorer_cases  # noqa: E402
+
+
+@pytest.fixture(autouse=True)
+def _close():
+    yield
+    plt.close("all")
+
+
+@pytest.fixture(scope="module")
+def ns():
+    return explorer_cases.namespace()
+
+
+class Sent:
+    """Collects what the explorer sends to the browser: custom messages and frames."""
+
+    def __init__(self, ex, monkeypatch):
+        self.messages = []
+        monkeypatch.setattr(ex.figure_view, "send", lambda msg, *a, **k: self.messages.append(msg))
+        self.ex = ex
+
+    @property
+    def scene(self):
+        return json.loads(self.ex.figure_view.scene)
+
+
+def data_of(ex):
+    return np.frombuffer(ex.figure_view.scene_data, dtype=np.float32)
+
+
+def css_px(ex, xy, ax=None):
+    ax = ex.ax if ax is None else ax
+    x, y = ax.transData.transform(np.asarray(xy, float))
+    return float(x), float(ex.fig.bbox.height - y)
+
+
+def test_every_explorer_class_has_a_case():
+    classes = {n for n in W.__all__ if isinstance(getattr(W, n), type)
+               and issubclass(getattr(W, n), W.Explorer) and n != "Explorer"}
+    assert classes == {name for name, *_ in explorer_cases.EXPLORERS}
+
+
+@pytest.mark.parametrize("name", [c[0] for c in explorer_cases.EXPLORERS])
+def test_every_explorer_sends_a_scene_and_a_background_when_displayed(name, ns):
+    ex = explorer_cases.build(name, ns)
+    assert ex.figure_view.scene == ""                 # nothing sent before display
+    ex.widget
+    sc = json.loads(ex.figure_view.scene)
+    w, h = sc["size"]
+    assert (w, h) == (round(ex.fig.bbox.width), round(ex.fig.bbox.height))
+    png = Image.open(io.BytesIO(ex.figure_view.background))
+    assert png.size == (w, h)                         # never cropped: pixels line up
+    n_items = sum(len(a.get("items", [])) for a in sc["axes"])
+    assert n_items > 0
+    buf = data_of(ex)
+    for ax in sc["axes"]:
+        for it in ax.get("items", []):
+            if "o" in it:
+                assert it["o"] < buf.size or buf.size == 0
+    assert ("3d" in {a["kind"] for a in sc["axes"]}) == any(
+        getattr(a, "name", "") == "3d" for a in ex.fig.axes)
+
+
+def test_curve_pixels_are_where_matplotlib_puts_them_and_the_background_omits_them():
+    ex = W.HermiteExplorer()
+    ex.widget
+    sc = json.loads(ex.figure_view.scene)
+    items = sc["axes"][0]["items"]
+    line = next(it for it in items if it["t"] == "line" and it.get("lw") == round(2.5 * 100 / 72, 2))
+    pts = data_of(ex)[line["o"]:line["o"] + 2 * line["n"]].reshape(-1, 2)
+    expected = np.array([css_px(ex, p) for p in ex.curve(np.linspace(0, 1, line["n"]))])
+    np.testing.assert_allclose(pts, expected, atol=1e-3)
+    bg = np.asarray(Image.open(io.BytesIO(ex.figure_view.background)).convert("RGB"), int)
+    full = io.BytesIO()
+    ex.fig.savefig(full, format="png", dpi=ex.fig.dpi)
+    img = np.asarray(Image.open(full).convert("RGB"), int)
+    blue = np.array([int(c * 255) for c in matplotlib.colors.to_rgb("C0")])
+
+    def blue_pixels(a):
+        return int((np.abs(a - blue).sum(axis=2) < 40).sum())
+
+    assert blue_pixels(img) > 200 and blue_pixels(bg) == 0
+    # the handles (red markers) are drawn in the browser too, with their labels
+    texts = [it["s"].strip() for it in items if it["t"] == "text"]
+    assert {"P0", "P1", "R0", "R1"} <= set(texts)
+
+
+def test_a_browser_drag_moves_the_handle_sends_frames_and_acks_misses(monkeypatch):
+    ex = W.HermiteExplorer()
+    ex.widget
+    sent = Sent(ex, monkeypatch)
+    p1 = ex.position("points", 1)
+    x, y = ex.pixel_position("points", 1)
+    ex._on_view_message(None, {"type": "press", "x": x, "y": y, "seq": 1}, [])
+    assert ex._dragging == ("points", 1)
+    assert sent.messages == [{"type": "ack", "seq": 1}]   # a press repaints nothing
+    target = p1 + [0.5, 0.4]
+    tx, ty = css_px(ex, target)
+    ex._on_view_message(None, {"type": "move", "x": tx, "y": ty, "seq": 2}, [])
+    np.testing.assert_allclose(ex.values("points")[1], target, atol=1e-9)
+    assert sent.scene["seq"] == 2 and sent.scene["kernel_ms"] >= 0
+    ex._on_view_message(None, {"type": "release", "x": tx, "y": ty, "seq": 3}, [])
+    assert ex._dragging is None and "P1 = (3.500, 0.400)" in ex.readout.value
+    # a press on empty canvas grabs nothing: the next move changes nothing and is acked
+    ex._on_view_message(None, {"type": "press", "x": 3.0, "y": 3.0, "seq": 4}, [])
+    ex._on_view_message(None, {"type": "move", "x": 40.0, "y": 40.0, "seq": 5}, [])
+    assert sent.messages[-1] == {"type": "ack", "seq": 5}
+    np.testing.assert_allclose(ex.values("points")[1], target, atol=1e-9)
+
+
+def test_the_readout_is_final_after_a_fast_browser_drag(monkeypatch):
+    ex = W.SplineExplorer()
+    ex.widget
+    Sent(ex, monkeypatch)
+    x, y = ex.pixel_position("points", 2)
+    ex._on_view_message(None, {"type": "press", "x": x, "y": y, "seq": 1}, [])
+    for k in range(1, 30):                                 # faster than READOUT_INTERVAL_S
+        ex._on_view_message(None, {"type": "move", "x": x + k, "y": y, "seq": 1 + k}, [])
+    ex._on_view_message(None, {"type": "release", "x": x + 29, "y": y, "seq": 40}, [])
+    assert W.fmt_point("P2", ex.values("points")[2]) in ex.readout.value
+
+
+def test_view_follows_a_drag_that_leaves_a_handle_out_of_view():
+    ex = W.HermiteExplorer()
+    (x0, x1), _ = ex.ax.get_xlim(), ex.ax.get_ylim()
+    ex.on_press(type("E", (), {"x": 0, "y": 0, "inaxes": ex.ax, "button": 1})())
+    ex._dragging = ("points", 1)
+    ex.on_motion(type("E", (), {"x": None, "y": None, "xdata": x1 + 3.0, "ydata": 0.5,
+                                "inaxes": ex.ax, "button": 1})())
+    ex.on_release(None)
+    (a0, a1), (b0, b1) = ex.ax.get_xlim(), ex.ax.get_ylim()
+    for name in ("points", "tangents"):
+        for i in (0, 1):
+            px, py = ex.position(name, i)
+            assert a0 < px < a1 and b0 < py < b1, (name, i)
+
+
+def test_sticky_limits_change_only_when_needed():
+    fig, ax = plt.subplots()
+    ax.set_ylim(-1, 1)
+    assert not W.Explorer.set_ylim_sticky(ax, -0.8, 0.9)      # fits and fills the range
+    assert W.Explorer.set_ylim_sticky(ax, -0.1, 0.1)          # uses a tenth of it: shrink
+    assert ax.get_ylim() == pytest.approx((-0.15, 0.15))
+    assert W.Explorer.set_ylim_sticky(ax, -0.1, 0.5)          # leaves it: grow
+    assert ax.get_ylim()[1] > 0.5
+
+
+def test_3d_scene_and_orbit_messages(ns, monkeypatch):
+    ex = explorer_cases.build("SubdivisionExplorer", ns)
+    ex.widget
+    Sent(ex, monkeypatch)
+    sc = json.loads(ex.figure_view.scene)
+    (ax3,) = [a for a in sc["axes"] if a["kind"] == "3d"]
+    poly = next(it for it in ax3["items"] if it["t"] == "poly3")
+    assert len(poly["rings"]) == ex.mesh.n_faces
+    cage = next(it for it in ax3["items"] if it["t"] == "seg3")
+    assert len(cage["rings"]) == ex.control.n_edges
+    rev = ax3["view"]["rev"]
+    # the student orbits in the browser: the kernel adopts the view, the sliders follow,
+    # and the next frame does not send the view back as a new revision
+    ex._on_view_message(None, {"type": "view", "axes": ax3["i"], "elev": 40.0,
+                               "azim": 10.0}, [])
+    assert (ex.ax.elev, ex.ax.azim) == (40.0, 10.0)
+    assert (ex.controls["elev"].value, ex.controls["azim"].value) == (40.0, 10.0)
+    ex.controls["level"].value = 2
+    sc = json.loads(ex.figure_view.scene)
+    (ax3,) = [a for a in sc["axes"] if a["kind"] == "3d"]
+    assert ax3["view"]["rev"] == rev
+    # a slider moved in the kernel is a new revision the browser adopts
+    ex.controls["azim"].value = 70.0
+    sc = json.loads(ex.figure_view.scene)
+    (ax3,) = [a for a in sc["axes"] if a["kind"] == "3d"]
+    assert ax3["view"]["rev"] == rev + 1 and ax3["view"]["azim"] == 70.0
+
+
+def test_control_net_reprojects_when_orbited(ns, monkeypatch):
+    ex = explorer_cases.build("ControlNetExplorer", ns)
+    ex.widget
+    Sent(ex, monkeypatch)
+    before = ex.values("P").copy()
+    i3 = ex.fig.axes.index(ex.ax3d)
+    ex._on_view_message(None, {"type": "view", "axes": i3, "elev": 60.0, "azim": 20.0}, [])
+    assert ex.view == (60.0, 20.0)
+    np.testing.assert_allclose(ex.values("P"), ex.project(ex.net).reshape(-1, 2))
+    assert not np.allclose(ex.values("P"), before)
+
+
+def test_scene_of_a_plain_figure_keeps_styles():
+    fig, ax = plt.subplots(figsize=(4, 3), dpi=100)
+    ax.plot([0, 1], [0, 1], "r--", lw=2)
+    ax.plot([0.5], [0.5], "s", ms=10, mfc="none", mec="b")
+    sc, buf = scene(fig)
+    line, marker = sc["axes"][0]["items"]
+    assert line["color"].startswith("rgba(255,0,0") and line["dash"] and line["lw"] == \
+        pytest.approx(2 * 100 / 72, abs=0.01)
+    assert marker["marker"]["shape"] == "s" and marker["marker"]["fc"] is None
+    assert "lw" not in marker
+    png = Image.open(io.BytesIO(background_png(fig)))
+    assert png.size == (400, 300)
