@@ -8,7 +8,7 @@ export PATH := $(abspath $(BIN)):$(PATH)
 export MPLBACKEND ?= Agg
 PORT   ?= 8888
 
-.PHONY: lab test test-ui slides bench release autograde lint clean
+.PHONY: lab test test-ui bench-ui slides bench release autograde lint clean
 
 $(PY):
 	$(PYTHON) -m venv $(VENV)
@@ -27,7 +27,10 @@ test: $(VENV)/.stamp-test $(VENV)/.stamp-grading
 	$(PY) -m pytest --nbval-lax --nbval-current-env -p no:randomly -q lessons
 
 test-ui: $(VENV)/.stamp-all
-	$(PY) -m pytest tests/ui -q
+	$(PY) -m pytest tests/ui -q -p no:randomly
+
+bench-ui: $(VENV)/.stamp-all
+	$(PY) benchmarks/bench_ui.py --runs 3
 
 slides: $(VENV)/.stamp-test
 	$(PY) scripts/build_slides.py

@@ -37,68 +37,46 @@ sys.path.insert(0, str(ROOT / "tests" / "ui"))
 sys.path.insert(0, str(ROOT / "tests"))
 
 from explorer_cases import EXPLORERS, notebook  # noqa: E402
-from ui_helpers import CHROMIUM, CHROMIUM_ARGS, JupyterLab, open_notebook, run_all, wait_until_done  # noqa: E402, I001
+from ui_helpers import (  # noqa: E402
+    AXES_JS, CHROMIUM, CHROMIUM_ARGS, FIND_JS, STATS_JS, JupyterLab, drag_loop, open_notebook,
+    run_all, wait_until_done)
 
-FIND_JS = """
-(k) => {
-  const panel = document.querySelector('.jp-NotebookPanel:not(.lm-mod-hidden)');
-  const figs = [...panel.querySelectorAll('.splinelab-figure')];
-  const fig = figs[k];
-  if (!fig) return null;
-  const box = fig.closest('.widget-vbox');
-  const ro = box ? box.querySelector('.splinelab-readout-text') : null;
-  const c = fig.querySelector('canvas');
-  const r = c.getBoundingClientRect();
-  return {rect: [r.left, r.top, r.width, r.height],
-          pixels: ro ? JSON.parse(ro.getAttribute('data-pixels')) : {},
-          axes: fig.splinelabStats ? null : null,
-          size: [c.clientWidth, c.clientHeight]};
-}
+ECHO = """\
+import anywidget, traitlets
+
+class Echo(anywidget.AnyWidget):
+    \"\"\"The transport floor: an empty kernel round trip through the same widget channel.\"\"\"
+    _esm = \"\"\"
+    export default { render({ model, el }) {
+      el.classList.add('bench-echo');
+      let resolve = null, t0 = 0;
+      model.on('msg:custom', () => { const r = resolve; resolve = null; r(performance.now() - t0); });
+      el.ping = async (n) => { const out = [];
+        for (let k = 0; k < n; k++) { out.push(await new Promise(r => { resolve = r; t0 = performance.now(); model.send({k}); })); }
+        return out; };
+    } };\"\"\"
+
+    def __init__(self):
+        super().__init__()
+        self.on_msg(lambda w, content, buffers: self.send(content))
+
+Echo()
 """
 
-AXES_JS = """
-(k) => {
-  const panel = document.querySelector('.jp-NotebookPanel:not(.lm-mod-hidden)');
-  const fig = [...panel.querySelectorAll('.splinelab-figure')][k];
-  return fig.splinelabAxes ? fig.splinelabAxes() : null;
-}
-"""
-
-STATS_JS = """
-([k, t0, t1]) => {
-  const panel = document.querySelector('.jp-NotebookPanel:not(.lm-mod-hidden)');
-  const fig = [...panel.querySelectorAll('.splinelab-figure')][k];
-  const s = fig.splinelabStats;
-  const inside = x => x.t >= t0 && x.t <= t1 + 150;
-  return {paints: s.paints.filter(inside),
-          latencies: s.latencies.filter(inside).map(x => [x.ms, x.local]),
-          kernel_ms: s.kernel_ms.slice(), frames: s.frames, sent: s.sent};
-}
-"""
+PING_JS = "(n) => document.querySelector('.bench-echo').ping(n)"
 
 
-def drag_loop(page, x0, y0, radius, seconds=4.0, rate=60.0):
-    """Press at (x0, y0) and move along a loop of the given radius (CSS px)."""
-    page.mouse.move(x0, y0)
-    page.mouse.down()
-    t_start = page.evaluate("performance.now()")
-    start = time.perf_counter()
-    k = 0
-    while True:
-        k += 1
-        due = start + k / rate
-        now = time.perf_counter()
-        if due > now:
-            time.sleep(due - now)
-        s = (time.perf_counter() - start) / seconds
-        if s >= 1.0:
-            break
-        a = 2 * math.pi * s
-        page.mouse.move(x0 + radius * math.sin(a), y0 + 0.6 * radius * (1 - math.cos(a)))
-    page.mouse.up()
-    t_end = page.evaluate("performance.now()")
-    page.wait_for_timeout(400)
-    return t_start, t_end
+def settle(page, k, quiet_ms=600, timeout_s=20.0):
+    """Wait until explorer k's view stops receiving frames (the kernel has caught up)."""
+    deadline = time.monotonic() + timeout_s
+    last, since = None, time.monotonic()
+    while time.monotonic() < deadline:
+        n = page.evaluate(STATS_JS, [k, 0, 0])["frames"]
+        if n != last:
+            last, since = n, time.monotonic()
+        elif time.monotonic() - since > quiet_ms / 1e3:
+            return
+        page.wait_for_timeout(100)
 
 
 def measure(page, k, label, orbit):
@@ -116,6 +94,7 @@ def measure(page, k, label, orbit):
         u, v = info["pixels"][label]
         t0, t1 = drag_loop(page, left + u * zoom, top + v * zoom, 35.0)
         rows.append(("drag " + label, stats(page, k, t0, t1, local=False)))
+        settle(page, k)
     if orbit:
         axes = page.evaluate(AXES_JS, k)
         a3 = [a for a in axes if a["kind"] == "3d"][0]
@@ -123,6 +102,7 @@ def measure(page, k, label, orbit):
         cx, cy = left + zoom * (x0 + x1) / 2, top + zoom * (y0 + y1) / 2
         t0, t1 = drag_loop(page, cx, cy, 60.0)
         rows.append(("orbit", stats(page, k, t0, t1, local=True)))
+        settle(page, k)
     return rows
 
 
@@ -162,7 +142,12 @@ def run_once(browser, lab, name, specs):
         wait_until_done(page, timeout_s=300)
         page.wait_for_timeout(1000)
         results = {}
+        rtt = sorted(page.evaluate(PING_JS, 100))
+        results[("(transport floor)", "echo")] = {
+            "fps": float("nan"), "p50": _pct(rtt, 50), "p95": _pct(rtt, 95), "n": len(rtt),
+            "kernel": float("nan")}
         for k, (cls, _, label, orbit) in enumerate(specs):
+            settle(page, k)
             for what, r in measure(page, k, label, orbit):
                 results[(cls, what)] = r
         if errors:
@@ -186,7 +171,9 @@ def main(argv=None) -> int:
     work = Path(tempfile.mkdtemp(prefix="bench-ui-"))
     root = work / "root"
     root.mkdir()
-    nbformat.write(nbformat.from_dict(notebook(specs)), root / "bench_explorers.ipynb")
+    nb = notebook(specs)
+    nb["cells"].append(nbformat.v4.new_code_cell(ECHO))
+    nbformat.write(nbformat.from_dict(nb), root / "bench_explorers.ipynb")
     lab = JupyterLab(root, work, secrets.token_hex(16))
     runs = []
     try:
@@ -209,6 +196,11 @@ def main(argv=None) -> int:
         vals = [r[key] for r in runs if key in r]
         med = {f: statistics.median(v[f] for v in vals) for f in ("fps", "p50", "p95", "kernel")}
         cls, what = key
+        if what == "echo":
+            print(f"{cls:22s} {what:12s} {'':>6s} {med['p50']:7.1f} {med['p95']:7.1f} {'':>9s}"
+                  "  (an empty kernel round trip: the floor under every latency)")
+            raw[f"{cls} {what}"] = {"median": med, "runs": vals}
+            continue
         if what == "orbit":
             ok = med["fps"] >= 30
         else:
@@ -216,8 +208,9 @@ def main(argv=None) -> int:
         print(f"{cls:22s} {what:12s} {med['fps']:6.1f} {med['p50']:7.1f} {med['p95']:7.1f} "
               f"{med['kernel']:9.2f}  {'met' if ok else 'MISSED'}")
         raw[f"{cls} {what}"] = {"median": med, "runs": vals}
+    load = os.getloadavg()[0] if hasattr(os, "getloadavg") else float("nan")
     print(f"(median of {len(runs)} runs; 4 s drag at 60 events/s; headless chromium, "
-          f"{os.cpu_count()} cores)")
+          f"{os.cpu_count()} cores, load average {load:.1f} at the end)")
     if args.json:
         Path(args.json).write_text(json.dumps(raw, indent=1))
     return 0

@@ -1,74 +1,89 @@
-"""Kernel-side cost of one drag update (400 samples) in the lesson explorers.
+"""Kernel side of every explorer's drag: one browser pointer message, handled in full.
 
-One update is what a motion event costs the kernel: ``on_motion`` -> ``drag`` ->
-recompute the 400 samples -> ``set_data`` on the artists -> readout -> ``draw_idle``.
-Under ipympl ``draw_idle`` only queues a "draw" message; the browser later asks for
-the frame. So here ``draw_idle`` is replaced by a no-op on an Agg canvas, and the
-full Agg render (what ipympl pays per frame when the browser requests it) is reported
-on its own line for information. Target: <= 10 ms per update (issue 3). Prints, never
-asserts.
+One event is what a motion message from the browser costs the kernel: ``on_motion`` ->
+``drag`` -> recompute -> move the artists -> readout -> build the frame the browser paints
+(scene JSON + float32 buffer, ``Explorer.push_frame``). Only the socket send is stubbed.
+Columns: median ms per pointer message over a scripted drag (3-D views: per orbit
+message), and the one-off cost of re-rendering the static background (what a change of
+limits or titles costs, outside the drag path). What the student sees end to end is
+measured in the browser by ``make bench-ui``. Prints, never asserts.
 """
 
 from __future__ import annotations
 
 import statistics
+import sys
 import time
-from types import SimpleNamespace
+from pathlib import Path
 
 import matplotlib
 
 matplotlib.use("Agg")
 
 import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
 
-from splinelab.widgets import HermiteExplorer, SplineExplorer  # noqa: E402
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
 
-TARGET_MS = 10.0
+import explorer_cases  # noqa: E402
+from splinelab.widgets.scene import background_png  # noqa: E402
+
+TARGET_MS = 16.7  # one display frame
 
 
-def _median_ms(fn, repeats: int) -> float:
+def drag_ms(ex, label, n=60):
+    ex.figure_view.send = lambda *a, **k: None
+    name, i = ex.locate(label)
+    x, y = ex.pixel_position(name, i)
+    ex._on_view_message(None, {"type": "press", "x": x, "y": y, "seq": 1}, [])
+    if ex._dragging is None:
+        return float("nan")
     times = []
-    for _ in range(repeats):
+    for k in range(n):
+        dx = 30.0 * ((k % 20) / 20.0 - 0.5)
         t0 = time.perf_counter()
-        fn()
+        ex._on_view_message(None, {"type": "move", "x": x + dx, "y": y - 0.5 * dx,
+                                   "seq": 2 + k}, [])
+        times.append(time.perf_counter() - t0)
+    ex._on_view_message(None, {"type": "release", "x": x, "y": y, "seq": n + 2}, [])
+    return 1e3 * statistics.median(times[5:])
+
+
+def orbit_ms(ex, n=30):
+    ex.figure_view.send = lambda *a, **k: None
+    i = next(j for j, ax in enumerate(ex.fig.axes) if getattr(ax, "name", "") == "3d")
+    times = []
+    for k in range(n):
+        t0 = time.perf_counter()
+        ex._on_view_message(None, {"type": "view", "axes": i, "elev": 20.0 + k,
+                                   "azim": -60.0 + 2 * k}, [])
+        times.append(time.perf_counter() - t0)
+    return 1e3 * statistics.median(times[3:])
+
+
+def background_ms(ex, n=5):
+    times = []
+    for _ in range(n):
+        t0 = time.perf_counter()
+        background_png(ex.fig)
         times.append(time.perf_counter() - t0)
     return 1e3 * statistics.median(times)
 
 
-def _drag_bench(explorer, name: str, index: int, repeats: int = 300) -> float:
-    explorer.canvas.draw_idle = lambda *a, **k: None  # what ipympl does: just queue a message
-    start = explorer.position(name, index)
-    pixel = explorer.ax.transData.transform(start)
-    explorer.on_press(SimpleNamespace(x=pixel[0], y=pixel[1], xdata=start[0], ydata=start[1],
-                                      inaxes=explorer.ax, button=1))
-    assert explorer._dragging == (name, index), "benchmark press missed the handle"
-    rng = np.random.default_rng(0)
-    moves = start + 0.05 * rng.normal(size=(repeats + 20, 2))
-    events = iter([SimpleNamespace(x=None, y=None, xdata=m[0], ydata=m[1], inaxes=explorer.ax,
-                                   button=1) for m in moves])
-    for _ in range(20):  # warm up
-        explorer.on_motion(next(events))
-    return _median_ms(lambda: explorer.on_motion(next(events)), repeats)
-
-
 def main() -> None:
-    rows = []
-    h = HermiteExplorer(n_samples=400)
-    rows.append(("HermiteExplorer drag P1", _drag_bench(h, "points", 1)))
-    rows.append(("HermiteExplorer drag R0 handle", _drag_bench(h, "tangents", 0)))
-    s = SplineExplorer(n_samples=400)
-    rows.append(("SplineExplorer drag P2 (natural)", _drag_bench(s, "points", 2)))
-    s.set_bc("closed")
-    rows.append(("SplineExplorer drag P2 (closed)", _drag_bench(s, "points", 2)))
-    print(f"{'one drag update, 400 samples':38s} {'median ms':>10s} {'/ 10 ms target':>15s}")
-    for label, ms in rows:
-        print(f"{label:38s} {ms:10.3f} {ms / TARGET_MS:15.3f}")
-    h2 = HermiteExplorer(n_samples=400)
-    render = _median_ms(h2.canvas.draw, 20)
-    print(f"{'(info) full Agg render of the figure':38s} {render:10.3f} {render / TARGET_MS:15.3f}"
-          "   <- done later, on the browser's request, not per motion event")
-    plt.close("all")
+    ns = explorer_cases.namespace()
+    print(f"{'explorer':22s} {'drag ms/event':>14s} {'orbit ms/msg':>13s} "
+          f"{'/ 16.7 ms':>9s} {'background ms':>14s}")
+    for name, _, label, orbit in explorer_cases.EXPLORERS:
+        ex = explorer_cases.build(name, ns)
+        ex.widget  # displayed: frames are built from now on
+        d = drag_ms(ex, label) if label else float("nan")
+        o = orbit_ms(ex) if orbit else float("nan")
+        worst = max(v for v in (d, o) if v == v) if (d == d or o == o) else float("nan")
+        print(f"{name:22s} {d:14.2f} {o:13.2f} {worst / TARGET_MS:9.2f} "
+              f"{background_ms(ex):14.1f}")
+        plt.close("all")
+    print("(median per pointer message, frame built; the background is re-rendered only "
+          "when limits, titles or layout change)")
 
 
 if __name__ == "__main__":

@@ -14,6 +14,8 @@ def main() -> int:
     for path in sorted(HERE.glob("bench_*.py")):
         if names and path.stem not in names:
             continue
+        if not names and path.stem == "bench_ui":  # a browser run of its own: make bench-ui
+            continue
         print(f"\n== {path.stem} ==", flush=True)
         runpy.run_path(str(path), run_name="__main__")
     return 0

@@ -207,17 +207,18 @@ class Explorer:
         self.ax.set_autoscale_on(False)
 
     @staticmethod
-    def set_ylim_sticky(ax, lo: float, hi: float, headroom: float = 0.25) -> bool:
-        """Keep ``ax``'s y range while [lo, hi] fits in it and fills more than a third of it;
-        otherwise set [lo, hi] plus ``headroom`` on each side. A limit change repaints the
-        figure's static background, so a drag should not change the limits every event.
-        Returns whether the limits changed."""
+    def set_ylim_sticky(ax, lo: float, hi: float, headroom: float = 0.25, *,
+                        grow_only: bool = False) -> bool:
+        """Keep ``ax``'s y range while [lo, hi] fits in it and fills more than a third of it
+        (with ``grow_only``: while it fits); otherwise set [lo, hi] plus ``headroom`` times
+        its span on each side. A limit change repaints the figure's static background, so a
+        drag should not change the limits every event. Returns whether they changed."""
         lo, hi = float(lo), float(hi)
         if not (np.isfinite(lo) and np.isfinite(hi)):
             return False
         y0, y1 = ax.get_ylim()
         span = max(hi - lo, 1e-300)
-        if y0 <= lo and hi <= y1 and span >= (y1 - y0) / 3:
+        if y0 <= lo and hi <= y1 and (grow_only or span >= (y1 - y0) / 3):
             return False
         pad = headroom * span
         ax.set_ylim(lo - pad, hi + pad)

@@ -317,7 +317,18 @@ class CircleExplorer(Explorer):
         self.max_error, self.max_error_angle = float(abs(err[j])), float(ang[j])
         set_line_data(self.error_marker, np.array([[ang[j], err[j]]]))
         span = max(float(np.max(np.abs(err))), 1e-12)
-        self.set_ylim_sticky(self.err_ax, -span, span, headroom=0.2)
+        self._fit_error_axes(span)
+
+    def _fit_error_axes(self, span):
+        # while dragging only grow (by a lot), so the limits (and the background) rarely change
+        dragging = self._dragging is not None
+        self.set_ylim_sticky(self.err_ax, -span, span, headroom=1.0 if dragging else 0.2,
+                             grow_only=dragging)
+
+    def on_release(self, event):
+        super().on_release(event)
+        self._fit_error_axes(self.max_error)
+        self.request_frame()
 
     def sync_controls(self):
         with self.syncing():

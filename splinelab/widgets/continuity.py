@@ -409,11 +409,20 @@ class MotionPlayer(JunctionExplorer):
             ax, line, _ = self.plots[key]
             line.set_data(tau, y)
             top = float(np.nanmax(y))
-            self.set_ylim_sticky(ax, 0.0, top if top > 0 else 1.0, headroom=0.15)
+            dragging = self._dragging is not None
+            self.set_ylim_sticky(ax, 0.0, top if top > 0 else 1.0,
+                                 headroom=1.0 if dragging else 0.15, grow_only=dragging)
             ax.set_ylim(0.0, ax.get_ylim()[1])
         self.velocity_jump = self._jump(d1, mid)
         self.acceleration_jump = self._jump(d2, mid)
         self._place_camera()
+
+    def on_release(self, event):
+        dragged = self._dragging is not None
+        super().on_release(event)
+        if dragged:            # refit the speed and acceleration panels to the final path
+            self.recompute()
+            self.request_frame()
 
     def _jump(self, d, mid):
         """|d(joint+) - d(joint-)|: the jump of a derivative of the motion at the joint."""

@@ -3,7 +3,7 @@
 Headless Debian chromium (Playwright) against ``jupyter lab --allow-root`` on 127.0.0.1:
 
 * lesson 03 (Hermite curves): Run -> Run All Cells, wait for the kernel to go idle and the
-  ipympl canvas of ``explorer`` (a HermiteExplorer) to show a figure, drag the point P1 with
+  canvas of ``explorer`` (a HermiteExplorer) to show a figure, drag the point P1 with
   the mouse, and check that the kernel saw the new position: its readout widget (written by
   the kernel) shows P1 at the data coordinates under the mouse, and the figure was redrawn and
   is not blank.
@@ -93,7 +93,7 @@ FIND_EXPLORER_JS = """
     try { keys = Object.keys(JSON.parse(r.getAttribute('data-pixels'))); } catch (e) {}
     if (keys.length === handles.length && handles.every(h => keys.includes(h))) {
       const out = r.closest('.jp-OutputArea-output');
-      if (out && out.querySelector('.jupyter-matplotlib-canvas-div canvas')) {
+      if (out && out.querySelector('.splinelab-figure canvas')) {
         out.setAttribute('data-uitest', 'hermite-explorer');
         return true;
       }
@@ -126,7 +126,7 @@ def wait_not_blank(canvas, timeout_s: float = 60.0) -> bytes:
         if not blank:
             return png
         time.sleep(0.5)
-    raise AssertionError(f"the ipympl canvas stayed blank ({why})")
+    raise AssertionError(f"the explorer canvas stayed blank ({why})")
 
 
 @pytest.mark.skipif(lesson_03() is None,
@@ -136,10 +136,10 @@ def test_lesson_03_drag_a_point_and_the_kernel_sees_it(lab_page, artifacts):
     run_to_end(page, name, artifacts)
 
     assert page.evaluate(FIND_EXPLORER_JS, sorted(HERMITE_HANDLES)), (
-        f"{name}: no HermiteExplorer output (ipympl canvas + readout with handles "
+        f"{name}: no HermiteExplorer output (explorer canvas + readout with handles "
         f"{sorted(HERMITE_HANDLES)}) found after Run All")
     box = page.locator("[data-uitest='hermite-explorer']")
-    canvas = box.locator(".jupyter-matplotlib-canvas-div canvas").last
+    canvas = box.locator(".splinelab-figure canvas").last
     canvas.scroll_into_view_if_needed()
     before = wait_not_blank(canvas)
     (artifacts / "03-canvas-before.png").write_bytes(before)

@@ -1,16 +1,18 @@
 """Driving JupyterLab with Playwright: start a server, open a notebook, run it, read outputs.
 
-Used by tests/ui (``make test-ui``). Selectors are JupyterLab 4 / ipywidgets 8 / ipympl 0.10:
-the kernel status is ``.jp-Notebook-ExecutionIndicator[data-status]``, a code cell's prompt
+Used by tests/ui (``make test-ui``) and benchmarks/bench_ui.py. Selectors are JupyterLab 4 /
+ipywidgets 8: the kernel status is ``.jp-Notebook-ExecutionIndicator[data-status]``, a code cell's prompt
 is ``.jp-InputArea-prompt`` ("[3]:", "[*]:", "[ ]:"), an error output is the output node with
-``data-mime-type="application/vnd.jupyter.error"``, and the ipympl canvas that receives mouse
-events is the last ``canvas`` inside ``.jupyter-matplotlib-canvas-div``.
+``data-mime-type="application/vnd.jupyter.error"``, and an explorer's view is a
+``.splinelab-figure`` holding the ``canvas`` that receives mouse events (its element carries
+``splinelabStats``: paint and latency records, see splinelab/widgets/figure_view.js).
 """
 
 from __future__ import annotations
 
 import io
 import json
+import math
 import os
 import re
 import shutil
@@ -303,3 +305,78 @@ def pixel_difference(a: bytes, b: bytes) -> float:
     if ia.shape != ib.shape:
         return 1.0
     return float(np.mean(np.abs(ia - ib).max(axis=2) > 16))
+
+
+# ------------------------------------------------------------------------- explorers
+# The k-th explorer view (``.splinelab-figure``) of the open notebook: its canvas rectangle,
+# the handle pixels its readout publishes, its axes, and the paint records its view keeps.
+FIND_JS = """
+(k) => {
+  const panel = document.querySelector('.jp-NotebookPanel:not(.lm-mod-hidden)');
+  const fig = [...panel.querySelectorAll('.splinelab-figure')][k];
+  if (!fig) return null;
+  const box = fig.closest('.widget-vbox');
+  const ro = box ? box.querySelector('.splinelab-readout-text') : null;
+  const c = fig.querySelector('canvas');
+  const r = c.getBoundingClientRect();
+  return {rect: [r.left, r.top, r.width, r.height],
+          pixels: ro ? JSON.parse(ro.getAttribute('data-pixels')) : {},
+          readout: ro ? ro.innerText : '',
+          size: [c.clientWidth, c.clientHeight]};
+}
+"""
+
+AXES_JS = """
+(k) => {
+  const panel = document.querySelector('.jp-NotebookPanel:not(.lm-mod-hidden)');
+  const fig = [...panel.querySelectorAll('.splinelab-figure')][k];
+  return fig.splinelabAxes ? fig.splinelabAxes() : null;
+}
+"""
+
+STATS_JS = """
+([k, t0, t1]) => {
+  const panel = document.querySelector('.jp-NotebookPanel:not(.lm-mod-hidden)');
+  const fig = [...panel.querySelectorAll('.splinelab-figure')][k];
+  const s = fig.splinelabStats;
+  const inside = x => x.t >= t0 && x.t <= t1 + 150;
+  return {paints: s.paints.filter(inside),
+          latencies: s.latencies.filter(inside).map(x => [x.ms, x.local]),
+          kernel_ms: s.kernel_ms.slice(), frames: s.frames, sent: s.sent};
+}
+"""
+
+
+def explorer_figure(page, k):
+    return page.locator(".jp-NotebookPanel:not(.lm-mod-hidden) .splinelab-figure").nth(k)
+
+
+def drag_loop(page, x0, y0, radius, seconds=4.0, rate=60.0, loop=True):
+    """Press at (x0, y0), move for ``seconds`` at ``rate`` events per second along a loop of
+    the given radius (CSS px; or straight right by ``radius`` when ``loop`` is False),
+    release; returns the page clock (performance.now) at press and release."""
+    page.mouse.move(x0, y0)
+    page.mouse.down()
+    t_start = page.evaluate("performance.now()")
+    start = time.perf_counter()
+    k = 0
+    while True:
+        k += 1
+        due = start + k / rate
+        now = time.perf_counter()
+        if due > now:
+            time.sleep(due - now)
+        s = (time.perf_counter() - start) / seconds
+        if s >= 1.0:
+            break
+        if loop:
+            a = 2 * math.pi * s
+            page.mouse.move(x0 + radius * math.sin(a), y0 + 0.6 * radius * (1 - math.cos(a)))
+        else:
+            page.mouse.move(x0 + radius * s, y0 - 0.5 * radius * s)
+    if not loop:
+        page.mouse.move(x0 + radius, y0 - 0.5 * radius)
+    page.mouse.up()
+    t_end = page.evaluate("performance.now()")
+    page.wait_for_timeout(400)
+    return t_start, t_end
