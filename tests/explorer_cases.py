@@ -43,7 +43,7 @@ EXPLORERS = [
      "show_basis=True, line=[(0.0, 1.2), (5.0, 0.6)])", "P2", False),
     ("CircleExplorer", "CircleExplorer(n_arcs=4, rule='midpoint')", "P1", False),
     ("JunctionExplorer", "JunctionExplorer()", "Q2", False),
-    ("CoefficientExplorer", "CoefficientExplorer()", "r(0)", False),
+    ("CoefficientExplorer", "CoefficientExplorer()", "n(1)", False),
     ("MotionPlayer", "MotionPlayer()", "Q2", False),
     ("KnotVectorEditor", "KnotVectorEditor()", "u4", False),
     ("LocalControlExplorer", "LocalControlExplorer(degree=3, knots='uniform')", "P3", False),
