@@ -205,10 +205,19 @@ def accept_kernel_dialog(page) -> None:
         button.first.click()
 
 
-def run_all(page) -> None:
-    """Menu Run -> Run All Cells."""
-    page.locator(".lm-MenuBar-item", has_text=re.compile(r"^Run$")).first.click()
-    page.locator(".lm-Menu-itemLabel", has_text=re.compile(r"^Run All Cells$")).first.click()
+def run_all(page, tries: int = 3) -> None:
+    """Menu Run -> Run All Cells; clicked again if no cell starts within 10 s (on a busy
+    machine the first click can land before the notebook takes commands)."""
+    for _ in range(tries):
+        page.locator(".lm-MenuBar-item", has_text=re.compile(r"^Run$")).first.click()
+        page.locator(".lm-Menu-itemLabel", has_text=re.compile(r"^Run All Cells$")).first.click()
+        deadline = time.monotonic() + 10
+        while time.monotonic() < deadline:
+            now = page.evaluate(PROGRESS_JS)
+            if now and (now["running"] or now["done"] or now["status"] != "idle"):
+                return
+            page.wait_for_timeout(250)
+        page.keyboard.press("Escape")
 
 
 def wait_until_done(page, timeout_s: float = 240.0, stall_s: float = 6.0) -> dict:
