@@ -58,6 +58,7 @@ EXPLORERS = [
     ("MeshExplorer", "MeshExplorer(box_model, {'distance': (0.0, 2.0, 1.0, 0.1), "
      "'subdivide': (0, 5, 0)}, title='box modeling')", None, True),
     ("SubdivisionExplorer", "SubdivisionExplorer(M.cube(), max_level=4)", None, True),
+    ("FitExplorer", "FitExplorer()", "Q3", False),
 ]
 
 
