@@ -38,8 +38,17 @@ sys.path.insert(0, str(ROOT / "tests"))
 
 from explorer_cases import EXPLORERS, notebook  # noqa: E402
 from ui_helpers import (  # noqa: E402
-    AXES_JS, CHROMIUM, CHROMIUM_ARGS, FIND_JS, STATS_JS, JupyterLab, drag_loop, open_notebook,
-    run_all, wait_until_done)
+    AXES_JS,
+    CHROMIUM,
+    CHROMIUM_ARGS,
+    FIND_JS,
+    STATS_JS,
+    JupyterLab,
+    drag_loop,
+    open_notebook,
+    run_all,
+    wait_until_done,
+)
 
 ECHO = """\
 import anywidget, traitlets
@@ -50,9 +59,12 @@ class Echo(anywidget.AnyWidget):
     export default { render({ model, el }) {
       el.classList.add('bench-echo');
       let resolve = null, t0 = 0;
-      model.on('msg:custom', () => { const r = resolve; resolve = null; r(performance.now() - t0); });
+      model.on('msg:custom', () => {
+        const r = resolve; resolve = null; r(performance.now() - t0); });
+      const once = (k) => new Promise(r => {
+        resolve = r; t0 = performance.now(); model.send({k}); });
       el.ping = async (n) => { const out = [];
-        for (let k = 0; k < n; k++) { out.push(await new Promise(r => { resolve = r; t0 = performance.now(); model.send({k}); })); }
+        for (let k = 0; k < n; k++) out.push(await once(k));
         return out; };
     } };\"\"\"
 

@@ -25,6 +25,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
 
 import explorer_cases  # noqa: E402
+
 from splinelab.widgets.scene import background_png  # noqa: E402
 
 TARGET_MS = 16.7  # one display frame
@@ -75,7 +76,7 @@ def main() -> None:
           f"{'/ 16.7 ms':>9s} {'background ms':>14s}")
     for name, _, label, orbit in explorer_cases.EXPLORERS:
         ex = explorer_cases.build(name, ns)
-        ex.widget  # displayed: frames are built from now on
+        _ = ex.widget  # displayed: frames are built from now on
         d = drag_ms(ex, label) if label else float("nan")
         o = orbit_ms(ex) if orbit else float("nan")
         worst = max(v for v in (d, o) if v == v) if (d == d or o == o) else float("nan")

@@ -27,7 +27,9 @@ net0 = np.zeros((4, 4, 3))
 net0[..., 0], net0[..., 1] = np.meshgrid(np.arange(4.0), np.arange(4.0), indexing="ij")
 net0[1:3, 1:3, 2] = 1.5
 rng = np.random.default_rng(7)
-a_net = np.zeros((4, 4, 3)); a_net[..., 0], a_net[..., 1] = np.meshgrid(np.linspace(0, 1, 4), np.linspace(0, 1, 4), indexing="ij")
+a_net = np.zeros((4, 4, 3))
+a_net[..., 0], a_net[..., 1] = np.meshgrid(np.linspace(0, 1, 4), np.linspace(0, 1, 4),
+                                           indexing="ij")
 a_net[..., 2] = 0.3 * rng.normal(size=(4, 4))
 b_net = a_net.copy(); b_net[..., 0] += 1; b_net[0] = a_net[-1]
 """

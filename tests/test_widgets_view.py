@@ -66,7 +66,7 @@ def test_every_explorer_class_has_a_case():
 def test_every_explorer_sends_a_scene_and_a_background_when_displayed(name, ns):
     ex = explorer_cases.build(name, ns)
     assert ex.figure_view.scene == ""                 # nothing sent before display
-    ex.widget
+    _ = ex.widget
     sc = json.loads(ex.figure_view.scene)
     w, h = sc["size"]
     assert (w, h) == (round(ex.fig.bbox.width), round(ex.fig.bbox.height))
@@ -85,10 +85,11 @@ def test_every_explorer_sends_a_scene_and_a_background_when_displayed(name, ns):
 
 def test_curve_pixels_are_where_matplotlib_puts_them_and_the_background_omits_them():
     ex = W.HermiteExplorer()
-    ex.widget
+    _ = ex.widget
     sc = json.loads(ex.figure_view.scene)
     items = sc["axes"][0]["items"]
-    line = next(it for it in items if it["t"] == "line" and it.get("lw") == round(2.5 * 100 / 72, 2))
+    lw = round(2.5 * 100 / 72, 2)                      # the curve: 2.5 pt at 100 dpi
+    line = next(it for it in items if it["t"] == "line" and it.get("lw") == lw)
     pts = data_of(ex)[line["o"]:line["o"] + 2 * line["n"]].reshape(-1, 2)
     expected = np.array([css_px(ex, p) for p in ex.curve(np.linspace(0, 1, line["n"]))])
     np.testing.assert_allclose(pts, expected, atol=1e-3)
@@ -109,7 +110,7 @@ def test_curve_pixels_are_where_matplotlib_puts_them_and_the_background_omits_th
 
 def test_a_browser_drag_moves_the_handle_sends_frames_and_acks_misses(monkeypatch):
     ex = W.HermiteExplorer()
-    ex.widget
+    _ = ex.widget
     sent = Sent(ex, monkeypatch)
     p1 = ex.position("points", 1)
     x, y = ex.pixel_position("points", 1)
@@ -132,7 +133,7 @@ def test_a_browser_drag_moves_the_handle_sends_frames_and_acks_misses(monkeypatc
 
 def test_the_readout_is_final_after_a_fast_browser_drag(monkeypatch):
     ex = W.SplineExplorer()
-    ex.widget
+    _ = ex.widget
     Sent(ex, monkeypatch)
     x, y = ex.pixel_position("points", 2)
     ex._on_view_message(None, {"type": "press", "x": x, "y": y, "seq": 1}, [])
@@ -144,7 +145,7 @@ def test_the_readout_is_final_after_a_fast_browser_drag(monkeypatch):
 
 def test_view_follows_a_drag_that_leaves_a_handle_out_of_view():
     ex = W.HermiteExplorer()
-    (x0, x1), _ = ex.ax.get_xlim(), ex.ax.get_ylim()
+    x1 = ex.ax.get_xlim()[1]
     ex.on_press(type("E", (), {"x": 0, "y": 0, "inaxes": ex.ax, "button": 1})())
     ex._dragging = ("points", 1)
     ex.on_motion(type("E", (), {"x": None, "y": None, "xdata": x1 + 3.0, "ydata": 0.5,
@@ -169,7 +170,7 @@ def test_sticky_limits_change_only_when_needed():
 
 def test_3d_scene_and_orbit_messages(ns, monkeypatch):
     ex = explorer_cases.build("SubdivisionExplorer", ns)
-    ex.widget
+    _ = ex.widget
     Sent(ex, monkeypatch)
     sc = json.loads(ex.figure_view.scene)
     (ax3,) = [a for a in sc["axes"] if a["kind"] == "3d"]
@@ -197,7 +198,7 @@ def test_3d_scene_and_orbit_messages(ns, monkeypatch):
 
 def test_control_net_reprojects_when_orbited(ns, monkeypatch):
     ex = explorer_cases.build("ControlNetExplorer", ns)
-    ex.widget
+    _ = ex.widget
     Sent(ex, monkeypatch)
     before = ex.values("P").copy()
     i3 = ex.fig.axes.index(ex.ax3d)

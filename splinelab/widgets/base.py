@@ -131,7 +131,8 @@ class Explorer:
         # the explorer paints through its own Agg canvas, never through an ipympl canvas
         self.canvas = FigureCanvasAgg(self.fig)
         self.canvas.draw_idle = self.request_frame
-        self.figure_view = FigureView(size=[round(self.fig.bbox.width), round(self.fig.bbox.height)])
+        self.figure_view = FigureView(size=[round(self.fig.bbox.width),
+                                            round(self.fig.bbox.height)])
         self.figure_view.on_msg(self._on_view_message)
         self._live = False       # True once displayed: frames are sent from then on
         self._handling = False   # inside a browser message: one frame at its end

@@ -239,7 +239,8 @@ def _axes3d(ax, pk, px_per_pt):
             colors = a.get_color()
             ls = a.get_linestyle()
             dashed = bool(ls) and ls[0][1] is not None
-            items.append({"t": "seg3", "o": pk.add(np.vstack(segs)), "rings": [len(s) for s in segs],
+            items.append({"t": "seg3", "o": pk.add(np.vstack(segs)),
+                          "rings": [len(s) for s in segs],
                           "color": _rgba(colors[0]) if len(colors) else "black",
                           "lw": round(float(np.atleast_1d(a.get_linewidth())[0]) * px_per_pt, 2),
                           "dash": [4, 3] if dashed else []})

@@ -65,6 +65,11 @@ def explorers_page(browser, lab, artifacts):
     lab.shutdown_kernels()
 
 
+def number(text: str) -> float:
+    """A slider readout as a float (ipywidgets prints the Unicode minus sign)."""
+    return float(text.replace("\u2212", "-"))
+
+
 def active_point(readout: str):
     m = POINT.match(readout.splitlines()[0]) if readout else None
     return (m.group(1), float(m.group(2)), float(m.group(3))) if m else None
@@ -125,7 +130,7 @@ def test_orbit_a_3d_view(explorers_page, artifacts):
     settle(page, k)
     box = fig.locator("xpath=ancestor::div[contains(@class, 'widget-vbox')][1]")
     azimuth = box.locator(".widget-slider", has_text="azimuth").locator(".widget-readout")
-    az_before = float(azimuth.inner_text().replace("\u2212", "-"))
+    az_before = number(azimuth.inner_text())
     canvas = fig.locator("canvas")
     before = canvas.screenshot()
     info = page.evaluate(FIND_JS, k)
@@ -143,7 +148,7 @@ def test_orbit_a_3d_view(explorers_page, artifacts):
     assert sum(1 for p in stats["paints"] if p["local"]) >= 3, "the view was not repainted"
     assert pixel_difference(before, after) > 0.01, "the 3-D picture did not turn"
     deadline = time.monotonic() + 10
-    while float(azimuth.inner_text().replace("\u2212", "-")) == az_before and time.monotonic() < deadline:
+    while number(azimuth.inner_text()) == az_before and time.monotonic() < deadline:
         page.wait_for_timeout(200)
-    assert float(azimuth.inner_text().replace("\u2212", "-")) != az_before, "the kernel's azimuth did not follow"
+    assert number(azimuth.inner_text()) != az_before, "the kernel's azimuth did not follow"
     assert not page.page_errors, page.page_errors

@@ -1,9 +1,9 @@
 """Driving JupyterLab with Playwright: start a server, open a notebook, run it, read outputs.
 
 Used by tests/ui (``make test-ui``) and benchmarks/bench_ui.py. Selectors are JupyterLab 4 /
-ipywidgets 8: the kernel status is ``.jp-Notebook-ExecutionIndicator[data-status]``, a code cell's prompt
-is ``.jp-InputArea-prompt`` ("[3]:", "[*]:", "[ ]:"), an error output is the output node with
-``data-mime-type="application/vnd.jupyter.error"``, and an explorer's view is a
+ipywidgets 8: the kernel status is ``.jp-Notebook-ExecutionIndicator[data-status]``, a code
+cell's prompt is ``.jp-InputArea-prompt`` ("[3]:", "[*]:", "[ ]:"), an error output is the
+output node with ``data-mime-type="application/vnd.jupyter.error"``, and an explorer's view is a
 ``.splinelab-figure`` holding the ``canvas`` that receives mouse events (its element carries
 ``splinelabStats``: paint and latency records, see splinelab/widgets/figure_view.js).
 """
