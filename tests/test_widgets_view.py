@@ -220,3 +220,31 @@ def test_scene_of_a_plain_figure_keeps_styles():
     assert "lw" not in marker
     png = Image.open(io.BytesIO(background_png(fig)))
     assert png.size == (400, 300)
+
+
+def _overlaps(a, b) -> bool:
+    return not (a.x1 <= b.x0 or b.x1 <= a.x0 or a.y1 <= b.y0 or b.y1 <= a.y0)
+
+
+def test_lesson_08_labels_of_coincident_ends_do_not_overlap():
+    ex = W.CoefficientExplorer()                       # its default joint is C0: n(1) = r(0)
+    np.testing.assert_allclose(ex.position("ends", 0), ex.position("ends", 1))
+    ex.canvas.draw()
+    r = ex.canvas.get_renderer()
+    n_box, r_box = (t.get_window_extent(r) for t in ex.handle_set("ends").texts)
+    assert not _overlaps(n_box, r_box)
+    assert ex.handle_set("ends").artist.get_marker() == "s"     # squares, as the lesson says
+
+
+@pytest.mark.parametrize("name", ["MeshExplorer", "SubdivisionExplorer", "SurfaceExplorer"])
+def test_3d_tick_labels_of_the_static_figure_do_not_overlap(name, ns):
+    ex = explorer_cases.build(name, ns)
+    ex.canvas.draw()
+    r = ex.canvas.get_renderer()
+    ax = next(a for a in ex.fig.axes if getattr(a, "name", "") == "3d")
+    for axis in (ax.xaxis, ax.yaxis, ax.zaxis):
+        boxes = [t.get_window_extent(r) for t in axis.get_ticklabels() if t.get_text()]
+        assert 2 <= len(boxes) <= 6
+        for i, a in enumerate(boxes):
+            for b in boxes[i + 1:]:
+                assert not _overlaps(a, b), (axis.axis_name, a, b)
