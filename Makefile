@@ -19,7 +19,7 @@ COURSE ?= build/course
 JUPYTER_LAB := MPLBACKEND= $(abspath $(BIN))/jupyter lab --allow-root --no-browser \
 	--ip=127.0.0.1 --port=$(PORT)
 
-.PHONY: lab lab-instructor test test-ui slides bench release autograde lint clean hub hub-env hub-down test-hub
+.PHONY: lab lab-instructor test test-ui bench-ui slides bench release autograde lint clean hub hub-env hub-down test-hub
 
 $(PY):
 	$(PYTHON) -m venv $(VENV)
@@ -49,7 +49,10 @@ test: $(VENV)/.stamp-test $(VENV)/.stamp-grading
 	$(PY) -m pytest --nbval-lax --nbval-current-env -p no:randomly -q lessons
 
 test-ui: $(VENV)/.stamp-all
-	$(PY) -m pytest tests/ui -q
+	$(PY) -m pytest tests/ui -q -p no:randomly
+
+bench-ui: $(VENV)/.stamp-all
+	$(PY) benchmarks/bench_ui.py --runs 3
 
 # the single-user environment of the hub: splinelab[lab,hub], not editable (the same install
 # as deploy/Dockerfile), outside the checkout so students need no access to it

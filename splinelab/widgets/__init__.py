@@ -12,7 +12,7 @@ from .bezier import BezierExplorer, CircleExplorer
 from .bspline import KnotVectorEditor, LocalControlExplorer
 from .cardinal import CardinalExplorer
 from .continuity import CoefficientExplorer, JunctionExplorer, MotionPlayer
-from .fit import FitExplorer  # noqa: F401  (lesson 20)
+from .fit import FitExplorer
 from .hermite import HermiteExplorer, SplineExplorer
 from .mesh import QueryExplorer
 from .mesh3d import MeshExplorer, SubdivisionExplorer
@@ -29,4 +29,5 @@ __all__ = [
     "KnotVectorEditor", "LocalControlExplorer", "CardinalExplorer", "WeightsExplorer",  # 10-13
     "SurfaceExplorer", "ControlNetExplorer", "TessellationExplorer",                    # 14-16
     "QueryExplorer", "MeshExplorer", "SubdivisionExplorer",                             # 17-19
+    "FitExplorer",                                                                      # 20
 ]
