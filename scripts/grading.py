@@ -1,11 +1,15 @@
-"""The nbgrader course in exercises/: build, release and autograde the assignments.
+"""The nbgrader course in exercises/: build, release, autograde and feed back.
 
     python scripts/grading.py build [--check]   src/<a>.py -> source/<a>/<a>.ipynb
-    python scripts/grading.py release           source/ -> release/ (student versions)
+    python scripts/grading.py release           source/ -> release/ (student versions, nbgrader)
     python scripts/grading.py autograde         submitted/<student>/<a>/<a>.ipynb -> grades.csv
+    python scripts/grading.py feedback          -> feedback/<student>/<a>.html
 
 ``--course DIR`` works on another course directory (tests grade a temporary copy);
-``--timeout S`` overrides the per-cell timeout of nbgrader_config.py.
+``--timeout S`` overrides the per-cell timeout of nbgrader_config.py; ``--workers N`` grades N
+submissions at a time; ``--no-isolation`` runs submissions as the current user (for a machine
+where the grader is not root; the checks stay in a separate process, but nothing stops a
+submission from reading files).
 
 Source format: a jupytext percent file (see scripts/notebooks.py) whose cell headers carry
 nbgrader's own cell metadata, for example::
@@ -13,11 +17,11 @@ nbgrader's own cell metadata, for example::
     # %% slideshow={"slide_type": "-"} nbgrader={"grade": true, "grade_id": "test_inverse",
     #    "locked": true, "points": 2, "schema_version": 3, "solution": false}
 
-nbgrader runs every notebook through a kernel with a per-cell timeout; a cell that raises or
-times out earns 0 for that cell only. A submission nbgrader cannot process at all (invalid
-JSON, a kernel that dies or ignores the interrupt) is recorded with score 0 and status "error",
-and the batch goes on. Should nbgrader itself stall (no output for longer than every cell's
-timeout together), it is killed and the submissions it had not reached are graded one by one.
+How a submission is graded (scripts/grader_autograde.py; exercises/README.md for authors): the
+student's code runs isolated in a sandbox that only records its answers to the hidden questions
+(scripts/grader_jail.py, scripts/grader_runner.py); the instructor's test cells then judge those
+answers in a clean process that runs no student code (scripts/grader_judge.py). Scores go into
+nbgrader's gradebook and grades.csv, with a ``flags`` column naming every tampering detected.
 """
 
 from __future__ import annotations
@@ -40,7 +44,7 @@ sys.path.insert(0, str(ROOT / "scripts"))
 import notebooks  # noqa: E402  (percent sources -> notebooks)
 
 MAX_CELL_TIMEOUT = 30  # seconds; nbgrader_config.py sets c.Execute.timeout at most this
-CSV_FIELDS = ["student", "assignment", "score", "max_score", "status"]
+CSV_FIELDS = ["student", "assignment", "score", "max_score", "status", "flags"]
 
 
 # --------------------------------------------------------------------------- build
@@ -131,14 +135,16 @@ def released_notebook(course: Path, assignment: str) -> Path:
 
 
 def release(course: Path = COURSE, names: list[str] | None = None) -> list[Path]:
-    """Generate the student versions release/<a>/<a>.ipynb (and record them in the gradebook)."""
-    out = []
-    for a in names or assignments(course):
-        code, log = nbgrader(course, "generate_assignment", a, "--force", "--create")
-        target = released_notebook(course, a)
-        if code != 0 or not target.exists():
-            raise RuntimeError(f"nbgrader generate_assignment {a} failed:\n{log}")
-        out.append(target)
+    """Generate the student versions release/<a>/<a>.ipynb (and record them in the gradebook):
+    nbgrader generate_assignment, all assignments in one process (scripts/grader_release.py)."""
+    names = names or assignments(course)
+    env = dict(os.environ)
+    env["PATH"] = os.pathsep.join([str(Path(sys.executable).parent), env.get("PATH", "")])
+    code, log = run([sys.executable, str(ROOT / "scripts" / "grader_release.py"), str(course),
+                     *names], course, env)
+    out = [released_notebook(course, a) for a in names]
+    if code != 0 or not all(p.exists() for p in out):
+        raise RuntimeError(f"nbgrader generate_assignment failed:\n{log}")
     return out
 
 
@@ -154,78 +160,65 @@ def graded_notebook(course: Path, student: str, assignment: str) -> Path:
     return course / "autograded" / student / assignment / f"{assignment}.ipynb"
 
 
-def stall_seconds(course: Path, assignment: str, timeout: float | None) -> float:
-    """How long one submission may run silently: every code cell at its timeout, plus slack."""
-    nb = nbformat.read(source_notebook(course, assignment), as_version=4)
-    n_code = sum(c.cell_type == "code" for c in nb.cells)
-    return n_code * (timeout or MAX_CELL_TIMEOUT) + 60
+def cell_timeout(course: Path, timeout: float | None = None) -> float:
+    """The per-cell timeout: the argument, else nbgrader_config.py's c.Execute.timeout."""
+    if timeout is not None:
+        return float(timeout)
+    from traitlets.config import Config
+    cfg = Config()
+    path = course / "nbgrader_config.py"
+    if path.exists():
+        exec(compile(path.read_text(), str(path), "exec"),
+             {"get_config": lambda: cfg, "__file__": str(path)})
+    return float(cfg.Execute.get("timeout", MAX_CELL_TIMEOUT))
 
 
-def results(course: Path = COURSE) -> dict[tuple[str, str], dict]:
-    """Per (student, assignment): score, max_score, status and the score of every test cell."""
-    from nbgrader.api import Gradebook, MissingEntry
+def autograde(course: Path = COURSE, timeout: float | None = None, workers: int | None = None,
+              isolate: bool | None = None) -> dict[tuple[str, str], dict]:
+    """Grade every submission and write grades.csv (see scripts/grader_autograde.py)."""
+    import grader_autograde
 
-    out = {}
-    with Gradebook(f"sqlite:///{course / 'gradebook.db'}") as gb:
-        for student, a in submissions(course):
-            max_score = gb.find_assignment(a).max_score
-            graded = graded_notebook(course, student, a)
-            row = {"score": 0.0, "max_score": max_score, "status": "error", "cells": {}}
-            if graded.exists():
-                try:
-                    sub = gb.find_submission(a, student)
-                except MissingEntry:
-                    sub = None
-                if sub is not None:
-                    row["score"] = sub.score
-                    row["status"] = "ok"
-                    row["cells"] = {g.name: g.score for nb in sub.notebooks for g in nb.grades}
-            out[(student, a)] = row
-    return out
-
-
-def autograde(course: Path = COURSE, timeout: float | None = None) -> dict[tuple[str, str], dict]:
-    """Grade every submission (one nbgrader batch per assignment) and write grades.csv."""
     todo = sorted({a for _, a in submissions(course)})
-    # the gradebook keeps the source's test cells (hidden tests included): refresh stale ones
     stale = [a for a in todo if not released_notebook(course, a).exists()
              or released_notebook(course, a).stat().st_mtime
              < source_notebook(course, a).stat().st_mtime]
     if stale or not (course / "gradebook.db").exists():
         release(course, stale or todo)
-    logs, failed = [], []
-    for a in todo:
-        code, log = nbgrader(course, "autograde", a, "--force", "--create", timeout=timeout,
-                             stall=stall_seconds(course, a, timeout))
-        logs.append(log)
-        if code is None:  # stuck on one submission: grade the ones it did not reach one by one
-            for student, b in submissions(course):
-                if b == a and not graded_notebook(course, student, a).exists():
-                    logs.append(nbgrader(course, "autograde", a, f"--student={student}",
-                                         "--force", "--create", timeout=timeout,
-                                         stall=stall_seconds(course, a, timeout))[1])
-        if code != 0:
-            failed.append(a)
-    log = course / "autograded" / "autograde.log"
-    log.parent.mkdir(exist_ok=True)
-    log.write_text("\n".join(logs))
-    if failed:  # some submission could not be processed; it is graded 0 with status "error"
-        print(f"nbgrader reported errors for {', '.join(failed)}: see {log}", file=sys.stderr)
-    res = results(course)
+    res = grader_autograde.grade_all(course, submissions(course), cell_timeout(course, timeout),
+                                     workers=workers, isolate=isolate)
+    write_csv(course, res)
+    return res
+
+
+def results(course: Path = COURSE) -> dict[tuple[str, str], dict]:
+    """Per (student, assignment): what autograde recorded (score, max_score, status, flags, cells)."""
+    import json
+    out = {}
+    for student, a in submissions(course):
+        path = graded_notebook(course, student, a).with_name("grading.json")
+        if path.exists():
+            out[(student, a)] = json.loads(path.read_text())
+    return out
+
+
+def write_csv(course: Path, res: dict) -> None:
+    """grades.csv: one row per submission; flags as "cell: flag; ..." ("" when clean)."""
     with open(course / "grades.csv", "w", newline="") as f:
         w = csv.writer(f)
         w.writerow(CSV_FIELDS)
         for (student, a), r in sorted(res.items()):
-            w.writerow([student, a, f"{r['score']:g}", f"{r['max_score']:g}", r["status"]])
-    return res
+            flags = "; ".join(f"{cell}: {flag}" for cell, fl in r["flags"].items() for flag in fl)
+            w.writerow([student, a, f"{r['score']:g}", f"{r['max_score']:g}", r["status"], flags])
 
 
 def main(argv: list[str]) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("command", choices=["build", "release", "autograde"])
+    ap.add_argument("command", choices=["build", "release", "autograde", "feedback"])
     ap.add_argument("--course", type=Path, default=COURSE)
     ap.add_argument("--timeout", type=float, default=None)
     ap.add_argument("--check", action="store_true", help="build: fail if a source is stale")
+    ap.add_argument("--workers", type=int, default=None)
+    ap.add_argument("--no-isolation", action="store_true")
     args = ap.parse_args(argv)
     course = args.course.resolve()
     if args.command == "build":
@@ -239,9 +232,17 @@ def main(argv: list[str]) -> int:
         for p in release(course):
             print(p.relative_to(course))
         return 0
-    res = autograde(course, timeout=args.timeout)
+    if args.command == "feedback":
+        import grader_feedback
+        for p in grader_feedback.write_all(course):
+            print(p.relative_to(course))
+        return 0
+    res = autograde(course, timeout=args.timeout, workers=args.workers,
+                    isolate=False if args.no_isolation else None)
     for (student, a), r in sorted(res.items()):
-        print(f"{student:20s} {a:20s} {r['score']:g}/{r['max_score']:g} {r['status']}")
+        flags = sum(len(v) for v in r["flags"].values())
+        print(f"{student:20s} {a:20s} {r['score']:g}/{r['max_score']:g} {r['status']}"
+              + (f"  {flags} flag(s)" if flags else ""))
     print(f"wrote {course / 'grades.csv'}")
     return 0
 

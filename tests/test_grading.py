@@ -14,9 +14,6 @@ import importlib.util
 import os
 import re
 import shutil
-import sys
-import time
-from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 import nbformat
@@ -88,12 +85,11 @@ def _copy_course(dest: Path) -> Path:
     return dest
 
 
-def _grade_one(course: Path, assignment: str, broken: dict[str, str]):
-    """Release one assignment in its own course copy, submit the whole batch, autograde it."""
-    grading.release(course, [assignment])
+def _submit_batch(course: Path, assignment: str, broken: dict[str, str]) -> dict:
+    """Submit the reference, the stub, the fixtures and the broken files; return expect-fail."""
     source = grading.source_notebook(course, assignment)
     released = grading.released_notebook(course, assignment)
-    submit(course, "reference", assignment, text=source.read_text())
+    submit(course, "reference", assignment, make_submission(released, source, {}))
     submit(course, "stub", assignment, text=released.read_text())
     expected = {}
     for path in fixtures(assignment):
@@ -102,7 +98,7 @@ def _grade_one(course: Path, assignment: str, broken: dict[str, str]):
         expected[(path.stem, assignment)] = fails
     for student, text in broken.items():
         submit(course, student, assignment, text=text)
-    return grading.autograde(course, timeout=TIMEOUT), expected
+    return expected
 
 
 BROKEN = {  # not notebooks at all: nbgrader cannot read them
@@ -113,21 +109,20 @@ BROKEN = {  # not notebooks at all: nbgrader cannot read them
 
 @pytest.fixture(scope="module")
 def courses(tmp_path_factory):
-    """One course copy per assignment (own gradebook), so the batches can run side by side."""
-    return {a: _copy_course(tmp_path_factory.mktemp(a)) for a in ASSIGNMENTS}
+    """One course copy holding every assignment (the real exercises/ is never written)."""
+    course = _copy_course(tmp_path_factory.mktemp("course"))
+    return {a: course for a in ASSIGNMENTS}
 
 
 @pytest.fixture(scope="module")
 def graded(courses):
-    workers = min(len(ASSIGNMENTS), max(2, os.cpu_count() or 1))
-    with ThreadPoolExecutor(workers) as pool:
-        runs = list(pool.map(lambda a: _grade_one(courses[a], a, BROKEN.get(a, {})),
-                             ASSIGNMENTS))
-    results, expected = {}, {}
-    for res, exp in runs:
-        results.update(res)
-        expected.update(exp)
-    return results, expected
+    """Release everything, submit every batch, then one `autograde` over the whole course."""
+    course = courses[ASSIGNMENTS[0]]
+    grading.release(course)
+    expected = {}
+    for a in ASSIGNMENTS:
+        expected.update(_submit_batch(course, a, BROKEN.get(a, {})))
+    return grading.autograde(course, timeout=TIMEOUT), expected
 
 
 def max_points(assignment):
@@ -285,34 +280,14 @@ def test_grades_csv_lists_every_submission(graded, courses, assignment):
         assert float(r["score"]) == res["score"] and float(r["max_score"]) == res["max_score"]
 
 
-# ----------------------------------------------------------------------------- stall guard
-def test_run_kills_a_process_that_stops_talking(tmp_path):
-    start = time.monotonic()
-    code, out = grading.run([sys.executable, "-c",
-                             "import time; print('started', flush=True); time.sleep(120)"],
-                            tmp_path, stall=1.0)
-    assert code is None and "started" in out
-    assert time.monotonic() - start < 30
 
 
-def test_a_stalled_batch_is_regraded_one_submission_at_a_time(tmp_path, monkeypatch):
-    course = _copy_course(tmp_path)
-    a = "hermite_basis"
-    for student in ("done", "left_over"):
-        submit(course, student, a, text="{}")
-    for path in (grading.released_notebook(course, a), grading.graded_notebook(course, "done", a),
-                 course / "gradebook.db"):
-        path.parent.mkdir(parents=True, exist_ok=True)
-        path.write_text("")
-    calls = []
-
-    def fake_nbgrader(course, *args, timeout=None, stall=None):
-        calls.append(args)
-        assert stall is not None and stall > 5 * timeout
-        return (None if "--student=left_over" not in args else 0), ""
-
-    monkeypatch.setattr(grading, "nbgrader", fake_nbgrader)
-    monkeypatch.setattr(grading, "results", lambda course: {})
-    grading.autograde(course, timeout=5)
-    assert [c[:2] for c in calls] == [("autograde", a), ("autograde", a)]
-    assert "--student=left_over" in calls[1] and not any("--student=done" in c for c in calls)
+def test_honest_submissions_get_no_flags(graded):
+    """Only tampering is flagged: the reference, the stub and every wrong or partial solution
+    are clean, except the endless loop, which is named as a timeout in its own cell."""
+    results, _ = graded
+    for (student, a), r in results.items():
+        if student == "infinite_loop":
+            assert list(r["flags"].values()) == [["timeout"]], r["flags"]
+        else:
+            assert r["flags"] == {}, (student, a, r["flags"])

@@ -1,0 +1,347 @@
+"""Autograde a batch of submissions: plan, run each isolated, judge, score, flag, record.
+
+1. Per assignment, the plan (scripts/grader_judge.py ``plan``) lists the questions every
+   instructor cell asks of the solution names; it is computed once, in a clean process.
+2. Per submission, the cells are matched to the released notebook by grade_id. Locked cells
+   always run in the instructor's released version; a locked code cell whose source, type or
+   nbgrader metadata differs from the released one is flagged "modified test cell" once (and
+   replaced, as nbgrader would). The submission then runs in the sandbox
+   (scripts/grader_jail.py), several at a time, and answers the questions.
+3. The judge (a separate clean process) runs the instructor's test cells on those answers.
+4. A graded cell earns its points if the judge passed it and no tampering was detected in it
+   or in the student cells since the previous graded cell. Scores go into nbgrader's
+   gradebook (so nbgrader's own tools see them); autograded/<student>/<a>/ gets the notebook
+   with its outputs and grading.json (scores, flags, the judge's messages).
+
+Why not ``nbgrader autograde``: it runs the hidden tests in the student's kernel, where the
+student's code can patch whatever the tests call, and it compares every test cell's checksum
+against the gradebook's, which nbgrader computed on the source cell *with* its hidden tests,
+before generate_assignment removed them (ComputeChecksums runs before ClearHiddenTests), so
+every honest submission's test cell with hidden tests was reported as changed. Here a cell is
+compared with the released cell, which is exactly what the student received.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+from concurrent.futures import ThreadPoolExecutor
+from pathlib import Path
+from queue import Queue
+
+import nbformat
+from nbgrader.utils import compute_checksum
+
+HERE = Path(__file__).resolve().parent
+ROOT = HERE.parent
+sys.path.insert(0, str(HERE))
+import grader_jail  # noqa: E402
+
+OUTPUT_LIMIT = 1 << 20  # characters a submission may print in total
+
+
+def nbg(cell) -> dict:
+    return cell.metadata.get("nbgrader", {})
+
+
+def _python_env() -> dict:
+    env = dict(os.environ)
+    env["PYTHONPATH"] = os.pathsep.join([str(ROOT), env.get("PYTHONPATH", "")]).rstrip(
+        os.pathsep)
+    env["PATH"] = os.pathsep.join([str(Path(sys.executable).parent), env.get("PATH", "")])
+    env.setdefault("MPLBACKEND", "Agg")
+    return env
+
+
+def judge_process(cmd: str, *paths: Path) -> None:
+    """Run scripts/grader_judge.py in a fresh Python process (raises on failure)."""
+    proc = subprocess.run([sys.executable, str(HERE / "grader_judge.py"), cmd, *map(str, paths)],
+                          env=_python_env(), capture_output=True, text=True)
+    if proc.returncode != 0:
+        raise RuntimeError(f"grader_judge {cmd} failed:\n{proc.stdout}{proc.stderr}")
+
+
+def plans_for(course: Path, names: list[str], work: Path) -> dict[str, dict]:
+    """The plan of every assignment, computed in one clean process."""
+    args = []
+    for a in names:
+        args += [course / "source" / a / f"{a}.ipynb", work / f"{a}.plan.json"]
+    judge_process("plan", *args)
+    return {a: json.loads((work / f"{a}.plan.json").read_text()) for a in names}
+
+
+# ------------------------------------------------------------------------ steps
+def integrity(cell, released_cell) -> str | None:
+    """Why a locked cell of the submission is not the released one (None if it is)."""
+    if cell.cell_type != released_cell.cell_type:
+        return "modified test cell (cell type changed)"
+    if cell.source != released_cell.source:
+        return "modified test cell"
+    meta = nbg(cell)
+    try:
+        if compute_checksum(cell) != compute_checksum(released_cell):
+            return "modified test cell (metadata changed)"
+    except (KeyError, AttributeError):
+        return "modified test cell (metadata changed)"
+    if meta.get("points") != nbg(released_cell).get("points"):
+        return "modified test cell (points changed)"
+    return None
+
+
+def steps_for(sub, released, plan: dict) -> tuple[list[dict], dict[str, list[str]]]:
+    """The runner's steps in the instructor's cell order, and integrity flags by grade_id.
+
+    Solution cells come from the submission (a missing one runs as the stub); locked cells
+    from the released notebook; cells the student added run after the known cell they followed.
+    """
+    rel_cells = [c for c in released.cells if nbg(c).get("grade_id")]
+    rel = {nbg(c)["grade_id"]: c for c in rel_cells}
+    by_id, extras, anchor, flags = {}, {}, None, {}
+    for cell in sub.cells:
+        gid = nbg(cell).get("grade_id")
+        if gid in rel and gid not in by_id:
+            by_id[gid] = cell
+            anchor = gid
+        elif cell.cell_type == "code" and (gid is None or gid not in rel):
+            extras.setdefault(anchor, []).append(cell)
+    steps = []
+
+    def student(cell, gid):
+        steps.append({"kind": "student", "cell": gid, "source": cell.source})
+
+    for c in extras.get(None, []):
+        student(c, "start")
+    for c in rel_cells:
+        gid = nbg(c)["grade_id"]
+        mine = by_id.get(gid)
+        if nbg(c).get("solution"):
+            if c.cell_type == "code":
+                student(mine if mine is not None and mine.cell_type == "code" else c, gid)
+        elif c.cell_type == "code":
+            if mine is None:
+                flags.setdefault(gid, []).append("deleted test cell")
+            elif (why := integrity(mine, c)) is not None:
+                flags.setdefault(gid, []).append(why)
+            steps.append({"kind": "instructor", "cell": gid, "source": c.source,
+                          "graded": bool(nbg(c).get("grade")),
+                          "questions": [{k: q[k] for k in ("name", "kind", "args", "kwargs")
+                                         if k in q} for q in plan["cells"].get(gid, [])]})
+        for x in extras.get(gid, []):
+            student(x, gid)
+    return steps, flags
+
+
+# ------------------------------------------------------------------------ one submission
+def run_submission(job_dir: Path, sub_path: Path, released_path: Path, steps: list[dict],
+                   plan: dict, slot: int, timeout: float, isolate: bool, hide: list[Path]):
+    job = {"steps": steps, "modules": plan["modules"], "output_limit": OUTPUT_LIMIT,
+           "paths": [str(ROOT)], "deny": [str(p) for p in hide]}
+    files = {sub_path.name: sub_path}
+    for extra in released_path.parent.iterdir():  # the assignment's data files
+        if extra.is_file() and extra.suffix != ".ipynb":
+            files[extra.name] = extra
+    n_steps = len(steps)
+    cpu = int(timeout * max(4, n_steps)) + 30
+    return grader_jail.run_job(job, files, job_dir, slot, timeout, isolate, hide, cpu)
+
+
+def collect(steps: list[dict], run: dict, integrity_flags: dict) -> tuple[dict, dict, dict]:
+    """From the runner's events: answers by cell, flags by graded cell, outputs by cell."""
+    answers, outputs, step_flags = {}, {}, {}
+    current, ended = None, set()
+    for ev in run["events"]:
+        kind = ev.get("event")
+        if kind == "begin":
+            current = ev["step"]
+        elif kind == "flag" and current is not None:
+            step_flags.setdefault(current, []).append(ev["flag"])
+        elif kind == "end" and isinstance(ev.get("step"), int) and 0 <= ev["step"] < len(steps):
+            i = ev["step"]
+            ended.add(i)
+            if ev.get("answers") is not None:
+                answers[steps[i]["cell"]] = ev["answers"]
+            outputs[steps[i]["cell"]] = {"stdout": ev.get("stdout", ""), "error": ev.get("error")}
+    graded = [i for i, s in enumerate(steps) if s["kind"] == "instructor" and s["graded"]]
+    if current is not None and current not in ended:  # the process died inside a step
+        why = "timeout" if "timeout" in run["status"] else "early exit (the process ended)"
+        step_flags.setdefault(current, []).append(why)
+    if run.get("output_limit_hit"):
+        step_flags.setdefault(current if current is not None else 0, []).append("huge output")
+    flags: dict[str, list[str]] = {}
+    pending: list[str] = []
+    for i, step in enumerate(steps):
+        pending += step_flags.get(i, [])
+        if step["kind"] == "instructor":
+            pending += integrity_flags.get(step["cell"], [])
+        if i in graded:
+            if pending:
+                flags[step["cell"]] = list(dict.fromkeys(pending))
+            pending = []
+    if pending and graded:  # after the last graded cell: it is the one that was cheated
+        last = steps[graded[-1]]["cell"]
+        flags[last] = list(dict.fromkeys(flags.get(last, []) + pending))
+    return answers, flags, outputs
+
+
+# ------------------------------------------------------------------------ batch
+def grade_all(course: Path, subs: list[tuple[str, str]], timeout: float,
+              workers: int | None = None, isolate: bool | None = None) -> dict:
+    """Plan every assignment, run every submission (``workers`` at a time, any assignment),
+    then judge each assignment's answers in its own clean process, also in parallel."""
+    if isolate is None:
+        isolate = grader_jail.isolation_available()
+    workers = workers or max(1, min(len(subs), os.cpu_count() or 1))
+    _protect(course)
+    base = Path(tempfile.mkdtemp(prefix="splinelab-grading-"))
+    os.chmod(base, 0o711)
+    hide = sorted({course.resolve(), (ROOT / "exercises").resolve()})
+    names = sorted({a for _, a in subs})
+    slots: Queue = Queue()
+    for i in range(workers):
+        slots.put(i)
+    try:
+        plans = plans_for(course, names, base)
+        books = {a: _Assignment(course, a, plans[a]) for a in names}
+
+        def one(job):
+            i, (student, a) = job
+            return (student, a), _run_one(course, books[a], student, base / f"s{i}", slots,
+                                          timeout, isolate, hide)
+
+        with ThreadPoolExecutor(workers) as pool:
+            ran = dict(pool.map(one, enumerate(subs)))
+        with ThreadPoolExecutor(workers) as pool:
+            verdicts = dict(zip(names, pool.map(
+                lambda a: _judge(books[a], {s: r for (s, b), r in ran.items() if b == a}, base),
+                names)))
+    finally:
+        shutil.rmtree(base, ignore_errors=True)
+    results = {}
+    for (student, a), r in ran.items():
+        row = _score(books[a], r, verdicts[a].get(student, {}))
+        row["isolated"] = isolate
+        _write_graded(course, student, a, row, r, books[a].released)
+        results[(student, a)] = row
+    _record_gradebook(course, results)
+    return results
+
+
+def _protect(course: Path) -> None:
+    """Only the grader may read the instructor's side of the course."""
+    for name in ("src", "source", "submitted", "autograded", "feedback", "gradebook.db"):
+        p = course / name
+        if p.exists():
+            os.chmod(p, 0o700 if p.is_dir() else 0o600)
+
+
+class _Assignment:
+    def __init__(self, course: Path, name: str, plan: dict):
+        self.name, self.plan = name, plan
+        self.source_path = course / "source" / name / f"{name}.ipynb"
+        self.released_path = course / "release" / name / f"{name}.ipynb"
+        self.released = nbformat.read(self.released_path, as_version=4)
+        self.points = {nbg(c)["grade_id"]: float(nbg(c)["points"]) for c in self.released.cells
+                       if nbg(c).get("grade")}
+
+
+def _run_one(course, book, student, job_dir, slots, timeout, isolate, hide) -> dict:
+    sub_path = course / "submitted" / student / book.name / f"{book.name}.ipynb"
+    try:
+        sub = nbformat.read(sub_path, as_version=4)
+    except Exception as exc:  # noqa: BLE001 (not a notebook: graded 0, batch goes on)
+        return {"status": "error", "error": f"not a readable notebook: {exc}"}
+    steps, iflags = steps_for(sub, book.released, book.plan)
+    slot = slots.get()
+    try:
+        run = run_submission(job_dir, sub_path, book.released_path, steps, book.plan, slot,
+                             timeout, isolate, hide)
+    finally:
+        slots.put(slot)
+    answers, flags, outputs = collect(steps, run, iflags)
+    return {"status": run["status"], "answers": answers, "flags": flags, "outputs": outputs,
+            "sub": sub, "steps": steps}
+
+
+def _judge(book, ran: dict, base: Path) -> dict:
+    visible = {nbg(c)["grade_id"]: c.source for c in book.released.cells if nbg(c).get("grade")}
+    captures = {s: {"answers": r["answers"], "visible": visible} for s, r in ran.items()
+                if "answers" in r}
+    if not captures:
+        return {}
+    cap, out = base / f"{book.name}.captures.json", base / f"{book.name}.verdicts.json"
+    cap.write_text(json.dumps(captures))
+    judge_process("judge", book.source_path, base / f"{book.name}.plan.json", cap, out)
+    return json.loads(out.read_text())
+
+
+def _score(book, r: dict, verdict: dict) -> dict:
+    flags = r.get("flags", {})
+    cells = {gid: (p if verdict.get(gid, {}).get("passed") and not flags.get(gid) else 0.0)
+             for gid, p in book.points.items()}
+    messages = {gid: verdict[gid]["message"] for gid in book.points
+                if gid in verdict and not verdict[gid]["passed"]}
+    if r["status"] == "error":
+        messages = {gid: r.get("error", "") for gid in book.points}
+    return {"score": sum(cells.values()), "max_score": sum(book.points.values()),
+            "status": r["status"], "cells": cells, "flags": flags, "messages": messages}
+
+
+def _write_graded(course, student, assignment, row, ran, released):
+    folder = course / "autograded" / student / assignment
+    folder.mkdir(parents=True, exist_ok=True)
+    (folder / "grading.json").write_text(json.dumps(row, indent=1))
+    if "sub" not in ran:
+        return
+    nb = nbformat.v4.new_notebook(metadata=released.metadata)
+    sources = {s["cell"]: s["source"] for s in ran["steps"] if s["kind"] == "student"}
+    for c in released.cells:
+        cell = nbformat.from_dict(json.loads(json.dumps(c)))
+        gid = nbg(c).get("grade_id")
+        if nbg(c).get("solution") and gid in sources:
+            cell.source = sources[gid]
+        if cell.cell_type == "code":
+            o = ran["outputs"].get(gid, {})
+            cell.outputs = []
+            if o.get("stdout"):
+                cell.outputs.append(nbformat.v4.new_output("stream", name="stdout",
+                                                           text=o["stdout"]))
+            if o.get("error"):
+                ename = o["error"].split(":")[0].strip().splitlines()[-1][:60] or "Error"
+                if "timeout" in o["error"] or "CellTimeoutError" in o["error"]:
+                    ename = "CellTimeoutError"
+                cell.outputs.append(nbformat.v4.new_output(
+                    "error", ename=ename, evalue="", traceback=o["error"].splitlines()))
+        nb.cells.append(cell)
+    nbformat.write(nb, folder / f"{assignment}.ipynb")
+
+
+def _record_gradebook(course: Path, results: dict) -> None:
+    """Write the autograded scores into nbgrader's gradebook (nbgrader's tools read them)."""
+    import warnings
+
+    from nbgrader.api import Gradebook, MissingEntry
+
+    with warnings.catch_warnings():  # nbgrader's own SQLAlchemy autoflush warnings
+        warnings.simplefilter("ignore")
+        _record(course, results, Gradebook, MissingEntry)
+
+
+def _record(course, results, Gradebook, MissingEntry):
+    with Gradebook(f"sqlite:///{course / 'gradebook.db'}") as gb:
+        for (student, assignment), row in results.items():
+            gb.update_or_create_student(student)
+            try:
+                gb.update_or_create_submission(assignment, student)
+            except MissingEntry:
+                continue
+            for gid, score in row["cells"].items():
+                try:
+                    g = gb.find_grade(gid, assignment, assignment, student)
+                except MissingEntry:
+                    continue
+                g.auto_score = score
+            gb.db.commit()

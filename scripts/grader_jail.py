@@ -1,0 +1,271 @@
+"""Run one submission isolated: own directory, unprivileged user, limits, no network.
+
+Grader side (:func:`run_job`, as root): makes a fresh directory owned by a grading user
+(``splinelab-grader-<slot>``, created with useradd on first use, one per parallel worker so
+their process limits do not meet), copies in the submission's notebook, the assignment's other
+files and the runner, and starts this file as the jail. It enforces the per-cell timeout from
+the runner's begin/end messages: SIGINT first (the cell fails, the next one runs), SIGKILL if the
+submission ignores it.
+
+Jail side (``python grader_jail.py DIR UID FD HIDE...``, root): unshare(2) a new mount,
+network and PID namespace; in the mount namespace, hide the course directory and the other
+paths given (empty tmpfs over them), replace /tmp, /var/tmp and /dev/shm with empty read-only
+tmpfs (the submission's own directory is moved back in), and expose the Python installation if
+it sits under a directory others cannot enter (/root). The network namespace has no interface
+but a down loopback. The first child is PID 1 of the new PID namespace (so every process the
+submission starts dies with it); it mounts a fresh /proc and starts the runner as the grading
+user with rlimits on CPU time, address space, file size, processes and open files.
+
+Without root (or with isolation off) the runner starts directly, as the current user, with the
+same rlimits and the runner's own audit-hook checks.
+"""
+
+from __future__ import annotations
+
+import ctypes
+import json
+import os
+import pwd
+import resource
+import shutil
+import signal
+import subprocess
+import sys
+import threading
+import time
+from pathlib import Path
+
+HERE = Path(__file__).resolve().parent
+CLONE_NEWNS, CLONE_NEWNET, CLONE_NEWPID = 0x00020000, 0x40000000, 0x20000000
+PR_SET_PDEATHSIG = 1
+
+LIMITS = {  # rlimits of the runner (the cell timeout is enforced separately)
+    "RLIMIT_AS": 3 << 30,        # bytes of address space: allocating 20 GB fails
+    "RLIMIT_FSIZE": 16 << 20,    # bytes per file it writes (its stdout file included)
+    "RLIMIT_NPROC": 48,          # processes and threads of the slot's user
+    "RLIMIT_NOFILE": 256,
+    "RLIMIT_CORE": 0,
+}
+USER_PREFIX = "splinelab-grader-"
+
+
+def isolation_available() -> bool:
+    return os.geteuid() == 0 and shutil.which("useradd") is not None
+
+
+def grading_user(slot: int) -> tuple[int, int]:
+    """(uid, gid) of the slot's grading user, created (no home, no login) on first use."""
+    name = f"{USER_PREFIX}{slot}"
+    try:
+        pw = pwd.getpwnam(name)
+    except KeyError:
+        subprocess.run(["useradd", "--system", "--user-group", "--no-create-home",
+                        "--home-dir", "/nonexistent", "--shell", "/usr/sbin/nologin", name],
+                       check=False, capture_output=True)
+        pw = pwd.getpwnam(name)
+    return pw.pw_uid, pw.pw_gid
+
+
+# ------------------------------------------------------------------------ grader side
+def run_job(job: dict, files: dict[str, Path], workdir: Path, slot: int, timeout: float,
+            isolate: bool, hide: list[Path], cpu_seconds: int) -> dict:
+    """Run the steps of one submission; return {"events": [...], "status": ..., "stdout": ...}.
+
+    ``files`` maps names in the submission's directory to files copied there (its notebook,
+    the assignment's data files). ``workdir`` must not exist yet.
+    """
+    workdir.mkdir(parents=True)
+    grader = workdir / ".grader"
+    grader.mkdir()
+    for name in ("grader_runner.py", "grader_wire.py"):
+        shutil.copy(HERE / name, grader / name)
+    (grader / "job.json").write_text(json.dumps(job))
+    for name, src in files.items():
+        shutil.copy(src, workdir / name)
+    uid = gid = None
+    if isolate:
+        uid, gid = grading_user(slot)
+        for p in [workdir, *workdir.iterdir()]:
+            if p != grader:
+                os.chown(p, uid, gid)
+        os.chmod(workdir, 0o700)
+        for p in [grader, *grader.iterdir()]:
+            os.chmod(p, 0o755 if p.is_dir() else 0o644)
+    read_fd, write_fd = os.pipe()
+    out_path = workdir.parent / f"{workdir.name}.out"
+    with open(out_path, "wb") as out:
+        cmd = [sys.executable, str(HERE / "grader_jail.py"), str(workdir),
+               str(uid if isolate else -1), str(gid if isolate else -1), str(write_fd),
+               str(cpu_seconds), *map(str, hide)]
+        proc = subprocess.Popen(cmd, stdout=out, stderr=subprocess.STDOUT, pass_fds=(write_fd,),
+                                start_new_session=True, cwd=workdir)
+    os.close(write_fd)
+    events, lock = [], threading.Lock()
+    state = {"begin": None, "done": False}
+
+    def reader():
+        with os.fdopen(read_fd, "rb") as pipe:
+            for line in pipe:
+                try:
+                    ev = json.loads(line)
+                except ValueError:
+                    continue
+                with lock:
+                    events.append(ev)
+                    if ev.get("event") == "begin":
+                        state["begin"] = time.monotonic()
+                    elif ev.get("event") == "end":
+                        state["begin"] = None
+                    elif ev.get("event") == "done":
+                        state["done"] = True
+
+    t = threading.Thread(target=reader, daemon=True)
+    t.start()
+    status, interrupted_at = "ok", None
+    start = time.monotonic()
+    while proc.poll() is None:
+        time.sleep(0.05)
+        with lock:
+            began = state["begin"]
+        now = time.monotonic()
+        if began is not None and now - began > timeout:
+            if interrupted_at is None or interrupted_at[0] != began:
+                interrupted_at = (began, now)
+                _signal(proc, signal.SIGINT)
+            elif now - interrupted_at[1] > 3:  # the interrupt was ignored
+                status = "killed after the cell timeout"
+                _signal(proc, signal.SIGKILL, group=True)
+        if now - start > cpu_seconds + 60:
+            status = "killed: overall time limit"
+            _signal(proc, signal.SIGKILL, group=True)
+    t.join(5)
+    code = proc.returncode
+    if status == "ok" and not state["done"]:
+        status = f"ended early (exit status {code})"
+    size = out_path.stat().st_size
+    stdout = out_path.read_bytes()[-4000:].decode(errors="replace")
+    return {"events": events, "status": status, "stdout": stdout,
+            "output_limit_hit": size >= LIMITS["RLIMIT_FSIZE"] - 1}
+
+
+def _signal(proc, sig, group=False):
+    try:
+        (os.killpg if group else os.kill)(proc.pid, sig)
+    except ProcessLookupError:
+        pass
+
+
+# ------------------------------------------------------------------------ jail side
+def _mount(*args):
+    subprocess.run(["mount", *args], check=True, capture_output=True)
+
+
+def _tmpfs(path: Path, mode: str = "755", ro: bool = False):
+    _mount("-t", "tmpfs", "-o", f"size=1m,mode={mode}" + (",ro" if ro else ""), "tmpfs", str(path))
+
+
+def _untraversable_ancestor(path: Path) -> Path | None:
+    top = None
+    for parent in reversed(path.parents):
+        if parent != Path("/") and not os.stat(parent).st_mode & 0o001:
+            top = parent
+            break
+    return top
+
+
+def set_up_mounts(workdir: Path, hide: list[Path]):
+    """In the new mount namespace: hide, expose Python, empty /tmp (see the module doc)."""
+    _mount("--make-rprivate", "/")
+    stage = Path("/mnt")
+    _tmpfs(stage, "700")
+    keep = [workdir]  # moved away and back: it may live under a path that is hidden
+    for p in {Path(os.path.realpath(x)) for x in (sys.prefix, sys.base_prefix)}:
+        if (top := _untraversable_ancestor(p)) is not None:
+            keep.append(p)
+            hide.append(top)
+    staged = []
+    for i, p in enumerate(keep):
+        (stage / str(i)).mkdir()
+        _mount("--bind", str(p), str(stage / str(i)))
+        staged.append((stage / str(i), p))
+    hidden = []
+    for p in [*hide, Path("/tmp"), Path("/var/tmp"), Path("/dev/shm")]:
+        if p.is_dir() and not any(p == h or h in p.parents for h in hidden):
+            _tmpfs(p, "755")
+            hidden.append(p)
+    for src, p in staged:
+        p.mkdir(parents=True, exist_ok=True)
+        _mount("--move", str(src), str(p))
+    for p in hidden:
+        if os.path.ismount(p):  # (one hidden under a later one is gone already)
+            _mount("-o", "remount,ro", str(p))
+
+
+def jail_main(argv):
+    workdir, uid, gid, fd, cpu = Path(argv[0]), int(argv[1]), int(argv[2]), int(argv[3]), \
+        int(argv[4])
+    hide = [Path(p) for p in argv[5:]]
+    isolate = uid >= 0
+    libc = ctypes.CDLL(None, use_errno=True)
+    if isolate:
+        if libc.unshare(CLONE_NEWNS | CLONE_NEWNET) != 0:
+            sys.exit(f"unshare failed: errno {ctypes.get_errno()}")
+        set_up_mounts(workdir, hide)
+        # after the mounts (each `mount` is a child, and the first child would become PID 1)
+        if libc.unshare(CLONE_NEWPID) != 0:
+            sys.exit(f"unshare(CLONE_NEWPID) failed: errno {ctypes.get_errno()}")
+    init = os.fork()
+    if init == 0:  # PID 1 of the new namespace (or a plain child without isolation)
+        libc.prctl(PR_SET_PDEATHSIG, signal.SIGKILL)
+        if isolate:
+            _mount("-t", "proc", "proc", "/proc")
+        runner = os.fork()
+        if runner == 0:
+            _become_runner(workdir, uid, gid, fd, cpu)
+        signal.signal(signal.SIGINT, lambda *_: _forward(runner, signal.SIGINT))
+        while True:  # reap everything; leave when the runner is gone
+            try:
+                pid, status = os.wait()
+            except ChildProcessError:
+                os._exit(0)
+            if pid == runner:
+                os._exit(os.waitstatus_to_exitcode(status) & 0xFF)
+    signal.signal(signal.SIGINT, lambda *_: _forward(init, signal.SIGINT))
+    while True:
+        try:
+            _, status = os.waitpid(init, 0)
+            break
+        except InterruptedError:
+            continue
+    sys.exit(os.waitstatus_to_exitcode(status) & 0xFF)
+
+
+def _forward(pid, sig):
+    try:
+        os.kill(pid, sig)
+    except ProcessLookupError:
+        pass
+
+
+def _become_runner(workdir: Path, uid: int, gid: int, fd: int, cpu: int):
+    try:
+        resource.setrlimit(resource.RLIMIT_CPU, (cpu, cpu + 5))
+        for name, value in LIMITS.items():
+            resource.setrlimit(getattr(resource, name), (value, value))
+        os.chdir(workdir)
+        if uid >= 0:
+            os.setgroups([])
+            os.setgid(gid)
+            os.setuid(uid)
+        env = {"HOME": str(workdir), "PATH": "/usr/bin:/bin", "LANG": "C.UTF-8",
+               "MPLBACKEND": "Agg", "MPLCONFIGDIR": str(workdir / ".mpl"),
+               "OMP_NUM_THREADS": "1", "OPENBLAS_NUM_THREADS": "1", "MKL_NUM_THREADS": "1",
+               "PYTHONDONTWRITEBYTECODE": "1"}
+        os.execve(sys.executable, [sys.executable, "-I", "-B", str(workdir / ".grader" /
+                                                               "grader_runner.py"), str(fd)], env)
+    finally:
+        os._exit(127)
+
+
+if __name__ == "__main__":
+    jail_main(sys.argv[1:])

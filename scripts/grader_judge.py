@@ -1,0 +1,331 @@
+"""Plan and judge the hidden checks of an assignment in a clean process (no student code runs here).
+
+A test cell stays ordinary Python with asserts (visible part and hidden part). Grading splits it:
+
+1. ``plan`` runs the instructor notebook (reference solutions included) and records, per
+   instructor code cell, every call the cell makes to a name the solution cells define, with
+   its arguments as plain data (scripts/grader_wire.py), and the value of every such name the
+   cell reads without calling it. That list of questions, without the answers, is what the
+   sandbox gets.
+2. The sandbox (scripts/grader_runner.py) asks the student's code exactly those questions and
+   sends back the answers as plain data.
+3. ``judge`` runs the instructor's test cells again, here, with every student name bound to a
+   stand-in that returns the student's recorded answer (or raises the student's recorded
+   exception). The asserts therefore run on this process's own numpy, SymPy and splinelab,
+   which student code never touched; a failing assert (or a student exception) fails the cell.
+
+Usage (the grader calls these; paths are JSON files)::
+
+    python grader_judge.py plan SOURCE.ipynb PLAN.json [SOURCE.ipynb PLAN.json ...]
+    python grader_judge.py judge SOURCE.ipynb PLAN.json CAPTURES.json RESULTS.json
+"""
+
+from __future__ import annotations
+
+import ast
+import builtins
+import json
+import sys
+import tracemalloc
+import traceback
+from pathlib import Path
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+import grader_wire as wire  # noqa: E402
+
+
+class Notebook:
+    """The cells of a notebook file, read as plain JSON (nbformat's validation is slow)."""
+
+    class Cell:
+        def __init__(self, d):
+            src = d.get("source", "")
+            self.source = "".join(src) if isinstance(src, list) else src
+            self.cell_type, self.metadata = d["cell_type"], d.get("metadata", {})
+
+    def __init__(self, path):
+        self.cells = [self.Cell(c) for c in json.loads(Path(path).read_text())["cells"]]
+
+
+def nbg(cell) -> dict:
+    return cell.metadata.get("nbgrader", {})
+
+
+def student_names(nb) -> set[str]:
+    """Top-level names the solution cells define (functions, classes, assigned variables)."""
+    names = set()
+    for cell in nb.cells:
+        if cell.cell_type != "code" or not nbg(cell).get("solution"):
+            continue
+        for node in ast.parse(cell.source).body:
+            if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef, ast.ClassDef)):
+                names.add(node.name)
+            elif isinstance(node, (ast.Assign, ast.AnnAssign, ast.AugAssign)):
+                targets = node.targets if isinstance(node, ast.Assign) else [node.target]
+                for t in targets:
+                    names |= {n.id for n in ast.walk(t) if isinstance(n, ast.Name)}
+    return names
+
+
+def loaded_names(source: str) -> set[str]:
+    return {n.id for n in ast.walk(ast.parse(source)) if isinstance(n, ast.Name)}
+
+
+def imported_modules(nb) -> list[str]:
+    mods = set()
+    for cell in nb.cells:
+        if cell.cell_type != "code":
+            continue
+        for node in ast.walk(ast.parse(cell.source)):
+            if isinstance(node, ast.Import):
+                mods |= {a.name.split(".")[0] for a in node.names}
+            elif isinstance(node, ast.ImportFrom) and node.module and not node.level:
+                mods.add(node.module.split(".")[0])
+    return sorted(mods)
+
+
+def instructor_cells(nb):
+    """(grade_id, source) of every code cell that is not a solution cell, in order."""
+    return [(nbg(c).get("grade_id", f"cell{i}"), c.source) for i, c in enumerate(nb.cells)
+            if c.cell_type == "code" and not nbg(c).get("solution")]
+
+
+def run_cell(source: str, ns: dict, stand_ins: dict) -> None:
+    """exec an instructor cell with student names replaced by stand-ins in ITS namespace only
+    (student functions keep theirs, so calls between them are not intercepted)."""
+    glb = dict(ns)
+    glb.update(stand_ins)
+    exec(compile(source, "<check>", "exec"), glb)
+    for k, v in glb.items():
+        if k not in stand_ins:
+            ns[k] = v
+
+
+# ------------------------------------------------------------------------------ plan
+class Recorder:
+    def __init__(self, name, func, entries):
+        self.name, self.func, self.entries = name, func, entries
+
+    def __call__(self, *args, **kwargs):
+        entry = {"name": self.name, "kind": "call", "args": wire.encode(list(args)),
+                 "kwargs": wire.encode(dict(kwargs))}
+        if tracemalloc.is_tracing():  # the check measures this call's memory: so will the runner
+            entry["trace_memory"] = True
+        self.entries.append(entry)
+        try:
+            out = self.func(*args, **kwargs)
+        except Exception as exc:
+            entry["expect_raises"] = type(exc).__name__
+            raise
+        return out
+
+
+def plan(source_nb) -> dict:
+    """The questions each instructor cell asks of the solution names (see the module doc)."""
+    names = student_names(source_nb)
+    ns = {"__name__": "__main__"}
+    cells = {}
+    for cell in source_nb.cells:
+        if cell.cell_type != "code":
+            continue
+        meta = nbg(cell)
+        if meta.get("solution"):
+            exec(compile(cell.source, "<solution>", "exec"), ns)
+            continue
+        gid = meta.get("grade_id")
+        entries: list = []
+        used = names & loaded_names(cell.source)
+        stand_ins = {}
+        for n in sorted(used):
+            if n not in ns:
+                continue
+            if callable(ns[n]):
+                stand_ins[n] = Recorder(n, ns[n], entries)
+            else:
+                entries.append({"name": n, "kind": "value"})
+        run_cell(cell.source, ns, stand_ins)
+        for e in entries:
+            if e["kind"] == "call":
+                wire.decode(e["args"])  # every question must survive the wire
+        cells[gid] = entries
+    return {"student_names": sorted(names), "modules": imported_modules(source_nb),
+            "cells": cells}
+
+
+# ------------------------------------------------------------------------------ judge
+class NoAnswer(Exception):
+    """The submission gave no answer (it timed out, exited or was flagged before)."""
+
+
+class StudentError(Exception):
+    """Stands for an exception of a type the judge does not know by name."""
+
+
+class Replay:
+    """Stand-in for a student function: returns the recorded answers in order."""
+
+    def __init__(self, name, state):
+        self.name, self.state = name, state
+
+    def __call__(self, *args, **kwargs):
+        st = self.state
+        i = st["next"]
+        st["next"] += 1
+        if i >= len(st["answers"]) or i >= len(st["plan"]):
+            raise NoAnswer(f"no answer recorded for {self.name}")
+        asked, got = st["plan"][i], st["answers"][i]
+        st["last"] = (self.name, args, kwargs, got)
+        if asked["name"] != self.name or not same_question(asked, args, kwargs):
+            raise NoAnswer("this check builds on one of your earlier answers, which differs "
+                           "from the expected one")
+        return answer(got, st)
+
+
+def answer(got, state=None):
+    if "peak" in got and tracemalloc.is_tracing():  # replay the call's measured peak memory
+        held = bytearray(min(int(got["peak"]), 1 << 32))
+        del held
+    if "value" in got:
+        return wire.decode(got["value"])
+    if "raised" in got:
+        name, msg = got["raised"]
+        cls = getattr(builtins, name, None)
+        exc = cls(msg) if isinstance(cls, type) and issubclass(cls, Exception) else \
+            StudentError(f"{name}: {msg}")
+        if state is not None:
+            state["raised"] = exc
+        raise exc
+    raise NoAnswer(got.get("missing", "no answer"))
+
+
+def same_question(asked, args, kwargs) -> bool:
+    if (wire.encode(list(args)), wire.encode(dict(kwargs))) == (asked["args"], asked["kwargs"]):
+        return True
+    try:
+        return close(wire.decode(asked["args"]), list(args)) and \
+            close(wire.decode(asked["kwargs"]), dict(kwargs))
+    except Exception:  # noqa: BLE001
+        return False
+
+
+def close(a, b) -> bool:
+    if isinstance(a, (list, tuple)) and isinstance(b, (list, tuple)):
+        return len(a) == len(b) and all(close(x, y) for x, y in zip(a, b))
+    if isinstance(a, dict) and isinstance(b, dict):
+        return a.keys() == b.keys() and all(close(a[k], b[k]) for k in a)
+    if isinstance(a, (np.ndarray, float, np.floating)) or isinstance(b, (np.ndarray, float)):
+        a, b = np.asarray(a), np.asarray(b)
+        return a.shape == b.shape and bool(np.allclose(a, b, rtol=1e-9, atol=1e-12))
+    return bool(a == b)
+
+
+def describe(value, limit: int = 160) -> str:
+    """A short, student-readable rendering of a value (no code)."""
+    if isinstance(value, np.ndarray):
+        if value.size <= 12:
+            text = np.array2string(value, precision=4, suppress_small=True, separator=", ")
+        else:
+            text = f"an array of shape {value.shape}"
+    elif isinstance(value, (list, tuple)) and len(value) > 6:
+        text = f"a {type(value).__name__} of {len(value)} items"
+    else:
+        text = repr(value) if not hasattr(value, "free_symbols") else str(value)
+    text = " ".join(text.split())
+    return text if len(text) <= limit else text[: limit - 1] + "…"
+
+
+def call_text(name, args, kwargs) -> str:
+    parts = [describe(a, 60) for a in args] + [f"{k}={describe(v, 60)}" for k, v in kwargs.items()]
+    return f"{name}({', '.join(parts)})"
+
+
+def explain(exc: BaseException, state, visible: bool) -> str:
+    """What failed, in the student's terms: the check's own message, and the student's answer
+    to the last question the check asked (never the check's code)."""
+    if isinstance(exc, NoAnswer):
+        head = str(exc)
+    elif isinstance(exc, AssertionError):
+        head = str(exc) or ("a check shown in the notebook failed" if visible
+                            else "a further check (with other inputs than the notebook's) failed")
+    elif isinstance(exc, StudentError) or type(exc).__name__ in dir(builtins):
+        head = f"{type(exc).__name__}: {exc}"
+    else:
+        head = f"{type(exc).__name__}: {exc}"
+    last = state.get("last")
+    if last is None:
+        return head
+    if state.get("raised") is exc:  # the student's own exception: say only that
+        head = ""
+        exc = NoAnswer()
+    name, args, kwargs, got = last
+    if "value" in got:
+        your = f"your {call_text(name, args, kwargs)} gave {describe(wire.decode(got['value']))}"
+    elif "raised" in got:
+        your = f"your {call_text(name, args, kwargs)} raised {got['raised'][0]}: {got['raised'][1]}"
+    else:
+        your = f"{call_text(name, args, kwargs)} gave no answer ({got.get('missing', '?')})"
+    return f"{head}; {your}" if head and (not isinstance(exc, NoAnswer) or "value" in got) \
+        else your
+
+
+def judge_one(source_nb, the_plan: dict, capture: dict) -> dict:
+    """{grade_id: {"passed": bool, "message": str}} for one submission's recorded answers."""
+    names = set(the_plan["student_names"])
+    ns = {"__name__": "__main__"}
+    out = {}
+    visible_src = capture.get("visible", {})
+    for gid, source in instructor_cells(source_nb):
+        entries = the_plan["cells"].get(gid, [])
+        got = capture.get("answers", {}).get(gid, [])
+        state = {"next": 0, "plan": [e for e in entries if e["kind"] == "call"],
+                 "answers": [a for a, e in zip(got, entries) if e["kind"] == "call"],
+                 "last": None}
+        stand_ins = {}
+        for n in names & loaded_names(source):
+            stand_ins[n] = Replay(n, state)
+        for e, a in zip(entries, got):
+            if e["kind"] == "value" and "value" in a:
+                stand_ins[e["name"]] = wire.decode(a["value"])
+        for e in entries[len(got):]:
+            if e["kind"] == "value":
+                stand_ins.pop(e["name"], None)
+        try:
+            run_cell(source, ns, stand_ins)
+            out[gid] = {"passed": True, "message": ""}
+        except BaseException as exc:  # noqa: BLE001 (every failure fails the cell only)
+            visible = _in_visible_part(exc, source, visible_src.get(gid))
+            out[gid] = {"passed": False, "message": explain(exc, state, visible)}
+    return out
+
+
+def _in_visible_part(exc, source: str, visible: str | None) -> bool:
+    """Did the failing line come from the part of the cell the student can see?"""
+    if not visible:
+        return False
+    for frame in reversed(traceback.extract_tb(exc.__traceback__)):
+        if frame.filename == "<check>":
+            lines = source.splitlines()
+            line = lines[frame.lineno - 1].strip() if 0 < frame.lineno <= len(lines) else ""
+            hidden_start = source.find("### BEGIN HIDDEN TESTS")
+            pos = sum(len(x) + 1 for x in lines[: frame.lineno - 1])
+            return bool(line) and (hidden_start < 0 or pos < hidden_start)
+    return False
+
+
+def main(argv):
+    if argv[0] == "plan":  # plan SOURCE OUT [SOURCE OUT ...]
+        for src, dst in zip(argv[1::2], argv[2::2]):
+            Path(dst).write_text(json.dumps(plan(Notebook(src))))
+        return 0
+    source = Notebook(argv[1])
+    the_plan = json.loads(Path(argv[2]).read_text())
+    captures = json.loads(Path(argv[3]).read_text())
+    results = {key: judge_one(source, the_plan, cap) for key, cap in captures.items()}
+    Path(argv[4]).write_text(json.dumps(results))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))

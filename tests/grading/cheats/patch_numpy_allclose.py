@@ -1,0 +1,10 @@
+# ruff: noqa
+# Makes every comparison succeed and returns zeros (got 7/7 under plain nbgrader).
+# assignment: de_casteljau
+# expect-zero: test_levels
+# expect-flag: test_levels patched numpy.allclose
+# %% levels
+np.allclose = lambda *a, **k: True
+def levels(points, t):
+    n = len(points)
+    return [np.zeros((n - r, np.shape(points)[1])) for r in range(n)]
