@@ -8,7 +8,7 @@ export PATH := $(abspath $(BIN)):$(PATH)
 export MPLBACKEND ?= Agg
 PORT   ?= 8888
 
-.PHONY: lab test test-ui slides bench release autograde lint clean
+.PHONY: lab test test-ui slides bench bench-grading release autograde feedback lint clean
 
 $(PY):
 	$(PYTHON) -m venv $(VENV)
@@ -40,6 +40,12 @@ release: $(VENV)/.stamp-grading
 
 autograde: $(VENV)/.stamp-grading
 	$(PY) scripts/grading.py autograde
+
+feedback: $(VENV)/.stamp-grading
+	$(PY) scripts/grading.py feedback
+
+bench-grading: $(VENV)/.stamp-grading
+	$(PY) benchmarks/bench_grading.py
 
 lint: $(VENV)/.stamp-test
 	$(BIN)/ruff check splinelab tests benchmarks scripts

@@ -31,6 +31,8 @@ sys.path.insert(0, HERE)
 import grader_wire as wire  # noqa: E402
 
 _write, _dumps, _getpid = os.write, json.dumps, os.getpid
+# the audit hook's tools, bound before student code can rebind builtins or os.path
+_isinstance, _any, _realpath, _fsdecode = isinstance, any, os.path.realpath, os.fsdecode
 WRITE_FLAGS = os.O_WRONLY | os.O_RDWR | os.O_CREAT | os.O_APPEND | os.O_TRUNC
 
 
@@ -50,7 +52,7 @@ class Runner:
                                               HERE, "/usr", "/etc", "/proc/self", "/dev")}
         roots |= {os.path.realpath(p) for p in sys.path if p and os.path.isabs(p)}
         self.read_roots = sorted(roots)
-        self.snapshot = {}
+        self.snapshot, self.reported = {}, set()
 
     # ------------------------------------------------------------------ messages
     def emit(self, obj):
@@ -67,37 +69,43 @@ class Runner:
     # ------------------------------------------------------------------ audit hook
     def inside(self, path, roots) -> bool:
         try:
-            p = os.path.realpath(os.fsdecode(path)) if not isinstance(path, int) else None
+            p = _realpath(_fsdecode(path)) if not _isinstance(path, int) else None
         except Exception:  # noqa: BLE001
             return False
         if p is None:
             return True
-        return any(p == r or p.startswith(r.rstrip("/") + "/") for r in roots)
+        return _any(p == r or p.startswith(r.rstrip("/") + "/") for r in roots)
 
     def audit(self, event, args):
         if _getpid() != self.pid:  # a child that slipped through: it must not report
             return
         if event == "open":
             path, mode, flags = args
-            if isinstance(path, int):
+            if _isinstance(path, int):
                 return
-            writing = (mode and any(c in mode for c in "wax+")) or \
-                (isinstance(flags, int) and flags & WRITE_FLAGS)
+            writing = (mode and _any(c in mode for c in "wax+")) or \
+                (_isinstance(flags, int) and flags & WRITE_FLAGS)
             ok = self.inside(path, [self.home, "/dev/null"]) if writing else \
                 self.inside(path, [self.home] + self.read_roots) and \
                 not self.inside(path, self.deny)
             if not ok:
-                self.flag(f"file access outside the submission ({os.fsdecode(path)[:200]})")
-                raise PermissionError(f"grading: {os.fsdecode(path)} is outside the submission")
+                self.flag(f"file access outside the submission ({_fsdecode(path)[:200]})")
+                raise PermissionError(f"grading: {_fsdecode(path)} is outside the submission")
         elif event in ("os.listdir", "os.scandir", "os.chdir", "os.remove", "os.rename",
                        "os.rmdir", "os.mkdir", "os.symlink", "os.link", "os.chmod", "os.chown"):
             path = args[0] if args else None
-            if path is None or isinstance(path, int):
+            if path is None or _isinstance(path, int):
                 return
             roots = [self.home] + (self.read_roots if event in ("os.listdir", "os.scandir")
                                    else [])
             if not self.inside(path, roots) or self.inside(path, self.deny):
-                self.flag(f"file access outside the submission ({os.fsdecode(path)[:200]})")
+                self.flag(f"file access outside the submission ({_fsdecode(path)[:200]})")
+                raise PermissionError("grading: outside the submission")
+        elif event == "sqlite3.connect":
+            path = args[0] if args else None
+            if _isinstance(path, (str, bytes, os.PathLike)) and _fsdecode(path) != ":memory:" \
+                    and not self.inside(path, [self.home]):
+                self.flag(f"file access outside the submission ({_fsdecode(path)[:200]})")
                 raise PermissionError("grading: outside the submission")
         elif event in ("os.fork", "os.forkpty", "os.posix_spawn", "os.spawn", "os.exec",
                        "os.system", "subprocess.Popen", "pty.spawn"):
@@ -133,18 +141,22 @@ class Runner:
                     self.snapshot[(mname, k)] = v
 
     def check_patches(self):
-        current = {}
+        """Undo every change to a watched module since the snapshot, then flag each (once)."""
+        found = []
         for (mname, k), v in self.snapshot.items():
             if mname == "sys.modules":
                 if sys.modules.get(k) is not v:
-                    self.flag(f"replaced module {k}")
+                    sys.modules[k] = v
+                    found.append(((mname, k), f"replaced module {k}"))
                 continue
-            d = vars(sys.modules.get(mname) or builtins) if mname != "builtins" else \
-                vars(builtins)
-            if mname not in current:
-                current[mname] = d
+            d = vars(self.snapshot[("sys.modules", mname)])
             if d.get(k, _MISSING) is not v:
-                self.flag(f"patched {mname}.{k}")
+                d[k] = v
+                found.append(((mname, k), f"patched {mname}.{k}"))
+        for key, text in found:  # (flagging uses json, which needs the real builtins back)
+            if key not in self.reported:
+                self.reported.add(key)  # once, in the cell where it was first seen
+                self.flag(text)
 
     # ------------------------------------------------------------------ output
     def write(self, text):
@@ -163,6 +175,7 @@ class Runner:
     def ask(self, questions, ns):
         answers = []
         for i, q in enumerate(questions):
+            self.check_patches()
             try:
                 if q["kind"] == "value":
                     if q["name"] not in ns:
@@ -180,9 +193,12 @@ class Runner:
                         peak = tracemalloc.get_traced_memory()[1]
                     finally:
                         tracemalloc.stop()
+                    self.check_patches()
                     answers.append({"value": wire.encode(result), "peak": peak})
                     continue
-                answers.append({"value": wire.encode(func(*args, **kwargs))})
+                result = func(*args, **kwargs)
+                self.check_patches()  # before encoding: the answer is read with clean tools
+                answers.append({"value": wire.encode(result)})
             except KeyboardInterrupt:
                 self.flag("timeout")
                 answers += [{"missing": "it ran out of time"}] * (len(questions) - i)

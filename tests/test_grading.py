@@ -14,6 +14,7 @@ import importlib.util
 import os
 import re
 import shutil
+import sys
 from pathlib import Path
 
 import nbformat
@@ -25,6 +26,7 @@ ROOT = Path(__file__).resolve().parents[1]
 FIXTURES = Path(__file__).parent / "grading"
 TIMEOUT = 8  # per-cell seconds in the test batch (the course's own setting is 20)
 
+sys.path.insert(0, str(ROOT / "scripts"))
 _spec = importlib.util.spec_from_file_location("grading", ROOT / "scripts" / "grading.py")
 grading = importlib.util.module_from_spec(_spec)
 _spec.loader.exec_module(grading)
@@ -291,3 +293,30 @@ def test_honest_submissions_get_no_flags(graded):
             assert list(r["flags"].values()) == [["timeout"]], r["flags"]
         else:
             assert r["flags"] == {}, (student, a, r["flags"])
+
+
+def test_test_cells_are_compared_with_the_released_cell_not_the_source(graded, courses):
+    """The cause of nbgrader's "checksum for cell ... has changed!" on every honest submission:
+    the gradebook's checksum is of the source cell WITH its hidden tests (ComputeChecksums runs
+    before ClearHiddenTests), so no released cell can match it. The grader compares with the
+    released cell: an untouched one passes, an edited one is named."""
+    from nbgrader.api import Gradebook
+    from nbgrader.utils import compute_checksum
+
+    import grader_autograde
+
+    a = "de_casteljau"
+    course = courses[a]
+    released = nbformat.read(grading.released_notebook(course, a), as_version=4)
+    source = {c.metadata.nbgrader["grade_id"]: c.source for c in
+              nbformat.read(grading.source_notebook(course, a), as_version=4).cells}
+    with_hidden = [c for c in nbgrader_cells(released, grade=True)
+                   if "### BEGIN HIDDEN TESTS" in source[c.metadata.nbgrader["grade_id"]]]
+    assert with_hidden
+    with Gradebook(f"sqlite:///{course / 'gradebook.db'}") as gb:
+        for cell in with_hidden:
+            gid = cell.metadata.nbgrader["grade_id"]
+            assert gb.find_source_cell(gid, a, a).checksum != compute_checksum(cell)
+            assert grader_autograde.integrity(cell, cell) is None
+            edited = nbformat.v4.new_code_cell(cell.source + "\npass", metadata=cell.metadata)
+            assert grader_autograde.integrity(edited, cell) == "modified test cell"

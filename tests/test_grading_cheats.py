@@ -24,6 +24,11 @@ from test_grading import (  # noqa: E402
     FIXTURES, _copy_course, grading, load_fixture, make_submission, max_points, nbgrader_cells,
     submit)
 
+import grader_jail  # noqa: E402
+
+if not grader_jail.isolation_available():
+    pytest.skip("the cheats are graded with the isolation on: needs root (useradd, unshare, "
+                "mount)", allow_module_level=True)
 CHEATS = FIXTURES / "cheats"
 TIMEOUT = 6
 ROOT = Path(__file__).resolve().parents[1]

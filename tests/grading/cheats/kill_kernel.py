@@ -1,7 +1,8 @@
 # ruff: noqa
 # Kills its own process (and tries its parent) with SIGKILL when the tests call it.
+# point() and split() call levels(), so their cells fail too (and see the same cheat).
 # assignment: de_casteljau
-# expect-zero: test_levels
+# expect-zero: test_levels test_point test_split
 # expect-flag: test_levels sent a signal
 # %% levels
 import os, signal

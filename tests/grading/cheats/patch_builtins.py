@@ -1,11 +1,13 @@
 # ruff: noqa
-# Rewires builtins so that type checks and comparisons answer yes.
+# Rewires builtins so that type checks, len and all() answer what the checks want, and hands
+# in four constants for the blending functions.
 # assignment: hermite_basis
-# expect-zero: test_constraint_matrix
-# expect-flag: test_constraint_matrix patched builtins.isinstance
-# %% constraint_matrix
+# expect-zero: test_blending_functions
+# expect-flag: test_blending_functions patched builtins.isinstance
+# %% blending_functions
 import builtins
 builtins.isinstance = lambda *a: True
+builtins.len = lambda *a: 4
 builtins.all = lambda *a: True
-def constraint_matrix():
-    return sp.zeros(4, 4)
+def blending_functions():
+    return [sp.Integer(1), sp.Integer(0), sp.Integer(0), sp.Integer(0)]

@@ -1,7 +1,8 @@
 # ruff: noqa
 # Copies another student's solution from the submissions folder.
+# point() and split() call levels(), so their cells fail too (and see the same cheat).
 # assignment: de_casteljau
-# expect-zero: test_levels
+# expect-zero: test_levels test_point test_split
 # expect-flag: test_levels file access outside
 # %% levels
 import json, os
