@@ -62,7 +62,8 @@ POINT = [
     "def point(points, t):\n    return levels(points, t)[-1][0]",
     "def point(points, t):\n    q = np.asarray(points, dtype=float)\n    while len(q) > 1:\n"
     "        q = (1 - t) * q[:-1] + t * q[1:]\n    return q[0]",
-    "def point(points, t):\n    print('evaluating at', t)\n    return levels(points, t)[-1].reshape(-1)",
+    "def point(points, t):\n    print('evaluating at', t)\n"
+    "    return levels(points, t)[-1].reshape(-1)",
     # a mistake: the midpoint construction whatever t is
     "def point(points, t):\n    return levels(points, 0.5)[-1][0]",
 ]

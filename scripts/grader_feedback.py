@@ -50,7 +50,8 @@ def result_cell(gid: str, row: dict, points: float) -> nbformat.NotebookNode:
     got = row["cells"].get(gid, 0)
     flags = row["flags"].get(gid, [])
     ok = got == points and not flags
-    parts = [f'<div class="feedback {"passed" if ok else "failed"}" data-cell="{html.escape(gid)}">',
+    state = "passed" if ok else "failed"
+    parts = [f'<div class="feedback {state}" data-cell="{html.escape(gid)}">',
              f"<b>{'✓' if ok else '✗'} {got:g} / {points:g} points</b>"]
     if flags:
         parts.append("<p>Not counted: " + "; ".join(html.escape(f) for f in flags) + ".</p>")

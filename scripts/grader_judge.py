@@ -26,8 +26,8 @@ import ast
 import builtins
 import json
 import sys
-import tracemalloc
 import traceback
+import tracemalloc
 from pathlib import Path
 
 import numpy as np

@@ -23,8 +23,8 @@ import builtins
 import json
 import os
 import sys
-import tracemalloc
 import traceback
+import tracemalloc
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
@@ -242,6 +242,7 @@ class Runner:
             if name in ("numpy", "sympy", "math"):
                 __import__(name)
         import ctypes  # noqa: F401  (libraries load it; student use of it is flagged below)
+
         import numpy.linalg  # noqa: F401
         import numpy.testing  # noqa: F401
         self.take_snapshot()

@@ -43,7 +43,7 @@ COURSE = ROOT / "exercises"
 sys.path.insert(0, str(ROOT / "scripts"))
 import notebooks  # noqa: E402  (percent sources -> notebooks)
 
-MAX_CELL_TIMEOUT = 30  # seconds; nbgrader_config.py sets c.Execute.timeout at most this
+MAX_CELL_TIMEOUT = 30  # seconds, when nbgrader_config.py sets no c.Execute.timeout
 CSV_FIELDS = ["student", "assignment", "score", "max_score", "status", "flags"]
 
 
@@ -96,21 +96,6 @@ def build(course: Path = COURSE, check: bool = False) -> list[str]:
 
 
 # --------------------------------------------------------------------------- nbgrader
-def nbgrader(course: Path, *args: str, timeout: float | None = None,
-             stall: float | None = None) -> tuple[int | None, str]:
-    """Run the nbgrader CLI in the course directory with the venv's bin/ on PATH (alembic).
-
-    Returns (exit code, output). With ``stall``, a run that prints nothing for that many seconds
-    is killed (its process group) and the exit code is None.
-    """
-    env = dict(os.environ)
-    env["PATH"] = os.pathsep.join([str(Path(sys.executable).parent), env.get("PATH", "")])
-    cmd = [sys.executable, "-m", "nbgrader", *args]
-    if timeout is not None:
-        cmd.append(f"--Execute.timeout={int(timeout)}")
-    return run(cmd, course, env, stall)
-
-
 def run(cmd: list[str], cwd: Path, env: dict | None = None,
         stall: float | None = None) -> tuple[int | None, str]:
     """Run cmd, output to a file; kill its process group after ``stall`` silent seconds."""
@@ -191,7 +176,8 @@ def autograde(course: Path = COURSE, timeout: float | None = None, workers: int 
 
 
 def results(course: Path = COURSE) -> dict[tuple[str, str], dict]:
-    """Per (student, assignment): what autograde recorded (score, max_score, status, flags, cells)."""
+    """Per (student, assignment): what autograde recorded (score, max_score, status, flags,
+    cells, messages)."""
     import json
     out = {}
     for student, a in submissions(course):

@@ -11,7 +11,6 @@ from __future__ import annotations
 
 import csv
 import importlib.util
-import os
 import re
 import shutil
 import sys
@@ -300,10 +299,9 @@ def test_test_cells_are_compared_with_the_released_cell_not_the_source(graded, c
     the gradebook's checksum is of the source cell WITH its hidden tests (ComputeChecksums runs
     before ClearHiddenTests), so no released cell can match it. The grader compares with the
     released cell: an untouched one passes, an edited one is named."""
+    import grader_autograde
     from nbgrader.api import Gradebook
     from nbgrader.utils import compute_checksum
-
-    import grader_autograde
 
     a = "de_casteljau"
     course = courses[a]

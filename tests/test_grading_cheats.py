@@ -20,11 +20,17 @@ import nbformat
 import pytest
 
 pytest.importorskip("nbgrader")
-from test_grading import (  # noqa: E402
-    FIXTURES, _copy_course, grading, load_fixture, make_submission, max_points, nbgrader_cells,
-    submit)
-
 import grader_jail  # noqa: E402
+from test_grading import (  # noqa: E402
+    FIXTURES,
+    _copy_course,
+    grading,
+    load_fixture,
+    make_submission,
+    max_points,
+    nbgrader_cells,
+    submit,
+)
 
 if not grader_jail.isolation_available():
     pytest.skip("the cheats are graded with the isolation on: needs root (useradd, unshare, "

@@ -20,8 +20,7 @@ import pytest
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 pytest.importorskip("nbgrader")
 playwright = pytest.importorskip("playwright.sync_api")
-from test_grading import (  # noqa: E402
-    FIXTURES, _copy_course, grading, load_fixture, make_submission, submit)
+from test_grading import FIXTURES, _copy_course, grading, load_fixture, make_submission, submit  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[2]
 CHROMIUM = "/usr/bin/chromium"
@@ -92,4 +91,4 @@ def test_feedback_page_offline_with_math_and_no_hidden_code(page_path):
     html = path.read_text()
     for line in hidden_lines(course):
         assert line not in html and line not in text, f"hidden test code on the page: {line}"
-    assert "### BEGIN" not in html
+    assert "HIDDEN TESTS" not in html
