@@ -8,8 +8,10 @@ sometimes a mistake), chosen with a seeded generator, so no two are alike and th
 A fresh temporary course is released once; each run grades all submissions with
 ``scripts/grading.py autograde`` (in-process, as `make autograde` does), parallel workers and the
 sandbox on. Reported: submissions per minute (median of the runs; the issue's baseline was
-3.4 s per submission, 17.6 per minute), and the peak memory of the whole process tree (sum of
-the resident sizes of the grader and everything under it, sampled every 0.1 s).
+3.4 s per submission, 17.6 per minute), the peak memory of the whole process tree (sum of
+the resident sizes of the grader and everything under it, sampled every 0.1 s), and the CPU
+time per submission of all those processes together (what the wall-clock rate becomes when
+the machine is shared is the load average's business; the CPU time is not).
 """
 
 from __future__ import annotations
@@ -150,12 +152,13 @@ def run_once(course: Path, workers: int, timeout: float) -> tuple[float, int, di
 
     t = threading.Thread(target=sample, daemon=True)
     t.start()
-    start = time.perf_counter()
+    start, cpu0 = time.perf_counter(), os.times()
     res = grading.autograde(course, timeout=timeout, workers=workers)
-    elapsed = time.perf_counter() - start
+    elapsed, cpu1 = time.perf_counter() - start, os.times()
+    cpu = sum(cpu1[:4]) - sum(cpu0[:4])  # this process and every process under it
     stop.set()
     t.join()
-    return elapsed, peak[0], res
+    return elapsed, peak[0], res, cpu
 
 
 def main(argv=None) -> int:
@@ -173,9 +176,11 @@ def main(argv=None) -> int:
             (shutil.copytree if src.is_dir() else shutil.copy)(src, course / name)
         grading.release(course, [A])
         make_submissions(course, args.n)
-        rates, peaks = [], []
+        rates, peaks, cpus = [], [], []
         for run in range(args.runs):
-            elapsed, peak, res = run_once(course, args.workers, args.timeout)
+            load = os.getloadavg()[0]
+            elapsed, peak, res, cpu = run_once(course, args.workers, args.timeout)
+            cpus.append(cpu / len(res))
             isolated = all(r.get("isolated") for r in res.values())
             scores = sorted({r["score"] for r in res.values()})
             flagged = sum(bool(r["flags"]) for r in res.values())
@@ -184,11 +189,15 @@ def main(argv=None) -> int:
             peaks.append(peak)
             print(f"run {run + 1}: {len(res)} submissions in {elapsed:.1f} s = {rate:.1f}/min, "
                   f"peak memory {peak / 2**20:.0f} MiB, isolated={isolated}, "
-                  f"scores {scores}, flagged {flagged}", flush=True)
+                  f"scores {scores}, flagged {flagged}; CPU {cpu / len(res):.2f} s per "
+                  f"submission; load average {load:.1f} on {os.cpu_count()} cores", flush=True)
     med = statistics.median(rates)
     print(f"median: {med:.1f} submissions/minute ({60 / med:.2f} s each) with {args.workers} "
           f"workers; baseline {BASELINE_PER_MIN:.1f}/min (3.4 s each): "
           f"{med / BASELINE_PER_MIN:.1f}x; peak memory {statistics.median(peaks) / 2**20:.0f} MiB")
+    cpu = statistics.median(cpus)
+    print(f"CPU time {cpu:.2f} s per submission (all processes): on {os.cpu_count()} idle cores "
+          f"that is at most {60 * (os.cpu_count() or 1) / cpu:.0f} submissions/minute")
     return 0
 
 

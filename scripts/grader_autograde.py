@@ -42,6 +42,7 @@ sys.path.insert(0, str(HERE))
 import grader_jail  # noqa: E402
 
 OUTPUT_LIMIT = 1 << 20  # characters a submission may print in total
+JUDGE_BATCH = 25  # submissions per judge process at least (each process imports numpy, SymPy)
 
 
 def nbg(cell) -> dict:
@@ -214,10 +215,17 @@ def grade_all(course: Path, subs: list[tuple[str, str]], timeout: float,
 
         with ThreadPoolExecutor(workers) as pool:
             ran = dict(pool.map(one, enumerate(subs)))
-        with ThreadPoolExecutor(workers) as pool:
-            verdicts = dict(zip(names, pool.map(
-                lambda a: _judge(books[a], {s: r for (s, b), r in ran.items() if b == a}, base),
-                names)))
+        chunks = []  # (assignment, part, students): big batches judged in several processes
+        for a in names:
+            students = [s for s, b in ran if b == a]
+            n = max(1, min(workers, len(students) // JUDGE_BATCH))
+            chunks += [(a, k, students[k::n]) for k in range(n)]
+        with ThreadPoolExecutor(workers) as pool:  # the judging, split over the workers too
+            parts = list(pool.map(lambda c: _judge(books[c[0]], {
+                s: ran[(s, c[0])] for s in c[2]}, base, c[1]), chunks))
+        verdicts = {a: {} for a in names}
+        for (a, _, _), part in zip(chunks, parts):
+            verdicts[a].update(part)
     finally:
         shutil.rmtree(base, ignore_errors=True)
     results = {}
@@ -266,13 +274,14 @@ def _run_one(course, book, student, job_dir, slots, timeout, isolate, hide) -> d
             "sub": sub, "steps": steps}
 
 
-def _judge(book, ran: dict, base: Path) -> dict:
+def _judge(book, ran: dict, base: Path, part: int = 0) -> dict:
     visible = {nbg(c)["grade_id"]: c.source for c in book.released.cells if nbg(c).get("grade")}
     captures = {s: {"answers": r["answers"], "visible": visible} for s, r in ran.items()
                 if "answers" in r}
     if not captures:
         return {}
-    cap, out = base / f"{book.name}.captures.json", base / f"{book.name}.verdicts.json"
+    cap = base / f"{book.name}.{part}.captures.json"
+    out = base / f"{book.name}.{part}.verdicts.json"
     cap.write_text(json.dumps(captures))
     judge_process("judge", book.source_path, base / f"{book.name}.plan.json", cap, out)
     return json.loads(out.read_text())
@@ -316,7 +325,7 @@ def _write_graded(course, student, assignment, row, ran, released):
                 cell.outputs.append(nbformat.v4.new_output(
                     "error", ename=ename, evalue="", traceback=o["error"].splitlines()))
         nb.cells.append(cell)
-    nbformat.write(nb, folder / f"{assignment}.ipynb")
+    (folder / f"{assignment}.ipynb").write_text(json.dumps(nb, indent=1))  # (no re-validation)
 
 
 def _record_gradebook(course: Path, results: dict) -> None:

@@ -156,12 +156,33 @@ def _signal(proc, sig, group=False):
 
 
 # ------------------------------------------------------------------------ jail side
-def _mount(*args):
-    subprocess.run(["mount", *args], check=True, capture_output=True)
+MS_RDONLY, MS_REMOUNT, MS_BIND, MS_MOVE, MS_REC, MS_PRIVATE = 1, 32, 4096, 8192, 16384, 1 << 18
+_libc = ctypes.CDLL(None, use_errno=True)
 
 
-def _tmpfs(path: Path, mode: str = "755", ro: bool = False):
-    _mount("-t", "tmpfs", "-o", f"size=1m,mode={mode}" + (",ro" if ro else ""), "tmpfs", str(path))
+def _sys_mount(source, target, fstype, flags, data=None):
+    """mount(2) directly (no `mount` process per call: ten of them per submission add up)."""
+    enc = (lambda x: None if x is None else str(x).encode())
+    if _libc.mount(enc(source), enc(target), enc(fstype), ctypes.c_ulong(flags),
+                   enc(data)) != 0:
+        err = ctypes.get_errno()
+        raise OSError(err, f"mount {source} on {target}: {os.strerror(err)}")
+
+
+def _bind(src: Path, dst: Path):
+    _sys_mount(src, dst, None, MS_BIND | MS_REC)
+
+
+def _move(src: Path, dst: Path):
+    _sys_mount(src, dst, None, MS_MOVE)
+
+
+def _tmpfs(path: Path, mode: str = "755"):
+    _sys_mount("tmpfs", path, "tmpfs", 0, f"size=1m,mode={mode}")
+
+
+def _remount_ro(path: Path):
+    _sys_mount(None, path, None, MS_REMOUNT | MS_RDONLY)
 
 
 def _untraversable_ancestor(path: Path) -> Path | None:
@@ -175,7 +196,7 @@ def _untraversable_ancestor(path: Path) -> Path | None:
 
 def set_up_mounts(workdir: Path, hide: list[Path]):
     """In the new mount namespace: hide, expose Python, empty /tmp (see the module doc)."""
-    _mount("--make-rprivate", "/")
+    _sys_mount(None, "/", None, MS_REC | MS_PRIVATE)
     stage = Path("/mnt")
     _tmpfs(stage, "700")
     keep = [workdir]  # moved away and back: it may live under a path that is hidden
@@ -186,7 +207,7 @@ def set_up_mounts(workdir: Path, hide: list[Path]):
     staged = []
     for i, p in enumerate(keep):
         (stage / str(i)).mkdir()
-        _mount("--bind", str(p), str(stage / str(i)))
+        _bind(p, stage / str(i))
         staged.append((stage / str(i), p))
     hidden = []
     for p in [*hide, Path("/tmp"), Path("/var/tmp"), Path("/dev/shm")]:
@@ -195,10 +216,10 @@ def set_up_mounts(workdir: Path, hide: list[Path]):
             hidden.append(p)
     for src, p in staged:
         p.mkdir(parents=True, exist_ok=True)
-        _mount("--move", str(src), str(p))
+        _move(src, p)
     for p in hidden:
         if os.path.ismount(p):  # (one hidden under a later one is gone already)
-            _mount("-o", "remount,ro", str(p))
+            _remount_ro(p)
 
 
 def jail_main(argv):
@@ -206,7 +227,7 @@ def jail_main(argv):
         int(argv[4])
     hide = [Path(p) for p in argv[5:]]
     isolate = uid >= 0
-    libc = ctypes.CDLL(None, use_errno=True)
+    libc = _libc
     if isolate:
         if libc.unshare(CLONE_NEWNS | CLONE_NEWNET) != 0:
             sys.exit(f"unshare failed: errno {ctypes.get_errno()}")
@@ -218,7 +239,7 @@ def jail_main(argv):
     if init == 0:  # PID 1 of the new namespace (or a plain child without isolation)
         libc.prctl(PR_SET_PDEATHSIG, signal.SIGKILL)
         if isolate:
-            _mount("-t", "proc", "proc", "/proc")
+            _sys_mount("proc", "/proc", "proc", 0)
         runner = os.fork()
         if runner == 0:
             _become_runner(workdir, uid, gid, fd, cpu)
