@@ -12,6 +12,7 @@ from __future__ import annotations
 import numpy as np
 
 from .._validate import as_int, as_point, as_real
+from ..geometry import cross
 from .base import Surface
 
 
@@ -32,11 +33,11 @@ class FormulaSurface(Surface):
         self._domain = tuple((float(a), float(b)) for a, b in domain)
         self._dim = dim
 
-    def _evaluate_grid(self, u, v):
-        return self._partial(u[:, None], v[None, :], *self._order)
+    def _partial_grid(self, u, v, du, dv):
+        return self._partial(u[:, None], v[None, :], du, dv)
 
-    def _evaluate_points(self, u, v):
-        return self._partial(u[:, None], v[:, None], *self._order)[:, 0]
+    def _partial_points(self, u, v, du, dv):
+        return self._partial(u[:, None], v[:, None], du, dv)[:, 0]
 
 
 def ellipsoid(center=(0.0, 0.0, 0.0), rx=1.0, ry=1.0, rz=1.0):
@@ -94,9 +95,9 @@ def revolution(curve, axis_point=(0.0, 0.0, 0.0), axis=(0.0, 0.0, 1.0), angle=2 
     if sweep == 0 or abs(sweep) > 2 * np.pi + 1e-12:
         raise ValueError(f"angle must be nonzero and at most 2*pi, got {sweep}")
     if curve.dim == 2:
-        e = np.cross(k, [1.0, 0, 0])
-        e = np.cross(k, [0, 1.0, 0]) if np.linalg.norm(e) < 1e-8 else e
-        e = np.cross(e, k)
+        e = cross(k, [1.0, 0, 0])
+        e = cross(k, [0, 1.0, 0]) if np.linalg.norm(e) < 1e-8 else e
+        e = cross(e, k)
         e /= np.linalg.norm(e)
         lift = np.stack([e, k])  # (2, 3): radius along e, height along k
     elif curve.dim == 3:
@@ -109,7 +110,7 @@ def revolution(curve, axis_point=(0.0, 0.0, 0.0), axis=(0.0, 0.0, 1.0), angle=2 
         along = w @ k
         perp = w - along[:, None] * k
         c, sn = _cos(th, dth)[..., None], _sin(th, dth)[..., None]
-        out = perp[:, None] * c + np.cross(k, w)[:, None] * sn
+        out = perp[:, None] * c + cross(k, w)[:, None] * sn
         if dth == 0:
             out = out + along[:, None, None] * k
         return out + (a if dt == dth == 0 else 0.0)
@@ -160,9 +161,9 @@ class SweptSurface(Surface):
             d2 = path.derivative(2)(ts[:1])[0]
             n0 = d2 - (d2 @ tan[0]) * tan[0]
             if np.linalg.norm(n0) < 1e-12:  # straight start: any perpendicular will do
-                n0 = np.cross(tan[0], [1.0, 0, 0])
+                n0 = cross(tan[0], [1.0, 0, 0])
                 if np.linalg.norm(n0) < 1e-8:
-                    n0 = np.cross(tan[0], [0, 1.0, 0])
+                    n0 = cross(tan[0], [0, 1.0, 0])
             self._table_t = ts
             self._table_r = _double_reflection(pts, tan, n0 / np.linalg.norm(n0))
 
@@ -190,7 +191,7 @@ class SweptSurface(Surface):
             v2 * rl, axis=1, keepdims=True) * v2
         n -= np.sum(n * tan, axis=1, keepdims=True) * tan
         n /= np.linalg.norm(n, axis=1, keepdims=True)
-        return tan, n, np.cross(tan, n)
+        return tan, n, cross(tan, n)
 
     def _frame_derivative(self, t, tan, n, b):
         d1, d2 = self._path.derivative(1)(t), self._path.derivative(2)(t)
@@ -205,8 +206,7 @@ class SweptSurface(Surface):
         tau_speed = torsion(self._path, t)[:, None] * speed
         return -kappa_speed * tan + tau_speed * b, -tau_speed * n
 
-    def _combine(self, s, t, grid):
-        ds, dt = self._order
+    def _combine(self, s, t, grid, ds, dt):
         if dt > 1:
             raise ValueError(f"dv={dt}: a swept surface provides partials of order <= 1 "
                              "along the path")
@@ -222,11 +222,11 @@ class SweptSurface(Surface):
                 + prof[:, None, :1] * n[None] + prof[:, None, 1:] * b[None]
         return base + prof[:, :1] * n + prof[:, 1:] * b
 
-    def _evaluate_grid(self, u, v):
-        return self._combine(u, v, True)
+    def _partial_grid(self, u, v, du, dv):
+        return self._combine(u, v, True, du, dv)
 
-    def _evaluate_points(self, u, v):
-        return self._combine(u, v, False)
+    def _partial_points(self, u, v, du, dv):
+        return self._combine(u, v, False, du, dv)
 
 
 
