@@ -19,7 +19,8 @@ COURSE ?= build/course
 JUPYTER_LAB := MPLBACKEND= $(abspath $(BIN))/jupyter lab --allow-root --no-browser \
 	--ip=127.0.0.1 --port=$(PORT)
 
-.PHONY: lab lab-instructor test test-ui bench-ui slides bench release autograde lint clean hub hub-env hub-down test-hub
+.PHONY: lab lab-instructor test test-ui bench-ui slides bench bench-grading release autograde feedback \
+	lint clean hub hub-env hub-down test-hub
 
 $(PY):
 	$(PYTHON) -m venv $(VENV)
@@ -92,6 +93,12 @@ release: $(VENV)/.stamp-grading
 
 autograde: $(VENV)/.stamp-grading
 	$(PY) scripts/grading.py autograde
+
+feedback: $(VENV)/.stamp-grading
+	$(PY) scripts/grading.py feedback
+
+bench-grading: $(VENV)/.stamp-grading
+	$(PY) benchmarks/bench_grading.py
 
 lint: $(VENV)/.stamp-test
 	$(BIN)/ruff check splinelab tests benchmarks scripts
