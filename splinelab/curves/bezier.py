@@ -18,7 +18,7 @@ from .._validate import (
     check_output_size,
 )
 from ..basis import conversion
-from ..geometry import segment_distances
+from ._pieces import MAX_LEVEL_DEPTH, flatten_pieces
 from .base import Curve
 from .homogeneous import projective_map
 from .power import PowerCurve
@@ -128,7 +128,7 @@ class Bezier(Curve):
         the convex hull property the piece then lies within tol of the chord, and the
         chord within tol of the piece. Returns the (k, dim) vertices in order.
         """
-        return flatten_by_subdivision(self._points, bern.split, lambda p: p, tol, max_depth)
+        return flatten_by_subdivision(self._points, tol, max_depth)
 
     def bounding_box(self) -> np.ndarray:
         """Exact axis-aligned box [[min...], [max...]]: endpoints and roots of Q'_k(t)."""
@@ -194,29 +194,13 @@ class Bezier(Curve):
         return f"<Bezier degree={self.degree} dim={self._dim}>"
 
 
-def flatten_by_subdivision(root, split, hull, tol, max_depth: int = 24) -> np.ndarray:
-    """Shared adaptive subdivision: ``hull(piece)`` gives points whose convex hull holds the
-    piece (control points, or projected homogeneous ones for rational curves); a piece is
-    flat when they all lie within ``tol`` of its chord. Returns the polyline vertices."""
+def flatten_by_subdivision(root, tol, max_depth: int = 24, hull=None) -> np.ndarray:
+    """Adaptive subdivision of one Bézier-form coefficient array (``hull`` projects
+    homogeneous coefficients): the polyline vertices, by `_pieces.flatten_pieces`."""
     tol = as_real(tol, "tol", positive=True)
-    max_depth = as_int(max_depth, "max_depth", minimum=0)
-    out = [hull(root)[0]]
-    stack = [(root, 0)]
-    while stack:
-        piece, depth = stack.pop()
-        pts = hull(piece)
-        if depth >= max_depth or _chord_distance(pts) <= tol:
-            out.append(pts[-1])
-            continue
-        left, right = split(piece, 0.5)
-        stack.append((right, depth + 1))
-        stack.append((left, depth + 1))
-    return np.array(out)
-
-
-def _chord_distance(p: np.ndarray) -> float:
-    """Largest distance of the control points from the segment p[0]-p[-1]."""
-    return float(segment_distances(p, p[0], p[-1]).max())
+    max_depth = as_int(max_depth, "max_depth", minimum=0, maximum=MAX_LEVEL_DEPTH,
+                       why="positions along the curve are 64-bit dyadic fractions")
+    return flatten_pieces(np.asarray(root, dtype=float)[None], tol, max_depth, hull)
 
 
 def _changes_sign(c: np.ndarray, t: float, h: float = 1e-7) -> bool:

@@ -75,8 +75,7 @@ class RationalBezier(RationalCurve):
     def flatten(self, tol=1e-3, *, max_depth: int = 24) -> np.ndarray:
         """Polyline within ``tol`` of the curve: with positive weights the curve lies in the
         convex hull of its control points, so `Bezier.flatten`'s chord test carries over."""
-        return flatten_by_subdivision(self._h.control_points, bern.split, project, tol,
-                                      max_depth)
+        return flatten_by_subdivision(self._h.control_points, tol, max_depth, project)
 
     def de_casteljau(self, t):
         """Homogeneous de Casteljau levels at t, each projected to dim coordinates."""

@@ -5,8 +5,10 @@ from __future__ import annotations
 import numpy as np
 
 from .._validate import as_int, as_real
+from ..curves._pieces import MAX_LEVEL_DEPTH, flatten_pieces
 from ..curves.base import Curve
 from ..curves.bezier import Bezier
+from ..curves.homogeneous import project
 from ..curves.rational import RationalBezier
 from ..geometry import segment_distances
 
@@ -48,8 +50,17 @@ def flatten(curve: Curve, tol=1e-3, *, min_depth: int = 3, max_depth: int = 24) 
     if isinstance(curve, (Bezier, RationalBezier)):
         return curve.flatten(tol, max_depth=max_depth)
     if hasattr(curve, "to_bezier"):
-        parts = [b.flatten(tol, max_depth=max_depth) for b in curve.to_bezier()]
-        return np.vstack([parts[0]] + [p[1:] for p in parts[1:]])
+        # every piece of every span subdivided together, level by level (exact hulls)
+        parts = curve.to_bezier()
+        if max_depth > MAX_LEVEL_DEPTH:
+            raise ValueError(f"max_depth must be at most {MAX_LEVEL_DEPTH}, got {max_depth}")
+        if all(type(b) is RationalBezier for b in parts):
+            stack = np.stack([b.homogeneous.control_points for b in parts])
+            return flatten_pieces(stack, tol, max_depth, project)
+        if len({b.degree for b in parts}) == 1 and all(type(b) is Bezier for b in parts):
+            return flatten_pieces(np.stack([b.control_points for b in parts]), tol, max_depth)
+        polylines = [b.flatten(tol, max_depth=max_depth) for b in parts]
+        return np.vstack([polylines[0]] + [p[1:] for p in polylines[1:]])
     lo, hi = curve.domain
     probe = np.linspace(0, 1, 7)[1:-1]
     out = [curve._evaluate(np.array([lo]))[0]]
