@@ -110,11 +110,19 @@ def loads_obj(text: str) -> Mesh:
     return Mesh(np.array(verts, dtype=float), [f for _, f in faces])
 
 
-def dumps_obj(mesh: Mesh, comment: str | None = "written by splinelab") -> str:
-    """OBJ text of ``mesh``: exact (repr) coordinates, 1-based faces."""
+def dumps_obj(mesh: Mesh, comment: str | None = "written by splinelab", *,
+              normals=None) -> str:
+    """OBJ text of ``mesh``: exact (repr) coordinates, 1-based faces; with per-vertex
+    ``normals`` (V, 3) also ``vn`` lines and faces ``f a//a b//b ...`` (smooth shading)."""
     if not isinstance(mesh, Mesh):
         raise TypeError(f"mesh must be a splinelab.mesh.Mesh, got {type(mesh).__name__}")
     v = mesh.vertices
+    nrm = None
+    if normals is not None:
+        nrm = np.asarray(normals, dtype=float)
+        if nrm.shape != (len(v), 3) or not np.all(np.isfinite(nrm)):
+            raise ValueError(f"normals must be a finite array of shape {(len(v), 3)}, "
+                             f"got {nrm.shape}")
     if v.shape[1] > 3:
         raise ValueError(f"mesh must have 2-D or 3-D vertices for OBJ, got {v.shape[1]}-D")
     v = np.hstack([v, np.zeros((len(v), 3 - v.shape[1]))])
@@ -124,8 +132,12 @@ def dumps_obj(mesh: Mesh, comment: str | None = "written by splinelab") -> str:
             out.write(f"# {line}\n")
     for x, y, z in v.tolist():
         out.write(f"v {x!r} {y!r} {z!r}\n")
+    if nrm is not None:
+        for x, y, z in nrm.tolist():
+            out.write(f"vn {x!r} {y!r} {z!r}\n")
     for face in mesh.faces:
-        out.write("f " + " ".join(str(i + 1) for i in face) + "\n")
+        ids = (str(i + 1) for i in face)
+        out.write("f " + " ".join(ids if nrm is None else (f"{i}//{i}" for i in ids)) + "\n")
     return out.getvalue()
 
 
@@ -139,9 +151,12 @@ def read_obj(path) -> Mesh:
         return loads_obj(f.read())
 
 
-def write_obj(mesh: Mesh, path, comment: str | None = "written by splinelab") -> None:
-    """Write ``mesh`` as OBJ to ``path`` (a path or an open text file)."""
-    text = dumps_obj(mesh, comment)
+def write_obj(mesh: Mesh, path, comment: str | None = "written by splinelab", *,
+              normals=None) -> None:
+    """Write ``mesh`` as OBJ to ``path`` (a path or an open text file), with optional
+    per-vertex ``normals`` (see `dumps_obj`). The one OBJ writer: a tessellated surface
+    is written as ``write_obj(Mesh(vertices, faces), path, normals=normals)``."""
+    text = dumps_obj(mesh, comment, normals=normals)
     if hasattr(path, "write"):
         path.write(text)
         return

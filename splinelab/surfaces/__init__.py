@@ -23,8 +23,8 @@ from .constructions import (  # noqa: E402
     sphere_patches,
 )
 from .continuity import PatchJunction, patch_junction  # noqa: E402
-from .tessellate import AdaptiveTessellation, grid_mesh, operation_counts, write_obj  # noqa: E402
+from .tessellate import AdaptiveTessellation, grid_mesh, operation_counts  # noqa: E402
 
 __all__ += ["tessellate", "cylinder_bezier", "cylinder_nurbs", "cylinder_radial_error",
             "sphere_patches", "PatchJunction", "patch_junction", "AdaptiveTessellation",
-            "grid_mesh", "operation_counts", "write_obj"]
+            "grid_mesh", "operation_counts"]

@@ -552,28 +552,3 @@ def grid_mesh(surface, nu: int = 20, nv: int = 20, *, normals: bool = False):
     if not normals:
         return pts, faces
     return pts, faces, surface.normal(u, v).reshape(-1, 3)
-
-
-def write_obj(file, vertices, faces, normals=None) -> None:
-    """Write a triangle mesh as Wavefront OBJ (1-based indices; ``f a//a`` with normals)."""
-    v = np.asarray(vertices, dtype=float)
-    f = np.asarray(faces, dtype=np.int64)
-    if v.ndim != 2 or v.shape[1] != 3:
-        raise ValueError(f"vertices must have shape (n, 3), got {v.shape}")
-    if f.ndim != 2 or f.shape[1] != 3 or (f.size and (f.min() < 0 or f.max() >= len(v))):
-        raise ValueError("faces must be an (m, 3) array of vertex indices")
-    lines = [f"v {x:.17g} {y:.17g} {z:.17g}" for x, y, z in v]
-    if normals is not None:
-        nrm = np.asarray(normals, dtype=float)
-        if nrm.shape != v.shape:
-            raise ValueError(f"normals must have shape {v.shape}, got {nrm.shape}")
-        lines += [f"vn {x:.17g} {y:.17g} {z:.17g}" for x, y, z in nrm]
-        lines += [f"f {a}//{a} {b}//{b} {c}//{c}" for a, b, c in f + 1]
-    else:
-        lines += [f"f {a} {b} {c}" for a, b, c in f + 1]
-    text = "\n".join(lines) + "\n"
-    if hasattr(file, "write"):
-        file.write(text)
-    else:
-        with open(file, "w") as fh:
-            fh.write(text)

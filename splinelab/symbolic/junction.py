@@ -9,7 +9,7 @@ G2 is equivalent to q''(b) = β1²·p''(a) + β2·p'(a) with β1 = 1/k > 0 and a
 chain rule for a reparametrization). The lecture notes state G2 as "p'' = k·q'' with k > 0";
 that is wrong in general: proportional second derivatives can bend differently (the part
 of x'' along the tangent only changes speed), and a G2 join can have non-proportional
-second derivatives (any β2 ≠ 0). See tests/test_symbolic.py for both counter-examples.
+second derivatives (any β2 ≠ 0). See tests/symbolic/test_symbolic.py for both counter-examples.
 """
 
 from __future__ import annotations

@@ -8,7 +8,7 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 from mesh_checks import closed, consistently_oriented
-from test_mesh_representations import SETTINGS, answers, brute_force, meshes
+from test_representations import SETTINGS, answers, brute_force, meshes
 
 import splinelab as sl
 from splinelab import mesh as M

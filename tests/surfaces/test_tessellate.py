@@ -268,7 +268,7 @@ def test_grid_mesh_shapes_orientation_and_obj():
     assert f.min() == 0 and f.max() == 29
     v, f, n = ts.grid_mesh(BezierPatch(NET), 4, 4, normals=True)
     buf = io.StringIO()
-    ts.write_obj(buf, v, f, n)
+    sl.mesh.write_obj(sl.mesh.Mesh(v, f), buf, normals=n)    # the one OBJ writer
     lines = buf.getvalue().splitlines()
     vs = np.array([[float(x) for x in ln.split()[1:]] for ln in lines if ln.startswith("v ")])
     fs = np.array([[int(x.split("//")[0]) for x in ln.split()[1:]]
@@ -277,4 +277,8 @@ def test_grid_mesh_shapes_orientation_and_obj():
     np.testing.assert_array_equal(fs - 1, f)
     assert sum(ln.startswith("vn ") for ln in lines) == len(v)
     with pytest.raises(ValueError, match="faces"):
-        ts.write_obj(io.StringIO(), v, f + 100)
+        sl.mesh.Mesh(v, f + 100)
+    with pytest.raises(ValueError, match="normals"):
+        sl.mesh.write_obj(sl.mesh.Mesh(v, f), io.StringIO(), normals=n[:-1])
+    back = sl.mesh.loads_obj(buf.getvalue())
+    np.testing.assert_array_equal(back.vertices, v)
