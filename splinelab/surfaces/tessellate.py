@@ -31,7 +31,7 @@ from .patches import BezierPatch, BicubicPatch
 __all__ = [
     "Counted", "OpCounter", "grid_direct", "grid_de_casteljau", "grid_forward", "grid_central",
     "operation_counts", "NOTES_COUNTS", "flatness", "split_net", "Leaf", "subdivide_adaptive",
-    "AdaptiveTessellation", "grid_mesh", "write_obj",
+    "AdaptiveTessellation", "grid_mesh",
 ]
 
 NOTES_COUNTS = {"direct": (3978, 8586), "central": (1506, 1488)}
