@@ -24,18 +24,16 @@ from math import comb, factorial
 import numpy as np
 
 from .. import basis as _basis
-from .._validate import as_flag, as_int, as_knots, as_parameters, check_in_domain
+from .._validate import _float_array, as_flag, as_int, as_knots, as_parameters, check_in_domain
 from ..curves.bezier import Bezier
 from ..curves.bspline import BSpline
 from .base import Surface
 
 
 def as_net(net, name: str = "control_points", *, min_shape=(1, 1)):
-    """A read-only float64 control net of shape (n_u, n_v, dim)."""
-    try:
-        arr = np.array(net, dtype=float)
-    except (TypeError, ValueError) as exc:
-        raise ValueError(f"{name} must be a rectangular (n_u, n_v, dim) array of numbers") from exc
+    """A read-only float64 control net of shape (n_u, n_v, dim): non-numeric input raises
+    TypeError and ragged input ValueError, as for curves (`_validate`)."""
+    arr = _float_array(net, name, "a rectangular (n_u, n_v, dim) array of numbers")
     if arr.ndim != 3:
         raise ValueError(f"{name} must have shape (n_u, n_v, dim), got shape {arr.shape}")
     if arr.shape[0] < min_shape[0] or arr.shape[1] < min_shape[1] or arr.shape[2] < 1:

@@ -158,3 +158,12 @@ def test_extrapolate_must_be_a_flag():
         BezierPatch(np.zeros((2, 2, 3)), extrapolate="no")
     patch = BezierPatch(np.zeros((2, 2, 3)), extrapolate=True)
     assert patch(1.5, -0.5).shape == (3,)
+
+
+@pytest.mark.parametrize(("net", "exc"), [("abc", TypeError), (None, TypeError),
+                                          ([[["a", "b", "c"]]], TypeError),
+                                          ([[[0, 0, 0], [1, 1]]], ValueError)])
+def test_patch_nets_reject_like_curves(net, exc):
+    """Non-numeric nets raise TypeError, ragged ones ValueError (the curves' convention)."""
+    with pytest.raises(exc, match="control_points"):
+        BezierPatch(net)
