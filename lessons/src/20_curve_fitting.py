@@ -191,13 +191,10 @@ check_close(spline_walk.control_points, np.linalg.solve(N_walk, Q_walk),
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Fewer control points: least squares
 #
-# With $n + 1 < m + 1$ control points the system $N P = Q$ has more rows than unknowns and in
-# general no solution. Ask instead for the smallest total squared error
-#
-# $$E(P) = \sum_k \bigl|Q_k - C(\bar u_k)\bigr|^2 = \lVert Q - N P \rVert^2 .$$
-#
-# SymPy finds the minimum where the gradient vanishes, here for 4 points and 3 unknowns
-# with a general matrix:
+# With fewer control points than data points, $N P = Q$ has more equations than unknowns.
+# Ask for the smallest total squared error
+# $E(P) = \sum_k |Q_k - C(\bar u_k)|^2 = \lVert Q - N P \rVert^2$; SymPy sets its gradient to
+# zero (4 points, 3 unknowns, a general matrix):
 
 # %% slideshow={"slide_type": "fragment"}
 A = sp.Matrix(4, 3, lambda k, i: sp.Symbol(f"N_{k}{i}"))
@@ -288,7 +285,7 @@ check(max_error[-3] / max_error[-1] > 8, "from 40 to 80 control points the error
 
 # %% slideshow={"slide_type": "fragment"}
 D2 = sp.Matrix(3, 5, lambda i, j: {0: 1, 1: -2, 2: 1}.get(j - i, 0))
-D2.T * D2                                       # the penalty matrix for 5 control points
+D2.T * D2                       # the penalty matrix, 5 control points
 
 # %% slideshow={"slide_type": "skip"} tags=["check"]
 lam = sp.Symbol("lambda", nonnegative=True)
@@ -413,8 +410,7 @@ check(isinstance(ours, sl.BSpline), "fits are ordinary splinelab BSpline curves"
 # 1. 30 points, a cubic interpolant: how many control points and knots?
 # 2. Why must consecutive points not coincide for chordal parameters?
 # 3. 10 control points, ends fixed: how many unknowns in the normal equations?
-# 4. Does a least-squares fit pass through any data point?
-# 5. What does the P-spline become as $\lambda \to \infty$, and why?
+# 4. What does the P-spline become as $\lambda \to \infty$, and why?
 #
 # <details><summary>Answers</summary>
 #
@@ -422,8 +418,7 @@ check(isinstance(ours, sl.BSpline), "fits are ordinary splinelab BSpline curves"
 # 2. The chord is 0, so the two points get the same parameter; two equal rows make $N$
 #    singular (and the curve cannot be at two places at once).
 # 3. 8: $P_1, \dots, P_8$; $P_0$ and $P_9$ are the end data points.
-# 4. Through the ends when they are fixed; inside only by accident.
-# 5. The least-squares fit whose control points lie equally spaced on a line (the only
+# 4. The least-squares fit whose control points lie equally spaced on a line (the only
 #    polygons with zero second differences), so the curve runs along a straight segment, placed
 #    by least squares.
 #
@@ -437,7 +432,7 @@ check(fit.least_squares(Q_wave, 10, 3).control_points[1:-1].shape[0] == 8,
       "answer 3: 8 free control points")
 flat = fit.smoothing(Q_noisy, 30, 1e10)
 check(np.abs(np.diff(flat.control_points, n=2, axis=0)).max() < 1e-4,
-      "answer 5: at λ = 10¹⁰ the control points are (numerically) equally spaced on a line");
+      "answer 4: at λ = 10¹⁰ the control points are (numerically) equally spaced on a line");
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Exercise

@@ -351,7 +351,8 @@ check(np.allclose(C["B-spline"](1.0), P[-1]) and len(P) - 1 == 6,
 # %% slideshow={"slide_type": "fragment"}
 T = sp.Matrix([[t**3, t**2, t, 1]])
 bernstein = [sp.binomial(3, i) * t**i * (1 - t) ** (3 - i) for i in range(4)]
-M_B = sp.Matrix(4, 4, lambda r, i: sp.Poly(bernstein[i], t).coeff_monomial(t ** (3 - r)))
+coeff = lambda r, i: sp.Poly(bernstein[i], t).coeff_monomial(t ** (3 - r))
+M_B = sp.Matrix(4, 4, coeff)
 M_B
 
 # %% slideshow={"slide_type": "skip"} tags=["check"]
