@@ -57,9 +57,7 @@ INSTRUCTOR_PATHS = re.compile(r"exercises/(?:source|src)\b|\bsource/<|lessons/sr
 # their student edition still shows tooling talk or exercises/source. Empty this list as the
 # rewrites land (a lesson listed here that passes is reported as XPASS).
 PENDING_REWRITE = {
-    "00_course", "01_representations", "02_polynomial_curves", "03_hermite", "04_bezier",
-    "05_de_casteljau", "06_bezier_circles", "07_continuity", "08_worked_example",
-    "09_continuity_in_motion", "10_bspline_basis", "11_bspline_curves", "12_catmull_rom",
+    "10_bspline_basis", "11_bspline_curves", "12_catmull_rom",
     "13_nurbs", "14_parametric_surfaces", "15_patches", "16_tessellation",
     "17_mesh_representations", "18_mesh_modeling", "19_subdivision",
 }
