@@ -168,17 +168,17 @@ check("P1 = (3.000, 1.000)" in demo.readout_text, "the readout shows P1 = (3.000
 #
 # * **Solution cells** say `# YOUR CODE HERE` above a `raise NotImplementedError()` line:
 #   delete that line and write your answer.
-# * Under each task a locked **test cell** checks it and is worth points; each task is graded
+# * Under each task a locked **grading cell** checks it and is worth points; each task is graded
 #   on its own, so finished tasks count even when others are not.
-# * More tests run at grading time than you see.
+# * More checks run at grading time than you see.
 
 # %% [markdown] slideshow={"slide_type": "subslide"}
 # ### Validate before you hand in
 #
-# 1. **Kernel → Restart Kernel and Run All Cells.** Every visible test cell runs; a failing one
+# 1. **Kernel → Restart Kernel and Run All Cells.** Every visible grading cell runs; a failing one
 #    stops with an `AssertionError` that says what is wrong.
 # 2. Click **Validate** in the notebook toolbar (nbgrader's validate button). It runs the whole
-#    notebook in a fresh kernel and lists the test cells that fail, or says it passed.
+#    notebook in a fresh kernel and lists the grading cells that fail, or says it passed.
 #    From a terminal in JupyterLab (File → New → Terminal) the same is
 #    `nbgrader validate exercises/hermite_basis/hermite_basis.ipynb`.
 # 3. Save the notebook (Ctrl+S) and hand it in the way your course tells you.
@@ -214,7 +214,7 @@ check("P1 = (3.000, 1.000)" in demo.readout_text, "the readout shows P1 = (3.000
 #
 # 3. ✓: the claim was computed and holds for the values on the page. ✗: it does not hold; the
 #    cell stops and says what differed.
-# 4. No: validation runs only the visible tests; more tests run at grading time.
+# 4. No: validation runs only the visible checks; more run at grading time.
 #
 # </details>
 
@@ -223,4 +223,4 @@ check("P1 = (3.000, 1.000)" in demo.readout_text, "the readout shows P1 = (3.000
 #
 # There is no graded exercise for this lesson. Open the first one,
 # `exercises/incremental_curves/incremental_curves.ipynb` (it goes with lesson 01), run it
-# untouched and validate it, to see what failing tests look like before you start.
+# untouched and validate it, to see what failing checks look like before you start.

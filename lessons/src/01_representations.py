@@ -70,7 +70,7 @@ check_equal(len(roots), 2, "the circle has two y for each |x| < 1: no single y =
 # %% [markdown] slideshow={"slide_type": "subslide"}
 # ### What the implicit form cannot do (easily)
 #
-# $F(x, y) = 0$ is excellent for *inside/outside* tests: the sign of $F$ tells the side, and its
+# $F(x, y) = 0$ is excellent for *inside/outside* queries: the sign of $F$ tells the side, and its
 # gradient is normal to the curve. It is poor at producing points in order: each point costs a
 # root-finding problem, and the equation may have more solutions than you want (half a circle
 # needs extra inequalities).
@@ -78,7 +78,7 @@ check_equal(len(roots), 2, "the circle has two y for each |x| < 1: no single y =
 # %% slideshow={"slide_type": "skip"} tags=["check"]
 F = x**2 + y**2 - 1
 check(F.subs({x: sp.Rational(1, 2), y: 0}) < 0 < F.subs({x: 2, y: 0}),
-      "F < 0 inside, F > 0 outside: the point test is one evaluation")
+      "F < 0 inside, F > 0 outside: the inside/outside query is one evaluation")
 grad = sp.Matrix([F.diff(x), F.diff(y)])
 along = sp.Matrix([-sp.sin(t), sp.cos(t)])
 check_equal(grad.subs({x: sp.cos(t), y: sp.sin(t)}).dot(along), 0,
@@ -598,7 +598,7 @@ check("direction" in explorer.readout.value, "the readout shows the direction co
 # ## Check yourself
 #
 # 1. Why can't $y = f(x)$ describe a circle? What goes wrong at $(1, 0)$?
-# 2. How do you test whether $(0.6, 0.7)$ is inside $x^2 + y^2 = 1$?
+# 2. How do you decide whether $(0.6, 0.7)$ is inside $x^2 + y^2 = 1$?
 # 3. $Q(t) = (t^2, t^4)$, $R(s) = (s, s^2)$, $s \ge 0$: same points? Same tangents?
 #
 # <details><summary>Answers</summary>

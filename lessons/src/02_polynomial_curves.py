@@ -20,7 +20,7 @@
 # 1. write a polynomial curve as $Q(t) = T\,C = T\,M\,G$ and say what each factor holds;
 # 2. derive a basis matrix $M$ by inverting a constraint matrix (line, quadratic through three points);
 # 3. explain why raw power coefficients are a poor handle on a shape, and see it happen;
-# 4. read blending functions $T\,M$ and test them for partition of unity;
+# 4. read blending functions $T\,M$ and check them for partition of unity;
 # 5. argue, by counting degrees of freedom, why the cubic is the workhorse;
 # 6. measure how badly the power basis behaves at high degree;
 # 7. list the goals of a curve representation and say which ones the power form misses.

@@ -19,7 +19,7 @@
 #
 # 1. evaluate a Bézier curve by repeated linear interpolation and prove it equals the Bernstein sum;
 # 2. split a curve at any $t$ into two Bézier curves, using the by-products of that evaluation;
-# 3. draw a curve by adaptive subdivision with a flatness test, and say why it needs fewer
+# 3. draw a curve by adaptive subdivision with a flatness criterion, and say why it needs fewer
 #    segments than even sampling and where it puts them;
 # 4. raise the degree of a curve without changing its shape;
 # 5. explain why the power form is unstable at high degree and de Casteljau is not;
@@ -211,7 +211,7 @@ check(max(gap(c) for c in sl.Bezier(pts).split(0.5)) < gap(sl.Bezier(pts)) / 3,
 # $P_0P_n$; otherwise split at $\tfrac12$ and recurse on both halves.
 
 # %% [markdown] slideshow={"slide_type": "subslide"}
-# ### The flatness test, and what it guarantees
+# ### The flatness criterion, and what it guarantees
 #
 # The notes compare the polygon's length with the chord's,
 # $\sum|P_{i+1} - P_i| \le (1+\varepsilon)\,|P_n - P_0|$: relative and cheap, but not a distance
@@ -407,7 +407,7 @@ hits
 
 # %% slideshow={"slide_type": "skip"} tags=["check"]
 def polyline_crossings(p, q):
-    """Independent check: crossings of two dense polylines (segment-segment tests)."""
+    """Independent check: crossings of two dense polylines (segment-segment intersections)."""
     out = []
     for i in range(len(p) - 1):
         d1, d2 = p[i + 1] - p[i], q[1:] - q[:-1]

@@ -303,18 +303,18 @@ check(all(np.allclose(base_p, bq) for bq, _ in combs) and not np.allclose(tip_p,
 # the extra part lies along the tangent, which only changes the speed: the comb is continuous.
 
 # %% [markdown] slideshow={"slide_type": "subslide"}
-# ## Where the notes' other test fits
+# ## Where the notes' other criterion fits
 #
-# The CAD chapter tests curvature continuity of blended curves with
+# The CAD chapter checks curvature continuity of blended curves with
 # $P'\times P''/|P'|^3 = Q'\times Q''/|Q'|^3$ (the vector $\kappa B$). The cross product ignores
 # the tangential part of $P''$, so it accepts any $\beta_2$, as it should. But on its own it also
 # accepts a *corner* between two pieces bending equally (two straight lines, say): it is a
-# correct $G^2$ test only together with $G^1$. Its follow-up $Q'' = (\alpha_2/\alpha_1)^2 P''$ is
+# correct $G^2$ criterion only together with $G^1$. Its follow-up $Q'' = (\alpha_2/\alpha_1)^2 P''$ is
 # the special case $\beta_2 = 0$: sufficient, not necessary.
 
 # %% slideshow={"slide_type": "skip"} tags=["check"]
 check(cross_curvature_condition(Pn, Qbn) and not cross_curvature_condition(Pn, Qan),
-      "the cross-product test accepts the G2 pair and rejects the proportional one")
+      "the cross-product criterion accepts the G2 pair and rejects the proportional one")
 line1 = sl.PowerCurve([[1, 0], [0, 0]])                   # (t, 0)
 line2 = sl.PowerCurve([[0, 1], [1, 0]])                   # (1, t): a right angle at (1, 0)
 jc = junction(line1, line2)
@@ -409,4 +409,4 @@ check(e.readout_text.splitlines()[0].startswith("P") and set(e.pixel_positions()
 #
 # `exercises/classify_junction/classify_junction.ipynb`: compute the derivatives at a joint by
 # hand, then write `parametric_order` and `geometric_order`, which classify any joint from its
-# derivative values (with the correct $G^2$ test and the zero-tangent case).
+# derivative values (with the correct $G^2$ criterion and the zero-tangent case).
