@@ -76,13 +76,17 @@ t = sp.Symbol("t")  # the same symbol splinelab.symbolic uses
 
 # %% slideshow={"slide_type": "fragment"}
 def piece(knots, i, p, j):
-    """The polynomial N_{i,p} on span [knots[j], knots[j+1]) (0/0 := 0)."""
+    """N_{i,p} on the span [u_j, u_{j+1}) (0/0 := 0)."""
     u = [sp.nsimplify(x) for x in knots]
     if p == 0:
         return sp.Integer(1 if (i == j and u[j] < u[j + 1]) else 0)
     out = sp.Integer(0)
     if u[i + p] != u[i]:
-        out += (t - u[i]) / (u[i + p] - u[i]) * piece(knots, i, p - 1, j)
+        out += (
+            (t - u[i])
+            / (u[i + p] - u[i])
+            * piece(knots, i, p - 1, j)
+        )
     if u[i + p + 1] != u[i + 1]:
         ramp = (u[i + p + 1] - t) / (u[i + p + 1] - u[i + 1])
         out += ramp * piece(knots, i + 1, p - 1, j)
@@ -90,8 +94,10 @@ def piece(knots, i, p, j):
 
 # %% slideshow={"slide_type": "fragment"}
 uniform = [0, 1, 2, 3, 4, 5, 6]
-hat = [piece(uniform, 0, 1, j) for j in range(3)]           # degree 1 on spans 0, 1, 2
-bell = [piece(uniform, 0, 2, j) for j in range(4)]          # degree 2
+# degree 1 on spans 0, 1, 2
+hat = [piece(uniform, 0, 1, j) for j in range(3)]
+# degree 2
+bell = [piece(uniform, 0, 2, j) for j in range(4)]
 print("N_{0,1} pieces:", hat)
 print("N_{0,2} pieces:", bell)
 
@@ -112,11 +118,17 @@ check_equal([sls.cox_de_boor_piece(uniform, 0, 2, j, t) for j in range(4)], bell
 
 # %% slideshow={"slide_type": "fragment"}
 def jumps(left, right, at, upto):
-    """[right - left of the k-th derivative at t = at for k = 0..upto]."""
-    return [sp.simplify((right.diff(t, k) - left.diff(t, k)).subs(t, at))
-            for k in range(upto + 1)]
+    """Jumps right - left of the derivatives 0..upto at t = at."""
+    return [
+        sp.simplify((right.diff(t, k) - left.diff(t, k)).subs(t, at))
+        for k in range(upto + 1)
+    ]
 
-print("quadratic, jumps of N, N', N'' at t = 1:", jumps(bell[0], bell[1], 1, 2))
+
+print(
+    "quadratic, jumps of N, N', N'' at t = 1:",
+    jumps(bell[0], bell[1], 1, 2),
+)
 
 # %% slideshow={"slide_type": "skip"} tags=["check"]
 check_equal(jumps(bell[0], bell[1], 1, 2), [0, 0, -3],
@@ -140,8 +152,14 @@ check(jc[:3] == [0, 0, 0] and jc[3] != 0, "cubic at a simple knot: C² and not C
 # | 2 | $N_{0,2} = \tfrac{3-2.5}{2}\cdot\tfrac12 = \tfrac18$, $\;N_{1,2} = \tfrac{1.5}{2}\cdot\tfrac12 + \tfrac{1.5}{2}\cdot\tfrac12 = \tfrac34$, $\;N_{2,2} = \tfrac{0.5}{2}\cdot\tfrac12 = \tfrac18$ |
 
 # %% slideshow={"slide_type": "fragment"}
-by_hand = [sp.Rational(1, 8), sp.Rational(3, 4), sp.Rational(1, 8), 0]
-numeric = sl.basis.bspline_basis(uniform, 2, 2.5)           # (1, n_ctrl) = (1, 4)
+by_hand = [
+    sp.Rational(1, 8),
+    sp.Rational(3, 4),
+    sp.Rational(1, 8),
+    0,
+]
+# (1, n_ctrl) = (1, 4)
+numeric = sl.basis.bspline_basis(uniform, 2, 2.5)
 print("numeric N_{i,2}(2.5) =", numeric[0])
 
 # %% slideshow={"slide_type": "skip"} tags=["check"]

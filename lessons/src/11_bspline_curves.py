@@ -61,7 +61,13 @@ t = sp.Symbol("t")
 # %% slideshow={"slide_type": "fragment"}
 def counts(n_points, k):
     n = n_points - 1
-    return {"n": n, "degree": k - 1, "knots": n + k + 1, "segments": n - k + 2}
+    return {
+        "n": n,
+        "degree": k - 1,
+        "knots": n + k + 1,
+        "segments": n - k + 2,
+    }
+
 
 c8 = counts(8, 4)
 print(c8)
@@ -96,15 +102,28 @@ def segment_table(knots, degree, n_points):
     for span in range(degree, n_points):
         if knots[span] < knots[span + 1]:
             j = len(rows)
-            rows.append((f"S{j}", [f"P{i}" for i in range(span - degree, span + 1)],
-                         (float(knots[span]), float(knots[span + 1]))))
+            rows.append(
+                (
+                    f"S{j}",
+                    [
+                        f"P{i}"
+                        for i in range(span - degree, span + 1)
+                    ],
+                    (float(knots[span]), float(knots[span + 1])),
+                )
+            )
     return rows
 
 # %% slideshow={"slide_type": "fragment"}
 n, k = 7, 4
-open_uniform = [0 if i < k else (i - k + 1 if i <= n else n - k + 2)
-                for i in range(n + k + 1)]
-for name, kv in [("uniform", list(range(12))), ("open uniform", open_uniform)]:
+open_uniform = [
+    0 if i < k else (i - k + 1 if i <= n else n - k + 2)
+    for i in range(n + k + 1)
+]
+for name, kv in [
+    ("uniform", list(range(12))),
+    ("open uniform", open_uniform),
+]:
     print(name, kv)
     for row in segment_table(kv, 3, 8):
         print("   ", row)
@@ -162,11 +181,37 @@ check(all(agree), "moving P_i changes exactly the segments whose list names P_i"
 #   influence, and repeated interior knots lower the smoothness (lesson 10).
 
 # %% slideshow={"slide_type": "fragment"}
-P = np.array([[0, 0], [1, 2], [2.5, 2.5], [4, 1], [5, 2.5], [6.5, 2], [7, 0], [8, 1.0]])
+P = np.array(
+    [
+        [0, 0],
+        [1, 2],
+        [2.5, 2.5],
+        [4, 1],
+        [5, 2.5],
+        [6.5, 2],
+        [7, 0],
+        [8, 1.0],
+    ]
+)
 uni, clamp = sl.BSpline.uniform(P, 3), sl.BSpline.clamped(P, 3)
-nonuni = sl.BSpline([0, 0, 0, 0, 0.1, 0.2, 0.6, 0.7, 1, 1, 1, 1], P, 3)
-print("uniform starts at", uni(uni.domain[0]), " clamped at", clamp(0.0), "=", P[0])
-print("clamped ends at", clamp(1.0), "= P_7; there are", len(P), "points P_0 … P_7")
+nonuni = sl.BSpline(
+    [0, 0, 0, 0, 0.1, 0.2, 0.6, 0.7, 1, 1, 1, 1], P, 3
+)
+print(
+    "uniform starts at",
+    uni(uni.domain[0]),
+    " clamped at",
+    clamp(0.0),
+    "=",
+    P[0],
+)
+print(
+    "clamped ends at",
+    clamp(1.0),
+    "= P_7; there are",
+    len(P),
+    "points P_0 … P_7",
+)
 
 # %% slideshow={"slide_type": "skip"} tags=["check"]
 def cross2(a, b):
@@ -236,10 +281,17 @@ check_close(e.values("points"), P, "the explorer is back as it was");
 def N_piece(i, span, knots):
     return sls.cox_de_boor_piece(knots, i, 3, span, t)
 
+
 s = sp.Symbol("s")
-cols = [sp.Poly(sp.expand(N_piece(i, 3, list(range(8))).subs(t, s + 3)), s).all_coeffs()
-        for i in range(4)]
-M_bs = sp.Matrix(4, 4, lambda r, c: ([0] * (4 - len(cols[c])) + cols[c])[r])
+cols = [
+    sp.Poly(
+        sp.expand(N_piece(i, 3, list(range(8))).subs(t, s + 3)), s
+    ).all_coeffs()
+    for i in range(4)
+]
+M_bs = sp.Matrix(
+    4, 4, lambda r, c: ([0] * (4 - len(cols[c])) + cols[c])[r]
+)
 print("M_BS = 1/6 *", (6 * M_bs).tolist())
 
 # %% slideshow={"slide_type": "skip"} tags=["check"]
@@ -260,7 +312,10 @@ check_equal(sum(S * M_bs), 1, "the four blending functions sum to 1");
 P5 = sp.Matrix(sp.symbols("P0:5"))
 Qa = (S * M_bs * P5[0:4, :])[0]
 Qb = (S * M_bs * P5[1:5, :])[0]
-diffs = [sp.expand(Qa.diff(s, r).subs(s, 1) - Qb.diff(s, r).subs(s, 0)) for r in range(4)]
+diffs = [
+    sp.expand(Qa.diff(s, r).subs(s, 1) - Qb.diff(s, r).subs(s, 0))
+    for r in range(4)
+]
 print(diffs)
 print("Q_j(1) =", sp.factor(Qa.subs(s, 1)))
 
@@ -358,7 +413,12 @@ S2 = sp.Matrix([[s**2, s, 1]])
 G3 = sp.Matrix(sp.symbols("P0:3"))
 Q2 = (S2 * M2 * G3)[0]
 print("Q(0) =", Q2.subs(s, 0), "  Q(1) =", Q2.subs(s, 1))
-print("Q'(0) =", Q2.diff(s).subs(s, 0), "  Q'(1) =", Q2.diff(s).subs(s, 1))
+print(
+    "Q'(0) =",
+    Q2.diff(s).subs(s, 0),
+    "  Q'(1) =",
+    Q2.diff(s).subs(s, 1),
+)
 quad = sl.BSpline.uniform(P, 2)
 
 # %% slideshow={"slide_type": "skip"} tags=["check"]
@@ -382,12 +442,16 @@ check_close(quad(np.arange(2.0, 9.0)), mids, "the library's curve touches every 
 errors, x = [], np.linspace(*quad.domain, 51)
 for rounds in range(7):
     poly = sl.chaikin(P, rounds)
-    same = sl.BSpline.uniform(poly, 2)  # the same curve, reparametrized
-    # each inner vertex against the curve point in the middle of "its" segment
+    # the same curve, reparametrized
+    same = sl.BSpline.uniform(poly, 2)
+    # inner vertices vs the middle of "their" segments
     gap = poly[1:-1] - same(2.5 + np.arange(len(poly) - 2))
     errors.append(np.linalg.norm(gap, axis=1).max())
 ratios = np.array(errors[:-1]) / np.array(errors[1:])
-print("max distance of the inner vertices to the curve:", np.round(errors, 6))
+print(
+    "max distance of the inner vertices to the curve:",
+    np.round(errors, 6),
+)
 print("ratio per round:", np.round(ratios, 2))
 
 # %% slideshow={"slide_type": "skip"} tags=["check"]
@@ -407,9 +471,17 @@ fig, ax = plt.subplots(figsize=(6, 3))
 fig.canvas.toolbar_visible = False
 ax.plot(*P.T, "o--", color="C3", lw=1, label="polygon")
 for rounds, c in [(1, "C2"), (3, "C4")]:
-    ax.plot(*sl.chaikin(P, rounds).T, lw=1, color=c, label=f"Chaikin x{rounds}")
-ax.plot(*dense.T, color="C0", lw=2, label="uniform quadratic B-spline")
-ax.legend(fontsize="small"); ax.set_aspect("equal")
+    ax.plot(
+        *sl.chaikin(P, rounds).T,
+        lw=1,
+        color=c,
+        label=f"Chaikin x{rounds}",
+    )
+ax.plot(
+    *dense.T, color="C0", lw=2, label="uniform quadratic B-spline"
+)
+ax.legend(fontsize="small")
+ax.set_aspect("equal")
 plt.show()
 
 # %% [markdown] slideshow={"slide_type": "slide"}
@@ -429,17 +501,23 @@ plt.show()
 # %% slideshow={"slide_type": "subslide"}
 fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(7, 2.6))
 fig.canvas.toolbar_visible = False
-for j in range(5):                                         # hull of S_j's four points
-    q = P[j:j + 4]
+# hull of S_j's four points
+for j in range(5):
+    q = P[j : j + 4]
     order = np.argsort(np.arctan2(*(q - q.mean(0)).T[::-1]))
     ax1.fill(*q[order].T, f"C{j + 1}", alpha=0.25)
 ax1.plot(*P.T, "k.--", lw=0.8)
 ax1.plot(*clamp(np.linspace(0, 1, 400)).T, "C0", lw=2)
 ax1.set_title("each segment in its own hull", fontsize="small")
 for deg, c in [(1, "k"), (2, "C2"), (3, "C0"), (5, "C3")]:
-    ax2.plot(*sl.BSpline.clamped(P, deg)(np.linspace(0, 1, 400)).T, c, lw=1.5,
-             label=f"degree {deg}")
-ax2.legend(fontsize="x-small"); ax2.set_title("lower degree, closer", fontsize="small")
+    ax2.plot(
+        *sl.BSpline.clamped(P, deg)(np.linspace(0, 1, 400)).T,
+        c,
+        lw=1.5,
+        label=f"degree {deg}",
+    )
+ax2.legend(fontsize="x-small")
+ax2.set_title("lower degree, closer", fontsize="small")
 for a in (ax1, ax2):
     a.set_aspect("equal"), a.set_axis_off()
 plt.show()

@@ -64,18 +64,26 @@ T = sp.Matrix([[t**3, t**2, t, 1]])
 
 # %% slideshow={"slide_type": "fragment"}
 tau = sp.Symbol("tau", positive=True)
-G = sp.Matrix(sp.symbols("P0:4"))                      # P_{i-1}, P_i, P_{i+1}, P_{i+2}
+# P_{i-1}, P_i, P_{i+1}, P_{i+2}
+G = sp.Matrix(sp.symbols("P0:4"))
 c = sp.Matrix(sp.symbols("a b c d"))
 Q = (T * c)[0]
 dQ = Q.diff(t)
-eqs = [Q.subs(t, 0) - G[1], Q.subs(t, 1) - G[2],
-       dQ.subs(t, 0) - tau * (G[2] - G[0]), dQ.subs(t, 1) - tau * (G[3] - G[1])]
+eqs = [
+    Q.subs(t, 0) - G[1],
+    Q.subs(t, 1) - G[2],
+    dQ.subs(t, 0) - tau * (G[2] - G[0]),
+    dQ.subs(t, 1) - tau * (G[3] - G[1]),
+]
 sol = sp.solve(eqs, list(c), dict=True)[0]
-M_card = sp.Matrix([[sp.expand(sol[ci]).coeff(g) for g in G] for ci in c])
+M_card = sp.Matrix(
+    [[sp.expand(sol[ci]).coeff(g) for g in G] for ci in c]
+)
 M_card
 
 # %% slideshow={"slide_type": "fragment"}
-M_cr = M_card.subs(tau, sp.Rational(1, 2))                # Catmull–Rom
+# Catmull–Rom
+M_cr = M_card.subs(tau, sp.Rational(1, 2))
 2 * M_cr
 
 # %% slideshow={"slide_type": "skip"} tags=["check"]
@@ -94,7 +102,14 @@ check_equal(2 * M_cr, sp.Matrix([[-1, 3, -3, 1], [2, -5, 4, -1], [-1, 0, 1, 0], 
 # mirror agree:
 
 # %% slideshow={"slide_type": "fragment"}
-S = sp.Matrix([[0, 1, 0, 0], [0, 0, 1, 0], [-tau, 0, tau, 0], [0, -tau, 0, tau]])
+S = sp.Matrix(
+    [
+        [0, 1, 0, 0],
+        [0, 0, 1, 0],
+        [-tau, 0, tau, 0],
+        [0, -tau, 0, tau],
+    ]
+)
 M_way2 = (sls.hermite_matrix() * S).applyfunc(sp.expand)
 M_way2
 
@@ -145,8 +160,9 @@ check_equal(C_half, sls.catmull_rom_to_bezier(), "splinelab.symbolic.catmull_rom
 # %% slideshow={"slide_type": "fragment"}
 rng = np.random.default_rng(12)
 pts = rng.normal(size=(7, 2))
-cr = sl.CatmullRom(pts)                                 # tension 1/2
-bez = cr.bezier_control_points()                         # (n - 3, 4, 2)
+cr = sl.CatmullRom(pts)  # tension 1/2
+# (n - 3, 4, 2)
+bez = cr.bezier_control_points()
 print("segment 0 as Bézier points:\n", bez[0].round(3))
 
 # %% slideshow={"slide_type": "skip"} tags=["check"]
@@ -230,7 +246,7 @@ check_equal(weights[0].subs(t, sp.Rational(1, 2)), sp.Rational(-1, 16),
 
 # %% slideshow={"slide_type": "fragment"}
 def self_intersects(q):
-    """Does the polyline q cross itself (non-adjacent edges intersect)?"""
+    """Does the polyline q cross itself?"""
     a, d = q[:-1], np.diff(q, axis=0)
     i, j = np.triu_indices(len(a), 2)
     den = d[i, 0] * d[j, 1] - d[i, 1] * d[j, 0]
@@ -238,7 +254,9 @@ def self_intersects(q):
     with np.errstate(divide="ignore", invalid="ignore"):
         u = (w[:, 0] * d[j, 1] - w[:, 1] * d[j, 0]) / den
         v = (w[:, 0] * d[i, 1] - w[:, 1] * d[i, 0]) / den
-    return bool(np.any((den != 0) & (u > 0) & (u < 1) & (v > 0) & (v < 1)))
+    return bool(
+        np.any((den != 0) & (u > 0) & (u < 1) & (v > 0) & (v < 1))
+    )
 
 # %% slideshow={"slide_type": "fragment"}
 loop_pts = np.array([[0.1, 0.5], [1.0, 2.0], [1.2, 2.2], [4.0, 3.9]])
@@ -263,9 +281,18 @@ import matplotlib.pyplot as plt
 fig, ax = plt.subplots(figsize=(6, 3.5))
 fig.canvas.toolbar_visible = False
 ax.plot(*loop_pts.T, "o--", color="C3", lw=1)
-for par, col in [("uniform", "C0"), ("centripetal", "C1"), ("chordal", "C2")]:
-    ax.plot(*sl.CatmullRom(loop_pts, parametrization=par)(s).T, color=col, label=par)
-ax.set_aspect("equal"); ax.legend(fontsize="small")
+for par, col in [
+    ("uniform", "C0"),
+    ("centripetal", "C1"),
+    ("chordal", "C2"),
+]:
+    ax.plot(
+        *sl.CatmullRom(loop_pts, parametrization=par)(s).T,
+        color=col,
+        label=par,
+    )
+ax.set_aspect("equal")
+ax.legend(fontsize="small")
 plt.show()
 
 # %% [markdown] slideshow={"slide_type": "slide"}

@@ -60,8 +60,11 @@ P = np.array([[0, 0], [1, 2], [3, 2], [4, 0.0]])
 w = np.array([1.0, 3.0, 0.5, 1.0])
 curve = sl.NURBS([0, 0, 0, 0, 1, 1, 1, 1], P, w, 3)
 ts = np.linspace(0, 1, 41)
-lifted = sl.BSpline(curve.knots, np.column_stack([P * w[:, None], w]), 3)
-by_hand = lifted(ts)[:, :2] / lifted(ts)[:, 2:]                 # project the lifted curve
+lifted = sl.BSpline(
+    curve.knots, np.column_stack([P * w[:, None], w]), 3
+)
+# project the lifted curve
+by_hand = lifted(ts)[:, :2] / lifted(ts)[:, 2:]
 print("C(0.5) =", curve(0.5), " projected lift:", by_hand[20])
 
 # %% slideshow={"slide_type": "skip"} tags=["check"]
@@ -119,7 +122,7 @@ check(np.max(np.abs(np.linalg.norm(e.polynomial(e.samples_t), axis=1) - 1)) > 0.
 
 # %% slideshow={"slide_type": "fragment"}
 wm = sp.Symbol("w", positive=True)
-B = [(1 - t)**2, 2 * t * (1 - t), t**2]
+B = [(1 - t) ** 2, 2 * t * (1 - t), t**2]
 pts = [(1, 0), (1, 1), (0, 1)]
 ws = [1, wm, 1]
 den = sum(b * wi for b, wi in zip(B, ws))
@@ -127,7 +130,10 @@ x = sum(b * wi * p[0] for b, wi, p in zip(B, ws, pts)) / den
 y = sum(b * wi * p[1] for b, wi, p in zip(B, ws, pts)) / den
 residual = sp.factor(sp.numer(sp.together(x**2 + y**2 - 1)))
 print("numerator of x^2 + y^2 - 1:", residual)
-sol = sp.solve(sp.Poly(sp.expand(residual), t).coeffs(), wm, dict=True)  # zero for all t
+# zero for all t
+sol = sp.solve(
+    sp.Poly(sp.expand(residual), t).coeffs(), wm, dict=True
+)
 print("w =", sol)
 
 # %% slideshow={"slide_type": "skip"} tags=["check"]
@@ -143,7 +149,9 @@ check_equal((x**2 + y**2).subs(wm, sp.sqrt(2) / 2), 1, "with it, x² + y² = 1 f
 # %% slideshow={"slide_type": "fragment"}
 circ = sl.NURBS.circle((2.0, -1.0), 3.0)
 ts = np.linspace(*circ.domain, 100001)
-err = np.max(np.abs(np.linalg.norm(circ(ts) - (2.0, -1.0), axis=1) - 3.0))
+err = np.max(
+    np.abs(np.linalg.norm(circ(ts) - (2.0, -1.0), axis=1) - 3.0)
+)
 print(f"NURBS circle: max radius error = {err:.1e}")
 
 # %% [markdown] slideshow={"slide_type": "subslide"}
@@ -156,14 +164,22 @@ print(f"NURBS circle: max radius error = {err:.1e}")
 
 # %% slideshow={"slide_type": "fragment"}
 def cubic_quarter_error(k):
-    """Largest |r - 1| of the cubic Bézier quarter circle with handle length k."""
+    """Largest |r - 1| of the cubic quarter with handle k."""
     quarter = sl.Bezier([[1, 0], [1, k], [k, 1], [0, 1]])
-    return np.max(np.abs(np.linalg.norm(quarter(np.linspace(0, 1, 20001)), axis=1) - 1))
+    return np.max(
+        np.abs(
+            np.linalg.norm(quarter(np.linspace(0, 1, 20001)), axis=1)
+            - 1
+        )
+    )
 
 
-midpoint_k = 4 * (np.sqrt(2) - 1) / 3                            # the classic 0.5523
+# the classic 0.5523
+midpoint_k = 4 * (np.sqrt(2) - 1) / 3
 for k in (midpoint_k, 0.551915):
-    print(f"cubic quarter, k = {k:.6f}: max radius error = {cubic_quarter_error(k):.4g}")
+    print(
+        f"k = {k:.6f}: max radius error {cubic_quarter_error(k):.4g}"
+    )
 
 # %% slideshow={"slide_type": "skip"} tags=["check"]
 check(err <= 1e-14 * 3.0 and circ.control_points.shape == (9, 2),
@@ -196,16 +212,22 @@ check_close((q[:, 0] / 3) ** 2 + q[:, 1] ** 2, np.ones(len(q)), "NURBS.ellipse i
 
 # %% slideshow={"slide_type": "fragment"}
 def conic_through(samples):
-    """Coefficients (A..F) of the conic through the sample points (null space), and the
+    """Coefficients (A..F) of the conic through the samples, and the
     largest residual of the samples in it."""
     xs, ys = samples[:, 0], samples[:, 1]
-    design = np.column_stack([xs**2, xs * ys, ys**2, xs, ys, np.ones_like(xs)])
+    design = np.column_stack(
+        [xs**2, xs * ys, ys**2, xs, ys, np.ones_like(xs)]
+    )
     coeffs = np.linalg.svd(design)[2][-1]
     return coeffs, np.max(np.abs(design @ coeffs))
 
 # %% slideshow={"slide_type": "fragment"}
 kinds, worst = {}, 0.0
-for wv, kind in [(0.5, "ellipse"), (1.0, "parabola"), (2.0, "hyperbola")]:
+for wv, kind in [
+    (0.5, "ellipse"),
+    (1.0, "parabola"),
+    (2.0, "hyperbola"),
+]:
     arc = sl.NURBS.conic_arc((0, 0), (1, 2), (2, 0), wv)
     (A, Bc, C, *_), res = conic_through(arc(np.linspace(0, 1, 50)))
     kinds[kind], worst = Bc**2 - 4 * A * C, max(worst, res)
@@ -250,15 +272,31 @@ check(solutions and all(s[a[1]] == s[a[2]] == s[b[1]] == s[b[2]] == 0 for s in s
 # its control points under a perspective gives a different curve.
 
 # %% slideshow={"slide_type": "fragment"}
-Hmat = np.array([[1.0, 0.2, 0.5], [0.1, 0.9, -0.3], [0.15, -0.1, 1.0]])   # a perspective
-nurbs = sl.NURBS([0, 0, 0, 0, 0.5, 1, 1, 1, 1], rng.uniform(0, 2, (5, 2)),
-                 [1.0, 2.0, 0.5, 1.5, 1.0], 3)
+# a perspective
+Hmat = np.array(
+    [[1.0, 0.2, 0.5], [0.1, 0.9, -0.3], [0.15, -0.1, 1.0]]
+)
+nurbs = sl.NURBS(
+    [0, 0, 0, 0, 0.5, 1, 1, 1, 1],
+    rng.uniform(0, 2, (5, 2)),
+    [1.0, 2.0, 0.5, 1.5, 1.0],
+    3,
+)
 ts = np.linspace(0, 1, 201)
-mapped_curve = nurbs.transform(Hmat)                              # control points mapped
+# control points mapped
+mapped_curve = nurbs.transform(Hmat)
 poly = sl.BSpline(nurbs.knots, nurbs.control_points, 3)
-naive = sl.BSpline(poly.knots, projective_map(poly.control_points, Hmat), 3)
-gap = np.max(np.linalg.norm(naive(ts) - projective_map(poly(ts), Hmat), axis=1))
-print(f"polynomial B-spline, control points mapped vs samples mapped: {gap:.3f}")
+naive = sl.BSpline(
+    poly.knots, projective_map(poly.control_points, Hmat), 3
+)
+gap = np.max(
+    np.linalg.norm(
+        naive(ts) - projective_map(poly(ts), Hmat), axis=1
+    )
+)
+print(
+    f"B-spline, points mapped vs curve mapped: {gap:.3f}"
+)
 
 # %% slideshow={"slide_type": "skip"} tags=["check"]
 check_close(mapped_curve(ts), projective_map(nurbs(ts), Hmat),

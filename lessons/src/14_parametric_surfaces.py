@@ -64,7 +64,13 @@ u, v = sp.symbols("u v", real=True)
 
 # %% slideshow={"slide_type": "fragment"}
 a, b, c = sp.symbols("a b c", positive=True)
-Q = sp.Matrix([a * sp.cos(v) * sp.cos(u), b * sp.cos(v) * sp.sin(u), c * sp.sin(v)])
+Q = sp.Matrix(
+    [
+        a * sp.cos(v) * sp.cos(u),
+        b * sp.cos(v) * sp.sin(u),
+        c * sp.sin(v),
+    ]
+)
 Qu, Qv = Q.diff(u), Q.diff(v)
 N = Qu.cross(Qv)
 N.applyfunc(sp.factor).T
@@ -102,16 +108,26 @@ check_equal(Qu.subs(v, sp.pi / 2), sp.zeros(3, 1), "at the poles Q_u = 0, so the
 
 # %% slideshow={"slide_type": "fragment"}
 E = ellipsoid(rx=2.0, ry=1.0, rz=0.5)
+
+
 def numeric(expr):
-    """SymPy vector -> numpy function of (u, v) arrays returning (m, 3)."""
-    fn = sp.lambdify((u, v), list(expr.subs({a: 2, b: 1, c: sp.Rational(1, 2)})), "numpy")
-    return lambda uu, vv: np.stack(np.broadcast_arrays(*fn(uu, vv)), axis=-1)
+    """SymPy vector -> numpy function of (u, v), shape (m, 3)."""
+    fn = sp.lambdify(
+        (u, v),
+        list(expr.subs({a: 2, b: 1, c: sp.Rational(1, 2)})),
+        "numpy",
+    )
+    return lambda uu, vv: np.stack(
+        np.broadcast_arrays(*fn(uu, vv)), axis=-1
+    )
 
 
 uu, vv = rng.uniform(0, 2 * np.pi, 25), rng.uniform(-1.5, 1.5, 25)
 pts = E(uu, vv, grid=False)
 n = E.normal(uu, vv, grid=False)
-print("normal at the north pole:", E.normal(0.7, np.pi / 2).round(12))
+print(
+    "normal at the north pole:", E.normal(0.7, np.pi / 2).round(12)
+)
 
 # %% slideshow={"slide_type": "skip"} tags=["check"]
 check_close(pts, numeric(Q)(uu, vv), "ellipsoid points = the SymPy map", atol=1e-12)
@@ -154,7 +170,14 @@ check_equal(NR, rho * sp.Matrix([-z.diff(u) * sp.cos(v), -z.diff(u) * sp.sin(v),
 # works, here a cubic Bézier vase:
 
 # %% slideshow={"slide_type": "fragment"}
-profile = sl.Bezier([[1.0, 0.0, 0.0], [1.8, 0.0, 0.6], [0.3, 0.0, 1.2], [0.9, 0.0, 2.0]])
+profile = sl.Bezier(
+    [
+        [1.0, 0.0, 0.0],
+        [1.8, 0.0, 0.6],
+        [0.3, 0.0, 1.2],
+        [0.9, 0.0, 2.0],
+    ]
+)
 vase = revolution(profile)
 t_, th = np.linspace(0, 1, 9), np.linspace(0, 2 * np.pi, 13)
 grid = vase(t_, th)
@@ -199,8 +222,10 @@ circle = sl.NURBS.circle((0.0, 0.0), 0.3)
 
 
 def twist(frame):
-    """Total rotation of the frame about the tangent along the path."""
-    T, N, B = sweep(circle, path, frame=frame).frame(np.linspace(0, 1, 400))
+    """Total turn of the frame about the tangent."""
+    T, N, B = sweep(circle, path, frame=frame).frame(
+        np.linspace(0, 1, 400)
+    )
     return np.abs(np.sum(np.diff(N, axis=0) * B[:-1], axis=1)).sum()
 
 
@@ -228,13 +253,21 @@ from splinelab.widgets.surfaces import SurfaceExplorer
 
 
 def vase_from(points, angle):
-    curve = sl.Bezier(np.column_stack([points[:, 0], np.zeros(len(points)), points[:, 1]]))
+    curve = sl.Bezier(
+        np.column_stack(
+            [points[:, 0], np.zeros(len(points)), points[:, 1]]
+        )
+    )
     return revolution(curve, angle=angle)
 
 
 profile_points = [[1.0, 0.0], [1.8, 0.6], [0.3, 1.2], [0.9, 2.0]]
-explorer = SurfaceExplorer(vase_from, profile_points,
-                           {"angle": (0.3, 2 * np.pi, 2 * np.pi, 0.01)}, curve=sl.Bezier)
+explorer = SurfaceExplorer(
+    vase_from,
+    profile_points,
+    {"angle": (0.3, 2 * np.pi, 2 * np.pi, 0.01)},
+    curve=sl.Bezier,
+)
 explorer
 
 # %% [markdown] slideshow={"slide_type": "notes"}

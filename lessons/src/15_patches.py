@@ -62,14 +62,20 @@ u, v = sp.symbols("u v", real=True)
 # meaning of $P$ changes.
 
 # %% slideshow={"slide_type": "fragment"}
-M = sp.Matrix([[-1, 3, -3, 1], [3, -6, 3, 0], [-3, 3, 0, 0], [1, 0, 0, 0]])
+M = sp.Matrix(
+    [[-1, 3, -3, 1], [3, -6, 3, 0], [-3, 3, 0, 0], [1, 0, 0, 0]]
+)
 P = sp.Matrix(4, 4, lambda i, j: sp.Symbol(f"p{i}{j}"))
 U = sp.Matrix([[u**3, u**2, u, 1]])
 V = sp.Matrix([[v**3, v**2, v, 1]])
 matrix_form = (U * M * P * M.T * V.T)[0]
-bern = [sp.binomial(3, i) * u**i * (1 - u) ** (3 - i) for i in range(4)]
+bern = [
+    sp.binomial(3, i) * u**i * (1 - u) ** (3 - i) for i in range(4)
+]
 bern_v = [b.subs(u, v) for b in bern]
-double_sum = sum(bern[i] * bern_v[j] * P[i, j] for i in range(4) for j in range(4))
+double_sum = sum(
+    bern[i] * bern_v[j] * P[i, j] for i in range(4) for j in range(4)
+)
 sp.expand(matrix_form - double_sum)
 
 # %% slideshow={"slide_type": "skip"} tags=["check"]
@@ -87,9 +93,15 @@ check_close(np.array(M, dtype=float), sl.basis.BEZIER, "M is the numeric sl.basi
 # %% slideshow={"slide_type": "fragment"}
 net = rng.normal(size=(4, 4, 3))
 s = np.linspace(0, 1, 7)
-Us = s[:, None] ** np.arange(3, -1, -1)                  # rows T(s) = [s³, s², s, 1]
-by_hand = np.stack([Us @ sl.basis.BEZIER @ net[..., k] @ sl.basis.BEZIER.T @ Us.T
-                    for k in range(3)], axis=-1)
+# rows T(s) = [s³, s², s, 1]
+Us = s[:, None] ** np.arange(3, -1, -1)
+by_hand = np.stack(
+    [
+        Us @ sl.basis.BEZIER @ net[..., k] @ sl.basis.BEZIER.T @ Us.T
+        for k in range(3)
+    ],
+    axis=-1,
+)
 print("Q(1/2, 1/2) =", BezierPatch(net)(0.5, 0.5))
 
 # %% slideshow={"slide_type": "skip"} tags=["check"]
@@ -148,8 +160,10 @@ check(np.all(weights >= 0) and np.allclose(weights.sum(axis=(2, 3)), 1.0),
 from splinelab.widgets.surfaces import ControlNetExplorer, view_axes
 
 net0 = np.zeros((4, 4, 3))
-net0[..., 0], net0[..., 1] = np.meshgrid(np.arange(4.0), np.arange(4.0), indexing="ij")
-net0[1:3, 1:3, 2] = 1.0                                   # a bump
+net0[..., 0], net0[..., 1] = np.meshgrid(
+    np.arange(4.0), np.arange(4.0), indexing="ij"
+)
+net0[1:3, 1:3, 2] = 1.0  # a bump
 editor = ControlNetExplorer(net0)
 editor
 
@@ -215,17 +229,21 @@ check_close(editor.net, net0, "the editor is back as it was", atol=1e-9);
 # direction $D$, so the planes agree, with a varying $\alpha(v)$.
 
 # %% slideshow={"slide_type": "fragment"}
-d = sp.Matrix(4, 3, lambda j, c: sp.Symbol(f"d{j}{c}"))      # D_j, symbolic
+# D_j, symbolic
+d = sp.Matrix(4, 3, lambda j, c: sp.Symbol(f"d{j}{c}"))
 ks = sp.symbols("k0:4", positive=True)
-E = sp.Matrix(4, 3, lambda j, c: sp.Symbol(f"e{j}{c}"))      # the edge row
+# the edge row
+E = sp.Matrix(4, 3, lambda j, c: sp.Symbol(f"e{j}{c}"))
 
 
 def cubic(rows):
-    return sum((bern_v[j] * rows[j, :] for j in range(4)), sp.zeros(1, 3))
+    return sum(
+        (bern_v[j] * rows[j, :] for j in range(4)), sp.zeros(1, 3)
+    )
 
 
 def triple_product(k, D, edge):
-    """Edge tangent · (∂_u a × ∂_u b) along the edge: 0 for all v <=> one tangent plane."""
+    """Edge tangent · (∂_u a × ∂_u b): 0 for all v <=> G1."""
     da = cubic(sp.Matrix([k[j] * D[j, :] for j in range(4)]))
     return sp.expand(cubic(edge).diff(v).dot(da.cross(cubic(D))))
 
@@ -249,25 +267,38 @@ def joined(kind):
     a = rng.normal(size=(4, 4, 3))
     b = rng.normal(size=(4, 4, 3))
     b[0], D = a[-1], a[-1] - a[-2]
-    b[1] = a[-1] + {"C0": rng.normal(size=(4, 3)), "C1": D, "G1": D / 2,
-                    "collinear": D / np.array([1.0, 2.0, 0.5, 3.0])[:, None]}[kind]
+    b[1] = (
+        a[-1]
+        + {
+            "C0": rng.normal(size=(4, 3)),
+            "C1": D,
+            "G1": D / 2,
+            "collinear": D / np.array([1.0, 2.0, 0.5, 3.0])[:, None],
+        }[kind]
+    )
     return BezierPatch(a), BezierPatch(b)
 
 
 # %% slideshow={"slide_type": "fragment"}
 def straight_edge_pair(k=(1.0, 2.0, 0.5, 3.0)):
-    """The counterexample: edge on the y axis, every D_j parallel to (1, 0, 2)."""
+    """Edge on the y axis, every D_j parallel to (1, 0, 2)."""
     a = rng.normal(size=(4, 4, 3))
-    a[-1] = np.column_stack([np.zeros(4), np.arange(4.0), np.zeros(4)])
-    D = np.outer(np.arange(1.0, 5.0), [1.0, 0.0, 2.0])          # D_j, all parallel
-    a[-2] = a[-1] - np.asarray(k)[:, None] * D                  # P3 - P2 = k_j D_j
+    a[-1] = np.column_stack(
+        [np.zeros(4), np.arange(4.0), np.zeros(4)]
+    )
+    # D_j, all parallel
+    D = np.outer(np.arange(1.0, 5.0), [1.0, 0.0, 2.0])
+    # P3 - P2 = k_j D_j
+    a[-2] = a[-1] - np.asarray(k)[:, None] * D
     b = rng.normal(size=(4, 4, 3)) + [3.0, 0, 0]
     b[0], b[1] = a[-1], a[-1] + D
     return BezierPatch(a), BezierPatch(b)
 
 
-reports = {kind: patch_junction(*joined(kind))
-           for kind in ("C0", "C1", "G1", "collinear")}
+reports = {
+    kind: patch_junction(*joined(kind))
+    for kind in ("C0", "C1", "G1", "collinear")
+}
 reports["straight"] = patch_junction(*straight_edge_pair())
 {kind: (r.C, r.G) for kind, r in reports.items()}
 

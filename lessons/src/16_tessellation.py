@@ -69,11 +69,11 @@ cubic = c3 * t**3 + c2 * t**2 + c1 * t + c0        # one coordinate of any cubic
 
 # %% slideshow={"slide_type": "fragment"}
 # forward differences of a cubic with step h at t = 0
-Q = lambda x: cubic.subs(t, x)                   # noqa: E731
+Q = lambda x: cubic.subs(t, x)  # noqa: E731
 D1 = sp.expand(Q(h) - Q(0))
 D2 = sp.expand(Q(2 * h) - 2 * Q(h) + Q(0))
 D3 = sp.expand(Q(3 * h) - 3 * Q(2 * h) + 3 * Q(h) - Q(0))
-# central differences: Q(t-d) + Q(t+d) - 2 Q(t), compared with d² Q''(t)
+# central: Q(t-d) + Q(t+d) - 2 Q(t) against d² Q''(t)
 Qpp = cubic.diff(t, 2)
 central_gap = sp.expand(Q(t - d) + Q(t + d) - 2 * cubic - d**2 * Qpp)
 D1, D2, D3, central_gap
@@ -93,9 +93,14 @@ check_equal(Qpp.subs(t, t - d) + Qpp.subs(t, t + d) - 2 * Qpp, 0,
 
 # %% slideshow={"slide_type": "fragment"}
 P0, P1, P2, P3 = sp.symbols("P0:4")
-bez = sum(sp.binomial(3, i) * t**i * (1 - t) ** (3 - i) * p
-          for i, p in enumerate([P0, P1, P2, P3]))
-bez.diff(t, 2).subs(t, 0).factor(), bez.diff(t, 2).subs(t, 1).factor()
+bez = sum(
+    sp.binomial(3, i) * t**i * (1 - t) ** (3 - i) * p
+    for i, p in enumerate([P0, P1, P2, P3])
+)
+(
+    bez.diff(t, 2).subs(t, 0).factor(),
+    bez.diff(t, 2).subs(t, 1).factor(),
+)
 
 # %% slideshow={"slide_type": "skip"} tags=["check"]
 check_equal(bez.diff(t, 2).subs(t, 0), 6 * (P0 - 2 * P1 + P2), "Q″(0) = 6(P₀ − 2P₁ + P₂)")
@@ -108,9 +113,15 @@ check_equal(bez.diff(t, 2).subs(t, 1), 6 * (P1 - 2 * P2 + P3), "Q″(1) = 6(P₁
 net = rng.normal(size=(4, 4, 3))
 g = np.linspace(0, 1, 9)
 reference = BezierPatch(net)(g, g)
-grids = {"direct": ts.grid_direct(net, 8), "de Casteljau": ts.grid_de_casteljau(net, 3),
-         "forward": ts.grid_forward(net, 8), "central": ts.grid_central(net, 3)}
-errors = {k: float(np.abs(x - reference).max()) for k, x in grids.items()}
+grids = {
+    "direct": ts.grid_direct(net, 8),
+    "de Casteljau": ts.grid_de_casteljau(net, 3),
+    "forward": ts.grid_forward(net, 8),
+    "central": ts.grid_central(net, 3),
+}
+errors = {
+    k: float(np.abs(x - reference).max()) for k, x in grids.items()
+}
 errors
 
 # %% slideshow={"slide_type": "skip"} tags=["check"]
@@ -128,14 +139,23 @@ check(errors["forward"] >= errors["direct"],
 from IPython.display import Markdown
 
 table = ts.operation_counts(net)
-notes = {"direct (per point)": (81 * 51, 81 * 116),      # 51 / 116 per point, times 81
-         "direct (amortized)": ts.NOTES_COUNTS["direct"],  # their whole-grid figure
-         "central differencing": ts.NOTES_COUNTS["central"]}
-rows = [f"| {name} | {r['adds']} / {r['mults']} | "
-        + (" / ".join(map(str, notes[name])) if name in notes else "—") + " |"
-        for name, r in table.items()]
-Markdown("| 9×9 grid, 3-D | ours: adds / mults | notes: adds / mults |\n|---|---|---|\n"
-         + "\n".join(rows))
+# 51 / 116 per point, times 81
+notes = {
+    "direct (per point)": (81 * 51, 81 * 116),
+    # their whole-grid figure
+    "direct (amortized)": ts.NOTES_COUNTS["direct"],
+    "central differencing": ts.NOTES_COUNTS["central"],
+}
+rows = [
+    f"| {name} | {r['adds']} / {r['mults']} | "
+    + (" / ".join(map(str, notes[name])) if name in notes else "—")
+    + " |"
+    for name, r in table.items()
+]
+Markdown(
+    "| 9×9 grid, 3-D | ours: adds / mults | notes |\n|---|---|---|\n"
+    + "\n".join(rows)
+)
 
 # %% slideshow={"slide_type": "skip"} tags=["check"]
 check(all(np.allclose(r["grid"], reference, atol=1e-12) for r in table.values()),
@@ -192,10 +212,13 @@ check_equal(table["de Casteljau"]["adds"], 21 * 12 * 6 * 3,
 bumpy = np.zeros((4, 4, 3))
 side = np.linspace(0, 3, 4)
 bumpy[..., 0], bumpy[..., 1] = np.meshgrid(side, side, indexing="ij")
-bumpy[3, 3, 2] = 2.0                                       # one raised corner
+# one raised corner
+bumpy[3, 3, 2] = 2.0
 leaves = ts.subdivide_adaptive(BezierPatch(bumpy), 0.02)
 finest = min((lf.u1 - lf.u0) * (lf.v1 - lf.v0) for lf in leaves)
-print(f"{len(leaves)} adaptive pieces; uniform at the finest size: {int(1 / finest)}")
+print(
+    f"{len(leaves)} adaptive pieces; uniform: {int(1 / finest)}"
+)
 
 # %% slideshow={"slide_type": "skip"} tags=["check"]
 check(len({lf.depth for lf in leaves}) > 1, "the pieces have different depths (finer near the corner)")
@@ -214,8 +237,10 @@ check(len(leaves) < 1 / finest, "fewer pieces than a uniform grid at the finest 
 # %% slideshow={"slide_type": "fragment"}
 a_net = rng.normal(size=(4, 4, 3))
 b_net = rng.normal(size=(4, 4, 3))
-b_net[0] = a_net[-1]                                       # C0 neighbours
-tess = AdaptiveTessellation([a_net, b_net], [1.0, 0.01])   # a coarse, b fine
+# C0 neighbours
+b_net[0] = a_net[-1]
+# a coarse, b fine
+tess = AdaptiveTessellation([a_net, b_net], [1.0, 0.01])
 gaps = tess.cracks()
 print(f"{gaps.size} T-junctions, widest crack {gaps.max():.3f}")
 v0, f0 = tess.mesh(stitch=False)
@@ -243,7 +268,9 @@ check_equal(len(v1) - n_edges + len(f1), 1, "stitched: V − E + F = 1, one disc
 # %% slideshow={"slide_type": "fragment"}
 from splinelab.widgets.surfaces import TessellationExplorer
 
-tx = TessellationExplorer(BezierPatch(a_net), BezierPatch(b_net), tol_a=0.0, tol_b=-2.0)
+tx = TessellationExplorer(
+    BezierPatch(a_net), BezierPatch(b_net), tol_a=0.0, tol_b=-2.0
+)
 tx
 
 # %% slideshow={"slide_type": "skip"} tags=["check"]
@@ -302,16 +329,22 @@ check(np.all(cos > 0.9), "the facet normals point outward, within 26°");
 
 # %% slideshow={"slide_type": "fragment"}
 def gl_map1(data, stride, order):
-    """Read control points the way glMap1f does: `order` points, `stride` floats apart."""
+    """Read `order` points `stride` floats apart, as glMap1f."""
     flat = np.asarray(data, dtype=float)
-    return sl.Bezier(np.stack([flat[k * stride:k * stride + 3] for k in range(order)]))
+    return sl.Bezier(
+        np.stack(
+            [flat[k * stride : k * stride + 3] for k in range(order)]
+        )
+    )
 
-# 4 points stored interleaved with a colour (6 floats per vertex): stride 6
+
+# 4 points interleaved with a colour: 6 floats per vertex
 pts = rng.normal(size=(4, 3))
 interleaved = np.hstack([pts, rng.uniform(size=(4, 3))]).ravel()
 curve = gl_map1(interleaved, stride=6, order=4)
 u1, u2 = 2.0, 5.0
-u_gl = 3.5                                                  # glEvalCoord1f(3.5)
+# glEvalCoord1f(3.5)
+u_gl = 3.5
 curve((u_gl - u1) / (u2 - u1))
 
 # %% slideshow={"slide_type": "skip"} tags=["check"]

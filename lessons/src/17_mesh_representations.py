@@ -92,7 +92,13 @@ check(report.euler_characteristic == 2 and report.genus == 0, "χ = 2, genus 0")
 vv = VertexVertex.from_mesh(box)
 print("neighbours of each vertex (counter-clockwise from outside):")
 for v in range(10):
-    print(f"  {v}:", [int(w) for w in vv.neighbours[vv.offsets[v]:vv.offsets[v + 1]]])
+    print(
+        f"  {v}:",
+        [
+            int(w)
+            for w in vv.neighbours[vv.offsets[v] : vv.offsets[v + 1]]
+        ],
+    )
 
 # %% slideshow={"slide_type": "skip"} tags=["check"]
 check_equal([len(vv.vertex_edges(v)) for v in range(10)], [5] * 8 + [4, 4],
@@ -122,7 +128,9 @@ check_close(volume, 1.0, "the outward faces enclose the unit box (divergence the
 # %% slideshow={"slide_type": "fragment"}
 reps = {cls.name: cls.from_mesh(box) for cls in REPRESENTATIONS}
 for name, rep in reps.items():
-    arrays = ", ".join(f"{k} {tuple(a.shape)}" for k, a in rep.arrays().items())
+    arrays = ", ".join(
+        f"{k} {tuple(a.shape)}" for k, a in rep.arrays().items()
+    )
     print(f"{name:15s} {rep.nbytes:5d} bytes: {arrays}")
 
 # %% [markdown] slideshow={"slide_type": "subslide"}
@@ -134,10 +142,28 @@ for name, rep in reps.items():
 
 # %% slideshow={"slide_type": "fragment"}
 we, he = reps["winged-edge"], reps["half-edge"]
-print("vertices", we.edge_vertex[0], "faces (left, right)", we.edge_face[0],
-      "wings (left prev, left next, right prev, right next)", we.wings[0])
-print("half 0: from", he.origin[0], "face", he.face[0], "next", he.next[0],
-      "| half 1: from", he.origin[1], "face", he.face[1], "next", he.next[1])
+print(
+    "vertices",
+    we.edge_vertex[0],
+    "faces (left, right)",
+    we.edge_face[0],
+    "wings (left prev, left next, right prev, right next)",
+    we.wings[0],
+)
+print(
+    "half 0: from",
+    he.origin[0],
+    "face",
+    he.face[0],
+    "next",
+    he.next[0],
+    "| half 1: from",
+    he.origin[1],
+    "face",
+    he.face[1],
+    "next",
+    he.next[1],
+)
 # %% slideshow={"slide_type": "skip"} tags=["check"]
 left, right = (box.faces[f] for f in we.edge_face[0])
 check((4, 5) in [(left[i], left[(i + 1) % 3]) for i in range(3)]
@@ -163,9 +189,17 @@ check(he.origin[he.next[0]] == he.origin[1], "the next half starts where half 0 
 #   faces sorted) is the same.
 
 # %% slideshow={"slide_type": "fragment"}
-shuffled = Mesh(box.vertices, [f[k:] + f[:k] for f, k in
-                               zip(box.faces[::-1], rng.integers(0, 3, 16))])
-back = {cls.name: cls.from_mesh(shuffled).to_mesh() for cls in REPRESENTATIONS}
+shuffled = Mesh(
+    box.vertices,
+    [
+        f[k:] + f[:k]
+        for f, k in zip(box.faces[::-1], rng.integers(0, 3, 16))
+    ],
+)
+back = {
+    cls.name: cls.from_mesh(shuffled).to_mesh()
+    for cls in REPRESENTATIONS
+}
 print({name: m == shuffled for name, m in back.items()})
 
 # %% slideshow={"slide_type": "skip"} tags=["check"]
@@ -196,14 +230,20 @@ formula = {
     "face-vertex": coords + 4 * ((F + 1) + C + (V + 1) + C),
     "edge list": coords + 4 * (2 * E + 2 * E + (F + 1) + C),
     "vertex-vertex": coords + 4 * ((V + 1) + 2 * E + B),
-    "winged-edge": coords + 4 * (8 * E + (V + 1) + 2 * E + (F + 1) + C),
-    "render-dynamic": coords + 4 * ((F + 1) + C + (V + 1) + C + 4 * E),
+    "winged-edge": coords
+    + 4 * (8 * E + (V + 1) + 2 * E + (F + 1) + C),
+    "render-dynamic": coords
+    + 4 * ((F + 1) + C + (V + 1) + C + 4 * E),
     "half-edge": coords + 4 * (6 * E + V + F),
 }
-closed_tri = sp.solve([sp.Eq(3 * F, 2 * E), sp.Eq(V - E + F, chi)], [E, F], dict=True)[0]
+closed_tri = sp.solve(
+    [sp.Eq(3 * F, 2 * E), sp.Eq(V - E + F, chi)], [E, F], dict=True
+)[0]
 print(closed_tri)
-in_V = {k: sp.expand(f.subs({C: 2 * E, B: 0}).subs(closed_tri))
-        for k, f in formula.items()}
+in_V = {
+    k: sp.expand(f.subs({C: 2 * E, B: 0}).subs(closed_tri))
+    for k, f in formula.items()
+}
 for k, f in in_V.items():
     print(f"{k:15s} {f}")
 
@@ -236,9 +276,20 @@ check(all(cls.from_mesh(holed).nbytes == formula[cls.name].subs(hv) for cls in R
 Vn = sp.Symbol("V", integer=True, positive=True)
 sizes = {k: f.subs({chi: 2, V: Vn}) for k, f in in_V.items()}
 saving = sp.expand(sizes["winged-edge"] - sizes["render-dynamic"])
-ratio = sp.limit(sizes["render-dynamic"] / sizes["winged-edge"], Vn, sp.oo)
-print("winged-edge minus render-dynamic:", saving, "| ratio as V grows:", ratio)
-baumgart = (coords + 4 * (8 * E + V + F)).subs(closed_tri).subs({chi: 2, V: Vn})
+ratio = sp.limit(
+    sizes["render-dynamic"] / sizes["winged-edge"], Vn, sp.oo
+)
+print(
+    "winged-edge minus render-dynamic:",
+    saving,
+    "| ratio as V grows:",
+    ratio,
+)
+baumgart = (
+    (coords + 4 * (8 * E + V + F))
+    .subs(closed_tri)
+    .subs({chi: 2, V: Vn})
+)
 print("minimal winged-edge:", sp.expand(baumgart))
 print("render-dynamic:", sizes["render-dynamic"])
 
@@ -268,16 +319,32 @@ large_mesh = torus_grid(24, 24, triangles=True)
 small = comparison_table(small_mesh, n_samples=6, seed=1)
 large = comparison_table(large_mesh, n_samples=6, seed=1)
 kind = growth(small, large, large_mesh.n_faces / small_mesh.n_faces)
-short = {"vertex_edges": "v→E", "edge_faces": "e→F", "vertex_faces": "v→F",
-         "edge_vertices": "e→V", "face_edges": "f→E", "face_vertices": "f→V",
-         "move_vertex": "move"}
-print(f"elements read per query on a torus with F = {large_mesh.n_faces}"
-      " (* = grows with the mesh)")
-print(f"{'scheme':15s} {'bytes':>7s} " + " ".join(f"{short[q]:>8s}" for q in QUERIES))
+short = {
+    "vertex_edges": "v→E",
+    "edge_faces": "e→F",
+    "vertex_faces": "v→F",
+    "edge_vertices": "e→V",
+    "face_edges": "f→E",
+    "face_vertices": "f→V",
+    "move_vertex": "move",
+}
+print(
+    f"elements read per query, torus with F = {large_mesh.n_faces}"
+    " (* = grows with the mesh)"
+)
+print(
+    f"{'scheme':15s} {'bytes':>7s} "
+    + " ".join(f"{short[q]:>8s}" for q in QUERIES)
+)
 for row in large:
-    cells = [f"{row[q]:7.0f}{'*' if kind[(row['representation'], q)] == 'grows' else ' '}"
-             for q in QUERIES]
-    print(f"{row['representation']:15s} {row['nbytes']:7d} " + " ".join(cells))
+    cells = [
+        f"{row[q]:7.0f}{'*' if kind[(row['representation'], q)] == 'grows' else ' '}"
+        for q in QUERIES
+    ]
+    print(
+        f"{row['representation']:15s} {row['nbytes']:7d} "
+        + " ".join(cells)
+    )
 
 
 # %% slideshow={"slide_type": "skip"} tags=["check"]
@@ -355,9 +422,15 @@ check(e.controls["representation"].value == "half-edge", "explorer back as it wa
 
 # %% slideshow={"slide_type": "fragment"}
 n, m = sp.symbols("n m", integer=True, positive=True)
-chi_torus = (n * m) - (2 * n * m) + (n * m)          # quads: V = nm, E = 2nm, F = nm
+# quads: V = nm, E = 2nm, F = nm
+chi_torus = (n * m) - (2 * n * m) + (n * m)
 g = sp.Symbol("g")
-print("torus grid: χ =", chi_torus, " genus", sp.solve(sp.Eq(chi_torus, 2 - 2 * g), g))
+print(
+    "torus grid: χ =",
+    chi_torus,
+    " genus",
+    sp.solve(sp.Eq(chi_torus, 2 - 2 * g), g),
+)
 
 # %% slideshow={"slide_type": "skip"} tags=["check"]
 check_equal(sp.solve(sp.Eq(chi_torus, 2 - 2 * g), g), [1], "an n × m torus grid: χ = 0, genus 1")
@@ -367,7 +440,7 @@ check(all(validate(mesh).genus == genus and validate(mesh).euler_characteristic 
       "validate finds genus 0 for the box-cylinder and 1 for the tori");
 
 # %% slideshow={"slide_type": "fragment"}
-# split edge 4–5 of the box-cylinder: one new vertex and edge, its two faces cut in two
+# split edge 4–5: a new vertex, its two faces cut in two
 a, b = 4, 5
 mid = box.vertices[[a, b]].mean(axis=0)
 faces = []
@@ -392,9 +465,12 @@ check(split.euler_characteristic() == 2 and validate(split).ok, "χ is still 2, 
 
 # %% slideshow={"slide_type": "fragment"}
 bad_faces = list(box.faces)
-bad_faces[0] = bad_faces[0][::-1]                      # one face turned inside out
-bad_faces.append((0, 1, 10))                           # a third face on edge (0, 1)
-extra = [[0.5, -1.0, 1.0], [3.0, 3.0, 3.0]]  # vertex 10, and 11 used by nothing
+# one face turned inside out
+bad_faces[0] = bad_faces[0][::-1]
+# a third face on edge (0, 1)
+bad_faces.append((0, 1, 10))
+# vertex 10, and 11 used by nothing
+extra = [[0.5, -1.0, 1.0], [3.0, 3.0, 3.0]]
 broken = validate(Mesh(np.vstack([box.vertices, extra]), bad_faces))
 broken
 

@@ -79,15 +79,26 @@ def closed(m):
 # ## Primitives
 
 # %% slideshow={"slide_type": "fragment"}
-prims = {"triangle": M.triangle(), "square": M.square(), "disk(8)": M.disk(8),
-         "cube": M.cube(), "pyramid": M.pyramid(), "cylinder(8)": M.cylinder(8),
-         "uv_sphere(8, 4)": M.uv_sphere(8, 4), "icosphere(1)": M.icosphere(1)}
-print(f"{'primitive':16s} {'V':>4s} {'E':>4s} {'F':>4s}  χ  closed  volume")
+prims = {
+    "triangle": M.triangle(),
+    "square": M.square(),
+    "disk(8)": M.disk(8),
+    "cube": M.cube(),
+    "pyramid": M.pyramid(),
+    "cylinder(8)": M.cylinder(8),
+    "uv_sphere(8, 4)": M.uv_sphere(8, 4),
+    "icosphere(1)": M.icosphere(1),
+}
+print(
+    f"{'primitive':16s} {'V':>4s} {'E':>4s} {'F':>4s}  χ  closed  volume"
+)
 for name, m in prims.items():
     vol = M.signed_volume(m) if closed(m) else float("nan")
     vef = f"{m.n_vertices:4d} {m.n_edges:4d} {m.n_faces:4d}"
     chi = m.euler_characteristic()
-    print(f"{name:16s} {vef} {chi:2d}  {str(closed(m)):6s} {vol:7.3f}")
+    print(
+        f"{name:16s} {vef} {chi:2d}  {str(closed(m)):6s} {vol:7.3f}"
+    )
 
 # %% slideshow={"slide_type": "skip"} tags=["check"]
 check(all(oriented(m) for m in prims.values()), "every primitive is consistently oriented")
@@ -111,12 +122,21 @@ check_close(M.signed_volume(M.pyramid(2.0, 1.0)), 4.0 / 3.0, "the pyramid: base 
 
 # %% slideshow={"slide_type": "fragment"}
 nu, nv, k = sp.symbols("n_u n_v k", positive=True, integer=True)
-V_uv, E_uv, F_uv = 2 + nu * (nv - 1), nu * nv + nu * (nv - 1), nu * nv
+V_uv, E_uv, F_uv = (
+    2 + nu * (nv - 1),
+    nu * nv + nu * (nv - 1),
+    nu * nv,
+)
 Fk = sp.Function("F")
 F_ico = sp.rsolve(Fk(k + 1) - 4 * Fk(k), Fk(k), {Fk(0): 20})
-E_ico = sp.rsolve(sp.Function("E")(k + 1) - 2 * sp.Function("E")(k) - 3 * F_ico,
-                  sp.Function("E")(k), {sp.Function("E")(0): 30})
-V_ico = 12 + sp.summation(E_ico.subs(k, sp.Symbol("j")), (sp.Symbol("j"), 0, k - 1))
+E_ico = sp.rsolve(
+    sp.Function("E")(k + 1) - 2 * sp.Function("E")(k) - 3 * F_ico,
+    sp.Function("E")(k),
+    {sp.Function("E")(0): 30},
+)
+V_ico = 12 + sp.summation(
+    E_ico.subs(k, sp.Symbol("j")), (sp.Symbol("j"), 0, k - 1)
+)
 V_ico, E_ico, F_ico = (sp.simplify(x) for x in (V_ico, E_ico, F_ico))
 V_ico, E_ico, F_ico
 
@@ -165,8 +185,16 @@ check_close(M.signed_volume(flipped), -8.0, "inside out (faces reversed): −8")
 kk = sp.Symbol("k", positive=True, integer=True)
 dV, dE, dF = kk + 1, 2 * kk, kk - 1
 sq = M.subdivide(M.square(2.0))
-c1 = M.subdivide(M.cube(), faces=[5])                 # the face x = +1
-print("change of χ:", sp.simplify(dV - dE + dF), "| square:", sq, "| cube, one face:", c1)
+# the face x = +1
+c1 = M.subdivide(M.cube(), faces=[5])
+print(
+    "change of χ:",
+    sp.simplify(dV - dE + dF),
+    "| square:",
+    sq,
+    "| cube, one face:",
+    c1,
+)
 
 # %% slideshow={"slide_type": "skip"} tags=["check"]
 check_equal(dV - dE + dF, 0, "subdividing a k-gon leaves χ unchanged")
@@ -190,10 +218,16 @@ check(closed(c1) and oriented(c1) and sorted(map(len, c1.faces)) == [4] * 5 + [5
 
 # %% slideshow={"slide_type": "fragment"}
 grown = M.extrude(M.cube(), 5, 0.5)
-box = M.extrude(M.square(), 0, 1.0, keep_base=True)  # the notes: a square becomes a cube
+# the notes: a square becomes a cube
+box = M.extrude(M.square(), 0, 1.0, keep_base=True)
 top4 = M.subdivide(M.cube(), faces=[1])
-group = [i for i, f in enumerate(top4.faces) if np.allclose(top4.vertices[list(f), 2], 1)]
-tower = M.extrude(top4, group, 1.0)                   # a 2 x 2 group: no walls inside it
+group = [
+    i
+    for i, f in enumerate(top4.faces)
+    if np.allclose(top4.vertices[list(f), 2], 1)
+]
+# a 2 x 2 group: no walls inside it
+tower = M.extrude(top4, group, 1.0)
 print(grown, box, tower, sep="\n")
 
 # %% slideshow={"slide_type": "skip"} tags=["check"]
@@ -214,13 +248,26 @@ check(tower.n_faces == top4.n_faces + 8 and closed(tower),
 
 # %% slideshow={"slide_type": "fragment"}
 L = np.array([[0, 0], [3, 0], [3, 1], [1, 1], [1, 2], [0, 2.0]])
-shoelace = sum(sp.Rational(1, 2) * (sp.nsimplify(a[0]) * sp.nsimplify(b[1])
-                                    - sp.nsimplify(b[0]) * sp.nsimplify(a[1]))
-               for a, b in zip(L, np.roll(L, -1, axis=0)))
+shoelace = sum(
+    sp.Rational(1, 2)
+    * (
+        sp.nsimplify(a[0]) * sp.nsimplify(b[1])
+        - sp.nsimplify(b[0]) * sp.nsimplify(a[1])
+    )
+    for a, b in zip(L, np.roll(L, -1, axis=0))
+)
 prism = M.extrude_outline(L, 2.0)
-can = M.extrude_outline(sl.NURBS.circle((0.0, 0.0), 1.0), 1.0, samples=257)
-print("L area", shoelace, "| L prism volume", M.signed_volume(prism),
-      "| can volume", round(M.signed_volume(can), 5))
+can = M.extrude_outline(
+    sl.NURBS.circle((0.0, 0.0), 1.0), 1.0, samples=257
+)
+print(
+    "L area",
+    shoelace,
+    "| L prism volume",
+    M.signed_volume(prism),
+    "| can volume",
+    round(M.signed_volume(can), 5),
+)
 
 # %% slideshow={"slide_type": "skip"} tags=["check"]
 check(shoelace == 4 and np.isclose(M.signed_volume(prism), 4 * 2.0),
@@ -246,18 +293,30 @@ R = sp.eye(3) - 2 * nvec * nvec.T
 on_unit = {n3**2: 1 - n1**2 - n2**2}
 a_, b_ = sp.Matrix(sp.symbols("a1:4")), sp.Matrix(sp.symbols("b1:4"))
 gap = ((R * a_).cross(R * b_) + R * a_.cross(b_)).applyfunc(
-    lambda e: sp.expand(e).subs(on_unit))
-sp.simplify(sp.expand(R.det()).subs(on_unit)), gap.applyfunc(sp.simplify).T
+    lambda e: sp.expand(e).subs(on_unit)
+)
+(
+    sp.simplify(sp.expand(R.det()).subs(on_unit)),
+    gap.applyfunc(sp.simplify).T,
+)
 
 # %% slideshow={"slide_type": "skip"} tags=["check"]
 check_equal(sp.expand(R.det()).subs(on_unit), -1, "det(I − 2nnᵀ) = −1 for a unit n")
 check_equal(gap, sp.zeros(3, 1), "(Ra) × (Rb) = −R (a × b): mirrored corners turn the normal in");
 
 # %% slideshow={"slide_type": "fragment"}
-half = M.extrude_outline([[0, 0], [1.5, 0], [1.5, 1], [0.5, 2], [0, 2]], 1.0, capped=True)
-half = M.Mesh(half.vertices, [f for f in half.faces
-                              # open at x = 0
-                              if not np.allclose(half.vertices[list(f), 0], 0)])
+half = M.extrude_outline(
+    [[0, 0], [1.5, 0], [1.5, 1], [0.5, 2], [0, 2]], 1.0, capped=True
+)
+half = M.Mesh(
+    half.vertices,
+    [
+        f
+        for f in half.faces
+        # open at x = 0
+        if not np.allclose(half.vertices[list(f), 0], 0)
+    ],
+)
 whole = M.mirror(half, normal=(1, 0, 0))
 print(half, "->", whole)
 
@@ -302,14 +361,17 @@ check(all(closed(m) and oriented(m) and m.euler_characteristic() == 2 for m in (
 
 # %% slideshow={"slide_type": "fragment"}
 def link_of_vertex(faces, a):
-    """Lk(a) of a triangle list: (vertices, edges) of the triangles at a, without a."""
+    """Lk(a): (vertices, edges) of the triangles at a, without a."""
     ring = [set(f) - {a} for f in faces if a in f]
     return set().union(*ring), {frozenset(e) for e in ring}
 
 
 def link_condition(faces, a, b):
     """Lk(a) ∩ Lk(b) = Lk(ab), vertices and edges compared."""
-    (va, ea), (vb, eb) = link_of_vertex(faces, a), link_of_vertex(faces, b)
+    (va, ea), (vb, eb) = (
+        link_of_vertex(faces, a),
+        link_of_vertex(faces, b),
+    )
     tips = {v for f in faces if {a, b} <= set(f) for v in f} - {a, b}
     return va & vb == tips and not (ea & eb)
 
@@ -317,7 +379,12 @@ def link_condition(faces, a, b):
 # %% slideshow={"slide_type": "fragment"}
 tet = [(0, 2, 1), (0, 1, 3), (1, 2, 3), (0, 3, 2)]
 (va, ea), (vb, eb) = link_of_vertex(tet, 0), link_of_vertex(tet, 1)
-print("shared vertices:", va & vb, " shared edges:", [tuple(e) for e in ea & eb])
+print(
+    "shared vertices:",
+    va & vb,
+    " shared edges:",
+    [tuple(e) for e in ea & eb],
+)
 try:
     M.collapse_edge(M.Mesh(np.eye(4)[:, :3], tet), 0, 1)
 except ValueError as err:
@@ -357,15 +424,26 @@ check(link_condition([tuple(f) for f in octa.faces], 0, 2) and closed(M.collapse
 
 # %% slideshow={"slide_type": "fragment"}
 def model(distance, subdivide, mirror):
-    m = M.extrude(M.cube(center=(1, 0, 0)), 5, distance)   # x from 0 to 2 + distance
+    # x from 0 to 2 + distance
+    m = M.extrude(M.cube(center=(1, 0, 0)), 5, distance)
     if subdivide:
-        m = M.subdivide(m, faces=range(m.n_faces - subdivide, m.n_faces))
+        m = M.subdivide(
+            m, faces=range(m.n_faces - subdivide, m.n_faces)
+        )
     return M.mirror(m, normal=(1, 0, 0)) if mirror else m
 
 
-sliders = {"distance": (0.0, 2.0, 1.0, 0.1), "subdivide": (0, 5, 0), "mirror": False}
-modeler = MeshExplorer(model, sliders,
-                       bounds=[[-4, -1, -1], [4, 1, 1]], title="box modeling")
+sliders = {
+    "distance": (0.0, 2.0, 1.0, 0.1),
+    "subdivide": (0, 5, 0),
+    "mirror": False,
+}
+modeler = MeshExplorer(
+    model,
+    sliders,
+    bounds=[[-4, -1, -1], [4, 1, 1]],
+    title="box modeling",
+)
 modeler
 
 # %% slideshow={"slide_type": "skip"} tags=["check"]

@@ -94,7 +94,8 @@ gaps = []
 for level in range(1, 6):
     cut = sl.chaikin(pts, level)
     h = 0.5**level
-    u = 0.5 - 0.5 * h + np.arange(len(cut)) * h  # Greville parameters of the new points
+    # Greville parameters of the new points
+    u = 0.5 - 0.5 * h + np.arange(len(cut)) * h
     inside = (u >= 1.5) & (u <= 5.5)
     gaps.append(np.abs(curve(u[inside]) - cut[inside]).max())
 ratios = np.array(gaps[:-1]) / np.array(gaps[1:])
@@ -108,11 +109,19 @@ fig, ax = plt.subplots(figsize=(6.5, 3))
 fig.canvas.toolbar_visible = False
 ax.plot(*pts.T, "o--", color="0.5", lw=1, label="control polygon")
 for level, col in [(1, "C1"), (2, "C2")]:
-    ax.plot(*sl.chaikin(pts, level).T, ".-", color=col, lw=1, ms=3,
-            label=f"Chaikin ×{level}")
+    ax.plot(
+        *sl.chaikin(pts, level).T,
+        ".-",
+        color=col,
+        lw=1,
+        ms=3,
+        label=f"Chaikin ×{level}",
+    )
 dense = curve(np.linspace(*curve.domain, 400))
 ax.plot(*dense.T, color="C0", lw=2, label="quadratic B-spline")
-ax.set_aspect("equal"); ax.set_axis_off(); ax.legend(fontsize="x-small", loc="best")
+ax.set_aspect("equal")
+ax.set_axis_off()
+ax.legend(fontsize="x-small", loc="best")
 plt.show()
 
 # %% [markdown] slideshow={"slide_type": "subslide"}
@@ -125,7 +134,13 @@ plt.show()
 
 # %% slideshow={"slide_type": "fragment"}
 M3 = sls.bspline_matrix(3)
-S3 = M3.inv() * sp.diag(sp.Rational(1, 8), sp.Rational(1, 4), sp.Rational(1, 2), 1) * M3
+S3 = (
+    M3.inv()
+    * sp.diag(
+        sp.Rational(1, 8), sp.Rational(1, 4), sp.Rational(1, 2), 1
+    )
+    * M3
+)
 S3
 
 # %% slideshow={"slide_type": "skip"} tags=["check"]
@@ -146,7 +161,12 @@ check_equal(S3, sp.Matrix([[4, 4, 0, 0], [1, 6, 1, 0], [0, 4, 4, 0], [0, 1, 6, 1
 V, E, F = sp.symbols("V E F", integer=True)
 Vd, Ed, Fd = 2 * E, 4 * E, F + E + V
 ds = M.doo_sabin(M.cube())
-print("χ changes by", sp.expand(Vd - Ed + Fd - (V - E + F)), "| cube after one step:", ds)
+print(
+    "χ changes by",
+    sp.expand(Vd - Ed + Fd - (V - E + F)),
+    "| cube after one step:",
+    ds,
+)
 
 # %% slideshow={"slide_type": "skip"} tags=["check"]
 check_equal(Vd - Ed + Fd, V - E + F, "Doo–Sabin keeps χ: 2E − 4E + (F + E + V) = V − E + F")
@@ -172,8 +192,11 @@ v, a, b, d = sp.symbols("v a b d")
 c = (v + a + b + d) / 4
 notes_rule = sp.expand((v + c) / 2)
 average_rule = sp.expand((v + (v + a) / 2 + (v + b) / 2 + c) / 4)
-w2 = sp.Matrix([[3, 1]]).T * sp.Matrix([[3, 1]]) / 16             # [[v, a], [b, d]]
-tensor = sp.expand(w2[0, 0] * v + w2[0, 1] * a + w2[1, 0] * b + w2[1, 1] * d)
+# [[v, a], [b, d]]
+w2 = sp.Matrix([[3, 1]]).T * sp.Matrix([[3, 1]]) / 16
+tensor = sp.expand(
+    w2[0, 0] * v + w2[0, 1] * a + w2[1, 0] * b + w2[1, 1] * d
+)
 notes_rule, average_rule, tensor
 
 # %% slideshow={"slide_type": "skip"} tags=["check"]
@@ -207,14 +230,21 @@ def gaps_to(degree, scheme, rule="average", levels=range(1, 5)):
     for lev in levels:
         r, pu, pv = M.subdivide_net(net, lev, scheme, rule=rule)
         iu, iv = (pu >= 2) & (pu <= 5), (pv >= 2) & (pv <= 5)
-        out.append(np.abs(limit(pu[iu], pv[iv]) - r[np.ix_(iu, iv)]).max())
+        out.append(
+            np.abs(limit(pu[iu], pv[iv]) - r[np.ix_(iu, iv)]).max()
+        )
     return np.array(out), limit
 
 
 # %% slideshow={"slide_type": "fragment"}
 ds_gaps, quad_limit = gaps_to(2, "doo-sabin")
 notes_gaps, _ = gaps_to(2, "doo-sabin", "notes")
-print("corrected:", np.round(ds_gaps, 5), " notes:", np.round(notes_gaps, 5))
+print(
+    "corrected:",
+    np.round(ds_gaps, 5),
+    " notes:",
+    np.round(notes_gaps, 5),
+)
 
 # %% slideshow={"slide_type": "skip"} tags=["check"]
 check(np.allclose(ds_gaps[:-1] / ds_gaps[1:], 4, rtol=0.1),
@@ -239,19 +269,31 @@ check_close(refined(s_, s_), quad_limit(s_, s_), "the refined net is the knot-in
 # the tensor products of the cubic curve rules derived above. SymPy checks all three:
 
 # %% slideshow={"slide_type": "fragment"}
-P = sp.Matrix(3, 3, lambda i, j: sp.Symbol(f"P{i}{j}"))  # P11 is the vertex, valence 4
+# P11 is the vertex, valence 4
+P = sp.Matrix(3, 3, lambda i, j: sp.Symbol(f"P{i}{j}"))
 
 
 def face(i, j):
-    return (P[i, j] + P[i + 1, j] + P[i, j + 1] + P[i + 1, j + 1]) / 4
+    return (
+        P[i, j] + P[i + 1, j] + P[i, j + 1] + P[i + 1, j + 1]
+    ) / 4
 
 
 fps = [face(0, 0), face(0, 1), face(1, 0), face(1, 1)]
-mids = [(P[1, 1] + P[i, j]) / 2 for i, j in ((0, 1), (2, 1), (1, 0), (1, 2))]
+mids = [
+    (P[1, 1] + P[i, j]) / 2
+    for i, j in ((0, 1), (2, 1), (1, 0), (1, 2))
+]
 Qv, Rv, n_ = sum(fps) / 4, sum(mids) / 4, 4
 cc_vertex = sp.expand((Qv + 2 * Rv + (n_ - 3) * P[1, 1]) / n_)
-cc_edge = sp.expand((P[1, 1] + P[1, 2] + face(0, 1) + face(1, 1)) / 4)   # edge P11-P12
-w_vertex, w_edge = sp.Matrix([[1, 6, 1]]) / 8, sp.Matrix([[1, 1]]) / 2
+# edge P11-P12
+cc_edge = sp.expand(
+    (P[1, 1] + P[1, 2] + face(0, 1) + face(1, 1)) / 4
+)
+w_vertex, w_edge = (
+    sp.Matrix([[1, 6, 1]]) / 8,
+    sp.Matrix([[1, 1]]) / 2,
+)
 w_vertex.T * w_vertex
 
 # %% slideshow={"slide_type": "skip"} tags=["check"]
@@ -277,11 +319,23 @@ check_equal(face(1, 1), sum((w_edge.T * w_edge)[i, j] * P[i + 1, j + 1]
 
 # %% slideshow={"slide_type": "fragment"}
 one = sp.Matrix([1, 1, 1])
-Qc = (sp.Matrix([1, 0, 0]) + sp.Matrix([0, 1, 0]) + sp.Matrix([0, 0, 1])) / 3
-Rc = (sp.Matrix([1, 1, 0]) + sp.Matrix([1, 0, 1]) + sp.Matrix([0, 1, 1])) / 3
+Qc = (
+    sp.Matrix([1, 0, 0])
+    + sp.Matrix([0, 1, 0])
+    + sp.Matrix([0, 0, 1])
+) / 3
+Rc = (
+    sp.Matrix([1, 1, 0])
+    + sp.Matrix([1, 0, 1])
+    + sp.Matrix([0, 1, 1])
+) / 3
 corner = (Qc + 2 * Rc + (3 - 3) * one) / 3
-edge_pt = (sp.Matrix([1, 1, 1]) + sp.Matrix([1, 1, -1]) + sp.Matrix([1, 0, 0])
-           + sp.Matrix([0, 1, 0])) / 4
+edge_pt = (
+    sp.Matrix([1, 1, 1])
+    + sp.Matrix([1, 1, -1])
+    + sp.Matrix([1, 0, 0])
+    + sp.Matrix([0, 1, 0])
+) / 4
 cc = M.catmull_clark(M.cube())
 print(cc, "| corner", list(corner), "| edge point", list(edge_pt))
 
@@ -301,14 +355,19 @@ check({tuple(np.abs(p)) for p in cc.vertices[20:]} == {(1, 0, 0), (0, 1, 0), (0,
 cc_gaps, cubic_limit = gaps_to(3, "catmull-clark")
 fig, ax = plt.subplots(figsize=(6, 2.8))
 fig.canvas.toolbar_visible = False
-runs = {"Doo–Sabin, corrected": ds_gaps, "Doo–Sabin, notes' rule": notes_gaps,
-        "Catmull–Clark": cc_gaps}
+runs = {
+    "Doo–Sabin, corrected": ds_gaps,
+    "Doo–Sabin, notes' rule": notes_gaps,
+    "Catmull–Clark": cc_gaps,
+}
 for label, g_ in runs.items():
     ax.semilogy(range(1, 5), g_, "o-", label=label)
 quarter = ds_gaps[0] / 4.0 ** np.arange(4)
 ax.semilogy(range(1, 5), quarter, "k:", lw=1, label="÷ 4 per level")
-ax.set_xlabel("level"); ax.set_ylabel("gap to the B-spline surface")
-ax.set_xticks(range(1, 5)); ax.legend(fontsize="x-small")
+ax.set_xlabel("level")
+ax.set_ylabel("gap to the B-spline surface")
+ax.set_xticks(range(1, 5))
+ax.legend(fontsize="x-small")
 plt.show()
 
 # %% slideshow={"slide_type": "skip"} tags=["check"]
@@ -333,16 +392,32 @@ check_close(refined3(s_, s_), cubic_limit(s_, s_), "the refined net is the knot-
 
 # %% slideshow={"slide_type": "fragment"}
 ring = [tuple(e) for e in cc.edges.tolist() if 0 in e]
-e_nb = [x for e in ring for x in e if x != 0]  # edge neighbours of corner 0
-f_nb = [f[(f.index(0) + 2) % 4] for f in cc.faces if 0 in f]  # diagonal neighbours
+# edge neighbours of corner 0
+e_nb = [x for e in ring for x in e if x != 0]
+# diagonal neighbours
+f_nb = [f[(f.index(0) + 2) % 4] for f in cc.faces if 0 in f]
 n0 = len(e_nb)
-v_inf = (n0**2 * cc.vertices[0] + 4 * cc.vertices[e_nb].sum(0)
-         + cc.vertices[f_nb].sum(0)) / (n0 * (n0 + 5))
-track = np.array([M.catmull_clark(M.cube(), k).vertices[0] for k in range(1, 7)])
+v_inf = (
+    n0**2 * cc.vertices[0]
+    + 4 * cc.vertices[e_nb].sum(0)
+    + cc.vertices[f_nb].sum(0)
+) / (n0 * (n0 + 5))
+track = np.array(
+    [M.catmull_clark(M.cube(), k).vertices[0] for k in range(1, 7)]
+)
 steps = np.abs(track - v_inf)[:, 0]
-radius = np.linalg.norm(M.catmull_clark(M.cube(), 4).vertices, axis=1)
-print("limit of corner 0:", v_inf, "| ratios:", np.round(steps[:-1] / steps[1:], 2))
-print(f"level-4 radius {radius.min():.4f} to {radius.max():.4f}: smooth, not a sphere")
+radius = np.linalg.norm(
+    M.catmull_clark(M.cube(), 4).vertices, axis=1
+)
+print(
+    "limit of corner 0:",
+    v_inf,
+    "| ratios:",
+    np.round(steps[:-1] / steps[1:], 2),
+)
+print(
+    f"level-4 radius {radius.min():.4f} to {radius.max():.4f}"
+)
 
 # %% slideshow={"slide_type": "skip"} tags=["check"]
 vs, es, fs = sp.symbols("v e f")
