@@ -16,16 +16,35 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["check", "check_close", "check_equal", "CheckFailed"]
+__all__ = ["check", "check_close", "check_equal", "CheckFailed", "Passed"]
 
 
 class CheckFailed(AssertionError):
     """A lesson's claim did not hold."""
 
 
-def _passed(claim: str) -> bool:
+class Passed:
+    """What a check returns when its claim holds: true, and silent as a cell's last value
+    (a bare ``True`` would print ``Out[5]: True`` under the ✓ lines)."""
+
+    __slots__ = ("claim",)
+
+    def __init__(self, claim: str):
+        self.claim = claim
+
+    def __bool__(self) -> bool:
+        return True
+
+    def __repr__(self) -> str:
+        return f"✓ {self.claim}"
+
+    def _ipython_display_(self) -> None:  # the ✓ line is already printed
+        pass
+
+
+def _passed(claim: str) -> Passed:
     print(f"✓ {claim}")
-    return True
+    return Passed(claim)
 
 
 def _claim(claim) -> str:
@@ -34,7 +53,7 @@ def _claim(claim) -> str:
     return claim
 
 
-def check(condition, claim: str, detail: str = "") -> bool:
+def check(condition, claim: str, detail: str = "") -> Passed:
     """Print ``✓ claim`` if ``condition`` is true, else raise :class:`CheckFailed`.
 
     ``condition`` may be a bool, a numpy boolean (array: every element must hold) or a SymPy
@@ -48,7 +67,7 @@ def check(condition, claim: str, detail: str = "") -> bool:
     return _passed(claim)
 
 
-def check_close(actual, expected, claim: str, *, atol: float = 1e-12, rtol: float = 1e-12) -> bool:
+def check_close(actual, expected, claim: str, *, atol: float = 1e-12, rtol: float = 1e-12) -> Passed:
     """``✓ claim`` if ``|actual - expected| <= atol + rtol·|expected|`` elementwise (same shape)."""
     _claim(claim)
     a = np.asarray(actual, dtype=float)
@@ -62,7 +81,7 @@ def check_close(actual, expected, claim: str, *, atol: float = 1e-12, rtol: floa
     return _passed(claim)
 
 
-def check_equal(actual, expected, claim: str) -> bool:
+def check_equal(actual, expected, claim: str) -> Passed:
     """``✓ claim`` if ``actual`` equals ``expected`` exactly.
 
     numpy arrays (or lists) compare elementwise with equal shapes; SymPy matrices and

@@ -40,3 +40,14 @@ def test_symbolic_equality_is_mathematical_not_textual():
 def test_claim_must_be_text():
     with pytest.raises(TypeError, match="claim"):
         check(True, "")
+
+
+def test_a_passed_check_is_true_and_silent_as_a_cells_last_value():
+    """The ✓ line is printed once; the returned value must not add an ``Out[n]: True``."""
+    from IPython.core.formatters import DisplayFormatter
+
+    result = check(True, "silent claim")
+    assert result and bool(result) is True
+    data, _ = DisplayFormatter().format(result)
+    assert data == {}, data                 # IPython displays nothing for it
+    assert repr(result) == "✓ silent claim"
