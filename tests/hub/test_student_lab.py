@@ -87,6 +87,11 @@ def test_lesson_explorers_and_memory_per_user(hub, sessions, artifacts):
         assert page.locator(".widget-slider, .jupyter-widgets").count() > 0
 
         procs = processes_of(student)
+        # the lesson's kernel (the student may have others running, e.g. an exercise's)
+        sessions_now = page.request.get(f"{hub.url}/user/{student}/api/sessions").json()
+        kernel_id = next(x["kernel"]["id"] for x in sessions_now if x["path"].endswith(LESSON))
+        procs["kernel"] = [p for p in procs["kernel"] if kernel_id in Path(
+            f"/proc/{p}/cmdline").read_bytes().decode(errors="replace")]
         assert len(procs["server"]) == 1 and len(procs["kernel"]) == 1, procs
         mem = {kind: [memory_kb(p) for p in pids] for kind, pids in procs.items()}
         user_rss = sum(r for kind in ("server", "kernel") for r, _ in mem[kind]) / 1024
