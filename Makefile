@@ -15,8 +15,11 @@ HUB_PYTHON   ?= /usr/bin/python3
 HUB_STUDENTS ?= 3
 HUB_PORT     ?= 9200
 CHP          := hub/node_modules/.bin/configurable-http-proxy
+COURSE ?= build/course
+JUPYTER_LAB := MPLBACKEND= $(abspath $(BIN))/jupyter lab --allow-root --no-browser \
+	--ip=127.0.0.1 --port=$(PORT)
 
-.PHONY: lab test test-ui slides bench release autograde lint clean hub hub-env hub-down test-hub
+.PHONY: lab lab-instructor test test-ui slides bench release autograde lint clean hub hub-env hub-down test-hub
 
 $(PY):
 	$(PYTHON) -m venv $(VENV)
@@ -26,9 +29,19 @@ $(VENV)/.stamp-%: pyproject.toml | $(PY)
 	$(PIP) install -e ".[$*]"
 	touch $@
 
+# The student's course: student-edition lessons and released exercises in $(COURSE)
+# (scripts/editions.py; a notebook the student edited is kept), served with etc/student/
+# (no news pop-up; nbgrader's validate and assignment list, no instructor tools).
 lab: $(VENV)/.stamp-lab
-	MPLBACKEND= $(BIN)/jupyter lab --allow-root --no-browser --ip=127.0.0.1 --port=$(PORT) \
-		--ServerApp.root_dir=lessons
+	$(PY) scripts/editions.py student --out $(COURSE)
+	cd $(COURSE) && JUPYTER_CONFIG_PATH=$(CURDIR)/etc/student $(JUPYTER_LAB) \
+		--ServerApp.root_dir=.
+
+# The instructor's lab: the whole checkout, full lessons (speaker notes; RISE: "Render as
+# slides"), nbgrader's formgrader on the course in exercises/.
+lab-instructor: $(VENV)/.stamp-lab
+	cd exercises && JUPYTER_CONFIG_PATH=$(CURDIR)/etc/instructor $(JUPYTER_LAB) \
+		--ServerApp.root_dir=$(CURDIR)
 
 test: $(VENV)/.stamp-test $(VENV)/.stamp-grading
 	$(PY) -m pytest tests --ignore=tests/ui -q
@@ -64,7 +77,7 @@ test-hub: $(VENV)/.stamp-all hub-env
 	SPLINELAB_TEST_HUB=1 SPLINELAB_HUB_VENV=$(abspath $(HUB_VENV)) SPLINELAB_HUB_PROXY=$(abspath $(CHP)) \
 		$(PY) -m pytest tests/hub -q -p no:randomly
 
-slides: $(VENV)/.stamp-test
+slides: $(VENV)/.stamp-lab
 	$(PY) scripts/build_slides.py
 
 bench: $(VENV)/.stamp-all
