@@ -24,16 +24,20 @@ COPY splinelab /tmp/splinelab/splinelab
 RUN pip install "/tmp/splinelab[lab,hub]" \
     && rm -rf /tmp/splinelab
 
-# role configuration (exchange, which nbgrader tools appear, idle culling), written by the
-# same code as the local hub's; students get /etc/splinelab/student, the instructor's pod
+# role configuration (the course's etc/<role>: which nbgrader tools appear; plus the exchange
+# and idle culling) and the student edition of the lessons, written by the same code as the
+# local hub's (hub/slhub.py); students get /etc/splinelab/student, the instructor's pod
 # /etc/splinelab/instructor (JUPYTER_CONFIG_PATH, set per user by the hub)
-COPY hub/slhub.py /tmp/slhub.py
-RUN python /tmp/slhub.py config --etc /etc/splinelab --exchange /srv/nbgrader/exchange \
-        --course-dir /home/${NB_USER}/splinelab \
-    && rm /tmp/slhub.py
+COPY etc /tmp/splinelab-config/etc
+COPY hub/slhub.py /tmp/splinelab-config/hub/
+COPY scripts/notebooks.py scripts/editions.py /tmp/splinelab-config/scripts/
+COPY lessons/src /tmp/splinelab-config/lessons/src
+RUN python /tmp/splinelab-config/hub/slhub.py config --etc /etc/splinelab \
+        --exchange /srv/nbgrader/exchange --course-dir /home/${NB_USER}/splinelab \
+    && python /tmp/splinelab-config/hub/slhub.py lessons --out /opt/splinelab/lessons \
+    && rm -rf /tmp/splinelab-config
 
-# the lessons, read-only; the entry point copies them into each new home on first start
-COPY lessons/*.ipynb /opt/splinelab/lessons/
+# the entry point copies the lessons into each new home on first start
 COPY deploy/start-singleuser.sh /usr/local/bin/start-singleuser.sh
 RUN chmod 0755 /usr/local/bin/start-singleuser.sh \
     && chgrp users /etc/passwd && chmod g+w /etc/passwd

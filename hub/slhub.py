@@ -5,20 +5,22 @@
     python hub/slhub.py down   [--root DIR]           # stop everything, remove users and DIR
     python hub/slhub.py grade  [--root DIR]           # autograde the instructor's course
     python hub/slhub.py config --etc DIR --exchange PATH --course-dir PATH   # role config only
+    python hub/slhub.py lessons --out DIR              # the student edition of the lessons
 
 ``up`` creates real Unix users ``<prefix>instructor`` and ``<prefix>student1..N`` (home 0700,
 own group), gives each a generated password (written once to ``DIR/passwords.txt``, mode 0640,
 owner root, group the instructor's, so only root and the instructor read it), copies the
-lessons into every home (``~/lessons``, the student's own writable copy; a read-only master
-stays in ``DIR/lessons``), the course (``exercises/`` without generated files) into
-``~instructor/splinelab``, and makes the nbgrader exchange ``DIR/exchange`` with the mode
-nbgrader requires (0777; nbgrader itself creates the course's outbound 0755, inbound 2733 and
-feedback 0711 below it). The single-user servers run from ``--venv`` (an environment with
-``splinelab[lab,hub]`` installed, not editable, so nothing of the checkout, in particular not
-``exercises/source``, has to be readable by students). Role configuration lives in
-``DIR/etc/student`` and ``DIR/etc/instructor`` (``JUPYTER_CONFIG_PATH`` of the servers):
-students' JupyterLab shows the assignment list only; the instructor also gets the formgrader,
-the course list and the create-assignment tool.
+lessons (student edition, scripts/editions.py) into every home (``~/lessons``, the student's
+own writable copy; a read-only master stays in ``DIR/lessons``), the course (``exercises/``
+without generated files) into ``~instructor/splinelab``, and makes the nbgrader exchange
+``DIR/exchange`` with the mode nbgrader requires (0777; nbgrader itself creates the course's
+outbound 0755, inbound 2733 and feedback 0711 below it). The single-user servers run from
+``--venv`` (an environment with ``splinelab[lab,hub]`` installed, not editable, so nothing of
+the checkout, in particular not ``exercises/source``, has to be readable by students). Role
+configuration lives in ``DIR/etc/student`` and ``DIR/etc/instructor`` (``JUPYTER_CONFIG_PATH``
+of the servers), the course's ``etc/<role>`` plus the exchange: students' JupyterLab shows the
+assignment list only; the instructor also gets the formgrader, the course list and the
+create-assignment tool.
 
 Everything ``up`` made is recorded in ``DIR/site.json``; ``down`` reads it, stops every process
 of those users (by pid), deletes the users with their homes and removes ``DIR``.
@@ -45,10 +47,6 @@ DEFAULT_ROOT = Path("/srv/splinelab-hub")
 DEFAULT_VENV = "/opt/splinelab-hub/venv"  # outside ROOT: down() keeps it for the next up()
 COURSE_ID = "splinelab"
 COURSE_FILES = ["src", "source", "nbgrader_config.py", "README.md"]
-STUDENT_HIDDEN_LAB = ["@jupyter/nbgrader:formgrader", "@jupyter/nbgrader:course-list",
-                      "@jupyter/nbgrader:create-assignment"]
-STUDENT_HIDDEN_SERVER = ["nbgrader.server_extensions.formgrader",
-                         "nbgrader.server_extensions.course_list"]
 # kernels idle this long are shut down; a server with no activity this long exits (its user
 # starts it again from the hub); the hub's own culler does the same on Kubernetes
 KERNEL_IDLE_S = 3600
@@ -163,29 +161,43 @@ def nbgrader_config(exchange: str, course_dir: str | None) -> str:
 
 
 def write_role_config(etc: Path, role: str, exchange: str, course_dir: str) -> Path:
-    """etc/<role> (a JUPYTER_CONFIG_PATH entry): nbgrader's exchange and course, which
-    nbgrader tools the role sees, and idle culling of kernels and servers. The local hub and
-    the container image (deploy/Dockerfile) both use it."""
+    """etc/<role> (a JUPYTER_CONFIG_PATH entry): the course's own etc/<role> (which nbgrader
+    tools the role sees, no news pop-up; the same as make lab), plus nbgrader's exchange and
+    course and idle culling of kernels and servers. The local hub and the container image
+    (deploy/Dockerfile) both use it."""
     etc = Path(etc) / role
-    (etc / "labconfig").mkdir(parents=True, exist_ok=True)
-    (etc / "jupyter_server_config.d").mkdir(exist_ok=True)
+    shutil.copytree(REPO / "etc" / role, etc, dirs_exist_ok=True)
     instructor = role == "instructor"
     (etc / "nbgrader_config.py").write_text(
         nbgrader_config(exchange, course_dir if instructor else None))
-    disabled_lab = {} if instructor else {name: True for name in STUDENT_HIDDEN_LAB}
-    (etc / "labconfig" / "page_config.json").write_text(
-        json.dumps({"disabledExtensions": disabled_lab}, indent=1))
-    server = {"ServerApp": {"jpserver_extensions": {} if instructor else
-                            {name: False for name in STUDENT_HIDDEN_SERVER},
-                            "shutdown_no_activity_timeout": SERVER_IDLE_S},
-              "MappingKernelManager": {"cull_idle_timeout": KERNEL_IDLE_S,
-                                       "cull_interval": 300}}
-    # a name that sorts after nbgrader's own nbgrader.json, which enables everything
-    (etc / "jupyter_server_config.d" / "zz-splinelab-role.json").write_text(
-        json.dumps(server, indent=1))
+    culling = {"ServerApp": {"shutdown_no_activity_timeout": SERVER_IDLE_S},
+               "MappingKernelManager": {"cull_idle_timeout": KERNEL_IDLE_S,
+                                        "cull_interval": 300}}
+    (etc / "jupyter_server_config.d").mkdir(exist_ok=True)
+    (etc / "jupyter_server_config.d" / "splinelab-hub.json").write_text(
+        json.dumps(culling, indent=1))
     for p in [etc, *etc.rglob("*")]:
         os.chmod(p, 0o755 if p.is_dir() else 0o644)
     return etc
+
+
+def write_lessons(out: Path) -> list[Path]:
+    """The student edition of every lesson (scripts/editions.py: no speaker notes, check
+    code collapsed) into out, read-only."""
+    sys.path.insert(0, str(REPO / "scripts"))
+    import editions
+
+    out.mkdir(parents=True, exist_ok=True)
+    written = []
+    for name, text in sorted(editions.student_lessons().items()):
+        f = out / name
+        if f.exists():
+            os.chmod(f, 0o644)
+        f.write_text(text)
+        os.chmod(f, 0o444)
+        written.append(f)
+    os.chmod(out, 0o755)
+    return written
 
 
 # ------------------------------------------------------------------------------------ up
@@ -232,10 +244,7 @@ def up(site: Site, n_students: int = 2) -> Site:
     master = site.path("lessons")
     if master.exists():
         shutil.rmtree(master)
-    shutil.copytree(REPO / "lessons", master, ignore=shutil.ignore_patterns(
-        "src", ".ipynb_checkpoints", "__pycache__"))
-    for p in [master, *master.rglob("*")]:
-        os.chmod(p, 0o755 if p.is_dir() else 0o444)
+    write_lessons(master)
     for name in site.users:
         mine = home(name) / "lessons"
         if not mine.exists():
@@ -365,7 +374,7 @@ def serve(site: Site) -> int:
 
 def main(argv: list[str]) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("command", choices=["up", "serve", "down", "config", "grade"])
+    ap.add_argument("command", choices=["up", "serve", "down", "config", "lessons", "grade"])
     ap.add_argument("--root", default=str(DEFAULT_ROOT))
     ap.add_argument("--prefix", default="slhub-")
     ap.add_argument("--students", type=int, default=3)
@@ -376,7 +385,11 @@ def main(argv: list[str]) -> int:
     ap.add_argument("--etc", help="config: write ETC/student and ETC/instructor")
     ap.add_argument("--exchange", help="config: the nbgrader exchange root")
     ap.add_argument("--course-dir", help="config: the instructor's course directory")
+    ap.add_argument("--out", help="lessons: where to write the student edition")
     args = ap.parse_args(argv)
+    if args.command == "lessons":
+        print(len(write_lessons(Path(args.out))), "lessons in", args.out)
+        return 0
     if args.command == "config":
         for role in ("student", "instructor"):
             print(write_role_config(Path(args.etc), role, args.exchange, args.course_dir))

@@ -108,7 +108,7 @@ def test_dockerfile_copies_only_what_exists_and_is_sent(docker):
             matches = list(REPO.glob(src)) if "*" in src else [REPO / src]
             assert matches and all(m.exists() for m in matches), src
             for m in matches:
-                files = [m] if m.is_file() else [f for f in m.rglob("*.py")]
+                files = [m] if m.is_file() else [f for f in m.rglob("*") if f.is_file()]
                 for f in files:
                     rel = str(f.relative_to(REPO))
                     assert dockerignore_allows(rel, patterns), f"{rel} is not sent"
@@ -271,16 +271,22 @@ def test_port_range_spawner_skips_a_busy_port(hub_config):
 def test_role_config_hides_grading_tools_from_students(tmp_path):
     for role in ("student", "instructor"):
         slhub.write_role_config(tmp_path, role, "/x/exchange", "/home/i/splinelab")
-    page = {r: json.loads((tmp_path / r / "labconfig" / "page_config.json").read_text())
-            for r in ("student", "instructor")}
+    def page_config(role):
+        f = tmp_path / role / "labconfig" / "page_config.json"
+        return json.loads(f.read_text()) if f.exists() else {"disabledExtensions": {}}
+
+    page = {r: page_config(r) for r in ("student", "instructor")}
     assert set(page["student"]["disabledExtensions"]) == {
         "@jupyter/nbgrader:formgrader", "@jupyter/nbgrader:course-list",
         "@jupyter/nbgrader:create-assignment"}
-    assert page["instructor"]["disabledExtensions"] == {}
-    server = json.loads((tmp_path / "student" / "jupyter_server_config.d"
-                         / "zz-splinelab-role.json").read_text())
+    assert not any(k.startswith("@jupyter/nbgrader") and v
+                   for k, v in page["instructor"]["disabledExtensions"].items())
+    server = json.loads((tmp_path / "student" / "jupyter_server_config.json").read_text())
     assert server["ServerApp"]["jpserver_extensions"][
         "nbgrader.server_extensions.formgrader"] is False
+    culling = json.loads((tmp_path / "student" / "jupyter_server_config.d"
+                          / "splinelab-hub.json").read_text())
+    assert 0 < culling["MappingKernelManager"]["cull_idle_timeout"] <= 4 * 3600
     for role, root in (("student", None), ("instructor", "/home/i/splinelab")):
         from traitlets.config.loader import PyFileConfigLoader
 
