@@ -20,7 +20,7 @@ import yaml
 from conftest import REPO
 
 sys.path.insert(0, str(REPO / "tests" / "ui"))
-from ui_helpers import ERROR_SELECTOR, wait_until_done  # noqa: E402
+from ui_helpers import ERROR_SELECTOR, saved_errors, wait_until_done  # noqa: E402
 
 LESSON = "03_hermite.ipynb"
 
@@ -78,7 +78,18 @@ def test_lesson_explorers_and_memory_per_user(hub, sessions, artifacts):
         progress = wait_until_done(page, timeout_s=240)
         run_s = time.monotonic() - t0
         page.screenshot(path=str(artifacts / f"{student}-{LESSON}.png"), full_page=True)
-        assert progress["done"] == progress["total"], progress
+        # every code cell ran without error, read from the notebook as saved by the browser
+        # (the student edition collapses check cells, whose prompts the page then hides)
+        saved = slhub.home(student) / "lessons" / LESSON
+        before = saved.stat().st_mtime_ns
+        hub_ui.save_notebook(page)
+        deadline = time.monotonic() + 60
+        while saved.stat().st_mtime_ns == before and time.monotonic() < deadline:
+            time.sleep(0.5)
+        nb = json.loads(saved.read_text())
+        code = [c for c in nb["cells"] if c["cell_type"] == "code"]
+        assert all(c.get("execution_count") for c in code), progress
+        assert not saved_errors(nb), saved_errors(nb)
         assert page.locator(ERROR_SELECTOR).count() == 0
         canvases = page.locator(".jupyter-matplotlib-canvas-div canvas")
         assert canvases.count() > 0, "no ipympl figure in the student's JupyterLab"
