@@ -20,7 +20,7 @@ import yaml
 from conftest import REPO
 
 sys.path.insert(0, str(REPO / "tests" / "ui"))
-from ui_helpers import ERROR_SELECTOR, wait_until_done  # noqa: E402
+from ui_helpers import ERROR_SELECTOR, saved_errors, wait_until_done  # noqa: E402
 
 LESSON = "03_hermite.ipynb"
 
@@ -78,7 +78,18 @@ def test_lesson_explorers_and_memory_per_user(hub, sessions, artifacts):
         progress = wait_until_done(page, timeout_s=240)
         run_s = time.monotonic() - t0
         page.screenshot(path=str(artifacts / f"{student}-{LESSON}.png"), full_page=True)
-        assert progress["done"] == progress["total"], progress
+        # every code cell ran without error, read from the notebook as saved by the browser
+        # (the student edition collapses check cells, whose prompts the page then hides)
+        saved = slhub.home(student) / "lessons" / LESSON
+        before = saved.stat().st_mtime_ns
+        hub_ui.save_notebook(page)
+        deadline = time.monotonic() + 60
+        while saved.stat().st_mtime_ns == before and time.monotonic() < deadline:
+            time.sleep(0.5)
+        nb = json.loads(saved.read_text())
+        code = [c for c in nb["cells"] if c["cell_type"] == "code"]
+        assert all(c.get("execution_count") for c in code), progress
+        assert not saved_errors(nb), saved_errors(nb)
         assert page.locator(ERROR_SELECTOR).count() == 0
         canvases = page.locator(".jupyter-matplotlib-canvas-div canvas")
         assert canvases.count() > 0, "no ipympl figure in the student's JupyterLab"
@@ -87,6 +98,11 @@ def test_lesson_explorers_and_memory_per_user(hub, sessions, artifacts):
         assert page.locator(".widget-slider, .jupyter-widgets").count() > 0
 
         procs = processes_of(student)
+        # the lesson's kernel (the student may have others running, e.g. an exercise's)
+        sessions_now = page.request.get(f"{hub.url}/user/{student}/api/sessions").json()
+        kernel_id = next(x["kernel"]["id"] for x in sessions_now if x["path"].endswith(LESSON))
+        procs["kernel"] = [p for p in procs["kernel"] if kernel_id in Path(
+            f"/proc/{p}/cmdline").read_bytes().decode(errors="replace")]
         assert len(procs["server"]) == 1 and len(procs["kernel"]) == 1, procs
         mem = {kind: [memory_kb(p) for p in pids] for kind, pids in procs.items()}
         user_rss = sum(r for kind in ("server", "kernel") for r, _ in mem[kind]) / 1024
