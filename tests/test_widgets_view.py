@@ -248,3 +248,18 @@ def test_3d_tick_labels_of_the_static_figure_do_not_overlap(name, ns):
         for i, a in enumerate(boxes):
             for b in boxes[i + 1:]:
                 assert not _overlaps(a, b), (axis.axis_name, a, b)
+
+
+def test_sliders_are_final_after_a_fast_browser_drag_of_a_tangent(monkeypatch):
+    ex = W.HermiteExplorer()
+    _ = ex.widget
+    Sent(ex, monkeypatch)
+    x, y = ex.pixel_position("tangents", 1)
+    ex._on_view_message(None, {"type": "press", "x": x, "y": y, "seq": 1}, [])
+    assert ex._dragging == ("tangents", 1)
+    for k in range(1, 25):
+        ex._on_view_message(None, {"type": "move", "x": x + 2 * k, "y": y, "seq": 1 + k}, [])
+    ex._on_view_message(None, {"type": "release", "x": x + 48, "y": y, "seq": 30}, [])
+    length, angle = ex.tangent_polar("tangents", 1)
+    assert ex.controls["length1"].value == pytest.approx(length)
+    assert ex.controls["angle1"].value == pytest.approx(angle)

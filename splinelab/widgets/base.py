@@ -144,6 +144,8 @@ class Explorer:
         self._margin = 0.15
         self._readout_at = 0.0
         self._readout_stale = False
+        self._sync_at = 0.0
+        self._sync_stale = False
         self._hide_toolbar()
         self.ax = self.make_axes()
         if title:
@@ -442,9 +444,21 @@ class Explorer:
         self.recompute()
         for s in self._sets.values():
             s.refresh(self)
-        self.sync_controls()
+        self._sync_controls_throttled()
         self.refresh_readout()
         self.canvas.draw_idle()
+
+    def _sync_controls_throttled(self) -> None:
+        # while the browser drags, sliders follow the model at most ten times a second
+        # (each slider change is one more message to the browser); the release syncs
+        if self._handling:
+            now = time.perf_counter()
+            if now - self._sync_at < self.READOUT_INTERVAL_S:
+                self._sync_stale = True
+                return
+            self._sync_at = now
+        self._sync_stale = False
+        self.sync_controls()
 
     def sync_controls(self) -> None:
         """Subclass hook: set control values from the model (inside ``self.syncing()``)."""
@@ -636,6 +650,9 @@ class Explorer:
                 self._dirty = True
         finally:
             self._handling = False
+            if self._sync_stale and kind != "move":
+                self.sync_controls()
+                self._sync_stale = False
             if self._readout_stale and kind != "move":
                 self.refresh_readout()
             if self._dirty and self._live:
