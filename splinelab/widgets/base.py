@@ -702,4 +702,6 @@ class Explorer:
         for cid in self._cids:
             self.canvas.mpl_disconnect(cid)
         self._cids = []
+        self._live = False
+        self.figure_view.close()
         plt.close(self.fig)
