@@ -162,7 +162,9 @@ _libc = ctypes.CDLL(None, use_errno=True)
 
 def _sys_mount(source, target, fstype, flags, data=None):
     """mount(2) directly (no `mount` process per call: ten of them per submission add up)."""
-    enc = (lambda x: None if x is None else str(x).encode())
+    def enc(x):
+        return None if x is None else str(x).encode()
+
     if _libc.mount(enc(source), enc(target), enc(fstype), ctypes.c_ulong(flags),
                    enc(data)) != 0:
         err = ctypes.get_errno()

@@ -183,7 +183,8 @@ import numpy as _np
 
 _x = _np.linspace(0, 6, 25)
 _D = _np.column_stack([_x, _np.sin(_x)])
-_u = chord_parameters(_D, 1.0)
+_u = _np.r_[0, _np.cumsum(_np.linalg.norm(_np.diff(_D, axis=0), axis=1))]
+_u = _u / _u[-1]  # chord-length parameters, computed here: this task does not hang on task 1
 _kv = _np.r_[0, 0, 0, 0, 0.3, 0.5, 0.7, 1, 1, 1, 1]
 _P = fit_fixed_ends(_D, _u, _kv, 3)
 assert _np.shape(_P) == (7, 2), "len(knots) - degree - 1 = 7 control points"
@@ -200,7 +201,8 @@ import numpy as _np
 
 _x = _np.linspace(0, 6, 25)
 _D = _np.column_stack([_x, _np.sin(_x)])
-_u = chord_parameters(_D, 1.0)
+_u = _np.r_[0, _np.cumsum(_np.linalg.norm(_np.diff(_D, axis=0), axis=1))]
+_u = _u / _u[-1]  # chord-length parameters, computed here: this task does not hang on task 1
 _kv = _np.r_[0, 0, 0, 0, 0.3, 0.5, 0.7, 1, 1, 1, 1]
 _N = basis_matrix(_kv, 3, _u)
 _res = _D - _N @ fit_fixed_ends(_D, _u, _kv, 3)
