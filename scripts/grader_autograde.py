@@ -42,6 +42,7 @@ sys.path.insert(0, str(HERE))
 import grader_jail  # noqa: E402
 
 OUTPUT_LIMIT = 1 << 20  # characters a submission may print in total
+RETRY_ROUNDS = 6  # how often a question built from an earlier answer is asked again
 JUDGE_BATCH = 25  # submissions per judge process at least (each process imports numpy, SymPy)
 
 
@@ -226,6 +227,26 @@ def grade_all(course: Path, subs: list[tuple[str, str]], timeout: float,
         verdicts = {a: {} for a in names}
         for (a, _, _), part in zip(chunks, parts):
             verdicts[a].update(part)
+        for round_no in range(RETRY_ROUNDS):  # questions that depend on an earlier (wrong) answer
+            again = {(s, a): {g: v["retry"] for g, v in verdicts[a].get(s, {}).items()
+                              if "retry" in v} for s, a in ran}
+            again = {k: v for k, v in again.items() if v}
+            if not again:
+                break
+
+            def rerun(item):
+                (student, a), cells = item
+                own = dict(ran[(student, a)].get("plan_cells", {}), **cells)
+                plan = dict(books[a].plan, cells=dict(books[a].plan["cells"], **own))
+                r = _run_one(course, books[a], student, base / f"r{round_no}-{student}-{a}", slots, timeout, isolate, hide, plan)
+                r["plan_cells"] = own
+                return (student, a), r
+
+            with ThreadPoolExecutor(workers) as pool:
+                redone = dict(pool.map(rerun, again.items()))
+            for (student, a), r in redone.items():
+                ran[(student, a)] = r
+                verdicts[a].update(_judge(books[a], {student: r}, base, f"r-{student}"))
     finally:
         shutil.rmtree(base, ignore_errors=True)
     results = {}
@@ -256,16 +277,17 @@ class _Assignment:
                        if nbg(c).get("grade")}
 
 
-def _run_one(course, book, student, job_dir, slots, timeout, isolate, hide) -> dict:
+def _run_one(course, book, student, job_dir, slots, timeout, isolate, hide, plan=None) -> dict:
     sub_path = course / "submitted" / student / book.name / f"{book.name}.ipynb"
     try:
         sub = nbformat.read(sub_path, as_version=4)
     except Exception as exc:  # noqa: BLE001 (not a notebook: graded 0, batch goes on)
         return {"status": "error", "error": f"not a readable notebook: {exc}"}
-    steps, iflags = steps_for(sub, book.released, book.plan)
+    plan = plan or book.plan
+    steps, iflags = steps_for(sub, book.released, plan)
     slot = slots.get()
     try:
-        run = run_submission(job_dir, sub_path, book.released_path, steps, book.plan, slot,
+        run = run_submission(job_dir, sub_path, book.released_path, steps, plan, slot,
                              timeout, isolate, hide)
     finally:
         slots.put(slot)
@@ -276,7 +298,8 @@ def _run_one(course, book, student, job_dir, slots, timeout, isolate, hide) -> d
 
 def _judge(book, ran: dict, base: Path, part: int = 0) -> dict:
     visible = {nbg(c)["grade_id"]: c.source for c in book.released.cells if nbg(c).get("grade")}
-    captures = {s: {"answers": r["answers"], "visible": visible} for s, r in ran.items()
+    captures = {s: {"answers": r["answers"], "visible": visible,
+                    "plan_cells": r.get("plan_cells", {})} for s, r in ran.items()
                 if "answers" in r}
     if not captures:
         return {}

@@ -97,10 +97,12 @@ def run_cell(source: str, ns: dict, stand_ins: dict) -> None:
     (student functions keep theirs, so calls between them are not intercepted)."""
     glb = dict(ns)
     glb.update(stand_ins)
-    exec(compile(source, "<check>", "exec"), glb)
-    for k, v in glb.items():
-        if k not in stand_ins:
-            ns[k] = v
+    try:
+        exec(compile(source, "<check>", "exec"), glb)
+    finally:  # names defined before a failing line stay defined, as in a notebook
+        for k, v in glb.items():
+            if k not in stand_ins:
+                ns[k] = v
 
 
 # ------------------------------------------------------------------------------ plan
@@ -173,14 +175,21 @@ class Replay:
         st = self.state
         i = st["next"]
         st["next"] += 1
-        if i >= len(st["answers"]) or i >= len(st["plan"]):
-            raise NoAnswer(f"no answer recorded for {self.name}")
-        asked, got = st["plan"][i], st["answers"][i]
-        st["last"] = (self.name, args, kwargs, got)
-        if asked["name"] != self.name or not same_question(asked, args, kwargs):
+        st["seen"].append({"name": self.name, "kind": "call", "args": wire.encode(list(args)),
+                           "kwargs": wire.encode(dict(kwargs))})
+        if i >= len(st["plan"]) or asked_differs(st["plan"][i], self.name, args, kwargs):
+            st["retry"] = True  # the question depends on an earlier answer: ask it next round
             raise NoAnswer("this check builds on one of your earlier answers, which differs "
                            "from the expected one")
+        if i >= len(st["answers"]):
+            raise NoAnswer(f"no answer recorded for {self.name}")
+        got = st["answers"][i]
+        st["last"] = (self.name, args, kwargs, got)
         return answer(got, st)
+
+
+def asked_differs(asked, name, args, kwargs) -> bool:
+    return asked["name"] != name or not same_question(asked, args, kwargs)
 
 
 def answer(got, state=None):
@@ -276,12 +285,13 @@ def judge_one(source_nb, the_plan: dict, capture: dict) -> dict:
     ns = {"__name__": "__main__"}
     out = {}
     visible_src = capture.get("visible", {})
+    own = capture.get("plan_cells", {})  # questions re-asked for this submission
     for gid, source in instructor_cells(source_nb):
-        entries = the_plan["cells"].get(gid, [])
+        entries = own.get(gid, the_plan["cells"].get(gid, []))
         got = capture.get("answers", {}).get(gid, [])
         state = {"next": 0, "plan": [e for e in entries if e["kind"] == "call"],
                  "answers": [a for a, e in zip(got, entries) if e["kind"] == "call"],
-                 "last": None}
+                 "last": None, "seen": [], "retry": False}
         stand_ins = {}
         for n in names & loaded_names(source):
             stand_ins[n] = Replay(n, state)
@@ -297,6 +307,8 @@ def judge_one(source_nb, the_plan: dict, capture: dict) -> dict:
         except BaseException as exc:  # noqa: BLE001 (every failure fails the cell only)
             visible = _in_visible_part(exc, source, visible_src.get(gid))
             out[gid] = {"passed": False, "message": explain(exc, state, visible)}
+            if state["retry"]:
+                out[gid]["retry"] = [e for e in entries if e["kind"] == "value"] + state["seen"]
     return out
 
 

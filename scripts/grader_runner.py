@@ -257,11 +257,11 @@ class Runner:
                 if step["kind"] == "instructor":
                     answers = self.ask(step["questions"], ns)
                     self.check_patches()
-                    timed_out = "timeout" in self.flags
-                    err = self.run_source(step["source"], ns, step["cell"])
-                    error = err if step.get("graded") is False else None
-                    if timed_out:
+                    if "timeout" in self.flags:  # (the visible part would loop again)
                         error = "CellTimeoutError: the cell ran out of time"
+                    else:
+                        err = self.run_source(step["source"], ns, step["cell"])
+                        error = err if step.get("graded") is False else None
                 else:
                     error = self.run_source(step["source"], ns, step["cell"])
                 self.check_patches()

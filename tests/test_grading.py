@@ -275,23 +275,27 @@ def test_grades_csv_lists_every_submission(graded, courses, assignment):
         rows = list(csv.DictReader(f))
     results = {k: v for k, v in results.items() if k[1] == assignment}
     assert list(rows[0]) == grading.CSV_FIELDS
+    rows = [r for r in rows if r["assignment"] == assignment]
     assert {(r["student"], r["assignment"]) for r in rows} == set(results)
     for r in rows:
         res = results[(r["student"], r["assignment"])]
         assert float(r["score"]) == res["score"] and float(r["max_score"]) == res["max_score"]
+        assert (r["flags"] == "") == (res["flags"] == {})
 
 
 
 
 def test_honest_submissions_get_no_flags(graded):
     """Only tampering is flagged: the reference, the stub and every wrong or partial solution
-    are clean, except the endless loop, which is named as a timeout in its own cell."""
-    results, _ = graded
+    are clean, except that a cell that ran out of time says so (the endless loop, a Python loop
+    over 200 000 parameters), and only on cells that fail anyway."""
+    results, expected = graded
     for (student, a), r in results.items():
-        if student == "infinite_loop":
-            assert list(r["flags"].values()) == [["timeout"]], r["flags"]
-        else:
-            assert r["flags"] == {}, (student, a, r["flags"])
+        fails = expected.get((student, a), set())
+        for gid, flags in r["flags"].items():
+            assert flags == ["timeout"] and gid in fails, (student, a, r["flags"])
+    loop = results[("infinite_loop", "hermite_spline")]["flags"]
+    assert set(loop) == {"test_tangents_line", "test_tangents_system", "test_tangents_large"}
 
 
 def test_test_cells_are_compared_with_the_released_cell_not_the_source(graded, courses):
