@@ -234,11 +234,12 @@ def grade_all(course: Path, subs: list[tuple[str, str]], timeout: float,
             if not again:
                 break
 
-            def rerun(item):
+            def rerun(item, round_no=round_no):
                 (student, a), cells = item
                 own = dict(ran[(student, a)].get("plan_cells", {}), **cells)
                 plan = dict(books[a].plan, cells=dict(books[a].plan["cells"], **own))
-                r = _run_one(course, books[a], student, base / f"r{round_no}-{student}-{a}", slots, timeout, isolate, hide, plan)
+                r = _run_one(course, books[a], student, base / f"r{round_no}-{student}-{a}",
+                             slots, timeout, isolate, hide, plan)
                 r["plan_cells"] = own
                 return (student, a), r
 
