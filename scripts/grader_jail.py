@@ -196,16 +196,32 @@ def _untraversable_ancestor(path: Path) -> Path | None:
     return top
 
 
+def _python_paths() -> set[Path]:
+    """What the runner's interpreter needs to see: the venv, the base Python and the
+    splinelab package (an editable install points into the checkout)."""
+    import importlib.util
+
+    paths = {Path(os.path.realpath(x)) for x in (sys.prefix, sys.base_prefix)}
+    spec = importlib.util.find_spec("splinelab")
+    for loc in (spec.submodule_search_locations or []) if spec else []:
+        paths.add(Path(os.path.realpath(loc)))
+    # nested paths: keep only the outermost (moving the outer one back brings the inner)
+    return {p for p in paths if not any(q != p and q in p.parents for q in paths)}
+
+
 def set_up_mounts(workdir: Path, hide: list[Path]):
     """In the new mount namespace: hide, expose Python, empty /tmp (see the module doc)."""
     _sys_mount(None, "/", None, MS_REC | MS_PRIVATE)
     stage = Path("/mnt")
     _tmpfs(stage, "700")
     keep = [workdir]  # moved away and back: it may live under a path that is hidden
-    for p in {Path(os.path.realpath(x)) for x in (sys.prefix, sys.base_prefix)}:
+    emptied = [*hide, Path("/tmp"), Path("/var/tmp"), Path("/dev/shm")]
+    for p in _python_paths():
         if (top := _untraversable_ancestor(p)) is not None:
             keep.append(p)
             hide.append(top)
+        elif any(p == h or h in p.parents for h in emptied):  # e.g. a checkout under /tmp
+            keep.append(p)
     staged = []
     for i, p in enumerate(keep):
         (stage / str(i)).mkdir()

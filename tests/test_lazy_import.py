@@ -4,7 +4,7 @@ numpy-only layers the curves use (geometry, continuity, ops) load with the packa
 import subprocess
 import sys
 
-LAZY = ("surfaces", "mesh")
+LAZY = ("surfaces", "mesh", "fit")
 
 
 def run(code: str) -> str:
