@@ -119,8 +119,8 @@ check_equal(sl.basis.HERMITE, np.array(M_H, dtype=float), "sl.basis.HERMITE is i
 # Differentiating $Q(t) = T\,M_H\,G$ only touches $T$. Since $T' = T\,D$ with the shift matrix
 # $D$ (it maps $t^3 \to 3t^2$, $t^2 \to 2t$, $t \to 1$, $1 \to 0$),
 # $$Q'(t) = T'\,M_H\,G = T\,(D\,M_H)\,G = T\,M_H'\,G, \qquad M_H' = D\,M_H .$$
-# Its first row is zero: the tangent of a cubic is a quadratic. (The CAD notes' Eq. 2.43 arrives
-# garbled in our copy; the matrix below is the one the derivation gives.)
+# Its first row is zero: the tangent of a cubic is a quadratic. (The CAD notes' Eq. 2.43 is
+# garbled in our copy.)
 
 # %% slideshow={"slide_type": "fragment"}
 D = sp.Matrix(4, 4, lambda r, c: (3 - c) if r == c + 1 else 0)
