@@ -116,8 +116,7 @@ check_equal(sl.basis.HERMITE, np.array(M_H, dtype=float), "sl.basis.HERMITE is i
 # %% [markdown] slideshow={"slide_type": "subslide"}
 # ## The derivative matrix $M_H'$
 #
-# Differentiating $Q(t) = T\,M_H\,G$ only touches $T$. Since $T' = T\,D$ with the shift matrix
-# $D$ (it maps $t^3 \to 3t^2$, $t^2 \to 2t$, $t \to 1$, $1 \to 0$),
+# Differentiating $Q(t) = T\,M_H\,G$ only touches $T$, and $T' = T\,D$ with a shift matrix $D$:
 # $$Q'(t) = T'\,M_H\,G = T\,(D\,M_H)\,G = T\,M_H'\,G, \qquad M_H' = D\,M_H .$$
 # Its first row is zero: the tangent of a cubic is a quadratic. (The CAD notes' Eq. 2.43 is
 # garbled in our copy.)
