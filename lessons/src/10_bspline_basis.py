@@ -92,7 +92,7 @@ def piece(knots, i, p, j):
         out += ramp * piece(knots, i + 1, p - 1, j)
     return sp.expand(out)
 
-# %% slideshow={"slide_type": "fragment"}
+# %% slideshow={"slide_type": "subslide"}
 uniform = [0, 1, 2, 3, 4, 5, 6]
 # degree 1 on spans 0, 1, 2
 hat = [piece(uniform, 0, 1, j) for j in range(3)]
@@ -151,7 +151,7 @@ check(jc[:3] == [0, 0, 0] and jc[3] != 0, "cubic at a simple knot: C² and not C
 # | 1 | $N_{1,1} = \tfrac{3 - 2.5}{1} = \tfrac12$, $\;N_{2,1} = \tfrac{2.5 - 2}{1} = \tfrac12$ |
 # | 2 | $N_{0,2} = \tfrac{3-2.5}{2}\cdot\tfrac12 = \tfrac18$, $\;N_{1,2} = \tfrac{1.5}{2}\cdot\tfrac12 + \tfrac{1.5}{2}\cdot\tfrac12 = \tfrac34$, $\;N_{2,2} = \tfrac{0.5}{2}\cdot\tfrac12 = \tfrac18$ |
 
-# %% slideshow={"slide_type": "fragment"}
+# %% slideshow={"slide_type": "subslide"}
 by_hand = [
     sp.Rational(1, 8),
     sp.Rational(3, 4),
@@ -254,7 +254,7 @@ check_equal(leaks, 0, "numeric: no N_{i,p} is nonzero outside [u_i, u_{i+p+1}]")
 #
 # Watch what a double knot does to a quadratic: the functions get a corner there.
 
-# %% slideshow={"slide_type": "-"}
+# %% slideshow={"slide_type": "subslide"}
 from splinelab.widgets.bspline import KnotVectorEditor
 
 editor = KnotVectorEditor(knots=range(12), degree=2)

@@ -58,7 +58,7 @@ t = sp.Symbol("t")
 # * $2 \le k \le n + 1$: at least a line; the largest order $k = n + 1$ leaves **exactly one**
 #   segment ($n - k + 2 = 1$), the Bézier curve of the $n + 1$ points.
 
-# %% slideshow={"slide_type": "fragment"}
+# %% slideshow={"slide_type": "subslide"}
 def counts(n_points, k):
     n = n_points - 1
     return {
@@ -114,7 +114,7 @@ def segment_table(knots, degree, n_points):
             )
     return rows
 
-# %% slideshow={"slide_type": "fragment"}
+# %% slideshow={"slide_type": "subslide"}
 n, k = 7, 4
 open_uniform = [
     0 if i < k else (i - k + 1 if i <= n else n - k + 2)
@@ -180,7 +180,7 @@ check(all(agree), "moving P_i changes exactly the segments whose list names P_i"
 # * **nonuniform**: any nondecreasing knots; spacing changes how long each point keeps its
 #   influence, and repeated interior knots lower the smoothness (lesson 10).
 
-# %% slideshow={"slide_type": "fragment"}
+# %% slideshow={"slide_type": "subslide"}
 P = np.array(
     [
         [0, 0],
@@ -239,7 +239,7 @@ check(np.allclose(nonuni(0.0), P[0]) and nonuni.continuity_at(0.6) == 2,
 # degree $p$ a point belongs to at most $p + 1$ segments, whatever the number of points. Try the
 # degree slider and the clamped knots.
 
-# %% slideshow={"slide_type": "-"}
+# %% slideshow={"slide_type": "subslide"}
 from splinelab.widgets.bspline import LocalControlExplorer
 
 local = LocalControlExplorer(P, degree=3, knots="uniform")
@@ -438,7 +438,7 @@ check_close(quad(np.arange(2.0, 9.0)), mids, "the library's curve touches every 
 # it: the inner vertices get 4 times closer per round (the end vertices only 2 times:
 # they slide along the first and last legs towards the curve's ends).
 
-# %% slideshow={"slide_type": "fragment"}
+# %% slideshow={"slide_type": "subslide"}
 errors, x = [], np.linspace(*quad.domain, 51)
 for rounds in range(7):
     poly = sl.chaikin(P, rounds)

@@ -81,7 +81,7 @@ M_card = sp.Matrix(
 )
 M_card
 
-# %% slideshow={"slide_type": "fragment"}
+# %% slideshow={"slide_type": "subslide"}
 # Catmull–Rom
 M_cr = M_card.subs(tau, sp.Rational(1, 2))
 2 * M_cr
@@ -179,7 +179,7 @@ check_close(cr(np.arange(5.0)), pts[1:-1], "the spline interpolates P₁ … P_{
 # Drag the points, move the tension slider, switch on the Bézier points to see the handles
 # grow with $\tau$. Try $\tau = 0$ (corners with zero speed), $\tfrac12$ (Catmull–Rom) and $1$.
 
-# %% slideshow={"slide_type": "-"}
+# %% slideshow={"slide_type": "subslide"}
 from splinelab.widgets.cardinal import CardinalExplorer
 
 cardinal = CardinalExplorer()
@@ -258,7 +258,7 @@ def self_intersects(q):
         np.any((den != 0) & (u > 0) & (u < 1) & (v > 0) & (v < 1))
     )
 
-# %% slideshow={"slide_type": "fragment"}
+# %% slideshow={"slide_type": "subslide"}
 loop_pts = np.array([[0.1, 0.5], [1.0, 2.0], [1.2, 2.2], [4.0, 3.9]])
 s = np.linspace(0, 1, 400)
 curves = {par: sl.CatmullRom(loop_pts, parametrization=par)

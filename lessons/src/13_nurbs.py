@@ -55,7 +55,7 @@ t = sp.Symbol("t", real=True)
 # B-spline). The lifted control points are $(w_i P_i, w_i)$. Equal weights cancel: the plain
 # B-spline is the special case $w_i = 1$.
 
-# %% slideshow={"slide_type": "fragment"}
+# %% slideshow={"slide_type": "subslide"}
 P = np.array([[0, 0], [1, 2], [3, 2], [4, 0.0]])
 w = np.array([1.0, 3.0, 0.5, 1.0])
 curve = sl.NURBS([0, 0, 0, 0, 1, 1, 1, 1], P, w, 3)
@@ -84,7 +84,7 @@ check_close(plain(ts), sl.Bezier(P)(ts), "equal weights cancel: the plain Bézie
 # A larger weight pulls the curve towards its point, a smaller one pushes it away; with all
 # weights 1 you get the grey polynomial B-spline, which is *not* a circle.
 
-# %% slideshow={"slide_type": "-"}
+# %% slideshow={"slide_type": "subslide"}
 from splinelab.widgets.nurbs import WeightsExplorer
 
 weights = WeightsExplorer()
@@ -162,7 +162,7 @@ print(f"NURBS circle: max radius error = {err:.1e}")
 # $2.725\times10^{-4}$ (always outside); it is **not** the best cubic: the minimax handle
 # $k \approx 0.551915$ of lesson 06 spreads the error to both sides, $\pm 1.961\times10^{-4}$.
 
-# %% slideshow={"slide_type": "fragment"}
+# %% slideshow={"slide_type": "subslide"}
 def cubic_quarter_error(k):
     """Largest |r - 1| of the cubic quarter with handle k."""
     quarter = sl.Bezier([[1, 0], [1, k], [k, 1], [0, 1]])
@@ -221,7 +221,7 @@ def conic_through(samples):
     coeffs = np.linalg.svd(design)[2][-1]
     return coeffs, np.max(np.abs(design @ coeffs))
 
-# %% slideshow={"slide_type": "fragment"}
+# %% slideshow={"slide_type": "subslide"}
 kinds, worst = {}, 0.0
 for wv, kind in [
     (0.5, "ellipse"),
@@ -271,7 +271,7 @@ check(solutions and all(s[a[1]] == s[a[2]] == s[b[1]] == s[b[2]] == 0 for s in s
 # points, new weights, same knots. A polynomial B-spline is only *affinely* invariant: mapping
 # its control points under a perspective gives a different curve.
 
-# %% slideshow={"slide_type": "fragment"}
+# %% slideshow={"slide_type": "subslide"}
 # a perspective
 Hmat = np.array(
     [[1.0, 0.2, 0.5], [0.1, 0.9, -0.3], [0.15, -0.1, 1.0]]

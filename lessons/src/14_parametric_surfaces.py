@@ -82,7 +82,7 @@ check_equal(N, sp.cos(v) * sp.Matrix([b * c * sp.cos(v) * sp.cos(u), a * c * sp.
                                       a * b * sp.sin(v)]),
             "Q_u × Q_v = cos v · (bc cos v cos u, ac cos v sin u, ab sin v)");
 
-# %% [markdown] slideshow={"slide_type": "fragment"}
+# %% [markdown] slideshow={"slide_type": "subslide"}
 # $Q_u \times Q_v = \cos v\,\big(bc\cos v\cos u,\; ac\cos v\sin u,\; ab\sin v\big)$. Compare with the
 # gradient of the implicit function $F = x^2/a^2 + y^2/b^2 + z^2/c^2$: it is the same direction,
 # scaled by $abc\cos v/2$. Two independent routes to the normal agree:
@@ -106,7 +106,7 @@ check_equal(Qu.subs(v, sp.pi / 2), sp.zeros(3, 1), "at the poles Q_u = 0, so the
 # `splinelab.surfaces.ellipsoid` gives the same map with exact partials; `normal` is unit,
 # perpendicular to both partials, and equals the normalized gradient, even at the poles.
 
-# %% slideshow={"slide_type": "fragment"}
+# %% slideshow={"slide_type": "subslide"}
 E = ellipsoid(rx=2.0, ry=1.0, rz=0.5)
 
 
@@ -169,7 +169,7 @@ check_equal(NR, rho * sp.Matrix([-z.diff(u) * sp.cos(v), -z.diff(u) * sp.sin(v),
 # whose first two control points coincide), even far from the axis. Numerically, any `Curve`
 # works, here a cubic Bézier vase:
 
-# %% slideshow={"slide_type": "fragment"}
+# %% slideshow={"slide_type": "subslide"}
 profile = sl.Bezier(
     [
         [1.0, 0.0, 0.0],
@@ -216,7 +216,7 @@ check_equal(NR.subs({rho.diff(u): 0, z.diff(u): 0}), sp.zeros(3, 1),
 # Either way, a circular profile of radius $r$ gives a tube whose points stay at distance $r$
 # from the path, perpendicular to it.
 
-# %% slideshow={"slide_type": "fragment"}
+# %% slideshow={"slide_type": "subslide"}
 path = sl.Bezier([[0, 0, 0], [2, 0, 0], [2, 2, 1], [0, 2, 3]])
 circle = sl.NURBS.circle((0.0, 0.0), 0.3)
 
@@ -248,7 +248,7 @@ check(twist("rmf") < 0.01 < twist("frenet"), "the RMF turns less about the tange
 # turn the view with *elevation* and *azimuth*. The surface is recomputed from the profile on
 # every move.
 
-# %% slideshow={"slide_type": "fragment"}
+# %% slideshow={"slide_type": "subslide"}
 from splinelab.widgets.surfaces import SurfaceExplorer
 
 

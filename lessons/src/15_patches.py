@@ -61,7 +61,7 @@ u, v = sp.symbols("u v", real=True)
 # the Hermite, B-spline or Catmull–Rom matrix and you get the other bicubic patches; only the
 # meaning of $P$ changes.
 
-# %% slideshow={"slide_type": "fragment"}
+# %% slideshow={"slide_type": "subslide"}
 M = sp.Matrix(
     [[-1, 3, -3, 1], [3, -6, 3, 0], [-3, 3, 0, 0], [1, 0, 0, 0]]
 )
@@ -156,7 +156,7 @@ check(np.all(weights >= 0) and np.allclose(weights.sum(axis=(2, 3)), 1.0),
 # left panel: that is the net seen along the current view direction, so a drag moves the point
 # parallel to your screen. Turn the view with *elevation* and *azimuth*.
 
-# %% slideshow={"slide_type": "fragment"}
+# %% slideshow={"slide_type": "subslide"}
 from splinelab.widgets.surfaces import ControlNetExplorer, view_axes
 
 net0 = np.zeros((4, 4, 3))
@@ -262,7 +262,7 @@ check_equal(triple_product(k_odd, parallel_D, straight_edge), 0,
             "(a common k is not necessary)");
 
 
-# %% slideshow={"slide_type": "fragment"}
+# %% slideshow={"slide_type": "subslide"}
 def joined(kind):
     a = rng.normal(size=(4, 4, 3))
     b = rng.normal(size=(4, 4, 3))

@@ -86,7 +86,7 @@ check_equal(central_gap, 0, "Q(t − d) + Q(t + d) = 2Q(t) + d²Q″(t) for a cu
 check_equal(Qpp.subs(t, t - d) + Qpp.subs(t, t + d) - 2 * Qpp, 0,
             "Q″ is linear: its midpoint is the mean of its neighbours");
 
-# %% [markdown] slideshow={"slide_type": "fragment"}
+# %% [markdown] slideshow={"slide_type": "subslide"}
 # So with $E = \tfrac{d^2}{2}Q''$: $E_m = \tfrac12(E_a + E_b)$ and $Q_m = \tfrac12(Q_a + Q_b) - E_m$,
 # and after each bisection $d$ halves, so $E$ is scaled by $\tfrac14$. For a Bézier curve the
 # start values are $Q''(0) = 6(P_0 - 2P_1 + P_2)$ and $Q''(1) = 6(P_1 - 2P_2 + P_3)$:
@@ -135,7 +135,7 @@ check(errors["forward"] >= errors["direct"],
 # `operation_counts` runs each method on *counting numbers*: every `+`/`-` adds one to an
 # addition counter and every `*`/`/` one to a multiplication counter. Nothing is typed in.
 
-# %% slideshow={"slide_type": "fragment"}
+# %% slideshow={"slide_type": "subslide"}
 from IPython.display import Markdown
 
 table = ts.operation_counts(net)
@@ -265,7 +265,7 @@ check_equal(len(v1) - n_edges + len(f1), 1, "stitched: V − E + F = 1, one disc
 # Each slider sets one patch's flatness tolerance ($\log_{10}$). Make them different and look
 # at the readout's widest crack; tick *stitch* to close it.
 
-# %% slideshow={"slide_type": "fragment"}
+# %% slideshow={"slide_type": "subslide"}
 from splinelab.widgets.surfaces import TessellationExplorer
 
 tx = TessellationExplorer(
@@ -327,7 +327,7 @@ check(np.all(cos > 0.9), "the facet normals point outward, within 26°");
 # Bernstein sum there: direct evaluation, one vertex per invocation. Cracks are avoided the
 # same way as above: two patches sharing an edge must compute the same outer level for it.
 
-# %% slideshow={"slide_type": "fragment"}
+# %% slideshow={"slide_type": "subslide"}
 def gl_map1(data, stride, order):
     """Read `order` points `stride` floats apart, as glMap1f."""
     flat = np.asarray(data, dtype=float)

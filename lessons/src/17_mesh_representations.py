@@ -88,7 +88,7 @@ check(report.euler_characteristic == 2 and report.genus == 0, "χ = 2, genus 0")
 # same way (two ring neighbours + one vertical + one diagonal + one centre = 5). So V = 10,
 # E = 4·6 = 24 (top and bottom rings, verticals, diagonals, two sets of spokes), F = 16.
 
-# %% slideshow={"slide_type": "fragment"}
+# %% slideshow={"slide_type": "subslide"}
 vv = VertexVertex.from_mesh(box)
 print("neighbours of each vertex (counter-clockwise from outside):")
 for v in range(10):
@@ -125,7 +125,7 @@ check_close(volume, 1.0, "the outward faces enclose the unit box (divergence the
 # `edge_vertices`, `face_edges`, `face_vertices`, `move_vertex`) and count the elements
 # each query reads in `touched`.
 
-# %% slideshow={"slide_type": "fragment"}
+# %% slideshow={"slide_type": "subslide"}
 reps = {cls.name: cls.from_mesh(box) for cls in REPRESENTATIONS}
 for name, rep in reps.items():
     arrays = ", ".join(
@@ -140,7 +140,7 @@ for name, rep in reps.items():
 # form it carries its two faces (left of 4→5 and right of it) and the four edges that meet it
 # in those faces, its "wings"; in half-edge form it is two directed halves 0 and 1.
 
-# %% slideshow={"slide_type": "fragment"}
+# %% slideshow={"slide_type": "subslide"}
 we, he = reps["winged-edge"], reps["half-edge"]
 print(
     "vertices",
@@ -188,7 +188,7 @@ check(he.origin[he.next[0]] == he.origin[1], "the next half starts where half 0 
 #   starting at its own corner. The *canonical form* (each face rotated to its smallest vertex,
 #   faces sorted) is the same.
 
-# %% slideshow={"slide_type": "fragment"}
+# %% slideshow={"slide_type": "subslide"}
 shuffled = Mesh(
     box.vertices,
     [
@@ -222,7 +222,7 @@ check(convert(convert(reps["half-edge"], WingedEdge), EdgeList).to_mesh() == box
 # of lists costs its entries plus one offset per list plus one. On a closed triangle mesh
 # every face has 3 corners and every edge 2 faces, so C = 3F = 2E; with V − E + F = χ:
 
-# %% slideshow={"slide_type": "fragment"}
+# %% slideshow={"slide_type": "subslide"}
 V, E, F, C, B, chi = sp.symbols("V E F C B chi", integer=True)
 coords = 24 * V
 formula = {
@@ -272,7 +272,7 @@ check(all(cls.from_mesh(holed).nbytes == formula[cls.name].subs(hv) for cls in R
 # 132V − 208 bytes, and render-dynamic (132V − 200) is **not** smaller: the two are the same
 # size up to two list offsets. The claim depends on which winged-edge you mean.
 
-# %% slideshow={"slide_type": "fragment"}
+# %% slideshow={"slide_type": "subslide"}
 Vn = sp.Symbol("V", integer=True, positive=True)
 sizes = {k: f.subs({chi: 2, V: Vn}) for k, f in in_V.items()}
 saving = sp.expand(sizes["winged-edge"] - sizes["render-dynamic"])
@@ -313,7 +313,7 @@ check_equal(sizes["render-dynamic"] - baumgart, 8,
 # that stays the same is **constant**; work that grows with the mesh means the scheme had to
 # search.
 
-# %% slideshow={"slide_type": "fragment"}
+# %% slideshow={"slide_type": "subslide"}
 small_mesh = torus_grid(12, 12, triangles=True)
 large_mesh = torus_grid(24, 24, triangles=True)
 small = comparison_table(small_mesh, n_samples=6, seed=1)
@@ -381,7 +381,7 @@ check(all(cheap(s, q) for s in ("winged-edge", "half-edge", "render-dynamic") fo
 # vertices by first appearance, render-dynamic numbers edges in sorted order. Drag a
 # vertex to move it with `move_vertex`; turn the view with the sliders.
 
-# %% slideshow={"slide_type": "-"}
+# %% slideshow={"slide_type": "subslide"}
 from splinelab.widgets.mesh import QueryExplorer
 
 explorer = QueryExplorer(box, "half-edge")
@@ -439,7 +439,7 @@ check(all(validate(mesh).genus == genus and validate(mesh).euler_characteristic 
                               (torus_grid(6, 4, triangles=True), 1)]),
       "validate finds genus 0 for the box-cylinder and 1 for the tori");
 
-# %% slideshow={"slide_type": "fragment"}
+# %% slideshow={"slide_type": "subslide"}
 # split edge 4–5: a new vertex, its two faces cut in two
 a, b = 4, 5
 mid = box.vertices[[a, b]].mean(axis=0)
@@ -463,7 +463,7 @@ check(split.euler_characteristic() == 2 and validate(split).ok, "χ is still 2, 
 # %% [markdown] slideshow={"slide_type": "subslide"}
 # ### Broken meshes get a report that says where
 
-# %% slideshow={"slide_type": "fragment"}
+# %% slideshow={"slide_type": "subslide"}
 bad_faces = list(box.faces)
 # one face turned inside out
 bad_faces[0] = bad_faces[0][::-1]
@@ -489,7 +489,7 @@ check(any(p.where == {"vertex": 11} for p in broken.problems), "… and the unus
 # it back gives the same mesh bit for bit; `read_obj` rejects a malformed file with the line
 # number and the reason.
 
-# %% slideshow={"slide_type": "fragment"}
+# %% slideshow={"slide_type": "subslide"}
 buf = io.StringIO()
 sl.mesh.write_obj(box, buf)
 print(buf.getvalue()[:160], "...")

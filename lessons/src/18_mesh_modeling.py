@@ -78,7 +78,7 @@ def closed(m):
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Primitives
 
-# %% slideshow={"slide_type": "fragment"}
+# %% slideshow={"slide_type": "subslide"}
 prims = {
     "triangle": M.triangle(),
     "square": M.square(),
@@ -120,7 +120,7 @@ check_close(M.signed_volume(M.pyramid(2.0, 1.0)), 4.0 / 3.0, "the pyramid: base 
 # ($E \to 2E + 3F$), and $F \to 4F$. Solving those recurrences from the icosahedron
 # $(12, 30, 20)$:
 
-# %% slideshow={"slide_type": "fragment"}
+# %% slideshow={"slide_type": "subslide"}
 nu, nv, k = sp.symbols("n_u n_v k", positive=True, integer=True)
 V_uv, E_uv, F_uv = (
     2 + nu * (nv - 1),
@@ -246,7 +246,7 @@ check(tower.n_faces == top4.n_faces + 8 and closed(tower),
 # bottom listed backwards so it faces down. A clockwise outline is reversed first. The volume
 # is the shoelace area times the height; a NURBS circle sampled finely gives (almost) $\pi r^2 h$.
 
-# %% slideshow={"slide_type": "fragment"}
+# %% slideshow={"slide_type": "subslide"}
 L = np.array([[0, 0], [3, 0], [3, 1], [1, 1], [1, 2], [0, 2.0]])
 shoelace = sum(
     sp.Rational(1, 2)
@@ -304,7 +304,7 @@ gap = ((R * a_).cross(R * b_) + R * a_.cross(b_)).applyfunc(
 check_equal(sp.expand(R.det()).subs(on_unit), -1, "det(I − 2nnᵀ) = −1 for a unit n")
 check_equal(gap, sp.zeros(3, 1), "(Ra) × (Rb) = −R (a × b): mirrored corners turn the normal in");
 
-# %% slideshow={"slide_type": "fragment"}
+# %% slideshow={"slide_type": "subslide"}
 half = M.extrude_outline(
     [[0, 0], [1.5, 0], [1.5, 1], [0.5, 2], [0, 2]], 1.0, capped=True
 )
@@ -376,7 +376,7 @@ def link_condition(faces, a, b):
     return va & vb == tips and not (ea & eb)
 
 
-# %% slideshow={"slide_type": "fragment"}
+# %% slideshow={"slide_type": "subslide"}
 tet = [(0, 2, 1), (0, 1, 3), (1, 2, 3), (0, 3, 2)]
 (va, ea), (vb, eb) = link_of_vertex(tet, 0), link_of_vertex(tet, 1)
 print(
@@ -422,7 +422,7 @@ check(link_condition([tuple(f) for f in octa.faces], 0, 2) and closed(M.collapse
 # lies on the plane and welds). The readout gives $V, E, F$ and $\chi$; turn the view with the
 # elevation and azimuth sliders.
 
-# %% slideshow={"slide_type": "fragment"}
+# %% slideshow={"slide_type": "subslide"}
 def model(distance, subdivide, mirror):
     # x from 0 to 2 + distance
     m = M.extrude(M.cube(center=(1, 0, 0)), 5, distance)

@@ -86,7 +86,7 @@ check_equal(S2, sp.Matrix([[3 * q, q, 0], [q, 3 * q, 0], [0, 3 * q, q]]),
 # *is* midpoint knot insertion, so the polygons converge to the quadratic B-spline. Numerically,
 # the distance to the curve shrinks by 4 per step ($O(h^2)$):
 
-# %% slideshow={"slide_type": "fragment"}
+# %% slideshow={"slide_type": "subslide"}
 rng = np.random.default_rng(19)
 pts = rng.normal(size=(8, 2))
 curve = sl.BSpline(M.greville_knots(np.arange(8), 2), pts, 2)
@@ -132,7 +132,7 @@ plt.show()
 # points $(P_i + P_{i+1})/2$. These are Catmull–Clark's rules along a crease or boundary, and
 # their tensor product is its interior rule.
 
-# %% slideshow={"slide_type": "fragment"}
+# %% slideshow={"slide_type": "subslide"}
 M3 = sls.bspline_matrix(3)
 S3 = (
     M3.inv()
@@ -236,7 +236,7 @@ def gaps_to(degree, scheme, rule="average", levels=range(1, 5)):
     return np.array(out), limit
 
 
-# %% slideshow={"slide_type": "fragment"}
+# %% slideshow={"slide_type": "subslide"}
 ds_gaps, quad_limit = gaps_to(2, "doo-sabin")
 notes_gaps, _ = gaps_to(2, "doo-sabin", "notes")
 print(
@@ -268,7 +268,7 @@ check_close(refined(s_, s_), quad_limit(s_, s_), "the refined net is the knot-in
 # $(v_i, e_i, f, e_{i-1})$. On a regular grid ($n = 4$) the face, edge and vertex stencils must be
 # the tensor products of the cubic curve rules derived above. SymPy checks all three:
 
-# %% slideshow={"slide_type": "fragment"}
+# %% slideshow={"slide_type": "subslide"}
 # P11 is the vertex, valence 4
 P = sp.Matrix(3, 3, lambda i, j: sp.Symbol(f"P{i}{j}"))
 
@@ -317,7 +317,7 @@ check_equal(face(1, 1), sum((w_edge.T * w_edge)[i, j] * P[i + 1, j + 1]
 # $\frac14[(1,1,1) + (1,1,-1) + (1,0,0) + (0,1,0)] = (\tfrac34, \tfrac34, 0)$. Corner
 # $(1,1,1)$, $n = 3$: $Q = \tfrac13(1,1,1)$, $R = \tfrac23(1,1,1)$, $S' = (Q + 2R + 0)/3 = \tfrac59(1,1,1)$.
 
-# %% slideshow={"slide_type": "fragment"}
+# %% slideshow={"slide_type": "subslide"}
 one = sp.Matrix([1, 1, 1])
 Qc = (
     sp.Matrix([1, 0, 0])
@@ -351,7 +351,7 @@ check({tuple(np.abs(p)) for p in cc.vertices[20:]} == {(1, 0, 0), (0, 1, 0), (0,
 # %% [markdown] slideshow={"slide_type": "subslide"}
 # ### Convergence to the bicubic B-spline
 
-# %% slideshow={"slide_type": "fragment"}
+# %% slideshow={"slide_type": "subslide"}
 cc_gaps, cubic_limit = gaps_to(3, "catmull-clark")
 fig, ax = plt.subplots(figsize=(6, 2.8))
 fig.canvas.toolbar_visible = False
@@ -390,7 +390,7 @@ check_close(refined3(s_, s_), cubic_limit(s_, s_), "the refined net is the knot-
 # edge neighbours, $f_j$ diagonal neighbours). For $n = 4$ this is the bicubic $(1, 4, 1)/6$
 # tensor; for the cube corner it gives $\tfrac12(1,1,1)$, approached by a factor 6 per level.
 
-# %% slideshow={"slide_type": "fragment"}
+# %% slideshow={"slide_type": "subslide"}
 ring = [tuple(e) for e in cc.edges.tolist() if 0 in e]
 # edge neighbours of corner 0
 e_nb = [x for e in ring for x in e if x != 0]
@@ -440,7 +440,7 @@ check(np.isclose(radius[0], 0.5 * np.sqrt(3), atol=1e-3) and np.ptp(radius) > 0.
 # scheme to compare Doo–Sabin (its extraordinary points sit in the middle of the non-quad
 # faces instead) and the notes' rule.
 
-# %% slideshow={"slide_type": "fragment"}
+# %% slideshow={"slide_type": "subslide"}
 explorer = SubdivisionExplorer(M.cube(), max_level=4)
 explorer
 
