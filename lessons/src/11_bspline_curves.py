@@ -96,7 +96,7 @@ check(counts(6, 6)["segments"] == 1 and len(one.to_bezier()) == 1,
 # * open uniform (the notes' rule $u_i = 0$ for $i < k$, $i - k + 1$ for $k \le i \le n$,
 #   $n - k + 2$ for $i > n$): $0,0,0,0,1,2,3,4,5,5,5,5$; $S_j$ on $[j, j+1]$, the curve on $[0, 5]$.
 
-# %% slideshow={"slide_type": "fragment"}
+# %% slideshow={"slide_type": "subslide"}
 def segment_table(knots, degree, n_points):
     rows = []
     for span in range(degree, n_points):

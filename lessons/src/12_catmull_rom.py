@@ -62,7 +62,7 @@ T = sp.Matrix([[t**3, t**2, t, 1]])
 # Unknown coefficients $C$ (rows for $t^3, t^2, t, 1$); the four conditions above in terms of
 # $G = [P_{i-1}, P_i, P_{i+1}, P_{i+2}]$. Solve for $C$ and read off $C = M\,G$.
 
-# %% slideshow={"slide_type": "fragment"}
+# %% slideshow={"slide_type": "subslide"}
 tau = sp.Symbol("tau", positive=True)
 # P_{i-1}, P_i, P_{i+1}, P_{i+2}
 G = sp.Matrix(sp.symbols("P0:4"))
@@ -275,7 +275,7 @@ check(not self_intersects(np.column_stack([s, s**2]))
       and self_intersects(np.array([[0, 0], [1, 1], [1, 0], [0, 1.0]])),
       "self_intersects: no for a parabola arc, yes for a bow tie");
 
-# %% slideshow={"slide_type": "fragment"}
+# %% slideshow={"slide_type": "subslide"}
 import matplotlib.pyplot as plt
 
 fig, ax = plt.subplots(figsize=(6, 3.5))

@@ -228,7 +228,7 @@ check_close(editor.net, net0, "the editor is back as it was", atol=1e-9);
 # $k_j = (1, 2, \tfrac12, 3)$. Both cross derivatives are positive multiples of the one
 # direction $D$, so the planes agree, with a varying $\alpha(v)$.
 
-# %% slideshow={"slide_type": "fragment"}
+# %% slideshow={"slide_type": "subslide"}
 # D_j, symbolic
 d = sp.Matrix(4, 3, lambda j, c: sp.Symbol(f"d{j}{c}"))
 ks = sp.symbols("k0:4", positive=True)
@@ -279,7 +279,7 @@ def joined(kind):
     return BezierPatch(a), BezierPatch(b)
 
 
-# %% slideshow={"slide_type": "fragment"}
+# %% slideshow={"slide_type": "subslide"}
 def straight_edge_pair(k=(1.0, 2.0, 0.5, 3.0)):
     """Edge on the y axis, every D_j parallel to (1, 0, 2)."""
     a = rng.normal(size=(4, 4, 3))

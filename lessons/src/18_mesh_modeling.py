@@ -359,7 +359,7 @@ check(all(closed(m) and oriented(m) and m.euler_characteristic() == 2 for m in (
 # $Lk(a)$ and $Lk(b)$ also share the edge $cd$: the condition fails, and collapsing would glue
 # the two remaining triangles $acd$ and $bcd$ onto each other.
 
-# %% slideshow={"slide_type": "fragment"}
+# %% slideshow={"slide_type": "subslide"}
 def link_of_vertex(faces, a):
     """Lk(a): (vertices, edges) of the triangles at a, without a."""
     ring = [set(f) - {a} for f in faces if a in f]

@@ -305,7 +305,7 @@ check_equal(face(1, 1), sum((w_edge.T * w_edge)[i, j] * P[i + 1, j + 1]
                             for i in range(2) for j in range(2)),
             "the face rule is (1, 1)/2 ⊗ (1, 1)/2");
 
-# %% [markdown] slideshow={"slide_type": "fragment"}
+# %% [markdown] slideshow={"slide_type": "subslide"}
 # The valence-4 case is forced by the B-spline; for other $n$ the formula is Catmull and
 # Clark's choice, made so the limit stays smooth (tangent-plane continuous) there.
 
