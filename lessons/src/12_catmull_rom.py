@@ -62,7 +62,7 @@ T = sp.Matrix([[t**3, t**2, t, 1]])
 # Unknown coefficients $C$ (rows for $t^3, t^2, t, 1$); the four conditions above in terms of
 # $G = [P_{i-1}, P_i, P_{i+1}, P_{i+2}]$. Solve for $C$ and read off $C = M\,G$.
 
-# %% slideshow={"slide_type": "fragment"}
+# %% slideshow={"slide_type": "subslide"}
 tau = sp.Symbol("tau", positive=True)
 # P_{i-1}, P_i, P_{i+1}, P_{i+2}
 G = sp.Matrix(sp.symbols("P0:4"))
@@ -81,7 +81,7 @@ M_card = sp.Matrix(
 )
 M_card
 
-# %% slideshow={"slide_type": "fragment"}
+# %% slideshow={"slide_type": "subslide"}
 # Catmull–Rom
 M_cr = M_card.subs(tau, sp.Rational(1, 2))
 2 * M_cr
@@ -179,7 +179,7 @@ check_close(cr(np.arange(5.0)), pts[1:-1], "the spline interpolates P₁ … P_{
 # Drag the points, move the tension slider, switch on the Bézier points to see the handles
 # grow with $\tau$. Try $\tau = 0$ (corners with zero speed), $\tfrac12$ (Catmull–Rom) and $1$.
 
-# %% slideshow={"slide_type": "-"}
+# %% slideshow={"slide_type": "subslide"}
 from splinelab.widgets.cardinal import CardinalExplorer
 
 cardinal = CardinalExplorer()
@@ -258,7 +258,7 @@ def self_intersects(q):
         np.any((den != 0) & (u > 0) & (u < 1) & (v > 0) & (v < 1))
     )
 
-# %% slideshow={"slide_type": "fragment"}
+# %% slideshow={"slide_type": "subslide"}
 loop_pts = np.array([[0.1, 0.5], [1.0, 2.0], [1.2, 2.2], [4.0, 3.9]])
 s = np.linspace(0, 1, 400)
 curves = {par: sl.CatmullRom(loop_pts, parametrization=par)
@@ -275,7 +275,7 @@ check(not self_intersects(np.column_stack([s, s**2]))
       and self_intersects(np.array([[0, 0], [1, 1], [1, 0], [0, 1.0]])),
       "self_intersects: no for a parabola arc, yes for a bow tie");
 
-# %% slideshow={"slide_type": "fragment"}
+# %% slideshow={"slide_type": "subslide"}
 import matplotlib.pyplot as plt
 
 fig, ax = plt.subplots(figsize=(6, 3.5))

@@ -61,7 +61,7 @@ u, v = sp.symbols("u v", real=True)
 # the Hermite, B-spline or Catmull–Rom matrix and you get the other bicubic patches; only the
 # meaning of $P$ changes.
 
-# %% slideshow={"slide_type": "fragment"}
+# %% slideshow={"slide_type": "subslide"}
 M = sp.Matrix(
     [[-1, 3, -3, 1], [3, -6, 3, 0], [-3, 3, 0, 0], [1, 0, 0, 0]]
 )
@@ -156,7 +156,7 @@ check(np.all(weights >= 0) and np.allclose(weights.sum(axis=(2, 3)), 1.0),
 # left panel: that is the net seen along the current view direction, so a drag moves the point
 # parallel to your screen. Turn the view with *elevation* and *azimuth*.
 
-# %% slideshow={"slide_type": "fragment"}
+# %% slideshow={"slide_type": "subslide"}
 from splinelab.widgets.surfaces import ControlNetExplorer, view_axes
 
 net0 = np.zeros((4, 4, 3))
@@ -228,7 +228,7 @@ check_close(editor.net, net0, "the editor is back as it was", atol=1e-9);
 # $k_j = (1, 2, \tfrac12, 3)$. Both cross derivatives are positive multiples of the one
 # direction $D$, so the planes agree, with a varying $\alpha(v)$.
 
-# %% slideshow={"slide_type": "fragment"}
+# %% slideshow={"slide_type": "subslide"}
 # D_j, symbolic
 d = sp.Matrix(4, 3, lambda j, c: sp.Symbol(f"d{j}{c}"))
 ks = sp.symbols("k0:4", positive=True)
@@ -262,7 +262,7 @@ check_equal(triple_product(k_odd, parallel_D, straight_edge), 0,
             "(a common k is not necessary)");
 
 
-# %% slideshow={"slide_type": "fragment"}
+# %% slideshow={"slide_type": "subslide"}
 def joined(kind):
     a = rng.normal(size=(4, 4, 3))
     b = rng.normal(size=(4, 4, 3))
@@ -279,7 +279,7 @@ def joined(kind):
     return BezierPatch(a), BezierPatch(b)
 
 
-# %% slideshow={"slide_type": "fragment"}
+# %% slideshow={"slide_type": "subslide"}
 def straight_edge_pair(k=(1.0, 2.0, 0.5, 3.0)):
     """Edge on the y axis, every D_j parallel to (1, 0, 2)."""
     a = rng.normal(size=(4, 4, 3))
