@@ -67,12 +67,18 @@ URLS = {
 }
 
 # Deck template: nbconvert's reveal template minus the mermaid.js import (a CDN ES module),
-# without the "In [3]:" prompts (a deck has no use for them, and code gets the frame's width).
+# without the "In [3]:" prompts (a deck has no use for them, and code gets the frame's width),
+# and text outputs without their own scroll bars (a pretty-printed matrix's bracket glyphs
+# overhang the line box by a few pixels; a line too long is still measured against the frame).
 TEMPLATE = """{%- extends 'index.html.j2' -%}
 {% block html_head_js_mermaidjs %}{% endblock html_head_js_mermaidjs %}
 {% block html_head_css %}
 <style type="text/css">
 .jp-InputPrompt, .jp-OutputPrompt { display: none; }
+/* nothing scrolls inside a slide: a box that overflows shows it (deck_fit measures it) */
+.reveal .jp-RenderedHTMLCommon, .reveal .jp-OutputArea-output,
+.reveal .jp-OutputArea-output pre, .reveal .jp-InputArea, .reveal .jp-InputArea-editor,
+.reveal .jp-Cell-inputArea { overflow: visible !important; }
 </style>
 {% endblock html_head_css %}
 """

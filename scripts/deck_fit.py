@@ -8,8 +8,10 @@ the audience would see:
 - ``tall``: the slide's content is taller than the reveal.js frame (the deck's configured
   height, 700 px; ``scrollHeight`` of the slide against the frame), or some of it ends below
   the visible frame;
-- ``cut``: a code block or text output is wider than its box (``scrollWidth > clientWidth``,
-  the line is cut at the right or needs a horizontal scroll bar), or ends right of the frame;
+- ``cut``: text (a code line, an output line, an equation) ends past the visible right edge
+  of the box that clips or scrolls it, or past the frame: the line is cut or needs a
+  horizontal scroll bar; a box that scrolls vertically inside the slide counts as ``tall``
+  ("inner scroll");
 - ``fold``: a figure (``img``, ``svg``, ``canvas``) ends below or right of the visible frame.
 
 One line per slide ("03_hermite 4.0 ok" or "03_hermite 5.1 OVERFLOW tall 1340/700 px ...",
@@ -72,17 +74,57 @@ MEASURE_JS = """
     problems.push({kind: 'tall', size: Math.round(contentH), frame: cfg.height,
                    what: 'content ' + Math.round(contentH) + '/' + cfg.height + ' px'});
   }
-  for (const el of slide.querySelectorAll('pre, .highlight, .jp-OutputArea-output, table')) {
-    if (hidden(el)) continue;
-    const r = el.getBoundingClientRect();
-    if (r.width === 0) continue;
-    if (el.scrollWidth > el.clientWidth + tol || r.right > visRight + tol) {
-      problems.push({kind: 'cut', size: el.scrollWidth, frame: el.clientWidth,
-                     what: el.scrollWidth + '/' + el.clientWidth + ' px "' + label(el) + '"'});
+  const clips = (v) => v === 'auto' || v === 'scroll' || v === 'hidden' || v === 'clip';
+  const inMath = (el) => el.closest('.MathJax_CHTML, .MathJax, .MathJax_Display, mjx-container') !== null;
+  // text cut at the right: a text node that ends past the visible right edge of the nearest
+  // box that clips or scrolls it, or past the frame
+  const clipRight = new Map();
+  const visibleRight = (el) => {
+    if (clipRight.has(el)) return clipRight.get(el);
+    let edge = visRight;
+    if (el !== slide && el.parentElement) {
+      edge = visibleRight(el.parentElement);
+      if (!inMath(el) && clips(getComputedStyle(el).overflowX)) {  // MathJax clips its own struts
+        const r = el.getBoundingClientRect();
+        edge = Math.min(edge, r.left + (el.clientLeft + el.clientWidth) * scale);
+      }
+    }
+    clipRight.set(el, edge);
+    return edge;
+  };
+  const walker = document.createTreeWalker(slide, NodeFilter.SHOW_TEXT);
+  const cutBlocks = new Set();
+  for (let node = walker.nextNode(); node; node = walker.nextNode()) {
+    const el = node.parentElement;
+    if (!node.textContent.trim() || !el || hidden(el)) continue;
+    const range = document.createRange();
+    range.selectNodeContents(node);
+    let right = -Infinity;
+    for (const r of range.getClientRects()) if (r.width > 0) right = Math.max(right, r.right);
+    if (right === -Infinity) continue;
+    const edge = visibleRight(el);
+    if (right > edge + tol) {
+      const block = el.closest('pre, p, li, td, th, h1, h2, h3, h4, .jp-OutputArea-output') || el;
+      if (cutBlocks.has(block)) continue;
+      cutBlocks.add(block);
+      const over = Math.round((right - edge) / scale);
+      const text = node.textContent.trim().slice(0, 30);
+      problems.push({kind: 'cut', size: over, frame: 0,
+                     what: over + ' px past the edge at "' + text + '" in "' + label(block) + '"'});
+    }
+  }
+  // a box that scrolls vertically inside the slide hides part of its content
+  for (const el of slide.querySelectorAll('*')) {
+    if (hidden(el) || inMath(el)) continue;
+    if (clips(getComputedStyle(el).overflowY) && el.scrollHeight > el.clientHeight + tol
+        && el.clientHeight > 0) {
+      problems.push({kind: 'tall', size: el.scrollHeight, frame: el.clientHeight,
+                     what: 'inner scroll ' + el.scrollHeight + '/' + el.clientHeight + ' px "'
+                           + label(el) + '"'});
     }
   }
   for (const el of slide.querySelectorAll('img, svg, canvas')) {
-    if (hidden(el) || el.closest('.MathJax_CHTML, .MathJax, mjx-container')) continue;
+    if (hidden(el) || inMath(el)) continue;
     const r = el.getBoundingClientRect();
     if (r.width === 0 && r.height === 0) continue;
     if (r.bottom > visBottom + tol || r.right > visRight + tol) {
@@ -111,9 +153,9 @@ MATHJAX_IDLE_JS = """
 
 def _key(problem: dict) -> tuple[str, str]:
     """The same problem in another fragment state: kind plus what, without the sizes."""
-    if problem["kind"] == "tall":
+    if problem["kind"] == "tall" and problem["what"].startswith("content "):
         return ("tall", "")
-    return (problem["kind"], re.sub(r"(^\d+/\d+ px | ends at \d+/\d+ px$)", "",
+    return (problem["kind"], re.sub(r"(\d+/\d+ px |^\d+ px | ends at \d+/\d+ px$)", "",
                                     problem["what"]))
 
 

@@ -289,3 +289,4 @@ def test_decks_hide_prompts(decks):
     _, built = decks
     text = built["play"][1].read_text(encoding="utf-8")
     assert ".jp-InputPrompt, .jp-OutputPrompt { display: none; }" in text
+    assert ".reveal .jp-Cell-inputArea { overflow: visible !important; }" in text
