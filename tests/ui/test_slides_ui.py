@@ -8,9 +8,10 @@ headless chromium via file:// and checks:
   MathJax typesets the math, every figure image decodes, the arrow key reveals fragments;
 - every deck, at 1280x720, every slide and every fragment state (scripts/deck_fit.py): no
   content taller than the frame, no code line cut at the right, no figure below the fold.
-  0 overflowing slides is the requirement (issue 12). Before the lesson rewrites 199 of 245
-  slides overflowed, so this test FAILS until the rewritten lessons (lessons-a: 00-09,
-  lessons-b: 10-19) are merged; the failure lists each overflowing slide.
+  0 overflowing slides is the requirement (issue 12). Before the lesson rewrites 195 of 245
+  slides overflowed (142 of 262 with main's lessons at 03:00), so this test FAILS until the
+  rewritten lessons (lessons-a: 00-09, lessons-b: 10-19) are merged and fit; the failure
+  lists each overflowing slide.
 
 Screenshots go to build/ui/.
 """
