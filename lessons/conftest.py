@@ -11,7 +11,8 @@ import pytest
 @pytest.hookimpl(wrapper=True)
 def pytest_runtest_call(item):
     result = yield
-    outputs = getattr(item, "test_outputs", None) if type(item).__name__ in ("IPyNbCell", "NbCellItem") else None
+    nbval_cell = type(item).__name__ in ("IPyNbCell", "NbCellItem")
+    outputs = getattr(item, "test_outputs", None) if nbval_cell else None
     noisy = [o.get("text", "") for o in outputs or []
              if o.get("output_type") == "stream" and o.get("name") == "stderr"]
     if noisy:

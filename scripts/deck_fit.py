@@ -75,7 +75,8 @@ MEASURE_JS = """
                    what: 'content ' + Math.round(contentH) + '/' + cfg.height + ' px'});
   }
   const clips = (v) => v === 'auto' || v === 'scroll' || v === 'hidden' || v === 'clip';
-  const inMath = (el) => el.closest('.MathJax_CHTML, .MathJax, .MathJax_Display, mjx-container') !== null;
+  const inMath = (el) =>
+    el.closest('.MathJax_CHTML, .MathJax, .MathJax_Display, mjx-container') !== null;
   // text cut at the right: a text node that ends past the visible right edge of the nearest
   // box that clips or scrolls it, or past the frame
   const clipRight = new Map();
@@ -136,7 +137,10 @@ MEASURE_JS = """
   // de-duplicate nested hits (a .highlight inside a pre, ...)
   const seen = new Set();
   const unique = problems.filter(p => {
-    const k = p.kind + '|' + p.what.replace(/^[0-9\\/]+ px /, ''); if (seen.has(k)) return false; seen.add(k); return true;
+    const k = p.kind + '|' + p.what.replace(/^[0-9\\/]+ px /, '');
+    if (seen.has(k)) return false;
+    seen.add(k);
+    return true;
   });
   return {h: idx.h, v: idx.v || 0, f: (idx.f === undefined ? -1 : idx.f),
           problems: unique};

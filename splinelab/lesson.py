@@ -67,7 +67,8 @@ def check(condition, claim: str, detail: str = "") -> Passed:
     return _passed(claim)
 
 
-def check_close(actual, expected, claim: str, *, atol: float = 1e-12, rtol: float = 1e-12) -> Passed:
+def check_close(actual, expected, claim: str, *, atol: float = 1e-12,
+                rtol: float = 1e-12) -> Passed:
     """``✓ claim`` if ``|actual - expected| <= atol + rtol·|expected|`` elementwise (same shape)."""
     _claim(claim)
     a = np.asarray(actual, dtype=float)

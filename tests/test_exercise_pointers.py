@@ -13,9 +13,8 @@ from __future__ import annotations
 import re
 from pathlib import Path
 
-import pytest
-
 import lesson_sources
+import pytest
 from lesson_sources import lesson_param
 
 ROOT = Path(__file__).resolve().parents[1]

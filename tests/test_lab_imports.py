@@ -16,9 +16,8 @@ import sys
 from importlib import metadata
 from pathlib import Path
 
-import pytest
-
 import lesson_sources
+import pytest
 
 try:
     import tomllib
