@@ -20,11 +20,7 @@ def cells(path: Path) -> list[tuple[bool, str, str]]:
 # Lessons whose rewrite for issue 12 (student edition, checks as ✓ lines, released exercise
 # pointers) has not landed yet: tests of that rewrite mark them xfail (non-strict, so a
 # lesson that already passes shows as XPASS). Remove a lesson here once it is rewritten.
-PENDING_REWRITE = {
-    "05_de_casteljau", "06_bezier_circles", "07_continuity", "08_worked_example",
-    "09_continuity_in_motion", "15_patches", "16_tessellation", "17_mesh_representations",
-    "18_mesh_modeling", "19_subdivision",
-}
+PENDING_REWRITE: set[str] = set()
 
 
 def lesson_param(path: Path):

@@ -20,6 +20,7 @@ import nbformat
 import pytest
 
 pytest.importorskip("nbgrader")
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "scripts"))
 import grader_jail  # noqa: E402
 from test_grading import (  # noqa: E402
     FIXTURES,
