@@ -19,7 +19,7 @@ import pytest
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 pytest.importorskip("nbgrader")
-playwright = pytest.importorskip("playwright.sync_api")
+pytest.importorskip("playwright.sync_api")
 from test_grading import FIXTURES, _copy_course, grading, load_fixture, make_submission, submit  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -57,22 +57,21 @@ def hidden_lines(course: Path) -> list[str]:
     return out
 
 
-def test_feedback_page_offline_with_math_and_no_hidden_code(page_path):
+def test_feedback_page_offline_with_math_and_no_hidden_code(page_path, browser):
+    """Uses the session's chromium (tests/ui/conftest.py): a second sync Playwright in the
+    same run would collide with the first one's event loop."""
     course, path = page_path
-    from playwright.sync_api import sync_playwright
-
     requests = []
-    with sync_playwright() as p:
-        browser = p.chromium.launch(executable_path=CHROMIUM, args=["--no-sandbox"])
-        page = browser.new_page(viewport={"width": 1280, "height": 900})
+    page = browser.new_page(viewport={"width": 1280, "height": 900})
 
-        def route(r):
-            if not r.request.url.startswith("file://"):
-                requests.append(r.request.url)
-                r.abort()
-            else:
-                r.continue_()
+    def route(r):
+        if not r.request.url.startswith("file://"):
+            requests.append(r.request.url)
+            r.abort()
+        else:
+            r.continue_()
 
+    try:
         page.route("**/*", route)
         page.goto(path.as_uri())
         page.wait_for_function("window.MathJax && MathJax.Hub && MathJax.Hub.queue.running == 0"
@@ -83,7 +82,8 @@ def test_feedback_page_offline_with_math_and_no_hidden_code(page_path):
         text = page.inner_text("body")
         total = page.inner_text("#total")
         failed = page.locator(".feedback.failed").all_inner_texts()
-        browser.close()
+    finally:
+        page.close()
     assert requests == [], requests
     assert n_math > 5 and not raw_dollars, "math must be typeset by the local MathJax"
     assert total == "5 / 7"

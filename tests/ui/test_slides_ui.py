@@ -9,8 +9,9 @@ headless chromium via file:// and checks:
 - every deck, at 1280x720, every slide and every fragment state (scripts/deck_fit.py): no
   content taller than the frame, no code line cut at the right, no figure below the fold.
   0 overflowing slides is the goal. Before the lesson rewrites 195 of 245 slides overflowed;
-  the decks that still overflow are listed with their current count in deck_fit_budget.json,
-  and a deck may never overflow on more slides than its budget (a lesson not listed: 0), so
+  the decks that still overflow are listed in deck_fit_budget.json with their measured count
+  plus one (two runs of the same decks differed by one slide), and a deck may never overflow
+  on more slides than its budget (a lesson not listed: 0), so
   the count can only go down; the failure lists each overflowing slide.
 
 Screenshots go to build/ui/.
