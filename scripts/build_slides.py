@@ -47,7 +47,7 @@ ROOT = Path(__file__).resolve().parents[1]
 LESSONS = ROOT / "lessons"
 DEFAULT_OUT = ROOT / "build" / "slides"
 LESSON_NAME = re.compile(r"^\d\d_\w+\.ipynb$")
-BUDGET_S = 20.0  # lessons must run top to bottom in under 20 s (DESIGN.md, Lessons)
+BUDGET_S = 20.0  # lessons must run top to bottom in under 20 s (docs/architecture.md)
 
 # npm package -> (major version required, files/dirs copied into vendor/<package>/)
 NPM_ASSETS = {

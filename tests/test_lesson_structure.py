@@ -1,4 +1,4 @@
-"""Every lesson has what DESIGN.md (Lessons) asks of it.
+"""Every lesson has the parts docs/architecture.md (Lessons) asks of it.
 
 Objectives; a SymPy derivation (topic lessons: every lesson after 00); assert cells that
 make nbval a test (check calls, or asserts); an interactive widget from splinelab.widgets

@@ -1,6 +1,6 @@
-"""Lessons 00-02 have the sections DESIGN.md requires, and their explorers do what they show.
+"""Lessons 00-02 have the sections every lesson needs, and their explorers do what they show.
 
-Structure (DESIGN.md, Lessons): objectives, a SymPy derivation (topic lessons), check
+Structure (docs/architecture.md, Lessons): objectives, a SymPy derivation (topic lessons), check
 cells (no bare asserts), an interactive widget exercised from the kernel, a "check yourself"
 block with
 answers in <details>, a pointer to the exercise, speaker notes and meaningful slide types.
