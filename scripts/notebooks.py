@@ -88,7 +88,7 @@ def render(nb: nbformat.NotebookNode) -> str:
 
 
 def build(pairs: list[tuple[Path, Path]], check: bool = False) -> list[Path]:
-    """Write each target from its source; return the targets that were (or, with check, are) stale."""
+    """Write each target from its source; return the stale targets (with check: only list them)."""
     stale = []
     for src, out in pairs:
         text = render(read_source(src))

@@ -1,4 +1,4 @@
-"""splinelab.lesson: a check prints one result line when the claim holds and fails loudly when not."""
+"""splinelab.lesson: a check prints one result line if its claim holds and fails loudly if not."""
 
 import numpy as np
 import pytest

@@ -17,10 +17,9 @@ import matplotlib
 
 matplotlib.use("Agg")
 
+import lesson_sources  # noqa: E402
 import numpy as np  # noqa: E402
 import pytest  # noqa: E402
-
-import lesson_sources  # noqa: E402
 
 import splinelab as sl  # noqa: E402
 from splinelab.widgets.analytic import KINDS, AnalyticExplorer, make_curve  # noqa: E402
