@@ -3,8 +3,8 @@
 ``import splinelab`` loads numpy, the curve classes, ``basis``, ``geometry``, ``continuity``
 and ``ops``. ``surfaces``, ``mesh`` and ``fit`` (numpy only, but some 30 modules, which would
 take the import past 1.5x ``import numpy``; benchmarks/bench_import.py) load on first
-attribute access, so ``sl.mesh.cube()`` just works and no library module imports inside a function. What needs a
-heavy dependency is separate: ``import splinelab.symbolic`` loads sympy, and
+attribute access, so ``sl.mesh.cube()`` just works and no library module imports inside a
+function. What needs a heavy dependency is separate: ``import splinelab.symbolic`` loads sympy, and
 ``splinelab.plot`` / ``splinelab.widgets`` load matplotlib and ipywidgets.
 """
 
