@@ -328,10 +328,11 @@ def _write_graded(course, student, assignment, row, ran, released):
     folder.mkdir(parents=True, exist_ok=True)
     (folder / "grading.json").write_text(json.dumps(row, indent=1))
     # nbgrader's generate_feedback / release_feedback (the exchange's feedback path) expect
-    # the submission's timestamp next to the graded notebook, as nbgrader autograde leaves it
-    stamp = course / "submitted" / student / assignment / "timestamp.txt"
-    if stamp.is_file():
-        shutil.copy2(stamp, folder / "timestamp.txt")
+    # the submission's other files (timestamp.txt, submission_secret.txt) beside the graded
+    # notebook, as nbgrader autograde leaves them
+    for extra in (course / "submitted" / student / assignment).glob("*"):
+        if extra.is_file() and extra.suffix != ".ipynb":
+            shutil.copy2(extra, folder / extra.name)
     if "sub" not in ran:
         return
     nb = nbformat.v4.new_notebook(metadata=released.metadata)
