@@ -132,7 +132,7 @@ def run_job(job: dict, files: dict[str, Path], workdir: Path, slot: int, timeout
             if interrupted_at is None or interrupted_at[0] != began:
                 interrupted_at = (began, now)
                 _signal(proc, signal.SIGINT)
-            elif now - interrupted_at[1] > 3:  # the interrupt was ignored
+            elif now - interrupted_at[1] > 10:  # interrupt ignored (unwinding may take s)
                 status = "killed after the cell timeout"
                 _signal(proc, signal.SIGKILL, group=True)
         if now - start > cpu_seconds + 60:
