@@ -56,11 +56,14 @@ bench-ui: $(VENV)/.stamp-all
 	$(PY) benchmarks/bench_ui.py --runs 3
 
 # the single-user environment of the hub: splinelab[lab,hub], not editable (the same install
-# as deploy/Dockerfile), outside the checkout so students need no access to it
+# as deploy/Dockerfile), outside the checkout so students need no access to it. uv installs it
+# (measured: about 11 s from an empty cache against 4-7 min for pip; docs/deploy.md); the hub
+# runs from the same environment. The package itself is rebuilt each time (its sources changed).
+UV := $(HUB_VENV)/bin/uv
 $(HUB_VENV)/.stamp: pyproject.toml $(shell find splinelab -name '*.py')
 	$(HUB_PYTHON) -m venv $(HUB_VENV)
-	$(HUB_VENV)/bin/python -m pip --disable-pip-version-check -q install ".[lab,hub]"
-	$(HUB_VENV)/bin/python -m pip --disable-pip-version-check -q install --no-deps --force-reinstall .
+	$(HUB_VENV)/bin/python -m pip --disable-pip-version-check -q install "uv>=0.5"
+	$(UV) pip install -q --python $(HUB_VENV)/bin/python --reinstall-package splinelab ".[lab,hub]"
 	touch $@
 
 $(CHP): hub/package.json

@@ -9,4 +9,6 @@ if ! id -un >/dev/null 2>&1; then
 fi
 # the lessons: the user's own copy, made once (later starts keep the student's edits)
 [ -d "${HOME}/lessons" ] || cp -r /opt/splinelab/lessons "${HOME}/lessons"
+# fetched assignments land in ~/exercises/<assignment>/ (the image's nbgrader configuration)
+mkdir -p "${HOME}/exercises"
 exec "$@"

@@ -8,10 +8,14 @@ proxy. Production settings and local-demo settings are marked; docs/deploy.md ex
 import json
 import os
 import socket
+import sys
 from pathlib import Path
 
 from jupyterhub.spawner import LocalProcessSpawner
-from traitlets import Integer, Tuple
+from traitlets import Integer, Tuple, Unicode
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+import limits  # noqa: E402  (hub/limits.py: per-user cgroups)
 
 c = get_config()  # noqa: F821  (provided by traitlets when JupyterHub loads this file)
 
@@ -55,6 +59,43 @@ class PortRangeSpawner(LocalProcessSpawner):
         self._taken.pop(self.port, None)
 
 
+class LimitedSpawner(PortRangeSpawner):
+    """PortRangeSpawner that enforces mem_limit and cpu_limit: each user's server and its
+    kernels run in one cgroup of their own (hub/limits.py), which the server joins between
+    fork and exec. Where no cgroup can be made the server starts unlimited, with a warning."""
+
+    cgroup_group = Unicode("splinelab-hub").tag(config=True)
+    cgroup_record = Unicode("").tag(config=True)  # file listing every cgroup made (for down)
+    _cgroups: list = []
+
+    async def start(self):
+        self._cgroups = []
+        if self.mem_limit or self.cpu_limit:
+            try:
+                self._cgroups = limits.create(self.user.name, self.mem_limit, self.cpu_limit,
+                                              self.cgroup_group)
+            except OSError as exc:
+                self.log.warning("no per-user limits for %s (cgroups: %s)", self.user.name, exc)
+            if self._cgroups and self.cgroup_record:
+                with open(self.cgroup_record, "a") as f:
+                    f.writelines(f"{d}\n" for d in self._cgroups)
+        return await super().start()
+
+    def make_preexec_fn(self, name):
+        drop_privileges = super().make_preexec_fn(name)
+        dirs = list(self._cgroups)
+
+        def preexec():
+            limits.join(dirs)  # still root here: join the cgroup, then become the user
+            drop_privileges()
+
+        return preexec
+
+    async def stop(self, now=False):
+        await super().stop(now=now)
+        limits.remove(self._cgroups)
+
+
 def role_environment(spawner):
     """The role's Jupyter config path (nbgrader exchange and course, which nbgrader tools
     appear) and the single-user environment's bin/ first on PATH (nbgrader, alembic)."""
@@ -91,15 +132,17 @@ c.Authenticator.admin_users = set()  # nobody may enter another user's server
 
 # --- single-user servers: one process per user, running as that Unix user, from the
 # single-user environment (splinelab[lab,hub], the same as deploy/Dockerfile)
-c.JupyterHub.spawner_class = PortRangeSpawner
+c.JupyterHub.spawner_class = LimitedSpawner
 c.PortRangeSpawner.port_range = tuple(site["spawn_ports"])
+c.LimitedSpawner.cgroup_group = f"splinelab-hub-{site['prefix'].rstrip('-')}"
+c.LimitedSpawner.cgroup_record = str(STATE / "cgroups.txt")
 c.Spawner.cmd = [str(VENV / "bin" / "jupyterhub-singleuser")]
 c.Spawner.notebook_dir = "~"
 c.Spawner.default_url = "/lab"
 c.Spawner.pre_spawn_hook = role_environment
 c.Spawner.start_timeout = 120
 c.Spawner.http_timeout = 90
-# LocalProcessSpawner cannot enforce mem_limit/cpu_limit; they are advertised to the server
-# (and enforced by Kubernetes in deploy/z2jh-values.yaml)
-c.Spawner.mem_limit = "1G"
-c.Spawner.cpu_limit = 1.0
+# per user (server and kernels together), enforced by LimitedSpawner's cgroups (hub/limits.py)
+# here and by Kubernetes in deploy/z2jh-values.yaml (the same numbers)
+c.Spawner.mem_limit = site.get("mem_limit", "1G")
+c.Spawner.cpu_limit = float(site.get("cpu_limit", 1.0))

@@ -11,9 +11,11 @@
 own group), gives each a generated password (written once to ``DIR/passwords.txt``, mode 0640,
 owner root, group the instructor's, so only root and the instructor read it), copies the
 lessons (student edition, scripts/editions.py) into every home (``~/lessons``, the student's
-own writable copy; a read-only master stays in ``DIR/lessons``), the course (``exercises/``
-without generated files) into ``~instructor/splinelab``, and makes the nbgrader exchange
-``DIR/exchange`` with the mode nbgrader requires (0777; nbgrader itself creates the course's
+own writable copy; a read-only master stays in ``DIR/lessons``; fetched assignments land in
+``~/exercises/<assignment>/`` beside them, as in the student's ``make lab``), the course
+(``exercises/`` without generated files) into ``~instructor/splinelab``, and makes the
+nbgrader exchange ``DIR/exchange`` with the mode nbgrader requires (0777; nbgrader itself
+creates the course's
 outbound 0755, inbound 2733 and feedback 0711 below it). The single-user servers run from
 ``--venv`` (an environment with ``splinelab[lab,hub]`` installed, not editable, so nothing of
 the checkout, in particular not ``exercises/source``, has to be readable by students). Role
@@ -47,6 +49,7 @@ DEFAULT_ROOT = Path("/srv/splinelab-hub")
 DEFAULT_VENV = "/opt/splinelab-hub/venv"  # outside ROOT: down() keeps it for the next up()
 COURSE_ID = "splinelab"
 COURSE_FILES = ["src", "source", "nbgrader_config.py", "README.md"]
+STUDENT_WORK = "exercises"  # ~/exercises/<assignment>/: where students' fetched work lands
 # kernels idle this long are shut down; a server with no activity this long exits (its user
 # starts it again from the hub); the hub's own culler does the same on Kubernetes
 KERNEL_IDLE_S = 3600
@@ -67,6 +70,8 @@ class Site:
     proxy_api_port: int = 9201
     hub_port: int = 9202           # the hub's internal API
     spawn_ports: tuple[int, int] = (9210, 9249)
+    mem_limit: str = "1G"          # per user: server and kernels (cgroups, hub/limits.py)
+    cpu_limit: float = 1.0
 
     @property
     def instructor(self) -> str:
@@ -152,11 +157,18 @@ def create_user(name: str) -> None:
 
 # ------------------------------------------------------------------------ role configuration
 def nbgrader_config(exchange: str, course_dir: str | None) -> str:
-    lines = ["c = get_config()  # noqa: F821",
+    """nbgrader's configuration of a role: the exchange and the course id; the instructor's
+    course directory, or for students where fetched assignments go: ``~/exercises/<a>/``,
+    beside ``~/lessons/``, the layout of the student's ``make lab`` (build/course), which the
+    lessons' pointers ``exercises/<a>/<a>.ipynb`` name."""
+    lines = ["import os", "",
+             "c = get_config()  # noqa: F821",
              f"c.CourseDirectory.course_id = {COURSE_ID!r}",
              f"c.Exchange.root = {exchange!r}"]
     if course_dir:  # the instructor's formgrader finds the course here
         lines.append(f"c.CourseDirectory.root = {course_dir!r}")
+    else:  # evaluated by each student's own process: their home
+        lines.append(f"c.Exchange.assignment_dir = os.path.expanduser({'~/' + STUDENT_WORK!r})")
     return "\n".join(lines) + "\n"
 
 
@@ -165,8 +177,12 @@ def write_role_config(etc: Path, role: str, exchange: str, course_dir: str) -> P
     tools the role sees, no news pop-up; the same as make lab), plus nbgrader's exchange and
     course and idle culling of kernels and servers. The local hub and the container image
     (deploy/Dockerfile) both use it."""
-    etc = Path(etc) / role
+    shared = Path(etc)
+    etc = shared / role
     shutil.copytree(REPO / "etc" / role, etc, dirs_exist_ok=True)
+    for name in ("jupyter_server_common.py", "terminal.bashrc"):  # what both roles load
+        shutil.copy2(REPO / "etc" / name, shared / name)
+        os.chmod(shared / name, 0o644)
     instructor = role == "instructor"
     (etc / "nbgrader_config.py").write_text(
         nbgrader_config(exchange, course_dir if instructor else None))
@@ -240,6 +256,13 @@ def up(site: Site, n_students: int = 2) -> Site:
     site.exchange.mkdir(exist_ok=True)
     os.chmod(site.exchange, 0o777)
 
+    # where students' fetched assignments land (nbgrader needs the folder to exist)
+    for name in site.students:
+        work = home(name) / STUDENT_WORK
+        if not work.exists():
+            work.mkdir(mode=0o755)
+            chown_tree(work, name)
+
     # lessons: a read-only master and every user's own copy (kept if it exists: their work)
     master = site.path("lessons")
     if master.exists():
@@ -301,9 +324,22 @@ def stop_processes(users: list[str], grace: float = 5.0) -> None:
             return
 
 
+def remove_cgroups(site: Site) -> list[str]:
+    """Remove the per-user cgroups the hub made (listed in state/cgroups.txt); those still
+    in use are returned."""
+    sys.path.insert(0, str(REPO / "hub"))
+    import limits
+
+    record = site.path("state", "cgroups.txt")
+    made = record.read_text().split() if record.exists() else []
+    parents = {str(Path(d).parent) for d in made}
+    return [str(d) for d in limits.remove([*made, *parents])]
+
+
 def down(site: Site) -> None:
-    """Undo up(): processes, users (with homes and groups), the whole root directory."""
+    """Undo up(): processes, cgroups, users (with homes and groups), the root directory."""
     stop_processes(site.users)
+    remove_cgroups(site)
     for name in site.users:
         if user_exists(name):
             subprocess.run(["userdel", "--remove", name], check=False,

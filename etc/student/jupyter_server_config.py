@@ -1,14 +1,8 @@
-"""Terminals of the course's JupyterLab run bash with etc/terminal.bashrc: the Python
-environment that runs this server (the course's .venv) comes first on their PATH."""
+"""The course's JupyterLab server: the settings both roles share (etc/jupyter_server_common.py);
+what differs by role is in this folder's JSON and labconfig files."""
 
 import os
-import sys
 
-c = get_config()  # noqa: F821  (provided by traitlets when Jupyter loads this file)
-
-os.environ["SPLINELAB_BIN"] = os.path.dirname(sys.executable)
-c.ServerApp.terminado_settings = {
-    "shell_command": ["bash", "--rcfile",
-                      os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))),
-                                   "terminal.bashrc")],
-}
+load_subconfig(  # noqa: F821  (provided by traitlets when Jupyter loads this file)
+    os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))),
+                 "jupyter_server_common.py"))

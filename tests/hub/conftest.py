@@ -3,16 +3,16 @@
 ``hub`` (session): a real JupyterHub set up by hub/slhub.py (Unix users ``slhubt-instructor``,
 ``slhubt-student1``, ``slhubt-student2`` with PAM passwords, the nbgrader exchange) in
 /srv/splinelab-hub-test, on ports 9250-9299 (proxy 9250, proxy API 9251, hub 9252, single-user
-servers 9260-9299). Whatever happens, the finalizer stops the hub and every process of those
-users, deletes the users with their homes and the directory, and checks that the ports are
-free again. The single-user environment is ``$SPLINELAB_HUB_VENV`` (``make hub-env`` builds it).
+servers 9260-9299; SPLINELAB_TEST_HUB_PORTS=LO-HI moves them). Whatever happens, the
+finalizer stops the hub and every process of those users, removes their cgroups, deletes the
+users with their homes and the directory, and checks that the ports are free again. The
+single-user environment is ``$SPLINELAB_HUB_VENV`` (``make hub-env`` builds it).
 """
 
 from __future__ import annotations
 
 import os
 import shutil
-import socket
 import subprocess
 import sys
 import time
@@ -26,15 +26,32 @@ HERE = Path(__file__).resolve().parent
 REPO = HERE.parents[1]
 sys.path.insert(0, str(REPO / "hub"))
 sys.path.insert(0, str(HERE))
+sys.path.insert(0, str(REPO / "tests" / "ui"))
 
 import slhub  # noqa: E402
+from ui_helpers import port_free  # noqa: E402  (one free-port check for both suites)
 
 ARTIFACTS = REPO / "build" / "hub"
 CHROMIUM = "/usr/bin/chromium"
 CHROMIUM_ARGS = ["--no-sandbox", "--disable-gpu", "--disable-background-networking",
                  "--disable-component-update", "--disable-sync", "--no-first-run"]
 TEST_ROOT = Path("/srv/splinelab-hub-test")
-PORTS = dict(port=9250, proxy_api_port=9251, hub_port=9252, spawn_ports=(9260, 9299))
+
+
+def hub_ports(span: str | None = None) -> dict:
+    """The test hub's ports: proxy 9250, proxy API 9251, hub 9252, single-user servers
+    9260-9299; SPLINELAB_TEST_HUB_PORTS=LO-HI moves them into that range (proxy LO, proxy API
+    LO+1, hub LO+2, servers LO+3..HI), e.g. for several people on one machine."""
+    span = span if span is not None else os.environ.get("SPLINELAB_TEST_HUB_PORTS")
+    if not span:
+        return dict(port=9250, proxy_api_port=9251, hub_port=9252, spawn_ports=(9260, 9299))
+    lo, hi = map(int, span.split("-"))
+    if hi - lo < 5:
+        raise ValueError(f"SPLINELAB_TEST_HUB_PORTS={span}: need at least 6 ports")
+    return dict(port=lo, proxy_api_port=lo + 1, hub_port=lo + 2, spawn_ports=(lo + 3, hi))
+
+
+PORTS = hub_ports()
 # JupyterLab settings written into each test user's home: render every cell (no windowing,
 # so every cell is in the DOM) and never ask about news (no network, no pop-up)
 LAB_SETTINGS = {
@@ -57,16 +74,6 @@ def pytest_collection_modifyitems(config, items):
     if drop:
         config.hook.pytest_deselected(items=drop)
         items[:] = keep
-
-
-def port_free(port: int) -> bool:
-    with socket.socket() as s:
-        s.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
-        try:
-            s.bind(("127.0.0.1", port))
-            return True
-        except OSError:
-            return False
 
 
 def grader_users() -> set[str]:

@@ -293,6 +293,9 @@ def test_role_config_hides_grading_tools_from_students(tmp_path):
         cfg = PyFileConfigLoader("nbgrader_config.py", path=str(tmp_path / role)).load_config()
         assert cfg.Exchange.root == "/x/exchange" and cfg.CourseDirectory.course_id == "splinelab"
         assert cfg.CourseDirectory.get("root") == root
+        # students' fetched work lands where the lessons point: ~/exercises/<a>/<a>.ipynb
+        work = cfg.Exchange.get("assignment_dir")
+        assert work == (os.path.expanduser("~/exercises") if role == "student" else None)
 
 
 def test_make_and_ci_run_the_hub_test():

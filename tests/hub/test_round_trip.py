@@ -112,7 +112,9 @@ def test_round_trip(hub, sessions, artifacts):
                 function = re.search(r"def (\w+)\(", solutions[grade_id]).group(1)
                 hub_ui.replace_cell(page, function, solutions[grade_id])
             hub_ui.save_notebook(page)
-            saved = slhub.home(student) / ASSIGNMENT / f"{ASSIGNMENT}.ipynb"
+            # where the lessons point: exercises/<a>/<a>.ipynb in the student's home
+            saved = (slhub.home(student) / slhub.STUDENT_WORK / ASSIGNMENT
+                     / f"{ASSIGNMENT}.ipynb")
             deadline = time.monotonic() + 30
             while time.monotonic() < deadline:
                 nb = nbformat.read(saved, as_version=4)
@@ -161,8 +163,8 @@ def test_round_trip(hub, sessions, artifacts):
 
         # -- nobody reads anybody else's work
         exchange = site.exchange / slhub.COURSE_ID
-        b_work = slhub.home(b) / ASSIGNMENT / f"{ASSIGNMENT}.ipynb"
-        b_feedback = next((slhub.home(b) / ASSIGNMENT / "feedback").rglob("*.html"))
+        b_work = slhub.home(b) / slhub.STUDENT_WORK / ASSIGNMENT / f"{ASSIGNMENT}.ipynb"
+        b_feedback = next((b_work.parent / "feedback").rglob("*.html"))
         sizes["submission_kb"] = round(b_work.stat().st_size / 1024, 1)
         sizes["feedback_kb"] = round(b_feedback.stat().st_size / 1024, 1)
         source = site.course_dir() / "source" / ASSIGNMENT / f"{ASSIGNMENT}.ipynb"

@@ -44,17 +44,29 @@ LAB_SETTINGS = {
 }
 
 
+def port_free(port: int) -> bool:
+    """Whether a server could listen on 127.0.0.1:port now (a port in TIME_WAIT counts as
+    free, as servers bind with SO_REUSEADDR)."""
+    with socket.socket() as s:
+        s.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
+        try:
+            s.bind(("127.0.0.1", port))
+            return True
+        except OSError:
+            return False
+
+
 def free_port() -> int:
     """A free 127.0.0.1 port; SPLINELAB_UI_PORTS=LO-HI picks one in that range instead."""
     span = os.environ.get("SPLINELAB_UI_PORTS")
-    candidates = range(int(span.split("-")[0]), int(span.split("-")[1]) + 1) if span else [0]
-    for port in candidates:
+    if not span:
         with socket.socket() as s:
-            try:
-                s.bind(("127.0.0.1", port))
-            except OSError:
-                continue
+            s.bind(("127.0.0.1", 0))
             return s.getsockname()[1]
+    lo, hi = map(int, span.split("-"))
+    for port in range(lo, hi + 1):
+        if port_free(port):
+            return port
     raise RuntimeError(f"no free port in SPLINELAB_UI_PORTS={span}")
 
 
