@@ -10,10 +10,12 @@ PORT   ?= 8888
 # make hub: the course on a local JupyterHub (run as root; see docs/deploy.md)
 HUB_ROOT     ?= /srv/splinelab-hub
 HUB_VENV     ?= /opt/splinelab-hub/venv
+HUB_UV_DIR   ?= $(dir $(HUB_VENV))uv
 # a Python every user may run (a pyenv build under /root is not): Debian's
 HUB_PYTHON   ?= /usr/bin/python3
 HUB_STUDENTS ?= 3
 HUB_PORT     ?= 9200
+HUB_SPAWN_PORTS ?= 9210-9249
 CHP          := hub/node_modules/.bin/configurable-http-proxy
 COURSE ?= build/course
 JUPYTER_LAB := MPLBACKEND= $(abspath $(BIN))/jupyter lab --allow-root --no-browser \
@@ -56,14 +58,18 @@ bench-ui: $(VENV)/.stamp-all
 	$(PY) benchmarks/bench_ui.py --runs 3
 
 # the single-user environment of the hub: splinelab[lab,hub], not editable (the same install
-# as deploy/Dockerfile), outside the checkout so students need no access to it. uv installs it
-# (measured: about 11 s from an empty cache against 4-7 min for pip; docs/deploy.md); the hub
-# runs from the same environment. The package itself is rebuilt each time (its sources changed).
-UV := $(HUB_VENV)/bin/uv
-$(HUB_VENV)/.stamp: pyproject.toml $(shell find splinelab -name '*.py')
-	$(HUB_PYTHON) -m venv $(HUB_VENV)
-	$(HUB_VENV)/bin/python -m pip --disable-pip-version-check -q install "uv>=0.5"
-	$(UV) pip install -q --python $(HUB_VENV)/bin/python --reinstall-package splinelab ".[lab,hub]"
+# as deploy/Dockerfile), outside the checkout so students need no access to it; the hub runs
+# from it too. uv makes and fills it (from an empty cache about 11 s here against 208 s for pip,
+# docs/deploy.md), with bytecode compiled, as students cannot write __pycache__ there. The
+# package itself is rebuilt each time (its sources changed).
+UV := $(HUB_UV_DIR)/bin/uv
+$(UV):
+	$(PYTHON) -m pip --disable-pip-version-check -q install --target $(HUB_UV_DIR) "uv>=0.5"
+
+$(HUB_VENV)/.stamp: pyproject.toml $(shell find splinelab -name '*.py') | $(UV)
+	$(UV) venv -q --allow-existing --python $(HUB_PYTHON) $(HUB_VENV)
+	$(UV) pip install -q --compile-bytecode --python $(HUB_VENV)/bin/python \
+		--reinstall-package splinelab ".[lab,hub]"
 	touch $@
 
 $(CHP): hub/package.json
@@ -75,7 +81,8 @@ hub-env: $(HUB_VENV)/.stamp $(CHP)
 # the hub runs from the same environment (it has jupyterhub); .venv is not needed
 hub: hub-env
 	$(HUB_VENV)/bin/python hub/slhub.py up --root $(HUB_ROOT) --venv $(abspath $(HUB_VENV)) \
-		--students $(HUB_STUDENTS) --port $(HUB_PORT) --proxy $(abspath $(CHP))
+		--students $(HUB_STUDENTS) --port $(HUB_PORT) --spawn-ports $(HUB_SPAWN_PORTS) \
+		--proxy $(abspath $(CHP))
 	$(HUB_VENV)/bin/python hub/slhub.py serve --root $(HUB_ROOT)
 
 hub-down:

@@ -13,12 +13,11 @@ owner root, group the instructor's, so only root and the instructor read it), co
 lessons (student edition, scripts/editions.py) into every home (``~/lessons``, the student's
 own writable copy; a read-only master stays in ``DIR/lessons``; fetched assignments land in
 ``~/exercises/<assignment>/`` beside them, as in the student's ``make lab``), the course
-(``exercises/`` without generated files) into ``~instructor/splinelab``, and makes the
-nbgrader exchange ``DIR/exchange`` with the mode nbgrader requires (0777; nbgrader itself
-creates the course's
-outbound 0755, inbound 2733 and feedback 0711 below it). The single-user servers run from
-``--venv`` (an environment with ``splinelab[lab,hub]`` installed, not editable, so nothing of
-the checkout, in particular not ``exercises/source``, has to be readable by students). Role
+(``exercises/`` without generated files) into ``~instructor/splinelab``, and makes the nbgrader
+exchange ``DIR/exchange`` with the mode nbgrader requires (0777; nbgrader itself creates the
+course's outbound 0755, inbound 2733 and feedback 0711 below it). The single-user servers run
+from ``--venv`` (an environment with ``splinelab[lab,hub]`` installed, not editable, so nothing
+of the checkout, in particular not ``exercises/source``, has to be readable by students). Role
 configuration lives in ``DIR/etc/student`` and ``DIR/etc/instructor`` (``JUPYTER_CONFIG_PATH``
 of the servers), the course's ``etc/<role>`` plus the exchange: students' JupyterLab shows the
 assignment list only; the instructor also gets the formgrader, the course list and the
@@ -336,10 +335,11 @@ def remove_cgroups(site: Site) -> list[str]:
     return [str(d) for d in limits.remove([*made, *parents])]
 
 
-def down(site: Site) -> None:
-    """Undo up(): processes, cgroups, users (with homes and groups), the root directory."""
+def down(site: Site) -> list[str]:
+    """Undo up(): processes, cgroups, users (with homes and groups), the root directory.
+    Returns the cgroups that could not be removed (none, normally)."""
     stop_processes(site.users)
-    remove_cgroups(site)
+    left = remove_cgroups(site)
     for name in site.users:
         if user_exists(name):
             subprocess.run(["userdel", "--remove", name], check=False,
@@ -350,6 +350,7 @@ def down(site: Site) -> None:
         except KeyError:
             pass
     shutil.rmtree(site.root, ignore_errors=True)
+    return left
 
 
 # ----------------------------------------------------------------------------------- grade
@@ -417,7 +418,10 @@ def main(argv: list[str]) -> int:
     ap.add_argument("--venv", default=DEFAULT_VENV, help="single-user environment")
     ap.add_argument("--proxy", default=str(REPO / "hub" / "node_modules" / ".bin"
                                            / "configurable-http-proxy"))
-    ap.add_argument("--port", type=int, default=9200)
+    ap.add_argument("--port", type=int, default=9200,
+                    help="the public port; the proxy's API and the hub take the next two")
+    ap.add_argument("--spawn-ports", default="9210-9249",
+                    help="LO-HI: the ports of the single-user servers")
     ap.add_argument("--etc", help="config: write ETC/student and ETC/instructor")
     ap.add_argument("--exchange", help="config: the nbgrader exchange root")
     ap.add_argument("--course-dir", help="config: the instructor's course directory")
@@ -434,7 +438,8 @@ def main(argv: list[str]) -> int:
         site = (Site.load(args.root) if Path(args.root, "site.json").exists() else
                 Site(root=args.root, prefix=args.prefix,
                      venv=args.venv, proxy=args.proxy,
-                     port=args.port, proxy_api_port=args.port + 1, hub_port=args.port + 2))
+                     port=args.port, proxy_api_port=args.port + 1, hub_port=args.port + 2,
+                     spawn_ports=tuple(map(int, args.spawn_ports.split("-")))))
         up(site, args.students)
         print(f"{len(site.students)} students, instructor {site.instructor}; "
               f"passwords in {site.passwords_file}")

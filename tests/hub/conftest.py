@@ -184,7 +184,7 @@ def hub(artifacts):
         if server is not None:
             server.stop()
             shutil.copy2(server.log_path, artifacts / "jupyterhub-final.log")
-        slhub.down(site)
+        cgroups_left = slhub.down(site)
         # the grading users scripts/grading.py made for this session's isolated grading
         graders = sorted(grader_users() - graders_before)
         slhub.stop_processes(graders)
@@ -195,9 +195,9 @@ def hub(artifacts):
         while time.monotonic() < deadline and not all(port_free(p) for p in all_ports()):
             time.sleep(0.5)
         busy = [p for p in all_ports() if not port_free(p)]
-        assert not leftovers and not busy and not TEST_ROOT.exists(), (
-            f"left behind: users {leftovers}, ports {busy}, {TEST_ROOT} exists: "
-            f"{TEST_ROOT.exists()}")
+        assert not leftovers and not busy and not TEST_ROOT.exists() and not cgroups_left, (
+            f"left behind: users {leftovers}, ports {busy}, cgroups {cgroups_left}, "
+            f"{TEST_ROOT} exists: {TEST_ROOT.exists()}")
 
 
 @pytest.fixture(scope="session")

@@ -129,3 +129,50 @@ def test_lesson_explorers_and_memory_per_user(hub, sessions, artifacts):
         page.screenshot(path=str(artifacts / f"{student}-{LESSON}-failed.png"))
         raise
 
+
+
+def test_kernel_cannot_exceed_the_memory_limit(hub, sessions):
+    """The student's server and its kernels share one cgroup with the hub's mem_limit: a kernel
+    may allocate within it, allocating beyond it kills that kernel (the OOM killer), and the
+    server lives on."""
+    import kernel_client
+    import limits
+
+    site = hub.site
+    student = site.students[1]
+    page = sessions(student)
+    server = f"{hub.url}/user/{student}"
+    [server_pid] = processes_of(student)["server"]
+    groups = limits.own_cgroups(proc_cgroup=f"/proc/{server_pid}/cgroup")
+    mem_dir = groups.get("v2") or groups["memory"]
+    assert f"splinelab-hub-{site.prefix.rstrip('-')}" in mem_dir.parts, mem_dir
+    limit_file, events = (("memory.max", "memory.events") if "v2" in groups else
+                          ("memory.limit_in_bytes", "memory.oom_control"))
+    limit = int((mem_dir / limit_file).read_text())
+    assert limit == 1 << 30 == {"1G": 1 << 30}[site.mem_limit]
+
+    def oom_kills() -> int:
+        return next(int(ln.split()[1]) for ln in (mem_dir / events).read_text().splitlines()
+                    if ln.startswith("oom_kill "))
+
+    kernel_id = kernel_client.start_kernel(page, server)
+    kernels = [p for p in processes_of(student)["kernel"]
+               if kernel_id in Path(f"/proc/{p}/cmdline").read_bytes().decode(errors="replace")]
+    assert kernels and all(limits.own_cgroups(proc_cgroup=f"/proc/{p}/cgroup") == groups
+                           for p in kernels), "the kernel is not in the student's cgroup"
+    within = kernel_client.execute(page, server, kernel_id, (
+        "import numpy as np\nblock = np.ones((256 << 20) // 8)\n"
+        "print('allocated', block.nbytes >> 20, 'MiB')"))
+    assert within["state"] == "idle" and "allocated 256 MiB" in within["stdout"], within
+    before = oom_kills()
+    beyond = kernel_client.execute(page, server, kernel_id, (
+        f"big = np.ones(int(1.5 * {limit}) // 8)\nprint('allocated', big.nbytes >> 20, 'MiB')"))
+    assert "allocated" not in beyond["stdout"], beyond
+    assert beyond["state"] in ("restarting", "dead", "closed") or beyond["error"], beyond
+    deadline = time.monotonic() + 30
+    while oom_kills() == before and time.monotonic() < deadline:
+        time.sleep(0.5)
+    assert oom_kills() > before, "no OOM kill recorded in the student's cgroup"
+    assert page.request.get(f"{server}/api/status").ok, "the server died with its kernel"
+    page.request.delete(f"{server}/api/kernels/{kernel_id}", headers={"X-XSRFToken": next(
+        (c["value"] for c in page.context.cookies() if c["name"] == "_xsrf"), "")})
