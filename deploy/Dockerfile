@@ -37,6 +37,12 @@ RUN python /tmp/splinelab-config/hub/slhub.py config --etc /etc/splinelab \
     && python /tmp/splinelab-config/hub/slhub.py lessons --out /opt/splinelab/lessons \
     && rm -rf /tmp/splinelab-config
 
+# the grader (scripts/grading.py and its modules) for the sharded autograde Job
+# (deploy/grading-job.yaml); it needs nothing beyond splinelab[lab]. Nothing secret: the hidden
+# tests live in the instructor's course, never in the image.
+COPY scripts/grading.py scripts/grading_shards.py scripts/grader_*.py scripts/notebooks.py \
+     /opt/splinelab/scripts/
+
 # the entry point copies the lessons into each new home on first start
 COPY deploy/start-singleuser.sh /usr/local/bin/start-singleuser.sh
 RUN chmod 0755 /usr/local/bin/start-singleuser.sh \

@@ -4,8 +4,12 @@
     python scripts/grading.py release           source/ -> release/ (student versions, nbgrader)
     python scripts/grading.py autograde         submitted/<student>/<a>/<a>.ipynb -> grades.csv
     python scripts/grading.py feedback          -> feedback/<student>/<a>.html
+    python scripts/grading.py shard --index K --count N --into DIR   one shard of submitted/
+    python scripts/grading.py merge DIR...      the shards' autograded results -> the course
 
 ``--course DIR`` works on another course directory (tests grade a temporary copy);
+``shard`` and ``merge`` split a big batch over several machines (Kubernetes Jobs,
+deploy/grading-job.yaml) and bring the results back (scripts/grading_shards.py);
 ``--timeout S`` overrides the per-cell timeout of nbgrader_config.py; ``--workers N`` grades N
 submissions at a time; ``--no-isolation`` runs submissions as the current user (for a machine
 where the grader is not root; the checks stay in a separate process, but nothing stops a
@@ -197,16 +201,43 @@ def write_csv(course: Path, res: dict) -> None:
             w.writerow([student, a, f"{r['score']:g}", f"{r['max_score']:g}", r["status"], flags])
 
 
+def shard_or_merge(args, course: Path) -> int:
+    import grading_shards
+
+    try:
+        if args.command == "shard":
+            if args.index is None or args.count is None or args.into is None:
+                raise ValueError("shard needs --index, --count and --into")
+            taken = grading_shards.make_shard(course, args.index, args.count, args.into)
+            print(f"shard {args.index}/{args.count}: {len(taken)} submission(s) in {args.into}")
+            return 0
+        if not args.shards:
+            raise ValueError("merge needs the shard directories")
+        res = grading_shards.merge(course, args.shards)
+    except ValueError as exc:
+        print(f"grading.py {args.command}: {exc}", file=sys.stderr)
+        return 2
+    print(f"merged {len(args.shards)} shard(s): {len(res)} result(s) in {course / 'grades.csv'}")
+    return 0
+
+
 def main(argv: list[str]) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("command", choices=["build", "release", "autograde", "feedback"])
+    ap.add_argument("command", choices=["build", "release", "autograde", "feedback", "shard",
+                                        "merge"])
+    ap.add_argument("shards", nargs="*", type=Path, help="merge: the graded shard directories")
     ap.add_argument("--course", type=Path, default=COURSE)
     ap.add_argument("--timeout", type=float, default=None)
     ap.add_argument("--check", action="store_true", help="build: fail if a source is stale")
     ap.add_argument("--workers", type=int, default=None)
     ap.add_argument("--no-isolation", action="store_true")
+    ap.add_argument("--index", type=int, help="shard: which shard (0..count-1)")
+    ap.add_argument("--count", type=int, help="shard: how many shards")
+    ap.add_argument("--into", type=Path, help="shard: the new shard's course directory")
     args = ap.parse_args(argv)
     course = args.course.resolve()
+    if args.command in ("shard", "merge"):
+        return shard_or_merge(args, course)
     if args.command == "build":
         stale = build(course, check=args.check)
         if args.check and stale:

@@ -306,3 +306,57 @@ def test_make_and_ci_run_the_hub_test():
              if ln.strip().startswith("make ")]
     assert steps[-2:] == ["make test-ui", "make test-hub"]
     assert os.access(REPO / ".ci" / "run", os.X_OK)
+
+
+# ------------------------------------------------------------- the sharded autograde Job
+@pytest.fixture(scope="module")
+def grading_job():
+    return yaml.safe_load((DEPLOY / "grading-job.yaml").read_text())
+
+
+def test_grading_job_is_an_indexed_job_of_the_course_image(grading_job, values, docker):
+    job = grading_job
+    assert job["apiVersion"] == "batch/v1" and job["kind"] == "Job"
+    spec = job["spec"]
+    assert spec["completionMode"] == "Indexed"
+    assert spec["completions"] >= 2 and spec["parallelism"] <= spec["completions"]
+    assert spec["template"]["spec"]["restartPolicy"] == "Never"
+    assert spec["template"]["spec"]["automountServiceAccountToken"] is False
+    [c] = spec["template"]["spec"]["containers"]
+    image = values["singleuser"]["image"]
+    assert c["image"] == f"{image['name']}:{image['tag']}"
+    env = {e["name"]: e["value"] for e in c["env"]}
+    assert int(env["SHARDS"]) == spec["completions"]
+    limit = c["resources"]["limits"]
+    assert limit["cpu"] == c["resources"]["requests"]["cpu"] and limit["memory"]
+
+
+def test_grading_job_shards_grades_and_keeps_the_course_hidden(grading_job, docker):
+    [c] = grading_job["spec"]["template"]["spec"]["containers"]
+    script = c["args"][0]
+    calls = [shlex.split(ln.strip().replace("\\\n", " ")) for ln in
+             script.replace("\\\n", " ").splitlines() if "grading.py" in ln]
+    assert [words[2] for words in calls] == ["shard", "autograde"], calls
+    shard, autograde = calls
+    opts = dict(zip(shard[3::2], shard[4::2]))
+    assert opts["--index"] == "$k" and 'k="${JOB_COMPLETION_INDEX}"' in script
+    assert opts["--count"] == "$SHARDS" and autograde[3:] == ["--course", opts["--into"]]
+    mounts = {m["name"]: m for m in c["volumeMounts"]}
+    course = mounts["course"]["mountPath"]
+    assert course == opts["--course"]
+    # the image has the grader at /opt/splinelab/scripts, so grading.py's repository root is
+    # /opt/splinelab and the sandbox hides <root>/exercises: the mounted course
+    copies = [shlex.split(args) for ins, args in docker if ins == "COPY"]
+    dest = next(w[-1] for w in copies if "scripts/grading.py" in w)
+    assert dest.rstrip("/") == "/opt/splinelab/scripts"
+    assert course == str(Path(dest).parent / "exercises")
+    assert shard[1] == '$scripts/grading.py' and 'scripts=/opt/splinelab/scripts' in script
+    sent = [w for w in copies if "scripts/grading.py" in w][0][:-1]
+    for module in ("grading_shards.py", "grader_autograde.py", "grader_jail.py",
+                   "grader_judge.py", "grader_runner.py", "notebooks.py"):
+        assert any(Path(REPO).glob(s) and fnmatch.fnmatch(f"scripts/{module}", s)
+                   for s in sent), module
+    # the shard's output lands in the course, where merge reads it
+    assert f"{course}/shards/shard-$k" in script
+    ctx = c["securityContext"]
+    assert ctx["runAsUser"] == 0 and "SYS_ADMIN" in ctx["capabilities"]["add"]
