@@ -90,6 +90,7 @@ hub-down:
 
 test-hub: $(VENV)/.stamp-all hub-env
 	SPLINELAB_TEST_HUB=1 SPLINELAB_HUB_VENV=$(abspath $(HUB_VENV)) SPLINELAB_HUB_PROXY=$(abspath $(CHP)) \
+		SPLINELAB_HUB_UV=$(abspath $(UV)) \
 		$(PY) -m pytest tests/hub -q -p no:randomly
 
 slides: $(VENV)/.stamp-lab

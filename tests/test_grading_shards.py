@@ -53,6 +53,7 @@ def scores(course: Path) -> dict[str, float]:
 @pytest.fixture(scope="module")
 def graded(tmp_path_factory):
     base = tmp_path_factory.mktemp("shards")
+    (base / "released").mkdir()
     released = _copy_course(base / "released")
     grading.release(released, [ASSIGNMENT])
     source = grading.source_notebook(released, ASSIGNMENT)

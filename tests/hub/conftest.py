@@ -70,7 +70,9 @@ def pytest_collection_modifyitems(config, items):
     keep, drop = [], []
     for item in items:
         mine = HERE in Path(str(item.fspath)).resolve().parents
-        (drop if mine and "hub" in getattr(item, "fixturenames", ()) else keep).append(item)
+        needs_hub = ("hub" in getattr(item, "fixturenames", ())
+                     or item.get_closest_marker("hub_only") is not None)
+        (drop if mine and needs_hub else keep).append(item)
     if drop:
         config.hook.pytest_deselected(items=drop)
         items[:] = keep

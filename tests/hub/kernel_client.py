@@ -12,6 +12,7 @@ import asyncio
 import datetime
 import json
 import uuid
+from concurrent.futures import ThreadPoolExecutor
 
 
 def start_kernel(page, server_url: str) -> str:
@@ -27,7 +28,9 @@ def execute(page, server_url: str, kernel_id: str, code: str, timeout: float = 1
     "closed" | "timeout"}: how the execution ended."""
     cookie = "; ".join(f"{c['name']}={c['value']}" for c in page.context.cookies())
     ws_url = server_url.replace("http", "ws", 1) + f"/api/kernels/{kernel_id}/channels"
-    return asyncio.run(_execute(ws_url, cookie, code, timeout))
+    # in a thread of its own: the sync Playwright API already runs an event loop in this one
+    with ThreadPoolExecutor(1) as pool:
+        return pool.submit(asyncio.run, _execute(ws_url, cookie, code, timeout)).result()
 
 
 async def _execute(ws_url: str, cookie: str, code: str, timeout: float) -> dict:
