@@ -234,7 +234,7 @@ def main(argv: list[str]) -> int:
     ap.add_argument("--index", type=int, help="shard: which shard (0..count-1)")
     ap.add_argument("--count", type=int, help="shard: how many shards")
     ap.add_argument("--into", type=Path, help="shard: the new shard's course directory")
-    args = ap.parse_args(argv)
+    args = ap.parse_intermixed_args(argv)  # merge --course C A B, as well as merge A B --course C
     course = args.course.resolve()
     if args.command in ("shard", "merge"):
         return shard_or_merge(args, course)
