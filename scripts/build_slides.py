@@ -82,6 +82,8 @@ TEMPLATE = """{%- extends 'index.html.j2' -%}
 /* MathJax 2's fast preview is left behind beside the typeset math when the page typesets
    twice (at start-up and in the template's init_mathjax): every formula showed twice */
 .reveal .MathJax_Preview { display: none !important; }
+/* answers the presenter unfolds under "check yourself" */
+.reveal details > :not(summary) { font-size: 85%; }
 </style>
 {% endblock html_head_css %}
 """
@@ -250,6 +252,8 @@ def exporter():
     c.SlidesExporter.reveal_transition = "none"
     c.SlidesExporter.reveal_theme = "white"    # bundled fonts ("simple" imports Google Fonts)
     c.SlidesExporter.template_file = "splinelab_offline.html.j2"
+    c.TagRemovePreprocessor.enabled = True     # figure cells tagged hide-input: the figure only
+    c.TagRemovePreprocessor.remove_input_tags = {notebooks.HIDE_INPUT_TAG}
     return SlidesExporter(config=c,
                           extra_loaders=[DictLoader({"splinelab_offline.html.j2": TEMPLATE})])
 

@@ -14,6 +14,10 @@ the audience would see:
   ("inner scroll");
 - ``fold``: a figure (``img``, ``svg``, ``canvas``) ends below or right of the visible frame.
 
+A code or output box (``pre``, ``code``) whose ``scrollWidth`` exceeds its ``clientWidth``
+counts as ``cut`` too. A slide with closed ``<details>`` (the answers of
+"check yourself") is measured once more with them open: what the presenter unfolds must fit.
+
 One line per slide ("03_hermite 4.0 ok" or "03_hermite 5.1 OVERFLOW tall 1340/700 px ...",
 indices are reveal's h.v), a per-deck and a total count of overflowing slides; the exit status
 is 1 if any slide overflows in any fragment state (2 if a deck cannot be opened).
@@ -59,10 +63,16 @@ MEASURE_JS = """
     return t.slice(0, 50);
   };
   // notes are for the speaker view; a fragment not shown yet is measured when it is shown
-  const hidden = (el) => el.closest('aside.notes, .fragment:not(.visible)') !== null;
+  // and the body of a closed <details> is measured in the slide's "details open" state
+  const folded = (el) => {
+    const d = el.closest('details:not([open])');
+    return d !== null && el.closest('summary') === null && el !== d;
+  };
+  const hidden = (el) => el.closest('aside.notes, .fragment:not(.visible)') !== null
+                         || folded(el);
   let bottom = frame.top, right = frame.left;
   for (const el of slide.querySelectorAll('*')) {
-    if (el.closest('aside.notes')) continue;
+    if (el.closest('aside.notes') || folded(el)) continue;
     const r = el.getBoundingClientRect();
     if (r.width === 0 && r.height === 0) continue;
     bottom = Math.max(bottom, r.bottom);
@@ -114,6 +124,16 @@ MEASURE_JS = """
                      what: over + ' px past the edge at "' + text + '" in "' + label(block) + '"'});
     }
   }
+  // a code or output box wider than it shows: cut, or scrolls sideways (text that merely
+  // runs past a box that does not clip is measured against the frame above)
+  for (const el of slide.querySelectorAll('pre, code')) {
+    if (hidden(el) || inMath(el) || el.clientWidth === 0) continue;
+    if (el.scrollWidth > el.clientWidth + tol) {
+      const over = el.scrollWidth - el.clientWidth;
+      problems.push({kind: 'cut', size: over, frame: 0,
+                     what: over + ' px wider than its box: "' + label(el) + '"'});
+    }
+  }
   // a box that scrolls vertically inside the slide hides part of its content
   for (const el of slide.querySelectorAll('*')) {
     if (hidden(el) || inMath(el)) continue;
@@ -155,6 +175,21 @@ MATHJAX_IDLE_JS = """
 """
 
 
+# A slide's closed <details> (the answers of "check yourself") opened, and closed again
+OPEN_DETAILS_JS = """
+() => {
+  const closed = [...Reveal.getCurrentSlide().querySelectorAll('details:not([open])')];
+  closed.forEach(d => { d.open = true; d.dataset.deckFitOpened = '1'; });
+  return closed.length;
+}
+"""
+CLOSE_DETAILS_JS = """
+() => Reveal.getCurrentSlide().querySelectorAll('details[data-deck-fit-opened]')
+  .forEach(d => { d.open = false; delete d.dataset.deckFitOpened; })
+"""
+DETAILS_OPEN = -2  # the fragment index recorded for the "details open" state
+
+
 def _key(problem: dict) -> tuple[str, str]:
     """The same problem in another fragment state: kind plus what, without the sizes."""
     if problem["kind"] == "tall" and problem["what"].startswith("content "):
@@ -192,7 +227,8 @@ class SlideFit:
             return f"{head} ok"
         parts = []
         for p in self.problems:
-            state = "" if p["f"] < 0 else f" [fragment {p['f']}]"
+            state = ("" if p["f"] == -1 else " [details open]" if p["f"] == DETAILS_OPEN
+                     else f" [fragment {p['f']}]")
             parts.append(f"{p['kind']} {p['what']}{state}")
         return f"{head} OVERFLOW " + "; ".join(parts)
 
@@ -229,6 +265,10 @@ def measure_deck(browser, deck: Path, timeout_ms: int = 60_000) -> list[SlideFit
             fit = slides.setdefault(key, SlideFit(name, *key))
             fit.states.append(m["f"])
             fit.add(m["problems"], m["f"])
+            if page.evaluate(OPEN_DETAILS_JS):  # answers the presenter unfolds must fit too
+                _settle(page)
+                fit.add(page.evaluate(MEASURE_JS, TOLERANCE_PX)["problems"], DETAILS_OPEN)
+                page.evaluate(CLOSE_DETAILS_JS)
             page.evaluate("() => Reveal.next()")
             _settle(page)
         return [slides[k] for k in sorted(slides)]

@@ -21,6 +21,8 @@ Cell roles that the editions (``scripts/editions.py``) act on:
   checks; :func:`reads` refuses anything else); the student edition collapses its code
   (``metadata.jupyter.source_hidden``).
 - tag ``instructor``: a cell for the instructor edition only (full notebooks, decks, RISE).
+- tag ``hide-input``: a code cell whose code the presenter does not show (plotting, table
+  layout); decks show only its output. Notebooks (both editions) keep the code.
 """
 
 from __future__ import annotations
@@ -34,6 +36,7 @@ import nbformat
 SLIDE_TYPES = {"slide", "subslide", "fragment", "-", "skip", "notes"}
 CHECK_TAG = "check"            # executable checks: skipped in decks, collapsed for students
 INSTRUCTOR_TAG = "instructor"  # instructor edition only
+HIDE_INPUT_TAG = "hide-input"  # decks show the cell's output only
 KERNELSPEC = {"display_name": "Python 3 (ipykernel)", "language": "python", "name": "python3"}
 
 

@@ -145,11 +145,11 @@ check(jc[:3] == [0, 0, 0] and jc[3] != 0, "cubic at a simple knot: C² and not C
 # nonzero on the span of $t$ survive, and the recursion becomes a small triangle. Knots
 # $0, 1, \dots, 6$, degree 2, $t = 2.5$ (span $[2, 3)$):
 #
-# | degree | nonzero values |
-# | --- | --- |
-# | 0 | $N_{2,0} = 1$ |
-# | 1 | $N_{1,1} = \tfrac{3 - 2.5}{1} = \tfrac12$, $\;N_{2,1} = \tfrac{2.5 - 2}{1} = \tfrac12$ |
-# | 2 | $N_{0,2} = \tfrac{3-2.5}{2}\cdot\tfrac12 = \tfrac18$, $\;N_{1,2} = \tfrac{1.5}{2}\cdot\tfrac12 + \tfrac{1.5}{2}\cdot\tfrac12 = \tfrac34$, $\;N_{2,2} = \tfrac{0.5}{2}\cdot\tfrac12 = \tfrac18$ |
+# * degree 0: $N_{2,0} = 1$
+# * degree 1: $N_{1,1} = \tfrac{3 - 2.5}{1} = \tfrac12$, $\;N_{2,1} = \tfrac{2.5 - 2}{1} = \tfrac12$
+# * degree 2: $N_{0,2} = \tfrac{3-2.5}{2}\cdot\tfrac12 = \tfrac18$,
+#   $\;N_{1,2} = \tfrac{1.5}{2}\cdot\tfrac12 + \tfrac{1.5}{2}\cdot\tfrac12 = \tfrac34$,
+#   $\;N_{2,2} = \tfrac{0.5}{2}\cdot\tfrac12 = \tfrac18$
 
 # %% slideshow={"slide_type": "subslide"}
 by_hand = [
@@ -317,6 +317,9 @@ check(curve.multiplicity(2.0) == 2 and curve.continuity_at(2.0) == 1,
 # 2. Fill in the triangle for knots $0,1,2,3,4,5$, degree 2, at $t = 2$. Which functions are nonzero?
 # 3. Why is $0/0 := 0$ not an arbitrary choice?
 # 4. A quadratic basis has a triple knot at $t = 3$. What happens to a curve built on it there?
+
+# %% [markdown] slideshow={"slide_type": "subslide"}
+# ### Check yourself: answers
 #
 # <details><summary>Answers</summary>
 #

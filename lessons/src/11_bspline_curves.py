@@ -181,37 +181,14 @@ check(all(agree), "moving P_i changes exactly the segments whose list names P_i"
 #   influence, and repeated interior knots lower the smoothness (lesson 10).
 
 # %% slideshow={"slide_type": "subslide"}
-P = np.array(
-    [
-        [0, 0],
-        [1, 2],
-        [2.5, 2.5],
-        [4, 1],
-        [5, 2.5],
-        [6.5, 2],
-        [7, 0],
-        [8, 1.0],
-    ]
-)
+P = np.array([[0, 0], [1, 2], [2.5, 2.5], [4, 1],
+              [5, 2.5], [6.5, 2], [7, 0], [8, 1.0]])
 uni, clamp = sl.BSpline.uniform(P, 3), sl.BSpline.clamped(P, 3)
-nonuni = sl.BSpline(
-    [0, 0, 0, 0, 0.1, 0.2, 0.6, 0.7, 1, 1, 1, 1], P, 3
-)
-print(
-    "uniform starts at",
-    uni(uni.domain[0]),
-    " clamped at",
-    clamp(0.0),
-    "=",
-    P[0],
-)
-print(
-    "clamped ends at",
-    clamp(1.0),
-    "= P_7; there are",
-    len(P),
-    "points P_0 … P_7",
-)
+nonuni = sl.BSpline([0, 0, 0, 0, 0.1, 0.2, 0.6, 0.7, 1, 1, 1, 1], P, 3)
+print("uniform starts at", uni(uni.domain[0]),
+      " clamped at", clamp(0.0), "=", P[0])
+print("clamped ends at", clamp(1.0),
+      "= P_7; there are", len(P), "points P_0 … P_7")
 
 # %% slideshow={"slide_type": "skip"} tags=["check"]
 def cross2(a, b):
@@ -463,7 +440,7 @@ ends = [np.linalg.norm(sl.chaikin(P, r)[0] - quad(2.0)) for r in range(4)]
 check_close(np.array(ends[:-1]) / np.array(ends[1:]), [2.0] * 3,
             "the end vertices only halve their distance per round");
 
-# %% slideshow={"slide_type": "subslide"}
+# %% slideshow={"slide_type": "subslide"} tags=["hide-input"]
 import matplotlib.pyplot as plt
 
 dense = quad(np.linspace(*quad.domain, 801))
@@ -498,7 +475,7 @@ plt.show()
 # 4. **Repeated control points pull the curve**: stacking copies of $P_i$ pulls the curve
 #    towards it; with $p$ copies a degree-$p$ curve passes through it.
 
-# %% slideshow={"slide_type": "subslide"}
+# %% slideshow={"slide_type": "subslide"} tags=["hide-input"]
 fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(7, 2.6))
 fig.canvas.toolbar_visible = False
 # hull of S_j's four points

@@ -275,7 +275,7 @@ check(not self_intersects(np.column_stack([s, s**2]))
       and self_intersects(np.array([[0, 0], [1, 1], [1, 0], [0, 1.0]])),
       "self_intersects: no for a parabola arc, yes for a bow tie");
 
-# %% slideshow={"slide_type": "subslide"}
+# %% slideshow={"slide_type": "subslide"} tags=["hide-input"]
 import matplotlib.pyplot as plt
 
 fig, ax = plt.subplots(figsize=(6, 3.5))

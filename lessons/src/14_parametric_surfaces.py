@@ -305,6 +305,9 @@ check(np.allclose(explorer.surface(0.0, np.array([0.0])), [[1.0, 0, 0]]),
 # 3. A torus is a surface of revolution. Of which curve, and where is its normal degenerate?
 # 4. You sweep a square profile along a helix with the Frenet frame. What do you see, and
 #    what does a rotation-minimizing frame change?
+
+# %% [markdown] slideshow={"slide_type": "subslide"}
+# ### Check yourself: answers
 #
 # <details><summary>Answers</summary>
 #

@@ -135,7 +135,7 @@ check(errors["forward"] >= errors["direct"],
 # `operation_counts` runs each method on *counting numbers*: every `+`/`-` adds one to an
 # addition counter and every `*`/`/` one to a multiplication counter. Nothing is typed in.
 
-# %% slideshow={"slide_type": "subslide"}
+# %% slideshow={"slide_type": "subslide"} tags=["hide-input"]
 from IPython.display import Markdown
 
 table = ts.operation_counts(net)
@@ -320,7 +320,8 @@ check(np.all(cos > 0.9), "the facet normals point outward, within 26°");
 # | `glMap2f(GL_MAP2_VERTEX_3, u1, u2, ustride, uorder, v1, v2, vstride, vorder, pts)` | a tensor-product Bézier patch | `BezierPatch(net)` |
 # | `glMapGrid2f(nu, ..., nv, ...)` + `glEvalMesh2(GL_FILL, 0, nu, 0, nv)` | a uniform triangle grid | `grid_mesh(patch, nu + 1, nv + 1)` |
 # | `glEnable(GL_AUTO_NORMAL)` | normals from the partials | `grid_mesh(..., normals=True)` |
-#
+
+# %% [markdown] slideshow={"slide_type": "subslide"}
 # Today the same work runs on the GPU: a **tessellation control shader** chooses per-edge and
 # inner tessellation levels (`gl_TessLevelOuter`, `gl_TessLevelInner`), the fixed tessellator
 # generates $(u, v)$ = `gl_TessCoord`, and a **tessellation evaluation shader** evaluates the

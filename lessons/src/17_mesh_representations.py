@@ -236,14 +236,13 @@ formula = {
     + 4 * ((F + 1) + C + (V + 1) + C + 4 * E),
     "half-edge": coords + 4 * (6 * E + V + F),
 }
-closed_tri = sp.solve(
-    [sp.Eq(3 * F, 2 * E), sp.Eq(V - E + F, chi)], [E, F], dict=True
-)[0]
+
+# %% slideshow={"slide_type": "subslide"}
+closed_tri = sp.solve([sp.Eq(3 * F, 2 * E), sp.Eq(V - E + F, chi)],
+                      [E, F], dict=True)[0]
 print(closed_tri)
-in_V = {
-    k: sp.expand(f.subs({C: 2 * E, B: 0}).subs(closed_tri))
-    for k, f in formula.items()
-}
+in_V = {k: sp.expand(f.subs({C: 2 * E, B: 0}).subs(closed_tri))
+        for k, f in formula.items()}
 for k, f in in_V.items():
     print(f"{k:15s} {f}")
 
@@ -313,7 +312,7 @@ check_equal(sizes["render-dynamic"] - baumgart, 8,
 # that stays the same is **constant**; work that grows with the mesh means the scheme had to
 # search.
 
-# %% slideshow={"slide_type": "subslide"}
+# %% slideshow={"slide_type": "subslide"} tags=["hide-input"]
 small_mesh = torus_grid(12, 12, triangles=True)
 large_mesh = torus_grid(24, 24, triangles=True)
 small = comparison_table(small_mesh, n_samples=6, seed=1)
@@ -465,13 +464,12 @@ check(split.euler_characteristic() == 2 and validate(split).ok, "χ is still 2, 
 
 # %% slideshow={"slide_type": "subslide"}
 bad_faces = list(box.faces)
-# one face turned inside out
-bad_faces[0] = bad_faces[0][::-1]
-# a third face on edge (0, 1)
-bad_faces.append((0, 1, 10))
-# vertex 10, and 11 used by nothing
-extra = [[0.5, -1.0, 1.0], [3.0, 3.0, 3.0]]
+bad_faces[0] = bad_faces[0][::-1]            # one face turned inside out
+bad_faces.append((0, 1, 10))                 # a third face on edge (0, 1)
+extra = [[0.5, -1.0, 1.0], [3.0, 3.0, 3.0]]  # vertex 10, and 11 used by nothing
 broken = validate(Mesh(np.vstack([box.vertices, extra]), bad_faces))
+
+# %% slideshow={"slide_type": "subslide"}
 broken
 
 # %% slideshow={"slide_type": "skip"} tags=["check"]
@@ -516,6 +514,9 @@ check("line 4" in message, "a face naming vertex 4 of 3 is rejected with its lin
 # 3. Why can't a vertex-vertex mesh tell you the face order, and what *can* it recover?
 # 4. Which scheme would you pick for an editor that splits and collapses edges? For the GPU?
 # 5. A closed triangle mesh has V = 1000 vertices and genus 3. How many edges and faces?
+
+# %% [markdown] slideshow={"slide_type": "subslide"}
+# ### Check yourself: answers
 #
 # <details><summary>Answers</summary>
 #

@@ -78,7 +78,7 @@ def closed(m):
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Primitives
 
-# %% slideshow={"slide_type": "subslide"}
+# %% slideshow={"slide_type": "subslide"} tags=["hide-input"]
 prims = {
     "triangle": M.triangle(),
     "square": M.square(),

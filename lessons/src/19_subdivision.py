@@ -104,7 +104,7 @@ print("gaps:", np.round(gaps, 5), " ratios:", np.round(ratios, 2))
 # %% slideshow={"slide_type": "skip"} tags=["check"]
 check(np.allclose(ratios, 4, rtol=0.1), "Chaikin: the gap to the curve shrinks 4× per step");
 
-# %% slideshow={"slide_type": "subslide"}
+# %% slideshow={"slide_type": "subslide"} tags=["hide-input"]
 fig, ax = plt.subplots(figsize=(6.5, 3))
 fig.canvas.toolbar_visible = False
 ax.plot(*pts.T, "o--", color="0.5", lw=1, label="control polygon")
@@ -351,7 +351,7 @@ check({tuple(np.abs(p)) for p in cc.vertices[20:]} == {(1, 0, 0), (0, 1, 0), (0,
 # %% [markdown] slideshow={"slide_type": "subslide"}
 # ### Convergence to the bicubic B-spline
 
-# %% slideshow={"slide_type": "subslide"}
+# %% slideshow={"slide_type": "subslide"} tags=["hide-input"]
 cc_gaps, cubic_limit = gaps_to(3, "catmull-clark")
 fig, ax = plt.subplots(figsize=(6, 2.8))
 fig.canvas.toolbar_visible = False
@@ -397,27 +397,15 @@ e_nb = [x for e in ring for x in e if x != 0]
 # diagonal neighbours
 f_nb = [f[(f.index(0) + 2) % 4] for f in cc.faces if 0 in f]
 n0 = len(e_nb)
-v_inf = (
-    n0**2 * cc.vertices[0]
-    + 4 * cc.vertices[e_nb].sum(0)
-    + cc.vertices[f_nb].sum(0)
-) / (n0 * (n0 + 5))
-track = np.array(
-    [M.catmull_clark(M.cube(), k).vertices[0] for k in range(1, 7)]
-)
+v_inf = (n0**2 * cc.vertices[0] + 4 * cc.vertices[e_nb].sum(0)
+         + cc.vertices[f_nb].sum(0)) / (n0 * (n0 + 5))
+track = np.array([M.catmull_clark(M.cube(), k).vertices[0]
+                  for k in range(1, 7)])
 steps = np.abs(track - v_inf)[:, 0]
-radius = np.linalg.norm(
-    M.catmull_clark(M.cube(), 4).vertices, axis=1
-)
-print(
-    "limit of corner 0:",
-    v_inf,
-    "| ratios:",
-    np.round(steps[:-1] / steps[1:], 2),
-)
-print(
-    f"level-4 radius {radius.min():.4f} to {radius.max():.4f}"
-)
+radius = np.linalg.norm(M.catmull_clark(M.cube(), 4).vertices, axis=1)
+print("limit of corner 0:", v_inf,
+      "| ratios:", np.round(steps[:-1] / steps[1:], 2))
+print(f"level-4 radius {radius.min():.4f} to {radius.max():.4f}")
 
 # %% slideshow={"slide_type": "skip"} tags=["check"]
 vs, es, fs = sp.symbols("v e f")
