@@ -55,6 +55,10 @@ widgets.VBox([fig.canvas, widgets.HTML("readout")])
 
 # %% slideshow={"slide_type": "fragment"}
 print("fragment-marker-" + "two")
+
+# %% slideshow={"slide_type": "subslide"} tags=["hide-input"]
+hidden_code_marker = "output-of-a-" + "hide-input-cell"
+print(hidden_code_marker)
 """
 
 URL_ATTRS = {"src", "href", "data", "poster", "srcset"}
@@ -289,4 +293,12 @@ def test_decks_hide_prompts(decks):
     _, built = decks
     text = built["play"][1].read_text(encoding="utf-8")
     assert ".jp-InputPrompt, .jp-OutputPrompt { display: none; }" in text
-    assert ".reveal .jp-Cell-inputArea { overflow: visible !important; }" in text
+    assert ".reveal .jp-OutputArea-child { overflow: visible !important; }" in text
+    assert ".reveal .MathJax_Preview { display: none !important; }" in text
+
+
+def test_hide_input_cell_shows_only_its_output(decks):
+    _, built = decks
+    text = built["play"][1].read_text(encoding="utf-8")
+    assert "output-of-a-hide-input-cell" in text
+    assert "hidden_code_marker" not in text, "the code of a hide-input cell reached the deck"

@@ -7,19 +7,16 @@ headless chromium via file:// and checks:
 - lesson 03's deck: no request leaves the disk, nothing fails to load, reveal.js starts,
   MathJax typesets the math, every figure image decodes, the arrow key reveals fragments;
 - every deck, at 1280x720, every slide and every fragment state (scripts/deck_fit.py): no
-  content taller than the frame, no code line cut at the right, no figure below the fold.
-  0 overflowing slides is the goal. Before the lesson rewrites 195 of 245 slides overflowed;
-  the decks that still overflow are listed in deck_fit_budget.json with their measured count
-  plus one (two runs of the same decks differed by one slide), and a deck may never overflow
-  on more slides than its budget (a lesson not listed: 0), so
-  the count can only go down; the failure lists each overflowing slide.
+  content taller than the frame (nor once the presenter unfolds a slide's <details>), no
+  code line cut at the right, no figure below the fold: 0 overflowing slides in every deck
+  (before the lesson rewrites 195 of 245 slides overflowed); the failure lists each
+  overflowing slide.
 
 Screenshots go to build/ui/.
 """
 
 from __future__ import annotations
 
-import json
 import os
 import subprocess
 import sys
@@ -31,7 +28,6 @@ from ui_helpers import LESSONS, ROOT
 sys.path.insert(0, str(ROOT / "scripts"))
 import deck_fit  # noqa: E402
 
-BUDGET = json.loads((Path(__file__).with_name("deck_fit_budget.json")).read_text())
 LESSON_PATHS = sorted(LESSONS.glob("[0-9][0-9]_*.ipynb"))
 DECK_LESSON = next(iter(sorted(LESSONS.glob("03_*.ipynb"))), None) or next(
     iter(LESSON_PATHS), None)
@@ -71,10 +67,8 @@ def test_every_slide_fits_1280x720(browser, decks, lesson, artifacts):
     bad = [f for f in fits if f.overflows]
     (artifacts / f"deck-fit-{lesson.stem}.txt").write_text(
         "\n".join(f.line() for f in fits) + "\n")
-    budget = BUDGET.get(lesson.stem, 0)
-    assert len(bad) <= budget, (
-        f"{len(bad)} of {len(fits)} slides of {lesson.stem} overflow 1280x720 "
-        f"(budget {budget}):\n" + "\n".join(f.line() for f in bad))
+    assert not bad, (f"{len(bad)} of {len(fits)} slides of {lesson.stem} overflow 1280x720:\n"
+                     + "\n".join(f.line() for f in bad))
 
 
 def test_deck_works_offline_in_the_browser(browser, deck, artifacts):
@@ -142,6 +136,14 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 fig, ax = plt.subplots(figsize=(4, 9))
 ax.plot([0, 1], [0, 1])
+
+# %% [markdown] slideshow={"slide_type": "slide"}
+# # Answers that fit only while folded
+#
+# <details><summary>Answers</summary>
+#
+''' + "".join(f"# {i}. answer line {i}\n" for i in range(1, 31)) + '''#
+# </details>
 '''
 
 
@@ -164,4 +166,5 @@ def test_deck_fit_sees_tall_cut_and_fold(browser, tmp_path):
     assert kinds[2] == ["cut"], fits[2].line()
     assert "fold" in kinds[3], fits[3].line()
     assert [p["f"] for p in fits[3].problems if p["kind"] == "fold"] == [0]  # after the click
-    assert len(fits) == 4 and fits[3].states == [-1, 0]
+    assert [(p["kind"], p["f"]) for p in fits[4].problems] == [("tall", deck_fit.DETAILS_OPEN)]
+    assert len(fits) == 5 and fits[3].states == [-1, 0]
