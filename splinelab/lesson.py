@@ -8,8 +8,8 @@ A lesson states a result and proves it in the same breath::
 Each call prints ``✓ <claim>`` when the claim holds and raises ``AssertionError`` with
 ``✗ <claim>`` and what differed when it does not, so executing a lesson top to bottom is a test
 of every claim it makes while a reader sees only the result lines. Only numpy is needed here;
-SymPy objects are compared with their own ``==`` (structural equality after ``simplify`` of the
-difference for matrices and expressions).
+SymPy objects are compared structurally, then by ``simplify`` of their difference, then by
+``sympy.Eq`` (sets, infinities).
 """
 
 from __future__ import annotations
@@ -82,11 +82,34 @@ def check_close(actual, expected, claim: str, *, atol: float = 1e-12,
     return _passed(claim)
 
 
+def _sympy_equal(sp, a, e) -> bool:
+    """Structurally equal, or mathematically: the simplified difference is zero, or, where
+    no difference exists (sets, truth values) or it is undefined (``-oo - (-oo)`` is NaN),
+    ``sympy.Eq`` decides to true."""
+    if a == e:
+        return True
+    if isinstance(a, sp.MatrixBase) and isinstance(e, sp.MatrixBase):
+        return all(_sympy_equal(sp, x, y) for x, y in zip(a, e))
+    if isinstance(a, sp.Expr) and isinstance(e, sp.Expr):
+        diff = sp.simplify(a - e)
+        if diff.is_zero:
+            return True
+        if diff.has(sp.nan) or not diff.is_finite:
+            return sp.Eq(a, e) is sp.true
+        return False
+    try:
+        return sp.Eq(a, e) is sp.true
+    except (TypeError, ValueError):  # nothing to compare (an expression against a set)
+        return False
+
+
 def check_equal(actual, expected, claim: str) -> Passed:
     """``✓ claim`` if ``actual`` equals ``expected`` exactly.
 
-    numpy arrays (or lists) compare elementwise with equal shapes; SymPy matrices and
-    expressions compare after simplifying their difference to zero; anything else by ``==``.
+    numpy arrays (or lists) compare elementwise with equal shapes; SymPy objects are equal
+    if structurally equal or if their simplified difference is zero, matrices entry by entry;
+    where there is no difference (sets such as ``EmptySet``, truth values) or it is undefined
+    (``-oo - (-oo)``), ``sympy.Eq`` must evaluate to true; anything else by ``==``.
     """
     _claim(claim)
     if hasattr(actual, "free_symbols") or hasattr(expected, "free_symbols"):
@@ -96,9 +119,7 @@ def check_equal(actual, expected, claim: str) -> Passed:
         if getattr(a, "shape", ()) != getattr(e, "shape", ()):
             raise CheckFailed(f"✗ {claim}: shape {getattr(a, 'shape', ())} differs from the "
                               f"expected {getattr(e, 'shape', ())}")
-        diff = sp.simplify(a - e)
-        ok = diff.is_zero_matrix if hasattr(diff, "is_zero_matrix") else diff == 0
-        ok = bool(ok)
+        ok = _sympy_equal(sp, a, e)
     elif isinstance(actual, (np.ndarray, list, tuple)) or isinstance(expected, np.ndarray):
         a, e = np.asarray(actual), np.asarray(expected)
         ok = a.shape == e.shape and bool(np.array_equal(a, e))

@@ -25,6 +25,12 @@ def test_a_true_claim_prints_one_tick_line(capsys):
     lambda: check_equal(sp.Matrix([[1, 2]]), sp.Matrix([[1, 3]]), "false claim"),
     lambda: check_equal(sp.Matrix([[1, 2]]), sp.Matrix([[1], [2]]), "false claim"),
     lambda: check_equal(sp.sin(sp.Symbol("x")) ** 2, 1, "false claim"),
+    lambda: check_equal(-sp.oo, sp.oo, "false claim"),
+    lambda: check_equal(sp.oo, 10**100, "false claim"),
+    lambda: check_equal(sp.EmptySet, sp.FiniteSet(0), "false claim"),
+    lambda: check_equal(sp.Interval(0, 1), sp.Interval.open(0, 1), "false claim"),
+    lambda: check_equal(sp.EmptySet, 0, "false claim"),
+    lambda: check_equal(sp.Matrix([[sp.oo, 1]]), sp.Matrix([[-sp.oo, 1]]), "false claim"),
 ])
 def test_a_false_claim_raises_and_prints_nothing(call, capsys):
     with pytest.raises(CheckFailed, match="✗ false claim"):
@@ -35,6 +41,19 @@ def test_a_false_claim_raises_and_prints_nothing(call, capsys):
 def test_symbolic_equality_is_mathematical_not_textual():
     x = sp.Symbol("x")
     assert check_equal(sp.sin(x) ** 2 + sp.cos(x) ** 2, 1, "sin² + cos² = 1")
+
+
+def test_infinities_and_sets_compare_where_a_difference_is_undefined():
+    x = sp.Symbol("x")
+    assert check_equal(sp.limit(-1 / (1 - x), x, 1, "-"), -sp.oo, "a limit of −∞")
+    assert check_equal(sp.Matrix([[sp.oo, sp.sin(x) ** 2 + sp.cos(x) ** 2]]),
+                       sp.Matrix([[sp.oo, 1]]), "a matrix holding ∞")
+    y = sp.Symbol("y")
+    assert check_equal(sp.linsolve([x + y - 1, x + y - 2], [x, y]), sp.EmptySet,
+                       "an inconsistent system has no solution")
+    assert check_equal(sp.solveset(x**2 - 1, x), sp.FiniteSet(-1, 1), "x² = 1 at ±1")
+    assert check_equal(sp.Union(sp.Interval(0, 1), sp.Interval(1, 2)), sp.Interval(0, 2),
+                       "the union of adjacent intervals")
 
 
 def test_claim_must_be_text():

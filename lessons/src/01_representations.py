@@ -64,7 +64,7 @@ roots = sp.solve(sp.Eq(x**2 + y**2, 1), y)  # implicit: TWO y for each x
 print("dy/dx =", slope, "   y(x) =", roots)
 
 # %% slideshow={"slide_type": "skip"} tags=["check"]
-check(sp.limit(slope, x, 1, "-") == -sp.oo, "dy/dx → −∞ at (1, 0): a vertical tangent")
+check_equal(sp.limit(slope, x, 1, "-"), -sp.oo, "dy/dx → −∞ at (1, 0): a vertical tangent")
 check_equal(len(roots), 2, "the circle has two y for each |x| < 1: no single y = f(x)")
 
 # %% [markdown] slideshow={"slide_type": "subslide"}
@@ -526,7 +526,7 @@ check(c[0] == 0 and classify(c) == "parabola", "the conic through points of x = 
 B, C, D, E, F_ = sp.symbols("B C D E F")
 a_is_one = sp.Matrix([conic_row(p)[1:] for p in sideways])
 rhs = -sp.Matrix([p[0] ** 2 for p in sideways])
-check(sp.linsolve((a_is_one, rhs), [B, C, D, E, F_]) == sp.EmptySet,
+check_equal(sp.linsolve((a_is_one, rhs), [B, C, D, E, F_]), sp.EmptySet,
             "with the notes' A = 1 the system has no solution")
 
 

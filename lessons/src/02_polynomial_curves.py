@@ -245,8 +245,8 @@ for n, (rank, free) in {2: (3, 0), 3: (4, 0), 4: (4, 1)}.items():
     check(A_n.rank() == rank and len(A_n.nullspace()) == free,
           f"degree {n}: rank {rank}, {free} free coefficient(s)")
 a2, b2, c2 = sp.symbols("a2 b2 c2")
-check(sp.linsolve((end_constraints(2), sp.Matrix([0, 1, 0, 0])), [a2, b2, c2]) == sp.EmptySet,
-      "no quadratic has P(0) = 0, P(1) = 1, P'(0) = P'(1) = 0")
+check_equal(sp.linsolve((end_constraints(2), sp.Matrix([0, 1, 0, 0])), [a2, b2, c2]),
+            sp.EmptySet, "no quadratic has P(0) = 0, P(1) = 1, P'(0) = P'(1) = 0")
 check_equal(end_constraints(3).solve(sp.Matrix([0, 1, 0, 0])), sp.Matrix([-2, 3, 0, 0]),
             "the cubic −2t³ + 3t² does")
 
