@@ -78,12 +78,13 @@ TEMPLATE = """{%- extends 'index.html.j2' -%}
 /* nothing scrolls inside a slide: a box that overflows shows it (deck_fit measures it) */
 .reveal .jp-RenderedHTMLCommon, .reveal .jp-OutputArea-output,
 .reveal .jp-OutputArea-output pre, .reveal .jp-InputArea, .reveal .jp-InputArea-editor,
-.reveal .jp-Cell-inputArea, .reveal .jp-OutputArea, .reveal .jp-OutputArea-child { overflow: visible !important; }
+.reveal .jp-Cell-inputArea, .reveal .jp-OutputArea,
+.reveal .jp-OutputArea-child { overflow: visible !important; }
 /* MathJax 2's fast preview is left behind beside the typeset math when the page typesets
    twice (at start-up and in the template's init_mathjax): every formula showed twice */
 .reveal .MathJax_Preview { display: none !important; }
 /* answers the presenter unfolds under "check yourself" */
-.reveal details > :not(summary) { font-size: 85%; }
+.reveal details { font-size: 75%; }
 </style>
 {% endblock html_head_css %}
 """

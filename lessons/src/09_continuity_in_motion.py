@@ -59,8 +59,8 @@ def quiet(fig):
 # ## The idea: the parameter is time
 #
 # Play a path as an animation: frame $i$ shows the camera at $r(t_i)$ with equal steps
-# $t_i = i\,\Delta t$. Then $r'(t)$ is the camera's **velocity** (the dots are spaced by about
-# $|r'|\,\Delta t$) and $r''(t)$ its **acceleration**, the force a passenger feels. At a joint:
+# $t_i = i\,\Delta t$. Then $r'(t)$ is the camera's **velocity** (dots $\approx |r'|\,\Delta t$
+# apart) and $r''(t)$ its **acceleration**, the force a passenger feels. At a joint:
 #
 # | joint | what jumps | what the passenger feels |
 # |---|---|---|
