@@ -72,6 +72,15 @@ URLS = {
 # overhang the line box by a few pixels; a line too long is still measured against the frame).
 TEMPLATE = """{%- extends 'index.html.j2' -%}
 {% block html_head_js_mermaidjs %}{% endblock html_head_js_mermaidjs %}
+{% block html_head_js_mathjax %}
+{{ super() }}
+<script type="text/x-mathjax-config">
+/* (run by MathJax after nbconvert's configuration above) no automatic line breaks: MathJax
+   typesets the slides that are not shown at width 0 and broke every formula on them at each
+   operator (a list of three equations grew to 1100 px) */
+MathJax.Hub.Config({CommonHTML: {linebreaks: {automatic: false}}});
+</script>
+{% endblock html_head_js_mathjax %}
 {% block html_head_css %}
 <style type="text/css">
 .jp-InputPrompt, .jp-OutputPrompt { display: none; }
