@@ -107,6 +107,19 @@ check(all(closed(m) == (name not in flat) for name, m in prims.items()),
       "the solids are closed, the flat ones are not")
 check(all(m.euler_characteristic() == (1 if name in flat else 2) for name, m in prims.items()),
       "χ = 2 for the solids, 1 for the discs")
+
+def vef_expected(n=8, m=4, k=1):
+    """V, E, F by counting: a fan, a prism, a uv sphere, a once-subdivided icosahedron."""
+    return {"triangle": (3, 3, 1), "square": (4, 4, 1), "disk(8)": (n + 1, 2 * n, n),
+            "cube": (8, 12, 6), "pyramid": (5, 8, 5), "cylinder(8)": (2 * n, 3 * n, n + 2),
+            "uv_sphere(8, 4)": (n * (m - 1) + 2, n * (2 * m - 1), n * m),
+            "icosphere(1)": (10 * 4**k + 2, 30 * 4**k, 20 * 4**k)}
+
+
+check(all((m.n_vertices, m.n_edges, m.n_faces) == vef_expected()[name]
+          for name, m in prims.items()),
+      "the table's V, E, F: disk(n) (n+1, 2n, n), cylinder(n) (2n, 3n, n+2), "
+      "uv_sphere(n, m) (n(m−1)+2, n(2m−1), nm), icosphere(k) (10·4ᵏ+2, 30·4ᵏ, 20·4ᵏ)")
 check_close(M.signed_volume(M.cube()), 8.0, "the cube [−1, 1]³ has volume +8 (normals point out)")
 check_close(M.signed_volume(M.pyramid(2.0, 1.0)), 4.0 / 3.0, "the pyramid: base × height / 3");
 
