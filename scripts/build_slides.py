@@ -17,6 +17,8 @@ execution every figure a cell creates is also captured as a PNG, and widget outp
 would need the widget manager from a CDN) are dropped in favour of that picture. A lesson that
 raises or times out fails the build loudly (exit status 1) and leaves no deck behind; one that
 runs longer than the 20 s lesson budget is reported. ``--no-execute`` exports the sources only.
+A code cell tagged ``hide-input`` shows only its output in the deck (figures, tables whose
+code the presenter does not show); ``check`` cells are never in a deck.
 
 Usage: ``python scripts/build_slides.py [--no-execute] [--out DIR] [--timeout S] [LESSON ...]``
 
