@@ -17,6 +17,8 @@ execution every figure a cell creates is also captured as a PNG, and widget outp
 would need the widget manager from a CDN) are dropped in favour of that picture. A lesson that
 raises or times out fails the build loudly (exit status 1) and leaves no deck behind; one that
 runs longer than the 20 s lesson budget is reported. ``--no-execute`` exports the sources only.
+A code cell tagged ``hide-input`` shows only its output in the deck (figures, tables whose
+code the presenter does not show); ``check`` cells are never in a deck.
 
 Usage: ``python scripts/build_slides.py [--no-execute] [--out DIR] [--timeout S] [LESSON ...]``
 
@@ -72,13 +74,28 @@ URLS = {
 # overhang the line box by a few pixels; a line too long is still measured against the frame).
 TEMPLATE = """{%- extends 'index.html.j2' -%}
 {% block html_head_js_mermaidjs %}{% endblock html_head_js_mermaidjs %}
+{% block html_head_js_mathjax %}
+{{ super() }}
+<script type="text/x-mathjax-config">
+/* (run by MathJax after nbconvert's configuration above) no automatic line breaks: MathJax
+   typesets the slides that are not shown at width 0 and broke every formula on them at each
+   operator (a list of three equations grew to 1100 px) */
+MathJax.Hub.Config({CommonHTML: {linebreaks: {automatic: false}}});
+</script>
+{% endblock html_head_js_mathjax %}
 {% block html_head_css %}
 <style type="text/css">
 .jp-InputPrompt, .jp-OutputPrompt { display: none; }
 /* nothing scrolls inside a slide: a box that overflows shows it (deck_fit measures it) */
 .reveal .jp-RenderedHTMLCommon, .reveal .jp-OutputArea-output,
 .reveal .jp-OutputArea-output pre, .reveal .jp-InputArea, .reveal .jp-InputArea-editor,
-.reveal .jp-Cell-inputArea { overflow: visible !important; }
+.reveal .jp-Cell-inputArea, .reveal .jp-OutputArea,
+.reveal .jp-OutputArea-child { overflow: visible !important; }
+/* MathJax 2's fast preview is left behind beside the typeset math when the page typesets
+   twice (at start-up and in the template's init_mathjax): every formula showed twice */
+.reveal .MathJax_Preview { display: none !important; }
+/* answers the presenter unfolds under "check yourself" */
+.reveal details { font-size: 75%; }
 </style>
 {% endblock html_head_css %}
 """
@@ -247,6 +264,8 @@ def exporter():
     c.SlidesExporter.reveal_transition = "none"
     c.SlidesExporter.reveal_theme = "white"    # bundled fonts ("simple" imports Google Fonts)
     c.SlidesExporter.template_file = "splinelab_offline.html.j2"
+    c.TagRemovePreprocessor.enabled = True     # figure cells tagged hide-input: the figure only
+    c.TagRemovePreprocessor.remove_input_tags = {notebooks.HIDE_INPUT_TAG}
     return SlidesExporter(config=c,
                           extra_loaders=[DictLoader({"splinelab_offline.html.j2": TEMPLATE})])
 
