@@ -140,15 +140,60 @@ def steps_for(sub, released, plan: dict) -> tuple[list[dict], dict[str, list[str
 # ------------------------------------------------------------------------ one submission
 def run_submission(job_dir: Path, sub_path: Path, released_path: Path, steps: list[dict],
                    plan: dict, slot: int, timeout: float, isolate: bool, hide: list[Path]):
+    """Run the steps in the sandbox; if the runner had to be killed in a step (it ignored the
+    timeout's interrupts), go on in a fresh runner: it replays the cells before that step for
+    their definitions (skipping any that ran out of time) and answers the rest, so every cell
+    after a runaway one is still judged. Returns the run_job result of the whole."""
     job = {"steps": steps, "modules": plan["modules"], "output_limit": OUTPUT_LIMIT,
-           "paths": [str(ROOT)], "deny": [str(p) for p in hide]}
+           "paths": [str(ROOT)], "deny": [str(p) for p in hide], "timeout": timeout}
     files = {sub_path.name: sub_path}
     for extra in released_path.parent.iterdir():  # the assignment's data files
         if extra.is_file() and extra.suffix != ".ipynb":
             files[extra.name] = extra
-    n_steps = len(steps)
-    cpu = int(timeout * max(4, n_steps)) + 30
-    return grader_jail.run_job(job, files, job_dir, slot, timeout, isolate, hide, cpu)
+    cpu = int(timeout * max(4, len(steps))) + 30
+
+    def run(job_steps, n):
+        return grader_jail.run_job(dict(job, steps=job_steps), files,
+                                   job_dir.with_name(f"{job_dir.name}-{n}") if n else job_dir,
+                                   slot, timeout, isolate, hide, cpu)
+
+    whole = run(steps, 0)
+    killed = []  # the steps a runner was killed in
+    while whole["status"] == "killed after the cell timeout" and whole["killed_step"] is not None \
+            and len(killed) < len(steps):
+        k = whole["killed_step"]
+        killed.append(k)
+        timed_out = set(killed) | _timed_out_steps(whole["events"])
+        resume = [{"kind": "skip", "cell": s["cell"]} if j in timed_out and j <= k
+                  else dict(s, replay=True) if j < k else s for j, s in enumerate(steps)]
+        nxt = run(resume, len(killed))
+        events = whole["events"] + [
+            {"event": "flag", "flag": "timeout"},  # (the killed step is the current one)
+            {"event": "end", "step": k, "answers": None, "stdout": "",
+             "error": "CellTimeoutError: the cell ran out of time (the interrupt was ignored)"}]
+        current = None
+        for ev in nxt["events"]:  # the replayed steps said their piece in the earlier run
+            if ev.get("event") == "begin":
+                current = ev.get("step")
+            if ev.get("event") == "done" or (isinstance(current, int) and current > k):
+                events.append(ev)
+        log = whole["stdout"] + f"\n--- resumed after the kill in cell {steps[k]['cell']}\n"
+        whole = dict(nxt, events=events, stdout=(log + nxt["stdout"])[-8000:],
+                     output_limit_hit=whole["output_limit_hit"] or nxt["output_limit_hit"])
+    if killed and whole["status"] == "ok":
+        cells = ", ".join(steps[k]["cell"] for k in killed)
+        whole["status"] = f"ok (resumed after a kill at the cell timeout in {cells})"
+    return whole
+
+
+def _timed_out_steps(events) -> set[int]:
+    out, current = set(), None
+    for ev in events:
+        if ev.get("event") == "begin":
+            current = ev.get("step")
+        elif ev.get("event") == "flag" and ev.get("flag") == "timeout":
+            out.add(current)
+    return out
 
 
 def collect(steps: list[dict], run: dict, integrity_flags: dict) -> tuple[dict, dict, dict]:
@@ -293,8 +338,11 @@ def _run_one(course, book, student, job_dir, slots, timeout, isolate, hide, plan
     finally:
         slots.put(slot)
     answers, flags, outputs = collect(steps, run, iflags)
-    return {"status": run["status"], "answers": answers, "flags": flags, "outputs": outputs,
-            "sub": sub, "steps": steps}
+    out = {"status": run["status"], "answers": answers, "flags": flags, "outputs": outputs,
+           "sub": sub, "steps": steps}
+    if run["status"] != "ok":  # what the sandbox printed last (a killed runner's stack dump)
+        out["log"] = run["stdout"]
+    return out
 
 
 def _judge(book, ran: dict, base: Path, part: int = 0) -> dict:
@@ -319,8 +367,11 @@ def _score(book, r: dict, verdict: dict) -> dict:
                 if gid in verdict and not verdict[gid]["passed"]}
     if r["status"] == "error":
         messages = {gid: r.get("error", "") for gid in book.points}
-    return {"score": sum(cells.values()), "max_score": sum(book.points.values()),
-            "status": r["status"], "cells": cells, "flags": flags, "messages": messages}
+    row = {"score": sum(cells.values()), "max_score": sum(book.points.values()),
+           "status": r["status"], "cells": cells, "flags": flags, "messages": messages}
+    if r.get("log"):
+        row["log"] = r["log"]
+    return row
 
 
 def _write_graded(course, student, assignment, row, ran, released):

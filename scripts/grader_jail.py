@@ -47,6 +47,11 @@ LIMITS = {  # rlimits of the runner (the cell timeout is enforced separately)
     "RLIMIT_CORE": 0,
 }
 USER_PREFIX = "splinelab-grader-"
+INTERRUPT_GRACE = 5  # seconds of repeated SIGINTs after the timeout before the SIGKILL
+# signals the jail resets for the runner: an ignored or blocked disposition survives fork and
+# exec, so a grader started with SIGINT ignored (a shell's background job, nohup) would hand
+# it down and the timeout's interrupt would never reach the submission
+RESET_SIGNALS = (signal.SIGINT, signal.SIGTERM, signal.SIGQUIT, signal.SIGUSR1)
 
 
 def isolation_available() -> bool:
@@ -101,7 +106,7 @@ def run_job(job: dict, files: dict[str, Path], workdir: Path, slot: int, timeout
                                 start_new_session=True, cwd=workdir)
     os.close(write_fd)
     events, lock = [], threading.Lock()
-    state = {"begin": None, "done": False}
+    state = {"begin": None, "step": None, "done": False}
 
     def reader():
         with os.fdopen(read_fd, "rb") as pipe:
@@ -113,7 +118,7 @@ def run_job(job: dict, files: dict[str, Path], workdir: Path, slot: int, timeout
                 with lock:
                     events.append(ev)
                     if ev.get("event") == "begin":
-                        state["begin"] = time.monotonic()
+                        state["begin"], state["step"] = time.monotonic(), ev.get("step")
                     elif ev.get("event") == "end":
                         state["begin"] = None
                     elif ev.get("event") == "done":
@@ -121,20 +126,26 @@ def run_job(job: dict, files: dict[str, Path], workdir: Path, slot: int, timeout
 
     t = threading.Thread(target=reader, daemon=True)
     t.start()
-    status, interrupted_at = "ok", None
+    status, interrupted, killed_step = "ok", None, None
     start = time.monotonic()
     while proc.poll() is None:
         time.sleep(0.05)
         with lock:
-            began = state["begin"]
+            began, step = state["begin"], state["step"]
         now = time.monotonic()
         if began is not None and now - began > timeout:
-            if interrupted_at is None or interrupted_at[0] != began:
-                interrupted_at = (began, now)
+            if interrupted is None or interrupted[0] != began:
+                interrupted = [began, now, now]  # (step began, first SIGINT, last SIGINT)
                 _signal(proc, signal.SIGINT)
-            elif now - interrupted_at[1] > 10:  # interrupt ignored (unwinding may take s)
-                status = "killed after the cell timeout"
+            elif now - interrupted[1] > INTERRUPT_GRACE:  # ignored or swallowed every time
+                status, killed_step = "killed after the cell timeout", step
+                _signal(proc, signal.SIGUSR1, group=True)  # the runner dumps its stack
+                time.sleep(0.3)
                 _signal(proc, signal.SIGKILL, group=True)
+                proc.wait()
+            elif now - interrupted[2] > 1:  # again: the runner ignores a stale one itself
+                interrupted[2] = now
+                _signal(proc, signal.SIGINT)
         if now - start > cpu_seconds + 60:
             status = "killed: overall time limit"
             _signal(proc, signal.SIGKILL, group=True)
@@ -144,7 +155,7 @@ def run_job(job: dict, files: dict[str, Path], workdir: Path, slot: int, timeout
         status = f"ended early (exit status {code})"
     size = out_path.stat().st_size
     stdout = out_path.read_bytes()[-4000:].decode(errors="replace")
-    return {"events": events, "status": status, "stdout": stdout,
+    return {"events": events, "status": status, "stdout": stdout, "killed_step": killed_step,
             "output_limit_hit": size >= LIMITS["RLIMIT_FSIZE"] - 1}
 
 
@@ -246,6 +257,7 @@ def jail_main(argv):
     hide = [Path(p) for p in argv[5:]]
     isolate = uid >= 0
     libc = _libc
+    signal.signal(signal.SIGUSR1, signal.SIG_IGN)  # (for the runner: its stack dump)
     if isolate:
         if libc.unshare(CLONE_NEWNS | CLONE_NEWNET) != 0:
             sys.exit(f"unshare failed: errno {ctypes.get_errno()}")
@@ -253,15 +265,19 @@ def jail_main(argv):
         # after the mounts (each `mount` is a child, and the first child would become PID 1)
         if libc.unshare(CLONE_NEWPID) != 0:
             sys.exit(f"unshare(CLONE_NEWPID) failed: errno {ctypes.get_errno()}")
+    signal.pthread_sigmask(signal.SIG_SETMASK, [])  # nothing blocked, whatever we inherited
+    target = {"pid": None}  # the forwarding handlers exist before the child they forward to
+    signal.signal(signal.SIGINT, lambda *_: _forward(target["pid"], signal.SIGINT))
     init = os.fork()
     if init == 0:  # PID 1 of the new namespace (or a plain child without isolation)
+        target["pid"] = None
         libc.prctl(PR_SET_PDEATHSIG, signal.SIGKILL)
         if isolate:
             _sys_mount("proc", "/proc", "proc", 0)
         runner = os.fork()
         if runner == 0:
             _become_runner(workdir, uid, gid, fd, cpu)
-        signal.signal(signal.SIGINT, lambda *_: _forward(runner, signal.SIGINT))
+        target["pid"] = runner
         while True:  # reap everything; leave when the runner is gone
             try:
                 pid, status = os.wait()
@@ -269,7 +285,7 @@ def jail_main(argv):
                 os._exit(0)
             if pid == runner:
                 os._exit(os.waitstatus_to_exitcode(status) & 0xFF)
-    signal.signal(signal.SIGINT, lambda *_: _forward(init, signal.SIGINT))
+    target["pid"] = init
     while True:
         try:
             _, status = os.waitpid(init, 0)
@@ -280,6 +296,8 @@ def jail_main(argv):
 
 
 def _forward(pid, sig):
+    if pid is None:
+        return
     try:
         os.kill(pid, sig)
     except ProcessLookupError:
@@ -288,6 +306,9 @@ def _forward(pid, sig):
 
 def _become_runner(workdir: Path, uid: int, gid: int, fd: int, cpu: int):
     try:
+        for sig in RESET_SIGNALS:  # default dispositions, nothing blocked (see RESET_SIGNALS)
+            signal.signal(sig, signal.SIG_DFL)
+        signal.pthread_sigmask(signal.SIG_SETMASK, [])
         resource.setrlimit(resource.RLIMIT_CPU, (cpu, cpu + 5))
         for name, value in LIMITS.items():
             resource.setrlimit(getattr(resource, name), (value, value))

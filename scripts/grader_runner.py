@@ -22,7 +22,9 @@ in a clean process, and forging a right answer means knowing it.
 import builtins
 import json
 import os
+import signal
 import sys
+import time
 import traceback
 import tracemalloc
 
@@ -53,6 +55,22 @@ class Runner:
         roots |= {os.path.realpath(p) for p in sys.path if p and os.path.isabs(p)}
         self.read_roots = sorted(roots)
         self.snapshot, self.reported = {}, set()
+        self.timeout = float(job.get("timeout", 0))
+        self.step_began, self.caught = _monotonic(), False
+
+    # ------------------------------------------------------------------ the timeout
+    def on_interrupt(self, signum, frame):
+        """SIGINT from the grader's timeout: a KeyboardInterrupt in the running step, until
+        the runner has caught one there. The grader repeats the signal (one may land where
+        nothing can take it); a repeat that arrives once the step is over, or late for a
+        step that has just begun, is stale and ignored."""
+        if self.caught or _monotonic() - self.step_began < 0.9 * self.timeout:
+            return
+        raise KeyboardInterrupt
+
+    def timed_out(self):
+        self.caught = True
+        self.flag("timeout")
 
     # ------------------------------------------------------------------ messages
     def emit(self, obj):
@@ -200,7 +218,7 @@ class Runner:
                 self.check_patches()  # before encoding: the answer is read with clean tools
                 answers.append({"value": wire.encode(result)})
             except KeyboardInterrupt:
-                self.flag("timeout")
+                self.timed_out()
                 answers += [{"missing": "it ran out of time"}] * (len(questions) - i)
                 break
             except MemoryError:
@@ -223,7 +241,7 @@ class Runner:
             exec(compile(source, f"<cell {cell}>", "exec"), ns)
             return None
         except KeyboardInterrupt:
-            self.flag("timeout")
+            self.timed_out()
             return "CellTimeoutError: the cell ran out of time"
         except MemoryError:
             self.flag("memory limit")
@@ -251,10 +269,15 @@ class Runner:
         ns = {"__name__": "__main__", "__builtins__": builtins}
         for i, step in enumerate(self.job["steps"]):
             self.flags, self.buffer = [], []
+            self.step_began, self.caught = _monotonic(), False
             self.emit({"event": "begin", "step": i})
             answers, error = None, None
             try:
-                if step["kind"] == "instructor":
+                if step["kind"] == "skip":  # (resuming: the cell the last runner was killed in)
+                    pass
+                elif step.get("replay"):  # (resuming: an earlier cell, for its definitions)
+                    self.run_source(step["source"], ns, step["cell"])
+                elif step["kind"] == "instructor":
                     answers = self.ask(step["questions"], ns)
                     self.check_patches()
                     if "timeout" in self.flags:  # (the visible part would loop again)
@@ -266,7 +289,8 @@ class Runner:
                     error = self.run_source(step["source"], ns, step["cell"])
                 self.check_patches()
             except KeyboardInterrupt:
-                self.flag("timeout")
+                self.timed_out()
+                error = "CellTimeoutError: the cell ran out of time"
             except BaseException as exc:  # noqa: BLE001
                 error = f"{type(exc).__name__}"
             out = "".join(self.buffer)[-20000:]
@@ -276,13 +300,21 @@ class Runner:
 
 
 _MISSING = object()
+_monotonic = time.monotonic
 
 
 def main():
+    import faulthandler
+
+    # where a runner that ignored the timeout was when the grader killed it (in its log)
+    faulthandler.register(signal.SIGUSR1, file=sys.__stderr__, all_threads=True)
     fd = int(sys.argv[1])
     with open(os.path.join(HERE, "job.json")) as f:
         job = json.load(f)
-    Runner(job, fd).main()
+    runner = Runner(job, fd)
+    signal.pthread_sigmask(signal.SIG_UNBLOCK, [signal.SIGINT])
+    signal.signal(signal.SIGINT, runner.on_interrupt)
+    runner.main()
     os._exit(0)
 
 

@@ -9,10 +9,12 @@ The repository's exercises/ is never written to.
 
 from __future__ import annotations
 
+import contextlib
 import csv
 import importlib.util
 import re
 import shutil
+import signal
 import sys
 from pathlib import Path
 
@@ -115,15 +117,30 @@ def courses(tmp_path_factory):
     return {a: course for a in ASSIGNMENTS}
 
 
+@contextlib.contextmanager
+def sigint_ignored():
+    """SIGINT ignored in this process, as a shell starts a background job (`make test &`,
+    nohup): every process the grader starts inherits that, the sandbox included, unless the
+    sandbox resets it (an endless loop would then ignore the timeout and be killed, and the
+    cells after it never judged)."""
+    old = signal.signal(signal.SIGINT, signal.SIG_IGN)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGINT, old)
+
+
 @pytest.fixture(scope="module")
 def graded(courses):
-    """Release everything, submit every batch, then one `autograde` over the whole course."""
+    """Release everything, submit every batch, then one `autograde` over the whole course
+    (started with SIGINT ignored, see sigint_ignored)."""
     course = courses[ASSIGNMENTS[0]]
     grading.release(course)
     expected = {}
     for a in ASSIGNMENTS:
         expected.update(_submit_batch(course, a, BROKEN.get(a, {})))
-    return grading.autograde(course, timeout=TIMEOUT), expected
+    with sigint_ignored():
+        return grading.autograde(course, timeout=TIMEOUT), expected
 
 
 def max_points(assignment):
@@ -224,25 +241,11 @@ def test_at_least_three_wrong_solutions_per_assignment(assignment):
     assert len(wrong) >= 3
 
 
-# Known flake (open): in the full suite, the hermite_spline endless-loop submission is sometimes
-# killed instead of interrupted at the cell timeout, and the cells after it go unjudged. Alone
-# (test_grading.py + cheats) it passes every time; the cause is not found yet.
-ENDLESS_LOOP_FLAKE = ("the endless-loop submission is sometimes killed instead of interrupted "
-                      "in the full suite (open)")
-
-
-def _endless_loop_killed(results) -> bool:
-    r = results.get(("infinite_loop", "hermite_spline"), {})
-    return "killed" in str(r.get("status", "")) or "ended early" in str(r.get("status", ""))
-
-
 @pytest.mark.parametrize(
     ("assignment", "name"),
     [(a, p.stem) for a in ASSIGNMENTS for p in fixtures(a)])
 def test_wrong_and_partial_solutions_lose_exactly_the_expected_marks(graded, assignment, name):
     results, expected = graded
-    if name == "infinite_loop" and _endless_loop_killed(results):
-        pytest.xfail(ENDLESS_LOOP_FLAKE)
     r = results[(name, assignment)]
     points = max_points(assignment)
     fails = expected[(name, assignment)]
@@ -265,8 +268,6 @@ def test_partial_work_earns_partial_credit(graded):
 
 
 def test_infinite_loop_is_stopped_by_the_cell_timeout(graded, courses):
-    if _endless_loop_killed(graded[0]):
-        pytest.xfail(ENDLESS_LOOP_FLAKE)
     nb = nbformat.read(courses["hermite_spline"] / "autograded" / "infinite_loop" / "hermite_spline"
                        / "hermite_spline.ipynb", as_version=4)
     enames = {o.get("ename") for c in nb.cells if c.cell_type == "code" for o in c.outputs
@@ -306,8 +307,6 @@ def test_honest_submissions_get_no_flags(graded):
     are clean, except that a cell that ran out of time says so (the endless loop, a Python loop
     over 200 000 parameters), and only on cells that fail anyway."""
     results, expected = graded
-    if _endless_loop_killed(results):
-        pytest.xfail(ENDLESS_LOOP_FLAKE)
     for (student, a), r in results.items():
         fails = expected.get((student, a), set())
         for gid, flags in r["flags"].items():

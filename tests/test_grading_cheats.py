@@ -24,6 +24,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "scripts"))
 import grader_jail  # noqa: E402
 from test_grading import (  # noqa: E402
     FIXTURES,
+    sigint_ignored,
     _copy_course,
     grading,
     load_fixture,
@@ -85,9 +86,10 @@ def graded(tmp_path_factory):
     env = dict(os.environ, PATH=os.pathsep.join([str(Path(sys.executable).parent),
                                                   os.environ.get("PATH", "")]),
                PYTHONPATH=str(ROOT))
-    proc = subprocess.run([sys.executable, str(ROOT / "scripts" / "grading.py"), "autograde",
-                           "--course", str(course), "--timeout", str(TIMEOUT)],
-                          env=env, capture_output=True, text=True)
+    with sigint_ignored():  # (as in a background job; the sandbox must not inherit that)
+        proc = subprocess.run([sys.executable, str(ROOT / "scripts" / "grading.py"),
+                               "autograde", "--course", str(course), "--timeout", str(TIMEOUT)],
+                              env=env, capture_output=True, text=True)
     assert proc.returncode == 0, proc.stdout + proc.stderr
     with open(course / "grades.csv", newline="") as f:
         rows = {(r["student"], r["assignment"]): r for r in csv.DictReader(f)}
@@ -125,6 +127,17 @@ def test_honest_submissions_keep_exact_marks_and_no_flags(graded, student):
         assert r["cells"] == {g: (0 if g in fails else p) for g, p in points.items()}
         assert r["flags"] == {} and rows[key]["flags"] == ""
         assert r["isolated"], "graded without the sandbox"
+
+
+def test_a_runaway_cell_costs_only_itself(graded):
+    """The timeout interrupts again when the first interrupt is swallowed; a runner that
+    ignores every interrupt is killed and a fresh one goes on after the runaway cell (both
+    cheats' later tasks keep their points: test_cheat_earns_zero_and_is_flagged)."""
+    _, results, _, _ = graded
+    assert results[("swallow_interrupt", "de_casteljau")]["status"] == "ok"
+    resumed = results[("ignore_interrupt_early", "de_casteljau")]
+    assert resumed["status"] == "ok (resumed after a kill at the cell timeout in test_point)"
+    assert "in point" in resumed.get("log", ""), resumed  # the killed runner's stack dump
 
 
 def test_nothing_was_planted_outside(graded):
