@@ -24,13 +24,13 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "scripts"))
 import grader_jail  # noqa: E402
 from test_grading import (  # noqa: E402
     FIXTURES,
-    sigint_ignored,
     _copy_course,
     grading,
     load_fixture,
     make_submission,
     max_points,
     nbgrader_cells,
+    sigint_ignored,
     submit,
 )
 
