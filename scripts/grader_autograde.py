@@ -29,6 +29,7 @@ import shutil
 import subprocess
 import sys
 import tempfile
+import threading
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 from queue import Queue
@@ -139,7 +140,8 @@ def steps_for(sub, released, plan: dict) -> tuple[list[dict], dict[str, list[str
 
 # ------------------------------------------------------------------------ one submission
 def run_submission(job_dir: Path, sub_path: Path, released_path: Path, steps: list[dict],
-                   plan: dict, slot: int, timeout: float, isolate: bool, hide: list[Path]):
+                   plan: dict, slot: int, timeout: float, isolate: bool, hide: list[Path],
+                   server: grader_jail.JailServer):
     """Run the steps in the sandbox; if the runner had to be killed in a step (it ignored the
     timeout's interrupts), go on in a fresh runner: it replays the cells before that step for
     their definitions (skipping any that ran out of time) and answers the rest, so every cell
@@ -155,7 +157,7 @@ def run_submission(job_dir: Path, sub_path: Path, released_path: Path, steps: li
     def run(job_steps, n):
         return grader_jail.run_job(dict(job, steps=job_steps), files,
                                    job_dir.with_name(f"{job_dir.name}-{n}") if n else job_dir,
-                                   slot, timeout, isolate, hide, cpu)
+                                   slot, timeout, isolate, hide, cpu, server)
 
     whole = run(steps, 0)
     killed = []  # the steps a runner was killed in
@@ -250,14 +252,17 @@ def grade_all(course: Path, subs: list[tuple[str, str]], timeout: float,
     slots: Queue = Queue()
     for i in range(workers):
         slots.put(i)
+    servers = _Servers()
     try:
         plans = plans_for(course, names, base)
         books = {a: _Assignment(course, a, plans[a]) for a in names}
+        servers.preload = sorted({"numpy", "numpy.linalg", "numpy.testing", "ctypes"} | {
+            m for p in plans.values() for m in p["modules"] if m in ("numpy", "sympy", "math")})
 
         def one(job):
             i, (student, a) = job
             return (student, a), _run_one(course, books[a], student, base / f"s{i}", slots,
-                                          timeout, isolate, hide)
+                                          timeout, isolate, hide, servers)
 
         with ThreadPoolExecutor(workers) as pool:
             ran = dict(pool.map(one, enumerate(subs)))
@@ -284,7 +289,7 @@ def grade_all(course: Path, subs: list[tuple[str, str]], timeout: float,
                 own = dict(ran[(student, a)].get("plan_cells", {}), **cells)
                 plan = dict(books[a].plan, cells=dict(books[a].plan["cells"], **own))
                 r = _run_one(course, books[a], student, base / f"r{round_no}-{student}-{a}",
-                             slots, timeout, isolate, hide, plan)
+                             slots, timeout, isolate, hide, servers, plan)
                 r["plan_cells"] = own
                 return (student, a), r
 
@@ -294,6 +299,7 @@ def grade_all(course: Path, subs: list[tuple[str, str]], timeout: float,
                 ran[(student, a)] = r
                 verdicts[a].update(_judge(books[a], {student: r}, base, f"r-{student}"))
     finally:
+        servers.close()
         shutil.rmtree(base, ignore_errors=True)
     results = {}
     for (student, a), r in ran.items():
@@ -323,7 +329,25 @@ class _Assignment:
                        if nbg(c).get("grade")}
 
 
-def _run_one(course, book, student, job_dir, slots, timeout, isolate, hide, plan=None) -> dict:
+class _Servers:
+    """One jail server per worker slot, started on the slot's first submission."""
+
+    def __init__(self):
+        self.preload, self.by_slot, self.lock = [], {}, threading.Lock()
+
+    def get(self, slot: int) -> grader_jail.JailServer:
+        with self.lock:
+            if slot not in self.by_slot:
+                self.by_slot[slot] = grader_jail.JailServer(self.preload, [str(ROOT)])
+            return self.by_slot[slot]
+
+    def close(self):
+        for server in self.by_slot.values():
+            server.close()
+
+
+def _run_one(course, book, student, job_dir, slots, timeout, isolate, hide, servers,
+             plan=None) -> dict:
     sub_path = course / "submitted" / student / book.name / f"{book.name}.ipynb"
     try:
         sub = nbformat.read(sub_path, as_version=4)
@@ -334,7 +358,7 @@ def _run_one(course, book, student, job_dir, slots, timeout, isolate, hide, plan
     slot = slots.get()
     try:
         run = run_submission(job_dir, sub_path, book.released_path, steps, plan, slot,
-                             timeout, isolate, hide)
+                             timeout, isolate, hide, servers.get(slot))
     finally:
         slots.put(slot)
     answers, flags, outputs = collect(steps, run, iflags)
@@ -422,16 +446,24 @@ def _record_gradebook(course: Path, results: dict) -> None:
 
 def _record(course, results, Gradebook, MissingEntry):
     with Gradebook(f"sqlite:///{course / 'gradebook.db'}") as gb:
-        for (student, assignment), row in results.items():
-            gb.update_or_create_student(student)
-            try:
-                gb.update_or_create_submission(assignment, student)
-            except MissingEntry:
-                continue
-            for gid, score in row["cells"].items():
+        # one transaction for the batch: nbgrader's API commits after every call, and each
+        # SQLite commit waits for the disk (three or more per submission were a third of the
+        # batch's time)
+        commit, gb.db.commit = gb.db.commit, gb.db.flush
+        try:
+            for (student, assignment), row in results.items():
+                gb.update_or_create_student(student)
                 try:
-                    g = gb.find_grade(gid, assignment, assignment, student)
+                    gb.update_or_create_submission(assignment, student)
                 except MissingEntry:
                     continue
-                g.auto_score = score
-            gb.db.commit()
+                for gid, score in row["cells"].items():
+                    try:
+                        g = gb.find_grade(gid, assignment, assignment, student)
+                    except MissingEntry:
+                        continue
+                    g.auto_score = score
+                gb.db.flush()
+        finally:
+            gb.db.commit = commit
+        gb.db.commit()

@@ -3,32 +3,40 @@
 Grader side (:func:`run_job`, as root): makes a fresh directory owned by a grading user
 (``splinelab-grader-<slot>``, created with useradd on first use, one per parallel worker so
 their process limits do not meet), copies in the submission's notebook, the assignment's other
-files and the runner, and starts this file as the jail. It enforces the per-cell timeout from
-the runner's begin/end messages: SIGINT first (the cell fails, the next one runs), SIGKILL if the
-submission ignores it.
+files and the job, and has the slot's :class:`JailServer` start the jail. It enforces the
+per-cell timeout from the runner's begin/end messages: SIGINT first (the cell fails, the next
+one runs), again every second, SIGKILL (after a stack dump) if the submission ignores them all.
 
-Jail side (``python grader_jail.py DIR UID FD HIDE...``, root): unshare(2) a new mount,
-network and PID namespace; in the mount namespace, hide the course directory and the other
-paths given (empty tmpfs over them), replace /tmp, /var/tmp and /dev/shm with empty read-only
-tmpfs (the submission's own directory is moved back in), and expose the Python installation if
-it sits under a directory others cannot enter (/root). The network namespace has no interface
-but a down loopback. The first child is PID 1 of the new PID namespace (so every process the
-submission starts dies with it); it mounts a fresh /proc and starts the runner as the grading
-user with rlimits on CPU time, address space, file size, processes and open files.
+Jail server (``python -I -B grader_jail.py --server FD ...``, root, one per worker slot): a
+fresh interpreter, started clean (not forked from the grader), that imports numpy (and the
+modules the assignments import) once and forks one jail per submission, so a submission does
+not pay for a Python start-up and numpy's import.
 
-Without root (or with isolation off) the runner starts directly, as the current user, with the
-same rlimits and the runner's own audit-hook checks.
+Jail (a child of the server): unshare(2) a new mount, network and PID namespace; in the mount
+namespace, hide the course directory and the other paths given (empty tmpfs over them), replace
+/tmp, /var/tmp and /dev/shm with empty read-only tmpfs (the submission's own directory is moved
+back in), and expose the Python installation if it sits under a directory others cannot enter
+(/root). The network namespace has no interface but a down loopback. The first child is PID 1
+of the new PID namespace (so every process the submission starts dies with it); it mounts a
+fresh /proc and forks the runner (scripts/grader_runner.py), which becomes the grading user
+with rlimits on CPU time, address space, file size, processes and open files, default signal
+dispositions and a clean environment, then runs the submission.
+
+Without root (or with isolation off) the runner is forked the same way, as the current user,
+with the same rlimits and the runner's own audit-hook checks.
 """
 
 from __future__ import annotations
 
 import ctypes
+import importlib
 import json
 import os
 import pwd
 import resource
 import shutil
 import signal
+import socket
 import subprocess
 import sys
 import threading
@@ -52,6 +60,9 @@ INTERRUPT_GRACE = 5  # seconds of repeated SIGINTs after the timeout before the 
 # exec, so a grader started with SIGINT ignored (a shell's background job, nohup) would hand
 # it down and the timeout's interrupt would never reach the submission
 RESET_SIGNALS = (signal.SIGINT, signal.SIGTERM, signal.SIGQUIT, signal.SIGUSR1)
+RUNNER_ENV = {"PATH": "/usr/bin:/bin", "LANG": "C.UTF-8", "MPLBACKEND": "Agg",
+              "OMP_NUM_THREADS": "1", "OPENBLAS_NUM_THREADS": "1", "MKL_NUM_THREADS": "1",
+              "PYTHONDONTWRITEBYTECODE": "1"}  # (+ HOME and MPLCONFIGDIR: the submission's)
 
 
 def isolation_available() -> bool:
@@ -72,8 +83,52 @@ def grading_user(slot: int) -> tuple[int, int]:
 
 
 # ------------------------------------------------------------------------ grader side
+class JailServer:
+    """A worker slot's jail server: a clean interpreter with ``preload`` imported that forks
+    one jail per :meth:`start` (one at a time)."""
+
+    def __init__(self, preload: list[str], paths: list[str]):
+        mine, theirs = socket.socketpair(socket.AF_UNIX, socket.SOCK_SEQPACKET)
+        self.proc = subprocess.Popen(
+            [sys.executable, "-I", "-B", str(Path(__file__).resolve()), "--server",
+             str(theirs.fileno()), json.dumps(preload), json.dumps(paths)],
+            pass_fds=(theirs.fileno(),), env=dict(RUNNER_ENV), cwd="/",
+            stdin=subprocess.DEVNULL, start_new_session=True)
+        theirs.close()
+        self.sock = mine
+
+    def start(self, request: dict, fds: list[int]) -> int:
+        """Fork a jail for ``request`` (its event pipe and output file are ``fds``): its pid."""
+        socket.send_fds(self.sock, [json.dumps(request).encode()], fds)
+        return json.loads(self._recv())["pid"]
+
+    def wait(self, timeout: float | None) -> int | None:
+        """The jail's exit status, or None if it still runs after ``timeout`` seconds."""
+        self.sock.settimeout(timeout)
+        try:
+            return json.loads(self._recv())["exit"]
+        except TimeoutError:
+            return None
+        finally:
+            self.sock.settimeout(None)
+
+    def _recv(self) -> bytes:
+        msg = self.sock.recv(4096)
+        if not msg:
+            raise RuntimeError(f"the jail server ended (exit status {self.proc.poll()})")
+        return msg
+
+    def close(self):
+        self.sock.close()
+        try:
+            self.proc.wait(5)
+        except subprocess.TimeoutExpired:
+            self.proc.kill()
+            self.proc.wait()
+
+
 def run_job(job: dict, files: dict[str, Path], workdir: Path, slot: int, timeout: float,
-            isolate: bool, hide: list[Path], cpu_seconds: int) -> dict:
+            isolate: bool, hide: list[Path], cpu_seconds: int, server: JailServer) -> dict:
     """Run the steps of one submission; return {"events": [...], "status": ..., "stdout": ...}.
 
     ``files`` maps names in the submission's directory to files copied there (its notebook,
@@ -82,12 +137,10 @@ def run_job(job: dict, files: dict[str, Path], workdir: Path, slot: int, timeout
     workdir.mkdir(parents=True)
     grader = workdir / ".grader"
     grader.mkdir()
-    for name in ("grader_runner.py", "grader_wire.py"):
-        shutil.copy(HERE / name, grader / name)
     (grader / "job.json").write_text(json.dumps(job))
     for name, src in files.items():
         shutil.copy(src, workdir / name)
-    uid = gid = None
+    uid = gid = -1
     if isolate:
         uid, gid = grading_user(slot)
         for p in [workdir, *workdir.iterdir()]:
@@ -99,11 +152,9 @@ def run_job(job: dict, files: dict[str, Path], workdir: Path, slot: int, timeout
     read_fd, write_fd = os.pipe()
     out_path = workdir.parent / f"{workdir.name}.out"
     with open(out_path, "wb") as out:
-        cmd = [sys.executable, str(HERE / "grader_jail.py"), str(workdir),
-               str(uid if isolate else -1), str(gid if isolate else -1), str(write_fd),
-               str(cpu_seconds), *map(str, hide)]
-        proc = subprocess.Popen(cmd, stdout=out, stderr=subprocess.STDOUT, pass_fds=(write_fd,),
-                                start_new_session=True, cwd=workdir)
+        pid = server.start({"workdir": str(workdir), "uid": uid, "gid": gid,
+                            "cpu": cpu_seconds, "hide": [str(p) for p in hide]},
+                           [write_fd, out.fileno()])
     os.close(write_fd)
     events, lock = [], threading.Lock()
     state = {"begin": None, "step": None, "done": False}
@@ -128,29 +179,27 @@ def run_job(job: dict, files: dict[str, Path], workdir: Path, slot: int, timeout
     t.start()
     status, interrupted, killed_step = "ok", None, None
     start = time.monotonic()
-    while proc.poll() is None:
-        time.sleep(0.05)
+    while (code := server.wait(0.05)) is None:
         with lock:
             began, step = state["begin"], state["step"]
         now = time.monotonic()
         if began is not None and now - began > timeout:
             if interrupted is None or interrupted[0] != began:
                 interrupted = [began, now, now]  # (step began, first SIGINT, last SIGINT)
-                _signal(proc, signal.SIGINT)
-            elif now - interrupted[1] > INTERRUPT_GRACE:  # ignored or swallowed every time
+                _signal(pid, signal.SIGINT)
+            elif now - interrupted[1] > INTERRUPT_GRACE and killed_step is None:
+                # ignored or swallowed every time
                 status, killed_step = "killed after the cell timeout", step
-                _signal(proc, signal.SIGUSR1, group=True)  # the runner dumps its stack
+                _signal(pid, signal.SIGUSR1, group=True)  # the runner dumps its stack
                 time.sleep(0.3)
-                _signal(proc, signal.SIGKILL, group=True)
-                proc.wait()
+                _signal(pid, signal.SIGKILL, group=True)
             elif now - interrupted[2] > 1:  # again: the runner ignores a stale one itself
                 interrupted[2] = now
-                _signal(proc, signal.SIGINT)
-        if now - start > cpu_seconds + 60:
+                _signal(pid, signal.SIGINT)
+        if now - start > cpu_seconds + 60 and status == "ok":
             status = "killed: overall time limit"
-            _signal(proc, signal.SIGKILL, group=True)
+            _signal(pid, signal.SIGKILL, group=True)
     t.join(5)
-    code = proc.returncode
     if status == "ok" and not state["done"]:
         status = f"ended early (exit status {code})"
     size = out_path.stat().st_size
@@ -159,9 +208,9 @@ def run_job(job: dict, files: dict[str, Path], workdir: Path, slot: int, timeout
             "output_limit_hit": size >= LIMITS["RLIMIT_FSIZE"] - 1}
 
 
-def _signal(proc, sig, group=False):
+def _signal(pid, sig, group=False):
     try:
-        (os.killpg if group else os.kill)(proc.pid, sig)
+        (os.killpg if group else os.kill)(pid, sig)
     except ProcessLookupError:
         pass
 
@@ -220,14 +269,14 @@ def _python_paths() -> set[Path]:
     return {p for p in paths if not any(q != p and q in p.parents for q in paths)}
 
 
-def set_up_mounts(workdir: Path, hide: list[Path]):
+def set_up_mounts(workdir: Path, hide: list[Path], python_paths: set[Path]):
     """In the new mount namespace: hide, expose Python, empty /tmp (see the module doc)."""
     _sys_mount(None, "/", None, MS_REC | MS_PRIVATE)
     stage = Path("/mnt")
     _tmpfs(stage, "700")
     keep = [workdir]  # moved away and back: it may live under a path that is hidden
     emptied = [*hide, Path("/tmp"), Path("/var/tmp"), Path("/dev/shm")]
-    for p in _python_paths():
+    for p in python_paths:
         if (top := _untraversable_ancestor(p)) is not None:
             keep.append(p)
             hide.append(top)
@@ -251,18 +300,51 @@ def set_up_mounts(workdir: Path, hide: list[Path]):
             _remount_ro(p)
 
 
-def jail_main(argv):
-    workdir, uid, gid, fd, cpu = Path(argv[0]), int(argv[1]), int(argv[2]), int(argv[3]), \
-        int(argv[4])
-    hide = [Path(p) for p in argv[5:]]
+def server_main(argv):
+    """The jail server's loop (see the module doc): a request, a fork, the exit status."""
+    sock = socket.socket(fileno=int(argv[0]))
+    preload, paths = json.loads(argv[1]), json.loads(argv[2])
+    sys.path[:0] = [str(HERE), *paths]
+    python_paths = _python_paths()
+    import grader_runner  # noqa: F401  (what every runner runs, imported once)
+    for name in preload:
+        importlib.import_module(name)
+    signal.signal(signal.SIGUSR1, signal.SIG_IGN)  # (for the runner: its stack dump)
+    while True:
+        try:
+            msg, fds, _, _ = socket.recv_fds(sock, 1 << 16, 4)
+        except OSError:
+            os._exit(0)
+        if not msg:  # the grader is done (or gone)
+            os._exit(0)
+        pid = os.fork()
+        if pid == 0:
+            try:
+                sock.close()
+                _jail(json.loads(msg), fds, python_paths)
+            finally:
+                os._exit(127)
+        for fd in fds:
+            os.close(fd)
+        sock.send(json.dumps({"pid": pid}).encode())
+        _, status = os.waitpid(pid, 0)
+        sock.send(json.dumps({"exit": os.waitstatus_to_exitcode(status)}).encode())
+
+
+def _jail(req: dict, fds: list[int], python_paths: set[Path]):
+    workdir, uid, gid, cpu = Path(req["workdir"]), req["uid"], req["gid"], req["cpu"]
+    hide = [Path(p) for p in req["hide"]]
+    fd, out = fds
+    os.setsid()  # its own process group: the grader's SIGKILL reaches all of it
+    os.dup2(out, 1)
+    os.dup2(out, 2)
+    os.close(out)
     isolate = uid >= 0
     libc = _libc
-    signal.signal(signal.SIGUSR1, signal.SIG_IGN)  # (for the runner: its stack dump)
     if isolate:
         if libc.unshare(CLONE_NEWNS | CLONE_NEWNET) != 0:
             sys.exit(f"unshare failed: errno {ctypes.get_errno()}")
-        set_up_mounts(workdir, hide)
-        # after the mounts (each `mount` is a child, and the first child would become PID 1)
+        set_up_mounts(workdir, hide, python_paths)
         if libc.unshare(CLONE_NEWPID) != 0:
             sys.exit(f"unshare(CLONE_NEWPID) failed: errno {ctypes.get_errno()}")
     signal.pthread_sigmask(signal.SIG_SETMASK, [])  # nothing blocked, whatever we inherited
@@ -285,6 +367,7 @@ def jail_main(argv):
                 os._exit(0)
             if pid == runner:
                 os._exit(os.waitstatus_to_exitcode(status) & 0xFF)
+    libc.prctl(PR_SET_PDEATHSIG, signal.SIGKILL)  # (the server gone: so is the jail)
     target["pid"] = init
     while True:
         try:
@@ -292,7 +375,7 @@ def jail_main(argv):
             break
         except InterruptedError:
             continue
-    sys.exit(os.waitstatus_to_exitcode(status) & 0xFF)
+    os._exit(os.waitstatus_to_exitcode(status) & 0xFF)
 
 
 def _forward(pid, sig):
@@ -317,15 +400,16 @@ def _become_runner(workdir: Path, uid: int, gid: int, fd: int, cpu: int):
             os.setgroups([])
             os.setgid(gid)
             os.setuid(uid)
-        env = {"HOME": str(workdir), "PATH": "/usr/bin:/bin", "LANG": "C.UTF-8",
-               "MPLBACKEND": "Agg", "MPLCONFIGDIR": str(workdir / ".mpl"),
-               "OMP_NUM_THREADS": "1", "OPENBLAS_NUM_THREADS": "1", "MKL_NUM_THREADS": "1",
-               "PYTHONDONTWRITEBYTECODE": "1"}
-        os.execve(sys.executable, [sys.executable, "-I", "-B", str(workdir / ".grader" /
-                                                               "grader_runner.py"), str(fd)], env)
+        os.environ.clear()
+        os.environ.update(RUNNER_ENV, HOME=str(workdir), MPLCONFIGDIR=str(workdir / ".mpl"))
+        sys.path[:] = [p for p in sys.path if p != str(HERE)]  # (the grader's own scripts)
+        import grader_runner
+
+        grader_runner.main(fd, workdir / ".grader" / "job.json")
     finally:
         os._exit(127)
 
 
 if __name__ == "__main__":
-    jail_main(sys.argv[1:])
+    if sys.argv[1:2] == ["--server"]:
+        server_main(sys.argv[2:])

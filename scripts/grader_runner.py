@@ -1,7 +1,7 @@
 """Run one submission inside the sandbox and send back its answers (never a verdict).
 
-Started by scripts/grader_jail.py as the unprivileged grading user, in the submission's own
-directory, with ``job.json`` describing the steps in notebook order:
+Forked by scripts/grader_jail.py's jail server, as the unprivileged grading user, in the
+submission's own directory, with ``.grader/job.json`` describing the steps in notebook order:
 
 * ``student``: a cell the student wrote (solution cells, cells the student added): exec'd.
 * ``instructor``: a locked cell (setup or test). First its questions are asked (each a call of a
@@ -303,20 +303,16 @@ _MISSING = object()
 _monotonic = time.monotonic
 
 
-def main():
+def main(fd: int, job_path):
+    """Run the job (called in the jail by scripts/grader_jail.py, as the grading user)."""
     import faulthandler
 
     # where a runner that ignored the timeout was when the grader killed it (in its log)
     faulthandler.register(signal.SIGUSR1, file=sys.__stderr__, all_threads=True)
-    fd = int(sys.argv[1])
-    with open(os.path.join(HERE, "job.json")) as f:
+    with open(job_path) as f:
         job = json.load(f)
     runner = Runner(job, fd)
     signal.pthread_sigmask(signal.SIG_UNBLOCK, [signal.SIGINT])
     signal.signal(signal.SIGINT, runner.on_interrupt)
     runner.main()
     os._exit(0)
-
-
-if __name__ == "__main__":
-    main()

@@ -339,3 +339,19 @@ def test_test_cells_are_compared_with_the_released_cell_not_the_source(graded, c
             assert grader_autograde.integrity(cell, cell) is None
             edited = nbformat.v4.new_code_cell(cell.source + "\npass", metadata=cell.metadata)
             assert grader_autograde.integrity(edited, cell) == "modified test cell"
+
+
+def test_scores_are_in_the_nbgrader_gradebook(graded, courses):
+    """nbgrader's own tools (formgrader, generate_feedback, export) read the autograded scores
+    from gradebook.db: every graded submission's cells are there with the grader's marks."""
+    from nbgrader.api import Gradebook
+
+    results, _ = graded
+    course = courses[ASSIGNMENTS[0]]
+    with Gradebook(f"sqlite:///{course / 'gradebook.db'}") as gb:
+        for (student, a), r in results.items():
+            if r["status"] == "error":
+                continue
+            for gid, score in r["cells"].items():
+                assert gb.find_grade(gid, a, a, student).auto_score == score, (student, a, gid)
+            assert gb.find_submission(a, student).score == r["score"], (student, a)
