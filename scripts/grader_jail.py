@@ -41,6 +41,7 @@ import subprocess
 import sys
 import threading
 import time
+import traceback
 from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
@@ -322,6 +323,8 @@ def server_main(argv):
             try:
                 sock.close()
                 _jail(json.loads(msg), fds, python_paths)
+            except BaseException:  # noqa: BLE001 (into the submission's log, then out)
+                traceback.print_exc()
             finally:
                 os._exit(127)
         for fd in fds:
