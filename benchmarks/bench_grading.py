@@ -165,9 +165,12 @@ def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--n", type=int, default=200)
     ap.add_argument("--runs", type=int, default=3)
-    ap.add_argument("--workers", type=int, default=os.cpu_count() or 1)
+    ap.add_argument("--workers", type=int, default=None, help="default: autograde's")
     ap.add_argument("--timeout", type=float, default=20)
     args, _ = ap.parse_known_args(argv)  # (benchmarks/run.py passes its own arguments)
+    import grader_autograde
+
+    args.workers = args.workers or grader_autograde.default_workers(args.n)
     os.environ["PATH"] = os.pathsep.join([str(Path(sys.executable).parent), os.environ["PATH"]])
     with tempfile.TemporaryDirectory(prefix="bench-grading-") as tmp:
         course = Path(tmp)

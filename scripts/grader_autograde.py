@@ -165,14 +165,17 @@ def run_submission(job_dir: Path, sub_path: Path, released_path: Path, steps: li
             and len(killed) < len(steps):
         k = whole["killed_step"]
         killed.append(k)
-        timed_out = set(killed) | _timed_out_steps(whole["events"])
-        resume = [{"kind": "skip", "cell": s["cell"]} if j in timed_out and j <= k
-                  else dict(s, replay=True) if j < k else s for j, s in enumerate(steps)]
-        nxt = run(resume, len(killed))
         events = whole["events"] + [
             {"event": "flag", "flag": "timeout"},  # (the killed step is the current one)
             {"event": "end", "step": k, "answers": None, "stdout": "",
              "error": "CellTimeoutError: the cell ran out of time (the interrupt was ignored)"}]
+        if not any(s["kind"] == "instructor" for s in steps[k + 1:]):  # nothing left to ask
+            whole = dict(whole, events=events)
+            break
+        timed_out = set(killed) | _timed_out_steps(whole["events"])
+        resume = [{"kind": "skip", "cell": s["cell"]} if j in timed_out and j <= k
+                  else dict(s, replay=True) if j < k else s for j, s in enumerate(steps)]
+        nxt = run(resume, len(killed))
         current = None
         for ev in nxt["events"]:  # the replayed steps said their piece in the earlier run
             if ev.get("event") == "begin":
@@ -243,7 +246,7 @@ def grade_all(course: Path, subs: list[tuple[str, str]], timeout: float,
     then judge each assignment's answers in its own clean process, also in parallel."""
     if isolate is None:
         isolate = grader_jail.isolation_available()
-    workers = workers or max(1, min(len(subs), os.cpu_count() or 1))
+    workers = workers or default_workers(len(subs))
     _protect(course)
     base = Path(tempfile.mkdtemp(prefix="splinelab-grading-"))
     os.chmod(base, 0o711)
@@ -309,6 +312,12 @@ def grade_all(course: Path, subs: list[tuple[str, str]], timeout: float,
         results[(student, a)] = row
     _record_gradebook(course, results)
     return results
+
+
+def default_workers(n_submissions: int) -> int:
+    """Two sandboxes per core: a submission's run waits (on its jail's set-up, the pipe, the
+    grader) about as long as it computes, so one per core leaves the cores idle half the time."""
+    return max(1, min(n_submissions, 2 * (os.cpu_count() or 1)))
 
 
 def _protect(course: Path) -> None:

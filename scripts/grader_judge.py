@@ -24,6 +24,7 @@ from __future__ import annotations
 
 import ast
 import builtins
+import functools
 import json
 import sys
 import traceback
@@ -69,8 +70,15 @@ def student_names(nb) -> set[str]:
     return names
 
 
-def loaded_names(source: str) -> set[str]:
-    return {n.id for n in ast.walk(ast.parse(source)) if isinstance(n, ast.Name)}
+@functools.lru_cache(maxsize=256)
+def loaded_names(source: str) -> frozenset[str]:
+    return frozenset(n.id for n in ast.walk(ast.parse(source)) if isinstance(n, ast.Name))
+
+
+@functools.lru_cache(maxsize=256)
+def compiled(source: str, name: str):
+    """The code of a cell, compiled once per judge process (every submission runs it)."""
+    return compile(source, name, "exec")
 
 
 def imported_modules(nb) -> list[str]:
@@ -98,7 +106,7 @@ def run_cell(source: str, ns: dict, stand_ins: dict) -> None:
     glb = dict(ns)
     glb.update(stand_ins)
     try:
-        exec(compile(source, "<check>", "exec"), glb)
+        exec(compiled(source, "<check>"), glb)
     finally:  # names defined before a failing line stay defined, as in a notebook
         for k, v in glb.items():
             if k not in stand_ins:
