@@ -29,6 +29,7 @@ import shutil
 import subprocess
 import sys
 import tempfile
+import threading
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 from queue import Queue
@@ -139,16 +140,65 @@ def steps_for(sub, released, plan: dict) -> tuple[list[dict], dict[str, list[str
 
 # ------------------------------------------------------------------------ one submission
 def run_submission(job_dir: Path, sub_path: Path, released_path: Path, steps: list[dict],
-                   plan: dict, slot: int, timeout: float, isolate: bool, hide: list[Path]):
+                   plan: dict, slot: int, timeout: float, isolate: bool, hide: list[Path],
+                   server: grader_jail.JailServer):
+    """Run the steps in the sandbox; if the runner had to be killed in a step (it ignored the
+    timeout's interrupts), go on in a fresh runner: it replays the cells before that step for
+    their definitions (skipping any that ran out of time) and answers the rest, so every cell
+    after a runaway one is still judged. Returns the run_job result of the whole."""
     job = {"steps": steps, "modules": plan["modules"], "output_limit": OUTPUT_LIMIT,
-           "paths": [str(ROOT)], "deny": [str(p) for p in hide]}
+           "paths": [str(ROOT)], "deny": [str(p) for p in hide], "timeout": timeout}
     files = {sub_path.name: sub_path}
     for extra in released_path.parent.iterdir():  # the assignment's data files
         if extra.is_file() and extra.suffix != ".ipynb":
             files[extra.name] = extra
-    n_steps = len(steps)
-    cpu = int(timeout * max(4, n_steps)) + 30
-    return grader_jail.run_job(job, files, job_dir, slot, timeout, isolate, hide, cpu)
+    cpu = int(timeout * max(4, len(steps))) + 30
+
+    def run(job_steps, n):
+        return grader_jail.run_job(dict(job, steps=job_steps), files,
+                                   job_dir.with_name(f"{job_dir.name}-{n}") if n else job_dir,
+                                   slot, timeout, isolate, hide, cpu, server)
+
+    whole = run(steps, 0)
+    killed = []  # the steps a runner was killed in
+    while whole["status"] == "killed after the cell timeout" and whole["killed_step"] is not None \
+            and len(killed) < len(steps):
+        k = whole["killed_step"]
+        killed.append(k)
+        events = whole["events"] + [
+            {"event": "flag", "flag": "timeout"},  # (the killed step is the current one)
+            {"event": "end", "step": k, "answers": None, "stdout": "",
+             "error": "CellTimeoutError: the cell ran out of time (the interrupt was ignored)"}]
+        if not any(s["kind"] == "instructor" for s in steps[k + 1:]):  # nothing left to ask
+            whole = dict(whole, events=events)
+            break
+        timed_out = set(killed) | _timed_out_steps(whole["events"])
+        resume = [{"kind": "skip", "cell": s["cell"]} if j in timed_out and j <= k
+                  else dict(s, replay=True) if j < k else s for j, s in enumerate(steps)]
+        nxt = run(resume, len(killed))
+        current = None
+        for ev in nxt["events"]:  # the replayed steps said their piece in the earlier run
+            if ev.get("event") == "begin":
+                current = ev.get("step")
+            if ev.get("event") == "done" or (isinstance(current, int) and current > k):
+                events.append(ev)
+        log = whole["stdout"] + f"\n--- resumed after the kill in cell {steps[k]['cell']}\n"
+        whole = dict(nxt, events=events, stdout=(log + nxt["stdout"])[-8000:],
+                     output_limit_hit=whole["output_limit_hit"] or nxt["output_limit_hit"])
+    if killed and whole["status"] == "ok":
+        cells = ", ".join(steps[k]["cell"] for k in killed)
+        whole["status"] = f"ok (resumed after a kill at the cell timeout in {cells})"
+    return whole
+
+
+def _timed_out_steps(events) -> set[int]:
+    out, current = set(), None
+    for ev in events:
+        if ev.get("event") == "begin":
+            current = ev.get("step")
+        elif ev.get("event") == "flag" and ev.get("flag") == "timeout":
+            out.add(current)
+    return out
 
 
 def collect(steps: list[dict], run: dict, integrity_flags: dict) -> tuple[dict, dict, dict]:
@@ -196,7 +246,7 @@ def grade_all(course: Path, subs: list[tuple[str, str]], timeout: float,
     then judge each assignment's answers in its own clean process, also in parallel."""
     if isolate is None:
         isolate = grader_jail.isolation_available()
-    workers = workers or max(1, min(len(subs), os.cpu_count() or 1))
+    workers = workers or default_workers(len(subs))
     _protect(course)
     base = Path(tempfile.mkdtemp(prefix="splinelab-grading-"))
     os.chmod(base, 0o711)
@@ -205,14 +255,17 @@ def grade_all(course: Path, subs: list[tuple[str, str]], timeout: float,
     slots: Queue = Queue()
     for i in range(workers):
         slots.put(i)
+    servers = _Servers()
     try:
         plans = plans_for(course, names, base)
         books = {a: _Assignment(course, a, plans[a]) for a in names}
+        servers.preload = sorted({"numpy", "numpy.linalg", "numpy.testing", "ctypes"} | {
+            m for p in plans.values() for m in p["modules"] if m in ("numpy", "sympy", "math")})
 
         def one(job):
             i, (student, a) = job
             return (student, a), _run_one(course, books[a], student, base / f"s{i}", slots,
-                                          timeout, isolate, hide)
+                                          timeout, isolate, hide, servers)
 
         with ThreadPoolExecutor(workers) as pool:
             ran = dict(pool.map(one, enumerate(subs)))
@@ -239,7 +292,7 @@ def grade_all(course: Path, subs: list[tuple[str, str]], timeout: float,
                 own = dict(ran[(student, a)].get("plan_cells", {}), **cells)
                 plan = dict(books[a].plan, cells=dict(books[a].plan["cells"], **own))
                 r = _run_one(course, books[a], student, base / f"r{round_no}-{student}-{a}",
-                             slots, timeout, isolate, hide, plan)
+                             slots, timeout, isolate, hide, servers, plan)
                 r["plan_cells"] = own
                 return (student, a), r
 
@@ -249,6 +302,7 @@ def grade_all(course: Path, subs: list[tuple[str, str]], timeout: float,
                 ran[(student, a)] = r
                 verdicts[a].update(_judge(books[a], {student: r}, base, f"r-{student}"))
     finally:
+        servers.close()
         shutil.rmtree(base, ignore_errors=True)
     results = {}
     for (student, a), r in ran.items():
@@ -258,6 +312,12 @@ def grade_all(course: Path, subs: list[tuple[str, str]], timeout: float,
         results[(student, a)] = row
     _record_gradebook(course, results)
     return results
+
+
+def default_workers(n_submissions: int) -> int:
+    """Two sandboxes per core: a submission's run waits (on its jail's set-up, the pipe, the
+    grader) about as long as it computes, so one per core leaves the cores idle half the time."""
+    return max(1, min(n_submissions, 2 * (os.cpu_count() or 1)))
 
 
 def _protect(course: Path) -> None:
@@ -278,7 +338,25 @@ class _Assignment:
                        if nbg(c).get("grade")}
 
 
-def _run_one(course, book, student, job_dir, slots, timeout, isolate, hide, plan=None) -> dict:
+class _Servers:
+    """One jail server per worker slot, started on the slot's first submission."""
+
+    def __init__(self):
+        self.preload, self.by_slot, self.lock = [], {}, threading.Lock()
+
+    def get(self, slot: int) -> grader_jail.JailServer:
+        with self.lock:
+            if slot not in self.by_slot:
+                self.by_slot[slot] = grader_jail.JailServer(self.preload, [str(ROOT)])
+            return self.by_slot[slot]
+
+    def close(self):
+        for server in self.by_slot.values():
+            server.close()
+
+
+def _run_one(course, book, student, job_dir, slots, timeout, isolate, hide, servers,
+             plan=None) -> dict:
     sub_path = course / "submitted" / student / book.name / f"{book.name}.ipynb"
     try:
         sub = nbformat.read(sub_path, as_version=4)
@@ -289,12 +367,15 @@ def _run_one(course, book, student, job_dir, slots, timeout, isolate, hide, plan
     slot = slots.get()
     try:
         run = run_submission(job_dir, sub_path, book.released_path, steps, plan, slot,
-                             timeout, isolate, hide)
+                             timeout, isolate, hide, servers.get(slot))
     finally:
         slots.put(slot)
     answers, flags, outputs = collect(steps, run, iflags)
-    return {"status": run["status"], "answers": answers, "flags": flags, "outputs": outputs,
-            "sub": sub, "steps": steps}
+    out = {"status": run["status"], "answers": answers, "flags": flags, "outputs": outputs,
+           "sub": sub, "steps": steps}
+    if run["status"] != "ok":  # what the sandbox printed last (a killed runner's stack dump)
+        out["log"] = run["stdout"]
+    return out
 
 
 def _judge(book, ran: dict, base: Path, part: int = 0) -> dict:
@@ -319,8 +400,11 @@ def _score(book, r: dict, verdict: dict) -> dict:
                 if gid in verdict and not verdict[gid]["passed"]}
     if r["status"] == "error":
         messages = {gid: r.get("error", "") for gid in book.points}
-    return {"score": sum(cells.values()), "max_score": sum(book.points.values()),
-            "status": r["status"], "cells": cells, "flags": flags, "messages": messages}
+    row = {"score": sum(cells.values()), "max_score": sum(book.points.values()),
+           "status": r["status"], "cells": cells, "flags": flags, "messages": messages}
+    if r.get("log"):
+        row["log"] = r["log"]
+    return row
 
 
 def _write_graded(course, student, assignment, row, ran, released):
@@ -371,16 +455,24 @@ def _record_gradebook(course: Path, results: dict) -> None:
 
 def _record(course, results, Gradebook, MissingEntry):
     with Gradebook(f"sqlite:///{course / 'gradebook.db'}") as gb:
-        for (student, assignment), row in results.items():
-            gb.update_or_create_student(student)
-            try:
-                gb.update_or_create_submission(assignment, student)
-            except MissingEntry:
-                continue
-            for gid, score in row["cells"].items():
+        # one transaction for the batch: nbgrader's API commits after every call, and each
+        # SQLite commit waits for the disk (three or more per submission were a third of the
+        # batch's time)
+        commit, gb.db.commit = gb.db.commit, gb.db.flush
+        try:
+            for (student, assignment), row in results.items():
+                gb.update_or_create_student(student)
                 try:
-                    g = gb.find_grade(gid, assignment, assignment, student)
+                    gb.update_or_create_submission(assignment, student)
                 except MissingEntry:
                     continue
-                g.auto_score = score
-            gb.db.commit()
+                for gid, score in row["cells"].items():
+                    try:
+                        g = gb.find_grade(gid, assignment, assignment, student)
+                    except MissingEntry:
+                        continue
+                    g.auto_score = score
+                gb.db.flush()
+        finally:
+            gb.db.commit = commit
+        gb.db.commit()
