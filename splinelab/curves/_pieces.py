@@ -1,85 +1,198 @@
-"""Pieces with a hull that can be split: the machinery behind flattening Bézier-form curves.
+"""Pieces with a hull that can be split: the machinery behind flattening and intersecting.
 
 A piece is a Bernstein coefficient array on [0, 1] (homogeneous coordinates for a rational
-curve, projected by ``hull``); the curve piece lies in the convex hull of the projected
+curve, projected by `hull`); the curve piece lies in the convex hull of the projected
 coefficients (Farin §4.2, positive weights for the rational case). A piece is *flat* when
 every hull point lies within ``tol`` of the chord from its first to its last point; a piece
 that is not flat is split at 1/2 by de Casteljau (Farin §3.1) and both halves are tested
 again ([COS426]'s recursive subdivision).
 
-`flatten_pieces` does the same subdivision level by level: all pieces of one depth are
-tested and split at once as an array (k, n + 1, d), so the work is a few numpy operations per
-level instead of Python calls per piece, and the output is the polyline the depth-first
-recursion gives, point for point.
+Every family that converts to Bézier pieces (Bézier, rational Bézier, B-spline, NURBS,
+polynomial splines) says so with ``Curve._bezier_pieces()``, which `bezier_pieces` turns
+into one `Pieces` value: the coefficient stack (k, n + 1, d), the curve parameters where the
+pieces meet, and whether the coefficients are homogeneous. Flattening (`flatten_pieces`)
+and intersection (`Piece`, `root_pieces`) both start from it, so both use exact hulls.
+
+`flatten_pieces` subdivides level by level: all pieces of one depth are tested and split
+at once. The stack is stored coordinate-major, (n + 1, d, k), so every step is a few numpy
+operations on contiguous rows of length k, and the output is the polyline the depth-first
+recursion gives, point for point (each accepted piece carries its dyadic end parameter and
+one argsort puts them in order).
 """
 
 from __future__ import annotations
 
+from typing import NamedTuple
+
 import numpy as np
+
+from .._validate import as_int, as_real
+
+MAX_LEVEL_DEPTH = 62  # positions are int64 fractions of 2^max_depth
+
+
+class Pieces(NamedTuple):
+    """A curve as consecutive Bézier-form pieces: piece j is ``coeffs[j]`` (Bernstein
+    coefficients on [0, 1], homogeneous when ``rational``) and covers the curve parameters
+    [breaks[j], breaks[j + 1]]."""
+
+    coeffs: np.ndarray
+    breaks: np.ndarray
+    rational: bool
+
+
+def hull(c: np.ndarray, rational: bool) -> np.ndarray:
+    """Hull points of coefficient arrays (..., d): the projection x/w when ``rational``."""
+    return c[..., :-1] / c[..., -1:] if rational else c
+
+
+def bezier_pieces(curve) -> Pieces | None:
+    """The curve's `Pieces` if its family converts to Bézier pieces of one degree, else None."""
+    return curve._bezier_pieces()
 
 
 def split_half(c: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """de Casteljau at t = 1/2 for a stack of pieces (k, n + 1, d): (left, right)."""
-    n = c.shape[1] - 1
+    """de Casteljau at t = 1/2 for one coefficient array (n + 1, d): (left, right)."""
+    n = c.shape[0] - 1
     left = np.empty_like(c)
     right = np.empty_like(c)
     level = c
-    left[:, 0] = c[:, 0]
-    right[:, n] = c[:, n]
+    left[0], right[n] = c[0], c[n]
     for r in range(1, n + 1):
-        level = 0.5 * (level[:, :-1] + level[:, 1:])
-        left[:, r] = level[:, 0]
-        right[:, n - r] = level[:, -1]
+        level = 0.5 * (level[:-1] + level[1:])
+        left[r], right[n - r] = level[0], level[-1]
     return left, right
 
 
+def _split_columns(c: np.ndarray) -> np.ndarray:
+    """de Casteljau at 1/2 of every column of c (n + 1, d, m): the left halves in columns
+    [0, m), the right halves in [m, 2m) of one (n + 1, d, 2m) array."""
+    n, m = c.shape[0] - 1, c.shape[2]
+    out = np.empty(c.shape[:2] + (2 * m,))
+    left, right = out[..., :m], out[..., m:]
+    left[0], right[n] = c[0], c[n]
+    level = c
+    for r in range(1, n + 1):
+        level = level[:-1] + level[1:]
+        level *= 0.5          # 0.5·(a + b): the same rounding as the recursive split
+        left[r], right[n - r] = level[0], level[-1]
+    return out
+
+
+def _chord_distances(h: np.ndarray) -> np.ndarray:
+    """Largest distance of each column's hull points h (n + 1, dim, k) from its chord
+    h[0]-h[n] (clamped to the segment; distance to h[0] when the chord has zero length).
+    The end points are on the chord, so only the interior points are measured."""
+    a = h[0]
+    ab = h[-1] - a                                      # (dim, k)
+    rel = h[1:-1] - a                                   # (n - 1, dim, k)
+    den = (ab * ab).sum(axis=0)
+    den += den == 0                                     # a zero chord has ab = 0, so u = 0
+    u = (rel * ab).sum(axis=1)
+    u /= den
+    np.clip(u, 0.0, 1.0, out=u)
+    rel -= u[:, None] * ab
+    rel *= rel
+    return np.sqrt(rel.sum(axis=1).max(axis=0))
+
+
 def chord_distances(p: np.ndarray) -> np.ndarray:
-    """Largest distance of each piece's hull points (k, n + 1, dim) from its chord
-    p[:, 0] - p[:, -1] (distance to p[:, 0] where the chord has zero length)."""
-    a = p[:, :1]
-    ab = p[:, -1:] - a
-    den = np.einsum("kid,kid->ki", ab, ab)
-    rel = p - a
-    with np.errstate(invalid="ignore", divide="ignore"):
-        u = np.where(den > 0, np.einsum("kid,kjd->kj", ab, rel) / den, 0.0)
-    u = np.clip(u, 0.0, 1.0)
-    off = rel - u[..., None] * ab
-    return np.sqrt(np.einsum("kjd,kjd->kj", off, off).max(axis=1))
+    """Largest distance of each piece's hull points (k, n + 1, dim) from its chord."""
+    p = np.asarray(p, dtype=float)
+    if p.shape[1] < 3:
+        return np.zeros(p.shape[0])
+    return _chord_distances(np.ascontiguousarray(p.transpose(1, 2, 0)))
 
 
-def flatten_pieces(pieces: np.ndarray, tol: float, max_depth: int, hull=None) -> np.ndarray:
+def flatten_pieces(pieces: np.ndarray, tol: float, max_depth: int,
+                   rational: bool = False) -> np.ndarray:
     """Polyline through a chain of pieces (k, n + 1, d), each adaptively subdivided until
     flat within ``tol`` or ``max_depth`` halvings deep; returns (points, dim).
 
-    ``hull`` maps coefficient stacks to hull points (identity for polynomial pieces, the
-    projection for homogeneous ones). Pieces are consecutive: piece j ends where j + 1
-    starts, and the polyline is the start of the first piece followed by the end of every
-    accepted sub-piece in parameter order.
+    Pieces are consecutive: piece j ends where j + 1 starts, and the polyline is the start
+    of the first piece followed by the end of every accepted sub-piece in parameter order.
     """
-    hull = hull or (lambda c: c)
-    first = hull(pieces[:1, :1])[0, 0]
-    active = pieces
-    owner = np.arange(pieces.shape[0])   # which input piece each active piece belongs to
-    index = np.zeros(pieces.shape[0], dtype=np.int64)   # position inside it at this depth
-    ends, keys_piece, keys_pos = [], [], []
+    pieces = np.asarray(pieces, dtype=float)
+    k = pieces.shape[0]
+    if k.bit_length() + max_depth > 63:    # keys (up to k·2^D) overflow int64: one at a time
+        lines = [flatten_pieces(pieces[j:j + 1], tol, max_depth, rational) for j in range(k)]
+        return np.vstack([lines[0]] + [line[1:] for line in lines[1:]])
+    first = hull(pieces[0, 0], rational)
+    active = np.ascontiguousarray(pieces.transpose(1, 2, 0))       # (n + 1, d, k)
+    # key of a piece's start on one scale: input piece j, fraction f of it -> (j + f)·2^D
+    start = np.arange(k, dtype=np.int64) << max_depth
+    ends, keys = [], []
     for depth in range(max_depth + 1):
-        pts = hull(active)
-        done = chord_distances(pts) <= tol if depth < max_depth else np.ones(len(active), bool)
-        if np.any(done):
-            ends.append(pts[done, -1])
-            keys_piece.append(owner[done])
-            # end parameter (index + 1) / 2^depth, on a common scale of 2^max_depth
-            keys_pos.append((index[done] + 1) << (max_depth - depth))
-        if np.all(done):
+        h = active[:, :-1] / active[:, -1:] if rational else active   # (n + 1, dim, k)
+        step = 1 << (max_depth - depth)
+        if depth == max_depth or active.shape[0] < 3:                # all accepted
+            ends.append(h[-1])
+            keys.append(start + step)
             break
-        left, right = split_half(active[~done])
-        k = left.shape[0]
-        active = np.empty((2 * k,) + left.shape[1:])
-        active[0::2], active[1::2] = left, right
-        owner = np.repeat(owner[~done], 2)
-        index = np.repeat(2 * index[~done], 2) + np.tile([0, 1], k)
-    order = np.lexsort((np.concatenate(keys_pos), np.concatenate(keys_piece)))
-    return np.vstack([first[None], np.concatenate(ends)[order]])
+        flat = _chord_distances(h) <= tol
+        hit = np.flatnonzero(flat)
+        if hit.size == flat.size:
+            ends.append(h[-1])
+            keys.append(start + step)
+            break
+        if hit.size:
+            ends.append(h[-1].take(hit, axis=1))
+            keys.append(start.take(hit) + step)
+            keep = np.flatnonzero(~flat)
+            active = active.take(keep, axis=2)
+            start = start.take(keep)
+        active = _split_columns(active)
+        start = np.concatenate([start, start + (step >> 1)])
+    order = np.argsort(np.concatenate(keys))
+    line = np.concatenate(ends, axis=1)[:, order].T
+    return np.vstack([first[None], line])
 
 
-MAX_LEVEL_DEPTH = 62  # positions are int64 fractions of 2^max_depth
+def flatten_form(form: Pieces, tol, max_depth) -> np.ndarray:
+    """`flatten_pieces` of a curve's `Pieces` after validating ``tol`` and ``max_depth``."""
+    tol = as_real(tol, "tol", positive=True)
+    max_depth = as_int(max_depth, "max_depth", minimum=0, maximum=MAX_LEVEL_DEPTH,
+                       why="positions along the curve are 64-bit dyadic fractions")
+    return flatten_pieces(form.coeffs, tol, max_depth, form.rational)
+
+
+# -- pieces for intersection ------------------------------------------------------------
+
+class Piece:
+    """A parameter interval [lo, hi] of a curve with points whose hull holds it: exact
+    (the projected Bernstein coefficients ``data``) for Bézier-form pieces, approximate
+    (nine samples, the box padded by their distance from the chord) otherwise."""
+
+    __slots__ = ("curve", "lo", "hi", "data", "rational", "hull", "flatness", "box", "size")
+
+    def __init__(self, curve, lo: float, hi: float, data=None, rational: bool = False):
+        self.curve, self.lo, self.hi, self.data, self.rational = curve, lo, hi, data, rational
+        if data is None:
+            self.hull = curve._evaluate(np.linspace(lo, hi, 9))
+        else:
+            self.hull = hull(data, rational)
+        self.flatness = float(chord_distances(self.hull[None])[0])
+        pad = self.flatness if data is None else 0.0
+        self.box = np.array([self.hull.min(axis=0) - pad, self.hull.max(axis=0) + pad])
+        self.size = float(np.linalg.norm(self.box[1] - self.box[0]))
+
+    def split(self) -> tuple[Piece, Piece]:
+        """The two halves [lo, mid] and [mid, hi] (de Casteljau at 1/2 when exact)."""
+        mid = 0.5 * (self.lo + self.hi)
+        if self.data is None:
+            return Piece(self.curve, self.lo, mid), Piece(self.curve, mid, self.hi)
+        left, right = split_half(self.data)
+        return (Piece(self.curve, self.lo, mid, left, self.rational),
+                Piece(self.curve, mid, self.hi, right, self.rational))
+
+
+def root_pieces(curve) -> list[Piece]:
+    """The curve as a list of `Piece`: one exact piece per Bézier piece where the family
+    converts to Bézier form, else one sampled piece over the whole domain."""
+    form = bezier_pieces(curve)
+    if form is None:
+        lo, hi = curve.domain
+        return [Piece(curve, lo, hi)]
+    b = form.breaks
+    return [Piece(curve, float(b[j]), float(b[j + 1]), c, form.rational)
+            for j, c in enumerate(form.coeffs)]

@@ -55,6 +55,12 @@ class Curve:
     def _derivative(self) -> Curve:  # pragma: no cover - abstract
         raise NotImplementedError(f"{type(self).__name__} does not provide derivatives")
 
+    def _bezier_pieces(self):
+        """The curve as consecutive Bézier-form pieces (`_pieces.Pieces`: coefficients,
+        breaks, rational), or None for families without an exact Bézier form. Flattening
+        and intersection use it for exact convex hulls."""
+        return None
+
     # -- public API ---------------------------------------------------------------
     @property
     def domain(self) -> tuple[float, float]:

@@ -18,7 +18,7 @@ from .._validate import (
     check_output_size,
 )
 from ..basis import conversion
-from ._pieces import MAX_LEVEL_DEPTH, flatten_pieces
+from ._pieces import Pieces, flatten_form
 from .base import Curve
 from .homogeneous import projective_map
 from .power import PowerCurve
@@ -128,7 +128,10 @@ class Bezier(Curve):
         the convex hull property the piece then lies within tol of the chord, and the
         chord within tol of the piece. Returns the (k, dim) vertices in order.
         """
-        return flatten_by_subdivision(self._points, tol, max_depth)
+        return flatten_form(self._bezier_pieces(), tol, max_depth)
+
+    def _bezier_pieces(self) -> Pieces:
+        return Pieces(self._points[None], np.array(self._domain), False)
 
     def bounding_box(self) -> np.ndarray:
         """Exact axis-aligned box [[min...], [max...]]: endpoints and roots of Q'_k(t)."""
@@ -192,15 +195,6 @@ class Bezier(Curve):
 
     def __repr__(self) -> str:
         return f"<Bezier degree={self.degree} dim={self._dim}>"
-
-
-def flatten_by_subdivision(root, tol, max_depth: int = 24, hull=None) -> np.ndarray:
-    """Adaptive subdivision of one Bézier-form coefficient array (``hull`` projects
-    homogeneous coefficients): the polyline vertices, by `_pieces.flatten_pieces`."""
-    tol = as_real(tol, "tol", positive=True)
-    max_depth = as_int(max_depth, "max_depth", minimum=0, maximum=MAX_LEVEL_DEPTH,
-                       why="positions along the curve are 64-bit dyadic fractions")
-    return flatten_pieces(np.asarray(root, dtype=float)[None], tol, max_depth, hull)
 
 
 def _changes_sign(c: np.ndarray, t: float, h: float = 1e-7) -> bool:

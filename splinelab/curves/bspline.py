@@ -22,6 +22,7 @@ from .._validate import (
     check_in_domain,
 )
 from ..basis import bspline_basis, find_span
+from ._pieces import Pieces
 from .base import Curve
 from .bezier import Bezier
 from .homogeneous import map_homogeneous, project, projective_map
@@ -319,60 +320,38 @@ class BSpline(Curve):
                     if self._knots[i] < self._knots[i + 1]]
         return [Bezier(c) for c in self.bezier_control_points()]
 
-    def bezier_control_points(self) -> np.ndarray:
-        """Bézier control points of every nonempty span, shape (n_spans, p + 1, dim), by
-        Piegl–Tiller A5.6 (decomposition into Bézier segments) after clamping the ends:
-        each interior knot is raised to multiplicity p in one pass, the new points of a
-        span computed as rows at once."""
-        p = self._degree
-        if p == 0:
-            return np.array([self._control_points[i:i + 1] for i in range(self.n_ctrl)
-                             if self._knots[i] < self._knots[i + 1]])
+    def _bezier_pieces(self) -> Pieces:
         lo, hi = self._domain
-        kv, cp = self._trimmed_data(lo, hi)  # clamped on [0, 1], same control points
-        _, counts = np.unique(kv[p + 1:-(p + 1)], return_counts=True)
-        if np.any(counts > p):  # a break (multiplicity p + 1): A5.6 needs mult <= p
-            return self._bezier_by_insertion()
-        n = cp.shape[0] - 1
-        m = n + p + 1
-        spans = int(np.count_nonzero(np.diff(kv) > 0))
-        q = np.empty((spans, p + 1, cp.shape[1]))
-        q[0] = cp[: p + 1]
-        a, b, nb = p, p + 1, 0
-        while b < m:
-            i = b
-            while b < m and kv[b + 1] == kv[b]:
-                b += 1
-            mult = b - i + 1
-            if mult < p:
-                numer = kv[b] - kv[a]
-                j = np.arange(p, mult, -1)
-                alphas = np.empty(p - 1)
-                alphas[j - mult - 1] = numer / (kv[a + j] - kv[a])
-                r = p - mult
-                for jj in range(1, r + 1):
-                    save, s = r - jj, mult + jj
-                    al = alphas[: p - s + 1][:, None]       # k = s..p uses alphas[k - s]
-                    q[nb, s:] = al * q[nb, s:] + (1.0 - al) * q[nb, s - 1:p]
-                    if b < m:
-                        q[nb + 1, save] = q[nb, p]
-            nb += 1
-            if b < m:
-                q[nb, p - mult:] = cp[b - p + p - mult: b + 1]
-                a, b = b, b + 1
-        return q
+        kv = self._knots
+        return Pieces(self.bezier_control_points(), np.unique(kv[(kv >= lo) & (kv <= hi)]),
+                      False)
 
-    def _bezier_by_insertion(self) -> np.ndarray:
-        """Every breakpoint raised to multiplicity p by Boehm insertion (any multiplicities)."""
+    def bezier_control_points(self) -> np.ndarray:
+        """Bézier control points of every nonempty span, shape (n_spans, p + 1, dim).
+
+        On the span [u_J, u_J+1] the i-th Bézier point is the blossom value
+        b(u_J^(p - i), u_J+1^i) (Ramshaw's blossoming; Farin §8.3, Piegl–Tiller §5.4 reach
+        the same points by knot insertion, A5.6): de Boor's algorithm with one argument
+        per level, run for every span and every i at once as arrays (p + 1, spans, p + 1, dim).
+        """
         p = self._degree
-        curve = self
-        lo, hi = self._domain
-        for x in np.unique(self._knots[(self._knots >= lo) & (self._knots <= hi)]):
-            need = p - curve.multiplicity(x)
-            if need > 0:
-                curve = curve.insert_knot(x, need)
-        kv, cp = curve._knots, curve._control_points
-        return np.array([cp[k - p: k + 1] for k in range(p, curve.n_ctrl) if kv[k] < kv[k + 1]])
+        kv, cp = self._knots, self._control_points
+        n = cp.shape[0] - 1
+        spans = np.flatnonzero(kv[p:n + 1] < kv[p + 1:n + 2]) + p      # span index J
+        if p == 0:
+            return cp[spans][:, None]
+        out_i = np.arange(p + 1)[:, None]
+        # d[i, s, l]: de Boor column l (control point J - p + l) for output i of span s
+        d = np.array(np.broadcast_to(cp[spans[:, None] - p + np.arange(p + 1)],
+                                     (p + 1, spans.size, p + 1, cp.shape[1])))
+        left, right = kv[spans], kv[spans + 1]
+        for r in range(1, p + 1):
+            x = np.where(r <= p - out_i, left, right)                    # (p + 1, spans)
+            g = spans[:, None] - p + np.arange(r, p + 1)                 # knot indices
+            lo, hi = kv[g], kv[g + p + 1 - r]
+            alpha = ((x[:, :, None] - lo) / (hi - lo))[..., None]
+            d[:, :, r:] = (1.0 - alpha) * d[:, :, r - 1:p] + alpha * d[:, :, r:]
+        return np.ascontiguousarray(d[:, :, p].transpose(1, 0, 2))
 
     def __repr__(self) -> str:
         return (f"<BSpline degree={self._degree} n_ctrl={self.n_ctrl} dim={self._dim} "

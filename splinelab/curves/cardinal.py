@@ -14,7 +14,6 @@ import numpy as np
 
 from .._validate import as_points, as_real
 from ..basis import HERMITE, conversion
-from .bezier import Bezier
 from .power import PolynomialSpline
 
 ALPHAS = {"uniform": 0.0, "centripetal": 0.5, "chordal": 1.0}
@@ -82,6 +81,3 @@ class CatmullRom(PolynomialSpline):
         """Cubic Bézier control points of every segment, shape (n - 3, 4, dim):
         P1, P1 + R1/3, P2 - R2/3, P2 (the Hermite-to-Bézier change of basis)."""
         return conversion("hermite", "bezier") @ self._hermite_geometry
-
-    def to_bezier(self) -> list:
-        return [Bezier(g) for g in self.bezier_control_points()]

@@ -121,6 +121,11 @@ class RationalCurve(Curve):
     def _derivative(self):
         return RationalCurve(self._h, self._order + 1)
 
+    def _bezier_pieces(self):
+        """The homogeneous curve's Bézier pieces, flagged rational (projected hulls)."""
+        form = self._h._bezier_pieces() if self._order == 0 else None
+        return None if form is None else form._replace(rational=True)
+
     def weight(self, t) -> np.ndarray:
         """The weight function w(t)."""
         return self._h(t)[..., -1]

@@ -14,6 +14,7 @@ import numpy as np
 from .. import _bernstein as bern
 from .._spans import SpanLocator
 from .._validate import as_points, as_vector
+from ._pieces import Pieces
 from .base import Curve
 from .reparametrized import reexpand
 
@@ -138,15 +139,23 @@ class PolynomialSpline(Curve):
             breaks.append(1.0 if i == last else (brk[i + 1] - t0) / delta)
         return PolynomialSpline(np.array(coeffs), np.array(breaks), extrapolate=self.extrapolate)
 
+    def bezier_control_points(self) -> np.ndarray:
+        """Bézier control points of every segment, shape (n_segments, degree + 1, dim):
+        the segment re-expanded on s in [0, 1] (`reexpand`), then converted from power to
+        Bernstein form."""
+        widths = np.diff(self._breaks)
+        return np.array([bern.from_power(reexpand(c, 0.0, h))
+                         for c, h in zip(self._coefficients, widths)])
+
     def to_bezier(self) -> list:
-        """One `Bezier` on [0, 1] per segment: the segment re-expanded on s in [0, 1]
-        (`reexpand`), then converted from power to Bernstein form. Hermite, cubic and
-        Catmull–Rom splines inherit it."""
+        """One `Bezier` on [0, 1] per segment (`bezier_control_points`). Hermite, cubic
+        and Catmull–Rom splines inherit it."""
         from .bezier import Bezier  # bezier.py builds on this module: imported on use
 
-        widths = np.diff(self._breaks)
-        return [Bezier(bern.from_power(reexpand(c, 0.0, h)), extrapolate=self.extrapolate)
-                for c, h in zip(self._coefficients, widths)]
+        return [Bezier(c, extrapolate=self.extrapolate) for c in self.bezier_control_points()]
+
+    def _bezier_pieces(self) -> Pieces:
+        return Pieces(self.bezier_control_points(), self._breaks, False)
 
     def _affine_coefficients(self, matrix, affine):
         if not affine:

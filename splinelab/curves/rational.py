@@ -12,7 +12,8 @@ import numpy as np
 
 from .. import _bernstein as bern
 from .._validate import as_points
-from .bezier import Bezier, flatten_by_subdivision
+from ._pieces import flatten_form
+from .bezier import Bezier
 from .homogeneous import RationalCurve, as_homogeneous_points, lift, map_homogeneous, project
 
 
@@ -75,7 +76,7 @@ class RationalBezier(RationalCurve):
     def flatten(self, tol=1e-3, *, max_depth: int = 24) -> np.ndarray:
         """Polyline within ``tol`` of the curve: with positive weights the curve lies in the
         convex hull of its control points, so `Bezier.flatten`'s chord test carries over."""
-        return flatten_by_subdivision(self._h.control_points, tol, max_depth, project)
+        return flatten_form(self._bezier_pieces(), tol, max_depth)
 
     def de_casteljau(self, t):
         """Homogeneous de Casteljau levels at t, each projected to dim coordinates."""

@@ -5,19 +5,17 @@ from __future__ import annotations
 import numpy as np
 
 from .._validate import as_int, as_real
-from ..curves._pieces import MAX_LEVEL_DEPTH, flatten_pieces
+from ..curves._pieces import bezier_pieces, flatten_form
 from ..curves.base import Curve
-from ..curves.bezier import Bezier
-from ..curves.homogeneous import project
-from ..curves.rational import RationalBezier
 from ..geometry import segment_distances
 
 
 def flatten(curve: Curve, tol=1e-3, *, min_depth: int = 3, max_depth: int = 24) -> np.ndarray:
     """Polyline vertices (k, dim) following ``curve`` within ``tol``.
 
-    Bézier and rational Bézier curves use exact subdivision with the convex-hull flatness
-    test; curves with ``to_bezier()`` flatten each Bézier piece. Any other curve is cut
+    Curves with a Bézier form (Bézier, rational Bézier, B-spline, NURBS, polynomial
+    splines) use exact subdivision of their Bézier pieces with the convex-hull flatness
+    test, all pieces at once. Any other curve is cut
     adaptively by parameter: an interval is accepted (after ``min_depth`` halvings) when
     five interior samples lie within 3/4·tol of its chord (a margin for what
     the samples miss); this is a sampled test, not a bound.
@@ -47,20 +45,10 @@ def flatten(curve: Curve, tol=1e-3, *, min_depth: int = 3, max_depth: int = 24) 
     tol = as_real(tol, "tol", positive=True)
     min_depth = as_int(min_depth, "min_depth", minimum=0)
     max_depth = as_int(max_depth, "max_depth", minimum=min_depth)
-    if isinstance(curve, (Bezier, RationalBezier)):
-        return curve.flatten(tol, max_depth=max_depth)
-    if hasattr(curve, "to_bezier"):
+    form = bezier_pieces(curve)
+    if form is not None:
         # every piece of every span subdivided together, level by level (exact hulls)
-        parts = curve.to_bezier()
-        if max_depth > MAX_LEVEL_DEPTH:
-            raise ValueError(f"max_depth must be at most {MAX_LEVEL_DEPTH}, got {max_depth}")
-        if all(type(b) is RationalBezier for b in parts):
-            stack = np.stack([b.homogeneous.control_points for b in parts])
-            return flatten_pieces(stack, tol, max_depth, project)
-        if len({b.degree for b in parts}) == 1 and all(type(b) is Bezier for b in parts):
-            return flatten_pieces(np.stack([b.control_points for b in parts]), tol, max_depth)
-        polylines = [b.flatten(tol, max_depth=max_depth) for b in parts]
-        return np.vstack([polylines[0]] + [p[1:] for p in polylines[1:]])
+        return flatten_form(form, tol, max_depth)
     lo, hi = curve.domain
     probe = np.linspace(0, 1, 7)[1:-1]
     out = [curve._evaluate(np.array([lo]))[0]]
