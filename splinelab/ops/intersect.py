@@ -11,52 +11,12 @@ from __future__ import annotations
 
 import numpy as np
 
-from .. import _bernstein as bern
 from .._validate import as_int, as_real
+from ..curves._pieces import Piece, root_pieces
 from ..curves.base import Curve
-from ..curves.bezier import Bezier
-from ..curves.rational import RationalBezier, project
-from ..geometry import segment_distances
 
 
-class _Piece:
-    """A parameter interval [lo, hi] of a curve with points whose hull (approximately) holds it."""
-
-    def __init__(self, source, lo, hi, data=None):
-        self.source, self.lo, self.hi = source, lo, hi
-        kind, curve = source
-        if kind == "bezier":
-            self.data = data
-            self.hull = data
-        elif kind == "rational":
-            self.data = data
-            self.hull = project(data)
-        else:  # generic: samples, box inflated by their deviation from the chord
-            self.data = None
-            self.hull = curve._evaluate(np.linspace(lo, hi, 9))
-        self.flatness = float(segment_distances(self.hull, self.hull[0], self.hull[-1]).max())
-        pad = self.flatness if kind == "generic" else 0.0
-        self.box = np.array([self.hull.min(axis=0) - pad, self.hull.max(axis=0) + pad])
-        self.size = float(np.linalg.norm(self.box[1] - self.box[0]))
-
-    def split(self):
-        mid = 0.5 * (self.lo + self.hi)
-        if self.data is None:
-            return _Piece(self.source, self.lo, mid), _Piece(self.source, mid, self.hi)
-        left, right = bern.split(self.data, 0.5)
-        return (_Piece(self.source, self.lo, mid, left), _Piece(self.source, mid, self.hi, right))
-
-
-def _root_piece(curve: Curve) -> _Piece:
-    lo, hi = curve.domain
-    if type(curve) is Bezier:
-        return _Piece(("bezier", curve), lo, hi, np.array(curve.control_points))
-    if type(curve) is RationalBezier:
-        return _Piece(("rational", curve), lo, hi, np.array(curve.homogeneous.control_points))
-    return _Piece(("generic", curve), lo, hi)
-
-
-def _chord_params(p: _Piece, q: _Piece):
+def _chord_params(p: Piece, q: Piece):
     """Parameters of the closest points of the two chords (clamped to the chords)."""
     a0, a1, b0, b1 = p.hull[0], p.hull[-1], q.hull[0], q.hull[-1]
     u, v = a1 - a0, b1 - b0
@@ -100,8 +60,9 @@ def intersect(a: Curve, b: Curve, *, tol: float = 1e-9, flat: float = 1e-3,
     A pair is accepted when |a(s) - b(t)| <= ``tol``·(size of the two curves' box);
     near-duplicates (same point within 1e-7 of that size) are merged, which is how
     tangential contacts found from several candidate pairs come out once. Curves that
-    do not meet give an empty (0, 2) array. For Bézier and rational Bézier curves the
-    boxes are exact (convex hull); for other curves they come from samples. Curves that
+    do not meet give an empty (0, 2) array. Curves with a Bézier form (Bézier, rational
+    Bézier, B-spline, NURBS, polynomial splines) start as their Bézier pieces, with exact
+    boxes (convex hulls); for other curves the boxes come from samples. Curves that
     share a whole piece (overlap) meet in infinitely many points: the result is then a
     sample of them, about one per flat piece, and its cost grows like 1/sqrt(``flat``).
     """
@@ -113,13 +74,18 @@ def intersect(a: Curve, b: Curve, *, tol: float = 1e-9, flat: float = 1e-3,
     tol = as_real(tol, "tol", positive=True)
     flat = as_real(flat, "flat", positive=True)
     max_depth = as_int(max_depth, "max_depth", minimum=0)
-    pa, pb = _root_piece(a), _root_piece(b)
-    lo = np.minimum(pa.box[0], pb.box[0])
-    hi = np.maximum(pa.box[1], pb.box[1])
+    pa, pb = root_pieces(a), root_pieces(b)
+    box_a = np.array([p.box for p in pa])            # (k_a, 2, dim)
+    box_b = np.array([q.box for q in pb])
+    lo = np.minimum(box_a[:, 0].min(axis=0), box_b[:, 0].min(axis=0))
+    hi = np.maximum(box_a[:, 1].max(axis=0), box_b[:, 1].max(axis=0))
     scale = max(float(np.linalg.norm(hi - lo)), 1e-300)
     margin = 1e-9 * scale
+    # first pairs: the pieces of a and b whose boxes overlap, tested all at once
+    overlap = ~np.any((box_a[:, None, 0] > box_b[None, :, 1] + margin)
+                      | (box_b[None, :, 0] > box_a[:, None, 1] + margin), axis=2)
     seeds = []
-    stack = [(pa, pb, 0)]
+    stack = [(pa[i], pb[j], 0) for i, j in zip(*np.nonzero(overlap))][::-1]
     while stack:
         p, q, depth = stack.pop()
         if np.any(p.box[0] > q.box[1] + margin) or np.any(q.box[0] > p.box[1] + margin):
