@@ -11,7 +11,7 @@ from __future__ import annotations
 import numpy as np
 
 from .. import basis
-from .._validate import as_point, as_points
+from .._validate import as_flag, as_point, as_points
 from .power import PolynomialSpline
 
 __all__ = ["Hermite", "HermiteSpline", "CubicSpline", "solve_tridiagonal", "solve_cyclic"]
@@ -29,24 +29,23 @@ class HermiteSpline(PolynomialSpline):
 
     Q_i(t) = T·M_H·[P_i, P_{i+1}, R_i, R_{i+1}] with T = [s^3, s^2, s, 1], s = t - i
     ([CAD] Eqs. 2.37-2.41). The curve is C1 by construction; tangents are dQ/dt.
+    With ``closed=True`` one more segment, on [n - 1, n], runs from the last point back
+    to the first.
     """
 
-    def __init__(self, points, tangents, *, extrapolate: bool = False):
+    def __init__(self, points, tangents, *, closed: bool = False, extrapolate: bool = False):
         pts = as_points(points, "points", min_points=2)
         tan = as_points(tangents, "tangents", dim=pts.shape[1])
         if tan.shape != pts.shape:
             raise ValueError(
                 f"tangents must have the same shape as points {pts.shape}, got {tan.shape}"
             )
-        self._init_from(pts, tan, extrapolate)
-
-    def _init_from(self, points, tangents, extrapolate, closed=False):
-        self._points = points
-        self._tangents = tangents
-        nodes, slopes = points, tangents
-        if closed:  # closed curve: one more segment back to the start
-            nodes = np.vstack([points, points[:1]])
-            slopes = np.vstack([tangents, tangents[:1]])
+        self._points = pts
+        self._tangents = tan
+        nodes, slopes = pts, tan
+        if as_flag(closed, "closed"):  # one more segment back to the start
+            nodes = np.vstack([pts, pts[:1]])
+            slopes = np.vstack([tan, tan[:1]])
         super().__init__(_hermite_coefficients(nodes, slopes), extrapolate=extrapolate)
 
     @property
@@ -71,7 +70,7 @@ class Hermite(HermiteSpline):
         dim = a.shape[0]
         named = ((p1, "p1"), (v0, "v0"), (v1, "v1"))
         rows = [a] + [as_point(v, name, dim=dim) for v, name in named]
-        self._init_from(np.stack(rows[:2]), np.stack(rows[2:]), extrapolate)
+        super().__init__(np.stack(rows[:2]), np.stack(rows[2:]), extrapolate=extrapolate)
         self._points.setflags(write=False)
         self._tangents.setflags(write=False)
         geometry = np.stack(rows)
@@ -199,7 +198,7 @@ class CubicSpline(HermiteSpline):
         self._end_tangents = ends
         tangents = _solve_tangents(pts, bc, ends)
         tangents.setflags(write=False)
-        self._init_from(pts, tangents, extrapolate, closed=bc == "closed")
+        super().__init__(pts, tangents, closed=bc == "closed", extrapolate=extrapolate)
 
     @property
     def bc(self) -> str:

@@ -162,3 +162,22 @@ def test_extrapolate_is_read_only_on_curves_and_surfaces():
             obj.extrapolate = not before
         assert obj.extrapolate == before
     assert objects[0].derivative().extrapolate is True
+
+
+def test_every_constructor_runs_its_parents_init_and_the_base_setup_once(monkeypatch):
+    calls = []
+    for cls in (sl.Curve, sl.PolynomialSpline, sl.HermiteSpline):
+        original = cls.__init__
+
+        def spy(self, *args, _cls=cls, _original=original, **kwargs):
+            calls.append(_cls.__name__)
+            _original(self, *args, **kwargs)
+
+        monkeypatch.setattr(cls, "__init__", spy)
+    for name, make in FACTORIES.items():
+        calls.clear()
+        curve = make()
+        segments = len(curve.segments) if isinstance(curve, sl.PiecewiseCurve) else 0
+        assert calls.count("Curve") == 1 + segments, name   # segments are curves too
+        if isinstance(curve, sl.HermiteSpline):   # Hermite, CubicSpline: through the parent
+            assert calls == ["HermiteSpline", "PolynomialSpline", "Curve"], name
