@@ -18,7 +18,7 @@ from ._validate import as_int, as_points
 __all__ = [
     "axes", "is_3d", "set_line_data", "plot_curve", "plot_points", "plot_control_polygon",
     "convex_hull_2d", "plot_convex_hull", "tangent_vectors", "normal_vectors",
-    "plot_tangents", "plot_normals", "set_arrows", "signed_curvature", "curvature_comb",
+    "plot_tangents", "plot_normals", "set_arrows", "curvature_comb",
     "plot_curvature_comb", "plot_blending", "plot_construction", "segments_to_polyline",
 ]
 
@@ -232,19 +232,6 @@ def normal_vectors(curve, t) -> np.ndarray:
     return np.where(ok, perp / np.where(ok, norm, 1.0), 0.0)
 
 
-def signed_curvature(curve, t) -> np.ndarray:
-    """2-D signed curvature k = (x'y'' - y'x'') / |Q'|^3 (positive for a left turn)."""
-    if curve.dim != 2:
-        raise ValueError(f"curve must be 2-D for signed curvature, got dimension {curve.dim}")
-    t = np.atleast_1d(np.asarray(t, dtype=float))
-    d1 = curve.derivative(1)(t)
-    d2 = curve.derivative(2)(t)
-    s2 = np.sum(d1 * d1, axis=1)
-    if np.any(s2 == 0):
-        raise ValueError("t: the tangent vector vanishes there, so curvature is undefined")
-    return (d1[:, 0] * d2[:, 1] - d1[:, 1] * d2[:, 0]) / s2**1.5
-
-
 def curvature_comb(curve, t, scale: float = 1.0):
     """Comb teeth (base, tip): tip = Q(t) - scale·k(t)·N(t), pointing away from the centre
     of curvature, so each tooth is scale·|k| long.
@@ -255,7 +242,7 @@ def curvature_comb(curve, t, scale: float = 1.0):
     t = np.atleast_1d(np.asarray(t, dtype=float))
     base = curve(t)
     nrm = normal_vectors(curve, t)
-    kappa = signed_curvature(curve, t) if curve.dim == 2 else curve.curvature(t)
+    kappa = curve.signed_curvature(t) if curve.dim == 2 else curve.curvature(t)
     return base, base - float(scale) * kappa[:, None] * nrm
 
 

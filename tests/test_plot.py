@@ -132,7 +132,7 @@ def test_convex_hull_3d_collection():
 def test_normals_and_signed_curvature_match_hand_formula():
     c = parabola()
     t = np.linspace(-0.0, 1, 9)
-    kappa = plot.signed_curvature(c, t)
+    kappa = c.signed_curvature(t)   # the library's one formula, drawn by the comb
     np.testing.assert_allclose(kappa, 2 / (1 + 4 * t**2) ** 1.5)
     n = plot.normal_vectors(c, t)
     tan = c.tangent(t)
@@ -140,7 +140,7 @@ def test_normals_and_signed_curvature_match_hand_formula():
     np.testing.assert_allclose(tan[:, 0] * n[:, 1] - tan[:, 1] * n[:, 0], 1)  # left normal
     # reversed direction: the same curve turns right, curvature flips sign
     rev = sl.PowerCurve([[0.0, 1.0], [-1.0, -2.0], [1.0, 1.0]])  # (1-t, (1-t)^2)
-    np.testing.assert_allclose(plot.signed_curvature(rev, 1 - t), -kappa)
+    np.testing.assert_allclose(rev.signed_curvature(1 - t), -kappa)
 
 
 @pytest.mark.parametrize("scale", [0.1, 1.0, 2.5])

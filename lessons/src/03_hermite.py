@@ -379,7 +379,7 @@ def plot_end_conditions():
     quiet(fig)
     for ax, (bc, s) in zip(axs, splines.items(), strict=True):
         slp.plot_curve(s, ax, n=400)
-        kmax = np.max(np.abs(slp.signed_curvature(s, s.parameters(400))))
+        kmax = np.max(np.abs(s.signed_curvature(s.parameters(400))))
         slp.plot_curvature_comb(s, ax, n=150, scale=0.8 / kmax)  # longest: 0.8
         slp.plot_points(P, ax, color="C3")
         if bc == "clamped":

@@ -24,6 +24,7 @@ from ..continuity import join_c0, join_c1, join_c2, join_g1, join_g2, junction
 from ..curves.bezier import Bezier
 from ..curves.piecewise import PiecewiseCurve
 from ..curves.power import PowerCurve
+from ..geometry import signed_curvature_from
 from ..plot import curvature_comb, segments_to_polyline, set_line_data
 from .base import Explorer
 
@@ -36,10 +37,10 @@ MOVES = {"free": 0, "C0": 1, "G1": 2, "C1": 2, "C2": 3, "G2": 3}  # Q0..Q(n-1) s
 
 def signed_curvature_at(d1, d2) -> float | None:
     """2D signed curvature (x'y'' - y'x'') / |r'|^3 from derivative values (None if r' = 0)."""
-    s2 = float(np.dot(d1, d1))
-    if s2 == 0.0:
+    try:
+        return float(signed_curvature_from(d1, d2))
+    except ValueError:  # r' = 0
         return None
-    return float(d1[0] * d2[1] - d1[1] * d2[0]) / s2**1.5
 
 
 def _num(x, digits=4) -> str:
