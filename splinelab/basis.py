@@ -20,7 +20,7 @@ __all__ = [
     "HERMITE", "HERMITE_DERIVATIVE", "BEZIER", "BSPLINE", "CATMULL_ROM", "LINE",
     "line_matrix", "hermite_matrix", "hermite_derivative_matrix", "bezier_matrix",
     "bspline_matrix", "cardinal_matrix", "derivative_matrix", "power_basis", "blending",
-    "conversion", "bernstein", "bspline_basis", "find_span",
+    "conversion", "bernstein", "bspline_basis", "find_span", "stack_ranks", "padded_basis",
 ]
 
 
@@ -346,3 +346,68 @@ HERMITE_DERIVATIVE = hermite_derivative_matrix()
 BEZIER = bezier_matrix(3)
 BSPLINE = bspline_matrix(3)
 CATMULL_ROM = cardinal_matrix(0.5)
+
+
+def stack_ranks(knots) -> np.ndarray:
+    """For each knot, how many equal knots precede it (0 for the first of a stack).
+
+    Parameters
+    ----------
+    knots : array_like, shape (m,)
+        A nondecreasing knot vector.
+
+    Returns
+    -------
+    ndarray of int, shape (m,)
+        Rank of each knot within its run of equal values (multiplicity - 1 at the last).
+
+    Examples
+    --------
+    >>> stack_ranks([0, 0, 0, 1, 2, 2]).tolist()
+    [0, 1, 2, 0, 0, 1]
+    """
+    kv = np.asarray(knots, dtype=float)
+    starts = np.r_[True, kv[1:] != kv[:-1]]
+    first = np.maximum.accumulate(np.where(starts, np.arange(kv.size), 0))
+    return np.arange(kv.size) - first
+
+
+def padded_basis(knots, degree: int, t) -> np.ndarray:
+    """Every N_{i,degree} of ``knots`` (m - degree - 1 functions) on [knots[0], knots[-1]].
+
+    N_{i,p} depends only on u_i ... u_{i+p+1} (Piegl–Tiller P2.5, local support), so
+    padding the vector with ``degree`` extra knots at each end leaves these functions
+    unchanged and widens the domain of the Cox–de Boor evaluation (`bspline_basis`) to
+    the whole knot range, as a knot-vector editor shows them.
+
+    Parameters
+    ----------
+    knots : array_like, shape (m,)
+        A nondecreasing knot vector.
+    degree : int
+        The degree p >= 0.
+    t : array_like, shape (k,)
+        Parameters in [knots[0], knots[-1]].
+
+    Returns
+    -------
+    ndarray, shape (k, m - p - 1)
+        N_{i,p}(t) for every basis function of the knot vector.
+
+    Raises
+    ------
+    ValueError
+        If the knots, degree or parameters are invalid (as for `bspline_basis`).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> padded_basis([0, 1, 2, 3], 1, [0.5, 1.5]).round(3).tolist()   # two hat functions
+    [[0.5, 0.0], [0.5, 0.5]]
+    """
+    kv = np.asarray(knots, dtype=float)
+    p = as_int(degree, "degree", minimum=0)
+    width = max(float(kv[-1] - kv[0]), 1.0)
+    pad = np.arange(1, p + 1, dtype=float) * width
+    full = np.concatenate([kv[0] - pad[::-1], kv, kv[-1] + pad])
+    return bspline_basis(full, p, t)[:, p:p + kv.size - p - 1]

@@ -29,6 +29,9 @@ __all__ = [
     "curvature_binormal",
     "frenet",
     "torsion",
+    "polyline_error",
+    "sign_changes",
+    "line_crossings",
 ]
 
 _TINY = 1e-14  # relative size below which |r' x r''| counts as zero (straight point)
@@ -162,3 +165,102 @@ def torsion(curve, t):
     if np.any(np.sqrt(c2) <= _TINY * scale):
         raise ValueError("t: the curvature vanishes there (r' x r'' = 0), so torsion is undefined")
     return _dot(c, d3) / c2
+
+
+# -- measurements on polylines and lines (the lessons' checks of flattening and of the
+#    variation-diminishing property) ---------------------------------------------------
+
+def polyline_error(curve, vertices, n: int = 2000) -> float:
+    """Largest distance from ``n`` samples of ``curve`` to the polyline through ``vertices``.
+
+    Each sample's distance is its `segment_distances` minimum over the polyline's edges;
+    the result is a sampled estimate of the one-sided Hausdorff distance curve -> polyline.
+
+    Parameters
+    ----------
+    curve : Curve
+        The curve, sampled at ``n`` equally spaced parameters over its domain.
+    vertices : array_like, shape (k, dim)
+        Polyline vertices, k >= 2.
+    n : int
+        Number of curve samples.
+
+    Returns
+    -------
+    float
+        The largest sample-to-polyline distance.
+
+    Examples
+    --------
+    >>> import splinelab as sl
+    >>> arc = sl.Bezier([[0.0, 0.0], [1.0, 2.0], [2.0, 0.0]])      # apex (1, 1)
+    >>> round(polyline_error(arc, [[0.0, 0.0], [2.0, 0.0]], 2001), 12)
+    1.0
+    """
+    q = curve(np.linspace(*curve.domain, n))
+    v = np.asarray(vertices, dtype=float)
+    a, b = v[:-1], v[1:]
+    ab = b - a
+    den = np.maximum(np.einsum("ij,ij->i", ab, ab), 1e-300)
+    u = np.clip(np.einsum("mkj,kj->mk", q[:, None, :] - a[None], ab) / den, 0.0, 1.0)
+    d = np.linalg.norm(q[:, None, :] - (a[None] + u[..., None] * ab[None]), axis=2)
+    return float(d.min(axis=1).max())
+
+
+def sign_changes(values) -> int:
+    """Strict sign changes of a sequence, zeros skipped.
+
+    Parameters
+    ----------
+    values : array_like, shape (m,)
+
+    Returns
+    -------
+    int
+        The number of i with s_i · s_(i+1) < 0 in the sequence with zeros removed.
+
+    Examples
+    --------
+    >>> sign_changes([1.0, 0.0, -2.0, -1.0, 3.0])
+    2
+    """
+    s = np.sign(np.asarray(values, dtype=float))
+    s = s[s != 0]
+    return int(np.count_nonzero(s[1:] != s[:-1]))
+
+
+def line_crossings(curve, p, d) -> tuple[int, int]:
+    """Crossings of the line p + u·d by a 2-D Bézier curve and by its control polygon.
+
+    Sign changes of d x (X - p) along the curve (sampled between its roots, so tangencies
+    do not count) and along the control points. The variation-diminishing property
+    (Farin §4.5) says the first never exceeds the second.
+
+    Parameters
+    ----------
+    curve : Bezier
+        A 2-D Bézier curve (uses ``curve.intersect_line``).
+    p, d : array_like, shape (2,)
+        A point on the line and its direction.
+
+    Returns
+    -------
+    (int, int)
+        Crossings by the curve, crossings by the control polygon.
+
+    Examples
+    --------
+    >>> import splinelab as sl
+    >>> wave = sl.Bezier([[0.0, 1.0], [1.0, -2.0], [2.0, 2.0], [3.0, -1.0]])
+    >>> line_crossings(wave, [0.0, 0.0], [1.0, 0.0])
+    (3, 3)
+    """
+    p, d = np.asarray(p, float), np.asarray(d, float)
+
+    def side(x):
+        return d[0] * (x[..., 1] - p[1]) - d[1] * (x[..., 0] - p[0])
+
+    roots = curve.intersect_line(p, d)
+    knots = np.concatenate([[0.0], roots, [1.0]])
+    mids = 0.5 * (knots[1:] + knots[:-1])
+    return sign_changes(side(curve(mids))), sign_changes(side(curve.control_points))

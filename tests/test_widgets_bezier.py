@@ -20,6 +20,7 @@ from scipy.spatial import ConvexHull  # noqa: E402
 # the widget tests' helpers and their no-full-draw fixture, shared rather than copied
 from test_widgets import event, no_full_draw  # noqa: E402, F401, F811
 
+from splinelab.geometry import polyline_error, sign_changes  # noqa: E402
 from splinelab.widgets.bezier import (  # noqa: E402
     BezierExplorer,
     CircleExplorer,
@@ -27,8 +28,6 @@ from splinelab.widgets.bezier import (  # noqa: E402
     circle_error,
     midpoint_k,
     minimax_k,
-    polyline_error,
-    sign_changes,
 )
 
 

@@ -14,11 +14,10 @@ import scipy.interpolate as si  # noqa: E402
 from test_widgets import event, no_full_draw  # noqa: E402, F401
 
 import splinelab as sl  # noqa: E402
+from splinelab.basis import padded_basis, stack_ranks  # noqa: E402
 from splinelab.widgets.bspline import (  # noqa: E402
     KnotVectorEditor,
     LocalControlExplorer,
-    padded_basis,
-    stack_ranks,
 )
 from splinelab.widgets.nurbs import WeightsExplorer  # noqa: E402
 

@@ -41,8 +41,9 @@ import splinelab as sl
 import splinelab.symbolic as sls
 from splinelab import plot as slp
 from splinelab.curves._bernstein import exact_evaluate
+from splinelab.geometry import polyline_error
 from splinelab.lesson import check, check_close, check_equal
-from splinelab.widgets.bezier import BezierExplorer, polyline_error
+from splinelab.widgets.bezier import BezierExplorer
 
 t, s = sp.symbols("t s")
 ts = np.linspace(0.0, 1.0, 401)

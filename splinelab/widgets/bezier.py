@@ -19,45 +19,12 @@ import numpy as np
 from .. import basis
 from ..circle_approx import arc_control_points, circle_error, midpoint_k, minimax_k
 from ..curves.bezier import Bezier
+from ..geometry import line_crossings
 from ..plot import convex_hull_2d, set_line_data
 from .base import Explorer
 
 __all__ = ["BezierExplorer", "CircleExplorer", "arc_control_points", "circle_error",
-           "midpoint_k", "minimax_k", "polyline_error", "sign_changes"]
-
-
-# -- model helpers ----------------------------------------------------------------------
-
-def polyline_error(curve, vertices, n: int = 2000) -> float:
-    """Largest distance from ``n`` curve samples to the polyline through ``vertices``."""
-    q = curve(np.linspace(*curve.domain, n))
-    a, b = vertices[:-1], vertices[1:]
-    ab = b - a
-    den = np.maximum(np.einsum("ij,ij->i", ab, ab), 1e-300)
-    u = np.clip(np.einsum("mkj,kj->mk", q[:, None, :] - a[None], ab) / den, 0.0, 1.0)
-    d = np.linalg.norm(q[:, None, :] - (a[None] + u[..., None] * ab[None]), axis=2)
-    return float(d.min(axis=1).max())
-
-
-def sign_changes(values) -> int:
-    """Strict sign changes of a sequence, zeros skipped."""
-    s = np.sign(np.asarray(values, dtype=float))
-    s = s[s != 0]
-    return int(np.count_nonzero(s[1:] != s[:-1]))
-
-
-def line_crossings(curve: Bezier, p, d) -> tuple[int, int]:
-    """(curve, polygon) crossings of the line p + u·d: sign changes of d × (X - p) along the
-    curve (between its roots, so tangencies do not count) and along the control points."""
-    p, d = np.asarray(p, float), np.asarray(d, float)
-
-    def side(x):
-        return d[0] * (x[..., 1] - p[1]) - d[1] * (x[..., 0] - p[0])
-
-    roots = curve.intersect_line(p, d)
-    knots = np.concatenate([[0.0], roots, [1.0]])
-    mids = 0.5 * (knots[1:] + knots[:-1])
-    return sign_changes(side(curve(mids))), sign_changes(side(curve.control_points))
+           "midpoint_k", "minimax_k"]
 
 
 # -- Bézier explorer -----------------------------------------------------------------

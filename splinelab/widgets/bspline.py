@@ -14,35 +14,12 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..basis import bspline_basis
+from ..basis import padded_basis, stack_ranks
 from ..curves.bspline import BSpline
 from ..plot import set_line_data
 from .base import Explorer
 
-__all__ = ["KnotVectorEditor", "LocalControlExplorer", "stack_ranks", "padded_basis"]
-
-
-def stack_ranks(knots) -> np.ndarray:
-    """For each knot, how many equal knots precede it (0 for the first of a stack)."""
-    kv = np.asarray(knots, dtype=float)
-    starts = np.r_[True, kv[1:] != kv[:-1]]
-    first = np.maximum.accumulate(np.where(starts, np.arange(kv.size), 0))
-    return np.arange(kv.size) - first
-
-
-def padded_basis(knots, degree: int, t) -> np.ndarray:
-    """Every N_{i,degree} of ``knots`` (n_knots - degree - 1 functions) on [knots[0], knots[-1]].
-
-    N_{i,p} depends only on u_i ... u_{i+p+1}, so padding the vector with ``degree`` extra
-    knots at each end leaves these functions unchanged and widens the domain of the
-    Cox–de Boor evaluation to the whole knot range.
-    """
-    kv = np.asarray(knots, dtype=float)
-    p = int(degree)
-    width = max(float(kv[-1] - kv[0]), 1.0)
-    pad = np.arange(1, p + 1, dtype=float) * width
-    full = np.concatenate([kv[0] - pad[::-1], kv, kv[-1] + pad])
-    return bspline_basis(full, p, t)[:, p:p + kv.size - p - 1]
+__all__ = ["KnotVectorEditor", "LocalControlExplorer"]
 
 
 class KnotVectorEditor(Explorer):
