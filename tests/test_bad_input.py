@@ -127,7 +127,7 @@ CONSTRUCTORS = [
      "branch"),
     ("AnalyticCurve matrix shape", lambda: an.AnalyticCurve([[1, 2]], an._CIRCULAR, 0, 1),
      ValueError, "matrix"),
-    ("conic 4 points", lambda: an.conic(P[:4]), ValueError, "points"),
+    ("conic 4 points", lambda: an.conic_through_points(P[:4]), ValueError, "points"),
 ]
 
 
@@ -334,30 +334,30 @@ NAMED_CASES = [
     (lambda: sl.CubicSpline([[0, 0], [np.nan, 1], [2, 2]]), ValueError, "points.*NaN"),
     (lambda: sl.PowerCurve([[1, np.nan]]), ValueError, "coefficients"),
     (lambda: sl.PowerCurve(np.zeros((2, 2, 2))), ValueError, "coefficients"),
-    (lambda: an.circle([0, 0], 0.0), ValueError, "radius"),
-    (lambda: an.circle([0, 0], -1.0), ValueError, "radius"),
-    (lambda: an.circle([0, 0], np.nan), ValueError, "radius"),
-    (lambda: an.circle([0, 0], "1"), TypeError, "radius"),
-    (lambda: an.circle([0, 0, 0, 0], 1.0), ValueError, "center"),
-    (lambda: an.circle([0, np.nan], 1.0), ValueError, "center"),
-    (lambda: an.circle([0, 0], 1.0, normal=[0, 0, 1]), ValueError, "normal"),
-    (lambda: an.circle([0, 0, 0], 1.0, normal=[0, 0, 0]), ValueError, "normal"),
-    (lambda: an.circle([0, 0, 0], 1.0, normal=[0, 1]), ValueError, "normal"),
-    (lambda: an.circle([0, 0], 1.0, 2.0, 1.0), ValueError, "start"),
-    (lambda: an.circle([0, 0], 1.0, 0.0, np.inf), ValueError, "end"),
-    (lambda: an.ellipse([0, 0], -1.0, 1.0), ValueError, "a"),
-    (lambda: an.ellipse([0, 0], 1.0, 0.0), ValueError, "b"),
-    (lambda: an.ellipse([0, 0], 1.0, 1.0, rotation="x"), TypeError, "rotation"),
-    (lambda: an.parabola([0, 0], 0.0), ValueError, "a"),
-    (lambda: an.parabola([0, 0, 0, 0], 1.0), ValueError, "center|vertex"),
-    (lambda: an.hyperbola([0, 0], 1.0, 1.0, branch=2), ValueError, "branch"),
-    (lambda: an.line([0, 0], [0, 0]), ValueError, "p1"),
-    (lambda: an.line([0, 0], [1, 1, 1]), ValueError, "p1.*dimension"),
-    (lambda: an.line([0, 0]), ValueError, "p1|direction"),
-    (lambda: an.line([0, 0], [1, 1], direction=[1, 0]), ValueError, "p1|direction"),
-    (lambda: an.line([0, 0], direction=[0, 0]), ValueError, "direction"),
-    (lambda: an.line([0, 0], direction=[1, 0, 0]), ValueError, "direction.*dimension"),
-    (lambda: an.conic([[0, 0], [1, 0], [0, 1], [1, 2]]), ValueError, "points"),
+    (lambda: an.Circle([0, 0], 0.0), ValueError, "radius"),
+    (lambda: an.Circle([0, 0], -1.0), ValueError, "radius"),
+    (lambda: an.Circle([0, 0], np.nan), ValueError, "radius"),
+    (lambda: an.Circle([0, 0], "1"), TypeError, "radius"),
+    (lambda: an.Circle([0, 0, 0, 0], 1.0), ValueError, "center"),
+    (lambda: an.Circle([0, np.nan], 1.0), ValueError, "center"),
+    (lambda: an.Circle([0, 0], 1.0, normal=[0, 0, 1]), ValueError, "normal"),
+    (lambda: an.Circle([0, 0, 0], 1.0, normal=[0, 0, 0]), ValueError, "normal"),
+    (lambda: an.Circle([0, 0, 0], 1.0, normal=[0, 1]), ValueError, "normal"),
+    (lambda: an.Circle([0, 0], 1.0, 2.0, 1.0), ValueError, "start"),
+    (lambda: an.Circle([0, 0], 1.0, 0.0, np.inf), ValueError, "end"),
+    (lambda: an.Ellipse([0, 0], -1.0, 1.0), ValueError, "a"),
+    (lambda: an.Ellipse([0, 0], 1.0, 0.0), ValueError, "b"),
+    (lambda: an.Ellipse([0, 0], 1.0, 1.0, rotation="x"), TypeError, "rotation"),
+    (lambda: an.Parabola([0, 0], 0.0), ValueError, "a"),
+    (lambda: an.Parabola([0, 0, 0, 0], 1.0), ValueError, "center|vertex"),
+    (lambda: an.Hyperbola([0, 0], 1.0, 1.0, branch=2), ValueError, "branch"),
+    (lambda: an.Line([0, 0], [0, 0]), ValueError, "p1"),
+    (lambda: an.Line([0, 0], [1, 1, 1]), ValueError, "p1.*dimension"),
+    (lambda: an.Line([0, 0]), ValueError, "p1|direction"),
+    (lambda: an.Line([0, 0], [1, 1], direction=[1, 0]), ValueError, "p1|direction"),
+    (lambda: an.Line([0, 0], direction=[0, 0]), ValueError, "direction"),
+    (lambda: an.Line([0, 0], direction=[1, 0, 0]), ValueError, "direction.*dimension"),
+    (lambda: an.conic_through_points([[0, 0], [1, 0], [0, 1], [1, 2]]), ValueError, "points"),
 ]
 
 
@@ -373,9 +373,9 @@ PARAMETER_CURVES = [
     sl.HermiteSpline(P2, T2),
     sl.CubicSpline(P2),
     sl.CubicSpline(P2, "closed"),
-    an.circle([0, 0], 1.0),
-    an.parabola([0, 0], 1.0),
-    sl.PiecewiseCurve([an.line([0, 0], [1, 0]), an.line([1, 0], [1, 1])]),
+    an.Circle([0, 0], 1.0),
+    an.Parabola([0, 0], 1.0),
+    sl.PiecewiseCurve([an.Line([0, 0], [1, 0]), an.Line([1, 0], [1, 1])]),
 ]
 
 
@@ -404,8 +404,8 @@ def test_inputs_are_not_mutated_or_aliased():
               sl.CubicSpline(pts, "closed"), sl.CubicSpline(pts)]
     h = sl.Hermite(pts[0], pts[1], tan[0], tan[1])
     center, normal = np.array([1.0, 2.0, 3.0]), np.array([0.0, 0.0, 2.0])
-    circ = an.circle(center, 1.0, normal=normal)
-    seg = an.line(center, direction=normal)
+    circ = an.Circle(center, 1.0, normal=normal)
+    seg = an.Line(center, direction=normal)
     t = np.linspace(0, 1, 5)
     t_keep = t.copy()
     before = [c(t) for c in curves] + [h(t), circ(t), seg(t)]
@@ -428,9 +428,9 @@ def test_inputs_are_not_mutated_or_aliased():
     (sl.HermiteSpline(P2, T2), ["points", "tangents", "coefficients", "breaks"]),
     (sl.CubicSpline(P2, "clamped", [[1, 0], [0, 1]]), ["points", "tangents", "end_tangents"]),
     (sl.Hermite([0, 0], [1, 1], [1, 0], [0, 1]), ["p0", "p1", "v0", "v1", "geometry"]),
-    (an.circle([0, 0, 0], 2.0), ["center", "normal", "matrix"]),
-    (an.line([0, 0], [1, 1]), ["p0", "p1", "direction"]),
-    (an.parabola([0, 0], 1.0), ["vertex", "axis"]),
+    (an.Circle([0, 0, 0], 2.0), ["center", "normal", "matrix"]),
+    (an.Line([0, 0], [1, 1]), ["p0", "p1", "direction"]),
+    (an.Parabola([0, 0], 1.0), ["vertex", "axis"]),
 ])
 def test_defining_data_is_read_only(curve, attrs):
     for name in attrs:

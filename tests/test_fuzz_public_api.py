@@ -35,7 +35,7 @@ KN = [0.0, 0, 0, 0, 0.5, 1, 1, 1, 1]
 def _curves():
     return [sl.Bezier(P), sl.BSpline(KN, P, 3), sl.NURBS.circle((0.0, 0.0), 1.0),
             sl.CatmullRom(P), sl.CubicSpline(P), sl.PowerCurve(P[:3]),
-            sl.analytic.circle((0.0, 0.0), 1.0)]
+            sl.analytic.Circle((0.0, 0.0), 1.0)]
 
 
 # (label, function, positional args, keyword args)
@@ -58,7 +58,7 @@ CALLS = [
     ("Hermite", sl.Hermite, (P[0], P[1], P[2], P[3]), {}),
     ("PowerCurve", sl.PowerCurve, (P[:3],), {}),
     ("chaikin", sl.chaikin, (P, 2), {}),
-    ("analytic.circle", sl.analytic.circle, ((0.0, 0.0), 1.0), {}),
+    ("analytic.Circle", sl.analytic.Circle, ((0.0, 0.0), 1.0), {}),
     ("ops.trim", ops.trim, (sl.Bezier(P), 0.2, 0.7), {}),
     ("ops.flatten", ops.flatten, (sl.BSpline(KN, P, 3), 1e-3), {}),
     ("ops.intersect", ops.intersect, (sl.Bezier(P), sl.Bezier(P[::-1] + 0.01)), {}),

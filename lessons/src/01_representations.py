@@ -177,7 +177,7 @@ check_close(twisted.tangent(ts), num_d / np.linalg.norm(num_d, axis=1)[:, None],
 
 # %% slideshow={"slide_type": "fragment"}
 p1, p2 = np.array([1.0, 2.0, 2.0]), np.array([4.0, 6.0, 14.0])
-line = sl.analytic.line(p1, p2)
+line = sl.analytic.Line(p1, p2)
 print("L =", np.linalg.norm(p2 - p1), "  direction cosines:", line.tangent(0.3))
 
 # %% slideshow={"slide_type": "skip"} tags=["check"]
@@ -325,13 +325,13 @@ check_close(last, (3.0, -0.5), "after a full turn the point is back at its start
 # %% [markdown] slideshow={"slide_type": "subslide"}
 # ### The library mirror
 #
-# `sl.analytic.circle(center, radius, start, end)` is a `Curve` on $[t_s, t_e]$ (an arc
+# `sl.analytic.Circle(center, radius, start, end)` is a `Curve` on $[t_s, t_e]$ (an arc
 # unless the angles span $2\pi$). Its `incremental(n)` returns the same points as the
 # recurrence; its tangent, speed and curvature are what the formulas say ($|Q'| = a$,
 # $\kappa = 1/a$).
 
 # %% slideshow={"slide_type": "fragment"}
-arc = sl.analytic.circle(center, 2.0, 0.25, 2.0)
+arc = sl.analytic.Circle(center, 2.0, 0.25, 2.0)
 points, saved = arc.incremental(50, return_saved=True)
 print("trig calls saved for 50 points:", saved)
 
@@ -404,7 +404,7 @@ res_notes = residual(theirs, center, 3, 1)
 print(f"residual: ours {res_ours:.1e}, notes' {res_notes:.1f}")
 
 # %% slideshow={"slide_type": "skip"} tags=["check"]
-ell = sl.analytic.ellipse(center, 3.0, 1.0)
+ell = sl.analytic.Ellipse(center, 3.0, 1.0)
 check(residual(ours, center, 3.0, 1.0) < 1e-12, "the corrected recurrence stays on the ellipse")
 check(residual(theirs, center, 3.0, 1.0) > 1.0, "the notes' Eq. 2.21 leaves it (residual > 1)")
 check_close(ours, ell(np.linspace(*ell.domain, 300)), "it matches the library's ellipse",
@@ -429,7 +429,7 @@ check_equal(sp.expand((py - yv) ** 2 - 4 * a * (px - xv)), 0, "(y − y_v)² = 4
 check_equal(sp.expand(px.subs(t, t + dt) - (px + (py - yv) * dt + a * dt**2)), 0,
             "x_{n+1} = x_n + (y_n − y_v)Δt + aΔt² (Eq. 2.23 holds)")
 check_equal(sp.expand(py.subs(t, t + dt) - (py + 2 * a * dt)), 0, "y_{n+1} = y_n + 2aΔt")
-par = sl.analytic.parabola((0.0, 0.0), 0.5, start=-2.0, end=2.0)
+par = sl.analytic.Parabola((0.0, 0.0), 0.5, start=-2.0, end=2.0)
 pts = par(np.linspace(-2, 2, 9))
 check_close(pts[:, 1] ** 2, 4 * 0.5 * pts[:, 0], "the library parabola satisfies y² = 4ax")
 check_close(par.incremental(9), pts, "its incremental points equal the direct ones")
@@ -454,7 +454,7 @@ hx = xc + (xn - xc) * sp.cosh(dt) + (a / b) * (yn - yc) * sp.sinh(dt)
 hy = yc + (yn - yc) * sp.cosh(dt) + (b / a) * (xn - xc) * sp.sinh(dt)
 check_equal(sp.expand_trig(xc + a * sp.cosh(t + dt)) - hx, 0, "the x line of the recurrence")
 check_equal(sp.expand_trig(yc + b * sp.sinh(t + dt)) - hy, 0, "the y line of the recurrence")
-hyp = sl.analytic.hyperbola((0.0, 0.0), 2.0, 1.0, start=-1.5, end=1.5)
+hyp = sl.analytic.Hyperbola((0.0, 0.0), 2.0, 1.0, start=-1.5, end=1.5)
 pts = hyp(np.linspace(-1.5, 1.5, 31))
 check_close((pts[:, 0] / 2) ** 2 - pts[:, 1] ** 2, np.ones(31),
             "the library hyperbola satisfies (x/2)² − y² = 1")
@@ -546,16 +546,16 @@ check(sp.cancel(pencil.subs(tau, -3) / (3 * x**2 - 4 * y**2 + 1)).is_number,
 # %% [markdown] slideshow={"slide_type": "subslide"}
 # ### The library mirror
 #
-# `sl.analytic.conic(points)` solves the same system numerically (SVD null space) and reports
+# `sl.analytic.conic_through_points(points)` solves the same system numerically (SVD null space) and reports
 # the type; the same three examples come out the same.
 
 # %% slideshow={"slide_type": "fragment"}
 for kind, pts5 in examples.items():
-    print(kind, "→", sl.analytic.conic(np.array(pts5, dtype=float)).kind)
+    print(kind, "→", sl.analytic.conic_through_points(np.array(pts5, dtype=float)).kind)
 
 # %% slideshow={"slide_type": "skip"} tags=["check"]
 for kind, pts5 in examples.items():
-    num = sl.analytic.conic(np.array(pts5, dtype=float))
+    num = sl.analytic.conic_through_points(np.array(pts5, dtype=float))
     exact_c = np.array([float(v) for v in conic_through(pts5)])
     got = np.asarray(num.coefficients, dtype=float)
     check(num.kind == kind and np.allclose(got / np.linalg.norm(got), np.sign(got @ exact_c)

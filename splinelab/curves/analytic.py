@@ -34,7 +34,7 @@ from .base import Curve
 
 __all__ = [
     "AnalyticCurve", "Line", "Circle", "Ellipse", "Parabola", "Hyperbola", "Conic",
-    "line", "circle", "ellipse", "parabola", "hyperbola", "conic", "conic_through_points",
+    "conic_through_points",
 ]
 
 
@@ -348,7 +348,6 @@ class Hyperbola(AnalyticCurve):
     branch = property(lambda self: self._branch)
 
 
-line, circle, ellipse, parabola, hyperbola = Line, Circle, Ellipse, Parabola, Hyperbola
 
 
 # -- the conic through five points ---------------------------------------------------
@@ -379,7 +378,7 @@ def _conic_rows(p):
     return np.column_stack([x * x, x * y, y * y, x, y, np.ones_like(x)])
 
 
-def conic(points, *, tol: float = 1e-9) -> Conic:
+def conic_through_points(points, *, tol: float = 1e-9) -> Conic:
     """The conic through five 2-D points, from the null space of the 5x6 system
     [x², xy, y², x, y, 1]·(A..F) = 0 (last right singular vector of np.linalg.svd).
 
@@ -422,8 +421,6 @@ def conic(points, *, tol: float = 1e-9) -> Conic:
     coeffs.setflags(write=False)
     return Conic(coeffs, kind, tuple(curves))
 
-
-conic_through_points = conic
 
 
 def _centre_and_axes(h):

@@ -35,14 +35,14 @@ def make_curve(kind: str, center, a: float, b: float, rotation_deg: float, start
     rot = np.radians(rotation_deg)
     if kind == "line":
         end_point = c + a * np.array([np.cos(rot), np.sin(rot)])
-        return analytic.line(c, end_point, start=start, end=end)
+        return analytic.Line(c, end_point, start=start, end=end)
     if kind == "circle":
-        return analytic.circle(c, a, start, end)
+        return analytic.Circle(c, a, start, end)
     if kind == "ellipse":
-        return analytic.ellipse(c, a, b, rot, start, end)
+        return analytic.Ellipse(c, a, b, rot, start, end)
     if kind == "parabola":
-        return analytic.parabola(c, a, rot, start, end)
-    return analytic.hyperbola(c, a, b, rot, start, end)
+        return analytic.Parabola(c, a, rot, start, end)
+    return analytic.Hyperbola(c, a, b, rot, start, end)
 
 
 class AnalyticExplorer(Explorer):

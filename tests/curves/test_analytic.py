@@ -15,15 +15,17 @@ xy = st.tuples(st.floats(-50, 50), st.floats(-50, 50)).map(np.array)
 
 def test_public_names():
     assert sl.analytic is __import__("splinelab.curves.analytic", fromlist=["x"])
-    for name in ("line", "circle", "ellipse", "parabola", "hyperbola", "conic"):
+    for name in ("Line", "Circle", "Ellipse", "Parabola", "Hyperbola", "conic_through_points"):
         assert callable(getattr(sl.analytic, name))
+    for alias in ("line", "circle", "ellipse", "parabola", "hyperbola", "conic"):
+        assert not hasattr(sl.analytic, alias)     # one name for each thing
     assert issubclass(an.Circle, sl.Curve) and issubclass(an.Line, sl.Curve)
 
 
 @settings(max_examples=50, deadline=None)
 @given(xy, pos, ang)
 def test_circle_radius_curvature_and_derivative(center, r, start):
-    c = an.circle(center, r, start, start + 3.0)
+    c = an.Circle(center, r, start, start + 3.0)
     t = np.linspace(start, start + 3.0, 13)
     p = c(t)
     np.testing.assert_allclose(np.linalg.norm(p - center, axis=1), r, rtol=1e-12)
@@ -38,21 +40,21 @@ def test_circle_radius_curvature_and_derivative(center, r, start):
 
 def test_circle_in_3d_plane():
     n = np.array([1.0, 2.0, 2.0]) / 3
-    c = an.circle([1.0, 0.0, -1.0], 2.0, normal=n * 3)
+    c = an.Circle([1.0, 0.0, -1.0], 2.0, normal=n * 3)
     p = c.sample(50)
     np.testing.assert_allclose((p - [1, 0, -1]) @ n, 0.0, atol=1e-12)
     np.testing.assert_allclose(np.linalg.norm(p - [1, 0, -1], axis=1), 2.0)
     np.testing.assert_allclose(c.normal, n)
     np.testing.assert_allclose(c.curvature(c.parameters(9)), 0.5)
     # default 3-D plane is the xy plane at z = z_c (Eq. 2.16)
-    d = an.circle([0.0, 0.0, 5.0], 1.0)
+    d = an.Circle([0.0, 0.0, 5.0], 1.0)
     np.testing.assert_allclose(d(np.pi / 2), [0.0, 1.0, 5.0], atol=1e-15)
 
 
 @settings(max_examples=50, deadline=None)
 @given(xy, pos, pos, ang)
 def test_ellipse_equation(center, a, b, rot):
-    e = an.ellipse(center, a, b, rot)
+    e = an.Ellipse(center, a, b, rot)
     p = e.sample(40) - center
     u = np.array([np.cos(rot), np.sin(rot)])
     v = np.array([-u[1], u[0]])
@@ -68,7 +70,7 @@ def test_ellipse_equation(center, a, b, rot):
 @given(xy, pos, ang)
 def test_parabola_focus_directrix(vertex, a, rot):
     """|P - F| equals the distance from P to the directrix (the focus-directrix definition)."""
-    par = an.parabola(vertex, a, rot, -3.0, 3.0)
+    par = an.Parabola(vertex, a, rot, -3.0, 3.0)
     p = par.sample(31)
     focus = par.focus
     axis = par.axis
@@ -82,7 +84,7 @@ def test_parabola_focus_directrix(vertex, a, rot):
 @settings(max_examples=50, deadline=None)
 @given(xy, pos, pos, ang, st.sampled_from([1, -1]))
 def test_hyperbola_equation_and_foci(center, a, b, rot, branch):
-    h = an.hyperbola(center, a, b, rot, -2.0, 2.0, branch=branch)
+    h = an.Hyperbola(center, a, b, rot, -2.0, 2.0, branch=branch)
     p = h.sample(30) - center
     u = np.array([np.cos(rot), np.sin(rot)])
     v = np.array([-u[1], u[0]])
@@ -94,27 +96,27 @@ def test_hyperbola_equation_and_foci(center, a, b, rot, branch):
 
 
 def test_lines():
-    seg = an.line([1.0, 2.0, 3.0], [3.0, 2.0, 0.0])
+    seg = an.Line([1.0, 2.0, 3.0], [3.0, 2.0, 0.0])
     np.testing.assert_allclose(seg(np.array([0.0, 0.5, 1.0])),
                                [[1, 2, 3], [2, 2, 1.5], [3, 2, 0]])
     np.testing.assert_allclose(seg.derivative()(0.3), [2.0, 0.0, -3.0])  # Eq. 2.11
     np.testing.assert_allclose(seg.derivative(2)(0.3), 0.0)
     np.testing.assert_allclose(seg.curvature(np.array([0.2, 0.8])), 0.0)
-    ray = an.line([1.0, 1.0], direction=[3.0, 4.0], start=-5.0, end=5.0)
+    ray = an.Line([1.0, 1.0], direction=[3.0, 4.0], start=-5.0, end=5.0)
     np.testing.assert_allclose(ray(5.0), [4.0, 5.0])  # t is distance along the unit direction
     np.testing.assert_allclose(ray.direction, [0.6, 0.8])
     assert ray.p1 is None
-    free = an.line([0.0, 0.0], direction=[1.0, 0.0], extrapolate=True)
+    free = an.Line([0.0, 0.0], direction=[1.0, 0.0], extrapolate=True)
     np.testing.assert_allclose(free(-1e6), [-1e6, 0.0])
 
 
 CURVES = [
-    an.circle([1.0, -2.0], 3.0, 0.5, 5.0),
-    an.ellipse([0.0, 1.0], 4.0, 1.5, 0.7),
-    an.ellipse([0.0, 1.0, 2.0], 4.0, 1.5, 0.7, normal=[0.0, 1.0, 1.0]),
-    an.parabola([1.0, 1.0], 0.5, 1.0, -2.0, 3.0),
-    an.hyperbola([-1.0, 0.0], 2.0, 1.0, -0.4, -1.5, 1.5),
-    an.line([0.0, 0.0], [2.0, 1.0]),
+    an.Circle([1.0, -2.0], 3.0, 0.5, 5.0),
+    an.Ellipse([0.0, 1.0], 4.0, 1.5, 0.7),
+    an.Ellipse([0.0, 1.0, 2.0], 4.0, 1.5, 0.7, normal=[0.0, 1.0, 1.0]),
+    an.Parabola([1.0, 1.0], 0.5, 1.0, -2.0, 3.0),
+    an.Hyperbola([-1.0, 0.0], 2.0, 1.0, -0.4, -1.5, 1.5),
+    an.Line([0.0, 0.0], [2.0, 1.0]),
 ]
 
 
@@ -136,10 +138,10 @@ def test_analytic_derivatives_match_finite_differences(curve):
 
 
 def test_incremental_saved_count():
-    c = an.circle([0.0, 0.0], 1.0)
+    c = an.Circle([0.0, 0.0], 1.0)
     _, saved = c.incremental(100, return_saved=True)
     assert saved == 2 * 100 - 4  # direct: sin+cos per point; incremental: 2 for φ(start), 2 for δ
-    _, saved = an.parabola([0, 0], 1.0).incremental(50, return_saved=True)
+    _, saved = an.Parabola([0, 0], 1.0).incremental(50, return_saved=True)
     assert saved == 0
 
 
@@ -150,7 +152,7 @@ def test_rotation_recurrence_of_the_notes_and_its_correction():
     that version leaves the ellipse, the corrected one reproduces it.
     """
     a, b, n = 3.0, 1.0, 64
-    e = an.ellipse([0.0, 0.0], a, b)
+    e = an.Ellipse([0.0, 0.0], a, b)
     delta = 2 * np.pi / (n - 1)
     c, s = np.cos(delta), np.sin(delta)
     good = np.empty((n, 2))
@@ -171,7 +173,7 @@ def test_rotation_recurrence_of_the_notes_and_its_correction():
 def test_parabola_recurrence_of_the_notes():
     """Eq. 2.23: x' = x + (y - y_v)δ + aδ², y' = y + 2aδ, checked step by step."""
     a, v = 0.75, np.array([1.0, -2.0])
-    par = an.parabola(v, a, 0.0, 0.0, 4.0)
+    par = an.Parabola(v, a, 0.0, 0.0, 4.0)
     n = 41
     delta = 4.0 / (n - 1)
     pts = [par(0.0)]
@@ -184,11 +186,11 @@ def test_parabola_recurrence_of_the_notes():
 @settings(max_examples=40, deadline=None)
 @given(xy, st.floats(0.5, 10), st.floats(0.5, 10), ang, st.integers(0, 2**31 - 1))
 def test_conic_recovers_an_ellipse(center, a, b, rot, seed):
-    e = an.ellipse(center, a, b, rot)
+    e = an.Ellipse(center, a, b, rot)
     t = np.sort(np.random.default_rng(seed).uniform(0, 2 * np.pi, 5))
     if np.min(np.diff(np.concatenate([t, [t[0] + 2 * np.pi]]))) < 0.2:
         t = np.linspace(0, 2 * np.pi, 6)[:5] + 0.1
-    con = an.conic(e(t))
+    con = an.conic_through_points(e(t))
     assert con.kind == "ellipse"
     fit = con.curve
     np.testing.assert_allclose(fit.center, center, atol=1e-6 * (1 + np.abs(center).max()))
@@ -203,14 +205,14 @@ def test_conic_recovers_an_ellipse(center, a, b, rot, seed):
 def test_conic_coefficients_by_hand():
     # unit circle: x² + y² - 1 = 0
     pts = np.column_stack([np.cos([0.1, 1, 2, 3, 4]), np.sin([0.1, 1, 2, 3, 4])])
-    con = an.conic(pts)
+    con = an.conic_through_points(pts)
     expected = np.array([1, 0, 1, 0, 0, -1]) / np.sqrt(3)
     np.testing.assert_allclose(con.coefficients * np.sign(con.coefficients[0]), expected,
                                atol=1e-12)
     assert con.kind == "ellipse"
     # x = y² has no x² term: [CAD]'s normalisation a = 1 (Eq. 2.25) cannot express it
     y = np.array([-2.0, -1.0, 0.5, 1.0, 3.0])
-    con = an.conic(np.column_stack([y**2, y]))
+    con = an.conic_through_points(np.column_stack([y**2, y]))
     assert con.kind == "parabola"
     expected = np.array([0, 0, 1, -1, 0, 0]) / np.sqrt(2)
     np.testing.assert_allclose(con.coefficients * np.sign(con.coefficients[2]), expected,
@@ -220,7 +222,7 @@ def test_conic_coefficients_by_hand():
     np.testing.assert_allclose(par.vertex, [0.0, 0.0], atol=1e-12)
     # rectangular hyperbola xy = 1 through points on both branches
     x = np.array([1.0, 2.0, 0.5, -1.0, -3.0])
-    con = an.conic(np.column_stack([x, 1 / x]))
+    con = an.conic_through_points(np.column_stack([x, 1 / x]))
     assert con.kind == "hyperbola" and len(con.curves) == 2
     for branch in con.curves:
         q = branch.sample(20)
@@ -228,15 +230,15 @@ def test_conic_coefficients_by_hand():
 
 
 def test_conic_parabola_and_hyperbola_from_curves():
-    par = an.parabola([2.0, -1.0], 1.5, 0.8, -2.0, 2.0)
-    con = an.conic(par(np.array([-2.0, -1.0, 0.0, 1.5, 2.0])))
+    par = an.Parabola([2.0, -1.0], 1.5, 0.8, -2.0, 2.0)
+    con = an.conic_through_points(par(np.array([-2.0, -1.0, 0.0, 1.5, 2.0])))
     assert con.kind == "parabola"
     fit = con.curve
     np.testing.assert_allclose(fit.focus, par.focus, atol=1e-8)
     np.testing.assert_allclose(fit.vertex, par.vertex, atol=1e-8)
     np.testing.assert_allclose(abs(con(par.sample(30))).max(), 0.0, atol=1e-10)
-    hyp = an.hyperbola([1.0, 1.0], 2.0, 0.5, 0.3, -2.0, 2.0)
-    con = an.conic(hyp(np.array([-2.0, -1.0, 0.0, 1.0, 2.0])))
+    hyp = an.Hyperbola([1.0, 1.0], 2.0, 0.5, 0.3, -2.0, 2.0)
+    con = an.conic_through_points(hyp(np.array([-2.0, -1.0, 0.0, 1.0, 2.0])))
     assert con.kind == "hyperbola" and len(con.curves) == 1
     fit = con.curve
     assert (fit.a, fit.b) == (pytest.approx(2.0), pytest.approx(0.5))
@@ -252,4 +254,4 @@ def test_conic_parabola_and_hyperbola_from_curves():
 ])
 def test_conic_rejects_degenerate_input(pts, match):
     with pytest.raises(ValueError, match=match):
-        an.conic(pts)
+        an.conic_through_points(pts)

@@ -19,15 +19,15 @@ FACTORIES = {
     "CubicSpline natural": lambda **kw: sl.CubicSpline(PTS, **kw),
     "CubicSpline clamped": lambda **kw: sl.CubicSpline(PTS, "clamped", [[1, 0], [0, 1]], **kw),
     "CubicSpline closed": lambda **kw: sl.CubicSpline(PTS, "closed", **kw),
-    "line": lambda **kw: an.line([0, 0], [1, 2], **kw),
-    "ray": lambda **kw: an.line([0, 0], direction=[1, 2], **kw),
-    "circle": lambda **kw: an.circle([0, 0], 2.0, **kw),
-    "arc": lambda **kw: an.circle([0, 0], 2.0, 0.5, 2.0, **kw),
-    "ellipse": lambda **kw: an.ellipse([1, 1], 3.0, 1.0, 0.4, **kw),
-    "parabola": lambda **kw: an.parabola([0, 0], 1.0, **kw),
-    "hyperbola": lambda **kw: an.hyperbola([0, 0], 1.0, 2.0, **kw),
+    "line": lambda **kw: an.Line([0, 0], [1, 2], **kw),
+    "ray": lambda **kw: an.Line([0, 0], direction=[1, 2], **kw),
+    "circle": lambda **kw: an.Circle([0, 0], 2.0, **kw),
+    "arc": lambda **kw: an.Circle([0, 0], 2.0, 0.5, 2.0, **kw),
+    "ellipse": lambda **kw: an.Ellipse([1, 1], 3.0, 1.0, 0.4, **kw),
+    "parabola": lambda **kw: an.Parabola([0, 0], 1.0, **kw),
+    "hyperbola": lambda **kw: an.Hyperbola([0, 0], 1.0, 2.0, **kw),
     "piecewise": lambda **kw: sl.PiecewiseCurve(
-        [an.line([0, 0], [1, 0]), sl.Hermite([1, 0], [2, 1], [1, 0], [0, 1])], **kw),
+        [an.Line([0, 0], [1, 0]), sl.Hermite([1, 0], [2, 1], [1, 0], [0, 1])], **kw),
 }
 
 
@@ -107,9 +107,9 @@ def test_domain_errors_and_extrapolate_keyword(name):
 @settings(max_examples=40, deadline=None)
 @given(st.floats(0.01, 100), st.floats(-np.pi, np.pi))
 def test_circle_curvature_is_one_over_radius(r, t):
-    np.testing.assert_allclose(an.circle([0, 0], r, -np.pi, np.pi).curvature(t), 1 / r,
+    np.testing.assert_allclose(an.Circle([0, 0], r, -np.pi, np.pi).curvature(t), 1 / r,
                                rtol=1e-10)
-    c3 = an.circle([0, 0, 0], r, -np.pi, np.pi, normal=[1, 1, 0])
+    c3 = an.Circle([0, 0, 0], r, -np.pi, np.pi, normal=[1, 1, 0])
     np.testing.assert_allclose(c3.curvature(t), 1 / r, rtol=1e-10)
 
 

@@ -9,8 +9,8 @@ import splinelab as sl
 
 
 def _parts():
-    arc = sl.analytic.circle([0.0, 0.0], 1.0, np.pi / 2, np.pi)  # local domain [π/2, π]
-    seg = sl.analytic.line([-1.0, 0.0], [-1.0, -2.0])  # [0, 1]
+    arc = sl.analytic.Circle([0.0, 0.0], 1.0, np.pi / 2, np.pi)  # local domain [π/2, π]
+    seg = sl.analytic.Line([-1.0, 0.0], [-1.0, -2.0])  # [0, 1]
     her = sl.HermiteSpline([[-1.0, -2.0], [0.0, -3.0], [2.0, -2.0]],
                            [[0.0, -1.0], [1.0, 0.0], [1.0, 1.0]])  # [0, 2]
     return arc, seg, her
@@ -90,7 +90,7 @@ def test_bad_segments():
     with pytest.raises(TypeError, match="segments"):
         sl.PiecewiseCurve(5)
     with pytest.raises(ValueError, match=r"segments\[1\].*dimension"):
-        sl.PiecewiseCurve([seg, sl.analytic.line([0, 0, 0], [1, 1, 1])])
+        sl.PiecewiseCurve([seg, sl.analytic.Line([0, 0, 0], [1, 1, 1])])
 
 
 def test_segments_list_is_copied():
