@@ -11,9 +11,8 @@ Run: python benchmarks/run.py bench_bezier
 
 from __future__ import annotations
 
-import time
-
 import numpy as np
+from timing import median_times
 
 import splinelab as sl
 from splinelab._bernstein import exact_evaluate
@@ -21,18 +20,6 @@ from splinelab._bernstein import exact_evaluate
 CASES = [(3, 1_000_000), (20, 100_000)]
 ROUNDS = 15
 N_EXACT = 2000
-
-
-def _median_alternating(funcs, rounds=ROUNDS):
-    times = [[] for _ in funcs]
-    for f in funcs:  # warm up
-        f()
-    for _ in range(rounds):
-        for i, f in enumerate(funcs):
-            t0 = time.perf_counter()
-            f()
-            times[i].append(time.perf_counter() - t0)
-    return [float(np.median(ts)) for ts in times]
 
 
 def run(seed: int = 0) -> list[dict]:
@@ -45,8 +32,8 @@ def run(seed: int = 0) -> list[dict]:
         t = rng.random(m)
         ours = sl.Bezier(pts)
         peer = bezier.Curve(np.asfortranarray(pts.T), degree)
-        t_ours, t_peer = _median_alternating([lambda c=ours, t=t: c(t),
-                                              lambda c=peer, t=t: c.evaluate_multi(t)])
+        t_ours, t_peer = median_times([lambda c=ours, t=t: c(t),
+                                        lambda c=peer, t=t: c.evaluate_multi(t)], ROUNDS)
         sub = t[:N_EXACT]
         exact = exact_evaluate(pts, sub)
         scale = np.abs(pts).max()

@@ -6,32 +6,13 @@ ratio = peer time / splinelab time (> 1 means splinelab is faster).
 
 from __future__ import annotations
 
-import statistics
-import time
-
 import numpy as np
 from scipy.interpolate import BSpline as ScipyBSpline
+from timing import ratio, timed
 
 import splinelab as sl
 
 M = 10**6
-REPEATS = 7
-
-
-def timed(fn):
-    start = time.perf_counter()
-    fn()
-    return time.perf_counter() - start
-
-
-def ratio(ours, peer, repeats=REPEATS):
-    ours(), peer()  # warm caches (splinelab builds its span polynomials lazily)
-    r = []
-    for _ in range(repeats):
-        a = timed(ours)
-        b = timed(peer)
-        r.append(b / a)
-    return statistics.median(r)
 
 
 def clamped_knots(n, degree, interior):

@@ -7,26 +7,11 @@ ratio = scipy time / splinelab time (> 1 means splinelab is faster).
 
 from __future__ import annotations
 
-import statistics
-import time
-
 import numpy as np
 from scipy.interpolate import make_interp_spline, make_lsq_spline
+from timing import ratio
 
 import splinelab.fit as fit
-
-REPEATS = 7
-
-
-def timed(fn):
-    start = time.perf_counter()
-    fn()
-    return time.perf_counter() - start
-
-
-def ratio(ours, peer, repeats=REPEATS):
-    ours(), peer()
-    return statistics.median(timed(peer) / timed(ours) for _ in range(repeats))
 
 
 def main():
