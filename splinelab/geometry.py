@@ -39,7 +39,24 @@ _TINY = 1e-14  # relative size below which |r' x r''| counts as zero (straight p
 
 def segment_distances(points: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.ndarray:
     """Distance of each row of ``points`` to the segment a-b: |p - (a + u(b - a))| with
-    u = clip((p - a)·(b - a) / |b - a|^2, 0, 1) (distance to a if a = b)."""
+    u = clip((p - a)·(b - a) / |b - a|^2, 0, 1) (distance to a if a = b).
+
+    Parameters
+    ----------
+    points : ndarray, shape (m, dim)
+    a, b : ndarray, shape (dim,)
+        The segment's ends.
+
+    Returns
+    -------
+    ndarray, shape (m,)
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> segment_distances(np.array([[0.5, 1.0], [3.0, 0.0]]), np.zeros(2), np.array([2.0, 0.0]))
+    array([1., 1.])
+    """
     ab = b - a
     den = float(ab @ ab)
     u = np.zeros(len(points)) if den == 0 else np.clip((points - a) @ ab / den, 0.0, 1.0)
@@ -47,7 +64,27 @@ def segment_distances(points: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.nd
 
 
 def derivatives(curve, t, order: int):
-    """[r(t), r'(t), ..., r^(order)(t)], each shaped like ``curve(t)``."""
+    """[r(t), r'(t), ..., r^(order)(t)], each shaped like ``curve(t)``.
+
+    Parameters
+    ----------
+    curve : Curve
+    t : float or array_like
+    order : int
+        The highest derivative.
+
+    Returns
+    -------
+    list of ndarray
+        order + 1 arrays, the k-th the k-th derivative at ``t``.
+
+    Examples
+    --------
+    >>> import splinelab as sl
+    >>> q = sl.PowerCurve([[1.0, 0.0], [0.0, 1.0], [0.0, 0.0]])       # (t^2, t)
+    >>> [d.tolist() for d in derivatives(q, 0.5, 2)]
+    [[0.25, 0.5], [1.0, 1.0], [2.0, 0.0]]
+    """
     return [np.asarray(curve.derivative(j)(t), dtype=float) for j in range(order + 1)]
 
 
@@ -66,6 +103,20 @@ def cross(u, v):
     1.0
     >>> cross([1.0, 0.0, 0.0], [0.0, 1.0, 0.0]).tolist()
     [0.0, 0.0, 1.0]
+
+    Parameters
+    ----------
+    u, v : array_like, shape (..., 2) or (..., 3)
+
+    Returns
+    -------
+    ndarray
+        Shape (...) for 2-vectors, (..., 3) for 3-vectors.
+
+    Raises
+    ------
+    ValueError
+        For other shapes.
     """
     u = np.asarray(u, dtype=float)
     v = np.asarray(v, dtype=float)
@@ -78,7 +129,27 @@ def cross(u, v):
 
 def signed_curvature_from(d1, d2):
     """Signed curvature κ_s = (x'y'' - y'x'') / |r'|^3 from 2-D derivative values r', r''
-    (rows); ValueError where r' = 0. The one implementation every caller shares."""
+    (rows); ValueError where r' = 0. The one implementation every caller shares.
+
+    Parameters
+    ----------
+    d1, d2 : array_like, shape (..., 2)
+        First and second derivative values.
+
+    Returns
+    -------
+    ndarray, shape (...)
+
+    Raises
+    ------
+    ValueError
+        Where r' = 0.
+
+    Examples
+    --------
+    >>> float(signed_curvature_from([2.0, 0.0], [0.0, 2.0]))     # circle of radius 2
+    0.5
+    """
     s2 = _speed2(np.asarray(d1, dtype=float))
     return cross(d1, d2) / s2**1.5
 
@@ -97,27 +168,116 @@ def _speed2(d1):
 
 
 def curvature_vector_from(d1, d2):
-    """κN = (r'' - (r''·r')/(r'·r') r') / (r'·r') from derivative values (rows), any dim."""
+    """κN = (r'' - (r''·r')/(r'·r') r') / (r'·r') from derivative values (rows), any dim.
+
+    Parameters
+    ----------
+    d1, d2 : array_like, shape (..., dim)
+        First and second derivative values.
+
+    Returns
+    -------
+    ndarray, shape (..., dim)
+
+    Raises
+    ------
+    ValueError
+        Where r' = 0.
+
+    Examples
+    --------
+    >>> curvature_vector_from([[2.0, 0.0]], [[0.0, 2.0]]).tolist()
+    [[0.0, 0.5]]
+    """
+    d1, d2 = np.asarray(d1, dtype=float), np.asarray(d2, dtype=float)
     s2 = _speed2(d1)
     normal = d2 - (_dot(d2, d1) / s2)[..., None] * d1
     return normal / s2[..., None]
 
 
 def curvature_vector(curve, t):
-    """The curvature vector κN = dT/ds: points to the centre of curvature, length κ."""
+    """The curvature vector κN = dT/ds: points to the centre of curvature, length κ.
+
+    Parameters
+    ----------
+    curve : Curve
+    t : float or array_like
+
+    Returns
+    -------
+    ndarray, shape like ``curve(t)``
+
+    Raises
+    ------
+    ValueError
+        Where the tangent vanishes.
+
+    Examples
+    --------
+    >>> import splinelab as sl
+    >>> c = sl.analytic.Circle((0.0, 0.0), 2.0)
+    >>> curvature_vector(c, 0.0).round(12).tolist()       # towards the centre, length 1/2
+    [-0.5, 0.0]
+    """
     _, d1, d2 = derivatives(curve, t, 2)
     return curvature_vector_from(d1, d2)
 
 
 def signed_curvature(curve, t):
-    """2D signed curvature κ_s = (x'y'' - y'x'') / |r'|^3 (positive where the curve turns left)."""
+    """2D signed curvature κ_s = (x'y'' - y'x'') / |r'|^3 (positive where the curve turns left).
+
+    Parameters
+    ----------
+    curve : Curve
+        A 2-D curve.
+    t : float or array_like
+
+    Returns
+    -------
+    float or ndarray
+
+    Raises
+    ------
+    ValueError
+        For curves not in 2-D, or where the tangent vanishes.
+
+    Examples
+    --------
+    >>> import splinelab as sl
+    >>> round(float(signed_curvature(sl.analytic.Circle((0.0, 0.0), 2.0), 1.0)), 12)
+    0.5
+    """
     _require_dim(curve, (2,), "signed curvature")
     _, d1, d2 = derivatives(curve, t, 2)
     return signed_curvature_from(d1, d2)
 
 
 def curvature_binormal(curve, t):
-    """κB = r' x r'' / |r'|^3; in 2D the scalar κ_s (the z-component)."""
+    """κB = r' x r'' / |r'|^3; in 2D the scalar κ_s (the z-component).
+
+    Parameters
+    ----------
+    curve : Curve
+        A 2-D or 3-D curve.
+    t : float or array_like
+
+    Returns
+    -------
+    ndarray
+        κ_s (shape like t) in 2-D, the vector κB (shape like ``curve(t)``) in 3-D.
+
+    Raises
+    ------
+    ValueError
+        For other dimensions, or where the tangent vanishes.
+
+    Examples
+    --------
+    >>> import splinelab as sl
+    >>> helix = sl.analytic.Circle((0.0, 0.0, 0.0), 1.0)      # a unit circle in the xy-plane
+    >>> curvature_binormal(helix, 0.3).round(12).tolist()
+    [0.0, 0.0, 1.0]
+    """
     _require_dim(curve, (2, 3), "the curvature binormal")
     _, d1, d2 = derivatives(curve, t, 2)
     if curve.dim == 2:
@@ -138,6 +298,29 @@ def frenet(curve, t):
     2D: N is T turned +90°, so dT/ds = κ_s·N with the signed curvature (defined at
     inflections too). 3D: B = r' x r'' / |r' x r''| and N = B x T, so dT/ds = κN with κ >= 0;
     raises ValueError where the curvature vanishes (N is undefined there).
+
+    Parameters
+    ----------
+    curve : Curve
+        A 2-D or 3-D curve.
+    t : float or array_like
+
+    Returns
+    -------
+    tuple of ndarray
+        (T, N) in 2-D, (T, N, B) in 3-D.
+
+    Raises
+    ------
+    ValueError
+        For other dimensions, where the tangent vanishes, or (3-D) where κ = 0.
+
+    Examples
+    --------
+    >>> import splinelab as sl
+    >>> T, N = frenet(sl.analytic.Circle((0.0, 0.0), 1.0), 0.0)
+    >>> T.round(12).tolist(), N.round(12).tolist()
+    ([0.0, 1.0], [-1.0, 0.0])
     """
     _require_dim(curve, (2, 3), "the Frenet frame")
     _, d1, d2 = derivatives(curve, t, 2)
@@ -156,7 +339,30 @@ def frenet(curve, t):
 
 
 def torsion(curve, t):
-    """3D torsion τ = (r' x r'')·r''' / |r' x r''|^2; ValueError where the curvature is 0."""
+    """3D torsion τ = (r' x r'')·r''' / |r' x r''|^2; ValueError where the curvature is 0.
+
+    Parameters
+    ----------
+    curve : Curve
+        A 3-D curve.
+    t : float or array_like
+
+    Returns
+    -------
+    float or ndarray
+
+    Raises
+    ------
+    ValueError
+        For other dimensions, or where the curvature vanishes.
+
+    Examples
+    --------
+    >>> import splinelab as sl
+    >>> twisted = sl.PowerCurve([[0, 0, 1], [0, 1, 0], [1, 0, 0], [0, 0, 0]])
+    >>> float(torsion(twisted, 0.0))                 # (t, t^2, t^3): τ(0) = 3
+    3.0
+    """
     _require_dim(curve, (3,), "torsion")
     _, d1, d2, d3 = derivatives(curve, t, 3)
     c = cross(d1, d2)

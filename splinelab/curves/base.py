@@ -30,6 +30,27 @@ class Curve:
     ``curve(t)`` takes a scalar (returns shape (dim,)) or a 1-D array of m values
     (returns (m, dim)). Parameters outside the domain raise ValueError unless the
     curve was built with ``extrapolate=True``; NaN parameters always raise.
+
+    Parameters
+    ----------
+    domain : (float, float)
+        The parameter interval (a, b).
+    dim : int
+        Number of coordinates.
+    extrapolate : bool, optional
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import splinelab as sl
+    >>> class Parabola(sl.Curve):
+    ...     def __init__(self):
+    ...         super().__init__((-1.0, 1.0), 2)
+    ...     def _evaluate(self, t):
+    ...         return np.column_stack([t, t * t])
+    >>> q = Parabola()
+    >>> q(0.5).tolist(), q.domain
+    ([0.5, 0.25], (-1.0, 1.0))
     """
 
     _domain: tuple[float, float] = (0.0, 1.0)

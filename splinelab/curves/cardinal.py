@@ -44,6 +44,28 @@ class CatmullRom(PolynomialSpline):
     ``tension`` 1/2 is Catmull–Rom; ``parametrization`` 'uniform' (the matrix
     form), 'centripetal' (no cusps or self-intersections within a segment) or 'chordal'.
     n points give n - 3 segments of unit parameter length, domain [0, n - 3].
+
+    Parameters
+    ----------
+    points : array_like, shape (n, dim)
+        n >= 4 points.
+    tension : float
+        1/2 for Catmull–Rom.
+    parametrization : {"uniform", "centripetal", "chordal"}
+    extrapolate : bool, optional
+
+    Raises
+    ------
+    ValueError
+        For fewer than 4 points, an unknown parametrization, consecutive duplicates with a
+        non-uniform one, or tangents that overflow.
+
+    Examples
+    --------
+    >>> import splinelab as sl
+    >>> c = sl.CatmullRom([[0, 0], [1, 1], [2, 0], [3, 1]])
+    >>> c.domain, c(0.0).tolist(), c(1.0).tolist()      # runs from P1 to P2
+    ((0.0, 1.0), [1.0, 1.0], [2.0, 0.0])
     """
 
     def __init__(self, points, tension=0.5, *, parametrization="uniform",

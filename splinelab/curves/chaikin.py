@@ -14,7 +14,33 @@ from .._validate import as_int, as_points, check_output_size
 def chaikin(points, iterations: int = 1, *, closed: bool = False) -> np.ndarray:
     """Corner-cut a polyline ``iterations`` times: Q_2i = 3/4 P_i + 1/4 P_{i+1},
     Q_2i+1 = 1/4 P_i + 3/4 P_{i+1}. Open polylines keep no end points (the quadratic
-    B-spline's domain ends at the first and last edge midpoints)."""
+    B-spline's domain ends at the first and last edge midpoints).
+
+    Parameters
+    ----------
+    points : array_like, shape (n, dim)
+        The polygon (n >= 2 open, n >= 3 closed).
+    iterations : int
+        Number of corner-cutting rounds.
+    closed : bool
+        Treat the polygon as closed (the edge P_(n-1) P_0 is cut too).
+
+    Returns
+    -------
+    ndarray
+        The refined polygon: 2(n - 1) points per round when open, 2n when closed.
+
+    Raises
+    ------
+    ValueError
+        If there are too few points or the output would not fit in memory.
+
+    Examples
+    --------
+    >>> from splinelab.curves import chaikin
+    >>> chaikin([[0.0, 0.0], [4.0, 0.0], [4.0, 4.0]]).tolist()
+    [[1.0, 0.0], [3.0, 0.0], [4.0, 1.0], [4.0, 3.0]]
+    """
     pts = np.array(as_points(points, "points", min_points=2 if not closed else 3))
     n = as_int(iterations, "iterations", minimum=0)
     check_output_size((pts.shape[0], 2, n), "iterations", "points")

@@ -31,6 +31,28 @@ class HermiteSpline(PolynomialSpline):
     ([CAD] Eqs. 2.37-2.41). The curve is C1 by construction; tangents are dQ/dt.
     With ``closed=True`` one more segment, on [n - 1, n], runs from the last point back
     to the first.
+
+    Parameters
+    ----------
+    points : array_like, shape (n, dim)
+        n >= 2 points.
+    tangents : array_like, shape (n, dim)
+        dQ/dt at each point.
+    closed : bool, optional
+        Add the closing segment.
+    extrapolate : bool, optional
+
+    Raises
+    ------
+    ValueError
+        If the shapes differ or a value is not finite.
+
+    Examples
+    --------
+    >>> import splinelab as sl
+    >>> s = sl.HermiteSpline([[0, 0], [1, 1], [2, 0]], [[1, 1], [1, 0], [1, -1]])
+    >>> s(1.0).tolist(), s.derivative()(1.0).tolist()
+    ([1.0, 1.0], [1.0, 0.0])
     """
 
     def __init__(self, points, tangents, *, closed: bool = False, extrapolate: bool = False):
@@ -63,6 +85,21 @@ class Hermite(HermiteSpline):
     """One cubic Hermite segment on [0, 1]: Q(0) = p0, Q(1) = p1, Q'(0) = v0, Q'(1) = v1.
 
     Q(t) = T·M_H·G with G = [p0, p1, v0, v1] ([CAD] Eq. 2.39).
+
+    Parameters
+    ----------
+    p0, p1 : array_like, shape (dim,)
+        The end points.
+    v0, v1 : array_like, shape (dim,)
+        The end tangents.
+    extrapolate : bool, optional
+
+    Examples
+    --------
+    >>> import splinelab as sl
+    >>> h = sl.Hermite([0, 0], [1, 0], [1, 1], [1, -1])
+    >>> h(0.5).tolist(), h.derivative()(1.0).tolist()
+    ([0.5, 0.25], [1.0, -1.0])
     """
 
     def __init__(self, p0, p1, v0, v1, *, extrapolate: bool = False):
@@ -167,6 +204,29 @@ class CubicSpline(HermiteSpline):
       repeat the first point at the end.
 
     The system is solved in O(n) by the Thomas algorithm, all coordinates at once.
+
+    Parameters
+    ----------
+    points : array_like, shape (n, dim)
+    bc : {"natural", "clamped", "closed"}
+    end_tangents : array_like, shape (2, dim), optional
+        Required with bc="clamped", refused otherwise.
+    extrapolate : bool, optional
+
+    Raises
+    ------
+    ValueError
+        For an unknown ``bc``, missing or misplaced ``end_tangents``, too few points, or a
+        closed curve whose last point repeats the first.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import splinelab as sl
+    >>> s = sl.CubicSpline([[0, 0], [1, 1], [2, 0], [3, 1]])
+    >>> d2 = s.derivative(2)
+    >>> bool(np.allclose(d2(0.0), 0) and np.allclose(d2(3.0), 0))   # natural ends
+    True
     """
 
     def __init__(self, points, bc: str = "natural", end_tangents=None, *,

@@ -21,6 +21,28 @@ class PiecewiseCurve(Curve):
     ``segments`` is a non-empty sequence of curves of one dimension. Parameters on a
     junction belong to the later segment (the right end to the last one). With
     ``extrapolate=True`` the first and last segments' own formulas are continued.
+
+    Parameters
+    ----------
+    segments : sequence of Curve
+        Curves of one dimension with nonempty domains.
+    extrapolate : bool, optional
+
+    Raises
+    ------
+    TypeError
+        If ``segments`` is not a sequence of curves.
+    ValueError
+        If it is empty, the dimensions differ or a domain is empty.
+
+    Examples
+    --------
+    >>> import splinelab as sl
+    >>> a = sl.Bezier([[0.0, 0.0], [1.0, 0.0]])
+    >>> b = sl.Bezier([[1.0, 0.0], [1.0, 1.0]])
+    >>> path = sl.PiecewiseCurve([a, b])
+    >>> path.domain, path(1.5).tolist()
+    ((0.0, 2.0), [1.0, 0.5])
     """
 
     def __init__(self, segments, *, extrapolate: bool = False):

@@ -61,6 +61,28 @@ class PolynomialSpline(Curve):
     Q(t) = sum_j C_i[j] (t - breaks[i])^(n-j).
 
     ``coefficients`` has shape (n_segments, degree + 1, dim), highest power first.
+
+    Parameters
+    ----------
+    coefficients : array_like, shape (n_segments, degree + 1, dim)
+    breaks : array_like, shape (n_segments + 1,), optional
+        Strictly increasing breakpoints (default 0, 1, ..., n_segments).
+    extrapolate : bool, optional
+        Continue the first and last segments past the ends.
+
+    Raises
+    ------
+    TypeError
+        If the coefficients are not real numbers.
+    ValueError
+        If the shapes do not match, a value is not finite or the breaks do not increase.
+
+    Examples
+    --------
+    >>> import splinelab as sl
+    >>> ramp = sl.PolynomialSpline([[[1.0], [0.0]], [[0.0], [1.0]]])   # t, then 1
+    >>> ramp([0.5, 1.5]).ravel().tolist()
+    [0.5, 1.0]
     """
 
     def __init__(self, coefficients, breaks=None, *, extrapolate: bool = False):
@@ -176,6 +198,20 @@ class PowerCurve(PolynomialSpline):
 
     The power basis is easy to evaluate but its coefficients have no geometric meaning
     and it is ill-conditioned at high degree (use `Bezier` there).
+
+    Parameters
+    ----------
+    coefficients : array_like, shape (n + 1, dim)
+        Rows of C, highest power first.
+    extrapolate : bool, optional
+        Accept parameters outside [0, 1].
+
+    Examples
+    --------
+    >>> import splinelab as sl
+    >>> q = sl.PowerCurve([[1.0, 0.0], [0.0, 1.0], [0.0, 0.0]])     # (t^2, t)
+    >>> q(0.5).tolist(), q.degree
+    ([0.25, 0.5], 2)
     """
 
     def __init__(self, coefficients, *, extrapolate: bool = False):

@@ -23,6 +23,21 @@ class RationalBezier(RationalCurve):
     Evaluated as the projection of the (dim + 1)-dimensional polynomial Bézier curve
     with control points (w_j P_j, w_j). With weights (1, cos(θ/2), 1) a quadratic is an
     exact circular arc of angle θ.
+
+    Parameters
+    ----------
+    control_points : array_like, shape (n + 1, dim)
+    weights : array_like, shape (n + 1,)
+        Positive, finite weights.
+    extrapolate : bool, optional
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import splinelab as sl
+    >>> quarter = sl.RationalBezier([[1, 0], [1, 1], [0, 1]], [1, np.sqrt(0.5), 1])
+    >>> round(float(np.linalg.norm(quarter(0.3))), 12)             # on the unit circle
+    1.0
     """
 
     def __init__(self, control_points, weights, *, extrapolate: bool = False):

@@ -15,7 +15,25 @@ from .base import Curve
 
 
 class Reparametrized(Curve):
-    """factor · Q(t0 + (t1 - t0) s) on s in [0, 1], for any curve Q (generic trimming)."""
+    """factor · Q(t0 + (t1 - t0) s) on s in [0, 1], for any curve Q (generic trimming).
+
+    Parameters
+    ----------
+    curve : Curve
+        The curve Q.
+    t0, t1 : float
+        The parameters that s = 0 and s = 1 map to.
+    factor : float
+        A constant factor (the chain rule's (t1 - t0)^k for the k-th derivative).
+
+    Examples
+    --------
+    >>> import splinelab as sl
+    >>> from splinelab.ops import Reparametrized
+    >>> half = Reparametrized(sl.Bezier([[0.0, 0.0], [2.0, 2.0]]), 0.5, 1.0)
+    >>> half(0.0).tolist(), half.derivative()(0.0).tolist()
+    ([1.0, 1.0], [1.0, 1.0])
+    """
 
     def __init__(self, curve: Curve, t0: float, t1: float, factor: float = 1.0):
         self._curve, self._t0, self._t1, self._factor = curve, t0, t1, factor

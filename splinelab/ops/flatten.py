@@ -33,6 +33,13 @@ def flatten(curve: Curve, tol=1e-3, *, min_depth: int = 3, max_depth: int = 24) 
     ndarray, shape (k, dim)
         Polyline vertices from the start to the end of the curve.
 
+    Raises
+    ------
+    TypeError
+        If ``curve`` is not a `Curve` or a bound is not an integer.
+    ValueError
+        If ``tol`` is not positive or the depth bounds are out of range.
+
     Examples
     --------
     >>> import splinelab as sl

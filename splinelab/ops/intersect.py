@@ -65,6 +65,37 @@ def intersect(a: Curve, b: Curve, *, tol: float = 1e-9, flat: float = 1e-3,
     boxes (convex hulls); for other curves the boxes come from samples. Curves that
     share a whole piece (overlap) meet in infinitely many points: the result is then a
     sample of them, about one per flat piece, and its cost grows like 1/sqrt(``flat``).
+
+    Parameters
+    ----------
+    a, b : Curve
+        Two curves of the same dimension.
+    tol : float
+        Accepted residual |a(s) - b(t)|, relative to the size of the curves' box.
+    flat : float
+        Pieces this flat (relative chord deviation) seed Newton's method.
+    max_depth : int
+        Bound on the halvings of a pair of pieces.
+
+    Returns
+    -------
+    ndarray, shape (k, 2)
+        The parameter pairs, sorted by s.
+
+    Raises
+    ------
+    TypeError
+        If ``a`` or ``b`` is not a `Curve`.
+    ValueError
+        If the dimensions differ or a tolerance is not positive.
+
+    Examples
+    --------
+    >>> import splinelab as sl
+    >>> up = sl.Bezier([[-1.0, 1.0], [0.0, -1.0], [1.0, 1.0]])       # y = x^2
+    >>> flat = sl.Bezier([[-1.0, 0.25], [1.0, 0.25]])               # y = 1/4
+    >>> sl.ops.intersect(up, flat).round(12).tolist()             # x = -1/2, 1/2
+    [[0.25, 0.25], [0.75, 0.75]]
     """
     for name, c in (("a", a), ("b", b)):
         if not isinstance(c, Curve):

@@ -22,6 +22,29 @@ class ArcLengthCurve(Curve):
     (bisection whenever a step leaves the bracket) refines it. L is monotone, so the
     inverse is unique wherever |Q'| > 0. ``derivative()`` is the unit tangent
     Q'/|Q'|; ``derivative(2)`` the curvature vector.
+
+    Parameters
+    ----------
+    curve : Curve
+        The curve to reparametrize.
+    n_table : int
+        Number of table intervals over the domain.
+    tol : float
+        Absolute tolerance of the integrated lengths.
+
+    Raises
+    ------
+    TypeError
+        If ``curve`` is not a `Curve`.
+    ValueError
+        If the curve has zero length or ``n_table`` / ``tol`` are invalid.
+
+    Examples
+    --------
+    >>> import splinelab as sl
+    >>> arc = sl.ops.ArcLengthCurve(sl.analytic.Circle((0.0, 0.0), 2.0, 0.0, 3.0))
+    >>> round(arc.length, 12), round(float(arc.parameter(2.0)), 12)    # s = 2 t
+    (6.0, 1.0)
     """
 
     def __init__(self, curve: Curve, *, n_table: int = 32, tol: float = 1e-12):
@@ -108,7 +131,27 @@ class _ArcLengthDerivative(Curve):
 
 
 def arc_length_parametrize(curve: Curve, *, n_table: int = 32, tol: float = 1e-12):
-    """``curve`` reparametrized by arc length s in [0, L] (an `ArcLengthCurve`)."""
+    """``curve`` reparametrized by arc length s in [0, L] (an `ArcLengthCurve`).
+
+    Parameters
+    ----------
+    curve : Curve
+    n_table, tol
+        As for `ArcLengthCurve`.
+
+    Returns
+    -------
+    ArcLengthCurve
+        Unit speed: |dQ/ds| = 1 wherever |Q'| > 0.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import splinelab as sl
+    >>> q = sl.ops.arc_length_parametrize(sl.Bezier([[0.0, 0.0], [1.0, 2.0], [3.0, 0.0]]))
+    >>> bool(np.allclose(np.linalg.norm(q.derivative()(np.linspace(0, q.length, 5)), axis=1), 1))
+    True
+    """
     return ArcLengthCurve(curve, n_table=n_table, tol=tol)
 
 
@@ -119,10 +162,59 @@ def _check(curve):
 
 
 def arc_length(curve: Curve, t0=None, t1=None, *, tol: float = 1e-12) -> float:
-    """Length ∫_t0^t1 |Q'(t)| dt of ``curve`` (default: its whole domain); `Curve.arc_length`."""
+    """Length ∫_t0^t1 |Q'(t)| dt of ``curve`` (default: its whole domain); `Curve.arc_length`.
+
+    Parameters
+    ----------
+    curve : Curve
+    t0, t1 : float, optional
+        Integration bounds (default: the ends of the domain).
+    tol : float
+        Absolute tolerance of the adaptive Gauss–Legendre quadrature.
+
+    Returns
+    -------
+    float
+
+    Raises
+    ------
+    TypeError
+        If ``curve`` is not a `Curve`.
+
+    Examples
+    --------
+    >>> import splinelab as sl
+    >>> sl.ops.arc_length(sl.Bezier([[0.0, 0.0], [3.0, 4.0]]))
+    5.0
+    """
     return _check(curve).arc_length(t0, t1, tol=tol)
 
 
 def nearest(curve: Curve, point, *, n_samples: int | None = None):
-    """(t, Q(t), distance) minimizing |Q(t) - point| over the domain; `Curve.nearest`."""
+    """(t, Q(t), distance) minimizing |Q(t) - point| over the domain; `Curve.nearest`.
+
+    Parameters
+    ----------
+    curve : Curve
+    point : array_like, shape (dim,)
+    n_samples : int, optional
+        Starting samples for the Newton refinement (default: chosen by the curve).
+
+    Returns
+    -------
+    (float, ndarray, float)
+        The parameter, the closest curve point and its distance.
+
+    Raises
+    ------
+    TypeError
+        If ``curve`` is not a `Curve`.
+
+    Examples
+    --------
+    >>> import splinelab as sl
+    >>> t, q, d = sl.ops.nearest(sl.Bezier([[0.0, 0.0], [2.0, 0.0]]), [0.5, 1.0])
+    >>> round(t, 12), q.round(12).tolist(), round(d, 12)
+    (0.25, [0.5, 0.0], 1.0)
+    """
     return _check(curve).nearest(point, n_samples=n_samples)

@@ -19,14 +19,63 @@ from ..curves.homogeneous import HomogeneousImage, RationalCurve, projective_map
 
 
 def transform_points(points, matrix, translation=None) -> np.ndarray:
-    """Map points (n, dim) by x -> A x + b or by a homogeneous matrix (then divide by w)."""
+    """Map points (n, dim) by x -> A x + b or by a homogeneous matrix (then divide by w).
+
+    Parameters
+    ----------
+    points : array_like, shape (n, dim)
+    matrix : array_like, shape (dim, dim) or (dim + 1, dim + 1)
+        The linear part A, or a homogeneous matrix (Foley–van Dam §5.6).
+    translation : array_like, shape (dim,), optional
+        b, only with a (dim, dim) matrix.
+
+    Returns
+    -------
+    ndarray, shape (n, dim)
+
+    Raises
+    ------
+    ValueError
+        If the shapes do not match or a point is sent to infinity (w = 0).
+
+    Examples
+    --------
+    >>> from splinelab.ops import transform_points
+    >>> transform_points([[1.0, 0.0]], [[0.0, -1.0], [1.0, 0.0]], [1.0, 1.0]).tolist()
+    [[1.0, 2.0]]
+    """
     pts = as_points(points, "points")
     h, _ = as_homogeneous_matrix(matrix, translation, pts.shape[1])
     return projective_map(pts, h)
 
 
 def transform_samples(curve: Curve, matrix, t, translation=None) -> np.ndarray:
-    """The curve's points at parameters ``t``, then mapped: the reference for `transform`."""
+    """The curve's points at parameters ``t``, then mapped: the reference for `transform`.
+
+    Parameters
+    ----------
+    curve : Curve
+    matrix, translation
+        As for `transform_points`.
+    t : float or array_like
+        Parameters in the curve's domain.
+
+    Returns
+    -------
+    ndarray, shape (m, dim)
+
+    Raises
+    ------
+    ValueError
+        As `transform_points`, or for parameters outside the domain.
+
+    Examples
+    --------
+    >>> import splinelab as sl
+    >>> line = sl.Bezier([[0.0, 0.0], [1.0, 0.0]])
+    >>> sl.ops.transform_samples(line, [[2.0, 0.0], [0.0, 2.0]], [0.5]).tolist()
+    [[1.0, 0.0]]
+    """
     arr, _ = as_parameters(t)
     return transform_points(curve(arr), matrix, translation)
 
@@ -49,6 +98,32 @@ def transform(curve: Curve, matrix, translation=None) -> Curve:
     NURBS with homogeneous control points M·(P, 1), exact. NURBS: homogeneous control
     points, exact. Any other curve: a rational wrapper of its homogeneous image (maps
     samples exactly).
+
+    Parameters
+    ----------
+    curve : Curve
+    matrix : array_like, shape (dim, dim) or (dim + 1, dim + 1)
+    translation : array_like, shape (dim,), optional
+
+    Returns
+    -------
+    Curve
+        The mapped curve (same family where the family is closed under the map).
+
+    Raises
+    ------
+    TypeError
+        If ``curve`` is not a `Curve`.
+    ValueError
+        If the shapes do not match, or a projective map is applied to a polynomial
+        spline (no polynomial image exists).
+
+    Examples
+    --------
+    >>> import splinelab as sl
+    >>> moved = sl.ops.transform(sl.Bezier([[0.0, 0.0], [1.0, 1.0]]), [[1, 0], [0, 1]], [2, 0])
+    >>> moved.control_points.tolist()
+    [[2.0, 0.0], [3.0, 1.0]]
     """
     if not isinstance(curve, Curve):
         raise TypeError(f"curve must be a splinelab Curve, got {type(curve).__name__}")

@@ -39,13 +39,65 @@ def trim(curve: Curve, t0, t1) -> Curve:
     PolynomialSpline (binomial re-expansion per covered segment); `BSpline` and `NURBS`
     (inside their domain): a clamped curve of the same class on [0, 1] (knot insertion);
     anything else: a `Reparametrized` wrapper.
+
+    Parameters
+    ----------
+    curve : Curve
+    t0, t1 : float
+        The parameter interval to keep, t0 < t1, inside the domain unless the curve
+        extrapolates.
+
+    Returns
+    -------
+    Curve
+        The piece, with domain [0, 1].
+
+    Raises
+    ------
+    TypeError
+        If ``curve`` is not a `Curve` or t0, t1 are not real numbers.
+    ValueError
+        If t0 >= t1 or either lies outside the domain of a non-extrapolating curve.
+
+    Examples
+    --------
+    >>> import splinelab as sl
+    >>> piece = sl.ops.trim(sl.Bezier([[0.0, 0.0], [1.0, 2.0], [2.0, 0.0]]), 0.0, 0.5)
+    >>> piece.control_points.tolist()                  # de Casteljau's left half
+    [[0.0, 0.0], [0.5, 1.0], [1.0, 1.0]]
     """
     t0, t1 = _check_interval(curve, t0, t1)
     return curve._trim(t0, t1)
 
 
 def segment(curve: Curve, t) -> list[Curve]:
-    """Split ``curve`` at the increasing interior parameters ``t`` into trimmed pieces."""
+    """Split ``curve`` at the increasing interior parameters ``t`` into trimmed pieces.
+
+    Parameters
+    ----------
+    curve : Curve
+    t : float or array_like
+        Strictly increasing parameters strictly inside the domain.
+
+    Returns
+    -------
+    list of Curve
+        len(t) + 1 pieces (`trim` of each interval), each on [0, 1].
+
+    Raises
+    ------
+    TypeError
+        If ``curve`` is not a `Curve`.
+    ValueError
+        If the parameters are not increasing inside the domain.
+
+    Examples
+    --------
+    >>> import splinelab as sl
+    >>> parts = sl.ops.segment(sl.Bezier([[0.0, 0.0], [3.0, 3.0]]), [1 / 3, 2 / 3])
+    >>> [p(1.0).round(12).tolist() for p in parts]
+    [[1.0, 1.0], [2.0, 2.0], [3.0, 3.0]]
+    """
     if not isinstance(curve, Curve):
         raise TypeError(f"curve must be a splinelab Curve, got {type(curve).__name__}")
     arr, _ = as_parameters(t)
