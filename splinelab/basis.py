@@ -123,12 +123,33 @@ def _matmul(a, b):
 
 
 def line_matrix() -> np.ndarray:
-    """Line basis: P(t) = [t, 1]·M·[P0; P1], from inverting the constraints P(0), P(1)."""
+    """Line basis: P(t) = [t, 1]·M·[P0; P1], from inverting the constraints P(0), P(1).
+
+    Returns
+    -------
+    ndarray, shape (2, 2)
+
+    Examples
+    --------
+    >>> line_matrix().tolist()
+    [[-1.0, 1.0], [1.0, 0.0]]
+    """
     return _to_float(_exact_line())
 
 
 def hermite_matrix() -> np.ndarray:
-    """Hermite M_H = A^-1 with A the rows of T, T at t=0,1 and T' at t=0,1; G = [P0, P1, R0, R1]."""
+    """Hermite M_H = A^-1 with A the rows of T, T at t=0,1 and T' at t=0,1; G = [P0, P1, R0, R1].
+
+    Returns
+    -------
+    ndarray, shape (4, 4)
+        Foley–van Dam eq. 11.19.
+
+    Examples
+    --------
+    >>> hermite_matrix().tolist()[0]                       # the t^3 row: 2, -2, 1, 1
+    [2.0, -2.0, 1.0, 1.0]
+    """
     return _to_float(_exact_hermite())
 
 
@@ -145,14 +166,44 @@ def _square(matrix) -> np.ndarray:
 
 
 def derivative_matrix(matrix) -> np.ndarray:
-    """M' with Q'(t) = T·M'·G for T = [t^n, ..., 1] (top row zero): M' = D·M, T' = T·D."""
+    """M' with Q'(t) = T·M'·G for T = [t^n, ..., 1] (top row zero): M' = D·M, T' = T·D.
+
+    Parameters
+    ----------
+    matrix : array_like, shape (n + 1, n + 1)
+        A basis matrix M for T = [t^n, ..., 1].
+
+    Returns
+    -------
+    ndarray, shape (n + 1, n + 1)
+
+    Raises
+    ------
+    TypeError
+        If ``matrix`` is not a square array of numbers.
+
+    Examples
+    --------
+    >>> derivative_matrix(bezier_matrix(2)).tolist()       # Q' = T·M'·P, t^2 row zero
+    [[0.0, 0.0, 0.0], [2.0, -4.0, 2.0], [-2.0, 2.0, 0.0]]
+    """
     m = _square(matrix)
     d = _to_float(_exact_derivative_operator(m.shape[0] - 1))
     return d @ m
 
 
 def hermite_derivative_matrix() -> np.ndarray:
-    """Hermite derivative matrix M'_H: Q'(t) = T·M'_H·G (first row zero)."""
+    """Hermite derivative matrix M'_H: Q'(t) = T·M'_H·G (first row zero).
+
+    Returns
+    -------
+    ndarray, shape (4, 4)
+
+    Examples
+    --------
+    >>> hermite_derivative_matrix()[1].tolist()             # the t^2 row of Q'
+    [6.0, -6.0, 3.0, 3.0]
+    """
     return _to_float(_matmul(_exact_derivative_operator(3), _exact_hermite()))
 
 
@@ -185,7 +236,28 @@ def bezier_matrix(degree: int = 3) -> np.ndarray:
 
 
 def bspline_matrix(degree: int = 3) -> np.ndarray:
-    """Uniform B-spline segment matrix of any degree (unit knot spacing)."""
+    """Uniform B-spline segment matrix of any degree (unit knot spacing).
+
+    Parameters
+    ----------
+    degree : int
+        1 <= degree <= `MAX_MATRIX_DEGREE`.
+
+    Returns
+    -------
+    ndarray, shape (degree + 1, degree + 1)
+        Q(t) = T·M·[P_i, ..., P_(i+degree)] on one unit segment.
+
+    Raises
+    ------
+    ValueError
+        If the degree is out of range.
+
+    Examples
+    --------
+    >>> (6 * bspline_matrix(3)).round(12).tolist()[-1]      # the constant row: (1, 4, 1)/6
+    [1.0, 4.0, 1.0, 0.0]
+    """
     degree = as_int(degree, "degree", minimum=1, maximum=MAX_MATRIX_DEGREE, why=_MATRIX_WHY)
     return _to_float(_exact_bspline(degree), "degree")
 
@@ -194,12 +266,50 @@ def cardinal_matrix(tension: float = 0.5) -> np.ndarray:
     """Cardinal spline matrix: Hermite with R_i = tension·(P[i+1] - P[i-1]).
 
     G = [P[i-1], P[i], P[i+1], P[i+2]]; tension 1/2 gives Catmull–Rom.
+
+    Parameters
+    ----------
+    tension : float
+
+    Returns
+    -------
+    ndarray, shape (4, 4)
+
+    Raises
+    ------
+    TypeError
+        If ``tension`` is not a real number.
+
+    Examples
+    --------
+    >>> cardinal_matrix(0.5).tolist()[0]                    # Catmull–Rom's t^3 row
+    [-0.5, 1.5, -1.5, 0.5]
     """
     return _to_float(_exact_cardinal(Fraction(as_real(tension, "tension"))), "tension")
 
 
 def power_basis(degree: int, t) -> np.ndarray:
-    """The rows T(t) = [t^n, ..., t, 1], shape (m, degree + 1)."""
+    """The rows T(t) = [t^n, ..., t, 1], shape (m, degree + 1).
+
+    Parameters
+    ----------
+    degree : int
+    t : float or array_like
+
+    Returns
+    -------
+    ndarray, shape (m, degree + 1)
+
+    Raises
+    ------
+    ValueError
+        If the output would not fit in memory.
+
+    Examples
+    --------
+    >>> power_basis(2, [0.5, 2.0]).tolist()
+    [[0.25, 0.5, 1.0], [4.0, 2.0, 1.0]]
+    """
     degree = as_int(degree, "degree", minimum=0)
     arr, _ = as_parameters(t)
     check_output_size(arr.size * (degree + 1), "degree", "basis values")
@@ -208,7 +318,22 @@ def power_basis(degree: int, t) -> np.ndarray:
 
 
 def blending(matrix, t) -> np.ndarray:
-    """Blending functions T(t)·M evaluated at t, shape (m, n + 1): column j weights G row j."""
+    """Blending functions T(t)·M evaluated at t, shape (m, n + 1): column j weights G row j.
+
+    Parameters
+    ----------
+    matrix : array_like, shape (n + 1, n + 1)
+    t : float or array_like
+
+    Returns
+    -------
+    ndarray, shape (m, n + 1)
+
+    Examples
+    --------
+    >>> blending(bezier_matrix(2), 0.5).tolist()          # the quadratic Bernstein values
+    [[0.25, 0.5, 0.25]]
+    """
     m = _square(matrix)
     return power_basis(m.shape[0] - 1, t) @ m
 
@@ -239,6 +364,27 @@ def conversion(source: str, target: str, tension: float = 0.5) -> np.ndarray:
 
     ``source``/``target`` name a cubic basis: power, hermite, bezier, bspline,
     catmull_rom or cardinal (with ``tension``; tension 0 is singular as a target).
+
+    Parameters
+    ----------
+    source, target : str
+        "power", "hermite", "bezier", "bspline", "catmull_rom" or "cardinal".
+    tension : float
+        Used by "cardinal".
+
+    Returns
+    -------
+    ndarray, shape (4, 4)
+
+    Raises
+    ------
+    ValueError
+        For an unknown basis name, or "cardinal" with tension 0 as the target.
+
+    Examples
+    --------
+    >>> (3 * conversion("hermite", "bezier")).round(12).tolist()   # P1 = P0 + R0/3, ...
+    [[3.0, 0.0, 0.0, 0.0], [3.0, 0.0, 1.0, 0.0], [0.0, 3.0, 0.0, -1.0], [0.0, 3.0, 0.0, 0.0]]
     """
     m_src = _exact_named(source, tension)
     m_tgt = _exact_named(target, tension)
@@ -252,17 +398,31 @@ def conversion(source: str, target: str, tension: float = 0.5) -> np.ndarray:
 def bernstein(degree: int, t) -> np.ndarray:
     """Bernstein polynomials B_{j,n}(t) = C(n,j) t^j (1-t)^(n-j), shape (m, degree + 1).
 
-    Examples
-    --------
-    >>> from splinelab import basis
-    >>> basis.bernstein(2, [0.0, 0.5]).tolist()
-    [[1.0, 0.0, 0.0], [0.25, 0.5, 0.25]]
-
     Computed from powers of t and 1 - t (no power-basis cancellation), so they stay
     accurate at high degree. Defined for every real t. They are `Bezier` evaluation with
     the identity as control points, so the high-degree switch to the triangle
     B_{j,n} = (1-t) B_{j,n-1} + t B_{j-1,n-1} (where C(n, j) nears the float range) is
     made in one place.
+
+    Parameters
+    ----------
+    degree : int
+    t : float or array_like
+
+    Returns
+    -------
+    ndarray, shape (m, degree + 1)
+
+    Raises
+    ------
+    ValueError
+        If the values overflow (far outside [0, 1]) or would not fit in memory.
+
+    Examples
+    --------
+    >>> from splinelab import basis
+    >>> basis.bernstein(2, [0.0, 0.5]).tolist()
+    [[1.0, 0.0, 0.0], [0.25, 0.5, 0.25]]
     """
     degree = as_int(degree, "degree", minimum=0)
     arr, _ = as_parameters(t)
@@ -283,6 +443,24 @@ def find_span(knots: np.ndarray, degree: int, t: np.ndarray) -> np.ndarray:
     """Index i with knots[i] <= t < knots[i+1], clipped to [degree, n_ctrl - 1].
 
     The NURBS Book A2.1. The right end of the domain belongs to the last nonempty span.
+
+    Parameters
+    ----------
+    knots : ndarray, shape (m,)
+        A validated knot vector.
+    degree : int
+    t : ndarray
+        Parameters in the domain.
+
+    Returns
+    -------
+    ndarray of int
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> find_span(np.array([0, 0, 0, 1, 2, 2, 2.0]), 2, np.array([0.5, 1.5, 2.0])).tolist()
+    [2, 3, 3]
     """
     n_ctrl = knots.size - degree - 1
     idx = np.searchsorted(knots, t, side="right") - 1
@@ -324,6 +502,29 @@ def bspline_basis(knots, degree: int, t, *, extrapolate: bool = False) -> np.nda
     Cox–de Boor: N_{i,0} = 1 on [u_i, u_{i+1}), N_{i,p} = (t-u_i)/(u_{i+p}-u_i) N_{i,p-1}
     + (u_{i+p+1}-t)/(u_{i+p+1}-u_{i+1}) N_{i+1,p-1}, with 0/0 := 0. The domain is
     [knots[degree], knots[n_ctrl]]; its right end belongs to the last nonempty span.
+
+    Parameters
+    ----------
+    knots : array_like, shape (n_ctrl + degree + 1,)
+        Nondecreasing knots.
+    degree : int
+    t : float or array_like
+    extrapolate : bool
+        Accept parameters outside the domain.
+
+    Returns
+    -------
+    ndarray, shape (m, n_ctrl)
+
+    Raises
+    ------
+    ValueError
+        For an invalid knot vector, non-finite parameters or parameters outside the domain.
+
+    Examples
+    --------
+    >>> bspline_basis([0, 0, 0, 1, 2, 2, 2], 2, [0.5]).tolist()
+    [[0.25, 0.625, 0.125, 0.0]]
     """
     degree = as_int(degree, "degree", minimum=0)
     kv = as_knots(knots, degree)

@@ -28,13 +28,56 @@ def _theta(theta) -> float:
 
 
 def midpoint_k(theta) -> float:
-    """k = 4/3·tan(θ/4): handle length (in radii) that puts the arc's midpoint on the circle."""
+    """k = 4/3·tan(θ/4): handle length (in radii) that puts the arc's midpoint on the circle.
+
+    Parameters
+    ----------
+    theta : float
+        The arc's angle in (0, 2π] radians.
+
+    Returns
+    -------
+    float
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> round(midpoint_k(np.pi / 2), 6)                # the quarter circle's 0.552285
+    0.552285
+    """
     return float(4.0 / 3.0 * np.tan(_theta(theta) / 4.0))
 
 
 def arc_control_points(theta, k, radius=1.0, start=0.0) -> np.ndarray:
     """Cubic arc from angle ``start`` to ``start + θ``: ends on the circle, handles of
-    length k·radius along the end tangents. Shape (4, 2)."""
+    length k·radius along the end tangents. Shape (4, 2).
+
+    Parameters
+    ----------
+    theta : float
+        The arc's angle in (0, 2π].
+    k : float
+        Handle length in radii.
+    radius : float
+        Positive radius.
+    start : float
+        Start angle in radians.
+
+    Returns
+    -------
+    ndarray, shape (4, 2)
+
+    Raises
+    ------
+    ValueError
+        If theta is not in (0, 2π] or k, radius, start are not finite (radius > 0).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> arc_control_points(np.pi / 2, 0.5).round(12).tolist()
+    [[1.0, 0.0], [1.0, 0.5], [0.5, 1.0], [0.0, 1.0]]
+    """
     th = _theta(theta)
     k, radius, start = float(k), float(radius), float(start)
     if not (np.isfinite(k) and np.isfinite(radius) and radius > 0 and np.isfinite(start)):
@@ -46,12 +89,58 @@ def arc_control_points(theta, k, radius=1.0, start=0.0) -> np.ndarray:
 
 
 def arc_radial_error(theta, k, t) -> np.ndarray:
-    """|Q(t)| - 1 of the unit-circle arc at parameters ``t``."""
+    """|Q(t)| - 1 of the unit-circle arc at parameters ``t``.
+
+    Parameters
+    ----------
+    theta, k : float
+        As for `arc_control_points` (unit radius, start 0).
+    t : array_like
+        Bézier parameters in [0, 1].
+
+    Returns
+    -------
+    ndarray
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> th = np.pi / 2
+    >>> abs(float(arc_radial_error(th, midpoint_k(th), [0.5])[0])) < 1e-15   # midpoint exact
+    True
+    """
     return np.linalg.norm(Bezier(arc_control_points(theta, k))(np.asarray(t, float)), axis=1) - 1.0
 
 
 def circle_error(n_arcs: int, k, samples_per_arc: int = 400):
-    """(angles in radians, radial errors |Q| - 1) of the n-arc unit circle, sampled."""
+    """(angles in radians, radial errors |Q| - 1) of the n-arc unit circle, sampled.
+
+    Parameters
+    ----------
+    n_arcs : int
+        Number of equal arcs (θ = 2π / n_arcs).
+    k : float
+        Handle length in radii.
+    samples_per_arc : int
+        At least 2.
+
+    Returns
+    -------
+    (ndarray, ndarray)
+        Angles and radial errors, n_arcs · samples_per_arc of each.
+
+    Raises
+    ------
+    ValueError
+        If n_arcs or samples_per_arc are out of range.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> angles, err = circle_error(4, midpoint_k(np.pi / 2))
+    >>> len(err), round(float(err.max()), 6)            # 2.7e-4 radii at most
+    (1600, 0.000273)
+    """
     n = int(n_arcs)
     if n != n_arcs or n < 1:
         raise ValueError(f"n_arcs must be a positive integer, got {n_arcs}")
@@ -69,7 +158,30 @@ def circle_error(n_arcs: int, k, samples_per_arc: int = 400):
 
 def minimax_k(theta, tol: float = 1e-13) -> float:
     """The k minimizing max |radial error| of one arc: the error equioscillates,
-    max e = -min e (bisection on k; the error grows with k)."""
+    max e = -min e (bisection on k; the error grows with k).
+
+    Parameters
+    ----------
+    theta : float
+        The arc's angle in (0, 2π].
+    tol : float
+        Bisection tolerance on k.
+
+    Returns
+    -------
+    float
+
+    Raises
+    ------
+    ValueError
+        If theta is out of range or tol is not positive.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> round(minimax_k(np.pi / 2), 4)                  # below the midpoint value 0.5523
+    0.5519
+    """
     th = _theta(theta)
     if not tol > 0:
         raise ValueError(f"tol must be positive, got {tol}")

@@ -24,9 +24,8 @@ MODULES = [
 ]
 # modules whose docstrings are not complete yet: strict, so finishing one fails here until
 # its name is removed from this set
-INCOMPLETE = {"splinelab.basis", "splinelab.circle_approx", "splinelab.continuity",
-              "splinelab.lesson", "splinelab.fit", "splinelab.surfaces", "splinelab.symbolic",
-              "splinelab.curves.analytic"}
+INCOMPLETE = {"splinelab.continuity", "splinelab.lesson", "splinelab.fit",
+              "splinelab.surfaces", "splinelab.symbolic", "splinelab.curves.analytic"}
 
 
 def public_callables(module_name):
