@@ -25,7 +25,7 @@ MODULES = [
 # modules whose docstrings are not complete yet: strict, so finishing one fails here until
 # its name is removed from this set
 INCOMPLETE = {"splinelab.continuity", "splinelab.lesson", "splinelab.fit",
-              "splinelab.surfaces", "splinelab.symbolic", "splinelab.curves.analytic"}
+              "splinelab.surfaces", "splinelab.symbolic"}
 
 
 def public_callables(module_name):

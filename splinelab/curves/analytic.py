@@ -115,7 +115,29 @@ _LINEAR, _QUADRATIC = _Power(1), _Power(2)
 
 
 class AnalyticCurve(Curve):
-    """Q(t) = A·φ(t) on [start, end] for one of the bases above; ``matrix`` A is (dim, size)."""
+    """Q(t) = A·φ(t) on [start, end] for one of the bases above; ``matrix`` A is (dim, size).
+
+    Parameters
+    ----------
+    matrix : array_like, shape (dim, size)
+        The matrix A.
+    basis : _Basis
+        The basis φ with its derivative operator.
+    start, end : float
+        The parameter interval, start < end.
+    extrapolate : bool, optional
+
+    Raises
+    ------
+    ValueError
+        If A does not fit the basis or start >= end.
+
+    Examples
+    --------
+    >>> import splinelab as sl
+    >>> isinstance(sl.analytic.Circle((0, 0), 1.0), sl.analytic.AnalyticCurve)
+    True
+    """
 
     def __init__(self, matrix, basis: _Basis, start: float, end: float, *,
                  extrapolate: bool = False):
@@ -226,6 +248,31 @@ class Line(AnalyticCurve):
     through ``p0`` along ``direction``, Q(t) = P0 + t·n with n the unit direction, so t is
     the signed distance from P0 ([CAD] Eq. 2.15; its infinite range needs
     ``extrapolate=True``). Any dimension.
+
+    Parameters
+    ----------
+    p0 : array_like, shape (dim,)
+    p1 : array_like, shape (dim,), optional
+        The second point (exclusive with ``direction``).
+    direction : array_like, shape (dim,), optional
+        A nonzero direction (exclusive with ``p1``).
+    start, end : float
+        The parameter interval.
+    extrapolate : bool, optional
+
+    Raises
+    ------
+    ValueError
+        Unless exactly one of p1 and direction is given, or if p1 = p0 or direction = 0.
+
+    Examples
+    --------
+    >>> import splinelab as sl
+    >>> sl.analytic.Line([0, 0], [2, 2])(0.5).tolist()
+    [1.0, 1.0]
+    >>> ray = sl.analytic.Line([0, 0], direction=[3, 4], end=10.0)
+    >>> ray(5.0).tolist()                                  # t is the distance from p0
+    [3.0, 4.0]
     """
 
     def __init__(self, p0, p1=None, *, direction=None, start: float = 0.0, end: float = 1.0,
@@ -259,6 +306,27 @@ class Ellipse(AnalyticCurve):
 
     u is the axis at angle ``rotation`` (semi-axis ``a``), v ⟂ u (semi-axis ``b``); in 3-D
     the plane has the given ``normal``. Elliptic arcs come from start/end angles.
+
+    Parameters
+    ----------
+    center : array_like, shape (2,) or (3,)
+    a, b : float
+        Positive semi-axes.
+    rotation : float
+        Angle of the a-axis in radians.
+    start, end : float
+        The parameter interval, start < end.
+    normal : array_like, shape (3,), optional
+        The plane's normal for a 3-D curve (default: the xy plane).
+    extrapolate : bool, optional
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import splinelab as sl
+    >>> e = sl.analytic.Ellipse((0, 0), 3.0, 1.0)
+    >>> e(np.pi / 2).round(12).tolist(), round(float(e.curvature(0.0)), 12)   # κ = a / b²
+    ([0.0, 1.0], 3.0)
     """
 
     def __init__(self, center, a, b, rotation: float = 0.0, start: float = 0.0,
@@ -283,6 +351,25 @@ class Ellipse(AnalyticCurve):
 class Circle(Ellipse):
     """Q(t) = C + r(cos t·u + sin t·v), t the angle from u ([CAD] Eq. 2.16); arcs via
     start/end. 2-D, or 3-D in the plane with the given ``normal`` (default: the xy plane).
+
+    Parameters
+    ----------
+    center : array_like, shape (2,) or (3,)
+    radius : float
+        Positive radius.
+    start, end : float
+        The parameter interval, start < end.
+    normal : array_like, shape (3,), optional
+        The plane's normal for a 3-D curve (default: the xy plane).
+    extrapolate : bool, optional
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import splinelab as sl
+    >>> c = sl.analytic.Circle((1, 1), 2.0)
+    >>> c(np.pi).round(12).tolist(), round(float(c.curvature(0.3)), 12)
+    ([-1.0, 1.0], 0.5)
     """
 
     def __init__(self, center, radius, start: float = 0.0, end: float = 2 * np.pi, *,
@@ -297,7 +384,27 @@ class Parabola(AnalyticCurve):
     """Q(t) = V + a t²·u + 2a t·v ([CAD] Eq. 2.22), so (y')² = 4a x' in the frame (u, v):
     ``a`` is the focal length, u (at angle ``rotation``) the axis, the focus is V + a·u.
 
-    The notes restrict t to [0, ∞), which traces only one half; t < 0 gives the other.
+    [CAD] restricts t to [0, ∞), which traces only one half; t < 0 gives the other.
+
+    Parameters
+    ----------
+    vertex : array_like, shape (2,) or (3,)
+    a : float
+        Positive focal length.
+    rotation : float
+        Angle of the axis in radians.
+    start, end : float
+        The parameter interval, start < end.
+    normal : array_like, shape (3,), optional
+        The plane's normal for a 3-D curve (default: the xy plane).
+    extrapolate : bool, optional
+
+    Examples
+    --------
+    >>> import splinelab as sl
+    >>> p = sl.analytic.Parabola((0, 0), 0.25)           # x = y², focus (1/4, 0)
+    >>> p(1.0).tolist(), p.focus.tolist()
+    ([0.25, 0.5], [0.25, 0.0])
     """
 
     def __init__(self, vertex, a: float = 1.0, rotation: float = 0.0, start: float = -1.0,
@@ -325,6 +432,31 @@ class Hyperbola(AnalyticCurve):
     (x'/a)² - (y'/b)² = 1; ``branch`` = +1 or -1 picks it.
 
     [CAD]'s range t >= 0 traces only half a branch; t < 0 gives the rest.
+
+    Parameters
+    ----------
+    center : array_like, shape (2,) or (3,)
+    a, b : float
+        Positive semi-axes.
+    rotation : float
+        Angle of the a-axis in radians.
+    start, end : float
+        The parameter interval, start < end.
+    branch : {1, -1}
+    normal : array_like, shape (3,), optional
+    extrapolate : bool, optional
+
+    Raises
+    ------
+    ValueError
+        If branch is not ±1.
+
+    Examples
+    --------
+    >>> import splinelab as sl
+    >>> h = sl.analytic.Hyperbola((0, 0), 2.0, 1.0)
+    >>> h(0.0).tolist(), sl.analytic.Hyperbola((0, 0), 2.0, 1.0, branch=-1)(0.0).tolist()
+    ([2.0, 0.0], [-2.0, 0.0])
     """
 
     def __init__(self, center, a, b, rotation: float = 0.0, start: float = -1.0,
@@ -357,6 +489,19 @@ class Conic:
     """A x² + B xy + C y² + D x + E y + F = 0 (unit coefficient vector), its ``kind`` and
     parametric ``curves`` through the points (one ellipse or parabola; one hyperbola branch
     per branch that holds given points).
+
+    Parameters
+    ----------
+    coefficients : ndarray, shape (6,)
+    kind : {"ellipse", "parabola", "hyperbola"}
+    curves : tuple of AnalyticCurve
+
+    Examples
+    --------
+    >>> import splinelab as sl
+    >>> con = sl.analytic.conic_through_points([(1, 0), (0, 1), (-1, 0), (0, -1), (0.6, 0.8)])
+    >>> con.kind, abs(float(con([(0.8, -0.6)])[0])) < 1e-12
+    ('ellipse', True)
     """
 
     coefficients: np.ndarray
@@ -387,6 +532,27 @@ def conic_through_points(points, *, tol: float = 1e-9) -> Conic:
     > 0 hyperbola. Raises ValueError when the points are repeated or when three are
     collinear (the conic is then a degenerate line pair) or four are (no unique conic).
     Work is done in centred, scaled coordinates for conditioning.
+
+    Parameters
+    ----------
+    points : array_like, shape (5, 2)
+    tol : float
+        Threshold on the determinant and the discriminant (relative, in scaled coordinates).
+
+    Returns
+    -------
+    Conic
+
+    Raises
+    ------
+    ValueError
+        For repeated points, three or four collinear points, or a conic without real points.
+
+    Examples
+    --------
+    >>> import splinelab as sl
+    >>> sl.analytic.conic_through_points([(0, 0), (1, 1), (1, -1), (4, 2), (4, -2)]).kind
+    'parabola'
     """
     p = as_points(points, "points", dim=2)
     if p.shape[0] != 5:
