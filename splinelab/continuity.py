@@ -32,7 +32,7 @@ from .curves.base import Curve
 from .curves.bezier import Bezier
 from .curves.hermite import Hermite
 from .curves.power import PolynomialSpline
-from .geometry import cross, curvature_vector_from
+from .geometry import curvature_binormal_from, curvature_vector_from
 
 __all__ = [
     "Junction",
@@ -89,6 +89,26 @@ class Junction:
     beta2: β2 in b'' = β1^2·a'' + β2·a' with β1 = 1/k, when G >= 2.
     zero_tangent: None, "a", "b" or "both": which tangent vanishes (G1 is then undefined
     and G stays at 0 however well the derivatives match).
+
+    Parameters
+    ----------
+    meets, C, G, ratio, beta2, zero_tangent, max_order, capped, tol, at
+        The classification above (``capped``: C reached ``max_order``, the last order
+        compared; ``at``: the two parameters).
+    derivatives_a, derivatives_b : tuple of ndarray
+        a^(j)(end) and b^(j)(start) for j = 0 .. max_order.
+    curvature_a, curvature_b, curvature_vector_a, curvature_vector_b
+        κ and κN at the joint (None where the tangent vanishes).
+    explanation : str
+        The reasoning, one line per order.
+
+    Examples
+    --------
+    >>> import splinelab as sl
+    >>> a = sl.Bezier([[0, 0], [1, 1], [2, 1], [3, 0]])
+    >>> b = sl.continuity.join_c2(a, sl.Bezier([[3, 0], [4, -1], [5, 0], [6, 2]]))
+    >>> sl.continuity.junction(a, b).summary
+    'C2, G2, ratio k = 1'
     """
 
     meets: bool
@@ -156,6 +176,26 @@ def junction(a, b, tol: float = 1e-9, max_order: int = 3) -> Junction:
     Derivatives are compared up to ``max_order`` (>= 2), so C is capped there. G is decided
     directly up to 2 (meet, parallel tangents with k > 0, equal κN); a C^k joint with a
     nonzero tangent is also G^k (the identity reparametrization), so G >= C then.
+
+    Parameters
+    ----------
+    a, b : Curve
+        The curve that ends and the curve that starts at the joint, of one dimension.
+    tol : float
+        Relative tolerance of every comparison.
+    max_order : int
+        Highest derivative compared, at least 2.
+
+    Returns
+    -------
+    Junction
+
+    Raises
+    ------
+    TypeError
+        If a or b is not a `Curve`.
+    ValueError
+        If the dimensions differ, tol is not positive or max_order < 2.
 
     Examples
     --------
@@ -267,7 +307,26 @@ def _segments_of(curve):
 
 def junctions(piecewise, tol: float = 1e-9, max_order: int = 3) -> list[Junction]:
     """`junction` at every interior joint of a PiecewiseCurve (consecutive ``segments``) or
-    of a PolynomialSpline (HermiteSpline, CubicSpline, ...: consecutive polynomial pieces)."""
+    of a PolynomialSpline (HermiteSpline, CubicSpline, ...: consecutive polynomial pieces).
+
+    Parameters
+    ----------
+    piecewise : PiecewiseCurve or PolynomialSpline
+    tol, max_order
+        As for `junction`.
+
+    Returns
+    -------
+    list of Junction
+        One per interior joint, in order.
+
+    Examples
+    --------
+    >>> import splinelab as sl
+    >>> s = sl.CubicSpline([[0, 0], [1, 1], [2, 0], [3, 1]])
+    >>> [j.summary for j in sl.continuity.junctions(s)]
+    ['C2, G2, ratio k = 1', 'C2, G2, ratio k = 1']
+    """
     segments = _segments_of(piecewise)
     return [junction(segments[i], segments[i + 1], tol=tol, max_order=max_order)
             for i in range(len(segments) - 1)]
@@ -287,6 +346,31 @@ def cross_curvature_condition(a, b, tol: float = 1e-9) -> bool:
     necessary: the general solution adds any multiple of the tangent (the β2·a' term of
     `junction`), because r' x r'' ignores the tangential part of r''.
     Raises ValueError if a tangent vanishes or the curves are not 2D/3D.
+
+    Parameters
+    ----------
+    a, b : Curve
+        2-D or 3-D curves, a ending where b starts.
+    tol : float
+        Relative tolerance.
+
+    Returns
+    -------
+    bool
+
+    Raises
+    ------
+    ValueError
+        If a tangent vanishes at the joint or the dimension is not 2 or 3.
+
+    Examples
+    --------
+    >>> import splinelab as sl
+    >>> from splinelab.continuity import cross_curvature_condition, join_c2
+    >>> a = sl.Bezier([[0, 0], [1, 1], [2, 1], [3, 0]])
+    >>> b = sl.Bezier([[3, 0], [4, -1], [5, 0], [6, 2]])
+    >>> cross_curvature_condition(a, join_c2(a, b)), cross_curvature_condition(a, b)
+    (True, False)
     """
     _check_curve(a, "a")
     _check_curve(b, "b")
@@ -297,10 +381,11 @@ def cross_curvature_condition(a, b, tol: float = 1e-9) -> bool:
     db = _derivs_at(b, float(b.domain[0]), 2)
     sides = []
     for name, d in (("a", da), ("b", db)):
-        s2 = float(np.dot(d[1], d[1]))
-        if s2 == 0:
-            raise ValueError(f"{name}: the tangent vanishes at the joint; Eq. 2.63 is undefined")
-        sides.append(np.atleast_1d(cross(d[1], d[2])) / s2**1.5)  # κ_s in 2D, κB in 3D
+        try:
+            sides.append(np.atleast_1d(curvature_binormal_from(d[1], d[2])))  # κ_s or κB
+        except ValueError:
+            raise ValueError(f"{name}: the tangent vanishes at the joint; "
+                             "Eq. 2.63 is undefined") from None
     return _close(sides[0], sides[1], tol)
 
 
@@ -346,7 +431,29 @@ def _join_bezier(a, b, order: int, k: float = 1.0, beta2: float = 0.0):
 
 
 def join_c0(a, b):
-    """New Bézier b with q0 = a(end): a C0 joint (only q0 moves)."""
+    """New Bézier b with q0 = a(end): a C0 joint (only q0 moves).
+
+    Parameters
+    ----------
+    a : Curve
+    b : Bezier
+
+    Returns
+    -------
+    Bezier
+
+    Raises
+    ------
+    TypeError
+        If b is not a polynomial `Bezier` (or a is not a `Curve`).
+
+    Examples
+    --------
+    >>> import splinelab as sl
+    >>> a = sl.Bezier([[0, 0], [1, 1], [3, 0]])
+    >>> sl.continuity.join_c0(a, sl.Bezier([[9, 9], [4, -1], [5, 0]])).control_points[0].tolist()
+    [3.0, 0.0]
+    """
     return _join_bezier(a, b, 0)
 
 
@@ -356,13 +463,62 @@ def join_g1(a, b, k):
     For a degree-n Bézier a (points p) and degree-m b on [0, 1]: q0 = p_n and
     q1 = p_n + (n/m)(p_n - p_{n-1})/k; for cubics q1 = p3 + (p3 - p2)/k. (The slides'
     "p3 - p2 = q1 - q3" for C1 is a typo for q1 - q0.)
+
+    Parameters
+    ----------
+    a : Curve
+    b : Bezier
+    k : float
+        Positive ratio.
+
+    Returns
+    -------
+    Bezier
+
+    Raises
+    ------
+    TypeError
+        If b is not a polynomial `Bezier` (or a is not a `Curve`).
+    ValueError
+        If k is not positive.
+
+    Examples
+    --------
+    >>> import splinelab as sl
+    >>> a = sl.Bezier([[0, 0], [1, 1], [2, 1], [3, 0]])
+    >>> b = sl.Bezier([[3, 0], [4, -1], [5, 0], [6, 2]])
+    >>> sl.continuity.join_g1(a, b, 2.0).control_points[1].tolist()    # p3 + (p3 - p2)/2
+    [3.5, -0.5]
     """
     k = as_real(k, "k", positive=True)
     return _join_bezier(a, b, 1, k)
 
 
 def join_c1(a, b):
-    """`join_g1` with k = 1: q1 = p_n + (n/m)(p_n - p_{n-1}); cubics q1 = 2p3 - p2."""
+    """`join_g1` with k = 1: q1 = p_n + (n/m)(p_n - p_{n-1}); cubics q1 = 2p3 - p2.
+
+    Parameters
+    ----------
+    a : Curve
+    b : Bezier
+
+    Returns
+    -------
+    Bezier
+
+    Raises
+    ------
+    TypeError
+        If b is not a polynomial `Bezier` (or a is not a `Curve`).
+
+    Examples
+    --------
+    >>> import splinelab as sl
+    >>> a = sl.Bezier([[0, 0], [1, 1], [2, 1], [3, 0]])
+    >>> b = sl.Bezier([[3, 0], [4, -1], [5, 0], [6, 2]])
+    >>> sl.continuity.join_c1(a, b).control_points[1].tolist()        # 2 p3 - p2
+    [4.0, -1.0]
+    """
     return _join_bezier(a, b, 1, 1.0)
 
 
@@ -372,6 +528,29 @@ def join_c2(a, b):
     From b''(0) = m(m-1)(q2 - 2q1 + q0) = a''(1) = n(n-1)(p_n - 2p_{n-1} + p_{n-2}):
     q2 = 2q1 - q0 + n(n-1)/(m(m-1))·(p_n - 2p_{n-1} + p_{n-2}); for two cubics
     q2 = p1 - 4p2 + 4p3 (derived with SymPy in tests/test_continuity.py).
+
+    Parameters
+    ----------
+    a : Curve
+    b : Bezier
+        Degree at least 2.
+
+    Returns
+    -------
+    Bezier
+
+    Raises
+    ------
+    TypeError
+        If b is not a polynomial `Bezier` (or a is not a `Curve`).
+
+    Examples
+    --------
+    >>> import splinelab as sl
+    >>> a = sl.Bezier([[0, 0], [1, 1], [2, 1], [3, 0]])
+    >>> b = sl.continuity.join_c2(a, sl.Bezier([[3, 0], [4, -1], [5, 0], [6, 2]]))
+    >>> b.control_points[2].tolist()                          # p1 - 4 p2 + 4 p3
+    [5.0, -3.0]
     """
     return _join_bezier(a, b, 2, 1.0)
 
@@ -381,6 +560,35 @@ def join_g2(a, b, k, beta2=0.0):
 
     `junction(a, join_g2(a, b, k, beta2))` reports G2 with ratio k and this β2; the joint
     is C2 only for k = 1, β2 = 0.
+
+    Parameters
+    ----------
+    a : Curve
+    b : Bezier
+        Degree at least 2.
+    k : float
+        Positive ratio.
+    beta2 : float
+
+    Returns
+    -------
+    Bezier
+
+    Raises
+    ------
+    TypeError
+        If b is not a polynomial `Bezier` (or a is not a `Curve`).
+    ValueError
+        If k is not positive.
+
+    Examples
+    --------
+    >>> import splinelab as sl
+    >>> a = sl.Bezier([[0, 0], [1, 1], [2, 1], [3, 0]])
+    >>> b = sl.continuity.join_g2(a, sl.Bezier([[3, 0], [4, -1], [5, 0], [6, 2]]), 2.0, 0.5)
+    >>> j = sl.continuity.junction(a, b)
+    >>> j.G, j.ratio, j.beta2
+    (2, 2.0, 0.5)
     """
     k = as_real(k, "k", positive=True)
     beta2 = as_real(beta2, "beta2")
@@ -393,6 +601,33 @@ def hermite_join(a, p1, v1, k=1.0):
     Same convention as `junction`: a'(end) = k·b'(start), so the joint is G1 for k > 0 and
     C1 for k = 1. The Skidmore slides write the next geometry as [P4, P7, k·R4, R7], i.e.
     b'(0) = k·R4: their k is our 1/k.
+
+    Parameters
+    ----------
+    a : Curve
+    p1, v1 : array_like
+        End point and end tangent of the new segment.
+    k : float
+        Positive ratio.
+
+    Returns
+    -------
+    Hermite
+
+    Raises
+    ------
+    TypeError
+        If a is not a `Curve`.
+    ValueError
+        If k is not positive or the points do not match a's dimension.
+
+    Examples
+    --------
+    >>> import splinelab as sl
+    >>> a = sl.Bezier([[0, 0], [1, 1], [2, 1], [3, 0]])
+    >>> h = sl.continuity.hermite_join(a, [5, 0], [1, 0])
+    >>> h.p0.tolist(), h.v0.tolist()                        # a(1), a'(1)
+    ([3.0, 0.0], [3.0, -3.0])
     """
     _check_curve(a, "a")
     k = as_real(k, "k", positive=True)

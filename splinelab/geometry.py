@@ -27,6 +27,7 @@ __all__ = [
     "curvature_vector",
     "signed_curvature",
     "curvature_binormal",
+    "curvature_binormal_from",
     "frenet",
     "torsion",
     "polyline_error",
@@ -280,7 +281,34 @@ def curvature_binormal(curve, t):
     """
     _require_dim(curve, (2, 3), "the curvature binormal")
     _, d1, d2 = derivatives(curve, t, 2)
-    if curve.dim == 2:
+    return curvature_binormal_from(d1, d2)
+
+
+def curvature_binormal_from(d1, d2):
+    """κB = r' x r'' / |r'|^3 from 2-D or 3-D derivative values; in 2-D the scalar κ_s.
+
+    Parameters
+    ----------
+    d1, d2 : array_like, shape (..., 2) or (..., 3)
+        First and second derivative values.
+
+    Returns
+    -------
+    ndarray
+        Shape (...) in 2-D, (..., 3) in 3-D.
+
+    Raises
+    ------
+    ValueError
+        Where r' = 0, or for other dimensions.
+
+    Examples
+    --------
+    >>> curvature_binormal_from([2.0, 0.0, 0.0], [0.0, 2.0, 0.0]).tolist()
+    [0.0, 0.0, 0.5]
+    """
+    d1, d2 = np.asarray(d1, dtype=float), np.asarray(d2, dtype=float)
+    if d1.shape[-1] == 2:
         return signed_curvature_from(d1, d2)
     return cross(d1, d2) / (_speed2(d1) ** 1.5)[..., None]
 
