@@ -20,12 +20,34 @@ __all__ = ["check", "check_close", "check_equal", "CheckFailed", "Passed"]
 
 
 class CheckFailed(AssertionError):
-    """A lesson's claim did not hold."""
+    """A lesson's claim did not hold.
+
+    Examples
+    --------
+    >>> from splinelab.lesson import CheckFailed, check
+    >>> try:
+    ...     check(1 > 2, "one exceeds two")
+    ... except CheckFailed as exc:
+    ...     print(exc)
+    ✗ one exceeds two
+    """
 
 
 class Passed:
     """What a check returns when its claim holds: true, and silent as a cell's last value
-    (a bare ``True`` would print ``Out[5]: True`` under the ✓ lines)."""
+    (a bare ``True`` would print ``Out[5]: True`` under the ✓ lines).
+
+    Parameters
+    ----------
+    claim : str
+        The claim that held.
+
+    Examples
+    --------
+    >>> from splinelab.lesson import Passed
+    >>> bool(Passed("a claim")), repr(Passed("a claim"))
+    (True, '✓ a claim')
+    """
 
     __slots__ = ("claim",)
 
@@ -58,6 +80,31 @@ def check(condition, claim: str, detail: str = "") -> Passed:
 
     ``condition`` may be a bool, a numpy boolean (array: every element must hold) or a SymPy
     relational that evaluates to a truth value.
+
+    Parameters
+    ----------
+    condition : bool, array_like of bool or SymPy relational
+    claim : str
+        A non-empty sentence, printed after ✓.
+    detail : str
+        Added to the failure message.
+
+    Returns
+    -------
+    Passed
+
+    Raises
+    ------
+    CheckFailed
+        If the condition does not hold.
+    TypeError
+        If the claim is not a non-empty string.
+
+    Examples
+    --------
+    >>> from splinelab.lesson import check
+    >>> _ = check(2 + 2 == 4, "two and two make four")
+    ✓ two and two make four
     """
     _claim(claim)
     ok = bool(np.all(np.asarray(condition, dtype=bool))) if not hasattr(condition, "free_symbols") \
@@ -69,7 +116,33 @@ def check(condition, claim: str, detail: str = "") -> Passed:
 
 def check_close(actual, expected, claim: str, *, atol: float = 1e-12,
                 rtol: float = 1e-12) -> Passed:
-    """``✓ claim`` if ``|actual - expected| <= atol + rtol·|expected|`` elementwise (same shape)."""
+    """``✓ claim`` if ``|actual - expected| <= atol + rtol·|expected|`` elementwise (same shape).
+
+    Parameters
+    ----------
+    actual, expected : array_like
+        Arrays of one shape.
+    claim : str
+    atol, rtol : float
+        Absolute and relative tolerance.
+
+    Returns
+    -------
+    Passed
+
+    Raises
+    ------
+    CheckFailed
+        If the shapes differ, a value is not finite or a difference is too large.
+    TypeError
+        If the claim is not a non-empty string.
+
+    Examples
+    --------
+    >>> from splinelab.lesson import check_close
+    >>> _ = check_close(0.1 + 0.2, 0.3, "0.1 + 0.2 is 0.3 up to rounding")
+    ✓ 0.1 + 0.2 is 0.3 up to rounding
+    """
     _claim(claim)
     a = np.asarray(actual, dtype=float)
     e = np.asarray(expected, dtype=float)
@@ -87,6 +160,29 @@ def check_equal(actual, expected, claim: str) -> Passed:
 
     numpy arrays (or lists) compare elementwise with equal shapes; SymPy matrices and
     expressions compare after simplifying their difference to zero; anything else by ``==``.
+
+    Parameters
+    ----------
+    actual, expected
+        Arrays, SymPy objects or plain values.
+    claim : str
+
+    Returns
+    -------
+    Passed
+
+    Raises
+    ------
+    CheckFailed
+        If they differ.
+    TypeError
+        If the claim is not a non-empty string.
+
+    Examples
+    --------
+    >>> from splinelab.lesson import check_equal
+    >>> _ = check_equal([1, 2], [1, 2], "the lists agree")
+    ✓ the lists agree
     """
     _claim(claim)
     if hasattr(actual, "free_symbols") or hasattr(expected, "free_symbols"):

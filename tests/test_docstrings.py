@@ -24,7 +24,7 @@ MODULES = [
 ]
 # modules whose docstrings are not complete yet: strict, so finishing one fails here until
 # its name is removed from this set
-INCOMPLETE = {"splinelab.lesson", "splinelab.fit",
+INCOMPLETE = {"splinelab.fit",
               "splinelab.surfaces", "splinelab.symbolic"}
 
 
