@@ -45,6 +45,26 @@ def parameters(points, parametrization: str = "chordal") -> np.ndarray:
 
     alpha = 0 (uniform), 1/2 (centripetal, Lee 1989), 1 (chordal) (The NURBS Book eqs. 9.4-9.6).
     Repeated consecutive points have no chord and raise ValueError (except uniform).
+
+    Parameters
+    ----------
+    points : array_like, shape (m + 1, dim)
+    parametrization : {"uniform", "centripetal", "chordal"}
+
+    Returns
+    -------
+    ndarray, shape (m + 1,)
+
+    Raises
+    ------
+    ValueError
+        For an unknown parametrization, or coincident consecutive points (non-uniform).
+
+    Examples
+    --------
+    >>> from splinelab import fit
+    >>> fit.parameters([[0, 0], [3, 4], [3, 5]]).tolist()          # chords 5 and 1
+    [0.0, 0.8333333333333334, 1.0]
     """
     alpha = _method(parametrization)
     q = as_points(points, "points", min_points=2)
@@ -76,6 +96,26 @@ def averaging_knots(params, degree: int = 3) -> np.ndarray:
 
     Every knot span then holds a parameter, so the collocation matrix is nonsingular
     (Schoenberg-Whitney) and banded.
+
+    Parameters
+    ----------
+    params : array_like, shape (n + 1,)
+    degree : int
+
+    Returns
+    -------
+    ndarray, shape (n + degree + 2,)
+
+    Raises
+    ------
+    ValueError
+        If params do not increase from 0 to 1 or there are too few of them.
+
+    Examples
+    --------
+    >>> from splinelab import fit
+    >>> fit.averaging_knots([0, 0.25, 0.5, 1], 2).tolist()        # (0.25 + 0.5) / 2
+    [0.0, 0.0, 0.0, 0.375, 1.0, 1.0, 1.0]
     """
     p = as_int(degree, "degree", minimum=1)
     u = as_vector(params, "params")
@@ -91,6 +131,29 @@ def approximation_knots(params, n_ctrl: int, degree: int = 3) -> np.ndarray:
     """Knots for a least-squares fit with n_ctrl = n + 1 control points to m + 1 parameters:
     d = (m + 1)/(n - p + 1), u_{p+j} = (1 - a) ū_{i-1} + a ū_i with i = int(j d), a = j d - i,
     j = 1 .. n - p (The NURBS Book eqs. 9.68-9.69): every knot span holds a parameter.
+
+    Parameters
+    ----------
+    params : array_like, shape (m + 1,)
+    n_ctrl : int
+        Number of control points, degree + 1 <= n_ctrl <= m + 1.
+    degree : int
+
+    Returns
+    -------
+    ndarray, shape (n_ctrl + degree + 1,)
+
+    Raises
+    ------
+    ValueError
+        If n_ctrl is out of range or params do not increase from 0 to 1.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from splinelab import fit
+    >>> fit.approximation_knots(np.linspace(0, 1, 7), 4, 2).round(12).tolist()
+    [0.0, 0.0, 0.0, 0.416666666667, 1.0, 1.0, 1.0]
     """
     p = as_int(degree, "degree", minimum=1)
     u = as_vector(params, "params")
@@ -107,14 +170,48 @@ def approximation_knots(params, n_ctrl: int, degree: int = 3) -> np.ndarray:
 
 
 def collocation_matrix(params, knots, degree: int = 3) -> np.ndarray:
-    """N[k, i] = N_{i,degree}(ū_k), shape (len(params), n_ctrl)."""
+    """N[k, i] = N_{i,degree}(ū_k), shape (len(params), n_ctrl).
+
+    Parameters
+    ----------
+    params : array_like, shape (m + 1,)
+    knots : array_like
+    degree : int
+
+    Returns
+    -------
+    ndarray, shape (m + 1, n_ctrl)
+
+    Examples
+    --------
+    >>> from splinelab import fit
+    >>> fit.collocation_matrix([0, 0.5, 1], [0, 0, 0, 1, 1, 1], 2).tolist()
+    [[1.0, 0.0, 0.0], [0.25, 0.5, 0.25], [0.0, 0.0, 1.0]]
+    """
     return bspline_basis(knots, degree, as_vector(params, "params"))
 
 
 def bandwidth(matrix, rtol: float = 0.0) -> tuple[int, int]:
     """(lower, upper): how many diagonals below and above the main one hold entries larger
     than rtol·max|a| (rtol = 1e-13 ignores basis values that are zero up to rounding, e.g.
-    N_i(ū) for a parameter one ulp beside the end of N_i's support)."""
+    N_i(ū) for a parameter one ulp beside the end of N_i's support).
+
+    Parameters
+    ----------
+    matrix : array_like, shape (n, k)
+    rtol : float
+        Nonnegative threshold relative to the largest entry.
+
+    Returns
+    -------
+    (int, int)
+
+    Examples
+    --------
+    >>> from splinelab import fit
+    >>> fit.bandwidth([[2, 1, 0], [1, 2, 1], [0, 1, 2]])
+    (1, 1)
+    """
     a = np.abs(np.asarray(matrix, dtype=float))
     rows, cols = np.nonzero(a > as_real(rtol, "rtol", nonnegative=True) * a.max(initial=0.0))
     if rows.size == 0:
@@ -130,6 +227,28 @@ def solve_banded(matrix, rhs, lower: int, upper: int) -> np.ndarray:
     No pivoting is needed for B-spline collocation matrices: they are totally positive
     (de Boor, "A Practical Guide to Splines", ch. XIII; The NURBS Book §9.2.1). A zero pivot
     raises ValueError.
+
+    Parameters
+    ----------
+    matrix : array_like, shape (n, n)
+    rhs : array_like, shape (n,) or (n, k)
+    lower, upper : int
+        Numbers of diagonals below and above the main one.
+
+    Returns
+    -------
+    ndarray, shaped like ``rhs``
+
+    Raises
+    ------
+    ValueError
+        If the matrix is not square, rhs has the wrong length or a pivot is zero.
+
+    Examples
+    --------
+    >>> from splinelab import fit
+    >>> fit.solve_banded([[2, 1, 0], [1, 2, 1], [0, 1, 2]], [3, 4, 3], 1, 1).tolist()
+    [1.0, 1.0, 1.0]
     """
     a = np.asarray(matrix, dtype=float)
     lo = as_int(lower, "lower", minimum=0)
@@ -202,6 +321,37 @@ def interpolate(points, degree: int = 3, *, parametrization: str = "chordal", pa
     ``params`` (default: from ``parametrization``) and ``knots`` (default: `averaging_knots`)
     may be given, e.g. to match another library. The square system N P = Q is built and
     solved in row-band storage (degree diagonals each side), O(n) memory and work.
+
+    Parameters
+    ----------
+    points : array_like, shape (n + 1, dim)
+        At least degree + 1 points.
+    degree : int
+    parametrization : {"uniform", "centripetal", "chordal"}
+        How `parameters` spaces ū (when ``params`` is not given).
+    params : array_like, optional
+        ū, strictly increasing from 0 to 1, one per point.
+    knots : array_like, optional
+        len(points) + degree + 1 knots with domain [0, 1].
+
+    Returns
+    -------
+    BSpline
+
+    Raises
+    ------
+    ValueError
+        For too few points, knots of the wrong length or domain, or knots that violate the
+        Schoenberg–Whitney condition.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from splinelab import fit
+    >>> q = np.array([[0, 0], [1, 2], [2, 1], [3, 3], [4, 0.0]])
+    >>> c = fit.interpolate(q, 3)
+    >>> bool(fit.fit_error(c, q, fit.parameters(q)).max() < 1e-12), c.n_ctrl
+    (True, 5)
     """
     if params is None:
         _method(parametrization)
@@ -227,6 +377,40 @@ def least_squares(points, n_ctrl: int, degree: int = 3, *, parametrization: str 
     make_lsq_spline). ``knots`` default to `approximation_knots`. The solution is computed by
     an orthogonal factorization of N (numpy's lstsq), which solves the same normal equations
     without squaring N's condition number.
+
+    Parameters
+    ----------
+    points : array_like, shape (m + 1, dim)
+    n_ctrl : int
+        degree + 1 <= n_ctrl <= m + 1.
+    degree : int
+    parametrization : {"uniform", "centripetal", "chordal"}
+        How `parameters` spaces ū (when ``params`` is not given).
+    params : array_like, optional
+        ū, strictly increasing from 0 to 1, one per point.
+    knots : array_like, optional
+        n_ctrl + degree + 1 knots.
+    interpolate_ends : bool
+        Fix the end control points at the end points.
+
+    Returns
+    -------
+    BSpline
+
+    Raises
+    ------
+    ValueError
+        If n_ctrl is out of range, the knots have the wrong length, or a knot span holds no
+        parameter (the fit is not unique).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from splinelab import fit
+    >>> q = np.array([[0, 0], [1, 2], [2, 1], [3, 3], [4, 0.0]])
+    >>> c = fit.least_squares(q, 4, 2)
+    >>> c.n_ctrl, c(0.0).tolist(), c(1.0).tolist()          # the ends are interpolated
+    (4, [0.0, 0.0], [4.0, 0.0])
     """
     if params is None:
         _method(parametrization)
@@ -246,7 +430,29 @@ def least_squares(points, n_ctrl: int, degree: int = 3, *, parametrization: str 
 
 def difference_matrix(n_ctrl: int, order: int = 2) -> np.ndarray:
     """D_r of shape (n_ctrl - r, n_ctrl): (D_r P)_i = r-th forward difference of P at i;
-    D_2 rows are (1, -2, 1)."""
+    D_2 rows are (1, -2, 1).
+
+    Parameters
+    ----------
+    n_ctrl : int
+    order : int
+        0 <= order < n_ctrl.
+
+    Returns
+    -------
+    ndarray, shape (n_ctrl - order, n_ctrl)
+
+    Raises
+    ------
+    ValueError
+        If order >= n_ctrl.
+
+    Examples
+    --------
+    >>> from splinelab import fit
+    >>> fit.difference_matrix(4).tolist()
+    [[1.0, -2.0, 1.0, 0.0], [0.0, 1.0, -2.0, 1.0]]
+    """
     n = as_int(n_ctrl, "n_ctrl", minimum=1)
     r = as_int(order, "order", minimum=0)
     if r >= n:
@@ -291,6 +497,41 @@ def smoothing(points, n_ctrl: int, lam: float, degree: int = 3, *, order: int = 
 
     lam = 0 is `least_squares`; as lam grows the control polygon straightens (order 2:
     collinear, equally spaced control points), so the curve tends to a straight segment.
+
+    Parameters
+    ----------
+    points : array_like, shape (m + 1, dim)
+    n_ctrl : int
+    lam : float
+        Nonnegative penalty weight λ.
+    degree : int
+    order : int
+        Order of the penalized differences.
+    parametrization : {"uniform", "centripetal", "chordal"}
+        How `parameters` spaces ū (when ``params`` is not given).
+    params : array_like, optional
+        ū, strictly increasing from 0 to 1, one per point.
+    interpolate_ends : bool
+
+    Returns
+    -------
+    BSpline
+
+    Raises
+    ------
+    ValueError
+        If n_ctrl is out of range or lam is negative.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from splinelab import fit
+    >>> t = np.linspace(0, 1, 50)
+    >>> q = np.column_stack([t, np.sin(6 * t)])
+    >>> u = fit.parameters(q)
+    >>> loose, stiff = fit.smoothing(q, 10, 0.0), fit.smoothing(q, 10, 1e6)
+    >>> bool(fit.fit_error(loose, q, u).max() < fit.fit_error(stiff, q, u).max())
+    True
     """
     if params is None:
         _method(parametrization)
@@ -306,7 +547,31 @@ def smoothing(points, n_ctrl: int, lam: float, degree: int = 3, *, order: int = 
 
 
 def fit_error(curve: BSpline, points, params) -> np.ndarray:
-    """|Q_k - C(ū_k)| for every data point, shape (len(points),)."""
+    """|Q_k - C(ū_k)| for every data point, shape (len(points),).
+
+    Parameters
+    ----------
+    curve : BSpline
+    points : array_like, shape (m + 1, dim)
+    params : array_like, shape (m + 1,)
+
+    Returns
+    -------
+    ndarray, shape (m + 1,)
+
+    Raises
+    ------
+    TypeError
+        If curve is not a `BSpline`.
+
+    Examples
+    --------
+    >>> import splinelab as sl
+    >>> from splinelab import fit
+    >>> line = sl.BSpline.clamped([[0, 0], [2, 0]], 1)
+    >>> fit.fit_error(line, [[1, 1], [2, 0]], [0.5, 1.0]).tolist()
+    [1.0, 0.0]
+    """
     if not isinstance(curve, BSpline):
         raise TypeError(f"curve must be a BSpline, got {type(curve).__name__}")
     q = as_points(points, "points", dim=curve.dim)

@@ -24,8 +24,7 @@ MODULES = [
 ]
 # modules whose docstrings are not complete yet: strict, so finishing one fails here until
 # its name is removed from this set
-INCOMPLETE = {"splinelab.fit",
-              "splinelab.surfaces", "splinelab.symbolic"}
+INCOMPLETE = {"splinelab.surfaces", "splinelab.symbolic"}
 
 
 def public_callables(module_name):
