@@ -24,7 +24,7 @@ MODULES = [
 ]
 # modules whose docstrings are not complete yet: strict, so finishing one fails here until
 # its name is removed from this set
-INCOMPLETE = {"splinelab.surfaces", "splinelab.symbolic"}
+INCOMPLETE = {"splinelab.surfaces"}
 
 
 def public_callables(module_name):

@@ -63,7 +63,24 @@ def degree_arg(degree, minimum: int = 1) -> int:
 
 
 def power_row(degree: int, t=None) -> sp.Matrix:
-    """The row T(t) = [t^n, ..., t, 1] as a 1 x (n+1) sympy Matrix."""
+    """The row T(t) = [t^n, ..., t, 1] as a 1 x (n+1) sympy Matrix.
+
+    Parameters
+    ----------
+    degree : int
+    t : sympy.Symbol, optional
+        Default `T`.
+    Returns
+    -------
+    sympy.Matrix
+        1 x (degree + 1).
+
+    Examples
+    --------
+    >>> import splinelab.symbolic as S
+    >>> S.power_row(2)
+    Matrix([[t**2, t, 1]])
+    """
     t = parameter(t)
     return sp.Matrix([[t**p for p in range(degree, -1, -1)]])
 
@@ -72,6 +89,32 @@ def coefficient_matrix(columns, t, degree: int) -> sp.Matrix:
     """Matrix M with T·M = columns: M[r, j] = coefficient of t^(degree - r) in columns[j].
 
     Raises ValueError if a column is not a polynomial of degree <= ``degree`` in t.
+
+    Parameters
+    ----------
+    columns : sequence of sympy expressions
+        Polynomials in t, one per column.
+    t : sympy.Symbol
+    degree : int
+
+    Returns
+    -------
+    sympy.Matrix
+        (degree + 1) x len(columns).
+
+    Raises
+    ------
+    ValueError
+        If a column is not a polynomial of degree <= ``degree`` in t.
+
+    Examples
+    --------
+    >>> import splinelab.symbolic as S
+    >>> S.coefficient_matrix([S.T**2, 1 - S.T], S.T, 2)
+    Matrix([
+    [1,  0],
+    [0, -1],
+    [0,  1]])
     """
     cols = []
     for j, expr in enumerate(columns):

@@ -26,7 +26,25 @@ __all__ = ["Junction", "junction", "curvature_vector"]
 
 @dataclass(frozen=True)
 class Junction:
-    """Result of :func:`junction` (all values exact sympy objects)."""
+    """Result of :func:`junction` (all values exact sympy objects).
+
+    Parameters
+    ----------
+    meets, C, G, ratio, beta2, max_order, capped
+        The classification (see the field comments).
+    derivatives_p, derivatives_q : tuple of sympy.Matrix
+    curvature_p, curvature_q, curvature_vector_p, curvature_vector_q
+    explanation : str
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> import splinelab.symbolic as S
+    >>> t = S.T
+    >>> j = S.junction(sp.Matrix([t, t**2]), sp.Matrix([1 + t, 1 + 2 * t]), t)
+    >>> j.C, j.G
+    (1, 1)
+    """
 
     meets: bool
     C: int                  # highest k with equal derivatives 0..k (-1: no meet), <= max_order
@@ -73,7 +91,24 @@ def _dot(a: sp.Matrix, b: sp.Matrix) -> sp.Expr:
 
 
 def curvature_vector(d1: sp.Matrix, d2: sp.Matrix) -> sp.Matrix | None:
-    """κN = (x'' - (x''·x')/(x'·x') x') / (x'·x') in any dimension; None if x' = 0."""
+    """κN = (x'' - (x''·x')/(x'·x') x') / (x'·x') in any dimension; None if x' = 0.
+
+    Parameters
+    ----------
+    d1, d2 : sympy.Matrix
+        First and second derivative values.
+
+    Returns
+    -------
+    sympy.Matrix or None
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> import splinelab.symbolic as S
+    >>> S.curvature_vector(sp.Matrix([1, 0]), sp.Matrix([0, 2])).T
+    Matrix([[0, 2]])
+    """
     speed2 = sp.simplify(_dot(d1, d1))
     if speed2 == 0:
         return None
@@ -103,6 +138,37 @@ def junction(p, q, t, at=(1, 0), max_order: int = 4) -> Junction:
 
     Derivatives are compared up to ``max_order`` (>= 2), so C is capped there. G is decided
     directly up to 2; a C^k join with a nonzero velocity is also G^k (identity reparametrization).
+
+    Parameters
+    ----------
+    p, q : sympy.Matrix or sequence of expressions
+        The two curves in t.
+    t : sympy.Symbol
+    at : (number, number)
+        The parameters of the end of p and the start of q.
+    max_order : int
+        At least 2.
+
+    Returns
+    -------
+    Junction
+
+    Raises
+    ------
+    TypeError
+        If p or q is not a vector of expressions.
+    ValueError
+        If the dimensions differ, max_order < 2, or the sign of the tangent ratio cannot be
+        decided.
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> import splinelab.symbolic as S
+    >>> t = S.T
+    >>> j = S.junction(sp.Matrix([t, t**2]), sp.Matrix([1 + t, 1 + 2 * t]), t)
+    >>> j.C, j.G, j.ratio
+    (1, 1, 1)
     """
     if not isinstance(t, sp.Symbol):
         raise TypeError(f"t must be a sympy Symbol, got {type(t).__name__}")

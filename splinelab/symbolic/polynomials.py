@@ -21,7 +21,24 @@ __all__ = ["bernstein", "cox_de_boor", "cox_de_boor_piece", "exact_knots"]
 
 
 def bernstein(degree, i, t=None) -> sp.Expr:
-    """The Bernstein polynomial B_{i,n}(t) = C(n,i) t^i (1-t)^(n-i), unexpanded."""
+    """The Bernstein polynomial B_{i,n}(t) = C(n,i) t^i (1-t)^(n-i), unexpanded.
+
+    Parameters
+    ----------
+    degree, i : int
+        n and 0 <= i <= n.
+    t : sympy.Symbol, optional
+
+    Returns
+    -------
+    sympy.Expr
+
+    Examples
+    --------
+    >>> import splinelab.symbolic as S
+    >>> S.bernstein(3, 1)
+    3*t*(1 - t)**2
+    """
     n = degree_arg(degree, minimum=0)
     i = as_int(i, "i")
     if not 0 <= i <= n:
@@ -53,6 +70,22 @@ def cox_de_boor_piece(knots, i, degree, span, t=None) -> sp.Expr:
 
     The recursion is run with N_{j,0} = 1 for j == span (if that span is nonempty), else 0,
     so the result is the polynomial piece of N_{i,degree} on that span.
+
+    Parameters
+    ----------
+    knots : sequence of exact numbers
+    i, degree, span : int
+    t : sympy.Symbol, optional
+
+    Returns
+    -------
+    sympy.Expr
+
+    Examples
+    --------
+    >>> import splinelab.symbolic as S
+    >>> S.cox_de_boor_piece([0, 1, 2, 3], 0, 2, 1)       # the middle piece of the quadratic
+    -t**2 + 3*t - 3/2
     """
     p = degree_arg(degree, minimum=0)
     i = as_int(i, "i")
@@ -83,6 +116,22 @@ def cox_de_boor(knots, i, degree, t=None) -> sp.Expr:
 
     Spans are half-open [u_k, u_{k+1}) (the Cox–de Boor convention), so the value at the very
     last knot is 0; numeric ``bspline_basis`` instead closes the domain on the right.
+
+    Parameters
+    ----------
+    knots : sequence of exact numbers
+    i, degree : int
+    t : sympy.Symbol, optional
+
+    Returns
+    -------
+    sympy.Piecewise
+
+    Examples
+    --------
+    >>> import splinelab.symbolic as S
+    >>> S.cox_de_boor([0, 1, 2], 0, 1)
+    Piecewise((t, (t >= 0) & (t < 1)), (2 - t, (t >= 1) & (t < 2)), (0, True))
     """
     p = degree_arg(degree, minimum=0)
     i = as_int(i, "i")
