@@ -22,6 +22,11 @@ def blending(matrix, t=None) -> list:
     -------
     list of sympy expressions
 
+    Raises
+    ------
+    ValueError
+        If the matrix is not square.
+
     Examples
     --------
     >>> import splinelab.symbolic as S

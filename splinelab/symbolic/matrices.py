@@ -116,6 +116,11 @@ def derivative_matrix(matrix) -> sp.Matrix:
     -------
     sympy.Matrix
 
+    Raises
+    ------
+    ValueError
+        If the matrix is not square.
+
     Examples
     --------
     >>> import splinelab.symbolic as S

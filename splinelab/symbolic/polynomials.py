@@ -33,6 +33,11 @@ def bernstein(degree, i, t=None) -> sp.Expr:
     -------
     sympy.Expr
 
+    Raises
+    ------
+    ValueError
+        If i is not in 0..degree.
+
     Examples
     --------
     >>> import splinelab.symbolic as S
@@ -80,6 +85,13 @@ def cox_de_boor_piece(knots, i, degree, span, t=None) -> sp.Expr:
     Returns
     -------
     sympy.Expr
+
+    Raises
+    ------
+    TypeError
+        If the knots are not a sequence of numbers.
+    ValueError
+        For decreasing or symbolic knots, or i or span out of range.
 
     Examples
     --------
