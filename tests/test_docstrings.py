@@ -68,7 +68,8 @@ def missing_sections(obj) -> set[str]:
 
 
 @pytest.mark.parametrize("module_name", [
-    pytest.param(m, marks=pytest.mark.xfail(strict=True, reason="docstrings not complete"))
+    pytest.param(m, marks=pytest.mark.xfail(strict=True, reason="tessellate: grid_mesh, "
+                                            "operation_counts, AdaptiveTessellation"))
     if m in INCOMPLETE else m for m in MODULES])
 def test_public_callables_have_numpydoc_sections(module_name):
     gaps = {name: sorted(missing_sections(obj)) for name, obj in public_callables(module_name)}

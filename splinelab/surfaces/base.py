@@ -25,6 +25,16 @@ class Surface:
     ``surface(u, v)``: scalars give (dim,); 1-D arrays give the grid (len(u), len(v), dim)
     (as scipy's ``grid=True``; a scalar u or v drops its axis), or with ``grid=False``
     the points (m, dim) at the pairs (u_i, v_i).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import splinelab as sl
+    >>> s = sl.surfaces.sphere(radius=2.0)
+    >>> s(np.linspace(0, 1, 3), np.linspace(-1, 1, 5)).shape      # a grid
+    (3, 5, 3)
+    >>> round(float(np.linalg.norm(s(0.3, 0.4))), 12)
+    2.0
     """
 
     _domain = ((0.0, 1.0), (0.0, 1.0))

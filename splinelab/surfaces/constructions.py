@@ -63,7 +63,25 @@ def _parse(radius, height, center):
 
 
 def cylinder_nurbs(radius=1.0, height=1.0, center=(0.0, 0.0, 0.0)) -> list[NURBSPatch]:
-    """The exact open cylinder as two NURBS patches (u: half circle, v: height)."""
+    """The exact open cylinder as two NURBS patches (u: half circle, v: height).
+
+    Parameters
+    ----------
+    radius, height : float
+    center : array_like, shape (3,)
+
+    Returns
+    -------
+    list of NURBSPatch
+
+    Examples
+    --------
+    >>> import splinelab as sl
+    >>> halves = sl.surfaces.cylinder_nurbs()
+    >>> hi, lo = sl.surfaces.cylinder_radial_error(halves[0])
+    >>> len(halves), abs(hi) < 1e-14 and abs(lo) < 1e-14        # exact
+    (2, True)
+    """
     r, h, c = _parse(radius, height, center)
     arc = np.array([[1, 0], [1, 1], [0, 1], [-1, 1], [-1, 0]], dtype=float)
     net, w = revolve_rational(arc, [1, _W, 1, _W, 1], [[r, 0.0], [r, h]], [1.0, 1.0])
@@ -73,7 +91,27 @@ def cylinder_nurbs(radius=1.0, height=1.0, center=(0.0, 0.0, 0.0)) -> list[NURBS
 
 
 def cylinder_bezier(radius=1.0, height=1.0, center=(0.0, 0.0, 0.0), k=4.0 / 3.0):
-    """The two bicubic Bézier patches of [UCT] approximating the open cylinder."""
+    """The two bicubic Bézier patches of [UCT] approximating the open cylinder.
+
+    Parameters
+    ----------
+    radius, height : float
+    center : array_like, shape (3,)
+    k : float
+        Handle length in radii (4/3 gives [UCT]'s patches).
+
+    Returns
+    -------
+    list of BicubicPatch
+        Two half-cylinder patches.
+
+    Examples
+    --------
+    >>> import splinelab as sl
+    >>> halves = sl.surfaces.cylinder_bezier()
+    >>> len(halves), round(sl.surfaces.cylinder_radial_error(halves[0])[0], 4)   # 1.8 % off
+    (2, 0.0184)
+    """
     r, h, c = _parse(radius, height, center)
     k = as_real(k, "k", positive=True)
     ring = np.array([[r, 0.0], [r, k * r], [-r, k * r], [-r, 0.0]])
@@ -84,7 +122,29 @@ def cylinder_bezier(radius=1.0, height=1.0, center=(0.0, 0.0, 0.0), k=4.0 / 3.0)
 
 
 def cylinder_radial_error(patch, radius=1.0, center=(0.0, 0.0, 0.0), n: int = 2001):
-    """max over a dense grid of (distance from the axis) / radius - 1, and its minimum."""
+    """max over a dense grid of (distance from the axis) / radius - 1, and its minimum.
+
+    Parameters
+    ----------
+    patch : Surface
+    radius : float
+    center : array_like, shape (3,)
+        The axis is the vertical line through ``center``.
+    n : int
+        Grid size per direction.
+
+    Returns
+    -------
+    (float, float)
+        Largest and smallest relative radial error.
+
+    Examples
+    --------
+    >>> import splinelab as sl
+    >>> hi, lo = sl.surfaces.cylinder_radial_error(sl.surfaces.cylinder_bezier()[0])
+    >>> hi > 0 and lo >= -1e-12                 # the Bézier half-cylinder bulges out
+    True
+    """
     r = as_real(radius, "radius", positive=True)
     c = as_point(center, "center", dim=3)
     u = np.linspace(*patch.domain[0], n)
@@ -95,7 +155,27 @@ def cylinder_radial_error(patch, radius=1.0, center=(0.0, 0.0, 0.0), n: int = 20
 
 def sphere_patches(radius=1.0, center=(0.0, 0.0, 0.0)) -> list[NURBSPatch]:
     """The exact sphere as 8 rational biquadratic octant patches (u: longitude quarter,
-    v: equator to pole), ordered north then south, counter-clockwise from +x."""
+    v: equator to pole), ordered north then south, counter-clockwise from +x.
+
+    Parameters
+    ----------
+    radius : float
+    center : array_like, shape (3,)
+
+    Returns
+    -------
+    list of NURBSPatch
+        Eight octants.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import splinelab as sl
+    >>> octants = sl.surfaces.sphere_patches(2.0)
+    >>> u = np.linspace(0, 1, 7)
+    >>> len(octants), bool(np.allclose(np.linalg.norm(octants[3](u, u), axis=-1), 2.0))
+    (8, True)
+    """
     r = as_real(radius, "radius", positive=True)
     c = as_point(center, "center", dim=3)
     quarter = np.array([[1, 0], [1, 1], [0, 1]], dtype=float)

@@ -87,6 +87,19 @@ class PatchJunction:
     gap, cross_gap, normal_gap: max |Q_a - Q_b|, |d_a - d_b| and |n_a - n_b| along the edge.
     net: for two Bézier patches, the control-point conditions {"C0", "C1", "collinear",
     "ratios"} (None otherwise).
+
+    Parameters
+    ----------
+    meets, C, G, ratio, reversed, gap, cross_gap, normal_gap, edges, net, explanation
+        The classification above.
+
+    Examples
+    --------
+    >>> import splinelab as sl
+    >>> a, b = sl.surfaces.cylinder_nurbs()
+    >>> j = sl.surfaces.patch_junction(a, b)
+    >>> j.C, j.G
+    (1, 1)
     """
 
     meets: bool
@@ -156,6 +169,36 @@ def patch_junction(a: Surface, b: Surface, edge_a: str = "u1", edge_b: str = "u0
     m along the edge every compared quantity is a polynomial of degree <= 3m - 1 in s, so
     more than 3m samples decide the identities exactly (up to rounding). ``reverse=None``
     detects whether b's edge runs backwards from the end points.
+
+    Parameters
+    ----------
+    a, b : Surface
+        3-D surfaces.
+    edge_a, edge_b : {"u0", "u1", "v0", "v1"}
+        The joined edges.
+    reverse : bool, optional
+        Whether b's edge runs backwards (None: detect).
+    tol : float
+    samples : int
+        Points sampled along the edge.
+
+    Returns
+    -------
+    PatchJunction
+
+    Raises
+    ------
+    TypeError
+        If a or b is not a `Surface`.
+    ValueError
+        For unknown edge names, surfaces not in 3-D, or invalid tol / samples.
+
+    Examples
+    --------
+    >>> import splinelab as sl
+    >>> a, b = sl.surfaces.cylinder_nurbs()
+    >>> sl.surfaces.patch_junction(a, b).meets
+    True
     """
     for s_, name in ((a, "a"), (b, "b")):
         if not isinstance(s_, Surface):

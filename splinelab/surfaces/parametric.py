@@ -26,7 +26,27 @@ def _sin(x, k):
 
 class FormulaSurface(Surface):
     """Q(u, v) from a function ``partial(U, V, du, dv)`` giving the exact mixed partial on
-    broadcast grids U (mu, 1), V (1, mv) as an array (mu, mv, dim)."""
+    broadcast grids U (mu, 1), V (1, mv) as an array (mu, mv, dim).
+
+    Parameters
+    ----------
+    partial : callable
+        ``partial(U, V, du, dv)`` -> (mu, mv, dim).
+    domain : ((float, float), (float, float))
+    dim : int
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from splinelab.surfaces import FormulaSurface
+    >>> def plane(U, V, du, dv):
+    ...     if (du, dv) == (0, 0):
+    ...         return np.stack(np.broadcast_arrays(U, V, 0 * U), axis=-1)
+    ...     return np.stack(np.broadcast_arrays(0 * U + (du == 1) * (dv == 0),
+    ...                                         0 * V + (du == 0) * (dv == 1), 0 * U), axis=-1)
+    >>> FormulaSurface(plane, ((0, 1), (0, 1)))(0.5, 0.25).tolist()
+    [0.5, 0.25, 0.0]
+    """
 
     def __init__(self, partial, domain, dim=3):
         self._partial = partial
@@ -42,7 +62,24 @@ class FormulaSurface(Surface):
 
 def ellipsoid(center=(0.0, 0.0, 0.0), rx=1.0, ry=1.0, rz=1.0):
     """x = rx cos φ cos θ, y = ry cos φ sin θ, z = rz sin φ with u = θ ∈ [0, 2π],
-    v = φ ∈ [-π/2, π/2] (the example of [COS426])."""
+    v = φ ∈ [-π/2, π/2] (the example of [COS426]).
+
+    Parameters
+    ----------
+    center : array_like, shape (3,)
+    rx, ry, rz : float
+        Positive semi-axes.
+
+    Returns
+    -------
+    FormulaSurface
+
+    Examples
+    --------
+    >>> import splinelab as sl
+    >>> sl.surfaces.ellipsoid(rx=2.0)(0.0, 0.0).tolist()
+    [2.0, 0.0, 0.0]
+    """
     c = as_point(center, "center", dim=3)
     r = np.array([as_real(rx, "rx", positive=True), as_real(ry, "ry", positive=True),
                   as_real(rz, "rz", positive=True)])
@@ -58,13 +95,47 @@ def ellipsoid(center=(0.0, 0.0, 0.0), rx=1.0, ry=1.0, rz=1.0):
 
 
 def sphere(center=(0.0, 0.0, 0.0), radius=1.0):
-    """The sphere as the ellipsoid with equal radii (poles at v = ±π/2 are degenerate)."""
+    """The sphere as the ellipsoid with equal radii (poles at v = ±π/2 are degenerate).
+
+    Parameters
+    ----------
+    center : array_like, shape (3,)
+    radius : float
+
+    Returns
+    -------
+    FormulaSurface
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import splinelab as sl
+    >>> round(float(np.linalg.norm(sl.surfaces.sphere(radius=2.0)(0.3, 0.4))), 12)
+    2.0
+    """
     r = as_real(radius, "radius", positive=True)
     return ellipsoid(center, r, r, r)
 
 
 def torus(center=(0.0, 0.0, 0.0), major=2.0, minor=0.5):
-    """((R + r cos v) cos u, (R + r cos v) sin u, r sin v), u, v ∈ [0, 2π]."""
+    """((R + r cos v) cos u, (R + r cos v) sin u, r sin v), u, v ∈ [0, 2π].
+
+    Parameters
+    ----------
+    center : array_like, shape (3,)
+    major, minor : float
+        R and r.
+
+    Returns
+    -------
+    FormulaSurface
+
+    Examples
+    --------
+    >>> import splinelab as sl
+    >>> sl.surfaces.torus()(0.0, 0.0).tolist()              # R + r on the x-axis
+    [2.5, 0.0, 0.0]
+    """
     c = as_point(center, "center", dim=3)
     big = as_real(major, "major", positive=True)
     small = as_real(minor, "minor", positive=True)
@@ -85,6 +156,33 @@ def revolution(curve, axis_point=(0.0, 0.0, 0.0), axis=(0.0, 0.0, 1.0), angle=2 
     A 2D curve is read as a profile (radius, height) in the plane through the axis
     (x -> radius along a direction perpendicular to the axis, y -> height along it).
     R_k(θ)w = w cos θ + (k × w) sin θ + k (k·w)(1 - cos θ) (Rodrigues).
+
+    Parameters
+    ----------
+    curve : Curve
+        A 2-D profile (radius, height) or a 3-D curve.
+    axis_point, axis : array_like, shape (3,)
+        A point on the axis and its (nonzero) direction.
+    angle : float
+        The swept angle.
+
+    Returns
+    -------
+    FormulaSurface
+        Domain (curve domain) x [0, angle].
+
+    Raises
+    ------
+    ValueError
+        For a zero axis, a non-positive angle or a curve not in 2-D or 3-D.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import splinelab as sl
+    >>> cylinder = sl.surfaces.revolution(sl.analytic.Line([1, 0], [1, 2]))
+    >>> cylinder(0.5, np.pi / 2).round(12).tolist()
+    [0.0, 1.0, 1.0]
     """
     a = as_point(axis_point, "axis_point", dim=3)
     k = as_point(axis, "axis", dim=3)
@@ -142,6 +240,31 @@ class SweptSurface(Surface):
 
     Partials: first order in t (with N' = -(N·T')T for the rotation-minimizing frame,
     the Frenet–Serret formulas otherwise), any order in s.
+
+    Parameters
+    ----------
+    profile : Curve
+        A 2-D curve (x(s), y(s)).
+    path : Curve
+        A 3-D curve C(t).
+    frame : {"rmf", "frenet"}
+        Rotation-minimizing (double reflection) or Frenet frame.
+    samples : int
+        Frame samples along the path.
+
+    Raises
+    ------
+    ValueError
+        For wrong dimensions or an unknown frame.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import splinelab as sl
+    >>> tube = sl.surfaces.SweptSurface(sl.analytic.Circle((0, 0), 0.1),
+    ...                                 sl.Bezier([[0, 0, 0], [0, 0, 1], [0, 0, 2.0]]))
+    >>> round(float(np.linalg.norm(tube(0.0, 0.5) - [0, 0, 1])), 12)   # radius 0.1 at C(1/2)
+    0.1
     """
 
     def __init__(self, profile, path, frame="rmf", samples=2048):
@@ -227,5 +350,23 @@ class SweptSurface(Surface):
 
 
 def sweep(profile, path, frame="rmf"):
-    """Sweep a 2D ``profile`` curve along a 3D ``path`` curve (see `SweptSurface`)."""
+    """Sweep a 2D ``profile`` curve along a 3D ``path`` curve (see `SweptSurface`).
+
+    Parameters
+    ----------
+    profile, path : Curve
+    frame : {"rmf", "frenet"}
+
+    Returns
+    -------
+    SweptSurface
+
+    Examples
+    --------
+    >>> import splinelab as sl
+    >>> path = sl.Bezier([[0, 0, 0], [0, 0, 2.0]])
+    >>> tube = sl.surfaces.sweep(sl.analytic.Circle((0, 0), 0.1), path)
+    >>> tube.domain
+    ((0.0, 6.283185307179586), (0.0, 1.0))
+    """
     return SweptSurface(profile, path, frame)

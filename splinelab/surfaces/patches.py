@@ -60,7 +60,24 @@ def _differenced(net: np.ndarray, axis: int, order: int) -> np.ndarray:
 class TensorPatch(Surface):
     """Shared tensor-product evaluation; subclasses provide ``_basis_u(u)`` and
     ``_basis_v(v)``, the basis values of shape (m, n), and ``_derivative(du, dv)``, the
-    patch of the partial (same family, differenced net)."""
+    patch of the partial (same family, differenced net).
+
+    Parameters
+    ----------
+    net : ndarray, shape (n_u, n_v, dim)
+        The control net.
+    domain : ((float, float), (float, float))
+        The parameter rectangle.
+    extrapolate : bool, optional
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import splinelab as sl
+    >>> g = np.array([[[i, j, (i - 1.5) * (j - 1.5) / 4] for j in range(4)] for i in range(4)])
+    >>> isinstance(sl.surfaces.BicubicPatch(g), sl.surfaces.TensorPatch)
+    True
+    """
 
     def __init__(self, net, domain, *, extrapolate: bool = False):
         self._net = net
@@ -174,7 +191,32 @@ def _bspline_differenced(knots, net, degree, axis, order):
 
 
 class BSplinePatch(TensorPatch):
-    """Q(u, v) = sum_ij N_i,p(u) N_j,q(v) P_ij on full knot vectors in u and v."""
+    """Q(u, v) = sum_ij N_i,p(u) N_j,q(v) P_ij on full knot vectors in u and v.
+
+    Parameters
+    ----------
+    knots_u, knots_v : array_like
+        Full knot vectors (n_u + degree_u + 1 and n_v + degree_v + 1 knots).
+    control_points : array_like, shape (n_u, n_v, dim)
+    degree_u, degree_v : int
+    extrapolate : bool, optional
+
+    Raises
+    ------
+    TypeError
+        If the net is not numeric.
+    ValueError
+        If the knots do not match the net and degrees, or the net is ragged or not finite.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import splinelab as sl
+    >>> g = np.array([[[i, j, (i - 1.5) * (j - 1.5) / 4] for j in range(4)] for i in range(4)])
+    >>> patch = sl.surfaces.BSplinePatch([0, 0, 0, 1, 1, 1], [0, 0, 1, 1], g[:3, :2], 2, 1)
+    >>> patch(0.5, 0.5).tolist()
+    [1.0, 0.5, 0.125]
+    """
 
     def __init__(self, knots_u, knots_v, control_points, degree_u, degree_v, *,
                  extrapolate: bool = False):
@@ -238,6 +280,27 @@ class BicubicPatch(TensorPatch):
     ``basis`` is a 4x4 cubic basis matrix (e.g. `splinelab.basis.HERMITE`, BEZIER,
     BSPLINE, `cardinal_matrix(τ)`) or its name. For Hermite, G holds corner points,
     u/v tangents and twist vectors in Foley–van Dam's arrangement.
+
+    Parameters
+    ----------
+    geometry : array_like, shape (4, 4, dim)
+        The geometry net G.
+    basis : str or array_like, shape (4, 4)
+        A basis name ("bezier", "hermite", "bspline", "catmull_rom") or matrix.
+    extrapolate : bool, optional
+
+    Raises
+    ------
+    ValueError
+        For an unknown basis name or a net that is not 4 x 4.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import splinelab as sl
+    >>> g = np.array([[[i, j, (i - 1.5) * (j - 1.5) / 4] for j in range(4)] for i in range(4)])
+    >>> sl.surfaces.BicubicPatch(g)(0.5, 0.5).tolist()
+    [1.5, 1.5, 0.0]
     """
 
     def __init__(self, geometry, basis="bezier", *, extrapolate: bool = False):
@@ -295,7 +358,31 @@ class BicubicPatch(TensorPatch):
 
 
 class NURBSPatch(Surface):
-    """Rational tensor-product B-spline patch: a BSplinePatch of (w P, w), projected."""
+    """Rational tensor-product B-spline patch: a BSplinePatch of (w P, w), projected.
+
+    Parameters
+    ----------
+    knots_u, knots_v, control_points, degree_u, degree_v
+        As for `BSplinePatch`.
+    weights : array_like, shape (n_u, n_v)
+        Positive weights.
+    extrapolate : bool, optional
+
+    Raises
+    ------
+    ValueError
+        If a weight is not positive and finite, or as for `BSplinePatch`.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import splinelab as sl
+    >>> g = np.array([[[i, j, (i - 1.5) * (j - 1.5) / 4] for j in range(4)] for i in range(4)])
+    >>> kw = ([0, 0, 0, 1, 1, 1], [0, 0, 1, 1])
+    >>> unit = sl.surfaces.NURBSPatch(*kw, g[:3, :2], np.ones((3, 2)), 2, 1)
+    >>> bool(np.allclose(unit(0.3, 0.7), sl.surfaces.BSplinePatch(*kw, g[:3, :2], 2, 1)(0.3, 0.7)))
+    True
+    """
 
     def __init__(self, knots_u, knots_v, control_points, weights, degree_u, degree_v, *,
                  extrapolate: bool = False):
