@@ -221,8 +221,8 @@ def bandwidth(matrix, rtol: float = 0.0) -> tuple[int, int]:
 
 def solve_banded(matrix, rhs, lower: int, upper: int) -> np.ndarray:
     """Solve A X = B for a banded square A (entries outside the band are ignored): the band is
-    copied into row-band storage and eliminated there (`_solve_row_band`), O(n·lower·upper)
-    work instead of O(n³).
+    copied into row-band storage and solved there by block cyclic reduction
+    (`_solve_row_band`), O(n·max(lower, upper)²) work instead of O(n³).
 
     No pivoting is needed for B-spline collocation matrices: they are totally positive
     (de Boor, "A Practical Guide to Splines", ch. XIII; The NURBS Book §9.2.1). A zero pivot
@@ -265,29 +265,80 @@ def solve_banded(matrix, rhs, lower: int, upper: int) -> np.ndarray:
 
 
 def _solve_row_band(band: np.ndarray, rhs, lower: int, upper: int) -> np.ndarray:
-    """Gaussian elimination without pivoting on row-band storage band[i, d] = A[i, i - lower + d]
-    (zero where the column falls outside the matrix)."""
-    r = np.array(band, dtype=float)
+    """Solve the system in row-band storage band[i, d] = A[i, i - lower + d] (zero where the
+    column falls outside the matrix) by block cyclic reduction.
+
+    Rows and unknowns are grouped in blocks of s = max(lower, upper) (padded with identity
+    rows), which makes A block tridiagonal: C_I x_(I-1) + A_I x_I + B_I x_(I+1) = f_I.
+    Each level eliminates the odd block rows, x_I = A_I^-1 (f_I - C_I x_(I-1) - B_I x_(I+1)),
+    from their even neighbours, halving the system (Golub–Van Loan, "Matrix Computations",
+    §4.5.4 on block cyclic reduction); after log2(n/s) levels the values are substituted
+    back. Every step is a batched s x s solve or product over all blocks of a level, so the
+    work is O(n s^2) in O(log n) numpy calls. The diagonal blocks are solved with partial
+    pivoting; a singular one raises ValueError.
+    """
+    r = np.asarray(band, dtype=float)
     b = np.array(rhs, dtype=float)
     n, lo, up = r.shape[0], lower, upper
     if r.shape != (n, lo + up + 1) or b.shape[0] != n:
         raise ValueError(f"rhs must have {n} rows, got shape {b.shape}")
     vec = b.ndim == 1
     b = b.reshape(n, -1)
-    for k in range(n):  # forward elimination: row k + s loses its entry in column k
-        piv = r[k, lo]
-        if piv == 0.0:
-            raise ValueError(f"matrix has a zero pivot at row {k}: the system is singular "
-                             "(do the knots satisfy Schoenberg-Whitney?)")
-        for step in range(1, min(lo, n - 1 - k) + 1):
-            f = r[k + step, lo - step] / piv
-            if f:
-                r[k + step, lo - step:lo - step + up + 1] -= f * r[k, lo:lo + up + 1]
-                b[k + step] -= f * b[k]
-    x = np.zeros((n + up, b.shape[1]))
-    for k in range(n - 1, -1, -1):  # back substitution
-        x[k] = (b[k] - r[k, lo + 1:] @ x[k + 1:k + 1 + up]) / r[k, lo]
-    return x[:n, 0] if vec else x[:n]
+    s = max(lo, up, 1)
+    blocks = -(-n // s)
+    # W[I, row, col]: block row I against the block columns I - 1, I, I + 1 (3s columns)
+    w = np.zeros((blocks * s, 3 * s))
+    rows = np.arange(n)
+    cols = s + (rows % s)[:, None] - lo + np.arange(lo + up + 1)
+    w[rows[:, None], cols] = r
+    pad = np.arange(n, blocks * s)
+    w[pad, s + pad % s] = 1.0                         # identity rows for the padding
+    w = w.reshape(blocks, s, 3 * s)
+    f = np.zeros((blocks * s, b.shape[1]))
+    f[:n] = b
+    x = _cyclic_reduction(w[:, :, :s], w[:, :, s:2 * s], w[:, :, 2 * s:],
+                          f.reshape(blocks, s, -1))
+    x = x.reshape(blocks * s, -1)[:n]
+    return x[:, 0] if vec else x
+
+
+def _block_solve(a, rhs):
+    try:
+        return np.linalg.solve(a, rhs)
+    except np.linalg.LinAlgError:
+        raise ValueError("matrix is singular (a zero pivot): do the knots satisfy "
+                         "Schoenberg-Whitney?") from None
+
+
+def _cyclic_reduction(c, a, b, f):
+    """x with c[I] x[I-1] + a[I] x[I] + b[I] x[I+1] = f[I] (c[0], b[-1] unused), all (N, s, s)."""
+    m = a.shape[0]
+    if m == 1:
+        return _block_solve(a, f)
+    if m % 2:                                          # an identity block row makes m even
+        eye = np.eye(a.shape[1])[None]
+        zero = np.zeros_like(eye)
+        c, a, b = (np.concatenate([c, zero]), np.concatenate([a, eye]),
+                   np.concatenate([b, zero]))
+        f = np.concatenate([f, np.zeros_like(f[:1])])
+    s, k = a.shape[1], f.shape[2]
+    odd = _block_solve(a[1::2], np.concatenate([c[1::2], b[1::2], f[1::2]], axis=2))
+    g, h, y = odd[:, :, :s], odd[:, :, s:2 * s], odd[:, :, 2 * s:]   # A^-1 C, A^-1 B, A^-1 f
+    ce, be = c[0::2], b[0::2]
+    # the odd neighbour before even row e is odd row e - 1 (none for e = 0: c[0] = 0)
+    g_prev = np.concatenate([np.zeros_like(g[:1]), g[:-1]])
+    h_prev = np.concatenate([np.zeros_like(h[:1]), h[:-1]])
+    y_prev = np.concatenate([np.zeros((1, s, k)), y[:-1]])
+    a2 = a[0::2] - ce @ h_prev - be @ g
+    c2 = -(ce @ g_prev)
+    b2 = -(be @ h)
+    f2 = f[0::2] - ce @ y_prev - be @ y
+    x_even = _cyclic_reduction(c2, a2, b2, f2)
+    x_next = np.concatenate([x_even[1:], np.zeros((1, s, k))])
+    x_odd = y - g @ x_even - h @ x_next
+    x = np.empty((a.shape[0], s, k))
+    x[0::2], x[1::2] = x_even, x_odd
+    return x[:m]
 
 
 def _interpolation_band(params, knots, degree):
