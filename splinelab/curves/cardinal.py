@@ -14,7 +14,6 @@ import numpy as np
 
 from .._validate import as_points, as_real
 from ..basis import HERMITE, conversion
-from .bezier import Bezier
 from .power import PolynomialSpline
 
 ALPHAS = {"uniform": 0.0, "centripetal": 0.5, "chordal": 1.0}
@@ -45,6 +44,28 @@ class CatmullRom(PolynomialSpline):
     ``tension`` 1/2 is Catmull–Rom; ``parametrization`` 'uniform' (the matrix
     form), 'centripetal' (no cusps or self-intersections within a segment) or 'chordal'.
     n points give n - 3 segments of unit parameter length, domain [0, n - 3].
+
+    Parameters
+    ----------
+    points : array_like, shape (n, dim)
+        n >= 4 points.
+    tension : float
+        1/2 for Catmull–Rom.
+    parametrization : {"uniform", "centripetal", "chordal"}
+    extrapolate : bool, optional
+
+    Raises
+    ------
+    ValueError
+        For fewer than 4 points, an unknown parametrization, consecutive duplicates with a
+        non-uniform one, or tangents that overflow.
+
+    Examples
+    --------
+    >>> import splinelab as sl
+    >>> c = sl.CatmullRom([[0, 0], [1, 1], [2, 0], [3, 1]])
+    >>> c.domain, c(0.0).tolist(), c(1.0).tolist()      # runs from P1 to P2
+    ((0.0, 1.0), [1.0, 1.0], [2.0, 0.0])
     """
 
     def __init__(self, points, tension=0.5, *, parametrization="uniform",
@@ -82,6 +103,3 @@ class CatmullRom(PolynomialSpline):
         """Cubic Bézier control points of every segment, shape (n - 3, 4, dim):
         P1, P1 + R1/3, P2 - R2/3, P2 (the Hermite-to-Bézier change of basis)."""
         return conversion("hermite", "bezier") @ self._hermite_geometry
-
-    def to_bezier(self) -> list:
-        return [Bezier(g) for g in self.bezier_control_points()]

@@ -11,7 +11,7 @@ from __future__ import annotations
 import numpy as np
 
 from .. import basis
-from .._validate import as_point, as_points
+from .._validate import as_flag, as_point, as_points
 from .power import PolynomialSpline
 
 __all__ = ["Hermite", "HermiteSpline", "CubicSpline", "solve_tridiagonal", "solve_cyclic"]
@@ -29,24 +29,45 @@ class HermiteSpline(PolynomialSpline):
 
     Q_i(t) = T·M_H·[P_i, P_{i+1}, R_i, R_{i+1}] with T = [s^3, s^2, s, 1], s = t - i
     ([CAD] Eqs. 2.37-2.41). The curve is C1 by construction; tangents are dQ/dt.
+    With ``closed=True`` one more segment, on [n - 1, n], runs from the last point back
+    to the first.
+
+    Parameters
+    ----------
+    points : array_like, shape (n, dim)
+        n >= 2 points.
+    tangents : array_like, shape (n, dim)
+        dQ/dt at each point.
+    closed : bool, optional
+        Add the closing segment.
+    extrapolate : bool, optional
+
+    Raises
+    ------
+    ValueError
+        If the shapes differ or a value is not finite.
+
+    Examples
+    --------
+    >>> import splinelab as sl
+    >>> s = sl.HermiteSpline([[0, 0], [1, 1], [2, 0]], [[1, 1], [1, 0], [1, -1]])
+    >>> s(1.0).tolist(), s.derivative()(1.0).tolist()
+    ([1.0, 1.0], [1.0, 0.0])
     """
 
-    def __init__(self, points, tangents, *, extrapolate: bool = False):
+    def __init__(self, points, tangents, *, closed: bool = False, extrapolate: bool = False):
         pts = as_points(points, "points", min_points=2)
         tan = as_points(tangents, "tangents", dim=pts.shape[1])
         if tan.shape != pts.shape:
             raise ValueError(
                 f"tangents must have the same shape as points {pts.shape}, got {tan.shape}"
             )
-        self._init_from(pts, tan, extrapolate)
-
-    def _init_from(self, points, tangents, extrapolate, closed=False):
-        self._points = points
-        self._tangents = tangents
-        nodes, slopes = points, tangents
-        if closed:  # closed curve: one more segment back to the start
-            nodes = np.vstack([points, points[:1]])
-            slopes = np.vstack([tangents, tangents[:1]])
+        self._points = pts
+        self._tangents = tan
+        nodes, slopes = pts, tan
+        if as_flag(closed, "closed"):  # one more segment back to the start
+            nodes = np.vstack([pts, pts[:1]])
+            slopes = np.vstack([tan, tan[:1]])
         super().__init__(_hermite_coefficients(nodes, slopes), extrapolate=extrapolate)
 
     @property
@@ -64,6 +85,21 @@ class Hermite(HermiteSpline):
     """One cubic Hermite segment on [0, 1]: Q(0) = p0, Q(1) = p1, Q'(0) = v0, Q'(1) = v1.
 
     Q(t) = T·M_H·G with G = [p0, p1, v0, v1] ([CAD] Eq. 2.39).
+
+    Parameters
+    ----------
+    p0, p1 : array_like, shape (dim,)
+        The end points.
+    v0, v1 : array_like, shape (dim,)
+        The end tangents.
+    extrapolate : bool, optional
+
+    Examples
+    --------
+    >>> import splinelab as sl
+    >>> h = sl.Hermite([0, 0], [1, 0], [1, 1], [1, -1])
+    >>> h(0.5).tolist(), h.derivative()(1.0).tolist()
+    ([0.5, 0.25], [1.0, -1.0])
     """
 
     def __init__(self, p0, p1, v0, v1, *, extrapolate: bool = False):
@@ -71,7 +107,7 @@ class Hermite(HermiteSpline):
         dim = a.shape[0]
         named = ((p1, "p1"), (v0, "v0"), (v1, "v1"))
         rows = [a] + [as_point(v, name, dim=dim) for v, name in named]
-        self._init_from(np.stack(rows[:2]), np.stack(rows[2:]), extrapolate)
+        super().__init__(np.stack(rows[:2]), np.stack(rows[2:]), extrapolate=extrapolate)
         self._points.setflags(write=False)
         self._tangents.setflags(write=False)
         geometry = np.stack(rows)
@@ -168,6 +204,29 @@ class CubicSpline(HermiteSpline):
       repeat the first point at the end.
 
     The system is solved in O(n) by the Thomas algorithm, all coordinates at once.
+
+    Parameters
+    ----------
+    points : array_like, shape (n, dim)
+    bc : {"natural", "clamped", "closed"}
+    end_tangents : array_like, shape (2, dim), optional
+        Required with bc="clamped", refused otherwise.
+    extrapolate : bool, optional
+
+    Raises
+    ------
+    ValueError
+        For an unknown ``bc``, missing or misplaced ``end_tangents``, too few points, or a
+        closed curve whose last point repeats the first.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import splinelab as sl
+    >>> s = sl.CubicSpline([[0, 0], [1, 1], [2, 0], [3, 1]])
+    >>> d2 = s.derivative(2)
+    >>> bool(np.allclose(d2(0.0), 0) and np.allclose(d2(3.0), 0))   # natural ends
+    True
     """
 
     def __init__(self, points, bc: str = "natural", end_tangents=None, *,
@@ -199,7 +258,7 @@ class CubicSpline(HermiteSpline):
         self._end_tangents = ends
         tangents = _solve_tangents(pts, bc, ends)
         tangents.setflags(write=False)
-        self._init_from(pts, tangents, extrapolate, closed=bc == "closed")
+        super().__init__(pts, tangents, closed=bc == "closed", extrapolate=extrapolate)
 
     @property
     def bc(self) -> str:

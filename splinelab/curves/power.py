@@ -14,6 +14,7 @@ import numpy as np
 from .. import _bernstein as bern
 from .._spans import SpanLocator
 from .._validate import as_points, as_vector
+from ._pieces import Pieces
 from .base import Curve
 from .reparametrized import reexpand
 
@@ -60,6 +61,28 @@ class PolynomialSpline(Curve):
     Q(t) = sum_j C_i[j] (t - breaks[i])^(n-j).
 
     ``coefficients`` has shape (n_segments, degree + 1, dim), highest power first.
+
+    Parameters
+    ----------
+    coefficients : array_like, shape (n_segments, degree + 1, dim)
+    breaks : array_like, shape (n_segments + 1,), optional
+        Strictly increasing breakpoints (default 0, 1, ..., n_segments).
+    extrapolate : bool, optional
+        Continue the first and last segments past the ends.
+
+    Raises
+    ------
+    TypeError
+        If the coefficients are not real numbers.
+    ValueError
+        If the shapes do not match, a value is not finite or the breaks do not increase.
+
+    Examples
+    --------
+    >>> import splinelab as sl
+    >>> ramp = sl.PolynomialSpline([[[1.0], [0.0]], [[0.0], [1.0]]])   # t, then 1
+    >>> ramp([0.5, 1.5]).ravel().tolist()
+    [0.5, 1.0]
     """
 
     def __init__(self, coefficients, breaks=None, *, extrapolate: bool = False):
@@ -138,15 +161,23 @@ class PolynomialSpline(Curve):
             breaks.append(1.0 if i == last else (brk[i + 1] - t0) / delta)
         return PolynomialSpline(np.array(coeffs), np.array(breaks), extrapolate=self.extrapolate)
 
+    def bezier_control_points(self) -> np.ndarray:
+        """Bézier control points of every segment, shape (n_segments, degree + 1, dim):
+        the segment re-expanded on s in [0, 1] (`reexpand`), then converted from power to
+        Bernstein form."""
+        widths = np.diff(self._breaks)
+        return np.array([bern.from_power(reexpand(c, 0.0, h))
+                         for c, h in zip(self._coefficients, widths)])
+
     def to_bezier(self) -> list:
-        """One `Bezier` on [0, 1] per segment: the segment re-expanded on s in [0, 1]
-        (`reexpand`), then converted from power to Bernstein form. Hermite, cubic and
-        Catmull–Rom splines inherit it."""
+        """One `Bezier` on [0, 1] per segment (`bezier_control_points`). Hermite, cubic
+        and Catmull–Rom splines inherit it."""
         from .bezier import Bezier  # bezier.py builds on this module: imported on use
 
-        widths = np.diff(self._breaks)
-        return [Bezier(bern.from_power(reexpand(c, 0.0, h)), extrapolate=self.extrapolate)
-                for c, h in zip(self._coefficients, widths)]
+        return [Bezier(c, extrapolate=self.extrapolate) for c in self.bezier_control_points()]
+
+    def _bezier_pieces(self) -> Pieces:
+        return Pieces(self.bezier_control_points(), self._breaks, False)
 
     def _affine_coefficients(self, matrix, affine):
         if not affine:
@@ -167,6 +198,20 @@ class PowerCurve(PolynomialSpline):
 
     The power basis is easy to evaluate but its coefficients have no geometric meaning
     and it is ill-conditioned at high degree (use `Bezier` there).
+
+    Parameters
+    ----------
+    coefficients : array_like, shape (n + 1, dim)
+        Rows of C, highest power first.
+    extrapolate : bool, optional
+        Accept parameters outside [0, 1].
+
+    Examples
+    --------
+    >>> import splinelab as sl
+    >>> q = sl.PowerCurve([[1.0, 0.0], [0.0, 1.0], [0.0, 0.0]])     # (t^2, t)
+    >>> q(0.5).tolist(), q.degree
+    ([0.25, 0.5], 2)
     """
 
     def __init__(self, coefficients, *, extrapolate: bool = False):

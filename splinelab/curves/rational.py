@@ -12,7 +12,8 @@ import numpy as np
 
 from .. import _bernstein as bern
 from .._validate import as_points
-from .bezier import Bezier, flatten_by_subdivision
+from ._pieces import flatten_form
+from .bezier import Bezier
 from .homogeneous import RationalCurve, as_homogeneous_points, lift, map_homogeneous, project
 
 
@@ -22,6 +23,21 @@ class RationalBezier(RationalCurve):
     Evaluated as the projection of the (dim + 1)-dimensional polynomial Bézier curve
     with control points (w_j P_j, w_j). With weights (1, cos(θ/2), 1) a quadratic is an
     exact circular arc of angle θ.
+
+    Parameters
+    ----------
+    control_points : array_like, shape (n + 1, dim)
+    weights : array_like, shape (n + 1,)
+        Positive, finite weights.
+    extrapolate : bool, optional
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import splinelab as sl
+    >>> quarter = sl.RationalBezier([[1, 0], [1, 1], [0, 1]], [1, np.sqrt(0.5), 1])
+    >>> round(float(np.linalg.norm(quarter(0.3))), 12)             # on the unit circle
+    1.0
     """
 
     def __init__(self, control_points, weights, *, extrapolate: bool = False):
@@ -75,7 +91,7 @@ class RationalBezier(RationalCurve):
     def flatten(self, tol=1e-3, *, max_depth: int = 24) -> np.ndarray:
         """Polyline within ``tol`` of the curve: with positive weights the curve lies in the
         convex hull of its control points, so `Bezier.flatten`'s chord test carries over."""
-        return flatten_by_subdivision(self._h.control_points, tol, max_depth, project)
+        return flatten_form(self._bezier_pieces(), tol, max_depth)
 
     def de_casteljau(self, t):
         """Homogeneous de Casteljau levels at t, each projected to dim coordinates."""
