@@ -210,7 +210,7 @@ check_equal(y_next - ry, 0, "y_{n+1} = y_c + (y_n − y_c) cos Δt + (x_n − x_
 # %% [markdown] slideshow={"slide_type": "subslide"}
 # ### A sign error in the notes (Eq. 2.18)
 #
-# The notes' second line, as extracted, reads
+# The CAD notes' second line reads
 # $y_{n+1} = y_c + (y_n - y_c)\cos\Delta t \;\mathbf{-}\; (x_n - x_c)\sin\Delta t$.
 # The sign must be $+$ (derived above). With the minus, the step matrix
 # $\begin{pmatrix}\cos & -\sin\\ -\sin & \cos\end{pmatrix}$ is not a rotation (its determinant is

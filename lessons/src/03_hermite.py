@@ -118,8 +118,8 @@ check_equal(sl.basis.HERMITE, np.array(M_H, dtype=float), "sl.basis.HERMITE is i
 #
 # Differentiating $Q(t) = T\,M_H\,G$ only touches $T$, and $T' = T\,D$ with a shift matrix $D$:
 # $$Q'(t) = T'\,M_H\,G = T\,(D\,M_H)\,G = T\,M_H'\,G, \qquad M_H' = D\,M_H .$$
-# Its first row is zero: the tangent of a cubic is a quadratic. (The CAD notes' Eq. 2.43 is
-# garbled in our copy.)
+# Its first row is zero: the tangent of a cubic is a quadratic. (The CAD notes print Eq. 2.43
+# in a garbled form; this is the matrix it should show.)
 
 # %% slideshow={"slide_type": "fragment"}
 D = sp.Matrix(4, 4, lambda r, c: (3 - c) if r == c + 1 else 0)

@@ -127,7 +127,7 @@ check_close(sl.basis.CATMULL_ROM, np.array(M_cr, dtype=float), "sl.basis.CATMULL
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## The notes' exercise: Catmull–Rom to Bézier
 #
-# The Princeton notes build each Catmull–Rom segment as a cubic Bézier and give the
+# The Princeton COS 426 notes (Finkelstein) build each Catmull–Rom segment as a cubic Bézier and give the
 # conversion $B = C_{CR \to B}\,V$ with entries $0, 1, \pm\tfrac16$, asking us to derive it
 # ("Hint: in this case, $\tau$ is not 1/2").
 #

@@ -206,7 +206,7 @@ check_equal(table["de Casteljau"]["adds"], 21 * 12 * 6 * 3,
 # subdivision splits a piece only while it is not flat: here the criterion is
 # $\max_{ij}|P_{ij} - L(i/3, j/3)|$ with $L$ the bilinear quad of the corners, a guaranteed bound
 # on the distance from the patch to that quad (linear precision + convex hull). Splits alternate
-# in $u$ and $v$ (notes 004).
+# in $u$ and $v$, as in the UCT Advanced Computer Graphics notes.
 
 # %% slideshow={"slide_type": "fragment"}
 bumpy = np.zeros((4, 4, 3))
@@ -231,7 +231,7 @@ check(len(leaves) < 1 / finest, "fewer pieces than a uniform grid at the finest 
 # Where a piece meets a neighbour that was split further, the neighbour has extra vertices on
 # the common edge. The coarse piece's edge is a straight chord between its two corners; the
 # finer side's vertices lie on the true curve. The gap between them is a **crack**. The fix
-# (notes 002): give the coarse piece those extra vertices and triangulate it around its
+# (as in the Princeton COS 426 notes): give the coarse piece those extra vertices and triangulate it around its
 # centre, so both sides share every edge.
 
 # %% slideshow={"slide_type": "fragment"}
@@ -312,7 +312,7 @@ check(np.all(cos > 0.9), "the facet normals point outward, within 26°");
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## From OpenGL evaluators to splinelab, and to shaders
 #
-# | OpenGL 1.x (notes 004) | what it means | splinelab |
+# | OpenGL 1.x (UCT notes) | what it means | splinelab |
 # |---|---|---|
 # | `glMap1f(GL_MAP1_VERTEX_3, u1, u2, stride, order, pts)` | a Bézier curve with `order` = degree + 1 control points, each `stride` floats after the previous, parameter range [u1, u2] | `sl.Bezier(points)` |
 # | `glEvalCoord1f(u)` | the point at $u$, mapped to $(u - u_1)/(u_2 - u_1)$ | `curve((u - u1) / (u2 - u1))` |
