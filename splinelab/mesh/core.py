@@ -1,9 +1,15 @@
 """`Mesh`: the face-vertex polygon mesh every other representation converts to and from.
 
-A mesh is a float64 vertex array (V, dim) and a tuple of faces, each a tuple of vertex
-indices in counter-clockwise order seen from outside. Edges are unordered vertex pairs
-(a, b) with a < b, numbered in order of first appearance when walking the faces.
-Meshes are immutable values: operations return new meshes.
+A mesh is a float64 vertex array (V, dim) and its faces, each a cycle of vertex indices in
+counter-clockwise order seen from outside. The faces are stored as numpy arrays in CSR
+form: ``face_offsets`` (F+1,) and ``face_indices`` (C,), face f being
+``face_indices[face_offsets[f]:face_offsets[f + 1]]``; a pure triangle or quad mesh also
+has ``face_array``, the dense (F, 3) / (F, 4) view of the same memory (None otherwise).
+``faces`` is a tuple-of-tuples view built on first use, for code that indexes single faces.
+
+Edges are unordered vertex pairs (a, b) with a < b, numbered in order of first appearance
+when walking the faces (`_edges.EdgeTable`). Meshes are immutable values: operations return
+new meshes.
 """
 
 from __future__ import annotations
@@ -11,34 +17,8 @@ from __future__ import annotations
 import numpy as np
 
 from .._validate import as_points
-
-
-def as_faces(faces, n_vertices: int, name: str = "faces") -> tuple[tuple[int, ...], ...]:
-    """Validated faces: tuples of >= 3 distinct in-range vertex indices."""
-    if isinstance(faces, (str, bytes)):
-        raise TypeError(f"{name} must be a sequence of index sequences")
-    out = []
-    try:
-        items = list(faces)
-    except TypeError as exc:
-        raise TypeError(f"{name} must be a sequence of index sequences") from exc
-    for f, face in enumerate(items):
-        try:
-            idx = tuple(int(i) for i in face)
-            if any(float(i) != int(i) for i in face):
-                raise ValueError
-        except (TypeError, ValueError, OverflowError) as exc:
-            raise TypeError(f"{name}[{f}] must be a sequence of integer vertex indices") from exc
-        if len(idx) < 3:
-            raise ValueError(f"{name}[{f}] has {len(idx)} vertices; a face needs at least 3")
-        if len(set(idx)) != len(idx):
-            raise ValueError(f"{name}[{f}] repeats a vertex: {idx}")
-        bad = [i for i in idx if not 0 <= i < n_vertices]
-        if bad:
-            raise ValueError(f"{name}[{f}] refers to vertex {bad[0]}, but there are only "
-                             f"{n_vertices} vertices")
-        out.append(idx)
-    return tuple(out)
+from . import _faces
+from ._edges import EdgeTable
 
 
 def face_edges(face) -> list[tuple[int, int]]:
@@ -52,19 +32,78 @@ def edge_key(a: int, b: int) -> tuple[int, int]:
 
 
 class Mesh:
-    """Face-vertex polygon mesh: ``vertices`` (V, dim) and ``faces`` (index tuples)."""
+    """Face-vertex polygon mesh: ``vertices`` (V, dim) and faces, given as an (F, k)
+    integer array or a sequence of index sequences (ragged allowed), stored as CSR arrays."""
 
     def __init__(self, vertices, faces):
         self._vertices = as_points(vertices, "vertices")
-        self._faces = as_faces(faces, self._vertices.shape[0])
-        self._edges = None
+        self._set_faces(*_faces.as_face_arrays(faces, self._vertices.shape[0]))
+
+    def _set_faces(self, offsets, indices, dense):
+        self._offsets, self._indices, self._dense = offsets, indices, dense
+        self._faces = None
+        self._table = None
+
+    @classmethod
+    def from_csr(cls, vertices, offsets, indices) -> Mesh:
+        """The mesh whose face f is ``indices[offsets[f]:offsets[f + 1]]`` (validated)."""
+        mesh = cls.__new__(cls)
+        mesh._vertices = as_points(vertices, "vertices")
+        off = np.asarray(offsets)
+        idx = np.asarray(indices)
+        for arr, name in ((off, "offsets"), (idx, "indices")):
+            if arr.ndim != 1 or arr.dtype.kind not in "iu":
+                raise TypeError(f"{name} must be a 1-D integer array")
+        if len(off) == 0 or off[0] != 0 or off[-1] != len(idx) or np.any(np.diff(off) < 0):
+            raise ValueError("offsets must start at 0, not decrease and end at len(indices)")
+        off, idx = np.array(off, dtype=_faces.INDEX), np.array(idx, dtype=_faces.INDEX)
+        _faces.check_csr(off, idx, mesh._vertices.shape[0], "faces")
+        mesh._set_faces(*_faces.finish(off, idx))
+        return mesh
+
+    @classmethod
+    def _trusted(cls, vertices, offsets=None, indices=None, *, dense=None) -> Mesh:
+        """A mesh from arrays an operation built and knows to be valid (no checks but
+        finiteness of the vertices): CSR ``offsets``/``indices`` or a ``dense`` (F, k)."""
+        mesh = cls.__new__(cls)
+        mesh._vertices = as_points(vertices, "vertices")
+        if dense is not None:
+            dense = np.ascontiguousarray(dense, dtype=_faces.INDEX)
+            n, k = dense.shape
+            offsets = np.arange(0, n * k + 1, k, dtype=_faces.INDEX)
+            indices = dense.reshape(-1)
+        mesh._set_faces(*_faces.finish(offsets, indices))
+        return mesh
 
     @property
     def vertices(self) -> np.ndarray:
         return self._vertices
 
     @property
+    def face_offsets(self) -> np.ndarray:
+        """(F+1,) start of each face in ``face_indices`` (read-only)."""
+        return self._offsets
+
+    @property
+    def face_indices(self) -> np.ndarray:
+        """(C,) the corners of all faces, face after face (read-only)."""
+        return self._indices
+
+    @property
+    def face_array(self) -> np.ndarray | None:
+        """(F, k) faces when every face has k corners (triangle or quad meshes), else None."""
+        return self._dense
+
+    @property
+    def face_sizes(self) -> np.ndarray:
+        """(F,) number of corners of each face."""
+        return np.diff(self._offsets)
+
+    @property
     def faces(self) -> tuple[tuple[int, ...], ...]:
+        """The faces as a tuple of int tuples (a view built once, for per-face code)."""
+        if self._faces is None:
+            self._faces = _faces.as_tuples(self._offsets, self._indices, self._dense)
         return self._faces
 
     @property
@@ -73,20 +112,23 @@ class Mesh:
 
     @property
     def n_faces(self) -> int:
-        return len(self._faces)
+        return len(self._offsets) - 1
+
+    @property
+    def n_corners(self) -> int:
+        return len(self._indices)
+
+    @property
+    def edge_table(self) -> EdgeTable:
+        """The sorted-key edge table (built once): edges, corner edges, edge uses."""
+        if self._table is None:
+            self._table = EdgeTable(self._offsets, self._indices, self.n_vertices)
+        return self._table
 
     @property
     def edges(self) -> np.ndarray:
         """Undirected edges (E, 2), a < b, in order of first appearance."""
-        if self._edges is None:
-            seen = {}
-            for face in self._faces:
-                for a, b in face_edges(face):
-                    seen.setdefault(edge_key(a, b), len(seen))
-            e = np.array(list(seen), dtype=np.int64).reshape(-1, 2)
-            e.setflags(write=False)
-            self._edges = e
-        return self._edges
+        return self.edge_table.edges
 
     @property
     def n_edges(self) -> int:
@@ -99,30 +141,55 @@ class Mesh:
     def canonical(self) -> Mesh:
         """The same mesh with each face rotated to start at its smallest index and the
         faces sorted: two meshes are the same surface iff their canonical forms are equal."""
-        faces = []
-        for f in self._faces:
-            k = f.index(min(f))
-            faces.append(f[k:] + f[:k])
-        return Mesh(self._vertices, sorted(faces))
+        off, idx = self._offsets, self._indices
+        sizes = np.diff(off)
+        owner = _faces.corner_faces(off)
+        if len(idx) == 0:
+            return self
+        # roll every face to start at its smallest vertex (unique: a face repeats none)
+        local = np.arange(len(idx), dtype=_faces.INDEX) - off[:-1][owner]
+        is_min = idx == np.minimum.reduceat(idx, off[:-1])[owner]
+        k = np.zeros(len(sizes), dtype=_faces.INDEX)
+        k[owner[is_min]] = local[is_min]
+        rolled = idx[off[:-1][owner] + (local + k[owner]) % sizes[owner]]
+        # sort faces lexicographically by (size-padded) vertex cycles, like sorted(tuples)
+        width = int(sizes.max())
+        pad = np.full((len(sizes), width), -1, dtype=_faces.INDEX)
+        pad[owner, local] = rolled
+        order = np.lexsort(pad.T[::-1])
+        new_sizes = sizes[order]
+        new_off = np.zeros(len(sizes) + 1, dtype=_faces.INDEX)
+        np.cumsum(new_sizes, out=new_off[1:])
+        rows = pad[order]
+        flat = rows[rows >= 0] if (sizes != width).any() else rows.reshape(-1)
+        return Mesh._trusted(self._vertices, new_off, flat)
 
     def __eq__(self, other) -> bool:
         if not isinstance(other, Mesh):
             return NotImplemented
-        return (self._faces == other._faces
+        return (np.array_equal(self._offsets, other._offsets)
+                and np.array_equal(self._indices, other._indices)
                 and self._vertices.shape == other._vertices.shape
                 and bool(np.array_equal(self._vertices, other._vertices)))
 
     def __hash__(self):
-        return hash((self._faces, self._vertices.tobytes()))
+        return hash((self._offsets.tobytes(), self._indices.tobytes(),
+                     self._vertices.tobytes()))
+
+    def triangles(self) -> np.ndarray:
+        """Fan triangles (f_0, f_i, f_{i+1}) as a (T, 3) integer array (T = C - 2F)."""
+        off, idx = self._offsets, self._indices
+        if self._dense is not None and self._dense.shape[1] == 3:
+            return np.array(self._dense)
+        owner = _faces.corner_faces(off)
+        local = np.arange(len(idx)) - off[:-1][owner]
+        sizes = np.diff(off)
+        mid = np.flatnonzero((local >= 1) & (local <= sizes[owner] - 2))  # corners f_i
+        return np.stack([idx[off[:-1][owner[mid]]], idx[mid], idx[mid + 1]], axis=1)
 
     def triangulate(self) -> Mesh:
         """Fan-triangulate every face (exact for convex faces)."""
-        tris = [(f[0], f[i], f[i + 1]) for f in self._faces for i in range(1, len(f) - 1)]
-        return Mesh(self._vertices, tris)
-
-    def triangles(self) -> np.ndarray:
-        """Fan triangles as an (T, 3) integer array, for plotting and rendering."""
-        return np.array(self.triangulate().faces, dtype=np.int64).reshape(-1, 3)
+        return Mesh._trusted(self._vertices, dense=self.triangles())
 
     def __repr__(self) -> str:
         return f"<Mesh V={self.n_vertices} E={self.n_edges} F={self.n_faces}>"

@@ -46,12 +46,12 @@ def torus_grid(n_u: int = 8, n_v: int = 6, *, triangles: bool = False, radii=(2.
     ring = big + small * np.cos(vv)
     verts = np.stack([ring * np.cos(uu), ring * np.sin(uu), small * np.sin(vv)], -1)
 
+    i, j = (a.reshape(-1) for a in np.meshgrid(np.arange(n_u), np.arange(n_v), indexing="ij"))
+
     def idx(i, j):
         return (i % n_u) * n_v + (j % n_v)
 
-    faces = []
-    for i in range(n_u):
-        for j in range(n_v):
-            q = (idx(i, j), idx(i + 1, j), idx(i + 1, j + 1), idx(i, j + 1))
-            faces += [(q[0], q[1], q[2]), (q[0], q[2], q[3])] if triangles else [q]
+    q = np.stack([idx(i, j), idx(i + 1, j), idx(i + 1, j + 1), idx(i, j + 1)], axis=1)
+    faces = np.stack([q[:, [0, 1, 2]], q[:, [0, 2, 3]]], axis=1).reshape(-1, 3) \
+        if triangles else q
     return Mesh(verts.reshape(-1, 3), faces)

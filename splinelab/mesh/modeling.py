@@ -23,6 +23,7 @@ from ..curves.base import Curve
 from ..geometry import cross
 from ._adjacency import Adjacency, face_centroids
 from ._link import check_link_condition
+from ._faces import corner_faces
 from .core import Mesh, edge_key, face_edges
 
 __all__ = ["face_area_vectors", "face_normals", "signed_volume", "split_triangles",
@@ -45,14 +46,19 @@ def _as_mesh(mesh, name: str = "mesh") -> Mesh:
 
 def face_area_vectors(mesh: Mesh) -> np.ndarray:
     """(F, 3) vector areas A_f = 1/2 sum_i p_i x p_{i+1} (Newell's method): the normal
-    direction times the area, exact for planar faces and a least-squares normal otherwise."""
+    direction times the area, exact for planar faces and a least-squares normal otherwise.
+    On a triangle this is 1/2 (p_1 - p_0) x (p_2 - p_0)."""
     _require_3d(mesh)
-    out = np.zeros((mesh.n_faces, 3))
     p = mesh.vertices
-    for k, f in enumerate(mesh.faces):
-        q = p[list(f)]
-        out[k] = 0.5 * cross(q, np.roll(q, -1, axis=0)).sum(axis=0)
-    return out
+    dense = mesh.face_array
+    if dense is not None and dense.shape[1] == 3:
+        a = p[dense[:, 0]]
+        return 0.5 * cross(p[dense[:, 1]] - a, p[dense[:, 2]] - a)
+    idx = mesh.face_indices
+    terms = cross(p[idx], p[idx[mesh.edge_table.next]])
+    owner = corner_faces(mesh.face_offsets)
+    return 0.5 * np.stack([np.bincount(owner, terms[:, d], minlength=mesh.n_faces)
+                           for d in range(3)], axis=1)
 
 
 def face_normals(mesh: Mesh) -> np.ndarray:
@@ -114,16 +120,22 @@ def split_triangles(mesh: Mesh) -> Mesh:
 
     New vertices: the old ones, then one midpoint per edge in ``mesh.edges`` order. Face
     (a, b, c) becomes (a, m_ab, m_ca), (b, m_bc, m_ab), (c, m_ca, m_bc), (m_ab, m_bc, m_ca).
+    V, E, F go to V + E, 2E + 3F, 4F, so V - E + F is kept.
     """
     _as_mesh(mesh)
-    if any(len(f) != 3 for f in mesh.faces):
+    tri = mesh.face_array
+    if tri is None and mesh.n_faces == 0:
+        tri = np.zeros((0, 3), dtype=np.int64)
+    if tri is None or tri.shape[1] != 3:
         raise ValueError("mesh must be a triangle mesh")
-    mid, idx = _edge_midpoints(mesh, map(tuple, mesh.edges.tolist()))
-    faces = []
-    for a, b, c in mesh.faces:
-        ab, bc, ca = idx[edge_key(a, b)], idx[edge_key(b, c)], idx[edge_key(c, a)]
-        faces += [(a, ab, ca), (b, bc, ab), (c, ca, bc), (ab, bc, ca)]
-    return Mesh(np.vstack([mesh.vertices, mid]), faces)
+    e = mesh.edges
+    mid = 0.5 * (mesh.vertices[e[:, 0]] + mesh.vertices[e[:, 1]])
+    m = mesh.n_vertices + mesh.edge_table.corner_edge.reshape(-1, 3)   # m_ab, m_bc, m_ca
+    a, b, c = tri[:, 0], tri[:, 1], tri[:, 2]
+    ab, bc, ca = m[:, 0], m[:, 1], m[:, 2]
+    faces = np.stack([np.stack([a, ab, ca], 1), np.stack([b, bc, ab], 1),
+                      np.stack([c, ca, bc], 1), np.stack([ab, bc, ca], 1)], axis=1)
+    return Mesh._trusted(np.concatenate([mesh.vertices, mid]), dense=faces.reshape(-1, 3))
 
 
 def subdivide(mesh: Mesh, faces=None) -> Mesh:
@@ -282,7 +294,8 @@ def mirror(mesh: Mesh, normal=(1.0, 0.0, 0.0), point=(0.0, 0.0, 0.0), *, weld: b
 def _check_edge(mesh: Mesh, a, b) -> tuple[int, int]:
     a, b = as_int(a, "a"), as_int(b, "b")
     key = edge_key(a, b)
-    if not any(tuple(e) == key for e in mesh.edges.tolist()):
+    e = mesh.edges
+    if not np.any((e[:, 0] == key[0]) & (e[:, 1] == key[1])):
         raise ValueError(f"(a, b) = ({a}, {b}) is not an edge of the mesh")
     return a, b
 
@@ -338,7 +351,7 @@ def collapse_edge(mesh: Mesh, a: int, b: int, t: float = 0.5) -> Mesh:
     a, b = _check_edge(mesh, a, b)
     t = as_real(t, "t")
     adj = Adjacency(mesh)
-    on_edge = adj.edge_faces[adj.edge_id[edge_key(a, b)]]
+    on_edge = adj.faces_of_edge(adj.edge_id(a, b))
     allowed = set()
     for k in on_edge:
         f = mesh.faces[k]

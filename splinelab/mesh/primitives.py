@@ -45,7 +45,8 @@ def disk(n: int = 16, radius: float = 1.0, *, center=(0.0, 0.0, 0.0)) -> Mesh:
     n = as_count(n, "n", minimum=3)
     r = as_real(radius, "radius", positive=True)
     v = np.vstack([np.zeros((1, 3)), _ring(n, r)])
-    faces = [(0, 1 + i, 1 + (i + 1) % n) for i in range(n)]
+    i = np.arange(n)
+    faces = np.stack([np.zeros(n, dtype=int), 1 + i, 1 + (i + 1) % n], axis=1)
     return Mesh(_placed(v, center), faces)
 
 
@@ -81,10 +82,14 @@ def cylinder(n: int = 16, capped: bool = True, *, radius: float = 1.0, height: f
     r = as_real(radius, "radius", positive=True)
     h = as_real(height, "height", positive=True)
     v = np.vstack([_ring(n, r, -h / 2), _ring(n, r, h / 2)])
-    faces = [(i, (i + 1) % n, n + (i + 1) % n, n + i) for i in range(n)]
-    if capped:
-        faces += [tuple(range(n - 1, -1, -1)), tuple(range(n, 2 * n))]
-    return Mesh(_placed(v, center), faces)
+    i = np.arange(n)
+    sides = np.stack([i, (i + 1) % n, n + (i + 1) % n, n + i], axis=1)
+    if not capped:
+        return Mesh(_placed(v, center), sides)
+    caps = np.concatenate([np.arange(n - 1, -1, -1), np.arange(n, 2 * n)])
+    offsets = np.concatenate([np.arange(0, 4 * n + 1, 4), [5 * n, 6 * n]])
+    return Mesh.from_csr(_placed(v, center), offsets,
+                         np.concatenate([sides.reshape(-1), caps]))
 
 
 def uv_sphere(n_u: int = 16, n_v: int = 8, radius: float = 1.0, *,
@@ -104,11 +109,15 @@ def uv_sphere(n_u: int = 16, n_v: int = 8, radius: float = 1.0, *,
     def idx(j, i):
         return 2 + j * n_u + i % n_u
 
-    faces = [(0, idx(0, i + 1), idx(0, i)) for i in range(n_u)]
-    faces += [(idx(j, i), idx(j, i + 1), idx(j + 1, i + 1), idx(j + 1, i))
-              for j in range(n_v - 2) for i in range(n_u)]
-    faces += [(1, idx(n_v - 2, i), idx(n_v - 2, i + 1)) for i in range(n_u)]
-    return Mesh(_placed(v, center), faces)
+    i = np.arange(n_u)
+    south = np.stack([np.zeros(n_u, dtype=int), idx(0, i + 1), idx(0, i)], axis=1)
+    north = np.stack([np.ones(n_u, dtype=int), idx(n_v - 2, i), idx(n_v - 2, i + 1)], axis=1)
+    j, i2 = (a.reshape(-1) for a in np.meshgrid(np.arange(n_v - 2), i, indexing="ij"))
+    quads = np.stack([idx(j, i2), idx(j, i2 + 1), idx(j + 1, i2 + 1), idx(j + 1, i2)], axis=1)
+    sizes = np.concatenate([np.full(n_u, 3), np.full(len(quads), 4), np.full(n_u, 3)])
+    offsets = np.concatenate([[0], np.cumsum(sizes)])
+    flat = np.concatenate([south.reshape(-1), quads.reshape(-1), north.reshape(-1)])
+    return Mesh.from_csr(_placed(v, center), offsets, flat)
 
 
 def _icosahedron() -> tuple[np.ndarray, list[tuple[int, int, int]]]:
@@ -139,9 +148,10 @@ def icosphere(level: int = 1, radius: float = 1.0, *, center=(0.0, 0.0, 0.0)) ->
     mesh = Mesh(v, f)
     for _ in range(level):
         mesh = split_triangles(mesh)
-        mesh = Mesh(mesh.vertices / np.linalg.norm(mesh.vertices, axis=1, keepdims=True),
-                    mesh.faces)
-    return Mesh(_placed(mesh.vertices, center, r), mesh.faces)
+        mesh = Mesh._trusted(mesh.vertices / np.linalg.norm(mesh.vertices, axis=1,
+                                                            keepdims=True),
+                             dense=mesh.face_array)
+    return Mesh._trusted(_placed(mesh.vertices, center, r), dense=mesh.face_array)
 
 
 def grid(points) -> Mesh:
@@ -156,4 +166,4 @@ def grid(points) -> Mesh:
     i, j = np.meshgrid(np.arange(n_u - 1), np.arange(n_v - 1), indexing="ij")
     k = (i * n_v + j).reshape(-1)
     faces = np.column_stack([k, k + n_v, k + n_v + 1, k + 1])
-    return Mesh(net.reshape(n_u * n_v, -1), faces.tolist())
+    return Mesh(net.reshape(n_u * n_v, -1), faces)

@@ -19,7 +19,8 @@ from __future__ import annotations
 import numpy as np
 
 from .._validate import as_int, check_output_size
-from ._adjacency import Adjacency, corners, face_centroids
+from ._adjacency import Adjacency, corners, face_centroids, vertex_rings
+from ._faces import INDEX, prev_corner
 from .core import Mesh
 from .primitives import grid
 
@@ -37,6 +38,8 @@ def _check(mesh, levels):
 
 # --------------------------------------------------------------------------- Catmull–Clark
 def _catmull_clark_step(mesh: Mesh) -> Mesh:
+    """One step, all array arithmetic: face points by bincount over the CSR corners, edge
+    points from the edge table, vertex points by bincount, quads by index arithmetic."""
     adj = Adjacency(mesh)
     p = mesh.vertices
     n_v, dim = p.shape
@@ -45,17 +48,19 @@ def _catmull_clark_step(mesh: Mesh) -> Mesh:
     fp = face_centroids(mesh)                                     # face points
     mid = 0.5 * (p[e[:, 0]] + p[e[:, 1]])
     inner = ~adj.boundary_edge
-    ef = np.array([(fs[0], fs[-1]) for fs in adj.edge_faces], dtype=np.int64).reshape(n_e, 2)
+    ef = adj.edge_faces
     ep = mid.copy()                                               # boundary: the midpoint
     ep[inner] = 0.5 * mid[inner] + 0.25 * (fp[ef[inner, 0]] + fp[ef[inner, 1]])
 
-    cv, cf, _, _ = corners(mesh)
-    n_faces = np.bincount(cv, minlength=n_v)
-    q = np.zeros((n_v, dim))
-    np.add.at(q, cv, fp[cf])
-    r = np.zeros((n_v, dim))
-    np.add.at(r, e.reshape(-1), np.repeat(mid, 2, axis=0))
+    cv, cf = mesh.face_indices, adj.corner_face
+    n_faces = np.diff(adj.vertex_face_offsets)
     n = adj.valence.astype(float)
+    ends = e.reshape(-1)
+    q = np.empty((n_v, dim))
+    r = np.empty((n_v, dim))
+    for d in range(dim):
+        q[:, d] = np.bincount(cv, fp[cf, d], minlength=n_v)
+        r[:, d] = np.bincount(ends, np.repeat(mid[:, d], 2), minlength=n_v)
     with np.errstate(invalid="ignore", divide="ignore"):
         q /= np.maximum(n_faces, 1)[:, None]
         r /= np.maximum(n, 1)[:, None]
@@ -63,25 +68,29 @@ def _catmull_clark_step(mesh: Mesh) -> Mesh:
 
     be = e[adj.boundary_edge]
     if len(be):
-        nb = np.zeros((n_v, dim))
-        np.add.at(nb, be[:, 0], p[be[:, 1]])
-        np.add.at(nb, be[:, 1], p[be[:, 0]])
         count = np.bincount(be.reshape(-1), minlength=n_v)
         bad = np.flatnonzero(adj.boundary_vertex & (count != 2))
         if len(bad):
             raise ValueError(f"mesh is not manifold at boundary vertex {bad[0]} "
                              f"({count[bad[0]]} boundary edges)")
+        nb = np.empty((n_v, dim))
+        for d in range(dim):
+            nb[:, d] = (np.bincount(be[:, 0], p[be[:, 1], d], minlength=n_v)
+                        + np.bincount(be[:, 1], p[be[:, 0], d], minlength=n_v))
         bv = adj.boundary_vertex
         vp[bv] = (nb[bv] + 6 * p[bv]) / 8                          # crease: (a + 6S + b)/8
         corner = bv & (n_faces == 1)
         vp[corner] = p[corner]
+    vp[n_faces == 0] = p[n_faces == 0]                            # unused vertices stay
 
-    faces = []
-    for k, f in enumerate(mesh.faces):
-        ids = adj.face_edge_ids[k]
-        c = n_v + n_e + k
-        faces += [(f[i], n_v + ids[i], c, n_v + ids[i - 1]) for i in range(len(f))]
-    return Mesh(np.vstack([vp, ep, fp]), faces)
+    # face (v_0..v_{k-1}) -> quads (v_i, e_i, f, e_{i-1}): one quad per corner
+    prev = prev_corner(mesh.face_offsets)
+    quads = np.empty((len(cv), 4), dtype=INDEX)
+    quads[:, 0] = cv
+    quads[:, 1] = n_v + adj.corner_edge
+    quads[:, 2] = n_v + n_e + cf
+    quads[:, 3] = n_v + adj.corner_edge[prev]
+    return Mesh._trusted(np.concatenate([vp, ep, fp]), dense=quads)
 
 
 def catmull_clark(mesh: Mesh, levels: int = 1) -> Mesh:
@@ -114,7 +123,7 @@ def catmull_clark(mesh: Mesh, levels: int = 1) -> Mesh:
     levels = _check(mesh, levels)
     if levels:
         # the first step makes sum|f| quads, every later one multiplies the count by 4
-        corners_ = sum(len(f) for f in mesh.faces)
+        corners_ = mesh.n_corners
         check_output_size((corners_, 4, levels - 1), "levels", "faces")
     for _ in range(levels):
         mesh = _catmull_clark_step(mesh)
@@ -139,43 +148,44 @@ def _doo_sabin_points(mesh: Mesh, rule: str) -> np.ndarray:
         return 0.5 * (p[cv] + fc[cf])
     if rule == "average":          # centroid of vertex, both edge midpoints, face centroid
         return 0.5 * p[cv] + 0.125 * (p[cprev] + p[cnext]) + 0.25 * fc[cf]
-    out, start = np.empty((len(cv), p.shape[1])), 0
-    for f in mesh.faces:
-        n = len(f)
-        w = _doo_sabin_weights(n)
+    out = np.empty((len(cv), p.shape[1]))
+    sizes = mesh.face_sizes
+    off = mesh.face_offsets
+    for n in np.unique(sizes):     # one weight matrix per face size
+        fs = np.flatnonzero(sizes == n)
+        w = _doo_sabin_weights(int(n))
         idx = np.arange(n)
         mat = w[(idx[None, :] - idx[:, None]) % n]               # row i: weights around corner i
-        out[start:start + n] = mat @ p[list(f)]
-        start += n
+        cols = off[fs][:, None] + idx[None, :]                   # (k, n) corner ids
+        out[cols] = np.einsum("ij,kjd->kid", mat, p[cv[cols]])
     return out
 
 
 def _doo_sabin_step(mesh: Mesh, rule: str) -> Mesh:
+    """New point c = corner c (CSR order). F-faces are the old faces' corner ranges; the
+    E-face of interior edge ab, with f the face walking a -> b and g the other, is
+    (g at a, g at b, f at b, f at a); V-faces are the corner rings of interior vertices."""
     adj = Adjacency(mesh)
-    corner_id, c = {}, 0
-    f_faces = []
-    for k, f in enumerate(mesh.faces):
-        f_faces.append(tuple(range(c, c + len(f))))
-        for v in f:
-            corner_id[(k, v)] = c
-            c += 1
-    e_faces = []
-    for i, (a, b) in enumerate(mesh.edges.tolist()):
-        fs = adj.edge_faces[i]
-        if len(fs) != 2:
-            continue
-        f, g = fs
-        fa = mesh.faces[f]
-        if fa[(fa.index(a) + 1) % len(fa)] != b:                  # make f the face with a -> b
-            f, g = g, f
-        e_faces.append((corner_id[(g, a)], corner_id[(g, b)],
-                        corner_id[(f, b)], corner_id[(f, a)]))
-    v_faces = []
-    for v in range(mesh.n_vertices):
-        ring = adj.faces_around(v)
-        if ring is not None:
-            v_faces.append(tuple(corner_id[(f, v)] for f in ring))
-    return Mesh(_doo_sabin_points(mesh, rule), f_faces + e_faces + v_faces)
+    c = np.arange(mesh.n_corners, dtype=INDEX)
+    nxt = mesh.edge_table.next
+    two = np.flatnonzero(adj.n_edge_faces == 2)
+    order = np.argsort(adj.corner_edge, kind="stable")
+    starts = np.zeros(len(adj.n_edge_faces) + 1, dtype=INDEX)
+    np.cumsum(adj.n_edge_faces, out=starts[1:])
+    c0, c1 = order[starts[two]], order[starts[two] + 1]          # corners leaving each edge
+    fwd = mesh.edge_table.forward
+    # f: the corner walking a -> b (a the smaller vertex) starts at a; g's corner starts at b
+    f_at_a = np.where(fwd[c0], c0, c1)
+    g_at_b = np.where(fwd[c0], c1, c0)
+    f_at_b, g_at_a = nxt[f_at_a], nxt[g_at_b]
+    e_faces = np.stack([g_at_a, g_at_b, f_at_b, f_at_a], axis=1)
+    inner, ring_off, ring = vertex_rings(mesh, adj)
+    sizes = np.concatenate([mesh.face_sizes, np.full(len(two), 4, dtype=INDEX),
+                            np.diff(ring_off)])
+    offsets = np.zeros(len(sizes) + 1, dtype=INDEX)
+    np.cumsum(sizes, out=offsets[1:])
+    flat = np.concatenate([c, e_faces.reshape(-1), ring])
+    return Mesh._trusted(_doo_sabin_points(mesh, rule), offsets, flat)
 
 
 def doo_sabin(mesh: Mesh, levels: int = 1, *, rule: str = "average") -> Mesh:
@@ -201,7 +211,7 @@ def doo_sabin(mesh: Mesh, levels: int = 1, *, rule: str = "average") -> Mesh:
     levels = _check(mesh, levels)
     if levels:
         # one point per corner, and each step about quadruples the corners
-        corners_ = sum(len(f) for f in mesh.faces)
+        corners_ = mesh.n_corners
         check_output_size((corners_, 4, levels - 1), "levels", "vertices")
     for _ in range(levels):
         mesh = _doo_sabin_step(mesh, rule)
@@ -220,7 +230,7 @@ def extraordinary_vertices(mesh: Mesh) -> np.ndarray:
     valence is not 4, boundary vertices whose valence is not 3 (corners, on a single face,
     count as regular)."""
     adj = Adjacency(_as_checked(mesh))
-    n_faces = np.bincount(corners(mesh)[0], minlength=mesh.n_vertices)
+    n_faces = np.bincount(mesh.face_indices, minlength=mesh.n_vertices)
     interior = ~adj.boundary_vertex & (adj.valence != 4)
     boundary = adj.boundary_vertex & (adj.valence != 3) & (n_faces != 1)
     return np.flatnonzero(interior | boundary)
@@ -229,7 +239,7 @@ def extraordinary_vertices(mesh: Mesh) -> np.ndarray:
 def extraordinary_faces(mesh: Mesh) -> np.ndarray:
     """Indices of faces that are not quads (Doo–Sabin keeps them as extraordinary faces)."""
     _check(mesh, 0)
-    return np.array([k for k, f in enumerate(mesh.faces) if len(f) != 4], dtype=np.int64)
+    return np.flatnonzero(mesh.face_sizes != 4).astype(np.int64)
 
 
 def _as_checked(mesh):

@@ -1,0 +1,182 @@
+"""Face storage of a `Mesh`: validated CSR arrays (offsets, corner vertices).
+
+Face f is ``indices[offsets[f]:offsets[f + 1]]``, its corners in counter-clockwise order;
+the flat ``indices`` array lists every corner of every face once ("compressed sparse rows",
+the layout of Botsch et al., "Polygon Mesh Processing", 2010, ch. 2 for face-vertex
+meshes). A pure triangle or quad mesh is in addition a dense (F, k) view of the same
+``indices``. Validation is vectorized: sizes >= 3, indices in range, no face repeating a
+vertex (sorted within each face, neighbours compared).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+INDEX = np.int64
+
+
+def _readonly(a: np.ndarray) -> np.ndarray:
+    a.setflags(write=False)
+    return a
+
+
+def _integer_array(arr: np.ndarray, name: str, where) -> np.ndarray:
+    """``arr`` as int64, TypeError naming the face (``where(k)``) of a non-integer entry."""
+    if arr.dtype.kind in "iub":
+        return arr.astype(INDEX, copy=False)
+    if arr.dtype.kind != "f":
+        raise TypeError(f"{name} must be a sequence of index sequences")
+    bad = ~np.isfinite(arr) | (arr != np.round(arr)) if arr.size else np.zeros(0, bool)
+    if bad.any():
+        k = int(np.flatnonzero(bad.reshape(len(arr), -1).any(axis=1) if arr.ndim == 2
+                               else bad)[0])
+        raise TypeError(f"{name}[{where(k)}] must be a sequence of integer vertex indices")
+    return arr.astype(INDEX)
+
+
+def _dense(items, name: str):
+    """A rectangular numeric (F, k) array of ``items`` or None (ragged or not numeric)."""
+    if isinstance(items, np.ndarray):
+        arr = items
+    else:
+        try:
+            arr = np.asarray(items)
+        except (ValueError, TypeError):
+            return None
+    if arr.dtype.kind not in "iubf" or arr.ndim != 2:
+        return None
+    return _integer_array(arr, name, lambda k: k)
+
+
+def _ragged(items, name: str):
+    """CSR of a ragged sequence, face by face (the slow path for mixed-size input)."""
+    sizes, flat = [], []
+    for f, face in enumerate(items):
+        try:
+            idx = [int(i) for i in face]
+            if any(float(i) != int(i) for i in face):
+                raise ValueError
+        except (TypeError, ValueError, OverflowError) as exc:
+            raise TypeError(f"{name}[{f}] must be a sequence of integer vertex indices") from exc
+        sizes.append(len(idx))
+        flat.extend(idx)
+    offsets = np.zeros(len(sizes) + 1, dtype=INDEX)
+    np.cumsum(sizes, out=offsets[1:])
+    try:
+        return offsets, np.array(flat, dtype=INDEX)
+    except OverflowError:
+        c = next(c for c, i in enumerate(flat) if not -2**63 <= i < 2**63)
+        f = int(np.searchsorted(offsets, c, side="right") - 1)
+        raise ValueError(f"{name}[{f}] refers to vertex {flat[c]}, which is out of "
+                         "range") from None
+
+
+def check_csr(offsets: np.ndarray, indices: np.ndarray, n_vertices: int, name: str,
+              dense: np.ndarray | None = None) -> None:
+    """ValueError naming the first bad face: fewer than 3 corners, a vertex out of range,
+    a vertex repeated within the face."""
+    sizes = np.diff(offsets)
+    short = np.flatnonzero(sizes < 3)
+    if len(short):
+        f = int(short[0])
+        raise ValueError(f"{name}[{f}] has {sizes[f]} vertices; a face needs at least 3")
+    if len(indices) == 0:
+        return
+    out = (indices < 0) | (indices >= n_vertices)
+    if out.any():
+        c = int(np.flatnonzero(out)[0])
+        f = int(np.searchsorted(offsets, c, side="right") - 1)
+        raise ValueError(f"{name}[{f}] refers to vertex {int(indices[c])}, but there are only "
+                         f"{n_vertices} vertices")
+    if dense is not None:
+        s = np.sort(dense, axis=1)
+        rep = (s[:, 1:] == s[:, :-1]).any(axis=1)
+        faces_hit = np.flatnonzero(rep)
+    else:
+        owner = np.repeat(np.arange(len(sizes), dtype=INDEX), sizes)
+        order = np.lexsort((indices, owner))
+        so, si = owner[order], indices[order]
+        dup = (so[1:] == so[:-1]) & (si[1:] == si[:-1])
+        faces_hit = so[1:][dup]
+    if len(faces_hit):
+        f = int(faces_hit.min())
+        face = tuple(indices[offsets[f]:offsets[f + 1]].tolist())
+        raise ValueError(f"{name}[{f}] repeats a vertex: {face}")
+
+
+def as_face_arrays(faces, n_vertices: int, name: str = "faces"):
+    """(offsets (F+1,), indices (C,), dense (F, k) or None), validated and read-only.
+
+    ``faces`` is an (F, k) integer array, or a sequence of index sequences (ragged allowed).
+    """
+    if isinstance(faces, (str, bytes)):
+        raise TypeError(f"{name} must be a sequence of index sequences")
+    if not isinstance(faces, np.ndarray):
+        try:
+            faces = list(faces)
+        except TypeError as exc:
+            raise TypeError(f"{name} must be a sequence of index sequences") from exc
+    dense = _dense(faces, name)
+    if dense is not None:
+        n, k = dense.shape
+        dense = np.array(dense, dtype=INDEX, order="C")            # own copy
+        offsets = np.arange(0, n * k + 1, k, dtype=INDEX) if k else np.zeros(n + 1, INDEX)
+        indices = dense.reshape(-1)
+        check_csr(offsets, indices, n_vertices, name, dense if k >= 3 else None)
+    elif isinstance(faces, np.ndarray) and faces.ndim != 1:
+        raise TypeError(f"{name} must be an (F, k) integer array or a sequence of index "
+                        f"sequences, got an array of shape {faces.shape}")
+    else:
+        if isinstance(faces, np.ndarray):
+            faces = list(faces)
+        if len(faces) == 0:
+            offsets, indices = np.zeros(1, INDEX), np.zeros(0, INDEX)
+        else:
+            offsets, indices = _ragged(faces, name)
+        check_csr(offsets, indices, n_vertices, name)
+        dense = None
+    return finish(offsets, indices)
+
+
+def finish(offsets: np.ndarray, indices: np.ndarray):
+    """Read-only (offsets, indices, dense view or None) of already valid CSR arrays."""
+    offsets = _readonly(np.asarray(offsets, dtype=INDEX))
+    indices = _readonly(np.asarray(indices, dtype=INDEX))
+    sizes = np.diff(offsets)
+    dense = None
+    if len(sizes) and sizes[0] == sizes[-1] and (sizes == sizes[0]).all():
+        dense = _readonly(indices.reshape(len(sizes), int(sizes[0])))
+    return offsets, indices, dense
+
+
+def as_tuples(offsets: np.ndarray, indices: np.ndarray, dense) -> tuple:
+    """The faces as a tuple of int tuples (the compatibility view)."""
+    if dense is not None:
+        return tuple(map(tuple, dense.tolist()))
+    flat = indices.tolist()
+    bounds = offsets.tolist()
+    return tuple(tuple(flat[bounds[f]:bounds[f + 1]]) for f in range(len(bounds) - 1))
+
+
+def next_corner(offsets: np.ndarray) -> np.ndarray:
+    """(C,) index of the following corner in the same face (cyclically)."""
+    n = int(offsets[-1])
+    nxt = np.arange(1, n + 1, dtype=INDEX)
+    if len(offsets) > 1:
+        nxt[offsets[1:] - 1] = offsets[:-1]
+    return nxt
+
+
+def prev_corner(offsets: np.ndarray) -> np.ndarray:
+    """(C,) index of the preceding corner in the same face (cyclically)."""
+    n = int(offsets[-1])
+    prv = np.arange(-1, n - 1, dtype=INDEX)
+    if len(offsets) > 1:
+        prv[offsets[:-1]] = offsets[1:] - 1
+    return prv
+
+
+def corner_faces(offsets: np.ndarray) -> np.ndarray:
+    """(C,) face of each corner."""
+    sizes = np.diff(offsets)
+    return np.repeat(np.arange(len(sizes), dtype=INDEX), sizes)
