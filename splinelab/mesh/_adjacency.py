@@ -121,10 +121,10 @@ def corners(mesh: Mesh):
     return (idx, corner_faces(off), idx[prev_corner(off)], idx[mesh.edge_table.next])
 
 
-def twin_corners(mesh: Mesh, adj: Adjacency) -> np.ndarray:
+def twin_corners(mesh: Mesh, adj: Adjacency, *, check: bool = True) -> np.ndarray:
     """(C,) for each corner the corner of the other face on its outgoing edge (-1 on the
-    boundary). ValueError if the two faces walk the edge the same way (inconsistent
-    orientation)."""
+    boundary). With ``check``, ValueError if two faces walk an edge the same way
+    (inconsistent orientation); without, such corners get -2."""
     ce = adj.corner_edge
     order = np.argsort(ce, kind="stable")
     starts = np.zeros(len(adj.n_edge_faces) + 1, dtype=INDEX)
@@ -133,41 +133,75 @@ def twin_corners(mesh: Mesh, adj: Adjacency) -> np.ndarray:
     two = np.flatnonzero(adj.n_edge_faces == 2)
     c0, c1 = order[starts[two]], order[starts[two] + 1]
     fwd = mesh.edge_table.forward
-    same = np.flatnonzero(fwd[c0] == fwd[c1])
-    if len(same):
-        v = int(mesh.face_indices[c0[same[0]]])
+    same = fwd[c0] == fwd[c1]
+    if check and same.any():
+        v = int(mesh.face_indices[c0[np.flatnonzero(same)[0]]])
         raise ValueError(f"faces around vertex {v} are not consistently oriented")
     twin[c0], twin[c1] = c1, c0
+    twin[c0[same]] = twin[c1[same]] = -2
     return twin
 
 
-def vertex_rings(mesh: Mesh, adj: Adjacency):
-    """The corners around every interior vertex, counter-clockwise seen from outside, as CSR
-    (vertices (n,), offsets (n+1,), corners): from corner c of face (..., u, v, w, ...) the
-    next corner at v is in the face holding the directed edge v -> u, i.e. the twin of the
-    edge u -> v leaving the previous corner. Each ring starts at v's first corner in face
-    order. ValueError where the corners of a vertex form several fans (non-manifold)."""
+def corner_fans(mesh: Mesh, adj: Adjacency, twin: np.ndarray, *, start: str = "first"):
+    """The corners around every used vertex in counter-clockwise order seen from outside.
+
+    From corner c of face (..., u, v, w, ...) the next corner at v is in the face holding
+    the directed edge v -> u: the twin of the edge u -> v that leaves the previous corner.
+    An open fan (a boundary vertex) starts at the corner whose outgoing edge is on the
+    boundary and ends where the twin is missing; a closed one starts at v's first corner in
+    face order (``start="first"``) or at the corner whose next vertex is smallest
+    (``"min_next"``). Returns (vertices, offsets, corners, open, bad): CSR rings of the used
+    vertices, whether each is open, and the vertices whose corners do not form one fan
+    (non-manifold).
+    """
     off, idx = mesh.face_offsets, mesh.face_indices
-    twin = twin_corners(mesh, adj)
     succ = twin[prev_corner(off)]
     vo = adj.vertex_face_offsets
     deg = np.diff(vo)
-    inner = np.flatnonzero(~adj.boundary_vertex & (deg > 0))
+    used = np.flatnonzero(deg > 0)
     order = np.argsort(idx, kind="stable")                  # corners grouped by vertex
-    start = order[vo[inner]]
-    ring_off = np.zeros(len(inner) + 1, dtype=INDEX)
-    np.cumsum(deg[inner], out=ring_off[1:])
-    ring = np.empty(int(ring_off[-1]), dtype=INDEX)
-    active = np.arange(len(inner))
-    cur = start.copy()
+    boundary_out = np.flatnonzero(twin < 0)                  # outgoing edge with no twin
+    n_out = np.bincount(idx[boundary_out], minlength=mesh.n_vertices)
+    first = order[vo[used]]
+    if start == "min_next":
+        nxt_v = idx[mesh.edge_table.next]
+        key = idx * np.int64(max(mesh.n_vertices, 1)) + nxt_v
+        best = np.argsort(key[order], kind="stable")        # within a vertex: smallest next
+        first = order[best[vo[used]]]
+    starts = first.copy()
+    is_open = n_out[used] > 0
+    open_start = np.full(mesh.n_vertices, -1, dtype=INDEX)
+    open_start[idx[boundary_out]] = boundary_out             # any one (unique if manifold)
+    starts[is_open] = open_start[used[is_open]]
+    ring_off = np.zeros(len(used) + 1, dtype=INDEX)
+    np.cumsum(deg[used], out=ring_off[1:])
+    ring = np.full(int(ring_off[-1]), -1, dtype=INDEX)
+    count = np.zeros(len(used), dtype=INDEX)
+    active = np.arange(len(used))
+    cur = starts.copy()
     step = 0
     while len(active):
         ring[ring_off[active] + step] = cur
+        count[active] += 1
         step += 1
-        keep = deg[inner[active]] > step
-        active, cur = active[keep], succ[cur[keep]]
-        bad = cur == start[active]
-        if bad.any():
-            v = int(inner[active[np.flatnonzero(bad)[0]]])
-            raise ValueError(f"vertex {v} is not manifold (its faces form several fans)")
-    return inner, ring_off, ring
+        cur = succ[cur]
+        go = (cur >= 0) & (cur != starts[active]) & (deg[used[active]] > step)
+        active, cur = active[go], cur[go]
+    bad = used[(count != deg[used]) | (n_out[used] > 1) | np.isin(used, idx[twin == -2])]
+    return used, ring_off, ring, is_open, bad
+
+
+def vertex_rings(mesh: Mesh, adj: Adjacency):
+    """The corner rings of the interior vertices, counter-clockwise seen from outside, each
+    starting at the vertex's first corner in face order (`corner_fans`): CSR (vertices,
+    offsets, corners). ValueError for an inconsistent orientation or a non-manifold vertex."""
+    twin = twin_corners(mesh, adj)
+    used, ring_off, ring, is_open, bad = corner_fans(mesh, adj, twin)
+    if len(bad):
+        raise ValueError(f"vertex {int(bad[0])} is not manifold (its faces form several fans)")
+    keep = ~is_open & ~adj.boundary_vertex[used]
+    sizes = np.diff(ring_off)[keep]
+    new_off = np.zeros(int(keep.sum()) + 1, dtype=INDEX)
+    np.cumsum(sizes, out=new_off[1:])
+    rows = np.repeat(keep, np.diff(ring_off))
+    return used[keep], new_off, ring[rows]

@@ -29,9 +29,9 @@ class EdgeTable:
         a = indices
         b = indices[nxt]
         forward = a < b
-        lo = np.where(forward, a, b)
-        hi = np.where(forward, b, a)
-        key = lo * np.int64(max(n_vertices, 1)) + hi
+        lo = np.minimum(a, b)
+        key = np.maximum(a, b)
+        key += lo * np.int64(max(n_vertices, 1))
         order = np.argsort(key)
         sk = key[order]
         del key
@@ -40,16 +40,21 @@ class EdgeTable:
             start[0] = True
             np.not_equal(sk[1:], sk[:-1], out=start[1:])
         del sk
-        group = np.cumsum(start, dtype=INDEX) - 1                    # sorted group per slot
         starts = np.flatnonzero(start)
+        group = np.cumsum(start, dtype=INDEX)
+        group -= 1                                                   # sorted group per slot
+        del start
         first = np.minimum.reduceat(order, starts) if len(starts) else starts
-        rank = np.empty(len(starts), dtype=INDEX)                   # group -> edge id
-        rank[np.argsort(first)] = np.arange(len(starts), dtype=INDEX)
+        is_first = np.zeros(len(order), dtype=bool)                 # first corner of an edge
+        is_first[first] = True
+        rank = np.cumsum(is_first, dtype=INDEX)                     # edge id + 1 at a first
+        rank = rank[first] - 1                                       # group -> edge id
         corner_edge = np.empty(len(order), dtype=INDEX)
         corner_edge[order] = rank[group]
-        del group, order
-        first_sorted = np.sort(first)
-        self.edges = np.stack([lo[first_sorted], hi[first_sorted]], axis=1)
+        del group, order, rank
+        first_sorted = np.flatnonzero(is_first)
+        hi = np.maximum(a[first_sorted], b[first_sorted])
+        self.edges = np.stack([lo[first_sorted], hi], axis=1)
         self.corner_edge = corner_edge
         self.forward = forward
         self.edge_uses = np.bincount(corner_edge, minlength=len(starts)).astype(INDEX)

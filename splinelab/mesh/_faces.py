@@ -88,7 +88,14 @@ def check_csr(offsets: np.ndarray, indices: np.ndarray, n_vertices: int, name: s
         f = int(np.searchsorted(offsets, c, side="right") - 1)
         raise ValueError(f"{name}[{f}] refers to vertex {int(indices[c])}, but there are only "
                          f"{n_vertices} vertices")
-    if dense is not None:
+    if dense is not None and dense.shape[1] <= 4:
+        k = dense.shape[1]
+        rep = np.zeros(len(dense), dtype=bool)
+        for i in range(k):
+            for j in range(i + 1, k):
+                rep |= dense[:, i] == dense[:, j]
+        faces_hit = np.flatnonzero(rep)
+    elif dense is not None:
         s = np.sort(dense, axis=1)
         rep = (s[:, 1:] == s[:, :-1]).any(axis=1)
         faces_hit = np.flatnonzero(rep)

@@ -22,8 +22,8 @@ from .._validate import as_count, as_int, as_point, as_points, as_real
 from ..curves.base import Curve
 from ..geometry import cross
 from ._adjacency import Adjacency, face_centroids
-from ._link import check_link_condition
 from ._faces import corner_faces
+from ._link import check_link_condition
 from .core import Mesh, edge_key, face_edges
 
 __all__ = ["face_area_vectors", "face_normals", "signed_volume", "split_triangles",

@@ -4,17 +4,37 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..core import Mesh, edge_key
+from .._adjacency import Adjacency, corner_fans, twin_corners
+from .._faces import corner_faces, prev_corner
+from ..core import Mesh
 from ..validate import validate
-from .base import IDX, csr
+from .base import IDX
 
 NEEDS_MANIFOLD = {"edge on more than two faces", "inconsistent orientation",
                   "non-manifold vertex", "non-orientable"}
 
 
+def _fast_manifold_check(mesh: Mesh) -> bool:
+    """True if ``mesh`` is certainly a consistently oriented manifold: every edge on at most
+    two faces walked in opposite directions, and the corners at every vertex one fan."""
+    table = mesh.edge_table
+    if mesh.n_faces == 0:
+        return True
+    if (table.edge_uses > 2).any():
+        return False
+    adj = Adjacency(mesh)
+    twin = twin_corners(mesh, adj, check=False)
+    if (twin == -2).any():
+        return False
+    return len(corner_fans(mesh, adj, twin)[4]) == 0
+
+
 def require_oriented_manifold(mesh: Mesh, scheme: str) -> None:
     """ValueError naming the first problem if ``mesh`` is not a consistently oriented manifold
-    (with or without boundary): the pointer schemes walk around vertices and faces."""
+    (with or without boundary): the pointer schemes walk around vertices and faces. A
+    vectorized check first; the full `validate` report only to name what is wrong."""
+    if _fast_manifold_check(mesh):
+        return
     bad = [p for p in validate(mesh).problems if p.kind in NEEDS_MANIFOLD]
     if bad:
         raise ValueError(f"mesh cannot be stored as {scheme}: it must be a consistently "
@@ -22,77 +42,96 @@ def require_oriented_manifold(mesh: Mesh, scheme: str) -> None:
 
 
 def face_csr(mesh: Mesh):
-    return csr(mesh.faces)
+    """(offsets, corner vertices) of the faces, as IDX arrays."""
+    return mesh.face_offsets.astype(IDX), mesh.face_indices.astype(IDX)
 
 
-def faces_from_csr(offsets: np.ndarray, flat: np.ndarray) -> list[tuple[int, ...]]:
+def mesh_from_csr(vertices, offsets: np.ndarray, flat: np.ndarray) -> Mesh:
     """The inverse of `face_csr`: face f is flat[offsets[f]:offsets[f + 1]]."""
-    return [tuple(flat[offsets[f]:offsets[f + 1]].tolist()) for f in range(len(offsets) - 1)]
+    return Mesh.from_csr(vertices, offsets, flat)
 
 
-def edge_index(mesh: Mesh) -> dict[tuple[int, int], int]:
-    """{(a, b) with a < b: edge id} in the mesh's first-appearance numbering."""
-    return {(int(a), int(b)): e for e, (a, b) in enumerate(mesh.edges.tolist())}
+def corner_edges(mesh: Mesh, renumber=None) -> np.ndarray:
+    """Edge id of (face[i], face[i+1]) for every corner, aligned with ``face_csr``'s flat;
+    ``renumber`` maps the mesh's edge ids (first appearance) to the scheme's."""
+    ce = mesh.edge_table.corner_edge
+    return (ce if renumber is None else renumber[ce]).astype(IDX)
 
 
-def corner_edges(mesh: Mesh, index=None) -> np.ndarray:
-    """Edge id of (face[i], face[i+1]) for every corner, aligned with ``face_csr``'s flat."""
-    index = edge_index(mesh) if index is None else index
-    return np.array([index[edge_key(f[i], f[(i + 1) % len(f)])]
-                     for f in mesh.faces for i in range(len(f))], dtype=IDX)
-
-
-def edge_faces(mesh: Mesh, *, oriented: bool, index=None) -> np.ndarray:
+def edge_faces(mesh: Mesh, *, oriented: bool, renumber=None) -> np.ndarray:
     """(E, 2) faces of each edge, -1 where missing. With ``oriented``: column 0 is the face
     that walks the edge from its smaller to its larger vertex (the face on the left of
     a -> b), column 1 the other one; otherwise in order of appearance."""
-    index = edge_index(mesh) if index is None else index
-    out = np.full((len(index), 2), -1, dtype=IDX)
-    for f, face in enumerate(mesh.faces):
-        n = len(face)
-        for i in range(n):
-            a, b = face[i], face[(i + 1) % n]
-            e = index[edge_key(a, b)]
-            slot = (0 if a < b else 1) if oriented else (0 if out[e, 0] < 0 else 1)
-            if out[e, slot] >= 0:
-                raise ValueError(f"mesh has more than two faces on edge {edge_key(a, b)} "
-                                 "(or two walking it the same way)")
-            out[e, slot] = f
+    table = mesh.edge_table
+    ce = corner_edges(mesh, renumber)
+    n_e = len(table.edges)
+    cf = corner_faces(mesh.face_offsets)
+    if (table.edge_uses > 2).any():
+        e = int(np.flatnonzero(table.edge_uses > 2)[0])
+        raise ValueError(f"mesh has more than two faces on edge {tuple(table.edges[e])} "
+                         "(or two walking it the same way)")
+    out = np.full((n_e, 2), -1, dtype=IDX)
+    if oriented:
+        slot = np.where(table.forward, 0, 1)
+        hits = np.bincount(ce * 2 + slot, minlength=2 * n_e)
+        if (hits > 1).any():
+            e = int(np.flatnonzero(hits > 1)[0]) // 2
+            old = e if renumber is None else int(np.flatnonzero(renumber == e)[0])
+            raise ValueError(f"mesh has more than two faces on edge "
+                             f"{tuple(int(x) for x in table.edges[old])} "
+                             "(or two walking it the same way)")
+        out[ce, slot] = cf
+        return out
+    order = np.argsort(ce, kind="stable")
+    uses = np.bincount(ce, minlength=n_e)
+    starts = np.zeros(n_e + 1, dtype=np.int64)
+    np.cumsum(uses, out=starts[1:])
+    out[:, 0] = cf[order[starts[:-1]]] if n_e else []
+    two = np.flatnonzero(uses == 2)
+    out[two, 1] = cf[order[starts[two] + 1]]
     return out
 
 
 def vertex_faces(mesh: Mesh):
     """CSR of the faces containing each vertex, in increasing face order."""
-    lists = [[] for _ in range(mesh.n_vertices)]
-    for f, face in enumerate(mesh.faces):
-        for v in face:
-            lists[v].append(f)
-    return csr(lists)
+    idx = mesh.face_indices
+    order = np.argsort(idx, kind="stable")
+    offsets = np.zeros(mesh.n_vertices + 1, dtype=IDX)
+    np.cumsum(np.bincount(idx, minlength=mesh.n_vertices), out=offsets[1:])
+    return offsets, corner_faces(mesh.face_offsets)[order].astype(IDX)
 
 
-def rotations(mesh: Mesh) -> tuple[list[list[int]], np.ndarray]:
-    """Neighbours of every vertex in counter-clockwise order seen from outside, and whether
-    the vertex is on the boundary (then the list is an open fan, from the neighbour across
-    the boundary edge that ends at v to the one across the boundary edge that starts at v).
+def rotations(mesh: Mesh):
+    """Neighbours of every vertex in counter-clockwise order seen from outside, as CSR
+    (offsets (V+1,), neighbours), and whether each vertex is on the boundary (then its list
+    is an open fan, from the neighbour across the boundary edge that ends at v to the one
+    across the boundary edge that starts at v: k corners give k + 1 neighbours).
 
-    For a corner (u, v, w) of a face (u before v, w after it) u follows w around v:
-    succ_v(w) = u. Needs an oriented manifold (``require_oriented_manifold``).
+    For a corner (u, v, w) of a face (u before v, w after it) u follows w around v; a
+    closed fan starts at the smallest neighbour. Needs an oriented manifold
+    (``require_oriented_manifold``).
     """
-    succ = [dict() for _ in range(mesh.n_vertices)]
-    for face in mesh.faces:
-        n = len(face)
-        for i, v in enumerate(face):
-            succ[v][face[(i + 1) % n]] = face[i - 1]
-    lists, boundary = [], np.zeros(mesh.n_vertices, dtype=bool)
-    for v, s in enumerate(succ):
-        if not s:
-            lists.append([])
-            continue
-        starts = set(s) - set(s.values())
-        boundary[v] = bool(starts) or len(set(s) | set(s.values())) > len(s)
-        start = min(starts) if starts else min(s)
-        order = [start]
-        while order[-1] in s and s[order[-1]] != start:
-            order.append(s[order[-1]])
-        lists.append(order)
-    return lists, boundary
+    idx = mesh.face_indices
+    adj = Adjacency(mesh)
+    twin = twin_corners(mesh, adj)
+    used, ring_off, ring, is_open, _ = corner_fans(mesh, adj, twin, start="min_next")
+    prev_v = idx[prev_corner(mesh.face_offsets)]
+    next_v = idx[mesh.edge_table.next]
+    k = np.diff(ring_off)
+    n_v = mesh.n_vertices
+    length = np.zeros(n_v, dtype=np.int64)
+    length[used] = k + is_open
+    offsets = np.zeros(n_v + 1, dtype=IDX)
+    np.cumsum(length, out=offsets[1:])
+    out = np.empty(int(offsets[-1]), dtype=IDX)
+    # entry 0: the next vertex of the first corner; then the previous vertex of corner j
+    # (j = 0..k-1 on an open fan, 0..k-2 on a closed one, whose last equals entry 0)
+    base = offsets[used]
+    out[base] = next_v[ring[ring_off[:-1]]]
+    owner = np.repeat(np.arange(len(used)), k)
+    j = np.arange(len(ring)) - ring_off[:-1][owner]
+    keep = j < k[owner] - 1 + is_open[owner]
+    out[base[owner[keep]] + 1 + j[keep]] = prev_v[ring[keep]]
+    boundary = np.zeros(n_v, dtype=bool)
+    boundary[used] = is_open
+    return offsets, out, boundary

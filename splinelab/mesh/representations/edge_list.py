@@ -53,11 +53,9 @@ class EdgeList(Representation):
     @classmethod
     def from_mesh(cls, mesh):
         mesh = cls._as_mesh(mesh)
-        index = _build.edge_index(mesh)
-        ef = _build.edge_faces(mesh, oriented=False, index=index)
+        ef = _build.edge_faces(mesh, oriented=False)
         off, _ = _build.face_csr(mesh)
-        return cls(mesh.vertices, mesh.edges.astype(IDX), ef, off,
-                   _build.corner_edges(mesh, index))
+        return cls(mesh.vertices, mesh.edges.astype(IDX), ef, off, _build.corner_edges(mesh))
 
     def to_mesh(self):
         off = self.face_offsets

@@ -15,7 +15,6 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..core import Mesh
 from . import _build
 from .base import Representation
 
@@ -58,7 +57,7 @@ class FaceVertex(Representation):
         return cls(mesh.vertices, *_build.face_csr(mesh), *_build.vertex_faces(mesh))
 
     def to_mesh(self):
-        return Mesh(self.vertices, _build.faces_from_csr(self.face_offsets, self.face_vertex))
+        return _build.mesh_from_csr(self.vertices, self.face_offsets, self.face_vertex)
 
     @property
     def n_faces(self):

@@ -17,7 +17,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..core import Mesh, edge_key
+from .._faces import corner_faces
+from ..core import Mesh
 from . import _build
 from .base import IDX, Representation
 
@@ -40,37 +41,43 @@ class HalfEdge(Representation):
     def from_mesh(cls, mesh):
         mesh = cls._as_mesh(mesh)
         _build.require_oriented_manifold(mesh, "half-edge")
-        index = _build.edge_index(mesh)
-        n_half = 2 * len(index)
+        table = mesh.edge_table
+        n_half = 2 * mesh.n_edges
+        # the half of each corner: 2e + 1 when it walks edge e from the larger vertex
+        corner_half = (2 * table.corner_edge + ~table.forward).astype(IDX)
         origin = mesh.edges.astype(IDX).reshape(-1)      # 2e: a -> b, 2e+1: b -> a
         face = np.full(n_half, -1, dtype=IDX)
+        face[corner_half] = corner_faces(mesh.face_offsets)
         nxt = np.full(n_half, -1, dtype=IDX)
-        face_half = np.zeros(mesh.n_faces, dtype=IDX)
-
-        def half(a, b):
-            e = index[edge_key(a, b)]
-            return 2 * e + (0 if a < b else 1)
-
-        for f, fc in enumerate(mesh.faces):
-            n = len(fc)
-            hs = [half(fc[i], fc[(i + 1) % n]) for i in range(n)]
-            face[hs] = f
-            nxt[hs] = hs[1:] + hs[:1]
-            face_half[f] = hs[0]
-        vertex_half = np.full(mesh.n_vertices, n_half, dtype=IDX)
-        np.minimum.at(vertex_half, origin, np.arange(n_half, dtype=IDX))  # first outgoing
-        vertex_half[vertex_half == n_half] = -1                              # isolated
-        boundary = np.flatnonzero(face < 0)
+        nxt[corner_half] = corner_half[table.next]
+        face_half = corner_half[mesh.face_offsets[:-1]]
+        vertex_half = np.full(mesh.n_vertices, -1, dtype=IDX)
+        vertex_half[origin[::-1]] = np.arange(n_half - 1, -1, -1, dtype=IDX)  # first outgoing
+        boundary = np.flatnonzero(face < 0).astype(IDX)
         vertex_half[origin[boundary]] = boundary                  # the boundary one
         # a boundary half a -> b continues with the boundary half leaving b
         nxt[boundary] = vertex_half[origin[boundary ^ 1]]
         return cls(mesh.vertices, origin, face, nxt, vertex_half, face_half)
 
     def to_mesh(self):
-        before = self.touched
-        faces = [self.face_vertices(f) for f in range(self.n_faces)]
-        self.touched = before
-        return Mesh(self.vertices, faces)
+        """The face-vertex mesh: each face's cycle from its ``face_half``, all faces at once
+        by following ``next`` (as many rounds as the largest face has corners)."""
+        n_f = self.n_faces
+        start = self.face_half.astype(np.int64)
+        sizes = np.zeros(n_f, dtype=np.int64)
+        cur, active, rounds = start.copy(), np.arange(n_f), []
+        while len(active):
+            rounds.append((active, cur))
+            sizes[active] += 1
+            cur = self.next[cur].astype(np.int64)
+            go = cur != start[active]
+            active, cur = active[go], cur[go]
+        offsets = np.zeros(n_f + 1, dtype=np.int64)
+        np.cumsum(sizes, out=offsets[1:])
+        flat = np.empty(int(offsets[-1]), dtype=np.int64)
+        for step, (act, h) in enumerate(rounds):
+            flat[offsets[act] + step] = self.origin[h]
+        return Mesh.from_csr(self.vertices, offsets, flat)
 
     @property
     def n_edges(self):

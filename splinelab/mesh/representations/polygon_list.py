@@ -28,13 +28,15 @@ __all__ = ["PolygonList", "renumber_by_first_appearance"]
 def renumber_by_first_appearance(mesh: Mesh) -> Mesh:
     """The same mesh with vertices numbered in the order the faces first use them; vertices
     no face uses are dropped."""
-    order = {}
-    for face in mesh.faces:
-        for v in face:
-            order.setdefault(v, len(order))
-    old = np.array(list(order), dtype=np.int64)
+    idx = mesh.face_indices
+    first = np.full(mesh.n_vertices, len(idx), dtype=np.int64)
+    np.minimum.at(first, idx, np.arange(len(idx)))
+    old = np.flatnonzero(first < len(idx))
+    old = old[np.argsort(first[old])]                   # used vertices by first use
+    new = np.empty(mesh.n_vertices, dtype=np.int64)
+    new[old] = np.arange(len(old))
     verts = mesh.vertices[old] if len(old) else np.zeros((0, mesh.vertices.shape[1]))
-    return Mesh(verts, [tuple(order[v] for v in f) for f in mesh.faces])
+    return Mesh.from_csr(verts, mesh.face_offsets, new[idx])
 
 
 class PolygonList(Representation):
@@ -58,10 +60,7 @@ class PolygonList(Representation):
             same = np.flatnonzero(inverse.ravel() == dup)
             raise ValueError(f"mesh vertices {same[0]} and {same[1]} have the same coordinates; "
                              "a polygon list cannot tell them apart")
-        flat = np.fromiter((v for f in mesh.faces for v in f), dtype=np.int64)
-        offsets = np.zeros(mesh.n_faces + 1, dtype=IDX)
-        np.cumsum([len(f) for f in mesh.faces], out=offsets[1:])
-        return cls(mesh.vertices[flat], offsets)
+        return cls(mesh.vertices[mesh.face_indices], mesh.face_offsets.astype(IDX))
 
     # -- implicit numbering (this is where the work goes) ------------------------------
     def _corner_vertices(self):

@@ -20,7 +20,6 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..core import Mesh
 from . import _build
 from .base import IDX, Representation
 
@@ -50,13 +49,14 @@ class RenderDynamic(Representation):
         edges = mesh.edges
         order = np.lexsort((edges[:, 1], edges[:, 0]))
         sorted_edges = edges[order]
-        index = {(int(a), int(b)): e for e, (a, b) in enumerate(sorted_edges.tolist())}
-        ef = _build.edge_faces(mesh, oriented=False, index=index)
+        renumber = np.empty(len(order), dtype=np.int64)
+        renumber[order] = np.arange(len(order))
+        ef = _build.edge_faces(mesh, oriented=False, renumber=renumber)
         return cls(mesh.vertices, *_build.face_csr(mesh), *_build.vertex_faces(mesh),
                    sorted_edges.astype(IDX), ef)
 
     def to_mesh(self):
-        return Mesh(self.vertices, _build.faces_from_csr(self.face_offsets, self.face_vertex))
+        return _build.mesh_from_csr(self.vertices, self.face_offsets, self.face_vertex)
 
     @property
     def n_edges(self):

@@ -25,7 +25,7 @@ import numpy as np
 
 from ..core import Mesh
 from . import _build
-from .base import Representation, csr
+from .base import Representation
 
 __all__ = ["VertexVertex"]
 
@@ -45,9 +45,14 @@ class VertexVertex(Representation):
     def from_mesh(cls, mesh):
         mesh = cls._as_mesh(mesh)
         _build.require_oriented_manifold(mesh, "vertex-vertex")
-        lists, boundary = _build.rotations(mesh)
-        lists = [lst + [-1] if b else lst for lst, b in zip(lists, boundary, strict=True)]
-        return cls(mesh.vertices, *csr(lists))
+        off, nbrs, boundary = _build.rotations(mesh)
+        # an open fan gets a -1 sentinel after its last neighbour
+        extra = np.cumsum(np.concatenate([[0], boundary]))
+        new_off = (off + extra).astype(off.dtype)
+        out = np.full(int(new_off[-1]), -1, dtype=nbrs.dtype)
+        owner = np.repeat(np.arange(len(boundary)), np.diff(off))
+        out[np.arange(len(nbrs)) + extra[owner]] = nbrs
+        return cls(mesh.vertices, new_off, out)
 
     @property
     def n_edges(self):

@@ -19,11 +19,22 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..core import Mesh, edge_key
+from .._faces import prev_corner
+from ..core import Mesh
 from . import _build
-from .base import IDX, Representation, csr
+from .base import IDX, Representation
 
 __all__ = ["WingedEdge"]
+
+
+def _edge_ids(mesh: Mesh, a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Ids of the edges (a[i], b[i]) (all existing), by binary search in the sorted keys."""
+    e = mesh.edges
+    n = np.int64(max(mesh.n_vertices, 1))
+    keys = e[:, 0] * n + e[:, 1]
+    order = np.argsort(keys)
+    want = np.minimum(a, b) * n + np.maximum(a, b)
+    return order[np.searchsorted(keys[order], want)].astype(IDX)
 
 
 class WingedEdge(Representation):
@@ -47,30 +58,27 @@ class WingedEdge(Representation):
     def from_mesh(cls, mesh):
         mesh = cls._as_mesh(mesh)
         _build.require_oriented_manifold(mesh, "winged-edge")
-        index = _build.edge_index(mesh)
-        ef = _build.edge_faces(mesh, oriented=True, index=index)
-        wings = np.full((len(index), 4), -1, dtype=IDX)
-        for face in mesh.faces:
-            n = len(face)
-            ids = [index[edge_key(face[i], face[(i + 1) % n])] for i in range(n)]
-            for i, e in enumerate(ids):
-                side = 0 if face[i] < face[(i + 1) % n] else 2
-                wings[e, side] = ids[i - 1]
-                wings[e, side + 1] = ids[(i + 1) % n]
-        lists, _ = _build.rotations(mesh)
-        ve = [[index[edge_key(v, w)] for w in lst] for v, lst in enumerate(lists)]
-        fe_off, _ = _build.face_csr(mesh)
-        return cls(mesh.vertices, mesh.edges.astype(IDX), ef, wings, *csr(ve), fe_off,
-                   _build.corner_edges(mesh, index))
+        ef = _build.edge_faces(mesh, oriented=True)
+        ce = _build.corner_edges(mesh)
+        off = mesh.face_offsets
+        prev_e = ce[prev_corner(off)]
+        next_e = ce[mesh.edge_table.next]
+        side = np.where(mesh.edge_table.forward, 0, 2)
+        wings = np.full((mesh.n_edges, 4), -1, dtype=IDX)
+        wings[ce, side] = prev_e                     # the edge before, around that face
+        wings[ce, side + 1] = next_e                 # the edge after
+        ve_off, nbrs, _ = _build.rotations(mesh)
+        owner = np.repeat(np.arange(mesh.n_vertices), np.diff(ve_off))
+        ve = _edge_ids(mesh, owner, nbrs)
+        return cls(mesh.vertices, mesh.edges.astype(IDX), ef, wings, ve_off, ve,
+                   off.astype(IDX), ce)
 
     def to_mesh(self):
-        faces = []
-        for f in range(self.n_faces):
-            es = self.face_edge[self.fe_offsets[f]:self.fe_offsets[f + 1]]
-            left = self.edge_face[es, 0] == f
-            faces.append(tuple(np.where(left, self.edge_vertex[es, 0],
-                                        self.edge_vertex[es, 1]).tolist()))
-        return Mesh(self.vertices, faces)
+        owner = np.repeat(np.arange(self.n_faces), np.diff(self.fe_offsets))
+        es = self.face_edge
+        left = self.edge_face[es, 0] == owner
+        flat = np.where(left, self.edge_vertex[es, 0], self.edge_vertex[es, 1])
+        return Mesh.from_csr(self.vertices, self.fe_offsets, flat)
 
     @property
     def n_edges(self):
