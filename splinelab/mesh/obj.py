@@ -8,6 +8,11 @@ comments and a trailing ``\\`` continuation as in the OBJ specification. Texture
 coordinates, normals, groups, objects, materials, smoothing groups, lines and points are
 accepted and not stored. A malformed file raises ValueError naming the line and the reason.
 
+Read has a bulk path: a plain file (comment lines, then ``v x y z`` lines, then ``f`` lines
+with positive references, as `write_obj` and most exporters write) is parsed by numpy;
+anything else, and any file with an error, goes through the line-by-line reader, which
+names the line.
+
 Write: ``v`` lines with every float in its shortest round-trip form (``repr``), then ``f``
 lines, so ``read_obj(write_obj(mesh))`` equals ``mesh`` exactly for 3-D meshes (2-D
 meshes are written with z = 0 and come back 3-D).
@@ -18,9 +23,12 @@ from __future__ import annotations
 import io
 import math
 import os
+import re
+import warnings
 
 import numpy as np
 
+from . import _faces
 from .core import Mesh
 
 __all__ = ["read_obj", "write_obj", "loads_obj", "dumps_obj"]
@@ -74,10 +82,77 @@ def _reference(token: str, count: int, lineno: int) -> int:
     return i - 1
 
 
+def _numbers(text: str, dtype) -> np.ndarray | None:
+    """Whitespace-separated numbers, or None if any token is not one."""
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        try:
+            return np.fromstring(text, dtype=dtype, sep=" ")
+        except (ValueError, DeprecationWarning):
+            return None
+
+
+def _fast_arrays(text: str):
+    """(vertices, offsets, indices) of a plain file parsed in bulk by numpy, or None (then
+    the line-by-line reader handles it, and names any error's line). Plain: ``#`` comment
+    lines, then ``v x y z`` lines, then ``f`` lines with positive references, nothing else.
+    Each line break is replaced by a sentinel (NaN after a vertex, 0 after a face: no
+    valid coordinate or reference), so one parse checks every line's shape."""
+    if "\\" in text or "\r" in text:
+        return None
+    body = text
+    while body.startswith("#"):                         # the leading comment lines
+        cut = body.find("\n")
+        body = body[cut + 1:] if cut >= 0 else ""
+    if "#" in body:
+        return None
+    body = body.rstrip("\n")
+    if not body.startswith("v ") or "\n\n" in body:
+        return None
+    p = body.find("\nf ")
+    vtext, ftext = (body, "") if p < 0 else (body[:p], body[p + 1:])
+    n_v = vtext.count("\n") + 1
+    if vtext.count("\nv ") != n_v - 1 or ftext.count("\nf ") != ftext.count("\n"):
+        return None
+    nums = _numbers(vtext[2:].replace("\nv ", " nan ") + " nan", float)
+    if nums is None or nums.size != 4 * n_v:
+        return None
+    nums = nums.reshape(n_v, 4)
+    verts = nums[:, :3]
+    if not np.isnan(nums[:, 3]).all() or not np.isfinite(verts).all():
+        return None
+    if not ftext:
+        return np.ascontiguousarray(verts), np.zeros(1, np.int64), np.zeros(0, np.int64)
+    refs = ftext[2:].replace("\nf ", " 0 ") + " 0"
+    if "/" in refs:
+        refs = re.sub(r"/[0-9]*(/[0-9]*)?", "", refs)
+    ids = _numbers(refs, np.int64)
+    if ids is None or len(ids) == 0:
+        return None
+    ends = np.flatnonzero(ids == 0)
+    if len(ends) != ftext.count("\n") + 1 or ends[-1] != len(ids) - 1:
+        return None
+    sizes = np.diff(ends, prepend=-1) - 1
+    flat = ids[ids != 0] - 1
+    if (sizes < 3).any() or flat.min() < 0 or flat.max() >= n_v:
+        return None
+    offsets = np.zeros(len(sizes) + 1, dtype=np.int64)
+    np.cumsum(sizes, out=offsets[1:])
+    dense = flat.reshape(len(sizes), -1) if (sizes == sizes[0]).all() else None
+    try:
+        _faces.check_csr(offsets, flat, n_v, "faces", dense)
+    except ValueError:
+        return None
+    return np.ascontiguousarray(verts), offsets, flat
+
+
 def loads_obj(text: str) -> Mesh:
     """Parse OBJ text into a `Mesh` (see the module docstring)."""
     if not isinstance(text, str):
         raise TypeError(f"text must be a str, got {type(text).__name__}")
+    fast = _fast_arrays(text)
+    if fast is not None:
+        return Mesh._trusted(*fast)
     verts, faces = [], []
     for lineno, line in _logical_lines(text):
         parts = line.split()
@@ -130,14 +205,20 @@ def dumps_obj(mesh: Mesh, comment: str | None = "written by splinelab", *,
     if comment:
         for line in str(comment).splitlines():
             out.write(f"# {line}\n")
-    for x, y, z in v.tolist():
-        out.write(f"v {x!r} {y!r} {z!r}\n")
+    # one %-format per block: %r of a Python float is its shortest round-trip repr
+    out.write(("v %r %r %r\n" * len(v)) % tuple(v.reshape(-1).tolist()))
     if nrm is not None:
-        for x, y, z in nrm.tolist():
-            out.write(f"vn {x!r} {y!r} {z!r}\n")
-    for face in mesh.faces:
-        ids = (str(i + 1) for i in face)
-        out.write("f " + " ".join(ids if nrm is None else (f"{i}//{i}" for i in ids)) + "\n")
+        out.write(("vn %r %r %r\n" * len(nrm)) % tuple(nrm.reshape(-1).tolist()))
+    ref = " %d" if nrm is None else " %d//%d"
+    ids = mesh.face_indices + 1
+    if nrm is not None:
+        ids = np.repeat(ids, 2)
+    dense = mesh.face_array
+    if dense is not None:
+        fmt = ("f" + ref * dense.shape[1] + "\n") * len(dense)
+    else:
+        fmt = "".join("f" + ref * n + "\n" for n in mesh.face_sizes.tolist())
+    out.write(fmt % tuple(ids.tolist()))
     return out.getvalue()
 
 
