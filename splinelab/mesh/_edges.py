@@ -2,8 +2,8 @@
 
 Every corner c of face f starts the directed edge (a, b) = (indices[c], indices[next(c)]).
 Its undirected key is min(a, b)·V + max(a, b); sorting the C keys once groups the corners
-of each edge (a stable-free sort plus a minimum per group recovers the first corner), which
-replaces the dictionary walk of a textbook implementation by O(C log C) array work (the
+of each edge (sorted with the corner index packed below the key, or by a stable argsort, so
+the first corner of each group comes first), which replaces the dictionary walk of a textbook implementation by O(C log C) array work (the
 sorted-key edge table of Botsch et al., "Polygon Mesh Processing", 2010, §2.2).
 
 Edges are numbered by first appearance: edge 0 is the edge of corner 0, the next new edge
@@ -14,26 +14,48 @@ from __future__ import annotations
 
 import numpy as np
 
-from ._faces import INDEX, next_corner
+from ._faces import INDEX, gather, next_corner, scatter
+
+_CHUNK = 1 << 20
 
 
 class EdgeTable:
     """``edges`` (E, 2) with a < b in first-appearance order, ``corner_edge`` (C,) the edge
     of each corner's outgoing edge, ``forward`` (C,) whether that corner walks its edge from
-    the smaller to the larger vertex, ``edge_uses`` (E,) how many corners walk each edge."""
+    the smaller to the larger vertex, ``edge_uses`` (E,) how many corners walk each edge,
+    ``next`` (C,) the following corner in the face."""
 
-    __slots__ = ("edges", "corner_edge", "forward", "edge_uses", "next")
+    __slots__ = ("edges", "corner_edge", "forward", "edge_uses", "_offsets", "_ids")
 
     def __init__(self, offsets: np.ndarray, indices: np.ndarray, n_vertices: int):
-        nxt = next_corner(offsets)
+        small = len(indices) < 2**31 - 1          # corner and edge ids fit in int32
+        ids = np.int32 if small else INDEX
+        nxt = next_corner(offsets, ids)
         a = indices
-        b = indices[nxt]
+        b = gather(indices, nxt)
         forward = a < b
-        lo = np.minimum(a, b)
         key = np.maximum(a, b)
-        key += lo * np.int64(max(n_vertices, 1))
-        order = np.argsort(key)
-        sk = key[order]
+        np.minimum(a, b, out=b)                     # b now holds the smaller end
+        b *= np.int64(max(n_vertices, 1))
+        key += b                                    # min(a, b)·V + max(a, b)
+        del b
+        n_c = len(key)
+        if len(key) and int(key.max()) < (2**62) // max(n_c, 1):
+            # pack the corner index under the key: a plain sort (much cheaper than an
+            # argsort) orders corners by edge and, within an edge, by corner
+            key *= n_c
+            chunks = [(lo, min(lo + _CHUNK, n_c)) for lo in range(0, n_c, _CHUNK)]
+            for lo, hi in chunks:                       # + corner index, chunked: no big temp
+                key[lo:hi] += np.arange(lo, hi, dtype=np.int64)
+            key.sort()
+            order = np.empty(n_c, dtype=ids)
+            for lo, hi in chunks:
+                order[lo:hi] = key[lo:hi] % n_c
+            key //= n_c
+            sk = key
+        else:
+            order = np.argsort(key, kind="stable").astype(ids)
+            sk = key[order]
         del key
         start = np.empty(len(sk), dtype=bool)
         if len(sk):
@@ -41,23 +63,33 @@ class EdgeTable:
             np.not_equal(sk[1:], sk[:-1], out=start[1:])
         del sk
         starts = np.flatnonzero(start)
-        group = np.cumsum(start, dtype=INDEX)
+        group = np.cumsum(start, dtype=ids)
         group -= 1                                                   # sorted group per slot
         del start
-        first = np.minimum.reduceat(order, starts) if len(starts) else starts
+        first = order[starts]                       # stable: the first corner of each edge
         is_first = np.zeros(len(order), dtype=bool)                 # first corner of an edge
         is_first[first] = True
-        rank = np.cumsum(is_first, dtype=INDEX)                     # edge id + 1 at a first
+        rank = np.cumsum(is_first, dtype=ids)                     # edge id + 1 at a first
         rank = rank[first] - 1                                       # group -> edge id
-        corner_edge = np.empty(len(order), dtype=INDEX)
-        corner_edge[order] = rank[group]
+        corner_edge = np.empty(len(order), dtype=ids)
+        scatter(corner_edge, order, gather(rank, group))
         del group, order, rank
         first_sorted = np.flatnonzero(is_first)
-        hi = np.maximum(a[first_sorted], b[first_sorted])
-        self.edges = np.stack([lo[first_sorted], hi], axis=1)
+        edges = np.empty((len(first_sorted), 2), dtype=INDEX)
+        edges[:, 0] = a[first_sorted]
+        edges[:, 1] = indices[nxt[first_sorted]]
+        del first_sorted
+        edges.sort(axis=1)                                           # (min, max) per row
+        self.edges = edges
         self.corner_edge = corner_edge
         self.forward = forward
-        self.edge_uses = np.bincount(corner_edge, minlength=len(starts)).astype(INDEX)
-        self.next = nxt
-        for arr in (self.edges, self.corner_edge, self.forward, self.edge_uses, self.next):
+        self.edge_uses = np.bincount(corner_edge, minlength=len(starts)).astype(ids)
+        self._offsets, self._ids = offsets, ids
+        for arr in (self.edges, self.corner_edge, self.forward, self.edge_uses):
             arr.setflags(write=False)
+
+    @property
+    def next(self) -> np.ndarray:
+        """(C,) the following corner of each corner in its face (recomputed: it is one
+        arange, cheaper to rebuild than to keep)."""
+        return next_corner(self._offsets, self._ids)

@@ -165,10 +165,10 @@ def as_tuples(offsets: np.ndarray, indices: np.ndarray, dense) -> tuple:
     return tuple(tuple(flat[bounds[f]:bounds[f + 1]]) for f in range(len(bounds) - 1))
 
 
-def next_corner(offsets: np.ndarray) -> np.ndarray:
+def next_corner(offsets: np.ndarray, dtype=INDEX) -> np.ndarray:
     """(C,) index of the following corner in the same face (cyclically)."""
     n = int(offsets[-1])
-    nxt = np.arange(1, n + 1, dtype=INDEX)
+    nxt = np.arange(1, n + 1, dtype=dtype)
     if len(offsets) > 1:
         nxt[offsets[1:] - 1] = offsets[:-1]
     return nxt
@@ -184,6 +184,27 @@ def prev_corner(offsets: np.ndarray) -> np.ndarray:
 
 
 def corner_faces(offsets: np.ndarray) -> np.ndarray:
-    """(C,) face of each corner."""
+    """(C,) face of each corner (int32 when the face ids fit)."""
     sizes = np.diff(offsets)
-    return np.repeat(np.arange(len(sizes), dtype=INDEX), sizes)
+    ids = np.int32 if len(sizes) < 2**31 - 1 else INDEX
+    return np.repeat(np.arange(len(sizes), dtype=ids), sizes)
+
+
+_CHUNK = 1 << 20
+
+
+def gather(src: np.ndarray, index: np.ndarray, out: np.ndarray | None = None) -> np.ndarray:
+    """``src[index]`` in chunks (numpy turns an int32 index into a full intp copy; chunks
+    keep that temporary small on million-element meshes)."""
+    if out is None:
+        out = np.empty(index.shape, dtype=src.dtype)
+    for lo in range(0, len(index), _CHUNK):
+        np.take(src, index[lo:lo + _CHUNK], out=out[lo:lo + _CHUNK], mode="clip")
+    return out
+
+
+def scatter(dst: np.ndarray, index: np.ndarray, values) -> None:
+    """``dst[index] = values`` in chunks (see `gather`); ``values`` an array or a scalar."""
+    scalar = np.ndim(values) == 0
+    for lo in range(0, len(index), _CHUNK):
+        dst[index[lo:lo + _CHUNK]] = values if scalar else values[lo:lo + _CHUNK]

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 
 from .._adjacency import Adjacency, corner_fans, twin_corners
-from .._faces import corner_faces, prev_corner
+from .._faces import corner_faces, gather, prev_corner, scatter
 from ..core import Mesh
 from ..validate import validate
 from .base import IDX
@@ -14,26 +14,88 @@ NEEDS_MANIFOLD = {"edge on more than two faces", "inconsistent orientation",
                   "non-manifold vertex", "non-orientable"}
 
 
-def _fast_manifold_check(mesh: Mesh) -> bool:
-    """True if ``mesh`` is certainly a consistently oriented manifold: every edge on at most
-    two faces walked in opposite directions, and the corners at every vertex one fan."""
+def half_edge_arrays(mesh: Mesh):
+    """(origin, face, next, vertex_half, face_half) of the half-edge scheme (`HalfEdge`),
+    and whether the mesh is a consistently oriented manifold, from the edge table alone.
+
+    Half 2e walks edge e = (a, b), a < b, from a; 2e + 1 from b; so a corner walking its
+    edge forward owns half 2e, else 2e + 1, and twin(h) = h ^ 1 needs no matching.
+    The test, all array work: every edge on at most two faces; no half owned by two corners
+    (two faces walking an edge the same way); at most one boundary half leaving each
+    vertex; and the rotation h -> next[h ^ 1], which permutes the halves leaving each
+    vertex, has exactly one cycle per used vertex (one fan: the faces at a vertex form a
+    disk or half-disk, Botsch et al. 2010, §2.1).
+    """
     table = mesh.edge_table
-    if mesh.n_faces == 0:
-        return True
-    if (table.edge_uses > 2).any():
-        return False
-    adj = Adjacency(mesh)
-    twin = twin_corners(mesh, adj, check=False)
-    if (twin == -2).any():
-        return False
-    return len(corner_fans(mesh, adj, twin)[4]) == 0
+    n_half = 2 * mesh.n_edges
+    ok = not (table.edge_uses > 2).any()
+    corner_half = table.corner_edge.astype(IDX)
+    corner_half *= 2
+    corner_half += ~table.forward
+    origin = mesh.edges.astype(IDX).reshape(-1)          # 2e: a -> b, 2e+1: b -> a
+    face = np.full(n_half, -1, dtype=IDX)
+    buf = corner_faces(mesh.face_offsets).astype(IDX, copy=False)  # one corner-sized buffer
+    scatter(face, corner_half, buf)
+    nxt = np.full(n_half, -1, dtype=IDX)
+    gather(corner_half, table.next, out=buf)
+    scatter(nxt, corner_half, buf)
+    face_half = corner_half[mesh.face_offsets[:-1]]
+    del corner_half, buf
+    boundary = np.flatnonzero(face < 0).astype(IDX)
+    ok = ok and n_half - len(boundary) == mesh.n_corners   # every corner its own half
+    vertex_half = np.full(mesh.n_vertices, -1, dtype=IDX)
+    down = np.ones(n_half, dtype=IDX)
+    np.cumsum(down, out=down)
+    np.subtract(n_half, down, out=down)                  # n_half - 1, ..., 0
+    scatter(vertex_half, origin[::-1], down)             # the first outgoing half
+    del down
+    out_b = origin[boundary]
+    if ok and len(boundary):
+        ok = int(np.bincount(out_b, minlength=mesh.n_vertices).max()) <= 1
+    vertex_half[out_b] = boundary                        # the boundary one
+    # a boundary half a -> b continues with the boundary half leaving b
+    nxt[boundary] = vertex_half[origin[boundary ^ 1]]
+    del out_b, boundary
+    if ok and n_half:
+        ok = _one_cycle_per_vertex(origin, nxt, vertex_half)
+    return (origin, face, nxt, vertex_half, face_half), ok
 
 
-def require_oriented_manifold(mesh: Mesh, scheme: str) -> None:
+def _one_cycle_per_vertex(origin: np.ndarray, nxt: np.ndarray,
+                          vertex_half: np.ndarray) -> bool:
+    """Walk h -> next[h ^ 1] from each vertex's ``vertex_half`` for as many steps as it has
+    outgoing halves, all vertices at once: one fan iff the walk first comes back at the
+    last step (O(V) memory per step, as many steps as the largest valence)."""
+    deg = np.bincount(origin, minlength=len(vertex_half))
+    used = np.flatnonzero(deg > 0)
+    start = vertex_half[used]
+    left = deg[used] - 1                                 # steps before the walk must close
+    keep = left > 0
+    start, left = start[keep], left[keep]
+    cur = start.copy()
+    while len(cur):
+        cur = nxt[cur ^ 1]
+        if (cur == start).any():                         # back too early: several fans
+            return False
+        left -= 1
+        keep = left > 0
+        start, left, cur = start[keep], left[keep], cur[keep]
+    return True
+
+
+def _fast_manifold_check(mesh: Mesh) -> bool:
+    """True if ``mesh`` is certainly a consistently oriented manifold (`half_edge_arrays`)."""
+    return half_edge_arrays(mesh)[1]
+
+
+def require_oriented_manifold(mesh: Mesh, scheme: str, ok: bool | None = None) -> None:
     """ValueError naming the first problem if ``mesh`` is not a consistently oriented manifold
-    (with or without boundary): the pointer schemes walk around vertices and faces. A
-    vectorized check first; the full `validate` report only to name what is wrong."""
-    if _fast_manifold_check(mesh):
+    (with or without boundary): the pointer schemes walk around vertices and faces. The
+    vectorized test of `half_edge_arrays` first (or its result ``ok``); the full
+    `validate` report only to name what is wrong."""
+    if ok is None:
+        ok = _fast_manifold_check(mesh)
+    if ok:
         return
     bad = [p for p in validate(mesh).problems if p.kind in NEEDS_MANIFOLD]
     if bad:

@@ -17,7 +17,6 @@ from __future__ import annotations
 
 import numpy as np
 
-from .._faces import corner_faces
 from ..core import Mesh
 from . import _build
 from .base import IDX, Representation
@@ -40,24 +39,9 @@ class HalfEdge(Representation):
     @classmethod
     def from_mesh(cls, mesh):
         mesh = cls._as_mesh(mesh)
-        _build.require_oriented_manifold(mesh, "half-edge")
-        table = mesh.edge_table
-        n_half = 2 * mesh.n_edges
-        # the half of each corner: 2e + 1 when it walks edge e from the larger vertex
-        corner_half = (2 * table.corner_edge + ~table.forward).astype(IDX)
-        origin = mesh.edges.astype(IDX).reshape(-1)      # 2e: a -> b, 2e+1: b -> a
-        face = np.full(n_half, -1, dtype=IDX)
-        face[corner_half] = corner_faces(mesh.face_offsets)
-        nxt = np.full(n_half, -1, dtype=IDX)
-        nxt[corner_half] = corner_half[table.next]
-        face_half = corner_half[mesh.face_offsets[:-1]]
-        vertex_half = np.full(mesh.n_vertices, -1, dtype=IDX)
-        vertex_half[origin[::-1]] = np.arange(n_half - 1, -1, -1, dtype=IDX)  # first outgoing
-        boundary = np.flatnonzero(face < 0).astype(IDX)
-        vertex_half[origin[boundary]] = boundary                  # the boundary one
-        # a boundary half a -> b continues with the boundary half leaving b
-        nxt[boundary] = vertex_half[origin[boundary ^ 1]]
-        return cls(mesh.vertices, origin, face, nxt, vertex_half, face_half)
+        arrays, ok = _build.half_edge_arrays(mesh)
+        _build.require_oriented_manifold(mesh, "half-edge", ok)
+        return cls(mesh.vertices, *arrays)
 
     def to_mesh(self):
         """The face-vertex mesh: each face's cycle from its ``face_half``, all faces at once
