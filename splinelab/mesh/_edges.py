@@ -2,9 +2,10 @@
 
 Every corner c of face f starts the directed edge (a, b) = (indices[c], indices[next(c)]).
 Its undirected key is min(a, b)·V + max(a, b); sorting the C keys once groups the corners
-of each edge (sorted with the corner index packed below the key, or by a stable argsort, so
-the first corner of each group comes first), which replaces the dictionary walk of a textbook implementation by O(C log C) array work (the
-sorted-key edge table of Botsch et al., "Polygon Mesh Processing", 2010, §2.2).
+of each edge (sorted with the corner index packed below the key, or by a stable argsort,
+so the first corner of each group comes first). That replaces the dictionary walk of a
+textbook implementation by O(C log C) array work (the sorted-key edge table of Botsch et
+al., "Polygon Mesh Processing", 2010, §2.2).
 
 Edges are numbered by first appearance: edge 0 is the edge of corner 0, the next new edge
 is the first corner whose key was not seen before, and so on.

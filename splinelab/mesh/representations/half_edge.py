@@ -19,7 +19,7 @@ import numpy as np
 
 from ..core import Mesh
 from . import _build
-from .base import IDX, Representation
+from .base import Representation
 
 __all__ = ["HalfEdge"]
 
