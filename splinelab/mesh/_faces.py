@@ -75,25 +75,32 @@ def check_csr(offsets: np.ndarray, indices: np.ndarray, n_vertices: int, name: s
               dense: np.ndarray | None = None) -> None:
     """ValueError naming the first bad face: fewer than 3 corners, a vertex out of range,
     a vertex repeated within the face."""
-    sizes = np.diff(offsets)
-    short = np.flatnonzero(sizes < 3)
-    if len(short):
-        f = int(short[0])
-        raise ValueError(f"{name}[{f}] has {sizes[f]} vertices; a face needs at least 3")
+    if dense is not None:
+        if dense.shape[1] < 3 and len(dense):
+            raise ValueError(f"{name}[0] has {dense.shape[1]} vertices; a face needs at "
+                             "least 3")
+    else:
+        sizes = np.diff(offsets)
+        short = np.flatnonzero(sizes < 3)
+        if len(short):
+            f = int(short[0])
+            raise ValueError(f"{name}[{f}] has {sizes[f]} vertices; a face needs at least 3")
     if len(indices) == 0:
         return
-    out = (indices < 0) | (indices >= n_vertices)
-    if out.any():
+    if indices.min() < 0 or indices.max() >= n_vertices:
+        out = (indices < 0) | (indices >= n_vertices)
         c = int(np.flatnonzero(out)[0])
         f = int(np.searchsorted(offsets, c, side="right") - 1)
         raise ValueError(f"{name}[{f}] refers to vertex {int(indices[c])}, but there are only "
                          f"{n_vertices} vertices")
     if dense is not None and dense.shape[1] <= 4:
         k = dense.shape[1]
+        pairs = [(i, j) for i in range(k) for j in range(i + 1, k)]
+        if not any(np.any(dense[:, i] == dense[:, j]) for i, j in pairs):
+            return
         rep = np.zeros(len(dense), dtype=bool)
-        for i in range(k):
-            for j in range(i + 1, k):
-                rep |= dense[:, i] == dense[:, j]
+        for i, j in pairs:
+            rep |= dense[:, i] == dense[:, j]
         faces_hit = np.flatnonzero(rep)
     elif dense is not None:
         s = np.sort(dense, axis=1)
@@ -126,10 +133,14 @@ def as_face_arrays(faces, n_vertices: int, name: str = "faces"):
     dense = _dense(faces, name)
     if dense is not None:
         n, k = dense.shape
-        dense = np.array(dense, dtype=INDEX, order="C")            # own copy
+        if dense is faces or not dense.flags.owndata:
+            dense = np.array(dense, dtype=INDEX, order="C")        # own copy
+        else:
+            dense = np.ascontiguousarray(dense, dtype=INDEX)       # already a fresh array
         offsets = np.arange(0, n * k + 1, k, dtype=INDEX) if k else np.zeros(n + 1, INDEX)
         indices = dense.reshape(-1)
-        check_csr(offsets, indices, n_vertices, name, dense if k >= 3 else None)
+        check_csr(offsets, indices, n_vertices, name, dense)
+        return _readonly(offsets), _readonly(indices), _readonly(dense)
     elif isinstance(faces, np.ndarray) and faces.ndim != 1:
         raise TypeError(f"{name} must be an (F, k) integer array or a sequence of index "
                         f"sequences, got an array of shape {faces.shape}")
