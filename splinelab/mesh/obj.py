@@ -153,6 +153,11 @@ def loads_obj(text: str) -> Mesh:
     fast = _fast_arrays(text)
     if fast is not None:
         return Mesh._trusted(*fast)
+    return _read_lines(text)
+
+
+def _read_lines(text: str) -> Mesh:
+    """The line-by-line reader: every statement of the module docstring, errors by line."""
     verts, faces = [], []
     for lineno, line in _logical_lines(text):
         parts = line.split()
