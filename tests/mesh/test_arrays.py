@@ -155,8 +155,8 @@ def test_bad_face_arrays_name_the_face(faces, error, match):
 def test_edges_in_first_appearance_order_as_a_loop_finds_them(mesh):
     assert [tuple(e) for e in mesh.edges.tolist()] == ref_edges(mesh.faces)
     table = mesh.edge_table
-    for c, (f, i) in enumerate((f, i) for f in mesh.faces for i in range(len(f))):
-        a, b = f[i], f[(i + 1) % len(f)]
+    pairs = [(f[i], f[(i + 1) % len(f)]) for f in mesh.faces for i in range(len(f))]
+    for c, (a, b) in enumerate(pairs):
         assert tuple(mesh.edges[table.corner_edge[c]]) == (min(a, b), max(a, b))
         assert table.forward[c] == (a < b)
 
