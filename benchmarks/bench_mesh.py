@@ -105,7 +105,7 @@ def half_edge_large(level: int = 8, runs: int = LARGE_RUNS) -> dict:
     _, peak = tracemalloc.get_traced_memory()
     tracemalloc.stop()
     table = sum(getattr(fresh.edge_table, k).nbytes
-                for k in ("edges", "corner_edge", "forward", "edge_uses"))
+                for k in ("edges", "corner_edge", "forward"))
     out = {"faces": len(f), "seconds": t, "peak": peak, "nbytes": he.nbytes, "table": table}
     try:
         import trimesh

@@ -24,9 +24,10 @@ class EdgeTable:
     """``edges`` (E, 2) with a < b in first-appearance order, ``corner_edge`` (C,) the edge
     of each corner's outgoing edge, ``forward`` (C,) whether that corner walks its edge from
     the smaller to the larger vertex, ``edge_uses`` (E,) how many corners walk each edge,
-    ``next`` (C,) the following corner in the face."""
+    ``next`` (C,) the following corner in the face (these two recomputed on access: the
+    table keeps only what a sort is needed for)."""
 
-    __slots__ = ("edges", "corner_edge", "forward", "edge_uses", "_offsets", "_ids")
+    __slots__ = ("edges", "corner_edge", "forward", "_offsets", "_ids")
 
     def __init__(self, offsets: np.ndarray, indices: np.ndarray, n_vertices: int):
         small = len(indices) < 2**31 - 1          # corner and edge ids fit in int32
@@ -76,18 +77,23 @@ class EdgeTable:
         scatter(corner_edge, order, gather(rank, group))
         del group, order, rank
         first_sorted = np.flatnonzero(is_first)
-        edges = np.empty((len(first_sorted), 2), dtype=INDEX)
-        edges[:, 0] = a[first_sorted]
-        edges[:, 1] = indices[nxt[first_sorted]]
+        ea, eb = a[first_sorted], indices[nxt[first_sorted]]
         del first_sorted
-        edges.sort(axis=1)                                           # (min, max) per row
+        edges = np.empty((len(ea), 2), dtype=INDEX)
+        np.minimum(ea, eb, out=edges[:, 0])
+        np.maximum(ea, eb, out=edges[:, 1])
+        del ea, eb
         self.edges = edges
         self.corner_edge = corner_edge
         self.forward = forward
-        self.edge_uses = np.bincount(corner_edge, minlength=len(starts)).astype(ids)
         self._offsets, self._ids = offsets, ids
-        for arr in (self.edges, self.corner_edge, self.forward, self.edge_uses):
+        for arr in (self.edges, self.corner_edge, self.forward):
             arr.setflags(write=False)
+
+    @property
+    def edge_uses(self) -> np.ndarray:
+        """(E,) number of corners walking each edge (recomputed by one bincount)."""
+        return np.bincount(self.corner_edge, minlength=len(self.edges)).astype(self._ids)
 
     @property
     def next(self) -> np.ndarray:

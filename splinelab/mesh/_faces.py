@@ -201,7 +201,7 @@ def corner_faces(offsets: np.ndarray) -> np.ndarray:
     return np.repeat(np.arange(len(sizes), dtype=ids), sizes)
 
 
-_CHUNK = 1 << 20
+_CHUNK = 1 << 18
 
 
 def gather(src: np.ndarray, index: np.ndarray, out: np.ndarray | None = None) -> np.ndarray:

@@ -63,10 +63,15 @@ class Mesh:
 
     @classmethod
     def _trusted(cls, vertices, offsets=None, indices=None, *, dense=None) -> Mesh:
-        """A mesh from arrays an operation built and knows to be valid (no checks but
-        finiteness of the vertices): CSR ``offsets``/``indices`` or a ``dense`` (F, k)."""
+        """A mesh from arrays an operation built from a valid mesh (finite float vertices,
+        valid faces): no checks, and the arrays are taken over (made read-only), not
+        copied. CSR ``offsets``/``indices`` or a ``dense`` (F, k)."""
         mesh = cls.__new__(cls)
-        mesh._vertices = as_points(vertices, "vertices")
+        v = np.ascontiguousarray(vertices, dtype=float)
+        if v.ndim != 2:
+            raise ValueError(f"vertices must have shape (n_points, dim), got {v.shape}")
+        v.setflags(write=False)
+        mesh._vertices = v
         if dense is not None:
             dense = np.ascontiguousarray(dense, dtype=_faces.INDEX)
             n, k = dense.shape

@@ -131,10 +131,11 @@ def split_triangles(mesh: Mesh) -> Mesh:
     e = mesh.edges
     mid = 0.5 * (mesh.vertices[e[:, 0]] + mesh.vertices[e[:, 1]])
     m = mesh.n_vertices + mesh.edge_table.corner_edge.reshape(-1, 3)   # m_ab, m_bc, m_ca
-    a, b, c = tri[:, 0], tri[:, 1], tri[:, 2]
-    ab, bc, ca = m[:, 0], m[:, 1], m[:, 2]
-    faces = np.stack([np.stack([a, ab, ca], 1), np.stack([b, bc, ab], 1),
-                      np.stack([c, ca, bc], 1), np.stack([ab, bc, ca], 1)], axis=1)
+    faces = np.empty((len(tri), 4, 3), dtype=np.int64)
+    faces[:, :3, 0] = tri                                      # a, b, c
+    faces[:, :3, 1] = m                                        # m_ab, m_bc, m_ca
+    faces[:, :3, 2] = m[:, [2, 0, 1]]                          # m_ca, m_ab, m_bc
+    faces[:, 3] = m
     return Mesh._trusted(np.concatenate([mesh.vertices, mid]), dense=faces.reshape(-1, 3))
 
 

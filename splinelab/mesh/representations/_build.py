@@ -20,32 +20,33 @@ def half_edge_arrays(mesh: Mesh):
 
     Half 2e walks edge e = (a, b), a < b, from a; 2e + 1 from b; so a corner walking its
     edge forward owns half 2e, else 2e + 1, and twin(h) = h ^ 1 needs no matching.
-    The test, all array work: every edge on at most two faces; no half owned by two corners
-    (two faces walking an edge the same way); at most one boundary half leaving each
+    The test, all array work: no half owned by two corners (two faces walking an edge the
+    same way; with three or more faces on an edge two of them would); at most one boundary half leaving each
     vertex; and the rotation h -> next[h ^ 1], which permutes the halves leaving each
     vertex, has exactly one cycle per used vertex (one fan: the faces at a vertex form a
     disk or half-disk, Botsch et al. 2010, §2.1).
     """
     table = mesh.edge_table
     n_half = 2 * mesh.n_edges
-    ok = not (table.edge_uses > 2).any()
     corner_half = table.corner_edge.astype(IDX)
     corner_half *= 2
     corner_half += ~table.forward
     origin = mesh.edges.astype(IDX).reshape(-1)          # 2e: a -> b, 2e+1: b -> a
     face = np.full(n_half, -1, dtype=IDX)
-    buf = corner_faces(mesh.face_offsets).astype(IDX, copy=False)  # one corner-sized buffer
+    buf = _corner_faces_into(mesh, np.empty(mesh.n_corners, dtype=IDX))  # one spare buffer
     scatter(face, corner_half, buf)
     nxt = np.full(n_half, -1, dtype=IDX)
-    gather(corner_half, table.next, out=buf)
+    _next_corner_into(mesh.face_offsets, buf)
+    gather(corner_half, buf, out=buf)
     scatter(nxt, corner_half, buf)
     face_half = corner_half[mesh.face_offsets[:-1]]
     del corner_half, buf
     boundary = np.flatnonzero(face < 0).astype(IDX)
-    ok = ok and n_half - len(boundary) == mesh.n_corners   # every corner its own half
+    # every corner its own half: no two faces walk an edge the same way, hence (pigeonhole)
+    # also no edge on more than two faces
+    ok = n_half - len(boundary) == mesh.n_corners
     vertex_half = np.full(mesh.n_vertices, -1, dtype=IDX)
-    down = np.ones(n_half, dtype=IDX)
-    np.cumsum(down, out=down)
+    down = _ramp_into(np.empty(n_half, dtype=IDX), 1)
     np.subtract(n_half, down, out=down)                  # n_half - 1, ..., 0
     scatter(vertex_half, origin[::-1], down)             # the first outgoing half
     del down
@@ -61,12 +62,41 @@ def half_edge_arrays(mesh: Mesh):
     return (origin, face, nxt, vertex_half, face_half), ok
 
 
+def _ramp_into(out: np.ndarray, start: int) -> np.ndarray:
+    """out[:] = start, start + 1, ... without a temporary."""
+    out.fill(1)
+    np.cumsum(out, out=out, dtype=out.dtype)
+    out += start - 1
+    return out
+
+
+def _next_corner_into(offsets: np.ndarray, out: np.ndarray) -> np.ndarray:
+    """`_faces.next_corner` written into ``out``."""
+    _ramp_into(out, 1)
+    if len(offsets) > 1:
+        out[offsets[1:] - 1] = offsets[:-1]
+    return out
+
+
+def _corner_faces_into(mesh: Mesh, out: np.ndarray) -> np.ndarray:
+    """`_faces.corner_faces` written into ``out`` (in place for a dense mesh)."""
+    dense = mesh.face_array
+    if dense is None:
+        out[:] = corner_faces(mesh.face_offsets)
+        return out
+    _ramp_into(out, 0)
+    out //= max(dense.shape[1], 1)
+    return out
+
+
 def _one_cycle_per_vertex(origin: np.ndarray, nxt: np.ndarray,
                           vertex_half: np.ndarray) -> bool:
     """Walk h -> next[h ^ 1] from each vertex's ``vertex_half`` for as many steps as it has
     outgoing halves, all vertices at once: one fan iff the walk first comes back at the
     last step (O(V) memory per step, as many steps as the largest valence)."""
-    deg = np.bincount(origin, minlength=len(vertex_half))
+    deg = np.zeros(len(vertex_half), dtype=np.int64)
+    for lo in range(0, len(origin), 1 << 18):            # chunks: bincount copies to intp
+        deg += np.bincount(origin[lo:lo + (1 << 18)], minlength=len(vertex_half))
     used = np.flatnonzero(deg > 0)
     start = vertex_half[used]
     left = deg[used] - 1                                 # steps before the walk must close
