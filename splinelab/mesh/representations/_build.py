@@ -23,8 +23,8 @@ def half_edge_arrays(mesh: Mesh):
     The test, all array work: no half owned by two corners (two faces walking an edge the
     same way; with three or more faces on an edge two of them would); at most one boundary
     half leaving each vertex; and the rotation h -> next[h ^ 1], which permutes the halves
-    leaving each vertex, has exactly one cycle per used vertex (one fan: the faces at a vertex form a
-    disk or half-disk, Botsch et al. 2010, §2.1).
+    leaving each vertex, has exactly one cycle per used vertex (one fan: the faces at a
+    vertex form a disk or half-disk, Botsch et al. 2010, §2.1).
     """
     table = mesh.edge_table
     n_half = 2 * mesh.n_edges
