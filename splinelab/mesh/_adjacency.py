@@ -22,14 +22,26 @@ def _csr_by(keys: np.ndarray, values: np.ndarray, n: int):
     return offsets, values[order]
 
 
+def edge_corners(corner_edge: np.ndarray, n_edges: int):
+    """(first, last) corner on each edge, by a minimum / maximum scatter (no sort); on an
+    edge of two faces they are its two corners in face order."""
+    c = np.arange(len(corner_edge), dtype=corner_edge.dtype)
+    first = np.full(n_edges, len(c), dtype=c.dtype)
+    np.minimum.at(first, corner_edge, c)
+    last = np.full(n_edges, -1, dtype=c.dtype)
+    np.maximum.at(last, corner_edge, c)
+    return first, last
+
+
 class Adjacency:
     """Lookup tables for one mesh; raises ValueError for an edge on more than two faces.
 
     ``edge_faces`` (E, 2): the faces on each edge in corner order, -1 where there is none;
     ``corner_edge`` (C,): the edge leaving each corner; ``face_edge_ids(f)``: edges of face f
-    in order; ``vertex_face_offsets`` / ``vertex_face_list``: faces of each vertex (CSR,
-    increasing); ``neighbour_offsets`` / ``neighbour_list``: vertices joined to each vertex
-    by an edge (CSR, in edge order); ``valence``, ``boundary_edge``, ``boundary_vertex``.
+    in order; ``valence``, ``boundary_edge``, ``boundary_vertex``; built on first use:
+    ``vertex_face_offsets`` / ``vertex_face_list``: faces of each vertex (CSR, increasing);
+    ``neighbour_offsets`` / ``neighbour_list``: vertices joined to each vertex by an edge
+    (CSR, in edge order).
     """
 
     def __init__(self, mesh: Mesh):
@@ -45,23 +57,53 @@ class Adjacency:
             raise ValueError(f"mesh is not manifold: edge ({a}, {b}) lies on "
                              f"{self.n_edge_faces[crowded[0]]} faces")
         cf = corner_faces(mesh.face_offsets)
-        order = np.argsort(self.corner_edge, kind="stable")       # corners grouped by edge
-        starts = np.zeros(n_e + 1, dtype=INDEX)
-        np.cumsum(self.n_edge_faces, out=starts[1:])
+        first, second = edge_corners(self.corner_edge, n_e)
         self.edge_faces = np.full((n_e, 2), -1, dtype=INDEX)
-        self.edge_faces[:, 0] = cf[order[starts[:-1]]] if n_e else []
+        self.edge_faces[:, 0] = cf[first]
         two = np.flatnonzero(self.n_edge_faces == 2)
-        self.edge_faces[two, 1] = cf[order[starts[two] + 1]]
+        self.edge_faces[two, 1] = cf[second[two]]
         self.corner_face = cf
         self.boundary_edge = self.n_edge_faces == 1
-        flat = edges.reshape(-1)
-        self.valence = np.bincount(flat, minlength=n_v).astype(INDEX)
+        self.valence = np.bincount(edges.reshape(-1), minlength=n_v).astype(INDEX)
         self.boundary_vertex = np.zeros(n_v, dtype=bool)
         self.boundary_vertex[edges[self.boundary_edge].reshape(-1)] = True
-        self.vertex_face_offsets, self.vertex_face_list = _csr_by(mesh.face_indices, cf, n_v)
-        other = edges[:, ::-1].reshape(-1)                       # the far end of each end
-        self.neighbour_offsets, self.neighbour_list = _csr_by(flat, other, n_v)
+        self._vertex_faces = self._neighbours = None
         self._edge_keys = None
+
+    # -- CSR tables built on first use (subdivision needs neither) ----------------------
+    @property
+    def vertex_face_offsets(self) -> np.ndarray:
+        return self._vf()[0]
+
+    @property
+    def vertex_face_list(self) -> np.ndarray:
+        return self._vf()[1]
+
+    def _vf(self):
+        if self._vertex_faces is None:
+            self._vertex_faces = _csr_by(self.mesh.face_indices, self.corner_face,
+                                         self.mesh.n_vertices)
+        return self._vertex_faces
+
+    @property
+    def neighbour_offsets(self) -> np.ndarray:
+        return self._nb()[0]
+
+    @property
+    def neighbour_list(self) -> np.ndarray:
+        return self._nb()[1]
+
+    def _nb(self):
+        if self._neighbours is None:
+            edges = self.mesh.edges
+            self._neighbours = _csr_by(edges.reshape(-1), edges[:, ::-1].reshape(-1),
+                                       self.mesh.n_vertices)
+        return self._neighbours
+
+    @property
+    def corner_count(self) -> np.ndarray:
+        """(V,) number of corners (faces) at each vertex."""
+        return np.bincount(self.mesh.face_indices, minlength=self.mesh.n_vertices)
 
     # -- per-element lookups (small, for the modeling tools) -----------------------------
     def face_edge_ids(self, f: int) -> np.ndarray:
@@ -126,12 +168,10 @@ def twin_corners(mesh: Mesh, adj: Adjacency, *, check: bool = True) -> np.ndarra
     boundary). With ``check``, ValueError if two faces walk an edge the same way
     (inconsistent orientation); without, such corners get -2."""
     ce = adj.corner_edge
-    order = np.argsort(ce, kind="stable")
-    starts = np.zeros(len(adj.n_edge_faces) + 1, dtype=INDEX)
-    np.cumsum(adj.n_edge_faces, out=starts[1:])
+    first, last = edge_corners(ce, len(adj.n_edge_faces))
     twin = np.full(len(ce), -1, dtype=INDEX)
     two = np.flatnonzero(adj.n_edge_faces == 2)
-    c0, c1 = order[starts[two]], order[starts[two] + 1]
+    c0, c1 = first[two], last[two]
     fwd = mesh.edge_table.forward
     same = fwd[c0] == fwd[c1]
     if check and same.any():

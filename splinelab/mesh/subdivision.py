@@ -19,7 +19,7 @@ from __future__ import annotations
 import numpy as np
 
 from .._validate import as_int, check_output_size
-from ._adjacency import Adjacency, corners, face_centroids, vertex_rings
+from ._adjacency import Adjacency, corners, edge_corners, face_centroids, vertex_rings
 from ._faces import INDEX, prev_corner
 from .core import Mesh
 from .primitives import grid
@@ -53,7 +53,7 @@ def _catmull_clark_step(mesh: Mesh) -> Mesh:
     ep[inner] = 0.5 * mid[inner] + 0.25 * (fp[ef[inner, 0]] + fp[ef[inner, 1]])
 
     cv, cf = mesh.face_indices, adj.corner_face
-    n_faces = np.diff(adj.vertex_face_offsets)
+    n_faces = adj.corner_count
     n = adj.valence.astype(float)
     ends = e.reshape(-1)
     q = np.empty((n_v, dim))
@@ -169,10 +169,8 @@ def _doo_sabin_step(mesh: Mesh, rule: str) -> Mesh:
     c = np.arange(mesh.n_corners, dtype=INDEX)
     nxt = mesh.edge_table.next
     two = np.flatnonzero(adj.n_edge_faces == 2)
-    order = np.argsort(adj.corner_edge, kind="stable")
-    starts = np.zeros(len(adj.n_edge_faces) + 1, dtype=INDEX)
-    np.cumsum(adj.n_edge_faces, out=starts[1:])
-    c0, c1 = order[starts[two]], order[starts[two] + 1]          # corners leaving each edge
+    first, last = edge_corners(adj.corner_edge, len(adj.n_edge_faces))
+    c0, c1 = first[two], last[two]                               # corners leaving each edge
     fwd = mesh.edge_table.forward
     # f: the corner walking a -> b (a the smaller vertex) starts at a; g's corner starts at b
     f_at_a = np.where(fwd[c0], c0, c1)

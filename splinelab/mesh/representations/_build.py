@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .._adjacency import Adjacency, corner_fans, twin_corners
+from .._adjacency import Adjacency, corner_fans, edge_corners, twin_corners
 from .._faces import corner_faces, gather, prev_corner, scatter
 from ..core import Mesh
 from ..validate import validate
@@ -174,13 +174,10 @@ def edge_faces(mesh: Mesh, *, oriented: bool, renumber=None) -> np.ndarray:
                              "(or two walking it the same way)")
         out[ce, slot] = cf
         return out
-    order = np.argsort(ce, kind="stable")
-    uses = np.bincount(ce, minlength=n_e)
-    starts = np.zeros(n_e + 1, dtype=np.int64)
-    np.cumsum(uses, out=starts[1:])
-    out[:, 0] = cf[order[starts[:-1]]] if n_e else []
-    two = np.flatnonzero(uses == 2)
-    out[two, 1] = cf[order[starts[two] + 1]]
+    first, last = edge_corners(ce, n_e)
+    out[:, 0] = cf[first]
+    two = np.flatnonzero(np.bincount(ce, minlength=n_e) == 2)
+    out[two, 1] = cf[last[two]]
     return out
 
 
