@@ -1,7 +1,8 @@
 """Winged-edge: per edge its 2 vertices, 2 faces and the 4 "wing" edges next to it.
 
-The DTU slides (after Baumgart's winged-edge polyhedra): "the total data for an edge
-consists of 2 vertices (endpoints), 2 faces (on each side), and 4 edges (winged-edge)";
+The DTU slides (after Baumgart, "A polyhedron representation for computer vision", 1975):
+"the total data for an edge consists of 2 vertices (endpoints), 2 faces (on each side), and
+4 edges (winged-edge)";
 vertices and faces are explicit as well, each listing its edges as in the figure of [MESH] of
 the box-cylinder. Arrays: ``vertices`` (V, dim); ``edge_vertex`` (E, 2) = (a, b) with
 a < b; ``edge_face`` (E, 2) = (left, right): the face walking a -> b and the one walking
