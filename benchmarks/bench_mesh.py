@@ -14,7 +14,9 @@ the object, so a fresh ``Trimesh(process=False)`` per call is the fair compariso
 * half-edge ``HalfEdge.from_mesh``            vs trimesh's ``face_adjacency`` (it has no
   half-edge structure; its nearest equivalent: the pairs of faces across each edge)
 
-ratio = splinelab s / trimesh s (< 1: splinelab faster). Large meshes: the half-edge build of
+ratio = median over interleaved runs of splinelab s / trimesh s (< 1: splinelab faster);
+the Mesh(v, f) row compares validation (ours) with trimesh's constructor, which only stores
+the arrays and checks nothing. Large meshes: the half-edge build of
 icosphere(8) (1,310,720 triangles; target <= 2 s, peak memory by tracemalloc over the
 arrays' bytes, target <= 2) and Catmull–Clark throughput on a 512 x 512 quad torus (262,144
 quads -> 1,048,576 output faces; target >= 1M output faces / s). Medians of several runs.
@@ -33,7 +35,7 @@ import numpy as np
 import splinelab.mesh as M
 from splinelab.mesh._adjacency import Adjacency
 
-SMALL_RUNS = 7
+SMALL_RUNS = 9
 LARGE_RUNS = 3
 
 
@@ -47,7 +49,7 @@ def _median(f, runs):
     return float(np.median(ts))
 
 
-def small_rows(level: int = 5, runs: int = SMALL_RUNS) -> list[tuple[str, float, float | None]]:
+def small_rows(level: int = 5, runs: int = SMALL_RUNS) -> list[tuple]:
     mesh = M.icosphere(level)
     v, f = np.array(mesh.vertices), np.array(mesh.face_array)
     text = M.dumps_obj(mesh)
@@ -88,9 +90,20 @@ def small_rows(level: int = 5, runs: int = SMALL_RUNS) -> list[tuple[str, float,
         }
     rows = []
     for name, fn in ours.items():
-        t_ours = _median(fn, runs)
-        t_theirs = _median(theirs[name], runs) if name in theirs else None
-        rows.append((name, t_ours, t_theirs))
+        if name not in theirs:
+            rows.append((name, _median(fn, runs), None, None))
+            continue
+        fn(), theirs[name]()
+        pairs = []
+        for _ in range(runs):           # interleaved, so a burst of load hits both sides
+            t0 = time.perf_counter()
+            fn()
+            t1 = time.perf_counter()
+            theirs[name]()
+            t2 = time.perf_counter()
+            pairs.append((t1 - t0, t2 - t1))
+        a, b = np.array(pairs).T
+        rows.append((name, float(np.median(a)), float(np.median(b)), float(np.median(a / b))))
     return rows
 
 
@@ -126,11 +139,11 @@ def catmull_clark_large(n: int = 512, runs: int = LARGE_RUNS) -> dict:
 
 
 def main() -> None:
-    print("icosphere(5), 20,480 triangles; medians of", SMALL_RUNS, "runs")
+    print(f"icosphere(5), 20,480 triangles; medians of {SMALL_RUNS} interleaved runs")
     print(f"  {'operation':18s} {'splinelab s':>12s} {'trimesh s':>10s} {'ratio':>7s}")
-    for name, ours, theirs in small_rows():
+    for name, ours, theirs, ratio in small_rows():
         t = f"{theirs:10.4f}" if theirs else f"{'—':>10s}"
-        r = f"{ours / theirs:7.2f}" if theirs else f"{'—':>7s}"
+        r = f"{ratio:7.2f}" if theirs else f"{'—':>7s}"
         print(f"  {name:18s} {ours:12.4f} {t} {r}")
     h = half_edge_large()
     print(f"half-edge build, icosphere(8), {h['faces']:,} triangles: {h['seconds']:.2f} s "

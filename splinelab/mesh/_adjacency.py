@@ -148,7 +148,11 @@ def face_centroids(mesh: Mesh) -> np.ndarray:
     p = mesh.vertices
     dense = mesh.face_array
     if dense is not None:
-        return p[dense].mean(axis=1)
+        out = p[dense[:, 0]]
+        for i in range(1, dense.shape[1]):
+            out += p[dense[:, i]]
+        out /= max(dense.shape[1], 1)
+        return out
     sizes = mesh.face_sizes
     owner = corner_faces(mesh.face_offsets)
     pts = p[mesh.face_indices]

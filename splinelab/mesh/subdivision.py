@@ -47,10 +47,13 @@ def _catmull_clark_step(mesh: Mesh) -> Mesh:
     n_e = len(e)
     fp = face_centroids(mesh)                                     # face points
     mid = 0.5 * (p[e[:, 0]] + p[e[:, 1]])
-    inner = ~adj.boundary_edge
     ef = adj.edge_faces
-    ep = mid.copy()                                               # boundary: the midpoint
-    ep[inner] = 0.5 * mid[inner] + 0.25 * (fp[ef[inner, 0]] + fp[ef[inner, 1]])
+    ep = fp[ef[:, 0]]
+    ep += fp[ef[:, 1]]                                           # (f1 + f2), -1 on a boundary
+    ep *= 0.25
+    ep += 0.5 * mid
+    border = np.flatnonzero(adj.boundary_edge)
+    ep[border] = mid[border]                                      # boundary: the midpoint
 
     cv, cf = mesh.face_indices, adj.corner_face
     n_faces = adj.corner_count
@@ -58,9 +61,11 @@ def _catmull_clark_step(mesh: Mesh) -> Mesh:
     ends = e.reshape(-1)
     q = np.empty((n_v, dim))
     r = np.empty((n_v, dim))
+    at_corner = fp[cf].T.copy()                                  # (dim, C) face points
     for d in range(dim):
-        q[:, d] = np.bincount(cv, fp[cf, d], minlength=n_v)
+        q[:, d] = np.bincount(cv, at_corner[d], minlength=n_v)
         r[:, d] = np.bincount(ends, np.repeat(mid[:, d], 2), minlength=n_v)
+    del at_corner
     with np.errstate(invalid="ignore", divide="ignore"):
         q /= np.maximum(n_faces, 1)[:, None]
         r /= np.maximum(n, 1)[:, None]
@@ -81,7 +86,8 @@ def _catmull_clark_step(mesh: Mesh) -> Mesh:
         vp[bv] = (nb[bv] + 6 * p[bv]) / 8                          # crease: (a + 6S + b)/8
         corner = bv & (n_faces == 1)
         vp[corner] = p[corner]
-    vp[n_faces == 0] = p[n_faces == 0]                            # unused vertices stay
+    unused = np.flatnonzero(n_faces == 0)
+    vp[unused] = p[unused]                                        # unused vertices stay
 
     # face (v_0..v_{k-1}) -> quads (v_i, e_i, f, e_{i-1}): one quad per corner
     prev = prev_corner(mesh.face_offsets)
