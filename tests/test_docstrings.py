@@ -20,11 +20,11 @@ SECTION = re.compile(r"^(Parameters|Returns|Yields|Raises|Examples)\n-{3,}$", re
 MODULES = [
     "splinelab.ops", "splinelab.geometry", "splinelab.curves", "splinelab.curves.analytic",
     "splinelab.basis", "splinelab.circle_approx", "splinelab.continuity", "splinelab.lesson",
-    "splinelab.fit", "splinelab.surfaces", "splinelab.symbolic",
+    "splinelab.fit", "splinelab.surfaces", "splinelab.symbolic", "splinelab.mesh",
 ]
 # modules whose docstrings are not complete yet: strict, so finishing one fails here until
 # its name is removed from this set
-INCOMPLETE = {"splinelab.surfaces"}
+INCOMPLETE = {"splinelab.mesh"}
 
 
 def public_callables(module_name):
@@ -68,8 +68,7 @@ def missing_sections(obj) -> set[str]:
 
 
 @pytest.mark.parametrize("module_name", [
-    pytest.param(m, marks=pytest.mark.xfail(strict=True, reason="tessellate: grid_mesh, "
-                                            "operation_counts, AdaptiveTessellation"))
+    pytest.param(m, marks=pytest.mark.xfail(strict=True, reason="docstrings not complete yet"))
     if m in INCOMPLETE else m for m in MODULES])
 def test_public_callables_have_numpydoc_sections(module_name):
     gaps = {name: sorted(missing_sections(obj)) for name, obj in public_callables(module_name)}

@@ -299,8 +299,28 @@ def grid_central(net, levels: int = 3, *, counter: OpCounter | None = None):
 def operation_counts(net=None, levels: int = 3) -> dict[str, dict]:
     """Run every method on `Counted` numbers for the (2^L+1)² grid of a bicubic Bézier net.
 
-    Returns {method: {"adds", "mults", "grid"}}; the grids are also returned so callers can
-    check that all methods computed the same points. ``net`` defaults to a fixed random net.
+    Parameters
+    ----------
+    net : array_like, shape (4, 4, dim), optional
+        Control net; defaults to a fixed random net (seed 0).
+    levels : int
+        L: the grid has n = 2^L intervals per side.
+
+    Returns
+    -------
+    dict
+        {method: {"adds", "mults", "grid"}}; the grids are returned so callers can check that
+        all methods computed the same points.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> runs = operation_counts(levels=3)                 # 9 x 9 grid, as in [MESH]
+    >>> grids = [r["grid"] for r in runs.values()]
+    >>> grids[0].shape, all(np.allclose(g, grids[0]) for g in grids)
+    ((9, 9, 3), True)
+    >>> runs["central differencing"]["mults"] < runs["direct (per point)"]["mults"]
+    True
     """
     levels = _levels(levels)
     if net is None:
@@ -443,6 +463,27 @@ class AdaptiveTessellation:
     the fix ([COS426]): the coarse leaf takes the finer side's vertices into its boundary
     and is triangulated as a fan around its centre point, so every interior edge is shared
     by exactly two triangles.
+
+    Parameters
+    ----------
+    patches : patch or list of patches
+        Bézier patches (or patches convertible to a Bézier net).
+    tol : float or array_like
+        Flatness tolerance (see `flatness`), one for all patches or one per patch.
+    max_depth : int
+        Maximum number of splits of a leaf.
+
+    Examples
+    --------
+    A flat patch is already within tolerance: one leaf, two triangles, no cracks.
+
+    >>> import numpy as np
+    >>> from splinelab.surfaces import BezierPatch
+    >>> u, v = np.meshgrid(np.linspace(0, 1, 4), np.linspace(0, 1, 4), indexing="ij")
+    >>> t = AdaptiveTessellation(BezierPatch(np.stack([u, v, 0 * u], -1)), 0.01)
+    >>> vertices, faces = t.mesh()
+    >>> len(t.leaves[0]), vertices.shape, faces.shape, t.cracks().size
+    (1, (4, 3), (2, 3), 0)
     """
 
     def __init__(self, patches, tol, *, max_depth: int = 12):
@@ -542,7 +583,38 @@ class AdaptiveTessellation:
 def grid_mesh(surface, nu: int = 20, nv: int = 20, *, normals: bool = False):
     """Uniform triangle mesh of any Surface: vertices (nu*nv, dim), faces (2(nu-1)(nv-1), 3)
     ordered so that each triangle's normal follows Q_u x Q_v; with ``normals=True`` also
-    the unit surface normals at the vertices (for smooth shading)."""
+    the unit surface normals at the vertices (for smooth shading).
+
+    Parameters
+    ----------
+    surface : Surface
+        The surface to sample on its `grid_parameters`.
+    nu, nv : int
+        Number of samples in u and v.
+    normals : bool
+        Also return the unit normals at the vertices.
+
+    Returns
+    -------
+    vertices : ndarray, shape (nu*nv, dim)
+        Q(u_i, v_j) at index i*nv + j.
+    faces : ndarray of int, shape (2(nu-1)(nv-1), 3)
+        Triangles (a, b, c) and (a, c, d) of every grid quad.
+    vertex_normals : ndarray, shape (nu*nv, 3)
+        Only with ``normals=True``.
+
+    Examples
+    --------
+    The net of Q(u, v) = (u, v, uv): a 3 x 3 grid has 9 vertices, 2·2·2 = 8 triangles, and its
+    centre vertex is Q(1/2, 1/2) = (1/2, 1/2, 1/4).
+
+    >>> import numpy as np
+    >>> from splinelab.surfaces import BezierPatch
+    >>> u, v = np.meshgrid(np.linspace(0, 1, 4), np.linspace(0, 1, 4), indexing="ij")
+    >>> vertices, faces = grid_mesh(BezierPatch(np.stack([u, v, u * v], -1)), 3, 3)
+    >>> vertices.shape, faces.shape, vertices[4].tolist()
+    ((9, 3), (8, 3), [0.5, 0.5, 0.25])
+    """
     u, v = surface.grid_parameters(nu, nv)
     pts = surface(u, v).reshape(-1, surface.dim)
     i, j = np.meshgrid(np.arange(u.size - 1), np.arange(v.size - 1), indexing="ij")
