@@ -22,18 +22,71 @@ from ._edges import EdgeTable
 
 
 def face_edges(face) -> list[tuple[int, int]]:
-    """The directed edges (a, b) around a face, in order."""
+    """The directed edges (a, b) around a face, in order.
+
+    Parameters
+    ----------
+    face : sequence of int
+        The vertex cycle of one face.
+
+    Returns
+    -------
+    list of tuple of int
+        (f_i, f_{i+1}) for i = 0..k-1, the last edge closing the cycle.
+
+    Examples
+    --------
+    >>> face_edges((0, 1, 2))
+    [(0, 1), (1, 2), (2, 0)]
+    """
     return [(face[i], face[(i + 1) % len(face)]) for i in range(len(face))]
 
 
 def edge_key(a: int, b: int) -> tuple[int, int]:
-    """The undirected edge (min, max)."""
+    """The undirected edge (min, max).
+
+    Parameters
+    ----------
+    a, b : int
+        The two vertex indices.
+
+    Returns
+    -------
+    tuple of int
+        (min(a, b), max(a, b)), the key `Mesh.edges` uses.
+
+    Examples
+    --------
+    >>> edge_key(5, 2)
+    (2, 5)
+    """
     return (a, b) if a < b else (b, a)
 
 
 class Mesh:
     """Face-vertex polygon mesh: ``vertices`` (V, dim) and faces, given as an (F, k)
-    integer array or a sequence of index sequences (ragged allowed), stored as CSR arrays."""
+    integer array or a sequence of index sequences (ragged allowed), stored as CSR arrays.
+
+    Parameters
+    ----------
+    vertices : array_like, shape (V, dim)
+        Vertex positions (finite).
+    faces : array_like of int, shape (F, k), or sequence of sequences of int
+        Vertex cycles, counter-clockwise seen from outside.
+
+    Raises
+    ------
+    ValueError
+        If a face refers to a missing vertex, repeats a vertex or has fewer than 3 corners.
+
+    Examples
+    --------
+    One triangle: V - E + F = 3 - 3 + 1 = 1 (a disk).
+
+    >>> m = Mesh([[0, 0, 0], [1, 0, 0], [0, 1, 0]], [[0, 1, 2]])
+    >>> m, m.euler_characteristic(), m.face_array.shape
+    (<Mesh V=3 E=3 F=1>, 1, (1, 3))
+    """
 
     def __init__(self, vertices, faces):
         self._vertices = as_points(vertices, "vertices")

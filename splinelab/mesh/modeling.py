@@ -47,7 +47,24 @@ def _as_mesh(mesh, name: str = "mesh") -> Mesh:
 def face_area_vectors(mesh: Mesh) -> np.ndarray:
     """(F, 3) vector areas A_f = 1/2 sum_i p_i x p_{i+1} (Newell's method): the normal
     direction times the area, exact for planar faces and a least-squares normal otherwise.
-    On a triangle this is 1/2 (p_1 - p_0) x (p_2 - p_0)."""
+    On a triangle this is 1/2 (p_1 - p_0) x (p_2 - p_0).
+
+    Parameters
+    ----------
+    mesh : Mesh
+        The input mesh (not modified).
+
+    Returns
+    -------
+    ndarray, shape (F, 3)
+        A_f; |A_f| is the area of face f.
+
+    Examples
+    --------
+    >>> from splinelab.mesh import square
+    >>> face_area_vectors(square(2.0)).tolist()
+    [[0.0, 0.0, 4.0]]
+    """
     _require_3d(mesh)
     p = mesh.vertices
     dense = mesh.face_array
@@ -62,7 +79,31 @@ def face_area_vectors(mesh: Mesh) -> np.ndarray:
 
 
 def face_normals(mesh: Mesh) -> np.ndarray:
-    """(F, 3) unit normals (Newell); a face of zero area raises ValueError."""
+    """(F, 3) unit normals (Newell); a face of zero area raises ValueError.
+
+    Parameters
+    ----------
+    mesh : Mesh
+        The input mesh (not modified).
+
+    Returns
+    -------
+    ndarray, shape (F, 3)
+        A_f / |A_f|.
+
+    Raises
+    ------
+    ValueError
+        If a face has zero area.
+
+    Examples
+    --------
+    The cube's face 0, (0, 2, 3, 1), lies in z = -1 and faces outward:
+
+    >>> from splinelab.mesh import cube
+    >>> face_normals(cube())[0].tolist()
+    [0.0, 0.0, -1.0]
+    """
     a = face_area_vectors(mesh)
     norm = np.linalg.norm(a, axis=1)
     if np.any(norm == 0):
@@ -72,7 +113,24 @@ def face_normals(mesh: Mesh) -> np.ndarray:
 
 def signed_volume(mesh: Mesh) -> float:
     """Enclosed volume by the divergence theorem, V = 1/6 sum det(a, b, c) over the fan
-    triangles: positive for a closed mesh whose faces are counter-clockwise seen from outside."""
+    triangles: positive for a closed mesh whose faces are counter-clockwise seen from outside.
+
+    Parameters
+    ----------
+    mesh : Mesh
+        The input mesh (not modified).
+
+    Returns
+    -------
+    float
+        The signed volume (negative when the faces are oriented inward).
+
+    Examples
+    --------
+    >>> from splinelab.mesh import cube
+    >>> signed_volume(cube()), signed_volume(cube(1.0))
+    (8.0, 1.0)
+    """
     _require_3d(mesh)
     t = mesh.triangles()
     p = mesh.vertices
@@ -121,6 +179,29 @@ def split_triangles(mesh: Mesh) -> Mesh:
     New vertices: the old ones, then one midpoint per edge in ``mesh.edges`` order. Face
     (a, b, c) becomes (a, m_ab, m_ca), (b, m_bc, m_ab), (c, m_ca, m_bc), (m_ab, m_bc, m_ca).
     V, E, F go to V + E, 2E + 3F, 4F, so V - E + F is kept.
+
+    Parameters
+    ----------
+    mesh : Mesh
+        The input mesh (not modified).
+
+    Returns
+    -------
+    Mesh
+        The 1-to-4 refined triangle mesh.
+
+    Raises
+    ------
+    ValueError
+        If ``mesh`` has a face that is not a triangle.
+
+    Examples
+    --------
+    Icosahedron: (12, 30, 20) becomes (12 + 30, 2·30 + 3·20, 4·20).
+
+    >>> from splinelab.mesh import icosphere
+    >>> split_triangles(icosphere(0))
+    <Mesh V=42 E=120 F=80>
     """
     _as_mesh(mesh)
     tri = mesh.face_array
@@ -147,6 +228,26 @@ def subdivide(mesh: Mesh, faces=None) -> Mesh:
     A midpoint is shared by both faces of its edge; an unselected neighbour gets it inserted
     into its boundary (one more corner, no T-junction). New vertices: the old ones, the
     midpoints in ``mesh.edges`` order, then the centres in face order.
+
+    Parameters
+    ----------
+    mesh : Mesh
+        The input mesh (not modified).
+    faces : sequence of int, optional
+        Indices of the faces to subdivide (default: all).
+
+    Returns
+    -------
+    Mesh
+        All faces subdivided: V + E + F vertices and sum|f| quads.
+
+    Examples
+    --------
+    A square becomes 4 quads on 9 vertices; a cube gets 8 + 12 + 6 = 26 vertices, 24 quads.
+
+    >>> from splinelab.mesh import cube, square
+    >>> subdivide(square()), subdivide(cube())
+    (<Mesh V=9 E=12 F=4>, <Mesh V=26 E=48 F=24>)
     """
     _as_mesh(mesh)
     chosen = _face_selection(mesh, faces)
@@ -184,6 +285,36 @@ def extrude(mesh: Mesh, faces, distance: float = 1.0, *, keep_base: bool = False
     moves with it. With ``keep_base`` the original faces stay, reversed, as a bottom: an
     isolated square then becomes a closed box (only meaningful when the group has no
     neighbours).
+
+    Parameters
+    ----------
+    mesh : Mesh
+        The input mesh (not modified).
+    faces : int or sequence of int
+        The face group to extrude.
+    distance : float
+        How far it moves along its normal.
+    keep_base : bool
+        Keep the original faces, reversed, as a bottom.
+
+    Returns
+    -------
+    Mesh
+        The extruded mesh.
+
+    Raises
+    ------
+    ValueError
+        If ``faces`` selects no face or a missing one, or the group has zero vector area.
+
+    Examples
+    --------
+    The unit square extruded by 1 with its base kept is the unit cube, volume 1.
+
+    >>> from splinelab.mesh import signed_volume, square
+    >>> box = extrude(square(), [0], 1.0, keep_base=True)
+    >>> box, signed_volume(box)
+    (<Mesh V=8 E=12 F=6>, 1.0)
     """
     _require_3d(mesh)
     chosen = _face_selection(mesh, faces)
@@ -238,6 +369,41 @@ def extrude_outline(outline, height: float = 1.0, *, direction=(0.0, 0.0, 1.0),
     a closed prism. The outline is reversed first if it turns clockwise about ``direction``
     (its Newell normal points against it), so the result faces outward either way. An open
     polyline (``closed=False``) gives a ribbon of walls only.
+
+    Parameters
+    ----------
+    outline : array_like, shape (n, 2) or (n, 3), or Curve
+        The profile.
+    height : float
+        Length of the sweep.
+    direction : array_like, shape (3,)
+        Sweep direction (normalised).
+    closed : bool
+        The outline is a closed polygon (else an open polyline: a ribbon).
+    capped : bool
+        Add the bottom and top caps (closed outlines).
+    samples : int
+        Number of samples of a `Curve` outline.
+
+    Returns
+    -------
+    Mesh
+        2n vertices; n walls (n - 1 if open) and the two caps.
+
+    Raises
+    ------
+    ValueError
+        If the outline is not 2-D or 3-D, a closed outline has fewer than 3 points, or
+        ``direction`` is zero.
+
+    Examples
+    --------
+    A clockwise unit square swept by 1 is still an outward unit cube: volume +1.
+
+    >>> from splinelab.mesh import signed_volume
+    >>> box = extrude_outline([(0, 0), (0, 1), (1, 1), (1, 0)], 1.0)
+    >>> box, signed_volume(box)
+    (<Mesh V=8 E=12 F=6>, 1.0)
     """
     pts = _outline_points(outline, samples)
     h = as_real(height, "height", positive=True)
@@ -270,6 +436,38 @@ def mirror(mesh: Mesh, normal=(1.0, 0.0, 0.0), point=(0.0, 0.0, 0.0), *, weld: b
     are snapped onto it and shared by both halves (the seam closes; faces lying in the plane
     would be doubled and are dropped). Mirrored vertices follow the originals, skipping the
     welded ones.
+
+    Parameters
+    ----------
+    mesh : Mesh
+        The input mesh (not modified).
+    normal : array_like, shape (3,)
+        Normal n of the mirror plane (normalised).
+    point : array_like, shape (3,)
+        A point o of the plane.
+    weld : bool
+        Share the vertices on the plane between both halves.
+    tol : float
+        Distance to the plane within which a vertex is welded.
+
+    Returns
+    -------
+    Mesh
+        The mesh and its mirror image.
+
+    Raises
+    ------
+    ValueError
+        If ``normal`` is zero.
+
+    Examples
+    --------
+    A unit square with its left edge on x = 0 and its mirror image share that edge:
+    V = 4 + 4 - 2, E = 4 + 4 - 1.
+
+    >>> from splinelab.mesh import square
+    >>> mirror(square(center=(0.5, 0.0, 0.0)))
+    <Mesh V=6 E=7 F=2>
     """
     _require_3d(mesh)
     o = as_point(point, "point", dim=3)
@@ -307,6 +505,34 @@ def split_edge(mesh: Mesh, a: int, b: int, t: float = 0.5, *, triangles: bool = 
     V, E and F change by +1, +1, 0 (V - E + F is kept). With ``triangles`` a triangle on the
     edge is also cut from the new vertex to its opposite corner, so a triangle mesh stays a
     triangle mesh (then F and E grow by the number of those triangles too).
+
+    Parameters
+    ----------
+    mesh : Mesh
+        The input mesh (not modified).
+    a, b : int
+        The edge.
+    t : float
+        Position of the new vertex, 0 < t < 1.
+    triangles : bool
+        Also cut the triangles on the edge.
+
+    Returns
+    -------
+    Mesh
+        The mesh with vertex V inserted.
+
+    Raises
+    ------
+    ValueError
+        If ab is not an edge or t is not strictly between 0 and 1.
+
+    Examples
+    --------
+    >>> from splinelab.mesh import cube
+    >>> m = split_edge(cube(), 0, 1)
+    >>> m, m.euler_characteristic(), m.vertices[-1].tolist()
+    (<Mesh V=9 E=13 F=6>, 2, [0.0, -1.0, -1.0])
     """
     _as_mesh(mesh)
     a, b = _check_edge(mesh, a, b)
@@ -347,6 +573,36 @@ def collapse_edge(mesh: Mesh, a: int, b: int, t: float = 0.5) -> Mesh:
     condition Lk(a) ∩ Lk(b) = Lk(ab) fails (a and b share a neighbour that is not the tip of
     a triangle on the edge, or their links share an edge, as on a tetrahedron), a face holds
     a and b as non-neighbours, or two faces would become the same.
+
+    Parameters
+    ----------
+    mesh : Mesh
+        The input mesh (not modified).
+    a, b : int
+        The edge; ``a`` survives.
+    t : float
+        Where the merged vertex goes.
+
+    Returns
+    -------
+    Mesh
+        V - 1 vertices.
+
+    Raises
+    ------
+    ValueError
+        If ab is not an edge or the collapse would break the manifold (above).
+
+    Examples
+    --------
+    On the icosahedron (12, 30, 20) an edge collapse removes 1 vertex, the edge and the two
+    triangles on it with one edge each: (11, 27, 18), still V - E + F = 2.
+
+    >>> from splinelab.mesh import icosphere
+    >>> ico = icosphere(0)
+    >>> a, b = (int(i) for i in ico.edges[0])
+    >>> collapse_edge(ico, a, b)
+    <Mesh V=11 E=27 F=18>
     """
     _as_mesh(mesh)
     a, b = _check_edge(mesh, a, b)

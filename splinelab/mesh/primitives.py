@@ -28,20 +28,79 @@ def _ring(n: int, radius: float, z: float = 0.0) -> np.ndarray:
 
 
 def triangle(size: float = 1.0, *, center=(0.0, 0.0, 0.0)) -> Mesh:
-    """The equilateral triangle of side ``size`` in the plane z = 0, centred, facing +z."""
+    """The equilateral triangle of side ``size`` in the plane z = 0, centred, facing +z.
+
+    Parameters
+    ----------
+    size : float
+        Side length.
+    center : array_like, shape (3,)
+        Where the centre goes.
+
+    Returns
+    -------
+    Mesh
+        3 vertices, 3 edges, 1 face.
+
+    Examples
+    --------
+    >>> m = triangle()
+    >>> m, m.euler_characteristic()
+    (<Mesh V=3 E=3 F=1>, 1)
+    """
     s = as_real(size, "size", positive=True)
     return Mesh(_placed(_ring(3, s / np.sqrt(3)), center), [(0, 1, 2)])
 
 
 def square(size: float = 1.0, *, center=(0.0, 0.0, 0.0)) -> Mesh:
-    """The axis-aligned square of side ``size`` in z = 0, one quad facing +z."""
+    """The axis-aligned square of side ``size`` in z = 0, one quad facing +z.
+
+    Parameters
+    ----------
+    size : float
+        Side length.
+    center : array_like, shape (3,)
+        Where the centre goes.
+
+    Returns
+    -------
+    Mesh
+        4 vertices, 4 edges, 1 quad.
+
+    Examples
+    --------
+    >>> m = square()
+    >>> m, m.vertices[0].tolist()
+    (<Mesh V=4 E=4 F=1>, [-0.5, -0.5, 0.0])
+    """
     s = as_real(size, "size", positive=True)
     v = np.array([[-1, -1, 0], [1, -1, 0], [1, 1, 0], [-1, 1, 0]]) * 0.5
     return Mesh(_placed(v, center, s), [(0, 1, 2, 3)])
 
 
 def disk(n: int = 16, radius: float = 1.0, *, center=(0.0, 0.0, 0.0)) -> Mesh:
-    """A disk in z = 0: a centre vertex (index 0) and ``n`` rim vertices, ``n`` triangles."""
+    """A disk in z = 0: a centre vertex (index 0) and ``n`` rim vertices, ``n`` triangles.
+
+    Parameters
+    ----------
+    n : int
+        Number of rim vertices (and triangles).
+    radius : float
+        Rim radius.
+    center : array_like, shape (3,)
+        Where the centre goes.
+
+    Returns
+    -------
+    Mesh
+        V = n + 1, E = 2n (n spokes, n rim edges), F = n: V - E + F = 1.
+
+    Examples
+    --------
+    >>> m = disk(6)
+    >>> m, m.euler_characteristic()
+    (<Mesh V=7 E=12 F=6>, 1)
+    """
     n = as_count(n, "n", minimum=3)
     r = as_real(radius, "radius", positive=True)
     v = np.vstack([np.zeros((1, 3)), _ring(n, r)])
@@ -54,6 +113,24 @@ def cube(size: float = 2.0, *, center=(0.0, 0.0, 0.0)) -> Mesh:
     """The axis-aligned cube of edge ``size`` (default [-1, 1]^3): 8 vertices, 6 quads.
 
     Vertex i has coordinates (±, ±, ±) from the bits of i: x from bit 0, y bit 1, z bit 2.
+
+    Parameters
+    ----------
+    size : float
+        Edge length.
+    center : array_like, shape (3,)
+        Where the centre goes.
+
+    Returns
+    -------
+    Mesh
+        V - E + F = 8 - 12 + 6 = 2 (a sphere).
+
+    Examples
+    --------
+    >>> m = cube()
+    >>> m, m.euler_characteristic(), m.vertices[7].tolist()
+    (<Mesh V=8 E=12 F=6>, 2, [1.0, 1.0, 1.0])
     """
     s = as_real(size, "size", positive=True)
     bits = np.arange(8)
@@ -65,7 +142,28 @@ def cube(size: float = 2.0, *, center=(0.0, 0.0, 0.0)) -> Mesh:
 
 
 def pyramid(size: float = 2.0, height: float = 1.0, *, center=(0.0, 0.0, 0.0)) -> Mesh:
-    """A square pyramid: base of edge ``size`` in z = 0 (facing -z), apex at height ``height``."""
+    """A square pyramid: base of edge ``size`` in z = 0 (facing -z), apex at height ``height``.
+
+    Parameters
+    ----------
+    size : float
+        Edge of the square base.
+    height : float
+        Height of the apex above the base.
+    center : array_like, shape (3,)
+        Where the centre goes.
+
+    Returns
+    -------
+    Mesh
+        One quad and four triangles: 5 - 8 + 5 = 2.
+
+    Examples
+    --------
+    >>> m = pyramid()
+    >>> m, m.face_sizes.tolist()
+    (<Mesh V=5 E=8 F=5>, [4, 3, 3, 3, 3])
+    """
     s = as_real(size, "size", positive=True)
     h = as_real(height, "height", positive=True)
     base = np.array([[-1, -1, 0], [1, -1, 0], [1, 1, 0], [-1, 1, 0]]) * 0.5 * s
@@ -77,7 +175,29 @@ def pyramid(size: float = 2.0, height: float = 1.0, *, center=(0.0, 0.0, 0.0)) -
 def cylinder(n: int = 16, capped: bool = True, *, radius: float = 1.0, height: float = 2.0,
              center=(0.0, 0.0, 0.0)) -> Mesh:
     """A prism around the z axis: ``n`` rim vertices at z = ±height/2 (bottom first), ``n``
-    side quads and, when ``capped``, an n-gon at each end. Uncapped it is an open tube."""
+    side quads and, when ``capped``, an n-gon at each end. Uncapped it is an open tube.
+
+    Parameters
+    ----------
+    n : int
+        Number of vertices around each rim.
+    capped : bool
+        Close the ends with n-gons.
+    radius, height : float
+        Radius and length of the prism.
+    center : array_like, shape (3,)
+        Where the centre goes.
+
+    Returns
+    -------
+    Mesh
+        V = 2n, E = 3n, F = n + 2 (capped, V - E + F = 2) or n (a tube, 0).
+
+    Examples
+    --------
+    >>> cylinder(6), cylinder(6, capped=False).euler_characteristic()
+    (<Mesh V=12 E=18 F=8>, 0)
+    """
     n = as_count(n, "n", minimum=3)
     r = as_real(radius, "radius", positive=True)
     h = as_real(height, "height", positive=True)
@@ -95,7 +215,31 @@ def cylinder(n: int = 16, capped: bool = True, *, radius: float = 1.0, height: f
 def uv_sphere(n_u: int = 16, n_v: int = 8, radius: float = 1.0, *,
               center=(0.0, 0.0, 0.0)) -> Mesh:
     """Sphere from ``n_u`` meridians and ``n_v`` latitude bands: poles (index 0 south, 1
-    north), ``n_v - 1`` rings of ``n_u`` vertices, triangle fans at the poles, quads between."""
+    north), ``n_v - 1`` rings of ``n_u`` vertices, triangle fans at the poles, quads between.
+
+    Parameters
+    ----------
+    n_u : int
+        Number of meridians.
+    n_v : int
+        Number of latitude bands.
+    radius : float
+        Sphere radius.
+    center : array_like, shape (3,)
+        Where the centre goes.
+
+    Returns
+    -------
+    Mesh
+        V = 2 + n_u (n_v - 1), F = n_u n_v, E = n_u (2 n_v - 1): V - E + F = 2.
+
+    Examples
+    --------
+    With 8 meridians and 4 bands: V = 2 + 8·3 = 26, F = 32, E = 56.
+
+    >>> uv_sphere(8, 4)
+    <Mesh V=26 E=56 F=32>
+    """
     n_u = as_count(n_u, "n_u", minimum=3)
     n_v = as_count(n_v, "n_v", minimum=2)
     check_output_size(n_u * n_v, "n_u, n_v", "vertices")
@@ -135,6 +279,20 @@ def icosphere(level: int = 1, radius: float = 1.0, *, center=(0.0, 0.0, 0.0)) ->
     """Icosahedron refined ``level`` times: each triangle into four through its (shared)
     edge midpoints, pushed out to the sphere. 10·4^level + 2 vertices, 20·4^level faces.
 
+    Parameters
+    ----------
+    level : int
+        Number of 1-to-4 refinements of the icosahedron.
+    radius : float
+        Sphere radius.
+    center : array_like, shape (3,)
+        Where the centre goes.
+
+    Returns
+    -------
+    Mesh
+        A triangle mesh with every vertex at distance ``radius`` from ``center``.
+
     Examples
     --------
     >>> import splinelab as sl
@@ -157,7 +315,33 @@ def icosphere(level: int = 1, radius: float = 1.0, *, center=(0.0, 0.0, 0.0)) ->
 def grid(points) -> Mesh:
     """The quad mesh of a control net (n_u, n_v, dim): vertex (i, j) has index i·n_v + j, and
     face (i, j) is (i,j), (i+1,j), (i+1,j+1), (i,j+1): counter-clockwise when u runs along x
-    and v along y. For the nets of `splinelab.surfaces.BSplinePatch`."""
+    and v along y. For the nets of `splinelab.surfaces.BSplinePatch`.
+
+    Parameters
+    ----------
+    points : array_like, shape (n_u, n_v, dim)
+        The control net.
+
+    Returns
+    -------
+    Mesh
+        n_u n_v vertices and (n_u - 1)(n_v - 1) quads.
+
+    Raises
+    ------
+    ValueError
+        If ``points`` is not (n_u, n_v, dim) with n_u, n_v >= 2.
+
+    Examples
+    --------
+    A 3 x 4 net: 12 vertices, 2·3 = 6 quads, 3·3 + 2·4 = 17 edges.
+
+    >>> import numpy as np
+    >>> u, v = np.meshgrid(np.arange(3.0), np.arange(4.0), indexing="ij")
+    >>> m = grid(np.stack([u, v, 0 * u], axis=-1))
+    >>> m, m.faces[0]
+    (<Mesh V=12 E=17 F=6>, (0, 4, 5, 1))
+    """
     net = np.asarray(points, dtype=float)
     if net.ndim != 3 or net.shape[0] < 2 or net.shape[1] < 2:
         raise ValueError(f"points must have shape (n_u, n_v, dim) with n_u, n_v >= 2, "

@@ -113,6 +113,18 @@ def catmull_clark(mesh: Mesh, levels: int = 1) -> Mesh:
     Face (v_0..v_{k-1}) becomes the quads (v_i, e_i, f, e_{i-1}), e_i on edge v_i v_{i+1}.
     A closed mesh goes from (V, E, F) to (V + E + F, 2E + sum|f|, sum|f|).
 
+    Parameters
+    ----------
+    mesh : Mesh
+        The input mesh (not modified).
+    levels : int
+        Number of steps.
+
+    Returns
+    -------
+    Mesh
+        A quad mesh (after one step) with the same V - E + F.
+
     Raises
     ------
     ValueError
@@ -122,6 +134,9 @@ def catmull_clark(mesh: Mesh, levels: int = 1) -> Mesh:
     Examples
     --------
     >>> import splinelab as sl
+    >>> catmull_clark(sl.mesh.cube())              # (8 + 12 + 6, 2·12 + 24, 4·6)
+    <Mesh V=26 E=48 F=24>
+
     >>> m = sl.mesh.catmull_clark(sl.mesh.cube(), 2)
     >>> m.n_vertices, m.n_faces, m.euler_characteristic()
     (98, 96, 2)
@@ -209,6 +224,33 @@ def doo_sabin(mesh: Mesh, levels: int = 1, *, rule: str = "average") -> Mesh:
       quadratic B-spline surface (lesson 19 measures the gap).
 
     A closed mesh goes from (V, E, F) to (sum|f|, 2 sum|f|, F + E + V) = (2E, 4E, F + E + V).
+
+    Parameters
+    ----------
+    mesh : Mesh
+        The input mesh (not modified).
+    levels : int
+        Number of steps.
+    rule : {"average", "doo-sabin", "notes"}
+        Where the new corner points go (above).
+
+    Returns
+    -------
+    Mesh
+        The refined mesh.
+
+    Raises
+    ------
+    ValueError
+        If ``rule`` is unknown.
+
+    Examples
+    --------
+    Cube: (8, 12, 6) goes to (2·12, 4·12, 6 + 12 + 8) = (24, 48, 26).
+
+    >>> from splinelab.mesh import cube
+    >>> doo_sabin(cube())
+    <Mesh V=24 E=48 F=26>
     """
     if rule not in DOO_SABIN_RULES:
         raise ValueError(f"rule must be one of {DOO_SABIN_RULES}, got {rule!r}")
@@ -224,7 +266,24 @@ def doo_sabin(mesh: Mesh, levels: int = 1, *, rule: str = "average") -> Mesh:
 
 # --------------------------------------------------------------------------- irregularity
 def valences(mesh: Mesh) -> np.ndarray:
-    """(V,) number of edges at each vertex."""
+    """(V,) number of edges at each vertex.
+
+    Parameters
+    ----------
+    mesh : Mesh
+        The input mesh (not modified).
+
+    Returns
+    -------
+    ndarray of int, shape (V,)
+        The valence of each vertex.
+
+    Examples
+    --------
+    >>> from splinelab.mesh import pyramid
+    >>> valences(pyramid()).tolist()          # base corners, then the apex
+    [3, 3, 3, 3, 4]
+    """
     _check(mesh, 0)
     return np.bincount(mesh.edges.reshape(-1), minlength=mesh.n_vertices)
 
@@ -232,7 +291,28 @@ def valences(mesh: Mesh) -> np.ndarray:
 def extraordinary_vertices(mesh: Mesh) -> np.ndarray:
     """Indices of the extraordinary vertices of a quad-mesh scheme: interior vertices whose
     valence is not 4, boundary vertices whose valence is not 3 (corners, on a single face,
-    count as regular)."""
+    count as regular).
+
+    Parameters
+    ----------
+    mesh : Mesh
+        The input mesh (not modified).
+
+    Returns
+    -------
+    ndarray of int
+        The vertex indices, increasing.
+
+    Examples
+    --------
+    Every cube vertex has valence 3; one Catmull–Clark step adds only regular vertices.
+
+    >>> from splinelab.mesh import cube
+    >>> extraordinary_vertices(cube()).tolist()
+    [0, 1, 2, 3, 4, 5, 6, 7]
+    >>> extraordinary_vertices(catmull_clark(cube())).tolist()
+    [0, 1, 2, 3, 4, 5, 6, 7]
+    """
     adj = Adjacency(_as_checked(mesh))
     n_faces = np.bincount(mesh.face_indices, minlength=mesh.n_vertices)
     interior = ~adj.boundary_vertex & (adj.valence != 4)
@@ -241,7 +321,24 @@ def extraordinary_vertices(mesh: Mesh) -> np.ndarray:
 
 
 def extraordinary_faces(mesh: Mesh) -> np.ndarray:
-    """Indices of faces that are not quads (Doo–Sabin keeps them as extraordinary faces)."""
+    """Indices of faces that are not quads (Doo–Sabin keeps them as extraordinary faces).
+
+    Parameters
+    ----------
+    mesh : Mesh
+        The input mesh (not modified).
+
+    Returns
+    -------
+    ndarray of int
+        The face indices, increasing.
+
+    Examples
+    --------
+    >>> from splinelab.mesh import pyramid
+    >>> extraordinary_faces(pyramid()).tolist()   # the four triangles
+    [1, 2, 3, 4]
+    """
     _check(mesh, 0)
     return np.flatnonzero(mesh.face_sizes != 4).astype(np.int64)
 
@@ -262,6 +359,44 @@ def subdivide_net(net, levels: int = 1, scheme: str = "catmull-clark", *,
     points: both schemes reproduce linear functions on a regular grid, so those coordinates
     stay a uniform grid (Catmull–Clark: spacing 2^-k from 0; Doo–Sabin: spacing 2^-k from
     2^-k / 2 - 1/2 + ... , i.e. the corner points at v ± 1/4 after one step).
+
+    Parameters
+    ----------
+    net : array_like, shape (n_u, n_v, dim)
+        The control net.
+    levels : int
+        Number of subdivision steps.
+    scheme : {"catmull-clark", "doo-sabin"}
+        The subdivision scheme.
+    rule : str
+        The Doo–Sabin rule (see `doo_sabin`).
+
+    Returns
+    -------
+    net : ndarray, shape (m_u, m_v, dim)
+        The refined net.
+    u, v : ndarray
+        The grid parameters of its rows and columns.
+
+    Raises
+    ------
+    ValueError
+        If ``net`` is not (n_u, n_v, dim) or ``scheme`` is unknown.
+
+    Examples
+    --------
+    A 3 x 3 net (2 x 2 quads): Catmull–Clark keeps the points at the integers and adds the
+    halves; Doo–Sabin puts 2 points inside each quad, at 1/4 from its sides.
+
+    >>> import numpy as np
+    >>> u, v = np.meshgrid(np.arange(3.0), np.arange(3.0), indexing="ij")
+    >>> net = np.stack([u, v, 0 * u], axis=-1)
+    >>> fine, fu, fv = subdivide_net(net)
+    >>> fine.shape, fu.tolist()
+    ((5, 5, 3), [0.0, 0.5, 1.0, 1.5, 2.0])
+    >>> fine, fu, fv = subdivide_net(net, scheme="doo-sabin")
+    >>> fine.shape, fu.tolist()
+    ((4, 4, 3), [0.25, 0.75, 1.25, 1.75])
     """
     arr = np.asarray(net, dtype=float)
     if arr.ndim != 3:
@@ -290,7 +425,28 @@ def subdivide_net(net, levels: int = 1, scheme: str = "catmull-clark", *,
 def greville_knots(params, degree: int) -> np.ndarray:
     """Uniform knots t_j = p_0 + (j - (degree + 1)/2) h (j = 0..n + degree) whose Greville
     abscissae (t_{i+1} + ... + t_{i+degree}) / degree are the uniform parameters p_i =
-    p_0 + i h: the knot vector under which a subdivided net is a B-spline control net."""
+    p_0 + i h: the knot vector under which a subdivided net is a B-spline control net.
+
+    Parameters
+    ----------
+    params : array_like, shape (n,)
+        Uniform parameters p_0, ..., p_{n-1} (spacing h), one per control point.
+    degree : int
+        The B-spline degree.
+
+    Returns
+    -------
+    ndarray, shape (n + degree + 1,)
+        The knots t_0, ..., t_{n+degree}, as a B-spline with n control points needs.
+
+    Examples
+    --------
+    For p = 0, 1, 2, 3 and degree 3: t_j = j - 2 (8 knots); the Greville abscissae are
+    (-1 + 0 + 1)/3 = 0, ..., (2 + 3 + 4)/3 = 3.
+
+    >>> greville_knots([0.0, 1.0, 2.0, 3.0], 3).tolist()
+    [-2.0, -1.0, 0.0, 1.0, 2.0, 3.0, 4.0, 5.0]
+    """
     p = np.asarray(params, dtype=float)
     d = as_int(degree, "degree", minimum=1)
     h = p[1] - p[0]
