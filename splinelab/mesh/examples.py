@@ -20,7 +20,19 @@ __all__ = ["box_cylinder", "torus_grid"]
 
 
 def box_cylinder() -> Mesh:
-    """The box-cylinder of [MESH]: 10 vertices, 24 edges, 16 outward-oriented triangles."""
+    """The box-cylinder of [MESH]: 10 vertices, 24 edges, 16 outward-oriented triangles.
+
+    Returns
+    -------
+    Mesh
+        A closed triangle mesh of genus 0: 10 - 24 + 16 = 2.
+
+    Examples
+    --------
+    >>> m = box_cylinder()
+    >>> m, m.euler_characteristic()
+    (<Mesh V=10 E=24 F=16>, 2)
+    """
     square = np.array([[0, 0], [1, 0], [1, 1], [0, 1]], dtype=float)
     top = np.column_stack([square, np.ones(4)])
     bottom = np.column_stack([square, np.zeros(4)])
@@ -36,7 +48,27 @@ def box_cylinder() -> Mesh:
 
 def torus_grid(n_u: int = 8, n_v: int = 6, *, triangles: bool = False, radii=(2.0, 0.75)):
     """A closed torus (genus 1) as an n_u x n_v grid of quads (or 2 triangles each):
-    V = n_u n_v, E = 2V (quads) or 3V (triangles), F = V or 2V, so V - E + F = 0."""
+    V = n_u n_v, E = 2V (quads) or 3V (triangles), F = V or 2V, so V - E + F = 0.
+
+    Parameters
+    ----------
+    n_u, n_v : int
+        Grid size around the tube's axis and around the tube.
+    triangles : bool
+        Split each quad into two triangles.
+    radii : tuple of float
+        (R, r): distance of the tube's centre from the axis, and tube radius.
+
+    Returns
+    -------
+    Mesh
+        The torus.
+
+    Examples
+    --------
+    >>> torus_grid(), torus_grid(triangles=True).euler_characteristic()
+    (<Mesh V=48 E=96 F=48>, 0)
+    """
     n_u, n_v = as_count(n_u, "n_u", minimum=3), as_count(n_v, "n_v", minimum=3)
     check_output_size(n_u * n_v, "n_u, n_v", "vertices")
     big, small = (float(r) for r in radii)

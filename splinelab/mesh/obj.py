@@ -147,7 +147,31 @@ def _fast_arrays(text: str):
 
 
 def loads_obj(text: str) -> Mesh:
-    """Parse OBJ text into a `Mesh` (see the module docstring)."""
+    """Parse OBJ text into a `Mesh` (see the module docstring).
+
+    Parameters
+    ----------
+    text : str
+        OBJ source: ``v``, ``f`` (1-based or negative relative indices) and ignored statements.
+
+    Returns
+    -------
+    Mesh
+        The vertices and faces.
+
+    Raises
+    ------
+    TypeError
+        If ``text`` is not a str.
+    ValueError
+        On a malformed line (the message names it), or when there are no vertices.
+
+    Examples
+    --------
+    >>> m = loads_obj("v 0 0 0\\nv 1 0 0\\nv 0 1 0\\nf 1 2 3\\n")
+    >>> m, m.faces
+    (<Mesh V=3 E=3 F=1>, ((0, 1, 2),))
+    """
     if not isinstance(text, str):
         raise TypeError(f"text must be a str, got {type(text).__name__}")
     fast = _fast_arrays(text)
@@ -193,7 +217,41 @@ def _read_lines(text: str) -> Mesh:
 def dumps_obj(mesh: Mesh, comment: str | None = "written by splinelab", *,
               normals=None) -> str:
     """OBJ text of ``mesh``: exact (repr) coordinates, 1-based faces; with per-vertex
-    ``normals`` (V, 3) also ``vn`` lines and faces ``f a//a b//b ...`` (smooth shading)."""
+    ``normals`` (V, 3) also ``vn`` lines and faces ``f a//a b//b ...`` (smooth shading).
+
+    Parameters
+    ----------
+    mesh : Mesh
+        A mesh with 2-D or 3-D vertices.
+    comment : str or None
+        A ``#`` line at the top (None: none).
+    normals : array_like, shape (V, 3), optional
+        Per-vertex normals.
+
+    Returns
+    -------
+    str
+        The OBJ text; `loads_obj` reads it back to an equal mesh.
+
+    Raises
+    ------
+    TypeError
+        If ``mesh`` is not a `Mesh`.
+    ValueError
+        If the vertices are not 2-D or 3-D, or ``normals`` has the wrong shape.
+
+    Examples
+    --------
+    >>> from splinelab.mesh import Mesh
+    >>> m = Mesh([[0, 0, 0], [1, 0, 0], [0, 1, 0]], [[0, 1, 2]])
+    >>> print(dumps_obj(m, None), end="")
+    v 0.0 0.0 0.0
+    v 1.0 0.0 0.0
+    v 0.0 1.0 0.0
+    f 1 2 3
+    >>> loads_obj(dumps_obj(m)) == m
+    True
+    """
     if not isinstance(mesh, Mesh):
         raise TypeError(f"mesh must be a splinelab.mesh.Mesh, got {type(mesh).__name__}")
     v = mesh.vertices
@@ -228,7 +286,29 @@ def dumps_obj(mesh: Mesh, comment: str | None = "written by splinelab", *,
 
 
 def read_obj(path) -> Mesh:
-    """Read an OBJ file (a path or an open text file)."""
+    """Read an OBJ file (a path or an open text file).
+
+    Parameters
+    ----------
+    path : str, os.PathLike or text file
+        Where to read from.
+
+    Returns
+    -------
+    Mesh
+        The mesh (see `loads_obj`).
+
+    Raises
+    ------
+    TypeError
+        If ``path`` is neither a path nor a readable text file.
+
+    Examples
+    --------
+    >>> import io
+    >>> read_obj(io.StringIO("v 0 0 0\\nv 1 0 0\\nv 1 1 0\\nv 0 1 0\\nf 1 2 3 4\\n"))
+    <Mesh V=4 E=4 F=1>
+    """
     if hasattr(path, "read"):
         return loads_obj(path.read())
     if not isinstance(path, (str, os.PathLike)):
@@ -241,7 +321,37 @@ def write_obj(mesh: Mesh, path, comment: str | None = "written by splinelab", *,
               normals=None) -> None:
     """Write ``mesh`` as OBJ to ``path`` (a path or an open text file), with optional
     per-vertex ``normals`` (see `dumps_obj`). The one OBJ writer: a tessellated surface
-    is written as ``write_obj(Mesh(vertices, faces), path, normals=normals)``."""
+    is written as ``write_obj(Mesh(vertices, faces), path, normals=normals)``.
+
+    Parameters
+    ----------
+    mesh : Mesh
+        The mesh to write.
+    path : str, os.PathLike or text file
+        Where to write to.
+    comment : str or None
+        A ``#`` line at the top.
+    normals : array_like, shape (V, 3), optional
+        Per-vertex normals.
+
+    Returns
+    -------
+    None
+
+    Raises
+    ------
+    TypeError
+        If ``path`` is neither a path nor a writable text file.
+
+    Examples
+    --------
+    >>> import io
+    >>> from splinelab.mesh import cube
+    >>> buf = io.StringIO()
+    >>> write_obj(cube(), buf)
+    >>> read_obj(io.StringIO(buf.getvalue())) == cube()
+    True
+    """
     text = dumps_obj(mesh, comment, normals=normals)
     if hasattr(path, "write"):
         path.write(text)

@@ -35,7 +35,26 @@ PROBLEM_KINDS = (
 
 @dataclass(frozen=True)
 class Problem:
-    """One violation: its kind (one of PROBLEM_KINDS), where it is and a sentence."""
+    """One violation: its kind (one of PROBLEM_KINDS), where it is and a sentence.
+
+    Parameters
+    ----------
+    kind : str
+        One of ``PROBLEM_KINDS``.
+    where : dict
+        The place (vertex, edge or face indices).
+    message : str
+        A sentence for the reader.
+
+    Examples
+    --------
+    A triangle and a fourth vertex that no face uses (so it is on no edge):
+
+    >>> from splinelab.mesh import Mesh, validate
+    >>> m = Mesh([[0, 0, 0], [1, 0, 0], [0, 1, 0], [5, 5, 5]], [[0, 1, 2]])
+    >>> [(p.kind, p.where) for p in validate(m).problems]
+    [('isolated vertex', {'vertex': 3})]
+    """
 
     kind: str
     where: dict
@@ -47,7 +66,28 @@ class Problem:
 
 @dataclass
 class MeshReport:
-    """What `validate` found. ``ok`` is True when ``problems`` is empty."""
+    """What `validate` found. ``ok`` is True when ``problems`` is empty.
+
+    Parameters
+    ----------
+    n_vertices, n_edges, n_faces, euler_characteristic : int
+        V, E, F and V - E + F.
+    components, boundary_loops, boundary_edges : int
+        Connected components, boundary cycles and boundary edges.
+    manifold, oriented, orientable : bool
+        Topology flags.
+    genus : int or None
+        For an orientable manifold.
+    problems : list of Problem
+        Every violation found.
+
+    Examples
+    --------
+    >>> from splinelab.mesh import cube, validate
+    >>> r = validate(cube())
+    >>> r.ok, r.closed, r.genus
+    (True, True, 0)
+    """
 
     n_vertices: int
     n_edges: int
@@ -174,7 +214,33 @@ def _orientable(mesh: Mesh, use) -> tuple[bool, tuple | None]:
 
 
 def validate(mesh: Mesh) -> MeshReport:
-    """Check a `Mesh` and report every problem with its place (see the module docstring)."""
+    """Check a `Mesh` and report every problem with its place (see the module docstring).
+
+    Parameters
+    ----------
+    mesh : Mesh
+        The mesh to check.
+
+    Returns
+    -------
+    MeshReport
+        Counts, topology (components, boundary loops, genus from V - E + F = 2 - 2g - b) and
+        the problems found.
+
+    Raises
+    ------
+    TypeError
+        If ``mesh`` is not a `Mesh`.
+
+    Examples
+    --------
+    A cube without its last face is an open disk: 8 - 12 + 5 = 1, one boundary loop.
+
+    >>> from splinelab.mesh import Mesh, cube
+    >>> r = validate(Mesh(cube().vertices, cube().faces[:5]))
+    >>> r.ok, r.euler_characteristic, r.boundary_loops, r.genus
+    (True, 1, 1, 0)
+    """
     if not isinstance(mesh, Mesh):
         raise TypeError(f"mesh must be a splinelab.mesh.Mesh, got {type(mesh).__name__}")
     problems: list[Problem] = []
