@@ -22,10 +22,6 @@ MODULES = [
     "splinelab.basis", "splinelab.circle_approx", "splinelab.continuity", "splinelab.lesson",
     "splinelab.fit", "splinelab.surfaces", "splinelab.symbolic", "splinelab.mesh",
 ]
-# modules whose docstrings are not complete yet: strict, so finishing one fails here until
-# its name is removed from this set
-INCOMPLETE = {"splinelab.mesh"}
-
 
 def public_callables(module_name):
     module = importlib.import_module(module_name)
@@ -67,9 +63,7 @@ def missing_sections(obj) -> set[str]:
     return missing
 
 
-@pytest.mark.parametrize("module_name", [
-    pytest.param(m, marks=pytest.mark.xfail(strict=True, reason="docstrings not complete yet"))
-    if m in INCOMPLETE else m for m in MODULES])
+@pytest.mark.parametrize("module_name", MODULES)
 def test_public_callables_have_numpydoc_sections(module_name):
     gaps = {name: sorted(missing_sections(obj)) for name, obj in public_callables(module_name)}
     gaps = {k: v for k, v in gaps.items() if v}

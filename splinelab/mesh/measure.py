@@ -30,7 +30,36 @@ def _sample(n: int, k: int, rng) -> np.ndarray:
 
 def measure_queries(rep: Representation, n_samples: int = 20, seed: int = 0) -> list[dict]:
     """One row per query: mean elements touched and mean seconds per call on ``n_samples``
-    random elements (``move_vertex`` moves each sampled vertex to where it already is)."""
+    random elements (``move_vertex`` moves each sampled vertex to where it already is).
+
+    Parameters
+    ----------
+    rep : Representation
+        The stored mesh (its ``touched`` counter is restored afterwards).
+    n_samples : int
+        Number of random elements per query.
+    seed : int
+        Seed of the sample.
+
+    Returns
+    -------
+    list of dict
+        Rows with ``representation``, ``query``, ``touched``, ``seconds``, ``samples``.
+
+    Raises
+    ------
+    TypeError
+        If ``rep`` is not a `Representation`.
+
+    Examples
+    --------
+    One row per query, in ``QUERIES`` order, each averaged over the 5 sampled elements:
+
+    >>> from splinelab.mesh import HalfEdge, cube
+    >>> rows = measure_queries(HalfEdge.from_mesh(cube()), n_samples=5)
+    >>> [r["query"] for r in rows][:3], rows[0]["samples"]
+    (['vertex_edges', 'edge_faces', 'vertex_faces'], 5)
+    """
     if not isinstance(rep, Representation):
         raise TypeError(f"rep must be a Representation, got {type(rep).__name__}")
     n_samples = as_count(n_samples, "n_samples", minimum=1)
@@ -56,7 +85,29 @@ def measure_queries(rep: Representation, n_samples: int = 20, seed: int = 0) -> 
 
 
 def storage(mesh: Mesh, classes=REPRESENTATIONS) -> list[dict]:
-    """Bytes of each scheme's arrays for ``mesh`` (schemes that cannot hold it are skipped)."""
+    """Bytes of each scheme's arrays for ``mesh`` (schemes that cannot hold it are skipped).
+
+    Parameters
+    ----------
+    mesh : Mesh
+        The mesh to store.
+    classes : sequence of type
+        The schemes to try.
+
+    Returns
+    -------
+    list of dict
+        Rows with ``representation``, ``nbytes`` and ``arrays`` (bytes per array).
+
+    Examples
+    --------
+    A polygon list stores every corner's coordinates: the cube's 24 corners x 3 float64 =
+    576 bytes, plus 7 int32 offsets.
+
+    >>> from splinelab.mesh import PolygonList, cube
+    >>> storage(cube(), [PolygonList])[0]["arrays"]
+    {'corners': 576, 'offsets': 28}
+    """
     rows = []
     for cls in classes:
         try:
@@ -71,7 +122,34 @@ def storage(mesh: Mesh, classes=REPRESENTATIONS) -> list[dict]:
 def comparison_table(mesh: Mesh, classes=REPRESENTATIONS, n_samples: int = 20,
                      seed: int = 0) -> list[dict]:
     """One row per scheme: ``representation``, ``nbytes``, and for every query q its mean
-    elements touched ``q`` and mean microseconds ``q + "_us"``."""
+    elements touched ``q`` and mean microseconds ``q + "_us"``.
+
+    Parameters
+    ----------
+    mesh : Mesh
+        The mesh every scheme stores.
+    classes : sequence of type
+        The schemes (each must be able to hold ``mesh``).
+    n_samples, seed : int
+        As in `measure_queries`.
+
+    Returns
+    -------
+    list of dict
+        One row per scheme.
+
+    Raises
+    ------
+    TypeError
+        If ``mesh`` is not a `Mesh`.
+
+    Examples
+    --------
+    >>> from splinelab.mesh import FaceVertex, HalfEdge, cube
+    >>> table = comparison_table(cube(), [FaceVertex, HalfEdge], n_samples=4)
+    >>> [row["representation"] for row in table], "vertex_faces_us" in table[0]
+    (['face-vertex', 'half-edge'], True)
+    """
     if not isinstance(mesh, Mesh):
         raise TypeError(f"mesh must be a splinelab.mesh.Mesh, got {type(mesh).__name__}")
     table = []
@@ -89,7 +167,34 @@ def growth(small: list[dict], large: list[dict], size_ratio: float,
            tol: float = 0.1) -> dict[tuple[str, str], str]:
     """Classify each (scheme, query) from two comparison tables of meshes whose sizes differ
     by ``size_ratio``: "constant" if the work changed by less than ``tol`` (relative),
-    "grows" if it grew at least half as fast as the mesh (log ratio), else "slow growth"."""
+    "grows" if it grew at least half as fast as the mesh (log ratio), else "slow growth".
+
+    Parameters
+    ----------
+    small, large : list of dict
+        `comparison_table` rows for the smaller and the larger mesh.
+    size_ratio : float
+        Size of the larger mesh over the smaller.
+    tol : float
+        Relative change still counted as constant.
+
+    Returns
+    -------
+    dict
+        {(scheme, query): "constant" | "slow growth" | "grows"}.
+
+    Examples
+    --------
+    On a torus 4 times as large, a half-edge vertex walk costs the same (every vertex has
+    valence 4), while a polygon list scans all corners.
+
+    >>> from splinelab.mesh import HalfEdge, PolygonList, torus_grid
+    >>> small, large = (comparison_table(torus_grid(n, n // 2), [PolygonList, HalfEdge])
+    ...                 for n in (8, 16))
+    >>> g = growth(small, large, 4.0)
+    >>> g[("half-edge", "vertex_faces")], g[("polygon list", "vertex_faces")]
+    ('constant', 'grows')
+    """
     out = {}
     big = {r["representation"]: r for r in large}
     for row in small:

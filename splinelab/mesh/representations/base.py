@@ -60,7 +60,16 @@ def cyclic_min_rotation(face) -> tuple[int, ...]:
 
 
 class Representation(ABC):
-    """Abstract mesh storage with the common queries and a work counter (module docstring)."""
+    """Abstract mesh storage with the common queries and a work counter (module docstring).
+
+    Examples
+    --------
+    Every scheme answers the same queries; only the work (``touched``) differs.
+
+    >>> from splinelab.mesh import FaceVertex, HalfEdge, cube
+    >>> [sorted(cls.from_mesh(cube()).vertex_faces(0)) for cls in (FaceVertex, HalfEdge)]
+    [[0, 2, 4], [0, 2, 4]]
+    """
 
     name = "representation"
 
@@ -216,6 +225,30 @@ def convert(rep: Representation, target_cls: type[Representation]) -> Representa
 
     Every scheme converts to and from the face-vertex `Mesh` losslessly in the sense its
     class docstring states, so any two convert into each other through it.
+
+    Parameters
+    ----------
+    rep : Representation
+        The stored mesh.
+    target_cls : type
+        A `Representation` subclass.
+
+    Returns
+    -------
+    Representation
+        The same mesh in ``target_cls``.
+
+    Raises
+    ------
+    TypeError
+        If ``rep`` is not a `Representation` or ``target_cls`` not a subclass of it.
+
+    Examples
+    --------
+    >>> from splinelab.mesh import FaceVertex, HalfEdge, cube
+    >>> he = convert(FaceVertex.from_mesh(cube()), HalfEdge)
+    >>> type(he).__name__, he.to_mesh() == cube()
+    ('HalfEdge', True)
     """
     if not isinstance(rep, Representation):
         raise TypeError(f"rep must be a Representation, got {type(rep).__name__}")

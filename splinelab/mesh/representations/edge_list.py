@@ -39,7 +39,30 @@ def face_vertices_from_edges(edge_pairs: np.ndarray) -> list[int]:
 
 
 class EdgeList(Representation):
-    """Vertex list, edge list with edge->face pointers, faces as edge lists (docstring)."""
+    """Vertex list, edge list with edge->face pointers, faces as edge lists (docstring).
+
+    Parameters
+    ----------
+    vertices : ndarray, shape (V, dim)
+        Vertex positions.
+    edge_vertex : ndarray of int, shape (E, 2)
+        The two vertices of each edge.
+    edge_face : ndarray of int, shape (E, 2)
+        The faces on each edge (-1: none).
+    face_offsets, face_edge : ndarray of int
+        Face -> edge lists (CSR).
+
+    Examples
+    --------
+    The cube: 12 edges; vertex 0, the corner (-1, -1, -1), is on three faces.
+
+    >>> from splinelab.mesh import EdgeList, cube
+    >>> r = EdgeList.from_mesh(cube())
+    >>> r.n_vertices, r.n_edges, r.n_faces, sorted(r.vertex_faces(0))
+    (8, 12, 6, [0, 2, 4])
+    >>> r.to_mesh().canonical() == cube().canonical()
+    True
+    """
 
     name = "edge list"
     STORED = ("vertices", "edge_vertex", "edge_face", "face_offsets", "face_edge")

@@ -40,7 +40,28 @@ def enumerate_edges(offsets, flat):
 
 
 class FaceVertex(Representation):
-    """Shared vertices + face index lists + vertex->face lists (module docstring)."""
+    """Shared vertices + face index lists + vertex->face lists (module docstring).
+
+    Parameters
+    ----------
+    vertices : ndarray, shape (V, dim)
+        Vertex positions.
+    face_offsets, face_vertex : ndarray of int
+        Face -> vertex lists (CSR).
+    vf_offsets, vf_faces : ndarray of int
+        Vertex -> face lists (CSR).
+
+    Examples
+    --------
+    The cube: 12 edges; vertex 0, the corner (-1, -1, -1), is on three faces.
+
+    >>> from splinelab.mesh import FaceVertex, cube
+    >>> r = FaceVertex.from_mesh(cube())
+    >>> r.n_vertices, r.n_edges, r.n_faces, sorted(r.vertex_faces(0))
+    (8, 12, 6, [0, 2, 4])
+    >>> r.to_mesh().canonical() == cube().canonical()
+    True
+    """
 
     name = "face-vertex"
     STORED = ("vertices", "face_offsets", "face_vertex", "vf_offsets", "vf_faces")

@@ -25,7 +25,31 @@ __all__ = ["HalfEdge"]
 
 
 class HalfEdge(Representation):
-    """origin / face / next per half-edge, twin = h ^ 1 (module docstring)."""
+    """origin / face / next per half-edge, twin = h ^ 1 (module docstring).
+
+    Parameters
+    ----------
+    vertices : ndarray, shape (V, dim)
+        Vertex positions.
+    origin, face, next_ : ndarray of int, shape (2E,)
+        Per half-edge: its start vertex, its face (-1 on the boundary), the next half-edge
+        around that face; the twin of h is h ^ 1.
+    vertex_half : ndarray of int, shape (V,)
+        One outgoing half-edge per vertex.
+    face_half : ndarray of int, shape (F,)
+        One half-edge per face.
+
+    Examples
+    --------
+    The cube: 12 edges; vertex 0, the corner (-1, -1, -1), is on three faces.
+
+    >>> from splinelab.mesh import HalfEdge, cube
+    >>> r = HalfEdge.from_mesh(cube())
+    >>> r.n_vertices, r.n_edges, r.n_faces, sorted(r.vertex_faces(0))
+    (8, 12, 6, [0, 2, 4])
+    >>> r.to_mesh().canonical() == cube().canonical()
+    True
+    """
 
     name = "half-edge"
     STORED = ("vertices", "origin", "face", "next", "vertex_half", "face_half")

@@ -243,6 +243,38 @@ def split_edge(he: HalfEdge, a: int, b: int, t: float = 0.5, *,
 
     V, E and F change by +1, +1, 0; with ``triangles`` each triangle on the edge is also cut
     from the new vertex to its opposite corner (one more edge and face each).
+
+    Parameters
+    ----------
+    he : HalfEdge
+        The mesh (not modified).
+    a, b : int
+        The edge.
+    t : float
+        Position of the new vertex, 0 < t < 1.
+    triangles : bool
+        Also cut the triangles on the edge.
+
+    Returns
+    -------
+    HalfEdge
+        The mesh with vertex V inserted.
+
+    Raises
+    ------
+    TypeError
+        If ``he`` is not a `HalfEdge`.
+    ValueError
+        If ab is not an edge or t is not strictly between 0 and 1.
+
+    Examples
+    --------
+    >>> import splinelab.mesh as sm
+    >>> he = sm.half_edge_split(sm.HalfEdge.from_mesh(sm.cube()), 0, 1)
+    >>> he.n_vertices, he.n_edges, he.n_faces
+    (9, 13, 6)
+    >>> he.to_mesh().canonical() == sm.split_edge(sm.cube(), 0, 1).canonical()
+    True
     """
     if not isinstance(he, HalfEdge):
         raise TypeError(f"he must be a HalfEdge, got {type(he).__name__}")
@@ -293,7 +325,40 @@ def collapse_edge(he: HalfEdge, a: int, b: int, t: float = 0.5) -> HalfEdge:
     """Merge vertex b into a, placed at (1 - t) p_a + t p_b, by O(valence) pointer surgery;
     the same surface as `splinelab.mesh.collapse_edge` up to the vertex numbering (module
     docstring: the last vertex takes b's index). V, E, F change by -1, -1 - k, -k for the k
-    triangles on the edge; ValueError where the result would not be a manifold."""
+    triangles on the edge; ValueError where the result would not be a manifold.
+
+    Parameters
+    ----------
+    he : HalfEdge
+        The mesh (not modified).
+    a, b : int
+        The edge; ``a`` survives.
+    t : float
+        Where the merged vertex goes.
+
+    Returns
+    -------
+    HalfEdge
+        The mesh with V - 1 vertices.
+
+    Raises
+    ------
+    TypeError
+        If ``he`` is not a `HalfEdge`.
+    ValueError
+        If ab is not an edge or the result would not be a manifold.
+
+    Examples
+    --------
+    On the icosahedron (12, 30, 20), k = 2 triangles are on an edge: (11, 27, 18).
+
+    >>> import splinelab.mesh as sm
+    >>> ico = sm.icosphere(0)
+    >>> a, b = (int(i) for i in ico.edges[0])
+    >>> he = sm.half_edge_collapse(sm.HalfEdge.from_mesh(ico), a, b)
+    >>> he.n_vertices, he.n_edges, he.n_faces
+    (11, 27, 18)
+    """
     if not isinstance(he, HalfEdge):
         raise TypeError(f"he must be a HalfEdge, got {type(he).__name__}")
     a, b = _vertex(he, a, "a"), _vertex(he, b, "b")

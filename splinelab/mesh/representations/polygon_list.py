@@ -40,7 +40,24 @@ def renumber_by_first_appearance(mesh: Mesh) -> Mesh:
 
 
 class PolygonList(Representation):
-    """Polygons as lists of corner coordinates (module docstring: storage and losslessness)."""
+    """Polygons as lists of corner coordinates (module docstring: storage and losslessness).
+
+    Parameters
+    ----------
+    corners : ndarray, shape (C, dim)
+        The corner coordinates of all faces, face after face.
+    offsets : ndarray of int, shape (F + 1,)
+        Start of each face in ``corners``.
+
+    Examples
+    --------
+    The cube: 12 edges; vertex 0, the corner (-1, -1, -1), is on three faces.
+
+    >>> from splinelab.mesh import PolygonList, cube
+    >>> r = PolygonList.from_mesh(cube())
+    >>> r.n_vertices, r.n_edges, r.n_faces, sorted(r.vertex_faces(0))
+    (8, 12, 6, [0, 2, 4])
+    """
 
     name = "polygon list"
     STORED = ("corners", "offsets")

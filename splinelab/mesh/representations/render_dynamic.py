@@ -27,7 +27,30 @@ __all__ = ["RenderDynamic"]
 
 
 class RenderDynamic(Representation):
-    """Face->vertices, vertex->faces, edge->(vertices, faces); sorted edges (docstring)."""
+    """Face->vertices, vertex->faces, edge->(vertices, faces); sorted edges (docstring).
+
+    Parameters
+    ----------
+    vertices : ndarray, shape (V, dim)
+        Vertex positions.
+    face_offsets, face_vertex : ndarray of int
+        Face -> vertex lists (CSR).
+    vf_offsets, vf_faces : ndarray of int
+        Vertex -> face lists (CSR).
+    edge_vertex, edge_face : ndarray of int, shape (E, 2)
+        Vertices and faces of each edge, edges sorted by vertex pair.
+
+    Examples
+    --------
+    The cube: 12 edges; vertex 0, the corner (-1, -1, -1), is on three faces.
+
+    >>> from splinelab.mesh import RenderDynamic, cube
+    >>> r = RenderDynamic.from_mesh(cube())
+    >>> r.n_vertices, r.n_edges, r.n_faces, sorted(r.vertex_faces(0))
+    (8, 12, 6, [0, 2, 4])
+    >>> r.to_mesh().canonical() == cube().canonical()
+    True
+    """
 
     name = "render-dynamic"
     STORED = (

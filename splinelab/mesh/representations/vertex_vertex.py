@@ -31,7 +31,26 @@ __all__ = ["VertexVertex"]
 
 
 class VertexVertex(Representation):
-    """Neighbour lists in rotation order; edges and faces by traversal (module docstring)."""
+    """Neighbour lists in rotation order; edges and faces by traversal (module docstring).
+
+    Parameters
+    ----------
+    vertices : ndarray, shape (V, dim)
+        Vertex positions.
+    offsets, neighbours : ndarray of int
+        Vertex -> neighbour lists in rotation order (CSR).
+
+    Examples
+    --------
+    The cube: 12 edges; vertex 0, the corner (-1, -1, -1), is on three faces.
+
+    >>> from splinelab.mesh import VertexVertex, cube
+    >>> r = VertexVertex.from_mesh(cube())
+    >>> r.n_vertices, r.n_edges, r.n_faces, len(r.vertex_faces(0))
+    (8, 12, 6, 3)
+    >>> r.to_mesh().canonical() == cube().canonical()
+    True
+    """
 
     name = "vertex-vertex"
     STORED = ("vertices", "offsets", "neighbours")

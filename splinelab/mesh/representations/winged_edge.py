@@ -39,7 +39,32 @@ def _edge_ids(mesh: Mesh, a: np.ndarray, b: np.ndarray) -> np.ndarray:
 
 
 class WingedEdge(Representation):
-    """Edges with vertices, faces and wings; vertex and face edge lists (module docstring)."""
+    """Edges with vertices, faces and wings; vertex and face edge lists (module docstring).
+
+    Parameters
+    ----------
+    vertices : ndarray, shape (V, dim)
+        Vertex positions.
+    edge_vertex, edge_face : ndarray of int, shape (E, 2)
+        The vertices and faces of each edge.
+    wings : ndarray of int, shape (E, 4)
+        The neighbouring edges of each edge (its wings).
+    ve_offsets, vertex_edge : ndarray of int
+        Vertex -> edge lists (CSR).
+    fe_offsets, face_edge : ndarray of int
+        Face -> edge lists (CSR).
+
+    Examples
+    --------
+    The cube: 12 edges; vertex 0, the corner (-1, -1, -1), is on three faces.
+
+    >>> from splinelab.mesh import WingedEdge, cube
+    >>> r = WingedEdge.from_mesh(cube())
+    >>> r.n_vertices, r.n_edges, r.n_faces, sorted(r.vertex_faces(0))
+    (8, 12, 6, [0, 2, 4])
+    >>> r.to_mesh().canonical() == cube().canonical()
+    True
+    """
 
     name = "winged-edge"
     STORED = (
