@@ -146,6 +146,9 @@ class Explorer:
         self._readout_stale = False
         self._sync_at = 0.0
         self._sync_stale = False
+        self._probing = False    # inside ``drag_jacobian``: no readout, no control sync
+        self._anchor = None      # CSS pointer position the model's state corresponds to
+        self._jac_key = None     # structure key of the last drag Jacobian sent
         self._hide_toolbar()
         self.ax = self.make_axes()
         if title:
@@ -451,6 +454,9 @@ class Explorer:
     def _sync_controls_throttled(self) -> None:
         # while the browser drags, sliders follow the model at most ten times a second
         # (each slider change is one more message to the browser); the release syncs
+        if self._probing:
+            self._sync_stale = True
+            return
         if self._handling:
             now = time.perf_counter()
             if now - self._sync_at < self.READOUT_INTERVAL_S:
@@ -517,6 +523,9 @@ class Explorer:
 
         While a browser drag is being handled the readout is rewritten at most every
         ``READOUT_INTERVAL_S`` (the release always writes the final state)."""
+        if self._probing:
+            self._readout_stale = True
+            return
         if self._handling:
             now = time.perf_counter()
             if now - self._readout_at < self.READOUT_INTERVAL_S:
@@ -582,7 +591,7 @@ class Explorer:
         frame goes to the browser now, or at the end of the browser message being handled,
         or never when the explorer is not displayed."""
         self._dirty = True
-        if self._live and not self._handling:
+        if self._live and not self._handling and not self._probing:
             self.push_frame()
 
     def scene_frame(self) -> tuple[dict, bytes]:
@@ -604,6 +613,8 @@ class Explorer:
         self._dirty = False
         key = (background_signature(self.fig), self.figure_view.dpr)
         data, buf = self.scene_frame()
+        if self._dragging is not None and self._anchor is not None:
+            data, buf = self._with_drag_jacobian(data, buf)
         data["seq"] = self._seq if seq is None else int(seq)
         with self.figure_view.hold_sync():
             if key != self._background_key:
@@ -614,6 +625,72 @@ class Explorer:
                 data["kernel_ms"] = round(1e3 * (time.perf_counter() - started), 3)
             self.figure_view.scene = json.dumps(data, separators=(",", ":"))
             self.figure_view.scene_data = buf
+
+    PROBE_PX = 4.0  # CSS pixels the pointer is moved by to measure the drag Jacobian
+
+    def drag_jacobian(self, anchor) -> tuple[np.ndarray, np.ndarray] | None:
+        """d(frame numbers)/d(pointer), by moving the pointer of the drag under way from
+        CSS pixel ``anchor`` (where the model's state is) by ``PROBE_PX`` right, then down,
+        and back; None when a probe changed the frame's structure or the background.
+
+        Every number of a frame (the pixel or 3-D coordinates of every artist and text
+        anchor) is a function F(pointer). Most are linear in the dragged handle: a sampled
+        curve or patch is B·P with B fixed by the parameters (Hermite, Bézier, B-splines with
+        fixed knots, cardinal and power forms, surfaces, their derivatives; rational curves
+        with fixed weights), so F(p) = F(a) + J·(p - a) holds exactly and the browser can
+        paint the drag on the pointer event itself. Where F is not linear (a knot or weight
+        drag, curvature, clamped handles) it is the first-order prediction; the kernel's
+        exact frame replaces it as soon as it arrives, and the frame after the release is
+        always exact."""
+        from .scene import background_signature, structure_key
+
+        d0, b0 = self.scene_frame()
+        key0, sig0 = structure_key(d0), background_signature(self.fig)
+        base = np.frombuffer(b0, dtype=np.float32).astype(float)
+        ax, ay = (float(v) for v in anchor)
+        cols, h = [], self.PROBE_PX
+        self._probing = True
+        try:
+            for dx, dy in ((h, 0.0), (0.0, h)):
+                self.on_motion(self._pointer_event(ax + dx, ay + dy))
+                d, b = self.scene_frame()
+                if structure_key(d) != key0 or background_signature(self.fig) != sig0:
+                    cols = None
+                    break
+                cols.append((np.frombuffer(b, dtype=np.float32).astype(float) - base) / h)
+        finally:
+            self.on_motion(self._pointer_event(ax, ay))
+            self._probing = False
+        if cols is None or background_signature(self.fig) != sig0:
+            return None
+        return cols[0], cols[1]
+
+    def _with_drag_jacobian(self, data: dict, buf: bytes) -> tuple[dict, bytes]:
+        """The frame of a drag: its pointer ``anchor`` and structure ``key``, plus (when the
+        structure is new) the drag Jacobian's two columns appended to the buffer."""
+        import zlib
+
+        from .scene import background_signature, structure_key
+
+        def key_of(d):
+            text = structure_key(d) + repr(background_signature(self.fig))
+            return zlib.crc32(text.encode()) & 0x7FFFFFFF
+
+        key = key_of(data)
+        if key != self._jac_key:
+            sig = background_signature(self.fig)
+            jac = self.drag_jacobian(self._anchor)
+            if background_signature(self.fig) != sig:   # a probe moved sticky limits
+                data, buf = self.scene_frame()
+                key, jac = key_of(data), None
+            if jac is not None:
+                data["jac"] = {"o": len(buf) // 4}
+                buf = b"".join([buf, jac[0].astype(np.float32).tobytes(),
+                                jac[1].astype(np.float32).tobytes()])
+            self._jac_key = key if jac is not None else None
+        data["anchor"] = [round(float(v), 3) for v in self._anchor]
+        data["key"] = key
+        return data, buf
 
     def _pointer_event(self, x: float, y: float, button: int = LEFT_BUTTON):
         """A matplotlib-like mouse event at canvas CSS pixel (x right, y down)."""
@@ -643,6 +720,17 @@ class Explorer:
                 event = self._pointer_event(content["x"], content["y"])
                 {"press": self.on_press, "move": self.on_motion,
                  "release": self.on_release}[kind](event)
+                self._anchor = None
+                if kind == "press" and self._dragging is not None:
+                    # the first frame of a drag: the state at the grabbed handle, with the
+                    # Jacobian the browser paints the drag with until the kernel catches up
+                    self._anchor = self.pixel_position(*self._dragging)
+                    self._jac_key = None
+                    self._dirty = True
+                elif kind == "move" and self._dragging is not None:
+                    self._anchor = (float(content["x"]), float(content["y"]))
+                elif kind == "release":
+                    self._jac_key = None
             elif kind == "view":
                 self._view_from_browser(int(content["axes"]), float(content["elev"]),
                                         float(content["azim"]))

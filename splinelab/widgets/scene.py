@@ -17,10 +17,12 @@ from __future__ import annotations
 
 import functools
 import io
+import json
 
 import numpy as np
 
-__all__ = ["Packer", "scene", "background_png", "background_signature", "is_axes3d"]
+__all__ = ["Packer", "scene", "background_png", "background_signature", "is_axes3d",
+           "structure_key"]
 
 
 def is_axes3d(ax) -> bool:
@@ -146,12 +148,13 @@ def _collection(coll, to_px, pk, px_per_pt):
             "open": is_lines}
 
 
-def _text(text, to_px, px_per_pt):
+def _text(text, to_px, pk, px_per_pt):
     s = text.get_text()
     if not s:
         return None
-    xy = to_px(text.get_transform().transform(np.atleast_2d(text.get_position())))[0]
-    return {"t": "text", "x": round(float(xy[0]), 2), "y": round(float(xy[1]), 2), "s": s,
+    xy = to_px(text.get_transform().transform(np.atleast_2d(text.get_position())))
+    # the anchor goes in the buffer with the other coordinates, so that it moves with them
+    return {"t": "text", "o": pk.add(xy), "s": s,
             "size": round(text.get_fontsize() * px_per_pt, 2), "color": _rgba(text.get_color()),
             "ha": text.get_horizontalalignment(), "va": text.get_verticalalignment(),
             "rot": float(text.get_rotation())}
@@ -179,7 +182,7 @@ def _axes2d(ax, to_px, pk, px_per_pt):
         elif isinstance(a, Collection):
             item = _collection(a, to_px, pk, px_per_pt)
         elif isinstance(a, Text):
-            item = _text(a, to_px, px_per_pt)
+            item = _text(a, to_px, pk, px_per_pt)
         else:
             item = None
         if item is not None:
@@ -302,6 +305,18 @@ def scene(fig, views3d: dict | None = None) -> tuple[dict, bytes]:
             entry["items"] = _axes2d(ax, to_px, pk, px_per_pt)
         axes.append(entry)
     return {"size": [round(fig.bbox.width), round(height)], "axes": axes}, pk.tobytes()
+
+
+def structure_key(data: dict) -> str:
+    """What a frame's layout is besides its numbers: every item's kind, offsets, sizes and
+    style, with texts' strings left out. Two frames with one key can be combined number by
+    number (the browser's drag prediction relies on it)."""
+    def strip(item):
+        return {k: v for k, v in item.items() if k != "s"}
+
+    axes = [{**{k: v for k, v in ax.items() if k not in ("items", "ticks", "view")},
+             "items": [strip(it) for it in ax["items"]]} for ax in data["axes"]]
+    return json.dumps([data["size"], axes], separators=(",", ":"), sort_keys=True)
 
 
 def background_signature(fig) -> tuple:
