@@ -10,7 +10,9 @@ paint and, for every pointer event, the time until the first paint that shows it
 reports its time per pointer message (frame included). The table (median over runs):
 
     fps            paints showing a new state per second during the drag
-    p50 / p95 ms   pointer event -> paint latency in the page
+    p50 / p95 ms   pointer event -> first paint showing it (during a drag usually the
+                   browser's prediction from the drag Jacobian, see figure_view.js)
+    exact p50      pointer event -> arrival of the kernel's exact frame for it (or a later one)
     kernel ms      kernel time per pointer message (median)
 
 Goal (issue 11): 2-D >= 30 fps, p50 <= 50 ms, p95 <= 100 ms; 3-D orbit >= 30 fps. Prints,
@@ -120,13 +122,17 @@ def measure(page, k, label, orbit):
 
 def stats(page, k, t0, t1, *, local):
     s = page.evaluate(STATS_JS, [k, t0, t1])
-    key = "local" if local else "kernel"
-    paints = [p for p in s["paints"] if p[key]]
+    if local:
+        paints = [p for p in s["paints"] if p["local"]]
+    else:   # a new state on screen: the browser's prediction or a kernel frame
+        paints = [p for p in s["paints"] if p["kernel"] or p.get("predicted")]
     lat = sorted(ms for ms, is_local in s["latencies"] if bool(is_local) == local)
+    exact = sorted(s.get("exact", []))
     dur = (t1 - t0) / 1e3
     kernel = [m for m in s["kernel_ms"]]
     return {"fps": len(paints) / dur if dur > 0 else 0.0,
             "p50": _pct(lat, 50), "p95": _pct(lat, 95), "n": len(lat),
+            "exact50": _pct(exact, 50) if not local else float("nan"),
             "kernel": statistics.median(kernel[-200:]) if (kernel and not local) else float("nan")}
 
 
@@ -157,7 +163,7 @@ def run_once(browser, lab, name, specs):
         rtt = sorted(page.evaluate(PING_JS, 100))
         results[("(transport floor)", "echo")] = {
             "fps": float("nan"), "p50": _pct(rtt, 50), "p95": _pct(rtt, 95), "n": len(rtt),
-            "kernel": float("nan")}
+            "exact50": float("nan"), "kernel": float("nan")}
         for k, (cls, _, label, orbit) in enumerate(specs):
             settle(page, k)
             for what, r in measure(page, k, label, orbit):
@@ -202,14 +208,15 @@ def main(argv=None) -> int:
         lab.stop()
     keys = list(runs[0])
     print(f"\n{'explorer':22s} {'interaction':12s} {'fps':>6s} {'p50 ms':>7s} {'p95 ms':>7s} "
-          f"{'kernel ms':>9s}  goal")
+          f"{'exact p50':>9s} {'kernel ms':>9s}  goal")
     raw = {}
     for key in keys:
         vals = [r[key] for r in runs if key in r]
-        med = {f: statistics.median(v[f] for v in vals) for f in ("fps", "p50", "p95", "kernel")}
+        med = {f: statistics.median(v[f] for v in vals)
+               for f in ("fps", "p50", "p95", "exact50", "kernel")}
         cls, what = key
         if what == "echo":
-            print(f"{cls:22s} {what:12s} {'':>6s} {med['p50']:7.1f} {med['p95']:7.1f} {'':>9s}"
+            print(f"{cls:22s} {what:12s} {'':>6s} {med['p50']:7.1f} {med['p95']:7.1f} {'':>9s} {'':>9s}"
                   "  (an empty kernel round trip: the floor under every latency)")
             raw[f"{cls} {what}"] = {"median": med, "runs": vals}
             continue
@@ -218,7 +225,7 @@ def main(argv=None) -> int:
         else:
             ok = med["fps"] >= 30 and med["p50"] <= 50 and med["p95"] <= 100
         print(f"{cls:22s} {what:12s} {med['fps']:6.1f} {med['p50']:7.1f} {med['p95']:7.1f} "
-              f"{med['kernel']:9.2f}  {'met' if ok else 'MISSED'}")
+              f"{med['exact50']:9.1f} {med['kernel']:9.2f}  {'met' if ok else 'MISSED'}")
         raw[f"{cls} {what}"] = {"median": med, "runs": vals}
     load = os.getloadavg()[0] if hasattr(os, "getloadavg") else float("nan")
     print(f"(median of {len(runs)} runs; 4 s drag at 60 events/s; headless chromium, "

@@ -6,6 +6,13 @@
 // flight (stale positions are dropped: the newest one is sent when the previous frame
 // arrives), so the kernel never queues work. Dragging in a 3-D axes orbits it here (the
 // wheel zooms) at the display's frame rate, and the view is sent back to the kernel.
+// While a 2-D handle is dragged the browser does not wait for the kernel: every drag frame
+// carries the pointer position it was computed for (anchor) and, when its structure is new,
+// the drag Jacobian J = dF/d(pointer) of all its numbers (see Explorer.drag_jacobian); each
+// pointer move is painted in the next animation frame as F(anchor) + J·(pointer - anchor)
+// from the newest kernel frame (exact for artists linear in the handle, first order for the
+// rest), and the kernel's frames correct it as they arrive. After the release only kernel
+// frames are painted, so the final picture is the kernel's.
 // window.__splinelab.views[] holds per-view paint and latency records (for measurements).
 
 const HUB = (window.__splinelab = window.__splinelab || { views: [] });
@@ -60,14 +67,14 @@ function drawMarkers(ctx, m, pts, n, stride) {
   }
 }
 
-function drawText(ctx, it) {
+function drawText(ctx, it, data) {
   ctx.save();
   ctx.font = `${it.size}px "DejaVu Sans", Verdana, sans-serif`;
   ctx.fillStyle = it.color || "black";
   ctx.textAlign = { left: "left", right: "right", center: "center" }[it.ha] || "left";
   ctx.textBaseline = { top: "top", bottom: "bottom", center: "middle", baseline: "alphabetic",
     center_baseline: "middle" }[it.va] || "alphabetic";
-  ctx.translate(it.x, it.y);
+  ctx.translate(data[it.o], data[it.o + 1]);
   if (it.rot) ctx.rotate(-it.rot * Math.PI / 180);
   ctx.fillText(it.s, 0, 0);
   ctx.restore();
@@ -93,7 +100,7 @@ function draw2d(ctx, ax, data) {
         if (it.ec && it.lw > 0) { strokeStyle(ctx, it.ec, it.lw, []); ctx.stroke(); }
       });
     } else if (it.t === "text") {
-      drawText(ctx, it);
+      drawText(ctx, it, data);
     }
     ctx.restore();
   }
@@ -252,7 +259,8 @@ function render({ model, el }) {
   root.appendChild(canvas);
   el.appendChild(root);
   const ctx = canvas.getContext("2d");
-  const stats = { paints: [], latencies: [], kernel_ms: [], rtt: [], sent: 0, frames: 0, el: root };
+  const stats = { paints: [], latencies: [], exact: [], kernel_ms: [], rtt: [], sent: 0,
+    frames: 0, predicted: 0, el: root };
   HUB.views.push(stats);
   root.splinelabStats = stats;
   root.splinelabAxes = () => scene ? scene.axes.map(a => ({ kind: a.kind, bbox: a.bbox, i: a.i })) : null;
@@ -263,6 +271,9 @@ function render({ model, el }) {
   let seq = 0, inflight = [], latest = null, pending = [], frameSeq = -1, paintedSeq = -1;
   let dragging = false, orbit = null, lastViewSent = 0, viewTimer = null;
   let dirty = false;
+  // drag prediction: jac = {key, x, y} (columns), base = {key, anchor} of the newest frame,
+  // pointer = the newest pointer position, pred = the predicted numbers (reused buffer)
+  let jac = null, base = null, pointer = null, pred = null, exactPending = [];
 
   function size() {
     const [W, H] = model.get("size");
@@ -291,12 +302,22 @@ function render({ model, el }) {
     const dv = model.get("scene_data");
     data = dv && dv.byteLength ? new Float32Array(dv.buffer.slice(dv.byteOffset, dv.byteOffset + dv.byteLength))
       : new Float32Array(0);
+    if (scene.jac) {
+      const n = scene.jac.o;
+      jac = { key: scene.key, x: data.subarray(n, 2 * n), y: data.subarray(2 * n, 3 * n) };
+      data = data.subarray(0, n);
+    }
+    base = (dragging && scene.anchor && jac && jac.key === scene.key && jac.x.length === data.length)
+      ? { anchor: scene.anchor } : null;
     for (const ax of scene.axes) {
       if (ax.kind !== "3d") continue;
       const v = views[ax.i];
       if (!v || ax.view.rev > v.rev) views[ax.i] = { elev: ax.view.elev, azim: ax.view.azim, zoom: v ? v.zoom : 1, rev: ax.view.rev };
     }
     if (typeof scene.seq === "number") frameSeq = Math.max(frameSeq, scene.seq);
+    const now = performance.now();
+    for (const p of exactPending.filter(p => p.seq <= frameSeq)) stats.exact.push({ ms: now - p.t, t: now });
+    exactPending = exactPending.filter(p => p.seq > frameSeq);
     if (typeof scene.kernel_ms === "number" && scene.seq > 0) stats.kernel_ms.push(scene.kernel_ms);
     stats.frames += 1;
     ack(scene.seq);
@@ -316,17 +337,31 @@ function render({ model, el }) {
     ctx.fillStyle = "white";
     ctx.fillRect(0, 0, canvas.width, canvas.height);
     if (bg) ctx.drawImage(bg, 0, 0, scene.size[0], scene.size[1]);
+    // while dragging with a valid Jacobian: the frame predicted at the newest pointer
+    const predicting = dragging && base && pointer && jac;
+    let nums = data;
+    if (predicting) {
+      const dx = pointer[0] - base.anchor[0], dy = pointer[1] - base.anchor[1];
+      if (!pred || pred.length !== data.length) pred = new Float32Array(data.length);
+      const jx = jac.x, jy = jac.y;
+      for (let k = 0; k < data.length; k++) pred[k] = data[k] + jx[k] * dx + jy[k] * dy;
+      nums = pred;
+      stats.predicted += 1;
+    }
     for (const ax of scene.axes) {
-      if (ax.kind === "3d") draw3d(ctx, ax, data, views[ax.i]);
-      else draw2d(ctx, ax, data);
+      if (ax.kind === "3d") draw3d(ctx, ax, nums, views[ax.i]);
+      else draw2d(ctx, ax, nums);
     }
     const kernelNew = frameSeq > paintedSeq;
     paintedSeq = frameSeq;
     // every pointer move the painted state already includes gets its mouse-to-pixels time
-    const done = pending.filter(p => p.local ? true : p.seq <= frameSeq);
-    pending = pending.filter(p => !(p.local ? true : p.seq <= frameSeq));
-    for (const p of done) stats.latencies.push({ ms: t - p.t, local: !!p.local, t });
-    stats.paints.push({ t, kernel: kernelNew, local: done.some(p => p.local) });
+    // (a predicted paint includes every move so far)
+    const shown = p => p.local || predicting || p.seq <= frameSeq;
+    const done = pending.filter(shown);
+    pending = pending.filter(p => !shown(p));
+    for (const p of done) stats.latencies.push({ ms: t - p.t, local: !!p.local, predicted: !p.local && !!predicting && p.seq > frameSeq, t });
+    stats.paints.push({ t, kernel: kernelNew, local: done.some(p => p.local),
+      predicted: !!predicting && done.some(p => !p.local) });
     canvas.dataset.paints = String(stats.paints.length);
   }
 
@@ -390,6 +425,7 @@ function render({ model, el }) {
       return;
     }
     dragging = true;
+    jac = null; base = null; pointer = null;
     seq += 1;
     inflight = [{ seq, at: performance.now() }];
     send({ type: "press", x, y, seq });
@@ -409,7 +445,10 @@ function render({ model, el }) {
     }
     seq += 1;
     pending.push({ seq, t: e.timeStamp });
+    exactPending.push({ seq, t: e.timeStamp });
     latest = { x, y, seq };
+    pointer = [x, y];
+    if (base) schedule();   // paint the prediction now, not when the kernel answers
     flush();
   });
 
@@ -417,6 +456,8 @@ function render({ model, el }) {
     if (orbit) { sendView(orbit.i); orbit = null; }
     if (dragging) {
       dragging = false;
+      jac = null; base = null; pointer = null;
+      schedule();
       if (latest !== null) { send({ type: "move", x: latest.x, y: latest.y, seq: latest.seq }); latest = null; }
       const [x, y] = pos(e);
       seq += 1;

@@ -359,7 +359,9 @@ STATS_JS = """
   const inside = x => x.t >= t0 && x.t <= t1 + 150;
   return {paints: s.paints.filter(inside),
           latencies: s.latencies.filter(inside).map(x => [x.ms, x.local]),
-          kernel_ms: s.kernel_ms.slice(), frames: s.frames, sent: s.sent};
+          exact: (s.exact || []).filter(inside).map(x => x.ms),
+          kernel_ms: s.kernel_ms.slice(), frames: s.frames, sent: s.sent,
+          predicted: s.predicted || 0};
 }
 """
 
