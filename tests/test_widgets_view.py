@@ -116,7 +116,9 @@ def test_a_browser_drag_moves_the_handle_sends_frames_and_acks_misses(monkeypatc
     x, y = ex.pixel_position("points", 1)
     ex._on_view_message(None, {"type": "press", "x": x, "y": y, "seq": 1}, [])
     assert ex._dragging == ("points", 1)
-    assert sent.messages == [{"type": "ack", "seq": 1}]   # a press repaints nothing
+    # a press sends the drag's first frame: the state at the handle, with the Jacobian
+    assert sent.scene["seq"] == 1 and "jac" in sent.scene
+    np.testing.assert_allclose(sent.scene["anchor"], [x, y], atol=1e-3)
     target = p1 + [0.5, 0.4]
     tx, ty = css_px(ex, target)
     ex._on_view_message(None, {"type": "move", "x": tx, "y": ty, "seq": 2}, [])
@@ -263,3 +265,54 @@ def test_sliders_are_final_after_a_fast_browser_drag_of_a_tangent(monkeypatch):
     length, angle = ex.tangent_polar("tangents", 1)
     assert ex.controls["length1"].value == pytest.approx(length)
     assert ex.controls["angle1"].value == pytest.approx(angle)
+
+
+def _frame(ex):
+    sc = json.loads(ex.figure_view.scene)
+    buf = data_of(ex)
+    n = sc["jac"]["o"] if "jac" in sc else buf.size
+    return sc, buf[:n].astype(float), buf[n:]
+
+
+# explorers whose every moving artist is linear in the dragged handle (B·P with B fixed)
+LINEAR = [("HermiteExplorer", "P1"), ("SplineExplorer", "P2"), ("CardinalExplorer", "P2"),
+          ("WeightsExplorer", "P1"), ("SurfaceExplorer", "P1"), ("QueryExplorer", "3"),
+          ("AnalyticExplorer", "C"), ("CoefficientExplorer", "n(1)")]
+
+
+@pytest.mark.parametrize("name, label", LINEAR)
+def test_the_browser_prediction_of_a_linear_drag_is_the_kernel_frame(name, label, ns,
+                                                                        monkeypatch):
+    """F(anchor) + J·(pointer - anchor), what figure_view.js paints before the kernel
+    answers, equals the frame the kernel computes for that pointer (to float32 pixels)."""
+    ex = explorer_cases.build(name, ns)
+    _ = ex.widget
+    Sent(ex, monkeypatch)
+    x, y = ex.pixel_position(*ex.locate(label))
+    ex._on_view_message(None, {"type": "press", "x": x, "y": y, "seq": 1}, [])
+    sc0, base, jac = _frame(ex)
+    assert "jac" in sc0 and jac.size == 2 * base.size
+    jx, jy = jac[:base.size].astype(float), jac[base.size:].astype(float)
+    assert np.nanmax(np.abs(jx)) > 0.1            # the drag moves something
+    ax, ay = sc0["anchor"]
+    for k, (px, py) in enumerate([(x + 25, y - 15), (x - 10, y + 30), (x + 40, y + 5)]):
+        ex._on_view_message(None, {"type": "move", "x": px, "y": py, "seq": 2 + k}, [])
+        sc, exact, _ = _frame(ex)
+        assert sc["key"] == sc0["key"]
+        predicted = base + jx * (px - ax) + jy * (py - ay)
+        both = np.isfinite(exact) & np.isfinite(predicted)
+        assert both.sum() > 0.9 * np.isfinite(exact).sum()
+        np.testing.assert_allclose(predicted[both], exact[both], atol=0.02)
+
+
+def test_the_jacobian_probes_leave_the_model_and_the_readout_alone(monkeypatch):
+    ex = W.BezierExplorer([(0, 0), (1, 2), (2, -1), (4, 2)])
+    _ = ex.widget
+    Sent(ex, monkeypatch)
+    before, readout = ex.values("points"), ex.readout.value
+    x, y = ex.pixel_position("points", 2)
+    ex._on_view_message(None, {"type": "press", "x": x, "y": y, "seq": 1}, [])
+    assert "jac" in json.loads(ex.figure_view.scene)
+    np.testing.assert_allclose(ex.values("points"), before, atol=1e-9)
+    assert "P2" in ex.readout.value.split("<br>")[0] and ex.readout.value != readout
+    assert "P2 = (2.000, -1.000)" in ex.readout.value.split("<br>")[0]   # not a probe
