@@ -725,6 +725,9 @@ class Explorer:
                     # the first frame of a drag: the state at the grabbed handle, with the
                     # Jacobian the browser paints the drag with until the kernel catches up
                     self._anchor = self.pixel_position(*self._dragging)
+                    # a move onto the handle itself: the model takes its dragging look
+                    # (some explorers highlight what a drag affects) before the first frame
+                    self.on_motion(self._pointer_event(*self._anchor))
                     self._jac_key = None
                     self._dirty = True
                 elif kind == "move" and self._dragging is not None:

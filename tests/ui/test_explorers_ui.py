@@ -4,8 +4,9 @@ One notebook holds one explorer of every class (tests/explorer_cases.py, the les
 figure sizes). After Run All, for each class with a draggable handle: press on the handle
 (its pixel position comes from the readout, which the kernel writes), drag it, release, and
 check that (1) the kernel saw it: the readout names the handle as the active one at a new
-position, (2) the figure changed: the canvas pixels differ, and (3) the browser painted
-frames the kernel sent during the drag. Then orbit the subdivision surface: the picture
+position, (2) the figure changed: the canvas pixels differ, (3) the browser painted
+frames the kernel sent during the drag, and (4) it painted moves before the kernel answered
+(predicted from the drag Jacobian; the old design waited for the kernel and fails this). Then orbit the subdivision surface: the picture
 turns and the kernel's azimuth slider follows. Screenshots go to build/ui/.
 """
 
@@ -51,6 +52,8 @@ def explorers_page(browser, lab, artifacts):
     page.lab = lab
     errors: list[str] = []
     page.on("pageerror", lambda e: errors.append(str(e)))
+    page.on("console", lambda m: errors.append(f"console {m.type}: {m.text}")
+            if m.type == "error" else None)
     page.page_errors = errors
     open_notebook(page, lab, NAME)
     page.wait_for_timeout(1000)
@@ -118,6 +121,14 @@ def test_drag_a_handle_and_the_kernel_and_the_picture_follow(explorers_page, k, 
     stats = page.evaluate(STATS_JS, [k, t0, t1])
     kernel_paints = [p for p in stats["paints"] if p["kernel"]]
     assert len(kernel_paints) >= 2, f"{name}: only {len(kernel_paints)} frames painted"
+    # the browser painted the drag before the kernel answered: paints predicted from the
+    # drag Jacobian, and pointer moves on screen sooner than the kernel's frames for them
+    predicted = [p for p in stats["paints"] if p.get("predicted")]
+    assert len(predicted) >= 5, f"{name}: only {len(predicted)} paints ahead of the kernel"
+    first = sorted(ms for ms, local in stats["latencies"] if not local)
+    exact = sorted(stats["exact"])
+    assert first and exact and first[len(first) // 2] < exact[len(exact) // 2], (
+        f"{name}: moves reached the screen no sooner than the kernel's frames")
     changed = pixel_difference(before, after)
     assert changed > 0.002, f"{name}: the figure did not change ({changed:.2%} of pixels)"
 
@@ -152,3 +163,7 @@ def test_orbit_a_3d_view(explorers_page, artifacts):
         page.wait_for_timeout(200)
     assert number(azimuth.inner_text()) != az_before, "the kernel's azimuth did not follow"
     assert not page.page_errors, page.page_errors
+
+
+def test_no_errors_in_the_page_after_every_drag_and_orbit(explorers_page):
+    assert not explorers_page.page_errors, explorers_page.page_errors
