@@ -16,7 +16,7 @@ reports its time per pointer message (frame included). The table (median over ru
     kernel ms      kernel time per pointer message (median)
 
 Goal (issue 11): 2-D >= 30 fps, p50 <= 50 ms, p95 <= 100 ms; 3-D orbit >= 30 fps. Prints,
-never asserts. ``SPLINELAB_UI_PORT`` fixes the server port.
+never asserts. ``SPLINELAB_UI_PORTS=LO-HI`` picks the server port in that range.
 """
 
 from __future__ import annotations

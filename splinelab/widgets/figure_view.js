@@ -202,7 +202,8 @@ function draw3d(ctx, ax, data, view) {
       it.rings.forEach((m, f) => {
         let depth = 0;
         for (let k = k0; k < k0 + m; k++) depth += P[3 * k + 2];
-        prims.push({ kind: 0, P, k0, m, depth: depth / m, fc: rgbaOf(data, it.fc + 4 * f), it });
+        if (!it.fcs) it.fcs = it.rings.map((_, g) => rgbaOf(data, it.fc + 4 * g));  // once per frame
+        prims.push({ kind: 0, P, k0, m, depth: depth / m, fc: it.fcs[f], it });
         k0 += m;
       });
     } else if (it.t === "seg3") {
@@ -222,23 +223,39 @@ function draw3d(ctx, ax, data, view) {
     }
   }
   prims.sort((a, b) => a.depth - b.depth);
-  for (const q of prims) {
-    const it = q.it;
-    if (q.kind === 0) {
+  // runs of consecutive primitives with one style become one path: one fill or stroke per
+  // run instead of one per face or segment (what keeps a dense wireframe at the frame rate)
+  for (let r = 0; r < prims.length;) {
+    const q0 = prims[r], it = q0.it;
+    let e = r + 1;
+    if (q0.kind !== 2) {
+      while (e < prims.length && prims[e].kind === q0.kind && prims[e].it === it
+             && (q0.kind === 1 || prims[e].fc === q0.fc)) e++;
+    }
+    if (q0.kind === 0) {
       ctx.beginPath();
-      for (let k = q.k0; k < q.k0 + q.m; k++) {
-        if (k === q.k0) ctx.moveTo(q.P[3 * k], q.P[3 * k + 1]); else ctx.lineTo(q.P[3 * k], q.P[3 * k + 1]);
+      for (let j = r; j < e; j++) {
+        const q = prims[j];
+        for (let k = q.k0; k < q.k0 + q.m; k++) {
+          if (k === q.k0) ctx.moveTo(q.P[3 * k], q.P[3 * k + 1]); else ctx.lineTo(q.P[3 * k], q.P[3 * k + 1]);
+        }
+        ctx.closePath();
       }
-      ctx.closePath(); ctx.fillStyle = q.fc; ctx.fill();
+      ctx.fillStyle = q0.fc; ctx.fill();
       if (it.ec && it.lw > 0) { strokeStyle(ctx, it.ec, it.lw, []); ctx.stroke(); }
-      else { strokeStyle(ctx, q.fc, 0.6, []); ctx.stroke(); }  // no hairline gaps between faces
-    } else if (q.kind === 1) {
-      ctx.beginPath(); ctx.moveTo(q.P[3 * q.k], q.P[3 * q.k + 1]); ctx.lineTo(q.P[3 * q.k + 3], q.P[3 * q.k + 4]);
+      else { strokeStyle(ctx, q0.fc, 0.6, []); ctx.stroke(); }  // no hairline gaps between faces
+    } else if (q0.kind === 1) {
+      ctx.beginPath();
+      for (let j = r; j < e; j++) {
+        const q = prims[j];
+        ctx.moveTo(q.P[3 * q.k], q.P[3 * q.k + 1]); ctx.lineTo(q.P[3 * q.k + 3], q.P[3 * q.k + 4]);
+      }
       strokeStyle(ctx, it.color, it.lw, it.dash); ctx.stroke();
     } else {
-      if (it.lw) { polyline(ctx, q.P, it.n, 3); strokeStyle(ctx, it.color, it.lw, it.dash); ctx.stroke(); }
-      if (it.marker) drawMarkers(ctx, it.marker, q.P, it.n, 3);
+      if (it.lw) { polyline(ctx, q0.P, it.n, 3); strokeStyle(ctx, it.color, it.lw, it.dash); ctx.stroke(); }
+      if (it.marker) drawMarkers(ctx, it.marker, q0.P, it.n, 3);
     }
+    r = e;
   }
   if (ax.title) {
     ctx.font = `12px "DejaVu Sans", Verdana, sans-serif`; ctx.fillStyle = "black";
