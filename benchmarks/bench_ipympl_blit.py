@@ -8,8 +8,9 @@ animated artists, restores the background, draws only them and calls ``canvas.bl
 toolbar is hidden. Its paints are counted by wrapping ``drawImage`` / ``putImageData`` of its
 canvas in the page (ipympl paints every image the kernel sends that way); the latency of a
 pointer event is the time to the first such paint after it, a lower bound (that paint may
-still show an older position). The splinelab explorer is measured as in bench_ui.py, first (ipympl queues every motion
-event in the kernel, which would delay the explorer's frames for seconds after it).
+still show an older position). The splinelab explorer is measured as in bench_ui.py, and
+first (ipympl queues every motion event in the kernel, which would delay the explorer's
+frames for seconds after it).
 Prints, never asserts.
 """
 

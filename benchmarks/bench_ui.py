@@ -216,7 +216,8 @@ def main(argv=None) -> int:
                for f in ("fps", "p50", "p95", "exact50", "kernel")}
         cls, what = key
         if what == "echo":
-            print(f"{cls:22s} {what:12s} {'':>6s} {med['p50']:7.1f} {med['p95']:7.1f} {'':>9s} {'':>9s}"
+            print(f"{cls:22s} {what:12s} {'':>6s} {med['p50']:7.1f} {med['p95']:7.1f} "
+                  f"{'':>9s} {'':>9s}"
                   "  (an empty kernel round trip: the floor under every latency)")
             raw[f"{cls} {what}"] = {"median": med, "runs": vals}
             continue

@@ -123,9 +123,17 @@ def test_a_browser_drag_moves_the_handle_sends_frames_and_acks_misses(monkeypatc
     tx, ty = css_px(ex, target)
     ex._on_view_message(None, {"type": "move", "x": tx, "y": ty, "seq": 2}, [])
     np.testing.assert_allclose(ex.values("points")[1], target, atol=1e-9)
-    assert sent.scene["seq"] == 2 and sent.scene["kernel_ms"] >= 0
+    # the browser's prediction already shows the new state (a Hermite curve is linear in
+    # P1): the kernel only says so, and sends no frame
+    assert sent.messages[-1] == {"type": "ack", "seq": 2, "exact": True}
+    assert sent.scene["seq"] == 1
     ex._on_view_message(None, {"type": "release", "x": tx, "y": ty, "seq": 3}, [])
     assert ex._dragging is None and "P1 = (3.500, 0.400)" in ex.readout.value
+    # the release frame is the kernel's own, with no prediction attached
+    assert sent.scene["seq"] == 3 and sent.scene["kernel_ms"] >= 0
+    assert "jac" not in sent.scene and "anchor" not in sent.scene
+    curve = [it for it in sent.scene["axes"][0]["items"] if it["t"] == "line"]
+    assert any(it["n"] == len(ex.curve_line.get_xydata()) for it in curve)
     # a press on empty canvas grabs nothing: the next move changes nothing and is acked
     ex._on_view_message(None, {"type": "press", "x": 3.0, "y": 3.0, "seq": 4}, [])
     ex._on_view_message(None, {"type": "move", "x": 40.0, "y": 40.0, "seq": 5}, [])
@@ -297,8 +305,9 @@ def test_the_browser_prediction_of_a_linear_drag_is_the_kernel_frame(name, label
     ax, ay = sc0["anchor"]
     for k, (px, py) in enumerate([(x + 25, y - 15), (x - 10, y + 30), (x + 40, y + 5)]):
         ex._on_view_message(None, {"type": "move", "x": px, "y": py, "seq": 2 + k}, [])
-        sc, exact, _ = _frame(ex)
-        assert sc["key"] == sc0["key"]
+        sc, buf = ex.scene_frame()                  # the kernel's exact frame for the move
+        exact = np.frombuffer(buf, dtype=np.float32).astype(float)
+        assert exact.size == base.size
         predicted = base + jx * (px - ax) + jy * (py - ay)
         both = np.isfinite(exact) & np.isfinite(predicted)
         assert both.sum() > 0.9 * np.isfinite(exact).sum()

@@ -20,7 +20,19 @@ part of the figure (frame, ticks, titles, legend) is rendered by matplotlib once
 picture, and again only when limits or titles change; the artists the explorer moves travel
 as pixel coordinates (a few kB per frame) and the browser paints them. A drag in the browser
 comes back through the same ``on_press`` / ``on_motion`` / ``on_release`` methods, with at
-most one pointer message in flight (stale positions are dropped in the browser). 3-D axes
+most two pointer messages in flight (stale positions are dropped in the browser).
+
+The browser does not wait for the kernel to paint a drag (one kernel round trip alone is
+about as long as the whole latency budget). The press frame and every frame whose structure
+is new carry the *drag Jacobian* (``drag_jacobian``): how every number of the frame moves
+with the pointer, measured by two probe moves of ``PROBE_PX``. Each pointer move is painted
+in the browser's next animation frame as F(anchor) + J·(pointer - anchor) from the newest
+kernel frame. That is exact for every artist linear in the dragged handle (curves and
+patches B·P with fixed parameters, their control polygons, tangents and derivatives, handle
+labels) and first order for the rest (knot and weight drags, curvature, arc length, least
+squares refits, clamped or snapped handles); those are corrected as the kernel's exact frames
+arrive, and the frame after the release is always the kernel's. Texts keep the kernel's
+strings during a drag (they move, their numbers are at most one frame old). 3-D axes
 are projected and orbited in the browser (drag rotates, the wheel zooms) and their view is
 sent back (``on_view``). The matplotlib figure itself stays the static picture for exports
 and slide decks.
@@ -149,6 +161,8 @@ class Explorer:
         self._probing = False    # inside ``drag_jacobian``: no readout, no control sync
         self._anchor = None      # CSS pointer position the model's state corresponds to
         self._jac_key = None     # structure key of the last drag Jacobian sent
+        self._jac = None         # its columns (float32 values, as the browser has them)
+        self._sent = None        # (anchor, numbers, texts) of the last drag frame sent
         self._hide_toolbar()
         self.ax = self.make_axes()
         if title:
@@ -452,14 +466,14 @@ class Explorer:
         self.canvas.draw_idle()
 
     def _sync_controls_throttled(self) -> None:
-        # while the browser drags, sliders follow the model at most ten times a second
+        # while the browser drags, sliders follow the model at most four times a second
         # (each slider change is one more message to the browser); the release syncs
         if self._probing:
             self._sync_stale = True
             return
         if self._handling:
             now = time.perf_counter()
-            if now - self._sync_at < self.READOUT_INTERVAL_S:
+            if now - self._sync_at < self.SYNC_INTERVAL_S:
                 self._sync_stale = True
                 return
             self._sync_at = now
@@ -517,6 +531,9 @@ class Explorer:
         return out
 
     READOUT_INTERVAL_S = 0.1  # while the browser drags: at most ten readout updates a second
+    # and at most four slider syncs a second (every slider change re-renders a widget in the
+    # browser, on the thread that paints the drag)
+    SYNC_INTERVAL_S = 0.25
 
     def refresh_readout(self) -> None:
         """Rewrite the readout widget: the text, plus pixel positions in ``data-pixels``.
@@ -611,10 +628,16 @@ class Explorer:
         from .scene import background_png, background_signature
 
         self._dirty = False
-        key = (background_signature(self.fig), self.figure_view.dpr)
         data, buf = self.scene_frame()
         if self._dragging is not None and self._anchor is not None:
             data, buf = self._with_drag_jacobian(data, buf)
+            if data is None:    # the browser's prediction already shows this state
+                self.figure_view.send({"type": "ack", "seq": self._seq if seq is None
+                                       else int(seq), "exact": True})
+                return
+        else:
+            self._sent = None
+        key = (background_signature(self.fig), self.figure_view.dpr)
         data["seq"] = self._seq if seq is None else int(seq)
         with self.figure_view.hold_sync():
             if key != self._background_key:
@@ -627,6 +650,9 @@ class Explorer:
             self.figure_view.scene_data = buf
 
     PROBE_PX = 4.0  # CSS pixels the pointer is moved by to measure the drag Jacobian
+    # a drag frame is not sent when the browser's prediction is this close to it everywhere
+    # (CSS pixels in 2-D axes, data units for 3-D vertices) and its texts are the same
+    PREDICTION_TOL = 0.02
 
     def drag_jacobian(self, anchor) -> tuple[np.ndarray, np.ndarray] | None:
         """d(frame numbers)/d(pointer), by moving the pointer of the drag under way from
@@ -665,9 +691,11 @@ class Explorer:
             return None
         return cols[0], cols[1]
 
-    def _with_drag_jacobian(self, data: dict, buf: bytes) -> tuple[dict, bytes]:
+    def _with_drag_jacobian(self, data: dict, buf: bytes) -> tuple[dict | None, bytes]:
         """The frame of a drag: its pointer ``anchor`` and structure ``key``, plus (when the
-        structure is new) the drag Jacobian's two columns appended to the buffer."""
+        structure is new) the drag Jacobian's two columns appended to the buffer; (None, b"")
+        when the browser's prediction from the last frame sent matches this one (within
+        ``PREDICTION_TOL``, same texts), so nothing needs to travel."""
         import zlib
 
         from .scene import background_signature, structure_key
@@ -676,18 +704,39 @@ class Explorer:
             text = structure_key(d) + repr(background_signature(self.fig))
             return zlib.crc32(text.encode()) & 0x7FFFFFFF
 
+        def texts_of(d):
+            return [it.get("s") for ax in d["axes"] for it in ax.get("items", [])
+                    if it.get("t") == "text"]
+
+        anchor = np.array(self._anchor, dtype=float)
         key = key_of(data)
+        exact = np.frombuffer(buf, dtype=np.float32).astype(float)
+        if key == self._jac_key and self._sent is not None:
+            s_anchor, s_base, s_texts = self._sent
+            jx, jy = self._jac
+            d = anchor - s_anchor
+            predicted = s_base + jx * d[0] + jy * d[1]
+            same_nan = np.array_equal(np.isnan(predicted), np.isnan(exact))
+            if same_nan and texts_of(data) == s_texts:
+                both = ~np.isnan(exact)
+                if not both.any() or np.max(np.abs(predicted[both] - exact[both])) <= \
+                        self.PREDICTION_TOL:
+                    return None, b""
         if key != self._jac_key:
             sig = background_signature(self.fig)
             jac = self.drag_jacobian(self._anchor)
             if background_signature(self.fig) != sig:   # a probe moved sticky limits
                 data, buf = self.scene_frame()
+                exact = np.frombuffer(buf, dtype=np.float32).astype(float)
                 key, jac = key_of(data), None
             if jac is not None:
                 data["jac"] = {"o": len(buf) // 4}
                 buf = b"".join([buf, jac[0].astype(np.float32).tobytes(),
                                 jac[1].astype(np.float32).tobytes()])
+                self._jac = (jac[0].astype(np.float32).astype(float),
+                             jac[1].astype(np.float32).astype(float))
             self._jac_key = key if jac is not None else None
+        self._sent = (anchor, exact, texts_of(data))
         data["anchor"] = [round(float(v), 3) for v in self._anchor]
         data["key"] = key
         return data, buf
@@ -734,6 +783,7 @@ class Explorer:
                     self._anchor = (float(content["x"]), float(content["y"]))
                 elif kind == "release":
                     self._jac_key = None
+                    self._dirty = True     # the release frame is the kernel's, always
             elif kind == "view":
                 self._view_from_browser(int(content["axes"]), float(content["elev"]),
                                         float(content["azim"]))

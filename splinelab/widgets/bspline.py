@@ -180,7 +180,8 @@ class LocalControlExplorer(Explorer):
 
     Controls: ``degree`` slider and ``knots`` dropdown ("uniform" | "clamped").
     ``curve`` is the current `BSpline`; ``changed_segments`` lists the segments (knot span
-    order, 0-based) that moved in the last drag; ``support_segments(i)`` the ones N_i
+    order, 0-based) that moved in the last drag (a mouse drag: since the press);
+    ``support_segments(i)`` the ones N_i
     touches. Knot positions on the curve are marked with small black dots.
     """
 
@@ -210,7 +211,18 @@ class LocalControlExplorer(Explorer):
                           callback=lambda v: self._restructure())
         self.changed_segments: list[int] = []
         self.curve = None
+        self._drag_start = None   # during a mouse drag: the curve at the press
         self.finish()
+
+    def on_press(self, event) -> None:
+        """A mouse drag compares with the curve at the press: the grey ghost stays the shape
+        before the drag and the highlight the segments the whole drag changed."""
+        super().on_press(event)
+        self._drag_start = self.curve if self._dragging is not None else None
+
+    def on_release(self, event) -> None:
+        self._drag_start = None
+        super().on_release(event)
 
     # -- model -------------------------------------------------------------------------
     @property
@@ -244,7 +256,7 @@ class LocalControlExplorer(Explorer):
         self.update()
 
     def recompute(self):
-        old = self.curve
+        old = self.curve if self._drag_start is None else self._drag_start
         self.curve = self.build()
         params = self.segment_parameters()
         samples = [self.curve(t) for t in params]

@@ -11,8 +11,9 @@
 // the drag Jacobian J = dF/d(pointer) of all its numbers (see Explorer.drag_jacobian); each
 // pointer move is painted in the next animation frame as F(anchor) + J·(pointer - anchor)
 // from the newest kernel frame (exact for artists linear in the handle, first order for the
-// rest), and the kernel's frames correct it as they arrive. After the release only kernel
-// frames are painted, so the final picture is the kernel's.
+// rest), and the kernel's frames correct it as they arrive (the kernel sends none, only an
+// "exact" ack, where the prediction already matches). After the release only kernel frames
+// are painted, so the final picture is the kernel's.
 // window.__splinelab.views[] holds per-view paint and latency records (for measurements).
 
 const HUB = (window.__splinelab = window.__splinelab || { views: [] });
@@ -499,7 +500,17 @@ function render({ model, el }) {
 
   model.on("msg:custom", msg => {
     // the kernel handled a message that changed nothing: nothing to repaint for it
-    if (msg && msg.type === "ack") { pending = pending.filter(p => p.local || p.seq > msg.seq); ack(msg.seq); }
+    // (with exact: the state is the one the drag prediction already shows)
+    if (msg && msg.type === "ack") {
+      pending = pending.filter(p => p.local || p.seq > msg.seq);
+      if (msg.exact) {
+        const now = performance.now();
+        for (const p of exactPending.filter(p => p.seq <= msg.seq)) stats.exact.push({ ms: now - p.t, t: now });
+        exactPending = exactPending.filter(p => p.seq > msg.seq);
+        stats.skipped = (stats.skipped || 0) + 1;
+      }
+      ack(msg.seq);
+    }
   });
   model.on("change:scene", loadScene);
   model.on("change:background_id", loadBackground);

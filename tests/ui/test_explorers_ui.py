@@ -4,10 +4,12 @@ One notebook holds one explorer of every class (tests/explorer_cases.py, the les
 figure sizes). After Run All, for each class with a draggable handle: press on the handle
 (its pixel position comes from the readout, which the kernel writes), drag it, release, and
 check that (1) the kernel saw it: the readout names the handle as the active one at a new
-position, (2) the figure changed: the canvas pixels differ, (3) the browser painted
-frames the kernel sent during the drag, and (4) it painted moves before the kernel answered
-(predicted from the drag Jacobian; the old design waited for the kernel and fails this). Then orbit the subdivision surface: the picture
-turns and the kernel's azimuth slider follows. Screenshots go to build/ui/.
+position, (2) the figure changed: the canvas pixels differ, (3) the kernel answered the
+moves during the drag (frames, or acks saying the browser's prediction is exact), and (4)
+the browser painted moves before the kernel answered (predicted from the drag Jacobian; the
+old design waited for the kernel and fails this). Then orbit the subdivision surface: the
+picture turns and the kernel's azimuth slider follows. No page or console errors.
+Screenshots go to build/ui/.
 """
 
 from __future__ import annotations
@@ -120,7 +122,9 @@ def test_drag_a_handle_and_the_kernel_and_the_picture_follow(explorers_page, k, 
         assert (got[1], got[2]) != (old[1], old[2]), f"{name}: {label} did not move"
     stats = page.evaluate(STATS_JS, [k, t0, t1])
     kernel_paints = [p for p in stats["paints"] if p["kernel"]]
-    assert len(kernel_paints) >= 2, f"{name}: only {len(kernel_paints)} frames painted"
+    assert len(kernel_paints) >= 1, f"{name}: no kernel frame painted"
+    # the kernel answered the moves: with a frame, or with "your prediction is exact"
+    assert len(stats["exact"]) >= 5, f"{name}: the kernel confirmed {len(stats['exact'])} moves"
     # the browser painted the drag before the kernel answered: paints predicted from the
     # drag Jacobian, and pointer moves on screen sooner than the kernel's frames for them
     predicted = [p for p in stats["paints"] if p.get("predicted")]
