@@ -325,3 +325,21 @@ def test_the_jacobian_probes_leave_the_model_and_the_readout_alone(monkeypatch):
     np.testing.assert_allclose(ex.values("points"), before, atol=1e-9)
     assert "P2" in ex.readout.value.split("<br>")[0] and ex.readout.value != readout
     assert "P2 = (2.000, -1.000)" in ex.readout.value.split("<br>")[0]   # not a probe
+
+
+def test_a_mouse_drag_of_local_control_compares_with_the_curve_at_the_press(monkeypatch):
+    ex = W.LocalControlExplorer(degree=3, knots="uniform")
+    _ = ex.widget
+    Sent(ex, monkeypatch)
+    at_press = ex.curve_line.get_xydata().copy()
+    x, y = ex.pixel_position("points", 3)
+    ex._on_view_message(None, {"type": "press", "x": x, "y": y, "seq": 1}, [])
+    for k in range(1, 4):
+        ex._on_view_message(None, {"type": "move", "x": x + 10 * k, "y": y, "seq": 1 + k}, [])
+    # the ghost is the shape before the drag, not the one before the last move
+    np.testing.assert_allclose(ex.ghost_line.get_xydata(), at_press)
+    assert ex.changed_segments == ex.support_segments(3)
+    ex._on_view_message(None, {"type": "release", "x": x + 30, "y": y, "seq": 5}, [])
+    ex.drag("points", 3, ex.values("points")[3] + [0.0, 0.1])     # Python: since last change
+    assert ex.changed_segments == ex.support_segments(3)
+    assert not np.allclose(ex.ghost_line.get_xydata(), at_press)
