@@ -293,12 +293,18 @@ function render({ model, el }) {
   // pointer = the newest pointer position, pred = the predicted numbers (reused buffer)
   let jac = null, base = null, pointer = null, pred = null, exactPending = [];
 
+  // no DOM or style writes on the paint path unless the size changed (each one would make
+  // the browser recompute the style of a whole notebook page, every frame)
+  let cssSize = "";
   function size() {
     const [W, H] = model.get("size");
     if (canvas.width !== Math.round(W * dpr) || canvas.height !== Math.round(H * dpr)) {
       canvas.width = Math.round(W * dpr); canvas.height = Math.round(H * dpr);
     }
-    canvas.style.width = W + "px"; canvas.style.height = H + "px";
+    if (cssSize !== W + "x" + H) {
+      cssSize = W + "x" + H;
+      canvas.style.width = W + "px"; canvas.style.height = H + "px";
+    }
   }
 
   function loadBackground() {
@@ -380,7 +386,6 @@ function render({ model, el }) {
     for (const p of done) stats.latencies.push({ ms: t - p.t, local: !!p.local, predicted: !p.local && !!predicting && p.seq > frameSeq, t });
     stats.paints.push({ t, kernel: kernelNew, local: done.some(p => p.local),
       predicted: !!predicting && done.some(p => !p.local) });
-    canvas.dataset.paints = String(stats.paints.length);
   }
 
   function pos(e) {
