@@ -668,17 +668,27 @@ class Explorer:
         drag, curvature, clamped handles) it is the first-order prediction; the kernel's
         exact frame replaces it as soon as it arrives, and the frame after the release is
         always exact."""
-        from .scene import background_signature, structure_key
+        from .scene import background_signature, is_axes3d, structure_key
 
         d0, b0 = self.scene_frame()
         key0, sig0 = structure_key(d0), background_signature(self.fig)
         base = np.frombuffer(b0, dtype=np.float32).astype(float)
         ax, ay = (float(v) for v in anchor)
         cols, h = [], self.PROBE_PX
+        # probes keep the limits (an explorer's sticky limits would otherwise grow for good)
+        limits = [(a, a.get_xlim(), a.get_ylim()) for a in self.fig.axes if not is_axes3d(a)]
+
+        def keep_limits():
+            for a, xl, yl in limits:
+                if (a.get_xlim(), a.get_ylim()) != (xl, yl):
+                    a.set_xlim(xl)
+                    a.set_ylim(yl)
+
         self._probing = True
         try:
             for dx, dy in ((h, 0.0), (0.0, h)):
                 self.on_motion(self._pointer_event(ax + dx, ay + dy))
+                keep_limits()
                 d, b = self.scene_frame()
                 if structure_key(d) != key0 or background_signature(self.fig) != sig0:
                     cols = None
@@ -686,6 +696,7 @@ class Explorer:
                 cols.append((np.frombuffer(b, dtype=np.float32).astype(float) - base) / h)
         finally:
             self.on_motion(self._pointer_event(ax, ay))
+            keep_limits()
             self._probing = False
         if cols is None or background_signature(self.fig) != sig0:
             return None

@@ -266,13 +266,18 @@ class LocalControlExplorer(Explorer):
             self.changed_segments = [j for j, (a, b) in enumerate(zip(before, samples,
                                                                       strict=True))
                                      if np.max(np.abs(a - b)) > 1e-12]
-            if self.changed_segments:
+            if self.changed_segments or self._drag_start is not None:
                 set_line_data(self.ghost_line, np.vstack(before))
         else:
             set_line_data(self.ghost_line, np.empty((0, 2)))
         nan = np.full((1, 2), np.nan)
         set_line_data(self.curve_line, np.vstack(samples))
-        hl = [x for j in self.changed_segments for x in (samples[j], nan)]
+        shown = self.changed_segments
+        if self._drag_start is not None and self._dragging is not None:
+            # a mouse drag highlights from the press on what it can change: the support of
+            # the grabbed point (the same picture all drag long)
+            shown = self.support_segments(self._dragging[1])
+        hl = [x for j in shown for x in (samples[j], nan)]
         set_line_data(self.changed_line, np.vstack(hl) if hl else np.empty((0, 2)))
         set_line_data(self.knot_marks, np.vstack([s[[0, -1]] for s in samples]))
         set_line_data(self.polygon_line, self.values("points"))

@@ -463,7 +463,9 @@ function render({ model, el }) {
       v.elev = Math.max(-90, Math.min(90, orbit.elev + 0.5 * (y - orbit.y)));
       pending.push({ local: true, t: e.timeStamp });
       schedule();
-      if (performance.now() - lastViewSent > 150) sendView(orbit.i);
+      // the kernel follows an orbit twice a second (and at the release): its answer (sliders,
+      // a re-projected 2-D view) costs the page more than the orbit itself
+      if (performance.now() - lastViewSent > 500) sendView(orbit.i);
       return;
     }
     seq += 1;
