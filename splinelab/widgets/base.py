@@ -530,9 +530,9 @@ class Explorer:
                     out[lab] = self.pixel_position(name, i)
         return out
 
-    READOUT_INTERVAL_S = 0.1  # while the browser drags: at most ten readout updates a second
-    # and at most four slider syncs a second (every slider change re-renders a widget in the
-    # browser, on the thread that paints the drag)
+    # while the browser drags: at most five readout updates and four slider syncs a second
+    # (each re-renders a widget in the browser, on the thread that paints the drag)
+    READOUT_INTERVAL_S = 0.2
     SYNC_INTERVAL_S = 0.25
 
     def refresh_readout(self) -> None:

@@ -409,7 +409,9 @@ function render({ model, el }) {
   // unsent one, so the kernel never works through a backlog of stale positions
   const MAX_INFLIGHT = 2;
   function flush() {
-    if (inflight.length >= MAX_INFLIGHT || latest === null) return;
+    // with a drag prediction the paint does not wait for the kernel: one message in flight
+    // is enough and halves the traffic on the page's main thread
+    if (inflight.length >= (base ? 1 : MAX_INFLIGHT) || latest === null) return;
     inflight.push({ seq: latest.seq, at: performance.now() });
     send({ type: "move", x: latest.x, y: latest.y, seq: latest.seq });
     latest = null;
