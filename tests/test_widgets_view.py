@@ -116,14 +116,24 @@ def test_a_browser_drag_moves_the_handle_sends_frames_and_acks_misses(monkeypatc
     x, y = ex.pixel_position("points", 1)
     ex._on_view_message(None, {"type": "press", "x": x, "y": y, "seq": 1}, [])
     assert ex._dragging == ("points", 1)
-    assert sent.messages == [{"type": "ack", "seq": 1}]   # a press repaints nothing
+    # a press sends the drag's first frame: the state at the handle, with the Jacobian
+    assert sent.scene["seq"] == 1 and "jac" in sent.scene
+    np.testing.assert_allclose(sent.scene["anchor"], [x, y], atol=1e-3)
     target = p1 + [0.5, 0.4]
     tx, ty = css_px(ex, target)
     ex._on_view_message(None, {"type": "move", "x": tx, "y": ty, "seq": 2}, [])
     np.testing.assert_allclose(ex.values("points")[1], target, atol=1e-9)
-    assert sent.scene["seq"] == 2 and sent.scene["kernel_ms"] >= 0
+    # the browser's prediction already shows the new state (a Hermite curve is linear in
+    # P1): the kernel only says so, and sends no frame
+    assert sent.messages[-1] == {"type": "ack", "seq": 2, "exact": True}
+    assert sent.scene["seq"] == 1
     ex._on_view_message(None, {"type": "release", "x": tx, "y": ty, "seq": 3}, [])
     assert ex._dragging is None and "P1 = (3.500, 0.400)" in ex.readout.value
+    # the release frame is the kernel's own, with no prediction attached
+    assert sent.scene["seq"] == 3 and sent.scene["kernel_ms"] >= 0
+    assert "jac" not in sent.scene and "anchor" not in sent.scene
+    curve = [it for it in sent.scene["axes"][0]["items"] if it["t"] == "line"]
+    assert any(it["n"] == len(ex.curve_line.get_xydata()) for it in curve)
     # a press on empty canvas grabs nothing: the next move changes nothing and is acked
     ex._on_view_message(None, {"type": "press", "x": 3.0, "y": 3.0, "seq": 4}, [])
     ex._on_view_message(None, {"type": "move", "x": 40.0, "y": 40.0, "seq": 5}, [])
@@ -263,3 +273,73 @@ def test_sliders_are_final_after_a_fast_browser_drag_of_a_tangent(monkeypatch):
     length, angle = ex.tangent_polar("tangents", 1)
     assert ex.controls["length1"].value == pytest.approx(length)
     assert ex.controls["angle1"].value == pytest.approx(angle)
+
+
+def _frame(ex):
+    sc = json.loads(ex.figure_view.scene)
+    buf = data_of(ex)
+    n = sc["jac"]["o"] if "jac" in sc else buf.size
+    return sc, buf[:n].astype(float), buf[n:]
+
+
+# explorers whose every moving artist is linear in the dragged handle (B·P with B fixed)
+LINEAR = [("HermiteExplorer", "P1"), ("SplineExplorer", "P2"), ("CardinalExplorer", "P2"),
+          ("WeightsExplorer", "P1"), ("SurfaceExplorer", "P1"), ("QueryExplorer", "3"),
+          ("AnalyticExplorer", "C"), ("CoefficientExplorer", "n(1)")]
+
+
+@pytest.mark.parametrize("name, label", LINEAR)
+def test_the_browser_prediction_of_a_linear_drag_is_the_kernel_frame(name, label, ns,
+                                                                        monkeypatch):
+    """F(anchor) + J·(pointer - anchor), what figure_view.js paints before the kernel
+    answers, equals the frame the kernel computes for that pointer (to float32 pixels)."""
+    ex = explorer_cases.build(name, ns)
+    _ = ex.widget
+    Sent(ex, monkeypatch)
+    x, y = ex.pixel_position(*ex.locate(label))
+    ex._on_view_message(None, {"type": "press", "x": x, "y": y, "seq": 1}, [])
+    sc0, base, jac = _frame(ex)
+    assert "jac" in sc0 and jac.size == 2 * base.size
+    jx, jy = jac[:base.size].astype(float), jac[base.size:].astype(float)
+    assert np.nanmax(np.abs(jx)) > 0.1            # the drag moves something
+    ax, ay = sc0["anchor"]
+    for k, (px, py) in enumerate([(x + 25, y - 15), (x - 10, y + 30), (x + 40, y + 5)]):
+        ex._on_view_message(None, {"type": "move", "x": px, "y": py, "seq": 2 + k}, [])
+        sc, buf = ex.scene_frame()                  # the kernel's exact frame for the move
+        exact = np.frombuffer(buf, dtype=np.float32).astype(float)
+        assert exact.size == base.size
+        predicted = base + jx * (px - ax) + jy * (py - ay)
+        both = np.isfinite(exact) & np.isfinite(predicted)
+        assert both.sum() > 0.9 * np.isfinite(exact).sum()
+        np.testing.assert_allclose(predicted[both], exact[both], atol=0.02)
+
+
+def test_the_jacobian_probes_leave_the_model_and_the_readout_alone(monkeypatch):
+    ex = W.BezierExplorer([(0, 0), (1, 2), (2, -1), (4, 2)])
+    _ = ex.widget
+    Sent(ex, monkeypatch)
+    before, readout = ex.values("points"), ex.readout.value
+    x, y = ex.pixel_position("points", 2)
+    ex._on_view_message(None, {"type": "press", "x": x, "y": y, "seq": 1}, [])
+    assert "jac" in json.loads(ex.figure_view.scene)
+    np.testing.assert_allclose(ex.values("points"), before, atol=1e-9)
+    assert "P2" in ex.readout.value.split("<br>")[0] and ex.readout.value != readout
+    assert "P2 = (2.000, -1.000)" in ex.readout.value.split("<br>")[0]   # not a probe
+
+
+def test_a_mouse_drag_of_local_control_compares_with_the_curve_at_the_press(monkeypatch):
+    ex = W.LocalControlExplorer(degree=3, knots="uniform")
+    _ = ex.widget
+    Sent(ex, monkeypatch)
+    at_press = ex.curve_line.get_xydata().copy()
+    x, y = ex.pixel_position("points", 3)
+    ex._on_view_message(None, {"type": "press", "x": x, "y": y, "seq": 1}, [])
+    for k in range(1, 4):
+        ex._on_view_message(None, {"type": "move", "x": x + 10 * k, "y": y, "seq": 1 + k}, [])
+    # the ghost is the shape before the drag, not the one before the last move
+    np.testing.assert_allclose(ex.ghost_line.get_xydata(), at_press)
+    assert ex.changed_segments == ex.support_segments(3)
+    ex._on_view_message(None, {"type": "release", "x": x + 30, "y": y, "seq": 5}, [])
+    ex.drag("points", 3, ex.values("points")[3] + [0.0, 0.1])     # Python: since last change
+    assert ex.changed_segments == ex.support_segments(3)
+    assert not np.allclose(ex.ghost_line.get_xydata(), at_press)

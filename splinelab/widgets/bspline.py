@@ -157,7 +157,8 @@ class LocalControlExplorer(Explorer):
 
     Controls: ``degree`` slider and ``knots`` dropdown ("uniform" | "clamped").
     ``curve`` is the current `BSpline`; ``changed_segments`` lists the segments (knot span
-    order, 0-based) that moved in the last drag; ``support_segments(i)`` the ones N_i
+    order, 0-based) that moved in the last drag (a mouse drag: since the press);
+    ``support_segments(i)`` the ones N_i
     touches. Knot positions on the curve are marked with small black dots.
     """
 
@@ -187,7 +188,18 @@ class LocalControlExplorer(Explorer):
                           callback=lambda v: self._restructure())
         self.changed_segments: list[int] = []
         self.curve = None
+        self._drag_start = None   # during a mouse drag: the curve at the press
         self.finish()
+
+    def on_press(self, event) -> None:
+        """A mouse drag compares with the curve at the press: the grey ghost stays the shape
+        before the drag and the highlight the segments the whole drag changed."""
+        super().on_press(event)
+        self._drag_start = self.curve if self._dragging is not None else None
+
+    def on_release(self, event) -> None:
+        self._drag_start = None
+        super().on_release(event)
 
     # -- model -------------------------------------------------------------------------
     @property
@@ -221,7 +233,7 @@ class LocalControlExplorer(Explorer):
         self.update()
 
     def recompute(self):
-        old = self.curve
+        old = self.curve if self._drag_start is None else self._drag_start
         self.curve = self.build()
         params = self.segment_parameters()
         samples = [self.curve(t) for t in params]
@@ -231,13 +243,18 @@ class LocalControlExplorer(Explorer):
             self.changed_segments = [j for j, (a, b) in enumerate(zip(before, samples,
                                                                       strict=True))
                                      if np.max(np.abs(a - b)) > 1e-12]
-            if self.changed_segments:
+            if self.changed_segments or self._drag_start is not None:
                 set_line_data(self.ghost_line, np.vstack(before))
         else:
             set_line_data(self.ghost_line, np.empty((0, 2)))
         nan = np.full((1, 2), np.nan)
         set_line_data(self.curve_line, np.vstack(samples))
-        hl = [x for j in self.changed_segments for x in (samples[j], nan)]
+        shown = self.changed_segments
+        if self._drag_start is not None and self._dragging is not None:
+            # a mouse drag highlights from the press on what it can change: the support of
+            # the grabbed point (the same picture all drag long)
+            shown = self.support_segments(self._dragging[1])
+        hl = [x for j in shown for x in (samples[j], nan)]
         set_line_data(self.changed_line, np.vstack(hl) if hl else np.empty((0, 2)))
         set_line_data(self.knot_marks, np.vstack([s[[0, -1]] for s in samples]))
         set_line_data(self.polygon_line, self.values("points"))
