@@ -408,10 +408,20 @@ function render({ model, el }) {
   // at most MAX_INFLIGHT pointer messages wait for the kernel; newer positions replace an
   // unsent one, so the kernel never works through a backlog of stale positions
   const MAX_INFLIGHT = 2;
+  // while the browser predicts a drag, the kernel is asked at most this often
+  const PREDICTED_MOVE_MS = 100;
+  let lastMoveAt = -Infinity, paceTimer = null;
   function flush() {
     // with a drag prediction the paint does not wait for the kernel: one message in flight
     // is enough and halves the traffic on the page's main thread
     if (inflight.length >= (base ? 1 : MAX_INFLIGHT) || latest === null) return;
+    const gap = performance.now() - lastMoveAt;
+    if (base && gap < PREDICTED_MOVE_MS) {  // the paint does not need the kernel: pace it
+      if (!paceTimer) paceTimer = setTimeout(() => { paceTimer = null; flush(); },
+                                             PREDICTED_MOVE_MS - gap);
+      return;
+    }
+    lastMoveAt = performance.now();
     inflight.push({ seq: latest.seq, at: performance.now() });
     send({ type: "move", x: latest.x, y: latest.y, seq: latest.seq });
     latest = null;
