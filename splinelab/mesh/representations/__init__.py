@@ -29,7 +29,6 @@ __all__ = ["Representation", "convert", "QUERIES", "REPRESENTATIONS", "PolygonLi
            "FaceVertex", "EdgeList", "VertexVertex", "WingedEdge", "RenderDynamic", "HalfEdge",
            "renumber_by_first_appearance"]
 
-from .half_edge_ops import collapse_edge as half_edge_collapse  # noqa: E402
-from .half_edge_ops import split_edge as half_edge_split  # noqa: E402
+from .half_edge_ops import half_edge_collapse, half_edge_split  # noqa: E402
 
 __all__ += ["half_edge_split", "half_edge_collapse"]

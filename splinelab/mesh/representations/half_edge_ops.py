@@ -8,7 +8,7 @@ immutability, a plain O(n) memory copy that reads no topology) and count in the 
 ``touched`` every stored element the surgery reads or writes, so the cost can be measured:
 it is a constant times the valences involved, independent of the mesh size.
 
-``split_edge(he, a, b, t)`` inserts vertex m = (1 - t) p_a + t p_b into edge ab; its index is
+``half_edge_split(he, a, b, t)`` inserts vertex m = (1 - t) p_a + t p_b into edge ab; its index is
 V (appended), the new edge m-max(a, b) is edge E. Edge e = ab becomes min(a, b)-m:
 
     before   2e: lo -> hi (face f0)            2e+1: hi -> lo (face f1)
@@ -19,7 +19,7 @@ except the one in front of 2e+1). With ``triangles`` each triangle beside the ed
 from m to its opposite corner c (new edge c-m, new face appended), as
 `splinelab.mesh.split_edge` does.
 
-``collapse_edge(he, a, b, t)`` merges b into a at (1 - t) p_a + t p_b. A triangle beside the
+``half_edge_collapse(he, a, b, t)`` merges b into a at (1 - t) p_a + t p_b. A triangle beside the
 edge (a, b, c) vanishes and its two other edges fold into one: the half c -> a of the triangle
 is kept and takes the place of c -> b in the face across (``sub``); likewise a -> d of a
 triangle (b, a, d) replaces b -> d. Every other predecessor of a removed half is relinked
@@ -51,7 +51,7 @@ from .._link import check_link_condition
 from .base import IDX
 from .half_edge import HalfEdge
 
-__all__ = ["split_edge", "collapse_edge"]
+__all__ = ["half_edge_split", "half_edge_collapse"]
 
 
 class _Surgery:
@@ -236,7 +236,7 @@ def _cut(s: _Surgery, x, edge, new_face) -> None:
     s.put(s.fh, f, z)
 
 
-def split_edge(he: HalfEdge, a: int, b: int, t: float = 0.5, *,
+def half_edge_split(he: HalfEdge, a: int, b: int, t: float = 0.5, *,
                triangles: bool = False) -> HalfEdge:
     """Insert vertex (1 - t) p_a + t p_b (index V) into edge ab, rewiring O(valence)
     pointers (module docstring); the same surface as `splinelab.mesh.split_edge`.
@@ -321,7 +321,7 @@ def _merged_face(vs, a, b) -> tuple[int, ...]:
     return tuple(v for i, v in enumerate(g) if v != g[i - 1])
 
 
-def collapse_edge(he: HalfEdge, a: int, b: int, t: float = 0.5) -> HalfEdge:
+def half_edge_collapse(he: HalfEdge, a: int, b: int, t: float = 0.5) -> HalfEdge:
     """Merge vertex b into a, placed at (1 - t) p_a + t p_b, by O(valence) pointer surgery;
     the same surface as `splinelab.mesh.collapse_edge` up to the vertex numbering (module
     docstring: the last vertex takes b's index). V, E, F change by -1, -1 - k, -k for the k
