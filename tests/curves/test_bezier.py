@@ -251,6 +251,8 @@ def test_bounding_box_exact_vs_dense_sampling():
         assert np.allclose(box, [dense.min(axis=0), dense.max(axis=0)], atol=1e-8)
 
 
+# quad asked for 1e-14 reports that round-off stops it short; the assert holds it to 1e-12
+@pytest.mark.filterwarnings("ignore:The occurrence of roundoff error")
 def test_arc_length_vs_scipy_quad_and_line():
     integrate = pytest.importorskip("scipy.integrate")
     curve = random_curve(5, 3)

@@ -278,6 +278,8 @@ def test_bspline_and_nurbs_transforms_stay_in_the_spline_family():
 
 # -- arc length ---------------------------------------------------------------------
 
+# quad asked for 1e-14 reports that round-off stops it short; the assert holds it to 1e-12
+@pytest.mark.filterwarnings("ignore:The occurrence of roundoff error")
 def test_arc_length_of_exact_quarter_circle_and_generic_curve_vs_quad():
     integrate = pytest.importorskip("scipy.integrate")
     quarter = sl.RationalBezier([[1, 0], [1, 1], [0, 1]], [1, np.sqrt(0.5), 1])
