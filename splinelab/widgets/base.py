@@ -20,7 +20,8 @@ part of the figure (frame, ticks, titles, legend) is rendered by matplotlib once
 picture, and again only when limits or titles change; the artists the explorer moves travel
 as pixel coordinates (a few kB per frame) and the browser paints them. A drag in the browser
 comes back through the same ``on_press`` / ``on_motion`` / ``on_release`` methods, with at
-most two pointer messages in flight (stale positions are dropped in the browser).
+most two pointer messages in flight, one every 100 ms at most while the browser predicts
+(stale positions are dropped in the browser).
 
 The browser does not wait for the kernel to paint a drag (one kernel round trip alone is
 about as long as the whole latency budget). The press frame and every frame whose structure

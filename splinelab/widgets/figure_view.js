@@ -4,7 +4,8 @@
 // the moving artists (2-D: CSS-pixel polylines, markers, polygons, texts; 3-D: vertices and a
 // view). Dragging a 2-D handle sends the pointer to the kernel with at most one message in
 // flight (stale positions are dropped: the newest one is sent when the previous frame
-// arrives), so the kernel never queues work. Dragging in a 3-D axes orbits it here (the
+// arrives, and at most every PREDICTED_MOVE_MS while the browser predicts), so the kernel
+// never queues work and the page's main thread stays free for pointer events. Dragging in a 3-D axes orbits it here (the
 // wheel zooms) at the display's frame rate, and the view is sent back to the kernel.
 // While a 2-D handle is dragged the browser does not wait for the kernel: every drag frame
 // carries the pointer position it was computed for (anchor) and, when its structure is new,

@@ -2,7 +2,8 @@
 
 The ES module (``figure_view.js``, shipped inside the package, no build step) paints the
 static background PNG and the frames of `splinelab.widgets.scene` on a canvas, sends 2-D
-pointer drags to the kernel (at most two messages in flight, stale positions dropped),
+pointer drags to the kernel (at most two messages in flight, one per 100 ms while it
+predicts; stale positions dropped),
 paints each drag move at once from the frame's drag Jacobian (``Explorer.drag_jacobian``)
 until the kernel's exact frame arrives, and orbits 3-D axes itself. Traits: ``size`` (CSS
 px), ``background`` (PNG) with ``background_id``,
