@@ -2,7 +2,7 @@
 
 The box-cylinder (DTU slides, figures of the vertex-vertex and winged-edge meshes) is a
 four-sided box whose caps are fans: vertices 0-3 are the top square, 4-7 the bottom square,
-8 and 9 the top and bottom centres. The notes say 8 and 9 "have four connected vertices
+8 and 9 the top and bottom centres. [MESH] says 8 and 9 "have four connected vertices
 rather than five": so every other vertex has five neighbours, which happens exactly when
 each side square is cut into two triangles by a diagonal and all four diagonals turn the
 same way (top vertex i joins bottom vertex i-1). Hence V = 10, E = 24, F = 16 triangles,

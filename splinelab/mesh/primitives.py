@@ -1,6 +1,6 @@
 """Mesh primitives: the predefined meshes a modeling environment starts from.
 
-The notes list cubes, pyramids, cylinders, spheres and 2D primitives (squares, triangles,
+[MESH] lists cubes, pyramids, cylinders, spheres and 2D primitives (squares, triangles,
 disks). Every primitive here is a 3-D `Mesh` whose faces run counter-clockwise seen from
 outside (the flat ones face +z); the solids are closed, so V - E + F = 2.
 """

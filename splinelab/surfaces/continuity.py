@@ -12,7 +12,8 @@ the derivative of b entering from its edge (+Q_u on "u0", -Q_u on "u1", ...):
   t x d_a and t x d_b (t the edge tangent) are equal. If d_a = k d_b with one constant k > 0
   the join is G1 ("C1 up to scale", `ratio` = k).
 
-The notes say "G1: collinear only". That is not enough: collinear control-point pairs with
+[UCT] asks C1 for collinear, equidistant control points and so leaves G1 as "collinear
+only" (lessons/ERRATA.md, entry 27). That is not enough: collinear control-point pairs with
 ratios k_j that change along the edge give d_a = sum_j B_j(s) k_j D_j, which is generally not
 in the plane of t and d_b = sum_j B_j(s) D_j (see tests and lesson 15). A common ratio k
 (or, more generally, d_a = k(s) d_b + h(s) t) is what G1 needs.

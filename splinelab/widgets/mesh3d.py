@@ -8,7 +8,7 @@ control mesh) is drawn as wire edges, and extraordinary vertices as dots. The re
 V, E, F and V - E + F of the current mesh.
 
 `SubdivisionExplorer` is a MeshExplorer over a control mesh with a ``level`` slider and a
-``scheme`` dropdown (Catmull–Clark, Doo–Sabin, the notes' Doo–Sabin rule); levels are
+``scheme`` dropdown (Catmull–Clark, Doo–Sabin, the Doo–Sabin rule of [UCT]); levels are
 computed once and cached.
 """
 

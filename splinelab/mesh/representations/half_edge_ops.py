@@ -1,6 +1,6 @@
 """Edge split and edge collapse as local pointer surgery on a `HalfEdge` mesh.
 
-The notes say of the pointer schemes that "split and merge operations can be done quickly":
+[MESH] says of the pointer schemes that "split and merge operations can be done quickly":
 in a half-edge mesh an operation on edge ab only rewrites the pointers of the half-edges
 around a, b and the faces beside the edge, never the rest of the mesh. These functions do
 exactly that on a copy of the arrays (the input stays unchanged; the copy is the price of
