@@ -546,12 +546,13 @@ check(sp.cancel(pencil.subs(tau, -3) / (3 * x**2 - 4 * y**2 + 1)).is_number,
 # %% [markdown] slideshow={"slide_type": "subslide"}
 # ### The library mirror
 #
-# `sl.analytic.conic_through_points(points)` solves the same system numerically (SVD null space) and reports
-# the type; the same three examples come out the same.
+# `sl.analytic.conic_through_points(points)` solves the same system numerically (SVD null
+# space) and reports the type; the same three examples come out the same.
 
 # %% slideshow={"slide_type": "fragment"}
 for kind, pts5 in examples.items():
-    print(kind, "→", sl.analytic.conic_through_points(np.array(pts5, dtype=float)).kind)
+    conic = sl.analytic.conic_through_points(np.array(pts5, dtype=float))
+    print(kind, "→", conic.kind)
 
 # %% slideshow={"slide_type": "skip"} tags=["check"]
 for kind, pts5 in examples.items():

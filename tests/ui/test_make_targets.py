@@ -50,9 +50,28 @@ def checkout(tmp_path_factory) -> Path:
     return dest
 
 
+def make_command(checkout: Path, *targets: str, **variables) -> list[str]:
+    """``make -C copy TARGET...`` on the project's environment, which make must never
+    rebuild: the copy's pyproject.toml may be newer than a stamp, and an editable reinstall
+    from the copy would point the environment at a temporary directory. ``-o`` marks the
+    environment's files as old, so make takes them as they are."""
+    keep = [f"-o{VENV / 'bin' / 'python'}"] + [f"-o{stamp}" for stamp in
+                                               sorted(VENV.glob(".stamp-*"))]
+    return ["make", "-C", str(checkout), *keep, *targets, f"VENV={VENV}",
+            *(f"{k}={v}" for k, v in variables.items())]
+
+
+@pytest.fixture(scope="module", autouse=True)
+def environment_untouched():
+    """The project's environment still imports splinelab from this checkout afterwards."""
+    yield
+    where = subprocess.run([sys.executable, "-c", "import splinelab; print(splinelab.__file__)"],
+                           cwd="/", capture_output=True, text=True).stdout.strip()
+    assert where.startswith(str(ROOT)), f"the environment now imports splinelab from {where}"
+
+
 def make(checkout: Path, *targets: str, **variables) -> subprocess.CompletedProcess:
-    args = [f"VENV={VENV}", *(f"{k}={v}" for k, v in variables.items())]
-    proc = subprocess.run(["make", "-C", str(checkout), *targets, *args],
+    proc = subprocess.run(make_command(checkout, *targets, **variables),
                           capture_output=True, text=True, timeout=900)
     assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
     assert "pip" not in proc.stdout, "make reinstalled the environment: " + proc.stdout[-2000:]
@@ -113,8 +132,8 @@ def test_make_feedback_writes_a_page_per_student_without_hidden_tests(graded):
 def test_make_lab_serves_the_students_lessons_and_released_exercises(checkout, graded):
     port, token = free_port(), secrets.token_hex(16)
     env = dict(os.environ, JUPYTER_TOKEN=token)
-    proc = subprocess.Popen(["make", "-C", str(checkout), "lab", f"VENV={VENV}", f"PORT={port}"],
-                            env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+    proc = subprocess.Popen(make_command(checkout, "lab", PORT=port), env=env,
+                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
                             start_new_session=True)
     try:
         listing = None
