@@ -106,7 +106,7 @@ def join(dirs: list[Path], pid: int | None = None) -> None:
     """Move a process (default: this one) into the cgroups; safe between fork and exec."""
     data = str(pid or os.getpid()).encode()
     for d in dirs:
-        fd = os.open(str(d / "cgroup.procs"), os.O_WRONLY)
+        fd = os.open(str(d / "cgroup.procs"), os.O_WRONLY | os.O_TRUNC)  # (as `echo pid >`)
         try:
             os.write(fd, data)
         finally:
