@@ -92,7 +92,7 @@ def show_parametrizations(points):
 
 
 Q_turn = np.array([[0, 0], [1, 2], [1.3, 2.2], [1.5, 2.1], [5, 2], [6, 0.0]])
-assert np.all(np.diff(Q_turn[:, 0]) > 0)  # distinct points: every parametrization exists
+check(np.all(np.diff(Q_turn[:, 0]) > 0), "the points are distinct: every parametrization exists")
 
 # %% [markdown] slideshow={"slide_type": "subslide"}
 # ### Three parametrizations, the same six points
@@ -117,8 +117,8 @@ def self_intersects(q):
     return bool(np.any((den != 0) & (s > 0) & (s < 1) & (r > 0) & (r < 1)))
 
 
-assert self_intersects(np.array([[0, 0], [1, 1], [1, 0], [0, 1.0]]))  # the detector works
-assert not self_intersects(np.column_stack([T, T**2]))
+check(self_intersects(np.array([[0, 0], [1, 1], [1, 0], [0, 1.0]])), "the detector finds a crossing")
+check(not self_intersects(np.column_stack([T, T**2])), "and none on a parabola")
 curves = {par: fit.interpolate(Q_turn, 3, parametrization=par)(T) for par in fit.PARAMETRIZATIONS}
 check(self_intersects(curves["uniform"]), "uniform parameters: the interpolant loops")
 check(not self_intersects(curves["centripetal"]) and curves["centripetal"][:, 1].min() > -1e-9,
@@ -166,8 +166,8 @@ check(all(kv_turn[k] <= u_turn[k] <= kv_turn[k + 4] for k in range(len(u_turn)))
 Q_walk = np.cumsum(np.random.default_rng(20).normal(size=(24, 2)), axis=0)
 u_walk = fit.parameters(Q_walk, "centripetal")
 N_walk = fit.collocation_matrix(u_walk, fit.averaging_knots(u_walk, 3), 3)
-assert N_walk.shape == (24, 24)  # square: one control point per data point
-assert np.allclose(N_walk.sum(axis=1), 1)  # each row: the basis functions sum to 1
+check(N_walk.shape == (24, 24), "N is square: one control point per data point")
+check(np.allclose(N_walk.sum(axis=1), 1), "each row of N sums to 1 (partition of unity)")
 
 
 def show_band(matrix):
@@ -227,9 +227,9 @@ check_equal(sp.hessian(E, list(c)), 2 * A.T * A,
 s_wave = np.linspace(0, 2 * np.pi, 400)
 Q_wave = np.column_stack([np.cos(s_wave), np.sin(s_wave)]) * (1 + 0.3 * np.cos(5 * s_wave))[:, None]
 u_wave = fit.parameters(Q_wave)
-assert np.allclose(Q_wave[0], Q_wave[-1])  # a closed flower, sampled once round
+check(np.allclose(Q_wave[0], Q_wave[-1]), "the flower is closed, sampled once round")
 lsq = fit.least_squares(Q_wave, 14, 3)
-assert lsq.n_ctrl == 14 and lsq.knots.size == 18
+check(lsq.n_ctrl == 14 and lsq.knots.size == 18, "14 control points, 14 + 3 + 1 = 18 knots")
 N_lsq = fit.collocation_matrix(u_wave, lsq.knots, 3)
 residual = Q_wave - lsq(u_wave)
 check_close(lsq([0.0, 1.0]), Q_wave[[0, -1]], "the least-squares curve keeps both end points")
@@ -250,7 +250,8 @@ check(all(np.any((u_wave >= a) & (u_wave < b)) for a, b in zip(kv_lsq[3:14], kv_
 n_values = np.array([8, 10, 14, 20, 28, 40, 56, 80])
 max_error = np.array([fit.fit_error(fit.least_squares(Q_wave, n, 3), Q_wave, u_wave).max()
                       for n in n_values])
-assert max_error.shape == n_values.shape and np.all(max_error > 0)
+check(max_error.shape == n_values.shape and np.all(max_error > 0),
+      "one positive error per control-point count")
 
 
 def show_error_curve():
@@ -305,7 +306,7 @@ check_equal(D2 * line, sp.zeros(3, 1), "equally spaced points on a line cost not
 rng = np.random.default_rng(7)
 x_noisy = np.linspace(0, 8, 60)
 Q_noisy = np.column_stack([x_noisy, np.sin(x_noisy) + 0.15 * rng.normal(size=60)])
-assert Q_noisy.shape == (60, 2)
+check(Q_noisy.shape == (60, 2), "60 noisy points in the plane")
 
 
 def show_smoothing():
@@ -365,12 +366,12 @@ check_close(e.curve(e.params), e.values("data"), "after a drag the interpolant s
             "through the moved point", atol=1e-12)
 e.controls["method"].value = "least squares"
 e.controls["n_ctrl"].value = 5
-assert e.curve.n_ctrl == 5
+check(e.curve.n_ctrl == 5, "the slider sets 5 control points")
 check("5 control points" in e.readout_text and e.errors.max() > 0.1,
       "least squares with 5 control points misses points, and the readout says by how much")
 e.controls["method"].value = "smoothing"
 e.controls["log_lam"].value = 4.0
-assert "λ = 1e+04" in e.readout_text
+check("λ = 1e+04" in e.readout_text, "the readout shows λ = 1e+04")
 check(np.abs(np.diff(e.curve.control_points, n=2, axis=0)).max() < 0.05,
       "smoothing with λ = 10⁴: the control polygon is almost straight")
 e.controls["method"].value = "least squares"
