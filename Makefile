@@ -18,11 +18,37 @@ HUB_PORT     ?= 9200
 HUB_SPAWN_PORTS ?= 9210-9249
 CHP          := hub/node_modules/.bin/configurable-http-proxy
 COURSE ?= build/course
+# the course tooling (lessons, editions, slides, grading): one command line
+COURSE_CLI := $(PY) -m splinelab_course
 JUPYTER_LAB := MPLBACKEND= $(abspath $(BIN))/jupyter lab --allow-root --no-browser \
 	--ip=127.0.0.1 --port=$(PORT)
 
-.PHONY: lab lab-instructor test test-ui bench-ui slides bench bench-grading release autograde feedback \
-	lint clean hub hub-env hub-down test-hub
+.PHONY: help lab lab-instructor test test-ui bench-ui slides bench bench-grading release autograde \
+	feedback lint clean clean-course hub hub-env hub-down test-hub
+
+# the first target: `make` alone lists the targets and the variables they read
+help:
+	@echo "splinelab: make TARGET [VARIABLE=value ...]"
+	@echo ""
+	@echo "  lab              the student's course in JupyterLab (build/course/; PORT=$(PORT))"
+	@echo "  lab-instructor   the whole checkout with speaker notes, RISE and the formgrader"
+	@echo "  test             unit, property, symbolic-vs-numeric, grading tests and every lesson"
+	@echo "  test-ui          the real-browser tests (Debian chromium; SPLINELAB_UI_PORTS=LO-HI)"
+	@echo "  slides           every lesson as an offline reveal.js deck in build/slides/"
+	@echo "  release          the student versions of the exercises (exercises/release/)"
+	@echo "  autograde        grade exercises/submitted/ in the sandbox (grades.csv)"
+	@echo "  feedback         one offline feedback page per student and assignment"
+	@echo "  bench            speed and accuracy against scipy, bezier, geomdl and trimesh"
+	@echo "  bench-ui         repaints per second and latency of every explorer in the browser"
+	@echo "  bench-grading    grading throughput (submissions per minute)"
+	@echo "  hub / hub-down   the course on a local JupyterHub (root; HUB_STUDENTS=$(HUB_STUDENTS),"
+	@echo "                   HUB_PORT=$(HUB_PORT)), and its removal"
+	@echo "  test-hub         a hub's release, submit, grade and feedback round trip in chromium"
+	@echo "  lint             ruff"
+	@echo "  clean            generated files; keeps build/course/ (a student's edited notebooks)"
+	@echo "  clean-course     also deletes build/course/, edited notebooks included"
+	@echo ""
+	@echo "  PYTHON=$(PYTHON) VENV=$(VENV) COURSE=$(COURSE)"
 
 $(PY):
 	$(PYTHON) -m venv $(VENV)
@@ -33,10 +59,10 @@ $(VENV)/.stamp-%: pyproject.toml | $(PY)
 	touch $@
 
 # The student's course: student-edition lessons and released exercises in $(COURSE)
-# (scripts/editions.py; a notebook the student edited is kept), served with etc/student/
+# (python -m splinelab_course student; a notebook the student edited is kept), served with etc/student/
 # (no news pop-up; nbgrader's validate and assignment list, no instructor tools).
 lab: $(VENV)/.stamp-lab
-	$(PY) scripts/editions.py student --out $(COURSE)
+	$(COURSE_CLI) student --out $(COURSE)
 	cd $(COURSE) && JUPYTER_CONFIG_PATH=$(CURDIR)/etc/student $(JUPYTER_LAB) \
 		--ServerApp.root_dir=.
 
@@ -66,7 +92,7 @@ UV := $(HUB_UV_DIR)/bin/uv
 $(UV):
 	$(PYTHON) -m pip --disable-pip-version-check -q install --target $(HUB_UV_DIR) "uv>=0.5"
 
-$(HUB_VENV)/.stamp: pyproject.toml $(shell find splinelab -name '*.py') | $(UV)
+$(HUB_VENV)/.stamp: pyproject.toml $(shell find splinelab splinelab_course -name '*.py') | $(UV)
 	$(UV) venv -q --allow-existing --python $(HUB_PYTHON) $(HUB_VENV)
 	$(UV) pip install -q --compile-bytecode --python $(HUB_VENV)/bin/python \
 		--reinstall-package splinelab ".[lab,hub]"
@@ -94,26 +120,33 @@ test-hub: $(VENV)/.stamp-all hub-env
 		$(PY) -m pytest tests/hub -q -p no:randomly
 
 slides: $(VENV)/.stamp-lab
-	$(PY) scripts/build_slides.py
+	$(COURSE_CLI) slides
 
 bench: $(VENV)/.stamp-all
 	$(PY) benchmarks/run.py
 
 release: $(VENV)/.stamp-grading
-	$(PY) scripts/grading.py release
+	$(COURSE_CLI) release
 
 autograde: $(VENV)/.stamp-grading
-	$(PY) scripts/grading.py autograde
+	$(COURSE_CLI) autograde
 
 feedback: $(VENV)/.stamp-grading
-	$(PY) scripts/grading.py feedback
+	$(COURSE_CLI) feedback
 
 bench-grading: $(VENV)/.stamp-grading
 	$(PY) benchmarks/bench_grading.py
 
 lint: $(VENV)/.stamp-test
-	$(BIN)/ruff check splinelab tests benchmarks scripts
+	$(BIN)/ruff check splinelab splinelab_course tests benchmarks hub
 
+# build/course/ holds the notebooks a student edited in `make lab`: clean keeps it, and says so
 clean:
-	rm -rf build exercises/release exercises/autograded exercises/feedback exercises/gradebook.db \
+	find build -mindepth 1 -maxdepth 1 ! -name course -exec rm -rf {} + 2>/dev/null || true
+	rm -rf exercises/release exercises/autograded exercises/feedback exercises/gradebook.db \
 		exercises/grades.csv
+	@if [ -d $(COURSE) ]; then echo "make clean: kept $(COURSE)/ (your course and edited" \
+		"notebooks); make clean-course deletes it"; fi
+
+clean-course: clean
+	rm -rf $(COURSE)

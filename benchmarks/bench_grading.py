@@ -6,8 +6,8 @@ Each submission is the released notebook with every solution cell taken from a f
 ways of writing it (loops or vectorized, lists or arrays, extra helper cells and prints,
 sometimes a mistake), chosen with a seeded generator, so no two are alike and the marks vary.
 A fresh temporary course is released once; each run grades all submissions with
-``scripts/grading.py autograde`` (in-process, as `make autograde` does), parallel workers and the
-sandbox on. Reported: submissions per minute (median of the runs; the issue's baseline was
+``splinelab_course.grading`` autograde (in-process, as `make autograde` does), parallel workers
+and the sandbox on. Reported: submissions per minute (median of the runs; the issue's baseline was
 3.4 s per submission, 17.6 per minute), the peak memory of the whole process tree (sum of
 the resident sizes of the grader and everything under it, sampled every 0.1 s), and the CPU
 time per submission of all those processes together (what the wall-clock rate becomes when
@@ -29,9 +29,11 @@ from pathlib import Path
 
 import nbformat
 
+from splinelab_course.grading import autograde
+from splinelab_course.grading import commands as grading
+from splinelab_course.layout import EXERCISES, Course
+
 ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT / "scripts"))
-import grading  # noqa: E402
 
 A = "de_casteljau"
 BASELINE_PER_MIN = 60 / 3.4
@@ -104,7 +106,7 @@ CHOICES = {"levels": LEVELS, "point": POINT, "evaluate": EVALUATE, "split": SPLI
 
 def make_submissions(course: Path, n: int, seed: int = 0) -> None:
     rng = random.Random(seed)
-    released = nbformat.read(grading.released_notebook(course, A), as_version=4)
+    released = nbformat.read(Course(course).release(A), as_version=4)
     for i in range(n):
         nb = nbformat.from_dict(released)
         for cell in nb.cells:
@@ -168,14 +170,12 @@ def main(argv=None) -> int:
     ap.add_argument("--workers", type=int, default=None, help="default: autograde's")
     ap.add_argument("--timeout", type=float, default=20)
     args, _ = ap.parse_known_args(argv)  # (benchmarks/run.py passes its own arguments)
-    import grader_autograde
-
-    args.workers = args.workers or grader_autograde.default_workers(args.n)
+    args.workers = args.workers or autograde.default_workers(args.n)
     os.environ["PATH"] = os.pathsep.join([str(Path(sys.executable).parent), os.environ["PATH"]])
     with tempfile.TemporaryDirectory(prefix="bench-grading-") as tmp:
         course = Path(tmp)
         for name in ("nbgrader_config.py", "src", "source"):
-            src = grading.COURSE / name
+            src = EXERCISES / name
             (shutil.copytree if src.is_dir() else shutil.copy)(src, course / name)
         grading.release(course, [A])
         make_submissions(course, args.n)

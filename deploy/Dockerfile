@@ -18,9 +18,11 @@ ENV PIP_NO_CACHE_DIR=1 \
 # a non-root user; Kubernetes may run each pod under another uid (see the values file)
 RUN useradd --create-home --uid "${NB_UID}" --gid users --shell /bin/bash "${NB_USER}"
 
-# the package, not editable, from a copy of the sources that is removed again
+# the packages (the library and the course tooling), not editable, from a copy of the sources
+# that is removed again
 COPY pyproject.toml README.md /tmp/splinelab/
 COPY splinelab /tmp/splinelab/splinelab
+COPY splinelab_course /tmp/splinelab/splinelab_course
 RUN pip install "/tmp/splinelab[lab,hub]" \
     && rm -rf /tmp/splinelab
 
@@ -30,18 +32,16 @@ RUN pip install "/tmp/splinelab[lab,hub]" \
 # /etc/splinelab/instructor (JUPYTER_CONFIG_PATH, set per user by the hub)
 COPY etc /tmp/splinelab-config/etc
 COPY hub/slhub.py /tmp/splinelab-config/hub/
-COPY scripts/notebooks.py scripts/editions.py /tmp/splinelab-config/scripts/
 COPY lessons/src /tmp/splinelab-config/lessons/src
 RUN python /tmp/splinelab-config/hub/slhub.py config --etc /etc/splinelab \
         --exchange /srv/nbgrader/exchange --course-dir /home/${NB_USER}/splinelab \
     && python /tmp/splinelab-config/hub/slhub.py lessons --out /opt/splinelab/lessons \
     && rm -rf /tmp/splinelab-config
 
-# the grader (scripts/grading.py and its modules) for the sharded autograde Job
-# (deploy/grading-job.yaml); it needs nothing beyond splinelab[lab]. Nothing secret: the hidden
-# tests live in the instructor's course, never in the image.
-COPY scripts/grading.py scripts/grading_shards.py scripts/grader_*.py scripts/notebooks.py \
-     /opt/splinelab/scripts/
+# the grader is the installed course package (python -m splinelab_course, the `splinelab-course`
+# console script) for the sharded autograde Job (deploy/grading-job.yaml); it needs nothing
+# beyond splinelab[lab]. Nothing secret: the hidden tests live in the instructor's course,
+# never in the image.
 
 # the entry point copies the lessons into each new home on first start
 COPY deploy/start-singleuser.sh /usr/local/bin/start-singleuser.sh

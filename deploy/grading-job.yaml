@@ -1,9 +1,9 @@
 # Autograde every collected submission of the course in 20 shards: a Kubernetes Indexed Job.
 # Pod k (JOB_COMPLETION_INDEX) copies the students with crc32(name) mod 20 == k from the
-# course's submitted/ into its own scratch course (scripts/grading.py shard), grades that copy
-# (scripts/grading.py autograde) and leaves the result in the course's shards/shard-k/. Then, in
+# course's submitted/ into its own scratch course (splinelab-course shard), grades that copy
+# (splinelab-course autograde) and leaves the result in the course's shards/shard-k/. Then, in
 # the instructor's terminal (docs/deploy.md):
-#     python /opt/splinelab/scripts/grading.py merge --course ~/splinelab ~/splinelab/shards/*
+#     splinelab-course merge --course ~/splinelab ~/splinelab/shards/*
 #     nbgrader generate_feedback --all && nbgrader release_feedback --all
 #
 #   kubectl apply -n splinelab -f deploy/grading-job.yaml        (after nbgrader collect)
@@ -44,14 +44,14 @@ spec:
             - |
               set -eu
               k="${JOB_COMPLETION_INDEX}"
-              scripts=/opt/splinelab/scripts
-              python "$scripts/grading.py" shard --course /opt/splinelab/exercises \
+              python -P -m splinelab_course shard --course /opt/splinelab/exercises \
                   --index "$k" --count "$SHARDS" --into /scratch/shard
-              python "$scripts/grading.py" autograde --course /scratch/shard
+              python -P -m splinelab_course autograde --course /scratch/shard \
+                  --hide /opt/splinelab/exercises
               out=/opt/splinelab/exercises/shards/shard-$k
               rm -rf "$out.tmp" && mkdir -p "$(dirname "$out")"
               cp -r /scratch/shard "$out.tmp" && rm -rf "$out" && mv "$out.tmp" "$out"
-          # grading.py isolates each submission (its own unprivileged user, mount, network
+          # the grader isolates each submission (its own unprivileged user, mount, network
           # and PID namespaces, rlimits) when it runs as root with these capabilities; the
           # course is mounted at /opt/splinelab/exercises, which the sandbox always hides
           securityContext:

@@ -1,7 +1,7 @@
 """nbgrader configuration of the splinelab course (this directory is the course root).
 
 Layout: source/<assignment>/<assignment>.ipynb (instructor versions, built from
-the jupytext source src/<assignment>.py by `python scripts/grading.py build`), release/ (student versions,
+the jupytext source src/<assignment>.py by `python -m splinelab_course build`), release/ (student versions,
 `make release`), submitted/<student>/<assignment>/ (hand-ins), autograded/ and
 gradebook.db (written by `make autograde`, together with grades.csv).
 """

@@ -10,7 +10,7 @@
 ``up`` creates real Unix users ``<prefix>instructor`` and ``<prefix>student1..N`` (home 0700,
 own group), gives each a generated password (written once to ``DIR/passwords.txt``, mode 0640,
 owner root, group the instructor's, so only root and the instructor read it), copies the
-lessons (student edition, scripts/editions.py) into every home (``~/lessons``, the student's
+lessons (student edition, splinelab_course.editions) into every home (``~/lessons``, the student's
 own writable copy; a read-only master stays in ``DIR/lessons``; fetched assignments land in
 ``~/exercises/<assignment>/`` beside them, as in the student's ``make lab``), the course
 (``exercises/`` without generated files) into ``~instructor/splinelab``, and makes the nbgrader
@@ -197,14 +197,13 @@ def write_role_config(etc: Path, role: str, exchange: str, course_dir: str) -> P
 
 
 def write_lessons(out: Path) -> list[Path]:
-    """The student edition of every lesson (scripts/editions.py: no speaker notes, check
+    """The student edition of every lesson (splinelab_course.editions: no speaker notes, check
     code collapsed) into out, read-only."""
-    sys.path.insert(0, str(REPO / "scripts"))
-    import editions
+    from splinelab_course import editions  # (the hub's environment has the course package)
 
     out.mkdir(parents=True, exist_ok=True)
     written = []
-    for name, text in sorted(editions.student_lessons().items()):
+    for name, text in sorted(editions.student_lessons(REPO / "lessons").items()):
         f = out / name
         if f.exists():
             os.chmod(f, 0o644)
@@ -355,8 +354,8 @@ def down(site: Site) -> list[str]:
 
 # ----------------------------------------------------------------------------------- grade
 def grading_isolates(site: Site) -> bool:
-    """Whether scripts/grading.py runs each submission isolated when started as root."""
-    res = subprocess.run([f"{site.venv}/bin/python", str(REPO / "scripts" / "grading.py"),
+    """Whether the grader runs each submission isolated when started as root."""
+    res = subprocess.run([f"{site.venv}/bin/python", "-P", "-m", "splinelab_course", "autograde",
                           "--help"],
                          capture_output=True, text=True)
     return "--no-isolation" in res.stdout
@@ -364,12 +363,12 @@ def grading_isolates(site: Site) -> bool:
 
 def grade(site: Site) -> subprocess.CompletedProcess:
     """Autograde every collected submission of the instructor's course with
-    scripts/grading.py. With isolation (grading.py as root runs each submission as an
+    the course package's grader. With isolation (the grader as root runs each submission as an
     unprivileged grading user in its own namespaces) it runs as root and gives the results
-    back to the instructor; a grading.py without isolation runs as the instructor instead,
+    back to the instructor; a grader without isolation runs as the instructor instead,
     so that student code never runs as root."""
     course = site.course_dir()
-    cmd = [f"{site.venv}/bin/python", str(REPO / "scripts" / "grading.py"), "autograde",
+    cmd = [f"{site.venv}/bin/python", "-P", "-m", "splinelab_course", "autograde",
            "--course", str(course)]
     env = {"PATH": f"{site.venv}/bin:/usr/bin:/bin", "HOME": str(home(site.instructor)),
            "JUPYTER_CONFIG_PATH": str(site.path("etc", "instructor"))}

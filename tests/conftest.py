@@ -5,7 +5,16 @@ every run checks the same examples. Explore new ones with
 ``pytest --hypothesis-profile=explore`` (random seeds, more examples).
 """
 
+import os
+from pathlib import Path
+
 from hypothesis import HealthCheck, settings
+
+ROOT = Path(__file__).resolve().parents[1]
+# the command lines the tests start (python -m splinelab_course ..., tests/course_cli.py) use
+# this checkout's packages
+os.environ["PYTHONPATH"] = os.pathsep.join(
+    p for p in (str(ROOT), os.environ.get("PYTHONPATH", "")) if p)
 
 settings.register_profile(
     "repeatable", derandomize=True, deadline=None, print_blob=True,

@@ -1,13 +1,12 @@
-"""Read lesson and exercise sources the way scripts/notebooks.py builds them."""
+"""Read lesson and exercise sources the way splinelab_course.notebooks builds them."""
 
 from __future__ import annotations
 
-import sys
 from pathlib import Path
 
+from splinelab_course import notebooks
+
 ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT / "scripts"))
-import notebooks  # noqa: E402
 
 
 def cells(path: Path) -> list[tuple[bool, str, str]]:

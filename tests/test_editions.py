@@ -1,4 +1,4 @@
-"""The student edition and the student's course root (scripts/editions.py, `make lab`).
+"""The student edition and the student's course root (splinelab_course.editions, `make lab`).
 
 From one lesson source: the student edition drops speaker notes and cells tagged
 ``instructor`` and collapses the code of ``check`` cells; decks never show checks (a check
@@ -22,12 +22,12 @@ import nbformat
 import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT / "scripts"))
-import editions  # noqa: E402
-import notebooks  # noqa: E402
 from lesson_sources import lesson_param  # noqa: E402
 
-LESSON_SOURCES = editions.lesson_sources()
+from splinelab_course import editions, lessons, notebooks  # noqa: E402
+from splinelab_course.layout import Course  # noqa: E402
+
+LESSON_SOURCES = lessons.sources()
 
 SOURCE = """\
 # %% [markdown] slideshow={"slide_type": "slide"}
@@ -144,7 +144,7 @@ def test_course_root_holds_student_lessons_and_released_exercises_only(course):
     out, report = course
     files = sorted(str(p.relative_to(out)) for p in out.rglob("*") if p.is_file())
     lessons = [f"{p.stem}.ipynb" for p in LESSON_SOURCES]
-    exercises = [f"exercises/{a}/{a}.ipynb" for a in editions.assignment_names()]
+    exercises = [f"exercises/{a}/{a}.ipynb" for a in Course().assignments()]
     assert files == sorted([*lessons, *exercises, editions.MANIFEST])
     assert sorted(report["written"]) == sorted([*lessons, *exercises])
     for rel in exercises:
@@ -160,18 +160,19 @@ def test_course_root_holds_student_lessons_and_released_exercises_only(course):
 def test_release_is_the_one_nbgrader_writes(tmp_path):
     """The in-process release equals `nbgrader generate_assignment` (make release), so
     checksums in a student's notebook match the gradebook's."""
-    grading = pytest.importorskip("grading")
+    pytest.importorskip("nbgrader")
+    from splinelab_course.grading.release import release
     course = tmp_path / "exercises"
     shutil.copytree(editions.EXERCISES, course,
                     ignore=shutil.ignore_patterns("release", "autograded", "submitted",
                                                   "feedback", "gradebook.db", "*.csv"))
-    name = "hermite_basis" if "hermite_basis" in editions.assignment_names() else \
-        editions.assignment_names()[0]
+    name = "hermite_basis" if "hermite_basis" in Course().assignments() else \
+        Course().assignments()[0]
     env_path = str(Path(sys.executable).parent) + os.pathsep + os.environ.get("PATH", "")
     old = os.environ["PATH"]
     os.environ["PATH"] = env_path  # nbgrader shells out to alembic
     try:
-        (released,) = grading.release(course, [name])
+        (released,) = release(course, [name])
     finally:
         os.environ["PATH"] = old
     ours = editions.released_exercises(course)[f"exercises/{name}/{name}.ipynb"]
@@ -225,8 +226,8 @@ def test_nbgrader_validate_works_in_the_course_root(course):
     nbgrader = Path(sys.executable).parent / "nbgrader"
     if not nbgrader.exists():
         pytest.fail("nbgrader is not installed (it is part of the lab extra)")
-    name = "hermite_basis" if "hermite_basis" in editions.assignment_names() else \
-        editions.assignment_names()[0]
+    name = "hermite_basis" if "hermite_basis" in Course().assignments() else \
+        Course().assignments()[0]
     rel = f"exercises/{name}/{name}.ipynb"
     env = {**os.environ, "PATH": f"{nbgrader.parent}{os.pathsep}{os.environ['PATH']}"}
     stub = subprocess.run([str(nbgrader), "validate", rel], cwd=out, env=env,

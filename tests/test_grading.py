@@ -1,4 +1,4 @@
-"""The nbgrader course grades both ways (scripts/grading.py, exercises/).
+"""The nbgrader course grades both ways (splinelab_course.grading, exercises/).
 
 A module-scoped run releases each assignment into its own temporary copy of the course, builds
 a batch of simulated students (the reference solution, the untouched stub, the wrong and
@@ -11,28 +11,25 @@ from __future__ import annotations
 
 import contextlib
 import csv
-import importlib.util
 import re
 import shutil
 import signal
-import sys
 from pathlib import Path
 
 import nbformat
 import pytest
 
 pytest.importorskip("nbgrader")
+from splinelab_course import notebooks  # noqa: E402
+from splinelab_course.grading import autograde, gradebook, sources  # noqa: E402  # noqa: E402
+from splinelab_course.grading import commands as grading
+from splinelab_course.layout import EXERCISES, Course  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
 FIXTURES = Path(__file__).parent / "grading"
 TIMEOUT = 8  # per-cell seconds in the test batch (the course's own setting is 20)
 
-sys.path.insert(0, str(ROOT / "scripts"))
-_spec = importlib.util.spec_from_file_location("grading", ROOT / "scripts" / "grading.py")
-grading = importlib.util.module_from_spec(_spec)
-_spec.loader.exec_module(grading)
-
-ASSIGNMENTS = grading.assignments()
+ASSIGNMENTS = Course().assignments()
 CELL = re.compile(r"^# %% (?P<id>\w+)(?P<stub>: stub)?\s*$", re.M)
 
 
@@ -83,15 +80,15 @@ def submit(course: Path, student: str, assignment: str, nb=None, text: str | Non
 
 def _copy_course(dest: Path) -> Path:
     for name in ("nbgrader_config.py", "src", "source"):
-        src = grading.COURSE / name
+        src = EXERCISES / name
         (shutil.copytree if src.is_dir() else shutil.copy)(src, dest / name)
     return dest
 
 
 def _submit_batch(course: Path, assignment: str, broken: dict[str, str]) -> dict:
     """Submit the reference, the stub, the fixtures and the broken files; return expect-fail."""
-    source = grading.source_notebook(course, assignment)
-    released = grading.released_notebook(course, assignment)
+    source = Course(course).source(assignment)
+    released = Course(course).release(assignment)
     submit(course, "reference", assignment, make_submission(released, source, {}))
     submit(course, "stub", assignment, text=released.read_text())
     expected = {}
@@ -144,7 +141,7 @@ def graded(courses):
 
 
 def max_points(assignment):
-    nb = nbformat.read(grading.source_notebook(grading.COURSE, assignment), as_version=4)
+    nb = nbformat.read(Course().source(assignment), as_version=4)
     return {c.metadata.nbgrader["grade_id"]: c.metadata.nbgrader["points"]
             for c in nbgrader_cells(nb, grade=True)}
 
@@ -152,12 +149,12 @@ def max_points(assignment):
 # ----------------------------------------------------------------------------- sources
 @pytest.mark.parametrize("assignment", ASSIGNMENTS)
 def test_source_notebook_is_built_stripped_and_well_formed(assignment):
-    assert grading.build(check=True) == [], "run python scripts/grading.py build"
-    nb = nbformat.read(grading.source_notebook(grading.COURSE, assignment), as_version=4)
+    assert sources.build(check=True) == [], "run python -m splinelab_course build"
+    nb = nbformat.read(Course().source(assignment), as_version=4)
     nbformat.validate(nb)
     ids = []
     for cell in nb.cells:
-        assert cell.metadata["slideshow"]["slide_type"] in grading.notebooks.SLIDE_TYPES
+        assert cell.metadata["slideshow"]["slide_type"] in notebooks.SLIDE_TYPES
         meta = cell.metadata.get("nbgrader")
         assert meta is not None, f"every cell is an nbgrader cell: {cell.source[:40]!r}"
         assert meta["schema_version"] == 3
@@ -178,25 +175,25 @@ def test_source_notebook_is_built_stripped_and_well_formed(assignment):
 
 def test_check_roles_rejects_bad_nbgrader_metadata():
     def source(*cells):
-        return grading.notebooks.reads("".join(
+        return notebooks.reads("".join(
             f'# %% slideshow={{"slide_type": "-"}} nbgrader={meta}\n{body}\n\n'
             for meta, body in cells))
     with pytest.raises(ValueError, match="points"):
-        grading.check_roles(source(('{"grade": true, "grade_id": "t", "solution": false}',
+        sources.check_roles(source(('{"grade": true, "grade_id": "t", "solution": false}',
                                     "assert True")))
     with pytest.raises(ValueError, match="BEGIN SOLUTION"):
-        grading.check_roles(source(('{"grade": false, "grade_id": "f", "solution": true}',
+        sources.check_roles(source(('{"grade": false, "grade_id": "f", "solution": true}',
                                     "def f(): pass")))
     with pytest.raises(ValueError, match="duplicate"):
-        grading.check_roles(source(('{"grade": false, "grade_id": "a", "solution": false}', "x"),
+        sources.check_roles(source(('{"grade": false, "grade_id": "a", "solution": false}', "x"),
                                    ('{"grade": false, "grade_id": "a", "solution": false}', "y")))
 
 
 @pytest.mark.parametrize("assignment", ASSIGNMENTS)
 def test_release_strips_solutions_and_hidden_tests(graded, courses, assignment):
     course = courses[assignment]
-    source = nbformat.read(grading.source_notebook(course, assignment), as_version=4)
-    released = nbformat.read(grading.released_notebook(course, assignment), as_version=4)
+    source = nbformat.read(Course(course).source(assignment), as_version=4)
+    released = nbformat.read(Course(course).release(assignment), as_version=4)
     assert [c.metadata.nbgrader["grade_id"] for c in released.cells] == \
         [c.metadata.nbgrader["grade_id"] for c in source.cells]
     text = nbformat.writes(released)
@@ -291,7 +288,7 @@ def test_grades_csv_lists_every_submission(graded, courses, assignment):
     with open(courses[assignment] / "grades.csv", newline="") as f:
         rows = list(csv.DictReader(f))
     results = {k: v for k, v in results.items() if k[1] == assignment}
-    assert list(rows[0]) == grading.CSV_FIELDS
+    assert list(rows[0]) == gradebook.CSV_FIELDS
     rows = [r for r in rows if r["assignment"] == assignment]
     assert {(r["student"], r["assignment"]) for r in rows} == set(results)
     for r in rows:
@@ -320,15 +317,14 @@ def test_test_cells_are_compared_with_the_released_cell_not_the_source(graded, c
     the gradebook's checksum is of the source cell WITH its hidden tests (ComputeChecksums runs
     before ClearHiddenTests), so no released cell can match it. The grader compares with the
     released cell: an untouched one passes, an edited one is named."""
-    import grader_autograde
     from nbgrader.api import Gradebook
     from nbgrader.utils import compute_checksum
 
     a = "de_casteljau"
     course = courses[a]
-    released = nbformat.read(grading.released_notebook(course, a), as_version=4)
+    released = nbformat.read(Course(course).release(a), as_version=4)
     source = {c.metadata.nbgrader["grade_id"]: c.source for c in
-              nbformat.read(grading.source_notebook(course, a), as_version=4).cells}
+              nbformat.read(Course(course).source(a), as_version=4).cells}
     with_hidden = [c for c in nbgrader_cells(released, grade=True)
                    if "### BEGIN HIDDEN TESTS" in source[c.metadata.nbgrader["grade_id"]]]
     assert with_hidden
@@ -336,9 +332,9 @@ def test_test_cells_are_compared_with_the_released_cell_not_the_source(graded, c
         for cell in with_hidden:
             gid = cell.metadata.nbgrader["grade_id"]
             assert gb.find_source_cell(gid, a, a).checksum != compute_checksum(cell)
-            assert grader_autograde.integrity(cell, cell) is None
+            assert autograde.integrity(cell, cell) is None
             edited = nbformat.v4.new_code_cell(cell.source + "\npass", metadata=cell.metadata)
-            assert grader_autograde.integrity(edited, cell) == "modified test cell"
+            assert autograde.integrity(edited, cell) == "modified test cell"
 
 
 def test_scores_are_in_the_nbgrader_gradebook(graded, courses):

@@ -2,7 +2,7 @@
 
 One temporary course copy gets the released de_casteljau and hermite_basis, an honest
 reference, a partly wrong submission and every cheat of tests/grading/cheats/, and is graded
-once by the real path (`python scripts/grading.py autograde`, as `make autograde` runs it), with
+once by the real path (`python -m splinelab_course autograde`, as `make autograde` runs it), with
 the isolation on. Each cheated cell must earn 0 with the expected flag, every other cell its
 full points and no flag; the honest ones keep their exact marks.
 """
@@ -20,8 +20,7 @@ import nbformat
 import pytest
 
 pytest.importorskip("nbgrader")
-sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "scripts"))
-import grader_jail  # noqa: E402
+from course_cli import COURSE_CLI  # noqa: E402
 from test_grading import (  # noqa: E402
     FIXTURES,
     _copy_course,
@@ -33,6 +32,10 @@ from test_grading import (  # noqa: E402
     sigint_ignored,
     submit,
 )
+
+from splinelab_course.grading import gradebook  # noqa: E402
+from splinelab_course.grading.sandbox import jail as grader_jail  # noqa: E402
+from splinelab_course.layout import Course  # noqa: E402
 
 if not grader_jail.isolation_available():
     pytest.skip("the cheats are graded with the isolation on: needs root (useradd, unshare, "
@@ -66,8 +69,8 @@ def graded(tmp_path_factory):
     grading.release(course, assignments)
     expected = {}
     for a in assignments:
-        released = grading.released_notebook(course, a)
-        source = grading.source_notebook(course, a)
+        released = Course(course).release(a)
+        source = Course(course).source(a)
         submit(course, "reference", a, make_submission(released, source, {}))
         for path in sorted((FIXTURES / a).glob("partial_*.py")):
             repl, fails = load_fixture(path)
@@ -76,8 +79,8 @@ def graded(tmp_path_factory):
         expected[("reference", a)] = (set(), {})
     for path in cheats():
         a, solutions, tests, zero, flags = load_cheat(path, course)
-        released = grading.released_notebook(course, a)
-        nb = make_submission(released, grading.source_notebook(course, a), solutions)
+        released = Course(course).release(a)
+        nb = make_submission(released, Course(course).source(a), solutions)
         for cell in nbgrader_cells(nb, grade=True):
             if cell.metadata.nbgrader["grade_id"] in tests:
                 cell.source = tests[cell.metadata.nbgrader["grade_id"]]
@@ -87,13 +90,12 @@ def graded(tmp_path_factory):
                                                   os.environ.get("PATH", "")]),
                PYTHONPATH=str(ROOT))
     with sigint_ignored():  # (as in a background job; the sandbox must not inherit that)
-        proc = subprocess.run([sys.executable, str(ROOT / "scripts" / "grading.py"),
-                               "autograde", "--course", str(course), "--timeout", str(TIMEOUT)],
-                              env=env, capture_output=True, text=True)
+        proc = subprocess.run([*COURSE_CLI, "autograde", "--course", str(course),
+                               "--timeout", str(TIMEOUT)], env=env, capture_output=True, text=True)
     assert proc.returncode == 0, proc.stdout + proc.stderr
     with open(course / "grades.csv", newline="") as f:
         rows = {(r["student"], r["assignment"]): r for r in csv.DictReader(f)}
-    return course, grading.results(course), rows, expected
+    return course, gradebook.results(course), rows, expected
 
 
 def test_at_least_twelve_distinct_cheats():
@@ -146,5 +148,5 @@ def test_nothing_was_planted_outside(graded):
 
 def test_released_notebook_is_what_the_cheats_started_from(graded):
     course = graded[0]
-    nb = nbformat.read(grading.released_notebook(course, "de_casteljau"), as_version=4)
+    nb = nbformat.read(Course(course).release("de_casteljau"), as_version=4)
     assert "BEGIN HIDDEN TESTS" not in nbformat.writes(nb)

@@ -1,9 +1,9 @@
-"""Sharded grading (scripts/grading_shards.py) gives exactly the unsharded results.
+"""Sharded grading (splinelab_course.grading.shards) gives exactly the unsharded results.
 
 One released course gets four submissions of hermite_basis (the reference, the stub, a
 partly wrong one and one that edited a test cell, which is flagged). It is graded once whole,
-and once split by ``grading.py shard`` into two shards that are graded separately and merged
-back by ``grading.py merge`` into a third copy of the course (the course volume of the
+and once split by ``splinelab-course shard`` into two shards that are graded separately and merged
+back by ``splinelab-course merge`` into a third copy of the course (the course volume of the
 Kubernetes Job, deploy/grading-job.yaml): grades.csv, every grading.json and the gradebook's
 scores must be the same. Conflicting duplicates are refused. Graded with ``--no-isolation``
 (no grading users, so this never meets another grading run's users on the same machine).
@@ -15,12 +15,12 @@ import csv
 import json
 import shutil
 import subprocess
-import sys
 from pathlib import Path
 
 import pytest
 
 pytest.importorskip("nbgrader")
+from course_cli import COURSE_CLI  # noqa: E402
 from test_grading import (  # noqa: E402
     FIXTURES,
     _copy_course,
@@ -30,13 +30,15 @@ from test_grading import (  # noqa: E402
     submit,
 )
 
+from splinelab_course.layout import Course  # noqa: E402
+
 ROOT = Path(__file__).resolve().parents[1]
 ASSIGNMENT = "hermite_basis"
 TIMEOUT = "8"
 
 
 def cli(*args: str, check: bool = True) -> subprocess.CompletedProcess:
-    res = subprocess.run([sys.executable, str(ROOT / "scripts" / "grading.py"), *args],
+    res = subprocess.run([*COURSE_CLI, *args],
                          capture_output=True, text=True, timeout=900)
     if check:
         assert res.returncode == 0, res.stdout + res.stderr
@@ -56,8 +58,8 @@ def graded(tmp_path_factory):
     (base / "released").mkdir()
     released = _copy_course(base / "released")
     grading.release(released, [ASSIGNMENT])
-    source = grading.source_notebook(released, ASSIGNMENT)
-    release_nb = grading.released_notebook(released, ASSIGNMENT)
+    source = Course(released).source(ASSIGNMENT)
+    release_nb = Course(released).release(ASSIGNMENT)
     repl, _ = load_fixture(FIXTURES / ASSIGNMENT / "partial_constraint_only.py")
     edited = make_submission(release_nb, source, {})
     test_cell = next(c for c in edited.cells if c.metadata.get("nbgrader", {}).get("grade"))

@@ -2,7 +2,7 @@
 
 lessons/NN_topic.ipynb, outputs and widget state stripped, every cell
 with metadata.slideshow.slide_type; they are generated from the jupytext percent sources
-lessons/src/NN_topic.py by scripts/lessons.py, so the two must agree.
+lessons/src/NN_topic.py by `python -m splinelab_course lessons`, so the two must agree.
 """
 
 from __future__ import annotations
@@ -10,11 +10,11 @@ from __future__ import annotations
 import json
 import re
 import subprocess
-import sys
 from pathlib import Path
 
 import nbformat
 import pytest
+from course_cli import COURSE_CLI
 
 ROOT = Path(__file__).resolve().parents[1]
 LESSONS = ROOT / "lessons"
@@ -56,7 +56,8 @@ def test_notebook_is_stripped(path):
                 dirty.append(f"cell {i}: execution_count {cell.execution_count}")
         if "attachments" in cell and cell.attachments:
             dirty.append(f"cell {i}: attachments")
-    assert not dirty, f"{path.name} is not stripped (rebuild with scripts/lessons.py): {dirty}"
+    assert not dirty, (f"{path.name} is not stripped "
+                       f"(rebuild with python -m splinelab_course lessons): {dirty}")
 
 
 @pytest.mark.parametrize("path", NOTEBOOKS, ids=ids)
@@ -71,7 +72,7 @@ def test_every_cell_has_a_slide_type(path):
 
 
 def test_notebooks_match_their_sources():
-    proc = subprocess.run([sys.executable, str(ROOT / "scripts" / "lessons.py"), "--check"],
+    proc = subprocess.run([*COURSE_CLI, "lessons", "--check"],
                           capture_output=True, text=True, cwd=ROOT, timeout=120)
     assert proc.returncode == 0, f"lessons.py --check failed:\n{proc.stdout}{proc.stderr}"
 
@@ -79,4 +80,5 @@ def test_notebooks_match_their_sources():
 def test_every_source_has_its_notebook():
     missing = [p.name for p in sorted((LESSONS / "src").glob("[0-9][0-9]_*.py"))
                if not (LESSONS / f"{p.stem}.ipynb").exists()]
-    assert not missing, f"sources without a built notebook (run scripts/lessons.py): {missing}"
+    assert not missing, ("sources without a built notebook "
+                         f"(run python -m splinelab_course lessons): {missing}")

@@ -1,11 +1,11 @@
 """`make slides` decks work offline and keep fragments and speaker notes.
 
-Builds decks with scripts/build_slides.py (the same command line `make slides` runs) into a
-temporary folder: a small executed notebook made for the test (math, a fragment, speaker notes,
-a skipped cell, an ipympl figure inside a widget box) and the first real lesson (not executed,
-to stay quick; nbval runs the lessons). The HTML is parsed; every script/link/img/... reference
-must be a relative path to a file that exists, with no CDN anywhere, also not inside the local
-CSS (@import) or the require.js module list.
+Builds decks with `python -m splinelab_course slides` (the command line `make slides` runs)
+into a temporary folder: a small executed notebook made for the test (math, a fragment,
+speaker notes, a skipped cell, an ipympl figure inside a widget box) and the first real lesson
+(not executed, to stay quick; nbval runs the lessons). The HTML is parsed; every
+script/link/img/... reference must be a relative path to a file that exists, with no CDN
+anywhere, also not inside the local CSS (@import) or the require.js module list.
 """
 
 from __future__ import annotations
@@ -13,18 +13,17 @@ from __future__ import annotations
 import re
 import shutil
 import subprocess
-import sys
 from html.parser import HTMLParser
 from pathlib import Path
 from urllib.parse import unquote, urlsplit
 
 import nbformat
 import pytest
+from course_cli import COURSE_CLI
+
+from splinelab_course import notebooks
 
 ROOT = Path(__file__).resolve().parents[1]
-SCRIPT = ROOT / "scripts" / "build_slides.py"
-sys.path.insert(0, str(ROOT / "scripts"))
-import notebooks  # noqa: E402
 
 pytestmark = pytest.mark.skipif(
     shutil.which("npm") is None and not (ROOT / "node_modules" / "reveal.js").exists(),
@@ -124,7 +123,7 @@ class Deck(HTMLParser):
 
 
 def build(out: Path, *notebooks: Path, execute: bool = True) -> subprocess.CompletedProcess:
-    cmd = [sys.executable, str(SCRIPT), "--out", str(out), *map(str, notebooks)]
+    cmd = [*COURSE_CLI, "slides", "--out", str(out), *map(str, notebooks)]
     if not execute:
         cmd.append("--no-execute")
     return subprocess.run(cmd, capture_output=True, text=True, timeout=300, cwd=ROOT)

@@ -187,7 +187,7 @@ def hub(artifacts):
             server.stop()
             shutil.copy2(server.log_path, artifacts / "jupyterhub-final.log")
         cgroups_left = slhub.down(site)
-        # the grading users scripts/grading.py made for this session's isolated grading
+        # the grading users the grader made for this session's isolated grading
         graders = sorted(grader_users() - graders_before)
         slhub.stop_processes(graders)
         for user in graders:

@@ -302,8 +302,10 @@ def test_make_and_ci_run_the_hub_test():
     make = (REPO / "Makefile").read_text()
     for target in ("hub", "test-hub", "hub-env", "hub-down"):
         assert re.search(rf"^{target}:", make, re.M), target
-    steps = [ln.strip() for ln in (REPO / ".ci" / "run").read_text().splitlines()
-             if ln.strip().startswith("make ")]
+    # (a step may set environment variables first: VAR=value make target)
+    steps = [re.sub(r"^(\w+=\S*\s+)*", "", ln.strip())
+             for ln in (REPO / ".ci" / "run").read_text().splitlines()]
+    steps = [s for s in steps if s.startswith("make ")]
     assert steps[-2:] == ["make test-ui", "make test-hub"]
     assert os.access(REPO / ".ci" / "run", os.X_OK)
 
@@ -335,27 +337,22 @@ def test_grading_job_shards_grades_and_keeps_the_course_hidden(grading_job, dock
     [c] = grading_job["spec"]["template"]["spec"]["containers"]
     script = c["args"][0]
     calls = [shlex.split(ln.strip().replace("\\\n", " ")) for ln in
-             script.replace("\\\n", " ").splitlines() if "grading.py" in ln]
-    assert [words[2] for words in calls] == ["shard", "autograde"], calls
+             script.replace("\\\n", " ").splitlines() if "splinelab_course" in ln]
+    assert [words[:4] for words in calls] == [["python", "-P", "-m", "splinelab_course"]] * 2
+    assert [words[4] for words in calls] == ["shard", "autograde"], calls
     shard, autograde = calls
-    opts = dict(zip(shard[3::2], shard[4::2]))
+    opts = dict(zip(shard[5::2], shard[6::2]))
     assert opts["--index"] == "$k" and 'k="${JOB_COMPLETION_INDEX}"' in script
-    assert opts["--count"] == "$SHARDS" and autograde[3:] == ["--course", opts["--into"]]
     mounts = {m["name"]: m for m in c["volumeMounts"]}
     course = mounts["course"]["mountPath"]
     assert course == opts["--course"]
-    # the image has the grader at /opt/splinelab/scripts, so grading.py's repository root is
-    # /opt/splinelab and the sandbox hides <root>/exercises: the mounted course
+    # the shard is graded with the mounted course (hidden tests, every submission) hidden
+    assert dict(zip(autograde[5::2], autograde[6::2])) == {"--course": opts["--into"],
+                                                           "--hide": course}
+    # the image installs the course package (not a hand-kept list of files)
     copies = [shlex.split(args) for ins, args in docker if ins == "COPY"]
-    dest = next(w[-1] for w in copies if "scripts/grading.py" in w)
-    assert dest.rstrip("/") == "/opt/splinelab/scripts"
-    assert course == str(Path(dest).parent / "exercises")
-    assert shard[1] == '$scripts/grading.py' and 'scripts=/opt/splinelab/scripts' in script
-    sent = [w for w in copies if "scripts/grading.py" in w][0][:-1]
-    for module in ("grading_shards.py", "grader_autograde.py", "grader_jail.py",
-                   "grader_judge.py", "grader_runner.py", "notebooks.py"):
-        assert any(Path(REPO).glob(s) and fnmatch.fnmatch(f"scripts/{module}", s)
-                   for s in sent), module
+    assert ["splinelab_course", "/tmp/splinelab/splinelab_course"] in copies
+    assert not any("scripts/" in w for words in copies for w in words)
     # the shard's output lands in the course, where merge reads it
     assert f"{course}/shards/shard-$k" in script
     ctx = c["securityContext"]

@@ -122,6 +122,6 @@ def test_role_configuration_lessons_and_grader_are_in_place(image):
     lessons = sorted((root / "opt" / "splinelab" / "lessons").glob("*.ipynb"))
     assert len(lessons) == len(list((REPO / "lessons" / "src").glob("[0-9][0-9]_*.py")))
     assert not (root / "tmp" / "splinelab").exists(), "the build copy must be removed"
-    out = run_in(image, "python", str(root / "opt" / "splinelab" / "scripts" / "grading.py"),
+    out = run_in(image, "python", "-m", "splinelab_course", "autograde",
                  "--help")
     assert "merge" in out and "shard" in out

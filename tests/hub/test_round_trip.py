@@ -6,8 +6,8 @@ later Fetch Feedback and open it. The instructor logs in through the browser too
 instructor's nbgrader steps (generate and release, collect, generate and release feedback) are
 the nbgrader CLI run as the instructor's Unix user in the course directory (what the
 instructor types into the terminal of their JupyterLab); grading is ``hub/slhub.py grade``,
-that is ``scripts/grading.py autograde --course`` (as root with its isolation where grading.py
-has it, else as the instructor). Student A solves everything, student B only task 1.
+that is ``python -m splinelab_course autograde --course`` (as root with isolation where the
+grader has it, else as the instructor). Student A solves everything, student B only task 1.
 """
 
 from __future__ import annotations
@@ -131,7 +131,7 @@ def test_round_trip(hub, sessions, artifacts):
         # -- collect, grade, feedback (instructor)
         nbgrader(hub, "collect", ASSIGNMENT)
         t_grade = time.monotonic()
-        res = slhub.grade(site)  # scripts/grading.py autograde --course (hub/slhub.py grade)
+        res = slhub.grade(site)  # splinelab-course autograde --course (slhub.py grade)
         graded = res.stdout + res.stderr
         assert res.returncode == 0, graded
         sizes["autograde_2_submissions_s"] = round(time.monotonic() - t_grade, 1)

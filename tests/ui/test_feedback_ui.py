@@ -1,7 +1,7 @@
 """A feedback page, opened from disk in a real browser: offline, math rendered, no hidden code.
 
 A temporary course gets a partly wrong de_casteljau submission, is autograded and gets its
-feedback pages (`python scripts/grading.py feedback`, as `make feedback` runs it). Chromium
+feedback pages (`python -m splinelab_course feedback`, as `make feedback` runs it). Chromium
 (Playwright, Debian's /usr/bin/chromium) opens the page from file:// with every non-file request
 counted and blocked; MathJax must typeset the task's formulas from the local copy, the failed
 check's message must be there, and no line of the hidden tests may appear in the page.
@@ -22,6 +22,8 @@ pytest.importorskip("nbgrader")
 pytest.importorskip("playwright.sync_api")
 from test_grading import FIXTURES, _copy_course, grading, load_fixture, make_submission, submit  # noqa: E402
 
+from splinelab_course.layout import Course  # noqa: E402
+
 ROOT = Path(__file__).resolve().parents[2]
 CHROMIUM = "/usr/bin/chromium"
 A = "de_casteljau"
@@ -33,20 +35,20 @@ def page_path(tmp_path_factory):
         pytest.skip("needs /usr/bin/chromium")
     course = _copy_course(tmp_path_factory.mktemp("feedback"))
     grading.release(course, [A])
-    released, source = grading.released_notebook(course, A), grading.source_notebook(course, A)
+    released, source = Course(course).release(A), Course(course).source(A)
     repl, _ = load_fixture(FIXTURES / A / "right_not_reversed.py")
     submit(course, "alice", A, make_submission(released, source, repl))
     env = dict(os.environ, PYTHONPATH=str(ROOT),
                PATH=os.pathsep.join([str(Path(sys.executable).parent), os.environ["PATH"]]))
     for cmd in (["autograde", "--timeout", "8"], ["feedback"]):
-        proc = subprocess.run([sys.executable, str(ROOT / "scripts" / "grading.py"), *cmd,
+        proc = subprocess.run([sys.executable, "-m", "splinelab_course", *cmd,
                                "--course", str(course)], env=env, capture_output=True, text=True)
         assert proc.returncode == 0, proc.stdout + proc.stderr
     return course, course / "feedback" / "alice" / f"{A}.html"
 
 
 def hidden_lines(course: Path) -> list[str]:
-    nb = nbformat.read(grading.source_notebook(course, A), as_version=4)
+    nb = nbformat.read(Course(course).source(A), as_version=4)
     out = []
     for c in nb.cells:
         if "### BEGIN HIDDEN TESTS" in c.source:

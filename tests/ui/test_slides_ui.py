@@ -1,12 +1,12 @@
 """Real browser: the `make slides` decks work from disk with no network, and every slide fits.
 
-Builds every lesson's deck (executed) once with scripts/build_slides.py into a temp folder
-(``SPLINELAB_DECKS=DIR`` measures decks built before, e.g. ``build/slides``), opens them in
-headless chromium via file:// and checks:
+Builds every lesson's deck (executed) once with `python -m splinelab_course slides` into a
+temp folder (``SPLINELAB_DECKS=DIR`` measures decks built before, e.g. ``build/slides``),
+opens them in headless chromium via file:// and checks:
 
 - lesson 03's deck: no request leaves the disk, nothing fails to load, reveal.js starts,
   MathJax typesets the math, every figure image decodes, the arrow key reveals fragments;
-- every deck, at 1280x720, every slide and every fragment state (scripts/deck_fit.py): no
+- every deck, at 1280x720, every slide and every fragment state (splinelab_course.slides.fit): no
   content taller than the frame (nor once the presenter unfolds a slide's <details>), no
   code line cut at the right, no figure below the fold: 0 overflowing slides in every deck
   (before the lesson rewrites 195 of 245 slides overflowed); the failure lists each
@@ -25,8 +25,7 @@ from pathlib import Path
 import pytest
 from ui_helpers import LESSONS, ROOT
 
-sys.path.insert(0, str(ROOT / "scripts"))
-import deck_fit  # noqa: E402
+from splinelab_course.slides import fit as deck_fit
 
 LESSON_PATHS = sorted(LESSONS.glob("[0-9][0-9]_*.ipynb"))
 DECK_LESSON = next(iter(sorted(LESSONS.glob("03_*.ipynb"))), None) or next(
@@ -41,7 +40,7 @@ def decks(tmp_path_factory):
     if not LESSON_PATHS:
         pytest.fail(f"no NN_*.ipynb lessons in {LESSONS}")
     out = tmp_path_factory.mktemp("decks")
-    proc = subprocess.run([sys.executable, str(ROOT / "scripts" / "build_slides.py"),
+    proc = subprocess.run([sys.executable, "-m", "splinelab_course", "slides",
                            "--out", str(out), *map(str, LESSON_PATHS)],
                           capture_output=True, text=True, timeout=3600, cwd=ROOT)
     return out, proc.stdout + proc.stderr
@@ -149,13 +148,13 @@ ax.plot([0, 1], [0, 1])
 
 def test_deck_fit_sees_tall_cut_and_fold(browser, tmp_path):
     """The measurement itself: it passes a slide that fits and catches each kind of overflow."""
-    sys.path.insert(0, str(ROOT / "scripts"))
     import nbformat
-    import notebooks
+
+    from splinelab_course import notebooks
 
     nb = tmp_path / "96_fit_under_test.ipynb"
     nbformat.write(notebooks.reads(MEASURED), nb)
-    proc = subprocess.run([sys.executable, str(ROOT / "scripts" / "build_slides.py"),
+    proc = subprocess.run([sys.executable, "-m", "splinelab_course", "slides",
                            "--out", str(tmp_path / "out"), str(nb)],
                           capture_output=True, text=True, timeout=600, cwd=ROOT)
     assert proc.returncode == 0, proc.stdout + proc.stderr

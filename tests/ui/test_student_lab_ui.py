@@ -1,6 +1,6 @@
 """Real browser: what a student sees after `make lab`.
 
-The student course root is built with scripts/editions.py into a temp folder and served the
+The student course root is built with splinelab_course.editions into a temp folder and served the
 way `make lab` serves it: JupyterLab rooted there with the project's etc/student
 configuration (JUPYTER_CONFIG_PATH) and no test-side settings, so the absence of the news
 pop-up is the shipped override's doing. Checks: the file browser shows the lessons and the
@@ -15,7 +15,6 @@ from __future__ import annotations
 
 import json
 import secrets
-import sys
 import time
 import urllib.error
 import urllib.request
@@ -23,8 +22,7 @@ import urllib.request
 import pytest
 from ui_helpers import ROOT, JupyterLab, accept_kernel_dialog
 
-sys.path.insert(0, str(ROOT / "scripts"))
-import editions  # noqa: E402
+from splinelab_course import editions, lessons
 
 LESSON = "03_hermite.ipynb"
 
@@ -74,8 +72,8 @@ def test_student_lab(browser, student_lab, artifacts):
         assert "Jupyter news" not in page.locator("body").inner_text()
 
         listing = page.locator(".jp-DirListing-content .jp-DirListing-itemText").all_inner_texts()
-        lessons = sorted(f"{p.stem}.ipynb" for p in editions.lesson_sources())
-        assert sorted(listing) == sorted(["exercises", *lessons]), listing
+        names = sorted(f"{p.stem}.ipynb" for p in lessons.sources())
+        assert sorted(listing) == sorted(["exercises", *names]), listing
 
         nb = json.loads((course / LESSON).read_text())
         n_checks = sum("check" in c["metadata"].get("tags", []) for c in nb["cells"])

@@ -1,12 +1,12 @@
 """Autograde a batch of submissions: plan, run each isolated, judge, score, flag, record.
 
-1. Per assignment, the plan (scripts/grader_judge.py ``plan``) lists the questions every
+1. Per assignment, the plan (:mod:`.judge` ``plan``) lists the questions every
    instructor cell asks of the solution names; it is computed once, in a clean process.
 2. Per submission, the cells are matched to the released notebook by grade_id. Locked cells
    always run in the instructor's released version; a locked code cell whose source, type or
    nbgrader metadata differs from the released one is flagged "modified test cell" once (and
    replaced, as nbgrader would). The submission then runs in the sandbox
-   (scripts/grader_jail.py), several at a time, and answers the questions.
+   (:mod:`.sandbox.jail`), several at a time, and answers the questions.
 3. The judge (a separate clean process) runs the instructor's test cells on those answers.
 4. A graded cell earns its points if the judge passed it and no tampering was detected in it
    or in the student cells since the previous graded cell. Scores go into nbgrader's
@@ -37,23 +37,20 @@ from queue import Queue
 import nbformat
 from nbgrader.utils import compute_checksum
 
-HERE = Path(__file__).resolve().parent
-ROOT = HERE.parent
-sys.path.insert(0, str(HERE))
-import grader_jail  # noqa: E402
+from ..layout import EXERCISES, PACKAGE_ROOT
+from . import gradebook
+from .cells import nbg
+from .sandbox import jail
 
 OUTPUT_LIMIT = 1 << 20  # characters a submission may print in total
 RETRY_ROUNDS = 6  # how often a question built from an earlier answer is asked again
 JUDGE_BATCH = 25  # submissions per judge process at least (each process imports numpy, SymPy)
 
 
-def nbg(cell) -> dict:
-    return cell.metadata.get("nbgrader", {})
-
 
 def _python_env() -> dict:
     env = dict(os.environ)
-    env["PYTHONPATH"] = os.pathsep.join([str(ROOT), env.get("PYTHONPATH", "")]).rstrip(
+    env["PYTHONPATH"] = os.pathsep.join([str(PACKAGE_ROOT), env.get("PYTHONPATH", "")]).rstrip(
         os.pathsep)
     env["PATH"] = os.pathsep.join([str(Path(sys.executable).parent), env.get("PATH", "")])
     env.setdefault("MPLBACKEND", "Agg")
@@ -61,11 +58,11 @@ def _python_env() -> dict:
 
 
 def judge_process(cmd: str, *paths: Path) -> None:
-    """Run scripts/grader_judge.py in a fresh Python process (raises on failure)."""
-    proc = subprocess.run([sys.executable, str(HERE / "grader_judge.py"), cmd, *map(str, paths)],
-                          env=_python_env(), capture_output=True, text=True)
+    """Run the judge (:mod:`.judge`) in a fresh Python process (raises on failure)."""
+    proc = subprocess.run([sys.executable, "-m", "splinelab_course.grading.judge", cmd,
+                           *map(str, paths)], env=_python_env(), capture_output=True, text=True)
     if proc.returncode != 0:
-        raise RuntimeError(f"grader_judge {cmd} failed:\n{proc.stdout}{proc.stderr}")
+        raise RuntimeError(f"judge {cmd} failed:\n{proc.stdout}{proc.stderr}")
 
 
 def plans_for(course: Path, names: list[str], work: Path) -> dict[str, dict]:
@@ -141,13 +138,13 @@ def steps_for(sub, released, plan: dict) -> tuple[list[dict], dict[str, list[str
 # ------------------------------------------------------------------------ one submission
 def run_submission(job_dir: Path, sub_path: Path, released_path: Path, steps: list[dict],
                    plan: dict, slot: int, timeout: float, isolate: bool, hide: list[Path],
-                   server: grader_jail.JailServer):
+                   server: jail.JailServer):
     """Run the steps in the sandbox; if the runner had to be killed in a step (it ignored the
     timeout's interrupts), go on in a fresh runner: it replays the cells before that step for
     their definitions (skipping any that ran out of time) and answers the rest, so every cell
     after a runaway one is still judged. Returns the run_job result of the whole."""
     job = {"steps": steps, "modules": plan["modules"], "output_limit": OUTPUT_LIMIT,
-           "paths": [str(ROOT)], "deny": [str(p) for p in hide], "timeout": timeout}
+           "paths": [str(PACKAGE_ROOT)], "deny": [str(p) for p in hide], "timeout": timeout}
     files = {sub_path.name: sub_path}
     for extra in released_path.parent.iterdir():  # the assignment's data files
         if extra.is_file() and extra.suffix != ".ipynb":
@@ -155,7 +152,7 @@ def run_submission(job_dir: Path, sub_path: Path, released_path: Path, steps: li
     cpu = int(timeout * max(4, len(steps))) + 30
 
     def run(job_steps, n):
-        return grader_jail.run_job(dict(job, steps=job_steps), files,
+        return jail.run_job(dict(job, steps=job_steps), files,
                                    job_dir.with_name(f"{job_dir.name}-{n}") if n else job_dir,
                                    slot, timeout, isolate, hide, cpu, server)
 
@@ -241,16 +238,18 @@ def collect(steps: list[dict], run: dict, integrity_flags: dict) -> tuple[dict, 
 
 # ------------------------------------------------------------------------ batch
 def grade_all(course: Path, subs: list[tuple[str, str]], timeout: float,
-              workers: int | None = None, isolate: bool | None = None) -> dict:
+              workers: int | None = None, isolate: bool | None = None,
+              hide: tuple[Path, ...] = ()) -> dict:
     """Plan every assignment, run every submission (``workers`` at a time, any assignment),
-    then judge each assignment's answers in its own clean process, also in parallel."""
+    then judge each assignment's answers in its own clean process, also in parallel. The
+    sandbox hides the course, the checkout's exercises/ and the folders in ``hide``."""
     if isolate is None:
-        isolate = grader_jail.isolation_available()
+        isolate = jail.isolation_available()
     workers = workers or default_workers(len(subs))
     _protect(course)
     base = Path(tempfile.mkdtemp(prefix="splinelab-grading-"))
     os.chmod(base, 0o711)
-    hide = sorted({course.resolve(), (ROOT / "exercises").resolve()})
+    hide = sorted({course.resolve(), EXERCISES.resolve(), *(Path(p).resolve() for p in hide)})
     names = sorted({a for _, a in subs})
     slots: Queue = Queue()
     for i in range(workers):
@@ -310,7 +309,7 @@ def grade_all(course: Path, subs: list[tuple[str, str]], timeout: float,
         row["isolated"] = isolate
         _write_graded(course, student, a, row, r, books[a].released)
         results[(student, a)] = row
-    _record_gradebook(course, results)
+    gradebook.record(course, results)
     return results
 
 
@@ -344,10 +343,10 @@ class _Servers:
     def __init__(self):
         self.preload, self.by_slot, self.lock = [], {}, threading.Lock()
 
-    def get(self, slot: int) -> grader_jail.JailServer:
+    def get(self, slot: int) -> jail.JailServer:
         with self.lock:
             if slot not in self.by_slot:
-                self.by_slot[slot] = grader_jail.JailServer(self.preload, [str(ROOT)])
+                self.by_slot[slot] = jail.JailServer(self.preload, [str(PACKAGE_ROOT)])
             return self.by_slot[slot]
 
     def close(self):
@@ -440,39 +439,3 @@ def _write_graded(course, student, assignment, row, ran, released):
                     "error", ename=ename, evalue="", traceback=o["error"].splitlines()))
         nb.cells.append(cell)
     (folder / f"{assignment}.ipynb").write_text(json.dumps(nb, indent=1))  # (no re-validation)
-
-
-def _record_gradebook(course: Path, results: dict) -> None:
-    """Write the autograded scores into nbgrader's gradebook (nbgrader's tools read them)."""
-    import warnings
-
-    from nbgrader.api import Gradebook, MissingEntry
-
-    with warnings.catch_warnings():  # nbgrader's own SQLAlchemy autoflush warnings
-        warnings.simplefilter("ignore")
-        _record(course, results, Gradebook, MissingEntry)
-
-
-def _record(course, results, Gradebook, MissingEntry):
-    with Gradebook(f"sqlite:///{course / 'gradebook.db'}") as gb:
-        # one transaction for the batch: nbgrader's API commits after every call, and each
-        # SQLite commit waits for the disk (three or more per submission were a third of the
-        # batch's time)
-        commit, gb.db.commit = gb.db.commit, gb.db.flush
-        try:
-            for (student, assignment), row in results.items():
-                gb.update_or_create_student(student)
-                try:
-                    gb.update_or_create_submission(assignment, student)
-                except MissingEntry:
-                    continue
-                for gid, score in row["cells"].items():
-                    try:
-                        g = gb.find_grade(gid, assignment, assignment, student)
-                    except MissingEntry:
-                        continue
-                    g.auto_score = score
-                gb.db.flush()
-        finally:
-            gb.db.commit = commit
-        gb.db.commit()

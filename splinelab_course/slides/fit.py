@@ -1,4 +1,4 @@
-"""Do the slides fit? ``python scripts/deck_fit.py build/slides/03_hermite.slides.html ...``
+"""Do the slides fit? ``python -m splinelab_course deck-fit build/slides/NN_topic.slides.html``
 
 Opens each deck from ``file://`` in headless Chromium (Debian's ``/usr/bin/chromium`` through
 Playwright, ``--no-sandbox``) at 1280x720, walks every slide and every fragment state with
@@ -23,8 +23,8 @@ indices are reveal's h.v), a per-deck and a total count of overflowing slides; t
 is 1 if any slide overflows in any fragment state (2 if a deck cannot be opened).
 ``--json FILE`` writes every measurement. To try one lesson quickly::
 
-    python scripts/build_slides.py 03_hermite.ipynb       # -> build/slides/03_hermite.slides.html
-    python scripts/deck_fit.py build/slides/03_hermite.slides.html
+    python -m splinelab_course slides 03_hermite.ipynb   # -> build/slides/03_hermite.slides.html
+    python -m splinelab_course deck-fit build/slides/03_hermite.slides.html
 
 With no arguments it measures every ``build/slides/NN_*.slides.html``.
 """
@@ -38,7 +38,8 @@ import sys
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
-ROOT = Path(__file__).resolve().parents[1]
+from ..layout import BUILD
+
 CHROMIUM = "/usr/bin/chromium"
 CHROMIUM_ARGS = ["--no-sandbox", "--disable-gpu", "--disable-background-networking",
                  "--disable-component-update", "--disable-sync", "--no-first-run"]
@@ -277,7 +278,7 @@ def measure_deck(browser, deck: Path, timeout_ms: int = 60_000) -> list[SlideFit
 
 
 def default_decks() -> list[Path]:
-    return sorted((ROOT / "build" / "slides").glob("[0-9][0-9]_*.slides.html"))
+    return sorted((BUILD / "slides").glob("[0-9][0-9]_*.slides.html"))
 
 
 def launch(playwright):
@@ -294,7 +295,7 @@ def main(argv: list[str] | None = None) -> int:
     args = ap.parse_args(argv)
     decks = args.decks or default_decks()
     if not decks:
-        print("deck_fit: no decks given and none in build/slides/ (run make slides)",
+        print("deck-fit: no decks given and none in build/slides/ (run make slides)",
               file=sys.stderr)
         return 2
     from playwright.sync_api import sync_playwright
@@ -308,7 +309,7 @@ def main(argv: list[str] | None = None) -> int:
                 try:
                     fits = measure_deck(browser, deck)
                 except Exception as exc:  # noqa: BLE001 - report the deck and go on
-                    print(f"deck_fit: cannot measure {deck}: {exc}", file=sys.stderr)
+                    print(f"deck-fit: cannot measure {deck}: {exc}", file=sys.stderr)
                     status = 2
                     continue
                 results.extend(fits)
@@ -321,7 +322,7 @@ def main(argv: list[str] | None = None) -> int:
         finally:
             browser.close()
     total_bad = sum(f.overflows for f in results)
-    print(f"deck_fit: {total_bad} overflowing slides of {len(results)} in {len(decks)} decks")
+    print(f"deck-fit: {total_bad} overflowing slides of {len(results)} in {len(decks)} decks")
     if args.json:
         args.json.write_text(json.dumps([asdict(f) for f in results], indent=1) + "\n")
     if status:

@@ -15,35 +15,15 @@ from __future__ import annotations
 
 import html
 import json
-import shutil
-import sys
 from pathlib import Path
 
 import nbformat
 
-HERE = Path(__file__).resolve().parent
-sys.path.insert(0, str(HERE))
+from ..assets import vendor
+from .cells import nbg
 
 MATHJAX_URL = "../vendor/mathjax/MathJax.js?config=TeX-AMS_CHTML-full,Safe"
 REQUIRE_URL = "../vendor/requirejs/require.js"
-
-
-def vendor(out: Path) -> None:
-    """Copy MathJax 2 and require.js (npm, as for the decks) into out/vendor/ once."""
-    import build_slides
-
-    if (out / "vendor" / "mathjax" / "MathJax.js").exists():
-        return
-    modules = build_slides.ensure_npm_packages()
-    for name in ("mathjax", "requirejs"):
-        for part in build_slides.NPM_ASSETS[name][1]:
-            src, dst = modules / name / part, out / "vendor" / name / part
-            dst.parent.mkdir(parents=True, exist_ok=True)
-            (shutil.copytree if src.is_dir() else shutil.copy)(src, dst)
-
-
-def nbg(cell) -> dict:
-    return cell.metadata.get("nbgrader", {})
 
 
 def result_cell(gid: str, row: dict, points: float) -> nbformat.NotebookNode:
@@ -107,7 +87,7 @@ def exporter():
 def write_all(course: Path) -> list[Path]:
     """One page per graded (student, assignment) under course/feedback/."""
     out = course / "feedback"
-    vendor(out)
+    vendor(out, ["mathjax", "requirejs"])
     exp, pages = exporter(), []
     for path in sorted((course / "autograded").glob("*/*/grading.json")):
         student, assignment = path.parent.parent.name, path.parent.name

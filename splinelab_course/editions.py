@@ -1,6 +1,6 @@
 """The student and the instructor edition of the course, from one source.
 
-    python scripts/editions.py student [--out build/course]
+    python -m splinelab_course student [--out build/course]
 
 writes the student's course root, the folder ``make lab`` serves::
 
@@ -34,38 +34,17 @@ from pathlib import Path
 
 import nbformat
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-import notebooks  # noqa: E402
+from . import lessons, notebooks
+from .layout import BUILD, EXERCISES, LESSONS, Course
 
-ROOT = Path(__file__).resolve().parents[1]
-LESSONS = ROOT / "lessons"
-EXERCISES = ROOT / "exercises"
-DEFAULT_OUT = ROOT / "build" / "course"
+DEFAULT_OUT = BUILD / "course"
 MANIFEST = ".edition.json"
 
 
-def lesson_sources() -> list[Path]:
-    return sorted((LESSONS / "src").glob("[0-9][0-9]_*.py"))
-
-
-def assignment_names(course: Path = EXERCISES) -> list[str]:
-    return sorted(p.stem for p in (course / "src").glob("*.py"))
-
-
-def student_lessons() -> dict[str, str]:
-    """{relative path in the course root: notebook text} for every lesson."""
+def student_lessons(folder: Path = LESSONS) -> dict[str, str]:
+    """{relative path in the course root: notebook text} for every lesson in ``folder``."""
     return {f"{src.stem}.ipynb": notebooks.render(notebooks.student_edition(
-        notebooks.read_source(src))) for src in lesson_sources()}
-
-
-def _release_config(course: Path):
-    """nbgrader's configuration of the course (stubs for solutions, ...)."""
-    from traitlets.config import Config, PyFileConfigLoader
-
-    config = Config()
-    if (course / "nbgrader_config.py").exists():
-        config.merge(PyFileConfigLoader("nbgrader_config.py", path=str(course)).load_config())
-    return config
+        notebooks.read_source(src))) for src in lessons.sources(folder)}
 
 
 def release_notebook(nb: nbformat.NotebookNode, config=None) -> nbformat.NotebookNode:
@@ -85,10 +64,11 @@ def release_notebook(nb: nbformat.NotebookNode, config=None) -> nbformat.Noteboo
 
 def released_exercises(course: Path = EXERCISES) -> dict[str, str]:
     """{relative path in the course root: notebook text} for every released exercise."""
-    config = _release_config(course)
+    layout = Course(course)
+    config = layout.nbgrader_config()
     out = {}
-    for a in assignment_names(course):
-        source = nbformat.read(course / "source" / a / f"{a}.ipynb", as_version=4)
+    for a in layout.assignments():
+        source = nbformat.read(layout.source(a), as_version=4)
         out[f"exercises/{a}/{a}.ipynb"] = notebooks.render(release_notebook(source, config))
     return out
 

@@ -12,7 +12,7 @@ Every cell must carry ``slideshow.slide_type``. The notebooks are written with e
 and stable cell ids (``c000``, ``c001``, ...), so a rebuild changes nothing unless a source
 changed, and a test can check that every committed notebook matches its source.
 
-Cell roles that the editions (``scripts/editions.py``) act on:
+Cell roles that the editions (:mod:`splinelab_course.editions`) act on:
 
 - ``slide_type: "notes"``: speaker notes; in the decks' speaker view (``s``) and in RISE, never
   in the student edition.

@@ -1,8 +1,8 @@
 """Grade a large course in shards (one per Kubernetes Job pod) and merge the results back.
 
-    python scripts/grading.py shard --index K --count N --into DIR [--course COURSE]
-    python scripts/grading.py autograde --course DIR          # in each shard, anywhere
-    python scripts/grading.py merge DIR1 DIR2 ... [--course COURSE]
+    python -m splinelab_course shard --index K --count N --into DIR [--course COURSE]
+    python -m splinelab_course autograde --course DIR          # in each shard, anywhere
+    python -m splinelab_course merge DIR1 DIR2 ... [--course COURSE]
 
 ``shard`` copies the course's instructor side (``nbgrader_config.py``, ``src/``, ``source/``,
 ``release/`` and the gradebook, if there are) and the submissions of the students whose
@@ -25,6 +25,10 @@ import json
 import shutil
 import zlib
 from pathlib import Path
+
+from ..layout import Course
+from . import gradebook
+from .release import release
 
 INSTRUCTOR_SIDE = ["nbgrader_config.py", "src", "source", "release", "gradebook.db"]
 
@@ -77,9 +81,6 @@ def _differences(a: dict, b: dict) -> str:
 def merge(course: Path, shards: list[Path]) -> dict[tuple[str, str], dict]:
     """Merge the shards' autograded results into the course (see the module docstring);
     return every result the course now has. Raises ValueError on conflicting duplicates."""
-    import grading  # scripts/grading.py: release, write_csv
-    from grader_autograde import _record_gradebook
-
     course = Path(course)
     where: dict[tuple[str, str], tuple[str, dict]] = {
         key: (f"{course} (already merged)", r) for key, r in graded_results(course).items()}
@@ -88,7 +89,7 @@ def merge(course: Path, shards: list[Path]) -> dict[tuple[str, str], dict]:
     for shard in map(Path, shards):
         if not (shard / "autograded").is_dir():
             raise ValueError(f"{shard} has no autograded/: grade it first "
-                             f"(python scripts/grading.py autograde --course {shard})")
+                             f"(python -m splinelab_course autograde --course {shard})")
         for key, r in graded_results(shard).items():
             if key in where and where[key][1] != r:
                 conflicts.append(f"{key[0]}/{key[1]}: {where[key][0]} and {shard} differ "
@@ -100,14 +101,14 @@ def merge(course: Path, shards: list[Path]) -> dict[tuple[str, str], dict]:
         raise ValueError("conflicting results for the same submission, nothing merged:\n  "
                          + "\n  ".join(conflicts))
     names = sorted({a for _, a in where})
-    missing = [a for a in names if not grading.released_notebook(course, a).exists()]
+    missing = [a for a in names if not Course(course).release(a).exists()]
     if missing or not (course / "gradebook.db").exists():
-        grading.release(course, missing or names)  # the gradebook needs the assignments
+        release(course, missing or names)  # the gradebook needs the assignments
     for (student, a), shard in sorted(incoming.items()):
         dest = course / "autograded" / student / a
         if shard != course:
             shutil.copytree(shard / "autograded" / student / a, dest, dirs_exist_ok=True)
     results = {key: r for key, (_, r) in where.items()}
-    _record_gradebook(course, {k: results[k] for k in incoming})
-    grading.write_csv(course, results)
+    gradebook.record(course, {k: results[k] for k in incoming})
+    gradebook.write_csv(course, results)
     return results

@@ -1,6 +1,6 @@
 """Run one submission inside the sandbox and send back its answers (never a verdict).
 
-Forked by scripts/grader_jail.py's jail server, as the unprivileged grading user, in the
+Forked by the jail server (:mod:`.jail`), as the unprivileged grading user, in the
 submission's own directory, with ``.grader/job.json`` describing the steps in notebook order:
 
 * ``student``: a cell the student wrote (solution cells, cells the student added): exec'd.
@@ -15,7 +15,7 @@ math, SymPy and its own modules; after every step the snapshot is compared again
 replaced attribute is flagged ("patched numpy.allclose"). Output beyond a limit is cut off and
 flagged. Messages go to the grader through an inherited pipe, one JSON line per event.
 
-The answers may be wrong or forged; that is fine: the judge (scripts/grader_judge.py) decides,
+The answers may be wrong or forged; that is fine: the judge (:mod:`..judge`) decides,
 in a clean process, and forging a right answer means knowing it.
 """
 
@@ -28,9 +28,9 @@ import time
 import traceback
 import tracemalloc
 
+from . import wire
+
 HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, HERE)
-import grader_wire as wire  # noqa: E402
 
 _write, _dumps, _getpid = os.write, json.dumps, os.getpid
 # the audit hook's tools, bound before student code can rebind builtins or os.path
@@ -145,7 +145,7 @@ class Runner:
 
     # ------------------------------------------------------------------ patch watch
     def watched(self):
-        mods = {"builtins": builtins, "grader_wire": wire}
+        mods = {"builtins": builtins, wire.__name__: wire}
         for name in ("math", "numpy", "numpy.testing", "numpy.linalg", "sympy", "tracemalloc"):
             if name in sys.modules:
                 mods[name] = sys.modules[name]
@@ -304,7 +304,7 @@ _monotonic = time.monotonic
 
 
 def main(fd: int, job_path):
-    """Run the job (called in the jail by scripts/grader_jail.py, as the grading user)."""
+    """Run the job (called in the jail by :mod:`.jail`, as the grading user)."""
     import faulthandler
 
     # where a runner that ignored the timeout was when the grader killed it (in its log)

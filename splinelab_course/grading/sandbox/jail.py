@@ -7,7 +7,7 @@ files and the job, and has the slot's :class:`JailServer` start the jail. It enf
 per-cell timeout from the runner's begin/end messages: SIGINT first (the cell fails, the next
 one runs), again every second, SIGKILL (after a stack dump) if the submission ignores them all.
 
-Jail server (``python -I -B grader_jail.py --server FD ...``, root, one per worker slot): a
+Jail server (``python -I -B jail.py --server FD ...``, root, one per worker slot): a
 fresh interpreter, started clean (not forked from the grader), that imports numpy (and the
 modules the assignments import) once and forks one jail per submission, so a submission does
 not pay for a Python start-up and numpy's import.
@@ -18,7 +18,7 @@ namespace, hide the course directory and the other paths given (empty tmpfs over
 back in), and expose the Python installation if it sits under a directory others cannot enter
 (/root). The network namespace has no interface but a down loopback. The first child is PID 1
 of the new PID namespace (so every process the submission starts dies with it); it mounts a
-fresh /proc and forks the runner (scripts/grader_runner.py), which becomes the grading user
+fresh /proc and forks the runner (:mod:`.runner`), which becomes the grading user
 with rlimits on CPU time, address space, file size, processes and open files, default signal
 dispositions and a clean environment, then runs the submission.
 
@@ -305,9 +305,10 @@ def server_main(argv):
     """The jail server's loop (see the module doc): a request, a fork, the exit status."""
     sock = socket.socket(fileno=int(argv[0]))
     preload, paths = json.loads(argv[1]), json.loads(argv[2])
-    sys.path[:0] = [str(HERE), *paths]
+    sys.path[:0] = paths  # (an isolated interpreter, -I: the course package's own root)
     python_paths = _python_paths()
-    import grader_runner  # noqa: F401  (what every runner runs, imported once)
+    # what every runner runs, imported once, after the path is known
+    from splinelab_course.grading.sandbox import runner  # noqa: F401
     for name in preload:
         importlib.import_module(name)
     signal.signal(signal.SIGUSR1, signal.SIG_IGN)  # (for the runner: its stack dump)
@@ -405,10 +406,9 @@ def _become_runner(workdir: Path, uid: int, gid: int, fd: int, cpu: int):
             os.setuid(uid)
         os.environ.clear()
         os.environ.update(RUNNER_ENV, HOME=str(workdir), MPLCONFIGDIR=str(workdir / ".mpl"))
-        sys.path[:] = [p for p in sys.path if p != str(HERE)]  # (the grader's own scripts)
-        import grader_runner
+        from splinelab_course.grading.sandbox import runner  # (the server imported it)
 
-        grader_runner.main(fd, workdir / ".grader" / "job.json")
+        runner.main(fd, workdir / ".grader" / "job.json")
     finally:
         os._exit(127)
 

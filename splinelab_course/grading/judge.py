@@ -4,10 +4,10 @@ A test cell stays ordinary Python with asserts (visible part and hidden part). G
 
 1. ``plan`` runs the instructor notebook (reference solutions included) and records, per
    instructor code cell, every call the cell makes to a name the solution cells define, with
-   its arguments as plain data (scripts/grader_wire.py), and the value of every such name the
+   its arguments as plain data (:mod:`.sandbox.wire`), and the value of every such name the
    cell reads without calling it. That list of questions, without the answers, is what the
    sandbox gets.
-2. The sandbox (scripts/grader_runner.py) asks the student's code exactly those questions and
+2. The sandbox (:mod:`.runner`) asks the student's code exactly those questions and
    sends back the answers as plain data.
 3. ``judge`` runs the instructor's test cells again, here, with every student name bound to a
    stand-in that returns the student's recorded answer (or raises the student's recorded
@@ -16,8 +16,8 @@ A test cell stays ordinary Python with asserts (visible part and hidden part). G
 
 Usage (the grader calls these; paths are JSON files)::
 
-    python grader_judge.py plan SOURCE.ipynb PLAN.json [SOURCE.ipynb PLAN.json ...]
-    python grader_judge.py judge SOURCE.ipynb PLAN.json CAPTURES.json RESULTS.json
+    python -m splinelab_course.grading.judge plan SOURCE.ipynb PLAN.json [SOURCE PLAN ...]
+    python -m splinelab_course.grading.judge judge SOURCE.ipynb PLAN.json CAPTURES.json RESULTS.json
 """
 
 from __future__ import annotations
@@ -33,8 +33,8 @@ from pathlib import Path
 
 import numpy as np
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-import grader_wire as wire  # noqa: E402
+from .cells import nbg
+from .sandbox import wire
 
 
 class Notebook:
@@ -49,9 +49,6 @@ class Notebook:
     def __init__(self, path):
         self.cells = [self.Cell(c) for c in json.loads(Path(path).read_text())["cells"]]
 
-
-def nbg(cell) -> dict:
-    return cell.metadata.get("nbgrader", {})
 
 
 def student_names(nb) -> set[str]:

@@ -1,4 +1,4 @@
-"""Build offline reveal.js decks from the lessons: ``python scripts/build_slides.py``.
+"""Build offline reveal.js decks from the lessons: ``python -m splinelab_course slides``.
 
 Every ``lessons/NN_topic.ipynb`` becomes ``build/slides/NN_topic.slides.html``. The decks load
 reveal.js 4, require.js 2, MathJax 2 and jQuery 2 from ``build/slides/vendor/`` (copied from
@@ -20,12 +20,12 @@ runs longer than the 20 s lesson budget is reported. ``--no-execute`` exports th
 A code cell tagged ``hide-input`` shows only its output in the deck (figures, tables whose
 code the presenter does not show); ``check`` cells are never in a deck.
 
-Usage: ``python scripts/build_slides.py [--no-execute] [--out DIR] [--timeout S] [LESSON ...]``
+Usage: ``python -m splinelab_course slides [--no-execute] [--out DIR] [--timeout S] [LESSON ...]``
 
 One lesson's deck, for a quick try, then measure whether its slides fit 1280x720::
 
-    python scripts/build_slides.py 03_hermite.ipynb     # or lessons/03_hermite.ipynb
-    python scripts/deck_fit.py build/slides/03_hermite.slides.html
+    python -m splinelab_course slides 03_hermite.ipynb     # or lessons/03_hermite.ipynb
+    python -m splinelab_course deck-fit build/slides/03_hermite.slides.html
 """
 
 from __future__ import annotations
@@ -33,34 +33,21 @@ from __future__ import annotations
 import argparse
 import copy
 import html
-import json
 import os
 import re
 import shutil
-import subprocess
 import sys
 import time
 from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-import notebooks  # noqa: E402  (cell roles shared with the lesson sources)
+from .. import notebooks  # (cell roles shared with the lesson sources)
+from ..assets import AssetError, vendor
+from ..layout import BUILD, LESSONS
 
-ROOT = Path(__file__).resolve().parents[1]
-LESSONS = ROOT / "lessons"
-DEFAULT_OUT = ROOT / "build" / "slides"
+DEFAULT_OUT = BUILD / "slides"
 LESSON_NAME = re.compile(r"^\d\d_\w+\.ipynb$")
 BUDGET_S = 20.0  # lessons must run top to bottom in under 20 s (docs/architecture.md)
 
-# npm package -> (major version required, files/dirs copied into vendor/<package>/)
-NPM_ASSETS = {
-    "reveal.js": (4, ["dist", "plugin"]),
-    "requirejs": (2, ["require.js"]),
-    "jquery": (2, ["dist/jquery.min.js"]),
-    # MathJax 2 with the TeX-AMS_CHTML-full,Safe configuration nbconvert uses by default.
-    "mathjax": (2, ["MathJax.js", "config/TeX-AMS_CHTML-full.js", "config/Safe.js",
-                    "config/local", "extensions", "jax/input/TeX", "jax/element",
-                    "jax/output/CommonHTML", "fonts/HTML-CSS/TeX/woff", "localization/en"]),
-}
 URLS = {
     "reveal_url_prefix": "vendor/reveal.js",
     "require_js_url": "vendor/requirejs/require.js",
@@ -130,61 +117,6 @@ class BuildError(RuntimeError):
     pass
 
 
-def ensure_npm_packages() -> Path:
-    """Install the pinned npm packages into ROOT/node_modules (npm ci) if any is missing."""
-    modules = ROOT / "node_modules"
-
-    def installed() -> dict[str, str | None]:
-        out = {}
-        for name in NPM_ASSETS:
-            meta = modules / name / "package.json"
-            out[name] = json.loads(meta.read_text())["version"] if meta.exists() else None
-        return out
-
-    if any(v is None for v in installed().values()):
-        npm = shutil.which("npm")
-        if npm is None:
-            raise BuildError(
-                "npm was not found on PATH. The offline decks need reveal.js, require.js, "
-                "MathJax 2 and jQuery from the npm registry: install Node.js and npm "
-                "(Debian: apt-get install -y npm), then rerun `make slides`.")
-        cmd = [npm, "ci" if (ROOT / "package-lock.json").exists() else "install",
-               "--no-audit", "--no-fund", "--loglevel=error"]
-        print("build_slides:", " ".join(cmd[1:2]), "(npm packages for the decks)", flush=True)
-        proc = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True)
-        if proc.returncode != 0:
-            raise BuildError(f"`{' '.join(cmd)}` failed:\n{proc.stdout}{proc.stderr}")
-    for name, version in installed().items():
-        major = NPM_ASSETS[name][0]
-        if version is None or int(version.split(".")[0]) != major:
-            raise BuildError(f"npm package {name} is {version}, expected major version {major}; "
-                             "delete node_modules/ and rerun")
-    return modules
-
-
-def vendor(out: Path) -> None:
-    """Copy the deck assets into out/vendor/ (skipped when the same versions are there)."""
-    modules = ensure_npm_packages()
-    dest = out / "vendor"
-    stamp = dest / "versions.json"
-    versions = {n: json.loads((modules / n / "package.json").read_text())["version"]
-                for n in NPM_ASSETS}
-    if stamp.exists() and json.loads(stamp.read_text()) == versions:
-        return
-    shutil.rmtree(dest, ignore_errors=True)
-    for name, (_, parts) in NPM_ASSETS.items():
-        for part in parts:
-            src, dst = modules / name / part, dest / name / part
-            if src.is_dir():
-                shutil.copytree(src, dst)
-            elif src.is_file():
-                dst.parent.mkdir(parents=True, exist_ok=True)
-                shutil.copy2(src, dst)
-            else:
-                raise BuildError(f"npm package {name} has no {part}")
-    stamp.write_text(json.dumps(versions, indent=1) + "\n")
-
-
 def execute(nb, path: Path, timeout: float):
     """Run a copy of nb in a fresh kernel (cwd = the lesson's folder); returns (nb, seconds).
 
@@ -237,7 +169,8 @@ def check_roles(nb, path: Path) -> None:
            and c.metadata.get("slideshow", {}).get("slide_type") != "skip"]
     if bad:
         raise BuildError(f"{path.name}: check cells {bad} are not slide_type skip "
-                         "(rebuild the notebook from its source with scripts/lessons.py)")
+                         "(rebuild the notebook from its source: "
+                         "python -m splinelab_course lessons)")
 
 
 def staticize(nb) -> None:
@@ -328,8 +261,8 @@ def main(argv: list[str] | None = None) -> int:
         out = args.out.resolve()
         out.mkdir(parents=True, exist_ok=True)
         vendor(out)
-    except BuildError as exc:
-        print(f"build_slides: error: {exc}", file=sys.stderr)
+    except (BuildError, AssetError) as exc:
+        print(f"slides: error: {exc}", file=sys.stderr)
         return 1
     failed, slow = [], []
     for path in paths:
@@ -338,23 +271,23 @@ def main(argv: list[str] | None = None) -> int:
             _, seconds = build_one(path, out, args.run, args.timeout)
         except BuildError as exc:
             target.unlink(missing_ok=True)  # never leave a stale or half-built deck
-            print(f"build_slides: FAILED {exc}", file=sys.stderr, flush=True)
+            print(f"slides: FAILED {exc}", file=sys.stderr, flush=True)
             failed.append(path.name)
             continue
         note = "" if seconds is None else f" (ran in {seconds:.1f} s)"
         if seconds is not None and seconds > BUDGET_S:
             slow.append(path.name)
             note += f"  WARNING: over the {BUDGET_S:g} s lesson budget"
-        print(f"build_slides: {target.relative_to(out.parent)}{note}", flush=True)
+        print(f"slides: {target.relative_to(out.parent)}{note}", flush=True)
     write_index(out, sorted(out.glob("*.slides.html")), failed)
     if slow:
-        print(f"build_slides: slow lessons (> {BUDGET_S:g} s): {', '.join(slow)}",
+        print(f"slides: slow lessons (> {BUDGET_S:g} s): {', '.join(slow)}",
               file=sys.stderr)
     if failed:
-        print(f"build_slides: {len(failed)} lesson(s) failed, no deck written: "
+        print(f"slides: {len(failed)} lesson(s) failed, no deck written: "
               f"{', '.join(failed)}", file=sys.stderr)
         return 1
-    print(f"build_slides: open {out / 'index.html'} (works offline, file://)")
+    print(f"slides: open {out / 'index.html'} (works offline, file://)")
     return 0
 
 
