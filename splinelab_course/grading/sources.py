@@ -30,9 +30,26 @@ def check_roles(nb: nbformat.NotebookNode, name: str = "<source>") -> nbformat.N
     return nb
 
 
+# JupyterLab's Run All goes on past a cell with this tag when it raises: a failed check does not
+# keep the student from seeing the results of the later tasks' checks
+KEEP_RUNNING = "raises-exception"
+
+
+def keep_running_past_tests(nb: nbformat.NotebookNode) -> nbformat.NotebookNode:
+    """Tag every graded test cell ``raises-exception`` (the grader ignores tags)."""
+    for cell in nb.cells:
+        meta = cell.metadata.get("nbgrader", {})
+        if meta.get("grade") and not meta.get("solution"):
+            tags = cell.metadata.setdefault("tags", [])
+            if KEEP_RUNNING not in tags:
+                tags.append(KEEP_RUNNING)
+    return nb
+
+
 def parse_source(path: Path) -> nbformat.NotebookNode:
-    """An exercise's percent source -> its instructor notebook (nbgrader metadata checked)."""
-    return check_roles(notebooks.read_source(path), str(path))
+    """An exercise's percent source -> its instructor notebook (nbgrader metadata checked,
+    test cells tagged so that Run All reports every check)."""
+    return keep_running_past_tests(check_roles(notebooks.read_source(path), str(path)))
 
 
 def build(course: Path = EXERCISES, check: bool = False) -> list[str]:

@@ -20,7 +20,15 @@ import urllib.error
 import urllib.request
 
 import pytest
-from ui_helpers import ROOT, JupyterLab, accept_kernel_dialog
+from ui_helpers import (
+    ROOT,
+    JupyterLab,
+    accept_kernel_dialog,
+    open_notebook,
+    run_all,
+    save_and_read,
+    wait_until_done,
+)
 
 from splinelab_course import editions, lessons
 
@@ -120,3 +128,31 @@ def test_nbgrader_validate_in_the_lab_terminal(student_lab):
     assert str(course) in out, out[-2000:]               # it starts in the course root
     assert "command not found" not in out, out[-2000:]
     assert "NotImplementedError" in out, out[-2000:]     # validate ran the unsolved stub
+    assert "WARNING" not in out, out[-2000:]             # only what the student needs
+
+
+def test_run_all_reports_every_task_of_an_exercise(browser, student_lab):
+    """A released exercise as the student gets it (every task a stub): Run All goes on past the
+    first failed check, so every test cell shows its result (each fails, none is left unrun)."""
+    lab, course = student_lab
+    name = "hermite_basis"
+    rel = f"exercises/{name}/{name}.ipynb"
+    tests = [i for i, c in enumerate(json.loads((course / rel).read_text())["cells"])
+             if c["metadata"].get("nbgrader", {}).get("grade")
+             and not c["metadata"]["nbgrader"].get("solution")]
+    assert len(tests) >= 3
+    context = browser.new_context(viewport={"width": 1280, "height": 800})
+    context.set_default_timeout(60_000)
+    page = context.new_page()
+    try:
+        open_notebook(page, lab, rel)
+        run_all(page)
+        wait_until_done(page, timeout_s=180)
+        saved = save_and_read(page, course / rel)
+    finally:
+        context.close()
+        lab.shutdown_kernels()
+    unrun = [i for i in tests if saved["cells"][i].get("execution_count") is None]
+    failed = [i for i in tests if any(o.get("output_type") == "error"
+                                      for o in saved["cells"][i].get("outputs", []))]
+    assert unrun == [] and failed == tests, (unrun, failed, tests)
