@@ -41,10 +41,20 @@ DEFAULT_OUT = BUILD / "course"
 MANIFEST = ".edition.json"
 
 
+def for_this_kernel(nb: nbformat.NotebookNode) -> nbformat.NotebookNode:
+    """The notebook's ``language_info`` as the student's kernel (ipykernel on this Python) will
+    report it: JupyterLab writes the kernel's value into the notebook when it starts, and a
+    different value would mark an untouched lesson modified (and autosave it)."""
+    from ipykernel.ipkernel import IPythonKernel  # (the lab's kernel; not needed to grade)
+
+    nb.metadata["language_info"] = copy.deepcopy(IPythonKernel.language_info)
+    return nb
+
+
 def student_lessons(folder: Path = LESSONS) -> dict[str, str]:
     """{relative path in the course root: notebook text} for every lesson in ``folder``."""
-    return {f"{src.stem}.ipynb": notebooks.render(notebooks.student_edition(
-        notebooks.read_source(src))) for src in lessons.sources(folder)}
+    return {f"{src.stem}.ipynb": notebooks.render(for_this_kernel(notebooks.student_edition(
+        notebooks.read_source(src)))) for src in lessons.sources(folder)}
 
 
 def release_notebook(nb: nbformat.NotebookNode, config=None) -> nbformat.NotebookNode:
@@ -69,7 +79,8 @@ def released_exercises(course: Path = EXERCISES) -> dict[str, str]:
     out = {}
     for a in layout.assignments():
         source = nbformat.read(layout.source(a), as_version=4)
-        out[f"exercises/{a}/{a}.ipynb"] = notebooks.render(release_notebook(source, config))
+        out[f"exercises/{a}/{a}.ipynb"] = notebooks.render(
+            for_this_kernel(release_notebook(source, config)))
     return out
 
 

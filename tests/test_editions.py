@@ -265,3 +265,14 @@ def test_nbgrader_validate_works_in_the_course_root(course):
 ])
 def test_tooling_patterns(line, bad):
     assert any(p.search(line) for p in TOOLING) == bad
+
+
+def test_student_notebooks_carry_the_kernels_language_info(course):
+    """JupyterLab writes the kernel's language_info into a notebook when the kernel starts; the
+    student's copies already hold it, so opening one does not mark it modified."""
+    from ipykernel.ipkernel import IPythonKernel
+
+    out, _ = course
+    for path in sorted(out.rglob("*.ipynb")):
+        assert json.loads(path.read_text())["metadata"]["language_info"] == \
+            IPythonKernel.language_info, path.name

@@ -78,6 +78,8 @@ def test_student_lab(browser, student_lab, artifacts):
         assert {"@jupyter/nbgrader:formgrader", "@jupyter/nbgrader:create-assignment"} <= disabled
         assert "@jupyter/nbgrader:validate-assignment" not in disabled
         assert "Jupyter news" not in page.locator("body").inner_text()
+        # opened and untouched, the lesson is not marked modified (nor autosaved)
+        assert page.locator(".lm-TabBar-tab.jp-mod-dirty").count() == 0
 
         listing = page.locator(".jp-DirListing-content .jp-DirListing-itemText").all_inner_texts()
         names = sorted(f"{p.stem}.ipynb" for p in lessons.sources())
