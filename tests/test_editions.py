@@ -175,8 +175,14 @@ def test_release_is_the_one_nbgrader_writes(tmp_path):
         (released,) = release(course, [name])
     finally:
         os.environ["PATH"] = old
-    ours = editions.released_exercises(course)[f"exercises/{name}/{name}.ipynb"]
-    assert json.loads(ours) == json.loads(released.read_text())
+    ours = json.loads(editions.released_exercises(course)[f"exercises/{name}/{name}.ipynb"])
+    theirs = json.loads(released.read_text())
+    # everything but the kernel's language_info, which the student's copy takes from the
+    # kernel that will open it (nbgrader keeps the source's; checksums do not cover it)
+    assert ours["metadata"].pop("language_info") == editions.for_this_kernel(
+        nbformat.from_dict(theirs)).metadata["language_info"]
+    theirs["metadata"].pop("language_info")
+    assert ours == theirs
 
 
 def test_rebuild_keeps_what_a_student_edited(tmp_path):
