@@ -10,6 +10,8 @@ from math import comb
 
 import numpy as np
 
+from .geometry import sign_changes
+
 # parameters per block in `evaluate`: keeps the (n+1, block) basis table in cache
 _BLOCK_ELEMENTS = 1 << 17  # larger blocks let OpenBLAS go multithreaded, slower here
 _MAX_BERNSTEIN_DEGREE = 200  # above this the binomials get huge; use de Casteljau
@@ -85,6 +87,24 @@ def split(c: np.ndarray, t: float) -> tuple[np.ndarray, np.ndarray]:
     return left, right
 
 
+def split_half(c: np.ndarray, left: np.ndarray | None = None,
+               right: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
+    """de Casteljau at t = 1/2 along the first axis of c (n + 1, ...): the control points
+    of the two halves, written into ``left`` and ``right`` when given (any trailing shape:
+    one piece (n + 1, d) or a stack of columns (n + 1, d, k)). Each level is
+    0.5·(a + b), the same rounding as `split` at 1/2."""
+    n = c.shape[0] - 1
+    left = np.empty_like(c) if left is None else left
+    right = np.empty_like(c) if right is None else right
+    left[0], right[n] = c[0], c[n]
+    level = c
+    for r in range(1, n + 1):
+        level = level[:-1] + level[1:]
+        level *= 0.5
+        left[r], right[n - r] = level[0], level[-1]
+    return left, right
+
+
 def blossom(c: np.ndarray, params) -> np.ndarray:
     """The blossom b(u_1, ..., u_n): de Casteljau with a different parameter per level."""
     p = np.array(c, dtype=float)
@@ -126,17 +146,20 @@ def product(f: np.ndarray, g: np.ndarray) -> np.ndarray:
     return h / binomials(m + n)
 
 
-def to_power(c: np.ndarray) -> np.ndarray:
-    """Power coefficients a (highest power first) with p(t) = sum_k a_k t^(n-k).
-
-    Coefficient of t^p: sum_(j<=p) C(n,j) C(n-j,p-j) (-1)^(p-j) c_j (exact integer matrix).
-    """
-    n = c.shape[0] - 1
-    m = np.zeros((n + 1, n + 1))
+def power_matrix(n: int) -> list[list[int]]:
+    """The degree-n Bézier matrix M_n as exact integers: B_j(t) = sum_p M[n - p][j] t^p with
+    M[n - p][j] = C(n,j) C(n-j,p-j) (-1)^(p-j) (expand t^j (1 - t)^(n-j); Farin §4.2)."""
+    m = [[0] * (n + 1) for _ in range(n + 1)]
     for j in range(n + 1):
         for p in range(j, n + 1):
-            m[n - p, j] = comb(n, j) * comb(n - j, p - j) * (-1) ** (p - j)
-    return m @ c
+            m[n - p][j] = comb(n, j) * comb(n - j, p - j) * (-1) ** (p - j)
+    return m
+
+
+def to_power(c: np.ndarray) -> np.ndarray:
+    """Power coefficients a (highest power first) with p(t) = sum_k a_k t^(n-k): M_n·c
+    (`power_matrix`)."""
+    return np.array(power_matrix(c.shape[0] - 1), dtype=float) @ c
 
 
 def from_power(a: np.ndarray) -> np.ndarray:
@@ -148,12 +171,6 @@ def from_power(a: np.ndarray) -> np.ndarray:
         for i in range(j + 1):
             m[j, i] = comb(j, i) / comb(n, i)
     return m @ low
-
-
-def _sign_changes(c: np.ndarray, eps: float) -> int:
-    s = np.sign(np.where(np.abs(c) <= eps, 0.0, c))
-    s = s[s != 0]
-    return int(np.count_nonzero(s[1:] != s[:-1]))
 
 
 def _value(c: np.ndarray, t: float) -> float:
@@ -184,16 +201,16 @@ def roots(c, *, tol: float = 1e-13, min_width: float = 2.0**-27) -> np.ndarray:
         cc, a, b = stack.pop()
         if np.all(cc > eps) or np.all(cc < -eps):
             continue
-        if _sign_changes(cc, eps) == 1 and abs(cc[0]) > eps and abs(cc[-1]) > eps:
+        if sign_changes(cc, eps) == 1 and abs(cc[0]) > eps and abs(cc[-1]) > eps:
             found.append(_bisect(c, a, b))
             continue
         if b - a <= min_width:
             leaves.append((a, b))
             continue
-        left, right = split(cc[:, None], 0.5)
+        left, right = split_half(cc)
         mid = 0.5 * (a + b)
-        stack.append((left[:, 0], a, mid))
-        stack.append((right[:, 0], mid, b))
+        stack.append((left, a, mid))
+        stack.append((right, mid, b))
     leaves.sort()
     while leaves:
         a, b = leaves.pop(0)

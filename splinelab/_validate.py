@@ -240,3 +240,11 @@ def as_homogeneous_matrix(matrix, translation, dim: int):
         raise ValueError("matrix contains NaN or infinite values")
     affine = bool(np.all(h[dim, :dim] == 0) and h[dim, dim] == 1)
     return h, affine
+
+
+def as_instance(value, cls: type, name: str, what: str):
+    """``value`` if it is an instance of ``cls``, else TypeError: "``name`` must be a
+    ``what``, got <type>" (the one check for curve, mesh and surface arguments)."""
+    if not isinstance(value, cls):
+        raise TypeError(f"{name} must be a {what}, got {type(value).__name__}")
+    return value

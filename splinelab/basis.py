@@ -14,6 +14,7 @@ from math import comb, factorial
 import numpy as np
 
 from . import _bernstein
+from ._power import derivative_operator
 from ._validate import as_int, as_knots, as_parameters, as_real, check_in_domain, check_output_size
 
 __all__ = [
@@ -85,12 +86,7 @@ def _exact_hermite() -> list[list[Fraction]]:
 
 def _exact_bezier(degree: int) -> list[list[Fraction]]:
     # B_j(t) = C(n,j) t^j (1-t)^(n-j) = sum_p C(n,j) C(n-j,p-j) (-1)^(p-j) t^p
-    n = degree
-    m = [[Fraction(0)] * (n + 1) for _ in range(n + 1)]
-    for j in range(n + 1):
-        for p in range(j, n + 1):
-            m[n - p][j] = Fraction(comb(n, j) * comb(n - j, p - j) * (-1) ** (p - j))
-    return m
+    return [[Fraction(x) for x in row] for row in _bernstein.power_matrix(degree)]
 
 
 def _exact_bspline(degree: int) -> list[list[Fraction]]:
@@ -110,11 +106,7 @@ def _exact_bspline(degree: int) -> list[list[Fraction]]:
 
 def _exact_derivative_operator(degree: int) -> list[list[Fraction]]:
     # T' = T·D for T = [t^n, ..., 1]: d/dt t^p = p t^(p-1)
-    n = degree
-    d = [[Fraction(0)] * (n + 1) for _ in range(n + 1)]
-    for p in range(1, n + 1):
-        d[n - p + 1][n - p] = Fraction(p)
-    return d
+    return [[Fraction(int(x)) for x in row] for row in derivative_operator(degree)]
 
 
 def _matmul(a, b):

@@ -28,7 +28,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ._validate import as_int, as_point, as_real
-from .curves.base import Curve
+from .curves.base import check_curve
 from .curves.bezier import Bezier
 from .curves.hermite import Hermite
 from .curves.power import PolynomialSpline
@@ -68,8 +68,7 @@ def _ord_name(j: int) -> str:
 
 
 def _check_curve(c, name):
-    if not isinstance(c, Curve):
-        raise TypeError(f"{name} must be a splinelab Curve, got {type(c).__name__}")
+    check_curve(c, name)
 
 
 def summarize(meets: bool, c: int, g: int, ratio, *, capped: bool = False) -> str:

@@ -39,18 +39,19 @@ _TINY = 1e-14  # relative size below which |r' x r''| counts as zero (straight p
 
 
 def segment_distances(points: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """Distance of each row of ``points`` to the segment a-b: |p - (a + u(b - a))| with
-    u = clip((p - a)·(b - a) / |b - a|^2, 0, 1) (distance to a if a = b).
+    """Distance of each point to the segment a-b: |p - (a + u(b - a))| with
+    u = clip((p - a)·(b - a) / |b - a|^2, 0, 1) (distance to a if a = b); the arrays
+    broadcast, so many points against one segment or against many segments at once.
 
     Parameters
     ----------
-    points : ndarray, shape (m, dim)
-    a, b : ndarray, shape (dim,)
-        The segment's ends.
+    points : ndarray, shape (..., dim)
+    a, b : ndarray, shape (..., dim)
+        The segments' ends.
 
     Returns
     -------
-    ndarray, shape (m,)
+    ndarray, shape (...)
 
     Examples
     --------
@@ -59,9 +60,10 @@ def segment_distances(points: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.nd
     array([1., 1.])
     """
     ab = b - a
-    den = float(ab @ ab)
-    u = np.zeros(len(points)) if den == 0 else np.clip((points - a) @ ab / den, 0.0, 1.0)
-    return np.linalg.norm(points - (a + u[:, None] * ab), axis=1)
+    den = np.sum(ab * ab, axis=-1)
+    u = np.sum((points - a) * ab, axis=-1) / np.where(den == 0, 1.0, den)
+    u = np.clip(u, 0.0, 1.0)
+    return np.linalg.norm(points - (a + u[..., None] * ab), axis=-1)
 
 
 def derivatives(curve, t, order: int):
@@ -433,20 +435,18 @@ def polyline_error(curve, vertices, n: int = 2000) -> float:
     """
     q = curve(np.linspace(*curve.domain, n))
     v = np.asarray(vertices, dtype=float)
-    a, b = v[:-1], v[1:]
-    ab = b - a
-    den = np.maximum(np.einsum("ij,ij->i", ab, ab), 1e-300)
-    u = np.clip(np.einsum("mkj,kj->mk", q[:, None, :] - a[None], ab) / den, 0.0, 1.0)
-    d = np.linalg.norm(q[:, None, :] - (a[None] + u[..., None] * ab[None]), axis=2)
+    d = segment_distances(q[:, None, :], v[None, :-1], v[None, 1:])   # (n, k - 1)
     return float(d.min(axis=1).max())
 
 
-def sign_changes(values) -> int:
-    """Strict sign changes of a sequence, zeros skipped.
+def sign_changes(values, eps: float = 0.0) -> int:
+    """Strict sign changes of a sequence, zeros (entries of size at most ``eps``) skipped.
 
     Parameters
     ----------
     values : array_like, shape (m,)
+    eps : float
+        Entries with |v| <= eps count as zero.
 
     Returns
     -------
@@ -458,8 +458,9 @@ def sign_changes(values) -> int:
     >>> sign_changes([1.0, 0.0, -2.0, -1.0, 3.0])
     2
     """
-    s = np.sign(np.asarray(values, dtype=float))
-    s = s[s != 0]
+    v = np.asarray(values, dtype=float)
+    s = np.sign(v)
+    s = s[np.abs(v) > eps]
     return int(np.count_nonzero(s[1:] != s[:-1]))
 
 

@@ -162,7 +162,7 @@ def test_uniform_bspline_to_bezier_matches_the_derived_conversion(degree):
 @pytest.mark.parametrize("degree", range(1, 11))
 def test_bezier_power_form_is_the_derived_basis_matrix(degree):
     pts = np.vstack([GEOMETRY, GEOMETRY[:2]])[: degree + 1]
-    assert_same_array(sl.Bezier(pts).to_power().coefficients,
+    assert_same_array(sl.PowerCurve.from_bezier(sl.Bezier(pts)).coefficients,
                       as_float(S.bezier_matrix(degree)) @ pts, tol=1e-12)
 
 

@@ -40,7 +40,6 @@ import sympy as sp
 import splinelab as sl
 import splinelab.symbolic as sls
 from splinelab import plot as slp
-from splinelab.curves._bernstein import exact_evaluate
 from splinelab.geometry import polyline_error
 from splinelab.lesson import check, check_close, check_equal
 from splinelab.widgets.bezier import BezierExplorer
@@ -325,9 +324,9 @@ e.controls["elevate"].value = 0
 rng = np.random.default_rng(20)
 P20 = rng.uniform(-1.0, 1.0, size=(21, 2))
 b20 = sl.Bezier(P20)
-p20 = b20.to_power()
+p20 = sl.PowerCurve.from_bezier(b20)
 tt = np.linspace(0.0, 1.0, 201)
-exact = exact_evaluate(P20, tt)
+exact = b20.evaluate_exact(tt)
 err_bez = np.linalg.norm(b20(tt) - exact, axis=1)
 err_pow = np.linalg.norm(p20(tt) - exact, axis=1)
 
@@ -384,7 +383,7 @@ check(type(tb) is sl.Bezier and np.allclose(tb(ts), bz(0.2 + 0.5 * ts)),
 left07, _ = bz.split(0.7)
 check_close(left07.split(0.2 / 0.7)[1].control_points, tb.control_points,
             "it equals two splits: at 0.7, then at 0.2/0.7")
-tp = sl.ops.trim(bz.to_power(), 0.2, 0.7)
+tp = sl.ops.trim(sl.PowerCurve.from_bezier(bz), 0.2, 0.7)
 check(type(tp) is sl.PowerCurve and np.allclose(tp(ts), bz(0.2 + 0.5 * ts)),
       "trimming the power form gives a power curve, the same piece")
 pieces = sl.ops.segment(bz, [0.25, 0.6])
@@ -454,7 +453,7 @@ print(f"L = {L:.10f}; the unit-speed curve runs over {unit.domain}")
 # %% slideshow={"slide_type": "skip"} tags=["check"]
 aff, shift = np.array([[0.0, -2.0], [1.0, 0.5]]), np.array([1.0, 3.0])
 check(all(np.allclose(sl.ops.transform(c, aff, shift)(ts), sl.ops.transform_samples(c, aff, ts, shift))
-          for c in (bz, bz.to_power())), "affine: transforming the data equals transforming samples")
+          for c in (bz, sl.PowerCurve.from_bezier(bz))), "affine: transforming the data equals transforming samples")
 H = np.array([[1.0, 0, 0], [0, 1.0, 0], [0.3, 0.1, 1.0]])
 check(not np.allclose(sl.ops.transform(bz, H)(ts), sl.ops.transform_samples(bz, H, ts), atol=1e-3),
       "perspective: the polynomial on mapped points is a different curve")

@@ -26,7 +26,10 @@ from typing import NamedTuple
 
 import numpy as np
 
+from .. import _bernstein as bern
 from .._validate import as_int, as_real
+from ..geometry import segment_distances
+from .homogeneous import project
 
 MAX_LEVEL_DEPTH = 62  # positions are int64 fractions of 2^max_depth
 
@@ -43,7 +46,7 @@ class Pieces(NamedTuple):
 
 def hull(c: np.ndarray, rational: bool) -> np.ndarray:
     """Hull points of coefficient arrays (..., d): the projection x/w when ``rational``."""
-    return c[..., :-1] / c[..., -1:] if rational else c
+    return project(c) if rational else c
 
 
 def bezier_pieces(curve) -> Pieces | None:
@@ -51,31 +54,12 @@ def bezier_pieces(curve) -> Pieces | None:
     return curve._bezier_pieces()
 
 
-def split_half(c: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """de Casteljau at t = 1/2 for one coefficient array (n + 1, d): (left, right)."""
-    n = c.shape[0] - 1
-    left = np.empty_like(c)
-    right = np.empty_like(c)
-    level = c
-    left[0], right[n] = c[0], c[n]
-    for r in range(1, n + 1):
-        level = 0.5 * (level[:-1] + level[1:])
-        left[r], right[n - r] = level[0], level[-1]
-    return left, right
-
-
 def _split_columns(c: np.ndarray) -> np.ndarray:
     """de Casteljau at 1/2 of every column of c (n + 1, d, m): the left halves in columns
     [0, m), the right halves in [m, 2m) of one (n + 1, d, 2m) array."""
-    n, m = c.shape[0] - 1, c.shape[2]
+    m = c.shape[2]
     out = np.empty(c.shape[:2] + (2 * m,))
-    left, right = out[..., :m], out[..., m:]
-    left[0], right[n] = c[0], c[n]
-    level = c
-    for r in range(1, n + 1):
-        level = level[:-1] + level[1:]
-        level *= 0.5          # 0.5·(a + b): the same rounding as the recursive split
-        left[r], right[n - r] = level[0], level[-1]
+    bern.split_half(c, out[..., :m], out[..., m:])
     return out
 
 
@@ -123,7 +107,7 @@ def flatten_pieces(pieces: np.ndarray, tol: float, max_depth: int,
     start = np.arange(k, dtype=np.int64) << max_depth
     ends, keys = [], []
     for depth in range(max_depth + 1):
-        h = active[:, :-1] / active[:, -1:] if rational else active   # (n + 1, dim, k)
+        h = hull(active.transpose(0, 2, 1), rational).transpose(0, 2, 1)  # (n+1, dim, k)
         step = 1 << (max_depth - depth)
         if depth == max_depth or active.shape[0] < 3:                # all accepted
             ends.append(h[-1])
@@ -146,6 +130,39 @@ def flatten_pieces(pieces: np.ndarray, tol: float, max_depth: int,
     order = np.argsort(np.concatenate(keys))
     line = np.concatenate(ends, axis=1)[:, order].T
     return np.vstack([first[None], line])
+
+
+def flatten_curve(curve, tol, min_depth: int = 3, max_depth: int = 24) -> np.ndarray:
+    """Polyline vertices (k, dim) following any curve within ``tol`` (`Curve.flatten`).
+
+    Curves with a Bézier form use exact subdivision of their Bézier pieces with the
+    convex-hull flatness test, all pieces at once (``min_depth`` does not apply). Any
+    other curve is cut adaptively by parameter: an interval is accepted (after
+    ``min_depth`` halvings) when five interior samples lie within 3/4·tol of its chord (a
+    margin for what the samples miss); this is a sampled test, not a bound.
+    """
+    tol = as_real(tol, "tol", positive=True)
+    min_depth = as_int(min_depth, "min_depth", minimum=0)
+    form = bezier_pieces(curve)
+    if form is not None:
+        # every piece of every span subdivided together, level by level (exact hulls)
+        return flatten_form(form, tol, max_depth)
+    max_depth = as_int(max_depth, "max_depth", minimum=min_depth)
+    lo, hi = curve.domain
+    probe = np.linspace(0, 1, 7)[1:-1]
+    out = [curve._evaluate(np.array([lo]))[0]]
+    stack = [(lo, hi, 0)]
+    while stack:
+        a, b, depth = stack.pop()
+        pts = curve._evaluate(np.concatenate([[a, b], a + (b - a) * probe]))
+        flat = segment_distances(pts[2:], pts[0], pts[1]).max() <= 0.75 * tol
+        if depth >= max_depth or (depth >= min_depth and flat):
+            out.append(pts[1])
+            continue
+        m = 0.5 * (a + b)
+        stack.append((m, b, depth + 1))
+        stack.append((a, m, depth + 1))
+    return np.array(out)
 
 
 def flatten_form(form: Pieces, tol, max_depth) -> np.ndarray:
@@ -181,7 +198,7 @@ class Piece:
         mid = 0.5 * (self.lo + self.hi)
         if self.data is None:
             return Piece(self.curve, self.lo, mid), Piece(self.curve, mid, self.hi)
-        left, right = split_half(self.data)
+        left, right = bern.split_half(self.data)
         return (Piece(self.curve, self.lo, mid, left, self.rational),
                 Piece(self.curve, mid, self.hi, right, self.rational))
 

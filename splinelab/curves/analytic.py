@@ -24,10 +24,10 @@ parabola and half of one hyperbola branch. Eq. 2.23 (parabola) is right.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from math import comb
 
 import numpy as np
 
+from .._power import derivative_operator, shift_matrix
 from .._validate import as_count, as_int, as_point, as_points, as_real
 from ..geometry import cross
 from .base import Curve
@@ -92,22 +92,14 @@ class _Power(_Basis):
     def __init__(self, degree: int):
         self.degree = degree
         self.size = degree + 1
-        d = np.zeros((self.size, self.size))
-        for p in range(1, degree + 1):
-            d[degree - p, degree - p + 1] = p
-        self.D = d
+        self.D = derivative_operator(degree).T.astype(float)   # φ' = D φ
 
     def phi(self, t):
         return t[:, None] ** np.arange(self.degree, -1, -1, dtype=float)
 
     def step(self, delta):
         # (t + δ)^p = sum_j C(p, j) δ^(p-j) t^j  (forward differencing, no transcendentals)
-        n = self.degree
-        e = np.zeros((self.size, self.size))
-        for p in range(n + 1):
-            for j in range(p + 1):
-                e[n - p, n - j] = comb(p, j) * delta ** (p - j)
-        return e
+        return shift_matrix(self.degree, delta, 1.0).T[::-1, ::-1]
 
 
 _CIRCULAR, _HYPERBOLIC = _Circular(), _Hyperbolic()

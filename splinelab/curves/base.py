@@ -1,12 +1,18 @@
-"""The `Curve` base class: evaluation contract, domain checks and differential geometry.
+"""The `Curve` base class: evaluation contract, domain checks and differential geometry,
+and the generic curves any curve can become (`Reparametrized`, `HomogeneousImage`,
+`RationalCurve`), which the base's default `_trim` and `_transform` return.
 
 A subclass implements ``_evaluate(t)`` for a validated 1-D float array ``t`` (returning
 shape (m, dim)) and ``_derivative()`` returning the first-derivative curve, and calls
 ``Curve.__init__(self, domain, dim, extrapolate=...)``. Everything else (scalar/array
-handling, domain checks, tangents, curvature, sampling) is shared here.
+handling, domain checks, tangents, curvature, sampling) is shared here. Operations build
+their results with ``Family._trusted(...)`` (no re-validation of data already valid).
 """
 
 from __future__ import annotations
+
+from math import comb
+from typing import Any, TypeVar
 
 import numpy as np
 
@@ -14,12 +20,17 @@ from .. import geometry
 from .._validate import (
     as_flag,
     as_homogeneous_matrix,
+    as_instance,
     as_int,
     as_parameters,
     check_in_domain,
     check_output_size,
 )
 from . import _measure
+from ._pieces import flatten_curve
+from .homogeneous import project
+
+_C = TypeVar("_C", bound="Curve")
 
 MAX_DERIVATIVE_ORDER = 64  # beyond the degree of any polynomial curve worth differentiating
 
@@ -63,6 +74,18 @@ class Curve:
         self._domain = (float(domain[0]), float(domain[1]))
         self._dim = int(dim)
         self._extrapolate = as_flag(extrapolate)
+
+    @classmethod
+    def _trusted(cls: type[_C], *data: Any, extrapolate: bool = False) -> _C:
+        """A curve of this family from defining data that is already valid (the result of
+        an operation on a valid curve): ``cls._setup(*data)`` without the constructor's
+        checks. Families that support it implement ``_setup``."""
+        curve = cls.__new__(cls)
+        curve._setup(*data, extrapolate=extrapolate)
+        return curve
+
+    def _setup(self, *data: Any, extrapolate: bool = False) -> None:  # pragma: no cover
+        raise NotImplementedError(f"{type(self).__name__} has no trusted constructor")
 
     @property
     def extrapolate(self) -> bool:
@@ -167,11 +190,46 @@ class Curve:
         Newton on (Q - p)·Q' = 0 from every local minimum; the ends included)."""
         return _measure.nearest(self, point, n_samples=n_samples)
 
+    def flatten(self, tol: float = 1e-3, *, min_depth: int = 3,
+                max_depth: int = 24) -> np.ndarray:
+        """Polyline vertices (k, dim) following the curve within ``tol``.
+
+        Families with a Bézier form subdivide their Bézier pieces until each control
+        polygon lies within ``tol`` of its chord (by the convex hull property the piece
+        then does too; [COS426], Farin §4.2), all pieces at once. Any other curve is cut
+        adaptively by parameter, accepting an interval (after ``min_depth`` halvings) when
+        five interior samples lie within 3/4·tol of its chord: a sampled test, not a bound.
+
+        Parameters
+        ----------
+        tol : float
+            Positive distance tolerance.
+        min_depth, max_depth : int
+            Bounds on the number of halvings (``min_depth`` only for sampled curves).
+
+        Returns
+        -------
+        ndarray, shape (k, dim)
+            Polyline vertices from the start to the end of the curve.
+
+        Raises
+        ------
+        TypeError
+            If a bound is not an integer.
+        ValueError
+            If ``tol`` is not positive or a depth is out of range.
+
+        Examples
+        --------
+        >>> import splinelab as sl
+        >>> sl.Bezier([[0, 0], [1, 1], [2, 2]]).flatten(1e-6).tolist()   # straight: flat
+        [[0.0, 0.0], [2.0, 2.0]]
+        """
+        return flatten_curve(self, tol, min_depth, max_depth)
+
     # -- operations with a generic default (families override with exact forms) ----------
     def _trim(self, t0: float, t1: float) -> Curve:
         """The piece over [t0, t1] on [0, 1] (validated parameters): a wrapper by default."""
-        from .reparametrized import Reparametrized  # subclasses of Curve: imported on use
-
         return Reparametrized(self, t0, t1)
 
     def transform(self, matrix, translation=None) -> Curve:
@@ -187,8 +245,6 @@ class Curve:
     def _transform(self, matrix: np.ndarray, affine: bool) -> Curve:
         """The image under the homogeneous (dim+1)x(dim+1) ``matrix``: by default the
         projection of the homogeneous image M [Q; 1], exact for any map."""
-        from .homogeneous import HomogeneousImage, RationalCurve  # subclasses of Curve
-
         return RationalCurve(HomogeneousImage(self, matrix))
 
     def parameters(self, n: int = 200) -> np.ndarray:
@@ -205,3 +261,200 @@ class Curve:
     def __repr__(self) -> str:
         lo, hi = self._domain
         return f"<{type(self).__name__} dim={self._dim} domain=[{lo:g}, {hi:g}]>"
+
+
+def check_curve(value: Any, name: str = "curve") -> Curve:
+    """``value`` if it is a `Curve`, else TypeError naming ``name`` (every function that
+    takes a curve argument checks it here)."""
+    return as_instance(value, Curve, name, "splinelab Curve")
+
+
+class Reparametrized(Curve):
+    """factor · Q(t0 + (t1 - t0) s) on s in [0, 1], for any curve Q (generic trimming).
+
+    Parameters
+    ----------
+    curve : Curve
+        The curve Q.
+    t0, t1 : float
+        The parameters that s = 0 and s = 1 map to.
+    factor : float
+        A constant factor (the chain rule's (t1 - t0)^k for the k-th derivative).
+
+    Examples
+    --------
+    >>> import splinelab as sl
+    >>> from splinelab.ops import Reparametrized
+    >>> half = Reparametrized(sl.Bezier([[0.0, 0.0], [2.0, 2.0]]), 0.5, 1.0)
+    >>> half(0.0).tolist(), half.derivative()(0.0).tolist()
+    ([1.0, 1.0], [1.0, 1.0])
+    """
+
+    def __init__(self, curve: Curve, t0: float, t1: float, factor: float = 1.0):
+        self._curve, self._t0, self._t1, self._factor = curve, t0, t1, factor
+        super().__init__((0.0, 1.0), curve.dim, extrapolate=curve.extrapolate)
+
+    def _evaluate(self, s):
+        out = self._curve._evaluate(self._t0 + (self._t1 - self._t0) * s)
+        return out if self._factor == 1.0 else self._factor * out
+
+    def _derivative(self):
+        # chain rule: d/ds Q(t0 + Δ s) = Δ Q'(t0 + Δ s)
+        return Reparametrized(self._curve.derivative(), self._t0, self._t1,
+                              self._factor * (self._t1 - self._t0))
+
+
+class HomogeneousImage(Curve):
+    """H(t) = M [Q(t); c] (dim + 1 coordinates) of any curve Q; H' = M [Q'(t); 0]. Its
+    projection (a `RationalCurve`) is the exact image of Q under the projective map M."""
+
+    def __init__(self, curve: Curve, matrix: np.ndarray, constant: float = 1.0):
+        self._curve, self._m, self._c = curve, matrix, constant
+        super().__init__(curve.domain, matrix.shape[0], extrapolate=curve.extrapolate)
+
+    def _evaluate(self, t):
+        return self._curve._evaluate(t) @ self._m[:, :-1].T + self._c * self._m[:, -1]
+
+    def _derivative(self):
+        return HomogeneousImage(self._curve.derivative(), self._m, 0.0)
+
+
+class RationalCurve(Curve):
+    """C(t) = A(t) / w(t) for a polynomial curve H = (A, w) of dimension dim + 1.
+
+    Its derivatives follow from differentiating A = w·C with Leibniz's rule (The NURBS
+    Book eq. 4.8): C^(k) = (A^(k) - sum_{i=1..k} binom(k, i) w^(i) C^(k-i)) / w.
+    ``order`` > 0 makes this the ``order``-th derivative of that rational curve.
+
+    Parameters
+    ----------
+    homogeneous : Curve
+        The polynomial curve H = (w·C, w), at least 2 coordinates.
+    order : int
+        Which derivative of C this curve is (0: C itself).
+
+    Raises
+    ------
+    ValueError
+        If ``homogeneous`` has fewer than 2 coordinates.
+
+    Examples
+    --------
+    >>> import splinelab as sl
+    >>> h = sl.Bezier([[1.0, 0.0, 1.0], [1.0, 1.0, 1.0], [0.0, 2.0, 2.0]])
+    >>> c = RationalCurve(h)
+    >>> c(1.0).tolist(), c.weight(1.0).item()
+    ([0.0, 1.0], 2.0)
+    """
+
+    # polynomial family -> its rational family (NURBS for BSpline, RationalBezier for
+    # Bezier), filled by ``class Family(RationalCurve, polynomial=...)``
+    _families: dict[type, type[RationalCurve]] = {}
+
+    def __init_subclass__(cls, polynomial: type | None = None, **kwargs: Any) -> None:
+        super().__init_subclass__(**kwargs)
+        if polynomial is not None:
+            RationalCurve._families[polynomial] = cls
+
+    @classmethod
+    def _from_homogeneous_curve(cls, homogeneous: Curve) -> RationalCurve:
+        """The family's curve projecting a valid homogeneous curve (trusted)."""
+        return cls(homogeneous)
+
+    @staticmethod
+    def of(homogeneous: Curve) -> RationalCurve:
+        """The projection of ``homogeneous`` (positive weights), as a curve of the
+        rational family of its polynomial family (a `NURBS` for a `BSpline`, a
+        `RationalBezier` for a `Bezier`) or a generic `RationalCurve`.
+
+        Parameters
+        ----------
+        homogeneous : Curve
+            The polynomial curve (w·C, w).
+
+        Returns
+        -------
+        RationalCurve
+
+        Examples
+        --------
+        >>> import splinelab as sl
+        >>> h = sl.Bezier([[1.0, 0.0, 1.0], [1.0, 1.0, 1.0], [0.0, 2.0, 2.0]])
+        >>> type(RationalCurve.of(h)).__name__
+        'RationalBezier'
+        """
+        family = RationalCurve._families.get(type(homogeneous))
+        if family is None:
+            return RationalCurve(homogeneous)
+        return family._from_homogeneous_curve(homogeneous)
+
+    def __init__(self, homogeneous: Curve, order: int = 0):
+        if homogeneous.dim < 2:
+            raise ValueError("homogeneous curve must have at least 2 coordinates "
+                             "(point and weight)")
+        self._h = homogeneous
+        self._order = order
+        Curve.__init__(self, homogeneous.domain, homogeneous.dim - 1,
+                       extrapolate=homogeneous.extrapolate)
+
+    @property
+    def homogeneous(self) -> Curve:
+        """The polynomial curve (w·C, w) one dimension up."""
+        return self._h
+
+    def _weights_at(self, t: np.ndarray) -> np.ndarray:
+        h = self._h._evaluate(t)
+        if np.any(h[:, -1] == 0):  # only possible when extrapolating: w > 0 on the domain
+            bad = float(t[np.argmax(h[:, -1] == 0)])
+            raise ValueError(f"t={bad!r}: the weight function vanishes there (a pole of the "
+                             "rational curve outside its domain)")
+        return h
+
+    def _derivatives(self, t: np.ndarray, k: int) -> list[np.ndarray]:
+        hs = [self._weights_at(t)]
+        d = self._h
+        for _ in range(k):
+            d = d._derivative()
+            hs.append(d._evaluate(t))
+        w = [h[:, -1:] for h in hs]
+        out: list[np.ndarray] = []
+        for j in range(k + 1):
+            acc = hs[j][:, :-1].copy()
+            for i in range(1, j + 1):
+                acc -= comb(j, i) * w[i] * out[j - i]
+            out.append(acc / w[0])
+        return out
+
+    def _evaluate(self, t):
+        if self._order == 0:
+            return project(self._weights_at(t))
+        return self._derivatives(t, self._order)[-1]
+
+    def _derivative(self):
+        return RationalCurve(self._h, self._order + 1)
+
+    def _bezier_pieces(self):
+        """The homogeneous curve's Bézier pieces, flagged rational (projected hulls)."""
+        form = self._h._bezier_pieces() if self._order == 0 else None
+        return None if form is None else form._replace(rational=True)
+
+    def weight(self, t) -> np.ndarray:
+        """The weight function w(t).
+
+        Parameters
+        ----------
+        t : float or array_like
+            Parameters in the domain.
+
+        Returns
+        -------
+        ndarray
+            w(t), shape () for a scalar t, else (m,).
+
+        Examples
+        --------
+        >>> import splinelab as sl
+        >>> sl.NURBS.circle((0, 0), 1.0).weight(0.125).round(12).item()   # mid quarter
+        0.853553390593
+        """
+        return self._h(t)[..., -1]

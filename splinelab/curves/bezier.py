@@ -11,6 +11,7 @@ import numpy as np
 from .. import _bernstein as bern
 from .._validate import (
     as_int,
+    as_parameters,
     as_point,
     as_points,
     as_real,
@@ -18,10 +19,9 @@ from .._validate import (
     check_output_size,
 )
 from ..basis import conversion
-from ._pieces import Pieces, flatten_form
+from ._pieces import Pieces
 from .base import Curve
 from .homogeneous import projective_map
-from .power import PowerCurve
 
 
 class Bezier(Curve):
@@ -58,19 +58,26 @@ class Bezier(Curve):
     """
 
     def __init__(self, control_points, *, extrapolate: bool = False):
-        self._points = as_points(control_points, "control_points")
-        super().__init__((0.0, 1.0), self._points.shape[1], extrapolate=extrapolate)
+        self._setup(as_points(control_points, "control_points"), extrapolate=extrapolate)
+
+    def _setup(self, points: np.ndarray, *, extrapolate: bool = False) -> None:
+        """Store valid control points (n + 1, dim), read-only."""
+        points.setflags(write=False)
+        self._points = points
+        Curve.__init__(self, (0.0, 1.0), points.shape[1], extrapolate=extrapolate)
 
     @property
     def control_points(self) -> np.ndarray:
+        """The control polygon P_0 .. P_n, shape (n + 1, dim), read-only."""
         return self._points
 
     @property
     def degree(self) -> int:
+        """The polynomial degree n (one less than the number of control points)."""
         return self._points.shape[0] - 1
 
     def _like(self, points) -> Bezier:
-        return type(self)(points, extrapolate=self.extrapolate)
+        return type(self)._trusted(points, extrapolate=self.extrapolate)
 
     # -- evaluation ------------------------------------------------------------------
     def _evaluate(self, t):
@@ -82,6 +89,35 @@ class Bezier(Curve):
         if self.degree == 0 and not np.any(self._points):
             return self
         return self._like(bern.hodograph(self._points))
+
+    def evaluate_exact(self, t) -> np.ndarray:
+        """Q(t) by de Casteljau in exact rational arithmetic on the float inputs, rounded
+        once: the reference that shows the float evaluation's error (slow, pure Python).
+
+        Parameters
+        ----------
+        t : float or array_like
+            Parameters in the domain.
+
+        Returns
+        -------
+        ndarray, shape (dim,) or (m, dim)
+
+        Raises
+        ------
+        ValueError
+            If a parameter lies outside the domain (unless extrapolating).
+
+        Examples
+        --------
+        >>> import splinelab as sl
+        >>> sl.Bezier([[0.0], [1.0], [3.0]]).evaluate_exact(0.5).tolist()
+        [1.25]
+        """
+        arr, scalar = as_parameters(t)
+        check_in_domain(arr, self._domain, extrapolate=self.extrapolate)
+        out = bern.exact_evaluate(self._points, arr)
+        return out[0] if scalar else out
 
     def _scalar_t(self, t, name="t") -> float:
         t = as_real(t, name)
@@ -121,14 +157,6 @@ class Bezier(Curve):
         """Q(1 - t): the same points in reverse order (B_{j,n}(1-t) = B_{n-j,n}(t))."""
         return self._like(self._points[::-1])
 
-    def flatten(self, tol=1e-3, *, max_depth: int = 24) -> np.ndarray:
-        """Polyline within ``tol`` of the curve by recursive subdivision ([COS426]).
-
-        A piece is flat when every control point lies within tol of its chord P0-Pn; by
-        the convex hull property the piece then lies within tol of the chord, and the
-        chord within tol of the piece. Returns the (k, dim) vertices in order.
-        """
-        return flatten_form(self._bezier_pieces(), tol, max_depth)
 
     def _bezier_pieces(self) -> Pieces:
         return Pieces(self._points[None], np.array(self._domain), False)
@@ -174,16 +202,23 @@ class Bezier(Curve):
         return bern.roots(d[0] * q[:, 1] - d[1] * q[:, 0])
 
     # -- conversions ----------------------------------------------------------------
-    def to_power(self) -> PowerCurve:
-        """The same polynomial in power form T·C, C = M_n·P (M_n the degree-n Bézier matrix)."""
-        return PowerCurve(bern.to_power(self._points), extrapolate=self.extrapolate)
+    def to_bezier(self) -> list[Bezier]:
+        """The curve's Bézier pieces, as for every family with a Bézier form: here one,
+        a copy of this curve.
 
-    @classmethod
-    def from_power(cls, curve, *, extrapolate: bool = False) -> Bezier:
-        """Bézier form of a `PowerCurve` on [0, 1]: P_j = sum_(i<=j) C(j,i)/C(n,i) a_i."""
-        if not isinstance(curve, PowerCurve):
-            raise TypeError(f"curve must be a PowerCurve, got {type(curve).__name__}")
-        return cls(bern.from_power(curve.coefficients), extrapolate=extrapolate)
+        Returns
+        -------
+        list of Bezier
+            [a Bézier curve with the same control points].
+
+        Examples
+        --------
+        >>> import splinelab as sl
+        >>> q = sl.Bezier([[0, 0], [1, 2], [2, 0]])
+        >>> [b.control_points.tolist() for b in q.to_bezier()]
+        [[[0.0, 0.0], [1.0, 2.0], [2.0, 0.0]]]
+        """
+        return [self._like(self._points)]
 
     @classmethod
     def from_hermite(cls, p0, p1, v0, v1, *, extrapolate: bool = False) -> Bezier:

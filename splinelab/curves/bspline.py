@@ -23,10 +23,20 @@ from .._validate import (
 )
 from ..basis import bspline_basis, find_span
 from ._pieces import Pieces
-from .base import Curve
+from .base import Curve, RationalCurve
 from .bezier import Bezier
-from .homogeneous import map_homogeneous, project, projective_map
+from .homogeneous import map_homogeneous, projective_map
 from .power import PolynomialSpline
+
+
+def _split_parameter(curve: Curve, t) -> float:
+    """The split parameter of ``curve.split(t)``: t strictly inside the domain (default
+    its midpoint)."""
+    lo, hi = curve.domain
+    x = 0.5 * (lo + hi) if t is None else as_real(t, "t")
+    if not lo < x < hi:
+        raise ValueError(f"t must lie strictly inside the domain ({lo}, {hi}), got {x}")
+    return x
 
 
 def de_boor(knots, control_points, degree, t, span=None):
@@ -49,6 +59,28 @@ def de_boor(knots, control_points, degree, t, span=None):
             a = np.where(denom != 0, (t[:, None] - lo) / denom, 0.0)[..., None]
         d[:, r:] = (1.0 - a) * d[:, r - 1:-1] + a * d[:, r:]
     return d[:, p]
+
+
+def _insert(knots: np.ndarray, control_points: np.ndarray, degree: int, x: float,
+            times: int) -> tuple[np.ndarray, np.ndarray]:
+    """(knots, control points) after inserting the valid knot x ``times`` times (Boehm;
+    The NURBS Book A5.1 repeated): the one home of knot insertion."""
+    p, kv, cp = degree, knots, np.array(control_points)
+    hi = knots[control_points.shape[0]]
+    for _ in range(times):
+        k = int(np.searchsorted(kv, x, side="right") - 1)
+        k = min(k, kv.size - p - 2) if x == hi else k
+        i = np.arange(k - p + 1, k + 1)
+        denom = kv[i + p] - kv[i]
+        with np.errstate(divide="ignore", invalid="ignore"):
+            a = np.where(denom != 0, (x - kv[i]) / denom, 0.0)[:, None]
+        new = np.empty((cp.shape[0] + 1, cp.shape[1]))
+        new[: k - p + 1] = cp[: k - p + 1]
+        new[k - p + 1: k + 1] = (1 - a) * cp[k - p: k] + a * cp[k - p + 1: k + 1]
+        new[k + 1:] = cp[k:]
+        kv = np.insert(kv, k + 1, x)
+        cp = new
+    return kv, cp
 
 
 class BSpline(Curve):
@@ -99,27 +131,40 @@ class BSpline(Curve):
                 f"knots must have n_ctrl + degree + 1 = {cp.shape[0] + p + 1} entries, "
                 f"got {kv.size}"
             )
-        self._knots = kv
-        self._control_points = cp
-        self._degree = p
-        super().__init__((kv[p], kv[cp.shape[0]]), cp.shape[1], extrapolate=extrapolate)
-        self._power = None
+        self._setup(kv, cp, p, extrapolate=extrapolate)
+
+    def _setup(self, knots: np.ndarray, control_points: np.ndarray, degree: int, *,
+               extrapolate: bool = False) -> None:
+        """Store valid data (full knot vector, control points, degree), read-only."""
+        knots.setflags(write=False)
+        control_points.setflags(write=False)
+        self._knots = knots
+        self._control_points = control_points
+        self._degree = degree
+        n = control_points.shape[0]
+        Curve.__init__(self, (knots[degree], knots[n]), control_points.shape[1],
+                       extrapolate=extrapolate)
+        self._power: PolynomialSpline | None | bool = None
 
     # -- defining data ------------------------------------------------------------
     @property
     def knots(self) -> np.ndarray:
+        """The full knot vector, length n_ctrl + degree + 1, read-only."""
         return self._knots
 
     @property
     def control_points(self) -> np.ndarray:
+        """The control points, shape (n_ctrl, dim), read-only."""
         return self._control_points
 
     @property
     def degree(self) -> int:
+        """The polynomial degree p."""
         return self._degree
 
     @property
     def n_ctrl(self) -> int:
+        """The number of control points."""
         return self._control_points.shape[0]
 
     # -- constructors -------------------------------------------------------------
@@ -214,14 +259,14 @@ class BSpline(Curve):
         if p == 0:
             if not np.any(cp):
                 return self  # the zero curve is its own derivative
-            return BSpline(kv, np.zeros_like(cp), 0, extrapolate=self.extrapolate)
+            return BSpline._trusted(kv, np.zeros_like(cp), 0, extrapolate=self.extrapolate)
         denom = kv[p + 1:-1] - kv[1:-p - 1]
         with np.errstate(divide="ignore", over="ignore", invalid="ignore"):
             scale = np.divide(p, denom, out=np.zeros_like(denom), where=denom != 0)
             d = (cp[1:] - cp[:-1]) * scale[:, None]
         if not np.all(np.isfinite(d)):
             raise OverflowError("knots: a span is so short that the derivative overflows")
-        return BSpline(kv[1:-1], d, p - 1, extrapolate=self.extrapolate)
+        return BSpline._trusted(kv[1:-1], d, p - 1, extrapolate=self.extrapolate)
 
     # -- knots ----------------------------------------------------------------------
     def multiplicity(self, t) -> int:
@@ -240,6 +285,32 @@ class BSpline(Curve):
 
         Q_i = (1 - a_i) P_{i-1} + a_i P_i with a_i = (t - u_i) / (u_{i+p} - u_i) for
         k - p + 1 <= i <= k (The NURBS Book A5.1 for one insertion, repeated).
+
+        Parameters
+        ----------
+        t : float
+            The knot to insert, inside the domain.
+        times : int
+            How many times; the multiplicity may reach the degree (degree + 1 at the ends).
+
+        Returns
+        -------
+        BSpline
+            The same curve with ``times`` more knots and control points.
+
+        Raises
+        ------
+        ValueError
+            If t is outside the domain or the multiplicity would exceed its limit.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> import splinelab as sl
+        >>> c = sl.BSpline.clamped([[0, 0], [1, 2], [3, 2], [4, 0]], 3)
+        >>> d = c.insert_knot(0.5)
+        >>> d.knots.tolist(), bool(np.allclose(d.sample(9), c.sample(9)))
+        ([0.0, 0.0, 0.0, 0.0, 0.5, 1.0, 1.0, 1.0, 1.0], True)
         """
         x = as_real(t, "t")
         times = as_int(times, "times", minimum=0)
@@ -255,21 +326,8 @@ class BSpline(Curve):
                 f"times={times}: the knot {x} would exceed multiplicity {limit} "
                 f"(it already occurs {self.multiplicity(x)} times)"
             )
-        kv, cp = self._knots, np.array(self._control_points)
-        for _ in range(times):
-            k = int(np.searchsorted(kv, x, side="right") - 1)
-            k = min(k, kv.size - p - 2) if x == hi else k
-            i = np.arange(k - p + 1, k + 1)
-            denom = kv[i + p] - kv[i]
-            with np.errstate(divide="ignore", invalid="ignore"):
-                a = np.where(denom != 0, (x - kv[i]) / denom, 0.0)[:, None]
-            new = np.empty((cp.shape[0] + 1, cp.shape[1]))
-            new[: k - p + 1] = cp[: k - p + 1]
-            new[k - p + 1: k + 1] = (1 - a) * cp[k - p: k] + a * cp[k - p + 1: k + 1]
-            new[k + 1:] = cp[k:]
-            kv = np.insert(kv, k + 1, x)
-            cp = new
-        return BSpline(kv, cp, p, extrapolate=self.extrapolate)
+        kv, cp = _insert(self._knots, self._control_points, p, x, times)
+        return BSpline._trusted(kv, cp, p, extrapolate=self.extrapolate)
 
     def _trimmed_data(self, t0, t1):
         """(knots, control points) of the curve over [t0, t1] mapped to [0, 1], clamped.
@@ -279,12 +337,11 @@ class BSpline(Curve):
         them depends on its outermost knot, so the end knots can all be set to t0 and t1.
         """
         p = self._degree
-        c = self
+        kv, cp = self._knots, self._control_points
         for x in (t0, t1):
-            need = p - c.multiplicity(x)
+            need = p - int(np.count_nonzero(kv == x))
             if need > 0:
-                c = c.insert_knot(x, need)
-        kv, cp = c._knots, c._control_points
+                kv, cp = _insert(kv, cp, p, x, need)
         first = int(find_span(kv, p, np.array([t0]))[0])
         last = int(np.searchsorted(kv, t1, side="left")) - 1
         knots = np.array(kv[first - p: last + p + 2])
@@ -297,28 +354,66 @@ class BSpline(Curve):
         if not (self._domain[0] <= t0 and t1 <= self._domain[1]):
             return super()._trim(t0, t1)
         knots, cp = self._trimmed_data(t0, t1)
-        return BSpline(knots, cp, self._degree, extrapolate=self.extrapolate)
+        return BSpline._trusted(knots, np.array(cp), self._degree, extrapolate=self.extrapolate)
 
     def _transform(self, matrix, affine) -> Curve:
         """Affine: the BSpline of the mapped control points. Projective: the NURBS with
         homogeneous control points M·(P, 1), exact."""
         if affine:
-            return BSpline(self._knots, projective_map(self._control_points, matrix),
-                           self._degree, extrapolate=self.extrapolate)
-        from .nurbs import NURBS  # NURBS is built on BSpline: imported on use
-
+            return BSpline._trusted(self._knots, projective_map(self._control_points, matrix),
+                                    self._degree, extrapolate=self.extrapolate)
         hom = map_homogeneous(np.hstack([self._control_points, np.ones((self.n_ctrl, 1))]),
                               matrix)
-        return NURBS(self._knots, project(hom), hom[:, -1], self._degree,
-                     extrapolate=self.extrapolate)
+        return RationalCurve.of(BSpline._trusted(self._knots, hom, self._degree,
+                                                 extrapolate=self.extrapolate))
 
-    def to_bezier(self) -> list:
-        """One `Bezier` on [0, 1] per nonempty span (every breakpoint raised to multiplicity p)."""
-        p = self._degree
-        if p == 0:
-            return [Bezier(self._control_points[i:i + 1]) for i in range(self.n_ctrl)
-                    if self._knots[i] < self._knots[i + 1]]
-        return [Bezier(c) for c in self.bezier_control_points()]
+    def split(self, t=None) -> tuple[BSpline, BSpline]:
+        """The pieces over [a, t] and [t, b] of the domain [a, b], each a clamped B-spline
+        reparametrized to [0, 1] (knot insertion, as `splinelab.ops.trim`), like
+        `Bezier.split`.
+
+        Parameters
+        ----------
+        t : float, optional
+            Strictly inside the domain (default: its midpoint).
+
+        Returns
+        -------
+        (BSpline, BSpline)
+
+        Raises
+        ------
+        ValueError
+            If t is not strictly inside the domain.
+
+        Examples
+        --------
+        >>> import splinelab as sl
+        >>> c = sl.BSpline.clamped([[0, 0], [1, 2], [3, 2], [4, 0]], 3)
+        >>> left, right = c.split(0.5)
+        >>> left(1.0).tolist() == c(0.5).tolist() == right(0.0).tolist()
+        True
+        """
+        x = _split_parameter(self, t)
+        lo, hi = self._domain
+        return self._trim(lo, x), self._trim(x, hi)
+
+    def to_bezier(self) -> list[Bezier]:
+        """One `Bezier` on [0, 1] per nonempty span (every breakpoint raised to
+        multiplicity p; `bezier_control_points`).
+
+        Returns
+        -------
+        list of Bezier
+
+        Examples
+        --------
+        >>> import splinelab as sl
+        >>> c = sl.BSpline.clamped([[0, 0], [1, 2], [3, 2], [4, 0]], 2)
+        >>> [b.control_points.tolist() for b in c.to_bezier()][0]
+        [[0.0, 0.0], [1.0, 2.0], [2.0, 2.0]]
+        """
+        return [Bezier._trusted(c) for c in self.bezier_control_points()]
 
     def _bezier_pieces(self) -> Pieces:
         lo, hi = self._domain

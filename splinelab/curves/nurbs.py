@@ -9,13 +9,14 @@ from __future__ import annotations
 
 import numpy as np
 
-from .._validate import as_int, as_point, as_real
-from .bspline import BSpline
-from .homogeneous import RationalCurve, as_homogeneous_points, map_homogeneous, project
+from .._validate import as_int, as_parameters, as_point, as_real, check_in_domain
+from .base import RationalCurve
+from .bspline import BSpline, _split_parameter, de_boor
+from .homogeneous import as_homogeneous_points, map_homogeneous, project
 from .rational import RationalBezier
 
 
-class NURBS(RationalCurve):
+class NURBS(RationalCurve, polynomial=BSpline):
     """Non-uniform rational B-spline: Q(t) = sum_i N_i(t) w_i P_i / sum_i N_i(t) w_i
     (Piegl–Tiller eq. 4.2), with positive ``weights`` (one per control point).
 
@@ -47,21 +48,142 @@ class NURBS(RationalCurve):
         self._control_points = cp
         self._weights = w
 
+    @classmethod
+    def _from_homogeneous_curve(cls, homogeneous: BSpline) -> NURBS:
+        """The NURBS projecting a valid homogeneous B-spline (w P, w), w > 0 (trusted)."""
+        curve = cls.__new__(cls)
+        RationalCurve.__init__(curve, homogeneous)
+        hp = homogeneous.control_points
+        curve._control_points, curve._weights = project(hp), hp[:, -1]
+        curve._control_points.setflags(write=False)
+        return curve
+
+    def _like(self, homogeneous: BSpline) -> NURBS:
+        return NURBS._from_homogeneous_curve(homogeneous)
+
     @property
     def knots(self) -> np.ndarray:
+        """The full knot vector, length n_ctrl + degree + 1, read-only."""
         return self._h.knots
 
     @property
     def control_points(self) -> np.ndarray:
+        """The control points P_i (not weighted), shape (n_ctrl, dim), read-only."""
         return self._control_points
 
     @property
     def weights(self) -> np.ndarray:
+        """The positive weights w_i, shape (n_ctrl,), read-only."""
         return self._weights
 
     @property
     def degree(self) -> int:
+        """The polynomial degree p of the numerator and denominator."""
         return self._h.degree
+
+    @property
+    def n_ctrl(self) -> int:
+        """The number of control points."""
+        return self._control_points.shape[0]
+
+    def multiplicity(self, t) -> int:
+        """How many times the value t occurs in the knot vector (`BSpline.multiplicity`).
+
+        Parameters
+        ----------
+        t : float
+
+        Returns
+        -------
+        int
+
+        Examples
+        --------
+        >>> import splinelab as sl
+        >>> sl.NURBS.circle((0, 0), 1.0).multiplicity(0.25)     # double interior knots
+        2
+        """
+        return self._h.multiplicity(t)
+
+    def continuity_at(self, t) -> float:
+        """Parametric continuity at t: C^(degree - m) at a knot of multiplicity m, infinite
+        between knots (positive weights keep the B-spline's; The NURBS Book §4.2).
+
+        Parameters
+        ----------
+        t : float
+
+        Returns
+        -------
+        float
+
+        Examples
+        --------
+        >>> import splinelab as sl
+        >>> sl.NURBS.circle((0, 0), 1.0).continuity_at(0.25)
+        0.0
+        """
+        return self._h.continuity_at(t)
+
+    def de_boor(self, t):
+        """Evaluate by de Boor's algorithm on the homogeneous control points (w P, w), then
+        project (The NURBS Book A4.1), independent of the power-form fast path.
+
+        Parameters
+        ----------
+        t : float or array_like
+            Parameters in the domain.
+
+        Returns
+        -------
+        ndarray, shape (dim,) or (m, dim)
+
+        Raises
+        ------
+        ValueError
+            If a parameter lies outside the domain (unless extrapolating).
+
+        Examples
+        --------
+        >>> import splinelab as sl
+        >>> sl.NURBS.circle((0, 0), 2.0).de_boor(0.25).round(12).tolist()
+        [0.0, 2.0]
+        """
+        arr, scalar = as_parameters(t)
+        check_in_domain(arr, self._domain, extrapolate=self.extrapolate)
+        h = self._h
+        out = project(de_boor(h.knots, h.control_points, h.degree, arr))
+        return out[0] if scalar else out
+
+    def split(self, t=None) -> tuple[NURBS, NURBS]:
+        """The pieces over [a, t] and [t, b], each a clamped NURBS on [0, 1] (knot
+        insertion on the homogeneous control points), like `BSpline.split`.
+
+        Parameters
+        ----------
+        t : float, optional
+            Strictly inside the domain (default: its midpoint).
+
+        Returns
+        -------
+        (NURBS, NURBS)
+
+        Raises
+        ------
+        ValueError
+            If t is not strictly inside the domain.
+
+        Examples
+        --------
+        >>> import splinelab as sl
+        >>> c = sl.NURBS.circle((0, 0), 1.0)
+        >>> left, right = c.split(0.25)
+        >>> left(1.0).round(12).tolist(), right.n_ctrl
+        ([0.0, 1.0], 7)
+        """
+        x = _split_parameter(self, t)
+        lo, hi = self._domain
+        return self._trim(lo, x), self._trim(x, hi)
 
     def basis(self, t) -> np.ndarray:
         """Rational basis R_i(t) = N_i(t) w_i / sum_j N_j(t) w_j, shape (m, n_ctrl)."""
@@ -69,28 +191,64 @@ class NURBS(RationalCurve):
         return n / n.sum(axis=1, keepdims=True)
 
     def insert_knot(self, t, times: int = 1) -> NURBS:
-        """Knot insertion on the homogeneous control points (the curve is unchanged)."""
-        h = self._h.insert_knot(t, times)
-        return NURBS(h.knots, project(h.control_points), h.control_points[:, -1], h.degree,
-                     extrapolate=self.extrapolate)
+        """Knot insertion on the homogeneous control points (the curve is unchanged).
 
-    def to_bezier(self) -> list:
+        Parameters
+        ----------
+        t : float
+            The knot, inside the domain.
+        times : int
+            How many times (as `BSpline.insert_knot`).
+
+        Returns
+        -------
+        NURBS
+
+        Raises
+        ------
+        ValueError
+            If t is outside the domain or the multiplicity would exceed its limit.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> import splinelab as sl
+        >>> c = sl.NURBS.circle((0, 0), 1.0)
+        >>> d = c.insert_knot(0.1)
+        >>> d.n_ctrl, bool(np.allclose(d.sample(9), c.sample(9)))
+        (10, True)
+        """
+        return self._like(self._h.insert_knot(t, times))
+
+    def to_bezier(self) -> list[RationalBezier]:
         """One `RationalBezier` on [0, 1] per nonempty span: `BSpline.to_bezier` on the
-        homogeneous control points (w P, w), each piece projected back."""
-        return [RationalBezier.from_homogeneous(b.control_points) for b in self._h.to_bezier()]
+        homogeneous control points (w P, w), each piece projected back.
+
+        Returns
+        -------
+        list of RationalBezier
+
+        Examples
+        --------
+        >>> import splinelab as sl
+        >>> [b.weights.round(6).tolist() for b in sl.NURBS.circle((0, 0), 1.0).to_bezier()][0]
+        [1.0, 0.707107, 1.0]
+        """
+        return [RationalBezier._from_homogeneous_curve(b) for b in self._h.to_bezier()]
 
     def _transform(self, matrix, affine) -> NURBS:
         """Exact for projective maps: M acts on the homogeneous control points; the new
         weights are their last coordinates (rational curves are projectively invariant)."""
         hp = map_homogeneous(self._h.control_points, matrix)
-        return NURBS(self.knots, project(hp), hp[:, -1], self.degree,
-                     extrapolate=self.extrapolate)
+        return self._like(BSpline._trusted(self.knots, hp, self.degree,
+                                           extrapolate=self.extrapolate))
 
     def _trim(self, t0, t1):
         if not (self._domain[0] <= t0 and t1 <= self._domain[1]):
             return super()._trim(t0, t1)
         knots, hp = self._h._trimmed_data(t0, t1)
-        return NURBS(knots, project(hp), hp[:, -1], self.degree, extrapolate=self.extrapolate)
+        return self._like(BSpline._trusted(knots, np.array(hp), self.degree,
+                                           extrapolate=self.extrapolate))
 
     # -- exact conics ---------------------------------------------------------------
     @classmethod

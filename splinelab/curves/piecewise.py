@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .base import Curve
+from .base import Curve, check_curve
 
 __all__ = ["PiecewiseCurve"]
 
@@ -55,8 +55,7 @@ class PiecewiseCurve(Curve):
         if not segs:
             raise ValueError("segments must contain at least one curve")
         for i, s in enumerate(segs):
-            if not isinstance(s, Curve):
-                raise TypeError(f"segments[{i}] must be a Curve, got {type(s).__name__}")
+            check_curve(s, f"segments[{i}]")
         dim = segs[0].dim
         for i, s in enumerate(segs):
             if s.dim != dim:
@@ -114,12 +113,6 @@ class PiecewiseCurve(Curve):
                     u = np.clip(u, lo, hi)
                 out[sel] = seg._evaluate(u)
         return out
-
-    def junctions(self, tol: float = 1e-9, max_order: int = 3):
-        """Classify every interior joint (C^k, G^k, ratio); see `splinelab.continuity.junction`."""
-        from ..continuity import junctions
-
-        return junctions(self, tol=tol, max_order=max_order)
 
     def _derivative(self):
         segments = [s.derivative() for s in self._segments]

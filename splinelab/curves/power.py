@@ -12,11 +12,12 @@ from __future__ import annotations
 import numpy as np
 
 from .. import _bernstein as bern
+from .._power import differentiate, reexpand
 from .._spans import SpanLocator
-from .._validate import as_points, as_vector
+from .._validate import as_flag, as_instance, as_points, as_vector
 from ._pieces import Pieces
 from .base import Curve
-from .reparametrized import reexpand
+from .bezier import Bezier
 
 
 def _horner(coefficients: np.ndarray, s: np.ndarray) -> np.ndarray:
@@ -45,15 +46,6 @@ def _horner_gather(rows: np.ndarray, idx: np.ndarray, s: np.ndarray) -> np.ndarr
             acc += np.take(rows[k, j], idx)
         out[k] = acc
     return out.T
-
-
-def _differentiate(coefficients: np.ndarray) -> np.ndarray:
-    """Coefficients of d/dt of a power-form polynomial (highest power first)."""
-    n = coefficients.shape[-2] - 1
-    if n == 0:
-        return np.zeros_like(coefficients)
-    powers = np.arange(n, 0, -1, dtype=float)
-    return coefficients[..., :-1, :] * powers[:, None]
 
 
 class PolynomialSpline(Curve):
@@ -98,13 +90,18 @@ class PolynomialSpline(Curve):
             )
         if not np.all(np.isfinite(coeffs)):
             raise ValueError("coefficients contain NaN or infinite values")
-        n_seg = coeffs.shape[0]
-        if breaks is None:
-            brk = np.arange(n_seg + 1, dtype=float)
-        else:
-            brk = np.array(as_vector(breaks, "breaks", length=n_seg + 1))
+        brk = None
+        if breaks is not None:
+            brk = np.array(as_vector(breaks, "breaks", length=coeffs.shape[0] + 1))
             if np.any(np.diff(brk) <= 0):
                 raise ValueError("breaks must be strictly increasing")
+        self._setup(coeffs, brk, extrapolate=extrapolate)
+
+    def _setup(self, coeffs: np.ndarray, breaks: np.ndarray | None, *,
+               extrapolate: bool = False) -> None:
+        """Store valid coefficients (n_segments, degree + 1, dim) and increasing breaks
+        (None: 0, 1, ..., n_segments), read-only."""
+        brk = np.arange(coeffs.shape[0] + 1, dtype=float) if breaks is None else breaks
         coeffs.setflags(write=False)
         brk.setflags(write=False)
         self._coefficients = coeffs
@@ -142,9 +139,8 @@ class PolynomialSpline(Curve):
     def _derivative(self):
         if self.degree == 0 and not np.any(self._coefficients):
             return self  # the zero curve is its own derivative
-        return PolynomialSpline(
-            _differentiate(self._coefficients), self._breaks, extrapolate=self.extrapolate
-        )
+        return PolynomialSpline._trusted(differentiate(self._coefficients), self._breaks,
+                                         extrapolate=self.extrapolate)
 
 
     def _trim(self, t0, t1) -> PolynomialSpline:
@@ -159,7 +155,8 @@ class PolynomialSpline(Curve):
             start = max(brk[i], t0)
             coeffs.append(reexpand(self._coefficients[i], start - brk[i], delta))
             breaks.append(1.0 if i == last else (brk[i + 1] - t0) / delta)
-        return PolynomialSpline(np.array(coeffs), np.array(breaks), extrapolate=self.extrapolate)
+        return PolynomialSpline._trusted(np.array(coeffs), np.array(breaks),
+                                         extrapolate=self.extrapolate)
 
     def bezier_control_points(self) -> np.ndarray:
         """Bézier control points of every segment, shape (n_segments, degree + 1, dim):
@@ -169,12 +166,24 @@ class PolynomialSpline(Curve):
         return np.array([bern.from_power(reexpand(c, 0.0, h))
                          for c, h in zip(self._coefficients, widths)])
 
-    def to_bezier(self) -> list:
+    def to_bezier(self) -> list[Bezier]:
         """One `Bezier` on [0, 1] per segment (`bezier_control_points`). Hermite, cubic
-        and Catmull–Rom splines inherit it."""
-        from .bezier import Bezier  # bezier.py builds on this module: imported on use
+        and Catmull–Rom splines inherit it.
 
-        return [Bezier(c, extrapolate=self.extrapolate) for c in self.bezier_control_points()]
+        Returns
+        -------
+        list of Bezier
+            n_segments curves of this degree.
+
+        Examples
+        --------
+        >>> import splinelab as sl
+        >>> h = sl.Hermite([0, 0], [3, 0], [3, 3], [3, -3])
+        >>> h.to_bezier()[0].control_points.tolist()        # P1 = p0 + v0/3, P2 = p1 - v1/3
+        [[0.0, 0.0], [1.0, 1.0], [2.0, 1.0], [3.0, 0.0]]
+        """
+        return [Bezier._trusted(c, extrapolate=self.extrapolate)
+                for c in self.bezier_control_points()]
 
     def _bezier_pieces(self) -> Pieces:
         return Pieces(self.bezier_control_points(), self._breaks, False)
@@ -189,8 +198,8 @@ class PolynomialSpline(Curve):
 
     def _transform(self, matrix, affine) -> PolynomialSpline:
         """Affine maps only: A on every coefficient, b on the constant term."""
-        return PolynomialSpline(self._affine_coefficients(matrix, affine), self._breaks,
-                                extrapolate=self.extrapolate)
+        return PolynomialSpline._trusted(self._affine_coefficients(matrix, affine),
+                                         self._breaks, extrapolate=self.extrapolate)
 
 
 class PowerCurve(PolynomialSpline):
@@ -220,20 +229,49 @@ class PowerCurve(PolynomialSpline):
 
     @property
     def coefficients(self) -> np.ndarray:
+        """The rows of C, highest power first, shape (degree + 1, dim), read-only."""
         return self._coefficients[0]
 
+    @classmethod
+    def from_bezier(cls, curve: Bezier, *, extrapolate: bool | None = None) -> PowerCurve:
+        """The same polynomial as a Bézier curve, in power form: C = M_n·P (M_n the
+        degree-n Bézier matrix, `splinelab.basis.bezier_matrix`).
+
+        Parameters
+        ----------
+        curve : Bezier
+        extrapolate : bool, optional
+            Default: the Bézier curve's.
+
+        Returns
+        -------
+        PowerCurve
+
+        Raises
+        ------
+        TypeError
+            If ``curve`` is not a `Bezier`.
+
+        Examples
+        --------
+        >>> import splinelab as sl
+        >>> sl.PowerCurve.from_bezier(sl.Bezier([[0.0], [1.0], [0.0]])).coefficients.tolist()
+        [[-2.0], [2.0], [0.0]]
+        """
+        b = as_instance(curve, Bezier, "curve", "Bezier")
+        ext = b.extrapolate if extrapolate is None else as_flag(extrapolate)
+        return cls._trusted(bern.to_power(b.control_points)[None], None, extrapolate=ext)
+
     def _trim(self, t0, t1) -> PowerCurve:
-        return PowerCurve(reexpand(self._coefficients[0], t0, t1 - t0),
-                          extrapolate=self.extrapolate)
+        return PowerCurve._trusted(reexpand(self._coefficients[0], t0, t1 - t0)[None], None,
+                                   extrapolate=self.extrapolate)
 
     def _transform(self, matrix, affine) -> PowerCurve:
-        return PowerCurve(self._affine_coefficients(matrix, affine)[0],
-                          extrapolate=self.extrapolate)
+        return PowerCurve._trusted(self._affine_coefficients(matrix, affine), None,
+                                   extrapolate=self.extrapolate)
 
     def _derivative(self):
         if self.degree == 0 and not np.any(self._coefficients):
             return self  # the zero curve is its own derivative
-        d = _differentiate(self._coefficients[0])
-        if d.shape[0] == 0:
-            d = np.zeros((1, self._dim))
-        return PowerCurve(d, extrapolate=self.extrapolate)
+        return PowerCurve._trusted(differentiate(self._coefficients), None,
+                                   extrapolate=self.extrapolate)

@@ -12,12 +12,12 @@ import numpy as np
 
 from .. import _bernstein as bern
 from .._validate import as_points
-from ._pieces import flatten_form
+from .base import RationalCurve
 from .bezier import Bezier
-from .homogeneous import RationalCurve, as_homogeneous_points, lift, map_homogeneous, project
+from .homogeneous import as_homogeneous_points, lift, map_homogeneous, project
 
 
-class RationalBezier(RationalCurve):
+class RationalBezier(RationalCurve, polynomial=Bezier):
     """Q(t) = sum_j w_j P_j B_{j,n}(t) / sum_j w_j B_{j,n}(t) on [0, 1], all w_j > 0.
 
     Evaluated as the projection of the (dim + 1)-dimensional polynomial Bézier curve
@@ -65,8 +65,18 @@ class RationalBezier(RationalCurve):
     def degree(self) -> int:
         return self._points.shape[0] - 1
 
+    @classmethod
+    def _from_homogeneous_curve(cls, homogeneous: Bezier) -> RationalBezier:
+        """The rational Bézier curve projecting a valid homogeneous Bézier curve (trusted)."""
+        curve = cls.__new__(cls)
+        RationalCurve.__init__(curve, homogeneous)
+        hp = homogeneous.control_points
+        curve._points, curve._weights = project(hp), hp[:, -1]
+        curve._points.setflags(write=False)
+        return curve
+
     def _from_h(self, h: Bezier) -> RationalBezier:
-        return RationalBezier.from_homogeneous(h.control_points, extrapolate=self.extrapolate)
+        return RationalBezier._from_homogeneous_curve(h)
 
     def split(self, t=0.5):
         """Pieces on [0, t] and [t, 1] (split the homogeneous curve, then project)."""
@@ -77,21 +87,33 @@ class RationalBezier(RationalCurve):
         return self._from_h(self._h.elevate(times))
 
     def _trim(self, t0, t1) -> RationalBezier:
-        return RationalBezier.from_homogeneous(bern.trim(self._h.control_points, t0, t1),
-                                               extrapolate=self.extrapolate)
+        return self._from_h(Bezier._trusted(bern.trim(self._h.control_points, t0, t1),
+                                            extrapolate=self.extrapolate))
 
     def _transform(self, matrix, affine) -> RationalBezier:
         """Exact for projective maps too: M acts on the homogeneous control points."""
-        return RationalBezier.from_homogeneous(map_homogeneous(self._h.control_points, matrix),
-                                               extrapolate=self.extrapolate)
+        return self._from_h(Bezier._trusted(map_homogeneous(self._h.control_points, matrix),
+                                            extrapolate=self.extrapolate))
 
     def reverse(self) -> RationalBezier:
         return self._from_h(self._h.reverse())
 
-    def flatten(self, tol=1e-3, *, max_depth: int = 24) -> np.ndarray:
-        """Polyline within ``tol`` of the curve: with positive weights the curve lies in the
-        convex hull of its control points, so `Bezier.flatten`'s chord test carries over."""
-        return flatten_form(self._bezier_pieces(), tol, max_depth)
+    def to_bezier(self) -> list[RationalBezier]:
+        """The curve's rational Bézier pieces, as for every family with a Bézier form:
+        here one, a copy of this curve.
+
+        Returns
+        -------
+        list of RationalBezier
+
+        Examples
+        --------
+        >>> import splinelab as sl
+        >>> q = sl.RationalBezier([[1, 0], [1, 1], [0, 1]], [1, 0.5, 1])
+        >>> [b.weights.tolist() for b in q.to_bezier()]
+        [[1.0, 0.5, 1.0]]
+        """
+        return [self._from_h(self._h)]
 
     def de_casteljau(self, t):
         """Homogeneous de Casteljau levels at t, each projected to dim coordinates."""

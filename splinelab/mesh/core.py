@@ -16,7 +16,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .._validate import as_points
+from .._validate import as_instance, as_points
 from . import _faces
 from ._edges import EdgeTable
 
@@ -251,3 +251,9 @@ class Mesh:
 
     def __repr__(self) -> str:
         return f"<Mesh V={self.n_vertices} E={self.n_edges} F={self.n_faces}>"
+
+
+def check_mesh(value, name: str = "mesh") -> Mesh:
+    """``value`` if it is a `Mesh`, else TypeError naming ``name`` (every function that
+    takes a mesh argument checks it here)."""
+    return as_instance(value, Mesh, name, "splinelab.mesh.Mesh")

@@ -15,7 +15,7 @@ import time
 import numpy as np
 
 from .._validate import as_count
-from .core import Mesh
+from .core import Mesh, check_mesh
 from .representations import QUERIES, REPRESENTATIONS, Representation
 
 __all__ = ["measure_queries", "storage", "comparison_table", "growth"]
@@ -150,8 +150,7 @@ def comparison_table(mesh: Mesh, classes=REPRESENTATIONS, n_samples: int = 20,
     >>> [row["representation"] for row in table], "vertex_faces_us" in table[0]
     (['face-vertex', 'half-edge'], True)
     """
-    if not isinstance(mesh, Mesh):
-        raise TypeError(f"mesh must be a splinelab.mesh.Mesh, got {type(mesh).__name__}")
+    check_mesh(mesh)
     table = []
     for cls in classes:
         rep = cls.from_mesh(mesh)

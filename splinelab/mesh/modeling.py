@@ -24,7 +24,7 @@ from ..geometry import cross
 from ._adjacency import Adjacency, face_centroids
 from ._faces import corner_faces
 from ._link import check_link_condition
-from .core import Mesh, edge_key, face_edges
+from .core import Mesh, check_mesh, edge_key, face_edges
 
 __all__ = ["face_area_vectors", "face_normals", "signed_volume", "split_triangles",
            "subdivide", "extrude", "extrude_outline", "mirror", "split_edge", "collapse_edge"]
@@ -32,15 +32,13 @@ __all__ = ["face_area_vectors", "face_normals", "signed_volume", "split_triangle
 
 # --------------------------------------------------------------------------- geometry
 def _require_3d(mesh: Mesh, name: str = "mesh"):
-    if not isinstance(mesh, Mesh):
-        raise TypeError(f"{name} must be a splinelab.mesh.Mesh, got {type(mesh).__name__}")
+    check_mesh(mesh, name)
     if mesh.vertices.shape[1] != 3:
         raise ValueError(f"{name} must be 3-D, got vertices of dimension {mesh.vertices.shape[1]}")
 
 
 def _as_mesh(mesh, name: str = "mesh") -> Mesh:
-    if not isinstance(mesh, Mesh):
-        raise TypeError(f"{name} must be a splinelab.mesh.Mesh, got {type(mesh).__name__}")
+    check_mesh(mesh, name)
     return mesh
 
 

@@ -29,7 +29,7 @@ import warnings
 import numpy as np
 
 from . import _faces
-from .core import Mesh
+from .core import Mesh, check_mesh
 
 __all__ = ["read_obj", "write_obj", "loads_obj", "dumps_obj"]
 
@@ -252,8 +252,7 @@ def dumps_obj(mesh: Mesh, comment: str | None = "written by splinelab", *,
     >>> loads_obj(dumps_obj(m)) == m
     True
     """
-    if not isinstance(mesh, Mesh):
-        raise TypeError(f"mesh must be a splinelab.mesh.Mesh, got {type(mesh).__name__}")
+    check_mesh(mesh)
     v = mesh.vertices
     nrm = None
     if normals is not None:

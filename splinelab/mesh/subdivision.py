@@ -21,7 +21,7 @@ import numpy as np
 from .._validate import as_int, check_output_size
 from ._adjacency import Adjacency, corners, edge_corners, face_centroids, vertex_rings
 from ._faces import INDEX, prev_corner
-from .core import Mesh
+from .core import Mesh, check_mesh
 from .primitives import grid
 
 __all__ = ["doo_sabin", "catmull_clark", "valences", "extraordinary_vertices",
@@ -31,8 +31,7 @@ DOO_SABIN_RULES = ("average", "doo-sabin", "notes")
 
 
 def _check(mesh, levels):
-    if not isinstance(mesh, Mesh):
-        raise TypeError(f"mesh must be a splinelab.mesh.Mesh, got {type(mesh).__name__}")
+    check_mesh(mesh)
     return as_int(levels, "levels", minimum=0)
 
 

@@ -18,7 +18,7 @@ from __future__ import annotations
 from collections import defaultdict
 from dataclasses import dataclass, field
 
-from .core import Mesh, edge_key, face_edges
+from .core import Mesh, check_mesh, edge_key, face_edges
 
 __all__ = ["MeshReport", "Problem", "validate", "PROBLEM_KINDS"]
 
@@ -241,8 +241,7 @@ def validate(mesh: Mesh) -> MeshReport:
     >>> r.ok, r.euler_characteristic, r.boundary_loops, r.genus
     (True, 1, 1, 0)
     """
-    if not isinstance(mesh, Mesh):
-        raise TypeError(f"mesh must be a splinelab.mesh.Mesh, got {type(mesh).__name__}")
+    check_mesh(mesh)
     problems: list[Problem] = []
     use = _faces_of_edges(mesh)
     degree = defaultdict(int)

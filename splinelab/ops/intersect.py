@@ -13,7 +13,7 @@ import numpy as np
 
 from .._validate import as_int, as_real
 from ..curves._pieces import Piece, root_pieces
-from ..curves.base import Curve
+from ..curves.base import Curve, check_curve
 
 
 def _chord_params(p: Piece, q: Piece):
@@ -98,8 +98,7 @@ def intersect(a: Curve, b: Curve, *, tol: float = 1e-9, flat: float = 1e-3,
     [[0.25, 0.25], [0.75, 0.75]]
     """
     for name, c in (("a", a), ("b", b)):
-        if not isinstance(c, Curve):
-            raise TypeError(f"{name} must be a splinelab Curve, got {type(c).__name__}")
+        check_curve(c, name)
     if a.dim != b.dim:
         raise ValueError(f"a and b must have the same dimension, got {a.dim} and {b.dim}")
     tol = as_real(tol, "tol", positive=True)

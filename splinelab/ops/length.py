@@ -11,7 +11,7 @@ import numpy as np
 
 from .._validate import as_count, as_parameters, as_real, check_in_domain
 from ..curves._measure import integrate_intervals, speed_function
-from ..curves.base import Curve
+from ..curves.base import Curve, check_curve
 
 
 class ArcLengthCurve(Curve):
@@ -48,8 +48,7 @@ class ArcLengthCurve(Curve):
     """
 
     def __init__(self, curve: Curve, *, n_table: int = 32, tol: float = 1e-12):
-        if not isinstance(curve, Curve):
-            raise TypeError(f"curve must be a splinelab Curve, got {type(curve).__name__}")
+        check_curve(curve)
         n_table = as_count(n_table, "n_table", minimum=1)
         tol = as_real(tol, "tol", positive=True)
         self._curve = curve
@@ -156,8 +155,7 @@ def arc_length_parametrize(curve: Curve, *, n_table: int = 32, tol: float = 1e-1
 
 
 def _check(curve):
-    if not isinstance(curve, Curve):
-        raise TypeError(f"curve must be a splinelab Curve, got {type(curve).__name__}")
+    check_curve(curve)
     return curve
 
 

@@ -14,8 +14,8 @@ from __future__ import annotations
 import numpy as np
 
 from .._validate import as_homogeneous_matrix, as_parameters, as_points
-from ..curves.base import Curve
-from ..curves.homogeneous import HomogeneousImage, RationalCurve, projective_map
+from ..curves.base import Curve, check_curve
+from ..curves.homogeneous import projective_map
 
 
 def transform_points(points, matrix, translation=None) -> np.ndarray:
@@ -80,12 +80,6 @@ def transform_samples(curve: Curve, matrix, t, translation=None) -> np.ndarray:
     return transform_points(curve(arr), matrix, translation)
 
 
-def transformed(curve: Curve, h: np.ndarray) -> Curve:
-    """Generic image of any curve under an affine or projective map: the projection of
-    its homogeneous image M [Q; 1] (derivatives by the quotient rule)."""
-    return RationalCurve(HomogeneousImage(curve, h))
-
-
 def transform(curve: Curve, matrix, translation=None) -> Curve:
     """Apply x -> A x + b (``matrix`` A of shape (dim, dim), optional ``translation`` b) or a
     homogeneous (dim+1)x(dim+1) ``matrix`` to the curve's defining data (`Curve.transform`).
@@ -125,6 +119,4 @@ def transform(curve: Curve, matrix, translation=None) -> Curve:
     >>> moved.control_points.tolist()
     [[2.0, 0.0], [3.0, 1.0]]
     """
-    if not isinstance(curve, Curve):
-        raise TypeError(f"curve must be a splinelab Curve, got {type(curve).__name__}")
-    return curve.transform(matrix, translation)
+    return check_curve(curve).transform(matrix, translation)

@@ -14,15 +14,13 @@ from __future__ import annotations
 import numpy as np
 
 from .._validate import as_parameters, as_real, check_in_domain
-from ..curves.base import Curve
-from ..curves.reparametrized import Reparametrized, reexpand
+from ..curves.base import Curve, Reparametrized, check_curve
 
-__all__ = ["trim", "segment", "Reparametrized", "reexpand"]
+__all__ = ["trim", "segment", "Reparametrized"]
 
 
 def _check_interval(curve: Curve, t0, t1):
-    if not isinstance(curve, Curve):
-        raise TypeError(f"curve must be a splinelab Curve, got {type(curve).__name__}")
+    check_curve(curve)
     t0, t1 = as_real(t0, "t0"), as_real(t1, "t1")
     check_in_domain(np.array([t0]), curve.domain, "t0", extrapolate=curve.extrapolate)
     check_in_domain(np.array([t1]), curve.domain, "t1", extrapolate=curve.extrapolate)
@@ -98,8 +96,7 @@ def segment(curve: Curve, t) -> list[Curve]:
     >>> [p(1.0).round(12).tolist() for p in parts]
     [[1.0, 1.0], [2.0, 2.0], [3.0, 3.0]]
     """
-    if not isinstance(curve, Curve):
-        raise TypeError(f"curve must be a splinelab Curve, got {type(curve).__name__}")
+    check_curve(curve)
     arr, _ = as_parameters(t)
     lo, hi = curve.domain
     edges = np.concatenate([[lo], arr, [hi]])

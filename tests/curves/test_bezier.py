@@ -43,7 +43,7 @@ def test_degree_20_matches_exact_rational_de_casteljau_and_power_form_does_not()
     exact = exact_de_casteljau(pts, t)
     scale = np.abs(pts).max()
     assert np.abs(curve(t) - exact).max() <= 1e-14 * scale
-    power = curve.to_power()  # same polynomial, monomial basis
+    power = sl.PowerCurve.from_bezier(curve)  # same polynomial, monomial basis
     assert np.abs(power(t) - exact).max() > 1e-11 * scale  # cancellation in the power form
 
 
@@ -183,7 +183,7 @@ def test_derivatives_vs_finite_differences_and_power_form():
     d1 = curve.derivative()
     assert isinstance(d1, sl.Bezier) and d1.degree == 5
     assert np.allclose(d1(t), fd, atol=1e-7)
-    power = curve.to_power()
+    power = sl.PowerCurve.from_bezier(curve)
     for nu in range(0, 8):
         assert np.allclose(curve.derivative(nu)(t), power.derivative(nu)(t), atol=1e-9)
     assert np.allclose(curve.derivative(7)(t), 0)
@@ -191,7 +191,7 @@ def test_derivatives_vs_finite_differences_and_power_form():
 
 def test_power_and_hermite_conversions():
     curve = random_curve(5, 2)
-    back = sl.Bezier.from_power(curve.to_power())
+    (back,) = sl.PowerCurve.from_bezier(curve).to_bezier()
     assert np.allclose(back.control_points, curve.control_points, atol=1e-12)
     p0, p1, v0, v1 = [1.0, 0], [3, 1], [0, 2], [1, -1]
     cubic = sl.Bezier.from_hermite(p0, p1, v0, v1)
@@ -199,7 +199,7 @@ def test_power_and_hermite_conversions():
     assert np.allclose(cubic(0), p0) and np.allclose(cubic(1), p1)
     assert np.allclose(cubic.derivative()(0), v0) and np.allclose(cubic.derivative()(1), v1)
     with pytest.raises(TypeError, match="curve"):
-        sl.Bezier.from_power(curve)
+        sl.PowerCurve.from_bezier(sl.PowerCurve.from_bezier(curve))
 
 
 def _distance_to_polyline(points, poly):

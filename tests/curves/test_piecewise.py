@@ -108,6 +108,6 @@ def test_junctions_classify_every_joint():
     c1 = sl.Bezier([[3.0, 0.0], [4.0, -1.0], [5.0, 0.0], [6.0, 2.0]])  # a'(1) = b'(0) = (3, -3)
     g1 = sl.Bezier([[6.0, 2.0], [6.5, 3.0], [7.0, 3.0], [8.0, 2.0]])  # parallel, half as long
     corner = sl.Bezier([[8.0, 2.0], [8.0, 5.0], [9.0, 5.0], [9.0, 4.0]])
-    joints = sl.PiecewiseCurve([a, c1, g1, corner]).junctions()
+    joints = sl.continuity.junctions(sl.PiecewiseCurve([a, c1, g1, corner]))
     assert [(j.C, j.G) for j in joints] == [(1, 1), (0, 1), (0, 0)]
     assert abs(joints[1].ratio - 2.0) < 1e-12

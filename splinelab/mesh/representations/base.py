@@ -34,7 +34,7 @@ from abc import ABC, abstractmethod
 import numpy as np
 
 from ..._validate import as_point
-from ..core import Mesh
+from ..core import Mesh, check_mesh
 
 __all__ = ["Representation", "convert", "IDX", "QUERIES", "csr"]
 
@@ -89,8 +89,7 @@ class Representation(ABC):
 
     @staticmethod
     def _as_mesh(mesh) -> Mesh:
-        if not isinstance(mesh, Mesh):
-            raise TypeError(f"mesh must be a splinelab.mesh.Mesh, got {type(mesh).__name__}")
+        check_mesh(mesh)
         return mesh
 
     # -- sizes and storage -------------------------------------------------------------
