@@ -21,7 +21,8 @@ __all__ = [
     "HERMITE", "HERMITE_DERIVATIVE", "BEZIER", "BSPLINE", "CATMULL_ROM", "LINE",
     "line_matrix", "hermite_matrix", "hermite_derivative_matrix", "bezier_matrix",
     "bspline_matrix", "cardinal_matrix", "derivative_matrix", "power_basis", "blending",
-    "conversion", "bernstein", "bspline_basis", "find_span", "stack_ranks", "padded_basis",
+    "conversion", "bernstein", "bspline_basis", "find_span", "nonzero_basis", "stack_ranks",
+    "padded_basis",
 ]
 
 
@@ -464,28 +465,62 @@ def find_span(knots: np.ndarray, degree: int, t: np.ndarray) -> np.ndarray:
     return np.minimum(idx, np.where(t >= knots[last + 1], last, idx))
 
 
-def _nonzero_basis(knots: np.ndarray, degree: int, t: np.ndarray, span: np.ndarray) -> np.ndarray:
+def nonzero_basis(knots: np.ndarray, degree: int, t: np.ndarray, span: np.ndarray) -> np.ndarray:
     """The degree + 1 nonzero basis values N_{span-degree..span}(t), shape (m, degree + 1).
 
     Triangular Cox–de Boor (The NURBS Book A2.2); denominators that vanish give 0 (0/0 := 0).
+    The arguments are trusted (this is the kernel of `bspline_basis` and of the fits).
+
+    Parameters
+    ----------
+    knots : ndarray, shape (n_ctrl + degree + 1,)
+        A valid full knot vector.
+    degree : int
+    t : ndarray, shape (m,)
+        Parameters in the domain.
+    span : ndarray of int, shape (m,)
+        `find_span` of t.
+
+    Returns
+    -------
+    ndarray, shape (m, degree + 1)
+        Column l holds N_{span - degree + l}(t).
+
+    Examples
+    --------
+    >>> kv = np.array([0, 0, 0, 1, 2, 2, 2.0])
+    >>> t = np.array([0.5])
+    >>> nonzero_basis(kv, 2, t, find_span(kv, 2, t)).tolist()
+    [[0.25, 0.625, 0.125]]
     """
     m = t.size
-    values = np.zeros((m, degree + 1))
-    values[:, 0] = 1.0
-    left = np.empty((m, degree + 1))
-    right = np.empty((m, degree + 1))
+    # rows of length m (contiguous): left[j] = t - u_(span+1-j), right[j] = u_(span+j) - t
+    values = np.empty((degree + 1, m))
+    values[0] = 1.0
+    left = np.empty((degree + 1, m))
+    right = np.empty((degree + 1, m))
+    temp = np.empty(m)
+    saved = np.empty(m)
+    denom = np.empty(m)
+    # every denominator u_(span+r+1) - u_(span+1-j+r) spans [u_span, u_(span+1)]: positive
+    # unless a span is empty (only where an extrapolated parameter is clipped to one)
+    nonempty = bool(np.all(knots[span + 1] > knots[span]))
     for j in range(1, degree + 1):
-        left[:, j] = t - knots[span + 1 - j]
-        right[:, j] = knots[span + j] - t
-        saved = np.zeros(m)
+        np.subtract(t, knots[span + 1 - j], out=left[j])
+        np.subtract(knots[span + j], t, out=right[j])
+        saved[:] = 0.0
         for r in range(j):
-            denom = right[:, r + 1] + left[:, j - r]
-            with np.errstate(divide="ignore", invalid="ignore"):
-                temp = np.where(denom != 0, values[:, r] / denom, 0.0)
-            values[:, r] = saved + right[:, r + 1] * temp
-            saved = left[:, j - r] * temp
-        values[:, j] = saved
-    return values
+            np.add(right[r + 1], left[j - r], out=denom)
+            if nonempty:
+                np.divide(values[r], denom, out=temp)
+            else:
+                temp[:] = 0.0
+                np.divide(values[r], denom, out=temp, where=denom != 0)
+            np.multiply(right[r + 1], temp, out=values[r])
+            values[r] += saved
+            np.multiply(left[j - r], temp, out=saved)
+        values[j] = saved
+    return values.T
 
 
 def bspline_basis(knots, degree: int, t, *, extrapolate: bool = False) -> np.ndarray:
@@ -526,7 +561,7 @@ def bspline_basis(knots, degree: int, t, *, extrapolate: bool = False) -> np.nda
         raise ValueError("t must be finite")
     check_in_domain(arr, (kv[degree], kv[n_ctrl]), extrapolate=extrapolate)
     span = find_span(kv, degree, arr)
-    local = _nonzero_basis(kv, degree, arr, span)
+    local = nonzero_basis(kv, degree, arr, span)
     out = np.zeros((arr.size, n_ctrl))
     cols = span[:, None] - degree + np.arange(degree + 1)
     np.put_along_axis(out, cols, local, axis=1)

@@ -17,9 +17,9 @@ from __future__ import annotations
 
 import numpy as np
 
+from ._banded import SingularMatrixError, solve_band, solve_column_band
 from ._validate import as_flag, as_int, as_knots, as_points, as_real, as_vector
-from .basis import _nonzero_basis as nonzero_basis
-from .basis import bspline_basis, find_span
+from .basis import bspline_basis, find_span, nonzero_basis
 from .curves.bspline import BSpline
 from .curves.cardinal import ALPHAS
 
@@ -261,101 +261,40 @@ def solve_banded(matrix, rhs, lower: int, upper: int) -> np.ndarray:
     inside = (j >= 0) & (j < n)
     band = np.zeros((n, lo + up + 1))
     band[inside] = a[i[inside], j[inside]]
-    return _solve_row_band(band, rhs, lo, up)
+    return _solve(band, rhs, lo, up)
 
 
-def _solve_row_band(band: np.ndarray, rhs, lower: int, upper: int) -> np.ndarray:
-    """Solve the system in row-band storage band[i, d] = A[i, i - lower + d] (zero where the
-    column falls outside the matrix) by block cyclic reduction.
-
-    Rows and unknowns are grouped in blocks of s = max(lower, upper) (padded with identity
-    rows), which makes A block tridiagonal: C_I x_(I-1) + A_I x_I + B_I x_(I+1) = f_I.
-    Each level eliminates the odd block rows, x_I = A_I^-1 (f_I - C_I x_(I-1) - B_I x_(I+1)),
-    from their even neighbours, halving the system (Golub–Van Loan, "Matrix Computations",
-    §4.5.4 on block cyclic reduction); after log2(n/s) levels the values are substituted
-    back. Every step is a batched s x s solve or product over all blocks of a level, so the
-    work is O(n s^2) in O(log n) numpy calls. The diagonal blocks are solved with partial
-    pivoting; a singular one raises ValueError.
-    """
-    r = np.asarray(band, dtype=float)
-    b = np.array(rhs, dtype=float)
-    n, lo, up = r.shape[0], lower, upper
-    if r.shape != (n, lo + up + 1) or b.shape[0] != n:
-        raise ValueError(f"rhs must have {n} rows, got shape {b.shape}")
-    vec = b.ndim == 1
-    b = b.reshape(n, -1)
-    s = max(lo, up, 1)
-    blocks = -(-n // s)
-    # W[I, row, col]: block row I against the block columns I - 1, I, I + 1 (3s columns)
-    w = np.zeros((blocks * s, 3 * s))
-    rows = np.arange(n)
-    cols = s + (rows % s)[:, None] - lo + np.arange(lo + up + 1)
-    w[rows[:, None], cols] = r
-    pad = np.arange(n, blocks * s)
-    w[pad, s + pad % s] = 1.0                         # identity rows for the padding
-    w = w.reshape(blocks, s, 3 * s)
-    f = np.zeros((blocks * s, b.shape[1]))
-    f[:n] = b
-    x = _cyclic_reduction(w[:, :, :s], w[:, :, s:2 * s], w[:, :, 2 * s:],
-                          f.reshape(blocks, s, -1))
-    x = x.reshape(blocks * s, -1)[:n]
-    return x[:, 0] if vec else x
-
-
-def _block_solve(a, rhs):
+def _solve(band, rhs, lower, upper):
+    b = np.asarray(rhs, dtype=float)
+    if b.shape[:1] != band.shape[:1]:
+        raise ValueError(f"rhs must have {band.shape[0]} rows, got shape {b.shape}")
     try:
-        return np.linalg.solve(a, rhs)
-    except np.linalg.LinAlgError:
+        return solve_band(band, b, lower, upper)
+    except SingularMatrixError:
         raise ValueError("matrix is singular (a zero pivot): do the knots satisfy "
                          "Schoenberg-Whitney?") from None
 
 
-def _cyclic_reduction(c, a, b, f):
-    """x with c[I] x[I-1] + a[I] x[I] + b[I] x[I+1] = f[I] (c[0], b[-1] unused), all (N, s, s)."""
-    m = a.shape[0]
-    if m == 1:
-        return _block_solve(a, f)
-    if m % 2:                                          # an identity block row makes m even
-        eye = np.eye(a.shape[1])[None]
-        zero = np.zeros_like(eye)
-        c, a, b = (np.concatenate([c, zero]), np.concatenate([a, eye]),
-                   np.concatenate([b, zero]))
-        f = np.concatenate([f, np.zeros_like(f[:1])])
-    s, k = a.shape[1], f.shape[2]
-    odd = _block_solve(a[1::2], np.concatenate([c[1::2], b[1::2], f[1::2]], axis=2))
-    g, h, y = odd[:, :, :s], odd[:, :, s:2 * s], odd[:, :, 2 * s:]   # A^-1 C, A^-1 B, A^-1 f
-    ce, be = c[0::2], b[0::2]
-    # the odd neighbour before even row e is odd row e - 1 (none for e = 0: c[0] = 0)
-    g_prev = np.concatenate([np.zeros_like(g[:1]), g[:-1]])
-    h_prev = np.concatenate([np.zeros_like(h[:1]), h[:-1]])
-    y_prev = np.concatenate([np.zeros((1, s, k)), y[:-1]])
-    a2 = a[0::2] - ce @ h_prev - be @ g
-    c2 = -(ce @ g_prev)
-    b2 = -(be @ h)
-    f2 = f[0::2] - ce @ y_prev - be @ y
-    x_even = _cyclic_reduction(c2, a2, b2, f2)
-    x_next = np.concatenate([x_even[1:], np.zeros((1, s, k))])
-    x_odd = y - g @ x_even - h @ x_next
-    x = np.empty((a.shape[0], s, k))
-    x[0::2], x[1::2] = x_even, x_odd
-    return x[:m]
-
-
 def _interpolation_band(params, knots, degree):
-    """Row-band storage (lower = upper = degree) of the collocation matrix, built from the
-    degree + 1 nonzero basis values per row (The NURBS Book A2.2), never the dense matrix."""
-    n = params.size
-    span = find_span(knots, degree, params)
-    local = nonzero_basis(knots, degree, params, span)  # columns span - degree .. span
-    offset = span - degree - np.arange(n)  # first column minus the row index
-    if np.any(offset < -degree) or np.any(offset > 0):
-        k = int(np.argmax((offset < -degree) | (offset > 0)))
+    """LAPACK band storage (lower = upper = degree; `splinelab._banded.solve_column_band`)
+    of the collocation matrix, written from the degree + 1 nonzero basis values per row
+    (The NURBS Book A2.2), never the dense matrix: row i has N_j(ū_i) at the columns
+    j = span_i - degree .. span_i, stored at ab[j, 2·degree + i - j]."""
+    n, p = params.size, degree
+    span = find_span(knots, p, params)
+    local = nonzero_basis(knots, p, params, span)  # columns span - degree .. span
+    offset = span - p - np.arange(n)  # first column minus the row index
+    if np.any(offset < -p) or np.any(offset > 0):
+        k = int(np.argmax((offset < -p) | (offset > 0)))
         raise ValueError(f"knots: the parameter {params[k]:g} of point {k} lies outside the "
                          "support of its basis function (Schoenberg-Whitney fails)")
-    band = np.zeros((n, 2 * degree + 1))
-    cols = offset[:, None] + degree + np.arange(degree + 1)  # d = column - row + lower
-    np.put_along_axis(band, cols, local, axis=1)
-    return band
+    width = 3 * p + 1
+    ab = np.zeros((n, width))
+    # flat index of ab[j, 2p + i - j] for j = span - p + l: j·width + 2p - offset - l
+    flat = (span - p)[:, None] * (width - 1) + np.arange(p + 1) * (width - 1)
+    flat += (2 * p + np.arange(n))[:, None]
+    ab.ravel()[flat] = local
+    return ab
 
 
 def _setup(points, degree, parametrization, params, min_points):
@@ -413,8 +352,12 @@ def interpolate(points, degree: int = 3, *, parametrization: str = "chordal", pa
                          f"entries, got {kv.size}")
     if kv[p] != 0.0 or kv[q.shape[0]] != 1.0:
         raise ValueError("knots must give the domain [0, 1] of the params")
-    ctrl = _solve_row_band(_interpolation_band(u, kv, p), q, p, p)
-    return BSpline(kv, ctrl, p)
+    try:
+        ctrl = solve_column_band(_interpolation_band(u, kv, p), q, p, p)
+    except SingularMatrixError:
+        raise ValueError("knots: the collocation matrix is singular (Schoenberg-Whitney "
+                         "fails)") from None
+    return BSpline._trusted(np.array(kv), ctrl, p)
 
 
 def least_squares(points, n_ctrl: int, degree: int = 3, *, parametrization: str = "chordal",
@@ -460,7 +403,7 @@ def least_squares(points, n_ctrl: int, degree: int = 3, *, parametrization: str 
     >>> from splinelab import fit
     >>> q = np.array([[0, 0], [1, 2], [2, 1], [3, 3], [4, 0.0]])
     >>> c = fit.least_squares(q, 4, 2)
-    >>> c.n_ctrl, c(0.0).tolist(), c(1.0).tolist()          # the ends are interpolated
+    >>> c.n_ctrl, c(0.0).tolist(), (c(1.0).round(12) + 0.0).tolist()  # ends interpolated
     (4, [0.0, 0.0], [4.0, 0.0])
     """
     if params is None:
@@ -474,9 +417,8 @@ def least_squares(points, n_ctrl: int, degree: int = 3, *, parametrization: str 
     if kv.size != n1 + p + 1:
         raise ValueError(f"knots must have n_ctrl + degree + 1 = {n1 + p + 1} entries, "
                          f"got {kv.size}")
-    n_mat = collocation_matrix(u, kv, p)
-    ctrl = _penalized(n_mat, q, None, 0.0, ends)
-    return BSpline(kv, ctrl, p)
+    ctrl = _penalized(u, kv, p, q, 0.0, 0, ends)
+    return BSpline._trusted(np.array(kv), ctrl, p)
 
 
 def difference_matrix(n_ctrl: int, order: int = 2) -> np.ndarray:
@@ -511,32 +453,80 @@ def difference_matrix(n_ctrl: int, order: int = 2) -> np.ndarray:
     return np.diff(np.eye(n), n=r, axis=0)
 
 
-def _penalized(n_mat, q, d_mat, lam, ends):
-    """Minimize |Q - N P|² + lam |D P|², optionally with P_0 = Q_0, P_n = Q_m fixed.
+def _add_outer(ab, first, values, h):
+    """Add the outer products values[k]^T values[k] (k rows of width w) into the symmetric
+    band ``ab`` (LAPACK storage, lower = upper = h) at rows/columns first[k] + 0..w-1.
+    Rows with the same ``first`` are summed first (``first`` is nondecreasing)."""
+    starts = _group_starts(first)
+    w = values.shape[1]
+    prod = np.add.reduceat(values[:, :, None] * values[:, None, :], starts, axis=0)
+    flat = ab.ravel()
+    for a in range(w):                 # the groups' first indices differ: no repeats
+        for b in range(w):             # A[first + a, first + b] at ab[first + b, 2h + a - b]
+            flat[(first[starts] + b) * ab.shape[1] + 2 * h + a - b] += prod[:, a, b]
 
-    Solved as the stacked least-squares problem [N; sqrt(lam) D] P = [Q; 0] (orthogonal
-    factorization, not the squared normal matrix); its normal equations are
-    (N^T N + lam D^T D) P = N^T Q.
+
+def _group_starts(first):
+    """Indices where a nondecreasing integer array changes (the start of every run)."""
+    return np.flatnonzero(np.r_[True, first[1:] != first[:-1]])
+
+
+def _penalized(u, kv, p, q, lam, order, ends):
+    """Minimize |Q - N P|² + lam |D_order P|², optionally with P_0 = Q_0, P_n = Q_m fixed.
+
+    The normal equations (N^T N + lam D^T D) P = N^T Q are banded (half-width
+    max(degree, order)): N^T N is summed from the degree + 1 nonzero basis values of every
+    data point, never the dense N, and solved by the banded solver shared with the
+    interpolation (`splinelab._banded`), then refined once with the residual computed from
+    the basis values (iterative refinement; Golub–Van Loan §3.5.3), which restores the
+    accuracy the squared condition number of the normal equations would cost.
     """
-    n1 = n_mat.shape[1]
-    ctrl = np.empty((n1, q.shape[1]))
-    rows_a, rows_b = [n_mat], [q]
-    if d_mat is not None and lam > 0:
-        rows_a.append(np.sqrt(lam) * d_mat)
-        rows_b.append(np.zeros((d_mat.shape[0], q.shape[1])))
-    a, b = np.vstack(rows_a), np.vstack(rows_b)
+    n1 = kv.size - p - 1
+    h = max(p, order) if lam > 0 else p
+    span = find_span(kv, p, u)
+    local = nonzero_basis(kv, p, u, span)                         # (m, p + 1)
+    first = span - p
+    width = 3 * h + 1
+    normal = np.zeros((n1, width))
+    _add_outer(normal, first, local, h)
+    if lam > 0:
+        c = np.diff(np.eye(order + 1), n=order, axis=0)[0]       # (1, -2, 1) for order 2
+        rows = np.arange(n1 - order)
+        _add_outer(normal, rows, np.sqrt(lam) * np.broadcast_to(c, (rows.size, order + 1)),
+                   h)
+    starts = _group_starts(first)
+    heads = first[starts]
+
+    def gradient(ctrl):
+        """N^T (Q - N P) - lam D^T D P, the negative gradient of the objective / 2."""
+        r = q.copy()
+        if np.any(ctrl):
+            for a in range(p + 1):
+                r -= local[:, a, None] * ctrl[first + a]
+        g = np.zeros_like(ctrl)
+        sums = np.add.reduceat(local[:, :, None] * r[:, None, :], starts, axis=0)
+        for a in range(p + 1):         # heads are distinct: plain fancy-index addition
+            g[heads + a] += sums[:, a]
+        if lam > 0:
+            dp = np.diff(ctrl, n=order, axis=0)
+            pad = np.zeros((order,) + dp.shape[1:])
+            g -= lam * (-1) ** order * np.diff(np.concatenate([pad, dp, pad]), n=order, axis=0)
+        return g
+
+    ctrl = np.zeros((n1, q.shape[1]))
     if ends:
         ctrl[0], ctrl[-1] = q[0], q[-1]
-        b = b - np.outer(a[:, 0], q[0]) - np.outer(a[:, -1], q[-1])
-        a = a[:, 1:-1]
-    sol, _, rank, _ = np.linalg.lstsq(a, b, rcond=None)
-    if rank < a.shape[1]:
-        raise ValueError("knots leave a knot span without data points: the fit is not unique "
-                         "(use fewer control points or the default knots)")
-    if ends:
-        ctrl[1:-1] = sol
-    else:
-        ctrl = sol
+    lo, hi = (1, n1 - 1) if ends else (0, n1)
+    if hi <= lo:
+        return ctrl
+    system = normal[lo:hi]
+    for _ in range(2):                                            # solve, then refine once
+        try:
+            step = solve_column_band(np.array(system), gradient(ctrl)[lo:hi], h, h)
+        except SingularMatrixError:
+            raise ValueError("knots leave a knot span without data points: the fit is not "
+                             "unique (use fewer control points or the default knots)") from None
+        ctrl[lo:hi] += step
     return ctrl
 
 
@@ -593,8 +583,10 @@ def smoothing(points, n_ctrl: int, lam: float, degree: int = 3, *, order: int = 
     if n1 > q.shape[0]:
         raise ValueError(f"n_ctrl must be at most len(points) = {q.shape[0]}, got {n1}")
     kv = approximation_knots(u, n1, p)
-    ctrl = _penalized(collocation_matrix(u, kv, p), q, difference_matrix(n1, order), lam, ends)
-    return BSpline(kv, ctrl, p)
+    order = as_int(order, "order", minimum=0)
+    difference_matrix(n1, order)                                  # checks the order
+    ctrl = _penalized(u, kv, p, q, lam, order, ends)
+    return BSpline._trusted(np.array(kv), ctrl, p)
 
 
 def fit_error(curve: BSpline, points, params) -> np.ndarray:

@@ -123,9 +123,30 @@ def test_interpolation_never_builds_the_dense_matrix(monkeypatch):
     assert np.allclose(curve(u[::97]), q[::97], atol=1e-9)
 
 
-def test_solve_banded_reports_a_zero_pivot():
+def test_solve_banded_pivots_and_reports_a_singular_matrix():
+    # a zero on the diagonal is no obstacle with partial pivoting; a singular matrix is
+    assert fit.solve_banded(np.array([[0.0, 1], [2, 0]]), [1.0, 4.0], 1, 1).tolist() == [2, 1]
     with pytest.raises(ValueError, match="pivot"):
-        fit.solve_banded(np.array([[0.0, 1], [1, 0]]), np.ones(2), 1, 1)
+        fit.solve_banded(np.array([[1.0, 1], [1, 1]]), np.ones(2), 1, 1)
+
+
+@pytest.mark.parametrize("lower,upper", [(1, 1), (3, 3), (2, 4), (0, 2)])
+def test_banded_solver_fallback_matches_lapack_and_dense(lower, upper):
+    from splinelab._banded import solve_band
+
+    rng = np.random.default_rng(lower * 10 + upper)
+    n = 37
+    a = np.zeros((n, n))
+    band = rng.uniform(-1, 1, (n, lower + upper + 1))
+    band[:, lower] += 4.0                                     # diagonally dominant
+    for i in range(n):
+        for d in range(lower + upper + 1):
+            if 0 <= i - lower + d < n:
+                a[i, i - lower + d] = band[i, d]
+    b = rng.normal(size=(n, 3))
+    want = np.linalg.solve(a, b)
+    for lapack in (True, False):
+        assert np.abs(solve_band(band, b, lower, upper, lapack=lapack) - want).max() < 1e-12
 
 
 # ------------------------------------------------------------------ least squares

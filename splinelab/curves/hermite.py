@@ -11,10 +11,11 @@ from __future__ import annotations
 import numpy as np
 
 from .. import basis
+from .._banded import solve_cyclic, solve_tridiagonal
 from .._validate import as_flag, as_point, as_points
 from .power import PolynomialSpline
 
-__all__ = ["Hermite", "HermiteSpline", "CubicSpline", "solve_tridiagonal", "solve_cyclic"]
+__all__ = ["Hermite", "HermiteSpline", "CubicSpline"]
 
 
 def _hermite_coefficients(points: np.ndarray, tangents: np.ndarray) -> np.ndarray:
@@ -125,63 +126,6 @@ class Hermite(HermiteSpline):
         return self._geometry
 
 
-# -- tridiagonal solvers -----------------------------------------------------------
-
-def solve_tridiagonal(lower, diag, upper, rhs) -> np.ndarray:
-    """Solve a tridiagonal system in O(n) (Thomas algorithm), vectorized over rhs columns.
-
-    Row i reads lower[i]·x[i-1] + diag[i]·x[i] + upper[i]·x[i+1] = rhs[i] (lower[0] and
-    upper[-1] are ignored). ``rhs`` has shape (n,) or (n, k). No pivoting: meant for
-    diagonally dominant systems such as the spline systems here.
-    """
-    rhs = np.asarray(rhs, dtype=float)
-    n = rhs.shape[0]
-    # the sweeps are inherently sequential; plain Python floats beat numpy scalars here
-    a = np.asarray(lower, dtype=float).tolist()
-    b = np.asarray(diag, dtype=float).tolist()
-    c = np.asarray(upper, dtype=float).tolist()
-    d = rhs.reshape(n, -1).tolist()
-    cp = [0.0] * n
-    inv = 1.0 / b[0]
-    cp[0] = c[0] * inv if n > 1 else 0.0
-    d[0] = [x * inv for x in d[0]]
-    for i in range(1, n):  # forward sweep: eliminate the sub-diagonal
-        ai = a[i]
-        inv = 1.0 / (b[i] - ai * cp[i - 1])
-        cp[i] = c[i] * inv if i < n - 1 else 0.0
-        d[i] = [(x - ai * y) * inv for x, y in zip(d[i], d[i - 1], strict=True)]
-    for i in range(n - 2, -1, -1):  # back substitution
-        ci = cp[i]
-        d[i] = [x - ci * y for x, y in zip(d[i], d[i + 1], strict=True)]
-    return np.array(d, dtype=float).reshape(rhs.shape)
-
-
-def solve_cyclic(lower, diag, upper, rhs) -> np.ndarray:
-    """Solve a cyclic tridiagonal system (corners A[0, n-1] = lower[0], A[n-1, 0] = upper[-1]).
-
-    Sherman–Morrison: A = A' + u·vᵀ with A' tridiagonal, u = (γ, 0, ..., 0, α),
-    v = (1, 0, ..., 0, β/γ); solve A'x = rhs and A'z = u in one Thomas sweep, then
-    x - z·(vᵀx)/(1 + vᵀz). (Numerical Recipes, 3rd ed., §2.7.2.) Needs n >= 3.
-    """
-    b = np.array(diag, dtype=float)
-    lo = np.asarray(lower, dtype=float)
-    up = np.asarray(upper, dtype=float)
-    r = np.asarray(rhs, dtype=float)
-    n = b.shape[0]
-    beta, alpha = lo[0], up[-1]  # A[0, n-1], A[n-1, 0]
-    gamma = -b[0]
-    b[0] -= gamma
-    b[-1] -= alpha * beta / gamma
-    u = np.zeros(n)
-    u[0], u[-1] = gamma, alpha
-    r2 = r.reshape(n, -1)
-    sol = solve_tridiagonal(lo, b, up, np.column_stack([r2, u]))
-    x, z = sol[:, :-1], sol[:, -1]
-    factor = (x[0] + beta * x[-1] / gamma) / (1.0 + z[0] + beta * z[-1] / gamma)
-    x = x - np.outer(z, factor)
-    return x.reshape(r.shape)
-
-
 _BC = ("natural", "clamped", "closed")
 
 
@@ -203,7 +147,8 @@ class CubicSpline(HermiteSpline):
       the system is cyclic (solved by Sherman–Morrison); needs >= 3 points. Do not
       repeat the first point at the end.
 
-    The system is solved in O(n) by the Thomas algorithm, all coordinates at once.
+    The system is solved in O(n) by the banded solver the B-spline fits share
+    (`splinelab._banded`), all coordinates at once.
 
     Parameters
     ----------

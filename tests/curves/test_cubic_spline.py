@@ -7,7 +7,7 @@ from hypothesis import strategies as st
 from hypothesis.extra.numpy import arrays
 
 import splinelab as sl
-from splinelab.curves.hermite import solve_cyclic, solve_tridiagonal
+from splinelab._banded import solve_cyclic, solve_tridiagonal
 
 coord = st.floats(-100, 100, allow_nan=False, allow_infinity=False)
 
