@@ -21,7 +21,7 @@ from ._banded import SingularMatrixError, solve_band, solve_column_band
 from ._validate import as_flag, as_int, as_knots, as_points, as_real, as_vector
 from .basis import bspline_basis, find_span, nonzero_basis
 from .curves.bspline import BSpline
-from .curves.cardinal import ALPHAS
+from .curves.cardinal import ALPHAS, chord_gaps
 
 __all__ = [
     "PARAMETRIZATIONS", "parameters", "averaging_knots", "approximation_knots",
@@ -66,14 +66,9 @@ def parameters(points, parametrization: str = "chordal") -> np.ndarray:
     >>> fit.parameters([[0, 0], [3, 4], [3, 5]]).tolist()          # chords 5 and 1
     [0.0, 0.8333333333333334, 1.0]
     """
-    alpha = _method(parametrization)
+    _method(parametrization)
     q = as_points(points, "points", min_points=2)
-    chords = np.linalg.norm(np.diff(q, axis=0), axis=1)
-    if alpha and np.any(chords == 0):
-        k = int(np.argmax(chords == 0))
-        raise ValueError(f"points {k} and {k + 1} coincide: a {parametrization} "
-                         "parametrization needs distinct consecutive points")
-    gaps = chords**alpha if alpha else np.ones_like(chords)
+    gaps = chord_gaps(q, parametrization)
     u = np.concatenate([[0.0], np.cumsum(gaps)]) / gaps.sum()
     u[-1] = 1.0
     return u

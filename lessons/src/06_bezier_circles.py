@@ -42,13 +42,8 @@ from matplotlib.ticker import NullFormatter, ScalarFormatter
 import splinelab as sl
 import splinelab.symbolic as sls
 from splinelab.lesson import check, check_close, check_equal
-from splinelab.widgets.bezier import (
-    CircleExplorer,
-    arc_control_points,
-    circle_error,
-    midpoint_k,
-    minimax_k,
-)
+from splinelab.circle_approx import arc_control_points, circle_error, midpoint_k, minimax_k
+from splinelab.widgets.bezier import CircleExplorer
 
 t = sp.Symbol("t", real=True)
 k = sp.Symbol("k", positive=True)

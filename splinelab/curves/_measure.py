@@ -8,19 +8,27 @@ estimates differ by more than their share of the tolerance are halved again.
 
 from __future__ import annotations
 
+from functools import lru_cache
+
 import numpy as np
 
 from .._validate import as_count, as_point, as_real, check_in_domain
 
 _GL_N = 10
-_NODES, _WEIGHTS = np.polynomial.legendre.leggauss(_GL_N)
 
 
-def _gauss(f, a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """n-point Gauss–Legendre ∫_a^b f for arrays of intervals (one vectorized call of f)."""
+@lru_cache(maxsize=None)
+def _rule(n: int) -> tuple[np.ndarray, np.ndarray]:
+    return np.polynomial.legendre.leggauss(n)
+
+
+def gauss(f, a: np.ndarray, b: np.ndarray, n: int = _GL_N) -> np.ndarray:
+    """n-point Gauss–Legendre ∫_a^b f for arrays of intervals (one vectorized call of f):
+    the one quadrature of arc length (Abramowitz–Stegun 25.4.29)."""
+    nodes, weights = _rule(n)
     half = 0.5 * (b - a)
-    x = (0.5 * (a + b))[:, None] + half[:, None] * _NODES
-    return half * (f(x.ravel()).reshape(x.shape) @ _WEIGHTS)
+    x = (0.5 * (a + b))[:, None] + half[:, None] * nodes
+    return half * (f(x.ravel()).reshape(x.shape) @ weights)
 
 
 _MAX_ACTIVE = 1 << 16  # intervals refined at once: bounds the work for unreachable tolerances
@@ -40,8 +48,8 @@ def integrate_intervals(f, edges: np.ndarray, tol: float = 1e-12, max_rounds: in
     scale = None
     for _ in range(max_rounds):
         mid = 0.5 * (a + b)
-        whole = _gauss(f, a, b)
-        halves = _gauss(f, np.concatenate([a, mid]), np.concatenate([mid, b]))
+        whole = gauss(f, a, b)
+        halves = gauss(f, np.concatenate([a, mid]), np.concatenate([mid, b]))
         halves = halves[: a.size] + halves[a.size:]
         if scale is None:
             scale = max(float(np.sum(np.abs(halves))), np.finfo(float).tiny)
@@ -56,7 +64,7 @@ def integrate_intervals(f, edges: np.ndarray, tol: float = 1e-12, max_rounds: in
             return total
         a, b, owner, mid = a[~ok], b[~ok], owner[~ok], mid[~ok]
         a, b, owner = np.concatenate([a, mid]), np.concatenate([mid, b]), np.tile(owner, 2)
-    np.add.at(total, owner, _gauss(f, a, b))
+    np.add.at(total, owner, gauss(f, a, b))
     return total
 
 

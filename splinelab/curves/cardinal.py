@@ -13,23 +13,59 @@ from __future__ import annotations
 import numpy as np
 
 from .._validate import as_points, as_real
-from ..basis import HERMITE, conversion
+from ..basis import conversion
+from .hermite import hermite_coefficients
 from .power import PolynomialSpline
 
 ALPHAS = {"uniform": 0.0, "centripetal": 0.5, "chordal": 1.0}
 
 
-def catmull_rom_tangents(points: np.ndarray, alpha: float):
+def chord_gaps(points: np.ndarray, parametrization: str) -> np.ndarray:
+    """Parameter gaps |P_(j+1) - P_j|^alpha between consecutive points (alpha = 0 uniform,
+    1/2 centripetal, 1 chordal; Lee 1989, The NURBS Book eqs. 9.4-9.6): the one home of the
+    spacing that Catmull–Rom splines and the fits share.
+
+    Parameters
+    ----------
+    points : ndarray, shape (n, dim)
+    parametrization : {"uniform", "centripetal", "chordal"}
+
+    Returns
+    -------
+    ndarray, shape (n - 1,)
+
+    Raises
+    ------
+    ValueError
+        For an unknown parametrization, or coincident consecutive points (non-uniform).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> chord_gaps(np.array([[0.0, 0.0], [3.0, 4.0], [3.0, 5.0]]), "centripetal").tolist()
+    [2.23606797749979, 1.0]
+    """
+    if not isinstance(parametrization, str) or parametrization not in ALPHAS:
+        raise ValueError(f"parametrization must be one of {list(ALPHAS)}, "
+                         f"got {parametrization!r}")
+    alpha = ALPHAS[parametrization]
+    if not alpha:
+        return np.ones(points.shape[0] - 1)
+    chords = np.linalg.norm(np.diff(points, axis=0), axis=1)
+    if np.any(chords == 0):
+        k = int(np.argmax(chords == 0))
+        raise ValueError(f"points {k} and {k + 1} coincide: a {parametrization} "
+                         "parametrization needs distinct consecutive points")
+    return chords**alpha
+
+
+def catmull_rom_tangents(points: np.ndarray, parametrization: str):
     """Per-segment end tangents (start, end) on a unit local parameter, shape (n-3, dim) each.
 
     With knot gaps d_j = |P_{j+1} - P_j|^alpha the tangent at P1 of the segment P1 -> P2 is
     d_1·((P1 - P0)/d_0 - (P2 - P0)/(d_0 + d_1) + (P2 - P1)/d_1), and symmetrically at P2.
     """
-    chords = np.linalg.norm(np.diff(points, axis=0), axis=1)
-    if alpha and np.any(chords == 0):
-        raise ValueError("points: consecutive duplicates make the chordal/centripetal "
-                         "parametrization undefined")
-    gaps = chords**alpha if alpha else np.ones_like(chords)
+    gaps = chord_gaps(points, parametrization)
     d0, d1, d2 = gaps[:-2], gaps[1:-1], gaps[2:]
     p0, p1, p2, p3 = points[:-3], points[1:-2], points[2:-1], points[3:]
     c = lambda x: x[:, None]  # noqa: E731
@@ -72,14 +108,11 @@ class CatmullRom(PolynomialSpline):
                  extrapolate: bool = False):
         pts = as_points(points, "points", min_points=4)
         s = as_real(tension, "tension")
-        if not isinstance(parametrization, str) or parametrization not in ALPHAS:
-            raise ValueError(f"parametrization must be one of {sorted(ALPHAS)}, "
-                             f"got {parametrization!r}")
-        m1, m2 = catmull_rom_tangents(pts, ALPHAS[parametrization])
+        m1, m2 = catmull_rom_tangents(pts, parametrization)
         with np.errstate(over="ignore", invalid="ignore"):
             r1, r2 = 2 * s * m1, 2 * s * m2
             geometry = np.stack([pts[1:-2], pts[2:-1], r1, r2], axis=1)  # (n-3, 4, dim)
-            coefficients = HERMITE @ geometry
+            coefficients = hermite_coefficients(geometry)
         if not np.all(np.isfinite(coefficients)):
             raise ValueError(f"tension={s}: the tangents overflow the float range")
         super().__init__(coefficients, extrapolate=extrapolate)

@@ -18,10 +18,24 @@ from .power import PolynomialSpline
 __all__ = ["Hermite", "HermiteSpline", "CubicSpline"]
 
 
-def _hermite_coefficients(points: np.ndarray, tangents: np.ndarray) -> np.ndarray:
-    """Coefficients C_i = M_H·[P_i, P_i+1, R_i, R_i+1] of every segment, shape (n-1, 4, dim)."""
-    geometry = np.stack([points[:-1], points[1:], tangents[:-1], tangents[1:]], axis=1)
+def hermite_coefficients(geometry: np.ndarray) -> np.ndarray:
+    """Power-form coefficients C_i = M_H·G_i of every segment from the Hermite geometry
+    G_i = [P_start, P_end, R_start, R_end] of shape (n_seg, 4, dim) (Foley–van Dam eq.
+    11.19): the one home of the Hermite segments (Hermite, cubic and Catmull–Rom splines).
+
+    Examples
+    --------
+    >>> g = np.array([[[0.0], [1.0], [1.0], [1.0]]])        # the line t on [0, 1]
+    >>> hermite_coefficients(g)[0].ravel().tolist()
+    [0.0, 0.0, 1.0, 0.0]
+    """
     return basis.HERMITE @ geometry  # (4, 4) @ (n_seg, 4, dim) broadcasts over segments
+
+
+def _hermite_coefficients(points: np.ndarray, tangents: np.ndarray) -> np.ndarray:
+    """Coefficients of the segments P_i -> P_i+1 with tangents R_i, R_i+1, (n-1, 4, dim)."""
+    return hermite_coefficients(
+        np.stack([points[:-1], points[1:], tangents[:-1], tangents[1:]], axis=1))
 
 
 class HermiteSpline(PolynomialSpline):

@@ -51,7 +51,7 @@ class RationalBezier(RationalCurve, polynomial=Bezier):
         if h.shape[1] < 2:
             raise ValueError("homogeneous needs at least 2 columns (coordinates and weight)")
         _, w = lift(h[:, :-1], h[:, -1], "homogeneous weights")
-        return cls(h[:, :-1] / w[:, None], w, extrapolate=extrapolate)
+        return cls(project(h), w, extrapolate=extrapolate)
 
     @property
     def control_points(self) -> np.ndarray:

@@ -10,8 +10,9 @@ from __future__ import annotations
 import numpy as np
 
 from .._validate import as_count, as_parameters, as_real, check_in_domain
-from ..curves._measure import integrate_intervals, speed_function
+from ..curves._measure import gauss, integrate_intervals, speed_function
 from ..curves.base import Curve, check_curve
+from ..geometry import curvature_vector_from
 
 
 class ArcLengthCurve(Curve):
@@ -62,13 +63,10 @@ class ArcLengthCurve(Curve):
         if self.length == 0:
             raise ValueError("curve has zero length, so it has no arc-length parametrization")
         super().__init__((0.0, self.length), curve.dim)
-        self._nodes, self._weights = np.polynomial.legendre.leggauss(20)
 
     def _length_from(self, lo, t):
         """∫_lo^t |Q'| with a 20-point Gauss rule (lo, t within one table interval)."""
-        half = 0.5 * (t - lo)
-        x = (0.5 * (t + lo))[:, None] + half[:, None] * self._nodes
-        return half * (self._speed(x.ravel()).reshape(x.shape) @ self._weights)
+        return gauss(self._speed, np.broadcast_to(lo, t.shape), t, 20)
 
     def parameter(self, s) -> np.ndarray:
         """The original parameter t(s) with L(t) = s."""
@@ -121,7 +119,7 @@ class _ArcLengthDerivative(Curve):
         if self._order == 1:
             return tangent
         d2 = self._arc._d1.derivative()._evaluate(t)
-        return (d2 - np.sum(d2 * tangent, axis=1, keepdims=True) * tangent) / speed**2
+        return curvature_vector_from(d1, d2)
 
     def _derivative(self):
         if self._order >= 2:

@@ -12,7 +12,7 @@ from __future__ import annotations
 import numpy as np
 
 from .._validate import as_count, as_point, as_real
-from ..geometry import cross, frenet, torsion
+from ..geometry import cross, curvature_vector_from, frenet, torsion
 from .base import Surface
 
 
@@ -281,10 +281,10 @@ class SweptSurface(Surface):
         if frame == "rmf":
             ts = np.linspace(*path.domain, samples)
             pts, tan = path(ts), path.tangent(ts)
-            d2 = path.derivative(2)(ts[:1])[0]
-            n0 = d2 - (d2 @ tan[0]) * tan[0]
-            if np.linalg.norm(n0) < 1e-12:  # straight start: any perpendicular will do
-                n0 = cross(tan[0], [1.0, 0, 0])
+            d1 = path.derivative(1)(ts[:1])
+            n0 = curvature_vector_from(d1, path.derivative(2)(ts[:1]))[0]
+            if np.linalg.norm(n0) * float(d1[0] @ d1[0]) < 1e-12:  # straight start:
+                n0 = cross(tan[0], [1.0, 0, 0])             # any perpendicular will do
                 if np.linalg.norm(n0) < 1e-8:
                     n0 = cross(tan[0], [0, 1.0, 0])
             self._table_t = ts
@@ -317,7 +317,7 @@ class SweptSurface(Surface):
     def _frame_derivative(self, t, tan, n, b):
         d1, d2 = self._path.derivative(1)(t), self._path.derivative(2)(t)
         speed = np.linalg.norm(d1, axis=1, keepdims=True)
-        dtan = (d2 - np.sum(d2 * tan, axis=1, keepdims=True) * tan) / speed  # T' = κ|C'|N
+        dtan = curvature_vector_from(d1, d2) * speed  # T' = κ|C'|N
         if self._frame == "rmf":
             return (-np.sum(n * dtan, axis=1, keepdims=True) * tan,
                     -np.sum(b * dtan, axis=1, keepdims=True) * tan)

@@ -7,9 +7,8 @@ Bernstein basis and a draggable line for the variation-diminishing property.
 
 `CircleExplorer` approximates the unit circle by n cubic arcs whose handles have length
 k·r, k = 4/3·tan(θ/4) from the midpoint condition (θ = 2π/n), and plots the radial error
-|Q| - 1 around the circle; the helpers `arc_control_points`, `circle_error` and
-`minimax_k` (from `splinelab.circle_approx`, re-exported here) are the model the lesson
-checks against its own SymPy derivation.
+|Q| - 1 around the circle; its model is `splinelab.circle_approx` (`arc_control_points`,
+`circle_error`, `minimax_k`), which the lesson checks against its own SymPy derivation.
 """
 
 from __future__ import annotations
@@ -23,8 +22,7 @@ from ..geometry import line_crossings
 from ..plot import convex_hull_2d, set_line_data
 from .base import Explorer
 
-__all__ = ["BezierExplorer", "CircleExplorer", "arc_control_points", "circle_error",
-           "midpoint_k", "minimax_k"]
+__all__ = ["BezierExplorer", "CircleExplorer"]
 
 
 # -- Bézier explorer -----------------------------------------------------------------

@@ -16,7 +16,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..mesh import Mesh, catmull_clark, doo_sabin, extraordinary_vertices
+from ..mesh import Mesh, catmull_clark, doo_sabin, extraordinary_vertices, face_area_vectors
 from .base import Explorer
 
 __all__ = ["MeshExplorer", "SubdivisionExplorer", "SCHEMES"]
@@ -32,11 +32,7 @@ SCHEMES = {
 
 def shade(mesh: Mesh, base=(0.35, 0.6, 0.9)) -> np.ndarray:
     """(F, 4) RGBA face colours: base colour times 0.3 + 0.7 |n · light|."""
-    p = mesh.vertices
-    normals = np.zeros((mesh.n_faces, 3))
-    for k, f in enumerate(mesh.faces):
-        q = p[list(f)]
-        normals[k] = np.cross(q, np.roll(q, -1, axis=0)).sum(axis=0)
+    normals = face_area_vectors(mesh)           # Newell: normal times area, per face
     norm = np.linalg.norm(normals, axis=1)
     lit = np.abs(normals @ LIGHT) / np.where(norm > 0, norm, 1)
     rgb = np.clip(np.outer(0.3 + 0.7 * lit, base), 0, 1)

@@ -83,7 +83,7 @@ def test_bad_input():
         sl.CatmullRom(np.eye(4), parametrization="arc")
     with pytest.raises(TypeError, match="tension"):
         sl.CatmullRom(np.eye(4), tension="high")
-    with pytest.raises(ValueError, match="duplicates"):
+    with pytest.raises(ValueError, match="coincide"):
         sl.CatmullRom([[0, 0], [1, 1], [1, 1], [2, 0]], parametrization="chordal")
 
 
