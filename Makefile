@@ -73,6 +73,7 @@ lab-instructor: $(VENV)/.stamp-lab
 		--ServerApp.root_dir=$(CURDIR)
 
 test: $(VENV)/.stamp-test $(VENV)/.stamp-grading
+	$(PY) -m mypy
 	$(PY) -m pytest tests --ignore=tests/ui -q
 	$(PY) -m pytest --doctest-modules splinelab --ignore=splinelab/widgets --ignore=splinelab/plot.py -q
 	$(PY) -m pytest --nbval-lax --nbval-current-env -p no:randomly -q lessons
@@ -139,6 +140,7 @@ bench-grading: $(VENV)/.stamp-grading
 
 lint: $(VENV)/.stamp-test
 	$(BIN)/ruff check splinelab splinelab_course tests benchmarks hub
+	$(PY) -m mypy
 
 # build/course/ holds the notebooks a student edited in `make lab`: clean keeps it, and says so
 clean:

@@ -15,6 +15,7 @@ from __future__ import annotations
 import ctypes
 import glob
 import os
+from typing import Any
 
 import numpy as np
 
@@ -26,7 +27,7 @@ class SingularMatrixError(ValueError):
     """The band matrix is singular (an exactly zero pivot)."""
 
 
-def _load_gbsv():
+def _load_gbsv() -> tuple[Any, type] | None:
     """numpy's bundled LAPACK ``dgbsv`` through LAPACKE (column major), or None."""
     root = os.path.dirname(np.__file__)
     libs = sorted(glob.glob(os.path.join(root, os.pardir, "numpy.libs", "*openblas*"))
@@ -97,11 +98,12 @@ def solve_column_band(ab: np.ndarray, rhs: np.ndarray, lower: int, upper: int) -
     return _solve_lapack(ab, rhs, lower, upper)
 
 
-def _solve_lapack(ab, rhs, lower, upper):
+def _solve_lapack(ab: np.ndarray, rhs: np.ndarray, lower: int, upper: int) -> np.ndarray:
+    assert _GBSV is not None
     fn, int_t = _GBSV
     n = ab.shape[0]
     b = np.array(rhs.T, order="C")               # column-major (n, k) = C (k, n)
-    ipiv = np.empty(n, dtype=int_t)
+    ipiv: np.ndarray = np.empty(n, dtype=int_t)
     info = fn(_COL_MAJOR, n, lower, upper, b.shape[0], ab.ctypes.data, ab.shape[1],
               ipiv.ctypes.data, b.ctypes.data, n)
     if info > 0:
@@ -111,7 +113,8 @@ def _solve_lapack(ab, rhs, lower, upper):
     return b.T
 
 
-def solve_band(band, rhs, lower: int, upper: int, *, lapack: bool = True) -> np.ndarray:
+def solve_band(band: Any, rhs: Any, lower: int, upper: int, *,
+               lapack: bool = True) -> np.ndarray:
     """Solve A X = B for A in row-band storage ``band`` (n, lower + upper + 1).
 
     ``rhs`` has shape (n,) or (n, k); the result is shaped like it. ``lapack=False``
@@ -139,7 +142,8 @@ def solve_band(band, rhs, lower: int, upper: int, *, lapack: bool = True) -> np.
     return x[:, 0] if vec else x
 
 
-def _solve_cyclic_reduction(r, b, lower, upper):
+def _solve_cyclic_reduction(r: np.ndarray, b: np.ndarray, lower: int,
+                            upper: int) -> np.ndarray:
     """Rows and unknowns grouped in blocks of s = max(lower, upper) (padded with identity
     rows) make A block tridiagonal, C_I x_(I-1) + A_I x_I + B_I x_(I+1) = f_I; each level
     eliminates the odd block rows from their even neighbours, halving the system, and the
@@ -165,14 +169,15 @@ def _solve_cyclic_reduction(r, b, lower, upper):
     return x.reshape(blocks * s, -1)[:n]
 
 
-def _block_solve(a, rhs):
+def _block_solve(a: np.ndarray, rhs: np.ndarray) -> np.ndarray:
     try:
         return np.linalg.solve(a, rhs)
     except np.linalg.LinAlgError:
         raise SingularMatrixError("matrix is singular (a zero pivot)") from None
 
 
-def _cyclic_reduction(c, a, b, f):
+def _cyclic_reduction(c: np.ndarray, a: np.ndarray, b: np.ndarray,
+                      f: np.ndarray) -> np.ndarray:
     """x with c[I] x[I-1] + a[I] x[I] + b[I] x[I+1] = f[I] (c[0], b[-1] unused), all (N, s, s)."""
     m = a.shape[0]
     if m == 1:
@@ -203,7 +208,7 @@ def _cyclic_reduction(c, a, b, f):
     return x[:m]
 
 
-def solve_tridiagonal(lower, diag, upper, rhs) -> np.ndarray:
+def solve_tridiagonal(lower: Any, diag: Any, upper: Any, rhs: Any) -> np.ndarray:
     """Solve a tridiagonal system in O(n), vectorized over rhs columns: `solve_band` with
     lower = upper = 1.
 
@@ -220,7 +225,7 @@ def solve_tridiagonal(lower, diag, upper, rhs) -> np.ndarray:
     return solve_band(band, rhs, 1, 1)
 
 
-def solve_cyclic(lower, diag, upper, rhs) -> np.ndarray:
+def solve_cyclic(lower: Any, diag: Any, upper: Any, rhs: Any) -> np.ndarray:
     """Solve a cyclic tridiagonal system (corners A[0, n-1] = lower[0], A[n-1, 0] = upper[-1]).
 
     Sherman–Morrison: A = A' + u·vᵀ with A' tridiagonal, u = (γ, 0, ..., 0, α),

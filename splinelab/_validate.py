@@ -7,11 +7,17 @@ ValueError/TypeError whose message names the offending argument.
 from __future__ import annotations
 
 import numbers
+from typing import Any, TypeVar
 
 import numpy as np
+import numpy.typing as npt
+
+FloatArray = npt.NDArray[np.float64]
+IntArray = npt.NDArray[np.intp]
+_T = TypeVar("_T")
 
 
-def _float_array(value, name: str, what: str) -> np.ndarray:
+def _float_array(value: Any, name: str, what: str) -> FloatArray:
     """``value`` as a new float64 array (never aliased); str, bytes, None, bool and
     non-numeric input raise TypeError, ragged input ValueError, each naming ``name``."""
     if value is None or isinstance(value, (str, bytes, bool, np.bool_)):
@@ -25,14 +31,15 @@ def _float_array(value, name: str, what: str) -> np.ndarray:
     return arr
 
 
-def _finite_readonly(arr: np.ndarray, name: str) -> np.ndarray:
+def _finite_readonly(arr: FloatArray, name: str) -> FloatArray:
     if not np.all(np.isfinite(arr)):
         raise ValueError(f"{name} contains NaN or infinite values")
     arr.setflags(write=False)
     return arr
 
 
-def as_points(value, name: str = "points", *, min_points: int = 1, dim: int | None = None):
+def as_points(value: Any, name: str = "points", *, min_points: int = 1,
+              dim: int | None = None) -> FloatArray:
     """Return ``value`` as a new float64 array of shape (n_points, dim).
 
     A 1-D input of length n is read as n points in 1-D. Ragged, non-numeric,
@@ -52,7 +59,7 @@ def as_points(value, name: str = "points", *, min_points: int = 1, dim: int | No
     return _finite_readonly(arr, name)
 
 
-def as_point(value, name: str, *, dim: int | None = None):
+def as_point(value: Any, name: str, *, dim: int | None = None) -> FloatArray:
     """Return a single point (or vector) as a float64 array of shape (dim,)."""
     arr = _float_array(value, name, "a point (array of numbers)")
     if arr.ndim == 0:
@@ -64,7 +71,7 @@ def as_point(value, name: str, *, dim: int | None = None):
     return _finite_readonly(arr, name)
 
 
-def as_vector(value, name: str, *, length: int | None = None):
+def as_vector(value: Any, name: str, *, length: int | None = None) -> FloatArray:
     """Return a finite 1-D float64 array (weights, breaks, ...), read-only and never aliased."""
     arr = _float_array(value, name, "a 1-D array of numbers")
     if arr.ndim != 1 or (length is not None and arr.shape[0] != length):
@@ -73,14 +80,14 @@ def as_vector(value, name: str, *, length: int | None = None):
     return _finite_readonly(arr, name)
 
 
-def as_flag(value, name: str = "extrapolate") -> bool:
+def as_flag(value: Any, name: str = "extrapolate") -> bool:
     """Return a genuine boolean flag; anything else (1, "no", None) raises TypeError."""
     if not isinstance(value, (bool, np.bool_)):
         raise TypeError(f"{name} must be True or False, got {type(value).__name__}")
     return bool(value)
 
 
-def as_real(value, name: str, *, positive: bool = False, nonnegative: bool = False) -> float:
+def as_real(value: Any, name: str, *, positive: bool = False, nonnegative: bool = False) -> float:
     """Return a finite real scalar; bool and non-numbers raise TypeError."""
     if isinstance(value, bool) or not isinstance(value, (numbers.Real, np.floating, np.integer)):
         if isinstance(value, np.ndarray) and value.ndim == 0:
@@ -96,7 +103,7 @@ def as_real(value, name: str, *, positive: bool = False, nonnegative: bool = Fal
     return x
 
 
-def as_int(value, name: str, *, minimum: int | None = None, maximum: int | None = None,
+def as_int(value: Any, name: str, *, minimum: int | None = None, maximum: int | None = None,
            why: str = "") -> int:
     """Return an integer (bool and floats raise TypeError); ``maximum`` bounds the work an
     argument can ask for (``why`` says what the bound protects)."""
@@ -111,7 +118,7 @@ def as_int(value, name: str, *, minimum: int | None = None, maximum: int | None 
     return n
 
 
-def as_parameters(t, name: str = "t"):
+def as_parameters(t: Any, name: str = "t") -> tuple[FloatArray, bool]:
     """Return (array_1d, was_scalar) for a scalar or 1-D parameter input.
 
     NaN and infinite parameters always raise ValueError (also when a curve extrapolates:
@@ -135,7 +142,8 @@ def as_parameters(t, name: str = "t"):
     return arr, scalar
 
 
-def check_in_domain(t, domain, name: str = "t", *, extrapolate: bool = False, rtol=1e-12):
+def check_in_domain(t: FloatArray, domain: tuple[float, float], name: str = "t", *,
+                    extrapolate: bool = False, rtol: float = 1e-12) -> None:
     """Raise ValueError if any parameter lies outside ``domain`` (unless extrapolating)."""
     if extrapolate or t.size == 0:
         return
@@ -151,7 +159,7 @@ def check_in_domain(t, domain, name: str = "t", *, extrapolate: bool = False, rt
         )
 
 
-def _ragged_or_type(value, name):
+def _ragged_or_type(value: Any, name: str) -> Exception:
     try:
         np.array(value)
     except ValueError:
@@ -159,7 +167,7 @@ def _ragged_or_type(value, name):
     return TypeError(f"{name} must contain only real numbers")
 
 
-def as_knots(knots, degree: int, name: str = "knots"):
+def as_knots(knots: Any, degree: int, name: str = "knots") -> FloatArray:
     """Return a read-only float64 knot vector; checks order, finiteness and length.
 
     A full knot vector has n_ctrl + degree + 1 entries, so it needs at least
@@ -194,7 +202,7 @@ def as_knots(knots, degree: int, name: str = "knots"):
 MAX_OUTPUT = 1 << 26
 
 
-def check_output_size(count, name: str, what: str) -> None:
+def check_output_size(count: Any, name: str, what: str) -> None:
     """ValueError naming ``name`` if a call would produce more than `MAX_OUTPUT` ``what``
     (``count`` is the estimate from the input counts: an integer, or (factor, base,
     exponent) for a count that grows geometrically with a number of levels)."""
@@ -207,14 +215,15 @@ def check_output_size(count, name: str, what: str) -> None:
                          f"{MAX_OUTPUT:,} that fit in memory; use a smaller {name}")
 
 
-def as_count(value, name: str, *, minimum: int = 0, what: str = "points") -> int:
+def as_count(value: Any, name: str, *, minimum: int = 0, what: str = "points") -> int:
     """An integer count of output elements, at least ``minimum`` and within `MAX_OUTPUT`."""
     n = as_int(value, name, minimum=minimum)
     check_output_size(n, name, what)
     return n
 
 
-def as_homogeneous_matrix(matrix, translation, dim: int):
+def as_homogeneous_matrix(matrix: Any, translation: Any,
+                          dim: int) -> tuple[FloatArray, bool]:
     """(homogeneous (dim+1)x(dim+1) matrix, is_affine) from x -> A x + b (``matrix`` A of
     shape (dim, dim), optional ``translation`` b) or a homogeneous ``matrix``."""
     try:
@@ -242,7 +251,7 @@ def as_homogeneous_matrix(matrix, translation, dim: int):
     return h, affine
 
 
-def as_instance(value, cls: type, name: str, what: str):
+def as_instance(value: Any, cls: type[_T], name: str, what: str) -> _T:
     """``value`` if it is an instance of ``cls``, else TypeError: "``name`` must be a
     ``what``, got <type>" (the one check for curve, mesh and surface arguments)."""
     if not isinstance(value, cls):

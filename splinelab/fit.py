@@ -15,6 +15,9 @@ Every function returns a `splinelab.BSpline` (clamped knots on [0, 1]). numpy on
 
 from __future__ import annotations
 
+from collections.abc import Callable
+from typing import Any
+
 import numpy as np
 
 from ._banded import SingularMatrixError, solve_band, solve_column_band
@@ -33,14 +36,14 @@ BAND_RTOL = 1e-13  # basis values below this (relative) count as zero in the ban
 PARAMETRIZATIONS = tuple(ALPHAS)  # ("uniform", "centripetal", "chordal"): gaps |ΔQ|^alpha
 
 
-def _method(parametrization) -> float:
+def _method(parametrization: Any) -> float:
     if not isinstance(parametrization, str) or parametrization not in ALPHAS:
         raise ValueError(f"parametrization must be one of {list(PARAMETRIZATIONS)}, "
                          f"got {parametrization!r}")
     return ALPHAS[parametrization]
 
 
-def parameters(points, parametrization: str = "chordal") -> np.ndarray:
+def parameters(points: Any, parametrization: str = "chordal") -> np.ndarray:
     """ū_0 = 0, ū_k - ū_{k-1} proportional to |Q_k - Q_{k-1}|^alpha, ū_m = 1.
 
     alpha = 0 (uniform), 1/2 (centripetal, Lee 1989), 1 (chordal) (The NURBS Book eqs. 9.4-9.6).
@@ -74,18 +77,18 @@ def parameters(points, parametrization: str = "chordal") -> np.ndarray:
     return u
 
 
-def _params(params, n_points: int) -> np.ndarray:
+def _params(params: Any, n_points: int) -> np.ndarray:
     u = as_vector(params, "params", length=n_points)
     if u[0] != 0.0 or u[-1] != 1.0 or np.any(np.diff(u) <= 0):
         raise ValueError("params must increase strictly from 0 to 1")
     return u
 
 
-def _clamped(interior, degree: int) -> np.ndarray:
+def _clamped(interior: np.ndarray, degree: int) -> np.ndarray:
     return np.concatenate([np.zeros(degree + 1), interior, np.ones(degree + 1)])
 
 
-def averaging_knots(params, degree: int = 3) -> np.ndarray:
+def averaging_knots(params: Any, degree: int = 3) -> np.ndarray:
     """Knots for interpolation: u_{j+p} = (1/p) sum_{i=j}^{j+p-1} ū_i, j = 1 .. n - p
     (The NURBS Book eq. 9.8), degree + 1 equal knots at 0 and at 1; n + 1 = len(params).
 
@@ -122,7 +125,7 @@ def averaging_knots(params, degree: int = 3) -> np.ndarray:
     return _clamped(interior, p)
 
 
-def approximation_knots(params, n_ctrl: int, degree: int = 3) -> np.ndarray:
+def approximation_knots(params: Any, n_ctrl: int, degree: int = 3) -> np.ndarray:
     """Knots for a least-squares fit with n_ctrl = n + 1 control points to m + 1 parameters:
     d = (m + 1)/(n - p + 1), u_{p+j} = (1 - a) ū_{i-1} + a ū_i with i = int(j d), a = j d - i,
     j = 1 .. n - p (The NURBS Book eqs. 9.68-9.69): every knot span holds a parameter.
@@ -164,7 +167,7 @@ def approximation_knots(params, n_ctrl: int, degree: int = 3) -> np.ndarray:
     return _clamped(interior, p)
 
 
-def collocation_matrix(params, knots, degree: int = 3) -> np.ndarray:
+def collocation_matrix(params: Any, knots: Any, degree: int = 3) -> np.ndarray:
     """N[k, i] = N_{i,degree}(ū_k), shape (len(params), n_ctrl).
 
     Parameters
@@ -186,7 +189,7 @@ def collocation_matrix(params, knots, degree: int = 3) -> np.ndarray:
     return bspline_basis(knots, degree, as_vector(params, "params"))
 
 
-def bandwidth(matrix, rtol: float = 0.0) -> tuple[int, int]:
+def bandwidth(matrix: Any, rtol: float = 0.0) -> tuple[int, int]:
     """(lower, upper): how many diagonals below and above the main one hold entries larger
     than rtol·max|a| (rtol = 1e-13 ignores basis values that are zero up to rounding, e.g.
     N_i(ū) for a parameter one ulp beside the end of N_i's support).
@@ -214,7 +217,7 @@ def bandwidth(matrix, rtol: float = 0.0) -> tuple[int, int]:
     return int(max(0, (rows - cols).max())), int(max(0, (cols - rows).max()))
 
 
-def solve_banded(matrix, rhs, lower: int, upper: int) -> np.ndarray:
+def solve_banded(matrix: Any, rhs: Any, lower: int, upper: int) -> np.ndarray:
     """Solve A X = B for a banded square A (entries outside the band are ignored): the band is
     copied into row-band storage and solved there by block cyclic reduction
     (`_solve_row_band`), O(n·max(lower, upper)²) work instead of O(n³).
@@ -259,7 +262,7 @@ def solve_banded(matrix, rhs, lower: int, upper: int) -> np.ndarray:
     return _solve(band, rhs, lo, up)
 
 
-def _solve(band, rhs, lower, upper):
+def _solve(band: np.ndarray, rhs: Any, lower: int, upper: int) -> np.ndarray:
     b = np.asarray(rhs, dtype=float)
     if b.shape[:1] != band.shape[:1]:
         raise ValueError(f"rhs must have {band.shape[0]} rows, got shape {b.shape}")
@@ -270,7 +273,7 @@ def _solve(band, rhs, lower, upper):
                          "Schoenberg-Whitney?") from None
 
 
-def _interpolation_band(params, knots, degree):
+def _interpolation_band(params: np.ndarray, knots: np.ndarray, degree: int) -> np.ndarray:
     """LAPACK band storage (lower = upper = degree; `splinelab._banded.solve_column_band`)
     of the collocation matrix, written from the degree + 1 nonzero basis values per row
     (The NURBS Book A2.2), never the dense matrix: row i has N_j(ū_i) at the columns
@@ -292,15 +295,16 @@ def _interpolation_band(params, knots, degree):
     return ab
 
 
-def _setup(points, degree, parametrization, params, min_points):
+def _setup(points: Any, degree: Any, parametrization: str, params: Any,
+           min_points: Callable[[int], int]) -> tuple[np.ndarray, int, np.ndarray]:
     p = as_int(degree, "degree", minimum=1)
     q = as_points(points, "points", min_points=max(2, min_points(p)))
     u = parameters(q, parametrization) if params is None else _params(params, q.shape[0])
     return q, p, u
 
 
-def interpolate(points, degree: int = 3, *, parametrization: str = "chordal", params=None,
-                knots=None) -> BSpline:
+def interpolate(points: Any, degree: int = 3, *, parametrization: str = "chordal",
+                params: Any = None, knots: Any = None) -> BSpline:
     """The B-spline of ``degree`` through every point: C(ū_k) = Q_k (The NURBS Book A9.1).
 
     ``params`` (default: from ``parametrization``) and ``knots`` (default: `averaging_knots`)
@@ -355,8 +359,9 @@ def interpolate(points, degree: int = 3, *, parametrization: str = "chordal", pa
     return BSpline._trusted(np.array(kv), ctrl, p)
 
 
-def least_squares(points, n_ctrl: int, degree: int = 3, *, parametrization: str = "chordal",
-                  params=None, knots=None, interpolate_ends: bool = True) -> BSpline:
+def least_squares(points: Any, n_ctrl: int, degree: int = 3, *,
+                  parametrization: str = "chordal", params: Any = None, knots: Any = None,
+                  interpolate_ends: bool = True) -> BSpline:
     """The B-spline with ``n_ctrl`` control points closest to the points in the least-squares
     sense, sum_k |Q_k - C(ū_k)|² minimal (The NURBS Book §9.4.1).
 
@@ -448,7 +453,7 @@ def difference_matrix(n_ctrl: int, order: int = 2) -> np.ndarray:
     return np.diff(np.eye(n), n=r, axis=0)
 
 
-def _add_outer(ab, first, values, h):
+def _add_outer(ab: np.ndarray, first: np.ndarray, values: np.ndarray, h: int) -> None:
     """Add the outer products values[k]^T values[k] (k rows of width w) into the symmetric
     band ``ab`` (LAPACK storage, lower = upper = h) at rows/columns first[k] + 0..w-1.
     Rows with the same ``first`` are summed first (``first`` is nondecreasing)."""
@@ -461,12 +466,13 @@ def _add_outer(ab, first, values, h):
             flat[(first[starts] + b) * ab.shape[1] + 2 * h + a - b] += prod[:, a, b]
 
 
-def _group_starts(first):
+def _group_starts(first: np.ndarray) -> np.ndarray:
     """Indices where a nondecreasing integer array changes (the start of every run)."""
     return np.flatnonzero(np.r_[True, first[1:] != first[:-1]])
 
 
-def _penalized(u, kv, p, q, lam, order, ends):
+def _penalized(u: np.ndarray, kv: np.ndarray, p: int, q: np.ndarray, lam: float, order: int,
+               ends: bool) -> np.ndarray:
     """Minimize |Q - N P|² + lam |D_order P|², optionally with P_0 = Q_0, P_n = Q_m fixed.
 
     The normal equations (N^T N + lam D^T D) P = N^T Q are banded (half-width
@@ -492,7 +498,7 @@ def _penalized(u, kv, p, q, lam, order, ends):
     starts = _group_starts(first)
     heads = first[starts]
 
-    def gradient(ctrl):
+    def gradient(ctrl: np.ndarray) -> np.ndarray:
         """N^T (Q - N P) - lam D^T D P, the negative gradient of the objective / 2."""
         r = q.copy()
         if np.any(ctrl):
@@ -525,9 +531,9 @@ def _penalized(u, kv, p, q, lam, order, ends):
     return ctrl
 
 
-def smoothing(points, n_ctrl: int, lam: float, degree: int = 3, *, order: int = 2,
-              parametrization: str = "chordal", params=None, interpolate_ends: bool = False
-              ) -> BSpline:
+def smoothing(points: Any, n_ctrl: int, lam: float, degree: int = 3, *, order: int = 2,
+              parametrization: str = "chordal", params: Any = None,
+              interpolate_ends: bool = False) -> BSpline:
     """P-spline: minimize sum_k |Q_k - C(ū_k)|² + lam · sum_i |Δ^order P_i|² (Eilers & Marx
     1996) with ``n_ctrl`` control points on `approximation_knots`.
 
@@ -584,7 +590,7 @@ def smoothing(points, n_ctrl: int, lam: float, degree: int = 3, *, order: int = 
     return BSpline._trusted(np.array(kv), ctrl, p)
 
 
-def fit_error(curve: BSpline, points, params) -> np.ndarray:
+def fit_error(curve: BSpline, points: Any, params: Any) -> np.ndarray:
     """|Q_k - C(ū_k)| for every data point, shape (len(points),).
 
     Parameters

@@ -433,7 +433,8 @@ def polyline_error(curve, vertices, n: int = 2000) -> float:
     >>> round(polyline_error(arc, [[0.0, 0.0], [2.0, 0.0]], 2001), 12)
     1.0
     """
-    q = curve(np.linspace(*curve.domain, n))
+    lo, hi = curve.domain
+    q = curve(np.linspace(lo, hi, n))
     v = np.asarray(vertices, dtype=float)
     d = segment_distances(q[:, None, :], v[None, :-1], v[None, 1:])   # (n, k - 1)
     return float(d.min(axis=1).max())

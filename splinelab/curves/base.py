@@ -80,12 +80,9 @@ class Curve:
         """A curve of this family from defining data that is already valid (the result of
         an operation on a valid curve): ``cls._setup(*data)`` without the constructor's
         checks. Families that support it implement ``_setup``."""
-        curve = cls.__new__(cls)
+        curve: Any = cls.__new__(cls)
         curve._setup(*data, extrapolate=extrapolate)
         return curve
-
-    def _setup(self, *data: Any, extrapolate: bool = False) -> None:  # pragma: no cover
-        raise NotImplementedError(f"{type(self).__name__} has no trusted constructor")
 
     @property
     def extrapolate(self) -> bool:
@@ -357,7 +354,7 @@ class RationalCurve(Curve):
             RationalCurve._families[polynomial] = cls
 
     @classmethod
-    def _from_homogeneous_curve(cls, homogeneous: Curve) -> RationalCurve:
+    def _from_homogeneous_curve(cls, homogeneous: Any) -> RationalCurve:
         """The family's curve projecting a valid homogeneous curve (trusted)."""
         return cls(homogeneous)
 

@@ -221,9 +221,10 @@ class BSpline(Curve):
 
         Raises OverflowError if a span is too short for power-form coefficients.
         """
-        if not self._power:
-            self._power = self._build_power()
-        return self._power
+        power = self._power
+        if not isinstance(power, PolynomialSpline):
+            power = self._power = self._build_power()
+        return power
 
     def _build_power(self) -> PolynomialSpline:
         p, kv = self._degree, self._knots
@@ -353,6 +354,10 @@ class BSpline(Curve):
         (extrapolating) the generic wrapper."""
         if not (self._domain[0] <= t0 and t1 <= self._domain[1]):
             return super()._trim(t0, t1)
+        return self._clamped_piece(t0, t1)
+
+    def _clamped_piece(self, t0: float, t1: float) -> BSpline:
+        """The clamped B-spline on [0, 1] of the curve over [t0, t1] inside the domain."""
         knots, cp = self._trimmed_data(t0, t1)
         return BSpline._trusted(knots, np.array(cp), self._degree, extrapolate=self.extrapolate)
 
@@ -396,7 +401,7 @@ class BSpline(Curve):
         """
         x = _split_parameter(self, t)
         lo, hi = self._domain
-        return self._trim(lo, x), self._trim(x, hi)
+        return self._clamped_piece(lo, x), self._clamped_piece(x, hi)
 
     def to_bezier(self) -> list[Bezier]:
         """One `Bezier` on [0, 1] per nonempty span (every breakpoint raised to

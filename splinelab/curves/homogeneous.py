@@ -7,12 +7,15 @@ operations it, the rational families, flattening and intersection share. numpy o
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
 
 from .._validate import as_points, as_vector
 
 
-def lift(points, weights, name: str = "weights"):
+def lift(points: np.ndarray, weights: Any,
+         name: str = "weights") -> tuple[np.ndarray, np.ndarray]:
     """Homogeneous control points (w_i P_i, w_i); weights must be finite and positive."""
     w = as_vector(weights, name)
     if w.shape[0] != points.shape[0]:
@@ -28,7 +31,7 @@ def project(homogeneous: np.ndarray) -> np.ndarray:
     return homogeneous[..., :-1] / homogeneous[..., -1:]
 
 
-def projective_map(points: np.ndarray, matrix) -> np.ndarray:
+def projective_map(points: np.ndarray, matrix: Any) -> np.ndarray:
     """Apply a (dim+1)x(dim+1) projective matrix to points: homogenize (P, 1), multiply,
     divide by w (Foley–van Dam §5.6). ValueError if a point is sent to infinity (w = 0)."""
     m = np.asarray(matrix, dtype=float)
@@ -51,7 +54,8 @@ def map_homogeneous(homogeneous: np.ndarray, matrix: np.ndarray) -> np.ndarray:
     return out
 
 
-def as_homogeneous_points(control_points, weights):
+def as_homogeneous_points(control_points: Any,
+                          weights: Any) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Validated (points, weights, homogeneous points) for a rational curve constructor."""
     cp = as_points(control_points, "control_points")
     hp, w = lift(cp, weights)

@@ -41,6 +41,8 @@ class NURBS(RationalCurve, polynomial=BSpline):
     True
     """
 
+    _h: BSpline
+
     def __init__(self, knots, control_points, weights, degree, *, extrapolate: bool = False):
         p = as_int(degree, "degree", minimum=0)
         cp, w, hp = as_homogeneous_points(control_points, weights)

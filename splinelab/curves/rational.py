@@ -40,6 +40,8 @@ class RationalBezier(RationalCurve, polynomial=Bezier):
     1.0
     """
 
+    _h: Bezier
+
     def __init__(self, control_points, weights, *, extrapolate: bool = False):
         self._points, self._weights, hp = as_homogeneous_points(control_points, weights)
         super().__init__(Bezier(hp, extrapolate=extrapolate))

@@ -68,7 +68,7 @@ class Adjacency:
         self.boundary_vertex = np.zeros(n_v, dtype=bool)
         self.boundary_vertex[edges[self.boundary_edge].reshape(-1)] = True
         self._vertex_faces = self._neighbours = None
-        self._edge_keys = None
+        self._edge_keys: tuple[np.ndarray, np.ndarray] | None = None
 
     # -- CSR tables built on first use (subdivision needs neither) ----------------------
     @property

@@ -267,7 +267,7 @@ def subdivide(mesh: Mesh, faces=None) -> Mesh:
 
 
 # --------------------------------------------------------------------------- extrusion
-def _walls(bottom_top: dict, directed_edges) -> list[tuple[int, int, int, int]]:
+def _walls(bottom_top: dict, directed_edges) -> list[tuple[int, ...]]:
     """Side quads (a, b, b', a') over directed boundary edges a -> b (outward for a face
     whose interior lies left of a -> b seen from outside)."""
     return [(a, b, bottom_top[b], bottom_top[a]) for a, b in directed_edges]
@@ -540,7 +540,7 @@ def split_edge(mesh: Mesh, a: int, b: int, t: float = 0.5, *, triangles: bool = 
     m = mesh.n_vertices
     new = (1 - t) * mesh.vertices[a] + t * mesh.vertices[b]
     key = edge_key(a, b)
-    out = []
+    out: list[tuple[int, ...]] = []
     for f in mesh.faces:
         g = _insert_on_edges(f, {key: m})
         if triangles and len(f) == 3 and len(g) == 4:

@@ -181,7 +181,7 @@ def _components(n_vertices: int, mesh: Mesh) -> tuple[int, list[int]]:
         r = find(face[0])
         for v in face[1:]:
             parent[find(v)] = r
-    first = {}
+    first: dict[int, int] = {}
     for f, face in enumerate(mesh.faces):
         first.setdefault(find(face[0]), f)
     return len(first), sorted(first.values())
@@ -244,7 +244,7 @@ def validate(mesh: Mesh) -> MeshReport:
     check_mesh(mesh)
     problems: list[Problem] = []
     use = _faces_of_edges(mesh)
-    degree = defaultdict(int)
+    degree: defaultdict[int, int] = defaultdict(int)
     for a, b in use:
         degree[a] += 1
         degree[b] += 1
@@ -294,7 +294,7 @@ def validate(mesh: Mesh) -> MeshReport:
         problems.append(Problem("non-orientable", {"edge": witness},
                                 f"no choice of face orientations is consistent (the conflict "
                                 f"closes at edge {witness}, as on a Möbius strip)"))
-    seen = {}
+    seen: dict[frozenset[int], int] = {}
     for f, face in enumerate(mesh.faces):
         key = frozenset(face)
         if key in seen:

@@ -7,7 +7,8 @@ import numpy as np
 from ..curves.base import Curve, check_curve
 
 
-def flatten(curve: Curve, tol=1e-3, *, min_depth: int = 3, max_depth: int = 24) -> np.ndarray:
+def flatten(curve: Curve, tol: float = 1e-3, *, min_depth: int = 3,
+            max_depth: int = 24) -> np.ndarray:
     """Polyline vertices (k, dim) following ``curve`` within ``tol`` (`Curve.flatten`).
 
     Curves with a Bézier form (Bézier, rational Bézier, B-spline, NURBS, polynomial

@@ -16,7 +16,7 @@ from ..curves._pieces import Piece, root_pieces
 from ..curves.base import Curve, check_curve
 
 
-def _chord_params(p: Piece, q: Piece):
+def _chord_params(p: Piece, q: Piece) -> tuple[float, float] | None:
     """Parameters of the closest points of the two chords (clamped to the chords)."""
     a0, a1, b0, b1 = p.hull[0], p.hull[-1], q.hull[0], q.hull[-1]
     u, v = a1 - a0, b1 - b0
@@ -31,7 +31,8 @@ def _chord_params(p: Piece, q: Piece):
     return p.lo + x * (p.hi - p.lo), q.lo + y * (q.hi - q.lo)
 
 
-def _newton(a: Curve, b: Curve, s, t, iters: int = 80):
+def _newton(a: Curve, b: Curve, s: np.ndarray, t: np.ndarray,
+            iters: int = 80) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     da, db = a.derivative(), b.derivative()
     (alo, ahi), (blo, bhi) = a.domain, b.domain
     for _ in range(iters):

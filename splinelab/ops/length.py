@@ -7,6 +7,8 @@ estimates differ by more than their share of the tolerance are halved again.
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
 
 from .._validate import as_count, as_parameters, as_real, check_in_domain
@@ -64,18 +66,18 @@ class ArcLengthCurve(Curve):
             raise ValueError("curve has zero length, so it has no arc-length parametrization")
         super().__init__((0.0, self.length), curve.dim)
 
-    def _length_from(self, lo, t):
+    def _length_from(self, lo: np.ndarray, t: np.ndarray) -> np.ndarray:
         """∫_lo^t |Q'| with a 20-point Gauss rule (lo, t within one table interval)."""
         return gauss(self._speed, np.broadcast_to(lo, t.shape), t, 20)
 
-    def parameter(self, s) -> np.ndarray:
+    def parameter(self, s: Any) -> np.ndarray:
         """The original parameter t(s) with L(t) = s."""
         arr, scalar = as_parameters(s, "s")
         check_in_domain(arr, self._domain, "s")
         t = self._invert(arr)
         return t[0] if scalar else t
 
-    def _invert(self, s):
+    def _invert(self, s: np.ndarray) -> np.ndarray:
         s = np.clip(s, 0.0, self.length)
         i = np.clip(np.searchsorted(self._cum, s, side="right") - 1, 0, self._edges.size - 2)
         lo, hi = self._edges[i].copy(), self._edges[i + 1].copy()
@@ -97,10 +99,10 @@ class ArcLengthCurve(Curve):
             t = new
         return t
 
-    def _evaluate(self, s):
+    def _evaluate(self, s: np.ndarray) -> np.ndarray:
         return self._curve._evaluate(self._invert(s))
 
-    def _derivative(self):
+    def _derivative(self) -> Curve:
         return _ArcLengthDerivative(self, 1)
 
 
@@ -111,7 +113,7 @@ class _ArcLengthDerivative(Curve):
         self._arc, self._order = arc, order
         super().__init__(arc.domain, arc.dim)
 
-    def _evaluate(self, s):
+    def _evaluate(self, s: np.ndarray) -> np.ndarray:
         t = self._arc._invert(s)
         d1 = self._arc._d1._evaluate(t)
         speed = np.linalg.norm(d1, axis=1, keepdims=True)
@@ -121,13 +123,14 @@ class _ArcLengthDerivative(Curve):
         d2 = self._arc._d1.derivative()._evaluate(t)
         return curvature_vector_from(d1, d2)
 
-    def _derivative(self):
+    def _derivative(self) -> Curve:
         if self._order >= 2:
             raise NotImplementedError("arc-length curves provide derivatives up to order 2")
         return _ArcLengthDerivative(self._arc, 2)
 
 
-def arc_length_parametrize(curve: Curve, *, n_table: int = 32, tol: float = 1e-12):
+def arc_length_parametrize(curve: Curve, *, n_table: int = 32,
+                           tol: float = 1e-12) -> ArcLengthCurve:
     """``curve`` reparametrized by arc length s in [0, L] (an `ArcLengthCurve`).
 
     Parameters
@@ -152,12 +155,13 @@ def arc_length_parametrize(curve: Curve, *, n_table: int = 32, tol: float = 1e-1
     return ArcLengthCurve(curve, n_table=n_table, tol=tol)
 
 
-def _check(curve):
+def _check(curve: Any) -> Curve:
     check_curve(curve)
     return curve
 
 
-def arc_length(curve: Curve, t0=None, t1=None, *, tol: float = 1e-12) -> float:
+def arc_length(curve: Curve, t0: float | None = None, t1: float | None = None, *,
+               tol: float = 1e-12) -> float:
     """Length ∫_t0^t1 |Q'(t)| dt of ``curve`` (default: its whole domain); `Curve.arc_length`.
 
     Parameters
@@ -186,7 +190,8 @@ def arc_length(curve: Curve, t0=None, t1=None, *, tol: float = 1e-12) -> float:
     return _check(curve).arc_length(t0, t1, tol=tol)
 
 
-def nearest(curve: Curve, point, *, n_samples: int | None = None):
+def nearest(curve: Curve, point: Any, *,
+            n_samples: int | None = None) -> tuple[float, np.ndarray, float]:
     """(t, Q(t), distance) minimizing |Q(t) - point| over the domain; `Curve.nearest`.
 
     Parameters

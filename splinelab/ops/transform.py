@@ -11,6 +11,8 @@ exactly.
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
 
 from .._validate import as_homogeneous_matrix, as_parameters, as_points
@@ -18,7 +20,7 @@ from ..curves.base import Curve, check_curve
 from ..curves.homogeneous import projective_map
 
 
-def transform_points(points, matrix, translation=None) -> np.ndarray:
+def transform_points(points: Any, matrix: Any, translation: Any = None) -> np.ndarray:
     """Map points (n, dim) by x -> A x + b or by a homogeneous matrix (then divide by w).
 
     Parameters
@@ -49,7 +51,8 @@ def transform_points(points, matrix, translation=None) -> np.ndarray:
     return projective_map(pts, h)
 
 
-def transform_samples(curve: Curve, matrix, t, translation=None) -> np.ndarray:
+def transform_samples(curve: Curve, matrix: Any, t: Any,
+                      translation: Any = None) -> np.ndarray:
     """The curve's points at parameters ``t``, then mapped: the reference for `transform`.
 
     Parameters
@@ -80,7 +83,7 @@ def transform_samples(curve: Curve, matrix, t, translation=None) -> np.ndarray:
     return transform_points(curve(arr), matrix, translation)
 
 
-def transform(curve: Curve, matrix, translation=None) -> Curve:
+def transform(curve: Curve, matrix: Any, translation: Any = None) -> Curve:
     """Apply x -> A x + b (``matrix`` A of shape (dim, dim), optional ``translation`` b) or a
     homogeneous (dim+1)x(dim+1) ``matrix`` to the curve's defining data (`Curve.transform`).
 

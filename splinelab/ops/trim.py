@@ -11,6 +11,8 @@ map the knots by u -> (u - t0)/Δt (N_i(t0 + Δt s) is the basis on the mapped k
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
 
 from .._validate import as_parameters, as_real, check_in_domain
@@ -19,7 +21,7 @@ from ..curves.base import Curve, Reparametrized, check_curve
 __all__ = ["trim", "segment", "Reparametrized"]
 
 
-def _check_interval(curve: Curve, t0, t1):
+def _check_interval(curve: Curve, t0: Any, t1: Any) -> tuple[float, float]:
     check_curve(curve)
     t0, t1 = as_real(t0, "t0"), as_real(t1, "t1")
     check_in_domain(np.array([t0]), curve.domain, "t0", extrapolate=curve.extrapolate)
@@ -29,7 +31,7 @@ def _check_interval(curve: Curve, t0, t1):
     return t0, t1
 
 
-def trim(curve: Curve, t0, t1) -> Curve:
+def trim(curve: Curve, t0: float, t1: float) -> Curve:
     """The part of ``curve`` over [t0, t1], reparametrized to s in [0, 1] (``curve._trim``).
 
     Bézier and rational Bézier: a curve of the same class (blossom of the control points
@@ -68,7 +70,7 @@ def trim(curve: Curve, t0, t1) -> Curve:
     return curve._trim(t0, t1)
 
 
-def segment(curve: Curve, t) -> list[Curve]:
+def segment(curve: Curve, t: Any) -> list[Curve]:
     """Split ``curve`` at the increasing interior parameters ``t`` into trimmed pieces.
 
     Parameters

@@ -147,7 +147,8 @@ def cylinder_radial_error(patch, radius=1.0, center=(0.0, 0.0, 0.0), n: int = 20
     """
     r = as_real(radius, "radius", positive=True)
     c = as_point(center, "center", dim=3)
-    u = np.linspace(*patch.domain[0], n)
+    ulo, uhi = patch.domain[0]
+    u = np.linspace(ulo, uhi, n)
     q = patch(u, patch.domain[1][0]) - c
     rel = np.hypot(q[:, 0], q[:, 1]) / r - 1.0
     return float(rel.max()), float(rel.min())

@@ -117,6 +117,12 @@ class TensorPatch(Surface):
         return np.einsum("mi,ijd,mj->md", self._basis_u(u), self._net, self._basis_v(v),
                          optimize=True)
 
+    def _basis_u(self, u: np.ndarray) -> np.ndarray:  # pragma: no cover - abstract
+        raise NotImplementedError
+
+    def _basis_v(self, v: np.ndarray) -> np.ndarray:  # pragma: no cover - abstract
+        raise NotImplementedError
+
     def _row_weights(self, u0, along_u: bool):
         x, _ = as_parameters(u0, "u0" if along_u else "v0")
         rng = self._domain[0] if along_u else self._domain[1]

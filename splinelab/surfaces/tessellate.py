@@ -556,7 +556,9 @@ class AdaptiveTessellation:
 
     def mesh(self, *, stitch: bool = True):
         """(vertices (n, dim), faces (m, 3) int) with vertices shared by equal coordinates."""
-        index, points, faces = {}, [], []
+        index: dict[tuple[float, ...], int] = {}
+        points: list[np.ndarray] = []
+        faces: list[tuple[int, int, int]] = []
 
         def vid(p):
             key = tuple(np.asarray(p, dtype=float))

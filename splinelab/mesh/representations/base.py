@@ -72,6 +72,7 @@ class Representation(ABC):
     """
 
     name = "representation"
+    vertices: np.ndarray  # (V, dim) positions, set by every scheme's constructor
 
     def __init__(self):
         self.touched = 0
