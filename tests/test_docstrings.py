@@ -3,8 +3,9 @@
 A function or class named in a public module's ``__all__`` needs an ``Examples`` section
 with at least one ``>>>`` line (the examples run as doctests: ``pytest --doctest-modules
 splinelab``), ``Parameters`` when it takes arguments, ``Returns`` when it is a function,
-and ``Raises`` when its own code raises. Widgets and plot are display code and are not
-covered.
+and ``Raises`` when its own code raises. The same holds for every public method of those
+classes (classmethods and staticmethods included); a public property needs a docstring.
+Widgets and plot are display code and are not covered.
 """
 
 from __future__ import annotations
@@ -21,7 +22,21 @@ MODULES = [
     "splinelab.ops", "splinelab.geometry", "splinelab.curves", "splinelab.curves.analytic",
     "splinelab.basis", "splinelab.circle_approx", "splinelab.continuity", "splinelab.lesson",
     "splinelab.fit", "splinelab.surfaces", "splinelab.symbolic", "splinelab.mesh",
+    "splinelab", "splinelab.mesh.representations",
 ]
+
+# classes whose methods are not yet documented to the standard above, by module: this list
+# only shrinks (the curves and operations are done)
+PENDING_METHODS = {
+    "splinelab.continuity", "splinelab.surfaces.base", "splinelab.surfaces.patches",
+    "splinelab.surfaces.parametric", "splinelab.surfaces.tessellate",
+    "splinelab.surfaces.continuity", "splinelab.mesh.core", "splinelab.mesh.validate",
+    "splinelab.mesh.representations.base", "splinelab.mesh.representations.polygon_list",
+    "splinelab.mesh.representations.render_dynamic",
+    "splinelab.mesh.representations.face_vertex", "splinelab.mesh.representations.edge_list",
+    "splinelab.mesh.representations.vertex_vertex",
+    "splinelab.mesh.representations.winged_edge", "splinelab.mesh.representations.half_edge",
+}
 
 def public_callables(module_name):
     module = importlib.import_module(module_name)
@@ -31,6 +46,40 @@ def public_callables(module_name):
             continue
         if getattr(obj, "__module__", "").startswith("splinelab"):
             yield f"{module_name}.{name}", obj
+
+
+def public_classes():
+    seen = {}
+    for module_name in MODULES:
+        for _, obj in public_callables(module_name):
+            if inspect.isclass(obj):
+                seen[f"{obj.__module__}.{obj.__qualname__}"] = obj
+    return seen
+
+
+def public_methods(cls):
+    """(name, function or property) of the public methods and properties ``cls`` defines."""
+    for attr, raw in vars(cls).items():
+        if attr.startswith("_"):
+            continue
+        if isinstance(raw, property):
+            yield attr, raw
+            continue
+        fn = raw.__func__ if isinstance(raw, (classmethod, staticmethod)) else raw
+        if inspect.isfunction(fn):
+            yield attr, fn
+
+
+def method_gaps(cls) -> dict[str, list[str]]:
+    gaps = {}
+    for attr, obj in public_methods(cls):
+        if isinstance(obj, property):
+            missing = set() if (obj.__doc__ or "").strip() else {"docstring"}
+        else:
+            missing = missing_sections(obj)
+        if missing:
+            gaps[f"{cls.__module__}.{cls.__qualname__}.{attr}"] = sorted(missing)
+    return gaps
 
 
 def _raises(obj) -> bool:
@@ -70,6 +119,23 @@ def test_public_callables_have_numpydoc_sections(module_name):
     assert not gaps, "\n".join(f"{k}: missing {', '.join(v)}" for k, v in gaps.items())
 
 
+CLASSES = public_classes()
+
+
+@pytest.mark.parametrize("name", sorted(n for n, c in CLASSES.items()
+                                        if c.__module__ not in PENDING_METHODS))
+def test_public_methods_have_numpydoc_sections(name):
+    gaps = method_gaps(CLASSES[name])
+    assert not gaps, "\n".join(f"{k}: missing {', '.join(v)}" for k, v in gaps.items())
+
+
+def test_pending_modules_still_have_gaps():
+    # a module whose methods are all documented leaves PENDING_METHODS (the list shrinks)
+    done = {c.__module__ for c in CLASSES.values()} - {
+        c.__module__ for c in CLASSES.values() if method_gaps(c)}
+    assert not (done & PENDING_METHODS), f"documented now: {sorted(done & PENDING_METHODS)}"
+
+
 def test_the_checker_sees_a_missing_section():
     def documented(x):
         """One line.
@@ -97,3 +163,17 @@ def test_the_checker_sees_a_missing_section():
 
     assert missing_sections(documented) == set()
     assert missing_sections(bare) == {"Parameters", "Returns", "Raises", "Examples"}
+
+    class Shape:
+        @property
+        def size(self):
+            return 1
+
+        def grow(self, k):
+            """One line."""
+            return k
+
+    assert method_gaps(Shape) == {
+        f"{__name__}.test_the_checker_sees_a_missing_section.<locals>.Shape.size": ["docstring"],
+        f"{__name__}.test_the_checker_sees_a_missing_section.<locals>.Shape.grow":
+            ["Examples", "Parameters", "Returns"]}

@@ -153,10 +153,12 @@ class AnalyticCurve(Curve):
 
     @property
     def start(self) -> float:
+        """The first parameter of the domain."""
         return self._domain[0]
 
     @property
     def end(self) -> float:
+        """The last parameter of the domain."""
         return self._domain[1]
 
     def _evaluate(self, t):
@@ -168,7 +170,30 @@ class AnalyticCurve(Curve):
                              extrapolate=self.extrapolate)
 
     def step_matrix(self, n: int) -> np.ndarray:
-        """E with φ(t_{i+1}) = E·φ(t_i) for n points evenly spaced over the domain."""
+        """E with φ(t_{i+1}) = E·φ(t_i) for n points evenly spaced over the domain (a rotation
+        for the trigonometric basis, the binomial shift for powers).
+
+        Parameters
+        ----------
+        n : int
+            Number of points, >= 2.
+
+        Returns
+        -------
+        ndarray, shape (size, size)
+
+        Raises
+        ------
+        ValueError
+            If n < 2.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> import splinelab as sl
+        >>> sl.analytic.Circle((0, 0), 1.0).step_matrix(5).round(12).tolist()     # a quarter turn
+        [[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]]
+        """
         n = as_count(n, "n", minimum=2)
         lo, hi = self._domain
         return self._basis.step((hi - lo) / (n - 1))
@@ -184,6 +209,31 @@ class AnalyticCurve(Curve):
         With ``return_saved=True`` also returns how many sin/cos (cosh/sinh) evaluations
         this saved against direct evaluation: 2n - 4 for trig and hyperbolic curves, 0 for
         polynomial ones (there the recurrence replaces multiplications by additions).
+
+        Parameters
+        ----------
+        n : int
+            Number of points, >= 2.
+        return_saved : bool
+            Also return the number of transcendental evaluations saved.
+
+        Returns
+        -------
+        ndarray, shape (n, dim), or (ndarray, int)
+
+        Raises
+        ------
+        ValueError
+            If n < 2.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> import splinelab as sl
+        >>> c = sl.analytic.Circle((0, 0), 1.0)
+        >>> pts, saved = c.incremental(9, return_saved=True)
+        >>> bool(np.allclose(pts, c.sample(9), atol=1e-14)), saved
+        (True, 14)
         """
         step = self.step_matrix(n)
         state = self._basis.phi(np.array([self._domain[0]]))[0]
@@ -333,7 +383,7 @@ class Ellipse(AnalyticCurve):
         super().__init__(np.column_stack([a * u, b * v, c]), _CIRCULAR, start, end,
                          extrapolate=extrapolate)
 
-    center = property(lambda self: self._center)
+    center = property(lambda self: self._center, doc="The centre point.")
     a = property(lambda self: self._a, doc="Semi-axis along u.")
     b = property(lambda self: self._b, doc="Semi-axis along v.")
     rotation = property(lambda self: self._rotation, doc="Angle of u within the plane.")
@@ -369,7 +419,7 @@ class Circle(Ellipse):
         r = as_real(radius, "radius", positive=True)
         super().__init__(center, r, r, 0.0, start, end, normal=normal, extrapolate=extrapolate)
 
-    radius = property(lambda self: self._a)
+    radius = property(lambda self: self._a, doc="The radius r.")
 
 
 class Parabola(AnalyticCurve):
@@ -409,13 +459,14 @@ class Parabola(AnalyticCurve):
         super().__init__(np.column_stack([a * u, 2 * a * v, vtx]), _QUADRATIC, start, end,
                          extrapolate=extrapolate)
 
-    vertex = property(lambda self: self._vertex)
+    vertex = property(lambda self: self._vertex, doc="The vertex (apex) point.")
     a = property(lambda self: self._a, doc="Focal length (vertex to focus).")
-    rotation = property(lambda self: self._rotation)
+    rotation = property(lambda self: self._rotation, doc="Angle of the axis in the plane.")
     axis = property(lambda self: self._axis, doc="Unit vector from the vertex towards the focus.")
 
     @property
     def focus(self) -> np.ndarray:
+        """The focus, vertex + a·axis."""
         return self._vertex + self._a * self._axis
 
 
@@ -465,11 +516,11 @@ class Hyperbola(AnalyticCurve):
         super().__init__(np.column_stack([branch * a * u, b * v, c]), _HYPERBOLIC, start, end,
                          extrapolate=extrapolate)
 
-    center = property(lambda self: self._center)
-    a = property(lambda self: self._a)
-    b = property(lambda self: self._b)
-    rotation = property(lambda self: self._rotation)
-    branch = property(lambda self: self._branch)
+    center = property(lambda self: self._center, doc="The centre (where the asymptotes meet).")
+    a = property(lambda self: self._a, doc="Semi-axis a along the transverse axis.")
+    b = property(lambda self: self._b, doc="Semi-axis b along the conjugate axis.")
+    rotation = property(lambda self: self._rotation, doc="Angle of the transverse axis.")
+    branch = property(lambda self: self._branch, doc="Which branch: +1 or -1.")
 
 
 
@@ -502,6 +553,7 @@ class Conic:
 
     @property
     def curve(self) -> AnalyticCurve:
+        """The first (for a hyperbola: the only fitted) branch."""
         return self.curves[0]
 
     def __call__(self, points) -> np.ndarray:

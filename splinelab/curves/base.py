@@ -125,6 +125,31 @@ class Curve:
         A polynomial curve differentiated past its degree is the zero curve, which is its
         own derivative, so any larger ``nu`` returns at once. Other curves allow orders up
         to `MAX_DERIVATIVE_ORDER`.
+
+        Parameters
+        ----------
+        nu : int
+            The order, nu >= 0.
+
+        Returns
+        -------
+        Curve
+            A curve of the same family where one exists (Bézier, B-spline, power form).
+
+        Raises
+        ------
+        TypeError
+            If ``nu`` is not an integer.
+        ValueError
+            If ``nu`` is negative or larger than `MAX_DERIVATIVE_ORDER` for a curve that never
+            becomes zero.
+
+        Examples
+        --------
+        >>> import splinelab as sl
+        >>> q = sl.Bezier([[0.0, 0.0], [1.0, 2.0], [2.0, 0.0]])
+        >>> q.derivative()(0.0).tolist(), q.derivative(2).control_points.tolist()
+        ([2.0, 4.0], [[0.0, -8.0]])
         """
         nu = as_int(nu, "nu", minimum=0)
         curve = self
@@ -139,11 +164,48 @@ class Curve:
         return curve
 
     def speed(self, t):
-        """|Q'(t)|, the length of the tangent vector."""
+        """|Q'(t)|, the length of the tangent vector.
+
+        Parameters
+        ----------
+        t : float or array_like
+            Parameters in the domain.
+
+        Returns
+        -------
+        float or ndarray, shape (m,)
+
+        Examples
+        --------
+        >>> import splinelab as sl
+        >>> sl.Bezier([[0.0, 0.0], [3.0, 4.0]]).speed(0.5).item()
+        5.0
+        """
         return np.linalg.norm(self.derivative(1)(t), axis=-1)
 
     def tangent(self, t):
-        """Unit tangent Q'(t) / |Q'(t)|; raises ValueError where Q'(t) = 0."""
+        """Unit tangent T = Q'(t) / |Q'(t)|.
+
+        Parameters
+        ----------
+        t : float or array_like
+            Parameters in the domain.
+
+        Returns
+        -------
+        ndarray, shape (dim,) or (m, dim)
+
+        Raises
+        ------
+        ValueError
+            Where Q'(t) = 0 (the unit tangent is undefined there).
+
+        Examples
+        --------
+        >>> import splinelab as sl
+        >>> sl.Bezier([[0.0, 0.0], [3.0, 4.0]]).tangent(0.5).tolist()
+        [0.6, 0.8]
+        """
         d = np.asarray(self.derivative(1)(t))
         norm = np.linalg.norm(d, axis=-1, keepdims=True)
         if np.any(norm == 0):
@@ -153,12 +215,31 @@ class Curve:
         return d / norm
 
     def curvature(self, t):
-        """Curvature kappa = |Q'' - (Q''·T)T| / |Q'|^2, the length of the curvature vector
-        dT/ds, in any dimension (equal to |Q' x Q''| / |Q'|^3 in 2D and 3D and as accurate:
+        """Curvature kappa = |Q'' - (Q''·T)T| / |Q'|^2, the length of the curvature vector dT/ds.
+
+        Valid in any dimension (equal to |Q' x Q''| / |Q'|^3 in 2D and 3D and as accurate:
         absolute error ~ eps·|Q''|/|Q'|^2, where the Lagrange form
         sqrt(|Q'|^2 |Q''|^2 - (Q'·Q'')^2) / |Q'|^3 loses half the digits).
 
-        Raises ValueError where Q' = 0.
+        Parameters
+        ----------
+        t : float or array_like
+            Parameters in the domain.
+
+        Returns
+        -------
+        float or ndarray, shape (m,)
+
+        Raises
+        ------
+        ValueError
+            Where Q' = 0.
+
+        Examples
+        --------
+        >>> import splinelab as sl
+        >>> round(sl.NURBS.circle((0, 0), 2.0).curvature(0.3).item(), 12)    # 1 / radius
+        0.5
         """
         d1 = np.asarray(self.derivative(1)(t))
         d2 = np.asarray(self.derivative(2)(t))
@@ -167,24 +248,114 @@ class Curve:
         return np.linalg.norm(geometry.curvature_vector_from(d1, d2), axis=-1)
 
     def signed_curvature(self, t):
-        """2D signed curvature (x'y'' - y'x'') / |Q'|^3; see `splinelab.geometry`."""
+        """2D signed curvature (x'y'' - y'x'') / |Q'|^3, positive where the curve turns left
+        (`splinelab.geometry.signed_curvature`).
+
+        Parameters
+        ----------
+        t : float or array_like
+            Parameters in the domain.
+
+        Returns
+        -------
+        float or ndarray, shape (m,)
+
+        Examples
+        --------
+        >>> import splinelab as sl
+        >>> round(sl.NURBS.circle((0, 0), 4.0).signed_curvature(0.1).item(), 12)  # counterclockwise
+        0.25
+        """
         return geometry.signed_curvature(self, t)
 
     def frenet(self, t):
-        """Frenet frame (T, N) in 2D or (T, N, B) in 3D; see `splinelab.geometry.frenet`."""
+        """Frenet frame (T, N) in 2D or (T, N, B) in 3D (`splinelab.geometry.frenet`).
+
+        Parameters
+        ----------
+        t : float or array_like
+            Parameters in the domain.
+
+        Returns
+        -------
+        tuple of ndarray
+            Unit vectors, each shaped like ``curve(t)``.
+
+        Examples
+        --------
+        >>> import splinelab as sl
+        >>> tan, nor = sl.NURBS.circle((0, 0), 1.0).frenet(0.0)
+        >>> tan.round(12).tolist(), nor.round(12).tolist()          # at (1, 0), turning left
+        ([0.0, 1.0], [-1.0, 0.0])
+        """
         return geometry.frenet(self, t)
 
     def torsion(self, t):
-        """3D torsion (Q' x Q'')·Q''' / |Q' x Q''|^2; see `splinelab.geometry`."""
+        """3D torsion (Q' x Q'')·Q''' / |Q' x Q''|^2 (`splinelab.geometry.torsion`).
+
+        Parameters
+        ----------
+        t : float or array_like
+            Parameters in the domain.
+
+        Returns
+        -------
+        float or ndarray, shape (m,)
+
+        Examples
+        --------
+        >>> import splinelab as sl
+        >>> planar = sl.Bezier([[0, 0, 0], [1, 2, 0], [3, 2, 0], [4, 0, 0]])
+        >>> abs(planar.torsion(0.3).item())                          # a plane curve does not twist
+        0.0
+        """
         return geometry.torsion(self, t)
 
     def arc_length(self, t0=None, t1=None, *, tol: float = 1e-12) -> float:
-        """Length ∫_t0^t1 |Q'(t)| dt (default: the whole domain) by adaptive Gauss–Legendre."""
+        """Length ∫_t0^t1 |Q'(t)| dt (default: the whole domain) by adaptive Gauss–Legendre.
+
+        Parameters
+        ----------
+        t0, t1 : float, optional
+            The parameter interval (default: the domain's ends).
+        tol : float
+            Relative tolerance of the quadrature.
+
+        Returns
+        -------
+        float
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> import splinelab as sl
+        >>> bool(np.isclose(sl.NURBS.circle((0, 0), 1.0).arc_length(), 2 * np.pi, atol=1e-12))
+        True
+        """
         return _measure.arc_length(self, t0, t1, tol=tol)
 
     def nearest(self, point, *, n_samples: int | None = None):
         """(t, Q(t), distance) of the point of the curve nearest to ``point`` (sampling, then
-        Newton on (Q - p)·Q' = 0 from every local minimum; the ends included)."""
+        Newton on (Q - p)·Q' = 0 from every local minimum; the ends included).
+
+        Parameters
+        ----------
+        point : array_like, shape (dim,)
+        n_samples : int, optional
+            Samples of the first pass (default: enough for the curve's pieces).
+
+        Returns
+        -------
+        (float, ndarray, float)
+            The parameter, the point on the curve and the distance.
+
+        Examples
+        --------
+        >>> import splinelab as sl
+        >>> t, q, d = sl.Bezier([[0.0, 0.0], [2.0, 0.0]]).nearest([1.5, 1.0])
+        >>> round(t, 12), q.round(12).tolist(), round(d, 12)
+        (0.75, [1.5, 0.0], 1.0)
+        """
         return _measure.nearest(self, point, n_samples=n_samples)
 
     def flatten(self, tol: float = 1e-3, *, min_depth: int = 3,
@@ -230,11 +401,35 @@ class Curve:
         return Reparametrized(self, t0, t1)
 
     def transform(self, matrix, translation=None) -> Curve:
-        """The curve mapped by x -> A x + b (``matrix`` A of shape (dim, dim), optional
-        ``translation`` b) or by a homogeneous (dim+1)x(dim+1) ``matrix``, applied to the
-        defining data. Bézier, B-spline and power forms map exactly under affine maps;
-        rational forms (and a B-spline, which becomes a NURBS) under projective maps too;
-        a polynomial spline refuses a projective map; any other curve is wrapped exactly.
+        """The curve mapped by x -> A x + b or by a homogeneous (dim+1)x(dim+1) matrix, applied
+        to the defining data.
+
+        Bézier, B-spline and power forms map exactly under affine maps; rational forms (and a
+        B-spline, which becomes a NURBS) under projective maps too; a polynomial spline
+        refuses a projective map; any other curve is wrapped exactly.
+
+        Parameters
+        ----------
+        matrix : array_like, shape (dim, dim) or (dim + 1, dim + 1)
+            A, or a homogeneous matrix (Foley–van Dam §5.6).
+        translation : array_like, shape (dim,), optional
+            b, only with a (dim, dim) matrix.
+
+        Returns
+        -------
+        Curve
+
+        Raises
+        ------
+        ValueError
+            If the shapes do not match or the family has no image under the map.
+
+        Examples
+        --------
+        >>> import splinelab as sl
+        >>> moved = sl.Bezier([[0.0, 0.0], [1.0, 1.0]]).transform([[2, 0], [0, 2]], [1, 0])
+        >>> moved.control_points.tolist()
+        [[1.0, 0.0], [3.0, 2.0]]
         """
         h, affine = as_homogeneous_matrix(matrix, translation, self._dim)
         return self._transform(h, affine)
@@ -245,14 +440,56 @@ class Curve:
         return RationalCurve(HomogeneousImage(self, matrix))
 
     def parameters(self, n: int = 200) -> np.ndarray:
-        """``n`` evenly spaced parameters covering the domain, ends included."""
+        """``n`` evenly spaced parameters covering the domain, ends included.
+
+        Parameters
+        ----------
+        n : int
+            At least 2.
+
+        Returns
+        -------
+        ndarray, shape (n,)
+
+        Raises
+        ------
+        ValueError
+            If n < 2 or the result would not fit in memory.
+
+        Examples
+        --------
+        >>> import splinelab as sl
+        >>> sl.BSpline.uniform([[0], [1], [2], [3]], 2).parameters(3).tolist()
+        [2.0, 3.0, 4.0]
+        """
         n = as_int(n, "n", minimum=2)
         check_output_size(n, "n", "parameters")
         lo, hi = self._domain
         return np.linspace(lo, hi, n)
 
     def sample(self, n: int = 200) -> np.ndarray:
-        """Points at ``n`` evenly spaced parameters over the domain, shape (n, dim)."""
+        """Points at ``n`` evenly spaced parameters over the domain.
+
+        Parameters
+        ----------
+        n : int
+            At least 2.
+
+        Returns
+        -------
+        ndarray, shape (n, dim)
+
+        Raises
+        ------
+        ValueError
+            If n < 2 or the result would not fit in memory.
+
+        Examples
+        --------
+        >>> import splinelab as sl
+        >>> sl.Bezier([[0.0, 0.0], [2.0, 2.0]]).sample(3).tolist()
+        [[0.0, 0.0], [1.0, 1.0], [2.0, 2.0]]
+        """
         return self(self.parameters(n))
 
     def __repr__(self) -> str:

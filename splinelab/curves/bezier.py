@@ -125,18 +125,88 @@ class Bezier(Curve):
         return t
 
     def de_casteljau(self, t) -> list[np.ndarray]:
-        """Every level of de Casteljau's construction at t: [P (n+1, dim), ..., (1, dim)];
-        the last level is the point Q(t)."""
+        """Every level of de Casteljau's construction at t (repeated linear interpolation,
+        P^r_j = (1-t) P^(r-1)_j + t P^(r-1)_(j+1); Farin §3.1).
+
+        Parameters
+        ----------
+        t : float
+            A parameter in [0, 1] (or beyond when extrapolating).
+
+        Returns
+        -------
+        list of ndarray
+            Level r has shape (n + 1 - r, dim); the last level is the point Q(t).
+
+        Raises
+        ------
+        ValueError
+            If t is outside the domain of a non-extrapolating curve.
+
+        Examples
+        --------
+        >>> import splinelab as sl
+        >>> levels = sl.Bezier([[0.0, 0.0], [2.0, 2.0], [4.0, 0.0]]).de_casteljau(0.5)
+        >>> [lv.tolist() for lv in levels[1:]]
+        [[[1.0, 1.0], [3.0, 1.0]], [[2.0, 1.0]]]
+        """
         return bern.de_casteljau_levels(self._points, self._scalar_t(t))
 
     # -- shape operations ----------------------------------------------------------
     def split(self, t=0.5) -> tuple[Bezier, Bezier]:
-        """The pieces on [0, t] and [t, 1], each reparametrized to [0, 1]."""
+        """The pieces on [0, t] and [t, 1], each reparametrized to [0, 1]: the two edges of the
+        de Casteljau triangle at t (Farin §3.1).
+
+        Parameters
+        ----------
+        t : float
+            The split parameter (default 1/2).
+
+        Returns
+        -------
+        (Bezier, Bezier)
+
+        Raises
+        ------
+        ValueError
+            If t is outside the domain of a non-extrapolating curve.
+
+        Examples
+        --------
+        >>> import splinelab as sl
+        >>> left, right = sl.Bezier([[0.0, 0.0], [2.0, 2.0], [4.0, 0.0]]).split()
+        >>> left.control_points.tolist(), right.control_points.tolist()
+        ([[0.0, 0.0], [1.0, 1.0], [2.0, 1.0]], [[2.0, 1.0], [3.0, 1.0], [4.0, 0.0]])
+        """
         left, right = bern.split(self._points, self._scalar_t(t))
         return self._like(left), self._like(right)
 
     def elevate(self, times: int = 1) -> Bezier:
-        """The same curve at degree n + times (Q_i = i/(n+1) P_{i-1} + (1 - i/(n+1)) P_i)."""
+        """The same curve at degree n + times (Q_i = i/(n+1) P_{i-1} + (1 - i/(n+1)) P_i, repeated;
+        Farin §5.1).
+
+        Parameters
+        ----------
+        times : int
+            How many degrees to add, >= 0.
+
+        Returns
+        -------
+        Bezier
+
+        Raises
+        ------
+        TypeError
+            If ``times`` is not an integer.
+        ValueError
+            If ``times`` is negative or the result would not fit in memory.
+
+        Examples
+        --------
+        >>> import splinelab as sl
+        >>> sl.Bezier([[0.0, 0.0], [3.0, 3.0]]).elevate().control_points.tolist()
+        [[0.0, 0.0], [1.5, 1.5], [3.0, 3.0]]
+        """
         times = as_int(times, "times", minimum=0)
         check_output_size(self.degree + 1 + times, "times", "control points")
         p = self._points
@@ -154,7 +224,18 @@ class Bezier(Curve):
         return self._like(projective_map(self._points, matrix))
 
     def reverse(self) -> Bezier:
-        """Q(1 - t): the same points in reverse order (B_{j,n}(1-t) = B_{n-j,n}(t))."""
+        """Q(1 - t): the same points in reverse order (B_{j,n}(1-t) = B_{n-j,n}(t)).
+
+        Returns
+        -------
+        Bezier
+
+        Examples
+        --------
+        >>> import splinelab as sl
+        >>> sl.Bezier([[0.0, 0.0], [1.0, 2.0], [3.0, 0.0]]).reverse().control_points.tolist()
+        [[3.0, 0.0], [1.0, 2.0], [0.0, 0.0]]
+        """
         return self._like(self._points[::-1])
 
 
@@ -162,7 +243,19 @@ class Bezier(Curve):
         return Pieces(self._points[None], np.array(self._domain), False)
 
     def bounding_box(self) -> np.ndarray:
-        """Exact axis-aligned box [[min...], [max...]]: endpoints and roots of Q'_k(t)."""
+        """Exact axis-aligned box of the curve: the endpoints and the roots of every Q'_k(t).
+
+        Returns
+        -------
+        ndarray, shape (2, dim)
+            [[min ...], [max ...]].
+
+        Examples
+        --------
+        >>> import splinelab as sl
+        >>> sl.Bezier([[0.0, 0.0], [1.0, 2.0], [2.0, 0.0]]).bounding_box().tolist()
+        [[0.0, 0.0], [2.0, 1.0]]
+        """
         d = bern.hodograph(self._points)
         ts = [np.array([0.0, 1.0])] + [bern.roots(d[:, k]) for k in range(self._dim)]
         pts = self._evaluate(np.concatenate(ts))
@@ -174,7 +267,26 @@ class Bezier(Curve):
             raise ValueError(f"{what} needs a planar curve (dim 2), this one has dim {self._dim}")
 
     def inflections(self) -> np.ndarray:
-        """Parameters in (0, 1) where x'y'' - y'x'' changes sign (a degree 2n-3 polynomial)."""
+        """Parameters in (0, 1) where x'y'' - y'x'' changes sign (a Bernstein polynomial of
+        degree 2n - 3; double roots are no inflections).
+
+        Returns
+        -------
+        ndarray, shape (k,)
+            Sorted parameters.
+
+        Raises
+        ------
+        ValueError
+            If the curve is not planar.
+
+        Examples
+        --------
+        >>> import splinelab as sl
+        >>> wave = sl.Bezier([[0.0, 0.0], [1.0, 1.0], [2.0, -1.0], [3.0, 0.0]])
+        >>> wave.inflections().round(12).tolist()
+        [0.5]
+        """
         self._require_2d("inflections")
         if self.degree < 3:
             return np.empty(0)
@@ -192,6 +304,29 @@ class Bezier(Curve):
 
         d × (Q(t) - p) = 0 is a scalar Bernstein polynomial whose coefficients are
         d × (P_j - p); its roots are isolated by subdivision (tangencies included).
+
+        Parameters
+        ----------
+        p : array_like, shape (2,)
+            A point on the line.
+        d : array_like, shape (2,)
+            Its direction, nonzero.
+
+        Returns
+        -------
+        ndarray, shape (k,)
+
+        Raises
+        ------
+        ValueError
+            If the curve is not planar or d = 0.
+
+        Examples
+        --------
+        >>> import splinelab as sl
+        >>> arch = sl.Bezier([[0.0, 3.0], [1.0, -5.0], [2.0, 3.0]])   # y = 16 (t - 1/4)(t - 3/4)
+        >>> arch.intersect_line([0, 0], [1, 0]).round(12).tolist()
+        [0.25, 0.75]
         """
         self._require_2d("intersect_line")
         p = as_point(p, "p", dim=2)
@@ -222,8 +357,32 @@ class Bezier(Curve):
 
     @classmethod
     def from_hermite(cls, p0, p1, v0, v1, *, extrapolate: bool = False) -> Bezier:
-        """The cubic with Q(0)=p0, Q(1)=p1, Q'(0)=v0, Q'(1)=v1: P = C·[p0, p1, v0, v1],
-        C = M_B^-1 M_H (`splinelab.basis.conversion`), i.e. P1 = p0 + v0/3, P2 = p1 - v1/3."""
+        """The cubic with Q(0) = p0, Q(1) = p1, Q'(0) = v0, Q'(1) = v1: P = C·[p0, p1, v0, v1],
+        C = M_B^-1 M_H (`splinelab.basis.conversion`), i.e. P1 = p0 + v0/3, P2 = p1 - v1/3.
+
+        Parameters
+        ----------
+        p0, p1 : array_like, shape (dim,)
+            The end points.
+        v0, v1 : array_like, shape (dim,)
+            The end tangents.
+        extrapolate : bool, optional
+
+        Returns
+        -------
+        Bezier
+
+        Raises
+        ------
+        ValueError
+            If the points are not finite.
+
+        Examples
+        --------
+        >>> import splinelab as sl
+        >>> sl.Bezier.from_hermite([0, 0], [3, 0], [3, 3], [3, -3]).control_points.tolist()
+        [[0.0, 0.0], [1.0, 1.0], [2.0, 1.0], [3.0, 0.0]]
+        """
         g = np.array([as_point(p0, "p0"), as_point(p1, "p1"), as_point(v0, "v0"),
                       as_point(v1, "v1")])
         return cls(conversion("hermite", "bezier") @ g, extrapolate=extrapolate)

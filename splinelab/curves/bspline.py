@@ -170,7 +170,31 @@ class BSpline(Curve):
     # -- constructors -------------------------------------------------------------
     @classmethod
     def uniform(cls, points, degree=3, *, extrapolate: bool = False):
-        """Uniform knots 0, 1, ..., n_ctrl + degree; domain [degree, n_ctrl]."""
+        """Uniform knots 0, 1, ..., n_ctrl + degree; domain [degree, n_ctrl].
+
+        Parameters
+        ----------
+        points : array_like, shape (n_ctrl, dim)
+            The control points.
+        degree : int
+        extrapolate : bool, optional
+
+        Returns
+        -------
+        BSpline
+
+        Raises
+        ------
+        ValueError
+            If there are fewer than degree + 1 points.
+
+        Examples
+        --------
+        >>> import splinelab as sl
+        >>> c = sl.BSpline.uniform([[0, 0], [1, 2], [3, 2], [4, 0]], 2)
+        >>> c.knots.tolist(), c.domain
+        ([0.0, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0], (2.0, 4.0))
+        """
         p = as_int(degree, "degree", minimum=0)
         cp = as_points(points, "points")
         if cp.shape[0] < p + 1:
@@ -179,7 +203,31 @@ class BSpline(Curve):
 
     @classmethod
     def clamped(cls, points, degree=3, *, extrapolate: bool = False):
-        """Open uniform knots on [0, 1]: degree + 1 equal end knots, equally spaced interior."""
+        """Open uniform knots on [0, 1]: degree + 1 equal end knots, equally spaced interior
+        knots; the curve starts at the first control point and ends at the last.
+
+        Parameters
+        ----------
+        points : array_like, shape (n_ctrl, dim)
+            The control points.
+        degree : int
+        extrapolate : bool, optional
+
+        Returns
+        -------
+        BSpline
+
+        Raises
+        ------
+        ValueError
+            If there are fewer than degree + 1 points.
+
+        Examples
+        --------
+        >>> import splinelab as sl
+        >>> sl.BSpline.clamped([[0, 0], [1, 2], [3, 2], [4, 0]], 2).knots.tolist()
+        [0.0, 0.0, 0.0, 0.5, 1.0, 1.0, 1.0]
+        """
         p = as_int(degree, "degree", minimum=0)
         cp = as_points(points, "points")
         n = cp.shape[0]
@@ -193,8 +241,34 @@ class BSpline(Curve):
     def periodic(cls, points, degree=3, *, extrapolate: bool = False):
         """Closed uniform B-spline: the first ``degree`` points are repeated at the end.
 
-        Domain [degree, degree + n_points]; the curve is C^(degree-1) everywhere, also
-        where it closes.
+        Domain [degree, degree + n_points]; the curve is C^(degree-1) everywhere, also where
+        it closes.
+
+        Parameters
+        ----------
+        points : array_like, shape (n, dim)
+            The distinct control points, in order around the curve.
+        degree : int
+            At least 1.
+        extrapolate : bool, optional
+
+        Returns
+        -------
+        BSpline
+
+        Raises
+        ------
+        ValueError
+            If there are fewer than degree + 1 points.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> import splinelab as sl
+        >>> c = sl.BSpline.periodic([[0, 0], [1, 0], [1, 1], [0, 1]], 3)
+        >>> lo, hi = c.domain
+        >>> bool(np.allclose(c(lo), c(hi)))                     # closed
+        True
         """
         p = as_int(degree, "degree", minimum=1)
         cp = as_points(points, "points")
@@ -206,20 +280,74 @@ class BSpline(Curve):
 
     # -- evaluation ---------------------------------------------------------------
     def basis(self, t) -> np.ndarray:
-        """Basis values N_{i,degree}(t), shape (m, n_ctrl) (Cox–de Boor)."""
+        """Basis values N_{i,degree}(t) (Cox–de Boor, `splinelab.basis.bspline_basis`).
+
+        Parameters
+        ----------
+        t : float or array_like
+            Parameters in the domain.
+
+        Returns
+        -------
+        ndarray, shape (m, n_ctrl)
+
+        Examples
+        --------
+        >>> import splinelab as sl
+        >>> sl.BSpline.clamped([[0], [1], [2]], 2).basis(0.5).tolist()
+        [[0.25, 0.5, 0.25]]
+        """
         return bspline_basis(self._knots, self._degree, t, extrapolate=self.extrapolate)
 
     def de_boor(self, t):
-        """Evaluate by de Boor's algorithm (independent of the power-form fast path)."""
+        """Evaluate by de Boor's algorithm (The NURBS Book A3.1; independent of the power-form
+        fast path that ``curve(t)`` uses).
+
+        Parameters
+        ----------
+        t : float or array_like
+            Parameters in the domain.
+
+        Returns
+        -------
+        ndarray, shape (dim,) or (m, dim)
+
+        Raises
+        ------
+        ValueError
+            If a parameter lies outside the domain (unless extrapolating).
+
+        Examples
+        --------
+        >>> import splinelab as sl
+        >>> c = sl.BSpline.clamped([[0, 0], [1, 2], [3, 2], [4, 0]], 3)
+        >>> c.de_boor(0.5).tolist(), c(0.5).tolist()
+        ([2.0, 1.5], [2.0, 1.5])
+        """
         arr, scalar = as_parameters(t)
         check_in_domain(arr, self._domain, extrapolate=self.extrapolate)
         out = de_boor(self._knots, self._control_points, self._degree, arr)
         return out[0] if scalar else out
 
     def to_power(self) -> PolynomialSpline:
-        """The same curve as a PolynomialSpline, one segment per nonempty knot span.
+        """The same curve as a `PolynomialSpline`, one segment per nonempty knot span (Taylor
+        coefficients Q^(j)(u_span+) / j! from the derivative splines).
 
-        Raises OverflowError if a span is too short for power-form coefficients.
+        Returns
+        -------
+        PolynomialSpline
+
+        Raises
+        ------
+        OverflowError
+            If a span is too short for power-form coefficients.
+
+        Examples
+        --------
+        >>> import splinelab as sl
+        >>> p = sl.BSpline.clamped([[0], [1], [2]], 1).to_power()
+        >>> p.n_segments, p.breaks.tolist()
+        (2, [0.0, 0.5, 1.0])
         """
         power = self._power
         if not isinstance(power, PolynomialSpline):
@@ -271,13 +399,44 @@ class BSpline(Curve):
 
     # -- knots ----------------------------------------------------------------------
     def multiplicity(self, t) -> int:
-        """How many times the value t occurs in the knot vector."""
+        """How many times the value t occurs in the knot vector.
+
+        Parameters
+        ----------
+        t : float
+
+        Returns
+        -------
+        int
+
+        Examples
+        --------
+        >>> import splinelab as sl
+        >>> sl.BSpline.clamped([[0], [1], [2], [3]], 2).multiplicity(0.0)
+        3
+        """
         x = as_real(t, "t")
         return int(np.count_nonzero(self._knots == x))
 
     def continuity_at(self, t) -> float:
         """Parametric continuity at t: C^(degree - m) at a knot of multiplicity m, infinite
-        between knots (a negative value means the curve may break there)."""
+        between knots (a negative value means the curve may break there).
+
+        Parameters
+        ----------
+        t : float
+
+        Returns
+        -------
+        float
+
+        Examples
+        --------
+        >>> import splinelab as sl
+        >>> c = sl.BSpline.clamped([[0], [1], [2], [3]], 2)
+        >>> c.continuity_at(0.5), c.continuity_at(0.25)
+        (1.0, inf)
+        """
         m = self.multiplicity(t)
         return float(self._degree - m) if m else np.inf
 
@@ -427,12 +586,22 @@ class BSpline(Curve):
                       False)
 
     def bezier_control_points(self) -> np.ndarray:
-        """Bézier control points of every nonempty span, shape (n_spans, p + 1, dim).
+        """Bézier control points of every nonempty span.
 
         On the span [u_J, u_J+1] the i-th Bézier point is the blossom value
         b(u_J^(p - i), u_J+1^i) (Ramshaw's blossoming; Farin §8.3, Piegl–Tiller §5.4 reach
-        the same points by knot insertion, A5.6): de Boor's algorithm with one argument
-        per level, run for every span and every i at once as arrays (p + 1, spans, p + 1, dim).
+        the same points by knot insertion, A5.6): de Boor's algorithm with one argument per
+        level, run for every span and every i at once as arrays (p + 1, spans, p + 1, dim).
+
+        Returns
+        -------
+        ndarray, shape (n_spans, degree + 1, dim)
+
+        Examples
+        --------
+        >>> import splinelab as sl
+        >>> sl.BSpline.clamped([[0], [2], [4]], 1).bezier_control_points().tolist()
+        [[[0.0], [2.0]], [[2.0], [4.0]]]
         """
         p = self._degree
         kv, cp = self._knots, self._control_points

@@ -122,17 +122,31 @@ class CatmullRom(PolynomialSpline):
 
     @property
     def points(self) -> np.ndarray:
+        """The given points, shape (n, dim), read-only (the curve runs through points[1:-1])."""
         return self._points
 
     @property
     def tension(self) -> float:
+        """The tension s (tangents 2s·m; 1/2 is Catmull–Rom)."""
         return self._tension
 
     @property
     def parametrization(self) -> str:
+        """The knot spacing: "uniform", "centripetal" or "chordal"."""
         return self._parametrization
 
     def bezier_control_points(self) -> np.ndarray:
-        """Cubic Bézier control points of every segment, shape (n - 3, 4, dim):
-        P1, P1 + R1/3, P2 - R2/3, P2 (the Hermite-to-Bézier change of basis)."""
+        """Cubic Bézier control points of every segment: P1, P1 + R1/3, P2 - R2/3, P2 (the
+        Hermite-to-Bézier change of basis).
+
+        Returns
+        -------
+        ndarray, shape (n - 3, 4, dim)
+
+        Examples
+        --------
+        >>> import splinelab as sl
+        >>> sl.CatmullRom([[0.0], [1.0], [2.0], [3.0]]).bezier_control_points()[0].ravel().tolist()
+        [1.0, 1.3333333333333333, 1.6666666666666667, 2.0]
+        """
         return conversion("hermite", "bezier") @ self._hermite_geometry

@@ -231,6 +231,7 @@ class CubicSpline(HermiteSpline):
 
     @property
     def closed(self) -> bool:
+        """Whether the spline is closed (bc="closed")."""
         return self._bc == "closed"
 
 

@@ -188,7 +188,24 @@ class NURBS(RationalCurve, polynomial=BSpline):
         return self._trim(lo, x), self._trim(x, hi)
 
     def basis(self, t) -> np.ndarray:
-        """Rational basis R_i(t) = N_i(t) w_i / sum_j N_j(t) w_j, shape (m, n_ctrl)."""
+        """Rational basis R_i(t) = N_i(t) w_i / sum_j N_j(t) w_j (The NURBS Book eq. 4.3).
+
+        Parameters
+        ----------
+        t : float or array_like
+            Parameters in the domain.
+
+        Returns
+        -------
+        ndarray, shape (m, n_ctrl)
+            Rows sum to one.
+
+        Examples
+        --------
+        >>> import splinelab as sl
+        >>> sl.NURBS([0, 0, 0, 1, 1, 1], [[0, 0], [1, 1], [2, 0]], [1, 2, 1], 2).basis(0.5).tolist()
+        [[0.16666666666666666, 0.6666666666666666, 0.16666666666666666]]
+        """
         n = self._h.basis(t) * self._weights
         return n / n.sum(axis=1, keepdims=True)
 
@@ -258,7 +275,34 @@ class NURBS(RationalCurve, polynomial=BSpline):
         """Exact circular arc from angle ``start`` to ``end`` (radians), in 2D.
 
         Split into n <= 90-degree pieces, each a rational quadratic with middle weight
-        cos(delta / 2); the parameter runs over [0, 1] with double interior knots.
+        cos(delta / 2); the parameter runs over [0, 1] with double interior knots (The NURBS
+        Book A7.1).
+
+        Parameters
+        ----------
+        center : array_like, shape (2,)
+        radius : float
+            Positive.
+        start, end : float
+            Angles in radians, 0 < |end - start| <= 2π.
+        extrapolate : bool, optional
+
+        Returns
+        -------
+        NURBS
+
+        Raises
+        ------
+        ValueError
+            If the radius is not positive or the sweep is zero or larger than 2π.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> import splinelab as sl
+        >>> half = sl.NURBS.arc((0, 0), 2.0, 0.0, np.pi)
+        >>> half.n_ctrl, half(0.5).round(12).tolist()
+        (5, [0.0, 2.0])
         """
         c = as_point(center, "center", dim=2)
         r = as_real(radius, "radius", positive=True)
@@ -283,14 +327,60 @@ class NURBS(RationalCurve, polynomial=BSpline):
 
     @classmethod
     def circle(cls, center, radius, *, extrapolate: bool = False):
-        """The exact full circle: four quarter arcs, nine control points, weights 1, sqrt(2)/2."""
+        """The exact full circle: four quarter arcs, nine control points, weights 1 and √2/2.
+
+        Parameters
+        ----------
+        center : array_like, shape (2,)
+        radius : float
+            Positive.
+        extrapolate : bool, optional
+
+        Returns
+        -------
+        NURBS
+
+        Raises
+        ------
+        ValueError
+            If the radius is not positive.
+
+        Examples
+        --------
+        >>> import splinelab as sl
+        >>> c = sl.NURBS.circle((1.0, 0.0), 1.0)
+        >>> c.n_ctrl, c(0.5).round(12).tolist()
+        (9, [0.0, 0.0])
+        """
         return cls.arc(center, radius, 0.0, 2 * np.pi, extrapolate=extrapolate)
 
     @classmethod
     def conic_arc(cls, p0, p1, p2, weight, *, extrapolate: bool = False):
         """One rational quadratic: an ellipse arc (w < 1), parabola (w = 1) or hyperbola (w > 1).
 
-        p0 and p2 are the ends, p1 the intersection of the end tangents.
+        p0 and p2 are the ends, p1 the intersection of the end tangents (The NURBS Book §7.3).
+
+        Parameters
+        ----------
+        p0, p1, p2 : array_like, shape (dim,)
+        weight : float
+            The middle weight, positive.
+        extrapolate : bool, optional
+
+        Returns
+        -------
+        NURBS
+
+        Raises
+        ------
+        ValueError
+            If the weight is not positive or the points differ in dimension.
+
+        Examples
+        --------
+        >>> import splinelab as sl
+        >>> sl.NURBS.conic_arc([0, 0], [1, 2], [2, 0], 1.0)(0.5).tolist()     # a parabola
+        [1.0, 1.0]
         """
         w = as_real(weight, "weight", positive=True)
         a, b, c = (as_point(p, name) for p, name in ((p0, "p0"), (p1, "p1"), (p2, "p2")))
@@ -301,8 +391,33 @@ class NURBS(RationalCurve, polynomial=BSpline):
 
     @classmethod
     def ellipse(cls, center, a, b, rotation=0.0, *, extrapolate: bool = False):
-        """Exact ellipse with semi-axes a, b: the circle's control net scaled and rotated
-        (affine maps keep weights)."""
+        """Exact ellipse with semi-axes a, b: the circle's control net scaled and rotated (affine
+        maps keep the weights).
+
+        Parameters
+        ----------
+        center : array_like, shape (2,)
+        a, b : float
+            Positive semi-axes.
+        rotation : float
+            Angle of the a axis, radians.
+        extrapolate : bool, optional
+
+        Returns
+        -------
+        NURBS
+
+        Raises
+        ------
+        ValueError
+            If a semi-axis is not positive.
+
+        Examples
+        --------
+        >>> import splinelab as sl
+        >>> sl.NURBS.ellipse((0, 0), 3.0, 1.0)(0.25).round(12).tolist()
+        [0.0, 1.0]
+        """
         ra, rb = as_real(a, "a", positive=True), as_real(b, "b", positive=True)
         c = as_point(center, "center", dim=2)
         th = as_real(rotation, "rotation")

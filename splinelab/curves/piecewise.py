@@ -84,15 +84,49 @@ class PiecewiseCurve(Curve):
 
     @property
     def n_segments(self) -> int:
+        """The number of joined curves."""
         return len(self._segments)
 
     def segment_index(self, t) -> np.ndarray:
-        """Index of the segment holding each global parameter (junctions go to the later one)."""
+        """Index of the segment holding each global parameter (junctions go to the later one).
+
+        Parameters
+        ----------
+        t : float or array_like
+
+        Returns
+        -------
+        ndarray of int
+
+        Examples
+        --------
+        >>> import splinelab as sl
+        >>> a = sl.Bezier([[0.0], [1.0]])
+        >>> sl.PiecewiseCurve([a, a, a]).segment_index([0.5, 1.0, 3.0]).tolist()
+        [0, 1, 2]
+        """
         idx = np.searchsorted(self._breaks, np.asarray(t, dtype=float), side="right") - 1
         return np.clip(idx, 0, len(self._segments) - 1)
 
     def local_parameter(self, t):
-        """(segment index, local parameter) for each global parameter."""
+        """(segment index, local parameter) for each global parameter.
+
+        Parameters
+        ----------
+        t : float or array_like
+
+        Returns
+        -------
+        (ndarray of int, ndarray)
+
+        Examples
+        --------
+        >>> import splinelab as sl
+        >>> a = sl.Bezier([[0.0], [1.0]])
+        >>> idx, local = sl.PiecewiseCurve([a, a]).local_parameter([0.25, 1.5])
+        >>> idx.tolist(), local.tolist()
+        ([0, 1], [0.25, 0.5])
+        """
         t = np.asarray(t, dtype=float)
         idx = self.segment_index(t)
         return idx, self._starts[idx] + (t - self._breaks[idx])

@@ -112,22 +112,43 @@ class PolynomialSpline(Curve):
 
     @property
     def coefficients(self) -> np.ndarray:
+        """The coefficients, shape (n_segments, degree + 1, dim), highest power first, read-only."""
         return self._coefficients
 
     @property
     def breaks(self) -> np.ndarray:
+        """The breakpoints, shape (n_segments + 1,), strictly increasing, read-only."""
         return self._breaks
 
     @property
     def degree(self) -> int:
+        """The polynomial degree of the segments."""
         return self._coefficients.shape[1] - 1
 
     @property
     def n_segments(self) -> int:
+        """The number of segments."""
         return self._coefficients.shape[0]
 
     def segment_index(self, t: np.ndarray) -> np.ndarray:
-        """Index of the segment holding each parameter (right end belongs to the last one)."""
+        """Index of the segment holding each parameter (a break belongs to the later segment,
+        the right end to the last one).
+
+        Parameters
+        ----------
+        t : array_like, shape (m,)
+
+        Returns
+        -------
+        ndarray of int, shape (m,)
+
+        Examples
+        --------
+        >>> import splinelab as sl
+        >>> s = sl.HermiteSpline([[0, 0], [1, 1], [2, 0]], [[1, 0], [1, 0], [1, 0]])
+        >>> s.segment_index([0.5, 1.0, 2.0]).tolist()
+        [0, 1, 1]
+        """
         return self._locator.locate(np.asarray(t, dtype=float))
 
     def _evaluate(self, t):
@@ -159,9 +180,19 @@ class PolynomialSpline(Curve):
                                          extrapolate=self.extrapolate)
 
     def bezier_control_points(self) -> np.ndarray:
-        """Bézier control points of every segment, shape (n_segments, degree + 1, dim):
-        the segment re-expanded on s in [0, 1] (`reexpand`), then converted from power to
-        Bernstein form."""
+        """Bézier control points of every segment: the segment re-expanded on s in [0, 1]
+        (`splinelab._power.reexpand`), then converted from power to Bernstein form.
+
+        Returns
+        -------
+        ndarray, shape (n_segments, degree + 1, dim)
+
+        Examples
+        --------
+        >>> import splinelab as sl
+        >>> sl.PowerCurve([[1.0], [0.0], [0.0]]).bezier_control_points()[0].ravel().tolist()  # t^2
+        [0.0, 0.0, 1.0]
+        """
         widths = np.diff(self._breaks)
         return np.array([bern.from_power(reexpand(c, 0.0, h))
                          for c, h in zip(self._coefficients, widths)])

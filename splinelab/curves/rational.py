@@ -48,7 +48,29 @@ class RationalBezier(RationalCurve, polynomial=Bezier):
 
     @classmethod
     def from_homogeneous(cls, homogeneous, *, extrapolate: bool = False) -> RationalBezier:
-        """Build from homogeneous control points (w P, w), shape (n + 1, dim + 1)."""
+        """Build from homogeneous control points (w P, w).
+
+        Parameters
+        ----------
+        homogeneous : array_like, shape (n + 1, dim + 1)
+            Rows (w_j P_j, w_j) with w_j > 0.
+        extrapolate : bool, optional
+
+        Returns
+        -------
+        RationalBezier
+
+        Raises
+        ------
+        ValueError
+            If there are fewer than 2 columns or a weight is not positive.
+
+        Examples
+        --------
+        >>> import splinelab as sl
+        >>> sl.RationalBezier.from_homogeneous([[1, 0, 1], [1, 1, 1], [0, 2, 2]]).weights.tolist()
+        [1.0, 1.0, 2.0]
+        """
         h = as_points(homogeneous, "homogeneous", min_points=1)
         if h.shape[1] < 2:
             raise ValueError("homogeneous needs at least 2 columns (coordinates and weight)")
@@ -57,14 +79,17 @@ class RationalBezier(RationalCurve, polynomial=Bezier):
 
     @property
     def control_points(self) -> np.ndarray:
+        """The control points P_j (not weighted), shape (n + 1, dim), read-only."""
         return self._points
 
     @property
     def weights(self) -> np.ndarray:
+        """The positive weights w_j, shape (n + 1,), read-only."""
         return self._weights
 
     @property
     def degree(self) -> int:
+        """The degree n of numerator and denominator."""
         return self._points.shape[0] - 1
 
     @classmethod
@@ -81,11 +106,57 @@ class RationalBezier(RationalCurve, polynomial=Bezier):
         return RationalBezier._from_homogeneous_curve(h)
 
     def split(self, t=0.5):
-        """Pieces on [0, t] and [t, 1] (split the homogeneous curve, then project)."""
+        """Pieces on [0, t] and [t, 1] (split the homogeneous curve, then project).
+
+        Parameters
+        ----------
+        t : float
+            The split parameter (default 1/2).
+
+        Returns
+        -------
+        (RationalBezier, RationalBezier)
+
+        Raises
+        ------
+        ValueError
+            If t is outside the domain of a non-extrapolating curve.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> import splinelab as sl
+        >>> quarter = sl.RationalBezier([[1, 0], [1, 1], [0, 1]], [1, np.sqrt(0.5), 1])
+        >>> left, right = quarter.split()
+        >>> left(1.0).round(12).tolist() == quarter(0.5).round(12).tolist()
+        True
+        """
         a, b = self._h.split(t)
         return self._from_h(a), self._from_h(b)
 
     def elevate(self, times: int = 1) -> RationalBezier:
+        """The same curve at degree n + times: `Bezier.elevate` of the homogeneous curve.
+
+        Parameters
+        ----------
+        times : int
+            How many degrees to add, >= 0.
+
+        Returns
+        -------
+        RationalBezier
+
+        Raises
+        ------
+        ValueError
+            If ``times`` is negative.
+
+        Examples
+        --------
+        >>> import splinelab as sl
+        >>> sl.RationalBezier([[0, 0], [1, 1]], [1, 3]).elevate().weights.tolist()
+        [1.0, 2.0, 3.0]
+        """
         return self._from_h(self._h.elevate(times))
 
     def _trim(self, t0, t1) -> RationalBezier:
@@ -98,6 +169,18 @@ class RationalBezier(RationalCurve, polynomial=Bezier):
                                             extrapolate=self.extrapolate))
 
     def reverse(self) -> RationalBezier:
+        """Q(1 - t): control points and weights in reverse order.
+
+        Returns
+        -------
+        RationalBezier
+
+        Examples
+        --------
+        >>> import splinelab as sl
+        >>> sl.RationalBezier([[0, 0], [1, 1], [2, 0]], [1, 2, 3]).reverse().weights.tolist()
+        [3.0, 2.0, 1.0]
+        """
         return self._from_h(self._h.reverse())
 
     def to_bezier(self) -> list[RationalBezier]:
@@ -118,7 +201,29 @@ class RationalBezier(RationalCurve, polynomial=Bezier):
         return [self._from_h(self._h)]
 
     def de_casteljau(self, t):
-        """Homogeneous de Casteljau levels at t, each projected to dim coordinates."""
+        """Homogeneous de Casteljau levels at t, each projected to dim coordinates.
+
+        Parameters
+        ----------
+        t : float
+
+        Returns
+        -------
+        list of ndarray
+            Level r has shape (n + 1 - r, dim); the last level is the point Q(t).
+
+        Raises
+        ------
+        ValueError
+            If t is outside the domain of a non-extrapolating curve.
+
+        Examples
+        --------
+        >>> import splinelab as sl
+        >>> q = sl.RationalBezier([[0.0, 0.0], [1.0, 1.0], [2.0, 0.0]], [1.0, 2.0, 1.0])
+        >>> q.de_casteljau(0.5)[-1].tolist()
+        [[1.0, 0.6666666666666666]]
+        """
         return [project(level) for level in self._h.de_casteljau(t)]
 
     def __repr__(self) -> str:

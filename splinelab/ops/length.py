@@ -71,7 +71,30 @@ class ArcLengthCurve(Curve):
         return gauss(self._speed, np.broadcast_to(lo, t.shape), t, 20)
 
     def parameter(self, s: Any) -> np.ndarray:
-        """The original parameter t(s) with L(t) = s."""
+        """The original parameter t(s) with L(t) = s (Newton on the tabulated arc length,
+        safeguarded by bisection).
+
+        Parameters
+        ----------
+        s : float or array_like
+            Arc lengths in [0, length].
+
+        Returns
+        -------
+        float or ndarray, shape (m,)
+
+        Raises
+        ------
+        ValueError
+            If s is outside [0, length].
+
+        Examples
+        --------
+        >>> import splinelab as sl
+        >>> arc = sl.ops.arc_length_parametrize(sl.Bezier([[0.0, 0.0], [3.0, 4.0]]))
+        >>> round(float(arc.parameter(2.5)), 12)
+        0.5
+        """
         arr, scalar = as_parameters(s, "s")
         check_in_domain(arr, self._domain, "s")
         t = self._invert(arr)

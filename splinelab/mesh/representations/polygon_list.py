@@ -27,7 +27,25 @@ __all__ = ["PolygonList", "renumber_by_first_appearance"]
 
 def renumber_by_first_appearance(mesh: Mesh) -> Mesh:
     """The same mesh with vertices numbered in the order the faces first use them; vertices
-    no face uses are dropped."""
+    no face uses are dropped.
+
+    Parameters
+    ----------
+    mesh : Mesh
+
+    Returns
+    -------
+    Mesh
+        The same faces on renumbered vertices.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from splinelab.mesh import Mesh
+    >>> m = Mesh(np.eye(4)[:, :3], [(2, 0, 3)])                # vertex 1 is unused
+    >>> renumber_by_first_appearance(m).faces, renumber_by_first_appearance(m).n_vertices
+    (((0, 1, 2),), 3)
+    """
     idx = mesh.face_indices
     first = np.full(mesh.n_vertices, len(idx), dtype=np.int64)
     np.minimum.at(first, idx, np.arange(len(idx)))
