@@ -6,6 +6,7 @@ scalar polynomial) meaning p(t) = sum_j c_j B_{j,n}(t) on [0, 1]. Only numpy is 
 
 from __future__ import annotations
 
+from fractions import Fraction
 from math import comb
 
 import numpy as np
@@ -266,8 +267,6 @@ def exact_evaluate(c, t) -> np.ndarray:
     N^r_j = (2^k - a) N^(r-1)_j + a N^(r-1)_(j+1) in Python integers (no gcds).
     Slow (pure Python); for tests, benchmarks and lessons. Returns (m, dim).
     """
-    from fractions import Fraction
-
     c = np.asarray(c, dtype=float)
     if c.ndim == 1:
         c = c[:, None]
