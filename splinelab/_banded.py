@@ -37,10 +37,11 @@ def _load_gbsv() -> tuple[Any, type] | None:
             lib = ctypes.CDLL(path)
         except OSError:
             continue
-        for name, int_t in (("scipy_LAPACKE_dgbsv64_", ctypes.c_int64),
-                            ("LAPACKE_dgbsv64_", ctypes.c_int64),
-                            ("scipy_LAPACKE_dgbsv", ctypes.c_int32),
-                            ("LAPACKE_dgbsv", ctypes.c_int32)):
+        # the _work entry points skip LAPACKE's NaN scan (the fits' data are finite)
+        for name, int_t in (("scipy_LAPACKE_dgbsv_work64_", ctypes.c_int64),
+                            ("LAPACKE_dgbsv_work64_", ctypes.c_int64),
+                            ("scipy_LAPACKE_dgbsv_work", ctypes.c_int32),
+                            ("LAPACKE_dgbsv_work", ctypes.c_int32)):
             fn = getattr(lib, name, None)
             if fn is None:
                 continue

@@ -273,11 +273,14 @@ def _solve(band: np.ndarray, rhs: Any, lower: int, upper: int) -> np.ndarray:
                          "Schoenberg-Whitney?") from None
 
 
-def _interpolation_band(params: np.ndarray, knots: np.ndarray, degree: int) -> np.ndarray:
-    """LAPACK band storage (lower = upper = degree; `splinelab._banded.solve_column_band`)
-    of the collocation matrix, written from the degree + 1 nonzero basis values per row
-    (The NURBS Book A2.2), never the dense matrix: row i has N_j(ū_i) at the columns
-    j = span_i - degree .. span_i, stored at ab[j, 2·degree + i - j]."""
+def _interpolation_band(params: np.ndarray, knots: np.ndarray,
+                        degree: int) -> tuple[np.ndarray, int, int]:
+    """LAPACK band storage (`splinelab._banded.solve_column_band`) of the collocation
+    matrix and its (lower, upper) bandwidths, written from the degree + 1 nonzero basis
+    values per row (The NURBS Book A2.2), never the dense matrix: row i has N_j(ū_i) at
+    the columns j = span_i - degree .. span_i, stored at ab[j, lower + upper + i - j].
+    Only entries that are not exactly zero count for the bandwidths (with averaging knots
+    the end rows are unit rows, and the band is two diagonals narrower than 2·degree + 1)."""
     n, p = params.size, degree
     span = find_span(knots, p, params)
     local = nonzero_basis(knots, p, params, span)  # columns span - degree .. span
@@ -286,13 +289,24 @@ def _interpolation_band(params: np.ndarray, knots: np.ndarray, degree: int) -> n
         k = int(np.argmax((offset < -p) | (offset > 0)))
         raise ValueError(f"knots: the parameter {params[k]:g} of point {k} lies outside the "
                          "support of its basis function (Schoenberg-Whitney fails)")
-    width = 3 * p + 1
+    # bandwidths: the interior rows' offsets, the two end rows' nonzero entries only
+    ends = [0, n - 1]
+    cols = [np.flatnonzero(local[r]) + offset[r] for r in ends]    # column - row
+    inner = offset[1:-1]
+    lows = [-c.min() for c in cols if c.size] + ([-inner.min()] if inner.size else [])
+    ups = [c.max() for c in cols if c.size] + ([inner.max() + p] if inner.size else [])
+    lower, upper = int(max(0, *lows)), int(max(0, *ups))
+    width = 2 * lower + upper + 1
     ab = np.zeros((n, width))
-    # flat index of ab[j, 2p + i - j] for j = span - p + l: j·width + 2p - offset - l
-    flat = (span - p)[:, None] * (width - 1) + np.arange(p + 1) * (width - 1)
-    flat += (2 * p + np.arange(n))[:, None]
-    ab.ravel()[flat] = local
-    return ab
+    flat_ab = ab.ravel()
+    # ab[j, lower + upper - (j - i)] with j - i = offset_i + l: flat i·width + lower + upper
+    # + (offset_i + l)(width - 1)
+    start = np.arange(1, n - 1) * width + lower + upper + inner * (width - 1)
+    for col in range(p + 1):
+        flat_ab[start + col * (width - 1)] = local[1:-1, col]
+    for r, c in zip(ends, cols, strict=True):
+        flat_ab[r * width + lower + upper + c * (width - 1)] = local[r, c - offset[r]]
+    return ab, lower, upper
 
 
 def _setup(points: Any, degree: Any, parametrization: str, params: Any,
@@ -352,11 +366,12 @@ def interpolate(points: Any, degree: int = 3, *, parametrization: str = "chordal
     if kv[p] != 0.0 or kv[q.shape[0]] != 1.0:
         raise ValueError("knots must give the domain [0, 1] of the params")
     try:
-        ctrl = solve_column_band(_interpolation_band(u, kv, p), q, p, p)
+        ab, lower, upper = _interpolation_band(u, kv, p)
+        ctrl = solve_column_band(ab, q, lower, upper)
     except SingularMatrixError:
         raise ValueError("knots: the collocation matrix is singular (Schoenberg-Whitney "
                          "fails)") from None
-    return BSpline._trusted(np.array(kv), ctrl, p)
+    return BSpline._trusted(kv, ctrl, p)
 
 
 def least_squares(points: Any, n_ctrl: int, degree: int = 3, *,
