@@ -130,6 +130,7 @@ class Junction:
 
     @property
     def summary(self) -> str:
+        """One line: "C1, G1, ratio k = 1" (or why the curves do not meet)."""
         return summarize(self.meets, self.C, self.G, self.ratio, capped=self.capped)
 
     def __repr__(self) -> str:

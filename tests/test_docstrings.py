@@ -28,9 +28,7 @@ MODULES = [
 # classes whose methods are not yet documented to the standard above, by module: this list
 # only shrinks (the curves and operations are done)
 PENDING_METHODS = {
-    "splinelab.continuity", "splinelab.surfaces.base", "splinelab.surfaces.patches",
-    "splinelab.surfaces.parametric", "splinelab.surfaces.tessellate",
-    "splinelab.surfaces.continuity", "splinelab.mesh.core", "splinelab.mesh.validate",
+    "splinelab.surfaces.patches",
     "splinelab.mesh.representations.base", "splinelab.mesh.representations.polygon_list",
     "splinelab.mesh.representations.render_dynamic",
     "splinelab.mesh.representations.face_vertex", "splinelab.mesh.representations.edge_list",

@@ -99,7 +99,33 @@ class Mesh:
 
     @classmethod
     def from_csr(cls, vertices, offsets, indices) -> Mesh:
-        """The mesh whose face f is ``indices[offsets[f]:offsets[f + 1]]`` (validated)."""
+        """The mesh whose face f is ``indices[offsets[f]:offsets[f + 1]]`` (validated: sizes >= 3,
+        indices in range, no vertex repeated in a face).
+
+        Parameters
+        ----------
+        vertices : array_like, shape (V, dim)
+        offsets : array_like of int, shape (F + 1,)
+            Starting at 0, nondecreasing, ending at len(indices).
+        indices : array_like of int, shape (C,)
+
+        Returns
+        -------
+        Mesh
+
+        Raises
+        ------
+        TypeError
+            If offsets or indices are not 1-D integer arrays.
+        ValueError
+            If the offsets are inconsistent or a face is invalid (the message names ``faces[f]``).
+
+        Examples
+        --------
+        >>> from splinelab.mesh import Mesh
+        >>> Mesh.from_csr([[0, 0], [1, 0], [0, 1], [1, 1]], [0, 3, 6], [0, 1, 2, 1, 3, 2]).faces
+        ((0, 1, 2), (1, 3, 2))
+        """
         mesh = cls.__new__(cls)
         mesh._vertices = as_points(vertices, "vertices")
         off = np.asarray(offsets)
@@ -135,6 +161,7 @@ class Mesh:
 
     @property
     def vertices(self) -> np.ndarray:
+        """The vertex positions, float64 (V, dim), read-only."""
         return self._vertices
 
     @property
@@ -166,14 +193,17 @@ class Mesh:
 
     @property
     def n_vertices(self) -> int:
+        """The number of vertices V."""
         return self._vertices.shape[0]
 
     @property
     def n_faces(self) -> int:
+        """The number of faces F."""
         return len(self._offsets) - 1
 
     @property
     def n_corners(self) -> int:
+        """The number of face corners C (the sum of the face sizes)."""
         return len(self._indices)
 
     @property
@@ -190,15 +220,38 @@ class Mesh:
 
     @property
     def n_edges(self) -> int:
+        """The number of distinct edges E."""
         return self.edges.shape[0]
 
     def euler_characteristic(self) -> int:
-        """V - E + F."""
+        """V - E + F (2 for a closed surface of genus 0).
+
+        Returns
+        -------
+        int
+
+        Examples
+        --------
+        >>> from splinelab.mesh import cube
+        >>> cube().euler_characteristic()
+        2
+        """
         return self.n_vertices - self.n_edges + self.n_faces
 
     def canonical(self) -> Mesh:
-        """The same mesh with each face rotated to start at its smallest index and the
-        faces sorted: two meshes are the same surface iff their canonical forms are equal."""
+        """The same mesh with each face rotated to start at its smallest index and the faces
+        sorted: two meshes are the same surface iff their canonical forms are equal.
+
+        Returns
+        -------
+        Mesh
+
+        Examples
+        --------
+        >>> from splinelab.mesh import Mesh
+        >>> Mesh([[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0]], [(2, 3, 0, 1)]).canonical().faces
+        ((0, 1, 2, 3),)
+        """
         off, idx = self._offsets, self._indices
         sizes = np.diff(off)
         owner = _faces.corner_faces(off)
@@ -235,7 +288,18 @@ class Mesh:
                      self._vertices.tobytes()))
 
     def triangles(self) -> np.ndarray:
-        """Fan triangles (f_0, f_i, f_{i+1}) as a (T, 3) integer array (T = C - 2F)."""
+        """Fan triangles (f_0, f_i, f_{i+1}) of every face.
+
+        Returns
+        -------
+        ndarray of int, shape (C - 2F, 3)
+
+        Examples
+        --------
+        >>> from splinelab.mesh import square
+        >>> square(1.0).triangles().tolist()
+        [[0, 1, 2], [0, 2, 3]]
+        """
         off, idx = self._offsets, self._indices
         if self._dense is not None and self._dense.shape[1] == 3:
             return np.array(self._dense)
@@ -246,7 +310,19 @@ class Mesh:
         return np.stack([idx[off[:-1][owner[mid]]], idx[mid], idx[mid + 1]], axis=1)
 
     def triangulate(self) -> Mesh:
-        """Fan-triangulate every face (exact for convex faces)."""
+        """Fan-triangulate every face (exact for convex faces).
+
+        Returns
+        -------
+        Mesh
+            A triangle mesh on the same vertices.
+
+        Examples
+        --------
+        >>> from splinelab.mesh import cube
+        >>> cube().triangulate().n_faces
+        12
+        """
         return Mesh._trusted(self._vertices, dense=self.triangles())
 
     def __repr__(self) -> str:

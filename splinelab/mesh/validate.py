@@ -104,6 +104,7 @@ class MeshReport:
 
     @property
     def ok(self) -> bool:
+        """True when validation found no problem."""
         return not self.problems
 
     @property
@@ -112,6 +113,18 @@ class MeshReport:
         return self.boundary_edges == 0 and self.manifold
 
     def kinds(self) -> set[str]:
+        """The kinds of problem found (e.g. {"non-manifold edge"}), empty when ok.
+
+        Returns
+        -------
+        set of str
+
+        Examples
+        --------
+        >>> from splinelab.mesh import cube, validate
+        >>> validate(cube()).kinds()
+        set()
+        """
         return {p.kind for p in self.problems}
 
     def _summary(self) -> str:

@@ -72,6 +72,7 @@ class Surface:
 
     @property
     def dim(self) -> int:
+        """Number of coordinates of each point."""
         return self._dim
 
     def _params(self, u, v):
@@ -96,7 +97,33 @@ class Surface:
         return self._evaluate_points(np.ascontiguousarray(uu), np.ascontiguousarray(vv))
 
     def derivative(self, du: int = 1, dv: int = 0) -> Surface:
-        """The surface of the mixed partial d^(du+dv) Q / du^du dv^dv."""
+        """The surface of the mixed partial d^(du+dv) Q / du^du dv^dv (du = dv = 0 returns self).
+
+        Parameters
+        ----------
+        du, dv : int
+            Orders along u and v, >= 0.
+
+        Returns
+        -------
+        Surface
+            A patch of the same family where one exists.
+
+        Raises
+        ------
+        TypeError
+            If an order is not an integer.
+        ValueError
+            If an order is negative.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> import splinelab as sl
+        >>> s = sl.surfaces.sphere((0, 0, 0), 2.0)
+        >>> s.derivative(1, 0)(0.0, 0.0).round(12).tolist()            # d/du at (2, 0, 0)
+        [0.0, 2.0, 0.0]
+        """
         du = as_int(du, "du", minimum=0)
         dv = as_int(dv, "dv", minimum=0)
         if du == dv == 0:
@@ -109,6 +136,28 @@ class Surface:
         Where one partial vanishes (a degenerate corner or a pole) the normal is the limit
         along the surface: Q_u x Q_v is replaced by its first nonvanishing expansion
         term, Q_uv x Q_v + Q_u x Q_vv evaluated by the mixed partials.
+
+        Parameters
+        ----------
+        u, v : float or array_like
+            Parameters in the domain.
+        grid : bool
+            A grid (len(u), len(v), 3) (default) or the points (u_i, v_i).
+
+        Returns
+        -------
+        ndarray, shape (..., 3)
+
+        Raises
+        ------
+        ValueError
+            If the surface is not in 3D, or the normal is undefined there.
+
+        Examples
+        --------
+        >>> import splinelab as sl
+        >>> (sl.surfaces.sphere((0, 0, 0), 2.0).normal(0.0, 0.0).round(12) + 0.0).tolist()
+        [1.0, 0.0, 0.0]
         """
         if self._dim != 3:
             raise ValueError(f"normal needs a surface in 3D, this one has dim={self._dim}")
@@ -144,7 +193,30 @@ class Surface:
         return su[..., None], sv[..., None]
 
     def grid_parameters(self, nu: int = 20, nv: int = 20):
-        """Evenly spaced parameter vectors covering the domain."""
+        """Evenly spaced parameter vectors covering the domain.
+
+        Parameters
+        ----------
+        nu, nv : int
+            Numbers of parameters along u and v, >= 2.
+
+        Returns
+        -------
+        (ndarray, ndarray)
+            Shapes (nu,) and (nv,).
+
+        Raises
+        ------
+        ValueError
+            If a count is below 2 or the grid would not fit in memory.
+
+        Examples
+        --------
+        >>> import splinelab as sl
+        >>> u, v = sl.surfaces.sphere((0, 0, 0), 1.0).grid_parameters(3, 2)
+        >>> u.round(6).tolist(), v.round(6).tolist()
+        ([0.0, 3.141593, 6.283185], [-1.570796, 1.570796])
+        """
         nu = as_int(nu, "nu", minimum=2)
         nv = as_int(nv, "nv", minimum=2)
         check_output_size(nu * nv, "nu, nv", "grid points")
@@ -152,7 +224,28 @@ class Surface:
         return np.linspace(u0, u1, nu), np.linspace(v0, v1, nv)
 
     def sample(self, nu: int = 20, nv: int = 20) -> np.ndarray:
-        """Points on an nu x nv parameter grid, shape (nu, nv, dim)."""
+        """Points on an nu x nv parameter grid (`grid_parameters`).
+
+        Parameters
+        ----------
+        nu, nv : int
+            Numbers of parameters along u and v, >= 2.
+
+        Returns
+        -------
+        ndarray, shape (nu, nv, dim)
+
+        Raises
+        ------
+        ValueError
+            If a count is below 2 or the grid would not fit in memory.
+
+        Examples
+        --------
+        >>> import splinelab as sl
+        >>> sl.surfaces.sphere((0, 0, 0), 1.0).sample(5, 4).shape
+        (5, 4, 3)
+        """
         u, v = self.grid_parameters(nu, nv)
         return self(u, v)
 

@@ -117,6 +117,7 @@ class PatchJunction:
 
     @property
     def summary(self) -> str:
+        """One line: the C and G orders along the shared edge (or why the patches do not meet)."""
         return summarize(self.meets, self.C, self.G, self.ratio)
 
     def __repr__(self) -> str:

@@ -291,7 +291,26 @@ class SweptSurface(Surface):
             self._table_r = _double_reflection(pts, tan, n0 / np.linalg.norm(n0))
 
     def frame(self, t):
-        """(T, N, B) at parameters t, each (m, 3)."""
+        """(T, N, B) along the path at parameters t: the rotation-minimizing frame (double
+        reflection, Wang et al. 2008) or the Frenet frame.
+
+        Parameters
+        ----------
+        t : float or array_like
+            Path parameters.
+
+        Returns
+        -------
+        (ndarray, ndarray, ndarray)
+            Unit vectors, each (m, 3).
+
+        Examples
+        --------
+        >>> import splinelab as sl
+        >>> s = sl.surfaces.sweep(sl.Bezier([[0, 0], [0.1, 0]]), sl.Bezier([[0, 0, 0], [0, 0, 1]]))
+        >>> s.frame(0.5)[0].tolist()                         # T along the straight path
+        [[0.0, 0.0, 1.0]]
+        """
         t = np.atleast_1d(np.asarray(t, dtype=float))
         tan = self._path.tangent(t)
         if self._frame == "frenet":

@@ -541,8 +541,21 @@ class AdaptiveTessellation:
                 yield pi, leaf, self._boundary(leaf, verts, params)
 
     def cracks(self) -> np.ndarray:
-        """Width of the crack at every T-junction of the unstitched mesh: the distance from
-        the finer side's vertex to the coarse leaf's edge chord. Shape (n_t_junctions,)."""
+        """Width of the crack at every T-junction of the unstitched mesh: the distance from the
+        finer side's vertex to the coarse leaf's edge chord.
+
+        Returns
+        -------
+        ndarray, shape (n_t_junctions,)
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from splinelab.surfaces import BezierPatch
+        >>> u, v = np.meshgrid(np.linspace(0, 1, 4), np.linspace(0, 1, 4), indexing="ij")
+        >>> AdaptiveTessellation(BezierPatch(np.stack([u, v, 0 * u], -1)), 0.01).cracks().size
+        0
+        """
         gaps = []
         for _, _leaf, loop in self._loops():
             corners = [p for _, p, extra, _ in loop if not extra]
@@ -555,7 +568,28 @@ class AdaptiveTessellation:
         return np.array(gaps)
 
     def mesh(self, *, stitch: bool = True):
-        """(vertices (n, dim), faces (m, 3) int) with vertices shared by equal coordinates."""
+        """The leaves as a triangle mesh, vertices shared by equal coordinates.
+
+        Parameters
+        ----------
+        stitch : bool
+            Split the coarse side of every T-junction so that no crack remains.
+
+        Returns
+        -------
+        (ndarray, ndarray)
+            Vertices (n, dim) and integer faces (m, 3).
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from splinelab.surfaces import BezierPatch
+        >>> u, v = np.meshgrid(np.linspace(0, 1, 4), np.linspace(0, 1, 4), indexing="ij")
+        >>> flat = AdaptiveTessellation(BezierPatch(np.stack([u, v, 0 * u], -1)), 0.01)
+        >>> vertices, faces = flat.mesh()
+        >>> vertices.shape, faces.shape
+        ((4, 3), (2, 3))
+        """
         index: dict[tuple[float, ...], int] = {}
         points: list[np.ndarray] = []
         faces: list[tuple[int, int, int]] = []
