@@ -27,14 +27,7 @@ MODULES = [
 
 # classes whose methods are not yet documented to the standard above, by module: this list
 # only shrinks (the curves and operations are done)
-PENDING_METHODS = {
-    "splinelab.surfaces.patches",
-    "splinelab.mesh.representations.base", "splinelab.mesh.representations.polygon_list",
-    "splinelab.mesh.representations.render_dynamic",
-    "splinelab.mesh.representations.face_vertex", "splinelab.mesh.representations.edge_list",
-    "splinelab.mesh.representations.vertex_vertex",
-    "splinelab.mesh.representations.winged_edge", "splinelab.mesh.representations.half_edge",
-}
+PENDING_METHODS = {"splinelab.surfaces.patches"}
 
 def public_callables(module_name):
     module = importlib.import_module(module_name)
@@ -68,13 +61,30 @@ def public_methods(cls):
             yield attr, fn
 
 
+def _doc(cls, attr, obj) -> str:
+    """The docstring of ``obj``, or of the member it overrides (an override without a
+    docstring inherits its parent's, as inspect.getdoc and Sphinx do)."""
+    own = (obj.__doc__ or "").strip()
+    if own:
+        return inspect.cleandoc(obj.__doc__)
+    for base in cls.__mro__[1:]:
+        raw = vars(base).get(attr)
+        if raw is None:
+            continue
+        raw = raw.__func__ if isinstance(raw, (classmethod, staticmethod)) else raw
+        if (raw.__doc__ or "").strip():
+            return inspect.cleandoc(raw.__doc__)
+    return ""
+
+
 def method_gaps(cls) -> dict[str, list[str]]:
     gaps = {}
     for attr, obj in public_methods(cls):
+        doc = _doc(cls, attr, obj)
         if isinstance(obj, property):
-            missing = set() if (obj.__doc__ or "").strip() else {"docstring"}
+            missing = set() if doc else {"docstring"}
         else:
-            missing = missing_sections(obj)
+            missing = missing_sections(obj, doc)
         if missing:
             gaps[f"{cls.__module__}.{cls.__qualname__}.{attr}"] = sorted(missing)
     return gaps
@@ -90,8 +100,8 @@ def _raises(obj) -> bool:
     return "raise " in body
 
 
-def missing_sections(obj) -> set[str]:
-    doc = inspect.getdoc(obj) or ""
+def missing_sections(obj, doc: str | None = None) -> set[str]:
+    doc = (inspect.getdoc(obj) or "") if doc is None else doc
     have = set(SECTION.findall(doc))
     need = {"Examples"}
     try:

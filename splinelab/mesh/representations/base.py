@@ -81,12 +81,49 @@ class Representation(ABC):
     @classmethod
     @abstractmethod
     def from_mesh(cls, mesh: Mesh) -> Representation:
-        """Store ``mesh`` in this scheme (ValueError if the scheme cannot hold it)."""
+        """Store ``mesh`` in this scheme.
+
+        Parameters
+        ----------
+        mesh : Mesh
+
+        Returns
+        -------
+        Representation
+
+        Raises
+        ------
+        TypeError
+            If ``mesh`` is not a `Mesh`.
+        ValueError
+            If the scheme cannot hold it (e.g. a non-manifold mesh in a pointer scheme).
+
+        Examples
+        --------
+        >>> from splinelab.mesh import square
+        >>> from splinelab.mesh.representations import HalfEdge
+        >>> h = HalfEdge.from_mesh(square(2.0))
+        >>> h.n_faces, h.n_edges
+        (1, 4)
+        """
 
     @abstractmethod
     def to_mesh(self) -> Mesh:
-        """The face-vertex `Mesh` this representation stores (see each class for what is
-        kept exactly and what only up to renumbering)."""
+        """The face-vertex `Mesh` this representation stores (see each class for what is kept
+        exactly and what only up to renumbering).
+
+        Returns
+        -------
+        Mesh
+
+        Examples
+        --------
+        >>> from splinelab.mesh import square
+        >>> from splinelab.mesh.representations import HalfEdge
+        >>> h = HalfEdge.from_mesh(square(2.0))
+        >>> h.to_mesh().faces
+        ((0, 1, 2, 3),)
+        """
 
     @staticmethod
     def _as_mesh(mesh) -> Mesh:
@@ -101,16 +138,33 @@ class Representation(ABC):
 
     @property
     @abstractmethod
-    def n_edges(self) -> int: ...
+    def n_edges(self) -> int:
+        """Number of edges.
+        """
 
     @property
     @abstractmethod
-    def n_faces(self) -> int: ...
+    def n_faces(self) -> int:
+        """Number of faces.
+        """
 
     STORED: tuple[str, ...] = ()  # the attributes that make up the scheme's storage
 
     def arrays(self) -> dict[str, np.ndarray]:
-        """Every array the scheme stores, by name (the attributes listed in ``STORED``)."""
+        """Every array the scheme stores, by name (the attributes listed in ``STORED``).
+
+        Returns
+        -------
+        dict of str to ndarray
+
+        Examples
+        --------
+        >>> from splinelab.mesh import square
+        >>> from splinelab.mesh.representations import HalfEdge
+        >>> h = HalfEdge.from_mesh(square(2.0))
+        >>> sorted(h.arrays())[:3]
+        ['face', 'face_half', 'next']
+        """
         return {name: getattr(self, name) for name in self.STORED}
 
     @property
@@ -130,11 +184,50 @@ class Representation(ABC):
         return self._read(flat[lo:hi])
 
     def reset(self) -> None:
-        """Set the work counter to zero."""
+        """Set the work counter ``touched`` to zero.
+
+        Returns
+        -------
+        None
+
+        Examples
+        --------
+        >>> from splinelab.mesh import square
+        >>> from splinelab.mesh.representations import HalfEdge
+        >>> h = HalfEdge.from_mesh(square(2.0))
+        >>> _ = h.vertex_faces(0)
+        >>> h.reset(); h.touched
+        0
+        """
         self.touched = 0
 
     def measure(self, query: str, *args):
-        """(answer, elements touched) of one query, leaving the counter as it was."""
+        """(answer, elements touched) of one query, leaving the counter as it was.
+
+        Parameters
+        ----------
+        query : str
+            One of `QUERIES` (or "face_key", "edge_key").
+        *args
+            The query's arguments.
+
+        Returns
+        -------
+        (object, int)
+
+        Raises
+        ------
+        ValueError
+            For an unknown query.
+
+        Examples
+        --------
+        >>> from splinelab.mesh import square
+        >>> from splinelab.mesh.representations import HalfEdge
+        >>> h = HalfEdge.from_mesh(square(2.0))
+        >>> h.measure("vertex_faces", 0)
+        ((0,), 5)
+        """
         if query not in QUERIES + ("face_key", "edge_key"):
             raise ValueError(f"query must be one of {QUERIES}, got {query!r}")
         before = self.touched
@@ -165,42 +258,310 @@ class Representation(ABC):
 
     # -- the queries -------------------------------------------------------------------
     @abstractmethod
-    def vertex_edges(self, v: int) -> tuple[int, ...]: ...
+    def vertex_edges(self, v: int) -> tuple[int, ...]:
+        """The edges at vertex v, in the scheme's order.
+
+        Parameters
+        ----------
+        v : int
+
+        Returns
+        -------
+        tuple of int
+
+        Raises
+        ------
+        TypeError
+            If the index is not an integer.
+        ValueError
+            If it is out of range.
+
+        Examples
+        --------
+        >>> from splinelab.mesh import square
+        >>> from splinelab.mesh.representations import HalfEdge
+        >>> h = HalfEdge.from_mesh(square(2.0))
+        >>> h.vertex_edges(0)
+        (3, 0)
+        """
 
     @abstractmethod
-    def edge_faces(self, e: int) -> tuple[int, ...]: ...
+    def edge_faces(self, e: int) -> tuple[int, ...]:
+        """The faces on edge e (one on the boundary, two inside).
+
+        Parameters
+        ----------
+        e : int
+
+        Returns
+        -------
+        tuple of int
+
+        Raises
+        ------
+        TypeError
+            If the index is not an integer.
+        ValueError
+            If it is out of range.
+
+        Examples
+        --------
+        >>> from splinelab.mesh import square
+        >>> from splinelab.mesh.representations import HalfEdge
+        >>> h = HalfEdge.from_mesh(square(2.0))
+        >>> h.edge_faces(0)
+        (0,)
+        """
 
     @abstractmethod
-    def vertex_faces(self, v: int) -> tuple[int, ...]: ...
+    def vertex_faces(self, v: int) -> tuple[int, ...]:
+        """The faces around vertex v.
+
+        Parameters
+        ----------
+        v : int
+
+        Returns
+        -------
+        tuple of int
+
+        Raises
+        ------
+        TypeError
+            If the index is not an integer.
+        ValueError
+            If it is out of range.
+
+        Examples
+        --------
+        >>> from splinelab.mesh import square
+        >>> from splinelab.mesh.representations import HalfEdge
+        >>> h = HalfEdge.from_mesh(square(2.0))
+        >>> h.vertex_faces(0)
+        (0,)
+        """
 
     @abstractmethod
-    def edge_vertices(self, e: int) -> tuple[int, int]: ...
+    def edge_vertices(self, e: int) -> tuple[int, int]:
+        """The two end vertices of edge e.
+
+        Parameters
+        ----------
+        e : int
+
+        Returns
+        -------
+        (int, int)
+
+        Raises
+        ------
+        TypeError
+            If the index is not an integer.
+        ValueError
+            If it is out of range.
+
+        Examples
+        --------
+        >>> from splinelab.mesh import square
+        >>> from splinelab.mesh.representations import HalfEdge
+        >>> h = HalfEdge.from_mesh(square(2.0))
+        >>> h.edge_vertices(0)
+        (0, 1)
+        """
 
     @abstractmethod
-    def face_edges(self, f: int) -> tuple[int, ...]: ...
+    def face_edges(self, f: int) -> tuple[int, ...]:
+        """The edges of face f, in cycle order.
+
+        Parameters
+        ----------
+        f : int
+
+        Returns
+        -------
+        tuple of int
+
+        Raises
+        ------
+        TypeError
+            If the index is not an integer.
+        ValueError
+            If it is out of range.
+
+        Examples
+        --------
+        >>> from splinelab.mesh import square
+        >>> from splinelab.mesh.representations import HalfEdge
+        >>> h = HalfEdge.from_mesh(square(2.0))
+        >>> h.face_edges(0)
+        (0, 1, 2, 3)
+        """
 
     @abstractmethod
-    def face_vertices(self, f: int) -> tuple[int, ...]: ...
+    def face_vertices(self, f: int) -> tuple[int, ...]:
+        """The vertices of face f, in cycle order.
+
+        Parameters
+        ----------
+        f : int
+
+        Returns
+        -------
+        tuple of int
+
+        Raises
+        ------
+        TypeError
+            If the index is not an integer.
+        ValueError
+            If it is out of range.
+
+        Examples
+        --------
+        >>> from splinelab.mesh import square
+        >>> from splinelab.mesh.representations import HalfEdge
+        >>> h = HalfEdge.from_mesh(square(2.0))
+        >>> h.face_vertices(0)
+        (0, 1, 2, 3)
+        """
 
     @abstractmethod
-    def move_vertex(self, v: int, xyz) -> None: ...
+    def move_vertex(self, v: int, xyz) -> None:
+        """Move vertex v to ``xyz`` (the work counts what the scheme must update).
+
+        Parameters
+        ----------
+        v : int
+        xyz : array_like, shape (dim,)
+
+        Returns
+        -------
+        None
+
+        Raises
+        ------
+        TypeError
+            If v is not an integer.
+        ValueError
+            If v is out of range or xyz has the wrong dimension.
+
+        Examples
+        --------
+        >>> from splinelab.mesh import square
+        >>> from splinelab.mesh.representations import HalfEdge
+        >>> h = HalfEdge.from_mesh(square(2.0))
+        >>> h.move_vertex(0, [0.0, 0.0, 1.0])
+        >>> h.position(0).tolist()
+        [0.0, 0.0, 1.0]
+        """
 
     def position(self, v: int) -> np.ndarray:
-        """A copy of the coordinates of vertex v (not counted as work)."""
+        """A copy of the coordinates of vertex v (not counted as work).
+
+        Parameters
+        ----------
+        v : int
+
+        Returns
+        -------
+        ndarray, shape (dim,)
+
+        Raises
+        ------
+        TypeError
+            If v is not an integer.
+        ValueError
+            If it is out of range.
+
+        Examples
+        --------
+        >>> from splinelab.mesh import square
+        >>> from splinelab.mesh.representations import HalfEdge
+        >>> h = HalfEdge.from_mesh(square(2.0))
+        >>> h.position(2).tolist()
+        [1.0, 1.0, 0.0]
+        """
         return self.vertices[self._v(v)].copy()
 
     # -- numbering-free keys -------------------------------------------------------------
     def edge_key(self, e: int) -> tuple[int, int]:
-        """Edge e as its vertex pair (a, b), a < b."""
+        """Edge e as its vertex pair (a, b), a < b: a name that does not depend on numbering.
+
+        Parameters
+        ----------
+        e : int
+
+        Returns
+        -------
+        (int, int)
+
+        Raises
+        ------
+        ValueError
+            If e is out of range.
+
+        Examples
+        --------
+        >>> from splinelab.mesh import square
+        >>> from splinelab.mesh.representations import HalfEdge
+        >>> h = HalfEdge.from_mesh(square(2.0))
+        >>> h.edge_key(1)
+        (1, 2)
+        """
         a, b = self.edge_vertices(e)
         return (a, b) if a < b else (b, a)
 
     def face_key(self, f: int) -> tuple[int, ...]:
-        """Face f as its vertex cycle rotated to start at the smallest vertex."""
+        """Face f as its vertex cycle rotated to start at the smallest vertex.
+
+        Parameters
+        ----------
+        f : int
+
+        Returns
+        -------
+        tuple of int
+
+        Raises
+        ------
+        ValueError
+            If f is out of range.
+
+        Examples
+        --------
+        >>> from splinelab.mesh import square
+        >>> from splinelab.mesh.representations import HalfEdge
+        >>> h = HalfEdge.from_mesh(square(2.0))
+        >>> h.face_key(0)
+        (0, 1, 2, 3)
+        """
         return cyclic_min_rotation(self.face_vertices(f))
 
     def find_edge(self, a: int, b: int) -> int:
-        """The id of the edge joining vertices a and b (ValueError if there is none)."""
+        """The id of the edge joining vertices a and b.
+
+        Parameters
+        ----------
+        a, b : int
+            Vertex indices.
+
+        Returns
+        -------
+        int
+
+        Raises
+        ------
+        ValueError
+            If there is no such edge.
+
+        Examples
+        --------
+        >>> from splinelab.mesh import square
+        >>> from splinelab.mesh.representations import HalfEdge
+        >>> h = HalfEdge.from_mesh(square(2.0))
+        >>> h.find_edge(1, 0)
+        0
+        """
         key = (min(a, b), max(a, b))
         for e in self.vertex_edges(self._v(a)):
             if self.edge_key(e) == key:
@@ -208,7 +569,29 @@ class Representation(ABC):
         raise ValueError(f"there is no edge between vertices {a} and {b}")
 
     def find_face(self, vertices) -> int:
-        """The id of the face with this vertex cycle (any rotation; ValueError if none)."""
+        """The id of the face with this vertex cycle (any rotation).
+
+        Parameters
+        ----------
+        vertices : sequence of int
+
+        Returns
+        -------
+        int
+
+        Raises
+        ------
+        ValueError
+            If there is no such face.
+
+        Examples
+        --------
+        >>> from splinelab.mesh import square
+        >>> from splinelab.mesh.representations import HalfEdge
+        >>> h = HalfEdge.from_mesh(square(2.0))
+        >>> h.find_face([2, 3, 0, 1])
+        0
+        """
         key = cyclic_min_rotation(vertices)
         for f in self.vertex_faces(self._v(key[0])):
             if self.face_key(f) == key:

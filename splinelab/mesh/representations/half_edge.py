@@ -68,8 +68,19 @@ class HalfEdge(Representation):
         return cls(mesh.vertices, *arrays)
 
     def to_mesh(self):
-        """The face-vertex mesh: each face's cycle from its ``face_half``, all faces at once
-        by following ``next`` (as many rounds as the largest face has corners)."""
+        """The face-vertex mesh: each face's cycle from its ``face_half``, all faces at once by
+        following ``next`` (as many rounds as the largest face has corners).
+
+        Returns
+        -------
+        Mesh
+
+        Examples
+        --------
+        >>> from splinelab.mesh import cube
+        >>> HalfEdge.from_mesh(cube()).to_mesh().canonical() == cube().canonical()
+        True
+        """
         n_f = self.n_faces
         start = self.face_half.astype(np.int64)
         sizes = np.zeros(n_f, dtype=np.int64)
