@@ -25,9 +25,9 @@ MODULES = [
     "splinelab", "splinelab.mesh.representations",
 ]
 
-# classes whose methods are not yet documented to the standard above, by module: this list
-# only shrinks (the curves and operations are done)
-PENDING_METHODS = {"splinelab.surfaces.patches"}
+# classes whose methods are not yet documented to the standard above, by module (empty:
+# every public method is documented; a module may only be listed while it is converted)
+PENDING_METHODS: set[str] = set()
 
 def public_callables(module_name):
     module = importlib.import_module(module_name)

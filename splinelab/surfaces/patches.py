@@ -87,14 +87,17 @@ class TensorPatch(Surface):
 
     @property
     def control_points(self) -> np.ndarray:
+        """The control net P_ij, shape (n_u, n_v, dim), read-only."""
         return self._net
 
     @property
     def degree_u(self) -> int:
+        """The degree along u."""
         return self._net.shape[0] - 1
 
     @property
     def degree_v(self) -> int:
+        """The degree along v."""
         return self._net.shape[1] - 1
 
     def _partial_grid(self, u, v, du, dv):
@@ -169,17 +172,79 @@ class BezierPatch(TensorPatch):
         return BezierPatch(net, extrapolate=self.extrapolate)
 
     def iso_u(self, u0):
-        """v -> Q(u0, v): a Bézier curve with control points sum_i B_i(u0) P_ij."""
+        """v -> Q(u0, v): a Bézier curve with control points sum_i B_i(u0) P_ij.
+
+        Parameters
+        ----------
+        v0 : float
+            A parameter in the domain.
+
+        Returns
+        -------
+        Bezier
+
+        Raises
+        ------
+        ValueError
+            If the parameter is outside the domain.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from splinelab.surfaces import BezierPatch
+        >>> u, v = np.meshgrid(np.linspace(0, 1, 3), np.linspace(0, 2, 3), indexing="ij")
+        >>> patch = BezierPatch(np.stack([u, v, u * v], -1))
+        >>> patch.iso_u(0.5)(0.5).tolist()
+        [0.5, 1.0, 0.5]
+        """
         w = self._row_weights(u0, True)
         return Bezier(np.tensordot(w, self._net, axes=(0, 0)))
 
     def iso_v(self, v0):
-        """u -> Q(u, v0): a Bézier curve with control points sum_j B_j(v0) P_ij."""
+        """u -> Q(u, v0): a Bézier curve with control points sum_j B_j(v0) P_ij.
+
+        Parameters
+        ----------
+        v0 : float
+            A parameter in the domain.
+
+        Returns
+        -------
+        Bezier
+
+        Raises
+        ------
+        ValueError
+            If the parameter is outside the domain.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from splinelab.surfaces import BezierPatch
+        >>> u, v = np.meshgrid(np.linspace(0, 1, 3), np.linspace(0, 2, 3), indexing="ij")
+        >>> patch = BezierPatch(np.stack([u, v, u * v], -1))
+        >>> patch.iso_v(1.0)(0.5).tolist()
+        [0.5, 2.0, 1.0]
+        """
         w = self._row_weights(v0, False)
         return Bezier(np.tensordot(self._net, w, axes=(1, 0)))
 
     def boundary(self):
-        """The four boundary curves (u=0, u=1, v=0, v=1) as Bézier curves of the edge rows."""
+        """The four boundary curves (u=0, u=1, v=0, v=1) as Bézier curves of the edge rows.
+
+        Returns
+        -------
+        list of Bezier
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from splinelab.surfaces import BezierPatch
+        >>> u, v = np.meshgrid(np.linspace(0, 1, 3), np.linspace(0, 2, 3), indexing="ij")
+        >>> patch = BezierPatch(np.stack([u, v, u * v], -1))
+        >>> [c(1.0).tolist() for c in patch.boundary()]
+        [[0.0, 2.0, 0.0], [1.0, 2.0, 2.0], [1.0, 0.0, 0.0], [1.0, 2.0, 2.0]]
+        """
         p = self._net
         return [Bezier(p[0]), Bezier(p[-1]), Bezier(p[:, 0]), Bezier(p[:, -1])]
 
@@ -242,18 +307,22 @@ class BSplinePatch(TensorPatch):
 
     @property
     def knots_u(self):
+        """The full knot vector along u, read-only."""
         return self._knots[0]
 
     @property
     def knots_v(self):
+        """The full knot vector along v, read-only."""
         return self._knots[1]
 
     @property
     def degree_u(self):
+        """The degree along u."""
         return self._degrees[0]
 
     @property
     def degree_v(self):
+        """The degree along v."""
         return self._degrees[1]
 
     def _basis_u(self, u):
@@ -269,12 +338,62 @@ class BSplinePatch(TensorPatch):
         return BSplinePatch(ku, kv, net, p, q, extrapolate=self.extrapolate)
 
     def iso_u(self, u0):
-        """v -> Q(u0, v): a BSpline on knots_v."""
+        """v -> Q(u0, v): a B-spline curve on knots_v.
+
+        Parameters
+        ----------
+        u0 : float
+            A parameter in the domain.
+
+        Returns
+        -------
+        BSpline
+
+        Raises
+        ------
+        ValueError
+            If the parameter is outside the domain.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from splinelab.surfaces import BSplinePatch
+        >>> u, v = np.meshgrid(np.linspace(0, 1, 3), np.linspace(0, 2, 3), indexing="ij")
+        >>> kv = [0, 0, 0, 1, 1, 1]
+        >>> patch = BSplinePatch(kv, kv, np.stack([u, v, u * v], -1), 2, 2)
+        >>> patch.iso_u(0.5)(0.5).tolist()
+        [0.5, 1.0, 0.5]
+        """
         w = self._row_weights(u0, True)
         return BSpline(self._knots[1], np.tensordot(w, self._net, axes=(0, 0)), self._degrees[1])
 
     def iso_v(self, v0):
-        """u -> Q(u, v0): a BSpline on knots_u."""
+        """u -> Q(u, v0): a B-spline curve on knots_u.
+
+        Parameters
+        ----------
+        v0 : float
+            A parameter in the domain.
+
+        Returns
+        -------
+        BSpline
+
+        Raises
+        ------
+        ValueError
+            If the parameter is outside the domain.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from splinelab.surfaces import BSplinePatch
+        >>> u, v = np.meshgrid(np.linspace(0, 1, 3), np.linspace(0, 2, 3), indexing="ij")
+        >>> kv = [0, 0, 0, 1, 1, 1]
+        >>> patch = BSplinePatch(kv, kv, np.stack([u, v, u * v], -1), 2, 2)
+        >>> patch.iso_v(1.0)(0.5).tolist()
+        [0.5, 2.0, 1.0]
+        """
         w = self._row_weights(v0, False)
         return BSpline(self._knots[0], np.tensordot(self._net, w, axes=(1, 0)), self._degrees[0])
 
@@ -329,18 +448,22 @@ class BicubicPatch(TensorPatch):
 
     @property
     def basis_matrix(self):
+        """The 4x4 cubic basis matrix M of Q(u, v) = U·M·G·Mᵀ·Vᵀ."""
         return self._matrix
 
     @property
     def geometry(self):
+        """The 4x4 geometry G (one row and column per constraint), shape (4, 4, dim)."""
         return self._net
 
     @property
     def degree_u(self) -> int:
+        """The degree along u (3)."""
         return 3
 
     @property
     def degree_v(self) -> int:
+        """The degree along v (3)."""
         return 3
 
     def _blend(self, t):
@@ -357,7 +480,21 @@ class BicubicPatch(TensorPatch):
         return self.to_bezier()._derivative(du, dv)
 
     def to_bezier(self) -> BezierPatch:
-        """The same patch as a bicubic Bézier patch: G_B = C·G·Cᵀ with C = M_B⁻¹·M."""
+        """The same patch as a bicubic Bézier patch: G_B = C·G·Cᵀ with C = M_B⁻¹·M.
+
+        Returns
+        -------
+        BezierPatch
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> import splinelab as sl
+        >>> g = np.random.default_rng(0).normal(size=(4, 4, 3))
+        >>> patch = sl.surfaces.BicubicPatch(g, "hermite")
+        >>> bool(np.allclose(patch.to_bezier()(0.3, 0.6), patch(0.3, 0.6)))
+        True
+        """
         c = np.linalg.solve(_basis.BEZIER, self._matrix)
         return BezierPatch(np.einsum("ai,ijd,bj->abd", c, self._net, c),
                            extrapolate=self.extrapolate)
@@ -408,30 +545,37 @@ class NURBSPatch(Surface):
 
     @property
     def control_points(self):
+        """The control net P_ij (not weighted), shape (n_u, n_v, dim), read-only."""
         return self._net
 
     @property
     def weights(self):
+        """The positive weights w_ij, shape (n_u, n_v), read-only."""
         return self._weights
 
     @property
     def homogeneous(self) -> BSplinePatch:
+        """The B-spline patch of (w P, w) one dimension up."""
         return self._h
 
     @property
     def degree_u(self) -> int:
+        """The degree along u."""
         return self._h.degree_u
 
     @property
     def degree_v(self) -> int:
+        """The degree along v."""
         return self._h.degree_v
 
     @property
     def knots_u(self):
+        """The full knot vector along u, read-only."""
         return self._h.knots_u
 
     @property
     def knots_v(self):
+        """The full knot vector along v, read-only."""
         return self._h.knots_v
 
     def _all_partials(self, u, v, grid, ku, kv):
