@@ -12,9 +12,8 @@ about five times slower.
 
 from __future__ import annotations
 
-import ctypes
-import glob
 import os
+from functools import lru_cache
 from typing import Any
 
 import numpy as np
@@ -27,8 +26,13 @@ class SingularMatrixError(ValueError):
     """The band matrix is singular (an exactly zero pivot)."""
 
 
+@lru_cache(maxsize=None)
 def _load_gbsv() -> tuple[Any, type] | None:
-    """numpy's bundled LAPACK ``dgbsv`` through LAPACKE (column major), or None."""
+    """numpy's bundled LAPACK ``dgbsv`` through LAPACKE (column major), or None; looked up
+    on the first solve, so that ``import splinelab`` does not search for the library."""
+    import ctypes  # late: start-up cost (benchmarks/bench_import.py)
+    import glob
+
     root = os.path.dirname(np.__file__)
     libs = sorted(glob.glob(os.path.join(root, os.pardir, "numpy.libs", "*openblas*"))
                   + glob.glob(os.path.join(root, ".dylibs", "*openblas*")))
@@ -53,7 +57,6 @@ def _load_gbsv() -> tuple[Any, type] | None:
     return None
 
 
-_GBSV = _load_gbsv()
 _COL_MAJOR = 102
 
 
@@ -94,14 +97,15 @@ def solve_column_band(ab: np.ndarray, rhs: np.ndarray, lower: int, upper: int) -
     >>> solve_column_band(ab, np.array([[1.0], [1.0]]), 1, 1).ravel().tolist()
     [1.0, 0.5]
     """
-    if _GBSV is None:
+    if _load_gbsv() is None:
         return _solve_cyclic_reduction(_row_storage(ab, lower, upper), rhs, lower, upper)
     return _solve_lapack(ab, rhs, lower, upper)
 
 
 def _solve_lapack(ab: np.ndarray, rhs: np.ndarray, lower: int, upper: int) -> np.ndarray:
-    assert _GBSV is not None
-    fn, int_t = _GBSV
+    gbsv = _load_gbsv()
+    assert gbsv is not None
+    fn, int_t = gbsv
     n = ab.shape[0]
     b = np.array(rhs.T, order="C")               # column-major (n, k) = C (k, n)
     ipiv: np.ndarray = np.empty(n, dtype=int_t)
@@ -136,7 +140,7 @@ def solve_band(band: Any, rhs: Any, lower: int, upper: int, *,
         raise ValueError(f"rhs must have {n} rows, got shape {b.shape}")
     vec = b.ndim == 1
     b2 = b.reshape(n, -1)
-    if _GBSV is not None and lapack:
+    if lapack and _load_gbsv() is not None:
         x = _solve_lapack(_lapack_storage(r, lower, upper), b2, lower, upper)
     else:
         x = _solve_cyclic_reduction(r, b2, lower, upper)

@@ -137,7 +137,8 @@ LIBRARY = pathlib.Path(sl.__file__).parent
 
 def test_the_library_imports_nothing_inside_functions():
     # no import circles closed by late imports; display code and lesson.py may import
-    # matplotlib and SymPy late (start-up cost)
+    # matplotlib and SymPy late, and _banded ctypes (start-up cost, bench_import.py)
+    allowed = {("_banded.py", "ctypes"), ("_banded.py", "glob")}
     late = []
     for path in LIBRARY.rglob("*.py"):
         rel = path.relative_to(LIBRARY).as_posix()
@@ -146,5 +147,6 @@ def test_the_library_imports_nothing_inside_functions():
         for node in ast.walk(ast.parse(path.read_text())):
             if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef)):
                 late += [f"{rel}:{n.lineno}" for n in ast.walk(node)
-                         if isinstance(n, (ast.Import, ast.ImportFrom))]
+                         if isinstance(n, ast.Import | ast.ImportFrom)
+                         and not any((rel, a.name) in allowed for a in n.names)]
     assert not late, late
