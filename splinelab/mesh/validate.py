@@ -18,7 +18,7 @@ from __future__ import annotations
 from collections import defaultdict
 from dataclasses import dataclass, field
 
-from .core import Mesh, edge_key, face_edges
+from .core import Mesh, check_mesh, edge_key, face_edges
 
 __all__ = ["MeshReport", "Problem", "validate", "PROBLEM_KINDS"]
 
@@ -104,6 +104,7 @@ class MeshReport:
 
     @property
     def ok(self) -> bool:
+        """True when validation found no problem."""
         return not self.problems
 
     @property
@@ -112,6 +113,18 @@ class MeshReport:
         return self.boundary_edges == 0 and self.manifold
 
     def kinds(self) -> set[str]:
+        """The kinds of problem found (e.g. {"non-manifold edge"}), empty when ok.
+
+        Returns
+        -------
+        set of str
+
+        Examples
+        --------
+        >>> from splinelab.mesh import cube, validate
+        >>> validate(cube()).kinds()
+        set()
+        """
         return {p.kind for p in self.problems}
 
     def _summary(self) -> str:
@@ -181,7 +194,7 @@ def _components(n_vertices: int, mesh: Mesh) -> tuple[int, list[int]]:
         r = find(face[0])
         for v in face[1:]:
             parent[find(v)] = r
-    first = {}
+    first: dict[int, int] = {}
     for f, face in enumerate(mesh.faces):
         first.setdefault(find(face[0]), f)
     return len(first), sorted(first.values())
@@ -241,11 +254,10 @@ def validate(mesh: Mesh) -> MeshReport:
     >>> r.ok, r.euler_characteristic, r.boundary_loops, r.genus
     (True, 1, 1, 0)
     """
-    if not isinstance(mesh, Mesh):
-        raise TypeError(f"mesh must be a splinelab.mesh.Mesh, got {type(mesh).__name__}")
+    check_mesh(mesh)
     problems: list[Problem] = []
     use = _faces_of_edges(mesh)
-    degree = defaultdict(int)
+    degree: defaultdict[int, int] = defaultdict(int)
     for a, b in use:
         degree[a] += 1
         degree[b] += 1
@@ -295,7 +307,7 @@ def validate(mesh: Mesh) -> MeshReport:
         problems.append(Problem("non-orientable", {"edge": witness},
                                 f"no choice of face orientations is consistent (the conflict "
                                 f"closes at edge {witness}, as on a Möbius strip)"))
-    seen = {}
+    seen: dict[frozenset[int], int] = {}
     for f, face in enumerate(mesh.faces):
         key = frozenset(face)
         if key in seen:

@@ -7,11 +7,14 @@ estimates differ by more than their share of the tolerance are halved again.
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
 
 from .._validate import as_count, as_parameters, as_real, check_in_domain
-from ..curves._measure import integrate_intervals, speed_function
-from ..curves.base import Curve
+from ..curves._measure import gauss, integrate_intervals, speed_function
+from ..curves.base import Curve, check_curve
+from ..geometry import curvature_vector_from
 
 
 class ArcLengthCurve(Curve):
@@ -48,8 +51,7 @@ class ArcLengthCurve(Curve):
     """
 
     def __init__(self, curve: Curve, *, n_table: int = 32, tol: float = 1e-12):
-        if not isinstance(curve, Curve):
-            raise TypeError(f"curve must be a splinelab Curve, got {type(curve).__name__}")
+        check_curve(curve)
         n_table = as_count(n_table, "n_table", minimum=1)
         tol = as_real(tol, "tol", positive=True)
         self._curve = curve
@@ -63,22 +65,42 @@ class ArcLengthCurve(Curve):
         if self.length == 0:
             raise ValueError("curve has zero length, so it has no arc-length parametrization")
         super().__init__((0.0, self.length), curve.dim)
-        self._nodes, self._weights = np.polynomial.legendre.leggauss(20)
 
-    def _length_from(self, lo, t):
+    def _length_from(self, lo: np.ndarray, t: np.ndarray) -> np.ndarray:
         """∫_lo^t |Q'| with a 20-point Gauss rule (lo, t within one table interval)."""
-        half = 0.5 * (t - lo)
-        x = (0.5 * (t + lo))[:, None] + half[:, None] * self._nodes
-        return half * (self._speed(x.ravel()).reshape(x.shape) @ self._weights)
+        return gauss(self._speed, np.broadcast_to(lo, t.shape), t, 20)
 
-    def parameter(self, s) -> np.ndarray:
-        """The original parameter t(s) with L(t) = s."""
+    def parameter(self, s: Any) -> np.ndarray:
+        """The original parameter t(s) with L(t) = s (Newton on the tabulated arc length,
+        safeguarded by bisection).
+
+        Parameters
+        ----------
+        s : float or array_like
+            Arc lengths in [0, length].
+
+        Returns
+        -------
+        float or ndarray, shape (m,)
+
+        Raises
+        ------
+        ValueError
+            If s is outside [0, length].
+
+        Examples
+        --------
+        >>> import splinelab as sl
+        >>> arc = sl.ops.arc_length_parametrize(sl.Bezier([[0.0, 0.0], [3.0, 4.0]]))
+        >>> round(float(arc.parameter(2.5)), 12)
+        0.5
+        """
         arr, scalar = as_parameters(s, "s")
         check_in_domain(arr, self._domain, "s")
         t = self._invert(arr)
         return t[0] if scalar else t
 
-    def _invert(self, s):
+    def _invert(self, s: np.ndarray) -> np.ndarray:
         s = np.clip(s, 0.0, self.length)
         i = np.clip(np.searchsorted(self._cum, s, side="right") - 1, 0, self._edges.size - 2)
         lo, hi = self._edges[i].copy(), self._edges[i + 1].copy()
@@ -100,10 +122,10 @@ class ArcLengthCurve(Curve):
             t = new
         return t
 
-    def _evaluate(self, s):
+    def _evaluate(self, s: np.ndarray) -> np.ndarray:
         return self._curve._evaluate(self._invert(s))
 
-    def _derivative(self):
+    def _derivative(self) -> Curve:
         return _ArcLengthDerivative(self, 1)
 
 
@@ -114,7 +136,7 @@ class _ArcLengthDerivative(Curve):
         self._arc, self._order = arc, order
         super().__init__(arc.domain, arc.dim)
 
-    def _evaluate(self, s):
+    def _evaluate(self, s: np.ndarray) -> np.ndarray:
         t = self._arc._invert(s)
         d1 = self._arc._d1._evaluate(t)
         speed = np.linalg.norm(d1, axis=1, keepdims=True)
@@ -122,15 +144,16 @@ class _ArcLengthDerivative(Curve):
         if self._order == 1:
             return tangent
         d2 = self._arc._d1.derivative()._evaluate(t)
-        return (d2 - np.sum(d2 * tangent, axis=1, keepdims=True) * tangent) / speed**2
+        return curvature_vector_from(d1, d2)
 
-    def _derivative(self):
+    def _derivative(self) -> Curve:
         if self._order >= 2:
             raise NotImplementedError("arc-length curves provide derivatives up to order 2")
         return _ArcLengthDerivative(self._arc, 2)
 
 
-def arc_length_parametrize(curve: Curve, *, n_table: int = 32, tol: float = 1e-12):
+def arc_length_parametrize(curve: Curve, *, n_table: int = 32,
+                           tol: float = 1e-12) -> ArcLengthCurve:
     """``curve`` reparametrized by arc length s in [0, L] (an `ArcLengthCurve`).
 
     Parameters
@@ -155,13 +178,13 @@ def arc_length_parametrize(curve: Curve, *, n_table: int = 32, tol: float = 1e-1
     return ArcLengthCurve(curve, n_table=n_table, tol=tol)
 
 
-def _check(curve):
-    if not isinstance(curve, Curve):
-        raise TypeError(f"curve must be a splinelab Curve, got {type(curve).__name__}")
+def _check(curve: Any) -> Curve:
+    check_curve(curve)
     return curve
 
 
-def arc_length(curve: Curve, t0=None, t1=None, *, tol: float = 1e-12) -> float:
+def arc_length(curve: Curve, t0: float | None = None, t1: float | None = None, *,
+               tol: float = 1e-12) -> float:
     """Length ∫_t0^t1 |Q'(t)| dt of ``curve`` (default: its whole domain); `Curve.arc_length`.
 
     Parameters
@@ -190,7 +213,8 @@ def arc_length(curve: Curve, t0=None, t1=None, *, tol: float = 1e-12) -> float:
     return _check(curve).arc_length(t0, t1, tol=tol)
 
 
-def nearest(curve: Curve, point, *, n_samples: int | None = None):
+def nearest(curve: Curve, point: Any, *,
+            n_samples: int | None = None) -> tuple[float, np.ndarray, float]:
     """(t, Q(t), distance) minimizing |Q(t) - point| over the domain; `Curve.nearest`.
 
     Parameters
