@@ -253,9 +253,12 @@ check(radius_bad.max() > 2.5, "the notes' version leaves the circle of radius 2 
 #
 # For $n$ points, direct evaluation calls $\sin$ and $\cos$ $n$ times each ($2n$ calls). The
 # recurrence calls each *once*. Each further point then costs **4 multiplications**, and
-# **2 additions** when the centre is the origin ($x c - y s$, $y c + x s$); with a centre,
-# the shift to and from it adds 4 more, **6 additions** in all. We count by running the
-# recurrence on numbers that count what is done to them:
+# **2 additions** when the centre is the origin ($x c - y s$, $y c + x s$). Written as the
+# notes write it, with the shift to the centre and back, a centre adds 4 more: 6 additions.
+# But the shift folds into two constants computed once: $x' = c\,x - s\,y + k_x$,
+# $y' = s\,x + c\,y + k_y$ with $k = C - R\,C$ ($R$ the rotation, $C$ the centre), so a circle
+# about any centre costs **4 multiplications and 4 additions** per point. We count by running
+# the recurrences on numbers that count what is done to them:
 
 # %% slideshow={"slide_type": "skip"}
 class Counted(float):
@@ -292,20 +295,32 @@ def step(x_, y_, c, s, cx=None, cy=None):
     return cx + (dx * c - dy * s), cy + (dy * c + dx * s)
 
 
-def count(n, centred):
+def step_folded(x_, y_, c, s, kx, ky):
+    """One rotation step about a centre with the shift folded into k = C − R·C."""
+    return x_ * c - y_ * s + kx, x_ * s + y_ * c + ky
+
+
+def count(n, centred, folded=False):
     Counted.reset()
     c, s = Counted.trig(np.cos, 2 * np.pi / (n - 1)), Counted.trig(np.sin, 2 * np.pi / (n - 1))
     cx, cy = (Counted(1.0), Counted(-0.5)) if centred else (None, None)
     px, py = (Counted(3.0), Counted(-0.5)) if centred else (Counted(2.0), Counted(0.0))
+    if folded:                                   # k = C − R·C, computed once before the loop
+        kx, ky = float(cx) - (float(c) * float(cx) - float(s) * float(cy)), \
+            float(cy) - (float(s) * float(cx) + float(c) * float(cy))
+    trail = []
     for _ in range(n - 1):
-        px, py = step(px, py, c, s, cx, cy)
-    return dict(Counted.tally), (float(px), float(py))
+        px, py = step_folded(px, py, c, s, kx, ky) if folded else step(px, py, c, s, cx, cy)
+        trail.append((float(px), float(py)))
+    return dict(Counted.tally), np.array(trail)
 
 # %% slideshow={"slide_type": "fragment"}
 n_pts = 1000
 origin, _ = count(n_pts, centred=False)
-centred, last = count(n_pts, centred=True)
-print("about the origin:", origin, "\nabout (1, -0.5): ", centred)
+centred, trail = count(n_pts, centred=True)
+folded, trail_folded = count(n_pts, centred=True, folded=True)
+print("about the origin:", origin, "\nabout (1, -0.5): ", centred,
+      "\nfolded, k once:  ", folded)
 
 # %% slideshow={"slide_type": "skip"} tags=["check"]
 steps = n_pts - 1
@@ -313,8 +328,13 @@ check_equal(origin, {"mul": 4 * steps, "add": 2 * steps, "trig": 2},
             "about the origin: 2 trig calls, then 4 multiplications and 2 additions per point")
 check_equal(centred, {"mul": 4 * steps, "add": 6 * steps, "trig": 2},
             "about a centre: 4 multiplications and 6 additions per point")
-check(origin["add"] != 4 * steps, "so '4 additions per point' is right for neither version")
-check_close(last, (3.0, -0.5), "after a full turn the point is back at its start", atol=1e-12)
+check_equal(folded, {"mul": 4 * steps, "add": 4 * steps, "trig": 2},
+            "about a centre, shift folded into k = C − R·C: 4 multiplications and 4 additions "
+            "per point")
+check_close(trail_folded, trail, "the folded recurrence visits the same 999 points",
+            atol=1e-12)
+check_close(trail[-1], (3.0, -0.5), "after a full turn the point is back at its start",
+            atol=1e-12)
 
 # %% [markdown] slideshow={"slide_type": "notes"}
 # The drift grows roughly linearly with the number of steps (each rotation adds a rounding
@@ -621,7 +641,8 @@ check("direction" in explorer.readout.value, "the readout shows the direction co
 # <details><summary>Answers</summary>
 #
 # 4. Two (one $\sin\Delta t$, one $\cos\Delta t$), plus $4 \cdot 359$ multiplications (and
-#    $2 \cdot 359$ additions about the origin, $6 \cdot 359$ about another centre).
+#    $2 \cdot 359$ additions about the origin, $4 \cdot 359$ about another centre once the
+#    shift is folded into constants).
 # 5. A parabola (or a degenerate pair of parallel lines).
 #
 # </details>

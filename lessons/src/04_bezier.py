@@ -430,10 +430,14 @@ check_close(e.basis_cursor.get_xdata()[0], 0.25, "the cursor sits at t = 1/4")
 #
 # Points on a line, evenly spaced, $P_i = P_0 + \frac{i}{n}(P_n - P_0)$: since
 # $\sum_i \frac{i}{n}B_{i,n}(t) = t$, the curve is $P_0 + t\,(P_n - P_0)$, the segment at
-# constant speed. Collinear *uneven* points give the segment at varying speed **only if the
-# inner points lie between $P_0$ and $P_n$** (the hull is then that segment). Otherwise the
-# curve leaves it: for $x$-coordinates $(0, 3, 3, 1)$ the cubic reaches $x = 2.375$ at $t = ½$,
-# beyond the end $x = 1$, and comes back.
+# constant speed. Collinear *uneven* points, with coordinate $x_i$ along the line: the curve
+# stays on the line and its coordinate is $x(t) = \sum_i x_i B_{i,n}(t)$, so it is **exactly the
+# segment $P_0P_n$ if and only if $x(t)$ stays between $x_0$ and $x_n$** for $t \in [0, 1]$
+# (traced once, without turning back, when $x(t)$ is monotone). Inner points between $P_0$ and
+# $P_n$ are a *sufficient* condition (the hull is then the segment), not a necessary one:
+# $x = (0, 1.2, 0.5, 1)$ has $P_1$ beyond the end and still traces the segment, monotonically.
+# Otherwise the curve leaves it: for $x = (0, 3, 3, 1)$ the cubic reaches $x = 2.375$ at
+# $t = ½$, beyond the end $x = 1$, and comes back.
 
 # %% slideshow={"slide_type": "skip"} tags=["check"]
 check(all(sp.expand(sum(sp.Rational(i, n) * sls.bernstein(n, i, t) for i in range(n + 1))) == t
@@ -453,6 +457,15 @@ x_out = sl.Bezier([[0.0], [3.0], [3.0], [1.0]])
 check_close(x_out(0.5), [2.375], "x = (0, 3, 3, 1): the curve is at x = 2.375 at t = ½")
 check(np.max(x_out(ts)) > 1 and np.isclose(x_out(1.0)[0], 1.0),
       "beyond the end x = 1, then back to it: collinear points alone do not give the segment")
+xs_mono = [0, sp.Rational(6, 5), sp.Rational(1, 2), 1]
+x_mono = sum(xi * sls.bernstein(3, i, t) for i, xi in enumerate(xs_mono))
+check(not 0 <= xs_mono[1] <= 1 and sp.solveset(x_mono.diff(t) <= 0, t, sp.Interval(0, 1))
+      == sp.EmptySet, "x = (0, 1.2, 0.5, 1): P₁ lies beyond the end, yet x′(t) > 0 on all of "
+      "[0, 1] (SymPy), so the curve runs from x = 0 to x = 1 once: the segment")
+x_lib = sl.Bezier([[float(v)] for v in xs_mono])(ts)[:, 0]
+check(np.all(np.diff(x_lib) > 0) and x_lib.min() == 0 and np.isclose(x_lib.max(), 1),
+      "the library's curve agrees: increasing, from 0 to 1; 'inner points between the ends' is "
+      "sufficient, not necessary")
 
 # %% [markdown] slideshow={"slide_type": "subslide"}
 # ## Closed curves and repeated points
@@ -527,8 +540,10 @@ check_equal(set(e.pixel_positions()), {"P0", "P1", "P2", "P3", "P4", "A", "B"},
 # <details><summary>Answer</summary>Only the first: the constant term of $Q$ is $Q(0) = P_0$.</details>
 #
 # 6. The four control points of a cubic lie on one line. Is the curve a segment?
-# <details><summary>Answer</summary>Only if the inner two lie between the outer two. Otherwise
-# it runs past an end and comes back, e.g. $x = (0, 3, 3, 1)$ reaches $2.375$.</details>
+# <details><summary>Answer</summary>Exactly when the coordinate along the line, $x(t)$, stays
+# between its end values. Inner points between the outer two guarantee it (sufficient), but
+# $x = (0, 1.2, 0.5, 1)$ works too; $x = (0, 3, 3, 1)$ runs past the end to $2.375$ and comes
+# back.</details>
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Exercise

@@ -27,8 +27,9 @@
 # 5. classify any joint with `splinelab.continuity.junction` and its exact twin
 #    `splinelab.symbolic.junction`.
 #
-# *Notation:* $n$ is the order of continuity; $k$ is always the $G^1$ ratio in $P' = k\,Q'$
-# (lesson 03's $k\,R$).
+# *Notation:* $n$ is the order of continuity; $k$ is always the $G^1$ ratio in $P' = k\,Q'$,
+# first curve's end tangent over second curve's start tangent. Lesson 03 writes it the other
+# way round, $Q_2'(0) = k\,Q_1'(1)$ (the second over the first), so its $k$ is our $1/k$.
 
 # %% [markdown] slideshow={"slide_type": "notes"}
 # Every piecewise curve in the course (Hermite and Bézier splines, B-splines) lives or dies by
@@ -117,8 +118,9 @@ def plot_pair_with_combs(ax, pieces, title, scale=0.5, n=40):
 # ### The student notes' $G^1$ paragraph
 #
 # The student notes define $G^1$ by $P'(t_2) = k\,Q'(t_1)$ with $k > 0$, and then, in the same
-# paragraph, repeat their $C^1$ sentence: "a junction is C1-continuous if … all their first
-# derivatives agree". That sentence is the definition of $C^1$, not of $G^1$, and it contradicts
+# paragraph, repeat their $C^1$ sentence: "A junction between two curves is said to be
+# C1-continuous if … all their first derivatives (dx/ds, dy/ds, dz/ds) agree at their
+# junction". That sentence is the definition of $C^1$, not of $G^1$, and it contradicts
 # the line before it. $G^1$ asks only for one **tangent direction**: equal unit tangents
 # $P'/|P'| = Q'/|Q'|$ (both nonzero), which is $P' = k\,Q'$ with $k > 0$. The derivatives
 # themselves may differ, as at every $G^1$ joint with $k \ne 1$.
@@ -130,6 +132,11 @@ g1_pair = join_g1(a, b0, 2.0)
 jg1 = junction(a, g1_pair)
 da, db = a.derivative()(1.0), g1_pair.derivative()(0.0)
 check(jg1.G >= 1 and np.isclose(jg1.ratio, 2.0), "join_g1 with k = 2 gives a G1 joint, P' = 2Q'")
+lesson03 = sl.Bezier(np.array([a.control_points[-1], a.control_points[-1] + 3 * (a.control_points[-1]
+                     - a.control_points[-2]), (7, 0), (9, 1)]))          # Q₂′(0) = 3·Q₁′(1)
+check_close(lesson03.derivative()(0.0), 3 * a.derivative()(1.0), "a joint written as in lesson "
+            "03: the second tangent is 3 times the first")
+check(np.isclose(junction(a, lesson03).ratio, 1 / 3), "here k = 1/3: lesson 03's k is our 1/k")
 check_close(da / np.linalg.norm(da), db / np.linalg.norm(db), "its unit tangents agree")
 check(not np.allclose(da, db) and jg1.C == 0,
       "but its first derivatives do not: the notes' 'all first derivatives agree' is C1, not G1")

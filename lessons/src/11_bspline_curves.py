@@ -56,7 +56,8 @@ t = sp.Symbol("t")
 # * the domain runs from $u_{k-1}$ to $u_{n+1}$: that is $n + 1 - (k - 1)$ = **$n - k + 2$ spans**,
 #   one polynomial segment each (when the knots there are distinct);
 # * $2 \le k \le n + 1$: at least a line; the largest order $k = n + 1$ leaves **exactly one**
-#   segment ($n - k + 2 = 1$), the Bézier curve of the $n + 1$ points.
+#   segment ($n - k + 2 = 1$). With open-uniform (clamped) knots that segment is the Bézier
+#   curve of the $n + 1$ points; with uniform knots it is not (it does not even start at $P_0$).
 
 # %% slideshow={"slide_type": "subslide"}
 def counts(n_points, k):
@@ -80,7 +81,13 @@ check(curve8.knots.size == 12 and len(curve8.to_bezier()) == 5,
       "a uniform cubic on 8 points has 12 knots and falls into 5 Bézier segments")
 one = sl.BSpline.clamped(rng.normal(size=(6, 2)), degree=5)
 check(counts(6, 6)["segments"] == 1 and len(one.to_bezier()) == 1,
-      "k = n + 1 (6 points, order 6) gives exactly one segment");
+      "k = n + 1 (6 points, order 6) gives exactly one segment")
+P4 = np.array([[0, 0], [1, 2], [3, 2], [4, 0.0]])
+one_uniform = sl.BSpline(np.arange(8.0), P4, 3)              # n = 3, k = 4 on knots 0 … 7
+check(one_uniform.domain == (3.0, 4.0) and not np.allclose(one_uniform(3.0), P4[0])
+      and np.allclose(one_uniform(3.0), (P4[0] + 4 * P4[1] + P4[2]) / 6),
+      "uniform knots 0 … 7, n = 3, k = 4: one segment, but it starts at (P₀ + 4P₁ + P₂)/6 = "
+      f"({one_uniform(3.0)[0]:.3f}, {one_uniform(3.0)[1]:.3f}), not at P₀: not the Bézier curve");
 
 
 # %% [markdown] slideshow={"slide_type": "slide"}
@@ -468,10 +475,13 @@ plt.show()
 #    that are active there, so each *segment* lies in the hull of its own $p + 1$ points, a
 #    much smaller region than the hull of the whole polygon.
 # 2. **Variation diminishing**: a straight line crosses the curve **at most** as often as it
-#    crosses the control polygon. The CAD chapter of the notes (property 7) says "equal to";
-#    that is wrong: most lines cross the polygon more often than the curve.
-# 3. **Lower degree stays closer to the polygon**: degree 1 *is* the polygon; each degree up
-#    averages over more points and pulls the curve further from the corners.
+#    crosses the control polygon (a theorem). The CAD chapter of the notes (property 7) says
+#    the two counts are equal; that is wrong: some lines cross the polygon more often than the
+#    curve (a minority of random lines, counted below).
+# 3. **Lower degree tends to stay closer to the polygon**: degree 1 *is* the polygon, and each
+#    degree up averages over more points, which *tends to* pull the curve further from the
+#    corners. A tendency, not a theorem: for many polygons the distance shrinks at some
+#    degree step (the frequency is measured below).
 # 4. **Repeated control points pull the curve**: stacking copies of $P_i$ pulls the curve
 #    towards it; with $p$ copies a degree-$p$ curve passes through it.
 
@@ -551,8 +561,10 @@ for _ in range(300):                                          # random lines thr
     on_curve, on_polygon = crossings(curve_pts @ normal - offset), crossings(P @ normal - offset)
     more += on_curve > on_polygon
     fewer += on_curve < on_polygon
-check_equal(more, 0, "variation diminishing: no line crosses the curve more often than the polygon")
-check(fewer > 0, f"'equal to' is wrong: {fewer} of 300 lines cross the polygon more often");
+check_equal(more, 0, "variation diminishing: none of 300 random lines crosses the curve more "
+            "often than the polygon")
+check(0 < fewer < 150, f"'equal' is wrong, for a minority of lines: {fewer} of 300 "
+      f"({fewer / 3:.0f} %) cross the polygon more often than the curve");
 
 # %% slideshow={"slide_type": "skip"} tags=["check"]
 from splinelab.geometry import segment_distances
@@ -566,8 +578,18 @@ def to_polygon(pts, poly):
 ts = np.linspace(0, 1, 2001)
 far = [to_polygon(sl.BSpline.clamped(P, d)(ts), P).max() for d in range(1, 8)]
 check(far[0] < 1e-12, "degree 1 is the polygon itself")
-check(np.all(np.diff(far) > 0), "the largest distance to the polygon grows with every degree "
-      f"({', '.join(f'{x:.2f}' for x in far[1:])})")
+check(np.all(np.diff(far) > 0), "for this polygon the largest distance to it grows with every "
+      f"degree ({', '.join(f'{x:.2f}' for x in far[1:])})")
+polygons, t_coarse = np.random.default_rng(111), np.linspace(0, 1, 501)
+grows, farther = 0, 0
+for _ in range(100):                                           # 100 random 8-point polygons
+    q = polygons.normal(size=(8, 2))
+    d = [to_polygon(sl.BSpline.clamped(q, deg)(t_coarse), q).max() for deg in range(1, 8)]
+    grows += bool(np.all(np.diff(d) > 0))
+    farther += d[-1] > d[1]
+check(farther > 50 and grows < 100, f"a tendency, not a theorem: over 100 random 8-point "
+      f"polygons degree 7 is farther from the polygon than degree 2 for {farther}, but the "
+      f"distance grows at every degree step for only {grows}")
 near = []
 for copies in (1, 2, 3):
     Pm = np.vstack([P[:3], *[P[3:4]] * copies, P[4:]])

@@ -155,6 +155,10 @@ check(np.all(weights >= 0) and np.allclose(weights.sum(axis=(2, 3)), 1.0),
 # Pick a control point with the *i*, *j* sliders and move it with *x*, *y*, *z*, or drag it in the
 # left panel: that is the net seen along the current view direction, so a drag moves the point
 # parallel to your screen. Turn the view with *elevation* and *azimuth*.
+#
+# Lift an inner point and watch the whole patch rise: every weight $B_i(u)B_j(v)$ is positive
+# inside the square, so Bézier control is **global**. (The Princeton COS 426 slides list "Local
+# control" among the properties of Bézier surfaces; that is wrong.)
 
 # %% slideshow={"slide_type": "subslide"}
 from splinelab.widgets.surfaces import ControlNetExplorer, view_axes
@@ -189,6 +193,12 @@ check_close(lift[2, 2], (4 / 9) ** 2, "Q(1/3, 1/3) rises by B₁(1/3)² = (4/9)�
 inner = lift[1:-1, 1:-1]
 check(np.all(inner > 0) and inner.min() < 0.05,
       "every interior point rises (B₁(u)B₁(v) > 0): Bézier control is global, though weak far away")
+b11 = 3 * u * (1 - u) ** 2 * 3 * v * (1 - v) ** 2                 # B₁(u) B₁(v), Bernstein
+check_close(lift, sp.lambdify((u, v), b11)(s[:, None], s[None, :]),
+            "the lift of P₁₁ is the weight B₁(u)B₁(v) on the whole 7 × 7 grid")
+check(sp.solveset(3 * u * (1 - u) ** 2 <= 0, u, sp.Interval.open(0, 1)) == sp.EmptySet,
+      "B₁(u) = 3u(1 − u)² > 0 on (0, 1) (SymPy), so B₁(u)B₁(v) > 0 on the open square: every "
+      "interior point moves, and the COS slides' 'local control' for Bézier surfaces is wrong")
 editor.set_view(30, 45)
 before = editor.net.copy()
 editor.drag("P", 0, editor.position("P", 0) + [0.5, 0.0])       # P00, sideways on screen
@@ -211,8 +221,10 @@ check_close(editor.net, net0, "the editor is back as it was", atol=1e-9);
 # * **C1**: in addition, each pair of control points on either side of an edge point is collinear
 #   with it and equidistant: $P^b_{1j} - P^b_{0j} = P^a_{3j} - P^a_{2j}$, so the cross derivatives
 #   $Q_u$ agree.
-# * **G1** needs one tangent plane along the whole edge. The notes say "collinear only". That is
-#   not enough: with $P^a_{3j} - P^a_{2j} = k_j\,(P^b_{1j} - P^b_{0j}) = k_j D_j$ the cross
+# * **G1** needs one tangent plane along the whole edge. The UCT notes give only the $C^1$
+#   rule (the two points "must be colinear with the edge point and each other and be
+#   equidistant from the edge point") and say nothing on $G^1$. The tempting guess, drop
+#   "equidistant" and keep collinear only, is not enough: with $P^a_{3j} - P^a_{2j} = k_j\,(P^b_{1j} - P^b_{0j}) = k_j D_j$ the cross
 #   derivatives are $3\sum_j B_j(v)\,k_j D_j$ and $3\sum_j B_j(v) D_j$, and for general $D_j$
 #   and unequal $k_j$ they leave the plane of the edge tangent in different directions.
 

@@ -97,9 +97,10 @@ check(np.all(np.diff(Q_turn[:, 0]) > 0), "the points are distinct: every paramet
 # %% [markdown] slideshow={"slide_type": "subslide"}
 # ### Three parametrizations, the same six points
 #
-# Uniform parameters give the three short chords as much parameter time as the long ones: the
-# curve rushes through them and **loops**. Chordal spacing does not loop but swings wide
-# after the long chord, well below the data. Centripetal does neither here.
+# Uniform parameters give the two short chords as much parameter time as the long ones: the
+# curve rushes through them and **loops**. Chordal spacing does not loop, but it strays from
+# the data: it dips below the lowest point in the first span, sags far below the data along
+# the long chord and overshoots above them after it. Centripetal does neither here.
 
 # %% slideshow={"slide_type": "fragment"}
 show_parametrizations(Q_turn)
@@ -123,7 +124,21 @@ curves = {par: fit.interpolate(Q_turn, 3, parametrization=par)(T) for par in fit
 check(self_intersects(curves["uniform"]), "uniform parameters: the interpolant loops")
 check(not self_intersects(curves["centripetal"]) and curves["centripetal"][:, 1].min() > -1e-9,
       "centripetal: no loop, and it never dips below the lowest data point")
-check(curves["chordal"][:, 1].min() < -0.5, "chordal: no loop, but it swings 0.5 below the data")
+chord_lengths = np.linalg.norm(np.diff(Q_turn, axis=0), axis=1)
+check_equal(np.flatnonzero(chord_lengths < 0.5).tolist(), [1, 2],
+            "two short chords, Q₁Q₂ and Q₂Q₃ (" + ", ".join(f"{c:.2f}" for c in chord_lengths)
+            + ")")
+chordal, u_chordal = curves["chordal"], fit.parameters(Q_turn, "chordal")
+check(not self_intersects(chordal), "chordal: no loop")
+first, long_chord = chordal[T < u_chordal[1]], chordal[(T > u_chordal[3]) & (T < u_chordal[4])]
+dip = first[first[:, 1].argmin()]
+check(dip[1] < -0.5 and dip[0] < Q_turn[1, 0], f"chordal: in the first span it dips to "
+      f"y = {dip[1]:.2f} (at x = {dip[0]:.2f}), below the lowest data point y = 0")
+check(long_chord[:, 1].min() < 1.0 < Q_turn[3:5, 1].min(), "along the long chord it sags to "
+      f"y = {long_chord[:, 1].min():.2f}, where both data points are at y ≥ 2")
+after = chordal[T > u_chordal[4]]
+check(after[:, 1].max() > Q_turn[:, 1].max() + 0.1, "after it, it overshoots to "
+      f"y = {after[:, 1].max():.2f}, above every data point (highest {Q_turn[:, 1].max():g})")
 chords = np.array([[0, 0], [3, 4], [3, 5], [3, 14.0]])           # chords 5, 1, 9
 check_close(fit.parameters(chords, "chordal"), [0, 5 / 15, 6 / 15, 1],
             "chordal parameters of chords 5, 1, 9 are 0, 5/15, 6/15, 1")
@@ -140,8 +155,10 @@ check_close(fit.parameters(chords, "centripetal"),
 # $$u_{j+p} = \frac1p \sum_{i=j}^{j+p-1} \bar u_i,\qquad j = 1, \dots, m - p$$
 #
 # (The NURBS Book, eq. 9.8). Then every parameter lies where its own basis function is
-# nonzero, $u_k < \bar u_k < u_{k+p+1}$ (the **Schoenberg–Whitney** condition), which is
-# exactly what makes the system solvable.
+# nonzero, $N_{k,p}(\bar u_k) \ne 0$ for every $k$ (the **Schoenberg–Whitney** condition),
+# which for increasing parameters is exactly what makes the system solvable. In terms of the
+# knots: $u_k \le \bar u_k \le u_{k+p+1}$, strict inside; at the two ends
+# $\bar u_0 = u_0 = 0$ and $\bar u_m = u_{m+p+1} = 1$, and there $N_{0,p}$ and $N_{m,p}$ are 1.
 
 # %% slideshow={"slide_type": "skip"} tags=["check"]
 u_demo = np.array([0, 0.1, 0.3, 0.6, 0.8, 1.0])
@@ -151,7 +168,15 @@ check_close(kv_demo, [0, 0, 0, 0, 1 / 3, 17 / 30, 1, 1, 1, 1],
 u_turn = fit.parameters(Q_turn, "centripetal")
 kv_turn = fit.averaging_knots(u_turn, 3)
 check(all(kv_turn[k] <= u_turn[k] <= kv_turn[k + 4] for k in range(len(u_turn))),
-      "Schoenberg–Whitney: u_k ≤ ū_k ≤ u_(k+p+1) for every data point");
+      "u_k ≤ ū_k ≤ u_(k+p+1) for every data point")
+m_turn = len(u_turn) - 1
+strict = [kv_turn[k] < u_turn[k] < kv_turn[k + 4] for k in range(len(u_turn))]
+check(strict == [False] + [True] * (m_turn - 1) + [False],
+      "the strict form u_k < ū_k < u_(k+p+1) holds inside and fails at both ends")
+N_turn = fit.collocation_matrix(u_turn, kv_turn, 3)
+check(np.all(np.diag(N_turn) > 0) and np.isclose(N_turn[0, 0], 1) and np.isclose(N_turn[-1, -1], 1)
+      and abs(np.linalg.det(N_turn)) > 1e-6,
+      "Schoenberg–Whitney: N_k,p(ū_k) ≠ 0 for all 6 points (1 at both ends), and N is invertible");
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Step 3: the interpolation system is banded
@@ -321,7 +346,8 @@ def show_smoothing():
 # ### Three weights on the same noisy samples
 #
 # 60 noisy samples of a sine, 30 control points: $\lambda = 0$ follows the noise, $\lambda = 1$
-# smooths it, $\lambda = 10^4$ is almost a straight segment.
+# smooths it, $\lambda = 10^4$ is much flatter but not yet straight: it still bows by about a
+# third of the sine's amplitude from its chord. Only $\lambda \to \infty$ gives a segment.
 
 # %% slideshow={"slide_type": "fragment"}
 show_smoothing()
@@ -333,7 +359,14 @@ check_close(smooth[0.0].control_points,
             fit.least_squares(Q_noisy, 30, interpolate_ends=False).control_points,
             "λ = 0 is the least-squares fit (all control points free)", atol=1e-9)
 rough = {v: np.abs(np.diff(s.control_points, n=2, axis=0)).max() for v, s in smooth.items()}
-check(rough[0.0] > rough[1.0] > rough[1e4], "a larger λ gives a straighter control polygon")
+check(rough[0.0] > rough[1.0] > rough[1e4], "λ = 0, 1, 10⁴: the largest second difference of "
+      "the control polygon shrinks")
+ends = smooth[1e4]([0.0, 1.0])
+along = smooth[1e4](T) - ends[0]
+chord_dir = (ends[1] - ends[0]) / np.linalg.norm(ends[1] - ends[0])
+bow = np.abs(along[:, 0] * chord_dir[1] - along[:, 1] * chord_dir[0]).max()
+check(0.2 < bow < 0.5, f"λ = 10⁴ is not straight: it bows {bow:.2f} from its chord, on data of "
+      "amplitude 1")
 truth = np.sin(smooth[1.0](u_noisy)[:, 0])
 check(np.abs(smooth[1.0](u_noisy)[:, 1] - truth).max()
       < np.abs(smooth[0.0](u_noisy)[:, 1] - np.sin(smooth[0.0](u_noisy)[:, 0])).max(),
@@ -367,13 +400,15 @@ check_close(e.curve(e.params), e.values("data"), "after a drag the interpolant s
 e.controls["method"].value = "least squares"
 e.controls["n_ctrl"].value = 5
 check(e.curve.n_ctrl == 5, "the slider sets 5 control points")
-check("5 control points" in e.readout_text and e.errors.max() > 0.1,
-      "least squares with 5 control points misses points, and the readout says by how much")
+check("5 control points" in e.readout_text and e.errors.max() > 0.1
+      and f"largest error = {e.errors.max():.4f}" in e.readout_text,
+      "least squares with 5 control points misses points, and the readout gives the largest "
+      "error")
 e.controls["method"].value = "smoothing"
 e.controls["log_lam"].value = 4.0
 check("λ = 1e+04" in e.readout_text, "the readout shows λ = 1e+04")
 check(np.abs(np.diff(e.curve.control_points, n=2, axis=0)).max() < 0.05,
-      "smoothing with λ = 10⁴: the control polygon is almost straight")
+      "smoothing with λ = 10⁴: every second difference of the control polygon is below 0.05")
 e.controls["method"].value = "least squares"
 e.controls["n_ctrl"].value = 6
 
@@ -416,8 +451,10 @@ check(isinstance(ours, sl.BSpline), "fits are ordinary splinelab BSpline curves"
 # <details><summary>Answers</summary>
 #
 # 1. 30 control points and $30 + 3 + 1 = 34$ knots (4 zeros, 26 averages, 4 ones).
-# 2. The chord is 0, so the two points get the same parameter; two equal rows make $N$
-#    singular (and the curve cannot be at two places at once).
+# 2. The chord is 0, so the two points get the same parameter, two rows of $N$ are equal and
+#    $N$ is singular. The system is still consistent (both rows ask for the same point), but it
+#    no longer fixes the control points: infinitely many curves fit. (And chordal parameters
+#    would divide by that zero chord.)
 # 3. 8: $P_1, \dots, P_8$; $P_0$ and $P_9$ are the end data points.
 # 4. The least-squares fit whose control points lie equally spaced on a line (the only
 #    polygons with zero second differences), so the curve runs along a straight segment, placed
@@ -429,8 +466,21 @@ check(isinstance(ours, sl.BSpline), "fits are ordinary splinelab BSpline curves"
 q30 = np.cumsum(np.random.default_rng(30).uniform(0.5, 1, (30, 2)), axis=0)
 c30 = fit.interpolate(q30, 3)
 check((c30.n_ctrl, c30.knots.size) == (30, 34), "answer 1: 30 control points, 34 knots")
-check(fit.least_squares(Q_wave, 10, 3).control_points[1:-1].shape[0] == 8,
-      "answer 3: 8 free control points")
+ten = fit.least_squares(Q_wave, 10, 3)
+N_ten, r_ten = fit.collocation_matrix(u_wave, ten.knots, 3), Q_wave - ten(u_wave)
+check(np.allclose(ten.control_points[[0, -1]], Q_wave[[0, -1]])
+      and np.abs(N_ten[:, 1:-1].T @ r_ten).max() < 1e-10
+      and np.abs(N_ten[:, [0, -1]].T @ r_ten).max() > 1e-3,
+      "answer 3: the ends are the data's ends and the normal equations hold for the 8 inner "
+      "points only: 8 unknowns")
+u_twice = np.array([0, 0.2, 0.4, 0.4, 0.7, 1.0])            # two points with one parameter
+N_twice = fit.collocation_matrix(u_twice, fit.averaging_knots(u_twice, 3), 3)
+Q_twice = Q_turn.copy()
+Q_twice[3] = Q_twice[2]
+check(np.linalg.matrix_rank(N_twice) == 5
+      and np.linalg.matrix_rank(np.column_stack([N_twice, Q_twice])) == 5,
+      "answer 2: a repeated parameter makes N singular (rank 5 of 6), and with the same point "
+      "twice the system is consistent")
 flat = fit.smoothing(Q_noisy, 30, 1e10)
 check(np.abs(np.diff(flat.control_points, n=2, axis=0)).max() < 1e-4,
       "answer 4: at λ = 10¹⁰ the control points are (numerically) equally spaced on a line");
