@@ -253,8 +253,9 @@ Q_s = T * M_H * sp.Matrix([[0, 0], [3, 0], [s_ / sp.sqrt(2), s_ / sp.sqrt(2)],
                            [s_ / sp.sqrt(2), -s_ / sp.sqrt(2)]])
 check_equal(sp.solve(Q_s.diff(t).subs(t, sp.Rational(1, 2))[0], s_), [9 * sp.sqrt(2)],
             "Q'(1/2) = 0 exactly at s = 9√2 (the cusp)")
-check(not crosses_itself(family[4.0]) and not crosses_itself(sl.Hermite((0, 0), (3, 0),
-      12.6 * u0, 12.6 * u1)), "below 9√2 the symmetric curve does not cross itself")
+below_cusp = np.linspace(0.05, 9 * np.sqrt(2) - 0.05, 120)
+check(not any(crosses_itself(sl.Hermite((0, 0), (3, 0), s * u0, s * u1)) for s in below_cusp),
+      "for 120 lengths from 0.05 to 9√2 − 0.05 the symmetric curve never crosses itself")
 check(crosses_itself(sl.Hermite((0, 0), (3, 0), 12.8 * u0, 12.8 * u1)) and
       crosses_itself(family[20.0]), "above 9√2 it loops (|R| = 12.8 and 20)")
 

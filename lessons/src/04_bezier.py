@@ -251,6 +251,13 @@ explorer
 # so $Q'(0) = n(P_1 - P_0)$ and $Q'(1) = n(P_n - P_{n-1})$: the curve leaves along the first leg
 # of the polygon with $n$ times its length. (The notes say "tangent to $P_1 - P_0$": right in
 # direction; the factor $n$ is the length.)
+#
+# Only the two end points are interpolated. The Skidmore slides say "Hermite and Bezier curves
+# interpolate the points (that is, the curves go through the points)": right for Hermite
+# curves, wrong for Bézier curves, whose inner control points are in general off the curve.
+# (History, while we are at the notes: the UCT slides date the curves to "the early 70's".
+# De Casteljau found his algorithm at Citroën in 1959, Bézier published his at Renault in
+# the early 1960s.)
 
 # %% slideshow={"slide_type": "skip"} tags=["check"]
 ok_ends = ok_hodo = True
@@ -272,6 +279,11 @@ check_close([c(0.0), c(1.0)], [pts[0], pts[-1]], "the explorer's curve starts at
 check_close([c.derivative()(0.0), c.derivative()(1.0)],
             [4 * np.subtract(pts[1], pts[0]), 4 * np.subtract(pts[4], pts[3])],
             "its end tangents are 4(P₁ − P₀) and 4(P₄ − P₃)")
+gap_inner = np.linalg.norm(c(np.linspace(0, 1, 4001))[:, None] - np.asarray(pts)[None, 1:-1],
+                           axis=2).min(axis=0)
+check(np.all(gap_inner > 0.05), "none of its 3 inner control points is on the curve (nearest "
+      "distances " + ", ".join(f"{g:.2f}" for g in gap_inner) + "): a Bézier curve does not "
+      "interpolate its points")
 
 # %% [markdown] slideshow={"slide_type": "subslide"}
 # ## Convex hull and partition of unity

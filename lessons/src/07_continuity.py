@@ -316,8 +316,14 @@ check(all(np.allclose(base_p, bq) for bq, _ in combs) and not np.allclose(tip_p,
 # $P'\times P''/|P'|^3 = Q'\times Q''/|Q'|^3$ (the vector $\kappa B$). The cross product ignores
 # the tangential part of $P''$, so it accepts any $\beta_2$, as it should. But on its own it also
 # accepts a *corner* between two pieces bending equally (two straight lines, say): it is a
-# correct $G^2$ criterion only together with $G^1$. Its follow-up $Q'' = (\alpha_2/\alpha_1)^2 P''$ is
-# the special case $\beta_2 = 0$: sufficient, not necessary.
+# correct $G^2$ criterion only together with $G^1$, and the chapter does apply it after its
+# slope condition. Its follow-up $Q'' = (\alpha_2/\alpha_1)^2 P''$ is the special case
+# $\beta_2 = 0$: sufficient, not necessary.
+#
+# The chapter's real slip is in the names. Its slope condition $P_1'(a) = \alpha_1 T$,
+# $P_2'(0) = \alpha_2 T$ with arbitrary constants $\alpha_1, \alpha_2$ is what it calls
+# "C 1 continuity", and curvature continuity on top of it "C 2 continuity". With
+# $\alpha_1 \ne \alpha_2$ the derivatives differ: these are $G^1$ and $G^2$.
 
 # %% slideshow={"slide_type": "skip"} tags=["check"]
 check(cross_curvature_condition(Pn, Qbn) and not cross_curvature_condition(Pn, Qan),
@@ -327,6 +333,9 @@ line2 = sl.PowerCurve([[0, 1], [1, 0]])                   # (1, t): a right angl
 jc = junction(line1, line2)
 check(cross_curvature_condition(line1, line2) and jc.G == 0 and jc.C == 0,
       "but it also accepts a right-angle corner between two lines (κB = 0 on both): needs G1")
+check(jg1.G >= 1 and jg1.C == 0 and np.isclose(np.linalg.norm(da) / np.linalg.norm(db), 2),
+      "slope continuity with α₁ = 2α₂ (the join_g1 pair above): G1, and not C1 as the chapter "
+      "calls it")
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Curvature combs

@@ -296,6 +296,10 @@ check(ok_junction, "and junction confirms C1, G1, C2 and G2 (with the chosen k a
 #
 # **4. The Hermite slides** join $[P_1, P_4, R_1, R_4]$ to $[P_4, P_7, k_S R_4, R_7]$, that is
 # $Q'(0) = k_S\,P'(1)$: their $k_S$ is the reciprocal of ours, $k = 1/k_S$.
+#
+# **5. The CAD chapter** (§2.4.2) says that for $C^1$ the last leg of the first polygon and
+# the first leg of the second must "form a straight line". Collinear legs give only $G^1$;
+# $C^1$ needs equal legs, $3(p_3 - p_2) = 3(q_1 - q_0)$.
 
 # %% slideshow={"slide_type": "skip"} tags=["check"]
 P_, Q_typo = np.array([(0, 0), (1, 1), (2, 1), (3, 0)], float), np.zeros((4, 2))
@@ -307,6 +311,11 @@ check(np.allclose(P_[3] - P_[2], Q_typo[1] - Q_typo[3]) and j_typo.C == 0 and j_
 Q_ok = Q_typo.copy()
 Q_ok[1] = Q_ok[0] + (P_[3] - P_[2])
 check(junction(sl.Bezier(P_), sl.Bezier(Q_ok)).C >= 1, "with p₃ − p₂ = q₁ − q₀ it is C1")
+Q_line = Q_ok.copy()
+Q_line[1] = Q_line[0] + 0.5 * (P_[3] - P_[2])            # collinear legs, half as long
+j_line = junction(sl.Bezier(P_), sl.Bezier(Q_line))
+check(j_line.G >= 1 and j_line.C == 0,
+      "5: legs on one straight line but of lengths 2 : 1 give G1, not C1")
 Q_g1 = join_g1(sl.Bezier(P_), sl.Bezier(Q_ok), 2.0).control_points
 check_close(P_[3] - P_[2], 2.0 * (Q_g1[1] - Q_g1[0]), "2: G1 with k = 2 is p₃ − p₂ = 2(q₁ − q₀)")
 Q_prop = join_c1(sl.Bezier(P_), sl.Bezier(Q_ok)).control_points.copy()

@@ -67,6 +67,25 @@ t = sp.Symbol("t")  # the same symbol splinelab.symbolic uses
 # by one span and raises the smoothness by one. The notes call p + 1 the *order* k; we keep
 # the degree p everywhere in code.
 
+# %% [markdown] slideshow={"slide_type": "subslide"}
+# ### Why the box is half open
+#
+# The CAD chapter (Eq. 2.52) defines the box on the *closed* span, $N_{i,1} = 1$ for
+# $t_i \le t \le t_{i+1}$ (its order-1 function is our degree 0). Then at an interior knot two
+# boxes are 1 at once, and the basis sums to 2 there instead of 1. With half-open spans
+# $[u_i, u_{i+1})$ each parameter lies in exactly one span; only the very last span is closed,
+# so that the domain's right end is covered.
+
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+knots_box = [0, 1, 2, 3]
+closed = [int(knots_box[i] <= 1 <= knots_box[i + 1]) for i in range(3)]
+half_open = [int(knots_box[i] <= 1 < knots_box[i + 1]) for i in range(3)]
+check(sum(closed) == 2 and sum(half_open) == 1,
+      "at the interior knot t = 1: closed boxes sum to 2 (Eq. 2.52 as printed), half-open to 1")
+check_close(sl.basis.bspline_basis(knots_box, 0, np.array([0.0, 1.0, 2.0, 2.5, 3.0])).sum(axis=1),
+            np.ones(5), "the library's degree-0 basis sums to 1 at every knot, the last end "
+            "included");
+
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Cox–de Boor step by step, in SymPy
 #

@@ -58,6 +58,10 @@ t = sp.Symbol("t")
 # * $2 \le k \le n + 1$: at least a line; the largest order $k = n + 1$ leaves **exactly one**
 #   segment ($n - k + 2 = 1$). With open-uniform (clamped) knots that segment is the Bézier
 #   curve of the $n + 1$ points; with uniform knots it is not (it does not even start at $P_0$).
+#
+# The student decks say that for a cubic "the knots are “n+4”". With $n + 1$ points and
+# $k = 4$ that is one short: $n + k + 1 = n + 5$, and the deck's own next line counts
+# $7 + 4 + 1 = 12$ knots for its eight points, not $7 + 4 = 11$.
 
 # %% slideshow={"slide_type": "subslide"}
 def counts(n_points, k):
@@ -79,6 +83,9 @@ check_equal(c8, {"n": 7, "degree": 3, "knots": 12, "segments": 5},
 curve8 = sl.BSpline.uniform(rng.normal(size=(8, 2)), degree=3)
 check(curve8.knots.size == 12 and len(curve8.to_bezier()) == 5,
       "a uniform cubic on 8 points has 12 knots and falls into 5 Bézier segments")
+check(all(sl.BSpline.clamped(rng.normal(size=(m, 2)), 3).knots.size == (m - 1) + 5
+          for m in range(4, 30)),
+      "cubic B-splines on 4 … 29 points (n = 3 … 28): always n + 5 knots, never the decks' n + 4")
 one = sl.BSpline.clamped(rng.normal(size=(6, 2)), degree=5)
 check(counts(6, 6)["segments"] == 1 and len(one.to_bezier()) == 1,
       "k = n + 1 (6 points, order 6) gives exactly one segment")

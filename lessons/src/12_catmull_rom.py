@@ -218,6 +218,11 @@ check_close(e.values("points"), P, "explorer back as it was");
 # $\ge 0$ summing to 1). Catmull–Rom weights can be **negative**: on the square
 # $P_0 = (0,0), P_1 = (0,1), P_2 = (1,1), P_3 = (1,0)$ the segment from $P_1$ to $P_2$ bulges
 # above $y = 1$, outside the hull of all four points.
+#
+# So "affine combination" does not imply "inside the convex hull", as the UCT slides argue
+# ("Curve is an affine combination of the control points and so lies inside the convex
+# hull"). An affine combination has weights summing to 1, which gives affine invariance; the
+# hull needs the weights to be nonnegative as well. Catmull–Rom's sum to 1 and include $-1/16$.
 
 # %% slideshow={"slide_type": "fragment"}
 sq = np.array([[0, 0], [0, 1], [1, 1], [1, 0.0]])
@@ -232,7 +237,9 @@ check(np.isclose(y_mid, 1.125) and y_mid > sq[:, 1].max(), "y(1/2) = 1.125 > 1: 
 y_exact = (T * M_cr * sp.Matrix(sq[:, 1].astype(int)))[0]
 check_equal(y_exact, 1 + t * (1 - t) / 2, "exactly y(t) = 1 + t(1 − t)/2, above 1 inside the segment")
 check_equal(weights[0].subs(t, sp.Rational(1, 2)), sp.Rational(-1, 16),
-            "the first blending function is −1/16 at t = 1/2: a negative weight");
+            "the first blending function is −1/16 at t = 1/2: a negative weight")
+check_equal(sp.expand(sum(weights)), 1, "and the four weights sum to 1: an affine combination "
+            "that leaves the hull");
 
 
 # %% [markdown] slideshow={"slide_type": "slide"}

@@ -339,7 +339,12 @@ check_close(sl.NURBS(k9, P9, w9, 2)(ts), sl.NURBS(k9, P9, 7 * w9, 2)(ts),
 check_close(sl.NURBS.conic_arc((0, 0), (1, 2), (2, 0), 1.0)(ts / 4),
             sl.Bezier([[0, 0], [1, 2], [2, 0]])(ts / 4),
             "answer 2: w = 1 is the quadratic Bézier curve (a parabola)", atol=1e-13)
-check_equal(sp.cos(sp.pi / 4), sp.sqrt(2) / 2, "answer 3: cos 45° = √2/2, the circle's weight");
+w_, t_ = sp.symbols("w t", positive=True)
+den = (1 - t_) ** 2 + 2 * w_ * t_ * (1 - t_) + t_**2               # arc (1,0) → (1,1) → (0,1)
+x_, y_ = ((1 - t_) ** 2 + 2 * w_ * t_ * (1 - t_)) / den, (2 * w_ * t_ * (1 - t_) + t_**2) / den
+on_circle = sp.Poly(sp.numer(sp.together(x_**2 + y_**2 - 1)), t_).coeffs()
+check_equal(sp.solve(on_circle, w_), [(sp.sqrt(2) / 2,)],
+            "answer 3: x² + y² = 1 for every t only for w = √2/2 = cos 45° (SymPy)");
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Exercise

@@ -385,7 +385,11 @@ for _ in range(8):                                         # additions only
 exact = [float(cubic.subs(coef).subs(t, k * step)) for k in range(9)]
 check_close(walked, exact, "answer 1: three additions per point walk the cubic exactly",
             atol=1e-12)
-check_equal((2**3 - 1) - (2**1 - 1), 6, "answer 3: 7 − 1 = 6 extra vertices")
+fine_edge = set(np.linspace(0, 1, 2**3 + 1)[1:-1].tolist())        # split 3 times
+coarse_edge = set(np.linspace(0, 1, 2**1 + 1)[1:-1].tolist())      # split once
+check(len(fine_edge) == 7 and coarse_edge <= fine_edge and len(fine_edge - coarse_edge) == 6,
+      "answer 3: the fine side has 7 interior edge vertices, one of them the coarse side's "
+      "only one: 6 extra")
 one = AdaptiveTessellation(BezierPatch(bumpy), 0.02)
 check(one.cracks().size > 0, "answer 2: one adaptively refined patch has cracks of its own");
 

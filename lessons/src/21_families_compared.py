@@ -115,7 +115,8 @@ bs_ends = C["B-spline"]([0.0, 1.0])
 entry(row, "B-spline", "ends (clamped)", np.allclose(bs_ends, P[[0, -1]])
       and not on_curve(C["B-spline"], P[1:-1]).any(), "it ends at P_n, the last point")
 entry(row, "Catmull–Rom", "inner points", np.allclose(C["Catmull–Rom"](np.arange(5.0)), P[1:-1]))
-entry(row, "NURBS", "ends (clamped)", np.allclose(C["NURBS"]([0.0, 1.0]), P[[0, -1]]));
+entry(row, "NURBS", "ends (clamped)", np.allclose(C["NURBS"]([0.0, 1.0]), P[[0, -1]])
+      and not on_curve(C["NURBS"], P[1:-1]).any(), "and none of the 5 inner points");
 
 # %% slideshow={"slide_type": "skip"} tags=["check"]
 def inside(points, q, tol=1e-9):
@@ -126,22 +127,23 @@ def inside(points, q, tol=1e-9):
 
 
 rng = np.random.default_rng(21)
-random_sets = [rng.normal(size=(7, 2)) for _ in range(12)]
+random_sets = [rng.normal(size=(7, 2)) for _ in range(200)]
 row = "convex hull"
 entry(row, "power", "no", not inside(samples(C["power"]), P[:4]))
 entry(row, "Hermite", "no", not inside(samples(C["Hermite"]), P),
       "the tangents push it out of the hull of its points")
 entry(row, "Bézier", "yes", all(inside(samples(sl.Bezier(q)), q) for q in random_sets),
-      "12 random polygons")
+      "200 random polygons")
 strong = all(inside(sl.BSpline.clamped(q, 3)(np.linspace(k / 4, (k + 1) / 4, 50)), q[k:k + 4])
              for q in random_sets for k in range(4))
-entry(row, "B-spline", "yes, per span", strong, "each span inside the hull of its 4 points")
+entry(row, "B-spline", "yes, per span", strong,
+      "200 random polygons, each span inside the hull of its 4 points")
 square = np.array([[0, 0], [0, 1], [1, 1], [1, 0.0]])
 entry(row, "Catmull–Rom", "no", sl.CatmullRom(square)(0.5)[1] > 1,
       "on a square it bulges to y = 1.125")
 entry(row, "NURBS", "yes (weights > 0)", all(
     inside(samples(sl.NURBS(sl.BSpline.clamped(q, 3).knots, q, rng.uniform(0.2, 5, 7), 3)), q)
-    for q in random_sets));
+    for q in random_sets), "200 random polygons, random weights in [0.2, 5]");
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Subdivision, continuity, degree
@@ -205,7 +207,9 @@ entry(row, "Bézier", "points − 1", C["Bézier"].degree == len(P) - 1)
 entry(row, "B-spline", "free (≤ points − 1)",
       [sl.BSpline.clamped(P, d).degree for d in range(1, 7)] == list(range(1, 7)))
 entry(row, "Catmull–Rom", "3", C["Catmull–Rom"].coefficients.shape[1] - 1 == 3)
-entry(row, "NURBS", "free (≤ points − 1)", C["NURBS"].degree == 3);
+entry(row, "NURBS", "free (≤ points − 1)",
+      [sl.NURBS(sl.BSpline.clamped(P, d).knots, P, [1, 2, 0.5, 1, 3, 1, 1], d).degree
+       for d in range(1, 7)] == list(range(1, 7)), "degrees 1 … 6 on the 7 points");
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Local control and invariance
@@ -230,7 +234,8 @@ row = "local control"
 entry(row, "power", "no", moved_pieces(lambda q: sl.PowerCurve(q[:4]), quarters) == 4,
       "one coefficient moves every quarter")
 entry(row, "Hermite", "2 segments",
-      moved_pieces(lambda q: sl.HermiteSpline(q, tangents), np.arange(7.0)) == 2,
+      moved_pieces(lambda q: sl.HermiteSpline(q, tangents), np.arange(7.0)) == 2
+      and moved_pieces(sl.CubicSpline, np.arange(7.0)) == 6,
       "tangents held fixed; the natural spline moves all 6")
 entry(row, "Bézier", "no", moved_pieces(sl.Bezier, np.linspace(0, 1, 7)) == 6)
 entry(row, "B-spline", "degree + 1 spans", moved_pieces(lambda q: sl.BSpline.clamped(q, 3), quarters)
@@ -240,9 +245,11 @@ entry(row, "B-spline", "degree + 1 spans", moved_pieces(lambda q: sl.BSpline.cla
 entry(row, "Catmull–Rom", "4 segments",
       moved_pieces(sl.CatmullRom, np.arange(5.0)) == 4
       and moved_pieces(lambda q: sl.CatmullRom(np.vstack([q, q[-1] + 1])), np.arange(6.0)) == 4)
+longer = lambda q: np.vstack([q, q[-1] + (1, 0), q[-1] + (2, 1), q[-1] + (3, 0)])  # 10 points
 entry(row, "NURBS", "degree + 1 spans", moved_pieces(
-    lambda q: sl.NURBS(sl.BSpline.clamped(q, 3).knots, q, [1, 2, 0.5, 1, 3, 1, 1], 3),
-    quarters) == 4);
+    lambda q: sl.NURBS(sl.BSpline.clamped(longer(q), 3).knots, longer(q),
+                       [1, 2, 0.5, 1, 3, 1, 1, 2, 1, 1], 3), np.linspace(0, 1, 8)) == 4,
+      "10 points, 7 spans: moving P₃ changes 4 of them");
 
 # %% slideshow={"slide_type": "skip"} tags=["check"]
 A, b = np.array([[1.5, 0.7], [-0.3, 0.8]]), np.array([2.0, -1.0])
@@ -258,10 +265,18 @@ entry(row, "power", "only with its own rule",
 entry(row, "Hermite", "yes (tangents by A)", np.allclose(
     sl.HermiteSpline(Pm, tangents @ A.T)(np.linspace(0, 6, 60)),
     C["Hermite"](np.linspace(0, 6, 60)) @ A.T + b))
-for fam in ("Bézier", "B-spline", "Catmull–Rom", "NURBS"):
+for fam in ("Bézier", "B-spline", "NURBS"):
     lo, hi = C[fam].domain
     tt = np.linspace(lo, hi, 60)
     entry(row, fam, "yes", np.allclose(mapped[fam](tt), C[fam](tt) @ A.T + b))
+tt = np.linspace(0, 4, 200)
+defect = {par: np.abs(sl.CatmullRom(Pm, parametrization=par)(tt)
+                      - sl.CatmullRom(P, parametrization=par)(tt) @ A.T - b).max()
+          for par in ("uniform", "centripetal", "chordal")}
+entry(row, "Catmull–Rom", "uniform only", defect["uniform"] < 1e-12 and min(
+    defect["centripetal"], defect["chordal"]) > 0.01, "centripetal off by "
+    f"{defect['centripetal']:.3f}, chordal by {defect['chordal']:.3f}: their parameters "
+    "depend on distances, which the map changes")
 
 # %% slideshow={"slide_type": "skip"} tags=["check"]
 H = np.array([[1.0, 0.2, 0.5], [0.1, 1.0, 0.0], [0.15, 0.05, 1.0]])   # a perspective map
@@ -323,16 +338,62 @@ table_markdown(FREEDOM)
 # hull. Power form is the evaluation workhorse and nothing more.
 
 # %% [markdown] slideshow={"slide_type": "slide"}
+# ## How strong is each entry?
+#
+# An entry of the table is one of four kinds of statement, and each kind needs its own proof:
+#
+# * **Theorem** (true for every input; one computed example proves nothing, so the checks
+#   sample 200 random polygons and the reason is a line of algebra):
+#   * *convex hull* of Bézier, B-spline and NURBS: each curve point is $\sum_i w_i P_i$ with
+#     $w_i \ge 0$ and $\sum_i w_i = 1$ (Bernstein and B-spline bases are nonnegative and sum to
+#     one), a convex combination; for B-splines only the $p + 1$ active weights are nonzero,
+#     hence "per span";
+#   * *affine invariance* of Bézier, B-spline, NURBS and uniform Catmull–Rom: the weights sum
+#     to 1, so $A\sum_i w_i P_i + b = \sum_i w_i (AP_i + b)$;
+#   * *local control* of B-splines: $N_{i,p}$ vanishes outside $p + 1$ spans (local support);
+#   * *projective invariance* of NURBS: the curve is the central projection of a polynomial
+#     B-spline in homogeneous coordinates, and a perspective map is linear there;
+#   * *exact subdivision*, *$C^2$ for cubic B-splines on simple knots* (lesson 11) and
+#     *variation diminishing* (lesson 11: each knot insertion cuts corners, which can only
+#     remove crossings).
+#   The NURBS entries are theorems *under a hypothesis*: weights $> 0$.
+# * **Sufficient condition** (guarantees the property; the property can hold without it):
+#   collinear Bézier points *between the ends* give the straight segment, but
+#   $x = (0, 1.2, 0.5, 1)$ gives it too (lesson 04); a *common ratio* along a patch edge gives
+#   $G^1$, and varying ratios can too (lesson 15). "Aligned" Bézier legs, in the continuity
+#   row, are two statements: equal legs are necessary and sufficient for $C^1$, collinear legs
+#   of any lengths for $G^1$.
+# * **Counterexample** (every "no"): one computed case suffices, such as the Catmull–Rom bulge
+#   on a square or the sheared centripetal curve.
+# * **Tendency** (often true, not always): *a lower degree keeps the curve closer to its
+#   polygon*, as the CAD chapter says "in general". For 5 of 100 random 7-point polygons the
+#   mean gap does not grow at every degree step (measured below), so it is stated with its
+#   frequency, never as a property.
+
+# %% slideshow={"slide_type": "skip"} tags=["check"]
+x_mono = sl.Bezier([[0.0], [1.2], [0.5], [1.0]])(np.linspace(0, 1, 501))[:, 0]
+check(np.all(np.diff(x_mono) > 0) and x_mono[0] == 0 and np.isclose(x_mono[-1], 1),
+      "x = (0, 1.2, 0.5, 1): P₁ beyond the end, and still the segment from 0 to 1, once: "
+      "'between the ends' is sufficient, not necessary")
+collinear = [sl.Bezier(P[:4]), sl.Bezier(np.vstack([P[3], P[3] + 2 * (P[3] - P[2]), P[5:7]]))]
+check(sl.continuity.junction(*collinear).G >= 1 and sl.continuity.junction(*collinear).C == 0,
+      "collinear legs of lengths 1 : 2 at the joint: G1, not C1");
+
+# %% [markdown] slideshow={"slide_type": "slide"}
 # ## Where the lecture notes get this table wrong
 #
 # Four statements in the notes the course started from contradict the checks above:
 #
-# * "the cubic spline has first-order continuity, the B-spline second-order" (CAD chapter): the
-#   chapter's own spline imposes curvature continuity at every point, so it is **$C^2$** (row
-#   *continuity*, Hermite column: the natural spline);
-# * a clamped B-spline "passes through $P_0$ and $P_{n+1}$": it ends at **$P_n$**, the last point;
-# * a line crosses a B-spline "as often as" its polygon: **at most** as often (next slides);
-# * the Bézier matrix row "3 6 3 0" (Skidmore slides): it is **3 −6 3 0** (derived next).
+# * "Both the cubic spline and Bezier curves have the first-order continuity and the B-spline
+#   curve has a second-order continuity" (CAD chapter): the chapter's own spline imposes
+#   curvature continuity at every point, so it is **$C^2$** (row *continuity*, Hermite column:
+#   the natural spline);
+# * "A nonperiodic B-spline curve passes through the first and last control points P0 and
+#   Pn+1" (CAD chapter): it ends at **$P_n$**, the last point;
+# * the number of times a line meets a B-spline curve "is equal to the time it intersects the
+#   curve's control polygon" (CAD chapter): **at most** as often (next slides);
+# * the Skidmore slides print the second row of the Bézier matrix as 3 6 3 0: it is
+#   **3 −6 3 0** (derived next).
 
 # %% slideshow={"slide_type": "skip"} tags=["check"]
 check(min(joints(sl.CubicSpline(P))) >= 2 and np.allclose(
@@ -372,16 +433,18 @@ cr = T * sp.Matrix(sl.basis.CATMULL_ROM).applyfunc(sp.nsimplify)
 check_equal(cr[0].subs(t, sp.Rational(1, 2)), sp.Rational(-1, 16),
             "Catmull–Rom: a weight is −1/16 at t = 1/2, negative, so no convex hull")
 n_cubic = T * sp.Matrix(sl.basis.BSPLINE).applyfunc(sp.nsimplify)
-check(all(sp.factor(w).subs(t, x) >= 0 for w in n_cubic for x in sp.Rational(1, 10) * sp.Matrix(
-      range(11))) and sp.expand(sum(n_cubic)) == 1,
-      "B-spline: the cubic weights are ≥ 0 on [0, 1] and sum to 1 (hull, affine)");
+check(all(sp.solveset(w < 0, t, sp.Interval(0, 1)) == sp.EmptySet for w in n_cubic)
+      and sp.expand(sum(n_cubic)) == 1,
+      "B-spline: no cubic weight is negative anywhere on [0, 1] (SymPy solves w < 0: no "
+      "solution), and they sum to 1 (hull, affine)");
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Two properties measured: variation diminishing and lower degree
 #
 # A straight line crosses a B-spline (or Bézier) curve **at most** as often as it crosses the
-# control polygon (not "as often": a line can cut a corner of the polygon and miss the
-# curve). And a lower degree keeps the curve closer to its polygon.
+# control polygon, a theorem (not equally often, as the CAD chapter says: a line can cut a
+# corner of the polygon and miss the curve). And a lower degree *tends to* keep the curve
+# closer to its polygon: a tendency, true for these seven points, false for a few polygons.
 
 # %% slideshow={"slide_type": "skip"} tags=["check"]
 def crossings(q, point, normal):
@@ -398,12 +461,26 @@ counts = np.array([(crossings(curve_samples, p0, nv), crossings(P, p0, nv)) for 
 check(np.all(counts[:, 0] <= counts[:, 1]), "300 random lines: never more crossings of the curve "
       "than of the polygon")
 check(np.any(counts[:, 0] < counts[:, 1]), f"and {np.sum(counts[:, 0] < counts[:, 1])} of them "
-      "cross the curve strictly less often: 'as often' is wrong")
+      "cross the curve strictly less often: the CAD chapter's 'equal' is wrong")
 mean_gap = np.array([np.linalg.norm(sl.BSpline.clamped(P, d)(np.linspace(0, 1, 2000))[:, None]
                                      - P[None], axis=2).min(axis=0)[1:-1].mean()
                       for d in range(1, 7)])
-check(mean_gap[0] < 1e-2 and np.all(np.diff(mean_gap) > 0), "lower degree, closer to the inner "
-      "control points: mean gap " + ", ".join(f"{g:.2f}" for g in mean_gap) + " for degree 1 … 6")
+check(mean_gap[0] < 1e-2 and np.all(np.diff(mean_gap) > 0), "for these 7 points a lower degree "
+      "is closer to the inner control points: mean gap " + ", ".join(f"{g:.2f}" for g in mean_gap)
+      + " for degree 1 … 6")
+
+
+def gaps(q):
+    """Mean distance of the inner control points to the clamped B-spline, degree 1 … 6."""
+    return np.array([np.linalg.norm(sl.BSpline.clamped(q, d)(np.linspace(0, 1, 800))[:, None]
+                                    - q[None], axis=2).min(axis=0)[1:-1].mean()
+                     for d in range(1, 7)])
+
+
+polygons = np.random.default_rng(2121)
+exceptions = sum(not np.all(np.diff(gaps(polygons.normal(size=(7, 2)))) > 0) for _ in range(100))
+check(0 < exceptions < 50, f"a tendency, not a theorem: for {exceptions} of 100 random 7-point "
+      "polygons the mean gap does not grow at every degree step")
 pulled = sl.BSpline.clamped(np.insert(P, 3, P[3], axis=0), 3)
 check(np.linalg.norm(pulled(np.linspace(0, 1, 2000)) - P[3], axis=1).min()
       < np.linalg.norm(samples(C["B-spline"], 2000) - P[3], axis=1).min(),
@@ -452,9 +529,15 @@ check(np.allclose(f.others["Bézier"].get_xydata(), sl.Bezier(q)(np.linspace(0, 
       "after a drag the dashed curve is the Bézier curve of the moved points")
 check(np.allclose(f.catmull_rom(np.arange(5.0)), q[1:-1]), "the dotted curve still passes "
       "through the inner points")
-check(len(f.changed_segments) <= 4 and "P3 is in segments" in f.readout_text,
-      "the B-spline changed at most degree + 1 spans, and the readout lists them")
+check(f.changed_segments == f.support_segments(3) == [0, 1, 2, 3]
+      and "P3 is in segments 0, 1, 2, 3" in f.readout_text,
+      "moving P₃ changed the 4 spans it belongs to (all 4 of this short curve), as the readout "
+      "lists")
 f.drag("points", 3, P[3])
+f.drag("points", 0, P[0] + (0.0, 1.0))
+check(f.changed_segments == f.support_segments(0) == [0] and "P0 is in segments 0" in f.readout_text,
+      "moving P₀ changed span 0 only, of 4: local control")
+f.drag("points", 0, P[0])
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Check yourself
@@ -491,4 +574,4 @@ check(all(np.count_nonzero(np.diff(np.r_[0, N[:, i] > 0, 0])) == 2 for i in rang
 #
 # **Instructors** who hand out the original lecture notes alongside the course: every place
 # where those notes are wrong, what is right, and which lesson derives it, is listed in one
-# table in `lessons/ERRATA.md` (30 entries, with the notes as references).
+# table in `lessons/ERRATA.md` (37 entries, with the notes as references).
