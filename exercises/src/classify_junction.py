@@ -23,7 +23,7 @@
 # tangents nonzero; $G^2$ means $G^1$ and equal **curvature vectors**
 # $\kappa N = \big(r'' - \tfrac{r''\cdot r'}{r'\cdot r'}\,r'\big) / (r'\cdot r')$, equivalently
 # $b'' = \beta_1^2 a'' + \beta_2 a'$ with $\beta_1 = 1/k$ and any $\beta_2$. It is **not**
-# "second derivatives proportional".
+# second derivatives proportional.
 #
 # **How this is graded.** Fill in every cell that says `YOUR CODE HERE` (delete the
 # `raise NotImplementedError()` line). Each test cell is worth its own points; more tests than

@@ -184,8 +184,8 @@ print("L =", np.linalg.norm(p2 - p1), "  direction cosines:", line.tangent(0.3))
 check_equal(float(np.linalg.norm(p2 - p1)), 13.0, "L = |(3, 4, 12)| = 13")
 check_close([line(0.0), line(1.0)], [p1, p2], "P(0) = P₁ and P(1) = P₂")
 check_close(line.tangent(0.3), (p2 - p1) / 13.0, "direction cosines (3, 4, 12)/13")
-check_close(line.derivative()(np.linspace(0, 1, 5)), np.tile(p2 - p1, (5, 1)),
-            "the tangent P₂ − P₁ is the same at every t")
+check_close(line.derivative()(np.linspace(0, 1, 101)), np.tile(p2 - p1, (101, 1)),
+            "the tangent is P₂ − P₁ at every one of 101 parameters in [0, 1]")
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Circles: direct versus incremental generation
@@ -529,7 +529,8 @@ for kind, pts5 in examples.items():
 # %% [markdown] slideshow={"slide_type": "subslide"}
 # ### Two more corrections to the notes' conic section
 #
-# 1. **"Assume $a = 1$."** The notes fix the $x^2$ coefficient to one to get five equations in
+# 1. **"coefficient a in Eq. (2.25) is assumed to be one"**, $a = 1$. The notes fix the $x^2$
+#    coefficient to one to get five equations in
 #    five unknowns. That fails for every conic with no $x^2$ term, e.g. the parabola
 #    $x = y^2$: no conic with $A = 1$ passes through its points. The null-space formulation
 #    above has no such blind spot.

@@ -348,7 +348,9 @@ for d, (cp, cb) in conds.items():
     print(f"degree {d:2d}: cond power {cp:9.2e}, Bernstein {cb:9.2e}")
 
 # %% slideshow={"slide_type": "skip"} tags=["check"]
-check(all(cp > cb for cp, cb in conds.values()), "the power basis is worse conditioned at every degree")
+worse = [np.linalg.cond(sl.basis.power_basis(d, np.linspace(0, 1, d + 1)))
+         > np.linalg.cond(sl.basis.bernstein(d, np.linspace(0, 1, d + 1))) for d in range(2, 21)]
+check(all(worse), "the power basis is worse conditioned at every degree from 2 to 20")
 check(conds[15][0] > 1e12 and conds[15][0] > 1e5 * conds[15][1],
       "at degree 15: cond > 10¹², 10⁵ times the Bernstein basis")
 

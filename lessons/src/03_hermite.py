@@ -214,7 +214,8 @@ e.set_tangent("tangents", 0, length=np.hypot(3, 3), angle=45.0)
 check(np.allclose(e.values("points"), start[0]) and np.allclose(e.values("tangents"), start[1])
       and e.readout_text.splitlines()[1:] == start[2].splitlines()[1:],
       "the explorer is back in its starting state")
-check_equal(set(e.pixel_positions()), {"P0", "P1", "R0", "R1"}, "all four handles are on screen")
+check_equal(set(e.pixel_positions()), {"P0", "P1", "R0", "R1"},
+            "all 4 handles (P0, P1, R0, R1) are on screen")
 u0, u1 = np.array([1.0, 1.0]) / np.sqrt(2), np.array([1.0, -1.0]) / np.sqrt(2)
 check_close(e.controls["length0"].max, 9 * np.sqrt(2), "the length slider stops at 9√2 ≈ 12.73",
             atol=0.01)
@@ -332,7 +333,7 @@ for kval, second in seconds.items():
 
 # %% [markdown] slideshow={"slide_type": "notes"}
 # Point at the k = -1 curve: it leaves P4 going back towards segment 1, a visible cusp. That is
-# the counterexample to "any k gives G1". Ask the room: which k looks smoothest? Usually k = 1,
+# the counterexample to the slides' claim that any k gives G1. Ask the room: which k looks smoothest? Usually k = 1,
 # but G1 with k != 1 is as smooth to the eye; it matters for animation (speed jumps), not shape.
 
 # %% [markdown] slideshow={"slide_type": "slide"}
@@ -477,13 +478,14 @@ check_close(se.curve(1.0), pts0[1] + (0.0, 1.0), "the spline passes through the 
 check("P1 = (1.000, 3.000)" in se.readout_text, "the readout shows P1 = (1.000, 3.000)")
 change = np.linalg.norm(se.curve.tangents - before, axis=1)
 check(np.all(change > 0.1) and change[4] < change[2],
-      "global control: every tangent moves, the far ones less")
+      f"global control: all {len(change)} tangents move, the far ones less")
 r = sp.Symbol("r")
 check(sp.sqrt(3) - 2 in sp.solve(r**2 + 4 * r + 1), "r = √3 − 2 solves r² + 4r + 1 = 0")
 A_big = np.diag(np.full(41, 4.0)) + np.diag(np.ones(40), 1) + np.diag(np.ones(40), -1)
 column = np.linalg.inv(A_big)[:, 20]           # response to a unit change at the middle row
 check_close(column[21:26] / column[20:25], np.full(5, np.sqrt(3) - 2),
-            "each step away multiplies the response by √3 − 2 ≈ −0.27", atol=0, rtol=1e-6)
+            "in a 41-row system, each of the 5 steps away from the middle multiplies the "
+            "response by √3 − 2 ≈ −0.27", atol=0, rtol=1e-6)
 check_close(se.curve_line.get_xydata(), se.curve(se.curve.parameters(se.n_samples)),
             "the drawn line is the new spline")
 se.set_bc("clamped")

@@ -353,8 +353,8 @@ e.drag("line", 1, (5.0, 0.6))
 # $B_{i,n}(1-t) = B_{n-i,n}(t)$ (swap the roles of $t$ and $1-t$), so the points in reverse
 # order give the same curve run backwards: $\sum_i P_{n-i}B_{i,n}(t) = Q(1-t)$.
 #
-# **Correction to the CAD notes:** their property 3 says "$B_{i,n}(t)$ and $B_{i-1,n}(t)$ are
-# symmetric". The symmetric pair is $B_{i,n}$ and $B_{n-i,n}$ (for $n = 3$: $B_{0,3}$ with
+# **Correction to the CAD notes:** their property 3 says "B i,n(t) and B i-1,n(t) are symmetry
+# with respect to t" ($B_{i,n}$ and $B_{i-1,n}$). The symmetric pair is $B_{i,n}$ and $B_{n-i,n}$ (for $n = 3$: $B_{0,3}$ with
 # $B_{3,3}$, $B_{1,3}$ with $B_{2,3}$), mirrored about $t = 1/2$.
 
 # %% slideshow={"slide_type": "skip"} tags=["check"]
@@ -524,7 +524,7 @@ e.drag("points", 2, pts[2])
 e.controls["t"].value = 0.5
 check_close(e.values("points"), pts, "the explorer is back at its starting points")
 check_equal(set(e.pixel_positions()), {"P0", "P1", "P2", "P3", "P4", "A", "B"},
-            "all seven handles are on screen")
+            "all 7 handles (5 points, A, B) are on screen")
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Check yourself

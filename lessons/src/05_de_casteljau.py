@@ -432,7 +432,7 @@ touch = sl.ops.intersect(par, sl.Bezier([(-1.0, -1.0), (1.0, -1.0)]))
 check(len(touch) == 1 and np.allclose(par(touch[0, 0]), (0.0, -1.0), atol=1e-6),
       "a tangential contact (parabola and y = −1) is reported once, at (0, −1)")
 check_equal(sl.ops.intersect(par, sl.Bezier([(-1.0, -1.5), (1.0, -1.5)])).shape, (0, 2),
-            "disjoint curves give no intersection")
+            "the parabola and the line y = −1.5 below it give no intersection")
 
 # %% [markdown] slideshow={"slide_type": "subslide"}
 # ## Transformations and arc length
@@ -470,7 +470,8 @@ check_close(L, L_gauss, "arc_length equals a fixed 1280-point Gauss–Legendre s
 chords = [np.sum(np.linalg.norm(np.diff(bz.flatten(tol), axis=0), axis=1))
           for tol in (1e-1, 1e-2, 1e-3, 1e-4)]
 check(all(x <= y + 1e-12 for x, y in zip(chords, chords[1:])) and chords[-1] <= L,
-      "flattened polylines grow towards L and never exceed it")
+      "the 4 flattened polylines (tol 10⁻¹ … 10⁻⁴) grow towards L, each at most L (a chord is "
+      "never longer than its arc)")
 check(L - chords[-1] < 1e-3, "at tol 10⁻⁴ the polyline is within 10⁻³ of L")
 sig = np.linspace(*unit.domain, 50)
 check(np.isclose(unit.domain[1], L) and np.allclose(np.linalg.norm(unit.derivative()(sig), axis=1),

@@ -28,7 +28,8 @@
 # 5. write the *exact* circle as rational quadratic Bézier arcs.
 
 # %% [markdown] slideshow={"slide_type": "notes"}
-# The UCT notes pose "make a circle from one closed cubic" as an exercise. It is a trick
+# The UCT notes pose "Create a single closed cubic Bézier curve that approximates a circle" as
+# an exercise. It is a trick
 # question, and SymPy answers it in three lines. Then we do what everyone actually does (fonts,
 # PostScript, SVG): four cubic arcs, with the famous magic number 0.5523.
 
@@ -108,7 +109,7 @@ check_equal(d1[0] * d2[1] - d1[1] * d2[0], 0, "P₁ − P₀ and P₂ − P₀ a
 # comes back. So the curve runs from $P_0$ towards $P_1$, back through $P_0$, out the other way
 # and back: a **segment** of length $|P_1 - P_0|/\sqrt3$ centred at $P_0$, traced twice.
 #
-# **Correction to the notes:** their answer (d) says "this is a point, not a circle". It is a
+# **Correction to the notes:** their answer (d) says "This is a point not a circle". It is a
 # point only when $P_1 = P_0$; in general it is that segment. The conclusion stands (no
 # circle), and it survives weakening $C^1$ to $G^1$ ($P_1 - P_0 = \lambda(P_3 - P_2)$,
 # $\lambda > 0$, still makes the four points collinear).
@@ -289,7 +290,8 @@ check(np.all(np.diff(errs) < 0), "more arcs, smaller error")
 slope = np.polyfit(np.log(ns[3:]), np.log(errs[3:]), 1)[0]
 check(-6.3 < slope < -5.7, f"the error falls like n⁻⁶ (fitted exponent {slope:.2f})")
 check(55 < errs[ns == 4][0] / errs[ns == 8][0] < 70, "doubling 4 → 8 arcs divides it by about 64")
-check(np.all(best < errs), "the minimax k beats the midpoint k for every n")
+check(np.all(best < errs), f"the minimax k beats the midpoint k for each of the {ns.size} arc "
+      f"counts n = {ns[0]} … {ns[-1]}")
 fmt = ax_err.xaxis.get_major_formatter()
 check_equal([fmt(v) for v in ax_err.get_xticks()], ["2", "3", "4", "6", "8", "12"],
             "the n axis is labelled 2, 3, 4, 6, 8, 12 (plain numbers)")

@@ -21,7 +21,7 @@
 #    precisely, and say which one a picture shows;
 # 2. derive the $G^1$ and $G^2$ conditions from "some reparametrization makes it $C^n$" with the
 #    chain rule, including the correct second-order condition $Q'' = \beta_1^2 P'' + \beta_2 P'$;
-# 3. refute the common slide version of $G^2$ ("second derivatives proportional") with an exact
+# 3. refute the common slide version of $G^2$ (second derivatives proportional) with an exact
 #    counter-example, in both directions;
 # 4. read a curvature comb and see $G^2$ (or its absence) at a glance;
 # 5. classify any joint with `splinelab.continuity.junction` and its exact twin
@@ -139,7 +139,7 @@ check_close(lesson03.derivative()(0.0), 3 * a.derivative()(1.0), "a joint writte
 check(np.isclose(junction(a, lesson03).ratio, 1 / 3), "here k = 1/3: lesson 03's k is our 1/k")
 check_close(da / np.linalg.norm(da), db / np.linalg.norm(db), "its unit tangents agree")
 check(not np.allclose(da, db) and jg1.C == 0,
-      "but its first derivatives do not: the notes' 'all first derivatives agree' is C1, not G1")
+      "but its first derivatives do not: agreeing first derivatives, the notes' sentence, is C1, not G1")
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Deriving $G^1$ and $G^2$ with the chain rule
@@ -245,9 +245,10 @@ check_close(joins["C2"].control_points[2], p[1] - 4 * p[2] + 4 * p[3],
             "the C2 join puts Q₂ at P₁ − 4P₂ + 4P₃ (derived in lesson 08)")
 
 # %% [markdown] slideshow={"slide_type": "slide"}
-# ## The trap: "second derivatives proportional" is not $G^2$
+# ## The trap: proportional second derivatives are not $G^2$
 #
-# The notes' slides define $G^2$ as "$P''(1) = k\,Q''(0)$ for some $k > 0$". Counter-example, both
+# The notes' slides define $G^2$ by "P''(t2) = k * Q''(t1) for all x,y,z and k > 0", second
+# derivatives proportional. Counter-example, both
 # ways. Take $P(t) = (t,\ t^2/2)$ and two continuations from $P(1) = (1, \tfrac12)$ with the
 # same velocity $(1, 1)$ (so $C^1$):
 #

@@ -418,7 +418,7 @@ check_equal([Q2.subs(s, 0), Q2.subs(s, 1)], [(G3[0] + G3[1]) / 2, (G3[1] + G3[2]
 check_equal([Q2.diff(s).subs(s, 0), Q2.diff(s).subs(s, 1)], [G3[1] - G3[0], G3[2] - G3[1]],
             "… tangent to the legs there")
 mids = (P[:-1] + P[1:]) / 2                                  # midpoints of all legs
-check_close(quad(np.arange(2.0, 9.0)), mids, "the library's curve touches every midpoint");
+check_close(quad(np.arange(2.0, 9.0)), mids, "the library's curve touches all 7 leg midpoints");
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Chaikin's corner cutting converges to that curve
@@ -602,7 +602,8 @@ for copies in (1, 2, 3):
     Pm = np.vstack([P[:3], *[P[3:4]] * copies, P[4:]])
     cm = sl.BSpline.clamped(Pm, 3)
     near.append(np.linalg.norm(cm(cm.knots[3:-3]) - P[3], axis=1).min())
-check(near[0] > near[1] > near[2], "each extra copy of P₃ pulls the curve closer to it")
+check(near[0] > near[1] > near[2], "a second and a third copy of P₃ each pull the curve closer "
+      "to it")
 check(near[2] < 1e-12, "three copies (= the degree): the curve passes through P₃");
 
 # %% [markdown] slideshow={"slide_type": "slide"}

@@ -200,7 +200,7 @@ for v in (0.0, 0.5, 1.0):
     interp.append(np.allclose(e.curve(np.arange(4.0)), P[1:-1]))
     tangent.append(np.allclose(e.curve.derivative()(1.0), v * (P[3] - P[1])))
     handle.append(np.allclose(e.curve.bezier_control_points()[1][1], P[2] + v / 3 * (P[3] - P[1])))
-check(all(interp), "τ = 0, 1/2, 1: the spline always passes through the inner points")
+check(all(interp), "at τ = 0, 1/2 and 1 the spline passes through the inner points")
 check(all(tangent), "R₂ = τ (P₃ − P₁)")
 check(all(handle), "the Bézier handle sits τ/3 · (P₃ − P₁) from P₂")
 check("tension = 1.00" in e.readout_text, "the readout shows the tension")

@@ -330,9 +330,13 @@ vs = np.linspace(-1.5, 1.5, 7)
 cross = np.cross(S.derivative(1, 0)(0.3, vs), S.derivative(0, 1)(0.3, vs))
 check_close(np.linalg.norm(cross, axis=1), np.abs(np.cos(vs)), "answer 1: |Q_u × Q_v| = |cos v|")
 T_ = sl.surfaces.torus(major=2.0, minor=0.5)
-uu, vv = np.linspace(0, 2 * np.pi, 9), np.linspace(0, 2 * np.pi, 9)
-check(np.linalg.norm(np.cross(T_.derivative(1, 0)(uu, vv), T_.derivative(0, 1)(uu, vv)),
-                     axis=-1).min() > 0.5, "answer 3: the torus normal never degenerates");
+uu, vv = np.linspace(0, 2 * np.pi, 60), np.linspace(0, 2 * np.pi, 60)    # a 60 × 60 grid
+normal_length = np.linalg.norm(np.cross(T_.derivative(1, 0)(uu, vv), T_.derivative(0, 1)(uu, vv)),
+                               axis=-1)
+check_close(normal_length, np.broadcast_to(0.5 * (2 + 0.5 * np.cos(vv)), (60, 60)),
+            "answer 3: |Q_u × Q_v| = r(R + r cos v) on a 60 × 60 grid (R = 2, r = 0.5)")
+check(normal_length.min() > 0.5, "so it never drops below r(R − r) = 0.75 > 0: the torus normal "
+      "never degenerates");
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Exercise

@@ -23,7 +23,7 @@
 #    curves are Bézier curves, convex hull, affine invariance;
 # 3. edit a control net in 3D and predict what moving one control point does;
 # 4. decide whether two patches join C0, C1 or G1 across their shared edge, state the general
-#    G1 condition, and explain why "collinear control points" alone is not G1 and why a common
+#    G1 condition, and explain why collinear control points alone are not G1 and why a common
 #    ratio is enough but not necessary;
 # 5. specify the control points of the notes' two-patch open cylinder, exactly (NURBS) and
 #    approximately (bicubic Bézier), and compute the approximation's error.

@@ -127,7 +127,9 @@ errors
 # %% slideshow={"slide_type": "skip"} tags=["check"]
 check(all(e < 1e-12 for e in errors.values()), "all four grids equal the patch to 1e-12")
 check(errors["forward"] >= errors["direct"],
-      "forward differencing accumulates the most rounding (each point depends on all before)");
+      "forward differencing rounds at least as much as direct evaluation "
+      f"({errors['forward']:.1e} against {errors['direct']:.1e}): each of its points depends on "
+      "the ones before");
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Counting the operations

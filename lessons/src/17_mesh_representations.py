@@ -81,8 +81,9 @@ check(report.euler_characteristic == 2 and report.genus == 0, "χ = 2, genus 0")
 # %% [markdown] slideshow={"slide_type": "subslide"}
 # ### The box-cylinder, reconstructed
 #
-# The notes show a "four-sided box" with vertices 0–9 in which "the last two vertices, 8 and 9
-# at the top and bottom centre, have four connected vertices rather than five". That fixes
+# The notes show a "four-sided box" with vertices 0–9 in which "The last two vertices, 8 and 9
+# at the top and bottom center of the "box-cylinder", have four connected vertices rather than
+# five". That fixes
 # the mesh: the caps are fans of four triangles around 8 and 9; the other vertices have five
 # neighbours only if each side square is cut by one diagonal and all four diagonals turn the
 # same way (two ring neighbours + one vertical + one diagonal + one centre = 5). So V = 10,
@@ -352,19 +353,20 @@ def cheap(scheme, query):
 
 
 check(not cheap("polygon list", "move_vertex") and cheap("face-vertex", "move_vertex"),
-      "polygon list: moving a vertex searches all polygons; face-vertex: it does not")
+      "polygon list: moving a vertex costs time growing with the mesh (a search of the "
+      "polygons); face-vertex: it does not")
 check(cheap("face-vertex", "vertex_faces") and cheap("face-vertex", "face_vertices")
       and not cheap("face-vertex", "edge_faces"),
       "face-vertex: v→F and f→V direct, edges 'still hard'")
 check(cheap("edge list", "edge_faces") and cheap("edge list", "face_edges"),
       "edge list: the faces of an edge and the edges of a face are direct")
 check(all(not cheap(s, "vertex_edges") for s in ("polygon list", "face-vertex", "edge list")),
-      "in all three, the edges of a vertex still need a search")
+      "in each of these 3 schemes, the edges of a vertex still need a search")
 check(cheap("vertex-vertex", "move_vertex") and not cheap("vertex-vertex", "vertex_faces")
       and not cheap("vertex-vertex", "face_vertices"),
       "vertex-vertex: moving is cheap, faces need a traversal")
 check(all(cheap(s, q) for s in ("winged-edge", "half-edge", "render-dynamic") for q in QUERIES),
-      "winged-edge, half-edge, render-dynamic: every query stays local");
+      f"winged-edge, half-edge, render-dynamic: all {len(QUERIES)} queries stay local");
 
 # %% [markdown] slideshow={"slide_type": "notes"}
 # Point at the render-dynamic row: vertex_edges and face_edges read a few dozen elements and

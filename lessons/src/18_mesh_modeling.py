@@ -101,7 +101,8 @@ for name, m in prims.items():
     )
 
 # %% slideshow={"slide_type": "skip"} tags=["check"]
-check(all(oriented(m) for m in prims.values()), "every primitive is consistently oriented")
+check(all(oriented(m) for m in prims.values()),
+      f"all {len(prims)} primitives are consistently oriented")
 flat = {"triangle", "square", "disk(8)"}
 check(all(closed(m) == (name not in flat) for name, m in prims.items()),
       "the solids are closed, the flat ones are not")
@@ -419,7 +420,7 @@ check(len(refused) == 6 and all(not link_condition(tet, a, b) for a, b in refuse
       "every one of the 6 edges fails it, and collapse_edge refuses each")
 ico_faces = [tuple(f) for f in ico.faces]
 check(all(link_condition(ico_faces, int(a), int(b)) for a, b in ico.edges),
-      "every icosphere edge satisfies it (and collapses cleanly, as above)")
+      f"all {len(ico.edges)} icosphere edges satisfy it (and collapse cleanly, as above)")
 octa = M.Mesh(np.vstack([np.eye(3), -np.eye(3)]),
               [(0, 1, 2), (1, 3, 2), (3, 4, 2), (4, 0, 2),
                (1, 0, 5), (3, 1, 5), (4, 3, 5), (0, 4, 5)])

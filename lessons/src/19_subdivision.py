@@ -179,7 +179,8 @@ check_equal(sorted(map(len, ds.faces)), [3] * 8 + [4] * 18,
 # %% [markdown] slideshow={"slide_type": "subslide"}
 # ### Where the new point goes: the notes' wording is wrong
 #
-# The notes place the new point at "the midpoint of the line from the centroid to the vertex",
+# The notes place the new points at "the midpoints of all straight lines connecting the centroid
+# to its defining vertices",
 # $(v + c)/2$. On a quad with corners $v, a, d, b$ ($d$ opposite) that weights them
 # $(5, 1, 1, 1)/8$. The biquadratic B-spline needs the tensor product of Chaikin's
 # $(\tfrac34, \tfrac14)$: $(9, 3, 3, 1)/16$. **Correction:** the new point is the *average of
@@ -250,7 +251,8 @@ print(
 check(np.allclose(ds_gaps[:-1] / ds_gaps[1:], 4, rtol=0.1),
       "corrected Doo–Sabin: 4× closer to the biquadratic surface per level")
 check(notes_gaps[-1] > 0.1 and notes_gaps[-2] / notes_gaps[-1] < 1.1,
-      "the notes' rule stalls above 0.1: no convergence to the B-spline surface")
+      f"the notes' rule stalls: at level {len(notes_gaps)} its gap is still "
+      f"{notes_gaps[-1]:.2f} and shrank by less than 10 % in the last level")
 r1, pu1, pv1 = M.subdivide_net(net, 2, "doo-sabin")
 refined = BSplinePatch(M.greville_knots(pu1, 2), M.greville_knots(pv1, 2), r1, 2, 2)
 s_ = np.linspace(1, 6, 9)

@@ -92,7 +92,8 @@ def show_parametrizations(points):
 
 
 Q_turn = np.array([[0, 0], [1, 2], [1.3, 2.2], [1.5, 2.1], [5, 2], [6, 0.0]])
-check(np.all(np.diff(Q_turn[:, 0]) > 0), "the points are distinct: every parametrization exists")
+check(np.all(np.diff(Q_turn[:, 0]) > 0), "x increases along the 6 points, so consecutive points "
+      "differ and all 3 parametrizations exist")
 
 # %% [markdown] slideshow={"slide_type": "subslide"}
 # ### Three parametrizations, the same six points
@@ -259,7 +260,7 @@ N_lsq = fit.collocation_matrix(u_wave, lsq.knots, 3)
 residual = Q_wave - lsq(u_wave)
 check_close(lsq([0.0, 1.0]), Q_wave[[0, -1]], "the least-squares curve keeps both end points")
 check(np.abs(N_lsq[:, 1:-1].T @ residual).max() < 1e-10,
-      "the residual is orthogonal to every free basis function (the normal equations)")
+      "the residual is orthogonal to each of the 12 free basis functions (the normal equations)")
 kv_lsq = lsq.knots
 check(all(np.any((u_wave >= a) & (u_wave < b)) for a, b in zip(kv_lsq[3:14], kv_lsq[4:15])),
       "every knot span of the eq. 9.68–9.69 knots holds data");
