@@ -76,8 +76,22 @@ print("splinelab", sl.__version__)
 check(0.1 + 0.2 != 0.3, "0.1 + 0.2 is not exactly 0.3 in binary floats")
 check_close(0.1 + 0.2, 0.3, "0.1 + 0.2 equals 0.3 up to rounding")
 weights = sl.basis.bernstein(3, np.linspace(0.0, 1.0, 11))   # lesson 04
-check_close(weights.sum(axis=1), np.ones(11), "the Bézier weights sum to 1")
-check(weights >= 0, "and none of them is negative on [0, 1]")
+check_close(weights.sum(axis=1), np.ones(11), "at 11 parameters in [0, 1] the cubic Bézier weights "
+            "sum to 1")
+check(weights >= 0, "and none of them is negative there")
+
+# %% [markdown] slideshow={"slide_type": "subslide"}
+# ### How strong is a claim?
+#
+# A result line says exactly what its cell computed, no more. Above, the weights were computed
+# at 11 parameters, so the line says "at 11 parameters"; that they are nonnegative and sum to
+# 1 for *every* $t$ is a theorem, proved in lesson 04. When a lesson states a property it says
+# how strong it is:
+#
+# * a **theorem**: proved (often in SymPy), or checked on a wide random sample;
+# * a **sufficient condition**: it guarantees the property, but the property can hold without
+#   it (the lesson shows such a case);
+# * a **tendency**: often true, not always, stated with its measured frequency.
 
 # %% [markdown] slideshow={"slide_type": "subslide"}
 # ### What a failing claim looks like

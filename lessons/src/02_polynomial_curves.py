@@ -296,7 +296,7 @@ print("piecewise cubic:", round(spline_error, 4))
 
 # %% slideshow={"slide_type": "skip"} tags=["check"]
 check(errors[16] > errors[12] > errors[8] and errors[16] > 10,
-      "one interpolating polynomial gets worse with degree (error > 10 at degree 16)")
+      "one interpolating polynomial gets worse from degree 8 to 12 to 16 (error > 10 at degree 16)")
 check(spline_error < 0.05, "the piecewise cubic through the same 17 points stays within 0.05")
 
 # %% [markdown] slideshow={"slide_type": "slide"}

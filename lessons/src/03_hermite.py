@@ -477,8 +477,9 @@ se.drag("points", 1, pts0[1] + (0.0, 1.0))
 check_close(se.curve(1.0), pts0[1] + (0.0, 1.0), "the spline passes through the dragged point")
 check("P1 = (1.000, 3.000)" in se.readout_text, "the readout shows P1 = (1.000, 3.000)")
 change = np.linalg.norm(se.curve.tangents - before, axis=1)
-check(np.all(change > 0.1) and change[4] < change[2],
-      f"global control: all {len(change)} tangents move, the far ones less")
+check(np.all(change > 0.1) and change.argmin() == len(change) - 1,
+      f"global control: all {len(change)} tangents move (by {change.min():.2f} to "
+      f"{change.max():.2f}), the one farthest from P₁ least")
 r = sp.Symbol("r")
 check(sp.sqrt(3) - 2 in sp.solve(r**2 + 4 * r + 1), "r = √3 − 2 solves r² + 4r + 1 = 0")
 A_big = np.diag(np.full(41, 4.0)) + np.diag(np.ones(40), 1) + np.diag(np.ones(40), -1)

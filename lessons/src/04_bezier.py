@@ -179,7 +179,8 @@ for n in range(1, 8):
     ok_num &= np.allclose(np.column_stack([np.broadcast_to(v, ts.shape) for v in B_num(ts)]),
                           sl.basis.bernstein(n, ts))
 check(ok_pascal, "2ⁿ·B_{i,n}(½) is row n of Pascal's triangle (n = 1 … 7)")
-check(ok_sum, "the Bernstein polynomials of each degree sum to 1")
+check(ok_sum, "the Bernstein polynomials of degree n sum to 1 (n = 1 … 7, exactly; the binomial "
+      "theorem gives every n)")
 check(ok_rec, "B_{i,n} = (1−t)B_{i,n−1} + tB_{i−1,n−1}")
 check(ok_num, "sl.basis.bernstein matches the exact polynomials")
 
@@ -310,7 +311,7 @@ check(inside_hull(e.values("points"), e.curve(ts)), "the curve stays inside the 
 check(inside_hull(e.values("points"), e.hull_patch.get_xy()), "the shaded region is that hull")
 values = np.column_stack([line.get_ydata() for line in e.basis_lines])
 check(np.allclose(values.sum(axis=1), 1.0) and values.min() >= 0,
-      "the drawn Bernstein functions are ≥ 0 and sum to 1 at every t")
+      "the drawn Bernstein functions are ≥ 0 and sum to 1 at every drawn t")
 rng = np.random.default_rng(4)
 polys = [rng.normal(size=(rng.integers(3, 9), 2)) for _ in range(20)]
 check(all(inside_hull(p, sl.Bezier(p)(ts)) for p in polys),

@@ -335,7 +335,7 @@ normal_length = np.linalg.norm(np.cross(T_.derivative(1, 0)(uu, vv), T_.derivati
                                axis=-1)
 check_close(normal_length, np.broadcast_to(0.5 * (2 + 0.5 * np.cos(vv)), (60, 60)),
             "answer 3: |Q_u × Q_v| = r(R + r cos v) on a 60 × 60 grid (R = 2, r = 0.5)")
-check(normal_length.min() > 0.5, "so it never drops below r(R − r) = 0.75 > 0: the torus normal "
+check(normal_length.min() >= 0.75, "so it never drops below r(R − r) = 0.75 > 0: the torus normal "
       "never degenerates");
 
 # %% [markdown] slideshow={"slide_type": "slide"}

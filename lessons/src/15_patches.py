@@ -192,7 +192,8 @@ lift = editor.patch(s, s)[..., 2] - BezierPatch(net0)(s, s)[..., 2]
 check_close(lift[2, 2], (4 / 9) ** 2, "Q(1/3, 1/3) rises by B₁(1/3)² = (4/9)² per unit lift")
 inner = lift[1:-1, 1:-1]
 check(np.all(inner > 0) and inner.min() < 0.05,
-      "every interior point rises (B₁(u)B₁(v) > 0): Bézier control is global, though weak far away")
+      f"all {inner.size} inner grid points rise (the least by {inner.min():.3f}): Bézier control "
+      "is global, though weak far away")
 b11 = 3 * u * (1 - u) ** 2 * 3 * v * (1 - v) ** 2                 # B₁(u) B₁(v), Bernstein
 check_close(lift, sp.lambdify((u, v), b11)(s[:, None], s[None, :]),
             "the lift of P₁₁ is the weight B₁(u)B₁(v) on the whole 7 × 7 grid")

@@ -504,7 +504,7 @@ check_equal(counts(M.subdivide(M.cylinder(5), faces=[5])), (10 + 6, 15 + 10, 7 +
 rim = [e for e, n in directed(M.Mesh(top4.vertices, [top4.faces[i] for i in group])).items()
        if (e[1], e[0]) not in directed(M.Mesh(top4.vertices, [top4.faces[i] for i in group]))]
 check(tower.n_faces - top4.n_faces == len(rim) == 8,
-      "answer 2: one new face per rim edge (8 for the 2 × 2 group, so 10 for a rim of 10)")
+      "answer 2: one new face per rim edge (8 for the 2 × 2 group's rim of 8 edges)")
 R_x = np.diag([-1.0, 1.0, 1.0])                              # reflection across x = 0
 check_close(M.signed_volume(M.Mesh(M.cube().vertices @ R_x.T, M.cube().faces)), -8.0,
             "answer 3: reflected but not reversed: volume −8")

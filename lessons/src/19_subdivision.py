@@ -421,7 +421,7 @@ check(np.allclose(steps[:-1] / steps[1:], 6, rtol=0.02), "… approached 6× clo
 check_equal(list(M.extraordinary_vertices(M.catmull_clark(M.cube(), 3))), list(range(8)),
             "after 3 steps the extraordinary vertices are still the 8 corners")
 check(np.isclose(radius[0], 0.5 * np.sqrt(3), atol=1e-3) and np.ptp(radius) > 0.02,
-      "the limit is smooth but not a sphere (radius varies by more than 0.02)");
+      "the limit is not a sphere: after the last level its radius still varies by more than 0.02");
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Try it: the level slider
