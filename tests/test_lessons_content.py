@@ -216,3 +216,26 @@ def test_power_explorer_ignores_slider_echo_within_half_a_step():
     s.value = s.value + 1.0                                       # a real change still applies
     assert np.isclose(e.coefficients[2, 0], s.value)
     e.close()
+
+
+# -- every lesson: answers stay hidden until opened ---------------------------------------
+
+ALL = sorted(p.stem for p in SRC.glob("[0-9][0-9]_*.py"))
+
+
+@pytest.mark.parametrize("name", ALL)
+def test_answer_checks_keep_their_output_collapsed(name):
+    """A check cell that verifies "Check yourself" answers prints them, so its output starts
+    collapsed (``jupyter.outputs_hidden``), like the <details> block above it."""
+    nb = lesson_sources.notebooks.read_source(SRC / f"{name}.py")
+    for cell in nb.cells:
+        if cell.cell_type == "code" and re.search(r"[\"']answer \d", cell.source):
+            assert cell.metadata.get("jupyter", {}).get("outputs_hidden") is True, cell.source[:80]
+
+
+def test_the_collapse_rule_finds_an_open_answer_cell():
+    nb = lesson_sources.notebooks.reads('# %% slideshow={"slide_type": "skip"} tags=["check"]\n'
+                                        'check(True, "answer 1: 14 knots")\n')
+    cell = nb.cells[0]
+    assert re.search(r"[\"']answer \d", cell.source)
+    assert cell.metadata.get("jupyter", {}).get("outputs_hidden") is not True

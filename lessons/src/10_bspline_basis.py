@@ -353,7 +353,7 @@ check(curve.multiplicity(2.0) == 2 and curve.continuity_at(2.0) == 1,
 #
 # </details>
 
-# %% slideshow={"slide_type": "skip"} tags=["check"]
+# %% slideshow={"slide_type": "skip"} tags=["check"] jupyter={"outputs_hidden": true}
 # the answers, checked
 eight = sl.basis.bspline_basis(np.arange(12.0), 3, np.linspace(3, 8, 11))
 check(eight.shape[1] == 8 and np.allclose(eight.sum(axis=1), 1), "answer 1: 8 functions, sum 1 on [u_3, u_8]")

@@ -627,7 +627,7 @@ check(near[2] < 1e-12, "three copies (= the degree): the curve passes through Pâ
 #
 # </details>
 
-# %% slideshow={"slide_type": "skip"} tags=["check"]
+# %% slideshow={"slide_type": "skip"} tags=["check"] jupyter={"outputs_hidden": true}
 check_equal(counts(10, 4), {"n": 9, "degree": 3, "knots": 14, "segments": 7},
             "answer 1: 14 knots, 7 segments")
 check_equal(segment_table(list(range(14)), 3, 10)[4][1], ["P4", "P5", "P6", "P7"],

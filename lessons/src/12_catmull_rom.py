@@ -321,7 +321,7 @@ plt.show()
 #
 # </details>
 
-# %% slideshow={"slide_type": "skip"} tags=["check"]
+# %% slideshow={"slide_type": "skip"} tags=["check"] jupyter={"outputs_hidden": true}
 ten = np.random.default_rng(0).normal(size=(10, 2))
 check(len(sl.CatmullRom(ten).to_bezier()) == 7
       and np.allclose(sl.CatmullRom(ten)(np.arange(8.0)), ten[1:-1]),

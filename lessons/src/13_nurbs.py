@@ -330,7 +330,7 @@ check(res < 1e-12, "a circle seen in perspective is still exactly a conic");
 #
 # </details>
 
-# %% slideshow={"slide_type": "skip"} tags=["check"]
+# %% slideshow={"slide_type": "skip"} tags=["check"] jupyter={"outputs_hidden": true}
 P9 = rng.normal(size=(6, 2)); w9 = rng.uniform(0.5, 2, 6)
 k9 = [0, 0, 0, 1, 2, 3, 4, 4, 4]
 ts = np.linspace(0, 4, 33)

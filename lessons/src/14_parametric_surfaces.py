@@ -323,7 +323,7 @@ check(np.allclose(explorer.surface(0.0, np.array([0.0])), [[1.0, 0, 0]]),
 #
 # </details>
 
-# %% slideshow={"slide_type": "skip"} tags=["check"]
+# %% slideshow={"slide_type": "skip"} tags=["check"] jupyter={"outputs_hidden": true}
 # the answers, checked
 S = ellipsoid()
 vs = np.linspace(-1.5, 1.5, 7)

@@ -402,7 +402,7 @@ check(all(patch_junction(pa, pb).C == 1 and patch_junction(pb, pa).C == 1
 #
 # </details>
 
-# %% slideshow={"slide_type": "skip"} tags=["check"]
+# %% slideshow={"slide_type": "skip"} tags=["check"] jupyter={"outputs_hidden": true}
 dense = BezierPatch(net).sample(61, 61)
 on_surface = [(i, j) for i in range(4) for j in range(4)
               if np.linalg.norm(dense - net[i, j], axis=-1).min() < 1e-12]

@@ -376,7 +376,7 @@ check_close(verts.reshape(9, 9, 3), reference, "glEvalMesh2 on an 8 × 8 grid = 
 #
 # </details>
 
-# %% slideshow={"slide_type": "skip"} tags=["check"]
+# %% slideshow={"slide_type": "skip"} tags=["check"] jupyter={"outputs_hidden": true}
 coef = dict(zip((c0, c1, c2, c3), rng.normal(size=4)))
 step = 1 / 8
 q, d1, d2, d3 = (float(x.subs(coef).subs(h, step)) for x in (c0, D1, D2, D3))

@@ -534,7 +534,7 @@ check("line 4" in message, "a face naming vertex 4 of 3 is rejected with its lin
 #
 # </details>
 
-# %% slideshow={"slide_type": "skip"} tags=["check"]
+# %% slideshow={"slide_type": "skip"} tags=["check"] jupyter={"outputs_hidden": true}
 check_equal((closed_tri[E].subs({V: 1000, chi: -4}), closed_tri[F].subs({V: 1000, chi: -4})),
             (3012, 2008), "answer 5: E = 3012, F = 2008")
 r = validate(box)

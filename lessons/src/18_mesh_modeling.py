@@ -498,7 +498,7 @@ check_equal(counts(modeler.mesh), (12, 20, 10), "explorer back as it was");
 #
 # </details>
 
-# %% slideshow={"slide_type": "skip"} tags=["check"]
+# %% slideshow={"slide_type": "skip"} tags=["check"] jupyter={"outputs_hidden": true}
 check_equal(counts(M.subdivide(M.cylinder(5), faces=[5])), (10 + 6, 15 + 10, 7 + 4),
             "answer 1: a pentagon: V + 6, E + 10, F + 4")
 rim = [e for e, n in directed(M.Mesh(top4.vertices, [top4.faces[i] for i in group])).items()

@@ -471,7 +471,7 @@ check((explorer.controls["scheme"].value, explorer.controls["level"].value) == s
 #
 # </details>
 
-# %% slideshow={"slide_type": "skip"} tags=["check"]
+# %% slideshow={"slide_type": "skip"} tags=["check"] jupyter={"outputs_hidden": true}
 c2 = M.catmull_clark(M.cube(), 2)
 check_equal((c2.n_vertices, c2.n_edges, c2.n_faces), (98, 192, 96), "answer 1: 98, 192, 96")
 check_equal(M.doo_sabin(M.icosphere(0)).n_vertices, 2 * 30, "answer 2: 2E = 60 for the icosahedron")

@@ -463,7 +463,7 @@ check(isinstance(ours, sl.BSpline), "fits are ordinary splinelab BSpline curves"
 #
 # </details>
 
-# %% slideshow={"slide_type": "skip"} tags=["check"]
+# %% slideshow={"slide_type": "skip"} tags=["check"] jupyter={"outputs_hidden": true}
 q30 = np.cumsum(np.random.default_rng(30).uniform(0.5, 1, (30, 2)), axis=0)
 c30 = fit.interpolate(q30, 3)
 check((c30.n_ctrl, c30.knots.size) == (30, 34), "answer 1: 30 control points, 34 knots")

@@ -559,7 +559,7 @@ f.drag("points", 0, P[0])
 #
 # </details>
 
-# %% slideshow={"slide_type": "skip"} tags=["check"]
+# %% slideshow={"slide_type": "skip"} tags=["check"] jupyter={"outputs_hidden": true}
 check(np.all(sl.basis.bernstein(6, np.linspace(0.01, 0.99, 50)) > 0),
       "answer 3: every Bernstein polynomial of degree 6 is positive inside (0, 1)")
 N = sl.basis.bspline_basis(C["B-spline"].knots, 3, np.linspace(0, 1, 401))
