@@ -165,7 +165,7 @@ check_close(np.column_stack(H_num(ts)), sl.basis.blending(sl.basis.HERMITE, ts),
 # ### The four blending functions
 
 # %% slideshow={"slide_type": "-"}
-fig, ax = plt.subplots(figsize=(6, 2.8))
+fig, ax = plt.subplots(figsize=(6, 2.8), layout="constrained")
 quiet(fig)
 labels = ["$H_0$ (P0)", "$H_1$ (P1)", "$H_2$ (R0)", "$H_3$ (R1)"]
 lines = slp.plot_blending(sl.basis.HERMITE, ax, t=ts, labels=labels)

@@ -355,7 +355,7 @@ check({tuple(np.abs(p)) for p in cc.vertices[20:]} == {(1, 0, 0), (0, 1, 0), (0,
 
 # %% slideshow={"slide_type": "subslide"} tags=["hide-input"]
 cc_gaps, cubic_limit = gaps_to(3, "catmull-clark")
-fig, ax = plt.subplots(figsize=(6, 2.8))
+fig, ax = plt.subplots(figsize=(6, 2.8), layout="constrained")
 fig.canvas.toolbar_visible = False
 runs = {
     "Doo–Sabin, corrected": ds_gaps,
@@ -369,7 +369,7 @@ ax.semilogy(range(1, 5), quarter, "k:", lw=1, label="÷ 4 per level")
 ax.set_xlabel("level")
 ax.set_ylabel("gap to the B-spline surface")
 ax.set_xticks(range(1, 5))
-ax.legend(fontsize="x-small")
+ax.legend(fontsize="x-small", loc="upper left", bbox_to_anchor=(1.02, 1.0))  # beside the data
 plt.show()
 
 # %% slideshow={"slide_type": "skip"} tags=["check"]

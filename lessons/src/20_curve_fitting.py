@@ -35,6 +35,7 @@
 # %matplotlib widget
 import matplotlib.pyplot as plt
 import numpy as np
+from matplotlib.ticker import NullFormatter
 import sympy as sp
 from scipy.interpolate import make_interp_spline, make_lsq_spline
 
@@ -285,17 +286,24 @@ def show_error_curve():
     fig.canvas.toolbar_visible = False
     fig.canvas.header_visible = False
     ax1.loglog(n_values, max_error, "o-")
+    ax1.set_xticks([8, 10, 20, 40, 80], labels=["8", "10", "20", "40", "80"])
+    ax1.xaxis.set_minor_formatter(NullFormatter())            # no crowded 2×10¹, 3×10¹, …
     ax1.set_xlabel("control points"); ax1.set_ylabel("largest error")
     ax2.plot(*Q_wave.T, ".", ms=2, color="C3")
     ax2.plot(*fit.least_squares(Q_wave, 14, 3)(T).T, lw=1.5, label="14 points")
     ax2.plot(*fit.least_squares(Q_wave, 40, 3)(T).T, lw=1.5, label="40 points")
     ax2.set_aspect("equal"); ax2.legend(fontsize=8)
     plt.show()
+    return ax1
 
 # %% slideshow={"slide_type": "fragment"}
-show_error_curve()
+ax_error = show_error_curve()
 
 # %% slideshow={"slide_type": "skip"} tags=["check"]
+check_equal([label.get_text() for label in ax_error.get_xticklabels()], ["8", "10", "20", "40", "80"],
+            "the control-point axis is labelled 8, 10, 20, 40, 80")
+check(isinstance(ax_error.xaxis.get_minor_formatter(), NullFormatter),
+      "and its minor ticks carry no labels")
 check(np.all(np.diff(max_error[2:]) < 0), "from 14 control points on, every step lowers the error")
 check(max_error[-3] / max_error[-1] > 8, "from 40 to 80 control points the error drops more "
       f"than 8-fold ({max_error[-3] / max_error[-1]:.1f}×)");

@@ -489,9 +489,9 @@ check(np.linalg.norm(pulled(np.linspace(0, 1, 2000)) - P[3], axis=1).min()
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Same points, three families
 #
-# Drag the points: the B-spline (blue, changed spans in orange), the single Bézier curve of all
-# seven points (dashed) and the Catmull–Rom spline through the inner points (dotted). Watch
-# which curves move everywhere and which only nearby.
+# Drag the points: the B-spline (blue, changed spans in orange, and in grey where it was before
+# the drag), the single Bézier curve of all seven points (dashed) and the Catmull–Rom spline
+# through the inner points (dotted). Watch which curves move everywhere and which only nearby.
 
 # %% slideshow={"slide_type": "skip"}
 from splinelab.plot import set_line_data
@@ -511,6 +511,14 @@ class FamiliesExplorer(LocalControlExplorer):
         if not hasattr(self, "others"):
             self.others = {"Bézier": self.ax.plot([], [], "--", color="C4", lw=1.5)[0],
                            "Catmull–Rom": self.ax.plot([], [], ":", color="C2", lw=2)[0]}
+            for line, label in [(self.curve_line, "B-spline"),
+                                (self.changed_line, "changed spans"),
+                                (self.ghost_line, "B-spline before the drag"),
+                                (self.polygon_line, "control polygon"),
+                                (self.others["Bézier"], "Bézier"),
+                                (self.others["Catmull–Rom"], "Catmull–Rom")]:
+                line.set_label(label)
+            self.ax.legend(fontsize="x-small", loc="lower center", ncols=3)   # below the curves
         pts = self.values("points")
         self.bezier, self.catmull_rom = sl.Bezier(pts), sl.CatmullRom(pts)
         set_line_data(self.others["Bézier"], self.bezier(np.linspace(0, 1, 300)))
@@ -529,6 +537,11 @@ check(np.allclose(f.others["Bézier"].get_xydata(), sl.Bezier(q)(np.linspace(0, 
       "after a drag the dashed curve is the Bézier curve of the moved points")
 check(np.allclose(f.catmull_rom(np.arange(5.0)), q[1:-1]), "the dotted curve still passes "
       "through the inner points")
+check([t.get_text() for t in f.ax.get_legend().get_texts()]
+      == ["control polygon", "B-spline before the drag", "B-spline", "changed spans", "Bézier",
+          "Catmull–Rom"] and len(f.ghost_line.get_xydata()) > 0,
+      "after the drag the grey curve (the B-spline before it) is drawn, and the legend names "
+      "all 6 curves")
 check(f.changed_segments == f.support_segments(3) == [0, 1, 2, 3]
       and "P3 is in segments 0, 1, 2, 3" in f.readout_text,
       "moving P₃ changed the 4 spans it belongs to (all 4 of this short curve), as the readout "
