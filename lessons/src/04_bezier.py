@@ -472,9 +472,11 @@ check(np.max(x_out(ts)) > 1 and np.isclose(x_out(1.0)[0], 1.0),
       "beyond the end x = 1, then back to it: collinear points alone do not give the segment")
 xs_mono = [0, sp.Rational(6, 5), sp.Rational(1, 2), 1]
 x_mono = sum(xi * sls.bernstein(3, i, t) for i, xi in enumerate(xs_mono))
-check(not 0 <= xs_mono[1] <= 1 and sp.solveset(x_mono.diff(t) <= 0, t, sp.Interval(0, 1))
-      == sp.EmptySet, "x = (0, 1.2, 0.5, 1): P₁ lies beyond the end, yet x′(t) > 0 on all of "
-      "[0, 1] (SymPy), so the curve runs from x = 0 to x = 1 once: the segment")
+speed_x = sp.expand(x_mono.diff(t))
+check(not 0 <= xs_mono[1] <= 1 and sp.degree(speed_x, t) == 2 and sp.discriminant(speed_x, t) < 0
+      and speed_x.subs(t, 0) > 0, "x = (0, 1.2, 0.5, 1): P₁ lies beyond the end, yet x′(t) is a "
+      "quadratic with negative discriminant and x′(0) > 0, so x′ > 0 for every t (SymPy): the "
+      "curve runs from x = 0 to x = 1 once, the segment")
 x_lib = sl.Bezier([[float(v)] for v in xs_mono])(ts)[:, 0]
 check(np.all(np.diff(x_lib) > 0) and x_lib.min() == 0 and np.isclose(x_lib.max(), 1),
       "the library's curve agrees: increasing, from 0 to 1; 'inner points between the ends' is "

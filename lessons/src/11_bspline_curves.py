@@ -511,7 +511,7 @@ for deg, c in [(1, "k"), (2, "C2"), (3, "C0"), (5, "C3")]:
         label=f"degree {deg}",
     )
 ax2.legend(fontsize="x-small")
-ax2.set_title("lower degree, closer", fontsize="small")
+ax2.set_title("lower degree, closer (for these points)", fontsize="small")
 for a in (ax1, ax2):
     a.set_aspect("equal"), a.set_axis_off()
 plt.show()
@@ -588,10 +588,14 @@ check(far[0] < 1e-12, "degree 1 is the polygon itself")
 check(np.all(np.diff(far) > 0), "for this polygon the largest distance to it grows with every "
       f"degree ({', '.join(f'{x:.2f}' for x in far[1:])})")
 polygons, t_coarse = np.random.default_rng(111), np.linspace(0, 1, 501)
+basis_of = {deg: sl.basis.bspline_basis(sl.BSpline.clamped(P, deg).knots, deg, t_coarse)
+            for deg in range(1, 8)}                            # clamped knots: the same for all
+check(all(np.allclose(basis_of[deg] @ Pr, sl.BSpline.clamped(Pr, deg)(t_coarse), atol=1e-12)
+          for deg in range(1, 8)), "N(t)·P is the clamped curve, degrees 1 … 7")
 grows, farther = 0, 0
 for _ in range(100):                                           # 100 random 8-point polygons
     q = polygons.normal(size=(8, 2))
-    d = [to_polygon(sl.BSpline.clamped(q, deg)(t_coarse), q).max() for deg in range(1, 8)]
+    d = [to_polygon(basis_of[deg] @ q, q).max() for deg in range(1, 8)]
     grows += bool(np.all(np.diff(d) > 0))
     farther += d[-1] > d[1]
 check(farther > 50 and grows < 100, f"a tendency, not a theorem: over 100 random 8-point "

@@ -198,7 +198,8 @@ check_close(np.abs(np.sum(vase.normal(t_, th) * n_hand, axis=-1)), np.ones((9, 1
 stall = revolution(sl.Bezier([[1.0, 0, 0], [1.0, 0, 0], [2.0, 0, 1.0], [1.5, 0, 2.0]]))
 cross0 = np.cross(stall.derivative(1, 0)(0.0, th), stall.derivative(0, 1)(0.0, th))
 check(np.allclose(cross0, 0.0) and np.allclose(np.linalg.norm(stall(0.0, th)[..., :2], axis=-1), 1.0),
-      "ρ = 1 but ρ′ = z′ = 0: Q_t × Q_θ = 0 there too, so 'only where ρ = 0' is wrong")
+      "ρ = 1 but ρ′ = z′ = 0: Q_t × Q_θ = 0 there too, so the normal can vanish off the axis, "
+      "not only where ρ = 0")
 check_equal(NR.subs({rho.diff(u): 0, z.diff(u): 0}), sp.zeros(3, 1),
             "exactly: ρ′ = z′ = 0 makes the normal vanish for any ρ");
 

@@ -128,22 +128,38 @@ def inside(points, q, tol=1e-9):
 
 rng = np.random.default_rng(21)
 random_sets = [rng.normal(size=(7, 2)) for _ in range(200)]
+random_weights = [rng.uniform(0.2, 5, 7) for _ in random_sets]
+t_hull = np.linspace(0, 1, 400)                 # 7 points: one knot vector, one basis for all
+bern6 = sl.basis.bernstein(6, t_hull)
+N3 = sl.basis.bspline_basis(C["B-spline"].knots, 3, t_hull)
+
+
+def rational(weights):
+    """The rational basis w_i N_i / Σ_j w_j N_j on t_hull."""
+    return N3 * weights / (N3 @ weights)[:, None]
+
+
+q0, w0 = random_sets[0], random_weights[0]
+check(np.allclose(bern6 @ q0, sl.Bezier(q0)(t_hull)) and np.allclose(N3 @ q0,
+      sl.BSpline.clamped(q0, 3)(t_hull)) and np.allclose(rational(w0) @ q0,
+      sl.NURBS(C["B-spline"].knots, q0, w0, 3)(t_hull)),
+      "basis matrices times the points give the library's Bézier, B-spline and NURBS curves")
 row = "convex hull"
 entry(row, "power", "no", not inside(samples(C["power"]), P[:4]))
 entry(row, "Hermite", "no", not inside(samples(C["Hermite"]), P),
       "the tangents push it out of the hull of its points")
-entry(row, "Bézier", "yes", all(inside(samples(sl.Bezier(q)), q) for q in random_sets),
+entry(row, "Bézier", "yes", all(inside(bern6 @ q, q) for q in random_sets),
       "200 random polygons")
-strong = all(inside(sl.BSpline.clamped(q, 3)(np.linspace(k / 4, (k + 1) / 4, 50)), q[k:k + 4])
-             for q in random_sets for k in range(4))
+span_of = np.minimum((t_hull * 4).astype(int), 3)             # clamped, 7 points: 4 unit spans
+strong = all(inside((N3 @ q)[span_of == k], q[k:k + 4]) for q in random_sets for k in range(4))
 entry(row, "B-spline", "yes, per span", strong,
       "200 random polygons, each span inside the hull of its 4 points")
 square = np.array([[0, 0], [0, 1], [1, 1], [1, 0.0]])
 entry(row, "Catmull–Rom", "no", sl.CatmullRom(square)(0.5)[1] > 1,
       "on a square it bulges to y = 1.125")
-entry(row, "NURBS", "yes (weights > 0)", all(
-    inside(samples(sl.NURBS(sl.BSpline.clamped(q, 3).knots, q, rng.uniform(0.2, 5, 7), 3)), q)
-    for q in random_sets), "200 random polygons, random weights in [0.2, 5]");
+entry(row, "NURBS", "yes (weights > 0)", all(inside(rational(w) @ q, q) for q, w in
+                                             zip(random_sets, random_weights)),
+      "200 random polygons, random weights in [0.2, 5]");
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Subdivision, continuity, degree
@@ -353,9 +369,11 @@ table_markdown(FREEDOM)
 #   * *local control* of B-splines: $N_{i,p}$ vanishes outside $p + 1$ spans (local support);
 #   * *projective invariance* of NURBS: the curve is the central projection of a polynomial
 #     B-spline in homogeneous coordinates, and a perspective map is linear there;
-#   * *exact subdivision*, *$C^2$ for cubic B-splines on simple knots* (lesson 11) and
-#     *variation diminishing* (lesson 11: each knot insertion cuts corners, which can only
-#     remove crossings).
+#   * *exact subdivision* (de Casteljau, knot insertion: the same polynomials, rewritten),
+#     *$C^2$ for cubic B-splines on simple knots* (proved for uniform knots in lesson 11, in
+#     general $C^{p-m}$ at a knot of multiplicity $m$, lesson 10) and *variation diminishing*
+#     (sketch: a knot insertion puts the new points on the old legs, a corner cut that cannot
+#     add crossings with a line; repeated, the polygons converge to the curve).
 #   The NURBS entries are theorems *under a hypothesis*: weights $> 0$.
 # * **Sufficient condition** (guarantees the property; the property can hold without it):
 #   collinear Bézier points *between the ends* give the straight segment, but
@@ -433,10 +451,10 @@ cr = T * sp.Matrix(sl.basis.CATMULL_ROM).applyfunc(sp.nsimplify)
 check_equal(cr[0].subs(t, sp.Rational(1, 2)), sp.Rational(-1, 16),
             "Catmull–Rom: a weight is −1/16 at t = 1/2, negative, so no convex hull")
 n_cubic = T * sp.Matrix(sl.basis.BSPLINE).applyfunc(sp.nsimplify)
-check(all(sp.solveset(w < 0, t, sp.Interval(0, 1)) == sp.EmptySet for w in n_cubic)
-      and sp.expand(sum(n_cubic)) == 1,
-      "B-spline: no cubic weight is negative anywhere on [0, 1] (SymPy solves w < 0: no "
-      "solution), and they sum to 1 (hull, affine)");
+in_bernstein = M_B.inv() * sp.Matrix(sl.basis.BSPLINE).applyfunc(sp.nsimplify)
+check(all(c >= 0 for c in in_bernstein) and sp.expand(sum(n_cubic)) == 1,
+      "B-spline: in the Bernstein basis (M_B⁻¹·M_BS) every cubic weight has coefficients ≥ 0, "
+      "so no weight is negative anywhere on [0, 1]; and they sum to 1 (hull, affine)");
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Two properties measured: variation diminishing and lower degree
@@ -470,11 +488,16 @@ check(mean_gap[0] < 1e-2 and np.all(np.diff(mean_gap) > 0), "for these 7 points 
       + " for degree 1 … 6")
 
 
+t_gap = np.linspace(0, 1, 800)
+basis_of = {d: sl.basis.bspline_basis(sl.BSpline.clamped(P, d).knots, d, t_gap) for d in range(1, 7)}
+check(all(np.allclose(basis_of[d] @ P, sl.BSpline.clamped(P, d)(t_gap), atol=1e-12)
+          for d in range(1, 7)), "N(t)·P is the clamped B-spline of 7 points, degrees 1 … 6")
+
+
 def gaps(q):
     """Mean distance of the inner control points to the clamped B-spline, degree 1 … 6."""
-    return np.array([np.linalg.norm(sl.BSpline.clamped(q, d)(np.linspace(0, 1, 800))[:, None]
-                                    - q[None], axis=2).min(axis=0)[1:-1].mean()
-                     for d in range(1, 7)])
+    return np.array([np.linalg.norm((basis_of[d] @ q)[:, None] - q[None], axis=2)
+                     .min(axis=0)[1:-1].mean() for d in range(1, 7)])
 
 
 polygons = np.random.default_rng(2121)
