@@ -1,6 +1,6 @@
 """Real browser: what a student sees after `make lab`.
 
-The student course root is built with scripts/editions.py into a temp folder and served the
+The student course root is built with splinelab_course.editions into a temp folder and served the
 way `make lab` serves it: JupyterLab rooted there with the project's etc/student
 configuration (JUPYTER_CONFIG_PATH) and no test-side settings, so the absence of the news
 pop-up is the shipped override's doing. Checks: the file browser shows the lessons and the
@@ -15,16 +15,22 @@ from __future__ import annotations
 
 import json
 import secrets
-import sys
 import time
 import urllib.error
 import urllib.request
 
 import pytest
-from ui_helpers import ROOT, JupyterLab, accept_kernel_dialog
+from ui_helpers import (
+    ROOT,
+    JupyterLab,
+    accept_kernel_dialog,
+    open_notebook,
+    run_all,
+    save_and_read,
+    wait_until_done,
+)
 
-sys.path.insert(0, str(ROOT / "scripts"))
-import editions  # noqa: E402
+from splinelab_course import editions, lessons
 
 LESSON = "03_hermite.ipynb"
 
@@ -74,8 +80,8 @@ def test_student_lab(browser, student_lab, artifacts):
         assert "Jupyter news" not in page.locator("body").inner_text()
 
         listing = page.locator(".jp-DirListing-content .jp-DirListing-itemText").all_inner_texts()
-        lessons = sorted(f"{p.stem}.ipynb" for p in editions.lesson_sources())
-        assert sorted(listing) == sorted(["exercises", *lessons]), listing
+        names = sorted(f"{p.stem}.ipynb" for p in lessons.sources())
+        assert sorted(listing) == sorted(["exercises", *names]), listing
 
         nb = json.loads((course / LESSON).read_text())
         n_checks = sum("check" in c["metadata"].get("tags", []) for c in nb["cells"])
@@ -122,3 +128,31 @@ def test_nbgrader_validate_in_the_lab_terminal(student_lab):
     assert str(course) in out, out[-2000:]               # it starts in the course root
     assert "command not found" not in out, out[-2000:]
     assert "NotImplementedError" in out, out[-2000:]     # validate ran the unsolved stub
+    assert "WARNING" not in out, out[-2000:]             # only what the student needs
+
+
+def test_run_all_reports_every_task_of_an_exercise(browser, student_lab):
+    """A released exercise as the student gets it (every task a stub): Run All goes on past the
+    first failed check, so every test cell shows its result (each fails, none is left unrun)."""
+    lab, course = student_lab
+    name = "hermite_basis"
+    rel = f"exercises/{name}/{name}.ipynb"
+    tests = [i for i, c in enumerate(json.loads((course / rel).read_text())["cells"])
+             if c["metadata"].get("nbgrader", {}).get("grade")
+             and not c["metadata"]["nbgrader"].get("solution")]
+    assert len(tests) >= 3
+    context = browser.new_context(viewport={"width": 1280, "height": 800})
+    context.set_default_timeout(60_000)
+    page = context.new_page()
+    try:
+        open_notebook(page, lab, rel)
+        run_all(page)
+        wait_until_done(page, timeout_s=180)
+        saved = save_and_read(page, course / rel)
+    finally:
+        context.close()
+        lab.shutdown_kernels()
+    unrun = [i for i in tests if saved["cells"][i].get("execution_count") is None]
+    failed = [i for i in tests if any(o.get("output_type") == "error"
+                                      for o in saved["cells"][i].get("outputs", []))]
+    assert unrun == [] and failed == tests, (unrun, failed, tests)
