@@ -1,6 +1,6 @@
 """Every check prints only what it tests (CONTRIBUTING.md, "Checks"): a claim about every
 instance rests on a wide sample, a stated finite set or a SymPy identity, and no check compares
-a quantity with itself. The rules are read from the lesson sources with ast (tests/check_strength.py);
+a quantity with itself. The rules read the lesson sources with ast (tests/check_strength.py);
 the small lessons below show that each rule can fail."""
 
 from __future__ import annotations
