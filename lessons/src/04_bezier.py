@@ -503,7 +503,7 @@ print("closest approach to the target:", [f"{g:.3f}" for g in gaps])
 e.drag("points", 4, pts[0])
 check_close(e.curve(0.0), e.curve(1.0), "dragging P₄ onto P₀ closes the curve")
 e.drag("points", 4, pts[4])
-check(all(a > b for a, b in zip(gaps, gaps[1:])), "each extra copy pulls the curve closer")
+check(all(a > b for a, b in zip(gaps, gaps[1:])), "from 1 to 5 copies, each extra copy pulls the curve closer")
 check_equal(sls.bernstein(3, 1, t) + sls.bernstein(3, 2, t), 3 * t * (1 - t),
             "a doubled point in [A, X, X, B] carries the weight B₁,₃ + B₂,₃ = 3t(1−t)")
 

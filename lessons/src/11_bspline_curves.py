@@ -541,12 +541,15 @@ def in_hull(points, corners, tol=1e-12):
 
 rough = rng.normal(size=(9, 2))
 wiggly = sl.BSpline.clamped(rough, 3)
-inside, outside_other = [], 0
-for span in range(3, 9):
-    a, b = wiggly.knots[span], wiggly.knots[span + 1]
-    pts = wiggly(np.linspace(a, b, 60))
-    inside.append(in_hull(pts, rough[span - 3:span + 1]).all())
-check(all(inside), "strong convex hull: each segment lies in the hull of its own 4 points")
+t_span = np.linspace(0, 1, 361)
+N9 = sl.basis.bspline_basis(wiggly.knots, 3, t_span)           # 9 points: 6 spans of 1/6
+span_of = np.minimum((t_span * 6).astype(int), 5)
+check_close(N9 @ rough, wiggly(t_span), "N(t)·P is the clamped cubic of 9 points")
+inside = []
+for q in [rough] + [rng.normal(size=(9, 2)) for _ in range(99)]:   # 100 random polygons
+    inside += [in_hull((N9 @ q)[span_of == j], q[j:j + 4]).all() for j in range(6)]
+check(all(inside), "strong convex hull: on 100 random 9-point polygons each of the 6 segments "
+      "lies in the hull of its own 4 points")
 check(in_hull(clamp(np.linspace(0, 1, 300)), P).all(), "so the whole curve lies in the hull of P")
 check(not in_hull(wiggly(np.linspace(*wiggly.knots[[3, 4]], 60)), rough[4:8]).all(),
       "and not in the hull of another four points: the property is about the own span");

@@ -236,7 +236,7 @@ sp.expand(gradient - normal)              # zero: ∇E = 2 (NᵀN c − Nᵀy)
 check_equal(sp.expand(gradient), sp.expand(normal),
             "∇E = 2 (NᵀN c − Nᵀy): the minimum solves the normal equations NᵀN c = Nᵀy")
 check_equal(sp.hessian(E, list(c)), 2 * A.T * A,
-            "the Hessian is 2 NᵀN, positive definite when N has full rank: a true minimum");
+            "the Hessian is 2 NᵀN, the same at every c: E is quadratic in c");
 
 # %% [markdown] slideshow={"slide_type": "subslide"}
 # ### Keeping the ends, and where the knots go
@@ -262,6 +262,8 @@ residual = Q_wave - lsq(u_wave)
 check_close(lsq([0.0, 1.0]), Q_wave[[0, -1]], "the least-squares curve keeps both end points")
 check(np.abs(N_lsq[:, 1:-1].T @ residual).max() < 1e-10,
       "the residual is orthogonal to each of the 12 free basis functions (the normal equations)")
+check(np.linalg.eigvalsh(N_lsq[:, 1:-1].T @ N_lsq[:, 1:-1]).min() > 1e-6,
+      "here NᵀN of the 12 free points is positive definite: E has exactly one minimum, the fit")
 kv_lsq = lsq.knots
 check(all(np.any((u_wave >= a) & (u_wave < b)) for a, b in zip(kv_lsq[3:14], kv_lsq[4:15])),
       "every knot span of the eq. 9.68–9.69 knots holds data");

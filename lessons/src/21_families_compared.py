@@ -507,7 +507,7 @@ check(0 < exceptions < 50, f"a tendency, not a theorem: for {exceptions} of 100 
 pulled = sl.BSpline.clamped(np.insert(P, 3, P[3], axis=0), 3)
 check(np.linalg.norm(pulled(np.linspace(0, 1, 2000)) - P[3], axis=1).min()
       < np.linalg.norm(samples(C["B-spline"], 2000) - P[3], axis=1).min(),
-      "a repeated control point pulls the curve towards it");
+      "for these points, doubling P₃ pulls the curve towards it");
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Same points, three families
