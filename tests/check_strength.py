@@ -20,6 +20,8 @@ import re
 
 CHECKS = {"check": 1, "check_close": 2, "check_equal": 2}      # index of the claim argument
 UNIVERSAL = re.compile(r"\b(every|all|any|never|always)\b", re.I)
+TENDENCY = re.compile(r"\b(tends?|tendency|usually|(?<!more )(?<!less )(?<!as )often"
+                      r"|(?<!at )most)\b", re.I)          # not "more often", not "at most"
 SAMPLE = 20            # a universal claim over fewer instances must say how many it covers
 SYMBOLIC = {"sp", "sympy", "sls"}
 SIZED = {"linspace": 2, "arange": None, "range": None, "normal": "size", "uniform": "size",
@@ -188,6 +190,16 @@ class Lesson:
             if n >= SAMPLE or re.search(r"\d|\{\}", text):   # sampled, or says what it covers
                 continue
             bad.append(f"line {line}: {text!r} rests on {n} instance(s)")
+        return bad
+
+    def tendencies_without_frequency(self) -> list[str]:
+        """Claims calling something a tendency (tends, tendency, usually, often, most) that do
+        not print how often it was measured (a formatted value or a number)."""
+        bad = []
+        for line, _, _, claim in self.checks():
+            text = claim_text(claim)
+            if TENDENCY.search(text) and not re.search(r"\d|\{\}", text):
+                bad.append(f"line {line}: {text!r} states a tendency without its frequency")
         return bad
 
     def tautologies(self) -> list[str]:

@@ -31,6 +31,11 @@ def test_universal_claims_rest_on_a_wide_sample_or_a_proof(path):
 
 
 @pytest.mark.parametrize("path", SOURCES, ids=[p.stem for p in SOURCES])
+def test_a_tendency_is_printed_with_its_frequency(path):
+    assert lesson(path).tendencies_without_frequency() == []
+
+
+@pytest.mark.parametrize("path", SOURCES, ids=[p.stem for p in SOURCES])
 def test_no_check_is_a_tautology(path):
     assert lesson(path).tautologies() == []
 
@@ -94,3 +99,14 @@ def test_a_failing_check_shown_on_purpose_and_float_rounding_are_not_tautologies
     assert read("check(0.1 + 0.2 != 0.3, 'binary floats round')").tautologies() == []
     unguarded = "check_equal(2 + 2, 4, '2 + 2 = 4')"
     assert len(read(unguarded).tautologies()) == 1
+
+
+def test_a_tendency_needs_its_frequency():
+    assert len(read("check(g > 0, 'a higher degree tends to move the curve away')")
+               .tendencies_without_frequency()) == 1
+    assert len(read("check(g > 0, 'most lines cross the polygon more often')")
+               .tendencies_without_frequency()) == 1
+    assert read("check(0 < k < 50, f'a tendency: it fails for {k} of 100 polygons')"
+                ).tendencies_without_frequency() == []
+    assert read("check(a <= b, 'the line crosses the curve no more often, at most 4 times')"
+                ).tendencies_without_frequency() == []
