@@ -454,8 +454,9 @@ plot_end_conditions()
 #
 # Drag any point; pick the end condition in the dropdown. With *clamped*, two more green handles
 # set the end tangents. The orange ticks are the solved tangents $R_i/3$ at every point. Watch
-# how far a change travels: moving one point changes *every* tangent, less and less with
-# distance.
+# how far a change travels: moving one point changes *every* tangent. Near the point the
+# pattern is uneven (the point's own tangent may barely move), but far away the change dies
+# out, by a factor of about 0.27 per point in a long spline (checked below).
 
 # %% slideshow={"slide_type": "subslide"}
 spline_explorer = SplineExplorer(bc="natural", figsize=(6.5, 3.2))
