@@ -76,8 +76,8 @@ print("splinelab", sl.__version__)
 check(0.1 + 0.2 != 0.3, "0.1 + 0.2 is not exactly 0.3 in binary floats")
 check_close(0.1 + 0.2, 0.3, "0.1 + 0.2 equals 0.3 up to rounding")
 weights = sl.basis.bernstein(3, np.linspace(0.0, 1.0, 11))   # lesson 04
-check_close(weights.sum(axis=1), np.ones(11), "at 11 parameters in [0, 1] the cubic Bézier weights "
-            "sum to 1")
+check_close(weights.sum(axis=1), np.ones(11),
+            "at 11 parameters the Bézier weights sum to 1")
 check(weights >= 0, "and none of them is negative there")
 
 # %% [markdown] slideshow={"slide_type": "subslide"}

@@ -555,10 +555,8 @@ check_equal(set(e.pixel_positions()), {"P0", "P1", "P2", "P3", "P4", "A", "B"},
 # <details><summary>Answer</summary>Only the first: the constant term of $Q$ is $Q(0) = P_0$.</details>
 #
 # 6. The four control points of a cubic lie on one line. Is the curve a segment?
-# <details><summary>Answer</summary>Exactly when the coordinate along the line, $x(t)$, stays
-# between its end values. Inner points between the outer two guarantee it (sufficient), but
-# $x = (0, 1.2, 0.5, 1)$ works too; $x = (0, 3, 3, 1)$ runs past the end to $2.375$ and comes
-# back.</details>
+# <details><summary>Answer</summary>Exactly when $x(t)$ stays between its end values. Inner
+# points between the outer two suffice; $x = (0, 1.2, 0.5, 1)$ works too.</details>
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Exercise

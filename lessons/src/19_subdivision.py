@@ -179,11 +179,10 @@ check_equal(sorted(map(len, ds.faces)), [3] * 8 + [4] * 18,
 # %% [markdown] slideshow={"slide_type": "subslide"}
 # ### Where the new point goes: the notes' wording is wrong
 #
-# The notes place the new points at "the midpoints of all straight lines connecting the centroid
-# to its defining vertices",
-# $(v + c)/2$. On a quad with corners $v, a, d, b$ ($d$ opposite) that weights them
-# $(5, 1, 1, 1)/8$. The biquadratic B-spline needs the tensor product of Chaikin's
-# $(\tfrac34, \tfrac14)$: $(9, 3, 3, 1)/16$. **Correction:** the new point is the *average of
+# The notes take "the midpoints of all straight lines connecting the centroid to its defining
+# vertices", $(v + c)/2$: on a quad $v, a, d, b$ ($d$ opposite) the weights $(5, 1, 1, 1)/8$.
+# The biquadratic B-spline needs the tensor product of Chaikin's $(\tfrac34, \tfrac14)$:
+# $(9, 3, 3, 1)/16$. **Correction:** the new point is the *average of
 # four points*, the vertex, the midpoints of the face's two edges at it, and the centroid
 # (Doo & Sabin's weights $\alpha_0 = \frac14 + \frac5{4n}$, $\alpha_k = \frac{3 + 2\cos(2\pi k/n)}{4n}$
 # give the same on quads).
@@ -276,26 +275,16 @@ P = sp.Matrix(3, 3, lambda i, j: sp.Symbol(f"P{i}{j}"))
 
 
 def face(i, j):
-    return (
-        P[i, j] + P[i + 1, j] + P[i, j + 1] + P[i + 1, j + 1]
-    ) / 4
+    return (P[i, j] + P[i + 1, j] + P[i, j + 1] + P[i + 1, j + 1]) / 4
 
 
 fps = [face(0, 0), face(0, 1), face(1, 0), face(1, 1)]
-mids = [
-    (P[1, 1] + P[i, j]) / 2
-    for i, j in ((0, 1), (2, 1), (1, 0), (1, 2))
-]
+mids = [(P[1, 1] + P[i, j]) / 2 for i, j in ((0, 1), (2, 1), (1, 0), (1, 2))]
 Qv, Rv, n_ = sum(fps) / 4, sum(mids) / 4, 4
 cc_vertex = sp.expand((Qv + 2 * Rv + (n_ - 3) * P[1, 1]) / n_)
 # edge P11-P12
-cc_edge = sp.expand(
-    (P[1, 1] + P[1, 2] + face(0, 1) + face(1, 1)) / 4
-)
-w_vertex, w_edge = (
-    sp.Matrix([[1, 6, 1]]) / 8,
-    sp.Matrix([[1, 1]]) / 2,
-)
+cc_edge = sp.expand((P[1, 1] + P[1, 2] + face(0, 1) + face(1, 1)) / 4)
+w_vertex, w_edge = sp.Matrix([[1, 6, 1]]) / 8, sp.Matrix([[1, 1]]) / 2
 w_vertex.T * w_vertex
 
 # %% slideshow={"slide_type": "skip"} tags=["check"]

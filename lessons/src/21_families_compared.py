@@ -354,39 +354,36 @@ table_markdown(FREEDOM)
 # hull. Power form is the evaluation workhorse and nothing more.
 
 # %% [markdown] slideshow={"slide_type": "slide"}
-# ## How strong is each entry?
+# ## How strong is each entry? (1) Theorems
 #
-# An entry of the table is one of four kinds of statement, and each kind needs its own proof:
+# A **theorem** holds for every input, so one example proves nothing: the checks sample 200
+# random polygons, and the reason fits in a line.
 #
-# * **Theorem** (true for every input; one computed example proves nothing, so the checks
-#   sample 200 random polygons and the reason is a line of algebra):
-#   * *convex hull* of Bézier, B-spline and NURBS: each curve point is $\sum_i w_i P_i$ with
-#     $w_i \ge 0$ and $\sum_i w_i = 1$ (Bernstein and B-spline bases are nonnegative and sum to
-#     one), a convex combination; for B-splines only the $p + 1$ active weights are nonzero,
-#     hence "per span";
-#   * *affine invariance* of Bézier, B-spline, NURBS and uniform Catmull–Rom: the weights sum
-#     to 1, so $A\sum_i w_i P_i + b = \sum_i w_i (AP_i + b)$;
-#   * *local control* of B-splines: $N_{i,p}$ vanishes outside $p + 1$ spans (local support);
-#   * *projective invariance* of NURBS: the curve is the central projection of a polynomial
-#     B-spline in homogeneous coordinates, and a perspective map is linear there;
-#   * *exact subdivision* (de Casteljau, knot insertion: the same polynomials, rewritten),
-#     *$C^2$ for cubic B-splines on simple knots* (proved for uniform knots in lesson 11, in
-#     general $C^{p-m}$ at a knot of multiplicity $m$, lesson 10) and *variation diminishing*
-#     (sketch: a knot insertion puts the new points on the old legs, a corner cut that cannot
-#     add crossings with a line; repeated, the polygons converge to the curve).
-#   The NURBS entries are theorems *under a hypothesis*: weights $> 0$.
-# * **Sufficient condition** (guarantees the property; the property can hold without it):
-#   collinear Bézier points *between the ends* give the straight segment, but
-#   $x = (0, 1.2, 0.5, 1)$ gives it too (lesson 04); a *common ratio* along a patch edge gives
-#   $G^1$, and varying ratios can too (lesson 15). "Aligned" Bézier legs, in the continuity
-#   row, are two statements: equal legs are necessary and sufficient for $C^1$, collinear legs
-#   of any lengths for $G^1$.
-# * **Counterexample** (every "no"): one computed case suffices, such as the Catmull–Rom bulge
-#   on a square or the sheared centripetal curve.
-# * **Tendency** (often true, not always): *a lower degree keeps the curve closer to its
-#   polygon*, as the CAD chapter says "in general". For 5 of 100 random 7-point polygons the
-#   mean gap does not grow at every degree step (measured below), so it is stated with its
-#   frequency, never as a property.
+# * *Convex hull* (Bézier, B-spline, NURBS with weights $> 0$): each point is
+#   $\sum_i w_i P_i$ with $w_i \ge 0$, $\sum_i w_i = 1$; a B-spline span uses only $p + 1$ of them.
+# * *Affine invariance* (the same, and uniform Catmull–Rom): $\sum_i w_i = 1$ gives
+#   $A\sum_i w_i P_i + b = \sum_i w_i (AP_i + b)$.
+# * *Local control* (B-spline): $N_{i,p}$ is zero outside $p + 1$ spans.
+# * *Projective invariance* (NURBS): a polynomial B-spline in homogeneous coordinates, and a
+#   perspective map is linear there.
+# * *Exact subdivision* (the same polynomials, rewritten) and *$C^2$ at simple cubic knots*
+#   ($C^{p-m}$ at multiplicity $m$, lessons 10 and 11).
+# * *Variation diminishing*: a knot insertion cuts corners, which cannot add crossings with a
+#   line; repeated, the polygons converge to the curve.
+
+# %% [markdown] slideshow={"slide_type": "slide"}
+# ## How strong is each entry? (2) Weaker statements
+#
+# * **Sufficient condition**: it guarantees the property, which can hold without it. Collinear
+#   Bézier points *between the ends* give the segment, and so does $x = (0, 1.2, 0.5, 1)$
+#   (lesson 04); a *common ratio* along a patch edge gives $G^1$, and so can varying ratios
+#   (lesson 15). "Aligned" Bézier legs: equal legs are necessary and sufficient for $C^1$,
+#   collinear legs of any lengths for $G^1$.
+# * **Counterexample**: every "no" needs only one computed case, such as the Catmull–Rom
+#   bulge on a square or the sheared centripetal curve.
+# * **Tendency**: often true, not always. *A lower degree keeps the curve closer to its
+#   polygon* (the CAD chapter says "in general") fails for a few of 100 random polygons
+#   (measured below), so it is stated with its frequency, never as a property.
 
 # %% slideshow={"slide_type": "skip"} tags=["check"]
 x_mono = sl.Bezier([[0.0], [1.2], [0.5], [1.0]])(np.linspace(0, 1, 501))[:, 0]
