@@ -165,7 +165,7 @@ check_close(np.column_stack(H_num(ts)), sl.basis.blending(sl.basis.HERMITE, ts),
 # ### The four blending functions
 
 # %% slideshow={"slide_type": "-"}
-fig, ax = plt.subplots(figsize=(6, 2.8))
+fig, ax = plt.subplots(figsize=(6, 2.8), layout="constrained")
 quiet(fig)
 labels = ["$H_0$ (P0)", "$H_1$ (P1)", "$H_2$ (R0)", "$H_3$ (R1)"]
 lines = slp.plot_blending(sl.basis.HERMITE, ax, t=ts, labels=labels)
@@ -214,7 +214,8 @@ e.set_tangent("tangents", 0, length=np.hypot(3, 3), angle=45.0)
 check(np.allclose(e.values("points"), start[0]) and np.allclose(e.values("tangents"), start[1])
       and e.readout_text.splitlines()[1:] == start[2].splitlines()[1:],
       "the explorer is back in its starting state")
-check_equal(set(e.pixel_positions()), {"P0", "P1", "R0", "R1"}, "all four handles are on screen")
+check_equal(set(e.pixel_positions()), {"P0", "P1", "R0", "R1"},
+            "all 4 handles (P0, P1, R0, R1) are on screen")
 u0, u1 = np.array([1.0, 1.0]) / np.sqrt(2), np.array([1.0, -1.0]) / np.sqrt(2)
 check_close(e.controls["length0"].max, 9 * np.sqrt(2), "the length slider stops at 9√2 ≈ 12.73",
             atol=0.01)
@@ -253,8 +254,9 @@ Q_s = T * M_H * sp.Matrix([[0, 0], [3, 0], [s_ / sp.sqrt(2), s_ / sp.sqrt(2)],
                            [s_ / sp.sqrt(2), -s_ / sp.sqrt(2)]])
 check_equal(sp.solve(Q_s.diff(t).subs(t, sp.Rational(1, 2))[0], s_), [9 * sp.sqrt(2)],
             "Q'(1/2) = 0 exactly at s = 9√2 (the cusp)")
-check(not crosses_itself(family[4.0]) and not crosses_itself(sl.Hermite((0, 0), (3, 0),
-      12.6 * u0, 12.6 * u1)), "below 9√2 the symmetric curve does not cross itself")
+below_cusp = np.linspace(0.05, 9 * np.sqrt(2) - 0.05, 120)
+check(not any(crosses_itself(sl.Hermite((0, 0), (3, 0), s * u0, s * u1)) for s in below_cusp),
+      "for 120 lengths from 0.05 to 9√2 − 0.05 the symmetric curve never crosses itself")
 check(crosses_itself(sl.Hermite((0, 0), (3, 0), 12.8 * u0, 12.8 * u1)) and
       crosses_itself(family[20.0]), "above 9√2 it loops (|R| = 12.8 and 20)")
 
@@ -331,7 +333,7 @@ for kval, second in seconds.items():
 
 # %% [markdown] slideshow={"slide_type": "notes"}
 # Point at the k = -1 curve: it leaves P4 going back towards segment 1, a visible cusp. That is
-# the counterexample to "any k gives G1". Ask the room: which k looks smoothest? Usually k = 1,
+# the counterexample to the slides' claim that any k gives G1. Ask the room: which k looks smoothest? Usually k = 1,
 # but G1 with k != 1 is as smooth to the eye; it matters for animation (speed jumps), not shape.
 
 # %% [markdown] slideshow={"slide_type": "slide"}
@@ -452,8 +454,9 @@ plot_end_conditions()
 #
 # Drag any point; pick the end condition in the dropdown. With *clamped*, two more green handles
 # set the end tangents. The orange ticks are the solved tangents $R_i/3$ at every point. Watch
-# how far a change travels: moving one point changes *every* tangent, less and less with
-# distance.
+# how far a change travels: moving one point changes *every* tangent. Near the point the
+# pattern is uneven (the point's own tangent may barely move), but far away the change dies
+# out, by a factor of about 0.27 per point in a long spline (checked below).
 
 # %% slideshow={"slide_type": "subslide"}
 spline_explorer = SplineExplorer(bc="natural", figsize=(6.5, 3.2))
@@ -475,14 +478,16 @@ se.drag("points", 1, pts0[1] + (0.0, 1.0))
 check_close(se.curve(1.0), pts0[1] + (0.0, 1.0), "the spline passes through the dragged point")
 check("P1 = (1.000, 3.000)" in se.readout_text, "the readout shows P1 = (1.000, 3.000)")
 change = np.linalg.norm(se.curve.tangents - before, axis=1)
-check(np.all(change > 0.1) and change[4] < change[2],
-      "global control: every tangent moves, the far ones less")
+check(np.all(change > 0.1) and change.argmin() == len(change) - 1,
+      f"global control: all {len(change)} tangents move (by {change.min():.2f} to "
+      f"{change.max():.2f}), the one farthest from P₁ least")
 r = sp.Symbol("r")
 check(sp.sqrt(3) - 2 in sp.solve(r**2 + 4 * r + 1), "r = √3 − 2 solves r² + 4r + 1 = 0")
 A_big = np.diag(np.full(41, 4.0)) + np.diag(np.ones(40), 1) + np.diag(np.ones(40), -1)
 column = np.linalg.inv(A_big)[:, 20]           # response to a unit change at the middle row
 check_close(column[21:26] / column[20:25], np.full(5, np.sqrt(3) - 2),
-            "each step away multiplies the response by √3 − 2 ≈ −0.27", atol=0, rtol=1e-6)
+            "in a 41-row system, each of the 5 steps away from the middle multiplies the "
+            "response by √3 − 2 ≈ −0.27", atol=0, rtol=1e-6)
 check_close(se.curve_line.get_xydata(), se.curve(se.curve.parameters(se.n_samples)),
             "the drawn line is the new spline")
 se.set_bc("clamped")

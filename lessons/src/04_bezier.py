@@ -179,7 +179,8 @@ for n in range(1, 8):
     ok_num &= np.allclose(np.column_stack([np.broadcast_to(v, ts.shape) for v in B_num(ts)]),
                           sl.basis.bernstein(n, ts))
 check(ok_pascal, "2ⁿ·B_{i,n}(½) is row n of Pascal's triangle (n = 1 … 7)")
-check(ok_sum, "the Bernstein polynomials of each degree sum to 1")
+check(ok_sum, "the Bernstein polynomials of degree n sum to 1 (n = 1 … 7, exactly; the binomial "
+      "theorem gives every n)")
 check(ok_rec, "B_{i,n} = (1−t)B_{i,n−1} + tB_{i−1,n−1}")
 check(ok_num, "sl.basis.bernstein matches the exact polynomials")
 
@@ -251,6 +252,13 @@ explorer
 # so $Q'(0) = n(P_1 - P_0)$ and $Q'(1) = n(P_n - P_{n-1})$: the curve leaves along the first leg
 # of the polygon with $n$ times its length. (The notes say "tangent to $P_1 - P_0$": right in
 # direction; the factor $n$ is the length.)
+#
+# Only the two end points are interpolated. The Skidmore slides say "Hermite and Bezier curves
+# interpolate the points (that is, the curves go through the points)": right for Hermite
+# curves, wrong for Bézier curves, whose inner control points are in general off the curve.
+# (History, while we are at the notes: the UCT slides date the curves to "the early 70's".
+# De Casteljau found his algorithm at Citroën in 1959, Bézier published his at Renault in
+# the early 1960s.)
 
 # %% slideshow={"slide_type": "skip"} tags=["check"]
 ok_ends = ok_hodo = True
@@ -272,6 +280,11 @@ check_close([c(0.0), c(1.0)], [pts[0], pts[-1]], "the explorer's curve starts at
 check_close([c.derivative()(0.0), c.derivative()(1.0)],
             [4 * np.subtract(pts[1], pts[0]), 4 * np.subtract(pts[4], pts[3])],
             "its end tangents are 4(P₁ − P₀) and 4(P₄ − P₃)")
+gap_inner = np.linalg.norm(c(np.linspace(0, 1, 4001))[:, None] - np.asarray(pts)[None, 1:-1],
+                           axis=2).min(axis=0)
+check(np.all(gap_inner > 0.05), "none of its 3 inner control points is on the curve (nearest "
+      "distances " + ", ".join(f"{g:.2f}" for g in gap_inner) + "): a Bézier curve does not "
+      "interpolate its points")
 
 # %% [markdown] slideshow={"slide_type": "subslide"}
 # ## Convex hull and partition of unity
@@ -298,7 +311,7 @@ check(inside_hull(e.values("points"), e.curve(ts)), "the curve stays inside the 
 check(inside_hull(e.values("points"), e.hull_patch.get_xy()), "the shaded region is that hull")
 values = np.column_stack([line.get_ydata() for line in e.basis_lines])
 check(np.allclose(values.sum(axis=1), 1.0) and values.min() >= 0,
-      "the drawn Bernstein functions are ≥ 0 and sum to 1 at every t")
+      "the drawn Bernstein functions are ≥ 0 and sum to 1 at every drawn t")
 rng = np.random.default_rng(4)
 polys = [rng.normal(size=(rng.integers(3, 9), 2)) for _ in range(20)]
 check(all(inside_hull(p, sl.Bezier(p)(ts)) for p in polys),
@@ -341,8 +354,8 @@ e.drag("line", 1, (5.0, 0.6))
 # $B_{i,n}(1-t) = B_{n-i,n}(t)$ (swap the roles of $t$ and $1-t$), so the points in reverse
 # order give the same curve run backwards: $\sum_i P_{n-i}B_{i,n}(t) = Q(1-t)$.
 #
-# **Correction to the CAD notes:** their property 3 says "$B_{i,n}(t)$ and $B_{i-1,n}(t)$ are
-# symmetric". The symmetric pair is $B_{i,n}$ and $B_{n-i,n}$ (for $n = 3$: $B_{0,3}$ with
+# **Correction to the CAD notes:** their property 3 says "B i,n(t) and B i-1,n(t) are symmetry
+# with respect to t" ($B_{i,n}$ and $B_{i-1,n}$). The symmetric pair is $B_{i,n}$ and $B_{n-i,n}$ (for $n = 3$: $B_{0,3}$ with
 # $B_{3,3}$, $B_{1,3}$ with $B_{2,3}$), mirrored about $t = 1/2$.
 
 # %% slideshow={"slide_type": "skip"} tags=["check"]
@@ -430,10 +443,14 @@ check_close(e.basis_cursor.get_xdata()[0], 0.25, "the cursor sits at t = 1/4")
 #
 # Points on a line, evenly spaced, $P_i = P_0 + \frac{i}{n}(P_n - P_0)$: since
 # $\sum_i \frac{i}{n}B_{i,n}(t) = t$, the curve is $P_0 + t\,(P_n - P_0)$, the segment at
-# constant speed. Collinear *uneven* points give the segment at varying speed **only if the
-# inner points lie between $P_0$ and $P_n$** (the hull is then that segment). Otherwise the
-# curve leaves it: for $x$-coordinates $(0, 3, 3, 1)$ the cubic reaches $x = 2.375$ at $t = ½$,
-# beyond the end $x = 1$, and comes back.
+# constant speed. Collinear *uneven* points, with coordinate $x_i$ along the line: the curve
+# stays on the line and its coordinate is $x(t) = \sum_i x_i B_{i,n}(t)$, so it is **exactly the
+# segment $P_0P_n$ if and only if $x(t)$ stays between $x_0$ and $x_n$** for $t \in [0, 1]$
+# (traced once, without turning back, when $x(t)$ is monotone). Inner points between $P_0$ and
+# $P_n$ are a *sufficient* condition (the hull is then the segment), not a necessary one:
+# $x = (0, 1.2, 0.5, 1)$ has $P_1$ beyond the end and still traces the segment, monotonically.
+# Otherwise the curve leaves it: for $x = (0, 3, 3, 1)$ the cubic reaches $x = 2.375$ at
+# $t = ½$, beyond the end $x = 1$, and comes back.
 
 # %% slideshow={"slide_type": "skip"} tags=["check"]
 check(all(sp.expand(sum(sp.Rational(i, n) * sls.bernstein(n, i, t) for i in range(n + 1))) == t
@@ -453,6 +470,17 @@ x_out = sl.Bezier([[0.0], [3.0], [3.0], [1.0]])
 check_close(x_out(0.5), [2.375], "x = (0, 3, 3, 1): the curve is at x = 2.375 at t = ½")
 check(np.max(x_out(ts)) > 1 and np.isclose(x_out(1.0)[0], 1.0),
       "beyond the end x = 1, then back to it: collinear points alone do not give the segment")
+xs_mono = [0, sp.Rational(6, 5), sp.Rational(1, 2), 1]
+x_mono = sum(xi * sls.bernstein(3, i, t) for i, xi in enumerate(xs_mono))
+speed_x = sp.expand(x_mono.diff(t))
+check(not 0 <= xs_mono[1] <= 1 and sp.degree(speed_x, t) == 2 and sp.discriminant(speed_x, t) < 0
+      and speed_x.subs(t, 0) > 0, "x = (0, 1.2, 0.5, 1): P₁ lies beyond the end, yet x′(t) is a "
+      "quadratic with negative discriminant and x′(0) > 0, so x′ > 0 for every t (SymPy): the "
+      "curve runs from x = 0 to x = 1 once, the segment")
+x_lib = sl.Bezier([[float(v)] for v in xs_mono])(ts)[:, 0]
+check(np.all(np.diff(x_lib) > 0) and x_lib.min() == 0 and np.isclose(x_lib.max(), 1),
+      "the library's curve agrees: increasing, from 0 to 1; 'inner points between the ends' is "
+      "sufficient, not necessary")
 
 # %% [markdown] slideshow={"slide_type": "subslide"}
 # ## Closed curves and repeated points
@@ -475,7 +503,7 @@ print("closest approach to the target:", [f"{g:.3f}" for g in gaps])
 e.drag("points", 4, pts[0])
 check_close(e.curve(0.0), e.curve(1.0), "dragging P₄ onto P₀ closes the curve")
 e.drag("points", 4, pts[4])
-check(all(a > b for a, b in zip(gaps, gaps[1:])), "each extra copy pulls the curve closer")
+check(all(a > b for a, b in zip(gaps, gaps[1:])), "from 1 to 5 copies, each extra copy pulls the curve closer")
 check_equal(sls.bernstein(3, 1, t) + sls.bernstein(3, 2, t), 3 * t * (1 - t),
             "a doubled point in [A, X, X, B] carries the weight B₁,₃ + B₂,₃ = 3t(1−t)")
 
@@ -499,7 +527,7 @@ e.drag("points", 2, pts[2])
 e.controls["t"].value = 0.5
 check_close(e.values("points"), pts, "the explorer is back at its starting points")
 check_equal(set(e.pixel_positions()), {"P0", "P1", "P2", "P3", "P4", "A", "B"},
-            "all seven handles are on screen")
+            "all 7 handles (5 points, A, B) are on screen")
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Check yourself
@@ -527,8 +555,8 @@ check_equal(set(e.pixel_positions()), {"P0", "P1", "P2", "P3", "P4", "A", "B"},
 # <details><summary>Answer</summary>Only the first: the constant term of $Q$ is $Q(0) = P_0$.</details>
 #
 # 6. The four control points of a cubic lie on one line. Is the curve a segment?
-# <details><summary>Answer</summary>Only if the inner two lie between the outer two. Otherwise
-# it runs past an end and comes back, e.g. $x = (0, 3, 3, 1)$ reaches $2.375$.</details>
+# <details><summary>Answer</summary>Exactly when $x(t)$ stays between its end values. Inner
+# points between the outer two suffice; $x = (0, 1.2, 0.5, 1)$ works too.</details>
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Exercise

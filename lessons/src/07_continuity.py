@@ -21,14 +21,15 @@
 #    precisely, and say which one a picture shows;
 # 2. derive the $G^1$ and $G^2$ conditions from "some reparametrization makes it $C^n$" with the
 #    chain rule, including the correct second-order condition $Q'' = \beta_1^2 P'' + \beta_2 P'$;
-# 3. refute the common slide version of $G^2$ ("second derivatives proportional") with an exact
+# 3. refute the common slide version of $G^2$ (second derivatives proportional) with an exact
 #    counter-example, in both directions;
 # 4. read a curvature comb and see $G^2$ (or its absence) at a glance;
 # 5. classify any joint with `splinelab.continuity.junction` and its exact twin
 #    `splinelab.symbolic.junction`.
 #
-# *Notation:* $n$ is the order of continuity; $k$ is always the $G^1$ ratio in $P' = k\,Q'$
-# (lesson 03's $k\,R$).
+# *Notation:* $n$ is the order of continuity; $k$ is always the $G^1$ ratio in $P' = k\,Q'$,
+# first curve's end tangent over second curve's start tangent. Lesson 03 writes it the other
+# way round, $Q_2'(0) = k\,Q_1'(1)$ (the second over the first), so its $k$ is our $1/k$.
 
 # %% [markdown] slideshow={"slide_type": "notes"}
 # Every piecewise curve in the course (Hermite and Bézier splines, B-splines) lives or dies by
@@ -117,8 +118,9 @@ def plot_pair_with_combs(ax, pieces, title, scale=0.5, n=40):
 # ### The student notes' $G^1$ paragraph
 #
 # The student notes define $G^1$ by $P'(t_2) = k\,Q'(t_1)$ with $k > 0$, and then, in the same
-# paragraph, repeat their $C^1$ sentence: "a junction is C1-continuous if … all their first
-# derivatives agree". That sentence is the definition of $C^1$, not of $G^1$, and it contradicts
+# paragraph, repeat their $C^1$ sentence: "A junction between two curves is said to be
+# C1-continuous if … all their first derivatives (dx/ds, dy/ds, dz/ds) agree at their
+# junction". That sentence is the definition of $C^1$, not of $G^1$, and it contradicts
 # the line before it. $G^1$ asks only for one **tangent direction**: equal unit tangents
 # $P'/|P'| = Q'/|Q'|$ (both nonzero), which is $P' = k\,Q'$ with $k > 0$. The derivatives
 # themselves may differ, as at every $G^1$ joint with $k \ne 1$.
@@ -130,9 +132,14 @@ g1_pair = join_g1(a, b0, 2.0)
 jg1 = junction(a, g1_pair)
 da, db = a.derivative()(1.0), g1_pair.derivative()(0.0)
 check(jg1.G >= 1 and np.isclose(jg1.ratio, 2.0), "join_g1 with k = 2 gives a G1 joint, P' = 2Q'")
+lesson03 = sl.Bezier(np.array([a.control_points[-1], a.control_points[-1] + 3 * (a.control_points[-1]
+                     - a.control_points[-2]), (7, 0), (9, 1)]))          # Q₂′(0) = 3·Q₁′(1)
+check_close(lesson03.derivative()(0.0), 3 * a.derivative()(1.0), "a joint written as in lesson "
+            "03: the second tangent is 3 times the first")
+check(np.isclose(junction(a, lesson03).ratio, 1 / 3), "here k = 1/3: lesson 03's k is our 1/k")
 check_close(da / np.linalg.norm(da), db / np.linalg.norm(db), "its unit tangents agree")
 check(not np.allclose(da, db) and jg1.C == 0,
-      "but its first derivatives do not: the notes' 'all first derivatives agree' is C1, not G1")
+      "but its first derivatives do not: agreeing first derivatives, the notes' sentence, is C1, not G1")
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Deriving $G^1$ and $G^2$ with the chain rule
@@ -238,9 +245,10 @@ check_close(joins["C2"].control_points[2], p[1] - 4 * p[2] + 4 * p[3],
             "the C2 join puts Q₂ at P₁ − 4P₂ + 4P₃ (derived in lesson 08)")
 
 # %% [markdown] slideshow={"slide_type": "slide"}
-# ## The trap: "second derivatives proportional" is not $G^2$
+# ## The trap: proportional second derivatives are not $G^2$
 #
-# The notes' slides define $G^2$ as "$P''(1) = k\,Q''(0)$ for some $k > 0$". Counter-example, both
+# The notes' slides define $G^2$ by "P''(t2) = k * Q''(t1) for all x,y,z and k > 0", second
+# derivatives proportional. Counter-example, both
 # ways. Take $P(t) = (t,\ t^2/2)$ and two continuations from $P(1) = (1, \tfrac12)$ with the
 # same velocity $(1, 1)$ (so $C^1$):
 #
@@ -309,8 +317,14 @@ check(all(np.allclose(base_p, bq) for bq, _ in combs) and not np.allclose(tip_p,
 # $P'\times P''/|P'|^3 = Q'\times Q''/|Q'|^3$ (the vector $\kappa B$). The cross product ignores
 # the tangential part of $P''$, so it accepts any $\beta_2$, as it should. But on its own it also
 # accepts a *corner* between two pieces bending equally (two straight lines, say): it is a
-# correct $G^2$ criterion only together with $G^1$. Its follow-up $Q'' = (\alpha_2/\alpha_1)^2 P''$ is
-# the special case $\beta_2 = 0$: sufficient, not necessary.
+# correct $G^2$ criterion only together with $G^1$, and the chapter does apply it after its
+# slope condition. Its follow-up $Q'' = (\alpha_2/\alpha_1)^2 P''$ is the special case
+# $\beta_2 = 0$: sufficient, not necessary.
+#
+# The chapter's real slip is in the names. Its slope condition $P_1'(a) = \alpha_1 T$,
+# $P_2'(0) = \alpha_2 T$ with arbitrary constants $\alpha_1, \alpha_2$ is what it calls
+# "C 1 continuity", and curvature continuity on top of it "C 2 continuity". With
+# $\alpha_1 \ne \alpha_2$ the derivatives differ: these are $G^1$ and $G^2$.
 
 # %% slideshow={"slide_type": "skip"} tags=["check"]
 check(cross_curvature_condition(Pn, Qbn) and not cross_curvature_condition(Pn, Qan),
@@ -320,6 +334,9 @@ line2 = sl.PowerCurve([[0, 1], [1, 0]])                   # (1, t): a right angl
 jc = junction(line1, line2)
 check(cross_curvature_condition(line1, line2) and jc.G == 0 and jc.C == 0,
       "but it also accepts a right-angle corner between two lines (κB = 0 on both): needs G1")
+check(jg1.G >= 1 and jg1.C == 0 and np.isclose(np.linalg.norm(da) / np.linalg.norm(db), 2),
+      "slope continuity with α₁ = 2α₂ (the join_g1 pair above): G1, and not C1 as the chapter "
+      "calls it")
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Curvature combs

@@ -127,7 +127,9 @@ errors
 # %% slideshow={"slide_type": "skip"} tags=["check"]
 check(all(e < 1e-12 for e in errors.values()), "all four grids equal the patch to 1e-12")
 check(errors["forward"] >= errors["direct"],
-      "forward differencing accumulates the most rounding (each point depends on all before)");
+      "forward differencing rounds at least as much as direct evaluation "
+      f"({errors['forward']:.1e} against {errors['direct']:.1e}): each of its points depends on "
+      "the ones before");
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Counting the operations
@@ -374,7 +376,7 @@ check_close(verts.reshape(9, 9, 3), reference, "glEvalMesh2 on an 8 × 8 grid = 
 #
 # </details>
 
-# %% slideshow={"slide_type": "skip"} tags=["check"]
+# %% slideshow={"slide_type": "skip"} tags=["check"] jupyter={"outputs_hidden": true}
 coef = dict(zip((c0, c1, c2, c3), rng.normal(size=4)))
 step = 1 / 8
 q, d1, d2, d3 = (float(x.subs(coef).subs(h, step)) for x in (c0, D1, D2, D3))
@@ -385,7 +387,11 @@ for _ in range(8):                                         # additions only
 exact = [float(cubic.subs(coef).subs(t, k * step)) for k in range(9)]
 check_close(walked, exact, "answer 1: three additions per point walk the cubic exactly",
             atol=1e-12)
-check_equal((2**3 - 1) - (2**1 - 1), 6, "answer 3: 7 − 1 = 6 extra vertices")
+fine_edge = set(np.linspace(0, 1, 2**3 + 1)[1:-1].tolist())        # split 3 times
+coarse_edge = set(np.linspace(0, 1, 2**1 + 1)[1:-1].tolist())      # split once
+check(len(fine_edge) == 7 and coarse_edge <= fine_edge and len(fine_edge - coarse_edge) == 6,
+      "answer 3: the fine side has 7 interior edge vertices, one of them the coarse side's "
+      "only one: 6 extra")
 one = AdaptiveTessellation(BezierPatch(bumpy), 0.02)
 check(one.cracks().size > 0, "answer 2: one adaptively refined patch has cracks of its own");
 

@@ -101,7 +101,8 @@ for name, m in prims.items():
     )
 
 # %% slideshow={"slide_type": "skip"} tags=["check"]
-check(all(oriented(m) for m in prims.values()), "every primitive is consistently oriented")
+check(all(oriented(m) for m in prims.values()),
+      f"all {len(prims)} primitives are consistently oriented")
 flat = {"triangle", "square", "disk(8)"}
 check(all(closed(m) == (name not in flat) for name, m in prims.items()),
       "the solids are closed, the flat ones are not")
@@ -419,7 +420,7 @@ check(len(refused) == 6 and all(not link_condition(tet, a, b) for a, b in refuse
       "every one of the 6 edges fails it, and collapse_edge refuses each")
 ico_faces = [tuple(f) for f in ico.faces]
 check(all(link_condition(ico_faces, int(a), int(b)) for a, b in ico.edges),
-      "every icosphere edge satisfies it (and collapses cleanly, as above)")
+      f"all {len(ico.edges)} icosphere edges satisfy it (and collapse cleanly, as above)")
 octa = M.Mesh(np.vstack([np.eye(3), -np.eye(3)]),
               [(0, 1, 2), (1, 3, 2), (3, 4, 2), (4, 0, 2),
                (1, 0, 5), (3, 1, 5), (4, 3, 5), (0, 4, 5)])
@@ -497,13 +498,13 @@ check_equal(counts(modeler.mesh), (12, 20, 10), "explorer back as it was");
 #
 # </details>
 
-# %% slideshow={"slide_type": "skip"} tags=["check"]
+# %% slideshow={"slide_type": "skip"} tags=["check"] jupyter={"outputs_hidden": true}
 check_equal(counts(M.subdivide(M.cylinder(5), faces=[5])), (10 + 6, 15 + 10, 7 + 4),
             "answer 1: a pentagon: V + 6, E + 10, F + 4")
 rim = [e for e, n in directed(M.Mesh(top4.vertices, [top4.faces[i] for i in group])).items()
        if (e[1], e[0]) not in directed(M.Mesh(top4.vertices, [top4.faces[i] for i in group]))]
 check(tower.n_faces - top4.n_faces == len(rim) == 8,
-      "answer 2: one new face per rim edge (8 for the 2 × 2 group, so 10 for a rim of 10)")
+      "answer 2: one new face per rim edge (8 for the 2 × 2 group's rim of 8 edges)")
 R_x = np.diag([-1.0, 1.0, 1.0])                              # reflection across x = 0
 check_close(M.signed_volume(M.Mesh(M.cube().vertices @ R_x.T, M.cube().faces)), -8.0,
             "answer 3: reflected but not reversed: volume −8")
