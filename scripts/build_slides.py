@@ -12,9 +12,10 @@ SlidesExporter with the options::
     --SlidesExporter.jquery_url=vendor/jquery/dist/jquery.min.js
 
 Each lesson is executed first (so the deck shows its figures and printed results), with a
-per-cell timeout. ipympl figures are live widgets that cannot run in a static page, so during
-execution every figure a cell creates is also captured as a PNG, and widget outputs (which
-would need the widget manager from a CDN) are dropped in favour of that picture. A lesson that
+per-cell timeout. Figures are pictures with alt text (``splinelab.figures``); an explorer's
+figure is live in a widget that cannot run in a static page, so during execution every figure a
+cell creates and nobody displayed is shown as its picture, and widget outputs (which would
+need the widget manager from a CDN) are dropped in favour of that picture. A lesson that
 raises or times out fails the build loudly (exit status 1) and leaves no deck behind; one that
 runs longer than the 20 s lesson budget is reported. ``--no-execute`` exports the sources only.
 A code cell tagged ``hide-input`` shows only its output in the deck (figures, tables whose
@@ -100,26 +101,21 @@ MathJax.Hub.Config({CommonHTML: {linebreaks: {automatic: false}}});
 {% endblock html_head_css %}
 """
 
-# Run before the lesson (and removed afterwards): after each cell, show every figure the cell
-# created as a PNG, the static stand-in for the ipympl widget.
+# Run before the lesson (and removed afterwards): after each cell (post_run_cell, so after
+# the backend's own display), show every figure the cell created and nobody displayed (an
+# explorer's) as its picture with its alt text (splinelab.figures.show, once per figure).
 CAPTURE = """\
 def _slides_capture_figures():
-    import io
     from IPython import get_ipython
-    from IPython.display import Image, display
-    seen = set()
     def capture(*_):
         import sys
         if "matplotlib.pyplot" not in sys.modules:
             return
         import matplotlib.pyplot as plt
+        from splinelab.figures import show
         for num in plt.get_fignums():
-            if num not in seen:
-                seen.add(num)
-                buf = io.BytesIO()
-                plt.figure(num).savefig(buf, format="png", dpi=100)
-                display(Image(data=buf.getvalue(), format="png"))
-    get_ipython().events.register("post_execute", capture)
+            show(plt.figure(num))
+    get_ipython().events.register("post_run_cell", capture)
 _slides_capture_figures()
 del _slides_capture_figures
 """

@@ -10,11 +10,17 @@ Each call prints ``✓ <claim>`` when the claim holds and raises ``AssertionErro
 of every claim it makes while a reader sees only the result lines. Only numpy is needed here;
 SymPy objects are compared structurally, then by ``simplify`` of their difference, then by
 ``sympy.Eq`` (sets, infinities).
+
+Every lesson imports this module first, so importing it inside IPython also installs the
+course's figure display (`splinelab.figures.install`: the colour-vision-safe palette, and every
+figure shown as a picture with its alt text); outside IPython that does nothing.
 """
 
 from __future__ import annotations
 
 import numpy as np
+
+from . import figures as _figures
 
 __all__ = ["check", "check_close", "check_equal", "CheckFailed", "Passed"]
 
@@ -224,3 +230,6 @@ def check_equal(actual, expected, claim: str) -> Passed:
     if not ok:
         raise CheckFailed(f"✗ {claim}: got {actual!r}, expected {expected!r}")
     return _passed(claim)
+
+
+_figures.install()  # inside IPython only

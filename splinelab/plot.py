@@ -6,6 +6,10 @@ None, with ``projection='3d'`` for 3-D data) and returns the artists it created,
 widget can move them later with `set_line_data` / `set_arrows` (``set_data`` +
 ``draw_idle``, never a full redraw). A 3-D axes accepts 2-D data (z = 0); a 2-D axes
 refuses 3-D data.
+
+Colours come from `splinelab.palette` (colour-vision safe, >= 3:1 on white), and wherever
+colour tells series apart they also differ in dash and marker (`palette.series_style`). Each
+helper says what it drew (`splinelab.figures.describe`), which becomes the figure's alt text.
 """
 
 from __future__ import annotations
@@ -13,6 +17,8 @@ from __future__ import annotations
 import numpy as np
 
 from . import basis as _basis
+from . import figures as _figures
+from . import palette as _pal
 from ._validate import as_int, as_points
 
 __all__ = [
@@ -109,7 +115,42 @@ def plot_curve(curve, ax=None, n: int = 200, **kw):
         pts = np.column_stack([t, pts[:, 0]])
     ax = axes(ax, curve.dim)
     kw.setdefault("lw", 2)
-    return _line(ax, _coords(pts, ax, "curve samples"), **kw)
+    line = _line(ax, _coords(pts, ax, "curve samples"), **kw)
+    label = line.get_label()
+    named = f" (“{_figures.plain(label)}”)" if label and not label.startswith("_") else ""
+    _figures.describe(ax, curve_description(curve) + named, line)
+    return line
+
+
+_KINDS = {"Bezier": "Bézier curve", "BSpline": "B-spline curve", "NURBS": "NURBS curve",
+          "CatmullRom": "Catmull–Rom spline", "HermiteSpline": "Hermite spline",
+          "Hermite": "Hermite segment", "CubicSpline": "interpolating cubic spline",
+          "PowerCurve": "polynomial curve in the power basis", "PiecewiseCurve": "piecewise curve",
+          "Line": "straight line", "Circle": "circle", "Ellipse": "ellipse",
+          "Parabola": "parabola", "Hyperbola": "hyperbola"}
+
+
+def curve_description(curve) -> str:
+    """A phrase for an alt text: the kind of curve, its degree, its defining points, domain."""
+    kind = _KINDS.get(type(curve).__name__, f"{type(curve).__name__} curve")
+    if curve.dim == 1:
+        kind = f"graph of a 1-D {kind} against t"
+    words = [f"a {kind}" if kind[0] not in "aeiouAEIOU" else f"an {kind}"]
+    degree = getattr(curve, "degree", None)
+    if isinstance(degree, (int, np.integer)):
+        words.append(f"of degree {int(degree)}")
+    for attr, name in (("control_points", "control points"), ("points", "through the points")):
+        pts = getattr(curve, attr, None)
+        if isinstance(pts, np.ndarray) and pts.ndim == 2:
+            words.append(f"{'with ' * (attr == 'control_points')}{name} "
+                         f"{_figures.fmt_points(pts)}")
+            break
+    tangents = getattr(curve, "tangents", None)
+    if isinstance(tangents, np.ndarray) and tangents.ndim == 2:
+        words.append(f"with tangents {_figures.fmt_points(tangents)}")
+    lo, hi = curve.domain
+    words.append(f"for t from {_figures._num(lo)} to {_figures._num(hi)}")
+    return " ".join(words)
 
 
 def plot_points(points, ax=None, labels=None, **kw):
@@ -122,11 +163,15 @@ def plot_points(points, ax=None, labels=None, **kw):
     c = _coords(pts, ax)
     kw.setdefault("marker", "o")
     kw.setdefault("ls", "none")
+    kw.setdefault("color", _pal.CONTROL_POINTS)
+    if labels is not None and len(labels) != len(c):
+        raise ValueError(f"labels must have one entry per point ({len(c)}), got {len(labels)}")
     line = _line(ax, c, **kw)
+    names = "" if labels is None else " labelled " + ", ".join(map(str, labels))
+    _figures.describe(ax, f"{len(c)} marked point{'s' * (len(c) > 1)} "
+                          f"{_figures.fmt_points(c)}{names}", line)
     if labels is None:
         return line
-    if len(labels) != len(c):
-        raise ValueError(f"labels must have one entry per point ({len(c)}), got {len(labels)}")
     texts = [ax.text(*p, f" {lab}") for p, lab in zip(c, labels, strict=True)]
     return line, texts
 
@@ -136,13 +181,16 @@ def plot_control_polygon(points, ax=None, *, polygon_kw=None, **kw):
     pts = as_points(points, "points")
     ax = axes(ax, pts.shape[1])
     c = _coords(pts, ax)
-    pkw = {"ls": "--", "lw": 1, "color": "0.5"}
+    pkw = {"ls": "--", "lw": 1, "color": _pal.CONTROL_POLYGON}
     pkw.update(polygon_kw or {})
     poly = _line(ax, c, **pkw)
     kw.setdefault("marker", "o")
     kw.setdefault("ls", "none")
-    kw.setdefault("color", "C3")
-    return poly, _line(ax, c, **kw)
+    kw.setdefault("color", _pal.CONTROL_POINTS)
+    marks = _line(ax, c, **kw)
+    _figures.describe(ax, f"the dashed control polygon through {len(c)} control points "
+                          f"{_figures.fmt_points(c)}", [poly, marks])
+    return poly, marks
 
 
 # -- convex hull -----------------------------------------------------------------------
@@ -186,14 +234,20 @@ def plot_convex_hull(points, ax=None, **kw):
     """
     pts = as_points(points, "points")
     ax = axes(ax, pts.shape[1])
+    kw.setdefault("facecolor", _pal.HULL)
     kw.setdefault("alpha", 0.15)
-    kw.setdefault("color", "C0")
+    what = f"the convex hull of {len(pts)} points, shaded"
     if not is_3d(ax):
+        from matplotlib.colors import to_rgba
         from matplotlib.patches import Polygon
 
+        # the fill is faint; its outline carries the 3:1 contrast
+        kw.setdefault("edgecolor", to_rgba(_pal.HULL, 1.0))
+        kw.setdefault("lw", 1.0)
         c = _coords(pts, ax)
         patch = Polygon(c[convex_hull_2d(c)], closed=True, **kw)
         ax.add_patch(patch)
+        _figures.describe(ax, what, patch)
         return patch
     from mpl_toolkits.mplot3d.art3d import Poly3DCollection
     from scipy.spatial import ConvexHull
@@ -202,6 +256,7 @@ def plot_convex_hull(points, ax=None, **kw):
     hull = ConvexHull(c)
     coll = Poly3DCollection(c[hull.simplices], **kw)
     ax.add_collection3d(coll)
+    _figures.describe(ax, what, coll)
     return coll
 
 
@@ -246,12 +301,16 @@ def curvature_comb(curve, t, scale: float = 1.0):
     return base, base - float(scale) * kappa[:, None] * nrm
 
 
-def _arrows(ax, base, vec, **kw):
-    kw.setdefault("color", "C2")
+def _arrows(ax, base, vec, what, **kw):
+    kw.setdefault("color", _pal.TANGENT)
     if is_3d(ax):
-        return ax.quiver(*base.T, *vec.T, **kw)
-    return ax.quiver(base[:, 0], base[:, 1], vec[:, 0], vec[:, 1], angles="xy",
-                     scale_units="xy", scale=1, width=0.006, **kw)
+        q = ax.quiver(*base.T, *vec.T, **kw)
+    else:
+        q = ax.quiver(base[:, 0], base[:, 1], vec[:, 0], vec[:, 1], angles="xy",
+                      scale_units="xy", scale=1, width=0.006, **kw)
+    _figures.describe(ax, f"{len(base)} {what} arrow{'s' * (len(base) > 1)} at "
+                          f"{_figures.fmt_points(base)}", q)
+    return q
 
 
 def set_arrows(quiver, base, vec) -> None:
@@ -266,16 +325,16 @@ def plot_tangents(curve, t, ax=None, scale: float = 1.0, unit: bool = False, **k
     base = curve(np.atleast_1d(np.asarray(t, dtype=float)))
     vec = float(scale) * tangent_vectors(curve, t, unit)
     ax = axes(ax, curve.dim)
-    return _arrows(ax, _coords(base, ax), _coords(vec, ax, "tangents"), **kw)
+    return _arrows(ax, _coords(base, ax), _coords(vec, ax, "tangents"), "tangent", **kw)
 
 
 def plot_normals(curve, t, ax=None, scale: float = 1.0, **kw):
     """Arrows scale·N(t) (unit normals, see `normal_vectors`); returns the quiver."""
     base = curve(np.atleast_1d(np.asarray(t, dtype=float)))
     vec = float(scale) * normal_vectors(curve, t)
-    kw.setdefault("color", "C1")
+    kw.setdefault("color", _pal.NORMAL)
     ax = axes(ax, curve.dim)
-    return _arrows(ax, _coords(base, ax), _coords(vec, ax, "normals"), **kw)
+    return _arrows(ax, _coords(base, ax), _coords(vec, ax, "normals"), "normal", **kw)
 
 
 def plot_curvature_comb(curve, ax=None, n: int = 100, scale: float = 1.0, **kw):
@@ -286,10 +345,14 @@ def plot_curvature_comb(curve, ax=None, n: int = 100, scale: float = 1.0, **kw):
     n = as_int(n, "n", minimum=2)
     base, tips = curvature_comb(curve, curve.parameters(n), scale)
     ax = axes(ax, curve.dim)
-    kw.setdefault("color", "C4")
+    kw.setdefault("color", _pal.COMB)
     kw.setdefault("lw", 0.8)
     teeth = _line(ax, _coords(segments_to_polyline(base, tips), ax, "comb", allow_nan=True), **kw)
     env = _line(ax, _coords(tips, ax, "comb"), color=kw["color"], lw=1.2)
+    kappa = np.linalg.norm(tips - base, axis=1) / max(float(scale), 1e-300)
+    _figures.describe(ax, f"a curvature comb of {n} teeth (curvature from "
+                          f"{_figures._num(kappa.min())} to {_figures._num(kappa.max())})",
+                      [teeth, env])
     return teeth, env
 
 
@@ -320,19 +383,26 @@ def plot_blending(matrix=None, ax=None, *, values=None, t=None, labels=None, n: 
         import matplotlib.pyplot as plt
 
         ax = plt.figure(figsize=(5, 3)).add_subplot()
-    lines = [ax.plot(t, vals[:, j], label=None if labels is None else labels[j], **kw)[0]
+    lines = [ax.plot(t, vals[:, j], label=None if labels is None else labels[j],
+                     **{**_pal.series_style(j), **kw})[0]
              for j in range(vals.shape[1])]
     ax.set_xlabel("t")
     if labels is not None:
         ax.legend(loc="best", fontsize="small")
+    k = vals.shape[1]
+    names = "" if labels is None else ": " + ", ".join(_figures.plain(str(lab)) for lab in labels)
+    _figures.describe(ax, f"{k} blending functions against t from {_figures._num(t[0])} to "
+                          f"{_figures._num(t[-1])}, values from {_figures._num(vals.min())} to "
+                          f"{_figures._num(vals.max())}, each with its own colour, dash and "
+                          f"marker{names}", lines)
     return lines
 
 
 def plot_construction(levels, ax=None, **kw):
     """Draw construction polylines (e.g. de Casteljau levels, one (k, dim) array each).
 
-    Level j gets colour C{j}; the last level (a single point) is drawn as a big marker.
-    Returns the list of lines.
+    Level j gets `palette.series_style` j (colour, dash, marker); the last level (a single
+    point) is drawn as a big marker. Returns the list of lines.
     """
     levels = [as_points(lv, f"levels[{j}]") for j, lv in enumerate(levels)]
     if not levels:
@@ -340,9 +410,13 @@ def plot_construction(levels, ax=None, **kw):
     ax = axes(ax, levels[0].shape[1])
     lines = []
     for j, lv in enumerate(levels):
-        style = {"marker": "o", "ms": 4, "lw": 1, "color": f"C{j % 10}"}
+        style = {**_pal.series_style(j), "ms": 4, "lw": 1, "markevery": None}
         if len(lv) == 1:
-            style.update(ms=8, marker="o")
+            style.update(ms=8)
         style.update(kw)
         lines.append(_line(ax, _coords(lv, ax, f"levels[{j}]"), **style))
+    last = levels[-1]
+    _figures.describe(ax, f"a construction of {len(levels)} levels of "
+                          f"{', '.join(str(len(lv)) for lv in levels)} points, the last at "
+                          f"{_figures.fmt_points(last)}", lines)
     return lines

@@ -12,7 +12,7 @@ import numpy as np  # noqa: E402
 import pytest  # noqa: E402
 import scipy.interpolate as si  # noqa: E402
 
-from splinelab import basis  # noqa: E402
+from splinelab import basis, palette  # noqa: E402
 from splinelab.plot import set_line_data  # noqa: E402
 from splinelab.widgets import Explorer, HermiteExplorer, SplineExplorer, fmt_point  # noqa: E402
 
@@ -204,7 +204,7 @@ def test_pixel_position_matches_rendered_image():
     ex.fig.set_dpi(100)
     ex.canvas.draw()
     img = np.asarray(ex.canvas.buffer_rgba())[:, :, :3].astype(int)
-    red = np.array([int(c * 255) for c in matplotlib.colors.to_rgb("C3")])
+    red = np.array([int(c * 255) for c in matplotlib.colors.to_rgb(palette.CONTROL_POINTS)])
     for i in (0, 1):
         x, y = ex.pixel_position("points", i)
         patch = img[int(y) - 2:int(y) + 3, int(x) - 2:int(x) + 3]

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from .. import palette as pal
 from ..curves import analytic
 from ..plot import segments_to_polyline, set_line_data
 from .base import Explorer
@@ -61,13 +62,13 @@ class AnalyticExplorer(Explorer):
         if kind not in KINDS:
             raise ValueError(f"kind must be one of {KINDS}, got {kind!r}")
         super().__init__(figsize=figsize, title=title, n_samples=n_samples)
-        (self.curve_line,) = self.ax.plot([], [], lw=1.5, color="C0", zorder=2)
-        (self.direct_dots,) = self.ax.plot([], [], "o", ms=3, color="C0", zorder=4)
+        (self.curve_line,) = self.ax.plot([], [], lw=1.5, color=pal.CURVE, zorder=2)
+        (self.direct_dots,) = self.ax.plot([], [], "o", ms=3, color=pal.CURVE, zorder=4)
         (self.incremental_rings,) = self.ax.plot([], [], "o", ms=9, mfc="none", mew=1.2,
-                                                 color="C1", zorder=4)
-        (self.tangent_line,) = self.ax.plot([], [], lw=2.5, color="C2", zorder=5)
+                                                 color=pal.VERMILLION, zorder=4)
+        (self.tangent_line,) = self.ax.plot([], [], lw=2.5, color=pal.TANGENT, zorder=5)
         (self.marker,) = self.ax.plot([], [], "o", ms=7, color="k", zorder=6)
-        self.add_points("center", [center], ["C"], color="C3")
+        self.add_points("center", [center], ["C"], color=pal.CONTROL_POINTS)
         lo, hi = DEFAULT_RANGE[kind]
         self.add_dropdown("kind", "curve", KINDS, kind, callback=self._on_kind)
         self.add_slider("a", "a", 0.2, 5.0, a, 0.05, callback=self._on_shape)

@@ -54,6 +54,7 @@ from types import SimpleNamespace
 
 import numpy as np
 
+from .. import palette as pal
 from ..plot import segments_to_polyline, set_line_data
 
 __all__ = ["Explorer", "fmt_point"]
@@ -250,7 +251,8 @@ class Explorer:
         """Register draggable points (n, 2) under ``name``; returns their marker artist."""
         values = self._as_xy(points, name)
         labels = self._labels(labels, "P", len(values))
-        style = {"marker": "o", "ms": 9, "ls": "none", "color": "C3", "zorder": 5, **style}
+        style = {"marker": "o", "ms": 9, "ls": "none", "color": pal.CONTROL_POINTS, "zorder": 5,
+                 **style}
         (artist,) = self.ax.plot(values[:, 0], values[:, 1], **style)
         texts = self._texts(values, labels, label_text)
         self._sets[name] = _HandleSet(name, values, labels, artist, texts)
@@ -270,7 +272,7 @@ class Explorer:
         if not scale > 0:
             raise ValueError(f"scale must be positive, got {scale}")
         labels = self._labels(labels, "R", len(values))
-        color = style.pop("color", "C2")
+        color = style.pop("color", pal.TANGENT)
         (stems,) = self.ax.plot([], [], color=color, lw=1.5, zorder=4)
         style = {"marker": "D", "ms": 7, "ls": "none", "color": color, "zorder": 6, **style}
         base = self._sets[anchor].values[idx]

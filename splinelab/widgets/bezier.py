@@ -17,6 +17,7 @@ from __future__ import annotations
 import numpy as np
 
 from .. import basis
+from .. import palette as pal
 from ..circle_approx import arc_control_points, circle_error, midpoint_k, minimax_k
 from ..curves.bezier import Bezier
 from ..geometry import line_crossings
@@ -60,21 +61,24 @@ class BezierExplorer(Explorer):
         n = len(pts) - 1
         ax = self.ax
         self.hull_patch = self._hull_artist()
-        (self.polygon_line,) = ax.plot([], [], ls="--", lw=1, color="0.5", zorder=2)
-        (self.elevated_line,) = ax.plot([], [], ls=":", marker="s", ms=4, lw=1, color="C4",
+        (self.polygon_line,) = ax.plot([], [], ls="--", lw=1, color=pal.CONTROL_POLYGON, zorder=2)
+        (self.elevated_line,) = ax.plot([], [], ls=":", marker="s", ms=4, lw=1,
+                                        color=pal.REDDISH_PURPLE,
                                         zorder=2)
-        (self.curve_line,) = ax.plot([], [], lw=2.5, color="C0", zorder=3)
+        (self.curve_line,) = ax.plot([], [], lw=2.5, color=pal.CURVE, zorder=3)
         self.level_lines = [ax.plot([], [], marker="o", ms=4, lw=1, color=f"C{(j + 1) % 10}",
                                     zorder=4)[0] for j in range(1, n)]
-        (self.left_line,) = ax.plot([], [], lw=2, marker="s", ms=5, color="C1", zorder=4)
-        (self.right_line,) = ax.plot([], [], lw=2, marker="s", ms=5, color="C2", zorder=4)
+        (self.left_line,) = ax.plot([], [], lw=2, marker="s", ms=5, color=pal.VERMILLION,
+                                    zorder=4)
+        (self.right_line,) = ax.plot([], [], lw=2, marker="s", ms=5, color=pal.BLUISH_GREEN,
+                                     zorder=4)
         (self.flat_line,) = ax.plot([], [], lw=1.2, marker=".", ms=6, color="k", zorder=4)
         (self.marker,) = ax.plot([], [], "o", ms=8, color="k", zorder=6)
-        (self.line_line,) = ax.plot([], [], lw=1, color="C5", zorder=2)
+        (self.line_line,) = ax.plot([], [], lw=1, color=pal.BLACK, zorder=2)
         self.add_points("points", pts)
         self.has_line = line is not None
         if self.has_line:
-            self.add_points("line", line, ["A", "B"], color="C5", marker="^")
+            self.add_points("line", line, ["A", "B"], color=pal.BLACK, marker="^")
         self.add_slider("t", "t", 0.0, 1.0, float(t), 0.01)
         self.add_checkbox("construction", "de Casteljau", construction)
         self.add_checkbox("split", "split at t", split)
@@ -96,7 +100,7 @@ class BezierExplorer(Explorer):
     def _hull_artist(self):
         from matplotlib.patches import Polygon
 
-        patch = Polygon(np.zeros((3, 2)), closed=True, alpha=0.15, color="C0", zorder=1)
+        patch = Polygon(np.zeros((3, 2)), closed=True, alpha=0.15, color=pal.HULL, zorder=1)
         self.ax.add_patch(patch)
         return patch
 
@@ -196,9 +200,11 @@ class CircleExplorer(Explorer):
         self._k = self.rule_k(rule, self._n) if k is None else float(k)
         ax = self.ax
         s = np.linspace(0, 2 * np.pi, 361)
-        ax.plot(np.cos(s), np.sin(s), color="0.75", lw=4, zorder=1)
-        (self.curve_line,) = ax.plot([], [], lw=1.5, color="C0", zorder=3)
-        (self.polygon_line,) = ax.plot([], [], ls="--", lw=1, marker="o", ms=3, color="0.5",
+        ax.plot(np.cos(s), np.sin(s), color=pal.GREY, lw=4,
+                zorder=1)
+        (self.curve_line,) = ax.plot([], [], lw=1.5, color=pal.CURVE, zorder=3)
+        (self.polygon_line,) = ax.plot([], [], ls="--", lw=1, marker="o", ms=3,
+                                       color=pal.CONTROL_POLYGON,
                                        zorder=2)
         self.add_points("handle", [arc_control_points(2 * np.pi / self._n, self._k)[1]],
                         ["P1"])
@@ -207,7 +213,7 @@ class CircleExplorer(Explorer):
         self.add_slider("k", "k", 0.0, 1.5, self._k, 1e-5, readout_format=".5f",
                         callback=self._on_k)
         self.err_ax.axhline(0.0, color="0.6", lw=0.8)
-        (self.error_line,) = self.err_ax.plot([], [], color="C3", lw=1.2)
+        (self.error_line,) = self.err_ax.plot([], [], color=pal.REDDISH_PURPLE, lw=1.2)
         (self.error_marker,) = self.err_ax.plot([], [], "kv", ms=6)
         self.err_ax.set_xlim(0, 360)
         self.err_ax.set_xlabel("angle (degrees)")

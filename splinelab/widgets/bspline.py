@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from .. import palette as pal
 from ..basis import padded_basis, stack_ranks
 from ..curves.bspline import BSpline
 from ..plot import set_line_data
@@ -173,10 +174,13 @@ class LocalControlExplorer(Explorer):
         if knots not in self.KNOTS:
             raise ValueError(f"knots must be one of {self.KNOTS}, got {knots!r}")
         super().__init__(figsize=figsize, title=title, n_samples=n_samples)
-        (self.polygon_line,) = self.ax.plot([], [], ls="--", lw=1, color="C3", zorder=2)
-        (self.ghost_line,) = self.ax.plot([], [], lw=1.5, color="0.7", zorder=2)
-        (self.curve_line,) = self.ax.plot([], [], lw=2, color="C0", zorder=3)
-        (self.changed_line,) = self.ax.plot([], [], lw=4, color="C1", alpha=0.8, zorder=4)
+        (self.polygon_line,) = self.ax.plot([], [], ls="--", lw=1, color=pal.CONTROL_POINTS,
+                                            zorder=2)
+        (self.ghost_line,) = self.ax.plot([], [], lw=1.5, color=pal.GHOST, zorder=2)
+        (self.curve_line,) = self.ax.plot([], [], lw=2, color=pal.CURVE,
+                                          zorder=3)
+        (self.changed_line,) = self.ax.plot([], [], lw=4, color=pal.REDDISH_PURPLE, alpha=0.8,
+                                            zorder=4)
         (self.knot_marks,) = self.ax.plot([], [], "o", ms=4, color="k", zorder=4)
         self.add_points("points", points)
         n = len(self.values("points"))

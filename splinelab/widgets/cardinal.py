@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from .. import palette as pal
 from ..curves.cardinal import ALPHAS, CatmullRom
 from ..plot import set_line_data
 from .base import Explorer
@@ -30,9 +31,11 @@ class CardinalExplorer(Explorer):
             raise ValueError(f"parametrization must be one of {sorted(ALPHAS)}, "
                              f"got {parametrization!r}")
         super().__init__(figsize=figsize, title=title, n_samples=n_samples)
-        (self.polygon_line,) = self.ax.plot([], [], ls="--", lw=1, color="C3", zorder=2)
-        (self.bezier_line,) = self.ax.plot([], [], "s-", ms=4, lw=0.8, color="C2", zorder=3)
-        (self.curve_line,) = self.ax.plot([], [], lw=2.5, color="C0", zorder=4)
+        (self.polygon_line,) = self.ax.plot([], [], ls="--", lw=1, color=pal.CONTROL_POINTS,
+                                            zorder=2)
+        (self.bezier_line,) = self.ax.plot([], [], "s-", ms=4, lw=0.8, color=pal.BLUISH_GREEN,
+                                           zorder=3)
+        (self.curve_line,) = self.ax.plot([], [], lw=2.5, color=pal.CURVE, zorder=4)
         self.add_points("points", points)
         self.add_slider("tension", "tension τ", 0.0, 1.5, float(tension), 0.01)
         self.add_dropdown("parametrization", "parametrization", tuple(ALPHAS), parametrization)

@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from .. import palette as pal
 from ..continuity import join_c0, join_c1, join_c2, join_g1, join_g2, junction
 from ..curves.bezier import Bezier
 from ..curves.piecewise import PiecewiseCurve
@@ -62,7 +63,7 @@ def junction_lines(j, names=("a", "b")) -> list[str]:
 class _JoinArtists:
     """Two curves, their curvature combs and the joint marker on one axes."""
 
-    def __init__(self, ax, n_samples, colors=("C0", "C1")):
+    def __init__(self, ax, n_samples, colors=(pal.CURVE, pal.VERMILLION)):
         self.t = np.linspace(0.0, 1.0, int(n_samples))
         self.t_comb = np.linspace(0.0, 1.0, 60)
         self.lines = [ax.plot([], [], lw=2.5, color=c, zorder=3)[0] for c in colors]
@@ -123,10 +124,10 @@ class JunctionExplorer(Explorer):
             raise ValueError(f"join must be one of {self.joins}, got {join!r}")
         super().__init__(figsize=figsize, title=title, n_samples=n_samples)
         self.view = _JoinArtists(self.ax, self.n_samples)
-        (self.polygons,) = self.ax.plot([], [], ls="--", lw=0.8, color="0.5", zorder=1)
+        (self.polygons,) = self.ax.plot([], [], ls="--", lw=0.8, color=pal.GREY, zorder=1)
         na, nb = len(np.asarray(a)), len(np.asarray(b))
-        self.add_points("a", a, [f"P{i}" for i in range(na)], color="C0")
-        self.add_points("b", b, [f"Q{i}" for i in range(nb)], color="C1")
+        self.add_points("a", a, [f"P{i}" for i in range(na)], color=pal.CURVE)
+        self.add_points("b", b, [f"Q{i}" for i in range(nb)], color=pal.VERMILLION)
         self.b_free = self.values("b")  # b as placed by the student, before any join
         self.add_dropdown("join", "join", self.joins, join)
         self.add_slider("k", "ratio k", 0.2, 5.0, float(k), 0.01)
@@ -340,12 +341,12 @@ class MotionPlayer(JunctionExplorer):
         for name in ("beta2", "combs", "comb_size"):  # not used for motion
             self.controls[name].layout.display = "none"
         (self.frame_dots,) = self.ax.plot([], [], "o", ms=3, color="0.3", zorder=4)
-        (self.camera,) = self.ax.plot([], [], "o", ms=11, color="C2", zorder=8)
-        (self.heading,) = self.ax.plot([], [], color="C2", lw=2.5, zorder=8)
+        (self.camera,) = self.ax.plot([], [], "o", ms=11, color=pal.BLUISH_GREEN, zorder=8)
+        (self.heading,) = self.ax.plot([], [], color=pal.BLUISH_GREEN, lw=2.5, zorder=8)
         self.plots = {}
         for ax, what in ((self.speed_ax, "speed |r'|"), (self.accel_ax, "acceleration |r''|")):
-            (line,) = ax.plot([], [], color="C0", lw=1.8)
-            cursor = ax.axvline(0.0, color="C2", lw=1.2)
+            (line,) = ax.plot([], [], color=pal.CURVE, lw=1.8)
+            cursor = ax.axvline(0.0, color=pal.BLUISH_GREEN, lw=1.2)
             ax.set_xlim(0.0, 1.0)
             ax.set_title(what, fontsize=9)
             ax.tick_params(labelsize=8)

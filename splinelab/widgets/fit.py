@@ -12,6 +12,7 @@ from __future__ import annotations
 import numpy as np
 
 from .. import fit
+from .. import palette as pal
 from ..plot import segments_to_polyline, set_line_data
 from .base import Explorer
 
@@ -45,9 +46,10 @@ class FitExplorer(Explorer):
                              f"got {parametrization!r}")
         super().__init__(figsize=figsize, title=title, n_samples=n_samples)
         self.degree = int(degree)
-        (self.polygon_line,) = self.ax.plot([], [], "s--", ms=4, lw=1, color="C2", zorder=2)
-        (self.residual_line,) = self.ax.plot([], [], lw=1.2, color="C1", zorder=3)
-        (self.curve_line,) = self.ax.plot([], [], lw=2.2, color="C0", zorder=4)
+        (self.polygon_line,) = self.ax.plot([], [], "s--", ms=4, lw=1, color=pal.BLUISH_GREEN,
+                                            zorder=2)
+        (self.residual_line,) = self.ax.plot([], [], lw=1.2, color=pal.REDDISH_PURPLE, zorder=3)
+        (self.curve_line,) = self.ax.plot([], [], lw=2.2, color=pal.CURVE, zorder=4)
         self.add_points("data", pts, [f"Q{i}" for i in range(len(pts))], label_text=False,
                         ms=7)
         n = len(self.values("data"))

@@ -5,6 +5,7 @@ from __future__ import annotations
 import numpy as np
 
 from .. import basis
+from .. import palette as pal
 from ..curves.hermite import CubicSpline, Hermite
 from ..plot import segments_to_polyline, set_line_data
 from .base import Explorer
@@ -34,7 +35,7 @@ class HermiteExplorer(Explorer):
             figsize = (9.0, 4.0) if self.show_blending else (6.0, 4.5)
         super().__init__(figsize=figsize, title=title, n_samples=n_samples)
         self._t = np.linspace(0.0, 1.0, self.n_samples)
-        (self.curve_line,) = self.ax.plot([], [], lw=2.5, color="C0", zorder=3)
+        (self.curve_line,) = self.ax.plot([], [], lw=2.5, color=pal.CURVE, zorder=3)
         (self.marker,) = self.ax.plot([], [], "o", ms=6, color="k", zorder=6)
         self.add_points("points", [p0, p1], ["P0", "P1"])
         self.add_tangents("tangents", "points", [0, 1], [v0, v1], ["R0", "R1"],
@@ -137,8 +138,8 @@ class SplineExplorer(Explorer):
         if bc not in self.BCS:
             raise ValueError(f"bc must be one of {self.BCS}, got {bc!r}")
         super().__init__(figsize=figsize, title=title, n_samples=n_samples)
-        (self.curve_line,) = self.ax.plot([], [], lw=2.5, color="C0", zorder=3)
-        (self.tangent_lines,) = self.ax.plot([], [], color="C1", lw=1, zorder=2)
+        (self.curve_line,) = self.ax.plot([], [], lw=2.5, color=pal.CURVE, zorder=3)
+        (self.tangent_lines,) = self.ax.plot([], [], color=pal.BLUISH_GREEN, lw=1, zorder=2)
         self.tangent_lines.set_visible(bool(show_tangents))
         self.handle_scale = float(handle_scale)
         self.add_points("points", points)

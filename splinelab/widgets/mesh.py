@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from .. import palette as pal
 from ..mesh.core import Mesh
 from ..mesh.representations import REPRESENTATIONS
 from ..plot import segments_to_polyline, set_line_data
@@ -56,14 +57,14 @@ class QueryExplorer(Explorer):
         self.ax.set_axis_off()
         from matplotlib.collections import PolyCollection
 
-        self.face_fill = PolyCollection([], facecolors="C0", alpha=0.3, zorder=1)
+        self.face_fill = PolyCollection([], facecolors=pal.HULL, alpha=0.3, zorder=1)
         self.ax.add_collection(self.face_fill)
-        (self.wire,) = self.ax.plot([], [], color="0.45", lw=1.0, zorder=2)
-        (self.hot,) = self.ax.plot([], [], color="C1", lw=3.0, zorder=3)
-        (self.hot_points,) = self.ax.plot([], [], "o", ms=13, mfc="none", mec="C1",
+        (self.wire,) = self.ax.plot([], [], color=pal.GREY, lw=1.0, zorder=2)
+        (self.hot,) = self.ax.plot([], [], color=pal.HIGHLIGHT, lw=3.0, zorder=3)
+        (self.hot_points,) = self.ax.plot([], [], "o", ms=13, mfc="none", mec=pal.HIGHLIGHT,
                                           mew=2.5, zorder=6)
         labels = [str(i) for i in range(mesh.n_vertices)]
-        self.add_points("vertices", self.projected(), labels, ms=7, color="C3")
+        self.add_points("vertices", self.projected(), labels, ms=7, color=pal.CONTROL_POINTS)
         self.add_dropdown("representation", "representation", list(self.classes),
                           representation, callback=self.set_representation)
         self.add_dropdown("kind", "element", list(KIND_QUERIES), "vertex",

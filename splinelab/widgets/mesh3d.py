@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from .. import palette as pal
 from ..mesh import Mesh, catmull_clark, doo_sabin, extraordinary_vertices
 from .base import Explorer
 
@@ -72,9 +73,11 @@ class MeshExplorer(Explorer):
         self.show_extraordinary = bool(show_extraordinary)
         self.surface = Poly3DCollection([], edgecolor="0.15", linewidth=0.4)
         self.ax.add_collection3d(self.surface, autolim=False)
-        self.cage_lines = Line3DCollection([], colors="C3", linewidths=1.2, linestyles="--")
+        self.cage_lines = Line3DCollection([], colors=pal.CONTROL_POINTS, linewidths=1.2,
+                                           linestyles="--")
         self.ax.add_collection3d(self.cage_lines, autolim=False)
-        (self.extraordinary_dots,) = self.ax.plot([], [], [], "o", color="C1", ms=6, zorder=9)
+        (self.extraordinary_dots,) = self.ax.plot([], [], [], "o", color=pal.BLUISH_GREEN, ms=6,
+                                                  zorder=9)
         self.mesh: Mesh | None = None
         for name, spec in (controls or {}).items():
             self._add_control(name, spec)

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from .. import palette as pal
 from ..curves.bspline import BSpline
 from ..curves.nurbs import NURBS
 from ..plot import set_line_data
@@ -37,10 +38,11 @@ class WeightsExplorer(Explorer):
         self._knots, self._degree = curve.knots, curve.degree
         self._weights = np.array(curve.weights, dtype=float)
         self.samples_t = np.linspace(*curve.domain, self.n_samples)
-        (self.polygon_line,) = self.ax.plot([], [], ls="--", lw=1, color="C3", zorder=2)
-        (self.ghost_line,) = self.ax.plot([], [], lw=1.5, color="0.7", zorder=2,
+        (self.polygon_line,) = self.ax.plot([], [], ls="--", lw=1, color=pal.CONTROL_POINTS,
+                                            zorder=2)
+        (self.ghost_line,) = self.ax.plot([], [], lw=1.5, color=pal.GHOST, zorder=2,
                                           label="all weights 1")
-        (self.curve_line,) = self.ax.plot([], [], lw=2.5, color="C0", zorder=3, label="NURBS")
+        (self.curve_line,) = self.ax.plot([], [], lw=2.5, color=pal.CURVE, zorder=3, label="NURBS")
         self.add_points("points", curve.control_points)
         labels = self.handle_set("points").labels
         self.add_dropdown("point", "point", labels, labels[0], callback=self._on_select)

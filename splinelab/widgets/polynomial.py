@@ -12,6 +12,7 @@ from __future__ import annotations
 import numpy as np
 
 from .. import basis
+from .. import palette as pal
 from ..curves.power import PowerCurve
 from ..plot import set_line_data
 from .base import Explorer
@@ -39,9 +40,10 @@ class PowerBasisExplorer(Explorer):
         self.samples_t = np.linspace(0.0, 1.0, self.n_samples)
         self._m = np.asarray(basis.BEZIER, dtype=float)
         self._m_inv = np.linalg.inv(self._m)
-        (self.ghost_line,) = self.ax.plot([], [], lw=1.5, color="0.7", zorder=2)
-        (self.curve_line,) = self.ax.plot([], [], lw=2.5, color="C0", zorder=3)
-        (self.polygon_line,) = self.ax.plot([], [], lw=1, ls="--", color="C3", zorder=2)
+        (self.ghost_line,) = self.ax.plot([], [], lw=1.5, color=pal.GHOST, zorder=2)
+        (self.curve_line,) = self.ax.plot([], [], lw=2.5, color=pal.CURVE, zorder=3)
+        (self.polygon_line,) = self.ax.plot([], [], lw=1, ls="--", color=pal.CONTROL_POINTS,
+                                            zorder=2)
         self.add_points("points", control_points)
         c = self._m @ self.values("points")
         for r, row in enumerate(ROWS):

@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from .. import palette as pal
 from ..surfaces.patches import BezierPatch
 from .base import Explorer, fmt_point
 
@@ -63,7 +64,7 @@ class _Surface3D(Explorer):
         self.ax3d = self.fig.add_subplot(1, 2, 2, projection="3d")
         self.ax3d.view_init(elev, azim)
         self.ax3d.set_proj_type("ortho")     # the projected 2D view is then this view, scaled
-        self.wire = Line3DCollection([np.zeros((2, 3))], colors="tab:blue", linewidths=0.7)
+        self.wire = Line3DCollection([np.zeros((2, 3))], colors=pal.CURVE, linewidths=0.7)
         self.ax3d.add_collection3d(self.wire, autolim=False)
         self.add_slider("elev", "elevation", -90.0, 90.0, float(elev), 1.0,
                         callback=lambda _: self.set_view())
@@ -131,9 +132,10 @@ class SurfaceExplorer(_Surface3D):
             lo, hi, value, *step = spec
             self.add_slider(name, name, float(lo), float(hi), float(value),
                             step[0] if step else None)
-        (self.polygon,) = self.ax.plot([], [], color="0.6", lw=1)
-        (self.curve_line,) = self.ax.plot([], [], color="tab:red", lw=2)
-        self.add_points("P", points, labels, color="tab:red", marker="o", ls="none", zorder=5)
+        (self.polygon,) = self.ax.plot([], [], color=pal.GREY, lw=1)
+        (self.curve_line,) = self.ax.plot([], [], color=pal.CONTROL_POINTS, lw=2)
+        self.add_points("P", points, labels, color=pal.CONTROL_POINTS, marker="o", ls="none",
+                        zorder=5)
         self.ax.set_xlabel(xlabel)
         self.ax.set_ylabel(ylabel)
         self.finish(0.3)
@@ -183,14 +185,14 @@ class ControlNetExplorer(_Surface3D):
                             callback=lambda v, k=k: self.move_selected(k, v))
         from mpl_toolkits.mplot3d.art3d import Line3DCollection
 
-        self.net_lines = Line3DCollection([np.zeros((2, 3))], colors="0.45", linewidths=1.0,
+        self.net_lines = Line3DCollection([np.zeros((2, 3))], colors=pal.GREY, linewidths=1.0,
                                           linestyles=":")
         self.ax3d.add_collection3d(self.net_lines, autolim=False)
-        (self.sel_marker,) = self.ax3d.plot([], [], [], "o", color="tab:red")
-        (self.proj_net,) = self.ax.plot([], [], color="0.6", lw=0.8)
+        (self.sel_marker,) = self.ax3d.plot([], [], [], "o", color=pal.CONTROL_POINTS)
+        (self.proj_net,) = self.ax.plot([], [], color=pal.GREY, lw=0.8)
         self._proj = self.project(self.net).reshape(-1, 2)
         labels = [f"P{i}{j}" for i in range(nu) for j in range(nv)]
-        self.add_points("P", self._proj.copy(), labels, label_text=False, color="tab:red",
+        self.add_points("P", self._proj.copy(), labels, label_text=False, color=pal.CONTROL_POINTS,
                         marker="o", ls="none", ms=5, zorder=5)
         self.ax.set_xticks([])
         self.ax.set_yticks([])
@@ -290,7 +292,7 @@ class TessellationExplorer(_Surface3D):
         self.add_slider("tol_a", "log10 tol a", -3.0, 0.5, float(tol_a), 0.1)
         self.add_slider("tol_b", "log10 tol b", -3.0, 0.5, float(tol_b), 0.1)
         self.add_checkbox("stitch", "stitch T-junctions", stitch)
-        (self.leaf_lines,) = self.ax.plot([], [], color="tab:blue", lw=0.8)
+        (self.leaf_lines,) = self.ax.plot([], [], color=pal.CURVE, lw=0.8)
         self.ax.set_xlim(-0.05, 2.05)
         self.ax.set_ylim(-0.05, 1.05)
         self.ax.set_aspect("equal")
