@@ -42,8 +42,9 @@ GREY = "#767676"
 SERIES = (BLUE, VERMILLION, BLUISH_GREEN, REDDISH_PURPLE, BLACK)
 #: matplotlib marker of series i (i modulo 7)
 MARKERS = ("o", "s", "^", "D", "v", "P", "X")
-#: matplotlib line style of series i (i modulo 4)
-LINESTYLES = ("-", "--", "-.", ":")
+#: matplotlib line style of series i (i modulo 6): solid, dashed, dash-dot, dotted,
+#: dash-dot-dot, long dashes
+LINESTYLES = ("-", "--", "-.", ":", (0, (3, 1, 1, 1, 1, 1)), (0, (8, 2)))
 
 # roles: what the helpers and the explorers draw with
 CURVE = BLUE
@@ -60,8 +61,8 @@ HIGHLIGHT = BLACK
 def series_style(i: int, *, markers: bool = True, markevery: float = 0.1) -> dict:
     """matplotlib line properties of series ``i``: colour, dash and (by default) a marker.
 
-    Any two of the first 20 series differ in colour or dash (lcm(5, 4) = 20), and in the
-    triple (colour, dash, marker) up to lcm(5, 4, 7) = 140. ``markevery`` (a fraction of the
+    Any two of the first 30 series differ in colour or dash (lcm(5, 6) = 30), and in the
+    triple (colour, dash, marker) up to lcm(5, 6, 7) = 210. ``markevery`` (a fraction of the
     axes diagonal) spaces the markers along a sampled line.
     """
     if isinstance(i, bool) or not isinstance(i, int) or i < 0:
@@ -99,15 +100,16 @@ def contrast_ratio(a: str, b: str = BACKGROUND) -> float:
 
 
 def rc_params() -> dict:
-    """matplotlib rcParams for the palette: the colour cycle with a dash per colour, black
-    text on white. (A dict only; the caller applies it, so this module never loads matplotlib.)
+    """matplotlib rcParams for the palette: the property cycle of `series_style` (colour and
+    dash, 30 series before a pair repeats), black text on white. (A dict only; the caller
+    applies it, so this module never loads matplotlib.)
     """
     from cycler import cycler  # matplotlib's dependency, loaded only when styling
 
-    n = len(SERIES)
-    dashes = [LINESTYLES[i % len(LINESTYLES)] for i in range(n)]
+    styles = [series_style(i, markers=False) for i in range(len(SERIES) * len(LINESTYLES))]
     return {
-        "axes.prop_cycle": cycler(color=list(SERIES)) + cycler(linestyle=dashes),
+        "axes.prop_cycle": cycler(color=[s["color"] for s in styles])
+        + cycler(linestyle=[s["ls"] for s in styles]),
         "figure.facecolor": BACKGROUND, "axes.facecolor": BACKGROUND,
         "savefig.facecolor": BACKGROUND,
         "text.color": TEXT, "axes.labelcolor": TEXT, "axes.edgecolor": TEXT,

@@ -68,9 +68,11 @@ def test_bad_colours_are_refused():
         palette.series_style(-1)
 
 
-def test_series_styles_never_repeat_colour_and_dash_together_in_20_series():
-    keys = [(s["color"], s["ls"]) for s in map(palette.series_style, range(20))]
-    assert len(set(keys)) == 20
+def test_series_styles_never_repeat_colour_and_dash_together_in_30_series():
+    keys = [(s["color"], s["ls"]) for s in map(palette.series_style, range(30))]
+    assert len(set(keys)) == 30
+    cycle = list(palette.rc_params()["axes.prop_cycle"])
+    assert [(c["color"], c["linestyle"]) for c in cycle] == keys
 
 
 # -- colour-vision deficiency on rendered figures ----------------------------------------

@@ -7,7 +7,11 @@ Headless Debian chromium (Playwright) against ``jupyter lab --allow-root`` on 12
   the mouse, and check that the kernel saw the new position: its readout widget (written by
   the kernel) shows P1 at the data coordinates under the mouse, and the figure was redrawn and
   is not blank.
-* every lessons/NN_*.ipynb: Run All Cells to the end with no error output.
+* every lessons/NN_*.ipynb: Run All Cells to the end with no error output; then, in the same
+  page, axe-core (WCAG 2.0/2.1 A and AA rules) over the student edition's content (every
+  output and rendered markdown cell, minus the speaker notes and instructor cells the student
+  edition drops): no serious or critical violation; and every picture in an output has a
+  non-empty alt text.
 
 Screenshots and the browser console go to build/ui/.
 """
@@ -17,12 +21,16 @@ from __future__ import annotations
 import json
 import math
 import re
+import sys
 import time
 
+import nbformat
 import pytest
+from axe_audit import LAB_CONTENT, audit, failing, report
 from ui_helpers import (
     ERROR_SELECTOR,
     LESSONS,
+    ROOT,
     STDERR_SELECTOR,
     is_blank,
     open_notebook,
@@ -34,6 +42,9 @@ from ui_helpers import (
     wait_until_done,
     widget_errors,
 )
+
+sys.path.insert(0, str(ROOT / "scripts"))
+import notebooks  # noqa: E402
 
 HERMITE_HANDLES = {"P0", "P1", "R0", "R1"}
 POINT = re.compile(r"^\s*(\w+) = \(\s*(-?[\d.]+),\s*(-?[\d.]+)\)")
@@ -76,6 +87,41 @@ def lab_page(page, lab):
     return page
 
 
+MARK_INSTRUCTOR_JS = """
+(indices) => {
+  const panel = document.querySelector('.jp-NotebookPanel:not(.lm-mod-hidden)');
+  const cells = [...panel.querySelectorAll('.jp-Notebook .jp-Cell')];
+  for (const i of indices) cells[i].setAttribute('data-instructor-only', '');
+  return cells.length;
+}
+"""
+
+PICTURES_JS = """
+() => {
+  const panel = document.querySelector('.jp-NotebookPanel:not(.lm-mod-hidden)');
+  const cells = [...panel.querySelectorAll('.jp-Notebook .jp-Cell')];
+  const where = n => cells.indexOf(n.closest('.jp-Cell'));
+  const imgs = [...panel.querySelectorAll('.jp-OutputArea-output img')];
+  return {
+    pictures: imgs.length,
+    without_alt: imgs.filter(i => !(i.getAttribute('alt') || '').trim()).map(where),
+    bare_images: [...panel.querySelectorAll('.jp-OutputArea-output[data-mime-type^="image/"]')]
+        .map(where),
+  };
+}
+"""
+
+
+def audit_student_content(page, name: str) -> tuple[list[dict], dict]:
+    """axe over the lesson's outputs and rendered markdown, minus the cells the student edition
+    drops (speaker notes, instructor cells); and the pictures in its outputs."""
+    nb = nbformat.read(page.lab.root_dir / name, as_version=4)
+    dropped = [i for i, c in enumerate(nb.cells) if notebooks.is_instructor_only(c)]
+    assert page.evaluate(MARK_INSTRUCTOR_JS, dropped) == len(nb.cells)
+    violations = audit(page, LAB_CONTENT, ["[data-instructor-only]"])
+    return violations, page.evaluate(PICTURES_JS)
+
+
 @pytest.mark.parametrize("name", lesson_files())
 def test_lesson_runs_in_the_browser_without_errors(lab_page, name, artifacts):
     progress = run_to_end(lab_page, name, artifacts)
@@ -83,6 +129,17 @@ def test_lesson_runs_in_the_browser_without_errors(lab_page, name, artifacts):
           f"(open + run all)")
     for s in progress["stderr"]:
         print(f"{name}: stderr in cell {s['cell']}: {s['text'][:300]}")
+    t0 = time.monotonic()
+    violations, pictures = audit_student_content(lab_page, name)
+    if violations:
+        print(report(name, violations))
+    print(f"{name}: axe-core: {len(violations)} violation(s), {pictures['pictures']} "
+          f"picture(s), audited in {time.monotonic() - t0:.1f} s")
+    bad = failing(violations)
+    assert not bad, f"{name}: serious or critical axe-core violations:\n" + report(name, bad)
+    assert not pictures["without_alt"] and not pictures["bare_images"], (
+        f"{name}: pictures without alt text in cells {pictures['without_alt']}, images "
+        f"rendered without any in cells {pictures['bare_images']}")
 
 
 FIND_EXPLORER_JS = """
