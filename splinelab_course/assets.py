@@ -1,6 +1,7 @@
 """The web assets the course ships offline: reveal.js, require.js, MathJax 2 and jQuery from the
 npm registry (pinned in package.json / package-lock.json), installed once into node_modules/ and
-copied next to the pages that load them (decks, feedback pages)."""
+copied next to the pages that load them (decks, feedback pages); and axe-core, which the
+browser tests inject into those pages (installed the same way, never shipped)."""
 
 from __future__ import annotations
 
@@ -26,6 +27,9 @@ NPM_ASSETS = {
                     "config/local", "extensions", "jax/input/TeX", "jax/element",
                     "jax/output/CommonHTML", "fonts/HTML-CSS/TeX/woff", "localization/en"]),
 }
+# npm packages the tests use (never copied next to a page): axe-core, the accessibility
+# audits of make test-ui (tests/ui/axe_audit.py)
+TEST_ASSETS = {"axe-core": (4, ["axe.min.js"])}
 
 def ensure_npm_packages() -> Path:
     """Install the pinned npm packages into REPO/node_modules (npm ci) if any is missing."""
@@ -33,7 +37,7 @@ def ensure_npm_packages() -> Path:
 
     def installed() -> dict[str, str | None]:
         out = {}
-        for name in NPM_ASSETS:
+        for name in {**NPM_ASSETS, **TEST_ASSETS}:
             meta = modules / name / "package.json"
             out[name] = json.loads(meta.read_text())["version"] if meta.exists() else None
         return out
@@ -52,7 +56,7 @@ def ensure_npm_packages() -> Path:
         if proc.returncode != 0:
             raise AssetError(f"`{' '.join(cmd)}` failed:\n{proc.stdout}{proc.stderr}")
     for name, version in installed().items():
-        major = NPM_ASSETS[name][0]
+        major = {**NPM_ASSETS, **TEST_ASSETS}[name][0]
         if version is None or int(version.split(".")[0]) != major:
             raise AssetError(f"npm package {name} is {version}, expected major version {major}; "
                              "delete node_modules/ and rerun")

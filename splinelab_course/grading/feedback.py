@@ -19,6 +19,7 @@ from pathlib import Path
 
 import nbformat
 
+from .. import accessibility
 from ..assets import vendor
 from .cells import nbg
 
@@ -59,7 +60,8 @@ def feedback_notebook(course: Path, student: str, assignment: str, row: dict):
     nb.cells.append(nbformat.v4.new_markdown_cell(
         f'<h1>Feedback: {html.escape(assignment)}</h1>\n<p class="student">{html.escape(student)}'
         f' &middot; score <b id="total">{total}</b></p>\n'
-        f'<table class="tasks"><tr><th>check</th><th>points</th><th></th></tr>{rows}</table>'))
+        f'<table class="tasks"><tr><th>check</th><th>points</th><th>result</th></tr>{rows}'
+        '</table>'))
     for c in released.cells:
         gid = nbg(c).get("grade_id")
         cell = nbformat.from_dict(json.loads(json.dumps(c)))
@@ -95,6 +97,8 @@ def write_all(course: Path) -> list[Path]:
         body, _ = exp.from_notebook_node(feedback_notebook(course, student, assignment, row))
         page = out / student / f"{assignment}.html"
         page.parent.mkdir(parents=True, exist_ok=True)
-        page.write_text(body)
+        # WCAG 2.1 AA: code colours, reduced motion, MathML a screen reader speaks
+        page.write_text(body.replace("</head>", accessibility.style_tag()
+                                     + accessibility.MATHJAX_CONFIG + "</head>", 1))
         pages.append(page)
     return pages

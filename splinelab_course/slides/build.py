@@ -41,7 +41,7 @@ import sys
 import time
 from pathlib import Path
 
-from .. import notebooks  # (cell roles shared with the lesson sources)
+from .. import accessibility, notebooks  # (cell roles shared with the lesson sources)
 from ..assets import AssetError, vendor
 from ..layout import BUILD, LESSONS
 
@@ -70,7 +70,7 @@ TEMPLATE = """{%- extends 'index.html.j2' -%}
    operator (a list of three equations grew to 1100 px) */
 MathJax.Hub.Config({CommonHTML: {linebreaks: {automatic: false}}});
 </script>
-{% endblock html_head_js_mathjax %}
+""" + accessibility.MATHJAX_CONFIG + """{% endblock html_head_js_mathjax %}
 {% block html_head_css %}
 <style type="text/css">
 .jp-InputPrompt, .jp-OutputPrompt { display: none; }
@@ -84,7 +84,7 @@ MathJax.Hub.Config({CommonHTML: {linebreaks: {automatic: false}}});
 .reveal .MathJax_Preview { display: none !important; }
 /* answers the presenter unfolds under "check yourself" */
 .reveal details { font-size: 75%; }
-</style>
+""" + accessibility.CSS + """</style>
 {% endblock html_head_css %}
 """
 

@@ -1,17 +1,18 @@
 """axe-core audits of what the course renders (WCAG 2.0/2.1 A and AA rules), in a Playwright page.
 
-axe-core is the npm package in the root package.json (``make test-ui`` installs it with
-``npm ci``); it is injected into the page from ``node_modules/axe-core/axe.min.js`` and run on
-a context (CSS selectors to include and exclude), so a JupyterLab audit covers the cells'
-outputs and rendered markdown, not JupyterLab's own editors and chrome. A violation of impact
-``serious`` or ``critical`` fails; `report` prints each with the nodes it found.
+axe-core is the npm package in the root package.json, installed with ``npm ci`` on first use
+as the decks' assets are (`splinelab_course.assets.ensure_npm_packages`), injected into the
+page from ``node_modules/axe-core/axe.min.js`` and run on a context (CSS selectors to include
+and exclude), so a JupyterLab audit covers the cells' outputs and rendered markdown, not
+JupyterLab's own editors and chrome. A violation of impact ``serious`` or ``critical`` fails;
+`report` prints each with the nodes it found.
 """
 
 from __future__ import annotations
 
-from ui_helpers import ROOT
+from splinelab_course import assets
 
-AXE_JS = ROOT / "node_modules" / "axe-core" / "axe.min.js"
+AXE_JS = assets.REPO / "node_modules" / "axe-core" / "axe.min.js"
 TAGS = ["wcag2a", "wcag2aa", "wcag21a", "wcag21aa"]
 FAILING = ("serious", "critical")
 
@@ -33,8 +34,7 @@ async ([context, tags]) => {
 def audit(page, include, exclude=()) -> list[dict]:
     """Every axe violation (any impact) in ``include`` minus ``exclude`` (CSS selectors)."""
     if not AXE_JS.exists():
-        raise FileNotFoundError(f"{AXE_JS} is missing: run `npm ci` in {ROOT} (make test-ui "
-                                "does) to install axe-core from the npm registry")
+        assets.ensure_npm_packages()
     if not page.evaluate("() => typeof window.axe !== 'undefined'"):
         page.add_script_tag(path=str(AXE_JS))
     context = {"include": [[s] for s in include]}

@@ -1,4 +1,5 @@
-"""A feedback page, opened from disk in a real browser: offline, math rendered, no hidden code.
+"""A feedback page, opened from disk in a real browser: offline, math rendered (with assistive
+MathML), no hidden code, no serious or critical axe-core violation (WCAG 2.0/2.1 A and AA).
 
 A temporary course gets a partly wrong de_casteljau submission, is autograded and gets its
 feedback pages (`python -m splinelab_course feedback`, as `make feedback` runs it). Chromium
@@ -20,6 +21,7 @@ import pytest
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 pytest.importorskip("nbgrader")
 pytest.importorskip("playwright.sync_api")
+from axe_audit import audit, failing, report  # noqa: E402
 from test_grading import FIXTURES, _copy_course, grading, load_fixture, make_submission, submit  # noqa: E402
 
 from splinelab_course.layout import Course  # noqa: E402
@@ -84,8 +86,14 @@ def test_feedback_page_offline_with_math_and_no_hidden_code(page_path, browser):
         text = page.inner_text("body")
         total = page.inner_text("#total")
         failed = page.locator(".feedback.failed").all_inner_texts()
+        speechless = page.evaluate("""() => [...document.querySelectorAll('.MathJax_CHTML')]
+            .filter(m => !m.querySelector('.MJX_Assistive_MathML math')).length""")
+        violations = audit(page, ["body"])  # axe-core, WCAG 2.0/2.1 A and AA
     finally:
         page.close()
+    print(report(path.name, violations) or f"{path.name}: no axe-core violations")
+    assert not failing(violations), report(path.name, failing(violations))
+    assert speechless == 0, f"{speechless} formulas without assistive MathML"
     assert requests == [], requests
     assert n_math > 5 and not raw_dollars, "math must be typeset by the local MathJax"
     assert total == "5 / 7"

@@ -21,7 +21,6 @@ from __future__ import annotations
 import json
 import math
 import re
-import sys
 import time
 
 import nbformat
@@ -30,7 +29,6 @@ from axe_audit import LAB_CONTENT, audit, failing, report
 from ui_helpers import (
     ERROR_SELECTOR,
     LESSONS,
-    ROOT,
     STDERR_SELECTOR,
     is_blank,
     open_notebook,
@@ -43,8 +41,7 @@ from ui_helpers import (
     widget_errors,
 )
 
-sys.path.insert(0, str(ROOT / "scripts"))
-import notebooks  # noqa: E402
+from splinelab_course import notebooks
 
 HERMITE_HANDLES = {"P0", "P1", "R0", "R1"}
 POINT = re.compile(r"^\s*(\w+) = \(\s*(-?[\d.]+),\s*(-?[\d.]+)\)")

@@ -18,11 +18,14 @@ Screenshots go to build/ui/.
 from __future__ import annotations
 
 import os
+import re
 import subprocess
 import sys
+from html.parser import HTMLParser
 from pathlib import Path
 
 import pytest
+from axe_audit import audit, failing, report
 from ui_helpers import LESSONS, ROOT
 
 from splinelab_course.slides import fit as deck_fit
@@ -70,6 +73,65 @@ def test_every_slide_fits_1280x720(browser, decks, lesson, artifacts):
                      + "\n".join(f.line() for f in bad))
 
 
+class _Structure(HTMLParser):
+    """The <html lang>, every <img> alt and the heading levels of a page, in order."""
+
+    def __init__(self):
+        super().__init__()
+        self.lang, self.alts, self.headings, self.title = None, [], [], False
+
+    def handle_starttag(self, tag, attrs):
+        a = dict(attrs)
+        if tag == "html":
+            self.lang = a.get("lang")
+        elif tag == "img":
+            self.alts.append((a.get("alt") or "").strip())
+        elif tag == "title":
+            self.title = True
+        elif re.fullmatch(r"h[1-6]", tag):
+            self.headings.append(int(tag[1]))
+
+
+@pytest.mark.parametrize("lesson", LESSON_PATHS, ids=[p.stem for p in LESSON_PATHS])
+def test_every_deck_has_a_language_alt_texts_and_ordered_headings(decks, lesson):
+    """WCAG 3.1.1 (lang), 1.1.1 (every picture has a text alternative), 1.3.1 (headings never
+    skip a level going down: h1 -> h3 is refused), read from each deck's HTML."""
+    out, log = decks
+    path = out / f"{lesson.stem}.slides.html"
+    assert path.exists(), f"the deck builder wrote no deck for {lesson.name}:\n{log[-3000:]}"
+    page = _Structure()
+    page.feed(path.read_text(encoding="utf-8"))
+    assert page.lang == "en" and page.title, (page.lang, page.title)
+    assert all(page.alts), f"{path.name}: {page.alts.count('')} of {len(page.alts)} pictures " \
+                           "have no alt text"
+    jumps = [(a, b) for a, b in zip(page.headings, page.headings[1:], strict=False) if b > a + 1]
+    assert page.headings and page.headings[0] == 1 and not jumps, \
+        f"{path.name}: headings skip levels {jumps} (sequence {page.headings[:40]})"
+
+
+MATHJAX_IDLE = ("window.MathJax && MathJax.Hub && MathJax.Hub.queue.running == 0"
+                " && MathJax.Hub.queue.pending == 0")
+
+
+def test_deck_has_no_serious_axe_violations(browser, deck, artifacts):
+    """axe-core (WCAG 2.0/2.1 A and AA) over every slide of the representative deck at once
+    (reveal.js's print layout shows them all), with MathJax done."""
+    context = browser.new_context(viewport={"width": 1280, "height": 720})
+    page = context.new_page()
+    try:
+        page.goto(deck.as_uri() + "?print-pdf", wait_until="load", timeout=60_000)
+        page.wait_for_selector(".reveal.ready", timeout=60_000)
+        page.wait_for_function(MATHJAX_IDLE, timeout=60_000)
+        violations = audit(page, ["body"])
+        page.screenshot(path=str(artifacts / f"deck-print-{deck.stem}.png"))
+    finally:
+        context.close()
+    print(report(deck.name, violations) or f"{deck.name}: no axe-core violations")
+    bad = failing(violations)
+    assert not bad, f"{deck.name}: serious or critical axe-core violations:\n" \
+                    + report(deck.name, bad)
+
+
 def test_deck_works_offline_in_the_browser(browser, deck, artifacts):
     context = browser.new_context(viewport={"width": 1280, "height": 720})
     page = context.new_page()
@@ -95,6 +157,11 @@ def test_deck_works_offline_in_the_browser(browser, deck, artifacts):
         if math_in_source:
             assert page.locator(".MathJax_CHTML").count() > 0
             assert page.locator(".MathJax_Error, .mjx-merror").count() == 0
+            # every formula carries assistive MathML, the part a screen reader speaks
+            page.wait_for_function(MATHJAX_IDLE, timeout=60_000)
+            speechless = page.evaluate("""() => [...document.querySelectorAll('.MathJax_CHTML')]
+                .filter(m => !m.querySelector('.MJX_Assistive_MathML math')).length""")
+            assert speechless == 0, f"{speechless} formulas have no assistive MathML"
         broken = page.evaluate("""() => [...document.images]
             .filter(i => !(i.complete && i.naturalWidth > 0)).map(i => i.src.slice(0, 80))""")
         assert not broken, f"images that did not load: {broken}"

@@ -1,0 +1,50 @@
+"""What every page the course writes (decks, feedback pages) adds for WCAG 2.1 AA.
+
+* ``CSS``: code colours with at least 4.5:1 against the code background (criterion 1.4.3:
+  the JupyterLab light theme's syntax colours that nbconvert's lab template uses fall short,
+  e.g. numbers #080 on #f5f5f5 at 4.26:1; each is darkened to 4.6:1 or more, keeping its hue),
+  reveal.js's slide number as white on near-black instead of white on #999 (2.8:1), and no
+  transitions or animations when the reader asks for reduced motion
+  (``prefers-reduced-motion``, criterion 2.3.3's technique C39).
+* ``MATHJAX_CONFIG``: MathJax 2 writes assistive MathML beside every formula (the
+  ``AssistiveMML`` extension, on in its menu settings), so a screen reader speaks the math
+  instead of the glyphs (criterion 1.1.1 / 1.3.1).
+
+Contrast ratios are WCAG 2.1's (`splinelab.palette.contrast_ratio`); tests/ui audits the pages
+with axe-core.
+"""
+
+from __future__ import annotations
+
+__all__ = ["CSS", "MATHJAX_CONFIG", "style_tag"]
+
+# JupyterLab light theme syntax colour -> the same hue darkened to >= 4.6:1 on #f5f5f5
+SYNTAX_COLOURS = {
+    "atom": "#6565bf", "bracket": "#6f6f56", "comment": "#3c7878", "error": "#e00000",
+    "hr": "#6f6f6f", "meta": "#a420f7", "number": "#008100", "operator": "#a420f7",
+    "quote": "#008000", "variable-3": "#007f4f",
+}
+
+CSS = (
+    "/* WCAG 2.1 AA (splinelab_course.accessibility) */\n"
+    "body, .reveal { "
+    + " ".join(f"--jp-mirror-editor-{k}-color: {v};" for k, v in SYNTAX_COLOURS.items())
+    + " }\n"
+    ".reveal .slide-number { background-color: rgba(0, 0, 0, 0.85); color: #fff; }\n"
+    "@media (prefers-reduced-motion: reduce) {\n"
+    "  *, *::before, *::after { transition: none !important; animation: none !important;\n"
+    "                           scroll-behavior: auto !important; }\n"
+    "}\n"
+)
+
+MATHJAX_CONFIG = (
+    '<script type="text/x-mathjax-config">\n'
+    "/* assistive MathML beside every formula: screen readers speak the math */\n"
+    'MathJax.Hub.Config({extensions: ["AssistiveMML.js"], menuSettings: {assistiveMML: true}});\n'
+    "</script>\n"
+)
+
+
+def style_tag() -> str:
+    """``CSS`` as a ``<style>`` element, for a page's head."""
+    return f'<style type="text/css">\n{CSS}</style>\n'
