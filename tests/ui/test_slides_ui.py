@@ -94,8 +94,9 @@ class _Structure(HTMLParser):
 
 @pytest.mark.parametrize("lesson", LESSON_PATHS, ids=[p.stem for p in LESSON_PATHS])
 def test_every_deck_has_a_language_alt_texts_and_ordered_headings(decks, lesson):
-    """WCAG 3.1.1 (lang), 1.1.1 (every picture has a text alternative), 1.3.1 (headings never
-    skip a level going down: h1 -> h3 is refused), read from each deck's HTML."""
+    """WCAG 3.1.1 (lang), 2.4.2 (a title), 1.1.1 (every picture has a text alternative), 1.3.1
+    (one h1 first, and headings never skip a level going down: h1 -> h3 is refused), read from
+    each deck's HTML."""
     out, log = decks
     path = out / f"{lesson.stem}.slides.html"
     assert path.exists(), f"the deck builder wrote no deck for {lesson.name}:\n{log[-3000:]}"
@@ -105,7 +106,8 @@ def test_every_deck_has_a_language_alt_texts_and_ordered_headings(decks, lesson)
     assert all(page.alts), f"{path.name}: {page.alts.count('')} of {len(page.alts)} pictures " \
                            "have no alt text"
     jumps = [(a, b) for a, b in zip(page.headings, page.headings[1:], strict=False) if b > a + 1]
-    assert page.headings and page.headings[0] == 1 and not jumps, \
+    assert page.headings and page.headings[0] == 1 and page.headings.count(1) == 1 \
+        and not jumps, \
         f"{path.name}: headings skip levels {jumps} (sequence {page.headings[:40]})"
 
 
