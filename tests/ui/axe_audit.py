@@ -19,6 +19,9 @@ FAILING = ("serious", "critical")
 # the course's content in JupyterLab: every output, and every rendered markdown cell
 LAB_CONTENT = [".jp-NotebookPanel:not(.lm-mod-hidden) .jp-OutputArea-output",
                ".jp-NotebookPanel:not(.lm-mod-hidden) .jp-MarkdownCell .jp-RenderedMarkdown"]
+# JupyterLab's own MathJax 3 rendering of the math (nine in ten of a lesson's nodes; its
+# markup and assistive MathML are JupyterLab's, the decks' math is audited in the decks)
+LAB_NOT_CONTENT = ["mjx-container"]
 
 RUN_JS = """
 async ([context, tags]) => {

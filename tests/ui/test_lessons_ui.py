@@ -25,7 +25,7 @@ import time
 
 import nbformat
 import pytest
-from axe_audit import LAB_CONTENT, audit, failing, report
+from axe_audit import LAB_CONTENT, LAB_NOT_CONTENT, audit, failing, report
 from ui_helpers import (
     ERROR_SELECTOR,
     LESSONS,
@@ -115,7 +115,7 @@ def audit_student_content(page, name: str) -> tuple[list[dict], dict]:
     nb = nbformat.read(page.lab.root_dir / name, as_version=4)
     dropped = [i for i, c in enumerate(nb.cells) if notebooks.is_instructor_only(c)]
     assert page.evaluate(MARK_INSTRUCTOR_JS, dropped) == len(nb.cells)
-    violations = audit(page, LAB_CONTENT, ["[data-instructor-only]"])
+    violations = audit(page, LAB_CONTENT, ["[data-instructor-only]", *LAB_NOT_CONTENT])
     return violations, page.evaluate(PICTURES_JS)
 
 
