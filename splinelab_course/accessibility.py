@@ -6,7 +6,7 @@
   reveal.js's slide number as white on near-black instead of white on #999 (2.8:1), and no
   transitions or animations when the reader asks for reduced motion
   (``prefers-reduced-motion``, criterion 2.3.3's technique C39).
-* ``MATHJAX_CONFIG``: MathJax 2 writes assistive MathML beside every formula (the
+* ``MATHJAX_CONFIG``: MathJax 2 writes assistive MathML into every formula (the
   ``AssistiveMML`` extension, on in its menu settings), so a screen reader speaks the math
   instead of the glyphs (criterion 1.1.1 / 1.3.1).
 
@@ -39,8 +39,10 @@ CSS = (
 
 MATHJAX_CONFIG = (
     '<script type="text/x-mathjax-config">\n'
-    "/* assistive MathML beside every formula: screen readers speak the math */\n"
-    'MathJax.Hub.Config({extensions: ["AssistiveMML.js"], menuSettings: {assistiveMML: true}});\n'
+    "/* assistive MathML in every formula (the AssistiveMML extension, which the\n"
+    "   TeX-AMS_CHTML-full configuration's accessibility menu loads): screen readers speak the\n"
+    "   math */\n"
+    "MathJax.Hub.Config({menuSettings: {assistiveMML: true}});\n"
     "</script>\n"
 )
 

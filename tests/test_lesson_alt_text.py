@@ -15,9 +15,9 @@ from pathlib import Path
 
 import nbformat
 
+from splinelab_course import notebooks
+
 ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT / "scripts"))
-import notebooks  # noqa: E402
 
 PICTURES = """\
 # %% slideshow={"slide_type": "slide"}
