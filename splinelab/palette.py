@@ -6,8 +6,9 @@ https://jfly.uni-koeln.de/color/) that reach the 3:1 contrast WCAG 2.1 asks of g
 (success criterion 1.4.11) against the white figure background: black, blue, vermillion,
 bluish green and reddish purple (orange, sky blue and yellow fall below 3:1 on white and are
 left out). Colour is never the only difference between series (criterion 1.4.1): series ``i``
-also gets ``MARKERS[i]`` and ``LINESTYLES[i]`` (`series_style`). Named roles (``CURVE``,
-``CONTROL_POINTS`` ...) are what the plotting helpers and the explorers draw with.
+also gets ``LINESTYLES[i]`` and, where markers fit, ``MARKERS[i]`` (`series_style`). Named
+roles (``CURVE``, ``CONTROL_POINTS`` ...) are what the plotting helpers and the explorers draw
+with.
 
 Contrast is WCAG 2.1's: relative luminance L = 0.2126 R + 0.7152 G + 0.0722 B of the
 linearized sRGB channels (c / 12.92 if c <= 0.04045, else ((c + 0.055) / 1.055)^2.4), and the
@@ -38,7 +39,7 @@ REDDISH_PURPLE = "#CC79A7"
 # 4.5:1 on white, so it also passes as text
 GREY = "#767676"
 
-#: colours of series 0, 1, 2, ... (repeating after five, when the dash and marker still differ)
+#: colours of series 0, 1, 2, ... (repeating after five, when the dash still differs)
 SERIES = (BLUE, VERMILLION, BLUISH_GREEN, REDDISH_PURPLE, BLACK)
 #: matplotlib marker of series i (i modulo 7)
 MARKERS = ("o", "s", "^", "D", "v", "P", "X")
@@ -100,16 +101,15 @@ def contrast_ratio(a: str, b: str = BACKGROUND) -> float:
 
 
 def rc_params() -> dict:
-    """matplotlib rcParams for the palette: the property cycle of `series_style` (colour and
-    dash, 30 series before a pair repeats), black text on white. (A dict only; the caller
-    applies it, so this module never loads matplotlib.)
+    """matplotlib rcParams for the palette: ``SERIES`` as the colour cycle, black text on
+    white. (Colours only: a line drawn with a colour of its own keeps its solid stroke; the
+    helpers add the dashes, `series_style`. A dict only; the caller applies it, so this module
+    never loads matplotlib.)
     """
     from cycler import cycler  # matplotlib's dependency, loaded only when styling
 
-    styles = [series_style(i, markers=False) for i in range(len(SERIES) * len(LINESTYLES))]
     return {
-        "axes.prop_cycle": cycler(color=[s["color"] for s in styles])
-        + cycler(linestyle=[s["ls"] for s in styles]),
+        "axes.prop_cycle": cycler(color=list(SERIES)),
         "figure.facecolor": BACKGROUND, "axes.facecolor": BACKGROUND,
         "savefig.facecolor": BACKGROUND,
         "text.color": TEXT, "axes.labelcolor": TEXT, "axes.edgecolor": TEXT,

@@ -8,11 +8,13 @@ widget can move them later with `set_line_data` / `set_arrows` (``set_data`` +
 refuses 3-D data.
 
 Colours come from `splinelab.palette` (colour-vision safe, >= 3:1 on white), and wherever
-colour tells series apart they also differ in dash and marker (`palette.series_style`). Each
+colour tells series apart they also differ in dash (`palette.series_style`). Each
 helper says what it drew (`splinelab.figures.describe`), which becomes the figure's alt text.
 """
 
 from __future__ import annotations
+
+import weakref
 
 import numpy as np
 
@@ -103,10 +105,14 @@ def segments_to_polyline(starts, ends) -> np.ndarray:
 
 # -- curves, points, polygons --------------------------------------------------------
 
+_SERIES_DRAWN: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()  # axes -> curves
+
+
 def plot_curve(curve, ax=None, n: int = 200, **kw):
     """Draw ``curve`` sampled at ``n`` evenly spaced parameters; returns the Line2D/Line3D.
 
-    A 1-D curve is drawn as the graph (t, x(t)).
+    A 1-D curve is drawn as the graph (t, x(t)). Without a colour or dash of its own, the
+    k-th curve drawn on an axes gets `palette.series_style` k (colour and dash).
     """
     n = as_int(n, "n", minimum=2)
     t = curve.parameters(n)
@@ -115,6 +121,10 @@ def plot_curve(curve, ax=None, n: int = 200, **kw):
         pts = np.column_stack([t, pts[:, 0]])
     ax = axes(ax, curve.dim)
     kw.setdefault("lw", 2)
+    if not {"color", "c", "ls", "linestyle"} & kw.keys():  # the next series' colour and dash
+        k = _SERIES_DRAWN.get(ax, 0)
+        _SERIES_DRAWN[ax] = k + 1
+        kw.update(_pal.series_style(k, markers=False))
     line = _line(ax, _coords(pts, ax, "curve samples"), **kw)
     label = line.get_label()
     named = f" (“{_figures.plain(label)}”)" if label and not label.startswith("_") else ""
@@ -384,7 +394,7 @@ def plot_blending(matrix=None, ax=None, *, values=None, t=None, labels=None, n: 
 
         ax = plt.figure(figsize=(5, 3)).add_subplot()
     lines = [ax.plot(t, vals[:, j], label=None if labels is None else labels[j],
-                     **{**_pal.series_style(j), **kw})[0]
+                     **{**_pal.series_style(j, markers=False), **kw})[0]
              for j in range(vals.shape[1])]
     ax.set_xlabel("t")
     if labels is not None:
@@ -393,8 +403,8 @@ def plot_blending(matrix=None, ax=None, *, values=None, t=None, labels=None, n: 
     names = "" if labels is None else ": " + ", ".join(_figures.plain(str(lab)) for lab in labels)
     _figures.describe(ax, f"{k} blending functions against t from {_figures._num(t[0])} to "
                           f"{_figures._num(t[-1])}, values from {_figures._num(vals.min())} to "
-                          f"{_figures._num(vals.max())}, each with its own colour, dash and "
-                          f"marker{names}", lines)
+                          f"{_figures._num(vals.max())}, each with its own colour and dash"
+                          f"{names}", lines)
     return lines
 
 

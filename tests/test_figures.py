@@ -110,7 +110,7 @@ def test_install_makes_ipython_display_figures_as_img_with_alt(ip):
     data, _ = ip.display_formatter.format(ax.figure)
     assert "Catmull–Rom spline" in alt_of(data["text/html"])
     colours = matplotlib.rcParams["axes.prop_cycle"].by_key()["color"]
-    assert colours[:2] == [sl.palette.BLUE, sl.palette.VERMILLION]
+    assert colours == list(sl.palette.SERIES)
 
 
 def test_show_displays_a_figure_once(ip, monkeypatch):

@@ -10,8 +10,8 @@ them (Machado, Oliveira and Fernandes 2009, "A physiologically-based model for s
 color vision deficiency", IEEE TVCG 15(6), severity 100, as implemented by colorspacious) and
 asks every two series of different colours to stay at least ``MIN_DELTA_E`` apart in CAM02-UCS
 (Luo, Cui and Li 2006), whose unit is about one just-noticeable difference for large patches;
-thin lines need several, so the bar is 10. Series that share a colour must differ in dash and
-marker (WCAG 1.4.1). The same measurement run on matplotlib's default colours fails, which
+thin lines need several, so the bar is 10. Series that share a colour must differ in dash
+(WCAG 1.4.1). The same measurement run on matplotlib's default colours fails, which
 shows the test can fail.
 """
 
@@ -72,7 +72,14 @@ def test_series_styles_never_repeat_colour_and_dash_together_in_30_series():
     keys = [(s["color"], s["ls"]) for s in map(palette.series_style, range(30))]
     assert len(set(keys)) == 30
     cycle = list(palette.rc_params()["axes.prop_cycle"])
-    assert [(c["color"], c["linestyle"]) for c in cycle] == keys
+    assert [c["color"] for c in cycle] == list(palette.SERIES)
+
+
+def test_curves_drawn_one_after_another_differ_in_colour_or_dash():
+    ax = Figure().add_subplot()
+    lines = [plot.plot_curve(sl.Bezier([[0, 0], [1, k], [2, 0]]), ax) for k in range(7)]
+    styles = {(matplotlib.colors.to_hex(a.get_color()), dashes(a)) for a in lines}
+    assert len(styles) == 7
 
 
 # -- colour-vision deficiency on rendered figures ----------------------------------------
@@ -96,6 +103,11 @@ def series_pixels(fig, artists) -> list[np.ndarray]:
         assert changed.sum() > 30, f"{a} paints almost nothing"
         out.append(full[changed] / 255.0)
     return out
+
+
+def dashes(line) -> tuple:
+    """The dash pattern a line is stroked with (on/off lengths in points; solid: None)."""
+    return line._unscaled_dash_pattern
 
 
 def dominant(pixels: np.ndarray) -> np.ndarray:
@@ -166,10 +178,10 @@ def test_series_stay_distinguishable_under_colour_vision_deficiency(name, cvd):
     distinct = {}
     for k, (a, c) in enumerate(zip(artists, colours, strict=True)):
         key = tuple(np.round(c, 2))
-        if key in distinct:  # same colour: the dash and the marker must tell them apart
+        if key in distinct:  # same colour: the dash pattern must tell them apart
             b = artists[distinct[key]]
-            assert a.get_linestyle() != b.get_linestyle() and a.get_marker() != b.get_marker(), \
-                f"{name}: series {distinct[key]} and {k} share a colour and a dash or marker"
+            assert dashes(a) != dashes(b), \
+                f"{name}: series {distinct[key]} and {k} share a colour and a dash"
         else:
             distinct[key] = k
     firsts = [colours[k] for k in distinct.values()]
