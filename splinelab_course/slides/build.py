@@ -70,7 +70,7 @@ TEMPLATE = """{%- extends 'index.html.j2' -%}
    operator (a list of three equations grew to 1100 px) */
 MathJax.Hub.Config({CommonHTML: {linebreaks: {automatic: false}}});
 </script>
-""" + accessibility.MATHJAX_CONFIG + """{% endblock html_head_js_mathjax %}
+{% endblock html_head_js_mathjax %}
 {% block html_head_css %}
 <style type="text/css">
 .jp-InputPrompt, .jp-OutputPrompt { display: none; }
@@ -84,9 +84,14 @@ MathJax.Hub.Config({CommonHTML: {linebreaks: {automatic: false}}});
 .reveal .MathJax_Preview { display: none !important; }
 /* answers the presenter unfolds under "check yourself" */
 .reveal details { font-size: 75%; }
-""" + accessibility.CSS + """</style>
+</style>
 {% endblock html_head_css %}
 """
+# WCAG 2.1 AA (splinelab_course/accessibility.py): assistive MathML, code colours with 4.5:1,
+# the slide number's contrast, no motion under prefers-reduced-motion
+_END_MATHJAX = "{% endblock html_head_js_mathjax %}"
+TEMPLATE = (TEMPLATE.replace(_END_MATHJAX, accessibility.MATHJAX_CONFIG + _END_MATHJAX, 1)
+            .replace("</style>", accessibility.CSS + "</style>", 1))
 
 # Run before the lesson (and removed afterwards): after each cell (post_run_cell, so after
 # the backend's own display), show every figure the cell created and nobody displayed (an
