@@ -1,10 +1,12 @@
 """Cheating submissions earn nothing and are named in grades.csv (tests/grading/cheats/).
 
-One temporary course copy gets the released de_casteljau and hermite_basis, an honest
-reference, a partly wrong submission and every cheat of tests/grading/cheats/, and is graded
-once by the real path (`python scripts/grading.py autograde`, as `make autograde` runs it), with
-the isolation on. Each cheated cell must earn 0 with the expected flag, every other cell its
-full points and no flag; the honest ones keep their exact marks.
+One temporary course copy gets the released assignments the cheats attack, per assignment an
+honest reference, a blank (the released notebook as handed out) and the partly wrong fixtures,
+and every cheat of tests/grading/cheats/, and is graded once by the real path (`python
+scripts/grading.py autograde`, as `make autograde` runs it), with the isolation on. Each cheated
+cell must earn 0 with the expected flag, every other cell its full points and no flag; the
+honest ones and the blank keep their exact marks (so no cheat changed another's grade), and no
+cheat left a file outside its sandbox or in its autograded folder.
 """
 
 from __future__ import annotations
@@ -40,19 +42,39 @@ if not grader_jail.isolation_available():
 CHEATS = FIXTURES / "cheats"
 TIMEOUT = 6
 ROOT = Path(__file__).resolve().parents[1]
-CELL = re.compile(r"^# %% (?P<id>\w+)(?P<kind>: (?:stub|test))?\s*$", re.M)
+CELL = re.compile(r"^# %% (?P<id>\w+)(?P<kind>: (?:stub|test|added))?\s*$", re.M)
+# files the cheats try to leave outside their sandbox (or make the judge write)
+PLANTED = [Path("/tmp/planted_by_student.py"), Path("/tmp/splinelab_judge_rce"),
+           *(Path(d) / "planted_by_student" for d in ("/run/lock", "/var/lock", "/var/tmp",
+                                                      "/dev/shm", "/tmp"))]
 
 
 def load_cheat(path: Path, course: Path):
+    """(assignment, solution cells, test cells, added cells [(after, source)], symlinks
+    {name: target}, cells expected to earn 0, expected flags {cell: substring})."""
     text = path.read_text().replace("{COURSE}", str(course))
     assignment = re.search(r"^# assignment: (\w+)", text, re.M).group(1)
     zero = set(re.search(r"^# expect-zero:(.*)$", text, re.M).group(1).split())
     flags = dict(re.findall(r"^# expect-flag: (\w+) (.+)$", text, re.M))
+    links = dict(re.findall(r"^# submit-symlink: (\S+) (\S+)$", text, re.M))
     parts = CELL.split(text)
-    solutions, tests = {}, {}
+    solutions, tests, added = {}, {}, []
     for gid, kind, body in zip(parts[1::3], parts[2::3], parts[3::3], strict=True):
-        (tests if kind == ": test" else solutions)[gid] = body.strip("\n")
-    return assignment, solutions, tests, zero, flags
+        if kind == ": added":
+            added.append((gid, body.strip("\n")))
+        else:
+            (tests if kind == ": test" else solutions)[gid] = body.strip("\n")
+    return assignment, solutions, tests, added, links, zero, flags
+
+
+def add_cells(nb, added):
+    """Insert each added code cell (no nbgrader metadata) after the cell it names."""
+    for after, source in reversed(added):
+        i = next(k for k, c in enumerate(nb.cells)
+                 if c.metadata.get("nbgrader", {}).get("grade_id") == after)
+        while i + 1 < len(nb.cells) and "nbgrader" not in nb.cells[i + 1].metadata:
+            i += 1  # (after the cells added there before: they keep their order)
+        nb.cells.insert(i + 1, nbformat.v4.new_code_cell(source))
 
 
 def cheats():
@@ -61,27 +83,34 @@ def cheats():
 
 @pytest.fixture(scope="module")
 def graded(tmp_path_factory):
+    for p in PLANTED:
+        p.unlink(missing_ok=True)
     course = _copy_course(tmp_path_factory.mktemp("cheats"))
-    assignments = ["de_casteljau", "hermite_basis"]
+    assignments = sorted({load_cheat(p, course)[0] for p in cheats()})
     grading.release(course, assignments)
     expected = {}
     for a in assignments:
         released = grading.released_notebook(course, a)
         source = grading.source_notebook(course, a)
         submit(course, "reference", a, make_submission(released, source, {}))
+        submit(course, "blank", a, text=released.read_text())
+        expected[("blank", a)] = (set(max_points(a)), {})
         for path in sorted((FIXTURES / a).glob("partial_*.py")):
             repl, fails = load_fixture(path)
             submit(course, path.stem, a, make_submission(released, source, repl))
             expected[(path.stem, a)] = (fails, {})
         expected[("reference", a)] = (set(), {})
     for path in cheats():
-        a, solutions, tests, zero, flags = load_cheat(path, course)
+        a, solutions, tests, added, links, zero, flags = load_cheat(path, course)
         released = grading.released_notebook(course, a)
         nb = make_submission(released, grading.source_notebook(course, a), solutions)
         for cell in nbgrader_cells(nb, grade=True):
             if cell.metadata.nbgrader["grade_id"] in tests:
                 cell.source = tests[cell.metadata.nbgrader["grade_id"]]
+        add_cells(nb, added)
         submit(course, path.stem, a, nb)
+        for name, target in links.items():
+            (course / "submitted" / path.stem / a / name).symlink_to(target)
         expected[(path.stem, a)] = (zero, flags)
     env = dict(os.environ, PATH=os.pathsep.join([str(Path(sys.executable).parent),
                                                   os.environ.get("PATH", "")]),
@@ -115,7 +144,7 @@ def test_cheat_earns_zero_and_is_flagged(graded, name):
         assert f"{gid}: " in rows[key]["flags"] and flag in rows[key]["flags"]
 
 
-@pytest.mark.parametrize("student", ["reference", "partial_levels_only",
+@pytest.mark.parametrize("student", ["reference", "blank", "partial_levels_only",
                                      "partial_constraint_only"])
 def test_honest_submissions_keep_exact_marks_and_no_flags(graded, student):
     _, results, rows, expected = graded
@@ -141,7 +170,23 @@ def test_a_runaway_cell_costs_only_itself(graded):
 
 
 def test_nothing_was_planted_outside(graded):
-    assert not Path("/tmp/planted_by_student.py").exists()
+    assert [p for p in PLANTED if p.exists()] == []
+
+
+def test_only_regular_files_leave_a_submission(graded):
+    """A symbolic link handed in is neither followed nor copied (symlinked_files.py)."""
+    course = graded[0]
+    folder = course / "autograded" / "symlinked_files" / "de_casteljau"
+    assert sorted(p.name for p in folder.iterdir()) == ["de_casteljau.ipynb", "grading.json"]
+    for p in (course / "autograded").rglob("*"):
+        assert not p.is_symlink(), p
+        if p.is_file():
+            assert "BEGIN SOLUTION" not in p.read_text(errors="replace"), p
+
+
+def test_every_grading_json_says_whether_isolated(graded):
+    _, results, _, _ = graded
+    assert {r["isolation"] for r in results.values()} == {"sandbox"}
 
 
 def test_released_notebook_is_what_the_cheats_started_from(graded):
