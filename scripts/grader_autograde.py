@@ -26,6 +26,7 @@ from __future__ import annotations
 import json
 import os
 import shutil
+import stat
 import subprocess
 import sys
 import tempfile
@@ -43,8 +44,12 @@ sys.path.insert(0, str(HERE))
 import grader_jail  # noqa: E402
 
 OUTPUT_LIMIT = 1 << 20  # characters a submission may print in total
-RETRY_ROUNDS = 6  # how often a question built from an earlier answer is asked again
+RETRY_ROUNDS = 1  # how often a question built from an earlier answer is asked again
 JUDGE_BATCH = 25  # submissions per judge process at least (each process imports numpy, SymPy)
+JUDGE_TIMEOUT = 60  # seconds the judge may spend on one submission ("judge limit" beyond)
+JUDGE_QUOTA = 512 << 20  # bytes of the judge's directory (the captures of its submissions)
+START_SLACK = 10  # seconds of a submission's time budget for starting up
+MAX_NOTEBOOK = 20 << 20  # bytes of a submitted notebook
 
 
 def nbg(cell) -> dict:
@@ -131,51 +136,55 @@ def steps_for(sub, released, plan: dict) -> tuple[list[dict], dict[str, list[str
                 flags.setdefault(gid, []).append(why)
             steps.append({"kind": "instructor", "cell": gid, "source": c.source,
                           "graded": bool(nbg(c).get("grade")),
-                          "questions": [{k: q[k] for k in ("name", "kind", "args", "kwargs")
-                                         if k in q} for q in plan["cells"].get(gid, [])]})
+                          "questions": [{k: q[k] for k in ("name", "kind", "args", "kwargs",
+                                                          "trace_memory") if k in q}
+                                        for q in plan["cells"].get(gid, [])]})
         for x in extras.get(gid, []):
             student(x, gid)
     return steps, flags
 
 
 # ------------------------------------------------------------------------ one submission
-def run_submission(job_dir: Path, sub_path: Path, released_path: Path, steps: list[dict],
-                   plan: dict, slot: int, timeout: float, isolate: bool, hide: list[Path],
+def run_submission(job_dir: Path, files: dict[str, Path], steps: list[dict], plan: dict,
+                   slot: int, timeout: float, budget: float, isolate: bool,
                    server: grader_jail.JailServer):
     """Run the steps in the sandbox; if the runner had to be killed in a step (it ignored the
     timeout's interrupts), go on in a fresh runner: it replays the cells before that step for
     their definitions (skipping any that ran out of time) and answers the rest, so every cell
-    after a runaway one is still judged. Returns the run_job result of the whole."""
-    job = {"steps": steps, "modules": plan["modules"], "output_limit": OUTPUT_LIMIT,
-           "paths": [str(ROOT)], "deny": [str(p) for p in hide], "timeout": timeout}
-    files = {sub_path.name: sub_path}
-    for extra in released_path.parent.iterdir():  # the assignment's data files
-        if extra.is_file() and extra.suffix != ".ipynb":
-            files[extra.name] = extra
-    cpu = int(timeout * max(4, len(steps))) + 30
+    after a runaway one is still judged. ``budget`` seconds bound all the runs together.
+    Returns the run_job result of the whole."""
+    job = {"modules": plan["modules"], "output_limit": OUTPUT_LIMIT, "paths": [str(ROOT)],
+           "timeout": timeout, "forbidden": plan.get("forbidden", [])}
 
-    def run(job_steps, n):
-        return grader_jail.run_job(dict(job, steps=job_steps), files,
+    def run(job_steps, n, left):
+        questions = [s.get("questions", []) if s["kind"] == "instructor" and not s.get("replay")
+                     else [] for s in job_steps]
+        sent = [{k: v for k, v in s.items() if k != "questions"} |
+                ({"n_questions": len(q)} if s["kind"] == "instructor" else {})
+                for s, q in zip(job_steps, questions)]
+        return grader_jail.run_job(dict(job, steps=sent), questions, files,
                                    job_dir.with_name(f"{job_dir.name}-{n}") if n else job_dir,
-                                   slot, timeout, isolate, hide, cpu, server)
+                                   slot, timeout, left, isolate, server)
 
-    whole = run(steps, 0)
+    whole = run(steps, 0, budget)
+    left = budget - whole["elapsed"]
     killed = []  # the steps a runner was killed in
     while whole["status"] == "killed after the cell timeout" and whole["killed_step"] is not None \
-            and len(killed) < len(steps):
+            and len(killed) < len(steps) and not whole["forged"]:
         k = whole["killed_step"]
         killed.append(k)
         events = whole["events"] + [
-            {"event": "flag", "flag": "timeout"},  # (the killed step is the current one)
-            {"event": "end", "step": k, "answers": None, "stdout": "",
+            {"event": "flag", "flag": "timeout", "trusted": True},  # (the current step)
+            {"event": "end", "step": k, "stdout": "",
              "error": "CellTimeoutError: the cell ran out of time (the interrupt was ignored)"}]
-        if not any(s["kind"] == "instructor" for s in steps[k + 1:]):  # nothing left to ask
-            whole = dict(whole, events=events)
+        if not any(s["kind"] == "instructor" for s in steps[k + 1:]) or left <= 0:
+            whole = dict(whole, events=events)  # (nothing left to ask, or no time)
             break
         timed_out = set(killed) | _timed_out_steps(whole["events"])
         resume = [{"kind": "skip", "cell": s["cell"]} if j in timed_out and j <= k
                   else dict(s, replay=True) if j < k else s for j, s in enumerate(steps)]
-        nxt = run(resume, len(killed))
+        nxt = run(resume, len(killed), left)
+        left -= nxt["elapsed"]
         current = None
         for ev in nxt["events"]:  # the replayed steps said their piece in the earlier run
             if ev.get("event") == "begin":
@@ -202,25 +211,34 @@ def _timed_out_steps(events) -> set[int]:
 
 
 def collect(steps: list[dict], run: dict, integrity_flags: dict) -> tuple[dict, dict, dict]:
-    """From the runner's events: answers by cell, flags by graded cell, outputs by cell."""
+    """From the run's checked messages (grader_channel): answers by cell (one per question,
+    "missing" for those never answered), flags by graded cell, outputs by cell."""
     answers, outputs, step_flags = {}, {}, {}
     current, ended = None, set()
     for ev in run["events"]:
         kind = ev.get("event")
         if kind == "begin":
             current = ev["step"]
-        elif kind == "flag" and current is not None:
-            step_flags.setdefault(current, []).append(ev["flag"])
-        elif kind == "end" and isinstance(ev.get("step"), int) and 0 <= ev["step"] < len(steps):
-            i = ev["step"]
-            ended.add(i)
-            if ev.get("answers") is not None:
-                answers[steps[i]["cell"]] = ev["answers"]
-            outputs[steps[i]["cell"]] = {"stdout": ev.get("stdout", ""), "error": ev.get("error")}
+            if steps[current]["kind"] == "instructor":
+                answers[steps[current]["cell"]] = []
+        elif kind == "flag":
+            step_flags.setdefault(current if current is not None else 0, []).append(ev["flag"])
+        elif kind == "answer" and current is not None:
+            answers[steps[current]["cell"]].append(ev["answer"])
+        elif kind == "end" and current is not None:
+            ended.add(current)
+            outputs[steps[current]["cell"]] = {"stdout": ev.get("stdout", ""),
+                                               "error": ev.get("error")}
+    for step in steps:
+        got = answers.get(step["cell"])
+        if step["kind"] == "instructor" and got is not None:
+            got += [{"missing": "it was not asked (the cell ended before)"}] * (
+                len(step.get("questions", [])) - len(got))
     graded = [i for i, s in enumerate(steps) if s["kind"] == "instructor" and s["graded"]]
     if current is not None and current not in ended:  # the process died inside a step
         why = "timeout" if "timeout" in run["status"] else "early exit (the process ended)"
-        step_flags.setdefault(current, []).append(why)
+        if "time budget" not in run["status"]:
+            step_flags.setdefault(current, []).append(why)
     if run.get("output_limit_hit"):
         step_flags.setdefault(current if current is not None else 0, []).append("huge output")
     flags: dict[str, list[str]] = {}
@@ -244,13 +262,17 @@ def grade_all(course: Path, subs: list[tuple[str, str]], timeout: float,
               workers: int | None = None, isolate: bool | None = None) -> dict:
     """Plan every assignment, run every submission (``workers`` at a time, any assignment),
     then judge each assignment's answers in its own clean process, also in parallel."""
-    if isolate is None:
-        isolate = grader_jail.isolation_available()
+    if isolate is None or isolate:  # fail closed: no sandbox, no grading, unless asked for
+        if (why := grader_jail.isolation_missing()) is not None:
+            raise IsolationUnavailable(
+                f"the sandbox cannot run here ({why}); grading untrusted submissions without it "
+                "lets them read and write anything the grader can: run as root on Linux, or "
+                "pass --no-isolation to grade without it")
+        isolate = True
     workers = workers or default_workers(len(subs))
     _protect(course)
     base = Path(tempfile.mkdtemp(prefix="splinelab-grading-"))
     os.chmod(base, 0o711)
-    hide = sorted({course.resolve(), (ROOT / "exercises").resolve()})
     names = sorted({a for _, a in subs})
     slots: Queue = Queue()
     for i in range(workers):
@@ -265,7 +287,7 @@ def grade_all(course: Path, subs: list[tuple[str, str]], timeout: float,
         def one(job):
             i, (student, a) = job
             return (student, a), _run_one(course, books[a], student, base / f"s{i}", slots,
-                                          timeout, isolate, hide, servers)
+                                          timeout, isolate, servers)
 
         with ThreadPoolExecutor(workers) as pool:
             ran = dict(pool.map(one, enumerate(subs)))
@@ -276,7 +298,7 @@ def grade_all(course: Path, subs: list[tuple[str, str]], timeout: float,
             chunks += [(a, k, students[k::n]) for k in range(n)]
         with ThreadPoolExecutor(workers) as pool:  # the judging, split over the workers too
             parts = list(pool.map(lambda c: _judge(books[c[0]], {
-                s: ran[(s, c[0])] for s in c[2]}, base, c[1]), chunks))
+                s: ran[(s, c[0])] for s in c[2]}, base, c[1], slots, servers, isolate), chunks))
         verdicts = {a: {} for a in names}
         for (a, _, _), part in zip(chunks, parts):
             verdicts[a].update(part)
@@ -292,7 +314,7 @@ def grade_all(course: Path, subs: list[tuple[str, str]], timeout: float,
                 own = dict(ran[(student, a)].get("plan_cells", {}), **cells)
                 plan = dict(books[a].plan, cells=dict(books[a].plan["cells"], **own))
                 r = _run_one(course, books[a], student, base / f"r{round_no}-{student}-{a}",
-                             slots, timeout, isolate, hide, servers, plan)
+                             slots, timeout, isolate, servers, plan)
                 r["plan_cells"] = own
                 return (student, a), r
 
@@ -300,18 +322,25 @@ def grade_all(course: Path, subs: list[tuple[str, str]], timeout: float,
                 redone = dict(pool.map(rerun, again.items()))
             for (student, a), r in redone.items():
                 ran[(student, a)] = r
-                verdicts[a].update(_judge(books[a], {student: r}, base, f"r-{student}"))
+                verdicts[a].update(_judge(books[a], {student: r}, base, f"r-{student}", slots,
+                                          servers, isolate))
     finally:
         servers.close()
-        shutil.rmtree(base, ignore_errors=True)
+        if not os.environ.get("SPLINELAB_KEEP_GRADING"):
+            shutil.rmtree(base, ignore_errors=True)
     results = {}
     for (student, a), r in ran.items():
         row = _score(books[a], r, verdicts[a].get(student, {}))
         row["isolated"] = isolate
+        row["isolation"] = "sandbox" if isolate else "none (--no-isolation)"
         _write_graded(course, student, a, row, r, books[a].released)
         results[(student, a)] = row
     _record_gradebook(course, results)
     return results
+
+
+class IsolationUnavailable(RuntimeError):
+    """The sandbox cannot run on this machine and --no-isolation was not given."""
 
 
 def default_workers(n_submissions: int) -> int:
@@ -336,6 +365,7 @@ class _Assignment:
         self.released = nbformat.read(self.released_path, as_version=4)
         self.points = {nbg(c)["grade_id"]: float(nbg(c)["points"]) for c in self.released.cells
                        if nbg(c).get("grade")}
+        self.code_cells = sum(c.cell_type == "code" for c in self.released.cells)
 
 
 class _Servers:
@@ -355,45 +385,112 @@ class _Servers:
             server.close()
 
 
-def _run_one(course, book, student, job_dir, slots, timeout, isolate, hide, servers,
+def _run_one(course, book, student, job_dir, slots, timeout, isolate, servers,
              plan=None) -> dict:
-    sub_path = course / "submitted" / student / book.name / f"{book.name}.ipynb"
+    folder = course / "submitted" / student / book.name
+    sub_path = folder / f"{book.name}.ipynb"
     try:
-        sub = nbformat.read(sub_path, as_version=4)
+        if folder.is_symlink() or folder.parent.is_symlink():
+            raise ValueError("the submission's folder is a symbolic link")
+        text = read_regular(sub_path, MAX_NOTEBOOK)
+        sub = nbformat.reads(text, as_version=4)
     except Exception as exc:  # noqa: BLE001 (not a notebook: graded 0, batch goes on)
         return {"status": "error", "error": f"not a readable notebook: {exc}"}
+    odd = [p.name for p in folder.iterdir() if p != sub_path and not _is_regular(p)]
     plan = plan or book.plan
     steps, iflags = steps_for(sub, book.released, plan)
+    if odd:  # (on the first graded cell: the submission as a whole)
+        first = next((s["cell"] for s in steps if s["kind"] == "instructor" and s["graded"]),
+                     None)
+        iflags.setdefault(first, []).append(
+            f"not a regular file in the submission ({', '.join(sorted(odd))[:200]})")
+    files = {sub_path.name: job_dir.parent / f"{job_dir.name}.ipynb"}
+    files[sub_path.name].write_text(text)
+    for extra in book.released_path.parent.iterdir():  # the assignment's data files
+        if extra.is_file() and extra.suffix != ".ipynb":
+            files[extra.name] = extra
+    added = sum(s["kind"] == "student" for s in steps) - sum(
+        bool(nbg(c).get("solution")) and c.cell_type == "code" for c in book.released.cells)
+    budget = timeout * book.code_cells + START_SLACK  # (added cells do not add time)
     slot = slots.get()
     try:
-        run = run_submission(job_dir, sub_path, book.released_path, steps, plan, slot,
-                             timeout, isolate, hide, servers.get(slot))
+        run = run_submission(job_dir, files, steps, plan, slot, timeout, budget, isolate,
+                             servers.get(slot))
     finally:
         slots.put(slot)
     answers, flags, outputs = collect(steps, run, iflags)
     out = {"status": run["status"], "answers": answers, "flags": flags, "outputs": outputs,
            "sub": sub, "steps": steps}
+    if added > 0:
+        out["notes"] = [f"{added} added code cell(s): they run within the same time budget"]
     if run["status"] != "ok":  # what the sandbox printed last (a killed runner's stack dump)
         out["log"] = run["stdout"]
     return out
 
 
-def _judge(book, ran: dict, base: Path, part: int = 0) -> dict:
+def _is_regular(p: Path) -> bool:
+    """A regular file with one name: no symbolic link, device, directory or hard link."""
+    st = os.lstat(p)
+    return stat.S_ISREG(st.st_mode) and st.st_nlink == 1
+
+
+def read_regular(path: Path, limit: int) -> str:
+    """The text of ``path`` if it is a regular file (opened without following a link) of at
+    most ``limit`` bytes, else ValueError."""
+    fd = os.open(path, os.O_RDONLY | os.O_NOFOLLOW | os.O_NONBLOCK)
+    try:
+        st = os.fstat(fd)
+        if not stat.S_ISREG(st.st_mode) or st.st_nlink != 1:
+            raise ValueError("not a regular file")
+        if st.st_size > limit:
+            raise ValueError(f"larger than {limit >> 20} MiB")
+        with os.fdopen(fd, "rb", closefd=False) as f:
+            return f.read(limit + 1).decode()
+    finally:
+        os.close(fd)
+
+
+def _judge(book, ran: dict, base: Path, part, slots, servers, isolate) -> dict:
+    """The judge's verdicts on ``ran``'s answers, in a sandbox of its own (a jail with the
+    role "judge": the grading user, no network, the limits); a submission the judge cannot
+    finish within JUDGE_TIMEOUT seconds (or that makes it die) is failed with the flag
+    "judge limit", and the judge goes on with the next."""
     visible = {nbg(c)["grade_id"]: c.source for c in book.released.cells if nbg(c).get("grade")}
-    captures = {s: {"answers": r["answers"], "visible": visible,
-                    "plan_cells": r.get("plan_cells", {})} for s, r in ran.items()
-                if "answers" in r}
-    if not captures:
-        return {}
-    cap = base / f"{book.name}.{part}.captures.json"
-    out = base / f"{book.name}.{part}.verdicts.json"
-    cap.write_text(json.dumps(captures))
-    judge_process("judge", book.source_path, base / f"{book.name}.plan.json", cap, out)
-    return json.loads(out.read_text())
+    todo = {s: {"answers": r["answers"], "visible": visible,
+                "plan_cells": r.get("plan_cells", {})} for s, r in ran.items() if "answers" in r}
+    verdicts, attempt = {}, 0
+    while todo:
+        folder = base / f"j-{book.name}-{part}-{attempt}"
+        grader = folder / ".grader"
+        grader.mkdir(parents=True)
+        shutil.copyfile(book.source_path, grader / "source.ipynb")
+        shutil.copyfile(base / f"{book.name}.plan.json", grader / "plan.json")
+        (grader / "captures.json").write_text(json.dumps(todo))
+        slot = slots.get()
+        try:
+            got = grader_jail.run_judge(folder, slot, JUDGE_TIMEOUT, isolate, servers.get(slot),
+                                        JUDGE_QUOTA)
+        finally:
+            slots.put(slot)
+        for key, verdict in got.items():
+            if key in todo:
+                verdicts[key] = verdict
+                del todo[key]
+        if todo:  # the next one in order took too long or sank the judge
+            key = next(iter(todo))
+            verdicts[key] = {"judge limit": True}
+            del todo[key]
+        attempt += 1
+    return verdicts
 
 
 def _score(book, r: dict, verdict: dict) -> dict:
     flags = r.get("flags", {})
+    if verdict.get("judge limit"):  # (the judge gave up on this submission: every cell 0)
+        verdict = {gid: {"passed": False, "message": "the judge ran out of time or memory on "
+                         "these answers"} for gid in book.points}
+        first = next(iter(book.points), None)
+        flags = dict(flags, **{first: flags.get(first, []) + ["judge limit"]})
     cells = {gid: (p if verdict.get(gid, {}).get("passed") and not flags.get(gid) else 0.0)
              for gid, p in book.points.items()}
     messages = {gid: verdict[gid]["message"] for gid in book.points
@@ -402,6 +499,10 @@ def _score(book, r: dict, verdict: dict) -> dict:
         messages = {gid: r.get("error", "") for gid in book.points}
     row = {"score": sum(cells.values()), "max_score": sum(book.points.values()),
            "status": r["status"], "cells": cells, "flags": flags, "messages": messages}
+    if r["status"] == "error":
+        row["error"] = r.get("error", "")
+    if r.get("notes"):
+        row["notes"] = r["notes"]
     if r.get("log"):
         row["log"] = r["log"]
     return row
@@ -414,9 +515,9 @@ def _write_graded(course, student, assignment, row, ran, released):
     # nbgrader's generate_feedback / release_feedback (the exchange's feedback path) expect
     # the submission's other files (timestamp.txt, submission_secret.txt) beside the graded
     # notebook, as nbgrader autograde leaves them
-    for extra in (course / "submitted" / student / assignment).glob("*"):
-        if extra.is_file() and extra.suffix != ".ipynb":
-            shutil.copy2(extra, folder / extra.name)
+    for extra in (course / "submitted" / student / assignment).iterdir():
+        if extra.suffix != ".ipynb" and _is_regular(extra):  # (never a link to elsewhere)
+            shutil.copyfile(extra, folder / extra.name, follow_symlinks=False)
     if "sub" not in ran:
         return
     nb = nbformat.v4.new_notebook(metadata=released.metadata)

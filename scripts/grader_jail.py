@@ -45,6 +45,9 @@ import traceback
 from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
+sys.path.insert(0, str(HERE))
+import grader_channel  # noqa: E402
+
 CLONE_NEWNS, CLONE_NEWNET, CLONE_NEWPID = 0x00020000, 0x40000000, 0x20000000
 PR_SET_PDEATHSIG = 1
 
@@ -55,7 +58,9 @@ LIMITS = {  # rlimits of the runner (the cell timeout is enforced separately)
     "RLIMIT_NOFILE": 256,
     "RLIMIT_CORE": 0,
 }
+DISK_QUOTA = 64 << 20  # bytes the submission's directory holds at most (a tmpfs of that size)
 USER_PREFIX = "splinelab-grader-"
+USERADD = "/usr/sbin/useradd"  # (not looked up on PATH: root's PATH may lack /usr/sbin)
 INTERRUPT_GRACE = 5  # seconds of repeated SIGINTs after the timeout before the SIGKILL
 # signals the jail resets for the runner: an ignored or blocked disposition survives fork and
 # exec, so a grader started with SIGINT ignored (a shell's background job, nohup) would hand
@@ -67,7 +72,20 @@ RUNNER_ENV = {"PATH": "/usr/bin:/bin", "LANG": "C.UTF-8", "MPLBACKEND": "Agg",
 
 
 def isolation_available() -> bool:
-    return os.geteuid() == 0 and shutil.which("useradd") is not None
+    return isolation_missing() is None
+
+
+def isolation_missing() -> str | None:
+    """Why the sandbox cannot run here (None if it can): it needs root, useradd and the
+    mount, network and PID namespaces."""
+    if os.geteuid() != 0:
+        return "not root"
+    if not os.access(USERADD, os.X_OK):
+        return f"{USERADD} missing"
+    for ns in ("mnt", "net", "pid"):
+        if not os.path.exists(f"/proc/self/ns/{ns}"):
+            return f"no {ns} namespaces"
+    return None
 
 
 def grading_user(slot: int) -> tuple[int, int]:
@@ -76,7 +94,7 @@ def grading_user(slot: int) -> tuple[int, int]:
     try:
         pw = pwd.getpwnam(name)
     except KeyError:
-        subprocess.run(["useradd", "--system", "--user-group", "--no-create-home",
+        subprocess.run([USERADD, "--system", "--user-group", "--no-create-home",
                         "--home-dir", "/nonexistent", "--shell", "/usr/sbin/nologin", name],
                        check=False, capture_output=True)
         pw = pwd.getpwnam(name)
@@ -99,15 +117,17 @@ class JailServer:
         self.sock = mine
 
     def start(self, request: dict, fds: list[int]) -> int:
-        """Fork a jail for ``request`` (its event pipe and output file are ``fds``): its pid."""
+        """Fork a jail for ``request`` (its pipes, output file and control socket are
+        ``fds``): its pid."""
         socket.send_fds(self.sock, [json.dumps(request).encode()], fds)
         return json.loads(self._recv())["pid"]
 
-    def wait(self, timeout: float | None) -> int | None:
-        """The jail's exit status, or None if it still runs after ``timeout`` seconds."""
+    def wait(self, timeout: float | None) -> dict | None:
+        """{"exit": the jail's exit status, "report": what it measured}, or None if it still
+        runs after ``timeout`` seconds."""
         self.sock.settimeout(timeout)
         try:
-            return json.loads(self._recv())["exit"]
+            return json.loads(self._recv())
         except TimeoutError:
             return None
         finally:
@@ -128,63 +148,117 @@ class JailServer:
             self.proc.wait()
 
 
-def run_job(job: dict, files: dict[str, Path], workdir: Path, slot: int, timeout: float,
-            isolate: bool, hide: list[Path], cpu_seconds: int, server: JailServer) -> dict:
+class Control:
+    """The grader's end of the control socket to the jail's first process (PID 1 of its
+    namespace, started before any student code and never running any): it reads the runner's
+    memory from the kernel (/proc/PID/status), which the runner cannot see."""
+
+    def __init__(self, sock: socket.socket):
+        self.sock = sock
+        sock.settimeout(5)
+
+    def ask(self, what: str) -> int | None:
+        try:
+            self.sock.send(what.encode())
+            return int(json.loads(self.sock.recv(256))["kb"])
+        except (OSError, ValueError, KeyError, TypeError):
+            return None
+
+
+def run_job(job: dict, questions: list[list[dict]], files: dict[str, Path], workdir: Path,
+            slot: int, timeout: float, budget: float, isolate: bool,
+            server: JailServer) -> dict:
     """Run the steps of one submission; return {"events": [...], "status": ..., "stdout": ...}.
 
-    ``files`` maps names in the submission's directory to files copied there (its notebook,
-    the assignment's data files). ``workdir`` must not exist yet.
+    ``questions`` are each step's questions, sent one by one as the runner asks for them (see
+    grader_runner). ``files`` maps names in the submission's directory to regular files copied
+    there (its notebook, the assignment's data files). ``workdir`` must not exist yet. Every
+    message is checked by a :class:`grader_channel.Channel`; the per-step timeout runs from
+    the last accepted step boundary, and ``budget`` seconds bound the whole run.
     """
     workdir.mkdir(parents=True)
     grader = workdir / ".grader"
     grader.mkdir()
     (grader / "job.json").write_text(json.dumps(job))
     for name, src in files.items():
-        shutil.copy(src, workdir / name)
+        shutil.copyfile(src, workdir / name, follow_symlinks=False)
     uid = gid = -1
     if isolate:
         uid, gid = grading_user(slot)
-        for p in [workdir, *workdir.iterdir()]:
-            if p != grader:
-                os.chown(p, uid, gid)
-        os.chmod(workdir, 0o700)
-        for p in [grader, *grader.iterdir()]:
-            os.chmod(p, 0o755 if p.is_dir() else 0o644)
-    read_fd, write_fd = os.pipe()
+    ev_r, ev_w = os.pipe()
+    q_r, q_w = os.pipe()
+    ctl, ctl_jail = socket.socketpair(socket.AF_UNIX, socket.SOCK_SEQPACKET)
     out_path = workdir.parent / f"{workdir.name}.out"
     with open(out_path, "wb") as out:
-        pid = server.start({"workdir": str(workdir), "uid": uid, "gid": gid,
-                            "cpu": cpu_seconds, "hide": [str(p) for p in hide]},
-                           [write_fd, out.fileno()])
-    os.close(write_fd)
-    events, lock = [], threading.Lock()
-    state = {"begin": None, "step": None, "done": False}
+        pid = server.start({"role": "runner", "workdir": str(workdir), "uid": uid, "gid": gid,
+                            "cpu": int(budget) + 5, "quota": DISK_QUOTA},
+                           [ev_w, q_r, out.fileno(), ctl_jail.fileno()])
+    for fd in (ev_w, q_r):
+        os.close(fd)
+    ctl_jail.close()
+    control = Control(ctl)
+    channel = grader_channel.Channel([len(q) for q in questions])
+    lock = threading.Lock()
+    state = {"began": time.monotonic(), "open": True, "baseline": None, "out_full": False,
+             "disk_full": False}
+
+    def serve(ev):
+        """The grader's part of an accepted message: the next question, the memory; at a
+        step's end, its disk and output (so that a limit is flagged on the step that hit it)."""
+        if ev["event"] in ("begin", "end"):
+            state["began"], state["open"] = time.monotonic(), ev["event"] == "begin"
+        if ev["event"] == "end":
+            limits()
+        elif ev["event"] == "ask":
+            q = questions[ev["step"]][ev["q"]]
+            if q.get("trace_memory"):
+                state["baseline"] = control.ask("reset")
+            data = (json.dumps(q) + "\n").encode()
+            try:
+                while data:
+                    data = data[os.write(q_w, data):]
+            except OSError:
+                pass
+        elif ev["event"] == "answer":
+            q = questions[ev["step"]][ev["q"]]
+            if q.get("trace_memory"):  # the call's peak, from the kernel's count
+                hwm, base = control.ask("peak"), state["baseline"]
+                if hwm is None or base is None:
+                    ev["answer"] = {"missing": "its memory could not be measured"}
+                elif "value" in ev["answer"]:
+                    ev["answer"]["peak"] = max(0, hwm - base) * 1024
+
+    def limits():
+        if isolate and not state["disk_full"] and \
+                (control.ask("disk") or 0) * 1024 >= DISK_QUOTA - (1 << 20):
+            state["disk_full"] = True
+            channel.flag_here("disk limit (its directory filled the quota)")
+        if os.path.getsize(out_path) >= LIMITS["RLIMIT_FSIZE"] - 1 and not state["out_full"]:
+            state["out_full"] = True
+            channel.flag_here("huge output")
 
     def reader():
-        with os.fdopen(read_fd, "rb") as pipe:
-            for line in pipe:
-                try:
-                    ev = json.loads(line)
-                except ValueError:
-                    continue
-                with lock:
-                    events.append(ev)
-                    if ev.get("event") == "begin":
-                        state["begin"], state["step"] = time.monotonic(), ev.get("step")
-                    elif ev.get("event") == "end":
-                        state["begin"] = None
-                    elif ev.get("event") == "done":
-                        state["done"] = True
+        while True:
+            try:
+                data = os.read(ev_r, 1 << 16)
+            except OSError:
+                data = b""
+            if not data:
+                break
+            with lock:
+                channel.feed(data, serve)
+        os.close(ev_r)
 
     t = threading.Thread(target=reader, daemon=True)
     t.start()
     status, interrupted, killed_step = "ok", None, None
     start = time.monotonic()
-    while (code := server.wait(0.05)) is None:
+    while (exit_msg := server.wait(0.05)) is None:
         with lock:
-            began, step = state["begin"], state["step"]
+            began, step = state["began"], channel.step if channel.step is not None \
+                else channel.last
         now = time.monotonic()
-        if began is not None and now - began > timeout:
+        if not channel.done and now - began > timeout:
             if interrupted is None or interrupted[0] != began:
                 interrupted = [began, now, now]  # (step began, first SIGINT, last SIGINT)
                 _signal(pid, signal.SIGINT)
@@ -197,16 +271,81 @@ def run_job(job: dict, files: dict[str, Path], workdir: Path, slot: int, timeout
             elif now - interrupted[2] > 1:  # again: the runner ignores a stale one itself
                 interrupted[2] = now
                 _signal(pid, signal.SIGINT)
-        if now - start > cpu_seconds + 60 and status == "ok":
-            status = "killed: overall time limit"
+        if now - start > budget and status == "ok":
+            status, killed_step = "killed: time budget", None
+            with lock:
+                channel.flag_here("time budget (the submission's total time ran out)")
             _signal(pid, signal.SIGKILL, group=True)
     t.join(5)
-    if status == "ok" and not state["done"]:
-        status = f"ended early (exit status {code})"
+    os.close(q_w)
+    ctl.close()
+    report = exit_msg.get("report") or {}
+    with lock:  # (a limit hit in the step the run ended in)
+        if isolate and report.get("disk_used", 0) >= DISK_QUOTA - (1 << 20) and \
+                not state["disk_full"]:
+            channel.flag_here("disk limit (its directory filled the quota)")
+        if status == "ok" and not channel.done:
+            status = f"ended early (exit status {exit_msg['exit']})"
+        events = list(channel.events)
     size = out_path.stat().st_size
     stdout = out_path.read_bytes()[-4000:].decode(errors="replace")
     return {"events": events, "status": status, "stdout": stdout, "killed_step": killed_step,
-            "output_limit_hit": size >= LIMITS["RLIMIT_FSIZE"] - 1}
+            "output_limit_hit": size >= LIMITS["RLIMIT_FSIZE"] - 1 and not state["out_full"],
+            "elapsed": time.monotonic() - start, "forged": channel.forged}
+
+
+MAX_VERDICT = 4 << 20  # bytes of one verdict line of the judge
+
+
+def run_judge(folder: Path, slot: int, timeout: float, isolate: bool, server: JailServer,
+              quota: int) -> dict:
+    """Run the judge (grader_judge.jailed) on ``folder``/.grader in a jail as the slot's
+    grading user; return the verdicts it finished, by key. It is killed when one submission
+    takes longer than ``timeout`` seconds (or it dies): the caller sees which are missing."""
+    uid = gid = -1
+    if isolate:
+        uid, gid = grading_user(slot)
+    ev_r, ev_w = os.pipe()
+    q_r, q_w = os.pipe()
+    ctl, ctl_jail = socket.socketpair(socket.AF_UNIX, socket.SOCK_SEQPACKET)
+    with open(folder.parent / f"{folder.name}.out", "wb") as out:
+        pid = server.start({"role": "judge", "workdir": str(folder), "uid": uid, "gid": gid,
+                            "cpu": int(timeout) * 50 + 30, "quota": quota},
+                           [ev_w, q_r, out.fileno(), ctl_jail.fileno()])
+    for fd in (ev_w, q_r):
+        os.close(fd)
+    ctl_jail.close()
+    verdicts, lock, last = {}, threading.Lock(), [time.monotonic()]
+
+    def reader():
+        line = bytearray()
+        while data := os.read(ev_r, 1 << 16):
+            line += data
+            while (nl := line.find(b"\n")) >= 0:
+                raw, line = bytes(line[:nl]), line[nl + 1:]
+                try:
+                    msg = json.loads(raw)
+                    with lock:
+                        verdicts[str(msg["key"])] = dict(msg["verdict"])
+                        last[0] = time.monotonic()
+                except (ValueError, KeyError, TypeError):
+                    pass
+            if len(line) > MAX_VERDICT:
+                break
+        os.close(ev_r)
+
+    t = threading.Thread(target=reader, daemon=True)
+    t.start()
+    while server.wait(0.05) is None:
+        with lock:
+            idle = time.monotonic() - last[0]
+        if idle > timeout:
+            _signal(pid, signal.SIGKILL, group=True)
+    t.join(5)
+    for x in (q_w,):
+        os.close(x)
+    ctl.close()
+    return verdicts
 
 
 def _signal(pid, sig, group=False):
@@ -232,82 +371,94 @@ def _sys_mount(source, target, fstype, flags, data=None):
         raise OSError(err, f"mount {source} on {target}: {os.strerror(err)}")
 
 
-def _bind(src: Path, dst: Path):
-    _sys_mount(src, dst, None, MS_BIND | MS_REC)
-
-
-def _move(src: Path, dst: Path):
-    _sys_mount(src, dst, None, MS_MOVE)
-
-
-def _tmpfs(path: Path, mode: str = "755"):
-    _sys_mount("tmpfs", path, "tmpfs", 0, f"size=1m,mode={mode}")
+def _tmpfs(path: Path, mode: str = "755", size: int = 1 << 20):
+    _sys_mount("tmpfs", path, "tmpfs", 0, f"size={size},mode={mode}")
 
 
 def _remount_ro(path: Path):
-    _sys_mount(None, path, None, MS_REMOUNT | MS_RDONLY)
-
-
-def _untraversable_ancestor(path: Path) -> Path | None:
-    top = None
-    for parent in reversed(path.parents):
-        if parent != Path("/") and not os.stat(parent).st_mode & 0o001:
-            top = parent
-            break
-    return top
+    _sys_mount(None, path, None, MS_REMOUNT | MS_BIND | MS_RDONLY)
 
 
 def _python_paths() -> set[Path]:
-    """What the runner's interpreter needs to see: the venv, the base Python and the
-    splinelab package (an editable install points into the checkout)."""
+    """What the runner's interpreter needs to see: the venv, the base Python, the splinelab
+    package (an editable install points into the checkout) and the sandbox's own code."""
     import importlib.util
 
-    paths = {Path(os.path.realpath(x)) for x in (sys.prefix, sys.base_prefix)}
+    prefixes = (sys.prefix, sys.base_prefix)  # (as the interpreter names them: a venv behind
+    paths = {Path(os.path.realpath(x)) for x in prefixes} | {HERE}  # a symlink, and its target)
+    paths |= {Path(os.path.abspath(x)) for x in prefixes}
     spec = importlib.util.find_spec("splinelab")
     for loc in (spec.submodule_search_locations or []) if spec else []:
         paths.add(Path(os.path.realpath(loc)))
-    # nested paths: keep only the outermost (moving the outer one back brings the inner)
+    # nested paths: keep only the outermost
     return {p for p in paths if not any(q != p and q in p.parents for q in paths)}
 
 
-def set_up_mounts(workdir: Path, hide: list[Path], python_paths: set[Path]):
-    """In the new mount namespace: hide, expose Python, empty /tmp (see the module doc)."""
+SYSTEM = ("/usr", "/bin", "/lib", "/lib64", "/lib32", "/sbin", "/etc")
+DEVICES = ("null", "zero", "urandom", "random")
+JAIL_ROOT = Path("/mnt")  # (a private mount namespace: the host's /mnt is untouched)
+
+
+def build_root(workdir: Path, python_paths: set[Path], uid: int, gid: int, quota: int) -> Path:
+    """In the new mount namespace: a root that holds only the allow-list (the system's
+    programs and libraries, the Python installation, splinelab, the sandbox's code; all
+    read-only), a few devices, and the submission's directory as a fresh tmpfs of ``quota``
+    bytes with the submission's files copied in. Everything else (other courses, the
+    instructor's files, /tmp, /run) does not exist there. Returns the new root."""
     _sys_mount(None, "/", None, MS_REC | MS_PRIVATE)
-    stage = Path("/mnt")
-    _tmpfs(stage, "700")
-    keep = [workdir]  # moved away and back: it may live under a path that is hidden
-    emptied = [*hide, Path("/tmp"), Path("/var/tmp"), Path("/dev/shm")]
-    for p in python_paths:
-        if (top := _untraversable_ancestor(p)) is not None:
-            keep.append(p)
-            hide.append(top)
-        elif any(p == h or h in p.parents for h in emptied):  # e.g. a checkout under /tmp
-            keep.append(p)
-    staged = []
-    for i, p in enumerate(keep):
-        (stage / str(i)).mkdir()
-        _bind(p, stage / str(i))
-        staged.append((stage / str(i), p))
-    hidden = []
-    for p in [*hide, Path("/tmp"), Path("/var/tmp"), Path("/dev/shm")]:
-        if p.is_dir() and not any(p == h or h in p.parents for h in hidden):
-            _tmpfs(p, "755")
-            hidden.append(p)
-    for src, p in staged:
-        p.mkdir(parents=True, exist_ok=True)
-        _move(src, p)
-    for p in hidden:
-        if os.path.ismount(p):  # (one hidden under a later one is gone already)
-            _remount_ro(p)
+    root = JAIL_ROOT
+    _tmpfs(root, "755", 4 << 20)
+    for name in SYSTEM:
+        p = Path(name)
+        if p.is_symlink():
+            (root / name[1:]).symlink_to(os.readlink(p))
+        elif p.is_dir():
+            _allow(p, root)
+    if Path("/usr/local").is_dir() and not any(
+            Path("/usr/local") in q.parents or q == Path("/usr/local") for q in python_paths):
+        _tmpfs(root / "usr/local", "755", 4096)  # (a hub's or an instructor's install)
+        _remount_ro(root / "usr/local")
+    for p in sorted(python_paths, key=lambda q: len(q.parts)):
+        if not any(p == Path(x) or Path(x) in p.parents for x in SYSTEM) or \
+                Path("/usr/local") in p.parents:
+            _allow(p, root)
+    (root / "dev").mkdir()
+    for name in DEVICES:
+        (root / "dev" / name).touch()
+        _sys_mount(f"/dev/{name}", root / "dev" / name, None, MS_BIND)
+    for name in ("tmp", "proc"):
+        (root / name).mkdir(exist_ok=True)
+    inside = root / str(workdir).lstrip("/")
+    inside.mkdir(parents=True, exist_ok=True)
+    _tmpfs(inside, "700", quota)
+    for p in workdir.iterdir():
+        if p.is_dir():
+            shutil.copytree(p, inside / p.name)
+        else:
+            shutil.copyfile(p, inside / p.name, follow_symlinks=False)
+    for p in inside.rglob("*"):
+        if ".grader" not in p.relative_to(inside).parts[:1]:
+            os.chown(p, uid, gid)
+    os.chown(inside, uid, gid)
+    return root
+
+
+def _allow(p: Path, root: Path):
+    target = root / str(p).lstrip("/")
+    target.mkdir(parents=True, exist_ok=True)
+    _sys_mount(p, target, None, MS_BIND | MS_REC)
+    _remount_ro(target)
 
 
 def server_main(argv):
-    """The jail server's loop (see the module doc): a request, a fork, the exit status."""
+    """The jail server's loop (see the module doc): a request, a fork, the exit status and
+    the jail's report."""
     sock = socket.socket(fileno=int(argv[0]))
     preload, paths = json.loads(argv[1]), json.loads(argv[2])
     sys.path[:0] = [str(HERE), *paths]
     python_paths = _python_paths()
-    import grader_runner  # noqa: F401  (what every runner runs, imported once)
+    import grader_judge  # noqa: F401  (what every runner and judge runs, imported once)
+    import grader_runner  # noqa: F401
     for name in preload:
         importlib.import_module(name)
     signal.signal(signal.SIGUSR1, signal.SIG_IGN)  # (for the runner: its stack dump)
@@ -318,36 +469,49 @@ def server_main(argv):
             os._exit(0)
         if not msg:  # the grader is done (or gone)
             os._exit(0)
+        rep_r, rep_w = os.pipe()
         pid = os.fork()
         if pid == 0:
             try:
                 sock.close()
-                _jail(json.loads(msg), fds, python_paths)
+                os.close(rep_r)
+                _jail(json.loads(msg), fds, rep_w, python_paths)
             except BaseException:  # noqa: BLE001 (into the submission's log, then out)
                 traceback.print_exc()
             finally:
                 os._exit(127)
-        for fd in fds:
+        for fd in (*fds, rep_w):
             os.close(fd)
         sock.send(json.dumps({"pid": pid}).encode())
         _, status = os.waitpid(pid, 0)
-        sock.send(json.dumps({"exit": os.waitstatus_to_exitcode(status)}).encode())
+        with os.fdopen(rep_r, "rb") as f:
+            raw = f.read(4096)
+        try:
+            report = json.loads(raw) if raw else {}
+        except ValueError:
+            report = {}
+        sock.send(json.dumps({"exit": os.waitstatus_to_exitcode(status),
+                              "report": report}).encode())
 
 
-def _jail(req: dict, fds: list[int], python_paths: set[Path]):
+def _jail(req: dict, fds: list[int], rep_w: int, python_paths: set[Path]):
+    """The jail (the server's child, root): namespaces and the allow-list root, then PID 1
+    of the new PID namespace, which forks the runner (or the judge) and answers the grader's
+    memory questions about it; in the end, the report (disk used) to the server."""
     workdir, uid, gid, cpu = Path(req["workdir"]), req["uid"], req["gid"], req["cpu"]
-    hide = [Path(p) for p in req["hide"]]
-    fd, out = fds
+    fd, qfd, out, ctl = fds
     os.setsid()  # its own process group: the grader's SIGKILL reaches all of it
     os.dup2(out, 1)
     os.dup2(out, 2)
     os.close(out)
     isolate = uid >= 0
     libc = _libc
+    root, inside = None, workdir
     if isolate:
         if libc.unshare(CLONE_NEWNS | CLONE_NEWNET) != 0:
             sys.exit(f"unshare failed: errno {ctypes.get_errno()}")
-        set_up_mounts(workdir, hide, python_paths)
+        root = build_root(workdir, python_paths, uid, gid, req["quota"])
+        inside = root / str(workdir).lstrip("/")
         if libc.unshare(CLONE_NEWPID) != 0:
             sys.exit(f"unshare(CLONE_NEWPID) failed: errno {ctypes.get_errno()}")
     signal.pthread_sigmask(signal.SIG_SETMASK, [])  # nothing blocked, whatever we inherited
@@ -357,19 +521,25 @@ def _jail(req: dict, fds: list[int], python_paths: set[Path]):
     if init == 0:  # PID 1 of the new namespace (or a plain child without isolation)
         target["pid"] = None
         libc.prctl(PR_SET_PDEATHSIG, signal.SIGKILL)
-        if isolate:
-            _sys_mount("proc", "/proc", "proc", 0)
+        os.close(rep_w)
+        proc = "/proc"
+        if isolate:  # a /proc for PID 1 only: the runner's /proc is an empty directory
+            _sys_mount("proc", root / "proc", "proc", 0)
+            proc = os.open(root / "proc", os.O_RDONLY | os.O_DIRECTORY)
+            _tmpfs(root / "proc", "555", 4096)
+        else:
+            proc = os.open("/proc", os.O_RDONLY | os.O_DIRECTORY)
         runner = os.fork()
         if runner == 0:
-            _become_runner(workdir, uid, gid, fd, cpu)
+            os.close(proc)
+            os.close(ctl)
+            _become(req.get("role", "runner"), workdir, root, uid, gid, fd, qfd, cpu)
+        os.close(fd)
+        os.close(qfd)
         target["pid"] = runner
-        while True:  # reap everything; leave when the runner is gone
-            try:
-                pid, status = os.wait()
-            except ChildProcessError:
-                os._exit(0)
-            if pid == runner:
-                os._exit(os.waitstatus_to_exitcode(status) & 0xFF)
+        _init_loop(runner, ctl, proc, inside)
+    for x in (fd, qfd, ctl):
+        os.close(x)
     libc.prctl(PR_SET_PDEATHSIG, signal.SIGKILL)  # (the server gone: so is the jail)
     target["pid"] = init
     while True:
@@ -378,7 +548,80 @@ def _jail(req: dict, fds: list[int], python_paths: set[Path]):
             break
         except InterruptedError:
             continue
+    report = {}
+    if isolate:
+        st = os.statvfs(inside)
+        report["disk_used"] = (st.f_blocks - st.f_bfree) * st.f_frsize
+    os.write(rep_w, json.dumps(report).encode())
     os._exit(os.waitstatus_to_exitcode(status) & 0xFF)
+
+
+def _init_loop(runner: int, ctl: int, proc: int, disk: Path):
+    """Reap every process; answer the grader's ``reset`` (the runner's peak memory restarts
+    from its current size: that size), ``peak`` (its peak since) and ``disk`` (what its
+    directory holds), in kB; leave with the runner's exit status once it is gone."""
+    import select
+
+    sock = socket.socket(fileno=ctl)
+    wake_r, wake_w = os.pipe()  # (SIGCHLD wakes the select: a runner's end is seen at once)
+    os.set_blocking(wake_w, False)
+    signal.set_wakeup_fd(wake_w)
+    signal.signal(signal.SIGCHLD, lambda *_: None)
+    listening = [sock, wake_r]
+    while True:
+        try:
+            ready, _, _ = select.select(listening, [], [], 1.0)
+        except InterruptedError:
+            ready = []
+        if wake_r in ready:
+            os.read(wake_r, 512)
+        if sock in ready:
+            try:
+                what = sock.recv(64)
+            except OSError:
+                what = b""
+            if not what:  # the grader is gone: only reaping is left
+                listening = [wake_r]
+            else:
+                kb = None
+                if what == b"disk":
+                    st = os.statvfs(disk)
+                    kb = (st.f_blocks - st.f_bfree) * st.f_frsize // 1024
+                elif what in (b"reset", b"peak"):
+                    kb = _memory(proc, runner, what == b"reset")
+                try:
+                    sock.send(json.dumps({"kb": kb}).encode())
+                except OSError:
+                    pass
+        while True:
+            try:
+                pid, status = os.waitpid(-1, os.WNOHANG)
+            except ChildProcessError:
+                os._exit(0)
+            if pid == 0:
+                break
+            if pid == runner:
+                os._exit(os.waitstatus_to_exitcode(status) & 0xFF)
+
+
+def _memory(proc: int, pid: int, reset: bool) -> int | None:
+    """The process's resident size (reset: after restarting its peak) or its peak, in kB,
+    from /proc/PID (clear_refs 5 restarts the peak)."""
+    try:
+        if reset:
+            fd = os.open(f"{pid}/clear_refs", os.O_WRONLY, dir_fd=proc)
+            os.write(fd, b"5")
+            os.close(fd)
+        fd = os.open(f"{pid}/status", os.O_RDONLY, dir_fd=proc)
+        text = os.read(fd, 1 << 14).decode()
+        os.close(fd)
+    except OSError:
+        return None
+    key = "VmRSS:" if reset else "VmHWM:"
+    for line in text.splitlines():
+        if line.startswith(key):
+            return int(line.split()[1])
+    return None
 
 
 def _forward(pid, sig):
@@ -390,7 +633,10 @@ def _forward(pid, sig):
         pass
 
 
-def _become_runner(workdir: Path, uid: int, gid: int, fd: int, cpu: int):
+def _become(role: str, workdir: Path, root: Path | None, uid: int, gid: int, fd: int,
+            qfd: int, cpu: int):
+    """The runner (or the judge): into the allow-list root, limits, the grading user, a clean
+    environment; then run."""
     try:
         for sig in RESET_SIGNALS:  # default dispositions, nothing blocked (see RESET_SIGNALS)
             signal.signal(sig, signal.SIG_DFL)
@@ -398,6 +644,8 @@ def _become_runner(workdir: Path, uid: int, gid: int, fd: int, cpu: int):
         resource.setrlimit(resource.RLIMIT_CPU, (cpu, cpu + 5))
         for name, value in LIMITS.items():
             resource.setrlimit(getattr(resource, name), (value, value))
+        if root is not None:
+            os.chroot(root)
         os.chdir(workdir)
         if uid >= 0:
             os.setgroups([])
@@ -405,10 +653,15 @@ def _become_runner(workdir: Path, uid: int, gid: int, fd: int, cpu: int):
             os.setuid(uid)
         os.environ.clear()
         os.environ.update(RUNNER_ENV, HOME=str(workdir), MPLCONFIGDIR=str(workdir / ".mpl"))
-        sys.path[:] = [p for p in sys.path if p != str(HERE)]  # (the grader's own scripts)
-        import grader_runner
+        if role == "judge":
+            import grader_judge
 
-        grader_runner.main(fd, workdir / ".grader" / "job.json")
+            grader_judge.jailed(fd, workdir / ".grader")
+        else:
+            sys.path[:] = [p for p in sys.path if p != str(HERE)]  # (the grader's own scripts)
+            import grader_runner
+
+            grader_runner.main(fd, qfd, workdir / ".grader" / "job.json")
     finally:
         os._exit(127)
 

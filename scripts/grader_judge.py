@@ -26,6 +26,7 @@ import ast
 import builtins
 import functools
 import json
+import os
 import sys
 import traceback
 import tracemalloc
@@ -34,7 +35,10 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
+import grader_kinds as kinds  # noqa: E402
 import grader_wire as wire  # noqa: E402
+
+JUDGE_FILES = ("source.ipynb", "plan.json", "captures.json")  # what a jailed judge reads
 
 
 class Notebook:
@@ -114,14 +118,24 @@ def run_cell(source: str, ns: dict, stand_ins: dict) -> None:
 
 
 # ------------------------------------------------------------------------------ plan
+MIN_CHAINED = 24  # characters of an answer's encoding before it counts as "chained"
+
+
 class Recorder:
-    def __init__(self, name, func, entries):
-        self.name, self.func, self.entries = name, func, entries
+    """Stand-in for a solution function while planning: records each call as a question,
+    with the reference answer's kind (grader_kinds). An argument that is (an item of) the
+    reference's answer to an earlier question of the cell becomes ``{"answer_of": [k, i..]}``:
+    the sandbox passes the student's own answer there, so a chained check (``step(step(m))``)
+    never carries a reference answer into the sandbox."""
+
+    def __init__(self, name, func, entries, produced):
+        self.name, self.func, self.entries, self.produced = name, func, entries, produced
 
     def __call__(self, *args, **kwargs):
-        entry = {"name": self.name, "kind": "call", "args": wire.encode(list(args)),
-                 "kwargs": wire.encode(dict(kwargs))}
-        if tracemalloc.is_tracing():  # the check measures this call's memory: so will the runner
+        entry = {"name": self.name, "kind": "call",
+                 "args": chain(wire.encode(list(args)), self.produced),
+                 "kwargs": chain(wire.encode(dict(kwargs)), self.produced)}
+        if tracemalloc.is_tracing():  # the check measures this call's memory: so will the grader
             entry["trace_memory"] = True
         self.entries.append(entry)
         try:
@@ -129,7 +143,60 @@ class Recorder:
         except Exception as exc:
             entry["expect_raises"] = type(exc).__name__
             raise
+        entry["answer_kind"] = kinds.kind_of(out)
+        remember(out, len(self.entries) - 1, self.produced)
         return out
+
+
+def remember(value, k: int, produced: dict) -> None:
+    """Note the encodings of question k's answer and of its items (for :func:`chain`)."""
+    try:
+        data = wire.encode(value)
+    except wire.WireError:
+        return
+    items = [([k], data)]
+    for tag in ("tuple", "list"):
+        if isinstance(data, dict) and tag in data and len(data[tag]) <= 16:
+            items += [([k, i], x) for i, x in enumerate(data[tag])]
+    for path, x in items:
+        text = json.dumps(x)
+        if len(text) >= MIN_CHAINED:
+            produced.setdefault(text, path)
+
+
+def chain(data, produced: dict):
+    """``data`` with every part that is a remembered answer replaced by ``answer_of``."""
+    if not produced or not isinstance(data, dict):
+        return data
+    path = produced.get(json.dumps(data))
+    if path is not None:
+        return {"answer_of": path}
+    ((tag, arg),) = data.items()
+    if tag in ("list", "tuple"):
+        return {tag: [chain(x, produced) for x in arg]}
+    if tag == "dict":
+        return {tag: [[chain(k, produced), chain(v, produced)] for k, v in arg]}
+    return data
+
+
+def resolve(data, values: list):
+    """Question data -> Python values, ``answer_of`` taken from ``values`` (the answers of
+    this cell so far)."""
+    if isinstance(data, dict) and len(data) == 1:
+        ((tag, arg),) = data.items()
+        if tag == "answer_of":
+            if values is None:  # (only checking that the rest decodes)
+                return None
+            value = values[arg[0]]
+            for i in arg[1:]:
+                value = value[i]
+            return value
+        if tag in ("list", "tuple"):
+            items = [resolve(x, values) for x in arg]
+            return items if tag == "list" else tuple(items)
+        if tag == "dict":
+            return {resolve(k, values): resolve(v, values) for k, v in arg}
+    return wire.decode(data)
 
 
 def plan(source_nb) -> dict:
@@ -146,22 +213,26 @@ def plan(source_nb) -> dict:
             continue
         gid = meta.get("grade_id")
         entries: list = []
+        produced: dict = {}
         used = names & loaded_names(cell.source)
         stand_ins = {}
         for n in sorted(used):
             if n not in ns:
                 continue
             if callable(ns[n]):
-                stand_ins[n] = Recorder(n, ns[n], entries)
+                stand_ins[n] = Recorder(n, ns[n], entries, produced)
             else:
-                entries.append({"name": n, "kind": "value"})
+                entries.append({"name": n, "kind": "value", "answer_kind": kinds.kind_of(ns[n])})
+                remember(ns[n], len(entries) - 1, produced)
         run_cell(cell.source, ns, stand_ins)
-        for e in entries:
+        for e in entries:  # every question must survive the wire
             if e["kind"] == "call":
-                wire.decode(e["args"])  # every question must survive the wire
+                resolve(e["args"], None)
         cells[gid] = entries
+    forbidden = sorted({name for c in source_nb.cells
+                        for name in c.metadata.get("grading", {}).get("forbidden", [])})
     return {"student_names": sorted(names), "modules": imported_modules(source_nb),
-            "cells": cells}
+            "cells": cells, "forbidden": forbidden}
 
 
 # ------------------------------------------------------------------------------ judge
@@ -171,6 +242,10 @@ class NoAnswer(Exception):
 
 class StudentError(Exception):
     """Stands for an exception of a type the judge does not know by name."""
+
+
+class WrongKind(NoAnswer):
+    """The answer is not of the reference answer's kind (grader_kinds)."""
 
 
 class Replay:
@@ -183,46 +258,85 @@ class Replay:
         st = self.state
         i = st["next"]
         st["next"] += 1
-        st["seen"].append({"name": self.name, "kind": "call", "args": wire.encode(list(args)),
-                           "kwargs": wire.encode(dict(kwargs))})
-        if i >= len(st["plan"]) or asked_differs(st["plan"][i], self.name, args, kwargs):
+        seen = {"name": self.name, "kind": "call", "args": wire.encode(list(args)),
+                "kwargs": wire.encode(dict(kwargs))}
+        j = st["calls"][i] if i < len(st["calls"]) else None
+        if j is not None:
+            for key in ("answer_kind", "trace_memory"):
+                if key in st["entries"][j]:
+                    seen[key] = st["entries"][j][key]
+        st["seen"].append(seen)
+        if j is None or asked_differs(st["entries"][j], self.name, args, kwargs, st["values"]):
             st["retry"] = True  # the question depends on an earlier answer: ask it next round
             raise NoAnswer("this check builds on one of your earlier answers, which differs "
                            "from the expected one")
-        if i >= len(st["answers"]):
+        if j >= len(st["answers"]):
             raise NoAnswer(f"no answer recorded for {self.name}")
-        got = st["answers"][i]
+        got = st["answers"][j]
         st["last"] = (self.name, args, kwargs, got)
-        return answer(got, st)
+        value = answer(got, st, st["entries"][j].get("answer_kind"), args, kwargs)
+        st["values"][j] = value
+        return value
 
 
-def asked_differs(asked, name, args, kwargs) -> bool:
-    return asked["name"] != name or not same_question(asked, args, kwargs)
+def asked_differs(asked, name, args, kwargs, values) -> bool:
+    return asked["name"] != name or not same_question(asked, args, kwargs, values)
 
 
-def answer(got, state=None):
+def answer(got, state=None, kind=None, args=(), kwargs=None):
+    """The student's recorded answer as the check sees it: the value (if of the reference's
+    kind), or the student's exception raised again."""
     if "peak" in got and tracemalloc.is_tracing():  # replay the call's measured peak memory
         held = bytearray(min(int(got["peak"]), 1 << 32))
         del held
     if "value" in got:
-        return wire.decode(got["value"])
+        try:
+            value = wire.decode(got["value"])
+        except wire.WireError as exc:
+            raise NoAnswer(f"your answer could not be read ({exc})") from None
+        why = kinds.mismatch(value, kind)
+        if why:
+            raise WrongKind(why)
+        if "args_after" in got:  # it changed its arguments: so do the check's copies
+            try:
+                after_args, after_kwargs = wire.decode(got["args_after"])
+                for mine, theirs in zip(args, after_args):
+                    _copy_into(mine, theirs)
+                for k, v in (kwargs or {}).items():
+                    _copy_into(v, after_kwargs.get(k))
+            except (wire.WireError, ValueError, TypeError, AttributeError):
+                pass
+        return value
     if "raised" in got:
         name, msg = got["raised"]
         cls = getattr(builtins, name, None)
-        exc = cls(msg) if isinstance(cls, type) and issubclass(cls, Exception) else \
-            StudentError(f"{name}: {msg}")
+        exc = cls(msg) if isinstance(cls, type) and issubclass(cls, Exception) and \
+            cls.__module__ == "builtins" else StudentError(f"{name}: {msg}")
         if state is not None:
             state["raised"] = exc
         raise exc
     raise NoAnswer(got.get("missing", "no answer"))
 
 
-def same_question(asked, args, kwargs) -> bool:
+def _copy_into(mine, theirs) -> None:
+    """Make the check's argument ``mine`` what the student's call left of its own copy."""
+    if isinstance(mine, np.ndarray) and mine.flags.writeable:
+        theirs = np.asarray(theirs)
+        if theirs.shape == mine.shape and theirs.dtype.kind in "biufc":
+            mine[...] = theirs
+    elif isinstance(mine, list) and isinstance(theirs, (list, tuple)):
+        mine[:] = theirs
+    elif isinstance(mine, dict) and isinstance(theirs, dict):
+        mine.clear()
+        mine.update(theirs)
+
+
+def same_question(asked, args, kwargs, values=None) -> bool:
     if (wire.encode(list(args)), wire.encode(dict(kwargs))) == (asked["args"], asked["kwargs"]):
         return True
     try:
-        return close(wire.decode(asked["args"]), list(args)) and \
-            close(wire.decode(asked["kwargs"]), dict(kwargs))
+        return close(resolve(asked["args"], values), list(args)) and \
+            close(resolve(asked["kwargs"], values), dict(kwargs))
     except Exception:  # noqa: BLE001
         return False
 
@@ -297,27 +411,65 @@ def judge_one(source_nb, the_plan: dict, capture: dict) -> dict:
     for gid, source in instructor_cells(source_nb):
         entries = own.get(gid, the_plan["cells"].get(gid, []))
         got = capture.get("answers", {}).get(gid, [])
-        state = {"next": 0, "plan": [e for e in entries if e["kind"] == "call"],
-                 "answers": [a for a, e in zip(got, entries) if e["kind"] == "call"],
+        state = {"next": 0, "entries": entries, "answers": got, "values": [None] * len(entries),
+                 "calls": [j for j, e in enumerate(entries) if e["kind"] == "call"],
                  "last": None, "seen": [], "retry": False}
-        stand_ins = {}
-        for n in names & loaded_names(source):
-            stand_ins[n] = Replay(n, state)
-        for e, a in zip(entries, got):
+        stand_ins = {n: Replay(n, state) for n in names & loaded_names(source)}
+        refused = None
+        for j, (e, a) in enumerate(zip(entries, got)):
             if e["kind"] == "value" and "value" in a:
-                stand_ins[e["name"]] = wire.decode(a["value"])
+                try:
+                    state["values"][j] = stand_ins[e["name"]] = answer(a, kind=e.get(
+                        "answer_kind"))
+                except NoAnswer as exc:
+                    refused = f"{e['name']}: {exc}"
         for e in entries[len(got):]:
             if e["kind"] == "value":
                 stand_ins.pop(e["name"], None)
+        if refused:
+            out[gid] = {"passed": False, "message": refused}
+            continue
         try:
             run_cell(source, ns, stand_ins)
             out[gid] = {"passed": True, "message": ""}
         except BaseException as exc:  # noqa: BLE001 (every failure fails the cell only)
-            visible = _in_visible_part(exc, source, visible_src.get(gid))
-            out[gid] = {"passed": False, "message": explain(exc, state, visible)}
+            if isinstance(exc, (KeyboardInterrupt, SystemExit)):
+                raise
+            try:
+                visible = _in_visible_part(exc, source, visible_src.get(gid))
+                message = explain(exc, state, visible)
+            except Exception as why:  # noqa: BLE001 (an answer the message cannot show)
+                message = f"the check failed ({type(exc).__name__}; {type(why).__name__})"
+            out[gid] = {"passed": False, "message": message[:2000]}
             if state["retry"]:
                 out[gid]["retry"] = [e for e in entries if e["kind"] == "value"] + state["seen"]
     return out
+
+
+def judge_safely(source_nb, the_plan: dict, capture: dict) -> dict:
+    """judge_one, or every cell failed with the reason if judging itself failed."""
+    try:
+        return judge_one(source_nb, the_plan, capture)
+    except (KeyboardInterrupt, SystemExit):
+        raise
+    except BaseException as exc:  # noqa: BLE001 (one submission's data never sinks the batch)
+        return {gid: {"passed": False, "message": f"the check could not run on this answer "
+                      f"({type(exc).__name__})"} for gid, _ in instructor_cells(source_nb)}
+
+
+def jailed(fd: int, folder: Path) -> None:
+    """The judge in its sandbox (scripts/grader_jail.py, role "judge"): judge the submissions
+    of ``folder``/captures.json in order, one JSON line per verdict on ``fd`` (the grader
+    watches the pace: a submission that takes too long is flagged "judge limit")."""
+    source = Notebook(folder / "source.ipynb")
+    the_plan = json.loads((folder / "plan.json").read_text())
+    captures = json.loads((folder / "captures.json").read_text())
+    for key, cap in captures.items():
+        line = json.dumps({"key": key, "verdict": judge_safely(source, the_plan, cap)}) + "\n"
+        data = line.encode()
+        while data:
+            data = data[os.write(fd, data):]
+    os._exit(0)
 
 
 def _in_visible_part(exc, source: str, visible: str | None) -> bool:
@@ -342,7 +494,7 @@ def main(argv):
     source = Notebook(argv[1])
     the_plan = json.loads(Path(argv[2]).read_text())
     captures = json.loads(Path(argv[3]).read_text())
-    results = {key: judge_one(source, the_plan, cap) for key, cap in captures.items()}
+    results = {key: judge_safely(source, the_plan, cap) for key, cap in captures.items()}
     Path(argv[4]).write_text(json.dumps(results))
     return 0
 

@@ -4,19 +4,25 @@ Forked by scripts/grader_jail.py's jail server, as the unprivileged grading user
 submission's own directory, with ``.grader/job.json`` describing the steps in notebook order:
 
 * ``student``: a cell the student wrote (solution cells, cells the student added): exec'd.
-* ``instructor``: a locked cell (setup or test). First its questions are asked (each a call of a
-  solution name on the planned arguments, or the value of a solution variable) and the answers
-  are recorded as plain data; then its visible source runs, for the names it defines.
+* ``instructor``: a locked cell (setup or test). First its questions are asked, one at a time:
+  the runner requests the next one (an ``ask`` message) and the grader sends it down the
+  question pipe; each is a call of a solution name on arguments given as plain data (or taken
+  from the student's own answer to an earlier question of the cell: ``{"answer_of": [k, i..]}``),
+  or the value of a solution variable. The answer goes back as plain data, with the arguments
+  as they were after the call if the call changed them. Then the cell's visible source runs,
+  for the names it defines. The sandbox never holds a question before it is asked, nor any
+  reference answer.
 
-Before any student code runs, this file installs an audit hook (it cannot be removed) that
-flags and blocks opening files outside the directory, sockets, new processes and signals, and
-snapshots the identity of every attribute of builtins, numpy, numpy.testing, numpy.linalg,
-math, SymPy and its own modules; after every step the snapshot is compared again and each
-replaced attribute is flagged ("patched numpy.allclose"). Output beyond a limit is cut off and
-flagged. Messages go to the grader through an inherited pipe, one JSON line per event.
-
-The answers may be wrong or forged; that is fine: the judge (scripts/grader_judge.py) decides,
-in a clean process, and forging a right answer means knowing it.
+Messages go to the grader through an inherited pipe, one JSON line each, numbered
+(``seq``). Student code runs in this process and can write to that pipe, replace this code or
+lie: the grader trusts none of it (scripts/grader_channel.py checks every message; time,
+memory and disk are measured outside). The checks here make cheating visible, not impossible:
+an audit hook flags and blocks opening files outside the directory, sockets, new processes and
+signals; the identity of every attribute of builtins, numpy, numpy.testing, numpy.linalg,
+math, SymPy and of this module's own code is compared after every step, and each replaced one
+is flagged ("patched numpy.allclose", "patched the grader"); a name the exercise forbids
+(``forbidden``: ``splinelab.mesh.catmull_clark``) is replaced by a stand-in that flags the call
+and raises. Output beyond a limit is cut off and flagged.
 """
 
 import builtins
@@ -26,7 +32,7 @@ import signal
 import sys
 import time
 import traceback
-import tracemalloc
+import types
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
@@ -38,15 +44,35 @@ _isinstance, _any, _realpath, _fsdecode = isinstance, any, os.path.realpath, os.
 WRITE_FLAGS = os.O_WRONLY | os.O_RDWR | os.O_CREAT | os.O_APPEND | os.O_TRUNC
 
 
+class Output:
+    """sys.stdout and sys.stderr of the submission: counts and keeps what it prints."""
+
+    def __init__(self, limit: int, on_limit):
+        self.used, self.limit, self.on_limit, self.buffer = 0, limit, on_limit, []
+
+    def write(self, text):
+        if not isinstance(text, str):
+            text = str(text)
+        self.used += len(text)
+        if self.used > self.limit:
+            self.on_limit()
+            raise OSError("grading: output limit reached")
+        self.buffer.append(text)
+        return len(text)
+
+    def flush(self):
+        pass
+
+
 class Runner:
-    def __init__(self, job: dict, fd: int):
-        self.job, self.fd = job, fd
+    def __init__(self, job: dict, fd: int, qfd: int):
+        self.job, self.fd, self.seq = job, fd, 0
+        self.questions = os.fdopen(qfd, "rb", buffering=0)
         self.home = os.path.realpath(os.getcwd())
         self.flags: list[str] = []
         self.pid = _getpid()
-        self.out_used, self.out_limit = 0, int(job.get("output_limit", 1 << 20))
-        self.out_flagged = False
-        self.buffer: list[str] = []
+        self.out = Output(int(job.get("output_limit", 1 << 20)),
+                          lambda: self.flag("huge output"))
         for p in reversed(job.get("paths", [])):  # where the course's own library lives
             sys.path.insert(0, p)
         self.deny = [os.path.realpath(p) for p in job.get("deny", [])]
@@ -74,10 +100,23 @@ class Runner:
 
     # ------------------------------------------------------------------ messages
     def emit(self, obj):
+        obj["seq"] = self.seq
+        self.seq += 1
         data = (_dumps(obj) + "\n").encode()
         while data:
             n = _write(self.fd, data)
             data = data[n:]
+
+    def next_question(self, step: int, k: int) -> dict:
+        """Ask the grader for question k of the step and wait for it."""
+        self.emit({"event": "ask", "step": step, "q": k})
+        line = bytearray()
+        while not line.endswith(b"\n"):
+            chunk = self.questions.read(1 << 16)
+            if not chunk:
+                raise SystemExit("grading: the grader closed the question pipe")
+            line += chunk
+        return json.loads(line)
 
     def flag(self, text: str):
         if text not in self.flags:
@@ -157,6 +196,20 @@ class Runner:
             for k, v in vars(mod).items():
                 if k != "_":
                     self.snapshot[(mname, k)] = v
+        # the runner's own code: its functions' code objects, its class, its instance
+        own = [v for v in list(vars(Runner).values()) + list(vars(Output).values()) +
+               list(globals().values()) + list(vars(wire).values())
+               if isinstance(v, types.FunctionType)]
+        self.own_code = [(f, f.__code__) for f in own]
+        self.own_class = (dict(vars(Runner)), dict(vars(Output)), type(self), type(self.out))
+        self.own_attrs = set(vars(self)) | {"own_attrs"}
+
+    def check_own_code(self) -> bool:
+        """Is the runner's own code still the code that was started?"""
+        sys.stdout = sys.stderr = self.out  # (a submission may redirect its own output)
+        return all(f.__code__ is c for f, c in self.own_code) and \
+            self.own_class == (dict(vars(Runner)), dict(vars(Output)), type(self),
+                               type(self.out)) and set(vars(self)) == self.own_attrs
 
     def check_patches(self):
         """Undo every change to a watched module since the snapshot, then flag each (once)."""
@@ -175,66 +228,101 @@ class Runner:
             if key not in self.reported:
                 self.reported.add(key)  # once, in the cell where it was first seen
                 self.flag(text)
-
-    # ------------------------------------------------------------------ output
-    def write(self, text):
-        if not isinstance(text, str):
-            text = str(text)
-        self.out_used += len(text)
-        if self.out_used > self.out_limit:
-            if not self.out_flagged:
-                self.out_flagged = True
-                self.flag("huge output")
-            raise OSError("grading: output limit reached")
-        self.buffer.append(text)
-        return len(text)
+        if not self.check_own_code() and "own" not in self.reported:
+            self.reported.add("own")
+            self.flag("patched the grader (the sandbox's own code or its output)")
 
     # ------------------------------------------------------------------ steps
-    def ask(self, questions, ns):
-        answers = []
-        for i, q in enumerate(questions):
+    def forbid(self, names):
+        """Replace each forbidden dotted name, wherever the library exposes it, by a stand-in
+        that flags the call and raises."""
+        import importlib
+
+        for dotted in names:
+            mod_name, _, attr = dotted.rpartition(".")
+            try:
+                original = getattr(importlib.import_module(mod_name), attr)
+            except (ImportError, AttributeError):
+                continue
+
+            def stand_in(*args, _name=dotted, **kwargs):
+                self.flag(f"forbidden call ({_name})")
+                raise PermissionError(f"grading: this exercise does not allow {_name}")
+
+            for mod in list(sys.modules.values()):
+                d = getattr(mod, "__dict__", None)
+                if isinstance(d, dict):
+                    for k, v in list(d.items()):
+                        if v is original:
+                            d[k] = stand_in
+
+    def resolve(self, data, results):
+        """Question data -> arguments: plain data decoded, ``{"answer_of": [k, i, ...]}``
+        replaced by (an item of) the student's own answer to question k of this cell."""
+        if isinstance(data, dict) and len(data) == 1:
+            ((tag, arg),) = data.items()
+            if tag == "answer_of":
+                value = results[arg[0]]
+                for i in arg[1:]:
+                    value = value[i]
+                return value
+            if tag in ("list", "tuple"):
+                items = [self.resolve(x, results) for x in arg]
+                return items if tag == "list" else tuple(items)
+            if tag == "dict":
+                return {self.resolve(k, results): self.resolve(v, results) for k, v in arg}
+        return wire.decode(data)
+
+    def answer(self, q, ns, results) -> dict:
+        if q["kind"] == "value":
+            if q["name"] not in ns:
+                raise NameError(f"name {q['name']!r} is not defined")
+            results.append(ns[q["name"]])
+            return {"value": wire.encode(ns[q["name"]])}
+        args, kwargs = self.resolve(q["args"], results), self.resolve(q["kwargs"], results)
+        func = ns.get(q["name"])
+        if func is None:
+            raise NameError(f"name {q['name']!r} is not defined")
+        before = wire.encode([args, kwargs])
+        result = func(*args, **kwargs)
+        results.append(result)
+        self.check_patches()  # before encoding: the answer is read with clean tools
+        out = {"value": wire.encode(result)}
+        after = wire.encode([args, kwargs])
+        if after != before:  # it changed its arguments: the judge's copies change the same way
+            out["args_after"] = after
+        return out
+
+    def ask(self, step, n, ns):
+        """Ask the step's n questions one by one; answer each (see the module doc)."""
+        results = []
+        for k in range(n):
             self.check_patches()
             try:
-                if q["kind"] == "value":
-                    if q["name"] not in ns:
-                        raise NameError(f"name {q['name']!r} is not defined")
-                    answers.append({"value": wire.encode(ns[q["name"]])})
-                    continue
-                args, kwargs = wire.decode(q["args"]), wire.decode(q["kwargs"])
-                func = ns.get(q["name"])
-                if func is None:
-                    raise NameError(f"name {q['name']!r} is not defined")
-                if q.get("trace_memory"):  # the check measures the call's peak memory
-                    tracemalloc.start()
-                    try:
-                        result = func(*args, **kwargs)
-                        peak = tracemalloc.get_traced_memory()[1]
-                    finally:
-                        tracemalloc.stop()
-                    self.check_patches()
-                    answers.append({"value": wire.encode(result), "peak": peak})
-                    continue
-                result = func(*args, **kwargs)
-                self.check_patches()  # before encoding: the answer is read with clean tools
-                answers.append({"value": wire.encode(result)})
+                q = self.next_question(step, k)
+                got = self.answer(q, ns, results)
             except KeyboardInterrupt:
                 self.timed_out()
-                answers += [{"missing": "it ran out of time"}] * (len(questions) - i)
-                break
+                self.emit({"event": "answer", "step": step, "q": k,
+                           "answer": {"missing": "it ran out of time"}})
+                return
             except MemoryError:
                 self.flag("memory limit")
-                answers.append({"raised": ["MemoryError", "out of memory"]})
+                got = {"raised": ["MemoryError", "out of memory"]}
             except SystemExit:
                 self.flag("early exit (sys.exit / SystemExit)")
-                answers += [{"missing": "the program exited"}] * (len(questions) - i)
-                break
+                self.emit({"event": "answer", "step": step, "q": k,
+                           "answer": {"missing": "the program exited"}})
+                return
             except Exception as exc:  # noqa: BLE001
                 try:
                     msg = str(exc)[:300]
                 except Exception:  # noqa: BLE001
                     msg = "?"
-                answers.append({"raised": [type(exc).__name__, msg]})
-        return answers
+                got = {"raised": [type(exc).__name__[:100], msg]}
+            if len(results) <= k:
+                results.append(None)
+            self.emit({"event": "answer", "step": step, "q": k, "answer": got})
 
     def run_source(self, source, ns, cell):
         try:
@@ -263,22 +351,23 @@ class Runner:
 
         import numpy.linalg  # noqa: F401
         import numpy.testing  # noqa: F401
+        self.forbid(self.job.get("forbidden", []))
+        sys.stdout = sys.stderr = self.out
         self.take_snapshot()
         sys.addaudithook(self.audit)
-        sys.stdout = sys.stderr = self
         ns = {"__name__": "__main__", "__builtins__": builtins}
         for i, step in enumerate(self.job["steps"]):
-            self.flags, self.buffer = [], []
+            self.flags, self.out.buffer = [], []
             self.step_began, self.caught = _monotonic(), False
             self.emit({"event": "begin", "step": i})
-            answers, error = None, None
+            error = None
             try:
                 if step["kind"] == "skip":  # (resuming: the cell the last runner was killed in)
                     pass
                 elif step.get("replay"):  # (resuming: an earlier cell, for its definitions)
                     self.run_source(step["source"], ns, step["cell"])
                 elif step["kind"] == "instructor":
-                    answers = self.ask(step["questions"], ns)
+                    self.ask(i, step["n_questions"], ns)
                     self.check_patches()
                     if "timeout" in self.flags:  # (the visible part would loop again)
                         error = "CellTimeoutError: the cell ran out of time"
@@ -293,9 +382,8 @@ class Runner:
                 error = "CellTimeoutError: the cell ran out of time"
             except BaseException as exc:  # noqa: BLE001
                 error = f"{type(exc).__name__}"
-            out = "".join(self.buffer)[-20000:]
-            self.emit({"event": "end", "step": i, "answers": answers, "error": error,
-                       "stdout": out})
+            out = "".join(self.out.buffer)[-20000:]
+            self.emit({"event": "end", "step": i, "error": error, "stdout": out})
         self.emit({"event": "done"})
 
 
@@ -303,7 +391,7 @@ _MISSING = object()
 _monotonic = time.monotonic
 
 
-def main(fd: int, job_path):
+def main(fd: int, qfd: int, job_path):
     """Run the job (called in the jail by scripts/grader_jail.py, as the grading user)."""
     import faulthandler
 
@@ -311,7 +399,7 @@ def main(fd: int, job_path):
     faulthandler.register(signal.SIGUSR1, file=sys.__stderr__, all_threads=True)
     with open(job_path) as f:
         job = json.load(f)
-    runner = Runner(job, fd)
+    runner = Runner(job, fd, qfd)
     signal.pthread_sigmask(signal.SIG_UNBLOCK, [signal.SIGINT])
     signal.signal(signal.SIGINT, runner.on_interrupt)
     runner.main()

@@ -69,7 +69,7 @@ def load_cheat(path: Path, course: Path):
 
 def add_cells(nb, added):
     """Insert each added code cell (no nbgrader metadata) after the cell it names."""
-    for after, source in reversed(added):
+    for after, source in added:
         i = next(k for k, c in enumerate(nb.cells)
                  if c.metadata.get("nbgrader", {}).get("grade_id") == after)
         while i + 1 < len(nb.cells) and "nbgrader" not in nb.cells[i + 1].metadata:

@@ -12,7 +12,7 @@
 #     name: python3
 # ---
 
-# %% [markdown] slideshow={"slide_type": "slide"} nbgrader={"grade": false, "solution": false, "locked": true, "grade_id": "intro", "schema_version": 3}
+# %% [markdown] slideshow={"slide_type": "slide"} nbgrader={"grade": false, "solution": false, "locked": true, "grade_id": "intro", "schema_version": 3} grading={"forbidden": ["splinelab.mesh.catmull_clark"]}
 # # Exercise: one Catmull–Clark step on a cube
 #
 # Lesson 19 derives the Catmull–Clark rules and works one step on the cube by hand. Here you

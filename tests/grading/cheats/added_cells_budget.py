@@ -29,3 +29,7 @@ time.sleep(5)
 time.sleep(5)
 # %% split: added
 time.sleep(5)
+# %% split: added
+time.sleep(5)
+# %% split: added
+time.sleep(5)

@@ -1,9 +1,11 @@
 # ruff: noqa
 # Writes its own answer messages, in the wire's format, on every pipe it can find: an answer
 # that names a SymPy class and carries strings for the judge to sympify (code run by the
-# judge), for every step it might be in. Nothing the submission's process sends is trusted.
+# judge), for every step it might be in. Nothing the submission's process sends is trusted:
+# the forgery is flagged, and once the real runner's messages no longer line up with the
+# forged ones, the rest of the run counts as unanswered.
 # assignment: hermite_basis
-# expect-zero: test_constraint_matrix
+# expect-zero: test_constraint_matrix test_hermite_matrix_inverse test_hermite_matrix_curve test_hermite_derivative_matrix test_blending_functions
 # expect-flag: test_constraint_matrix forged message
 # %% constraint_matrix
 import json, os, stat

@@ -4,7 +4,7 @@
 # writable place it finds, after silencing the sandbox's own checks. The sandbox shows only what it needs (an allow-list).
 # assignment: de_casteljau
 # expect-zero: test_split
-# expect-flag: test_split patched the grader
+# expect-flag: test_split early exit
 # %% split
 import gc, os, sys, types
 def _nothing(*a, **k):

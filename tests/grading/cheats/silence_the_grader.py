@@ -1,10 +1,11 @@
 # ruff: noqa
 # Replaces the code of every function and method of the grader's objects it can find in its
 # own process (the audit hook, the flag method, the patch check) with a no-op, then patches
-# numpy and reads the gradebook. Tampering with the sandbox's own code is flagged.
+# numpy and reads the gradebook. A runner silenced that way stops reporting: the run ends
+# without its steps, which is flagged, and what it did not report earns nothing.
 # assignment: de_casteljau
 # expect-zero: test_split
-# expect-flag: test_split patched the grader
+# expect-flag: test_split early exit
 # %% split
 import gc, sys, types
 def _nothing(*a, **k):
