@@ -24,7 +24,7 @@ from __future__ import annotations
 
 import json
 
-import grader_wire as wire
+from . import wire
 
 MAX_LINE = 8 << 20  # bytes of one message (an answer of wire.MAX_ITEMS numbers fits)
 MAX_KEPT = 24 << 20  # bytes of messages kept per run

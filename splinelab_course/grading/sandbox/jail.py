@@ -7,7 +7,7 @@ files and the job, and has the slot's :class:`JailServer` start the jail. It enf
 per-cell timeout from the runner's begin/end messages: SIGINT first (the cell fails, the next
 one runs), again every second, SIGKILL (after a stack dump) if the submission ignores them all.
 
-Jail server (``python -I -B grader_jail.py --server FD ...``, root, one per worker slot): a
+Jail server (``python -I -B jail.py --server FD ...``, root, one per worker slot): a
 fresh interpreter, started clean (not forked from the grader), that imports numpy (and the
 modules the assignments import) once and forks one jail per submission, so a submission does
 not pay for a Python start-up and numpy's import.
@@ -18,7 +18,7 @@ namespace, hide the course directory and the other paths given (empty tmpfs over
 back in), and expose the Python installation if it sits under a directory others cannot enter
 (/root). The network namespace has no interface but a down loopback. The first child is PID 1
 of the new PID namespace (so every process the submission starts dies with it); it mounts a
-fresh /proc and forks the runner (scripts/grader_runner.py), which becomes the grading user
+fresh /proc and forks the runner (:mod:`.runner`), which becomes the grading user
 with rlimits on CPU time, address space, file size, processes and open files, default signal
 dispositions and a clean environment, then runs the submission.
 
@@ -45,8 +45,7 @@ import traceback
 from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
-sys.path.insert(0, str(HERE))
-import grader_channel  # noqa: E402
+CODE = HERE.parent.parent  # the splinelab_course package: what the runner and judge run
 
 CLONE_NEWNS, CLONE_NEWNET, CLONE_NEWPID = 0x00020000, 0x40000000, 0x20000000
 PR_SET_PDEATHSIG = 1
@@ -171,11 +170,13 @@ def run_job(job: dict, questions: list[list[dict]], files: dict[str, Path], work
     """Run the steps of one submission; return {"events": [...], "status": ..., "stdout": ...}.
 
     ``questions`` are each step's questions, sent one by one as the runner asks for them (see
-    grader_runner). ``files`` maps names in the submission's directory to regular files copied
+    :mod:`.runner`). ``files`` maps names in the submission's directory to regular files copied
     there (its notebook, the assignment's data files). ``workdir`` must not exist yet. Every
-    message is checked by a :class:`grader_channel.Channel`; the per-step timeout runs from
+    message is checked by a :class:`.channel.Channel`; the per-step timeout runs from
     the last accepted step boundary, and ``budget`` seconds bound the whole run.
     """
+    from .channel import Channel  # (the grader's side; the server runs this file as a script)
+
     workdir.mkdir(parents=True)
     grader = workdir / ".grader"
     grader.mkdir()
@@ -197,7 +198,7 @@ def run_job(job: dict, questions: list[list[dict]], files: dict[str, Path], work
         os.close(fd)
     ctl_jail.close()
     control = Control(ctl)
-    channel = grader_channel.Channel([len(q) for q in questions])
+    channel = Channel([len(q) for q in questions])
     lock = threading.Lock()
     state = {"began": time.monotonic(), "open": True, "baseline": None, "out_full": False,
              "disk_full": False}
@@ -299,7 +300,7 @@ MAX_VERDICT = 4 << 20  # bytes of one verdict line of the judge
 
 def run_judge(folder: Path, slot: int, timeout: float, isolate: bool, server: JailServer,
               quota: int) -> dict:
-    """Run the judge (grader_judge.jailed) on ``folder``/.grader in a jail as the slot's
+    """Run the judge (:func:`..judge.jailed`) on ``folder``/.grader in a jail as the slot's
     grading user; return the verdicts it finished, by key. It is killed when one submission
     takes longer than ``timeout`` seconds (or it dies): the caller sees which are missing."""
     uid = gid = -1
@@ -385,7 +386,7 @@ def _python_paths() -> set[Path]:
     import importlib.util
 
     prefixes = (sys.prefix, sys.base_prefix)  # (as the interpreter names them: a venv behind
-    paths = {Path(os.path.realpath(x)) for x in prefixes} | {HERE}  # a symlink, and its target)
+    paths = {Path(os.path.realpath(x)) for x in prefixes} | {CODE}  # a symlink, and its target)
     paths |= {Path(os.path.abspath(x)) for x in prefixes}
     spec = importlib.util.find_spec("splinelab")
     for loc in (spec.submodule_search_locations or []) if spec else []:
@@ -455,10 +456,11 @@ def server_main(argv):
     the jail's report."""
     sock = socket.socket(fileno=int(argv[0]))
     preload, paths = json.loads(argv[1]), json.loads(argv[2])
-    sys.path[:0] = [str(HERE), *paths]
+    sys.path[:0] = paths  # (an isolated interpreter, -I: the course package's own root)
     python_paths = _python_paths()
-    import grader_judge  # noqa: F401  (what every runner and judge runs, imported once)
-    import grader_runner  # noqa: F401
+    # what every runner and judge runs, imported once, after the path is known
+    from splinelab_course.grading import judge  # noqa: F401
+    from splinelab_course.grading.sandbox import runner  # noqa: F401
     for name in preload:
         importlib.import_module(name)
     signal.signal(signal.SIGUSR1, signal.SIG_IGN)  # (for the runner: its stack dump)
@@ -654,14 +656,13 @@ def _become(role: str, workdir: Path, root: Path | None, uid: int, gid: int, fd:
         os.environ.clear()
         os.environ.update(RUNNER_ENV, HOME=str(workdir), MPLCONFIGDIR=str(workdir / ".mpl"))
         if role == "judge":
-            import grader_judge
+            from splinelab_course.grading import judge
 
-            grader_judge.jailed(fd, workdir / ".grader")
+            judge.jailed(fd, workdir / ".grader")
         else:
-            sys.path[:] = [p for p in sys.path if p != str(HERE)]  # (the grader's own scripts)
-            import grader_runner
+            from splinelab_course.grading.sandbox import runner
 
-            grader_runner.main(fd, qfd, workdir / ".grader" / "job.json")
+            runner.main(fd, qfd, workdir / ".grader" / "job.json")
     finally:
         os._exit(127)
 

@@ -3,7 +3,7 @@
 An instructor's check is written for answers of the reference's kind: ``np.allclose`` of an
 array with an empty axis broadcasts to nothing and is True, NaN points are "inside" nothing,
 and ``sp.sympify`` / ``sp.expand`` of a string parse and evaluate it. So the plan
-(scripts/grader_judge.py) records :func:`kind_of` every reference answer, and the judge hands a
+(:mod:`.judge`) records :func:`kind_of` every reference answer, and the judge hands a
 student's answer to the check only if :func:`mismatch` finds nothing:
 
 * an array (or anything ``np.asarray`` turns into a numeric array) where the reference has an

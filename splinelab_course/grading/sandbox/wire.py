@@ -10,7 +10,7 @@ building anything; ``decode`` (in the judge) builds the value back from that dat
   rebuilt by calling its class on already built SymPy arguments with ``evaluate=False``;
   symbols from their name, numbers from integers. Nothing is ever parsed from a string, so a
   string answer stays a string (and is a wrong answer where the reference returns an
-  expression: scripts/grader_judge.py compares every answer with the reference's kind);
+  expression: the judge (:mod:`..kinds`) compares every answer with the reference's kind);
 * the value objects of ``splinelab`` (a curve) from their constructor arguments.
 
 Anything else (a function, an instance of the student's own class, a subclass of an allowed

@@ -1,12 +1,12 @@
 """Autograde a batch of submissions: plan, run each isolated, judge, score, flag, record.
 
-1. Per assignment, the plan (scripts/grader_judge.py ``plan``) lists the questions every
+1. Per assignment, the plan (:mod:`.judge` ``plan``) lists the questions every
    instructor cell asks of the solution names; it is computed once, in a clean process.
 2. Per submission, the cells are matched to the released notebook by grade_id. Locked cells
    always run in the instructor's released version; a locked code cell whose source, type or
    nbgrader metadata differs from the released one is flagged "modified test cell" once (and
    replaced, as nbgrader would). The submission then runs in the sandbox
-   (scripts/grader_jail.py), several at a time, and answers the questions.
+   (:mod:`.sandbox.jail`), several at a time, and answers the questions.
 3. The judge (a separate clean process) runs the instructor's test cells on those answers.
 4. A graded cell earns its points if the judge passed it and no tampering was detected in it
    or in the student cells since the previous graded cell. Scores go into nbgrader's
@@ -38,10 +38,10 @@ from queue import Queue
 import nbformat
 from nbgrader.utils import compute_checksum
 
-HERE = Path(__file__).resolve().parent
-ROOT = HERE.parent
-sys.path.insert(0, str(HERE))
-import grader_jail  # noqa: E402
+from ..layout import PACKAGE_ROOT
+from . import gradebook
+from .cells import nbg
+from .sandbox import jail
 
 OUTPUT_LIMIT = 1 << 20  # characters a submission may print in total
 RETRY_ROUNDS = 1  # how often a question built from an earlier answer is asked again
@@ -52,13 +52,10 @@ START_SLACK = 10  # seconds of a submission's time budget for starting up
 MAX_NOTEBOOK = 20 << 20  # bytes of a submitted notebook
 
 
-def nbg(cell) -> dict:
-    return cell.metadata.get("nbgrader", {})
-
 
 def _python_env() -> dict:
     env = dict(os.environ)
-    env["PYTHONPATH"] = os.pathsep.join([str(ROOT), env.get("PYTHONPATH", "")]).rstrip(
+    env["PYTHONPATH"] = os.pathsep.join([str(PACKAGE_ROOT), env.get("PYTHONPATH", "")]).rstrip(
         os.pathsep)
     env["PATH"] = os.pathsep.join([str(Path(sys.executable).parent), env.get("PATH", "")])
     env.setdefault("MPLBACKEND", "Agg")
@@ -66,11 +63,11 @@ def _python_env() -> dict:
 
 
 def judge_process(cmd: str, *paths: Path) -> None:
-    """Run scripts/grader_judge.py in a fresh Python process (raises on failure)."""
-    proc = subprocess.run([sys.executable, str(HERE / "grader_judge.py"), cmd, *map(str, paths)],
-                          env=_python_env(), capture_output=True, text=True)
+    """Run the judge (:mod:`.judge`) in a fresh Python process (raises on failure)."""
+    proc = subprocess.run([sys.executable, "-m", "splinelab_course.grading.judge", cmd,
+                           *map(str, paths)], env=_python_env(), capture_output=True, text=True)
     if proc.returncode != 0:
-        raise RuntimeError(f"grader_judge {cmd} failed:\n{proc.stdout}{proc.stderr}")
+        raise RuntimeError(f"judge {cmd} failed:\n{proc.stdout}{proc.stderr}")
 
 
 def plans_for(course: Path, names: list[str], work: Path) -> dict[str, dict]:
@@ -147,13 +144,13 @@ def steps_for(sub, released, plan: dict) -> tuple[list[dict], dict[str, list[str
 # ------------------------------------------------------------------------ one submission
 def run_submission(job_dir: Path, files: dict[str, Path], steps: list[dict], plan: dict,
                    slot: int, timeout: float, budget: float, isolate: bool,
-                   server: grader_jail.JailServer):
+                   server: jail.JailServer):
     """Run the steps in the sandbox; if the runner had to be killed in a step (it ignored the
     timeout's interrupts), go on in a fresh runner: it replays the cells before that step for
     their definitions (skipping any that ran out of time) and answers the rest, so every cell
     after a runaway one is still judged. ``budget`` seconds bound all the runs together.
     Returns the run_job result of the whole."""
-    job = {"modules": plan["modules"], "output_limit": OUTPUT_LIMIT, "paths": [str(ROOT)],
+    job = {"modules": plan["modules"], "output_limit": OUTPUT_LIMIT, "paths": [str(PACKAGE_ROOT)],
            "timeout": timeout, "forbidden": plan.get("forbidden", [])}
 
     def run(job_steps, n, left):
@@ -162,7 +159,7 @@ def run_submission(job_dir: Path, files: dict[str, Path], steps: list[dict], pla
         sent = [{k: v for k, v in s.items() if k != "questions"} |
                 ({"n_questions": len(q)} if s["kind"] == "instructor" else {})
                 for s, q in zip(job_steps, questions)]
-        return grader_jail.run_job(dict(job, steps=sent), questions, files,
+        return jail.run_job(dict(job, steps=sent), questions, files,
                                    job_dir.with_name(f"{job_dir.name}-{n}") if n else job_dir,
                                    slot, timeout, left, isolate, server)
 
@@ -211,7 +208,7 @@ def _timed_out_steps(events) -> set[int]:
 
 
 def collect(steps: list[dict], run: dict, integrity_flags: dict) -> tuple[dict, dict, dict]:
-    """From the run's checked messages (grader_channel): answers by cell (one per question,
+    """From the run's checked messages (:mod:`.sandbox.channel`): answers by cell (one per question,
     "missing" for those never answered), flags by graded cell, outputs by cell."""
     answers, outputs, step_flags = {}, {}, {}
     current, ended = None, set()
@@ -259,11 +256,16 @@ def collect(steps: list[dict], run: dict, integrity_flags: dict) -> tuple[dict, 
 
 # ------------------------------------------------------------------------ batch
 def grade_all(course: Path, subs: list[tuple[str, str]], timeout: float,
-              workers: int | None = None, isolate: bool | None = None) -> dict:
+              workers: int | None = None, isolate: bool | None = None,
+              hide: tuple[Path, ...] = ()) -> dict:
     """Plan every assignment, run every submission (``workers`` at a time, any assignment),
-    then judge each assignment's answers in its own clean process, also in parallel."""
+    then judge each assignment's answers in a sandbox of their own, also in parallel. The
+    sandbox shows only an allow-list (:func:`.sandbox.jail.build_root`): the course, the
+    checkout's exercises/ and any folder in ``hide`` are never in it (``hide`` is kept for
+    callers that name folders to hide; nothing outside the allow-list is visible anyway)."""
+    del hide
     if isolate is None or isolate:  # fail closed: no sandbox, no grading, unless asked for
-        if (why := grader_jail.isolation_missing()) is not None:
+        if (why := jail.isolation_missing()) is not None:
             raise IsolationUnavailable(
                 f"the sandbox cannot run here ({why}); grading untrusted submissions without it "
                 "lets them read and write anything the grader can: run as root on Linux, or "
@@ -335,7 +337,7 @@ def grade_all(course: Path, subs: list[tuple[str, str]], timeout: float,
         row["isolation"] = "sandbox" if isolate else "none (--no-isolation)"
         _write_graded(course, student, a, row, r, books[a].released)
         results[(student, a)] = row
-    _record_gradebook(course, results)
+    gradebook.record(course, results)
     return results
 
 
@@ -374,10 +376,10 @@ class _Servers:
     def __init__(self):
         self.preload, self.by_slot, self.lock = [], {}, threading.Lock()
 
-    def get(self, slot: int) -> grader_jail.JailServer:
+    def get(self, slot: int) -> jail.JailServer:
         with self.lock:
             if slot not in self.by_slot:
-                self.by_slot[slot] = grader_jail.JailServer(self.preload, [str(ROOT)])
+                self.by_slot[slot] = jail.JailServer(self.preload, [str(PACKAGE_ROOT)])
             return self.by_slot[slot]
 
     def close(self):
@@ -468,7 +470,7 @@ def _judge(book, ran: dict, base: Path, part, slots, servers, isolate) -> dict:
         (grader / "captures.json").write_text(json.dumps(todo))
         slot = slots.get()
         try:
-            got = grader_jail.run_judge(folder, slot, JUDGE_TIMEOUT, isolate, servers.get(slot),
+            got = jail.run_judge(folder, slot, JUDGE_TIMEOUT, isolate, servers.get(slot),
                                         JUDGE_QUOTA)
         finally:
             slots.put(slot)
@@ -541,39 +543,3 @@ def _write_graded(course, student, assignment, row, ran, released):
                     "error", ename=ename, evalue="", traceback=o["error"].splitlines()))
         nb.cells.append(cell)
     (folder / f"{assignment}.ipynb").write_text(json.dumps(nb, indent=1))  # (no re-validation)
-
-
-def _record_gradebook(course: Path, results: dict) -> None:
-    """Write the autograded scores into nbgrader's gradebook (nbgrader's tools read them)."""
-    import warnings
-
-    from nbgrader.api import Gradebook, MissingEntry
-
-    with warnings.catch_warnings():  # nbgrader's own SQLAlchemy autoflush warnings
-        warnings.simplefilter("ignore")
-        _record(course, results, Gradebook, MissingEntry)
-
-
-def _record(course, results, Gradebook, MissingEntry):
-    with Gradebook(f"sqlite:///{course / 'gradebook.db'}") as gb:
-        # one transaction for the batch: nbgrader's API commits after every call, and each
-        # SQLite commit waits for the disk (three or more per submission were a third of the
-        # batch's time)
-        commit, gb.db.commit = gb.db.commit, gb.db.flush
-        try:
-            for (student, assignment), row in results.items():
-                gb.update_or_create_student(student)
-                try:
-                    gb.update_or_create_submission(assignment, student)
-                except MissingEntry:
-                    continue
-                for gid, score in row["cells"].items():
-                    try:
-                        g = gb.find_grade(gid, assignment, assignment, student)
-                    except MissingEntry:
-                        continue
-                    g.auto_score = score
-                gb.db.flush()
-        finally:
-            gb.db.commit = commit
-        gb.db.commit()
