@@ -180,10 +180,11 @@ def test_only_regular_files_leave_a_submission(graded):
     course = graded[0]
     folder = course / "autograded" / "symlinked_files" / "de_casteljau"
     assert sorted(p.name for p in folder.iterdir()) == ["de_casteljau.ipynb", "grading.json"]
-    for p in (course / "autograded").rglob("*"):
+    for p in (course / "autograded").rglob("*"):  # (no instructor notebook, no gradebook)
         assert not p.is_symlink(), p
         if p.is_file():
-            assert "BEGIN SOLUTION" not in p.read_text(errors="replace"), p
+            data = p.read_bytes()
+            assert b"BEGIN HIDDEN TESTS" not in data and not data.startswith(b"SQLite"), p
 
 
 def test_every_grading_json_says_whether_isolated(graded):

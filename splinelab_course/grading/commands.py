@@ -12,9 +12,12 @@
 ``shard`` and ``merge`` split a big batch over several machines (Kubernetes Jobs,
 deploy/grading-job.yaml) and bring the results back (:mod:`.shards`);
 ``--timeout S`` overrides the per-cell timeout of nbgrader_config.py; ``--workers N`` grades N
-submissions at a time; ``--no-isolation`` runs submissions as the current user (for a machine
-where the grader is not root; the checks stay in a separate process, but nothing stops a
-submission from reading files).
+submissions at a time. Without the sandbox (not root, no ``/usr/sbin/useradd``, no
+namespaces) ``autograde`` refuses to grade unless ``--no-isolation`` is given: then submissions
+run as the current user, the checks stay in a separate process, but nothing stops a
+submission from reading or writing files (every grading.json says which it was). autograde
+names every folder under submitted/ it skips, and why; with nothing to grade (or feedback with
+nothing graded) it says so and exits with status 1.
 
 Source format: a jupytext percent file (see :mod:`splinelab_course.notebooks`) whose cell
 headers carry nbgrader's own cell metadata, for example::
@@ -24,9 +27,10 @@ headers carry nbgrader's own cell metadata, for example::
 
 How a submission is graded (:mod:`.autograde`; exercises/README.md for authors): the student's
 code runs isolated in a sandbox that only records its answers to the hidden questions
-(:mod:`.sandbox`); the instructor's test cells then judge those answers in a clean process that
-runs no student code (:mod:`.judge`). Scores go into nbgrader's gradebook and grades.csv, with a
-``flags`` column naming every tampering detected.
+(:mod:`.sandbox`); the instructor's test cells then judge those answers, as strict data, in a
+sandbox of their own that runs no student code (:mod:`.judge`). Scores go into nbgrader's
+gradebook and grades.csv, with a ``flags`` column naming every tampering detected and a
+``reason`` column for a submission that could not be graded.
 """
 
 from __future__ import annotations
@@ -53,6 +57,32 @@ def submissions(course: Path = COURSE) -> list[tuple[str, str]]:
                   if d.is_dir() and d.name in known)
 
 
+def skipped(course: Path = COURSE) -> list[tuple[str, str]]:
+    """(path under submitted/, why) for everything there that is not graded: a file or a
+    folder outside submitted/<student>/<assignment>/<assignment>.ipynb, a folder that names no
+    assignment (with the closest name), a folder without its notebook (with what it holds)."""
+    import difflib
+
+    known = set(Course(course).assignments())
+    root, out = course / "submitted", []
+    for student in sorted(root.iterdir()) if root.is_dir() else []:
+        if not student.is_dir():
+            out.append((student.name, "not a folder submitted/<student>/"))
+            continue
+        for d in sorted(student.iterdir()):
+            rel = f"{student.name}/{d.name}"
+            if not d.is_dir():
+                out.append((rel, "a file where submitted/<student>/<assignment>/ is expected"))
+            elif d.name not in known:
+                near = difflib.get_close_matches(d.name, known, n=1)
+                out.append((rel, "no assignment of that name" +
+                            (f" (did you mean {near[0]}?)" if near else "")))
+            elif not (d / f"{d.name}.ipynb").exists():
+                held = ", ".join(sorted(p.name for p in d.glob("*.ipynb"))) or "no notebook"
+                out.append((rel, f"no {d.name}.ipynb in it ({held})"))
+    return out
+
+
 def cell_timeout(course: Path, timeout: float | None = None) -> float:
     """The per-cell timeout: the argument, else nbgrader_config.py's c.Execute.timeout."""
     if timeout is not None:
@@ -70,6 +100,8 @@ def autograde(course: Path = COURSE, timeout: float | None = None, workers: int 
              or Course(course).release(a).stat().st_mtime
              < Course(course).source(a).stat().st_mtime]
     if stale or not (course / "gradebook.db").exists():
+        print(f"releasing first (not released, or older than the source): "
+              f"{', '.join(stale or todo)}", file=sys.stderr)
         release(course, stale or todo)
     res = autograde_.grade_all(course, submissions(course), cell_timeout(course, timeout),
                                workers=workers, isolate=isolate, hide=hide)
@@ -126,11 +158,26 @@ def main(argv: list[str]) -> int:
             print(p.relative_to(course))
         return 0
     if args.command == "feedback":
-        for p in feedback.write_all(course):
+        pages = feedback.write_all(course)
+        for p in pages:
             print(p.relative_to(course))
+        if not pages:
+            print(f"nothing to feed back: no graded submissions in {course / 'autograded'} "
+                  "(run autograde first)", file=sys.stderr)
+            return 1
         return 0
-    res = autograde(course, timeout=args.timeout, workers=args.workers,
-                    isolate=False if args.no_isolation else None, hide=tuple(args.hide))
+    for rel, why in skipped(course):
+        print(f"skipped submitted/{rel}: {why}", file=sys.stderr)
+    if not submissions(course):
+        print(f"no submissions to grade in {course / 'submitted'} (expected "
+              "submitted/<student>/<assignment>/<assignment>.ipynb)", file=sys.stderr)
+        return 1
+    try:
+        res = autograde(course, timeout=args.timeout, workers=args.workers,
+                        isolate=False if args.no_isolation else None, hide=tuple(args.hide))
+    except autograde_.IsolationUnavailable as exc:
+        print(f"splinelab_course autograde: {exc}", file=sys.stderr)
+        return 2
     for (student, a), r in sorted(res.items()):
         flags = sum(len(v) for v in r["flags"].values())
         print(f"{student:20s} {a:20s} {r['score']:g}/{r['max_score']:g} {r['status']}"

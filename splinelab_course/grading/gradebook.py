@@ -10,17 +10,19 @@ from pathlib import Path
 
 from ..layout import EXERCISES, Course
 
-CSV_FIELDS = ["student", "assignment", "score", "max_score", "status", "flags"]
+CSV_FIELDS = ["student", "assignment", "score", "max_score", "status", "flags", "reason"]
 
 
 def write_csv(course: Path, res: dict) -> None:
-    """grades.csv: one row per submission; flags as "cell: flag; ..." ("" when clean)."""
+    """grades.csv: one row per submission; flags as "cell: flag; ..." ("" when clean); the
+    reason of a submission that could not be graded (status ``error``)."""
     with open(Course(course).grades_csv, "w", newline="") as f:
         w = csv.writer(f)
         w.writerow(CSV_FIELDS)
         for (student, a), r in sorted(res.items()):
             flags = "; ".join(f"{cell}: {flag}" for cell, fl in r["flags"].items() for flag in fl)
-            w.writerow([student, a, f"{r['score']:g}", f"{r['max_score']:g}", r["status"], flags])
+            w.writerow([student, a, f"{r['score']:g}", f"{r['max_score']:g}", r["status"], flags,
+                        r.get("error", "")])
 
 
 def results(course: Path = EXERCISES) -> dict[tuple[str, str], dict]:

@@ -215,8 +215,9 @@ def _encode_sympy(value, sub, budget):
         return {"Integer": _int_text(int(value))}
     if t is sp.Rational:
         return {"Rational": [_int_text(int(value.p)), _int_text(int(value.q))]}
-    if t is sp.Float:
-        return {"Float": [repr(float(value)), int(value._prec)]}
+    if t is sp.Float:  # (its exact binary value: sign, mantissa, exponent, bit count)
+        sign, man, exp, bc = value._mpf_
+        return {"Float": [sign, _int_text(int(man)), exp, bc, int(value._prec)]}
     if isinstance(value, sp.core.function.AppliedUndef) and \
             type(t) is sp.core.function.UndefinedFunction:
         return {"undef": [name[:200], [sub(a) for a in value.args]]}
@@ -407,13 +408,17 @@ def _walk_sympy(tag, arg, budget, build, sub):
         import sympy as sp
         return sp.Rational(p, q)
     if tag == "Float":
-        _need(isinstance(arg, list) and len(arg) == 2 and type(arg[1]) is int and
-              0 < arg[1] <= 1000)
-        x = _float(arg[0])
+        _need(isinstance(arg, list) and len(arg) == 5 and arg[0] in (0, 1) and
+              all(type(x) is int for x in arg[2:]) and abs(arg[2]) < 10**6 and
+              0 < arg[4] <= 4000)
+        man = _int(arg[1])
+        _need(man >= 0 and arg[3] == man.bit_length())
         if not build:
             return None
         import sympy as sp
-        return sp.Float(x, precision=arg[1])
+        if man == 0:  # (zero has no binary value of its own)
+            return sp.Float(0, precision=arg[4])
+        return sp.Float._new((arg[0], man, arg[2], arg[3]), arg[4])
     if tag == "undef":
         _need(isinstance(arg, list) and len(arg) == 2 and isinstance(arg[0], str) and
               0 < len(arg[0]) <= 200 and arg[0].isidentifier() and isinstance(arg[1], list))
