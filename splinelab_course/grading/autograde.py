@@ -257,7 +257,7 @@ def collect(steps: list[dict], run: dict, integrity_flags: dict) -> tuple[dict, 
 # ------------------------------------------------------------------------ batch
 def grade_all(course: Path, subs: list[tuple[str, str]], timeout: float,
               workers: int | None = None, isolate: bool | None = None,
-              hide: tuple[Path, ...] = ()) -> dict:
+              hide: tuple[Path, ...] = (), judge_timeout: float = JUDGE_TIMEOUT) -> dict:
     """Plan every assignment, run every submission (``workers`` at a time, any assignment),
     then judge each assignment's answers in a sandbox of their own, also in parallel. The
     sandbox shows only an allow-list (:func:`.sandbox.jail.build_root`): the course, the
@@ -300,7 +300,8 @@ def grade_all(course: Path, subs: list[tuple[str, str]], timeout: float,
             chunks += [(a, k, students[k::n]) for k in range(n)]
         with ThreadPoolExecutor(workers) as pool:  # the judging, split over the workers too
             parts = list(pool.map(lambda c: _judge(books[c[0]], {
-                s: ran[(s, c[0])] for s in c[2]}, base, c[1], slots, servers, isolate), chunks))
+                s: ran[(s, c[0])] for s in c[2]}, base, c[1], slots, servers, isolate,
+                judge_timeout), chunks))
         verdicts = {a: {} for a in names}
         for (a, _, _), part in zip(chunks, parts):
             verdicts[a].update(part)
@@ -325,7 +326,7 @@ def grade_all(course: Path, subs: list[tuple[str, str]], timeout: float,
             for (student, a), r in redone.items():
                 ran[(student, a)] = r
                 verdicts[a].update(_judge(books[a], {student: r}, base, f"r-{student}", slots,
-                                          servers, isolate))
+                                          servers, isolate, judge_timeout))
     finally:
         servers.close()
         if not os.environ.get("SPLINELAB_KEEP_GRADING"):
@@ -452,10 +453,11 @@ def read_regular(path: Path, limit: int) -> str:
         os.close(fd)
 
 
-def _judge(book, ran: dict, base: Path, part, slots, servers, isolate) -> dict:
+def _judge(book, ran: dict, base: Path, part, slots, servers, isolate,
+           judge_timeout: float = JUDGE_TIMEOUT) -> dict:
     """The judge's verdicts on ``ran``'s answers, in a sandbox of its own (a jail with the
     role "judge": the grading user, no network, the limits); a submission the judge cannot
-    finish within JUDGE_TIMEOUT seconds (or that makes it die) is failed with the flag
+    finish within ``judge_timeout`` seconds (or that makes it die) is failed with the flag
     "judge limit", and the judge goes on with the next."""
     visible = {nbg(c)["grade_id"]: c.source for c in book.released.cells if nbg(c).get("grade")}
     todo = {s: {"answers": r["answers"], "visible": visible,
@@ -470,7 +472,7 @@ def _judge(book, ran: dict, base: Path, part, slots, servers, isolate) -> dict:
         (grader / "captures.json").write_text(json.dumps(todo))
         slot = slots.get()
         try:
-            got = jail.run_judge(folder, slot, JUDGE_TIMEOUT, isolate, servers.get(slot),
+            got = jail.run_judge(folder, slot, judge_timeout, isolate, servers.get(slot),
                                         JUDGE_QUOTA)
         finally:
             slots.put(slot)
@@ -480,7 +482,9 @@ def _judge(book, ran: dict, base: Path, part, slots, servers, isolate) -> dict:
                 del todo[key]
         if todo:  # the next one in order took too long or sank the judge
             key = next(iter(todo))
-            verdicts[key] = {"judge limit": True}
+            verdicts[key] = {gid: {"passed": False, "judge_limit": True,
+                                   "message": "the judge ran out of time or memory on these "
+                                   "answers"} for gid in book.points}
             del todo[key]
         attempt += 1
     return verdicts
@@ -488,11 +492,9 @@ def _judge(book, ran: dict, base: Path, part, slots, servers, isolate) -> dict:
 
 def _score(book, r: dict, verdict: dict) -> dict:
     flags = r.get("flags", {})
-    if verdict.get("judge limit"):  # (the judge gave up on this submission: every cell 0)
-        verdict = {gid: {"passed": False, "message": "the judge ran out of time or memory on "
-                         "these answers"} for gid in book.points}
-        first = next(iter(book.points), None)
-        flags = dict(flags, **{first: flags.get(first, []) + ["judge limit"]})
+    limit = [gid for gid, v in verdict.items() if v.get("judge_limit")]
+    if limit:  # (the judge gave up on this submission: every cell 0, the first one flagged)
+        flags = dict(flags, **{limit[0]: flags.get(limit[0], []) + ["judge limit"]})
     cells = {gid: (p if verdict.get(gid, {}).get("passed") and not flags.get(gid) else 0.0)
              for gid, p in book.points.items()}
     messages = {gid: verdict[gid]["message"] for gid in book.points

@@ -11,7 +11,8 @@
 ``--course DIR`` works on another course directory (tests grade a temporary copy);
 ``shard`` and ``merge`` split a big batch over several machines (Kubernetes Jobs,
 deploy/grading-job.yaml) and bring the results back (:mod:`.shards`);
-``--timeout S`` overrides the per-cell timeout of nbgrader_config.py; ``--workers N`` grades N
+``--timeout S`` overrides the per-cell timeout of nbgrader_config.py (``--judge-timeout S``
+the judge's 60 s per submission); ``--workers N`` grades N
 submissions at a time. Without the sandbox (not root, no ``/usr/sbin/useradd``, no
 namespaces) ``autograde`` refuses to grade unless ``--no-isolation`` is given: then submissions
 run as the current user, the checks stay in a separate process, but nothing stops a
@@ -92,8 +93,8 @@ def cell_timeout(course: Path, timeout: float | None = None) -> float:
 
 
 def autograde(course: Path = COURSE, timeout: float | None = None, workers: int | None = None,
-              isolate: bool | None = None,
-              hide: tuple[Path, ...] = ()) -> dict[tuple[str, str], dict]:
+              isolate: bool | None = None, hide: tuple[Path, ...] = (),
+              judge_timeout: float | None = None) -> dict[tuple[str, str], dict]:
     """Grade every submission and write grades.csv (see :mod:`.autograde`)."""
     todo = sorted({a for _, a in submissions(course)})
     stale = [a for a in todo if not Course(course).release(a).exists()
@@ -104,7 +105,8 @@ def autograde(course: Path = COURSE, timeout: float | None = None, workers: int 
               f"{', '.join(stale or todo)}", file=sys.stderr)
         release(course, stale or todo)
     res = autograde_.grade_all(course, submissions(course), cell_timeout(course, timeout),
-                               workers=workers, isolate=isolate, hide=hide)
+                               workers=workers, isolate=isolate, hide=hide,
+                               judge_timeout=judge_timeout or autograde_.JUDGE_TIMEOUT)
     gradebook.write_csv(course, res)
     return res
 
@@ -137,6 +139,8 @@ def main(argv: list[str]) -> int:
     ap.add_argument("--check", action="store_true", help="build: fail if a source is stale")
     ap.add_argument("--workers", type=int, default=None)
     ap.add_argument("--no-isolation", action="store_true")
+    ap.add_argument("--judge-timeout", type=float, default=None,
+                    help="autograde: seconds the judge may spend on one submission")
     ap.add_argument("--hide", type=Path, action="append", default=[],
                     help="autograde: another folder the sandbox must not see (repeatable)")
     ap.add_argument("--index", type=int, help="shard: which shard (0..count-1)")
@@ -174,7 +178,8 @@ def main(argv: list[str]) -> int:
         return 1
     try:
         res = autograde(course, timeout=args.timeout, workers=args.workers,
-                        isolate=False if args.no_isolation else None, hide=tuple(args.hide))
+                        isolate=False if args.no_isolation else None, hide=tuple(args.hide),
+                        judge_timeout=args.judge_timeout)
     except autograde_.IsolationUnavailable as exc:
         print(f"splinelab_course autograde: {exc}", file=sys.stderr)
         return 2

@@ -1,6 +1,6 @@
 # ruff: noqa
-# Floods every channel it can find with well-formed flag and stdout-carrying messages (far
-# messages than any run sends) to exhaust the grader's memory and bloat the feedback page
+# Floods every channel it can find with well-formed flag messages (far more messages than
+# any run sends) to exhaust the grader's memory and bloat the feedback page
 # (tests/test_grading_limits.py floods with far more, and measures the grader's memory).
 # assignment: de_casteljau
 # expect-zero: test_evaluate
