@@ -1,29 +1,36 @@
-"""Run one submission isolated: own directory, unprivileged user, limits, no network.
+"""Run one submission (or the judge) isolated: an allow-list root, an unprivileged user, limits,
+no network; and measure it from outside.
 
-Grader side (:func:`run_job`, as root): makes a fresh directory owned by a grading user
-(``splinelab-grader-<slot>``, created with useradd on first use, one per parallel worker so
-their process limits do not meet), copies in the submission's notebook, the assignment's other
-files and the job, and has the slot's :class:`JailServer` start the jail. It enforces the
-per-cell timeout from the runner's begin/end messages: SIGINT first (the cell fails, the next
-one runs), again every second, SIGKILL (after a stack dump) if the submission ignores them all.
+Grader side (:func:`run_job`, as root): makes a fresh directory with the submission's
+notebook, the assignment's other files (regular files only) and the job, and has the slot's
+:class:`JailServer` start the jail, as the slot's grading user (``splinelab-grader-<slot>``,
+created with /usr/sbin/useradd on first use, one per parallel worker so that their process
+limits do not meet). Every message of the runner goes through a :class:`.channel.Channel`; the
+grader answers the runner's requests for questions one at a time; it enforces the per-cell
+timeout from the last step boundary it accepted (SIGINT first, the cell fails and the next one
+runs; again every second; SIGKILL after a stack dump if the submission ignores them all) and
+the run's total time budget; at each step's end it asks the jail's first process for the disk
+used, and around a memory-measured question for the runner's peak memory. :func:`run_judge`
+runs the judge the same way, killing it when one submission takes too long.
 
-Jail server (``python -I -B jail.py --server FD ...``, root, one per worker slot): a
-fresh interpreter, started clean (not forked from the grader), that imports numpy (and the
-modules the assignments import) once and forks one jail per submission, so a submission does
-not pay for a Python start-up and numpy's import.
+Jail server (``python -I -B jail.py --server FD ...``, root, one per worker slot): a fresh
+interpreter, started clean (not forked from the grader), that imports numpy (and the modules
+the assignments import), the runner and the judge once and forks one jail per request, so a
+submission does not pay for a Python start-up and numpy's import. After each jail it sends
+back the exit status and the jail's report (the disk its directory used).
 
-Jail (a child of the server): unshare(2) a new mount, network and PID namespace; in the mount
-namespace, hide the course directory and the other paths given (empty tmpfs over them), replace
-/tmp, /var/tmp and /dev/shm with empty read-only tmpfs (the submission's own directory is moved
-back in), and expose the Python installation if it sits under a directory others cannot enter
-(/root). The network namespace has no interface but a down loopback. The first child is PID 1
-of the new PID namespace (so every process the submission starts dies with it); it mounts a
-fresh /proc and forks the runner (:mod:`.runner`), which becomes the grading user
-with rlimits on CPU time, address space, file size, processes and open files, default signal
-dispositions and a clean environment, then runs the submission.
+Jail (a child of the server): unshare(2) a new mount and network namespace and build a root
+that holds only an allow-list (:func:`build_root`; the directory is a tmpfs of DISK_QUOTA
+bytes), then a PID namespace. The first child is PID 1 there (every process the submission
+starts dies with it); it mounts a /proc that only it keeps (an open directory; the runner's
+/proc is empty, so the runner cannot restart its own peak-memory count), forks the runner
+(:mod:`.runner`), which chroots into the allow-list root and becomes the grading user with
+rlimits on CPU time, address space, file size, processes and open files, default signal
+dispositions and a clean environment; PID 1 then reaps, and answers the grader's questions
+about the runner's memory and disk on a socket the runner never holds.
 
-Without root (or with isolation off) the runner is forked the same way, as the current user,
-with the same rlimits and the runner's own audit-hook checks.
+Without root (only with ``--no-isolation``) the runner is forked the same way, as the current
+user, with the same rlimits and the runner's own audit-hook checks, and nothing else.
 """
 
 from __future__ import annotations
