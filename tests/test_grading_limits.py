@@ -28,7 +28,7 @@ if not jail.isolation_available():
     pytest.skip("graded with the isolation on: needs root (useradd, unshare, mount)",
                 allow_module_level=True)
 
-FLOOD_MB = 300  # what the flooding submission writes to the grader
+FLOOD_MB = 500  # what the flooding submission writes to the grader (its own peak: ~140 MiB)
 
 
 def header(**meta) -> str:

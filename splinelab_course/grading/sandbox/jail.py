@@ -296,7 +296,9 @@ def run_job(job: dict, questions: list[list[dict]], files: dict[str, Path], work
             status = f"ended early (exit status {exit_msg['exit']})"
         events = list(channel.events)
     size = out_path.stat().st_size
-    stdout = out_path.read_bytes()[-4000:].decode(errors="replace")
+    with open(out_path, "rb") as f:  # (its last 4000 bytes: the file may hold 16 MiB)
+        f.seek(max(0, size - 4000))
+        stdout = f.read().decode(errors="replace")
     return {"events": events, "status": status, "stdout": stdout, "killed_step": killed_step,
             "output_limit_hit": size >= LIMITS["RLIMIT_FSIZE"] - 1 and not state["out_full"],
             "elapsed": time.monotonic() - start, "forged": channel.forged}
