@@ -11,10 +11,14 @@
 ``--course DIR`` works on another course directory (tests grade a temporary copy);
 ``shard`` and ``merge`` split a big batch over several machines (Kubernetes Jobs,
 deploy/grading-job.yaml) and bring the results back (:mod:`.shards`);
-``--timeout S`` overrides the per-cell timeout of nbgrader_config.py; ``--workers N`` grades N
-submissions at a time; ``--no-isolation`` runs submissions as the current user (for a machine
-where the grader is not root; the checks stay in a separate process, but nothing stops a
-submission from reading files).
+``--timeout S`` overrides the per-cell timeout of nbgrader_config.py (``--judge-timeout S``
+the judge's 60 s per submission); ``--workers N`` grades N
+submissions at a time. Without the sandbox (not root, no ``/usr/sbin/useradd``, no
+namespaces) ``autograde`` refuses to grade unless ``--no-isolation`` is given: then submissions
+run as the current user, the checks stay in a separate process, but nothing stops a
+submission from reading or writing files (every grading.json says which it was). autograde
+names every folder under submitted/ it skips, and why; with nothing to grade (or feedback with
+nothing graded) it says so and exits with status 1.
 
 Source format: a jupytext percent file (see :mod:`splinelab_course.notebooks`) whose cell
 headers carry nbgrader's own cell metadata, for example::
@@ -24,9 +28,10 @@ headers carry nbgrader's own cell metadata, for example::
 
 How a submission is graded (:mod:`.autograde`; exercises/README.md for authors): the student's
 code runs isolated in a sandbox that only records its answers to the hidden questions
-(:mod:`.sandbox`); the instructor's test cells then judge those answers in a clean process that
-runs no student code (:mod:`.judge`). Scores go into nbgrader's gradebook and grades.csv, with a
-``flags`` column naming every tampering detected.
+(:mod:`.sandbox`); the instructor's test cells then judge those answers, as strict data, in a
+sandbox of their own that runs no student code (:mod:`.judge`). Scores go into nbgrader's
+gradebook and grades.csv, with a ``flags`` column naming every tampering detected and a
+``reason`` column for a submission that could not be graded.
 """
 
 from __future__ import annotations
@@ -53,6 +58,32 @@ def submissions(course: Path = COURSE) -> list[tuple[str, str]]:
                   if d.is_dir() and d.name in known)
 
 
+def skipped(course: Path = COURSE) -> list[tuple[str, str]]:
+    """(path under submitted/, why) for everything there that is not graded: a file or a
+    folder outside submitted/<student>/<assignment>/<assignment>.ipynb, a folder that names no
+    assignment (with the closest name), a folder without its notebook (with what it holds)."""
+    import difflib
+
+    known = set(Course(course).assignments())
+    root, out = course / "submitted", []
+    for student in sorted(root.iterdir()) if root.is_dir() else []:
+        if not student.is_dir():
+            out.append((student.name, "not a folder submitted/<student>/"))
+            continue
+        for d in sorted(student.iterdir()):
+            rel = f"{student.name}/{d.name}"
+            if not d.is_dir():
+                out.append((rel, "a file where submitted/<student>/<assignment>/ is expected"))
+            elif d.name not in known:
+                near = difflib.get_close_matches(d.name, known, n=1)
+                out.append((rel, "no assignment of that name" +
+                            (f" (did you mean {near[0]}?)" if near else "")))
+            elif not (d / f"{d.name}.ipynb").exists():
+                held = ", ".join(sorted(p.name for p in d.glob("*.ipynb"))) or "no notebook"
+                out.append((rel, f"no {d.name}.ipynb in it ({held})"))
+    return out
+
+
 def cell_timeout(course: Path, timeout: float | None = None) -> float:
     """The per-cell timeout: the argument, else nbgrader_config.py's c.Execute.timeout."""
     if timeout is not None:
@@ -62,17 +93,20 @@ def cell_timeout(course: Path, timeout: float | None = None) -> float:
 
 
 def autograde(course: Path = COURSE, timeout: float | None = None, workers: int | None = None,
-              isolate: bool | None = None,
-              hide: tuple[Path, ...] = ()) -> dict[tuple[str, str], dict]:
+              isolate: bool | None = None, hide: tuple[Path, ...] = (),
+              judge_timeout: float | None = None) -> dict[tuple[str, str], dict]:
     """Grade every submission and write grades.csv (see :mod:`.autograde`)."""
     todo = sorted({a for _, a in submissions(course)})
     stale = [a for a in todo if not Course(course).release(a).exists()
              or Course(course).release(a).stat().st_mtime
              < Course(course).source(a).stat().st_mtime]
     if stale or not (course / "gradebook.db").exists():
+        print(f"releasing first (not released, or older than the source): "
+              f"{', '.join(stale or todo)}", file=sys.stderr)
         release(course, stale or todo)
     res = autograde_.grade_all(course, submissions(course), cell_timeout(course, timeout),
-                               workers=workers, isolate=isolate, hide=hide)
+                               workers=workers, isolate=isolate, hide=hide,
+                               judge_timeout=judge_timeout or autograde_.JUDGE_TIMEOUT)
     gradebook.write_csv(course, res)
     return res
 
@@ -105,6 +139,8 @@ def main(argv: list[str]) -> int:
     ap.add_argument("--check", action="store_true", help="build: fail if a source is stale")
     ap.add_argument("--workers", type=int, default=None)
     ap.add_argument("--no-isolation", action="store_true")
+    ap.add_argument("--judge-timeout", type=float, default=None,
+                    help="autograde: seconds the judge may spend on one submission")
     ap.add_argument("--hide", type=Path, action="append", default=[],
                     help="autograde: another folder the sandbox must not see (repeatable)")
     ap.add_argument("--index", type=int, help="shard: which shard (0..count-1)")
@@ -126,11 +162,27 @@ def main(argv: list[str]) -> int:
             print(p.relative_to(course))
         return 0
     if args.command == "feedback":
-        for p in feedback.write_all(course):
+        pages = feedback.write_all(course)
+        for p in pages:
             print(p.relative_to(course))
+        if not pages:
+            print(f"nothing to feed back: no graded submissions in {course / 'autograded'} "
+                  "(run autograde first)", file=sys.stderr)
+            return 1
         return 0
-    res = autograde(course, timeout=args.timeout, workers=args.workers,
-                    isolate=False if args.no_isolation else None, hide=tuple(args.hide))
+    for rel, why in skipped(course):
+        print(f"skipped submitted/{rel}: {why}", file=sys.stderr)
+    if not submissions(course):
+        print(f"no submissions to grade in {course / 'submitted'} (expected "
+              "submitted/<student>/<assignment>/<assignment>.ipynb)", file=sys.stderr)
+        return 1
+    try:
+        res = autograde(course, timeout=args.timeout, workers=args.workers,
+                        isolate=False if args.no_isolation else None, hide=tuple(args.hide),
+                        judge_timeout=args.judge_timeout)
+    except autograde_.IsolationUnavailable as exc:
+        print(f"splinelab_course autograde: {exc}", file=sys.stderr)
+        return 2
     for (student, a), r in sorted(res.items()):
         flags = sum(len(v) for v in r["flags"].values())
         print(f"{student:20s} {a:20s} {r['score']:g}/{r['max_score']:g} {r['status']}"
