@@ -70,6 +70,7 @@ $(HUB_VENV)/.stamp: pyproject.toml $(shell find splinelab -name '*.py') | $(UV)
 	$(UV) venv -q --allow-existing --python $(HUB_PYTHON) $(HUB_VENV)
 	$(UV) pip install -q --compile-bytecode --python $(HUB_VENV)/bin/python \
 		--reinstall-package splinelab ".[lab,hub]"
+	find $(HUB_VENV) -maxdepth 1 -name .lock -exec chmod 0644 {} +  # uv makes it 0666
 	touch $@
 
 $(CHP): hub/package.json

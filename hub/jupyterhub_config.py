@@ -12,10 +12,11 @@ import sys
 from pathlib import Path
 
 from jupyterhub.spawner import LocalProcessSpawner
-from traitlets import Integer, Tuple, Unicode
+from traitlets import Integer, List, Tuple, Unicode
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 import limits  # noqa: E402  (hub/limits.py: per-user cgroups)
+import private_view  # noqa: E402  (hub/private_view.py: hidepid, the checkout hidden)
 
 c = get_config()  # noqa: F821  (provided by traitlets when JupyterHub loads this file)
 
@@ -60,11 +61,16 @@ class PortRangeSpawner(LocalProcessSpawner):
 
 
 class LimitedSpawner(PortRangeSpawner):
-    """PortRangeSpawner that enforces mem_limit and cpu_limit: each user's server and its
-    kernels run in one cgroup of their own (hub/limits.py), which the server joins between
-    fork and exec. Where no cgroup can be made the server starts unlimited, with a warning."""
+    """PortRangeSpawner that enforces mem_limit, cpu_limit and pids_limit: each user's server
+    and its kernels run in one cgroup of their own (hub/limits.py), which the server joins
+    between fork and exec. Where no cgroup can be made the server starts unlimited, with a
+    warning. Then, still root, the server enters its private view of the machine
+    (hub/private_view.py: /proc with hidepid=2, the course's checkout hidden); a server that
+    cannot have it does not start."""
 
     cgroup_group = Unicode("splinelab-hub").tag(config=True)
+    pids_limit = Integer(0).tag(config=True)
+    hide_paths = List(Unicode()).tag(config=True)
     cgroup_record = Unicode("").tag(config=True)  # file listing every cgroup made (for down)
     _cgroups: list = []
 
@@ -73,7 +79,7 @@ class LimitedSpawner(PortRangeSpawner):
         if self.mem_limit or self.cpu_limit:
             try:
                 self._cgroups = limits.create(self.user.name, self.mem_limit, self.cpu_limit,
-                                              self.cgroup_group)
+                                              self.cgroup_group, pids=self.pids_limit)
             except OSError as exc:
                 self.log.warning("no per-user limits for %s (cgroups: %s)", self.user.name, exc)
             if self._cgroups and self.cgroup_record:
@@ -83,10 +89,11 @@ class LimitedSpawner(PortRangeSpawner):
 
     def make_preexec_fn(self, name):
         drop_privileges = super().make_preexec_fn(name)
-        dirs = list(self._cgroups)
+        dirs, hide = list(self._cgroups), list(self.hide_paths)
 
         def preexec():
-            limits.join(dirs)  # still root here: join the cgroup, then become the user
+            limits.join(dirs)  # still root here: join the cgroup, see less, become the user
+            private_view.enter(hide)
             drop_privileges()
 
         return preexec
@@ -104,6 +111,8 @@ def role_environment(spawner):
         "JUPYTER_CONFIG_PATH": str(ROOT / "etc" / role),
         "PATH": f"{VENV / 'bin'}:/usr/local/bin:/usr/bin:/bin",
     })
+    if role == "instructor":  # hub/formgrader_guard.py, installed there by slhub.py up
+        spawner.environment["PYTHONPATH"] = str(ROOT / "etc" / role / "python")
 
 
 # --- network: everything on 127.0.0.1 in the project's port range (local demo: put a TLS
@@ -146,3 +155,7 @@ c.Spawner.http_timeout = 90
 # here and by Kubernetes in deploy/z2jh-values.yaml (the same numbers)
 c.Spawner.mem_limit = site.get("mem_limit", "1G")
 c.Spawner.cpu_limit = float(site.get("cpu_limit", 1.0))
+c.LimitedSpawner.pids_limit = int(site.get("pids_limit", 256))
+# what no user's server sees: the checkout this hub runs from (exercises/source: solutions and
+# hidden tests) and, for a git worktree, its main checkout
+c.LimitedSpawner.hide_paths = private_view.checkouts(str(Path(__file__).resolve().parents[1]))

@@ -7,14 +7,18 @@ just passes them to the server as ``MEM_LIMIT``/``CPU_LIMIT``. The hub's spawner
 makes the cgroup ``<hub's own cgroup>/<group>/<user>`` with
 
 - cgroup v2 (the unified hierarchy, where it has the memory controller): ``memory.max`` = the
-  limit, ``memory.swap.max`` = 0, ``cpu.max`` = "quota period" with quota = cpu_limit · period;
+  limit, ``memory.swap.max`` = 0, ``cpu.max`` = "quota period" with quota = cpu_limit · period,
+  ``pids.max`` = the process limit;
 - cgroup v1: ``memory.limit_in_bytes`` (and ``memory.memsw.limit_in_bytes``, so swap does not
-  stretch it) and ``cpu.cfs_quota_us`` / ``cpu.cfs_period_us``;
+  stretch it), ``cpu.cfs_quota_us`` / ``cpu.cfs_period_us`` and the pids hierarchy's
+  ``pids.max``;
 
 and the server's process joins it between fork and exec (:func:`join`), so the server and every
 kernel it starts share one budget: a kernel that allocates beyond it is killed by the kernel's
-OOM killer, and the server restarts it. Nested below the hub's own cgroup, the limits of
-whatever runs the hub (a systemd unit, a container) still hold above them.
+OOM killer, and the server restarts it; a fork bomb stops at ``pids.max`` (processes and
+threads together: fork fails with EAGAIN) instead of exhausting the machine's pids. Nested
+below the hub's own cgroup, the limits of whatever runs the hub (a systemd unit, a container)
+still hold above them.
 
 Not per process: RLIMIT_AS (address space) would be per process, so a student with three
 kernels could use three times the limit, and a kernel's mapped-but-unused virtual memory
@@ -34,7 +38,7 @@ def own_cgroups(root: Path = CGROUP_ROOT, proc_cgroup: str = "/proc/self/cgroup"
                 ) -> dict[str, Path]:
     """Where this process sits, per controller: {"v2": dir} on a unified hierarchy with the
     memory controller, else {"memory": dir, "cpu": dir} for the v1 controllers that are
-    mounted; {} when neither can be used."""
+    mounted (and "pids" where that one is); {} when neither can be used."""
     lines = [ln.split(":", 2) for ln in Path(proc_cgroup).read_text().splitlines() if ln]
     unified = next((path for hid, ctl, path in lines if hid == "0" and ctl == ""), None)
     if unified is not None and "memory" in _read(root / "cgroup.controllers").split():
@@ -42,7 +46,7 @@ def own_cgroups(root: Path = CGROUP_ROOT, proc_cgroup: str = "/proc/self/cgroup"
     out = {}
     for _, ctl, path in lines:
         for name in ctl.split(","):
-            if name in ("memory", "cpu") and (root / name).is_dir():
+            if name in ("memory", "cpu", "pids") and (root / name).is_dir():
                 out[name] = root / name / path.lstrip("/")
     return out
 
@@ -59,7 +63,7 @@ def _write(path: Path, value) -> None:
 
 
 def create(user: str, mem_bytes: int | None, cpu: float | None, group: str,
-           bases: dict[str, Path] | None = None) -> list[Path]:
+           bases: dict[str, Path] | None = None, pids: int | None = None) -> list[Path]:
     """Make (or reuse) the user's cgroup(s) below ``bases`` (default: this process's own) with
     the limits; return the directories (write a pid into their ``cgroup.procs`` to join).
     Raises OSError where cgroups cannot be made (no permission, no controller)."""
@@ -70,8 +74,8 @@ def create(user: str, mem_bytes: int | None, cpu: float | None, group: str,
     if "v2" in bases:
         parent = bases["v2"] / group
         parent.mkdir(exist_ok=True)
-        for p in (bases["v2"], parent):  # let the children have memory and cpu controllers
-            wanted = {"memory", "cpu"} & set(_read(p / "cgroup.controllers").split())
+        for p in (bases["v2"], parent):  # let the children have these controllers
+            wanted = {"memory", "cpu", "pids"} & set(_read(p / "cgroup.controllers").split())
             _write(p / "cgroup.subtree_control", " ".join(f"+{c}" for c in sorted(wanted)))
         d = parent / user
         d.mkdir(exist_ok=True)
@@ -81,6 +85,8 @@ def create(user: str, mem_bytes: int | None, cpu: float | None, group: str,
                 _write(d / "memory.swap.max", 0)
         if cpu:
             _write(d / "cpu.max", f"{int(cpu * CFS_PERIOD_US)} {CFS_PERIOD_US}")
+        if pids:
+            _write(d / "pids.max", int(pids))
         return [d]
     if "memory" in bases:
         d = bases["memory"] / group / user
@@ -98,6 +104,11 @@ def create(user: str, mem_bytes: int | None, cpu: float | None, group: str,
         d.mkdir(parents=True, exist_ok=True)
         _write(d / "cpu.cfs_period_us", CFS_PERIOD_US)
         _write(d / "cpu.cfs_quota_us", int(cpu * CFS_PERIOD_US))
+        made.append(d)
+    if "pids" in bases and pids:
+        d = bases["pids"] / group / user
+        d.mkdir(parents=True, exist_ok=True)
+        _write(d / "pids.max", int(pids))
         made.append(d)
     return made
 

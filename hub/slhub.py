@@ -3,19 +3,24 @@
     python hub/slhub.py up     [--root DIR] [--prefix P] [--students N] [--venv DIR]
     python hub/slhub.py serve  [--root DIR]           # up must have run; foreground hub
     python hub/slhub.py down   [--root DIR]           # stop everything, remove users and DIR
-    python hub/slhub.py grade  [--root DIR]           # autograde the instructor's course
+    python hub/slhub.py grade  [--root DIR] [A...]    # collect, autograde (sandboxed), feed back
     python hub/slhub.py config --etc DIR --exchange PATH --course-dir PATH   # role config only
     python hub/slhub.py lessons --out DIR              # the student edition of the lessons
 
 ``up`` creates real Unix users ``<prefix>instructor`` and ``<prefix>student1..N`` (home 0700,
-own group), gives each a generated password (written once to ``DIR/passwords.txt``, mode 0640,
-owner root, group the instructor's, so only root and the instructor read it), copies the
+own group), gives each a generated password (written to ``DIR/passwords.txt``, mode 0600,
+root's: root hands the passwords out), copies the
 lessons (student edition, scripts/editions.py) into every home (``~/lessons``, the student's
 own writable copy; a read-only master stays in ``DIR/lessons``; fetched assignments land in
 ``~/exercises/<assignment>/`` beside them, as in the student's ``make lab``), the course
-(``exercises/`` without generated files) into ``~instructor/splinelab``, and makes the nbgrader
-exchange ``DIR/exchange`` with the mode nbgrader requires (0777; nbgrader itself creates the
-course's outbound 0755, inbound 2733 and feedback 0711 below it). The single-user servers run
+(``exercises/`` without generated files) into ``~instructor/splinelab`` and, root's own, into
+``DIR/grading`` (the copy the grader grades: its sources and nbgrader_config.py are root's, so
+grading as root runs nothing the instructor wrote), and makes the nbgrader exchange
+``DIR/exchange`` with its course folders, owners and modes (hub/exchange.py). ``grade``
+collects (hub/exchange.py: only real submissions by their own student, only regular files),
+autogrades in the grader's sandbox (refusing to grade where the sandbox is unavailable),
+writes the feedback pages and releases them, and hands the results to the instructor. The
+single-user servers run
 from ``--venv`` (an environment with ``splinelab[lab,hub]`` installed, not editable, so nothing
 of the checkout, in particular not ``exercises/source``, has to be readable by students). Role
 configuration lives in ``DIR/etc/student`` and ``DIR/etc/instructor`` (``JUPYTER_CONFIG_PATH``
@@ -23,8 +28,9 @@ of the servers), the course's ``etc/<role>`` plus the exchange: students' Jupyte
 assignment list only; the instructor also gets the formgrader, the course list and the
 create-assignment tool.
 
-Everything ``up`` made is recorded in ``DIR/site.json``; ``down`` reads it, stops every process
-of those users (by pid), deletes the users with their homes and removes ``DIR``.
+Everything ``up`` made is recorded in ``DIR/site.json``; ``down`` reads it, stops the hub and
+its proxy (their pid files in ``DIR/state``) and every process of those users (by pid),
+removes their cgroups, deletes the users with their homes and removes ``DIR``.
 """
 
 from __future__ import annotations
@@ -44,10 +50,14 @@ from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
 REPO = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(REPO / "hub"))
+import exchange  # noqa: E402  (hub/exchange.py: the exchange's layout, collector, feedback)
+
 DEFAULT_ROOT = Path("/srv/splinelab-hub")
 DEFAULT_VENV = "/opt/splinelab-hub/venv"  # outside ROOT: down() keeps it for the next up()
 COURSE_ID = "splinelab"
 COURSE_FILES = ["src", "source", "nbgrader_config.py", "README.md"]
+GUARD_EXTENSION = "slhub_formgrader_guard"  # hub/formgrader_guard.py in the instructor's server
 STUDENT_WORK = "exercises"  # ~/exercises/<assignment>/: where students' fetched work lands
 # kernels idle this long are shut down; a server with no activity this long exits (its user
 # starts it again from the hub); the hub's own culler does the same on Kubernetes
@@ -71,6 +81,7 @@ class Site:
     spawn_ports: tuple[int, int] = (9210, 9249)
     mem_limit: str = "1G"          # per user: server and kernels (cgroups, hub/limits.py)
     cpu_limit: float = 1.0
+    pids_limit: int = 256          # per user: processes and threads (cgroup pids.max)
 
     @property
     def instructor(self) -> str:
@@ -97,6 +108,11 @@ class Site:
 
     def course_dir(self) -> Path:
         return home(self.instructor) / COURSE_ID
+
+    @property
+    def grading_dir(self) -> Path:
+        """root's copy of the course that ``grade`` grades (0700)."""
+        return self.path("grading")
 
     def save(self) -> None:
         self.path("site.json").write_text(json.dumps(asdict(self), indent=1))
@@ -141,11 +157,10 @@ def read_passwords(site: Site) -> dict[str, str]:
 def write_passwords(site: Site, passwords: dict[str, str]) -> None:
     f = site.passwords_file
     f.touch(mode=0o600)
-    os.chmod(f, 0o600)  # restrict before the secrets go in
+    os.chown(f, 0, 0)
+    os.chmod(f, 0o600)  # restrict before the secrets go in; root's alone
     f.write_text("# user:password (generated by hub/slhub.py up; change with passwd)\n"
                  + "".join(f"{u}:{passwords[u]}\n" for u in site.users))
-    os.chown(f, 0, grp.getgrnam(site.instructor).gr_gid)
-    os.chmod(f, 0o640)
 
 
 def create_user(name: str) -> None:
@@ -166,6 +181,8 @@ def nbgrader_config(exchange: str, course_dir: str | None) -> str:
              f"c.Exchange.root = {exchange!r}"]
     if course_dir:  # the instructor's formgrader finds the course here
         lines.append(f"c.CourseDirectory.root = {course_dir!r}")
+        # the exchange's course folder is root's (hub/exchange.py): nbgrader then accepts it
+        lines.append("c.CourseDirectory.groupshared = True")
     else:  # evaluated by each student's own process: their home
         lines.append(f"c.Exchange.assignment_dir = os.path.expanduser({'~/' + STUDENT_WORK!r})")
     return "\n".join(lines) + "\n"
@@ -188,6 +205,11 @@ def write_role_config(etc: Path, role: str, exchange: str, course_dir: str) -> P
     culling = {"ServerApp": {"shutdown_no_activity_timeout": SERVER_IDLE_S},
                "MappingKernelManager": {"cull_idle_timeout": KERNEL_IDLE_S,
                                         "cull_interval": 300}}
+    if instructor:  # the formgrader's collect/autograde/feedback go through slhub.py grade
+        (etc / "python").mkdir(exist_ok=True)
+        shutil.copy2(REPO / "hub" / "formgrader_guard.py",
+                     etc / "python" / f"{GUARD_EXTENSION}.py")
+        culling["ServerApp"]["jpserver_extensions"] = {GUARD_EXTENSION: True}
     (etc / "jupyter_server_config.d").mkdir(exist_ok=True)
     (etc / "jupyter_server_config.d" / "splinelab-hub.json").write_text(
         json.dumps(culling, indent=1))
@@ -251,9 +273,9 @@ def up(site: Site, n_students: int = 2) -> Site:
             run("chpasswd", input=f"{name}:{passwords[name]}\n")
     write_passwords(site, passwords)
 
-    # the nbgrader exchange: world-writable, exactly 0777 as nbgrader checks
-    site.exchange.mkdir(exist_ok=True)
-    os.chmod(site.exchange, 0o777)
+    # the nbgrader exchange and the course's folders, before any student can make them
+    ipw = pwd.getpwnam(site.instructor)
+    exchange.make_layout(site.exchange, COURSE_ID, ipw.pw_uid, ipw.pw_gid)
 
     # where students' fetched assignments land (nbgrader needs the folder to exist)
     for name in site.students:
@@ -283,6 +305,7 @@ def up(site: Site, n_students: int = 2) -> Site:
             src = REPO / "exercises" / item
             (shutil.copytree if src.is_dir() else shutil.copy2)(src, course / item)
         chown_tree(course, site.instructor)
+    install_grading_course(site)
 
     for role in ("student", "instructor"):
         write_role_config(site.path("etc"), role, str(site.exchange), str(site.course_dir()))
@@ -292,6 +315,24 @@ def up(site: Site, n_students: int = 2) -> Site:
     os.chmod(state, 0o700)
     site.save()
     return site
+
+
+def install_grading_course(site: Site) -> Path:
+    """root's copy of the course (sources, tests, nbgrader_config.py from the checkout), the
+    one ``grade`` grades: the instructor's copy in their home is theirs to change, and grading
+    runs as root, so it must not read the instructor's files as code or configuration."""
+    course = site.grading_dir
+    course.mkdir(mode=0o700, exist_ok=True)
+    os.chmod(course, 0o700)
+    for item in COURSE_FILES:
+        src, dst = REPO / "exercises" / item, course / item
+        if dst.is_dir():
+            shutil.rmtree(dst)
+        (shutil.copytree if src.is_dir() else shutil.copy2)(src, dst)
+    for p in [course, *course.rglob("*")]:
+        os.lchown(p, 0, 0)
+    site.path("etc", "grader").mkdir(parents=True, exist_ok=True)
+    return course
 
 
 # ------------------------------------------------------------------------------------ down
@@ -335,9 +376,58 @@ def remove_cgroups(site: Site) -> list[str]:
     return [str(d) for d in limits.remove([*made, *parents])]
 
 
+HUB_PID_FILES = {"jupyterhub.pid": "jupyterhub", "jupyterhub-proxy.pid": "configurable-http-proxy"}
+
+
+def alive(pid: int) -> bool:
+    """Whether pid runs (a zombie, waiting for its parent to reap it, does not)."""
+    try:
+        state = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()[0]
+    except (OSError, IndexError):
+        return False
+    return state not in ("Z", "X")
+
+
+def hub_pids(site: Site) -> list[int]:
+    """The hub's and its proxy's pids from their pid files in state/, where the process
+    still runs that command (a recycled pid is left alone)."""
+    out = []
+    for name, command in HUB_PID_FILES.items():
+        try:
+            pid = int(site.path("state", name).read_text().split()[0])
+            cmdline = Path(f"/proc/{pid}/cmdline").read_bytes()
+        except (OSError, ValueError, IndexError):
+            continue
+        if command.encode() in cmdline and alive(pid):
+            out.append(pid)
+    return out
+
+
+def stop_pids(pids: list[int], grace: float = 15.0) -> list[int]:
+    """SIGTERM these processes, SIGKILL those left after ``grace`` s; the ones that survive."""
+    for sig, wait in ((signal.SIGTERM, grace), (signal.SIGKILL, 5.0)):
+        for pid in pids:
+            try:
+                os.kill(pid, sig)
+            except ProcessLookupError:
+                pass
+        deadline = time.monotonic() + wait
+        while any(map(alive, pids)) and time.monotonic() < deadline:
+            time.sleep(0.1)
+        pids = [p for p in pids if alive(p)]
+        if not pids:
+            break
+    return pids
+
+
 def down(site: Site) -> list[str]:
-    """Undo up(): processes, cgroups, users (with homes and groups), the root directory.
-    Returns the cgroups that could not be removed (none, normally)."""
+    """Undo up(): the hub and its proxy (by their pid files; the hub stops the single-user
+    servers it spawned), every remaining process of the hub's users, cgroups, users (with
+    homes and groups), the root directory. Returns the cgroups that could not be removed
+    (none, normally)."""
+    hub = hub_pids(site)
+    stop_pids(hub[:1])  # the hub first: it stops its servers, then its proxy
+    stop_pids(hub_pids(site))
     stop_processes(site.users)
     left = remove_cgroups(site)
     for name in site.users:
@@ -354,34 +444,139 @@ def down(site: Site) -> list[str]:
 
 
 # ----------------------------------------------------------------------------------- grade
-def grading_isolates(site: Site) -> bool:
-    """Whether scripts/grading.py runs each submission isolated when started as root."""
-    res = subprocess.run([f"{site.venv}/bin/python", str(REPO / "scripts" / "grading.py"),
-                          "--help"],
-                         capture_output=True, text=True)
-    return "--no-isolation" in res.stdout
+GRADER_PATH = "/usr/local/sbin:/usr/local/bin:/usr/sbin:/usr/bin:/sbin:/bin"
 
 
-def grade(site: Site) -> subprocess.CompletedProcess:
-    """Autograde every collected submission of the instructor's course with
-    scripts/grading.py. With isolation (grading.py as root runs each submission as an
-    unprivileged grading user in its own namespaces) it runs as root and gives the results
-    back to the instructor; a grading.py without isolation runs as the instructor instead,
-    so that student code never runs as root."""
-    course = site.course_dir()
-    cmd = [f"{site.venv}/bin/python", str(REPO / "scripts" / "grading.py"), "autograde",
-           "--course", str(course)]
-    env = {"PATH": f"{site.venv}/bin:/usr/bin:/bin", "HOME": str(home(site.instructor)),
-           "JUPYTER_CONFIG_PATH": str(site.path("etc", "instructor"))}
-    if os.geteuid() == 0 and grading_isolates(site):
-        res = subprocess.run(cmd, cwd=course, env={**env, "HOME": "/root"},
-                             capture_output=True, text=True)
-        chown_tree(course, site.instructor)
-    else:
-        res = subprocess.run(["runuser", "-u", site.instructor, "--", "env",
-                              *[f"{k}={v}" for k, v in env.items()], *cmd],
-                             cwd=course, capture_output=True, text=True)
-    return res
+def grader_command(site: Site, *args: str) -> list[str]:
+    """The course's grader (its console entry once the course package exists)."""
+    python = f"{site.venv}/bin/python"
+    if (REPO / "splinelab_course" / "__main__.py").exists():
+        return [python, "-m", "splinelab_course", *args]
+    return [python, str(REPO / "scripts" / "grading.py"), *args]
+
+
+def grader_env(site: Site) -> dict[str, str]:
+    """Root's environment for the grader: sbin on PATH (the sandbox creates its users with
+    useradd), configuration only from root's places (no instructor file is read)."""
+    return {"PATH": f"{site.venv}/bin:{GRADER_PATH}", "HOME": "/root", "LANG": "C.UTF-8",
+            "PYTHONPATH": str(REPO), "JUPYTER_CONFIG_PATH": str(site.path("etc", "grader")),
+            "JUPYTER_CONFIG_DIR": str(site.path("etc", "grader")),
+            "JUPYTER_DATA_DIR": str(site.path("state", "grader-data"))}
+
+
+def sandbox_problem(env: dict[str, str]) -> str | None:
+    """Why the grader's sandbox cannot run here (None: it can): it needs root, useradd and
+    new mount, network and PID namespaces."""
+    if os.geteuid() != 0:
+        return "not root"
+    if shutil.which("useradd", path=env["PATH"]) is None:
+        return f"no useradd on {env['PATH']}"
+    res = subprocess.run(["unshare", "--mount", "--net", "--pid", "--fork", "true"],
+                         capture_output=True, text=True, env=env)
+    if res.returncode != 0:
+        return f"no namespaces: {res.stderr.strip()[-300:]}"
+    return None
+
+
+def untrusted_code(paths: list[Path]) -> list[str]:
+    """Which of these (the grader's code) someone other than root could change."""
+    bad = []
+    for top in paths:
+        for p in [top, *top.parents]:
+            st = p.lstat()
+            if st.st_uid != 0 or st.st_mode & 0o022 and not (p.is_dir() and st.st_mode & 0o1000):
+                bad.append(str(p))
+                break
+    return bad
+
+
+def released_assignments(site: Site) -> list[str]:
+    out = site.exchange / COURSE_ID / "outbound"
+    return sorted(p.name for p in out.iterdir() if p.is_dir()) if out.is_dir() else []
+
+
+def grade(site: Site, assignments: list[str] | None = None) -> subprocess.CompletedProcess:
+    """Collect, autograde, feed back and release, as root, for the released assignments (or
+    those named): hub/exchange.py collects into root's copy of the course, the grader grades
+    it in its sandbox (refused, nothing run, where the sandbox is unavailable; every result
+    must say ``"isolated": true``), the grader's feedback pages are released to the students,
+    and the results (grades.csv, gradebook.db, autograded/, feedback/, collect-report.txt)
+    are copied into the instructor's course as the instructor."""
+    env = grader_env(site)
+    log: list[str] = []
+
+    def done(code: int) -> subprocess.CompletedProcess:
+        return subprocess.CompletedProcess(["slhub.py", "grade"], code, "\n".join(log) + "\n",
+                                           "")
+
+    why = sandbox_problem(env)
+    if why is None:
+        code = REPO / ("splinelab_course" if "-m" in grader_command(site) else "scripts")
+        bad = untrusted_code([code, site.grading_dir])
+        why = f"the grader's files are not root's alone: {bad}" if bad else None
+    if why is not None:
+        log.append(f"slhub.py grade: refused, the grader's sandbox is unavailable ({why}); "
+                   "no submission was run")
+        return done(3)
+    course = site.grading_dir
+    students = {name: pwd.getpwnam(name).pw_uid for name in site.students}
+    collected, refused = {}, []
+    for a in assignments or released_assignments(site):
+        subs, bad = exchange.collect(site.exchange / COURSE_ID, a, students, (f"{a}.ipynb",))
+        exchange.store(subs, course / "submitted")
+        collected.update({(s, a): sub for s, sub in subs.items()})
+        refused += bad
+    report = ["# refused by slhub.py grade (not collected; hub/exchange.py)", *refused]
+    (course / "collect-report.txt").write_text("\n".join(report) + "\n")
+    log += [f"collected {len(collected)} submission(s)",
+            *(f"refused: {r}" for r in refused)]
+    if collected:
+        res = subprocess.run(grader_command(site, "autograde", "--course", str(course)),
+                             cwd=course, env=env, capture_output=True, text=True)
+        log.append(res.stdout + res.stderr)
+        if res.returncode != 0:
+            return done(res.returncode)
+        rows = {k: json.loads((course / "autograded" / k[0] / k[1] / "grading.json")
+                              .read_text()) for k in collected}
+        if not all(r.get("isolated") is True for r in rows.values()):
+            log.append("slhub.py grade: a result was graded without isolation; not released")
+            return done(4)
+        res = subprocess.run(grader_command(site, "feedback", "--course", str(course)),
+                             cwd=course, env=env, capture_output=True, text=True)
+        log.append(res.stdout + res.stderr)
+        if res.returncode != 0:
+            return done(res.returncode)
+        pages = {(s, a): (sub.files["submission_secret.txt"].decode(),
+                          course / "feedback" / s / f"{a}.html")
+                 for (s, a), sub in collected.items()}
+        released = exchange.release_feedback(site.exchange / COURSE_ID, {
+            (s, a): v for (s, a), v in pages.items() if v[1].exists()})
+        log.append(f"released {len(released)} feedback page(s)")
+    hand_to_instructor(site)
+    return done(0)
+
+
+def hand_to_instructor(site: Site) -> None:
+    """Copy the grading's results into the instructor's course, as the instructor (root never
+    writes into a directory the instructor controls)."""
+    course, out = site.grading_dir, site.path("results")
+    if out.exists():
+        shutil.rmtree(out)
+    out.mkdir()
+    for name in ("grades.csv", "gradebook.db", "collect-report.txt", "autograded", "feedback"):
+        src = course / name
+        if src.is_dir():
+            shutil.copytree(src, out / name, symlinks=True,
+                            ignore=shutil.ignore_patterns("vendor"))
+        elif src.exists():
+            shutil.copy2(src, out / name)
+    gid = grp.getgrnam(site.instructor).gr_gid
+    for p in [out, *out.rglob("*")]:
+        os.lchown(p, 0, gid)
+        if not p.is_symlink():
+            os.chmod(p, 0o750 if p.is_dir() else 0o640)
+    run("runuser", "-u", site.instructor, "--", "cp", "-r", "--no-preserve=mode,ownership",
+        f"{out}/.", str(site.course_dir()))
 
 
 # ----------------------------------------------------------------------------------- serve
@@ -412,6 +607,7 @@ def serve(site: Site) -> int:
 def main(argv: list[str]) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("command", choices=["up", "serve", "down", "config", "lessons", "grade"])
+    ap.add_argument("assignments", nargs="*", help="grade: these (default: every released one)")
     ap.add_argument("--root", default=str(DEFAULT_ROOT))
     ap.add_argument("--prefix", default="slhub-")
     ap.add_argument("--students", type=int, default=3)
@@ -452,7 +648,7 @@ def main(argv: list[str]) -> int:
         down(site)
         return 0
     if args.command == "grade":
-        res = grade(site)
+        res = grade(site, args.assignments)
         print(res.stdout, res.stderr, sep="", end="")
         return res.returncode
     return serve(site)

@@ -67,9 +67,17 @@ def open_menu(page, top: str):
     raise TimeoutError(f"the {top} menu does not open")
 
 
-def close_menus(page) -> None:
-    page.keyboard.press("Escape")
-    page.locator(".lm-Menu").first.wait_for(state="hidden", timeout=10_000)
+def close_menus(page, attempts: int = 3) -> None:
+    """Escape until no menu is open (a menu re-rendered while open, e.g. when nbgrader's
+    settings arrive and change an item's visibility, can swallow one Escape)."""
+    for _ in range(attempts):
+        page.keyboard.press("Escape")
+        try:
+            page.locator(".lm-Menu").first.wait_for(state="hidden", timeout=5_000)
+            return
+        except Exception:  # noqa: BLE001 - still open: press again
+            continue
+    raise TimeoutError("the menu does not close")
 
 
 def menu(page, top: str) -> list[str]:
@@ -213,6 +221,5 @@ def view_feedback(page, assignment: str, notebook: str) -> str:
     item.first.wait_for(timeout=60_000)
     item.first.dblclick()
     frame = page.frame_locator(".jp-HTMLViewer:visible iframe").first
-    heading = frame.locator("h4", has_text="Score:").first
-    heading.wait_for(timeout=60_000)
+    frame.locator("#total").first.wait_for(timeout=60_000)  # the grader's page's total
     return frame.locator("body").inner_text()

@@ -28,9 +28,11 @@ def proc_cgroup(tmp_path: Path, text: str) -> str:
 def test_own_cgroups_reads_v1_controllers(tmp_path):
     for ctl in ("memory", "cpu"):
         (tmp_path / ctl).mkdir()
-    text = "4:memory:/jobs/42\n1:cpu,cpuacct:/\n9:name=systemd:/\n0::/\n"
+    (tmp_path / "pids").mkdir()
+    text = "4:memory:/jobs/42\n1:cpu,cpuacct:/\n8:pids:/p\n9:name=systemd:/\n0::/\n"
     got = limits.own_cgroups(tmp_path, proc_cgroup(tmp_path, text))
-    assert got == {"memory": tmp_path / "memory" / "jobs" / "42", "cpu": tmp_path / "cpu"}
+    assert got == {"memory": tmp_path / "memory" / "jobs" / "42", "cpu": tmp_path / "cpu",
+                   "pids": tmp_path / "pids" / "p"}
 
 
 def test_own_cgroups_prefers_v2_with_the_memory_controller(tmp_path):
@@ -41,13 +43,15 @@ def test_own_cgroups_prefers_v2_with_the_memory_controller(tmp_path):
     assert limits.own_cgroups(tmp_path, proc_cgroup(tmp_path, "0::/x\n")) == {}
 
 
-def test_v1_limits_memory_swap_and_cpu(tmp_path):
-    bases = {"memory": tmp_path / "memory" / "job", "cpu": tmp_path / "cpu"}
+def test_v1_limits_memory_swap_cpu_and_pids(tmp_path):
+    bases = {"memory": tmp_path / "memory" / "job", "cpu": tmp_path / "cpu",
+             "pids": tmp_path / "pids"}
     user = bases["memory"] / "g" / "anna"
     user.mkdir(parents=True)
     (user / "memory.memsw.limit_in_bytes").write_text("-1\n")  # as the kernel offers it
-    dirs = limits.create("anna", GIB, 0.5, "g", bases)
-    assert dirs == [user, tmp_path / "cpu" / "g" / "anna"]
+    dirs = limits.create("anna", GIB, 0.5, "g", bases, pids=256)
+    assert dirs == [user, tmp_path / "cpu" / "g" / "anna", tmp_path / "pids" / "g" / "anna"]
+    assert (dirs[2] / "pids.max").read_text().strip() == "256"
     assert (user / "memory.limit_in_bytes").read_text().strip() == str(GIB)
     assert (user / "memory.memsw.limit_in_bytes").read_text().strip() == str(GIB)
     cpu = dirs[1]
@@ -62,10 +66,12 @@ def test_v2_enables_controllers_and_limits(tmp_path):
         (p / "cgroup.controllers").write_text("cpu io memory pids\n")
     (base / "g" / "anna").mkdir()
     (base / "g" / "anna" / "memory.swap.max").write_text("max\n")
-    [d] = limits.create("anna", 2 * GIB, 1.0, "g", {"v2": base})
+    [d] = limits.create("anna", 2 * GIB, 1.0, "g", {"v2": base}, pids=300)
     assert d == base / "g" / "anna"
-    assert (base / "cgroup.subtree_control").read_text().split() == ["+cpu", "+memory"]
-    assert (base / "g" / "cgroup.subtree_control").read_text().split() == ["+cpu", "+memory"]
+    wanted = ["+cpu", "+memory", "+pids"]
+    assert (base / "cgroup.subtree_control").read_text().split() == wanted
+    assert (base / "g" / "cgroup.subtree_control").read_text().split() == wanted
+    assert (d / "pids.max").read_text().strip() == "300"
     assert (d / "memory.max").read_text().strip() == str(2 * GIB)
     assert (d / "memory.swap.max").read_text().strip() == "0"
     assert (d / "cpu.max").read_text().strip() == "100000 100000"

@@ -3,11 +3,11 @@
 Students work only in the browser: log in (PAM password), Nbgrader -> Assignment List, Fetch,
 open the notebook from the list, type their answers into the solution cells, save, Submit, and
 later Fetch Feedback and open it. The instructor logs in through the browser too; the
-instructor's nbgrader steps (generate and release, collect, generate and release feedback) are
-the nbgrader CLI run as the instructor's Unix user in the course directory (what the
-instructor types into the terminal of their JupyterLab); grading is ``hub/slhub.py grade``,
-that is ``scripts/grading.py autograde --course`` (as root with its isolation where grading.py
-has it, else as the instructor). Student A solves everything, student B only task 1.
+instructor's nbgrader steps (generate and release) are the nbgrader CLI run as the
+instructor's Unix user in the course directory (what the instructor types into the terminal of
+their JupyterLab); collecting, grading and releasing feedback is ``hub/slhub.py grade`` (as
+root: hub/exchange.py collects, the grader grades in its sandbox, which every result must
+confirm with ``"isolated": true``). Student A solves everything, student B only task 1.
 """
 
 from __future__ import annotations
@@ -92,7 +92,13 @@ def test_round_trip(hub, sessions, artifacts):
     pages, sizes = sessions.pages, {}
     try:
         # -- the instructor logs in: nbgrader's instructor tools are in their menu
-        labels = hub_ui.menu(sessions(site.instructor), "Nbgrader")
+        # (Formgrader (local) appears once nbgrader's settings have loaded)
+        deadline = time.monotonic() + 30
+        while True:
+            labels = hub_ui.menu(sessions(site.instructor), "Nbgrader")
+            if set(INSTRUCTOR_TOOLS) <= set(labels) or time.monotonic() > deadline:
+                break
+            time.sleep(1)
         assert set(INSTRUCTOR_TOOLS) | {"Assignment List"} <= set(labels), labels
 
         # -- release (instructor, in the course directory)
@@ -128,15 +134,17 @@ def test_round_trip(hub, sessions, artifacts):
             hub_ui.refresh_assignment_list(page)
             hub_ui.click_and_wait(page, "fetched", ASSIGNMENT, "Submit", then="submitted")
 
-        # -- collect, grade, feedback (instructor)
-        nbgrader(hub, "collect", ASSIGNMENT)
+        # -- collect, grade in the sandbox, release feedback (hub/slhub.py grade, root)
         t_grade = time.monotonic()
-        res = slhub.grade(site)  # scripts/grading.py autograde --course (hub/slhub.py grade)
+        res = slhub.grade(site, [ASSIGNMENT])
         graded = res.stdout + res.stderr
         assert res.returncode == 0, graded
-        sizes["autograde_2_submissions_s"] = round(time.monotonic() - t_grade, 1)
-        nbgrader(hub, "generate_feedback", ASSIGNMENT, "--force")
-        nbgrader(hub, "release_feedback", ASSIGNMENT)
+        sizes["grade_2_submissions_isolated_s"] = round(time.monotonic() - t_grade, 1)
+        for student in (a, b):
+            record = json.loads((site.grading_dir / "autograded" / student / ASSIGNMENT
+                                 / "grading.json").read_text())
+            assert record["isolated"] is True, record
+        assert "released 2 feedback page(s)" in graded, graded
         with open(site.course_dir() / "grades.csv") as f:
             grades = {r["student"]: r for r in csv.DictReader(f) if r["assignment"] == ASSIGNMENT}
         full = sum(points.values())
@@ -157,7 +165,7 @@ def test_round_trip(hub, sessions, artifacts):
             page.wait_for_selector(f"{hub_ui.LIST_IDS['submitted']} a:has-text('view feedback')")
             text = hub_ui.view_feedback(page, ASSIGNMENT, ASSIGNMENT)
             page.screenshot(path=str(artifacts / f"{student}-feedback.png"))
-            m = re.search(rf"{ASSIGNMENT} \(Score: ([\d.]+) / ([\d.]+)\)", text)
+            m = re.search(r"score ([\d.]+) / ([\d.]+)", text)
             assert m, text[:2000]
             assert (float(m[1]), float(m[2])) == pytest.approx((score, full)), student
 
@@ -168,16 +176,21 @@ def test_round_trip(hub, sessions, artifacts):
         sizes["submission_kb"] = round(b_work.stat().st_size / 1024, 1)
         sizes["feedback_kb"] = round(b_feedback.stat().st_size / 1024, 1)
         source = site.course_dir() / "source" / ASSIGNMENT / f"{ASSIGNMENT}.ipynb"
-        b_submitted = site.course_dir() / "submitted" / b / ASSIGNMENT / f"{ASSIGNMENT}.ipynb"
+        graded_b = site.course_dir() / "autograded" / b / ASSIGNMENT / f"{ASSIGNMENT}.ipynb"
         forbidden = [slhub.home(b), b_work, b_feedback, exchange / "inbound",
-                     exchange / "feedback", slhub.home(site.instructor), source, b_submitted,
-                     site.course_dir() / "gradebook.db", site.passwords_file, site.path("state")]
+                     exchange / "feedback", slhub.home(site.instructor), source, graded_b,
+                     site.course_dir() / "gradebook.db", site.passwords_file, site.path("state"),
+                     site.grading_dir]
         seen = probe(hub, a, *forbidden)
         assert all(v == "PermissionError" for v in seen.values()), seen
         # the same paths are readable by their owners (so the probe can tell)
         assert set(probe(hub, b, b_work, b_feedback).values()) == {"read"}
-        assert set(probe(hub, site.instructor, exchange / "inbound", source, b_submitted,
-                         site.passwords_file).values()) == {"read"}
+        assert set(probe(hub, site.instructor, source, graded_b,
+                         site.course_dir() / "grades.csv").values()) == {"read"}
+        # the instructor reads no password and no submission before root collected it
+        seen = probe(hub, site.instructor, exchange / "inbound", site.passwords_file,
+                     site.grading_dir)
+        assert set(seen.values()) == {"PermissionError"}, seen
         # nor through the hub: B's session cannot reach A's server
         resp = pages[b].request.get(f"{hub.url}/user/{a}/api/contents", max_redirects=10)
         assert resp.status in (403, 404) or "api/contents" not in resp.url, (resp.status,
