@@ -29,7 +29,7 @@ RUN pip install "/tmp/splinelab[lab,hub]" \
 # local hub's (hub/slhub.py); students get /etc/splinelab/student, the instructor's pod
 # /etc/splinelab/instructor (JUPYTER_CONFIG_PATH, set per user by the hub)
 COPY etc /tmp/splinelab-config/etc
-COPY hub/slhub.py /tmp/splinelab-config/hub/
+COPY hub/slhub.py hub/exchange.py hub/formgrader_guard.py /tmp/splinelab-config/hub/
 COPY scripts/notebooks.py scripts/editions.py /tmp/splinelab-config/scripts/
 COPY lessons/src /tmp/splinelab-config/lessons/src
 RUN python /tmp/splinelab-config/hub/slhub.py config --etc /etc/splinelab \

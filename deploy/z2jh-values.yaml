@@ -38,6 +38,8 @@ hub:
           spawner.uid = 10000 + spawner.user.id
           role = "instructor" if spawner.user.name in INSTRUCTORS else "student"
           spawner.environment["JUPYTER_CONFIG_PATH"] = f"/etc/splinelab/{role}"
+          if role == "instructor":  # the formgrader guard (hub/formgrader_guard.py)
+              spawner.environment["PYTHONPATH"] = "/etc/splinelab/instructor/python"
 
       c.KubeSpawner.pre_spawn_hook = splinelab_roles
 
@@ -81,10 +83,21 @@ singleuser:
       - name: nbgrader-exchange
         mountPath: /srv/nbgrader/exchange
   initContainers:
-    # nbgrader wants its exchange root world-writable (0777); idempotent, runs as root
+    # the exchange's layout before any student can make it (hub/exchange.py, docs/deploy.md):
+    # root 1777 (nbgrader wants it writable; sticky: nobody renames another's entry), the
+    # course folder root's 0755, inbound 3733, feedback 0711; outbound the instructor's
+    # (uid 10000 + the instructor's hub user id: CHANGE-ME). Idempotent, runs as root.
     - name: exchange-permissions
       image: busybox:1.36
-      command: ["sh", "-c", "chmod 0777 /srv/nbgrader/exchange"]
+      command:
+        - sh
+        - -c
+        - >-
+          cd /srv/nbgrader/exchange && chown 0:0 . && chmod 0755 .
+          && mkdir -p splinelab/outbound splinelab/inbound splinelab/feedback
+          && chown 0:0 splinelab splinelab/inbound splinelab/feedback
+          && chown 10001:10001 splinelab/outbound && chmod 0755 splinelab splinelab/outbound
+          && chmod 3733 splinelab/inbound && chmod 0711 splinelab/feedback && chmod 1777 .
       securityContext:
         runAsUser: 0
       volumeMounts:

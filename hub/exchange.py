@@ -68,15 +68,22 @@ def make_layout(exchange: Path, course_id: str, instructor_uid: int, instructor_
     """Create (or repair) the exchange root and the course's folders with their owners and
     modes (module doc); returns the course's folder."""
     course = exchange / course_id
-    spec = [(exchange, 0, 0, 0o1777), (course, 0, instructor_gid, 0o755),
+    spec = [(exchange, 0, 0, 0o755), (course, 0, instructor_gid, 0o755),
             (course / "outbound", instructor_uid, instructor_gid, 0o755),
             (course / "inbound", 0, 0, 0o3733), (course / "feedback", 0, 0, 0o711)]
+    # (the root opens to everyone only at the end, once the course folder is root's)
     for path, uid, gid, mode in spec:
-        if path.is_symlink() or (path.exists() and not path.is_dir()):
-            raise RuntimeError(f"{path} is not a directory: remove it and run up again")
-        path.mkdir(exist_ok=True)
-        os.chown(path, uid, gid, follow_symlinks=False)
-        os.chmod(path, mode)
+        try:
+            os.mkdir(path, 0o700)
+        except FileExistsError:
+            pass
+        fd = open_dir(path)  # refuses a symbolic link anywhere on the way
+        try:
+            os.fchown(fd, uid, gid)
+            os.fchmod(fd, mode)
+        finally:
+            os.close(fd)
+    os.chmod(exchange, 0o1777)
     return course
 
 

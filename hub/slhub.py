@@ -82,6 +82,7 @@ class Site:
     mem_limit: str = "1G"          # per user: server and kernels (cgroups, hub/limits.py)
     cpu_limit: float = 1.0
     pids_limit: int = 256          # per user: processes and threads (cgroup pids.max)
+    home_size: str = "1G"          # per user: the home is a file system of this size ("": none)
 
     @property
     def instructor(self) -> str:
@@ -167,6 +168,48 @@ def create_user(name: str) -> None:
     run("useradd", "--create-home", "--user-group", "--shell", "/bin/bash",
         "--comment", "splinelab hub", name)
     os.chmod(home(name), 0o700)
+
+
+def size_bytes(size: str) -> int:
+    """"512M" -> 512 MiB, "1G" -> 1 GiB (binary units, as KubeSpawner reads them)."""
+    units = {"K": 1 << 10, "M": 1 << 20, "G": 1 << 30}
+    if not size or size[-1].upper() not in units or not size[:-1].isdigit():
+        raise ValueError(f"home_size must be like 512M or 1G, not {size!r}")
+    return int(size[:-1]) * units[size[-1].upper()]
+
+
+def limit_home(site: Site, name: str) -> None:
+    """The user's home as a file system of its own, ``site.home_size`` big: an ext4 image in
+    ``DIR/homes`` (root's, 0700) loop-mounted (nosuid, nodev) on the home, so that a full
+    home stops its owner (ENOSPC) and nobody else. Made once (the home's first contents are
+    /etc/skel's); mounted again by a later ``up`` (after a reboot)."""
+    h = home(name)
+    if not site.home_size or os.path.ismount(h):
+        return
+    images = site.path("homes")
+    images.mkdir(mode=0o700, exist_ok=True)
+    img = images / f"{name}.img"
+    pw = pwd.getpwnam(name)
+    new = not img.exists()
+    if new:
+        with open(img, "wb") as f:
+            f.truncate(size_bytes(site.home_size))
+        run("mkfs.ext4", "-q", "-F", "-m", "0", "-E",
+            f"root_owner={pw.pw_uid}:{pw.pw_gid}", str(img))
+    run("mount", "-o", "loop,nosuid,nodev", str(img), str(h))
+    if new:
+        (h / "lost+found").rmdir()
+        run("cp", "-a", "/etc/skel/.", str(h))
+        chown_tree(h, name)
+    os.chmod(h, 0o700)
+
+
+def unmount_home(name: str) -> None:
+    h = home(name)
+    if os.path.ismount(h):
+        subprocess.run(["umount", str(h)], check=False, capture_output=True)
+    if os.path.ismount(h):  # still busy: detach it now, freed when the last user goes
+        subprocess.run(["umount", "--lazy", str(h)], check=False, capture_output=True)
 
 
 # ------------------------------------------------------------------------ role configuration
@@ -268,6 +311,7 @@ def up(site: Site, n_students: int = 2) -> Site:
         if not user_exists(name):
             create_user(name)
             passwords.pop(name, None)
+        limit_home(site, name)
         if name not in passwords:
             passwords[name] = secrets.token_urlsafe(12)
             run("chpasswd", input=f"{name}:{passwords[name]}\n")
@@ -432,6 +476,7 @@ def down(site: Site) -> list[str]:
     left = remove_cgroups(site)
     for name in site.users:
         if user_exists(name):
+            unmount_home(name)
             subprocess.run(["userdel", "--remove", name], check=False,
                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
         try:
@@ -512,7 +557,7 @@ def grade(site: Site, assignments: list[str] | None = None) -> subprocess.Comple
     why = sandbox_problem(env)
     if why is None:
         code = REPO / ("splinelab_course" if "-m" in grader_command(site) else "scripts")
-        bad = untrusted_code([code, site.grading_dir])
+        bad = untrusted_code([code, site.grading_dir, Path(site.venv)])
         why = f"the grader's files are not root's alone: {bad}" if bad else None
     if why is not None:
         log.append(f"slhub.py grade: refused, the grader's sandbox is unavailable ({why}); "

@@ -36,6 +36,7 @@ CHROMIUM = "/usr/bin/chromium"
 CHROMIUM_ARGS = ["--no-sandbox", "--disable-gpu", "--disable-background-networking",
                  "--disable-component-update", "--disable-sync", "--no-first-run"]
 TEST_ROOT = Path("/srv/splinelab-hub-test")
+TEST_HOME_SIZE = "160M"  # small, so that filling a home is quick (make hub: 1G)
 
 
 def hub_ports(span: str | None = None) -> dict:
@@ -165,7 +166,7 @@ def hub(artifacts):
     if (TEST_ROOT / "site.json").exists():  # left over from a run that was killed
         slhub.down(slhub.Site.load(TEST_ROOT))
     site = slhub.Site(root=str(TEST_ROOT), prefix="slhubt-", venv=str(venv), proxy=str(proxy),
-                      **PORTS)
+                      home_size=TEST_HOME_SIZE, **PORTS)
     server = None
     graders_before = grader_users()
     t0 = time.monotonic()

@@ -68,10 +68,14 @@ def open_menu(page, top: str):
 
 
 def close_menus(page, attempts: int = 3) -> None:
-    """Escape until no menu is open (a menu re-rendered while open, e.g. when nbgrader's
-    settings arrive and change an item's visibility, can swallow one Escape)."""
-    for _ in range(attempts):
-        page.keyboard.press("Escape")
+    """Escape, then a click outside the menu, until no menu is open (a menu re-rendered
+    while open, e.g. when nbgrader's settings arrive and change an item's visibility, can
+    swallow an Escape)."""
+    for i in range(attempts):
+        if i == 0:
+            page.keyboard.press("Escape")
+        else:  # a press outside every menu closes it (Lumino): the menu bar's empty right
+            page.mouse.click(page.viewport_size["width"] - 300, 12)
         try:
             page.locator(".lm-Menu").first.wait_for(state="hidden", timeout=5_000)
             return

@@ -65,7 +65,7 @@ def test_the_latest_valid_submission_is_taken(course):
     submission(inbound, f"anna+{A}+2026-01-03 00:00:00.000000 UTC+c", {f"{A}.ipynb": "x"},
                secret=None)  # forged without nbgrader's secret: refused, not a crash
     submission(inbound, f"anna+{A}+2026-01-04 00:00:00.000000 UTC+d", {"other.ipynb": "x"})
-    submission(inbound, f"anna+other+2026-01-05 00:00:00.000000 UTC+e", {f"{A}.ipynb": "x"})
+    submission(inbound, "anna+other+2026-01-05 00:00:00.000000 UTC+e", {f"{A}.ipynb": "x"})
     subs, refused = exchange.collect(course, A, {"anna": ME}, (f"{A}.ipynb",))
     assert subs["anna"].files[f"{A}.ipynb"] == b"new"
     assert [r.split(": ", 1)[1] for r in refused] == [

@@ -240,6 +240,9 @@ def test_student_kernel_sees_no_solutions_and_no_other_processes(hub, sessions, 
     targets = [str(REPO / "exercises" / "source" / ASSIGNMENT / NOTEBOOK),
                str(site.course_dir() / "source" / ASSIGNMENT / NOTEBOOK),
                str(site.grading_dir / "source" / ASSIGNMENT / NOTEBOOK)]
+    root_tmp = Path("/tmp/slhubt-root-probe")
+    root_tmp.write_text("root's")
+    targets.append(str(root_tmp))
     seen = run(page, server, kernel, (
         "import json, os\nout = {}\n"
         f"for p in {targets!r}:\n"
@@ -255,12 +258,15 @@ def test_student_kernel_sees_no_solutions_and_no_other_processes(hub, sessions, 
     assert seen["uids"] == [slhub.pwd.getpwnam(b).pw_uid] and seen["me"], seen
     # positive control: the files exist and root reads them outside B's view; B reads the
     # student edition that was installed for B
-    assert all("BEGIN HIDDEN TESTS" in Path(t).read_text() for t in targets)
+    assert all("BEGIN HIDDEN TESTS" in Path(t).read_text() for t in targets[:-1])
+    root_tmp.unlink()
     mine = run(page, server, kernel, (
         "import json, os\n"
         f"p = os.path.expanduser('~/exercises/{ASSIGNMENT}/{NOTEBOOK}')\n"
-        "t = open(p).read()\nprint(json.dumps({'hidden': 'BEGIN HIDDEN' in t, 'n': len(t)}))"))
-    assert mine["n"] > 0 and not mine["hidden"], mine
+        "t = open(p).read()\nopen('/tmp/mine', 'w').write('x')\n"
+        "print(json.dumps({'hidden': 'BEGIN HIDDEN' in t, 'n': len(t),"
+        " 'tmp': open('/tmp/mine').read()}))"))
+    assert mine["n"] > 0 and not mine["hidden"] and mine["tmp"] == "x", mine
 
 
 def test_fork_bomb_stops_at_the_pids_limit(hub, sessions, released):
@@ -279,3 +285,23 @@ def test_fork_bomb_stops_at_the_pids_limit(hub, sessions, released):
     # positive control: a student's ordinary subprocesses start
     assert run(page, server, kernel, code.format(n=20)) == {"started": 20, "error": None}
     assert time.monotonic() - t0 < 60
+
+
+def test_a_full_home_stops_its_owner_only(hub, sessions, released):
+    site = hub.site
+    a, b = site.students
+    size = slhub.size_bytes(site.home_size)
+    page, server, kernel = start_kernel(hub, sessions, b)
+    code = ("import json, os\nblock, n, err = b'x' * (8 << 20), 0, None\n"
+            "try:\n    with open(os.path.expanduser('~/fill'), 'wb') as f:\n"
+            "        for _ in range({chunks}):\n            f.write(block); f.flush()\n"
+            "            os.fsync(f.fileno()); n += len(block)\n"
+            "except OSError as e:\n    err = e.errno\n"
+            "os.remove(os.path.expanduser('~/fill'))\n"
+            "print(json.dumps({{'written': n, 'errno': err}}))")
+    full = run(page, server, kernel, code.format(chunks=2 * size // (8 << 20)))
+    assert full["errno"] == 28 and full["written"] < size, full  # ENOSPC
+    # positive controls: B writes again once the file is gone; A's home was never full
+    assert run(page, server, kernel, code.format(chunks=2)) == {"written": 16 << 20,
+                                                                 "errno": None}
+    sh(hub, a, "head -c 16M /dev/zero > ~/ok && rm ~/ok")

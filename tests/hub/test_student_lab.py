@@ -122,7 +122,8 @@ def test_lesson_explorers_and_memory_per_user(hub, sessions, artifacts):
         values = yaml.safe_load((REPO / "deploy" / "z2jh-values.yaml").read_text())
         limit = values["singleuser"]["memory"]["limit"]
         m = re.fullmatch(r"(\d+)([MG])", limit)
-        limit_mb = int(m[1]) * (1000 if m[2] == "G" else 1) * 1e6 / 2**20
+        # KubeSpawner reads 512M as 512 MiB and 1G as 1 GiB (binary units)
+        limit_mb = int(m[1]) * (1024 if m[2] == "G" else 1)
         assert user_rss * 1.5 < limit_mb, f"{user_rss:.0f} MB vs the limit {limit}"
         assert 50 < user_rss, "implausibly small: the measurement missed the processes"
     except Exception:

@@ -25,6 +25,7 @@ def test_make_hub_down_stops_everything_it_started(hub, sessions):
     cgroups = site.path("state", "cgroups.txt").read_text().split()
     assert len(slhub.hub_pids(site)) == 2 and servers and cgroups, (slhub.hub_pids(site),
                                                                     servers, cgroups)
+    assert all(slhub.os.path.ismount(h) for h in homes), "the homes are not their own mounts"
     assert not port_free(site.port)
     t0 = time.monotonic()
     res = subprocess.run(["make", "-s", "hub-down", f"HUB_ROOT={site.root}"], cwd=REPO,
@@ -39,6 +40,9 @@ def test_make_hub_down_stops_everything_it_started(hub, sessions):
         "cgroups": [d for d in cgroups if Path(d).exists()],
         "ports": [p for p in all_ports() if not port_free(p)],
         "root": [site.root] if Path(site.root).exists() else [],
+        "loop devices": [ln for ln in subprocess.run(["losetup", "-a"], capture_output=True,
+                                                     text=True).stdout.splitlines()
+                         if site.root in ln],
     }
     assert not any(left.values()), left
     print(f"\nmake hub-down: {time.monotonic() - t0:.1f} s")
