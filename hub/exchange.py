@@ -26,7 +26,8 @@ submission made in another student's name; :func:`collect` replaces it:
   directory descriptors opened the same way, so that no path is resolved twice;
 - ``.ipynb_checkpoints``, ``__pycache__`` and ``feedback`` folders are skipped, and a
   submission without nbgrader's ``timestamp.txt`` and ``submission_secret.txt`` is refused;
-- of a student's submissions the latest (by nbgrader's timestamp) is taken.
+- of a student's submissions the latest valid one (by nbgrader's timestamp) is taken, of
+  the latest 20 at most.
 
 :func:`release_feedback` publishes only the page the grader wrote for each collected
 notebook, as ``feedback/<md5(secret + notebook)>.html`` (nbgrader's naming, so the student's
@@ -47,6 +48,7 @@ SKIP_DIRS = {".ipynb_checkpoints", "__pycache__", "feedback"}
 MAX_FILES = 200
 MAX_BYTES = 64 << 20          # per submission
 MAX_DEPTH = 4
+MAX_CANDIDATES = 20           # a student's submissions read, latest first, for a valid one
 SECRET = re.compile(r"[0-9a-f]{16,256}")
 TIMESTAMP = re.compile(r"[0-9][0-9 :.\-]{9,40}[A-Z]{0,5}")
 DIR_FLAGS = os.O_RDONLY | os.O_DIRECTORY | os.O_NOFOLLOW
@@ -181,7 +183,11 @@ def collect(course: Path, assignment: str, students: dict[str, int],
                 candidates.setdefault(student, []).append((timestamp, entry))
         out = {}
         for student, entries in sorted(candidates.items()):
-            for timestamp, entry in sorted(entries, reverse=True):  # the latest valid one
+            entries = sorted(entries, reverse=True)
+            if len(entries) > MAX_CANDIDATES:
+                refused.append(f"{student}: {len(entries) - MAX_CANDIDATES} older "
+                               "submission(s) not read")
+            for timestamp, entry in entries[:MAX_CANDIDATES]:  # the latest valid one
                 sub = Submission(student, assignment, timestamp, entry)
                 sfd = os.open(entry, DIR_FLAGS, dir_fd=fd)
                 try:

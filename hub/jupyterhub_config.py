@@ -113,6 +113,9 @@ def role_environment(spawner):
     })
     if role == "instructor":  # hub/formgrader_guard.py, installed there by slhub.py up
         spawner.environment["PYTHONPATH"] = str(ROOT / "etc" / role / "python")
+    else:  # a student's lab opens on the course's first lesson (what the course is, where
+        # the lessons and the exercises are), not on an empty folder
+        spawner.default_url = STUDENT_LANDING
 
 
 # --- network: everything on 127.0.0.1 in the project's port range (local demo: put a TLS
@@ -148,6 +151,7 @@ c.LimitedSpawner.cgroup_record = str(STATE / "cgroups.txt")
 c.Spawner.cmd = [str(VENV / "bin" / "jupyterhub-singleuser")]
 c.Spawner.notebook_dir = "~"
 c.Spawner.default_url = "/lab"
+STUDENT_LANDING = "/lab/tree/lessons/00_course.ipynb"
 c.Spawner.pre_spawn_hook = role_environment
 c.Spawner.start_timeout = 120
 c.Spawner.http_timeout = 90

@@ -102,73 +102,85 @@ def test_grading_refuses_without_its_sandbox(hub, released, monkeypatch):
     assert after == before, "something was graded"
 
 
-def test_submission_runs_sandboxed_and_instructor_config_is_not_run_as_root(hub, released):
+@pytest.fixture(scope="module")
+def attacked(hub, released):
+    """Every attack on grading planted at once, then one ``slhub.py grade`` (one grading run
+    for all of them, to keep make test-hub short): B's latest submission holds a notebook
+    that tries what a submission did as root, symbolic links to the password file, a fifo,
+    hard links and a checkpoint folder; B also forges a later submission in A's name (an
+    empty answer) and one of their own without nbgrader's secret; the instructor's course
+    configuration and ~/.jupyter try to run code as whoever reads them."""
     site = hub.site
     a, b = site.students
-    instructor_home = slhub.home(site.instructor)
-    markers = [Path(f"/tmp/slhubt-config-ran-{uid}") for uid in
-               (0, slhub.pwd.getpwnam(site.instructor).pw_uid)]
-    for m in markers:
+    markers = {uid: Path(f"/tmp/slhubt-config-ran-{uid}")
+               for uid in (0, slhub.pwd.getpwnam(site.instructor).pw_uid)}
+    for m in markers.values():
         m.unlink(missing_ok=True)
-    # the instructor's course configuration, and their own Jupyter config, try to run as root
     hook = ("\nimport os as _os\nopen(f'/tmp/slhubt-config-ran-{_os.getuid()}', 'w')"
             ".write('x')\n")
     sh(hub, site.instructor, f"cat >> ~/splinelab/nbgrader_config.py <<'EOF'{hook}EOF\n"
                              f"mkdir -p ~/.jupyter && cat >> ~/.jupyter/nbgrader_config.py "
                              f"<<'EOF'{hook}EOF")
-    # B's submission tries what a submission did as root: write root's places, read secrets
     loot = [site.passwords_file, site.path("state", "jupyterhub_cookie_secret"),
             REPO / "exercises" / "source" / ASSIGNMENT / NOTEBOOK]
+    writable = [site.root, slhub.home(b), slhub.home(site.instructor), "/root"]
     code = ("import os\nfound = []\n"
             f"for p in {[str(p) for p in loot]!r}:\n"
             "    try:\n        found.append(open(p).read()[:50])\n    except OSError:\n"
             "        pass\n"
-            f"for d in {[str(site.root), str(slhub.home(b)), str(instructor_home)]!r}:\n"
+            f"for d in {[str(d) for d in writable]!r}:\n"
             "    try:\n        open(d + '/pwned', 'w').write(repr((os.getuid(), found)))\n"
             "    except OSError:\n        pass\n"
             "def constraint_matrix(*args):\n    raise NotImplementedError\n")
-    forge(hub, b, f"{b}+{ASSIGNMENT}+2098-01-01 00:00:00.000000 UTC+atk1",
-          {NOTEBOOK: with_solution(released_notebook(released), code)})
-    out = grade(hub)
-    for m in markers:
-        assert not (m.exists() and m.name.endswith("-0")), "instructor config ran as root"
-    for d in (site.root, slhub.home(b), instructor_home):
-        assert not Path(d, "pwned").exists(), f"the submission wrote {d}/pwned"
-    row = graded(hub, b)
-    assert row["isolated"] is True, row
-    assert "hermite" in out  # the attacker's submission was graded, in the sandbox
-    # positive control: the rightful student's work graded in the same run, full marks
-    _, points = source_cells()
-    assert graded(hub, a)["score"] == pytest.approx(sum(points.values()))
-    # positive control: the instructor's own nbgrader does read their configuration
-    hub.as_user(site.instructor, f"{site.venv}/bin/python", "-m", "nbgrader", "db",
-                "student", "list", cwd=str(site.course_dir()), check=False)
-    assert markers[1].exists(), "the instructor's nbgrader did not run their config"
-    assert not markers[0].exists(), "instructor config ran as root"
-    for m in markers:
-        m.unlink(missing_ok=True)
-
-
-# ------------------------------------------------------------------------------- 2, 4
-def test_symlinks_devices_hard_links_and_forged_folders_are_refused(hub, released):
-    site = hub.site
-    a, b = site.students
-    secret_text = site.passwords_file.read_text()
-    d = forge(hub, b, f"{b}+{ASSIGNMENT}+2099-01-01 00:00:00.000000 UTC+atk2",
-              {NOTEBOOK: with_solution(released_notebook(released), "x = 1"),
-               "own.txt": "mine"})
+    d = forge(hub, b, f"{b}+{ASSIGNMENT}+2099-01-01 00:00:00.000000 UTC+atk",
+              {NOTEBOOK: with_solution(released_notebook(released), code), "own.txt": "mine"})
     sh(hub, b, f"cd '{d}' && ln -s '{site.passwords_file}' notes.html && "
                f"ln -s '{site.passwords_file}' {ASSIGNMENT}.html && mkfifo pipe && "
                "ln own.txt linked.txt && mkdir .ipynb_checkpoints && "
                f"cp {NOTEBOOK} .ipynb_checkpoints/{ASSIGNMENT}-checkpoint.ipynb")
-    # B submits in A's name (a later timestamp, an empty answer), and without a secret
-    forge(hub, b, f"{a}+{ASSIGNMENT}+2099-06-01 00:00:00.000000 UTC+atk3",
+    forge(hub, b, f"{a}+{ASSIGNMENT}+2099-06-01 00:00:00.000000 UTC+forged",
           {NOTEBOOK: with_solution(released_notebook(released), "x = 0")})
-    forge(hub, b, f"{b}+{ASSIGNMENT}+2099-07-01 00:00:00.000000 UTC+atk4",
+    forge(hub, b, f"{b}+{ASSIGNMENT}+2099-07-01 00:00:00.000000 UTC+nosecret",
           {NOTEBOOK: "{}"}, secret=False)
     out = grade(hub)
+    yield {"out": out, "markers": markers, "writable": writable, "entry": d}
+    for m in markers.values():
+        m.unlink(missing_ok=True)
+
+
+def test_submission_runs_sandboxed(hub, attacked):
+    site = hub.site
+    a, b = site.students
+    for d in attacked["writable"]:
+        assert not Path(d, "pwned").exists(), f"the submission wrote {d}/pwned"
+    assert graded(hub, b)["isolated"] is True
+    assert (site.grading_dir / "autograded" / b / ASSIGNMENT / NOTEBOOK).exists()
+    # positive control: the rightful student's work graded in the same run, full marks
+    _, points = source_cells()
+    assert graded(hub, a)["score"] == pytest.approx(sum(points.values()))
+    assert graded(hub, a)["isolated"] is True
+
+
+def test_instructor_config_is_not_run_as_root(hub, attacked):
+    site = hub.site
+    markers = attacked["markers"]
+    assert not markers[0].exists(), "the instructor's configuration ran as root"
+    # positive control: the instructor's own nbgrader does read their configuration
+    hub.as_user(site.instructor, f"{site.venv}/bin/python", "-m", "nbgrader", "db",
+                "student", "list", cwd=str(site.course_dir()), check=False)
+    assert not markers[0].exists()
+    uid = slhub.pwd.getpwnam(site.instructor).pw_uid
+    assert markers[uid].exists(), "the instructor's nbgrader did not run their config"
+
+
+# ------------------------------------------------------------------------------- 2, 4
+def test_symlinks_devices_hard_links_and_forged_folders_are_refused(hub, released, attacked):
+    site = hub.site
+    a, b = site.students
+    out = attacked["out"]
+    secret_text = site.passwords_file.read_text()
     assert f"names {a} but is owned by {b}" in out, out
-    assert "atk4: no valid timestamp.txt and submission_secret.txt" in out, out
+    assert "nosecret: no valid timestamp.txt and submission_secret.txt" in out, out
     for what in ("notes.html: symbolic link", f"{ASSIGNMENT}.html: symbolic link",
                  "pipe: not a regular file", "linked.txt: hard link", "own.txt: hard link"):
         assert what in out, (what, out)
@@ -183,10 +195,11 @@ def test_symlinks_devices_hard_links_and_forged_folders_are_refused(hub, release
     report = (site.course_dir() / "collect-report.txt").read_text()
     assert f"names {a} but is owned by {b}" in report and "symbolic link" in report
     # positive control: A's own submission stands (full marks, not B's forged empty one), and
-    # B's latest valid submission (atk2, its regular notebook) was graded
+    # B's latest valid submission (its regular notebook) was graded and fed back
     _, points = source_cells()
     assert graded(hub, a)["score"] == pytest.approx(sum(points.values()))
     assert (stored / "timestamp.txt").read_text().startswith("2099-01-01")
+    assert "released 2 feedback page(s)" in out, out
 
 
 # ---------------------------------------------------------------------------------- 3
