@@ -10,7 +10,7 @@
 ``up`` creates real Unix users ``<prefix>instructor`` and ``<prefix>student1..N`` (home 0700,
 own group), gives each a generated password (written to ``DIR/passwords.txt``, mode 0600,
 root's: root hands the passwords out), copies the
-lessons (student edition, scripts/editions.py) into every home (``~/lessons``, the student's
+lessons (student edition, splinelab_course.editions) into every home (``~/lessons``, the student's
 own writable copy; a read-only master stays in ``DIR/lessons``; fetched assignments land in
 ``~/exercises/<assignment>/`` beside them, as in the student's ``make lab``), the course
 (``exercises/`` without generated files) into ``~instructor/splinelab`` and, root's own, into
@@ -262,14 +262,13 @@ def write_role_config(etc: Path, role: str, exchange: str, course_dir: str) -> P
 
 
 def write_lessons(out: Path) -> list[Path]:
-    """The student edition of every lesson (scripts/editions.py: no speaker notes, check
+    """The student edition of every lesson (splinelab_course.editions: no speaker notes, check
     code collapsed) into out, read-only."""
-    sys.path.insert(0, str(REPO / "scripts"))
-    import editions
+    from splinelab_course import editions  # (the hub's environment has the course package)
 
     out.mkdir(parents=True, exist_ok=True)
     written = []
-    for name, text in sorted(editions.student_lessons().items()):
+    for name, text in sorted(editions.student_lessons(REPO / "lessons").items()):
         f = out / name
         if f.exists():
             os.chmod(f, 0o644)
@@ -493,11 +492,11 @@ GRADER_PATH = "/usr/local/sbin:/usr/local/bin:/usr/sbin:/usr/bin:/sbin:/bin"
 
 
 def grader_command(site: Site, *args: str) -> list[str]:
-    """The course's grader (its console entry once the course package exists)."""
-    python = f"{site.venv}/bin/python"
-    if (REPO / "splinelab_course" / "__main__.py").exists():
-        return [python, "-m", "splinelab_course", *args]
-    return [python, str(REPO / "scripts" / "grading.py"), *args]
+    """The course's grader, ``python -m splinelab_course`` of the checkout (PYTHONPATH in
+    :func:`grader_env`: the checkout's course package, whose feedback pages take MathJax from
+    the checkout's node_modules), run by the hub's environment's Python; ``-P``: nothing of
+    the working directory is imported."""
+    return [f"{site.venv}/bin/python", "-P", "-m", "splinelab_course", *args]
 
 
 def grader_env(site: Site) -> dict[str, str]:
@@ -556,8 +555,8 @@ def grade(site: Site, assignments: list[str] | None = None) -> subprocess.Comple
 
     why = sandbox_problem(env)
     if why is None:
-        code = REPO / ("splinelab_course" if "-m" in grader_command(site) else "scripts")
-        bad = untrusted_code([code, site.grading_dir, Path(site.venv)])
+        bad = untrusted_code([REPO / "splinelab_course", REPO / "splinelab", site.grading_dir,
+                              Path(site.venv)])
         why = f"the grader's files are not root's alone: {bad}" if bad else None
     if why is not None:
         log.append(f"slhub.py grade: refused, the grader's sandbox is unavailable ({why}); "
