@@ -16,6 +16,7 @@ HUB_PYTHON   ?= /usr/bin/python3
 HUB_STUDENTS ?= 3
 HUB_PORT     ?= 9200
 HUB_SPAWN_PORTS ?= 9210-9249
+HUB_HOME_SIZE   ?= 1G
 CHP          := hub/node_modules/.bin/configurable-http-proxy
 COURSE ?= build/course
 # the course tooling (lessons, editions, slides, grading): one command line
@@ -109,6 +110,7 @@ hub-env: $(HUB_VENV)/.stamp $(CHP)
 hub: hub-env
 	$(HUB_VENV)/bin/python hub/slhub.py up --root $(HUB_ROOT) --venv $(abspath $(HUB_VENV)) \
 		--students $(HUB_STUDENTS) --port $(HUB_PORT) --spawn-ports $(HUB_SPAWN_PORTS) \
+		--home-size "$(HUB_HOME_SIZE)" \
 		--proxy $(abspath $(CHP))
 	$(HUB_VENV)/bin/python hub/slhub.py serve --root $(HUB_ROOT)
 

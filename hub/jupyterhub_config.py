@@ -113,8 +113,8 @@ def role_environment(spawner):
     })
     if role == "instructor":  # hub/formgrader_guard.py, installed there by slhub.py up
         spawner.environment["PYTHONPATH"] = str(ROOT / "etc" / role / "python")
-    else:  # a student's lab opens on the course's first lesson (what the course is, where
-        # the lessons and the exercises are), not on an empty folder
+    else:  # a student's lab opens with the lessons in its file browser (00_course.ipynb
+        # first: what the course is, where the exercises land), not on an empty folder
         spawner.default_url = STUDENT_LANDING
 
 
@@ -151,7 +151,7 @@ c.LimitedSpawner.cgroup_record = str(STATE / "cgroups.txt")
 c.Spawner.cmd = [str(VENV / "bin" / "jupyterhub-singleuser")]
 c.Spawner.notebook_dir = "~"
 c.Spawner.default_url = "/lab"
-STUDENT_LANDING = "/lab/tree/lessons/00_course.ipynb"
+STUDENT_LANDING = "/lab/tree/lessons"
 c.Spawner.pre_spawn_hook = role_environment
 c.Spawner.start_timeout = 120
 c.Spawner.http_timeout = 90

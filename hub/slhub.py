@@ -662,6 +662,8 @@ def main(argv: list[str]) -> int:
                     help="the public port; the proxy's API and the hub take the next two")
     ap.add_argument("--spawn-ports", default="9210-9249",
                     help="LO-HI: the ports of the single-user servers")
+    ap.add_argument("--home-size", default="1G",
+                    help="each home's own file system (e.g. 512M, 2G; '' for none)")
     ap.add_argument("--etc", help="config: write ETC/student and ETC/instructor")
     ap.add_argument("--exchange", help="config: the nbgrader exchange root")
     ap.add_argument("--course-dir", help="config: the instructor's course directory")
@@ -679,6 +681,7 @@ def main(argv: list[str]) -> int:
                 Site(root=args.root, prefix=args.prefix,
                      venv=args.venv, proxy=args.proxy,
                      port=args.port, proxy_api_port=args.port + 1, hub_port=args.port + 2,
+                     home_size=args.home_size,
                      spawn_ports=tuple(map(int, args.spawn_ports.split("-")))))
         up(site, args.students)
         print(f"{len(site.students)} students, instructor {site.instructor}; "

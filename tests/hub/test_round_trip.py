@@ -108,8 +108,8 @@ def test_round_trip(hub, sessions, artifacts):
         # -- both students log in, fetch, answer in the notebook, save and submit
         for student, answer in ((a, list(solutions)), (b, PARTIAL)):
             page = sessions(student)
-            # the lab opens on the course's first lesson, not on an empty folder
-            page.locator(".lm-DockPanel-tabBar .lm-TabBar-tab", has_text="00_course.ipynb"
+            # the lab opens with the lessons in its file browser, not on an empty folder
+            page.locator(".jp-DirListing-item", has_text="00_course.ipynb"
                          ).first.wait_for(timeout=60_000)
             labels = hub_ui.menu(page, "Nbgrader")
             assert "Assignment List" in labels, labels
