@@ -16,6 +16,7 @@ HUB_PYTHON   ?= /usr/bin/python3
 HUB_STUDENTS ?= 3
 HUB_PORT     ?= 9200
 HUB_SPAWN_PORTS ?= 9210-9249
+HUB_HOME_SIZE   ?= 1G
 CHP          := hub/node_modules/.bin/configurable-http-proxy
 COURSE ?= build/course
 # the course tooling (lessons, editions, slides, grading): one command line
@@ -97,6 +98,7 @@ $(HUB_VENV)/.stamp: pyproject.toml $(shell find splinelab splinelab_course -name
 	$(UV) venv -q --allow-existing --python $(HUB_PYTHON) $(HUB_VENV)
 	$(UV) pip install -q --compile-bytecode --python $(HUB_VENV)/bin/python \
 		--reinstall-package splinelab ".[lab,hub]"
+	find $(HUB_VENV) -maxdepth 1 -name .lock -exec chmod 0644 {} +  # uv makes it 0666
 	touch $@
 
 $(CHP): hub/package.json
@@ -109,6 +111,7 @@ hub-env: $(HUB_VENV)/.stamp $(CHP)
 hub: hub-env
 	$(HUB_VENV)/bin/python hub/slhub.py up --root $(HUB_ROOT) --venv $(abspath $(HUB_VENV)) \
 		--students $(HUB_STUDENTS) --port $(HUB_PORT) --spawn-ports $(HUB_SPAWN_PORTS) \
+		--home-size "$(HUB_HOME_SIZE)" \
 		--proxy $(abspath $(CHP))
 	$(HUB_VENV)/bin/python hub/slhub.py serve --root $(HUB_ROOT)
 
