@@ -59,7 +59,7 @@ GHOST = GREY
 HIGHLIGHT = BLACK
 
 
-def series_style(i: int, *, markers: bool = True, markevery: float = 0.1) -> dict:
+def series_style(i: int, *, markers: bool = True, markevery: float = 0.1) -> dict[str, object]:
     """matplotlib line properties of series ``i``: colour, dash and (by default) a marker.
 
     Any two of the first 30 series differ in colour or dash (lcm(5, 6) = 30), and in the
@@ -68,7 +68,8 @@ def series_style(i: int, *, markers: bool = True, markevery: float = 0.1) -> dic
     """
     if isinstance(i, bool) or not isinstance(i, int) or i < 0:
         raise TypeError(f"i must be a non-negative int, got {i!r}")
-    style = {"color": SERIES[i % len(SERIES)], "ls": LINESTYLES[i % len(LINESTYLES)]}
+    style: dict[str, object] = {"color": SERIES[i % len(SERIES)],
+                                "ls": LINESTYLES[i % len(LINESTYLES)]}
     if markers:
         style.update(marker=MARKERS[i % len(MARKERS)], markevery=markevery, ms=5)
     return style
@@ -85,7 +86,7 @@ def _rgb(colour: str) -> tuple[float, float, float]:
     if not colour.startswith("#") or len(h) != 6 or any(ch not in "0123456789abcdefABCDEF"
                                                         for ch in h):
         raise ValueError(f"colour must be a '#RRGGBB' string, got {colour!r}")
-    return tuple(int(h[k:k + 2], 16) / 255.0 for k in (0, 2, 4))
+    return int(h[0:2], 16) / 255.0, int(h[2:4], 16) / 255.0, int(h[4:6], 16) / 255.0
 
 
 def relative_luminance(colour: str) -> float:
