@@ -14,6 +14,10 @@ Interaction is split so tests need no browser:
   ``set_line_data``), moves the handle artists, rewrites the readout and asks for
   ``canvas.draw_idle()``, which here means: send one new frame to the browser.
   Nothing on the drag path calls ``canvas.draw()``.
+* The picture always shows the kernel's state: every kernel step that can change it (a
+  browser message, a control's change, a notebook cell: ``step`` and the ``post_execute``
+  hook ``after_cell``) ends with a numbered frame of the figure as it is then, and the
+  browser repaints whenever a frame's text or numbers change.
 
 What the student sees is a `FigureView` (an anywidget canvas, see ``scene.py``): the static
 part of the figure (frame, ticks, titles, legend) is rendered by matplotlib once, as a
@@ -49,6 +53,7 @@ from __future__ import annotations
 import html
 import json
 import time
+import weakref
 from contextlib import contextmanager
 from types import SimpleNamespace
 
@@ -59,6 +64,28 @@ from ..plot import segments_to_polyline, set_line_data
 __all__ = ["Explorer", "fmt_point"]
 
 LEFT_BUTTON = 1
+
+# displayed explorers; after every notebook cell each sends a frame if its figure changed
+_LIVE: weakref.WeakSet = weakref.WeakSet()
+_HOOKED: list = []
+
+
+def after_cell(*_args) -> None:
+    """IPython ``post_execute`` hook: a cell that changed a displayed explorer (a call from
+    code, a check cell, artists moved by hand) ends with a frame of its current state."""
+    for explorer in list(_LIVE):
+        explorer.flush_frame()
+
+
+def _watch_cells() -> None:
+    try:
+        from IPython import get_ipython
+    except ImportError:
+        return
+    ip = get_ipython()
+    if ip is not None and ip not in _HOOKED:
+        ip.events.register("post_execute", after_cell)
+        _HOOKED.append(ip)
 
 
 def fmt_point(label: str, xy) -> str:
@@ -151,6 +178,9 @@ class Explorer:
         self._handling = False   # inside a browser message: one frame at its end
         self._dirty = False
         self._seq = 0
+        self._frame = 0          # number of the last frame sent (``scene["frame"]``)
+        self._last_frame = None  # what it showed (``_frame_key``)
+        self._step_depth = 0     # inside ``step()``: frames wait for its end
         self._background_key = None
         self._views3d: dict[int, dict] = {}
         self.kernel_ms: list[float] = []  # time per browser pointer message (frame included)
@@ -567,10 +597,11 @@ class Explorer:
         def on_change(change):
             if self._syncing_depth:
                 return
-            if callback is None:
-                self.update()
-            else:
-                callback(change["new"])
+            with self.step():
+                if callback is None:
+                    self.update()
+                else:
+                    callback(change["new"])
 
         widget.observe(on_change, names="value")
         self.controls[name] = widget
@@ -606,11 +637,45 @@ class Explorer:
     # -- frames for the browser ------------------------------------------------------
     def request_frame(self, *args, **kwargs) -> None:
         """Ask for the figure to be repainted (what ``canvas.draw_idle()`` does here): one
-        frame goes to the browser now, or at the end of the browser message being handled,
-        or never when the explorer is not displayed."""
+        frame goes to the browser now, or at the end of the kernel step under way (a browser
+        message, a control change), or never when the explorer is not displayed."""
         self._dirty = True
-        if self._live and not self._handling and not self._probing:
+        if self._live and not self._handling and not self._probing and not self._step_depth:
             self.push_frame()
+
+    # The one rule of the picture: every kernel step that can change an explorer's state
+    # (a browser message, a control's change, a notebook cell) ends with a frame of the
+    # figure as it is then, whether or not the code that changed it asked for one (a view
+    # refit after ``update``, a cell that moves artists itself).
+    @contextmanager
+    def step(self):
+        """One kernel step: frames requested inside it become one frame at its end, and a
+        figure changed without a request is sent too."""
+        self._step_depth += 1
+        try:
+            yield
+        finally:
+            self._step_depth -= 1
+            if not self._step_depth:
+                self.flush_frame()
+
+    def flush_frame(self) -> bool:
+        """Send a frame if one was requested or the figure differs from the last frame sent
+        (its numbers, items or background); returns whether one was sent."""
+        if not self._live or self._probing or self._handling or self._step_depth:
+            return False
+        frame = self.scene_frame()
+        if not self._dirty and self._last_frame == self._frame_key(frame):
+            return False
+        self.push_frame(frame=frame)
+        return True
+
+    def _frame_key(self, frame) -> tuple:
+        from .scene import background_signature
+
+        data, buf = frame
+        return (json.dumps(data["axes"], separators=(",", ":")), buf,
+                background_signature(self.fig), self.figure_view.dpr)
 
     def scene_frame(self) -> tuple[dict, bytes]:
         """(scene JSON, float32 buffer) of the current figure (see ``scene.scene``)."""
@@ -624,12 +689,21 @@ class Explorer:
                     v.update(elev=now[0], azim=now[1], rev=v["rev"] + 1)
         return scene(self.fig, {i: dict(v) for i, v in self._views3d.items()})
 
-    def push_frame(self, seq: int | None = None, started: float | None = None) -> None:
+    def push_frame(self, seq: int | None = None, started: float | None = None,
+                   frame: tuple[dict, bytes] | None = None) -> None:
         """Send the current frame (and a new background if its signature changed)."""
         from .scene import background_png, background_signature
 
         self._dirty = False
-        data, buf = self.scene_frame()
+        png = None
+        key = (background_signature(self.fig), self.figure_view.dpr)
+        if key != self._background_key:
+            # drawn first: a draw applies the layout (fixed aspects), which moves pixels
+            png = background_png(self.fig, self.figure_view.dpr)
+            key, frame = (background_signature(self.fig), self.figure_view.dpr), None
+            self._background_key = key
+        data, buf = self.scene_frame() if frame is None else frame
+        self._last_frame = self._frame_key((data, buf))
         if self._dragging is not None and self._anchor is not None:
             data, buf = self._with_drag_jacobian(data, buf)
             if data is None:    # the browser's prediction already shows this state
@@ -638,12 +712,14 @@ class Explorer:
                 return
         else:
             self._sent = None
-        key = (background_signature(self.fig), self.figure_view.dpr)
         data["seq"] = self._seq if seq is None else int(seq)
+        # every frame has a new number, so its scene text differs from the last one even
+        # when only numbers moved (a slider, a menu, code): the browser always sees a change
+        self._frame += 1
+        data["frame"] = self._frame
         with self.figure_view.hold_sync():
-            if key != self._background_key:
-                self._background_key = key
-                self.figure_view.background = background_png(self.fig, self.figure_view.dpr)
+            if png is not None:
+                self.figure_view.background = png
                 self.figure_view.background_id += 1
             if started is not None:
                 data["kernel_ms"] = round(1e3 * (time.perf_counter() - started), 3)
@@ -808,8 +884,12 @@ class Explorer:
                 self._sync_stale = False
             if self._readout_stale and kind != "move":
                 self.refresh_readout()
+            frame = None
+            if self._live and not self._dirty and kind != "move":   # changed unasked?
+                frame = self.scene_frame()
+                self._dirty = self._last_frame != self._frame_key(frame)
             if self._dirty and self._live:
-                self.push_frame(self._seq, started)
+                self.push_frame(self._seq, started, frame)
                 self.kernel_ms.append(1e3 * (time.perf_counter() - started))
             elif seq is not None:
                 self.figure_view.send({"type": "ack", "seq": int(seq)})
@@ -835,6 +915,8 @@ class Explorer:
             rows = [w.HBox(controls[i:i + 2]) for i in range(0, len(controls), 2)]
             self._widget = w.VBox([self.figure_view, *rows, self.readout])
             self._live = True
+            _LIVE.add(self)
+            _watch_cells()
             self.figure_view.observe(lambda _: self.request_frame(), names="dpr")
             self.push_frame()
         return self._widget
@@ -856,5 +938,6 @@ class Explorer:
             self.canvas.mpl_disconnect(cid)
         self._cids = []
         self._live = False
+        _LIVE.discard(self)
         self.figure_view.close()
         plt.close(self.fig)

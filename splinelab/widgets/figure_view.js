@@ -266,6 +266,22 @@ function draw3d(ctx, ax, data, view) {
   ctx.restore();
 }
 
+let CRC_TABLE = null;
+function crc32(f32) {
+  if (!CRC_TABLE) {
+    CRC_TABLE = new Uint32Array(256);
+    for (let n = 0; n < 256; n++) {
+      let c = n;
+      for (let k = 0; k < 8; k++) c = c & 1 ? 0xEDB88320 ^ (c >>> 1) : c >>> 1;
+      CRC_TABLE[n] = c >>> 0;
+    }
+  }
+  const b = new Uint8Array(f32.buffer, f32.byteOffset, f32.byteLength);
+  let c = 0xFFFFFFFF;
+  for (let i = 0; i < b.length; i++) c = CRC_TABLE[(c ^ b[i]) & 0xFF] ^ (c >>> 8);
+  return (c ^ 0xFFFFFFFF) >>> 0;
+}
+
 // ---------------------------------------------------------------------------- widget
 function render({ model, el }) {
   const root = document.createElement("div");
@@ -282,12 +298,17 @@ function render({ model, el }) {
     frames: 0, predicted: 0, el: root };
   HUB.views.push(stats);
   root.splinelabStats = stats;
+  // the kernel frame number and CRC-32 of the numbers the last paint drew (what tests
+  // compare with the kernel's own frame: zlib.crc32 of its float32 buffer)
+  root.splinelabPainted = () => stats.painted ? { frame: stats.painted.frame,
+    predicted: stats.painted.predicted, crc: crc32(stats.painted.nums), n: stats.painted.nums.length } : null;
   root.splinelabAxes = () => scene ? scene.axes.map(a => ({ kind: a.kind, bbox: a.bbox, i: a.i })) : null;
 
   let scene = null, data = new Float32Array(0), bg = null, bgKey = null;
   let dpr = window.devicePixelRatio || 1;
   const views = {};          // 3-D axes index -> {elev, azim, zoom, rev}
-  let seq = 0, inflight = [], latest = null, pending = [], frameSeq = -1, paintedSeq = -1;
+  let seq = 0, inflight = [], latest = null, pending = [], frameSeq = -1;
+  let frameNo = -1, paintedNo = -1;  // the kernel's frame number: loaded, last painted
   let dragging = false, orbit = null, lastViewSent = 0, viewTimer = null;
   let dirty = false;
   // drag prediction: jac = {key, x, y} (columns), base = {key, anchor} of the newest frame,
@@ -320,6 +341,17 @@ function render({ model, el }) {
     img.src = url;
   }
 
+  // A frame is the pair (scene text, number buffer): when only numbers change (a slider, a
+  // menu, a call from code) the text can be the same while the buffer is new, so the view
+  // reloads when either trait changes (coalesced: both usually arrive in one message) and
+  // always paints the model's current pair, never a remembered one.
+  let frameQueued = false;
+  function frameChanged() {
+    if (frameQueued) return;
+    frameQueued = true;
+    queueMicrotask(() => { frameQueued = false; loadScene(); });
+  }
+
   function loadScene() {
     const text = model.get("scene");
     if (!text) return;
@@ -340,6 +372,7 @@ function render({ model, el }) {
       if (!v || ax.view.rev > v.rev) views[ax.i] = { elev: ax.view.elev, azim: ax.view.azim, zoom: v ? v.zoom : 1, rev: ax.view.rev };
     }
     if (typeof scene.seq === "number") frameSeq = Math.max(frameSeq, scene.seq);
+    frameNo = typeof scene.frame === "number" ? scene.frame : frameNo + 1;
     const now = performance.now();
     for (const p of exactPending.filter(p => p.seq <= frameSeq)) stats.exact.push({ ms: now - p.t, t: now });
     exactPending = exactPending.filter(p => p.seq > frameSeq);
@@ -377,8 +410,9 @@ function render({ model, el }) {
       if (ax.kind === "3d") draw3d(ctx, ax, nums, views[ax.i]);
       else draw2d(ctx, ax, nums);
     }
-    const kernelNew = frameSeq > paintedSeq;
-    paintedSeq = frameSeq;
+    const kernelNew = frameNo !== paintedNo;
+    paintedNo = frameNo;
+    stats.painted = { frame: frameNo, predicted: !!predicting, nums };
     // every pointer move the painted state already includes gets its mouse-to-pixels time
     // (a predicted paint includes every move so far)
     const shown = p => p.local || predicting || p.seq <= frameSeq;
@@ -532,7 +566,8 @@ function render({ model, el }) {
       ack(msg.seq);
     }
   });
-  model.on("change:scene", loadScene);
+  model.on("change:scene", frameChanged);
+  model.on("change:scene_data", frameChanged);
   model.on("change:background_id", loadBackground);
   model.on("change:size", schedule);
 
