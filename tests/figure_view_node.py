@@ -18,7 +18,6 @@ import subprocess
 import zlib
 from pathlib import Path
 
-
 HARNESS = Path(__file__).resolve().parent / "figure_view_harness.mjs"
 NODE = shutil.which("node")
 TRAITS = ("size", "background", "background_id", "scene", "scene_data", "dpr", "label",

@@ -85,7 +85,7 @@ def assert_truthful(view: JsView, what: str) -> dict:
 
     data, buf = ex.scene_frame()
     sent = json.loads(ex.figure_view.scene)
-    assert zlib.crc32(buf) & 0xFFFFFFFF == kernel["crc"], f"{what}: the figure moved after its frame"
+    assert zlib.crc32(buf) & 0xFFFFFFFF == kernel["crc"], f"{what}: figure moved after its frame"
     assert [a["items"] for a in data["axes"]] == [a["items"] for a in sent["axes"]], what
     assert ex._background_key[0] == background_signature(ex.fig), f"{what}: stale background"
     return kernel
