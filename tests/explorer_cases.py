@@ -79,6 +79,19 @@ def build(name: str, ns: dict | None = None):
     return eval(expr, ns)  # noqa: S307 - our own constructor expressions
 
 
+# the last cell of ``notebook``: prints the kernel's current frame of every explorer (its
+# number and the CRC-32 of its float32 numbers), for comparing with what the page painted
+FRAMES = """\
+# kernel frames
+import json as _json, zlib as _zlib
+def _kernel_frame(fv):
+    sc = _json.loads(fv.scene)
+    data = fv.scene_data[:4 * sc["jac"]["o"]] if "jac" in sc else fv.scene_data
+    return {"frame": sc["frame"], "crc": _zlib.crc32(data) & 0xFFFFFFFF, "n": len(data) // 4}
+print("FRAMES " + _json.dumps([_kernel_frame(globals()[n].figure_view) for n in %r]))
+"""
+
+
 def notebook(specs) -> dict:
     import nbformat
 
@@ -86,6 +99,7 @@ def notebook(specs) -> dict:
     nb.cells.append(nbformat.v4.new_code_cell(SETUP))
     for name, expr, _, _ in specs:
         nb.cells.append(nbformat.v4.new_code_cell(f"ex_{name} = {expr}\nex_{name}"))
+    nb.cells.append(nbformat.v4.new_code_cell(FRAMES % [f"ex_{n}" for n, *_ in specs]))
     nb.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3",
                                  "language": "python"}
     return nb

@@ -302,6 +302,14 @@ function render({ model, el }) {
   // compare with the kernel's own frame: zlib.crc32 of its float32 buffer)
   root.splinelabPainted = () => stats.painted ? { frame: stats.painted.frame,
     predicted: stats.painted.predicted, crc: crc32(stats.painted.nums), n: stats.painted.nums.length } : null;
+  root.splinelabReceived = () => {   // the model's frame now (what the kernel last sent)
+    const text = model.get("scene"), dv = model.get("scene_data");
+    if (!text || !dv) return null;
+    const sc = JSON.parse(text);
+    const f = new Float32Array(dv.buffer.slice(dv.byteOffset, dv.byteOffset + dv.byteLength));
+    const nums = sc.jac ? f.subarray(0, sc.jac.o) : f;
+    return { frame: sc.frame, crc: crc32(nums), n: nums.length };
+  };
   root.splinelabAxes = () => scene ? scene.axes.map(a => ({ kind: a.kind, bbox: a.bbox, i: a.i })) : null;
 
   let scene = null, data = new Float32Array(0), bg = null, bgKey = null;

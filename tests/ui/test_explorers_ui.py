@@ -169,5 +169,123 @@ def test_orbit_a_3d_view(explorers_page, artifacts):
     assert not page.page_errors, page.page_errors
 
 
+# the control a case moves (ipywidgets description); default: its first slider, else its
+# first menu. (A G1 join's ratio changes nothing while the join is free.)
+CONTROL = {"JunctionExplorer": "join", "MotionPlayer": "join", "FitExplorer": "parameters",
+           "ControlNetExplorer": "i"}
+
+PAINTED_JS = """
+(k) => {
+  const panel = document.querySelector('.jp-NotebookPanel:not(.lm-mod-hidden)');
+  const fig = [...panel.querySelectorAll('.splinelab-figure')][k];
+  return {painted: fig.splinelabPainted(), received: fig.splinelabReceived()};
+}
+"""
+
+
+def control_locator(box, description):
+    controls = box.locator(".widget-slider, .widget-dropdown")
+    if description is not None:
+        return controls.filter(has=box.page.locator(".widget-label", has_text=re.compile(
+            rf"^{re.escape(description)}$"))).first
+    sliders = box.locator(".widget-slider")
+    return sliders.first if sliders.count() else box.locator(".widget-dropdown").first
+
+
+def move_control(ctl) -> str:
+    """Change a slider by keyboard (PageUp, or PageDown at its top) or pick another menu
+    entry, as a student would; returns what was done."""
+    if "widget-dropdown" in (ctl.get_attribute("class") or ""):
+        select = ctl.locator("select")
+        now = select.input_value()
+        values = [o.get_attribute("value") for o in select.locator("option").all()]
+        new = next(v for v in values if v != now)
+        select.select_option(new)
+        return f"menu {now!r} -> {new!r}"
+    readout = ctl.locator(".widget-readout")
+    old = readout.inner_text()
+    handle = ctl.locator(".noUi-handle").first
+    handle.focus()
+    handle.press("PageUp")
+    if readout.inner_text() == old:
+        handle.press("PageDown")
+    return f"slider {old} -> {readout.inner_text()}"
+
+
+def wait_for_frame(page, k, after: int, timeout_s: float = 15.0) -> dict:
+    deadline = time.monotonic() + timeout_s
+    while time.monotonic() < deadline:
+        got = page.evaluate(PAINTED_JS, k)
+        if got["received"] and got["received"]["frame"] > after:
+            return got
+        page.wait_for_timeout(100)
+    raise AssertionError(f"explorer {k}: no new frame from the kernel within {timeout_s:g} s")
+
+
+@pytest.mark.parametrize("k, case", list(enumerate(CASES)), ids=[c[0] for c in CASES])
+def test_a_control_repaints_the_kernels_frame(explorers_page, k, case, artifacts):
+    """A slider moved by keyboard or a menu entry picked: the kernel sends a new frame, the
+    page paints exactly that frame (its number and the CRC of its numbers), and the canvas
+    shows a different picture."""
+    page = explorers_page
+    name = case[0]
+    fig = explorer_figure(page, k)
+    fig.scroll_into_view_if_needed()
+    settle(page, k)
+    box = fig.locator("xpath=ancestor::div[contains(@class, 'widget-vbox')][1]")
+    canvas = fig.locator("canvas")
+    before_png = canvas.screenshot()
+    before = page.evaluate(PAINTED_JS, k)["received"]["frame"]
+    ctl = control_locator(box, CONTROL.get(name))
+    ctl.scroll_into_view_if_needed()
+    what = move_control(ctl)
+    wait_for_frame(page, k, before)
+    settle(page, k)
+    got = page.evaluate(PAINTED_JS, k)
+    after_png = canvas.screenshot()
+    (artifacts / f"explorer-{name}-control.png").write_bytes(after_png)
+    painted, received = got["painted"], got["received"]
+    assert not painted["predicted"], f"{name}: the last paint was a prediction"
+    assert (painted["frame"], painted["crc"], painted["n"]) == (
+        received["frame"], received["crc"], received["n"]), (
+        f"{name} ({what}): the page paints frame {painted['frame']}, "
+        f"the kernel sent {received['frame']}")
+    changed = pixel_difference(before_png, after_png)
+    assert changed > 0.0005, f"{name} ({what}): the canvas did not change ({changed:.3%})"
+
+
+def test_every_view_paints_the_kernels_current_frame(explorers_page):
+    """After all the drags, orbits and controls: the kernel's own frames (printed by a cell)
+    are the ones each view painted last."""
+    import json
+
+    page = explorers_page
+    cells = page.locator(".jp-NotebookPanel:not(.lm-mod-hidden) .jp-Notebook .jp-CodeCell")
+    cell = cells.nth(cells.count() - 1)   # Shift+Enter adds a cell below: keep this one
+    cell.scroll_into_view_if_needed()
+    prompt = cell.locator(".jp-InputArea-prompt")
+    old = prompt.inner_text()
+    cell.locator(".jp-InputArea-editor").click()
+    page.keyboard.press("Shift+Enter")
+    out = cell.locator(".jp-OutputArea-output")
+    deadline = time.monotonic() + 30
+    while time.monotonic() < deadline:
+        now = prompt.inner_text()
+        if now != old and "*" not in now and out.count():
+            break
+        page.wait_for_timeout(200)
+    text = out.first.inner_text()
+    kernel = json.loads(text.removeprefix("FRAMES ").strip())
+    assert len(kernel) == len(CASES)
+    stale = []
+    for k, (case, frame) in enumerate(zip(CASES, kernel, strict=True)):
+        settle(page, k, quiet_s=0.3)
+        painted = page.evaluate(PAINTED_JS, k)["painted"]
+        if (painted["frame"], painted["crc"], painted["n"]) != (
+                frame["frame"], frame["crc"], frame["n"]):
+            stale.append(f"{case[0]}: painted {painted}, kernel {frame}")
+    assert not stale, "views not showing the kernel's frame:\n" + "\n".join(stale)
+
+
 def test_no_errors_in_the_page_after_every_drag_and_orbit(explorers_page):
     assert not explorers_page.page_errors, explorers_page.page_errors
