@@ -39,6 +39,8 @@ class Element {
     this.width = 300; this.height = 150;
     this.classList = { add: c => { this.className += " " + c; }, remove: () => {} };
   }
+  set id(v) { this.attrs.id = String(v); }   // reflected, as in a DOM
+  get id() { return this.attrs.id; }
   appendChild(c) { this.children.push(c); c.parentNode = this; return c; }
   append(...cs) { cs.forEach(c => this.appendChild(c)); }
   setAttribute(k, v) { this.attrs[k] = String(v); }

@@ -198,10 +198,12 @@ class Explorer:
         self.ax = self.make_axes()
         if title:
             self.ax.set_title(title)
+        self.title = title
         self._sets: dict[str, _HandleSet] = {}
         self.controls: dict[str, object] = {}
         self.active: tuple[str, int] | None = None  # last grabbed or dragged handle
         self._dragging: tuple[str, int] | None = None
+        self._grab: tuple[str, int] | None = None  # the handle a keyboard press names
         self._syncing_depth = 0
         self.readout = w.HTML(value="")
         self.readout.add_class("splinelab-readout")
@@ -422,7 +424,8 @@ class Explorer:
         """Grab the handle under a left-button press inside the axes."""
         if event.inaxes is not self.ax or event.button != LEFT_BUTTON:
             return
-        hit = self.hit_test(event.x, event.y)
+        hit = self._grab if self._grab is not None else self.hit_test(event.x, event.y)
+        self._grab = None
         self._dragging = hit
         if hit is not None:
             self.active = hit
@@ -591,6 +594,21 @@ class Explorer:
                  f"style=\"font-family: monospace\">{body}</div>")
         if self.readout.value != value:
             self.readout.value = value
+        # the text a screen reader announces (the view's polite live region, throttled)
+        self.figure_view.description = ". ".join(lines)
+
+    @property
+    def accessible_name(self) -> str:
+        """The figure's name for assistive technology: its title and how to operate it."""
+        import re
+
+        name = self.title or re.sub(r"(?<=[a-z])(?=[A-Z])", " ", type(self).__name__).lower()
+        how = []
+        if self._sets:
+            how.append("Tab selects a handle, arrow keys move it (Shift: farther)")
+        if any(getattr(a, "name", "") == "3d" for a in self.fig.axes):
+            how.append("on a 3-D view arrow keys turn it, + and - zoom")
+        return f"{name}: interactive figure" + (". " + "; ".join(how) if how else "")
 
     # -- controls ----------------------------------------------------------------------
     def _register(self, name, widget, callback):
@@ -674,7 +692,7 @@ class Explorer:
         from .scene import background_signature
 
         data, buf = frame
-        return (json.dumps(data["axes"], separators=(",", ":")), buf,
+        return (json.dumps([data["axes"], data.get("handles")], separators=(",", ":")), buf,
                 background_signature(self.fig), self.figure_view.dpr)
 
     def scene_frame(self) -> tuple[dict, bytes]:
@@ -687,7 +705,24 @@ class Explorer:
                 now = (float(ax.elev), float(ax.azim))
                 if (v["elev"], v["azim"]) != now:   # changed from the kernel: a new revision
                     v.update(elev=now[0], azim=now[1], rev=v["rev"] + 1)
-        return scene(self.fig, {i: dict(v) for i, v in self._views3d.items()})
+        data, buf = scene(self.fig, {i: dict(v) for i, v in self._views3d.items()})
+        data["handles"] = self.keyboard_handles()
+        data["handle_axes"] = self.fig.axes.index(self.ax)
+        return data, buf
+
+    def keyboard_handles(self) -> list[list]:
+        """[label, x, y, text] of every visible handle inside the view (CSS pixels, the
+        readout's text): what Tab steps through and arrow keys move in the browser."""
+        out = []
+        (x0, x1), (y0, y1) = sorted(self.ax.get_xlim()), sorted(self.ax.get_ylim())
+        for name, s in self._sets.items():
+            if not s.visible:
+                continue
+            for i, (lab, p) in enumerate(zip(s.labels, s.positions(self), strict=True)):
+                if x0 <= p[0] <= x1 and y0 <= p[1] <= y1:
+                    x, y = self.pixel_position(name, i)
+                    out.append([lab, round(x, 2), round(y, 2), fmt_point(lab, s.values[i])])
+        return out
 
     def push_frame(self, seq: int | None = None, started: float | None = None,
                    frame: tuple[dict, bytes] | None = None) -> None:
@@ -855,8 +890,14 @@ class Explorer:
         try:
             if kind in ("press", "move", "release"):
                 event = self._pointer_event(content["x"], content["y"])
+                if kind == "press" and content.get("handle") is not None:
+                    # a keyboard step: the selected handle, even where handles overlap
+                    labels = [lab for t in self._sets.values() for lab in t.labels]
+                    if str(content["handle"]) in labels:
+                        self._grab = self.locate(str(content["handle"]))
                 {"press": self.on_press, "move": self.on_motion,
                  "release": self.on_release}[kind](event)
+                self._grab = None
                 self._anchor = None
                 if kind == "press" and self._dragging is not None:
                     # the first frame of a drag: the state at the grabbed handle, with the
@@ -916,6 +957,7 @@ class Explorer:
             self._widget = w.VBox([self.figure_view, *rows, self.readout])
             self._live = True
             _LIVE.add(self)
+            self.figure_view.label = self.accessible_name
             _watch_cells()
             self.figure_view.observe(lambda _: self.request_frame(), names="dpr")
             self.push_frame()

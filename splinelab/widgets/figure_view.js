@@ -266,6 +266,19 @@ function draw3d(ctx, ax, data, view) {
   ctx.restore();
 }
 
+const KEY_STEP_PX = 4;   // one arrow key press moves a handle this far (Shift: ten times)
+const LIVE_MS = 1000;    // the live region changes at most this often (a screen reader's pace)
+
+// a drag stays this far inside its axes (so the handle never leaves the view and the view
+// never has to refit at the release)
+function inset(b) {
+  const mx = 0.03 * (b[2] - b[0]), my = 0.03 * (b[3] - b[1]);
+  return [b[0] + mx, b[1] + my, b[2] - mx, b[3] - my];
+}
+function clamp(b, x, y) {
+  return b ? [Math.max(b[0], Math.min(b[2], x)), Math.max(b[1], Math.min(b[3], y))] : [x, y];
+}
+
 let CRC_TABLE = null;
 function crc32(f32) {
   if (!CRC_TABLE) {
@@ -317,7 +330,7 @@ function render({ model, el }) {
   const views = {};          // 3-D axes index -> {elev, azim, zoom, rev}
   let seq = 0, inflight = [], latest = null, pending = [], frameSeq = -1;
   let frameNo = -1, paintedNo = -1;  // the kernel's frame number: loaded, last painted
-  let dragging = false, orbit = null, lastViewSent = 0, viewTimer = null;
+  let dragging = false, orbit = null, lastViewSent = 0, viewTimer = null, dragBox = null;
   let dirty = false;
   // drag prediction: jac = {key, x, y} (columns), base = {key, anchor} of the newest frame,
   // pointer = the newest pointer position, pred = the predicted numbers (reused buffer)
@@ -387,6 +400,7 @@ function render({ model, el }) {
     if (typeof scene.kernel_ms === "number" && scene.seq > 0) stats.kernel_ms.push(scene.kernel_ms);
     stats.frames += 1;
     ack(scene.seq);
+    answered(scene.seq);
     schedule();
   }
 
@@ -418,6 +432,7 @@ function render({ model, el }) {
       if (ax.kind === "3d") draw3d(ctx, ax, nums, views[ax.i]);
       else draw2d(ctx, ax, nums);
     }
+    if (hasFocus) drawFocus();
     const kernelNew = frameNo !== paintedNo;
     paintedNo = frameNo;
     stats.painted = { frame: frameNo, predicted: !!predicting, nums };
@@ -490,6 +505,164 @@ function render({ model, el }) {
     lastViewSent = performance.now();
   }
 
+  // ---------------------------------------------------------------- keyboard and text
+  // Tab / Shift+Tab step through the frame's handles and 3-D views (past the ends focus
+  // leaves the canvas as usual); arrow keys move the selected handle by KEY_STEP_PX (Shift:
+  // ten times) as press, move, release: the kernel's drag path. On a 3-D view arrow keys
+  // orbit and + / - zoom. A ring on the canvas shows the selection while it has focus.
+  canvas.setAttribute("role", "application");
+  canvas.setAttribute("data-lm-suppress-shortcuts", "true");  // keys are the figure's, not the notebook's
+  canvas.setAttribute("aria-roledescription", "interactive figure");
+  const live = document.createElement("div");
+  live.className = "splinelab-live";
+  live.setAttribute("aria-live", "polite");
+  HUB.ids = (HUB.ids || 0) + 1;
+  live.id = "splinelab-live-" + HUB.ids;
+  canvas.setAttribute("aria-describedby", live.id);
+  root.appendChild(live);
+  const setLabel = () => canvas.setAttribute("aria-label", model.get("label") || "interactive figure");
+  setLabel();
+  model.on("change:label", setLabel);
+
+  // the live region: at most one update per LIVE_MS, the last one never lost, and at once
+  // when the kernel has answered the message that ended a move (a release, a keyboard
+  // step: ``announceAt`` is its sequence number; the kernel sends the text before the frame)
+  let liveAt = -Infinity, liveTimer = null, announceAt = 0;
+  function say(text) {
+    clearTimeout(liveTimer); liveTimer = null;
+    if (live.textContent !== text) live.textContent = text;
+    liveAt = performance.now();
+  }
+  function announce() {
+    const wait = LIVE_MS - (performance.now() - liveAt);
+    if (wait <= 0) say(model.get("description") || "");
+    else if (!liveTimer) liveTimer = setTimeout(() => say(model.get("description") || ""), wait);
+  }
+  function answered(s) {
+    if (announceAt && typeof s === "number" && s >= announceAt) {
+      announceAt = 0;
+      say(model.get("description") || "");
+    }
+    kbAnswered(s);
+  }
+  model.on("change:description", announce);
+  say(model.get("description") || "");
+
+  let focusKey = null, hasFocus = false;
+  function items() {
+    if (!scene) return [];
+    const hs = (scene.handles || []).map(h => ({ key: "h" + h[0], label: h[0], x: h[1], y: h[2], text: h[3] }));
+    const vs = scene.axes.filter(a => a.kind === "3d").map(a => ({ key: "v" + a.i, ax: a,
+      text: `3-D view ${a.title || ""}`.trim() + ": arrow keys turn it, + and - zoom" }));
+    return hs.concat(vs);
+  }
+  function focused() { return items().find(it => it.key === focusKey) || null; }
+  root.splinelabFocus = () => { const it = focused(); return it && { label: it.label || null, view: it.ax ? it.ax.i : null }; };
+  canvas.addEventListener("focus", () => {
+    hasFocus = true;
+    const list = items();
+    if (!focused() && list.length) focusKey = list[0].key;
+    const it = focused();
+    if (it) say(it.text);
+    schedule();
+  });
+  canvas.addEventListener("blur", () => { hasFocus = false; schedule(); });
+
+  // one keyboard move in flight: further steps add up and go when the kernel has answered
+  let kbSeq = 0, kbQueued = null;
+  function kbMove(dx, dy) {
+    const h = focused();
+    if (!h || !h.label) return;
+    if (kbSeq) { kbQueued = { dx: (kbQueued ? kbQueued.dx : 0) + dx, dy: (kbQueued ? kbQueued.dy : 0) + dy }; return; }
+    const hax = scene.axes.find(a => a.i === scene.handle_axes) || axesAt(h.x, h.y);
+    const [x1, y1] = hax ? clamp(inset(hax.bbox), h.x + dx, h.y + dy) : [h.x + dx, h.y + dy];
+    seq += 1; send({ type: "press", x: h.x, y: h.y, seq, handle: h.label });
+    seq += 1; send({ type: "move", x: x1, y: y1, seq });
+    seq += 1; send({ type: "release", x: x1, y: y1, seq });
+    kbSeq = seq;
+    announceAt = seq;
+  }
+  function kbAnswered(s) {
+    if (!kbSeq || typeof s !== "number" || s < kbSeq) return;
+    kbSeq = 0;
+    if (kbQueued) { const q = kbQueued; kbQueued = null; kbMove(q.dx, q.dy); }
+  }
+  canvas.addEventListener("keydown", e => {
+    const list = items();
+    if (!list.length) return;
+    let k = list.findIndex(it => it.key === focusKey);
+    if (e.key === "Tab") {
+      const next = k < 0 ? (e.shiftKey ? list.length - 1 : 0) : k + (e.shiftKey ? -1 : 1);
+      if (next < 0 || next >= list.length) { focusKey = null; return; }   // leave the canvas
+      e.preventDefault(); e.stopPropagation();
+      focusKey = list[next].key;
+      say(list[next].text);
+      schedule();
+      return;
+    }
+    const it = k >= 0 ? list[k] : null;
+    if (!it) return;
+    const big = e.shiftKey ? 10 : 1;
+    const dir = { ArrowLeft: [-1, 0], ArrowRight: [1, 0], ArrowUp: [0, -1], ArrowDown: [0, 1] }[e.key];
+    if (it.label && dir) {
+      e.preventDefault(); e.stopPropagation();
+      kbMove(dir[0] * KEY_STEP_PX * big, dir[1] * KEY_STEP_PX * big);
+    } else if (it.ax) {
+      const v = views[it.ax.i];
+      if (dir) { v.azim -= 5 * big * dir[0]; v.elev = Math.max(-90, Math.min(90, v.elev - 5 * big * dir[1])); }
+      else if (e.key === "+" || e.key === "=") v.zoom = Math.min(8, (v.zoom || 1) * 1.15);
+      else if (e.key === "-" || e.key === "_") v.zoom = Math.max(0.2, (v.zoom || 1) / 1.15);
+      else return;
+      e.preventDefault(); e.stopPropagation();
+      pending.push({ local: true, t: e.timeStamp });
+      schedule();
+      sendView(it.ax.i);
+      say(`view: elevation ${Math.round(v.elev)}°, azimuth ${Math.round(v.azim)}°, ` +
+          `zoom ${(v.zoom || 1).toFixed(2)}`);
+    }
+  });
+
+  function drawFocus() {
+    const it = focused();
+    if (!it) return;
+    ctx.save();
+    ctx.setLineDash([]);
+    for (const [color, width] of [["white", 5], ["black", 2]]) {  // visible on any colour
+      ctx.strokeStyle = color; ctx.lineWidth = width; ctx.beginPath();
+      if (it.label) ctx.arc(it.x, it.y, 11, 0, 2 * Math.PI);
+      else { const [x0, y0, x1, y1] = it.ax.bbox; ctx.rect(x0 - 3, y0 - 3, x1 - x0 + 6, y1 - y0 + 6); }
+      ctx.stroke();
+    }
+    ctx.restore();
+  }
+
+  // the explorer's own controls get accessible names: ipywidgets' slider handles
+  // (role=slider) carry none and the Play widget's buttons are bare icons
+  function labelControls(box) {
+    for (const w of box.querySelectorAll(".widget-slider, .jupyter-widget-slider")) {
+      const name = (w.querySelector(".widget-label") || {}).textContent;
+      for (const h of w.querySelectorAll("[role=slider]")) {
+        if (name && h.getAttribute("aria-label") !== name.trim()) h.setAttribute("aria-label", name.trim());
+      }
+    }
+    for (const b of box.querySelectorAll(".widget-play button, .jupyter-widget-play button")) {
+      if (b.getAttribute("aria-label") || b.textContent.trim()) continue;
+      const icon = b.querySelector("i") ? b.querySelector("i").className : "";
+      const what = ["play", "pause", "stop", "repeat"].find(n => icon.includes("fa-" + n)) || "play";
+      b.setAttribute("aria-label", what);
+    }
+  }
+  let labelTries = 0;
+  function watchControls() {
+    const box = el.isConnected && el.closest ? el.closest(".widget-vbox") : null;
+    if (!box) { if (labelTries++ < 600 && el.closest) requestAnimationFrame(watchControls); return; }
+    labelControls(box);
+    if (typeof MutationObserver === "function") {
+      new MutationObserver(() => labelControls(box)).observe(box, { childList: true, subtree: true });
+    }
+  }
+  watchControls();
+
   canvas.addEventListener("pointerdown", e => {
     if (e.button !== 0) return;
     const [x, y] = pos(e);
@@ -503,6 +676,7 @@ function render({ model, el }) {
       return;
     }
     dragging = true;
+    dragBox = inset(ax.bbox);
     jac = null; base = null; pointer = null;
     seq += 1;
     inflight = [{ seq, at: performance.now() }];
@@ -511,7 +685,8 @@ function render({ model, el }) {
 
   canvas.addEventListener("pointermove", e => {
     if (!orbit && !dragging) return;
-    const [x, y] = pos(e);
+    let [x, y] = pos(e);
+    if (dragging) [x, y] = clamp(dragBox, x, y);   // the handle stays in view, under the edge
     if (orbit) {
       const v = views[orbit.i];
       v.azim = orbit.azim - 0.5 * (x - orbit.x);
@@ -539,8 +714,9 @@ function render({ model, el }) {
       jac = null; base = null; pointer = null;
       schedule();
       if (latest !== null) { send({ type: "move", x: latest.x, y: latest.y, seq: latest.seq }); latest = null; }
-      const [x, y] = pos(e);
+      const [x, y] = clamp(dragBox, ...pos(e));
       seq += 1;
+      announceAt = seq;
       send({ type: "release", x, y, seq });
     }
   };
@@ -572,6 +748,7 @@ function render({ model, el }) {
         stats.skipped = (stats.skipped || 0) + 1;
       }
       ack(msg.seq);
+      answered(msg.seq);
     }
   });
   model.on("change:scene", frameChanged);

@@ -8,7 +8,11 @@ paints each drag move at once from the frame's drag Jacobian (``Explorer.drag_ja
 until the kernel's exact frame arrives, and orbits 3-D axes itself. Traits: ``size`` (CSS
 px), ``background`` (PNG) with ``background_id``,
 ``scene`` (JSON) with ``scene_data`` (float32 bytes), ``dpr`` (the browser's device pixel
-ratio, for a sharp background).
+ratio, for a sharp background), ``label`` (the accessible name) and ``description`` (the
+state in words, announced through a polite live region at most once a second and when a
+move ends). Keyboard: Tab and Shift+Tab step through the frame's ``handles`` (and 3-D
+views), arrow keys move the selected handle by ``KEY_STEP_PX`` (Shift: ten times) as a press,
+a move and a release, the kernel's drag path, and turn a 3-D view (+ and - zoom).
 """
 
 from __future__ import annotations
@@ -28,6 +32,9 @@ class FigureView(anywidget.AnyWidget):
     _css = """
     .splinelab-figure { display: inline-block; line-height: 0; user-select: none; }
     .splinelab-canvas { outline: none; cursor: crosshair; }
+    .splinelab-canvas:focus-visible { outline: 2px solid #000; outline-offset: 2px; }
+    .splinelab-live { position: absolute; width: 1px; height: 1px; overflow: hidden;
+                      clip: rect(0 0 0 0); clip-path: inset(50%); white-space: nowrap; }
     """
     size = traitlets.List([600, 450]).tag(sync=True)
     background = traitlets.Bytes(b"").tag(sync=True)
@@ -35,3 +42,5 @@ class FigureView(anywidget.AnyWidget):
     scene = traitlets.Unicode("").tag(sync=True)
     scene_data = traitlets.Bytes(b"").tag(sync=True)
     dpr = traitlets.Float(1.0).tag(sync=True)
+    label = traitlets.Unicode("").tag(sync=True)
+    description = traitlets.Unicode("").tag(sync=True)

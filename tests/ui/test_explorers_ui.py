@@ -254,6 +254,70 @@ def test_a_control_repaints_the_kernels_frame(explorers_page, k, case, artifacts
     assert changed > 0.0005, f"{name} ({what}): the canvas did not change ({changed:.3%})"
 
 
+A11Y_JS = """
+(k) => {
+  const panel = document.querySelector('.jp-NotebookPanel:not(.lm-mod-hidden)');
+  const fig = [...panel.querySelectorAll('.splinelab-figure')][k];
+  const box = fig.closest('.widget-vbox');
+  const c = fig.querySelector('canvas');
+  const live = document.getElementById(c.getAttribute('aria-describedby'));
+  return {label: c.getAttribute('aria-label'), focus: fig.splinelabFocus(),
+          live: live ? {polite: live.getAttribute('aria-live'), text: live.textContent} : null,
+          unnamed: [...box.querySelectorAll('[role=slider]')].filter(
+              h => !(h.getAttribute('aria-label') || '').trim()).length,
+          sliders: box.querySelectorAll('[role=slider]').length};
+}
+"""
+
+
+@pytest.mark.parametrize("k, case", list(enumerate(CASES)), ids=[c[0] for c in CASES])
+def test_keyboard_only_moves_a_handle_or_turns_the_view(explorers_page, k, case, artifacts):
+    """No mouse: focus the canvas, Tab to a handle, arrow keys move it (a 3-D view turns);
+    the kernel saw the move (its readout, its frame) and the canvas repainted. The canvas,
+    its live region and every slider have accessible names."""
+    page = explorers_page
+    name = case[0]
+    fig = explorer_figure(page, k)
+    fig.scroll_into_view_if_needed()
+    settle(page, k)
+    canvas = fig.locator("canvas")
+    before_png = canvas.screenshot()
+    info = page.evaluate(FIND_JS, k)
+    frame0 = page.evaluate(PAINTED_JS, k)["received"]["frame"]
+    canvas.focus()
+    a11y = page.evaluate(A11Y_JS, k)
+    assert a11y["label"] and "interactive figure" in a11y["label"], a11y
+    assert a11y["live"] and a11y["live"]["polite"] == "polite" and a11y["live"]["text"], a11y
+    assert a11y["unnamed"] == 0 and a11y["sliders"] > 0 or name == "SplineExplorer", a11y
+    focus = a11y["focus"]
+    assert focus is not None, f"{name}: focusing the canvas selected nothing"
+    if focus["label"] is not None and len(info["pixels"]) > 1:
+        page.keyboard.press("Tab")                  # the next handle
+        focus = page.evaluate(A11Y_JS, k)["focus"]
+        assert focus["label"] is not None, f"{name}: Tab left the handles: {focus}"
+    for _ in range(3):
+        page.keyboard.press("ArrowRight")
+    if focus["label"] is not None:
+        page.keyboard.press("Shift+ArrowUp")
+    wait_for_frame(page, k, frame0)
+    settle(page, k)
+    after = page.evaluate(FIND_JS, k)
+    after_png = canvas.screenshot()
+    (artifacts / f"explorer-{name}-keyboard.png").write_bytes(after_png)
+    got = page.evaluate(PAINTED_JS, k)
+    assert (got["painted"]["frame"], got["painted"]["crc"]) == (
+        got["received"]["frame"], got["received"]["crc"]), f"{name}: painted a stale frame"
+    assert pixel_difference(before_png, after_png) > 0.0005, f"{name}: no repaint"
+    if focus["label"] is not None:
+        moved = active_point(after["readout"])
+        assert moved is not None and moved[0] == focus["label"], (
+            f"{name}: the kernel did not see {focus['label']} move: {after['readout'][:80]}")
+        if focus["label"] in info["pixels"]:
+            assert after["pixels"][focus["label"]] != info["pixels"][focus["label"]]
+    live = page.evaluate(A11Y_JS, k)["live"]["text"]
+    assert live, f"{name}: the live region is empty after the move"
+
+
 def test_every_view_paints_the_kernels_current_frame(explorers_page):
     """After all the drags, orbits and controls: the kernel's own frames (printed by a cell)
     are the ones each view painted last."""
