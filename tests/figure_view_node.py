@@ -106,6 +106,11 @@ class JsView:
         self._call({"op": "event", "view": self.view if view is None else view,
                     "type": "keydown", "props": {"key": key, "shiftKey": shift}})
 
+    def pointer(self, kind: str, x: float, y: float) -> None:
+        """A left-button pointer event at canvas CSS pixel (x, y)."""
+        self._call({"op": "event", "view": self.view, "type": kind,
+                    "props": {"clientX": x, "clientY": y, "button": 0, "pointerId": 1}})
+
     def focus(self) -> None:
         self._call({"op": "event", "view": self.view, "type": "focus"})
 

@@ -141,3 +141,38 @@ def test_the_live_region_changes_at_most_once_a_second(ns):
     finally:
         view.close()
         ex.close()
+
+
+def test_a_handle_dragged_past_the_edge_stays_in_view_under_the_pointer(ns):
+    """The browser holds a drag inside its axes: the handle stops at the edge, visible and
+    under the pointer, and the release leaves it there (no refit jump)."""
+    ex = explorer_cases.build("HermiteExplorer", ns)
+    view = JsView(ex)
+    try:
+        x, y = ex.pixel_position("points", 0)
+        (bx0, by0, bx1, by1) = next(a["bbox"] for a in view_axes(ex) if a["i"] == 0)
+        view.pointer("pointerdown", x, y)
+        view.deliver()
+        for k in range(1, 6):                       # far beyond the left and bottom edges
+            view.pointer("pointermove", x - 80 * k, y + 80 * k)
+            view.deliver()
+        view.pointer("pointerup", x - 400, y + 400)
+        view.deliver()
+        px, py = ex.pixel_position("points", 0)
+        held = (bx0 + 0.06 * (bx1 - bx0), by1 - 0.06 * (by1 - by0))   # the inset corner
+        assert (px, py) == pytest.approx(held, abs=0.6)
+        (x0, x1), (y0, y1) = ex.ax.get_xlim(), ex.ax.get_ylim()
+        for label in ("P0", "R0"):
+            p = ex.position(*ex.locate(label))
+            assert x0 < p[0] < x1 and y0 < p[1] < y1, label
+        painted = view.painted()
+        assert painted["crc"] == kernel_frame(ex.figure_view)["crc"]
+    finally:
+        view.close()
+        ex.close()
+
+
+def view_axes(ex):
+    import json
+
+    return json.loads(ex.figure_view.scene)["axes"]

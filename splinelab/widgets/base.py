@@ -432,32 +432,66 @@ class Explorer:
             self.refresh_readout()
 
     def on_motion(self, event) -> None:
-        """While a handle is grabbed, move it to the pointer."""
+        """While a handle is grabbed, move it to the pointer (the browser holds the pointer
+        inside the axes, so the dragged handle never leaves the view)."""
         if self._dragging is None:
             return
         xy = self._event_xy(event)
         if xy is not None:
             self.drag(*self._dragging, xy)
 
+    def _zoom_factor(self, anchor, pts, margin: float = 0.05) -> float | None:
+        """The least k >= 1 such that scaling the view by k about ``anchor`` puts every
+        point ``margin`` of the view inside (None when the anchor itself is too near an
+        edge for any k)."""
+        k = 1.0
+        for d, (lo, hi) in enumerate((self.ax.get_xlim(), self.ax.get_ylim())):
+            a, pad = float(anchor[d]), margin * (hi - lo)
+            if not lo + pad < a < hi - pad:
+                return None
+            p_lo, p_hi = float(np.min(pts[:, d])), float(np.max(pts[:, d]))
+            for p, edge in ((p_lo, lo + pad), (p_hi, hi - pad)):
+                if (p - a) * (p - edge) > 0 and abs(p - a) > abs(edge - a):   # p beyond edge
+                    if abs(edge - a) < 1e-12 * (hi - lo):
+                        return None
+                    k = max(k, abs(p - a) / abs(edge - a))
+        return k
+
+    def handles_in_view(self, margin: float = 0.02) -> bool:
+        """Whether every visible handle lies inside the view by ``margin`` of its size."""
+        visible = [s.positions(self) for s in self._sets.values() if s.visible]
+        if not visible:
+            return True
+        pts = np.vstack(visible)
+        (x0, x1), (y0, y1) = self.ax.get_xlim(), self.ax.get_ylim()
+        mx, my = margin * (x1 - x0), margin * (y1 - y0)
+        return bool(np.all((pts[:, 0] >= x0 + mx) & (pts[:, 0] <= x1 - mx)
+                           & (pts[:, 1] >= y0 + my) & (pts[:, 1] <= y1 - my)))
+
     def on_release(self, event) -> None:
         dragged, self._dragging = self._dragging, None
         if dragged is not None and self.follow_handles:
-            self.keep_handles_in_view()
+            self.keep_handles_in_view(around=dragged)
 
-    def keep_handles_in_view(self) -> bool:
+    MAX_ZOOM_OUT = 2.5   # a refit about a dragged handle zooms out at most this much
+
+    def keep_handles_in_view(self, around: tuple[str, int] | None = None) -> bool:
         """Refit the view to the handles if one of them left it (or sits on its edge);
-        returns whether the view changed."""
-        visible = [s.positions(self) for s in self._sets.values() if s.visible]
-        if not visible:
+        returns whether the view changed. After a drag (``around``: the handle dragged) the
+        view zooms out about that handle, which keeps its pixel under the pointer, when a
+        factor up to ``MAX_ZOOM_OUT`` fits everything; otherwise it is fitted afresh."""
+        if self.handles_in_view():
             return False
-        pts = np.vstack(visible)
-        (x0, x1), (y0, y1) = self.ax.get_xlim(), self.ax.get_ylim()
-        mx, my = 0.02 * (x1 - x0), 0.02 * (y1 - y0)
-        inside = ((pts[:, 0] >= x0 + mx) & (pts[:, 0] <= x1 - mx)
-                  & (pts[:, 1] >= y0 + my) & (pts[:, 1] <= y1 - my))
-        if inside.all():
-            return False
-        self.fit_view(self._margin, np.vstack([pts, self.view_points()]))
+        pts = np.vstack([s.positions(self) for s in self._sets.values() if s.visible]
+                        + [self.view_points()])
+        k = None if around is None else self._zoom_factor(self.position(*around), pts)
+        if k is not None and k <= self.MAX_ZOOM_OUT:
+            a = self.position(*around)
+            (x0, x1), (y0, y1) = self.ax.get_xlim(), self.ax.get_ylim()
+            self.ax.set_xlim(a[0] + k * (x0 - a[0]), a[0] + k * (x1 - a[0]))
+            self.ax.set_ylim(a[1] + k * (y0 - a[1]), a[1] + k * (y1 - a[1]))
+        else:
+            self.fit_view(self._margin, pts)
         self.refresh_readout()
         self.request_frame()
         return True

@@ -272,7 +272,7 @@ const LIVE_MS = 1000;    // the live region changes at most this often (a screen
 // a drag stays this far inside its axes (so the handle never leaves the view and the view
 // never has to refit at the release)
 function inset(b) {
-  const mx = 0.03 * (b[2] - b[0]), my = 0.03 * (b[3] - b[1]);
+  const mx = 0.06 * (b[2] - b[0]), my = 0.06 * (b[3] - b[1]);
   return [b[0] + mx, b[1] + my, b[2] - mx, b[3] - my];
 }
 function clamp(b, x, y) {
