@@ -343,3 +343,14 @@ def test_subclass_gets_dragging_sliders_and_readout_for_free(no_full_draw):
 def test_fmt_point_is_stable():
     assert fmt_point("P1", [1.25, 0.5]) == "P1 = (1.250, 0.500)"
     assert fmt_point("P0", [-0.0, -1e-9]) == "P0 = (0.000, 0.000)"
+
+
+def test_tangent_sliders_show_what_the_readout_says():
+    """One formatting: the angle slider (step and readout format 0.1°) and the readout
+    agree to the digit, and so do the length slider (0.01) and |R|."""
+    ex = HermiteExplorer(v0=(1.0, 2.0))            # angle 63.43°, length 2.236
+    angle, length = ex.controls["angle0"], ex.controls["length0"]
+    assert angle.readout_format == ".1f" and angle.step == pytest.approx(0.1)
+    shown = f"{round(angle.value / angle.step) * angle.step:.1f}"   # the browser snaps
+    assert f"angle R0 = {shown}°" in ex.readout_text and shown == "63.4"
+    assert f"|R0| = {length.value:{length.readout_format}}" in ex.readout_text

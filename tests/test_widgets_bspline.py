@@ -126,7 +126,8 @@ def test_moving_one_point_changes_exactly_its_support_segments(knots, degree):
         # by hand: P_i enters segments i - degree .. i (clipped to the existing ones)
         want = list(range(max(0, i - degree), min(i, n_seg - 1) + 1))
         assert ex.changed_segments == want == ex.support_segments(i), (i, ex.changed_segments)
-        assert f"P{i} is in segments " + ", ".join(map(str, want)) in ex.readout_text
+        noun = "segment" if len(want) == 1 else "segments"
+        assert f"P{i} is in {noun} " + ", ".join(map(str, want)) in ex.readout_text
 
 
 def test_local_control_curve_matches_scipy_and_mouse_drag_works(no_full_draw):  # noqa: F811

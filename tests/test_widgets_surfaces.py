@@ -93,7 +93,7 @@ def test_control_net_sliders_move_the_selected_point():
     np.testing.assert_allclose(ex.net, want)
     s = np.linspace(0, 1, 7)
     np.testing.assert_allclose(ex.grid, BezierPatch(want)(s, s), atol=1e-12)
-    assert "selected P21 = (" in ex.readout_text and ", 3.000)" in ex.readout_text
+    assert "selected P21 in 3-D = (" in ex.readout_text and ", 3.000)" in ex.readout_text
     assert np.array_equal(NET, np.random.default_rng(0).normal(size=(4, 4, 3)))  # input kept
 
 

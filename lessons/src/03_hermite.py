@@ -208,7 +208,7 @@ e.set_tangent("tangents", 0, length=2 * np.hypot(3, 3))        # same direction,
 check_close(e.curve.derivative()(0.0), (6, 6), "doubling |R0| keeps its direction: Q'(0) = (6, 6)")
 e.controls["angle0"].value = 90.0                               # same length, straight up
 check_close(e.curve.derivative()(0.0), (0, 2 * np.hypot(3, 3)), "turning R0 to 90° keeps its length")
-check("|R0| = 8.485; angle R0 = 90.0 deg" in e.readout_text, "the readout shows |R0| and its angle")
+check("|R0| = 8.49; angle R0 = 90.0°" in e.readout_text, "the readout shows |R0| and its angle")
 e.drag("points", 1, start[0][1])
 e.set_tangent("tangents", 0, length=np.hypot(3, 3), angle=45.0)
 check(np.allclose(e.values("points"), start[0]) and np.allclose(e.values("tangents"), start[1])

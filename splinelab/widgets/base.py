@@ -148,6 +148,9 @@ class Explorer:
 
     pick_radius = 10.0  # CSS pixels around a handle that still grab it
     follow_handles = False  # refit the view after a drag that left a handle outside it
+    # what the handles' coordinates are, said in the readout when they are not the model's
+    # own (e.g. "projected view, 2-D" where the model is 3-D); "" says nothing
+    handle_space = ""
     dpi = 100.0  # figure pixels per inch = CSS pixels per inch of the browser view
 
     def __init__(self, *, figsize=(6.0, 4.5), title: str | None = None, n_samples: int = 400):
@@ -578,6 +581,9 @@ class Explorer:
             if t.visible:
                 every += [fmt_point(lab, v) for lab, v in zip(t.labels, t.values, strict=True)]
         lines.append("; ".join(every))
+        if self.handle_space:
+            lines[0] += f" in the {self.handle_space}"
+            lines[1] = f"{self.handle_space}: {lines[1]}"
         lines += self.state_lines()
         return "\n".join(lines)
 

@@ -267,5 +267,7 @@ class LocalControlExplorer(Explorer):
                  "changed segments = " + (", ".join(map(str, self.changed_segments)) or "none")]
         if self.active is not None:
             i = self.active[1]
-            lines.append(f"P{i} is in segments " + ", ".join(map(str, self.support_segments(i))))
+            segs = self.support_segments(i)
+            lines.append(f"P{i} is in segment{'s' if len(segs) != 1 else ''} "
+                         + ", ".join(map(str, segs)))
         return lines

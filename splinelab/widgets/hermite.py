@@ -45,7 +45,8 @@ class HermiteExplorer(Explorer):
             self.add_slider(f"length{j}", f"|R{j}|", 0.0, max(3.0 * length, 10.0), length,
                             self.LENGTH_STEP, callback=lambda v, j=j: self._slide(j, length=v))
             self.add_slider(f"angle{j}", f"angle R{j} (°)", -180.0, 180.0, angle,
-                            self.ANGLE_STEP, callback=lambda v, j=j: self._slide(j, angle=v))
+                            self.ANGLE_STEP, readout_format=".1f",
+                            callback=lambda v, j=j: self._slide(j, angle=v))
         if self.show_blending:
             self._setup_blending()
         self.finish()
@@ -67,7 +68,7 @@ class HermiteExplorer(Explorer):
         self.blend_ax.set_title("blending functions T(t)·M_H")
 
     LENGTH_STEP = 0.01
-    ANGLE_STEP = 0.5
+    ANGLE_STEP = 0.1   # the slider shows what the readout says: 0.01 and 0.1°
 
     def _slide(self, j, *, length=None, angle=None):
         # the browser snaps a slider to its step and echoes the snapped value back; a change
@@ -113,7 +114,7 @@ class HermiteExplorer(Explorer):
         lines = [f"t = {t:.3f}; Q(t) = ({q[0] + 0.0:.3f}, {q[1] + 0.0:.3f})"]
         for j in (0, 1):
             length, angle = self.tangent_polar("tangents", j)
-            lines.append(f"|R{j}| = {length:.3f}; angle R{j} = {angle + 0.0:.1f} deg")
+            lines.append(f"|R{j}| = {length:.2f}; angle R{j} = {angle + 0.0:.1f}°")
         return lines
 
 

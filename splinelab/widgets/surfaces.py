@@ -164,6 +164,8 @@ class ControlNetExplorer(_Surface3D):
     """Edit a Bézier patch's control net: pick P_ij (sliders i, j), move it with x, y, z
     sliders or by dragging its projection in the left view."""
 
+    handle_space = "projected view (2-D)"
+
     def __init__(self, net, *, title="projected view (drag)", **kw):
         super().__init__(title=title, **kw)
         self.net = np.array(net, dtype=float)
@@ -271,8 +273,8 @@ class ControlNetExplorer(_Surface3D):
 
     def state_lines(self):
         i, j = self.sel
-        return [fmt_point(f"selected P{i}{j}", self.net[i, j]),
-                fmt_point("Q(1/2, 1/2)", self.patch(0.5, 0.5))]
+        return [fmt_point(f"selected P{i}{j} in 3-D", self.net[i, j]),
+                fmt_point("Q(1/2, 1/2) in 3-D", self.patch(0.5, 0.5))]
 
 
 class TessellationExplorer(_Surface3D):
