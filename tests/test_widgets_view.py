@@ -343,3 +343,34 @@ def test_a_mouse_drag_of_local_control_compares_with_the_curve_at_the_press(monk
     ex.drag("points", 3, ex.values("points")[3] + [0.0, 0.1])     # Python: since last change
     assert ex.changed_segments == ex.support_segments(3)
     assert not np.allclose(ex.ghost_line.get_xydata(), at_press)
+
+
+def test_an_explorer_carries_a_static_picture_and_readout_beside_its_widget(ns):
+    """Where widgets do not render (offline decks, exported HTML) the output still shows
+    the figure in its current state and the readout; the deck builder keeps that part."""
+    import base64
+
+    import nbformat
+
+    from splinelab_course.slides.build import WIDGET_VIEW, staticize
+
+    ex = explorer_cases.build("HermiteExplorer", ns)
+    ex.drag("points", 1, (2.5, 1.0))
+    bundle = ex._repr_mimebundle_()
+    assert WIDGET_VIEW in bundle                       # JupyterLab shows the live widget
+    png = Image.open(io.BytesIO(base64.b64decode(bundle["image/png"])))
+    assert png.size == (round(ex.fig.bbox.width), round(ex.fig.bbox.height))
+    x, y = ex.pixel_position("points", 1)              # P1 is drawn where it now is
+    r, g, b = png.convert("RGB").getpixel((round(x), round(y)))
+    assert r > 150 and g < 100 and b < 100, (r, g, b)  # the handle's red marker
+    assert bundle["text/plain"] == ex.readout_text
+    assert "P1 = (2.500, 1.000)" in bundle["text/html"] and 'alt="Hermite segment.' in \
+        bundle["text/html"]
+    nb = nbformat.v4.new_notebook()
+    nb.cells = [nbformat.v4.new_code_cell("explorer")]
+    nb.cells[0].outputs = [nbformat.v4.new_output("display_data", data=dict(bundle)),
+                           nbformat.v4.new_output("display_data", data={
+                               WIDGET_VIEW: {"model_id": "x"}, "text/plain": "VBox(...)"})]
+    staticize(nb)
+    (kept,) = nb.cells[0].outputs                      # a bare widget output is dropped
+    assert WIDGET_VIEW not in kept["data"] and kept["data"]["image/png"] == bundle["image/png"]

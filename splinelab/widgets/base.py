@@ -50,6 +50,7 @@ with ``self.finish()``.
 
 from __future__ import annotations
 
+import base64
 import html
 import json
 import time
@@ -1007,10 +1008,35 @@ class Explorer:
         """Show the explorer in the notebook (also what the notebook does for ``explorer``)."""
         from IPython.display import display
 
-        display(self.widget)
+        display(self)
 
-    def _ipython_display_(self):
-        self.display()
+    def _repr_mimebundle_(self, include=None, exclude=None, **kwargs):
+        """The live widget, plus a static stand-in where widgets do not render (exported
+        HTML, offline slide decks): a PNG of the figure in its current state with the
+        readout below it (text/html), and the readout as text/plain."""
+        bundle = dict(self.widget._repr_mimebundle_(include=include, exclude=exclude, **kwargs))
+        png = self.static_png()
+        text = self.readout_text
+        alt = html.escape(f"{self.accessible_name.split(':')[0]}. {'. '.join(text.splitlines())}",
+                          quote=True)
+        readout = "<br>".join(html.escape(line) for line in text.splitlines())
+        bundle["image/png"] = base64.b64encode(png).decode("ascii")
+        bundle["text/html"] = (
+            f'<figure class="splinelab-static" style="margin: 0">'
+            f'<img src="data:image/png;base64,{bundle["image/png"]}" alt="{alt}" '
+            f'width="{round(self.fig.bbox.width)}">'
+            f'<figcaption style="font-family: monospace; font-size: 80%">{readout}'
+            f"</figcaption></figure>")
+        bundle["text/plain"] = text
+        return bundle
+
+    def static_png(self) -> bytes:
+        """The whole figure as matplotlib draws it (moving artists included), as PNG."""
+        import io
+
+        buf = io.BytesIO()
+        self.fig.savefig(buf, format="png", dpi=self.fig.dpi, facecolor=self.fig.get_facecolor())
+        return buf.getvalue()
 
     def close(self) -> None:
         """Disconnect the mouse and close the figure."""

@@ -70,6 +70,16 @@ TEMPLATE = """{%- extends 'index.html.j2' -%}
 MathJax.Hub.Config({CommonHTML: {linebreaks: {automatic: false}}});
 </script>
 {% endblock html_head_js_mathjax %}
+{% block footer_js %}
+{{ super() }}
+<script>
+/* the right arrow (and space) walk every slide in order, vertical sub-slides included */
+require(["{{ resources.reveal.url_prefix }}/dist/reveal.js"], function (Reveal) {
+  var linear = function () { Reveal.configure({ navigationMode: "linear" }); };
+  if (Reveal.isReady()) linear(); else Reveal.on("ready", linear);
+});
+</script>
+{% endblock footer_js %}
 {% block html_head_css %}
 <style type="text/css">
 .jp-InputPrompt, .jp-OutputPrompt { display: none; }
@@ -174,12 +184,20 @@ def check_roles(nb, path: Path) -> None:
 
 
 def staticize(nb) -> None:
-    """Drop live-widget outputs and widget state (they need a CDN widget manager)."""
+    """Drop live-widget outputs and widget state (they need a CDN widget manager); an
+    output that carries a static stand-in besides its widget (an explorer's picture and
+    readout) keeps the stand-in."""
     nb.metadata.pop("widgets", None)
     for cell in nb.cells:
         if cell.cell_type == "code":
-            cell.outputs = [o for o in cell.get("outputs", [])
-                            if WIDGET_VIEW not in o.get("data", {})]
+            kept = []
+            for o in cell.get("outputs", []):
+                data = o.get("data", {})
+                if WIDGET_VIEW in data and {"image/png", "text/html"} & set(data):
+                    data.pop(WIDGET_VIEW)
+                if WIDGET_VIEW not in data:
+                    kept.append(o)
+            cell.outputs = kept
 
 
 def exporter():
