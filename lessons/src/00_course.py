@@ -19,7 +19,7 @@
 #
 # 1. open the lessons in JupyterLab and run them top to bottom;
 # 2. drive an interactive figure: drag points, move sliders, read the readout;
-# 3. present a lesson as live slides (RISE);
+# 3. present a lesson as slides (RISE in the notebook, or an offline deck);
 # 4. open a released exercise, work on it and validate it before you hand it in;
 # 5. read the "✓" result lines and the "check yourself" blocks for what they are: self-checks.
 
@@ -107,6 +107,8 @@ check(failed, "a false claim stops the cell instead of printing ✓")
 # * **drag** a red point or a green diamond with the mouse (the zoom/pan toolbar is hidden on
 #   purpose, so dragging always moves a point);
 # * **move the `t` slider**: the black dot runs along the curve;
+# * or, without a mouse, **Tab** into the figure: a ring marks the picked handle, Tab and
+#   Shift+Tab pick another, the arrow keys move it (with Shift, ten times farther);
 # * read the **readout** under the sliders: it shows the values the kernel currently holds.
 
 # %% slideshow={"slide_type": "subslide"}
@@ -149,8 +151,9 @@ check("P1 = (3.000, 1.000)" in demo.readout_text, "the readout shows P1 = (3.000
 # appears on the next key press, **skip** is hidden.
 #
 # To present a lesson live, click the **RISE** button in the notebook toolbar (or run
-# "Render as slides" from the command palette, Ctrl+Shift+C). The slides are the live
-# notebook: code runs and figures can be dragged during the presentation.
+# "Render as slides" from the command palette, Ctrl+Shift+C). The slides are the notebook's
+# cells and code runs in them, but interactive figures are not live in the slide view: show
+# and drag them in the notebook itself.
 
 # %% [markdown] slideshow={"slide_type": "notes"}
 # Instructors: `make slides` runs every lesson and writes offline decks to
