@@ -374,3 +374,21 @@ def test_an_explorer_carries_a_static_picture_and_readout_beside_its_widget(ns):
     staticize(nb)
     (kept,) = nb.cells[0].outputs                      # a bare widget output is dropped
     assert WIDGET_VIEW not in kept["data"] and kept["data"]["image/png"] == bundle["image/png"]
+
+
+LESSON_03 = "HermiteExplorer(p0=(0, 0), p1=(3, 0), v0=(3, 3), v1=(3, -3), show_blending=True, " \
+    "figsize=(7.0, 3.2))"   # lesson 03's short figure: its x label "t" was cut to a "+"
+
+
+@pytest.mark.parametrize("name", [c[0] for c in explorer_cases.EXPLORERS] + [LESSON_03])
+def test_no_axis_label_or_title_is_cut_off_by_the_figure_edge(name, ns):
+    ex = eval(name, ns) if "(" in name else explorer_cases.build(name, ns)  # noqa: S307
+    renderer = ex.fig.canvas.get_renderer()
+    ex.fig.draw(renderer)
+    w, h = ex.fig.bbox.width, ex.fig.bbox.height
+    for ax in ex.fig.axes:
+        for text in (ax.xaxis.label, ax.yaxis.label, ax.title):
+            if text.get_text() and text.get_visible():
+                bb = text.get_window_extent(renderer)
+                assert bb.x0 >= -0.5 and bb.y0 >= -0.5 and bb.x1 <= w + 0.5 and \
+                    bb.y1 <= h + 0.5, f"{name}: {text.get_text()!r} is cut off at {bb.bounds}"

@@ -229,6 +229,7 @@ class Explorer:
     def finish(self, margin: float = 0.15):
         """Fit the view, draw every handle, connect the mouse and fill the readout."""
         self._margin = margin
+        self._room_for_x_labels()
         self.fit_view(margin)
         self.recompute()
         for s in self._sets.values():
@@ -238,6 +239,16 @@ class Explorer:
                       connect("motion_notify_event", self.on_motion),
                       connect("button_release_event", self.on_release)]
         self.refresh_readout()
+
+    X_LABEL_ROOM_IN = 0.6   # inches under the axes for tick labels plus an x label
+
+    def _room_for_x_labels(self) -> None:
+        """Raise the bottom of the subplots so that an x label below the tick labels is not
+        cut off in a short figure (matplotlib's default leaves 11% of the height)."""
+        if any(a.get_xlabel() for a in self.fig.axes if getattr(a, "name", "") != "3d"):
+            bottom = self.X_LABEL_ROOM_IN / self.fig.get_figheight()
+            if self.fig.subplotpars.bottom < bottom < 0.4:
+                self.fig.subplots_adjust(bottom=bottom)
 
     def fit_view(self, margin: float = 0.15, points=None):
         """Fix equal-scale limits around ``points`` (default: all visible handles) plus a margin.
