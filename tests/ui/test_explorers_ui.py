@@ -8,7 +8,12 @@ position, (2) the figure changed: the canvas pixels differ, (3) the kernel answe
 moves during the drag (frames, or acks saying the browser's prediction is exact), and (4)
 the browser painted moves before the kernel answered (predicted from the drag Jacobian; the
 old design waited for the kernel and fails this). Then orbit the subdivision surface: the
-picture turns and the kernel's azimuth slider follows. No page or console errors.
+picture turns and the kernel's azimuth slider follows. For every class: a slider moved by
+keyboard (or a menu entry picked), then a handle moved (or the view turned) by keyboard only:
+each ends in a painted frame equal to the kernel's (number, CRC of its numbers), a changed
+canvas and, for a handle, a readout naming it; the canvas, its live region and its sliders
+have accessible names. A last cell prints the kernel's frames: every view painted exactly
+those. No page or console errors.
 Screenshots go to build/ui/.
 """
 
@@ -171,8 +176,8 @@ def test_orbit_a_3d_view(explorers_page, artifacts):
 
 # the control a case moves (ipywidgets description); default: its first slider, else its
 # first menu. (A G1 join's ratio changes nothing while the join is free.)
-CONTROL = {"JunctionExplorer": "join", "MotionPlayer": "join", "FitExplorer": "parameters",
-           "ControlNetExplorer": "i"}
+CONTROL = {"JunctionExplorer": ("join", "C2"), "MotionPlayer": ("join", None),
+           "FitExplorer": ("parameters", None), "ControlNetExplorer": ("i", None)}
 
 PAINTED_JS = """
 (k) => {
@@ -192,14 +197,17 @@ def control_locator(box, description):
     return sliders.first if sliders.count() else box.locator(".widget-dropdown").first
 
 
-def move_control(ctl) -> str:
+def move_control(ctl, entry=None) -> str:
     """Change a slider by keyboard (PageUp, or PageDown at its top) or pick another menu
-    entry, as a student would; returns what was done."""
+    entry (``entry``, by default the first other one), as a student would; returns what
+    was done."""
     if "widget-dropdown" in (ctl.get_attribute("class") or ""):
         select = ctl.locator("select")
         now = select.input_value()
-        values = [o.get_attribute("value") for o in select.locator("option").all()]
-        new = next(v for v in values if v != now)
+        options = select.locator("option").all()
+        values = [o.get_attribute("value") for o in options]
+        labels = [o.inner_text() for o in options]
+        new = values[labels.index(entry)] if entry else next(v for v in values if v != now)
         select.select_option(new)
         return f"menu {now!r} -> {new!r}"
     readout = ctl.locator(".widget-readout")
@@ -222,38 +230,6 @@ def wait_for_frame(page, k, after: int, timeout_s: float = 15.0) -> dict:
     raise AssertionError(f"explorer {k}: no new frame from the kernel within {timeout_s:g} s")
 
 
-@pytest.mark.parametrize("k, case", list(enumerate(CASES)), ids=[c[0] for c in CASES])
-def test_a_control_repaints_the_kernels_frame(explorers_page, k, case, artifacts):
-    """A slider moved by keyboard or a menu entry picked: the kernel sends a new frame, the
-    page paints exactly that frame (its number and the CRC of its numbers), and the canvas
-    shows a different picture."""
-    page = explorers_page
-    name = case[0]
-    fig = explorer_figure(page, k)
-    fig.scroll_into_view_if_needed()
-    settle(page, k)
-    box = fig.locator("xpath=ancestor::div[contains(@class, 'widget-vbox')][1]")
-    canvas = fig.locator("canvas")
-    before_png = canvas.screenshot()
-    before = page.evaluate(PAINTED_JS, k)["received"]["frame"]
-    ctl = control_locator(box, CONTROL.get(name))
-    ctl.scroll_into_view_if_needed()
-    what = move_control(ctl)
-    wait_for_frame(page, k, before)
-    settle(page, k)
-    got = page.evaluate(PAINTED_JS, k)
-    after_png = canvas.screenshot()
-    (artifacts / f"explorer-{name}-control.png").write_bytes(after_png)
-    painted, received = got["painted"], got["received"]
-    assert not painted["predicted"], f"{name}: the last paint was a prediction"
-    assert (painted["frame"], painted["crc"], painted["n"]) == (
-        received["frame"], received["crc"], received["n"]), (
-        f"{name} ({what}): the page paints frame {painted['frame']}, "
-        f"the kernel sent {received['frame']}")
-    changed = pixel_difference(before_png, after_png)
-    assert changed > 0.0005, f"{name} ({what}): the canvas did not change ({changed:.3%})"
-
-
 A11Y_JS = """
 (k) => {
   const panel = document.querySelector('.jp-NotebookPanel:not(.lm-mod-hidden)');
@@ -271,19 +247,52 @@ A11Y_JS = """
 
 
 @pytest.mark.parametrize("k, case", list(enumerate(CASES)), ids=[c[0] for c in CASES])
-def test_keyboard_only_moves_a_handle_or_turns_the_view(explorers_page, k, case, artifacts):
-    """No mouse: focus the canvas, Tab to a handle, arrow keys move it (a 3-D view turns);
-    the kernel saw the move (its readout, its frame) and the canvas repainted. The canvas,
+def test_a_control_and_the_keyboard_repaint_the_kernels_frame(explorers_page, k, case,
+                                                              artifacts):
+    """(1) A slider moved by keyboard (or a menu entry picked): the kernel sends a new frame,
+    the page paints exactly that frame (its number and the CRC of its numbers), the canvas
+    changes. (2) No mouse: focus the canvas, Tab to a handle, arrow keys move it (a 3-D view
+    turns): the kernel saw the move (readout, frame) and the canvas repainted. The canvas,
     its live region and every slider have accessible names."""
     page = explorers_page
     name = case[0]
     fig = explorer_figure(page, k)
     fig.scroll_into_view_if_needed()
-    settle(page, k)
+    settle(page, k, quiet_s=0.4)
+    box = fig.locator("xpath=ancestor::div[contains(@class, 'widget-vbox')][1]")
     canvas = fig.locator("canvas")
+
+    def painted_is_received(what, timeout_s=10.0):
+        # the paint follows the frame's arrival by an animation frame: wait for it
+        deadline = time.monotonic() + timeout_s
+        got = page.evaluate(PAINTED_JS, k)
+        while got["painted"]["frame"] != got["received"]["frame"] and \
+                time.monotonic() < deadline:
+            page.wait_for_timeout(100)
+            got = page.evaluate(PAINTED_JS, k)
+        painted, received = got["painted"], got["received"]
+        assert not painted["predicted"], f"{name} ({what}): the last paint was a prediction"
+        assert (painted["frame"], painted["crc"], painted["n"]) == (
+            received["frame"], received["crc"], received["n"]), (
+            f"{name} ({what}): the page paints frame {painted['frame']}, "
+            f"the kernel sent {received['frame']}")
+        return received["frame"]
+
+    # (1) a control
     before_png = canvas.screenshot()
-    info = page.evaluate(FIND_JS, k)
     frame0 = page.evaluate(PAINTED_JS, k)["received"]["frame"]
+    description, entry = CONTROL.get(name, (None, None))
+    what = move_control(control_locator(box, description), entry)
+    wait_for_frame(page, k, frame0)
+    settle(page, k, quiet_s=0.4)
+    frame1 = painted_is_received(what)
+    control_png = canvas.screenshot()
+    (artifacts / f"explorer-{name}-control.png").write_bytes(control_png)
+    changed = pixel_difference(before_png, control_png)
+    assert changed > 0.0005, f"{name} ({what}): the canvas did not change ({changed:.3%})"
+
+    # (2) the keyboard
+    info = page.evaluate(FIND_JS, k)
     canvas.focus()
     a11y = page.evaluate(A11Y_JS, k)
     assert a11y["label"] and "interactive figure" in a11y["label"], a11y
@@ -299,23 +308,20 @@ def test_keyboard_only_moves_a_handle_or_turns_the_view(explorers_page, k, case,
         page.keyboard.press("ArrowRight")
     if focus["label"] is not None:
         page.keyboard.press("Shift+ArrowUp")
-    wait_for_frame(page, k, frame0)
-    settle(page, k)
+    wait_for_frame(page, k, frame1)
+    settle(page, k, quiet_s=0.4)
+    painted_is_received("keyboard")
     after = page.evaluate(FIND_JS, k)
-    after_png = canvas.screenshot()
-    (artifacts / f"explorer-{name}-keyboard.png").write_bytes(after_png)
-    got = page.evaluate(PAINTED_JS, k)
-    assert (got["painted"]["frame"], got["painted"]["crc"]) == (
-        got["received"]["frame"], got["received"]["crc"]), f"{name}: painted a stale frame"
-    assert pixel_difference(before_png, after_png) > 0.0005, f"{name}: no repaint"
+    key_png = canvas.screenshot()
+    (artifacts / f"explorer-{name}-keyboard.png").write_bytes(key_png)
+    assert pixel_difference(control_png, key_png) > 0.0005, f"{name}: no repaint for the keys"
     if focus["label"] is not None:
         moved = active_point(after["readout"])
         assert moved is not None and moved[0] == focus["label"], (
             f"{name}: the kernel did not see {focus['label']} move: {after['readout'][:80]}")
         if focus["label"] in info["pixels"]:
             assert after["pixels"][focus["label"]] != info["pixels"][focus["label"]]
-    live = page.evaluate(A11Y_JS, k)["live"]["text"]
-    assert live, f"{name}: the live region is empty after the move"
+    assert page.evaluate(A11Y_JS, k)["live"]["text"], f"{name}: empty live region after the move"
 
 
 def test_every_view_paints_the_kernels_current_frame(explorers_page):
