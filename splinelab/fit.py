@@ -15,13 +15,16 @@ Every function returns a `splinelab.BSpline` (clamped knots on [0, 1]). numpy on
 
 from __future__ import annotations
 
+from collections.abc import Callable
+from typing import Any
+
 import numpy as np
 
+from ._banded import SingularMatrixError, solve_band, solve_column_band
 from ._validate import as_flag, as_int, as_knots, as_points, as_real, as_vector
-from .basis import _nonzero_basis as nonzero_basis
-from .basis import bspline_basis, find_span
+from .basis import bspline_basis, find_span, nonzero_basis
 from .curves.bspline import BSpline
-from .curves.cardinal import ALPHAS
+from .curves.cardinal import ALPHAS, chord_gaps
 
 __all__ = [
     "PARAMETRIZATIONS", "parameters", "averaging_knots", "approximation_knots",
@@ -33,14 +36,14 @@ BAND_RTOL = 1e-13  # basis values below this (relative) count as zero in the ban
 PARAMETRIZATIONS = tuple(ALPHAS)  # ("uniform", "centripetal", "chordal"): gaps |ΔQ|^alpha
 
 
-def _method(parametrization) -> float:
+def _method(parametrization: Any) -> float:
     if not isinstance(parametrization, str) or parametrization not in ALPHAS:
         raise ValueError(f"parametrization must be one of {list(PARAMETRIZATIONS)}, "
                          f"got {parametrization!r}")
     return ALPHAS[parametrization]
 
 
-def parameters(points, parametrization: str = "chordal") -> np.ndarray:
+def parameters(points: Any, parametrization: str = "chordal") -> np.ndarray:
     """ū_0 = 0, ū_k - ū_{k-1} proportional to |Q_k - Q_{k-1}|^alpha, ū_m = 1.
 
     alpha = 0 (uniform), 1/2 (centripetal, Lee 1989), 1 (chordal) (The NURBS Book eqs. 9.4-9.6).
@@ -66,31 +69,26 @@ def parameters(points, parametrization: str = "chordal") -> np.ndarray:
     >>> fit.parameters([[0, 0], [3, 4], [3, 5]]).tolist()          # chords 5 and 1
     [0.0, 0.8333333333333334, 1.0]
     """
-    alpha = _method(parametrization)
+    _method(parametrization)
     q = as_points(points, "points", min_points=2)
-    chords = np.linalg.norm(np.diff(q, axis=0), axis=1)
-    if alpha and np.any(chords == 0):
-        k = int(np.argmax(chords == 0))
-        raise ValueError(f"points {k} and {k + 1} coincide: a {parametrization} "
-                         "parametrization needs distinct consecutive points")
-    gaps = chords**alpha if alpha else np.ones_like(chords)
+    gaps = chord_gaps(q, parametrization)
     u = np.concatenate([[0.0], np.cumsum(gaps)]) / gaps.sum()
     u[-1] = 1.0
     return u
 
 
-def _params(params, n_points: int) -> np.ndarray:
+def _params(params: Any, n_points: int) -> np.ndarray:
     u = as_vector(params, "params", length=n_points)
     if u[0] != 0.0 or u[-1] != 1.0 or np.any(np.diff(u) <= 0):
         raise ValueError("params must increase strictly from 0 to 1")
     return u
 
 
-def _clamped(interior, degree: int) -> np.ndarray:
+def _clamped(interior: np.ndarray, degree: int) -> np.ndarray:
     return np.concatenate([np.zeros(degree + 1), interior, np.ones(degree + 1)])
 
 
-def averaging_knots(params, degree: int = 3) -> np.ndarray:
+def averaging_knots(params: Any, degree: int = 3) -> np.ndarray:
     """Knots for interpolation: u_{j+p} = (1/p) sum_{i=j}^{j+p-1} ū_i, j = 1 .. n - p
     (The NURBS Book eq. 9.8), degree + 1 equal knots at 0 and at 1; n + 1 = len(params).
 
@@ -127,7 +125,7 @@ def averaging_knots(params, degree: int = 3) -> np.ndarray:
     return _clamped(interior, p)
 
 
-def approximation_knots(params, n_ctrl: int, degree: int = 3) -> np.ndarray:
+def approximation_knots(params: Any, n_ctrl: int, degree: int = 3) -> np.ndarray:
     """Knots for a least-squares fit with n_ctrl = n + 1 control points to m + 1 parameters:
     d = (m + 1)/(n - p + 1), u_{p+j} = (1 - a) ū_{i-1} + a ū_i with i = int(j d), a = j d - i,
     j = 1 .. n - p (The NURBS Book eqs. 9.68-9.69): every knot span holds a parameter.
@@ -169,7 +167,7 @@ def approximation_knots(params, n_ctrl: int, degree: int = 3) -> np.ndarray:
     return _clamped(interior, p)
 
 
-def collocation_matrix(params, knots, degree: int = 3) -> np.ndarray:
+def collocation_matrix(params: Any, knots: Any, degree: int = 3) -> np.ndarray:
     """N[k, i] = N_{i,degree}(ū_k), shape (len(params), n_ctrl).
 
     Parameters
@@ -191,7 +189,7 @@ def collocation_matrix(params, knots, degree: int = 3) -> np.ndarray:
     return bspline_basis(knots, degree, as_vector(params, "params"))
 
 
-def bandwidth(matrix, rtol: float = 0.0) -> tuple[int, int]:
+def bandwidth(matrix: Any, rtol: float = 0.0) -> tuple[int, int]:
     """(lower, upper): how many diagonals below and above the main one hold entries larger
     than rtol·max|a| (rtol = 1e-13 ignores basis values that are zero up to rounding, e.g.
     N_i(ū) for a parameter one ulp beside the end of N_i's support).
@@ -219,7 +217,7 @@ def bandwidth(matrix, rtol: float = 0.0) -> tuple[int, int]:
     return int(max(0, (rows - cols).max())), int(max(0, (cols - rows).max()))
 
 
-def solve_banded(matrix, rhs, lower: int, upper: int) -> np.ndarray:
+def solve_banded(matrix: Any, rhs: Any, lower: int, upper: int) -> np.ndarray:
     """Solve A X = B for a banded square A (entries outside the band are ignored): the band is
     copied into row-band storage and solved there by block cyclic reduction
     (`_solve_row_band`), O(n·max(lower, upper)²) work instead of O(n³).
@@ -261,112 +259,66 @@ def solve_banded(matrix, rhs, lower: int, upper: int) -> np.ndarray:
     inside = (j >= 0) & (j < n)
     band = np.zeros((n, lo + up + 1))
     band[inside] = a[i[inside], j[inside]]
-    return _solve_row_band(band, rhs, lo, up)
+    return _solve(band, rhs, lo, up)
 
 
-def _solve_row_band(band: np.ndarray, rhs, lower: int, upper: int) -> np.ndarray:
-    """Solve the system in row-band storage band[i, d] = A[i, i - lower + d] (zero where the
-    column falls outside the matrix) by block cyclic reduction.
-
-    Rows and unknowns are grouped in blocks of s = max(lower, upper) (padded with identity
-    rows), which makes A block tridiagonal: C_I x_(I-1) + A_I x_I + B_I x_(I+1) = f_I.
-    Each level eliminates the odd block rows, x_I = A_I^-1 (f_I - C_I x_(I-1) - B_I x_(I+1)),
-    from their even neighbours, halving the system (Golub–Van Loan, "Matrix Computations",
-    §4.5.4 on block cyclic reduction); after log2(n/s) levels the values are substituted
-    back. Every step is a batched s x s solve or product over all blocks of a level, so the
-    work is O(n s^2) in O(log n) numpy calls. The diagonal blocks are solved with partial
-    pivoting; a singular one raises ValueError.
-    """
-    r = np.asarray(band, dtype=float)
-    b = np.array(rhs, dtype=float)
-    n, lo, up = r.shape[0], lower, upper
-    if r.shape != (n, lo + up + 1) or b.shape[0] != n:
-        raise ValueError(f"rhs must have {n} rows, got shape {b.shape}")
-    vec = b.ndim == 1
-    b = b.reshape(n, -1)
-    s = max(lo, up, 1)
-    blocks = -(-n // s)
-    # W[I, row, col]: block row I against the block columns I - 1, I, I + 1 (3s columns)
-    w = np.zeros((blocks * s, 3 * s))
-    rows = np.arange(n)
-    cols = s + (rows % s)[:, None] - lo + np.arange(lo + up + 1)
-    w[rows[:, None], cols] = r
-    pad = np.arange(n, blocks * s)
-    w[pad, s + pad % s] = 1.0                         # identity rows for the padding
-    w = w.reshape(blocks, s, 3 * s)
-    f = np.zeros((blocks * s, b.shape[1]))
-    f[:n] = b
-    x = _cyclic_reduction(w[:, :, :s], w[:, :, s:2 * s], w[:, :, 2 * s:],
-                          f.reshape(blocks, s, -1))
-    x = x.reshape(blocks * s, -1)[:n]
-    return x[:, 0] if vec else x
-
-
-def _block_solve(a, rhs):
+def _solve(band: np.ndarray, rhs: Any, lower: int, upper: int) -> np.ndarray:
+    b = np.asarray(rhs, dtype=float)
+    if b.shape[:1] != band.shape[:1]:
+        raise ValueError(f"rhs must have {band.shape[0]} rows, got shape {b.shape}")
     try:
-        return np.linalg.solve(a, rhs)
-    except np.linalg.LinAlgError:
+        return solve_band(band, b, lower, upper)
+    except SingularMatrixError:
         raise ValueError("matrix is singular (a zero pivot): do the knots satisfy "
                          "Schoenberg-Whitney?") from None
 
 
-def _cyclic_reduction(c, a, b, f):
-    """x with c[I] x[I-1] + a[I] x[I] + b[I] x[I+1] = f[I] (c[0], b[-1] unused), all (N, s, s)."""
-    m = a.shape[0]
-    if m == 1:
-        return _block_solve(a, f)
-    if m % 2:                                          # an identity block row makes m even
-        eye = np.eye(a.shape[1])[None]
-        zero = np.zeros_like(eye)
-        c, a, b = (np.concatenate([c, zero]), np.concatenate([a, eye]),
-                   np.concatenate([b, zero]))
-        f = np.concatenate([f, np.zeros_like(f[:1])])
-    s, k = a.shape[1], f.shape[2]
-    odd = _block_solve(a[1::2], np.concatenate([c[1::2], b[1::2], f[1::2]], axis=2))
-    g, h, y = odd[:, :, :s], odd[:, :, s:2 * s], odd[:, :, 2 * s:]   # A^-1 C, A^-1 B, A^-1 f
-    ce, be = c[0::2], b[0::2]
-    # the odd neighbour before even row e is odd row e - 1 (none for e = 0: c[0] = 0)
-    g_prev = np.concatenate([np.zeros_like(g[:1]), g[:-1]])
-    h_prev = np.concatenate([np.zeros_like(h[:1]), h[:-1]])
-    y_prev = np.concatenate([np.zeros((1, s, k)), y[:-1]])
-    a2 = a[0::2] - ce @ h_prev - be @ g
-    c2 = -(ce @ g_prev)
-    b2 = -(be @ h)
-    f2 = f[0::2] - ce @ y_prev - be @ y
-    x_even = _cyclic_reduction(c2, a2, b2, f2)
-    x_next = np.concatenate([x_even[1:], np.zeros((1, s, k))])
-    x_odd = y - g @ x_even - h @ x_next
-    x = np.empty((a.shape[0], s, k))
-    x[0::2], x[1::2] = x_even, x_odd
-    return x[:m]
-
-
-def _interpolation_band(params, knots, degree):
-    """Row-band storage (lower = upper = degree) of the collocation matrix, built from the
-    degree + 1 nonzero basis values per row (The NURBS Book A2.2), never the dense matrix."""
-    n = params.size
-    span = find_span(knots, degree, params)
-    local = nonzero_basis(knots, degree, params, span)  # columns span - degree .. span
-    offset = span - degree - np.arange(n)  # first column minus the row index
-    if np.any(offset < -degree) or np.any(offset > 0):
-        k = int(np.argmax((offset < -degree) | (offset > 0)))
+def _interpolation_band(params: np.ndarray, knots: np.ndarray,
+                        degree: int) -> tuple[np.ndarray, int, int]:
+    """LAPACK band storage (`splinelab._banded.solve_column_band`) of the collocation
+    matrix and its (lower, upper) bandwidths, written from the degree + 1 nonzero basis
+    values per row (The NURBS Book A2.2), never the dense matrix: row i has N_j(ū_i) at
+    the columns j = span_i - degree .. span_i, stored at ab[j, lower + upper + i - j].
+    Only entries that are not exactly zero count for the bandwidths (with averaging knots
+    the end rows are unit rows, and the band is two diagonals narrower than 2·degree + 1)."""
+    n, p = params.size, degree
+    span = find_span(knots, p, params)
+    local = nonzero_basis(knots, p, params, span)  # columns span - degree .. span
+    offset = span - p - np.arange(n)  # first column minus the row index
+    if np.any(offset < -p) or np.any(offset > 0):
+        k = int(np.argmax((offset < -p) | (offset > 0)))
         raise ValueError(f"knots: the parameter {params[k]:g} of point {k} lies outside the "
                          "support of its basis function (Schoenberg-Whitney fails)")
-    band = np.zeros((n, 2 * degree + 1))
-    cols = offset[:, None] + degree + np.arange(degree + 1)  # d = column - row + lower
-    np.put_along_axis(band, cols, local, axis=1)
-    return band
+    # bandwidths: the interior rows' offsets, the two end rows' nonzero entries only
+    ends = [0, n - 1]
+    cols = [np.flatnonzero(local[r]) + offset[r] for r in ends]    # column - row
+    inner = offset[1:-1]
+    lows = [-c.min() for c in cols if c.size] + ([-inner.min()] if inner.size else [])
+    ups = [c.max() for c in cols if c.size] + ([inner.max() + p] if inner.size else [])
+    lower, upper = int(max(0, *lows)), int(max(0, *ups))
+    width = 2 * lower + upper + 1
+    ab = np.zeros((n, width))
+    flat_ab = ab.ravel()
+    # ab[j, lower + upper - (j - i)] with j - i = offset_i + l: flat i·width + lower + upper
+    # + (offset_i + l)(width - 1)
+    start = np.arange(1, n - 1) * width + lower + upper + inner * (width - 1)
+    for col in range(p + 1):
+        flat_ab[start + col * (width - 1)] = local[1:-1, col]
+    for r, c in zip(ends, cols, strict=True):
+        flat_ab[r * width + lower + upper + c * (width - 1)] = local[r, c - offset[r]]
+    return ab, lower, upper
 
 
-def _setup(points, degree, parametrization, params, min_points):
+def _setup(points: Any, degree: Any, parametrization: str, params: Any,
+           min_points: Callable[[int], int]) -> tuple[np.ndarray, int, np.ndarray]:
     p = as_int(degree, "degree", minimum=1)
     q = as_points(points, "points", min_points=max(2, min_points(p)))
     u = parameters(q, parametrization) if params is None else _params(params, q.shape[0])
     return q, p, u
 
 
-def interpolate(points, degree: int = 3, *, parametrization: str = "chordal", params=None,
-                knots=None) -> BSpline:
+def interpolate(points: Any, degree: int = 3, *, parametrization: str = "chordal",
+                params: Any = None, knots: Any = None) -> BSpline:
     """The B-spline of ``degree`` through every point: C(ū_k) = Q_k (The NURBS Book A9.1).
 
     ``params`` (default: from ``parametrization``) and ``knots`` (default: `averaging_knots`)
@@ -413,12 +365,18 @@ def interpolate(points, degree: int = 3, *, parametrization: str = "chordal", pa
                          f"entries, got {kv.size}")
     if kv[p] != 0.0 or kv[q.shape[0]] != 1.0:
         raise ValueError("knots must give the domain [0, 1] of the params")
-    ctrl = _solve_row_band(_interpolation_band(u, kv, p), q, p, p)
-    return BSpline(kv, ctrl, p)
+    try:
+        ab, lower, upper = _interpolation_band(u, kv, p)
+        ctrl = solve_column_band(ab, q, lower, upper)
+    except SingularMatrixError:
+        raise ValueError("knots: the collocation matrix is singular (Schoenberg-Whitney "
+                         "fails)") from None
+    return BSpline._trusted(kv, ctrl, p)
 
 
-def least_squares(points, n_ctrl: int, degree: int = 3, *, parametrization: str = "chordal",
-                  params=None, knots=None, interpolate_ends: bool = True) -> BSpline:
+def least_squares(points: Any, n_ctrl: int, degree: int = 3, *,
+                  parametrization: str = "chordal", params: Any = None, knots: Any = None,
+                  interpolate_ends: bool = True) -> BSpline:
     """The B-spline with ``n_ctrl`` control points closest to the points in the least-squares
     sense, sum_k |Q_k - C(ū_k)|² minimal (The NURBS Book §9.4.1).
 
@@ -460,7 +418,7 @@ def least_squares(points, n_ctrl: int, degree: int = 3, *, parametrization: str 
     >>> from splinelab import fit
     >>> q = np.array([[0, 0], [1, 2], [2, 1], [3, 3], [4, 0.0]])
     >>> c = fit.least_squares(q, 4, 2)
-    >>> c.n_ctrl, c(0.0).tolist(), c(1.0).tolist()          # the ends are interpolated
+    >>> c.n_ctrl, c(0.0).tolist(), (c(1.0).round(12) + 0.0).tolist()  # ends interpolated
     (4, [0.0, 0.0], [4.0, 0.0])
     """
     if params is None:
@@ -474,9 +432,8 @@ def least_squares(points, n_ctrl: int, degree: int = 3, *, parametrization: str 
     if kv.size != n1 + p + 1:
         raise ValueError(f"knots must have n_ctrl + degree + 1 = {n1 + p + 1} entries, "
                          f"got {kv.size}")
-    n_mat = collocation_matrix(u, kv, p)
-    ctrl = _penalized(n_mat, q, None, 0.0, ends)
-    return BSpline(kv, ctrl, p)
+    ctrl = _penalized(u, kv, p, q, 0.0, 0, ends)
+    return BSpline._trusted(np.array(kv), ctrl, p)
 
 
 def difference_matrix(n_ctrl: int, order: int = 2) -> np.ndarray:
@@ -511,38 +468,87 @@ def difference_matrix(n_ctrl: int, order: int = 2) -> np.ndarray:
     return np.diff(np.eye(n), n=r, axis=0)
 
 
-def _penalized(n_mat, q, d_mat, lam, ends):
-    """Minimize |Q - N P|² + lam |D P|², optionally with P_0 = Q_0, P_n = Q_m fixed.
+def _add_outer(ab: np.ndarray, first: np.ndarray, values: np.ndarray, h: int) -> None:
+    """Add the outer products values[k]^T values[k] (k rows of width w) into the symmetric
+    band ``ab`` (LAPACK storage, lower = upper = h) at rows/columns first[k] + 0..w-1.
+    Rows with the same ``first`` are summed first (``first`` is nondecreasing)."""
+    starts = _group_starts(first)
+    w = values.shape[1]
+    prod = np.add.reduceat(values[:, :, None] * values[:, None, :], starts, axis=0)
+    flat = ab.ravel()
+    for a in range(w):                 # the groups' first indices differ: no repeats
+        for b in range(w):             # A[first + a, first + b] at ab[first + b, 2h + a - b]
+            flat[(first[starts] + b) * ab.shape[1] + 2 * h + a - b] += prod[:, a, b]
 
-    Solved as the stacked least-squares problem [N; sqrt(lam) D] P = [Q; 0] (orthogonal
-    factorization, not the squared normal matrix); its normal equations are
-    (N^T N + lam D^T D) P = N^T Q.
+
+def _group_starts(first: np.ndarray) -> np.ndarray:
+    """Indices where a nondecreasing integer array changes (the start of every run)."""
+    return np.flatnonzero(np.r_[True, first[1:] != first[:-1]])
+
+
+def _penalized(u: np.ndarray, kv: np.ndarray, p: int, q: np.ndarray, lam: float, order: int,
+               ends: bool) -> np.ndarray:
+    """Minimize |Q - N P|² + lam |D_order P|², optionally with P_0 = Q_0, P_n = Q_m fixed.
+
+    The normal equations (N^T N + lam D^T D) P = N^T Q are banded (half-width
+    max(degree, order)): N^T N is summed from the degree + 1 nonzero basis values of every
+    data point, never the dense N, and solved by the banded solver shared with the
+    interpolation (`splinelab._banded`), then refined once with the residual computed from
+    the basis values (iterative refinement; Golub–Van Loan §3.5.3), which restores the
+    accuracy the squared condition number of the normal equations would cost.
     """
-    n1 = n_mat.shape[1]
-    ctrl = np.empty((n1, q.shape[1]))
-    rows_a, rows_b = [n_mat], [q]
-    if d_mat is not None and lam > 0:
-        rows_a.append(np.sqrt(lam) * d_mat)
-        rows_b.append(np.zeros((d_mat.shape[0], q.shape[1])))
-    a, b = np.vstack(rows_a), np.vstack(rows_b)
+    n1 = kv.size - p - 1
+    h = max(p, order) if lam > 0 else p
+    span = find_span(kv, p, u)
+    local = nonzero_basis(kv, p, u, span)                         # (m, p + 1)
+    first = span - p
+    width = 3 * h + 1
+    normal = np.zeros((n1, width))
+    _add_outer(normal, first, local, h)
+    if lam > 0:
+        c = np.diff(np.eye(order + 1), n=order, axis=0)[0]       # (1, -2, 1) for order 2
+        rows = np.arange(n1 - order)
+        _add_outer(normal, rows, np.sqrt(lam) * np.broadcast_to(c, (rows.size, order + 1)),
+                   h)
+    starts = _group_starts(first)
+    heads = first[starts]
+
+    def gradient(ctrl: np.ndarray) -> np.ndarray:
+        """N^T (Q - N P) - lam D^T D P, the negative gradient of the objective / 2."""
+        r = q.copy()
+        if np.any(ctrl):
+            for a in range(p + 1):
+                r -= local[:, a, None] * ctrl[first + a]
+        g = np.zeros_like(ctrl)
+        sums = np.add.reduceat(local[:, :, None] * r[:, None, :], starts, axis=0)
+        for a in range(p + 1):         # heads are distinct: plain fancy-index addition
+            g[heads + a] += sums[:, a]
+        if lam > 0:
+            dp = np.diff(ctrl, n=order, axis=0)
+            pad = np.zeros((order,) + dp.shape[1:])
+            g -= lam * (-1) ** order * np.diff(np.concatenate([pad, dp, pad]), n=order, axis=0)
+        return g
+
+    ctrl = np.zeros((n1, q.shape[1]))
     if ends:
         ctrl[0], ctrl[-1] = q[0], q[-1]
-        b = b - np.outer(a[:, 0], q[0]) - np.outer(a[:, -1], q[-1])
-        a = a[:, 1:-1]
-    sol, _, rank, _ = np.linalg.lstsq(a, b, rcond=None)
-    if rank < a.shape[1]:
-        raise ValueError("knots leave a knot span without data points: the fit is not unique "
-                         "(use fewer control points or the default knots)")
-    if ends:
-        ctrl[1:-1] = sol
-    else:
-        ctrl = sol
+    lo, hi = (1, n1 - 1) if ends else (0, n1)
+    if hi <= lo:
+        return ctrl
+    system = normal[lo:hi]
+    for _ in range(2):                                            # solve, then refine once
+        try:
+            step = solve_column_band(np.array(system), gradient(ctrl)[lo:hi], h, h)
+        except SingularMatrixError:
+            raise ValueError("knots leave a knot span without data points: the fit is not "
+                             "unique (use fewer control points or the default knots)") from None
+        ctrl[lo:hi] += step
     return ctrl
 
 
-def smoothing(points, n_ctrl: int, lam: float, degree: int = 3, *, order: int = 2,
-              parametrization: str = "chordal", params=None, interpolate_ends: bool = False
-              ) -> BSpline:
+def smoothing(points: Any, n_ctrl: int, lam: float, degree: int = 3, *, order: int = 2,
+              parametrization: str = "chordal", params: Any = None,
+              interpolate_ends: bool = False) -> BSpline:
     """P-spline: minimize sum_k |Q_k - C(ū_k)|² + lam · sum_i |Δ^order P_i|² (Eilers & Marx
     1996) with ``n_ctrl`` control points on `approximation_knots`.
 
@@ -593,11 +599,13 @@ def smoothing(points, n_ctrl: int, lam: float, degree: int = 3, *, order: int = 
     if n1 > q.shape[0]:
         raise ValueError(f"n_ctrl must be at most len(points) = {q.shape[0]}, got {n1}")
     kv = approximation_knots(u, n1, p)
-    ctrl = _penalized(collocation_matrix(u, kv, p), q, difference_matrix(n1, order), lam, ends)
-    return BSpline(kv, ctrl, p)
+    order = as_int(order, "order", minimum=0)
+    difference_matrix(n1, order)                                  # checks the order
+    ctrl = _penalized(u, kv, p, q, lam, order, ends)
+    return BSpline._trusted(np.array(kv), ctrl, p)
 
 
-def fit_error(curve: BSpline, points, params) -> np.ndarray:
+def fit_error(curve: BSpline, points: Any, params: Any) -> np.ndarray:
     """|Q_k - C(ū_k)| for every data point, shape (len(points),).
 
     Parameters

@@ -40,7 +40,6 @@ import sympy as sp
 import splinelab as sl
 import splinelab.symbolic as sls
 from splinelab import plot as slp
-from splinelab.curves._bernstein import exact_evaluate
 from splinelab.geometry import polyline_error
 from splinelab.lesson import check, check_close, check_equal
 from splinelab.widgets.bezier import BezierExplorer
@@ -325,9 +324,9 @@ e.controls["elevate"].value = 0
 rng = np.random.default_rng(20)
 P20 = rng.uniform(-1.0, 1.0, size=(21, 2))
 b20 = sl.Bezier(P20)
-p20 = b20.to_power()
+p20 = sl.PowerCurve.from_bezier(b20)
 tt = np.linspace(0.0, 1.0, 201)
-exact = exact_evaluate(P20, tt)
+exact = b20.evaluate_exact(tt)
 err_bez = np.linalg.norm(b20(tt) - exact, axis=1)
 err_pow = np.linalg.norm(p20(tt) - exact, axis=1)
 
@@ -384,7 +383,7 @@ check(type(tb) is sl.Bezier and np.allclose(tb(ts), bz(0.2 + 0.5 * ts)),
 left07, _ = bz.split(0.7)
 check_close(left07.split(0.2 / 0.7)[1].control_points, tb.control_points,
             "it equals two splits: at 0.7, then at 0.2/0.7")
-tp = sl.ops.trim(bz.to_power(), 0.2, 0.7)
+tp = sl.ops.trim(sl.PowerCurve.from_bezier(bz), 0.2, 0.7)
 check(type(tp) is sl.PowerCurve and np.allclose(tp(ts), bz(0.2 + 0.5 * ts)),
       "trimming the power form gives a power curve, the same piece")
 pieces = sl.ops.segment(bz, [0.25, 0.6])
@@ -432,7 +431,7 @@ touch = sl.ops.intersect(par, sl.Bezier([(-1.0, -1.0), (1.0, -1.0)]))
 check(len(touch) == 1 and np.allclose(par(touch[0, 0]), (0.0, -1.0), atol=1e-6),
       "a tangential contact (parabola and y = −1) is reported once, at (0, −1)")
 check_equal(sl.ops.intersect(par, sl.Bezier([(-1.0, -1.5), (1.0, -1.5)])).shape, (0, 2),
-            "disjoint curves give no intersection")
+            "the parabola and the line y = −1.5 below it give no intersection")
 
 # %% [markdown] slideshow={"slide_type": "subslide"}
 # ## Transformations and arc length
@@ -454,7 +453,7 @@ print(f"L = {L:.10f}; the unit-speed curve runs over {unit.domain}")
 # %% slideshow={"slide_type": "skip"} tags=["check"]
 aff, shift = np.array([[0.0, -2.0], [1.0, 0.5]]), np.array([1.0, 3.0])
 check(all(np.allclose(sl.ops.transform(c, aff, shift)(ts), sl.ops.transform_samples(c, aff, ts, shift))
-          for c in (bz, bz.to_power())), "affine: transforming the data equals transforming samples")
+          for c in (bz, sl.PowerCurve.from_bezier(bz))), "affine: transforming the data equals transforming samples")
 H = np.array([[1.0, 0, 0], [0, 1.0, 0], [0.3, 0.1, 1.0]])
 check(not np.allclose(sl.ops.transform(bz, H)(ts), sl.ops.transform_samples(bz, H, ts), atol=1e-3),
       "perspective: the polynomial on mapped points is a different curve")
@@ -470,7 +469,8 @@ check_close(L, L_gauss, "arc_length equals a fixed 1280-point Gauss–Legendre s
 chords = [np.sum(np.linalg.norm(np.diff(bz.flatten(tol), axis=0), axis=1))
           for tol in (1e-1, 1e-2, 1e-3, 1e-4)]
 check(all(x <= y + 1e-12 for x, y in zip(chords, chords[1:])) and chords[-1] <= L,
-      "flattened polylines grow towards L and never exceed it")
+      "the 4 flattened polylines (tol 10⁻¹ … 10⁻⁴) grow towards L, each at most L (a chord is "
+      "never longer than its arc)")
 check(L - chords[-1] < 1e-3, "at tol 10⁻⁴ the polyline is within 10⁻³ of L")
 sig = np.linspace(*unit.domain, 50)
 check(np.isclose(unit.domain[1], L) and np.allclose(np.linalg.norm(unit.derivative()(sig), axis=1),

@@ -56,7 +56,12 @@ t = sp.Symbol("t")
 # * the domain runs from $u_{k-1}$ to $u_{n+1}$: that is $n + 1 - (k - 1)$ = **$n - k + 2$ spans**,
 #   one polynomial segment each (when the knots there are distinct);
 # * $2 \le k \le n + 1$: at least a line; the largest order $k = n + 1$ leaves **exactly one**
-#   segment ($n - k + 2 = 1$), the Bézier curve of the $n + 1$ points.
+#   segment ($n - k + 2 = 1$). With open-uniform (clamped) knots that segment is the Bézier
+#   curve of the $n + 1$ points; with uniform knots it is not (it does not even start at $P_0$).
+#
+# The student decks say that for a cubic "the knots are “n+4”". With $n + 1$ points and
+# $k = 4$ that is one short: $n + k + 1 = n + 5$, and the deck's own next line counts
+# $7 + 4 + 1 = 12$ knots for its eight points, not $7 + 4 = 11$.
 
 # %% slideshow={"slide_type": "subslide"}
 def counts(n_points, k):
@@ -78,9 +83,18 @@ check_equal(c8, {"n": 7, "degree": 3, "knots": 12, "segments": 5},
 curve8 = sl.BSpline.uniform(rng.normal(size=(8, 2)), degree=3)
 check(curve8.knots.size == 12 and len(curve8.to_bezier()) == 5,
       "a uniform cubic on 8 points has 12 knots and falls into 5 Bézier segments")
+check(all(sl.BSpline.clamped(rng.normal(size=(m, 2)), 3).knots.size == (m - 1) + 5
+          for m in range(4, 30)),
+      "cubic B-splines on 4 … 29 points (n = 3 … 28): always n + 5 knots, never the decks' n + 4")
 one = sl.BSpline.clamped(rng.normal(size=(6, 2)), degree=5)
 check(counts(6, 6)["segments"] == 1 and len(one.to_bezier()) == 1,
-      "k = n + 1 (6 points, order 6) gives exactly one segment");
+      "k = n + 1 (6 points, order 6) gives exactly one segment")
+P4 = np.array([[0, 0], [1, 2], [3, 2], [4, 0.0]])
+one_uniform = sl.BSpline(np.arange(8.0), P4, 3)              # n = 3, k = 4 on knots 0 … 7
+check(one_uniform.domain == (3.0, 4.0) and not np.allclose(one_uniform(3.0), P4[0])
+      and np.allclose(one_uniform(3.0), (P4[0] + 4 * P4[1] + P4[2]) / 6),
+      "uniform knots 0 … 7, n = 3, k = 4: one segment, but it starts at (P₀ + 4P₁ + P₂)/6 = "
+      f"({one_uniform(3.0)[0]:.3f}, {one_uniform(3.0)[1]:.3f}), not at P₀: not the Bézier curve");
 
 
 # %% [markdown] slideshow={"slide_type": "slide"}
@@ -404,7 +418,7 @@ check_equal([Q2.subs(s, 0), Q2.subs(s, 1)], [(G3[0] + G3[1]) / 2, (G3[1] + G3[2]
 check_equal([Q2.diff(s).subs(s, 0), Q2.diff(s).subs(s, 1)], [G3[1] - G3[0], G3[2] - G3[1]],
             "… tangent to the legs there")
 mids = (P[:-1] + P[1:]) / 2                                  # midpoints of all legs
-check_close(quad(np.arange(2.0, 9.0)), mids, "the library's curve touches every midpoint");
+check_close(quad(np.arange(2.0, 9.0)), mids, "the library's curve touches all 7 leg midpoints");
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Chaikin's corner cutting converges to that curve
@@ -468,10 +482,13 @@ plt.show()
 #    that are active there, so each *segment* lies in the hull of its own $p + 1$ points, a
 #    much smaller region than the hull of the whole polygon.
 # 2. **Variation diminishing**: a straight line crosses the curve **at most** as often as it
-#    crosses the control polygon. The CAD chapter of the notes (property 7) says "equal to";
-#    that is wrong: most lines cross the polygon more often than the curve.
-# 3. **Lower degree stays closer to the polygon**: degree 1 *is* the polygon; each degree up
-#    averages over more points and pulls the curve further from the corners.
+#    crosses the control polygon (a theorem). The CAD chapter of the notes (property 7) says
+#    the two counts are equal; that is wrong: some lines cross the polygon more often than the
+#    curve (a minority of random lines, counted below).
+# 3. **Lower degree tends to stay closer to the polygon**: degree 1 *is* the polygon, and each
+#    degree up averages over more points, which *tends to* pull the curve further from the
+#    corners. A tendency, not a theorem: for many polygons the distance shrinks at some
+#    degree step (the frequency is measured below).
 # 4. **Repeated control points pull the curve**: stacking copies of $P_i$ pulls the curve
 #    towards it; with $p$ copies a degree-$p$ curve passes through it.
 
@@ -494,7 +511,7 @@ for deg, c in [(1, "k"), (2, "C2"), (3, "C0"), (5, "C3")]:
         label=f"degree {deg}",
     )
 ax2.legend(fontsize="x-small")
-ax2.set_title("lower degree, closer", fontsize="small")
+ax2.set_title("lower degree, closer (for these points)", fontsize="small")
 for a in (ax1, ax2):
     a.set_aspect("equal"), a.set_axis_off()
 plt.show()
@@ -524,12 +541,15 @@ def in_hull(points, corners, tol=1e-12):
 
 rough = rng.normal(size=(9, 2))
 wiggly = sl.BSpline.clamped(rough, 3)
-inside, outside_other = [], 0
-for span in range(3, 9):
-    a, b = wiggly.knots[span], wiggly.knots[span + 1]
-    pts = wiggly(np.linspace(a, b, 60))
-    inside.append(in_hull(pts, rough[span - 3:span + 1]).all())
-check(all(inside), "strong convex hull: each segment lies in the hull of its own 4 points")
+t_span = np.linspace(0, 1, 361)
+N9 = sl.basis.bspline_basis(wiggly.knots, 3, t_span)           # 9 points: 6 spans of 1/6
+span_of = np.minimum((t_span * 6).astype(int), 5)
+check_close(N9 @ rough, wiggly(t_span), "N(t)·P is the clamped cubic of 9 points")
+inside = []
+for q in [rough] + [rng.normal(size=(9, 2)) for _ in range(99)]:   # 100 random polygons
+    inside += [in_hull((N9 @ q)[span_of == j], q[j:j + 4]).all() for j in range(6)]
+check(all(inside), "strong convex hull: on 100 random 9-point polygons each of the 6 segments "
+      "lies in the hull of its own 4 points")
 check(in_hull(clamp(np.linspace(0, 1, 300)), P).all(), "so the whole curve lies in the hull of P")
 check(not in_hull(wiggly(np.linspace(*wiggly.knots[[3, 4]], 60)), rough[4:8]).all(),
       "and not in the hull of another four points: the property is about the own span");
@@ -551,8 +571,10 @@ for _ in range(300):                                          # random lines thr
     on_curve, on_polygon = crossings(curve_pts @ normal - offset), crossings(P @ normal - offset)
     more += on_curve > on_polygon
     fewer += on_curve < on_polygon
-check_equal(more, 0, "variation diminishing: no line crosses the curve more often than the polygon")
-check(fewer > 0, f"'equal to' is wrong: {fewer} of 300 lines cross the polygon more often");
+check_equal(more, 0, "variation diminishing: none of 300 random lines crosses the curve more "
+            "often than the polygon")
+check(0 < fewer < 150, f"'equal' is wrong, for a minority of lines: {fewer} of 300 "
+      f"({fewer / 3:.0f} %) cross the polygon more often than the curve");
 
 # %% slideshow={"slide_type": "skip"} tags=["check"]
 from splinelab.geometry import segment_distances
@@ -566,14 +588,29 @@ def to_polygon(pts, poly):
 ts = np.linspace(0, 1, 2001)
 far = [to_polygon(sl.BSpline.clamped(P, d)(ts), P).max() for d in range(1, 8)]
 check(far[0] < 1e-12, "degree 1 is the polygon itself")
-check(np.all(np.diff(far) > 0), "the largest distance to the polygon grows with every degree "
-      f"({', '.join(f'{x:.2f}' for x in far[1:])})")
+check(np.all(np.diff(far) > 0), "for this polygon the largest distance to it grows with every "
+      f"degree ({', '.join(f'{x:.2f}' for x in far[1:])})")
+polygons, t_coarse = np.random.default_rng(111), np.linspace(0, 1, 501)
+basis_of = {deg: sl.basis.bspline_basis(sl.BSpline.clamped(P, deg).knots, deg, t_coarse)
+            for deg in range(1, 8)}                            # clamped knots: the same for all
+check(all(np.allclose(basis_of[deg] @ Pr, sl.BSpline.clamped(Pr, deg)(t_coarse), atol=1e-12)
+          for deg in range(1, 8)), "N(t)·P is the clamped curve, degrees 1 … 7")
+grows, farther = 0, 0
+for _ in range(100):                                           # 100 random 8-point polygons
+    q = polygons.normal(size=(8, 2))
+    d = [to_polygon(basis_of[deg] @ q, q).max() for deg in range(1, 8)]
+    grows += bool(np.all(np.diff(d) > 0))
+    farther += d[-1] > d[1]
+check(farther > 50 and grows < 100, f"a tendency, not a theorem: over 100 random 8-point "
+      f"polygons degree 7 is farther from the polygon than degree 2 for {farther}, but the "
+      f"distance grows at every degree step for only {grows}")
 near = []
 for copies in (1, 2, 3):
     Pm = np.vstack([P[:3], *[P[3:4]] * copies, P[4:]])
     cm = sl.BSpline.clamped(Pm, 3)
     near.append(np.linalg.norm(cm(cm.knots[3:-3]) - P[3], axis=1).min())
-check(near[0] > near[1] > near[2], "each extra copy of P₃ pulls the curve closer to it")
+check(near[0] > near[1] > near[2], "a second and a third copy of P₃ each pull the curve closer "
+      "to it")
 check(near[2] < 1e-12, "three copies (= the degree): the curve passes through P₃");
 
 # %% [markdown] slideshow={"slide_type": "slide"}
@@ -597,7 +634,7 @@ check(near[2] < 1e-12, "three copies (= the degree): the curve passes through P�
 #
 # </details>
 
-# %% slideshow={"slide_type": "skip"} tags=["check"]
+# %% slideshow={"slide_type": "skip"} tags=["check"] jupyter={"outputs_hidden": true}
 check_equal(counts(10, 4), {"n": 9, "degree": 3, "knots": 14, "segments": 7},
             "answer 1: 14 knots, 7 segments")
 check_equal(segment_table(list(range(14)), 3, 10)[4][1], ["P4", "P5", "P6", "P7"],

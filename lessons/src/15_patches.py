@@ -23,7 +23,7 @@
 #    curves are Bézier curves, convex hull, affine invariance;
 # 3. edit a control net in 3D and predict what moving one control point does;
 # 4. decide whether two patches join C0, C1 or G1 across their shared edge, state the general
-#    G1 condition, and explain why "collinear control points" alone is not G1 and why a common
+#    G1 condition, and explain why collinear control points alone are not G1 and why a common
 #    ratio is enough but not necessary;
 # 5. specify the control points of the notes' two-patch open cylinder, exactly (NURBS) and
 #    approximately (bicubic Bézier), and compute the approximation's error.
@@ -155,6 +155,10 @@ check(np.all(weights >= 0) and np.allclose(weights.sum(axis=(2, 3)), 1.0),
 # Pick a control point with the *i*, *j* sliders and move it with *x*, *y*, *z*, or drag it in the
 # left panel: that is the net seen along the current view direction, so a drag moves the point
 # parallel to your screen. Turn the view with *elevation* and *azimuth*.
+#
+# Lift an inner point and watch the whole patch rise: every weight $B_i(u)B_j(v)$ is positive
+# inside the square, so Bézier control is **global**. (The Princeton COS 426 slides list "Local
+# control" among the properties of Bézier surfaces; that is wrong.)
 
 # %% slideshow={"slide_type": "subslide"}
 from splinelab.widgets.surfaces import ControlNetExplorer, view_axes
@@ -188,7 +192,14 @@ lift = editor.patch(s, s)[..., 2] - BezierPatch(net0)(s, s)[..., 2]
 check_close(lift[2, 2], (4 / 9) ** 2, "Q(1/3, 1/3) rises by B₁(1/3)² = (4/9)² per unit lift")
 inner = lift[1:-1, 1:-1]
 check(np.all(inner > 0) and inner.min() < 0.05,
-      "every interior point rises (B₁(u)B₁(v) > 0): Bézier control is global, though weak far away")
+      f"all {inner.size} inner grid points rise (the least by {inner.min():.3f}): Bézier control "
+      "is global, though weak far away")
+b11 = 3 * u * (1 - u) ** 2 * 3 * v * (1 - v) ** 2                 # B₁(u) B₁(v), Bernstein
+check_close(lift, sp.lambdify((u, v), b11)(s[:, None], s[None, :]),
+            "the lift of P₁₁ is the weight B₁(u)B₁(v) on the whole 7 × 7 grid")
+check(sp.solveset(3 * u * (1 - u) ** 2 <= 0, u, sp.Interval.open(0, 1)) == sp.EmptySet,
+      "B₁(u) = 3u(1 − u)² > 0 on (0, 1) (SymPy), so B₁(u)B₁(v) > 0 on the open square: every "
+      "interior point moves, and the COS slides' 'local control' for Bézier surfaces is wrong")
 editor.set_view(30, 45)
 before = editor.net.copy()
 editor.drag("P", 0, editor.position("P", 0) + [0.5, 0.0])       # P00, sideways on screen
@@ -211,8 +222,10 @@ check_close(editor.net, net0, "the editor is back as it was", atol=1e-9);
 # * **C1**: in addition, each pair of control points on either side of an edge point is collinear
 #   with it and equidistant: $P^b_{1j} - P^b_{0j} = P^a_{3j} - P^a_{2j}$, so the cross derivatives
 #   $Q_u$ agree.
-# * **G1** needs one tangent plane along the whole edge. The notes say "collinear only". That is
-#   not enough: with $P^a_{3j} - P^a_{2j} = k_j\,(P^b_{1j} - P^b_{0j}) = k_j D_j$ the cross
+# * **G1** needs one tangent plane along the whole edge. The UCT notes give only the $C^1$
+#   rule (the two points "must be colinear with the edge point and each other and be
+#   equidistant from the edge point") and say nothing on $G^1$. The tempting guess, drop
+#   "equidistant" and keep collinear only, is not enough: with $P^a_{3j} - P^a_{2j} = k_j\,(P^b_{1j} - P^b_{0j}) = k_j D_j$ the cross
 #   derivatives are $3\sum_j B_j(v)\,k_j D_j$ and $3\sum_j B_j(v) D_j$, and for general $D_j$
 #   and unequal $k_j$ they leave the plane of the edge tangent in different directions.
 
@@ -389,7 +402,7 @@ check(all(patch_junction(pa, pb).C == 1 and patch_junction(pb, pa).C == 1
 #
 # </details>
 
-# %% slideshow={"slide_type": "skip"} tags=["check"]
+# %% slideshow={"slide_type": "skip"} tags=["check"] jupyter={"outputs_hidden": true}
 dense = BezierPatch(net).sample(61, 61)
 on_surface = [(i, j) for i in range(4) for j in range(4)
               if np.linalg.norm(dense - net[i, j], axis=-1).min() < 1e-12]

@@ -179,10 +179,10 @@ check_equal(sorted(map(len, ds.faces)), [3] * 8 + [4] * 18,
 # %% [markdown] slideshow={"slide_type": "subslide"}
 # ### Where the new point goes: the notes' wording is wrong
 #
-# The notes place the new point at "the midpoint of the line from the centroid to the vertex",
-# $(v + c)/2$. On a quad with corners $v, a, d, b$ ($d$ opposite) that weights them
-# $(5, 1, 1, 1)/8$. The biquadratic B-spline needs the tensor product of Chaikin's
-# $(\tfrac34, \tfrac14)$: $(9, 3, 3, 1)/16$. **Correction:** the new point is the *average of
+# The notes take "the midpoints of all straight lines connecting the centroid to its defining
+# vertices", $(v + c)/2$: on a quad $v, a, d, b$ ($d$ opposite) the weights $(5, 1, 1, 1)/8$.
+# The biquadratic B-spline needs the tensor product of Chaikin's $(\tfrac34, \tfrac14)$:
+# $(9, 3, 3, 1)/16$. **Correction:** the new point is the *average of
 # four points*, the vertex, the midpoints of the face's two edges at it, and the centroid
 # (Doo & Sabin's weights $\alpha_0 = \frac14 + \frac5{4n}$, $\alpha_k = \frac{3 + 2\cos(2\pi k/n)}{4n}$
 # give the same on quads).
@@ -250,7 +250,8 @@ print(
 check(np.allclose(ds_gaps[:-1] / ds_gaps[1:], 4, rtol=0.1),
       "corrected Doo–Sabin: 4× closer to the biquadratic surface per level")
 check(notes_gaps[-1] > 0.1 and notes_gaps[-2] / notes_gaps[-1] < 1.1,
-      "the notes' rule stalls above 0.1: no convergence to the B-spline surface")
+      f"the notes' rule stalls: at level {len(notes_gaps)} its gap is still "
+      f"{notes_gaps[-1]:.2f} and shrank by less than 10 % in the last level")
 r1, pu1, pv1 = M.subdivide_net(net, 2, "doo-sabin")
 refined = BSplinePatch(M.greville_knots(pu1, 2), M.greville_knots(pv1, 2), r1, 2, 2)
 s_ = np.linspace(1, 6, 9)
@@ -274,26 +275,16 @@ P = sp.Matrix(3, 3, lambda i, j: sp.Symbol(f"P{i}{j}"))
 
 
 def face(i, j):
-    return (
-        P[i, j] + P[i + 1, j] + P[i, j + 1] + P[i + 1, j + 1]
-    ) / 4
+    return (P[i, j] + P[i + 1, j] + P[i, j + 1] + P[i + 1, j + 1]) / 4
 
 
 fps = [face(0, 0), face(0, 1), face(1, 0), face(1, 1)]
-mids = [
-    (P[1, 1] + P[i, j]) / 2
-    for i, j in ((0, 1), (2, 1), (1, 0), (1, 2))
-]
+mids = [(P[1, 1] + P[i, j]) / 2 for i, j in ((0, 1), (2, 1), (1, 0), (1, 2))]
 Qv, Rv, n_ = sum(fps) / 4, sum(mids) / 4, 4
 cc_vertex = sp.expand((Qv + 2 * Rv + (n_ - 3) * P[1, 1]) / n_)
 # edge P11-P12
-cc_edge = sp.expand(
-    (P[1, 1] + P[1, 2] + face(0, 1) + face(1, 1)) / 4
-)
-w_vertex, w_edge = (
-    sp.Matrix([[1, 6, 1]]) / 8,
-    sp.Matrix([[1, 1]]) / 2,
-)
+cc_edge = sp.expand((P[1, 1] + P[1, 2] + face(0, 1) + face(1, 1)) / 4)
+w_vertex, w_edge = sp.Matrix([[1, 6, 1]]) / 8, sp.Matrix([[1, 1]]) / 2
 w_vertex.T * w_vertex
 
 # %% slideshow={"slide_type": "skip"} tags=["check"]
@@ -353,7 +344,7 @@ check({tuple(np.abs(p)) for p in cc.vertices[20:]} == {(1, 0, 0), (0, 1, 0), (0,
 
 # %% slideshow={"slide_type": "subslide"} tags=["hide-input"]
 cc_gaps, cubic_limit = gaps_to(3, "catmull-clark")
-fig, ax = plt.subplots(figsize=(6, 2.8))
+fig, ax = plt.subplots(figsize=(6, 2.8), layout="constrained")
 fig.canvas.toolbar_visible = False
 runs = {
     "Doo–Sabin, corrected": ds_gaps,
@@ -367,7 +358,7 @@ ax.semilogy(range(1, 5), quarter, "k:", lw=1, label="÷ 4 per level")
 ax.set_xlabel("level")
 ax.set_ylabel("gap to the B-spline surface")
 ax.set_xticks(range(1, 5))
-ax.legend(fontsize="x-small")
+ax.legend(fontsize="x-small", loc="upper left", bbox_to_anchor=(1.02, 1.0))  # beside the data
 plt.show()
 
 # %% slideshow={"slide_type": "skip"} tags=["check"]
@@ -419,7 +410,7 @@ check(np.allclose(steps[:-1] / steps[1:], 6, rtol=0.02), "… approached 6× clo
 check_equal(list(M.extraordinary_vertices(M.catmull_clark(M.cube(), 3))), list(range(8)),
             "after 3 steps the extraordinary vertices are still the 8 corners")
 check(np.isclose(radius[0], 0.5 * np.sqrt(3), atol=1e-3) and np.ptp(radius) > 0.02,
-      "the limit is smooth but not a sphere (radius varies by more than 0.02)");
+      "the limit is not a sphere: after the last level its radius still varies by more than 0.02");
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Try it: the level slider
@@ -469,7 +460,7 @@ check((explorer.controls["scheme"].value, explorer.controls["level"].value) == s
 #
 # </details>
 
-# %% slideshow={"slide_type": "skip"} tags=["check"]
+# %% slideshow={"slide_type": "skip"} tags=["check"] jupyter={"outputs_hidden": true}
 c2 = M.catmull_clark(M.cube(), 2)
 check_equal((c2.n_vertices, c2.n_edges, c2.n_faces), (98, 192, 96), "answer 1: 98, 192, 96")
 check_equal(M.doo_sabin(M.icosphere(0)).n_vertices, 2 * 30, "answer 2: 2E = 60 for the icosahedron")

@@ -23,10 +23,20 @@ from .._validate import (
 )
 from ..basis import bspline_basis, find_span
 from ._pieces import Pieces
-from .base import Curve
+from .base import Curve, RationalCurve
 from .bezier import Bezier
-from .homogeneous import map_homogeneous, project, projective_map
+from .homogeneous import map_homogeneous, projective_map
 from .power import PolynomialSpline
+
+
+def _split_parameter(curve: Curve, t) -> float:
+    """The split parameter of ``curve.split(t)``: t strictly inside the domain (default
+    its midpoint)."""
+    lo, hi = curve.domain
+    x = 0.5 * (lo + hi) if t is None else as_real(t, "t")
+    if not lo < x < hi:
+        raise ValueError(f"t must lie strictly inside the domain ({lo}, {hi}), got {x}")
+    return x
 
 
 def de_boor(knots, control_points, degree, t, span=None):
@@ -49,6 +59,28 @@ def de_boor(knots, control_points, degree, t, span=None):
             a = np.where(denom != 0, (t[:, None] - lo) / denom, 0.0)[..., None]
         d[:, r:] = (1.0 - a) * d[:, r - 1:-1] + a * d[:, r:]
     return d[:, p]
+
+
+def _insert(knots: np.ndarray, control_points: np.ndarray, degree: int, x: float,
+            times: int) -> tuple[np.ndarray, np.ndarray]:
+    """(knots, control points) after inserting the valid knot x ``times`` times (Boehm;
+    The NURBS Book A5.1 repeated): the one home of knot insertion."""
+    p, kv, cp = degree, knots, np.array(control_points)
+    hi = knots[control_points.shape[0]]
+    for _ in range(times):
+        k = int(np.searchsorted(kv, x, side="right") - 1)
+        k = min(k, kv.size - p - 2) if x == hi else k
+        i = np.arange(k - p + 1, k + 1)
+        denom = kv[i + p] - kv[i]
+        with np.errstate(divide="ignore", invalid="ignore"):
+            a = np.where(denom != 0, (x - kv[i]) / denom, 0.0)[:, None]
+        new = np.empty((cp.shape[0] + 1, cp.shape[1]))
+        new[: k - p + 1] = cp[: k - p + 1]
+        new[k - p + 1: k + 1] = (1 - a) * cp[k - p: k] + a * cp[k - p + 1: k + 1]
+        new[k + 1:] = cp[k:]
+        kv = np.insert(kv, k + 1, x)
+        cp = new
+    return kv, cp
 
 
 class BSpline(Curve):
@@ -99,33 +131,70 @@ class BSpline(Curve):
                 f"knots must have n_ctrl + degree + 1 = {cp.shape[0] + p + 1} entries, "
                 f"got {kv.size}"
             )
-        self._knots = kv
-        self._control_points = cp
-        self._degree = p
-        super().__init__((kv[p], kv[cp.shape[0]]), cp.shape[1], extrapolate=extrapolate)
-        self._power = None
+        self._setup(kv, cp, p, extrapolate=extrapolate)
+
+    def _setup(self, knots: np.ndarray, control_points: np.ndarray, degree: int, *,
+               extrapolate: bool = False) -> None:
+        """Store valid data (full knot vector, control points, degree), read-only."""
+        knots.setflags(write=False)
+        control_points.setflags(write=False)
+        self._knots = knots
+        self._control_points = control_points
+        self._degree = degree
+        n = control_points.shape[0]
+        Curve.__init__(self, (knots[degree], knots[n]), control_points.shape[1],
+                       extrapolate=extrapolate)
+        self._power: PolynomialSpline | None | bool = None
 
     # -- defining data ------------------------------------------------------------
     @property
     def knots(self) -> np.ndarray:
+        """The full knot vector, length n_ctrl + degree + 1, read-only."""
         return self._knots
 
     @property
     def control_points(self) -> np.ndarray:
+        """The control points, shape (n_ctrl, dim), read-only."""
         return self._control_points
 
     @property
     def degree(self) -> int:
+        """The polynomial degree p."""
         return self._degree
 
     @property
     def n_ctrl(self) -> int:
+        """The number of control points."""
         return self._control_points.shape[0]
 
     # -- constructors -------------------------------------------------------------
     @classmethod
     def uniform(cls, points, degree=3, *, extrapolate: bool = False):
-        """Uniform knots 0, 1, ..., n_ctrl + degree; domain [degree, n_ctrl]."""
+        """Uniform knots 0, 1, ..., n_ctrl + degree; domain [degree, n_ctrl].
+
+        Parameters
+        ----------
+        points : array_like, shape (n_ctrl, dim)
+            The control points.
+        degree : int
+        extrapolate : bool, optional
+
+        Returns
+        -------
+        BSpline
+
+        Raises
+        ------
+        ValueError
+            If there are fewer than degree + 1 points.
+
+        Examples
+        --------
+        >>> import splinelab as sl
+        >>> c = sl.BSpline.uniform([[0, 0], [1, 2], [3, 2], [4, 0]], 2)
+        >>> c.knots.tolist(), c.domain
+        ([0.0, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0], (2.0, 4.0))
+        """
         p = as_int(degree, "degree", minimum=0)
         cp = as_points(points, "points")
         if cp.shape[0] < p + 1:
@@ -134,7 +203,31 @@ class BSpline(Curve):
 
     @classmethod
     def clamped(cls, points, degree=3, *, extrapolate: bool = False):
-        """Open uniform knots on [0, 1]: degree + 1 equal end knots, equally spaced interior."""
+        """Open uniform knots on [0, 1]: degree + 1 equal end knots, equally spaced interior
+        knots; the curve starts at the first control point and ends at the last.
+
+        Parameters
+        ----------
+        points : array_like, shape (n_ctrl, dim)
+            The control points.
+        degree : int
+        extrapolate : bool, optional
+
+        Returns
+        -------
+        BSpline
+
+        Raises
+        ------
+        ValueError
+            If there are fewer than degree + 1 points.
+
+        Examples
+        --------
+        >>> import splinelab as sl
+        >>> sl.BSpline.clamped([[0, 0], [1, 2], [3, 2], [4, 0]], 2).knots.tolist()
+        [0.0, 0.0, 0.0, 0.5, 1.0, 1.0, 1.0]
+        """
         p = as_int(degree, "degree", minimum=0)
         cp = as_points(points, "points")
         n = cp.shape[0]
@@ -148,8 +241,34 @@ class BSpline(Curve):
     def periodic(cls, points, degree=3, *, extrapolate: bool = False):
         """Closed uniform B-spline: the first ``degree`` points are repeated at the end.
 
-        Domain [degree, degree + n_points]; the curve is C^(degree-1) everywhere, also
-        where it closes.
+        Domain [degree, degree + n_points]; the curve is C^(degree-1) everywhere, also where
+        it closes.
+
+        Parameters
+        ----------
+        points : array_like, shape (n, dim)
+            The distinct control points, in order around the curve.
+        degree : int
+            At least 1.
+        extrapolate : bool, optional
+
+        Returns
+        -------
+        BSpline
+
+        Raises
+        ------
+        ValueError
+            If there are fewer than degree + 1 points.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> import splinelab as sl
+        >>> c = sl.BSpline.periodic([[0, 0], [1, 0], [1, 1], [0, 1]], 3)
+        >>> lo, hi = c.domain
+        >>> bool(np.allclose(c(lo), c(hi)))                     # closed
+        True
         """
         p = as_int(degree, "degree", minimum=1)
         cp = as_points(points, "points")
@@ -161,24 +280,79 @@ class BSpline(Curve):
 
     # -- evaluation ---------------------------------------------------------------
     def basis(self, t) -> np.ndarray:
-        """Basis values N_{i,degree}(t), shape (m, n_ctrl) (Cox–de Boor)."""
+        """Basis values N_{i,degree}(t) (Cox–de Boor, `splinelab.basis.bspline_basis`).
+
+        Parameters
+        ----------
+        t : float or array_like
+            Parameters in the domain.
+
+        Returns
+        -------
+        ndarray, shape (m, n_ctrl)
+
+        Examples
+        --------
+        >>> import splinelab as sl
+        >>> sl.BSpline.clamped([[0], [1], [2]], 2).basis(0.5).tolist()
+        [[0.25, 0.5, 0.25]]
+        """
         return bspline_basis(self._knots, self._degree, t, extrapolate=self.extrapolate)
 
     def de_boor(self, t):
-        """Evaluate by de Boor's algorithm (independent of the power-form fast path)."""
+        """Evaluate by de Boor's algorithm (The NURBS Book A3.1; independent of the power-form
+        fast path that ``curve(t)`` uses).
+
+        Parameters
+        ----------
+        t : float or array_like
+            Parameters in the domain.
+
+        Returns
+        -------
+        ndarray, shape (dim,) or (m, dim)
+
+        Raises
+        ------
+        ValueError
+            If a parameter lies outside the domain (unless extrapolating).
+
+        Examples
+        --------
+        >>> import splinelab as sl
+        >>> c = sl.BSpline.clamped([[0, 0], [1, 2], [3, 2], [4, 0]], 3)
+        >>> c.de_boor(0.5).tolist(), c(0.5).tolist()
+        ([2.0, 1.5], [2.0, 1.5])
+        """
         arr, scalar = as_parameters(t)
         check_in_domain(arr, self._domain, extrapolate=self.extrapolate)
         out = de_boor(self._knots, self._control_points, self._degree, arr)
         return out[0] if scalar else out
 
     def to_power(self) -> PolynomialSpline:
-        """The same curve as a PolynomialSpline, one segment per nonempty knot span.
+        """The same curve as a `PolynomialSpline`, one segment per nonempty knot span (Taylor
+        coefficients Q^(j)(u_span+) / j! from the derivative splines).
 
-        Raises OverflowError if a span is too short for power-form coefficients.
+        Returns
+        -------
+        PolynomialSpline
+
+        Raises
+        ------
+        OverflowError
+            If a span is too short for power-form coefficients.
+
+        Examples
+        --------
+        >>> import splinelab as sl
+        >>> p = sl.BSpline.clamped([[0], [1], [2]], 1).to_power()
+        >>> p.n_segments, p.breaks.tolist()
+        (2, [0.0, 0.5, 1.0])
         """
-        if not self._power:
-            self._power = self._build_power()
-        return self._power
+        power = self._power
+        if not isinstance(power, PolynomialSpline):
+            power = self._power = self._build_power()
+        return power
 
     def _build_power(self) -> PolynomialSpline:
         p, kv = self._degree, self._knots
@@ -214,24 +388,55 @@ class BSpline(Curve):
         if p == 0:
             if not np.any(cp):
                 return self  # the zero curve is its own derivative
-            return BSpline(kv, np.zeros_like(cp), 0, extrapolate=self.extrapolate)
+            return BSpline._trusted(kv, np.zeros_like(cp), 0, extrapolate=self.extrapolate)
         denom = kv[p + 1:-1] - kv[1:-p - 1]
         with np.errstate(divide="ignore", over="ignore", invalid="ignore"):
             scale = np.divide(p, denom, out=np.zeros_like(denom), where=denom != 0)
             d = (cp[1:] - cp[:-1]) * scale[:, None]
         if not np.all(np.isfinite(d)):
             raise OverflowError("knots: a span is so short that the derivative overflows")
-        return BSpline(kv[1:-1], d, p - 1, extrapolate=self.extrapolate)
+        return BSpline._trusted(kv[1:-1], d, p - 1, extrapolate=self.extrapolate)
 
     # -- knots ----------------------------------------------------------------------
     def multiplicity(self, t) -> int:
-        """How many times the value t occurs in the knot vector."""
+        """How many times the value t occurs in the knot vector.
+
+        Parameters
+        ----------
+        t : float
+
+        Returns
+        -------
+        int
+
+        Examples
+        --------
+        >>> import splinelab as sl
+        >>> sl.BSpline.clamped([[0], [1], [2], [3]], 2).multiplicity(0.0)
+        3
+        """
         x = as_real(t, "t")
         return int(np.count_nonzero(self._knots == x))
 
     def continuity_at(self, t) -> float:
         """Parametric continuity at t: C^(degree - m) at a knot of multiplicity m, infinite
-        between knots (a negative value means the curve may break there)."""
+        between knots (a negative value means the curve may break there).
+
+        Parameters
+        ----------
+        t : float
+
+        Returns
+        -------
+        float
+
+        Examples
+        --------
+        >>> import splinelab as sl
+        >>> c = sl.BSpline.clamped([[0], [1], [2], [3]], 2)
+        >>> c.continuity_at(0.5), c.continuity_at(0.25)
+        (1.0, inf)
+        """
         m = self.multiplicity(t)
         return float(self._degree - m) if m else np.inf
 
@@ -240,6 +445,32 @@ class BSpline(Curve):
 
         Q_i = (1 - a_i) P_{i-1} + a_i P_i with a_i = (t - u_i) / (u_{i+p} - u_i) for
         k - p + 1 <= i <= k (The NURBS Book A5.1 for one insertion, repeated).
+
+        Parameters
+        ----------
+        t : float
+            The knot to insert, inside the domain.
+        times : int
+            How many times; the multiplicity may reach the degree (degree + 1 at the ends).
+
+        Returns
+        -------
+        BSpline
+            The same curve with ``times`` more knots and control points.
+
+        Raises
+        ------
+        ValueError
+            If t is outside the domain or the multiplicity would exceed its limit.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> import splinelab as sl
+        >>> c = sl.BSpline.clamped([[0, 0], [1, 2], [3, 2], [4, 0]], 3)
+        >>> d = c.insert_knot(0.5)
+        >>> d.knots.tolist(), bool(np.allclose(d.sample(9), c.sample(9)))
+        ([0.0, 0.0, 0.0, 0.0, 0.5, 1.0, 1.0, 1.0, 1.0], True)
         """
         x = as_real(t, "t")
         times = as_int(times, "times", minimum=0)
@@ -255,21 +486,8 @@ class BSpline(Curve):
                 f"times={times}: the knot {x} would exceed multiplicity {limit} "
                 f"(it already occurs {self.multiplicity(x)} times)"
             )
-        kv, cp = self._knots, np.array(self._control_points)
-        for _ in range(times):
-            k = int(np.searchsorted(kv, x, side="right") - 1)
-            k = min(k, kv.size - p - 2) if x == hi else k
-            i = np.arange(k - p + 1, k + 1)
-            denom = kv[i + p] - kv[i]
-            with np.errstate(divide="ignore", invalid="ignore"):
-                a = np.where(denom != 0, (x - kv[i]) / denom, 0.0)[:, None]
-            new = np.empty((cp.shape[0] + 1, cp.shape[1]))
-            new[: k - p + 1] = cp[: k - p + 1]
-            new[k - p + 1: k + 1] = (1 - a) * cp[k - p: k] + a * cp[k - p + 1: k + 1]
-            new[k + 1:] = cp[k:]
-            kv = np.insert(kv, k + 1, x)
-            cp = new
-        return BSpline(kv, cp, p, extrapolate=self.extrapolate)
+        kv, cp = _insert(self._knots, self._control_points, p, x, times)
+        return BSpline._trusted(kv, cp, p, extrapolate=self.extrapolate)
 
     def _trimmed_data(self, t0, t1):
         """(knots, control points) of the curve over [t0, t1] mapped to [0, 1], clamped.
@@ -279,12 +497,11 @@ class BSpline(Curve):
         them depends on its outermost knot, so the end knots can all be set to t0 and t1.
         """
         p = self._degree
-        c = self
+        kv, cp = self._knots, self._control_points
         for x in (t0, t1):
-            need = p - c.multiplicity(x)
+            need = p - int(np.count_nonzero(kv == x))
             if need > 0:
-                c = c.insert_knot(x, need)
-        kv, cp = c._knots, c._control_points
+                kv, cp = _insert(kv, cp, p, x, need)
         first = int(find_span(kv, p, np.array([t0]))[0])
         last = int(np.searchsorted(kv, t1, side="left")) - 1
         knots = np.array(kv[first - p: last + p + 2])
@@ -296,29 +513,71 @@ class BSpline(Curve):
         (extrapolating) the generic wrapper."""
         if not (self._domain[0] <= t0 and t1 <= self._domain[1]):
             return super()._trim(t0, t1)
+        return self._clamped_piece(t0, t1)
+
+    def _clamped_piece(self, t0: float, t1: float) -> BSpline:
+        """The clamped B-spline on [0, 1] of the curve over [t0, t1] inside the domain."""
         knots, cp = self._trimmed_data(t0, t1)
-        return BSpline(knots, cp, self._degree, extrapolate=self.extrapolate)
+        return BSpline._trusted(knots, np.array(cp), self._degree, extrapolate=self.extrapolate)
 
     def _transform(self, matrix, affine) -> Curve:
         """Affine: the BSpline of the mapped control points. Projective: the NURBS with
         homogeneous control points M·(P, 1), exact."""
         if affine:
-            return BSpline(self._knots, projective_map(self._control_points, matrix),
-                           self._degree, extrapolate=self.extrapolate)
-        from .nurbs import NURBS  # NURBS is built on BSpline: imported on use
-
+            return BSpline._trusted(self._knots, projective_map(self._control_points, matrix),
+                                    self._degree, extrapolate=self.extrapolate)
         hom = map_homogeneous(np.hstack([self._control_points, np.ones((self.n_ctrl, 1))]),
                               matrix)
-        return NURBS(self._knots, project(hom), hom[:, -1], self._degree,
-                     extrapolate=self.extrapolate)
+        return RationalCurve.of(BSpline._trusted(self._knots, hom, self._degree,
+                                                 extrapolate=self.extrapolate))
 
-    def to_bezier(self) -> list:
-        """One `Bezier` on [0, 1] per nonempty span (every breakpoint raised to multiplicity p)."""
-        p = self._degree
-        if p == 0:
-            return [Bezier(self._control_points[i:i + 1]) for i in range(self.n_ctrl)
-                    if self._knots[i] < self._knots[i + 1]]
-        return [Bezier(c) for c in self.bezier_control_points()]
+    def split(self, t=None) -> tuple[BSpline, BSpline]:
+        """The pieces over [a, t] and [t, b] of the domain [a, b], each a clamped B-spline
+        reparametrized to [0, 1] (knot insertion, as `splinelab.ops.trim`), like
+        `Bezier.split`.
+
+        Parameters
+        ----------
+        t : float, optional
+            Strictly inside the domain (default: its midpoint).
+
+        Returns
+        -------
+        (BSpline, BSpline)
+
+        Raises
+        ------
+        ValueError
+            If t is not strictly inside the domain.
+
+        Examples
+        --------
+        >>> import splinelab as sl
+        >>> c = sl.BSpline.clamped([[0, 0], [1, 2], [3, 2], [4, 0]], 3)
+        >>> left, right = c.split(0.5)
+        >>> left(1.0).tolist() == c(0.5).tolist() == right(0.0).tolist()
+        True
+        """
+        x = _split_parameter(self, t)
+        lo, hi = self._domain
+        return self._clamped_piece(lo, x), self._clamped_piece(x, hi)
+
+    def to_bezier(self) -> list[Bezier]:
+        """One `Bezier` on [0, 1] per nonempty span (every breakpoint raised to
+        multiplicity p; `bezier_control_points`).
+
+        Returns
+        -------
+        list of Bezier
+
+        Examples
+        --------
+        >>> import splinelab as sl
+        >>> c = sl.BSpline.clamped([[0, 0], [1, 2], [3, 2], [4, 0]], 2)
+        >>> [b.control_points.tolist() for b in c.to_bezier()][0]
+        [[0.0, 0.0], [1.0, 2.0], [2.0, 2.0]]
+        """
+        return [Bezier._trusted(c) for c in self.bezier_control_points()]
 
     def _bezier_pieces(self) -> Pieces:
         lo, hi = self._domain
@@ -327,12 +586,22 @@ class BSpline(Curve):
                       False)
 
     def bezier_control_points(self) -> np.ndarray:
-        """Bézier control points of every nonempty span, shape (n_spans, p + 1, dim).
+        """Bézier control points of every nonempty span.
 
         On the span [u_J, u_J+1] the i-th Bézier point is the blossom value
         b(u_J^(p - i), u_J+1^i) (Ramshaw's blossoming; Farin §8.3, Piegl–Tiller §5.4 reach
-        the same points by knot insertion, A5.6): de Boor's algorithm with one argument
-        per level, run for every span and every i at once as arrays (p + 1, spans, p + 1, dim).
+        the same points by knot insertion, A5.6): de Boor's algorithm with one argument per
+        level, run for every span and every i at once as arrays (p + 1, spans, p + 1, dim).
+
+        Returns
+        -------
+        ndarray, shape (n_spans, degree + 1, dim)
+
+        Examples
+        --------
+        >>> import splinelab as sl
+        >>> sl.BSpline.clamped([[0], [2], [4]], 1).bezier_control_points().tolist()
+        [[[0.0], [2.0]], [[2.0], [4.0]]]
         """
         p = self._degree
         kv, cp = self._knots, self._control_points

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .base import Curve
+from .base import Curve, check_curve
 
 __all__ = ["PiecewiseCurve"]
 
@@ -55,8 +55,7 @@ class PiecewiseCurve(Curve):
         if not segs:
             raise ValueError("segments must contain at least one curve")
         for i, s in enumerate(segs):
-            if not isinstance(s, Curve):
-                raise TypeError(f"segments[{i}] must be a Curve, got {type(s).__name__}")
+            check_curve(s, f"segments[{i}]")
         dim = segs[0].dim
         for i, s in enumerate(segs):
             if s.dim != dim:
@@ -85,15 +84,49 @@ class PiecewiseCurve(Curve):
 
     @property
     def n_segments(self) -> int:
+        """The number of joined curves."""
         return len(self._segments)
 
     def segment_index(self, t) -> np.ndarray:
-        """Index of the segment holding each global parameter (junctions go to the later one)."""
+        """Index of the segment holding each global parameter (junctions go to the later one).
+
+        Parameters
+        ----------
+        t : float or array_like
+
+        Returns
+        -------
+        ndarray of int
+
+        Examples
+        --------
+        >>> import splinelab as sl
+        >>> a = sl.Bezier([[0.0], [1.0]])
+        >>> sl.PiecewiseCurve([a, a, a]).segment_index([0.5, 1.0, 3.0]).tolist()
+        [0, 1, 2]
+        """
         idx = np.searchsorted(self._breaks, np.asarray(t, dtype=float), side="right") - 1
         return np.clip(idx, 0, len(self._segments) - 1)
 
     def local_parameter(self, t):
-        """(segment index, local parameter) for each global parameter."""
+        """(segment index, local parameter) for each global parameter.
+
+        Parameters
+        ----------
+        t : float or array_like
+
+        Returns
+        -------
+        (ndarray of int, ndarray)
+
+        Examples
+        --------
+        >>> import splinelab as sl
+        >>> a = sl.Bezier([[0.0], [1.0]])
+        >>> idx, local = sl.PiecewiseCurve([a, a]).local_parameter([0.25, 1.5])
+        >>> idx.tolist(), local.tolist()
+        ([0, 1], [0.25, 0.5])
+        """
         t = np.asarray(t, dtype=float)
         idx = self.segment_index(t)
         return idx, self._starts[idx] + (t - self._breaks[idx])
@@ -114,12 +147,6 @@ class PiecewiseCurve(Curve):
                     u = np.clip(u, lo, hi)
                 out[sel] = seg._evaluate(u)
         return out
-
-    def junctions(self, tol: float = 1e-9, max_order: int = 3):
-        """Classify every interior joint (C^k, G^k, ratio); see `splinelab.continuity.junction`."""
-        from ..continuity import junctions
-
-        return junctions(self, tol=tol, max_order=max_order)
 
     def _derivative(self):
         segments = [s.derivative() for s in self._segments]

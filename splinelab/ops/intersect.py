@@ -13,10 +13,10 @@ import numpy as np
 
 from .._validate import as_int, as_real
 from ..curves._pieces import Piece, root_pieces
-from ..curves.base import Curve
+from ..curves.base import Curve, check_curve
 
 
-def _chord_params(p: Piece, q: Piece):
+def _chord_params(p: Piece, q: Piece) -> tuple[float, float] | None:
     """Parameters of the closest points of the two chords (clamped to the chords)."""
     a0, a1, b0, b1 = p.hull[0], p.hull[-1], q.hull[0], q.hull[-1]
     u, v = a1 - a0, b1 - b0
@@ -31,7 +31,8 @@ def _chord_params(p: Piece, q: Piece):
     return p.lo + x * (p.hi - p.lo), q.lo + y * (q.hi - q.lo)
 
 
-def _newton(a: Curve, b: Curve, s, t, iters: int = 80):
+def _newton(a: Curve, b: Curve, s: np.ndarray, t: np.ndarray,
+            iters: int = 80) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     da, db = a.derivative(), b.derivative()
     (alo, ahi), (blo, bhi) = a.domain, b.domain
     for _ in range(iters):
@@ -98,8 +99,7 @@ def intersect(a: Curve, b: Curve, *, tol: float = 1e-9, flat: float = 1e-3,
     [[0.25, 0.25], [0.75, 0.75]]
     """
     for name, c in (("a", a), ("b", b)):
-        if not isinstance(c, Curve):
-            raise TypeError(f"{name} must be a splinelab Curve, got {type(c).__name__}")
+        check_curve(c, name)
     if a.dim != b.dim:
         raise ValueError(f"a and b must have the same dimension, got {a.dim} and {b.dim}")
     tol = as_real(tol, "tol", positive=True)

@@ -11,18 +11,18 @@ map the knots by u -> (u - t0)/Δt (N_i(t0 + Δt s) is the basis on the mapped k
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
 
 from .._validate import as_parameters, as_real, check_in_domain
-from ..curves.base import Curve
-from ..curves.reparametrized import Reparametrized, reexpand
+from ..curves.base import Curve, Reparametrized, check_curve
 
-__all__ = ["trim", "segment", "Reparametrized", "reexpand"]
+__all__ = ["trim", "segment", "Reparametrized"]
 
 
-def _check_interval(curve: Curve, t0, t1):
-    if not isinstance(curve, Curve):
-        raise TypeError(f"curve must be a splinelab Curve, got {type(curve).__name__}")
+def _check_interval(curve: Curve, t0: Any, t1: Any) -> tuple[float, float]:
+    check_curve(curve)
     t0, t1 = as_real(t0, "t0"), as_real(t1, "t1")
     check_in_domain(np.array([t0]), curve.domain, "t0", extrapolate=curve.extrapolate)
     check_in_domain(np.array([t1]), curve.domain, "t1", extrapolate=curve.extrapolate)
@@ -31,7 +31,7 @@ def _check_interval(curve: Curve, t0, t1):
     return t0, t1
 
 
-def trim(curve: Curve, t0, t1) -> Curve:
+def trim(curve: Curve, t0: float, t1: float) -> Curve:
     """The part of ``curve`` over [t0, t1], reparametrized to s in [0, 1] (``curve._trim``).
 
     Bézier and rational Bézier: a curve of the same class (blossom of the control points
@@ -70,7 +70,7 @@ def trim(curve: Curve, t0, t1) -> Curve:
     return curve._trim(t0, t1)
 
 
-def segment(curve: Curve, t) -> list[Curve]:
+def segment(curve: Curve, t: Any) -> list[Curve]:
     """Split ``curve`` at the increasing interior parameters ``t`` into trimmed pieces.
 
     Parameters
@@ -98,8 +98,7 @@ def segment(curve: Curve, t) -> list[Curve]:
     >>> [p(1.0).round(12).tolist() for p in parts]
     [[1.0, 1.0], [2.0, 2.0], [3.0, 3.0]]
     """
-    if not isinstance(curve, Curve):
-        raise TypeError(f"curve must be a splinelab Curve, got {type(curve).__name__}")
+    check_curve(curve)
     arr, _ = as_parameters(t)
     lo, hi = curve.domain
     edges = np.concatenate([[lo], arr, [hi]])
