@@ -14,6 +14,10 @@ Interaction is split so tests need no browser:
   ``set_line_data``), moves the handle artists, rewrites the readout and asks for
   ``canvas.draw_idle()``, which here means: send one new frame to the browser.
   Nothing on the drag path calls ``canvas.draw()``.
+* The picture always shows the kernel's state: every kernel step that can change it (a
+  browser message, a control's change, a notebook cell: ``step`` and the ``post_execute``
+  hook ``after_cell``) ends with a numbered frame of the figure as it is then, and the
+  browser repaints whenever a frame's text or numbers change.
 
 What the student sees is a `FigureView` (an anywidget canvas, see ``scene.py``): the static
 part of the figure (frame, ticks, titles, legend) is rendered by matplotlib once, as a
@@ -46,9 +50,11 @@ with ``self.finish()``.
 
 from __future__ import annotations
 
+import base64
 import html
 import json
 import time
+import weakref
 from contextlib import contextmanager
 from types import SimpleNamespace
 
@@ -60,6 +66,28 @@ from ..plot import segments_to_polyline, set_line_data
 __all__ = ["Explorer", "fmt_point"]
 
 LEFT_BUTTON = 1
+
+# displayed explorers; after every notebook cell each sends a frame if its figure changed
+_LIVE: weakref.WeakSet = weakref.WeakSet()
+_HOOKED: list = []
+
+
+def after_cell(*_args) -> None:
+    """IPython ``post_execute`` hook: a cell that changed a displayed explorer (a call from
+    code, a check cell, artists moved by hand) ends with a frame of its current state."""
+    for explorer in list(_LIVE):
+        explorer.flush_frame()
+
+
+def _watch_cells() -> None:
+    try:
+        from IPython import get_ipython
+    except ImportError:
+        return
+    ip = get_ipython()
+    if ip is not None and ip not in _HOOKED:
+        ip.events.register("post_execute", after_cell)
+        _HOOKED.append(ip)
 
 
 def fmt_point(label: str, xy) -> str:
@@ -122,6 +150,9 @@ class Explorer:
 
     pick_radius = 10.0  # CSS pixels around a handle that still grab it
     follow_handles = False  # refit the view after a drag that left a handle outside it
+    # what the handles' coordinates are, said in the readout when they are not the model's
+    # own (e.g. "projected view, 2-D" where the model is 3-D); "" says nothing
+    handle_space = ""
     dpi = 100.0  # figure pixels per inch = CSS pixels per inch of the browser view
 
     def __init__(self, *, figsize=(6.0, 4.5), title: str | None = None, n_samples: int = 400):
@@ -152,6 +183,9 @@ class Explorer:
         self._handling = False   # inside a browser message: one frame at its end
         self._dirty = False
         self._seq = 0
+        self._frame = 0          # number of the last frame sent (``scene["frame"]``)
+        self._last_frame = None  # what it showed (``_frame_key``)
+        self._step_depth = 0     # inside ``step()``: frames wait for its end
         self._background_key = None
         self._views3d: dict[int, dict] = {}
         self.kernel_ms: list[float] = []  # time per browser pointer message (frame included)
@@ -169,10 +203,12 @@ class Explorer:
         self.ax = self.make_axes()
         if title:
             self.ax.set_title(title)
+        self.title = title
         self._sets: dict[str, _HandleSet] = {}
         self.controls: dict[str, object] = {}
         self.active: tuple[str, int] | None = None  # last grabbed or dragged handle
         self._dragging: tuple[str, int] | None = None
+        self._grab: tuple[str, int] | None = None  # the handle a keyboard press names
         self._syncing_depth = 0
         self.readout = w.HTML(value="")
         self.readout.add_class("splinelab-readout")
@@ -194,6 +230,7 @@ class Explorer:
     def finish(self, margin: float = 0.15):
         """Fit the view, draw every handle, connect the mouse and fill the readout."""
         self._margin = margin
+        self._room_for_x_labels()
         self.fit_view(margin)
         self.recompute()
         for s in self._sets.values():
@@ -203,6 +240,16 @@ class Explorer:
                       connect("motion_notify_event", self.on_motion),
                       connect("button_release_event", self.on_release)]
         self.refresh_readout()
+
+    X_LABEL_ROOM_IN = 0.6   # inches under the axes for tick labels plus an x label
+
+    def _room_for_x_labels(self) -> None:
+        """Raise the bottom of the subplots so that an x label below the tick labels is not
+        cut off in a short figure (matplotlib's default leaves 11% of the height)."""
+        if any(a.get_xlabel() for a in self.fig.axes if getattr(a, "name", "") != "3d"):
+            bottom = self.X_LABEL_ROOM_IN / self.fig.get_figheight()
+            if self.fig.subplotpars.bottom < bottom < 0.4:
+                self.fig.subplots_adjust(bottom=bottom)
 
     def fit_view(self, margin: float = 0.15, points=None):
         """Fix equal-scale limits around ``points`` (default: all visible handles) plus a margin.
@@ -394,39 +441,74 @@ class Explorer:
         """Grab the handle under a left-button press inside the axes."""
         if event.inaxes is not self.ax or event.button != LEFT_BUTTON:
             return
-        hit = self.hit_test(event.x, event.y)
+        hit = self._grab if self._grab is not None else self.hit_test(event.x, event.y)
+        self._grab = None
         self._dragging = hit
         if hit is not None:
             self.active = hit
             self.refresh_readout()
 
     def on_motion(self, event) -> None:
-        """While a handle is grabbed, move it to the pointer."""
+        """While a handle is grabbed, move it to the pointer (the browser holds the pointer
+        inside the axes, so the dragged handle never leaves the view)."""
         if self._dragging is None:
             return
         xy = self._event_xy(event)
         if xy is not None:
             self.drag(*self._dragging, xy)
 
+    def _zoom_factor(self, anchor, pts, margin: float = 0.05) -> float | None:
+        """The least k >= 1 such that scaling the view by k about ``anchor`` puts every
+        point ``margin`` of the view inside (None when the anchor itself is too near an
+        edge for any k)."""
+        k = 1.0
+        for d, (lo, hi) in enumerate((self.ax.get_xlim(), self.ax.get_ylim())):
+            a, pad = float(anchor[d]), margin * (hi - lo)
+            if not lo + pad < a < hi - pad:
+                return None
+            p_lo, p_hi = float(np.min(pts[:, d])), float(np.max(pts[:, d]))
+            for p, edge in ((p_lo, lo + pad), (p_hi, hi - pad)):
+                if (p - a) * (p - edge) > 0 and abs(p - a) > abs(edge - a):   # p beyond edge
+                    if abs(edge - a) < 1e-12 * (hi - lo):
+                        return None
+                    k = max(k, abs(p - a) / abs(edge - a))
+        return k
+
+    def handles_in_view(self, margin: float = 0.02) -> bool:
+        """Whether every visible handle lies inside the view by ``margin`` of its size."""
+        visible = [s.positions(self) for s in self._sets.values() if s.visible]
+        if not visible:
+            return True
+        pts = np.vstack(visible)
+        (x0, x1), (y0, y1) = self.ax.get_xlim(), self.ax.get_ylim()
+        mx, my = margin * (x1 - x0), margin * (y1 - y0)
+        return bool(np.all((pts[:, 0] >= x0 + mx) & (pts[:, 0] <= x1 - mx)
+                           & (pts[:, 1] >= y0 + my) & (pts[:, 1] <= y1 - my)))
+
     def on_release(self, event) -> None:
         dragged, self._dragging = self._dragging, None
         if dragged is not None and self.follow_handles:
-            self.keep_handles_in_view()
+            self.keep_handles_in_view(around=dragged)
 
-    def keep_handles_in_view(self) -> bool:
+    MAX_ZOOM_OUT = 2.5   # a refit about a dragged handle zooms out at most this much
+
+    def keep_handles_in_view(self, around: tuple[str, int] | None = None) -> bool:
         """Refit the view to the handles if one of them left it (or sits on its edge);
-        returns whether the view changed."""
-        visible = [s.positions(self) for s in self._sets.values() if s.visible]
-        if not visible:
+        returns whether the view changed. After a drag (``around``: the handle dragged) the
+        view zooms out about that handle, which keeps its pixel under the pointer, when a
+        factor up to ``MAX_ZOOM_OUT`` fits everything; otherwise it is fitted afresh."""
+        if self.handles_in_view():
             return False
-        pts = np.vstack(visible)
-        (x0, x1), (y0, y1) = self.ax.get_xlim(), self.ax.get_ylim()
-        mx, my = 0.02 * (x1 - x0), 0.02 * (y1 - y0)
-        inside = ((pts[:, 0] >= x0 + mx) & (pts[:, 0] <= x1 - mx)
-                  & (pts[:, 1] >= y0 + my) & (pts[:, 1] <= y1 - my))
-        if inside.all():
-            return False
-        self.fit_view(self._margin, np.vstack([pts, self.view_points()]))
+        pts = np.vstack([s.positions(self) for s in self._sets.values() if s.visible]
+                        + [self.view_points()])
+        k = None if around is None else self._zoom_factor(self.position(*around), pts)
+        if k is not None and k <= self.MAX_ZOOM_OUT:
+            a = self.position(*around)
+            (x0, x1), (y0, y1) = self.ax.get_xlim(), self.ax.get_ylim()
+            self.ax.set_xlim(a[0] + k * (x0 - a[0]), a[0] + k * (x1 - a[0]))
+            self.ax.set_ylim(a[1] + k * (y0 - a[1]), a[1] + k * (y1 - a[1]))
+        else:
+            self.fit_view(self._margin, pts)
         self.refresh_readout()
         self.request_frame()
         return True
@@ -513,6 +595,9 @@ class Explorer:
             if t.visible:
                 every += [fmt_point(lab, v) for lab, v in zip(t.labels, t.values, strict=True)]
         lines.append("; ".join(every))
+        if self.handle_space:
+            lines[0] += f" in the {self.handle_space}"
+            lines[1] = f"{self.handle_space}: {lines[1]}"
         lines += self.state_lines()
         return "\n".join(lines)
 
@@ -563,16 +648,32 @@ class Explorer:
                  f"style=\"font-family: monospace\">{body}</div>")
         if self.readout.value != value:
             self.readout.value = value
+        # the text a screen reader announces (the view's polite live region, throttled)
+        self.figure_view.description = ". ".join(lines)
+
+    @property
+    def accessible_name(self) -> str:
+        """The figure's name for assistive technology: its title and how to operate it."""
+        import re
+
+        name = self.title or re.sub(r"(?<=[a-z])(?=[A-Z])", " ", type(self).__name__).lower()
+        how = []
+        if self._sets:
+            how.append("Tab selects a handle, arrow keys move it (Shift: farther)")
+        if any(getattr(a, "name", "") == "3d" for a in self.fig.axes):
+            how.append("on a 3-D view arrow keys turn it, + and - zoom")
+        return f"{name}: interactive figure" + (". " + "; ".join(how) if how else "")
 
     # -- controls ----------------------------------------------------------------------
     def _register(self, name, widget, callback):
         def on_change(change):
             if self._syncing_depth:
                 return
-            if callback is None:
-                self.update()
-            else:
-                callback(change["new"])
+            with self.step():
+                if callback is None:
+                    self.update()
+                else:
+                    callback(change["new"])
 
         widget.observe(on_change, names="value")
         self.controls[name] = widget
@@ -608,11 +709,45 @@ class Explorer:
     # -- frames for the browser ------------------------------------------------------
     def request_frame(self, *args, **kwargs) -> None:
         """Ask for the figure to be repainted (what ``canvas.draw_idle()`` does here): one
-        frame goes to the browser now, or at the end of the browser message being handled,
-        or never when the explorer is not displayed."""
+        frame goes to the browser now, or at the end of the kernel step under way (a browser
+        message, a control change), or never when the explorer is not displayed."""
         self._dirty = True
-        if self._live and not self._handling and not self._probing:
+        if self._live and not self._handling and not self._probing and not self._step_depth:
             self.push_frame()
+
+    # The one rule of the picture: every kernel step that can change an explorer's state
+    # (a browser message, a control's change, a notebook cell) ends with a frame of the
+    # figure as it is then, whether or not the code that changed it asked for one (a view
+    # refit after ``update``, a cell that moves artists itself).
+    @contextmanager
+    def step(self):
+        """One kernel step: frames requested inside it become one frame at its end, and a
+        figure changed without a request is sent too."""
+        self._step_depth += 1
+        try:
+            yield
+        finally:
+            self._step_depth -= 1
+            if not self._step_depth:
+                self.flush_frame()
+
+    def flush_frame(self) -> bool:
+        """Send a frame if one was requested or the figure differs from the last frame sent
+        (its numbers, items or background); returns whether one was sent."""
+        if not self._live or self._probing or self._handling or self._step_depth:
+            return False
+        frame = self.scene_frame()
+        if not self._dirty and self._last_frame == self._frame_key(frame):
+            return False
+        self.push_frame(frame=frame)
+        return True
+
+    def _frame_key(self, frame) -> tuple:
+        from .scene import background_signature
+
+        data, buf = frame
+        return (json.dumps([data["axes"], data.get("handles")], separators=(",", ":")), buf,
+                background_signature(self.fig), self.figure_view.dpr)
 
     def scene_frame(self) -> tuple[dict, bytes]:
         """(scene JSON, float32 buffer) of the current figure (see ``scene.scene``)."""
@@ -624,14 +759,40 @@ class Explorer:
                 now = (float(ax.elev), float(ax.azim))
                 if (v["elev"], v["azim"]) != now:   # changed from the kernel: a new revision
                     v.update(elev=now[0], azim=now[1], rev=v["rev"] + 1)
-        return scene(self.fig, {i: dict(v) for i, v in self._views3d.items()})
+        data, buf = scene(self.fig, {i: dict(v) for i, v in self._views3d.items()})
+        data["handles"] = self.keyboard_handles()
+        data["handle_axes"] = self.fig.axes.index(self.ax)
+        return data, buf
 
-    def push_frame(self, seq: int | None = None, started: float | None = None) -> None:
+    def keyboard_handles(self) -> list[list]:
+        """[label, x, y, text] of every visible handle inside the view (CSS pixels, the
+        readout's text): what Tab steps through and arrow keys move in the browser."""
+        out = []
+        (x0, x1), (y0, y1) = sorted(self.ax.get_xlim()), sorted(self.ax.get_ylim())
+        for name, s in self._sets.items():
+            if not s.visible:
+                continue
+            for i, (lab, p) in enumerate(zip(s.labels, s.positions(self), strict=True)):
+                if x0 <= p[0] <= x1 and y0 <= p[1] <= y1:
+                    x, y = self.pixel_position(name, i)
+                    out.append([lab, round(x, 2), round(y, 2), fmt_point(lab, s.values[i])])
+        return out
+
+    def push_frame(self, seq: int | None = None, started: float | None = None,
+                   frame: tuple[dict, bytes] | None = None) -> None:
         """Send the current frame (and a new background if its signature changed)."""
         from .scene import background_png, background_signature
 
         self._dirty = False
-        data, buf = self.scene_frame()
+        png = None
+        key = (background_signature(self.fig), self.figure_view.dpr)
+        if key != self._background_key:
+            # drawn first: a draw applies the layout (fixed aspects), which moves pixels
+            png = background_png(self.fig, self.figure_view.dpr)
+            key, frame = (background_signature(self.fig), self.figure_view.dpr), None
+            self._background_key = key
+        data, buf = self.scene_frame() if frame is None else frame
+        self._last_frame = self._frame_key((data, buf))
         if self._dragging is not None and self._anchor is not None:
             data, buf = self._with_drag_jacobian(data, buf)
             if data is None:    # the browser's prediction already shows this state
@@ -640,12 +801,14 @@ class Explorer:
                 return
         else:
             self._sent = None
-        key = (background_signature(self.fig), self.figure_view.dpr)
         data["seq"] = self._seq if seq is None else int(seq)
+        # every frame has a new number, so its scene text differs from the last one even
+        # when only numbers moved (a slider, a menu, code): the browser always sees a change
+        self._frame += 1
+        data["frame"] = self._frame
         with self.figure_view.hold_sync():
-            if key != self._background_key:
-                self._background_key = key
-                self.figure_view.background = background_png(self.fig, self.figure_view.dpr)
+            if png is not None:
+                self.figure_view.background = png
                 self.figure_view.background_id += 1
             if started is not None:
                 data["kernel_ms"] = round(1e3 * (time.perf_counter() - started), 3)
@@ -781,8 +944,14 @@ class Explorer:
         try:
             if kind in ("press", "move", "release"):
                 event = self._pointer_event(content["x"], content["y"])
+                if kind == "press" and content.get("handle") is not None:
+                    # a keyboard step: the selected handle, even where handles overlap
+                    labels = [lab for t in self._sets.values() for lab in t.labels]
+                    if str(content["handle"]) in labels:
+                        self._grab = self.locate(str(content["handle"]))
                 {"press": self.on_press, "move": self.on_motion,
                  "release": self.on_release}[kind](event)
+                self._grab = None
                 self._anchor = None
                 if kind == "press" and self._dragging is not None:
                     # the first frame of a drag: the state at the grabbed handle, with the
@@ -810,8 +979,12 @@ class Explorer:
                 self._sync_stale = False
             if self._readout_stale and kind != "move":
                 self.refresh_readout()
+            frame = None
+            if self._live and not self._dirty and kind != "move":   # changed unasked?
+                frame = self.scene_frame()
+                self._dirty = self._last_frame != self._frame_key(frame)
             if self._dirty and self._live:
-                self.push_frame(self._seq, started)
+                self.push_frame(self._seq, started, frame)
                 self.kernel_ms.append(1e3 * (time.perf_counter() - started))
             elif seq is not None:
                 self.figure_view.send({"type": "ack", "seq": int(seq)})
@@ -837,6 +1010,9 @@ class Explorer:
             rows = [w.HBox(controls[i:i + 2]) for i in range(0, len(controls), 2)]
             self._widget = w.VBox([self.figure_view, *rows, self.readout])
             self._live = True
+            _LIVE.add(self)
+            self.figure_view.label = self.accessible_name
+            _watch_cells()
             self.figure_view.observe(lambda _: self.request_frame(), names="dpr")
             self.push_frame()
         return self._widget
@@ -845,10 +1021,35 @@ class Explorer:
         """Show the explorer in the notebook (also what the notebook does for ``explorer``)."""
         from IPython.display import display
 
-        display(self.widget)
+        display(self)
 
-    def _ipython_display_(self):
-        self.display()
+    def _repr_mimebundle_(self, include=None, exclude=None, **kwargs):
+        """The live widget, plus a static stand-in where widgets do not render (exported
+        HTML, offline slide decks): a PNG of the figure in its current state with the
+        readout below it (text/html), and the readout as text/plain."""
+        bundle = dict(self.widget._repr_mimebundle_(include=include, exclude=exclude, **kwargs))
+        png = self.static_png()
+        text = self.readout_text
+        alt = html.escape(f"{self.accessible_name.split(':')[0]}. {'. '.join(text.splitlines())}",
+                          quote=True)
+        readout = "<br>".join(html.escape(line) for line in text.splitlines())
+        bundle["image/png"] = base64.b64encode(png).decode("ascii")
+        bundle["text/html"] = (
+            f'<figure class="splinelab-static" style="margin: 0">'
+            f'<img src="data:image/png;base64,{bundle["image/png"]}" alt="{alt}" '
+            f'width="{round(self.fig.bbox.width)}">'
+            f'<figcaption style="font-family: monospace; font-size: 80%">{readout}'
+            f"</figcaption></figure>")
+        bundle["text/plain"] = text
+        return bundle
+
+    def static_png(self) -> bytes:
+        """The whole figure as matplotlib draws it (moving artists included), as PNG."""
+        import io
+
+        buf = io.BytesIO()
+        self.fig.savefig(buf, format="png", dpi=self.fig.dpi, facecolor=self.fig.get_facecolor())
+        return buf.getvalue()
 
     def close(self) -> None:
         """Disconnect the mouse and close the figure."""
@@ -858,5 +1059,6 @@ class Explorer:
             self.canvas.mpl_disconnect(cid)
         self._cids = []
         self._live = False
+        _LIVE.discard(self)
         self.figure_view.close()
         plt.close(self.fig)

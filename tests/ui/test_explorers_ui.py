@@ -8,7 +8,12 @@ position, (2) the figure changed: the canvas pixels differ, (3) the kernel answe
 moves during the drag (frames, or acks saying the browser's prediction is exact), and (4)
 the browser painted moves before the kernel answered (predicted from the drag Jacobian; the
 old design waited for the kernel and fails this). Then orbit the subdivision surface: the
-picture turns and the kernel's azimuth slider follows. No page or console errors.
+picture turns and the kernel's azimuth slider follows. For every class: a slider moved by
+keyboard (or a menu entry picked), then a handle moved (or the view turned) by keyboard only:
+each ends in a painted frame equal to the kernel's (number, CRC of its numbers), a changed
+canvas and, for a handle, a readout naming it; the canvas, its live region and its sliders
+have accessible names. A last cell prints the kernel's frames: every view painted exactly
+those. No page or console errors.
 Screenshots go to build/ui/.
 """
 
@@ -167,6 +172,189 @@ def test_orbit_a_3d_view(explorers_page, artifacts):
         page.wait_for_timeout(200)
     assert number(azimuth.inner_text()) != az_before, "the kernel's azimuth did not follow"
     assert not page.page_errors, page.page_errors
+
+
+# the control a case moves (ipywidgets description); default: its first slider, else its
+# first menu. (A G1 join's ratio changes nothing while the join is free.)
+CONTROL = {"JunctionExplorer": ("join", "C2"), "MotionPlayer": ("join", None),
+           "FitExplorer": ("parameters", None), "ControlNetExplorer": ("i", None)}
+
+PAINTED_JS = """
+(k) => {
+  const panel = document.querySelector('.jp-NotebookPanel:not(.lm-mod-hidden)');
+  const fig = [...panel.querySelectorAll('.splinelab-figure')][k];
+  return {painted: fig.splinelabPainted(), received: fig.splinelabReceived()};
+}
+"""
+
+
+def control_locator(box, description):
+    controls = box.locator(".widget-slider, .widget-dropdown")
+    if description is not None:
+        return controls.filter(has=box.page.locator(".widget-label", has_text=re.compile(
+            rf"^{re.escape(description)}$"))).first
+    sliders = box.locator(".widget-slider")
+    return sliders.first if sliders.count() else box.locator(".widget-dropdown").first
+
+
+def move_control(ctl, entry=None) -> str:
+    """Change a slider by keyboard (PageUp, or PageDown at its top) or pick another menu
+    entry (``entry``, by default the first other one), as a student would; returns what
+    was done."""
+    if "widget-dropdown" in (ctl.get_attribute("class") or ""):
+        select = ctl.locator("select")
+        now = select.input_value()
+        options = select.locator("option").all()
+        values = [o.get_attribute("value") for o in options]
+        labels = [o.inner_text() for o in options]
+        new = values[labels.index(entry)] if entry else next(v for v in values if v != now)
+        select.select_option(new)
+        return f"menu {now!r} -> {new!r}"
+    readout = ctl.locator(".widget-readout")
+    old = readout.inner_text()
+    handle = ctl.locator(".noUi-handle").first
+    handle.focus()
+    handle.press("PageUp")
+    if readout.inner_text() == old:
+        handle.press("PageDown")
+    return f"slider {old} -> {readout.inner_text()}"
+
+
+def wait_for_frame(page, k, after: int, timeout_s: float = 15.0) -> dict:
+    deadline = time.monotonic() + timeout_s
+    while time.monotonic() < deadline:
+        got = page.evaluate(PAINTED_JS, k)
+        if got["received"] and got["received"]["frame"] > after:
+            return got
+        page.wait_for_timeout(100)
+    raise AssertionError(f"explorer {k}: no new frame from the kernel within {timeout_s:g} s")
+
+
+A11Y_JS = """
+(k) => {
+  const panel = document.querySelector('.jp-NotebookPanel:not(.lm-mod-hidden)');
+  const fig = [...panel.querySelectorAll('.splinelab-figure')][k];
+  const box = fig.closest('.widget-vbox');
+  const c = fig.querySelector('canvas');
+  const live = document.getElementById(c.getAttribute('aria-describedby'));
+  return {label: c.getAttribute('aria-label'), focus: fig.splinelabFocus(),
+          live: live ? {polite: live.getAttribute('aria-live'), text: live.textContent} : null,
+          unnamed: [...box.querySelectorAll('[role=slider]')].filter(
+              h => !(h.getAttribute('aria-label') || '').trim()).length,
+          sliders: box.querySelectorAll('[role=slider]').length};
+}
+"""
+
+
+@pytest.mark.parametrize("k, case", list(enumerate(CASES)), ids=[c[0] for c in CASES])
+def test_a_control_and_the_keyboard_repaint_the_kernels_frame(explorers_page, k, case,
+                                                              artifacts):
+    """(1) A slider moved by keyboard (or a menu entry picked): the kernel sends a new frame,
+    the page paints exactly that frame (its number and the CRC of its numbers), the canvas
+    changes. (2) No mouse: focus the canvas, Tab to a handle, arrow keys move it (a 3-D view
+    turns): the kernel saw the move (readout, frame) and the canvas repainted. The canvas,
+    its live region and every slider have accessible names."""
+    page = explorers_page
+    name = case[0]
+    fig = explorer_figure(page, k)
+    fig.scroll_into_view_if_needed()
+    settle(page, k, quiet_s=0.4)
+    box = fig.locator("xpath=ancestor::div[contains(@class, 'widget-vbox')][1]")
+    canvas = fig.locator("canvas")
+
+    def painted_is_received(what, timeout_s=10.0):
+        # the paint follows the frame's arrival by an animation frame: wait for it
+        deadline = time.monotonic() + timeout_s
+        got = page.evaluate(PAINTED_JS, k)
+        while got["painted"]["frame"] != got["received"]["frame"] and \
+                time.monotonic() < deadline:
+            page.wait_for_timeout(100)
+            got = page.evaluate(PAINTED_JS, k)
+        painted, received = got["painted"], got["received"]
+        assert not painted["predicted"], f"{name} ({what}): the last paint was a prediction"
+        assert (painted["frame"], painted["crc"], painted["n"]) == (
+            received["frame"], received["crc"], received["n"]), (
+            f"{name} ({what}): the page paints frame {painted['frame']}, "
+            f"the kernel sent {received['frame']}")
+        return received["frame"]
+
+    # (1) a control
+    before_png = canvas.screenshot()
+    frame0 = page.evaluate(PAINTED_JS, k)["received"]["frame"]
+    description, entry = CONTROL.get(name, (None, None))
+    what = move_control(control_locator(box, description), entry)
+    wait_for_frame(page, k, frame0)
+    settle(page, k, quiet_s=0.4)
+    frame1 = painted_is_received(what)
+    control_png = canvas.screenshot()
+    (artifacts / f"explorer-{name}-control.png").write_bytes(control_png)
+    changed = pixel_difference(before_png, control_png)
+    assert changed > 0.0005, f"{name} ({what}): the canvas did not change ({changed:.3%})"
+
+    # (2) the keyboard
+    info = page.evaluate(FIND_JS, k)
+    canvas.focus()
+    a11y = page.evaluate(A11Y_JS, k)
+    assert a11y["label"] and "interactive figure" in a11y["label"], a11y
+    assert a11y["live"] and a11y["live"]["polite"] == "polite" and a11y["live"]["text"], a11y
+    assert a11y["unnamed"] == 0 and a11y["sliders"] > 0 or name == "SplineExplorer", a11y
+    focus = a11y["focus"]
+    assert focus is not None, f"{name}: focusing the canvas selected nothing"
+    if focus["label"] is not None and len(info["pixels"]) > 1:
+        page.keyboard.press("Tab")                  # the next handle
+        focus = page.evaluate(A11Y_JS, k)["focus"]
+        assert focus["label"] is not None, f"{name}: Tab left the handles: {focus}"
+    for _ in range(3):
+        page.keyboard.press("ArrowRight")
+    if focus["label"] is not None:
+        page.keyboard.press("Shift+ArrowUp")
+    wait_for_frame(page, k, frame1)
+    settle(page, k, quiet_s=0.4)
+    painted_is_received("keyboard")
+    after = page.evaluate(FIND_JS, k)
+    key_png = canvas.screenshot()
+    (artifacts / f"explorer-{name}-keyboard.png").write_bytes(key_png)
+    assert pixel_difference(control_png, key_png) > 0.0005, f"{name}: no repaint for the keys"
+    if focus["label"] is not None:
+        moved = active_point(after["readout"])
+        assert moved is not None and moved[0] == focus["label"], (
+            f"{name}: the kernel did not see {focus['label']} move: {after['readout'][:80]}")
+        if focus["label"] in info["pixels"]:
+            assert after["pixels"][focus["label"]] != info["pixels"][focus["label"]]
+    assert page.evaluate(A11Y_JS, k)["live"]["text"], f"{name}: empty live region after the move"
+
+
+def test_every_view_paints_the_kernels_current_frame(explorers_page):
+    """After all the drags, orbits and controls: the kernel's own frames (printed by a cell)
+    are the ones each view painted last."""
+    import json
+
+    page = explorers_page
+    cells = page.locator(".jp-NotebookPanel:not(.lm-mod-hidden) .jp-Notebook .jp-CodeCell")
+    cell = cells.nth(cells.count() - 1)   # Shift+Enter adds a cell below: keep this one
+    cell.scroll_into_view_if_needed()
+    prompt = cell.locator(".jp-InputArea-prompt")
+    old = prompt.inner_text()
+    cell.locator(".jp-InputArea-editor").click()
+    page.keyboard.press("Shift+Enter")
+    out = cell.locator(".jp-OutputArea-output")
+    deadline = time.monotonic() + 30
+    while time.monotonic() < deadline:
+        now = prompt.inner_text()
+        if now != old and "*" not in now and out.count():
+            break
+        page.wait_for_timeout(200)
+    text = out.first.inner_text()
+    kernel = json.loads(text.removeprefix("FRAMES ").strip())
+    assert len(kernel) == len(CASES)
+    stale = []
+    for k, (case, frame) in enumerate(zip(CASES, kernel, strict=True)):
+        settle(page, k, quiet_s=0.3)
+        painted = page.evaluate(PAINTED_JS, k)["painted"]
+        if (painted["frame"], painted["crc"], painted["n"]) != (
+                frame["frame"], frame["crc"], frame["n"]):
+            stale.append(f"{case[0]}: painted {painted}, kernel {frame}")
+    assert not stale, "views not showing the kernel's frame:\n" + "\n".join(stale)
 
 
 def test_no_errors_in_the_page_after_every_drag_and_orbit(explorers_page):
