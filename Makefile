@@ -75,9 +75,9 @@ lab-instructor: $(VENV)/.stamp-lab
 
 test: $(VENV)/.stamp-test $(VENV)/.stamp-grading
 	$(PY) -m mypy
-	$(PY) -m pytest tests --ignore=tests/ui -q
+	$(PY) -m pytest tests --ignore=tests/ui -q -n 2 --dist loadgroup
 	$(PY) -m pytest --doctest-modules splinelab --ignore=splinelab/widgets --ignore=splinelab/plot.py -q
-	$(PY) -m pytest --nbval-lax --nbval-current-env -p no:randomly -q lessons
+	$(PY) -m pytest --nbval-lax --nbval-current-env -p no:randomly -q -n 2 --dist loadfile lessons
 
 test-ui: $(VENV)/.stamp-all
 	$(PY) -m pytest tests/ui -q -p no:randomly

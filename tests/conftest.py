@@ -8,6 +8,7 @@ every run checks the same examples. Explore new ones with
 import os
 from pathlib import Path
 
+import pytest
 from hypothesis import HealthCheck, settings
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -25,3 +26,14 @@ settings.register_profile(
     suppress_health_check=[HealthCheck.too_slow],
 )
 settings.load_profile("repeatable")
+
+
+def pytest_collection_modifyitems(config, items):
+    """`make test` runs on two workers (pytest-xdist, ``--dist loadgroup``): each test file
+    stays on one worker (its module fixtures are built once), and the grading suites share one
+    group, so two sandboxed grading batches never run at the same time (they would share the
+    grading users and their process limits)."""
+    for item in items:
+        name = item.path.name
+        group = "grading" if name.startswith("test_grading") else str(item.path)
+        item.add_marker(pytest.mark.xdist_group(group))

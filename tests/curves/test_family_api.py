@@ -136,13 +136,15 @@ LIBRARY = pathlib.Path(sl.__file__).parent
 
 
 def test_the_library_imports_nothing_inside_functions():
-    # no import circles closed by late imports; display code and lesson.py may import
-    # matplotlib and SymPy late, and _banded ctypes (start-up cost, bench_import.py)
-    allowed = {("_banded.py", "ctypes"), ("_banded.py", "glob")}
+    # no import circles closed by late imports; display code (plot, figures, widgets) and
+    # lesson.py may import matplotlib, IPython and SymPy late, palette matplotlib's cycler,
+    # and _banded ctypes (start-up cost, bench_import.py)
+    allowed = {("_banded.py", "ctypes"), ("_banded.py", "glob"), ("palette.py", "cycler")}
     late = []
     for path in LIBRARY.rglob("*.py"):
         rel = path.relative_to(LIBRARY).as_posix()
-        if rel.startswith(("widgets/", "symbolic/")) or rel in ("plot.py", "lesson.py"):
+        if rel.startswith(("widgets/", "symbolic/")) or rel in ("plot.py", "figures.py",
+                                                                "lesson.py"):
             continue
         for node in ast.walk(ast.parse(path.read_text())):
             if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef)):
