@@ -568,7 +568,7 @@ check(f.changed_segments == f.support_segments(3) == [0, 1, 2, 3]
       "lists")
 f.drag("points", 3, P[3])
 f.drag("points", 0, P[0] + (0.0, 1.0))
-check(f.changed_segments == f.support_segments(0) == [0] and "P0 is in segments 0" in f.readout_text,
+check(f.changed_segments == f.support_segments(0) == [0] and "P0 is in segment 0" in f.readout_text,
       "moving P₀ changed span 0 only, of 4: local control")
 f.drag("points", 0, P[0])
 
