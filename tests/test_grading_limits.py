@@ -95,10 +95,13 @@ def graded(tmp_path_factory):
     """The course graded once by the real command (``python -m splinelab_course autograde``),
     in a process of its own: its results and its peak memory (the kernel's count) in MiB."""
     course = make_course(tmp_path_factory.mktemp("limits"), {**ANSWERS, "floods": FLOOD})
-    code = ("import resource, sys; from splinelab_course.grading import commands as c; "
+    # the peak is VmHWM, the high-water mark of this program's own memory map: ru_maxrss would
+    # carry over the RSS of the process that forked it (pytest's, hundreds of MiB by then)
+    code = ("import re, sys; from splinelab_course.grading import commands as c; "
             f"code = c.main(['autograde', '--course', {str(course)!r}, '--timeout', '8', "
             "'--judge-timeout', '4']); "
-            "print('PEAK', resource.getrusage(resource.RUSAGE_SELF).ru_maxrss); sys.exit(code)")
+            "hwm = re.search(r'VmHWM:\\s*(\\d+) kB', open('/proc/self/status').read()); "
+            "print('PEAK', hwm.group(1)); sys.exit(code)")
     proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
                           cwd=PACKAGE_ROOT)
     assert proc.returncode == 0, proc.stderr[-3000:]
@@ -119,10 +122,8 @@ def test_a_dying_or_endless_judge_costs_only_that_submission(graded):
 
 def test_a_flood_is_flagged_and_the_grader_stays_small(graded):
     """The flooding submission wrote FLOOD_MB and a 20 MiB line without an end at the grader;
-    the grader's peak memory stays below that. (Typically ~136 MiB, as without the flood; one
-    run of the whole suite measured 377 MiB, unexplained, so the bound is the flood itself: a
-    grader that kept what it was sent would exceed it.)"""
+    the grader's peak memory stays far below that (about 136 MiB, as without the flood)."""
     res, peak_mb = graded
-    assert peak_mb < FLOOD_MB, peak_mb
+    assert peak_mb < FLOOD_MB / 2, peak_mb
     flags = res[("floods", "tiny")]["flags"]["test_answer"]
     assert any("event flood" in f for f in flags), flags
