@@ -94,6 +94,10 @@ require(["{{ resources.reveal.url_prefix }}/dist/reveal.js"], function (Reveal) 
 .reveal .MathJax_Preview { display: none !important; }
 /* answers the presenter unfolds under "check yourself" */
 .reveal details { font-size: 75%; }
+/* an explorer's static picture (its state when the deck was built) and its readout: the
+   picture at most 420 px tall, the readout in small type beneath */
+.reveal figure.splinelab-static img { max-height: 420px; width: auto; }
+.reveal figure.splinelab-static figcaption { font-size: 50% !important; line-height: 1.2; }
 </style>
 {% endblock html_head_css %}
 """
@@ -187,7 +191,8 @@ def check_roles(nb, path: Path) -> None:
 def staticize(nb) -> None:
     """Drop live-widget outputs and widget state (they need a CDN widget manager); an
     output that carries a static stand-in besides its widget (an explorer's picture and
-    readout) keeps the stand-in."""
+    readout) keeps the stand-in, and its cell shows the picture without the code that built
+    it (as a ``hide-input`` cell: picture, readout and the slide's prose fit the frame)."""
     nb.metadata.pop("widgets", None)
     for cell in nb.cells:
         if cell.cell_type == "code":
@@ -196,6 +201,9 @@ def staticize(nb) -> None:
                 data = o.get("data", {})
                 if WIDGET_VIEW in data and {"image/png", "text/html"} & set(data):
                     data.pop(WIDGET_VIEW)
+                    tags = cell.metadata.setdefault("tags", [])
+                    if notebooks.HIDE_INPUT_TAG not in tags:
+                        tags.append(notebooks.HIDE_INPUT_TAG)
                 if WIDGET_VIEW not in data:
                     kept.append(o)
             cell.outputs = kept

@@ -91,8 +91,11 @@ def test_lesson_explorers_and_memory_per_user(hub, sessions, artifacts):
         assert all(c.get("execution_count") for c in code), progress
         assert not saved_errors(nb), saved_errors(nb)
         assert page.locator(ERROR_SELECTOR).count() == 0
-        canvases = page.locator(".jupyter-matplotlib-canvas-div canvas")
-        assert canvases.count() > 0, "no ipympl figure in the student's JupyterLab"
+        # the lesson's explorer paints on its canvas, and its figures are pictures with alt text
+        canvases = page.locator(".splinelab-figure canvas")
+        assert canvases.count() > 0, "no explorer canvas in the student's JupyterLab"
+        pictures = page.locator(".jp-OutputArea-output img[alt]")
+        assert pictures.count() > 0, "no figure with a text alternative in the student's lab"
         assert not page.locator(".jp-OutputArea-output", has_text="Error displaying widget"
                                 ).count()
         assert page.locator(".widget-slider, .jupyter-widgets").count() > 0

@@ -45,7 +45,8 @@ from splinelab_course import notebooks
 
 HERMITE_HANDLES = {"P0", "P1", "R0", "R1"}
 POINT = re.compile(r"^\s*(\w+) = \(\s*(-?[\d.]+),\s*(-?[\d.]+)\)")
-DRAG_PX = (70.0, -45.0)  # move P1 right and up, in CSS pixels
+DRAG_PX = (-45.0, -45.0)  # move P1 left and up, in CSS pixels (inside the axes: a drag past
+#                           their edge is held 6% inside it, so the handle stays visible)
 
 
 def lesson_files():
