@@ -24,7 +24,8 @@ LATE_IMPORTS = {
     # the jail server is an isolated interpreter (-I) that learns the package's root first
     "splinelab_course.grading.sandbox.jail",
 }
-# the isolated jail server is told where the packages are; nothing else touches sys.path
+# the isolated jail server is told where the packages are (it sets sys.path); the runner only
+# reads sys.path (the roots it may read from); nothing else touches it
 SYS_PATH_ALLOWED = {"splinelab_course.grading.sandbox.jail",
                     "splinelab_course.grading.sandbox.runner"}
 

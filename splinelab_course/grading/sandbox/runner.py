@@ -73,8 +73,6 @@ class Runner:
         self.pid = _getpid()
         self.out = Output(int(job.get("output_limit", 1 << 20)),
                           lambda: self.flag("huge output"))
-        for p in reversed(job.get("paths", [])):  # where the course's own library lives
-            sys.path.insert(0, p)
         self.deny = [os.path.realpath(p) for p in job.get("deny", [])]
         roots = {os.path.realpath(p) for p in (sys.prefix, sys.base_prefix, sys.exec_prefix,
                                               HERE, "/usr", "/etc", "/proc/self", "/dev")}
