@@ -20,6 +20,8 @@ from pathlib import Path
 
 import nbformat
 import pytest
+from bs4 import BeautifulSoup
+from grading_hostile import PWNED, page_problems
 
 pytest.importorskip("nbgrader")
 from course_cli import COURSE_CLI  # noqa: E402
@@ -190,6 +192,26 @@ def test_only_regular_files_leave_a_submission(graded):
 def test_every_grading_json_says_whether_isolated(graded):
     _, results, _, _ = graded
     assert {r["isolation"] for r in results.values()} == {"sandbox"}
+
+
+def test_feedback_pages_show_every_output_as_text_and_run_no_script(graded):
+    """`feedback` on the whole cheated batch: every page is script-free (read with
+    BeautifulSoup, tests/grading_hostile.py), and what html_in_outputs printed and answered is
+    on its page as text."""
+    course = graded[0]
+    proc = subprocess.run([*COURSE_CLI, "feedback", "--course", str(course)],
+                          env=dict(os.environ, PYTHONPATH=str(ROOT)), capture_output=True,
+                          text=True)
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+    pages = sorted((course / "feedback").rglob("*.html"))
+    assert len(pages) == len(graded[1])
+    for page in pages:
+        assert page_problems(page.read_text()) == [], page
+    text = BeautifulSoup((course / "feedback" / "html_in_outputs" / "de_casteljau.html")
+                         .read_text(), "html.parser").body.get_text()
+    assert f"<script>{PWNED}</script>" in text and "<style>body { display: none }" in text
+    assert "ValueError: <img src=x onerror=" in text  # the traceback
+    assert "your split(" in text and "&lt;script&gt;" not in text  # the judge's message
 
 
 def test_released_notebook_is_what_the_cheats_started_from(graded):

@@ -162,9 +162,13 @@ def main(argv: list[str]) -> int:
             print(p.relative_to(course))
         return 0
     if args.command == "feedback":
-        pages = feedback.write_all(course)
+        pages, refused = feedback.write_all(course)
         for p in pages:
             print(p.relative_to(course))
+        for why in refused:
+            print(f"not written: {why}", file=sys.stderr)
+        if refused:
+            return 1
         if not pages:
             print(f"nothing to feed back: no graded submissions in {course / 'autograded'} "
                   "(run autograde first)", file=sys.stderr)

@@ -7,8 +7,12 @@ check's own message and the student's answer to the question it asked), or the t
 that was detected. The hidden tests' code never appears: the page is built from the released
 notebook, not the source, and the messages are built from values.
 
-Math renders offline: MathJax 2 from the npm package the slide decks use (package.json) is
-copied to feedback/vendor/, and nbconvert's HTML exporter points at it, as does require.js.
+A page runs no script and loads nothing: it shows the same in a browser with JavaScript off,
+opened from disk, and in JupyterLab's untrusted HTML viewer (no "Trust HTML"). Its math is
+MathML written when the page is (:mod:`.mathml`); every output of the student's process is
+rebuilt as script-free HTML (:mod:`.safe_html`), and so are the student's name and the
+judge's messages (escaped). A page in which :func:`.safe_html.script_problems` finds anything
+is not written.
 """
 
 from __future__ import annotations
@@ -20,11 +24,32 @@ from pathlib import Path
 import nbformat
 
 from .. import accessibility
-from ..assets import vendor
 from .cells import nbg
+from .mathml import markdown_to_html
+from .safe_html import output_html, script_problems
 
-MATHJAX_URL = "../vendor/mathjax/MathJax.js?config=TeX-AMS_CHTML-full,Safe"
-REQUIRE_URL = "../vendor/requirejs/require.js"
+# nbconvert's JupyterLab page without its scripts (require.js, MathJax, mermaid, widgets);
+# a cell marked feedback_html is HTML built here and goes in as it is, styled as markdown
+TEMPLATE = """{%- extends 'index.html.j2' -%}
+{% block markdowncell scoped %}
+{%- if cell.metadata.get('feedback_html') -%}
+<div class="jp-Cell jp-MarkdownCell jp-Notebook-cell"><div class="jp-Cell-inputWrapper">
+<div class="jp-InputArea jp-Cell-inputArea">
+<div class="jp-RenderedHTMLCommon jp-RenderedMarkdown jp-MarkdownOutput">
+{{ cell.source }}
+</div></div></div></div>
+{%- else -%}{{ super() }}{%- endif -%}
+{% endblock markdowncell %}
+{%- block html_head_js -%}{%- endblock html_head_js -%}
+{% block jupyter_widgets %}{% endblock jupyter_widgets %}
+{%- block html_head_js_mathjax -%}{%- endblock html_head_js_mathjax -%}
+{%- block html_head_js_mermaidjs -%}{%- endblock html_head_js_mermaidjs -%}
+"""
+
+
+def html_cell(source: str) -> nbformat.NotebookNode:
+    """A cell the page template copies in as it is (HTML built here)."""
+    return nbformat.v4.new_markdown_cell(source, metadata={"feedback_html": True})
 
 
 def result_cell(gid: str, row: dict, points: float) -> nbformat.NotebookNode:
@@ -40,8 +65,13 @@ def result_cell(gid: str, row: dict, points: float) -> nbformat.NotebookNode:
     if msg and not ok:
         parts.append(f"<p>{html.escape(msg)}</p>")
     parts.append("</div>")
-    cell = nbformat.v4.new_markdown_cell("\n".join(parts))
-    return cell
+    return html_cell("\n".join(parts))
+
+
+def student_outputs(outputs) -> list:
+    """The student's outputs as one display of script-free HTML (or none)."""
+    shown = "\n".join(output_html(o) for o in outputs if isinstance(o, dict))
+    return [nbformat.v4.new_output("display_data", data={"text/html": shown})] if shown else []
 
 
 def feedback_notebook(course: Path, student: str, assignment: str, row: dict):
@@ -57,7 +87,7 @@ def feedback_notebook(course: Path, student: str, assignment: str, row: dict):
     rows = "".join(
         f"<tr><td>{html.escape(g)}</td><td>{row['cells'].get(g, 0):g} / {p:g}</td>"
         f"<td>{'✓' if row['cells'].get(g, 0) == p else '✗'}</td></tr>" for g, p in points.items())
-    nb.cells.append(nbformat.v4.new_markdown_cell(
+    nb.cells.append(html_cell(
         f'<h1>Feedback: {html.escape(assignment)}</h1>\n<p class="student">{html.escape(student)}'
         f' &middot; score <b id="total">{total}</b></p>\n'
         f'<table class="tasks"><tr><th>check</th><th>points</th><th>result</th></tr>{rows}'
@@ -67,9 +97,9 @@ def feedback_notebook(course: Path, student: str, assignment: str, row: dict):
         cell = nbformat.from_dict(json.loads(json.dumps(c)))
         if cell.cell_type == "code":
             have = mine.get(gid)
-            if nbg(c).get("solution") and have is not None:
+            if nbg(c).get("solution") and have is not None and isinstance(have.source, str):
                 cell.source = have.source
-            cell.outputs = list(have.outputs) if have is not None and "outputs" in have else []
+            cell.outputs = student_outputs(have.get("outputs", []) if have is not None else [])
         nb.cells.append(cell)
         if gid in points:
             nb.cells.append(result_cell(gid, row, points[gid]))
@@ -77,28 +107,43 @@ def feedback_notebook(course: Path, student: str, assignment: str, row: dict):
 
 
 def exporter():
+    from jinja2 import DictLoader
     from nbconvert import HTMLExporter
-    exp = HTMLExporter(template_name="lab")
-    exp.mathjax_url = MATHJAX_URL
-    exp.require_js_url = REQUIRE_URL
+
+    exp = HTMLExporter(template_name="lab", template_file="feedback.html.j2",
+                       extra_loaders=[DictLoader({"feedback.html.j2": TEMPLATE})],
+                       filters={"markdown2html": markdown_to_html})
     exp.exclude_input_prompt = True
     exp.exclude_output_prompt = True
     return exp
 
 
-def write_all(course: Path) -> list[Path]:
-    """One page per graded (student, assignment) under course/feedback/."""
+def page_html(exp, course: Path, student: str, assignment: str, row: dict) -> str:
+    """One feedback page; ValueError if anything on it could run a script."""
+    body, _ = exp.from_notebook_node(feedback_notebook(course, student, assignment, row))
+    # WCAG 2.1 AA: code colours, reduced motion (MathML is spoken by screen readers as it is)
+    body = body.replace("</head>", accessibility.style_tag() + "</head>", 1)
+    problems = script_problems(body)
+    if problems:
+        raise ValueError(f"feedback page for {student}/{assignment} is not script-free: "
+                         f"{problems[:5]}")
+    return body
+
+
+def write_all(course: Path) -> tuple[list[Path], list[str]]:
+    """One page per graded (student, assignment) under course/feedback/; returns the pages
+    written and why any page was not (one bad page never stops the others)."""
     out = course / "feedback"
-    vendor(out, ["mathjax", "requirejs"])
-    exp, pages = exporter(), []
+    exp, pages, refused = exporter(), [], []
     for path in sorted((course / "autograded").glob("*/*/grading.json")):
         student, assignment = path.parent.parent.name, path.parent.name
-        row = json.loads(path.read_text())
-        body, _ = exp.from_notebook_node(feedback_notebook(course, student, assignment, row))
+        try:
+            body = page_html(exp, course, student, assignment, json.loads(path.read_text()))
+        except ValueError as exc:
+            refused.append(str(exc))
+            continue
         page = out / student / f"{assignment}.html"
         page.parent.mkdir(parents=True, exist_ok=True)
-        # WCAG 2.1 AA: code colours, reduced motion, MathML a screen reader speaks
-        page.write_text(body.replace("</head>", accessibility.style_tag()
-                                     + accessibility.MATHJAX_CONFIG + "</head>", 1))
+        page.write_text(body)
         pages.append(page)
-    return pages
+    return pages, refused
