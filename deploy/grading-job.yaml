@@ -46,8 +46,7 @@ spec:
               k="${JOB_COMPLETION_INDEX}"
               python -P -m splinelab_course shard --course /opt/splinelab/exercises \
                   --index "$k" --count "$SHARDS" --into /scratch/shard
-              python -P -m splinelab_course autograde --course /scratch/shard \
-                  --hide /opt/splinelab/exercises
+              python -P -m splinelab_course autograde --course /scratch/shard
               out=/opt/splinelab/exercises/shards/shard-$k
               rm -rf "$out.tmp" && mkdir -p "$(dirname "$out")"
               cp -r /scratch/shard "$out.tmp" && rm -rf "$out" && mv "$out.tmp" "$out"

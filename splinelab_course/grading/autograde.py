@@ -257,13 +257,11 @@ def collect(steps: list[dict], run: dict, integrity_flags: dict) -> tuple[dict, 
 # ------------------------------------------------------------------------ batch
 def grade_all(course: Path, subs: list[tuple[str, str]], timeout: float,
               workers: int | None = None, isolate: bool | None = None,
-              hide: tuple[Path, ...] = (), judge_timeout: float = JUDGE_TIMEOUT) -> dict:
+              judge_timeout: float = JUDGE_TIMEOUT) -> dict:
     """Plan every assignment, run every submission (``workers`` at a time, any assignment),
     then judge each assignment's answers in a sandbox of their own, also in parallel. The
     sandbox shows only an allow-list (:func:`.sandbox.jail.build_root`): the course, the
-    checkout's exercises/ and any folder in ``hide`` are never in it (``hide`` is kept for
-    callers that name folders to hide; nothing outside the allow-list is visible anyway)."""
-    del hide
+    checkout's exercises/ and any other folder are never in it."""
     if isolate is None or isolate:  # fail closed: no sandbox, no grading, unless asked for
         if (why := jail.isolation_missing()) is not None:
             raise IsolationUnavailable(

@@ -93,7 +93,7 @@ def cell_timeout(course: Path, timeout: float | None = None) -> float:
 
 
 def autograde(course: Path = COURSE, timeout: float | None = None, workers: int | None = None,
-              isolate: bool | None = None, hide: tuple[Path, ...] = (),
+              isolate: bool | None = None,
               judge_timeout: float | None = None) -> dict[tuple[str, str], dict]:
     """Grade every submission and write grades.csv (see :mod:`.autograde`)."""
     todo = sorted({a for _, a in submissions(course)})
@@ -105,7 +105,7 @@ def autograde(course: Path = COURSE, timeout: float | None = None, workers: int 
               f"{', '.join(stale or todo)}", file=sys.stderr)
         release(course, stale or todo)
     res = autograde_.grade_all(course, submissions(course), cell_timeout(course, timeout),
-                               workers=workers, isolate=isolate, hide=hide,
+                               workers=workers, isolate=isolate,
                                judge_timeout=judge_timeout or autograde_.JUDGE_TIMEOUT)
     gradebook.write_csv(course, res)
     return res
@@ -141,8 +141,6 @@ def main(argv: list[str]) -> int:
     ap.add_argument("--no-isolation", action="store_true")
     ap.add_argument("--judge-timeout", type=float, default=None,
                     help="autograde: seconds the judge may spend on one submission")
-    ap.add_argument("--hide", type=Path, action="append", default=[],
-                    help="autograde: another folder the sandbox must not see (repeatable)")
     ap.add_argument("--index", type=int, help="shard: which shard (0..count-1)")
     ap.add_argument("--count", type=int, help="shard: how many shards")
     ap.add_argument("--into", type=Path, help="shard: the new shard's course directory")
@@ -182,7 +180,7 @@ def main(argv: list[str]) -> int:
         return 1
     try:
         res = autograde(course, timeout=args.timeout, workers=args.workers,
-                        isolate=False if args.no_isolation else None, hide=tuple(args.hide),
+                        isolate=False if args.no_isolation else None,
                         judge_timeout=args.judge_timeout)
     except autograde_.IsolationUnavailable as exc:
         print(f"splinelab_course autograde: {exc}", file=sys.stderr)

@@ -346,9 +346,8 @@ def test_grading_job_shards_grades_and_keeps_the_course_hidden(grading_job, dock
     mounts = {m["name"]: m for m in c["volumeMounts"]}
     course = mounts["course"]["mountPath"]
     assert course == opts["--course"]
-    # the shard is graded with the mounted course (hidden tests, every submission) hidden
-    assert dict(zip(autograde[5::2], autograde[6::2])) == {"--course": opts["--into"],
-                                                           "--hide": course}
+    # the shard is graded on its own (the sandbox shows only its allow-list, never the mount)
+    assert dict(zip(autograde[5::2], autograde[6::2])) == {"--course": opts["--into"]}
     # the image installs the course package (not a hand-kept list of files)
     copies = [shlex.split(args) for ins, args in docker if ins == "COPY"]
     assert ["splinelab_course", "/tmp/splinelab/splinelab_course"] in copies
