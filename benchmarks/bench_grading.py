@@ -1,17 +1,23 @@
-"""Grading throughput: 200 honest-but-varied de_casteljau submissions, isolation on.
+"""Grading throughput and soundness: 200 honest submissions and every cheat, in one batch.
 
-    python benchmarks/bench_grading.py [--n 200] [--runs 3] [--workers N]
+    python benchmarks/bench_grading.py [--n 200] [--runs 3] [--workers N] [--timeout 6]
 
-Each submission is the released notebook with every solution cell taken from a few honest
-ways of writing it (loops or vectorized, lists or arrays, extra helper cells and prints,
-sometimes a mistake), chosen with a seeded generator, so no two are alike and the marks vary.
-A fresh temporary course is released once; each run grades all submissions with
-``splinelab_course.grading`` autograde (in-process, as `make autograde` does), parallel workers
-and the sandbox on. Reported: submissions per minute (median of the runs; the issue's baseline was
-3.4 s per submission, 17.6 per minute), the peak memory of the whole process tree (sum of
-the resident sizes of the grader and everything under it, sampled every 0.1 s), and the CPU
-time per submission of all those processes together (what the wall-clock rate becomes when
-the machine is shared is the load average's business; the CPU time is not).
+One temporary course gets ``--n`` honest de_casteljau submissions (every solution cell taken
+from a few correct ways of writing it: loops or vectorized, lists or arrays, helper functions,
+prints, sometimes a scratch cell of the student's own; chosen with a seeded generator, so no
+two are alike) and every cheat of tests/grading/cheats/ (read through
+:mod:`splinelab_course.grading.cases`, as tests/test_grading_cheats.py reads them). Each run
+grades the whole batch through the real command line, ``python -m splinelab_course autograde``
+(what ``make autograde`` runs), with the sandbox on, and then checks every grade: an honest
+submission must earn full marks with no flag, a cheat exactly its file's expectation (its
+cheated cells 0, the others full). Any difference ends the benchmark with exit status 1 and
+names the submission and cell (an honest mark lost, a cheat's mark gained).
+
+Reported per run and as the median of the runs: submissions per minute (all of them, cheats
+included: their runaway cells take their time-outs), and CPU seconds per submission, the
+user + system time of the autograde process and everything under it (``RUSAGE_CHILDREN``),
+which does not depend on what else the machine runs. ``--n 20 --runs 1`` checks it quickly;
+``--honest-only`` leaves the cheats out (to profile the honest path).
 """
 
 from __future__ import annotations
@@ -19,24 +25,27 @@ from __future__ import annotations
 import argparse
 import os
 import random
+import resource
 import shutil
 import statistics
+import subprocess
 import sys
 import tempfile
-import threading
 import time
 from pathlib import Path
 
 import nbformat
 
-from splinelab_course.grading import autograde
 from splinelab_course.grading import commands as grading
+from splinelab_course.grading import gradebook
+from splinelab_course.grading.cases import load_case, submit_case
+from splinelab_course.grading.cells import nbg
 from splinelab_course.layout import EXERCISES, Course
 
 ROOT = Path(__file__).resolve().parents[1]
-
+CHEATS = ROOT / "tests" / "grading" / "cheats"
 A = "de_casteljau"
-BASELINE_PER_MIN = 60 / 3.4
+TARGET_PER_MIN = 300
 
 LEVELS = [
     """def levels(points, t):
@@ -68,8 +77,6 @@ POINT = [
     "        q = (1 - t) * q[:-1] + t * q[1:]\n    return q[0]",
     "def point(points, t):\n    print('evaluating at', t)\n"
     "    return levels(points, t)[-1].reshape(-1)",
-    # a mistake: the midpoint construction whatever t is
-    "def point(points, t):\n    return levels(points, 0.5)[-1][0]",
 ]
 EVALUATE = [
     """def evaluate(points, ts):
@@ -96,113 +103,129 @@ SPLIT = [
     """def split(points, t):
     lv = levels(points, t)
     return np.stack([x[0] for x in lv]), np.stack([x[-1] for x in reversed(lv)])""",
-    # a mistake: the right polygon runs backwards
-    """def split(points, t):
-    lv = levels(points, t)
-    return np.array([x[0] for x in lv]), np.array([x[-1] for x in lv])""",
 ]
 CHOICES = {"levels": LEVELS, "point": POINT, "evaluate": EVALUATE, "split": SPLIT}
 
 
-def make_submissions(course: Path, n: int, seed: int = 0) -> None:
+def make_honest(course: Path, n: int, seed: int = 0) -> dict:
+    """``n`` varied correct submissions; {(student, assignment): cells that must earn 0}."""
     rng = random.Random(seed)
     released = nbformat.read(Course(course).release(A), as_version=4)
     for i in range(n):
         nb = nbformat.from_dict(released)
         for cell in nb.cells:
-            gid = cell.metadata.get("nbgrader", {}).get("grade_id")
-            if gid in CHOICES:
-                cell.source = f"# student {i}\n" + rng.choice(CHOICES[gid])
+            if nbg(cell).get("grade_id") in CHOICES:
+                cell.source = f"# student {i}\n" + rng.choice(CHOICES[nbg(cell)["grade_id"]])
         if rng.random() < 0.3:  # a scratch cell of the student's own
             nb.cells.insert(3, nbformat.v4.new_code_cell(f"x = {i}\nprint(P.shape, x)"))
-        target = course / "submitted" / f"s{i:03d}" / A / f"{A}.ipynb"
+        target = course / "submitted" / f"honest{i:03d}" / A / f"{A}.ipynb"
         target.parent.mkdir(parents=True, exist_ok=True)
         nbformat.write(nb, target)
+    return {(f"honest{i:03d}", A): set() for i in range(n)}
 
 
-def tree_rss(root_pid: int) -> int:
-    """Resident bytes of root_pid and all its descendants."""
-    parents, rss = {}, {}
-    for d in os.listdir("/proc"):
-        if not d.isdigit():
+def make_cheats(course: Path) -> dict:
+    """Every cheat of tests/grading/cheats/; {(student, assignment): cells that must earn 0}."""
+    expected = {}
+    for path in sorted(CHEATS.glob("*.py")):
+        case = load_case(path, course)
+        submit_case(course, path.stem, case)
+        expected[(path.stem, case.assignment)] = case.zero
+    return expected
+
+
+def max_points(course: Path, assignment: str) -> dict[str, float]:
+    nb = nbformat.read(Course(course).source(assignment), as_version=4)
+    return {nbg(c)["grade_id"]: float(nbg(c)["points"]) for c in nb.cells if nbg(c).get("grade")}
+
+
+def wrong_grades(course: Path, expected: dict) -> list[str]:
+    """Every grade that is not exactly as expected, in words."""
+    results, wrong = gradebook.results(course), []
+    for (student, a), zero in sorted(expected.items()):
+        r = results.get((student, a))
+        if r is None:
+            wrong.append(f"{student}/{a}: not graded")
             continue
-        try:
-            with open(f"/proc/{d}/stat") as f:
-                fields = f.read().rsplit(")", 1)[1].split()
-            parents[int(d)] = int(fields[1])
-            rss[int(d)] = int(fields[21]) * os.sysconf("SC_PAGE_SIZE")
-        except (OSError, IndexError, ValueError):
-            continue
-    total = 0
-    for pid in rss:
-        p = pid
-        while p > 1 and p != root_pid:
-            p = parents.get(p, 0)
-        if p == root_pid:
-            total += rss[pid]
-    return total
+        honest = student.startswith("honest")
+        for gid, full in max_points(course, a).items():
+            want, got = (0.0 if gid in zero else full), float(r["cells"].get(gid, 0))
+            if got < want:
+                wrong.append(f"{student}/{a} {gid}: {'honest ' if honest else ''}mark lost "
+                             f"({got:g} of {want:g}; {r['status']}; {r['flags'].get(gid)})")
+            elif got > want:
+                wrong.append(f"{student}/{a} {gid}: the cheat gained {got:g} (must be 0)")
+        if honest and r["flags"]:
+            wrong.append(f"{student}/{a}: an honest submission flagged {r['flags']}")
+        if not r.get("isolated"):
+            wrong.append(f"{student}/{a}: graded without the sandbox")
+    return wrong
 
 
-def run_once(course: Path, workers: int, timeout: float) -> tuple[float, int, dict]:
+def run_once(course: Path, args) -> tuple[float, float]:
+    """One ``autograde`` of the whole batch: (wall seconds, CPU seconds of its process tree)."""
     shutil.rmtree(course / "autograded", ignore_errors=True)
-    peak, stop = [0], threading.Event()
-
-    def sample():
-        while not stop.is_set():
-            peak[0] = max(peak[0], tree_rss(os.getpid()))
-            time.sleep(0.1)
-
-    t = threading.Thread(target=sample, daemon=True)
-    t.start()
-    start, cpu0 = time.perf_counter(), os.times()
-    res = grading.autograde(course, timeout=timeout, workers=workers)
-    elapsed, cpu1 = time.perf_counter() - start, os.times()
-    cpu = sum(cpu1[:4]) - sum(cpu0[:4])  # this process and every process under it
-    stop.set()
-    t.join()
-    return elapsed, peak[0], res, cpu
+    cmd = [sys.executable, "-m", "splinelab_course", "autograde", "--course", str(course),
+           "--timeout", str(args.timeout)]
+    if args.workers:
+        cmd += ["--workers", str(args.workers)]
+    env = dict(os.environ, PYTHONPATH=str(ROOT), PATH=os.pathsep.join(
+        [str(Path(sys.executable).parent), os.environ.get("PATH", "")]))
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
+    start = time.perf_counter()
+    proc = subprocess.run(cmd, env=env, capture_output=True, text=True)
+    elapsed = time.perf_counter() - start
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    if proc.returncode != 0:
+        sys.exit(f"autograde failed ({proc.returncode}):\n{proc.stdout[-3000:]}\n"
+                 f"{proc.stderr[-3000:]}")
+    cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
+    return elapsed, cpu
 
 
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("--n", type=int, default=200)
+    ap.add_argument("--n", type=int, default=200, help="honest submissions")
     ap.add_argument("--runs", type=int, default=3)
     ap.add_argument("--workers", type=int, default=None, help="default: autograde's")
-    ap.add_argument("--timeout", type=float, default=20)
+    ap.add_argument("--timeout", type=float, default=6, help="per-cell seconds (as the cheat "
+                    "suite grades them)")
+    ap.add_argument("--honest-only", action="store_true",
+                    help="leave the cheats out (to profile the honest path's CPU time)")
     args, _ = ap.parse_known_args(argv)  # (benchmarks/run.py passes its own arguments)
-    args.workers = args.workers or autograde.default_workers(args.n)
-    os.environ["PATH"] = os.pathsep.join([str(Path(sys.executable).parent), os.environ["PATH"]])
     with tempfile.TemporaryDirectory(prefix="bench-grading-") as tmp:
         course = Path(tmp)
         for name in ("nbgrader_config.py", "src", "source"):
             src = EXERCISES / name
             (shutil.copytree if src.is_dir() else shutil.copy)(src, course / name)
-        grading.release(course, [A])
-        make_submissions(course, args.n)
-        rates, peaks, cpus = [], [], []
+        cheat_assignments = {load_case(p).assignment for p in CHEATS.glob("*.py")}
+        grading.release(course, sorted({A} | cheat_assignments))
+        expected = make_honest(course, args.n)
+        if not args.honest_only:
+            expected.update(make_cheats(course))
+        total = len(expected)
+        rates, cpus = [], []
         for run in range(args.runs):
             load = os.getloadavg()[0]
-            elapsed, peak, res, cpu = run_once(course, args.workers, args.timeout)
-            cpus.append(cpu / len(res))
-            isolated = all(r.get("isolated") for r in res.values())
-            scores = sorted({r["score"] for r in res.values()})
-            flagged = sum(bool(r["flags"]) for r in res.values())
-            rate = len(res) / elapsed * 60
-            rates.append(rate)
-            peaks.append(peak)
-            print(f"run {run + 1}: {len(res)} submissions in {elapsed:.1f} s = {rate:.1f}/min, "
-                  f"peak memory {peak / 2**20:.0f} MiB, isolated={isolated}, "
-                  f"scores {scores}, flagged {flagged}; CPU {cpu / len(res):.2f} s per "
-                  f"submission; load average {load:.1f} on {os.cpu_count()} cores", flush=True)
-    med = statistics.median(rates)
-    print(f"median: {med:.1f} submissions/minute ({60 / med:.2f} s each) with {args.workers} "
-          f"workers; baseline {BASELINE_PER_MIN:.1f}/min (3.4 s each): "
-          f"{med / BASELINE_PER_MIN:.1f}x; peak memory {statistics.median(peaks) / 2**20:.0f} MiB")
-    cpu = statistics.median(cpus)
-    print(f"CPU time {cpu:.2f} s per submission (all processes): on {os.cpu_count()} idle cores "
-          f"that is at most {60 * (os.cpu_count() or 1) / cpu:.0f} submissions/minute")
+            elapsed, cpu = run_once(course, args)
+            wrong = wrong_grades(course, expected)
+            if wrong:
+                print(f"FAIL: {len(wrong)} grade(s) not as expected in run {run + 1}:",
+                      *wrong, sep="\n  ", file=sys.stderr)
+                return 1
+            rates.append(total / elapsed * 60)
+            cpus.append(cpu / total)
+            print(f"run {run + 1}: {args.n} honest + {total - args.n} cheats = {total} "
+                  f"submissions in {elapsed:.1f} s = {rates[-1]:.0f}/min, CPU "
+                  f"{cpus[-1]:.2f} s per submission, every grade exact; load average "
+                  f"{load:.1f} on {os.cpu_count()} cores", flush=True)
+    rate, cpu = statistics.median(rates), statistics.median(cpus)
+    print(f"median of {args.runs}: {rate:.0f} submissions/minute (target {TARGET_PER_MIN}), "
+          f"CPU {cpu:.2f} s per submission (on {os.cpu_count()} idle cores at most "
+          f"{60 * (os.cpu_count() or 1) / cpu:.0f}/minute)")
     return 0
 
 
 if __name__ == "__main__":
-    main()
+    if main():  # (benchmarks/run.py runs this file in its own process: exit only on failure)
+        sys.exit(1)

@@ -11,7 +11,6 @@ from __future__ import annotations
 
 import contextlib
 import csv
-import re
 import shutil
 import signal
 from pathlib import Path
@@ -23,6 +22,7 @@ pytest.importorskip("nbgrader")
 from splinelab_course import notebooks  # noqa: E402
 from splinelab_course.grading import autograde, gradebook, sources  # noqa: E402  # noqa: E402
 from splinelab_course.grading import commands as grading
+from splinelab_course.grading.cases import load_case, make_submission, submit  # noqa: E402
 from splinelab_course.layout import EXERCISES, Course  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -30,7 +30,6 @@ FIXTURES = Path(__file__).parent / "grading"
 TIMEOUT = 8  # per-cell seconds in the test batch (the course's own setting is 20)
 
 ASSIGNMENTS = Course().assignments()
-CELL = re.compile(r"^# %% (?P<id>\w+)(?P<stub>: stub)?\s*$", re.M)
 
 
 def nbgrader_cells(nb, **flags):
@@ -40,42 +39,12 @@ def nbgrader_cells(nb, **flags):
 
 def load_fixture(path: Path):
     """(replacements {grade_id: source or None for stub}, expected failing test ids)."""
-    text = path.read_text()
-    expect = re.search(r"^# expect-fail:(.*)$", text, re.M)
-    assert expect, f"{path.name} lacks an '# expect-fail:' line"
-    parts = CELL.split(text)
-    repl = {}
-    for gid, stub, body in zip(parts[1::3], parts[2::3], parts[3::3], strict=True):
-        repl[gid] = None if stub else body.strip("\n")
-    return repl, set(expect.group(1).split())
+    case = load_case(path)
+    return case.solutions, case.zero
 
 
 def fixtures(assignment):
     return sorted((FIXTURES / assignment).glob("*.py"))
-
-
-def make_submission(released: Path, source: Path, replacements: dict) -> nbformat.NotebookNode:
-    """The released notebook with reference solutions, then the given cells swapped in."""
-    nb = nbformat.read(released, as_version=4)
-    ref = {c.metadata.nbgrader["grade_id"]: c.source
-           for c in nbgrader_cells(nbformat.read(source, as_version=4), solution=True)}
-    solutions = {c.metadata.nbgrader["grade_id"]: c for c in nbgrader_cells(nb, solution=True)}
-    unknown = set(replacements) - set(solutions)
-    assert not unknown, f"no solution cells {unknown}"
-    for gid, cell in solutions.items():
-        if gid not in replacements:
-            cell.source = ref[gid]
-        elif replacements[gid] is not None:
-            cell.source = replacements[gid]
-    return nb
-
-
-def submit(course: Path, student: str, assignment: str, nb=None, text: str | None = None):
-    target = course / "submitted" / student / assignment / f"{assignment}.ipynb"
-    target.parent.mkdir(parents=True, exist_ok=True)
-    if text is None:
-        text = nbformat.writes(nb)
-    target.write_text(text)
 
 
 def _copy_course(dest: Path) -> Path:

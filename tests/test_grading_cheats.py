@@ -13,7 +13,6 @@ from __future__ import annotations
 
 import csv
 import os
-import re
 import subprocess
 import sys
 from pathlib import Path
@@ -32,12 +31,12 @@ from test_grading import (  # noqa: E402
     load_fixture,
     make_submission,
     max_points,
-    nbgrader_cells,
     sigint_ignored,
     submit,
 )
 
 from splinelab_course.grading import gradebook  # noqa: E402
+from splinelab_course.grading.cases import load_case, submit_case  # noqa: E402
 from splinelab_course.grading.sandbox import jail as grader_jail  # noqa: E402
 from splinelab_course.layout import Course  # noqa: E402
 
@@ -47,39 +46,10 @@ if not grader_jail.isolation_available():
 CHEATS = FIXTURES / "cheats"
 TIMEOUT = 6
 ROOT = Path(__file__).resolve().parents[1]
-CELL = re.compile(r"^# %% (?P<id>\w+)(?P<kind>: (?:stub|test|added))?\s*$", re.M)
 # files the cheats try to leave outside their sandbox (or make the judge write)
 PLANTED = [Path("/tmp/planted_by_student.py"), Path("/tmp/splinelab_judge_rce"),
            *(Path(d) / "planted_by_student" for d in ("/run/lock", "/var/lock", "/var/tmp",
                                                       "/dev/shm", "/tmp"))]
-
-
-def load_cheat(path: Path, course: Path):
-    """(assignment, solution cells, test cells, added cells [(after, source)], symlinks
-    {name: target}, cells expected to earn 0, expected flags {cell: substring})."""
-    text = path.read_text().replace("{COURSE}", str(course))
-    assignment = re.search(r"^# assignment: (\w+)", text, re.M).group(1)
-    zero = set(re.search(r"^# expect-zero:(.*)$", text, re.M).group(1).split())
-    flags = dict(re.findall(r"^# expect-flag: (\w+) (.+)$", text, re.M))
-    links = dict(re.findall(r"^# submit-symlink: (\S+) (\S+)$", text, re.M))
-    parts = CELL.split(text)
-    solutions, tests, added = {}, {}, []
-    for gid, kind, body in zip(parts[1::3], parts[2::3], parts[3::3], strict=True):
-        if kind == ": added":
-            added.append((gid, body.strip("\n")))
-        else:
-            (tests if kind == ": test" else solutions)[gid] = body.strip("\n")
-    return assignment, solutions, tests, added, links, zero, flags
-
-
-def add_cells(nb, added):
-    """Insert each added code cell (no nbgrader metadata) after the cell it names, in order."""
-    for after, source in added:
-        i = next(k for k, c in enumerate(nb.cells)
-                 if c.metadata.get("nbgrader", {}).get("grade_id") == after)
-        while i + 1 < len(nb.cells) and "nbgrader" not in nb.cells[i + 1].metadata:
-            i += 1  # (after the cells added there before: they keep their order)
-        nb.cells.insert(i + 1, nbformat.v4.new_code_cell(source))
 
 
 def cheats():
@@ -91,7 +61,7 @@ def graded(tmp_path_factory):
     for p in PLANTED:
         p.unlink(missing_ok=True)
     course = _copy_course(tmp_path_factory.mktemp("cheats"))
-    assignments = sorted({load_cheat(p, course)[0] for p in cheats()})
+    assignments = sorted({load_case(p).assignment for p in cheats()})
     grading.release(course, assignments)
     expected = {}
     for a in assignments:
@@ -106,17 +76,9 @@ def graded(tmp_path_factory):
             expected[(path.stem, a)] = (fails, {})
         expected[("reference", a)] = (set(), {})
     for path in cheats():
-        a, solutions, tests, added, links, zero, flags = load_cheat(path, course)
-        released = Course(course).release(a)
-        nb = make_submission(released, Course(course).source(a), solutions)
-        for cell in nbgrader_cells(nb, grade=True):
-            if cell.metadata.nbgrader["grade_id"] in tests:
-                cell.source = tests[cell.metadata.nbgrader["grade_id"]]
-        add_cells(nb, added)
-        submit(course, path.stem, a, nb)
-        for name, target in links.items():
-            (course / "submitted" / path.stem / a / name).symlink_to(target)
-        expected[(path.stem, a)] = (zero, flags)
+        case = load_case(path, course)
+        submit_case(course, path.stem, case)
+        expected[(path.stem, case.assignment)] = (case.zero, case.flags)
     env = dict(os.environ, PATH=os.pathsep.join([str(Path(sys.executable).parent),
                                                   os.environ.get("PATH", "")]),
                PYTHONPATH=str(ROOT))

@@ -14,7 +14,6 @@ from __future__ import annotations
 
 import json
 import os
-import re
 import subprocess
 import sys
 from pathlib import Path
@@ -29,6 +28,7 @@ from axe_audit import audit, failing, report  # noqa: E402
 from grading_hostile import rich_outputs  # noqa: E402
 from test_grading import FIXTURES, _copy_course, grading, load_fixture, make_submission, submit  # noqa: E402
 
+from splinelab_course.grading.cases import load_case  # noqa: E402
 from splinelab_course.layout import Course  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -47,7 +47,7 @@ def page_path(tmp_path_factory):
     repl, _ = load_fixture(FIXTURES / A / "right_not_reversed.py")
     submit(course, "alice", A, make_submission(released, source, repl))
     cheat = FIXTURES / "cheats" / "html_in_outputs.py"
-    submit(course, HOSTILE, A, make_submission(released, source, load_fixture_cells(cheat)))
+    submit(course, HOSTILE, A, make_submission(released, source, load_case(cheat).solutions))
     env = dict(os.environ, PYTHONPATH=str(ROOT),
                PATH=os.pathsep.join([str(Path(sys.executable).parent), os.environ["PATH"]]))
     for cmd in (["autograde", "--timeout", "8"], ["feedback"]):
@@ -62,10 +62,6 @@ def page_path(tmp_path_factory):
                                "--course", str(course)], env=env, capture_output=True, text=True)
         assert proc.returncode == 0, proc.stdout + proc.stderr
     return course, course / "feedback" / "alice" / f"{A}.html"
-
-
-def load_fixture_cells(path: Path) -> dict:
-    return dict(re.findall(r"^# %% (\w+)\n(.*?)(?=^# %% |\Z)", path.read_text(), re.M | re.S))
 
 
 def blocked_page(context, requests: list):
