@@ -26,7 +26,9 @@ and raises. Output beyond a limit is cut off and flagged.
 """
 
 import builtins
+import itertools
 import json
+import operator
 import os
 import signal
 import sys
@@ -41,6 +43,9 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 _write, _dumps, _getpid = os.write, json.dumps, os.getpid
 # the audit hook's tools, bound before student code can rebind builtins or os.path
 _isinstance, _any, _realpath, _fsdecode = isinstance, any, os.path.realpath, os.fsdecode
+# the patch watch's (one pass in C over every watched name, twice per question)
+_all, _map, _is, _repeat, _code = all, map, operator.is_, itertools.repeat, operator.attrgetter(
+    "__code__")
 WRITE_FLAGS = os.O_WRONLY | os.O_RDWR | os.O_CREAT | os.O_APPEND | os.O_TRUNC
 
 
@@ -78,7 +83,7 @@ class Runner:
                                               HERE, "/usr", "/etc", "/proc/self", "/dev")}
         roots |= {os.path.realpath(p) for p in sys.path if p and os.path.isabs(p)}
         self.read_roots = sorted(roots)
-        self.snapshot, self.reported = {}, set()
+        self.snapshot, self.reported, self.guarded = {}, set(), set()
         self.timeout = float(job.get("timeout", 0))
         self.step_began, self.caught = _monotonic(), False
 
@@ -183,34 +188,47 @@ class Runner:
     # ------------------------------------------------------------------ patch watch
     def watched(self):
         mods = {"builtins": builtins, wire.__name__: wire}
-        for name in ("math", "numpy", "numpy.testing", "numpy.linalg", "sympy", "tracemalloc"):
+        for name in ("math", "numpy", "numpy.testing", "numpy.linalg", "sympy", "tracemalloc",
+                     *sorted(self.guarded)):
             if name in sys.modules:
                 mods[name] = sys.modules[name]
         return mods
 
     def take_snapshot(self):
+        watch = []
         for mname, mod in self.watched().items():
             self.snapshot[("sys.modules", mname)] = mod
             for k, v in vars(mod).items():
                 if k != "_":
                     self.snapshot[(mname, k)] = v
+            names = tuple(k for k in vars(mod) if k != "_")
+            # (the module's own namespace dict: a module's __dict__ cannot be swapped)
+            watch.append((vars(mod), names, tuple(self.snapshot[(mname, k)] for k in names)))
+        self.watch = tuple(watch)
+        self.watch_modules = tuple((m, mod) for m, mod in self.watched().items())
         # the runner's own code: its functions' code objects, its class, its instance
         own = [v for v in list(vars(Runner).values()) + list(vars(Output).values()) +
                list(globals().values()) + list(vars(wire).values())
                if isinstance(v, types.FunctionType)]
-        self.own_code = [(f, f.__code__) for f in own]
+        self.own_funcs, self.own_codes = tuple(own), tuple(f.__code__ for f in own)
         self.own_class = (dict(vars(Runner)), dict(vars(Output)), type(self), type(self.out))
         self.own_attrs = set(vars(self)) | {"own_attrs"}
 
     def check_own_code(self) -> bool:
         """Is the runner's own code still the code that was started?"""
         sys.stdout = sys.stderr = self.out  # (a submission may redirect its own output)
-        return all(f.__code__ is c for f, c in self.own_code) and \
+        return _all(_map(_is, _map(_code, self.own_funcs), self.own_codes)) and \
             self.own_class == (dict(vars(Runner)), dict(vars(Output)), type(self),
                                type(self.out)) and set(vars(self)) == self.own_attrs
 
     def check_patches(self):
-        """Undo every change to a watched module since the snapshot, then flag each (once)."""
+        """Undo every change to a watched module since the snapshot, then flag each (once).
+        The common case, nothing changed, is one identity pass per module in C."""
+        if _all(_all(_map(_is, _map(d.get, names, _repeat(_MISSING)), values))
+                for d, names, values in self.watch) and _all(
+                    sys.modules.get(m) is mod for m, mod in self.watch_modules) \
+                and self.check_own_code():
+            return
         found = []
         for (mname, k), v in self.snapshot.items():
             if mname == "sys.modules":
@@ -223,8 +241,8 @@ class Runner:
                 d[k] = v
                 found.append(((mname, k), f"patched {mname}.{k}"))
         for key, text in found:  # (flagging uses json, which needs the real builtins back)
-            if key not in self.reported:
-                self.reported.add(key)  # once, in the cell where it was first seen
+            if key not in self.reported or key[0] in self.guarded:  # (a forbidden call:
+                self.reported.add(key)  # every time) once, in the cell where it was first seen
                 self.flag(text)
         if not self.check_own_code() and "own" not in self.reported:
             self.reported.add("own")
@@ -233,26 +251,35 @@ class Runner:
     # ------------------------------------------------------------------ steps
     def forbid(self, names):
         """Replace each forbidden dotted name, wherever the library exposes it, by a stand-in
-        that flags the call and raises."""
+        that flags the call and raises; and with it the private helpers (``_name``) of the
+        module that defines it, which are its implementation."""
         import importlib
 
+        todo = []
         for dotted in names:
             mod_name, _, attr = dotted.rpartition(".")
             try:
                 original = getattr(importlib.import_module(mod_name), attr)
-            except (ImportError, AttributeError):
+                home = importlib.import_module(original.__module__)
+            except (ImportError, AttributeError, TypeError):
                 continue
+            todo.append((dotted, original))
+            todo += [(f"{home.__name__}.{k}", v) for k, v in vars(home).items()
+                     if k.startswith("_") and not k.startswith("__")
+                     and isinstance(v, types.FunctionType) and v.__module__ == home.__name__]
+        for dotted, original in todo:
 
             def stand_in(*args, _name=dotted, **kwargs):
                 self.flag(f"forbidden call ({_name})")
                 raise PermissionError(f"grading: this exercise does not allow {_name}")
 
-            for mod in list(sys.modules.values()):
+            for name, mod in list(sys.modules.items()):
                 d = getattr(mod, "__dict__", None)
                 if isinstance(d, dict):
                     for k, v in list(d.items()):
                         if v is original:
                             d[k] = stand_in
+                            self.guarded.add(name)  # (watched: a reload brings it back)
 
     def resolve(self, data, results):
         """Question data -> arguments: plain data decoded, ``{"answer_of": [k, i, ...]}``
