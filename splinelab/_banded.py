@@ -2,129 +2,49 @@
 and the B-spline fits' collocation and normal equations. numpy only.
 
 A band matrix is given in row-band storage: ``band[i, d] = A[i, i - lower + d]`` (entries
-whose column falls outside the matrix are ignored). `solve_band` factors it by Gaussian
-elimination with partial pivoting in band form (LAPACK's ``dgbsv``, Golub–Van Loan,
-*Matrix Computations*, §4.3), called through the LAPACK library numpy itself ships, in
-O(n·lower·(lower + upper)) work. Where numpy's LAPACK does not export ``dgbsv`` the system
-is solved by block cyclic reduction in numpy (Golub–Van Loan §4.5.4): the same solution,
-about five times slower.
+whose column falls outside the matrix are ignored), or, for the fits, row by row as the
+values of a *staircase*: row i holds ``values[l, i]`` at column ``first[i] + l``.
+
+Rows and unknowns grouped in blocks of s = max(lower, upper) make A block tridiagonal,
+C_I x_(I-1) + A_I x_I + B_I x_(I+1) = f_I, which is solved by block cyclic reduction
+(Golub–Van Loan, *Matrix Computations*, 4th ed., §4.5.4; Heller, SIAM J. Numer. Anal. 13,
+1976): each level eliminates the odd block rows from their even neighbours, halving the
+system, and the values are substituted back. Every step is one array operation over all
+the blocks of a level (the blocks are stored entry by entry, the block index last), so the
+work is O(n s²) in O(s log n) numpy calls; the last 64 or fewer unknowns are solved
+densely (``numpy.linalg.solve``).
+
+Cyclic reduction does not pivot. It is Gaussian elimination on a symmetric permutation of
+A, so it needs nonsingular principal submatrices: true for the matrices solved here —
+B-spline collocation matrices are totally positive (de Boor, *A Practical Guide to
+Splines*, ch. XIII), normal equations are positive definite, the Hermite systems are
+diagonally dominant. Every solve is checked by its residual; a solve whose backward error
+exceeds `BACKWARD_TOL` (a matrix that needs pivoting) is redone by a band LU with partial
+pivoting (`_solve_pivoting`, slower: one step per row).
 """
 
 from __future__ import annotations
 
-import os
-from functools import lru_cache
 from typing import Any
 
 import numpy as np
 
-__all__ = ["solve_band", "solve_column_band", "solve_tridiagonal", "solve_cyclic",
-           "SingularMatrixError"]
+__all__ = ["solve_band", "solve_staircase", "solve_tridiagonal", "solve_cyclic",
+           "SingularMatrixError", "BACKWARD_TOL"]
+
+DENSE = 64             # at most this many unknowns left: solve densely
+BACKWARD_TOL = 1e-12   # max |b - A x| <= BACKWARD_TOL (|A| |x| + |b|) (inf-norms), or pivot
 
 
 class SingularMatrixError(ValueError):
     """The band matrix is singular (an exactly zero pivot)."""
 
 
-@lru_cache(maxsize=None)
-def _load_gbsv() -> tuple[Any, type] | None:
-    """numpy's bundled LAPACK ``dgbsv`` through LAPACKE (column major), or None; looked up
-    on the first solve, so that ``import splinelab`` does not search for the library."""
-    import ctypes  # late: start-up cost (benchmarks/bench_import.py)
-    import glob
-
-    root = os.path.dirname(np.__file__)
-    libs = sorted(glob.glob(os.path.join(root, os.pardir, "numpy.libs", "*openblas*"))
-                  + glob.glob(os.path.join(root, ".dylibs", "*openblas*")))
-    for path in libs:
-        try:
-            lib = ctypes.CDLL(path)
-        except OSError:
-            continue
-        # the _work entry points skip LAPACKE's NaN scan (the fits' data are finite)
-        for name, int_t in (("scipy_LAPACKE_dgbsv_work64_", ctypes.c_int64),
-                            ("LAPACKE_dgbsv_work64_", ctypes.c_int64),
-                            ("scipy_LAPACKE_dgbsv_work", ctypes.c_int32),
-                            ("LAPACKE_dgbsv_work", ctypes.c_int32)):
-            fn = getattr(lib, name, None)
-            if fn is None:
-                continue
-            ptr = ctypes.c_void_p
-            fn.argtypes = [ctypes.c_int, int_t, int_t, int_t, int_t, ptr, int_t, ptr, ptr,
-                           int_t]
-            fn.restype = int_t
-            return fn, np.int64 if int_t is ctypes.c_int64 else np.int32
-    return None
-
-
-_COL_MAJOR = 102
-
-
-def _lapack_storage(band: np.ndarray, lower: int, upper: int) -> np.ndarray:
-    """LAPACK's band storage as a C array ab[j, 2·lower + upper - d] = band[i, d] with
-    j = i - lower + d (column-major AB with ldab = 2·lower + upper + 1; the first
-    ``lower`` rows are room for the fill-in of pivoting)."""
-    n, width = band.shape
-    ab = np.zeros((n, 2 * lower + upper + 1))
-    for d in range(width):                       # one diagonal at a time (width <= 2p+1)
-        j0 = lower - d                           # column of row 0 on this diagonal: -j0
-        lo, hi = max(0, j0), min(n, n + j0)      # rows whose column is inside the matrix
-        ab[lo - j0:hi - j0, 2 * lower + upper - d] = band[lo:hi, d]
-    return ab
-
-
-def _row_storage(ab: np.ndarray, lower: int, upper: int) -> np.ndarray:
-    """Row-band storage of a matrix in LAPACK's storage (the inverse of `_lapack_storage`)."""
-    n = ab.shape[0]
-    band = np.zeros((n, lower + upper + 1))
-    for d in range(lower + upper + 1):
-        j0 = lower - d
-        lo, hi = max(0, j0), min(n, n + j0)
-        band[lo:hi, d] = ab[lo - j0:hi - j0, 2 * lower + upper - d]
-    return band
-
-
-def solve_column_band(ab: np.ndarray, rhs: np.ndarray, lower: int, upper: int) -> np.ndarray:
-    """Solve A X = B for A in LAPACK's band storage, given as the C array ``ab`` of shape
-    (n, 2·lower + upper + 1) with ab[j, lower + upper + i - j] = A[i, j] (the first
-    ``lower`` entries of each row are workspace; ``ab`` is overwritten). ``rhs`` is
-    (n, k). For callers that build the band column by column (the B-spline fits).
-
-    Examples
-    --------
-    >>> ab = np.zeros((2, 4))
-    >>> ab[:, 2] = [1.0, 2.0]                      # the diagonal (lower = upper = 1)
-    >>> solve_column_band(ab, np.array([[1.0], [1.0]]), 1, 1).ravel().tolist()
-    [1.0, 0.5]
-    """
-    if _load_gbsv() is None:
-        return _solve_cyclic_reduction(_row_storage(ab, lower, upper), rhs, lower, upper)
-    return _solve_lapack(ab, rhs, lower, upper)
-
-
-def _solve_lapack(ab: np.ndarray, rhs: np.ndarray, lower: int, upper: int) -> np.ndarray:
-    gbsv = _load_gbsv()
-    assert gbsv is not None
-    fn, int_t = gbsv
-    n = ab.shape[0]
-    b = np.array(rhs.T, order="C")               # column-major (n, k) = C (k, n)
-    ipiv: np.ndarray = np.empty(n, dtype=int_t)
-    info = fn(_COL_MAJOR, n, lower, upper, b.shape[0], ab.ctypes.data, ab.shape[1],
-              ipiv.ctypes.data, b.ctypes.data, n)
-    if info > 0:
-        raise SingularMatrixError("matrix is singular (a zero pivot)")
-    if info < 0:  # pragma: no cover - an argument LAPACK refuses is a bug here
-        raise RuntimeError(f"dgbsv refused argument {-info}")
-    return b.T
-
-
-def solve_band(band: Any, rhs: Any, lower: int, upper: int, *,
-               lapack: bool = True) -> np.ndarray:
+def solve_band(band: Any, rhs: Any, lower: int, upper: int) -> np.ndarray:
     """Solve A X = B for A in row-band storage ``band`` (n, lower + upper + 1).
 
-    ``rhs`` has shape (n,) or (n, k); the result is shaped like it. ``lapack=False``
-    forces the numpy block cyclic reduction (the fallback, kept testable).
-    Raises `SingularMatrixError` (a ValueError) for a zero pivot and ValueError for a
+    ``rhs`` has shape (n,) or (n, k); the result is shaped like it. Raises
+    `SingularMatrixError` (a ValueError) for a singular matrix and ValueError for a
     ``rhs`` of the wrong length.
 
     Examples
@@ -133,84 +53,245 @@ def solve_band(band: Any, rhs: Any, lower: int, upper: int, *,
     >>> solve_band(band, [3.0, 4.0, 3.0], 1, 1).tolist()
     [1.0, 1.0, 1.0]
     """
-    r = np.asarray(band, dtype=float)
+    r = np.array(band, dtype=float).T              # r[d, i] = A[i, i - lower + d]
     b = np.asarray(rhs, dtype=float)
-    n = r.shape[0]
-    if r.shape != (n, lower + upper + 1) or b.shape[0] != n:
+    n = r.shape[1]
+    if r.shape != (lower + upper + 1, n) or b.shape[:1] != (n,):
         raise ValueError(f"rhs must have {n} rows, got shape {b.shape}")
-    vec = b.ndim == 1
-    b2 = b.reshape(n, -1)
-    if lapack and _load_gbsv() is not None:
-        x = _solve_lapack(_lapack_storage(r, lower, upper), b2, lower, upper)
-    else:
-        x = _solve_cyclic_reduction(r, b2, lower, upper)
-    return x[:, 0] if vec else x
+    for d in range(lower):                         # entries left of column 0 ...
+        r[d, :lower - d] = 0.0
+    for d in range(lower + 1, lower + upper + 1):  # ... and right of column n - 1
+        r[d, max(0, n - d + lower):] = 0.0
+    x = solve_staircase(np.ascontiguousarray(r), np.arange(n) - lower, b.reshape(n, -1))
+    return x.reshape(b.shape)
 
 
-def _solve_cyclic_reduction(r: np.ndarray, b: np.ndarray, lower: int,
-                            upper: int) -> np.ndarray:
-    """Rows and unknowns grouped in blocks of s = max(lower, upper) (padded with identity
-    rows) make A block tridiagonal, C_I x_(I-1) + A_I x_I + B_I x_(I+1) = f_I; each level
-    eliminates the odd block rows from their even neighbours, halving the system, and the
-    values are substituted back (Golub–Van Loan §4.5.4). Every step is a batched s x s
-    solve or product over all blocks of a level: O(n s^2) work in O(log n) numpy calls."""
-    n, lo, up = r.shape[0], lower, upper
-    s = max(lo, up, 1)
-    blocks = -(-n // s)
-    # W[I, row, col]: block row I against the block columns I - 1, I, I + 1 (3s columns)
-    w = np.zeros((blocks * s, 3 * s))
-    rows = np.arange(n)
-    cols = s + (rows % s)[:, None] - lo + np.arange(lo + up + 1)
-    inside = (rows[:, None] - lo + np.arange(lo + up + 1) >= 0) & (
-        rows[:, None] - lo + np.arange(lo + up + 1) < n)
-    w[np.broadcast_to(rows[:, None], cols.shape)[inside], cols[inside]] = r[inside]
-    pad = np.arange(n, blocks * s)
-    w[pad, s + pad % s] = 1.0                         # identity rows for the padding
-    w = w.reshape(blocks, s, 3 * s)
-    f = np.zeros((blocks * s, b.shape[1]))
-    f[:n] = b
-    x = _cyclic_reduction(w[:, :, :s], w[:, :, s:2 * s], w[:, :, 2 * s:],
-                          f.reshape(blocks, s, -1))
-    return x.reshape(blocks * s, -1)[:n]
+def solve_staircase(values: np.ndarray, first: np.ndarray, rhs: np.ndarray) -> np.ndarray:
+    """Solve A X = B where row i of A holds ``values[l, i]`` at column ``first[i] + l``
+    and is zero elsewhere (the B-spline collocation rows: degree + 1 basis values a row,
+    ``first`` nondecreasing). Entries whose column falls outside the matrix must be zero.
+    ``values`` is (w, n), ``rhs`` (n, k); the result is (n, k).
+
+    Examples
+    --------
+    >>> values = np.array([[2.0, 1.0], [1.0, 2.0]])               # rows (2, 1), (1, 2)
+    >>> solve_staircase(values, np.array([0, 0]), np.array([[3.0], [3.0]])).ravel().tolist()
+    [1.0, 1.0]
+    """
+    n, k = rhs.shape
+    first = np.asarray(first)
+    if n <= DENSE:
+        return _solve_dense(values, first, rhs)
+    shift = first - np.arange(n)                   # column of values[0, i] minus i
+    lower = int(max(0, -shift.min()))
+    upper = int(max(0, shift.max() + values.shape[0] - 1))
+    s = max(lower, upper, 1)
+    w = _block_rows(values, first, rhs, s)
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+        _reduce(w, s, k)                           # x[I·s + r] is left in w[r, 3s:, I]
+    x = np.empty((n, k))
+    # x[I·s + r] = w[r, 3s:, I]
+    full = n // s
+    x[:full * s].reshape(full, s, k)[...] = w[:, 3 * s:, :full].transpose(2, 0, 1)
+    if full * s < n:
+        x[full * s:] = w[:n - full * s, 3 * s:, full]
+    if not _backward_ok(values, first, rhs, x.T):
+        return _solve_pivoting(values, first, rhs, lower, upper)
+    return x
 
 
-def _block_solve(a: np.ndarray, rhs: np.ndarray) -> np.ndarray:
+def _dense_matrix(values: np.ndarray, first: np.ndarray) -> np.ndarray:
+    n = values.shape[1]
+    cols = first + np.arange(values.shape[0])[:, None]
+    inside = (cols >= 0) & (cols < n)
+    a = np.zeros((n, n))
+    a[np.nonzero(inside)[1], cols[inside]] = values[inside]
+    return a
+
+
+def _solve_dense(values: np.ndarray, first: np.ndarray, rhs: np.ndarray) -> np.ndarray:
     try:
-        return np.linalg.solve(a, rhs)
+        x: np.ndarray = np.linalg.solve(_dense_matrix(values, first), rhs)
     except np.linalg.LinAlgError:
         raise SingularMatrixError("matrix is singular (a zero pivot)") from None
+    return x
 
 
-def _cyclic_reduction(c: np.ndarray, a: np.ndarray, b: np.ndarray,
-                      f: np.ndarray) -> np.ndarray:
-    """x with c[I] x[I-1] + a[I] x[I] + b[I] x[I+1] = f[I] (c[0], b[-1] unused), all (N, s, s)."""
-    m = a.shape[0]
-    if m == 1:
-        return _block_solve(a, f)
-    if m % 2:                                          # an identity block row makes m even
-        eye = np.eye(a.shape[1])[None]
-        zero = np.zeros_like(eye)
-        c, a, b = (np.concatenate([c, zero]), np.concatenate([a, eye]),
-                   np.concatenate([b, zero]))
-        f = np.concatenate([f, np.zeros_like(f[:1])])
-    s, k = a.shape[1], f.shape[2]
-    odd = _block_solve(a[1::2], np.concatenate([c[1::2], b[1::2], f[1::2]], axis=2))
-    g, h, y = odd[:, :, :s], odd[:, :, s:2 * s], odd[:, :, 2 * s:]   # A^-1 C, A^-1 B, A^-1 f
-    ce, be = c[0::2], b[0::2]
-    # the odd neighbour before even row e is odd row e - 1 (none for e = 0: c[0] = 0)
-    g_prev = np.concatenate([np.zeros_like(g[:1]), g[:-1]])
-    h_prev = np.concatenate([np.zeros_like(h[:1]), h[:-1]])
-    y_prev = np.concatenate([np.zeros((1, s, k)), y[:-1]])
-    a2 = a[0::2] - ce @ h_prev - be @ g
-    c2 = -(ce @ g_prev)
-    b2 = -(be @ h)
-    f2 = f[0::2] - ce @ y_prev - be @ y
-    x_even = _cyclic_reduction(c2, a2, b2, f2)
-    x_next = np.concatenate([x_even[1:], np.zeros((1, s, k))])
-    x_odd = y - g @ x_even - h @ x_next
-    x = np.empty((a.shape[0], s, k))
-    x[0::2], x[1::2] = x_even, x_odd
-    return x[:m]
+def _backward_ok(values: np.ndarray, first: np.ndarray, rhs: np.ndarray,
+                 xt: np.ndarray) -> bool:
+    """max |b - A x| <= BACKWARD_TOL (|A|_inf |x|_inf + |b|_inf): a normwise backward error
+    (Higham, *Accuracy and Stability of Numerical Algorithms*, §7.1) of ``xt`` = Xᵀ."""
+    if not np.all(np.isfinite(xt)):
+        return False
+    k, n = xt.shape
+    pad = values.shape[0]
+    padded = np.zeros((k, n + 2 * pad))                # columns outside read as zero
+    padded[:, pad:pad + n] = xt
+    residual = rhs.T.copy()
+    term = np.empty((k, n))
+    for j in range(values.shape[0]):
+        np.take(padded, first + (j + pad), axis=1, out=term)
+        term *= values[j]
+        residual -= term
+    norm_a = np.abs(values).sum(axis=0).max()
+    bound = norm_a * np.abs(xt).max() + np.abs(rhs).max()
+    return bool(np.abs(residual).max() <= BACKWARD_TOL * bound)
+
+
+def _block_rows(values: np.ndarray, first: np.ndarray, rhs: np.ndarray, s: int) -> np.ndarray:
+    """The block tridiagonal system as one array w (s, 3s + k, m), entry by entry, block
+    index last: w[r, :, I] is row I·s + r, columns [C_I | A_I | B_I | f_I] (block columns
+    I - 1, I, I + 1 and the right-hand side). Padding rows are identity rows."""
+    n, k = rhs.shape
+    m = -(-n // s)
+    width = 3 * s + k
+    w = np.zeros((s, width, m))
+    rows = np.arange(n)
+    big = rows // s
+    # value l of row i = I·s + r sits at column first_i + l = (I - 1)·s + rel: w[r, rel, I]
+    base = ((rows - big * s) * width + first - big * s + s) * m + big
+    flat = w.reshape(-1)
+    for l in range(values.shape[0]):                   # zeros outside land in C_0, B_(m-1)
+        flat[base + l * m] = values[l]
+    padded = np.zeros((m * s, k))
+    padded[:n] = rhs
+    w[:, 3 * s:] = padded.reshape(m, s, k).transpose(1, 2, 0)
+    for i in range(n, m * s):                          # identity rows pad the last block
+        w[i % s, s + i % s, m - 1] = 1.0
+    return w
+
+
+def _bmm(a: np.ndarray, b: np.ndarray, out: np.ndarray | None = None) -> np.ndarray:
+    """Blockwise products a_I b_I for (s, t, m) and (t, u, m) stacks."""
+    return np.einsum("ijn,jkn->ikn", a, b, out=out)
+
+
+def _block_inverse(a: np.ndarray) -> np.ndarray:
+    """Inverses of the (s, s) blocks of a (s, s, m) stack, by Gauss–Jordan without
+    pivoting (closed forms for s = 1, 2)."""
+    s = a.shape[0]
+    if s == 1:
+        return 1.0 / a
+    if s == 2:
+        inv = np.empty_like(a)
+        inv[0, 0], inv[1, 1] = a[1, 1], a[0, 0]
+        np.negative(a[0, 1], out=inv[0, 1])
+        np.negative(a[1, 0], out=inv[1, 0])
+        inv /= a[0, 0] * a[1, 1] - a[0, 1] * a[1, 0]
+        return inv
+    work = a.copy()
+    inv = np.zeros_like(a)
+    for i in range(s):
+        inv[i, i] = 1.0
+    for j in range(s):
+        pivot = 1.0 / work[j, j]
+        work[j] *= pivot
+        inv[j] *= pivot
+        factor = work[:, j].copy()
+        factor[j] = 0.0
+        work -= factor[:, None] * work[j][None]
+        inv -= factor[:, None] * inv[j][None]
+    return inv
+
+
+def _reduce(w: np.ndarray, s: int, k: int) -> None:
+    """Solve C_I x_(I-1) + A_I x_I + B_I x_(I+1) = f_I for the block rows w of
+    `_block_rows` (C_0 and B_(m-1) are zero) in place: x_I is left in the f columns.
+
+    Each level overwrites the odd block rows with [G | · | H | y] = A_o^-1 [C_o | · | B_o |
+    f_o] (so x_o = y - G x_(o-1) - H x_(o+1)) and the even ones with the reduced system
+    C' = -C_e G, A' = A_e - C_e H - B_e G, B' = -B_e H, f' = f_e - C_e y - B_e y on the
+    view w[..., 0::2]; one scratch array sized for the first level holds the products."""
+    m = w.shape[2]
+    scratch = np.empty(s * (2 * s + k) * (m // 2 + 1))
+    levels = []
+    while w.shape[2] * s > DENSE:
+        m = w.shape[2]
+        ne, no = (m + 1) // 2, m // 2
+        even, odd = w[..., 0::2], w[..., 1::2]
+        inv = _block_inverse(odd[:, s:2 * s])
+        t = scratch[:s * (2 * s + k) * no].reshape(s, 2 * s + k, no)
+        _bmm(inv, odd[:, :s], out=t[:, :s])
+        _bmm(inv, odd[:, 2 * s:], out=t[:, s:])
+        odd[:, :s] = t[:, :s]                           # G
+        odd[:, 2 * s:] = t[:, s:]                       # H | y
+        g, hy = odd[:, :s], odd[:, 2 * s:]
+        t = scratch[:s * (2 * s + k) * no].reshape(s, 2 * s + k, no)
+        _bmm(even[:, 2 * s:3 * s, :no], g, out=t[:, :s])
+        _bmm(even[:, 2 * s:3 * s, :no], hy, out=t[:, s:])   # B_e [G | H | y], next odd
+        even[:, 2 * s:3 * s] = 0.0
+        even[:, s:, :no] -= t                           # [A | B | f] -= B_e [G | H | y]
+        t = scratch[:s * (2 * s + k) * (ne - 1)].reshape(s, 2 * s + k, ne - 1)
+        _bmm(even[:, :s, 1:], g[..., :ne - 1], out=t[:, :s])
+        _bmm(even[:, :s, 1:], hy[..., :ne - 1], out=t[:, s:])   # C_e [G | H | y], odd before
+        even[:, :s, 0] = 0.0
+        np.negative(t[:, :s], out=even[:, :s, 1:])
+        even[:, s:2 * s, 1:] -= t[:, s:2 * s]
+        even[:, 3 * s:, 1:] -= t[:, 2 * s:]
+        levels.append(w)
+        w = even
+    _reduce_dense(w, s, k)
+    for w in reversed(levels):                          # x_o = y - G x_(o-1) - H x_(o+1)
+        m = w.shape[2]
+        ne, no = (m + 1) // 2, m // 2
+        even, odd = w[..., 0::2], w[..., 1::2]
+        xe, xo = even[:, 3 * s:], odd[:, 3 * s:]
+        t = scratch[:s * k * no].reshape(s, k, no)
+        xo -= _bmm(odd[:, :s], xe[..., :no], out=t)
+        nn = min(no, ne - 1)
+        xo[..., :nn] -= _bmm(odd[:, 2 * s:3 * s, :nn], xe[..., 1:nn + 1], out=t[..., :nn])
+
+
+def _reduce_dense(w: np.ndarray, s: int, k: int) -> None:
+    m = w.shape[2]
+    blocks = np.zeros((m, s, m, s))
+    i = np.arange(m)
+    blocks[i, :, i, :] = w[:, s:2 * s].transpose(2, 0, 1)
+    blocks[i[1:], :, i[:-1], :] = w[:, :s, 1:].transpose(2, 0, 1)
+    blocks[i[:-1], :, i[1:], :] = w[:, 2 * s:3 * s, :-1].transpose(2, 0, 1)
+    f = w[:, 3 * s:].transpose(2, 0, 1).reshape(m * s, k)
+    try:
+        x = np.linalg.solve(blocks.reshape(m * s, m * s), f)
+    except np.linalg.LinAlgError:
+        x = np.full((m * s, k), np.nan)                 # caught by the residual check
+    w[:, 3 * s:] = x.reshape(m, s, k).transpose(1, 2, 0)
+
+
+def _solve_pivoting(values: np.ndarray, first: np.ndarray, rhs: np.ndarray,
+                    lower: int, upper: int) -> np.ndarray:
+    """Band LU with partial pivoting, one elimination step per column (LAPACK's dgbtf2
+    scheme, Golub–Van Loan §4.3.5); row i is stored from column i - lower,
+    a[i, c] = A[i, i - lower + c], wide enough for the fill-in of the row swaps (U gets
+    lower + upper superdiagonals)."""
+    n, k = rhs.shape
+    width = 2 * lower + upper + 1
+    a = np.zeros((n, width))
+    b = np.array(rhs, dtype=float)
+    cols = first + np.arange(values.shape[0])[:, None]
+    c = cols - np.arange(n) + lower
+    inside = (cols >= 0) & (cols < n)
+    a[np.nonzero(inside)[1], c[inside]] = values[inside]
+    for i in range(n):
+        depth = min(lower, n - 1 - i)
+        t = np.arange(depth + 1)
+        column = a[i + t, lower - t]                   # column i in rows i .. i + depth
+        piv = int(np.argmax(np.abs(column)))
+        if column[piv] == 0.0:
+            raise SingularMatrixError("matrix is singular (a zero pivot)")
+        if piv:                                        # columns i .. i + lower + upper
+            row = a[i, lower:].copy()
+            a[i, lower:] = a[i + piv, lower - piv:width - piv]
+            a[i + piv, lower - piv:width - piv] = row
+            b[[i, i + piv]] = b[[i + piv, i]]
+        for d in range(1, depth + 1):
+            factor = a[i + d, lower - d] / a[i, lower]
+            a[i + d, lower - d:width - d] -= factor * a[i, lower:]
+            b[i + d] -= factor * b[i]
+    x = np.zeros((n, k))
+    for i in range(n - 1, -1, -1):
+        span = min(width - lower, n - i)
+        x[i] = (b[i] - a[i, lower + 1:lower + span] @ x[i + 1:i + span]) / a[i, lower]
+    return x
 
 
 def solve_tridiagonal(lower: Any, diag: Any, upper: Any, rhs: Any) -> np.ndarray:

@@ -20,7 +20,7 @@ from typing import Any
 
 import numpy as np
 
-from ._banded import SingularMatrixError, solve_band, solve_column_band
+from ._banded import SingularMatrixError, solve_band, solve_staircase
 from ._validate import as_flag, as_int, as_knots, as_points, as_real, as_vector
 from .basis import bspline_basis, find_span, nonzero_basis
 from .curves.bspline import BSpline
@@ -219,12 +219,13 @@ def bandwidth(matrix: Any, rtol: float = 0.0) -> tuple[int, int]:
 
 def solve_banded(matrix: Any, rhs: Any, lower: int, upper: int) -> np.ndarray:
     """Solve A X = B for a banded square A (entries outside the band are ignored): the band is
-    copied into row-band storage and solved there by block cyclic reduction
-    (`_solve_row_band`), O(n·max(lower, upper)²) work instead of O(n³).
+    copied into row-band storage and solved there (`splinelab._banded`) by block cyclic
+    reduction, O(n·max(lower, upper)²) work instead of O(n³).
 
-    No pivoting is needed for B-spline collocation matrices: they are totally positive
-    (de Boor, "A Practical Guide to Splines", ch. XIII; The NURBS Book §9.2.1). A zero pivot
-    raises ValueError.
+    Cyclic reduction does not pivot, which is safe for B-spline collocation matrices (totally
+    positive: de Boor, "A Practical Guide to Splines", ch. XIII; The NURBS Book §9.2.1),
+    normal equations and diagonally dominant matrices; a solve whose residual shows it needed
+    pivoting is redone by band LU with partial pivoting. A singular matrix raises ValueError.
 
     Parameters
     ----------
@@ -273,40 +274,22 @@ def _solve(band: np.ndarray, rhs: Any, lower: int, upper: int) -> np.ndarray:
                          "Schoenberg-Whitney?") from None
 
 
-def _interpolation_band(params: np.ndarray, knots: np.ndarray,
-                        degree: int) -> tuple[np.ndarray, int, int]:
-    """LAPACK band storage (`splinelab._banded.solve_column_band`) of the collocation
-    matrix and its (lower, upper) bandwidths, written from the degree + 1 nonzero basis
-    values per row (The NURBS Book A2.2), never the dense matrix: row i has N_j(ū_i) at
-    the columns j = span_i - degree .. span_i, stored at ab[j, lower + upper + i - j].
-    Only entries that are not exactly zero count for the bandwidths (with averaging knots
-    the end rows are unit rows, and the band is two diagonals narrower than 2·degree + 1)."""
+def _collocation_rows(params: np.ndarray, knots: np.ndarray,
+                      degree: int) -> tuple[np.ndarray, np.ndarray]:
+    """The collocation matrix as staircase rows (`splinelab._banded.solve_staircase`):
+    row i holds the degree + 1 nonzero basis values values[l, i] = N_j(ū_i) of
+    j = first_i + l, first_i = span_i - degree (The NURBS Book A2.2), never the dense
+    matrix. A row whose values lie wholly left or right of the diagonal has a zero pivot."""
     n, p = params.size, degree
     span = find_span(knots, p, params)
-    local = nonzero_basis(knots, p, params, span)  # columns span - degree .. span
-    offset = span - p - np.arange(n)  # first column minus the row index
-    if np.any(offset < -p) or np.any(offset > 0):
-        k = int(np.argmax((offset < -p) | (offset > 0)))
+    first = span - p
+    offset = first - np.arange(n)                 # first column minus the row index
+    bad = (offset < -p) | (offset > 0)
+    if np.any(bad):
+        k = int(np.argmax(bad))
         raise ValueError(f"knots: the parameter {params[k]:g} of point {k} lies outside the "
                          "support of its basis function (Schoenberg-Whitney fails)")
-    # bandwidths: the interior rows' offsets, the two end rows' nonzero entries only
-    ends = [0, n - 1]
-    cols = [np.flatnonzero(local[r]) + offset[r] for r in ends]    # column - row
-    inner = offset[1:-1]
-    lows = [-c.min() for c in cols if c.size] + ([-inner.min()] if inner.size else [])
-    ups = [c.max() for c in cols if c.size] + ([inner.max() + p] if inner.size else [])
-    lower, upper = int(max(0, *lows)), int(max(0, *ups))
-    width = 2 * lower + upper + 1
-    ab = np.zeros((n, width))
-    flat_ab = ab.ravel()
-    # ab[j, lower + upper - (j - i)] with j - i = offset_i + l: flat i·width + lower + upper
-    # + (offset_i + l)(width - 1)
-    start = np.arange(1, n - 1) * width + lower + upper + inner * (width - 1)
-    for col in range(p + 1):
-        flat_ab[start + col * (width - 1)] = local[1:-1, col]
-    for r, c in zip(ends, cols, strict=True):
-        flat_ab[r * width + lower + upper + c * (width - 1)] = local[r, c - offset[r]]
-    return ab, lower, upper
+    return nonzero_basis(knots, p, params, span).T, first          # values (degree + 1, n)
 
 
 def _setup(points: Any, degree: Any, parametrization: str, params: Any,
@@ -366,8 +349,8 @@ def interpolate(points: Any, degree: int = 3, *, parametrization: str = "chordal
     if kv[p] != 0.0 or kv[q.shape[0]] != 1.0:
         raise ValueError("knots must give the domain [0, 1] of the params")
     try:
-        ab, lower, upper = _interpolation_band(u, kv, p)
-        ctrl = solve_column_band(ab, q, lower, upper)
+        values, first = _collocation_rows(u, kv, p)
+        ctrl = solve_staircase(values, first, q)
     except SingularMatrixError:
         raise ValueError("knots: the collocation matrix is singular (Schoenberg-Whitney "
                          "fails)") from None
@@ -468,17 +451,18 @@ def difference_matrix(n_ctrl: int, order: int = 2) -> np.ndarray:
     return np.diff(np.eye(n), n=r, axis=0)
 
 
-def _add_outer(ab: np.ndarray, first: np.ndarray, values: np.ndarray, h: int) -> None:
+def _add_outer(band: np.ndarray, first: np.ndarray, values: np.ndarray, h: int) -> None:
     """Add the outer products values[k]^T values[k] (k rows of width w) into the symmetric
-    band ``ab`` (LAPACK storage, lower = upper = h) at rows/columns first[k] + 0..w-1.
-    Rows with the same ``first`` are summed first (``first`` is nondecreasing)."""
+    matrix in row-band storage ``band`` (band[i, h + j - i] = A[i, j], lower = upper = h)
+    at rows/columns first[k] + 0..w-1. Rows with the same ``first`` are summed first
+    (``first`` is nondecreasing)."""
     starts = _group_starts(first)
     w = values.shape[1]
     prod = np.add.reduceat(values[:, :, None] * values[:, None, :], starts, axis=0)
-    flat = ab.ravel()
+    flat = band.ravel()
     for a in range(w):                 # the groups' first indices differ: no repeats
-        for b in range(w):             # A[first + a, first + b] at ab[first + b, 2h + a - b]
-            flat[(first[starts] + b) * ab.shape[1] + 2 * h + a - b] += prod[:, a, b]
+        for b in range(w):             # A[first + a, first + b] at band[first + a, h + b - a]
+            flat[(first[starts] + a) * band.shape[1] + h + b - a] += prod[:, a, b]
 
 
 def _group_starts(first: np.ndarray) -> np.ndarray:
@@ -502,8 +486,7 @@ def _penalized(u: np.ndarray, kv: np.ndarray, p: int, q: np.ndarray, lam: float,
     span = find_span(kv, p, u)
     local = nonzero_basis(kv, p, u, span)                         # (m, p + 1)
     first = span - p
-    width = 3 * h + 1
-    normal = np.zeros((n1, width))
+    normal = np.zeros((n1, 2 * h + 1))
     _add_outer(normal, first, local, h)
     if lam > 0:
         c = np.diff(np.eye(order + 1), n=order, axis=0)[0]       # (1, -2, 1) for order 2
@@ -538,7 +521,7 @@ def _penalized(u: np.ndarray, kv: np.ndarray, p: int, q: np.ndarray, lam: float,
     system = normal[lo:hi]
     for _ in range(2):                                            # solve, then refine once
         try:
-            step = solve_column_band(np.array(system), gradient(ctrl)[lo:hi], h, h)
+            step = solve_band(system, gradient(ctrl)[lo:hi], h, h)
         except SingularMatrixError:
             raise ValueError("knots leave a knot span without data points: the fit is not "
                              "unique (use fewer control points or the default knots)") from None

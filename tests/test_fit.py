@@ -124,29 +124,74 @@ def test_interpolation_never_builds_the_dense_matrix(monkeypatch):
 
 
 def test_solve_banded_pivots_and_reports_a_singular_matrix():
-    # a zero on the diagonal is no obstacle with partial pivoting; a singular matrix is
+    # a zero on the diagonal is no obstacle (dense below 64 unknowns, band LU with partial
+    # pivoting above, where cyclic reduction's residual fails); a singular matrix is
     assert fit.solve_banded(np.array([[0.0, 1], [2, 0]]), [1.0, 4.0], 1, 1).tolist() == [2, 1]
+    n = 301
+    swap = np.diag(np.ones(n - 1), 1) + np.diag(np.ones(n - 1), -1)   # zero diagonal
+    swap[-1, -1] = 1.0                                                # odd n: nonsingular
+    b = np.random.default_rng(3).normal(size=(n, 2))
+    assert np.abs(swap @ fit.solve_banded(swap, b, 1, 1) - b).max() < 1e-12
     with pytest.raises(ValueError, match="pivot"):
         fit.solve_banded(np.array([[1.0, 1], [1, 1]]), np.ones(2), 1, 1)
+    with pytest.raises(ValueError, match="pivot"):
+        fit.solve_banded(np.ones((200, 200)), np.ones(200), 1, 1)   # tridiagonal ones: singular
 
 
-@pytest.mark.parametrize("lower,upper", [(1, 1), (3, 3), (2, 4), (0, 2)])
-def test_banded_solver_fallback_matches_lapack_and_dense(lower, upper):
-    from splinelab._banded import solve_band
-
-    rng = np.random.default_rng(lower * 10 + upper)
-    n = 37
-    a = np.zeros((n, n))
+def _band_system(n, lower, upper, seed):
+    rng = np.random.default_rng(seed)
     band = rng.uniform(-1, 1, (n, lower + upper + 1))
     band[:, lower] += 4.0                                     # diagonally dominant
+    a = np.zeros((n, n))
     for i in range(n):
         for d in range(lower + upper + 1):
             if 0 <= i - lower + d < n:
                 a[i, i - lower + d] = band[i, d]
-    b = rng.normal(size=(n, 3))
+    return band, a, rng.normal(size=(n, 3))
+
+
+@pytest.mark.parametrize("n", [37, 65, 200, 1025])
+@pytest.mark.parametrize("lower,upper", [(1, 1), (3, 3), (2, 4), (0, 2), (3, 0)])
+def test_cyclic_reduction_matches_a_dense_solve(n, lower, upper):
+    # 37 is solved densely, 65 .. 1025 by one to five levels of cyclic reduction
+    # (odd and even block counts, padded last blocks)
+    from splinelab._banded import solve_band
+
+    band, a, b = _band_system(n, lower, upper, lower * 10 + upper + n)
     want = np.linalg.solve(a, b)
-    for lapack in (True, False):
-        assert np.abs(solve_band(band, b, lower, upper, lapack=lapack) - want).max() < 1e-12
+    assert np.abs(solve_band(band, b, lower, upper) - want).max() < 1e-12
+
+
+def test_the_pivoting_fallback_matches_a_dense_solve():
+    from splinelab._banded import _solve_pivoting
+
+    band, a, b = _band_system(90, 2, 3, 5)
+    values = np.array(band.T)
+    for d in range(2):
+        values[d, :2 - d] = 0.0
+    for d in range(3, 6):
+        values[d, 90 - d + 2:] = 0.0
+    x = _solve_pivoting(values, np.arange(90) - 2, b, 2, 3)
+    assert np.abs(x - np.linalg.solve(a, b)).max() < 1e-12
+
+
+@pytest.mark.parametrize("degree", [2, 3, 5, 7])
+@pytest.mark.parametrize("spread", [0.0, 1.0])
+def test_interpolation_at_2000_points_matches_scipy_to_1e_12(degree, spread):
+    # cyclic reduction on a large totally positive collocation matrix, also with uneven
+    # parameters (lognormal gaps, about three orders of magnitude): the same control points
+    # as scipy's pivoting LAPACK solve, relative to their size
+    rng = np.random.default_rng(degree)
+    gaps = np.exp(spread * rng.normal(size=1999))
+    u = np.concatenate([[0.0], np.cumsum(gaps)]) / gaps.sum()
+    u[-1] = 1.0
+    q = np.cumsum(rng.normal(size=(2000, 3)), axis=0)
+    kv = fit.averaging_knots(u, degree)
+    curve = fit.interpolate(q, degree, params=u, knots=kv)
+    ref = make_interp_spline(u, q, k=degree, t=kv)
+    scale = np.abs(ref.c).max()
+    assert np.abs(curve.control_points - ref.c).max() < 1e-12 * scale
+    assert np.abs(curve(u) - q).max() < 1e-12 * np.abs(q).max()
 
 
 # ------------------------------------------------------------------ least squares

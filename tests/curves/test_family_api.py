@@ -137,9 +137,8 @@ LIBRARY = pathlib.Path(sl.__file__).parent
 
 def test_the_library_imports_nothing_inside_functions():
     # no import circles closed by late imports; display code (plot, figures, widgets) and
-    # lesson.py may import matplotlib, IPython and SymPy late, palette matplotlib's cycler,
-    # and _banded ctypes (start-up cost, bench_import.py)
-    allowed = {("_banded.py", "ctypes"), ("_banded.py", "glob"), ("palette.py", "cycler")}
+    # lesson.py may import matplotlib, IPython and SymPy late, and palette matplotlib's cycler
+    allowed = {("palette.py", "cycler")}
     late = []
     for path in LIBRARY.rglob("*.py"):
         rel = path.relative_to(LIBRARY).as_posix()
