@@ -531,12 +531,14 @@ def _penalized(u: np.ndarray, kv: np.ndarray, p: int, q: np.ndarray, lam: float,
 
 def smoothing(points: Any, n_ctrl: int, lam: float, degree: int = 3, *, order: int = 2,
               parametrization: str = "chordal", params: Any = None,
-              interpolate_ends: bool = False) -> BSpline:
+              interpolate_ends: bool = True) -> BSpline:
     """P-spline: minimize sum_k |Q_k - C(ū_k)|² + lam · sum_i |Δ^order P_i|² (Eilers & Marx
     1996) with ``n_ctrl`` control points on `approximation_knots`.
 
-    lam = 0 is `least_squares`; as lam grows the control polygon straightens (order 2:
-    collinear, equally spaced control points), so the curve tends to a straight segment.
+    lam = 0 is `least_squares` (with the same ``interpolate_ends``); as lam grows the
+    control polygon straightens (order 2: collinear, equally spaced control points), so the
+    curve tends to a straight segment. As in `least_squares`, ``interpolate_ends`` (the
+    default) fixes P_0 = Q_0 and P_n = Q_m; without it every control point is free.
 
     Parameters
     ----------
@@ -552,6 +554,7 @@ def smoothing(points: Any, n_ctrl: int, lam: float, degree: int = 3, *, order: i
     params : array_like, optional
         ū, strictly increasing from 0 to 1, one per point.
     interpolate_ends : bool
+        Fix the end control points at the end points.
 
     Returns
     -------
@@ -571,6 +574,8 @@ def smoothing(points: Any, n_ctrl: int, lam: float, degree: int = 3, *, order: i
     >>> u = fit.parameters(q)
     >>> loose, stiff = fit.smoothing(q, 10, 0.0), fit.smoothing(q, 10, 1e6)
     >>> bool(fit.fit_error(loose, q, u).max() < fit.fit_error(stiff, q, u).max())
+    True
+    >>> bool(np.allclose(stiff([0.0, 1.0]), q[[0, -1]]))               # ends interpolated
     True
     """
     if params is None:

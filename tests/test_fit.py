@@ -251,20 +251,40 @@ def test_error_falls_as_control_points_are_added_and_vanishes_at_interpolation()
 # ------------------------------------------------------------------ smoothing
 def test_smoothing_with_zero_penalty_is_least_squares():
     q = data(4, n=30)
-    a = fit.smoothing(q, 10, 0.0)
-    b = fit.least_squares(q, 10, interpolate_ends=False)
-    assert np.allclose(a.control_points, b.control_points, atol=1e-10)
+    for ends in (True, False):
+        a = fit.smoothing(q, 10, 0.0, interpolate_ends=ends)
+        b = fit.least_squares(q, 10, interpolate_ends=ends)
+        assert np.allclose(a.control_points, b.control_points, atol=1e-10)
+    # one default for the one concept: both fits fix the ends unless told otherwise
+    assert np.allclose(fit.smoothing(q, 10, 0.0).control_points,
+                       fit.least_squares(q, 10).control_points, atol=1e-10)
+    assert np.array_equal(fit.smoothing(q, 10, 5.0).control_points[[0, -1]], q[[0, -1]])
 
 
 def test_smoothing_solves_the_penalized_normal_equations():
     q = data(6, n=30)
     u = fit.parameters(q)
     lam = 0.7
-    curve = fit.smoothing(q, 12, lam)
+    curve = fit.smoothing(q, 12, lam, interpolate_ends=False)
     n_mat = fit.collocation_matrix(u, curve.knots, 3)
     d = fit.difference_matrix(12, 2)
     lhs = (n_mat.T @ n_mat + lam * d.T @ d) @ curve.control_points
     assert np.allclose(lhs, n_mat.T @ q, atol=1e-10)
+
+
+def test_smoothing_with_fixed_ends_solves_the_inner_normal_equations():
+    # P_0 = Q_0, P_n = Q_m; the gradient vanishes for the inner control points only
+    q = data(6, n=30)
+    u = fit.parameters(q)
+    lam = 0.7
+    curve = fit.smoothing(q, 12, lam)
+    p = curve.control_points
+    assert np.array_equal(p[[0, -1]], q[[0, -1]])
+    n_mat = fit.collocation_matrix(u, curve.knots, 3)
+    d = fit.difference_matrix(12, 2)
+    gradient = (n_mat.T @ n_mat + lam * d.T @ d) @ p - n_mat.T @ q
+    assert np.abs(gradient[1:-1]).max() < 1e-10
+    assert np.abs(gradient[[0, -1]]).max() > 1e-3        # the ends are held, not optimal
 
 
 def test_a_large_penalty_straightens_the_control_polygon():

@@ -61,7 +61,8 @@ def test_smoothing_slider_matches_the_free_end_least_squares_limit():
     q, u = ex.values("data"), ex.params
     ref = make_lsq_spline(u, q, ex.curve.knots, k=3)
     assert np.allclose(ex.curve.control_points, ref.c, atol=1e-2)  # λ = 1e-4: almost LS
-    assert np.allclose(ex.curve.control_points, fit.smoothing(q, 7, 1e-4).control_points)
+    assert np.allclose(ex.curve.control_points,
+                       fit.smoothing(q, 7, 1e-4, interpolate_ends=False).control_points)
     ex.controls["log_lam"].value = 4.0
     second = np.diff(ex.curve.control_points, n=2, axis=0)
     assert np.abs(second).max() < 0.02  # a strong penalty straightens the polygon

@@ -315,7 +315,9 @@ check(max_error[-3] / max_error[-1] > 8, "from 40 to 80 control points the error
 #
 # A close fit follows the noise. A **P-spline** (Eilers and Marx) charges $\lambda$ for a bent
 # polygon, via second differences $(D_2P)_i = P_i - 2P_{i+1} + P_{i+2}$ ($\lambda = 0$: least
-# squares; $\lambda \to \infty$: a straight polygon):
+# squares; $\lambda \to \infty$: a straight polygon). Below every control point is free
+# (`interpolate_ends=False`); by default `fit.smoothing`, like `fit.least_squares`, fixes the
+# end control points at the end points:
 #
 # $$\lVert Q - N P\rVert^2 + \lambda\,\lVert D_2 P\rVert^2 \text{ minimal}
 # \iff (N^\top N + \lambda D_2^\top D_2)\,P = N^\top Q .$$
@@ -349,7 +351,8 @@ def show_smoothing():
     fig, ax = small_figure(7.0, 2.8)
     ax.plot(*Q_noisy.T, ".", color="C3", ms=4)
     for lam_value in (0.0, 1.0, 1e4):
-        ax.plot(*fit.smoothing(Q_noisy, 30, lam_value)(T).T, lw=1.8, label=f"λ = {lam_value:g}")
+        curve = fit.smoothing(Q_noisy, 30, lam_value, interpolate_ends=False)
+        ax.plot(*curve(T).T, lw=1.8, label=f"λ = {lam_value:g}")
     ax.legend(fontsize=8, ncols=3)
     plt.show()
 
@@ -365,7 +368,7 @@ show_smoothing()
 
 # %% slideshow={"slide_type": "skip"} tags=["check"]
 u_noisy = fit.parameters(Q_noisy)
-smooth = {v: fit.smoothing(Q_noisy, 30, v) for v in (0.0, 1.0, 1e4)}
+smooth = {v: fit.smoothing(Q_noisy, 30, v, interpolate_ends=False) for v in (0.0, 1.0, 1e4)}
 check_close(smooth[0.0].control_points,
             fit.least_squares(Q_noisy, 30, interpolate_ends=False).control_points,
             "λ = 0 is the least-squares fit (all control points free)", atol=1e-9)
@@ -492,7 +495,7 @@ check(np.linalg.matrix_rank(N_twice) == 5
       and np.linalg.matrix_rank(np.column_stack([N_twice, Q_twice])) == 5,
       "answer 2: a repeated parameter makes N singular (rank 5 of 6), and with the same point "
       "twice the system is consistent")
-flat = fit.smoothing(Q_noisy, 30, 1e10)
+flat = fit.smoothing(Q_noisy, 30, 1e10, interpolate_ends=False)
 check(np.abs(np.diff(flat.control_points, n=2, axis=0)).max() < 1e-4,
       "answer 4: at λ = 10¹⁰ the control points are (numerically) equally spaced on a line");
 

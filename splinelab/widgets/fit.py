@@ -90,7 +90,8 @@ class FitExplorer(Explorer):
             return fit.interpolate(q, self.degree, parametrization=par)
         if self.method == "least squares":
             return fit.least_squares(q, n_ctrl, self.degree, parametrization=par)
-        return fit.smoothing(q, n_ctrl, self.lam, self.degree, parametrization=par)
+        return fit.smoothing(q, n_ctrl, self.lam, self.degree, parametrization=par,
+                             interpolate_ends=False)
 
     def recompute(self):
         q = self.values("data")
