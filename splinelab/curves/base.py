@@ -114,10 +114,16 @@ class Curve:
         return self._dim
 
     def __call__(self, t):
-        arr, scalar = as_parameters(t)
-        check_in_domain(arr, self._domain, extrapolate=self.extrapolate)
+        arr, scalar = self._parameters(t)
         out = self._evaluate(arr)
         return out[0] if scalar else out
+
+    def _parameters(self, t: Any) -> tuple[np.ndarray, bool]:
+        """(parameters as a 1-D array, whether t was a scalar), checked against the domain
+        (unless extrapolating): the argument check of every evaluation."""
+        arr, scalar = as_parameters(t)
+        check_in_domain(arr, self._domain, extrapolate=self.extrapolate)
+        return arr, scalar
 
     def derivative(self, nu: int = 1) -> Curve:
         """The curve of the ``nu``-th derivative d^nu Q / dt^nu (nu = 0 returns self).
@@ -594,6 +600,34 @@ class RationalCurve(Curve):
     def _from_homogeneous_curve(cls, homogeneous: Any) -> RationalCurve:
         """The family's curve projecting a valid homogeneous curve (trusted)."""
         return cls(homogeneous)
+
+    @classmethod
+    def _projection(cls, homogeneous: Curve) -> tuple[Any, np.ndarray, np.ndarray]:
+        """A bare curve of ``cls`` over a valid homogeneous curve (w P, w), with its
+        projected control points P (read-only) and weights w: the common part of the
+        families' trusted constructors."""
+        curve = cls.__new__(cls)
+        RationalCurve.__init__(curve, homogeneous)
+        hp = homogeneous.control_points  # type: ignore[attr-defined]
+        points = project(hp)
+        points.setflags(write=False)
+        return curve, points, hp[:, -1]
+
+    def _like(self, homogeneous: Curve) -> Any:
+        """The curve of this family projecting ``homogeneous`` (trusted)."""
+        return type(self)._from_homogeneous_curve(homogeneous)
+
+    def _split_homogeneous(self, t: Any) -> tuple[Any, Any]:
+        """`split` of a family with a Bézier form: split (w P, w), project both pieces."""
+        h: Any = self._h
+        left, right = h.split() if t is None else h.split(t)
+        return self._like(left), self._like(right)
+
+    def _projected_bezier(self) -> list[RationalCurve]:
+        """`to_bezier` of a family with a Bézier form: the Bézier pieces of (w P, w),
+        each projected (a `RationalBezier`)."""
+        h: Any = self._h
+        return [RationalCurve.of(piece) for piece in h.to_bezier()]
 
     @staticmethod
     def of(homogeneous: Curve) -> RationalCurve:

@@ -11,7 +11,6 @@ import numpy as np
 from .. import _bernstein as bern
 from .._validate import (
     as_int,
-    as_parameters,
     as_point,
     as_points,
     as_real,
@@ -114,8 +113,7 @@ class Bezier(Curve):
         >>> sl.Bezier([[0.0], [1.0], [3.0]]).evaluate_exact(0.5).tolist()
         [1.25]
         """
-        arr, scalar = as_parameters(t)
-        check_in_domain(arr, self._domain, extrapolate=self.extrapolate)
+        arr, scalar = self._parameters(t)
         out = bern.exact_evaluate(self._points, arr)
         return out[0] if scalar else out
 

@@ -16,10 +16,8 @@ import numpy as np
 from .._validate import (
     as_int,
     as_knots,
-    as_parameters,
     as_points,
     as_real,
-    check_in_domain,
 )
 from ..basis import bspline_basis, find_span
 from ._pieces import Pieces
@@ -324,8 +322,7 @@ class BSpline(Curve):
         >>> c.de_boor(0.5).tolist(), c(0.5).tolist()
         ([2.0, 1.5], [2.0, 1.5])
         """
-        arr, scalar = as_parameters(t)
-        check_in_domain(arr, self._domain, extrapolate=self.extrapolate)
+        arr, scalar = self._parameters(t)
         out = de_boor(self._knots, self._control_points, self._degree, arr)
         return out[0] if scalar else out
 

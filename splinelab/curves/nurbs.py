@@ -9,9 +9,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from .._validate import as_int, as_parameters, as_point, as_real, check_in_domain
+from .._validate import as_int, as_point, as_real
 from .base import RationalCurve
-from .bspline import BSpline, _split_parameter, de_boor
+from .bspline import BSpline, de_boor
 from .homogeneous import as_homogeneous_points, map_homogeneous, project
 from .rational import RationalBezier
 
@@ -53,15 +53,8 @@ class NURBS(RationalCurve, polynomial=BSpline):
     @classmethod
     def _from_homogeneous_curve(cls, homogeneous: BSpline) -> NURBS:
         """The NURBS projecting a valid homogeneous B-spline (w P, w), w > 0 (trusted)."""
-        curve = cls.__new__(cls)
-        RationalCurve.__init__(curve, homogeneous)
-        hp = homogeneous.control_points
-        curve._control_points, curve._weights = project(hp), hp[:, -1]
-        curve._control_points.setflags(write=False)
+        curve, curve._control_points, curve._weights = cls._projection(homogeneous)
         return curve
-
-    def _like(self, homogeneous: BSpline) -> NURBS:
-        return NURBS._from_homogeneous_curve(homogeneous)
 
     @property
     def knots(self) -> np.ndarray:
@@ -151,8 +144,7 @@ class NURBS(RationalCurve, polynomial=BSpline):
         >>> sl.NURBS.circle((0, 0), 2.0).de_boor(0.25).round(12).tolist()
         [0.0, 2.0]
         """
-        arr, scalar = as_parameters(t)
-        check_in_domain(arr, self._domain, extrapolate=self.extrapolate)
+        arr, scalar = self._parameters(t)
         h = self._h
         out = project(de_boor(h.knots, h.control_points, h.degree, arr))
         return out[0] if scalar else out
@@ -183,9 +175,7 @@ class NURBS(RationalCurve, polynomial=BSpline):
         >>> left(1.0).round(12).tolist(), right.n_ctrl
         ([0.0, 1.0], 7)
         """
-        x = _split_parameter(self, t)
-        lo, hi = self._domain
-        return self._trim(lo, x), self._trim(x, hi)
+        return self._split_homogeneous(t)
 
     def basis(self, t) -> np.ndarray:
         """Rational basis R_i(t) = N_i(t) w_i / sum_j N_j(t) w_j (The NURBS Book eq. 4.3).
@@ -253,7 +243,7 @@ class NURBS(RationalCurve, polynomial=BSpline):
         >>> [b.weights.round(6).tolist() for b in sl.NURBS.circle((0, 0), 1.0).to_bezier()][0]
         [1.0, 0.707107, 1.0]
         """
-        return [RationalBezier._from_homogeneous_curve(b) for b in self._h.to_bezier()]
+        return self._projected_bezier()
 
     def _transform(self, matrix, affine) -> NURBS:
         """Exact for projective maps: M acts on the homogeneous control points; the new
@@ -265,9 +255,7 @@ class NURBS(RationalCurve, polynomial=BSpline):
     def _trim(self, t0, t1):
         if not (self._domain[0] <= t0 and t1 <= self._domain[1]):
             return super()._trim(t0, t1)
-        knots, hp = self._h._trimmed_data(t0, t1)
-        return self._like(BSpline._trusted(knots, np.array(hp), self.degree,
-                                           extrapolate=self.extrapolate))
+        return self._like(self._h._clamped_piece(t0, t1))
 
     # -- exact conics ---------------------------------------------------------------
     @classmethod

@@ -95,15 +95,8 @@ class RationalBezier(RationalCurve, polynomial=Bezier):
     @classmethod
     def _from_homogeneous_curve(cls, homogeneous: Bezier) -> RationalBezier:
         """The rational Bézier curve projecting a valid homogeneous Bézier curve (trusted)."""
-        curve = cls.__new__(cls)
-        RationalCurve.__init__(curve, homogeneous)
-        hp = homogeneous.control_points
-        curve._points, curve._weights = project(hp), hp[:, -1]
-        curve._points.setflags(write=False)
+        curve, curve._points, curve._weights = cls._projection(homogeneous)
         return curve
-
-    def _from_h(self, h: Bezier) -> RationalBezier:
-        return RationalBezier._from_homogeneous_curve(h)
 
     def split(self, t=0.5):
         """Pieces on [0, t] and [t, 1] (split the homogeneous curve, then project).
@@ -131,8 +124,7 @@ class RationalBezier(RationalCurve, polynomial=Bezier):
         >>> left(1.0).round(12).tolist() == quarter(0.5).round(12).tolist()
         True
         """
-        a, b = self._h.split(t)
-        return self._from_h(a), self._from_h(b)
+        return self._split_homogeneous(t)
 
     def elevate(self, times: int = 1) -> RationalBezier:
         """The same curve at degree n + times: `Bezier.elevate` of the homogeneous curve.
@@ -157,15 +149,15 @@ class RationalBezier(RationalCurve, polynomial=Bezier):
         >>> sl.RationalBezier([[0, 0], [1, 1]], [1, 3]).elevate().weights.tolist()
         [1.0, 2.0, 3.0]
         """
-        return self._from_h(self._h.elevate(times))
+        return self._like(self._h.elevate(times))
 
     def _trim(self, t0, t1) -> RationalBezier:
-        return self._from_h(Bezier._trusted(bern.trim(self._h.control_points, t0, t1),
+        return self._like(Bezier._trusted(bern.trim(self._h.control_points, t0, t1),
                                             extrapolate=self.extrapolate))
 
     def _transform(self, matrix, affine) -> RationalBezier:
         """Exact for projective maps too: M acts on the homogeneous control points."""
-        return self._from_h(Bezier._trusted(map_homogeneous(self._h.control_points, matrix),
+        return self._like(Bezier._trusted(map_homogeneous(self._h.control_points, matrix),
                                             extrapolate=self.extrapolate))
 
     def reverse(self) -> RationalBezier:
@@ -181,7 +173,7 @@ class RationalBezier(RationalCurve, polynomial=Bezier):
         >>> sl.RationalBezier([[0, 0], [1, 1], [2, 0]], [1, 2, 3]).reverse().weights.tolist()
         [3.0, 2.0, 1.0]
         """
-        return self._from_h(self._h.reverse())
+        return self._like(self._h.reverse())
 
     def to_bezier(self) -> list[RationalBezier]:
         """The curve's rational Bézier pieces, as for every family with a Bézier form:
@@ -198,7 +190,7 @@ class RationalBezier(RationalCurve, polynomial=Bezier):
         >>> [b.weights.tolist() for b in q.to_bezier()]
         [[1.0, 0.5, 1.0]]
         """
-        return [self._from_h(self._h)]
+        return self._projected_bezier()
 
     def de_casteljau(self, t):
         """Homogeneous de Casteljau levels at t, each projected to dim coordinates.
