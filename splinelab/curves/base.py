@@ -623,7 +623,7 @@ class RationalCurve(Curve):
         left, right = h.split() if t is None else h.split(t)
         return self._like(left), self._like(right)
 
-    def _projected_bezier(self) -> list[RationalCurve]:
+    def _projected_bezier(self) -> list[Any]:
         """`to_bezier` of a family with a Bézier form: the Bézier pieces of (w P, w),
         each projected (a `RationalBezier`)."""
         h: Any = self._h

@@ -53,7 +53,8 @@ class NURBS(RationalCurve, polynomial=BSpline):
     @classmethod
     def _from_homogeneous_curve(cls, homogeneous: BSpline) -> NURBS:
         """The NURBS projecting a valid homogeneous B-spline (w P, w), w > 0 (trusted)."""
-        curve, curve._control_points, curve._weights = cls._projection(homogeneous)
+        curve, points, weights = cls._projection(homogeneous)
+        curve._control_points, curve._weights = points, weights
         return curve
 
     @property

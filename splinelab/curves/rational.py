@@ -95,7 +95,8 @@ class RationalBezier(RationalCurve, polynomial=Bezier):
     @classmethod
     def _from_homogeneous_curve(cls, homogeneous: Bezier) -> RationalBezier:
         """The rational Bézier curve projecting a valid homogeneous Bézier curve (trusted)."""
-        curve, curve._points, curve._weights = cls._projection(homogeneous)
+        curve, points, weights = cls._projection(homogeneous)
+        curve._points, curve._weights = points, weights
         return curve
 
     def split(self, t=0.5):
