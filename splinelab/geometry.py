@@ -17,7 +17,10 @@ is undefined (vanishing tangent, or zero curvature for N, B and τ) instead of r
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
+from numpy.typing import ArrayLike
 
 __all__ = [
     "cross",
@@ -66,7 +69,7 @@ def segment_distances(points: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.nd
     return np.linalg.norm(points - (a + u[..., None] * ab), axis=-1)
 
 
-def derivatives(curve, t, order: int):
+def derivatives(curve: Any, t: ArrayLike, order: int) -> list[Any]:
     """[r(t), r'(t), ..., r^(order)(t)], each shaped like ``curve(t)``.
 
     Parameters
@@ -91,11 +94,11 @@ def derivatives(curve, t, order: int):
     return [np.asarray(curve.derivative(j)(t), dtype=float) for j in range(order + 1)]
 
 
-def _dot(u, v):
+def _dot(u: Any, v: Any) -> Any:
     return np.sum(u * v, axis=-1)
 
 
-def cross(u, v):
+def cross(u: ArrayLike, v: ArrayLike) -> np.ndarray:
     """u x v row by row: a vector for 3-vectors, the scalar z-component u_x v_y - u_y v_x
     for 2-vectors (written out: NumPy 2 deprecates ``np.cross`` on 2-vectors).
 
@@ -130,7 +133,7 @@ def cross(u, v):
     raise ValueError(f"cross needs two 2-D or two 3-D vectors, got {u.shape} and {v.shape}")
 
 
-def signed_curvature_from(d1, d2):
+def signed_curvature_from(d1: ArrayLike, d2: ArrayLike) -> np.ndarray:
     """Signed curvature κ_s = (x'y'' - y'x'') / |r'|^3 from 2-D derivative values r', r''
     (rows); ValueError where r' = 0. The one implementation every caller shares.
 
@@ -157,20 +160,20 @@ def signed_curvature_from(d1, d2):
     return cross(d1, d2) / s2**1.5
 
 
-def _require_dim(curve, dims, what):
+def _require_dim(curve: Any, dims: Any, what: Any) -> None:
     if curve.dim not in dims:
         allowed = " or ".join(f"{d}D" for d in dims)
         raise ValueError(f"curve: {what} is defined for {allowed} curves, got dim={curve.dim}")
 
 
-def _speed2(d1):
+def _speed2(d1: Any) -> Any:
     s2 = _dot(d1, d1)
     if np.any(s2 == 0):
         raise ValueError("t: the tangent vector vanishes there, so the quantity is undefined")
     return s2
 
 
-def curvature_vector_from(d1, d2):
+def curvature_vector_from(d1: ArrayLike, d2: ArrayLike) -> np.ndarray:
     """κN = (r'' - (r''·r')/(r'·r') r') / (r'·r') from derivative values (rows), any dim.
 
     Parameters
@@ -198,7 +201,7 @@ def curvature_vector_from(d1, d2):
     return normal / s2[..., None]
 
 
-def curvature_vector(curve, t):
+def curvature_vector(curve: Any, t: ArrayLike) -> np.ndarray:
     """The curvature vector κN = dT/ds: points to the centre of curvature, length κ.
 
     Parameters
@@ -226,7 +229,7 @@ def curvature_vector(curve, t):
     return curvature_vector_from(d1, d2)
 
 
-def signed_curvature(curve, t):
+def signed_curvature(curve: Any, t: ArrayLike) -> np.ndarray | float:
     """2D signed curvature κ_s = (x'y'' - y'x'') / |r'|^3 (positive where the curve turns left).
 
     Parameters
@@ -255,7 +258,7 @@ def signed_curvature(curve, t):
     return signed_curvature_from(d1, d2)
 
 
-def curvature_binormal(curve, t):
+def curvature_binormal(curve: Any, t: ArrayLike) -> np.ndarray:
     """κB = r' x r'' / |r'|^3; in 2D the scalar κ_s (the z-component).
 
     Parameters
@@ -286,7 +289,7 @@ def curvature_binormal(curve, t):
     return curvature_binormal_from(d1, d2)
 
 
-def curvature_binormal_from(d1, d2):
+def curvature_binormal_from(d1: ArrayLike, d2: ArrayLike) -> np.ndarray:
     """κB = r' x r'' / |r'|^3 from 2-D or 3-D derivative values; in 2-D the scalar κ_s.
 
     Parameters
@@ -315,14 +318,14 @@ def curvature_binormal_from(d1, d2):
     return cross(d1, d2) / (_speed2(d1) ** 1.5)[..., None]
 
 
-def _unit(v, what):
+def _unit(v: Any, what: Any) -> Any:
     n = np.linalg.norm(v, axis=-1, keepdims=True)
     if np.any(n == 0):
         raise ValueError(f"t: {what}")
     return v / n
 
 
-def frenet(curve, t):
+def frenet(curve: Any, t: ArrayLike) -> tuple[Any, ...]:
     """Frenet frame: (T, N) in 2D, (T, N, B) in 3D, each shaped like ``curve(t)``.
 
     2D: N is T turned +90°, so dT/ds = κ_s·N with the signed curvature (defined at
@@ -368,7 +371,7 @@ def frenet(curve, t):
     return tan, nor, bin_
 
 
-def torsion(curve, t):
+def torsion(curve: Any, t: ArrayLike) -> float:
     """3D torsion τ = (r' x r'')·r''' / |r' x r''|^2; ValueError where the curvature is 0.
 
     Parameters
@@ -406,7 +409,7 @@ def torsion(curve, t):
 # -- measurements on polylines and lines (the lessons' checks of flattening and of the
 #    variation-diminishing property) ---------------------------------------------------
 
-def polyline_error(curve, vertices, n: int = 2000) -> float:
+def polyline_error(curve: Any, vertices: ArrayLike, n: int = 2000) -> float:
     """Largest distance from ``n`` samples of ``curve`` to the polyline through ``vertices``.
 
     Each sample's distance is its `segment_distances` minimum over the polyline's edges;
@@ -440,7 +443,7 @@ def polyline_error(curve, vertices, n: int = 2000) -> float:
     return float(d.min(axis=1).max())
 
 
-def sign_changes(values, eps: float = 0.0) -> int:
+def sign_changes(values: ArrayLike, eps: float = 0.0) -> int:
     """Strict sign changes of a sequence, zeros (entries of size at most ``eps``) skipped.
 
     Parameters
@@ -465,7 +468,7 @@ def sign_changes(values, eps: float = 0.0) -> int:
     return int(np.count_nonzero(s[1:] != s[:-1]))
 
 
-def line_crossings(curve, p, d) -> tuple[int, int]:
+def line_crossings(curve: Any, p: ArrayLike, d: ArrayLike) -> tuple[int, int]:
     """Crossings of the line p + u·d by a 2-D Bézier curve and by its control polygon.
 
     Sign changes of d x (X - p) along the curve (sampled between its roots, so tangencies
@@ -493,7 +496,7 @@ def line_crossings(curve, p, d) -> tuple[int, int]:
     """
     p, d = np.asarray(p, float), np.asarray(d, float)
 
-    def side(x):
+    def side(x: Any) -> Any:
         return d[0] * (x[..., 1] - p[1]) - d[1] * (x[..., 0] - p[0])
 
     roots = curve.intersect_line(p, d)

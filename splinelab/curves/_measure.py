@@ -9,6 +9,7 @@ estimates differ by more than their share of the tolerance are halved again.
 from __future__ import annotations
 
 from functools import lru_cache
+from typing import Any
 
 import numpy as np
 
@@ -22,7 +23,7 @@ def _rule(n: int) -> tuple[np.ndarray, np.ndarray]:
     return np.polynomial.legendre.leggauss(n)
 
 
-def gauss(f, a: np.ndarray, b: np.ndarray, n: int = _GL_N) -> np.ndarray:
+def gauss(f: Any, a: np.ndarray, b: np.ndarray, n: int = _GL_N) -> np.ndarray:
     """n-point Gauss–Legendre ∫_a^b f for arrays of intervals (one vectorized call of f):
     the one quadrature of arc length (Abramowitz–Stegun 25.4.29)."""
     nodes, weights = _rule(n)
@@ -34,7 +35,7 @@ def gauss(f, a: np.ndarray, b: np.ndarray, n: int = _GL_N) -> np.ndarray:
 _MAX_ACTIVE = 1 << 16  # intervals refined at once: bounds the work for unreachable tolerances
 
 
-def integrate_intervals(f, edges: np.ndarray, tol: float = 1e-12, max_rounds: int = 50):
+def integrate_intervals(f: Any, edges: np.ndarray, tol: float = 1e-12, max_rounds: int = 50) -> Any:
     """∫ f over each [edges[i], edges[i+1]] by adaptive Gauss–Legendre (relative tol).
 
     Refinement stops after ``max_rounds`` halvings or once 2^16 intervals are still
@@ -68,13 +69,13 @@ def integrate_intervals(f, edges: np.ndarray, tol: float = 1e-12, max_rounds: in
     return total
 
 
-def speed_function(curve):
+def speed_function(curve: Any) -> Any:
     d = curve.derivative()
     lo, hi = curve.domain
     return lambda t: np.linalg.norm(d._evaluate(np.clip(t, lo, hi)), axis=1)
 
 
-def arc_length(curve, t0=None, t1=None, *, tol: float = 1e-12) -> float:
+def arc_length(curve: Any, t0: Any = None, t1: Any = None, *, tol: float = 1e-12) -> float:
     """Length ∫_t0^t1 |Q'(t)| dt of ``curve`` (default: its whole domain), t0 <= t1."""
     lo, hi = curve.domain
     t0 = lo if t0 is None else as_real(t0, "t0")
@@ -88,7 +89,7 @@ def arc_length(curve, t0=None, t1=None, *, tol: float = 1e-12) -> float:
     return float(integrate_intervals(speed_function(curve), np.array([t0, t1]), tol).sum())
 
 
-def nearest(curve, point, *, n_samples: int | None = None):
+def nearest(curve: Any, point: Any, *, n_samples: int | None = None) -> Any:
     """(t, Q(t), distance) minimizing |Q(t) - point| over the domain.
 
     Coarse sampling finds every local minimum of the distance (ends included); Newton on

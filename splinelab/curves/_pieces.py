@@ -22,7 +22,7 @@ one argsort puts them in order).
 
 from __future__ import annotations
 
-from typing import NamedTuple
+from typing import Any, NamedTuple
 
 import numpy as np
 
@@ -49,7 +49,7 @@ def hull(c: np.ndarray, rational: bool) -> np.ndarray:
     return project(c) if rational else c
 
 
-def bezier_pieces(curve) -> Pieces | None:
+def bezier_pieces(curve: Any) -> Pieces | None:
     """The curve's `Pieces` if its family converts to Bézier pieces of one degree, else None."""
     return curve._bezier_pieces()
 
@@ -132,7 +132,7 @@ def flatten_pieces(pieces: np.ndarray, tol: float, max_depth: int,
     return np.vstack([first[None], line])
 
 
-def flatten_curve(curve, tol, min_depth: int = 3, max_depth: int = 24) -> np.ndarray:
+def flatten_curve(curve: Any, tol: float, min_depth: int = 3, max_depth: int = 24) -> np.ndarray:
     """Polyline vertices (k, dim) following any curve within ``tol`` (`Curve.flatten`).
 
     Curves with a Bézier form use exact subdivision of their Bézier pieces with the
@@ -165,7 +165,7 @@ def flatten_curve(curve, tol, min_depth: int = 3, max_depth: int = 24) -> np.nda
     return np.array(out)
 
 
-def flatten_form(form: Pieces, tol, max_depth) -> np.ndarray:
+def flatten_form(form: Pieces, tol: float, max_depth: int) -> np.ndarray:
     """`flatten_pieces` of a curve's `Pieces` after validating ``tol`` and ``max_depth``."""
     tol = as_real(tol, "tol", positive=True)
     max_depth = as_int(max_depth, "max_depth", minimum=0, maximum=MAX_LEVEL_DEPTH,
@@ -182,7 +182,8 @@ class Piece:
 
     __slots__ = ("curve", "lo", "hi", "data", "rational", "hull", "flatness", "box", "size")
 
-    def __init__(self, curve, lo: float, hi: float, data=None, rational: bool = False):
+    def __init__(self, curve: Any, lo: float, hi: float, data: Any = None,
+                 rational: bool = False) -> None:
         self.curve, self.lo, self.hi, self.data, self.rational = curve, lo, hi, data, rational
         if data is None:
             self.hull = curve._evaluate(np.linspace(lo, hi, 9))
@@ -203,7 +204,7 @@ class Piece:
                 Piece(self.curve, mid, self.hi, right, self.rational))
 
 
-def root_pieces(curve) -> list[Piece]:
+def root_pieces(curve: Any) -> list[Piece]:
     """The curve as a list of `Piece`: one exact piece per Bézier piece where the family
     converts to Bézier form, else one sampled piece over the whole domain."""
     form = bezier_pieces(curve)

@@ -15,6 +15,7 @@ from math import comb
 from typing import Any, TypeVar
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from .. import geometry
 from .._validate import (
@@ -68,7 +69,8 @@ class Curve:
     _dim: int = 1
     _extrapolate: bool = False
 
-    def __init__(self, domain=(0.0, 1.0), dim: int = 1, *, extrapolate: bool = False):
+    def __init__(self, domain: Any = (0.0, 1.0), dim: int = 1, *,
+                 extrapolate: bool = False) -> None:
         """Base setup shared by every family: the parameter ``domain`` (a, b), the number
         of coordinates ``dim`` and the ``extrapolate`` flag (all fixed for the curve's life)."""
         self._domain = (float(domain[0]), float(domain[1]))
@@ -96,7 +98,7 @@ class Curve:
     def _derivative(self) -> Curve:  # pragma: no cover - abstract
         raise NotImplementedError(f"{type(self).__name__} does not provide derivatives")
 
-    def _bezier_pieces(self):
+    def _bezier_pieces(self) -> Any:
         """The curve as consecutive Bézier-form pieces (`_pieces.Pieces`: coefficients,
         breaks, rational), or None for families without an exact Bézier form. Flattening
         and intersection use it for exact convex hulls."""
@@ -113,7 +115,7 @@ class Curve:
         """Number of coordinates of each point."""
         return self._dim
 
-    def __call__(self, t):
+    def __call__(self, t: Any) -> Any:
         arr, scalar = self._parameters(t)
         out = self._evaluate(arr)
         return out[0] if scalar else out
@@ -169,7 +171,7 @@ class Curve:
             curve = nxt
         return curve
 
-    def speed(self, t):
+    def speed(self, t: ArrayLike) -> float:
         """|Q'(t)|, the length of the tangent vector.
 
         Parameters
@@ -189,7 +191,7 @@ class Curve:
         """
         return np.linalg.norm(self.derivative(1)(t), axis=-1)
 
-    def tangent(self, t):
+    def tangent(self, t: ArrayLike) -> np.ndarray:
         """Unit tangent T = Q'(t) / |Q'(t)|.
 
         Parameters
@@ -220,7 +222,7 @@ class Curve:
             )
         return d / norm
 
-    def curvature(self, t):
+    def curvature(self, t: ArrayLike) -> float:
         """Curvature kappa = |Q'' - (Q''·T)T| / |Q'|^2, the length of the curvature vector dT/ds.
 
         Valid in any dimension (equal to |Q' x Q''| / |Q'|^3 in 2D and 3D and as accurate:
@@ -253,7 +255,7 @@ class Curve:
             raise ValueError("t: the tangent vector vanishes there, so curvature is undefined")
         return np.linalg.norm(geometry.curvature_vector_from(d1, d2), axis=-1)
 
-    def signed_curvature(self, t):
+    def signed_curvature(self, t: ArrayLike) -> np.ndarray | float:
         """2D signed curvature (x'y'' - y'x'') / |Q'|^3, positive where the curve turns left
         (`splinelab.geometry.signed_curvature`).
 
@@ -274,7 +276,7 @@ class Curve:
         """
         return geometry.signed_curvature(self, t)
 
-    def frenet(self, t):
+    def frenet(self, t: ArrayLike) -> tuple[Any, ...]:
         """Frenet frame (T, N) in 2D or (T, N, B) in 3D (`splinelab.geometry.frenet`).
 
         Parameters
@@ -296,7 +298,7 @@ class Curve:
         """
         return geometry.frenet(self, t)
 
-    def torsion(self, t):
+    def torsion(self, t: ArrayLike) -> float:
         """3D torsion (Q' x Q'')·Q''' / |Q' x Q''|^2 (`splinelab.geometry.torsion`).
 
         Parameters
@@ -317,7 +319,8 @@ class Curve:
         """
         return geometry.torsion(self, t)
 
-    def arc_length(self, t0=None, t1=None, *, tol: float = 1e-12) -> float:
+    def arc_length(self, t0: float | None = None, t1: float | None = None, *,
+                   tol: float = 1e-12) -> float:
         """Length ∫_t0^t1 |Q'(t)| dt (default: the whole domain) by adaptive Gauss–Legendre.
 
         Parameters
@@ -340,7 +343,7 @@ class Curve:
         """
         return _measure.arc_length(self, t0, t1, tol=tol)
 
-    def nearest(self, point, *, n_samples: int | None = None):
+    def nearest(self, point: ArrayLike, *, n_samples: int | None = None) -> tuple[Any, ...]:
         """(t, Q(t), distance) of the point of the curve nearest to ``point`` (sampling, then
         Newton on (Q - p)·Q' = 0 from every local minimum; the ends included).
 
@@ -406,7 +409,7 @@ class Curve:
         """The piece over [t0, t1] on [0, 1] (validated parameters): a wrapper by default."""
         return Reparametrized(self, t0, t1)
 
-    def transform(self, matrix, translation=None) -> Curve:
+    def transform(self, matrix: ArrayLike, translation: ArrayLike | None = None) -> Curve:
         """The curve mapped by x -> A x + b or by a homogeneous (dim+1)x(dim+1) matrix, applied
         to the defining data.
 
@@ -530,15 +533,15 @@ class Reparametrized(Curve):
     ([1.0, 1.0], [1.0, 1.0])
     """
 
-    def __init__(self, curve: Curve, t0: float, t1: float, factor: float = 1.0):
+    def __init__(self, curve: Curve, t0: float, t1: float, factor: float = 1.0) -> None:
         self._curve, self._t0, self._t1, self._factor = curve, t0, t1, factor
         super().__init__((0.0, 1.0), curve.dim, extrapolate=curve.extrapolate)
 
-    def _evaluate(self, s):
+    def _evaluate(self, s: Any) -> Any:
         out = self._curve._evaluate(self._t0 + (self._t1 - self._t0) * s)
         return out if self._factor == 1.0 else self._factor * out
 
-    def _derivative(self):
+    def _derivative(self) -> Any:
         # chain rule: d/ds Q(t0 + Δ s) = Δ Q'(t0 + Δ s)
         return Reparametrized(self._curve.derivative(), self._t0, self._t1,
                               self._factor * (self._t1 - self._t0))
@@ -548,14 +551,14 @@ class HomogeneousImage(Curve):
     """H(t) = M [Q(t); c] (dim + 1 coordinates) of any curve Q; H' = M [Q'(t); 0]. Its
     projection (a `RationalCurve`) is the exact image of Q under the projective map M."""
 
-    def __init__(self, curve: Curve, matrix: np.ndarray, constant: float = 1.0):
+    def __init__(self, curve: Curve, matrix: np.ndarray, constant: float = 1.0) -> None:
         self._curve, self._m, self._c = curve, matrix, constant
         super().__init__(curve.domain, matrix.shape[0], extrapolate=curve.extrapolate)
 
-    def _evaluate(self, t):
+    def _evaluate(self, t: Any) -> Any:
         return self._curve._evaluate(t) @ self._m[:, :-1].T + self._c * self._m[:, -1]
 
-    def _derivative(self):
+    def _derivative(self) -> Any:
         return HomogeneousImage(self._curve.derivative(), self._m, 0.0)
 
 
@@ -656,7 +659,7 @@ class RationalCurve(Curve):
             return RationalCurve(homogeneous)
         return family._from_homogeneous_curve(homogeneous)
 
-    def __init__(self, homogeneous: Curve, order: int = 0):
+    def __init__(self, homogeneous: Curve, order: int = 0) -> None:
         if homogeneous.dim < 2:
             raise ValueError("homogeneous curve must have at least 2 coordinates "
                              "(point and weight)")
@@ -693,20 +696,20 @@ class RationalCurve(Curve):
             out.append(acc / w[0])
         return out
 
-    def _evaluate(self, t):
+    def _evaluate(self, t: Any) -> Any:
         if self._order == 0:
             return project(self._weights_at(t))
         return self._derivatives(t, self._order)[-1]
 
-    def _derivative(self):
+    def _derivative(self) -> Any:
         return RationalCurve(self._h, self._order + 1)
 
-    def _bezier_pieces(self):
+    def _bezier_pieces(self) -> Any:
         """The homogeneous curve's Bézier pieces, flagged rational (projected hulls)."""
         form = self._h._bezier_pieces() if self._order == 0 else None
         return None if form is None else form._replace(rational=True)
 
-    def weight(self, t) -> np.ndarray:
+    def weight(self, t: ArrayLike) -> np.ndarray:
         """The weight function w(t).
 
         Parameters

@@ -6,7 +6,10 @@ whose sum is misprinted from i = 1: it runs over j = 0..n, n + 1 points).
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
+from numpy.typing import ArrayLike
 
 from .. import _bernstein as bern
 from .._validate import (
@@ -56,7 +59,7 @@ class Bezier(Curve):
     True
     """
 
-    def __init__(self, control_points, *, extrapolate: bool = False):
+    def __init__(self, control_points: Any, *, extrapolate: bool = False) -> None:
         self._setup(as_points(control_points, "control_points"), extrapolate=extrapolate)
 
     def _setup(self, points: np.ndarray, *, extrapolate: bool = False) -> None:
@@ -75,21 +78,21 @@ class Bezier(Curve):
         """The polynomial degree n (one less than the number of control points)."""
         return self._points.shape[0] - 1
 
-    def _like(self, points) -> Bezier:
+    def _like(self, points: Any) -> Bezier:
         return type(self)._trusted(points, extrapolate=self.extrapolate)
 
     # -- evaluation ------------------------------------------------------------------
-    def _evaluate(self, t):
+    def _evaluate(self, t: Any) -> Any:
         return bern.evaluate(self._points, t)
 
-    def _derivative(self):
+    def _derivative(self) -> Any:
         """The hodograph: n (P_{j+1} - P_j), a Bézier curve of degree n - 1 (the zero
         curve is its own derivative)."""
         if self.degree == 0 and not np.any(self._points):
             return self
         return self._like(bern.hodograph(self._points))
 
-    def evaluate_exact(self, t) -> np.ndarray:
+    def evaluate_exact(self, t: ArrayLike) -> np.ndarray:
         """Q(t) by de Casteljau in exact rational arithmetic on the float inputs, rounded
         once: the reference that shows the float evaluation's error (slow, pure Python).
 
@@ -117,12 +120,12 @@ class Bezier(Curve):
         out = bern.exact_evaluate(self._points, arr)
         return out[0] if scalar else out
 
-    def _scalar_t(self, t, name="t") -> float:
+    def _scalar_t(self, t: Any, name: str = "t") -> float:
         t = as_real(t, name)
         check_in_domain(np.array([t]), self._domain, name, extrapolate=self.extrapolate)
         return t
 
-    def de_casteljau(self, t) -> list[np.ndarray]:
+    def de_casteljau(self, t: float) -> list[np.ndarray]:
         """Every level of de Casteljau's construction at t (repeated linear interpolation,
         P^r_j = (1-t) P^(r-1)_j + t P^(r-1)_(j+1); Farin §3.1).
 
@@ -151,7 +154,7 @@ class Bezier(Curve):
         return bern.de_casteljau_levels(self._points, self._scalar_t(t))
 
     # -- shape operations ----------------------------------------------------------
-    def split(self, t=0.5) -> tuple[Bezier, Bezier]:
+    def split(self, t: float = 0.5) -> tuple[Bezier, Bezier]:
         """The pieces on [0, t] and [t, 1], each reparametrized to [0, 1]: the two edges of the
         de Casteljau triangle at t (Farin §3.1).
 
@@ -212,11 +215,11 @@ class Bezier(Curve):
             p = bern.elevate(p)
         return self._like(p)
 
-    def _trim(self, t0, t1) -> Bezier:
+    def _trim(self, t0: Any, t1: Any) -> Bezier:
         """The blossom b(t0^(n-i), t1^i): two de Casteljau splits."""
         return self._like(bern.trim(self._points, t0, t1))
 
-    def _transform(self, matrix, affine) -> Bezier:
+    def _transform(self, matrix: Any, affine: bool) -> Bezier:
         """The Bézier curve of the mapped control points (exact for affine maps only: a
         projective map of the control points is not the map of the curve)."""
         return self._like(projective_map(self._points, matrix))
@@ -260,7 +263,7 @@ class Bezier(Curve):
         return np.array([pts.min(axis=0), pts.max(axis=0)])
 
     # -- planar queries --------------------------------------------------------------
-    def _require_2d(self, what):
+    def _require_2d(self, what: Any) -> None:
         if self._dim != 2:
             raise ValueError(f"{what} needs a planar curve (dim 2), this one has dim {self._dim}")
 
@@ -297,7 +300,7 @@ class Bezier(Curve):
         keep = [_changes_sign(cross, x) for x in r]
         return r[np.array(keep, dtype=bool)] if r.size else r
 
-    def intersect_line(self, p, d) -> np.ndarray:
+    def intersect_line(self, p: ArrayLike, d: ArrayLike) -> np.ndarray:
         """Sorted parameters t in [0, 1] where Q(t) lies on the line p + u·d.
 
         d × (Q(t) - p) = 0 is a scalar Bernstein polynomial whose coefficients are
@@ -354,7 +357,8 @@ class Bezier(Curve):
         return [self._like(self._points)]
 
     @classmethod
-    def from_hermite(cls, p0, p1, v0, v1, *, extrapolate: bool = False) -> Bezier:
+    def from_hermite(cls, p0: ArrayLike, p1: ArrayLike, v0: ArrayLike, v1: ArrayLike, *,
+                     extrapolate: bool = False) -> Bezier:
         """The cubic with Q(0) = p0, Q(1) = p1, Q'(0) = v0, Q'(1) = v1: P = C·[p0, p1, v0, v1],
         C = M_B^-1 M_H (`splinelab.basis.conversion`), i.e. P1 = p0 + v0/3, P2 = p1 - v1/3.
 

@@ -10,8 +10,10 @@ independent method.
 from __future__ import annotations
 
 from math import factorial
+from typing import Any, Literal
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from .._validate import (
     as_int,
@@ -27,7 +29,7 @@ from .homogeneous import map_homogeneous, projective_map
 from .power import PolynomialSpline
 
 
-def _split_parameter(curve: Curve, t) -> float:
+def _split_parameter(curve: Curve, t: Any) -> float:
     """The split parameter of ``curve.split(t)``: t strictly inside the domain (default
     its midpoint)."""
     lo, hi = curve.domain
@@ -37,7 +39,7 @@ def _split_parameter(curve: Curve, t) -> float:
     return x
 
 
-def de_boor(knots, control_points, degree, t, span=None):
+def de_boor(knots: Any, control_points: Any, degree: int, t: Any, span: Any = None) -> Any:
     """de Boor's algorithm, vectorized over t: repeated affine corner cutting in each span.
 
     d_j^r = (1 - a) d_{j-1}^{r-1} + a d_j^{r-1}, a = (t - u_{j+k-p}) / (u_{j+1+k-r} - u_{j+k-p});
@@ -115,7 +117,8 @@ class BSpline(Curve):
     2
     """
 
-    def __init__(self, knots, control_points, degree, *, extrapolate: bool = False):
+    def __init__(self, knots: Any, control_points: Any, degree: int, *,
+                 extrapolate: bool = False) -> None:
         p = as_int(degree, "degree", minimum=0)
         cp = as_points(control_points, "control_points")
         if cp.shape[0] < p + 1:
@@ -142,7 +145,7 @@ class BSpline(Curve):
         n = control_points.shape[0]
         Curve.__init__(self, (knots[degree], knots[n]), control_points.shape[1],
                        extrapolate=extrapolate)
-        self._power: PolynomialSpline | None | bool = None
+        self._power: PolynomialSpline | None | Literal[False] = None
 
     # -- defining data ------------------------------------------------------------
     @property
@@ -167,7 +170,7 @@ class BSpline(Curve):
 
     # -- constructors -------------------------------------------------------------
     @classmethod
-    def uniform(cls, points, degree=3, *, extrapolate: bool = False):
+    def uniform(cls, points: ArrayLike, degree: int = 3, *, extrapolate: bool = False) -> Any:
         """Uniform knots 0, 1, ..., n_ctrl + degree; domain [degree, n_ctrl].
 
         Parameters
@@ -200,7 +203,7 @@ class BSpline(Curve):
         return cls(np.arange(cp.shape[0] + p + 1, dtype=float), cp, p, extrapolate=extrapolate)
 
     @classmethod
-    def clamped(cls, points, degree=3, *, extrapolate: bool = False):
+    def clamped(cls, points: ArrayLike, degree: int = 3, *, extrapolate: bool = False) -> Any:
         """Open uniform knots on [0, 1]: degree + 1 equal end knots, equally spaced interior
         knots; the curve starts at the first control point and ends at the last.
 
@@ -236,7 +239,7 @@ class BSpline(Curve):
         return cls(knots, cp, p, extrapolate=extrapolate)
 
     @classmethod
-    def periodic(cls, points, degree=3, *, extrapolate: bool = False):
+    def periodic(cls, points: ArrayLike, degree: int = 3, *, extrapolate: bool = False) -> Any:
         """Closed uniform B-spline: the first ``degree`` points are repeated at the end.
 
         Domain [degree, degree + n_points]; the curve is C^(degree-1) everywhere, also where
@@ -277,7 +280,7 @@ class BSpline(Curve):
                    extrapolate=extrapolate)
 
     # -- evaluation ---------------------------------------------------------------
-    def basis(self, t) -> np.ndarray:
+    def basis(self, t: ArrayLike) -> np.ndarray:
         """Basis values N_{i,degree}(t) (Cox–de Boor, `splinelab.basis.bspline_basis`).
 
         Parameters
@@ -297,7 +300,7 @@ class BSpline(Curve):
         """
         return bspline_basis(self._knots, self._degree, t, extrapolate=self.extrapolate)
 
-    def de_boor(self, t):
+    def de_boor(self, t: ArrayLike) -> np.ndarray:
         """Evaluate by de Boor's algorithm (The NURBS Book A3.1; independent of the power-form
         fast path that ``curve(t)`` uses).
 
@@ -367,7 +370,7 @@ class BSpline(Curve):
         breaks = np.append(starts, kv[self.n_ctrl])
         return PolynomialSpline(coeffs, breaks, extrapolate=self.extrapolate)
 
-    def _evaluate(self, t):
+    def _evaluate(self, t: Any) -> Any:
         if self._power is None:
             try:
                 self._power = self._build_power()
@@ -378,7 +381,7 @@ class BSpline(Curve):
             return de_boor(self._knots, self._control_points, self._degree, t)
         return self._power._evaluate(t)
 
-    def _derivative(self):
+    def _derivative(self) -> Any:
         """Q' is a B-spline of degree p - 1 on knots[1:-1] with control points
         p (P_{i+1} - P_i) / (u_{i+p+1} - u_{i+1}) (The NURBS Book eq. 3.8); 0/0 := 0."""
         p, kv, cp = self._degree, self._knots, self._control_points
@@ -395,7 +398,7 @@ class BSpline(Curve):
         return BSpline._trusted(kv[1:-1], d, p - 1, extrapolate=self.extrapolate)
 
     # -- knots ----------------------------------------------------------------------
-    def multiplicity(self, t) -> int:
+    def multiplicity(self, t: float) -> int:
         """How many times the value t occurs in the knot vector.
 
         Parameters
@@ -415,7 +418,7 @@ class BSpline(Curve):
         x = as_real(t, "t")
         return int(np.count_nonzero(self._knots == x))
 
-    def continuity_at(self, t) -> float:
+    def continuity_at(self, t: float) -> float:
         """Parametric continuity at t: C^(degree - m) at a knot of multiplicity m, infinite
         between knots (a negative value means the curve may break there).
 
@@ -437,7 +440,7 @@ class BSpline(Curve):
         m = self.multiplicity(t)
         return float(self._degree - m) if m else np.inf
 
-    def insert_knot(self, t, times: int = 1) -> BSpline:
+    def insert_knot(self, t: float, times: int = 1) -> BSpline:
         """Boehm's knot insertion: the same curve with t added ``times`` times.
 
         Q_i = (1 - a_i) P_{i-1} + a_i P_i with a_i = (t - u_i) / (u_{i+p} - u_i) for
@@ -486,7 +489,7 @@ class BSpline(Curve):
         kv, cp = _insert(self._knots, self._control_points, p, x, times)
         return BSpline._trusted(kv, cp, p, extrapolate=self.extrapolate)
 
-    def _trimmed_data(self, t0, t1):
+    def _trimmed_data(self, t0: Any, t1: Any) -> Any:
         """(knots, control points) of the curve over [t0, t1] mapped to [0, 1], clamped.
 
         After Boehm insertion t0 and t1 occur p times (Piegl–Tiller A5.1), the basis
@@ -505,7 +508,7 @@ class BSpline(Curve):
         knots[: p + 1], knots[-(p + 1):] = t0, t1
         return (knots - t0) / (t1 - t0), cp[first - p: last + 1]
 
-    def _trim(self, t0, t1) -> Curve:
+    def _trim(self, t0: Any, t1: Any) -> Curve:
         """Inside the domain a clamped BSpline on [0, 1] (knot insertion); outside it
         (extrapolating) the generic wrapper."""
         if not (self._domain[0] <= t0 and t1 <= self._domain[1]):
@@ -517,7 +520,7 @@ class BSpline(Curve):
         knots, cp = self._trimmed_data(t0, t1)
         return BSpline._trusted(knots, np.array(cp), self._degree, extrapolate=self.extrapolate)
 
-    def _transform(self, matrix, affine) -> Curve:
+    def _transform(self, matrix: Any, affine: bool) -> Curve:
         """Affine: the BSpline of the mapped control points. Projective: the NURBS with
         homogeneous control points M·(P, 1), exact."""
         if affine:
@@ -528,7 +531,7 @@ class BSpline(Curve):
         return RationalCurve.of(BSpline._trusted(self._knots, hom, self._degree,
                                                  extrapolate=self.extrapolate))
 
-    def split(self, t=None) -> tuple[BSpline, BSpline]:
+    def split(self, t: float | None = None) -> tuple[BSpline, BSpline]:
         """The pieces over [a, t] and [t, b] of the domain [a, b], each a clamped B-spline
         reparametrized to [0, 1] (knot insertion, as `splinelab.ops.trim`), like
         `Bezier.split`.

@@ -10,6 +10,8 @@ i.e. the geometry-matrix form T·M_card·[P[i-1], P[i], P[i+1], P[i+2]] (Foley�
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
 
 from .._validate import as_points, as_real
@@ -59,7 +61,7 @@ def chord_gaps(points: np.ndarray, parametrization: str) -> np.ndarray:
     return chords**alpha
 
 
-def catmull_rom_tangents(points: np.ndarray, parametrization: str):
+def catmull_rom_tangents(points: np.ndarray, parametrization: str) -> Any:
     """Per-segment end tangents (start, end) on a unit local parameter, shape (n-3, dim) each.
 
     With knot gaps d_j = |P_{j+1} - P_j|^alpha the tangent at P1 of the segment P1 -> P2 is
@@ -68,7 +70,10 @@ def catmull_rom_tangents(points: np.ndarray, parametrization: str):
     gaps = chord_gaps(points, parametrization)
     d0, d1, d2 = gaps[:-2], gaps[1:-1], gaps[2:]
     p0, p1, p2, p3 = points[:-3], points[1:-2], points[2:-1], points[3:]
-    c = lambda x: x[:, None]  # noqa: E731
+
+    def c(x: np.ndarray) -> np.ndarray:
+        return x[:, None]
+
     m1 = c(d1) * ((p1 - p0) / c(d0) - (p2 - p0) / c(d0 + d1)) + (p2 - p1)
     m2 = (p2 - p1) + c(d1) * ((p3 - p2) / c(d2) - (p3 - p1) / c(d1 + d2))
     return m1, m2
@@ -104,8 +109,8 @@ class CatmullRom(PolynomialSpline):
     ((0.0, 1.0), [1.0, 1.0], [2.0, 0.0])
     """
 
-    def __init__(self, points, tension=0.5, *, parametrization="uniform",
-                 extrapolate: bool = False):
+    def __init__(self, points: Any, tension: Any = 0.5, *, parametrization: Any = "uniform",
+                 extrapolate: bool = False) -> None:
         pts = as_points(points, "points", min_points=4)
         s = as_real(tension, "tension")
         m1, m2 = catmull_rom_tangents(pts, parametrization)

@@ -7,11 +7,12 @@ as control points, so the polygons converge to that B-spline (Riesenfeld 1975).
 from __future__ import annotations
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from .._validate import as_int, as_points, check_output_size
 
 
-def chaikin(points, iterations: int = 1, *, closed: bool = False) -> np.ndarray:
+def chaikin(points: ArrayLike, iterations: int = 1, *, closed: bool = False) -> np.ndarray:
     """Corner-cut a polyline ``iterations`` times: Q_2i = 3/4 P_i + 1/4 P_{i+1},
     Q_2i+1 = 1/4 P_i + 3/4 P_{i+1}. Open polylines keep no end points (the quadratic
     B-spline's domain ends at the first and last edge midpoints).

@@ -8,6 +8,8 @@ coefficients C_i = M_H·G_i of all segments are computed at once and handed to
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
 
 from .. import basis
@@ -70,7 +72,8 @@ class HermiteSpline(PolynomialSpline):
     ([1.0, 1.0], [1.0, 0.0])
     """
 
-    def __init__(self, points, tangents, *, closed: bool = False, extrapolate: bool = False):
+    def __init__(self, points: Any, tangents: Any, *, closed: bool = False,
+                 extrapolate: bool = False) -> None:
         pts = as_points(points, "points", min_points=2)
         tan = as_points(tangents, "tangents", dim=pts.shape[1])
         if tan.shape != pts.shape:
@@ -117,7 +120,7 @@ class Hermite(HermiteSpline):
     ([0.5, 0.25], [1.0, -1.0])
     """
 
-    def __init__(self, p0, p1, v0, v1, *, extrapolate: bool = False):
+    def __init__(self, p0: Any, p1: Any, v0: Any, v1: Any, *, extrapolate: bool = False) -> None:
         a = as_point(p0, "p0")
         dim = a.shape[0]
         named = ((p1, "p1"), (v0, "v0"), (v1, "v1"))
@@ -188,8 +191,8 @@ class CubicSpline(HermiteSpline):
     True
     """
 
-    def __init__(self, points, bc: str = "natural", end_tangents=None, *,
-                 extrapolate: bool = False):
+    def __init__(self, points: Any, bc: str = "natural", end_tangents: Any = None, *,
+                 extrapolate: bool = False) -> None:
         if not isinstance(bc, str) or bc not in _BC:
             raise ValueError(f"bc must be one of {_BC}, got {bc!r}")
         pts = as_points(points, "points", min_points=3 if bc == "closed" else 2)
@@ -225,7 +228,7 @@ class CubicSpline(HermiteSpline):
         return self._bc
 
     @property
-    def end_tangents(self):
+    def end_tangents(self) -> Any:
         """The given end tangents (2, dim) for bc="clamped", else None."""
         return self._end_tangents
 
@@ -235,7 +238,7 @@ class CubicSpline(HermiteSpline):
         return self._bc == "closed"
 
 
-def _c2_rows(n: int):
+def _c2_rows(n: int) -> Any:
     """Interior rows of the C2 system.
 
     Derivation: with Q_i(s) = T·M_H·[P_i, P_i+1, R_i, R_i+1], differentiating twice gives
@@ -247,7 +250,7 @@ def _c2_rows(n: int):
     return np.ones(n), np.full(n, 4.0), np.ones(n)
 
 
-def _solve_tangents(pts: np.ndarray, bc: str, ends) -> np.ndarray:
+def _solve_tangents(pts: np.ndarray, bc: str, ends: Any) -> np.ndarray:
     n = pts.shape[0]
     lower, diag, upper = _c2_rows(n)
     if bc == "closed":

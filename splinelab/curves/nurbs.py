@@ -7,7 +7,10 @@ middle control point where the end tangents meet (The NURBS Book, section 7.5).
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
+from numpy.typing import ArrayLike
 
 from .._validate import as_int, as_point, as_real
 from .base import RationalCurve
@@ -43,7 +46,8 @@ class NURBS(RationalCurve, polynomial=BSpline):
 
     _h: BSpline
 
-    def __init__(self, knots, control_points, weights, degree, *, extrapolate: bool = False):
+    def __init__(self, knots: Any, control_points: Any, weights: Any, degree: int, *,
+                 extrapolate: bool = False) -> None:
         p = as_int(degree, "degree", minimum=0)
         cp, w, hp = as_homogeneous_points(control_points, weights)
         super().__init__(BSpline(knots, hp, p, extrapolate=extrapolate))
@@ -82,7 +86,7 @@ class NURBS(RationalCurve, polynomial=BSpline):
         """The number of control points."""
         return self._control_points.shape[0]
 
-    def multiplicity(self, t) -> int:
+    def multiplicity(self, t: float) -> int:
         """How many times the value t occurs in the knot vector (`BSpline.multiplicity`).
 
         Parameters
@@ -101,7 +105,7 @@ class NURBS(RationalCurve, polynomial=BSpline):
         """
         return self._h.multiplicity(t)
 
-    def continuity_at(self, t) -> float:
+    def continuity_at(self, t: float) -> float:
         """Parametric continuity at t: C^(degree - m) at a knot of multiplicity m, infinite
         between knots (positive weights keep the B-spline's; The NURBS Book §4.2).
 
@@ -121,7 +125,7 @@ class NURBS(RationalCurve, polynomial=BSpline):
         """
         return self._h.continuity_at(t)
 
-    def de_boor(self, t):
+    def de_boor(self, t: ArrayLike) -> np.ndarray:
         """Evaluate by de Boor's algorithm on the homogeneous control points (w P, w), then
         project (The NURBS Book A4.1), independent of the power-form fast path.
 
@@ -150,7 +154,7 @@ class NURBS(RationalCurve, polynomial=BSpline):
         out = project(de_boor(h.knots, h.control_points, h.degree, arr))
         return out[0] if scalar else out
 
-    def split(self, t=None) -> tuple[NURBS, NURBS]:
+    def split(self, t: float | None = None) -> tuple[NURBS, NURBS]:
         """The pieces over [a, t] and [t, b], each a clamped NURBS on [0, 1] (knot
         insertion on the homogeneous control points), like `BSpline.split`.
 
@@ -178,7 +182,7 @@ class NURBS(RationalCurve, polynomial=BSpline):
         """
         return self._split_homogeneous(t)
 
-    def basis(self, t) -> np.ndarray:
+    def basis(self, t: ArrayLike) -> np.ndarray:
         """Rational basis R_i(t) = N_i(t) w_i / sum_j N_j(t) w_j (The NURBS Book eq. 4.3).
 
         Parameters
@@ -200,7 +204,7 @@ class NURBS(RationalCurve, polynomial=BSpline):
         n = self._h.basis(t) * self._weights
         return n / n.sum(axis=1, keepdims=True)
 
-    def insert_knot(self, t, times: int = 1) -> NURBS:
+    def insert_knot(self, t: float, times: int = 1) -> NURBS:
         """Knot insertion on the homogeneous control points (the curve is unchanged).
 
         Parameters
@@ -246,21 +250,22 @@ class NURBS(RationalCurve, polynomial=BSpline):
         """
         return self._projected_bezier()
 
-    def _transform(self, matrix, affine) -> NURBS:
+    def _transform(self, matrix: Any, affine: bool) -> NURBS:
         """Exact for projective maps: M acts on the homogeneous control points; the new
         weights are their last coordinates (rational curves are projectively invariant)."""
         hp = map_homogeneous(self._h.control_points, matrix)
         return self._like(BSpline._trusted(self.knots, hp, self.degree,
                                            extrapolate=self.extrapolate))
 
-    def _trim(self, t0, t1):
+    def _trim(self, t0: Any, t1: Any) -> Any:
         if not (self._domain[0] <= t0 and t1 <= self._domain[1]):
             return super()._trim(t0, t1)
         return self._like(self._h._clamped_piece(t0, t1))
 
     # -- exact conics ---------------------------------------------------------------
     @classmethod
-    def arc(cls, center, radius, start=0.0, end=2 * np.pi, *, extrapolate: bool = False):
+    def arc(cls, center: ArrayLike, radius: float, start: float = 0.0, end: float = 2 * np.pi, *,
+            extrapolate: bool = False) -> Any:
         """Exact circular arc from angle ``start`` to ``end`` (radians), in 2D.
 
         Split into n <= 90-degree pieces, each a rational quadratic with middle weight
@@ -315,7 +320,7 @@ class NURBS(RationalCurve, polynomial=BSpline):
         return cls(knots, pts, weights, 2, extrapolate=extrapolate)
 
     @classmethod
-    def circle(cls, center, radius, *, extrapolate: bool = False):
+    def circle(cls, center: ArrayLike, radius: float, *, extrapolate: bool = False) -> Any:
         """The exact full circle: four quarter arcs, nine control points, weights 1 and √2/2.
 
         Parameters
@@ -344,7 +349,8 @@ class NURBS(RationalCurve, polynomial=BSpline):
         return cls.arc(center, radius, 0.0, 2 * np.pi, extrapolate=extrapolate)
 
     @classmethod
-    def conic_arc(cls, p0, p1, p2, weight, *, extrapolate: bool = False):
+    def conic_arc(cls, p0: ArrayLike, p1: ArrayLike, p2: ArrayLike, weight: float, *,
+                  extrapolate: bool = False) -> Any:
         """One rational quadratic: an ellipse arc (w < 1), parabola (w = 1) or hyperbola (w > 1).
 
         p0 and p2 are the ends, p1 the intersection of the end tangents (The NURBS Book §7.3).
@@ -379,7 +385,8 @@ class NURBS(RationalCurve, polynomial=BSpline):
                    extrapolate=extrapolate)
 
     @classmethod
-    def ellipse(cls, center, a, b, rotation=0.0, *, extrapolate: bool = False):
+    def ellipse(cls, center: ArrayLike, a: float, b: float, rotation: float = 0.0, *,
+                extrapolate: bool = False) -> Any:
         """Exact ellipse with semi-axes a, b: the circle's control net scaled and rotated (affine
         maps keep the weights).
 

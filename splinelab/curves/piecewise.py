@@ -8,7 +8,10 @@ unchanged: the derivative of the joined curve is the joined derivatives.
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
+from numpy.typing import ArrayLike
 
 from .base import Curve, check_curve
 
@@ -45,7 +48,7 @@ class PiecewiseCurve(Curve):
     ((0.0, 2.0), [1.0, 0.5])
     """
 
-    def __init__(self, segments, *, extrapolate: bool = False):
+    def __init__(self, segments: Any, *, extrapolate: bool = False) -> None:
         if isinstance(segments, Curve) or isinstance(segments, (str, bytes)):
             raise TypeError("segments must be a sequence of Curve objects, not a single curve")
         try:
@@ -73,7 +76,7 @@ class PiecewiseCurve(Curve):
         super().__init__((breaks[0], breaks[-1]), dim, extrapolate=extrapolate)
 
     @property
-    def segments(self) -> tuple:
+    def segments(self) -> tuple[Any, ...]:
         """The joined curves, in order."""
         return self._segments
 
@@ -87,7 +90,7 @@ class PiecewiseCurve(Curve):
         """The number of joined curves."""
         return len(self._segments)
 
-    def segment_index(self, t) -> np.ndarray:
+    def segment_index(self, t: ArrayLike) -> np.ndarray:
         """Index of the segment holding each global parameter (junctions go to the later one).
 
         Parameters
@@ -108,7 +111,7 @@ class PiecewiseCurve(Curve):
         idx = np.searchsorted(self._breaks, np.asarray(t, dtype=float), side="right") - 1
         return np.clip(idx, 0, len(self._segments) - 1)
 
-    def local_parameter(self, t):
+    def local_parameter(self, t: ArrayLike) -> tuple[Any, ...]:
         """(segment index, local parameter) for each global parameter.
 
         Parameters
@@ -131,7 +134,7 @@ class PiecewiseCurve(Curve):
         idx = self.segment_index(t)
         return idx, self._starts[idx] + (t - self._breaks[idx])
 
-    def _evaluate(self, t):
+    def _evaluate(self, t: Any) -> Any:
         idx, local = self.local_parameter(t)
         out = np.empty((t.size, self._dim))
         order = np.argsort(idx, kind="stable")  # group the parameters by segment
@@ -148,7 +151,7 @@ class PiecewiseCurve(Curve):
                 out[sel] = seg._evaluate(u)
         return out
 
-    def _derivative(self):
+    def _derivative(self) -> Any:
         segments = [s.derivative() for s in self._segments]
         if all(d is s for d, s in zip(segments, self._segments)):
             return self  # every segment is the zero curve

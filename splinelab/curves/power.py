@@ -9,6 +9,8 @@ C_i = M·G_i, so evaluation and differentiation are written once, here.
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
 
 from .. import _bernstein as bern
@@ -77,7 +79,7 @@ class PolynomialSpline(Curve):
     [0.5, 1.0]
     """
 
-    def __init__(self, coefficients, breaks=None, *, extrapolate: bool = False):
+    def __init__(self, coefficients: Any, breaks: Any = None, *, extrapolate: bool = False) -> None:
         try:
             coeffs = np.array(coefficients, dtype=float)
         except (TypeError, ValueError) as exc:
@@ -151,20 +153,20 @@ class PolynomialSpline(Curve):
         """
         return self._locator.locate(np.asarray(t, dtype=float))
 
-    def _evaluate(self, t):
+    def _evaluate(self, t: Any) -> Any:
         if self.n_segments == 1:
             return _horner(self._coefficients[0], t - self._breaks[0])
         idx = self._locator.locate(t)
         return _horner_gather(self._rows, idx, t - self._breaks[idx])
 
-    def _derivative(self):
+    def _derivative(self) -> Any:
         if self.degree == 0 and not np.any(self._coefficients):
             return self  # the zero curve is its own derivative
         return PolynomialSpline._trusted(differentiate(self._coefficients), self._breaks,
                                          extrapolate=self.extrapolate)
 
 
-    def _trim(self, t0, t1) -> PolynomialSpline:
+    def _trim(self, t0: Any, t1: Any) -> PolynomialSpline:
         """Binomial re-expansion of every covered segment on the mapped breaks."""
         brk = self._breaks
         delta = t1 - t0
@@ -219,7 +221,7 @@ class PolynomialSpline(Curve):
     def _bezier_pieces(self) -> Pieces:
         return Pieces(self.bezier_control_points(), self._breaks, False)
 
-    def _affine_coefficients(self, matrix, affine):
+    def _affine_coefficients(self, matrix: Any, affine: bool) -> Any:
         if not affine:
             raise ValueError("a projective matrix does not map a polynomial curve to a "
                              "polynomial curve; use transform_samples or a rational curve")
@@ -227,7 +229,7 @@ class PolynomialSpline(Curve):
         c[:, -1] += matrix[:-1, -1]  # b acts on the constant term only (the power basis
         return c                     # does not sum to one)
 
-    def _transform(self, matrix, affine) -> PolynomialSpline:
+    def _transform(self, matrix: Any, affine: bool) -> PolynomialSpline:
         """Affine maps only: A on every coefficient, b on the constant term."""
         return PolynomialSpline._trusted(self._affine_coefficients(matrix, affine),
                                          self._breaks, extrapolate=self.extrapolate)
@@ -254,7 +256,7 @@ class PowerCurve(PolynomialSpline):
     ([0.25, 0.5], 2)
     """
 
-    def __init__(self, coefficients, *, extrapolate: bool = False):
+    def __init__(self, coefficients: Any, *, extrapolate: bool = False) -> None:
         c = as_points(coefficients, "coefficients")
         super().__init__(c[None], extrapolate=extrapolate)
 
@@ -293,15 +295,15 @@ class PowerCurve(PolynomialSpline):
         ext = b.extrapolate if extrapolate is None else as_flag(extrapolate)
         return cls._trusted(bern.to_power(b.control_points)[None], None, extrapolate=ext)
 
-    def _trim(self, t0, t1) -> PowerCurve:
+    def _trim(self, t0: Any, t1: Any) -> PowerCurve:
         return PowerCurve._trusted(reexpand(self._coefficients[0], t0, t1 - t0)[None], None,
                                    extrapolate=self.extrapolate)
 
-    def _transform(self, matrix, affine) -> PowerCurve:
+    def _transform(self, matrix: Any, affine: bool) -> PowerCurve:
         return PowerCurve._trusted(self._affine_coefficients(matrix, affine), None,
                                    extrapolate=self.extrapolate)
 
-    def _derivative(self):
+    def _derivative(self) -> Any:
         if self.degree == 0 and not np.any(self._coefficients):
             return self  # the zero curve is its own derivative
         return PowerCurve._trusted(differentiate(self._coefficients), None,

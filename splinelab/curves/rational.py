@@ -8,7 +8,10 @@ NURBS in `splinelab.curves.homogeneous`.
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
+from numpy.typing import ArrayLike
 
 from .. import _bernstein as bern
 from .._validate import as_points
@@ -42,12 +45,13 @@ class RationalBezier(RationalCurve, polynomial=Bezier):
 
     _h: Bezier
 
-    def __init__(self, control_points, weights, *, extrapolate: bool = False):
+    def __init__(self, control_points: Any, weights: Any, *, extrapolate: bool = False) -> None:
         self._points, self._weights, hp = as_homogeneous_points(control_points, weights)
         super().__init__(Bezier(hp, extrapolate=extrapolate))
 
     @classmethod
-    def from_homogeneous(cls, homogeneous, *, extrapolate: bool = False) -> RationalBezier:
+    def from_homogeneous(cls, homogeneous: ArrayLike, *,
+                         extrapolate: bool = False) -> RationalBezier:
         """Build from homogeneous control points (w P, w).
 
         Parameters
@@ -99,7 +103,7 @@ class RationalBezier(RationalCurve, polynomial=Bezier):
         curve._points, curve._weights = points, weights
         return curve
 
-    def split(self, t=0.5):
+    def split(self, t: float = 0.5) -> tuple[Any, ...]:
         """Pieces on [0, t] and [t, 1] (split the homogeneous curve, then project).
 
         Parameters
@@ -152,11 +156,11 @@ class RationalBezier(RationalCurve, polynomial=Bezier):
         """
         return self._like(self._h.elevate(times))
 
-    def _trim(self, t0, t1) -> RationalBezier:
+    def _trim(self, t0: Any, t1: Any) -> RationalBezier:
         return self._like(Bezier._trusted(bern.trim(self._h.control_points, t0, t1),
                                             extrapolate=self.extrapolate))
 
-    def _transform(self, matrix, affine) -> RationalBezier:
+    def _transform(self, matrix: Any, affine: bool) -> RationalBezier:
         """Exact for projective maps too: M acts on the homogeneous control points."""
         return self._like(Bezier._trusted(map_homogeneous(self._h.control_points, matrix),
                                             extrapolate=self.extrapolate))
@@ -193,7 +197,7 @@ class RationalBezier(RationalCurve, polynomial=Bezier):
         """
         return self._projected_bezier()
 
-    def de_casteljau(self, t):
+    def de_casteljau(self, t: float) -> list[Any]:
         """Homogeneous de Casteljau levels at t, each projected to dim coordinates.
 
         Parameters

@@ -8,13 +8,15 @@ and which edges and vertices lie on the boundary (an edge on exactly one face). 
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
 
 from ._faces import INDEX, corner_faces, prev_corner
 from .core import Mesh
 
 
-def _csr_by(keys: np.ndarray, values: np.ndarray, n: int):
+def _csr_by(keys: np.ndarray, values: np.ndarray, n: int) -> Any:
     """CSR (offsets (n+1,), values grouped by key, in their original order within a key)."""
     order = np.argsort(keys, kind="stable")
     offsets = np.zeros(n + 1, dtype=INDEX)
@@ -22,7 +24,7 @@ def _csr_by(keys: np.ndarray, values: np.ndarray, n: int):
     return offsets, values[order]
 
 
-def edge_corners(corner_edge: np.ndarray, n_edges: int):
+def edge_corners(corner_edge: np.ndarray, n_edges: int) -> Any:
     """(first, last) corner on each edge, by a minimum / maximum scatter (no sort); on an
     edge of two faces they are its two corners in face order."""
     c = np.arange(len(corner_edge), dtype=corner_edge.dtype)
@@ -44,7 +46,7 @@ class Adjacency:
     (CSR, in edge order).
     """
 
-    def __init__(self, mesh: Mesh):
+    def __init__(self, mesh: Mesh) -> None:
         self.mesh = mesh
         table = mesh.edge_table
         edges = table.edges
@@ -79,7 +81,7 @@ class Adjacency:
     def vertex_face_list(self) -> np.ndarray:
         return self._vf()[1]
 
-    def _vf(self):
+    def _vf(self) -> Any:
         if self._vertex_faces is None:
             self._vertex_faces = _csr_by(self.mesh.face_indices, self.corner_face,
                                          self.mesh.n_vertices)
@@ -93,7 +95,7 @@ class Adjacency:
     def neighbour_list(self) -> np.ndarray:
         return self._nb()[1]
 
-    def _nb(self):
+    def _nb(self) -> Any:
         if self._neighbours is None:
             edges = self.mesh.edges
             self._neighbours = _csr_by(edges.reshape(-1), edges[:, ::-1].reshape(-1),
@@ -161,7 +163,7 @@ def face_centroids(mesh: Mesh) -> np.ndarray:
     return out / sizes[:, None]
 
 
-def corners(mesh: Mesh):
+def corners(mesh: Mesh) -> Any:
     """Flattened face corners: (vertex, face, previous vertex, next vertex) index arrays."""
     off, idx = mesh.face_offsets, mesh.face_indices
     return (idx, corner_faces(off), idx[prev_corner(off)], idx[mesh.edge_table.next])
@@ -186,7 +188,7 @@ def twin_corners(mesh: Mesh, adj: Adjacency, *, check: bool = True) -> np.ndarra
     return twin
 
 
-def corner_fans(mesh: Mesh, adj: Adjacency, twin: np.ndarray, *, start: str = "first"):
+def corner_fans(mesh: Mesh, adj: Adjacency, twin: np.ndarray, *, start: str = "first") -> Any:
     """The corners around every used vertex in counter-clockwise order seen from outside.
 
     From corner c of face (..., u, v, w, ...) the next corner at v is in the face holding
@@ -235,7 +237,7 @@ def corner_fans(mesh: Mesh, adj: Adjacency, twin: np.ndarray, *, start: str = "f
     return used, ring_off, ring, is_open, bad
 
 
-def vertex_rings(mesh: Mesh, adj: Adjacency):
+def vertex_rings(mesh: Mesh, adj: Adjacency) -> Any:
     """The corner rings of the interior vertices, counter-clockwise seen from outside, each
     starting at the vertex's first corner in face order (`corner_fans`): CSR (vertices,
     offsets, corners). ValueError for an inconsistent orientation or a non-manifold vertex."""

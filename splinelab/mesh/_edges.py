@@ -29,7 +29,7 @@ class EdgeTable:
 
     __slots__ = ("edges", "corner_edge", "forward", "_offsets", "_ids")
 
-    def __init__(self, offsets: np.ndarray, indices: np.ndarray, n_vertices: int):
+    def __init__(self, offsets: np.ndarray, indices: np.ndarray, n_vertices: int) -> None:
         small = len(indices) < 2**31 - 1          # corner and edge ids fit in int32
         ids = np.int32 if small else INDEX
         nxt = next_corner(offsets, ids)

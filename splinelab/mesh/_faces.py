@@ -10,6 +10,8 @@ vertex (sorted within each face, neighbours compared).
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
 
 INDEX = np.int64
@@ -20,7 +22,7 @@ def _readonly(a: np.ndarray) -> np.ndarray:
     return a
 
 
-def _integer_array(arr: np.ndarray, name: str, where) -> np.ndarray:
+def _integer_array(arr: np.ndarray, name: str, where: Any) -> np.ndarray:
     """``arr`` as int64, TypeError naming the face (``where(k)``) of a non-integer entry."""
     if arr.dtype.kind in "iub":
         return arr.astype(INDEX, copy=False)
@@ -34,7 +36,7 @@ def _integer_array(arr: np.ndarray, name: str, where) -> np.ndarray:
     return arr.astype(INDEX)
 
 
-def _dense(items, name: str):
+def _dense(items: Any, name: str) -> Any:
     """A rectangular numeric (F, k) array of ``items`` or None (ragged or not numeric)."""
     if isinstance(items, np.ndarray):
         arr = items
@@ -48,7 +50,7 @@ def _dense(items, name: str):
     return _integer_array(arr, name, lambda k: k)
 
 
-def _ragged(items, name: str):
+def _ragged(items: Any, name: str) -> Any:
     """CSR of a ragged sequence, face by face (the slow path for mixed-size input)."""
     sizes, flat = [], []
     for f, face in enumerate(items):
@@ -118,7 +120,7 @@ def check_csr(offsets: np.ndarray, indices: np.ndarray, n_vertices: int, name: s
         raise ValueError(f"{name}[{f}] repeats a vertex: {face}")
 
 
-def as_face_arrays(faces, n_vertices: int, name: str = "faces"):
+def as_face_arrays(faces: Any, n_vertices: int, name: str = "faces") -> Any:
     """(offsets (F+1,), indices (C,), dense (F, k) or None), validated and read-only.
 
     ``faces`` is an (F, k) integer array, or a sequence of index sequences (ragged allowed).
@@ -156,7 +158,7 @@ def as_face_arrays(faces, n_vertices: int, name: str = "faces"):
     return finish(offsets, indices)
 
 
-def finish(offsets: np.ndarray, indices: np.ndarray):
+def finish(offsets: np.ndarray, indices: np.ndarray) -> Any:
     """Read-only (offsets, indices, dense view or None) of already valid CSR arrays."""
     offsets = _readonly(np.asarray(offsets, dtype=INDEX))
     indices = _readonly(np.asarray(indices, dtype=INDEX))
@@ -167,7 +169,7 @@ def finish(offsets: np.ndarray, indices: np.ndarray):
     return offsets, indices, dense
 
 
-def as_tuples(offsets: np.ndarray, indices: np.ndarray, dense) -> tuple:
+def as_tuples(offsets: np.ndarray, indices: np.ndarray, dense: Any) -> tuple[Any, ...]:
     """The faces as a tuple of int tuples (the compatibility view)."""
     if dense is not None:
         return tuple(map(tuple, dense.tolist()))
@@ -176,7 +178,7 @@ def as_tuples(offsets: np.ndarray, indices: np.ndarray, dense) -> tuple:
     return tuple(tuple(flat[bounds[f]:bounds[f + 1]]) for f in range(len(bounds) - 1))
 
 
-def next_corner(offsets: np.ndarray, dtype=INDEX) -> np.ndarray:
+def next_corner(offsets: np.ndarray, dtype: Any = INDEX) -> np.ndarray:
     """(C,) index of the following corner in the same face (cyclically)."""
     n = int(offsets[-1])
     nxt = np.arange(1, n + 1, dtype=dtype)
@@ -214,7 +216,7 @@ def gather(src: np.ndarray, index: np.ndarray, out: np.ndarray | None = None) ->
     return out
 
 
-def scatter(dst: np.ndarray, index: np.ndarray, values) -> None:
+def scatter(dst: np.ndarray, index: np.ndarray, values: Any) -> None:
     """``dst[index] = values`` in chunks (see `gather`); ``values`` an array or a scalar."""
     scalar = np.ndim(values) == 0
     for lo in range(0, len(index), _CHUNK):

@@ -8,8 +8,10 @@ the surface a manifold iff Lk(a) ∩ Lk(b) = Lk(ab) (Dey, Edelsbrunner, Guha & N
 
 from __future__ import annotations
 
+from typing import Any
 
-def check_link_condition(a: int, b: int, common_vertices, common_edges) -> None:
+
+def check_link_condition(a: int, b: int, common_vertices: Any, common_edges: Any) -> None:
     """ValueError unless Lk(a) ∩ Lk(b) = Lk(ab) (Dey, Edelsbrunner et al., "Topology
     preserving edge contraction", 1999): the links of the ends may share only the tips of
     the triangles on the edge, no other vertex and no edge."""

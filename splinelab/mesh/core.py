@@ -14,14 +14,17 @@ new meshes.
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
+from numpy.typing import ArrayLike
 
 from .._validate import as_instance, as_points
 from . import _faces
 from ._edges import EdgeTable
 
 
-def face_edges(face) -> list[tuple[int, int]]:
+def face_edges(face: Any) -> list[tuple[int, int]]:
     """The directed edges (a, b) around a face, in order.
 
     Parameters
@@ -88,17 +91,17 @@ class Mesh:
     (<Mesh V=3 E=3 F=1>, 1, (1, 3))
     """
 
-    def __init__(self, vertices, faces):
+    def __init__(self, vertices: Any, faces: Any) -> None:
         self._vertices = as_points(vertices, "vertices")
         self._set_faces(*_faces.as_face_arrays(faces, self._vertices.shape[0]))
 
-    def _set_faces(self, offsets, indices, dense):
+    def _set_faces(self, offsets: Any, indices: Any, dense: Any) -> None:
         self._offsets, self._indices, self._dense = offsets, indices, dense
-        self._faces = None
-        self._table = None
+        self._faces: tuple[tuple[int, ...], ...] | None = None
+        self._table: EdgeTable | None = None
 
     @classmethod
-    def from_csr(cls, vertices, offsets, indices) -> Mesh:
+    def from_csr(cls, vertices: ArrayLike, offsets: ArrayLike, indices: ArrayLike) -> Mesh:
         """The mesh whose face f is ``indices[offsets[f]:offsets[f + 1]]`` (validated: sizes >= 3,
         indices in range, no vertex repeated in a face).
 
@@ -141,7 +144,8 @@ class Mesh:
         return mesh
 
     @classmethod
-    def _trusted(cls, vertices, offsets=None, indices=None, *, dense=None) -> Mesh:
+    def _trusted(cls, vertices: Any, offsets: Any = None, indices: Any = None, *,
+                 dense: Any = None) -> Mesh:
         """A mesh from arrays an operation built from a valid mesh (finite float vertices,
         valid faces): no checks, and the arrays are taken over (made read-only), not
         copied. CSR ``offsets``/``indices`` or a ``dense`` (F, k)."""
@@ -275,7 +279,7 @@ class Mesh:
         flat = rows[rows >= 0] if (sizes != width).any() else rows.reshape(-1)
         return Mesh._trusted(self._vertices, new_off, flat)
 
-    def __eq__(self, other) -> bool:
+    def __eq__(self, other: Any) -> bool:
         if not isinstance(other, Mesh):
             return NotImplemented
         return (np.array_equal(self._offsets, other._offsets)
@@ -283,7 +287,7 @@ class Mesh:
                 and self._vertices.shape == other._vertices.shape
                 and bool(np.array_equal(self._vertices, other._vertices)))
 
-    def __hash__(self):
+    def __hash__(self) -> Any:
         return hash((self._offsets.tobytes(), self._indices.tobytes(),
                      self._vertices.tobytes()))
 
@@ -329,7 +333,7 @@ class Mesh:
         return f"<Mesh V={self.n_vertices} E={self.n_edges} F={self.n_faces}>"
 
 
-def check_mesh(value, name: str = "mesh") -> Mesh:
+def check_mesh(value: Any, name: str = "mesh") -> Mesh:
     """``value`` if it is a `Mesh`, else TypeError naming ``name`` (every function that
     takes a mesh argument checks it here)."""
     return as_instance(value, Mesh, name, "splinelab.mesh.Mesh")

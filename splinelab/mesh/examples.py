@@ -11,6 +11,8 @@ V - E + F = 2 (a sphere).
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
 
 from .._validate import as_count, check_output_size
@@ -46,7 +48,8 @@ def box_cylinder() -> Mesh:
     return Mesh(verts, faces)
 
 
-def torus_grid(n_u: int = 8, n_v: int = 6, *, triangles: bool = False, radii=(2.0, 0.75)):
+def torus_grid(n_u: int = 8, n_v: int = 6, *, triangles: bool = False, radii: Any = (2.0,
+               0.75)) -> Any:
     """A closed torus (genus 1) as an n_u x n_v grid of quads (or 2 triangles each):
     V = n_u n_v, E = 2V (quads) or 3V (triangles), F = V or 2V, so V - E + F = 0.
 
@@ -80,7 +83,7 @@ def torus_grid(n_u: int = 8, n_v: int = 6, *, triangles: bool = False, radii=(2.
 
     i, j = (a.reshape(-1) for a in np.meshgrid(np.arange(n_u), np.arange(n_v), indexing="ij"))
 
-    def idx(i, j):
+    def idx(i: Any, j: Any) -> Any:
         return (i % n_u) * n_v + (j % n_v)
 
     q = np.stack([idx(i, j), idx(i + 1, j), idx(i + 1, j + 1), idx(i, j + 1)], axis=1)

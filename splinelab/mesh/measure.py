@@ -11,6 +11,7 @@ which queries cost a constant amount and which grow with the mesh ([CS325]'s "ea
 from __future__ import annotations
 
 import time
+from typing import Any
 
 import numpy as np
 
@@ -24,11 +25,12 @@ _ARG = {"vertex_edges": "v", "vertex_faces": "v", "move_vertex": "v", "edge_face
         "edge_vertices": "e", "face_edges": "f", "face_vertices": "f"}
 
 
-def _sample(n: int, k: int, rng) -> np.ndarray:
+def _sample(n: int, k: int, rng: Any) -> np.ndarray:
     return rng.choice(n, size=min(k, n), replace=False) if n else np.zeros(0, dtype=int)
 
 
-def measure_queries(rep: Representation, n_samples: int = 20, seed: int = 0) -> list[dict]:
+def measure_queries(rep: Representation, n_samples: int = 20,
+                    seed: int = 0) -> list[dict[Any, Any]]:
     """One row per query: mean elements touched and mean seconds per call on ``n_samples``
     random elements (``move_vertex`` moves each sampled vertex to where it already is).
 
@@ -84,7 +86,7 @@ def measure_queries(rep: Representation, n_samples: int = 20, seed: int = 0) -> 
     return rows
 
 
-def storage(mesh: Mesh, classes=REPRESENTATIONS) -> list[dict]:
+def storage(mesh: Mesh, classes: Any = REPRESENTATIONS) -> list[dict[Any, Any]]:
     """Bytes of each scheme's arrays for ``mesh`` (schemes that cannot hold it are skipped).
 
     Parameters
@@ -119,8 +121,8 @@ def storage(mesh: Mesh, classes=REPRESENTATIONS) -> list[dict]:
     return rows
 
 
-def comparison_table(mesh: Mesh, classes=REPRESENTATIONS, n_samples: int = 20,
-                     seed: int = 0) -> list[dict]:
+def comparison_table(mesh: Mesh, classes: Any = REPRESENTATIONS, n_samples: int = 20,
+                     seed: int = 0) -> list[dict[Any, Any]]:
     """One row per scheme: ``representation``, ``nbytes``, and for every query q its mean
     elements touched ``q`` and mean microseconds ``q + "_us"``.
 
@@ -162,7 +164,7 @@ def comparison_table(mesh: Mesh, classes=REPRESENTATIONS, n_samples: int = 20,
     return table
 
 
-def growth(small: list[dict], large: list[dict], size_ratio: float,
+def growth(small: list[dict[Any, Any]], large: list[dict[Any, Any]], size_ratio: float,
            tol: float = 0.1) -> dict[tuple[str, str], str]:
     """Classify each (scheme, query) from two comparison tables of meshes whose sizes differ
     by ``size_ratio``: "constant" if the work changed by less than ``tol`` (relative),

@@ -16,7 +16,10 @@ and `split_triangles` are the small geometric helpers they share with the primit
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
+from numpy.typing import ArrayLike
 
 from .._validate import as_count, as_int, as_point, as_points, as_real
 from ..curves.base import Curve
@@ -31,13 +34,13 @@ __all__ = ["face_area_vectors", "face_normals", "signed_volume", "split_triangle
 
 
 # --------------------------------------------------------------------------- geometry
-def _require_3d(mesh: Mesh, name: str = "mesh"):
+def _require_3d(mesh: Mesh, name: str = "mesh") -> None:
     check_mesh(mesh, name)
     if mesh.vertices.shape[1] != 3:
         raise ValueError(f"{name} must be 3-D, got vertices of dimension {mesh.vertices.shape[1]}")
 
 
-def _as_mesh(mesh, name: str = "mesh") -> Mesh:
+def _as_mesh(mesh: Any, name: str = "mesh") -> Mesh:
     check_mesh(mesh, name)
     return mesh
 
@@ -136,7 +139,7 @@ def signed_volume(mesh: Mesh) -> float:
 
 
 # --------------------------------------------------------------------------- refinement
-def _face_selection(mesh: Mesh, faces, name: str = "faces") -> list[int]:
+def _face_selection(mesh: Mesh, faces: Any, name: str = "faces") -> list[int]:
     if faces is None:
         return list(range(mesh.n_faces))
     items = [faces] if np.ndim(faces) == 0 else list(np.asarray(faces).reshape(-1))
@@ -151,7 +154,7 @@ def _face_selection(mesh: Mesh, faces, name: str = "faces") -> list[int]:
     return sorted(set(out))
 
 
-def _insert_on_edges(face, new_vertex: dict) -> tuple[int, ...]:
+def _insert_on_edges(face: Any, new_vertex: dict[Any, Any]) -> tuple[int, ...]:
     """The face with ``new_vertex[edge_key(a, b)]`` inserted between a and b where present."""
     out = []
     for a, b in face_edges(face):
@@ -162,7 +165,7 @@ def _insert_on_edges(face, new_vertex: dict) -> tuple[int, ...]:
     return tuple(out)
 
 
-def _edge_midpoints(mesh: Mesh, keys) -> tuple[np.ndarray, dict]:
+def _edge_midpoints(mesh: Mesh, keys: Any) -> tuple[np.ndarray, dict[Any, Any]]:
     """Midpoints of the edges ``keys`` (list of (a, b)) and {key: new index} after the old
     vertices."""
     keys = list(keys)
@@ -218,7 +221,7 @@ def split_triangles(mesh: Mesh) -> Mesh:
     return Mesh._trusted(np.concatenate([mesh.vertices, mid]), dense=faces.reshape(-1, 3))
 
 
-def subdivide(mesh: Mesh, faces=None) -> Mesh:
+def subdivide(mesh: Mesh, faces: Any = None) -> Mesh:
     """Box-modeling subdivide: each selected face (default: all) with corners v_0..v_{n-1}
     gets a centre c (average of its corners) and the midpoints m_i of its edges v_i v_{i+1},
     and becomes the n quads (v_i, m_i, c, m_{i-1}); a square becomes four squares.
@@ -267,13 +270,13 @@ def subdivide(mesh: Mesh, faces=None) -> Mesh:
 
 
 # --------------------------------------------------------------------------- extrusion
-def _walls(bottom_top: dict, directed_edges) -> list[tuple[int, ...]]:
+def _walls(bottom_top: dict[Any, Any], directed_edges: Any) -> list[tuple[int, ...]]:
     """Side quads (a, b, b', a') over directed boundary edges a -> b (outward for a face
     whose interior lies left of a -> b seen from outside)."""
     return [(a, b, bottom_top[b], bottom_top[a]) for a, b in directed_edges]
 
 
-def extrude(mesh: Mesh, faces, distance: float = 1.0, *, keep_base: bool = False) -> Mesh:
+def extrude(mesh: Mesh, faces: int, distance: float = 1.0, *, keep_base: bool = False) -> Mesh:
     """Extrude a face or a face group along its normal.
 
     The group moves by ``distance`` along the unit of its summed vector areas. A group vertex
@@ -343,7 +346,7 @@ def extrude(mesh: Mesh, faces, distance: float = 1.0, *, keep_base: bool = False
     return Mesh(np.vstack([p, mesh.vertices[copied] + shift]), out)
 
 
-def _outline_points(outline, samples: int) -> np.ndarray:
+def _outline_points(outline: Any, samples: int) -> np.ndarray:
     if isinstance(outline, Curve):
         pts = outline.sample(as_count(samples, "samples", minimum=3))
         if np.allclose(pts[0], pts[-1]):
@@ -357,7 +360,8 @@ def _outline_points(outline, samples: int) -> np.ndarray:
     return pts
 
 
-def extrude_outline(outline, height: float = 1.0, *, direction=(0.0, 0.0, 1.0),
+def extrude_outline(outline: ArrayLike, height: float = 1.0, *, direction: ArrayLike = (0.0, 0.0,
+                    1.0),
                     closed: bool = True, capped: bool = True, samples: int = 64) -> Mesh:
     """Extrusion modeling: sweep an outline (points (n, 2) in z = 0 or (n, 3), or a `Curve`
     sampled at ``samples`` parameters) by ``height`` along ``direction``.
@@ -424,7 +428,8 @@ def extrude_outline(outline, height: float = 1.0, *, direction=(0.0, 0.0, 1.0),
 
 
 # --------------------------------------------------------------------------- mirroring
-def mirror(mesh: Mesh, normal=(1.0, 0.0, 0.0), point=(0.0, 0.0, 0.0), *, weld: bool = True,
+def mirror(mesh: Mesh, normal: ArrayLike = (1.0, 0.0, 0.0), point: ArrayLike = (0.0, 0.0, 0.0), *,
+           weld: bool = True,
            tol: float = 1e-9) -> Mesh:
     """Mirror modeling: the mesh plus its reflection p' = p - 2((p - o)·n) n across the plane
     through ``point`` with normal ``normal``.
@@ -488,7 +493,7 @@ def mirror(mesh: Mesh, normal=(1.0, 0.0, 0.0), point=(0.0, 0.0, 0.0), *, weld: b
 
 
 # --------------------------------------------------------------------------- split / merge
-def _check_edge(mesh: Mesh, a, b) -> tuple[int, int]:
+def _check_edge(mesh: Mesh, a: Any, b: Any) -> tuple[int, int]:
     a, b = as_int(a, "a"), as_int(b, "b")
     key = edge_key(a, b)
     e = mesh.edges
@@ -552,7 +557,7 @@ def split_edge(mesh: Mesh, a: int, b: int, t: float = 0.5, *, triangles: bool = 
     return Mesh(np.vstack([mesh.vertices, new]), out)
 
 
-def _link_edges(faces, a: int, b: int) -> set:
+def _link_edges(faces: Any, a: int, b: int) -> set[Any]:
     """Edges of the link of a that avoid b: the opposite edge (c, d) of each triangle
     (a, c, d) without b."""
     out = set()

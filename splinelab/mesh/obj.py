@@ -25,8 +25,10 @@ import math
 import os
 import re
 import warnings
+from typing import Any
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from . import _faces
 from .core import Mesh, check_mesh
@@ -39,7 +41,7 @@ _IGNORED = {"vt", "vn", "vp", "o", "g", "s", "usemtl", "mtllib", "l", "p", "mg",
             "scrv", "sp", "end", "con", "ctech", "stech"}
 
 
-def _logical_lines(text: str):
+def _logical_lines(text: str) -> Any:
     """(line number, content) with comments stripped and '\\' continuations joined."""
     pending, start = "", None
     for number, raw in enumerate(text.splitlines(), 1):
@@ -82,7 +84,7 @@ def _reference(token: str, count: int, lineno: int) -> int:
     return i - 1
 
 
-def _numbers(text: str, dtype) -> np.ndarray | None:
+def _numbers(text: str, dtype: Any) -> np.ndarray | None:
     """Whitespace-separated numbers, or None if any token is not one."""
     with warnings.catch_warnings():
         warnings.simplefilter("error")
@@ -92,7 +94,7 @@ def _numbers(text: str, dtype) -> np.ndarray | None:
             return None
 
 
-def _fast_arrays(text: str):
+def _fast_arrays(text: str) -> Any:
     """(vertices, offsets, indices) of a plain file parsed in bulk by numpy, or None (then
     the line-by-line reader handles it, and names any error's line). Plain: ``#`` comment
     lines, then ``v x y z`` lines, then ``f`` lines with positive references, nothing else.
@@ -215,7 +217,7 @@ def _read_lines(text: str) -> Mesh:
 
 
 def dumps_obj(mesh: Mesh, comment: str | None = "written by splinelab", *,
-              normals=None) -> str:
+              normals: ArrayLike | None = None) -> str:
     """OBJ text of ``mesh``: exact (repr) coordinates, 1-based faces; with per-vertex
     ``normals`` (V, 3) also ``vn`` lines and faces ``f a//a b//b ...`` (smooth shading).
 
@@ -284,7 +286,7 @@ def dumps_obj(mesh: Mesh, comment: str | None = "written by splinelab", *,
     return out.getvalue()
 
 
-def read_obj(path) -> Mesh:
+def read_obj(path: str) -> Mesh:
     """Read an OBJ file (a path or an open text file).
 
     Parameters
@@ -316,8 +318,8 @@ def read_obj(path) -> Mesh:
         return loads_obj(f.read())
 
 
-def write_obj(mesh: Mesh, path, comment: str | None = "written by splinelab", *,
-              normals=None) -> None:
+def write_obj(mesh: Mesh, path: str, comment: str | None = "written by splinelab", *,
+              normals: ArrayLike | None = None) -> None:
     """Write ``mesh`` as OBJ to ``path`` (a path or an open text file), with optional
     per-vertex ``normals`` (see `dumps_obj`). The one OBJ writer: a tessellated surface
     is written as ``write_obj(Mesh(vertices, faces), path, normals=normals)``.

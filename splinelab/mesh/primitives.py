@@ -7,7 +7,10 @@ outside (the flat ones face +z); the solids are closed, so V - E + F = 2.
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
+from numpy.typing import ArrayLike
 
 from .._validate import as_count, as_int, as_point, as_real, check_output_size
 from .core import Mesh
@@ -17,7 +20,7 @@ __all__ = ["triangle", "square", "disk", "cube", "pyramid", "cylinder", "uv_sphe
            "icosphere", "grid"]
 
 
-def _placed(vertices, center, scale=1.0):
+def _placed(vertices: Any, center: Any, scale: Any = 1.0) -> Any:
     c = as_point(center, "center", dim=3)
     return np.asarray(vertices, dtype=float) * scale + c
 
@@ -27,7 +30,7 @@ def _ring(n: int, radius: float, z: float = 0.0) -> np.ndarray:
     return np.column_stack([radius * np.cos(a), radius * np.sin(a), np.full(n, z)])
 
 
-def triangle(size: float = 1.0, *, center=(0.0, 0.0, 0.0)) -> Mesh:
+def triangle(size: float = 1.0, *, center: ArrayLike = (0.0, 0.0, 0.0)) -> Mesh:
     """The equilateral triangle of side ``size`` in the plane z = 0, centred, facing +z.
 
     Parameters
@@ -52,7 +55,7 @@ def triangle(size: float = 1.0, *, center=(0.0, 0.0, 0.0)) -> Mesh:
     return Mesh(_placed(_ring(3, s / np.sqrt(3)), center), [(0, 1, 2)])
 
 
-def square(size: float = 1.0, *, center=(0.0, 0.0, 0.0)) -> Mesh:
+def square(size: float = 1.0, *, center: ArrayLike = (0.0, 0.0, 0.0)) -> Mesh:
     """The axis-aligned square of side ``size`` in z = 0, one quad facing +z.
 
     Parameters
@@ -78,7 +81,7 @@ def square(size: float = 1.0, *, center=(0.0, 0.0, 0.0)) -> Mesh:
     return Mesh(_placed(v, center, s), [(0, 1, 2, 3)])
 
 
-def disk(n: int = 16, radius: float = 1.0, *, center=(0.0, 0.0, 0.0)) -> Mesh:
+def disk(n: int = 16, radius: float = 1.0, *, center: ArrayLike = (0.0, 0.0, 0.0)) -> Mesh:
     """A disk in z = 0: a centre vertex (index 0) and ``n`` rim vertices, ``n`` triangles.
 
     Parameters
@@ -109,7 +112,7 @@ def disk(n: int = 16, radius: float = 1.0, *, center=(0.0, 0.0, 0.0)) -> Mesh:
     return Mesh(_placed(v, center), faces)
 
 
-def cube(size: float = 2.0, *, center=(0.0, 0.0, 0.0)) -> Mesh:
+def cube(size: float = 2.0, *, center: ArrayLike = (0.0, 0.0, 0.0)) -> Mesh:
     """The axis-aligned cube of edge ``size`` (default [-1, 1]^3): 8 vertices, 6 quads.
 
     Vertex i has coordinates (±, ±, ±) from the bits of i: x from bit 0, y bit 1, z bit 2.
@@ -141,7 +144,7 @@ def cube(size: float = 2.0, *, center=(0.0, 0.0, 0.0)) -> Mesh:
     return Mesh(_placed(v, center, s), faces)
 
 
-def pyramid(size: float = 2.0, height: float = 1.0, *, center=(0.0, 0.0, 0.0)) -> Mesh:
+def pyramid(size: float = 2.0, height: float = 1.0, *, center: ArrayLike = (0.0, 0.0, 0.0)) -> Mesh:
     """A square pyramid: base of edge ``size`` in z = 0 (facing -z), apex at height ``height``.
 
     Parameters
@@ -173,7 +176,7 @@ def pyramid(size: float = 2.0, height: float = 1.0, *, center=(0.0, 0.0, 0.0)) -
 
 
 def cylinder(n: int = 16, capped: bool = True, *, radius: float = 1.0, height: float = 2.0,
-             center=(0.0, 0.0, 0.0)) -> Mesh:
+             center: ArrayLike = (0.0, 0.0, 0.0)) -> Mesh:
     """A prism around the z axis: ``n`` rim vertices at z = ±height/2 (bottom first), ``n``
     side quads and, when ``capped``, an n-gon at each end. Uncapped it is an open tube.
 
@@ -213,7 +216,7 @@ def cylinder(n: int = 16, capped: bool = True, *, radius: float = 1.0, height: f
 
 
 def uv_sphere(n_u: int = 16, n_v: int = 8, radius: float = 1.0, *,
-              center=(0.0, 0.0, 0.0)) -> Mesh:
+              center: ArrayLike = (0.0, 0.0, 0.0)) -> Mesh:
     """Sphere from ``n_u`` meridians and ``n_v`` latitude bands: poles (index 0 south, 1
     north), ``n_v - 1`` rings of ``n_u`` vertices, triangle fans at the poles, quads between.
 
@@ -250,7 +253,7 @@ def uv_sphere(n_u: int = 16, n_v: int = 8, radius: float = 1.0, *,
                      np.repeat(np.sin(phi)[:, None], n_u, axis=1)], axis=-1).reshape(-1, 3)
     v = np.vstack([[[0, 0, -1.0], [0, 0, 1.0]], ring]) * r
 
-    def idx(j, i):
+    def idx(j: Any, i: Any) -> Any:
         return 2 + j * n_u + i % n_u
 
     i = np.arange(n_u)
@@ -275,7 +278,7 @@ def _icosahedron() -> tuple[np.ndarray, list[tuple[int, int, int]]]:
     return v / np.linalg.norm(v, axis=1, keepdims=True), f
 
 
-def icosphere(level: int = 1, radius: float = 1.0, *, center=(0.0, 0.0, 0.0)) -> Mesh:
+def icosphere(level: int = 1, radius: float = 1.0, *, center: ArrayLike = (0.0, 0.0, 0.0)) -> Mesh:
     """Icosahedron refined ``level`` times: each triangle into four through its (shared)
     edge midpoints, pushed out to the sphere. 10·4^level + 2 vertices, 20·4^level faces.
 
@@ -312,7 +315,7 @@ def icosphere(level: int = 1, radius: float = 1.0, *, center=(0.0, 0.0, 0.0)) ->
     return Mesh._trusted(_placed(mesh.vertices, center, r), dense=mesh.face_array)
 
 
-def grid(points) -> Mesh:
+def grid(points: ArrayLike) -> Mesh:
     """The quad mesh of a control net (n_u, n_v, dim): vertex (i, j) has index i·n_v + j, and
     face (i, j) is (i,j), (i+1,j), (i+1,j+1), (i,j+1): counter-clockwise when u runs along x
     and v along y. For the nets of `splinelab.surfaces.BSplinePatch`.

@@ -16,7 +16,10 @@ valence n != 4) the limit is still smooth but special: an *extraordinary* point.
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
+from numpy.typing import ArrayLike
 
 from .._validate import as_int, check_output_size
 from ._adjacency import Adjacency, corners, edge_corners, face_centroids, vertex_rings
@@ -30,7 +33,7 @@ __all__ = ["doo_sabin", "catmull_clark", "valences", "extraordinary_vertices",
 DOO_SABIN_RULES = ("average", "doo-sabin", "notes")
 
 
-def _check(mesh, levels):
+def _check(mesh: Any, levels: Any) -> Any:
     check_mesh(mesh)
     return as_int(levels, "levels", minimum=0)
 
@@ -342,14 +345,14 @@ def extraordinary_faces(mesh: Mesh) -> np.ndarray:
     return np.flatnonzero(mesh.face_sizes != 4).astype(np.int64)
 
 
-def _as_checked(mesh):
+def _as_checked(mesh: Any) -> Any:
     _check(mesh, 0)
     return mesh
 
 
 # --------------------------------------------------------------------------- regular grids
-def subdivide_net(net, levels: int = 1, scheme: str = "catmull-clark", *,
-                  rule: str = "average"):
+def subdivide_net(net: ArrayLike, levels: int = 1, scheme: str = "catmull-clark", *,
+                  rule: str = "average") -> Any:
     """Subdivide the quad grid of a control net (n_u, n_v, dim) and read the result back as
     a net: returns (refined net, u, v), u and v the grid parameters the refined rows and
     columns stand for, with the original net's point (i, j) at (u, v) = (i, j).
@@ -421,7 +424,7 @@ def subdivide_net(net, levels: int = 1, scheme: str = "catmull-clark", *,
     return refined, lo[0] + h * np.arange(shape[0]), lo[1] + h * np.arange(shape[1])
 
 
-def greville_knots(params, degree: int) -> np.ndarray:
+def greville_knots(params: ArrayLike, degree: int) -> np.ndarray:
     """Uniform knots t_j = p_0 + (j - (degree + 1)/2) h (j = 0..n + degree) whose Greville
     abscissae (t_{i+1} + ... + t_{i+degree}) / degree are the uniform parameters p_i =
     p_0 + i h: the knot vector under which a subdivided net is a B-spline control net.

@@ -17,6 +17,7 @@ from __future__ import annotations
 
 from collections import defaultdict
 from dataclasses import dataclass, field
+from typing import Any
 
 from .core import Mesh, check_mesh, edge_key, face_edges
 
@@ -57,7 +58,7 @@ class Problem:
     """
 
     kind: str
-    where: dict
+    where: dict[Any, Any]
     message: str
 
     def __str__(self) -> str:
@@ -151,7 +152,7 @@ class MeshReport:
         return "\n".join(lines)
 
 
-def _faces_of_edges(mesh: Mesh):
+def _faces_of_edges(mesh: Mesh) -> Any:
     """{edge key: [(face, directed (a, b)), ...]} in face order."""
     use = defaultdict(list)
     for f, face in enumerate(mesh.faces):
@@ -160,11 +161,11 @@ def _faces_of_edges(mesh: Mesh):
     return use
 
 
-def _vertex_fans(mesh: Mesh, v: int, corners) -> int:
+def _vertex_fans(mesh: Mesh, v: int, corners: Any) -> int:
     """Number of fans of faces around v: faces joined when they share an edge at v."""
     parent = {f: f for f, _, _ in corners}
 
-    def find(x):
+    def find(x: Any) -> Any:
         while parent[x] != x:
             parent[x] = parent[parent[x]]
             x = parent[x]
@@ -184,7 +185,7 @@ def _components(n_vertices: int, mesh: Mesh) -> tuple[int, list[int]]:
     """Connected components of the used vertices (through faces); (count, one face each)."""
     parent = list(range(n_vertices))
 
-    def find(x):
+    def find(x: Any) -> Any:
         while parent[x] != x:
             parent[x] = parent[parent[x]]
             x = parent[x]
@@ -200,7 +201,7 @@ def _components(n_vertices: int, mesh: Mesh) -> tuple[int, list[int]]:
     return len(first), sorted(first.values())
 
 
-def _orientable(mesh: Mesh, use) -> tuple[bool, tuple | None]:
+def _orientable(mesh: Mesh, use: Any) -> tuple[bool, tuple[Any, ...] | None]:
     """Can faces be flipped so every shared edge is walked both ways? Returns (ok, witness)."""
     adj = defaultdict(list)
     for key, lst in use.items():
@@ -330,7 +331,7 @@ def validate(mesh: Mesh) -> MeshReport:
                       len(boundary), manifold, oriented and manifold, orientable, genus, problems)
 
 
-def _boundary_loops(directed) -> int:
+def _boundary_loops(directed: Any) -> int:
     """Number of cycles formed by the boundary edges (each boundary vertex of a manifold has
     exactly two boundary edges, so they close into loops)."""
     nbrs = defaultdict(list)

@@ -13,7 +13,10 @@ that evaluates the parent's partials and has no control points or iso-curves of 
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
+from numpy.typing import ArrayLike
 
 from .._validate import as_int, as_parameters, check_in_domain, check_output_size
 from ..geometry import cross
@@ -41,19 +44,20 @@ class Surface:
     _dim = 3
     _extrapolate = False
 
-    def _partial_grid(self, u, v, du, dv):  # pragma: no cover - abstract
+    def _partial_grid(self, u: Any, v: Any, du: Any,
+                      dv: Any) -> np.ndarray:  # pragma: no cover - abstract
         raise NotImplementedError
 
-    def _partial_points(self, u, v, du, dv):
+    def _partial_points(self, u: Any, v: Any, du: Any, dv: Any) -> Any:
         out = np.empty((u.size, self._dim))
         for i in range(u.size):
             out[i] = self._partial_grid(u[i:i + 1], v[i:i + 1], du, dv)[0, 0]
         return out
 
-    def _evaluate_grid(self, u, v):
+    def _evaluate_grid(self, u: Any, v: Any) -> Any:
         return self._partial_grid(u, v, 0, 0)
 
-    def _evaluate_points(self, u, v):
+    def _evaluate_points(self, u: Any, v: Any) -> Any:
         return self._partial_points(u, v, 0, 0)
 
     def _derivative(self, du: int, dv: int) -> Surface:
@@ -66,7 +70,7 @@ class Surface:
         return self._extrapolate
 
     @property
-    def domain(self):
+    def domain(self) -> Any:
         """((u0, u1), (v0, v1))."""
         return self._domain
 
@@ -75,14 +79,14 @@ class Surface:
         """Number of coordinates of each point."""
         return self._dim
 
-    def _params(self, u, v):
+    def _params(self, u: Any, v: Any) -> Any:
         uu, su = as_parameters(u, "u")
         vv, sv = as_parameters(v, "v")
         check_in_domain(uu, self._domain[0], "u", extrapolate=self.extrapolate)
         check_in_domain(vv, self._domain[1], "v", extrapolate=self.extrapolate)
         return uu, su, vv, sv
 
-    def __call__(self, u, v, *, grid: bool = True):
+    def __call__(self, u: Any, v: Any, *, grid: bool = True) -> Any:
         uu, su, vv, sv = self._params(u, v)
         if su and sv:
             return self._evaluate_grid(uu, vv)[0, 0]
@@ -130,7 +134,7 @@ class Surface:
             return self
         return self._derivative(du, dv)
 
-    def normal(self, u, v, *, grid: bool = True):
+    def normal(self, u: ArrayLike, v: ArrayLike, *, grid: bool = True) -> np.ndarray:
         """Unit normal (Q_u x Q_v) / |Q_u x Q_v| (3D only).
 
         Where one partial vanishes (a degenerate corner or a pole) the normal is the limit
@@ -182,7 +186,7 @@ class Surface:
                 raise ValueError("u, v: the surface is singular there (no tangent plane)")
         return n / length
 
-    def _inward(self, u, v, grid):
+    def _inward(self, u: Any, v: Any, grid: Any) -> Any:
         (u0, u1), (v0, v1) = self._domain
         uu = np.asarray(u, dtype=float)
         vv = np.asarray(v, dtype=float)
@@ -192,7 +196,7 @@ class Surface:
             su, sv = np.meshgrid(np.atleast_1d(su), np.atleast_1d(sv), indexing="ij")
         return su[..., None], sv[..., None]
 
-    def grid_parameters(self, nu: int = 20, nv: int = 20):
+    def grid_parameters(self, nu: int = 20, nv: int = 20) -> tuple[Any, ...]:
         """Evenly spaced parameter vectors covering the domain.
 
         Parameters
@@ -259,18 +263,18 @@ class _Partial(Surface):
     """The mixed partial (du, dv) of a surface that has no closed-form derivative family:
     it evaluates ``parent._partial_grid`` at the summed order and exposes nothing else."""
 
-    def __init__(self, parent: Surface, du: int, dv: int):
+    def __init__(self, parent: Surface, du: int, dv: int) -> None:
         self._parent, self._order = parent, (du, dv)
         self._domain, self._dim = parent._domain, parent._dim
         self._extrapolate = parent.extrapolate
 
-    def _partial_grid(self, u, v, du, dv):
+    def _partial_grid(self, u: Any, v: Any, du: Any, dv: Any) -> Any:
         return self._parent._partial_grid(u, v, self._order[0] + du, self._order[1] + dv)
 
-    def _partial_points(self, u, v, du, dv):
+    def _partial_points(self, u: Any, v: Any, du: Any, dv: Any) -> Any:
         return self._parent._partial_points(u, v, self._order[0] + du, self._order[1] + dv)
 
-    def _derivative(self, du, dv):
+    def _derivative(self, du: Any, dv: Any) -> Any:
         return _Partial(self._parent, self._order[0] + du, self._order[1] + dv)
 
     def __repr__(self) -> str:

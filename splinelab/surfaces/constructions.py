@@ -23,7 +23,10 @@ install ships its 32 patches as data.
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
+from numpy.typing import ArrayLike
 
 from .._validate import as_point, as_real
 from .patches import BezierPatch, NURBSPatch
@@ -34,14 +37,14 @@ __all__ = ["cylinder_nurbs", "cylinder_bezier", "cylinder_radial_error", "sphere
 _W = np.sqrt(0.5)
 
 
-def half_turn(points) -> np.ndarray:
+def half_turn(points: Any) -> np.ndarray:
     """(x, y, z) -> (-x, -y, z): the rotation by π about the z axis."""
     p = np.array(points, dtype=float)
     p[..., :2] *= -1.0
     return p
 
 
-def revolve_rational(arc_xy, arc_w, profile_rz, profile_w):
+def revolve_rational(arc_xy: Any, arc_w: Any, profile_rz: Any, profile_w: Any) -> Any:
     """Control net and weights of the exact surface of revolution about z of a rational
     profile (ρ_j, z_j; w_j) by a rational unit-circle arc (x_i, y_i; w_i):
     P_ij = (x_i ρ_j, y_i ρ_j, z_j), w_ij = w_i w_j (numerator and denominator of the product
@@ -55,14 +58,15 @@ def revolve_rational(arc_xy, arc_w, profile_rz, profile_w):
     return net, np.outer(arc_w, profile_w)
 
 
-def _parse(radius, height, center):
+def _parse(radius: Any, height: Any, center: Any) -> Any:
     r = as_real(radius, "radius", positive=True)
     h = as_real(height, "height", positive=True)
     c = as_point(center, "center", dim=3)
     return r, h, c
 
 
-def cylinder_nurbs(radius=1.0, height=1.0, center=(0.0, 0.0, 0.0)) -> list[NURBSPatch]:
+def cylinder_nurbs(radius: float = 1.0, height: float = 1.0, center: ArrayLike = (0.0, 0.0,
+                   0.0)) -> list[NURBSPatch]:
     """The exact open cylinder as two NURBS patches (u: half circle, v: height).
 
     Parameters
@@ -90,7 +94,8 @@ def cylinder_nurbs(radius=1.0, height=1.0, center=(0.0, 0.0, 0.0)) -> list[NURBS
             NURBSPatch(knots_u, knots_v, half_turn(net) + c, w, 2, 1)]
 
 
-def cylinder_bezier(radius=1.0, height=1.0, center=(0.0, 0.0, 0.0), k=4.0 / 3.0):
+def cylinder_bezier(radius: float = 1.0, height: float = 1.0, center: ArrayLike = (0.0, 0.0, 0.0),
+                    k: float = 4.0 / 3.0) -> list[Any]:
     """The two bicubic Bézier patches of [UCT] approximating the open cylinder.
 
     Parameters
@@ -121,7 +126,8 @@ def cylinder_bezier(radius=1.0, height=1.0, center=(0.0, 0.0, 0.0), k=4.0 / 3.0)
     return [BezierPatch(net + c), BezierPatch(half_turn(net) + c)]
 
 
-def cylinder_radial_error(patch, radius=1.0, center=(0.0, 0.0, 0.0), n: int = 2001):
+def cylinder_radial_error(patch: Any, radius: float = 1.0, center: ArrayLike = (0.0, 0.0, 0.0),
+                          n: int = 2001) -> tuple[Any, ...]:
     """max over a dense grid of (distance from the axis) / radius - 1, and its minimum.
 
     Parameters
@@ -154,7 +160,7 @@ def cylinder_radial_error(patch, radius=1.0, center=(0.0, 0.0, 0.0), n: int = 20
     return float(rel.max()), float(rel.min())
 
 
-def sphere_patches(radius=1.0, center=(0.0, 0.0, 0.0)) -> list[NURBSPatch]:
+def sphere_patches(radius: float = 1.0, center: ArrayLike = (0.0, 0.0, 0.0)) -> list[NURBSPatch]:
     """The exact sphere as 8 rational biquadratic octant patches (u: longitude quarter,
     v: equator to pole), ordered north then south, counter-clockwise from +x.
 

@@ -24,6 +24,7 @@ Tolerances are relative to scale as in `splinelab.continuity`.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
@@ -39,13 +40,13 @@ EDGE_NAMES = ("u0", "u1", "v0", "v1")
 _OUT = {"u0": -1.0, "u1": 1.0, "v0": -1.0, "v1": 1.0}   # sign of a's outward partial
 
 
-def _check_edge(edge, name):
+def _check_edge(edge: Any, name: str) -> Any:
     if edge not in EDGE_NAMES:
         raise ValueError(f"{name} must be one of {EDGE_NAMES}, got {edge!r}")
     return edge
 
 
-def _edge_uv(surface, edge, s):
+def _edge_uv(surface: Any, edge: Any, s: Any) -> Any:
     """Parameter arrays (u, v) of points s (edge-relative in [0, 1]) on an edge."""
     (u0, u1), (v0, v1) = surface.domain
     if edge[0] == "u":
@@ -55,7 +56,7 @@ def _edge_uv(surface, edge, s):
     return u0 + s * (u1 - u0), v
 
 
-def _edge_data(surface, edge, s):
+def _edge_data(surface: Any, edge: Any, s: Any) -> Any:
     """(points, along-edge tangent d/ds, cross derivative leaving the surface at the edge)."""
     u, v = _edge_uv(surface, edge, s)
     (u0, u1), (v0, v1) = surface.domain
@@ -68,12 +69,12 @@ def _edge_data(surface, edge, s):
     return surface(u, v, grid=False), along, cross
 
 
-def _close(x, y, tol):
+def _close(x: Any, y: Any, tol: float) -> Any:
     scale = max(1.0, float(np.abs(x).max(initial=0)), float(np.abs(y).max(initial=0)))
     return float(np.abs(x - y).max(initial=0)) <= tol * scale
 
 
-def _unit(x):
+def _unit(x: Any) -> Any:
     n = np.linalg.norm(x, axis=-1, keepdims=True)
     return x / np.where(n == 0, 1.0, n), n[..., 0]
 
@@ -112,7 +113,7 @@ class PatchJunction:
     cross_gap: float
     normal_gap: float
     edges: tuple[str, str]
-    net: dict | None
+    net: dict[Any, Any] | None
     explanation: str
 
     @property
@@ -136,9 +137,9 @@ class PatchJunction:
         return "\n".join(rows)
 
 
-def _net_conditions(a, b, edge_a, edge_b, rev, tol):
+def _net_conditions(a: Any, b: Any, edge_a: Any, edge_b: Any, rev: Any, tol: float) -> Any:
     """Control-point view for two Bézier patches: edge rows and the rows next to them."""
-    def rows(p, edge, outward):
+    def rows(p: Any, edge: Any, outward: Any) -> Any:
         p = np.asarray(p.control_points)
         if edge[0] == "v":
             p = p.swapaxes(0, 1)

@@ -9,18 +9,21 @@ Wang, Jüttler, Zheng & Liu 2008).
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
+from numpy.typing import ArrayLike
 
 from .._validate import as_count, as_point, as_real
 from ..geometry import cross, curvature_vector_from, frenet, torsion
 from .base import Surface
 
 
-def _cos(x, k):
+def _cos(x: Any, k: Any) -> Any:
     return np.cos(x + k * np.pi / 2)
 
 
-def _sin(x, k):
+def _sin(x: Any, k: Any) -> Any:
     return np.sin(x + k * np.pi / 2)
 
 
@@ -48,19 +51,21 @@ class FormulaSurface(Surface):
     [0.5, 0.25, 0.0]
     """
 
-    def __init__(self, partial, domain, dim=3):
+    def __init__(self, partial: Any, domain: Any, dim: Any = 3) -> None:
         self._partial = partial
-        self._domain = tuple((float(a), float(b)) for a, b in domain)
+        (u0, u1), (v0, v1) = domain
+        self._domain = ((float(u0), float(u1)), (float(v0), float(v1)))
         self._dim = dim
 
-    def _partial_grid(self, u, v, du, dv):
+    def _partial_grid(self, u: Any, v: Any, du: Any, dv: Any) -> Any:
         return self._partial(u[:, None], v[None, :], du, dv)
 
-    def _partial_points(self, u, v, du, dv):
+    def _partial_points(self, u: Any, v: Any, du: Any, dv: Any) -> Any:
         return self._partial(u[:, None], v[:, None], du, dv)[:, 0]
 
 
-def ellipsoid(center=(0.0, 0.0, 0.0), rx=1.0, ry=1.0, rz=1.0):
+def ellipsoid(center: ArrayLike = (0.0, 0.0, 0.0), rx: float = 1.0, ry: float = 1.0,
+              rz: float = 1.0) -> Any:
     """x = rx cos φ cos θ, y = ry cos φ sin θ, z = rz sin φ with u = θ ∈ [0, 2π],
     v = φ ∈ [-π/2, π/2] (the example of [COS426]).
 
@@ -84,7 +89,7 @@ def ellipsoid(center=(0.0, 0.0, 0.0), rx=1.0, ry=1.0, rz=1.0):
     r = np.array([as_real(rx, "rx", positive=True), as_real(ry, "ry", positive=True),
                   as_real(rz, "rz", positive=True)])
 
-    def partial(u, v, du, dv):
+    def partial(u: Any, v: Any, du: Any, dv: Any) -> Any:
         x = _cos(v, dv) * _cos(u, du)
         y = _cos(v, dv) * _sin(u, du)
         z = _sin(v, dv) * (du == 0) * np.ones_like(u)
@@ -94,7 +99,7 @@ def ellipsoid(center=(0.0, 0.0, 0.0), rx=1.0, ry=1.0, rz=1.0):
     return FormulaSurface(partial, ((0, 2 * np.pi), (-np.pi / 2, np.pi / 2)))
 
 
-def sphere(center=(0.0, 0.0, 0.0), radius=1.0):
+def sphere(center: ArrayLike = (0.0, 0.0, 0.0), radius: float = 1.0) -> Any:
     """The sphere as the ellipsoid with equal radii (poles at v = ±π/2 are degenerate).
 
     Parameters
@@ -117,7 +122,7 @@ def sphere(center=(0.0, 0.0, 0.0), radius=1.0):
     return ellipsoid(center, r, r, r)
 
 
-def torus(center=(0.0, 0.0, 0.0), major=2.0, minor=0.5):
+def torus(center: ArrayLike = (0.0, 0.0, 0.0), major: float = 2.0, minor: float = 0.5) -> Any:
     """((R + r cos v) cos u, (R + r cos v) sin u, r sin v), u, v ∈ [0, 2π].
 
     Parameters
@@ -140,7 +145,7 @@ def torus(center=(0.0, 0.0, 0.0), major=2.0, minor=0.5):
     big = as_real(major, "major", positive=True)
     small = as_real(minor, "minor", positive=True)
 
-    def partial(u, v, du, dv):
+    def partial(u: Any, v: Any, du: Any, dv: Any) -> Any:
         ring = small * _cos(v, dv) + (big if dv == 0 else 0.0)
         x, y = ring * _cos(u, du), ring * _sin(u, du)
         z = small * _sin(v, dv) * (du == 0) * np.ones_like(u)
@@ -150,7 +155,8 @@ def torus(center=(0.0, 0.0, 0.0), major=2.0, minor=0.5):
     return FormulaSurface(partial, ((0, 2 * np.pi), (0, 2 * np.pi)))
 
 
-def revolution(curve, axis_point=(0.0, 0.0, 0.0), axis=(0.0, 0.0, 1.0), angle=2 * np.pi):
+def revolution(curve: Any, axis_point: ArrayLike = (0.0, 0.0, 0.0), axis: ArrayLike = (0.0, 0.0,
+               1.0), angle: float = 2 * np.pi) -> Any:
     """Rotate ``curve`` about an axis: Q(t, θ) = a + R_k(θ)(C(t) - a), θ ∈ [0, angle].
 
     A 2D curve is read as a profile (radius, height) in the plane through the axis
@@ -202,7 +208,7 @@ def revolution(curve, axis_point=(0.0, 0.0, 0.0), axis=(0.0, 0.0, 1.0), angle=2 
         lift = np.eye(3)
     else:
         raise ValueError(f"curve must be 2D (a profile) or 3D, got dim={curve.dim}")
-    def partial(t, th, dt, dth):
+    def partial(t: Any, th: Any, dt: Any, dth: Any) -> Any:
         # d^j/dθ^j R(θ)w = w⊥ cos(θ + jπ/2) + (k × w) sin(θ + jπ/2) + [j = 0] k (k·w)
         w = curve.derivative(dt)(t[:, 0]) @ lift - (a if dt == 0 else 0.0)
         along = w @ k
@@ -216,7 +222,7 @@ def revolution(curve, axis_point=(0.0, 0.0, 0.0), axis=(0.0, 0.0, 1.0), angle=2 
     return FormulaSurface(partial, (curve.domain, (0.0, sweep)))
 
 
-def _double_reflection(points, tangents, r0):
+def _double_reflection(points: Any, tangents: Any, r0: Any) -> Any:
     """Rotation-minimizing frame vectors at samples by the double reflection method."""
     r = np.empty_like(points)
     r[0] = r0
@@ -267,7 +273,7 @@ class SweptSurface(Surface):
     0.1
     """
 
-    def __init__(self, profile, path, frame="rmf", samples=2048):
+    def __init__(self, profile: Any, path: Any, frame: Any = "rmf", samples: Any = 2048) -> None:
         if profile.dim != 2:
             raise ValueError(f"profile must be a 2D curve, got dim={profile.dim}")
         if path.dim != 3:
@@ -279,7 +285,8 @@ class SweptSurface(Surface):
         self._domain = (profile.domain, path.domain)
         self._dim = 3
         if frame == "rmf":
-            ts = np.linspace(*path.domain, samples)
+            lo, hi = path.domain
+            ts = np.linspace(lo, hi, samples)
             pts, tan = path(ts), path.tangent(ts)
             d1 = path.derivative(1)(ts[:1])
             n0 = curvature_vector_from(d1, path.derivative(2)(ts[:1]))[0]
@@ -290,7 +297,7 @@ class SweptSurface(Surface):
             self._table_t = ts
             self._table_r = _double_reflection(pts, tan, n0 / np.linalg.norm(n0))
 
-    def frame(self, t):
+    def frame(self, t: ArrayLike) -> tuple[Any, ...]:
         """(T, N, B) along the path at parameters t: the rotation-minimizing frame (double
         reflection, Wang et al. 2008) or the Frenet frame.
 
@@ -333,7 +340,7 @@ class SweptSurface(Surface):
         n /= np.linalg.norm(n, axis=1, keepdims=True)
         return tan, n, cross(tan, n)
 
-    def _frame_derivative(self, t, tan, n, b):
+    def _frame_derivative(self, t: Any, tan: Any, n: int, b: Any) -> Any:
         d1, d2 = self._path.derivative(1)(t), self._path.derivative(2)(t)
         speed = np.linalg.norm(d1, axis=1, keepdims=True)
         dtan = curvature_vector_from(d1, d2) * speed  # T' = κ|C'|N
@@ -341,10 +348,10 @@ class SweptSurface(Surface):
             return (-np.sum(n * dtan, axis=1, keepdims=True) * tan,
                     -np.sum(b * dtan, axis=1, keepdims=True) * tan)
         kappa_speed = np.linalg.norm(dtan, axis=1, keepdims=True)
-        tau_speed = torsion(self._path, t)[:, None] * speed
+        tau_speed = np.asarray(torsion(self._path, t))[:, None] * speed
         return -kappa_speed * tan + tau_speed * b, -tau_speed * n
 
-    def _combine(self, s, t, grid, ds, dt):
+    def _combine(self, s: Any, t: Any, grid: Any, ds: Any, dt: Any) -> Any:
         if dt > 1:
             raise ValueError(f"dv={dt}: a swept surface provides partials of order <= 1 "
                              "along the path")
@@ -352,7 +359,7 @@ class SweptSurface(Surface):
         tan, n, b = self.frame(t)
         if dt == 1:
             n, b = self._frame_derivative(t, tan, n, b)
-        base = 0.0
+        base: Any = 0.0
         if ds == 0:
             base = self._path.derivative(dt)(t)
         if grid:
@@ -360,15 +367,15 @@ class SweptSurface(Surface):
                 + prof[:, None, :1] * n[None] + prof[:, None, 1:] * b[None]
         return base + prof[:, :1] * n + prof[:, 1:] * b
 
-    def _partial_grid(self, u, v, du, dv):
+    def _partial_grid(self, u: Any, v: Any, du: Any, dv: Any) -> Any:
         return self._combine(u, v, True, du, dv)
 
-    def _partial_points(self, u, v, du, dv):
+    def _partial_points(self, u: Any, v: Any, du: Any, dv: Any) -> Any:
         return self._combine(u, v, False, du, dv)
 
 
 
-def sweep(profile, path, frame="rmf"):
+def sweep(profile: Any, path: Any, frame: str = "rmf") -> Any:
     """Sweep a 2D ``profile`` curve along a 3D ``path`` curve (see `SweptSurface`).
 
     Parameters

@@ -20,6 +20,7 @@ array once: C = B_v·P (contracted over j), then Q = A_u·C.
 from __future__ import annotations
 
 from math import comb, factorial
+from typing import Any
 
 import numpy as np
 
@@ -30,7 +31,7 @@ from ..curves.bspline import BSpline
 from .base import Surface
 
 
-def as_net(net, name: str = "control_points", *, min_shape=(1, 1)):
+def as_net(net: Any, name: str = "control_points", *, min_shape: Any = (1, 1)) -> Any:
     """A read-only float64 control net of shape (n_u, n_v, dim): non-numeric input raises
     TypeError and ragged input ValueError, as for curves (`_validate`)."""
     arr = _float_array(net, name, "a rectangular (n_u, n_v, dim) array of numbers")
@@ -79,7 +80,7 @@ class TensorPatch(Surface):
     True
     """
 
-    def __init__(self, net, domain, *, extrapolate: bool = False):
+    def __init__(self, net: Any, domain: Any, *, extrapolate: bool = False) -> None:
         self._net = net
         self._domain = domain
         self._dim = net.shape[2]
@@ -100,7 +101,7 @@ class TensorPatch(Surface):
         """The degree along v."""
         return self._net.shape[1] - 1
 
-    def _partial_grid(self, u, v, du, dv):
+    def _partial_grid(self, u: Any, v: Any, du: Any, dv: Any) -> Any:
         if du or dv:
             return self._derivative(du, dv)._partial_grid(u, v, 0, 0)
         a = self._basis_u(u)  # (mu, nu)
@@ -114,7 +115,7 @@ class TensorPatch(Surface):
             np.matmul(a[s:s + step], c, out=out[s:s + step])
         return out.reshape(u.size, v.size, d)
 
-    def _partial_points(self, u, v, du, dv):
+    def _partial_points(self, u: Any, v: Any, du: Any, dv: Any) -> Any:
         if du or dv:
             return self._derivative(du, dv)._partial_points(u, v, 0, 0)
         return np.einsum("mi,ijd,mj->md", self._basis_u(u), self._net, self._basis_v(v),
@@ -126,7 +127,7 @@ class TensorPatch(Surface):
     def _basis_v(self, v: np.ndarray) -> np.ndarray:  # pragma: no cover - abstract
         raise NotImplementedError
 
-    def _row_weights(self, u0, along_u: bool):
+    def _row_weights(self, u0: Any, along_u: bool) -> Any:
         x, _ = as_parameters(u0, "u0" if along_u else "v0")
         rng = self._domain[0] if along_u else self._domain[1]
         check_in_domain(x, rng, "u0" if along_u else "v0", extrapolate=self.extrapolate)
@@ -156,22 +157,22 @@ class BezierPatch(TensorPatch):
     (1, [1.0, 0.0, 0.5])
     """
 
-    def __init__(self, control_points, *, extrapolate: bool = False):
+    def __init__(self, control_points: Any, *, extrapolate: bool = False) -> None:
         net = as_net(control_points)
         super().__init__(net, ((0.0, 1.0), (0.0, 1.0)), extrapolate=extrapolate)
 
-    def _basis_u(self, u):
+    def _basis_u(self, u: Any) -> Any:
         return _basis.bernstein(self._net.shape[0] - 1, u)
 
-    def _basis_v(self, v):
+    def _basis_v(self, v: Any) -> Any:
         return _basis.bernstein(self._net.shape[1] - 1, v)
 
-    def _derivative(self, du, dv):
+    def _derivative(self, du: Any, dv: Any) -> Any:
         """The Bézier patch of the partial: n!/(n-du)! m!/(m-dv)! Δ_u^du Δ_v^dv P."""
         net = _differenced(_differenced(self._net, 0, du), 1, dv)
         return BezierPatch(net, extrapolate=self.extrapolate)
 
-    def iso_u(self, u0):
+    def iso_u(self, u0: Any) -> Any:
         """v -> Q(u0, v): a Bézier curve with control points sum_i B_i(u0) P_ij.
 
         Parameters
@@ -200,7 +201,7 @@ class BezierPatch(TensorPatch):
         w = self._row_weights(u0, True)
         return Bezier(np.tensordot(w, self._net, axes=(0, 0)))
 
-    def iso_v(self, v0):
+    def iso_v(self, v0: float) -> Any:
         """u -> Q(u, v0): a Bézier curve with control points sum_j B_j(v0) P_ij.
 
         Parameters
@@ -229,7 +230,7 @@ class BezierPatch(TensorPatch):
         w = self._row_weights(v0, False)
         return Bezier(np.tensordot(self._net, w, axes=(1, 0)))
 
-    def boundary(self):
+    def boundary(self) -> list[Any]:
         """The four boundary curves (u=0, u=1, v=0, v=1) as Bézier curves of the edge rows.
 
         Returns
@@ -249,14 +250,14 @@ class BezierPatch(TensorPatch):
         return [Bezier(p[0]), Bezier(p[-1]), Bezier(p[:, 0]), Bezier(p[:, -1])]
 
 
-def _bspline_differenced(knots, net, degree, axis, order):
+def _bspline_differenced(knots: Any, net: Any, degree: int, axis: Any, order: int) -> Any:
     """(knots, net, degree) of the order-th partial along ``axis`` of a B-spline net
     (The NURBS Book eq. 3.8 applied to every row)."""
     if order == 0:
         return knots, net, degree
     moved = np.moveaxis(net, axis, 0)
     flat = moved.reshape(moved.shape[0], -1)
-    d = BSpline(knots, flat, degree, extrapolate=True).derivative(order)
+    d: Any = BSpline(knots, flat, degree, extrapolate=True).derivative(order)
     cp = d.control_points.reshape((-1,) + moved.shape[1:])
     return d.knots, np.moveaxis(cp, 0, axis), d.degree
 
@@ -289,8 +290,9 @@ class BSplinePatch(TensorPatch):
     [1.0, 0.5, 0.125]
     """
 
-    def __init__(self, knots_u, knots_v, control_points, degree_u, degree_v, *,
-                 extrapolate: bool = False):
+    def __init__(self, knots_u: Any, knots_v: Any, control_points: Any, degree_u: Any,
+                 degree_v: Any, *,
+                 extrapolate: bool = False) -> None:
         p = as_int(degree_u, "degree_u", minimum=0)
         q = as_int(degree_v, "degree_v", minimum=0)
         net = as_net(control_points, min_shape=(p + 1, q + 1))
@@ -306,38 +308,38 @@ class BSplinePatch(TensorPatch):
         super().__init__(net, domain, extrapolate=extrapolate)
 
     @property
-    def knots_u(self):
+    def knots_u(self) -> Any:
         """The full knot vector along u, read-only."""
         return self._knots[0]
 
     @property
-    def knots_v(self):
+    def knots_v(self) -> Any:
         """The full knot vector along v, read-only."""
         return self._knots[1]
 
     @property
-    def degree_u(self):
+    def degree_u(self) -> Any:
         """The degree along u."""
         return self._degrees[0]
 
     @property
-    def degree_v(self):
+    def degree_v(self) -> Any:
         """The degree along v."""
         return self._degrees[1]
 
-    def _basis_u(self, u):
+    def _basis_u(self, u: Any) -> Any:
         return _basis.bspline_basis(self._knots[0], self._degrees[0], u, extrapolate=True)
 
-    def _basis_v(self, v):
+    def _basis_v(self, v: Any) -> Any:
         return _basis.bspline_basis(self._knots[1], self._degrees[1], v, extrapolate=True)
 
-    def _derivative(self, du, dv):
+    def _derivative(self, du: Any, dv: Any) -> Any:
         """The B-spline patch of the partial: each row differenced as a B-spline curve."""
         ku, net, p = _bspline_differenced(self._knots[0], self._net, self._degrees[0], 0, du)
         kv, net, q = _bspline_differenced(self._knots[1], net, self._degrees[1], 1, dv)
         return BSplinePatch(ku, kv, net, p, q, extrapolate=self.extrapolate)
 
-    def iso_u(self, u0):
+    def iso_u(self, u0: float) -> Any:
         """v -> Q(u0, v): a B-spline curve on knots_v.
 
         Parameters
@@ -367,7 +369,7 @@ class BSplinePatch(TensorPatch):
         w = self._row_weights(u0, True)
         return BSpline(self._knots[1], np.tensordot(w, self._net, axes=(0, 0)), self._degrees[1])
 
-    def iso_v(self, v0):
+    def iso_v(self, v0: float) -> Any:
         """u -> Q(u, v0): a B-spline curve on knots_u.
 
         Parameters
@@ -428,7 +430,7 @@ class BicubicPatch(TensorPatch):
     [1.5, 1.5, 0.0]
     """
 
-    def __init__(self, geometry, basis="bezier", *, extrapolate: bool = False):
+    def __init__(self, geometry: Any, basis: Any = "bezier", *, extrapolate: bool = False) -> None:
         net = as_net(geometry, "geometry")
         if net.shape[:2] != (4, 4):
             raise ValueError(f"geometry must have shape (4, 4, dim), got {net.shape}")
@@ -447,12 +449,12 @@ class BicubicPatch(TensorPatch):
         super().__init__(net, ((0.0, 1.0), (0.0, 1.0)), extrapolate=extrapolate)
 
     @property
-    def basis_matrix(self):
+    def basis_matrix(self) -> Any:
         """The 4x4 cubic basis matrix M of Q(u, v) = U·M·G·Mᵀ·Vᵀ."""
         return self._matrix
 
     @property
-    def geometry(self):
+    def geometry(self) -> Any:
         """The 4x4 geometry G (one row and column per constraint), shape (4, 4, dim)."""
         return self._net
 
@@ -466,16 +468,16 @@ class BicubicPatch(TensorPatch):
         """The degree along v (3)."""
         return 3
 
-    def _blend(self, t):
+    def _blend(self, t: Any) -> Any:
         return _basis.power_basis(3, t) @ self._matrix
 
-    def _basis_u(self, u):
+    def _basis_u(self, u: Any) -> Any:
         return self._blend(u)
 
-    def _basis_v(self, v):
+    def _basis_v(self, v: Any) -> Any:
         return self._blend(v)
 
-    def _derivative(self, du, dv):
+    def _derivative(self, du: Any, dv: Any) -> Any:
         """The partial as a Bézier patch (of the Bézier form's differenced net)."""
         return self.to_bezier()._derivative(du, dv)
 
@@ -527,8 +529,9 @@ class NURBSPatch(Surface):
     True
     """
 
-    def __init__(self, knots_u, knots_v, control_points, weights, degree_u, degree_v, *,
-                 extrapolate: bool = False):
+    def __init__(self, knots_u: Any, knots_v: Any, control_points: Any, weights: Any,
+                 degree_u: Any, degree_v: Any, *,
+                 extrapolate: bool = False) -> None:
         net = as_net(control_points)
         w = np.array(weights, dtype=float)
         if w.shape != net.shape[:2]:
@@ -544,12 +547,12 @@ class NURBSPatch(Surface):
         self._extrapolate = as_flag(extrapolate)
 
     @property
-    def control_points(self):
+    def control_points(self) -> Any:
         """The control net P_ij (not weighted), shape (n_u, n_v, dim), read-only."""
         return self._net
 
     @property
-    def weights(self):
+    def weights(self) -> Any:
         """The positive weights w_ij, shape (n_u, n_v), read-only."""
         return self._weights
 
@@ -569,22 +572,25 @@ class NURBSPatch(Surface):
         return self._h.degree_v
 
     @property
-    def knots_u(self):
+    def knots_u(self) -> Any:
         """The full knot vector along u, read-only."""
         return self._h.knots_u
 
     @property
-    def knots_v(self):
+    def knots_v(self) -> Any:
         """The full knot vector along v, read-only."""
         return self._h.knots_v
 
-    def _all_partials(self, u, v, grid, ku, kv):
+    def _all_partials(self, u: Any, v: Any, grid: Any, ku: Any, kv: Any) -> Any:
         """Partials S^(a,b) for a <= ku, b <= kv by Leibniz (The NURBS Book eq. 4.20)."""
 
-        ev = (lambda s: s._evaluate_grid(u, v)) if grid else (lambda s: s._evaluate_points(u, v))
+
+        def ev(s: Any) -> Any:
+            return s._evaluate_grid(u, v) if grid else s._evaluate_points(u, v)
+
         h = {(a, b): ev(self._h.derivative(a, b)) for a in range(ku + 1) for b in range(kv + 1)}
         w = {k: x[..., -1:] for k, x in h.items()}
-        s = {}
+        s: dict[tuple[int, int], Any] = {}
         for a in range(ku + 1):
             for b in range(kv + 1):
                 acc = h[(a, b)][..., :-1].copy()
@@ -596,9 +602,9 @@ class NURBSPatch(Surface):
                 s[(a, b)] = acc / w[(0, 0)]
         return s[(ku, kv)]
 
-    def _partial_grid(self, u, v, du, dv):
+    def _partial_grid(self, u: Any, v: Any, du: Any, dv: Any) -> Any:
         return self._all_partials(u, v, True, du, dv)
 
-    def _partial_points(self, u, v, du, dv):
+    def _partial_points(self, u: Any, v: Any, du: Any, dv: Any) -> Any:
         return self._all_partials(u, v, False, du, dv)
 

@@ -22,8 +22,10 @@ counting numbers instead of quoting formulas.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from .._validate import as_int, as_real, check_output_size
 from .patches import BezierPatch, BicubicPatch
@@ -47,60 +49,60 @@ class Counted:
 
     __slots__ = ("value", "counter")
 
-    def __init__(self, value, counter):
+    def __init__(self, value: Any, counter: Any) -> None:
         self.value = float(value)
         self.counter = counter
 
-    def _new(self, value, kind):
+    def _new(self, value: Any, kind: Any) -> Any:
         if kind == "add":
             self.counter.adds += 1
         else:
             self.counter.mults += 1
         return Counted(value, self.counter)
 
-    def __add__(self, o):
+    def __add__(self, o: Any) -> Any:
         return self._new(self.value + _val(o), "add")
 
-    def __radd__(self, o):
+    def __radd__(self, o: Any) -> Any:
         return self._new(_val(o) + self.value, "add")
 
-    def __sub__(self, o):
+    def __sub__(self, o: Any) -> Any:
         return self._new(self.value - _val(o), "add")
 
-    def __rsub__(self, o):
+    def __rsub__(self, o: Any) -> Any:
         return self._new(_val(o) - self.value, "add")
 
-    def __mul__(self, o):
+    def __mul__(self, o: Any) -> Any:
         return self._new(self.value * _val(o), "mul")
 
-    def __rmul__(self, o):
+    def __rmul__(self, o: Any) -> Any:
         return self._new(_val(o) * self.value, "mul")
 
-    def __truediv__(self, o):
+    def __truediv__(self, o: Any) -> Any:
         return self._new(self.value / _val(o), "mul")
 
-    def __neg__(self):
+    def __neg__(self) -> Any:
         return Counted(-self.value, self.counter)
 
-    def __float__(self):
+    def __float__(self) -> Any:
         return self.value
 
-    def __repr__(self):
+    def __repr__(self) -> str:
         return f"Counted({self.value!r})"
 
 
-def _val(x):
+def _val(x: Any) -> Any:
     return x.value if isinstance(x, Counted) else x
 
 
 class OpCounter:
     """Tallies additions and multiplications done by `Counted` numbers it wraps."""
 
-    def __init__(self):
+    def __init__(self) -> None:
         self.adds = 0
         self.mults = 0
 
-    def wrap(self, array) -> np.ndarray:
+    def wrap(self, array: Any) -> np.ndarray:
         """An object array of `Counted` with the values of ``array``."""
         a = np.asarray(array, dtype=float)
         out = np.empty(a.shape, dtype=object)
@@ -109,7 +111,7 @@ class OpCounter:
         return out
 
     @staticmethod
-    def unwrap(array) -> np.ndarray:
+    def unwrap(array: Any) -> np.ndarray:
         a = np.asarray(array)
         if a.dtype != object:
             return a.astype(float)
@@ -121,7 +123,7 @@ class OpCounter:
 
 
 # --------------------------------------------------------------------------- shared pieces
-def _cubic_net(net):
+def _cubic_net(net: Any) -> Any:
     a = np.asarray(net)
     if a.dtype != object:
         a = np.asarray(net, dtype=float)
@@ -130,17 +132,17 @@ def _cubic_net(net):
     return a
 
 
-def _prepare(net, counter):
+def _prepare(net: Any, counter: Any) -> Any:
     net = _cubic_net(net)
     return (counter.wrap(net) if counter is not None else net), (
         counter.wrap if counter is not None else (lambda x: np.asarray(x, dtype=float)))
 
 
-def _finish(grid, counter):
+def _finish(grid: Any, counter: Any) -> Any:
     return OpCounter.unwrap(grid) if counter is not None else grid
 
 
-def _lincomb(weights, points):
+def _lincomb(weights: Any, points: Any) -> Any:
     """w_0 p_0 + w_1 p_1 + ... with exactly n multiplies and n - 1 adds per element."""
     acc = weights[0] * points[0]
     for w, p in zip(weights[1:], points[1:], strict=True):
@@ -148,27 +150,28 @@ def _lincomb(weights, points):
     return acc
 
 
-def _bernstein3(t):
+def _bernstein3(t: Any) -> Any:
     """Cubic Bernstein values: s = 1 - t; (s²s, (3t)s², (3t²)s, t²t): 1 add, 8 multiplies."""
     s = 1.0 - t
     s2, t2 = s * s, t * t
     return [s2 * s, (3.0 * t) * s2, (3.0 * t2) * s, t2 * t]
 
 
-def _intervals(n, name="n"):
+def _intervals(n: int, name: str = "n") -> Any:
     n = as_int(n, name, minimum=1)
     check_output_size((n + 1) ** 2, name, "grid points")
     return n
 
 
-def _levels(levels):
+def _levels(levels: Any) -> Any:
     levels = as_int(levels, "levels", minimum=0)
     check_output_size((9, 4, levels), "levels", "grid points")
     return levels
 
 
 # --------------------------------------------------------------------------- uniform grids
-def grid_direct(net, n: int = 8, *, amortize: bool = True, counter: OpCounter | None = None):
+def grid_direct(net: Any, n: int = 8, *, amortize: bool = True,
+                counter: OpCounter | None = None) -> Any:
     """(n+1, n+1, dim) grid Q(k/n, l/n) by the double Bernstein sum ([MESH], direct).
 
     amortize=False evaluates the basis for every point; True once per parameter value,
@@ -189,7 +192,7 @@ def grid_direct(net, n: int = 8, *, amortize: bool = True, counter: OpCounter | 
     return _finish(grid, counter)
 
 
-def _halve(c, axis):
+def _halve(c: Any, axis: Any) -> Any:
     """de Casteljau at t = 1/2 along ``axis`` (midpoints only): (left, right) nets."""
     c = np.moveaxis(c, axis, 0)
     row = list(c)
@@ -201,12 +204,12 @@ def _halve(c, axis):
     return (np.moveaxis(np.stack(left), 0, axis), np.moveaxis(np.stack(right[::-1]), 0, axis))
 
 
-def split_net(net, axis: int):
+def split_net(net: Any, axis: int) -> Any:
     """Halves of a Bézier net split at 1/2 in u (axis=0) or v (axis=1), by de Casteljau."""
     return _halve(np.asarray(net), axis)
 
 
-def grid_de_casteljau(net, levels: int = 3, *, counter: OpCounter | None = None):
+def grid_de_casteljau(net: Any, levels: int = 3, *, counter: OpCounter | None = None) -> Any:
     """(2^L + 1)² grid: the corners of the 4^L sub-patches of recursive halving."""
     p, _ = _prepare(net, counter)
     levels = _levels(levels)
@@ -225,7 +228,7 @@ def grid_de_casteljau(net, levels: int = 3, *, counter: OpCounter | None = None)
     return _finish(grid, counter)
 
 
-def _forward_curves(ctrl, n):
+def _forward_curves(ctrl: Any, n: int) -> Any:
     """Points at t = k/n, k = 0..n, of the cubic Bézier curves with control points ctrl[0..3].
 
     Power form a t³ + b t² + c t + d; with h = 1/n: Δ1 = a h³ + b h² + c h, Δ2 = 6a h³ + 2b h²,
@@ -252,7 +255,7 @@ def _forward_curves(ctrl, n):
     return np.stack(out)
 
 
-def _central_curves(ctrl, levels):
+def _central_curves(ctrl: Any, levels: Any) -> Any:
     """Points at t = k/2^L of cubic Bézier curves by central differencing (see module doc).
 
     Start: Q(0) = P0, Q(1) = P3, E = (d²/2) Q'' with d = 1/2: E(0) = (3/4)(P0 - 2P1 + P2),
@@ -270,33 +273,33 @@ def _central_curves(ctrl, levels):
     return q
 
 
-def _interleave(a, b):
+def _interleave(a: Any, b: Any) -> Any:
     out = np.empty((a.shape[0] + b.shape[0], *a.shape[1:]), dtype=a.dtype)
     out[0::2], out[1::2] = a, b
     return out
 
 
-def _curves_of_curves(p, march):
+def _curves_of_curves(p: Any, march: Any) -> Any:
     """March the 4 control curves in u (rows of P as points), then every v-curve."""
     ctrl_u = march([p[k] for k in range(4)])                  # (n+1, 4, d): C_j(u_k)
     return march([ctrl_u[:, j] for j in range(4)]).swapaxes(0, 1)   # (u, v, d)
 
 
-def grid_forward(net, n: int = 8, *, counter: OpCounter | None = None):
+def grid_forward(net: Any, n: int = 8, *, counter: OpCounter | None = None) -> Any:
     """(n+1)² grid by forward differencing the control curves, then the v-curves."""
     p, _ = _prepare(net, counter)
     n = _intervals(n)
     return _finish(_curves_of_curves(p, lambda c: _forward_curves(c, n)), counter)
 
 
-def grid_central(net, levels: int = 3, *, counter: OpCounter | None = None):
+def grid_central(net: Any, levels: int = 3, *, counter: OpCounter | None = None) -> Any:
     """(2^L + 1)² grid by central differencing (curves, then across)."""
     p, _ = _prepare(net, counter)
     levels = _levels(levels)
     return _finish(_curves_of_curves(p, lambda c: _central_curves(c, levels)), counter)
 
 
-def operation_counts(net=None, levels: int = 3) -> dict[str, dict]:
+def operation_counts(net: ArrayLike | None = None, levels: int = 3) -> dict[str, dict[Any, Any]]:
     """Run every method on `Counted` numbers for the (2^L+1)² grid of a bicubic Bézier net.
 
     Parameters
@@ -326,7 +329,7 @@ def operation_counts(net=None, levels: int = 3) -> dict[str, dict]:
     if net is None:
         net = np.random.default_rng(0).normal(size=(4, 4, 3))
     n = 2**levels
-    runs = {
+    runs: dict[str, Any] = {
         "direct (per point)": lambda c: grid_direct(net, n, amortize=False, counter=c),
         "direct (amortized)": lambda c: grid_direct(net, n, amortize=True, counter=c),
         "de Casteljau": lambda c: grid_de_casteljau(net, levels, counter=c),
@@ -342,7 +345,7 @@ def operation_counts(net=None, levels: int = 3) -> dict[str, dict]:
 
 
 # --------------------------------------------------------------------------- adaptive
-def _bilinear_gap(net):
+def _bilinear_gap(net: Any) -> Any:
     p = np.asarray(net, dtype=float)
     n, m = p.shape[0] - 1, p.shape[1] - 1
     s = np.linspace(0, 1, n + 1)[:, None, None]
@@ -352,7 +355,7 @@ def _bilinear_gap(net):
     return np.linalg.norm(p - lin, axis=-1)
 
 
-def flatness(net) -> float:
+def flatness(net: Any) -> float:
     """max_ij |P_ij - L(i/n, j/m)|, L the bilinear patch of the corners.
 
     L has Bézier control points L(i/n, j/m) (linear precision), so Q - L is the Bézier
@@ -373,14 +376,14 @@ class Leaf:
     net: np.ndarray
     depth: int
 
-    def corners(self):
+    def corners(self) -> Any:
         """((u, v), point) for the corners in counter-clockwise parameter order."""
         p = self.net
         return [((self.u0, self.v0), p[0, 0]), ((self.u1, self.v0), p[-1, 0]),
                 ((self.u1, self.v1), p[-1, -1]), ((self.u0, self.v1), p[0, -1])]
 
 
-def _bezier_net(patch):
+def _bezier_net(patch: Any) -> Any:
     if isinstance(patch, BicubicPatch):
         patch = patch.to_bezier()
     if isinstance(patch, BezierPatch):
@@ -392,7 +395,7 @@ def _bezier_net(patch):
     return arr
 
 
-def subdivide_adaptive(patch, tol: float, *, max_depth: int = 12) -> list[Leaf]:
+def subdivide_adaptive(patch: Any, tol: float, *, max_depth: int = 12) -> list[Leaf]:
     """Split a Bézier patch at parameter midpoints, alternating u and v ([UCT]), until
     each piece's `flatness` is at most ``tol`` (or ``max_depth`` splits were made)."""
     net = _bezier_net(patch)
@@ -420,21 +423,21 @@ def subdivide_adaptive(patch, tol: float, *, max_depth: int = 12) -> list[Leaf]:
 EDGES = ("u0", "u1", "v0", "v1")
 
 
-def _edge_row(net, edge):
+def _edge_row(net: Any, edge: Any) -> Any:
     return {"u0": net[0], "u1": net[-1], "v0": net[:, 0], "v1": net[:, -1]}[edge]
 
 
-def _edge_param(edge, s):
+def _edge_param(edge: Any, s: Any) -> Any:
     """(u, v) of parameter s along an edge of [0, 1]²."""
     return {"u0": (0.0, s), "u1": (1.0, s), "v0": (s, 0.0), "v1": (s, 1.0)}[edge]
 
 
-def _on_edge(edge, uv):
+def _on_edge(edge: Any, uv: Any) -> Any:
     u, v = uv
     return {"u0": u == 0.0, "u1": u == 1.0, "v0": v == 0.0, "v1": v == 1.0}[edge]
 
 
-def _shared_edges(nets, tol=1e-12):
+def _shared_edges(nets: Any, tol: float = 1e-12) -> Any:
     """(a, edge_a, b, edge_b, reversed) for every pair of nets whose edge rows coincide."""
     out = []
     for a in range(len(nets)):
@@ -486,7 +489,7 @@ class AdaptiveTessellation:
     (1, (4, 3), (2, 3), 0)
     """
 
-    def __init__(self, patches, tol, *, max_depth: int = 12):
+    def __init__(self, patches: Any, tol: float, *, max_depth: int = 12) -> None:
         if not isinstance(patches, (list, tuple)):
             patches = [patches]
         self.nets = [_bezier_net(p) for p in patches]
@@ -498,14 +501,14 @@ class AdaptiveTessellation:
         self._all = self._exchange()
 
     @staticmethod
-    def _vertices(leaves):
-        verts = {}
+    def _vertices(leaves: Any) -> Any:
+        verts: dict[Any, Any] = {}
         for leaf in leaves:
             for uv, p in leaf.corners():
                 verts.setdefault(uv, p)
         return verts
 
-    def _exchange(self):
+    def _exchange(self) -> Any:
         """Each patch's vertices plus those its neighbours put on a shared edge."""
         out = [dict(v) for v in self._own]
         for a, ea, b, eb, rev in self.shared:
@@ -516,7 +519,7 @@ class AdaptiveTessellation:
                         out[dst].setdefault(_edge_param(ed, 1.0 - s if rev else s), p)
         return out
 
-    def _boundary(self, leaf, verts, params):
+    def _boundary(self, leaf: Any, verts: Any, params: Any) -> Any:
         """The leaf's boundary loop (counter-clockwise in (u, v)) with the vertices that lie
         inside its edges; returns [(uv, point, is_extra, edge_index)]."""
         loop = []
@@ -533,7 +536,7 @@ class AdaptiveTessellation:
                 loop.append((q, verts[q], True, k))
         return loop
 
-    def _loops(self):
+    def _loops(self) -> Any:
         for pi, leaves in enumerate(self.leaves):
             verts = self._all[pi]
             params = np.array(list(verts), dtype=float)
@@ -567,7 +570,7 @@ class AdaptiveTessellation:
                     gaps.append(float(np.linalg.norm(q - (a + t * ab))))
         return np.array(gaps)
 
-    def mesh(self, *, stitch: bool = True):
+    def mesh(self, *, stitch: bool = True) -> tuple[Any, ...]:
         """The leaves as a triangle mesh, vertices shared by equal coordinates.
 
         Parameters
@@ -594,7 +597,7 @@ class AdaptiveTessellation:
         points: list[np.ndarray] = []
         faces: list[tuple[int, int, int]] = []
 
-        def vid(p):
+        def vid(p: Any) -> Any:
             key = tuple(np.asarray(p, dtype=float))
             if key not in index:
                 index[key] = len(points)
@@ -616,7 +619,7 @@ class AdaptiveTessellation:
 
 
 # --------------------------------------------------------------------------- meshes
-def grid_mesh(surface, nu: int = 20, nv: int = 20, *, normals: bool = False):
+def grid_mesh(surface: Any, nu: int = 20, nv: int = 20, *, normals: bool = False) -> Any:
     """Uniform triangle mesh of any Surface: vertices (nu*nv, dim), faces (2(nu-1)(nv-1), 3)
     ordered so that each triangle's normal follows Q_u x Q_v; with ``normals=True`` also
     the unit surface normals at the vertices (for smooth shading).

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
 
 from .._adjacency import Adjacency, corner_fans, edge_corners, twin_corners
@@ -14,7 +16,7 @@ NEEDS_MANIFOLD = {"edge on more than two faces", "inconsistent orientation",
                   "non-manifold vertex", "non-orientable"}
 
 
-def half_edge_arrays(mesh: Mesh):
+def half_edge_arrays(mesh: Mesh) -> Any:
     """(origin, face, next, vertex_half, face_half) of the half-edge scheme (`HalfEdge`),
     and whether the mesh is a consistently oriented manifold, from the edge table alone.
 
@@ -133,24 +135,24 @@ def require_oriented_manifold(mesh: Mesh, scheme: str, ok: bool | None = None) -
                          f"oriented manifold, but {bad[0]}")
 
 
-def face_csr(mesh: Mesh):
+def face_csr(mesh: Mesh) -> tuple[np.ndarray, np.ndarray]:
     """(offsets, corner vertices) of the faces, as IDX arrays."""
     return mesh.face_offsets.astype(IDX), mesh.face_indices.astype(IDX)
 
 
-def mesh_from_csr(vertices, offsets: np.ndarray, flat: np.ndarray) -> Mesh:
+def mesh_from_csr(vertices: Any, offsets: np.ndarray, flat: np.ndarray) -> Mesh:
     """The inverse of `face_csr`: face f is flat[offsets[f]:offsets[f + 1]]."""
     return Mesh.from_csr(vertices, offsets, flat)
 
 
-def corner_edges(mesh: Mesh, renumber=None) -> np.ndarray:
+def corner_edges(mesh: Mesh, renumber: Any = None) -> np.ndarray:
     """Edge id of (face[i], face[i+1]) for every corner, aligned with ``face_csr``'s flat;
     ``renumber`` maps the mesh's edge ids (first appearance) to the scheme's."""
     ce = mesh.edge_table.corner_edge
     return (ce if renumber is None else renumber[ce]).astype(IDX)
 
 
-def edge_faces(mesh: Mesh, *, oriented: bool, renumber=None) -> np.ndarray:
+def edge_faces(mesh: Mesh, *, oriented: bool, renumber: Any = None) -> np.ndarray:
     """(E, 2) faces of each edge, -1 where missing. With ``oriented``: column 0 is the face
     that walks the edge from its smaller to its larger vertex (the face on the left of
     a -> b), column 1 the other one; otherwise in order of appearance."""
@@ -181,7 +183,7 @@ def edge_faces(mesh: Mesh, *, oriented: bool, renumber=None) -> np.ndarray:
     return out
 
 
-def vertex_faces(mesh: Mesh):
+def vertex_faces(mesh: Mesh) -> tuple[np.ndarray, np.ndarray]:
     """CSR of the faces containing each vertex, in increasing face order."""
     idx = mesh.face_indices
     order = np.argsort(idx, kind="stable")
@@ -190,7 +192,7 @@ def vertex_faces(mesh: Mesh):
     return offsets, corner_faces(mesh.face_offsets)[order].astype(IDX)
 
 
-def rotations(mesh: Mesh):
+def rotations(mesh: Mesh) -> Any:
     """Neighbours of every vertex in counter-clockwise order seen from outside, as CSR
     (offsets (V+1,), neighbours), and whether each vertex is on the boundary (then its list
     is an open fan, from the neighbour across the boundary edge that ends at v to the one

@@ -30,8 +30,10 @@ elements it reads (or writes, for ``move_vertex``). Answers are tuples of ints; 
 from __future__ import annotations
 
 from abc import ABC, abstractmethod
+from typing import Any
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from ..._validate import as_point
 from ..core import Mesh, check_mesh
@@ -43,7 +45,7 @@ QUERIES = ("vertex_edges", "edge_faces", "vertex_faces", "edge_vertices", "face_
            "face_vertices", "move_vertex")
 
 
-def csr(lists) -> tuple[np.ndarray, np.ndarray]:
+def csr(lists: Any) -> tuple[np.ndarray, np.ndarray]:
     """Ragged lists as (offsets (n+1,), flat): row i is flat[offsets[i]:offsets[i+1]]."""
     lengths = np.fromiter((len(x) for x in lists), dtype=np.int64, count=len(lists))
     offsets = np.zeros(len(lists) + 1, dtype=IDX)
@@ -52,7 +54,7 @@ def csr(lists) -> tuple[np.ndarray, np.ndarray]:
     return offsets, flat
 
 
-def cyclic_min_rotation(face) -> tuple[int, ...]:
+def cyclic_min_rotation(face: Any) -> tuple[int, ...]:
     """The vertex cycle rotated to start at its smallest vertex (orientation kept)."""
     face = tuple(int(i) for i in face)
     k = face.index(min(face))
@@ -74,7 +76,7 @@ class Representation(ABC):
     name = "representation"
     vertices: np.ndarray  # (V, dim) positions, set by every scheme's constructor
 
-    def __init__(self):
+    def __init__(self) -> None:
         self.touched = 0
 
     # -- construction ------------------------------------------------------------------
@@ -126,7 +128,7 @@ class Representation(ABC):
         """
 
     @staticmethod
-    def _as_mesh(mesh) -> Mesh:
+    def _as_mesh(mesh: Any) -> Mesh:
         check_mesh(mesh)
         return mesh
 
@@ -173,12 +175,12 @@ class Representation(ABC):
         return int(sum(a.nbytes for a in self.arrays().values()))
 
     # -- work accounting ---------------------------------------------------------------
-    def _read(self, arr):
+    def _read(self, arr: Any) -> Any:
         """Return ``arr`` (a stored array or a slice of one), counting its elements."""
         self.touched += int(np.size(arr))
         return arr
 
-    def _row(self, offsets, flat, i):
+    def _row(self, offsets: Any, flat: Any, i: Any) -> Any:
         """Row i of a CSR pair, counting the two offsets and the row."""
         lo, hi = (int(x) for x in self._read(offsets[i:i + 2]))
         return self._read(flat[lo:hi])
@@ -201,7 +203,7 @@ class Representation(ABC):
         """
         self.touched = 0
 
-    def measure(self, query: str, *args):
+    def measure(self, query: str, *args: Any) -> tuple[Any, ...]:
         """(answer, elements touched) of one query, leaving the counter as it was.
 
         Parameters
@@ -237,23 +239,23 @@ class Representation(ABC):
         return answer, work
 
     # -- argument checks ---------------------------------------------------------------
-    def _check(self, i, count: int, name: str) -> int:
+    def _check(self, i: Any, count: int, name: str) -> int:
         if isinstance(i, (bool, np.bool_)) or not isinstance(i, (int, np.integer)):
             raise TypeError(f"{name} must be an integer index, got {type(i).__name__}")
         if not 0 <= int(i) < count:
             raise ValueError(f"{name} must be in [0, {count - 1}], got {i}")
         return int(i)
 
-    def _v(self, v):
+    def _v(self, v: Any) -> Any:
         return self._check(v, self.n_vertices, "v")
 
-    def _e(self, e):
+    def _e(self, e: Any) -> Any:
         return self._check(e, self.n_edges, "e")
 
-    def _f(self, f):
+    def _f(self, f: Any) -> Any:
         return self._check(f, self.n_faces, "f")
 
-    def _point(self, xyz, dim):
+    def _point(self, xyz: Any, dim: Any) -> Any:
         return as_point(xyz, "xyz", dim=dim)
 
     # -- the queries -------------------------------------------------------------------
@@ -426,7 +428,7 @@ class Representation(ABC):
         """
 
     @abstractmethod
-    def move_vertex(self, v: int, xyz) -> None:
+    def move_vertex(self, v: int, xyz: ArrayLike) -> None:
         """Move vertex v to ``xyz`` (the work counts what the scheme must update).
 
         Parameters
@@ -568,7 +570,7 @@ class Representation(ABC):
                 return e
         raise ValueError(f"there is no edge between vertices {a} and {b}")
 
-    def find_face(self, vertices) -> int:
+    def find_face(self, vertices: Any) -> int:
         """The id of the face with this vertex cycle (any rotation).
 
         Parameters

@@ -15,6 +15,8 @@ edge on more than two faces cannot be stored (ValueError).
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
 
 from ..core import Mesh
@@ -67,59 +69,60 @@ class EdgeList(Representation):
     name = "edge list"
     STORED = ("vertices", "edge_vertex", "edge_face", "face_offsets", "face_edge")
 
-    def __init__(self, vertices, edge_vertex, edge_face, face_offsets, face_edge):
+    def __init__(self, vertices: Any, edge_vertex: Any, edge_face: Any, face_offsets: Any,
+                 face_edge: Any) -> None:
         super().__init__()
         self.vertices = np.array(vertices, dtype=float)
         self.edge_vertex, self.edge_face = edge_vertex, edge_face
         self.face_offsets, self.face_edge = face_offsets, face_edge
 
     @classmethod
-    def from_mesh(cls, mesh):
+    def from_mesh(cls, mesh: Any) -> Any:
         mesh = cls._as_mesh(mesh)
         ef = _build.edge_faces(mesh, oriented=False)
         off, _ = _build.face_csr(mesh)
         return cls(mesh.vertices, mesh.edges.astype(IDX), ef, off, _build.corner_edges(mesh))
 
-    def to_mesh(self):
+    def to_mesh(self) -> Any:
         off = self.face_offsets
         faces = [face_vertices_from_edges(self.edge_vertex[self.face_edge[off[f]:off[f + 1]]])
                  for f in range(self.n_faces)]
         return Mesh(self.vertices, faces)
 
     @property
-    def n_edges(self):
+    def n_edges(self) -> Any:
         return len(self.edge_vertex)
 
     @property
-    def n_faces(self):
+    def n_faces(self) -> Any:
         return len(self.face_offsets) - 1
 
-    def vertex_edges(self, v):
+    def vertex_edges(self, v: Any) -> Any:
         v = self._v(v)
         ev = self._read(self.edge_vertex)  # a scan of the whole edge list
         return tuple(np.flatnonzero((ev == v).any(axis=1)).tolist())
 
-    def edge_faces(self, e):
+    def edge_faces(self, e: Any) -> Any:
         row = self._read(self.edge_face[self._e(e)])
         return tuple(int(f) for f in row if f >= 0)
 
-    def vertex_faces(self, v):
+    def vertex_faces(self, v: Any) -> Any:
         faces = set()
         for e in self.vertex_edges(v):
             faces.update(self.edge_faces(e))
         return tuple(sorted(faces))
 
-    def edge_vertices(self, e):
+    def edge_vertices(self, e: Any) -> Any:
         return tuple(int(i) for i in self._read(self.edge_vertex[self._e(e)]))
 
-    def face_edges(self, f):
+    def face_edges(self, f: Any) -> Any:
         return tuple(self._row(self.face_offsets, self.face_edge, self._f(f)).tolist())
 
-    def face_vertices(self, f):
+    def face_vertices(self, f: Any) -> Any:
         edges = self.face_edges(f)
         return tuple(face_vertices_from_edges(self._read(self.edge_vertex[list(edges)])))
 
-    def move_vertex(self, v, xyz):
+    def move_vertex(self, v: Any, xyz: Any) -> None:
         v = self._v(v)
         self.vertices[v] = self._point(xyz, self.vertices.shape[1])
         self.touched += self.vertices.shape[1]

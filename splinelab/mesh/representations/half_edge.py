@@ -15,6 +15,8 @@ mesh exactly. Only consistently oriented manifolds can be stored (ValueError).
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
 
 from ..core import Mesh
@@ -54,20 +56,21 @@ class HalfEdge(Representation):
     name = "half-edge"
     STORED = ("vertices", "origin", "face", "next", "vertex_half", "face_half")
 
-    def __init__(self, vertices, origin, face, next_, vertex_half, face_half):
+    def __init__(self, vertices: Any, origin: Any, face: Any, next_: Any, vertex_half: Any,
+                 face_half: Any) -> None:
         super().__init__()
         self.vertices = np.array(vertices, dtype=float)
         self.origin, self.face, self.next = origin, face, next_
         self.vertex_half, self.face_half = vertex_half, face_half
 
     @classmethod
-    def from_mesh(cls, mesh):
+    def from_mesh(cls, mesh: Any) -> Any:
         mesh = cls._as_mesh(mesh)
         arrays, ok = _build.half_edge_arrays(mesh)
         _build.require_oriented_manifold(mesh, "half-edge", ok)
         return cls(mesh.vertices, *arrays)
 
-    def to_mesh(self):
+    def to_mesh(self) -> Any:
         """The face-vertex mesh: each face's cycle from its ``face_half``, all faces at once by
         following ``next`` (as many rounds as the largest face has corners).
 
@@ -99,14 +102,14 @@ class HalfEdge(Representation):
         return Mesh.from_csr(self.vertices, offsets, flat)
 
     @property
-    def n_edges(self):
+    def n_edges(self) -> Any:
         return len(self.origin) // 2
 
     @property
-    def n_faces(self):
+    def n_faces(self) -> Any:
         return len(self.face_half)
 
-    def _around_vertex(self, v):
+    def _around_vertex(self, v: Any) -> Any:
         """Outgoing half-edges of v: h, next[h ^ 1], ... (one read of next per step)."""
         h0 = int(self._read(self.vertex_half[v]))
         if h0 < 0:
@@ -118,7 +121,7 @@ class HalfEdge(Representation):
             if h == h0:
                 return out
 
-    def _around_face(self, f):
+    def _around_face(self, f: Any) -> Any:
         h0 = int(self._read(self.face_half[f]))
         out, h = [], h0
         while True:
@@ -127,28 +130,28 @@ class HalfEdge(Representation):
             if h == h0:
                 return out
 
-    def vertex_edges(self, v):
+    def vertex_edges(self, v: Any) -> Any:
         return tuple(h >> 1 for h in self._around_vertex(self._v(v)))
 
-    def vertex_faces(self, v):
+    def vertex_faces(self, v: Any) -> Any:
         faces = (int(self._read(self.face[h])) for h in self._around_vertex(self._v(v)))
         return tuple(f for f in faces if f >= 0)
 
-    def edge_faces(self, e):
+    def edge_faces(self, e: Any) -> Any:
         e = self._e(e)
         return tuple(int(f) for f in self._read(self.face[2 * e:2 * e + 2]) if f >= 0)
 
-    def edge_vertices(self, e):
+    def edge_vertices(self, e: Any) -> Any:
         e = self._e(e)
         return tuple(int(v) for v in self._read(self.origin[2 * e:2 * e + 2]))
 
-    def face_edges(self, f):
+    def face_edges(self, f: Any) -> Any:
         return tuple(h >> 1 for h in self._around_face(self._f(f)))
 
-    def face_vertices(self, f):
+    def face_vertices(self, f: Any) -> Any:
         return tuple(int(self._read(self.origin[h])) for h in self._around_face(self._f(f)))
 
-    def move_vertex(self, v, xyz):
+    def move_vertex(self, v: Any, xyz: Any) -> None:
         v = self._v(v)
         self.vertices[v] = self._point(xyz, self.vertices.shape[1])
         self.touched += self.vertices.shape[1]

@@ -44,6 +44,8 @@ Dey, Edelsbrunner et al., "Topology preserving edge contraction", 1999, for the 
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
 
 from ..._validate import as_int, as_real
@@ -57,11 +59,11 @@ __all__ = ["half_edge_split", "half_edge_collapse"]
 class _Surgery:
     """Copies of a HalfEdge's arrays with counted reads and writes (``work``)."""
 
-    def __init__(self, he: HalfEdge, vertices=0, edges=0, faces=0):
+    def __init__(self, he: HalfEdge, vertices: Any = 0, edges: Any = 0, faces: Any = 0) -> None:
         if not isinstance(he, HalfEdge):
             raise TypeError(f"he must be a HalfEdge, got {type(he).__name__}")
 
-        def grown(arr, extra, fill=-1):
+        def grown(arr: Any, extra: Any, fill: Any = -1) -> Any:
             out = np.full((len(arr) + extra,) + arr.shape[1:], fill, dtype=arr.dtype)
             out[:len(arr)] = arr
             return out
@@ -76,25 +78,25 @@ class _Surgery:
         self.work = 0
 
     # -- counted access -------------------------------------------------------------------
-    def get(self, arr, i) -> int:
+    def get(self, arr: Any, i: Any) -> int:
         self.work += 1
         return int(arr[i])
 
-    def put(self, arr, i, value) -> None:
+    def put(self, arr: Any, i: Any, value: Any) -> None:
         self.work += 1
         arr[i] = value
 
-    def next(self, h):
+    def next(self, h: Any) -> Any:
         return self.get(self.nx, h)
 
-    def origin(self, h):
+    def origin(self, h: Any) -> Any:
         return self.get(self.org, h)
 
-    def face(self, h):
+    def face(self, h: Any) -> Any:
         return self.get(self.fc, h)
 
     # -- traversal ------------------------------------------------------------------------
-    def around(self, v) -> list[int]:
+    def around(self, v: Any) -> list[int]:
         """Outgoing halves of v by h -> next[h ^ 1]."""
         h0 = self.get(self.vh, v)
         if h0 < 0:
@@ -105,7 +107,7 @@ class _Surgery:
             h = self.next(h ^ 1)
         return out
 
-    def prev(self, x) -> int:
+    def prev(self, x: Any) -> int:
         """The half whose next is x: circulate around x's origin (O(valence), also on a
         boundary loop, where walking the loop would cost its length)."""
         y = x
@@ -115,20 +117,20 @@ class _Surgery:
                 return y ^ 1
             y = z
 
-    def cycle(self, h) -> list[int]:
+    def cycle(self, h: Any) -> list[int]:
         out, x = [h], self.next(h)
         while x != h:
             out.append(x)
             x = self.next(x)
         return out
 
-    def find_half(self, a, b) -> int:
+    def find_half(self, a: Any, b: Any) -> int:
         for h in self.around(a):
             if self.origin(h ^ 1) == b:
                 return h
         raise ValueError(f"(a, b) = ({a}, {b}) is not an edge of the mesh")
 
-    def pick_vertex_half(self, v, start) -> None:
+    def pick_vertex_half(self, v: Any, start: Any) -> None:
         """vertex_half[v] = the boundary outgoing half if v has one, else ``start``."""
         self.put(self.vh, v, start)
         for h in self.around(v):
@@ -137,7 +139,7 @@ class _Surgery:
                 return
 
     # -- renumbering ----------------------------------------------------------------------
-    def relocate(self, moves: dict) -> None:
+    def relocate(self, moves: dict[Any, Any]) -> None:
         """Give live halves new slots, {old: new} (a permutation of live slots or moves
         into dead ones), fixing every reference: predecessors' next, vertex_half, face_half."""
         prevs = {s: self.prev(s) for s in moves}
@@ -157,21 +159,21 @@ class _Surgery:
             h = self.get(self.fh, f)
             self.put(self.fh, f, moves.get(h, h))
 
-    def orient(self, v) -> None:
+    def orient(self, v: Any) -> None:
         """Swap the halves of every edge at v whose even half starts at the larger vertex."""
         for h in self.around(v):
             e = h >> 1
             if self.origin(2 * e) > self.origin(2 * e + 1):
                 self.relocate({2 * e: 2 * e + 1, 2 * e + 1: 2 * e})
 
-    def drop_edges(self, dead) -> None:
+    def drop_edges(self, dead: Any) -> None:
         for e in sorted(dead, reverse=True):
             last = self.n_e - 1
             if e != last:
                 self.relocate({2 * last: 2 * e, 2 * last + 1: 2 * e + 1})
             self.n_e -= 1
 
-    def drop_faces(self, dead) -> None:
+    def drop_faces(self, dead: Any) -> None:
         for f in sorted(dead, reverse=True):
             last = self.n_f - 1
             if f != last:
@@ -181,7 +183,7 @@ class _Surgery:
                 self.put(self.fh, f, h0)
             self.n_f -= 1
 
-    def drop_vertex(self, b) -> int:
+    def drop_vertex(self, b: Any) -> int:
         """Remove vertex b (it must have no live halves); the last vertex takes its slot.
         Returns the new index of the moved vertex."""
         last = self.n_v - 1
@@ -202,19 +204,19 @@ class _Surgery:
         return out
 
 
-def _vertex(he: HalfEdge, v, name: str) -> int:
+def _vertex(he: HalfEdge, v: Any, name: str) -> int:
     v = as_int(v, name)
     if not 0 <= v < he.n_vertices:
         raise ValueError(f"{name} must be a vertex index in [0, {he.n_vertices - 1}], got {v}")
     return v
 
 
-def _is_triangle(s: _Surgery, h) -> bool:
+def _is_triangle(s: _Surgery, h: Any) -> bool:
     return s.face(h) >= 0 and s.next(s.next(s.next(h))) == h
 
 
 # --------------------------------------------------------------------------- split
-def _cut(s: _Surgery, x, edge, new_face) -> None:
+def _cut(s: _Surgery, x: Any, edge: Any, new_face: Any) -> None:
     """Cut the quad whose half x leaves vertex m, from m to the opposite corner c, with the
     new edge ``edge`` (2·edge: c -> m, as c < m) into (x, next x, c -> m), a new face, and
     (the other two halves, m -> c), keeping the old face."""
@@ -316,7 +318,7 @@ def half_edge_split(he: HalfEdge, a: int, b: int, t: float = 0.5, *,
 
 
 # --------------------------------------------------------------------------- collapse
-def _merged_face(vs, a, b) -> tuple[int, ...]:
+def _merged_face(vs: Any, a: Any, b: Any) -> tuple[int, ...]:
     g = [a if v == b else v for v in vs]
     return tuple(v for i, v in enumerate(g) if v != g[i - 1])
 
@@ -380,7 +382,7 @@ def half_edge_collapse(he: HalfEdge, a: int, b: int, t: float = 0.5) -> HalfEdge
                          f"{opposite[0]}, into nothing")
     common = ({s.origin(x ^ 1) for x in out_a} & {s.origin(x ^ 1) for x in out_b}) - set(opposite)
 
-    def link_edges(out, other):
+    def link_edges(out: Any, other: Any) -> Any:
         # the opposite edge (c, d) of every triangle around the vertex that avoids ``other``
         edges = set()
         for x in out:
@@ -417,7 +419,7 @@ def half_edge_collapse(he: HalfEdge, a: int, b: int, t: float = 0.5) -> HalfEdge
     sub = {drop ^ 1: keep for _, keep, drop in sides}
     keeps = set(sub.values())
 
-    def resolve(y):
+    def resolve(y: Any) -> Any:
         while y in (h, g):
             y = s.next(y)
         return sub.get(y, y)

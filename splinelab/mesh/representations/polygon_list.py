@@ -16,6 +16,8 @@ vertices share coordinates cannot be stored (they would merge): ValueError.
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
 
 from ..core import Mesh
@@ -80,13 +82,13 @@ class PolygonList(Representation):
     name = "polygon list"
     STORED = ("corners", "offsets")
 
-    def __init__(self, corners, offsets):
+    def __init__(self, corners: Any, offsets: Any) -> None:
         super().__init__()
         self.corners = np.array(corners, dtype=float)
         self.offsets = np.array(offsets, dtype=IDX)
 
     @classmethod
-    def from_mesh(cls, mesh):
+    def from_mesh(cls, mesh: Any) -> Any:
         mesh = renumber_by_first_appearance(cls._as_mesh(mesh))
         _, first, inverse = np.unique(mesh.vertices, axis=0, return_index=True,
                                       return_inverse=True)
@@ -98,7 +100,7 @@ class PolygonList(Representation):
         return cls(mesh.vertices[mesh.face_indices], mesh.face_offsets.astype(IDX))
 
     # -- implicit numbering (this is where the work goes) ------------------------------
-    def _corner_vertices(self):
+    def _corner_vertices(self) -> Any:
         """Vertex number of every corner: distinct coordinates in order of first appearance.
         Reads every stored coordinate."""
         pts = self._read(self.corners)
@@ -107,11 +109,11 @@ class PolygonList(Representation):
         rank[np.argsort(first, kind="stable")] = np.arange(len(first))
         return rank[inverse.ravel()]
 
-    def _faces(self, corner_v):
+    def _faces(self, corner_v: Any) -> Any:
         off = self.offsets
         return [tuple(corner_v[off[f]:off[f + 1]].tolist()) for f in range(len(off) - 1)]
 
-    def to_mesh(self):
+    def to_mesh(self) -> Any:
         cv = self._corner_vertices()
         self.touched -= self.corners.size
         n = int(cv.max()) + 1 if len(cv) else 0
@@ -119,28 +121,28 @@ class PolygonList(Representation):
         verts[cv] = self.corners
         return Mesh(verts, self._faces(cv))
 
-    def _edges(self):
+    def _edges(self) -> Any:
         """Vertex numbers, then edges (E, 2) and each corner's edge id: reads everything."""
         cv = self._corner_vertices()
         edges, corner_edge = enumerate_edges(self._read(self.offsets), cv)
         return cv, edges, corner_edge
 
     @property
-    def n_vertices(self):
+    def n_vertices(self) -> Any:
         return int(len(np.unique(self.corners, axis=0)))
 
     @property
-    def n_faces(self):
+    def n_faces(self) -> Any:
         return len(self.offsets) - 1
 
     @property
-    def n_edges(self):
+    def n_edges(self) -> Any:
         before = self.touched
         n = len(self._edges()[1])
         self.touched = before
         return n
 
-    def position(self, v):
+    def position(self, v: Any) -> Any:
         v = self._v(v)
         before = self.touched
         cv = self._corner_vertices()
@@ -148,40 +150,40 @@ class PolygonList(Representation):
         return self.corners[np.flatnonzero(cv == v)[0]].copy()
 
     # -- queries -------------------------------------------------------------------------
-    def vertex_faces(self, v):
+    def vertex_faces(self, v: Any) -> Any:
         v = self._v(v)
         cv = self._corner_vertices()
         off = self._read(self.offsets)
         corners = np.flatnonzero(cv == v)
         return tuple(np.unique(np.searchsorted(off, corners, side="right") - 1).tolist())
 
-    def vertex_edges(self, v):
+    def vertex_edges(self, v: Any) -> Any:
         v = self._v(v)
         _, edges, _ = self._edges()
         return tuple(np.flatnonzero((edges == v).any(axis=1)).tolist())
 
-    def edge_vertices(self, e):
+    def edge_vertices(self, e: Any) -> Any:
         _, edges, _ = self._edges()
         return tuple(int(i) for i in edges[self._e(e)])
 
-    def edge_faces(self, e):
+    def edge_faces(self, e: Any) -> Any:
         _, _, corner_edge = self._edges()
         corners = np.flatnonzero(corner_edge == self._e(e))
         return tuple((np.searchsorted(self.offsets, corners, side="right") - 1).tolist())
 
-    def face_vertices(self, f):
+    def face_vertices(self, f: Any) -> Any:
         f = self._f(f)
         cv = self._corner_vertices()
         lo, hi = self.offsets[f], self.offsets[f + 1]
         self.touched += 2
         return tuple(cv[lo:hi].tolist())
 
-    def face_edges(self, f):
+    def face_edges(self, f: Any) -> Any:
         f = self._f(f)
         _, _, corner_edge = self._edges()
         return tuple(corner_edge[self.offsets[f]:self.offsets[f + 1]].tolist())
 
-    def move_vertex(self, v, xyz):
+    def move_vertex(self, v: Any, xyz: Any) -> None:
         v = self._v(v)
         p = self._point(xyz, self.corners.shape[1])
         cv = self._corner_vertices()

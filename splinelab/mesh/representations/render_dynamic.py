@@ -18,6 +18,8 @@ cannot be stored (ValueError).
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
 
 from . import _build
@@ -58,8 +60,9 @@ class RenderDynamic(Representation):
         "edge_vertex", "edge_face",
     )
 
-    def __init__(self, vertices, face_offsets, face_vertex, vf_offsets, vf_faces,
-                 edge_vertex, edge_face):
+    def __init__(self, vertices: Any, face_offsets: Any, face_vertex: Any, vf_offsets: Any,
+                 vf_faces: Any,
+                 edge_vertex: Any, edge_face: Any) -> None:
         super().__init__()
         self.vertices = np.array(vertices, dtype=float)
         self.face_offsets, self.face_vertex = face_offsets, face_vertex
@@ -67,7 +70,7 @@ class RenderDynamic(Representation):
         self.edge_vertex, self.edge_face = edge_vertex, edge_face
 
     @classmethod
-    def from_mesh(cls, mesh):
+    def from_mesh(cls, mesh: Any) -> Any:
         mesh = cls._as_mesh(mesh)
         edges = mesh.edges
         order = np.lexsort((edges[:, 1], edges[:, 0]))
@@ -78,15 +81,15 @@ class RenderDynamic(Representation):
         return cls(mesh.vertices, *_build.face_csr(mesh), *_build.vertex_faces(mesh),
                    sorted_edges.astype(IDX), ef)
 
-    def to_mesh(self):
+    def to_mesh(self) -> Any:
         return _build.mesh_from_csr(self.vertices, self.face_offsets, self.face_vertex)
 
     @property
-    def n_edges(self):
+    def n_edges(self) -> Any:
         return len(self.edge_vertex)
 
     @property
-    def n_faces(self):
+    def n_faces(self) -> Any:
         return len(self.face_offsets) - 1
 
     def _lookup(self, a: int, b: int) -> int:
@@ -104,19 +107,19 @@ class RenderDynamic(Representation):
                 return mid
         raise ValueError(f"there is no edge between vertices {a} and {b}")
 
-    def vertex_faces(self, v):
+    def vertex_faces(self, v: Any) -> Any:
         return tuple(self._row(self.vf_offsets, self.vf_faces, self._v(v)).tolist())
 
-    def face_vertices(self, f):
+    def face_vertices(self, f: Any) -> Any:
         return tuple(self._row(self.face_offsets, self.face_vertex, self._f(f)).tolist())
 
-    def edge_faces(self, e):
+    def edge_faces(self, e: Any) -> Any:
         return tuple(int(f) for f in self._read(self.edge_face[self._e(e)]) if f >= 0)
 
-    def edge_vertices(self, e):
+    def edge_vertices(self, e: Any) -> Any:
         return tuple(int(i) for i in self._read(self.edge_vertex[self._e(e)]))
 
-    def vertex_edges(self, v):
+    def vertex_edges(self, v: Any) -> Any:
         v = self._v(v)
         nbrs = []
         for f in self.vertex_faces(v):
@@ -127,15 +130,15 @@ class RenderDynamic(Representation):
                     nbrs.append(w)
         return tuple(self._lookup(v, w) for w in nbrs)
 
-    def face_edges(self, f):
+    def face_edges(self, f: Any) -> Any:
         face = self.face_vertices(f)
         n = len(face)
         return tuple(self._lookup(face[i], face[(i + 1) % n]) for i in range(n))
 
-    def find_edge(self, a, b):
+    def find_edge(self, a: Any, b: Any) -> Any:
         return self._lookup(self._v(a), self._v(b))
 
-    def move_vertex(self, v, xyz):
+    def move_vertex(self, v: Any, xyz: Any) -> None:
         v = self._v(v)
         self.vertices[v] = self._point(xyz, self.vertices.shape[1])
         self.touched += self.vertices.shape[1]

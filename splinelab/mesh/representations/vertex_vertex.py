@@ -21,6 +21,8 @@ consistently oriented manifolds (with or without boundary) can be stored (ValueE
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
 
 from ..core import Mesh
@@ -55,13 +57,13 @@ class VertexVertex(Representation):
     name = "vertex-vertex"
     STORED = ("vertices", "offsets", "neighbours")
 
-    def __init__(self, vertices, offsets, neighbours):
+    def __init__(self, vertices: Any, offsets: Any, neighbours: Any) -> None:
         super().__init__()
         self.vertices = np.array(vertices, dtype=float)
         self.offsets, self.neighbours = offsets, neighbours
 
     @classmethod
-    def from_mesh(cls, mesh):
+    def from_mesh(cls, mesh: Any) -> Any:
         mesh = cls._as_mesh(mesh)
         _build.require_oriented_manifold(mesh, "vertex-vertex")
         off, nbrs, boundary = _build.rotations(mesh)
@@ -74,28 +76,28 @@ class VertexVertex(Representation):
         return cls(mesh.vertices, new_off, out)
 
     @property
-    def n_edges(self):
+    def n_edges(self) -> Any:
         return int(np.count_nonzero(self.neighbours >= 0)) // 2
 
     @property
-    def n_faces(self):
+    def n_faces(self) -> Any:
         before = self.touched
         n = len(self._faces())
         self.touched = before
         return n
 
     # -- traversal ---------------------------------------------------------------------
-    def _owners(self, off):
+    def _owners(self, off: Any) -> Any:
         return np.repeat(np.arange(len(off) - 1), np.diff(off))
 
-    def _edges(self):
+    def _edges(self) -> Any:
         """(E, 2) edges numbered by the vertex walk: reads every list."""
         off, nb = self._read(self.offsets), self._read(self.neighbours)
         owner = self._owners(off)
         keep = (nb >= 0) & (owner < nb)
         return np.stack([owner[keep], nb[keep]], axis=1)
 
-    def _next_slots(self):
+    def _next_slots(self) -> Any:
         """For every slot (directed edge a -> b) the slot of the next directed edge around
         its face, or -1 when a -> b has no face; vectorized. Reads every list."""
         off, nb = self._read(self.offsets), self._read(self.neighbours)
@@ -106,7 +108,7 @@ class VertexVertex(Representation):
         order = np.argsort(keys, kind="stable")
         sorted_keys = keys[order]
 
-        def slot_of(src, dst):
+        def slot_of(src: Any, dst: Any) -> Any:
             return order[np.searchsorted(sorted_keys, src.astype(np.int64) * n + dst)]
 
         nxt = np.full(len(nb), -1, dtype=np.int64)
@@ -121,7 +123,7 @@ class VertexVertex(Representation):
         nxt[s] = slot_of(b, nb[k])
         return owner, nxt
 
-    def _faces(self):
+    def _faces(self) -> Any:
         """Every face as a vertex cycle: follow 'the neighbour before a in b's list' from
         each unvisited directed edge in slot order. Reads every list."""
         owner, nxt = self._next_slots()
@@ -138,52 +140,52 @@ class VertexVertex(Representation):
             faces.append(tuple(cycle))
         return faces
 
-    def to_mesh(self):
+    def to_mesh(self) -> Any:
         before = self.touched
         faces = self._faces()
         self.touched = before
         return Mesh(self.vertices, faces)
 
     # -- queries -------------------------------------------------------------------------
-    def _nbrs(self, v):
+    def _nbrs(self, v: Any) -> Any:
         row = self._row(self.offsets, self.neighbours, v)
         return row[row >= 0]
 
-    def vertex_edges(self, v):
+    def vertex_edges(self, v: Any) -> Any:
         v = self._v(v)
         nbrs = self._nbrs(v)
         edges = self._edges()
         index = {(int(a), int(b)): e for e, (a, b) in enumerate(edges.tolist())}
         return tuple(index[(min(v, w), max(v, w))] for w in nbrs.tolist())
 
-    def edge_vertices(self, e):
+    def edge_vertices(self, e: Any) -> Any:
         edges = self._edges()
         return tuple(int(i) for i in edges[self._e(e)])
 
-    def _faces_with(self, test):
+    def _faces_with(self, test: Any) -> Any:
         return tuple(f for f, face in enumerate(self._faces()) if test(face))
 
-    def vertex_faces(self, v):
+    def vertex_faces(self, v: Any) -> Any:
         v = self._v(v)
         return self._faces_with(lambda face: v in face)
 
-    def edge_faces(self, e):
+    def edge_faces(self, e: Any) -> Any:
         a, b = self.edge_vertices(e)
         return self._faces_with(lambda face: a in face and b in face and
                                 abs(face.index(a) - face.index(b)) in (1, len(face) - 1))
 
-    def face_vertices(self, f):
+    def face_vertices(self, f: Any) -> Any:
         faces = self._faces()
         return faces[self._f(f)]
 
-    def face_edges(self, f):
+    def face_edges(self, f: Any) -> Any:
         face = self.face_vertices(f)
         edges = self._edges()
         index = {(int(a), int(b)): e for e, (a, b) in enumerate(edges.tolist())}
         n = len(face)
         return tuple(index[tuple(sorted((face[i], face[(i + 1) % n])))] for i in range(n))
 
-    def move_vertex(self, v, xyz):
+    def move_vertex(self, v: Any, xyz: Any) -> None:
         v = self._v(v)
         self.vertices[v] = self._point(xyz, self.vertices.shape[1])
         self.touched += self.vertices.shape[1]

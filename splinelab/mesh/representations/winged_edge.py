@@ -18,6 +18,8 @@ mesh exactly. Only consistently oriented manifolds can be stored (ValueError).
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
 
 from .._faces import prev_corner
@@ -72,8 +74,9 @@ class WingedEdge(Representation):
         "fe_offsets", "face_edge",
     )
 
-    def __init__(self, vertices, edge_vertex, edge_face, wings, ve_offsets, vertex_edge,
-                 fe_offsets, face_edge):
+    def __init__(self, vertices: Any, edge_vertex: Any, edge_face: Any, wings: Any,
+                 ve_offsets: Any, vertex_edge: Any,
+                 fe_offsets: Any, face_edge: Any) -> None:
         super().__init__()
         self.vertices = np.array(vertices, dtype=float)
         self.edge_vertex, self.edge_face, self.wings = edge_vertex, edge_face, wings
@@ -81,7 +84,7 @@ class WingedEdge(Representation):
         self.fe_offsets, self.face_edge = fe_offsets, face_edge
 
     @classmethod
-    def from_mesh(cls, mesh):
+    def from_mesh(cls, mesh: Any) -> Any:
         mesh = cls._as_mesh(mesh)
         _build.require_oriented_manifold(mesh, "winged-edge")
         ef = _build.edge_faces(mesh, oriented=True)
@@ -99,7 +102,7 @@ class WingedEdge(Representation):
         return cls(mesh.vertices, mesh.edges.astype(IDX), ef, wings, ve_off, ve,
                    off.astype(IDX), ce)
 
-    def to_mesh(self):
+    def to_mesh(self) -> Any:
         owner = np.repeat(np.arange(self.n_faces), np.diff(self.fe_offsets))
         es = self.face_edge
         left = self.edge_face[es, 0] == owner
@@ -107,20 +110,20 @@ class WingedEdge(Representation):
         return Mesh.from_csr(self.vertices, self.fe_offsets, flat)
 
     @property
-    def n_edges(self):
+    def n_edges(self) -> Any:
         return len(self.edge_vertex)
 
     @property
-    def n_faces(self):
+    def n_faces(self) -> Any:
         return len(self.fe_offsets) - 1
 
-    def vertex_edges(self, v):
+    def vertex_edges(self, v: Any) -> Any:
         return tuple(self._row(self.ve_offsets, self.vertex_edge, self._v(v)).tolist())
 
-    def edge_faces(self, e):
+    def edge_faces(self, e: Any) -> Any:
         return tuple(int(f) for f in self._read(self.edge_face[self._e(e)]) if f >= 0)
 
-    def vertex_faces(self, v):
+    def vertex_faces(self, v: Any) -> Any:
         v = self._v(v)
         out = []
         for e in self.vertex_edges(v):  # the face on the left of v -> w, counter-clockwise
@@ -130,13 +133,13 @@ class WingedEdge(Representation):
                 out.append(f)
         return tuple(out)
 
-    def edge_vertices(self, e):
+    def edge_vertices(self, e: Any) -> Any:
         return tuple(int(i) for i in self._read(self.edge_vertex[self._e(e)]))
 
-    def face_edges(self, f):
+    def face_edges(self, f: Any) -> Any:
         return tuple(self._row(self.fe_offsets, self.face_edge, self._f(f)).tolist())
 
-    def face_vertices(self, f):
+    def face_vertices(self, f: Any) -> Any:
         f = self._f(f)
         out = []
         for e in self.face_edges(f):
@@ -144,7 +147,7 @@ class WingedEdge(Representation):
             out.append(int(self._read(self.edge_vertex[e, side])))
         return tuple(out)
 
-    def move_vertex(self, v, xyz):
+    def move_vertex(self, v: Any, xyz: Any) -> None:
         v = self._v(v)
         self.vertices[v] = self._point(xyz, self.vertices.shape[1])
         self.touched += self.vertices.shape[1]
