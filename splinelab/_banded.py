@@ -11,8 +11,8 @@ C_I x_(I-1) + A_I x_I + B_I x_(I+1) = f_I, which is solved by block cyclic reduc
 1976): each level eliminates the odd block rows from their even neighbours, halving the
 system, and the values are substituted back. Every step is one array operation over all
 the blocks of a level (the blocks are stored entry by entry, the block index last), so the
-work is O(n s²) in O(s log n) numpy calls; the last 64 or fewer unknowns are solved
-densely (``numpy.linalg.solve``).
+work is O(n s²) in O(s log n) numpy calls; the last 64 or fewer unknowns, and systems of
+at most 128, are solved densely (``numpy.linalg.solve``, which pivots).
 
 Cyclic reduction does not pivot. It is Gaussian elimination on a symmetric permutation of
 A, so it needs nonsingular principal submatrices: true for the matrices solved here —
@@ -32,7 +32,8 @@ import numpy as np
 __all__ = ["solve_band", "solve_staircase", "solve_tridiagonal", "solve_cyclic",
            "SingularMatrixError", "BACKWARD_TOL"]
 
-DENSE = 64             # at most this many unknowns left: solve densely
+DENSE = 64             # at most this many unknowns left in the reduction: solve densely
+DENSE_SYSTEM = 128     # a whole system this small is solved densely (measured faster)
 BACKWARD_TOL = 1e-12   # max |b - A x| <= BACKWARD_TOL (|A| |x| + |b|) (inf-norms), or pivot
 
 
@@ -80,7 +81,7 @@ def solve_staircase(values: np.ndarray, first: np.ndarray, rhs: np.ndarray) -> n
     """
     n, k = rhs.shape
     first = np.asarray(first)
-    if n <= DENSE:
+    if n <= DENSE_SYSTEM:
         return _solve_dense(values, first, rhs)
     shift = first - np.arange(n)                   # column of values[0, i] minus i
     lower = int(max(0, -shift.min()))

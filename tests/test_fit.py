@@ -124,7 +124,7 @@ def test_interpolation_never_builds_the_dense_matrix(monkeypatch):
 
 
 def test_solve_banded_pivots_and_reports_a_singular_matrix():
-    # a zero on the diagonal is no obstacle (dense below 64 unknowns, band LU with partial
+    # a zero on the diagonal is no obstacle (dense up to 128 unknowns, band LU with partial
     # pivoting above, where cyclic reduction's residual fails); a singular matrix is
     assert fit.solve_banded(np.array([[0.0, 1], [2, 0]]), [1.0, 4.0], 1, 1).tolist() == [2, 1]
     n = 301
@@ -153,8 +153,8 @@ def _band_system(n, lower, upper, seed):
 @pytest.mark.parametrize("n", [37, 65, 200, 1025])
 @pytest.mark.parametrize("lower,upper", [(1, 1), (3, 3), (2, 4), (0, 2), (3, 0)])
 def test_cyclic_reduction_matches_a_dense_solve(n, lower, upper):
-    # 37 is solved densely, 65 .. 1025 by one to five levels of cyclic reduction
-    # (odd and even block counts, padded last blocks)
+    # 37 and 65 are solved densely, 200 and 1025 by levels of cyclic reduction (odd and
+    # even block counts, padded last blocks)
     from splinelab._banded import solve_band
 
     band, a, b = _band_system(n, lower, upper, lower * 10 + upper + n)
