@@ -175,3 +175,34 @@ def test_a_cell_that_changes_the_figure_itself_ends_in_a_frame(ns):
     finally:
         view.close()
         ex.close()
+
+
+@pytest.mark.parametrize("name", CASES)
+def test_restoring_puts_back_what_a_check_cell_changed_and_paints_it(name, ns):
+    """A check cell that moves every control, drags a handle and changes the view inside
+    ``restoring()`` leaves the explorer as the student saw it: the same readout, controls
+    and frame, and the view paints that frame."""
+    ex = explorer_cases.build(name, ns)
+    view = JsView(ex)
+    try:
+        built = ex.seen_state()
+        label = next((c[2] for c in explorer_cases.EXPLORERS if c[0] == name), None)
+        with ex.restoring():
+            for cname, value in [(c, v) for k, want in MATTERS_WHEN.items() if k[0] == name
+                                 for c, v in want.items()]:
+                ex.controls[cname].value = value
+            for control in ex.controls.values():
+                control.value = another_value(control)
+            if label is not None:
+                set_name, i = ex.locate(label)
+                ex.drag(set_name, i, ex.position(set_name, i) + 0.7)
+            ex.ax.set_xlim(-9.0, 9.0)
+            changed = ex.seen_state()
+        assert changed != built, f"{name}: the block changed nothing, so proves nothing"
+        assert ex.seen_state() == built, f"{name}: restoring() left the explorer changed"
+        assert_truthful(view, f"{name} restored")
+        assert view.painted()["crc"] == kernel_frame(ex.figure_view)["crc"]
+    finally:
+        view.close()
+        ex.close()
+        plt.close("all")

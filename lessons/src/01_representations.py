@@ -604,17 +604,18 @@ explorer
 # Then switch to the hyperbola and increase the step count.
 
 # %% slideshow={"slide_type": "skip"} tags=["check"]
-explorer.controls["kind"].value = "ellipse"
-explorer.controls["a"].value = 3.0
-explorer.controls["b"].value = 1.0
-xs, ys = explorer.curve_line.get_data()
-check_close([np.ptp(xs), np.ptp(ys)], [6.0, 2.0], "the drawn ellipse is 2a = 6 wide, 2b = 2 high",
-            atol=0.05)
-check(explorer.state["max_gap"] < 1e-9, "its incremental points sit on the direct ones")
-explorer.controls["t"].value = 0.0
-check_close(explorer.state["direction"], [0.0, 1.0], "the tangent at (a, 0) is vertical",
-            atol=1e-9)
-check("direction" in explorer.readout.value, "the readout shows the direction cosines")
+with explorer.restoring():
+    explorer.controls["kind"].value = "ellipse"
+    explorer.controls["a"].value = 3.0
+    explorer.controls["b"].value = 1.0
+    xs, ys = explorer.curve_line.get_data()
+    check_close([np.ptp(xs), np.ptp(ys)], [6.0, 2.0], "the drawn ellipse is 2a = 6 wide, 2b = 2 high",
+                atol=0.05)
+    check(explorer.state["max_gap"] < 1e-9, "its incremental points sit on the direct ones")
+    explorer.controls["t"].value = 0.0
+    check_close(explorer.state["direction"], [0.0, 1.0], "the tangent at (a, 0) is vertical",
+                atol=1e-9)
+    check("direction" in explorer.readout.value, "the readout shows the direction cosines")
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Check yourself

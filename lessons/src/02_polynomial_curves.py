@@ -194,24 +194,25 @@ power_explorer
 
 # %% slideshow={"slide_type": "skip"} tags=["check"]
 e = power_explorer
-before, ctrl_before = e.curve(ts).copy(), e.values("points")
-e.controls["a_x"].value = e.controls["a_x"].value + 1.0      # the t^3 coefficient of x
-check_close(e.curve(ts) - before, np.column_stack([ts**3, 0 * ts]),
-            "raising a_x by 1 moves Q(t) by (t³, 0)")
-check_close(e.ghost_line.get_xydata(), e.previous(e.samples_t), "the grey curve shows the shape before")
-moved = np.linalg.norm(e.values("points") - ctrl_before, axis=1)
-check_close(moved, [0.0, 0.0, 0.0, 1.0], "changing a moves only P3 …")
-e.controls["c_x"].value = e.controls["c_x"].value + 3.0
-moved = np.linalg.norm(e.values("points") - ctrl_before, axis=1)
-check_close(moved, [0.0, 1.0, 2.0, 4.0], "… but changing c (the t row) moves P1, P2 and P3")
-C_before = e.coefficients
-e.drag("points", 3, e.values("points")[3] + (0.0, 1.0))
-changed = ~np.isclose(e.coefficients, C_before)
-check(changed[:, 1].sum() == 1 and changed[0, 1], "dragging P3 up changes only a_y")
-e.drag("points", 1, e.values("points")[1] + (1.0, 0.0))
-changed = ~np.isclose(e.coefficients, C_before)
-check_equal(int(changed[:, 0].sum()), 3, "dragging P1 sideways changes a_x, b_x and c_x at once")
-check(f"{e.controls['c_x'].value:.3f}" in e.readout_text, "the readout shows the new c_x")
+with e.restoring():
+    before, ctrl_before = e.curve(ts).copy(), e.values("points")
+    e.controls["a_x"].value = e.controls["a_x"].value + 1.0      # the t^3 coefficient of x
+    check_close(e.curve(ts) - before, np.column_stack([ts**3, 0 * ts]),
+                "raising a_x by 1 moves Q(t) by (t³, 0)")
+    check_close(e.ghost_line.get_xydata(), e.previous(e.samples_t), "the grey curve shows the shape before")
+    moved = np.linalg.norm(e.values("points") - ctrl_before, axis=1)
+    check_close(moved, [0.0, 0.0, 0.0, 1.0], "changing a moves only P3 …")
+    e.controls["c_x"].value = e.controls["c_x"].value + 3.0
+    moved = np.linalg.norm(e.values("points") - ctrl_before, axis=1)
+    check_close(moved, [0.0, 1.0, 2.0, 4.0], "… but changing c (the t row) moves P1, P2 and P3")
+    C_before = e.coefficients
+    e.drag("points", 3, e.values("points")[3] + (0.0, 1.0))
+    changed = ~np.isclose(e.coefficients, C_before)
+    check(changed[:, 1].sum() == 1 and changed[0, 1], "dragging P3 up changes only a_y")
+    e.drag("points", 1, e.values("points")[1] + (1.0, 0.0))
+    changed = ~np.isclose(e.coefficients, C_before)
+    check_equal(int(changed[:, 0].sum()), 3, "dragging P1 sideways changes a_x, b_x and c_x at once")
+    check(f"{e.controls['c_x'].value:.3f}" in e.readout_text, "the readout shows the new c_x")
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Why cubic? Count the degrees of freedom

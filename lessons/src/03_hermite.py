@@ -196,24 +196,19 @@ explorer
 
 # %% slideshow={"slide_type": "skip"} tags=["check"]
 e = explorer
-start = e.values("points"), e.values("tangents"), e.readout_text
-e.drag("points", 1, (2.5, 1.0))
-check_equal(e.readout_text.splitlines()[0], "P1 = (2.500, 1.000)", "dragging P1 shows in the readout")
-check_close([e.curve(1.0), e.curve(0.0)], [(2.5, 1.0), (0, 0)], "the curve follows P1; P0 stays")
-check_close(e.curve_line.get_xydata(), e.curve(np.linspace(0, 1, e.n_samples)),
-            "the drawn line is the new curve")
-check_close(e.position("tangents", 1), np.array([2.5, 1.0]) + np.array([3, -3]) / 3,
-            "the R1 handle rides along with P1 (drawn at P1 + R1/3)")
-e.set_tangent("tangents", 0, length=2 * np.hypot(3, 3))        # same direction, twice as long
-check_close(e.curve.derivative()(0.0), (6, 6), "doubling |R0| keeps its direction: Q'(0) = (6, 6)")
-e.controls["angle0"].value = 90.0                               # same length, straight up
-check_close(e.curve.derivative()(0.0), (0, 2 * np.hypot(3, 3)), "turning R0 to 90° keeps its length")
-check("|R0| = 8.49; angle R0 = 90.0°" in e.readout_text, "the readout shows |R0| and its angle")
-e.drag("points", 1, start[0][1])
-e.set_tangent("tangents", 0, length=np.hypot(3, 3), angle=45.0)
-check(np.allclose(e.values("points"), start[0]) and np.allclose(e.values("tangents"), start[1])
-      and e.readout_text.splitlines()[1:] == start[2].splitlines()[1:],
-      "the explorer is back in its starting state")
+with e.restoring():
+    e.drag("points", 1, (2.5, 1.0))
+    check_equal(e.readout_text.splitlines()[0], "P1 = (2.500, 1.000)", "dragging P1 shows in the readout")
+    check_close([e.curve(1.0), e.curve(0.0)], [(2.5, 1.0), (0, 0)], "the curve follows P1; P0 stays")
+    check_close(e.curve_line.get_xydata(), e.curve(np.linspace(0, 1, e.n_samples)),
+                "the drawn line is the new curve")
+    check_close(e.position("tangents", 1), np.array([2.5, 1.0]) + np.array([3, -3]) / 3,
+                "the R1 handle rides along with P1 (drawn at P1 + R1/3)")
+    e.set_tangent("tangents", 0, length=2 * np.hypot(3, 3))        # same direction, twice as long
+    check_close(e.curve.derivative()(0.0), (6, 6), "doubling |R0| keeps its direction: Q'(0) = (6, 6)")
+    e.controls["angle0"].value = 90.0                               # same length, straight up
+    check_close(e.curve.derivative()(0.0), (0, 2 * np.hypot(3, 3)), "turning R0 to 90° keeps its length")
+    check("|R0| = 8.49; angle R0 = 90.0°" in e.readout_text, "the readout shows |R0| and its angle")
 check_equal(set(e.pixel_positions()), {"P0", "P1", "R0", "R1"},
             "all 4 handles (P0, P1, R0, R1) are on screen")
 u0, u1 = np.array([1.0, 1.0]) / np.sqrt(2), np.array([1.0, -1.0]) / np.sqrt(2)
@@ -472,31 +467,32 @@ spline_explorer
 
 # %% slideshow={"slide_type": "skip"} tags=["check"]
 se = spline_explorer
-before = se.curve.tangents.copy()
-pts0 = se.values("points")
-se.drag("points", 1, pts0[1] + (0.0, 1.0))
-check_close(se.curve(1.0), pts0[1] + (0.0, 1.0), "the spline passes through the dragged point")
-check("P1 = (1.000, 3.000)" in se.readout_text, "the readout shows P1 = (1.000, 3.000)")
-change = np.linalg.norm(se.curve.tangents - before, axis=1)
-check(np.all(change > 0.1) and change.argmin() == len(change) - 1,
-      f"global control: all {len(change)} tangents move (by {change.min():.2f} to "
-      f"{change.max():.2f}), the one farthest from P₁ least")
-r = sp.Symbol("r")
-check(sp.sqrt(3) - 2 in sp.solve(r**2 + 4 * r + 1), "r = √3 − 2 solves r² + 4r + 1 = 0")
-A_big = np.diag(np.full(41, 4.0)) + np.diag(np.ones(40), 1) + np.diag(np.ones(40), -1)
-column = np.linalg.inv(A_big)[:, 20]           # response to a unit change at the middle row
-check_close(column[21:26] / column[20:25], np.full(5, np.sqrt(3) - 2),
-            "in a 41-row system, each of the 5 steps away from the middle multiplies the "
-            "response by √3 − 2 ≈ −0.27", atol=0, rtol=1e-6)
-check_close(se.curve_line.get_xydata(), se.curve(se.curve.parameters(se.n_samples)),
-            "the drawn line is the new spline")
-se.set_bc("clamped")
-check(se.curve.bc == "clamped" and "bc = clamped" in se.readout_text, "the end condition switches to clamped")
-se.set_bc("closed")
-check_equal(se.curve.domain, (0.0, 5.0), "closed: one more segment, domain [0, 5]")
-se.set_bc("natural")
-se.drag("points", 1, pts0[1])
-check_close(se.curve.tangents, before, "back to natural with P1 restored: the same tangents")
+with se.restoring():
+    before = se.curve.tangents.copy()
+    pts0 = se.values("points")
+    se.drag("points", 1, pts0[1] + (0.0, 1.0))
+    check_close(se.curve(1.0), pts0[1] + (0.0, 1.0), "the spline passes through the dragged point")
+    check("P1 = (1.000, 3.000)" in se.readout_text, "the readout shows P1 = (1.000, 3.000)")
+    change = np.linalg.norm(se.curve.tangents - before, axis=1)
+    check(np.all(change > 0.1) and change.argmin() == len(change) - 1,
+          f"global control: all {len(change)} tangents move (by {change.min():.2f} to "
+          f"{change.max():.2f}), the one farthest from P₁ least")
+    r = sp.Symbol("r")
+    check(sp.sqrt(3) - 2 in sp.solve(r**2 + 4 * r + 1), "r = √3 − 2 solves r² + 4r + 1 = 0")
+    A_big = np.diag(np.full(41, 4.0)) + np.diag(np.ones(40), 1) + np.diag(np.ones(40), -1)
+    column = np.linalg.inv(A_big)[:, 20]           # response to a unit change at the middle row
+    check_close(column[21:26] / column[20:25], np.full(5, np.sqrt(3) - 2),
+                "in a 41-row system, each of the 5 steps away from the middle multiplies the "
+                "response by √3 − 2 ≈ −0.27", atol=0, rtol=1e-6)
+    check_close(se.curve_line.get_xydata(), se.curve(se.curve.parameters(se.n_samples)),
+                "the drawn line is the new spline")
+    se.set_bc("clamped")
+    check(se.curve.bc == "clamped" and "bc = clamped" in se.readout_text, "the end condition switches to clamped")
+    se.set_bc("closed")
+    check_equal(se.curve.domain, (0.0, 5.0), "closed: one more segment, domain [0, 5]")
+    se.set_bc("natural")
+    se.drag("points", 1, pts0[1])
+    check_close(se.curve.tangents, before, "back to natural with P1 restored: the same tangents")
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Check yourself

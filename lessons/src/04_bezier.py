@@ -305,18 +305,18 @@ def inside_hull(points, q, eps=1e-12):
     return bool(np.all(cross >= -eps))
 
 
-e.drag("points", 1, (1.0, 4.0))
-check("P1 = (1.000, 4.000)" in e.readout_text, "after dragging P1 to (1, 4) the readout shows it")
-check(inside_hull(e.values("points"), e.curve(ts)), "the curve stays inside the hull")
-check(inside_hull(e.values("points"), e.hull_patch.get_xy()), "the shaded region is that hull")
-values = np.column_stack([line.get_ydata() for line in e.basis_lines])
-check(np.allclose(values.sum(axis=1), 1.0) and values.min() >= 0,
-      "the drawn Bernstein functions are ≥ 0 and sum to 1 at every drawn t")
-rng = np.random.default_rng(4)
-polys = [rng.normal(size=(rng.integers(3, 9), 2)) for _ in range(20)]
-check(all(inside_hull(p, sl.Bezier(p)(ts)) for p in polys),
-      "20 random control polygons: every curve stays in its hull")
-e.drag("points", 1, pts[1])
+with e.restoring():
+    e.drag("points", 1, (1.0, 4.0))
+    check("P1 = (1.000, 4.000)" in e.readout_text, "after dragging P1 to (1, 4) the readout shows it")
+    check(inside_hull(e.values("points"), e.curve(ts)), "the curve stays inside the hull")
+    check(inside_hull(e.values("points"), e.hull_patch.get_xy()), "the shaded region is that hull")
+    values = np.column_stack([line.get_ydata() for line in e.basis_lines])
+    check(np.allclose(values.sum(axis=1), 1.0) and values.min() >= 0,
+          "the drawn Bernstein functions are ≥ 0 and sum to 1 at every drawn t")
+    rng = np.random.default_rng(4)
+    polys = [rng.normal(size=(rng.integers(3, 9), 2)) for _ in range(20)]
+    check(all(inside_hull(p, sl.Bezier(p)(ts)) for p in polys),
+          "20 random control polygons: every curve stays in its hull")
 
 # %% [markdown] slideshow={"slide_type": "subslide"}
 # ## Variation diminishing
@@ -329,24 +329,23 @@ e.drag("points", 1, pts[1])
 # $B$ to try to beat it.
 
 # %% slideshow={"slide_type": "skip"} tags=["check"]
-check(e.crossings[0] <= e.crossings[1], "the starting line crosses the curve no more often than the polygon")
-e.drag("line", 0, (0.0, 0.5))
-e.drag("line", 1, (5.0, 0.5))
-check_equal(e.crossings, (2, 4), "the line y = 0.5 crosses the curve twice, the polygon 4 times")
-check("line crosses curve 2 times, polygon 4 times" in e.readout_text, "the readout says so")
-side = np.asarray(pts)[:, 1] - 0.5
-check_equal(int(np.count_nonzero(np.diff(np.sign(side)))), 4,
-            "the control points' signed distances change sign 4 times (Descartes' bound)")
-rng = np.random.default_rng(5)
-ok = True
-for _ in range(40):
-    p, a, d = rng.normal(size=(6, 2)), rng.normal(size=2), rng.normal(size=2)
-    q = sl.Bezier(p)(ts)
-    ok &= np.count_nonzero(np.diff(np.sign(cross2(d, q - a)))) <= \
-        np.count_nonzero(np.diff(np.sign(cross2(d, p - a))))
-check(ok, "40 random quintics and lines: never more curve crossings than polygon crossings")
-e.drag("line", 0, (0.0, 1.2))
-e.drag("line", 1, (5.0, 0.6))
+with e.restoring():
+    check(e.crossings[0] <= e.crossings[1], "the starting line crosses the curve no more often than the polygon")
+    e.drag("line", 0, (0.0, 0.5))
+    e.drag("line", 1, (5.0, 0.5))
+    check_equal(e.crossings, (2, 4), "the line y = 0.5 crosses the curve twice, the polygon 4 times")
+    check("line crosses curve 2 times, polygon 4 times" in e.readout_text, "the readout says so")
+    side = np.asarray(pts)[:, 1] - 0.5
+    check_equal(int(np.count_nonzero(np.diff(np.sign(side)))), 4,
+                "the control points' signed distances change sign 4 times (Descartes' bound)")
+    rng = np.random.default_rng(5)
+    ok = True
+    for _ in range(40):
+        p, a, d = rng.normal(size=(6, 2)), rng.normal(size=2), rng.normal(size=2)
+        q = sl.Bezier(p)(ts)
+        ok &= np.count_nonzero(np.diff(np.sign(cross2(d, q - a)))) <= \
+            np.count_nonzero(np.diff(np.sign(cross2(d, p - a))))
+    check(ok, "40 random quintics and lines: never more curve crossings than polygon crossings")
 
 # %% [markdown] slideshow={"slide_type": "subslide"}
 # ## Symmetry: reversing the points
@@ -433,10 +432,11 @@ B5 = sl.basis.bernstein(5, ts)
 check_close(ts[np.argmax(B5[:, 3])], 3 / 5, "degree 5: B₃,₅ peaks at t = 3/5", atol=1 / 400)
 check_equal(int(np.argmax(sl.basis.bernstein(5, np.array([0.6]))[0])), 3,
             "and at t = 0.6 P₃ has the largest weight")
-e.controls["t"].value = 0.25
-check_equal(int(np.argmax([line.get_ydata()[100] for line in e.basis_lines])), 1,
-            "in the explorer (n = 4) B₁,₄ is the largest at t = 1/4")
-check_close(e.basis_cursor.get_xdata()[0], 0.25, "the cursor sits at t = 1/4")
+with e.restoring():
+    e.controls["t"].value = 0.25
+    check_equal(int(np.argmax([line.get_ydata()[100] for line in e.basis_lines])), 1,
+                "in the explorer (n = 4) B₁,₄ is the largest at t = 1/4")
+    check_close(e.basis_cursor.get_xdata()[0], 0.25, "the cursor sits at t = 1/4")
 
 # %% [markdown] slideshow={"slide_type": "subslide"}
 # ## Linear precision, and when collinear points give the segment
@@ -500,9 +500,9 @@ for m in range(1, 6):              # m copies of the target between the two ends
 print("closest approach to the target:", [f"{g:.3f}" for g in gaps])
 
 # %% slideshow={"slide_type": "skip"} tags=["check"]
-e.drag("points", 4, pts[0])
-check_close(e.curve(0.0), e.curve(1.0), "dragging P₄ onto P₀ closes the curve")
-e.drag("points", 4, pts[4])
+with e.restoring():
+    e.drag("points", 4, pts[0])
+    check_close(e.curve(0.0), e.curve(1.0), "dragging P₄ onto P₀ closes the curve")
 check(all(a > b for a, b in zip(gaps, gaps[1:])), "from 1 to 5 copies, each extra copy pulls the curve closer")
 check_equal(sls.bernstein(3, 1, t) + sls.bernstein(3, 2, t), 3 * t * (1 - t),
             "a doubled point in [A, X, X, B] carries the weight B₁,₃ + B₂,₃ = 3t(1−t)")
@@ -517,14 +517,13 @@ check_equal(sls.bernstein(3, 1, t) + sls.bernstein(3, 2, t), 3 * t * (1 - t),
 
 # %% slideshow={"slide_type": "skip"} tags=["check"]
 before = e.curve(ts)
-delta = np.array([0.0, 1.0])
-e.drag("points", 2, np.asarray(pts[2]) + delta)
-moved = e.curve(ts) - before
-check_close(moved, sl.basis.bernstein(4, ts)[:, 2:3] * delta, "moving P₂ by Δ moves Q(t) by B₂,₄(t)Δ")
-check(np.all(np.linalg.norm(moved[1:-1], axis=1) > 0), "every interior point of the curve moves")
-check_close(moved[[0, -1]], np.zeros((2, 2)), "only the two ends stay")
-e.drag("points", 2, pts[2])
-e.controls["t"].value = 0.5
+with e.restoring():
+    delta = np.array([0.0, 1.0])
+    e.drag("points", 2, np.asarray(pts[2]) + delta)
+    moved = e.curve(ts) - before
+    check_close(moved, sl.basis.bernstein(4, ts)[:, 2:3] * delta, "moving P₂ by Δ moves Q(t) by B₂,₄(t)Δ")
+    check(np.all(np.linalg.norm(moved[1:-1], axis=1) > 0), "every interior point of the curve moves")
+    check_close(moved[[0, -1]], np.zeros((2, 2)), "only the two ends stay")
 check_close(e.values("points"), pts, "the explorer is back at its starting points")
 check_equal(set(e.pixel_positions()), {"P0", "P1", "P2", "P3", "P4", "A", "B"},
             "all 7 handles (5 points, A, B) are on screen")

@@ -150,18 +150,18 @@ explorer
 
 # %% slideshow={"slide_type": "skip"} tags=["check"]
 e = explorer
-e.controls["t"].value = 0.3
-hand = casteljau(pts, 0.3)
-check(all(np.allclose(line.get_xydata(), lv)
-          for line, lv in zip(e.level_lines, hand[1:-1], strict=True)),
-      "at t = 0.3 the drawn levels are P¹ and P²")
-check_close(e.marker.get_xydata(), hand[-1], "the black dot is P₀³ = Q(0.3)")
-q = hand[-1][0]
-check(f"t = 0.300; Q(t) = ({q[0]:.3f}, {q[1]:.3f})" in e.readout_text, "the readout shows Q(0.3)")
-e.drag("points", 2, (3.0, 1.0))
-check_close(e.level_lines[-1].get_xydata(), casteljau(e.values("points"), 0.3)[2],
-            "dragging P₂ redraws the construction")
-e.drag("points", 2, pts[2])
+with e.restoring():
+    e.controls["t"].value = 0.3
+    hand = casteljau(pts, 0.3)
+    check(all(np.allclose(line.get_xydata(), lv)
+              for line, lv in zip(e.level_lines, hand[1:-1], strict=True)),
+          "at t = 0.3 the drawn levels are P¹ and P²")
+    check_close(e.marker.get_xydata(), hand[-1], "the black dot is P₀³ = Q(0.3)")
+    q = hand[-1][0]
+    check(f"t = 0.300; Q(t) = ({q[0]:.3f}, {q[1]:.3f})" in e.readout_text, "the readout shows Q(0.3)")
+    e.drag("points", 2, (3.0, 1.0))
+    check_close(e.level_lines[-1].get_xydata(), casteljau(e.values("points"), 0.3)[2],
+                "dragging P₂ redraws the construction")
 
 # %% [markdown] slideshow={"slide_type": "notes"}
 # Ask: at t = 0.3 the dot is 30 % along the last green segment. Which two points does the last
@@ -186,13 +186,14 @@ right = [lv[3 - r][r] for r in range(4)]
 check(zero_row(bernstein_sum(left, s) - bernstein_sum(P, tau * s)), "left(s) = Q(τ s), exactly")
 check(zero_row(bernstein_sum(right, s) - bernstein_sum(P, tau + (1 - tau) * s)),
       "right(s) = Q(τ + (1 − τ) s), exactly")
-e.controls["t"].value = 0.4
-a, b = sl.Bezier(pts).split(0.4)
-check(np.allclose(e.left_line.get_xydata(), a.control_points)
-      and np.allclose(e.right_line.get_xydata(), b.control_points),
-      "the explorer's orange and green polygons are Bezier.split(0.4)")
-check_close([a(ts), b(ts)], [sl.Bezier(pts)(0.4 * ts), sl.Bezier(pts)(0.4 + 0.6 * ts)],
-            "numerically the halves are the curve over [0, 0.4] and [0.4, 1]")
+with e.restoring():
+    e.controls["t"].value = 0.4
+    a, b = sl.Bezier(pts).split(0.4)
+    check(np.allclose(e.left_line.get_xydata(), a.control_points)
+          and np.allclose(e.right_line.get_xydata(), b.control_points),
+          "the explorer's orange and green polygons are Bezier.split(0.4)")
+    check_close([a(ts), b(ts)], [sl.Bezier(pts)(0.4 * ts), sl.Bezier(pts)(0.4 + 0.6 * ts)],
+                "numerically the halves are the curve over [0, 0.4] and [0.4, 1]")
 
 
 def gap(c):
@@ -298,18 +299,18 @@ sol = sp.solve([c for comp in eqs for c in sp.Poly(comp, t).all_coeffs()],
                [x for q in unknown for x in q])
 check(all(sp.simplify(sol[unknown[i][k]] - Qe[i][k]) == 0 for i in range(n + 2) for k in range(2)),
       "coefficient matching gives exactly these points (the formula is the only solution)")
-e.toggle("flatten", False)
-e.controls["elevate"].value = 1
-check_close(e.elevated_line.get_xydata(), sl.Bezier(pts).elevate().control_points,
-            "the explorer draws Bezier.elevate()'s polygon")
-check_close(sl.Bezier(e.elevated_line.get_xydata())(ts), sl.Bezier(pts)(ts),
-            "the degree-4 polygon gives the same curve")
-check("elevated to degree 4" in e.readout_text, "the readout says degree 4")
-dist_el = [max(np.min(np.linalg.norm(sl.Bezier(pts)(ts) - p, axis=1))
-               for p in sl.Bezier(pts).elevate(k).control_points) for k in (1, 4, 16, 64)]
-check(all(a > b for a, b in zip(dist_el, dist_el[1:])),
-      "elevating 1, 4, 16, 64 times: the polygon closes in on the curve")
-e.controls["elevate"].value = 0
+with e.restoring():
+    e.toggle("flatten", False)
+    e.controls["elevate"].value = 1
+    check_close(e.elevated_line.get_xydata(), sl.Bezier(pts).elevate().control_points,
+                "the explorer draws Bezier.elevate()'s polygon")
+    check_close(sl.Bezier(e.elevated_line.get_xydata())(ts), sl.Bezier(pts)(ts),
+                "the degree-4 polygon gives the same curve")
+    check("elevated to degree 4" in e.readout_text, "the readout says degree 4")
+    dist_el = [max(np.min(np.linalg.norm(sl.Bezier(pts)(ts) - p, axis=1))
+                   for p in sl.Bezier(pts).elevate(k).control_points) for k in (1, 4, 16, 64)]
+    check(all(a > b for a, b in zip(dist_el, dist_el[1:])),
+          "elevating 1, 4, 16, 64 times: the polygon closes in on the curve")
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Stability: power form versus de Casteljau at degree 20

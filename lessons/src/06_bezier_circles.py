@@ -315,19 +315,18 @@ ex = explorer
 check(np.isclose(ex.k, float(k_mid)) and np.isclose(ex.max_error, float(e_max), rtol=1e-4),
       "four arcs, midpoint rule: k = 0.5523, largest error 2.72×10⁻⁴")
 check("arcs = 4; k = 0.552285" in ex.readout_text, "the readout shows arcs = 4; k = 0.552285")
-ex.controls["rule"].value = "minimax"
-check(np.isclose(ex.k, k_opt, atol=1e-9) and ex.max_error < float(e_max),
-      "switching to minimax gives k = 0.551915 and a smaller error")
-ex.controls["arcs"].value = 8
-check(np.isclose(ex.k, minimax_k(np.pi / 4), rtol=1e-12) and ex.max_error < 3.1e-6,
-      "eight arcs, minimax: error below 3.1×10⁻⁶")
-ex.controls["rule"].value = "midpoint"
-check_close(ex.k, 4 / 3 * np.tan(np.pi / 16), "eight arcs, midpoint: k = (4/3) tan(π/16)")
-ex.drag("handle", 0, (1.0, 0.3))
-check(ex.controls["rule"].value == "manual" and np.isclose(ex.k, 0.3) and "k = 0.300000" in ex.readout_text,
-      "dragging the handle to height 0.3 switches to manual, k = 0.3")
-ex.controls["arcs"].value = 4
-ex.controls["rule"].value = "midpoint"
+with ex.restoring():
+    ex.controls["rule"].value = "minimax"
+    check(np.isclose(ex.k, k_opt, atol=1e-9) and ex.max_error < float(e_max),
+          "switching to minimax gives k = 0.551915 and a smaller error")
+    ex.controls["arcs"].value = 8
+    check(np.isclose(ex.k, minimax_k(np.pi / 4), rtol=1e-12) and ex.max_error < 3.1e-6,
+          "eight arcs, minimax: error below 3.1×10⁻⁶")
+    ex.controls["rule"].value = "midpoint"
+    check_close(ex.k, 4 / 3 * np.tan(np.pi / 16), "eight arcs, midpoint: k = (4/3) tan(π/16)")
+    ex.drag("handle", 0, (1.0, 0.3))
+    check(ex.controls["rule"].value == "manual" and np.isclose(ex.k, 0.3) and "k = 0.300000" in ex.readout_text,
+          "dragging the handle to height 0.3 switches to manual, k = 0.3")
 check(np.isclose(ex.k, float(k_mid)) and set(ex.pixel_positions()) == {"P1"},
       "back to four arcs and the midpoint k; the handle is on screen")
 

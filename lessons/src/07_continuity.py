@@ -368,26 +368,27 @@ explorer
 
 # %% slideshow={"slide_type": "skip"} tags=["check"]
 e = explorer
-start_a, start_b = e.values("a"), e.values("b")
-check("C = 0; G = 0" in e.readout_text, "the default pair meets at a corner: C = 0, G = 0")
-e.set_join("C1")
-pts, q = e.values("a"), e.values("b")
-check(np.allclose(q[0], pts[3]) and np.allclose(q[1], 2 * pts[3] - pts[2])
-      and "C = 1; G = 1" in e.readout_text, "join C1 puts Q₀ = P₃ and Q₁ = 2P₃ − P₂: C = 1")
-e.set_join("G1", k=2.0)
-check(np.allclose(e.values("b")[1], pts[3] + (pts[3] - pts[2]) / 2)
-      and "C = 0; G = 1" in e.readout_text and "ratio k = 2.000" in e.readout_text,
-      "join G1 with k = 2 shortens Q's first leg to half: G = 1, ratio 2")
-e.set_join("C2")
-check("C = 2; G = 2" in e.readout_text and np.isclose(e.junction.curvature_a, e.junction.curvature_b),
-      "join C2: C = 2, the same curvature on both sides")
-e.drag("a", 1, (1.0, 2.5))
-check(e.junction.C == 2 and np.allclose(e.values("a")[1], (1.0, 2.5)), "dragging P₁: Q follows, still C2")
-e.drag("a", 1, start_a[1])
-e.set_join("free")
-check_close(e.values("b"), start_b, "back to free: the original Q returns")
-check(e.readout_text.splitlines()[0].startswith("P") and set(e.pixel_positions()) >= {"P0", "Q3"},
-      "the handles are on screen")
+with e.restoring():
+    start_a, start_b = e.values("a"), e.values("b")
+    check("C = 0; G = 0" in e.readout_text, "the default pair meets at a corner: C = 0, G = 0")
+    e.set_join("C1")
+    pts, q = e.values("a"), e.values("b")
+    check(np.allclose(q[0], pts[3]) and np.allclose(q[1], 2 * pts[3] - pts[2])
+          and "C = 1; G = 1" in e.readout_text, "join C1 puts Q₀ = P₃ and Q₁ = 2P₃ − P₂: C = 1")
+    e.set_join("G1", k=2.0)
+    check(np.allclose(e.values("b")[1], pts[3] + (pts[3] - pts[2]) / 2)
+          and "C = 0; G = 1" in e.readout_text and "ratio k = 2.000" in e.readout_text,
+          "join G1 with k = 2 shortens Q's first leg to half: G = 1, ratio 2")
+    e.set_join("C2")
+    check("C = 2; G = 2" in e.readout_text and np.isclose(e.junction.curvature_a, e.junction.curvature_b),
+          "join C2: C = 2, the same curvature on both sides")
+    e.drag("a", 1, (1.0, 2.5))
+    check(e.junction.C == 2 and np.allclose(e.values("a")[1], (1.0, 2.5)), "dragging P₁: Q follows, still C2")
+    e.drag("a", 1, start_a[1])
+    e.set_join("free")
+    check_close(e.values("b"), start_b, "back to free: the original Q returns")
+    check(e.readout_text.splitlines()[0].startswith("P") and set(e.pixel_positions()) >= {"P0", "Q3"},
+          "the handles are on screen")
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Check yourself

@@ -205,20 +205,21 @@ check("C = 0; G = 1" in ed.readout_text and "ratio k = 2.000" in ed.readout_text
       "the editor starts at the notes' example: C = 0, G = 1, ratio 2")
 check(f"curvature n = {np.sqrt(5) / 50:.4f}; curvature r = {-2 * np.sqrt(5) / 25:.4f}"
       in ed.readout_text, "with curvatures 0.0447 and −0.1789")
-ed.controls["r_1x"].value = 4.0
-ed.controls["r_1y"].value = 2.0
-check("C = 1; G = 1" in ed.readout_text, "setting r'(0) = (4, 2) makes it C1")
-ed.controls["r_2y"].value = 1.0
-check(ed.junction.C == ed.junction.max_order and np.allclose(ed.r_curve(0.5), (1.5**2 + 3 - 2, 1.5**2)),
-      "with r'' = n'' as well, r is n continued: r(0.5) = n(1.5)")
-ed.set_curve("r", [[0.25, 0.25], [2, 1], [1, 1]])
-check("C = 0; G = 2" in ed.readout_text, "the G2 version r₂: C = 0, G = 2")
-ed.drag("ends", 1, (1.5, 1.0))
-check("C = -1; G = -1" in ed.readout_text and np.allclose(ed.coefficients["r"][-1], (1.5, 1.0)),
-      "dragging r(0) away: the curves no longer meet")
-ed.set_curve("r", [[1, 0], [2, 1], [1, 1]])
-check("C = 0; G = 1" in ed.readout_text and ed.controls["r_0x"].value == 1.0,
-      "back to the notes' r")
+with ed.restoring():
+    ed.controls["r_1x"].value = 4.0
+    ed.controls["r_1y"].value = 2.0
+    check("C = 1; G = 1" in ed.readout_text, "setting r'(0) = (4, 2) makes it C1")
+    ed.controls["r_2y"].value = 1.0
+    check(ed.junction.C == ed.junction.max_order and np.allclose(ed.r_curve(0.5), (1.5**2 + 3 - 2, 1.5**2)),
+          "with r'' = n'' as well, r is n continued: r(0.5) = n(1.5)")
+    ed.set_curve("r", [[0.25, 0.25], [2, 1], [1, 1]])
+    check("C = 0; G = 2" in ed.readout_text, "the G2 version r₂: C = 0, G = 2")
+    ed.drag("ends", 1, (1.5, 1.0))
+    check("C = -1; G = -1" in ed.readout_text and np.allclose(ed.coefficients["r"][-1], (1.5, 1.0)),
+          "dragging r(0) away: the curves no longer meet")
+    ed.set_curve("r", [[1, 0], [2, 1], [1, 1]])
+    check("C = 0; G = 1" in ed.readout_text and ed.controls["r_0x"].value == 1.0,
+          "back to the notes' r")
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Bézier joins, derived from scratch

@@ -283,27 +283,28 @@ player
 # %% slideshow={"slide_type": "skip"} tags=["check"]
 m = player
 check(isinstance(m.controls["play"], ipywidgets.Play), "the ▶ control is an ipywidgets Play")
-m.controls["play"].value = 10
-path = sl.PiecewiseCurve([m.a_curve, m.b_curve])
-check(m.frame == 10 and "frame = 10 of 40" in m.readout_text
-      and np.allclose(m.camera.get_xydata()[0], path(2.0 * 10 / 40)),
-      "frame 10 of 40 puts the camera at r(0.5)")
-for join, v_jumps, a_jumps in (("C0", True, True), ("G1", True, True), ("C1", False, True),
-                               ("C2", False, False)):
-    m.set_join(join)
-    check((m.velocity_jump > 1e-3) == v_jumps and (m.acceleration_jump > 1e-3) == a_jumps
-          and f"join = {join}" in m.readout_text,
-          f"{join}: velocity {'jumps' if v_jumps else 'continuous'}, "
-          f"acceleration {'jumps' if a_jumps else 'continuous'}")
-m.set_join("G1", k=2.0)
-check(np.isclose(m.junction.ratio, 2.0) and "C = 0; G = 1" in m.readout_text, "G1 with ratio 2")
-m.controls["arc"].value = True
-check(m.velocity_jump < 1e-6 and "speed = 1.000" in m.readout_text,
-      "constant speed removes the G1 velocity jump")
-m.controls["arc"].value = False
-m.set_join("C1")
-m.set_frame(0)
-check("frame = 0 of 40" in m.readout_text and m.controls["play"].value == 0, "back at frame 0")
+with m.restoring():
+    m.controls["play"].value = 10
+    path = sl.PiecewiseCurve([m.a_curve, m.b_curve])
+    check(m.frame == 10 and "frame = 10 of 40" in m.readout_text
+          and np.allclose(m.camera.get_xydata()[0], path(2.0 * 10 / 40)),
+          "frame 10 of 40 puts the camera at r(0.5)")
+    for join, v_jumps, a_jumps in (("C0", True, True), ("G1", True, True), ("C1", False, True),
+                                   ("C2", False, False)):
+        m.set_join(join)
+        check((m.velocity_jump > 1e-3) == v_jumps and (m.acceleration_jump > 1e-3) == a_jumps
+              and f"join = {join}" in m.readout_text,
+              f"{join}: velocity {'jumps' if v_jumps else 'continuous'}, "
+              f"acceleration {'jumps' if a_jumps else 'continuous'}")
+    m.set_join("G1", k=2.0)
+    check(np.isclose(m.junction.ratio, 2.0) and "C = 0; G = 1" in m.readout_text, "G1 with ratio 2")
+    m.controls["arc"].value = True
+    check(m.velocity_jump < 1e-6 and "speed = 1.000" in m.readout_text,
+          "constant speed removes the G1 velocity jump")
+    m.controls["arc"].value = False
+    m.set_join("C1")
+    m.set_frame(0)
+    check("frame = 0 of 40" in m.readout_text and m.controls["play"].value == 0, "back at frame 0")
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Check yourself

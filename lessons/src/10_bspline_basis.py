@@ -288,22 +288,23 @@ editor
 # the editor driven from the kernel, as a student would with the mouse; restored afterwards
 e = editor
 check(e.n_functions == 9 and e.domain == (2.0, 9.0), "12 knots at degree 2: 9 functions on [2, 9]")
-e.drag("knots", 5, (4.0 + e.snap / 2, 0.0))                 # drop u5 next to u4: it snaps
-check(e.multiplicity(4.0) == 2 and e.continuity()[4.0] == 0 and "C0 at 4" in e.readout_text,
-      "u5 dropped next to u4 stacks there: a double knot, C⁰ for a quadratic")
-inside = (e.samples_t >= 2) & (e.samples_t <= 9)
-check_close(e.basis_values[inside].sum(axis=1), np.ones(inside.sum()),
-            "still a partition of unity on the domain", atol=1e-12)
-span = (e.samples_t >= 3) & (e.samples_t < 4)               # N_{3,2} on [3, 4), exactly
-exact_piece = sp.lambdify(t, piece(list(e.knots), 3, 2, 3))
-check_close(e.basis_values[span, 3], exact_piece(e.samples_t[span]),
-            "the drawn N_{3,2} on [3, 4) is the exact SymPy piece", atol=1e-12)
-e.controls["degree"].value = 3                              # the same knots, one degree up
-check(e.n_functions == 8 and e.continuity()[4.0] == 1, "degree 3 on the same knots: C¹ there")
-e.drag("knots", 5, (5.0, 0.0))                              # unstack, back to where it was
-e.controls["degree"].value = 2
-check(e.multiplicity(4.0) == 1 and e.continuity()[4.0] == 1 and np.allclose(e.knots, range(12)),
-      "u5 back at 5: a simple knot again, C¹ for the quadratic (editor as it was)");
+with e.restoring():
+    e.drag("knots", 5, (4.0 + e.snap / 2, 0.0))                 # drop u5 next to u4: it snaps
+    check(e.multiplicity(4.0) == 2 and e.continuity()[4.0] == 0 and "C0 at 4" in e.readout_text,
+          "u5 dropped next to u4 stacks there: a double knot, C⁰ for a quadratic")
+    inside = (e.samples_t >= 2) & (e.samples_t <= 9)
+    check_close(e.basis_values[inside].sum(axis=1), np.ones(inside.sum()),
+                "still a partition of unity on the domain", atol=1e-12)
+    span = (e.samples_t >= 3) & (e.samples_t < 4)               # N_{3,2} on [3, 4), exactly
+    exact_piece = sp.lambdify(t, piece(list(e.knots), 3, 2, 3))
+    check_close(e.basis_values[span, 3], exact_piece(e.samples_t[span]),
+                "the drawn N_{3,2} on [3, 4) is the exact SymPy piece", atol=1e-12)
+    e.controls["degree"].value = 3                              # the same knots, one degree up
+    check(e.n_functions == 8 and e.continuity()[4.0] == 1, "degree 3 on the same knots: C¹ there")
+    e.drag("knots", 5, (5.0, 0.0))                              # unstack, back to where it was
+    e.controls["degree"].value = 2
+    check(e.multiplicity(4.0) == 1 and e.continuity()[4.0] == 1 and np.allclose(e.knots, range(12)),
+          "u5 back at 5: a simple knot again, C¹ for the quadratic (editor as it was)");
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Multiplicity and smoothness

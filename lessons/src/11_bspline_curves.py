@@ -243,21 +243,22 @@ local
 # %% slideshow={"slide_type": "skip"} tags=["check"]
 # the explorer driven from the kernel; every point is put back afterwards
 e = local
-moved_right = []
-for i in range(8):
-    e.drag("points", i, P[i] + (0.0, 0.5))
-    want = list(range(max(0, i - 3), min(i, 4) + 1))         # P_i enters S_{i-3} ... S_i
-    moved_right.append(e.changed_segments == want == e.support_segments(i))
-    e.drag("points", i, P[i])                                # put it back
-check(all(moved_right), "dragging P_i moves exactly S_{i−3} … S_i (at most 4 segments)")
-check("changed segments = 4" in e.readout_text, "the readout counts the changed segments")
-e.controls["degree"].value = 2
-e.drag("points", 0, P[0] + (0.3, 0.0))
-check(e.changed_segments == [0] and len(e.segment_parameters()) == 6,
-      "degree 2: six segments, P₀ moves only the first")
-e.drag("points", 0, P[0])
-e.controls["degree"].value = 3
-check_close(e.values("points"), P, "the explorer is back as it was");
+with e.restoring():
+    moved_right = []
+    for i in range(8):
+        e.drag("points", i, P[i] + (0.0, 0.5))
+        want = list(range(max(0, i - 3), min(i, 4) + 1))         # P_i enters S_{i-3} ... S_i
+        moved_right.append(e.changed_segments == want == e.support_segments(i))
+        e.drag("points", i, P[i])                                # put it back
+    check(all(moved_right), "dragging P_i moves exactly S_{i−3} … S_i (at most 4 segments)")
+    check("changed segments = 4" in e.readout_text, "the readout counts the changed segments")
+    e.controls["degree"].value = 2
+    e.drag("points", 0, P[0] + (0.3, 0.0))
+    check(e.changed_segments == [0] and len(e.segment_parameters()) == 6,
+          "degree 2: six segments, P₀ moves only the first")
+    e.drag("points", 0, P[0])
+    e.controls["degree"].value = 3
+    check_close(e.values("points"), P, "the explorer is back as it was");
 
 
 # %% [markdown] slideshow={"slide_type": "slide"}

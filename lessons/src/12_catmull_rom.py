@@ -194,22 +194,23 @@ cardinal
 # the explorer driven from the kernel, then put back as it was
 e = cardinal
 P = e.values("points")
-interp, tangent, handle = [], [], []
-for v in (0.0, 0.5, 1.0):
-    e.controls["tension"].value = v
-    interp.append(np.allclose(e.curve(np.arange(4.0)), P[1:-1]))
-    tangent.append(np.allclose(e.curve.derivative()(1.0), v * (P[3] - P[1])))
-    handle.append(np.allclose(e.curve.bezier_control_points()[1][1], P[2] + v / 3 * (P[3] - P[1])))
-check(all(interp), "at τ = 0, 1/2 and 1 the spline passes through the inner points")
-check(all(tangent), "R₂ = τ (P₃ − P₁)")
-check(all(handle), "the Bézier handle sits τ/3 · (P₃ − P₁) from P₂")
-check("tension = 1.00" in e.readout_text, "the readout shows the tension")
-old = P[3].copy()
-e.drag("points", 3, (4.0, 2.0))
-check_close(e.curve(2.0), [4.0, 2.0], "a dragged point is still interpolated")
-e.drag("points", 3, old)
-e.controls["tension"].value = 0.5
-check_close(e.values("points"), P, "explorer back as it was");
+with e.restoring():
+    interp, tangent, handle = [], [], []
+    for v in (0.0, 0.5, 1.0):
+        e.controls["tension"].value = v
+        interp.append(np.allclose(e.curve(np.arange(4.0)), P[1:-1]))
+        tangent.append(np.allclose(e.curve.derivative()(1.0), v * (P[3] - P[1])))
+        handle.append(np.allclose(e.curve.bezier_control_points()[1][1], P[2] + v / 3 * (P[3] - P[1])))
+    check(all(interp), "at τ = 0, 1/2 and 1 the spline passes through the inner points")
+    check(all(tangent), "R₂ = τ (P₃ − P₁)")
+    check(all(handle), "the Bézier handle sits τ/3 · (P₃ − P₁) from P₂")
+    check("tension = 1.00" in e.readout_text, "the readout shows the tension")
+    old = P[3].copy()
+    e.drag("points", 3, (4.0, 2.0))
+    check_close(e.curve(2.0), [4.0, 2.0], "a dragged point is still interpolated")
+    e.drag("points", 3, old)
+    e.controls["tension"].value = 0.5
+    check_close(e.values("points"), P, "explorer back as it was");
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## No convex hull property: a counter-example

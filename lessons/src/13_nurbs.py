@@ -99,16 +99,14 @@ weights
 # the explorer driven from the kernel, then put back as it was
 e = weights
 check(e.radius_error() <= 1e-14, "the explorer starts as an exact circle")
-first = e.controls["point"].value
-e.controls["point"].value = "P1"
-dist = []
-for wv in (0.3, np.sqrt(0.5), 1.5, 4.0):
-    e.controls["weight"].value = wv
-    dist.append(np.min(np.linalg.norm(e.curve(e.samples_t) - e.values("points")[1], axis=1)))
-check(np.all(np.diff(dist) < 0), "a larger weight on P1 pulls the curve closer to P1")
-check("selected P1: w = 4.000" in e.readout_text, "the readout shows the selected weight")
-e.controls["weight"].value = float(np.sqrt(0.5))
-e.controls["point"].value = first
+with e.restoring():
+    e.controls["point"].value = "P1"
+    dist = []
+    for wv in (0.3, np.sqrt(0.5), 1.5, 4.0):
+        e.controls["weight"].value = wv
+        dist.append(np.min(np.linalg.norm(e.curve(e.samples_t) - e.values("points")[1], axis=1)))
+    check(np.all(np.diff(dist) < 0), "a larger weight on P1 pulls the curve closer to P1")
+    check("selected P1: w = 4.000" in e.readout_text, "the readout shows the selected weight")
 check(e.radius_error() <= 1e-14, "w = √2/2 again: the exact circle is back")
 check(np.max(np.abs(np.linalg.norm(e.polynomial(e.samples_t), axis=1) - 1)) > 0.05,
       "the grey polynomial B-spline (all weights 1) is off the circle by more than 0.05");

@@ -278,25 +278,26 @@ explorer
 
 # %% slideshow={"slide_type": "skip"} tags=["check"]
 # the explorer driven from the kernel, as the mouse and sliders would; restored afterwards
-view = (explorer.ax3d.elev, explorer.ax3d.azim)
-explorer.drag("P", 0, (0.0, 0.0))                        # the profile touches the axis...
-explorer.drag("P", 1, (1.8, 0.0))                        # ...and leaves it horizontally
-explorer.set_param("angle", np.pi)
-explorer.set_view(elev=60, azim=30)
-check(explorer.ax3d.elev == 60 and explorer.ax3d.azim == 30, "the view sliders turn the axes")
-check(np.allclose(explorer.surface(0.0, np.linspace(0, np.pi, 5)), 0.0),
-      "P₀ on the axis: the bottom closes in a pole at the origin")
-# ρ(-z', ρ') with z' = 0: (0, 0, 1), pointing into the vase, found although Q_θ = 0 there
-check_close(explorer.surface.normal(0.0, np.array([0.0, 1.0, 3.0])), [[[0, 0, 1.0]] * 3],
-            "leaving the axis horizontally, the pole still has the normal (0, 0, 1)", atol=1e-12)
-check(np.allclose(explorer.grid[:, -1, 1], 0.0, atol=1e-12) and "angle = 3.142" in explorer.readout_text,
-      "angle π: the vase is cut open at θ = π")
-explorer.drag("P", 0, (1.0, 0.0))
-explorer.drag("P", 1, (1.8, 0.6))
-explorer.set_param("angle", 2 * np.pi)
-explorer.set_view(*view)
-check(np.allclose(explorer.surface(0.0, np.array([0.0])), [[1.0, 0, 0]]),
-      "explorer back as it was");
+with explorer.restoring():
+    view = (explorer.ax3d.elev, explorer.ax3d.azim)
+    explorer.drag("P", 0, (0.0, 0.0))                        # the profile touches the axis...
+    explorer.drag("P", 1, (1.8, 0.0))                        # ...and leaves it horizontally
+    explorer.set_param("angle", np.pi)
+    explorer.set_view(elev=60, azim=30)
+    check(explorer.ax3d.elev == 60 and explorer.ax3d.azim == 30, "the view sliders turn the axes")
+    check(np.allclose(explorer.surface(0.0, np.linspace(0, np.pi, 5)), 0.0),
+          "P₀ on the axis: the bottom closes in a pole at the origin")
+    # ρ(-z', ρ') with z' = 0: (0, 0, 1), pointing into the vase, found although Q_θ = 0 there
+    check_close(explorer.surface.normal(0.0, np.array([0.0, 1.0, 3.0])), [[[0, 0, 1.0]] * 3],
+                "leaving the axis horizontally, the pole still has the normal (0, 0, 1)", atol=1e-12)
+    check(np.allclose(explorer.grid[:, -1, 1], 0.0, atol=1e-12) and "angle = 3.142" in explorer.readout_text,
+          "angle π: the vase is cut open at θ = π")
+    explorer.drag("P", 0, (1.0, 0.0))
+    explorer.drag("P", 1, (1.8, 0.6))
+    explorer.set_param("angle", 2 * np.pi)
+    explorer.set_view(*view)
+    check(np.allclose(explorer.surface(0.0, np.array([0.0])), [[1.0, 0, 0]]),
+          "explorer back as it was");
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Check yourself

@@ -180,37 +180,31 @@ editor
 # moves in the plane of the screen.
 
 # %% slideshow={"slide_type": "skip"} tags=["check"]
-# the editor driven from the kernel; restored afterwards
-view = (float(editor.controls["elev"].value), float(editor.controls["azim"].value))
-picked = (editor.controls["i"].value, editor.controls["j"].value)
-editor.controls["i"].value, editor.controls["j"].value = 1, 1
-editor.controls["z"].value = 2.0
-check(np.isclose(editor.net[1, 1, 2], 2.0)
-      and np.allclose(editor.patch(s, s), BezierPatch(editor.net)(s, s)),
-      "the z slider lifts P₁₁ and the patch is rebuilt from the net")
-lift = editor.patch(s, s)[..., 2] - BezierPatch(net0)(s, s)[..., 2]
-check_close(lift[2, 2], (4 / 9) ** 2, "Q(1/3, 1/3) rises by B₁(1/3)² = (4/9)² per unit lift")
-inner = lift[1:-1, 1:-1]
-check(np.all(inner > 0) and inner.min() < 0.05,
-      f"all {inner.size} inner grid points rise (the least by {inner.min():.3f}): Bézier control "
-      "is global, though weak far away")
-b11 = 3 * u * (1 - u) ** 2 * 3 * v * (1 - v) ** 2                 # B₁(u) B₁(v), Bernstein
-check_close(lift, sp.lambdify((u, v), b11)(s[:, None], s[None, :]),
-            "the lift of P₁₁ is the weight B₁(u)B₁(v) on the whole 7 × 7 grid")
-check(sp.solveset(3 * u * (1 - u) ** 2 <= 0, u, sp.Interval.open(0, 1)) == sp.EmptySet,
-      "B₁(u) = 3u(1 − u)² > 0 on (0, 1) (SymPy), so B₁(u)B₁(v) > 0 on the open square: every "
-      "interior point moves, and the COS slides' 'local control' for Bézier surfaces is wrong")
-editor.set_view(30, 45)
-before = editor.net.copy()
-editor.drag("P", 0, editor.position("P", 0) + [0.5, 0.0])       # P00, sideways on screen
-e1, _, e3 = view_axes(30, 45)
-check_close(editor.net[0, 0] - before[0, 0], 0.5 * e1, "a drag moves P₀₀ parallel to the screen")
-check_close(editor.patch(0, 0), editor.net[0, 0], "… and the corner of the surface follows")
-editor.drag("P", 0, editor.position("P", 0) - [0.5, 0.0])
-editor.controls["i"].value, editor.controls["j"].value = 1, 1
-editor.controls["z"].value = 1.0
-editor.controls["i"].value, editor.controls["j"].value = picked
-editor.set_view(*view)
+# the editor driven from the kernel, then put back as it was
+with editor.restoring():
+    editor.controls["i"].value, editor.controls["j"].value = 1, 1
+    editor.controls["z"].value = 2.0
+    check(np.isclose(editor.net[1, 1, 2], 2.0)
+          and np.allclose(editor.patch(s, s), BezierPatch(editor.net)(s, s)),
+          "the z slider lifts P₁₁ and the patch is rebuilt from the net")
+    lift = editor.patch(s, s)[..., 2] - BezierPatch(net0)(s, s)[..., 2]
+    check_close(lift[2, 2], (4 / 9) ** 2, "Q(1/3, 1/3) rises by B₁(1/3)² = (4/9)² per unit lift")
+    inner = lift[1:-1, 1:-1]
+    check(np.all(inner > 0) and inner.min() < 0.05,
+          f"all {inner.size} inner grid points rise (the least by {inner.min():.3f}): Bézier control "
+          "is global, though weak far away")
+    b11 = 3 * u * (1 - u) ** 2 * 3 * v * (1 - v) ** 2                 # B₁(u) B₁(v), Bernstein
+    check_close(lift, sp.lambdify((u, v), b11)(s[:, None], s[None, :]),
+                "the lift of P₁₁ is the weight B₁(u)B₁(v) on the whole 7 × 7 grid")
+    check(sp.solveset(3 * u * (1 - u) ** 2 <= 0, u, sp.Interval.open(0, 1)) == sp.EmptySet,
+          "B₁(u) = 3u(1 − u)² > 0 on (0, 1) (SymPy), so B₁(u)B₁(v) > 0 on the open square: every "
+          "interior point moves, and the COS slides' 'local control' for Bézier surfaces is wrong")
+    editor.set_view(30, 45)
+    before = editor.net.copy()
+    editor.drag("P", 0, editor.position("P", 0) + [0.5, 0.0])       # P00, sideways on screen
+    e1, _, e3 = view_axes(30, 45)
+    check_close(editor.net[0, 0] - before[0, 0], 0.5 * e1, "a drag moves P₀₀ parallel to the screen")
+    check_close(editor.patch(0, 0), editor.net[0, 0], "… and the corner of the surface follows")
 check_close(editor.net, net0, "the editor is back as it was", atol=1e-9);
 
 # %% [markdown] slideshow={"slide_type": "slide"}

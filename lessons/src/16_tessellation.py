@@ -277,14 +277,13 @@ tx
 
 # %% slideshow={"slide_type": "skip"} tags=["check"]
 # the explorer driven from the kernel, then restored so the crack is there to study
-start = (tx.controls["stitch"].value, tx.controls["tol_a"].value, tx.controls["tol_b"].value)
 check(tx.crack > 1e-3 and "widest crack" in tx.readout_text, "the explorer opens with a crack")
-tx.controls["stitch"].value = True
-check("(stitched)" in tx.readout_text and len(tx.faces) == len(f1),
-      "stitch on: the explorer shows the stitched mesh")
-tx.controls["tol_a"].value = -2.0                          # refine a as much as b
-check(len(tx.tess.leaves[0]) > len(tess.leaves[0]), "equal tolerances refine patch a")
-tx.controls["stitch"].value, tx.controls["tol_a"].value, tx.controls["tol_b"].value = start
+with tx.restoring():
+    tx.controls["stitch"].value = True
+    check("(stitched)" in tx.readout_text and len(tx.faces) == len(f1),
+          "stitch on: the explorer shows the stitched mesh")
+    tx.controls["tol_a"].value = -2.0                          # refine a as much as b
+    check(len(tx.tess.leaves[0]) > len(tess.leaves[0]), "equal tolerances refine patch a")
 check(not tx.controls["stitch"].value and tx.crack > 1e-3,
       "explorer back as it was: stitching off, the crack open");
 

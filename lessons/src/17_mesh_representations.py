@@ -391,26 +391,27 @@ explorer
 # %% slideshow={"slide_type": "skip"} tags=["check"]
 # the explorer driven from the kernel, then put back as it was
 e = explorer
-start = {k: e.controls[k].value for k in ("kind", "index", "representation")}
-e.controls["kind"].value = "edge"
-e.controls["index"].value = 0
-check("edge_faces(0) = " in e.readout_text and "[2 elements read]" in e.readout_text,
-      "half-edge: the faces of edge 0 in 2 reads")
-reads, right = {}, []
-bottom = box.vertices[[4, 5]]                                    # the edge from 4 to 5
-for name in reps:
-    e.controls["representation"].value = name
-    a, b = (next(v for v in range(10) if np.array_equal(e.rep.position(v), p)) for p in bottom)
-    e.select("edge", e.rep.find_edge(a, b))                      # each scheme's own numbers
-    answer, work = e.answers()["edge_faces"]
-    right.append(len(answer) == 2 and all({a, b} <= set(e.rep.face_vertices(f)) for f in answer))
-    reads[name] = work
-check(all(right), "every scheme finds the same two faces on the edge 4–5")
-check(reads["edge list"] == reads["half-edge"] == 2 < reads["face-vertex"],
-      f"edge list and half-edge read 2 elements, face-vertex {reads['face-vertex']}")
-for k, value in start.items():
-    e.controls[k].value = value
-check(e.controls["representation"].value == "half-edge", "explorer back as it was");
+with e.restoring():
+    start = {k: e.controls[k].value for k in ("kind", "index", "representation")}
+    e.controls["kind"].value = "edge"
+    e.controls["index"].value = 0
+    check("edge_faces(0) = " in e.readout_text and "[2 elements read]" in e.readout_text,
+          "half-edge: the faces of edge 0 in 2 reads")
+    reads, right = {}, []
+    bottom = box.vertices[[4, 5]]                                    # the edge from 4 to 5
+    for name in reps:
+        e.controls["representation"].value = name
+        a, b = (next(v for v in range(10) if np.array_equal(e.rep.position(v), p)) for p in bottom)
+        e.select("edge", e.rep.find_edge(a, b))                      # each scheme's own numbers
+        answer, work = e.answers()["edge_faces"]
+        right.append(len(answer) == 2 and all({a, b} <= set(e.rep.face_vertices(f)) for f in answer))
+        reads[name] = work
+    check(all(right), "every scheme finds the same two faces on the edge 4–5")
+    check(reads["edge list"] == reads["half-edge"] == 2 < reads["face-vertex"],
+          f"edge list and half-edge read 2 elements, face-vertex {reads['face-vertex']}")
+    for k, value in start.items():
+        e.controls[k].value = value
+    check(e.controls["representation"].value == "half-edge", "explorer back as it was");
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Euler characteristic and genus

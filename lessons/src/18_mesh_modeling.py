@@ -462,19 +462,17 @@ modeler
 
 # %% slideshow={"slide_type": "skip"} tags=["check"]
 # the explorer driven from the kernel, then put back as it was
-start = {name: modeler.controls[name].value for name in ("distance", "subdivide", "mirror")}
-modeler.controls["distance"].value = 1.5
-check(np.isclose(modeler.mesh.vertices[:, 0].max(), 3.5)
-      and "V = 12, E = 20, F = 10, V - E + F = 2" in modeler.readout_text,
-      "distance 1.5: the face reaches x = 3.5; V = 12, E = 20, F = 10")
-modeler.controls["subdivide"].value = 1                      # the cap: 4 midpoints + centre
-check(modeler.mesh.n_vertices == 12 + 5 and closed(modeler.mesh), "subdividing the cap adds 5 vertices")
-modeler.controls["mirror"].value = True                      # x = 0 face dropped, seam welded
-check(closed(modeler.mesh) and oriented(modeler.mesh)
-      and np.isclose(M.signed_volume(modeler.mesh), 2 * 4 * 3.5)
-      and "V - E + F = 2" in modeler.readout_text, "mirrored and welded: closed, volume 28, χ = 2")
-for name, value in start.items():
-    modeler.controls[name].value = value
+with modeler.restoring():
+    modeler.controls["distance"].value = 1.5
+    check(np.isclose(modeler.mesh.vertices[:, 0].max(), 3.5)
+          and "V = 12, E = 20, F = 10, V - E + F = 2" in modeler.readout_text,
+          "distance 1.5: the face reaches x = 3.5; V = 12, E = 20, F = 10")
+    modeler.controls["subdivide"].value = 1                      # the cap: 4 midpoints + centre
+    check(modeler.mesh.n_vertices == 12 + 5 and closed(modeler.mesh), "subdividing the cap adds 5 vertices")
+    modeler.controls["mirror"].value = True                      # x = 0 face dropped, seam welded
+    check(closed(modeler.mesh) and oriented(modeler.mesh)
+          and np.isclose(M.signed_volume(modeler.mesh), 2 * 4 * 3.5)
+          and "V - E + F = 2" in modeler.readout_text, "mirrored and welded: closed, volume 28, χ = 2")
 check_equal(counts(modeler.mesh), (12, 20, 10), "explorer back as it was");
 
 # %% [markdown] slideshow={"slide_type": "slide"}

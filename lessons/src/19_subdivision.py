@@ -426,18 +426,18 @@ explorer
 # %% slideshow={"slide_type": "skip"} tags=["check"]
 # the explorer driven from the kernel, then put back as it was
 start = (explorer.controls["scheme"].value, explorer.controls["level"].value)
-explorer.controls["scheme"].value = "Catmull–Clark"
-explorer.controls["level"].value = 2
-check("V = 98, E = 192, F = 96, V - E + F = 2" in explorer.readout_text
-      and "extraordinary vertices = 8" in explorer.readout_text,
-      "level 2: V = 98, E = 192, F = 96, 8 extraordinary vertices")
-explorer.controls["scheme"].value = "Doo–Sabin"
-check(explorer.mesh == M.doo_sabin(M.cube(), 2) and len(M.extraordinary_faces(explorer.mesh)) == 8,
-      "Doo–Sabin level 2: the 8 triangles shrink but stay")
-explorer.controls["level"].value = 0
-check(explorer.mesh == M.cube() and "V = 8, E = 12, F = 6" in explorer.readout_text,
-      "level 0 is the cube")
-explorer.controls["scheme"].value, explorer.controls["level"].value = start
+with explorer.restoring():
+    explorer.controls["scheme"].value = "Catmull–Clark"
+    explorer.controls["level"].value = 2
+    check("V = 98, E = 192, F = 96, V - E + F = 2" in explorer.readout_text
+          and "extraordinary vertices = 8" in explorer.readout_text,
+          "level 2: V = 98, E = 192, F = 96, 8 extraordinary vertices")
+    explorer.controls["scheme"].value = "Doo–Sabin"
+    check(explorer.mesh == M.doo_sabin(M.cube(), 2) and len(M.extraordinary_faces(explorer.mesh)) == 8,
+          "Doo–Sabin level 2: the 8 triangles shrink but stay")
+    explorer.controls["level"].value = 0
+    check(explorer.mesh == M.cube() and "V = 8, E = 12, F = 6" in explorer.readout_text,
+          "level 0 is the cube")
 check((explorer.controls["scheme"].value, explorer.controls["level"].value) == start,
       "explorer back as it was");
 

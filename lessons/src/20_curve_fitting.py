@@ -403,25 +403,24 @@ explorer
 
 # %% slideshow={"slide_type": "skip"} tags=["check"]
 e = explorer
-e.controls["method"].value = "interpolate"
-check(e.errors.max() < 1e-12, "interpolate: every orange error segment has length 0")
-e.drag("data", 5, e.values("data")[5] + (0.0, 1.5))
-check_close(e.curve(e.params), e.values("data"), "after a drag the interpolant still passes "
-            "through the moved point", atol=1e-12)
-e.controls["method"].value = "least squares"
-e.controls["n_ctrl"].value = 5
-check(e.curve.n_ctrl == 5, "the slider sets 5 control points")
-check("5 control points" in e.readout_text and e.errors.max() > 0.1
-      and f"largest error = {e.errors.max():.4f}" in e.readout_text,
-      "least squares with 5 control points misses points, and the readout gives the largest "
-      "error")
-e.controls["method"].value = "smoothing"
-e.controls["log_lam"].value = 4.0
-check("λ = 1e+04" in e.readout_text, "the readout shows λ = 1e+04")
-check(np.abs(np.diff(e.curve.control_points, n=2, axis=0)).max() < 0.05,
-      "smoothing with λ = 10⁴: every second difference of the control polygon is below 0.05")
-e.controls["method"].value = "least squares"
-e.controls["n_ctrl"].value = 6
+with e.restoring():
+    e.controls["method"].value = "interpolate"
+    check(e.errors.max() < 1e-12, "interpolate: every orange error segment has length 0")
+    e.drag("data", 5, e.values("data")[5] + (0.0, 1.5))
+    check_close(e.curve(e.params), e.values("data"), "after a drag the interpolant still passes "
+                "through the moved point", atol=1e-12)
+    e.controls["method"].value = "least squares"
+    e.controls["n_ctrl"].value = 5
+    check(e.curve.n_ctrl == 5, "the slider sets 5 control points")
+    check("5 control points" in e.readout_text and e.errors.max() > 0.1
+          and f"largest error = {e.errors.max():.4f}" in e.readout_text,
+          "least squares with 5 control points misses points, and the readout gives the largest "
+          "error")
+    e.controls["method"].value = "smoothing"
+    e.controls["log_lam"].value = 4.0
+    check("λ = 1e+04" in e.readout_text, "the readout shows λ = 1e+04")
+    check(np.abs(np.diff(e.curve.control_points, n=2, axis=0)).max() < 0.05,
+          "smoothing with λ = 10⁴: every second difference of the control polygon is below 0.05")
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## The same curves as scipy

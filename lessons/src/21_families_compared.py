@@ -551,26 +551,26 @@ families
 
 # %% slideshow={"slide_type": "skip"} tags=["check"]
 f = families
-f.drag("points", 3, P[3] + (0.0, 1.0))
-q = f.values("points")
-check(np.allclose(f.others["Bézier"].get_xydata(), sl.Bezier(q)(np.linspace(0, 1, 300))),
-      "after a drag the dashed curve is the Bézier curve of the moved points")
-check(np.allclose(f.catmull_rom(np.arange(5.0)), q[1:-1]), "the dotted curve still passes "
-      "through the inner points")
-check([t.get_text() for t in f.ax.get_legend().get_texts()]
-      == ["control polygon", "B-spline before the drag", "B-spline", "changed spans", "Bézier",
-          "Catmull–Rom"] and len(f.ghost_line.get_xydata()) > 0,
-      "after the drag the grey curve (the B-spline before it) is drawn, and the legend names "
-      "all 6 curves")
-check(f.changed_segments == f.support_segments(3) == [0, 1, 2, 3]
-      and "P3 is in segments 0, 1, 2, 3" in f.readout_text,
-      "moving P₃ changed the 4 spans it belongs to (all 4 of this short curve), as the readout "
-      "lists")
-f.drag("points", 3, P[3])
-f.drag("points", 0, P[0] + (0.0, 1.0))
-check(f.changed_segments == f.support_segments(0) == [0] and "P0 is in segment 0" in f.readout_text,
-      "moving P₀ changed span 0 only, of 4: local control")
-f.drag("points", 0, P[0])
+with f.restoring():
+    f.drag("points", 3, P[3] + (0.0, 1.0))
+    q = f.values("points")
+    check(np.allclose(f.others["Bézier"].get_xydata(), sl.Bezier(q)(np.linspace(0, 1, 300))),
+          "after a drag the dashed curve is the Bézier curve of the moved points")
+    check(np.allclose(f.catmull_rom(np.arange(5.0)), q[1:-1]), "the dotted curve still passes "
+          "through the inner points")
+    check([t.get_text() for t in f.ax.get_legend().get_texts()]
+          == ["control polygon", "B-spline before the drag", "B-spline", "changed spans", "Bézier",
+              "Catmull–Rom"] and len(f.ghost_line.get_xydata()) > 0,
+          "after the drag the grey curve (the B-spline before it) is drawn, and the legend names "
+          "all 6 curves")
+    check(f.changed_segments == f.support_segments(3) == [0, 1, 2, 3]
+          and "P3 is in segments 0, 1, 2, 3" in f.readout_text,
+          "moving P₃ changed the 4 spans it belongs to (all 4 of this short curve), as the readout "
+          "lists")
+    f.drag("points", 3, P[3])
+    f.drag("points", 0, P[0] + (0.0, 1.0))
+    check(f.changed_segments == f.support_segments(0) == [0] and "P0 is in segment 0" in f.readout_text,
+          "moving P₀ changed span 0 only, of 4: local control")
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## Check yourself

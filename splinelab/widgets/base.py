@@ -52,6 +52,7 @@ from __future__ import annotations
 
 import base64
 import html
+import itertools
 import json
 import time
 import weakref
@@ -70,6 +71,7 @@ LEFT_BUTTON = 1
 # displayed explorers; after every notebook cell each sends a frame if its figure changed
 _LIVE: weakref.WeakSet = weakref.WeakSet()
 _HOOKED: list = []
+_SERIALS = itertools.count()   # explorers are numbered in the order they are displayed
 
 
 def after_cell(*_args) -> None:
@@ -77,6 +79,18 @@ def after_cell(*_args) -> None:
     code, a check cell, artists moved by hand) ends with a frame of its current state."""
     for explorer in list(_LIVE):
         explorer.flush_frame()
+
+
+def explorer_states() -> dict[str, dict]:
+    """{"<class> #<n>": ``seen_state()`` plus ``"sent"``: whether the last frame sent is the
+    figure as it is now} of every displayed explorer, numbered in the order they were shown
+    (what the lessons' test plugin compares cell by cell)."""
+    out = {}
+    for explorer in sorted(_LIVE, key=lambda e: e._serial):
+        state = explorer.seen_state()
+        state["sent"] = explorer._last_frame == explorer._frame_key(explorer.scene_frame())
+        out[f"{type(explorer).__name__} #{explorer._serial}"] = state
+    return out
 
 
 def _watch_cells() -> None:
@@ -154,6 +168,9 @@ class Explorer:
     # own (e.g. "projected view, 2-D" where the model is 3-D); "" says nothing
     handle_space = ""
     dpi = 100.0  # figure pixels per inch = CSS pixels per inch of the browser view
+    # the model's state kept besides the handles and controls, which ``restoring`` puts back:
+    # attribute names (values are deep-copied; a Line2D, e.g. a ghost curve, keeps its data)
+    model_attrs: tuple[str, ...] = ()
 
     def __init__(self, *, figsize=(6.0, 4.5), title: str | None = None, n_samples: int = 400):
         import ipywidgets as w
@@ -576,6 +593,74 @@ class Explorer:
             yield
         finally:
             self._syncing_depth -= 1
+
+    # -- trying things out and putting them back ------------------------------------------
+    @contextmanager
+    def restoring(self):
+        """Run a block that drives the explorer (a check cell: drags, control changes, calls
+        from code) and put back what it changed: the controls (through their callbacks, so
+        the model follows), every handle set's values and visibility, the active handle, the
+        2-D limits and 3-D views. The block's end is one painted frame of the restored state,
+        so after Run All the figure shows what the lesson text describes."""
+        import copy
+
+        from matplotlib.lines import Line2D
+
+        controls = {name: c.value for name, c in self.controls.items()}
+        sets = {name: (s.values.copy(), s.visible) for name, s in self._sets.items()}
+        model = {a: getattr(self, a) for a in self.model_attrs}
+        lines = {a: v.get_xydata().copy() for a, v in model.items() if isinstance(v, Line2D)}
+        model = {a: copy.deepcopy(v) for a, v in model.items() if a not in lines}
+        active = self.active
+        views = [(ax, ax.get_xlim(), ax.get_ylim(),
+                  (ax.elev, ax.azim) if getattr(ax, "name", "") == "3d" else None)
+                 for ax in self.fig.axes]
+        with self.step():
+            try:
+                yield self
+            finally:
+                self._dragging = self._grab = None
+                for _ in range(3):          # a control's callback may move another control
+                    moved = [n for n, v in controls.items() if self.controls[n].value != v]
+                    for name in moved:
+                        self.controls[name].value = controls[name]
+                    if not moved:
+                        break
+                for name, (values, shown) in sets.items():
+                    s = self._sets[name]
+                    if s.values.shape == values.shape:
+                        s.values[...] = values
+                    else:
+                        s.values = values
+                    if s.visible != shown:
+                        self.set_visible(name, shown)
+                for name, value in model.items():
+                    setattr(self, name, value)
+                self.update()
+                for name, xy in lines.items():
+                    getattr(self, name).set_data(xy[:, 0], xy[:, 1])
+                for ax, xlim, ylim, view in views:
+                    if view is not None:
+                        ax.view_init(elev=view[0], azim=view[1])
+                    elif (ax.get_xlim(), ax.get_ylim()) != (xlim, ylim):
+                        ax.set_xlim(xlim)
+                        ax.set_ylim(ylim)
+                self.active = active
+                with self.syncing():
+                    self.sync_controls()
+                self.refresh_readout()
+                self.request_frame()
+
+    def seen_state(self) -> dict:
+        """What the student sees, as data: the readout's text, every control's value and a
+        CRC-32 of the figure's frame (its items and numbers, computed afresh)."""
+        import zlib
+
+        data, buf = self.scene_frame()
+        items = json.dumps([a.get("items") for a in data["axes"]], separators=(",", ":"))
+        return {"readout": self.readout_text,
+                "controls": {n: repr(c.value) for n, c in self.controls.items()},
+                "frame": zlib.crc32(items.encode() + buf) & 0xFFFFFFFF}
 
     # -- readout -----------------------------------------------------------------------
     def _active_label(self) -> tuple[str, int]:
@@ -1010,6 +1095,7 @@ class Explorer:
             rows = [w.HBox(controls[i:i + 2]) for i in range(0, len(controls), 2)]
             self._widget = w.VBox([self.figure_view, *rows, self.readout])
             self._live = True
+            self._serial = next(_SERIALS)
             _LIVE.add(self)
             self.figure_view.label = self.accessible_name
             _watch_cells()

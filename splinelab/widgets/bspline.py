@@ -164,6 +164,7 @@ class LocalControlExplorer(Explorer):
     """
 
     follow_handles = True  # a drag that pushes a handle out of view refits the view
+    model_attrs = ("curve", "changed_segments", "ghost_line")
 
     KNOTS = ("uniform", "clamped")
 

@@ -37,6 +37,8 @@ def view_matrix(azimuth: float, elevation: float) -> np.ndarray:
 class QueryExplorer(Explorer):
     """Pick an element, see the queries of the chosen representation (module docstring)."""
 
+    model_attrs = ("mesh", "rep", "kind", "index", "azimuth", "elevation")
+
     def __init__(self, mesh: Mesh | None = None, representation: str = "half-edge", *,
                  azimuth: float = -35.0, elevation: float = 25.0, figsize=(6.0, 4.5)):
         if mesh is None:

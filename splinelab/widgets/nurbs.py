@@ -27,6 +27,7 @@ class WeightsExplorer(Explorer):
     """
 
     follow_handles = True  # a drag that pushes a handle out of view refits the view
+    model_attrs = ("_weights",)
 
     def __init__(self, curve: NURBS | None = None, *, n_samples: int = 400,
                  figsize=(5.5, 5.0), title="NURBS weights"):

@@ -31,6 +31,8 @@ class PowerBasisExplorer(Explorer):
     change (``previous``).
     """
 
+    model_attrs = ("curve", "_previous")
+
     STEP = 0.01  # slider resolution of the coefficients
 
     def __init__(self, control_points=((0.0, 0.0), (1.0, 2.0), (3.0, 2.0), (4.0, 0.0)), *,

@@ -167,6 +167,7 @@ class ControlNetExplorer(_Surface3D):
     sliders or by dragging its projection in the left view."""
 
     handle_space = "projected view (2-D)"
+    model_attrs = ("net", "sel", "_proj")
 
     def __init__(self, net, *, title="projected view (drag)", **kw):
         super().__init__(title=title, **kw)
