@@ -4,6 +4,7 @@
 import io
 import json
 import sys
+import time
 from pathlib import Path
 
 import matplotlib
@@ -20,6 +21,7 @@ from splinelab.widgets.scene import background_png, scene  # noqa: E402
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 import explorer_cases  # noqa: E402
+from figure_view_node import NODE, JsView  # noqa: E402
 
 
 @pytest.fixture(autouse=True)
@@ -168,6 +170,68 @@ def test_view_follows_a_drag_that_leaves_a_handle_out_of_view():
             assert a0 < px < a1 and b0 < py < b1, (name, i)
 
 
+def painted_handles(ex) -> dict:
+    """{label: (x, y)} of the handles in the kernel's last frame (CSS pixels)."""
+    return {h[0]: (h[1], h[2]) for h in json.loads(ex.figure_view.scene)["handles"]}
+
+
+# (case, controls, handle dragged, where the pointer goes): a point whose tangent handle
+# rides past the edge (lesson 03's P1, right and down), a tangent handle itself, a point
+# whose neighbour a C1 join moves the other way (P2 down, Q1 up), a plain point
+PAST_THE_EDGE = [("HermiteExplorer", {}, "P1", (2000.0, 200.0)),
+                 ("HermiteExplorer", {}, "P1", (380.0, 2000.0)),
+                 ("HermiteExplorer", {}, "R1", (2000.0, 200.0)),
+                 ("HermiteExplorer", {}, "R0", (-2000.0, 100.0)),
+                 ("JunctionExplorer", {"join": "C1"}, "P2", (300.0, 2000.0)),
+                 ("LocalControlExplorer", {}, "P3", (300.0, -2000.0))]
+
+
+@pytest.mark.skipif(NODE is None, reason="node is needed to run figure_view.js")
+@pytest.mark.parametrize("name,controls,label,target", PAST_THE_EDGE)
+def test_a_drag_past_the_edge_keeps_every_handle_in_view_and_the_release_does_not_jump(
+        name, controls, label, target, ns):
+    """The browser (figure_view.js in node) drags a handle far past the axes' edge and lets
+    go: every handle stays in the view during the drag, the view keeps its limits, and the
+    dragged handle's position in the frame painted after the release is where the drag
+    left it."""
+    ex = explorer_cases.build(name, ns)
+    view = JsView(ex)
+    try:
+        for control, value in controls.items():
+            ex.controls[control].value = value
+        set_name, i = ex.locate(label)
+        x0, y0 = ex.pixel_position(set_name, i)
+        limits = ex.ax.get_xlim(), ex.ax.get_ylim()
+        view.pointer("pointerdown", x0, y0)
+        view.deliver()
+        for k in range(1, 13):
+            view.pointer("pointermove", x0 + (target[0] - x0) * k / 12,
+                         y0 + (target[1] - y0) * k / 12)
+            view.timers()
+            view.deliver()
+            assert ex.handles_in_view(), f"{name}: a handle left the view at step {k}"
+        time.sleep(0.15)           # past the browser's 100 ms between moves: the last move
+        view.pointer("pointermove", *target)           # reaches the kernel before the release
+        view.timers()
+        view.deliver()
+        # where the browser paints it now: the kernel's state of the last move (the browser
+        # predicts it to PREDICTION_TOL, test_the_browser_prediction_... above)
+        before = ex.pixel_position(set_name, i)
+        assert np.hypot(before[0] - x0, before[1] - y0) > 20, "the drag went nowhere"
+        view.pointer("pointerup", *target)
+        view.timers()
+        view.deliver()
+        after = painted_handles(ex)[label]
+        assert (ex.ax.get_xlim(), ex.ax.get_ylim()) == limits, f"{name}: the view was refit"
+        assert np.hypot(after[0] - before[0], after[1] - before[1]) < 0.5, (
+            f"{name}: {label} jumped from {before} to {after} on release")
+        assert set(painted_handles(ex)) == set(ex.pixel_positions()), "a handle is off screen"
+    finally:
+        view.close()
+        ex.close()
+        plt.close("all")
+
+
 def test_sticky_limits_change_only_when_needed():
     fig, ax = plt.subplots()
     ax.set_ylim(-1, 1)
@@ -283,7 +347,7 @@ def _frame(ex):
 
 
 # explorers whose every moving artist is linear in the dragged handle (B·P with B fixed)
-LINEAR = [("HermiteExplorer", "P1"), ("SplineExplorer", "P2"), ("CardinalExplorer", "P2"),
+LINEAR = [("HermiteExplorer", "P0"), ("SplineExplorer", "P2"), ("CardinalExplorer", "P2"),
           ("WeightsExplorer", "P1"), ("SurfaceExplorer", "P1"), ("QueryExplorer", "3"),
           ("AnalyticExplorer", "C"), ("CoefficientExplorer", "n(1)")]
 

@@ -467,12 +467,57 @@ class Explorer:
 
     def on_motion(self, event) -> None:
         """While a handle is grabbed, move it to the pointer (the browser holds the pointer
-        inside the axes, so the dragged handle never leaves the view)."""
+        inside the axes, so the dragged handle never leaves the view), held back where the
+        move would push a handle that rides along (a tangent handle at P + s·R, a point a
+        join constraint moves) out of the view: see ``hold_in_view``."""
         if self._dragging is None:
             return
         xy = self._event_xy(event)
         if xy is not None:
-            self.drag(*self._dragging, xy)
+            self.hold_in_view(*self._dragging, xy)
+
+    # a dragged or riding handle stays this fraction of the view inside it (about a marker's
+    # radius), and a refit happens only for a handle outside that
+    HOLD_MARGIN = 0.01
+    HOLD_STEPS = 10      # bisection steps of the held move (1/1024 of the move)
+
+    def _inside(self, margin: float) -> np.ndarray:
+        """Per visible handle (in ``_sets`` order): inside the view by ``margin``."""
+        visible = [s.positions(self) for s in self._sets.values() if s.visible]
+        if not visible:
+            return np.zeros(0, dtype=bool)
+        pts = np.vstack(visible)
+        (x0, x1), (y0, y1) = sorted(self.ax.get_xlim()), sorted(self.ax.get_ylim())
+        mx, my = margin * (x1 - x0), margin * (y1 - y0)
+        return ((pts[:, 0] >= x0 + mx) & (pts[:, 0] <= x1 - mx)
+                & (pts[:, 1] >= y0 + my) & (pts[:, 1] <= y1 - my))
+
+    def hold_in_view(self, name: str, index: int, xy) -> None:
+        """``drag(name, index, xy)`` of a pointer drag, shortened to the longest part of the
+        move from where the handle is that keeps every other handle inside the view (by
+        ``HOLD_MARGIN``) that was inside before it: a handle that rides along stops at the
+        edge instead of leaving the view, so the release never has to refit the view (which
+        would move the dragged handle away from the pointer). The dragged handle itself is
+        held inside by the browser, which keeps the pointer of a drag inside the axes."""
+        was = self._inside(self.HOLD_MARGIN)
+        visible = [n for n, s in self._sets.items() if s.visible]
+        if name in visible:    # the dragged handle itself: the browser holds the pointer
+            offset = sum(len(self._sets[n].values) for n in visible[:visible.index(name)])
+            was[offset + self._index(self._sets[name], index)] = False
+        start = self.position(name, index)
+        target = np.asarray(xy, dtype=float).reshape(-1)
+        self.drag(name, index, target)
+        if np.all(self._inside(self.HOLD_MARGIN)[was]):
+            return
+        lo, hi = 0.0, 1.0
+        for _ in range(self.HOLD_STEPS):
+            mid = 0.5 * (lo + hi)
+            self.drag(name, index, start + mid * (target - start))
+            if np.all(self._inside(self.HOLD_MARGIN)[was]):
+                lo = mid
+            else:
+                hi = mid
+        self.drag(name, index, start + lo * (target - start))
 
     def _zoom_factor(self, anchor, pts, margin: float = 0.05) -> float | None:
         """The least k >= 1 such that scaling the view by k about ``anchor`` puts every
@@ -491,16 +536,10 @@ class Explorer:
                     k = max(k, abs(p - a) / abs(edge - a))
         return k
 
-    def handles_in_view(self, margin: float = 0.02) -> bool:
-        """Whether every visible handle lies inside the view by ``margin`` of its size."""
-        visible = [s.positions(self) for s in self._sets.values() if s.visible]
-        if not visible:
-            return True
-        pts = np.vstack(visible)
-        (x0, x1), (y0, y1) = self.ax.get_xlim(), self.ax.get_ylim()
-        mx, my = margin * (x1 - x0), margin * (y1 - y0)
-        return bool(np.all((pts[:, 0] >= x0 + mx) & (pts[:, 0] <= x1 - mx)
-                           & (pts[:, 1] >= y0 + my) & (pts[:, 1] <= y1 - my)))
+    def handles_in_view(self, margin: float | None = None) -> bool:
+        """Whether every visible handle lies inside the view by ``margin`` of its size
+        (default ``HOLD_MARGIN``)."""
+        return bool(np.all(self._inside(self.HOLD_MARGIN if margin is None else margin)))
 
     def on_release(self, event) -> None:
         dragged, self._dragging = self._dragging, None
