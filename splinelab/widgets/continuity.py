@@ -357,6 +357,8 @@ class MotionPlayer(JunctionExplorer):
                         callback=self._on_frame)
         play = w.Play(min=0, max=self.n_frames, step=1, value=0, interval=self.interval_ms,
                       description="play")
+        # with prefers-reduced-motion the browser hides it; the frame slider steps instead
+        play.add_class("splinelab-autoplay")
         self._register("play", play, self._on_frame)
         w.jslink((play, "value"), (self.controls["frame"], "value"))
 

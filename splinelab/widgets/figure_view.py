@@ -13,6 +13,9 @@ state in words, announced through a polite live region at most once a second and
 move ends). Keyboard: Tab and Shift+Tab step through the frame's ``handles`` (and 3-D
 views), arrow keys move the selected handle by ``KEY_STEP_PX`` (Shift: ten times) as a press,
 a move and a release, the kernel's drag path, and turn a 3-D view (+ and - zoom).
+Reduced motion (the browser's ``prefers-reduced-motion: reduce``): a control that animates
+by itself (class ``splinelab-autoplay``, e.g. the motion player's ▶) is not shown, so
+nothing moves unless the student steps it (the player's frame slider).
 """
 
 from __future__ import annotations
@@ -35,6 +38,9 @@ class FigureView(anywidget.AnyWidget):
     .splinelab-canvas:focus-visible { outline: 2px solid #000; outline-offset: 2px; }
     .splinelab-live { position: absolute; width: 1px; height: 1px; overflow: hidden;
                       clip: rect(0 0 0 0); clip-path: inset(50%); white-space: nowrap; }
+    @media (prefers-reduced-motion: reduce) {
+      .splinelab-autoplay { display: none !important; }
+    }
     """
     size = traitlets.List([600, 450]).tag(sync=True)
     background = traitlets.Bytes(b"").tag(sync=True)

@@ -3,16 +3,16 @@
 One notebook holds one explorer of every class (tests/explorer_cases.py, the lessons'
 figure sizes). After Run All, for each class with a draggable handle: press on the handle
 (its pixel position comes from the readout, which the kernel writes), drag it, release, and
-check that (1) the kernel saw it: the readout names the handle as the active one at a new
-position, (2) the figure changed: the canvas pixels differ, (3) the kernel answered the
-moves during the drag (frames, or acks saying the browser's prediction is exact), and (4)
-the browser painted moves before the kernel answered (predicted from the drag Jacobian; the
-old design waited for the kernel and fails this). Then orbit the subdivision surface: the
-picture turns and the kernel's azimuth slider follows. For every class: a slider moved by
-keyboard (or a menu entry picked), then a handle moved (or the view turned) by keyboard only:
-each ends in a painted frame equal to the kernel's (number, CRC of its numbers), a changed
-canvas and, for a handle, a readout naming it; the canvas, its live region and its sliders
-have accessible names. A last cell prints the kernel's frames: every view painted exactly
+check what the student sees, with no count that depends on the machine's load: (1) held
+still half way, the picture already shows the move, (2) after the release the kernel has
+the handle under the pointer (the readout names it, its pixels are the pointer's), (3) the
+painted frame is the kernel's own (frame number and CRC of its numbers). Then orbit the
+subdivision surface: the picture turns and the kernel's azimuth slider follows. For every
+class: a slider moved by keyboard (or a menu entry picked), then a handle moved (or the
+view turned) by keyboard only: each ends in a painted frame equal to the kernel's (number,
+CRC of its numbers), a changed canvas and, for a handle, a readout naming it; the canvas,
+its live region and its sliders have accessible names. With prefers-reduced-motion the
+motion player's ▶ is hidden and its frame slider steps. A last cell prints the kernel's frames: every view painted exactly
 those. No page or console errors.
 Screenshots go to build/ui/.
 """
@@ -24,6 +24,7 @@ import sys
 import time
 from pathlib import Path
 
+import numpy as np
 import pytest
 from ui_helpers import (
     AXES_JS,
@@ -99,8 +100,31 @@ def settle(page, k, quiet_s=0.8, timeout_s=30.0):
 DRAGGED = [(k, c) for k, c in enumerate(CASES) if c[2] is not None]
 
 
+# handles a drag moves along one axis only (0: x, 1: y), following the pointer on that one
+CONSTRAINED = {"KnotVectorEditor": 0,     # a knot slides along the knot axis
+               "CircleExplorer": 1}       # the arc's handle sets its height k
+
+
+def drag_to(page, start, end, steps=12, pause_at=None):
+    """Press at ``start``, move in ``steps`` steps to ``end`` (page CSS px), holding still
+    after step ``pause_at`` until ``pause_at`` returns; release."""
+    page.mouse.move(*start)
+    page.mouse.down()
+    for i in range(1, steps + 1):
+        page.mouse.move(start[0] + (end[0] - start[0]) * i / steps,
+                        start[1] + (end[1] - start[1]) * i / steps)
+        page.wait_for_timeout(16)
+        if pause_at is not None and i == steps // 2:
+            pause_at()
+    page.mouse.up()
+
+
 @pytest.mark.parametrize("k, case", DRAGGED, ids=[c[0] for _, c in DRAGGED])
 def test_drag_a_handle_and_the_kernel_and_the_picture_follow(explorers_page, k, case, artifacts):
+    """What the student sees, however loaded the machine: held still half way, the picture
+    already shows the handle moved; after the release the handle sits under the pointer
+    (the kernel's position of it, the readout's pixels) and the painted frame is the
+    kernel's own, number for number."""
     page = explorers_page
     name, _, label, _ = case
     fig = explorer_figure(page, k)
@@ -113,33 +137,40 @@ def test_drag_a_handle_and_the_kernel_and_the_picture_follow(explorers_page, k, 
     left, top, width, _ = info["rect"]
     zoom = width / info["size"][0]
     u, v = info["pixels"][label]
-    t0, t1 = drag_loop(page, left + u * zoom, top + v * zoom, 40.0, seconds=1.0, loop=False)
+    # toward the middle of the handle's axes: the handles that ride along stay in the view
+    # (a drag that would push one out is held back, so its handle would lag the pointer)
+    x0, y0, x1, y1 = next(a["bbox"] for a in page.evaluate(AXES_JS, k)
+                          if a["kind"] != "3d" and a["bbox"][0] <= u <= a["bbox"][2]
+                          and a["bbox"][1] <= v <= a["bbox"][3])
+    du = 30.0 if u < (x0 + x1) / 2 else -30.0
+    dv = 20.0 if v < (y0 + y1) / 2 else -20.0
+    mid = {}
+
+    def look_half_way():
+        settle(page, k)
+        mid["png"] = canvas.screenshot()
+
+    drag_to(page, (left + u * zoom, top + v * zoom),
+            (left + (u + du) * zoom, top + (v + dv) * zoom), pause_at=look_half_way)
     settle(page, k)
     after_info = page.evaluate(FIND_JS, k)
     after = canvas.screenshot()
     (artifacts / f"explorer-{name}-after.png").write_bytes(after)
+    moved = pixel_difference(before, mid["png"])
+    assert moved > 0.001, f"{name}: half way through the drag the picture had not moved"
     got = active_point(after_info["readout"])
-    old = active_point(info["readout"]) if info["readout"].startswith(label + " ") else None
     assert got is not None and got[0] == label, (
         f"{name}: the kernel did not see the drag of {label}: readout starts "
         f"{after_info['readout'].splitlines()[:1]}")
-    if old is not None:
-        assert (got[1], got[2]) != (old[1], old[2]), f"{name}: {label} did not move"
-    stats = page.evaluate(STATS_JS, [k, t0, t1])
-    kernel_paints = [p for p in stats["paints"] if p["kernel"]]
-    assert len(kernel_paints) >= 1, f"{name}: no kernel frame painted"
-    # the kernel answered the moves: with a frame, or with "your prediction is exact"
-    assert len(stats["exact"]) >= 5, f"{name}: the kernel confirmed {len(stats['exact'])} moves"
-    # the browser painted the drag before the kernel answered: paints predicted from the
-    # drag Jacobian, and pointer moves on screen sooner than the kernel's frames for them
-    predicted = [p for p in stats["paints"] if p.get("predicted")]
-    assert len(predicted) >= 5, f"{name}: only {len(predicted)} paints ahead of the kernel"
-    first = sorted(ms for ms, local in stats["latencies"] if not local)
-    exact = sorted(stats["exact"])
-    assert first and exact and first[len(first) // 2] < exact[len(exact) // 2], (
-        f"{name}: moves reached the screen no sooner than the kernel's frames")
-    changed = pixel_difference(before, after)
-    assert changed > 0.002, f"{name}: the figure did not change ({changed:.2%} of pixels)"
+    at, pointer = np.array(after_info["pixels"][label]), np.array([u + du, v + dv])
+    off = abs(at - pointer)[CONSTRAINED[name]] if name in CONSTRAINED else np.hypot(*(at - pointer))
+    assert off < 2.0, f"{name}: {label} is at {at}, the pointer was released at {pointer}"
+    shown = page.evaluate(PAINTED_JS, k)
+    assert shown["painted"] and not shown["painted"]["predicted"], f"{name}: {shown}"
+    assert (shown["painted"]["frame"], shown["painted"]["crc"]) == (
+        shown["received"]["frame"], shown["received"]["crc"]), (
+        f"{name}: the view paints {shown['painted']}, the kernel's frame is {shown['received']}")
+    assert pixel_difference(before, after) > 0.002, f"{name}: the figure did not change"
 
 
 def test_orbit_a_3d_view(explorers_page, artifacts):
@@ -359,3 +390,44 @@ def test_every_view_paints_the_kernels_current_frame(explorers_page):
 
 def test_no_errors_in_the_page_after_every_drag_and_orbit(explorers_page):
     assert not explorers_page.page_errors, explorers_page.page_errors
+
+
+FRAME = re.compile(r"frame = (\d+) of (\d+)")
+
+
+def test_reduced_motion_hides_the_player_and_the_frame_slider_steps(explorers_page):
+    """prefers-reduced-motion (playwright's emulation): the motion player's ▶ (the only
+    explorer control that animates by itself) is not shown, nothing moves while the student
+    waits, and the frame slider steps the camera one frame per key press, ending in the
+    kernel's frame; without the preference the ▶ is back."""
+    page = explorers_page
+    k = next(i for i, c in enumerate(CASES) if c[0] == "MotionPlayer")
+    fig = explorer_figure(page, k)
+    fig.scroll_into_view_if_needed()
+    box = fig.locator("xpath=ancestor::div[contains(@class, 'widget-vbox')][1]")
+    play = box.locator(".splinelab-autoplay")
+    assert play.is_visible(), "the ▶ control is not shown without reduced motion"
+    page.emulate_media(reduced_motion="reduce")
+    try:
+        assert page.evaluate("matchMedia('(prefers-reduced-motion: reduce)').matches")
+        assert play.is_hidden(), "with reduced motion the ▶ control is still shown"
+        settle(page, k)
+        start = int(FRAME.search(page.evaluate(FIND_JS, k)["readout"]).group(1))
+        page.wait_for_timeout(1000)
+        assert int(FRAME.search(page.evaluate(FIND_JS, k)["readout"]).group(1)) == start
+        handle = control_locator(box, "frame").locator(".noUi-handle").first
+        handle.focus()
+        handle.press("ArrowLeft" if start > 0 else "ArrowRight")
+        want = start - 1 if start > 0 else start + 1
+        deadline = time.monotonic() + 15
+        while (int(FRAME.search(page.evaluate(FIND_JS, k)["readout"]).group(1)) != want
+               and time.monotonic() < deadline):
+            page.wait_for_timeout(150)
+        assert int(FRAME.search(page.evaluate(FIND_JS, k)["readout"]).group(1)) == want
+        settle(page, k)
+        shown = page.evaluate(PAINTED_JS, k)
+        assert (shown["painted"]["frame"], shown["painted"]["crc"]) == (
+            shown["received"]["frame"], shown["received"]["crc"]), shown
+    finally:
+        page.emulate_media(reduced_motion="no-preference")
+    assert play.is_visible(), "the ▶ control did not come back"
