@@ -12,8 +12,8 @@ class: a slider moved by keyboard (or a menu entry picked), then a handle moved 
 view turned) by keyboard only: each ends in a painted frame equal to the kernel's (number,
 CRC of its numbers), a changed canvas and, for a handle, a readout naming it; the canvas,
 its live region and its sliders have accessible names. With prefers-reduced-motion the
-motion player's ▶ is hidden and its frame slider steps. A last cell prints the kernel's frames: every view painted exactly
-those. No page or console errors.
+motion player's ▶ is hidden and its frame slider steps. A last cell prints the kernel's
+frames: every view painted exactly those. No page or console errors.
 Screenshots go to build/ui/.
 """
 
