@@ -8,7 +8,7 @@ a picture (``image/*`` output) without an ``<img alt>`` that is not empty in its
 form JupyterLab and the decks show (splinelab.figures).
 
 Explorers show what the lesson text describes: after each cell the kernel is asked for the
-state of every displayed explorer (``splinelab.widgets.base.explorer_states``: its readout,
+state of every displayed explorer (``splinelab.widgets.transport.explorer_states``: its readout,
 controls and frame) without running a cell. A hidden check cell (tag ``check``) must leave
 every explorer as it found it (``Explorer.restoring``), every explorer's last frame sent must
 be its current figure, and an explorer no visible cell drives must still be in the state it
@@ -40,7 +40,7 @@ def pictures_without_alt(outputs) -> list[str]:
 
 # evaluated in the lesson's kernel (as a user expression: no cell runs, no output)
 STATES = ("(lambda m: m.explorer_states() if m else {})"
-          "(__import__('sys').modules.get('splinelab.widgets.base'))")
+          "(__import__('sys').modules.get('splinelab.widgets.transport'))")
 
 
 def explorer_states(kernel) -> dict[str, dict]:

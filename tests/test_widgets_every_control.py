@@ -159,7 +159,7 @@ def test_every_control_ends_in_the_frame_the_view_paints(name, ns):
 def test_a_cell_that_changes_the_figure_itself_ends_in_a_frame(ns):
     """A notebook cell that moves artists or limits without asking for a frame (no
     ``update``): the cell's end (IPython's post_execute) sends one."""
-    from splinelab.widgets.base import after_cell
+    from splinelab.widgets.transport import after_cell
 
     ex = explorer_cases.build("HermiteExplorer", ns)
     view = JsView(ex)

@@ -72,7 +72,7 @@ def test_keyboard_moves_a_handle_or_turns_the_view_as_a_drag_would(name, ns):
             moved = ex.position(set_name, i)
             assert not np.allclose(moved, before), f"{name}: {label} did not move"
             px = ex.pixel_position(set_name, i)
-            if ex._sets[set_name].__class__.__name__ == "_HandleSet" and not ex.follow_handles:
+            if ex._sets[set_name].__class__.__name__ == "HandleSet" and not ex.follow_handles:
                 # a free point follows the step exactly (snapped or clamped ones need not)
                 if abs(px[1] - px_before[1]) < 1e-6:
                     assert px[0] - px_before[0] == pytest.approx(STEP, abs=0.05)
