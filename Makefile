@@ -7,6 +7,7 @@ PIP    := $(PY) -m pip --disable-pip-version-check -q
 export PATH := $(abspath $(BIN)):$(PATH)
 export MPLBACKEND ?= Agg
 PORT   ?= 8888
+LOAD   ?= 0
 # make hub: the course on a local JupyterHub (run as root; see docs/deploy.md)
 HUB_ROOT     ?= /srv/splinelab-hub
 HUB_VENV     ?= /opt/splinelab-hub/venv
@@ -41,6 +42,7 @@ help:
 	@echo "  feedback         one offline feedback page per student and assignment"
 	@echo "  bench            speed and accuracy against scipy, bezier, geomdl and trimesh"
 	@echo "  bench-ui         repaints per second and latency of every explorer in the browser"
+	@echo "                   (LOAD=N: under N busy processes it starts and stops; LOAD=$(LOAD))"
 	@echo "  bench-grading    grading throughput (submissions per minute)"
 	@echo "  hub / hub-down   the course on a local JupyterHub (root; HUB_STUDENTS=$(HUB_STUDENTS),"
 	@echo "                   HUB_PORT=$(HUB_PORT)), and its removal"
@@ -83,7 +85,7 @@ test-ui: $(VENV)/.stamp-all
 	$(PY) -m pytest tests/ui -q -p no:randomly
 
 bench-ui: $(VENV)/.stamp-all
-	$(PY) benchmarks/bench_ui.py --runs 3
+	$(PY) benchmarks/bench_ui.py --runs 3 --load $(LOAD)
 
 # the single-user environment of the hub: splinelab[lab,hub], not editable (the same install
 # as deploy/Dockerfile), outside the checkout so students need no access to it; the hub runs

@@ -26,17 +26,15 @@ from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parent
-sys.path.insert(0, str(ROOT / "tests" / "ui"))
-sys.path.insert(0, str(HERE))
-
-from bench_ui import _pct, stats  # noqa: E402
-from ui_helpers import (  # noqa: E402
+from splinelab_course.browser import (  # noqa: E402
     CHROMIUM,
     CHROMIUM_ARGS,
     FIND_JS,
     JupyterLab,
     drag_loop,
+    drag_stats,
     open_notebook,
+    percentile,
     run_all,
     wait_until_done,
 )
@@ -121,7 +119,7 @@ IPYMPL_CANVAS_JS = """
 """
 
 
-def ipympl_stats(page, t0, t1):
+def ipympl_drag_stats(page, t0, t1):
     w = page.evaluate("window.__blit")
     paints = sorted(p for p in w["paints"] if t0 <= p <= t1 + 150)
     moves = [m for m in w["moves"] if t0 <= m <= t1]
@@ -135,7 +133,7 @@ def ipympl_stats(page, t0, t1):
     lat.sort()
     dur = (t1 - t0) / 1e3
     # one blit paints one image: a paint is a new state on screen
-    return {"fps": len(paints) / dur, "p50": _pct(lat, 50), "p95": _pct(lat, 95)}
+    return {"fps": len(paints) / dur, "p50": percentile(lat, 50), "p95": percentile(lat, 95)}
 
 
 def run_once(browser, lab, name):
@@ -159,13 +157,13 @@ def run_once(browser, lab, name):
         zoom = width / info["size"][0]
         u, v = info["pixels"]["P1"]
         t0, t1 = drag_loop(page, left + u * zoom, top + v * zoom, 35.0)
-        out["splinelab explorer"] = stats(page, 0, t0, t1, local=False)
+        out["splinelab explorer"] = drag_stats(page, 0, t0, t1, local=False)
         page.wait_for_timeout(2000)
         left, top, width = page.evaluate(IPYMPL_CANVAS_JS)
         page.wait_for_timeout(500)
         zoom = width / 600.0
         t0, t1 = drag_loop(page, left + 300 * zoom, top + 225 * zoom, 35.0)
-        out["ipympl + blit"] = ipympl_stats(page, t0, t1)
+        out["ipympl + blit"] = ipympl_drag_stats(page, t0, t1)
         return out
     finally:
         context.close()

@@ -1,7 +1,9 @@
 """What a student sees: every explorer class dragged (and every 3-D view orbited) in
 JupyterLab in headless Debian chromium, measured in the page.
 
-``make bench-ui`` (or ``python benchmarks/bench_ui.py [--runs 3] [--only Hermite,...]``):
+``make bench-ui`` (or ``python benchmarks/bench_ui.py [--runs 3] [--only Hermite,...]
+[--seconds 4] [--load N]``; ``make bench-ui LOAD=4`` states the figure at a CPU load of 4,
+from 4 busy processes the benchmark starts and stops itself):
 one JupyterLab on 127.0.0.1, one generated notebook with one explorer per class at the size
 the lessons use; for each, Playwright presses the mouse on a handle and moves it along a loop
 for 4 s at 60 pointer events per second (a display-rate mouse), then releases; 3-D views are
@@ -10,8 +12,9 @@ paint and, for every pointer event, the time until the first paint that shows it
 reports its time per pointer message (frame included). The table (median over runs):
 
     fps            paints showing a new state per second during the drag
-    p50 / p95 ms   pointer event -> first paint showing it (during a drag usually the
-                   browser's prediction from the drag Jacobian, see figure_view.js)
+    p50 / p95 ms   handle-under-pointer lag: pointer event -> first paint showing the
+                   handle there (during a drag usually the browser's prediction from the
+                   drag Jacobian, see figure_view.js)
     exact p50      pointer event -> arrival of the kernel's exact frame for it (or a later one)
     kernel ms      kernel time per pointer message (median)
 
@@ -23,10 +26,10 @@ from __future__ import annotations
 
 import argparse
 import json
-import math
 import os
 import secrets
 import statistics
+import subprocess
 import sys
 import tempfile
 import time
@@ -34,12 +37,8 @@ from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parent
-sys.path.insert(0, str(ROOT / "tests" / "ui"))
 
-sys.path.insert(0, str(ROOT / "tests"))
-
-from explorer_cases import EXPLORERS, notebook  # noqa: E402
-from ui_helpers import (  # noqa: E402
+from splinelab_course.browser import (  # noqa: E402
     AXES_JS,
     CHROMIUM,
     CHROMIUM_ARGS,
@@ -47,10 +46,13 @@ from ui_helpers import (  # noqa: E402
     STATS_JS,
     JupyterLab,
     drag_loop,
+    drag_stats,
     open_notebook,
+    percentile,
     run_all,
     wait_until_done,
 )
+from splinelab_course.explorer_cases import EXPLORERS, notebook  # noqa: E402
 
 ECHO = """\
 import anywidget, traitlets
@@ -93,7 +95,7 @@ def settle(page, k, quiet_ms=600, timeout_s=20.0):
         page.wait_for_timeout(100)
 
 
-def measure(page, k, label, orbit):
+def measure(page, k, label, orbit, seconds=4.0):
     info = page.evaluate(FIND_JS, k)
     if info is None:
         raise RuntimeError(f"explorer view {k} not found")
@@ -106,44 +108,21 @@ def measure(page, k, label, orbit):
     rows = []
     if label is not None:
         u, v = info["pixels"][label]
-        t0, t1 = drag_loop(page, left + u * zoom, top + v * zoom, 35.0)
-        rows.append(("drag " + label, stats(page, k, t0, t1, local=False)))
+        t0, t1 = drag_loop(page, left + u * zoom, top + v * zoom, 35.0, seconds=seconds)
+        rows.append(("drag " + label, drag_stats(page, k, t0, t1, local=False)))
         settle(page, k)
     if orbit:
         axes = page.evaluate(AXES_JS, k)
         a3 = [a for a in axes if a["kind"] == "3d"][0]
         x0, y0, x1, y1 = a3["bbox"]
         cx, cy = left + zoom * (x0 + x1) / 2, top + zoom * (y0 + y1) / 2
-        t0, t1 = drag_loop(page, cx, cy, 60.0)
-        rows.append(("orbit", stats(page, k, t0, t1, local=True)))
+        t0, t1 = drag_loop(page, cx, cy, 60.0, seconds=seconds)
+        rows.append(("orbit", drag_stats(page, k, t0, t1, local=True)))
         settle(page, k)
     return rows
 
 
-def stats(page, k, t0, t1, *, local):
-    s = page.evaluate(STATS_JS, [k, t0, t1])
-    if local:
-        paints = [p for p in s["paints"] if p["local"]]
-    else:   # a new state on screen: the browser's prediction or a kernel frame
-        paints = [p for p in s["paints"] if p["kernel"] or p.get("predicted")]
-    lat = sorted(ms for ms, is_local in s["latencies"] if bool(is_local) == local)
-    exact = sorted(s.get("exact", []))
-    dur = (t1 - t0) / 1e3
-    kernel = [m for m in s["kernel_ms"]]
-    return {"fps": len(paints) / dur if dur > 0 else 0.0,
-            "p50": _pct(lat, 50), "p95": _pct(lat, 95), "n": len(lat),
-            "exact50": _pct(exact, 50) if not local else float("nan"),
-            "kernel": statistics.median(kernel[-200:]) if (kernel and not local) else float("nan")}
-
-
-def _pct(xs, q):
-    if not xs:
-        return float("nan")
-    i = min(len(xs) - 1, max(0, math.ceil(q / 100 * len(xs)) - 1))
-    return xs[i]
-
-
-def run_once(browser, lab, name, specs):
+def run_once(browser, lab, name, specs, seconds=4.0):
     context = browser.new_context(viewport={"width": 1400, "height": 1000}, device_scale_factor=1)
     context.set_default_timeout(60_000)
     page = context.new_page()
@@ -162,11 +141,11 @@ def run_once(browser, lab, name, specs):
         results = {}
         rtt = sorted(page.evaluate(PING_JS, 100))
         results[("(transport floor)", "echo")] = {
-            "fps": float("nan"), "p50": _pct(rtt, 50), "p95": _pct(rtt, 95), "n": len(rtt),
-            "exact50": float("nan"), "kernel": float("nan")}
+            "fps": float("nan"), "p50": percentile(rtt, 50), "p95": percentile(rtt, 95),
+            "n": len(rtt), "exact50": float("nan"), "kernel": float("nan")}
         for k, (cls, _, label, orbit) in enumerate(specs):
             settle(page, k)
-            for what, r in measure(page, k, label, orbit):
+            for what, r in measure(page, k, label, orbit, seconds):
                 results[(cls, what)] = r
         if errors:
             print("page errors:", errors[:5], file=sys.stderr)
@@ -181,6 +160,9 @@ def main(argv=None) -> int:
     ap.add_argument("--runs", type=int, default=3)
     ap.add_argument("--only", default="", help="comma-separated explorer classes")
     ap.add_argument("--json", default="", help="also write the raw results here")
+    ap.add_argument("--seconds", type=float, default=4.0, help="length of each drag")
+    ap.add_argument("--load", type=int, default=0,
+                    help="run under a CPU load of N: N busy processes started and stopped here")
     args = ap.parse_args(argv)
     specs = [s for s in EXPLORERS if not args.only or s[0] in args.only.split(",")]
     import nbformat
@@ -194,18 +176,23 @@ def main(argv=None) -> int:
     nbformat.write(nbformat.from_dict(nb), root / "bench_explorers.ipynb")
     lab = JupyterLab(root, work, secrets.token_hex(16))
     runs = []
+    busy = [subprocess.Popen([sys.executable, "-c", "while True: pass"]) for _ in range(args.load)]
     try:
         with sync_playwright() as p:
             browser = p.chromium.launch(executable_path=CHROMIUM, args=CHROMIUM_ARGS,
                                         headless=True)
             try:
                 for i in range(args.runs):
-                    runs.append(run_once(browser, lab, "bench_explorers.ipynb", specs))
+                    runs.append(run_once(browser, lab, "bench_explorers.ipynb", specs,
+                                         args.seconds))
                     print(f"run {i + 1}/{args.runs} done", file=sys.stderr, flush=True)
             finally:
                 browser.close()
     finally:
         lab.stop()
+        for proc in busy:
+            proc.kill()
+            proc.wait()
     keys = list(runs[0])
     print(f"\n{'explorer':22s} {'interaction':12s} {'fps':>6s} {'p50 ms':>7s} {'p95 ms':>7s} "
           f"{'exact p50':>9s} {'kernel ms':>9s}  goal")
@@ -229,8 +216,9 @@ def main(argv=None) -> int:
               f"{med['exact50']:9.1f} {med['kernel']:9.2f}  {'met' if ok else 'MISSED'}")
         raw[f"{cls} {what}"] = {"median": med, "runs": vals}
     load = os.getloadavg()[0] if hasattr(os, "getloadavg") else float("nan")
-    print(f"(median of {len(runs)} runs; 4 s drag at 60 events/s; headless chromium, "
-          f"{os.cpu_count()} cores, load average {load:.1f} at the end)")
+    print(f"(median of {len(runs)} runs; {args.seconds:g} s drag at 60 events/s; headless "
+          f"chromium, {os.cpu_count()} cores, generated load {args.load}, load average "
+          f"{load:.1f} at the end)")
     if args.json:
         Path(args.json).write_text(json.dumps(raw, indent=1))
     return 0

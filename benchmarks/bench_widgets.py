@@ -12,9 +12,7 @@ measured in the browser by ``make bench-ui``. Prints, never asserts.
 from __future__ import annotations
 
 import statistics
-import sys
 import time
-from pathlib import Path
 
 import matplotlib
 
@@ -22,11 +20,8 @@ matplotlib.use("Agg")
 
 import matplotlib.pyplot as plt  # noqa: E402
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
-
-import explorer_cases  # noqa: E402
-
 from splinelab.widgets.scene import background_png  # noqa: E402
+from splinelab_course import explorer_cases  # noqa: E402
 
 TARGET_MS = 16.7  # one display frame
 

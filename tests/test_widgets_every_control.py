@@ -1,6 +1,6 @@
 """The picture always shows the kernel's state, whichever way the state changed.
 
-For every explorer class (tests/explorer_cases.py) and every control it has (found by
+For every explorer class (splinelab_course/explorer_cases.py) and every control it has (found by
 walking its widget tree, so a new control cannot escape), change the control from the
 kernel, then check what the front end (figure_view.js, run in node by figure_view_node)
 painted last: the kernel's newest frame, number for number (CRC-32 of the float32 buffer),
@@ -10,9 +10,7 @@ current limits). The same for a call from code (``drag``) and for a view rendere
 """
 
 import json
-import sys
 import zlib
-from pathlib import Path
 
 import matplotlib
 
@@ -20,10 +18,9 @@ matplotlib.use("Agg")
 
 import matplotlib.pyplot as plt  # noqa: E402
 import pytest  # noqa: E402
-
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-import explorer_cases  # noqa: E402
 from figure_view_node import NODE, JsView, kernel_frame  # noqa: E402
+
+from splinelab_course import explorer_cases  # noqa: E402
 
 pytestmark = pytest.mark.skipif(NODE is None, reason="node is needed to run figure_view.js")
 

@@ -7,8 +7,6 @@ polite live region that says the state, at most once a second and at once after 
 tests/ui/test_explorers_ui.py does the same in a real browser.
 """
 
-import sys
-from pathlib import Path
 
 import matplotlib
 
@@ -17,10 +15,9 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pytest  # noqa: E402
-
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-import explorer_cases  # noqa: E402
 from figure_view_node import NODE, JsView, kernel_frame  # noqa: E402
+
+from splinelab_course import explorer_cases  # noqa: E402
 
 pytestmark = pytest.mark.skipif(NODE is None, reason="node is needed to run figure_view.js")
 STEP = 4.0   # KEY_STEP_PX of figure_view.js

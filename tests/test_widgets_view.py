@@ -3,9 +3,7 @@
 
 import io
 import json
-import sys
 import time
-from pathlib import Path
 
 import matplotlib
 
@@ -14,14 +12,12 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pytest  # noqa: E402
+from figure_view_node import NODE, JsView  # noqa: E402
 from PIL import Image  # noqa: E402
 
 import splinelab.widgets as W  # noqa: E402
 from splinelab.widgets.scene import background_png, scene  # noqa: E402
-
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-import explorer_cases  # noqa: E402
-from figure_view_node import NODE, JsView  # noqa: E402
+from splinelab_course import explorer_cases  # noqa: E402
 
 
 @pytest.fixture(autouse=True)

@@ -26,10 +26,10 @@ HERE = Path(__file__).resolve().parent
 REPO = HERE.parents[1]
 sys.path.insert(0, str(REPO / "hub"))
 sys.path.insert(0, str(HERE))
-sys.path.insert(0, str(REPO / "tests" / "ui"))
 
 import slhub  # noqa: E402
-from ui_helpers import port_free  # noqa: E402  (one free-port check for both suites)
+
+from splinelab_course.browser import port_free  # noqa: E402  (one free-port check for both suites)
 
 ARTIFACTS = REPO / "build" / "hub"
 CHROMIUM = "/usr/bin/chromium"

@@ -10,7 +10,6 @@ from __future__ import annotations
 
 import json
 import re
-import sys
 import time
 from pathlib import Path
 
@@ -19,8 +18,7 @@ import slhub
 import yaml
 from conftest import REPO
 
-sys.path.insert(0, str(REPO / "tests" / "ui"))
-from ui_helpers import ERROR_SELECTOR, saved_errors, wait_until_done  # noqa: E402
+from splinelab_course.browser import ERROR_SELECTOR, saved_errors, wait_until_done  # noqa: E402
 
 LESSON = "03_hermite.ipynb"
 

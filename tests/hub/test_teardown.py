@@ -12,7 +12,8 @@ from pathlib import Path
 
 import slhub
 from conftest import REPO, all_ports
-from ui_helpers import port_free
+
+from splinelab_course.browser import port_free
 
 
 def test_make_hub_down_stops_everything_it_started(hub, sessions):

@@ -14,7 +14,15 @@ import shutil
 from pathlib import Path
 
 import pytest
-from ui_helpers import ARTIFACTS, CHROMIUM, CHROMIUM_ARGS, LESSONS, JupyterLab, copy_checkout
+
+from splinelab_course.browser import (
+    ARTIFACTS,
+    CHROMIUM,
+    CHROMIUM_ARGS,
+    LESSONS,
+    JupyterLab,
+    copy_checkout,
+)
 
 HERE = Path(__file__).resolve().parent
 

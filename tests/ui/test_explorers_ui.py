@@ -1,6 +1,6 @@
 """Real browser: every explorer class reacts to the mouse, and a 3-D view orbits.
 
-One notebook holds one explorer of every class (tests/explorer_cases.py, the lessons'
+One notebook holds one explorer of every class (splinelab_course/explorer_cases.py, the lessons'
 figure sizes). After Run All, for each class with a draggable handle: press on the handle
 (its pixel position comes from the readout, which the kernel writes), drag it, release, and
 check what the student sees, with no count that depends on the machine's load: (1) held
@@ -20,13 +20,13 @@ Screenshots go to build/ui/.
 from __future__ import annotations
 
 import re
-import sys
 import time
-from pathlib import Path
 
 import numpy as np
 import pytest
-from ui_helpers import (
+
+from splinelab_course import explorer_cases  # noqa: E402
+from splinelab_course.browser import (
     AXES_JS,
     FIND_JS,
     STATS_JS,
@@ -39,9 +39,6 @@ from ui_helpers import (
     saved_errors,
     wait_until_done,
 )
-
-sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
-import explorer_cases  # noqa: E402
 
 POINT = re.compile(r"^\s*(\S+) = \(\s*(-?[\d.]+),\s*(-?[\d.]+)")
 NAME = "all_explorers.ipynb"

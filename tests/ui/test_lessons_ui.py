@@ -26,7 +26,9 @@ import time
 import nbformat
 import pytest
 from axe_audit import LAB_CONTENT, LAB_NOT_CONTENT, audit, failing, report
-from ui_helpers import (
+
+from splinelab_course import notebooks
+from splinelab_course.browser import (
     ERROR_SELECTOR,
     LESSONS,
     STDERR_SELECTOR,
@@ -40,8 +42,6 @@ from ui_helpers import (
     wait_until_done,
     widget_errors,
 )
-
-from splinelab_course import notebooks
 
 HERMITE_HANDLES = {"P0", "P1", "R0", "R1"}
 POINT = re.compile(r"^\s*(\w+) = \(\s*(-?[\d.]+),\s*(-?[\d.]+)\)")

@@ -23,13 +23,13 @@ from pathlib import Path
 
 import nbformat
 import pytest
-from ui_helpers import free_port
+
+from splinelab_course.browser import free_port
 
 ROOT = Path(__file__).resolve().parents[2]
 VENV = Path(sys.prefix)
 ASSIGNMENT = "de_casteljau"
 
-sys.path.insert(0, str(ROOT / "tests"))
 from test_grading import make_submission, nbgrader_cells  # noqa: E402
 
 pytestmark = pytest.mark.skipif(

@@ -26,8 +26,8 @@ from pathlib import Path
 
 import pytest
 from axe_audit import audit, failing, report
-from ui_helpers import LESSONS, ROOT
 
+from splinelab_course.browser import LESSONS, ROOT
 from splinelab_course.slides import fit as deck_fit
 
 LESSON_PATHS = sorted(LESSONS.glob("[0-9][0-9]_*.ipynb"))

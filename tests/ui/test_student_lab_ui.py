@@ -20,7 +20,9 @@ import urllib.error
 import urllib.request
 
 import pytest
-from ui_helpers import (
+
+from splinelab_course import editions, lessons
+from splinelab_course.browser import (
     ROOT,
     JupyterLab,
     accept_kernel_dialog,
@@ -29,8 +31,6 @@ from ui_helpers import (
     save_and_read,
     wait_until_done,
 )
-
-from splinelab_course import editions, lessons
 
 LESSON = "03_hermite.ipynb"
 

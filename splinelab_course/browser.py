@@ -1,6 +1,7 @@
 """Driving JupyterLab with Playwright: start a server, open a notebook, run it, read outputs.
 
-Used by tests/ui (``make test-ui``) and benchmarks/bench_ui.py. Selectors are JupyterLab 4 /
+The one home of the browser-driving helpers: tests/ui (``make test-ui``), tests/hub and
+benchmarks/bench_ui.py and bench_ipympl_blit.py import them from here. Selectors are JupyterLab 4 /
 ipywidgets 8: the kernel status is ``.jp-Notebook-ExecutionIndicator[data-status]``, a code
 cell's prompt is ``.jp-InputArea-prompt`` ("[3]:", "[*]:", "[ ]:"), an error output is the
 output node with ``data-mime-type="application/vnd.jupyter.error"``, and an explorer's view is a
@@ -17,6 +18,7 @@ import os
 import re
 import shutil
 import socket
+import statistics
 import subprocess
 import sys
 import time
@@ -24,7 +26,7 @@ import urllib.error
 import urllib.request
 from pathlib import Path
 
-ROOT = Path(__file__).resolve().parents[2]
+ROOT = Path(__file__).resolve().parents[1]   # the checkout whose lessons are driven
 # the lessons under test; SPLINELAB_UI_LESSONS=DIR points the tests at another folder
 LESSONS = Path(os.environ.get("SPLINELAB_UI_LESSONS", ROOT / "lessons"))
 ARTIFACTS = ROOT / "build" / "ui"
@@ -411,3 +413,30 @@ def drag_loop(page, x0, y0, radius, seconds=4.0, rate=60.0, loop=True):
     t_end = page.evaluate("performance.now()")
     page.wait_for_timeout(400)
     return t_start, t_end
+
+
+def drag_stats(page, k, t0, t1, *, local):
+    """fps, pointer-to-paint p50/p95 (ms), the kernel's exact-frame p50 and kernel ms of
+    explorer ``k``'s view between page clock ``t0`` and ``t1`` (``local``: paints the
+    browser made on its own, e.g. an orbit; otherwise new states: predictions or frames)."""
+    s = page.evaluate(STATS_JS, [k, t0, t1])
+    if local:
+        paints = [p for p in s["paints"] if p["local"]]
+    else:   # a new state on screen: the browser's prediction or a kernel frame
+        paints = [p for p in s["paints"] if p["kernel"] or p.get("predicted")]
+    lat = sorted(ms for ms, is_local in s["latencies"] if bool(is_local) == local)
+    exact = sorted(s.get("exact", []))
+    dur = (t1 - t0) / 1e3
+    kernel = [m for m in s["kernel_ms"]]
+    return {"fps": len(paints) / dur if dur > 0 else 0.0,
+            "p50": percentile(lat, 50), "p95": percentile(lat, 95), "n": len(lat),
+            "exact50": percentile(exact, 50) if not local else float("nan"),
+            "kernel": statistics.median(kernel[-200:]) if (kernel and not local) else float("nan")}
+
+
+def percentile(xs, q):
+    """The ``q``-th percentile (nearest rank) of sorted ``xs``; NaN when empty."""
+    if not xs:
+        return float("nan")
+    i = min(len(xs) - 1, max(0, math.ceil(q / 100 * len(xs)) - 1))
+    return xs[i]
