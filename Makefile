@@ -17,7 +17,11 @@ HUB_STUDENTS ?= 3
 HUB_PORT     ?= 9200
 HUB_SPAWN_PORTS ?= 9210-9249
 HUB_HOME_SIZE   ?= 1G
-CHP          := hub/node_modules/.bin/configurable-http-proxy
+HUB_DIR      := deploy/one-machine
+CHP          := $(HUB_DIR)/node_modules/.bin/configurable-http-proxy
+# the hub's commands (python -m splinelab_course hub ...) from the hub's environment, on this
+# checkout's course package (its lessons, exercises and etc/)
+HUB_CLI      := $(HUB_VENV)/bin/python -m splinelab_course hub
 COURSE ?= build/course
 # the course tooling (lessons, editions, slides, grading): one command line
 COURSE_CLI := $(PY) -m splinelab_course
@@ -86,10 +90,10 @@ bench-ui: $(VENV)/.stamp-all
 	$(PY) benchmarks/bench_ui.py --runs 3
 
 # the single-user environment of the hub: splinelab[lab,hub], not editable (the same install
-# as deploy/Dockerfile), outside the checkout so students need no access to it; the hub runs
-# from it too. uv makes and fills it (from an empty cache about 11 s here against 208 s for pip,
-# docs/deploy.md), with bytecode compiled, as students cannot write __pycache__ there. The
-# package itself is rebuilt each time (its sources changed).
+# as deploy/kubernetes/Dockerfile), outside the checkout so students need no access to it; the
+# hub runs from it too. uv makes and fills it (from an empty cache about 11 s here against 208 s
+# for pip, docs/deploy.md), with bytecode compiled, as students cannot write __pycache__ there.
+# The package itself is rebuilt each time (its sources changed).
 UV := $(HUB_UV_DIR)/bin/uv
 $(UV):
 	$(PYTHON) -m pip --disable-pip-version-check -q install --target $(HUB_UV_DIR) "uv>=0.5"
@@ -101,22 +105,22 @@ $(HUB_VENV)/.stamp: pyproject.toml $(shell find splinelab splinelab_course -name
 	find $(HUB_VENV) -maxdepth 1 -name .lock -exec chmod 0644 {} +  # uv makes it 0666
 	touch $@
 
-$(CHP): hub/package.json
-	cd hub && npm install --no-audit --no-fund --silent
+$(CHP): $(HUB_DIR)/package.json
+	cd $(HUB_DIR) && npm install --no-audit --no-fund --silent
 	touch $@
 
 hub-env: $(HUB_VENV)/.stamp $(CHP)
 
 # the hub runs from the same environment (it has jupyterhub); .venv is not needed
 hub: hub-env
-	$(HUB_VENV)/bin/python hub/slhub.py up --root $(HUB_ROOT) --venv $(abspath $(HUB_VENV)) \
+	$(HUB_CLI) up --root $(HUB_ROOT) --venv $(abspath $(HUB_VENV)) \
 		--students $(HUB_STUDENTS) --port $(HUB_PORT) --spawn-ports $(HUB_SPAWN_PORTS) \
 		--home-size "$(HUB_HOME_SIZE)" \
 		--proxy $(abspath $(CHP))
-	$(HUB_VENV)/bin/python hub/slhub.py serve --root $(HUB_ROOT)
+	$(HUB_CLI) serve --root $(HUB_ROOT)
 
 hub-down:
-	$(PYTHON) hub/slhub.py down --root $(HUB_ROOT)
+	$(HUB_CLI) down --root $(HUB_ROOT)
 
 test-hub: $(VENV)/.stamp-all hub-env
 	SPLINELAB_TEST_HUB=1 SPLINELAB_HUB_VENV=$(abspath $(HUB_VENV)) SPLINELAB_HUB_PROXY=$(abspath $(CHP)) \
@@ -142,7 +146,7 @@ bench-grading: $(VENV)/.stamp-grading
 	$(PY) benchmarks/bench_grading.py
 
 lint: $(VENV)/.stamp-test
-	$(BIN)/ruff check splinelab splinelab_course tests benchmarks hub
+	$(BIN)/ruff check splinelab splinelab_course tests benchmarks deploy/one-machine
 	$(PY) -m mypy
 
 # build/course/ holds the notebooks a student edited in `make lab`: clean keeps it, and says so

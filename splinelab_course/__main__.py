@@ -4,6 +4,8 @@
     student [--out DIR]        the student's course root (make lab)
     slides [LESSON ...]        offline reveal.js decks in build/slides/ (make slides)
     deck-fit [DECK ...]        whether every slide of a deck fits 1280x720
+    hub up|serve|down|grade|config|lessons
+                               the course on one machine's JupyterHub (make hub; docs/deploy.md)
     build | release | autograde | feedback | shard | merge
                                the nbgrader course (make release, make autograde, make feedback)
 
@@ -14,7 +16,7 @@ from __future__ import annotations
 
 import sys
 
-COURSE_TOOLS = {"lessons", "student", "slides", "deck-fit"}
+COURSE_TOOLS = {"lessons", "student", "slides", "deck-fit", "hub"}
 GRADING = {"build", "release", "autograde", "feedback", "shard", "merge"}
 
 
@@ -37,6 +39,9 @@ def main(argv: list[str] | None = None) -> int:
     if command == "deck-fit":
         from .slides import fit
         return fit.main(rest)
+    if command == "hub":
+        from .hub import commands as hub
+        return hub.main(rest)
     from .grading import commands
     return commands.main(argv)
 

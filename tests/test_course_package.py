@@ -62,8 +62,13 @@ def project_imports(name: str, tree: ast.Module, top_only: bool) -> set[str]:
 
 
 def test_no_sys_path_edits():
+    """Nor the deployment's Python (deploy/one-machine/jupyterhub_config.py imports the
+    package's hub modules)."""
+    deployment = {str(p.relative_to(ROOT)): p for p in sorted((ROOT / "deploy").rglob("*.py"))
+                  if "node_modules" not in p.parts}
+    assert "deploy/one-machine/jupyterhub_config.py" in deployment
     offenders = []
-    for name, path in modules().items():
+    for name, path in {**modules(), **deployment}.items():
         if name in SYS_PATH_ALLOWED:
             continue
         for node in ast.walk(ast.parse(path.read_text())):
@@ -137,7 +142,8 @@ def test_sandbox_loads_only_the_standard_library():
                 assert n.split(".")[0] in allowed, f"{path.name} imports {n}"
 
 
-@pytest.mark.parametrize("command", ["lessons", "student", "slides", "deck-fit", "autograde"])
+@pytest.mark.parametrize("command", ["lessons", "student", "slides", "deck-fit", "autograde",
+                                     "hub"])
 def test_every_command_has_help(command):
     res = subprocess.run([sys.executable, "-m", "splinelab_course", command, "--help"],
                          capture_output=True, text=True, timeout=120, cwd=ROOT)

@@ -1,12 +1,12 @@
 """Fixtures for the hub tests (``make test-hub``; ``make test`` runs only the file checks).
 
-``hub`` (session): a real JupyterHub set up by hub/slhub.py (Unix users ``slhubt-instructor``,
-``slhubt-student1``, ``slhubt-student2`` with PAM passwords, the nbgrader exchange) in
-/srv/splinelab-hub-test, on ports 9250-9299 (proxy 9250, proxy API 9251, hub 9252, single-user
-servers 9260-9299; SPLINELAB_TEST_HUB_PORTS=LO-HI moves them). Whatever happens, the
-finalizer stops the hub and every process of those users, removes their cgroups, deletes the
-users with their homes and the directory, and checks that the ports are free again. The
-single-user environment is ``$SPLINELAB_HUB_VENV`` (``make hub-env`` builds it).
+``hub`` (session): a real JupyterHub set up by splinelab_course.hub (Unix users
+``slhubt-instructor``, ``slhubt-student1``, ``slhubt-student2`` with PAM passwords, the
+nbgrader exchange) in /srv/splinelab-hub-test, on ports 9250-9299 (proxy 9250, proxy API
+9251, hub 9252, single-user servers 9260-9299; SPLINELAB_TEST_HUB_PORTS=LO-HI moves them).
+Whatever happens, the finalizer stops the hub and every process of those users, removes their
+cgroups, deletes the users with their homes and the directory, and checks that the ports are
+free again. The single-user environment is ``$SPLINELAB_HUB_VENV`` (``make hub-env``).
 """
 
 from __future__ import annotations
@@ -24,12 +24,12 @@ import pytest
 
 HERE = Path(__file__).resolve().parent
 REPO = HERE.parents[1]
-sys.path.insert(0, str(REPO / "hub"))
 sys.path.insert(0, str(HERE))
 sys.path.insert(0, str(REPO / "tests" / "ui"))
 
-import slhub  # noqa: E402
 from ui_helpers import port_free  # noqa: E402  (one free-port check for both suites)
+
+from splinelab_course.hub import site as slhub  # noqa: E402
 
 ARTIFACTS = REPO / "build" / "hub"
 CHROMIUM = "/usr/bin/chromium"
@@ -155,8 +155,7 @@ def hub(artifacts):
     if os.geteuid() != 0:
         pytest.fail("the hub test creates Unix users: run it as root")
     venv = Path(os.environ.get("SPLINELAB_HUB_VENV", slhub.DEFAULT_VENV))
-    proxy = Path(os.environ.get("SPLINELAB_HUB_PROXY", REPO / "hub" / "node_modules" / ".bin"
-                                / "configurable-http-proxy"))
+    proxy = Path(os.environ.get("SPLINELAB_HUB_PROXY", slhub.DEFAULT_PROXY))
     for need in (venv / "bin" / "jupyterhub-singleuser", proxy):
         if not need.exists():
             pytest.fail(f"{need} is missing: run make hub-env")

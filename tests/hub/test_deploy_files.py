@@ -1,14 +1,14 @@
 """The deployment files, parsed and checked without a network, Docker or Kubernetes.
 
-- deploy/Dockerfile: statically (Docker is not available on the test machine): a pinned base
-  image, one non-editable install of exactly splinelab[lab,hub], a non-root user, every COPY
-  source present and let through by deploy/Dockerfile.dockerignore.
-- deploy/z2jh-values.yaml: merged over the chart's default values and validated against the
-  chart's values schema (both vendored in tests/hub/z2jh/, see its README), plus what the course
-  needs (the exchange volume where the image's nbgrader looks, culling, per-user limits, a uid
-  per user); the hub's extraConfig runs against a stand-in spawner.
-- hub/jupyterhub_config.py: loaded by traitlets with a stand-in site.json; ports in the
-  project's range, PAM, no admins; the spawner's port picking skips a busy port.
+- deploy/kubernetes/Dockerfile: statically (Docker is not available on the test machine): a
+  pinned base image, one non-editable install of exactly splinelab[lab,hub], a non-root user,
+  every COPY source present and let through by its Dockerfile.dockerignore.
+- deploy/kubernetes/z2jh-values.yaml: merged over the chart's default values and validated
+  against the chart's values schema (both vendored in tests/hub/z2jh/, see its README), plus
+  what the course needs (the exchange volume where the image's nbgrader looks, culling,
+  per-user limits, a uid per user); the hub's extraConfig runs against a stand-in spawner.
+- deploy/one-machine/jupyterhub_config.py: loaded by traitlets with a stand-in site.json;
+  ports in the project's range, PAM, no admins; the spawner's port picking skips a busy port.
 """
 
 from __future__ import annotations
@@ -21,7 +21,6 @@ import re
 import shlex
 import socket
 import stat
-import sys
 from pathlib import Path
 from types import SimpleNamespace
 
@@ -31,9 +30,9 @@ import yaml
 
 HERE = Path(__file__).resolve().parent
 REPO = HERE.parents[1]
-DEPLOY = REPO / "deploy"
-sys.path.insert(0, str(REPO / "hub"))
-import slhub  # noqa: E402
+DEPLOY = REPO / "deploy" / "kubernetes"
+ONE_MACHINE = REPO / "deploy" / "one-machine"
+from splinelab_course.hub import site as slhub  # noqa: E402
 
 PORT_RANGE = range(9200, 9300)
 
@@ -231,7 +230,7 @@ def hub_config(tmp_path, monkeypatch):
     monkeypatch.setenv("SPLINELAB_HUB_ROOT", str(tmp_path))
     from traitlets.config.loader import PyFileConfigLoader
 
-    loader = PyFileConfigLoader("jupyterhub_config.py", path=str(REPO / "hub"))
+    loader = PyFileConfigLoader("jupyterhub_config.py", path=str(ONE_MACHINE))
     return loader.load_config(), site
 
 

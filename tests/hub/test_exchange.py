@@ -1,18 +1,15 @@
-"""hub/exchange.py on a stand-in exchange in a temporary directory (no hub needed; the owner
-checks need root to make a file another user's). ``test_student_attacks.py`` makes the same
-attacks on the running hub, as a real student."""
+"""splinelab_course/hub/exchange.py on a stand-in exchange in a temporary directory (no hub
+needed; the owner checks need root to make a file another user's).
+``test_student_attacks.py`` makes the same attacks on the running hub, as a real student."""
 
 from __future__ import annotations
 
 import os
-import sys
 from pathlib import Path
 
 import pytest
 
-REPO = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(REPO / "hub"))
-import exchange  # noqa: E402
+from splinelab_course.hub import exchange
 
 ME = os.getuid()
 OTHER = 65534  # nobody

@@ -1,4 +1,5 @@
-"""deploy/Dockerfile's steps, run here without a container engine (``make test-hub`` only).
+"""deploy/kubernetes/Dockerfile's steps, run here without a container engine (``make test-hub``
+only).
 
 No Docker engine runs on the test machine and no container registry is reachable, so the base
 image cannot be pulled and the image cannot be built. What can be built is its content: this
@@ -32,6 +33,7 @@ from test_deploy_files import DEPLOY, dockerfile_instructions  # noqa: E402
 pytestmark = pytest.mark.hub_only
 IMAGE_PATHS = ("/tmp/", "/etc/splinelab", "/opt/splinelab", "/usr/local/bin/", "/home/")
 MACHINE_STEPS = ("useradd", "chgrp")
+IMAGE_ENV = {k: v for k, v in os.environ.items() if k != "PYTHONPATH"}  # nothing of the checkout
 
 
 def lesson_imports() -> set[str]:
@@ -81,18 +83,18 @@ def image(tmp_path_factory):
                 if words[:2] == ["pip", "install"]:
                     words = [uv, "pip", "install", "-q", "--python", str(venv / "bin" / "python"),
                              *words[2:]]
-                elif words[0] == "python":
-                    words[0] = str(venv / "bin" / "python")
+                elif words[0] in ("python", "splinelab-course"):
+                    words[0] = str(venv / "bin" / words[0])
                 steps.append(words)
-                res = subprocess.run(words, capture_output=True, text=True, timeout=900)
+                res = subprocess.run(words, capture_output=True, text=True, timeout=900,
+                                     cwd=root, env=IMAGE_ENV)
                 assert res.returncode == 0, f"{words}:\n{res.stdout}\n{res.stderr}"
     return {"root": root, "venv": venv, "steps": steps}
 
 
 def run_in(image, *cmd: str) -> str:
-    env = {k: v for k, v in os.environ.items() if k != "PYTHONPATH"}  # nothing of the checkout
     res = subprocess.run([str(image["venv"] / "bin" / cmd[0]), *cmd[1:]], capture_output=True,
-                         text=True, timeout=300, cwd=image["root"], env=env)
+                         text=True, timeout=300, cwd=image["root"], env=IMAGE_ENV)
     assert res.returncode == 0, f"{cmd}:\n{res.stdout}\n{res.stderr}"
     return res.stdout + res.stderr
 

@@ -1,5 +1,6 @@
-"""hub/limits.py, the local hub's per-user cgroups, on stand-in cgroup trees (no root needed);
-``test_student_lab.py::test_kernel_cannot_exceed_the_memory_limit`` checks the real thing.
+"""splinelab_course/hub/limits.py, the local hub's per-user cgroups, on stand-in cgroup trees
+(no root needed); ``test_student_lab.py::test_kernel_cannot_exceed_the_memory_limit``
+checks the real thing.
 
 The stand-in trees hold the files the kernel would create in a new cgroup directory, so these
 tests check which files get which values, for cgroup v1 and v2."""
@@ -7,14 +8,11 @@ tests check which files get which values, for cgroup v1 and v2."""
 from __future__ import annotations
 
 import os
-import sys
 from pathlib import Path
 
 import pytest
 
-REPO = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(REPO / "hub"))
-import limits  # noqa: E402
+from splinelab_course.hub import limits
 
 GIB = 1 << 30
 

@@ -5,7 +5,7 @@ open the notebook from the list, type their answers into the solution cells, sav
 later Fetch Feedback and open it. The instructor logs in through the browser too; the
 instructor's nbgrader steps (generate and release) are the nbgrader CLI run as the
 instructor's Unix user in the course directory (what the instructor types into the terminal of
-their JupyterLab); collecting, grading and releasing feedback is ``hub/slhub.py grade`` (as
+their JupyterLab); collecting, grading and releasing feedback is ``splinelab-course hub grade`` (as
 root: hub/exchange.py collects, the grader grades in its sandbox, which every result must
 confirm with ``"isolated": true``). Student A solves everything, student B only task 1.
 """
@@ -20,8 +20,10 @@ import time
 import hub_ui
 import nbformat
 import pytest
-import slhub
 from conftest import REPO
+
+from splinelab_course.hub import grade as hub_grade
+from splinelab_course.hub import site as slhub
 
 ASSIGNMENT = "hermite_basis"
 # student B answers task 1 only; the other tests call hermite_matrix() etc., which still
@@ -137,9 +139,9 @@ def test_round_trip(hub, sessions, artifacts):
             hub_ui.refresh_assignment_list(page)
             hub_ui.click_and_wait(page, "fetched", ASSIGNMENT, "Submit", then="submitted")
 
-        # -- collect, grade in the sandbox, release feedback (hub/slhub.py grade, root)
+        # -- collect, grade in the sandbox, release feedback (splinelab-course hub grade, root)
         t_grade = time.monotonic()
-        res = slhub.grade(site, [ASSIGNMENT])
+        res = hub_grade.grade(site, [ASSIGNMENT])
         graded = res.stdout + res.stderr
         assert res.returncode == 0, graded
         sizes["grade_2_submissions_isolated_s"] = round(time.monotonic() - t_grade, 1)

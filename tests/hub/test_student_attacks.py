@@ -18,9 +18,11 @@ from pathlib import Path
 import kernel_client
 import nbformat
 import pytest
-import slhub
 from conftest import REPO
 from test_round_trip import ASSIGNMENT, nbgrader, source_cells
+
+from splinelab_course.hub import grade as hub_grade
+from splinelab_course.hub import site as slhub
 
 NOTEBOOK = f"{ASSIGNMENT}.ipynb"
 
@@ -68,7 +70,7 @@ def with_solution(nb: nbformat.NotebookNode, code: str) -> str:
 
 
 def grade(hub) -> str:
-    res = slhub.grade(hub.site, [ASSIGNMENT])
+    res = hub_grade.grade(hub.site, [ASSIGNMENT])
     assert res.returncode == 0, res.stdout
     return res.stdout
 
@@ -95,8 +97,8 @@ def test_grading_refuses_without_its_sandbox(hub, released, monkeypatch):
     """The hub's old PATH (no /usr/sbin: no useradd) made the grader run submissions as root
     unsandboxed; now grade refuses and runs nothing."""
     before = {p: p.stat().st_mtime_ns for p in hub.site.grading_dir.glob("autograded/*/*/*")}
-    monkeypatch.setattr(slhub, "GRADER_PATH", "/usr/bin:/bin")
-    res = slhub.grade(hub.site, [ASSIGNMENT])
+    monkeypatch.setattr(hub_grade, "GRADER_PATH", "/usr/bin:/bin")
+    res = hub_grade.grade(hub.site, [ASSIGNMENT])
     assert res.returncode == 3 and "refused" in res.stdout and "useradd" in res.stdout, res
     after = {p: p.stat().st_mtime_ns for p in hub.site.grading_dir.glob("autograded/*/*/*")}
     assert after == before, "something was graded"
@@ -104,7 +106,7 @@ def test_grading_refuses_without_its_sandbox(hub, released, monkeypatch):
 
 @pytest.fixture(scope="module")
 def attacked(hub, released):
-    """Every attack on grading planted at once, then one ``slhub.py grade`` (one grading run
+    """Every attack on grading planted at once, then one ``hub grade`` (one grading run
     for all of them, to keep make test-hub short): B's latest submission holds a notebook
     that tries what a submission did as root, symbolic links to the password file, a fifo,
     hard links and a checkpoint folder; B also forges a later submission in A's name (an
@@ -239,7 +241,7 @@ def test_formgrader_autograde_is_refused_for_the_instructor(hub, sessions, relea
                 f"{base}/assignment/{ASSIGNMENT}/collect",
                 f"{base}/assignment/{ASSIGNMENT}/release_feedback"):
         resp = page.request.post(url, headers={"X-XSRFToken": xsrf})
-        assert resp.status == 403 and "slhub.py grade" in resp.text(), (url, resp.status)
+        assert resp.status == 403 and "hub grade" in resp.text(), (url, resp.status)
     # positive control: the rest of the formgrader answers the instructor
     resp = page.request.get(f"{base}/assignments")
     assert resp.ok and ASSIGNMENT in resp.text(), resp.status

@@ -15,9 +15,10 @@ import time
 from pathlib import Path
 
 import hub_ui
-import slhub
 import yaml
 from conftest import REPO
+
+from splinelab_course.hub import site as slhub
 
 sys.path.insert(0, str(REPO / "tests" / "ui"))
 from ui_helpers import ERROR_SELECTOR, saved_errors, wait_until_done  # noqa: E402
@@ -122,7 +123,7 @@ def test_lesson_explorers_and_memory_per_user(hub, sessions, artifacts):
         (artifacts / "memory.json").write_text(json.dumps(record, indent=1))
         print("\nper-user memory:", record)
 
-        values = yaml.safe_load((REPO / "deploy" / "z2jh-values.yaml").read_text())
+        values = yaml.safe_load((REPO / "deploy" / "kubernetes" / "z2jh-values.yaml").read_text())
         limit = values["singleuser"]["memory"]["limit"]
         m = re.fullmatch(r"(\d+)([MG])", limit)
         # KubeSpawner reads 512M as 512 MiB and 1G as 1 GiB (binary units)

@@ -10,9 +10,10 @@ import subprocess
 import time
 from pathlib import Path
 
-import slhub
 from conftest import REPO, all_ports
 from ui_helpers import port_free
+
+from splinelab_course.hub import site as slhub
 
 
 def test_make_hub_down_stops_everything_it_started(hub, sessions):

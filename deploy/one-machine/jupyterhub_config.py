@@ -1,22 +1,21 @@
 """JupyterHub configuration of the splinelab course on one machine (``make hub``).
 
-Reads the installation that ``hub/slhub.py up`` recorded in ``$SPLINELAB_HUB_ROOT/site.json``
-(default /srv/splinelab-hub): the users, the ports, the single-user environment and the
-proxy. Production settings and local-demo settings are marked; docs/deploy.md explains both.
+Reads the installation that ``splinelab-course hub up`` recorded in
+``$SPLINELAB_HUB_ROOT/site.json`` (default /srv/splinelab-hub): the users, the ports, the
+single-user environment and the proxy. Production settings and local-demo settings are
+marked; docs/deploy.md explains both.
 """
 
 import json
 import os
 import socket
-import sys
 from pathlib import Path
 
 from jupyterhub.spawner import LocalProcessSpawner
 from traitlets import Integer, List, Tuple, Unicode
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-import limits  # noqa: E402  (hub/limits.py: per-user cgroups)
-import private_view  # noqa: E402  (hub/private_view.py: hidepid, the checkout hidden)
+# per-user cgroups; hidepid and the checkout hidden (both in the course package)
+from splinelab_course.hub import limits, private_view
 
 c = get_config()  # noqa: F821  (provided by traitlets when JupyterHub loads this file)
 
@@ -62,11 +61,11 @@ class PortRangeSpawner(LocalProcessSpawner):
 
 class LimitedSpawner(PortRangeSpawner):
     """PortRangeSpawner that enforces mem_limit, cpu_limit and pids_limit: each user's server
-    and its kernels run in one cgroup of their own (hub/limits.py), which the server joins
-    between fork and exec. Where no cgroup can be made the server starts unlimited, with a
-    warning. Then, still root, the server enters its private view of the machine
-    (hub/private_view.py: /proc with hidepid=2, the course's checkout hidden); a server that
-    cannot have it does not start."""
+    and its kernels run in one cgroup of their own (splinelab_course.hub.limits), which the
+    server joins between fork and exec. Where no cgroup can be made the server starts
+    unlimited, with a warning. Then, still root, the server enters its private view of the
+    machine (splinelab_course.hub.private_view: /proc with hidepid=2, the course's checkout
+    hidden); a server that cannot have it does not start."""
 
     cgroup_group = Unicode("splinelab-hub").tag(config=True)
     pids_limit = Integer(0).tag(config=True)
@@ -111,10 +110,8 @@ def role_environment(spawner):
         "JUPYTER_CONFIG_PATH": str(ROOT / "etc" / role),
         "PATH": f"{VENV / 'bin'}:/usr/local/bin:/usr/bin:/bin",
     })
-    if role == "instructor":  # hub/formgrader_guard.py, installed there by slhub.py up
-        spawner.environment["PYTHONPATH"] = str(ROOT / "etc" / role / "python")
-    else:  # a student's lab opens with the lessons in its file browser (00_course.ipynb
-        # first: what the course is, where the exercises land), not on an empty folder
+    if role != "instructor":  # a student's lab opens with the lessons in its file browser
+        # (00_course.ipynb first: what the course is, where the exercises land)
         spawner.default_url = STUDENT_LANDING
 
 
@@ -136,14 +133,14 @@ c.JupyterHub.pid_file = str(STATE / "jupyterhub.pid")
 c.JupyterHub.cleanup_servers = True  # stopping the hub stops every single-user server
 
 # --- authentication: PAM against the real Unix accounts (production setting); the accounts
-# and their generated passwords come from hub/slhub.py up (local demo)
+# and their generated passwords come from splinelab-course hub up (local demo)
 c.JupyterHub.authenticator_class = "pam"
 c.PAMAuthenticator.open_sessions = False  # no systemd-logind sessions for web logins
 c.Authenticator.allowed_users = set([INSTRUCTOR, *site["students"]])
 c.Authenticator.admin_users = set()  # nobody may enter another user's server
 
 # --- single-user servers: one process per user, running as that Unix user, from the
-# single-user environment (splinelab[lab,hub], the same as deploy/Dockerfile)
+# single-user environment (splinelab[lab,hub], the same as deploy/kubernetes/Dockerfile)
 c.JupyterHub.spawner_class = LimitedSpawner
 c.PortRangeSpawner.port_range = tuple(site["spawn_ports"])
 c.LimitedSpawner.cgroup_group = f"splinelab-hub-{site['prefix'].rstrip('-')}"
@@ -153,13 +150,15 @@ c.Spawner.notebook_dir = "~"
 c.Spawner.default_url = "/lab"
 STUDENT_LANDING = "/lab/tree/lessons"
 c.Spawner.pre_spawn_hook = role_environment
+# the hub's PYTHONPATH (a checkout) is not the servers': they import only their environment
+c.Spawner.env_keep = ["PATH", "LANG", "LC_ALL", "JUPYTERHUB_SINGLEUSER_APP"]
 c.Spawner.start_timeout = 120
 c.Spawner.http_timeout = 90
-# per user (server and kernels together), enforced by LimitedSpawner's cgroups (hub/limits.py)
-# here and by Kubernetes in deploy/z2jh-values.yaml (the same numbers)
+# per user (server and kernels together), enforced by LimitedSpawner's cgroups (limits.py)
+# here and by Kubernetes in deploy/kubernetes/z2jh-values.yaml (the same numbers)
 c.Spawner.mem_limit = site.get("mem_limit", "1G")
 c.Spawner.cpu_limit = float(site.get("cpu_limit", 1.0))
 c.LimitedSpawner.pids_limit = int(site.get("pids_limit", 256))
 # what no user's server sees: the checkout this hub runs from (exercises/source: solutions and
 # hidden tests) and, for a git worktree, its main checkout
-c.LimitedSpawner.hide_paths = private_view.checkouts(str(Path(__file__).resolve().parents[1]))
+c.LimitedSpawner.hide_paths = private_view.checkouts(str(Path(__file__).resolve().parents[2]))

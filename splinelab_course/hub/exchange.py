@@ -1,7 +1,7 @@
 """The hub's nbgrader exchange, made to hold against students: its layout, a collector and a
 feedback release, both run by root and trusting nothing that a student put into the exchange.
 
-Layout (made by :func:`make_layout` at ``slhub.py up``, before the first release)::
+Layout (made by :func:`make_layout` at ``splinelab-course hub up``, before the first release)::
 
     exchange/                 root        1777  every user may create (nbgrader checks that
                                                 it is writable); sticky: nobody renames or

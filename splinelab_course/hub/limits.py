@@ -3,8 +3,8 @@
 JupyterHub's ``Spawner.mem_limit`` and ``Spawner.cpu_limit`` are enforced only by spawners that
 own a container or a cgroup (KubeSpawner, DockerSpawner, SystemdSpawner); LocalProcessSpawner
 just passes them to the server as ``MEM_LIMIT``/``CPU_LIMIT``. The hub's spawner
-(hub/jupyterhub_config.py) enforces them with this module: before it starts a user's server it
-makes the cgroup ``<hub's own cgroup>/<group>/<user>`` with
+(deploy/one-machine/jupyterhub_config.py) enforces them with this module: before it starts a
+user's server it makes the cgroup ``<hub's own cgroup>/<group>/<user>`` with
 
 - cgroup v2 (the unified hierarchy, where it has the memory controller): ``memory.max`` = the
   limit, ``memory.swap.max`` = 0, ``cpu.max`` = "quota period" with quota = cpu_limit · period,

@@ -1,10 +1,11 @@
 """A Jupyter server extension for the hub instructor's server: the formgrader's buttons that
-collect, autograde or feed back answer 403 with a pointer to ``slhub.py grade``.
+collect, autograde or feed back answer 403 with a pointer to ``splinelab-course hub grade``.
 
 nbgrader's formgrader runs those steps inside the instructor's own server: Autograde executes
 the student's notebook as the instructor, unsandboxed, and Collect follows the symbolic links
 a student left in the exchange. On the hub they are one sandboxed, root-run step instead
-(``hub/slhub.py grade``: hub/exchange.py collects, the grader's sandbox runs the code). The
+(``splinelab-course hub grade``: :mod:`.exchange` collects, the grader's sandbox runs the
+code). The
 rest of the formgrader (assignments, release, manual grading, the gradebook) is untouched.
 
 The routes are put first in the server's router, so the formgrader's own handlers for the
@@ -20,7 +21,7 @@ from tornado import web
 from tornado.routing import HostMatches, Rule
 
 MESSAGE = ("On this hub, collecting, autograding and releasing feedback is one sandboxed "
-           "step run by the administrator: sudo python hub/slhub.py grade ASSIGNMENT "
+           "step run by the administrator: sudo splinelab-course hub grade ASSIGNMENT "
            "(docs/deploy.md). The formgrader shows its results.")
 BLOCKED = [r"/formgrader/api/submission/[^/]+/[^/]+/autograde",
            r"/formgrader/api/assignment/[^/]+/collect",
@@ -41,7 +42,7 @@ class RefusedHandler(JupyterHandler):
 
 
 def _jupyter_server_extension_points():
-    return [{"module": "slhub_formgrader_guard"}]
+    return [{"module": __name__}]
 
 
 def _load_jupyter_server_extension(serverapp):
@@ -51,7 +52,7 @@ def _load_jupyter_server_extension(serverapp):
     router = web._ApplicationRouter(app, handlers)
     app.default_router.rules.insert(0, Rule(HostMatches(".*$"), router))
     serverapp.log.info("splinelab hub: formgrader collect/autograde/feedback refused "
-                       "(slhub.py grade does them, sandboxed)")
+                       "(splinelab-course hub grade does them, sandboxed)")
 
 
 load_jupyter_server_extension = _load_jupyter_server_extension

@@ -1,6 +1,6 @@
 #!/bin/sh
 # Entry point of the single-user image. Kubernetes runs each student's pod under its own uid
-# (deploy/z2jh-values.yaml), so that the nbgrader exchange's Unix permissions keep students
+# (deploy/kubernetes/z2jh-values.yaml), so that the nbgrader exchange's Unix permissions keep students
 # apart as on the local hub. nbgrader and Jupyter look the uid up in /etc/passwd: give it the
 # hub's user name (the image leaves /etc/passwd writable by group users, inside the pod only).
 set -eu

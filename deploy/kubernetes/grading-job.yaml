@@ -6,7 +6,7 @@
 #     splinelab-course merge --course ~/splinelab ~/splinelab/shards/*
 #     nbgrader generate_feedback --all && nbgrader release_feedback --all
 #
-#   kubectl apply -n splinelab -f deploy/grading-job.yaml        (after nbgrader collect)
+#   kubectl apply -n splinelab -f deploy/kubernetes/grading-job.yaml        (after nbgrader collect)
 #   kubectl wait -n splinelab --for=condition=complete job/splinelab-autograde --timeout=2h
 apiVersion: batch/v1
 kind: Job
@@ -32,7 +32,7 @@ spec:
       enableServiceLinks: false
       containers:
         - name: autograde
-          image: registry.example.org/splinelab-singleuser:0.1.0   # CHANGE-ME: deploy/Dockerfile
+          image: registry.example.org/splinelab-singleuser:0.1.0   # CHANGE-ME: deploy/kubernetes/Dockerfile
           workingDir: /scratch
           env:
             - name: SHARDS

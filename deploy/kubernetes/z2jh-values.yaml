@@ -1,8 +1,8 @@
 # Zero to JupyterHub (Helm chart "jupyterhub", 4.x) values for the splinelab course.
 #
-#   kubectl apply -n splinelab -f deploy/exchange-pvc.yaml
+#   kubectl apply -n splinelab -f deploy/kubernetes/exchange-pvc.yaml
 #   helm upgrade --install splinelab jupyterhub/jupyterhub -n splinelab \
-#        --version 4.3.5 -f deploy/z2jh-values.yaml
+#        --version 4.3.5 -f deploy/kubernetes/z2jh-values.yaml
 #
 # docs/deploy.md explains every choice and the sizing for 1000 students. Replace the two
 # values marked CHANGE-ME (image registry, authenticator) before installing.
@@ -38,8 +38,6 @@ hub:
           spawner.uid = 10000 + spawner.user.id
           role = "instructor" if spawner.user.name in INSTRUCTORS else "student"
           spawner.environment["JUPYTER_CONFIG_PATH"] = f"/etc/splinelab/{role}"
-          if role == "instructor":  # the formgrader guard (hub/formgrader_guard.py)
-              spawner.environment["PYTHONPATH"] = "/etc/splinelab/instructor/python"
 
       c.KubeSpawner.pre_spawn_hook = splinelab_roles
 
@@ -83,7 +81,7 @@ singleuser:
       - name: nbgrader-exchange
         mountPath: /srv/nbgrader/exchange
   initContainers:
-    # the exchange's layout before any student can make it (hub/exchange.py, docs/deploy.md):
+    # the exchange's layout before any student can make it (splinelab_course/hub/exchange.py, docs/deploy.md):
     # root 1777 (nbgrader wants it writable; sticky: nobody renames another's entry), the
     # course folder root's 0755, inbound 3733, feedback 0711; outbound the instructor's
     # (uid 10000 + the instructor's hub user id: CHANGE-ME). Idempotent, runs as root.

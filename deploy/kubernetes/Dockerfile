@@ -1,8 +1,8 @@
 # The single-user image of the splinelab course: splinelab[lab] (JupyterLab, ipywidgets,
 # ipympl, the lessons' explorers) plus the student side of nbgrader and jupyterhub-singleuser
 # (the `hub` extra), nothing else. Build from the repository root:
-#     docker build -f deploy/Dockerfile -t splinelab-singleuser:0.1.0 .
-# Zero to JupyterHub runs it (deploy/z2jh-values.yaml); Binder/repo2docker users can use the
+#     docker build -f deploy/kubernetes/Dockerfile -t splinelab-singleuser:0.1.0 .
+# Zero to JupyterHub runs it (deploy/kubernetes/z2jh-values.yaml); Binder/repo2docker users can use the
 # same file (repo2docker honours a Dockerfile).
 FROM python:3.11-slim-bookworm
 
@@ -28,23 +28,23 @@ RUN pip install "/tmp/splinelab[lab,hub]" \
 
 # role configuration (the course's etc/<role>: which nbgrader tools appear; plus the exchange
 # and idle culling) and the student edition of the lessons, written by the same code as the
-# local hub's (hub/slhub.py); students get /etc/splinelab/student, the instructor's pod
-# /etc/splinelab/instructor (JUPYTER_CONFIG_PATH, set per user by the hub)
+# one-machine hub's (splinelab-course hub config / lessons); students get
+# /etc/splinelab/student, the instructor's pod /etc/splinelab/instructor (JUPYTER_CONFIG_PATH,
+# set per user by the hub)
 COPY etc /tmp/splinelab-config/etc
-COPY hub/slhub.py hub/exchange.py hub/formgrader_guard.py /tmp/splinelab-config/hub/
 COPY lessons/src /tmp/splinelab-config/lessons/src
-RUN python /tmp/splinelab-config/hub/slhub.py config --etc /etc/splinelab \
+RUN splinelab-course hub config --source /tmp/splinelab-config --etc /etc/splinelab \
         --exchange /srv/nbgrader/exchange --course-dir /home/${NB_USER}/splinelab \
-    && python /tmp/splinelab-config/hub/slhub.py lessons --out /opt/splinelab/lessons \
+    && splinelab-course hub lessons --source /tmp/splinelab-config --out /opt/splinelab/lessons \
     && rm -rf /tmp/splinelab-config
 
 # the grader is the installed course package (python -m splinelab_course, the `splinelab-course`
-# console script) for the sharded autograde Job (deploy/grading-job.yaml); it needs nothing
+# console script) for the sharded autograde Job (deploy/kubernetes/grading-job.yaml); it needs nothing
 # beyond splinelab[lab]. Nothing secret: the hidden tests live in the instructor's course,
 # never in the image.
 
 # the entry point copies the lessons into each new home on first start
-COPY deploy/start-singleuser.sh /usr/local/bin/start-singleuser.sh
+COPY deploy/kubernetes/start-singleuser.sh /usr/local/bin/start-singleuser.sh
 RUN chmod 0755 /usr/local/bin/start-singleuser.sh \
     && chgrp users /etc/passwd && chmod g+w /etc/passwd
 
