@@ -141,7 +141,8 @@ def test_kernel_cannot_exceed_the_memory_limit(hub, sessions):
     may allocate within it, allocating beyond it kills that kernel (the OOM killer), and the
     server lives on."""
     import kernel_client
-    import limits
+
+    from splinelab_course.hub import limits
 
     site = hub.site
     student = site.students[1]
