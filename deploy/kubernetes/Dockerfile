@@ -38,9 +38,12 @@ RUN splinelab-course hub config --source /tmp/splinelab-config --etc /etc/spline
     && splinelab-course hub lessons --source /tmp/splinelab-config --out /opt/splinelab/lessons \
     && rm -rf /tmp/splinelab-config
 
+# the grading Job's nbgrader configuration, root's: the Job never reads the instructor's
+COPY exercises/nbgrader_config.py /opt/splinelab/grading/nbgrader_config.py
+
 # the grader is the installed course package (python -m splinelab_course, the `splinelab-course`
-# console script) for the sharded autograde Job (deploy/kubernetes/grading-job.yaml); it needs nothing
-# beyond splinelab[lab]. Nothing secret: the hidden tests live in the instructor's course,
+# console script) for the sharded autograde Job (deploy/kubernetes/grading-job.yaml); it needs
+# nothing beyond splinelab[lab]. Nothing secret: the hidden tests live in the instructor's course,
 # never in the image.
 
 # the entry point copies the lessons into each new home on first start

@@ -29,14 +29,24 @@ hub:
       open_signup: false
   extraConfig:
     splinelab-roles: |
-      # Every pod runs under its own uid (10000 + the hub's user id), so the nbgrader exchange's
-      # Unix permissions keep students apart on the shared volume, as on the local hub; the
-      # instructor's pod gets the instructor configuration (formgrader, create-assignment).
-      INSTRUCTORS = {"instructor"}
+      # Every pod runs under its own uid, so the nbgrader exchange's Unix permissions keep
+      # students apart on the shared volume, as on the local hub: a student's uid is
+      # STUDENT_UID_BASE + the hub's user id (the roster of the grading Job, docs/deploy.md),
+      # the instructor's the configured custom.splinelab.instructorUid (below the students',
+      # the owner of the exchange's outbound/ and the uid of the grading Job's course and
+      # publish containers); the instructor's pod gets the instructor configuration
+      # (formgrader, create-assignment).
+      from z2jh import get_config
+
+      INSTRUCTOR = get_config("custom.splinelab.instructor")
+      INSTRUCTOR_UID = int(get_config("custom.splinelab.instructorUid"))
+      STUDENT_UID_BASE = 10000
 
       def splinelab_roles(spawner):
-          spawner.uid = 10000 + spawner.user.id
-          role = "instructor" if spawner.user.name in INSTRUCTORS else "student"
+          if spawner.user.name == INSTRUCTOR:
+              role, spawner.uid = "instructor", INSTRUCTOR_UID
+          else:
+              role, spawner.uid = "student", STUDENT_UID_BASE + spawner.user.id
           spawner.environment["JUPYTER_CONFIG_PATH"] = f"/etc/splinelab/{role}"
 
       c.KubeSpawner.pre_spawn_hook = splinelab_roles
@@ -84,7 +94,8 @@ singleuser:
     # the exchange's layout before any student can make it (splinelab_course/hub/exchange.py, docs/deploy.md):
     # root 1777 (nbgrader wants it writable; sticky: nobody renames another's entry), the
     # course folder root's 0755, inbound 3733, feedback 0711; outbound the instructor's
-    # (uid 10000 + the instructor's hub user id: CHANGE-ME). Idempotent, runs as root.
+    # (custom.splinelab.instructorUid, INSTRUCTOR_UID here). Idempotent; root with only the
+    # capabilities chown and chmod of another's file need.
     - name: exchange-permissions
       image: busybox:1.36
       command:
@@ -94,10 +105,19 @@ singleuser:
           cd /srv/nbgrader/exchange && chown 0:0 . && chmod 0755 .
           && mkdir -p splinelab/outbound splinelab/inbound splinelab/feedback
           && chown 0:0 splinelab splinelab/inbound splinelab/feedback
-          && chown 10001:10001 splinelab/outbound && chmod 0755 splinelab splinelab/outbound
+          && chown "$INSTRUCTOR_UID:$INSTRUCTOR_UID" splinelab/outbound
+          && chmod 0755 splinelab splinelab/outbound
           && chmod 3733 splinelab/inbound && chmod 0711 splinelab/feedback && chmod 1777 .
+      env:
+        - name: INSTRUCTOR_UID
+          value: "9000"          # = custom.splinelab.instructorUid
       securityContext:
         runAsUser: 0
+        allowPrivilegeEscalation: false
+        readOnlyRootFilesystem: true
+        capabilities:
+          drop: [ALL]
+          add: [CHOWN, FOWNER]
       volumeMounts:
         - name: nbgrader-exchange
           mountPath: /srv/nbgrader/exchange
@@ -131,3 +151,9 @@ prePuller:
     enabled: true
   hook:
     enabled: true
+
+# the course's own settings (read by the hub's extraConfig with z2jh.get_config)
+custom:
+  splinelab:
+    instructor: instructor     # CHANGE-ME: the instructor's hub user name
+    instructorUid: 9000        # the instructor's Unix uid in every pod and in the grading Job

@@ -49,6 +49,8 @@ MAX_FILES = 200
 MAX_BYTES = 64 << 20          # per submission
 MAX_DEPTH = 4
 MAX_CANDIDATES = 20           # a student's submissions read, latest first, for a valid one
+REPORT = "collect-report.txt"  # in the course directory collected into, for the instructor
+REPORT_HEAD = "# refused by the collector (not collected; splinelab_course/hub/exchange.py)"
 SECRET = re.compile(r"[0-9a-f]{16,256}")
 TIMESTAMP = re.compile(r"[0-9][0-9 :.\-]{9,40}[A-Z]{0,5}")
 DIR_FLAGS = os.O_RDONLY | os.O_DIRECTORY | os.O_NOFOLLOW
@@ -235,6 +237,32 @@ def store(subs: dict[str, Submission], submitted: Path) -> list[Path]:
             f.write_bytes(data)
             written.append(f)
     return written
+
+
+def released(course: Path) -> list[str]:
+    """The assignments released into ``course/outbound`` (the instructor's folder there)."""
+    out = course / "outbound"
+    return sorted(p.name for p in out.iterdir() if p.is_dir()) if out.is_dir() else []
+
+
+def collect_course(course: Path, students: dict[str, int], into: Path,
+                   assignments: list[str] | None = None
+                   ) -> tuple[dict[tuple[str, str], Submission], list[str]]:
+    """Collect ``assignments`` (default: every released one) of the exchange's ``course``
+    folder into the course directory ``into``: each student's latest valid submission in
+    ``into/submitted/<student>/<assignment>/`` (the notebook ``<assignment>.ipynb`` required),
+    the refusals in ``into/collect-report.txt``. Returns ((student, assignment) -> the
+    submission, the refusals). The one-machine hub's ``grade`` and the Kubernetes grading
+    Job (``splinelab-course hub collect``) both collect with this."""
+    collected, refused = {}, []
+    for a in assignments or released(course):
+        subs, bad = collect(course, a, students, (f"{a}.ipynb",))
+        store(subs, into / "submitted")
+        collected.update({(s, a): sub for s, sub in subs.items()})
+        refused += bad
+    into.mkdir(parents=True, exist_ok=True)
+    (into / REPORT).write_text("\n".join([REPORT_HEAD, *refused]) + "\n")
+    return collected, refused
 
 
 def feedback_name(secret: str, notebook_id: str) -> str:

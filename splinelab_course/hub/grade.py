@@ -68,11 +68,6 @@ def untrusted_code(paths: list[Path]) -> list[str]:
     return bad
 
 
-def released_assignments(site: Site) -> list[str]:
-    out = site.exchange / COURSE_ID / "outbound"
-    return sorted(p.name for p in out.iterdir() if p.is_dir()) if out.is_dir() else []
-
-
 def grade(site: Site, assignments: list[str] | None = None) -> subprocess.CompletedProcess:
     """Collect, autograde, feed back and release, as root, for the released assignments (or
     those named): :mod:`.exchange` collects into root's copy of the course, the grader grades
@@ -98,15 +93,8 @@ def grade(site: Site, assignments: list[str] | None = None) -> subprocess.Comple
         return done(3)
     course = site.grading_dir
     students = {name: pwd.getpwnam(name).pw_uid for name in site.students}
-    collected, refused = {}, []
-    for a in assignments or released_assignments(site):
-        subs, bad = exchange.collect(site.exchange / COURSE_ID, a, students, (f"{a}.ipynb",))
-        exchange.store(subs, course / "submitted")
-        collected.update({(s, a): sub for s, sub in subs.items()})
-        refused += bad
-    report = ["# refused by splinelab-course hub grade (not collected; hub/exchange.py)",
-              *refused]
-    (course / "collect-report.txt").write_text("\n".join(report) + "\n")
+    collected, refused = exchange.collect_course(site.exchange / COURSE_ID, students, course,
+                                                 assignments)
     log += [f"collected {len(collected)} submission(s)",
             *(f"refused: {r}" for r in refused)]
     if collected:
@@ -115,9 +103,7 @@ def grade(site: Site, assignments: list[str] | None = None) -> subprocess.Comple
         log.append(res.stdout + res.stderr)
         if res.returncode != 0:
             return done(res.returncode)
-        rows = {k: json.loads((course / "autograded" / k[0] / k[1] / "grading.json")
-                              .read_text()) for k in collected}
-        if not all(r.get("isolated") is True for r in rows.values()):
+        if unisolated(course, list(collected)):
             log.append("hub grade: a result was graded without isolation; not released")
             return done(4)
         res = subprocess.run(grader_command(site, "feedback", "--course", str(course)),
@@ -125,14 +111,40 @@ def grade(site: Site, assignments: list[str] | None = None) -> subprocess.Comple
         log.append(res.stdout + res.stderr)
         if res.returncode != 0:
             return done(res.returncode)
-        pages = {(s, a): (sub.files["submission_secret.txt"].decode(),
-                          course / "feedback" / s / f"{a}.html")
-                 for (s, a), sub in collected.items()}
-        released = exchange.release_feedback(site.exchange / COURSE_ID, {
-            (s, a): v for (s, a), v in pages.items() if v[1].exists()})
+        released = release_graded(course, site.exchange / COURSE_ID, list(collected))
         log.append(f"released {len(released)} feedback page(s)")
     hand_to_instructor(site)
     return done(0)
+
+
+def graded(course: Path) -> list[tuple[str, str]]:
+    """The (student, assignment) pairs the grader graded in ``course`` (a grading.json each)."""
+    return [(p.parent.parent.name, p.parent.name)
+            for p in sorted((course / "autograded").glob("*/*/grading.json"))]
+
+
+def unisolated(course: Path, submissions: list[tuple[str, str]]) -> list[tuple[str, str]]:
+    """Those of ``submissions`` whose grading.json does not say ``"isolated": true``."""
+    def isolated(s: str, a: str) -> bool:
+        f = course / "autograded" / s / a / "grading.json"
+        return f.exists() and json.loads(f.read_text()).get("isolated") is True
+
+    return [k for k in submissions if not isolated(*k)]
+
+
+def release_graded(course: Path, exchange_course: Path,
+                   submissions: list[tuple[str, str]]) -> list[str]:
+    """Release the grader's feedback page ``course/feedback/<student>/<a>.html`` of each of
+    ``submissions`` into the exchange, under the name nbgrader's Fetch Feedback looks for
+    (the submission's secret, as the collector stored it in ``course/submitted``)."""
+    pages = {}
+    for s, a in submissions:
+        page = course / "feedback" / s / f"{a}.html"
+        secret = course / "submitted" / s / a / "submission_secret.txt"
+        if page.is_file() and secret.is_file() and exchange.SECRET.fullmatch(
+                text := secret.read_text().strip()):
+            pages[(s, a)] = (text, page)
+    return exchange.release_feedback(exchange_course, pages)
 
 
 def hand_to_instructor(site: Site) -> None:

@@ -21,6 +21,7 @@ import re
 import shlex
 import socket
 import stat
+import sys
 from pathlib import Path
 from types import SimpleNamespace
 
@@ -204,21 +205,66 @@ def test_values_carry_the_course_needs(values, docker):
             part["resources"]["requests"]["memory"])
 
 
-def test_extra_config_gives_each_user_a_uid_and_a_role(values):
+def run_extra_config(values: dict) -> SimpleNamespace:
+    """The hub's extraConfig run against a stand-in ``c`` and ``z2jh.get_config`` (the chart's
+    reader of ``custom`` values)."""
+    import types
+
+    def get_config(key, default=None):
+        node = values
+        for part in key.split("."):
+            node = node.get(part, {}) if isinstance(node, dict) else {}
+        return node if node != {} else default
+
+    z2jh = types.ModuleType("z2jh")
+    z2jh.get_config = get_config
     c = SimpleNamespace(KubeSpawner=SimpleNamespace())
-    for name, code in values["hub"]["extraConfig"].items():
-        exec(compile(code, f"extraConfig.{name}", "exec"), {"c": c})
-    hook = c.KubeSpawner.pre_spawn_hook
+    saved = sys.modules.get("z2jh")
+    sys.modules["z2jh"] = z2jh
+    try:
+        for name, code in values["hub"]["extraConfig"].items():
+            exec(compile(code, f"extraConfig.{name}", "exec"), {"c": c})
+    finally:
+        sys.modules.pop("z2jh")
+        if saved is not None:
+            sys.modules["z2jh"] = saved
+    return c
+
+
+def instructor_uid(values) -> int:
+    return int(values["custom"]["splinelab"]["instructorUid"])
+
+
+def test_extra_config_gives_each_user_a_uid_and_a_role(values):
+    hook = run_extra_config(values).KubeSpawner.pre_spawn_hook
+    instructor = values["custom"]["splinelab"]["instructor"]
     spawned = {}
-    for uid, name in enumerate(["instructor", "anna", "ben"], start=1):
+    for uid, name in enumerate([instructor, "anna", "ben"], start=1):
         sp = SimpleNamespace(user=SimpleNamespace(id=uid, name=name), uid=1000, environment={})
         hook(sp)
         spawned[name] = sp
     assert len({sp.uid for sp in spawned.values()}) == 3
-    assert all(sp.uid >= 10000 for sp in spawned.values())
+    assert spawned[instructor].uid == instructor_uid(values)
+    # the instructor's uid is configured, not a placeholder; below every student's
+    assert 1000 < instructor_uid(values) < min(spawned[n].uid for n in ("anna", "ben"))
+    assert all(spawned[n].uid >= 10000 for n in ("anna", "ben"))
     roles = {n: sp.environment["JUPYTER_CONFIG_PATH"] for n, sp in spawned.items()}
-    assert roles == {"instructor": "/etc/splinelab/instructor", "anna": "/etc/splinelab/student",
+    assert roles == {instructor: "/etc/splinelab/instructor", "anna": "/etc/splinelab/student",
                      "ben": "/etc/splinelab/student"}
+    assert not any("PYTHONPATH" in sp.environment for sp in spawned.values())
+
+
+def test_exchange_layout_gives_outbound_to_the_configured_instructor(values):
+    [init] = values["singleuser"]["initContainers"]
+    env = {e["name"]: e["value"] for e in init["env"]}
+    assert int(env["INSTRUCTOR_UID"]) == instructor_uid(values)
+    script = " ".join(init["command"])
+    assert 'chown "$INSTRUCTOR_UID:$INSTRUCTOR_UID" splinelab/outbound' in script
+    assert "CHANGE-ME" not in script and "10001" not in script
+    ctx = init["securityContext"]
+    assert ctx["capabilities"]["drop"] == ["ALL"] and set(ctx["capabilities"]["add"]) <= {
+        "CHOWN", "FOWNER"}
+    assert ctx["allowPrivilegeEscalation"] is False
 
 
 # ------------------------------------------------------------------- the local hub config
@@ -315,44 +361,131 @@ def grading_job():
     return yaml.safe_load((DEPLOY / "grading-job.yaml").read_text())
 
 
-def test_grading_job_is_an_indexed_job_of_the_course_image(grading_job, values, docker):
+def job_containers(job) -> dict[str, dict]:
+    spec = job["spec"]["template"]["spec"]
+    return {c["name"]: c for c in [*spec.get("initContainers", []), *spec["containers"]]}
+
+
+def script_calls(container) -> list[list[str]]:
+    """The ``python -P -m splinelab_course`` calls of a container, as words."""
+    if container["command"][:2] == ["sh", "-c"]:
+        text = container["args"][0].replace("\\\n", " ")
+        lines = [shlex.split(ln) for ln in text.splitlines() if "splinelab_course" in ln]
+    else:
+        lines = [container["command"]]
+    return lines
+
+
+def test_grading_job_is_an_indexed_job_of_the_course_image(grading_job, values):
     job = grading_job
     assert job["apiVersion"] == "batch/v1" and job["kind"] == "Job"
     spec = job["spec"]
     assert spec["completionMode"] == "Indexed"
     assert spec["completions"] >= 2 and spec["parallelism"] <= spec["completions"]
-    assert spec["template"]["spec"]["restartPolicy"] == "Never"
-    assert spec["template"]["spec"]["automountServiceAccountToken"] is False
-    [c] = spec["template"]["spec"]["containers"]
+    pod = spec["template"]["spec"]
+    assert pod["restartPolicy"] == "Never"
+    assert pod["automountServiceAccountToken"] is False
+    assert pod["securityContext"]["seccompProfile"]["type"] == "RuntimeDefault"
     image = values["singleuser"]["image"]
-    assert c["image"] == f"{image['name']}:{image['tag']}"
-    env = {e["name"]: e["value"] for e in c["env"]}
+    steps = job_containers(job)
+    assert list(steps) == ["course", "collect", "autograde", "release", "publish"]
+    assert all(c["image"] == f"{image['name']}:{image['tag']}" for c in steps.values())
+    grader = steps["autograde"]
+    env = {e["name"]: e["value"] for e in grader["env"]}
     assert int(env["SHARDS"]) == spec["completions"]
-    limit = c["resources"]["limits"]
-    assert limit["cpu"] == c["resources"]["requests"]["cpu"] and limit["memory"]
+    limit = grader["resources"]["limits"]
+    assert limit["cpu"] == grader["resources"]["requests"]["cpu"] and limit["memory"]
 
 
-def test_grading_job_shards_grades_and_keeps_the_course_hidden(grading_job, docker):
-    [c] = grading_job["spec"]["template"]["spec"]["containers"]
-    script = c["args"][0]
-    calls = [shlex.split(ln.strip().replace("\\\n", " ")) for ln in
-             script.replace("\\\n", " ").splitlines() if "splinelab_course" in ln]
-    assert [words[:4] for words in calls] == [["python", "-P", "-m", "splinelab_course"]] * 2
-    assert [words[4] for words in calls] == ["shard", "autograde"], calls
-    shard, autograde = calls
+def test_grading_job_runs_each_step_with_least_privilege(grading_job, values):
+    """No step that reads the instructor's files is root; only the grader's sandbox keeps
+    root's powers, and it sees neither the instructor's home nor the exchange."""
+    steps = job_containers(grading_job)
+    mounts = {n: {m["name"]: m for m in c["volumeMounts"]} for n, c in steps.items()}
+    for name, c in steps.items():
+        ctx = c["securityContext"]
+        assert ctx["capabilities"]["drop"] == ["ALL"], name
+        root = ctx["runAsUser"] == 0
+        if "course" in mounts[name]:  # the instructor's home: their uid, never root
+            assert not root and ctx["runAsNonRoot"] is True, name
+            assert ctx["runAsUser"] == ctx["runAsGroup"] == instructor_uid(values), name
+        if name != "autograde":
+            assert ctx["allowPrivilegeEscalation"] is False, name
+            assert ctx["readOnlyRootFilesystem"] is True, name
+            assert set(ctx["capabilities"].get("add", [])) <= {"DAC_READ_SEARCH"}, name
+    assert steps["collect"]["securityContext"]["capabilities"]["add"] == ["DAC_READ_SEARCH"]
+    assert mounts["collect"]["nbgrader-exchange"]["readOnly"] is True
+    assert set(mounts["autograde"]) == {"scratch"}  # no instructor file, no exchange
+    assert mounts["course"]["course"]["readOnly"] is True
+    # the sandbox's needs, and nothing on top
+    ctx = steps["autograde"]["securityContext"]
+    assert set(ctx["capabilities"]["add"]) == {"SYS_ADMIN", "SETUID", "SETGID", "CHOWN",
+                                               "DAC_OVERRIDE", "FOWNER", "KILL"}
+
+
+def test_grading_job_never_runs_the_instructors_configuration(grading_job, docker):
+    """The grader (root) loads the image's root-owned nbgrader_config.py, installed over
+    whatever the instructor's course holds, and no role configuration."""
+    steps = job_containers(grading_job)
+    script = steps["autograde"]["args"][0]
+    copies = [shlex.split(args) for ins, args in docker if ins == "COPY"]
+    [image_config] = [w[-1] for w in copies if w[0] == "exercises/nbgrader_config.py"]
+    install = f"install -m 0644 {image_config} /scratch/course/"
+    assert install in script
+    lines = script.splitlines()
+    first_call = next(i for i, ln in enumerate(lines) if "splinelab_course" in ln)
+    assert lines.index(next(ln for ln in lines if install in ln)) < first_call
+    copied = re.search(r"for d in ([\w ]+); do", steps["course"]["args"][0]).group(1).split()
+    assert "nbgrader_config.py" not in copied and "gradebook.db" not in copied
+    assert set(copied) == {"src", "source", "release"}
+    env = {e["name"]: e["value"] for e in steps["autograde"]["env"]}
+    assert not env["JUPYTER_CONFIG_PATH"].startswith("/etc/splinelab")
+    assert "cp -rL" in steps["course"]["args"][0]  # links resolved as the instructor
+
+
+def test_grading_job_collects_with_the_hubs_collector(grading_job):
+    """The Job's collect and release steps are the one-machine hub's: the same functions."""
+    import ast
+
+    from splinelab_course.hub import commands
+
+    steps = job_containers(grading_job)
+    [collect] = script_calls(steps["collect"])
+    [release] = script_calls(steps["release"])
+    for words, command in ((collect, "collect"), (release, "release-feedback")):
+        assert words[:6] == ["python", "-P", "-m", "splinelab_course", "hub", command]
+    opts = dict(zip(collect[6::2], collect[7::2]))
+    roster = opts["--roster"]
+    vols = {v["name"]: v for v in grading_job["spec"]["template"]["spec"]["volumes"]}
+    assert vols["roster"]["configMap"]["name"] == "splinelab-roster"
+    assert {m["mountPath"] for m in steps["collect"]["volumeMounts"]} >= {
+        str(Path(roster).parent), opts["--exchange"]}
+    # one collector: the hub's grade and the Job's command both call exchange.collect_course
+    for module in ("grade", "commands"):
+        src = (REPO / "splinelab_course" / "hub" / f"{module}.py").read_text()
+        calls = {ast.unparse(n.func) for n in ast.walk(ast.parse(src))
+                 if isinstance(n, ast.Call)}
+        assert "exchange.collect_course" in calls, module
+    assert commands.main.__module__ == "splinelab_course.hub.commands"
+
+
+def test_grading_job_shards_grades_and_publishes_as_the_instructor(grading_job, docker):
+    steps = job_containers(grading_job)
+    calls = script_calls(steps["autograde"])
+    assert [w[:4] for w in calls] == [["python", "-P", "-m", "splinelab_course"]] * 3
+    assert [w[4] for w in calls] == ["shard", "autograde", "feedback"], calls
+    shard, autograde, feedback = calls
     opts = dict(zip(shard[5::2], shard[6::2]))
-    assert opts["--index"] == "$k" and 'k="${JOB_COMPLETION_INDEX}"' in script
-    mounts = {m["name"]: m for m in c["volumeMounts"]}
-    course = mounts["course"]["mountPath"]
-    assert course == opts["--course"]
-    # the shard is graded with the mounted course (hidden tests, every submission) hidden
-    assert dict(zip(autograde[5::2], autograde[6::2])) == {"--course": opts["--into"],
-                                                           "--hide": course}
+    assert opts["--index"] == "$k" and 'k="${JOB_COMPLETION_INDEX}"' in steps["autograde"][
+        "args"][0]
+    assert opts["--course"] == "/scratch/course"
+    # graded in the sandbox (no --no-isolation), the shard as its own course
+    assert autograde[5:] == ["--course", opts["--into"]] == feedback[5:]
+    release = script_calls(steps["release"])[0]
+    assert dict(zip(release[6::2], release[7::2]))["--course"] == opts["--into"]
     # the image installs the course package (not a hand-kept list of files)
     copies = [shlex.split(args) for ins, args in docker if ins == "COPY"]
     assert ["splinelab_course", "/tmp/splinelab/splinelab_course"] in copies
-    assert not any("scripts/" in w for words in copies for w in words)
-    # the shard's output lands in the course, where merge reads it
-    assert f"{course}/shards/shard-$k" in script
-    ctx = c["securityContext"]
-    assert ctx["runAsUser"] == 0 and "SYS_ADMIN" in ctx["capabilities"]["add"]
+    # the shard's output lands in the course, where merge reads it, written by the instructor
+    course = {m["name"]: m for m in steps["publish"]["volumeMounts"]}["course"]["mountPath"]
+    assert f"{course}/shards/shard-${{JOB_COMPLETION_INDEX}}" in steps["publish"]["args"][0]

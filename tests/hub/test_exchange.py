@@ -8,8 +8,11 @@ import os
 from pathlib import Path
 
 import pytest
+import yaml
 
 from splinelab_course.hub import exchange
+
+REPO = Path(__file__).resolve().parents[2]
 
 ME = os.getuid()
 OTHER = 65534  # nobody
@@ -105,3 +108,101 @@ def test_feedback_is_released_under_nbgraders_name_and_not_through_links(course,
     assert (course / "feedback" / name).read_text() == "<p>score 3 / 4</p>"
     assert target.read_text() == "keep"
     assert oct((course / "feedback" / name).stat().st_mode & 0o777) == "0o644"
+
+
+@pytest.mark.skipif(os.geteuid() != 0, reason="needs root to make the students' files theirs")
+def test_the_jobs_collector_command_refuses_every_hub_attack(tmp_path):
+    """``splinelab-course hub collect``, the entry point the Kubernetes grading Job calls, on
+    a stand-in exchange holding the attacks of the one-machine hub: a symbolic link to a
+    secret, a hard link, a file of another owner, a folder forged in another student's name,
+    a folder naming nobody on the roster, the notebook itself a link to the hidden tests.
+    Positive control: the honest submission arrives byte for byte."""
+    import json
+    import subprocess
+    import sys
+
+    anna, ben = 60001, 60002
+    course = tmp_path / "exchange" / "splinelab"
+    (course / "outbound" / A).mkdir(parents=True)
+    inbound = course / "inbound"
+    inbound.mkdir()
+    hidden = tmp_path / "source.ipynb"
+    hidden.write_text('{"hidden": "tests"}')
+    honest = '{"cells": ["anna"]}'
+    d = submission(inbound, f"anna+{A}+2026-01-02 03:04:05.000000 UTC+r",
+                   {f"{A}.ipynb": honest, "own.txt": "x", "root.txt": "planted"})
+    (d / "notes.html").symlink_to(hidden)
+    os.link(d / "own.txt", d / "twin.txt")
+    forged = submission(inbound, f"anna+{A}+2026-01-09 00:00:00.000000 UTC+z",
+                        {f"{A}.ipynb": "forged by ben"})
+    b = submission(inbound, f"ben+{A}+2026-01-03 00:00:00.000000 UTC+q", {})
+    (b / f"{A}.ipynb").symlink_to(hidden)
+    ghost = submission(inbound, f"carl+{A}+2026-01-03 00:00:00.000000 UTC+q", {f"{A}.ipynb": "x"})
+    for top, uid in ((d, anna), (forged, ben), (b, ben), (ghost, ben)):
+        for p in [top, *top.rglob("*")]:
+            os.lchown(p, uid, uid)
+    os.chown(d / "root.txt", 0, 0)
+    roster = tmp_path / "roster.json"
+    roster.write_text(json.dumps({"anna": anna, "ben": ben}))
+    into = tmp_path / "course"
+    # the Job's own command, its pod's paths moved here
+    job = yaml.safe_load((REPO / "deploy" / "kubernetes" / "grading-job.yaml").read_text())
+    [step] = [c for c in job["spec"]["template"]["spec"]["initContainers"]
+              if c["name"] == "collect"]
+    here = {"python": sys.executable, "/srv/nbgrader/exchange": str(tmp_path / "exchange"),
+            "/etc/splinelab/roster/students.json": str(roster), "/scratch/collected": str(into)}
+    cmd = [here.get(w, w) for w in step["command"]]
+    assert cmd[1:6] == ["-P", "-m", "splinelab_course", "hub", "collect"]
+    assert not any(w.startswith(("/srv", "/etc", "/scratch")) for w in cmd), cmd
+    res = subprocess.run(cmd, capture_output=True, text=True, timeout=60, cwd=REPO)
+    assert res.returncode == 0, res.stderr
+    got = {str(p.relative_to(into / "submitted")) for p in (into / "submitted").rglob("*")
+           if p.is_file()}
+    assert got == {f"anna/{A}/{A}.ipynb", f"anna/{A}/submission_secret.txt",
+                   f"anna/{A}/timestamp.txt"}, got
+    assert (into / "submitted" / "anna" / A / f"{A}.ipynb").read_text() == honest
+    report = (into / "collect-report.txt").read_text()
+    for why in ("notes.html: symbolic link", "own.txt: hard link", "twin.txt: hard link",
+                "root.txt: not the student's", f"names anna but is owned by {ben}",
+                "carl+hw+2026-01-03 00:00:00.000000 UTC+q: no such student",
+                "ben+hw+2026-01-03 00:00:00.000000 UTC+q: no regular file hw.ipynb"):
+        assert why in report, (why, report)
+    assert "hidden" not in "".join(p.read_text() for p in into.rglob("*") if p.is_file())
+    # a roster that gives a student root's uid (or is not a name -> uid map) is refused
+    roster.write_text(json.dumps({"anna": 0}))
+    res = subprocess.run(cmd, capture_output=True, text=True, timeout=60, cwd=REPO)
+    assert res.returncode != 0 and "--roster" in res.stderr
+
+
+def test_the_jobs_feedback_release_needs_every_result_isolated(tmp_path):
+    """``splinelab-course hub release-feedback`` (the Job's last root step) publishes the
+    grader's page under nbgrader's name; with one result graded without isolation it
+    releases nothing."""
+    import hashlib
+    import json
+    import subprocess
+    import sys
+
+    course, ex = tmp_path / "graded", tmp_path / "exchange"
+    (ex / "splinelab" / "feedback").mkdir(parents=True)
+    for student, isolated in (("anna", True), ("ben", True)):
+        (course / "autograded" / student / A).mkdir(parents=True)
+        (course / "autograded" / student / A / "grading.json").write_text(
+            json.dumps({"isolated": isolated}))
+        (course / "feedback" / student).mkdir(parents=True)
+        (course / "feedback" / student / f"{A}.html").write_text(f"<p>{student}</p>")
+        (course / "submitted" / student / A).mkdir(parents=True)
+        (course / "submitted" / student / A / "submission_secret.txt").write_text(
+            student[0] * 32)
+    cmd = [sys.executable, "-m", "splinelab_course", "hub", "release-feedback",
+           "--exchange", str(ex), "--course", str(course)]
+    (course / "autograded" / "ben" / A / "grading.json").write_text('{"isolated": false}')
+    res = subprocess.run(cmd, capture_output=True, text=True, timeout=60)
+    assert res.returncode == 4 and "without isolation" in res.stderr
+    assert list((ex / "splinelab" / "feedback").iterdir()) == []
+    (course / "autograded" / "ben" / A / "grading.json").write_text('{"isolated": true}')
+    res = subprocess.run(cmd, capture_output=True, text=True, timeout=60)
+    assert res.returncode == 0, res.stderr
+    for student in ("anna", "ben"):
+        name = hashlib.md5((student[0] * 32 + A).encode()).hexdigest() + ".html"
+        assert (ex / "splinelab" / "feedback" / name).read_text() == f"<p>{student}</p>"
