@@ -4,7 +4,7 @@ One released course gets four submissions of hermite_basis (the reference, the s
 partly wrong one and one that edited a test cell, which is flagged). It is graded once whole,
 and once split by ``splinelab-course shard`` into two shards that are graded separately and merged
 back by ``splinelab-course merge`` into a third copy of the course (the course volume of the
-Kubernetes Job, deploy/kubernetes/grading-job.yaml): grades.csv, every grading.json and the gradebook's
+Kubernetes Job, deploy/grading-job.yaml): grades.csv, every grading.json and the gradebook's
 scores must be the same. Conflicting duplicates are refused. Graded with ``--no-isolation``
 (no grading users, so this never meets another grading run's users on the same machine).
 """

@@ -10,7 +10,7 @@
 
 ``--course DIR`` works on another course directory (tests grade a temporary copy);
 ``shard`` and ``merge`` split a big batch over several machines (Kubernetes Jobs,
-deploy/kubernetes/grading-job.yaml) and bring the results back (:mod:`.shards`);
+deploy/grading-job.yaml) and bring the results back (:mod:`.shards`);
 ``--timeout S`` overrides the per-cell timeout of nbgrader_config.py (``--judge-timeout S``
 the judge's 60 s per submission); ``--workers N`` grades N
 submissions at a time. Without the sandbox (not root, no ``/usr/sbin/useradd``, no
