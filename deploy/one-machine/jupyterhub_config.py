@@ -131,6 +131,8 @@ c.JupyterHub.db_url = f"sqlite:///{STATE / 'jupyterhub.sqlite'}"
 c.JupyterHub.cookie_secret_file = str(STATE / "jupyterhub_cookie_secret")
 c.JupyterHub.pid_file = str(STATE / "jupyterhub.pid")
 c.JupyterHub.cleanup_servers = True  # stopping the hub stops every single-user server
+# the hub's pages with text colours of 4.5:1 (templates/page.html extends JupyterHub's)
+c.JupyterHub.template_paths = [str(Path(__file__).resolve().parent / "templates")]
 
 # --- authentication: PAM against the real Unix accounts (production setting); the accounts
 # and their generated passwords come from splinelab-course hub up (local demo)

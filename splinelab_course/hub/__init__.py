@@ -10,6 +10,7 @@
 - :mod:`.limits`, :mod:`.private_view`: each user's cgroup and private view of the machine,
   entered by the spawner of deploy/one-machine/jupyterhub_config.py;
 - :mod:`.formgrader_guard`: the instructor server's extension that refuses the formgrader's
-  collect, autograde and feedback buttons;
+  collect, autograde and feedback buttons; :mod:`.formgrader_links`: the one that points the
+  formgrader's file, folder and terminal links into JupyterLab behind the hub's prefix;
 - :mod:`.commands`: ``splinelab-course hub up|serve|down|grade|config|lessons``.
 """

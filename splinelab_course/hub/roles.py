@@ -5,7 +5,7 @@ written the same way for the one-machine hub (:mod:`.site` ``up``) and the conta
 A role's folder (a ``JUPYTER_CONFIG_PATH`` entry) is the course's own ``etc/<role>`` (which
 nbgrader tools the role sees, no news pop-up; the same as ``make lab``) plus nbgrader's
 exchange and course and idle culling of kernels and servers; the instructor's server also
-loads :mod:`.formgrader_guard`.
+loads :mod:`.formgrader_guard` and :mod:`.formgrader_links`.
 """
 
 from __future__ import annotations
@@ -19,7 +19,9 @@ from .. import editions
 from ..layout import REPO
 
 COURSE_ID = "splinelab"
-GUARD_EXTENSION = "splinelab_course.hub.formgrader_guard"  # in the instructor's server
+# in the instructor's server: the formgrader's grading buttons refused, its links fixed
+INSTRUCTOR_EXTENSIONS = ["splinelab_course.hub.formgrader_guard",
+                         "splinelab_course.hub.formgrader_links"]
 STUDENT_WORK = "exercises"  # ~/exercises/<assignment>/: where students' fetched work lands
 # kernels idle this long are shut down; a server with no activity this long exits (its user
 # starts it again from the hub); the hub's own culler does the same on Kubernetes
@@ -62,7 +64,7 @@ def write_role_config(etc: Path, role: str, exchange: str, course_dir: str,
                "MappingKernelManager": {"cull_idle_timeout": KERNEL_IDLE_S,
                                         "cull_interval": 300}}
     if instructor:  # the formgrader's collect/autograde/feedback go through `hub grade`
-        culling["ServerApp"]["jpserver_extensions"] = {GUARD_EXTENSION: True}
+        culling["ServerApp"]["jpserver_extensions"] = dict.fromkeys(INSTRUCTOR_EXTENSIONS, True)
     (etc / "jupyter_server_config.d").mkdir(exist_ok=True)
     (etc / "jupyter_server_config.d" / "splinelab-hub.json").write_text(
         json.dumps(culling, indent=1))

@@ -489,3 +489,48 @@ def test_grading_job_shards_grades_and_publishes_as_the_instructor(grading_job, 
     # the shard's output lands in the course, where merge reads it, written by the instructor
     course = {m["name"]: m for m in steps["publish"]["volumeMounts"]}["course"]["mountPath"]
     assert f"{course}/shards/shard-${{JOB_COMPLETION_INDEX}}" in steps["publish"]["args"][0]
+
+
+def test_formgrader_utils_js_gets_the_hub_links():
+    """nbgrader's utils.js, unchanged, with the hub's linkTo after it; the running hub's crawl
+    (test_round_trip.py::test_every_formgrader_link_the_instructor_sees_resolves) follows the
+    links themselves."""
+    from nbgrader.server_extensions.formgrader import handlers
+
+    from splinelab_course.hub import formgrader_links
+
+    theirs = (Path(handlers.static_path) / "js" / "utils.js").read_text()
+    assert "var linkTo = function" in theirs and '"/tree/"' in theirs  # what is fixed
+    ours = formgrader_links.utils_js().decode()
+    assert ours.startswith(theirs) and ours.endswith(formgrader_links.ADDITION)
+    # every formgrader page loads it (nbgrader's base template and its grading page)
+    for tpl in ("base.tpl", "formgrade/formgrade_macros.html.j2"):
+        assert formgrader_links.UTILS in (Path(handlers.template_path) / tpl).read_text()
+
+
+def test_formgrader_linkto_points_into_jupyterlab(tmp_path):
+    """The served utils.js run in node with a stand-in jQuery: a top-level page's notebook
+    link goes to the instructor's JupyterLab, path segments encoded."""
+    import shutil
+    import subprocess
+
+    from splinelab_course.hub import formgrader_links
+
+    node = shutil.which("node")
+    assert node, "node is needed (npm installs it, as for the decks)"
+    js = tmp_path / "utils.js"
+    js.write_bytes(formgrader_links.utils_js())
+    run = """
+const vm = require('vm'); const ctx = {calls: []}; ctx.window = ctx; ctx.top = ctx;
+ctx.base_url = '/user/i/formgrader';  // as the grading page sets it
+ctx.document = {currentScript: {src: 'http://h:1/user/i/formgrader/static/js/utils.js?v=1'}};
+ctx.$ = x => { if (typeof x === 'function') return;
+  const o = {attr: (k, v) => { ctx.calls.push([k, v]); return o; }, 0: 'el'}; return o; };
+vm.createContext(ctx); vm.runInContext(require('fs').readFileSync(process.argv[1], 'utf8'), ctx);
+vm.runInContext("linkTo('notebook', 'splinelab/autograded/s 1/a.ipynb')(0, 'x')", ctx);
+console.log(JSON.stringify(ctx.calls));
+"""
+    out = subprocess.run([node, "-e", run, str(js)], capture_output=True, text=True,
+                         timeout=30, check=True).stdout
+    assert json.loads(out) == [["href", "/user/i/lab/tree/splinelab/autograded/s%201/a.ipynb"],
+                               ["target", "_blank"]]

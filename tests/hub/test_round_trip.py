@@ -5,9 +5,10 @@ open the notebook from the list, type their answers into the solution cells, sav
 later Fetch Feedback and open it. The instructor logs in through the browser too; the
 instructor's nbgrader steps (generate and release) are the nbgrader CLI run as the
 instructor's Unix user in the course directory (what the instructor types into the terminal of
-their JupyterLab); collecting, grading and releasing feedback is ``splinelab-course hub grade`` (as
-root: hub/exchange.py collects, the grader grades in its sandbox, which every result must
-confirm with ``"isolated": true``). Student A solves everything, student B only task 1.
+their JupyterLab); collecting, grading and releasing feedback is ``splinelab-course hub
+grade`` (as root: splinelab_course.hub.exchange collects, the grader grades in its sandbox,
+which every result must confirm with ``"isolated": true``). Student A solves everything,
+student B only task 1.
 """
 
 from __future__ import annotations
@@ -208,3 +209,69 @@ def test_round_trip(hub, sessions, artifacts):
         data.update(hub_startup_s=round(hub.startup_s, 1),
                     round_trip_s=round(time.monotonic() - t0, 1), **sizes)
         timings.write_text(json.dumps(data, indent=1))
+
+
+def test_every_formgrader_link_the_instructor_sees_resolves(hub, sessions, artifacts):
+    """After the round trip (assignments, submissions, grades in the gradebook): the
+    formgrader's pages opened on their own, as the instructor does from the hub
+    (``/user/<instructor>/formgrader/``), every link on them (including those its scripts
+    fill in) followed. A link must stay inside the instructor's server, and answer: a
+    formgrader page is crawled in turn, a file or folder of JupyterLab must exist (the
+    contents API), anything else must not be 4xx/5xx. The pages of the other assignments
+    (the same templates, empty) are fetched, not crawled."""
+    from urllib.parse import unquote, urlparse
+
+    from splinelab_course.layout import Course
+
+    others = set(Course().assignments()) - {ASSIGNMENT}
+    site = hub.site
+    base = f"/user/{site.instructor}"
+    page = sessions(site.instructor).context.new_page()
+    todo, pages, links, broken = [f"{hub.url}{base}/formgrader/"], [], set(), {}
+    try:
+        while todo and len(pages) < 40:
+            url = todo.pop(0)
+            if url in pages:
+                continue
+            pages.append(url)
+            try:
+                resp = page.goto(url, wait_until="networkidle")
+            except Exception as exc:  # noqa: BLE001 - playwright raises on some 4xx pages
+                broken[url] = f"page failed: {str(exc).splitlines()[0]}"
+                continue
+            if resp is None or resp.status >= 400:
+                broken[url] = f"page answered {resp and resp.status}"
+                continue
+            for href in page.eval_on_selector_all("a[href]", "els => els.map(e => e.href)"):
+                href = href.split("#")[0]
+                if not href.startswith(("http:", "https:")) or not href or href == url:
+                    continue
+                path = urlparse(href).path
+                if (href.startswith(f"{hub.url}{base}/formgrader/")
+                        and "/api/" not in path and "/static/" not in path
+                        and not others & set(path.split("/"))):
+                    todo.append(href)
+                elif href.startswith(hub.url):
+                    links.add(href)
+        for href in sorted(links - set(pages)):
+            path = unquote(urlparse(href).path)
+            if not path.startswith(base + "/"):
+                broken[href] = "outside the instructor's server"
+            elif path.startswith(f"{base}/lab/tree/"):
+                rel = path[len(f"{base}/lab/tree/"):]
+                resp = page.request.get(f"{hub.url}{base}/api/contents/{rel}?content=0")
+                if resp.status != 200:
+                    broken[href] = f"no such file or folder ({resp.status})"
+            else:
+                resp = page.request.get(href)
+                if resp.status >= 400:
+                    broken[href] = f"answered {resp.status}"
+    finally:
+        (artifacts / "formgrader-links.json").write_text(json.dumps(
+            {"pages": pages, "links": sorted(links), "broken": broken}, indent=1))
+        page.close()
+    # the crawl reached the pages that list the submissions and the graded notebooks
+    assert any("/formgrader/submissions/" in p for p in pages), pages
+    for folder in ("source", "release", "autograded"):  # folders and graded notebooks
+        assert any(f"{base}/lab/tree/splinelab/{folder}/" in h for h in links), sorted(links)
+    assert broken == {}, broken

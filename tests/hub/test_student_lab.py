@@ -3,7 +3,8 @@ instructor, and what one running lesson costs in memory (for the sizing in docs/
 
 The lesson runs in the browser (Run All); the memory is the resident set (RSS, and PSS, which
 shares libraries fairly between processes) of the student's single-user server and kernel,
-read from /proc after the run. The per-user limit of deploy/z2jh-values.yaml must hold it.
+read from /proc after the run. The per-user limit of deploy/kubernetes/z2jh-values.yaml must
+hold it.
 """
 
 from __future__ import annotations
