@@ -89,7 +89,8 @@ test-ui: $(VENV)/.stamp-all
 bench-ui: $(VENV)/.stamp-all
 	$(PY) benchmarks/bench_ui.py --runs 3
 
-# the single-user environment of the hub: splinelab[lab,hub], not editable (the same install
+# the single-user environment of the hub: splinelab[lab,hub,grading] (grading: what the hub's
+# grade needs beyond the lab, e.g. the feedback pages' sanitiser), not editable (the same install
 # as deploy/kubernetes/Dockerfile), outside the checkout so students need no access to it; the
 # hub runs from it too. uv makes and fills it (from an empty cache about 11 s here against 208 s
 # for pip, docs/deploy.md), with bytecode compiled, as students cannot write __pycache__ there.
@@ -101,7 +102,7 @@ $(UV):
 $(HUB_VENV)/.stamp: pyproject.toml $(shell find splinelab splinelab_course -name '*.py') | $(UV)
 	$(UV) venv -q --allow-existing --python $(HUB_PYTHON) $(HUB_VENV)
 	$(UV) pip install -q --compile-bytecode --python $(HUB_VENV)/bin/python \
-		--reinstall-package splinelab ".[lab,hub]"
+		--reinstall-package splinelab ".[lab,hub,grading]"
 	find $(HUB_VENV) -maxdepth 1 -name .lock -exec chmod 0644 {} +  # uv makes it 0666
 	touch $@
 

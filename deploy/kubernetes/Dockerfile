@@ -23,7 +23,7 @@ RUN useradd --create-home --uid "${NB_UID}" --gid users --shell /bin/bash "${NB_
 COPY pyproject.toml README.md /tmp/splinelab/
 COPY splinelab /tmp/splinelab/splinelab
 COPY splinelab_course /tmp/splinelab/splinelab_course
-RUN pip install "/tmp/splinelab[lab,hub]" \
+RUN pip install "/tmp/splinelab[lab,hub,grading]" \
     && rm -rf /tmp/splinelab
 
 # role configuration (the course's etc/<role>: which nbgrader tools appear; plus the exchange

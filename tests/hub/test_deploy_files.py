@@ -1,8 +1,8 @@
 """The deployment files, parsed and checked without a network, Docker or Kubernetes.
 
 - deploy/kubernetes/Dockerfile: statically (Docker is not available on the test machine): a
-  pinned base image, one non-editable install of exactly splinelab[lab,hub], a non-root user,
-  every COPY source present and let through by its Dockerfile.dockerignore.
+  pinned base image, one non-editable install of exactly splinelab[lab,hub,grading], a
+  non-root user, every COPY source present and let through by its Dockerfile.dockerignore.
 - deploy/kubernetes/z2jh-values.yaml: merged over the chart's default values and validated
   against the chart's values schema (both vendored in tests/hub/z2jh/, see its README), plus
   what the course needs (the exchange volume where the image's nbgrader looks, culling,
@@ -86,7 +86,8 @@ def test_dockerfile_installs_exactly_lab_and_hub_extras(docker):
     installs = re.findall(r"pip install ([^&;]+)", runs)
     assert len(installs) == 1, installs
     args = shlex.split(installs[0])
-    assert args == ["/tmp/splinelab[lab,hub]"], args  # not editable, no extra packages
+    # not editable, no extra packages; grading: the Job's autograde and feedback steps
+    assert args == ["/tmp/splinelab[lab,hub,grading]"], args
     # the hub extra is the student side only: jupyterhub-singleuser and nbgrader
     import tomllib
 
