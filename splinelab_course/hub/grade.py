@@ -73,7 +73,8 @@ def grade(site: Site, assignments: list[str] | None = None) -> subprocess.Comple
     those named): :mod:`.exchange` collects into root's copy of the course, the grader grades
     it in its sandbox (refused, nothing run, where the sandbox is unavailable; every result
     must say ``"isolated": true``), the grader's feedback pages are released to the students,
-    and the results (grades.csv, gradebook.db, autograded/, feedback/, collect-report.txt)
+    and the results (grades.csv, gradebook.db, submitted/, autograded/, feedback/,
+    collect-report.txt)
     are copied into the instructor's course as the instructor."""
     env = grader_env(site)
     log: list[str] = []
@@ -154,7 +155,9 @@ def hand_to_instructor(site: Site) -> None:
     if out.exists():
         shutil.rmtree(out)
     out.mkdir()
-    for name in ("grades.csv", "gradebook.db", "collect-report.txt", "autograded", "feedback"):
+    # (submitted/: the formgrader counts an assignment's submissions there)
+    for name in ("grades.csv", "gradebook.db", "collect-report.txt", "submitted", "autograded",
+                 "feedback"):
         src = course / name
         if src.is_dir():
             shutil.copytree(src, out / name, symlinks=True,

@@ -271,7 +271,9 @@ def test_every_formgrader_link_the_instructor_sees_resolves(hub, sessions, artif
             {"pages": pages, "links": sorted(links), "broken": broken}, indent=1))
         page.close()
     # the crawl reached the pages that list the submissions and the graded notebooks
+    assert any("/formgrader/manage_submissions/" in p for p in pages), pages
     assert any("/formgrader/submissions/" in p for p in pages), pages
+    assert f"{hub.url}{base}/lab/terminals/1" in links, sorted(links)
     for folder in ("source", "release", "autograded"):  # folders and graded notebooks
         assert any(f"{base}/lab/tree/splinelab/{folder}/" in h for h in links), sorted(links)
     assert broken == {}, broken
