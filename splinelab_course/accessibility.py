@@ -9,6 +9,10 @@
 * ``MATHJAX_CONFIG``: MathJax 2 writes assistive MathML into every formula (the
   ``AssistiveMML`` extension, on in its menu settings), so a screen reader speaks the math
   instead of the glyphs (criterion 1.1.1 / 1.3.1).
+* ``DECK_JS`` (decks only; a function of the reveal.js module): reveal.js's print view
+  (``deck.html?print-pdf``, every slide laid out one below the other) no longer leaves all
+  slides but the first ``hidden`` and ``aria-hidden`` (the attributes of its one-slide view),
+  so a screen reader reads every slide there as it is shown (criterion 1.3.1 / 4.1.2).
 
 Contrast ratios are WCAG 2.1's (`splinelab.palette.contrast_ratio`); tests/ui audits the pages
 with axe-core.
@@ -16,7 +20,7 @@ with axe-core.
 
 from __future__ import annotations
 
-__all__ = ["CSS", "MATHJAX_CONFIG", "style_tag"]
+__all__ = ["CSS", "DECK_JS", "MATHJAX_CONFIG", "style_tag"]
 
 # JupyterLab light theme syntax colour -> the same hue darkened to >= 4.6:1 on #f5f5f5
 SYNTAX_COLOURS = {
@@ -45,6 +49,23 @@ MATHJAX_CONFIG = (
     "MathJax.Hub.Config({menuSettings: {assistiveMML: true}});\n"
     "</script>\n"
 )
+
+DECK_JS = """\
+function (Reveal) {
+  /* the print view shows every slide: none stays hidden from assistive technology (reveal.js
+     may call this before or after its initialize: Reveal.on works in both, not the rest) */
+  if (!/print-pdf/i.test(window.location.search)) return;
+  var unhide = function () {
+    if (!document.querySelector(".reveal .pdf-page")) return;
+    document.querySelectorAll(".reveal .slides section").forEach(function (s) {
+      s.removeAttribute("hidden");
+      s.removeAttribute("aria-hidden");
+    });
+  };
+  unhide();
+  Reveal.on("pdf-ready", unhide);
+}
+"""
 
 
 def style_tag() -> str:

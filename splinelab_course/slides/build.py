@@ -102,10 +102,15 @@ require(["{{ resources.reveal.url_prefix }}/dist/reveal.js"], function (Reveal) 
 {% endblock html_head_css %}
 """
 # WCAG 2.1 AA (splinelab_course/accessibility.py): assistive MathML, code colours with 4.5:1,
-# the slide number's contrast, no motion under prefers-reduced-motion
+# the slide number's contrast, no motion under prefers-reduced-motion, a print view that hides
+# no slide from a screen reader
 _END_MATHJAX = "{% endblock html_head_js_mathjax %}"
+_END_FOOTER = "{% endblock footer_js %}"
+_DECK_JS = ('<script>\nrequire(["{{ resources.reveal.url_prefix }}/dist/reveal.js"], '
+            + accessibility.DECK_JS + ");\n</script>\n")
 TEMPLATE = (TEMPLATE.replace(_END_MATHJAX, accessibility.MATHJAX_CONFIG + _END_MATHJAX, 1)
-            .replace("</style>", accessibility.CSS + "</style>", 1))
+            .replace("</style>", accessibility.CSS + "</style>", 1)
+            .replace(_END_FOOTER, _DECK_JS + _END_FOOTER, 1))
 
 # Run before the lesson (and removed afterwards): after each cell (post_run_cell, so after
 # the backend's own display), show every figure the cell created and nobody displayed (an

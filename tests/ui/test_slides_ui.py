@@ -10,7 +10,9 @@ opens them in headless chromium via file:// and checks:
   content taller than the frame (nor once the presenter unfolds a slide's <details>), no
   code line cut at the right, no figure below the fold: 0 overflowing slides in every deck
   (before the lesson rewrites 195 of 245 slides overflowed); the failure lists each
-  overflowing slide.
+  overflowing slide;
+- every deck: axe-core (WCAG 2.0/2.1 A and AA) over all its slides at once, in reveal.js's
+  print view, and its HTML's language, title, alt texts and heading order.
 
 Screenshots go to build/ui/.
 """
@@ -115,23 +117,90 @@ MATHJAX_IDLE = ("window.MathJax && MathJax.Hub && MathJax.Hub.queue.running == 0
                 " && MathJax.Hub.queue.pending == 0")
 
 
-def test_deck_has_no_serious_axe_violations(browser, deck, artifacts):
-    """axe-core (WCAG 2.0/2.1 A and AA) over every slide of the representative deck at once
-    (reveal.js's print layout shows them all), with MathJax done."""
+# reveal.js's print view: every slide laid out on one page, each once with all its fragments
+# shown (pdfSeparateFragments=false; by default each fragment state is a page of its own)
+PRINT_VIEW = "?print-pdf&pdfSeparateFragments=false"
+LAID_OUT_JS = """() => {
+  const content = [...document.querySelectorAll('.reveal .slides section')]
+    .filter(s => !s.querySelector('section') && s.innerHTML.trim());
+  const shown = (el) => { const r = el.getBoundingClientRect(), cs = getComputedStyle(el);
+    return r.width > 0 && r.height > 0 && cs.visibility === 'visible'; };
+  return {slides: content.length,
+          off_page: content.filter(s => !s.closest('.pdf-page') || !shown(s)).length,
+          hidden: content.filter(s => s.closest('[hidden], [aria-hidden="true"]')).length,
+          fragments_not_shown: [...document.querySelectorAll('.reveal .fragment')]
+            .filter(f => getComputedStyle(f).opacity !== '1' || !shown(f)).length,
+          closed_details: document.querySelectorAll('.reveal details:not([open])').length};
+}"""
+
+
+def print_view(browser, path: Path):
+    """(context, page): the deck's print view with MathJax done and every <details> open (what
+    the presenter unfolds is audited too)."""
     context = browser.new_context(viewport={"width": 1280, "height": 720})
     page = context.new_page()
+    page.goto(path.as_uri() + PRINT_VIEW, wait_until="load", timeout=60_000)
+    page.wait_for_selector(".reveal.ready", timeout=60_000)
+    page.wait_for_selector(".reveal .pdf-page", state="attached", timeout=60_000)
+    page.wait_for_function(MATHJAX_IDLE, timeout=60_000)
+    page.evaluate("() => document.querySelectorAll('.reveal details').forEach(d => d.open = true)")
+    return context, page
+
+
+@pytest.mark.parametrize("lesson", LESSON_PATHS, ids=[p.stem for p in LESSON_PATHS])
+def test_every_deck_has_no_serious_axe_violations(browser, decks, lesson, artifacts):
+    """axe-core (WCAG 2.0/2.1 A and AA, colour contrast included) over every slide of every deck
+    at once: in reveal.js's print view, which lays out every slide with all its fragments, none
+    hidden from assistive technology (checked first), and every <details> open. One audit a deck
+    (1-3 s here) instead of one a slide."""
+    out, log = decks
+    path = out / f"{lesson.stem}.slides.html"
+    assert path.exists(), f"the deck builder wrote no deck for {lesson.name}:\n{log[-3000:]}"
+    context, page = print_view(browser, path)
     try:
-        page.goto(deck.as_uri() + "?print-pdf", wait_until="load", timeout=60_000)
-        page.wait_for_selector(".reveal.ready", timeout=60_000)
-        page.wait_for_function(MATHJAX_IDLE, timeout=60_000)
+        laid = page.evaluate(LAID_OUT_JS)
         violations = audit(page, ["body"])
-        page.screenshot(path=str(artifacts / f"deck-print-{deck.stem}.png"))
+        page.screenshot(path=str(artifacts / f"deck-print-{lesson.stem}.png"))
     finally:
         context.close()
-    print(report(deck.name, violations) or f"{deck.name}: no axe-core violations")
+    assert laid["slides"] > 1 and laid["off_page"] == laid["hidden"] == 0 \
+        and laid["fragments_not_shown"] == laid["closed_details"] == 0, \
+        f"{path.name}: the print view does not show every slide to the audit: {laid}"
+    print(report(path.name, violations) or f"{path.name}: no axe-core violations")
     bad = failing(violations)
-    assert not bad, f"{deck.name}: serious or critical axe-core violations:\n" \
-                    + report(deck.name, bad)
+    assert not bad, f"{path.name}: serious or critical axe-core violations:\n" \
+                    + report(path.name, bad)
+
+
+PROBES_JS = """() => {
+  const probe = (where, html) => { where.insertAdjacentHTML('beforeend', html); };
+  const slides = [...document.querySelectorAll('.reveal .slides section')]
+    .filter(s => !s.querySelector('section') && s.innerHTML.trim());
+  const last = slides[slides.length - 1];
+  probe(last, '<p id="probe-last" style="color:#c8c8c8">grey on white, 1.7:1</p>'
+              + '<img id="probe-img" src="data:image/gif;base64,R0lGODlhAQABAAAAACw=">');
+  probe(document.querySelector('.reveal .fragment'),
+        '<p id="probe-fragment" style="color:#c8c8c8">in a fragment</p>');
+  probe(document.querySelector('.reveal details'),
+        '<p id="probe-details" style="color:#c8c8c8">in the answers</p>');
+}"""
+
+
+def test_the_deck_audit_sees_the_last_slide_fragments_and_answers(browser, deck):
+    """The audit above can fail: low-contrast text put on the last slide, inside a fragment and
+    inside a check-yourself answer, and a picture without alt on the last slide, are each
+    reported (the picture only because the print view hides no slide from assistive
+    technology: reveal.js leaves all but the first aria-hidden)."""
+    context, page = print_view(browser, deck)
+    try:
+        page.evaluate(PROBES_JS)
+        found = {v["id"]: " ".join(n["target"] for n in v["nodes"])
+                 for v in audit(page, ["body"])}
+    finally:
+        context.close()
+    for probe in ("#probe-last", "#probe-fragment", "#probe-details"):
+        assert probe in found.get("color-contrast", ""), (probe, found)
+    assert "#probe-img" in found.get("image-alt", ""), found
 
 
 def test_deck_works_offline_in_the_browser(browser, deck, artifacts):
