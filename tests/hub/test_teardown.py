@@ -13,7 +13,6 @@ from pathlib import Path
 from conftest import REPO, all_ports
 
 from splinelab_course.browser import port_free
-
 from splinelab_course.hub import site as slhub
 
 
