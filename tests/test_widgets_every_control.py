@@ -1,6 +1,6 @@
 """The picture always shows the kernel's state, whichever way the state changed.
 
-For every explorer class (tests/explorer_cases.py) and every control it has (found by
+For every explorer class (splinelab_course/explorer_cases.py) and every control it has (found by
 walking its widget tree, so a new control cannot escape), change the control from the
 kernel, then check what the front end (figure_view.js, run in node by figure_view_node)
 painted last: the kernel's newest frame, number for number (CRC-32 of the float32 buffer),
@@ -10,9 +10,7 @@ current limits). The same for a call from code (``drag``) and for a view rendere
 """
 
 import json
-import sys
 import zlib
-from pathlib import Path
 
 import matplotlib
 
@@ -20,10 +18,9 @@ matplotlib.use("Agg")
 
 import matplotlib.pyplot as plt  # noqa: E402
 import pytest  # noqa: E402
-
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-import explorer_cases  # noqa: E402
 from figure_view_node import NODE, JsView, kernel_frame  # noqa: E402
+
+from splinelab_course import explorer_cases  # noqa: E402
 
 pytestmark = pytest.mark.skipif(NODE is None, reason="node is needed to run figure_view.js")
 
@@ -159,7 +156,7 @@ def test_every_control_ends_in_the_frame_the_view_paints(name, ns):
 def test_a_cell_that_changes_the_figure_itself_ends_in_a_frame(ns):
     """A notebook cell that moves artists or limits without asking for a frame (no
     ``update``): the cell's end (IPython's post_execute) sends one."""
-    from splinelab.widgets.base import after_cell
+    from splinelab.widgets.transport import after_cell
 
     ex = explorer_cases.build("HermiteExplorer", ns)
     view = JsView(ex)
@@ -175,3 +172,34 @@ def test_a_cell_that_changes_the_figure_itself_ends_in_a_frame(ns):
     finally:
         view.close()
         ex.close()
+
+
+@pytest.mark.parametrize("name", CASES)
+def test_restoring_puts_back_what_a_check_cell_changed_and_paints_it(name, ns):
+    """A check cell that moves every control, drags a handle and changes the view inside
+    ``restoring()`` leaves the explorer as the student saw it: the same readout, controls
+    and frame, and the view paints that frame."""
+    ex = explorer_cases.build(name, ns)
+    view = JsView(ex)
+    try:
+        built = ex.seen_state()
+        label = next((c[2] for c in explorer_cases.EXPLORERS if c[0] == name), None)
+        with ex.restoring():
+            for cname, value in [(c, v) for k, want in MATTERS_WHEN.items() if k[0] == name
+                                 for c, v in want.items()]:
+                ex.controls[cname].value = value
+            for control in ex.controls.values():
+                control.value = another_value(control)
+            if label is not None:
+                set_name, i = ex.locate(label)
+                ex.drag(set_name, i, ex.position(set_name, i) + 0.7)
+            ex.ax.set_xlim(-9.0, 9.0)
+            changed = ex.seen_state()
+        assert changed != built, f"{name}: the block changed nothing, so proves nothing"
+        assert ex.seen_state() == built, f"{name}: restoring() left the explorer changed"
+        assert_truthful(view, f"{name} restored")
+        assert view.painted()["crc"] == kernel_frame(ex.figure_view)["crc"]
+    finally:
+        view.close()
+        ex.close()
+        plt.close("all")

@@ -7,8 +7,6 @@ polite live region that says the state, at most once a second and at once after 
 tests/ui/test_explorers_ui.py does the same in a real browser.
 """
 
-import sys
-from pathlib import Path
 
 import matplotlib
 
@@ -17,10 +15,9 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pytest  # noqa: E402
-
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-import explorer_cases  # noqa: E402
 from figure_view_node import NODE, JsView, kernel_frame  # noqa: E402
+
+from splinelab_course import explorer_cases  # noqa: E402
 
 pytestmark = pytest.mark.skipif(NODE is None, reason="node is needed to run figure_view.js")
 STEP = 4.0   # KEY_STEP_PX of figure_view.js
@@ -72,7 +69,7 @@ def test_keyboard_moves_a_handle_or_turns_the_view_as_a_drag_would(name, ns):
             moved = ex.position(set_name, i)
             assert not np.allclose(moved, before), f"{name}: {label} did not move"
             px = ex.pixel_position(set_name, i)
-            if ex._sets[set_name].__class__.__name__ == "_HandleSet" and not ex.follow_handles:
+            if ex._sets[set_name].__class__.__name__ == "HandleSet" and not ex.follow_handles:
                 # a free point follows the step exactly (snapped or clamped ones need not)
                 if abs(px[1] - px_before[1]) < 1e-6:
                     assert px[0] - px_before[0] == pytest.approx(STEP, abs=0.05)

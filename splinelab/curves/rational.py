@@ -8,7 +8,10 @@ NURBS in `splinelab.curves.homogeneous`.
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
+from numpy.typing import ArrayLike
 
 from .. import _bernstein as bern
 from .._validate import as_points
@@ -42,12 +45,13 @@ class RationalBezier(RationalCurve, polynomial=Bezier):
 
     _h: Bezier
 
-    def __init__(self, control_points, weights, *, extrapolate: bool = False):
+    def __init__(self, control_points: Any, weights: Any, *, extrapolate: bool = False) -> None:
         self._points, self._weights, hp = as_homogeneous_points(control_points, weights)
         super().__init__(Bezier(hp, extrapolate=extrapolate))
 
     @classmethod
-    def from_homogeneous(cls, homogeneous, *, extrapolate: bool = False) -> RationalBezier:
+    def from_homogeneous(cls, homogeneous: ArrayLike, *,
+                         extrapolate: bool = False) -> RationalBezier:
         """Build from homogeneous control points (w P, w).
 
         Parameters
@@ -95,17 +99,11 @@ class RationalBezier(RationalCurve, polynomial=Bezier):
     @classmethod
     def _from_homogeneous_curve(cls, homogeneous: Bezier) -> RationalBezier:
         """The rational Bézier curve projecting a valid homogeneous Bézier curve (trusted)."""
-        curve = cls.__new__(cls)
-        RationalCurve.__init__(curve, homogeneous)
-        hp = homogeneous.control_points
-        curve._points, curve._weights = project(hp), hp[:, -1]
-        curve._points.setflags(write=False)
+        curve, points, weights = cls._projection(homogeneous)
+        curve._points, curve._weights = points, weights
         return curve
 
-    def _from_h(self, h: Bezier) -> RationalBezier:
-        return RationalBezier._from_homogeneous_curve(h)
-
-    def split(self, t=0.5):
+    def split(self, t: float = 0.5) -> tuple[Any, ...]:
         """Pieces on [0, t] and [t, 1] (split the homogeneous curve, then project).
 
         Parameters
@@ -131,8 +129,7 @@ class RationalBezier(RationalCurve, polynomial=Bezier):
         >>> left(1.0).round(12).tolist() == quarter(0.5).round(12).tolist()
         True
         """
-        a, b = self._h.split(t)
-        return self._from_h(a), self._from_h(b)
+        return self._split_homogeneous(t)
 
     def elevate(self, times: int = 1) -> RationalBezier:
         """The same curve at degree n + times: `Bezier.elevate` of the homogeneous curve.
@@ -157,15 +154,15 @@ class RationalBezier(RationalCurve, polynomial=Bezier):
         >>> sl.RationalBezier([[0, 0], [1, 1]], [1, 3]).elevate().weights.tolist()
         [1.0, 2.0, 3.0]
         """
-        return self._from_h(self._h.elevate(times))
+        return self._like(self._h.elevate(times))
 
-    def _trim(self, t0, t1) -> RationalBezier:
-        return self._from_h(Bezier._trusted(bern.trim(self._h.control_points, t0, t1),
+    def _trim(self, t0: Any, t1: Any) -> RationalBezier:
+        return self._like(Bezier._trusted(bern.trim(self._h.control_points, t0, t1),
                                             extrapolate=self.extrapolate))
 
-    def _transform(self, matrix, affine) -> RationalBezier:
+    def _transform(self, matrix: Any, affine: bool) -> RationalBezier:
         """Exact for projective maps too: M acts on the homogeneous control points."""
-        return self._from_h(Bezier._trusted(map_homogeneous(self._h.control_points, matrix),
+        return self._like(Bezier._trusted(map_homogeneous(self._h.control_points, matrix),
                                             extrapolate=self.extrapolate))
 
     def reverse(self) -> RationalBezier:
@@ -181,7 +178,7 @@ class RationalBezier(RationalCurve, polynomial=Bezier):
         >>> sl.RationalBezier([[0, 0], [1, 1], [2, 0]], [1, 2, 3]).reverse().weights.tolist()
         [3.0, 2.0, 1.0]
         """
-        return self._from_h(self._h.reverse())
+        return self._like(self._h.reverse())
 
     def to_bezier(self) -> list[RationalBezier]:
         """The curve's rational Bézier pieces, as for every family with a Bézier form:
@@ -198,9 +195,9 @@ class RationalBezier(RationalCurve, polynomial=Bezier):
         >>> [b.weights.tolist() for b in q.to_bezier()]
         [[1.0, 0.5, 1.0]]
         """
-        return [self._from_h(self._h)]
+        return self._projected_bezier()
 
-    def de_casteljau(self, t):
+    def de_casteljau(self, t: float) -> list[Any]:
         """Homogeneous de Casteljau levels at t, each projected to dim coordinates.
 
         Parameters
