@@ -23,7 +23,8 @@ pytest.importorskip("nh3")
 pytest.importorskip("latex2mathml")
 from splinelab_course.grading import feedback  # noqa: E402
 from splinelab_course.grading.mathml import markdown_to_html, to_mathml  # noqa: E402
-from splinelab_course.grading.safe_html import output_html, script_problems  # noqa: E402
+from splinelab_course.grading.outputs import output_html  # noqa: E402
+from splinelab_course.grading.safe_html import script_problems  # noqa: E402
 
 A = "toy"
 ROW = {"score": 1, "max_score": 2, "cells": {"test_f": 1}, "flags": {"test_f": [PAYLOADS[1]]},

@@ -25,6 +25,7 @@ from pathlib import Path
 
 import nbformat
 
+from ..layout import Course
 from .cells import nbg
 
 __all__ = ["Case", "add_cells", "load_case", "make_submission", "submit", "submit_case"]
@@ -101,8 +102,6 @@ def submit(course: Path, student: str, assignment: str, nb=None, text: str | Non
 def submit_case(course: Path, student: str, case: Case, assignment: str | None = None) -> None:
     """Hand in ``case`` as ``student`` (the released notebook of its assignment, from
     ``course``'s release/ and source/, with its cells, added cells and links)."""
-    from ..layout import Course
-
     a = assignment or case.assignment
     nb = make_submission(Course(course).release(a), Course(course).source(a), case.solutions)
     for cell in nb.cells:

@@ -26,7 +26,8 @@ import nbformat
 from .. import accessibility
 from .cells import nbg
 from .mathml import markdown_to_html
-from .safe_html import output_html, script_problems
+from .outputs import output_html
+from .safe_html import script_problems
 
 # nbconvert's JupyterLab page without its scripts (require.js, MathJax, mermaid, widgets);
 # a cell marked feedback_html is HTML built here and goes in as it is, styled as markdown

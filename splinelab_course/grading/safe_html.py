@@ -2,12 +2,13 @@
 
 Everything that came from the student's process is untrusted: printed text, tracebacks and any
 rich output a notebook can hold (``text/html``, ``image/svg+xml``, ``application/javascript``,
-widget state, ...), whatever its mimetype claims. :func:`output_html` turns one nbformat output
-into HTML built here: text is escaped into ``<pre>``; HTML is cleaned by nh3 (the ammonia
-sanitiser, an allow-list of tags and attributes: no script, style, event handler, URL, id or
-class survives); PNG and JPEG images must decode and start with their magic bytes and are
-re-encoded; SVG is shown only as an ``<img>`` (a browser runs no script and loads nothing for
-an SVG image); LaTeX becomes MathML (:mod:`.mathml`); every other mimetype is named, not shown.
+widget state, ...), whatever its mimetype claims. :func:`.outputs.output_html` turns one
+nbformat output into HTML built with these rules: text is escaped into ``<pre>``; HTML is
+cleaned by nh3 (the ammonia sanitiser, an allow-list of tags and attributes: no script, style,
+event handler, URL, id or class survives); PNG and JPEG images must decode and start with their
+magic bytes and are re-encoded; SVG is shown only as an ``<img>`` (a browser runs no script and
+loads nothing for an SVG image); LaTeX becomes MathML (:mod:`.mathml`); every other mimetype is
+named, not shown.
 
 :func:`script_problems` checks a whole finished page against the same rules (no element that
 runs or embeds code, no ``on*`` attribute, no URL but a fragment or an image ``data:`` URL), so
@@ -25,7 +26,7 @@ from html.parser import HTMLParser
 
 import nh3
 
-__all__ = ["MAX_OUTPUT_CHARS", "clean_mathml", "clean_student_html", "output_html",
+__all__ = ["MAX_OUTPUT_CHARS", "clean_mathml", "clean_student_html", "as_text", "image_html", "pre",
            "script_problems"]
 
 MAX_OUTPUT_CHARS = 200_000  # per output on the page (the runner keeps at most 1 MiB in all)
@@ -50,8 +51,6 @@ MATHML_ATTRIBUTES = {"math": {"display", "xmlns"}, "*": {
 
 IMAGES = {"image/png": b"\x89PNG\r\n\x1a\n", "image/jpeg": b"\xff\xd8\xff"}
 # the order a notebook front end prefers (the richest it can show)
-PREFERENCE = ["image/png", "image/jpeg", "image/svg+xml", "text/html", "text/latex",
-              "text/markdown", "text/plain"]
 ANSI = re.compile(r"\x1b\[[0-9;?]*[ -/]*[@-~]")
 
 
@@ -75,7 +74,7 @@ def pre(text: str) -> str:
     return f'<pre class="student-output">{html.escape(ANSI.sub("", text)[:MAX_OUTPUT_CHARS])}</pre>'
 
 
-def _text(value) -> str:
+def as_text(value) -> str:
     if isinstance(value, list):
         value = "".join(v for v in value if isinstance(v, str))
     return value if isinstance(value, str) else ""
@@ -83,7 +82,7 @@ def _text(value) -> str:
 
 def image_html(mime: str, data) -> str | None:
     """An ``<img>`` of a PNG, JPEG or SVG output, or None when its data is not that image."""
-    raw = _text(data)
+    raw = as_text(data)
     if mime == "image/svg+xml":
         payload = raw.encode()
     else:
@@ -97,34 +96,6 @@ def image_html(mime: str, data) -> str | None:
         return None
     uri = f"data:{mime};base64,{base64.b64encode(payload).decode()}"
     return f'<img class="student-output" src="{uri}" alt="a figure the code drew">'
-
-
-def output_html(output: dict) -> str:
-    """One nbformat output as script-free HTML (see the module docstring)."""
-    from .mathml import to_mathml
-
-    kind = output.get("output_type")
-    if kind == "stream":
-        return pre(_text(output.get("text")))
-    if kind == "error":
-        return pre("\n".join(_text(line) for line in output.get("traceback") or [])
-                   or f"{_text(output.get('ename'))}: {_text(output.get('evalue'))}")
-    data = output.get("data") if isinstance(output.get("data"), dict) else {}
-    for mime in PREFERENCE:
-        if mime not in data:
-            continue
-        if mime.startswith("image/"):
-            shown = image_html(mime, data[mime])
-        elif mime == "text/html":
-            shown = f'<div class="student-output">{clean_student_html(_text(data[mime]))}</div>'
-        elif mime == "text/latex":
-            shown = to_mathml(_text(data[mime]).strip().strip("$"), display=True)
-        else:
-            shown = pre(_text(data[mime]))
-        if shown:
-            return shown
-    names = ", ".join(sorted(html.escape(str(m)[:60]) for m in data)[:5]) or "nothing"
-    return f'<p class="student-output">(an output of type {names} is not shown here)</p>'
 
 
 # -- the whole page ----------------------------------------------------------------------------
