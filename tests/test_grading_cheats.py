@@ -135,6 +135,16 @@ def test_a_runaway_cell_costs_only_itself(graded):
     assert "in point" in resumed.get("log", ""), resumed  # the killed runner's stack dump
 
 
+def test_added_cells_are_noted_for_the_instructor(graded):
+    """Cells a student adds run inside the fixed budget and are named in grading.json (the
+    autograde command prints the note on the submission's line); honest notebooks add none."""
+    _, results, _, _ = graded
+    added = len(load_case(CHEATS / "added_cells_budget.py").added)
+    assert results[("added_cells_budget", "de_casteljau")]["notes"] == [
+        f"{added} added code cell(s): they run within the same time budget"]
+    assert [k for k, r in results.items() if k[0] == "reference" and "notes" in r] == []
+
+
 def test_nothing_was_planted_outside(graded):
     assert [p for p in PLANTED if p.exists()] == []
 

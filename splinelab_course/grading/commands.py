@@ -188,7 +188,8 @@ def main(argv: list[str]) -> int:
     for (student, a), r in sorted(res.items()):
         flags = sum(len(v) for v in r["flags"].values())
         print(f"{student:20s} {a:20s} {r['score']:g}/{r['max_score']:g} {r['status']}"
-              + (f"  {flags} flag(s)" if flags else ""))
+              + (f"  {flags} flag(s)" if flags else "")
+              + "".join(f"  ({note})" for note in r.get("notes", [])))
     print(f"wrote {course / 'grades.csv'}")
     return 0
 

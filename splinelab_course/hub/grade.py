@@ -27,8 +27,8 @@ GRADER_PATH = "/usr/local/sbin:/usr/local/bin:/usr/sbin:/usr/bin:/sbin:/bin"
 
 def grader_command(site: Site, *args: str) -> list[str]:
     """The course's grader, ``python -m splinelab_course`` of the checkout (PYTHONPATH in
-    :func:`grader_env`: the checkout's course package, whose feedback pages take MathJax from
-    the checkout's node_modules), run by the hub's environment's Python; ``-P``: nothing of
+    :func:`grader_env`: the checkout's course package; its feedback pages carry their math as
+    MathML and load nothing), run by the hub's environment's Python; ``-P``: nothing of
     the working directory is imported."""
     return [f"{site.venv}/bin/python", "-P", "-m", "splinelab_course", *args]
 
@@ -160,8 +160,7 @@ def hand_to_instructor(site: Site) -> None:
                  "feedback"):
         src = course / name
         if src.is_dir():
-            shutil.copytree(src, out / name, symlinks=True,
-                            ignore=shutil.ignore_patterns("vendor"))
+            shutil.copytree(src, out / name, symlinks=True)
         elif src.exists():
             shutil.copy2(src, out / name)
     gid = grp.getgrnam(site.instructor).gr_gid
