@@ -9,7 +9,10 @@
 * ``MATHJAX_CONFIG``: MathJax 2 writes assistive MathML into every formula (the
   ``AssistiveMML`` extension, on in its menu settings), so a screen reader speaks the math
   instead of the glyphs (criterion 1.1.1 / 1.3.1).
-* ``DECK_JS`` (decks only; a function of the reveal.js module): reveal.js's print view
+* ``DECK_JS`` (decks only; a function of the reveal.js module): reveal.js's single-character
+  shortcuts work only with Alt held (criterion 2.1.4: a shortcut on a printable key must be
+  remappable to a modifier, or off), the navigation keys as before, and ``?letterKeys=true``
+  turns the bare keys back on; reveal.js's print view
   (``deck.html?print-pdf``, every slide laid out one below the other) no longer leaves all
   slides but the first ``hidden`` and ``aria-hidden`` (the attributes of its one-slide view),
   so a screen reader reads every slide there as it is shown (criterion 1.3.1 / 4.1.2).
@@ -52,6 +55,24 @@ MATHJAX_CONFIG = (
 
 DECK_JS = """\
 function (Reveal) {
+  /* WCAG 2.1.4: no shortcut on a bare character key. reveal.js's letter and punctuation keys
+     (B . , / V pause, F fullscreen, O overview, S speaker notes, G jump to slide, N P H J K L
+     move, ? help) act only with Alt held; arrows, Page Up/Down, Space, Home, End and Escape
+     are unchanged. Keys typed into a field pass. ?letterKeys=true in the deck's address (a
+     reveal.js option read from the address) brings the bare keys back. */
+  var typing = function (el) {
+    return el && (el.isContentEditable || /^(input|textarea|select)$/i.test(el.tagName));
+  };
+  var bare = function (e) {
+    return e.key && e.key.length === 1 && e.key !== " " && !e.altKey && !e.ctrlKey && !e.metaKey;
+  };
+  ["keydown", "keypress"].forEach(function (type) {
+    window.addEventListener(type, function (e) {
+      var letterKeys = Reveal.getConfig && Reveal.getConfig().letterKeys === true;
+      if (bare(e) && !typing(e.target) && !letterKeys) e.stopImmediatePropagation();
+    }, true);
+  });
+
   /* the print view shows every slide: none stays hidden from assistive technology (reveal.js
      may call this before or after its initialize: Reveal.on works in both, not the rest) */
   if (!/print-pdf/i.test(window.location.search)) return;

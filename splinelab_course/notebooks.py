@@ -14,7 +14,7 @@ changed, and a test can check that every committed notebook matches its source.
 
 Cell roles that the editions (:mod:`splinelab_course.editions`) act on:
 
-- ``slide_type: "notes"``: speaker notes; in the decks' speaker view (``s``) and in RISE, never
+- ``slide_type: "notes"``: speaker notes; in the decks' speaker view (``Alt+S``) and in RISE, never
   in the student edition.
 - tag ``check``: a code cell of executable checks (``splinelab.lesson.check...``) that a
   student reads as its ✓ result lines. It must be ``slide_type: "skip"`` (decks never show

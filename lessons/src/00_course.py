@@ -173,7 +173,7 @@ check("P1 = (3.000, 1.000)" in demo.readout_text, "the readout shows P1 = (3.000
 # Instructors: `make slides` runs every lesson and writes offline decks to
 # `build/slides/NN_topic.slides.html` (reveal.js, MathJax and their helpers are copied into
 # `build/slides/vendor/`, so the folder works from disk with no network). Interactive figures
-# appear as pictures; press **S** in a deck for the speaker view with these notes. Decks skip
+# appear as pictures; press **Alt+S** in a deck for the speaker view with these notes. Decks skip
 # the check cells. The instructor edition of the exercises, with solutions, is built with
 # `make release` and never goes to students.
 

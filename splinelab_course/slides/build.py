@@ -250,6 +250,12 @@ def build_one(path: Path, out: Path, run: bool, timeout: float) -> tuple[Path, f
     return target, seconds
 
 
+KEYS_HELP = ("In a deck, the arrows, Space, Page Up/Down, Home and End move; reveal.js's one-key "
+             "shortcuts need <kbd>Alt</kbd>: <kbd>Alt</kbd>+<kbd>S</kbd> the speaker notes, "
+             "<kbd>Alt</kbd>+<kbd>F</kbd> full screen, <kbd>Alt</kbd>+<kbd>O</kbd> the overview "
+             "(<code>?letterKeys=true</code> after a deck's address brings the bare keys back).")
+
+
 def write_index(out: Path, decks: list[Path], failed: list[str] = ()) -> None:
     """index.html: a link to every deck; a lesson whose deck failed is listed as failed."""
     rows = {d.name[:-len(".slides.html")]:
@@ -262,7 +268,7 @@ def write_index(out: Path, decks: list[Path], failed: list[str] = ()) -> None:
     (out / "index.html").write_text(
         "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">"
         "<title>splinelab slides</title></head>\n<body><h1>splinelab slides</h1>\n"
-        f"<ul>\n{items}\n</ul>\n<p>Press <kbd>s</kbd> in a deck for the speaker notes.</p>"
+        f"<ul>\n{items}\n</ul>\n<p>{KEYS_HELP}</p>"
         "</body></html>\n", encoding="utf-8")
 
 

@@ -203,6 +203,72 @@ def test_the_deck_audit_sees_the_last_slide_fragments_and_answers(browser, deck)
     assert "#probe-img" in found.get("image-alt", ""), found
 
 
+# every single-character shortcut reveal.js 4 and its notes plugin bind (pause, fullscreen,
+# overview, speaker notes, jump to slide, vim-style moves, help)
+CHARACTER_KEYS = ["b", ".", ",", "/", ";", "v", "f", "o", "s", "g", "a", "n", "p", "h", "j", "k",
+                  "l", "?", "B", "S", "O"]
+DECK_STATE_JS = """() => {
+  const reveal = document.querySelector('.reveal');
+  return {slide: (document.querySelector('.reveal .slide-number') || {textContent: ''})
+            .textContent.replace(/\\s+/g, ""),
+          hash: location.hash, paused: reveal.classList.contains('paused'),
+          overview: reveal.classList.contains('overview'),
+          help: document.querySelector('.reveal .overlay') !== null,
+          jump: document.querySelector('.reveal .jump-to-slide') !== null,
+          fullscreen: document.fullscreenElement !== null};
+}"""
+
+
+def test_deck_character_keys_need_alt_and_the_navigation_keys_still_work(browser, deck):
+    """WCAG 2.1.4: no bare printable key does anything in a deck (every reveal.js one-key
+    shortcut, the speaker notes' S included: no pop-up); with Alt held they work (Alt+B
+    pauses, Alt+O opens the overview); the arrows, Page Up/Down, Space, Home and End move as
+    before; ``?letterKeys=true`` brings the bare keys back."""
+    context = browser.new_context(viewport={"width": 1280, "height": 720})
+    page = context.new_page()
+    state = lambda: page.evaluate(DECK_STATE_JS)  # noqa: E731
+    try:
+        page.goto(deck.as_uri(), wait_until="load", timeout=60_000)
+        page.wait_for_selector(".reveal.ready", timeout=60_000)
+        page.wait_for_function("document.querySelector('.reveal .slide-number')")
+        first = state()
+        assert first["slide"] and first["slide"].startswith("1"), first
+        for key in CHARACTER_KEYS:
+            page.keyboard.press(key)
+            page.wait_for_timeout(50)
+            assert state() == first, f"the bare key {key!r} did something: {state()}"
+        assert len(context.pages) == 1, "a bare key opened a window (the speaker view)"
+
+        for forward, back in [("ArrowRight", "ArrowLeft"), ("PageDown", "PageUp"),
+                              ("Space", "Shift+Space"), ("ArrowDown", "ArrowUp")]:
+            page.keyboard.press(forward)
+            moved = state()
+            assert moved["hash"] != first["hash"], f"{forward} did not move: {moved}"
+            page.keyboard.press(back)
+            assert state()["hash"] == first["hash"], f"{back} did not move back: {state()}"
+        page.keyboard.press("End")
+        last = state()
+        assert last["slide"] != first["slide"], f"End did not move: {last}"
+        page.keyboard.press("Home")
+        assert state()["slide"] == first["slide"], f"Home did not move back: {state()}"
+
+        page.keyboard.press("Alt+b")
+        assert state()["paused"], "Alt+B did not pause"
+        page.keyboard.press("Alt+b")
+        assert not state()["paused"], "Alt+B did not resume"
+        page.keyboard.press("Alt+o")
+        assert state()["overview"], "Alt+O did not open the overview"
+        page.keyboard.press("Escape")
+        assert not state()["overview"], "Escape did not close the overview"
+
+        page.goto(deck.as_uri() + "?letterKeys=true", wait_until="load", timeout=60_000)
+        page.wait_for_selector(".reveal.ready", timeout=60_000)
+        page.keyboard.press("b")
+        assert state()["paused"], "?letterKeys=true did not bring the bare B back"
+    finally:
+        context.close()
+
+
 def test_deck_works_offline_in_the_browser(browser, deck, artifacts):
     context = browser.new_context(viewport={"width": 1280, "height": 720})
     page = context.new_page()
