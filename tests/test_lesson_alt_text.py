@@ -8,16 +8,7 @@ fails.
 
 from __future__ import annotations
 
-import shutil
-import subprocess
-import sys
-from pathlib import Path
-
-import nbformat
-
-from splinelab_course import notebooks
-
-ROOT = Path(__file__).resolve().parents[1]
+import lesson_plugin
 
 PICTURES = """\
 # %% slideshow={"slide_type": "slide"}
@@ -42,13 +33,7 @@ ax.set_title("widget-marker")
 
 
 def test_a_picture_without_alt_text_fails(tmp_path):
-    shutil.copy2(ROOT / "lessons" / "conftest.py", tmp_path / "conftest.py")
-    nbformat.write(notebooks.reads(PICTURES), tmp_path / "97_pictures.ipynb")
-    proc = subprocess.run([sys.executable, "-m", "pytest", "--nbval-lax", "--nbval-current-env",
-                           "-p", "no:randomly", "-q", "-p", "no:cacheprovider", "--rootdir",
-                           str(tmp_path), "97_pictures.ipynb"],
-                          cwd=tmp_path, capture_output=True, text=True, timeout=300)
-    out = proc.stdout + proc.stderr
-    assert proc.returncode == 1, out
+    returncode, out = lesson_plugin.run(tmp_path, "97_pictures.ipynb", PICTURES)
+    assert returncode == 1, out
     assert "1 failed, 2 passed" in out, out
     assert "Cell 1" in out and "without alt text" in out, out
