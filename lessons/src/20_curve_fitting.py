@@ -315,7 +315,9 @@ check(max_error[-3] / max_error[-1] > 8, "from 40 to 80 control points the error
 #
 # A close fit follows the noise. A **P-spline** (Eilers and Marx) charges $\lambda$ for a bent
 # polygon, via second differences $(D_2P)_i = P_i - 2P_{i+1} + P_{i+2}$ ($\lambda = 0$: least
-# squares; $\lambda \to \infty$: a straight polygon):
+# squares; $\lambda \to \infty$: a straight polygon). Below every control point is free
+# (`interpolate_ends=False`); by default `fit.smoothing`, like `fit.least_squares`, fixes the
+# end control points at the end points:
 #
 # $$\lVert Q - N P\rVert^2 + \lambda\,\lVert D_2 P\rVert^2 \text{ minimal}
 # \iff (N^\top N + \lambda D_2^\top D_2)\,P = N^\top Q .$$
@@ -349,7 +351,8 @@ def show_smoothing():
     fig, ax = small_figure(7.0, 2.8)
     ax.plot(*Q_noisy.T, ".", color="C3", ms=4)
     for lam_value in (0.0, 1.0, 1e4):
-        ax.plot(*fit.smoothing(Q_noisy, 30, lam_value)(T).T, lw=1.8, label=f"λ = {lam_value:g}")
+        curve = fit.smoothing(Q_noisy, 30, lam_value, interpolate_ends=False)
+        ax.plot(*curve(T).T, lw=1.8, label=f"λ = {lam_value:g}")
     ax.legend(fontsize=8, ncols=3)
     plt.show()
 
@@ -365,7 +368,7 @@ show_smoothing()
 
 # %% slideshow={"slide_type": "skip"} tags=["check"]
 u_noisy = fit.parameters(Q_noisy)
-smooth = {v: fit.smoothing(Q_noisy, 30, v) for v in (0.0, 1.0, 1e4)}
+smooth = {v: fit.smoothing(Q_noisy, 30, v, interpolate_ends=False) for v in (0.0, 1.0, 1e4)}
 check_close(smooth[0.0].control_points,
             fit.least_squares(Q_noisy, 30, interpolate_ends=False).control_points,
             "λ = 0 is the least-squares fit (all control points free)", atol=1e-9)
@@ -403,25 +406,24 @@ explorer
 
 # %% slideshow={"slide_type": "skip"} tags=["check"]
 e = explorer
-e.controls["method"].value = "interpolate"
-check(e.errors.max() < 1e-12, "interpolate: every orange error segment has length 0")
-e.drag("data", 5, e.values("data")[5] + (0.0, 1.5))
-check_close(e.curve(e.params), e.values("data"), "after a drag the interpolant still passes "
-            "through the moved point", atol=1e-12)
-e.controls["method"].value = "least squares"
-e.controls["n_ctrl"].value = 5
-check(e.curve.n_ctrl == 5, "the slider sets 5 control points")
-check("5 control points" in e.readout_text and e.errors.max() > 0.1
-      and f"largest error = {e.errors.max():.4f}" in e.readout_text,
-      "least squares with 5 control points misses points, and the readout gives the largest "
-      "error")
-e.controls["method"].value = "smoothing"
-e.controls["log_lam"].value = 4.0
-check("λ = 1e+04" in e.readout_text, "the readout shows λ = 1e+04")
-check(np.abs(np.diff(e.curve.control_points, n=2, axis=0)).max() < 0.05,
-      "smoothing with λ = 10⁴: every second difference of the control polygon is below 0.05")
-e.controls["method"].value = "least squares"
-e.controls["n_ctrl"].value = 6
+with e.restoring():
+    e.controls["method"].value = "interpolate"
+    check(e.errors.max() < 1e-12, "interpolate: every orange error segment has length 0")
+    e.drag("data", 5, e.values("data")[5] + (0.0, 1.5))
+    check_close(e.curve(e.params), e.values("data"), "after a drag the interpolant still passes "
+                "through the moved point", atol=1e-12)
+    e.controls["method"].value = "least squares"
+    e.controls["n_ctrl"].value = 5
+    check(e.curve.n_ctrl == 5, "the slider sets 5 control points")
+    check("5 control points" in e.readout_text and e.errors.max() > 0.1
+          and f"largest error = {e.errors.max():.4f}" in e.readout_text,
+          "least squares with 5 control points misses points, and the readout gives the largest "
+          "error")
+    e.controls["method"].value = "smoothing"
+    e.controls["log_lam"].value = 4.0
+    check("λ = 1e+04" in e.readout_text, "the readout shows λ = 1e+04")
+    check(np.abs(np.diff(e.curve.control_points, n=2, axis=0)).max() < 0.05,
+          "smoothing with λ = 10⁴: every second difference of the control polygon is below 0.05")
 
 # %% [markdown] slideshow={"slide_type": "slide"}
 # ## The same curves as scipy
@@ -492,7 +494,7 @@ check(np.linalg.matrix_rank(N_twice) == 5
       and np.linalg.matrix_rank(np.column_stack([N_twice, Q_twice])) == 5,
       "answer 2: a repeated parameter makes N singular (rank 5 of 6), and with the same point "
       "twice the system is consistent")
-flat = fit.smoothing(Q_noisy, 30, 1e10)
+flat = fit.smoothing(Q_noisy, 30, 1e10, interpolate_ends=False)
 check(np.abs(np.diff(flat.control_points, n=2, axis=0)).max() < 1e-4,
       "answer 4: at λ = 10¹⁰ the control points are (numerically) equally spaced on a line");
 

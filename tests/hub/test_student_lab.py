@@ -3,24 +3,23 @@ instructor, and what one running lesson costs in memory (for the sizing in docs/
 
 The lesson runs in the browser (Run All); the memory is the resident set (RSS, and PSS, which
 shares libraries fairly between processes) of the student's single-user server and kernel,
-read from /proc after the run. The per-user limit of deploy/z2jh-values.yaml must hold it.
+read from /proc after the run. The per-user limit of deploy/kubernetes/z2jh-values.yaml must
+hold it.
 """
 
 from __future__ import annotations
 
 import json
 import re
-import sys
 import time
 from pathlib import Path
 
 import hub_ui
-import slhub
 import yaml
 from conftest import REPO
 
-sys.path.insert(0, str(REPO / "tests" / "ui"))
-from ui_helpers import ERROR_SELECTOR, saved_errors, wait_until_done  # noqa: E402
+from splinelab_course.browser import ERROR_SELECTOR, saved_errors, wait_until_done  # noqa: E402
+from splinelab_course.hub import site as slhub
 
 LESSON = "03_hermite.ipynb"
 
@@ -122,7 +121,7 @@ def test_lesson_explorers_and_memory_per_user(hub, sessions, artifacts):
         (artifacts / "memory.json").write_text(json.dumps(record, indent=1))
         print("\nper-user memory:", record)
 
-        values = yaml.safe_load((REPO / "deploy" / "z2jh-values.yaml").read_text())
+        values = yaml.safe_load((REPO / "deploy" / "kubernetes" / "z2jh-values.yaml").read_text())
         limit = values["singleuser"]["memory"]["limit"]
         m = re.fullmatch(r"(\d+)([MG])", limit)
         # KubeSpawner reads 512M as 512 MiB and 1G as 1 GiB (binary units)
@@ -140,7 +139,8 @@ def test_kernel_cannot_exceed_the_memory_limit(hub, sessions):
     may allocate within it, allocating beyond it kills that kernel (the OOM killer), and the
     server lives on."""
     import kernel_client
-    import limits
+
+    from splinelab_course.hub import limits
 
     site = hub.site
     student = site.students[1]
