@@ -59,12 +59,14 @@ GHOST = GREY
 HIGHLIGHT = BLACK
 
 
-def series_style(i: int, *, markers: bool = True, markevery: float = 0.1) -> dict[str, object]:
+def series_style(i: int, *, markers: bool = True,
+                 markevery: float | None = 0.1) -> dict[str, object]:
     """matplotlib line properties of series ``i``: colour, dash and (by default) a marker.
 
     Any two of the first 30 series differ in colour or dash (lcm(5, 6) = 30), and in the
     triple (colour, dash, marker) up to lcm(5, 6, 7) = 210. ``markevery`` (a fraction of the
-    axes diagonal) spaces the markers along a sampled line.
+    axes diagonal) spaces the markers along a sampled line; ``None`` puts one on every point
+    (a polygon's vertices).
     """
     if isinstance(i, bool) or not isinstance(i, int) or i < 0:
         raise TypeError(f"i must be a non-negative int, got {i!r}")

@@ -212,3 +212,41 @@ def test_explorers_draw_with_the_palette():
         assert handles == {palette.CONTROL_POINTS, palette.TANGENT}
     finally:
         e.close()
+
+
+# explorers: the series an explorer tells apart by colour, in its first picture as the kernel
+# renders it (no browser): basis functions N_j, the de Casteljau levels, the two joined curves
+EXPLORER_SERIES = {
+    "KnotVectorEditor": lambda e: [ln for ln in e.basis_lines if ln.get_visible()],
+    "BezierExplorer": lambda e: e.level_lines,
+    "JunctionExplorer": lambda e: e.view.lines,
+    "CoefficientExplorer": lambda e: e.view.lines,
+}
+
+
+@functools.cache
+def explorer_painted(name):
+    from splinelab_course import explorer_cases
+
+    e = explorer_cases.build(name)
+    try:
+        artists = EXPLORER_SERIES[name](e)
+        return artists, [dominant(p) for p in series_pixels(e.fig, artists)]
+    finally:
+        e.close()
+
+
+@pytest.mark.parametrize("cvd", (None, *CVD))
+@pytest.mark.parametrize("name", list(EXPLORER_SERIES))
+def test_explorer_series_stay_distinguishable_under_colour_vision_deficiency(name, cvd):
+    """Each series differs from every other in dash or marker as well as colour, and series of
+    different colours stay ΔE' >= 10 apart under each simulated deficiency."""
+    artists, colours = explorer_painted(name)
+    assert len(artists) >= 2, name
+    for a, b in itertools.combinations(artists, 2):
+        assert (dashes(a), a.get_marker()) != (dashes(b), b.get_marker()), \
+            f"{name}: two series differ in colour alone"
+    distinct = {tuple(np.round(c, 2)): c for c in colours}
+    if len(distinct) > 1:
+        gap, pair = closest_pair(list(distinct.values()), cvd)
+        assert gap >= MIN_DELTA_E, (name, cvd, gap, pair)

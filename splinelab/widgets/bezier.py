@@ -64,8 +64,10 @@ class BezierExplorer(Explorer):
                                         color=pal.REDDISH_PURPLE,
                                         zorder=2)
         (self.curve_line,) = ax.plot([], [], lw=2.5, color=pal.CURVE, zorder=3)
-        self.level_lines = [ax.plot([], [], marker="o", ms=4, lw=1, color=f"C{(j + 1) % 10}",
-                                    zorder=4)[0] for j in range(1, n)]
+        # construction level j: series j's colour, dash and marker, a marker on every point
+        self.level_lines = [ax.plot([], [], lw=1, zorder=4,
+                                    **pal.series_style(j, markevery=None))[0]
+                            for j in range(1, n)]
         (self.left_line,) = ax.plot([], [], lw=2, marker="s", ms=5, color=pal.VERMILLION,
                                     zorder=4)
         (self.right_line,) = ax.plot([], [], lw=2, marker="s", ms=5, color=pal.BLUISH_GREEN,

@@ -47,7 +47,9 @@ class KnotVectorEditor(Explorer):
         self.domain_band = self.ax.axvspan(kv[0], kv[-1], color="0.92", zorder=0)
         (self.sum_line,) = self.ax.plot([], [], ls=":", color="k", lw=1.2, zorder=2,
                                         label="sum")
-        self.basis_lines = [self.ax.plot([], [], lw=2, zorder=3)[0] for _ in range(kv.size - 1)]
+        # basis function j: series j's colour, dash and marker (colour is never the only cue)
+        self.basis_lines = [self.ax.plot([], [], lw=2, zorder=3, **pal.series_style(j))[0]
+                            for j in range(kv.size - 1)]
         self.ax.axhline(0.0, color="0.5", lw=0.8, zorder=1)
         self.add_points("knots", np.column_stack([kv, np.zeros_like(kv)]),
                         [f"u{i}" for i in range(kv.size)], label_text=False,

@@ -66,7 +66,9 @@ class _JoinArtists:
     def __init__(self, ax, n_samples, colors=(pal.CURVE, pal.VERMILLION)):
         self.t = np.linspace(0.0, 1.0, int(n_samples))
         self.t_comb = np.linspace(0.0, 1.0, 60)
-        self.lines = [ax.plot([], [], lw=2.5, color=c, zorder=3)[0] for c in colors]
+        # curve i in its own colour and its own dash (solid a, dashed b)
+        self.lines = [ax.plot([], [], lw=2.5, color=c, ls=pal.LINESTYLES[i], zorder=3)[0]
+                      for i, c in enumerate(colors)]
         self.teeth = [ax.plot([], [], lw=0.7, color=c, alpha=0.7, zorder=2)[0] for c in colors]
         self.envelopes = [ax.plot([], [], lw=1.0, color=c, ls=":", zorder=2)[0] for c in colors]
         (self.joint,) = ax.plot([], [], "s", ms=7, mfc="none", mec="k", zorder=6)
