@@ -215,12 +215,14 @@ def test_explorers_draw_with_the_palette():
 
 
 # explorers: the series an explorer tells apart by colour, in its first picture as the kernel
-# renders it (no browser): basis functions N_j, the de Casteljau levels, the two joined curves
+# renders it (no browser): basis functions N_j, the de Casteljau levels, the two joined curves,
+# a NURBS against its control polygon and its all-weights-1 ghost
 EXPLORER_SERIES = {
     "KnotVectorEditor": lambda e: [ln for ln in e.basis_lines if ln.get_visible()],
     "BezierExplorer": lambda e: e.level_lines,
     "JunctionExplorer": lambda e: e.view.lines,
     "CoefficientExplorer": lambda e: e.view.lines,
+    "WeightsExplorer": lambda e: [e.polygon_line, e.ghost_line, e.curve_line],
 }
 
 

@@ -179,7 +179,8 @@ class LocalControlExplorer(Explorer):
         super().__init__(figsize=figsize, title=title, n_samples=n_samples)
         (self.polygon_line,) = self.ax.plot([], [], ls="--", lw=1, color=pal.CONTROL_POINTS,
                                             zorder=2)
-        (self.ghost_line,) = self.ax.plot([], [], lw=1.5, color=pal.GHOST, zorder=2)
+        # the curve before the change: grey and dotted (the polygon is dashed, the curve solid)
+        (self.ghost_line,) = self.ax.plot([], [], lw=1.5, ls=":", color=pal.GHOST, zorder=2)
         (self.curve_line,) = self.ax.plot([], [], lw=2, color=pal.CURVE,
                                           zorder=3)
         (self.changed_line,) = self.ax.plot([], [], lw=4, color=pal.REDDISH_PURPLE, alpha=0.8,

@@ -41,7 +41,8 @@ class WeightsExplorer(Explorer):
         self.samples_t = np.linspace(*curve.domain, self.n_samples)
         (self.polygon_line,) = self.ax.plot([], [], ls="--", lw=1, color=pal.CONTROL_POINTS,
                                             zorder=2)
-        (self.ghost_line,) = self.ax.plot([], [], lw=1.5, color=pal.GHOST, zorder=2,
+        # the comparison curve: grey and dotted (the polygon is dashed, the NURBS solid)
+        (self.ghost_line,) = self.ax.plot([], [], lw=1.5, ls=":", color=pal.GHOST, zorder=2,
                                           label="all weights 1")
         (self.curve_line,) = self.ax.plot([], [], lw=2.5, color=pal.CURVE, zorder=3, label="NURBS")
         self.add_points("points", curve.control_points)
