@@ -66,8 +66,11 @@ class AnalyticExplorer(Explorer):
         (self.direct_dots,) = self.ax.plot([], [], "o", ms=3, color=pal.CURVE, zorder=4)
         (self.incremental_rings,) = self.ax.plot([], [], "o", ms=9, mfc="none", mew=1.2,
                                                  color=pal.VERMILLION, zorder=4)
-        (self.tangent_line,) = self.ax.plot([], [], lw=2.5, color=pal.TANGENT, zorder=5)
-        (self.marker,) = self.ax.plot([], [], "o", ms=7, color="k", zorder=6)
+        # the tangent dash-dot (palette series 2, bluish green), the point at t a black diamond:
+        # neither is told from the curve and its dots by colour alone (WCAG 1.4.1)
+        (self.tangent_line,) = self.ax.plot([], [], lw=2.5, zorder=5,
+                                            **pal.series_style(2, markers=False))
+        (self.marker,) = self.ax.plot([], [], "D", ms=7, color=pal.HIGHLIGHT, zorder=6)
         self.add_points("center", [center], ["C"], color=pal.CONTROL_POINTS)
         lo, hi = DEFAULT_RANGE[kind]
         self.add_dropdown("kind", "curve", KINDS, kind, callback=self._on_kind)

@@ -63,14 +63,18 @@ def junction_lines(j, names=("a", "b")) -> list[str]:
 class _JoinArtists:
     """Two curves, their curvature combs and the joint marker on one axes."""
 
-    def __init__(self, ax, n_samples, colors=(pal.CURVE, pal.VERMILLION)):
+    def __init__(self, ax, n_samples):
         self.t = np.linspace(0.0, 1.0, int(n_samples))
         self.t_comb = np.linspace(0.0, 1.0, 60)
-        # curve i in its own colour and its own dash (solid a, dashed b)
-        self.lines = [ax.plot([], [], lw=2.5, color=c, ls=pal.LINESTYLES[i], zorder=3)[0]
-                      for i, c in enumerate(colors)]
-        self.teeth = [ax.plot([], [], lw=0.7, color=c, alpha=0.7, zorder=2)[0] for c in colors]
-        self.envelopes = [ax.plot([], [], lw=1.0, color=c, ls=":", zorder=2)[0] for c in colors]
+        # curve i is palette series i (a: blue, solid; b: vermillion, dashed); the teeth of a's
+        # comb are solid and b's dotted (dashed teeth would read as the dashed control
+        # polygons), each comb's envelope is dotted with its curve's marker (WCAG 1.4.1)
+        self.lines = [ax.plot([], [], lw=2.5, zorder=3, **pal.series_style(i, markers=False))[0]
+                      for i in range(2)]
+        self.teeth = [ax.plot([], [], lw=0.7, alpha=0.7, zorder=2, color=pal.SERIES[i],
+                              ls=("-", ":")[i])[0] for i in range(2)]
+        self.envelopes = [ax.plot([], [], lw=1.0, zorder=2, **{**pal.series_style(i), "ls": ":"})[0]
+                          for i in range(2)]
         (self.joint,) = ax.plot([], [], "s", ms=7, mfc="none", mec="k", zorder=6)
         self.comb_scale = 0.0
 
@@ -216,7 +220,9 @@ class CoefficientExplorer(Explorer):
             if c.ndim != 2 or c.shape[1] != 2 or c.shape[0] < 1:
                 raise ValueError(f"{name} must have shape (degree + 1, 2), got {c.shape}")
         self.view = _JoinArtists(self.ax, self.n_samples)
-        (self.tangents,) = self.ax.plot([], [], color="k", lw=1.2, zorder=4)
+        # the tangents at the joint: black, dash-dot-dot (palette series 4), unlike the combs
+        (self.tangents,) = self.ax.plot([], [], lw=1.2, zorder=4,
+                                        **pal.series_style(4, markers=False))
         self.add_points("ends", self._ends(), ["n(1)", "r(0)"], color="k", marker="s")
         # the two ends coincide whenever the joint is C0: n(1) above left, r(0) below right
         n_text, r_text = self.handle_set("ends").texts
@@ -344,7 +350,9 @@ class MotionPlayer(JunctionExplorer):
             self.controls[name].layout.display = "none"
         (self.frame_dots,) = self.ax.plot([], [], "o", ms=3, color="0.3", zorder=4)
         (self.camera,) = self.ax.plot([], [], "o", ms=11, color=pal.BLUISH_GREEN, zorder=8)
-        (self.heading,) = self.ax.plot([], [], color=pal.BLUISH_GREEN, lw=2.5, zorder=8)
+        # the heading: bluish green and dash-dot (palette series 2), unlike the two curves
+        (self.heading,) = self.ax.plot([], [], lw=2.5, zorder=8,
+                                       **pal.series_style(2, markers=False))
         self.plots = {}
         for ax, what in ((self.speed_ax, "speed |r'|"), (self.accel_ax, "acceleration |r''|")):
             (line,) = ax.plot([], [], color=pal.CURVE, lw=1.8)

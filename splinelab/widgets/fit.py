@@ -48,7 +48,9 @@ class FitExplorer(Explorer):
         self.degree = int(degree)
         (self.polygon_line,) = self.ax.plot([], [], "s--", ms=4, lw=1, color=pal.BLUISH_GREEN,
                                             zorder=2)
-        (self.residual_line,) = self.ax.plot([], [], lw=1.2, color=pal.REDDISH_PURPLE, zorder=3)
+        # residuals dotted reddish purple (palette series 3), unlike the solid curve
+        (self.residual_line,) = self.ax.plot([], [], lw=1.2, zorder=3,
+                                             **pal.series_style(3, markers=False))
         (self.curve_line,) = self.ax.plot([], [], lw=2.2, color=pal.CURVE, zorder=4)
         self.add_points("data", pts, [f"Q{i}" for i in range(len(pts))], label_text=False,
                         ms=7)

@@ -42,7 +42,8 @@ class PowerBasisExplorer(Explorer):
         self.samples_t = np.linspace(0.0, 1.0, self.n_samples)
         self._m = np.asarray(basis.BEZIER, dtype=float)
         self._m_inv = np.linalg.inv(self._m)
-        (self.ghost_line,) = self.ax.plot([], [], lw=1.5, color=pal.GHOST, zorder=2)
+        # the curve before the change dotted, like every explorer's grey comparison curve
+        (self.ghost_line,) = self.ax.plot([], [], lw=1.5, ls=":", color=pal.GHOST, zorder=2)
         (self.curve_line,) = self.ax.plot([], [], lw=2.5, color=pal.CURVE, zorder=3)
         (self.polygon_line,) = self.ax.plot([], [], lw=1, ls="--", color=pal.CONTROL_POINTS,
                                             zorder=2)
