@@ -1,7 +1,8 @@
 """WCAG 2.1 success criterion 1.4.1 (use of colour) in every explorer's first picture.
 
-Rule: in each axes of an explorer's figure as the kernel first draws it (matplotlib artists,
-no browser), any two series a reader must tell apart differ in something besides colour.
+Rule: in each axes of an explorer's figure as the kernel draws it (matplotlib artists, no
+browser), any two series a reader must tell apart differ in something besides colour; checked
+in the first picture, with each checkbox and dropdown choice, and after a drag.
 
 *Series* are the visible, non-empty lines and marker sets (``Line2D``) and line collections
 (wireframes, nets) drawn in data coordinates. Not series: rules and cursors drawn across the
@@ -118,7 +119,8 @@ def tells_apart_without_colour(s: Series, t: Series) -> bool:
 
 
 def colour_only_pairs(explorer) -> list[str]:
-    FigureCanvasAgg(explorer.fig).draw()  # the first picture (3-D axes project their lines)
+    if any(ax.name == "3d" for ax in explorer.fig.axes):
+        FigureCanvasAgg(explorer.fig).draw()  # 3-D axes project their lines when drawn
     bad = []
     for k, ax in enumerate(explorer.fig.axes):
         for s, t in itertools.combinations(series_of(ax), 2):
@@ -132,11 +134,36 @@ def colour_only_pairs(explorer) -> list[str]:
     return bad
 
 
-@pytest.mark.parametrize("name", [case[0] for case in explorer_cases.EXPLORERS])
+def options(control) -> list:
+    """The other values of a checkbox or a dropdown (sliders only move what is drawn)."""
+    if isinstance(control.value, bool):
+        return [not control.value]
+    values = [o[1] if isinstance(o, tuple) else o for o in getattr(control, "options", ())]
+    return [v for v in values if v != control.value]
+
+
+LABELS = {n: label for n, _, label, _ in explorer_cases.EXPLORERS}
+
+
+@pytest.mark.parametrize("name", list(LABELS))
 def test_every_explorer_tells_its_series_apart_without_colour(name, ns):
+    """The rule, in the first picture; then with each checkbox flipped and each dropdown
+    choice taken, one at a time (what they bring up: end tangents, hulls, combs, split
+    halves ...); then after a drag of the case's handle (a ghost of the curve before, the
+    changed segment)."""
     e = explorer_cases.build(name, ns)
     try:
-        bad = colour_only_pairs(e)
+        bad = [f"first picture: {b}" for b in colour_only_pairs(e)]
+        for cname, control in e.controls.items():
+            start = control.value
+            for value in options(control):
+                control.value = value
+                bad += [f"{cname}={value!r}: {b}" for b in colour_only_pairs(e)]
+            control.value = start
+        if LABELS[name] is not None:
+            set_name, i = e.locate(LABELS[name])
+            e.drag(set_name, i, e.position(set_name, i) + 0.3)
+            bad += [f"after a drag of {LABELS[name]}: {b}" for b in colour_only_pairs(e)]
     finally:
         e.close()
     assert not bad, f"{name}: series that differ in colour alone:\n  " + "\n  ".join(bad)

@@ -213,7 +213,8 @@ class Explorer(FrameTransport):
             raise ValueError(f"scale must be positive, got {scale}")
         labels = self._labels(labels, "R", len(values))
         color = style.pop("color", pal.TANGENT)
-        (stems,) = self.ax.plot([], [], color=color, lw=1.5, zorder=4)
+        # stems dash-dot: told apart from a solid curve of another colour without the colour
+        (stems,) = self.ax.plot([], [], color=color, lw=1.5, ls="-.", zorder=4)
         style = {"marker": "D", "ms": 7, "ls": "none", "color": color, "zorder": 6, **style}
         base = self._sets[anchor].values[idx]
         pos = base + scale * values

@@ -40,8 +40,6 @@ class HermiteExplorer(Explorer):
         self.add_points("points", [p0, p1], ["P0", "P1"])
         self.add_tangents("tangents", "points", [0, 1], [v0, v1], ["R0", "R1"],
                           scale=handle_scale)
-        # the tangent stems dash-dot (palette series 2, bluish green), unlike the curve
-        self.handle_set("tangents").stems.set(**pal.series_style(2, markers=False))
         self.add_slider("t", "t", 0.0, 1.0, 0.5, 0.01)
         for j in (0, 1):
             length, angle = self.tangent_polar("tangents", j)
