@@ -173,3 +173,64 @@ def test_a_hostile_students_page_runs_loads_and_fakes_nothing(page_path, browser
     assert got == {"pwned": "undefined", "frames": 0, "totals": 1, "hidden": False,
                    "fixed": 0, "shown": True}, got
     assert requests == [] and dialogs == [], (requests, dialogs)
+
+
+# Inside a feedback page: its formulas as laid out, and the grader's message of the failed check
+LAYOUT_JS = """() => {
+    const maths = [...document.querySelectorAll('math')];
+    const scripts = [...document.querySelectorAll('msup, msub, msubsup')].map(e => {
+        const [base, s] = [e.children[0], e.children[1]].map(c => c.getBoundingClientRect());
+        return Math.abs(s.bottom - base.bottom) > 2;
+    });
+    const failed = [...document.querySelectorAll('.feedback.failed')];
+    return {n: maths.length,
+            empty: maths.filter(m => m.getBoundingClientRect().width < 4).length,
+            scripts: scripts.length, raised: scripts.filter(x => x).length,
+            raw_tex: document.body.innerText.includes('$P_i^0'),
+            total: (document.querySelector('#total') || {}).textContent,
+            messages: failed.filter(f => f.getBoundingClientRect().height > 0)
+                            .map(f => f.innerText)};
+}"""
+
+
+def in_untrusted_viewer(page, lab, path: Path) -> dict:
+    """``path`` (under the lab's root) opened as a student opens it, /lab/tree/<path>, in
+    JupyterLab's HTML viewer, never trusted; LAYOUT_JS measured inside the viewer's iframe,
+    with the iframe's sandbox (JupyterLab's "trusted" is allow-scripts in it)."""
+    rel = path.relative_to(lab.root_dir).as_posix()
+    page.goto(lab.url(rel), wait_until="domcontentloaded")
+    iframe = page.wait_for_selector(".jp-HTMLViewer iframe")
+    frame = iframe.content_frame()
+    frame.wait_for_selector("#total")
+    got = frame.evaluate(LAYOUT_JS)
+    got["sandbox"] = iframe.get_attribute("sandbox").split()
+    return got
+
+
+def test_feedback_math_and_messages_render_in_jupyterlab_untrusted(page_path, lab, page,
+                                                                    monkeypatch):
+    """The page a student opens in their lab, not trusted (no "Trust HTML"): in the HTML
+    viewer's sandboxed iframe (no allow-scripts) every formula is a MathML box with its
+    sub/superscripts off the base's baseline, and the grader's message of the failed check is
+    shown. Control: the same page written with its math left as TeX fails the same check."""
+    from splinelab_course.grading import feedback, mathml
+
+    course, path = page_path
+    shown = lab.root_dir / "feedback" / "alice" / path.name
+    shown.parent.mkdir(parents=True, exist_ok=True)
+    shown.write_text(path.read_text())
+    monkeypatch.setattr(mathml, "to_mathml", lambda tex, display=False: None)
+    row = json.loads((course / "autograded" / "alice" / A / "grading.json").read_text())
+    tex = lab.root_dir / "feedback" / "alice" / "tex_math.html"
+    tex.write_text(feedback.page_html(feedback.exporter(), course, "alice", A, row))
+
+    got = in_untrusted_viewer(page, lab, shown)
+    assert "allow-scripts" not in got["sandbox"], got
+    assert got["n"] > 5 and got["empty"] == 0 and not got["raw_tex"], got
+    assert got["scripts"] > 3 and got["raised"] == got["scripts"], got
+    assert got["total"] == "5 / 7", got
+    assert len(got["messages"]) == 1 and "your split(" in got["messages"][0], got
+
+    control = in_untrusted_viewer(page, lab, tex)
+    assert control["total"] == "5 / 7" and control["messages"] == got["messages"], control
+    assert control["n"] == 0 and control["raw_tex"], "the control page must show raw TeX"
