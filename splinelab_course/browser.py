@@ -26,6 +26,8 @@ import urllib.error
 import urllib.request
 from pathlib import Path
 
+from .lab_server import CONNECTION_CLASS
+
 ROOT = Path(__file__).resolve().parents[1]   # the checkout whose lessons are driven
 # the lessons under test; SPLINELAB_UI_LESSONS=DIR points the tests at another folder
 LESSONS = Path(os.environ.get("SPLINELAB_UI_LESSONS", ROOT / "lessons"))
@@ -99,7 +101,9 @@ class JupyterLab:
         self._log = open(self.log_path, "w")  # noqa: SIM115 - closed in stop()
         cmd = [sys.executable, "-m", "jupyterlab", "--allow-root", "--no-browser",
                "--ip=127.0.0.1", f"--port={self.port}", "--ServerApp.port_retries=0",
-               f"--IdentityProvider.token={token}", f"--ServerApp.root_dir={self.root_dir}"]
+               f"--IdentityProvider.token={token}", f"--ServerApp.root_dir={self.root_dir}",
+               # the course's kernel websocket, as etc/jupyter_server_common.py sets it
+               f"--ServerApp.kernel_websocket_connection_class={CONNECTION_CLASS}"]
         self.proc = subprocess.Popen(cmd, stdout=self._log, stderr=subprocess.STDOUT, env=env,
                                      cwd=str(self.root_dir), start_new_session=True)
         try:

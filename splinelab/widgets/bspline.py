@@ -126,9 +126,14 @@ class KnotVectorEditor(Explorer):
         p = self.degree
         t = self.samples_t
         self.basis_values = padded_basis(kv, p, t)
+        # each N_{j,p} drawn over its support [u_j, u_{j+p+1}] only: outside it is 0 on the
+        # axis line, and eight dashed copies of that zero cost the browser most of a frame
+        n = self.basis_values.shape[1]
+        outside = (t[:, None] < kv[None, :n]) | (t[:, None] > kv[None, p + 1:p + 1 + n])
+        drawn = np.where(outside, np.nan, self.basis_values)
         for j, line in enumerate(self.basis_lines):
-            if j < self.basis_values.shape[1]:
-                line.set_data(t, self.basis_values[:, j])
+            if j < n:
+                line.set_data(t, drawn[:, j])
                 line.set_visible(True)
             else:
                 line.set_data([], [])
