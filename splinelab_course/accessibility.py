@@ -66,12 +66,27 @@ function (Reveal) {
   var bare = function (e) {
     return e.key && e.key.length === 1 && e.key !== " " && !e.altKey && !e.ctrlKey && !e.metaKey;
   };
+  var letterKeys = function () {
+    return Reveal.getConfig && Reveal.getConfig().letterKeys === true;
+  };
   ["keydown", "keypress"].forEach(function (type) {
     window.addEventListener(type, function (e) {
-      var letterKeys = Reveal.getConfig && Reveal.getConfig().letterKeys === true;
-      if (bare(e) && !typing(e.target) && !letterKeys) e.stopImmediatePropagation();
+      if (bare(e) && !typing(e.target) && !letterKeys()) e.stopImmediatePropagation();
     }, true);
   });
+  /* the speaker view forwards every key it gets to the deck as a bare key code
+     (postMessage triggerKey, no modifiers, no DOM event): there the character keys (digits,
+     letters, punctuation) do nothing either, the navigation keys still move */
+  var character = function (code) {
+    return (code >= 48 && code <= 90) || (code >= 186 && code <= 222);
+  };
+  Reveal.registerPlugin({id: "splinelab-keys", init: function (deck) {
+    var triggerKey = deck.triggerKey;
+    deck.triggerKey = function (code) {
+      if (character(code) && !letterKeys()) return;
+      return triggerKey.apply(this, arguments);
+    };
+  }});
 
   /* the print view shows every slide: none stays hidden from assistive technology (reveal.js
      may call this before or after its initialize: Reveal.on works in both, not the rest) */

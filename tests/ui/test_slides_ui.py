@@ -269,6 +269,37 @@ def test_deck_character_keys_need_alt_and_the_navigation_keys_still_work(browser
         context.close()
 
 
+def test_the_speaker_view_passes_on_no_character_key(browser, deck):
+    """WCAG 2.1.4 in reveal.js's speaker view too (the presenter's window, Alt+S, forwards
+    every key to the deck as a bare key code): a bare B, O, F or . pressed there leaves the
+    deck as it was; the right and left arrows pressed there still move it (the control)."""
+    context = browser.new_context(viewport={"width": 1280, "height": 720})
+    page = context.new_page()
+    state = lambda: page.evaluate(DECK_STATE_JS)  # noqa: E731
+    try:
+        page.goto(deck.as_uri(), wait_until="load", timeout=60_000)
+        page.wait_for_selector(".reveal.ready", timeout=60_000)
+        page.wait_for_function("document.querySelector('.reveal .slide-number')")
+        with context.expect_page(timeout=30_000) as popup:
+            page.keyboard.press("Alt+s")
+        notes = popup.value
+        # (its slide is a copy of the deck in an iframe; file:// frames are opaque origins)
+        notes.frame_locator("#current-slide iframe").locator(".reveal.ready").wait_for(
+            timeout=60_000)
+        notes.wait_for_timeout(500)
+        first = state()
+        for key in ["b", "o", "f", "."]:
+            notes.keyboard.press(key)
+            page.wait_for_timeout(400)
+            assert state() == first, f"{key!r} in the speaker view did something: {state()}"
+        notes.keyboard.press("ArrowRight")
+        page.wait_for_function(f"location.hash !== {first['hash']!r}", timeout=10_000)
+        notes.keyboard.press("ArrowLeft")
+        page.wait_for_function(f"location.hash === {first['hash']!r}", timeout=10_000)
+    finally:
+        context.close()
+
+
 def test_deck_works_offline_in_the_browser(browser, deck, artifacts):
     context = browser.new_context(viewport={"width": 1280, "height": 720})
     page = context.new_page()
