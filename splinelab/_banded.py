@@ -35,6 +35,8 @@ __all__ = ["solve_band", "solve_staircase", "solve_tridiagonal", "solve_cyclic",
 DENSE = 64             # at most this many unknowns left in the reduction: solve densely
 DENSE_SYSTEM = 128     # a whole system this small is solved densely (measured faster)
 BACKWARD_TOL = 1e-12   # max |b - A x| <= BACKWARD_TOL (|A| |x| + |b|) (inf-norms), or pivot
+REFINE_TOL = 1e-14     # max |b - A x| > REFINE_TOL |b|_inf: refine x once (A dx = b - A x)
+WORK_KEEP = 1 << 21     # floats (16 MiB): the largest workspace kept between solves
 
 
 class SingularMatrixError(ValueError):
@@ -84,21 +86,70 @@ def solve_staircase(values: np.ndarray, first: np.ndarray, rhs: np.ndarray) -> n
     if n <= DENSE_SYSTEM:
         return _solve_dense(values, first, rhs)
     shift = first - np.arange(n)                   # column of values[0, i] minus i
-    lower = int(max(0, -shift.min()))
-    upper = int(max(0, shift.max() + values.shape[0] - 1))
+    lower, upper = _bandwidth(values, shift)
     s = max(lower, upper, 1)
-    w = _block_rows(values, first, rhs, s)
+    m = -(-n // s)
+    width = 3 * s + k
+    size = s * width * m                           # the block rows w, left intact
+    work = _workspace(size + _reduce_size(m, s, k))
+    w = _block_rows(values, shift, rhs, s, work[:size], work[size:size + 3 * n])
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
-        _reduce(w, s, k)                           # x[I·s + r] is left in w[r, 3s:, I]
-    x = np.empty((n, k))
-    # x[I·s + r] = w[r, 3s:, I]
-    full = n // s
-    x[:full * s].reshape(full, s, k)[...] = w[:, 3 * s:, :full].transpose(2, 0, 1)
-    if full * s < n:
-        x[full * s:] = w[:n - full * s, 3 * s:, full]
-    if not _backward_ok(values, first, rhs, x.T):
+        xb, rest = _reduce(w, s, work[size:])      # x[I·s + r] = xb[r, :, I]
+        ok, residual = _backward_ok(w, xb, values, rest)
+        if ok and np.abs(residual).max() > REFINE_TOL * np.abs(rhs).max():
+            xb = xb.copy()                         # one step of iterative refinement
+            f = w[:, 3 * s:].copy()
+            np.negative(residual, out=w[:, 3 * s:])
+            xb += _reduce(w, s, work[size:])[0]
+            w[:, 3 * s:] = f
+            ok = _backward_ok(w, xb, values, work[size:])[0]
+        x = xb.transpose(2, 0, 1).reshape(-1, k)[:n].copy()
+    del w, xb, rest, residual
+    _release(work)
+    if not ok:
         return _solve_pivoting(values, first, rhs, lower, upper)
     return x
+
+
+_WORK: list[np.ndarray | None] = [None]   # the last workspace, kept for the next solve
+
+
+def _workspace(size: int) -> np.ndarray:
+    """A float array of at least ``size`` entries (contents undefined): the one kept from
+    the last solve if it is large enough, else a new one. Fresh memory costs a page fault
+    a page on first touch (measured: about 3 µs per 4 KiB here, as much as the solve of a
+    few hundred unknowns), so the workspace is reused rather than allocated every solve.
+    Taken out of the slot while in use, so concurrent solves never share one."""
+    work, _WORK[0] = _WORK[0], None
+    if work is None or work.size < size:
+        work = np.empty(size)
+    return work[:size]
+
+
+def _release(work: np.ndarray) -> None:
+    """Keep ``work`` (its base array) for the next solve, up to WORK_KEEP floats."""
+    base = work.base if isinstance(work.base, np.ndarray) else work
+    if base.size <= WORK_KEEP:
+        _WORK[0] = base
+
+
+def _bandwidth(values: np.ndarray, shift: np.ndarray) -> tuple[int, int]:
+    """(lower, upper) of the nonzero entries, row i's entry l sitting shift[i] + l right of
+    the diagonal. Only nonzeros count (the clamped ends' collocation rows (1, 0, 0, 0) and
+    (0, 0, 0, 1) would widen the band by one each side): searched from the outermost
+    staircase entry inwards until no entry further out is left."""
+    w = values.shape[0]
+    lower = upper = 0
+    most, least = int(shift.max()), int(shift.min())
+    for l in range(w):                             # leftmost entries: values[l] at shift + l
+        if -(least + l) <= lower:
+            break
+        lower = max(lower, -int(np.where(values[l] != 0, shift, most + w).min()) - l)
+    for l in range(w - 1, -1, -1):                 # rightmost entries
+        if most + l <= upper:
+            break
+        upper = max(upper, int(np.where(values[l] != 0, shift, least - w).max()) + l)
+    return lower, upper
 
 
 def _dense_matrix(values: np.ndarray, first: np.ndarray) -> np.ndarray:
@@ -118,47 +169,73 @@ def _solve_dense(values: np.ndarray, first: np.ndarray, rhs: np.ndarray) -> np.n
     return x
 
 
-def _backward_ok(values: np.ndarray, first: np.ndarray, rhs: np.ndarray,
-                 xt: np.ndarray) -> bool:
+def _backward_ok(w: np.ndarray, xb: np.ndarray, values: np.ndarray,
+                 scratch: np.ndarray) -> tuple[bool, np.ndarray]:
     """max |b - A x| <= BACKWARD_TOL (|A|_inf |x|_inf + |b|_inf): a normwise backward error
-    (Higham, *Accuracy and Stability of Numerical Algorithms*, §7.1) of ``xt`` = Xᵀ."""
-    if not np.all(np.isfinite(xt)):
-        return False
-    k, n = xt.shape
-    pad = values.shape[0]
-    padded = np.zeros((k, n + 2 * pad))                # columns outside read as zero
-    padded[:, pad:pad + n] = xt
-    residual = rhs.T.copy()
-    term = np.empty((k, n))
-    for j in range(values.shape[0]):
-        np.take(padded, first + (j + pad), axis=1, out=term)
-        term *= values[j]
-        residual -= term
-    norm_a = np.abs(values).sum(axis=0).max()
-    bound = norm_a * np.abs(xt).max() + np.abs(rhs).max()
-    return bool(np.abs(residual).max() <= BACKWARD_TOL * bound)
+    (Higham, *Accuracy and Stability of Numerical Algorithms*, §7.1) of the block solution
+    ``xb`` (s, k, m) of `_reduce`. The residual is computed from the block rows ``w``, which
+    the reduction leaves intact, as f_I - [A_I | C_I | B_I] [x_I; x_(I-1); x_(I+1)] (one
+    blockwise product); ``scratch`` holds at least 4 s k m floats. Returns the verdict and
+    the residual A x - b, (s, k, m), in ``scratch``."""
+    s, k, m = xb.shape
+    x_max = float(np.abs(xb).max())
+    if not np.isfinite(x_max):
+        return False, xb
+    stacked = scratch[:3 * s * k * m].reshape(3 * s, k, m)     # [x_I; x_(I-1); x_(I+1)]
+    stacked[:s] = xb
+    stacked[s:2 * s, :, 0] = 0.0
+    stacked[s:2 * s, :, 1:] = xb[..., :-1]
+    stacked[2 * s:, :, -1] = 0.0
+    stacked[2 * s:, :, :-1] = xb[..., 1:]
+    residual = _bmm(w[:, :3 * s], stacked,
+                    out=scratch[3 * s * k * m:4 * s * k * m].reshape(s, k, m))
+    residual -= w[:, 3 * s:]
+    norm_a = float(np.abs(values).sum(axis=0).max())
+    bound = norm_a * x_max + float(np.abs(w[:, 3 * s:]).max())
+    return bool(np.abs(residual).max() <= BACKWARD_TOL * bound), residual
 
 
-def _block_rows(values: np.ndarray, first: np.ndarray, rhs: np.ndarray, s: int) -> np.ndarray:
-    """The block tridiagonal system as one array w (s, 3s + k, m), entry by entry, block
-    index last: w[r, :, I] is row I·s + r, columns [C_I | A_I | B_I | f_I] (block columns
-    I - 1, I, I + 1 and the right-hand side). Padding rows are identity rows."""
+def _block_rows(values: np.ndarray, shift: np.ndarray, rhs: np.ndarray, s: int,
+                out: np.ndarray, scratch: np.ndarray) -> np.ndarray:
+    """The block tridiagonal system as one array w (s, 3s + k, m) in ``out`` (flat, s (3s +
+    k) m floats), entry by entry, block index last: w[r, :, I] is row I·s + r, columns
+    [A_I | C_I | B_I | f_I] (block columns I, I - 1, I + 1 and the right-hand side).
+    Padding rows are identity rows. ``scratch`` (3n floats) holds the index arrays.
+
+    Row i = I·s + r's value l sits at column i + shift_i + l, rel = shift_i + r + l columns
+    right of block column I's first: rel in [-s, 2s) for every nonzero (s is at least the
+    bandwidth); entries elsewhere are zeros and are left out."""
     n, k = rhs.shape
+    wd = values.shape[0]
     m = -(-n // s)
     width = 3 * s + k
-    w = np.zeros((s, width, m))
-    rows = np.arange(n)
-    big = rows // s
-    # value l of row i = I·s + r sits at column first_i + l = (I - 1)·s + rel: w[r, rel, I]
-    base = ((rows - big * s) * width + first - big * s + s) * m + big
-    flat = w.reshape(-1)
-    for l in range(values.shape[0]):                   # zeros outside land in C_0, B_(m-1)
-        flat[base + l * m] = values[l]
-    padded = np.zeros((m * s, k))
-    padded[:n] = rhs
-    w[:, 3 * s:] = padded.reshape(m, s, k).transpose(1, 2, 0)
-    for i in range(n, m * s):                          # identity rows pad the last block
-        w[i % s, s + i % s, m - 1] = 1.0
+    out[:] = 0.0
+    w = out.reshape(s, width, m)
+    ints = scratch.view(np.intp).reshape(3, n)
+    start, base, index = ints
+    np.divmod(np.arange(n), s, out=(index, base))  # index = I, base = r
+    np.add(shift, base, out=start)                 # rel of value 0
+    base *= width * m
+    base += index                                  # flat index of w[r, 0, I]
+    low, high = int(start.min()), int(start.max())
+    rel = np.arange(low, high + wd)
+    table = (np.where(rel < 0, rel + 2 * s, np.where(rel < s, rel, rel + s))) * m
+    start -= low
+    for l in range(wd):
+        np.take(table, start, out=index)
+        index += base
+        if low + l >= -s and high + l < 2 * s:
+            out[index] = values[l]
+        else:                                      # zeros off the band: leave them out
+            keep = (start >= -s - low) & (start < 2 * s - low)
+            out[index[keep]] = values[l][keep]
+        start += 1
+    whole = n // s
+    w[:, 3 * s:, :whole] = rhs[:whole * s].reshape(whole, s, k).transpose(1, 2, 0)
+    if whole < m:
+        w[:n - whole * s, 3 * s:, whole] = rhs[whole * s:]
+        pad = np.arange(n - whole * s, s)          # identity rows pad the last block
+        w[pad, pad, m - 1] = 1.0
     return w
 
 
@@ -167,18 +244,24 @@ def _bmm(a: np.ndarray, b: np.ndarray, out: np.ndarray | None = None) -> np.ndar
     return np.einsum("ijn,jkn->ikn", a, b, out=out)
 
 
-def _block_inverse(a: np.ndarray) -> np.ndarray:
+def _block_inverse(a: np.ndarray, spare: np.ndarray | None = None) -> np.ndarray:
     """Inverses of the (s, s) blocks of a (s, s, m) stack, by Gauss–Jordan without
-    pivoting (closed forms for s = 1, 2)."""
-    s = a.shape[0]
+    pivoting (closed forms for s = 1, 2; for s = 2 in ``spare``, (s² + 1) m floats, if
+    given)."""
+    s, m = a.shape[0], a.shape[2]
     if s == 1:
         return 1.0 / a
     if s == 2:
-        inv = np.empty_like(a)
-        inv[0, 0], inv[1, 1] = a[1, 1], a[0, 0]
-        np.negative(a[0, 1], out=inv[0, 1])
-        np.negative(a[1, 0], out=inv[1, 0])
-        inv /= a[0, 0] * a[1, 1] - a[0, 1] * a[1, 0]
+        if spare is None:
+            spare = np.empty(5 * m)
+        inv, det = spare[:4 * m].reshape(2, 2, m), spare[4 * m:5 * m]
+        np.multiply(a[0, 0], a[1, 1], out=det)
+        np.multiply(a[0, 1], a[1, 0], out=inv[0, 0])
+        det -= inv[0, 0]
+        np.divide(1.0, det, out=det)
+        np.multiply(a[::-1, ::-1].transpose(1, 0, 2), det, out=inv)   # [[a11, a01], [a10, a00]]
+        inv[0, 1] *= -1.0
+        inv[1, 0] *= -1.0
         return inv
     work = a.copy()
     inv = np.zeros_like(a)
@@ -195,67 +278,93 @@ def _block_inverse(a: np.ndarray) -> np.ndarray:
     return inv
 
 
-def _reduce(w: np.ndarray, s: int, k: int) -> None:
-    """Solve C_I x_(I-1) + A_I x_I + B_I x_(I+1) = f_I for the block rows w of
-    `_block_rows` (C_0 and B_(m-1) are zero) in place: x_I is left in the f columns.
+def _reduce_size(m: int, s: int, k: int) -> int:
+    """Floats of workspace `_reduce` (then `_backward_ok`) needs for m blocks of size s and
+    k right-hand sides."""
+    half = m // 2 + 1
+    size = (s * (2 * s + k) + s * s + 1) * half            # products; block inverses
+    top = m
+    while m * s > DENSE:                                   # [G | H | y], next level, x
+        size += s * (2 * s + k) * (m // 2) + s * (3 * s + k) * ((m + 1) // 2) + s * k * m
+        m = (m + 1) // 2
+    return size + s * k * m + 4 * s * k * top              # x at the bottom; residual
 
-    Each level overwrites the odd block rows with [G | · | H | y] = A_o^-1 [C_o | · | B_o |
-    f_o] (so x_o = y - G x_(o-1) - H x_(o+1)) and the even ones with the reduced system
-    C' = -C_e G, A' = A_e - C_e H - B_e G, B' = -B_e H, f' = f_e - C_e y - B_e y on the
-    view w[..., 0::2]; one scratch array sized for the first level holds the products."""
+
+def _reduce(w: np.ndarray, s: int, work: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Solve A_I x_I + C_I x_(I-1) + B_I x_(I+1) = f_I for the block rows w of
+    `_block_rows` (C_0 and B_(m-1) are zero); returns x as (s, k, m), x_I = x[..., I], and
+    the unused rest of ``work``. ``w`` is left intact: every level, every x is a new
+    contiguous array in ``work`` (`_reduce_size` floats).
+
+    Each level computes [G | H | y] = A_o^-1 [C_o | B_o | f_o] for the odd block rows (so
+    x_o = y - G x_(o-1) - H x_(o+1)) and the reduced system on the even ones,
+    A' = A_e - C_e H - B_e G, C' = -C_e G, B' = -B_e H, f' = f_e - C_e y - B_e y (H, y of
+    the odd row before, G, y of the one after): three blockwise products a level, two on
+    the way back."""
     m = w.shape[2]
-    scratch = np.empty(s * (2 * s + k) * (m // 2 + 1))
+    width = w.shape[1]
+    k = width - 3 * s
+    s2, s3 = 2 * s, 3 * s
+    half = m // 2 + 1
+    scratch = work[:s * (s2 + k) * half]
+    spare = work[s * (s2 + k) * half:(s * (s2 + k) + s * s + 1) * half]
+    pos = (s * (s2 + k) + s * s + 1) * half
+
+    def take(*shape: int) -> np.ndarray:
+        nonlocal pos
+        size = int(np.prod(shape))
+        out = work[pos:pos + size].reshape(shape)
+        pos += size
+        return out
+
     levels = []
     while w.shape[2] * s > DENSE:
         m = w.shape[2]
         ne, no = (m + 1) // 2, m // 2
-        even, odd = w[..., 0::2], w[..., 1::2]
-        inv = _block_inverse(odd[:, s:2 * s])
-        t = scratch[:s * (2 * s + k) * no].reshape(s, 2 * s + k, no)
-        _bmm(inv, odd[:, :s], out=t[:, :s])
-        _bmm(inv, odd[:, 2 * s:], out=t[:, s:])
-        odd[:, :s] = t[:, :s]                           # G
-        odd[:, 2 * s:] = t[:, s:]                       # H | y
-        g, hy = odd[:, :s], odd[:, 2 * s:]
-        t = scratch[:s * (2 * s + k) * no].reshape(s, 2 * s + k, no)
-        _bmm(even[:, 2 * s:3 * s, :no], g, out=t[:, :s])
-        _bmm(even[:, 2 * s:3 * s, :no], hy, out=t[:, s:])   # B_e [G | H | y], next odd
-        even[:, 2 * s:3 * s] = 0.0
-        even[:, s:, :no] -= t                           # [A | B | f] -= B_e [G | H | y]
-        t = scratch[:s * (2 * s + k) * (ne - 1)].reshape(s, 2 * s + k, ne - 1)
-        _bmm(even[:, :s, 1:], g[..., :ne - 1], out=t[:, :s])
-        _bmm(even[:, :s, 1:], hy[..., :ne - 1], out=t[:, s:])   # C_e [G | H | y], odd before
-        even[:, :s, 0] = 0.0
-        np.negative(t[:, :s], out=even[:, :s, 1:])
-        even[:, s:2 * s, 1:] -= t[:, s:2 * s]
-        even[:, 3 * s:, 1:] -= t[:, 2 * s:]
-        levels.append(w)
-        w = even
-    _reduce_dense(w, s, k)
-    for w in reversed(levels):                          # x_o = y - G x_(o-1) - H x_(o+1)
-        m = w.shape[2]
-        ne, no = (m + 1) // 2, m // 2
-        even, odd = w[..., 0::2], w[..., 1::2]
-        xe, xo = even[:, 3 * s:], odd[:, 3 * s:]
+        odd, even = w[..., 1::2], w[..., 0::2]
+        ghy = _bmm(_block_inverse(odd[:, :s], spare), odd[:, s:], out=take(s, s2 + k, no))
+        reduced = take(s, width, ne)
+        reduced[...] = even
+        t = _bmm(even[:, s2:s3, :no], ghy, out=scratch[:s * (s2 + k) * no].reshape(
+            s, s2 + k, no))                                       # B_e [G | H | y]_next
+        reduced[:, :s, :no] -= t[:, :s]
+        np.negative(t[:, s:s2], out=reduced[:, s2:s3, :no])
+        reduced[:, s3:, :no] -= t[:, s2:]
+        t = _bmm(even[:, s:s2, 1:], ghy[..., :ne - 1], out=t[..., :ne - 1])   # C_e [...]_prev
+        reduced[:, :s, 1:] -= t[:, s:s2]
+        np.negative(t[:, :s], out=reduced[:, s:s2, 1:])
+        reduced[:, s3:, 1:] -= t[:, s2:]
+        levels.append(ghy)
+        w = reduced
+    x = _reduce_dense(w, s, take(s, k, w.shape[2]))
+    for ghy in reversed(levels):                                  # x_o = y - G x_e - H x_e
+        no, ne = ghy.shape[2], x.shape[2]
+        full = take(s, k, ne + no)
+        full[..., 0::2] = x
+        xo = full[..., 1::2]
         t = scratch[:s * k * no].reshape(s, k, no)
-        xo -= _bmm(odd[:, :s], xe[..., :no], out=t)
+        np.subtract(ghy[:, s2:], _bmm(ghy[:, :s], x[..., :no], out=t), out=xo)
         nn = min(no, ne - 1)
-        xo[..., :nn] -= _bmm(odd[:, 2 * s:3 * s, :nn], xe[..., 1:nn + 1], out=t[..., :nn])
+        xo[..., :nn] -= _bmm(ghy[:, s:s2, :nn], x[..., 1:nn + 1], out=t[..., :nn])
+        x = full
+    return x, work[pos:]
 
 
-def _reduce_dense(w: np.ndarray, s: int, k: int) -> None:
+def _reduce_dense(w: np.ndarray, s: int, out: np.ndarray) -> np.ndarray:
     m = w.shape[2]
+    k = w.shape[1] - 3 * s
     blocks = np.zeros((m, s, m, s))
     i = np.arange(m)
-    blocks[i, :, i, :] = w[:, s:2 * s].transpose(2, 0, 1)
-    blocks[i[1:], :, i[:-1], :] = w[:, :s, 1:].transpose(2, 0, 1)
+    blocks[i, :, i, :] = w[:, :s].transpose(2, 0, 1)
+    blocks[i[1:], :, i[:-1], :] = w[:, s:2 * s, 1:].transpose(2, 0, 1)
     blocks[i[:-1], :, i[1:], :] = w[:, 2 * s:3 * s, :-1].transpose(2, 0, 1)
     f = w[:, 3 * s:].transpose(2, 0, 1).reshape(m * s, k)
     try:
         x = np.linalg.solve(blocks.reshape(m * s, m * s), f)
     except np.linalg.LinAlgError:
         x = np.full((m * s, k), np.nan)                 # caught by the residual check
-    w[:, 3 * s:] = x.reshape(m, s, k).transpose(1, 2, 0)
+    out[...] = x.reshape(m, s, k).transpose(1, 2, 0)
+    return out
 
 
 def _solve_pivoting(values: np.ndarray, first: np.ndarray, rhs: np.ndarray,
@@ -270,7 +379,7 @@ def _solve_pivoting(values: np.ndarray, first: np.ndarray, rhs: np.ndarray,
     b = np.array(rhs, dtype=float)
     cols = first + np.arange(values.shape[0])[:, None]
     c = cols - np.arange(n) + lower
-    inside = (cols >= 0) & (cols < n)
+    inside = (cols >= 0) & (cols < n) & (c >= 0) & (c < width)   # zeros off a trimmed band
     a[np.nonzero(inside)[1], c[inside]] = values[inside]
     for i in range(n):
         depth = min(lower, n - 1 - i)

@@ -175,6 +175,93 @@ def test_the_pivoting_fallback_matches_a_dense_solve():
     assert np.abs(x - np.linalg.solve(a, b)).max() < 1e-12
 
 
+def _staircase_system(n, width, shifts, seed, zero_ends=True):
+    """Random staircase rows (row i: values[:, i] at columns first_i ...), diagonally
+    dominant, with exact zeros outside the matrix and, like clamped collocation rows, at the
+    ends; the dense matrix alongside."""
+    rng = np.random.default_rng(seed)
+    first = np.arange(n) + rng.choice(shifts, size=n)
+    values = rng.uniform(0.1, 1.0, (width, n))
+    a = np.zeros((n, n))
+    for i in range(n):
+        for l in range(width):
+            c = first[i] + l
+            if not 0 <= c < n or (zero_ends and i in (0, n - 1) and c != i):
+                values[l, i] = 0.0
+                continue
+            if c == i:
+                values[l, i] += width
+            a[i, c] = values[l, i]
+    return values, first, a, rng.normal(size=(n, 3))
+
+
+@pytest.mark.parametrize("n", [129, 200, 201, 1001])
+@pytest.mark.parametrize("width,shifts", [(4, [-1, -2]), (2, [0, -1]), (3, [-1]), (6, [-2, -3])])
+def test_staircase_solve_matches_a_dense_solve(n, width, shifts):
+    # the band is trimmed to the nonzeros (the zero end rows' entries fall off it), odd and
+    # even block counts, a padded last block
+    from splinelab._banded import _bandwidth, solve_staircase
+
+    values, first, a, b = _staircase_system(n, width, shifts, n + width)
+    lower, upper = _bandwidth(values, first - np.arange(n))
+    rows, cols = np.nonzero(a)
+    assert (lower, upper) == (max(rows - cols), max(cols - rows))
+    assert np.abs(solve_staircase(values, first, b) - np.linalg.solve(a, b)).max() < 1e-12
+
+
+def test_cubic_interpolation_is_solved_with_blocks_of_two():
+    # averaging knots: four nonzeros a row at two offsets, so the trimmed band is (2, 2);
+    # the clamped end rows (1, 0, 0, 0) and (0, 0, 0, 1) alone would make it (3, 3)
+    from splinelab._banded import _bandwidth
+
+    u = fit.parameters(data(4, n=500), "centripetal")
+    values, first = fit._collocation_rows(u, fit.averaging_knots(u, 3), 3)
+    assert _bandwidth(values, first - np.arange(500)) == (2, 2)
+
+
+def test_the_fallback_and_the_refinement_paths_match_a_dense_solve(monkeypatch):
+    # forced: a backward error no solve can meet sends every solve to the pivoting band LU;
+    # a refinement threshold of zero refines every solve once
+    from splinelab import _banded
+
+    values, first, a, b = _staircase_system(300, 4, [-1, -2], 7)
+    want = np.linalg.solve(a, b)
+    calls = []
+    pivoting = _banded._solve_pivoting
+    monkeypatch.setattr(_banded, "_solve_pivoting", lambda *args: calls.append(1) or
+                        pivoting(*args))
+    monkeypatch.setattr(_banded, "BACKWARD_TOL", -1.0)
+    assert np.abs(_banded.solve_staircase(values, first, b) - want).max() < 1e-12
+    assert calls == [1]
+    monkeypatch.setattr(_banded, "BACKWARD_TOL", 1e-12)
+    monkeypatch.setattr(_banded, "REFINE_TOL", 0.0)
+    reduce, levels = _banded._reduce, []
+    monkeypatch.setattr(_banded, "_reduce", lambda *args: levels.append(1) or reduce(*args))
+    assert np.abs(_banded.solve_staircase(values, first, b) - want).max() < 1e-12
+    assert levels == [1, 1] and calls == [1]
+
+
+def test_the_kept_workspace_does_not_leak_between_solves():
+    # the workspace kept from one solve holds its numbers: a smaller, then a larger solve
+    # (a new workspace), then the small one again, each against its dense solution
+    from splinelab._banded import solve_staircase
+
+    systems = [_staircase_system(n, 4, [-1, -2], n) for n in (2000, 500, 3001, 500)]
+    for values, first, a, b in systems:
+        assert np.abs(solve_staircase(values, first, b) - np.linalg.solve(a, b)).max() < 1e-11
+
+
+def test_interpolation_at_10000_points_matches_scipy_to_1e_12():
+    # the benchmark's case (benchmarks/bench_fit.py): the same curve as scipy's
+    rng = np.random.default_rng(0)
+    q = np.cumsum(rng.normal(size=(10000, 3)), axis=0)
+    u = fit.parameters(q, "centripetal")
+    kv = fit.averaging_knots(u, 3)
+    curve = fit.interpolate(q, 3, params=u, knots=kv)
+    t = np.linspace(0, 1, 5000)
+    assert np.abs(curve(t) - make_interp_spline(u, q, k=3, t=kv)(t)).max() < 1e-12
+
+
 @pytest.mark.parametrize("degree", [2, 3, 5, 7])
 @pytest.mark.parametrize("spread", [0.0, 1.0])
 def test_interpolation_at_2000_points_matches_scipy_to_1e_12(degree, spread):
