@@ -6,25 +6,34 @@ whose column falls outside the matrix are ignored), or, for the fits, row by row
 values of a *staircase*: row i holds ``values[l, i]`` at column ``first[i] + l``.
 
 Rows and unknowns grouped in blocks of s = max(lower, upper) make A block tridiagonal,
-C_I x_(I-1) + A_I x_I + B_I x_(I+1) = f_I, which is solved by block cyclic reduction
+A_I x_I + C_I x_(I-1) + B_I x_(I+1) = f_I, which is solved by block cyclic reduction
 (Golub–Van Loan, *Matrix Computations*, 4th ed., §4.5.4; Heller, SIAM J. Numer. Anal. 13,
 1976): each level eliminates the odd block rows from their even neighbours, halving the
 system, and the values are substituted back. Every step is one array operation over all
 the blocks of a level (the blocks are stored entry by entry, the block index last), so the
 work is O(n s²) in O(s log n) numpy calls; the last 64 or fewer unknowns, and systems of
-at most 128, are solved densely (``numpy.linalg.solve``, which pivots).
+at most 128, are solved densely (``numpy.linalg.solve``, which pivots). The bandwidth is
+that of the nonzero entries (cubic interpolation with averaging knots: 2, so 2 x 2 blocks,
+though the clamped end rows' zeros reach 3 off the diagonal). Every level is written to a
+new contiguous array in one workspace, which is kept for the next solve: fresh memory costs
+a page fault per page on first touch (measured: about 3 µs each on the benchmark machine, 700
+in a 10,000-point fit), more than the arithmetic.
 
 Cyclic reduction does not pivot. It is Gaussian elimination on a symmetric permutation of
 A, so it needs nonsingular principal submatrices: true for the matrices solved here —
 B-spline collocation matrices are totally positive (de Boor, *A Practical Guide to
 Splines*, ch. XIII), normal equations are positive definite, the Hermite systems are
-diagonally dominant. Every solve is checked by its residual; a solve whose backward error
-exceeds `BACKWARD_TOL` (a matrix that needs pivoting) is redone by a band LU with partial
-pivoting (`_solve_pivoting`, slower: one step per row).
+diagonally dominant. Every solve is checked by its residual, computed from the block rows
+(which the reduction leaves intact): a solve whose backward error exceeds `BACKWARD_TOL`
+(a matrix that needs pivoting) is redone by a band LU with partial pivoting
+(`_solve_pivoting`, slower: one step per row); one whose residual exceeds `REFINE_TOL`
+|b| (ill-conditioned: high degree, very uneven parameters) is refined once, x += A^-1 (b -
+A x) by the same reduction (Golub–Van Loan §3.5.3).
 """
 
 from __future__ import annotations
 
+import math
 from typing import Any
 
 import numpy as np
@@ -111,17 +120,21 @@ def solve_staircase(values: np.ndarray, first: np.ndarray, rhs: np.ndarray) -> n
     return x
 
 
-_WORK: list[np.ndarray | None] = [None]   # the last workspace, kept for the next solve
+_WORK: list[np.ndarray] = []   # the last workspace, kept for the next solve
 
 
 def _workspace(size: int) -> np.ndarray:
     """A float array of at least ``size`` entries (contents undefined): the one kept from
     the last solve if it is large enough, else a new one. Fresh memory costs a page fault
-    a page on first touch (measured: about 3 µs per 4 KiB here, as much as the solve of a
-    few hundred unknowns), so the workspace is reused rather than allocated every solve.
-    Taken out of the slot while in use, so concurrent solves never share one."""
-    work, _WORK[0] = _WORK[0], None
-    if work is None or work.size < size:
+    a page on first touch (measured: about 3 µs per 4 KiB on the benchmark machine, as much
+    as the solve of a few hundred unknowns), so the workspace is reused rather than
+    allocated every solve. Taken out of the list (an atomic pop) while in use, so
+    concurrent solves never share one."""
+    try:
+        work = _WORK.pop()
+    except IndexError:
+        work = np.empty(0)
+    if work.size < size:
         work = np.empty(size)
     return work[:size]
 
@@ -130,7 +143,8 @@ def _release(work: np.ndarray) -> None:
     """Keep ``work`` (its base array) for the next solve, up to WORK_KEEP floats."""
     base = work.base if isinstance(work.base, np.ndarray) else work
     if base.size <= WORK_KEEP:
-        _WORK[0] = base
+        _WORK.append(base)
+        del _WORK[:-1]
 
 
 def _bandwidth(values: np.ndarray, shift: np.ndarray) -> tuple[int, int]:
@@ -312,7 +326,7 @@ def _reduce(w: np.ndarray, s: int, work: np.ndarray) -> tuple[np.ndarray, np.nda
 
     def take(*shape: int) -> np.ndarray:
         nonlocal pos
-        size = int(np.prod(shape))
+        size = math.prod(shape)
         out = work[pos:pos + size].reshape(shape)
         pos += size
         return out
