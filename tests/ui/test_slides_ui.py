@@ -219,18 +219,28 @@ DECK_STATE_JS = """() => {
 }"""
 
 
+def open_deck(browser, deck):
+    """A 1280x720 context and its page with ``deck`` loaded and its slide number shown."""
+    context = browser.new_context(viewport={"width": 1280, "height": 720})
+    page = context.new_page()
+    try:
+        page.goto(deck.as_uri(), wait_until="load", timeout=60_000)
+        page.wait_for_selector(".reveal.ready", timeout=60_000)
+        page.wait_for_function("document.querySelector('.reveal .slide-number')")
+    except Exception:
+        context.close()
+        raise
+    return context, page
+
+
 def test_deck_character_keys_need_alt_and_the_navigation_keys_still_work(browser, deck):
     """WCAG 2.1.4: no bare printable key does anything in a deck (every reveal.js one-key
     shortcut, the speaker notes' S included: no pop-up); with Alt held they work (Alt+B
     pauses, Alt+O opens the overview); the arrows, Page Up/Down, Space, Home and End move as
     before; ``?letterKeys=true`` brings the bare keys back."""
-    context = browser.new_context(viewport={"width": 1280, "height": 720})
-    page = context.new_page()
+    context, page = open_deck(browser, deck)
     state = lambda: page.evaluate(DECK_STATE_JS)  # noqa: E731
     try:
-        page.goto(deck.as_uri(), wait_until="load", timeout=60_000)
-        page.wait_for_selector(".reveal.ready", timeout=60_000)
-        page.wait_for_function("document.querySelector('.reveal .slide-number')")
         first = state()
         assert first["slide"] and first["slide"].startswith("1"), first
         for key in CHARACTER_KEYS:
@@ -273,13 +283,9 @@ def test_the_speaker_view_passes_on_no_character_key(browser, deck):
     """WCAG 2.1.4 in reveal.js's speaker view too (the presenter's window, Alt+S, forwards
     every key to the deck as a bare key code): a bare B, O, F or . pressed there leaves the
     deck as it was; the right and left arrows pressed there still move it (the control)."""
-    context = browser.new_context(viewport={"width": 1280, "height": 720})
-    page = context.new_page()
+    context, page = open_deck(browser, deck)
     state = lambda: page.evaluate(DECK_STATE_JS)  # noqa: E731
     try:
-        page.goto(deck.as_uri(), wait_until="load", timeout=60_000)
-        page.wait_for_selector(".reveal.ready", timeout=60_000)
-        page.wait_for_function("document.querySelector('.reveal .slide-number')")
         with context.expect_page(timeout=30_000) as popup:
             page.keyboard.press("Alt+s")
         notes = popup.value
