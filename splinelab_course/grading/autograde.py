@@ -90,7 +90,7 @@ def integrity(cell, released_cell) -> str | None:
     try:
         if compute_checksum(cell) != compute_checksum(released_cell):
             return "modified test cell (metadata changed)"
-    except (KeyError, AttributeError):
+    except Exception:  # noqa: BLE001 (forged metadata nbgrader cannot checksum: points "two")
         return "modified test cell (metadata changed)"
     if meta.get("points") != nbg(released_cell).get("points"):
         return "modified test cell (points changed)"
@@ -331,10 +331,20 @@ def grade_all(course: Path, subs: list[tuple[str, str]], timeout: float,
             shutil.rmtree(base, ignore_errors=True)
     results = {}
     for (student, a), r in ran.items():
-        row = _score(books[a], r, verdicts[a].get(student, {}))
+        try:
+            row = _score(books[a], r, verdicts[a].get(student, {}))
+        except Exception as exc:  # noqa: BLE001 (that submission 0, the others go on)
+            r = {"status": "error", "error": f"could not be scored: {exc}"[:500]}
+            row = _score(books[a], r, {})
         row["isolated"] = isolate
         row["isolation"] = "sandbox" if isolate else "none (--no-isolation)"
-        _write_graded(course, student, a, row, r, books[a].released)
+        try:
+            _write_graded(course, student, a, row, r, books[a].released)
+        except Exception as exc:  # noqa: BLE001
+            row = dict(_score(books[a], {"status": "error", "error": f"could not be written: "
+                                         f"{exc}"[:500]}, {}), isolated=row["isolated"],
+                       isolation=row["isolation"])
+            _write_graded(course, student, a, row, {}, books[a].released)
         results[(student, a)] = row
     gradebook.record(course, results)
     return results
@@ -397,9 +407,14 @@ def _run_one(course, book, student, job_dir, slots, timeout, isolate, servers,
         sub = nbformat.reads(text, as_version=4)
     except Exception as exc:  # noqa: BLE001 (not a notebook: graded 0, batch goes on)
         return {"status": "error", "error": f"not a readable notebook: {exc}"}
-    odd = [p.name for p in folder.iterdir() if p != sub_path and not _is_regular(p)]
-    plan = plan or book.plan
-    steps, iflags = steps_for(sub, book.released, plan)
+    try:
+        check_cells(sub)
+        odd = [printable(p.name) for p in folder.iterdir()
+               if p != sub_path and not _is_regular(p)]
+        plan = plan or book.plan
+        steps, iflags = steps_for(sub, book.released, plan)
+    except Exception as exc:  # noqa: BLE001 (a notebook no grader can follow: 0, batch goes on)
+        return {"status": "error", "error": f"not a gradable notebook: {exc}"[:500]}
     if odd:  # (on the first graded cell: the submission as a whole)
         first = next((s["cell"] for s in steps if s["kind"] == "instructor" and s["graded"]),
                      None)
@@ -427,6 +442,42 @@ def _run_one(course, book, student, job_dir, slots, timeout, isolate, servers,
     if run["status"] != "ok":  # what the sandbox printed last (a killed runner's stack dump)
         out["log"] = run["stdout"]
     return out
+
+
+CELL_TYPES = ("code", "markdown", "raw")
+
+
+def check_cells(nb) -> None:
+    """ValueError unless every cell is a mapping with a known ``cell_type``, a text
+    ``source`` and, where it has nbgrader metadata, a mapping whose ``grade_id`` is text and
+    whose ``points`` is a number (what the grader reads of a cell; nbformat only logs a
+    notebook that breaks its schema)."""
+    cells = nb.get("cells")
+    if not isinstance(cells, list):
+        raise ValueError("its cells are not a list")
+    for i, cell in enumerate(cells):
+        if not isinstance(cell, dict) or cell.get("cell_type") not in CELL_TYPES:
+            raise ValueError(f"cell {i} has no cell_type of {CELL_TYPES}")
+        if not isinstance(cell.get("source"), str):
+            raise ValueError(f"cell {i} has no text source")
+        meta = cell.get("metadata", {})
+        if not isinstance(meta, dict):
+            raise ValueError(f"cell {i}'s metadata is not a mapping")
+        if "nbgrader" not in meta:
+            continue
+        grader = meta["nbgrader"]
+        if not isinstance(grader, dict):
+            raise ValueError(f"cell {i}'s nbgrader metadata is not a mapping")
+        if not isinstance(grader.get("grade_id", ""), str):
+            raise ValueError(f"cell {i}'s grade_id is not text")
+        points = grader.get("points", 0)
+        if isinstance(points, bool) or not isinstance(points, (int, float)):
+            raise ValueError(f"cell {i}'s points are not a number")
+
+
+def printable(name: str) -> str:
+    """A file name as text: bytes that are not UTF-8 written as \\xNN escapes."""
+    return os.fsencode(name).decode("utf-8", "backslashreplace")
 
 
 def _is_regular(p: Path) -> bool:
@@ -513,17 +564,30 @@ def _score(book, r: dict, verdict: dict) -> dict:
 def _write_graded(course, student, assignment, row, ran, released):
     folder = course / "autograded" / student / assignment
     folder.mkdir(parents=True, exist_ok=True)
-    (folder / "grading.json").write_text(json.dumps(row, indent=1))
     # nbgrader's generate_feedback / release_feedback (the exchange's feedback path) expect
-    # the submission's other files (timestamp.txt, submission_secret.txt) beside the graded
-    # notebook, as nbgrader autograde leaves them
-    for extra in (course / "submitted" / student / assignment).iterdir():
-        if extra.suffix != ".ipynb" and _is_regular(extra):  # (never a link to elsewhere)
-            shutil.copyfile(extra, folder / extra.name, follow_symlinks=False)
+    # these two files of the submission beside the graded notebook, as nbgrader autograde
+    # leaves them; nothing else of the student's is copied (a grading.json of theirs would
+    # stand in for the grader's)
+    for name in NBGRADER_FILES:
+        extra = course / "submitted" / student / assignment / name
+        if extra.exists() and _is_regular(extra):  # (never a link to elsewhere)
+            shutil.copyfile(extra, folder / name, follow_symlinks=False)
+    (folder / "grading.json").write_text(json.dumps(row, indent=1))
     if "sub" not in ran:
         return
     nb = nbformat.v4.new_notebook(metadata=released.metadata)
-    sources = {s["cell"]: s["source"] for s in ran["steps"] if s["kind"] == "student"}
+    # per known cell: the source that ran for it (a solution: the student's first cell of that
+    # id), then the cells the student added after it, each as a cell of its own
+    sources: dict = {}
+    added: dict = {}
+    for s in ran["steps"]:
+        if s["kind"] != "student":
+            continue
+        if s["cell"] in sources or s["cell"] not in released_solutions(released):
+            added.setdefault(s["cell"], []).append(s["source"])
+        else:
+            sources[s["cell"]] = s["source"]
+    nb.cells += [added_cell(src) for src in added.get("start", [])]
     for c in released.cells:
         cell = nbformat.from_dict(json.loads(json.dumps(c)))
         gid = nbg(c).get("grade_id")
@@ -536,10 +600,26 @@ def _write_graded(course, student, assignment, row, ran, released):
                 cell.outputs.append(nbformat.v4.new_output("stream", name="stdout",
                                                            text=o["stdout"]))
             if o.get("error"):
-                ename = o["error"].split(":")[0].strip().splitlines()[-1][:60] or "Error"
+                head = o["error"].split(":")[0].strip().splitlines()
+                ename = (head[-1][:60] if head else "") or "Error"
                 if "timeout" in o["error"] or "CellTimeoutError" in o["error"]:
                     ename = "CellTimeoutError"
                 cell.outputs.append(nbformat.v4.new_output(
                     "error", ename=ename, evalue="", traceback=o["error"].splitlines()))
         nb.cells.append(cell)
+        nb.cells += [added_cell(src) for src in added.get(gid, [])] if gid else []
     (folder / f"{assignment}.ipynb").write_text(json.dumps(nb, indent=1))  # (no re-validation)
+
+
+NBGRADER_FILES = ("timestamp.txt", "submission_secret.txt")
+
+
+def released_solutions(released) -> set[str]:
+    """The grade ids of the released notebook's solution code cells."""
+    return {nbg(c)["grade_id"] for c in released.cells
+            if nbg(c).get("solution") and c.cell_type == "code" and nbg(c).get("grade_id")}
+
+
+def added_cell(source: str):
+    """A code cell the student added, as the graded notebook shows it (marked, no outputs)."""
+    return nbformat.v4.new_code_cell(source, metadata={"splinelab": {"added": True}})

@@ -55,7 +55,17 @@ def submissions(course: Path = COURSE) -> list[tuple[str, str]]:
     known = set(Course(course).assignments())
     root = course / "submitted"
     return sorted((d.parent.name, d.name) for d in root.glob("*/*")
-                  if d.is_dir() and d.name in known)
+                  if d.is_dir() and d.name in known and is_text_name(d.parent.name))
+
+
+def is_text_name(name: str) -> bool:
+    """Whether a file name is UTF-8 text (a name of other bytes decodes to surrogates, which
+    the gradebook and grades.csv cannot hold)."""
+    try:
+        name.encode("utf-8")
+    except UnicodeEncodeError:
+        return False
+    return True
 
 
 def skipped(course: Path = COURSE) -> list[tuple[str, str]]:
@@ -67,6 +77,10 @@ def skipped(course: Path = COURSE) -> list[tuple[str, str]]:
     known = set(Course(course).assignments())
     root, out = course / "submitted", []
     for student in sorted(root.iterdir()) if root.is_dir() else []:
+        if not is_text_name(student.name):
+            out.append((autograde_.printable(student.name),
+                        "the student's folder name is not UTF-8 text"))
+            continue
         if not student.is_dir():
             out.append((student.name, "not a folder submitted/<student>/"))
             continue
