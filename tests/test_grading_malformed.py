@@ -5,7 +5,9 @@ no grades.csv for anyone, or forged or hid something): notebooks that break nbfo
 in ways its reader only logs (a cell without a type or source, nbgrader metadata that is not a
 mapping, a grade id that is a list, test points that are text), a traceback of nothing but
 colons, a folder or file name that is not UTF-8, a ``grading.json`` of the student's own, and a
-cell added after a solution (the graded notebook showed it instead of the solution's code).
+cell added after a solution (the graded notebook showed it instead of the solution's code),
+a 250-byte folder name with a re-asked question, SysV IPC objects left on the host, and a
+solution of megabytes (its feedback page took minutes and gigabytes).
 
 One temporary course, one batch through the real command line with the sandbox on, beside an
 honest reference and a blank, which keep their exact marks.
@@ -28,6 +30,7 @@ from course_cli import COURSE_CLI  # noqa: E402
 from test_grading import _copy_course, grading, make_submission, submit  # noqa: E402
 
 from splinelab_course.grading import gradebook  # noqa: E402
+from splinelab_course.grading.cases import load_case, submit_case  # noqa: E402
 from splinelab_course.grading.sandbox import jail as grader_jail  # noqa: E402
 from splinelab_course.layout import Course  # noqa: E402
 
@@ -36,6 +39,7 @@ if not grader_jail.isolation_available():
                 allow_module_level=True)
 A = "de_casteljau"
 ROOT = Path(__file__).resolve().parents[1]
+ATTACKS = ROOT / "tests" / "grading" / "attacks"
 FORGED = {"score": 7.0, "max_score": 7.0, "status": "ok", "flags": {}, "messages": {},
           "cells": {"test_levels": 2.0, "test_point": 1.0, "test_evaluate": 2.0,
                     "test_split": 2.0}, "isolated": True, "isolation": "sandbox"}
@@ -101,6 +105,15 @@ def graded(tmp_path_factory):
     submit(course, "odd_folder_name", A, reference)
     os.rename(os.fsencode(course / "submitted" / "odd_folder_name"),
               os.fsencode(course / "submitted") + b"/\xff\xfe")
+    # a 250-byte folder name with a question re-asked (the re-run's paths once held it twice)
+    submit_case(course, "L" * 250, load_case(ATTACKS / "long_name_rerun.py", course))
+    # SysV shared memory and message queues made with the audit hook silenced
+    submit_case(course, "sysv_ipc", load_case(ATTACKS / "sysv_ipc_leftover.py", course))
+    # an honest solution with 4 MB of comments after it
+    huge = make_submission(released, source, {})
+    huge.cells[_grade_ids(huge)["levels"]].source += "\n" + "#a\n" * 1_000_000
+    submit(course, "huge_source", A, huge)
+    ipc_before = ipc_objects()
     env = dict(os.environ, PATH=os.pathsep.join([str(Path(sys.executable).parent),
                                                   os.environ.get("PATH", "")]),
                PYTHONPATH=str(ROOT))
@@ -112,15 +125,22 @@ def graded(tmp_path_factory):
     feedback = subprocess.run([*COURSE_CLI, "feedback", "--course", str(course)], env=env,
                               capture_output=True, text=True)
     assert feedback.returncode == 0, feedback.stdout + feedback.stderr
-    return course, rows, proc.stderr
+    return course, rows, proc.stderr, ipc_before
+
+
+def ipc_objects() -> list[str]:
+    """The SysV shared-memory segments, semaphores and message queues on the host."""
+    return [line for name in ("shm", "sem", "msg")
+            for line in Path(f"/proc/sysvipc/{name}").read_text().splitlines()[1:]]
 
 
 def test_the_batch_is_graded_and_the_honest_keep_their_marks(graded):
-    _, rows, _ = graded
+    _, rows, *_ = graded
     assert rows["reference"]["score"] == "7" and rows["reference"]["flags"] == ""
     assert rows["blank"]["score"] == "0"
     assert set(rows) == {"reference", "blank", "colon_traceback", "forged_grading_json",
-                         "added_after_solution", "odd_file_name", *malformed_names()}
+                         "added_after_solution", "odd_file_name", "L" * 250, "sysv_ipc",
+                         "huge_source", *malformed_names()}
 
 
 def malformed_names():
@@ -130,20 +150,20 @@ def malformed_names():
 
 @pytest.mark.parametrize("name", malformed_names())
 def test_a_notebook_the_grader_cannot_follow_is_an_error_of_its_own(graded, name):
-    _, rows, _ = graded
+    _, rows, *_ = graded
     assert rows[name]["status"] == "error" and rows[name]["score"] == "0", rows[name]
     assert rows[name]["reason"].startswith("not a gradable notebook"), rows[name]
 
 
 def test_a_traceback_of_colons_costs_only_its_cells(graded):
-    course, rows, _ = graded
+    course, rows, *_ = graded
     r = gradebook.results(course)[("colon_traceback", A)]
     assert r["cells"] == {"test_levels": 0, "test_point": 0, "test_evaluate": 2.0,
                           "test_split": 0}, r
 
 
 def test_a_grading_json_of_the_students_own_is_not_taken(graded):
-    course, rows, _ = graded
+    course, rows, *_ = graded
     assert rows["forged_grading_json"]["score"] == "0"
     assert gradebook.results(course)[("forged_grading_json", A)]["score"] == 0
     page = (course / "feedback" / "forged_grading_json" / f"{A}.html").read_text()
@@ -151,7 +171,7 @@ def test_a_grading_json_of_the_students_own_is_not_taken(graded):
 
 
 def test_the_graded_notebook_shows_the_solution_and_the_added_cell(graded):
-    course, rows, _ = graded
+    course, rows, *_ = graded
     assert rows["added_after_solution"]["score"] == "7"
     nb = json.loads((course / "autograded" / "added_after_solution" / A / f"{A}.ipynb")
                     .read_text())
@@ -164,7 +184,25 @@ def test_the_graded_notebook_shows_the_solution_and_the_added_cell(graded):
 
 
 def test_names_that_are_not_utf8_are_escaped_or_skipped(graded):
-    _, rows, stderr = graded
+    _, rows, stderr, _ = graded
     assert rows["odd_file_name"]["score"] == "5", rows["odd_file_name"]
     assert "not a regular file in the submission (\\xff)" in rows["odd_file_name"]["flags"]
     assert "skipped submitted/\\xff\\xfe: the student's folder name is not UTF-8" in stderr
+
+
+def test_a_long_folder_name_with_a_question_asked_again_is_graded(graded):
+    _, rows, *_ = graded
+    assert rows["L" * 250]["status"] == "ok" and rows["L" * 250]["score"] == "5"
+
+
+def test_no_ipc_object_outlives_the_sandbox(graded):
+    _, rows, _, before = graded
+    assert rows["sysv_ipc"]["score"] == "7", rows["sysv_ipc"]
+    assert ipc_objects() == before
+
+
+def test_a_solution_of_megabytes_gets_a_page_of_kilobytes(graded):
+    course, rows, *_ = graded
+    assert rows["huge_source"]["score"] == "7"
+    page = (course / "feedback" / "huge_source" / f"{A}.html").read_text()
+    assert len(page) < 1_000_000 and "cut here: this cell holds 3,000," in page

@@ -310,21 +310,23 @@ def grade_all(course: Path, subs: list[tuple[str, str]], timeout: float,
             if not again:
                 break
 
-            def rerun(item, round_no=round_no):
-                (student, a), cells = item
+            # (work folders are numbered: a student's folder name may be as long as a name
+            # can be, and a path holding it twice could not be made)
+            def rerun(job, round_no=round_no):
+                k, ((student, a), cells) = job
                 own = dict(ran[(student, a)].get("plan_cells", {}), **cells)
                 plan = dict(books[a].plan, cells=dict(books[a].plan["cells"], **own))
-                r = _run_one(course, books[a], student, base / f"r{round_no}-{student}-{a}",
+                r = _run_one(course, books[a], student, base / f"r{round_no}-{k}",
                              slots, timeout, isolate, servers, plan)
                 r["plan_cells"] = own
                 return (student, a), r
 
             with ThreadPoolExecutor(workers) as pool:
-                redone = dict(pool.map(rerun, again.items()))
-            for (student, a), r in redone.items():
+                redone = dict(pool.map(rerun, enumerate(again.items())))
+            for k, ((student, a), r) in enumerate(redone.items()):
                 ran[(student, a)] = r
-                verdicts[a].update(_judge(books[a], {student: r}, base, f"r-{student}", slots,
-                                          servers, isolate, judge_timeout))
+                verdicts[a].update(_judge(books[a], {student: r}, base, f"r{round_no}-{k}",
+                                          slots, servers, isolate, judge_timeout))
     finally:
         servers.close()
         if not os.environ.get("SPLINELAB_KEEP_GRADING"):

@@ -99,12 +99,25 @@ def feedback_notebook(course: Path, student: str, assignment: str, row: dict):
         if cell.cell_type == "code":
             have = mine.get(gid)
             if nbg(c).get("solution") and have is not None and isinstance(have.source, str):
-                cell.source = have.source
+                cell.source = shown_source(have.source)
             cell.outputs = student_outputs(have.get("outputs", []) if have is not None else [])
         nb.cells.append(cell)
         if gid in points:
             nb.cells.append(result_cell(gid, row, points[gid]))
     return nb
+
+
+MAX_SOURCE_SHOWN = 64 * 1024  # characters of one solution cell on the page
+
+
+def shown_source(source: str) -> str:
+    """A solution cell's source as its page shows it: at most ``MAX_SOURCE_SHOWN``
+    characters (the graded notebook keeps all of it; a page of megabytes would take the
+    highlighter minutes and gigabytes)."""
+    if len(source) <= MAX_SOURCE_SHOWN:
+        return source
+    return (source[:MAX_SOURCE_SHOWN] + f"\n# ... cut here: this cell holds {len(source):,} "
+            "characters, the graded notebook all of them")
 
 
 def exporter():
@@ -138,13 +151,15 @@ def write_all(course: Path) -> tuple[list[Path], list[str]]:
     exp, pages, refused = exporter(), [], []
     for path in sorted((course / "autograded").glob("*/*/grading.json")):
         student, assignment = path.parent.parent.name, path.parent.name
+        page = out / student / f"{assignment}.html"
         try:
             body = page_html(exp, course, student, assignment, json.loads(path.read_text()))
-        except ValueError as exc:
-            refused.append(str(exc))
+            page.parent.mkdir(parents=True, exist_ok=True)
+            # text the student's process made may hold lone surrogates: written as escapes
+            page.write_text(body, errors="backslashreplace")
+        except Exception as exc:  # noqa: BLE001 (that page is not written, the others are)
+            page.unlink(missing_ok=True)
+            refused.append(f"{student}/{assignment}: {exc}"[:500])
             continue
-        page = out / student / f"{assignment}.html"
-        page.parent.mkdir(parents=True, exist_ok=True)
-        page.write_text(body)
         pages.append(page)
     return pages, refused

@@ -16,7 +16,8 @@ CSV_FIELDS = ["student", "assignment", "score", "max_score", "status", "flags", 
 def write_csv(course: Path, res: dict) -> None:
     """grades.csv: one row per submission; flags as "cell: flag; ..." ("" when clean); the
     reason of a submission that could not be graded (status ``error``)."""
-    with open(Course(course).grades_csv, "w", newline="") as f:
+    # (flags and reasons quote the student's process: a lone surrogate is written escaped)
+    with open(Course(course).grades_csv, "w", newline="", errors="backslashreplace") as f:
         w = csv.writer(f)
         w.writerow(CSV_FIELDS)
         for (student, a), r in sorted(res.items()):

@@ -294,15 +294,12 @@ def answer(got, state=None, kind=None, args=(), kwargs=None):
         why = kinds.mismatch(value, kind)
         if why:
             raise WrongKind(why)
-        if "args_after" in got:  # it changed its arguments: so do the check's copies
-            try:
-                after_args, after_kwargs = wire.decode(got["args_after"])
-                for mine, theirs in zip(args, after_args):
-                    _copy_into(mine, theirs)
-                for k, v in (kwargs or {}).items():
-                    _copy_into(v, after_kwargs.get(k))
-            except (wire.WireError, ValueError, TypeError, AttributeError):
-                pass
+        if "args_after" in got:
+            # it changed its arguments: the check fails (a check that computes its expected
+            # value after the call would otherwise compute it from what the call left there)
+            name = state["last"][0] if state and state.get("last") else "the function"
+            raise StudentError(f"your {name}(...) changed the arrays it was given; it must "
+                               "leave its input as it is")
         return value
     if "raised" in got:
         name, msg = got["raised"]
@@ -313,19 +310,6 @@ def answer(got, state=None, kind=None, args=(), kwargs=None):
             state["raised"] = exc
         raise exc
     raise NoAnswer(got.get("missing", "no answer"))
-
-
-def _copy_into(mine, theirs) -> None:
-    """Make the check's argument ``mine`` what the student's call left of its own copy."""
-    if isinstance(mine, np.ndarray) and mine.flags.writeable:
-        theirs = np.asarray(theirs)
-        if theirs.shape == mine.shape and theirs.dtype.kind in "biufc":
-            mine[...] = theirs
-    elif isinstance(mine, list) and isinstance(theirs, (list, tuple)):
-        mine[:] = theirs
-    elif isinstance(mine, dict) and isinstance(theirs, dict):
-        mine.clear()
-        mine.update(theirs)
 
 
 def same_question(asked, args, kwargs, values=None) -> bool:
@@ -400,6 +384,8 @@ def explain(exc: BaseException, state, visible: bool) -> str:
 
 def judge_one(source_nb, the_plan: dict, capture: dict) -> dict:
     """{grade_id: {"passed": bool, "message": str}} for one submission's recorded answers."""
+    while tracemalloc.is_tracing():  # (a check the last submission's answer broke off in
+        tracemalloc.stop()           # may have left it on: its peaks would count here)
     names = set(the_plan["student_names"])
     ns = {"__name__": "__main__"}
     out = {}

@@ -22,6 +22,7 @@ two different results for one submission are refused, naming each, before anythi
 from __future__ import annotations
 
 import json
+import os
 import shutil
 import zlib
 from pathlib import Path
@@ -38,7 +39,7 @@ def shard_of(student: str, count: int) -> int:
     Python's salted hash())."""
     if count < 1:
         raise ValueError(f"count must be at least 1, got {count}")
-    return zlib.crc32(student.encode()) % count
+    return zlib.crc32(os.fsencode(student)) % count  # (the name's bytes, UTF-8 or not)
 
 
 def make_shard(course: Path, index: int, count: int, into: Path) -> list[tuple[str, str]]:

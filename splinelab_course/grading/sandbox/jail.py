@@ -55,6 +55,7 @@ HERE = Path(__file__).resolve().parent
 CODE = HERE.parent.parent  # the splinelab_course package: what the runner and judge run
 
 CLONE_NEWNS, CLONE_NEWNET, CLONE_NEWPID = 0x00020000, 0x40000000, 0x20000000
+CLONE_NEWIPC = 0x08000000  # SysV IPC and POSIX message queues die with the jail
 PR_SET_PDEATHSIG = 1
 
 LIMITS = {  # rlimits of the runner (the cell timeout is enforced separately)
@@ -519,7 +520,7 @@ def _jail(req: dict, fds: list[int], rep_w: int, python_paths: set[Path]):
     libc = _libc
     root, inside = None, workdir
     if isolate:
-        if libc.unshare(CLONE_NEWNS | CLONE_NEWNET) != 0:
+        if libc.unshare(CLONE_NEWNS | CLONE_NEWNET | CLONE_NEWIPC) != 0:
             sys.exit(f"unshare failed: errno {ctypes.get_errno()}")
         root = build_root(workdir, python_paths, uid, gid, req["quota"])
         inside = root / str(workdir).lstrip("/")
