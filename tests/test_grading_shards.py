@@ -13,8 +13,10 @@ from __future__ import annotations
 
 import csv
 import json
+import os
 import shutil
 import subprocess
+import zlib
 from pathlib import Path
 
 import pytest
@@ -137,3 +139,12 @@ def test_shard_and_merge_reject_bad_arguments(graded, tmp_path):
     assert res.returncode == 2 and "index must be in 0..1" in res.stderr
     res = cli("merge", "--course", str(tmp_path), str(tmp_path / "nothing"), check=False)
     assert res.returncode == 2 and "has no autograded/" in res.stderr
+
+
+def test_a_name_that_is_not_utf8_has_a_shard_like_any_other():
+    """(A folder named b"bad\\xff" once stopped every shard: the name was encoded as UTF-8.)"""
+    from splinelab_course.grading.shards import shard_of
+
+    odd = os.fsdecode(b"bad\xff")
+    assert shard_of(odd, 1) == 0
+    assert {shard_of(odd, 7) for _ in range(3)} == {zlib.crc32(b"bad\xff") % 7}
