@@ -582,10 +582,11 @@ def _write_graded(course, student, assignment, row, ran, released):
     # id), then the cells the student added after it, each as a cell of its own
     sources: dict = {}
     added: dict = {}
+    solutions = released_solutions(released)
     for s in ran["steps"]:
         if s["kind"] != "student":
             continue
-        if s["cell"] in sources or s["cell"] not in released_solutions(released):
+        if s["cell"] in sources or s["cell"] not in solutions:
             added.setdefault(s["cell"], []).append(s["source"])
         else:
             sources[s["cell"]] = s["source"]
