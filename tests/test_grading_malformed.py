@@ -6,7 +6,8 @@ in ways its reader only logs (a cell without a type or source, nbgrader metadata
 mapping, a grade id that is a list, test points that are text), a traceback of nothing but
 colons, a folder or file name that is not UTF-8, a ``grading.json`` of the student's own, and a
 cell added after a solution (the graded notebook showed it instead of the solution's code),
-a 250-byte folder name with a re-asked question, SysV IPC objects left on the host, and a
+a 250-byte folder name with a re-asked question, SysV IPC objects and a key in the grading
+user's keyring left on the host, and a
 solution of megabytes (its feedback page took minutes and gigabytes).
 
 One temporary course, one batch through the real command line with the sandbox on, beside an
@@ -16,8 +17,12 @@ honest reference and a blank, which keep their exact marks.
 from __future__ import annotations
 
 import csv
+import ctypes
+import errno
 import json
 import os
+import pwd
+import re
 import subprocess
 import sys
 from pathlib import Path
@@ -199,6 +204,41 @@ def test_no_ipc_object_outlives_the_sandbox(graded):
     _, rows, _, before = graded
     assert rows["sysv_ipc"]["score"] == "7", rows["sysv_ipc"]
     assert ipc_objects() == before
+
+
+def keys_in_keyrings(uid: int, gid: int) -> list[int]:
+    """How many keys the user's user and user-session keyrings hold (read as that user:
+    the kernel shows a user's keyrings to that user only)."""
+    libc = ctypes.CDLL(None, use_errno=True)
+    r, w = os.pipe()
+    pid = os.fork()
+    if pid == 0:
+        try:
+            os.setgroups([])
+            os.setgid(gid)
+            os.setuid(uid)
+            counts = [libc.syscall(ctypes.c_long(grader_jail.SYS_KEYCTL), ctypes.c_long(11),  # READ
+                                   ctypes.c_long(ring), None, ctypes.c_long(0)) // 4
+                      for ring in (grader_jail.KEY_SPEC_USER_KEYRING,
+                                   grader_jail.KEY_SPEC_USER_SESSION_KEYRING)]
+            os.write(w, json.dumps(counts).encode())
+        finally:
+            os._exit(0)
+    os.close(w)
+    os.waitpid(pid, 0)
+    with os.fdopen(r) as f:
+        return json.load(f)
+
+
+def test_a_submission_can_add_no_key_to_its_users_keyrings(graded):
+    course, rows, *_ = graded
+    nb = (course / "autograded" / "sysv_ipc" / A / f"{A}.ipynb").read_text()
+    made = re.search(r"\('key', (-?\d+), (\d+)\)", nb)
+    assert made and (int(made[1]), int(made[2])) == (-1, errno.EPERM), made
+    users = [u for u in pwd.getpwall() if u.pw_name.startswith(grader_jail.USER_PREFIX)]
+    assert users
+    for user in users:
+        assert keys_in_keyrings(user.pw_uid, user.pw_gid) == [0, 0], user.pw_name
 
 
 def test_a_solution_of_megabytes_gets_a_page_of_kilobytes(graded):

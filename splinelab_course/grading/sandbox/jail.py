@@ -19,15 +19,16 @@ the assignments import), the runner and the judge once and forks one jail per re
 submission does not pay for a Python start-up and numpy's import. After each jail it sends
 back the exit status and the jail's report (the disk its directory used).
 
-Jail (a child of the server): unshare(2) a new mount and network namespace and build a root
+Jail (a child of the server): unshare(2) a new mount, network and IPC namespace and build a root
 that holds only an allow-list (:func:`build_root`; the directory is a tmpfs of DISK_QUOTA
 bytes), then a PID namespace. The first child is PID 1 there (every process the submission
 starts dies with it); it mounts a /proc that only it keeps (an open directory; the runner's
 /proc is empty, so the runner cannot restart its own peak-memory count), forks the runner
 (:mod:`.runner`), which chroots into the allow-list root and becomes the grading user with
 rlimits on CPU time, address space, file size, processes and open files, default signal
-dispositions and a clean environment; PID 1 then reaps, and answers the grader's questions
-about the runner's memory and disk on a socket the runner never holds.
+dispositions, emptied keyrings, a seccomp filter (:mod:`.seccomp`: no keys, no ptrace) and a
+clean environment; PID 1 then reaps, and answers the grader's questions about the runner's
+memory and disk on a socket the runner never holds.
 
 Without root (only with ``--no-isolation``) the runner is forked the same way, as the current
 user, with the same rlimits and the runner's own audit-hook checks, and nothing else.
@@ -57,6 +58,11 @@ CODE = HERE.parent.parent  # the splinelab_course package: what the runner and j
 CLONE_NEWNS, CLONE_NEWNET, CLONE_NEWPID = 0x00020000, 0x40000000, 0x20000000
 CLONE_NEWIPC = 0x08000000  # SysV IPC and POSIX message queues die with the jail
 PR_SET_PDEATHSIG = 1
+# keyctl(2): keys are kept by the kernel per user, in no namespace; the runner cannot make
+# any (seccomp), and the grading user's keyrings are emptied as each jail starts
+SYS_KEYCTL = {"x86_64": 250, "aarch64": 219}.get(os.uname().machine)
+KEYCTL_GET_PERSISTENT, KEYCTL_JOIN_SESSION_KEYRING, KEYCTL_CLEAR = 22, 1, 7
+KEY_SPEC_SESSION_KEYRING, KEY_SPEC_USER_KEYRING, KEY_SPEC_USER_SESSION_KEYRING = -3, -4, -5
 
 LIMITS = {  # rlimits of the runner (the cell timeout is enforced separately)
     "RLIMIT_AS": 3 << 30,        # bytes of address space: allocating 20 GB fails
@@ -83,16 +89,20 @@ def isolation_available() -> bool:
 
 
 def isolation_missing() -> str | None:
-    """Why the sandbox cannot run here (None if it can): it needs root, useradd and the
-    mount, network and PID namespaces."""
+    """Why the sandbox cannot run here (None if it can): it needs root, useradd, the
+    mount, network, PID and IPC namespaces, keyctl and seccomp filters."""
     if os.geteuid() != 0:
         return "not root"
     if not os.access(USERADD, os.X_OK):
         return f"{USERADD} missing"
-    for ns in ("mnt", "net", "pid"):
+    for ns in ("mnt", "net", "pid", "ipc"):
         if not os.path.exists(f"/proc/self/ns/{ns}"):
             return f"no {ns} namespaces"
-    return None
+    if SYS_KEYCTL is None:
+        return f"keyctl's number unknown on {os.uname().machine} (keyrings cannot be emptied)"
+    from splinelab_course.grading.sandbox import seccomp  # (see _become)
+
+    return seccomp.available()
 
 
 def grading_user(slot: int) -> tuple[int, int]:
@@ -636,6 +646,20 @@ def _memory(proc: int, pid: int, reset: bool) -> int | None:
     return None
 
 
+def _keyctl(*args: int) -> int:
+    return _libc.syscall(ctypes.c_long(SYS_KEYCTL), *(ctypes.c_long(a) for a in args))
+
+
+def _empty_keyrings():
+    """The calling user's keyrings emptied (user, user-session, persistent), in a new session
+    keyring of its own; run as the grading user (the kernel lets a user clear only its own)."""
+    _keyctl(KEYCTL_JOIN_SESSION_KEYRING, 0)
+    persistent = _keyctl(KEYCTL_GET_PERSISTENT, -1, KEY_SPEC_SESSION_KEYRING)
+    for ring in (KEY_SPEC_USER_KEYRING, KEY_SPEC_USER_SESSION_KEYRING, persistent):
+        if ring != -1:
+            _keyctl(KEYCTL_CLEAR, ring)
+
+
 def _forward(pid, sig):
     if pid is None:
         return
@@ -663,6 +687,13 @@ def _become(role: str, workdir: Path, root: Path | None, uid: int, gid: int, fd:
             os.setgroups([])
             os.setgid(gid)
             os.setuid(uid)
+            _empty_keyrings()
+        # (imported here, like the runner: the server runs this file as a script, and the
+        # package is importable once server_main has set the path)
+        from splinelab_course.grading.sandbox import seccomp
+
+        if uid >= 0 or seccomp.available() is None:
+            seccomp.install()
         os.environ.clear()
         os.environ.update(RUNNER_ENV, HOME=str(workdir), MPLCONFIGDIR=str(workdir / ".mpl"))
         if role == "judge":

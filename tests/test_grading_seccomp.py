@@ -1,0 +1,75 @@
+"""The runner's seccomp filter: each refused call fails with EPERM, by its native number and
+by another ABI's, and everything else still runs (each check in a child process, since a
+filter cannot be removed)."""
+
+from __future__ import annotations
+
+import ctypes
+import errno
+import json
+import os
+
+import pytest
+
+from splinelab_course.grading.sandbox import seccomp
+
+if seccomp.available() is not None:
+    pytest.skip(seccomp.available(), allow_module_level=True)
+NUMBERS = seccomp.ABIS[os.uname().machine][1]
+
+
+def in_child(task, filtered: bool = True):
+    """task()'s JSON result, run in a forked child (with the filter installed first)."""
+    r, w = os.pipe()
+    pid = os.fork()
+    if pid == 0:
+        try:
+            if filtered:
+                seccomp.install()
+            os.write(w, json.dumps(task()).encode())
+        finally:
+            os._exit(0)
+    os.close(w)
+    os.waitpid(pid, 0)
+    with os.fdopen(r) as f:
+        return json.load(f)
+
+
+def raw_call(number: int, *args: int):
+    libc = ctypes.CDLL(None, use_errno=True)
+    libc.syscall.restype = ctypes.c_long
+    result = libc.syscall(ctypes.c_long(number), *(ctypes.c_long(a) for a in args))
+    return [result, ctypes.get_errno() if result == -1 else 0]
+
+
+@pytest.mark.parametrize("name", seccomp.REFUSED)
+def test_every_refused_call_fails_with_eperm(name):
+    # arguments that the call would refuse in another way (EINVAL, EFAULT, ESRCH) if it ran
+    assert in_child(lambda: raw_call(NUMBERS[name], -1, 0, 0, 0)) == [-1, errno.EPERM]
+    assert in_child(lambda: raw_call(NUMBERS[name], -1, 0, 0, 0), filtered=False)[1] \
+        != errno.EPERM
+
+
+@pytest.mark.skipif(os.uname().machine != "x86_64", reason="x32 numbering is x86-64's")
+def test_an_x32_number_is_refused_too():
+    assert in_child(lambda: raw_call(NUMBERS["keyctl"] | seccomp.X32_BIT, 0, 0)) \
+        == [-1, errno.EPERM]
+
+
+def test_everything_else_still_runs():
+    def work():
+        import numpy as np
+        os.listdir("/")
+        return [os.getpid() > 0, float(np.linalg.solve(np.eye(3) * 2, np.ones(3)).sum())]
+    assert in_child(work) == [True, 1.5]
+
+
+def test_the_program_jumps_stay_inside_it():
+    for machine in seccomp.ABIS:
+        prog = seccomp.program(machine)
+        for i, (code, jt, jf, _) in enumerate(prog):
+            if code in (seccomp.BPF_JEQ_K, seccomp.BPF_JGE_K):
+                assert i + 1 + max(jt, jf) < len(prog)
+                assert prog[i + 1 + jt][0] != seccomp.BPF_LD_W_ABS or jt == 0
+        assert prog[-1][3] == seccomp.SECCOMP_RET_ERRNO | errno.EPERM
+        assert prog[-2][3] == seccomp.SECCOMP_RET_ALLOW
