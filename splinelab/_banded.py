@@ -15,9 +15,8 @@ work is O(n s²) in O(s log n) numpy calls; the last 64 or fewer unknowns, and s
 at most 128, are solved densely (``numpy.linalg.solve``, which pivots). The bandwidth is
 that of the nonzero entries (cubic interpolation with averaging knots: 2, so 2 x 2 blocks,
 though the clamped end rows' zeros reach 3 off the diagonal). Every level is written to a
-new contiguous array in one workspace, which is kept for the next solve: fresh memory costs
-a page fault per page on first touch (measured: about 3 µs each on the benchmark machine, 700
-in a 10,000-point fit), more than the arithmetic.
+new contiguous array in one workspace, which is kept for the next solve
+(`splinelab._workspace`: fresh memory's page faults cost more than the arithmetic).
 
 Cyclic reduction does not pivot. It is Gaussian elimination on a symmetric permutation of
 A, so it needs nonsingular principal submatrices: true for the matrices solved here —
@@ -38,6 +37,8 @@ from typing import Any
 
 import numpy as np
 
+from ._workspace import borrow, give_back
+
 __all__ = ["solve_band", "solve_staircase", "solve_tridiagonal", "solve_cyclic",
            "SingularMatrixError", "BACKWARD_TOL"]
 
@@ -45,7 +46,6 @@ DENSE = 64             # at most this many unknowns left in the reduction: solve
 DENSE_SYSTEM = 128     # a whole system this small is solved densely (measured faster)
 BACKWARD_TOL = 1e-12   # max |b - A x| <= BACKWARD_TOL (|A| |x| + |b|) (inf-norms), or pivot
 REFINE_TOL = 1e-14     # max |b - A x| > REFINE_TOL |b|_inf: refine x once (A dx = b - A x)
-WORK_KEEP = 1 << 21     # floats (16 MiB): the largest workspace kept between solves
 
 
 class SingularMatrixError(ValueError):
@@ -100,7 +100,7 @@ def solve_staircase(values: np.ndarray, first: np.ndarray, rhs: np.ndarray) -> n
     m = -(-n // s)
     width = 3 * s + k
     size = s * width * m                           # the block rows w, left intact
-    work = _workspace(size + _reduce_size(m, s, k))
+    work = borrow(size + _reduce_size(m, s, k))
     w = _block_rows(values, shift, rhs, s, work[:size], work[size:size + 3 * n])
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
         xb, rest = _reduce(w, s, work[size:])      # x[I·s + r] = xb[r, :, I]
@@ -114,37 +114,10 @@ def solve_staircase(values: np.ndarray, first: np.ndarray, rhs: np.ndarray) -> n
             ok = _backward_ok(w, xb, values, work[size:])[0]
         x = xb.transpose(2, 0, 1).reshape(-1, k)[:n].copy()
     del w, xb, rest, residual
-    _release(work)
+    give_back(work)
     if not ok:
         return _solve_pivoting(values, first, rhs, lower, upper)
     return x
-
-
-_WORK: list[np.ndarray] = []   # the last workspace, kept for the next solve
-
-
-def _workspace(size: int) -> np.ndarray:
-    """A float array of at least ``size`` entries (contents undefined): the one kept from
-    the last solve if it is large enough, else a new one. Fresh memory costs a page fault
-    a page on first touch (measured: about 3 µs per 4 KiB on the benchmark machine, as much
-    as the solve of a few hundred unknowns), so the workspace is reused rather than
-    allocated every solve. Taken out of the list (an atomic pop) while in use, so
-    concurrent solves never share one."""
-    try:
-        work = _WORK.pop()
-    except IndexError:
-        work = np.empty(0)
-    if work.size < size:
-        work = np.empty(size)
-    return work[:size]
-
-
-def _release(work: np.ndarray) -> None:
-    """Keep ``work`` (its base array) for the next solve, up to WORK_KEEP floats."""
-    base = work.base if isinstance(work.base, np.ndarray) else work
-    if base.size <= WORK_KEEP:
-        _WORK.append(base)
-        del _WORK[:-1]
 
 
 def _bandwidth(values: np.ndarray, shift: np.ndarray) -> tuple[int, int]:

@@ -16,6 +16,7 @@ import numpy as np
 from . import _bernstein
 from ._power import derivative_operator
 from ._validate import as_int, as_knots, as_parameters, as_real, check_in_domain, check_output_size
+from ._workspace import borrow, give_back
 
 __all__ = [
     "HERMITE", "HERMITE_DERIVATIVE", "BEZIER", "BSPLINE", "CATMULL_ROM", "LINE",
@@ -465,11 +466,14 @@ def find_span(knots: np.ndarray, degree: int, t: np.ndarray) -> np.ndarray:
     return np.minimum(idx, np.where(t >= knots[last + 1], last, idx))
 
 
-def nonzero_basis(knots: np.ndarray, degree: int, t: np.ndarray, span: np.ndarray) -> np.ndarray:
+def nonzero_basis(knots: np.ndarray, degree: int, t: np.ndarray, span: np.ndarray,
+                  out: np.ndarray | None = None) -> np.ndarray:
     """The degree + 1 nonzero basis values N_{span-degree..span}(t), shape (m, degree + 1).
 
     Triangular Cox–de Boor (The NURBS Book A2.2); denominators that vanish give 0 (0/0 := 0).
-    The arguments are trusted (this is the kernel of `bspline_basis` and of the fits).
+    The arguments are trusted (this is the kernel of `bspline_basis` and of the fits). The
+    knots each point needs, u_(span-degree+1 .. span+degree), are gathered in one step, and
+    the temporaries are kept between calls (`splinelab._workspace`).
 
     Parameters
     ----------
@@ -480,6 +484,8 @@ def nonzero_basis(knots: np.ndarray, degree: int, t: np.ndarray, span: np.ndarra
         Parameters in the domain.
     span : ndarray of int, shape (m,)
         `find_span` of t.
+    out : ndarray, shape (degree + 1, m), optional
+        Where to write the values (row l: N_{span - degree + l}); its transpose is returned.
 
     Returns
     -------
@@ -493,33 +499,40 @@ def nonzero_basis(knots: np.ndarray, degree: int, t: np.ndarray, span: np.ndarra
     >>> nonzero_basis(kv, 2, t, find_span(kv, 2, t)).tolist()
     [[0.25, 0.625, 0.125]]
     """
-    m = t.size
-    # rows of length m (contiguous): left[j] = t - u_(span+1-j), right[j] = u_(span+j) - t
-    values = np.empty((degree + 1, m))
+    m, p = t.size, degree
+    values = np.empty((p + 1, m)) if out is None else out
     values[0] = 1.0
-    left = np.empty((degree + 1, m))
-    right = np.empty((degree + 1, m))
-    temp = np.empty(m)
-    saved = np.empty(m)
-    denom = np.empty(m)
+    if p == 0:
+        return values.T
+    work = borrow((2 * p + max(2 * p, 3)) * m)
+    # win[d + p - 1] = u_(span + d), d = 1 - p .. p; then in place: row p - j is left[j] =
+    # t - u_(span + 1 - j), row p - 1 + j is right[j] = u_(span + j) - t (j = 1 .. p)
+    win = work[:2 * p * m].reshape(2 * p, m)
+    index = work[2 * p * m:4 * p * m].view(np.intp).reshape(2 * p, m)
+    np.add(span, np.arange(1 - p, p + 1)[:, None], out=index)
+    np.take(knots, index, out=win)
     # every denominator u_(span+r+1) - u_(span+1-j+r) spans [u_span, u_(span+1)]: positive
     # unless a span is empty (only where an extrapolated parameter is clipped to one)
-    nonempty = bool(np.all(knots[span + 1] > knots[span]))
-    for j in range(1, degree + 1):
-        np.subtract(t, knots[span + 1 - j], out=left[j])
-        np.subtract(knots[span + j], t, out=right[j])
+    nonempty = bool(np.all(win[p] > win[p - 1]))
+    np.subtract(t, win[:p], out=win[:p])
+    np.subtract(win[p:], t, out=win[p:])
+    temp, saved, denom = work[2 * p * m:(2 * p + 3) * m].reshape(3, m)
+    for j in range(1, p + 1):
         saved[:] = 0.0
         for r in range(j):
-            np.add(right[r + 1], left[j - r], out=denom)
+            right, left = win[p + r], win[r + p - j]          # right[r + 1], left[j - r]
+            np.add(right, left, out=denom)
             if nonempty:
                 np.divide(values[r], denom, out=temp)
             else:
                 temp[:] = 0.0
                 np.divide(values[r], denom, out=temp, where=denom != 0)
-            np.multiply(right[r + 1], temp, out=values[r])
+            np.multiply(right, temp, out=values[r])
             values[r] += saved
-            np.multiply(left[j - r], temp, out=saved)
+            np.multiply(left, temp, out=saved)
         values[j] = saved
+    del win, index, temp, saved, denom
+    give_back(work)
     return values.T
 
 

@@ -22,6 +22,7 @@ import numpy as np
 
 from ._banded import SingularMatrixError, solve_band, solve_staircase
 from ._validate import as_flag, as_int, as_knots, as_points, as_real, as_vector
+from ._workspace import borrow, give_back
 from .basis import bspline_basis, find_span, nonzero_basis
 from .curves.bspline import BSpline
 from .curves.cardinal import ALPHAS, chord_gaps
@@ -274,12 +275,13 @@ def _solve(band: np.ndarray, rhs: Any, lower: int, upper: int) -> np.ndarray:
                          "Schoenberg-Whitney?") from None
 
 
-def _collocation_rows(params: np.ndarray, knots: np.ndarray,
-                      degree: int) -> tuple[np.ndarray, np.ndarray]:
+def _collocation_rows(params: np.ndarray, knots: np.ndarray, degree: int,
+                      out: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """The collocation matrix as staircase rows (`splinelab._banded.solve_staircase`):
     row i holds the degree + 1 nonzero basis values values[l, i] = N_j(ū_i) of
     j = first_i + l, first_i = span_i - degree (The NURBS Book A2.2), never the dense
-    matrix. A row whose values lie wholly left or right of the diagonal has a zero pivot."""
+    matrix, written to ``out`` (degree + 1, n). A row whose values lie wholly left or right
+    of the diagonal has a zero pivot."""
     n, p = params.size, degree
     span = find_span(knots, p, params)
     first = span - p
@@ -289,7 +291,7 @@ def _collocation_rows(params: np.ndarray, knots: np.ndarray,
         k = int(np.argmax(bad))
         raise ValueError(f"knots: the parameter {params[k]:g} of point {k} lies outside the "
                          "support of its basis function (Schoenberg-Whitney fails)")
-    return nonzero_basis(knots, p, params, span).T, first          # values (degree + 1, n)
+    return nonzero_basis(knots, p, params, span, out=out).T, first    # values (degree + 1, n)
 
 
 def _setup(points: Any, degree: Any, parametrization: str, params: Any,
@@ -348,12 +350,15 @@ def interpolate(points: Any, degree: int = 3, *, parametrization: str = "chordal
                          f"entries, got {kv.size}")
     if kv[p] != 0.0 or kv[q.shape[0]] != 1.0:
         raise ValueError("knots must give the domain [0, 1] of the params")
+    work = borrow((p + 1) * q.shape[0])                   # the rows, kept between fits
     try:
-        values, first = _collocation_rows(u, kv, p)
+        values, first = _collocation_rows(u, kv, p, work.reshape(p + 1, -1))
         ctrl = solve_staircase(values, first, q)
     except SingularMatrixError:
         raise ValueError("knots: the collocation matrix is singular (Schoenberg-Whitney "
                          "fails)") from None
+    finally:
+        give_back(work)
     return BSpline._trusted(kv, ctrl, p)
 
 

@@ -215,7 +215,7 @@ def test_cubic_interpolation_is_solved_with_blocks_of_two():
     from splinelab._banded import _bandwidth
 
     u = fit.parameters(data(4, n=500), "centripetal")
-    values, first = fit._collocation_rows(u, fit.averaging_knots(u, 3), 3)
+    values, first = fit._collocation_rows(u, fit.averaging_knots(u, 3), 3, np.empty((4, 500)))
     assert _bandwidth(values, first - np.arange(500)) == (2, 2)
 
 
@@ -537,3 +537,36 @@ U = fit.parameters(Q)
 def test_bad_input_names_the_argument(call, exc, match):
     with pytest.raises(exc, match=match):
         call()
+
+
+def test_kept_scratch_memory_is_never_shared_or_aliased():
+    # an array is out of the pool while borrowed; a result never lives in kept memory: a
+    # fit's control points and a basis evaluation stay as they were after later calls
+    from splinelab import _workspace
+    from splinelab.basis import find_span, nonzero_basis
+
+    a = _workspace.borrow(1000)
+    b = _workspace.borrow(1000)
+    assert not np.shares_memory(a, b)
+    _workspace.give_back(a)
+    _workspace.give_back(b)
+    c = _workspace.borrow(500)
+    assert np.shares_memory(c, a) or np.shares_memory(c, b)
+    _workspace.give_back(c)
+    big = _workspace.borrow(_workspace.KEEP + 1)
+    _workspace.give_back(big)
+    assert all(w.size <= _workspace.KEEP for w in _workspace._POOL)
+    assert len(_workspace._POOL) <= _workspace.POOL
+
+    rng = np.random.default_rng(3)
+    q1, q2 = (np.cumsum(rng.normal(size=(3000, 2)), axis=0) for _ in range(2))
+    c1 = fit.interpolate(q1, 3)
+    kept = c1.control_points.copy()
+    u = np.linspace(0, 1, 2000)
+    kv = c1.knots
+    n1 = nonzero_basis(kv, 3, u, find_span(kv, 3, u))
+    n1_kept = n1.copy()
+    fit.interpolate(q2, 3)
+    nonzero_basis(kv, 3, u[::-1].copy(), find_span(kv, 3, u[::-1].copy()))
+    assert np.array_equal(c1.control_points, kept) and np.array_equal(n1, n1_kept)
+    assert fit.fit_error(c1, q1, fit.parameters(q1)).max() < 1e-9
