@@ -31,6 +31,7 @@ import nbformat
 import pytest
 
 pytest.importorskip("nbgrader")
+from child_process import in_child  # noqa: E402
 from course_cli import COURSE_CLI  # noqa: E402
 from test_grading import _copy_course, grading, make_submission, submit  # noqa: E402
 
@@ -209,25 +210,13 @@ def test_no_ipc_object_outlives_the_sandbox(graded):
 def keys_in_keyrings(uid: int, gid: int) -> list[int]:
     """How many keys the user's user and user-session keyrings hold (read as that user:
     the kernel shows a user's keyrings to that user only)."""
-    libc = ctypes.CDLL(None, use_errno=True)
-    r, w = os.pipe()
-    pid = os.fork()
-    if pid == 0:
-        try:
-            os.setgroups([])
-            os.setgid(gid)
-            os.setuid(uid)
-            counts = [libc.syscall(ctypes.c_long(grader_jail.SYS_KEYCTL), ctypes.c_long(11),  # READ
-                                   ctypes.c_long(ring), None, ctypes.c_long(0)) // 4
-                      for ring in (grader_jail.KEY_SPEC_USER_KEYRING,
-                                   grader_jail.KEY_SPEC_USER_SESSION_KEYRING)]
-            os.write(w, json.dumps(counts).encode())
-        finally:
-            os._exit(0)
-    os.close(w)
-    os.waitpid(pid, 0)
-    with os.fdopen(r) as f:
-        return json.load(f)
+    def count():
+        libc = ctypes.CDLL(None, use_errno=True)
+        return [libc.syscall(ctypes.c_long(grader_jail.SYS_KEYCTL), ctypes.c_long(11),  # READ
+                             ctypes.c_long(ring), None, ctypes.c_long(0)) // 4
+                for ring in (grader_jail.KEY_SPEC_USER_KEYRING,
+                             grader_jail.KEY_SPEC_USER_SESSION_KEYRING)]
+    return in_child(count, user=(uid, gid))
 
 
 def test_a_submission_can_add_no_key_to_its_users_keyrings(graded):

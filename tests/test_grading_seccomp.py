@@ -6,9 +6,9 @@ from __future__ import annotations
 
 import ctypes
 import errno
-import json
 import os
 
+import child_process
 import pytest
 
 from splinelab_course.grading.sandbox import seccomp
@@ -19,20 +19,8 @@ NUMBERS = seccomp.ABIS[os.uname().machine][1]
 
 
 def in_child(task, filtered: bool = True):
-    """task()'s JSON result, run in a forked child (with the filter installed first)."""
-    r, w = os.pipe()
-    pid = os.fork()
-    if pid == 0:
-        try:
-            if filtered:
-                seccomp.install()
-            os.write(w, json.dumps(task()).encode())
-        finally:
-            os._exit(0)
-    os.close(w)
-    os.waitpid(pid, 0)
-    with os.fdopen(r) as f:
-        return json.load(f)
+    """task()'s result, run in a forked child (with the filter installed first)."""
+    return child_process.in_child(task, setup=seccomp.install if filtered else None)
 
 
 def raw_call(number: int, *args: int):
