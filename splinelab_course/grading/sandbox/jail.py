@@ -480,9 +480,10 @@ def server_main(argv):
     python_paths = _python_paths()
     # what every runner and judge runs, imported once, after the path is known
     from splinelab_course.grading import judge  # noqa: F401
-    from splinelab_course.grading.sandbox import runner  # noqa: F401
+    from splinelab_course.grading.sandbox import runner, seccomp  # noqa: F401
     for name in preload:
         importlib.import_module(name)
+    seccomp.available()  # (tried once, here: every jail inherits the answer)
     signal.signal(signal.SIGUSR1, signal.SIG_IGN)  # (for the runner: its stack dump)
     while True:
         try:

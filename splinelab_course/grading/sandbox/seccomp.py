@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import ctypes
 import errno
+import functools
 import os
 import struct
 
@@ -39,17 +40,20 @@ REFUSED = ("add_key", "request_key", "keyctl", "ptrace", "process_vm_readv",
            "process_vm_writev", "perf_event_open", "bpf", "userfaultfd", "io_uring_setup")
 
 
+@functools.cache
 def available() -> str | None:
-    """Why the filter cannot be installed here (None if it can)."""
+    """Why the filter cannot be installed here (None if it can): tried once, in a child."""
     if os.uname().machine not in ABIS:
         return f"no seccomp filter for {os.uname().machine}"
-    try:
-        with open("/proc/self/status") as f:
-            if not any(line.startswith("Seccomp_filters:") for line in f):
-                return "the kernel has no seccomp filters"
-    except OSError:
-        return "no /proc/self/status"
-    return None
+    pid = os.fork()
+    if pid == 0:
+        try:
+            install()
+            os._exit(0)
+        finally:
+            os._exit(1)
+    _, status = os.waitpid(pid, 0)
+    return None if os.waitstatus_to_exitcode(status) == 0 else "the kernel refused the filter"
 
 
 def program(machine: str | None = None) -> list[tuple[int, int, int, int]]:
