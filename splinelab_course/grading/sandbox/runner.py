@@ -79,6 +79,8 @@ class Runner:
         self.out = Output(int(job.get("output_limit", 1 << 20)),
                           lambda: self.flag("huge output"))
         self.deny = [os.path.realpath(p) for p in job.get("deny", [])]
+        self.sources: list[str] = []  # the files of the modules that define forbidden names
+        self.sources_named = ""
         roots = {os.path.realpath(p) for p in (sys.prefix, sys.base_prefix, sys.exec_prefix,
                                               HERE, "/usr", "/etc", "/proc/self", "/dev")}
         roots |= {os.path.realpath(p) for p in sys.path if p and os.path.isabs(p)}
@@ -148,6 +150,9 @@ class Runner:
             ok = self.inside(path, [self.home, "/dev/null"]) if writing else \
                 self.inside(path, [self.home] + self.read_roots) and \
                 not self.inside(path, self.deny)
+            if ok and self.sources and not writing and self.inside(path, self.sources):
+                self.flag(f"forbidden call (read the source of {self.sources_named})")
+                raise PermissionError("grading: this exercise does not allow that module")
             if not ok:
                 self.flag(f"file access outside the submission ({_fsdecode(path)[:200]})")
                 raise PermissionError(f"grading: {_fsdecode(path)} is outside the submission")
@@ -267,6 +272,13 @@ class Runner:
             todo += [(f"{home.__name__}.{k}", v) for k, v in vars(home).items()
                      if k.startswith("_") and not k.startswith("__")
                      and isinstance(v, types.FunctionType) and v.__module__ == home.__name__]
+        # its module's files too: run afresh (importlib's exec_module, exec of the source) it
+        # would be a copy of the forbidden code that no stand-in replaced
+        homes = {sys.modules[f.__module__] for _, f in todo if f.__module__ in sys.modules}
+        self.sources = sorted({os.path.realpath(f) for h in homes
+                               for f in (getattr(h, "__file__", None),
+                                         getattr(h, "__cached__", None)) if f})
+        self.sources_named = ", ".join(sorted(h.__name__ for h in homes))
         for dotted, original in todo:
 
             def stand_in(*args, _name=dotted, **kwargs):
