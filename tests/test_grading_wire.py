@@ -156,3 +156,50 @@ def test_a_flood_is_bounded_and_flagged():
 ])
 def test_an_answer_must_be_of_the_reference_kind(ref, got, ok):
     assert (kinds.mismatch(got, kinds.kind_of(ref)) is None) == ok
+
+
+def _answering(n_steps: int, value: dict) -> bytes:
+    """A run of ``n_steps`` test cells, one question each, every answer ``value``."""
+    msgs = honest((1,) * n_steps)
+    for m in msgs:
+        if m["event"] == "answer":
+            m["answer"] = {"value": value}
+    return lines(*msgs)
+
+
+def _too_large(ch) -> list[int]:
+    """The steps whose answer was dropped as too large."""
+    step, out = None, []
+    for e in ch.events:
+        step = e["step"] if e["event"] == "begin" else step
+        if e["event"] == "flag" and e["flag"].startswith("answers too large"):
+            out.append(step)
+    return out
+
+
+def test_answers_are_kept_as_compact_text_counted_as_kept(monkeypatch):
+    """9E15 is 5 bytes as sent and 19 as kept: three answers of 600 of them fit MAX_KEPT as
+    sent but not as kept; the one over is dropped (and flagged), the run goes on."""
+    monkeypatch.setattr(channel, "MAX_KEPT", 30_000)
+    big = {"list": [9e15] * 600}
+    ch = channel.Channel([1, 1, 1])
+    ch.feed(_answering(3, big).replace(b"9000000000000000.0", b"9E15"))
+    assert ch.done and _too_large(ch) == [2]
+    answers = [e["answer"] for e in ch.events if e["event"] == "answer"]
+    assert all(isinstance(a, str) for a in answers)
+    assert json.loads(answers[0]) == {"value": big} and "missing" in json.loads(answers[2])
+
+
+def test_items_are_counted_across_the_runs_of_a_submission(monkeypatch):
+    """Empty lists are 12 bytes each and 250 as objects: the allowance counts them as items, for
+    all the runs of a submission together (a resumed run does not start afresh)."""
+    monkeypatch.setattr(channel, "MAX_KEPT_ITEMS", 10_000)
+    flood = {"list": [{"list": []}] * 2500}
+    with channel.one_allowance():
+        first, resumed = channel.Channel([1, 1, 1]), channel.Channel([1, 1, 1])
+        first.feed(_answering(3, flood))
+        resumed.feed(_answering(3, flood))
+    assert _too_large(first) == [] and _too_large(resumed) == [1, 2]
+    alone = channel.Channel([1, 1, 1])  # (outside: a channel of its own)
+    alone.feed(_answering(3, flood))
+    assert _too_large(alone) == []

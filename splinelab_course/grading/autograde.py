@@ -41,13 +41,14 @@ from nbgrader.utils import compute_checksum
 from ..layout import PACKAGE_ROOT
 from . import gradebook
 from .cells import nbg
-from .sandbox import jail
+from .sandbox import channel, jail
 
 OUTPUT_LIMIT = 1 << 20  # characters a submission may print in total
 RETRY_ROUNDS = 1  # how often a question built from an earlier answer is asked again
 JUDGE_BATCH = 25  # submissions per judge process at least (each process imports numpy, SymPy)
 JUDGE_TIMEOUT = 60  # seconds the judge may spend on one submission ("judge limit" beyond)
 JUDGE_QUOTA = 512 << 20  # bytes of the judge's directory (the captures of its submissions)
+CAPTURES_MAX = JUDGE_QUOTA // 2  # bytes of one judge run's captures (a submission's: < 30 MiB)
 START_SLACK = 10  # seconds of a submission's time budget for starting up
 MAX_NOTEBOOK = 20 << 20  # bytes of a submitted notebook
 
@@ -148,7 +149,8 @@ def run_submission(job_dir: Path, files: dict[str, Path], steps: list[dict], pla
     """Run the steps in the sandbox; if the runner had to be killed in a step (it ignored the
     timeout's interrupts), go on in a fresh runner: it replays the cells before that step for
     their definitions (skipping any that ran out of time) and answers the rest, so every cell
-    after a runaway one is still judged. ``budget`` seconds bound all the runs together.
+    after a runaway one is still judged. ``budget`` seconds bound all the runs together (and
+    the caller's :func:`.sandbox.channel.one_allowance` what the grader keeps of them).
     Returns the run_job result of the whole."""
     job = {"modules": plan["modules"], "output_limit": OUTPUT_LIMIT, "paths": [str(PACKAGE_ROOT)],
            "timeout": timeout, "forbidden": plan.get("forbidden", [])}
@@ -208,8 +210,9 @@ def _timed_out_steps(events) -> set[int]:
 
 
 def collect(steps: list[dict], run: dict, integrity_flags: dict) -> tuple[dict, dict, dict]:
-    """From the run's checked messages (:mod:`.sandbox.channel`): answers by cell (one per question,
-    "missing" for those never answered), flags by graded cell, outputs by cell."""
+    """From the run's checked messages (:mod:`.sandbox.channel`): answers by cell (one JSON
+    text per question, "missing" for those never answered), flags by graded cell, outputs by
+    cell."""
     answers, outputs, step_flags = {}, {}, {}
     current, ended = None, set()
     for ev in run["events"]:
@@ -229,7 +232,7 @@ def collect(steps: list[dict], run: dict, integrity_flags: dict) -> tuple[dict, 
     for step in steps:
         got = answers.get(step["cell"])
         if step["kind"] == "instructor" and got is not None:
-            got += [{"missing": "it was not asked (the cell ended before)"}] * (
+            got += [json.dumps({"missing": "it was not asked (the cell ended before)"})] * (
                 len(step.get("questions", [])) - len(got))
     graded = [i for i, s in enumerate(steps) if s["kind"] == "instructor" and s["graded"]]
     if current is not None and current not in ended:  # the process died inside a step
@@ -432,12 +435,17 @@ def _run_one(course, book, student, job_dir, slots, timeout, isolate, servers,
     budget = timeout * book.code_cells + START_SLACK  # (added cells do not add time)
     slot = slots.get()
     try:
-        run = run_submission(job_dir, files, steps, plan, slot, timeout, budget, isolate,
-                             servers.get(slot))
+        with channel.one_allowance():  # (all the runs of this submission, resumes included)
+            run = run_submission(job_dir, files, steps, plan, slot, timeout, budget, isolate,
+                                 servers.get(slot))
     finally:
         slots.put(slot)
     answers, flags, outputs = collect(steps, run, iflags)
-    out = {"status": run["status"], "answers": answers, "flags": flags, "outputs": outputs,
+    # (on disk until the judge reads them: the grader holds no submission's answers for long)
+    kept = job_dir.with_name(f"{job_dir.name}.answers.json")
+    kept.write_text("{%s}" % ",".join(f"{json.dumps(gid)}:[{','.join(texts)}]"
+                                      for gid, texts in answers.items()))
+    out = {"status": run["status"], "answers": kept, "flags": flags, "outputs": outputs,
            "sub": sub, "steps": steps}
     if added > 0:
         out["notes"] = [f"{added} added code cell(s): they run within the same time budget"]
@@ -506,39 +514,63 @@ def read_regular(path: Path, limit: int) -> str:
 
 def _judge(book, ran: dict, base: Path, part, slots, servers, isolate,
            judge_timeout: float = JUDGE_TIMEOUT) -> dict:
-    """The judge's verdicts on ``ran``'s answers, in a sandbox of its own (a jail with the
-    role "judge": the grading user, no network, the limits); a submission the judge cannot
-    finish within ``judge_timeout`` seconds (or that makes it die) is failed with the flag
-    "judge limit", and the judge goes on with the next."""
+    """The judge's verdicts on ``ran``'s answers, in sandboxes of their own (jails with the
+    role "judge": the grading user, no network, the limits), as many submissions per judge
+    run as fit CAPTURES_MAX. A run that ends before it judged all of them (it died, or took
+    longer than ``judge_timeout`` seconds on one) is charged to none of them: the first it did
+    not judge is judged again alone, the rest together after it. A submission the judge
+    cannot finish alone is failed with the flag "judge limit"."""
     visible = {nbg(c)["grade_id"]: c.source for c in book.released.cells if nbg(c).get("grade")}
-    todo = {s: {"answers": r["answers"], "visible": visible,
-                "plan_cells": r.get("plan_cells", {})} for s, r in ran.items() if "answers" in r}
-    verdicts, attempt = {}, 0
-    while todo:
+    queue = [[s for s, r in ran.items() if "answers" in r]]
+    verdicts: dict = {}
+    attempt = 0
+    while queue:
+        group = queue.pop(0)
         folder = base / f"j-{book.name}-{part}-{attempt}"
+        attempt += 1
         grader = folder / ".grader"
         grader.mkdir(parents=True)
         shutil.copyfile(book.source_path, grader / "source.ipynb")
         shutil.copyfile(base / f"{book.name}.plan.json", grader / "plan.json")
-        (grader / "captures.json").write_text(json.dumps(todo))
+        sent = _write_captures(grader / "captures.json", {"visible": visible}, group, ran)
         slot = slots.get()
         try:
             got = jail.run_judge(folder, slot, judge_timeout, isolate, servers.get(slot),
-                                        JUDGE_QUOTA)
+                                 JUDGE_QUOTA)
         finally:
             slots.put(slot)
-        for key, verdict in got.items():
-            if key in todo:
-                verdicts[key] = verdict
-                del todo[key]
-        if todo:  # the next one in order took too long or sank the judge
-            key = next(iter(todo))
-            verdicts[key] = {gid: {"passed": False, "judge_limit": True,
-                                   "message": "the judge ran out of time or memory on these "
-                                   "answers"} for gid in book.points}
-            del todo[key]
-        attempt += 1
+        verdicts.update((s, got[s]) for s in sent if s in got)
+        left = [s for s in sent if s not in got]
+        if left and len(sent) == 1:
+            verdicts[left[0]] = {gid: {"passed": False, "judge_limit": True,
+                                       "message": "the judge ran out of time or memory on "
+                                       "these answers"} for gid in book.points}
+        elif left:
+            queue += [[left[0]], left[1:]]
+        queue += [group[len(sent):]]
+        queue = [g for g in queue if g]
     return verdicts
+
+
+def _write_captures(path: Path, shared: dict, students: list[str], ran: dict) -> list[str]:
+    """Write the captures of the first of ``students`` that fit in CAPTURES_MAX bytes (at
+    least one) in :func:`.judge.read_captures`' format; return those students."""
+    sent, size = [], 0
+    with open(path, "w") as f:
+        size += f.write(json.dumps(shared) + "\n")
+        for s in students:
+            plan_cells = json.dumps(ran[s].get("plan_cells", {}))
+            head = f'[{json.dumps(s)}, {{"plan_cells": {plan_cells}, "answers": '
+            n = len(head) + ran[s]["answers"].stat().st_size + 3
+            if sent and size + n > CAPTURES_MAX:
+                break
+            f.write(head)
+            with open(ran[s]["answers"]) as answers:
+                shutil.copyfileobj(answers, f)
+            f.write("}]\n")
+            size += n
+            sent.append(s)
+    return sent
 
 
 def _score(book, r: dict, verdict: dict) -> dict:

@@ -18,6 +18,8 @@ Usage (the grader calls these; paths are JSON files)::
 
     python -m splinelab_course.grading.judge plan SOURCE.ipynb PLAN.json [SOURCE PLAN ...]
     python -m splinelab_course.grading.judge judge SOURCE.ipynb PLAN.json CAPTURES.json RESULTS.json
+
+CAPTURES.json holds JSON lines (:func:`read_captures`).
 """
 
 from __future__ import annotations
@@ -440,14 +442,24 @@ def judge_safely(source_nb, the_plan: dict, capture: dict) -> dict:
                       f"({type(exc).__name__})"} for gid, _ in instructor_cells(source_nb)}
 
 
+def read_captures(path: Path):
+    """(key, capture) of each submission in a captures file: JSON lines, the first what all
+    share (``{"visible": ...}``), then one ``[key, capture]`` per submission (so the judge
+    holds one submission's answers at a time)."""
+    with open(path) as f:
+        shared = json.loads(f.readline())
+        for line in f:
+            key, capture = json.loads(line)
+            yield key, dict(shared, **capture)
+
+
 def jailed(fd: int, folder: Path) -> None:
     """The judge in its sandbox (:mod:`.sandbox.jail`, role "judge"): judge the submissions
     of ``folder``/captures.json in order, one JSON line per verdict on ``fd`` (the grader
     watches the pace: a submission that takes too long is flagged "judge limit")."""
     source = Notebook(folder / "source.ipynb")
     the_plan = json.loads((folder / "plan.json").read_text())
-    captures = json.loads((folder / "captures.json").read_text())
-    for key, cap in captures.items():
+    for key, cap in read_captures(folder / "captures.json"):
         line = json.dumps({"key": key, "verdict": judge_safely(source, the_plan, cap)}) + "\n"
         data = line.encode()
         while data:
@@ -476,8 +488,8 @@ def main(argv):
         return 0
     source = Notebook(argv[1])
     the_plan = json.loads(Path(argv[2]).read_text())
-    captures = json.loads(Path(argv[3]).read_text())
-    results = {key: judge_safely(source, the_plan, cap) for key, cap in captures.items()}
+    results = {key: judge_safely(source, the_plan, cap)
+               for key, cap in read_captures(Path(argv[3]))}
     Path(argv[4]).write_text(json.dumps(results))
     return 0
 

@@ -3,9 +3,14 @@
 The runner (runner.py) writes one JSON object per line; student code runs in the same process
 and can write anything to the same pipe, so every line is data to check, not a report:
 
-* a line is at most ``MAX_LINE`` bytes (a longer one is skipped, unread); a run keeps at
-  most ``MAX_KEPT`` bytes of accepted messages, and none of the rejected ones (only their
-  count): the grader's memory does not grow with what a submission writes;
+* a line is at most ``MAX_LINE`` bytes (a longer one is skipped, unread); a submission keeps
+  at most ``MAX_KEPT`` bytes of accepted messages and ``MAX_KEPT_ITEMS`` decoded items (wire's
+  count: every list, dict and array element, every SymPy node) of answers, all its runs
+  together (an :class:`Allowance`: a resumed run does not start afresh), and none of the
+  rejected messages (only their count). An answer is kept as its compact JSON text, counted
+  as kept, so the grader's memory and the judge's captures do not grow with how the data
+  was written (``9E15`` is 4 bytes sent, 18 as re-serialized; ``{"list":[]}`` is 12 bytes
+  sent and 250 as Python objects);
 * each message has the schema of its kind (``begin``, ``ask``, ``answer``, ``flag``, ``end``,
   ``done``) and the next sequence number ``seq``; a ``begin`` opens the next step, an
   ``answer`` answers the question last served, an ``end`` closes the open step; answers are
@@ -13,7 +18,8 @@ and can write anything to the same pipe, so every line is data to check, not a r
 * anything else (a malformed line, a message out of sequence, a second answer, an ``end`` for
   a step that is not open) is dropped and becomes the flag ``forged message`` on the current
   step (once per reason); more than ``MAX_REJECTED`` of them, or too many accepted bytes, are
-  an ``event flood``. Nothing a message says raises here.
+  an ``event flood``; an answer in sequence but over the allowance is dropped (kept as
+  missing) with the flag ``answers too large`` on its step. Nothing a message says raises here.
 
 So a submission that forges messages can at most replace its own answers, and is flagged as
 soon as the real runner's next message arrives out of sequence (from then on, the run's
@@ -23,20 +29,48 @@ messages no longer line up: the rest of the run counts as unanswered).
 from __future__ import annotations
 
 import json
+from collections.abc import Iterator
+from contextlib import contextmanager
+from contextvars import ContextVar
 
 from . import wire
 
-MAX_LINE = 8 << 20  # bytes of one message (an answer of wire.MAX_ITEMS numbers fits)
-MAX_KEPT = 24 << 20  # bytes of messages kept per run
+MAX_LINE = 8 << 20  # bytes of one message (the largest honest answer: 4.3 MB)
+MAX_KEPT = 24 << 20  # bytes of messages kept per submission (answers as kept; honest: < 5 MB)
+MAX_KEPT_ITEMS = 2_000_000  # decoded items of answers kept per submission (honest: < 420,000)
 MAX_TEXT = 20_000  # characters of a step's stdout or error kept
 MAX_FLAG = 300
 MAX_REJECTED = 1000  # rejected messages before the run counts as a flood
 
 
+class Allowance:
+    """What the grader still keeps of one submission: bytes of messages, items of answers."""
+
+    def __init__(self):
+        self.bytes, self.items = MAX_KEPT, MAX_KEPT_ITEMS
+
+
+_ALLOWANCE: ContextVar[Allowance | None] = ContextVar("allowance", default=None)
+
+
+@contextmanager
+def one_allowance() -> Iterator[None]:
+    """Every Channel made inside (in this thread) draws from one Allowance: the runs of one
+    submission, a resume after a kill included, keep that much together."""
+    token = _ALLOWANCE.set(Allowance())
+    try:
+        yield
+    finally:
+        _ALLOWANCE.reset(token)
+
+
 class Channel:
-    """Parse and check a run's messages (see the module doc); ``feed`` bytes as they come."""
+    """Parse and check a run's messages (see the module doc); ``feed`` bytes as they come.
+    An accepted answer event's ``answer`` is its data while ``on_accept`` sees it, and its
+    compact JSON text once ``feed`` is done with it."""
 
     def __init__(self, n_questions: list[int]):
+        self.allowance = _ALLOWANCE.get() or Allowance()
         self.n_questions = n_questions  # questions per step (0 for a student cell)
         self.seq = 0
         self.step = None  # the open step
@@ -44,7 +78,7 @@ class Channel:
         self.served = 0  # questions of the open step served
         self.answered = 0
         self.done = False
-        self.kept = self.rejected = 0
+        self.rejected = 0
         self.flood = False
         self.forged = False
         self._flagged: set[str] = set()
@@ -74,6 +108,8 @@ class Channel:
                         out.append(ev)
                         if on_accept is not None:
                             on_accept(ev)
+                        if ev["event"] == "answer":
+                            self._keep(ev)
                 self._line.clear()
                 self._skipping = False
         return out
@@ -87,12 +123,17 @@ class Channel:
 
     # ------------------------------------------------------------------ one message
     def _accept(self, line: bytes) -> dict | None:
+        items = 0
         try:
             ev = json.loads(line)
             why = self._invalid(ev)
+            if why is None and ev["event"] == "answer":
+                items = answer_items(ev["answer"])
+        except wire.WireError as exc:
+            why = f"malformed answer: {exc}"
         except (ValueError, RecursionError):
             why = "not JSON"
-        if why is None and self.kept + len(line) > MAX_KEPT:
+        if why is None and ev["event"] != "answer" and len(line) > self.allowance.bytes:
             why = "over the limit"
         if why:
             self.forged = True
@@ -102,9 +143,14 @@ class Channel:
             else:
                 self.flag_here(f"forged message ({why})")
             return None
-        self.kept += len(line)
         self.seq += 1
         kind = ev["event"]
+        if kind != "answer":
+            self.allowance.bytes -= len(line)
+        elif items > self.allowance.items:
+            self._drop(ev)
+        else:
+            self.allowance.items -= items
         if kind == "begin":
             self.step, self.last, self.served, self.answered = ev["step"], ev["step"], 0, 0
         elif kind == "ask":
@@ -119,6 +165,20 @@ class Channel:
             self.done = True
         self.events.append(ev)
         return ev
+
+    def _keep(self, ev: dict) -> None:
+        """The answer as compact JSON text, charged to the allowance (or dropped)."""
+        text = json.dumps(ev["answer"], separators=(",", ":"))
+        if len(text) > self.allowance.bytes:
+            self._drop(ev)
+            text = json.dumps(ev["answer"], separators=(",", ":"))
+        self.allowance.bytes -= len(text)
+        ev["answer"] = text
+
+    def _drop(self, ev: dict) -> None:
+        ev["answer"] = {"missing": "the answers were too large to keep"}
+        self.flag_here(f"answers too large (a submission's answers: at most {MAX_KEPT_ITEMS:,} "
+                       f"items, {MAX_KEPT >> 20} MiB)")
 
     def _invalid(self, ev) -> str | None:
         """Why ``ev`` is not the message that may come next (None if it is)."""
@@ -149,11 +209,10 @@ class Channel:
                 return "unexpected question request"
             return None
         if kind == "answer":
-            a = ev.get("answer")
             if keys != {"event", "seq", "step", "q", "answer"} or step != self.step or \
                     ev.get("q") != self.answered or self.answered >= self.served:
                 return "unexpected answer"
-            return _bad_answer(a)
+            return None
         if kind == "end":
             if keys != {"event", "seq", "step", "error", "stdout"} or step != self.step or \
                     not isinstance(ev["stdout"], str) or \
@@ -168,21 +227,16 @@ class Channel:
         return f"unknown kind {kind[:20]!r}"
 
 
-def _bad_answer(a) -> str | None:
+def answer_items(a) -> int:
+    """The decoded items of an answer's data (WireError unless it is well formed)."""
     if not isinstance(a, dict):
-        return "malformed answer"
+        raise wire.WireError("not a mapping")
     keys = set(a)
     if keys == {"missing"} and isinstance(a["missing"], str):
-        return None
+        return 0
     if keys == {"raised"} and isinstance(a["raised"], list) and len(a["raised"]) == 2 and \
             all(isinstance(x, str) and len(x) <= 1000 for x in a["raised"]):
-        return None
+        return 0
     if "value" in a and keys <= {"value", "args_after"}:
-        try:
-            wire.check(a["value"])
-            if "args_after" in a:
-                wire.check(a["args_after"])
-        except wire.WireError as exc:
-            return f"malformed answer: {exc}"
-        return None
-    return "malformed answer"
+        return sum(wire.check(a[k]) for k in keys)
+    raise wire.WireError("unknown keys")

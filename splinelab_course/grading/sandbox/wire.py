@@ -229,10 +229,13 @@ def _encode_sympy(value, sub, budget):
 
 
 # ------------------------------------------------------------------------------ check
-def check(data) -> None:
+def check(data) -> int:
     """Raise WireError unless ``data`` is in the wire's format and within its limits (builds
-    nothing: the grader checks every answer it receives with this)."""
-    _walk(data, 0, _Budget(), build=False)
+    nothing: the grader checks every answer it receives with this); else its items (array
+    and container elements, SymPy nodes, strings per 64 characters) as the limits count them."""
+    budget = _Budget()
+    _walk(data, 0, budget, build=False)
+    return MAX_ITEMS - budget.items
 
 
 def decode(data):
