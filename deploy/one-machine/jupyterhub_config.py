@@ -15,7 +15,8 @@ from jupyterhub.spawner import LocalProcessSpawner
 from traitlets import Integer, List, Tuple, Unicode
 
 # per-user cgroups; hidepid and the checkout hidden (both in the course package)
-from splinelab_course.hub import limits, private_view
+from splinelab_course import cgroups
+from splinelab_course.hub import private_view
 
 c = get_config()  # noqa: F821  (provided by traitlets when JupyterHub loads this file)
 
@@ -61,7 +62,7 @@ class PortRangeSpawner(LocalProcessSpawner):
 
 class LimitedSpawner(PortRangeSpawner):
     """PortRangeSpawner that enforces mem_limit, cpu_limit and pids_limit: each user's server
-    and its kernels run in one cgroup of their own (splinelab_course.hub.limits), which the
+    and its kernels run in one cgroup of their own (splinelab_course.cgroups), which the
     server joins between fork and exec. Where no cgroup can be made the server starts
     unlimited, with a warning. Then, still root, the server enters its private view of the
     machine (splinelab_course.hub.private_view: /proc with hidepid=2, the course's checkout
@@ -77,7 +78,7 @@ class LimitedSpawner(PortRangeSpawner):
         self._cgroups = []
         if self.mem_limit or self.cpu_limit:
             try:
-                self._cgroups = limits.create(self.user.name, self.mem_limit, self.cpu_limit,
+                self._cgroups = cgroups.create(self.user.name, self.mem_limit, self.cpu_limit,
                                               self.cgroup_group, pids=self.pids_limit)
             except OSError as exc:
                 self.log.warning("no per-user limits for %s (cgroups: %s)", self.user.name, exc)
@@ -91,7 +92,7 @@ class LimitedSpawner(PortRangeSpawner):
         dirs, hide = list(self._cgroups), list(self.hide_paths)
 
         def preexec():
-            limits.join(dirs)  # still root here: join the cgroup, see less, become the user
+            cgroups.join(dirs)  # still root here: join the cgroup, see less, become the user
             private_view.enter(hide)
             drop_privileges()
 
@@ -99,7 +100,7 @@ class LimitedSpawner(PortRangeSpawner):
 
     async def stop(self, now=False):
         await super().stop(now=now)
-        limits.remove(self._cgroups)
+        cgroups.remove(self._cgroups)
 
 
 def role_environment(spawner):
@@ -156,7 +157,7 @@ c.Spawner.pre_spawn_hook = role_environment
 c.Spawner.env_keep = ["PATH", "LANG", "LC_ALL", "JUPYTERHUB_SINGLEUSER_APP"]
 c.Spawner.start_timeout = 120
 c.Spawner.http_timeout = 90
-# per user (server and kernels together), enforced by LimitedSpawner's cgroups (limits.py)
+# per user (server and kernels together), enforced by LimitedSpawner's cgroups (splinelab_course/cgroups.py)
 # here and by Kubernetes in deploy/kubernetes/z2jh-values.yaml (the same numbers)
 c.Spawner.mem_limit = site.get("mem_limit", "1G")
 c.Spawner.cpu_limit = float(site.get("cpu_limit", 1.0))

@@ -7,7 +7,8 @@
 - :mod:`.exchange`: the nbgrader exchange's layout, the root-run collector (regular files of
   the named student only) and the feedback release; the Kubernetes grading Job uses it too;
 - :mod:`.grade`: collect, sandboxed autograde, feedback, release: one root-run step;
-- :mod:`.limits`, :mod:`.private_view`: each user's cgroup and private view of the machine,
+- :mod:`splinelab_course.cgroups` (shared with the grader), :mod:`.private_view`: each user's
+  cgroup and private view of the machine,
   entered by the spawner of deploy/one-machine/jupyterhub_config.py;
 - :mod:`.formgrader_guard`: the instructor server's extension that refuses the formgrader's
   collect, autograde and feedback buttons; :mod:`.formgrader_links`: the one that points the

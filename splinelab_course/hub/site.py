@@ -35,8 +35,9 @@ import time
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
+from .. import cgroups
 from ..layout import REPO
-from . import exchange, limits
+from . import exchange
 from .roles import COURSE_ID, STUDENT_WORK, write_lessons, write_role_config
 
 DEFAULT_ROOT = Path("/srv/splinelab-hub")
@@ -61,7 +62,7 @@ class Site:
     proxy_api_port: int = 9201
     hub_port: int = 9202           # the hub's internal API
     spawn_ports: tuple[int, int] = (9210, 9249)
-    mem_limit: str = "1G"          # per user: server and kernels (cgroups, limits.py)
+    mem_limit: str = "1G"          # per user: server and kernels (splinelab_course/cgroups.py)
     cpu_limit: float = 1.0
     pids_limit: int = 256          # per user: processes and threads (cgroup pids.max)
     home_size: str = "1G"          # per user: the home is a file system of this size ("": none)
@@ -328,7 +329,7 @@ def remove_cgroups(site: Site) -> list[str]:
     record = site.path("state", "cgroups.txt")
     made = record.read_text().split() if record.exists() else []
     parents = {str(Path(d).parent) for d in made}
-    return [str(d) for d in limits.remove([*made, *parents])]
+    return [str(d) for d in cgroups.remove([*made, *parents])]
 
 
 HUB_PID_FILES = {"jupyterhub.pid": "jupyterhub", "jupyterhub-proxy.pid": "configurable-http-proxy"}

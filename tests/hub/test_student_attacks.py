@@ -5,7 +5,7 @@ action, which must still work.
 They run after the round trip (test_round_trip.py) on the same hub, with its released
 assignment: student A (students[0]) is the victim, student B (students[1]) the attacker. The
 filesystem attacks run as B's Unix user (what B's terminal does); the attacks on what B's
-server lets B see run in a kernel of B's own server (hub/private_view.py, hub/limits.py).
+server lets B see run in a kernel of B's own server (hub/private_view.py, cgroups.py).
 """
 
 from __future__ import annotations

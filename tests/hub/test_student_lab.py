@@ -140,14 +140,14 @@ def test_kernel_cannot_exceed_the_memory_limit(hub, sessions):
     server lives on."""
     import kernel_client
 
-    from splinelab_course.hub import limits
+    from splinelab_course import cgroups
 
     site = hub.site
     student = site.students[1]
     page = sessions(student)
     server = f"{hub.url}/user/{student}"
     [server_pid] = processes_of(student)["server"]
-    groups = limits.own_cgroups(proc_cgroup=f"/proc/{server_pid}/cgroup")
+    groups = cgroups.own_cgroups(proc_cgroup=f"/proc/{server_pid}/cgroup")
     mem_dir = groups.get("v2") or groups["memory"]
     assert f"splinelab-hub-{site.prefix.rstrip('-')}" in mem_dir.parts, mem_dir
     limit_file, events = (("memory.max", "memory.events") if "v2" in groups else
@@ -162,7 +162,7 @@ def test_kernel_cannot_exceed_the_memory_limit(hub, sessions):
     kernel_id = kernel_client.start_kernel(page, server)
     kernels = [p for p in processes_of(student)["kernel"]
                if kernel_id in Path(f"/proc/{p}/cmdline").read_bytes().decode(errors="replace")]
-    assert kernels and all(limits.own_cgroups(proc_cgroup=f"/proc/{p}/cgroup") == groups
+    assert kernels and all(cgroups.own_cgroups(proc_cgroup=f"/proc/{p}/cgroup") == groups
                            for p in kernels), "the kernel is not in the student's cgroup"
     within = kernel_client.execute(page, server, kernel_id, (
         "import numpy as np\nblock = np.ones((256 << 20) // 8)\n"

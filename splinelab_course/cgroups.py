@@ -1,10 +1,11 @@
-"""Per-user memory and CPU limits of the local hub's single-user servers, as Linux cgroups.
+"""Linux cgroups (v1 and v2): make one below this process's own, join it, read its memory,
+remove it. Two users: the local hub's per-user limits and the grader's per-slot jail cgroup.
 
-JupyterHub's ``Spawner.mem_limit`` and ``Spawner.cpu_limit`` are enforced only by spawners that
-own a container or a cgroup (KubeSpawner, DockerSpawner, SystemdSpawner); LocalProcessSpawner
-just passes them to the server as ``MEM_LIMIT``/``CPU_LIMIT``. The hub's spawner
-(deploy/one-machine/jupyterhub_config.py) enforces them with this module: before it starts a
-user's server it makes the cgroup ``<hub's own cgroup>/<group>/<user>`` with
+The hub: JupyterHub's ``Spawner.mem_limit`` and ``Spawner.cpu_limit`` are enforced only by
+spawners that own a container or a cgroup (KubeSpawner, DockerSpawner, SystemdSpawner);
+LocalProcessSpawner just passes them to the server as ``MEM_LIMIT``/``CPU_LIMIT``. The hub's
+spawner (deploy/one-machine/jupyterhub_config.py) enforces them with this module: before it
+starts a user's server it makes the cgroup ``<hub's own cgroup>/<group>/<user>`` with
 
 - cgroup v2 (the unified hierarchy, where it has the memory controller): ``memory.max`` = the
   limit, ``memory.swap.max`` = 0, ``cpu.max`` = "quota period" with quota = cpu_limit · period,
@@ -135,3 +136,4 @@ def remove(dirs: list[Path]) -> list[Path]:
         except OSError:
             left.append(d)
     return left
+

@@ -1,4 +1,4 @@
-"""splinelab_course/hub/limits.py, the local hub's per-user cgroups, on stand-in cgroup trees
+"""splinelab_course/cgroups.py, the local hub's per-user cgroups, on stand-in cgroup trees
 (no root needed); ``test_student_lab.py::test_kernel_cannot_exceed_the_memory_limit``
 checks the real thing.
 
@@ -12,7 +12,7 @@ from pathlib import Path
 
 import pytest
 
-from splinelab_course.hub import limits
+from splinelab_course import cgroups
 
 GIB = 1 << 30
 
@@ -28,17 +28,17 @@ def test_own_cgroups_reads_v1_controllers(tmp_path):
         (tmp_path / ctl).mkdir()
     (tmp_path / "pids").mkdir()
     text = "4:memory:/jobs/42\n1:cpu,cpuacct:/\n8:pids:/p\n9:name=systemd:/\n0::/\n"
-    got = limits.own_cgroups(tmp_path, proc_cgroup(tmp_path, text))
+    got = cgroups.own_cgroups(tmp_path, proc_cgroup(tmp_path, text))
     assert got == {"memory": tmp_path / "memory" / "jobs" / "42", "cpu": tmp_path / "cpu",
                    "pids": tmp_path / "pids" / "p"}
 
 
 def test_own_cgroups_prefers_v2_with_the_memory_controller(tmp_path):
     (tmp_path / "cgroup.controllers").write_text("cpuset cpu io memory pids\n")
-    got = limits.own_cgroups(tmp_path, proc_cgroup(tmp_path, "0::/system.slice/hub\n"))
+    got = cgroups.own_cgroups(tmp_path, proc_cgroup(tmp_path, "0::/system.slice/hub\n"))
     assert got == {"v2": tmp_path / "system.slice" / "hub"}
     (tmp_path / "cgroup.controllers").write_text("cpu pids\n")  # no memory controller: none
-    assert limits.own_cgroups(tmp_path, proc_cgroup(tmp_path, "0::/x\n")) == {}
+    assert cgroups.own_cgroups(tmp_path, proc_cgroup(tmp_path, "0::/x\n")) == {}
 
 
 def test_v1_limits_memory_swap_cpu_and_pids(tmp_path):
@@ -47,7 +47,7 @@ def test_v1_limits_memory_swap_cpu_and_pids(tmp_path):
     user = bases["memory"] / "g" / "anna"
     user.mkdir(parents=True)
     (user / "memory.memsw.limit_in_bytes").write_text("-1\n")  # as the kernel offers it
-    dirs = limits.create("anna", GIB, 0.5, "g", bases, pids=256)
+    dirs = cgroups.create("anna", GIB, 0.5, "g", bases, pids=256)
     assert dirs == [user, tmp_path / "cpu" / "g" / "anna", tmp_path / "pids" / "g" / "anna"]
     assert (dirs[2] / "pids.max").read_text().strip() == "256"
     assert (user / "memory.limit_in_bytes").read_text().strip() == str(GIB)
@@ -64,7 +64,7 @@ def test_v2_enables_controllers_and_limits(tmp_path):
         (p / "cgroup.controllers").write_text("cpu io memory pids\n")
     (base / "g" / "anna").mkdir()
     (base / "g" / "anna" / "memory.swap.max").write_text("max\n")
-    [d] = limits.create("anna", 2 * GIB, 1.0, "g", {"v2": base}, pids=300)
+    [d] = cgroups.create("anna", 2 * GIB, 1.0, "g", {"v2": base}, pids=300)
     assert d == base / "g" / "anna"
     wanted = ["+cpu", "+memory", "+pids"]
     assert (base / "cgroup.subtree_control").read_text().split() == wanted
@@ -77,7 +77,7 @@ def test_v2_enables_controllers_and_limits(tmp_path):
 
 def test_no_cgroups_is_an_error_not_silence():
     with pytest.raises(OSError, match="no cgroup"):
-        limits.create("anna", GIB, 1.0, "g", {})
+        cgroups.create("anna", GIB, 1.0, "g", {})
 
 
 def test_join_writes_the_pid_and_remove_keeps_groups_in_use(tmp_path):
@@ -85,11 +85,12 @@ def test_join_writes_the_pid_and_remove_keeps_groups_in_use(tmp_path):
     for d in (used, empty):
         d.mkdir(parents=True)
     (used / "cgroup.procs").write_text("")
-    limits.join([used], pid=1234)
+    cgroups.join([used], pid=1234)
     assert (used / "cgroup.procs").read_text() == "1234"
-    limits.join([used])
+    cgroups.join([used])
     assert (used / "cgroup.procs").read_text() == str(os.getpid())
     # a directory that cannot be removed (here: not empty; in a real tree: processes in it)
     # is reported, the others go, children before their parent
-    left = limits.remove([tmp_path / "g", used, empty])
+    left = cgroups.remove([tmp_path / "g", used, empty])
     assert not empty.exists() and set(left) == {used, tmp_path / "g"}
+
