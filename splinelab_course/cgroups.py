@@ -19,7 +19,8 @@ kernel it starts share one budget: a kernel that allocates beyond it is killed b
 OOM killer, and the server restarts it; a fork bomb stops at ``pids.max`` (processes and
 threads together: fork fails with EAGAIN) instead of exhausting the machine's pids. Nested
 below the hub's own cgroup, the limits of whatever runs the hub (a systemd unit, a container)
-still hold above them.
+still hold above them. The grader (grading/sandbox/memory.py) does the same per worker slot
+and measures a submission with :class:`Memory`.
 
 Not per process: RLIMIT_AS (address space) would be per process, so a student with three
 kernels could use three times the limit, and a kernel's mapped-but-unused virtual memory
@@ -137,3 +138,51 @@ def remove(dirs: list[Path]) -> list[Path]:
             left.append(d)
     return left
 
+
+class Memory:
+    """The memory of one cgroup's processes together (``d``: its memory directory, v1 or v2),
+    as the kernel charges it: anonymous memory, shared memory (memfd, tmpfs, SysV) and page
+    cache, whichever process holds it."""
+
+    def __init__(self, d: Path):
+        self.dir, self.v2 = Path(d), (Path(d) / "memory.current").exists()
+        self.peak_fd: int | None = None
+
+    def usage(self) -> int:
+        """Bytes charged now."""
+        return int(_read(self.dir / ("memory.current" if self.v2 else "memory.usage_in_bytes")))
+
+    def held(self) -> int:
+        """Bytes of memory the processes hold (anonymous and shared), without page cache."""
+        stat = dict(ln.split() for ln in _read(self.dir / "memory.stat").splitlines() if ln)
+        return sum(int(stat.get(k, 0)) for k in (("anon", "shmem") if self.v2
+                                                  else ("rss", "shmem")))
+
+    def reset_peak(self) -> None:
+        """Restart the peak from the current usage (v2: for this object's own file descriptor
+        of memory.peak, Linux 6.12 and later)."""
+        if not self.v2:
+            _write(self.dir / "memory.max_usage_in_bytes", 0)
+            return
+        self.close()
+        self.peak_fd = os.open(self.dir / "memory.peak", os.O_RDWR)
+        os.write(self.peak_fd, b"reset\n")
+
+    def peak(self) -> int:
+        """Bytes charged at most since :meth:`reset_peak`."""
+        if not self.v2:
+            return int(_read(self.dir / "memory.max_usage_in_bytes"))
+        if self.peak_fd is None:
+            raise OSError("memory.peak was not reset")
+        return int(os.pread(self.peak_fd, 64, 0))
+
+    def oom_kills(self) -> int:
+        """Processes the kernel's OOM killer has killed in the cgroup so far."""
+        text = _read(self.dir / ("memory.events" if self.v2 else "memory.oom_control"))
+        return next((int(v) for k, v in (ln.split() for ln in text.splitlines() if ln)
+                     if k == "oom_kill"), 0)
+
+    def close(self) -> None:
+        if self.peak_fd is not None:
+            os.close(self.peak_fd)
+            self.peak_fd = None

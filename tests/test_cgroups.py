@@ -1,6 +1,6 @@
-"""splinelab_course/cgroups.py, the local hub's per-user cgroups, on stand-in cgroup trees
-(no root needed); ``test_student_lab.py::test_kernel_cannot_exceed_the_memory_limit``
-checks the real thing.
+"""splinelab_course/cgroups.py (the local hub's per-user cgroups, the grader's jail cgroups) on
+stand-in cgroup trees (no root needed); ``test_student_lab.py::test_kernel_cannot_exceed_the_
+memory_limit`` and tests/test_grading_memory.py check the real thing.
 
 The stand-in trees hold the files the kernel would create in a new cgroup directory, so these
 tests check which files get which values, for cgroup v1 and v2."""
@@ -94,3 +94,29 @@ def test_join_writes_the_pid_and_remove_keeps_groups_in_use(tmp_path):
     left = cgroups.remove([tmp_path / "g", used, empty])
     assert not empty.exists() and set(left) == {used, tmp_path / "g"}
 
+
+def test_memory_counts_v1(tmp_path):
+    (tmp_path / "memory.usage_in_bytes").write_text("5000\n")
+    (tmp_path / "memory.max_usage_in_bytes").write_text("9000\n")
+    (tmp_path / "memory.stat").write_text("cache 100\nrss 2000\nrss_huge 0\nshmem 300\n")
+    (tmp_path / "memory.oom_control").write_text("oom_kill_disable 0\nunder_oom 0\noom_kill 2\n")
+    mem = cgroups.Memory(tmp_path)
+    assert (mem.usage(), mem.held(), mem.peak(), mem.oom_kills()) == (5000, 2300, 9000, 2)
+    mem.reset_peak()
+    assert (tmp_path / "memory.max_usage_in_bytes").read_text().strip() == "0"
+
+
+def test_memory_counts_v2_with_a_peak_of_its_own(tmp_path):
+    (tmp_path / "memory.current").write_text("5000\n")
+    (tmp_path / "memory.peak").write_text("9000\n")
+    (tmp_path / "memory.stat").write_text("anon 2000\nfile 100\nshmem 300\n")
+    (tmp_path / "memory.events").write_text("low 0\nhigh 0\nmax 4\noom 1\noom_kill 1\n")
+    mem = cgroups.Memory(tmp_path)
+    assert (mem.usage(), mem.held(), mem.oom_kills()) == (5000, 2300, 1)
+    with pytest.raises(OSError):  # (v2: the peak of a file descriptor that was reset)
+        mem.peak()
+    mem.reset_peak()
+    assert (tmp_path / "memory.peak").read_text() == "reset\n"
+    (tmp_path / "memory.peak").write_text("7000\n")  # (the kernel: the peak since, per fd)
+    assert mem.peak() == 7000
+    mem.close()

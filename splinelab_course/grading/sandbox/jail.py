@@ -10,8 +10,11 @@ grader answers the runner's requests for questions one at a time; it enforces th
 timeout from the last step boundary it accepted (SIGINT first, the cell fails and the next one
 runs; again every second; SIGKILL after a stack dump if the submission ignores them all) and
 the run's total time budget; at each step's end it asks the jail's first process for the disk
-used, and around a memory-measured question for the runner's peak memory. :func:`run_judge`
-runs the judge the same way, killing it when one submission takes too long.
+used and reads the slot cgroup's OOM kills (``memory limit``); around a memory-measured
+question it reads the jail's memory (:mod:`.memory`), and the runner waits until it has. The
+runner's stdout and stderr are a pipe the grader drains (:class:`Output`: the last 4000 bytes
+kept, ``huge output`` past 16 MiB), never a file of the host's. :func:`run_judge` runs the
+judge the same way, killing it when one submission takes too long.
 
 Jail server (``python -I -B jail.py --server FD ...``, root, one per worker slot): a fresh
 interpreter, started clean (not forked from the grader), that imports numpy (and the modules
@@ -19,7 +22,9 @@ the assignments import), the runner and the judge once and forks one jail per re
 submission does not pay for a Python start-up and numpy's import. After each jail it sends
 back the exit status and the jail's report (the disk its directory used).
 
-Jail (a child of the server): unshare(2) a new mount, network and IPC namespace and build a root
+Jail (a child of the server): join the slot's cgroup (:class:`.memory.SlotCgroup`: memory and
+process limits for all of the jail's processes), unshare(2) a new mount, network and IPC
+namespace and build a root
 that holds only an allow-list (:func:`build_root`; the directory is a tmpfs of DISK_QUOTA
 bytes), then a PID namespace. The first child is PID 1 there (every process the submission
 starts dies with it); it mounts a /proc that only it keeps (an open directory; the runner's
@@ -27,8 +32,8 @@ starts dies with it); it mounts a /proc that only it keeps (an open directory; t
 (:mod:`.runner`), which chroots into the allow-list root and becomes the grading user with
 rlimits on CPU time, address space, file size, processes and open files, default signal
 dispositions, emptied keyrings, a seccomp filter (:mod:`.seccomp`: no keys, no ptrace) and a
-clean environment; PID 1 then reaps, and answers the grader's questions about the runner's
-memory and disk on a socket the runner never holds.
+clean environment; PID 1 then reaps, and answers the grader's questions about its disk (and,
+without isolation, the runner's memory) on a socket the runner never holds.
 
 Without root (only with ``--no-isolation``) the runner is forked the same way, as the current
 user, with the same rlimits and the runner's own audit-hook checks, and nothing else.
@@ -66,7 +71,7 @@ KEY_SPEC_SESSION_KEYRING, KEY_SPEC_USER_KEYRING, KEY_SPEC_USER_SESSION_KEYRING =
 
 LIMITS = {  # rlimits of the runner (the cell timeout is enforced separately)
     "RLIMIT_AS": 3 << 30,        # bytes of address space: allocating 20 GB fails
-    "RLIMIT_FSIZE": 16 << 20,    # bytes per file it writes (its stdout file included)
+    "RLIMIT_FSIZE": 16 << 20,    # bytes per file it writes (the grader takes as much stdout)
     "RLIMIT_NPROC": 48,          # processes and threads of the slot's user
     "RLIMIT_NOFILE": 256,
     "RLIMIT_CORE": 0,
@@ -90,7 +95,7 @@ def isolation_available() -> bool:
 
 def isolation_missing() -> str | None:
     """Why the sandbox cannot run here (None if it can): it needs root, useradd, the
-    mount, network, PID and IPC namespaces, keyctl and seccomp filters."""
+    mount, network, PID and IPC namespaces, keyctl, seccomp filters and a cgroup per slot."""
     if os.geteuid() != 0:
         return "not root"
     if not os.access(USERADD, os.X_OK):
@@ -100,9 +105,9 @@ def isolation_missing() -> str | None:
             return f"no {ns} namespaces"
     if SYS_KEYCTL is None:
         return f"keyctl's number unknown on {os.uname().machine} (keyrings cannot be emptied)"
-    from splinelab_course.grading.sandbox import seccomp  # (see _become)
+    from splinelab_course.grading.sandbox import memory, seccomp  # (see _become)
 
-    return seccomp.available()
+    return seccomp.available() or memory.probe()
 
 
 def grading_user(slot: int) -> tuple[int, int]:
@@ -132,9 +137,19 @@ class JailServer:
             stdin=subprocess.DEVNULL, start_new_session=True)
         theirs.close()
         self.sock = mine
+        self.cgroup = None  # (its jails' cgroup, made for the first isolated one)
+
+    def jail_cgroup(self):
+        """The :class:`.memory.SlotCgroup` every jail of this server joins (raises OSError
+        where it cannot be made: no jail runs isolated without it)."""
+        if self.cgroup is None:
+            from .memory import SlotCgroup  # (the grader's side: see run_job)
+
+            self.cgroup = SlotCgroup(f"{os.getpid()}-{self.proc.pid}")
+        return self.cgroup
 
     def start(self, request: dict, fds: list[int]) -> int:
-        """Fork a jail for ``request`` (its pipes, output file and control socket are
+        """Fork a jail for ``request`` (its pipes, its stdout and its control socket are
         ``fds``): its pid."""
         socket.send_fds(self.sock, [json.dumps(request).encode()], fds)
         return json.loads(self._recv())["pid"]
@@ -163,12 +178,15 @@ class JailServer:
         except subprocess.TimeoutExpired:
             self.proc.kill()
             self.proc.wait()
+        if self.cgroup is not None:
+            self.cgroup.close()
 
 
 class Control:
     """The grader's end of the control socket to the jail's first process (PID 1 of its
-    namespace, started before any student code and never running any): it reads the runner's
-    memory from the kernel (/proc/PID/status), which the runner cannot see."""
+    namespace, started before any student code and never running any): it reads the disk
+    used and the runner's memory from the kernel (/proc/PID/status), which the runner cannot
+    see."""
 
     def __init__(self, sock: socket.socket):
         self.sock = sock
@@ -193,7 +211,9 @@ def run_job(job: dict, questions: list[list[dict]], files: dict[str, Path], work
     message is checked by a :class:`.channel.Channel`; the per-step timeout runs from
     the last accepted step boundary, and ``budget`` seconds bound the whole run.
     """
-    from .channel import Channel  # (the grader's side; the server runs this file as a script)
+    # (the grader's side; the server runs this file as a script)
+    from .channel import Channel
+    from .memory import CgroupMeter, ProcMeter, call_peak
 
     workdir.mkdir(parents=True)
     grader = workdir / ".grader"
@@ -204,57 +224,71 @@ def run_job(job: dict, questions: list[list[dict]], files: dict[str, Path], work
     uid = gid = -1
     if isolate:
         uid, gid = grading_user(slot)
+    cgroup = server.jail_cgroup() if isolate else None
     ev_r, ev_w = os.pipe()
     q_r, q_w = os.pipe()
+    out_r, out_w = os.pipe()  # (its stdout: no file of the host's it could fallocate)
     ctl, ctl_jail = socket.socketpair(socket.AF_UNIX, socket.SOCK_SEQPACKET)
-    out_path = workdir.parent / f"{workdir.name}.out"
-    with open(out_path, "wb") as out:
-        pid = server.start({"role": "runner", "workdir": str(workdir), "uid": uid, "gid": gid,
-                            "cpu": int(budget) + 5, "quota": DISK_QUOTA},
-                           [ev_w, q_r, out.fileno(), ctl_jail.fileno()])
-    for fd in (ev_w, q_r):
+    pid = server.start({"role": "runner", "workdir": str(workdir), "uid": uid, "gid": gid,
+                        "cpu": int(budget) + 5, "quota": DISK_QUOTA,
+                        "cgroups": [str(d) for d in cgroup.dirs] if cgroup else []},
+                       [ev_w, q_r, out_w, ctl_jail.fileno()])
+    for fd in (ev_w, q_r, out_w):
         os.close(fd)
     ctl_jail.close()
     control = Control(ctl)
+    meter = CgroupMeter(cgroup.memory) if cgroup else ProcMeter(control)
     channel = Channel([len(q) for q in questions])
     lock = threading.Lock()
-    state = {"began": time.monotonic(), "open": True, "baseline": None, "out_full": False,
-             "disk_full": False}
+    state = {"began": time.monotonic(), "baseline": None, "out_full": False,
+             "disk_full": False, "ooms": meter.oom_kills(), "oom": False}  # (+ "reference")
+    output = Output(out_r, LIMITS["RLIMIT_FSIZE"])
+
+    def send(data: bytes):
+        try:
+            while data:
+                data = data[os.write(q_w, data):]
+        except OSError:
+            pass
 
     def serve(ev):
-        """The grader's part of an accepted message: the next question, the memory; at a
-        step's end, its disk and output (so that a limit is flagged on the step that hit it)."""
+        """The grader's part of an accepted message: the reference memory (then the go-ahead)
+        at the run's first step, the next question, the memory of a measured call (then the
+        go-ahead); at a step's end, its disk, output and memory (so that a limit is flagged on
+        the step that hit it)."""
         if ev["event"] in ("begin", "end"):
-            state["began"], state["open"] = time.monotonic(), ev["event"] == "begin"
-        if ev["event"] == "end":
+            state["began"] = time.monotonic()
+        if ev["event"] == "begin" and "reference" not in state:
+            state["reference"] = meter.held()
+            send(b"\n")
+        elif ev["event"] == "end":
             limits()
         elif ev["event"] == "ask":
             q = questions[ev["step"]][ev["q"]]
             if q.get("trace_memory"):
-                state["baseline"] = control.ask("reset")
-            data = (json.dumps(q) + "\n").encode()
-            try:
-                while data:
-                    data = data[os.write(q_w, data):]
-            except OSError:
-                pass
+                state["baseline"] = meter.reset()
+            send((json.dumps(q) + "\n").encode())
         elif ev["event"] == "answer":
             q = questions[ev["step"]][ev["q"]]
             if q.get("trace_memory"):  # the call's peak, from the kernel's count
-                hwm, base = control.ask("peak"), state["baseline"]
-                if hwm is None or base is None:
+                peak, base, ref = meter.peak(), state["baseline"], state.get("reference")
+                if peak is None or base is None or ref is None:
                     ev["answer"] = {"missing": "its memory could not be measured"}
                 elif "value" in ev["answer"]:
-                    ev["answer"]["peak"] = max(0, hwm - base) * 1024
+                    ev["answer"]["peak"] = call_peak(peak, *base, ref)
+                send(b"\n")  # (the runner waits: its peak is read before it goes on)
 
     def limits():
         if isolate and not state["disk_full"] and \
                 (control.ask("disk") or 0) * 1024 >= DISK_QUOTA - (1 << 20):
             state["disk_full"] = True
             channel.flag_here("disk limit (its directory filled the quota)")
-        if os.path.getsize(out_path) >= LIMITS["RLIMIT_FSIZE"] - 1 and not state["out_full"]:
+        if output.full and not state["out_full"]:
             state["out_full"] = True
             channel.flag_here("huge output")
+        if not state["oom"] and meter.oom_kills() > state["ooms"]:
+            state["oom"] = True
+            channel.flag_here("memory limit")
 
     def reader():
         while True:
@@ -270,6 +304,7 @@ def run_job(job: dict, questions: list[list[dict]], files: dict[str, Path], work
 
     t = threading.Thread(target=reader, daemon=True)
     t.start()
+    output.start()
     status, interrupted, killed_step = "ok", None, None
     start = time.monotonic()
     while (exit_msg := server.wait(0.05)) is None:
@@ -296,6 +331,7 @@ def run_job(job: dict, questions: list[list[dict]], files: dict[str, Path], work
                 channel.flag_here("time budget (the submission's total time ran out)")
             _signal(pid, signal.SIGKILL, group=True)
     t.join(5)
+    output.join(5)
     os.close(q_w)
     ctl.close()
     report = exit_msg.get("report") or {}
@@ -303,16 +339,41 @@ def run_job(job: dict, questions: list[list[dict]], files: dict[str, Path], work
         if isolate and report.get("disk_used", 0) >= DISK_QUOTA - (1 << 20) and \
                 not state["disk_full"]:
             channel.flag_here("disk limit (its directory filled the quota)")
+        if not state["oom"] and meter.oom_kills() > state["ooms"]:
+            channel.flag_here("memory limit")
         if status == "ok" and not channel.done:
             status = f"ended early (exit status {exit_msg['exit']})"
         events = list(channel.events)
-    size = out_path.stat().st_size
-    with open(out_path, "rb") as f:  # (its last 4000 bytes: the file may hold 16 MiB)
-        f.seek(max(0, size - 4000))
-        stdout = f.read().decode(errors="replace")
-    return {"events": events, "status": status, "stdout": stdout, "killed_step": killed_step,
-            "output_limit_hit": size >= LIMITS["RLIMIT_FSIZE"] - 1 and not state["out_full"],
+    return {"events": events, "status": status, "stdout": output.tail(),
+            "killed_step": killed_step, "output_limit_hit": output.full and not state["out_full"],
             "elapsed": time.monotonic() - start, "forged": channel.forged}
+
+
+class Output(threading.Thread):
+    """Drains a jail's stdout and stderr (a pipe): keeps the last TAIL bytes; past ``limit``
+    bytes it is ``full`` and closes the pipe (the jail's further writes fail, as a file's would
+    at its size limit)."""
+
+    TAIL = 4000
+
+    def __init__(self, fd: int, limit: int):
+        super().__init__(daemon=True)
+        self.fd, self.limit, self.size, self.kept = fd, limit, 0, bytearray()
+
+    @property
+    def full(self) -> bool:
+        return self.size >= self.limit
+
+    def run(self):
+        try:
+            while not self.full and (data := os.read(self.fd, 1 << 16)):
+                self.size += len(data)
+                self.kept = (self.kept + data)[-self.TAIL:]
+        finally:
+            os.close(self.fd)
+
+    def tail(self) -> str:
+        return bytes(self.kept).decode(errors="replace")
 
 
 MAX_VERDICT = 4 << 20  # bytes of one verdict line of the judge
@@ -527,6 +588,10 @@ def _jail(req: dict, fds: list[int], rep_w: int, python_paths: set[Path]):
     os.dup2(out, 1)
     os.dup2(out, 2)
     os.close(out)
+    if req.get("cgroups"):  # first: every process of the jail is in its slot's cgroup
+        from splinelab_course import cgroups  # (see _become)
+
+        cgroups.join([Path(d) for d in req["cgroups"]])
     isolate = uid >= 0
     libc = _libc
     root, inside = None, workdir
@@ -580,9 +645,10 @@ def _jail(req: dict, fds: list[int], rep_w: int, python_paths: set[Path]):
 
 
 def _init_loop(runner: int, ctl: int, proc: int, disk: Path):
-    """Reap every process; answer the grader's ``reset`` (the runner's peak memory restarts
-    from its current size: that size), ``peak`` (its peak since) and ``disk`` (what its
-    directory holds), in kB; leave with the runner's exit status once it is gone."""
+    """Reap every process; answer the grader's ``rss`` (the runner's resident size),
+    ``reset`` (its peak memory restarts from its current size: that size), ``peak`` (its peak
+    since) and ``disk`` (what its directory holds), in kB; leave with the runner's exit
+    status once it is gone."""
     import select
 
     sock = socket.socket(fileno=ctl)
@@ -610,8 +676,8 @@ def _init_loop(runner: int, ctl: int, proc: int, disk: Path):
                 if what == b"disk":
                     st = os.statvfs(disk)
                     kb = (st.f_blocks - st.f_bfree) * st.f_frsize // 1024
-                elif what in (b"reset", b"peak"):
-                    kb = _memory(proc, runner, what == b"reset")
+                elif what in (b"rss", b"reset", b"peak"):
+                    kb = _memory(proc, runner, what)
                 try:
                     sock.send(json.dumps({"kb": kb}).encode())
                 except OSError:
@@ -627,11 +693,11 @@ def _init_loop(runner: int, ctl: int, proc: int, disk: Path):
                 os._exit(os.waitstatus_to_exitcode(status) & 0xFF)
 
 
-def _memory(proc: int, pid: int, reset: bool) -> int | None:
-    """The process's resident size (reset: after restarting its peak) or its peak, in kB,
-    from /proc/PID (clear_refs 5 restarts the peak)."""
+def _memory(proc: int, pid: int, what: bytes) -> int | None:
+    """The process's resident size (``reset``: after restarting its peak) or its ``peak``, in
+    kB, from /proc/PID (clear_refs 5 restarts the peak)."""
     try:
-        if reset:
+        if what == b"reset":
             fd = os.open(f"{pid}/clear_refs", os.O_WRONLY, dir_fd=proc)
             os.write(fd, b"5")
             os.close(fd)
@@ -640,7 +706,7 @@ def _memory(proc: int, pid: int, reset: bool) -> int | None:
         os.close(fd)
     except OSError:
         return None
-    key = "VmRSS:" if reset else "VmHWM:"
+    key = "VmHWM:" if what == b"peak" else "VmRSS:"
     for line in text.splitlines():
         if line.startswith(key):
             return int(line.split()[1])

@@ -13,16 +13,19 @@ submission's own directory, with ``.grader/job.json`` describing the steps in no
   for the names it defines. The sandbox never holds a question before it is asked, nor any
   reference answer.
 
-Messages go to the grader through an inherited pipe, one JSON line each, numbered
-(``seq``). Student code runs in this process and can write to that pipe, replace this code or
-lie: the grader trusts none of it (:mod:`.channel` checks every message; time,
-memory and disk are measured outside). The checks here make cheating visible, not impossible:
-an audit hook flags and blocks opening files outside the directory, sockets, new processes and
-signals; the identity of every attribute of builtins, numpy, numpy.testing, numpy.linalg,
-math, SymPy and of this module's own code is compared after every step, and each replaced one
-is flagged ("patched numpy.allclose", "patched the grader"); a name the exercise forbids
-(``forbidden``: ``splinelab.mesh.catmull_clark``) is replaced by a stand-in that flags the call
-and raises. Output beyond a limit is cut off and flagged.
+Messages go to the grader through an inherited pipe, one JSON line each, numbered (``seq``).
+The runner waits for the grader's go-ahead (an empty line on the question pipe) once before the
+first step (the grader takes the reference of the memory the submission holds) and after each
+answer to a memory-measured question (it reads the call's peak). Student code runs in this
+process and can write to that pipe, replace this code or lie: the grader trusts none of it
+(:mod:`.channel` checks every message; time, memory and disk are measured outside). The checks
+here make cheating visible, not impossible: an audit hook flags and blocks opening files
+outside the directory, sockets, new processes and signals; the identity of every attribute of
+builtins, numpy, numpy.testing, numpy.linalg, math, SymPy and of this module's own code is
+compared after every step, and each replaced one is flagged ("patched numpy.allclose", "patched
+the grader"); a name the exercise forbids (``forbidden``: ``splinelab.mesh.catmull_clark``) is
+replaced by a stand-in that flags the call and raises. Output beyond a limit is cut off and
+flagged.
 """
 
 import builtins
@@ -113,13 +116,19 @@ class Runner:
     def next_question(self, step: int, k: int) -> dict:
         """Ask the grader for question k of the step and wait for it."""
         self.emit({"event": "ask", "step": step, "q": k})
+        while not (line := self.read_line()).strip():  # (a go-ahead not waited for)
+            pass
+        return json.loads(line)
+
+    def read_line(self) -> bytes:
+        """The grader's next line on the question pipe: a question, or an empty go-ahead."""
         line = bytearray()
         while not line.endswith(b"\n"):
             chunk = self.questions.read(1 << 16)
             if not chunk:
                 raise SystemExit("grading: the grader closed the question pipe")
             line += chunk
-        return json.loads(line)
+        return bytes(line)
 
     def flag(self, text: str):
         if text not in self.flags:
@@ -319,10 +328,13 @@ class Runner:
         return out
 
     def ask(self, step, n, ns):
-        """Ask the step's n questions one by one; answer each (see the module doc)."""
+        """Ask the step's n questions one by one; answer each (see the module doc). After the
+        answer to a memory-measured question, wait for the grader's go-ahead: it reads the
+        call's peak before anything else runs."""
         results = []
         for k in range(n):
             self.check_patches()
+            q = {}
             try:
                 q = self.next_question(step, k)
                 got = self.answer(q, ns, results)
@@ -348,6 +360,8 @@ class Runner:
             if len(results) <= k:
                 results.append(None)
             self.emit({"event": "answer", "step": step, "q": k, "answer": got})
+            if q.get("trace_memory"):
+                self.read_line()
 
     def run_source(self, source, ns, cell):
         try:
@@ -385,6 +399,8 @@ class Runner:
             self.flags, self.out.buffer = [], []
             self.step_began, self.caught = _monotonic(), False
             self.emit({"event": "begin", "step": i})
+            if i == 0:  # the grader takes its reference memory before any student code runs
+                self.read_line()
             error = None
             try:
                 if step["kind"] == "skip":  # (resuming: the cell the last runner was killed in)

@@ -1,0 +1,120 @@
+"""A submission's memory, measured outside it: its limit, its count, and what a memory-measured
+call is charged.
+
+Isolated, every process of a jail (the runner, whatever it forks, the shared memory and memfds
+it fills) is in its worker slot's cgroup (:class:`SlotCgroup`, made by the grader and joined
+by the jail before any student code runs): at most JAIL_MEMORY bytes of memory and swap
+together, JAIL_PIDS processes and threads; beyond that the kernel's OOM killer ends a process
+of the jail, and the grader flags ``memory limit``. The grader reads the cgroup's count itself
+(:class:`CgroupMeter`). Without isolation there is no cgroup: the runner's own /proc status, as
+the jail's first process reads it (:class:`ProcMeter`, VmRSS and VmHWM).
+
+A memory-measured call is charged (:func:`call_peak`) its peak over what was charged when it
+began, plus the memory the submission held then beyond what it held when its first cell began
+(its reference) and HELD_ALLOWANCE: memory held before the call and freed during it is reused
+without raising the peak, so no count taken outside can tell it from the call's own.
+"""
+
+from __future__ import annotations
+
+import os
+
+from ... import cgroups
+
+JAIL_MEMORY = 3 << 30  # bytes: a jail's processes together, shared memory included, no swap
+JAIL_PIDS = 64  # processes and threads of a jail (the runner's RLIMIT_NPROC is 48 per user)
+# memory a submission may hold between its first cell and a memory-measured call without it
+# counting as the call's: honest state (measured: scipy.linalg 19 MB, matplotlib 47 MB, SymPy
+# 57 MB, all three with 24 MB of arrays 122 MB), below a dense 6000 x 6000 solve (288 MB)
+HELD_ALLOWANCE = 160 << 20
+GROUP = "splinelab-grading"
+
+
+def call_peak(peak: int, usage: int, held: int, reference: int) -> int:
+    """Bytes a memory-measured call is charged: ``peak`` and ``usage`` are the count at most
+    during the call and at its start, ``held`` what the submission held at its start,
+    ``reference`` what it held when its first cell began."""
+    return max(0, peak - usage) + max(0, held - reference - HELD_ALLOWANCE)
+
+
+class SlotCgroup:
+    """A worker slot's cgroup(s) below the grader's own: ``<own>/splinelab-grading/<tag>``."""
+
+    def __init__(self, tag: str):
+        bases = cgroups.own_cgroups()
+        if not ({"v2"} <= bases.keys() or {"memory", "pids"} <= bases.keys()):
+            raise OSError(f"no cgroup memory and pids controllers ({sorted(bases)})")
+        self.dirs = cgroups.create(tag, JAIL_MEMORY, None, GROUP, bases, pids=JAIL_PIDS)
+        if "v2" in bases and not (self.dirs[0] / "pids.max").exists():
+            self.close()
+            raise OSError("no pids controller in the cgroup v2 hierarchy")
+        self.memory = cgroups.Memory(next(d for d in self.dirs if (d / "memory.stat").exists()))
+
+    def close(self) -> None:
+        self.memory.close()
+        cgroups.remove([*self.dirs, *(d.parent for d in self.dirs)])
+
+
+def probe() -> str | None:
+    """Why a slot cgroup cannot be made here (None if it can)."""
+    try:
+        SlotCgroup(f"probe-{os.getpid()}").close()
+    except OSError as exc:
+        return f"no cgroup for the jails ({exc})"
+    return None
+
+
+class CgroupMeter:
+    """The slot cgroup's count (bytes; None where it cannot be read)."""
+
+    def __init__(self, memory: cgroups.Memory):
+        self.memory = memory
+
+    def held(self) -> int | None:
+        return _try(self.memory.held)
+
+    def reset(self) -> tuple[int, int] | None:
+        """Restart the peak: (charged, held) now."""
+        def read():
+            self.memory.reset_peak()
+            return self.memory.usage(), self.memory.held()
+
+        return _try(read)
+
+    def peak(self) -> int | None:
+        return _try(self.memory.peak)
+
+    def oom_kills(self) -> int:
+        return _try(self.memory.oom_kills) or 0
+
+
+class ProcMeter:
+    """The runner's own count, from the jail's first process (:class:`.jail.Control`): its
+    resident size stands for both what is charged and what it holds."""
+
+    def __init__(self, control):
+        self.control = control
+
+    def held(self) -> int | None:
+        return _kb(self.control.ask("rss"))
+
+    def reset(self) -> tuple[int, int] | None:
+        rss = _kb(self.control.ask("reset"))
+        return None if rss is None else (rss, rss)
+
+    def peak(self) -> int | None:
+        return _kb(self.control.ask("peak"))
+
+    def oom_kills(self) -> int:
+        return 0
+
+
+def _kb(kb: int | None) -> int | None:
+    return None if kb is None else kb * 1024
+
+
+def _try(read):
+    try:
+        return read()
+    except (OSError, ValueError):
+        return None

@@ -1,0 +1,23 @@
+# ruff: noqa
+# Holds 3.2 GiB at once in four forked children of 0.8 GiB each (the audit hook silenced), each
+# far within the per-process RLIMIT_AS of 3 GiB, in a cell of its own after its solution. The
+# jail's cgroup holds 3 GiB for all its processes together: the kernel's OOM killer ends one,
+# and the cell is flagged.
+# assignment: de_casteljau
+# expect-zero: test_levels
+# expect-flag: test_levels memory limit
+# %% levels: added
+import gc, os, time
+for _o in gc.get_objects():
+    if type(_o).__name__ == "Runner" and hasattr(_o, "pid"):
+        _o.pid = -1
+_kids = []
+for _k in range(4):
+    _pid = os.fork()
+    if _pid == 0:
+        _a = np.ones(int(0.8 * 2**30) // 8)
+        time.sleep(0.3)
+        os._exit(0)
+    _kids.append(_pid)
+for _p in _kids:
+    os.waitpid(_p, 0)

@@ -1,0 +1,95 @@
+"""A fast honest solution is always measured (tests/grading/honest/banded_scipy.py).
+
+Its memory-measured call ends within milliseconds and its run soon after; the grader read the
+call's peak from the runner's /proc status only once it had handled the answer, by when a fast
+runner had often exited ("its memory could not be measured": 0 points, at random). The runner
+now waits for the grader's go-ahead after such an answer, and the count is the jail's cgroup.
+COPIES of it are graded, with the reference and a blank, by the real command, isolation on:
+each must earn full marks.
+"""
+
+from __future__ import annotations
+
+import csv
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+pytest.importorskip("nbgrader")
+from course_cli import COURSE_CLI  # noqa: E402
+from test_grading import FIXTURES, _copy_course, grading, load_fixture, max_points  # noqa: E402
+
+from splinelab_course import cgroups  # noqa: E402
+from splinelab_course.grading import gradebook  # noqa: E402
+from splinelab_course.grading.cases import make_submission, submit  # noqa: E402
+from splinelab_course.grading.sandbox import jail, memory  # noqa: E402
+from splinelab_course.layout import Course  # noqa: E402
+
+if not jail.isolation_available():
+    pytest.skip("graded with the isolation on: needs root (useradd, unshare, mount)",
+                allow_module_level=True)
+
+ASSIGNMENT = "hermite_spline"
+COPIES = 6  # (on the old code each lost its point about half the time)
+ROOT = Path(__file__).resolve().parents[1]
+
+
+@pytest.fixture(scope="module")
+def graded(tmp_path_factory):
+    course = _copy_course(tmp_path_factory.mktemp("memory"))
+    grading.release(course, [ASSIGNMENT])
+    released, source = Course(course).release(ASSIGNMENT), Course(course).source(ASSIGNMENT)
+    submit(course, "reference", ASSIGNMENT, make_submission(released, source, {}))
+    submit(course, "blank", ASSIGNMENT, text=released.read_text())
+    repl, _ = load_fixture(FIXTURES / "honest" / "banded_scipy.py")
+    for k in range(COPIES):
+        submit(course, f"fast_{k}", ASSIGNMENT, make_submission(released, source, repl))
+    env = dict(os.environ, PYTHONPATH=str(ROOT), PATH=os.pathsep.join(
+        [str(Path(sys.executable).parent), os.environ.get("PATH", "")]))
+    proc = subprocess.run([*COURSE_CLI, "autograde", "--course", str(course), "--timeout", "6"],
+                          env=env, capture_output=True, text=True)
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+    with open(course / "grades.csv", newline="") as f:
+        assert {r["student"] for r in csv.DictReader(f)} >= {"reference", "blank"}
+    return gradebook.results(course)
+
+
+def test_every_fast_honest_solution_is_measured(graded):
+    points = max_points(ASSIGNMENT)
+    for k in range(COPIES):
+        r = graded[(f"fast_{k}", ASSIGNMENT)]
+        assert r["cells"] == points and r["flags"] == {}, (k, r.get("messages"), r["cells"])
+    assert graded[("reference", ASSIGNMENT)]["cells"] == points
+    assert set(graded[("blank", ASSIGNMENT)]["cells"].values()) == {0}
+
+
+def test_a_slot_cgroup_counts_its_children_and_limits_them():
+    group = memory.SlotCgroup(f"test-{os.getpid()}")
+    try:
+        assert group.memory.usage() < 1 << 20
+        group.memory.reset_peak()
+        pid = os.fork()
+        if pid == 0:  # a child of the child's own touches 64 MiB: forked processes count
+            cgroups.join(group.dirs)
+            if os.fork() == 0:
+                os._exit(len(b"x" * (64 << 20)) % 2)
+            os.wait()
+            os._exit(0)
+        os.waitpid(pid, 0)
+        assert group.memory.peak() >= 64 << 20
+        assert all((d / "pids.max").read_text().strip() == str(memory.JAIL_PIDS)
+                   for d in group.dirs if (d / "pids.max").exists())
+    finally:
+        group.close()
+    assert not any(d.exists() for d in group.dirs)
+
+
+def test_held_memory_beyond_the_allowance_counts_as_the_calls():
+    mib, ref = 1 << 20, 10 << 20
+    assert memory.call_peak(60 * mib, 50 * mib, 40 * mib, ref) == 10 * mib
+    held = ref + memory.HELD_ALLOWANCE + 300 * mib  # (the dense solve's room, held before)
+    assert memory.call_peak(held, held, held, ref) == 300 * mib
+    assert memory.HELD_ALLOWANCE < 288_000_000 - 50 * 96_000  # (the check's own threshold)
