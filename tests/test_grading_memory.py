@@ -93,3 +93,10 @@ def test_held_memory_beyond_the_allowance_counts_as_the_calls():
     held = ref + memory.HELD_ALLOWANCE + 300 * mib  # (the dense solve's room, held before)
     assert memory.call_peak(held, held, held, ref) == 300 * mib
     assert memory.HELD_ALLOWANCE < 288_000_000 - 50 * 96_000  # (the check's own threshold)
+
+
+def test_no_cgroup_no_sandbox(monkeypatch):
+    """Fail closed: where no slot cgroup can be made, the sandbox is unavailable (autograde
+    refuses without --no-isolation) and says why."""
+    monkeypatch.setattr(cgroups, "own_cgroups", lambda: {})
+    assert "no cgroup for the jails" in (jail.isolation_missing() or "")

@@ -56,10 +56,16 @@ class SlotCgroup:
 
 
 def probe() -> str | None:
-    """Why a slot cgroup cannot be made here (None if it can)."""
+    """Why a slot cgroup cannot be made or measured here (None if it can: v2 restarts a peak
+    from Linux 6.12 on)."""
     try:
-        SlotCgroup(f"probe-{os.getpid()}").close()
-    except OSError as exc:
+        group = SlotCgroup(f"probe-{os.getpid()}")
+        try:
+            group.memory.reset_peak()
+            group.memory.peak()
+        finally:
+            group.close()
+    except (OSError, ValueError) as exc:
         return f"no cgroup for the jails ({exc})"
     return None
 
