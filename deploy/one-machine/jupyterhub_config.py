@@ -157,7 +157,8 @@ c.Spawner.pre_spawn_hook = role_environment
 c.Spawner.env_keep = ["PATH", "LANG", "LC_ALL", "JUPYTERHUB_SINGLEUSER_APP"]
 c.Spawner.start_timeout = 120
 c.Spawner.http_timeout = 90
-# per user (server and kernels together), enforced by LimitedSpawner's cgroups (splinelab_course/cgroups.py)
+# per user (server and kernels together), enforced by LimitedSpawner's cgroups
+# (splinelab_course/cgroups.py)
 # here and by Kubernetes in deploy/kubernetes/z2jh-values.yaml (the same numbers)
 c.Spawner.mem_limit = site.get("mem_limit", "1G")
 c.Spawner.cpu_limit = float(site.get("cpu_limit", 1.0))
