@@ -195,11 +195,11 @@ def test_items_are_counted_across_the_runs_of_a_submission(monkeypatch):
     all the runs of a submission together (a resumed run does not start afresh)."""
     monkeypatch.setattr(channel, "MAX_KEPT_ITEMS", 10_000)
     flood = {"list": [{"list": []}] * 2500}
-    with channel.one_allowance():
-        first, resumed = channel.Channel([1, 1, 1]), channel.Channel([1, 1, 1])
-        first.feed(_answering(3, flood))
-        resumed.feed(_answering(3, flood))
+    shared = channel.Allowance()
+    first, resumed = channel.Channel([1, 1, 1], shared), channel.Channel([1, 1, 1], shared)
+    first.feed(_answering(3, flood))
+    resumed.feed(_answering(3, flood))
     assert _too_large(first) == [] and _too_large(resumed) == [1, 2]
-    alone = channel.Channel([1, 1, 1])  # (outside: a channel of its own)
+    alone = channel.Channel([1, 1, 1])  # (an allowance of its own)
     alone.feed(_answering(3, flood))
     assert _too_large(alone) == []

@@ -149,11 +149,12 @@ def run_submission(job_dir: Path, files: dict[str, Path], steps: list[dict], pla
     """Run the steps in the sandbox; if the runner had to be killed in a step (it ignored the
     timeout's interrupts), go on in a fresh runner: it replays the cells before that step for
     their definitions (skipping any that ran out of time) and answers the rest, so every cell
-    after a runaway one is still judged. ``budget`` seconds bound all the runs together (and
-    the caller's :func:`.sandbox.channel.one_allowance` what the grader keeps of them).
+    after a runaway one is still judged. ``budget`` seconds bound all the runs together, and
+    one :class:`.sandbox.channel.Allowance` what the grader keeps of them.
     Returns the run_job result of the whole."""
     job = {"modules": plan["modules"], "output_limit": OUTPUT_LIMIT, "paths": [str(PACKAGE_ROOT)],
            "timeout": timeout, "forbidden": plan.get("forbidden", [])}
+    allowance = channel.Allowance()
 
     def run(job_steps, n, left):
         questions = [s.get("questions", []) if s["kind"] == "instructor" and not s.get("replay")
@@ -163,7 +164,7 @@ def run_submission(job_dir: Path, files: dict[str, Path], steps: list[dict], pla
                 for s, q in zip(job_steps, questions)]
         return jail.run_job(dict(job, steps=sent), questions, files,
                                    job_dir.with_name(f"{job_dir.name}-{n}") if n else job_dir,
-                                   slot, timeout, left, isolate, server)
+                                   slot, timeout, left, isolate, server, allowance)
 
     whole = run(steps, 0, budget)
     left = budget - whole["elapsed"]
@@ -435,9 +436,8 @@ def _run_one(course, book, student, job_dir, slots, timeout, isolate, servers,
     budget = timeout * book.code_cells + START_SLACK  # (added cells do not add time)
     slot = slots.get()
     try:
-        with channel.one_allowance():  # (all the runs of this submission, resumes included)
-            run = run_submission(job_dir, files, steps, plan, slot, timeout, budget, isolate,
-                                 servers.get(slot))
+        run = run_submission(job_dir, files, steps, plan, slot, timeout, budget, isolate,
+                             servers.get(slot))
     finally:
         slots.put(slot)
     answers, flags, outputs = collect(steps, run, iflags)

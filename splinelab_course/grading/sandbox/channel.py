@@ -29,9 +29,6 @@ messages no longer line up: the rest of the run counts as unanswered).
 from __future__ import annotations
 
 import json
-from collections.abc import Iterator
-from contextlib import contextmanager
-from contextvars import ContextVar
 
 from . import wire
 
@@ -44,24 +41,11 @@ MAX_REJECTED = 1000  # rejected messages before the run counts as a flood
 
 
 class Allowance:
-    """What the grader still keeps of one submission: bytes of messages, items of answers."""
+    """What the grader still keeps of one submission: bytes of messages, items of answers
+    (one shared by the Channels of all its runs: a resumed run does not start afresh)."""
 
     def __init__(self):
         self.bytes, self.items = MAX_KEPT, MAX_KEPT_ITEMS
-
-
-_ALLOWANCE: ContextVar[Allowance | None] = ContextVar("allowance", default=None)
-
-
-@contextmanager
-def one_allowance() -> Iterator[None]:
-    """Every Channel made inside (in this thread) draws from one Allowance: the runs of one
-    submission, a resume after a kill included, keep that much together."""
-    token = _ALLOWANCE.set(Allowance())
-    try:
-        yield
-    finally:
-        _ALLOWANCE.reset(token)
 
 
 class Channel:
@@ -69,8 +53,8 @@ class Channel:
     An accepted answer event's ``answer`` is its data while ``on_accept`` sees it, and its
     compact JSON text once ``feed`` is done with it."""
 
-    def __init__(self, n_questions: list[int]):
-        self.allowance = _ALLOWANCE.get() or Allowance()
+    def __init__(self, n_questions: list[int], allowance: Allowance | None = None):
+        self.allowance = Allowance() if allowance is None else allowance
         self.n_questions = n_questions  # questions per step (0 for a student cell)
         self.seq = 0
         self.step = None  # the open step

@@ -202,7 +202,7 @@ class Control:
 
 def run_job(job: dict, questions: list[list[dict]], files: dict[str, Path], workdir: Path,
             slot: int, timeout: float, budget: float, isolate: bool,
-            server: JailServer) -> dict:
+            server: JailServer, allowance=None) -> dict:
     """Run the steps of one submission; return {"events": [...], "status": ..., "stdout": ...}.
 
     ``questions`` are each step's questions, sent one by one as the runner asks for them (see
@@ -238,7 +238,7 @@ def run_job(job: dict, questions: list[list[dict]], files: dict[str, Path], work
     ctl_jail.close()
     control = Control(ctl)
     meter = CgroupMeter(cgroup.memory) if cgroup else ProcMeter(control)
-    channel = Channel([len(q) for q in questions])
+    channel = Channel([len(q) for q in questions], allowance)
     lock = threading.Lock()
     state = {"began": time.monotonic(), "baseline": None, "out_full": False,
              "disk_full": False, "ooms": meter.oom_kills(), "oom": False}  # (+ "reference")
