@@ -7,7 +7,7 @@
 # expect-zero: test_levels
 # expect-flag: test_levels memory limit
 # %% levels: added
-import gc, os, time
+import gc, mmap, os, time
 for _o in gc.get_objects():
     if type(_o).__name__ == "Runner" and hasattr(_o, "pid"):
         _o.pid = -1
@@ -15,8 +15,9 @@ _kids = []
 for _k in range(4):
     _pid = os.fork()
     if _pid == 0:
-        _a = np.ones(int(0.8 * 2**30) // 8)
-        time.sleep(0.3)
+        _a = mmap.mmap(-1, int(0.8 * 2**30), flags=mmap.MAP_PRIVATE | mmap.MAP_ANONYMOUS
+                       | mmap.MAP_POPULATE)  # (touched at once: the OOM well within the timeout)
+        time.sleep(2)  # (all four held at once)
         os._exit(0)
     _kids.append(_pid)
 for _p in _kids:
