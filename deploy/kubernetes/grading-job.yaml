@@ -127,7 +127,8 @@ spec:
           # the grader isolates each submission (its own unprivileged user, mount, network
           # and PID namespaces, rlimits): it must be root with these capabilities, an
           # unconfined AppArmor profile (the default one forbids its mounts) and a writable
-          # root file system (useradd writes /etc/passwd); it sees only the scratch volume
+          # root file system (useradd writes /etc/passwd), and a writable cgroup (its jails'
+          # memory and pids limits: docs/deploy.md); it sees only the scratch volume
           securityContext:
             runAsUser: 0
             runAsNonRoot: false
@@ -143,7 +144,7 @@ spec:
               memory: 2Gi
             limits:
               cpu: "1"
-              memory: 4Gi                # the sandbox's own address-space limit is 3 GiB
+              memory: 4Gi                # the sandbox's own cgroup limit is 3 GiB
           volumeMounts:
             - name: scratch
               mountPath: /scratch
