@@ -152,12 +152,6 @@ class Memory:
         """Bytes charged now."""
         return int(_read(self.dir / ("memory.current" if self.v2 else "memory.usage_in_bytes")))
 
-    def held(self) -> int:
-        """Bytes of memory the processes hold (anonymous and shared), without page cache."""
-        stat = dict(ln.split() for ln in _read(self.dir / "memory.stat").splitlines() if ln)
-        return sum(int(stat.get(k, 0)) for k in (("anon", "shmem") if self.v2
-                                                  else ("rss", "shmem")))
-
     def reset_peak(self) -> None:
         """Restart the peak from the current usage (v2: for this object's own file descriptor
         of memory.peak, Linux 6.12 and later)."""

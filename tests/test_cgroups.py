@@ -101,7 +101,7 @@ def test_memory_counts_v1(tmp_path):
     (tmp_path / "memory.stat").write_text("cache 100\nrss 2000\nrss_huge 0\nshmem 300\n")
     (tmp_path / "memory.oom_control").write_text("oom_kill_disable 0\nunder_oom 0\noom_kill 2\n")
     mem = cgroups.Memory(tmp_path)
-    assert (mem.usage(), mem.held(), mem.peak(), mem.oom_kills()) == (5000, 2300, 9000, 2)
+    assert (mem.usage(), mem.peak(), mem.oom_kills()) == (5000, 9000, 2)
     mem.reset_peak()
     assert (tmp_path / "memory.max_usage_in_bytes").read_text().strip() == "0"
 
@@ -112,7 +112,7 @@ def test_memory_counts_v2_with_a_peak_of_its_own(tmp_path):
     (tmp_path / "memory.stat").write_text("anon 2000\nfile 100\nshmem 300\n")
     (tmp_path / "memory.events").write_text("low 0\nhigh 0\nmax 4\noom 1\noom_kill 1\n")
     mem = cgroups.Memory(tmp_path)
-    assert (mem.usage(), mem.held(), mem.oom_kills()) == (5000, 2300, 1)
+    assert (mem.usage(), mem.oom_kills()) == (5000, 1)
     with pytest.raises(OSError):  # (v2: the peak of a file descriptor that was reset)
         mem.peak()
     mem.reset_peak()

@@ -46,6 +46,7 @@ import importlib
 import json
 import os
 import pwd
+import queue
 import resource
 import shutil
 import signal
@@ -137,16 +138,17 @@ class JailServer:
             stdin=subprocess.DEVNULL, start_new_session=True)
         theirs.close()
         self.sock = mine
-        self.cgroup = None  # (its jails' cgroup, made for the first isolated one)
+        self.jails = 0  # (isolated jails started: each gets a cgroup of its own)
 
     def jail_cgroup(self):
-        """The :class:`.memory.SlotCgroup` every jail of this server joins (raises OSError
-        where it cannot be made: no jail runs isolated without it)."""
-        if self.cgroup is None:
-            from .memory import SlotCgroup  # (the grader's side: see run_job)
+        """A new :class:`.memory.SlotCgroup` for the next jail to join, closed when its run
+        ends (raises OSError where it cannot be made: no jail runs isolated without it). A
+        fresh one each time: page cache a submission brought in stays charged to its own
+        cgroup, so the next one cannot drop it to make room in a memory-measured call."""
+        from .memory import SlotCgroup  # (the grader's side: see run_job)
 
-            self.cgroup = SlotCgroup(f"{os.getpid()}-{self.proc.pid}")
-        return self.cgroup
+        self.jails += 1
+        return SlotCgroup(f"{os.getpid()}-{self.proc.pid}-{self.jails}")
 
     def start(self, request: dict, fds: list[int]) -> int:
         """Fork a jail for ``request`` (its pipes, its stdout and its control socket are
@@ -178,8 +180,6 @@ class JailServer:
         except subprocess.TimeoutExpired:
             self.proc.kill()
             self.proc.wait()
-        if self.cgroup is not None:
-            self.cgroup.close()
 
 
 class Control:
@@ -244,11 +244,20 @@ def run_job(job: dict, questions: list[list[dict]], files: dict[str, Path], work
              "disk_full": False, "ooms": meter.oom_kills(), "oom": False}  # (+ "reference")
     output = Output(out_r, LIMITS["RLIMIT_FSIZE"])
 
+    to_send: queue.SimpleQueue[bytes | None] = queue.SimpleQueue()
+
     def send(data: bytes):
+        """Queue ``data`` for the runner's question pipe: written by a thread of its own, so
+        a runner that stops reading blocks that thread only, never the reader or the clock
+        (the pipe's buffer is the runner's to shrink)."""
+        to_send.put(data)
+
+    def writer():
         try:
-            while data:
-                data = data[os.write(q_w, data):]
-        except OSError:
+            while (data := to_send.get()) is not None:
+                while data:
+                    data = data[os.write(q_w, data):]
+        except OSError:  # (the runner is gone)
             pass
 
     def serve(ev):
@@ -304,6 +313,8 @@ def run_job(job: dict, questions: list[list[dict]], files: dict[str, Path], work
 
     t = threading.Thread(target=reader, daemon=True)
     t.start()
+    w = threading.Thread(target=writer, daemon=True)
+    w.start()
     output.start()
     status, interrupted, killed_step = "ok", None, None
     start = time.monotonic()
@@ -332,6 +343,8 @@ def run_job(job: dict, questions: list[list[dict]], files: dict[str, Path], work
             _signal(pid, signal.SIGKILL, group=True)
     t.join(5)
     output.join(5)
+    to_send.put(None)
+    w.join(5)  # (the jail is gone: a blocked write has failed)
     os.close(q_w)
     ctl.close()
     report = exit_msg.get("report") or {}
@@ -344,6 +357,8 @@ def run_job(job: dict, questions: list[list[dict]], files: dict[str, Path], work
         if status == "ok" and not channel.done:
             status = f"ended early (exit status {exit_msg['exit']})"
         events = list(channel.events)
+    if cgroup is not None:
+        cgroup.close()
     return {"events": events, "status": status, "stdout": output.tail(),
             "killed_step": killed_step, "output_limit_hit": output.full and not state["out_full"],
             "elapsed": time.monotonic() - start, "forged": channel.forged}
@@ -545,6 +560,14 @@ def server_main(argv):
     for name in preload:
         importlib.import_module(name)
     seccomp.available()  # (tried once, here: every jail inherits the answer)
+    parent = os.getppid()
+
+    def watch_grader():  # the grader gone (even killed): so is the server, and its jail with it
+        while os.getppid() == parent:
+            time.sleep(1)
+        os._exit(0)
+
+    threading.Thread(target=watch_grader, daemon=True).start()
     signal.signal(signal.SIGUSR1, signal.SIG_IGN)  # (for the runner: its stack dump)
     while True:
         try:

@@ -2,17 +2,21 @@
 call is charged.
 
 Isolated, every process of a jail (the runner, whatever it forks, the shared memory and memfds
-it fills) is in its worker slot's cgroup (:class:`SlotCgroup`, made by the grader and joined
-by the jail before any student code runs): at most JAIL_MEMORY bytes of memory and swap
-together, JAIL_PIDS processes and threads; beyond that the kernel's OOM killer ends a process
-of the jail, and the grader flags ``memory limit``. The grader reads the cgroup's count itself
-(:class:`CgroupMeter`). Without isolation there is no cgroup: the runner's own /proc status, as
-the jail's first process reads it (:class:`ProcMeter`, VmRSS and VmHWM).
+it fills) is in a cgroup of the jail's own, below its worker slot's server
+(:class:`SlotCgroup`, made by the grader for each jail and joined by it before any student
+code runs): at most JAIL_MEMORY bytes of memory and swap together, JAIL_PIDS processes and
+threads; beyond that the kernel's OOM killer ends a process of the jail, and the grader flags
+``memory limit``. The grader reads the cgroup's count itself (:class:`CgroupMeter`). Without
+isolation there is no cgroup: the runner's own /proc status, as the jail's first process reads
+it (:class:`ProcMeter`, VmRSS and VmHWM).
 
 A memory-measured call is charged (:func:`call_peak`) its peak over what was charged when it
 began, plus the memory the submission held then beyond what it held when its first cell began
 (its reference) and HELD_ALLOWANCE: memory held before the call and freed during it is reused
-without raising the peak, so no count taken outside can tell it from the call's own.
+without raising the peak, so no count taken outside can tell it from the call's own. What it
+holds is everything charged to its cgroup, page cache and kernel memory included: a solution
+that reads files in (dropping them again with posix_fadvise) or queues data in socket buffers
+holds memory it can free during the call just as well.
 """
 
 from __future__ import annotations
@@ -71,19 +75,22 @@ def probe() -> str | None:
 
 
 class CgroupMeter:
-    """The slot cgroup's count (bytes; None where it cannot be read)."""
+    """The jail cgroup's count (bytes; None where it cannot be read): what is charged to it,
+    which is also what it holds: its processes' memory, shared memory, the page cache it read
+    in and kernel memory such as socket buffers (all of which it can free during a call)."""
 
     def __init__(self, memory: cgroups.Memory):
         self.memory = memory
 
     def held(self) -> int | None:
-        return _try(self.memory.held)
+        return _try(self.memory.usage)
 
     def reset(self) -> tuple[int, int] | None:
         """Restart the peak: (charged, held) now."""
         def read():
             self.memory.reset_peak()
-            return self.memory.usage(), self.memory.held()
+            usage = self.memory.usage()
+            return usage, usage
 
         return _try(read)
 
