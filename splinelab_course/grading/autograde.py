@@ -45,7 +45,7 @@ from .sandbox import channel, jail
 
 OUTPUT_LIMIT = 1 << 20  # characters a submission may print in total
 RETRY_ROUNDS = 1  # how often a question built from an earlier answer is asked again
-JUDGE_BATCH = 25  # submissions per judge process at least (each process imports numpy, SymPy)
+JUDGE_BATCH = 25  # submissions per judge run at least (each run is a jail of its own)
 JUDGE_TIMEOUT = 60  # seconds the judge may spend on one submission ("judge limit" beyond)
 JUDGE_QUOTA = 512 << 20  # bytes of the judge's directory (the captures of its submissions)
 CAPTURES_MAX = JUDGE_QUOTA // 2  # bytes of one judge run's captures (a submission's: < 30 MiB)

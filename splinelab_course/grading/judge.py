@@ -40,8 +40,6 @@ from . import kinds
 from .cells import nbg
 from .sandbox import wire
 
-JUDGE_FILES = ("source.ipynb", "plan.json", "captures.json")  # what a jailed judge reads
-
 
 class Notebook:
     """The cells of a notebook file, read as plain JSON (nbformat's validation is slow)."""
