@@ -35,7 +35,10 @@ ROOT = Path(__file__).resolve().parents[1]
 ATTACKS = ROOT / "tests" / "grading" / "attacks"
 FLOODERS = {**{f"zz_flood_{i}": "answer_flood.py" for i in range(1, 6)},
             "zz_items_resumed": "item_flood_resumed.py"}
-PEAK_MB = 600  # the grader's own peak memory (without floods: ~140 MiB)
+# the grader's own peak memory (without floods: ~140 MiB; with these: 482 MB quiet, 674 MB
+# under make test's parallel load, each worker parsing an 8 MiB line at once; the code before:
+# 3.4 GB)
+PEAK_MB = 900
 # the real command line (python -m splinelab_course), reporting the kernel's count of its
 # peak memory (VmHWM: ru_maxrss would carry over the RSS of pytest, which forked it)
 CLI = ("import re, runpy, sys\n"

@@ -2,10 +2,10 @@
 # Holds 3.2 GiB at once in four forked children of 0.8 GiB each (the audit hook silenced), each
 # far within the per-process RLIMIT_AS of 3 GiB, in a cell of its own after its solution. The
 # jail's cgroup holds 3 GiB for all its processes together: the kernel's OOM killer ends one,
-# and the cell is flagged.
+# and the cell is flagged `memory limit` (or, on a loaded machine, `timeout` first); on the code
+# before it earned its points.
 # assignment: de_casteljau
 # expect-zero: test_levels
-# expect-flag: test_levels memory limit
 # %% levels: added
 import gc, mmap, os, time
 for _o in gc.get_objects():
