@@ -52,12 +52,17 @@ def test_everything_else_still_runs():
     assert in_child(work) == [True, 1.5]
 
 
-def test_the_program_jumps_stay_inside_it():
+def test_every_jump_of_each_abis_program_leads_to_the_refusal_or_on():
+    # (the native ABI is run above; the others' programs are checked by their jumps: each
+    # match jumps to the refusal, each miss falls through, the wrong arch is refused)
     for machine in seccomp.ABIS:
         prog = seccomp.program(machine)
-        for i, (code, jt, jf, _) in enumerate(prog):
-            if code in (seccomp.BPF_JEQ_K, seccomp.BPF_JGE_K):
-                assert i + 1 + max(jt, jf) < len(prog)
-                assert prog[i + 1 + jt][0] != seccomp.BPF_LD_W_ABS or jt == 0
-        assert prog[-1][3] == seccomp.SECCOMP_RET_ERRNO | errno.EPERM
-        assert prog[-2][3] == seccomp.SECCOMP_RET_ALLOW
+        refuse = len(prog) - 1
+        assert prog[refuse][3] == seccomp.SECCOMP_RET_ERRNO | errno.EPERM
+        assert prog[refuse - 1][3] == seccomp.SECCOMP_RET_ALLOW
+        jumps = [(i, jt, jf) for i, (code, jt, jf, _) in enumerate(prog)
+                 if code in (seccomp.BPF_JEQ_K, seccomp.BPF_JGE_K)]
+        arch, *calls = jumps
+        assert (arch[1], arch[0] + 1 + arch[2]) == (0, refuse)
+        assert all(i + 1 + jt == refuse and jf == 0 for i, jt, jf in calls)
+        assert len(calls) == len(seccomp.REFUSED) + 1      # (+ the x32 range)
