@@ -100,3 +100,33 @@ def test_no_cgroup_no_sandbox(monkeypatch):
     refuses without --no-isolation) and says why."""
     monkeypatch.setattr(cgroups, "own_cgroups", lambda: {})
     assert "no cgroup for the jails" in (jail.isolation_missing() or "")
+
+
+def test_a_run_that_cannot_start_leaves_no_cgroup(tmp_path):
+    """The jail's cgroup is removed however its run ends: here the jail server has died, so
+    the run fails as it starts (it had been left behind, one per failed run)."""
+    server = jail.JailServer([], [])
+    server.proc.kill()
+    server.proc.wait()
+    tag = f"{os.getpid()}-{server.proc.pid}-1"     # (the cgroup the run makes: its first)
+    with pytest.raises((OSError, RuntimeError)):
+        jail.run_job({"steps": []}, [], {}, tmp_path / "run", 0, 1.0, 5.0, True, server)
+    server.close()
+    assert server.jails == 1
+    assert not [b for b in cgroups.own_cgroups().values() if (b / memory.GROUP / tag).exists()]
+
+
+def test_a_grader_that_ended_has_its_cgroups_swept():
+    """A grader killed mid-run leaves its jail's cgroup: the next grader's probe removes the
+    cgroups of graders that have ended, and leaves a live one's alone."""
+    dead = subprocess.run([sys.executable, "-c", "import os; print(os.getpid())"],
+                          capture_output=True, text=True, check=True).stdout.strip()
+    left = memory.SlotCgroup(f"{dead}-1-1")           # (as a killed grader leaves it)
+    live = memory.SlotCgroup(f"{os.getpid()}-1-1")
+    try:
+        assert jail.isolation_missing() is None        # (its probe sweeps)
+        assert not any(d.exists() for d in left.dirs)
+        assert all(d.exists() for d in live.dirs)
+    finally:
+        live.close()
+        left.close()

@@ -41,6 +41,7 @@ user, with the same rlimits and the runner's own audit-hook checks, and nothing 
 
 from __future__ import annotations
 
+import contextlib
 import ctypes
 import importlib
 import json
@@ -141,10 +142,11 @@ class JailServer:
         self.jails = 0  # (isolated jails started: each gets a cgroup of its own)
 
     def jail_cgroup(self):
-        """A new :class:`.memory.SlotCgroup` for the next jail to join, closed when its run
-        ends (raises OSError where it cannot be made: no jail runs isolated without it). A
-        fresh one each time: page cache a submission brought in stays charged to its own
-        cgroup, so the next one cannot drop it to make room in a memory-measured call."""
+        """A new :class:`.memory.SlotCgroup` for the next jail to join: a context manager that
+        removes it when the run ends, however it ends (raises OSError where it cannot be made:
+        no jail runs isolated without it). A fresh one each time: page cache a submission
+        brought in stays charged to its own cgroup, so the next one cannot drop it to make
+        room in a memory-measured call."""
         from .memory import SlotCgroup  # (the grader's side: see run_job)
 
         self.jails += 1
@@ -224,144 +226,143 @@ def run_job(job: dict, questions: list[list[dict]], files: dict[str, Path], work
     uid = gid = -1
     if isolate:
         uid, gid = grading_user(slot)
-    cgroup = server.jail_cgroup() if isolate else None
-    ev_r, ev_w = os.pipe()
-    q_r, q_w = os.pipe()
-    out_r, out_w = os.pipe()  # (its stdout: no file of the host's it could fallocate)
-    ctl, ctl_jail = socket.socketpair(socket.AF_UNIX, socket.SOCK_SEQPACKET)
-    pid = server.start({"role": "runner", "workdir": str(workdir), "uid": uid, "gid": gid,
-                        "cpu": int(budget) + 5, "quota": DISK_QUOTA,
-                        "cgroups": [str(d) for d in cgroup.dirs] if cgroup else []},
-                       [ev_w, q_r, out_w, ctl_jail.fileno()])
-    for fd in (ev_w, q_r, out_w):
-        os.close(fd)
-    ctl_jail.close()
-    control = Control(ctl)
-    meter = CgroupMeter(cgroup.memory) if cgroup else ProcMeter(control)
-    channel = Channel([len(q) for q in questions], allowance)
-    lock = threading.Lock()
-    state = {"began": time.monotonic(), "baseline": None, "out_full": False,
-             "disk_full": False, "ooms": meter.oom_kills(), "oom": False}  # (+ "reference")
-    output = Output(out_r, LIMITS["RLIMIT_FSIZE"])
+    with server.jail_cgroup() if isolate else contextlib.nullcontext() as cgroup:
+        ev_r, ev_w = os.pipe()
+        q_r, q_w = os.pipe()
+        out_r, out_w = os.pipe()  # (its stdout: no file of the host's it could fallocate)
+        ctl, ctl_jail = socket.socketpair(socket.AF_UNIX, socket.SOCK_SEQPACKET)
+        pid = server.start({"role": "runner", "workdir": str(workdir), "uid": uid, "gid": gid,
+                            "cpu": int(budget) + 5, "quota": DISK_QUOTA,
+                            "cgroups": [str(d) for d in cgroup.dirs] if cgroup else []},
+                           [ev_w, q_r, out_w, ctl_jail.fileno()])
+        for fd in (ev_w, q_r, out_w):
+            os.close(fd)
+        ctl_jail.close()
+        control = Control(ctl)
+        meter = CgroupMeter(cgroup.memory) if cgroup else ProcMeter(control)
+        channel = Channel([len(q) for q in questions], allowance)
+        lock = threading.Lock()
+        state = {"began": time.monotonic(), "baseline": None, "out_full": False,
+                 "disk_full": False, "ooms": meter.oom_kills(), "oom": False}  # (+ "reference")
+        output = Output(out_r, LIMITS["RLIMIT_FSIZE"])
 
-    to_send: queue.SimpleQueue[bytes | None] = queue.SimpleQueue()
+        to_send: queue.SimpleQueue[bytes | None] = queue.SimpleQueue()
 
-    def send(data: bytes):
-        """Queue ``data`` for the runner's question pipe: written by a thread of its own, so
-        a runner that stops reading blocks that thread only, never the reader or the clock
-        (the pipe's buffer is the runner's to shrink)."""
-        to_send.put(data)
+        def send(data: bytes):
+            """Queue ``data`` for the runner's question pipe: written by a thread of its own, so
+            a runner that stops reading blocks that thread only, never the reader or the clock
+            (the pipe's buffer is the runner's to shrink)."""
+            to_send.put(data)
 
-    def writer():
-        try:
-            while (data := to_send.get()) is not None:
-                while data:
-                    data = data[os.write(q_w, data):]
-        except OSError:  # (the runner is gone)
-            pass
-
-    def serve(ev):
-        """The grader's part of an accepted message: the reference memory (then the go-ahead)
-        at the run's first step, the next question, the memory of a measured call (then the
-        go-ahead); at a step's end, its disk, output and memory (so that a limit is flagged on
-        the step that hit it)."""
-        if ev["event"] in ("begin", "end"):
-            state["began"] = time.monotonic()
-        if ev["event"] == "begin" and "reference" not in state:
-            state["reference"] = meter.held()
-            send(b"\n")
-        elif ev["event"] == "end":
-            limits()
-        elif ev["event"] == "ask":
-            q = questions[ev["step"]][ev["q"]]
-            if q.get("trace_memory"):
-                state["baseline"] = meter.reset()
-            send((json.dumps(q) + "\n").encode())
-        elif ev["event"] == "answer":
-            q = questions[ev["step"]][ev["q"]]
-            if q.get("trace_memory"):  # the call's peak, from the kernel's count
-                peak, base, ref = meter.peak(), state["baseline"], state.get("reference")
-                if peak is None or base is None or ref is None:
-                    ev["answer"] = {"missing": "its memory could not be measured"}
-                elif "value" in ev["answer"]:
-                    ev["answer"]["peak"] = call_peak(peak, *base, ref)
-                send(b"\n")  # (the runner waits: its peak is read before it goes on)
-
-    def limits():
-        if isolate and not state["disk_full"] and \
-                (control.ask("disk") or 0) * 1024 >= DISK_QUOTA - (1 << 20):
-            state["disk_full"] = True
-            channel.flag_here("disk limit (its directory filled the quota)")
-        if output.full and not state["out_full"]:
-            state["out_full"] = True
-            channel.flag_here("huge output")
-        if not state["oom"] and meter.oom_kills() > state["ooms"]:
-            state["oom"] = True
-            channel.flag_here("memory limit")
-
-    def reader():
-        while True:
+        def writer():
             try:
-                data = os.read(ev_r, 1 << 16)
-            except OSError:
-                data = b""
-            if not data:
-                break
-            with lock:
-                channel.feed(data, serve)
-        os.close(ev_r)
+                while (data := to_send.get()) is not None:
+                    while data:
+                        data = data[os.write(q_w, data):]
+            except OSError:  # (the runner is gone)
+                pass
 
-    t = threading.Thread(target=reader, daemon=True)
-    t.start()
-    w = threading.Thread(target=writer, daemon=True)
-    w.start()
-    output.start()
-    status, interrupted, killed_step = "ok", None, None
-    start = time.monotonic()
-    while (exit_msg := server.wait(0.05)) is None:
-        with lock:
-            began, step = state["began"], channel.step if channel.step is not None \
-                else channel.last
-        now = time.monotonic()
-        if not channel.done and now - began > timeout:
-            if interrupted is None or interrupted[0] != began:
-                interrupted = [began, now, now]  # (step began, first SIGINT, last SIGINT)
-                _signal(pid, signal.SIGINT)
-            elif now - interrupted[1] > INTERRUPT_GRACE and killed_step is None:
-                # ignored or swallowed every time
-                status, killed_step = "killed after the cell timeout", step
-                _signal(pid, signal.SIGUSR1, group=True)  # the runner dumps its stack
-                time.sleep(0.3)
-                _signal(pid, signal.SIGKILL, group=True)
-            elif now - interrupted[2] > 1:  # again: the runner ignores a stale one itself
-                interrupted[2] = now
-                _signal(pid, signal.SIGINT)
-        if now - start > budget and status == "ok":
-            status, killed_step = "killed: time budget", None
+        def serve(ev):
+            """The grader's part of an accepted message: the reference memory (then the go-ahead)
+            at the run's first step, the next question, the memory of a measured call (then the
+            go-ahead); at a step's end, its disk, output and memory (so that a limit is flagged on
+            the step that hit it)."""
+            if ev["event"] in ("begin", "end"):
+                state["began"] = time.monotonic()
+            if ev["event"] == "begin" and "reference" not in state:
+                state["reference"] = meter.held()
+                send(b"\n")
+            elif ev["event"] == "end":
+                limits()
+            elif ev["event"] == "ask":
+                q = questions[ev["step"]][ev["q"]]
+                if q.get("trace_memory"):
+                    state["baseline"] = meter.reset()
+                send((json.dumps(q) + "\n").encode())
+            elif ev["event"] == "answer":
+                q = questions[ev["step"]][ev["q"]]
+                if q.get("trace_memory"):  # the call's peak, from the kernel's count
+                    peak, base, ref = meter.peak(), state["baseline"], state.get("reference")
+                    if peak is None or base is None or ref is None:
+                        ev["answer"] = {"missing": "its memory could not be measured"}
+                    elif "value" in ev["answer"]:
+                        ev["answer"]["peak"] = call_peak(peak, *base, ref)
+                    send(b"\n")  # (the runner waits: its peak is read before it goes on)
+
+        def limits():
+            if isolate and not state["disk_full"] and \
+                    (control.ask("disk") or 0) * 1024 >= DISK_QUOTA - (1 << 20):
+                state["disk_full"] = True
+                channel.flag_here("disk limit (its directory filled the quota)")
+            if output.full and not state["out_full"]:
+                state["out_full"] = True
+                channel.flag_here("huge output")
+            if not state["oom"] and meter.oom_kills() > state["ooms"]:
+                state["oom"] = True
+                channel.flag_here("memory limit")
+
+        def reader():
+            while True:
+                try:
+                    data = os.read(ev_r, 1 << 16)
+                except OSError:
+                    data = b""
+                if not data:
+                    break
+                with lock:
+                    channel.feed(data, serve)
+            os.close(ev_r)
+
+        t = threading.Thread(target=reader, daemon=True)
+        t.start()
+        w = threading.Thread(target=writer, daemon=True)
+        w.start()
+        output.start()
+        status, interrupted, killed_step = "ok", None, None
+        start = time.monotonic()
+        while (exit_msg := server.wait(0.05)) is None:
             with lock:
-                channel.flag_here("time budget (the submission's total time ran out)")
-            _signal(pid, signal.SIGKILL, group=True)
-    t.join(5)
-    output.join(5)
-    to_send.put(None)
-    w.join(5)  # (the jail is gone: a blocked write has failed)
-    os.close(q_w)
-    ctl.close()
-    report = exit_msg.get("report") or {}
-    with lock:  # (a limit hit in the step the run ended in)
-        if isolate and report.get("disk_used", 0) >= DISK_QUOTA - (1 << 20) and \
-                not state["disk_full"]:
-            channel.flag_here("disk limit (its directory filled the quota)")
-        if not state["oom"] and meter.oom_kills() > state["ooms"]:
-            channel.flag_here("memory limit")
-        if status == "ok" and not channel.done:
-            status = f"ended early (exit status {exit_msg['exit']})"
-        events = list(channel.events)
-    if cgroup is not None:
-        cgroup.close()
-    return {"events": events, "status": status, "stdout": output.tail(),
-            "killed_step": killed_step, "output_limit_hit": output.full and not state["out_full"],
-            "elapsed": time.monotonic() - start, "forged": channel.forged}
+                began, step = state["began"], channel.step if channel.step is not None \
+                    else channel.last
+            now = time.monotonic()
+            if not channel.done and now - began > timeout:
+                if interrupted is None or interrupted[0] != began:
+                    interrupted = [began, now, now]  # (step began, first SIGINT, last SIGINT)
+                    _signal(pid, signal.SIGINT)
+                elif now - interrupted[1] > INTERRUPT_GRACE and killed_step is None:
+                    # ignored or swallowed every time
+                    status, killed_step = "killed after the cell timeout", step
+                    _signal(pid, signal.SIGUSR1, group=True)  # the runner dumps its stack
+                    time.sleep(0.3)
+                    _signal(pid, signal.SIGKILL, group=True)
+                elif now - interrupted[2] > 1:  # again: the runner ignores a stale one itself
+                    interrupted[2] = now
+                    _signal(pid, signal.SIGINT)
+            if now - start > budget and status == "ok":
+                status, killed_step = "killed: time budget", None
+                with lock:
+                    channel.flag_here("time budget (the submission's total time ran out)")
+                _signal(pid, signal.SIGKILL, group=True)
+        t.join(5)
+        output.join(5)
+        to_send.put(None)
+        w.join(5)  # (the jail is gone: a blocked write has failed)
+        os.close(q_w)
+        ctl.close()
+        report = exit_msg.get("report") or {}
+        with lock:  # (a limit hit in the step the run ended in)
+            if isolate and report.get("disk_used", 0) >= DISK_QUOTA - (1 << 20) and \
+                    not state["disk_full"]:
+                channel.flag_here("disk limit (its directory filled the quota)")
+            if not state["oom"] and meter.oom_kills() > state["ooms"]:
+                channel.flag_here("memory limit")
+            if status == "ok" and not channel.done:
+                status = f"ended early (exit status {exit_msg['exit']})"
+            events = list(channel.events)
+        return {"events": events, "status": status, "stdout": output.tail(),
+                "killed_step": killed_step,
+                "output_limit_hit": output.full and not state["out_full"],
+                "elapsed": time.monotonic() - start, "forged": channel.forged}
 
 
 class Output(threading.Thread):

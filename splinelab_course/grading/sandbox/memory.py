@@ -22,6 +22,7 @@ holds memory it can free during the call just as well.
 from __future__ import annotations
 
 import os
+from pathlib import Path
 
 from ... import cgroups
 
@@ -58,11 +59,45 @@ class SlotCgroup:
         self.memory.close()
         cgroups.remove([*self.dirs, *(d.parent for d in self.dirs)])
 
+    def __enter__(self) -> SlotCgroup:
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.close()
+
+
+def sweep() -> list[Path]:
+    """Remove the jail cgroups of graders that have ended (a grader killed mid-run leaves its
+    current one behind); a live grader's are left alone. Returns those removed. The owner of
+    ``<pid>-<server pid>-<n>`` (a jail's) or ``<name>-<pid>`` (a probe's) is the first pid."""
+    gone = []
+    for base in cgroups.own_cgroups().values():
+        try:
+            children = [d for d in (base / GROUP).iterdir() if d.is_dir()]
+        except OSError:
+            continue
+        for d in children:
+            owner = next((int(x) for x in d.name.split("-") if x.isdigit()), None)
+            if owner is not None and not _alive(owner) and not cgroups.remove([d]):
+                gone.append(d)
+    return gone
+
+
+def _alive(pid: int) -> bool:
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except PermissionError:
+        pass
+    return True
+
 
 def probe() -> str | None:
     """Why a slot cgroup cannot be made or measured here (None if it can: v2 restarts a peak
-    from Linux 6.12 on)."""
+    from Linux 6.12 on). Sweeps ended graders' cgroups first."""
     try:
+        sweep()
         group = SlotCgroup(f"probe-{os.getpid()}")
         try:
             group.memory.reset_peak()
