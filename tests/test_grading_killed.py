@@ -69,7 +69,8 @@ def test_a_killed_grader_leaves_no_jail_running(tmp_path):
     released, source = layout.release("hermite_spline"), layout.source("hermite_spline")
     submit(course, "sleeper", "hermite_spline", make_submission(
         released, source, {"spline_tangents": "import time\ntime.sleep(300)\n"}))
-    env = dict(os.environ, PYTHONPATH=str(ROOT), PATH=os.pathsep.join(
+    (tmp_path / "tmp").mkdir()  # (what the killed grader leaves: its grading directory)
+    env = dict(os.environ, PYTHONPATH=str(ROOT), TMPDIR=str(tmp_path / "tmp"), PATH=os.pathsep.join(
         [str(Path(sys.executable).parent), os.environ.get("PATH", "")]))
     grader = subprocess.Popen([*COURSE_CLI, "autograde", "--course", str(course),
                                "--timeout", "200"], env=env, stdout=subprocess.DEVNULL,
