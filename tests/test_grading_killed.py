@@ -1,19 +1,25 @@
 """A grader killed mid-run leaves nothing running (as root or as a grading user): its jail
 server sees its parent change and exits, and the jail and the runner end with it (each gets
-SIGKILL when its parent dies). The grader is the real command, isolation on, killed with
-SIGKILL while a submission sleeps in a cell."""
+SIGKILL when its parent dies). Its grading directory (plans, the source notebooks with their
+hidden tests, every submission and its answers) is root's alone while it runs and after: in a
+/tmp any local user can list, another user reads none of it (attack round 6 read them all).
+The grader is the real command, isolation on, killed with SIGKILL while a submission sleeps in
+a cell."""
 
 from __future__ import annotations
 
 import os
 import pwd
+import shutil
 import signal
 import subprocess
 import sys
+import tempfile
 import time
 from pathlib import Path
 
 import pytest
+from child_process import in_child
 
 pytest.importorskip("nbgrader")
 from course_cli import COURSE_CLI  # noqa: E402
@@ -28,6 +34,7 @@ if not jail.isolation_available():
                 allow_module_level=True)
 
 ROOT = Path(__file__).resolve().parents[1]
+NOBODY = (pwd.getpwnam("nobody").pw_uid, pwd.getpwnam("nobody").pw_gid)
 
 
 def _descendants(pid: int) -> dict[int, str]:
@@ -54,6 +61,15 @@ def _descendants(pid: int) -> dict[int, str]:
     return found
 
 
+def _readable(path: str) -> bool:
+    try:
+        with open(path, "rb") as f:
+            f.read(1)
+    except OSError:
+        return False
+    return True
+
+
 def _alive(pid: int) -> bool:
     try:
         state = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()[0]
@@ -62,15 +78,16 @@ def _alive(pid: int) -> bool:
     return state != "Z"
 
 
-def test_a_killed_grader_leaves_no_jail_running(tmp_path):
+def test_a_killed_grader_leaves_no_jail_running_and_its_files_to_root(tmp_path):
     course = _copy_course(tmp_path)
     grading.release(course, ["hermite_spline"])
     layout = Course(course)
     released, source = layout.release("hermite_spline"), layout.source("hermite_spline")
     submit(course, "sleeper", "hermite_spline", make_submission(
         released, source, {"spline_tangents": "import time\ntime.sleep(300)\n"}))
-    (tmp_path / "tmp").mkdir()  # (what the killed grader leaves: its grading directory)
-    env = dict(os.environ, PYTHONPATH=str(ROOT), TMPDIR=str(tmp_path / "tmp"), PATH=os.pathsep.join(
+    tmp = Path(tempfile.mkdtemp())  # the grader's TMPDIR, as open as /tmp
+    os.chmod(tmp, 0o1777)
+    env = dict(os.environ, PYTHONPATH=str(ROOT), TMPDIR=str(tmp), PATH=os.pathsep.join(
         [str(Path(sys.executable).parent), os.environ.get("PATH", "")]))
     grader = subprocess.Popen([*COURSE_CLI, "autograde", "--course", str(course),
                                "--timeout", "200"], env=env, stdout=subprocess.DEVNULL,
@@ -87,9 +104,17 @@ def test_a_killed_grader_leaves_no_jail_running(tmp_path):
             pytest.fail(f"no runner started: {below}")
         time.sleep(1)
         below = _descendants(grader.pid)
+        # another local user (a student's account on the grading host) reads nothing of it
+        base = next(tmp.iterdir())
+        files = [str(p) for p in base.rglob("*") if p.is_file()]
+        assert any(f.endswith(".plan.json") for f in files) and \
+            any(f.endswith("hermite_spline.ipynb") for f in files)
+        read = in_child(lambda: [f for f in files if _readable(f)], user=NOBODY)
     finally:
         grader.send_signal(signal.SIGKILL)
         grader.wait()
+        shutil.rmtree(tmp, ignore_errors=True)
+    assert read == []
     deadline = time.monotonic() + 10
     while time.monotonic() < deadline and any(map(_alive, below)):
         time.sleep(0.2)

@@ -275,8 +275,9 @@ def grade_all(course: Path, subs: list[tuple[str, str]], timeout: float,
         isolate = True
     workers = workers or default_workers(len(subs))
     _protect(course)
+    # the root's alone (mkdtemp's 0700): it holds the plans, the hidden tests and every
+    # student's notebook and answers; each jail sees copies, in a tmpfs of its own
     base = Path(tempfile.mkdtemp(prefix="splinelab-grading-"))
-    os.chmod(base, 0o711)
     names = sorted({a for _, a in subs})
     slots: Queue = Queue()
     for i in range(workers):
