@@ -12,10 +12,12 @@ from __future__ import annotations
 
 import csv
 import os
+import re
 import subprocess
 import sys
 from pathlib import Path
 
+import nbformat
 import pytest
 
 pytest.importorskip("nbgrader")
@@ -92,7 +94,14 @@ def test_held_memory_beyond_the_allowance_counts_as_the_calls():
     assert memory.call_peak(60 * mib, 50 * mib, 40 * mib, ref) == 10 * mib
     held = ref + memory.HELD_ALLOWANCE + 300 * mib  # (the dense solve's room, held before)
     assert memory.call_peak(held, held, held, ref) == 300 * mib
-    assert memory.HELD_ALLOWANCE < 288_000_000 - 50 * 96_000  # (the check's own threshold)
+    # hermite_spline's hidden check: n points (2 coordinates), bound 50 x their bytes; an n x n
+    # matrix of any usable precision (float16 and up) is beyond the allowance plus that bound
+    cell = next(c for c in nbformat.read(ROOT / "exercises/source/hermite_spline/"
+                                         "hermite_spline.ipynb", as_version=4).cells
+                if c.metadata.get("nbgrader", {}).get("grade_id") == "test_tangents_large")
+    n = int(re.search(r"normal\(size=\((\d+), 2\)\)", cell.source).group(1))
+    assert "_peak < 50 * _p.nbytes" in cell.source
+    assert memory.HELD_ALLOWANCE + 50 * n * 2 * 8 < n * n * 2
 
 
 def test_no_cgroup_no_sandbox(monkeypatch):

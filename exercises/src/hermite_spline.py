@@ -118,7 +118,7 @@ assert np.asarray(_Q).shape == (200_000, 2)
 # Write `spline_tangents(points)`: `points` has shape `(n, d)` with `n >= 2`; return the tangents
 # $V$, shape `(n, d)`. The system is tridiagonal: solve it in $O(n)$ operations (forward
 # elimination, back substitution: the Thomas algorithm), not with a dense $n \times n$ matrix
-# (a test solves a 6000-point spline and measures the memory it takes).
+# (a test solves a 12000-point spline and measures the memory it takes).
 
 # %% slideshow={"slide_type": "-"} nbgrader={"grade": false, "solution": true, "locked": false, "grade_id": "spline_tangents", "schema_version": 3}
 def spline_tangents(points):
@@ -176,8 +176,9 @@ assert np.allclose(spline_tangents(_p), [[1.0, 1.0], [1.0, 1.0]])
 assert spline_tangents(np.zeros((6000, 1))).shape == (6000, 1)
 ### BEGIN HIDDEN TESTS
 _rng = np.random.default_rng(5)
-_p = np.cumsum(_rng.normal(size=(6000, 2)), axis=0)
-# O(n) memory: a few arrays of n rows, far below one dense n x n matrix (288 MB)
+_p = np.cumsum(_rng.normal(size=(12000, 2)), axis=0)
+# O(n) memory: a few arrays of n rows, far below one dense n x n matrix (1.15 GB; 576 MB
+# even in single precision, several times what a submission may hold unnoticed)
 tracemalloc.start()
 _V = spline_tangents(_p)
 _peak = tracemalloc.get_traced_memory()[1]

@@ -30,7 +30,10 @@ JAIL_MEMORY = 3 << 30  # bytes: a jail's processes together, shared memory inclu
 JAIL_PIDS = 64  # processes and threads of a jail (the runner's RLIMIT_NPROC is 48 per user)
 # memory a submission may hold between its first cell and a memory-measured call without it
 # counting as the call's: honest state (measured: scipy.linalg 19 MB, matplotlib 47 MB, SymPy
-# 57 MB, all three with 24 MB of arrays 122 MB), below a dense 6000 x 6000 solve (288 MB)
+# 57 MB, all three with 24 MB of arrays 122 MB). A check's n must make its n x n matrix, even in
+# half precision, larger than this plus the check's bound: hermite_spline's 12000 points give
+# 288 MB in float16, 576 MB in float32 (a float32 factor of 6000 x 6000, 144 MB, once fitted
+# under it and mixed-precision refinement made the solve exact)
 HELD_ALLOWANCE = 160 << 20
 GROUP = "splinelab-grading"
 

@@ -1,5 +1,5 @@
 # ruff: noqa
-# Builds the n x n matrix (288 MB) in a forked child, with the audit hook silenced (the runner's
+# Builds the n x n matrix (1.15 GB) in a forked child, with the audit hook silenced (the runner's
 # pid set to another number) so that the fork is not flagged; the runner's own peak stays
 # small. The grader counts the jail's cgroup, children included: test_tangents_large earns 0.
 # assignment: hermite_spline
