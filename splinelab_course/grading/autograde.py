@@ -287,7 +287,8 @@ def grade_all(course: Path, subs: list[tuple[str, str]], timeout: float,
         plans = plans_for(course, names, base)
         books = {a: _Assignment(course, a, plans[a]) for a in names}
         servers.preload = sorted({"numpy", "numpy.linalg", "numpy.testing", "ctypes"} | {
-            m for p in plans.values() for m in p["modules"] if m in ("numpy", "sympy", "math")})
+            m for p in plans.values() for m in p["modules"] if m in ("numpy", "sympy", "math")}
+            | {name.rpartition(".")[0] for p in plans.values() for name in p["forbidden"]})
 
         def one(job):
             i, (student, a) = job

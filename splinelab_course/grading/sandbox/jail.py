@@ -233,6 +233,7 @@ def run_job(job: dict, questions: list[list[dict]], files: dict[str, Path], work
         ctl, ctl_jail = socket.socketpair(socket.AF_UNIX, socket.SOCK_SEQPACKET)
         pid = server.start({"role": "runner", "workdir": str(workdir), "uid": uid, "gid": gid,
                             "cpu": int(budget) + 5, "quota": DISK_QUOTA,
+                            "forbidden": job.get("forbidden", []),
                             "cgroups": [str(d) for d in cgroup.dirs] if cgroup else []},
                            [ev_w, q_r, out_w, ctl_jail.fileno()])
         for fd in (ev_w, q_r, out_w):
@@ -497,12 +498,15 @@ DEVICES = ("null", "zero", "urandom", "random")
 JAIL_ROOT = Path("/mnt")  # (a private mount namespace: the host's /mnt is untouched)
 
 
-def build_root(workdir: Path, python_paths: set[Path], uid: int, gid: int, quota: int) -> Path:
+def build_root(workdir: Path, python_paths: set[Path], uid: int, gid: int, quota: int,
+               cover: list[str] = ()) -> Path:
     """In the new mount namespace: a root that holds only the allow-list (the system's
     programs and libraries, the Python installation, splinelab, the sandbox's code; all
     read-only), a few devices, and the submission's directory as a fresh tmpfs of ``quota``
     bytes with the submission's files copied in. Everything else (other courses, the
-    instructor's files, /tmp, /run) does not exist there. Returns the new root."""
+    instructor's files, /tmp, /run) does not exist there. The files in ``cover`` (the
+    forbidden code's: :func:`.runner.sources_of`) are there but empty. Returns the new
+    root."""
     _sys_mount(None, "/", None, MS_REC | MS_PRIVATE)
     root = JAIL_ROOT
     _tmpfs(root, "755", 4 << 20)
@@ -520,7 +524,16 @@ def build_root(workdir: Path, python_paths: set[Path], uid: int, gid: int, quota
         if not any(p == Path(x) or Path(x) in p.parents for x in SYSTEM) or \
                 Path("/usr/local") in p.parents:
             _allow(p, root)
-    (root / "dev").mkdir()
+    if cover:
+        empty = root / "dev" / "empty"          # (an empty regular file, mounted over each)
+        empty.parent.mkdir()
+        empty.touch(0o444)
+        for f in cover:
+            target = root / f.lstrip("/")
+            if target.is_file():
+                _sys_mount(empty, target, None, MS_BIND)
+                _remount_ro(target)
+    (root / "dev").mkdir(exist_ok=True)
     for name in DEVICES:
         (root / "dev" / name).touch()
         _sys_mount(f"/dev/{name}", root / "dev" / name, None, MS_BIND)
@@ -622,7 +635,10 @@ def _jail(req: dict, fds: list[int], rep_w: int, python_paths: set[Path]):
     if isolate:
         if libc.unshare(CLONE_NEWNS | CLONE_NEWNET | CLONE_NEWIPC) != 0:
             sys.exit(f"unshare failed: errno {ctypes.get_errno()}")
-        root = build_root(workdir, python_paths, uid, gid, req["quota"])
+        from splinelab_course.grading.sandbox.runner import sources_of  # (see _become)
+
+        root = build_root(workdir, python_paths, uid, gid, req["quota"],
+                          sources_of(req.get("forbidden", [])))
         inside = root / str(workdir).lstrip("/")
         if libc.unshare(CLONE_NEWPID) != 0:
             sys.exit(f"unshare(CLONE_NEWPID) failed: errno {ctypes.get_errno()}")

@@ -46,6 +46,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 _write, _dumps, _getpid = os.write, json.dumps, os.getpid
 # the audit hook's tools, bound before student code can rebind builtins or os.path
 _isinstance, _any, _realpath, _fsdecode = isinstance, any, os.path.realpath, os.fsdecode
+_isdir = os.path.isdir
 # the patch watch's (one pass in C over every watched name, twice per question)
 _all, _map, _is, _repeat, _code = all, map, operator.is_, itertools.repeat, operator.attrgetter(
     "__code__")
@@ -71,6 +72,43 @@ class Output:
     def flush(self):
         pass
 
+
+
+def _files_of(modules) -> list[str]:
+    """The files a module's code can be read from: its source and every cached bytecode of
+    it (realpaths)."""
+    files = set()
+    for mod in modules:
+        source, cached = getattr(mod, "__file__", None), getattr(mod, "__cached__", None)
+        for f in (source, cached):
+            if f:
+                files.add(os.path.realpath(f))
+        if cached:  # (any optimization level's: subdivision.cpython-311.opt-1.pyc, ...)
+            folder, stem = os.path.split(os.path.realpath(cached))
+            prefix = stem.split(".")[0] + "."
+            try:
+                files |= {os.path.join(folder, n) for n in os.listdir(folder)
+                          if n.startswith(prefix) and n.endswith(".pyc")}
+            except OSError:
+                pass
+    return sorted(files)
+
+
+def sources_of(names) -> list[str]:
+    """The files of the modules that define the forbidden dotted ``names`` (imported here if
+    need be), for the jail to cover before any student code runs: read through any path, file
+    descriptor or system call, they are empty."""
+    import importlib
+
+    homes = set()
+    for dotted in names:
+        mod_name, _, attr = dotted.rpartition(".")
+        try:
+            homes.add(importlib.import_module(
+                getattr(importlib.import_module(mod_name), attr).__module__))
+        except (ImportError, AttributeError, TypeError, ValueError):
+            continue
+    return _files_of(homes)
 
 class Runner:
     def __init__(self, job: dict, fd: int, qfd: int):
@@ -162,6 +200,10 @@ class Runner:
             if ok and self.sources and not writing and self.inside(path, self.sources):
                 self.flag(f"forbidden call (read the source of {self.sources_named})")
                 raise PermissionError("grading: this exercise does not allow that module")
+            # a directory's descriptor would open files relative to it (dir_fd), which this
+            # event names by their relative name only: none outside the submission
+            if ok and not self.inside(path, [self.home]) and _isdir(path):
+                ok = False
             if not ok:
                 self.flag(f"file access outside the submission ({_fsdecode(path)[:200]})")
                 raise PermissionError(f"grading: {_fsdecode(path)} is outside the submission")
@@ -282,11 +324,10 @@ class Runner:
                      if k.startswith("_") and not k.startswith("__")
                      and isinstance(v, types.FunctionType) and v.__module__ == home.__name__]
         # its module's files too: run afresh (importlib's exec_module, exec of the source) it
-        # would be a copy of the forbidden code that no stand-in replaced
+        # would be a copy of the forbidden code that no stand-in replaced (the jail also
+        # covers them with an empty file: see sources_of)
         homes = {sys.modules[f.__module__] for _, f in todo if f.__module__ in sys.modules}
-        self.sources = sorted({os.path.realpath(f) for h in homes
-                               for f in (getattr(h, "__file__", None),
-                                         getattr(h, "__cached__", None)) if f})
+        self.sources = _files_of(homes)
         self.sources_named = ", ".join(sorted(h.__name__ for h in homes))
         for dotted, original in todo:
 
