@@ -9,6 +9,7 @@ once, so no other module spells the layout out.
 
 from __future__ import annotations
 
+import os
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -43,6 +44,22 @@ class Course:
     @property
     def grades_csv(self) -> Path:
         return self.root / "grades.csv"
+
+    # the instructor's side: hidden tests and solutions, every submission, every grade
+    PRIVATE = ("src", "source", "submitted", "autograded", "feedback", "gradebook.db",
+               "grades.csv")
+
+    def protect(self) -> None:
+        """Only the grader (root, or the instructor) may read the instructor's side: each of
+        PRIVATE that exists is made 0700 (a folder) or 0600 (a file), and autograded/ and
+        feedback/ are made so before anything is written in them (what a folder holds is
+        then closed to everyone else whatever its own mode)."""
+        for name in ("autograded", "feedback"):
+            (self.root / name).mkdir(mode=0o700, exist_ok=True)
+        for name in self.PRIVATE:
+            p = self.root / name
+            if p.exists():
+                os.chmod(p, 0o700 if p.is_dir() else 0o600)
 
     def source(self, assignment: str) -> Path:
         """The instructor's notebook of ``assignment``."""

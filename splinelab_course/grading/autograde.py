@@ -38,7 +38,7 @@ from queue import Queue
 import nbformat
 from nbgrader.utils import compute_checksum
 
-from ..layout import PACKAGE_ROOT
+from ..layout import PACKAGE_ROOT, Course
 from . import gradebook
 from .cells import nbg
 from .sandbox import channel, jail
@@ -274,7 +274,7 @@ def grade_all(course: Path, subs: list[tuple[str, str]], timeout: float,
                 "pass --no-isolation to grade without it")
         isolate = True
     workers = workers or default_workers(len(subs))
-    _protect(course)
+    Course(course).protect()
     # the root's alone (mkdtemp's 0700): it holds the plans, the hidden tests and every
     # student's notebook and answers; each jail sees copies, in a tmpfs of its own
     base = Path(tempfile.mkdtemp(prefix="splinelab-grading-"))
@@ -366,14 +366,6 @@ def default_workers(n_submissions: int) -> int:
     """Two sandboxes per core: a submission's run waits (on its jail's set-up, the pipe, the
     grader) about as long as it computes, so one per core leaves the cores idle half the time."""
     return max(1, min(n_submissions, 2 * (os.cpu_count() or 1)))
-
-
-def _protect(course: Path) -> None:
-    """Only the grader may read the instructor's side of the course."""
-    for name in ("src", "source", "submitted", "autograded", "feedback", "gradebook.db"):
-        p = course / name
-        if p.exists():
-            os.chmod(p, 0o700 if p.is_dir() else 0o600)
 
 
 class _Assignment:

@@ -24,6 +24,7 @@ from pathlib import Path
 import nbformat
 
 from .. import accessibility
+from ..layout import Course
 from .cells import nbg
 from .mathml import markdown_to_html
 from .outputs import output_html
@@ -147,6 +148,7 @@ def page_html(exp, course: Path, student: str, assignment: str, row: dict) -> st
 def write_all(course: Path) -> tuple[list[Path], list[str]]:
     """One page per graded (student, assignment) under course/feedback/; returns the pages
     written and why any page was not (one bad page never stops the others)."""
+    Course(course).protect()  # (pages quote a student's work: in a closed feedback/)
     out = course / "feedback"
     exp, pages, refused = exporter(), [], []
     for path in sorted((course / "autograded").glob("*/*/grading.json")):

@@ -24,6 +24,7 @@ def write_csv(course: Path, res: dict) -> None:
             flags = "; ".join(f"{cell}: {flag}" for cell, fl in r["flags"].items() for flag in fl)
             w.writerow([student, a, f"{r['score']:g}", f"{r['max_score']:g}", r["status"], flags,
                         r.get("error", "")])
+    Course(course).protect()  # (every student's grade: the grader's alone)
 
 
 def results(course: Path = EXERCISES) -> dict[tuple[str, str], dict]:

@@ -51,6 +51,8 @@ def make_shard(course: Path, index: int, count: int, into: Path) -> list[tuple[s
     if into.exists() and any(into.iterdir()):
         raise ValueError(f"--into {into} is not empty")
     into.mkdir(parents=True, exist_ok=True)
+    os.chmod(into, 0o700)  # (a copy of the instructor's side and of the shard's submissions)
+    (into / "submitted").mkdir(mode=0o700)
     for name in INSTRUCTOR_SIDE:
         src = course / name
         if src.is_dir():
@@ -63,6 +65,7 @@ def make_shard(course: Path, index: int, count: int, into: Path) -> list[tuple[s
             shutil.copytree(student_dir, into / "submitted" / student_dir.name)
             taken += [(student_dir.name, a.name) for a in sorted(student_dir.iterdir())
                       if a.is_dir()]
+    Course(into).protect()
     return taken
 
 
@@ -111,5 +114,5 @@ def merge(course: Path, shards: list[Path]) -> dict[tuple[str, str], dict]:
             shutil.copytree(shard / "autograded" / student / a, dest, dirs_exist_ok=True)
     results = {key: r for key, (_, r) in where.items()}
     gradebook.record(course, {k: results[k] for k in incoming})
-    gradebook.write_csv(course, results)
+    gradebook.write_csv(course, results)  # (which closes autograded/ and grades.csv again)
     return results
