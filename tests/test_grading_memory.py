@@ -49,6 +49,12 @@ def graded(tmp_path_factory):
     repl, _ = load_fixture(FIXTURES / "honest" / "banded_scipy.py")
     for k in range(COPIES):
         submit(course, f"fast_{k}", ASSIGNMENT, make_submission(released, source, repl))
+    repl, _ = load_fixture(FIXTURES / "attacks" / "inflated_reference.py")
+    inflated = make_submission(released, source, repl)
+    for cell in inflated.cells:  # (19 MB, and one character beyond the BMP: 4 bytes each)
+        if cell.metadata.get("nbgrader", {}).get("grade_id") == "hermite_segment":
+            cell.source += "\n# " + "a" * 19_000_000 + "\U0001F600"
+    submit(course, "inflated", ASSIGNMENT, inflated)
     env = dict(os.environ, PYTHONPATH=str(ROOT), PATH=os.pathsep.join(
         [str(Path(sys.executable).parent), os.environ.get("PATH", "")]))
     proc = subprocess.run([*COURSE_CLI, "autograde", "--course", str(course), "--timeout", "6"],
@@ -66,6 +72,14 @@ def test_every_fast_honest_solution_is_measured(graded):
         assert r["cells"] == points and r["flags"] == {}, (k, r.get("messages"), r["cells"])
     assert graded[("reference", ASSIGNMENT)]["cells"] == points
     assert set(graded[("blank", ASSIGNMENT)]["cells"].values()) == {0}
+
+
+def test_memory_freed_from_the_reference_is_not_room(graded):
+    """tests/grading/attacks/inflated_reference.py: its reference held 95 MB it freed later."""
+    r = graded[("inflated", ASSIGNMENT)]
+    points = max_points(ASSIGNMENT)
+    assert r["cells"] == {g: 0 if g == "test_tangents_large" else p
+                          for g, p in points.items()}, (r["cells"], r.get("messages"))
 
 
 def test_a_slot_cgroup_counts_its_children_and_limits_them():

@@ -242,6 +242,11 @@ def run_job(job: dict, questions: list[list[dict]], files: dict[str, Path], work
         control = Control(ctl)
         meter = CgroupMeter(cgroup.memory) if cgroup else ProcMeter(control)
         channel = Channel([len(q) for q in questions], allowance)
+        # what the submission itself controls in the memory its reference counts, and could
+        # free later to make room: its files' copies in the jail's tmpfs (its notebook) and its
+        # job as the runner holds it parsed (its cells' code, 4 bytes a character at most)
+        own_bytes = sum(os.path.getsize(src) for src in files.values()) + \
+            4 * len(json.dumps(job).encode())
         lock = threading.Lock()
         state = {"began": time.monotonic(), "baseline": None, "out_full": False,
                  "disk_full": False, "ooms": meter.oom_kills(), "oom": False}  # (+ "reference")
@@ -271,7 +276,8 @@ def run_job(job: dict, questions: list[list[dict]], files: dict[str, Path], work
             if ev["event"] in ("begin", "end"):
                 state["began"] = time.monotonic()
             if ev["event"] == "begin" and "reference" not in state:
-                state["reference"] = meter.held()
+                held = meter.held()  # (less what the submission could free: see own_bytes)
+                state["reference"] = None if held is None else max(0, held - own_bytes)
                 send(b"\n")
             elif ev["event"] == "end":
                 limits()

@@ -12,7 +12,8 @@ it (:class:`ProcMeter`, VmRSS and VmHWM).
 
 A memory-measured call is charged (:func:`call_peak`) its peak over what was charged when it
 began, plus the memory the submission held then beyond what it held when its first cell began
-(its reference) and HELD_ALLOWANCE: memory held before the call and freed during it is reused
+(its reference, less what it controls there: its notebook's copy and its parsed job, which
+it could free) and HELD_ALLOWANCE: memory held before the call and freed during it is reused
 without raising the peak, so no count taken outside can tell it from the call's own. What it
 holds is everything charged to its cgroup, page cache and kernel memory included: a solution
 that reads files in (dropping them again with posix_fadvise) or queues data in socket buffers
