@@ -30,3 +30,21 @@ def in_child(task: Callable[[], Any], *, user: tuple[int, int] | None = None,
     os.waitpid(pid, 0)
     with os.fdopen(r) as f:
         return json.load(f)
+
+
+def readable(path: str) -> bool:
+    """Can this process open ``path`` and read from it?"""
+    try:
+        with open(path, "rb") as f:
+            f.read(1)
+    except OSError:
+        return False
+    return True
+
+
+def nobody() -> tuple[int, int]:
+    """(uid, gid) of the user ``nobody``: another local user, owning nothing."""
+    import pwd
+
+    entry = pwd.getpwnam("nobody")
+    return entry.pw_uid, entry.pw_gid

@@ -19,7 +19,7 @@ import time
 from pathlib import Path
 
 import pytest
-from child_process import in_child
+from child_process import in_child, nobody, readable
 
 pytest.importorskip("nbgrader")
 from course_cli import COURSE_CLI  # noqa: E402
@@ -34,7 +34,6 @@ if not jail.isolation_available():
                 allow_module_level=True)
 
 ROOT = Path(__file__).resolve().parents[1]
-NOBODY = (pwd.getpwnam("nobody").pw_uid, pwd.getpwnam("nobody").pw_gid)
 
 
 def _descendants(pid: int) -> dict[int, str]:
@@ -59,15 +58,6 @@ def _descendants(pid: int) -> dict[int, str]:
                 found[child] = names.get(child, "")
                 todo.append(child)
     return found
-
-
-def _readable(path: str) -> bool:
-    try:
-        with open(path, "rb") as f:
-            f.read(1)
-    except OSError:
-        return False
-    return True
 
 
 def _alive(pid: int) -> bool:
@@ -109,7 +99,7 @@ def test_a_killed_grader_leaves_no_jail_running_and_its_files_to_root(tmp_path):
         files = [str(p) for p in base.rglob("*") if p.is_file()]
         assert any(f.endswith(".plan.json") for f in files) and \
             any(f.endswith("hermite_spline.ipynb") for f in files)
-        read = in_child(lambda: [f for f in files if _readable(f)], user=NOBODY)
+        read = in_child(lambda: [f for f in files if readable(f)], user=nobody())
     finally:
         grader.send_signal(signal.SIGKILL)
         grader.wait()

@@ -9,7 +9,6 @@ configuration are readable."""
 from __future__ import annotations
 
 import os
-import pwd
 import shutil
 import subprocess
 import sys
@@ -19,7 +18,7 @@ from pathlib import Path
 import pytest
 
 pytest.importorskip("nbgrader")
-from child_process import in_child  # noqa: E402
+from child_process import in_child, nobody, readable  # noqa: E402
 from course_cli import COURSE_CLI  # noqa: E402
 from test_grading import _copy_course, grading  # noqa: E402
 
@@ -32,17 +31,7 @@ if not jail.isolation_available():
                 allow_module_level=True)
 
 ROOT = Path(__file__).resolve().parents[1]
-NOBODY = (pwd.getpwnam("nobody").pw_uid, pwd.getpwnam("nobody").pw_gid)
 ASSIGNMENT = "bezier_matrix"
-
-
-def _readable(path: str) -> bool:
-    try:
-        with open(path, "rb") as f:
-            f.read(1)
-    except OSError:
-        return False
-    return True
 
 
 def test_another_user_reads_nothing_the_grader_wrote():
@@ -67,7 +56,7 @@ def test_another_user_reads_nothing_the_grader_wrote():
         assert any("/autograded/anna/" in f for f in files)
         assert any(f.endswith(f"feedback/anna/{ASSIGNMENT}.html") for f in files)
         assert any("/shard/submitted/anna/" in f for f in files)
-        read = in_child(lambda: [f for f in files if _readable(f)], user=NOBODY)
+        read = in_child(lambda: [f for f in files if readable(f)], user=nobody())
     finally:
         shutil.rmtree(top, ignore_errors=True)
     private = [f for f in read if not (f.startswith(str(course / "release") + "/")
