@@ -2,7 +2,8 @@
 server sees its parent change and exits, and the jail and the runner end with it (each gets
 SIGKILL when its parent dies). Its grading directory (plans, the source notebooks with their
 hidden tests, every submission and its answers) is root's alone while it runs and after: in a
-/tmp any local user can list, another user reads none of it (attack round 6 read them all).
+/tmp any local user can list, another user reads none of it (attack round 6 read them all);
+the next grader removes it.
 The grader is the real command, isolation on, killed with SIGKILL while a submission sleeps in
 a cell."""
 
@@ -25,6 +26,7 @@ pytest.importorskip("nbgrader")
 from course_cli import COURSE_CLI  # noqa: E402
 from test_grading import _copy_course, grading  # noqa: E402
 
+from splinelab_course.grading import autograde  # noqa: E402
 from splinelab_course.grading.cases import make_submission, submit  # noqa: E402
 from splinelab_course.grading.sandbox import jail  # noqa: E402
 from splinelab_course.layout import Course  # noqa: E402
@@ -68,7 +70,8 @@ def _alive(pid: int) -> bool:
     return state != "Z"
 
 
-def test_a_killed_grader_leaves_no_jail_running_and_its_files_to_root(tmp_path):
+def test_a_killed_grader_leaves_no_jail_running_and_its_files_to_root(tmp_path,
+                                                                       monkeypatch):
     course = _copy_course(tmp_path)
     grading.release(course, ["hermite_spline"])
     layout = Course(course)
@@ -103,8 +106,17 @@ def test_a_killed_grader_leaves_no_jail_running_and_its_files_to_root(tmp_path):
     finally:
         grader.send_signal(signal.SIGKILL)
         grader.wait()
+    try:
+        assert read == []
+        # the next grader removes what this one left, and leaves a live grader's alone
+        live = tmp / f"{autograde.GRADING_DIR}live"
+        live.mkdir()
+        (live / autograde.GRADER_PID).write_text(str(os.getppid()))
+        monkeypatch.setattr(tempfile, "tempdir", str(tmp))
+        fresh = autograde._grading_dir()
+        assert base.exists() is False and live.is_dir() and fresh.is_dir()
+    finally:
         shutil.rmtree(tmp, ignore_errors=True)
-    assert read == []
     deadline = time.monotonic() + 10
     while time.monotonic() < deadline and any(map(_alive, below)):
         time.sleep(0.2)

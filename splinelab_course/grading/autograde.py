@@ -275,9 +275,7 @@ def grade_all(course: Path, subs: list[tuple[str, str]], timeout: float,
         isolate = True
     workers = workers or default_workers(len(subs))
     Course(course).protect()
-    # the root's alone (mkdtemp's 0700): it holds the plans, the hidden tests and every
-    # student's notebook and answers; each jail sees copies, in a tmpfs of its own
-    base = Path(tempfile.mkdtemp(prefix="splinelab-grading-"))
+    base = _grading_dir()
     names = sorted({a for _, a in subs})
     slots: Queue = Queue()
     for i in range(workers):
@@ -360,6 +358,29 @@ def grade_all(course: Path, subs: list[tuple[str, str]], timeout: float,
 
 class IsolationUnavailable(RuntimeError):
     """The sandbox cannot run on this machine and --no-isolation was not given."""
+
+
+GRADING_DIR = "splinelab-grading-"  # (+ mkdtemp's suffix, in TMPDIR)
+GRADER_PID = "grader.pid"
+
+
+def _grading_dir() -> Path:
+    """A new grading directory, the grader's alone (mkdtemp's 0700: it holds the plans, the
+    hidden tests, every student's notebook and answers; each jail sees copies, in a tmpfs of
+    its own), with a note of the grader's pid. First, the ones that graders which have ended
+    left behind (killed mid-run) are removed: this user's own, with such a note."""
+    for d in Path(tempfile.gettempdir()).glob(GRADING_DIR + "*"):
+        try:
+            if d.lstat().st_uid != os.geteuid() or not stat.S_ISDIR(d.lstat().st_mode):
+                continue
+            pid = int((d / GRADER_PID).read_text())
+        except (OSError, ValueError):
+            continue
+        if pid != os.getpid() and not jail.alive(pid):
+            shutil.rmtree(d, ignore_errors=True)
+    base = Path(tempfile.mkdtemp(prefix=GRADING_DIR))
+    (base / GRADER_PID).write_text(str(os.getpid()))
+    return base
 
 
 def default_workers(n_submissions: int) -> int:

@@ -74,6 +74,8 @@ def sweep() -> list[Path]:
     """Remove the jail cgroups of graders that have ended (a grader killed mid-run leaves its
     current one behind); a live grader's are left alone. Returns those removed. The owner of
     ``<pid>-<server pid>-<n>`` (a jail's) or ``<name>-<pid>`` (a probe's) is the first pid."""
+    from .jail import alive  # (the grader's side)
+
     gone = []
     for base in cgroups.own_cgroups().values():
         try:
@@ -82,19 +84,9 @@ def sweep() -> list[Path]:
             continue
         for d in children:
             owner = next((int(x) for x in d.name.split("-") if x.isdigit()), None)
-            if owner is not None and not _alive(owner) and not cgroups.remove([d]):
+            if owner is not None and not alive(owner) and not cgroups.remove([d]):
                 gone.append(d)
     return gone
-
-
-def _alive(pid: int) -> bool:
-    try:
-        os.kill(pid, 0)
-    except ProcessLookupError:
-        return False
-    except PermissionError:
-        pass
-    return True
 
 
 def probe() -> str | None:
