@@ -39,6 +39,7 @@ import nbformat
 from nbgrader.utils import compute_checksum
 
 from ..layout import PACKAGE_ROOT, Course
+from ..processes import alive
 from . import gradebook
 from .cells import nbg
 from .sandbox import channel, jail
@@ -376,7 +377,7 @@ def _grading_dir() -> Path:
             pid = int((d / GRADER_PID).read_text())
         except (OSError, ValueError):
             continue
-        if pid != os.getpid() and not jail.alive(pid):
+        if pid != os.getpid() and not alive(pid):
             shutil.rmtree(d, ignore_errors=True)
     base = Path(tempfile.mkdtemp(prefix=GRADING_DIR))
     (base / GRADER_PID).write_text(str(os.getpid()))

@@ -37,6 +37,7 @@ from pathlib import Path
 
 from .. import cgroups
 from ..layout import REPO
+from ..processes import alive
 from . import exchange
 from .roles import COURSE_ID, STUDENT_WORK, write_lessons, write_role_config
 
@@ -333,15 +334,6 @@ def remove_cgroups(site: Site) -> list[str]:
 
 
 HUB_PID_FILES = {"jupyterhub.pid": "jupyterhub", "jupyterhub-proxy.pid": "configurable-http-proxy"}
-
-
-def alive(pid: int) -> bool:
-    """Whether pid runs (a zombie, waiting for its parent to reap it, does not)."""
-    try:
-        state = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()[0]
-    except (OSError, IndexError):
-        return False
-    return state not in ("Z", "X")
 
 
 def hub_pids(site: Site) -> list[int]:

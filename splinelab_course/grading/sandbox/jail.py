@@ -112,17 +112,6 @@ def isolation_missing() -> str | None:
     return seccomp.available() or memory.probe()
 
 
-def alive(pid: int) -> bool:
-    """Does a process ``pid`` exist (a zombie counts)?"""
-    try:
-        os.kill(pid, 0)
-    except ProcessLookupError:
-        return False
-    except PermissionError:
-        pass
-    return True
-
-
 def grading_user(slot: int) -> tuple[int, int]:
     """(uid, gid) of the slot's grading user, created (no home, no login) on first use."""
     name = f"{USER_PREFIX}{slot}"

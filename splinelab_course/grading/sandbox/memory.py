@@ -26,6 +26,7 @@ import os
 from pathlib import Path
 
 from ... import cgroups
+from ...processes import alive
 
 JAIL_MEMORY = 3 << 30  # bytes: a jail's processes together, shared memory included, no swap
 JAIL_PIDS = 64  # processes and threads of a jail (the runner's RLIMIT_NPROC is 48 per user)
@@ -74,8 +75,6 @@ def sweep() -> list[Path]:
     """Remove the jail cgroups of graders that have ended (a grader killed mid-run leaves its
     current one behind); a live grader's are left alone. Returns those removed. The owner of
     ``<pid>-<server pid>-<n>`` (a jail's) or ``<name>-<pid>`` (a probe's) is the first pid."""
-    from .jail import alive  # (the grader's side)
-
     gone = []
     for base in cgroups.own_cgroups().values():
         try:
