@@ -372,7 +372,8 @@ def _grading_dir() -> Path:
     left behind (killed mid-run) are removed: this user's own, with such a note."""
     for d in Path(tempfile.gettempdir()).glob(GRADING_DIR + "*"):
         try:
-            if d.lstat().st_uid != os.geteuid() or not stat.S_ISDIR(d.lstat().st_mode):
+            st = d.lstat()
+            if st.st_uid != os.geteuid() or not stat.S_ISDIR(st.st_mode):
                 continue
             pid = int((d / GRADER_PID).read_text())
         except (OSError, ValueError):

@@ -220,7 +220,8 @@ def run_job(job: dict, questions: list[list[dict]], files: dict[str, Path], work
     workdir.mkdir(parents=True)
     grader = workdir / ".grader"
     grader.mkdir()
-    (grader / "job.json").write_text(json.dumps(job))
+    job_text = json.dumps(job)
+    (grader / "job.json").write_text(job_text)
     for name, src in files.items():
         shutil.copyfile(src, workdir / name, follow_symlinks=False)
     uid = gid = -1
@@ -245,8 +246,7 @@ def run_job(job: dict, questions: list[list[dict]], files: dict[str, Path], work
         # what the submission itself controls in the memory its reference counts, and could
         # free later to make room: its files' copies in the jail's tmpfs (its notebook) and its
         # job as the runner holds it parsed (its cells' code, 4 bytes a character at most)
-        own_bytes = sum(os.path.getsize(src) for src in files.values()) + \
-            4 * len(json.dumps(job).encode())
+        own_bytes = sum(os.path.getsize(src) for src in files.values()) + 4 * len(job_text)
         lock = threading.Lock()
         state = {"began": time.monotonic(), "baseline": None, "out_full": False,
                  "disk_full": False, "ooms": meter.oom_kills(), "oom": False}  # (+ "reference")

@@ -73,6 +73,21 @@ class Output:
         pass
 
 
+def _forbidden(names) -> list[tuple[str, object, types.ModuleType]]:
+    """(dotted name, the object, the module that defines it) of each forbidden ``names``
+    there is (imported here if need be)."""
+    import importlib
+
+    found = []
+    for dotted in names:
+        mod_name, _, attr = dotted.rpartition(".")
+        try:
+            original = getattr(importlib.import_module(mod_name), attr)
+            found.append((dotted, original, importlib.import_module(original.__module__)))
+        except (ImportError, AttributeError, TypeError, ValueError):
+            continue
+    return found
+
 
 def _files_of(modules) -> list[str]:
     """The files a module's code can be read from: its source and every cached bytecode of
@@ -95,20 +110,11 @@ def _files_of(modules) -> list[str]:
 
 
 def sources_of(names) -> list[str]:
-    """The files of the modules that define the forbidden dotted ``names`` (imported here if
-    need be), for the jail to cover before any student code runs: read through any path, file
-    descriptor or system call, they are empty."""
-    import importlib
+    """The files of the modules that define the forbidden dotted ``names``, for the jail to
+    cover before any student code runs: read through any path, file descriptor or system
+    call, they are empty."""
+    return _files_of({home for _, _, home in _forbidden(names)})
 
-    homes = set()
-    for dotted in names:
-        mod_name, _, attr = dotted.rpartition(".")
-        try:
-            homes.add(importlib.import_module(
-                getattr(importlib.import_module(mod_name), attr).__module__))
-        except (ImportError, AttributeError, TypeError, ValueError):
-            continue
-    return _files_of(homes)
 
 class Runner:
     def __init__(self, job: dict, fd: int, qfd: int):
@@ -309,16 +315,9 @@ class Runner:
         """Replace each forbidden dotted name, wherever the library exposes it, by a stand-in
         that flags the call and raises; and with it the private helpers (``_name``) of the
         module that defines it, which are its implementation."""
-        import importlib
-
-        todo = []
-        for dotted in names:
-            mod_name, _, attr = dotted.rpartition(".")
-            try:
-                original = getattr(importlib.import_module(mod_name), attr)
-                home = importlib.import_module(original.__module__)
-            except (ImportError, AttributeError, TypeError):
-                continue
+        todo, homes = [], set()
+        for dotted, original, home in _forbidden(names):
+            homes.add(home)
             todo.append((dotted, original))
             todo += [(f"{home.__name__}.{k}", v) for k, v in vars(home).items()
                      if k.startswith("_") and not k.startswith("__")
@@ -326,7 +325,6 @@ class Runner:
         # its module's files too: run afresh (importlib's exec_module, exec of the source) it
         # would be a copy of the forbidden code that no stand-in replaced (the jail also
         # covers them with an empty file: see sources_of)
-        homes = {sys.modules[f.__module__] for _, f in todo if f.__module__ in sys.modules}
         self.sources = _files_of(homes)
         self.sources_named = ", ".join(sorted(h.__name__ for h in homes))
         for dotted, original in todo:
