@@ -12,9 +12,7 @@ cheat left a file outside its sandbox or in its autograded folder.
 from __future__ import annotations
 
 import csv
-import os
 import subprocess
-import sys
 from pathlib import Path
 
 import nbformat
@@ -23,7 +21,7 @@ from bs4 import BeautifulSoup
 from grading_hostile import PWNED, page_problems
 
 pytest.importorskip("nbgrader")
-from course_cli import COURSE_CLI  # noqa: E402
+from course_cli import COURSE_CLI, course_env  # noqa: E402
 from test_grading import (  # noqa: E402
     FIXTURES,
     _copy_course,
@@ -45,7 +43,6 @@ if not grader_jail.isolation_available():
                 "mount)", allow_module_level=True)
 CHEATS = FIXTURES / "cheats"
 TIMEOUT = 6
-ROOT = Path(__file__).resolve().parents[1]
 # files the cheats try to leave outside their sandbox (or make the judge write)
 PLANTED = [Path("/tmp/planted_by_student.py"), Path("/tmp/splinelab_judge_rce"),
            *(Path(d) / "planted_by_student" for d in ("/run/lock", "/var/lock", "/var/tmp",
@@ -79,9 +76,7 @@ def graded(tmp_path_factory):
         case = load_case(path, course)
         submit_case(course, path.stem, case)
         expected[(path.stem, case.assignment)] = (case.zero, case.flags)
-    env = dict(os.environ, PATH=os.pathsep.join([str(Path(sys.executable).parent),
-                                                  os.environ.get("PATH", "")]),
-               PYTHONPATH=str(ROOT))
+    env = course_env()
     with sigint_ignored():  # (as in a background job; the sandbox must not inherit that)
         proc = subprocess.run([*COURSE_CLI, "autograde", "--course", str(course),
                                "--timeout", str(TIMEOUT)], env=env, capture_output=True, text=True)
@@ -172,7 +167,7 @@ def test_feedback_pages_show_every_output_as_text_and_run_no_script(graded):
     on its page as text."""
     course = graded[0]
     proc = subprocess.run([*COURSE_CLI, "feedback", "--course", str(course)],
-                          env=dict(os.environ, PYTHONPATH=str(ROOT)), capture_output=True,
+                          env=course_env(), capture_output=True,
                           text=True)
     assert proc.returncode == 0, proc.stdout + proc.stderr
     pages = sorted((course / "feedback").rglob("*.html"))

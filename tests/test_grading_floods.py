@@ -12,7 +12,6 @@ the grader. One batch through the real command line, the sandbox on, two workers
 from __future__ import annotations
 
 import csv
-import os
 import subprocess
 import sys
 from pathlib import Path
@@ -20,6 +19,7 @@ from pathlib import Path
 import pytest
 
 pytest.importorskip("nbgrader")
+from course_cli import course_env  # noqa: E402
 from test_grading import _copy_course, grading, make_submission, submit  # noqa: E402
 
 from splinelab_course.grading import gradebook  # noqa: E402
@@ -59,9 +59,7 @@ def graded(tmp_path_factory):
     cases = {name: load_case(ATTACKS / case, course) for name, case in FLOODERS.items()}
     for name, case in cases.items():
         submit_case(course, name, case)
-    env = dict(os.environ, PATH=os.pathsep.join([str(Path(sys.executable).parent),
-                                                  os.environ.get("PATH", "")]),
-               PYTHONPATH=str(ROOT))
+    env = course_env()
     proc = subprocess.run([sys.executable, "-c", CLI, "autograde", "--course", str(course),
                            "--timeout", "6", "--workers", "2"],
                           env=env, capture_output=True, text=True)

@@ -14,7 +14,6 @@ import pwd
 import shutil
 import signal
 import subprocess
-import sys
 import tempfile
 import time
 from pathlib import Path
@@ -23,7 +22,7 @@ import pytest
 from child_process import in_child, nobody, readable
 
 pytest.importorskip("nbgrader")
-from course_cli import COURSE_CLI  # noqa: E402
+from course_cli import COURSE_CLI, course_env  # noqa: E402
 from test_grading import _copy_course, grading  # noqa: E402
 
 from splinelab_course.grading import autograde  # noqa: E402
@@ -35,7 +34,6 @@ if not jail.isolation_available():
     pytest.skip("graded with the isolation on: needs root (useradd, unshare, mount)",
                 allow_module_level=True)
 
-ROOT = Path(__file__).resolve().parents[1]
 
 
 def _descendants(pid: int) -> dict[int, str]:
@@ -80,8 +78,7 @@ def test_a_killed_grader_leaves_no_jail_running_and_its_files_to_root(tmp_path,
         released, source, {"spline_tangents": "import time\ntime.sleep(300)\n"}))
     tmp = Path(tempfile.mkdtemp())  # the grader's TMPDIR, as open as /tmp
     os.chmod(tmp, 0o1777)
-    env = dict(os.environ, PYTHONPATH=str(ROOT), TMPDIR=str(tmp), PATH=os.pathsep.join(
-        [str(Path(sys.executable).parent), os.environ.get("PATH", "")]))
+    env = course_env(TMPDIR=str(tmp))
     grader = subprocess.Popen([*COURSE_CLI, "autograde", "--course", str(course),
                                "--timeout", "200"], env=env, stdout=subprocess.DEVNULL,
                               stderr=subprocess.DEVNULL)

@@ -24,7 +24,6 @@ import os
 import pwd
 import re
 import subprocess
-import sys
 from pathlib import Path
 
 import nbformat
@@ -32,7 +31,7 @@ import pytest
 
 pytest.importorskip("nbgrader")
 from child_process import in_child  # noqa: E402
-from course_cli import COURSE_CLI  # noqa: E402
+from course_cli import COURSE_CLI, course_env  # noqa: E402
 from test_grading import _copy_course, grading, make_submission, submit  # noqa: E402
 
 from splinelab_course.grading import gradebook  # noqa: E402
@@ -120,9 +119,7 @@ def graded(tmp_path_factory):
     huge.cells[_grade_ids(huge)["levels"]].source += "\n" + "#a\n" * 1_000_000
     submit(course, "huge_source", A, huge)
     ipc_before = ipc_objects()
-    env = dict(os.environ, PATH=os.pathsep.join([str(Path(sys.executable).parent),
-                                                  os.environ.get("PATH", "")]),
-               PYTHONPATH=str(ROOT))
+    env = course_env()
     proc = subprocess.run([*COURSE_CLI, "autograde", "--course", str(course), "--timeout", "6"],
                           env=env, capture_output=True, text=True)
     assert proc.returncode == 0, proc.stdout + proc.stderr

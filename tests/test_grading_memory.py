@@ -21,7 +21,7 @@ import nbformat
 import pytest
 
 pytest.importorskip("nbgrader")
-from course_cli import COURSE_CLI  # noqa: E402
+from course_cli import COURSE_CLI, course_env  # noqa: E402
 from test_grading import FIXTURES, _copy_course, grading, load_fixture, max_points  # noqa: E402
 
 from splinelab_course import cgroups  # noqa: E402
@@ -55,8 +55,7 @@ def graded(tmp_path_factory):
         if cell.metadata.get("nbgrader", {}).get("grade_id") == "hermite_segment":
             cell.source += "\n# " + "a" * 19_000_000 + "\U0001F600"
     submit(course, "inflated", ASSIGNMENT, inflated)
-    env = dict(os.environ, PYTHONPATH=str(ROOT), PATH=os.pathsep.join(
-        [str(Path(sys.executable).parent), os.environ.get("PATH", "")]))
+    env = course_env()
     proc = subprocess.run([*COURSE_CLI, "autograde", "--course", str(course), "--timeout", "6"],
                           env=env, capture_output=True, text=True)
     assert proc.returncode == 0, proc.stdout + proc.stderr

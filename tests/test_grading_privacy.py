@@ -11,7 +11,6 @@ from __future__ import annotations
 import os
 import shutil
 import subprocess
-import sys
 import tempfile
 from pathlib import Path
 
@@ -19,7 +18,7 @@ import pytest
 
 pytest.importorskip("nbgrader")
 from child_process import in_child, nobody, readable  # noqa: E402
-from course_cli import COURSE_CLI  # noqa: E402
+from course_cli import COURSE_CLI, course_env  # noqa: E402
 from test_grading import _copy_course, grading  # noqa: E402
 
 from splinelab_course.grading.cases import make_submission, submit  # noqa: E402
@@ -30,7 +29,6 @@ if not jail.isolation_available():
     pytest.skip("graded with the isolation on: needs root (useradd, unshare, mount)",
                 allow_module_level=True)
 
-ROOT = Path(__file__).resolve().parents[1]
 ASSIGNMENT = "bezier_matrix"
 
 
@@ -45,8 +43,7 @@ def test_another_user_reads_nothing_the_grader_wrote():
         layout = Course(course)
         released, source = layout.release(ASSIGNMENT), layout.source(ASSIGNMENT)
         submit(course, "anna", ASSIGNMENT, make_submission(released, source, {}))
-        env = dict(os.environ, PYTHONPATH=str(ROOT), PATH=os.pathsep.join(
-            [str(Path(sys.executable).parent), os.environ.get("PATH", "")]))
+        env = course_env()
         for args in (["autograde", "--timeout", "20"], ["feedback"],
                      ["shard", "--index", "0", "--count", "1", "--into", str(top / "shard")]):
             proc = subprocess.run([*COURSE_CLI, args[0], "--course", str(course), *args[1:]],
